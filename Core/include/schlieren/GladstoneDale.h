@@ -1,0 +1,63 @@
+#pragma once
+// Gladstone-Dale coefficients K = (n - 1)/rho [m^3/kg] for gases and mixtures.
+// For a mixture, n = 1 + rho * sum_k Y_k K_k (Y_k mass fractions), which is exact to
+// first order in n - 1, i.e. to ~3e-4 relative for gases.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace schlieren {
+
+// Wavelengths accepted by the coefficient functions [m]. Some dispersion formulas
+// were fitted over a narrower band; inside this range they extrapolate smoothly.
+constexpr double kGladstoneDaleMinWavelength = 0.2e-6;
+constexpr double kGladstoneDaleMaxWavelength = 2.0e-6;
+
+// K [m^3/kg] of a species at a vacuum wavelength [m]. The name may be an alias or an
+// array name (see canonicalSpeciesName). Throws InvalidInput for an unknown species
+// or a wavelength that is non-finite or outside the accepted range.
+double gladstoneDaleCoefficient(const std::string& species, double wavelengthMetres);
+
+// Resolves aliases case-insensitively ("air", "AIR", "water", "ch4") and CFD array
+// names of the forms "Y_CH4", "Y(CH4)" and "MassFraction_CH4" to the canonical table
+// name. A bare "Y" prefix ("YCH4") is not stripped. Throws InvalidInput if unknown.
+std::string canonicalSpeciesName(const std::string& nameOrArrayName);
+
+// Canonical names of all species in the built-in table.
+std::vector<std::string> knownSpecies();
+
+class GladstoneDaleMixture {
+public:
+  // Species names may be aliases or array names. Overrides replace table values and
+  // are keyed by species name; an override may name a species the table lacks, which
+  // makes it usable. Override values must be finite and >= 0. An override keyed
+  // "air" also replaces the default used by an empty mixture.
+  GladstoneDaleMixture(const std::vector<std::string>& species, double wavelengthMetres,
+                       const std::map<std::string, double>& overrides = {});
+
+  std::size_t size() const { return names_.size(); }
+  double coefficient(std::size_t i) const;
+  const std::string& name(std::size_t i) const;
+  double wavelength() const { return wavelength_; }
+
+  // nOut[j] = 1 + density[j] * sum_k massFractions[k][j] K_k for j < count; with no
+  // species, nOut[j] = 1 + K_air density[j]. Names label arrays in error messages
+  // (default "Y_<species>"). Throws InvalidInput naming array, index and value for a
+  // non-finite or negative density, a non-finite mass fraction, a resulting n that is
+  // non-finite or <= 0, or a number of fraction arrays different from size().
+  void refractiveIndex(const double* density, const std::vector<const double*>& massFractions,
+                       std::size_t count, double* nOut, const std::string& densityName = "density",
+                       const std::vector<std::string>& fractionNames = {}) const;
+
+  // Ciddor (1996) standard dry air at the given wavelength [m].
+  static double airCoefficient(double wavelengthMetres);
+
+private:
+  std::vector<std::string> names_;
+  std::vector<double> coefficients_;
+  double wavelength_;
+  double airCoefficient_;
+};
+
+} // namespace schlieren

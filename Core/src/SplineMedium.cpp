@@ -1,0 +1,126 @@
+#include "schlieren/SplineMedium.h"
+
+#include "schlieren/Error.h"
+
+#include <tbb/parallel_for.h>
+
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+template <class F> void forEachSlice(int count, bool serial, F&& f) {
+  if (serial) {
+    for (int k = 0; k < count; ++k) f(k);
+  } else {
+    tbb::parallel_for(0, count, [&](int k) { f(k); });
+  }
+}
+
+// 4th-order central difference along `axis` of the mirror-extended samples, per
+// world unit. The mirror makes it consistent with the spline's boundary model.
+void centralDifference(const UniformGrid& g, const std::vector<double>& f, int axis,
+                       std::vector<double>& out, bool serial) {
+  const Mirror m = mirrorFor(g.centering);
+  const long n = g.dims[axis];
+  const double inv12h = 1.0 / (12.0 * g.spacing[axis]);
+  forEachSlice(g.dims[2], serial, [&](int k) {
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i) {
+        const int ijk[3] = {i, j, k};
+        auto at = [&](long off) {
+          int q[3] = {i, j, k};
+          q[axis] = int(mirrorIndex(ijk[axis] + off, n, m));
+          return f[g.linearIndex(q[0], q[1], q[2])];
+        };
+        out[g.linearIndex(i, j, k)] = (at(-2) - 8.0 * at(-1) + 8.0 * at(1) - at(2)) * inv12h;
+      }
+  });
+}
+
+} // namespace
+
+template <class Scalar>
+SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
+                                   std::size_t sampleCount, double ambientIndex,
+                                   GradientMethod method, bool serial)
+    : grid_(grid), ambient_(ambientIndex), method_(method) {
+  grid_.validate();
+  const std::size_t count = grid_.sampleCount();
+  if (samples == nullptr || sampleCount != count) {
+    std::ostringstream s;
+    s << "refractive-index array has " << (samples ? sampleCount : 0) << " values but the "
+      << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2] << " grid needs "
+      << count;
+    throw InvalidInput(s.str());
+  }
+  if (!std::isfinite(ambientIndex) || !(ambientIndex > 0.0)) {
+    std::ostringstream s;
+    s << "ambient refractive index must be finite and positive, got " << ambientIndex;
+    throw InvalidInput(s.str());
+  }
+  std::vector<double> buf(count);
+  for (std::size_t q = 0; q < count; ++q) {
+    const double v = samples[q];
+    if (!std::isfinite(v) || !(v > 0.0)) {
+      const std::size_t nx = std::size_t(grid_.dims[0]), ny = std::size_t(grid_.dims[1]);
+      std::ostringstream s;
+      s << "refractive index at sample " << q << " (i, j, k = " << q % nx << ", " << (q / nx) % ny
+        << ", " << q / (nx * ny) << ") is " << v << "; it must be finite and positive";
+      throw InvalidInput(s.str());
+    }
+    buf[q] = v - ambientIndex;
+  }
+
+  invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
+  uOrigin_ = grid_.worldFromIndex({0, 0, 0});
+  lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
+  for (int a = 0; a < 3; ++a) hi_[a] = grid_.dims[a] - 1 - lo_;
+  px_ = std::size_t(grid_.dims[0] + 2 * kPad);
+  py_ = std::size_t(grid_.dims[1] + 2 * kPad);
+  const std::size_t pz = std::size_t(grid_.dims[2] + 2 * kPad);
+  const int channels = method == GradientMethod::GridGradient ? 4 : 1;
+  coeff_.assign(px_ * py_ * pz * std::size_t(channels), Scalar(0));
+
+  const Mirror mirror = mirrorFor(grid_.centering);
+  // Coefficients of mirror-symmetric data are mirror-symmetric: the padding is
+  // the mirror image of the interior coefficients.
+  // A derivative channel is odd along its own axis, and so is its padding.
+  auto store = [&](const std::vector<double>& c, int channel) {
+    const int oddAxis = channel - 1;
+    auto sign = [&](long q, int axis) {
+      return mirrorSign(q, grid_.dims[axis], mirror, axis == oddAxis ? Parity::Odd : Parity::Even);
+    };
+    forEachSlice(int(pz), serial, [&](int kp) {
+      const long k = mirrorIndex(kp - kPad, grid_.dims[2], mirror);
+      const double sk = sign(kp - kPad, 2);
+      for (std::size_t jp = 0; jp < py_; ++jp) {
+        const long j = mirrorIndex(long(jp) - kPad, grid_.dims[1], mirror);
+        const double sjk = sk * sign(long(jp) - kPad, 1);
+        for (std::size_t ip = 0; ip < px_; ++ip) {
+          const long i = mirrorIndex(long(ip) - kPad, grid_.dims[0], mirror);
+          coeff_[((std::size_t(kp) * py_ + jp) * px_ + ip) * std::size_t(channels) +
+                 std::size_t(channel)] =
+              Scalar(sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))]);
+        }
+      }
+    });
+  };
+
+  if (method == GradientMethod::GridGradient) {
+    std::vector<double> d(count);
+    for (int axis = 0; axis < 3; ++axis) {
+      centralDifference(grid_, buf, axis, d, serial);
+      prefilterVolume(d.data(), grid_.dims, mirror, serial, axis);
+      store(d, axis + 1);
+    }
+  }
+  prefilterVolume(buf.data(), grid_.dims, mirror, serial);
+  store(buf, 0);
+}
+
+template class SplineMedium<float>;
+template class SplineMedium<double>;
+
+} // namespace schlieren

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(schlieren_core_tests
+  BSplineTest.cpp
+  GladstoneDaleTest.cpp
+  RayTest.cpp
+  SplineMediumTest.cpp
+  TraceBatchTest.cpp
+)
+target_link_libraries(schlieren_core_tests PRIVATE schlieren::core GTest::gtest GTest::gtest_main
+  schlieren_warnings)
+# One ctest entry per test case, so `ctest -j` spreads them over the cores.
+gtest_discover_tests(schlieren_core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,149 @@
+// The gridded spline medium: tracing through a sampled analytic field against
+// the analytic field itself, and the errors bad grids and samples must raise.
+#include "schlieren/Error.h"
+#include "schlieren/SplineMedium.h"
+#include "schlieren/Trace.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <string>
+
+using namespace schlieren;
+
+namespace {
+
+// n = 1 + A exp(-|r - c|^2 / (2 s^2)) in the unit cube; negligible at the faces so
+// the mirror boundary does not matter.
+struct GaussianBump {
+  double A = 0.01, s = 0.1;
+  Vec3 c{0.5, 0.5, 0.5};
+  MediumSample sample(const Vec3& p) const {
+    const Vec3 d = p - c;
+    const double e = A * std::exp(-dot(d, d) / (2 * s * s));
+    return {1.0 + e, d * (-e / (s * s))};
+  }
+  Box bounds() const { return {{0, 0, 0}, {1, 1, 1}}; }
+  double ambientIndex() const { return 1.0; }
+};
+
+UniformGrid unitCubeGrid(int M, Centering centering) {
+  UniformGrid g;
+  g.centering = centering;
+  const int n = centering == Centering::Cell ? M : M + 1;
+  g.dims = {n, n, n};
+  g.spacing = {1.0 / M, 1.0 / M, 1.0 / M};
+  return g;
+}
+
+template <class F> std::vector<double> sampleOn(const UniformGrid& g, const F& f) {
+  std::vector<double> s(g.sampleCount());
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i)
+        s[g.linearIndex(i, j, k)] = f(g.worldFromIndex({double(i), double(j), double(k)}));
+  return s;
+}
+
+// Largest exit-direction difference between the gridded and the analytic field,
+// over rays along +z through the bump at several offsets.
+template <class Scalar> double exitDirectionError(int M, Centering c, GradientMethod method) {
+  const GaussianBump bump;
+  const UniformGrid g = unitCubeGrid(M, c);
+  const std::vector<double> s = sampleOn(g, [&](const Vec3& p) { return bump.sample(p).n; });
+  const SplineMedium<Scalar> medium(g, s.data(), s.size(), 1.0, method);
+  TraceSettings ts;
+  ts.stepSize = 2e-3;
+  double worst = 0;
+  for (double ox : {0.0, 0.05, 0.1, 0.17})
+    for (double oy : {0.0, 0.08}) {
+      const Ray start{{0.5 + ox, 0.5 + oy, -0.5}, {0, 0, 1}, 0};
+      const TraceResult a = traceRay(medium, ts, start), b = traceRay(bump, ts, start);
+      EXPECT_EQ(a.status, RayStatus::Exited);
+      worst = std::max(worst, length(a.ray.w - b.ray.w));
+    }
+  return worst;
+}
+
+void expectThrowsWith(const std::function<void()>& f, const std::vector<std::string>& words) {
+  try {
+    f();
+    ADD_FAILURE() << "no InvalidInput thrown";
+  } catch (const InvalidInput& e) {
+    const std::string msg = e.what();
+    for (const auto& w : words) EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
+  }
+}
+
+} // namespace
+
+TEST(SplineMedium, TracedExitDirectionConvergesToAnalytic) {
+  const GaussianBump bump;
+  TraceSettings ts;
+  ts.stepSize = 2e-3;
+  const TraceResult ref = traceRay(bump, ts, Ray{{0.6, 0.5, -0.5}, {0, 0, 1}, 0});
+  std::cout << "[grid] deflection of the analytic trace at x offset 0.1: " << ref.ray.w.x << "\n";
+  for (Centering c : {Centering::Point, Centering::Cell})
+    for (GradientMethod m : {GradientMethod::SplineDerivative, GradientMethod::GridGradient}) {
+      const double e32 = exitDirectionError<double>(32, c, m);
+      const double e64 = exitDirectionError<double>(64, c, m);
+      const double f64 = exitDirectionError<float>(64, c, m);
+      const double order = std::log2(e32 / e64);
+      std::cout << "[grid] " << (c == Centering::Cell ? "cell" : "point") << " "
+                << (m == GradientMethod::GridGradient ? "grid-gradient" : "spline-derivative")
+                << ": max exit-direction error M=32 " << e32 << ", M=64 " << e64 << " (order "
+                << order << "); float storage M=64 " << f64 << "\n";
+      EXPECT_GT(order, 3.0);
+      EXPECT_LT(e64, 2e-5);
+      EXPECT_LT(std::fabs(f64 - e64), 1e-6); // single precision costs nothing visible here
+    }
+}
+
+TEST(SplineMedium, ReproducesAConstantFieldExactly) {
+  const UniformGrid g = unitCubeGrid(8, Centering::Cell);
+  const std::vector<double> s(g.sampleCount(), 1.0003);
+  const SplineMedium<double> m(g, s.data(), s.size(), 1.0);
+  const MediumSample q = m.sample({0.01, 0.7, 0.999});
+  EXPECT_NEAR(q.n, 1.0003, 1e-15);
+  EXPECT_LT(length(q.grad), 1e-12);
+  EXPECT_EQ(m.sample({1.5, 0.5, 0.5}).n, 1.0); // outside: ambient
+}
+
+TEST(SplineMedium, RejectsBadInput) {
+  UniformGrid g = unitCubeGrid(4, Centering::Point);
+  std::vector<double> s(g.sampleCount(), 1.0);
+  s[g.linearIndex(2, 1, 3)] = std::numeric_limits<double>::quiet_NaN();
+  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); },
+                   {"refractive index", "sample " + std::to_string(g.linearIndex(2, 1, 3)),
+                    "2, 1, 3", "nan"});
+  s[g.linearIndex(2, 1, 3)] = std::numeric_limits<double>::infinity();
+  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); }, {"inf"});
+  s[g.linearIndex(2, 1, 3)] = -0.5;
+  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); },
+                   {"-0.5", "positive"});
+  s[g.linearIndex(2, 1, 3)] = 1.0;
+  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size() - 1, 1.0); },
+                   {std::to_string(s.size() - 1), std::to_string(s.size())});
+  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 0.0); }, {"ambient"});
+
+  UniformGrid thin = g;
+  thin.dims = {5, 3, 5};
+  expectThrowsWith([&] { thin.validate(); }, {"3 samples along y", "at least 4"});
+  UniformGrid flat = g;
+  flat.spacing.z = 0.0;
+  expectThrowsWith([&] { flat.validate(); }, {"spacing along z", "0"});
+  flat.spacing.z = std::numeric_limits<double>::quiet_NaN();
+  expectThrowsWith([&] { flat.validate(); }, {"spacing along z", "nan"});
+  UniformGrid lost = g;
+  lost.origin.x = std::numeric_limits<double>::infinity();
+  expectThrowsWith([&] { lost.validate(); }, {"origin along x"});
+  UniformGrid huge = g;
+  huge.dims = {1 << 20, 1 << 20, 1 << 20};
+  expectThrowsWith([&] { huge.validate(); }, {"too large"});
+  // The input array is never modified.
+  const std::vector<double> before = s;
+  SplineMedium<double> ok(g, s.data(), s.size(), 1.0, GradientMethod::GridGradient);
+  EXPECT_EQ(s, before);
+}
