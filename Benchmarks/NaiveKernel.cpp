@@ -15,7 +15,8 @@ NaiveMedium makeNaiveMedium(const UniformGrid& g, const std::vector<double>& n) 
   const std::size_t count = g.sampleCount();
   m.coeff.assign(count * 4, 0.0f);
   std::vector<double> c(count);
-  for (std::size_t q = 0; q < count; ++q) c[q] = n[q] - 1.0;
+  for (std::size_t q = 0; q < count; ++q)
+    c[q] = n[q] - 1.0;
   std::vector<double> d(count);
   const Mirror mirror = mirrorFor(g.centering);
   for (int ch = 0; ch < 4; ++ch) {
@@ -35,7 +36,8 @@ NaiveMedium makeNaiveMedium(const UniformGrid& g, const std::vector<double>& n) 
           }
     }
     prefilterVolume(d.data(), g.dims, mirror, false, ch - 1);
-    for (std::size_t q = 0; q < count; ++q) m.coeff[q * 4 + std::size_t(ch)] = float(d[q]);
+    for (std::size_t q = 0; q < count; ++q)
+      m.coeff[q * 4 + std::size_t(ch)] = float(d[q]);
   }
   return m;
 }
@@ -59,7 +61,8 @@ void sample(const NaiveMedium& m, const Vec3& p, float out[4]) {
         const int k = std::clamp(iz - 1 + c, 0, m.grid.dims[2] - 1);
         const float w = wx[a] * wy[b] * wz[c];
         const float* q = &m.coeff[m.grid.linearIndex(i, j, k) * 4];
-        for (int ch = 0; ch < 4; ++ch) out[ch] += w * q[ch];
+        for (int ch = 0; ch < 4; ++ch)
+          out[ch] += w * q[ch];
       }
   out[0] += float(m.ambient);
 }

@@ -62,7 +62,8 @@ RayBatch sceneRays() {
 // Arguments: grid size N, gradient method (0 spline derivative, 1 grid gradient), threads.
 void BM_TraceSplineMedium(benchmark::State& state) {
   const int N = int(state.range(0));
-  const auto method = state.range(1) ? GradientMethod::GridGradient : GradientMethod::SplineDerivative;
+  const auto method =
+      state.range(1) ? GradientMethod::GridGradient : GradientMethod::SplineDerivative;
   const int threads = int(state.range(2));
   const SplineMedium<float>& m = medium(N, method);
   TraceSettings ts;
@@ -76,8 +77,9 @@ void BM_TraceSplineMedium(benchmark::State& state) {
   }
   state.SetItemsProcessed(std::int64_t(steps));
   state.counters["storage_MB"] = double(m.storageBytes()) / 1e6;
-  state.SetLabel(std::string(method == GradientMethod::GridGradient ? "grid-gradient" : "spline-derivative") +
-                 ", " + std::to_string(threads) + " thread(s)");
+  state.SetLabel(
+      std::string(method == GradientMethod::GridGradient ? "grid-gradient" : "spline-derivative") +
+      ", " + std::to_string(threads) + " thread(s)");
 }
 
 void BM_TraceNaiveScalar(benchmark::State& state) {

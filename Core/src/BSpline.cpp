@@ -31,8 +31,10 @@ double causalInit(const double* c, std::size_t n, std::ptrdiff_t s, Mirror mirro
   // c0, c0, c1, ..., c(N-1), c(N-1), c(N-2), ..., c1.
   double sum = c[0];
   double zj = z1;
-  for (long j = 1; j <= N; ++j, zj *= z1) sum += zj * c[(j - 1) * s];
-  for (long j = N + 1; j <= 2 * N - 1; ++j, zj *= z1) sum += zj * c[(2 * N - j) * s];
+  for (long j = 1; j <= N; ++j, zj *= z1)
+    sum += zj * c[(j - 1) * s];
+  for (long j = N + 1; j <= 2 * N - 1; ++j, zj *= z1)
+    sum += zj * c[(2 * N - j) * s];
   return sum / (1.0 - zj); // zj = z^(2N)
 }
 } // namespace
@@ -45,21 +47,26 @@ void prefilterOddLine(double* c, std::size_t n, std::ptrdiff_t s, Mirror mirror)
   const long P = mirror == Mirror::WholeSample ? 2 * N - 2 : 2 * N;
   std::vector<double> e(static_cast<std::size_t>(P));
   for (long k = 0; k < P; ++k)
-    e[std::size_t(k)] = 6.0 * mirrorSign(k, N, mirror, Parity::Odd) * c[mirrorIndex(k, N, mirror) * s];
+    e[std::size_t(k)] =
+        6.0 * mirrorSign(k, N, mirror, Parity::Odd) * c[mirrorIndex(k, N, mirror) * s];
   const double zP = std::pow(z1, double(P));
   double sum = 0.0, zj = 1.0;
-  for (long j = 0; j < P; ++j, zj *= z1) sum += zj * e[std::size_t((P - j) % P)];
+  for (long j = 0; j < P; ++j, zj *= z1)
+    sum += zj * e[std::size_t((P - j) % P)];
   e[0] = sum / (1.0 - zP);
-  for (long k = 1; k < P; ++k) e[std::size_t(k)] += z1 * e[std::size_t(k - 1)];
+  for (long k = 1; k < P; ++k)
+    e[std::size_t(k)] += z1 * e[std::size_t(k - 1)];
   // Anticausal: c[k] = -z sum_j z^j c+[k + j], periodic in k.
   sum = 0.0;
   zj = 1.0;
-  for (long j = 0; j < P; ++j, zj *= z1) sum += zj * e[std::size_t((P - 1 + j) % P)];
+  for (long j = 0; j < P; ++j, zj *= z1)
+    sum += zj * e[std::size_t((P - 1 + j) % P)];
   std::vector<double> out(static_cast<std::size_t>(P));
   out[std::size_t(P - 1)] = -z1 * sum / (1.0 - zP);
   for (long k = P - 2; k >= 0; --k)
     out[std::size_t(k)] = z1 * (out[std::size_t(k + 1)] - e[std::size_t(k)]);
-  for (long k = 0; k < N; ++k) c[k * s] = out[std::size_t(k)];
+  for (long k = 0; k < N; ++k)
+    c[k * s] = out[std::size_t(k)];
 }
 } // namespace
 
@@ -67,14 +74,17 @@ void prefilterLine(double* c, std::size_t n, std::ptrdiff_t s, Mirror mirror, Pa
   if (n < 2) return;
   if (parity == Parity::Odd) return prefilterOddLine(c, n, s, mirror);
   const long N = long(n);
-  for (long k = 0; k < N; ++k) c[k * s] *= 6.0; // gain (1 - z)(1 - 1/z)
+  for (long k = 0; k < N; ++k)
+    c[k * s] *= 6.0; // gain (1 - z)(1 - 1/z)
   c[0] = causalInit(c, n, s, mirror);
-  for (long k = 1; k < N; ++k) c[k * s] += z1 * c[(k - 1) * s];
+  for (long k = 1; k < N; ++k)
+    c[k * s] += z1 * c[(k - 1) * s];
   if (mirror == Mirror::WholeSample)
     c[(N - 1) * s] = z1 / (z1 * z1 - 1.0) * (c[(N - 1) * s] + z1 * c[(N - 2) * s]);
   else
     c[(N - 1) * s] = z1 / (z1 - 1.0) * c[(N - 1) * s];
-  for (long k = N - 2; k >= 0; --k) c[k * s] = z1 * (c[(k + 1) * s] - c[k * s]);
+  for (long k = N - 2; k >= 0; --k)
+    c[k * s] = z1 * (c[(k + 1) * s] - c[k * s]);
 }
 
 void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror, bool serial,
@@ -97,18 +107,19 @@ void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror
             prefilterLine(p, std::size_t(len), 1, mirror, parity);
             continue;
           }
-          for (std::ptrdiff_t k = 0; k < len; ++k) line[k] = p[k * stride[axis]];
+          for (std::ptrdiff_t k = 0; k < len; ++k)
+            line[k] = p[k * stride[axis]];
           prefilterLine(line.data(), std::size_t(len), 1, mirror, parity);
-          for (std::ptrdiff_t k = 0; k < len; ++k) p[k * stride[axis]] = line[k];
+          for (std::ptrdiff_t k = 0; k < len; ++k)
+            p[k * stride[axis]] = line[k];
         }
     };
     if (serial) {
       filterLines(0, nb);
     } else {
-      tbb::parallel_for(tbb::blocked_range<std::ptrdiff_t>(0, nb),
-                        [&](const tbb::blocked_range<std::ptrdiff_t>& r) {
-                          filterLines(r.begin(), r.end());
-                        });
+      tbb::parallel_for(
+          tbb::blocked_range<std::ptrdiff_t>(0, nb),
+          [&](const tbb::blocked_range<std::ptrdiff_t>& r) { filterLines(r.begin(), r.end()); });
     }
   }
   (void)nz;
@@ -137,7 +148,8 @@ void evaluateLine(const double* c, long n, Mirror mirror, double u, double& valu
   bsplineDerivativeWeights(u - fl, d);
   value = derivative = 0.0;
   for (int a = 0; a < 4; ++a) {
-    const double ck = mirrorSign(i - 1 + a, n, mirror, parity) * c[mirrorIndex(i - 1 + a, n, mirror)];
+    const double ck =
+        mirrorSign(i - 1 + a, n, mirror, parity) * c[mirrorIndex(i - 1 + a, n, mirror)];
     value += w[a] * ck;
     derivative += d[a] * ck;
   }

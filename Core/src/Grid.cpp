@@ -18,8 +18,7 @@ void UniformGrid::validate() const {
     }
     if (!std::isfinite(spacing[a]) || !(spacing[a] > 0.0)) {
       std::ostringstream s;
-      s << "grid spacing along " << axis[a] << " must be finite and positive, got "
-        << spacing[a];
+      s << "grid spacing along " << axis[a] << " must be finite and positive, got " << spacing[a];
       throw InvalidInput(s.str());
     }
     if (dims[a] < 4) {

@@ -12,7 +12,8 @@ namespace {
 
 template <class F> void forEachSlice(int count, bool serial, F&& f) {
   if (serial) {
-    for (int k = 0; k < count; ++k) f(k);
+    for (int k = 0; k < count; ++k)
+      f(k);
   } else {
     tbb::parallel_for(0, count, [&](int k) { f(k); });
   }
@@ -76,7 +77,8 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
   uOrigin_ = grid_.worldFromIndex({0, 0, 0});
   lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
-  for (int a = 0; a < 3; ++a) hi_[a] = grid_.dims[a] - 1 - lo_;
+  for (int a = 0; a < 3; ++a)
+    hi_[a] = grid_.dims[a] - 1 - lo_;
   px_ = std::size_t(grid_.dims[0] + 2 * kPad);
   py_ = std::size_t(grid_.dims[1] + 2 * kPad);
   const std::size_t pz = std::size_t(grid_.dims[2] + 2 * kPad);

@@ -8,10 +8,14 @@ namespace schlieren {
 
 const char* toString(RayStatus s) {
   switch (s) {
-  case RayStatus::Exited: return "exited";
-  case RayStatus::StepLimit: return "step limit";
-  case RayStatus::NonFinite: return "non-finite";
-  case RayStatus::Reversed: return "reversed";
+  case RayStatus::Exited:
+    return "exited";
+  case RayStatus::StepLimit:
+    return "step limit";
+  case RayStatus::NonFinite:
+    return "non-finite";
+  case RayStatus::Reversed:
+    return "reversed";
   }
   return "unknown";
 }
@@ -26,7 +30,8 @@ void TraceSettings::validate() const {
 }
 
 void RayBatch::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &z, &wx, &wy, &wz, &opl}) v->resize(n);
+  for (auto* v : {&x, &y, &z, &wx, &wy, &wz, &opl})
+    v->resize(n);
   status.resize(n, RayStatus::StepLimit);
   steps.resize(n, 0);
 }
@@ -42,8 +47,7 @@ void validateRays(const RayBatch& rays) {
     const double len = length(r.w);
     if (r.r.hasNaN() || r.w.hasNaN() || !std::isfinite(r.opl) || std::fabs(len - 1.0) > 1e-9) {
       std::ostringstream s;
-      s << "ray " << i << " has a non-finite start or a non-unit direction (|w| = " << len
-        << ")";
+      s << "ray " << i << " has a non-finite start or a non-unit direction (|w| = " << len << ")";
       throw InvalidInput(s.str());
     }
   }
@@ -55,10 +59,18 @@ BatchStats summarize(const RayBatch& rays, bool cancelled) {
   for (std::size_t i = 0; i < rays.size(); ++i) {
     st.steps += rays.steps[i];
     switch (rays.status[i]) {
-    case RayStatus::Exited: ++st.exited; break;
-    case RayStatus::StepLimit: ++st.stepLimit; break;
-    case RayStatus::NonFinite: ++st.nonFinite; break;
-    case RayStatus::Reversed: ++st.reversed; break;
+    case RayStatus::Exited:
+      ++st.exited;
+      break;
+    case RayStatus::StepLimit:
+      ++st.stepLimit;
+      break;
+    case RayStatus::NonFinite:
+      ++st.nonFinite;
+      break;
+    case RayStatus::Reversed:
+      ++st.reversed;
+      break;
     }
   }
   return st;

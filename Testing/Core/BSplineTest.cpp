@@ -20,7 +20,8 @@ std::vector<double> randomData(std::size_t n, unsigned seed) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> dist(-1.0, 1.0);
   std::vector<double> f(n);
-  for (auto& v : f) v = dist(gen);
+  for (auto& v : f)
+    v = dist(gen);
   return f;
 }
 
@@ -46,11 +47,13 @@ std::vector<double> directSolve(const std::vector<double>& f, Mirror mirror,
     for (std::size_t r = 0; r < n; ++r) {
       if (r == p) continue;
       const double m = a[r][p] / a[p][p];
-      for (std::size_t c = p; c <= n; ++c) a[r][c] -= m * a[p][c];
+      for (std::size_t c = p; c <= n; ++c)
+        a[r][c] -= m * a[p][c];
     }
   }
   std::vector<double> c(n);
-  for (std::size_t k = 0; k < n; ++k) c[k] = a[k][n] / a[k][k];
+  for (std::size_t k = 0; k < n; ++k)
+    c[k] = a[k][n] / a[k][k];
   return c;
 }
 
@@ -77,7 +80,8 @@ void cosineErrors(int M, Mirror mirror, double& errValue, double& errDeriv) {
   const bool cell = mirror == Mirror::HalfSample;
   const long n = cell ? M : M + 1;
   std::vector<double> c(static_cast<std::size_t>(n));
-  for (long k = 0; k < n; ++k) c[std::size_t(k)] = std::cos(3 * kPi * (k + (cell ? 0.5 : 0.0)) / M);
+  for (long k = 0; k < n; ++k)
+    c[std::size_t(k)] = std::cos(3 * kPi * (k + (cell ? 0.5 : 0.0)) / M);
   prefilterLine(c.data(), c.size(), 1, mirror);
   errValue = errDeriv = 0.0;
   for (int q = 0; q <= 4000; ++q) {
@@ -114,11 +118,12 @@ TEST(BSpline, B2_OrdersOnCosine1D) {
     if (cs.parity == Parity::Odd) continue; // cos(3 pi x) is even about both ends
     double ev[4], ed[4];
     const int Ms[4] = {32, 64, 128, 256};
-    for (int i = 0; i < 4; ++i) cosineErrors(Ms[i], cs.mirror, ev[i], ed[i]);
+    for (int i = 0; i < 4; ++i)
+      cosineErrors(Ms[i], cs.mirror, ev[i], ed[i]);
     for (int i = 1; i < 4; ++i) {
       const double pv = std::log2(ev[i - 1] / ev[i]), pd = std::log2(ed[i - 1] / ed[i]);
-      std::cout << "[B2] " << cs.name << " M=" << Ms[i] << " value err " << ev[i] << " order "
-                << pv << ", derivative err " << ed[i] << " order " << pd << "\n";
+      std::cout << "[B2] " << cs.name << " M=" << Ms[i] << " value err " << ev[i] << " order " << pv
+                << ", derivative err " << ed[i] << " order " << pd << "\n";
       EXPECT_GE(pv, 3.9) << cs.name;
       EXPECT_LE(pv, 4.1) << cs.name;
       EXPECT_GE(pd, 2.9) << cs.name;
@@ -144,9 +149,11 @@ TEST(BSpline, B2_OrdersOnCosine3D) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Vec3> probes(20000);
-  for (auto& p : probes) p = {unit(gen), unit(gen), unit(gen)};
+  for (auto& p : probes)
+    p = {unit(gen), unit(gen), unit(gen)};
   for (const Centering centering : {Centering::Point, Centering::Cell})
-    for (const GradientMethod method : {GradientMethod::SplineDerivative, GradientMethod::GridGradient}) {
+    for (const GradientMethod method :
+         {GradientMethod::SplineDerivative, GradientMethod::GridGradient}) {
       const int Ms[3] = {32, 64, 128};
       double ev[3], eg[3];
       for (int i = 0; i < 3; ++i) {
@@ -159,7 +166,8 @@ TEST(BSpline, B2_OrdersOnCosine3D) {
         std::vector<double> s(g.sampleCount());
         for (int k = 0; k < n; ++k)
           for (int j = 0; j < n; ++j)
-            for (int q = 0; q < n; ++q) s[g.linearIndex(q, j, k)] = f(g.worldFromIndex({double(q), double(j), double(k)}));
+            for (int q = 0; q < n; ++q)
+              s[g.linearIndex(q, j, k)] = f(g.worldFromIndex({double(q), double(j), double(k)}));
         const SplineMedium<double> m(g, s.data(), s.size(), 1.0, method);
         ev[i] = eg[i] = 0.0;
         for (const Vec3& p : probes) {
@@ -220,7 +228,8 @@ TEST(BSpline, B3_FrequencyResponse) {
   std::cout << "[B3] H(pi) = " << hPi << " (0.49277), H(pi/2) = " << hHalf << " (0.98553)\n";
   EXPECT_NEAR(hPi, 0.49277, 1e-4);
   EXPECT_NEAR(hHalf, 0.98553, 1e-4);
-  for (double omega : {0.3, 1.0, 2.0, 2.8}) EXPECT_NEAR(response(omega), formula(omega), 1e-5);
+  for (double omega : {0.3, 1.0, 2.0, 2.8})
+    EXPECT_NEAR(response(omega), formula(omega), 1e-5);
 }
 
 TEST(BSpline, B4_PrefilterMatchesDirectSolve) {
@@ -231,7 +240,8 @@ TEST(BSpline, B4_PrefilterMatchesDirectSolve) {
       prefilterLine(c.data(), n, 1, cs.mirror, cs.parity);
       const std::vector<double> ref = directSolve(f, cs.mirror, cs.parity);
       double err = 0.0;
-      for (std::size_t k = 0; k < n; ++k) err = std::max(err, std::fabs(c[k] - ref[k]));
+      for (std::size_t k = 0; k < n; ++k)
+        err = std::max(err, std::fabs(c[k] - ref[k]));
       std::cout << "[B4] " << cs.name << " n=" << n << " max |c - c_direct| = " << err << "\n";
       EXPECT_LT(err, 1e-14) << cs.name << " n = " << n;
     }
@@ -243,13 +253,18 @@ TEST(BSpline, VolumePrefilterIsSeparableAndThreadIndependent) {
   std::vector<double> a = f, b = f, ref = f;
   prefilterVolume(a.data(), dims, Mirror::HalfSample, true);
   prefilterVolume(b.data(), dims, Mirror::HalfSample, false);
-  for (std::size_t q = 0; q < a.size(); ++q) ASSERT_EQ(a[q], b[q]);
+  for (std::size_t q = 0; q < a.size(); ++q)
+    ASSERT_EQ(a[q], b[q]);
   // Reference: filter z, then y, then x by hand (separable filters commute).
   for (int j = 0; j < 7; ++j)
-    for (int i = 0; i < 9; ++i) prefilterLine(ref.data() + i + 9 * j, 6, 63, Mirror::HalfSample);
+    for (int i = 0; i < 9; ++i)
+      prefilterLine(ref.data() + i + 9 * j, 6, 63, Mirror::HalfSample);
   for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < 9; ++i) prefilterLine(ref.data() + i + 63 * k, 7, 9, Mirror::HalfSample);
+    for (int i = 0; i < 9; ++i)
+      prefilterLine(ref.data() + i + 63 * k, 7, 9, Mirror::HalfSample);
   for (int k = 0; k < 6; ++k)
-    for (int j = 0; j < 7; ++j) prefilterLine(ref.data() + 9 * j + 63 * k, 9, 1, Mirror::HalfSample);
-  for (std::size_t q = 0; q < a.size(); ++q) EXPECT_NEAR(a[q], ref[q], 1e-13);
+    for (int j = 0; j < 7; ++j)
+      prefilterLine(ref.data() + 9 * j + 63 * k, 9, 1, Mirror::HalfSample);
+  for (std::size_t q = 0; q < a.size(); ++q)
+    EXPECT_NEAR(a[q], ref[q], 1e-13);
 }

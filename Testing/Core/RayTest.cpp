@@ -18,8 +18,8 @@ const double kPi = std::acos(-1.0);
 const double kDeg = kPi / 180.0;
 
 TraceSettings settings(double h, std::uint32_t maxSteps = 1u << 24,
-                       RaySystem sys = RaySystem::UnitDirection,
-                       StepScheme sch = StepScheme::RK4, bool bfec = false) {
+                       RaySystem sys = RaySystem::UnitDirection, StepScheme sch = StepScheme::RK4,
+                       bool bfec = false) {
   TraceSettings ts;
   ts.system = sys;
   ts.scheme = sch;
@@ -132,13 +132,12 @@ TEST(Rays, R3_SechSlabRefocus) {
   int q = 0;
   for (double theta : {10.0, 30.0, 50.0}) {
     double ymax = 0;
-    const TraceResult r =
-        march(m, settings(1e-3), Ray{{0, 0, 0}, {std::cos(theta * kDeg), std::sin(theta * kDeg), 0}, 0},
-              100000, [&](const Ray&, const Ray& b) { ymax = std::max(ymax, b.r.y); });
+    const TraceResult r = march(
+        m, settings(1e-3), Ray{{0, 0, 0}, {std::cos(theta * kDeg), std::sin(theta * kDeg), 0}, 0},
+        100000, [&](const Ray&, const Ray& b) { ymax = std::max(ymax, b.r.y); });
     ASSERT_EQ(r.status, RayStatus::Exited);
-    std::cout << "[R3] theta=" << theta << " |y(pi/alpha)| = " << std::fabs(r.ray.r.y)
-              << " y_max " << ymax << " (exact " << std::asinh(std::tan(theta * kDeg)) / m.alpha
-              << ")\n";
+    std::cout << "[R3] theta=" << theta << " |y(pi/alpha)| = " << std::fabs(r.ray.r.y) << " y_max "
+              << ymax << " (exact " << std::asinh(std::tan(theta * kDeg)) / m.alpha << ")\n";
     EXPECT_NEAR(r.ray.r.x, kPi / m.alpha, 1e-12);
     EXPECT_LT(std::fabs(r.ray.r.y), 1e-9);
     EXPECT_NEAR(ymax, ymaxRef[q++], 2e-6); // polyline maximum, within h^2 of the apex
@@ -156,8 +155,9 @@ struct LuneburgWithoutRim {
 template <class M> double luneburgFocusDistance(const M& m, double h, double b) {
   double dmin = 1e9;
   const Vec3 focus{1, 0, 0};
-  march(m, settings(h), Ray{{-2, b, 0}, {1, 0, 0}, 0}, 1000000,
-        [&](const Ray& a, const Ray& c) { dmin = std::min(dmin, segmentDistance(a.r, c.r, focus)); });
+  march(m, settings(h), Ray{{-2, b, 0}, {1, 0, 0}, 0}, 1000000, [&](const Ray& a, const Ray& c) {
+    dmin = std::min(dmin, segmentDistance(a.r, c.r, focus));
+  });
   return dmin;
 }
 
@@ -215,10 +215,10 @@ TEST(Rays, R6_EatonRetroReflection) {
     const TraceResult r = traceRay(m, settings(1e-4), Ray{{-2, b, 0}, {1, 0, 0}, 0});
     ASSERT_EQ(r.status, RayStatus::Exited);
     const double dirErr = length(r.ray.w - Vec3{-1, 0, 0});
-    std::cout << "[R6] b=" << b << " exit direction error " << dirErr << " exit y "
-              << r.ray.r.y << "\n";
-    EXPECT_LT(dirErr, 1e-4);     // NUMERICS.md R6
-    EXPECT_LT(dirErr, 1e-10);    // what landing on the rim achieves
+    std::cout << "[R6] b=" << b << " exit direction error " << dirErr << " exit y " << r.ray.r.y
+              << "\n";
+    EXPECT_LT(dirErr, 1e-4);  // NUMERICS.md R6
+    EXPECT_LT(dirErr, 1e-10); // what landing on the rim achieves
     EXPECT_NEAR(r.ray.r.x, -1.0, 1e-12);
     EXPECT_NEAR(r.ray.r.y, -b, 1e-8);
   }
@@ -324,17 +324,20 @@ TEST(Rays, T1_BfecOrders) {
   const int Ns[] = {40, 80, 160, 320};
   double eEuler[4], eEulerB[4], eRk[4], eRkB[4];
   for (int i = 0; i < 4; ++i) {
-    eEuler[i] = linearGradientError(RaySystem::UnitDirection, StepScheme::ForwardEuler, false, Ns[i]);
-    eEulerB[i] = linearGradientError(RaySystem::UnitDirection, StepScheme::ForwardEuler, true, Ns[i]);
+    eEuler[i] =
+        linearGradientError(RaySystem::UnitDirection, StepScheme::ForwardEuler, false, Ns[i]);
+    eEulerB[i] =
+        linearGradientError(RaySystem::UnitDirection, StepScheme::ForwardEuler, true, Ns[i]);
     eRk[i] = linearGradientError(RaySystem::UnitDirection, StepScheme::RK4, false, Ns[i]);
     eRkB[i] = linearGradientError(RaySystem::UnitDirection, StepScheme::RK4, true, Ns[i]);
   }
   for (int i = 1; i < 4; ++i) {
-    const double pE = std::log2(eEuler[i - 1] / eEuler[i]), pEB = std::log2(eEulerB[i - 1] / eEulerB[i]),
-                 pR = std::log2(eRk[i - 1] / eRk[i]), pRB = std::log2(eRkB[i - 1] / eRkB[i]);
-    std::cout << "[T1] N=" << Ns[i] << " Euler " << eEuler[i] << " (order " << pE << "), Euler+BFEC "
-              << eEulerB[i] << " (" << pEB << "), RK4 " << eRk[i] << " (" << pR << "), RK4+BFEC "
-              << eRkB[i] << " (" << pRB << ")\n";
+    const double pE = std::log2(eEuler[i - 1] / eEuler[i]),
+                 pEB = std::log2(eEulerB[i - 1] / eEulerB[i]), pR = std::log2(eRk[i - 1] / eRk[i]),
+                 pRB = std::log2(eRkB[i - 1] / eRkB[i]);
+    std::cout << "[T1] N=" << Ns[i] << " Euler " << eEuler[i] << " (order " << pE
+              << "), Euler+BFEC " << eEulerB[i] << " (" << pEB << "), RK4 " << eRk[i] << " (" << pR
+              << "), RK4+BFEC " << eRkB[i] << " (" << pRB << ")\n";
     EXPECT_NEAR(pE, 1.0, 0.1);
     EXPECT_GE(pEB, 1.9);
     EXPECT_LE(pEB, 2.1);

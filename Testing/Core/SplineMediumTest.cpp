@@ -1,7 +1,7 @@
 // The gridded spline medium: tracing through a sampled analytic field against
 // the analytic field itself, and the errors bad grids and samples must raise.
-#include "schlieren/Error.h"
 #include "schlieren/SplineMedium.h"
+#include "schlieren/Error.h"
 #include "schlieren/Trace.h"
 
 #include <gtest/gtest.h>
@@ -73,7 +73,8 @@ void expectThrowsWith(const std::function<void()>& f, const std::vector<std::str
     ADD_FAILURE() << "no InvalidInput thrown";
   } catch (const InvalidInput& e) {
     const std::string msg = e.what();
-    for (const auto& w : words) EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
+    for (const auto& w : words)
+      EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
   }
 }
 
@@ -115,14 +116,13 @@ TEST(SplineMedium, RejectsBadInput) {
   UniformGrid g = unitCubeGrid(4, Centering::Point);
   std::vector<double> s(g.sampleCount(), 1.0);
   s[g.linearIndex(2, 1, 3)] = std::numeric_limits<double>::quiet_NaN();
-  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); },
-                   {"refractive index", "sample " + std::to_string(g.linearIndex(2, 1, 3)),
-                    "2, 1, 3", "nan"});
+  expectThrowsWith(
+      [&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); },
+      {"refractive index", "sample " + std::to_string(g.linearIndex(2, 1, 3)), "2, 1, 3", "nan"});
   s[g.linearIndex(2, 1, 3)] = std::numeric_limits<double>::infinity();
   expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); }, {"inf"});
   s[g.linearIndex(2, 1, 3)] = -0.5;
-  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); },
-                   {"-0.5", "positive"});
+  expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size(), 1.0); }, {"-0.5", "positive"});
   s[g.linearIndex(2, 1, 3)] = 1.0;
   expectThrowsWith([&] { SplineMedium<float>(g, s.data(), s.size() - 1, 1.0); },
                    {std::to_string(s.size() - 1), std::to_string(s.size())});

@@ -13,9 +13,9 @@ namespace schlieren {
 enum class Centering { Point, Cell };
 
 struct UniformGrid {
-  Vec3 origin;                        // world position of grid point (0,0,0), metres
-  Vec3 spacing{1, 1, 1};              // metres, > 0
-  std::array<int, 3> dims{4, 4, 4};   // samples per axis (points or cells), >= 4
+  Vec3 origin;                      // world position of grid point (0,0,0), metres
+  Vec3 spacing{1, 1, 1};            // metres, > 0
+  std::array<int, 3> dims{4, 4, 4}; // samples per axis (points or cells), >= 4
   Centering centering = Centering::Point;
 
   std::size_t sampleCount() const {
@@ -40,8 +40,9 @@ struct UniformGrid {
   // Region the data describes: the points' hull, or the cells' union.
   Box bounds() const {
     const double c = centering == Centering::Cell ? 0.0 : 1.0;
-    return {origin, {origin.x + (dims[0] - c) * spacing.x, origin.y + (dims[1] - c) * spacing.y,
-                     origin.z + (dims[2] - c) * spacing.z}};
+    return {origin,
+            {origin.x + (dims[0] - c) * spacing.x, origin.y + (dims[1] - c) * spacing.y,
+             origin.z + (dims[2] - c) * spacing.z}};
   }
   // Throws InvalidInput naming the axis and value for non-finite origin,
   // non-positive or non-finite spacing, fewer than 4 samples along an axis, or

@@ -1,6 +1,6 @@
 #pragma once
-// One step of the ray equation d/ds(n dr/ds) = grad n, in two formulations and
-// with three schemes. Everything is templated on the medium: no virtual call.
+// Steps of the ray equation d/ds(n dr/ds) = grad n: two formulations, two
+// schemes, optional BFEC. Templated on the medium: no virtual call per step.
 #include "schlieren/Medium.h"
 
 namespace schlieren {
@@ -40,41 +40,62 @@ inline OdeState axpy(const OdeState& y, double h, const OdeState& k) {
   return {y.r + h * k.r, y.d + h * k.d, y.opl + h * k.opl};
 }
 
-template <RaySystem S, StepScheme Sch, class M>
-inline OdeState stepOnce(const M& medium, const OdeState& y, double h) {
-  using Ode = RayOde<S, M>;
-  OdeState out;
-  if constexpr (Sch == StepScheme::ForwardEuler) {
-    out = axpy(y, h, Ode::rate(medium, y));
-  } else {
-    const OdeState k1 = Ode::rate(medium, y);
-    const OdeState k2 = Ode::rate(medium, axpy(y, 0.5 * h, k1));
-    const OdeState k3 = Ode::rate(medium, axpy(y, 0.5 * h, k2));
-    const OdeState k4 = Ode::rate(medium, axpy(y, h, k3));
-    const double h6 = h / 6.0;
-    out.r = y.r + h6 * (k1.r + 2.0 * (k2.r + k3.r) + k4.r);
-    out.d = y.d + h6 * (k1.d + 2.0 * (k2.d + k3.d) + k4.d);
-    out.opl = y.opl + h6 * (k1.opl + 2.0 * (k2.opl + k3.opl) + k4.opl);
-  }
-  Ode::finish(out);
-  return out;
-}
+// Rays are traced a few at a time in lockstep ("lanes"): each RK4 stage samples
+// the medium for every lane before the next stage starts, so the independent
+// lookups overlap in the CPU instead of waiting on one ray's dependency chain.
+// Every lane runs the same instructions on its own data, so a ray's result does
+// not depend on which rays share its group.
+inline constexpr int kLanes = 8;
 
-// Back-and-forth error compensation (Dupont & Liu, J. Comput. Phys. 190, 2003):
-// forward, backward, compensate the start by half the round-trip error, forward
-// again. Raises odd-order schemes by one order; RK4 (even order) is unchanged.
-template <RaySystem S, StepScheme Sch, bool Bfec, class M>
-inline OdeState step(const M& medium, const OdeState& y, double h) {
-  if constexpr (!Bfec) {
-    return stepOnce<S, Sch>(medium, y, h);
-  } else {
-    const OdeState fwd = stepOnce<S, Sch>(medium, y, h);
-    const OdeState back = stepOnce<S, Sch>(medium, fwd, -h);
-    OdeState start{y.r + 0.5 * (y.r - back.r), y.d + 0.5 * (y.d - back.d),
-                   y.opl + 0.5 * (y.opl - back.opl)};
-    RayOde<S, M>::finish(start);
-    return stepOnce<S, Sch>(medium, start, h);
+template <RaySystem S, class M> struct Lanes {
+  using Ode = RayOde<S, M>;
+
+  static void stepOnce(const M& m, StepScheme sch, const OdeState* y, const double* h,
+                       OdeState* out, int count) {
+    if (sch == StepScheme::ForwardEuler) {
+      for (int k = 0; k < count; ++k)
+        out[k] = axpy(y[k], h[k], Ode::rate(m, y[k]));
+    } else {
+      OdeState k1[kLanes], k2[kLanes], k3[kLanes], k4[kLanes];
+      for (int k = 0; k < count; ++k)
+        k1[k] = Ode::rate(m, y[k]);
+      for (int k = 0; k < count; ++k)
+        k2[k] = Ode::rate(m, axpy(y[k], 0.5 * h[k], k1[k]));
+      for (int k = 0; k < count; ++k)
+        k3[k] = Ode::rate(m, axpy(y[k], 0.5 * h[k], k2[k]));
+      for (int k = 0; k < count; ++k)
+        k4[k] = Ode::rate(m, axpy(y[k], h[k], k3[k]));
+      for (int k = 0; k < count; ++k) {
+        const double h6 = h[k] / 6.0;
+        out[k].r = y[k].r + h6 * (k1[k].r + 2.0 * (k2[k].r + k3[k].r) + k4[k].r);
+        out[k].d = y[k].d + h6 * (k1[k].d + 2.0 * (k2[k].d + k3[k].d) + k4[k].d);
+        out[k].opl = y[k].opl + h6 * (k1[k].opl + 2.0 * (k2[k].opl + k3[k].opl) + k4[k].opl);
+      }
+    }
+    for (int k = 0; k < count; ++k)
+      Ode::finish(out[k]);
   }
-}
+
+  // One step per lane, with back-and-forth error compensation (Dupont & Liu,
+  // J. Comput. Phys. 190, 2003) if asked: forward, backward, compensate the start
+  // by half the round-trip error, forward again. It raises odd-order schemes by
+  // one order; RK4 (even order) is unchanged.
+  static void step(const M& m, StepScheme sch, bool bfec, const OdeState* y, const double* h,
+                   OdeState* out, int count) {
+    if (!bfec) return stepOnce(m, sch, y, h, out, count);
+    OdeState fwd[kLanes], back[kLanes], start[kLanes];
+    double neg[kLanes] = {};
+    for (int k = 0; k < count; ++k)
+      neg[k] = -h[k];
+    stepOnce(m, sch, y, h, fwd, count);
+    stepOnce(m, sch, fwd, neg, back, count);
+    for (int k = 0; k < count; ++k) {
+      start[k] = {y[k].r + 0.5 * (y[k].r - back[k].r), y[k].d + 0.5 * (y[k].d - back[k].d),
+                  y[k].opl + 0.5 * (y[k].opl - back[k].opl)};
+      Ode::finish(start[k]);
+    }
+    stepOnce(m, sch, start, h, out, count);
+  }
+};
 
 } // namespace schlieren

@@ -72,50 +72,88 @@ private:
   // channels (GridGradient). GCC/Clang vector extensions lower this to SSE/AVX
   // where present and to scalar code elsewhere.
   typedef Scalar Lanes __attribute__((vector_size(4 * sizeof(Scalar))));
+  typedef Scalar Half __attribute__((vector_size(8 * sizeof(Scalar))));
   static Lanes load(const Scalar* p) {
     Lanes v;
     std::memcpy(&v, p, sizeof(v));
     return v;
   }
 
+  // The weights of all three axes at once, lane a = axis a: W[q][a] is tap q's
+  // value weight on axis a, D[q][a] its derivative weight.
+  static void weights3(const Scalar t[3], Lanes W[4], Lanes D[4]) {
+    const Lanes T = {t[0], t[1], t[2], 0}, S = Scalar(1) - T, T2 = T * T, S2 = S * S;
+    W[0] = S2 * S * Scalar(1.0 / 6.0);
+    W[1] = Scalar(2.0 / 3.0) - T2 + Scalar(0.5) * T2 * T;
+    W[2] = Scalar(2.0 / 3.0) - S2 + Scalar(0.5) * S2 * S;
+    W[3] = T2 * T * Scalar(1.0 / 6.0);
+    D[0] = Scalar(-0.5) * S2;
+    D[1] = T * (Scalar(1.5) * T - Scalar(2));
+    D[2] = S * (Scalar(2) - Scalar(1.5) * S);
+    D[3] = Scalar(0.5) * T2;
+  }
+
   MediumSample sampleSpline(const Vec3& u) const {
-    Scalar t[3], wx[4], wy[4], wz[4], dx[4], dy[4], dz[4];
+    Scalar t[3];
     const Scalar* base = taps(u, 1, t);
-    bsplineWeights(t[0], wx), bsplineWeights(t[1], wy), bsplineWeights(t[2], wz);
-    bsplineDerivativeWeights(t[0], dx), bsplineDerivativeWeights(t[1], dy),
-        bsplineDerivativeWeights(t[2], dz);
-    // x-rows weighted by (wy wz), (dy wz) and (wy dz): value, d/dy and d/dz partials.
+    Lanes W[4], D[4];
+    weights3(t, W, D);
+    const Scalar wy[4] = {W[0][1], W[1][1], W[2][1], W[3][1]},
+                 dy[4] = {D[0][1], D[1][1], D[2][1], D[3][1]},
+                 wz[4] = {W[0][2], W[1][2], W[2][2], W[3][2]},
+                 dz[4] = {D[0][2], D[1][2], D[2][2], D[3][2]};
+    const Lanes wx = {W[0][0], W[1][0], W[2][0], W[3][0]},
+                dx = {D[0][0], D[1][0], D[2][0], D[3][0]};
+    // Separably: each z-slab's x-rows summed over y with wy and dy, then the
+    // slabs over z, giving x-rows weighted by (wy wz), (dy wz) and (wy dz).
     Lanes a = {}, b = {}, c = {};
-    for (int kz = 0; kz < 4; ++kz)
+    for (int kz = 0; kz < 4; ++kz) {
+      const Scalar* slab = base + std::size_t(kz) * py_ * px_;
+      Lanes v = {}, d = {};
       for (int ky = 0; ky < 4; ++ky) {
-        const Lanes row = load(base + (std::size_t(kz) * py_ + std::size_t(ky)) * px_);
-        a += (wy[ky] * wz[kz]) * row;
-        b += (dy[ky] * wz[kz]) * row;
-        c += (wy[ky] * dz[kz]) * row;
+        const Lanes row = load(slab + std::size_t(ky) * px_);
+        v += wy[ky] * row;
+        d += dy[ky] * row;
       }
-    Scalar n = 0, gx = 0, gy = 0, gz = 0;
-    for (int kx = 0; kx < 4; ++kx) {
-      n += wx[kx] * a[kx];
-      gx += dx[kx] * a[kx];
-      gy += wx[kx] * b[kx];
-      gz += wx[kx] * c[kx];
+      a += wz[kz] * v;
+      b += wz[kz] * d;
+      c += dz[kz] * v;
     }
+    const Lanes pn = wx * a, px = dx * a, py = wx * b, pz = wx * c;
+    const Scalar n = (pn[0] + pn[1]) + (pn[2] + pn[3]), gx = (px[0] + px[1]) + (px[2] + px[3]),
+                 gy = (py[0] + py[1]) + (py[2] + py[3]), gz = (pz[0] + pz[1]) + (pz[2] + pz[3]);
     return {ambient_ + double(n),
             {double(gx) * invh_.x, double(gy) * invh_.y, double(gz) * invh_.z}};
   }
 
   MediumSample sampleGridGradient(const Vec3& u) const {
-    Scalar t[3], wx[4], wy[4], wz[4];
+    Scalar t[3];
     const Scalar* base = taps(u, 4, t);
-    bsplineWeights(t[0], wx), bsplineWeights(t[1], wy), bsplineWeights(t[2], wz);
-    Lanes acc[4] = {}; // per x-tap, the 4 channels
-    for (int kz = 0; kz < 4; ++kz)
+    Lanes W[4], D[4];
+    weights3(t, W, D);
+    const Scalar wx[4] = {W[0][0], W[1][0], W[2][0], W[3][0]},
+                 wy[4] = {W[0][1], W[1][1], W[2][1], W[3][1]},
+                 wz[4] = {W[0][2], W[1][2], W[2][2], W[3][2]};
+    // One (y, z) row is 4 x-taps x 4 channels = 16 contiguous values, taken as
+    // two 8-wide halves (x-taps 0-1 and 2-3); summed over y, then over z.
+    Half acc0 = {}, acc1 = {};
+    for (int kz = 0; kz < 4; ++kz) {
+      const Scalar* slab = base + std::size_t(kz) * py_ * px_ * 4;
+      Half v0 = {}, v1 = {};
       for (int ky = 0; ky < 4; ++ky) {
-        const Scalar* row = base + (std::size_t(kz) * py_ + std::size_t(ky)) * px_ * 4;
-        const Scalar s = wy[ky] * wz[kz];
-        for (int kx = 0; kx < 4; ++kx) acc[kx] += s * load(row + 4 * kx);
+        const Scalar* row = slab + std::size_t(ky) * px_ * 4;
+        Half h0, h1;
+        std::memcpy(&h0, row, sizeof(h0));
+        std::memcpy(&h1, row + 8, sizeof(h1));
+        v0 += wy[ky] * h0;
+        v1 += wy[ky] * h1;
       }
-    const Lanes out = wx[0] * acc[0] + wx[1] * acc[1] + wx[2] * acc[2] + wx[3] * acc[3];
+      acc0 += wz[kz] * v0;
+      acc1 += wz[kz] * v1;
+    }
+    Scalar out[4];
+    for (int ch = 0; ch < 4; ++ch)
+      out[ch] = wx[0] * acc0[ch] + wx[1] * acc0[4 + ch] + wx[2] * acc1[ch] + wx[3] * acc1[4 + ch];
     return {ambient_ + double(out[0]), {double(out[1]), double(out[2]), double(out[3])}};
   }
 
@@ -123,10 +161,10 @@ private:
   double ambient_;
   GradientMethod method_;
   Vec3 invh_;
-  Vec3 uOrigin_; // world point at index coordinate 0
-  double lo_;            // lowest valid index coordinate (0 or -1/2)
-  double hi_[3];         // highest valid index coordinate per axis
-  std::size_t px_, py_;  // padded dimensions
+  Vec3 uOrigin_;        // world point at index coordinate 0
+  double lo_;           // lowest valid index coordinate (0 or -1/2)
+  double hi_[3];        // highest valid index coordinate per axis
+  std::size_t px_, py_; // padded dimensions
   std::vector<Scalar> coeff_;
 };
 

@@ -27,7 +27,7 @@ struct TraceSettings {
   RaySystem system = RaySystem::UnitDirection;
   StepScheme scheme = StepScheme::RK4;
   bool bfec = false;
-  double stepSize = 0;           // world units (metres), > 0
+  double stepSize = 0; // world units (metres), > 0
   std::uint32_t maxSteps = 1u << 20;
   bool stopOnReversal = true;
   // Throws InvalidInput for a non-positive or non-finite step or zero maxSteps.
@@ -55,100 +55,153 @@ namespace detail {
 // of the first order a step straddling a kink would give.
 template <class M, class = void> struct HasInterfaces : std::false_type {};
 template <class M>
-struct HasInterfaces<M, std::void_t<decltype(std::declval<const M&>().distanceToInterface(
-                            Vec3{}, Vec3{}))>> : std::true_type {};
+struct HasInterfaces<
+    M, std::void_t<decltype(std::declval<const M&>().distanceToInterface(Vec3{}, Vec3{}))>>
+    : std::true_type {};
 
-template <RaySystem S, StepScheme Sch, bool Bfec, class M>
-TraceResult traceKernel(const M& medium, const TraceSettings& ts, const Ray& in) {
-  TraceResult res;
-  res.ray = in;
-  const Box box = medium.bounds();
-  const double nAmb = medium.ambientIndex();
-  double t0, t1;
-  if (!intersectBox(box, in.r, in.w, t0, t1) || t1 <= 0.0) return res; // never meets the flow
-  OdeState y{in.r, in.w, in.opl};
-  if (t0 > 0.0) { // straight to the entry face through the ambient medium
-    y.r += t0 * in.w;
-    y.opl += nAmb * t0;
-  }
-  if constexpr (S == RaySystem::OpticalVector) y.d = medium.sample(y.r).n * in.w;
-  const double h = ts.stepSize;
+struct LaneState {
+  OdeState y;
   std::uint32_t steps = 0;
-  RayStatus status = RayStatus::StepLimit;
-  for (; steps < ts.maxSteps; ++steps) {
-    Vec3 dir = y.d;
-    if constexpr (S == RaySystem::OpticalVector) dir = normalize(dir);
-    double hs = h;
-    if constexpr (HasInterfaces<M>::value) {
-      // Stop just short of the surface, then cross it in a step of 2 eps: every
-      // RK4 stage then samples one side only, the side its step lies on.
-      const double t = medium.distanceToInterface(y.r, dir), eps = 1e-9 * h;
-      if (t < h) hs = t > 2.0 * eps ? t - eps : t + eps;
+  std::size_t index = 0; // which ray
+};
+
+template <RaySystem S> inline Vec3 directionOf(const OdeState& y) {
+  if constexpr (S == RaySystem::OpticalVector) return normalize(y.d);
+  return y.d;
+}
+
+// Traces rays in[0..n) into out[0..n).
+// Rays are traced kLanes at a time in lockstep (see Lanes in Integrators.h).
+template <RaySystem S, class M>
+void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out,
+                std::size_t n) {
+  using L = Lanes<S, M>;
+  const Box box = medium.bounds();
+  const double nAmb = medium.ambientIndex(), h = ts.stepSize;
+  auto finish = [&](const LaneState& l, RayStatus status) {
+    TraceResult& r = out[l.index];
+    r.ray.r = l.y.r;
+    r.ray.w = directionOf<S>(l.y);
+    r.ray.opl = l.y.opl;
+    r.status = status;
+    r.steps = l.steps;
+  };
+  // Straight to the entry face through the ambient medium; false if the ray
+  // never meets the box (it is then finished as it came).
+  auto enter = [&](std::size_t i, LaneState& l) {
+    const Ray& ray = in[i];
+    out[i] = TraceResult{ray, RayStatus::Exited, 0};
+    double t0, t1;
+    if (!intersectBox(box, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
+    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i};
+    if (t0 > 0.0) {
+      l.y.r += t0 * ray.w;
+      l.y.opl += nAmb * t0;
     }
-    if (box.contains(y.r + hs * dir)) {
-      const OdeState next = step<S, Sch, Bfec>(medium, y, hs);
-      if (next.r.hasNaN() || next.d.hasNaN() || !std::isfinite(next.opl)) {
-        status = RayStatus::NonFinite;
-        ++steps;
-        break;
-      }
-      const bool reversed = dot(next.d, y.d) < 0.0;
-      y = next;
-      if (reversed && ts.stopOnReversal) {
-        status = RayStatus::Reversed;
-        ++steps;
-        break;
-      }
-      continue;
+    if constexpr (S == RaySystem::OpticalVector) l.y.d = medium.sample(l.y.r).n * ray.w;
+    return true;
+  };
+  // Accepts a step; returns the status that ends the ray, or StepLimit to go on.
+  auto accept = [&](LaneState& l, const OdeState& next, bool landed) {
+    ++l.steps;
+    if (next.r.hasNaN() || next.d.hasNaN() || !std::isfinite(next.opl)) {
+      l.y = next;
+      return RayStatus::NonFinite;
     }
-    // The step would leave the box: land on the exit face instead. A step of the
-    // straight-line distance to the face, then up to two corrections of the
-    // remaining signed distance (negative steps are fine: the ODE is reversible),
-    // so the exit state carries the scheme's own error, not the landing's.
+    const bool reversed = dot(next.d, l.y.d) < 0.0;
+    l.y = next;
+    if (reversed && ts.stopOnReversal) return RayStatus::Reversed;
+    return landed ? RayStatus::Exited : RayStatus::StepLimit;
+  };
+  // The step would leave the box: land on the exit face instead. A step of the
+  // straight-line distance to the face, then up to two corrections of the
+  // remaining signed distance (negative steps are fine: the ODE is reversible),
+  // so the exit state carries the scheme's own error, not the landing's.
+  auto land = [&](LaneState& l, double hs) {
+    const Vec3 dir = directionOf<S>(l.y);
     int axis;
     double plane = 0.0, toExit = 0.0;
-    if (!exitFace(box, y.r, dir, axis, plane, toExit) || toExit > hs) toExit = hs, axis = -1;
-    OdeState next = step<S, Sch, Bfec>(medium, y, toExit);
+    if (!exitFace(box, l.y.r, dir, axis, plane, toExit) || toExit > hs) toExit = hs, axis = -1;
+    OdeState next;
+    L::step(medium, ts.scheme, ts.bfec, &l.y, &toExit, &next, 1);
     for (int c = 0; c < 2 && axis >= 0; ++c) {
-      Vec3 nd = next.d;
-      if constexpr (S == RaySystem::OpticalVector) nd = normalize(nd);
+      const Vec3 nd = directionOf<S>(next);
       if (std::fabs(nd[axis]) < 1e-3) break; // grazing: a correction would not converge
-      const double delta = (plane - next.r[axis]) / nd[axis];
+      double delta = (plane - next.r[axis]) / nd[axis];
       if (!(std::fabs(delta) > 1e-15 * (std::fabs(plane) + h))) break;
-      next = step<S, Sch, Bfec>(medium, next, delta);
+      OdeState corrected;
+      L::step(medium, ts.scheme, ts.bfec, &next, &delta, &corrected, 1);
+      next = corrected;
     }
-    ++steps;
-    if (next.r.hasNaN() || next.d.hasNaN() || !std::isfinite(next.opl)) {
-      status = RayStatus::NonFinite;
-      break;
+    return accept(l, next, axis >= 0);
+  };
+
+  LaneState lanes[kLanes];
+  int active = 0;
+  std::size_t nextRay = 0;
+  auto refill = [&] {
+    while (active < kLanes && nextRay < n) {
+      const std::size_t i = nextRay++;
+      if (enter(i, lanes[active])) ++active;
     }
-    const bool reversed = dot(next.d, y.d) < 0.0;
-    y = next;
-    if (reversed && ts.stopOnReversal) {
-      status = RayStatus::Reversed;
-      break;
+  };
+  refill();
+  while (active > 0) {
+    OdeState ys[kLanes], next[kLanes];
+    double hs[kLanes];
+    int slot[kLanes], count = 0;
+    bool done[kLanes] = {};
+    for (int a = 0; a < active; ++a) {
+      LaneState& l = lanes[a];
+      if (l.steps >= ts.maxSteps) {
+        finish(l, RayStatus::StepLimit);
+        done[a] = true;
+        continue;
+      }
+      const Vec3 dir = directionOf<S>(l.y);
+      double hl = h;
+      if constexpr (HasInterfaces<M>::value) {
+        // Stop just short of the surface, then cross it in a step of 2 eps: every
+        // RK4 stage then samples one side only, the side its step lies on.
+        const double t = medium.distanceToInterface(l.y.r, dir), eps = 1e-9 * h;
+        if (t < h) hl = t > 2.0 * eps ? t - eps : t + eps;
+      }
+      if (box.contains(l.y.r + hl * dir)) {
+        ys[count] = l.y;
+        hs[count] = hl;
+        slot[count++] = a;
+        continue;
+      }
+      const RayStatus st = land(l, hl);
+      if (st != RayStatus::StepLimit) {
+        finish(l, st);
+        done[a] = true;
+      }
     }
-    if (axis >= 0) {
-      status = RayStatus::Exited;
-      break;
+    L::step(medium, ts.scheme, ts.bfec, ys, hs, next, count);
+    for (int c = 0; c < count; ++c) {
+      LaneState& l = lanes[slot[c]];
+      const RayStatus st = accept(l, next[c], false);
+      if (st != RayStatus::StepLimit) {
+        finish(l, st);
+        done[slot[c]] = true;
+      }
     }
+    int kept = 0;
+    for (int a = 0; a < active; ++a)
+      if (!done[a]) lanes[kept++] = lanes[a];
+    active = kept;
+    refill();
   }
-  res.ray.r = y.r;
-  res.ray.w = S == RaySystem::OpticalVector ? normalize(y.d) : y.d;
-  res.ray.opl = y.opl;
-  res.status = status;
-  res.steps = steps;
-  return res;
 }
 
-template <RaySystem S, StepScheme Sch, class M>
-TraceResult traceDispatchBfec(const M& m, const TraceSettings& ts, const Ray& r) {
-  return ts.bfec ? traceKernel<S, Sch, true>(m, ts, r) : traceKernel<S, Sch, false>(m, ts, r);
-}
-template <RaySystem S, class M>
-TraceResult traceDispatchScheme(const M& m, const TraceSettings& ts, const Ray& r) {
-  return ts.scheme == StepScheme::RK4 ? traceDispatchBfec<S, StepScheme::RK4>(m, ts, r)
-                                      : traceDispatchBfec<S, StepScheme::ForwardEuler>(m, ts, r);
+template <class M>
+void traceRays(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out,
+               std::size_t n) {
+  if (ts.system == RaySystem::UnitDirection)
+    traceLanes<RaySystem::UnitDirection>(medium, ts, in, out, n);
+  else
+    traceLanes<RaySystem::OpticalVector>(medium, ts, in, out, n);
 }
 
 } // namespace detail
@@ -156,9 +209,9 @@ TraceResult traceDispatchScheme(const M& m, const TraceSettings& ts, const Ray& 
 // Traces one ray through the medium. The returned ray sits where it left the
 // medium's box (or where it stopped); the caller continues it straight.
 template <class M> TraceResult traceRay(const M& medium, const TraceSettings& ts, const Ray& ray) {
-  return ts.system == RaySystem::UnitDirection
-             ? detail::traceDispatchScheme<RaySystem::UnitDirection>(medium, ts, ray)
-             : detail::traceDispatchScheme<RaySystem::OpticalVector>(medium, ts, ray);
+  TraceResult r;
+  detail::traceRays(medium, ts, &ray, &r, 1);
+  return r;
 }
 
 } // namespace schlieren

@@ -59,11 +59,19 @@ BatchStats traceBatch(const M& medium, const TraceSettings& ts, RayBatch& rays,
   const std::size_t n = rays.size();
   const std::size_t block = std::max<std::size_t>(1, ex.blockSize);
   auto traceRange = [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      const TraceResult r = traceRay(medium, ts, rays.get(i));
-      rays.set(i, r.ray);
-      rays.status[i] = r.status;
-      rays.steps[i] = r.steps;
+    constexpr std::size_t kGather = 64;
+    Ray in[kGather];
+    TraceResult out[kGather];
+    for (std::size_t g = b; g < e; g += kGather) {
+      const std::size_t count = std::min(kGather, e - g);
+      for (std::size_t i = 0; i < count; ++i)
+        in[i] = rays.get(g + i);
+      detail::traceRays(medium, ts, in, out, count);
+      for (std::size_t i = 0; i < count; ++i) {
+        rays.set(g + i, out[i].ray);
+        rays.status[g + i] = out[i].status;
+        rays.steps[g + i] = out[i].steps;
+      }
     }
   };
   // Work proceeds in chunks so progress is reported, and cancellation checked,
@@ -79,10 +87,9 @@ BatchStats traceBatch(const M& medium, const TraceSettings& ts, RayBatch& rays,
       traceRange(c0, c1);
     } else {
       arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(c0, c1, block),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            traceRange(r.begin(), r.end());
-                          });
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(c0, c1, block),
+            [&](const tbb::blocked_range<std::size_t>& r) { traceRange(r.begin(), r.end()); });
       });
     }
     if (progress && !progress->report(double(c1) / double(n))) {
