@@ -1,7 +1,10 @@
 add_library(schlieren_core
+  src/BeamMesh.cpp
   src/BSpline.cpp
   src/GladstoneDale.cpp
   src/Grid.cpp
+  src/Imager.cpp
+  src/Rasterizer.cpp
   src/SplineMedium.cpp
   src/Trace.cpp
 )

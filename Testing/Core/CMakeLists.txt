@@ -2,8 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(schlieren_core_tests
+  BeamMeshTest.cpp
   BSplineTest.cpp
   GladstoneDaleTest.cpp
+  ImagerTest.cpp
   RayTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp

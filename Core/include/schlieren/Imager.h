@@ -1,0 +1,92 @@
+#pragma once
+// The film-plane imager (shadowgraph): collimated light as a conforming mesh of
+// triangular beams over the aperture, each vertex traced through the medium,
+// carried straight to the focus plane, and sensed by exact area-weighted
+// rasterisation: a beam of source area A_src landing on A_det deposits
+// irradiance A_src / |A_det| over its triangle (undisturbed light = 1).
+#include "schlieren/BeamMesh.h"
+#include "schlieren/Rasterizer.h"
+#include "schlieren/TraceBatch.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace schlieren {
+
+// Image axes for a view along world axis `axis` (0 x, 1 y, 2 z), whatever the
+// sign of the view direction: (y, z) for x, (z, x) for y, (x, y) for z. The image
+// lies in world coordinates, so pixel (i, j) images the focus-plane point at
+// u = origin[0] + i spacing[0] along the first, v likewise along the second.
+inline std::array<int, 2> imageAxes(int axis) {
+  return {(axis + 1) % 3, (axis + 2) % 3};
+}
+
+enum class Sampling {
+  Box,     // exact pixel/triangle overlap area (the default)
+  Impulse, // pixel centres only: for comparison
+};
+
+// Optics between the medium and the film: an object with
+//   bool apply(Ray& ray) const;   // false: the ray is blocked
+// applied to each vertex ray after it leaves the medium. The default passes all.
+struct NoOptics {
+  bool apply(Ray&) const { return true; }
+};
+
+struct ShadowgraphConfig {
+  int axis = 2;                   // view along world x (0), y (1) or z (2)
+  bool negativeDirection = false; // light travels towards -axis
+  int width = 512, height = 512;  // pixels along the image axes
+  double screenDistance = 0.0;    // m, focus plane from the medium's mid-plane, along the light
+  int beamSubdivision = 2;        // beam-mesh vertices per pixel edge, >= 1
+  double apertureMargin = 2.0;    // pixels of undisturbed light added around the image window
+  Sampling sampling = Sampling::Box;
+  TraceSettings trace; // stepSize in metres
+  ExecutionSettings execution;
+  bool sourceMap = true; // trace pixel-centre rays for deflection and OPD
+  // Image window (u0, v0, u1, v1) in world metres on the image axes; when
+  // unset (u1 <= u0), the medium's bounds projected along the view.
+  std::array<double, 4> window{0, 0, 0, 0};
+  // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
+  // exceed what this machine has (the message gives both amounts).
+  void validate() const;
+  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps).
+  double estimatedBytes() const;
+};
+
+// Where the light went, in units of source irradiance x m^2 (I_src = 1):
+// source = sensed + outside + blocked + failed to round-off.
+struct PowerBudget {
+  double source = 0;  // all beams of the mesh
+  double sensed = 0;  // deposited on the film's pixels
+  double outside = 0; // landed on the focus plane outside the film
+  double blocked = 0; // beams with a vertex stopped by the optics
+  double failed = 0;  // beams with a vertex whose trace failed (non-finite, reversed, step limit)
+};
+
+struct ShadowgraphImage {
+  int width = 0, height = 0;
+  std::array<int, 2> axes{0, 1};       // world axes of image u and v
+  std::array<double, 2> origin{0, 0};  // world (u, v) of pixel (0, 0)'s centre, m
+  std::array<double, 2> spacing{1, 1}; // pixel size, m
+  double planeCoordinate = 0;          // focus plane position along the view axis, m
+  std::vector<double> irradiance;      // width x height, u fastest; undisturbed light = 1
+  // Source-plane map, one pixel-centre ray per pixel (empty unless sourceMap):
+  std::vector<double> deflection;            // 2 per pixel: angles towards +u and +v, rad
+  std::vector<double> opticalPathDifference; // m, against undisturbed ambient light
+  PowerBudget power;
+  BatchStats vertexRays; // the beam-mesh vertices' trace
+  std::size_t beams = 0, vertices = 0;
+  std::size_t foldedBeams = 0; // beams turned over on the film (past a caustic)
+  bool cancelled = false;
+};
+
+template <class M, class Optics = NoOptics>
+ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& config,
+                                   ProgressObserver* progress = nullptr,
+                                   const Optics& optics = Optics{});
+
+} // namespace schlieren
+
+#include "schlieren/ImagerImpl.h"

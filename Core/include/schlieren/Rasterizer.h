@@ -1,0 +1,42 @@
+#pragma once
+// Exact area-weighted rasterisation of triangles of uniform irradiance onto a
+// pixel grid: each pixel receives power x (area of pixel and triangle) / (area
+// of triangle), computed by polygon clipping (the box filter). Folded triangles
+// (negative orientation, past a caustic) deposit the same way with |area|.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace schlieren {
+
+// Pixel (i, j) covers [u0 + i du, u0 + (i+1) du] x [v0 + j dv, v0 + (j+1) dv].
+struct PixelGrid {
+  int width = 0, height = 0;
+  double u0 = 0, v0 = 0, du = 1, dv = 1;
+};
+
+struct Point2 {
+  double u = 0, v = 0;
+};
+
+// Signed area of triangle abc (positive counter-clockwise).
+inline double signedArea(const Point2& a, const Point2& b, const Point2& c) {
+  return 0.5 * ((b.u - a.u) * (c.v - a.v) - (c.u - a.u) * (b.v - a.v));
+}
+
+// Area of the part of triangle abc inside the rectangle [u0, u1] x [v0, v1].
+double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0, double v0,
+                   double u1, double v1);
+
+// Adds the triangle's power to the power framebuffer (width x height, u fastest),
+// restricted to pixel rows [rowBegin, rowEnd). Triangles with |area| at or
+// below degenerateArea put all their power in the pixel holding their centroid.
+void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
+                double* framebuffer, int rowBegin, int rowEnd, double degenerateArea = 0.0);
+
+// Impulse sampling for comparison: every pixel whose centre lies inside the
+// triangle gets irradiance x pixel area, with irradiance = power / |area|.
+void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                    double power, double* framebuffer, int rowBegin, int rowEnd);
+
+} // namespace schlieren

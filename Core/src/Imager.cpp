@@ -1,0 +1,55 @@
+#include "schlieren/Imager.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+double physicalMemoryBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? double(pages) * double(size) : 0.0;
+}
+} // namespace
+
+double ShadowgraphConfig::estimatedBytes() const {
+  const double sub = beamSubdivision, margin = 2.0 * apertureMargin;
+  const double verts = (double(width) + margin) * sub * ((double(height) + margin) * sub / 0.866);
+  // Per vertex: mesh (16), ray batch (61), detected point and fate (17); two
+  // beams per vertex: indices (12), power and flag (9), band bins (4 or more).
+  const double perVertex = 16 + 61 + 17 + 2 * (12 + 9 + 6);
+  const double pixels = double(width) * double(height);
+  // Framebuffer and image (16), source map rays and outputs (61 + 24).
+  const double perPixel = 16 + (sourceMap ? 85 : 0);
+  return verts * perVertex + pixels * perPixel;
+}
+
+void ShadowgraphConfig::validate() const {
+  std::ostringstream s;
+  if (axis < 0 || axis > 2)
+    s << "view axis must be 0 (x), 1 (y) or 2 (z), got " << axis;
+  else if (width < 1 || height < 1 || width > 65536 || height > 65536)
+    s << "image resolution " << width << " x " << height << " is outside 1 .. 65536 per side";
+  else if (beamSubdivision < 1 || beamSubdivision > 64)
+    s << "beam subdivision must be 1 .. 64, got " << beamSubdivision;
+  else if (!std::isfinite(screenDistance))
+    s << "screen distance must be finite, got " << screenDistance;
+  else if (!std::isfinite(apertureMargin) || apertureMargin < 0)
+    s << "aperture margin must be finite and >= 0, got " << apertureMargin;
+  else if (!(std::isfinite(window[0]) && std::isfinite(window[1]) && std::isfinite(window[2]) &&
+             std::isfinite(window[3])))
+    s << "image window must be finite";
+  if (!s.str().empty()) throw InvalidInput(s.str());
+  trace.validate();
+  const double need = estimatedBytes(), have = physicalMemoryBytes();
+  if (have > 0 && need > 0.8 * have) {
+    s << "image resolution " << width << " x " << height << " with beam subdivision "
+      << beamSubdivision << " needs about " << need / 1e9 << " GB, more than the "
+      << 0.8 * have / 1e9 << " GB (80 % of " << have / 1e9 << " GB) this machine can give";
+    throw InvalidInput(s.str());
+  }
+}
+
+} // namespace schlieren

@@ -1,0 +1,143 @@
+#include "schlieren/Rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace schlieren {
+
+namespace {
+
+// A convex polygon of at most 3 + 4 vertices (a triangle clipped by a box).
+struct Poly {
+  Point2 p[8];
+  int n = 0;
+};
+
+// Keeps the part of `in` where coordinate `axis` (0 u, 1 v) is >= value (keepAbove)
+// or <= value: one Sutherland-Hodgman pass.
+void clip(const Poly& in, int axis, double value, bool keepAbove, Poly& out) {
+  out.n = 0;
+  if (in.n == 0) return;
+  auto coord = [axis](const Point2& q) { return axis == 0 ? q.u : q.v; };
+  auto inside = [&](const Point2& q) { return keepAbove ? coord(q) >= value : coord(q) <= value; };
+  Point2 prev = in.p[in.n - 1];
+  bool prevIn = inside(prev);
+  for (int k = 0; k < in.n; ++k) {
+    const Point2 cur = in.p[k];
+    const bool curIn = inside(cur);
+    if (curIn != prevIn) {
+      const double t = (value - coord(prev)) / (coord(cur) - coord(prev));
+      Point2 x{prev.u + t * (cur.u - prev.u), prev.v + t * (cur.v - prev.v)};
+      if (axis == 0)
+        x.u = value;
+      else
+        x.v = value; // exact on the clip line
+      out.p[out.n++] = x;
+    }
+    if (curIn) out.p[out.n++] = cur;
+    prev = cur;
+    prevIn = curIn;
+  }
+}
+
+// Fan from the first vertex: the products are of local differences, so a tiny
+// polygon far from the origin keeps full relative precision.
+double polyArea(const Poly& q) {
+  double s = 0.0;
+  for (int k = 1; k + 1 < q.n; ++k)
+    s += (q.p[k].u - q.p[0].u) * (q.p[k + 1].v - q.p[0].v) -
+         (q.p[k + 1].u - q.p[0].u) * (q.p[k].v - q.p[0].v);
+  return 0.5 * std::fabs(s);
+}
+
+Poly triangle(const Point2& a, const Point2& b, const Point2& c) {
+  Poly t;
+  t.p[0] = a, t.p[1] = b, t.p[2] = c;
+  t.n = 3;
+  return t;
+}
+
+int clampIndex(double x, int n) {
+  if (!(x > 0.0)) return 0;
+  if (x >= double(n - 1)) return n - 1;
+  return int(x);
+}
+
+} // namespace
+
+double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0, double v0,
+                   double u1, double v1) {
+  Poly p = triangle(a, b, c), q;
+  clip(p, 0, u0, true, q);
+  clip(q, 0, u1, false, p);
+  clip(p, 1, v0, true, q);
+  clip(q, 1, v1, false, p);
+  return polyArea(p);
+}
+
+void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
+                double* fb, int rowBegin, int rowEnd, double degenerateArea) {
+  const double area = std::fabs(signedArea(a, b, c));
+  const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
+  const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+  const double fi0 = (umin - g.u0) / g.du, fi1 = (umax - g.u0) / g.du;
+  const double fj0 = (vmin - g.v0) / g.dv, fj1 = (vmax - g.v0) / g.dv;
+  if (fi1 < 0 || fj1 < 0 || fi0 >= g.width || fj0 >= g.height) return; // off the film
+  if (!(area > degenerateArea)) { // a caustic point: all the power at the centroid
+    const double cu = (a.u + b.u + c.u) / 3.0, cv = (a.v + b.v + c.v) / 3.0;
+    const double fi = std::floor((cu - g.u0) / g.du), fj = std::floor((cv - g.v0) / g.dv);
+    if (fi >= 0 && fj >= 0 && fi < g.width && fj < g.height && fj >= rowBegin && fj < rowEnd)
+      fb[std::size_t(fj) * std::size_t(g.width) + std::size_t(fi)] += power;
+    return;
+  }
+  // Entirely inside one pixel (fully on the film): no clipping needed.
+  if (fi0 >= 0 && fj0 >= 0 && fi1 < g.width && fj1 < g.height && int(fi0) == int(fi1) &&
+      int(fj0) == int(fj1)) {
+    if (int(fj0) >= rowBegin && int(fj0) < rowEnd)
+      fb[std::size_t(fj0) * std::size_t(g.width) + std::size_t(fi0)] += power;
+    return;
+  }
+  const int i0 = clampIndex(fi0, g.width), i1 = clampIndex(fi1, g.width);
+  const int j0 = std::max(clampIndex(fj0, g.height), rowBegin);
+  const int j1 = std::min(clampIndex(fj1, g.height), rowEnd - 1);
+  const double scale = power / area;
+  const Poly tri = triangle(a, b, c);
+  for (int j = j0; j <= j1; ++j) {
+    Poly t, row;
+    clip(tri, 1, g.v0 + j * g.dv, true, t);
+    clip(t, 1, g.v0 + (j + 1) * g.dv, false, row);
+    if (row.n == 0) continue;
+    double* line = fb + std::size_t(j) * std::size_t(g.width);
+    for (int i = i0; i <= i1; ++i) {
+      Poly x, cell;
+      clip(row, 0, g.u0 + i * g.du, true, x);
+      clip(x, 0, g.u0 + (i + 1) * g.du, false, cell);
+      if (cell.n) line[i] += scale * polyArea(cell);
+    }
+  }
+}
+
+void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                    double power, double* fb, int rowBegin, int rowEnd) {
+  const double s = signedArea(a, b, c);
+  if (s == 0.0) return;
+  const double value = power / std::fabs(s) * g.du * g.dv;
+  const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
+  const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+  const int i0 = std::max(0, int(std::ceil((umin - g.u0) / g.du - 0.5)));
+  const int i1 = std::min(g.width - 1, int(std::floor((umax - g.u0) / g.du - 0.5)));
+  const int j0 = std::max(rowBegin, int(std::ceil((vmin - g.v0) / g.dv - 0.5)));
+  const int j1 = std::min(rowEnd - 1, int(std::floor((vmax - g.v0) / g.dv - 0.5)));
+  const double sign = s > 0 ? 1.0 : -1.0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const Point2 p{g.u0 + (i + 0.5) * g.du, g.v0 + (j + 0.5) * g.dv};
+      // Half-open edge test so a centre on a shared edge counts once.
+      const double w0 = sign * signedArea(b, c, p), w1 = sign * signedArea(c, a, p),
+                   w2 = sign * signedArea(a, b, p);
+      if (w0 >= 0 && w1 >= 0 && w2 >= 0 && (w0 > 0 || w1 > 0 || w2 > 0))
+        fb[std::size_t(j) * std::size_t(g.width) + std::size_t(i)] += value;
+    }
+}
+
+} // namespace schlieren
