@@ -4,6 +4,7 @@ add_library(schlieren_core
   src/GladstoneDale.cpp
   src/Grid.cpp
   src/Imager.cpp
+  src/Optics.cpp
   src/Rasterizer.cpp
   src/SplineMedium.cpp
   src/Trace.cpp

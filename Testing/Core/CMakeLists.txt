@@ -7,6 +7,7 @@ add_executable(schlieren_core_tests
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   RayTest.cpp
+  SchlierenTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp
 )

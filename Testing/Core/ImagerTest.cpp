@@ -64,7 +64,7 @@ ShadowgraphConfig baseConfig(int w, int h, double L, double step) {
 }
 
 double relSum(const PowerBudget& p) {
-  return (p.sensed + p.outside + p.blocked + p.failed) / p.source - 1.0;
+  return (p.sensed + p.outside + p.blocked + p.failed + p.lost) / p.source - 1.0;
 }
 
 // Thin-object exact irradiance of the Gaussian phase object at film radius R:

@@ -5,6 +5,7 @@
 // rasterisation: a beam of source area A_src landing on A_det deposits
 // irradiance A_src / |A_det| over its triangle (undisturbed light = 1).
 #include "schlieren/BeamMesh.h"
+#include "schlieren/Optics.h"
 #include "schlieren/Rasterizer.h"
 #include "schlieren/TraceBatch.h"
 
@@ -56,13 +57,14 @@ struct ShadowgraphConfig {
 };
 
 // Where the light went, in units of source irradiance x m^2 (I_src = 1):
-// source = sensed + outside + blocked + failed to round-off.
+// source = sensed + outside + blocked + failed + lost to round-off.
 struct PowerBudget {
   double source = 0;  // all beams of the mesh
   double sensed = 0;  // deposited on the film's pixels
   double outside = 0; // landed on the focus plane outside the film
-  double blocked = 0; // beams with a vertex stopped by the optics
+  double blocked = 0; // stopped by a cutoff or stop (or by the shadowgraph's optics)
   double failed = 0;  // beams with a vertex whose trace failed (non-finite, reversed, step limit)
+  double lost = 0;    // beams with a vertex outside the lens aperture or totally reflected
 };
 
 struct ShadowgraphImage {
@@ -86,6 +88,14 @@ template <class M, class Optics = NoOptics>
 ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& config,
                                    ProgressObserver* progress = nullptr,
                                    const Optics& optics = Optics{});
+
+// Schlieren: the same beams through the schlieren head onto the cutoff, the
+// source extended (analytic or sampled). Irradiance stays normalised to the
+// unobstructed undisturbed light: behind a knife edge at cutoff c with a slit
+// source the undisturbed background is 1 - c.
+template <class M>
+ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& config,
+                                 const SchlierenSetup& bench, ProgressObserver* progress = nullptr);
 
 } // namespace schlieren
 

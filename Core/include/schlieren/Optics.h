@@ -1,0 +1,119 @@
+#pragma once
+// The schlieren bench after the test section: a schlieren head (ideal or thick
+// lens) focusing the light onto a cutoff (knife edge, circular or annular stop)
+// in its focal plane, an extended source (slit or circle) whose image sits on
+// that cutoff, and a camera focused on the test section.
+//
+// Coordinates on the cutoff plane are image axes (u, v) in metres, relative to
+// the lens axis' focal point: an undisturbed ray of the centre of the source
+// lands at (0, 0); a deflection eps moves it by f2 eps (f2 the focal length).
+#include "schlieren/Rasterizer.h"
+#include "schlieren/Vec3.h"
+
+#include <vector>
+
+namespace schlieren {
+
+enum class LensModel {
+  Ideal, // paraxial: cutoff-plane point = f2 x slope, whatever the ray height
+  Thick, // two spherical glass surfaces traced by vector Snell's law
+};
+
+struct SchlierenLens {
+  LensModel model = LensModel::Ideal;
+  double focalLength = 1.0; // m, the ideal lens's; a thick lens's follows from its surfaces
+  double distance = 1.0;    // m, from the medium's mid-plane to the lens (its first vertex)
+  double aperture = 0.0;    // clear diameter, m; 0 for none
+  // Thick lens: signed radii (positive: centre of curvature after the vertex, in
+  // the light's direction), centre thickness and glass index. Radii 0 mean a
+  // symmetric biconvex lens with the ideal focal length (R = 2 (n - 1) f).
+  double radius1 = 0, radius2 = 0, thickness = 0.01, glassIndex = 1.5;
+
+  // Resolved radii (applies the biconvex default).
+  double frontRadius() const;
+  double backRadius() const;
+  // Thick-lens (lensmaker's) focal length, or focalLength for the ideal lens.
+  double effectiveFocalLength() const;
+  // Axial distance from the first vertex to the paraxial focal plane (the cutoff).
+  double cutoffDistance() const;
+  void validate() const;
+};
+
+// A ray in the lens frame: z along the light from the medium's mid-plane, (x, y)
+// = image (u, v) relative to the lens axis. Returns false if the ray misses the
+// aperture or is totally reflected inside the glass; else its cutoff-plane point.
+bool toCutoffPlane(const SchlierenLens& lens, const Vec3& position, const Vec3& direction,
+                   Point2& cutoffPoint);
+
+enum class CutoffShape {
+  None,
+  KnifeEdge,    // straight edge at `angle`; blocks the side the light is not deflected to
+  CircularStop, // opaque disc centred on the focal point (dark field)
+  AnnularStop,  // opaque ring between innerDiameter and outerDiameter
+};
+
+struct Cutoff {
+  CutoffShape shape = CutoffShape::KnifeEdge;
+  // Knife edge: the edge runs at `angle` (rad) from the image u axis; it covers
+  // the side towards -normal, normal = (-sin angle, cos angle). Angle 0: edge along
+  // u, blocking from -v, so light deflected towards +v brightens.
+  double angle = 0.0;
+  double blockedFraction = 0.5;                    // of the undisturbed source image, 0 .. 1
+  double outerDiameter = 0.0, innerDiameter = 0.0; // stops, m
+  void validate() const;
+};
+
+enum class SourceShape { Slit, Circle };
+enum class SourceModel {
+  Analytic, // trace once; attenuate each beam by the exact passing fraction of its shifted source
+            // image
+  Sampled,  // trace many slightly tilted collimated directions; a beam passes only if its vertices
+            // do
+};
+
+struct ExtendedSource {
+  SourceShape shape = SourceShape::Slit;
+  // Size of the source's image on the cutoff plane, m: the slit's height
+  // (across the knife edge) or the circle's diameter. Its angular size seen from
+  // the schlieren head is size / f2 (rad).
+  double size = 1e-3;
+  double length = 0.0; // slit image length along the edge, m; 0 for 10 x size
+  SourceModel model = SourceModel::Analytic;
+  int samples = 256; // sampled model: directions
+  // Sampled model: the method paper drops every beam with a blocked vertex,
+  // which darkens by O(beam size x source-image gradient). By default a beam
+  // passes the fraction of its cutoff-plane triangle on the open side instead.
+  bool excludePartialBeams = false;
+  double slitLength() const { return length > 0 ? length : 10.0 * size; }
+  void validate() const;
+};
+
+struct SchlierenSetup {
+  SchlierenLens lens;
+  Cutoff cutoff;
+  ExtendedSource source;
+  void validate() const; // also rejects analytic combinations with no closed form
+};
+
+// Does a point of the cutoff plane get through the cutoff?
+bool passesCutoff(const SchlierenSetup& s, const Point2& p);
+
+// Fraction of a beam that passes, from its vertices' cutoff-plane points (the
+// sampled model): exact for a knife edge when the beam maps affinely onto the
+// cutoff plane; for stops, the share of 15 points spread over the triangle.
+double beamPassingFraction(const SchlierenSetup& s, const Point2& a, const Point2& b,
+                           const Point2& c);
+
+// Exact fraction of the source image, displaced by `shift` on the cutoff plane,
+// that passes the cutoff (the analytic source model).
+double transmittedFraction(const SchlierenSetup& s, const Point2& shift);
+
+// Points spread evenly over the source image (cutoff-plane offsets, m):
+// a stratified grid over the slit (rows across the edge), a sunflower over the circle.
+std::vector<Point2> sourceSamples(const SchlierenSetup& s);
+
+// Geometry helpers, exposed for tests.
+double diskLensArea(double r1, double r2, double distance); // area of two discs' overlap
+double rectDiskArea(double x0, double y0, double x1, double y1, double radius); // disc at origin
+
+} // namespace schlieren
