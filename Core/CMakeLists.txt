@@ -7,12 +7,15 @@ add_library(schlieren_core
   src/Optics.cpp
   src/Rasterizer.cpp
   src/SplineMedium.cpp
+  src/Spectral.cpp
   src/Trace.cpp
 )
 add_library(schlieren::core ALIAS schlieren_core)
 target_include_directories(schlieren_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(schlieren_core PUBLIC TBB::tbb PRIVATE schlieren_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(schlieren_core PUBLIC TBB::tbb PRIVATE PkgConfig::FFTW3 schlieren_warnings)
 if(SCHLIEREN_NATIVE)
   target_compile_options(schlieren_core PUBLIC -march=native)
 endif()

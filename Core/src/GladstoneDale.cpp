@@ -221,6 +221,12 @@ std::string canonicalSpeciesName(const std::string& nameOrArrayName) {
   return kSpecies[i].name;
 }
 
+double speciesMolarMass(const std::string& species) {
+  const std::size_t i = lookup(species);
+  if (i == kNotFound) throwUnknown(species, "");
+  return kSpecies[i].molarMass;
+}
+
 std::vector<std::string> knownSpecies() {
   std::vector<std::string> out;
   out.reserve(kSpeciesCount);

@@ -1,6 +1,7 @@
 #include "schlieren/SplineMedium.h"
 
 #include "schlieren/Error.h"
+#include "schlieren/Spectral.h"
 
 #include <tbb/parallel_for.h>
 
@@ -82,7 +83,7 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   px_ = std::size_t(grid_.dims[0] + 2 * kPad);
   py_ = std::size_t(grid_.dims[1] + 2 * kPad);
   const std::size_t pz = std::size_t(grid_.dims[2] + 2 * kPad);
-  const int channels = method == GradientMethod::GridGradient ? 4 : 1;
+  const int channels = method == GradientMethod::SplineDerivative ? 1 : 4;
   coeff_.assign(px_ * py_ * pz * std::size_t(channels), Scalar(0));
 
   const Mirror mirror = mirrorFor(grid_.centering);
@@ -110,10 +111,13 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     });
   };
 
-  if (method == GradientMethod::GridGradient) {
+  if (method != GradientMethod::SplineDerivative) {
     std::vector<double> d(count);
     for (int axis = 0; axis < 3; ++axis) {
-      centralDifference(grid_, buf, axis, d, serial);
+      if (method == GradientMethod::Spectral)
+        d = spectralDerivative(grid_, buf, axis, serial);
+      else
+        centralDifference(grid_, buf, axis, d, serial);
       prefilterVolume(d.data(), grid_.dims, mirror, serial, axis);
       store(d, axis + 1);
     }

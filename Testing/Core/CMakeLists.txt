@@ -8,6 +8,7 @@ add_executable(schlieren_core_tests
   ImagerTest.cpp
   RayTest.cpp
   SchlierenTest.cpp
+  SpectralTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp
 )

@@ -24,6 +24,9 @@ double gladstoneDaleCoefficient(const std::string& species, double wavelengthMet
 // name. A bare "Y" prefix ("YCH4") is not stripped. Throws InvalidInput if unknown.
 std::string canonicalSpeciesName(const std::string& nameOrArrayName);
 
+// Molar mass [kg/mol] of a table species (name resolved as above).
+double speciesMolarMass(const std::string& species);
+
 // Canonical names of all species in the built-in table.
 std::vector<std::string> knownSpecies();
 

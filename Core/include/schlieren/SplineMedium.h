@@ -15,6 +15,7 @@ namespace schlieren {
 enum class GradientMethod {
   SplineDerivative, // analytic derivative of the spline of n: 1 channel stored
   GridGradient,     // 4th-order central differences on the grid, splined like n: 4 channels
+  Spectral,         // cosine-series derivatives on the grid, splined like n: 4 channels
 };
 
 // Scalar is the coefficient storage type (float or double).
@@ -44,7 +45,7 @@ public:
     if (!(u.x >= lo_ && u.x <= hi_[0] && u.y >= lo_ && u.y <= hi_[1] && u.z >= lo_ &&
           u.z <= hi_[2]))
       return {ambient_, {}};
-    return method_ == GradientMethod::GridGradient ? sampleGridGradient(u) : sampleSpline(u);
+    return method_ == GradientMethod::SplineDerivative ? sampleSpline(u) : sampleGridGradient(u);
   }
   Box bounds() const { return grid_.bounds(); }
   double ambientIndex() const { return ambient_; }
