@@ -5,6 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace schlieren {
@@ -124,6 +125,60 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   }
   prefilterVolume(buf.data(), grid_.dims, mirror, serial);
   store(buf, 0);
+  buildQuietMap();
+}
+
+template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {
+  quiet_.clear();
+  if (!(tolerance > 0.0)) return;
+  if (brickCells < 1) throw InvalidInput("quiet-map brick size must be at least 1 cell");
+  brick_ = double(brickCells);
+  const int channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
+  const std::size_t pz = coeff_.size() / (px_ * py_ * std::size_t(channels));
+  const std::size_t pad[3] = {px_, py_, pz};
+  for (int a = 0; a < 3; ++a)
+    bricks_[a] = long(std::ceil((hi_[a] - lo_) / brick_));
+  quiet_.assign(std::size_t(bricks_[0] * bricks_[1] * bricks_[2]), 0);
+  // Gradient channels are in 1/m: compare them per index step, like n.
+  const double scale[4] = {1.0, grid_.spacing.x, grid_.spacing.y, grid_.spacing.z};
+  for (long bz = 0; bz < bricks_[2]; ++bz)
+    for (long by = 0; by < bricks_[1]; ++by)
+      for (long bx = 0; bx < bricks_[0]; ++bx) {
+        // Padded coefficient range any lookup with u in the brick touches.
+        long lo[3], hi[3];
+        const long bb[3] = {bx, by, bz};
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = std::max(0L, long(std::floor(lo_ + double(bb[a]) * brick_)) - 1 + kPad);
+          hi[a] = std::min(long(pad[a]) - 1,
+                           long(std::floor(lo_ + double(bb[a] + 1) * brick_)) + 2 + kPad);
+        }
+        bool calm = true;
+        for (long k = lo[2]; k <= hi[2] && calm; ++k)
+          for (long j = lo[1]; j <= hi[1] && calm; ++j)
+            for (long i = lo[0]; i <= hi[0] && calm; ++i)
+              for (int ch = 0; ch < channels; ++ch) {
+                const double c =
+                    double(coeff_[((std::size_t(k) * py_ + std::size_t(j)) * px_ + std::size_t(i)) *
+                                      std::size_t(channels) +
+                                  std::size_t(ch)]) *
+                    scale[ch];
+                if (std::fabs(c) > tolerance) {
+                  calm = false;
+                  break;
+                }
+              }
+        quiet_[std::size_t((bz * bricks_[1] + by) * bricks_[0] + bx)] = calm;
+      }
+  // Nothing to skip: drop the map, so the trace loop does not look it up per step.
+  if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
+}
+
+template <class Scalar> double SplineMedium<Scalar>::quietFraction() const {
+  if (quiet_.empty()) return 0.0;
+  std::size_t n = 0;
+  for (std::uint8_t q : quiet_)
+    n += q;
+  return double(n) / double(quiet_.size());
 }
 
 template class SplineMedium<float>;

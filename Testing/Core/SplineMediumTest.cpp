@@ -2,7 +2,7 @@
 // the analytic field itself, and the errors bad grids and samples must raise.
 #include "schlieren/SplineMedium.h"
 #include "schlieren/Error.h"
-#include "schlieren/Trace.h"
+#include "schlieren/TraceBatch.h"
 
 #include <gtest/gtest.h>
 
@@ -146,4 +146,46 @@ TEST(SplineMedium, RejectsBadInput) {
   const std::vector<double> before = s;
   SplineMedium<double> ok(g, s.data(), s.size(), 1.0, GradientMethod::GridGradient);
   EXPECT_EQ(s, before);
+}
+
+// Rays cross bricks where n is ambient as straight lines: the same result, far
+// fewer steps. A compact blob (C3, zero outside radius R) fills a tenth of the box.
+TEST(SplineMedium, QuietBricksSkipWithoutChangingTheResult) {
+  const double R = std::cbrt(0.1 * 3 / (4 * std::acos(-1.0)));
+  auto blob = [&](const Vec3& p) {
+    const double q = dot(p - Vec3{0.5, 0.5, 0.5}, p - Vec3{0.5, 0.5, 0.5}) / (R * R);
+    return q < 1 ? 1.0 + 1e-3 * std::pow(1 - q, 4) : 1.0;
+  };
+  const UniformGrid g = unitCubeGrid(96, Centering::Point);
+  const std::vector<double> s = sampleOn(g, blob);
+  SplineMedium<float> plain(g, s.data(), s.size(), 1.0);
+  plain.buildQuietMap(8, 0.0); // no skipping
+  SplineMedium<float> skipping(g, s.data(), s.size(), 1.0);
+  skipping.buildQuietMap(8, 1e-10);
+  TraceSettings ts;
+  ts.stepSize = 0.5 / 96;
+  RayBatch a, b;
+  a.resize(64 * 64);
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i)
+      a.set(std::size_t(j * 64 + i), Ray{{(i + 0.5) / 64, (j + 0.5) / 64, -0.1}, {0, 0, 1}, 0});
+  b = a;
+  const BatchStats sa = traceBatch(plain, ts, a), sb = traceBatch(skipping, ts, b);
+  double worstDir = 0, worstPos = 0, worstOpl = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Ray ra = a.get(k), rb = b.get(k);
+    worstDir = std::max(worstDir, length(ra.w - rb.w));
+    // Compare where the rays cross the exit plane z = 1 (the plain trace lands there too).
+    worstPos = std::max(worstPos, length(ra.r - rb.r));
+    worstOpl = std::max(worstOpl, std::fabs(ra.opl - rb.opl));
+  }
+  std::cout << "[quiet bricks] " << skipping.quietFraction() * 100 << " % of bricks quiet; steps "
+            << sa.steps << " -> " << sb.steps << " (" << double(sa.steps) / double(sb.steps)
+            << " x fewer); max differences: direction " << worstDir << ", position " << worstPos
+            << " m, optical path " << worstOpl << " m\n";
+  EXPECT_EQ(sb.exited, b.size());
+  EXPECT_GT(double(sa.steps) / double(sb.steps), 2.0);
+  EXPECT_LT(worstDir, 1e-8);
+  EXPECT_LT(worstPos, 1e-8);
+  EXPECT_LT(worstOpl, 1e-9);
 }

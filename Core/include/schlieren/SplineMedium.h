@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -51,7 +52,50 @@ public:
   double ambientIndex() const { return ambient_; }
   const UniformGrid& grid() const { return grid_; }
   GradientMethod gradientMethod() const { return method_; }
-  std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar); }
+  std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }
+
+  // Marks bricks of brickCells^3 cells where every spline coefficient that a
+  // lookup inside them touches is within `tolerance` of zero (n = ambient to
+  // that tolerance, grad n ~ 0): rays then cross runs of such bricks as straight
+  // lines. tolerance is in units of n; 0 disables skipping. The constructor
+  // builds the default map (8-cell bricks, 1e-10: far below any gas's
+  // refractivity, 2.3e-4 for air at 1 kg/m^3).
+  void buildQuietMap(int brickCells = 8, double tolerance = 1e-10);
+  double quietFraction() const; // share of bricks marked quiet
+
+  // Straight-line distance from p along unit dir through quiet bricks only:
+  // 0 if p's brick is not quiet, INFINITY if the run reaches the grid's edge.
+  double quietDistance(const Vec3& worldPoint, const Vec3& dir) const {
+    if (quiet_.empty()) return 0.0;
+    double u[3] = {(worldPoint.x - uOrigin_.x) * invh_.x, (worldPoint.y - uOrigin_.y) * invh_.y,
+                   (worldPoint.z - uOrigin_.z) * invh_.z};
+    const double du[3] = {dir.x * invh_.x, dir.y * invh_.y, dir.z * invh_.z};
+    long b[3];
+    double tMax[3], tDelta[3];
+    for (int a = 0; a < 3; ++a) {
+      const double q = (u[a] - lo_) / brick_;
+      b[a] = long(std::floor(q));
+      if (b[a] < 0 || b[a] >= bricks_[a]) return 0.0;
+      if (du[a] > 0) {
+        tMax[a] = ((double(b[a]) + 1.0) * brick_ + lo_ - u[a]) / du[a];
+        tDelta[a] = brick_ / du[a];
+      } else if (du[a] < 0) {
+        tMax[a] = (double(b[a]) * brick_ + lo_ - u[a]) / du[a];
+        tDelta[a] = -brick_ / du[a];
+      } else {
+        tMax[a] = tDelta[a] = INFINITY;
+      }
+    }
+    double travelled = 0.0;
+    while (quiet_[std::size_t((b[2] * bricks_[1] + b[1]) * bricks_[0] + b[0])]) {
+      const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+      travelled = tMax[a];
+      b[a] += du[a] > 0 ? 1 : -1;
+      if (b[a] < 0 || b[a] >= bricks_[a]) return INFINITY;
+      tMax[a] += tDelta[a];
+    }
+    return travelled;
+  }
 
 private:
   static constexpr int kPad = 2;
@@ -167,6 +211,9 @@ private:
   double hi_[3];        // highest valid index coordinate per axis
   std::size_t px_, py_; // padded dimensions
   std::vector<Scalar> coeff_;
+  std::vector<std::uint8_t> quiet_; // per brick, x fastest; empty: no skipping
+  long bricks_[3] = {0, 0, 0};
+  double brick_ = 8.0; // cells per brick edge
 };
 
 extern template class SplineMedium<float>;

@@ -71,6 +71,16 @@ template <RaySystem S> inline Vec3 directionOf(const OdeState& y) {
 }
 
 // Traces rays in[0..n) into out[0..n).
+// A medium may also mark regions where n is uniform (ambient):
+//   double quietDistance(const Vec3& r, const Vec3& dir) const;
+// (how far the ray may run straight from r; INFINITY if straight out of the
+// medium). The trace then crosses them as straight lines: no steps at all.
+template <class M, class = void> struct HasQuietRegions : std::false_type {};
+template <class M>
+struct HasQuietRegions<
+    M, std::void_t<decltype(std::declval<const M&>().quietDistance(Vec3{}, Vec3{}))>>
+    : std::true_type {};
+
 // Rays are traced kLanes at a time in lockstep (see Lanes in Integrators.h).
 template <RaySystem S, class M>
 void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out,
@@ -159,6 +169,24 @@ void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceRe
         continue;
       }
       const Vec3 dir = directionOf<S>(l.y);
+      if constexpr (HasQuietRegions<M>::value) {
+        const double q = medium.quietDistance(l.y.r, dir);
+        if (q > h) {
+          if (std::isinf(q)) { // straight out: land exactly on the exit face
+            int axis;
+            double plane, t;
+            if (exitFace(box, l.y.r, dir, axis, plane, t)) {
+              l.y.r += t * dir;
+              l.y.opl += nAmb * t;
+            }
+            finish(l, RayStatus::Exited);
+            done[a] = true;
+            continue;
+          }
+          l.y.r += q * dir;
+          l.y.opl += nAmb * q;
+        }
+      }
       double hl = h;
       if constexpr (HasInterfaces<M>::value) {
         // Stop just short of the surface, then cross it in a step of 2 eps: every
