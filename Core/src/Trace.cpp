@@ -27,6 +27,10 @@ void TraceSettings::validate() const {
     throw InvalidInput(s.str());
   }
   if (maxSteps == 0) throw InvalidInput("trace step limit must be at least 1");
+  if (!std::isfinite(tolerance) || tolerance < 0)
+    throw InvalidInput("trace tolerance must be finite and >= 0");
+  if (tolerance > 0 && (scheme != StepScheme::RK4 || bfec))
+    throw InvalidInput("adaptive steps (a trace tolerance) need RK4 without BFEC");
 }
 
 void RayBatch::resize(std::size_t n) {

@@ -346,3 +346,52 @@ TEST(Rays, T1_BfecOrders) {
   }
   EXPECT_LT(std::fabs(eRkB[3] / eRk[3] - 1.0), 0.1);
 }
+
+// Adaptive steps: the sigmoid interface is found and resolved from a coarse
+// first step, with a fraction of the fixed-step work at the same accuracy.
+TEST(Rays, AdaptiveStepsResolveTheInterface) {
+  SigmoidStepMedium m;
+  m.box = {{0, -2, -1}, {1, 2, 1}};
+  const Ray start{{0.26, -0.5, 0}, {std::cos(30 * kDeg), std::sin(30 * kDeg), 0}, 0};
+  const double expected = std::asin(1.5 * std::sin(30 * kDeg)) / kDeg;
+  const TraceResult fixed = traceRay(m, settings(1e-4), start);
+  for (double tol : {1e-6, 1e-8, 1e-10}) {
+    TraceSettings ts = settings(0.01);
+    ts.tolerance = tol;
+    const TraceResult r = traceRay(m, ts, start);
+    ASSERT_EQ(r.status, RayStatus::Exited);
+    const double angle = std::atan2(r.ray.w.y, r.ray.w.x) / kDeg;
+    std::cout << "[adaptive] tolerance " << tol << " rad: exit angle error "
+              << std::fabs(angle - expected) << " deg in " << r.steps << " steps (fixed h = 1e-4: "
+              << std::fabs(std::atan2(fixed.ray.w.y, fixed.ray.w.x) / kDeg - expected) << " deg in "
+              << fixed.steps << ")\n";
+    EXPECT_LT(std::fabs(angle - expected) * kDeg, std::max(100 * tol, 1e-8));
+    if (tol >= 1e-8) {
+      EXPECT_LT(r.steps * 4, fixed.steps); // rejected steps included
+    }
+  }
+  TraceSettings bad = settings(0.01);
+  bad.tolerance = 1e-6;
+  bad.bfec = true;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+TEST(Rays, AdaptiveStepsOnSmoothPaths) {
+  RadialGrinMedium m; // Selfoc period, as R2
+  const double r0 = 0.35, period = 2 * kPi * std::sqrt(1 - m.a * m.a * r0 * r0) / m.a;
+  m.box.lo.z = 0;
+  m.box.hi.z = period;
+  double previous = 1;
+  for (double tol : {1e-6, 1e-8, 1e-10}) {
+    TraceSettings ts = settings(0.1);
+    ts.tolerance = tol;
+    const TraceResult r = traceRay(m, ts, Ray{{r0, 0, 0}, {0, 0, 1}, 0});
+    ASSERT_EQ(r.status, RayStatus::Exited);
+    const double err = std::fabs(r.ray.r.x - r0) / r0;
+    std::cout << "[adaptive] Selfoc period, tolerance " << tol << ": |x - r0|/r0 = " << err
+              << " in " << r.steps << " steps\n";
+    EXPECT_LT(err, previous);
+    EXPECT_LT(err, 100 * tol);
+    previous = err;
+  }
+}

@@ -50,8 +50,10 @@ inline constexpr int kLanes = 8;
 template <RaySystem S, class M> struct Lanes {
   using Ode = RayOde<S, M>;
 
+  // err (RK4 only, optional): per lane the embedded third-order estimate
+  // h/6 |k4 - f(y_n+1)| of the direction's local error.
   static void stepOnce(const M& m, StepScheme sch, const OdeState* y, const double* h,
-                       OdeState* out, int count) {
+                       OdeState* out, int count, double* err = nullptr) {
     if (sch == StepScheme::ForwardEuler) {
       for (int k = 0; k < count; ++k)
         out[k] = axpy(y[k], h[k], Ode::rate(m, y[k]));
@@ -71,6 +73,11 @@ template <RaySystem S, class M> struct Lanes {
         out[k].d = y[k].d + h6 * (k1[k].d + 2.0 * (k2[k].d + k3[k].d) + k4[k].d);
         out[k].opl = y[k].opl + h6 * (k1[k].opl + 2.0 * (k2[k].opl + k3[k].opl) + k4[k].opl);
       }
+      if (err)
+        for (int k = 0; k < count; ++k) {
+          const OdeState k5 = Ode::rate(m, out[k]);
+          err[k] = std::fabs(h[k]) / 6.0 * length(k4[k].d - k5.d);
+        }
     }
     for (int k = 0; k < count; ++k)
       Ode::finish(out[k]);
@@ -81,8 +88,8 @@ template <RaySystem S, class M> struct Lanes {
   // by half the round-trip error, forward again. It raises odd-order schemes by
   // one order; RK4 (even order) is unchanged.
   static void step(const M& m, StepScheme sch, bool bfec, const OdeState* y, const double* h,
-                   OdeState* out, int count) {
-    if (!bfec) return stepOnce(m, sch, y, h, out, count);
+                   OdeState* out, int count, double* err = nullptr) {
+    if (!bfec) return stepOnce(m, sch, y, h, out, count, err);
     OdeState fwd[kLanes], back[kLanes], start[kLanes];
     double neg[kLanes] = {};
     for (int k = 0; k < count; ++k)

@@ -27,10 +27,16 @@ struct TraceSettings {
   RaySystem system = RaySystem::UnitDirection;
   StepScheme scheme = StepScheme::RK4;
   bool bfec = false;
-  double stepSize = 0; // world units (metres), > 0
+  double stepSize = 0; // world units (metres), > 0; with a tolerance, the first and largest step
   std::uint32_t maxSteps = 1u << 20;
   bool stopOnReversal = true;
-  // Throws InvalidInput for a non-positive or non-finite step or zero maxSteps.
+  // Adaptive steps (RK4 only, no BFEC) when > 0: the direction error allowed
+  // over a path as long as the medium box's diagonal (rad), controlled per step
+  // by the embedded third-order estimate h/6 |k4 - f(y_n+1)|. Steps then grow
+  // where the field is calm and shrink at fronts, down to stepSize * 1e-4.
+  double tolerance = 0;
+  // Throws InvalidInput for a non-positive or non-finite step, zero maxSteps, or
+  // a tolerance with a scheme it does not support.
   void validate() const;
 };
 
@@ -63,6 +69,7 @@ struct LaneState {
   OdeState y;
   std::uint32_t steps = 0;
   std::size_t index = 0; // which ray
+  double h = 0;          // next step (adaptive), else the fixed step
 };
 
 template <RaySystem S> inline Vec3 directionOf(const OdeState& y) {
@@ -88,6 +95,8 @@ void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceRe
   using L = Lanes<S, M>;
   const Box box = medium.bounds();
   const double nAmb = medium.ambientIndex(), h = ts.stepSize;
+  const bool adaptive = ts.tolerance > 0;
+  const double hMin = 1e-4 * h, errPerLength = ts.tolerance / length(box.hi - box.lo);
   auto finish = [&](const LaneState& l, RayStatus status) {
     TraceResult& r = out[l.index];
     r.ray.r = l.y.r;
@@ -103,7 +112,7 @@ void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceRe
     out[i] = TraceResult{ray, RayStatus::Exited, 0};
     double t0, t1;
     if (!intersectBox(box, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
-    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i};
+    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h};
     if (t0 > 0.0) {
       l.y.r += t0 * ray.w;
       l.y.opl += nAmb * t0;
@@ -187,12 +196,12 @@ void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceRe
           l.y.opl += nAmb * q;
         }
       }
-      double hl = h;
+      double hl = l.h;
       if constexpr (HasInterfaces<M>::value) {
         // Stop just short of the surface, then cross it in a step of 2 eps: every
         // RK4 stage then samples one side only, the side its step lies on.
         const double t = medium.distanceToInterface(l.y.r, dir), eps = 1e-9 * h;
-        if (t < h) hl = t > 2.0 * eps ? t - eps : t + eps;
+        if (t < hl) hl = t > 2.0 * eps ? t - eps : t + eps;
       }
       if (box.contains(l.y.r + hl * dir)) {
         ys[count] = l.y;
@@ -206,9 +215,22 @@ void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceRe
         done[a] = true;
       }
     }
-    L::step(medium, ts.scheme, ts.bfec, ys, hs, next, count);
+    double err[kLanes];
+    L::step(medium, ts.scheme, ts.bfec, ys, hs, next, count, adaptive ? err : nullptr);
     for (int c = 0; c < count; ++c) {
       LaneState& l = lanes[slot[c]];
+      if (adaptive) {
+        // Local error per unit length against the budget per unit length; the
+        // embedded estimate is O(h^4), the budget O(h): scale by the cube root.
+        const double allowed = errPerLength * hs[c], e = err[c];
+        const double factor = e > 0 ? 0.9 * std::cbrt(allowed / e) : 2.0;
+        if (e > allowed && hs[c] > hMin) { // reject: retry shorter (the work still counts)
+          l.h = std::max(hMin, hs[c] * std::max(0.2, factor));
+          ++l.steps;
+          continue;
+        }
+        if (hs[c] >= l.h) l.h = std::min(h, hs[c] * std::min(2.0, std::max(1.0, factor)));
+      }
       const RayStatus st = accept(l, next[c], false);
       if (st != RayStatus::StepLimit) {
         finish(l, st);
