@@ -18,6 +18,9 @@ option(SCHLIEREN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # meant to run where they are built. Switch off for portable packages.
 option(SCHLIEREN_NATIVE "Compile with -march=native" ON)
 option(SCHLIEREN_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
+# The VTK filter (Filters/) and the ParaView plugin (Plugin/), built against
+# ParaView 5.11's own VTK.
+option(SCHLIEREN_BUILD_PARAVIEW "Build the VTK filter and the ParaView plugin" ON)
 
 find_package(TBB REQUIRED)
 
@@ -26,6 +29,29 @@ target_compile_options(schlieren_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
   $<$<BOOL:${SCHLIEREN_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_subdirectory(Core)
+
+if(SCHLIEREN_BUILD_PARAVIEW)
+  # Only what a server-side (XML) plugin and its tests need: the full set
+  # would also ask for Qt's OpenGL development files.
+  find_package(ParaView REQUIRED COMPONENTS
+    RemotingCore RemotingServerManager RemotingClientServerStream ProcessXML WrapClientServer)
+  find_package(VTK REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel CommonMath IOImage TestingRendering)
+  # Otherwise the plugin comes out as a static archive. The core, added above,
+  # stays a static library and is linked into the plugin.
+  set(BUILD_SHARED_LIBS ON)
+  include(GNUInstallDirs)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON
+    PROVIDES_PLUGINS schlieren_plugins)
+  paraview_plugin_build(
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS ${schlieren_plugins})
+endif()
 
 if(SCHLIEREN_BUILD_TESTS)
   enable_testing()

@@ -1,1 +1,5 @@
 add_subdirectory(Core)
+if(SCHLIEREN_BUILD_PARAVIEW)
+  add_subdirectory(Filters)
+  add_subdirectory(Python)
+endif()

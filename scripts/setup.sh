@@ -7,6 +7,15 @@ packages=(
   build-essential cmake pkg-config
   libtbb-dev libfftw3-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
+  # ParaView 5.11 (its own VTK 9.2) for Filters/, Plugin/ and their tests, with
+  # the -dev packages its CMake configuration looks for.
+  paraview paraview-dev python3-paraview python3-numpy python3-dev openmpi-bin
+  qtbase5-dev libqt5svg5-dev qttools5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev
+  libutfcpp-dev libhdf5-openmpi-dev libopenmpi-dev libogg-dev libtheora-dev libnetcdf-dev
+  libgdal-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libgl2ps-dev
+  libglew-dev libfreetype-dev libdouble-conversion-dev libexpat1-dev libjpeg-dev libpng-dev
+  libtiff-dev liblz4-dev liblzma-dev libxml2-dev zlib1g-dev libfontconfig-dev libcgns-dev
+  libpugixml-dev libjsoncpp-dev libprotobuf-dev libsqlite3-dev libproj-dev libglvnd-dev
 )
 
 missing=()

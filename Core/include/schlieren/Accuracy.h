@@ -1,0 +1,31 @@
+#pragma once
+// Accuracy presets, so a user need not tune numerics: each fixes the trace's
+// direction-error tolerance (adaptive RK4 steps, which follow the field), the
+// beam subdivision and the extended source's sample count.
+#include "schlieren/Imager.h"
+
+namespace schlieren {
+
+enum class Accuracy {
+  Draft,     // tolerance 1e-5 rad, 1 vertex per pixel edge, 64 source samples
+  Standard,  // tolerance 1e-7 rad, 2 vertices per pixel edge, 256 source samples (default)
+  Reference, // tolerance 1e-9 rad, 4 vertices per pixel edge, 1024 source samples
+};
+
+// Sets config.trace (scheme RK4, no BFEC, adaptive with the preset's tolerance,
+// first and largest step 2 cells of `cellSize` metres), config.beamSubdivision
+// and, if given, the source's sample count.
+inline void applyAccuracy(Accuracy a, double cellSize, ShadowgraphConfig& config,
+                          SchlierenSetup* bench = nullptr) {
+  const double tolerance[3] = {1e-5, 1e-7, 1e-9};
+  const int subdivision[3] = {1, 2, 4}, samples[3] = {64, 256, 1024};
+  const int k = int(a);
+  config.trace.scheme = StepScheme::RK4;
+  config.trace.bfec = false;
+  config.trace.tolerance = tolerance[k];
+  config.trace.stepSize = 2.0 * cellSize;
+  config.beamSubdivision = subdivision[k];
+  if (bench) bench->source.samples = samples[k];
+}
+
+} // namespace schlieren

@@ -1,0 +1,31 @@
+# VTK C++ tests of vtkSchlierenImageFilter: one executable, one ctest entry per case.
+add_executable(TestSchlierenImageFilter TestSchlierenImageFilter.cxx)
+target_link_libraries(TestSchlierenImageFilter PRIVATE
+  Schlieren::Filters schlieren::core schlieren_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
+  VTK::TestingRendering)
+
+set(schlieren_filter_cases
+  ThinLens ThinLensCellData ThinLensMillimetres ThinLensSpecies ThinLensDefaultAir
+  NonZeroExtent ViewAxes ProgressAndAbort DefaultsAndPrintSelf
+  NoArray MissingArray MultiComponent UnknownSpecies MissingMassFraction
+  NaNDensity InfDensity NegativeDensity NonPositiveIndex TooMuchMemory BadResolution
+  TooFewSamples)
+foreach(case IN LISTS schlieren_filter_cases)
+  add_test(NAME Filters.${case} COMMAND TestSchlierenImageFilter ${case})
+  set_tests_properties(Filters.${case} PROPERTIES TIMEOUT 300 LABELS Filters)
+endforeach()
+
+set(schlieren_baseline "${PROJECT_SOURCE_DIR}/Testing/Baseline/TestSchlierenImageFilter.png")
+set(schlieren_test_temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${schlieren_test_temp}")
+add_test(NAME Filters.Baseline
+  COMMAND TestSchlierenImageFilter Baseline "${schlieren_baseline}" "${schlieren_test_temp}")
+set_tests_properties(Filters.Baseline PROPERTIES TIMEOUT 300 LABELS Filters)
+
+# Rewrites the baseline from the current build, after a deliberate change:
+#   cmake --build build --target schlieren_regenerate_baselines
+add_custom_target(schlieren_regenerate_baselines
+  COMMAND TestSchlierenImageFilter Baseline "${schlieren_baseline}" "${schlieren_test_temp}" --write
+  DEPENDS TestSchlierenImageFilter
+  COMMENT "Rewriting ${schlieren_baseline}")

@@ -1,0 +1,719 @@
+// Tests of vtkSchlierenImageFilter on analytic vtkImageData: the thin-lens law
+// for a Gaussian density bump, output geometry for every view axis and for
+// inputs whose extent does not start at 0, a headless image baseline, progress
+// and abort, and every bad-input case (error reported, outputs empty, input
+// untouched).
+//
+//   TestSchlierenImageFilter <case> [baseline.png temp-dir [--write]]
+//
+// Each case is its own ctest entry; the process exits non-zero on failure.
+
+#include "vtkSchlierenImageFilter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkShortArray.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTesting.h"
+#include "vtkTrivialProducer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "schlieren/GladstoneDale.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+int failures = 0;
+constexpr double kPi = 3.14159265358979323846;
+
+void Check(bool ok, const std::string& what) {
+  if (!ok) {
+    ++failures;
+    std::cerr << "FAILED: " << what << "\n";
+  }
+}
+
+bool Near(double a, double b, double tol) {
+  return std::fabs(a - b) <= tol;
+}
+
+// Records the filter's error messages instead of printing them.
+class ErrorObserver : public vtkCommand {
+public:
+  static ErrorObserver* New() { return new ErrorObserver; }
+  void Execute(vtkObject*, unsigned long, void* callData) override {
+    this->Messages.emplace_back(callData ? static_cast<const char*>(callData) : "");
+  }
+  bool Saw(const std::string& fragment) const {
+    for (const std::string& m : this->Messages) {
+      if (m.find(fragment) != std::string::npos) {
+        return true;
+      }
+    }
+    return false;
+  }
+  std::vector<std::string> Messages;
+};
+
+// A Gaussian density bump rho = rho0 + D exp(-|r - c|^2 / (2 s^2)) (SI units)
+// on n^3 samples over a cube of half-width `halfWidth` metres centred on 0.
+// Coordinates are in dataset units (metres / lengthScale); the extent starts at
+// `first` on every axis.
+struct Bump {
+  double Rho0 = 1.2;            // kg/m^3
+  double D = 2.0;               // kg/m^3
+  double S = 5e-3;              // m
+  double Centre[3] = {0, 0, 0}; // m
+};
+
+struct VolumeSpec {
+  int N = 64;
+  int First = 0;
+  double HalfWidth = 20e-3; // m
+  double LengthScale = 1.0; // m per dataset unit
+  bool CellData = false;
+  std::vector<Bump> Bumps{Bump{}};
+};
+
+vtkSmartPointer<vtkImageData> MakeVolume(const VolumeSpec& v) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  const int points = v.CellData ? v.N + 1 : v.N;
+  const double h = 2 * v.HalfWidth / (points - 1) / v.LengthScale;
+  const double lo = -v.HalfWidth / v.LengthScale;
+  image->SetExtent(v.First, v.First + points - 1, v.First, v.First + points - 1, v.First,
+                   v.First + points - 1);
+  image->SetSpacing(h, h, h);
+  // World position of index i is origin + i * spacing: the first point sits at lo.
+  image->SetOrigin(lo - v.First * h, lo - v.First * h, lo - v.First * h);
+
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfTuples(static_cast<vtkIdType>(v.N) * v.N * v.N);
+  const double c = v.CellData ? 0.5 : 0.0;
+  vtkIdType id = 0;
+  for (int k = 0; k < v.N; ++k) {
+    for (int j = 0; j < v.N; ++j) {
+      for (int i = 0; i < v.N; ++i, ++id) {
+        const double p[3] = {(lo + (i + c) * h) * v.LengthScale, (lo + (j + c) * h) * v.LengthScale,
+                             (lo + (k + c) * h) * v.LengthScale};
+        double value = v.Bumps.empty() ? 1.2 : v.Bumps.front().Rho0;
+        for (const Bump& b : v.Bumps) {
+          double r2 = 0;
+          for (int a = 0; a < 3; ++a) {
+            r2 += (p[a] - b.Centre[a]) * (p[a] - b.Centre[a]);
+          }
+          value += b.D * std::exp(-r2 / (2 * b.S * b.S));
+        }
+        rho->SetValue(id, value);
+      }
+    }
+  }
+  if (v.CellData) {
+    image->GetCellData()->AddArray(rho);
+  } else {
+    image->GetPointData()->AddArray(rho);
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkSchlierenImageFilter> MakeFilter(vtkImageData* input, bool cells = false) {
+  auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+  f->SetInputData(input);
+  f->SetInputArrayToProcess(0, 0, 0,
+                            cells ? vtkDataObject::FIELD_ASSOCIATION_CELLS
+                                  : vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                            "rho");
+  f->SetModeToShadowgraph();
+  return f;
+}
+
+vtkFloatArray* Irradiance(vtkImageData* film) {
+  return vtkFloatArray::SafeDownCast(film->GetPointData()->GetArray("Irradiance"));
+}
+
+// Irradiance at the pixel whose centre is nearest the world point (u, v).
+double PixelAt(vtkImageData* film, const double world[3]) {
+  const vtkIdType id = film->FindPoint(const_cast<double*>(world));
+  return id < 0 ? std::nan("") : Irradiance(film)->GetValue(id);
+}
+
+double ThinLensCentre(double k, const Bump& b, double screenDistance) {
+  const double nInf = 1 + k * b.Rho0;
+  const double phi0 = k * b.D * std::sqrt(2 * kPi) * b.S / nInf;
+  const double g = 1 - screenDistance * phi0 / (b.S * b.S);
+  return 1 / (g * g);
+}
+
+// Centre irradiance against 1 / (1 - L Phi0 / s^2)^2; mean over the far field
+// and over the whole film (light is only redistributed).
+enum class Coefficient {
+  Given,   // Gladstone Dale Coefficient set to k
+  Species, // air as N2 and O2 mass fractions, mixture coefficient k
+  Default  // the property left at 0: air at the wavelength, k
+};
+
+void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* label) {
+  const bool species = how == Coefficient::Species;
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  vtkDataArray* rho = spec.CellData ? input->GetCellData()->GetArray("rho")
+                                    : input->GetPointData()->GetArray("rho");
+  if (species) {
+    // Air as its two main species; a bare name and an array name.
+    const double fractions[2] = {0.7670, 0.2330};
+    const char* names[2] = {"Y_N2", "O2"};
+    for (int s = 0; s < 2; ++s) {
+      vtkNew<vtkFloatArray> y;
+      y->SetName(names[s]);
+      y->SetNumberOfTuples(rho->GetNumberOfTuples());
+      y->Fill(fractions[s]);
+      (spec.CellData ? static_cast<vtkDataSetAttributes*>(input->GetCellData())
+                     : static_cast<vtkDataSetAttributes*>(input->GetPointData()))
+          ->AddArray(y);
+    }
+  }
+  const vtkMTimeType inputTime = rho->GetMTime();
+  const double rhoBefore = rho->GetTuple1(rho->GetNumberOfTuples() / 2);
+
+  const double screen = 1.0; // m
+  auto f = MakeFilter(input, spec.CellData);
+  f->SetImageResolution(101, 101); // odd: a pixel centre on the axis
+  f->SetScreenDistance(screen);
+  f->SetLengthScale(spec.LengthScale);
+  if (species) {
+    f->AddMassFractionArray("Y_N2");
+    f->AddMassFractionArray("O2");
+  } else if (how == Coefficient::Given) {
+    f->SetGladstoneDaleCoefficient(k);
+  }
+  f->Update();
+  vtkImageData* film = f->GetOutput(0);
+  Check(Irradiance(film) != nullptr, std::string(label) + ": Irradiance array");
+  if (!Irradiance(film)) {
+    return;
+  }
+
+  const double centre[3] = {0, 0, film->GetOrigin()[2]};
+  const double expected = ThinLensCentre(k, spec.Bumps.front(), screen);
+  const double got = PixelAt(film, centre);
+  const double error = (got - expected) / expected;
+  std::cout << label << ": centre irradiance " << got << ", thin-lens law " << expected
+            << ", relative error " << error << "\n";
+  Check(std::fabs(error) < 0.01, std::string(label) + ": centre irradiance within 1%");
+
+  // Far field: pixels farther than 3.5 s from the axis; and the whole film.
+  double farSum = 0, sum = 0;
+  vtkIdType farCount = 0;
+  const double s = spec.Bumps.front().S / spec.LengthScale;
+  for (vtkIdType id = 0; id < film->GetNumberOfPoints(); ++id) {
+    double p[3];
+    film->GetPoint(id, p);
+    const double value = Irradiance(film)->GetValue(id);
+    sum += value;
+    if (std::hypot(p[0], p[1]) > 3.5 * s) {
+      farSum += value;
+      ++farCount;
+    }
+  }
+  const double farMean = farSum / farCount, mean = sum / film->GetNumberOfPoints();
+  std::cout << label << ": far-field mean " << farMean << " over " << farCount
+            << " pixels, film mean " << mean << "\n";
+  Check(Near(farMean, 1.0, 0.01), std::string(label) + ": far-field mean within 1% of 1");
+  Check(Near(mean, 1.0, 2e-3), std::string(label) + ": film mean (power) within 0.2% of 1");
+
+  // The source-plane map: a converging lens deflects towards the axis.
+  vtkImageData* map = f->GetOutput(1);
+  auto* deflection = vtkFloatArray::SafeDownCast(map->GetPointData()->GetArray("Deflection"));
+  auto* opd = vtkFloatArray::SafeDownCast(map->GetPointData()->GetArray("OpticalPathDifference"));
+  Check(deflection && deflection->GetNumberOfComponents() == 2 && opd,
+        std::string(label) + ": source-plane arrays");
+  if (deflection && opd) {
+    const double nInf = 1 + k * spec.Bumps.front().Rho0;
+    const double phi0 = k * spec.Bumps.front().D * std::sqrt(2 * kPi) * spec.Bumps.front().S / nInf;
+    const double onAxis[3] = {0, 0, map->GetOrigin()[2]};
+    const vtkIdType id = map->FindPoint(const_cast<double*>(onAxis));
+    // OPD on the axis: (n_inf * Phi0); the deflection there vanishes.
+    const double opdExpected = nInf * phi0;
+    std::cout << label << ": axis OPD " << opd->GetValue(id) << " m, expected " << opdExpected
+              << "\n";
+    Check(std::fabs(opd->GetValue(id) / opdExpected - 1) < 0.01,
+          std::string(label) + ": axis OPD within 1%");
+    Check(std::fabs(deflection->GetTypedComponent(id, 0)) < 1e-9 &&
+              std::fabs(deflection->GetTypedComponent(id, 1)) < 1e-9,
+          std::string(label) + ": no deflection on the axis");
+  }
+
+  Check(rho->GetMTime() == inputTime && rho->GetTuple1(rho->GetNumberOfTuples() / 2) == rhoBefore,
+        std::string(label) + ": input unmodified");
+}
+
+// Output extent, origin and spacing for an input whose extent starts at 10,
+// announced in RequestInformation and matched by the data.
+void NonZeroExtent() {
+  VolumeSpec spec;
+  spec.First = 10;         // extent [10,73]^3
+  spec.LengthScale = 1e-3; // dataset in millimetres
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  auto f = MakeFilter(input);
+  f->SetImageResolution(60, 40);
+  f->SetScreenDistance(0.25);
+  f->SetLengthScale(1e-3);
+  f->UpdateInformation();
+  vtkInformation* info = f->GetOutputInformation(0);
+  int whole[6];
+  double origin[3], spacing[3];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  info->Get(vtkDataObject::ORIGIN(), origin);
+  info->Get(vtkDataObject::SPACING(), spacing);
+  f->Update();
+  vtkImageData* film = f->GetOutput(0);
+
+  // The input spans [-20, 20] mm on every axis.
+  const int extent[6] = {0, 59, 0, 39, 0, 0};
+  const double du = 40.0 / 60, dv = 40.0 / 40;
+  const double expectedOrigin[3] = {-20 + du / 2, -20 + dv / 2, 0 + 250};
+  const double expectedSpacing[2] = {du, dv};
+  for (int a = 0; a < 6; ++a) {
+    Check(whole[a] == extent[a] && film->GetExtent()[a] == extent[a],
+          "extent " + std::to_string(a));
+  }
+  for (int a = 0; a < 3; ++a) {
+    Check(Near(origin[a], expectedOrigin[a], 1e-9) && Near(film->GetOrigin()[a], origin[a], 1e-9),
+          "origin " + std::to_string(a) + ": info " + std::to_string(origin[a]) + ", data " +
+              std::to_string(film->GetOrigin()[a]) + ", expected " +
+              std::to_string(expectedOrigin[a]));
+  }
+  for (int a = 0; a < 2; ++a) {
+    Check(Near(spacing[a], expectedSpacing[a], 1e-12) &&
+              Near(film->GetSpacing()[a], spacing[a], 1e-12),
+          "spacing " + std::to_string(a));
+  }
+  // The source-plane map lies where the light enters: z = -20 mm.
+  double mapOrigin[3];
+  f->GetOutputInformation(1)->Get(vtkDataObject::ORIGIN(), mapOrigin);
+  Check(Near(mapOrigin[2], -20, 1e-9) && Near(f->GetOutput(1)->GetOrigin()[2], -20, 1e-9),
+        "source-plane map at the entry face");
+  Check(f->GetOutput(1)->GetNumberOfPoints() == 60 * 40, "source-plane map size");
+  std::cout << "non-zero extent: origin " << film->GetOrigin()[0] << " " << film->GetOrigin()[1]
+            << " " << film->GetOrigin()[2] << ", spacing " << film->GetSpacing()[0] << " "
+            << film->GetSpacing()[1] << "\n";
+}
+
+// For every view axis: the output's extent, origin, spacing and plane, and the
+// bright focus of an off-centre bump at the bump's projected world position.
+void ViewAxes() {
+  VolumeSpec spec;
+  spec.N = 48;
+  spec.Bumps.front().Centre[0] = 6e-3;
+  spec.Bumps.front().Centre[1] = -4e-3;
+  spec.Bumps.front().Centre[2] = 2.5e-3;
+  spec.Bumps.front().S = 3e-3;
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  const char* names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  const int w = 48, h = 40;
+  const double screen = 0.5;
+  for (int view = vtkSchlierenImageFilter::PLUS_X; view <= vtkSchlierenImageFilter::MINUS_Z;
+       ++view) {
+    auto f = MakeFilter(input);
+    f->SetViewAxis(view);
+    f->SetImageResolution(w, h);
+    f->SetScreenDistance(screen);
+    f->Update();
+    vtkImageData* film = f->GetOutput(0);
+    const std::string name = names[view];
+    const int axis = view / 2, u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const double sign = view % 2 ? -1 : 1;
+    int expectedExtent[6] = {0, 0, 0, 0, 0, 0};
+    expectedExtent[2 * u + 1] = w - 1;
+    expectedExtent[2 * v + 1] = h - 1;
+    int whole[6];
+    f->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    for (int a = 0; a < 6; ++a) {
+      Check(film->GetExtent()[a] == expectedExtent[a] && whole[a] == expectedExtent[a],
+            name + ": extent");
+    }
+    const double half = spec.HalfWidth;
+    Check(Near(film->GetSpacing()[u], 2 * half / w, 1e-12) &&
+              Near(film->GetSpacing()[v], 2 * half / h, 1e-12),
+          name + ": spacing");
+    Check(Near(film->GetOrigin()[u], -half + half / w, 1e-12) &&
+              Near(film->GetOrigin()[v], -half + half / h, 1e-12),
+          name + ": origin on the image axes");
+    Check(Near(film->GetOrigin()[axis], sign * screen, 1e-12), name + ": focus plane");
+    double infoOrigin[3];
+    f->GetOutputInformation(0)->Get(vtkDataObject::ORIGIN(), infoOrigin);
+    Check(Near(infoOrigin[axis], film->GetOrigin()[axis], 1e-12) &&
+              Near(infoOrigin[u], film->GetOrigin()[u], 1e-12) &&
+              Near(infoOrigin[v], film->GetOrigin()[v], 1e-12),
+          name + ": information matches data");
+
+    // The brightest pixel images the bump's centre.
+    vtkFloatArray* irradiance = Irradiance(film);
+    if (!irradiance) {
+      Check(false, name + ": Irradiance array");
+      continue;
+    }
+    vtkIdType best = 0;
+    for (vtkIdType id = 1; id < irradiance->GetNumberOfTuples(); ++id) {
+      if (irradiance->GetValue(id) > irradiance->GetValue(best)) {
+        best = id;
+      }
+    }
+    double p[3];
+    film->GetPoint(best, p);
+    const double* c = spec.Bumps.front().Centre;
+    std::cout << name << ": peak " << irradiance->GetValue(best) << " at (" << p[u] << ", " << p[v]
+              << "), bump at (" << c[u] << ", " << c[v] << ")\n";
+    Check(Near(p[u], c[u], 1.01 * film->GetSpacing()[u]) &&
+              Near(p[v], c[v], 1.01 * film->GetSpacing()[v]),
+          name + ": peak at the bump's projection");
+  }
+}
+
+// Irradiance mapped to grey, 3-component unsigned char (what vtkTesting compares).
+vtkSmartPointer<vtkImageData> GreyImage(vtkImageData* film) {
+  int dims[3];
+  film->GetDimensions(dims);
+  auto grey = vtkSmartPointer<vtkImageData>::New();
+  grey->SetDimensions(dims[0], dims[1], 1);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(film->GetNumberOfPoints());
+  rgb->SetName("grey");
+  vtkFloatArray* irradiance = Irradiance(film);
+  for (vtkIdType id = 0; id < film->GetNumberOfPoints(); ++id) {
+    // Irradiance 0 .. 2 onto 0 .. 255 (undisturbed light mid-grey).
+    const double g = std::clamp(irradiance->GetValue(id) * 127.5, 0.0, 255.0);
+    for (int c = 0; c < 3; ++c) {
+      rgb->SetTypedComponent(id, c, static_cast<unsigned char>(std::lround(g)));
+    }
+  }
+  grey->GetPointData()->SetScalars(rgb);
+  return grey;
+}
+
+// A dense and a light bump, +Z view, compared with Testing/Baseline/.
+void Baseline(int argc, char* argv[]) {
+  if (argc < 4) {
+    Check(false, "baseline: usage Baseline <baseline.png> <temp-dir> [--write]");
+    return;
+  }
+  const std::string baseline = argv[2], tempDir = argv[3];
+  const bool write = argc > 4 && std::string(argv[4]) == "--write";
+  VolumeSpec spec;
+  spec.N = 48;
+  Bump dense, light;
+  dense.D = 1.5;
+  dense.S = 3e-3;
+  dense.Centre[0] = -7e-3;
+  dense.Centre[1] = 3e-3;
+  light.D = -0.8;
+  light.S = 4e-3;
+  light.Centre[0] = 7e-3;
+  light.Centre[1] = -4e-3;
+  spec.Bumps = {dense, light};
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  auto f = MakeFilter(input);
+  f->SetImageResolution(96, 64);
+  f->SetScreenDistance(1.0);
+  f->Update();
+  if (!Irradiance(f->GetOutput(0))) {
+    Check(false, "baseline: Irradiance array");
+    return;
+  }
+  vtkSmartPointer<vtkImageData> grey = GreyImage(f->GetOutput(0));
+  if (write) {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(baseline.c_str());
+    writer->SetInputData(grey);
+    writer->Write();
+    std::cout << "wrote " << baseline << "\n";
+    return;
+  }
+
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(grey);
+  vtkNew<vtkTesting> testing;
+  testing->AddArgument("-V");
+  testing->AddArgument(baseline.c_str());
+  testing->AddArgument("-T");
+  testing->AddArgument(tempDir.c_str());
+  Check(testing->RegressionTest(producer, 0.05) == vtkTesting::PASSED,
+        "baseline: vtkTesting regression test");
+
+  // vtkTesting forgives small differences per pixel; grey levels are checked
+  // here too, with a tolerance for floating-point differences between machines.
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  vtkImageData* valid = reader->GetOutput();
+  vtkDataArray* expected = valid->GetPointData()->GetScalars();
+  vtkDataArray* got = grey->GetPointData()->GetScalars();
+  if (!expected || expected->GetNumberOfTuples() != got->GetNumberOfTuples()) {
+    Check(false, "baseline: image sizes differ");
+    return;
+  }
+  double maxDiff = 0, sumDiff = 0;
+  for (vtkIdType id = 0; id < got->GetNumberOfTuples(); ++id) {
+    const double d = std::fabs(got->GetComponent(id, 0) - expected->GetComponent(id, 0));
+    maxDiff = std::max(maxDiff, d);
+    sumDiff += d;
+  }
+  const double meanDiff = sumDiff / got->GetNumberOfTuples();
+  std::cout << "baseline: max grey difference " << maxDiff << ", mean " << meanDiff << "\n";
+  Check(maxDiff <= 3 && meanDiff <= 0.1, "baseline: grey levels within 3 (mean 0.1)");
+}
+
+// Progress reaches 1 in steps; an abort from a progress observer leaves the
+// outputs empty without an error, and the next update renders again.
+void ProgressAndAbort() {
+  VolumeSpec spec;
+  spec.N = 32;
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  auto f = MakeFilter(input);
+  f->SetImageResolution(64, 64);
+  std::vector<double> reports;
+  bool abortAt = false;
+  vtkNew<vtkCallbackCommand> progress;
+  struct State {
+    std::vector<double>* Reports;
+    bool* Abort;
+  } state{&reports, &abortAt};
+  progress->SetClientData(&state);
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void* callData) {
+    auto* s = static_cast<State*>(clientData);
+    const double p = *static_cast<double*>(callData);
+    s->Reports->push_back(p);
+    if (*s->Abort && p > 0.3) {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  f->AddObserver(vtkCommand::ProgressEvent, progress);
+  vtkNew<ErrorObserver> errors;
+  f->AddObserver(vtkCommand::ErrorEvent, errors);
+
+  f->Update();
+  const bool monotone = std::is_sorted(reports.begin(), reports.end());
+  std::cout << "progress: " << reports.size() << " reports, last "
+            << (reports.empty() ? -1 : reports.back()) << "\n";
+  Check(reports.size() > 5 && monotone && Near(reports.back(), 1.0, 1e-12),
+        "progress: several increasing reports ending at 1");
+  Check(Irradiance(f->GetOutput(0)) != nullptr, "progress: rendered");
+
+  reports.clear();
+  abortAt = true;
+  f->Modified();
+  f->Update();
+  Check(f->GetOutput(0)->GetNumberOfPoints() == 0 && !Irradiance(f->GetOutput(0)),
+        "abort: film empty");
+  Check(f->GetOutput(1)->GetNumberOfPoints() == 0, "abort: source-plane map empty");
+  Check(errors->Messages.empty(), "abort: no error");
+  // The executive itself reports 1 when RequestData returns.
+  const double reached = reports.size() > 1 ? reports[reports.size() - 2] : -1;
+  std::cout << "abort: the render stopped at progress " << reached << "\n";
+  Check(reached < 0.5, "abort: the render stopped early");
+
+  abortAt = false;
+  f->SetAbortExecute(0);
+  f->Modified();
+  f->Update();
+  Check(Irradiance(f->GetOutput(0)) != nullptr, "abort: renders again afterwards");
+}
+
+// The defaults (the same as the plugin XML's) and PrintSelf naming every field.
+void DefaultsAndPrintSelf() {
+  vtkNew<vtkSchlierenImageFilter> f;
+  Check(f->GetGladstoneDaleCoefficient() == 0 && f->GetWavelength() == 532e-9 &&
+            f->GetMode() == vtkSchlierenImageFilter::SHADOWGRAPH &&
+            f->GetViewAxis() == vtkSchlierenImageFilter::PLUS_Z &&
+            f->GetImageResolution()[0] == 512 && f->GetImageResolution()[1] == 512 &&
+            f->GetScreenDistance() == 0 && f->GetLengthScale() == 1 &&
+            f->GetBeamSubdivision() == 2 && f->GetStepSize() == 0.5 &&
+            f->GetIntegrator() == vtkSchlierenImageFilter::TAYLOR_RK4 && !f->GetBFEC() &&
+            f->GetSampling() == vtkSchlierenImageFilter::BOX &&
+            f->GetGradient() == vtkSchlierenImageFilter::SPLINE_DERIVATIVE &&
+            f->GetNumberOfMassFractionArrays() == 0 && f->GetNumberOfOutputPorts() == 2,
+        "defaults");
+  f->SetWavelength(1.0); // clamped to the core's range
+  Check(f->GetWavelength() == 2e-6, "Wavelength clamped to 2e-6");
+  f->SetViewAxis(17);
+  Check(f->GetViewAxis() == vtkSchlierenImageFilter::MINUS_Z, "ViewAxis clamped");
+  f->AddMassFractionArray("Y_CH4");
+  f->AddMassFractionArray("Y_H2");
+  Check(f->GetNumberOfMassFractionArrays() == 2 &&
+            std::string(f->GetMassFractionArray(1)) == "Y_H2" && !f->GetMassFractionArray(2),
+        "mass fraction list");
+  f->BFECOn();
+  std::ostringstream os;
+  f->Print(os);
+  for (const char* field :
+       {"MassFractionArrays: Y_CH4 Y_H2", "GladstoneDaleCoefficient", "Wavelength", "Mode",
+        "ViewAxis: -Z", "ImageResolution: 512 512", "ScreenDistance", "LengthScale",
+        "BeamSubdivision", "StepSize", "Integrator", "BFEC: On", "Sampling", "Gradient"}) {
+    Check(os.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
+  }
+  f->ClearMassFractionArrays();
+  Check(f->GetNumberOfMassFractionArrays() == 0, "mass fraction list cleared");
+}
+
+// A bad input: the error names the problem, both outputs are empty, the input
+// is untouched.
+void ExpectError(vtkImageData* input, vtkSchlierenImageFilter* f,
+                 const std::vector<std::string>& fragments, const std::string& label) {
+  vtkNew<ErrorObserver> errors;
+  f->AddObserver(vtkCommand::ErrorEvent, errors);
+  // The executive's own "returned failure" note is expected: keep it quiet.
+  vtkNew<ErrorObserver> executiveErrors;
+  f->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
+  vtkDataArray* rho = input->GetPointData()->GetArray("rho");
+  const vtkMTimeType before = rho ? rho->GetMTime() : 0;
+  f->Update();
+  for (const std::string& fragment : fragments) {
+    Check(errors->Saw(fragment), label + ": error mentions '" + fragment + "'");
+  }
+  for (std::string m : errors->Messages) {
+    // vtkErrorMacro's text is "ERROR: In file, line n\nclass (address): message\n".
+    const std::size_t at = m.find("): ");
+    m = at == std::string::npos ? m : m.substr(at + 3);
+    m.erase(m.find_last_not_of('\n') + 1);
+    std::cout << label << ": reported \"" << m << "\"\n";
+  }
+  Check(!errors->Messages.empty(), label + ": an error was reported");
+  for (int port = 0; port < 2; ++port) {
+    vtkImageData* out = f->GetOutput(port);
+    Check(out->GetNumberOfPoints() == 0 && out->GetPointData()->GetNumberOfArrays() == 0,
+          label + ": output " + std::to_string(port) + " empty");
+  }
+  Check(!rho || rho->GetMTime() == before, label + ": input unmodified");
+}
+
+vtkSmartPointer<vtkImageData> SmallVolume() {
+  VolumeSpec spec;
+  spec.N = 12;
+  return MakeVolume(spec);
+}
+
+void AddArray(vtkImageData* image, vtkDataArray* array, const char* name, double value) {
+  array->SetName(name);
+  array->SetNumberOfTuples(image->GetNumberOfPoints());
+  array->Fill(value);
+  image->GetPointData()->AddArray(array);
+}
+
+int RunErrorCase(const std::string& name) {
+  vtkSmartPointer<vtkImageData> input = SmallVolume();
+  auto f = MakeFilter(input);
+  f->SetImageResolution(16, 16);
+  std::vector<std::string> expect;
+  if (name == "NoArray") {
+    f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+    f->SetInputData(input);
+    expect = {"No density array selected"};
+  } else if (name == "MissingArray") {
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "density");
+    expect = {"'density'", "not found"};
+  } else if (name == "MultiComponent") {
+    vtkNew<vtkDoubleArray> v;
+    v->SetNumberOfComponents(3);
+    AddArray(input, v, "velocity", 1.0);
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "velocity");
+    expect = {"'velocity'", "3 components"};
+  } else if (name == "UnknownSpecies") {
+    vtkNew<vtkFloatArray> y;
+    AddArray(input, y, "Y_XYZ", 0.1);
+    f->AddMassFractionArray("Y_XYZ");
+    expect = {"'Y_XYZ'", "unknown species"};
+  } else if (name == "MissingMassFraction") {
+    f->AddMassFractionArray("Y_CH4");
+    expect = {"'Y_CH4'", "not found"};
+  } else if (name == "NaNDensity" || name == "InfDensity") {
+    vtkDataArray* rho = input->GetPointData()->GetArray("rho");
+    rho->SetTuple1(77, name == "NaNDensity" ? std::nan("") : HUGE_VAL);
+    expect = {"'rho'", "77"};
+  } else if (name == "NegativeDensity") {
+    input->GetPointData()->GetArray("rho")->SetTuple1(123, -0.5);
+    expect = {"'rho'", "123", "-0.5"};
+  } else if (name == "NonPositiveIndex") {
+    // Mass fractions may be any finite number; this one drives n below zero.
+    vtkNew<vtkFloatArray> y;
+    AddArray(input, y, "Y_CH4", -1e4);
+    f->AddMassFractionArray("Y_CH4");
+    expect = {"n = "};
+  } else if (name == "TooMuchMemory") {
+    f->SetImageResolution(65536, 65536);
+    expect = {"GB", "65536 x 65536"};
+  } else if (name == "BadResolution") {
+    f->SetImageResolution(0, 16);
+    expect = {"resolution"};
+  } else if (name == "TooFewSamples") {
+    // 3 points along z; an integer density array (any numeric type is read).
+    input = vtkSmartPointer<vtkImageData>::New();
+    input->SetExtent(0, 11, 0, 11, 0, 2);
+    vtkNew<vtkShortArray> rho;
+    AddArray(input, rho, "rho", 1);
+    f->SetInputData(input);
+    expect = {"3 samples along z"};
+  } else {
+    std::cerr << "unknown error case " << name << "\n";
+    return EXIT_FAILURE;
+  }
+  ExpectError(input, f, expect, name);
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  const std::string name = argc > 1 ? argv[1] : "";
+  VolumeSpec spec;
+  const double k = 2.3e-4; // m^3/kg
+  if (name == "ThinLens") {
+    ThinLens(spec, k, Coefficient::Given, "point data");
+  } else if (name == "ThinLensCellData") {
+    spec.CellData = true;
+    ThinLens(spec, k, Coefficient::Given, "cell data");
+  } else if (name == "ThinLensMillimetres") {
+    spec.LengthScale = 1e-3;
+    ThinLens(spec, k, Coefficient::Given, "millimetres");
+  } else if (name == "ThinLensSpecies") {
+    const double mix = 0.7670 * schlieren::gladstoneDaleCoefficient("N2", 532e-9) +
+                       0.2330 * schlieren::gladstoneDaleCoefficient("O2", 532e-9);
+    ThinLens(spec, mix, Coefficient::Species, "species");
+  } else if (name == "ThinLensDefaultAir") {
+    ThinLens(spec, schlieren::GladstoneDaleMixture::airCoefficient(532e-9), Coefficient::Default,
+             "default air");
+  } else if (name == "NonZeroExtent") {
+    NonZeroExtent();
+  } else if (name == "ViewAxes") {
+    ViewAxes();
+  } else if (name == "Baseline") {
+    Baseline(argc, argv);
+  } else if (name == "ProgressAndAbort") {
+    ProgressAndAbort();
+  } else if (name == "DefaultsAndPrintSelf") {
+    DefaultsAndPrintSelf();
+  } else if (!name.empty()) {
+    return RunErrorCase(name);
+  } else {
+    std::cerr << "usage: TestSchlierenImageFilter <case> [args]\n";
+    return EXIT_FAILURE;
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,180 @@
+"""pvpython test of the Schlieren plugin: load it by path, feed it a NumPy-made
+Gaussian density bump, set every property from Python and check numbers.
+
+    pvpython --force-offscreen-rendering TestSchlierenImage.py <Schlieren.so>
+
+Exits non-zero on failure.
+"""
+
+import math
+import sys
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok     " if ok else "FAILED ") + what)
+    if not ok:
+        failures.append(what)
+
+
+LoadPlugin(sys.argv[1], ns=globals())
+
+# rho = rho0 + D exp(-r^2 / (2 s^2)) on 64^3 points over [-20, 20] mm, SI units.
+RHO0, D, S, K, L = 1.2, 2.0, 5e-3, 2.3e-4, 1.0
+N, HALF = 64, 20e-3
+h = 2 * HALF / (N - 1)
+x = -HALF + h * np.arange(N)
+zz, yy, xx = np.meshgrid(x, x, x, indexing="ij")  # x fastest in memory, as VTK stores it
+rho = RHO0 + D * np.exp(-(xx**2 + yy**2 + zz**2) / (2 * S * S))
+
+image = vtkImageData()
+image.SetDimensions(N, N, N)
+image.SetSpacing(h, h, h)
+image.SetOrigin(-HALF, -HALF, -HALF)
+array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+array.SetName("rho")
+image.GetPointData().AddArray(array)
+
+source = PVTrivialProducer()
+source.GetClientSideObject().SetOutput(image)
+
+img = SchlierenImage(Input=source)
+# The defaults, as the XML gives them to Python.
+defaults = {"MassFractions": [], "GladstoneDaleCoefficient": 0.0, "Wavelength": 532e-9,
+            "Mode": "Shadowgraph", "ViewAxis": "+Z", "ImageResolution": [512, 512],
+            "ScreenDistance": 0.0, "LengthScale": 1.0, "BeamSubdivision": 2, "StepSize": 0.5,
+            "Integrator": "Taylor RK4", "BFEC": 0, "Sampling": "Box",
+            "Gradient": "Spline Derivative"}
+for name, value in defaults.items():
+    got = img.GetPropertyValue(name)
+    got = list(got) if name in ("MassFractions", "ImageResolution") else got
+    check(got == value, "default %s = %r (got %r)" % (name, value, got))
+img.Density = ["POINTS", "rho"]
+img.Mode = "Shadowgraph"
+img.ViewAxis = "+Z"
+img.ImageResolution = [101, 101]  # odd: a pixel centre on the axis
+img.ScreenDistance = L
+img.GladstoneDaleCoefficient = K
+img.Wavelength = 532e-9
+img.LengthScale = 1.0
+img.MassFractions = []
+img.BeamSubdivision = 2
+img.StepSize = 0.5
+img.Integrator = "Taylor RK4"
+img.BFEC = 0
+img.Sampling = "Box"
+img.Gradient = "Spline Derivative"
+img.UpdatePipeline()
+
+
+def film_of(proxy, port=0):
+    data = servermanager.Fetch(proxy, idx=port)
+    return data
+
+
+def irradiance(data):
+    values = numpy_support.vtk_to_numpy(data.GetPointData().GetArray("Irradiance"))
+    dims = data.GetDimensions()
+    return values.reshape(dims[1], dims[0])  # [v, u] for a +Z view
+
+
+n_inf = 1 + K * RHO0
+phi0 = K * D * math.sqrt(2 * math.pi) * S / n_inf
+expected = 1 / (1 - L * phi0 / S**2) ** 2
+
+
+def check_film(data, label, tolerance):
+    check(data.GetDimensions() == (101, 101, 1), label + ": 101 x 101 x 1 film")
+    e = irradiance(data)
+    centre = e[50, 50]
+    error = centre / expected - 1
+    print("%s: centre irradiance %.5f, thin-lens law %.5f, relative error %+.4f"
+          % (label, centre, expected, error))
+    check(abs(error) < tolerance, "%s: centre irradiance within %g" % (label, tolerance))
+    du, dv = data.GetSpacing()[0], data.GetSpacing()[1]
+    u = data.GetOrigin()[0] + du * np.arange(101)
+    v = data.GetOrigin()[1] + dv * np.arange(101)
+    r = np.hypot(*np.meshgrid(u, v))
+    far = e[r > 3.5 * S].mean()
+    power = e.sum() * du * dv / (2 * HALF) ** 2  # light in over light out of the window
+    print("%s: far-field mean %.5f, film power / window power %.6f" % (label, far, power))
+    check(abs(far - 1) < 0.01, label + ": far-field mean within 1% of 1")
+    check(abs(power - 1) < 2e-3, label + ": power within 0.2%")
+    return e
+
+
+film = film_of(img)
+check(abs(film.GetOrigin()[2] - L) < 1e-12, "focus plane at z = L")
+baseline = check_film(film, "defaults", 0.01)
+
+smap = film_of(img, 1)
+pd = smap.GetPointData()
+check(pd.GetArray("Deflection") is not None and
+      pd.GetArray("Deflection").GetNumberOfComponents() == 2, "source map: Deflection (2)")
+check(pd.GetArray("OpticalPathDifference") is not None, "source map: OpticalPathDifference")
+opd = numpy_support.vtk_to_numpy(pd.GetArray("OpticalPathDifference")).reshape(101, 101)
+print("axis OPD %.4e m, expected %.4e m" % (opd[50, 50], n_inf * phi0))
+check(abs(opd[50, 50] / (n_inf * phi0) - 1) < 0.01, "source map: axis OPD within 1%")
+
+# The other numerics, set from Python, reach the same law.
+img.Integrator = "Euler RK4"
+img.BFEC = 1
+img.Gradient = "Grid Gradient"
+img.Sampling = "Impulse"
+img.BeamSubdivision = 3
+img.StepSize = 0.25
+img.UpdatePipeline()
+check_film(film_of(img), "Euler RK4 + BFEC, grid gradient, impulse", 0.02)
+
+# The same volume in millimetres, through Length Scale.
+img.Integrator = "Taylor RK4"
+img.BFEC = 0
+img.Gradient = "Spline Derivative"
+img.Sampling = "Box"
+img.BeamSubdivision = 2
+img.StepSize = 0.5
+mm = vtkImageData()
+mm.DeepCopy(image)
+mm.SetSpacing(h * 1e3, h * 1e3, h * 1e3)
+mm.SetOrigin(-HALF * 1e3, -HALF * 1e3, -HALF * 1e3)
+source.GetClientSideObject().SetOutput(mm)
+source.MarkModified(source)
+img.LengthScale = 1e-3
+img.UpdatePipeline()
+film_mm = film_of(img)
+check(abs(film_mm.GetSpacing()[0] - 40.0 / 101) < 1e-9,
+      "millimetres: pixel size 40/101 mm (got %g)" % film_mm.GetSpacing()[0])
+difference = float(np.max(np.abs(irradiance(film_mm) - baseline)))
+print("millimetres: largest difference from the image in metres %.3g" % difference)
+# Round-off in the scaled coordinates may give the beam mesh one column more or
+# less, so the two agree to the mesh's discretisation error, not to round-off.
+check(difference < 2e-3, "millimetres: the same image as in metres (within 2e-3)")
+
+# Shown as a slice by default.
+rep = Show(img)
+check(rep.Representation == "Slice", "default representation is Slice (got %s)"
+      % rep.Representation)
+
+# A bad input reports an error and leaves the output empty.
+bad = vtkImageData()
+bad.DeepCopy(image)
+bad_rho = bad.GetPointData().GetArray("rho")
+bad_rho.SetTuple1(5, -1.0)
+source.GetClientSideObject().SetOutput(bad)
+source.MarkModified(source)
+img.LengthScale = 1.0
+print("(an error message about a negative density is expected next)")
+img.UpdatePipeline()
+check(film_of(img).GetNumberOfPoints() == 0, "negative density: empty output")
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")
