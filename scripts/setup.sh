@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libtbb-dev libfftw3-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
+  python3-matplotlib  # Benchmarks/report.py plots
   # ParaView 5.11 (its own VTK 9.2) for Filters/, Plugin/ and their tests, with
   # the -dev packages its CMake configuration looks for.
   paraview paraview-dev python3-paraview python3-numpy python3-dev openmpi-bin

@@ -1,0 +1,77 @@
+#pragma once
+// The scenes of the speed-against-error harness and their reference images.
+#include "Harness.h"
+
+#include "schlieren/AnalyticMedia.h"
+#include "schlieren/Grid.h"
+#include "schlieren/Medium.h"
+
+#include <cmath>
+#include <vector>
+
+namespace bench {
+
+// Gaussian phase object n = 1 + A exp(-|r|^2 / (2 s^2)), Phi0 = A sqrt(2 pi) s.
+struct GaussianBump {
+  double A = 0, s = 1e-3;
+  schlieren::Box box;
+  schlieren::MediumSample sample(const schlieren::Vec3& p) const {
+    const double e = A * std::exp(-dot(p, p) / (2 * s * s));
+    return {1.0 + e, p * (-e / (s * s))};
+  }
+  schlieren::Box bounds() const { return box; }
+  double ambientIndex() const { return 1.0; }
+};
+
+struct GaussianScene {
+  double sigma = 1e-3, Phi0 = 2e-6; // 1/f = Phi0 / sigma^2 = 2 m^-1
+  double L = 0.1;                   // screen distance, m
+  double halfWindow = 3e-3;         // film window +-, m
+  double cellsPerSigma = 6;         // grid spacing sigma / 6
+  GaussianBump exact() const;       // box +-4 sigma
+  schlieren::UniformGrid grid() const;
+  std::vector<double> samples() const; // n at the grid points
+  Film film(int pixels, double screenDistance) const;
+  // Thin-object law at film radius R (exact for a thin object).
+  double irradiance(double R) const;
+  double deflection(double r) const; // d Phi / dr
+  // Pixel-averaged references: shadowgraph; knife-edge schlieren with the
+  // camera focused on the mid-plane (contrast = f2 eps_v / h, linear range).
+  Reference shadowgraph(const Film& f) const;
+  Reference schlieren(const Film& f, double f2, double sourceSize) const;
+  // How far the thick 3D object departs from the thin law over the window
+  // (max irradiance difference in units of the background, from rays traced
+  // through the exact medium with tiny steps), for both references.
+  double thickResidualShadowgraph() const;
+  double thickResidualSchlieren(double f2, double sourceSize) const;
+};
+
+// Selfoc slab n^2 = n0^2 (1 - a^2 r^2), thickness d along z from z = 0, in air:
+// exact thick-object shadowgraph (NUMERICS.md 2.2, axisymmetric).
+struct SelfocScene {
+  double n0 = 1.5, a = 1.5, d = 0.3, nOut = 1.0;
+  double halfBox = 0.3, halfWindow = 0.25;
+  double L = 0.2; // from the mid-plane: 0.05 m past the exit face
+  schlieren::RadialGrinMedium exact() const;
+  schlieren::UniformGrid grid() const; // 75 x 75 x 17 points, the box plus 5 cells a side
+  std::vector<double> samples() const;
+  Film film(int pixels) const;
+  double filmRadius(double r0) const; // R(r0)
+  double preimage(double R) const;    // r0(R)
+  double irradiance(double R) const;  // r0 / (R dR/dr0)
+  // Pixels whose light comes from outside the launched rectangle are masked.
+  Reference shadowgraph(const Film& f) const;
+};
+
+// A spherical blast front in air sharper than the grid (10-90 % rise about
+// 1 cell), on a 64^3 point grid over a 20 mm cube.
+struct ShockScene {
+  double rhoAmbient = 1.2, rhoShock = 3.2, rhoCore = 0.6;    // kg/m^3
+  double radius = 6e-3, halfWidth = 0.15e-3, decay = 1.5e-3; // m
+  int points = 64;
+  double half = 10e-3;
+  schlieren::UniformGrid grid() const;
+  std::vector<double> density() const;
+};
+
+} // namespace bench
