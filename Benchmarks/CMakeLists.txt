@@ -13,3 +13,6 @@ target_link_libraries(schlieren_speed_error PRIVATE schlieren::core schlieren_wa
 # kernel's throughput against it.
 add_executable(schlieren_peak_probe PeakProbe.cpp)
 target_link_libraries(schlieren_peak_probe PRIVATE schlieren::core schlieren_warnings)
+
+add_executable(schlieren_quiet_benchmark QuietBricks.cpp)
+target_link_libraries(schlieren_quiet_benchmark PRIVATE schlieren::core schlieren_warnings)

@@ -104,9 +104,13 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
         const double sjk = sk * sign(long(jp) - kPad, 1);
         for (std::size_t ip = 0; ip < px_; ++ip) {
           const long i = mirrorIndex(long(ip) - kPad, grid_.dims[0], mirror);
+          const double v =
+              sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))];
+          // The prefilter's exponential tails reach far into uniform regions;
+          // below 1e-30 they would become denormal floats, which the CPU handles
+          // a hundred times slower, for no visible effect on n.
           coeff_[((std::size_t(kp) * py_ + jp) * px_ + ip) * std::size_t(channels) +
-                 std::size_t(channel)] =
-              Scalar(sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))]);
+                 std::size_t(channel)] = std::fabs(v) < 1e-30 ? Scalar(0) : Scalar(v);
         }
       }
     });
