@@ -1,12 +1,19 @@
-"""Render a shadowgraph of the bundled demo volume with the Schlieren plugin.
+"""Render a shadowgraph and a schlieren image of the bundled demo volume with the Schlieren plugin.
 
     pvbatch Data/render_demo.py [--plugin build/.../Schlieren.so] [--output PNG] ...
 
 Reads Data/demo_volume.vti (point array "rho", kg/m^3, SI coordinates), looks
-along +Y (blast wave on the left, plume on the right, z up), and writes the
-film-plane irradiance as an 8-bit grey PNG, one image pixel per PNG pixel:
-irradiance 0 .. 2 onto black .. white, undisturbed light (1) mid-grey. Prints
-the render time, the image size and the PNG's path.
+along +Y (blast wave on the left, plume on the right, z up), and writes each
+film-plane irradiance as an 8-bit grey PNG, one image pixel per PNG pixel,
+with undisturbed light mid-grey: the shadowgraph's irradiance 0 .. 2 onto
+black .. white; the schlieren image's 0 .. 2 (1 - Cutoff), so that its
+background (1 - Cutoff) is mid-grey too. The schlieren bench: an ideal
+schlieren head of focal length 1 m, a slit whose image is 1 mm high, a knife
+edge along the image's vertical (z) axis covering half of it (Knife Edge
+Angle 0: the edge runs along u = z and blocks from -x, so light deflected
+towards +x brightens), the camera focused on the volume's mid-plane. Prints
+each render time and image size, the schlieren PNG's path and, last, the
+shadowgraph PNG's path.
 """
 
 import argparse
@@ -27,10 +34,22 @@ parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--plugin", default=os.path.join(
     root, "build", "lib", "paraview-5.11", "plugins", "Schlieren", "Schlieren.so"))
 parser.add_argument("--input", default=os.path.join(here, "demo_volume.vti"))
-parser.add_argument("--output", default=os.path.join(root, "build", "demo", "shadowgraph.png"))
+parser.add_argument("--output", default=os.path.join(root, "build", "demo", "shadowgraph.png"),
+                    help="the shadowgraph PNG")
+parser.add_argument("--schlieren-output",
+                    default=os.path.join(root, "build", "demo", "schlieren.png"),
+                    help="the schlieren PNG")
 parser.add_argument("--screen-distance", type=float, default=1.0,
-                    help="metres from the volume's mid-plane to the focus plane")
+                    help="shadowgraph: metres from the volume's mid-plane to the focus plane")
 parser.add_argument("--resolution", type=int, default=512, help="pixels per side")
+parser.add_argument("--focal-length", type=float, default=1.0,
+                    help="schlieren: focal length of the schlieren head, m")
+parser.add_argument("--source-size", type=float, default=1e-3,
+                    help="schlieren: height of the slit's image on the knife edge, m")
+parser.add_argument("--cutoff", type=float, default=0.5,
+                    help="schlieren: fraction of the slit's image the knife edge covers")
+parser.add_argument("--knife-angle", type=float, default=0.0,
+                    help="schlieren: knife edge angle from the image u (z) axis, degrees")
 args = parser.parse_args()
 
 if not os.path.exists(args.plugin):
@@ -41,41 +60,62 @@ reader = XMLImageDataReader(FileName=[args.input])
 reader.PointArrayStatus = ["rho"]
 reader.UpdatePipeline()
 
-img = SchlierenImage(Input=reader)
-img.Density = ["POINTS", "rho"]
-img.Mode = "Shadowgraph"
-img.ViewAxis = "+Y"
-img.ImageResolution = [args.resolution, args.resolution]
+
+def make_image(**properties):
+    img = SchlierenImage(Input=reader)
+    img.Density = ["POINTS", "rho"]
+    img.ViewAxis = "+Y"
+    img.ImageResolution = [args.resolution, args.resolution]
+    for name, value in properties.items():
+        setattr(img, name, value)
+    return img
+
+
+def render(img, output, background, label):
+    """Renders, writes the PNG (background mid-grey); returns the time and a summary."""
+    start = time.perf_counter()
+    img.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    film = servermanager.Fetch(img, 0)
+    array = film.GetPointData().GetArray("Irradiance")
+    if array is None:
+        sys.exit("render_demo: the filter produced no %s image (see the error above)" % label)
+    # For a +-Y view the image axes are (u, v) = (z, x); VTK stores x fastest, so
+    # the values reshape to [z, x]: rows up the volume, columns along x.
+    nx, _, nz = film.GetDimensions()
+    irradiance = numpy_support.vtk_to_numpy(array).reshape(nz, nx)
+    grey = np.clip(np.rint(irradiance * 127.5 / background), 0, 255).astype(np.uint8)
+
+    picture = vtkImageData()
+    picture.SetDimensions(nx, nz, 1)  # PNG rows from the bottom: z up, x to the right
+    pixels = numpy_support.numpy_to_vtk(grey.ravel(), deep=True)
+    pixels.SetName("grey")
+    picture.GetPointData().SetScalars(pixels)
+    os.makedirs(os.path.dirname(os.path.abspath(output)), exist_ok=True)
+    writer = vtkPNGWriter()
+    writer.SetFileName(output)
+    writer.SetInputData(picture)
+    writer.Write()
+    return ("%s: render time %.2f s, image %d x %d pixels (irradiance %.3f .. %.3f, mean %.4f)"
+            % (label, seconds, nx, nz, irradiance.min(), irradiance.max(), irradiance.mean()))
+
+
 # 1 m: the blast wave's dense shell focuses to a bright ring inside a dark band
 # and the plume's cells show, before caustics (from about 2 m) widen the ring.
-img.ScreenDistance = args.screen_distance
+shadowgraph = make_image(Mode="Shadowgraph", ScreenDistance=args.screen_distance)
+shadowgraph_summary = render(shadowgraph, args.output, 1.0, "shadowgraph")
 
-start = time.perf_counter()
-img.UpdatePipeline()
-seconds = time.perf_counter() - start
+# The blast wave deflects by up to 2 mrad, the plume by 0.1 to 0.4 mrad: with
+# a 1 mm slit image half covered (a = 0.5 mm at f2 = 1 m) the plume stays in
+# the linear range (|contrast| = f2 eps / a below 1) and only the shock's
+# shell saturates. An edge along z shows deflection along x, across the plume.
+schlieren = make_image(Mode="Schlieren", ScreenDistance=0.0, FocalLength=args.focal_length,
+                       CutoffShape="Knife Edge", KnifeEdgeAngle=args.knife_angle,
+                       Cutoff=args.cutoff, SourceShape="Slit", SourceSize=args.source_size)
+schlieren_summary = render(schlieren, args.schlieren_output,
+                           1.0 - args.cutoff if args.cutoff < 1.0 else 1.0, "schlieren")
 
-film = servermanager.Fetch(img, 0)
-array = film.GetPointData().GetArray("Irradiance")
-if array is None:
-    sys.exit("render_demo: the filter produced no image (see the error above)")
-# For a +-Y view the image axes are (u, v) = (z, x); VTK stores x fastest, so
-# the values reshape to [z, x]: rows up the volume, columns along x.
-nx, _, nz = film.GetDimensions()
-irradiance = numpy_support.vtk_to_numpy(array).reshape(nz, nx)
-grey = np.clip(np.rint(irradiance * 127.5), 0, 255).astype(np.uint8)
-
-picture = vtkImageData()
-picture.SetDimensions(nx, nz, 1)  # PNG rows from the bottom: z up, x to the right
-pixels = numpy_support.numpy_to_vtk(grey.ravel(), deep=True)
-pixels.SetName("grey")
-picture.GetPointData().SetScalars(pixels)
-os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
-writer = vtkPNGWriter()
-writer.SetFileName(args.output)
-writer.SetInputData(picture)
-writer.Write()
-
-print("render time: %.2f s" % seconds)
-print("image: %d x %d pixels (irradiance %.3f .. %.3f, mean %.4f)"
-      % (nx, nz, irradiance.min(), irradiance.max(), irradiance.mean()))
+print(shadowgraph_summary)
+print(schlieren_summary + ", background 1 - Cutoff = %g" % (1.0 - args.cutoff))
+print("schlieren PNG: %s" % os.path.abspath(args.schlieren_output))
 print(os.path.abspath(args.output))

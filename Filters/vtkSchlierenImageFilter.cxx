@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "schlieren/Accuracy.h"
 #include "schlieren/Error.h"
 #include "schlieren/GladstoneDale.h"
 #include "schlieren/Imager.h"
@@ -29,6 +30,17 @@ vtkStandardNewMacro(vtkSchlierenImageFilter);
 // The clamp ranges in the header restate the core's limits.
 static_assert(0.2e-6 == schlieren::kGladstoneDaleMinWavelength, "Wavelength clamp range");
 static_assert(2.0e-6 == schlieren::kGladstoneDaleMaxWavelength, "Wavelength clamp range");
+// The enumerations follow the core's, so that a cast translates them.
+static_assert(int(schlieren::Accuracy::Draft) == vtkSchlierenImageFilter::DRAFT &&
+                  int(schlieren::Accuracy::Standard) == vtkSchlierenImageFilter::STANDARD &&
+                  int(schlieren::Accuracy::Reference) == vtkSchlierenImageFilter::REFERENCE,
+              "Accuracy presets");
+static_assert(int(schlieren::CutoffShape::None) == vtkSchlierenImageFilter::NO_CUTOFF &&
+                  int(schlieren::CutoffShape::KnifeEdge) == vtkSchlierenImageFilter::KNIFE_EDGE &&
+                  int(schlieren::CutoffShape::CircularStop) ==
+                      vtkSchlierenImageFilter::CIRCULAR_STOP &&
+                  int(schlieren::CutoffShape::AnnularStop) == vtkSchlierenImageFilter::ANNULAR_STOP,
+              "Cutoff shapes");
 
 namespace {
 
@@ -162,6 +174,15 @@ const char* AssociationName(int association) {
   return association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell data" : "point data";
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
+const char* const kAccuracyNames[] = {"Draft", "Standard", "Reference", "Custom"};
+const char* const kCutoffNames[] = {"None", "Knife Edge", "Circular Stop", "Annular Stop"};
+
+const char* NameOf(const char* const* names, int count, int value) {
+  return value >= 0 && value < count ? names[value] : "unknown";
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -182,6 +203,28 @@ vtkSchlierenImageFilter::vtkSchlierenImageFilter() {
   this->BFEC = config.trace.bfec;
   this->Sampling = config.sampling == schlieren::Sampling::Box ? BOX : IMPULSE;
   this->Gradient = SPLINE_DERIVATIVE;
+  this->Accuracy = STANDARD;
+  const schlieren::SchlierenSetup bench;
+  this->FocalLength = bench.lens.focalLength;
+  this->CutoffShape = static_cast<int>(bench.cutoff.shape);
+  this->KnifeEdgeAngle = bench.cutoff.angle * 180.0 / kPi;
+  this->Cutoff = bench.cutoff.blockedFraction;
+  // The core has no default stop (0 is invalid): twice and 1.5 times the
+  // default source image. A 2 mm circular stop then passes a 1 mm circle's
+  // light from deflections of (2 - 1) / 2 mm / f2 = 5e-4 rad on.
+  this->StopDiameter = 2.0 * bench.source.size;
+  this->StopInnerDiameter = 1.5 * bench.source.size;
+  this->SourceShape = bench.source.shape == schlieren::SourceShape::Slit ? SLIT : CIRCLE;
+  this->SourceSize = bench.source.size;
+  this->SourceModel = bench.source.model == schlieren::SourceModel::Analytic ? ANALYTIC : SAMPLED;
+  this->SourceSamples = bench.source.samples;
+  this->LensModel = bench.lens.model == schlieren::LensModel::Ideal ? IDEAL_LENS : THICK_LENS;
+  this->LensDistance = bench.lens.distance;
+  this->LensRadius1 = bench.lens.radius1;
+  this->LensRadius2 = bench.lens.radius2;
+  this->LensThickness = bench.lens.thickness;
+  this->GlassIndex = bench.lens.glassIndex;
+  this->LensAperture = bench.lens.aperture;
   this->SetNumberOfOutputPorts(2);
 }
 
@@ -382,18 +425,54 @@ void vtkSchlierenImageFilter::Render(vtkImageData* input, vtkDataArray* density,
   config.width = this->ImageResolution[0];
   config.height = this->ImageResolution[1];
   config.screenDistance = this->ScreenDistance;
-  config.beamSubdivision = this->BeamSubdivision;
   config.sampling =
       this->Sampling == IMPULSE ? schlieren::Sampling::Impulse : schlieren::Sampling::Box;
-  config.trace.system = this->Integrator == EULER_RK4 ? schlieren::RaySystem::OpticalVector
-                                                      : schlieren::RaySystem::UnitDirection;
-  config.trace.scheme = schlieren::StepScheme::RK4;
-  config.trace.bfec = this->BFEC;
-  config.trace.stepSize = this->StepSize * std::min({spacing[0], spacing[1], spacing[2]}) * ls;
   config.sourceMap = true;
   config.window = {g.Lo[g.UV[0]] * ls, g.Lo[g.UV[1]] * ls, g.Hi[g.UV[0]] * ls, g.Hi[g.UV[1]] * ls};
-  // Before anything large is allocated: sizes and memory.
+
+  const bool schlierenMode = this->Mode == SCHLIEREN;
+  schlieren::SchlierenSetup bench;
+  if (schlierenMode) {
+    bench.lens.model =
+        this->LensModel == THICK_LENS ? schlieren::LensModel::Thick : schlieren::LensModel::Ideal;
+    bench.lens.focalLength = this->FocalLength;
+    bench.lens.distance = this->LensDistance;
+    bench.lens.aperture = this->LensAperture;
+    bench.lens.radius1 = this->LensRadius1;
+    bench.lens.radius2 = this->LensRadius2;
+    bench.lens.thickness = this->LensThickness;
+    bench.lens.glassIndex = this->GlassIndex;
+    bench.cutoff.shape = static_cast<schlieren::CutoffShape>(this->CutoffShape);
+    bench.cutoff.angle = this->KnifeEdgeAngle * kPi / 180.0;
+    bench.cutoff.blockedFraction = this->Cutoff;
+    bench.cutoff.outerDiameter = this->StopDiameter;
+    bench.cutoff.innerDiameter = this->StopInnerDiameter;
+    bench.source.shape =
+        this->SourceShape == CIRCLE ? schlieren::SourceShape::Circle : schlieren::SourceShape::Slit;
+    bench.source.size = this->SourceSize;
+    bench.source.model = this->SourceModel == SAMPLED ? schlieren::SourceModel::Sampled
+                                                      : schlieren::SourceModel::Analytic;
+  }
+
+  const double cellSize = std::min({spacing[0], spacing[1], spacing[2]}) * ls;
+  if (this->Accuracy == CUSTOM) {
+    config.beamSubdivision = this->BeamSubdivision;
+    config.trace.system = this->Integrator == EULER_RK4 ? schlieren::RaySystem::OpticalVector
+                                                        : schlieren::RaySystem::UnitDirection;
+    config.trace.scheme = schlieren::StepScheme::RK4;
+    config.trace.bfec = this->BFEC;
+    config.trace.stepSize = this->StepSize * cellSize;
+    config.trace.tolerance = 0.0;
+    bench.source.samples = this->SourceSamples;
+  } else {
+    schlieren::applyAccuracy(static_cast<schlieren::Accuracy>(this->Accuracy), cellSize, config,
+                             &bench);
+  }
+  // Before anything large is allocated: sizes, memory and the bench.
   config.validate();
+  if (schlierenMode) {
+    bench.validate();
+  }
 
   // Samples: grid points for point data; cell centres for cell data, with the
   // grid's origin at the first point and one sample per cell.
@@ -454,7 +533,9 @@ void vtkSchlierenImageFilter::Render(vtkImageData* input, vtkDataArray* density,
   }
 
   ProgressAdapter progress(this, 0.1, 1.0);
-  const schlieren::ShadowgraphImage image = schlieren::renderShadowgraph(medium, config, &progress);
+  const schlieren::ShadowgraphImage image =
+      schlierenMode ? schlieren::renderSchlieren(medium, config, bench, &progress)
+                    : schlieren::renderShadowgraph(medium, config, &progress);
   if (image.cancelled) {
     return;
   }
@@ -535,7 +616,11 @@ void vtkSchlierenImageFilter::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "GladstoneDaleCoefficient: " << this->GladstoneDaleCoefficient
      << (this->GladstoneDaleCoefficient > 0 ? " m^3/kg\n" : " (air at the wavelength)\n");
   os << indent << "Wavelength: " << this->Wavelength << " m\n";
-  os << indent << "Mode: " << (this->Mode == SHADOWGRAPH ? "Shadowgraph" : "unknown") << "\n";
+  os << indent << "Mode: "
+     << (this->Mode == SCHLIEREN     ? "Schlieren"
+         : this->Mode == SHADOWGRAPH ? "Shadowgraph"
+                                     : "unknown")
+     << "\n";
   os << indent << "ViewAxis: "
      << (this->ViewAxis >= PLUS_X && this->ViewAxis <= MINUS_Z ? viewAxes[this->ViewAxis] : "?")
      << "\n";
@@ -552,4 +637,33 @@ void vtkSchlierenImageFilter::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent
      << "Gradient: " << (this->Gradient == GRID_GRADIENT ? "Grid Gradient" : "Spline Derivative")
      << "\n";
+  os << indent << "Accuracy: " << NameOf(kAccuracyNames, 4, this->Accuracy);
+  if (this->Accuracy >= DRAFT && this->Accuracy <= REFERENCE) {
+    // The preset's numbers as the core sets them (a cell of 1: steps in cells).
+    schlieren::ShadowgraphConfig preset;
+    schlieren::SchlierenSetup bench;
+    schlieren::applyAccuracy(static_cast<schlieren::Accuracy>(this->Accuracy), 1.0, preset, &bench);
+    os << " (tolerance " << preset.trace.tolerance << " rad, first and largest step "
+       << preset.trace.stepSize << " cells, beam subdivision " << preset.beamSubdivision << ", "
+       << bench.source.samples << " source samples)";
+  }
+  os << "\n";
+  os << indent << "FocalLength: " << this->FocalLength << " m\n";
+  os << indent << "CutoffShape: " << NameOf(kCutoffNames, 4, this->CutoffShape) << "\n";
+  os << indent << "KnifeEdgeAngle: " << this->KnifeEdgeAngle << " deg\n";
+  os << indent << "Cutoff: " << this->Cutoff << "\n";
+  os << indent << "StopDiameter: " << this->StopDiameter << " m\n";
+  os << indent << "StopInnerDiameter: " << this->StopInnerDiameter << " m\n";
+  os << indent << "SourceShape: " << (this->SourceShape == CIRCLE ? "Circle" : "Slit") << "\n";
+  os << indent << "SourceSize: " << this->SourceSize << " m\n";
+  os << indent << "SourceModel: " << (this->SourceModel == SAMPLED ? "Sampled" : "Analytic")
+     << "\n";
+  os << indent << "SourceSamples: " << this->SourceSamples << "\n";
+  os << indent << "LensModel: " << (this->LensModel == THICK_LENS ? "Thick" : "Ideal") << "\n";
+  os << indent << "LensDistance: " << this->LensDistance << " m\n";
+  os << indent << "LensRadius1: " << this->LensRadius1 << " m\n";
+  os << indent << "LensRadius2: " << this->LensRadius2 << " m\n";
+  os << indent << "LensThickness: " << this->LensThickness << " m\n";
+  os << indent << "GlassIndex: " << this->GlassIndex << "\n";
+  os << indent << "LensAperture: " << this->LensAperture << " m\n";
 }

@@ -1,11 +1,13 @@
 /**
  * @class   vtkSchlierenImageFilter
- * @brief   shadowgraph image of a refractive flow, as an optical bench records it
+ * @brief   shadowgraph or schlieren image of a refractive flow, as an optical bench records it
  *
  * vtkSchlierenImageFilter takes a vtkImageData holding a density field (point or
  * cell data) and produces the image that collimated light passing through it
- * forms on a film plane. The physics lives in the schlieren core library; this
- * class only translates VTK data and settings to it and back.
+ * forms on a film plane: directly (SHADOWGRAPH), or after a schlieren head
+ * focuses it onto a knife edge or stop (SCHLIEREN). The physics lives in the
+ * schlieren core library; this class only translates VTK data and settings to
+ * it and back.
  *
  * Refractive index. n = 1 + rho sum_k Y_k K_k(lambda) (Gladstone-Dale), with
  * rho the array selected by SetInputArrayToProcess(0, ...) (1 component, any
@@ -22,12 +24,39 @@
  * way out, so the outputs lie in dataset units. ScreenDistance and Wavelength
  * are in metres, GladstoneDaleCoefficient in m^3/kg, density in kg/m^3.
  * StepSize is in cells: the ray step is StepSize * (smallest spacing) *
- * LengthScale metres.
+ * LengthScale metres. The schlieren bench's lengths (FocalLength, SourceSize,
+ * stop diameters, lens geometry) are in metres; KnifeEdgeAngle in degrees.
+ *
+ * Schlieren. After the volume the light meets a schlieren head of focal length
+ * f2 (FocalLength) whose axis is the image window's centre; in its focal plane
+ * sit the image of an extended source (a slit or a circle, SourceSize high)
+ * and a cutoff. A knife edge covers the fraction Cutoff of the undisturbed
+ * source image; at KnifeEdgeAngle a (degrees from the image u axis) it covers
+ * the side towards -(-sin a, cos a): at 0 the edge runs along u and blocks
+ * from -v, so light deflected towards +v brightens; at 90 it runs along v and
+ * blocks from +u, so light deflected towards -u brightens. A deflection eps
+ * moves the source image by f2 eps, so with a slit the contrast
+ * I / I_background - 1 is f2 (eps . normal) / a, with a = (1 - Cutoff) *
+ * SourceSize the unblocked height, until it saturates at -1 (all blocked) or
+ * Cutoff / (1 - Cutoff) (all open). A circular stop (dark field) blocks the
+ * undisturbed light entirely; an annular stop blocks a ring around it. The
+ * camera is focused ScreenDistance from the volume's mid-plane, so the default
+ * 0 focuses it on the mid-plane. Irradiance stays normalised to the
+ * unobstructed undisturbed light: behind a knife edge with a slit the
+ * undisturbed background is 1 - Cutoff.
+ *
+ * Accuracy. DRAFT, STANDARD (the default) and REFERENCE fix the numerics:
+ * RK4 on the unit-direction system with adaptive steps (direction-error
+ * tolerance 1e-5, 1e-7 and 1e-9 rad over the volume's diagonal; first and
+ * largest step 2 cells), 1, 2 and 4 beam-mesh vertices per pixel edge, and
+ * 64, 256 and 1024 directions for the sampled source. CUSTOM uses StepSize
+ * (fixed steps), BeamSubdivision, Integrator, BFEC and SourceSamples instead;
+ * the presets ignore those five.
  *
  * Output 0, the film-plane image: point array "Irradiance" (float, 1 where the
- * light is undisturbed). The image lies in world (dataset) coordinates, one
- * layer thick, on the focus plane: ScreenDistance (along the light) from the
- * volume's mid-plane. Pixel (i, j) images the focus-plane point at
+ * light is undisturbed and unobstructed). The image lies in world (dataset)
+ * coordinates, one layer thick, on the focus plane: ScreenDistance (along the
+ * light) from the volume's mid-plane. Pixel (i, j) images the focus-plane point at
  * u = origin_u + i spacing_u, v = origin_v + j spacing_v, where the image axes
  * (u, v) do not depend on the sign of the view direction:
  *
@@ -46,9 +75,11 @@
  * ray each.
  *
  * Errors (missing or multi-component arrays, unknown species, non-finite or
- * negative density, non-positive index, more memory than the machine has) are
- * reported with vtkErrorMacro and leave both outputs empty. The input is never
- * modified. In a parallel pipeline the filter asks for the whole input on every
+ * negative density, non-positive index, more memory than the machine has, a
+ * schlieren bench that cannot exist: a non-positive focal length, source size
+ * or stop diameter, a Cutoff outside 0 .. 1, a thick lens that does not
+ * converge light) are reported with vtkErrorMacro and leave both outputs
+ * empty. The input is never modified. In a parallel pipeline the filter asks for the whole input on every
  * piece and renders on piece 0 only; the other pieces are empty.
  *
  * @sa vtkImageSlab vtkResampleToImage
@@ -76,7 +107,28 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
   // clang-format on
 
-  enum Modes { SHADOWGRAPH = 0 };
+  enum Modes { SHADOWGRAPH = 0, SCHLIEREN };
+
+  enum AccuracyPresets { DRAFT = 0, STANDARD, REFERENCE, CUSTOM };
+
+  enum CutoffShapes {
+    NO_CUTOFF = 0, ///< nothing in the focal plane (only the lens aperture acts)
+    KNIFE_EDGE,    ///< straight edge at KnifeEdgeAngle (the default)
+    CIRCULAR_STOP, ///< opaque disc on the focal point: dark field
+    ANNULAR_STOP   ///< opaque ring between StopInnerDiameter and StopDiameter
+  };
+
+  enum SourceShapes { SLIT = 0, CIRCLE };
+
+  enum SourceModels {
+    ANALYTIC = 0, ///< one trace; exact passing fraction of each beam's shifted source image
+    SAMPLED       ///< one trace per source direction (SourceSamples of them)
+  };
+
+  enum LensModels {
+    IDEAL_LENS = 0, ///< paraxial: the focal-plane point is f2 times the ray's slope
+    THICK_LENS      ///< two spherical glass surfaces, traced by Snell's law
+  };
 
   enum ViewAxes { PLUS_X = 0, MINUS_X, PLUS_Y, MINUS_Y, PLUS_Z, MINUS_Z };
 
@@ -126,11 +178,26 @@ public:
 
   ///@{
   /**
-   * Imaging mode. Only SHADOWGRAPH exists so far.
+   * Imaging mode: SHADOWGRAPH (the default), the light where it lands, or
+   * SCHLIEREN, the light that passes the cutoff of a schlieren bench.
    */
-  vtkSetClampMacro(Mode, int, SHADOWGRAPH, SHADOWGRAPH);
+  vtkSetClampMacro(Mode, int, SHADOWGRAPH, SCHLIEREN);
   vtkGetMacro(Mode, int);
   void SetModeToShadowgraph() { this->SetMode(SHADOWGRAPH); }
+  void SetModeToSchlieren() { this->SetMode(SCHLIEREN); }
+  ///@}
+
+  ///@{
+  /**
+   * Numerics preset: DRAFT, STANDARD (the default), REFERENCE, or CUSTOM for
+   * StepSize, BeamSubdivision, Integrator, BFEC and SourceSamples as set.
+   */
+  vtkSetClampMacro(Accuracy, int, DRAFT, CUSTOM);
+  vtkGetMacro(Accuracy, int);
+  void SetAccuracyToDraft() { this->SetAccuracy(DRAFT); }
+  void SetAccuracyToStandard() { this->SetAccuracy(STANDARD); }
+  void SetAccuracyToReference() { this->SetAccuracy(REFERENCE); }
+  void SetAccuracyToCustom() { this->SetAccuracy(CUSTOM); }
   ///@}
 
   ///@{
@@ -159,7 +226,8 @@ public:
   /**
    * Distance in metres from the volume's mid-plane to the plane the camera is
    * focused on, along the light (negative: before the mid-plane). 0 (the
-   * default) is a focused image, with no shadow effect for a thin object.
+   * default) is a focused image, with no shadow effect for a thin object; in
+   * SCHLIEREN mode, the camera focused on the test section's mid-plane.
    */
   vtkSetMacro(ScreenDistance, double);
   vtkGetMacro(ScreenDistance, double);
@@ -175,7 +243,7 @@ public:
 
   ///@{
   /**
-   * Beam-mesh vertices per pixel edge, 1 to 64. Default 2.
+   * Beam-mesh vertices per pixel edge, 1 to 64. Default 2. CUSTOM accuracy only.
    */
   vtkSetClampMacro(BeamSubdivision, int, 1, 64);
   vtkGetMacro(BeamSubdivision, int);
@@ -183,8 +251,8 @@ public:
 
   ///@{
   /**
-   * Ray step in cells (multiples of the smallest grid spacing), 1e-3 to 10.
-   * Default 0.5.
+   * Fixed ray step in cells (multiples of the smallest grid spacing), 1e-3 to
+   * 10. Default 0.5. CUSTOM accuracy only.
    */
   vtkSetClampMacro(StepSize, double, 1e-3, 10.0);
   vtkGetMacro(StepSize, double);
@@ -193,7 +261,8 @@ public:
   ///@{
   /**
    * Ray equation integrated with RK4: TAYLOR_RK4 (unit direction, the default)
-   * or EULER_RK4 (optical vector).
+   * or EULER_RK4 (optical vector). CUSTOM accuracy only: the presets use
+   * TAYLOR_RK4.
    */
   vtkSetClampMacro(Integrator, int, TAYLOR_RK4, EULER_RK4);
   vtkGetMacro(Integrator, int);
@@ -204,6 +273,7 @@ public:
   ///@{
   /**
    * Backward-forward error compensation around the integrator. Default off.
+   * CUSTOM accuracy only.
    */
   vtkSetMacro(BFEC, bool);
   vtkGetMacro(BFEC, bool);
@@ -232,6 +302,151 @@ public:
   void SetGradientToGridGradient() { this->SetGradient(GRID_GRADIENT); }
   ///@}
 
+  ///@{
+  /**
+   * Focal length f2 of the schlieren head in metres (the ideal lens's; a thick
+   * lens with radii 0 is made to have it). Default 1.
+   */
+  vtkSetMacro(FocalLength, double);
+  vtkGetMacro(FocalLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * What sits in the schlieren head's focal plane: NO_CUTOFF, KNIFE_EDGE (the
+   * default), CIRCULAR_STOP or ANNULAR_STOP.
+   */
+  vtkSetClampMacro(CutoffShape, int, NO_CUTOFF, ANNULAR_STOP);
+  vtkGetMacro(CutoffShape, int);
+  void SetCutoffShapeToNone() { this->SetCutoffShape(NO_CUTOFF); }
+  void SetCutoffShapeToKnifeEdge() { this->SetCutoffShape(KNIFE_EDGE); }
+  void SetCutoffShapeToCircularStop() { this->SetCutoffShape(CIRCULAR_STOP); }
+  void SetCutoffShapeToAnnularStop() { this->SetCutoffShape(ANNULAR_STOP); }
+  ///@}
+
+  ///@{
+  /**
+   * Knife edge direction, degrees from the image u axis. 0 (the default): the
+   * edge runs along u and blocks from -v, so the image shows deflection along v
+   * (light deflected towards +v brightens). 90: the edge runs along v and
+   * blocks from +u (light deflected towards -u brightens).
+   */
+  vtkSetMacro(KnifeEdgeAngle, double);
+  vtkGetMacro(KnifeEdgeAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Fraction of the undisturbed source image the knife edge covers, 0 to 1.
+   * Default 0.5. Not clamped: a value outside 0 .. 1 is reported as an error.
+   */
+  vtkSetMacro(Cutoff, double);
+  vtkGetMacro(Cutoff, double);
+  ///@}
+
+  ///@{
+  /**
+   * Stop diameters in metres on the focal plane: the circular stop's
+   * (StopDiameter), the annular stop's outer (StopDiameter) and inner
+   * (StopInnerDiameter) ones. Defaults 2e-3 and 1.5e-3.
+   */
+  vtkSetMacro(StopDiameter, double);
+  vtkGetMacro(StopDiameter, double);
+  vtkSetMacro(StopInnerDiameter, double);
+  vtkGetMacro(StopInnerDiameter, double);
+  ///@}
+
+  ///@{
+  /**
+   * The light source, as imaged on the focal plane: SLIT (the default; its
+   * length 10 x SourceSize, along the knife edge) or CIRCLE.
+   */
+  vtkSetClampMacro(SourceShape, int, SLIT, CIRCLE);
+  vtkGetMacro(SourceShape, int);
+  void SetSourceShapeToSlit() { this->SetSourceShape(SLIT); }
+  void SetSourceShapeToCircle() { this->SetSourceShape(CIRCLE); }
+  ///@}
+
+  ///@{
+  /**
+   * Size of the source image on the focal plane in metres: the slit's height
+   * (across the knife edge) or the circle's diameter. Default 1e-3.
+   */
+  vtkSetMacro(SourceSize, double);
+  vtkGetMacro(SourceSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * How the extended source is modelled: ANALYTIC (the default) or SAMPLED.
+   */
+  vtkSetClampMacro(SourceModel, int, ANALYTIC, SAMPLED);
+  vtkGetMacro(SourceModel, int);
+  void SetSourceModelToAnalytic() { this->SetSourceModel(ANALYTIC); }
+  void SetSourceModelToSampled() { this->SetSourceModel(SAMPLED); }
+  ///@}
+
+  ///@{
+  /**
+   * Directions traced for the SAMPLED source, 1 to 100000. Default 256.
+   * CUSTOM accuracy only.
+   */
+  vtkSetClampMacro(SourceSamples, int, 1, 100000);
+  vtkGetMacro(SourceSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * The schlieren head: IDEAL_LENS (the default) or THICK_LENS.
+   */
+  vtkSetClampMacro(LensModel, int, IDEAL_LENS, THICK_LENS);
+  vtkGetMacro(LensModel, int);
+  void SetLensModelToIdeal() { this->SetLensModel(IDEAL_LENS); }
+  void SetLensModelToThick() { this->SetLensModel(THICK_LENS); }
+  ///@}
+
+  ///@{
+  /**
+   * Distance in metres from the volume's mid-plane to the lens (its first
+   * vertex). Default 1.
+   */
+  vtkSetMacro(LensDistance, double);
+  vtkGetMacro(LensDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Thick lens: signed radii of its two surfaces in metres (positive: centre
+   * of curvature further along the light). 0 (the default): that surface of
+   * a symmetric biconvex lens of focal length FocalLength, +-2 (GlassIndex - 1)
+   * FocalLength.
+   */
+  vtkSetMacro(LensRadius1, double);
+  vtkGetMacro(LensRadius1, double);
+  vtkSetMacro(LensRadius2, double);
+  vtkGetMacro(LensRadius2, double);
+  ///@}
+
+  ///@{
+  /**
+   * Thick lens: centre thickness in metres (default 0.01) and refractive
+   * index of the glass (default 1.5).
+   */
+  vtkSetMacro(LensThickness, double);
+  vtkGetMacro(LensThickness, double);
+  vtkSetMacro(GlassIndex, double);
+  vtkGetMacro(GlassIndex, double);
+  ///@}
+
+  ///@{
+  /**
+   * Clear diameter of the lens in metres, centred on the image window's
+   * centre; light outside it is lost. 0 (the default): unlimited.
+   */
+  vtkSetMacro(LensAperture, double);
+  vtkGetMacro(LensAperture, double);
+  ///@}
+
 protected:
   vtkSchlierenImageFilter();
   ~vtkSchlierenImageFilter() override;
@@ -257,6 +472,24 @@ protected:
   bool BFEC;
   int Sampling;
   int Gradient;
+  int Accuracy;
+  double FocalLength;
+  int CutoffShape;
+  double KnifeEdgeAngle;
+  double Cutoff;
+  double StopDiameter;
+  double StopInnerDiameter;
+  int SourceShape;
+  double SourceSize;
+  int SourceModel;
+  int SourceSamples;
+  int LensModel;
+  double LensDistance;
+  double LensRadius1;
+  double LensRadius2;
+  double LensThickness;
+  double GlassIndex;
+  double LensAperture;
 
 private:
   vtkSchlierenImageFilter(const vtkSchlierenImageFilter&) = delete;

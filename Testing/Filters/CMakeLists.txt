@@ -7,10 +7,11 @@ target_link_libraries(TestSchlierenImageFilter PRIVATE
 
 set(schlieren_filter_cases
   ThinLens ThinLensCellData ThinLensMillimetres ThinLensSpecies ThinLensDefaultAir
-  NonZeroExtent ViewAxes ProgressAndAbort DefaultsAndPrintSelf
+  NonZeroExtent ViewAxes ProgressAndAbort DefaultsAndPrintSelf AccuracyPresets
+  SchlierenKnifeEdge0 SchlierenKnifeEdge90 SchlierenKnifeEdgeMinusZ SchlierenDarkField
   NoArray MissingArray MultiComponent UnknownSpecies MissingMassFraction
   NaNDensity InfDensity NegativeDensity NonPositiveIndex TooMuchMemory BadResolution
-  TooFewSamples)
+  TooFewSamples BadSourceSize BadCutoff BadFocalLength BadStop DivergingThickLens)
 foreach(case IN LISTS schlieren_filter_cases)
   add_test(NAME Filters.${case} COMMAND TestSchlierenImageFilter ${case})
   set_tests_properties(Filters.${case} PROPERTIES TIMEOUT 300 LABELS Filters)

@@ -1,8 +1,9 @@
 // Tests of vtkSchlierenImageFilter on analytic vtkImageData: the thin-lens law
-// for a Gaussian density bump, output geometry for every view axis and for
-// inputs whose extent does not start at 0, a headless image baseline, progress
-// and abort, and every bad-input case (error reported, outputs empty, input
-// untouched).
+// for a Gaussian density bump (with each accuracy preset), output geometry for
+// every view axis and for inputs whose extent does not start at 0, knife-edge
+// and dark-field schlieren of a calibration lens, a headless image baseline,
+// progress and abort, and every bad-input case (error reported, outputs empty,
+// input untouched).
 //
 //   TestSchlierenImageFilter <case> [baseline.png temp-dir [--write]]
 //
@@ -30,8 +31,10 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "schlieren/GladstoneDale.h"
+#include "schlieren/Optics.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -481,6 +484,325 @@ void Baseline(int argc, char* argv[]) {
   Check(maxDiff <= 3 && meanDiff <= 0.1, "baseline: grey levels within 3 (mean 0.1)");
 }
 
+// A weak spherical calibration lens for the schlieren cases: rho = rho_a +
+// w(z) L(r), r the distance from the z axis. L = A - c r^2 inside R1, blended
+// to 0 at R2 by a quintic matching value, slope and curvature; w = 1 for
+// |z| < Z1, to 0 at Z2 by a C2 smoothstep. So n - 1 falls parabolically
+// off-axis in the middle (deflection linear in the ray's height, eps = -G r,
+// G ~ 2 K c (Z1 + Z2)), and light enters and leaves through ambient air.
+struct CalibrationLens {
+  double K = 2.3e-4;             // m^3/kg
+  double Rho0 = 1.2;             // kg/m^3
+  double C = 8361.0;             // kg/m^3 per m^2: G about 0.1 1/m
+  double R1 = 10e-3, R2 = 16e-3; // m
+  double Z1 = 10e-3, Z2 = 16e-3; // m
+  int N = 64;
+  double HalfWidth = 20e-3; // m
+
+  double Radial(double r) const {
+    const double d = this->R2 - this->R1;
+    const double p0 = this->C * this->R1 * d; // value at R1: a gentle blend
+    if (r <= this->R1) {
+      return p0 + this->C * (this->R1 * this->R1 - r * r);
+    }
+    if (r >= this->R2) {
+      return 0.0;
+    }
+    const double t = (r - this->R1) / d, t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
+    const double h0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, h1 = t - 6 * t3 + 8 * t4 - 3 * t5,
+                 h2 = 0.5 * (t2 - 3 * t3 + 3 * t4 - t5);
+    return p0 * h0 + d * (-2 * this->C * this->R1) * h1 + d * d * (-2 * this->C) * h2;
+  }
+  double Axial(double z) const {
+    const double t = std::clamp((std::fabs(z) - this->Z1) / (this->Z2 - this->Z1), 0.0, 1.0);
+    return 1 - t * t * t * (10 - 15 * t + 6 * t * t);
+  }
+};
+
+vtkSmartPointer<vtkImageData> MakeCalibrationLens(const CalibrationLens& lens) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  const int n = lens.N;
+  const double h = 2 * lens.HalfWidth / (n - 1), lo = -lens.HalfWidth;
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(lo, lo, lo);
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i, ++id) {
+        const double x = lo + i * h, y = lo + j * h, z = lo + k * h;
+        rho->SetValue(id, lens.Rho0 + lens.Axial(z) * lens.Radial(std::hypot(x, y)));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(rho);
+  return image;
+}
+
+vtkSmartPointer<vtkSchlierenImageFilter> MakeSchlierenFilter(vtkImageData* input,
+                                                             const CalibrationLens& lens) {
+  auto f = MakeFilter(input);
+  f->SetModeToSchlieren();
+  f->SetGladstoneDaleCoefficient(lens.K);
+  f->SetImageResolution(81, 81);
+  f->SetFocalLength(1.0);
+  f->SetSourceSize(1e-3);
+  return f;
+}
+
+// One pixel of a schlieren film with its source-plane map.
+struct SchlierenPixel {
+  double U, V;   // image coordinates, m
+  double E;      // irradiance
+  double Eps[2]; // deflection towards +u, +v, rad
+};
+
+std::vector<SchlierenPixel> Pixels(vtkSchlierenImageFilter* f) {
+  std::vector<SchlierenPixel> pixels;
+  vtkImageData* film = f->GetOutput(0);
+  vtkImageData* map = f->GetOutput(1);
+  vtkFloatArray* irradiance = Irradiance(film);
+  auto* deflection = vtkFloatArray::SafeDownCast(map->GetPointData()->GetArray("Deflection"));
+  if (!irradiance || !deflection ||
+      deflection->GetNumberOfTuples() != irradiance->GetNumberOfTuples()) {
+    return pixels;
+  }
+  const int axis = f->GetViewAxis() / 2, u = (axis + 1) % 3, v = (axis + 2) % 3;
+  for (vtkIdType id = 0; id < film->GetNumberOfPoints(); ++id) {
+    double p[3];
+    film->GetPoint(id, p);
+    pixels.push_back(
+        {p[u],
+         p[v],
+         irradiance->GetValue(id),
+         {deflection->GetTypedComponent(id, 0), deflection->GetTypedComponent(id, 1)}});
+  }
+  return pixels;
+}
+
+// Least-squares line y = a + b x; returns the RMS residual.
+double FitLine(const std::vector<double>& x, const std::vector<double>& y, double& a, double& b) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    sx += x[k];
+    sy += y[k];
+    sxx += x[k] * x[k];
+    sxy += x[k] * y[k];
+  }
+  b = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  a = (sy - b * sx) / n;
+  double sq = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    sq += std::pow(y[k] - a - b * x[k], 2);
+  }
+  return std::sqrt(sq / n);
+}
+
+// Knife edge on the calibration lens: the undisturbed background is 1 - c;
+// the contrast C = I / (1 - c) - 1 is a ramp along the edge normal whose slope
+// is f2 (d eps_n / d q) / a, a = (1 - c) h, with d eps_n / d q taken from the
+// filter's own Deflection map; past C = -1 it saturates (no light).
+void SchlierenKnifeEdge(double angleDeg, int view) {
+  const CalibrationLens lens;
+  vtkSmartPointer<vtkImageData> input = MakeCalibrationLens(lens);
+  const double f2 = 1.0, h = 1e-3, c = 0.4, a = (1 - c) * h;
+  auto f = MakeSchlierenFilter(input, lens);
+  f->SetViewAxis(view);
+  f->SetCutoffShapeToKnifeEdge();
+  f->SetKnifeEdgeAngle(angleDeg);
+  f->SetCutoff(c);
+  f->SetSourceShapeToSlit();
+  f->SetSourceModelToAnalytic();
+  const auto start = std::chrono::steady_clock::now();
+  f->Update();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::vector<SchlierenPixel> pixels = Pixels(f);
+  const std::string label = "knife " + std::to_string(static_cast<int>(angleDeg)) + " deg, " +
+                            (view == vtkSchlierenImageFilter::PLUS_Z ? "+Z" : "-Z");
+  Check(!pixels.empty(), label + ": film and Deflection map");
+  if (pixels.empty()) {
+    return;
+  }
+  const double angle = angleDeg * kPi / 180;
+  const double nu = -std::sin(angle), nv = std::cos(angle); // the open side's normal
+  const double saturated = c / (1 - c);
+  double background = 0, worstBackground = 0, worstDark = 0;
+  int backgroundCount = 0, darkCount = 0;
+  std::vector<double> q, contrast, epsN;
+  for (const SchlierenPixel& p : pixels) {
+    const double r = std::hypot(p.U, p.V), C = p.E / (1 - c) - 1;
+    const double en = p.Eps[0] * nu + p.Eps[1] * nv, predicted = f2 * en / a;
+    if (r > lens.R2 + 2e-3) {
+      background += p.E;
+      ++backgroundCount;
+      worstBackground = std::max(worstBackground, std::fabs(p.E - (1 - c)));
+    } else if (r < lens.R1 - 1e-3 && predicted > -0.8 && predicted < 0.8 * saturated) {
+      q.push_back(p.U * nu + p.V * nv);
+      contrast.push_back(C);
+      epsN.push_back(en);
+    } else if (r < lens.R1 && predicted < -1.3) {
+      worstDark = std::max(worstDark, std::fabs(C + 1));
+      ++darkCount;
+    }
+  }
+  background /= std::max(1, backgroundCount);
+  double c0 = 0, slope = 0, e0 = 0, gradient = 0;
+  const double rms = FitLine(q, contrast, c0, slope);
+  FitLine(q, epsN, e0, gradient);
+  const double expected = f2 * gradient / a, error = slope / expected - 1;
+  std::cout << label << ": background " << background << " over " << backgroundCount
+            << " pixels (1 - Cutoff = " << 1 - c << ", worst |I - (1 - c)| " << worstBackground
+            << "); deflection gradient " << gradient << " rad/m; contrast slope " << slope
+            << " 1/m over " << q.size() << " pixels, f2 grad / a = " << expected
+            << ", relative error " << error << ", offset " << c0 << ", RMS residual " << rms
+            << "; saturated " << darkCount << " pixels, worst |C + 1| " << worstDark << "; "
+            << seconds << " s\n";
+  Check(backgroundCount > 100 && worstBackground < 5e-5, label + ": background 1 - Cutoff");
+  Check(q.size() > 200, label + ": pixels on the ramp");
+  // A converging lens deflects towards the axis, so eps_n falls along the
+  // normal and the knife darkens the normal's side: C falls with q.
+  Check(gradient < 0 && slope < 0, label + ": contrast falls towards the edge normal");
+  Check(std::fabs(error) < 0.01, label + ": slope within 1% of f2 grad / a");
+  Check(std::fabs(c0) < 0.01 && rms < 0.01, label + ": a straight ramp through 0");
+  Check(darkCount > 50 && worstDark < 1e-6, label + ": saturated at C = -1");
+
+  // The sign, in words: angle 0 blocks from -v, so +v (where the lens sends
+  // light towards -v) is dark; angle 90 blocks from +u, so +u (light sent
+  // towards -u) is bright.
+  auto at = [&](double u, double v) {
+    double best = 1e300, e = 0;
+    for (const SchlierenPixel& p : pixels) {
+      const double d = std::hypot(p.U - u, p.V - v);
+      if (d < best) {
+        best = d;
+        e = p.E;
+      }
+    }
+    return e / (1 - c) - 1;
+  };
+  const double d = 3e-3;
+  if (angleDeg == 0) {
+    std::cout << label << ": C at v = +3 mm " << at(0, d) << ", at v = -3 mm " << at(0, -d) << "\n";
+    Check(at(0, d) < -0.3 && at(0, -d) > 0.3, label + ": +v dark, -v bright");
+  } else if (angleDeg == 90) {
+    std::cout << label << ": C at u = +3 mm " << at(d, 0) << ", at u = -3 mm " << at(-d, 0) << "\n";
+    Check(at(d, 0) > 0.3 && at(-d, 0) < -0.3, label + ": +u bright, -u dark");
+  }
+}
+
+// Dark field: a circular stop larger than the circular source's image blocks
+// all undisturbed light; elsewhere the film shows the passing share of the
+// shifted source image, predicted from the Deflection map.
+void SchlierenDarkField() {
+  const CalibrationLens lens;
+  vtkSmartPointer<vtkImageData> input = MakeCalibrationLens(lens);
+  const double f2 = 1.0, h = 1e-3, D = 1.2e-3;
+  auto f = MakeSchlierenFilter(input, lens);
+  f->SetCutoffShapeToCircularStop();
+  f->SetStopDiameter(D);
+  f->SetSourceShapeToCircle();
+  f->SetSourceSize(h);
+  f->Update();
+  const std::vector<SchlierenPixel> pixels = Pixels(f);
+  Check(!pixels.empty(), "dark field: film and Deflection map");
+  if (pixels.empty()) {
+    return;
+  }
+  double undisturbed = 0, brightest = 0, worst = 0;
+  int undisturbedCount = 0;
+  for (const SchlierenPixel& p : pixels) {
+    const double r = std::hypot(p.U, p.V);
+    brightest = std::max(brightest, p.E);
+    if (r > lens.R2 + 2e-3) {
+      undisturbed = std::max(undisturbed, p.E);
+      ++undisturbedCount;
+    } else {
+      const double shift = f2 * std::hypot(p.Eps[0], p.Eps[1]);
+      const double passing =
+          1 - schlieren::diskLensArea(0.5 * h, 0.5 * D, shift) / (kPi * 0.25 * h * h);
+      worst = std::max(worst, std::fabs(p.E - passing));
+    }
+  }
+  std::cout << "dark field: brightest undisturbed pixel " << undisturbed << " over "
+            << undisturbedCount << " pixels; brightest pixel " << brightest
+            << "; worst |I - passing fraction| " << worst << "\n";
+  Check(undisturbedCount > 100 && undisturbed == 0, "dark field: undisturbed light stopped");
+  Check(brightest > 0.5, "dark field: the lens's deflected light passes");
+  // The pixel-centre prediction misses the variation across a pixel where the
+  // source image straddles the stop's rim.
+  Check(worst < 0.05, "dark field: passing fraction of the shifted source (within 0.05)");
+}
+
+// The presets reach the thin-lens law; they ignore the Custom numerics, and
+// Custom uses them.
+void AccuracyPresets() {
+  VolumeSpec spec;
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  const double k = 2.3e-4, screen = 1.0;
+  const double expected = ThinLensCentre(k, spec.Bumps.front(), screen);
+  const char* names[] = {"Draft", "Standard", "Reference", "Custom"};
+  auto render = [&](int accuracy, double stepSize) {
+    auto f = MakeFilter(input);
+    f->SetGladstoneDaleCoefficient(k);
+    f->SetImageResolution(101, 101);
+    f->SetScreenDistance(screen);
+    f->SetAccuracy(accuracy);
+    f->SetStepSize(stepSize);
+    f->Update();
+    std::vector<float> e;
+    if (vtkFloatArray* irradiance = Irradiance(f->GetOutput(0))) {
+      e.assign(irradiance->GetPointer(0),
+               irradiance->GetPointer(0) + irradiance->GetNumberOfTuples());
+    }
+    return e;
+  };
+  std::vector<float> standard;
+  for (int a = vtkSchlierenImageFilter::DRAFT; a <= vtkSchlierenImageFilter::CUSTOM; ++a) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<float> e = render(a, 0.5);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (e.size() != 101u * 101u) {
+      Check(false, std::string(names[a]) + ": rendered");
+      continue;
+    }
+    const double error = e[50 * 101 + 50] / expected - 1;
+    std::cout << names[a] << ": centre irradiance relative error " << error << ", " << seconds
+              << " s\n";
+    Check(std::fabs(error) < 0.01, std::string(names[a]) + ": thin-lens law within 1%");
+    if (a == vtkSchlierenImageFilter::STANDARD) {
+      standard = e;
+    }
+  }
+  Check(render(vtkSchlierenImageFilter::STANDARD, 10.0) == standard, "Standard ignores Step Size");
+  Check(render(vtkSchlierenImageFilter::CUSTOM, 10.0) !=
+            render(vtkSchlierenImageFilter::CUSTOM, 0.5),
+        "Custom uses Step Size");
+
+  // The preset's numbers, as PrintSelf reports them from the core.
+  const char* presets[] = {
+      "Accuracy: Draft (tolerance 1e-05 rad, first and largest step 2 cells, beam subdivision 1, "
+      "64 source samples)",
+      "Accuracy: Standard (tolerance 1e-07 rad, first and largest step 2 cells, beam subdivision "
+      "2, 256 source samples)",
+      "Accuracy: Reference (tolerance 1e-09 rad, first and largest step 2 cells, beam subdivision "
+      "4, 1024 source samples)",
+      "Accuracy: Custom\n"};
+  for (int a = vtkSchlierenImageFilter::DRAFT; a <= vtkSchlierenImageFilter::CUSTOM; ++a) {
+    vtkNew<vtkSchlierenImageFilter> f;
+    f->SetAccuracy(a);
+    std::ostringstream os;
+    f->Print(os);
+    Check(os.str().find(presets[a]) != std::string::npos,
+          std::string("PrintSelf shows ") + presets[a]);
+  }
+}
+
 // Progress reaches 1 in steps; an abort from a progress observer leaves the
 // outputs empty without an error, and the next update renders again.
 void ProgressAndAbort() {
@@ -551,6 +873,23 @@ void DefaultsAndPrintSelf() {
             f->GetGradient() == vtkSchlierenImageFilter::SPLINE_DERIVATIVE &&
             f->GetNumberOfMassFractionArrays() == 0 && f->GetNumberOfOutputPorts() == 2,
         "defaults");
+  Check(f->GetAccuracy() == vtkSchlierenImageFilter::STANDARD && f->GetFocalLength() == 1 &&
+            f->GetCutoffShape() == vtkSchlierenImageFilter::KNIFE_EDGE &&
+            f->GetKnifeEdgeAngle() == 0 && f->GetCutoff() == 0.5 && f->GetStopDiameter() == 2e-3 &&
+            f->GetStopInnerDiameter() == 1.5e-3 &&
+            f->GetSourceShape() == vtkSchlierenImageFilter::SLIT && f->GetSourceSize() == 1e-3 &&
+            f->GetSourceModel() == vtkSchlierenImageFilter::ANALYTIC &&
+            f->GetSourceSamples() == 256 &&
+            f->GetLensModel() == vtkSchlierenImageFilter::IDEAL_LENS && f->GetLensDistance() == 1 &&
+            f->GetLensRadius1() == 0 && f->GetLensRadius2() == 0 && f->GetLensThickness() == 0.01 &&
+            f->GetGlassIndex() == 1.5 && f->GetLensAperture() == 0,
+        "schlieren and accuracy defaults");
+  f->SetMode(7);
+  Check(f->GetMode() == vtkSchlierenImageFilter::SCHLIEREN, "Mode clamped");
+  f->SetCutoffShape(9);
+  Check(f->GetCutoffShape() == vtkSchlierenImageFilter::ANNULAR_STOP, "CutoffShape clamped");
+  f->SetSourceSamples(0);
+  Check(f->GetSourceSamples() == 1, "SourceSamples clamped to 1");
   f->SetWavelength(1.0); // clamped to the core's range
   Check(f->GetWavelength() == 2e-6, "Wavelength clamped to 2e-6");
   f->SetViewAxis(17);
@@ -563,10 +902,39 @@ void DefaultsAndPrintSelf() {
   f->BFECOn();
   std::ostringstream os;
   f->Print(os);
-  for (const char* field :
-       {"MassFractionArrays: Y_CH4 Y_H2", "GladstoneDaleCoefficient", "Wavelength", "Mode",
-        "ViewAxis: -Z", "ImageResolution: 512 512", "ScreenDistance", "LengthScale",
-        "BeamSubdivision", "StepSize", "Integrator", "BFEC: On", "Sampling", "Gradient"}) {
+  for (const char* field : {"MassFractionArrays: Y_CH4 Y_H2",
+                            "GladstoneDaleCoefficient",
+                            "Wavelength",
+                            "Mode",
+                            "ViewAxis: -Z",
+                            "ImageResolution: 512 512",
+                            "ScreenDistance",
+                            "LengthScale",
+                            "BeamSubdivision",
+                            "StepSize",
+                            "Integrator",
+                            "BFEC: On",
+                            "Sampling",
+                            "Gradient",
+                            "Mode: Schlieren",
+                            "Accuracy: Standard",
+                            "FocalLength",
+                            "CutoffShape: Annular Stop",
+                            "KnifeEdgeAngle",
+                            "Cutoff: 0.5",
+                            "StopDiameter",
+                            "StopInnerDiameter",
+                            "SourceShape: Slit",
+                            "SourceSize",
+                            "SourceModel: Analytic",
+                            "SourceSamples: 1",
+                            "LensModel: Ideal",
+                            "LensDistance",
+                            "LensRadius1",
+                            "LensRadius2",
+                            "LensThickness",
+                            "GlassIndex",
+                            "LensAperture"}) {
     Check(os.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
   }
   f->ClearMassFractionArrays();
@@ -662,6 +1030,29 @@ int RunErrorCase(const std::string& name) {
   } else if (name == "BadResolution") {
     f->SetImageResolution(0, 16);
     expect = {"resolution"};
+  } else if (name == "BadSourceSize" || name == "BadCutoff" || name == "BadFocalLength" ||
+             name == "BadStop" || name == "DivergingThickLens") {
+    // A bench that cannot exist, reported before anything is traced.
+    f->SetModeToSchlieren();
+    if (name == "BadSourceSize") {
+      f->SetSourceSize(0);
+      expect = {"source size"};
+    } else if (name == "BadCutoff") {
+      f->SetCutoff(1.5);
+      expect = {"cutoff", "[0, 1]", "1.5"};
+    } else if (name == "BadFocalLength") {
+      f->SetFocalLength(0);
+      expect = {"focal length"};
+    } else if (name == "BadStop") {
+      f->SetCutoffShapeToAnnularStop();
+      f->SetStopInnerDiameter(3e-3); // larger than the outer one
+      expect = {"annular stop", "outer diameter > inner diameter"};
+    } else {
+      f->SetLensModelToThick();
+      f->SetLensRadius1(-0.5);
+      f->SetLensRadius2(0.5);
+      expect = {"thick lens", "does not converge"};
+    }
   } else if (name == "TooFewSamples") {
     // 3 points along z; an integer density array (any numeric type is read).
     input = vtkSmartPointer<vtkImageData>::New();
@@ -705,6 +1096,16 @@ int main(int argc, char* argv[]) {
     ViewAxes();
   } else if (name == "Baseline") {
     Baseline(argc, argv);
+  } else if (name == "SchlierenKnifeEdge0") {
+    SchlierenKnifeEdge(0, vtkSchlierenImageFilter::PLUS_Z);
+  } else if (name == "SchlierenKnifeEdge90") {
+    SchlierenKnifeEdge(90, vtkSchlierenImageFilter::PLUS_Z);
+  } else if (name == "SchlierenKnifeEdgeMinusZ") {
+    SchlierenKnifeEdge(0, vtkSchlierenImageFilter::MINUS_Z);
+  } else if (name == "SchlierenDarkField") {
+    SchlierenDarkField();
+  } else if (name == "AccuracyPresets") {
+    AccuracyPresets();
   } else if (name == "ProgressAndAbort") {
     ProgressAndAbort();
   } else if (name == "DefaultsAndPrintSelf") {

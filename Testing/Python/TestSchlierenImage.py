@@ -1,5 +1,7 @@
 """pvpython test of the Schlieren plugin: load it by path, feed it a NumPy-made
-Gaussian density bump, set every property from Python and check numbers.
+Gaussian density bump, set every property from Python and check numbers: the
+shadowgraph's thin-lens law (Custom numerics and the default Standard preset)
+and a knife-edge schlieren image with both source models.
 
     pvpython --force-offscreen-rendering TestSchlierenImage.py <Schlieren.so>
 
@@ -8,6 +10,7 @@ Exits non-zero on failure.
 
 import math
 import sys
+import time
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
@@ -51,7 +54,12 @@ defaults = {"MassFractions": [], "GladstoneDaleCoefficient": 0.0, "Wavelength": 
             "Mode": "Shadowgraph", "ViewAxis": "+Z", "ImageResolution": [512, 512],
             "ScreenDistance": 0.0, "LengthScale": 1.0, "BeamSubdivision": 2, "StepSize": 0.5,
             "Integrator": "Taylor RK4", "BFEC": 0, "Sampling": "Box",
-            "Gradient": "Spline Derivative"}
+            "Gradient": "Spline Derivative", "Accuracy": "Standard", "FocalLength": 1.0,
+            "CutoffShape": "Knife Edge", "KnifeEdgeAngle": 0.0, "Cutoff": 0.5,
+            "StopDiameter": 2e-3, "StopInnerDiameter": 1.5e-3, "SourceShape": "Slit",
+            "SourceSize": 1e-3, "SourceModel": "Analytic", "SourceSamples": 256,
+            "LensModel": "Ideal", "LensDistance": 1.0, "LensRadius1": 0.0, "LensRadius2": 0.0,
+            "LensThickness": 0.01, "GlassIndex": 1.5, "LensAperture": 0.0}
 for name, value in defaults.items():
     got = img.GetPropertyValue(name)
     got = list(got) if name in ("MassFractions", "ImageResolution") else got
@@ -65,6 +73,8 @@ img.GladstoneDaleCoefficient = K
 img.Wavelength = 532e-9
 img.LengthScale = 1.0
 img.MassFractions = []
+# The numerics as set below, not a preset's.
+img.Accuracy = "Custom"
 img.BeamSubdivision = 2
 img.StepSize = 0.5
 img.Integrator = "Taylor RK4"
@@ -133,13 +143,20 @@ img.StepSize = 0.25
 img.UpdatePipeline()
 check_film(film_of(img), "Euler RK4 + BFEC, grid gradient, impulse", 0.02)
 
-# The same volume in millimetres, through Length Scale.
 img.Integrator = "Taylor RK4"
 img.BFEC = 0
 img.Gradient = "Spline Derivative"
 img.Sampling = "Box"
 img.BeamSubdivision = 2
 img.StepSize = 0.5
+
+# The default preset reaches the same law.
+img.Accuracy = "Standard"
+img.UpdatePipeline()
+check_film(film_of(img), "Standard accuracy", 0.01)
+img.Accuracy = "Custom"
+
+# The same volume in millimetres, through Length Scale.
 mm = vtkImageData()
 mm.DeepCopy(image)
 mm.SetSpacing(h * 1e3, h * 1e3, h * 1e3)
@@ -156,6 +173,63 @@ print("millimetres: largest difference from the image in metres %.3g" % differen
 # Round-off in the scaled coordinates may give the beam mesh one column more or
 # less, so the two agree to the mesh's discretisation error, not to round-off.
 check(difference < 2e-3, "millimetres: the same image as in metres (within 2e-3)")
+
+# Schlieren: a knife edge along the image u axis (angle 0) blocking 37.5 % of
+# a 2 mm slit image, f2 = 1 m; the camera focused on the mid-plane. The bump is
+# a converging lens: it sends light at +v towards -v, which the edge (blocking
+# from -v) stops, so +v darkens and -v brightens; far from it the background
+# is 1 - Cutoff. Draft accuracy: the sampled source traces its 64 directions
+# one after the other. Its undisturbed background is a whole number of
+# directions out of 64, so the Cutoff is one: 24/64.
+source.GetClientSideObject().SetOutput(image)
+source.MarkModified(source)
+img.LengthScale = 1.0
+img.Mode = "Schlieren"
+img.ScreenDistance = 0.0
+img.ImageResolution = [64, 64]
+img.Accuracy = "Draft"
+img.FocalLength = 1.0
+img.CutoffShape = "Knife Edge"
+img.KnifeEdgeAngle = 0.0
+img.Cutoff = 0.375
+img.SourceShape = "Slit"
+img.SourceSize = 2e-3
+schlieren = {}
+for model in ("Analytic", "Sampled"):
+    img.SourceModel = model
+    start = time.perf_counter()
+    img.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    data = film_of(img)
+    check(data.GetDimensions() == (64, 64, 1), model + ": 64 x 64 x 1 film")
+    e = irradiance(data)
+    du, dv = data.GetSpacing()[0], data.GetSpacing()[1]
+    u = data.GetOrigin()[0] + du * np.arange(64)
+    v = data.GetOrigin()[1] + dv * np.arange(64)
+    uu, vv = np.meshgrid(u, v)
+    r = np.hypot(uu, vv)
+    corner = e[r > 5 * S]  # deflection below 1e-7 rad there
+    c_up = e[np.argmin(abs(v - S)), np.argmin(abs(u))] / 0.625 - 1
+    c_down = e[np.argmin(abs(v + S)), np.argmin(abs(u))] / 0.625 - 1
+    print("%s source: %.2f s; background %.6f .. %.6f over %d pixels (1 - Cutoff = 0.625); "
+          "contrast at v = +s %.4f, at v = -s %.4f" % (model, seconds, corner.min(), corner.max(),
+                                                      corner.size, c_up, c_down))
+    check(corner.size > 50 and abs(corner - 0.625).max() < 1e-4,
+          model + ": background 1 - Cutoff within 1e-4")
+    check(c_up < -0.2 and c_down > 0.2, model + ": +v darker, -v brighter")
+    schlieren[model] = e
+difference = np.abs(schlieren["Sampled"] - schlieren["Analytic"])
+rms = float(np.sqrt(np.mean(difference**2)))
+print("sampled (64 directions) against analytic source: largest difference %.3g, RMS %.3g "
+      "(background 0.625)" % (difference.max(), rms))
+# The sampled model's error falls as 1 / directions (here: 6.1e-3 largest,
+# 1.8e-3 RMS with 64; 1.5e-3 and 4.3e-4 with 256).
+check(difference.max() < 0.01 and rms < 3e-3,
+      "the two source models agree (largest difference 0.01, RMS 3e-3)")
+img.SourceModel = "Analytic"
+img.Mode = "Shadowgraph"
+img.ImageResolution = [101, 101]
+img.ScreenDistance = L
 
 # Shown as a slice by default.
 rep = Show(img)
