@@ -300,6 +300,20 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
   return true;
 }
 
+// The common ending of a render: the image from the framebuffer, then the
+// source-plane map unless the render was cancelled.
+template <class M>
+void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+            const std::vector<double>& fb, Budget& budget, bool done, ProgressObserver* progress,
+            ShadowgraphImage& img) {
+  finishImage(cfg, plan, fb, budget, img);
+  img.cancelled = !done || (progress && !progress->report(cfg.sourceMap ? 0.9 : 1.0));
+  if (!img.cancelled && cfg.sourceMap) {
+    ProgressSpan mapProgress(progress, 0.9, 1.0);
+    img.cancelled = !sourceMap(medium, cfg, plan, mapProgress.get(), img);
+  }
+}
+
 // A ray in the schlieren lens frame: z along the light from the mid-plane,
 // (x, y) image (u, v) relative to the film window's centre (the lens axis).
 inline void lensFrame(const RenderPlan& plan, const Ray& r, Vec3& p, Vec3& d) {
@@ -330,12 +344,7 @@ ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg
   if (done)
     detail::depositPass(
         cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget, img.foldedBeams);
-  detail::finishImage(cfg, plan, fb, budget, img);
-  img.cancelled = !done || (progress && !progress->report(cfg.sourceMap ? 0.9 : 1.0));
-  if (!img.cancelled && cfg.sourceMap) {
-    detail::ProgressSpan mapProgress(progress, 0.9, 1.0);
-    img.cancelled = !detail::sourceMap(medium, cfg, plan, mapProgress.get(), img);
-  }
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
   return img;
 }
 
@@ -402,12 +411,7 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
       }
     }
   }
-  detail::finishImage(cfg, plan, fb, budget, img);
-  img.cancelled = !done || (progress && !progress->report(cfg.sourceMap ? 0.9 : 1.0));
-  if (!img.cancelled && cfg.sourceMap) {
-    detail::ProgressSpan mapProgress(progress, 0.9, 1.0);
-    img.cancelled = !detail::sourceMap(medium, cfg, plan, mapProgress.get(), img);
-  }
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
   return img;
 }
 
