@@ -1,6 +1,7 @@
 add_library(schlieren_core
   src/BeamMesh.cpp
   src/BSpline.cpp
+  src/CurvilinearMedium.cpp
   src/GladstoneDale.cpp
   src/Grid.cpp
   src/Imager.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(schlieren_core_tests
   BeamMeshTest.cpp
   BSplineTest.cpp
+  CurvilinearMediumTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   RayTest.cpp

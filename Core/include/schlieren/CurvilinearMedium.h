@@ -1,0 +1,93 @@
+#pragma once
+// A refractive-index field on a curvilinear structured grid (vtkStructuredGrid
+// layout): point coordinates X(i,j,k) and point samples of n. Both the map
+// X(xi) and n(xi) are cardinal cubic B-splines in logical space xi; a world
+// point is located by Newton's method on X(xi) = p, and grad n = J^-T dn/dxi.
+//
+// Approximations, stated here once:
+//  - The map is the spline through the given points, so between points it is
+//    exact only for affine grids; otherwise its error is O(h^4) like n's.
+//  - The coordinates are extended past each face by point reflection
+//    (X(-k) = 2 X(0) - X(k)), which reproduces affine maps exactly but sets
+//    the map's second derivative across a face to zero there: near faces the
+//    map is only O(h^2) accurate on a curved grid.
+//  - n uses the whole-sample mirror of SplineMedium (point data): like there,
+//    fields should be near ambient at the faces.
+//  - Location assumes the map is one-to-one on [-1, N] per axis (beyond the
+//    faces, into the reflection). Periodic grids (a full 360-degree O-grid)
+//    and grids that fold onto themselves are not supported.
+#include "schlieren/Medium.h"
+#include "schlieren/Vec3.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace schlieren {
+
+class CurvilinearMedium {
+public:
+  // dims: points per axis (>= 4 each). points: 3 * count doubles, (x, y, z)
+  // per point, i fastest, then j, then k (VTK order). samples: count values of
+  // n. Throws InvalidInput for wrong sizes, non-finite coordinates or n,
+  // non-positive n or ambient index, and for cells where det(dX/dxi) <= 0 at a
+  // grid point (degenerate or left-handed grids; reverse one axis for the
+  // latter). The inputs are not modified.
+  CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
+                    std::size_t pointValueCount, const double* samples, std::size_t sampleCount,
+                    double ambientIndex, bool serial = false);
+
+  // n and world-space grad n; the ambient index and zero gradient where p is not
+  // in the grid. Deterministic: depends on p alone, never on earlier calls.
+  MediumSample sample(const Vec3& worldPoint) const;
+  Box bounds() const { return bounds_; } // the points' bounding box
+  double ambientIndex() const { return ambient_; }
+
+  // Logical coordinates xi (in [0, N-1] per axis) with X(xi) = p to within
+  // ~1e-12 of the grid's extent; false where p lies outside the grid or Newton
+  // did not converge from any seed tried.
+  bool locate(const Vec3& worldPoint, Vec3& xi) const;
+  // The spline map X(xi) and its Jacobian columns dX/dxi_a (for tests).
+  Vec3 worldFromLogical(const Vec3& xi, Vec3* jacobianColumns = nullptr) const;
+
+  const std::array<int, 3>& dims() const { return dims_; }
+  std::size_t storageBytes() const {
+    return coeff_.size() * sizeof(double) + seeds_.size() * sizeof(std::uint32_t) * 3;
+  }
+
+  // What locate() did for one point, for diagnostics and tests.
+  struct LocateInfo {
+    int iterations = 0; // Newton steps over all seeds tried
+    int seedsTried = 0;
+  };
+  bool locate(const Vec3& worldPoint, Vec3& xi, LocateInfo& info) const;
+
+private:
+  static constexpr int kPad = 2;
+  static constexpr int kChannels = 4; // x, y, z, n - ambient
+
+  // Values of all 4 channels at xi and their derivatives along each xi axis.
+  void evaluate(const Vec3& xi, double value[4], double deriv[3][4]) const;
+  enum class Newton { Converged, Outside, Failed };
+  // On Converged, value and deriv hold the evaluation at the final xi.
+  Newton newton(const Vec3& p, Vec3& xi, int& iterations, double value[4],
+                double deriv[3][4]) const;
+  bool locate(const Vec3& p, Vec3& xi, LocateInfo& info, double value[4], double deriv[3][4]) const;
+  std::size_t binOf(const Vec3& p, long b[3]) const;
+
+  std::array<int, 3> dims_;
+  double ambient_;
+  Box bounds_;
+  double tolerance_; // world-space residual accepted by Newton
+  std::size_t px_, py_, pz_;
+  std::vector<double> coeff_; // padded, 4 channels interleaved per coefficient
+
+  // Locator: uniform bins over bounds_, each holding the logical index of a grid
+  // point near its centre (empty bins inherit a neighbour's).
+  long bins_[3] = {1, 1, 1};
+  Vec3 binInv_;                      // bins per metre
+  std::vector<std::uint32_t> seeds_; // 3 per bin
+};
+
+} // namespace schlieren

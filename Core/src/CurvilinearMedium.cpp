@@ -1,0 +1,464 @@
+#include "schlieren/CurvilinearMedium.h"
+
+#include "schlieren/BSpline.h"
+#include "schlieren/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+constexpr int kMaxNewton = 30;
+constexpr double kMaxStep = 4.0;      // logical units per Newton step: damps wild first steps
+constexpr double kInsideSlack = 1e-9; // logical units: converged points this far out count in
+
+struct Ijk {
+  std::size_t i, j, k;
+};
+Ijk ijkOf(std::size_t q, const std::array<int, 3>& d) {
+  const std::size_t nx = std::size_t(d[0]), ny = std::size_t(d[1]);
+  return {q % nx, (q / nx) % ny, q / (nx * ny)};
+}
+
+std::string gridText(const std::array<int, 3>& d) {
+  std::ostringstream s;
+  s << d[0] << " x " << d[1] << " x " << d[2];
+  return s.str();
+}
+
+double det3(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return dot(a, cross(b, c));
+}
+
+} // namespace
+
+CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
+                                     std::size_t pointValueCount, const double* samples,
+                                     std::size_t sampleCount, double ambientIndex, bool serial)
+    : dims_(dims), ambient_(ambientIndex) {
+  for (int a = 0; a < 3; ++a)
+    if (dims[a] < 4) {
+      std::ostringstream s;
+      s << "curvilinear grid needs at least 4 points along every axis for cubic splines; axis " << a
+        << " has " << dims[a];
+      throw InvalidInput(s.str());
+    }
+  const std::size_t count = std::size_t(dims[0]) * std::size_t(dims[1]) * std::size_t(dims[2]);
+  // Seeds store logical indices as 32-bit values.
+  if (count / std::size_t(dims[0]) / std::size_t(dims[1]) != std::size_t(dims[2]) ||
+      count > std::size_t(std::numeric_limits<std::uint32_t>::max()))
+    throw InvalidInput("curvilinear grid " + gridText(dims) + " has too many points");
+  if (points == nullptr || pointValueCount != 3 * count) {
+    std::ostringstream s;
+    s << "point-coordinate array has " << (points ? pointValueCount : 0) << " values but the "
+      << gridText(dims) << " grid needs 3 per point, " << 3 * count;
+    throw InvalidInput(s.str());
+  }
+  if (samples == nullptr || sampleCount != count) {
+    std::ostringstream s;
+    s << "refractive-index array has " << (samples ? sampleCount : 0) << " values but the "
+      << gridText(dims) << " grid needs " << count;
+    throw InvalidInput(s.str());
+  }
+  if (!std::isfinite(ambientIndex) || !(ambientIndex > 0.0)) {
+    std::ostringstream s;
+    s << "ambient refractive index must be finite and positive, got " << ambientIndex;
+    throw InvalidInput(s.str());
+  }
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  double maxAbs = 0.0;
+  for (std::size_t q = 0; q < count; ++q) {
+    const Vec3 p{points[3 * q], points[3 * q + 1], points[3 * q + 2]};
+    if (p.hasNaN()) {
+      const Ijk c = ijkOf(q, dims);
+      std::ostringstream s;
+      s << "point coordinates at point " << q << " (i, j, k = " << c.i << ", " << c.j << ", " << c.k
+        << ") are (" << p.x << ", " << p.y << ", " << p.z << "); they must be finite";
+      throw InvalidInput(s.str());
+    }
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    maxAbs = std::max({maxAbs, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    const double v = samples[q];
+    if (!std::isfinite(v) || !(v > 0.0)) {
+      const Ijk c = ijkOf(q, dims);
+      std::ostringstream s;
+      s << "refractive index at sample " << q << " (i, j, k = " << c.i << ", " << c.j << ", " << c.k
+        << ") is " << v << "; it must be finite and positive";
+      throw InvalidInput(s.str());
+    }
+  }
+  bounds_ = {lo, hi};
+  // Round-off in a 64-tap sum of coordinates ~|X| is ~1e-15 |X|: leave a margin.
+  tolerance_ = 1e-12 * (length(hi - lo) + maxAbs);
+
+  // Discrete cell check first: it sees coincident points, which the spline's
+  // smooth Jacobian can hide.
+  auto pointAt = [&](std::size_t i, std::size_t j, std::size_t k) {
+    const std::size_t q = (k * std::size_t(dims[1]) + j) * std::size_t(dims[0]) + i;
+    return Vec3{points[3 * q], points[3 * q + 1], points[3 * q + 2]};
+  };
+  for (std::size_t k = 0; k < std::size_t(dims[2]); ++k)
+    for (std::size_t j = 0; j < std::size_t(dims[1]); ++j)
+      for (std::size_t i = 0; i < std::size_t(dims[0]); ++i) {
+        const std::size_t ii[3] = {i, j, k};
+        Vec3 e[3];
+        for (int a = 0; a < 3; ++a) {
+          std::size_t f[3] = {i, j, k}, b[3] = {i, j, k};
+          if (ii[a] + 1 < std::size_t(dims[a]))
+            ++f[a];
+          else
+            --b[a];
+          e[a] = pointAt(f[0], f[1], f[2]) - pointAt(b[0], b[1], b[2]);
+        }
+        const double d = det3(e[0], e[1], e[2]);
+        if (!(d > 0.0)) {
+          std::ostringstream s;
+          s << "curvilinear grid cell at point (i, j, k = " << i << ", " << j << ", " << k
+            << ") is degenerate or left-handed: det of its edge vectors is " << d
+            << "; it must be positive (reverse one axis if the grid is left-handed)";
+          throw InvalidInput(s.str());
+        }
+      }
+
+  // Coefficients, channel by channel, in an unpadded x-fastest volume.
+  std::vector<double> c[kChannels];
+  for (int ch = 0; ch < 3; ++ch) {
+    c[ch].resize(count);
+    for (std::size_t q = 0; q < count; ++q)
+      c[ch][q] = points[3 * q + std::size_t(ch)];
+  }
+  c[3].resize(count);
+  for (std::size_t q = 0; q < count; ++q)
+    c[3][q] = samples[q] - ambientIndex; // like SplineMedium: keeps n's small perturbation exact
+  prefilterVolume(c[3].data(), dims, Mirror::WholeSample, serial);
+
+  // Coordinates: the point-reflection extension of a line is its chord L plus
+  // an odd (whole-sample) extension of the remainder, so prefilter f - L as odd
+  // data and add L back (splines reproduce linear data exactly).
+  const std::ptrdiff_t stride[3] = {1, dims[0], std::ptrdiff_t(dims[0]) * dims[1]};
+  for (int ch = 0; ch < 3; ++ch)
+    for (int axis = 0; axis < 3; ++axis) {
+      const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
+      const long len = dims[axis];
+      std::vector<double> line(static_cast<std::size_t>(len)), chord(line.size());
+      for (long b = 0; b < dims[bx]; ++b)
+        for (long a = 0; a < dims[ax]; ++a) {
+          double* p = c[ch].data() + a * stride[ax] + b * stride[bx];
+          const double f0 = p[0], f1 = p[(len - 1) * stride[axis]];
+          for (long k = 0; k < len; ++k) {
+            chord[std::size_t(k)] = f0 + (f1 - f0) * double(k) / double(len - 1);
+            line[std::size_t(k)] = p[k * stride[axis]] - chord[std::size_t(k)];
+          }
+          line.front() = line.back() = 0.0;
+          prefilterLine(line.data(), std::size_t(len), 1, Mirror::WholeSample, Parity::Odd);
+          for (long k = 0; k < len; ++k)
+            p[k * stride[axis]] = line[std::size_t(k)] + chord[std::size_t(k)];
+        }
+    }
+
+  px_ = std::size_t(dims[0] + 2 * kPad);
+  py_ = std::size_t(dims[1] + 2 * kPad);
+  pz_ = std::size_t(dims[2] + 2 * kPad);
+  coeff_.assign(px_ * py_ * pz_ * kChannels, 0.0);
+  auto at = [&](std::size_t ip, std::size_t jp, std::size_t kp, int ch) -> double& {
+    return coeff_[((kp * py_ + jp) * px_ + ip) * kChannels + std::size_t(ch)];
+  };
+  for (std::size_t k = 0; k < std::size_t(dims[2]); ++k)
+    for (std::size_t j = 0; j < std::size_t(dims[1]); ++j)
+      for (std::size_t i = 0; i < std::size_t(dims[0]); ++i)
+        for (int ch = 0; ch < kChannels; ++ch)
+          at(i + kPad, j + kPad, k + kPad, ch) =
+              c[ch][(k * std::size_t(dims[1]) + j) * std::size_t(dims[0]) + i];
+  // Padding, axis after axis over the full padded extent of the others (entries
+  // of later axes' padding are rewritten when their turn comes).
+  const std::size_t pd[3] = {px_, py_, pz_};
+  for (int axis = 0; axis < 3; ++axis) {
+    const long n = dims[axis];
+    std::size_t q[3];
+    const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
+    for (q[bx] = 0; q[bx] < pd[bx]; ++q[bx])
+      for (q[ax] = 0; q[ax] < pd[ax]; ++q[ax])
+        for (int ch = 0; ch < kChannels; ++ch) {
+          auto ref = [&](long logical) -> double& {
+            std::size_t r[3] = {q[0], q[1], q[2]};
+            r[axis] = std::size_t(logical + kPad);
+            return at(r[0], r[1], r[2], ch);
+          };
+          const bool reflect = ch < 3; // coordinates: point reflection; n: mirror
+          for (long m = 1; m <= kPad; ++m) {
+            ref(-m) = reflect ? 2.0 * ref(0) - ref(m) : ref(m);
+            ref(n - 1 + m) = reflect ? 2.0 * ref(n - 1) - ref(n - 1 - m) : ref(n - 1 - m);
+          }
+        }
+  }
+
+  // The spline map must also keep det J > 0 at the grid points.
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i) {
+        Vec3 col[3];
+        worldFromLogical({double(i), double(j), double(k)}, col);
+        const double d = det3(col[0], col[1], col[2]);
+        if (!(d > 0.0)) {
+          std::ostringstream s;
+          s << "curvilinear grid is degenerate at point (i, j, k = " << i << ", " << j << ", " << k
+            << "): det(dX/dxi) of the spline map is " << d << "; it must be positive";
+          throw InvalidInput(s.str());
+        }
+      }
+
+  // Locator bins: about 8 points per bin, cubes where the extents allow.
+  const Vec3 ext = hi - lo;
+  double vol = 1.0;
+  int axes = 0;
+  for (int a = 0; a < 3; ++a)
+    if (ext[a] > 0) vol *= ext[a], ++axes;
+  const double target = std::max(1.0, double(count) / 8.0);
+  const double edge = std::pow(vol / target, 1.0 / std::max(axes, 1));
+  double inv[3];
+  for (int a = 0; a < 3; ++a) {
+    bins_[a] = ext[a] > 0 ? std::clamp(long(std::ceil(ext[a] / edge)), 1L, 256L) : 1;
+    inv[a] = ext[a] > 0 ? double(bins_[a]) / ext[a] : 0.0;
+  }
+  binInv_ = {inv[0], inv[1], inv[2]};
+  const std::size_t nb = std::size_t(bins_[0] * bins_[1] * bins_[2]);
+  auto centre = [&](std::size_t bi) {
+    const long b[3] = {long(bi % std::size_t(bins_[0])),
+                       long((bi / std::size_t(bins_[0])) % std::size_t(bins_[1])),
+                       long(bi / std::size_t(bins_[0] * bins_[1]))};
+    Vec3 r;
+    r.x = lo.x + (double(b[0]) + 0.5) * ext.x / double(bins_[0]);
+    r.y = lo.y + (double(b[1]) + 0.5) * ext.y / double(bins_[1]);
+    r.z = lo.z + (double(b[2]) + 0.5) * ext.z / double(bins_[2]);
+    return r;
+  };
+  auto pointOf = [&](std::size_t q) {
+    return Vec3{points[3 * q], points[3 * q + 1], points[3 * q + 2]};
+  };
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> seed(nb, none);
+  std::vector<double> best(nb, INFINITY);
+  for (std::size_t q = 0; q < count; ++q) { // serial, strict <: ties go to the lowest q
+    long b[3];
+    const std::size_t bi = binOf(pointOf(q), b);
+    const Vec3 d = pointOf(q) - centre(bi);
+    if (dot(d, d) < best[bi]) best[bi] = dot(d, d), seed[bi] = q;
+  }
+  // Empty bins (outside a curved grid, or finer than its cells) take the seed of
+  // a face neighbour nearest their centre, ring by ring, from a snapshot so the
+  // result does not depend on the visiting order.
+  for (bool changed = true; changed;) {
+    changed = false;
+    const std::vector<std::size_t> prev = seed;
+    for (std::size_t bi = 0; bi < nb; ++bi) {
+      if (prev[bi] != none) continue;
+      const long b[3] = {long(bi % std::size_t(bins_[0])),
+                         long((bi / std::size_t(bins_[0])) % std::size_t(bins_[1])),
+                         long(bi / std::size_t(bins_[0] * bins_[1]))};
+      double bd = INFINITY;
+      for (int a = 0; a < 3; ++a)
+        for (int s = -1; s <= 1; s += 2) {
+          long nbh[3] = {b[0], b[1], b[2]};
+          nbh[a] += s;
+          if (nbh[a] < 0 || nbh[a] >= bins_[a]) continue;
+          const std::size_t ni = std::size_t((nbh[2] * bins_[1] + nbh[1]) * bins_[0] + nbh[0]);
+          if (prev[ni] == none) continue;
+          const Vec3 d = pointOf(prev[ni]) - centre(bi);
+          if (dot(d, d) < bd) bd = dot(d, d), seed[bi] = prev[ni];
+        }
+      if (seed[bi] != none) changed = true;
+    }
+  }
+  seeds_.resize(3 * nb);
+  for (std::size_t bi = 0; bi < nb; ++bi) {
+    const Ijk s = ijkOf(seed[bi], dims);
+    seeds_[3 * bi] = std::uint32_t(s.i);
+    seeds_[3 * bi + 1] = std::uint32_t(s.j);
+    seeds_[3 * bi + 2] = std::uint32_t(s.k);
+  }
+}
+
+std::size_t CurvilinearMedium::binOf(const Vec3& p, long b[3]) const {
+  for (int a = 0; a < 3; ++a)
+    b[a] = std::clamp(long(std::floor((p[a] - bounds_.lo[a]) * binInv_[a])), 0L, bins_[a] - 1);
+  return std::size_t((b[2] * bins_[1] + b[1]) * bins_[0] + b[0]);
+}
+
+void CurvilinearMedium::evaluate(const Vec3& u, double value[4], double deriv[3][4]) const {
+  // u lies in [-1, N) per axis, so the taps floor(u)-1 .. floor(u)+2 stay in the padding.
+  const long ix = long(std::floor(u.x)), iy = long(std::floor(u.y)), iz = long(std::floor(u.z));
+  double wx[4], wy[4], wz[4], dx[4], dy[4], dz[4];
+  bsplineWeights(u.x - double(ix), wx);
+  bsplineWeights(u.y - double(iy), wy);
+  bsplineWeights(u.z - double(iz), wz);
+  bsplineDerivativeWeights(u.x - double(ix), dx);
+  bsplineDerivativeWeights(u.y - double(iy), dy);
+  bsplineDerivativeWeights(u.z - double(iz), dz);
+  const double* base =
+      coeff_.data() + ((std::size_t(iz - 1 + kPad) * py_ + std::size_t(iy - 1 + kPad)) * px_ +
+                       std::size_t(ix - 1 + kPad)) *
+                          kChannels;
+  double v[4] = {}, gx[4] = {}, gy[4] = {}, gz[4] = {};
+  for (int kz = 0; kz < 4; ++kz) {
+    // Per slab: rows weighted by wx (value) and dx, summed over y with wy and dy.
+    double sv[4] = {}, sdx[4] = {}, sdy[4] = {};
+    for (int ky = 0; ky < 4; ++ky) {
+      const double* row = base + (std::size_t(kz) * py_ + std::size_t(ky)) * px_ * kChannels;
+      double rv[4] = {}, rd[4] = {};
+      for (int kx = 0; kx < 4; ++kx)
+        for (int ch = 0; ch < 4; ++ch) {
+          rv[ch] += wx[kx] * row[kx * kChannels + ch];
+          rd[ch] += dx[kx] * row[kx * kChannels + ch];
+        }
+      for (int ch = 0; ch < 4; ++ch) {
+        sv[ch] += wy[ky] * rv[ch];
+        sdx[ch] += wy[ky] * rd[ch];
+        sdy[ch] += dy[ky] * rv[ch];
+      }
+    }
+    for (int ch = 0; ch < 4; ++ch) {
+      v[ch] += wz[kz] * sv[ch];
+      gx[ch] += wz[kz] * sdx[ch];
+      gy[ch] += wz[kz] * sdy[ch];
+      gz[ch] += dz[kz] * sv[ch];
+    }
+  }
+  for (int ch = 0; ch < 4; ++ch) {
+    value[ch] = v[ch];
+    deriv[0][ch] = gx[ch];
+    deriv[1][ch] = gy[ch];
+    deriv[2][ch] = gz[ch];
+  }
+}
+
+Vec3 CurvilinearMedium::worldFromLogical(const Vec3& xi, Vec3* col) const {
+  Vec3 u;
+  for (int a = 0; a < 3; ++a) // the padding reaches one cell beyond each face
+    (a == 0 ? u.x : a == 1 ? u.y : u.z) = std::clamp(xi[a], -1.0, double(dims_[a]) - 1e-6);
+  double v[4], d[3][4];
+  evaluate(u, v, d);
+  if (col)
+    for (int a = 0; a < 3; ++a)
+      col[a] = {d[a][0], d[a][1], d[a][2]};
+  return {v[0], v[1], v[2]};
+}
+
+CurvilinearMedium::Newton CurvilinearMedium::newton(const Vec3& p, Vec3& xi, int& iterations,
+                                                    double v[4], double d[3][4]) const {
+  int clamped = 0;
+  for (int it = 0; it < kMaxNewton; ++it) {
+    evaluate(xi, v, d);
+    const Vec3 r{v[0] - p.x, v[1] - p.y, v[2] - p.z};
+    if (std::max({std::fabs(r.x), std::fabs(r.y), std::fabs(r.z)}) <= tolerance_)
+      return Newton::Converged;
+    const Vec3 c0{d[0][0], d[0][1], d[0][2]}, c1{d[1][0], d[1][1], d[1][2]},
+        c2{d[2][0], d[2][1], d[2][2]};
+    const double det = det3(c0, c1, c2);
+    if (!(det > 0.0) || !std::isfinite(det)) return Newton::Failed;
+    // J^-1 has rows (c1 x c2, c2 x c0, c0 x c1) / det.
+    double s[3] = {-dot(r, cross(c1, c2)) / det, -dot(r, cross(c2, c0)) / det,
+                   -dot(r, cross(c0, c1)) / det};
+    const double big = std::max({std::fabs(s[0]), std::fabs(s[1]), std::fabs(s[2])});
+    if (big > kMaxStep)
+      for (double& x : s)
+        x *= kMaxStep / big;
+    ++iterations;
+    bool hit = false;
+    double u[3] = {xi.x + s[0], xi.y + s[1], xi.z + s[2]};
+    for (int a = 0; a < 3; ++a) {
+      const double lo = -1.0, hi = double(dims_[a]) - 1e-6;
+      if (u[a] < lo || u[a] > hi) hit = true, u[a] = std::clamp(u[a], lo, hi);
+    }
+    xi = {u[0], u[1], u[2]};
+    // Pushed against the edge of the reflected layer again and again: p lies more
+    // than about a cell outside the grid.
+    clamped = hit ? clamped + 1 : 0;
+    if (clamped >= 3) return Newton::Outside;
+  }
+  return Newton::Failed;
+}
+
+bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi) const {
+  LocateInfo info;
+  return locate(p, xi, info);
+}
+
+bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi, LocateInfo& info) const {
+  double v[4], d[3][4];
+  return locate(p, xi, info, v, d);
+}
+
+bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi, LocateInfo& info, double v[4],
+                               double d[3][4]) const {
+  info = {};
+  if (!bounds_.contains(p)) return false;
+  long b[3];
+  const std::size_t home = binOf(p, b);
+  auto inside = [&](Vec3& x) {
+    double u[3] = {x.x, x.y, x.z};
+    for (int a = 0; a < 3; ++a) {
+      const double hi = double(dims_[a] - 1);
+      if (u[a] < -kInsideSlack || u[a] > hi + kInsideSlack) return false;
+      u[a] = std::clamp(u[a], 0.0, hi);
+    }
+    x = {u[0], u[1], u[2]};
+    return true;
+  };
+  auto trySeed = [&](std::size_t bi, Newton& result) {
+    xi = {double(seeds_[3 * bi]), double(seeds_[3 * bi + 1]), double(seeds_[3 * bi + 2])};
+    ++info.seedsTried;
+    result = newton(p, xi, info.iterations, v, d);
+  };
+  Newton r;
+  trySeed(home, r);
+  if (r == Newton::Converged) return inside(xi);
+  if (r == Newton::Outside) return false;
+  // Newton failed (singular or slow): the seeds of the 26 neighbouring bins, in a
+  // fixed order, skipping repeats of seeds already tried.
+  std::size_t tried[27] = {home}, triedCount = 1;
+  for (long dz = -1; dz <= 1; ++dz)
+    for (long dy = -1; dy <= 1; ++dy)
+      for (long dx = -1; dx <= 1; ++dx) {
+        const long n[3] = {b[0] + dx, b[1] + dy, b[2] + dz};
+        if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= bins_[0] || n[1] >= bins_[1] ||
+            n[2] >= bins_[2])
+          continue;
+        const std::size_t bi = std::size_t((n[2] * bins_[1] + n[1]) * bins_[0] + n[0]);
+        bool repeat = false;
+        for (std::size_t ti = 0; ti < triedCount; ++ti) {
+          const std::size_t t = tried[ti];
+          repeat = repeat ||
+                   (seeds_[3 * t] == seeds_[3 * bi] && seeds_[3 * t + 1] == seeds_[3 * bi + 1] &&
+                    seeds_[3 * t + 2] == seeds_[3 * bi + 2]);
+        }
+        if (repeat) continue;
+        tried[triedCount++] = bi;
+        trySeed(bi, r);
+        if (r == Newton::Converged) return inside(xi);
+      }
+  return false;
+}
+
+MediumSample CurvilinearMedium::sample(const Vec3& p) const {
+  Vec3 xi;
+  LocateInfo info;
+  // Newton's last evaluation gives n and dn/dxi too (at xi before clamping onto a
+  // face, at most 1e-9 cells away).
+  double v[4], d[3][4];
+  if (!locate(p, xi, info, v, d)) return {ambient_, {}};
+  const Vec3 c0{d[0][0], d[0][1], d[0][2]}, c1{d[1][0], d[1][1], d[1][2]},
+      c2{d[2][0], d[2][1], d[2][2]};
+  const double det = det3(c0, c1, c2);
+  if (!(det > 0.0)) return {ambient_, {}};
+  // grad n = J^-T dn/dxi = sum_a dn/dxi_a (row a of J^-1).
+  const Vec3 g =
+      (d[0][3] * cross(c1, c2) + d[1][3] * cross(c2, c0) + d[2][3] * cross(c0, c1)) * (1.0 / det);
+  return {ambient_ + v[3], g};
+}
+
+} // namespace schlieren
