@@ -4,6 +4,7 @@ add_library(schlieren_core
   src/CurvilinearMedium.cpp
   src/GladstoneDale.cpp
   src/Grid.cpp
+  src/IdealGas.cpp
   src/Imager.cpp
   src/Optics.cpp
   src/Rasterizer.cpp

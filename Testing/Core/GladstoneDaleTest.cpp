@@ -1,4 +1,5 @@
 #include "schlieren/GladstoneDale.h"
+#include "schlieren/IdealGas.h"
 
 #include "schlieren/Error.h"
 
@@ -318,4 +319,41 @@ TEST(GladstoneDaleMixture, NonFiniteIndexRejected) {
   const double y[] = {1e300};
   double n[1] = {};
   expectContains(thrownMessage([&] { mix.refractiveIndex(rho, {y}, 1, n); }), {"index 0", "inf"});
+}
+
+// The ideal-gas density path against a hand computation.
+
+TEST(IdealGas, DensityFromPressureAndTemperature) {
+  // Dry air by its gas constant: 101325 Pa, 288.15 K -> 1.2250 kg/m^3.
+  const double p[2] = {101325.0, 2e5}, T[2] = {288.15, 600.0};
+  double rho[2];
+  schlieren::idealGasDensity(p, T, 2, {}, {}, 287.05, rho);
+  EXPECT_NEAR(rho[0], 101325.0 / (287.05 * 288.15), 1e-12);
+  EXPECT_NEAR(rho[0], 1.2250, 1e-4);
+  // A mixture by mass: half N2, half H2. 1/W = 0.5/28.0134e-3 + 0.5/2.01588e-3.
+  const double yN2[2] = {0.5, 1.0}, yH2[2] = {0.5, 0.0};
+  schlieren::idealGasDensity(p, T, 2, {"N2", "Y_H2"}, {yN2, yH2}, 0.0, rho);
+  const double W =
+      1.0 / (0.5 / schlieren::speciesMolarMass("N2") + 0.5 / schlieren::speciesMolarMass("H2"));
+  EXPECT_NEAR(rho[0], 101325.0 * W / (8.314462618 * 288.15), 1e-12);
+  EXPECT_NEAR(rho[1], 2e5 * schlieren::speciesMolarMass("N2") / (8.314462618 * 600.0), 1e-12);
+  std::cout << "[ideal gas] air 101325 Pa 288.15 K: " << 101325.0 / (287.05 * 288.15)
+            << " kg/m^3; N2/H2 50/50 by mass: " << rho[0] << " kg/m^3\n";
+}
+
+TEST(IdealGas, RejectsBadInput) {
+  const double p[1] = {101325.0}, T[1] = {-5.0}, y[1] = {NAN};
+  double rho[1];
+  try {
+    schlieren::idealGasDensity(p, T, 1, {}, {}, 287.05, rho);
+    ADD_FAILURE() << "no throw";
+  } catch (const schlieren::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("temperature at index 0"), std::string::npos) << e.what();
+  }
+  const double T2[1] = {300.0};
+  EXPECT_THROW(schlieren::idealGasDensity(p, T2, 1, {}, {}, 0.0, rho), schlieren::InvalidInput);
+  EXPECT_THROW(schlieren::idealGasDensity(p, T2, 1, {"N2"}, {y}, 0.0, rho),
+               schlieren::InvalidInput);
+  EXPECT_THROW(schlieren::idealGasDensity(p, T2, 1, {"Xe42"}, {y}, 0.0, rho),
+               schlieren::InvalidInput);
 }

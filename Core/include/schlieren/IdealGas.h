@@ -1,0 +1,24 @@
+#pragma once
+// Density from what many solvers write instead: pressure and temperature, by
+// the ideal-gas law rho = p W / (R T), with the mixture's molar mass W from its
+// mass fractions (1/W = sum_k Y_k / W_k) or a given specific gas constant.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace schlieren {
+
+inline constexpr double kUniversalGasConstant = 8.314462618; // J/(mol K), exact since 2019 SI
+
+// rhoOut[j] = p[j] / (R_specific T[j]). With species (names resolved as in
+// GladstoneDale.h) R_specific = R / W(Y) per point; without them,
+// specificGasConstant (J/(kg K), e.g. 287.05 for air) is used. Throws
+// InvalidInput naming the array, index and value for non-finite or
+// non-positive pressure or temperature, a non-finite mass fraction, a mixture
+// whose sum_k Y_k / W_k is not positive, or a missing gas constant.
+void idealGasDensity(const double* pressure, const double* temperature, std::size_t count,
+                     const std::vector<std::string>& species,
+                     const std::vector<const double*>& massFractions, double specificGasConstant,
+                     double* rhoOut);
+
+} // namespace schlieren
