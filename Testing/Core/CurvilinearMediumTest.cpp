@@ -6,6 +6,8 @@
 #include "schlieren/SplineMedium.h"
 #include "schlieren/TraceBatch.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -17,6 +19,8 @@
 #include <string>
 
 using namespace schlieren;
+using schlieren::testing::expectThrowsWith;
+using schlieren::testing::sampleOn;
 
 namespace {
 
@@ -127,17 +131,6 @@ double worstExitDifference(const M1& a, const M2& b, const std::vector<Ray>& ray
     worst = std::max(worst, length(x.ray.w - y.ray.w));
   }
   return worst;
-}
-
-void expectThrowsWith(const std::function<void()>& f, const std::vector<std::string>& words) {
-  try {
-    f();
-    ADD_FAILURE() << "no InvalidInput thrown";
-  } catch (const InvalidInput& e) {
-    const std::string msg = e.what();
-    for (const auto& w : words)
-      EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
-  }
 }
 
 // Polar (cylindrical) grid: i -> r in [0.1, 1.3], j -> theta in [-1, 1], k -> z in [0, 1.2].

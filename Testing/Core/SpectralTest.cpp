@@ -6,6 +6,8 @@
 #include "schlieren/GladstoneDale.h"
 #include "schlieren/SplineMedium.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,6 +16,8 @@
 #include <random>
 
 using namespace schlieren;
+using schlieren::testing::expectThrowsWith;
+using schlieren::testing::sampleOn;
 
 namespace {
 
@@ -28,15 +32,6 @@ UniformGrid lineGrid(int n, Centering c, double h) {
   return g;
 }
 
-template <class F> std::vector<double> onGrid(const UniformGrid& g, const F& f) {
-  std::vector<double> s(g.sampleCount());
-  for (int k = 0; k < g.dims[2]; ++k)
-    for (int j = 0; j < g.dims[1]; ++j)
-      for (int i = 0; i < g.dims[0]; ++i)
-        s[g.linearIndex(i, j, k)] = f(g.worldFromIndex({double(i), double(j), double(k)}));
-  return s;
-}
-
 } // namespace
 
 TEST(Spectral, UpsamplingReproducesTheCosineBasis) {
@@ -47,8 +42,8 @@ TEST(Spectral, UpsamplingReproducesTheCosineBasis) {
     for (int k = 0; k < N; ++k) {
       auto basis = [&](const Vec3& p) { return std::cos(k * kPi * p.x); }; // on [0, 1]
       UniformGrid fine;
-      const std::vector<double> up = spectralUpsample(g, onGrid(g, basis), 3, fine);
-      const std::vector<double> exact = onGrid(fine, basis);
+      const std::vector<double> up = spectralUpsample(g, sampleOn(g, basis), 3, fine);
+      const std::vector<double> exact = sampleOn(fine, basis);
       ASSERT_EQ(up.size(), exact.size());
       for (std::size_t q = 0; q < up.size(); ++q)
         worst = std::max(worst, std::fabs(up[q] - exact[q]));
@@ -67,9 +62,9 @@ TEST(Spectral, DerivativeOfBasisAndSmoothData) {
     double worstBasis = 0;
     for (int k = 1; k < N - 1; ++k) {
       const std::vector<double> d = spectralDerivative(
-          g, onGrid(g, [&](const Vec3& p) { return std::cos(k * kPi * p.x); }), 0);
+          g, sampleOn(g, [&](const Vec3& p) { return std::cos(k * kPi * p.x); }), 0);
       const std::vector<double> e =
-          onGrid(g, [&](const Vec3& p) { return -k * kPi * std::sin(k * kPi * p.x); });
+          sampleOn(g, [&](const Vec3& p) { return -k * kPi * std::sin(k * kPi * p.x); });
       for (std::size_t q = 0; q < d.size(); ++q)
         worstBasis = std::max(worstBasis, std::fabs(d[q] - e[q]) / (k * kPi));
     }
@@ -78,8 +73,8 @@ TEST(Spectral, DerivativeOfBasisAndSmoothData) {
     auto dbump = [](const Vec3& p) {
       return -2 * (p.x - 0.5) / (0.08 * 0.08) * std::exp(-std::pow((p.x - 0.5) / 0.08, 2));
     };
-    const std::vector<double> d = spectralDerivative(g, onGrid(g, bump), 0);
-    const std::vector<double> e = onGrid(g, dbump);
+    const std::vector<double> d = spectralDerivative(g, sampleOn(g, bump), 0);
+    const std::vector<double> e = sampleOn(g, dbump);
     double worstBump = 0;
     for (std::size_t q = 0; q < d.size(); ++q)
       worstBump = std::max(worstBump, std::fabs(d[q] - e[q]));
@@ -128,7 +123,7 @@ TEST(Spectral, GradientMethodsAccuracyAndCost) {
     p = {u(gen), u(gen), u(gen)};
   double err[2][3];
   for (int f = 0; f < 2; ++f) {
-    const std::vector<double> s = onGrid(g, fields[f].n);
+    const std::vector<double> s = sampleOn(g, fields[f].n);
     int m = 0;
     for (GradientMethod method : {GradientMethod::SplineDerivative, GradientMethod::GridGradient,
                                   GradientMethod::Spectral}) {

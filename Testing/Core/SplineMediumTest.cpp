@@ -4,6 +4,8 @@
 #include "schlieren/Error.h"
 #include "schlieren/TraceBatch.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,8 @@
 #include <string>
 
 using namespace schlieren;
+using schlieren::testing::expectThrowsWith;
+using schlieren::testing::sampleOn;
 
 namespace {
 
@@ -38,15 +42,6 @@ UniformGrid unitCubeGrid(int M, Centering centering) {
   return g;
 }
 
-template <class F> std::vector<double> sampleOn(const UniformGrid& g, const F& f) {
-  std::vector<double> s(g.sampleCount());
-  for (int k = 0; k < g.dims[2]; ++k)
-    for (int j = 0; j < g.dims[1]; ++j)
-      for (int i = 0; i < g.dims[0]; ++i)
-        s[g.linearIndex(i, j, k)] = f(g.worldFromIndex({double(i), double(j), double(k)}));
-  return s;
-}
-
 // Largest exit-direction difference between the gridded and the analytic field,
 // over rays along +z through the bump at several offsets.
 template <class Scalar> double exitDirectionError(int M, Centering c, GradientMethod method) {
@@ -65,17 +60,6 @@ template <class Scalar> double exitDirectionError(int M, Centering c, GradientMe
       worst = std::max(worst, length(a.ray.w - b.ray.w));
     }
   return worst;
-}
-
-void expectThrowsWith(const std::function<void()>& f, const std::vector<std::string>& words) {
-  try {
-    f();
-    ADD_FAILURE() << "no InvalidInput thrown";
-  } catch (const InvalidInput& e) {
-    const std::string msg = e.what();
-    for (const auto& w : words)
-      EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
-  }
 }
 
 } // namespace

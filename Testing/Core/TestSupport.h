@@ -1,0 +1,37 @@
+#pragma once
+// Helpers shared by the core tests.
+#include "schlieren/Error.h"
+#include "schlieren/Grid.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace schlieren::testing {
+
+// f at every sample of the grid, x fastest.
+template <class F> std::vector<double> sampleOn(const UniformGrid& g, const F& f) {
+  std::vector<double> s(g.sampleCount());
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i)
+        s[g.linearIndex(i, j, k)] = f(g.worldFromIndex({double(i), double(j), double(k)}));
+  return s;
+}
+
+// f must throw InvalidInput whose message contains every one of `words`.
+inline void expectThrowsWith(const std::function<void()>& f,
+                             const std::vector<std::string>& words) {
+  try {
+    f();
+    ADD_FAILURE() << "no InvalidInput thrown";
+  } catch (const InvalidInput& e) {
+    const std::string msg = e.what();
+    for (const auto& w : words)
+      EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
+  }
+}
+
+} // namespace schlieren::testing
