@@ -35,6 +35,15 @@ struct Film {
   }
 };
 
+// A square film of `pixels` over [-half, half]^2 with its focus plane at `screenDistance`.
+inline Film squareFilm(int pixels, double half, double screenDistance) {
+  Film f;
+  f.width = f.height = pixels;
+  f.window = {-half, -half, half, half};
+  f.screenDistance = screenDistance;
+  return f;
+}
+
 // An image as a method produced it.
 struct Rendered {
   std::vector<double> irradiance; // width x height, u fastest

@@ -57,11 +57,7 @@ std::vector<double> GaussianScene::samples() const {
 }
 
 Film GaussianScene::film(int pixels, double screenDistance) const {
-  Film f;
-  f.width = f.height = pixels;
-  f.window = {-halfWindow, -halfWindow, halfWindow, halfWindow};
-  f.screenDistance = screenDistance;
-  return f;
+  return squareFilm(pixels, halfWindow, screenDistance);
 }
 
 double GaussianScene::deflection(double r) const {
@@ -195,11 +191,7 @@ std::vector<double> SelfocScene::samples() const {
 }
 
 Film SelfocScene::film(int pixels) const {
-  Film f;
-  f.width = f.height = pixels;
-  f.window = {-halfWindow, -halfWindow, halfWindow, halfWindow};
-  f.screenDistance = L;
-  return f;
+  return squareFilm(pixels, halfWindow, L);
 }
 
 double SelfocScene::filmRadius(double r0) const {
