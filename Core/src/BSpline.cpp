@@ -89,7 +89,7 @@ void prefilterLine(double* c, std::size_t n, std::ptrdiff_t s, Mirror mirror, Pa
 
 void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror, bool serial,
                      int oddAxis) {
-  const std::ptrdiff_t nx = dims[0], ny = dims[1], nz = dims[2];
+  const std::ptrdiff_t nx = dims[0], ny = dims[1];
   const std::ptrdiff_t stride[3] = {1, nx, nx * ny};
   for (int axis = 0; axis < 3; ++axis) {
     const std::ptrdiff_t len = dims[axis];
@@ -122,7 +122,6 @@ void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror
           [&](const tbb::blocked_range<std::ptrdiff_t>& r) { filterLines(r.begin(), r.end()); });
     }
   }
-  (void)nz;
 }
 
 double bsplineBasis(double x) {
