@@ -45,15 +45,20 @@ schlieren::UniformGrid GaussianScene::grid() const {
   return g;
 }
 
-std::vector<double> GaussianScene::samples() const {
-  const GaussianBump m = exact();
-  const schlieren::UniformGrid g = grid();
+namespace {
+// The analytic medium's n at every point of the grid, x fastest.
+template <class M> std::vector<double> indexOnGrid(const M& m, const schlieren::UniformGrid& g) {
   std::vector<double> n(g.sampleCount());
   for (int k = 0; k < g.dims[2]; ++k)
     for (int j = 0; j < g.dims[1]; ++j)
       for (int i = 0; i < g.dims[0]; ++i)
         n[g.linearIndex(i, j, k)] = m.sample(g.worldFromIndex({double(i), double(j), double(k)})).n;
   return n;
+}
+} // namespace
+
+std::vector<double> GaussianScene::samples() const {
+  return indexOnGrid(exact(), grid());
 }
 
 Film GaussianScene::film(int pixels, double screenDistance) const {
@@ -180,14 +185,7 @@ schlieren::UniformGrid SelfocScene::grid() const {
 }
 
 std::vector<double> SelfocScene::samples() const {
-  const schlieren::RadialGrinMedium m = exact();
-  const schlieren::UniformGrid g = grid();
-  std::vector<double> n(g.sampleCount());
-  for (int k = 0; k < g.dims[2]; ++k)
-    for (int j = 0; j < g.dims[1]; ++j)
-      for (int i = 0; i < g.dims[0]; ++i)
-        n[g.linearIndex(i, j, k)] = m.sample(g.worldFromIndex({double(i), double(j), double(k)})).n;
-  return n;
+  return indexOnGrid(exact(), grid());
 }
 
 Film SelfocScene::film(int pixels) const {
