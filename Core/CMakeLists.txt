@@ -1,4 +1,5 @@
 add_library(schlieren_core
+  src/Ambient.cpp
   src/BeamMesh.cpp
   src/BSpline.cpp
   src/CurvilinearMedium.cpp
@@ -9,6 +10,7 @@ add_library(schlieren_core
   src/Memory.cpp
   src/Optics.cpp
   src/Rasterizer.cpp
+  src/Scene.cpp
   src/SplineMedium.cpp
   src/Spectral.cpp
   src/Trace.cpp

@@ -125,6 +125,12 @@ double MiddleOrientation(const std::array<int, 3>& dims, const std::vector<doubl
          e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
 }
 
+void SetCentre(InputGrid& g) {
+  for (int a = 0; a < 3; ++a) {
+    g.centre[a] = 0.5 * (g.lo[a] + g.hi[a]);
+  }
+}
+
 void FinishCurvilinear(InputGrid& g, double ls) {
   for (std::size_t i = 0; i < g.points.size(); ++i) {
     if (!std::isfinite(g.points[i])) {
@@ -132,7 +138,10 @@ void FinishCurvilinear(InputGrid& g, double ls) {
       s << g.kind << ": point " << i / 3 << " has a non-finite coordinate";
       throw InvalidInput(s.str());
     }
-    g.points[i] *= ls;
+  }
+  SetCentre(g);
+  for (std::size_t i = 0; i < g.points.size(); ++i) {
+    g.points[i] = (g.points[i] - g.centre[i % 3]) * ls;
   }
   if (MiddleOrientation(g.dims, g.points) < 0) {
     ReverseAxis(g.dims, 0, 3, g.points);
@@ -174,7 +183,9 @@ InputGrid FromImage(vtkImageData* image, bool cellData, double ls) {
   // Samples: grid points for point data; cell centres for cell data, with the
   // grid's origin at the first point and one sample per cell.
   g.grid.centering = cellData ? schlieren::Centering::Cell : schlieren::Centering::Point;
-  g.grid.origin = {g.lo[0] * ls, g.lo[1] * ls, g.lo[2] * ls};
+  SetCentre(g);
+  g.grid.origin = {(g.lo[0] - g.centre[0]) * ls, (g.lo[1] - g.centre[1]) * ls,
+                   (g.lo[2] - g.centre[2]) * ls};
   g.grid.spacing = {spacing[0] * ls, spacing[1] * ls, spacing[2] * ls};
   g.grid.dims = g.dims;
   g.grid.validate();
@@ -215,7 +226,9 @@ InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls) {
       }
     }
     g.grid.centering = cellData ? schlieren::Centering::Cell : schlieren::Centering::Point;
-    g.grid.origin = {first[0] * ls, first[1] * ls, first[2] * ls};
+    SetCentre(g);
+    g.grid.origin = {(first[0] - g.centre[0]) * ls, (first[1] - g.centre[1]) * ls,
+                     (first[2] - g.centre[2]) * ls};
     g.grid.spacing = {step[0] * ls, step[1] * ls, step[2] * ls};
     g.grid.dims = g.dims;
     g.grid.validate();

@@ -15,14 +15,18 @@ namespace schlierenvtk {
 
 struct InputGrid {
   bool uniform = true;
-  schlieren::UniformGrid grid;      // uniform: the samples' placement, metres
+  schlieren::UniformGrid grid;      // uniform: the samples' placement, metres from centre
   std::array<int, 3> dims{0, 0, 0}; // samples per logical axis
-  std::vector<double> points;       // curvilinear: (x, y, z) per sample, metres, i fastest
+  std::vector<double> points;       // curvilinear: (x, y, z) per sample, metres from centre
   // Axes along which the samples' order was reversed (decreasing rectilinear
   // coordinates, or a left-handed curvilinear grid's i); the field's samples
   // must be reversed the same way before they meet the points or the grid.
   std::array<bool, 3> reversed{false, false, false};
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}; // the dataset's bounds, dataset units
+  // The bounds' centre, dataset units. Positions in metres (grid, points) are
+  // taken relative to it, so that a volume far from the origin keeps the
+  // precision of one near it.
+  double centre[3] = {0, 0, 0};
   double layer[3] = {1, 1, 1}; // dataset units: the one-layer outputs' spacing (mean)
   double cellSize = 0;         // metres: what step sizes in cells refer to
   std::string kind;            // for messages

@@ -99,8 +99,8 @@
  * schlieren bench that cannot exist: a non-positive focal length, source size
  * or stop diameter, a Cutoff outside 0 .. 1, a thick lens that does not
  * converge light) are reported with vtkErrorMacro and leave both outputs
- * empty. The input is never modified. In a parallel pipeline the filter asks for the whole input on every
- * piece and renders on piece 0 only; the other pieces are empty.
+ * empty. The input is never modified. In a parallel pipeline the filter asks for the whole input on
+ * every piece and renders on piece 0 only; the other pieces are empty.
  *
  * @sa vtkImageSlab vtkResampleToImage
  */
@@ -111,12 +111,11 @@
 #include "SchlierenFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <memory> // For the settings
 #include <string> // For the mass-fraction array names
 #include <vector> // For the mass-fraction array names
 
-class vtkDataArray;
 class vtkDataSet;
-class vtkImageData;
 
 class SCHLIERENFILTERS_EXPORT vtkSchlierenImageFilter : public vtkImageAlgorithm {
 public:
@@ -183,8 +182,8 @@ public:
    * SetInputArrayToProcess(2, ...); the mixture's molar mass W comes from the
    * mass fractions, or without them R / W = GasConstant.
    */
-  vtkSetClampMacro(DensitySource, int, DENSITY_ARRAY, IDEAL_GAS);
-  vtkGetMacro(DensitySource, int);
+  void SetDensitySource(int value);
+  int GetDensitySource() const;
   void SetDensitySourceToDensityArray() { this->SetDensitySource(DENSITY_ARRAY); }
   void SetDensitySourceToIdealGas() { this->SetDensitySource(IDEAL_GAS); }
   ///@}
@@ -194,8 +193,8 @@ public:
    * Ideal gas: the specific gas constant R / W in J/(kg K) used when no mass
    * fractions are given. Default 287.05 (dry air).
    */
-  vtkSetMacro(GasConstant, double);
-  vtkGetMacro(GasConstant, double);
+  void SetGasConstant(double value);
+  double GetGasConstant() const;
   ///@}
 
   ///@{
@@ -203,8 +202,8 @@ public:
    * Ideal gas: Pa added to the pressure array, for solvers that write gauge
    * pressure or an offset from a reference. Default 0.
    */
-  vtkSetMacro(BackgroundPressure, double);
-  vtkGetMacro(BackgroundPressure, double);
+  void SetBackgroundPressure(double value);
+  double GetBackgroundPressure() const;
   ///@}
 
   ///@{
@@ -216,8 +215,8 @@ public:
    * e.g. "AsH3 2.9e-4 77.95e-3; GaMe3 3.9e-4 114.8e-3". NAME matches the mass
    * fraction arrays as the table does (AsH3 matches Y_AsH3). Default empty.
    */
-  vtkSetStdStringFromCharMacro(SpeciesCoefficients);
-  vtkGetCharFromStdStringMacro(SpeciesCoefficients);
+  void SetSpeciesCoefficients(const char* text);
+  const char* GetSpeciesCoefficients() const;
   ///@}
 
   ///@{
@@ -227,8 +226,8 @@ public:
    * coarse data. Costs factor^3 the memory. Default 1 (off). Curvilinear
    * grids ignore it, with a warning.
    */
-  vtkSetClampMacro(Upsampling, int, 1, 8);
-  vtkGetMacro(Upsampling, int);
+  void SetUpsampling(int value);
+  int GetUpsampling() const;
   ///@}
 
   ///@{
@@ -248,16 +247,16 @@ public:
    * Gladstone-Dale coefficient K in m^3/kg, used when no mass fractions are
    * given. 0 (the default): standard dry air at Wavelength.
    */
-  vtkSetClampMacro(GladstoneDaleCoefficient, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(GladstoneDaleCoefficient, double);
+  void SetGladstoneDaleCoefficient(double value);
+  double GetGladstoneDaleCoefficient() const;
   ///@}
 
   ///@{
   /**
    * Vacuum wavelength of the light in metres, 0.2e-6 to 2e-6. Default 532e-9.
    */
-  vtkSetClampMacro(Wavelength, double, 0.2e-6, 2.0e-6);
-  vtkGetMacro(Wavelength, double);
+  void SetWavelength(double value);
+  double GetWavelength() const;
   ///@}
 
   ///@{
@@ -265,8 +264,8 @@ public:
    * Imaging mode: SHADOWGRAPH (the default), the light where it lands, or
    * SCHLIEREN, the light that passes the cutoff of a schlieren bench.
    */
-  vtkSetClampMacro(Mode, int, SHADOWGRAPH, SCHLIEREN);
-  vtkGetMacro(Mode, int);
+  void SetMode(int value);
+  int GetMode() const;
   void SetModeToShadowgraph() { this->SetMode(SHADOWGRAPH); }
   void SetModeToSchlieren() { this->SetMode(SCHLIEREN); }
   ///@}
@@ -276,8 +275,8 @@ public:
    * Numerics preset: DRAFT, STANDARD (the default), REFERENCE, or CUSTOM for
    * StepSize, BeamSubdivision, Integrator, BFEC and SourceSamples as set.
    */
-  vtkSetClampMacro(Accuracy, int, DRAFT, CUSTOM);
-  vtkGetMacro(Accuracy, int);
+  void SetAccuracy(int value);
+  int GetAccuracy() const;
   void SetAccuracyToDraft() { this->SetAccuracy(DRAFT); }
   void SetAccuracyToStandard() { this->SetAccuracy(STANDARD); }
   void SetAccuracyToReference() { this->SetAccuracy(REFERENCE); }
@@ -288,8 +287,8 @@ public:
   /**
    * Direction the light travels in, one of PLUS_X ... MINUS_Z. Default PLUS_Z.
    */
-  vtkSetClampMacro(ViewAxis, int, PLUS_X, MINUS_Z);
-  vtkGetMacro(ViewAxis, int);
+  void SetViewAxis(int value);
+  int GetViewAxis() const;
   void SetViewAxisToPlusX() { this->SetViewAxis(PLUS_X); }
   void SetViewAxisToMinusX() { this->SetViewAxis(MINUS_X); }
   void SetViewAxisToPlusY() { this->SetViewAxis(PLUS_Y); }
@@ -302,8 +301,10 @@ public:
   /**
    * Pixels of the film image along its u and v axes. Default 512 x 512.
    */
-  vtkSetVector2Macro(ImageResolution, int);
-  vtkGetVector2Macro(ImageResolution, int);
+  void SetImageResolution(int width, int height);
+  void SetImageResolution(const int resolution[2]);
+  const int* GetImageResolution() const;
+  void GetImageResolution(int resolution[2]) const;
   ///@}
 
   ///@{
@@ -313,24 +314,24 @@ public:
    * default) is a focused image, with no shadow effect for a thin object; in
    * SCHLIEREN mode, the camera focused on the test section's mid-plane.
    */
-  vtkSetMacro(ScreenDistance, double);
-  vtkGetMacro(ScreenDistance, double);
+  void SetScreenDistance(double value);
+  double GetScreenDistance() const;
   ///@}
 
   ///@{
   /**
    * Metres per dataset unit (1e-3 for a dataset in millimetres). Default 1.
    */
-  vtkSetClampMacro(LengthScale, double, 1e-300, VTK_DOUBLE_MAX);
-  vtkGetMacro(LengthScale, double);
+  void SetLengthScale(double value);
+  double GetLengthScale() const;
   ///@}
 
   ///@{
   /**
    * Beam-mesh vertices per pixel edge, 1 to 64. Default 2. CUSTOM accuracy only.
    */
-  vtkSetClampMacro(BeamSubdivision, int, 1, 64);
-  vtkGetMacro(BeamSubdivision, int);
+  void SetBeamSubdivision(int value);
+  int GetBeamSubdivision() const;
   ///@}
 
   ///@{
@@ -338,8 +339,8 @@ public:
    * Fixed ray step in cells (multiples of the smallest grid spacing), 1e-3 to
    * 10. Default 0.5. CUSTOM accuracy only.
    */
-  vtkSetClampMacro(StepSize, double, 1e-3, 10.0);
-  vtkGetMacro(StepSize, double);
+  void SetStepSize(double value);
+  double GetStepSize() const;
   ///@}
 
   ///@{
@@ -348,8 +349,8 @@ public:
    * or EULER_RK4 (optical vector). CUSTOM accuracy only: the presets use
    * TAYLOR_RK4.
    */
-  vtkSetClampMacro(Integrator, int, TAYLOR_RK4, EULER_RK4);
-  vtkGetMacro(Integrator, int);
+  void SetIntegrator(int value);
+  int GetIntegrator() const;
   void SetIntegratorToTaylorRK4() { this->SetIntegrator(TAYLOR_RK4); }
   void SetIntegratorToEulerRK4() { this->SetIntegrator(EULER_RK4); }
   ///@}
@@ -359,9 +360,10 @@ public:
    * Backward-forward error compensation around the integrator. Default off.
    * CUSTOM accuracy only.
    */
-  vtkSetMacro(BFEC, bool);
-  vtkGetMacro(BFEC, bool);
-  vtkBooleanMacro(BFEC, bool);
+  void SetBFEC(bool value);
+  bool GetBFEC() const;
+  void BFECOn() { this->SetBFEC(true); }
+  void BFECOff() { this->SetBFEC(false); }
   ///@}
 
   ///@{
@@ -369,8 +371,8 @@ public:
    * Pixel sampling of the beams: BOX (exact overlap area, the default) or
    * IMPULSE (pixel centres).
    */
-  vtkSetClampMacro(Sampling, int, BOX, IMPULSE);
-  vtkGetMacro(Sampling, int);
+  void SetSampling(int value);
+  int GetSampling() const;
   void SetSamplingToBox() { this->SetSampling(BOX); }
   void SetSamplingToImpulse() { this->SetSampling(IMPULSE); }
   ///@}
@@ -384,8 +386,8 @@ public:
    * rings at fronts a few cells wide). Curvilinear grids use the spline
    * derivative whatever this says, with a warning.
    */
-  vtkSetClampMacro(Gradient, int, SPLINE_DERIVATIVE, SPECTRAL);
-  vtkGetMacro(Gradient, int);
+  void SetGradient(int value);
+  int GetGradient() const;
   void SetGradientToSplineDerivative() { this->SetGradient(SPLINE_DERIVATIVE); }
   void SetGradientToFiniteDifference() { this->SetGradient(FINITE_DIFFERENCE); }
   void SetGradientToSpectral() { this->SetGradient(SPECTRAL); }
@@ -396,8 +398,8 @@ public:
    * Focal length f2 of the schlieren head in metres (the ideal lens's; a thick
    * lens with radii 0 is made to have it). Default 1.
    */
-  vtkSetMacro(FocalLength, double);
-  vtkGetMacro(FocalLength, double);
+  void SetFocalLength(double value);
+  double GetFocalLength() const;
   ///@}
 
   ///@{
@@ -405,8 +407,8 @@ public:
    * What sits in the schlieren head's focal plane: NO_CUTOFF, KNIFE_EDGE (the
    * default), CIRCULAR_STOP or ANNULAR_STOP.
    */
-  vtkSetClampMacro(CutoffShape, int, NO_CUTOFF, ANNULAR_STOP);
-  vtkGetMacro(CutoffShape, int);
+  void SetCutoffShape(int value);
+  int GetCutoffShape() const;
   void SetCutoffShapeToNone() { this->SetCutoffShape(NO_CUTOFF); }
   void SetCutoffShapeToKnifeEdge() { this->SetCutoffShape(KNIFE_EDGE); }
   void SetCutoffShapeToCircularStop() { this->SetCutoffShape(CIRCULAR_STOP); }
@@ -420,8 +422,8 @@ public:
    * (light deflected towards +v brightens). 90: the edge runs along v and
    * blocks from +u (light deflected towards -u brightens).
    */
-  vtkSetMacro(KnifeEdgeAngle, double);
-  vtkGetMacro(KnifeEdgeAngle, double);
+  void SetKnifeEdgeAngle(double value);
+  double GetKnifeEdgeAngle() const;
   ///@}
 
   ///@{
@@ -429,8 +431,8 @@ public:
    * Fraction of the undisturbed source image the knife edge covers, 0 to 1.
    * Default 0.5. Not clamped: a value outside 0 .. 1 is reported as an error.
    */
-  vtkSetMacro(Cutoff, double);
-  vtkGetMacro(Cutoff, double);
+  void SetCutoff(double value);
+  double GetCutoff() const;
   ///@}
 
   ///@{
@@ -439,10 +441,10 @@ public:
    * (StopDiameter), the annular stop's outer (StopDiameter) and inner
    * (StopInnerDiameter) ones. Defaults 2e-3 and 1.5e-3.
    */
-  vtkSetMacro(StopDiameter, double);
-  vtkGetMacro(StopDiameter, double);
-  vtkSetMacro(StopInnerDiameter, double);
-  vtkGetMacro(StopInnerDiameter, double);
+  void SetStopDiameter(double value);
+  double GetStopDiameter() const;
+  void SetStopInnerDiameter(double value);
+  double GetStopInnerDiameter() const;
   ///@}
 
   ///@{
@@ -450,8 +452,8 @@ public:
    * The light source, as imaged on the focal plane: SLIT (the default; its
    * length 10 x SourceSize, along the knife edge) or CIRCLE.
    */
-  vtkSetClampMacro(SourceShape, int, SLIT, CIRCLE);
-  vtkGetMacro(SourceShape, int);
+  void SetSourceShape(int value);
+  int GetSourceShape() const;
   void SetSourceShapeToSlit() { this->SetSourceShape(SLIT); }
   void SetSourceShapeToCircle() { this->SetSourceShape(CIRCLE); }
   ///@}
@@ -461,16 +463,16 @@ public:
    * Size of the source image on the focal plane in metres: the slit's height
    * (across the knife edge) or the circle's diameter. Default 1e-3.
    */
-  vtkSetMacro(SourceSize, double);
-  vtkGetMacro(SourceSize, double);
+  void SetSourceSize(double value);
+  double GetSourceSize() const;
   ///@}
 
   ///@{
   /**
    * How the extended source is modelled: ANALYTIC (the default) or SAMPLED.
    */
-  vtkSetClampMacro(SourceModel, int, ANALYTIC, SAMPLED);
-  vtkGetMacro(SourceModel, int);
+  void SetSourceModel(int value);
+  int GetSourceModel() const;
   void SetSourceModelToAnalytic() { this->SetSourceModel(ANALYTIC); }
   void SetSourceModelToSampled() { this->SetSourceModel(SAMPLED); }
   ///@}
@@ -480,16 +482,16 @@ public:
    * Directions traced for the SAMPLED source, 1 to 100000. Default 256.
    * CUSTOM accuracy only.
    */
-  vtkSetClampMacro(SourceSamples, int, 1, 100000);
-  vtkGetMacro(SourceSamples, int);
+  void SetSourceSamples(int value);
+  int GetSourceSamples() const;
   ///@}
 
   ///@{
   /**
    * The schlieren head: IDEAL_LENS (the default) or THICK_LENS.
    */
-  vtkSetClampMacro(LensModel, int, IDEAL_LENS, THICK_LENS);
-  vtkGetMacro(LensModel, int);
+  void SetLensModel(int value);
+  int GetLensModel() const;
   void SetLensModelToIdeal() { this->SetLensModel(IDEAL_LENS); }
   void SetLensModelToThick() { this->SetLensModel(THICK_LENS); }
   ///@}
@@ -499,8 +501,8 @@ public:
    * Distance in metres from the volume's mid-plane to the lens (its first
    * vertex). Default 1.
    */
-  vtkSetMacro(LensDistance, double);
-  vtkGetMacro(LensDistance, double);
+  void SetLensDistance(double value);
+  double GetLensDistance() const;
   ///@}
 
   ///@{
@@ -510,10 +512,10 @@ public:
    * a symmetric biconvex lens of focal length FocalLength, +-2 (GlassIndex - 1)
    * FocalLength.
    */
-  vtkSetMacro(LensRadius1, double);
-  vtkGetMacro(LensRadius1, double);
-  vtkSetMacro(LensRadius2, double);
-  vtkGetMacro(LensRadius2, double);
+  void SetLensRadius1(double value);
+  double GetLensRadius1() const;
+  void SetLensRadius2(double value);
+  double GetLensRadius2() const;
   ///@}
 
   ///@{
@@ -521,10 +523,10 @@ public:
    * Thick lens: centre thickness in metres (default 0.01) and refractive
    * index of the glass (default 1.5).
    */
-  vtkSetMacro(LensThickness, double);
-  vtkGetMacro(LensThickness, double);
-  vtkSetMacro(GlassIndex, double);
-  vtkGetMacro(GlassIndex, double);
+  void SetLensThickness(double value);
+  double GetLensThickness() const;
+  void SetGlassIndex(double value);
+  double GetGlassIndex() const;
   ///@}
 
   ///@{
@@ -532,8 +534,8 @@ public:
    * Clear diameter of the lens in metres, centred on the image window's
    * centre; light outside it is lost. 0 (the default): unlimited.
    */
-  vtkSetMacro(LensAperture, double);
-  vtkGetMacro(LensAperture, double);
+  void SetLensAperture(double value);
+  double GetLensAperture() const;
   ///@}
 
 protected:
@@ -548,51 +550,20 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
                   vtkInformationVector* outputVector) override;
 
-  int DensitySource;
-  double GasConstant;
-  double BackgroundPressure;
-  std::string SpeciesCoefficients;
-  int Upsampling;
-  double GladstoneDaleCoefficient;
-  double Wavelength;
-  int Mode;
-  int ViewAxis;
-  int ImageResolution[2];
-  double ScreenDistance;
-  double LengthScale;
-  int BeamSubdivision;
-  double StepSize;
-  int Integrator;
-  bool BFEC;
-  int Sampling;
-  int Gradient;
-  int Accuracy;
-  double FocalLength;
-  int CutoffShape;
-  double KnifeEdgeAngle;
-  double Cutoff;
-  double StopDiameter;
-  double StopInnerDiameter;
-  int SourceShape;
-  double SourceSize;
-  int SourceModel;
-  int SourceSamples;
-  int LensModel;
-  double LensDistance;
-  double LensRadius1;
-  double LensRadius2;
-  double LensThickness;
-  double GlassIndex;
-  double LensAperture;
-
 private:
   vtkSchlierenImageFilter(const vtkSchlierenImageFilter&) = delete;
   void operator=(const vtkSchlierenImageFilter&) = delete;
 
   struct Arrays;
-  // Builds the medium, renders and fills both outputs; throws on bad input.
-  void Render(vtkDataSet* input, const Arrays& arrays, vtkImageData* film, vtkImageData* map);
+  // RequestData's array lookups: a problem naming the array, or nothing.
+  void SelectArrays(vtkDataSet* input, Arrays& arrays); // throws
+  std::string SelectDensity(vtkDataSet* input, Arrays& arrays, int& association);
+  std::string SelectPressureAndTemperature(vtkDataSet* input, Arrays& arrays, int& association);
 
+  // Every setting lives in the core's description of the scene (its defaults
+  // included); the setters write straight into it.
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
   std::vector<std::string> MassFractionArrays;
 };
 

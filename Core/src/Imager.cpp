@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace schlieren {
 
@@ -17,6 +18,25 @@ double ShadowgraphConfig::estimatedBytes() const {
   // Framebuffer and image (16), source map rays and outputs (61 + 24).
   const double perPixel = 16 + (sourceMap ? 85 : 0);
   return verts * perVertex + pixels * perPixel;
+}
+
+ImageLayout imageLayout(const Box& box, const ShadowgraphConfig& cfg) {
+  if (cfg.axis < 0 || cfg.axis > 2 || cfg.width < 1 || cfg.height < 1)
+    throw InvalidInput("no image layout for view axis " + std::to_string(cfg.axis) + " at " +
+                       std::to_string(cfg.width) + " x " + std::to_string(cfg.height) + " pixels");
+  const detail::ViewFrame f = detail::viewFrame(box, cfg);
+  ImageLayout l;
+  l.axes = f.uv;
+  l.axis = f.axis;
+  l.window = cfg.window;
+  if (!(l.window[2] > l.window[0] && l.window[3] > l.window[1]))
+    l.window = {box.lo[f.uv[0]], box.lo[f.uv[1]], box.hi[f.uv[0]], box.hi[f.uv[1]]};
+  l.spacing = {(l.window[2] - l.window[0]) / cfg.width, (l.window[3] - l.window[1]) / cfg.height};
+  if (!(l.spacing[0] > 0 && l.spacing[1] > 0)) throw InvalidInput("the image window has zero size");
+  l.origin = {l.window[0] + 0.5 * l.spacing[0], l.window[1] + 0.5 * l.spacing[1]};
+  l.focusPlane = f.focusPlane;
+  l.sourcePlane = f.startPlane;
+  return l;
 }
 
 void ShadowgraphConfig::validate() const {

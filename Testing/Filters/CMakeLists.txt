@@ -7,7 +7,8 @@ target_link_libraries(TestSchlierenImageFilter PRIVATE
 
 set(schlieren_filter_cases
   ThinLens ThinLensCellData ThinLensMillimetres ThinLensSpecies ThinLensDefaultAir
-  NonZeroExtent ViewAxes ProgressAndAbort DefaultsAndPrintSelf AccuracyPresets
+  NonZeroExtent ViewAxes ProgressAndAbort DefaultsAndPrintSelf OutOfRange FarFromOrigin UniformGridBlanking
+  AccuracyPresets
   SchlierenKnifeEdge0 SchlierenKnifeEdge90 SchlierenKnifeEdgeMinusZ SchlierenDarkField
   NoArray MissingArray MultiComponent UnknownSpecies MissingMassFraction
   NaNDensity InfDensity NegativeDensity NonPositiveIndex TooMuchMemory BadResolution
@@ -46,4 +47,14 @@ set(schlieren_grid_cases
 foreach(case IN LISTS schlieren_grid_cases)
   add_test(NAME Filters.${case} COMMAND TestSchlierenGrids ${case})
   set_tests_properties(Filters.${case} PROPERTIES TIMEOUT 300 LABELS Filters)
+endforeach()
+
+# Generated hostile inputs and settings, fixed seeds; TIMEOUT is the hang guard.
+add_executable(TestSchlierenFuzz TestSchlierenFuzz.cxx)
+target_link_libraries(TestSchlierenFuzz PRIVATE
+  Schlieren::Filters schlieren_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+foreach(seed 1 2 3 4)
+  add_test(NAME Filters.Fuzz${seed} COMMAND TestSchlierenFuzz ${seed} 60)
+  set_tests_properties(Filters.Fuzz${seed} PROPERTIES TIMEOUT 300 LABELS Filters)
 endforeach()

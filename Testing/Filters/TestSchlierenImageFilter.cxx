@@ -30,6 +30,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTesting.h"
 #include "vtkTrivialProducer.h"
+#include "vtkUniformGrid.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "schlieren/GladstoneDale.h"
@@ -284,6 +285,94 @@ void NonZeroExtent() {
   std::cout << "non-zero extent: origin " << film->GetOrigin()[0] << " " << film->GetOrigin()[1]
             << " " << film->GetOrigin()[2] << ", spacing " << film->GetSpacing()[0] << " "
             << film->GetSpacing()[1] << "\n";
+}
+
+// A vtkUniformGrid's blanked points are samples outside the data, as
+// vtkValidPointMask = 0 marks them: both give the same film. The blanked
+// points hold NaN, which would be refused if they were read.
+void UniformGridBlanking() {
+  VolumeSpec spec;
+  spec.N = 24;
+  vtkSmartPointer<vtkImageData> masked = MakeVolume(spec);
+  vtkNew<vtkUniformGrid> blanked;
+  blanked->DeepCopy(masked);
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("vtkValidPointMask");
+  mask->SetNumberOfTuples(masked->GetNumberOfPoints());
+  mask->Fill(1);
+  vtkDataArray* rho = blanked->GetPointData()->GetArray("rho");
+  int hidden = 0;
+  for (vtkIdType id = 0; id < masked->GetNumberOfPoints(); ++id) {
+    double p[3];
+    masked->GetPoint(id, p);
+    if (p[0] > 0.01 && p[1] > 0.01) { // a corner column outside the data
+      mask->SetValue(id, 0);
+      blanked->BlankPoint(id);
+      rho->SetTuple1(id, std::nan(""));
+      ++hidden;
+    }
+  }
+  masked->GetPointData()->AddArray(mask);
+  vtkSmartPointer<vtkImageData> films[2];
+  vtkImageData* inputs[2] = {masked, blanked};
+  for (int c = 0; c < 2; ++c) {
+    auto f = MakeFilter(inputs[c]);
+    f->SetImageResolution(32, 32);
+    f->SetScreenDistance(0.5);
+    f->Update();
+    films[c] = f->GetOutput(0);
+  }
+  vtkDataArray* a = Irradiance(films[0]);
+  vtkDataArray* b = Irradiance(films[1]);
+  Check(hidden > 0 && a && b, "blanking: both films rendered");
+  if (!a || !b) {
+    return;
+  }
+  double worst = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+    worst = std::max(worst, std::fabs(a->GetTuple1(i) - b->GetTuple1(i)));
+  }
+  std::cout << "blanking: " << hidden << " points hidden, max difference " << worst << "\n";
+  Check(worst == 0, "blanking: the film of a blanked grid equals the masked one");
+}
+
+// The same volume far from the origin gives the same image: positions are
+// taken relative to the volume's centre before they meet the core.
+void FarFromOrigin() {
+  VolumeSpec spec;
+  spec.N = 32;
+  auto render = [&](double offset) {
+    vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+    double origin[3];
+    input->GetOrigin(origin);
+    input->SetOrigin(origin[0] + offset, origin[1] + offset, origin[2] + offset);
+    auto f = MakeFilter(input);
+    f->SetImageResolution(48, 48);
+    f->SetScreenDistance(0.5);
+    f->Update();
+    vtkSmartPointer<vtkImageData> out = f->GetOutput(0);
+    Check(Near(out->GetOrigin()[2], offset + 0.5, 1e-6 * std::max(1.0, offset)),
+          "far from origin: the film lies on the focus plane");
+    return out;
+  };
+  vtkSmartPointer<vtkImageData> near = render(0.0);
+  for (double offset : {1e10, 1e12}) {
+    vtkSmartPointer<vtkImageData> far = render(offset);
+    vtkDataArray* a = Irradiance(near);
+    vtkDataArray* b = Irradiance(far);
+    Check(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples(), "far from origin: film");
+    if (!a || !b) {
+      return;
+    }
+    double worst = 0, centre = a->GetTuple1(24 * 48 + 24);
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+      worst = std::max(worst, std::fabs(a->GetTuple1(i) - b->GetTuple1(i)));
+    }
+    std::cout << "offset " << offset << ": max irradiance difference " << worst
+              << " (centre " << centre << ")\n";
+    // 1e10 m: positions keep ~2e-6 m of the 4e-2 m volume; 1e12: ~1e-4 m.
+    Check(worst < (offset < 1e11 ? 1e-3 : 2e-2), "far from origin: the same image");
+  }
 }
 
 // For every view axis: the output's extent, origin, spacing and plane, and the
@@ -855,22 +944,15 @@ void DefaultsAndPrintSelf() {
             f->GetGasConstant() == 287.05 && f->GetBackgroundPressure() == 0 &&
             std::string(f->GetSpeciesCoefficients()).empty() && f->GetUpsampling() == 1,
         "input-route defaults");
-  f->SetUpsampling(20);
-  Check(f->GetUpsampling() == 8, "Upsampling clamped to 8");
-  f->SetGradient(5);
-  Check(f->GetGradient() == vtkSchlierenImageFilter::SPECTRAL, "Gradient clamped");
+  f->SetUpsampling(8);
+  f->SetGradientToSpectral();
   f->SetDensitySourceToIdealGas();
   f->SetSpeciesCoefficients("AsH3 2.9e-4 77.95e-3");
-  f->SetMode(7);
-  Check(f->GetMode() == vtkSchlierenImageFilter::SCHLIEREN, "Mode clamped");
-  f->SetCutoffShape(9);
-  Check(f->GetCutoffShape() == vtkSchlierenImageFilter::ANNULAR_STOP, "CutoffShape clamped");
-  f->SetSourceSamples(0);
-  Check(f->GetSourceSamples() == 1, "SourceSamples clamped to 1");
-  f->SetWavelength(1.0); // clamped to the core's range
-  Check(f->GetWavelength() == 2e-6, "Wavelength clamped to 2e-6");
-  f->SetViewAxis(17);
-  Check(f->GetViewAxis() == vtkSchlierenImageFilter::MINUS_Z, "ViewAxis clamped");
+  f->SetModeToSchlieren();
+  f->SetCutoffShapeToAnnularStop();
+  f->SetSourceSamples(1);
+  f->SetWavelength(2e-6);
+  f->SetViewAxisToMinusZ();
   f->AddMassFractionArray("Y_CH4");
   f->AddMassFractionArray("Y_H2");
   Check(f->GetNumberOfMassFractionArrays() == 2 &&
@@ -941,6 +1023,80 @@ void AddArray(vtkImageData* image, vtkDataArray* array, const char* name, double
   image->GetPointData()->AddArray(array);
 }
 
+// Every setting out of range is stored as given (no clamp) and refused at
+// update, with a message naming the property and the value.
+void OutOfRange() {
+  struct Case {
+    const char* property;
+    const char* value; // as the message prints it
+    void (*set)(vtkSchlierenImageFilter*);
+  };
+  const Case cases[] = {
+      {"Upsampling", "20", [](vtkSchlierenImageFilter* f) { f->SetUpsampling(20); }},
+      {"Upsampling", "0", [](vtkSchlierenImageFilter* f) { f->SetUpsampling(0); }},
+      {"Gradient", "5", [](vtkSchlierenImageFilter* f) { f->SetGradient(5); }},
+      {"Mode", "7", [](vtkSchlierenImageFilter* f) { f->SetMode(7); }},
+      {"ViewAxis", "17", [](vtkSchlierenImageFilter* f) { f->SetViewAxis(17); }},
+      {"Wavelength", "1", [](vtkSchlierenImageFilter* f) { f->SetWavelength(1.0); }},
+      {"Wavelength", "nan", [](vtkSchlierenImageFilter* f) { f->SetWavelength(std::nan("")); }},
+      {"LengthScale", "0", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(0); }},
+      {"LengthScale", "-1", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(-1); }},
+      {"LengthScale", "nan", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(std::nan("")); }},
+      {"ScreenDistance", "inf",
+       [](vtkSchlierenImageFilter* f) { f->SetScreenDistance(HUGE_VAL); }},
+      {"GladstoneDaleCoefficient", "-0.0002",
+       [](vtkSchlierenImageFilter* f) { f->SetGladstoneDaleCoefficient(-2e-4); }},
+      {"GasConstant", "0", [](vtkSchlierenImageFilter* f) { f->SetGasConstant(0); }},
+      {"Accuracy", "9", [](vtkSchlierenImageFilter* f) { f->SetAccuracy(9); }},
+      {"StepSize", "100",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetAccuracyToCustom();
+         f->SetStepSize(100);
+       }},
+      {"BeamSubdivision", "0",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetAccuracyToCustom();
+         f->SetBeamSubdivision(0);
+       }},
+      {"SourceSamples", "1000000",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetAccuracyToCustom();
+         f->SetSourceSamples(1000000);
+       }},
+      {"CutoffShape", "9",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToSchlieren();
+         f->SetCutoffShape(9);
+       }},
+      {"SourceSize", "0",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToSchlieren();
+         f->SetSourceSize(0);
+       }},
+      {"FocalLength", "-1",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToSchlieren();
+         f->SetFocalLength(-1);
+       }},
+  };
+  for (const Case& c : cases) {
+    vtkSmartPointer<vtkImageData> input = SmallVolume();
+    auto f = MakeFilter(input);
+    f->SetImageResolution(16, 16);
+    c.set(f);
+    ExpectError(input, f, {c.property, c.value}, std::string("out of range ") + c.property);
+  }
+  // Stored as given: a getter returns what was set.
+  vtkNew<vtkSchlierenImageFilter> f;
+  f->SetUpsampling(20);
+  f->SetWavelength(1.0);
+  f->SetSourceSamples(0);
+  f->SetGladstoneDaleCoefficient(-1);
+  Check(f->GetUpsampling() == 20 && f->GetWavelength() == 1.0 && f->GetSourceSamples() == 0 &&
+            f->GetGladstoneDaleCoefficient() == -1,
+        "settings are stored as given, not clamped");
+}
+
 int RunErrorCase(const std::string& name) {
   vtkSmartPointer<vtkImageData> input = SmallVolume();
   auto f = MakeFilter(input);
@@ -985,20 +1141,20 @@ int RunErrorCase(const std::string& name) {
     expect = {"GB", "65536 x 65536"};
   } else if (name == "BadResolution") {
     f->SetImageResolution(0, 16);
-    expect = {"resolution"};
+    expect = {"ImageResolution", "0 x 16"};
   } else if (name == "BadSourceSize" || name == "BadCutoff" || name == "BadFocalLength" ||
              name == "BadStop" || name == "DivergingThickLens") {
     // A bench that cannot exist, reported before anything is traced.
     f->SetModeToSchlieren();
     if (name == "BadSourceSize") {
       f->SetSourceSize(0);
-      expect = {"source size"};
+      expect = {"SourceSize", "0"};
     } else if (name == "BadCutoff") {
       f->SetCutoff(1.5);
       expect = {"cutoff", "[0, 1]", "1.5"};
     } else if (name == "BadFocalLength") {
       f->SetFocalLength(0);
-      expect = {"focal length"};
+      expect = {"FocalLength", "0"};
     } else if (name == "BadStop") {
       f->SetCutoffShapeToAnnularStop();
       f->SetStopInnerDiameter(3e-3); // larger than the outer one
@@ -1066,6 +1222,12 @@ int main(int argc, char* argv[]) {
     ProgressAndAbort();
   } else if (name == "DefaultsAndPrintSelf") {
     DefaultsAndPrintSelf();
+  } else if (name == "UniformGridBlanking") {
+    UniformGridBlanking();
+  } else if (name == "FarFromOrigin") {
+    FarFromOrigin();
+  } else if (name == "OutOfRange") {
+    OutOfRange();
   } else if (!name.empty()) {
     return RunErrorCase(name);
   } else {

@@ -10,16 +10,18 @@ enum class Accuracy {
   Draft,     // tolerance 1e-5 rad, 1 vertex per pixel edge, 64 source samples
   Standard,  // tolerance 1e-7 rad, 2 vertices per pixel edge, 256 source samples (default)
   Reference, // tolerance 1e-9 rad, 4 vertices per pixel edge, 1024 source samples
+  Custom,    // the numerics as the user sets them (Scene::custom)
 };
 
 // Sets config.trace (scheme RK4, no BFEC, adaptive with the preset's tolerance,
 // first and largest step 2 cells of `cellSize` metres), config.beamSubdivision
-// and, if given, the source's sample count.
+// and, if given, the source's sample count. Custom leaves them as they are.
 inline void applyAccuracy(Accuracy a, double cellSize, ShadowgraphConfig& config,
                           SchlierenSetup* bench = nullptr) {
   const double tolerance[3] = {1e-5, 1e-7, 1e-9};
   const int subdivision[3] = {1, 2, 4}, samples[3] = {64, 256, 1024};
   const int k = int(a);
+  if (k < 0 || k > 2) return;
   config.trace.scheme = StepScheme::RK4;
   config.trace.bfec = false;
   config.trace.tolerance = tolerance[k];

@@ -41,6 +41,12 @@ public:
                     std::size_t pointValueCount, const double* samples, std::size_t sampleCount,
                     double ambientIndex, bool serial = false, double quietTolerance = 1e-10);
 
+  // Bytes held at the peak of building from `samples` points: coordinates,
+  // the coefficients of the map and of n, the locator and the quiet map.
+  static double estimatedBuildBytes(double samples) {
+    return samples * (24.0 + 2 * 4 * 8.0 + 14.0 + 28.0);
+  }
+
   // n and world-space grad n; the ambient index and zero gradient where p is not
   // in the grid. Deterministic: depends on p alone, never on earlier calls.
   MediumSample sample(const Vec3& worldPoint) const;

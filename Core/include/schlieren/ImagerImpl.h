@@ -93,18 +93,15 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   const Box box = medium.bounds();
   plan.frame = viewFrame(box, cfg);
   plan.ambient = medium.ambientIndex();
-  const auto& uv = plan.frame.uv;
-  plan.window = cfg.window;
-  if (!(plan.window[2] > plan.window[0] && plan.window[3] > plan.window[1]))
-    plan.window = {box.lo[uv[0]], box.lo[uv[1]], box.hi[uv[0]], box.hi[uv[1]]};
+  const ImageLayout layout = imageLayout(box, cfg);
+  plan.window = layout.window;
   PixelGrid& pg = plan.pixels;
   pg.width = cfg.width;
   pg.height = cfg.height;
   pg.u0 = plan.window[0];
   pg.v0 = plan.window[1];
-  pg.du = (plan.window[2] - plan.window[0]) / cfg.width;
-  pg.dv = (plan.window[3] - plan.window[1]) / cfg.height;
-  if (!(pg.du > 0 && pg.dv > 0)) throw InvalidInput("the image window has zero size");
+  pg.du = layout.spacing[0];
+  pg.dv = layout.spacing[1];
   // Beams over the window plus a margin of undisturbed light.
   const double mu = cfg.apertureMargin * pg.du, mv = cfg.apertureMargin * pg.dv;
   plan.mesh = makeBeamMesh(plan.window[0] - mu, plan.window[1] - mv, plan.window[2] + mu,

@@ -54,6 +54,12 @@ public:
   const UniformGrid& grid() const { return grid_; }
   GradientMethod gradientMethod() const { return method_; }
   std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }
+  // Bytes held at the peak of building from `samples` values of n: the
+  // prefilter's double-precision volumes (3) and the stored channels.
+  static double estimatedBuildBytes(double samples, GradientMethod method) {
+    const double channels = method == GradientMethod::SplineDerivative ? 1.0 : 4.0;
+    return samples * (3 * 8.0 + channels * 12.0);
+  }
 
   // Marks bricks of brickCells^3 cells where every spline coefficient that a
   // lookup inside them touches is within `tolerance` of zero (n = ambient to

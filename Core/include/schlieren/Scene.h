@@ -1,0 +1,97 @@
+#pragma once
+// What a user asks for, in one place: the medium's settings, the view and the
+// film, the numerics and the schlieren bench, each with its default. Units are
+// the user's: metres, except step sizes (cells of the input grid) and the
+// knife edge's angle (degrees). Field names follow the property names users
+// type in ParaView and Python (`cutoff` is `Cutoff`), and so do the messages of
+// validateScene, which refuses every value out of range instead of clamping it.
+#include "schlieren/Accuracy.h"
+#include "schlieren/Imager.h"
+#include "schlieren/Integrators.h"
+#include "schlieren/Optics.h"
+#include "schlieren/SplineMedium.h"
+
+#include <array>
+#include <iosfwd>
+#include <string>
+
+namespace schlieren {
+
+enum class ImagingMode { Shadowgraph, Schlieren };
+enum class DensitySource {
+  DensityArray, // the density array, kg/m^3
+  IdealGas,     // rho = p / (R T) from pressure (Pa) and temperature (K) arrays
+};
+
+// How the index is computed and reconstructed.
+struct MediumSettings {
+  DensitySource densitySource = DensitySource::DensityArray;
+  double wavelength = 532e-9;          // m, vacuum
+  double gladstoneDaleCoefficient = 0; // m^3/kg without species; 0: dry air at the wavelength
+  double gasConstant = 287.05;         // J/(kg K), ideal gas without species (dry air)
+  double backgroundPressure = 0;       // Pa added to the pressure array
+  std::string speciesCoefficients;     // "NAME K [W]; ...": overrides of the species table
+  int upsampling = 1;                  // uniform grids: DCT upsampling factor, 1 .. 8
+  GradientMethod gradient = GradientMethod::SplineDerivative;
+};
+
+// The numerics that Accuracy::Custom uses; the presets set their own.
+struct CustomNumerics {
+  double stepSize = 0.5;   // fixed ray step, cells of the input grid
+  int beamSubdivision = 2; // beam-mesh vertices per pixel edge
+  RaySystem integrator = RaySystem::UnitDirection;
+  bool bfec = false;
+  int sourceSamples = 256; // sampled source: directions
+};
+
+struct Scene {
+  MediumSettings medium;
+  ImagingMode mode = ImagingMode::Shadowgraph;
+  int viewAxis = 4;                             // 0 +X, 1 -X, 2 +Y, 3 -Y, 4 +Z, 5 -Z
+  std::array<int, 2> imageResolution{512, 512}; // pixels along u and v
+  double screenDistance = 0;                    // m, focus plane from the volume's mid-plane
+  double lengthScale = 1;                       // m per dataset unit
+  Sampling sampling = Sampling::Box;
+  Accuracy accuracy = Accuracy::Standard;
+  CustomNumerics custom;
+  double knifeEdgeAngle = 0; // degrees from u; sets bench.cutoff.angle
+  SchlierenSetup bench = defaultBench();
+
+  // The bench's defaults, with stops of 2 and 1.5 times the source image (a
+  // 2 mm circular stop passes a 1 mm circle's light from (2 - 1) / 2 mm / f2 =
+  // 5e-4 rad of deflection on).
+  static SchlierenSetup defaultBench();
+};
+
+// Limits of the settings, one definition each (the messages quote them).
+inline constexpr int kMaxImageSide = 65536;
+inline constexpr int kMaxUpsampling = 8;
+inline constexpr int kMaxBeamSubdivision = 64;
+inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
+inline constexpr int kMaxSourceSamples = 100000;
+
+// Throws InvalidInput naming the first setting out of range (by its property
+// name), its range and its value. The bench is checked in schlieren mode only.
+void validateScene(const Scene& scene);
+
+// The view part of the imager's configuration (axis, direction, resolution,
+// screen distance), unchecked: enough to lay out the outputs before a render.
+ShadowgraphConfig viewConfig(const Scene& scene);
+
+// The imager's configuration for a medium whose cells are `cellSize` metres
+// (what step sizes in cells refer to), with the presets applied.
+struct ResolvedScene {
+  ShadowgraphConfig config;
+  SchlierenSetup bench;
+};
+ResolvedScene resolveScene(const Scene& scene, double cellSize);
+
+// Every setting with its unit, one per line after `indent` (VTK's PrintSelf).
+void printScene(std::ostream& os, const Scene& scene, const std::string& indent);
+
+// Names users see, by enumeration value.
+const char* viewAxisName(int viewAxis);      // "+X" .. "-Z"
+const char* accuracyName(Accuracy accuracy); // "Draft" .. "Custom"
+const char* gradientName(GradientMethod method);
+
+} // namespace schlieren

@@ -1,0 +1,255 @@
+#include "schlieren/Scene.h"
+
+#include "schlieren/Error.h"
+#include "schlieren/GladstoneDale.h"
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+[[noreturn]] void refuse(const std::string& what) {
+  throw InvalidInput(what);
+}
+
+// "NAME must be RANGE, got VALUE" for a value outside [lo, hi] (NaN included).
+template <class T> void inRange(const char* name, T value, T lo, T hi, const char* unit = "") {
+  if (value >= lo && value <= hi) return;
+  std::ostringstream s;
+  s << name << " must be in " << lo << " .. " << hi << unit << ", got " << value;
+  refuse(s.str());
+}
+void positive(const char* name, double value, const char* unit) {
+  if (std::isfinite(value) && value > 0) return;
+  std::ostringstream s;
+  s << name << " must be finite and > 0" << unit << ", got " << value;
+  refuse(s.str());
+}
+void finite(const char* name, double value) {
+  if (std::isfinite(value)) return;
+  std::ostringstream s;
+  s << name << " must be finite, got " << value;
+  refuse(s.str());
+}
+// An enumeration stored from an int: its value must be one of `count`.
+template <class E> void choice(const char* name, E value, int count, const char* names) {
+  const int v = static_cast<int>(value);
+  if (v >= 0 && v < count) return;
+  std::ostringstream s;
+  s << name << " must be one of " << names << ", got " << v;
+  refuse(s.str());
+}
+
+void validateMedium(const MediumSettings& m) {
+  choice("DensitySource", m.densitySource, 2, "0 (Density Array), 1 (Ideal Gas)");
+  inRange("Wavelength", m.wavelength, kGladstoneDaleMinWavelength, kGladstoneDaleMaxWavelength,
+          " m");
+  if (!(std::isfinite(m.gladstoneDaleCoefficient) && m.gladstoneDaleCoefficient >= 0)) {
+    std::ostringstream s;
+    s << "GladstoneDaleCoefficient must be finite and >= 0 m^3/kg (0: dry air at the "
+         "wavelength), got "
+      << m.gladstoneDaleCoefficient;
+    refuse(s.str());
+  }
+  positive("GasConstant", m.gasConstant, " J/(kg K)");
+  finite("BackgroundPressure", m.backgroundPressure);
+  inRange("Upsampling", m.upsampling, 1, kMaxUpsampling);
+  choice("Gradient", m.gradient, 3, "0 (Spline Derivative), 1 (Finite Difference), 2 (Spectral)");
+}
+
+void validateCustom(const CustomNumerics& c) {
+  inRange("StepSize", c.stepSize, kMinStepCells, kMaxStepCells, " cells");
+  inRange("BeamSubdivision", c.beamSubdivision, 1, kMaxBeamSubdivision);
+  choice("Integrator", c.integrator, 2, "0 (Taylor RK4), 1 (Euler RK4)");
+  inRange("SourceSamples", c.sourceSamples, 1, kMaxSourceSamples);
+}
+
+void validateBench(const Scene& scene) {
+  const SchlierenSetup& b = scene.bench;
+  positive("FocalLength", b.lens.focalLength, " m");
+  choice("LensModel", b.lens.model, 2, "0 (Ideal), 1 (Thick)");
+  positive("LensDistance", b.lens.distance, " m");
+  if (!(std::isfinite(b.lens.aperture) && b.lens.aperture >= 0)) {
+    std::ostringstream s;
+    s << "LensAperture must be finite and >= 0 m (0: unlimited), got " << b.lens.aperture;
+    refuse(s.str());
+  }
+  choice("CutoffShape", b.cutoff.shape, 4,
+         "0 (None), 1 (Knife Edge), 2 (Circular Stop), 3 (Annular Stop)");
+  finite("KnifeEdgeAngle", scene.knifeEdgeAngle);
+  choice("SourceShape", b.source.shape, 2, "0 (Slit), 1 (Circle)");
+  positive("SourceSize", b.source.size, " m");
+  choice("SourceModel", b.source.model, 2, "0 (Analytic), 1 (Sampled)");
+}
+
+} // namespace
+
+SchlierenSetup Scene::defaultBench() {
+  SchlierenSetup bench;
+  bench.cutoff.outerDiameter = 2.0 * bench.source.size;
+  bench.cutoff.innerDiameter = 1.5 * bench.source.size;
+  return bench;
+}
+
+void validateScene(const Scene& scene) {
+  validateMedium(scene.medium);
+  choice("Mode", scene.mode, 2, "0 (Shadowgraph), 1 (Schlieren)");
+  inRange("ViewAxis", scene.viewAxis, 0, 5);
+  for (int side : scene.imageResolution) {
+    if (side < 1 || side > kMaxImageSide) {
+      std::ostringstream s;
+      s << "ImageResolution must be 1 .. " << kMaxImageSide << " pixels per side, got "
+        << scene.imageResolution[0] << " x " << scene.imageResolution[1];
+      refuse(s.str());
+    }
+  }
+  finite("ScreenDistance", scene.screenDistance);
+  positive("LengthScale", scene.lengthScale, " m per dataset unit");
+  choice("Sampling", scene.sampling, 2, "0 (Box), 1 (Impulse)");
+  choice("Accuracy", scene.accuracy, 4, "0 (Draft), 1 (Standard), 2 (Reference), 3 (Custom)");
+  if (scene.accuracy == Accuracy::Custom) validateCustom(scene.custom);
+  if (scene.mode == ImagingMode::Schlieren) validateBench(scene);
+}
+
+ShadowgraphConfig viewConfig(const Scene& scene) {
+  ShadowgraphConfig c;
+  c.axis = scene.viewAxis / 2;
+  c.negativeDirection = scene.viewAxis % 2 == 1;
+  c.width = scene.imageResolution[0];
+  c.height = scene.imageResolution[1];
+  c.screenDistance = scene.screenDistance;
+  return c;
+}
+
+ResolvedScene resolveScene(const Scene& scene, double cellSize) {
+  validateScene(scene);
+  positive("the grid's cell size", cellSize, " m");
+  ResolvedScene r;
+  r.config = viewConfig(scene);
+  ShadowgraphConfig& c = r.config;
+  c.sampling = scene.sampling;
+  r.bench = scene.bench;
+  r.bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
+  if (scene.accuracy == Accuracy::Custom) {
+    const CustomNumerics& n = scene.custom;
+    c.beamSubdivision = n.beamSubdivision;
+    c.trace.system = n.integrator;
+    c.trace.scheme = StepScheme::RK4;
+    c.trace.bfec = n.bfec;
+    c.trace.stepSize = n.stepSize * cellSize;
+    c.trace.tolerance = 0.0;
+    r.bench.source.samples = n.sourceSamples;
+  } else {
+    applyAccuracy(scene.accuracy, cellSize, c, &r.bench);
+  }
+  return r;
+}
+
+const char* viewAxisName(int viewAxis) {
+  static const char* const names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  return viewAxis >= 0 && viewAxis < 6 ? names[viewAxis] : "unknown";
+}
+
+const char* accuracyName(Accuracy accuracy) {
+  static const char* const names[] = {"Draft", "Standard", "Reference", "Custom"};
+  const int k = static_cast<int>(accuracy);
+  return k >= 0 && k < 4 ? names[k] : "unknown";
+}
+
+const char* gradientName(GradientMethod method) {
+  static const char* const names[] = {"Spline Derivative", "Finite Difference", "Spectral"};
+  const int k = static_cast<int>(method);
+  return k >= 0 && k < 3 ? names[k] : "unknown";
+}
+
+namespace {
+
+const char* cutoffShapeName(CutoffShape shape) {
+  static const char* const names[] = {"None", "Knife Edge", "Circular Stop", "Annular Stop"};
+  const int k = static_cast<int>(shape);
+  return k >= 0 && k < 4 ? names[k] : "unknown";
+}
+
+void printMedium(std::ostream& os, const MediumSettings& m, const std::string& in) {
+  os << in << "DensitySource: "
+     << (m.densitySource == DensitySource::IdealGas
+             ? "Ideal Gas (input arrays 1: pressure, 2: temperature)"
+             : "Density Array (input array 0)")
+     << "\n";
+  os << in << "GasConstant: " << m.gasConstant << " J/(kg K)\n";
+  os << in << "BackgroundPressure: " << m.backgroundPressure << " Pa\n";
+  os << in << "SpeciesCoefficients: "
+     << (m.speciesCoefficients.empty() ? "(none)" : m.speciesCoefficients) << "\n";
+  os << in << "GladstoneDaleCoefficient: " << m.gladstoneDaleCoefficient
+     << (m.gladstoneDaleCoefficient > 0 ? " m^3/kg\n" : " (air at the wavelength)\n");
+  os << in << "Wavelength: " << m.wavelength << " m\n";
+  os << in << "Gradient: " << gradientName(m.gradient) << "\n";
+  os << in << "Upsampling: " << m.upsampling << "\n";
+}
+
+void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) {
+  const CustomNumerics& n = scene.custom;
+  os << in << "Sampling: " << (scene.sampling == Sampling::Impulse ? "Impulse" : "Box") << "\n";
+  os << in << "Accuracy: " << accuracyName(scene.accuracy);
+  if (scene.accuracy != Accuracy::Custom) {
+    // The preset's numbers as the core sets them (a cell of 1: steps in cells).
+    ShadowgraphConfig preset;
+    SchlierenSetup bench;
+    applyAccuracy(scene.accuracy, 1.0, preset, &bench);
+    os << " (tolerance " << preset.trace.tolerance << " rad, first and largest step "
+       << preset.trace.stepSize << " cells, beam subdivision " << preset.beamSubdivision << ", "
+       << bench.source.samples << " source samples)";
+  }
+  os << "\n";
+  os << in << "BeamSubdivision: " << n.beamSubdivision << "\n";
+  os << in << "StepSize: " << n.stepSize << " cells\n";
+  os << in
+     << "Integrator: " << (n.integrator == RaySystem::OpticalVector ? "Euler RK4" : "Taylor RK4")
+     << "\n";
+  os << in << "BFEC: " << (n.bfec ? "On" : "Off") << "\n";
+  os << in << "SourceSamples: " << n.sourceSamples << "\n";
+}
+
+void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
+  const SchlierenSetup& b = scene.bench;
+  os << in << "FocalLength: " << b.lens.focalLength << " m\n";
+  os << in << "CutoffShape: " << cutoffShapeName(b.cutoff.shape) << "\n";
+  os << in << "KnifeEdgeAngle: " << scene.knifeEdgeAngle << " deg\n";
+  os << in << "Cutoff: " << b.cutoff.blockedFraction << "\n";
+  os << in << "StopDiameter: " << b.cutoff.outerDiameter << " m\n";
+  os << in << "StopInnerDiameter: " << b.cutoff.innerDiameter << " m\n";
+  os << in << "SourceShape: " << (b.source.shape == SourceShape::Circle ? "Circle" : "Slit")
+     << "\n";
+  os << in << "SourceSize: " << b.source.size << " m\n";
+  os << in << "SourceModel: " << (b.source.model == SourceModel::Sampled ? "Sampled" : "Analytic")
+     << "\n";
+  os << in << "LensModel: " << (b.lens.model == LensModel::Thick ? "Thick" : "Ideal") << "\n";
+  os << in << "LensDistance: " << b.lens.distance << " m\n";
+  os << in << "LensRadius1: " << b.lens.radius1 << " m\n";
+  os << in << "LensRadius2: " << b.lens.radius2 << " m\n";
+  os << in << "LensThickness: " << b.lens.thickness << " m\n";
+  os << in << "GlassIndex: " << b.lens.glassIndex << "\n";
+  os << in << "LensAperture: " << b.lens.aperture << " m\n";
+}
+
+} // namespace
+
+void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
+  printMedium(os, scene.medium, in);
+  os << in << "Mode: " << (scene.mode == ImagingMode::Schlieren ? "Schlieren" : "Shadowgraph")
+     << "\n";
+  os << in << "ViewAxis: " << viewAxisName(scene.viewAxis) << "\n";
+  os << in << "ImageResolution: " << scene.imageResolution[0] << " " << scene.imageResolution[1]
+     << "\n";
+  os << in << "ScreenDistance: " << scene.screenDistance << " m\n";
+  os << in << "LengthScale: " << scene.lengthScale << " m per dataset unit\n";
+  printNumerics(os, scene, in);
+  printBench(os, scene, in);
+}
+
+} // namespace schlieren

@@ -1,0 +1,230 @@
+// Hostile inputs and settings through vtkSchlierenImageFilter, generated from
+// fixed seeds: fill values, NaN and Inf samples, negative densities, degenerate
+// and anisotropic grids, far-away coordinates, wrong arrays, and every
+// property set to NaN, Inf, zero, negative or absurd values. Each case must end
+// either in an error with both outputs empty, or in a finite film whose power
+// budget closes; the input is never modified. ctest's TIMEOUT is the hang guard.
+#include "FilterTestSupport.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace schlierentest;
+
+const double kNaN = std::nan("");
+const double kInf = HUGE_VAL;
+
+// Values a careless user or a solver's output might hold.
+const double kHostile[] = {kNaN, kInf, -kInf, 0.0, -1.0, 1e-300, 1e30, 9.97e36, 1e308, -1e-3};
+
+struct Case {
+  std::string what; // for messages
+  vtkSmartPointer<vtkImageData> input;
+  vtkSmartPointer<vtkSchlierenImageFilter> filter;
+};
+
+std::string Str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+class Generator {
+public:
+  explicit Generator(unsigned seed) : Random(seed) {}
+
+  int Int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(this->Random); }
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(this->Random);
+  }
+  bool Chance(double p) { return this->Uniform(0, 1) < p; }
+  double Hostile() { return kHostile[this->Int(0, int(std::size(kHostile)) - 1)]; }
+  // A plausible value most of the time, a hostile one otherwise.
+  double Maybe(double good) { return this->Chance(0.8) ? good : this->Hostile(); }
+
+  vtkSmartPointer<vtkImageData> Volume(std::string& what) {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    int n[3];
+    double h[3];
+    for (int a = 0; a < 3; ++a) {
+      n[a] = this->Chance(0.05) ? this->Int(1, 3) : this->Int(4, 10);
+      h[a] = this->Chance(0.05) ? this->Hostile() : 1e-3 * this->Uniform(0.5, 2.0);
+    }
+    if (this->Chance(0.1)) {
+      h[this->Int(0, 2)] = 1e-7; // cells 1e-4 x 1 x 1
+      what += " anisotropic";
+    }
+    const double far = this->Chance(0.1) ? 1e10 : 0.0;
+    image->SetExtent(0, n[0] - 1, 0, n[1] - 1, 0, n[2] - 1);
+    image->SetSpacing(h);
+    image->SetOrigin(far, -far, far);
+    vtkNew<vtkDoubleArray> rho;
+    rho->SetName("rho");
+    rho->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < rho->GetNumberOfTuples(); ++i) {
+      rho->SetValue(i, 1.2 + 0.3 * std::sin(0.7 * double(i)));
+    }
+    const int spoilt = this->Chance(0.3) ? this->Int(1, 3) : 0;
+    for (int k = 0; k < spoilt; ++k) {
+      rho->SetValue(this->Int(0, int(rho->GetNumberOfTuples()) - 1), this->Hostile());
+    }
+    image->GetPointData()->AddArray(rho);
+    what += " volume " + std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" +
+            std::to_string(n[2]) + ", spacing " + Str(h[0]) + " " + Str(h[1]) + " " + Str(h[2]) +
+            ", " + std::to_string(spoilt) + " spoilt samples";
+    return image;
+  }
+
+  void Settings(vtkSchlierenImageFilter* f, std::string& what) {
+    using F = vtkSchlierenImageFilter;
+    const std::vector<std::pair<const char*, std::function<void(double)>>> doubles = {
+        {"Wavelength", [f](double v) { f->SetWavelength(v); }},
+        {"GladstoneDaleCoefficient", [f](double v) { f->SetGladstoneDaleCoefficient(v); }},
+        {"ScreenDistance", [f](double v) { f->SetScreenDistance(v); }},
+        {"LengthScale", [f](double v) { f->SetLengthScale(v); }},
+        {"StepSize", [f](double v) { f->SetStepSize(v); }},
+        {"FocalLength", [f](double v) { f->SetFocalLength(v); }},
+        {"KnifeEdgeAngle", [f](double v) { f->SetKnifeEdgeAngle(v); }},
+        {"Cutoff", [f](double v) { f->SetCutoff(v); }},
+        {"StopDiameter", [f](double v) { f->SetStopDiameter(v); }},
+        {"SourceSize", [f](double v) { f->SetSourceSize(v); }},
+        {"LensDistance", [f](double v) { f->SetLensDistance(v); }},
+        {"LensThickness", [f](double v) { f->SetLensThickness(v); }},
+        {"GlassIndex", [f](double v) { f->SetGlassIndex(v); }},
+        {"LensAperture", [f](double v) { f->SetLensAperture(v); }},
+    };
+    const std::vector<std::pair<const char*, std::function<void(int)>>> ints = {
+        {"Mode", [f](int v) { f->SetMode(v); }},
+        {"ViewAxis", [f](int v) { f->SetViewAxis(v); }},
+        {"Accuracy", [f](int v) { f->SetAccuracy(v); }},
+        {"BeamSubdivision", [f](int v) { f->SetBeamSubdivision(v); }},
+        {"SourceSamples", [f](int v) { f->SetSourceSamples(v); }},
+        {"CutoffShape", [f](int v) { f->SetCutoffShape(v); }},
+        {"SourceModel", [f](int v) { f->SetSourceModel(v); }},
+        {"LensModel", [f](int v) { f->SetLensModel(v); }},
+        {"Upsampling", [f](int v) { f->SetUpsampling(v); }},
+        {"Gradient", [f](int v) { f->SetGradient(v); }},
+    };
+    f->SetImageResolution(this->Int(1, 16), this->Int(1, 16));
+    if (this->Chance(0.05)) {
+      f->SetImageResolution(1, 4000);
+    }
+    f->SetViewAxis(this->Int(0, 5));
+    f->SetAccuracy(this->Chance(0.5) ? F::DRAFT : F::CUSTOM);
+    f->SetMode(this->Chance(0.5) ? F::SHADOWGRAPH : F::SCHLIEREN);
+    f->SetScreenDistance(this->Uniform(-0.2, 0.2));
+    const int spoilt = this->Int(0, 2);
+    for (int k = 0; k < spoilt; ++k) {
+      if (this->Chance(0.6)) {
+        const auto& [name, set] = doubles[std::size_t(this->Int(0, int(doubles.size()) - 1))];
+        const double v = this->Hostile();
+        set(v);
+        what += std::string(", ") + name + " = " + Str(v);
+      } else {
+        const auto& [name, set] = ints[std::size_t(this->Int(0, int(ints.size()) - 1))];
+        const int v = this->Chance(0.5) ? this->Int(-3, 12) : this->Int(-1000000, 1000000);
+        set(v);
+        what += std::string(", ") + name + " = " + std::to_string(v);
+      }
+    }
+  }
+
+private:
+  std::mt19937 Random;
+};
+
+bool Empty(vtkImageData* image) {
+  return image->GetNumberOfPoints() == 0 && image->GetPointData()->GetNumberOfArrays() == 0;
+}
+
+double Checksum(vtkDataArray* a) {
+  double sum = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+    const double v = a->GetTuple1(i);
+    sum += std::isnan(v) ? 0.5 : std::isinf(v) ? 0.25 : v * double(i % 7 + 1);
+  }
+  return sum;
+}
+
+// Error with empty outputs, or a finite film whose power budget closes.
+void Judge(const Case& c, int& errors, int& images) {
+  vtkNew<MessageObserver> reported;
+  c.filter->AddObserver(vtkCommand::ErrorEvent, reported);
+  vtkNew<MessageObserver> executive;
+  c.filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executive);
+  vtkDataArray* rho = c.input->GetPointData()->GetArray("rho");
+  const double before = Checksum(rho);
+  const vtkMTimeType mtime = rho->GetMTime();
+  c.filter->Update();
+  Check(Checksum(rho) == before && rho->GetMTime() == mtime, c.what + ": input unmodified");
+  vtkImageData* film = c.filter->GetOutput(0);
+  vtkImageData* map = c.filter->GetOutput(1);
+  if (!reported->Messages.empty()) {
+    ++errors;
+    Check(Empty(film) && Empty(map), c.what + ": outputs empty after an error");
+    return;
+  }
+  ++images;
+  vtkFloatArray* irradiance = Irradiance(film);
+  Check(irradiance != nullptr, c.what + ": a film without an error");
+  if (!irradiance) {
+    return;
+  }
+  bool finite = true;
+  for (vtkIdType i = 0; i < irradiance->GetNumberOfTuples(); ++i) {
+    finite = finite && std::isfinite(irradiance->GetValue(i));
+  }
+  Check(finite, c.what + ": finite irradiance");
+  vtkDataArray* power = film->GetFieldData()->GetArray("PowerBudget");
+  Check(power && power->GetNumberOfComponents() == 6, c.what + ": power budget");
+  if (power) {
+    double parts = 0;
+    for (int k = 1; k < 6; ++k) {
+      parts += power->GetComponent(0, k);
+    }
+    const double source = power->GetComponent(0, 0);
+    Check(std::isfinite(source) && source > 0 && std::fabs(parts - source) <= 1e-6 * source,
+          c.what + ": the power budget closes (" + Str(parts) + " of " + Str(source) + ")");
+  }
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  const unsigned seed = argc > 1 ? unsigned(std::strtoul(argv[1], nullptr, 10)) : 1u;
+  const int count = argc > 2 ? std::atoi(argv[2]) : 60;
+  Generator g(seed);
+  int errors = 0, images = 0;
+  for (int k = 0; k < count; ++k) {
+    Case c;
+    c.what = "seed " + std::to_string(seed) + " case " + std::to_string(k) + ":";
+    c.input = g.Volume(c.what);
+    c.filter = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+    c.filter->SetInputData(c.input);
+    // Mostly the right array; sometimes a missing one.
+    c.filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                     g.Chance(0.95) ? "rho" : "density");
+    g.Settings(c.filter, c.what);
+    std::cout << c.what << "\n" << std::flush;
+    Judge(c, errors, images);
+  }
+  std::cout << "seed " << seed << ": " << count << " cases, " << errors << " refused, " << images
+            << " rendered, " << failures << " failed checks\n";
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
