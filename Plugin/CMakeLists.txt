@@ -1,8 +1,46 @@
 # The ParaView plugin: vtkSchlierenImageFilter (the Filters module, built into
 # the plugin library) and its server-manager XML. The library lands in
 # <build>/lib/paraview-5.11/plugins/Schlieren/Schlieren.so.
+
+# The panel's visibility conditions, each written once: SchlierenImage.xml.in
+# refers to them as @SHOW_IF_<NAME>@, in a property's or a group's <Hints>.
+# Values are the filter's enum values (see vtkSchlierenImageFilter.h).
+function(schlieren_show_if name property values)
+  set(SHOW_IF_${name}
+    "<PropertyWidgetDecorator type=\"GenericDecorator\" mode=\"visibility\" property=\"${property}\" values=\"${values}\" />"
+    PARENT_SCOPE)
+endfunction()
+schlieren_show_if(DENSITY_ARRAY DensitySource 0)
+schlieren_show_if(IDEAL_GAS DensitySource 1)
+schlieren_show_if(SCHLIEREN Mode 1)
+schlieren_show_if(KNIFE_EDGE CutoffShape 1)
+schlieren_show_if(STOP CutoffShape "2 3") # circular or annular
+schlieren_show_if(ANNULAR_STOP CutoffShape 3)
+schlieren_show_if(SAMPLED_SOURCE SourceModel 1)
+schlieren_show_if(THICK_LENS LensModel 1)
+schlieren_show_if(CUSTOM_ACCURACY Accuracy 3)
+
+# configure_file would turn a misspelt @NAME@ into nothing, and a hint would
+# vanish without a word: refuse any name not defined above.
+set(schlieren_xml_in "${CMAKE_CURRENT_SOURCE_DIR}/SchlierenImage.xml.in")
+file(READ "${schlieren_xml_in}" schlieren_xml_text)
+string(REGEX MATCHALL "@[A-Za-z0-9_]+@" schlieren_xml_refs "${schlieren_xml_text}")
+list(REMOVE_DUPLICATES schlieren_xml_refs)
+foreach(ref IN LISTS schlieren_xml_refs)
+  string(REPLACE "@" "" ref "${ref}")
+  if(NOT DEFINED ${ref})
+    message(FATAL_ERROR "Plugin/SchlierenImage.xml.in uses @${ref}@, which Plugin/CMakeLists.txt "
+      "does not define.")
+  endif()
+endforeach()
+
+set(schlieren_xml "${CMAKE_CURRENT_BINARY_DIR}/SchlierenImage.xml")
+configure_file("${schlieren_xml_in}" "${schlieren_xml}" @ONLY)
+# For Testing/Filters (TestSchlierenXml), which checks it against the filter.
+set_property(GLOBAL PROPERTY SCHLIEREN_PLUGIN_XML "${schlieren_xml}")
+
 paraview_add_plugin(Schlieren
   VERSION "${PROJECT_VERSION}"
   MODULES Schlieren::Filters
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
-  SERVER_MANAGER_XML SchlierenImage.xml)
+  SERVER_MANAGER_XML "${schlieren_xml}")
