@@ -34,7 +34,8 @@ if(SCHLIEREN_BUILD_PARAVIEW)
   # Only what a server-side (XML) plugin and its tests need: the full set
   # would also ask for Qt's OpenGL development files.
   find_package(ParaView REQUIRED COMPONENTS
-    RemotingCore RemotingServerManager RemotingClientServerStream ProcessXML WrapClientServer)
+    RemotingCore RemotingServerManager RemotingClientServerStream ProcessXML WrapClientServer
+    VTKExtensionsCore) # vtkPVXMLParser, for the XML test
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath IOImage TestingRendering)
   # Otherwise the plugin comes out as a static archive. The core, added above,

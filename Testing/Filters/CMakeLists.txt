@@ -47,3 +47,15 @@ foreach(case IN LISTS schlieren_grid_cases)
   add_test(NAME Filters.${case} COMMAND TestSchlierenGrids ${case})
   set_tests_properties(Filters.${case} PROPERTIES TIMEOUT 300 LABELS Filters)
 endforeach()
+
+# The plugin's generated XML against the filter: defaults, enumerations, groups
+# and visibility hints (Plugin/CMakeLists.txt writes the XML and names it).
+get_property(schlieren_plugin_xml GLOBAL PROPERTY SCHLIEREN_PLUGIN_XML)
+add_executable(TestSchlierenXml TestSchlierenXml.cxx)
+target_link_libraries(TestSchlierenXml PRIVATE
+  Schlieren::Filters schlieren_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel ParaView::VTKExtensionsCore)
+foreach(case IN ITEMS Defaults Enumerations EnumRanges GroupsAndHints DetectsDrift)
+  add_test(NAME Filters.Xml${case} COMMAND TestSchlierenXml ${case} "${schlieren_plugin_xml}")
+  set_tests_properties(Filters.Xml${case} PROPERTIES TIMEOUT 300 LABELS Filters)
+endforeach()
