@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang-format  # scripts/check_format.sh, run by scripts/test.sh
   libtbb-dev libfftw3-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
   python3-matplotlib  # Benchmarks/report.py plots
