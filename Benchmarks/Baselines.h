@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace bench {
@@ -79,6 +80,8 @@ Rendered splat(const M& medium, const Film& film, const schlieren::TraceSettings
     d[film.axis] = 1;
     dir = {d[0], d[1], d[2]};
   }
+  const std::optional<schlieren::ResolvedCutoff> cutoff =
+      bench ? std::optional(schlieren::resolveCutoff(*bench)) : std::nullopt;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   std::vector<double> fb(std::size_t(pg.width) * std::size_t(pg.height), 0.0);
@@ -102,7 +105,7 @@ Rendered splat(const M& medium, const Film& film, const schlieren::TraceSettings
         lensFrame(film, box, r.r, r.w, p, d);
         schlieren::Point2 cut;
         if (!schlieren::toCutoffPlane(bench->lens, p, d, cut)) continue;
-        weight = schlieren::transmittedFraction(*bench, cut);
+        weight = cutoff->passing(cut);
       } else if (!optics.apply(r)) {
         continue;
       }
@@ -138,6 +141,8 @@ Rendered straightLine(const M& medium, const Film& film, int subdivision, double
   const schlieren::BeamMesh mesh =
       schlieren::makeBeamMesh(L[0], L[1], L[2], L[3], std::min(pg.du, pg.dv) / subdivision);
   const std::size_t nv = mesh.vertexCount();
+  const std::optional<schlieren::ResolvedCutoff> cutoff =
+      bench ? std::optional(schlieren::resolveCutoff(*bench)) : std::nullopt;
   std::vector<schlieren::Point2> filmPt(nv), cutPt(nv);
   for (std::size_t i = 0; i < nv; ++i) {
     double gu = 0, gv = 0;
@@ -167,7 +172,7 @@ Rendered straightLine(const M& medium, const Film& film, int subdivision, double
       const schlieren::Point2 c{(cutPt[q[0]].u + cutPt[q[1]].u + cutPt[q[2]].u) / 3.0,
                                 (cutPt[q[0]].v + cutPt[q[1]].v + cutPt[q[2]].v) / 3.0};
       if (!std::isfinite(c.u)) continue;
-      weight = schlieren::transmittedFraction(*bench, c);
+      weight = cutoff->passing(c);
     }
     schlieren::depositBox(pg, filmPt[q[0]], filmPt[q[1]], filmPt[q[2]], mesh.area(t) * weight,
                           fb.data(), 0, pg.height, degenerate);

@@ -2,6 +2,7 @@ add_library(schlieren_core
   src/BeamMesh.cpp
   src/BSpline.cpp
   src/CurvilinearMedium.cpp
+  src/Cutoff.cpp
   src/GladstoneDale.cpp
   src/Grid.cpp
   src/IdealGas.cpp

@@ -5,6 +5,7 @@ add_executable(schlieren_core_tests
   BeamMeshTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
+  CutoffTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   RayTest.cpp

@@ -353,6 +353,7 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                  const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
   const detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
   ShadowgraphImage img;
   detail::Budget budget;
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
@@ -374,19 +375,21 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                  classifier);
     if (done) {
       const auto& tris = plan.mesh.triangles;
-      detail::depositPass(
-          cfg, plan, vr, 1.0,
-          [&](std::size_t t) {
-            const auto& q = tris[t];
-            const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
-                               (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
-            return transmittedFraction(bench, shift);
-          },
-          fb, budget, img.foldedBeams);
+      cutoff.visit([&](const auto& shape) {
+        detail::depositPass(
+            cfg, plan, vr, 1.0,
+            [&](std::size_t t) {
+              const auto& q = tris[t];
+              const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
+                                 (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
+              return shape.passing(shift);
+            },
+            fb, budget, img.foldedBeams);
+      });
     }
   } else {
     // Each sample of the source is a collimated beam mesh tilted by offset / f2.
-    const std::vector<Point2> samples = sourceSamples(bench);
+    const std::vector<Point2> samples = sourceSamples(bench.source, cutoff);
     const double weight = 1.0 / double(samples.size());
     for (std::size_t k = 0; k < samples.size() && done; ++k) {
       double d[3];
@@ -401,13 +404,16 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
           detail::traceVertices(medium, cfg, plan, dir, sp.get(), img.vertexRays, vr, classifier);
       if (done) {
         const auto& tris = plan.mesh.triangles;
-        detail::depositPass(
-            cfg, plan, vr, weight,
-            [&](std::size_t t) {
-              const auto& q = tris[t];
-              return beamPassingFraction(bench, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]]);
-            },
-            fb, budget, img.foldedBeams);
+        const bool exclude = bench.source.excludePartialBeams;
+        cutoff.visit([&](const auto& shape) {
+          detail::depositPass(
+              cfg, plan, vr, weight,
+              [&](std::size_t t) {
+                const auto& q = tris[t];
+                return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
+              },
+              fb, budget, img.foldedBeams);
+        });
       }
     }
   }

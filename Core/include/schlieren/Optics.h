@@ -2,11 +2,13 @@
 // The schlieren bench after the test section: a schlieren head (ideal or thick
 // lens) focusing the light onto a cutoff (knife edge, circular or annular stop)
 // in its focal plane, an extended source (slit or circle) whose image sits on
-// that cutoff, and a camera focused on the test section.
+// that cutoff, and a camera focused on the test section. The cutoffs' shapes
+// are types of their own (Cutoff.h).
 //
 // Coordinates on the cutoff plane are image axes (u, v) in metres, relative to
 // the lens axis' focal point: an undisturbed ray of the centre of the source
 // lands at (0, 0); a deflection eps moves it by f2 eps (f2 the focal length).
+#include "schlieren/Cutoff.h"
 #include "schlieren/Rasterizer.h"
 #include "schlieren/Vec3.h"
 
@@ -37,6 +39,7 @@ struct SchlierenLens {
   // Axial distance from the first vertex to the paraxial focal plane (the cutoff).
   double cutoffDistance() const;
   void validate() const;
+
 };
 
 // A ray in the lens frame: z along the light from the medium's mid-plane, (x, y)
@@ -45,25 +48,6 @@ struct SchlierenLens {
 bool toCutoffPlane(const SchlierenLens& lens, const Vec3& position, const Vec3& direction,
                    Point2& cutoffPoint);
 
-enum class CutoffShape {
-  None,
-  KnifeEdge,    // straight edge at `angle`; blocks the side the light is not deflected to
-  CircularStop, // opaque disc centred on the focal point (dark field)
-  AnnularStop,  // opaque ring between innerDiameter and outerDiameter
-};
-
-struct Cutoff {
-  CutoffShape shape = CutoffShape::KnifeEdge;
-  // Knife edge: the edge runs at `angle` (rad) from the image u axis; it covers
-  // the side towards -normal, normal = (-sin angle, cos angle). Angle 0: edge along
-  // u, blocking from -v, so light deflected towards +v brightens.
-  double angle = 0.0;
-  double blockedFraction = 0.5;                    // of the undisturbed source image, 0 .. 1
-  double outerDiameter = 0.0, innerDiameter = 0.0; // stops, m
-  void validate() const;
-};
-
-enum class SourceShape { Slit, Circle };
 enum class SourceModel {
   Analytic, // trace once; attenuate each beam by the exact passing fraction of its shifted source
             // image
@@ -95,25 +79,18 @@ struct SchlierenSetup {
   void validate() const; // also rejects analytic combinations with no closed form
 };
 
-// Does a point of the cutoff plane get through the cutoff?
-bool passesCutoff(const SchlierenSetup& s, const Point2& p);
-
-// Fraction of a beam that passes, from its vertices' cutoff-plane points (the
-// sampled model): exact for a knife edge when the beam maps affinely onto the
-// cutoff plane; for stops, the share of 15 points spread over the triangle.
-double beamPassingFraction(const SchlierenSetup& s, const Point2& a, const Point2& b,
-                           const Point2& c);
+// The cutoff resolved for the bench's source image (validates both). Resolve
+// once before tracing.
+ResolvedCutoff resolveCutoff(const SchlierenSetup& s);
 
 // Exact fraction of the source image, displaced by `shift` on the cutoff plane,
-// that passes the cutoff (the analytic source model).
+// that passes the cutoff (the analytic source model). Resolves the cutoff on
+// every call: for many points use resolveCutoff(s).passing(shift).
 double transmittedFraction(const SchlierenSetup& s, const Point2& shift);
 
 // Points spread evenly over the source image (cutoff-plane offsets, m):
-// a stratified grid over the slit (rows across the edge), a sunflower over the circle.
-std::vector<Point2> sourceSamples(const SchlierenSetup& s);
-
-// Geometry helpers, exposed for tests.
-double diskLensArea(double r1, double r2, double distance); // area of two discs' overlap
-double rectDiskArea(double x0, double y0, double x1, double y1, double radius); // disc at origin
+// a stratified grid over the slit (rows across the edge; rows only where the
+// cutoff varies only across it), a sunflower over the circle.
+std::vector<Point2> sourceSamples(const ExtendedSource& source, const ResolvedCutoff& cutoff);
 
 } // namespace schlieren
