@@ -70,6 +70,64 @@ void SchlierenLens::validate() const {
   }
 }
 
+namespace {
+
+// Axial height of a spherical surface of signed radius R above its vertex at
+// distance y from the axis (y <= |R|).
+double sag(double R, double y) {
+  return R - std::copysign(std::sqrt(std::max(0.0, R * R - y * y)), R);
+}
+
+// x > 0 to 4 significant digits, rounded up or down: printed advice that holds.
+double rounded(double x, bool up) {
+  const double p = std::pow(10.0, std::floor(std::log10(x)) - 3);
+  return (up ? std::ceil(x / p) : std::floor(x / p)) * p;
+}
+
+} // namespace
+
+double SchlierenLens::clearDiameter() const {
+  if (model == LensModel::Ideal) return INFINITY;
+  // The surfaces, spheres about c1 and c2 on the axis (first vertex at z = 0),
+  // meet at most on one circle; the glass ends there if that circle lies on
+  // the halves of both spheres that hold their vertices, else where the
+  // smaller hemisphere ends.
+  const double R1 = frontRadius(), R2 = backRadius(), c1 = R1, c2 = thickness + R2;
+  const double rim = std::min(std::fabs(R1), std::fabs(R2));
+  if (c1 == c2) return 2.0 * rim;
+  const double z = 0.5 * (c1 + c2) + (R1 * R1 - R2 * R2) / (2.0 * (c2 - c1));
+  const double y2 = R1 * R1 - (z - c1) * (z - c1);
+  const bool onBoth = R1 * (z - c1) <= 0 && R2 * (z - c2) <= 0;
+  return 2.0 * (y2 > 0 && onBoth ? std::min(std::sqrt(y2), rim) : rim);
+}
+
+void SchlierenLens::checkPlacement(double mediumHalfDepth) const {
+  if (distance > mediumHalfDepth) return;
+  std::ostringstream s;
+  s << "LensDistance (from the volume's mid-plane to the schlieren lens) must be > "
+    << mediumHalfDepth << " m, half the volume's depth along the light, got " << distance
+    << " m: the lens would sit inside the volume";
+  throw InvalidInput(s.str());
+}
+
+void SchlierenLens::checkCoverage(double lightDiameter) const {
+  const double clear = clearDiameter();
+  if (!(clear < lightDiameter)) return;
+  if (aperture > 0 && aperture <= clear) return; // clips the light on purpose
+  const double y = 0.5 * lightDiameter, R1 = frontRadius(), R2 = backRadius();
+  std::ostringstream s;
+  s << "the thick lens is only " << clear
+    << " m across (where its surfaces meet: LensRadius1 = " << R1 << " m, LensRadius2 = " << R2
+    << " m, LensThickness = " << thickness << " m), the light on it " << lightDiameter
+    << " m (the image window's diagonal and its margin): ";
+  if (y < std::min(std::fabs(R1), std::fabs(R2)))
+    s << "make LensThickness at least " << rounded(sag(R1, y) - sag(R2, y), true) << " m, or ";
+  s << "use flatter surfaces (larger |LensRadius1|, |LensRadius2|, or a longer FocalLength for "
+       "the default radii), or set LensAperture to at most "
+    << rounded(clear, false) << " m to clip the light on purpose";
+  throw InvalidInput(s.str());
+}
+
 bool toCutoffPlane(const SchlierenLens& lens, const Vec3& p, const Vec3& d, Point2& out) {
   if (!(d.z > 1e-12)) return false;
   const double zL = lens.distance, rAp = 0.5 * lens.aperture;

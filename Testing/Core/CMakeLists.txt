@@ -8,6 +8,7 @@ add_executable(schlieren_core_tests
   CutoffTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
+  LensTest.cpp
   RayTest.cpp
   SchlierenTest.cpp
   SpectralTest.cpp

@@ -40,6 +40,16 @@ struct SchlierenLens {
   double cutoffDistance() const;
   void validate() const;
 
+  // Thick lens: the diameter at which its two surfaces meet (or a hemisphere
+  // ends), beyond which there is no glass; +inf for the ideal lens.
+  double clearDiameter() const;
+  // The lens must sit outside the medium: distance > half the medium's depth
+  // along the light (m). Throws naming LensDistance.
+  void checkPlacement(double mediumHalfDepth) const;
+  // The glass must cover the light that reaches it, a disc of `lightDiameter`
+  // (m) about the axis, unless the aperture clips the light inside the glass on
+  // purpose. Throws naming LensThickness, LensRadius1/2 and the two diameters.
+  void checkCoverage(double lightDiameter) const;
 };
 
 // A ray in the lens frame: z along the light from the medium's mid-plane, (x, y)
