@@ -5,8 +5,10 @@ add_executable(schlieren_core_tests
   BeamMeshTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
+  CutoffTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
+  LensTest.cpp
   RayTest.cpp
   SchlierenTest.cpp
   SpectralTest.cpp

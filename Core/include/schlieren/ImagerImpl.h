@@ -85,6 +85,7 @@ struct RenderPlan {
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
+  double lightDiameter = 0.0; // diagonal of the launched light, centred on the window (lens axis)
 };
 
 template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg) {
@@ -106,6 +107,8 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   const double mu = cfg.apertureMargin * pg.du, mv = cfg.apertureMargin * pg.dv;
   plan.mesh = makeBeamMesh(plan.window[0] - mu, plan.window[1] - mv, plan.window[2] + mu,
                            plan.window[3] + mv, std::min(pg.du, pg.dv) / cfg.beamSubdivision);
+  plan.lightDiameter = std::hypot(plan.window[2] - plan.window[0] + 2 * mu,
+                                  plan.window[3] - plan.window[1] + 2 * mv);
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
     plan.beamArea[t] = plan.mesh.area(t);
@@ -350,6 +353,9 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                  const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
   const detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  bench.lens.checkPlacement(0.5 * std::fabs(plan.frame.exitPlane - plan.frame.startPlane));
+  bench.lens.checkCoverage(plan.lightDiameter);
+  const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
   ShadowgraphImage img;
   detail::Budget budget;
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
@@ -371,19 +377,21 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                  classifier);
     if (done) {
       const auto& tris = plan.mesh.triangles;
-      detail::depositPass(
-          cfg, plan, vr, 1.0,
-          [&](std::size_t t) {
-            const auto& q = tris[t];
-            const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
-                               (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
-            return transmittedFraction(bench, shift);
-          },
-          fb, budget, img.foldedBeams);
+      cutoff.visit([&](const auto& shape) {
+        detail::depositPass(
+            cfg, plan, vr, 1.0,
+            [&](std::size_t t) {
+              const auto& q = tris[t];
+              const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
+                                 (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
+              return shape.passing(shift);
+            },
+            fb, budget, img.foldedBeams);
+      });
     }
   } else {
     // Each sample of the source is a collimated beam mesh tilted by offset / f2.
-    const std::vector<Point2> samples = sourceSamples(bench);
+    const std::vector<Point2> samples = sourceSamples(bench.source, cutoff);
     const double weight = 1.0 / double(samples.size());
     for (std::size_t k = 0; k < samples.size() && done; ++k) {
       double d[3];
@@ -398,13 +406,16 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
           detail::traceVertices(medium, cfg, plan, dir, sp.get(), img.vertexRays, vr, classifier);
       if (done) {
         const auto& tris = plan.mesh.triangles;
-        detail::depositPass(
-            cfg, plan, vr, weight,
-            [&](std::size_t t) {
-              const auto& q = tris[t];
-              return beamPassingFraction(bench, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]]);
-            },
-            fb, budget, img.foldedBeams);
+        const bool exclude = bench.source.excludePartialBeams;
+        cutoff.visit([&](const auto& shape) {
+          detail::depositPass(
+              cfg, plan, vr, weight,
+              [&](std::size_t t) {
+                const auto& q = tris[t];
+                return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
+              },
+              fb, budget, img.foldedBeams);
+        });
       }
     }
   }
