@@ -287,6 +287,12 @@ struct Plan {
   schlieren::ResolvedScene Resolved;
 };
 
+// The render's result, with the layout of the medium it went through.
+struct Rendered {
+  schlieren::ShadowgraphImage Image;
+  schlieren::ImageLayout Layout;
+};
+
 // Before the copies, what coexists at the peak: the arrays read as doubles and
 // n, the medium as it is built, and the render's own buffers.
 void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
@@ -320,6 +326,10 @@ Plan MakePlan(const schlieren::Scene& scene, vtkDataSet* input,
   plan.Resolved.config.validate();
   if (scene.mode == schlieren::ImagingMode::Schlieren) {
     plan.Resolved.bench.validate();
+    schlieren::checkLensFits(
+        plan.Resolved.bench.lens,
+        BoxFromCentre(plan.Grid.lo, plan.Grid.hi, plan.Grid.centre, scene.lengthScale),
+        plan.Resolved.config);
   }
   CheckMemory(scene, plan, arrays);
   return plan;
@@ -353,21 +363,22 @@ schlierenvtk::IndexField IndexFromArrays(vtkAlgorithm* self, const schlieren::Sc
 // first. False if the user aborted before the trace.
 template <class M>
 bool RenderThrough(vtkAlgorithm* self, const M& medium, const schlieren::Scene& scene,
-                   const Plan& plan, schlieren::ShadowgraphImage& image) {
+                   const Plan& plan, Rendered& out) {
   self->UpdateProgress(0.1);
   if (self->GetAbortExecute()) {
     return false;
   }
   ProgressAdapter progress(self, 0.1, 1.0);
   const schlieren::ResolvedScene& r = plan.Resolved;
-  image = scene.mode == schlieren::ImagingMode::Schlieren
-              ? schlieren::renderSchlieren(medium, r.config, r.bench, &progress)
-              : schlieren::renderShadowgraph(medium, r.config, &progress);
-  return !image.cancelled;
+  out.Image = scene.mode == schlieren::ImagingMode::Schlieren
+                  ? schlieren::renderSchlieren(medium, r.config, r.bench, &progress)
+                  : schlieren::renderShadowgraph(medium, r.config, &progress);
+  out.Layout = schlieren::imageLayout(medium.bounds(), r.config);
+  return !out.Image.cancelled;
 }
 
 bool TraceUniform(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
-                  std::vector<double> n, double ambient, schlieren::ShadowgraphImage& image) {
+                  std::vector<double> n, double ambient, Rendered& out) {
   schlieren::UniformGrid samples = plan.Grid.grid;
   if (scene.medium.upsampling > 1) {
     schlieren::UniformGrid fine;
@@ -377,13 +388,13 @@ bool TraceUniform(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
   const schlieren::SplineMedium<float> medium(samples, n.data(), n.size(), ambient,
                                               scene.medium.gradient);
   n = {};
-  return RenderThrough(self, medium, scene, plan, image);
+  return RenderThrough(self, medium, scene, plan, out);
 }
 
 // Curvilinear: the spline of n in logical space, differentiated through the
 // map; the uniform-grid options have no meaning there.
 bool TraceCurvilinear(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
-                      std::vector<double> n, double ambient, schlieren::ShadowgraphImage& image) {
+                      std::vector<double> n, double ambient, Rendered& out) {
   schlierenvtk::InputGrid& grid = plan.Grid;
   if (scene.medium.upsampling > 1 ||
       scene.medium.gradient != schlieren::GradientMethod::SplineDerivative) {
@@ -407,7 +418,7 @@ bool TraceCurvilinear(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& p
   }
   n = {};
   grid.points = {};
-  return RenderThrough(self, *medium, scene, plan, image);
+  return RenderThrough(self, *medium, scene, plan, out);
 }
 
 // The core stores u fastest; VTK stores x fastest: strides map one to the other.
@@ -508,26 +519,24 @@ void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input
   schlierenvtk::IndexField field = IndexFromArrays(self, scene, arrays, plan.Grid);
   self->UpdateProgress(0.05);
   const double ambient = schlieren::boundaryMeanIndex(field.n.data(), plan.Grid.dims);
-  schlieren::ShadowgraphImage image;
+  Rendered out;
   const bool done = plan.Grid.uniform
-                        ? TraceUniform(self, scene, plan, std::move(field.n), ambient, image)
-                        : TraceCurvilinear(self, scene, plan, std::move(field.n), ambient, image);
+                        ? TraceUniform(self, scene, plan, std::move(field.n), ambient, out)
+                        : TraceCurvilinear(self, scene, plan, std::move(field.n), ambient, out);
   if (!done) {
     return;
   }
-  const schlieren::ImageLayout layout = schlieren::imageLayout(
-      BoxFromCentre(plan.Grid.lo, plan.Grid.hi, plan.Grid.centre, scene.lengthScale),
-      plan.Resolved.config);
+  const schlieren::ImageLayout& layout = out.Layout;
   const double ls = scene.lengthScale, layer = plan.Grid.layer[layout.axis];
   WriteFilm(
-      image,
+      out.Image,
       ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, plan.Grid.centre, ls, layer),
       film);
-  WriteMap(image,
+  WriteMap(out.Image,
            ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, plan.Grid.centre, ls,
                           layer),
            map);
-  ReportLostLight(self, scene, image);
+  ReportLostLight(self, scene, out.Image);
 }
 
 } // namespace

@@ -36,7 +36,16 @@ ImageLayout imageLayout(const Box& box, const ShadowgraphConfig& cfg) {
   l.origin = {l.window[0] + 0.5 * l.spacing[0], l.window[1] + 0.5 * l.spacing[1]};
   l.focusPlane = f.focusPlane;
   l.sourcePlane = f.startPlane;
+  const double mu = cfg.apertureMargin * l.spacing[0], mv = cfg.apertureMargin * l.spacing[1];
+  l.lightDiameter =
+      std::hypot(l.window[2] - l.window[0] + 2 * mu, l.window[3] - l.window[1] + 2 * mv);
   return l;
+}
+
+void checkLensFits(const SchlierenLens& lens, const Box& box, const ShadowgraphConfig& cfg) {
+  const ImageLayout layout = imageLayout(box, cfg);
+  lens.checkPlacement(0.5 * std::fabs(box.hi[layout.axis] - box.lo[layout.axis]));
+  lens.checkCoverage(layout.lightDiameter);
 }
 
 void ShadowgraphConfig::validate() const {

@@ -1,5 +1,6 @@
 #include "schlieren/Scene.h"
 
+#include "schlieren/Cutoff.h"
 #include "schlieren/Error.h"
 #include "schlieren/GladstoneDale.h"
 
@@ -79,8 +80,14 @@ void validateBench(const Scene& scene) {
     s << "LensAperture must be finite and >= 0 m (0: unlimited), got " << b.lens.aperture;
     refuse(s.str());
   }
-  choice("CutoffShape", b.cutoff.shape, 4,
-         "0 (None), 1 (Knife Edge), 2 (Circular Stop), 3 (Annular Stop)");
+  if (int(b.cutoff.shape) < 0 || int(b.cutoff.shape) >= kCutoffShapeCount) {
+    std::ostringstream s;
+    s << "CutoffShape must be one of";
+    for (int k = 0; k < kCutoffShapeCount; ++k)
+      s << (k ? ", " : " ") << k << " (" << cutoffName(k) << ")";
+    s << ", got " << int(b.cutoff.shape);
+    refuse(s.str());
+  }
   finite("KnifeEdgeAngle", scene.knifeEdgeAngle);
   choice("SourceShape", b.source.shape, 2, "0 (Slit), 1 (Circle)");
   positive("SourceSize", b.source.size, " m");
@@ -169,12 +176,6 @@ const char* gradientName(GradientMethod method) {
 
 namespace {
 
-const char* cutoffShapeName(CutoffShape shape) {
-  static const char* const names[] = {"None", "Knife Edge", "Circular Stop", "Annular Stop"};
-  const int k = static_cast<int>(shape);
-  return k >= 0 && k < 4 ? names[k] : "unknown";
-}
-
 void printMedium(std::ostream& os, const MediumSettings& m, const std::string& in) {
   os << in << "DensitySource: "
      << (m.densitySource == DensitySource::IdealGas
@@ -218,7 +219,7 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
 void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
   const SchlierenSetup& b = scene.bench;
   os << in << "FocalLength: " << b.lens.focalLength << " m\n";
-  os << in << "CutoffShape: " << cutoffShapeName(b.cutoff.shape) << "\n";
+  os << in << "CutoffShape: " << cutoffName(b.cutoff.shape) << "\n";
   os << in << "KnifeEdgeAngle: " << scene.knifeEdgeAngle << " deg\n";
   os << in << "Cutoff: " << b.cutoff.blockedFraction << "\n";
   os << in << "StopDiameter: " << b.cutoff.outerDiameter << " m\n";

@@ -88,16 +88,22 @@ struct ShadowgraphImage {
 // plane and the source-plane map's on the entry face, on the same (u, v) grid.
 // One function for the render and for announcing the outputs before it.
 struct ImageLayout {
-  std::array<int, 2> axes{0, 1};        // world axes of image u and v
-  int axis = 2;                         // world axis of the light
-  std::array<double, 4> window{};       // film rectangle (u0, v0, u1, v1)
-  std::array<double, 2> origin{0, 0};   // (u, v) of pixel (0, 0)'s centre
-  std::array<double, 2> spacing{1, 1};  // pixel size
+  std::array<int, 2> axes{0, 1};          // world axes of image u and v
+  int axis = 2;                           // world axis of the light
+  std::array<double, 4> window{};         // film rectangle (u0, v0, u1, v1)
+  std::array<double, 2> origin{0, 0};     // (u, v) of pixel (0, 0)'s centre
+  std::array<double, 2> spacing{1, 1};    // pixel size
   double focusPlane = 0, sourcePlane = 0; // positions along the light's axis
+  double lightDiameter = 0; // diagonal of the launched light (window and margin), lens axis centred
 };
 // Throws InvalidInput for a window of zero size, a view axis outside 0 .. 2
 // or fewer than 1 pixel per side.
 ImageLayout imageLayout(const Box& mediumBounds, const ShadowgraphConfig& config);
+
+// Throws InvalidInput when the schlieren lens cannot take this render's light:
+// placed inside the medium, or a thick lens narrower than the light.
+void checkLensFits(const SchlierenLens& lens, const Box& mediumBounds,
+                   const ShadowgraphConfig& config);
 
 template <class M, class Optics = NoOptics>
 ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& config,

@@ -85,7 +85,6 @@ struct RenderPlan {
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
-  double lightDiameter = 0.0; // diagonal of the launched light, centred on the window (lens axis)
 };
 
 template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg) {
@@ -107,8 +106,6 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   const double mu = cfg.apertureMargin * pg.du, mv = cfg.apertureMargin * pg.dv;
   plan.mesh = makeBeamMesh(plan.window[0] - mu, plan.window[1] - mv, plan.window[2] + mu,
                            plan.window[3] + mv, std::min(pg.du, pg.dv) / cfg.beamSubdivision);
-  plan.lightDiameter = std::hypot(plan.window[2] - plan.window[0] + 2 * mu,
-                                  plan.window[3] - plan.window[1] + 2 * mv);
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
     plan.beamArea[t] = plan.mesh.area(t);
@@ -353,8 +350,7 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                  const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
   const detail::RenderPlan plan = detail::makePlan(medium, cfg);
-  bench.lens.checkPlacement(0.5 * std::fabs(plan.frame.exitPlane - plan.frame.startPlane));
-  bench.lens.checkCoverage(plan.lightDiameter);
+  checkLensFits(bench.lens, medium.bounds(), cfg);
   const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
   ShadowgraphImage img;
   detail::Budget budget;
