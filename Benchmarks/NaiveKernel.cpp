@@ -35,7 +35,7 @@ NaiveMedium makeNaiveMedium(const UniformGrid& g, const std::vector<double>& n) 
                 (2.0 * g.spacing[a]);
           }
     }
-    prefilterVolume(d.data(), g.dims, mirror, false, ch - 1);
+    prefilterVolume(d.data(), g.dims, mirror, {}, ch - 1);
     for (std::size_t q = 0; q < count; ++q)
       m.coeff[q * 4 + std::size_t(ch)] = float(d[q]);
   }

@@ -418,8 +418,9 @@ void shockScene(Harness& h) {
   h.notes << "- shock: spherical front, radius " << s.radius << " m, rho " << s.rhoAmbient << " -> "
           << s.rhoShock << " kg/m^3 with tanh half-width " << s.halfWidth << " m (grid spacing "
           << b.grid.spacing.x << " m), decaying behind over " << s.decay << " m to " << s.rhoCore
-          << " kg/m^3; K(air, 532 nm) = " << b.K << " m^3/kg; shadowgraph L = "
-          << b.film.screenDistance << " m; schlieren f2 = 1 m, slit image 3 mm, half cut off.\n";
+          << " kg/m^3; K(air, 532 nm) = " << b.K
+          << " m^3/kg; shadowgraph L = " << b.film.screenDistance
+          << " m; schlieren f2 = 1 m, slit image 3 mm, half cut off.\n";
   Menu menu;
   menu.sampled = {4, 16};
   griddedScene(h, "shock", b.grid, b.n, b.ambient, b.film, b.setup, menu);
@@ -456,9 +457,10 @@ void gradientFamilies(Harness& h, const std::vector<const Case*>& cases, const U
     bench::Meter meter;
     UniformGrid fine = grid;
     std::vector<double> up;
-    if (v.upsample > 1) up = spectralUpsample(grid, n, v.upsample, fine, true);
+    if (v.upsample > 1) up = spectralUpsample(grid, n, v.upsample, fine, kOneCore);
     const std::vector<double>& samples = v.upsample > 1 ? up : n;
-    const SplineMedium<float> medium(fine, samples.data(), samples.size(), ambient, v.method, true);
+    const SplineMedium<float> medium(fine, samples.data(), samples.size(), ambient, v.method,
+                                     kOneCore);
     const double build = meter.stop().wall;
     const double bytes = double(medium.storageBytes()) / double(grid.sampleCount());
     const std::string name = std::string(v.what) + " (float) on " + gridName(fine) +
@@ -508,8 +510,13 @@ void shockGradients(Harness& h) {
   Case cases[2];
   for (int mode = 0; mode < 2; ++mode) {
     Case& c = cases[mode];
-    c = Case{"shock-exact", mode ? "schlieren" : "shadowgraph", b.film, b.grid.spacing.x, {},
-             mode ? &b.setup : nullptr, b.ambient};
+    c = Case{"shock-exact",
+             mode ? "schlieren" : "shadowgraph",
+             b.film,
+             b.grid.spacing.x,
+             {},
+             mode ? &b.setup : nullptr,
+             b.ambient};
     if (mode) c.film.screenDistance = 0;
     c.ref = convergedReference(h, c, exact, exactName, beamAt(8, refStep));
     // The exact field at coarser settings: the reference's own convergence
@@ -567,7 +574,7 @@ void demoScene(Harness& h, const std::string& path) {
 
 int main(int argc, char** argv) {
   std::string out = "Benchmarks/results", data = "Data/demo_volume.vti";
-  std::set<std::string> scenes{"gaussian", "gaussian512",        "selfoc", "shock",
+  std::set<std::string> scenes{"gaussian", "gaussian512",        "selfoc",         "shock",
                                "demo",     "gaussian-gradients", "shock-gradients"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

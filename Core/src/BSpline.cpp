@@ -1,8 +1,5 @@
 #include "schlieren/BSpline.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <vector>
 
 namespace schlieren {
@@ -87,20 +84,21 @@ void prefilterLine(double* c, std::size_t n, std::ptrdiff_t s, Mirror mirror, Pa
     c[k * s] = z1 * (c[(k + 1) * s] - c[k * s]);
 }
 
-void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror, bool serial,
-                     int oddAxis) {
-  const std::ptrdiff_t nx = dims[0], ny = dims[1];
-  const std::ptrdiff_t stride[3] = {1, nx, nx * ny};
+void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror,
+                     const ExecutionSettings& ex, int oddAxis) {
+  const Lattice lattice(dims);
+  const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(lattice.stride(1)),
+                                    std::ptrdiff_t(lattice.stride(2))};
   for (int axis = 0; axis < 3; ++axis) {
     const std::ptrdiff_t len = dims[axis];
     const Parity parity = axis == oddAxis ? Parity::Odd : Parity::Even;
     // Lines along `axis` are indexed by the other two coordinates (a fastest, then b).
     const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
     const std::ptrdiff_t na = dims[ax], nb = dims[bx];
-    auto filterLines = [&](std::ptrdiff_t b0, std::ptrdiff_t b1) {
+    auto filterLines = [&](std::size_t b0, std::size_t b1) {
       // Strided lines are gathered so the recursion runs on contiguous memory.
       std::vector<double> line(axis == 0 ? 0 : std::size_t(len));
-      for (std::ptrdiff_t b = b0; b < b1; ++b)
+      for (std::ptrdiff_t b = std::ptrdiff_t(b0); b < std::ptrdiff_t(b1); ++b)
         for (std::ptrdiff_t a = 0; a < na; ++a) {
           double* p = data + a * stride[ax] + b * stride[bx];
           if (axis == 0) {
@@ -114,13 +112,7 @@ void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror
             p[k * stride[axis]] = line[k];
         }
     };
-    if (serial) {
-      filterLines(0, nb);
-    } else {
-      tbb::parallel_for(
-          tbb::blocked_range<std::ptrdiff_t>(0, nb),
-          [&](const tbb::blocked_range<std::ptrdiff_t>& r) { filterLines(r.begin(), r.end()); });
-    }
+    parallelFor({0, std::size_t(nb)}, ex, filterLines);
   }
 }
 

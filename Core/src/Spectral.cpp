@@ -1,11 +1,12 @@
 #include "schlieren/Spectral.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
+#include "schlieren/Lattice.h"
 #include "schlieren/Memory.h"
 
 #include <fftw3.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <memory>
@@ -15,8 +16,6 @@
 namespace schlieren {
 
 namespace {
-
-const double kPi = 3.14159265358979323846;
 
 // FFTW's planner is not thread-safe; executing a plan on other arrays is
 // (planned unaligned, so any offset into a buffer will do).
@@ -56,13 +55,16 @@ struct Plan {
 // `dims`, writing lines of length outLen into a volume whose `axis` has outLen.
 template <class LineOp>
 std::vector<double> mapLines(const std::vector<double>& src, const std::array<int, 3>& dims,
-                             int axis, int outLen, bool serial, const LineOp& lineOp) {
+                             int axis, int outLen, const ExecutionSettings& ex,
+                             const LineOp& lineOp) {
   std::array<int, 3> od = dims;
   od[axis] = outLen;
-  std::vector<double> dst(static_cast<std::size_t>(od[0]) * std::size_t(od[1]) *
-                          std::size_t(od[2]));
-  const std::ptrdiff_t inStride[3] = {1, dims[0], std::ptrdiff_t(dims[0]) * dims[1]};
-  const std::ptrdiff_t outStride[3] = {1, od[0], std::ptrdiff_t(od[0]) * od[1]};
+  const Lattice from(dims), to(od);
+  std::vector<double> dst(to.count());
+  const std::ptrdiff_t inStride[3] = {1, std::ptrdiff_t(from.stride(1)),
+                                      std::ptrdiff_t(from.stride(2))};
+  const std::ptrdiff_t outStride[3] = {1, std::ptrdiff_t(to.stride(1)),
+                                       std::ptrdiff_t(to.stride(2))};
   const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
   const int inLen = dims[axis];
   tbb::enumerable_thread_specific<std::pair<std::unique_ptr<Buffer>, std::unique_ptr<Buffer>>>
@@ -70,31 +72,27 @@ std::vector<double> mapLines(const std::vector<double>& src, const std::array<in
         return std::make_pair(std::make_unique<Buffer>(std::size_t(std::max(inLen, outLen) + 2)),
                               std::make_unique<Buffer>(std::size_t(std::max(inLen, outLen) + 2)));
       });
-  auto run = [&](int b) {
+  auto run = [&](std::size_t b0, std::size_t b1) {
     auto& s = scratch.local();
-    for (int a = 0; a < dims[ax]; ++a) {
-      const double* in = src.data() + a * inStride[ax] + b * inStride[bx];
-      double* out = dst.data() + a * outStride[ax] + b * outStride[bx];
-      for (int k = 0; k < inLen; ++k)
-        s.first->p[k] = in[k * inStride[axis]];
-      lineOp(s.first->p, s.second->p);
-      for (int k = 0; k < outLen; ++k)
-        out[k * outStride[axis]] = s.second->p[k];
-    }
+    for (std::ptrdiff_t b = std::ptrdiff_t(b0); b < std::ptrdiff_t(b1); ++b)
+      for (int a = 0; a < dims[ax]; ++a) {
+        const double* in = src.data() + a * inStride[ax] + b * inStride[bx];
+        double* out = dst.data() + a * outStride[ax] + b * outStride[bx];
+        for (int k = 0; k < inLen; ++k)
+          s.first->p[k] = in[k * inStride[axis]];
+        lineOp(s.first->p, s.second->p);
+        for (int k = 0; k < outLen; ++k)
+          out[k * outStride[axis]] = s.second->p[k];
+      }
   };
-  if (serial) {
-    for (int b = 0; b < dims[bx]; ++b)
-      run(b);
-  } else {
-    tbb::parallel_for(0, dims[bx], run);
-  }
+  parallelFor({0, std::size_t(dims[bx])}, ex, run);
   return dst;
 }
 
 } // namespace
 
 std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<double>& samples,
-                                     int factor, UniformGrid& fine, bool serial) {
+                                     int factor, UniformGrid& fine, const ExecutionSettings& ex) {
   grid.validate();
   if (samples.size() != grid.sampleCount())
     throw InvalidInput("spectral upsampling: sample count does not match the grid");
@@ -112,8 +110,8 @@ std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<
       fineCount *= grid.centering == Centering::Cell ? factor * double(grid.dims[a])
                                                      : factor * (grid.dims[a] - 1.0) + 1.0;
     std::ostringstream s;
-    s << "spectral upsampling of " << grid.dims[0] << " x " << grid.dims[1] << " x "
-      << grid.dims[2] << " samples by " << factor;
+    s << "spectral upsampling of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+      << " samples by " << factor;
     checkMemory(8.0 * (2.0 * fineCount + double(samples.size())), s.str());
   }
   const bool cell = grid.centering == Centering::Cell;
@@ -126,7 +124,7 @@ std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<
     const Plan forward(N, cell ? FFTW_REDFT10 : FFTW_REDFT00);
     const Plan inverse(M, cell ? FFTW_REDFT01 : FFTW_REDFT00);
     const double norm = cell ? 1.0 / (2.0 * N) : 1.0 / (2.0 * (N - 1));
-    data = mapLines(data, dims, axis, M, serial, [&](double* in, double* out) {
+    data = mapLines(data, dims, axis, M, ex, [&](double* in, double* out) {
       fftw_execute_r2r(forward.p, in, out);
       for (int k = 0; k < N; ++k)
         in[k] = out[k] * norm;
@@ -145,7 +143,7 @@ std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<
 }
 
 std::vector<double> spectralDerivative(const UniformGrid& grid, const std::vector<double>& samples,
-                                       int axis, bool serial) {
+                                       int axis, const ExecutionSettings& ex) {
   grid.validate();
   if (samples.size() != grid.sampleCount())
     throw InvalidInput("spectral derivative: sample count does not match the grid");
@@ -157,7 +155,7 @@ std::vector<double> spectralDerivative(const UniformGrid& grid, const std::vecto
     // f_j = (1/2N)[Y0 + 2 sum Y_k cos(pi k (j+1/2)/N)], so f'(x_j) is a DST-III of
     // -pi k/(N h) Y_k: RODFT01 pairs input m-1 with frequency m.
     const Plan forward(N, FFTW_REDFT10), inverse(N, FFTW_RODFT01);
-    return mapLines(samples, grid.dims, axis, N, serial, [&](double* in, double* out) {
+    return mapLines(samples, grid.dims, axis, N, ex, [&](double* in, double* out) {
       fftw_execute_r2r(forward.p, in, out);
       for (int m = 1; m < N; ++m)
         in[m - 1] = -kPi * m / (N * h) * out[m] / (2.0 * N);
@@ -168,7 +166,7 @@ std::vector<double> spectralDerivative(const UniformGrid& grid, const std::vecto
   // Point data: DCT-I; the derivative is a DST-I over the interior points and
   // zero on the mirror planes.
   const Plan forward(N, FFTW_REDFT00), inverse(N - 2, FFTW_RODFT00);
-  return mapLines(samples, grid.dims, axis, N, serial, [&](double* in, double* out) {
+  return mapLines(samples, grid.dims, axis, N, ex, [&](double* in, double* out) {
     fftw_execute_r2r(forward.p, in, out);
     const double L = (N - 1) * h;
     for (int m = 1; m <= N - 2; ++m)

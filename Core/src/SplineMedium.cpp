@@ -4,8 +4,6 @@
 #include "schlieren/Memory.h"
 #include "schlieren/Spectral.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <sstream>
 
@@ -13,23 +11,21 @@ namespace schlieren {
 
 namespace {
 
-template <class F> void forEachSlice(int count, bool serial, F&& f) {
-  if (serial) {
-    for (int k = 0; k < count; ++k)
-      f(k);
-  } else {
-    tbb::parallel_for(0, count, [&](int k) { f(k); });
-  }
+template <class F> void forEachSlice(int count, const ExecutionSettings& ex, F&& f) {
+  parallelFor({0, std::size_t(count)}, ex, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k)
+      f(int(k));
+  });
 }
 
 // 4th-order central difference along `axis` of the mirror-extended samples, per
 // world unit. The mirror makes it consistent with the spline's boundary model.
 void centralDifference(const UniformGrid& g, const std::vector<double>& f, int axis,
-                       std::vector<double>& out, bool serial) {
+                       std::vector<double>& out, const ExecutionSettings& ex) {
   const Mirror m = mirrorFor(g.centering);
   const long n = g.dims[axis];
   const double inv12h = 1.0 / (12.0 * g.spacing[axis]);
-  forEachSlice(g.dims[2], serial, [&](int k) {
+  forEachSlice(g.dims[2], ex, [&](int k) {
     for (int j = 0; j < g.dims[1]; ++j)
       for (int i = 0; i < g.dims[0]; ++i) {
         const int ijk[3] = {i, j, k};
@@ -48,7 +44,7 @@ void centralDifference(const UniformGrid& g, const std::vector<double>& f, int a
 template <class Scalar>
 SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
                                    std::size_t sampleCount, double ambientIndex,
-                                   GradientMethod method, bool serial)
+                                   GradientMethod method, const ExecutionSettings& ex)
     : grid_(grid), ambient_(ambientIndex), method_(method) {
   grid_.validate();
   const std::size_t count = grid_.sampleCount();
@@ -69,18 +65,18 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     // methods) three double derivative volumes at once.
     const double channels = method == GradientMethod::SplineDerivative ? 1.0 : 4.0;
     std::ostringstream s;
-    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x "
-      << grid_.dims[2] << " samples";
+    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2]
+      << " samples";
     checkMemory(double(count) * (8.0 + channels * (sizeof(Scalar) + 8.0)), s.str());
   }
   std::vector<double> buf(count);
   for (std::size_t q = 0; q < count; ++q) {
     const double v = samples[q];
     if (!std::isfinite(v) || !(v > 0.0)) {
-      const std::size_t nx = std::size_t(grid_.dims[0]), ny = std::size_t(grid_.dims[1]);
+      const auto c = Lattice(grid_.dims).ijk(q);
       std::ostringstream s;
-      s << "refractive index at sample " << q << " (i, j, k = " << q % nx << ", " << (q / nx) % ny
-        << ", " << q / (nx * ny) << ") is " << v << "; it must be finite and positive";
+      s << "refractive index at sample " << q << " (i, j, k = " << c[0] << ", " << c[1] << ", "
+        << c[2] << ") is " << v << "; it must be finite and positive";
       throw InvalidInput(s.str());
     }
     buf[q] = v - ambientIndex;
@@ -91,11 +87,10 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
   for (int a = 0; a < 3; ++a)
     hi_[a] = grid_.dims[a] - 1 - lo_;
-  px_ = std::size_t(grid_.dims[0] + 2 * kPad);
-  py_ = std::size_t(grid_.dims[1] + 2 * kPad);
-  const std::size_t pz = std::size_t(grid_.dims[2] + 2 * kPad);
+  padded_ = Lattice(std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
+                    std::size_t(grid_.dims[2] + 2 * kPad));
   const int channels = method == GradientMethod::SplineDerivative ? 1 : 4;
-  coeff_.assign(px_ * py_ * pz * std::size_t(channels), Scalar(0));
+  coeff_.assign(padded_.count() * std::size_t(channels), Scalar(0));
 
   const Mirror mirror = mirrorFor(grid_.centering);
   // Coefficients of mirror-symmetric data are mirror-symmetric: the padding is
@@ -106,20 +101,20 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     auto sign = [&](long q, int axis) {
       return mirrorSign(q, grid_.dims[axis], mirror, axis == oddAxis ? Parity::Odd : Parity::Even);
     };
-    forEachSlice(int(pz), serial, [&](int kp) {
+    forEachSlice(int(padded_.dims[2]), ex, [&](int kp) {
       const long k = mirrorIndex(kp - kPad, grid_.dims[2], mirror);
       const double sk = sign(kp - kPad, 2);
-      for (std::size_t jp = 0; jp < py_; ++jp) {
+      for (std::size_t jp = 0; jp < padded_.dims[1]; ++jp) {
         const long j = mirrorIndex(long(jp) - kPad, grid_.dims[1], mirror);
         const double sjk = sk * sign(long(jp) - kPad, 1);
-        for (std::size_t ip = 0; ip < px_; ++ip) {
+        for (std::size_t ip = 0; ip < padded_.dims[0]; ++ip) {
           const long i = mirrorIndex(long(ip) - kPad, grid_.dims[0], mirror);
           const double v =
               sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))];
           // The prefilter's exponential tails reach far into uniform regions;
           // below 1e-30 they would become denormal floats, which the CPU handles
           // a hundred times slower, for no visible effect on n.
-          coeff_[((std::size_t(kp) * py_ + jp) * px_ + ip) * std::size_t(channels) +
+          coeff_[padded_.index(ip, jp, std::size_t(kp)) * std::size_t(channels) +
                  std::size_t(channel)] = std::fabs(v) < 1e-30 ? Scalar(0) : Scalar(v);
         }
       }
@@ -130,14 +125,14 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     std::vector<double> d(count);
     for (int axis = 0; axis < 3; ++axis) {
       if (method == GradientMethod::Spectral)
-        d = spectralDerivative(grid_, buf, axis, serial);
+        d = spectralDerivative(grid_, buf, axis, ex);
       else
-        centralDifference(grid_, buf, axis, d, serial);
-      prefilterVolume(d.data(), grid_.dims, mirror, serial, axis);
+        centralDifference(grid_, buf, axis, d, ex);
+      prefilterVolume(d.data(), grid_.dims, mirror, ex, axis);
       store(d, axis + 1);
     }
   }
-  prefilterVolume(buf.data(), grid_.dims, mirror, serial);
+  prefilterVolume(buf.data(), grid_.dims, mirror, ex);
   store(buf, 0);
   buildQuietMap();
 }
@@ -148,22 +143,22 @@ template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells,
   if (brickCells < 1) throw InvalidInput("quiet-map brick size must be at least 1 cell");
   brick_ = double(brickCells);
   const int channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
-  const std::size_t pz = coeff_.size() / (px_ * py_ * std::size_t(channels));
-  const std::size_t pad[3] = {px_, py_, pz};
+  long bricks[3];
   for (int a = 0; a < 3; ++a)
-    bricks_[a] = long(std::ceil((hi_[a] - lo_) / brick_));
-  quiet_.assign(std::size_t(bricks_[0] * bricks_[1] * bricks_[2]), 0);
+    bricks[a] = long(std::ceil((hi_[a] - lo_) / brick_));
+  bricks_ = Lattice(bricks);
+  quiet_.assign(bricks_.count(), 0);
   // Gradient channels are in 1/m: compare them per index step, like n.
   const double scale[4] = {1.0, grid_.spacing.x, grid_.spacing.y, grid_.spacing.z};
-  for (long bz = 0; bz < bricks_[2]; ++bz)
-    for (long by = 0; by < bricks_[1]; ++by)
-      for (long bx = 0; bx < bricks_[0]; ++bx) {
+  for (long bz = 0; bz < bricks[2]; ++bz)
+    for (long by = 0; by < bricks[1]; ++by)
+      for (long bx = 0; bx < bricks[0]; ++bx) {
         // Padded coefficient range any lookup with u in the brick touches.
         long lo[3], hi[3];
         const long bb[3] = {bx, by, bz};
         for (int a = 0; a < 3; ++a) {
           lo[a] = std::max(0L, long(std::floor(lo_ + double(bb[a]) * brick_)) - 1 + kPad);
-          hi[a] = std::min(long(pad[a]) - 1,
+          hi[a] = std::min(long(padded_.dims[std::size_t(a)]) - 1,
                            long(std::floor(lo_ + double(bb[a] + 1) * brick_)) + 2 + kPad);
         }
         bool calm = true;
@@ -172,7 +167,7 @@ template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells,
             for (long i = lo[0]; i <= hi[0] && calm; ++i)
               for (int ch = 0; ch < channels; ++ch) {
                 const double c =
-                    double(coeff_[((std::size_t(k) * py_ + std::size_t(j)) * px_ + std::size_t(i)) *
+                    double(coeff_[padded_.index(std::size_t(i), std::size_t(j), std::size_t(k)) *
                                       std::size_t(channels) +
                                   std::size_t(ch)]) *
                     scale[ch];
@@ -181,7 +176,7 @@ template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells,
                   break;
                 }
               }
-        quiet_[std::size_t((bz * bricks_[1] + by) * bricks_[0] + bx)] = calm;
+        quiet_[bricks_.index(std::size_t(bx), std::size_t(by), std::size_t(bz))] = calm;
       }
   // Nothing to skip: drop the map, so the trace loop does not look it up per step.
   if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();

@@ -1,9 +1,7 @@
 #include "schlieren/ValidMask.h"
 
 #include "schlieren/Error.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "schlieren/Lattice.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,11 +21,9 @@ constexpr int kMaxSweeps = 64;
 } // namespace
 
 std::size_t fillMaskedSamples(const std::array<int, 3>& dims, const unsigned char* valid,
-                              double* values) {
-  const std::size_t size[3] = {static_cast<std::size_t>(dims[0]), static_cast<std::size_t>(dims[1]),
-                               static_cast<std::size_t>(dims[2])};
-  const std::size_t count = size[0] * size[1] * size[2];
-  const std::size_t stride[3] = {1, size[0], size[0] * size[1]};
+                              double* values, const ExecutionSettings& ex) {
+  const Lattice grid(dims);
+  const std::size_t count = grid.count();
   std::vector<std::size_t> masked;
   for (std::size_t id = 0; id < count; ++id)
     if (!valid[id]) masked.push_back(id);
@@ -38,10 +34,10 @@ std::size_t fillMaskedSamples(const std::array<int, 3>& dims, const unsigned cha
 
   // Calls f(neighbour) for each of id's 6-neighbours inside the grid.
   auto forNeighbours = [&](std::size_t id, auto&& f) {
-    const std::size_t index[3] = {id % size[0], (id / size[0]) % size[1], id / stride[2]};
+    const auto index = grid.ijk(id);
     for (int a = 0; a < 3; ++a) {
-      if (index[a] > 0) f(id - stride[a]);
-      if (index[a] + 1 < size[a]) f(id + stride[a]);
+      if (index[std::size_t(a)] > 0) f(id - grid.stride(a));
+      if (index[std::size_t(a)] + 1 < grid.dims[std::size_t(a)]) f(id + grid.stride(a));
     }
   };
 
@@ -85,21 +81,20 @@ std::size_t fillMaskedSamples(const std::array<int, 3>& dims, const unsigned cha
   const double omega = 2.0 / (1.0 + std::sin(3.14159265358979 / (2.0 * layers + 2.0)));
   std::vector<std::size_t> colour[2];
   for (std::size_t id : masked) {
-    const std::size_t parity = (id % size[0] + (id / size[0]) % size[1] + id / stride[2]) % 2;
-    colour[parity].push_back(id);
+    const auto index = grid.ijk(id);
+    colour[(index[0] + index[1] + index[2]) % 2].push_back(id);
   }
   for (int s = 0; s < sweeps; ++s)
     for (const auto& ids : colour)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ids.size(), 4096),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t m = r.begin(); m != r.end(); ++m) {
-                            const std::size_t id = ids[m];
-                            double sum = 0.0;
-                            int n = 0;
-                            forNeighbours(id, [&](std::size_t q) { sum += values[q], ++n; });
-                            values[id] += omega * (sum / n - values[id]);
-                          }
-                        });
+      parallelFor({0, ids.size(), 4096}, ex, [&](std::size_t m0, std::size_t m1) {
+        for (std::size_t m = m0; m != m1; ++m) {
+          const std::size_t id = ids[m];
+          double sum = 0.0;
+          int n = 0;
+          forNeighbours(id, [&](std::size_t q) { sum += values[q], ++n; });
+          values[id] += omega * (sum / n - values[id]);
+        }
+      });
   return masked.size();
 }
 

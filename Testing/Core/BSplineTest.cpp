@@ -251,8 +251,8 @@ TEST(BSpline, VolumePrefilterIsSeparableAndThreadIndependent) {
   const std::array<int, 3> dims{9, 7, 6};
   const std::vector<double> f = randomData(9 * 7 * 6, 3);
   std::vector<double> a = f, b = f, ref = f;
-  prefilterVolume(a.data(), dims, Mirror::HalfSample, true);
-  prefilterVolume(b.data(), dims, Mirror::HalfSample, false);
+  prefilterVolume(a.data(), dims, Mirror::HalfSample, ExecutionSettings{1, true});
+  prefilterVolume(b.data(), dims, Mirror::HalfSample, ExecutionSettings{});
   for (std::size_t q = 0; q < a.size(); ++q)
     ASSERT_EQ(a[q], b[q]);
   // Reference: filter z, then y, then x by hand (separable filters commute).

@@ -406,8 +406,7 @@ TEST(CurvilinearMedium, QuietBricksSkipWithoutChangingTheResult) {
     const double q = dot(p - c, p - c) / (R * R);
     return q < 1 ? 1.0 + 1e-3 * std::pow(1 - q, 4) : 1.0;
   });
-  const CurvilinearMedium plain(P.dims(), pts.data(), pts.size(), n.data(), n.size(), 1.0, false,
-                                0.0);
+  const CurvilinearMedium plain(P.dims(), pts.data(), pts.size(), n.data(), n.size(), 1.0, {}, 0.0);
   const CurvilinearMedium skipping(P.dims(), pts.data(), pts.size(), n.data(), n.size(), 1.0);
   EXPECT_EQ(plain.quietFraction(), 0.0);
   const Box box = skipping.bounds();
@@ -428,9 +427,8 @@ TEST(CurvilinearMedium, QuietBricksSkipWithoutChangingTheResult) {
   const double worstDir = worst.direction, worstPos = worst.position, worstOpl = worst.opticalPath;
   std::cout << "[curvilinear quiet bricks] " << skipping.quietFraction() * 100
             << " % of bricks quiet; steps " << sa.steps << " -> " << sb.steps << " ("
-            << double(sa.steps) / double(sb.steps)
-            << " x fewer); max differences: direction " << worstDir << ", position " << worstPos
-            << " m, optical path " << worstOpl << " m\n";
+            << double(sa.steps) / double(sb.steps) << " x fewer); max differences: direction "
+            << worstDir << ", position " << worstPos << " m, optical path " << worstOpl << " m\n";
   EXPECT_EQ(sb.exited, b.size());
   EXPECT_GT(double(sa.steps) / double(sb.steps), 1.5);
   EXPECT_LT(worstDir, 1e-9);
@@ -462,11 +460,12 @@ TEST(CurvilinearMedium, QuietBricksHoldEveryCellsImage) {
           const Vec3 x = medium.worldFromLogical(xi);
           if (std::fabs(medium.sample(x).n - 1.0) <= 1e-10) continue;
           ++loud;
-          inQuiet += medium.quietDistance(x, {1, 0, 0}) > 0 || medium.quietDistance(x, {0, 1, 0}) > 0;
+          inQuiet +=
+              medium.quietDistance(x, {1, 0, 0}) > 0 || medium.quietDistance(x, {0, 1, 0}) > 0;
         }
   std::cout << "[curvilinear quiet bricks, thin arc cells] " << medium.quietFraction() * 100
-            << " % of bricks quiet; " << loud << " image points where n is not ambient, "
-            << inQuiet << " of them in quiet bricks\n";
+            << " % of bricks quiet; " << loud << " image points where n is not ambient, " << inQuiet
+            << " of them in quiet bricks\n";
   EXPECT_GT(medium.quietFraction(), 0.1);
   EXPECT_GT(loud, 10000);
   EXPECT_EQ(inQuiet, 0);

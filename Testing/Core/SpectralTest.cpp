@@ -128,7 +128,8 @@ TEST(Spectral, GradientMethodsAccuracyAndCost) {
     for (GradientMethod method : {GradientMethod::SplineDerivative, GradientMethod::GridGradient,
                                   GradientMethod::Spectral}) {
       const auto t0 = std::chrono::steady_clock::now();
-      const SplineMedium<double> medium(g, s.data(), s.size(), 1.0, method, true);
+      const SplineMedium<double> medium(g, s.data(), s.size(), 1.0, method,
+                                        ExecutionSettings{1, true});
       const double build =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       double sq = 0, ref = 0;

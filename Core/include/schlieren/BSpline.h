@@ -3,6 +3,8 @@
 // 1993; Thevenaz, Blu & Unser, IEEE TMI 19, 2000): a recursive IIR prefilter
 // turns samples into coefficients once, then each lookup is a 4-tap FIR per axis.
 #include "schlieren/Grid.h"
+#include "schlieren/Lattice.h"
+#include "schlieren/Parallel.h"
 
 #include <array>
 #include <cmath>
@@ -29,10 +31,10 @@ void prefilterLine(double* data, std::size_t n, std::ptrdiff_t stride, Mirror mi
                    Parity parity = Parity::Even);
 
 // In place, separably along x, y and z of an x-fastest volume; lines run in
-// parallel (TBB) unless serial is set. Results do not depend on the thread count.
+// parallel as ex allows. Results do not depend on the thread count.
 // oddAxis (0..2) marks the axis along which the data are odd, -1 for none.
 void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror,
-                     bool serial = false, int oddAxis = -1);
+                     const ExecutionSettings& ex = {}, int oddAxis = -1);
 
 // Index of sample k after mirror extension into [0, n).
 inline long mirrorIndex(long k, long n, Mirror mirror) {

@@ -16,7 +16,9 @@
 //  - Location assumes the map is one-to-one on [-1, N] per axis (beyond the
 //    faces, into the reflection). Periodic grids (a full 360-degree O-grid)
 //    and grids that fold onto themselves are not supported.
+#include "schlieren/Lattice.h"
 #include "schlieren/Medium.h"
+#include "schlieren/Parallel.h"
 #include "schlieren/Vec3.h"
 
 #include <array>
@@ -36,10 +38,11 @@ public:
   // latter). The inputs are not modified.
   // quietTolerance (units of n; 0: none) marks world-space bricks where n's
   // spline stays that close to ambient; rays cross them as straight lines
-  // (see quietDistance).
+  // (see quietDistance). Building runs on as many threads as ex allows.
   CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
                     std::size_t pointValueCount, const double* samples, std::size_t sampleCount,
-                    double ambientIndex, bool serial = false, double quietTolerance = 1e-10);
+                    double ambientIndex, const ExecutionSettings& ex = {},
+                    double quietTolerance = 1e-10);
 
   // n and world-space grad n; the ambient index and zero gradient where p is not
   // in the grid. Deterministic: depends on p alone, never on earlier calls.
@@ -80,6 +83,19 @@ private:
   static constexpr int kPad = 2;
   static constexpr int kChannels = 4; // x, y, z, n - ambient
 
+  // Construction, step by step (in this order; each throws InvalidInput).
+  void scanPoints(const double* points, const double* samples); // bounds_, tolerance_
+  void rejectClosedGrid(const double* points) const;
+  void checkCells(const double* points, const ExecutionSettings& ex) const;
+  void buildCoefficients(const double* points, const double* samples, const ExecutionSettings& ex);
+  void storePadded(const std::vector<double> (&unpadded)[kChannels], const ExecutionSettings& ex);
+  void checkSplineMap(const ExecutionSettings& ex) const;
+  void buildLocator(const double* points, const ExecutionSettings& ex);
+  std::vector<std::size_t> nearestPoints(const double* points) const;
+  void fillEmptyBins(std::vector<std::size_t>& seed, const double* points) const;
+  Vec3 binCentre(std::size_t bin) const;
+  void buildQuietMap(double tolerance, const ExecutionSettings& ex);
+
   // Values of all 4 channels at xi and their derivatives along each xi axis.
   void evaluate(const Vec3& xi, double value[4], double deriv[3][4]) const;
   enum class Newton { Converged, Outside, Failed };
@@ -90,22 +106,21 @@ private:
   std::size_t binOf(const Vec3& p, long b[3]) const;
 
   std::array<int, 3> dims_;
+  Lattice grid_; // the points
   double ambient_;
   Box bounds_;
-  double tolerance_; // world-space residual accepted by Newton
-  std::size_t px_, py_, pz_;
+  double tolerance_;          // world-space residual accepted by Newton
+  Lattice padded_;            // the coefficients: grid_ and kPad more on every side
   std::vector<double> coeff_; // padded, 4 channels interleaved per coefficient
 
-  void buildQuietMap(double tolerance);
-
   // Quiet map: uniform world bricks over bounds_, 1 where quiet; empty: none.
-  long qBricks_[3] = {1, 1, 1};
+  Lattice qBricks_{1, 1, 1};
   Vec3 qEdge_; // brick edge per axis, metres
   std::vector<std::uint8_t> quiet_;
 
   // Locator: uniform bins over bounds_, each holding the logical index of a grid
   // point near its centre (empty bins inherit a neighbour's).
-  long bins_[3] = {1, 1, 1};
+  Lattice bins_{1, 1, 1};
   Vec3 binInv_;                      // bins per metre
   std::vector<std::uint32_t> seeds_; // 3 per bin
   // Per bin, the seed's world position and inverse Jacobian (12 doubles): one

@@ -1,5 +1,6 @@
 #pragma once
 // Uniform (Cartesian) grid: where samples live in world space.
+#include "schlieren/Lattice.h"
 #include "schlieren/Vec3.h"
 
 #include <array>
@@ -18,13 +19,10 @@ struct UniformGrid {
   std::array<int, 3> dims{4, 4, 4}; // samples per axis (points or cells), >= 4
   Centering centering = Centering::Point;
 
-  std::size_t sampleCount() const {
-    return std::size_t(dims[0]) * std::size_t(dims[1]) * std::size_t(dims[2]);
-  }
+  std::size_t sampleCount() const { return Lattice(dims).count(); }
   // Linear index, x fastest (VTK order).
   std::size_t linearIndex(int i, int j, int k) const {
-    return (std::size_t(k) * std::size_t(dims[1]) + std::size_t(j)) * std::size_t(dims[0]) +
-           std::size_t(i);
+    return Lattice(dims).index(std::size_t(i), std::size_t(j), std::size_t(k));
   }
   // Sample index space: sample (i,j,k) is at index coordinates (i,j,k).
   Vec3 worldFromIndex(const Vec3& u) const {

@@ -2,14 +2,14 @@
 // Density from what many solvers write instead: pressure and temperature, by
 // the ideal-gas law rho = p W / (R T), with the mixture's molar mass W from its
 // mass fractions (1/W = sum_k Y_k / W_k) or a given specific gas constant.
+#include "schlieren/Constants.h"
+
 #include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace schlieren {
-
-inline constexpr double kUniversalGasConstant = 8.314462618; // J/(mol K), exact since 2019 SI
 
 // rhoOut[j] = p[j] / (R_specific T[j]). With species (names resolved as in
 // GladstoneDale.h) R_specific = R / W(Y) per point; without them,

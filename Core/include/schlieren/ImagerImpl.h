@@ -3,9 +3,6 @@
 #include "schlieren/Error.h"
 #include "schlieren/Summation.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -135,6 +132,12 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
                    VertexResult& out, const Classify& classify) {
   const BeamMesh& mesh = plan.mesh;
+  // The mesh and the rays of a large image take a while to set up: an abort
+  // while the mesh was built acts before the rays are.
+  if (progress && !progress->report(0.0)) {
+    stats.cancelled = true;
+    return false;
+  }
   RayBatch rays;
   rays.resize(mesh.vertexCount());
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
@@ -164,19 +167,32 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   return true;
 }
 
-// Deposits one pass of beams: beam t carries weight(t) x passWeight x A_src of
-// light; the rest of its share of the pass is blocked. Beams with a vertex
-// blocked, lost or failed are excluded whole.
+// A pass's share of the render's progress: tracing its vertices, then
+// depositing its beams.
+struct PassProgress {
+  ProgressSpan trace, deposit;
+  PassProgress(ProgressObserver* parent, double begin, double end)
+      : trace(parent, begin, begin + 0.9 * (end - begin)),
+        deposit(parent, begin + 0.9 * (end - begin), end) {}
+};
+
+// Each beam's power on the film, power[t], and the budget of what is not: beam
+// t carries weight(t) x passWeight x A_src of light; the rest of its share of
+// the pass is blocked. Beams with a vertex blocked, lost or failed are excluded
+// whole. In beam order on the calling thread (the budget's sums depend on the
+// order), with a cancel check every 2^16 beams; false if cancelled.
 template <class Weight>
-void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
-                 double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
-                 std::size_t& folded) {
+bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeight,
+                const Weight& weight, std::vector<double>& power, Budget& budget,
+                std::size_t& folded, ProgressObserver* progress) {
   const BeamMesh& mesh = plan.mesh;
-  const PixelGrid& pg = plan.pixels;
   const std::array<double, 4>& win = plan.window;
   const std::size_t nt = mesh.triangles.size();
-  std::vector<double> power(nt, 0.0);
+  constexpr std::size_t kCheck = std::size_t(1) << 16;
+  power.assign(nt, 0.0);
   for (std::size_t t = 0; t < nt; ++t) {
+    if (progress && t % kCheck == 0 && t > 0 && !progress->report(double(t) / double(nt)))
+      return false;
     const auto& q = mesh.triangles[t];
     const double p = plan.beamArea[t] * passWeight; // I_src = 1
     budget.source.add(p);
@@ -207,12 +223,21 @@ void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
         area > 0 ? std::min(1.0, overlapArea(a, b, c, win[0], win[1], win[2], win[3]) / area) : 1.0;
     budget.outside.add(power[t] * (1.0 - inside));
   }
-  // Rasterise in bands of pixel rows: each band adds its beams in beam order, so
-  // every pixel sums the same terms in the same order for any thread count.
+  return true;
+}
+
+// Rasterises the beams of non-zero power into fb in bands of pixel rows: each
+// band adds its beams in beam order, so every pixel sums the same terms in the
+// same order for any thread count. Cancellable per band; false if cancelled.
+inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                      const std::vector<double>& power, std::vector<double>& fb,
+                      ProgressObserver* progress) {
+  const BeamMesh& mesh = plan.mesh;
+  const PixelGrid& pg = plan.pixels;
   constexpr int kBand = 8;
   const int bands = (cfg.height + kBand - 1) / kBand;
   std::vector<std::vector<std::uint32_t>> binned(static_cast<std::size_t>(bands));
-  for (std::size_t t = 0; t < nt; ++t) {
+  for (std::size_t t = 0; t < power.size(); ++t) {
     if (!(power[t] > 0)) continue;
     const auto& q = mesh.triangles[t];
     const double vmin = std::min({vr.film[q[0]].v, vr.film[q[1]].v, vr.film[q[2]].v});
@@ -224,25 +249,31 @@ void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
       binned[std::size_t(b)].push_back(std::uint32_t(t));
   }
   const double degenerate = 1e-14 * pg.du * pg.dv;
-  auto rasterBand = [&](int b) {
-    const int r0 = b * kBand, r1 = std::min(cfg.height, r0 + kBand);
-    for (std::uint32_t t : binned[std::size_t(b)]) {
-      const auto& q = mesh.triangles[t];
-      const Point2 &a = vr.film[q[0]], &bb = vr.film[q[1]], &c = vr.film[q[2]];
-      if (cfg.sampling == Sampling::Box)
-        depositBox(pg, a, bb, c, power[t], fb.data(), r0, r1, degenerate);
-      else
-        depositImpulse(pg, a, bb, c, power[t], fb.data(), r0, r1);
+  auto rasterBands = [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      const int r0 = int(b) * kBand, r1 = std::min(cfg.height, r0 + kBand);
+      for (std::uint32_t t : binned[b]) {
+        const auto& q = mesh.triangles[t];
+        const Point2 &a = vr.film[q[0]], &bb = vr.film[q[1]], &c = vr.film[q[2]];
+        if (cfg.sampling == Sampling::Box)
+          depositBox(pg, a, bb, c, power[t], fb.data(), r0, r1, degenerate);
+        else
+          depositImpulse(pg, a, bb, c, power[t], fb.data(), r0, r1);
+      }
     }
   };
-  if (cfg.execution.serial || cfg.execution.threads == 1) {
-    for (int b = 0; b < bands; ++b)
-      rasterBand(b);
-  } else {
-    tbb::task_arena arena(cfg.execution.threads > 0 ? cfg.execution.threads
-                                                    : tbb::task_arena::automatic);
-    arena.execute([&] { tbb::parallel_for(0, bands, rasterBand); });
-  }
+  return parallelFor({0, std::size_t(bands)}, cfg.execution, rasterBands, progress);
+}
+
+// Deposits one pass of beams (see beamPowers and rasterise); false if cancelled.
+template <class Weight>
+bool depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                 double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
+                 std::size_t& folded, ProgressObserver* progress) {
+  ProgressSpan powers(progress, 0.0, 0.5), raster(progress, 0.5, 1.0);
+  std::vector<double> power;
+  return beamPowers(plan, vr, passWeight, weight, power, budget, folded, powers.get()) &&
+         rasterise(cfg, plan, vr, power, fb, raster.get());
 }
 
 // Image geometry, irradiance and budget from the accumulated framebuffer.
@@ -334,16 +365,16 @@ ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg
   ShadowgraphImage img;
   detail::Budget budget;
   detail::VertexResult vr;
-  detail::ProgressSpan traceProgress(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
-  const bool done =
-      detail::traceVertices(medium, cfg, plan, plan.frame.direction(), traceProgress.get(),
+  detail::PassProgress sp(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
+  bool done =
+      detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
                             img.vertexRays, vr, [&](Ray& r, std::size_t, detail::VertexResult&) {
                               return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
                             });
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
-  if (done)
-    detail::depositPass(
-        cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget, img.foldedBeams);
+  done = done && detail::depositPass(
+                     cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget,
+                     img.foldedBeams, sp.deposit.get());
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
   return img;
 }
@@ -369,12 +400,12 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
   bool done = true;
   if (bench.source.model == SourceModel::Analytic) {
     detail::VertexResult vr;
-    detail::ProgressSpan sp(progress, 0.0, traceShare);
-    done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.get(), img.vertexRays, vr,
-                                 classifier);
+    detail::PassProgress sp(progress, 0.0, traceShare);
+    done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays,
+                                 vr, classifier);
     if (done) {
       const auto& tris = plan.mesh.triangles;
-      detail::depositPass(
+      done = detail::depositPass(
           cfg, plan, vr, 1.0,
           [&](std::size_t t) {
             const auto& q = tris[t];
@@ -382,7 +413,7 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
             return transmittedFraction(bench, shift);
           },
-          fb, budget, img.foldedBeams);
+          fb, budget, img.foldedBeams, sp.deposit.get());
     }
   } else {
     // Each sample of the source is a collimated beam mesh tilted by offset / f2.
@@ -395,19 +426,19 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
       d[vf.uv[1]] = samples[k].v / f2;
       const Vec3 dir = normalize({d[0], d[1], d[2]});
       detail::VertexResult vr;
-      detail::ProgressSpan sp(progress, traceShare * k / samples.size(),
+      detail::PassProgress sp(progress, traceShare * k / samples.size(),
                               traceShare * (k + 1) / samples.size());
-      done =
-          detail::traceVertices(medium, cfg, plan, dir, sp.get(), img.vertexRays, vr, classifier);
+      done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
+                                   classifier);
       if (done) {
         const auto& tris = plan.mesh.triangles;
-        detail::depositPass(
+        done = detail::depositPass(
             cfg, plan, vr, weight,
             [&](std::size_t t) {
               const auto& q = tris[t];
               return beamPassingFraction(bench, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]]);
             },
-            fb, budget, img.foldedBeams);
+            fb, budget, img.foldedBeams, sp.deposit.get());
       }
     }
   }

@@ -6,6 +6,7 @@
 // Data whose derivative does not vanish at the walls ring there (Gibbs): use
 // the spline derivative or finite differences for such fields.
 #include "schlieren/Grid.h"
+#include "schlieren/Parallel.h"
 
 #include <vector>
 
@@ -16,11 +17,12 @@ namespace schlieren {
 // points, over the same bounds. Returns the new samples and sets `fine` to
 // their grid. Throws InvalidInput for a bad factor or size.
 std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<double>& samples,
-                                     int factor, UniformGrid& fine, bool serial = false);
+                                     int factor, UniformGrid& fine,
+                                     const ExecutionSettings& ex = {});
 
 // d/d(axis) of the samples in world units (1/m per unit of the samples), from
 // the cosine series of the even extension.
 std::vector<double> spectralDerivative(const UniformGrid& grid, const std::vector<double>& samples,
-                                       int axis, bool serial = false);
+                                       int axis, const ExecutionSettings& ex = {});
 
 } // namespace schlieren

@@ -3,6 +3,7 @@
 // cardinal cubic B-splines: n and grad n anywhere inside the grid's bounds.
 #include "schlieren/BSpline.h"
 #include "schlieren/Grid.h"
+#include "schlieren/Lattice.h"
 #include "schlieren/Medium.h"
 #include "schlieren/QuietBricks.h"
 
@@ -35,10 +36,11 @@ template <class Scalar> class SplineMedium {
 public:
   // samples: grid.sampleCount() values of n, x fastest. Throws InvalidInput for
   // an invalid grid, a wrong sample count, or a non-finite or non-positive n
-  // (message names the index and value). The input is not modified.
+  // (message names the index and value). The input is not modified. Building
+  // runs on as many threads as ex allows.
   SplineMedium(const UniformGrid& grid, const double* samples, std::size_t sampleCount,
                double ambientIndex, GradientMethod method = GradientMethod::SplineDerivative,
-               bool serial = false);
+               const ExecutionSettings& ex = {});
 
   MediumSample sample(const Vec3& worldPoint) const {
     // Index coordinates by multiplication: no division in the hot path.
@@ -89,7 +91,7 @@ private:
     t[2] = Scalar(u.z - double(iz));
     const std::size_t i = std::size_t(ix - 1 + kPad), j = std::size_t(iy - 1 + kPad),
                       k = std::size_t(iz - 1 + kPad);
-    return coeff_.data() + ((k * py_ + j) * px_ + i) * std::size_t(channels);
+    return coeff_.data() + padded_.index(i, j, k) * std::size_t(channels);
   }
 
   // Four lanes of Scalar: one x-row of taps (SplineDerivative) or one tap's four
@@ -132,10 +134,10 @@ private:
     // slabs over z, giving x-rows weighted by (wy wz), (dy wz) and (wy dz).
     Lanes a = {}, b = {}, c = {};
     for (int kz = 0; kz < 4; ++kz) {
-      const Scalar* slab = base + std::size_t(kz) * py_ * px_;
+      const Scalar* slab = base + std::size_t(kz) * padded_.stride(2);
       Lanes v = {}, d = {};
       for (int ky = 0; ky < 4; ++ky) {
-        const Lanes row = load(slab + std::size_t(ky) * px_);
+        const Lanes row = load(slab + std::size_t(ky) * padded_.stride(1));
         v += wy[ky] * row;
         d += dy[ky] * row;
       }
@@ -162,10 +164,10 @@ private:
     // two 8-wide halves (x-taps 0-1 and 2-3); summed over y, then over z.
     Half acc0 = {}, acc1 = {};
     for (int kz = 0; kz < 4; ++kz) {
-      const Scalar* slab = base + std::size_t(kz) * py_ * px_ * 4;
+      const Scalar* slab = base + std::size_t(kz) * padded_.stride(2) * 4;
       Half v0 = {}, v1 = {};
       for (int ky = 0; ky < 4; ++ky) {
-        const Scalar* row = slab + std::size_t(ky) * px_ * 4;
+        const Scalar* row = slab + std::size_t(ky) * padded_.stride(1) * 4;
         Half h0, h1;
         std::memcpy(&h0, row, sizeof(h0));
         std::memcpy(&h1, row + 8, sizeof(h1));
@@ -185,13 +187,13 @@ private:
   double ambient_;
   GradientMethod method_;
   Vec3 invh_;
-  Vec3 uOrigin_;        // world point at index coordinate 0
-  double lo_;           // lowest valid index coordinate (0 or -1/2)
-  double hi_[3];        // highest valid index coordinate per axis
-  std::size_t px_, py_; // padded dimensions
+  Vec3 uOrigin_;   // world point at index coordinate 0
+  double lo_;      // lowest valid index coordinate (0 or -1/2)
+  double hi_[3];   // highest valid index coordinate per axis
+  Lattice padded_; // the coefficients: the grid and kPad more on every side
   std::vector<Scalar> coeff_;
   std::vector<std::uint8_t> quiet_; // per brick, x fastest; empty: no skipping
-  long bricks_[3] = {0, 0, 0};
+  Lattice bricks_;
   double brick_ = 8.0; // cells per brick edge
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The trace loop: straight lines outside the medium's box (exact slab
 // intersection), fixed steps inside, one status per ray. traceBatch runs many
-// rays over structure-of-arrays state, in parallel with TBB or serially, with
+// rays over structure-of-arrays state, in parallel (parallelFor) or serially, with
 // bitwise identical results for any thread count (each ray is independent and
 // nothing is reduced in floating point).
 #include "schlieren/Integrators.h"
@@ -77,7 +77,6 @@ template <RaySystem S> inline Vec3 directionOf(const OdeState& y) {
   return y.d;
 }
 
-// Traces rays in[0..n) into out[0..n).
 // A medium may also mark regions where n is uniform (ambient):
 //   double quietDistance(const Vec3& r, const Vec3& dir) const;
 // (how far the ray may run straight from r; INFINITY if straight out of the
@@ -88,40 +87,79 @@ struct HasQuietRegions<
     M, std::void_t<decltype(std::declval<const M&>().quietDistance(Vec3{}, Vec3{}))>>
     : std::true_type {};
 
-// Rays are traced kLanes at a time in lockstep (see Lanes in Integrators.h).
-template <RaySystem S, class M>
-void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out,
-                std::size_t n) {
+// Traces rays in[0..n) into out[0..n), kLanes at a time in lockstep (see Lanes
+// in Integrators.h): each round prepares every active lane (ends it, crosses a
+// quiet region, or lands it on the exit face), takes one lockstep step for the
+// others, accepts or rejects it, then refills the lanes that finished.
+template <RaySystem S, class M> class LaneTracer {
+public:
+  LaneTracer(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out)
+      : medium_(medium), ts_(ts), in_(in), out_(out), box_(medium.bounds()),
+        nAmb_(medium.ambientIndex()), h_(ts.stepSize), adaptive_(ts.tolerance > 0),
+        hMin_(1e-4 * h_), errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {}
+
+  void run(std::size_t n) {
+    LaneState lanes[kLanes];
+    int active = 0;
+    std::size_t nextRay = 0;
+    auto refill = [&] {
+      while (active < kLanes && nextRay < n) {
+        const std::size_t i = nextRay++;
+        if (enter(i, lanes[active])) ++active;
+      }
+    };
+    refill();
+    while (active > 0) {
+      Round round;
+      for (int a = 0; a < active; ++a)
+        round.done[a] = prepare(lanes[a], a, round);
+      advance(lanes, round);
+      int kept = 0;
+      for (int a = 0; a < active; ++a)
+        if (!round.done[a]) lanes[kept++] = lanes[a];
+      active = kept;
+      refill();
+    }
+  }
+
+private:
   using L = Lanes<S, M>;
-  const Box box = medium.bounds();
-  const double nAmb = medium.ambientIndex(), h = ts.stepSize;
-  const bool adaptive = ts.tolerance > 0;
-  const double hMin = 1e-4 * h, errPerLength = ts.tolerance / length(box.hi - box.lo);
-  auto finish = [&](const LaneState& l, RayStatus status) {
-    TraceResult& r = out[l.index];
+
+  // The lanes that step together this round: states, step lengths, lane slots.
+  struct Round {
+    OdeState ys[kLanes];
+    double hs[kLanes];
+    int slot[kLanes], count = 0;
+    bool done[kLanes] = {};
+  };
+
+  void finish(const LaneState& l, RayStatus status) const {
+    TraceResult& r = out_[l.index];
     r.ray.r = l.y.r;
     r.ray.w = directionOf<S>(l.y);
     r.ray.opl = l.y.opl;
     r.status = status;
     r.steps = l.steps;
-  };
+  }
+
   // Straight to the entry face through the ambient medium; false if the ray
   // never meets the box (it is then finished as it came).
-  auto enter = [&](std::size_t i, LaneState& l) {
-    const Ray& ray = in[i];
-    out[i] = TraceResult{ray, RayStatus::Exited, 0};
+  bool enter(std::size_t i, LaneState& l) const {
+    const Ray& ray = in_[i];
+    out_[i] = TraceResult{ray, RayStatus::Exited, 0};
     double t0, t1;
-    if (!intersectBox(box, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
-    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h};
+    if (!intersectBox(box_, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
+    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_};
     if (t0 > 0.0) {
       l.y.r += t0 * ray.w;
-      l.y.opl += nAmb * t0;
+      l.y.opl += nAmb_ * t0;
     }
-    if constexpr (S == RaySystem::OpticalVector) l.y.d = medium.sample(l.y.r).n * ray.w;
+    if constexpr (S == RaySystem::OpticalVector) l.y.d = medium_.sample(l.y.r).n * ray.w;
     return true;
-  };
+  }
+
   // Accepts a step; returns the status that ends the ray, or StepLimit to go on.
-  auto accept = [&](LaneState& l, const OdeState& next, bool landed) {
+  RayStatus accept(LaneState& l, const OdeState& next, bool landed) const {
     ++l.steps;
     if (next.r.hasNaN() || next.d.hasNaN() || !std::isfinite(next.opl)) {
       l.y = next;
@@ -129,129 +167,128 @@ void traceLanes(const M& medium, const TraceSettings& ts, const Ray* in, TraceRe
     }
     const bool reversed = dot(next.d, l.y.d) < 0.0;
     l.y = next;
-    if (reversed && ts.stopOnReversal) return RayStatus::Reversed;
+    if (reversed && ts_.stopOnReversal) return RayStatus::Reversed;
     return landed ? RayStatus::Exited : RayStatus::StepLimit;
-  };
+  }
+
   // The step would leave the box: land on the exit face instead. A step of the
   // straight-line distance to the face, then up to two corrections of the
   // remaining signed distance (negative steps are fine: the ODE is reversible),
   // so the exit state carries the scheme's own error, not the landing's.
-  auto land = [&](LaneState& l, double hs) {
+  RayStatus land(LaneState& l, double hs) const {
     const Vec3 dir = directionOf<S>(l.y);
     int axis;
     double plane = 0.0, toExit = 0.0;
-    if (!exitFace(box, l.y.r, dir, axis, plane, toExit) || toExit > hs) toExit = hs, axis = -1;
+    if (!exitFace(box_, l.y.r, dir, axis, plane, toExit) || toExit > hs) toExit = hs, axis = -1;
     OdeState next;
-    L::step(medium, ts.scheme, ts.bfec, &l.y, &toExit, &next, 1);
+    L::step(medium_, ts_.scheme, ts_.bfec, &l.y, &toExit, &next, 1);
     for (int c = 0; c < 2 && axis >= 0; ++c) {
       const Vec3 nd = directionOf<S>(next);
       if (std::fabs(nd[axis]) < 1e-3) break; // grazing: a correction would not converge
       double delta = (plane - next.r[axis]) / nd[axis];
-      if (!(std::fabs(delta) > 1e-15 * (std::fabs(plane) + h))) break;
+      if (!(std::fabs(delta) > 1e-15 * (std::fabs(plane) + h_))) break;
       OdeState corrected;
-      L::step(medium, ts.scheme, ts.bfec, &next, &delta, &corrected, 1);
+      L::step(medium_, ts_.scheme, ts_.bfec, &next, &delta, &corrected, 1);
       next = corrected;
     }
     return accept(l, next, axis >= 0);
-  };
+  }
 
-  LaneState lanes[kLanes];
-  int active = 0;
-  std::size_t nextRay = 0;
-  auto refill = [&] {
-    while (active < kLanes && nextRay < n) {
-      const std::size_t i = nextRay++;
-      if (enter(i, lanes[active])) ++active;
+  // Crosses the quiet region ahead of the lane as a straight line; true if that
+  // took the ray out of the medium (it is then finished).
+  bool crossQuiet(LaneState& l, const Vec3& dir) const {
+    const double q = medium_.quietDistance(l.y.r, dir);
+    if (!(q > h_)) return false;
+    if (std::isinf(q)) { // straight out: land exactly on the exit face
+      int axis;
+      double plane, t;
+      if (exitFace(box_, l.y.r, dir, axis, plane, t)) {
+        l.y.r += t * dir;
+        l.y.opl += nAmb_ * t;
+      }
+      finish(l, RayStatus::Exited);
+      return true;
     }
-  };
-  refill();
-  while (active > 0) {
-    OdeState ys[kLanes], next[kLanes];
-    double hs[kLanes];
-    int slot[kLanes], count = 0;
-    bool done[kLanes] = {};
-    for (int a = 0; a < active; ++a) {
-      LaneState& l = lanes[a];
-      if (l.steps >= ts.maxSteps) {
-        finish(l, RayStatus::StepLimit);
-        done[a] = true;
-        continue;
-      }
-      const Vec3 dir = directionOf<S>(l.y);
-      if constexpr (HasQuietRegions<M>::value) {
-        const double q = medium.quietDistance(l.y.r, dir);
-        if (q > h) {
-          if (std::isinf(q)) { // straight out: land exactly on the exit face
-            int axis;
-            double plane, t;
-            if (exitFace(box, l.y.r, dir, axis, plane, t)) {
-              l.y.r += t * dir;
-              l.y.opl += nAmb * t;
-            }
-            finish(l, RayStatus::Exited);
-            done[a] = true;
-            continue;
-          }
-          l.y.r += q * dir;
-          l.y.opl += nAmb * q;
-        }
-      }
-      double hl = l.h;
-      if constexpr (HasInterfaces<M>::value) {
-        // Stop just short of the surface, then cross it in a step of 2 eps: every
-        // RK4 stage then samples one side only, the side its step lies on.
-        const double t = medium.distanceToInterface(l.y.r, dir), eps = 1e-9 * h;
-        if (t < hl) hl = t > 2.0 * eps ? t - eps : t + eps;
-      }
-      if (box.contains(l.y.r + hl * dir)) {
-        ys[count] = l.y;
-        hs[count] = hl;
-        slot[count++] = a;
-        continue;
-      }
-      const RayStatus st = land(l, hl);
-      if (st != RayStatus::StepLimit) {
-        finish(l, st);
-        done[a] = true;
-      }
+    l.y.r += q * dir;
+    l.y.opl += nAmb_ * q;
+    return false;
+  }
+
+  // Readies lane a for this round's step, or ends it; true if the ray is done.
+  bool prepare(LaneState& l, int a, Round& round) const {
+    if (l.steps >= ts_.maxSteps) {
+      finish(l, RayStatus::StepLimit);
+      return true;
     }
+    const Vec3 dir = directionOf<S>(l.y);
+    if constexpr (HasQuietRegions<M>::value)
+      if (crossQuiet(l, dir)) return true;
+    double hl = l.h;
+    if constexpr (HasInterfaces<M>::value) {
+      // Stop just short of the surface, then cross it in a step of 2 eps: every
+      // RK4 stage then samples one side only, the side its step lies on.
+      const double t = medium_.distanceToInterface(l.y.r, dir), eps = 1e-9 * h_;
+      if (t < hl) hl = t > 2.0 * eps ? t - eps : t + eps;
+    }
+    if (box_.contains(l.y.r + hl * dir)) {
+      round.ys[round.count] = l.y;
+      round.hs[round.count] = hl;
+      round.slot[round.count++] = a;
+      return false;
+    }
+    const RayStatus st = land(l, hl);
+    if (st == RayStatus::StepLimit) return false;
+    finish(l, st);
+    return true;
+  }
+
+  // The lockstep step of the round's lanes; adaptive steps are accepted or
+  // retried shorter.
+  void advance(LaneState* lanes, Round& round) const {
+    OdeState next[kLanes];
     double err[kLanes];
-    L::step(medium, ts.scheme, ts.bfec, ys, hs, next, count, adaptive ? err : nullptr);
-    for (int c = 0; c < count; ++c) {
-      LaneState& l = lanes[slot[c]];
-      if (adaptive) {
+    L::step(medium_, ts_.scheme, ts_.bfec, round.ys, round.hs, next, round.count,
+            adaptive_ ? err : nullptr);
+    for (int c = 0; c < round.count; ++c) {
+      LaneState& l = lanes[round.slot[c]];
+      const double hs = round.hs[c];
+      if (adaptive_) {
         // Local error per unit length against the budget per unit length; the
         // embedded estimate is O(h^4), the budget O(h): scale by the cube root.
-        const double allowed = errPerLength * hs[c], e = err[c];
+        const double allowed = errPerLength_ * hs, e = err[c];
         const double factor = e > 0 ? 0.9 * std::cbrt(allowed / e) : 2.0;
-        if (e > allowed && hs[c] > hMin) { // reject: retry shorter (the work still counts)
-          l.h = std::max(hMin, hs[c] * std::max(0.2, factor));
+        if (e > allowed && hs > hMin_) { // reject: retry shorter (the work still counts)
+          l.h = std::max(hMin_, hs * std::max(0.2, factor));
           ++l.steps;
           continue;
         }
-        if (hs[c] >= l.h) l.h = std::min(h, hs[c] * std::min(2.0, std::max(1.0, factor)));
+        if (hs >= l.h) l.h = std::min(h_, hs * std::min(2.0, std::max(1.0, factor)));
       }
       const RayStatus st = accept(l, next[c], false);
       if (st != RayStatus::StepLimit) {
         finish(l, st);
-        done[slot[c]] = true;
+        round.done[round.slot[c]] = true;
       }
     }
-    int kept = 0;
-    for (int a = 0; a < active; ++a)
-      if (!done[a]) lanes[kept++] = lanes[a];
-    active = kept;
-    refill();
   }
-}
+
+  const M& medium_;
+  const TraceSettings& ts_;
+  const Ray* in_;
+  TraceResult* out_;
+  const Box box_;
+  const double nAmb_, h_;
+  const bool adaptive_;
+  const double hMin_, errPerLength_;
+};
 
 template <class M>
 void traceRays(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out,
                std::size_t n) {
   if (ts.system == RaySystem::UnitDirection)
-    traceLanes<RaySystem::UnitDirection>(medium, ts, in, out, n);
+    LaneTracer<RaySystem::UnitDirection, M>(medium, ts, in, out).run(n);
   else
-    traceLanes<RaySystem::OpticalVector>(medium, ts, in, out, n);
+    LaneTracer<RaySystem::OpticalVector, M>(medium, ts, in, out).run(n);
 }
 
 } // namespace detail

@@ -1,15 +1,11 @@
 #pragma once
 // Many rays at once, as structure-of-arrays state: the layout the imager and a
 // distributed tracer hand around, and the one that keeps a block of rays in cache.
+#include "schlieren/Parallel.h"
 #include "schlieren/Progress.h"
 #include "schlieren/Trace.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
-#include <atomic>
 
 namespace schlieren {
 
@@ -28,12 +24,6 @@ struct RayBatch {
     opl[i] = r.opl;
   }
   Ray get(std::size_t i) const { return {{x[i], y[i], z[i]}, {wx[i], wy[i], wz[i]}, opl[i]}; }
-};
-
-struct ExecutionSettings {
-  int threads = 0;            // 0: all cores TBB offers; 1 behaves like serial
-  bool serial = false;        // plain loop on the calling thread (debugging)
-  std::size_t blockSize = 64; // rays per task
 };
 
 struct BatchStats {
@@ -57,7 +47,6 @@ BatchStats traceBatch(const M& medium, const TraceSettings& ts, RayBatch& rays,
   ts.validate();
   validateRays(rays);
   const std::size_t n = rays.size();
-  const std::size_t block = std::max<std::size_t>(1, ex.blockSize);
   auto traceRange = [&](std::size_t b, std::size_t e) {
     constexpr std::size_t kGather = 64;
     Ray in[kGather];
@@ -74,35 +63,13 @@ BatchStats traceBatch(const M& medium, const TraceSettings& ts, RayBatch& rays,
       }
     }
   };
-  // Work proceeds in chunks so progress is reported, and cancellation checked,
-  // from the calling thread between them.
-  const std::size_t chunks = progress ? std::min<std::size_t>(100, (n + block - 1) / block) : 1;
-  const std::size_t chunk = chunks ? (n + chunks - 1) / chunks : n;
-  const bool serial = ex.serial || ex.threads == 1;
-  tbb::task_arena arena(ex.threads > 0 ? ex.threads : tbb::task_arena::automatic);
-  bool cancelled = false;
-  for (std::size_t c0 = 0; c0 < n; c0 += chunk) {
-    const std::size_t c1 = std::min(n, c0 + chunk);
-    if (serial) {
-      traceRange(c0, c1);
-    } else {
-      arena.execute([&] {
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(c0, c1, block),
-            [&](const tbb::blocked_range<std::size_t>& r) { traceRange(r.begin(), r.end()); });
-      });
-    }
-    if (progress && !progress->report(double(c1) / double(n))) {
-      cancelled = c1 < n;
-      // Rays not traced keep their start state and are marked unfinished.
-      for (std::size_t i = c1; i < n; ++i) {
-        rays.status[i] = RayStatus::StepLimit;
-        rays.steps[i] = 0;
-      }
-      break;
-    }
-  }
-  return summarize(rays, cancelled);
+  // Progress and cancellation act per block of rays, whatever the batch's shape.
+  // Rays a cancel leaves untraced keep their start state and are marked unfinished.
+  std::fill(rays.status.begin(), rays.status.end(), RayStatus::StepLimit);
+  std::fill(rays.steps.begin(), rays.steps.end(), 0u);
+  const bool finished =
+      parallelFor({0, n, std::max<std::size_t>(1, ex.blockSize)}, ex, traceRange, progress);
+  return summarize(rays, !finished);
 }
 
 } // namespace schlieren

@@ -10,6 +10,8 @@
 // A modelling choice, not a reconstruction: what lies outside a mesh (walls,
 // bodies, other fluids) is unknown to the data, and solid bodies are not made
 // opaque.
+#include "schlieren/Parallel.h"
+
 #include <array>
 #include <cstddef>
 
@@ -19,8 +21,9 @@ namespace schlieren {
 // count, non-zero where the sample is valid. Overwrites the masked samples and
 // returns how many there were. Throws InvalidInput when no sample is valid.
 // Masked values are never read, so they may hold anything (NaN included).
-// Deterministic: layers read a snapshot of the previous one, sweeps go by colour.
+// Deterministic: layers read a snapshot of the previous one, sweeps go by colour
+// (in parallel as ex allows).
 std::size_t fillMaskedSamples(const std::array<int, 3>& dims, const unsigned char* valid,
-                              double* values);
+                              double* values, const ExecutionSettings& ex = {});
 
 } // namespace schlieren
