@@ -285,6 +285,36 @@ TEST(Imager, DeterministicForAnyThreadCountAndProgress) {
               1e-3 * phi0);
 }
 
+// Progress and cancellation act per block of vertex rays, not per image row:
+// on a one-column image (whose beam mesh follows the short pixel side, so it
+// holds about 10^5 vertices here) a cancel at the first report of tracing
+// progress stops the trace after one block, as on a one-row image.
+TEST(Imager, CancelActsWithinABlockOfRaysWhateverTheImageShape) {
+  struct CancelAtFirst : ProgressObserver {
+    int calls = 0;
+    bool report(double f) override {
+      calls += f > 0;
+      return !(f > 0);
+    }
+  };
+  const GaussianBump m;
+  for (const auto& shape : {std::array<int, 2>{1, 64}, std::array<int, 2>{64, 1}}) {
+    ShadowgraphConfig c = baseConfig(shape[0], shape[1], 0.0, 1e-4);
+    c.execution = {1, true, 64};
+    CancelAtFirst stop;
+    const ShadowgraphImage img = renderShadowgraph(m, c, &stop);
+    const BatchStats& st = img.vertexRays;
+    const std::size_t traced = st.exited + st.nonFinite + st.reversed;
+    std::cout << "[cancel] " << shape[0] << " x " << shape[1] << ": " << img.vertices
+              << " vertices, " << traced << " traced\n";
+    EXPECT_TRUE(img.cancelled);
+    EXPECT_EQ(stop.calls, 1);
+    EXPECT_GT(img.vertices, 50000u);
+    EXPECT_EQ(traced, c.execution.blockSize);
+    EXPECT_EQ(st.stepLimit, img.vertices - traced); // the rest is left untraced
+  }
+}
+
 TEST(Imager, RejectsBadConfigurations) {
   const GaussianBump m;
   ShadowgraphConfig c = baseConfig(10, 10, 0.0, 1e-4);

@@ -58,6 +58,24 @@ struct Recorder : ProgressObserver {
   }
 };
 
+// Cancels at the first report and remembers the share done by then.
+struct CancelAtFirst : ProgressObserver {
+  double at = -1;
+  int calls = 0;
+  bool report(double f) override {
+    if (calls++ == 0) at = f;
+    return false;
+  }
+};
+
+// Untraced rays are the unfinished ones that took no step.
+std::size_t tracedRays(const RayBatch& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    n += b.status[i] != RayStatus::StepLimit || b.steps[i] > 0;
+  return n;
+}
+
 } // namespace
 
 TEST(TraceBatch, BitwiseIdenticalForAnyThreadCount) {
@@ -116,6 +134,34 @@ TEST(TraceBatch, ProgressFromCallingThreadAndCancel) {
   EXPECT_EQ(stop.fractions.size(), 3u);
   EXPECT_GT(sc.stepLimit, 4000u); // untraced rays are reported as unfinished
   EXPECT_EQ(c.steps.back(), 0u);
+}
+
+// A cancel acts at the granularity of a block of rays, however long the batch:
+// the first report comes after the calling thread's first block, and once it
+// returns false only the blocks other threads are in finish. Counts, not times.
+TEST(TraceBatch, CancelStopsWithinABlockOfRays) {
+  const auto medium = wavyMedium(GradientMethod::SplineDerivative);
+  TraceSettings ts;
+  ts.stepSize = 0.002; // about 400 steps a ray: a block is slow next to a report
+  for (const ExecutionSettings ex :
+       {ExecutionSettings{1, true, 64}, ExecutionSettings{2, false, 64}}) {
+    RayBatch b = parallelRays(20000, 0.9);
+    CancelAtFirst stop;
+    const BatchStats st = traceBatch(medium, ts, b, ex, &stop);
+    EXPECT_TRUE(st.cancelled);
+    EXPECT_EQ(stop.calls, 1);
+    const std::size_t requested = std::size_t(std::llround(stop.at * double(b.size())));
+    const std::size_t traced = tracedRays(b);
+    EXPECT_GE(st.stepLimit, b.size() - traced); // the untraced rays are unfinished
+    if (ex.serial) {
+      EXPECT_EQ(requested, ex.blockSize);
+      EXPECT_EQ(traced, requested);
+    } else {
+      // Each other thread finishes the block it is in (slack for a report
+      // that is descheduled while they go on).
+      EXPECT_LE(traced, requested + 4 * ex.blockSize) << "requested at " << requested;
+    }
+  }
 }
 
 TEST(TraceBatch, RejectsBadInput) {
