@@ -3,6 +3,7 @@
 // with a wave on it, 256^3 points over the unit cube, 256^2 shadowgraph at
 // L = 0.3, step 0.5 cells, one thread. Prints wall times, steps and the image
 // difference between the two.
+#include "schlieren/Constants.h"
 #include "schlieren/Imager.h"
 #include "schlieren/SplineMedium.h"
 
@@ -17,7 +18,7 @@ int main() {
   UniformGrid g;
   g.dims = {N, N, N};
   g.spacing = {1.0 / (N - 1), 1.0 / (N - 1), 1.0 / (N - 1)};
-  const double R = std::cbrt(0.1 * 3 / (4 * std::acos(-1.0)));
+  const double R = std::cbrt(0.1 * 3 / (4 * kPi));
   std::vector<double> n(g.sampleCount());
   for (int k = 0; k < N; ++k)
     for (int j = 0; j < N; ++j)

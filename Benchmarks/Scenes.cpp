@@ -1,5 +1,6 @@
 #include "Scenes.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Trace.h"
 
 #include <algorithm>
@@ -9,7 +10,7 @@ namespace bench {
 
 namespace {
 
-const double kPi = std::acos(-1.0);
+using schlieren::kPi;
 
 template <class F> Reference pixelReference(const Film& f, const F& value) {
   const schlieren::PixelGrid g = f.pixels();

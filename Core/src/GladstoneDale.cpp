@@ -1,5 +1,6 @@
 #include "schlieren/GladstoneDale.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 namespace schlieren {
 namespace {
 
-constexpr double kGasConstant = 8.314462618; // J/(mol K), CODATA 2018 (exact)
 constexpr double kAtmosphere = 101325.0;     // Pa
 constexpr double kZeroCelsius = 273.15;      // K
 
@@ -184,7 +184,7 @@ double tableCoefficient(std::size_t index, double wavelength) {
   const Species& s = kSpecies[index];
   if (s.refractivity == nullptr) return s.constantK;
   const double microns = wavelength * 1e6;
-  const double idealDensity = s.pressure * s.molarMass / (kGasConstant * s.temperature);
+  const double idealDensity = s.pressure * s.molarMass / (kUniversalGasConstant * s.temperature);
   return s.refractivity(1.0 / (microns * microns)) / idealDensity;
 }
 

@@ -1,5 +1,6 @@
 #include "schlieren/Optics.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/Snell.h"
 
@@ -10,8 +11,6 @@
 namespace schlieren {
 
 namespace {
-
-const double kPi = 3.14159265358979323846;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw InvalidInput(what);

@@ -1,5 +1,6 @@
 #include "schlieren/ValidMask.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/Lattice.h"
 
@@ -78,7 +79,7 @@ std::size_t fillMaskedSamples(const std::array<int, 3>& dims, const unsigned cha
   // result does not depend on the visiting order). At the grid's faces a
   // missing neighbour drops out of the mean: zero normal slope there.
   const int sweeps = std::min(kMaxSweeps, kSweepsPerLayer * layers);
-  const double omega = 2.0 / (1.0 + std::sin(3.14159265358979 / (2.0 * layers + 2.0)));
+  const double omega = 2.0 / (1.0 + std::sin(kPi / (2.0 * layers + 2.0)));
   std::vector<std::size_t> colour[2];
   for (std::size_t id : masked) {
     const auto index = grid.ijk(id);

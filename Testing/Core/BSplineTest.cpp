@@ -1,6 +1,7 @@
 // B1-B4 of NUMERICS.md section 7: the cubic B-spline prefilter and evaluation,
 // for both mirror conventions.
 #include "schlieren/BSpline.h"
+#include "schlieren/Constants.h"
 #include "schlieren/SplineMedium.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,6 @@
 using namespace schlieren;
 
 namespace {
-
-const double kPi = std::acos(-1.0);
 
 std::vector<double> randomData(std::size_t n, unsigned seed) {
   std::mt19937 gen(seed);

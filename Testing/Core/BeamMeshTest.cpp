@@ -1,5 +1,6 @@
 // The beam mesh tiles its rectangle exactly, and the rasteriser's areas are exact.
 #include "schlieren/BeamMesh.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/Rasterizer.h"
 
@@ -28,7 +29,7 @@ TEST(BeamMesh, TilesTheRectangleWatertight) {
       const double ax = m.u[r] - m.u[p], ay = m.v[r] - m.v[p], bx = m.u[s] - m.u[p],
                    by = m.v[s] - m.v[p];
       const double ang = std::acos((ax * bx + ay * by) / std::hypot(ax, ay) / std::hypot(bx, by));
-      minAngle = std::min(minAngle, ang * 180 / std::acos(-1.0));
+      minAngle = std::min(minAngle, ang * 180 / kPi);
     }
   }
   EXPECT_NEAR(total / ((u1 - u0) * (v1 - v0)), 1.0, 1e-12);

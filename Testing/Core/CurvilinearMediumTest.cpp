@@ -2,6 +2,7 @@
 // SplineMedium, a polar grid against the analytic field (error and order), the
 // locator's round trip, and the errors bad grids must raise.
 #include "schlieren/CurvilinearMedium.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/SplineMedium.h"
 #include "schlieren/TraceBatch.h"
@@ -388,7 +389,7 @@ TEST(CurvilinearMedium, RejectsBadInput) {
   expectThrowsWith(make(ring,
                         gridPoints(ring,
                                    [](double i, double j, double k) {
-                                     const double r = 1.0 + 0.1 * i, th = 2 * M_PI * j / 8;
+                                     const double r = 1.0 + 0.1 * i, th = 2 * kPi * j / 8;
                                      return Vec3{r * std::cos(th), r * std::sin(th), 0.1 * k};
                                    }),
                         std::vector<double>(5 * 9 * 4, 1.0)),
@@ -443,7 +444,7 @@ TEST(CurvilinearMedium, QuietBricksSkipWithoutChangingTheResult) {
 TEST(CurvilinearMedium, QuietBricksHoldEveryCellsImage) {
   const std::array<int, 3> dims{401, 6, 20};
   const std::vector<double> pts = gridPoints(dims, [](double i, double j, double k) {
-    const double r = 1.0 + 1e-3 * i, th = (j - 2.5) * (30.0 * M_PI / 180.0);
+    const double r = 1.0 + 1e-3 * i, th = (j - 2.5) * (30.0 * kPi / 180.0);
     return Vec3{r * std::cos(th), r * std::sin(th), 0.02 * k};
   });
   const std::vector<double> n = samplePoints(pts, [](const Vec3& p) {

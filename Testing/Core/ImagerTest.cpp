@@ -3,6 +3,7 @@
 // the Gaussian phase object (S1) and its caustics (S2).
 #include "schlieren/Imager.h"
 #include "schlieren/AnalyticMedia.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,6 @@
 using namespace schlieren;
 
 namespace {
-
-const double kPi = std::acos(-1.0);
 
 // n = 1 + A exp(-|r|^2 / (2 s^2)): a thin-lens-like phase object with
 // Phi0 = A sqrt(2 pi) s (n_inf = 1).

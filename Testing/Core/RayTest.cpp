@@ -1,6 +1,7 @@
 // R1-R10 and T1 of NUMERICS.md section 7: the ray equation against closed-form
 // paths in graded-index media, vector Snell's law, and BFEC orders.
 #include "schlieren/AnalyticMedia.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Snell.h"
 #include "schlieren/Trace.h"
 
@@ -14,7 +15,6 @@ using namespace schlieren;
 
 namespace {
 
-const double kPi = std::acos(-1.0);
 const double kDeg = kPi / 180.0;
 
 TraceSettings settings(double h, std::uint32_t maxSteps = 1u << 24,

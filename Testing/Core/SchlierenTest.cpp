@@ -2,6 +2,7 @@
 // for both source models and several edge angles, dark field, the thick lens,
 // power bookkeeping with blocked and lost light, and the boundary-layer pattern.
 #include "schlieren/AnalyticMedia.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Imager.h"
 
 #include <gtest/gtest.h>
@@ -14,8 +15,6 @@
 using namespace schlieren;
 
 namespace {
-
-const double kPi = std::acos(-1.0);
 
 // A weak spherical calibration lens: a slab |z| < d/2 with n = n0 - k r^2 / 2.
 // It deflects by eps = -g (x, y), g ~ k d / n0, a lens of focal length -1/g.

@@ -2,6 +2,7 @@
 // on smooth data, and the accuracy and cost of the three gradient methods on a
 // smooth field and on a sharp front. Also the ideal-gas helpers' inputs.
 #include "schlieren/Spectral.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/GladstoneDale.h"
 #include "schlieren/SplineMedium.h"
@@ -20,8 +21,6 @@ using schlieren::testing::expectThrowsWith;
 using schlieren::testing::sampleOn;
 
 namespace {
-
-const double kPi = std::acos(-1.0);
 
 // A grid whose x axis carries the data (y, z are constant lines of 4 samples).
 UniformGrid lineGrid(int n, Centering c, double h) {

@@ -1,6 +1,7 @@
 // The gridded spline medium: tracing through a sampled analytic field against
 // the analytic field itself, and the errors bad grids and samples must raise.
 #include "schlieren/SplineMedium.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/TraceBatch.h"
 
@@ -135,7 +136,7 @@ TEST(SplineMedium, RejectsBadInput) {
 // Rays cross bricks where n is ambient as straight lines: the same result, far
 // fewer steps. A compact blob (C3, zero outside radius R) fills a tenth of the box.
 TEST(SplineMedium, QuietBricksSkipWithoutChangingTheResult) {
-  const double R = std::cbrt(0.1 * 3 / (4 * std::acos(-1.0)));
+  const double R = std::cbrt(0.1 * 3 / (4 * kPi));
   auto blob = [&](const Vec3& p) {
     const double q = dot(p - Vec3{0.5, 0.5, 0.5}, p - Vec3{0.5, 0.5, 0.5}) / (R * R);
     return q < 1 ? 1.0 + 1e-3 * std::pow(1 - q, 4) : 1.0;
