@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libtbb-dev libfftw3-dev libeigen3-dev
+  libtbb-dev libfftw3-dev
   googletest libgtest-dev libbenchmark-dev
   python3-matplotlib  # Benchmarks/report.py plots
   # ParaView 5.11 (its own VTK 9.2) for Filters/, Plugin/ and their tests, with
