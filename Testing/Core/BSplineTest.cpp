@@ -1,6 +1,7 @@
 // B1-B4 of NUMERICS.md section 7: the cubic B-spline prefilter and evaluation,
 // for both mirror conventions.
 #include "schlieren/BSpline.h"
+#include "schlieren/Constants.h"
 #include "schlieren/SplineMedium.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,6 @@
 using namespace schlieren;
 
 namespace {
-
-const double kPi = std::acos(-1.0);
 
 std::vector<double> randomData(std::size_t n, unsigned seed) {
   std::mt19937 gen(seed);
@@ -251,8 +250,8 @@ TEST(BSpline, VolumePrefilterIsSeparableAndThreadIndependent) {
   const std::array<int, 3> dims{9, 7, 6};
   const std::vector<double> f = randomData(9 * 7 * 6, 3);
   std::vector<double> a = f, b = f, ref = f;
-  prefilterVolume(a.data(), dims, Mirror::HalfSample, true);
-  prefilterVolume(b.data(), dims, Mirror::HalfSample, false);
+  prefilterVolume(a.data(), dims, Mirror::HalfSample, ExecutionSettings{1, true});
+  prefilterVolume(b.data(), dims, Mirror::HalfSample, ExecutionSettings{});
   for (std::size_t q = 0; q < a.size(); ++q)
     ASSERT_EQ(a[q], b[q]);
   // Reference: filter z, then y, then x by hand (separable filters commute).

@@ -2,6 +2,7 @@
 // SplineMedium, a polar grid against the analytic field (error and order), the
 // locator's round trip, and the errors bad grids must raise.
 #include "schlieren/CurvilinearMedium.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/SplineMedium.h"
 #include "schlieren/TraceBatch.h"
@@ -388,7 +389,7 @@ TEST(CurvilinearMedium, RejectsBadInput) {
   expectThrowsWith(make(ring,
                         gridPoints(ring,
                                    [](double i, double j, double k) {
-                                     const double r = 1.0 + 0.1 * i, th = 2 * M_PI * j / 8;
+                                     const double r = 1.0 + 0.1 * i, th = 2 * kPi * j / 8;
                                      return Vec3{r * std::cos(th), r * std::sin(th), 0.1 * k};
                                    }),
                         std::vector<double>(5 * 9 * 4, 1.0)),
@@ -406,8 +407,7 @@ TEST(CurvilinearMedium, QuietBricksSkipWithoutChangingTheResult) {
     const double q = dot(p - c, p - c) / (R * R);
     return q < 1 ? 1.0 + 1e-3 * std::pow(1 - q, 4) : 1.0;
   });
-  const CurvilinearMedium plain(P.dims(), pts.data(), pts.size(), n.data(), n.size(), 1.0, false,
-                                0.0);
+  const CurvilinearMedium plain(P.dims(), pts.data(), pts.size(), n.data(), n.size(), 1.0, {}, 0.0);
   const CurvilinearMedium skipping(P.dims(), pts.data(), pts.size(), n.data(), n.size(), 1.0);
   EXPECT_EQ(plain.quietFraction(), 0.0);
   const Box box = skipping.bounds();
@@ -428,9 +428,8 @@ TEST(CurvilinearMedium, QuietBricksSkipWithoutChangingTheResult) {
   const double worstDir = worst.direction, worstPos = worst.position, worstOpl = worst.opticalPath;
   std::cout << "[curvilinear quiet bricks] " << skipping.quietFraction() * 100
             << " % of bricks quiet; steps " << sa.steps << " -> " << sb.steps << " ("
-            << double(sa.steps) / double(sb.steps)
-            << " x fewer); max differences: direction " << worstDir << ", position " << worstPos
-            << " m, optical path " << worstOpl << " m\n";
+            << double(sa.steps) / double(sb.steps) << " x fewer); max differences: direction "
+            << worstDir << ", position " << worstPos << " m, optical path " << worstOpl << " m\n";
   EXPECT_EQ(sb.exited, b.size());
   EXPECT_GT(double(sa.steps) / double(sb.steps), 1.5);
   EXPECT_LT(worstDir, 1e-9);
@@ -445,7 +444,7 @@ TEST(CurvilinearMedium, QuietBricksSkipWithoutChangingTheResult) {
 TEST(CurvilinearMedium, QuietBricksHoldEveryCellsImage) {
   const std::array<int, 3> dims{401, 6, 20};
   const std::vector<double> pts = gridPoints(dims, [](double i, double j, double k) {
-    const double r = 1.0 + 1e-3 * i, th = (j - 2.5) * (30.0 * M_PI / 180.0);
+    const double r = 1.0 + 1e-3 * i, th = (j - 2.5) * (30.0 * kPi / 180.0);
     return Vec3{r * std::cos(th), r * std::sin(th), 0.02 * k};
   });
   const std::vector<double> n = samplePoints(pts, [](const Vec3& p) {
@@ -462,11 +461,12 @@ TEST(CurvilinearMedium, QuietBricksHoldEveryCellsImage) {
           const Vec3 x = medium.worldFromLogical(xi);
           if (std::fabs(medium.sample(x).n - 1.0) <= 1e-10) continue;
           ++loud;
-          inQuiet += medium.quietDistance(x, {1, 0, 0}) > 0 || medium.quietDistance(x, {0, 1, 0}) > 0;
+          inQuiet +=
+              medium.quietDistance(x, {1, 0, 0}) > 0 || medium.quietDistance(x, {0, 1, 0}) > 0;
         }
   std::cout << "[curvilinear quiet bricks, thin arc cells] " << medium.quietFraction() * 100
-            << " % of bricks quiet; " << loud << " image points where n is not ambient, "
-            << inQuiet << " of them in quiet bricks\n";
+            << " % of bricks quiet; " << loud << " image points where n is not ambient, " << inQuiet
+            << " of them in quiet bricks\n";
   EXPECT_GT(medium.quietFraction(), 0.1);
   EXPECT_GT(loud, 10000);
   EXPECT_EQ(inQuiet, 0);
