@@ -12,8 +12,8 @@
 namespace schlieren {
 namespace {
 
-constexpr double kAtmosphere = 101325.0;     // Pa
-constexpr double kZeroCelsius = 273.15;      // K
+constexpr double kAtmosphere = 101325.0; // Pa
+constexpr double kZeroCelsius = 273.15;  // K
 
 // Refractivity n - 1 at the formula's own (p, T) as a function of sigma2 = 1/lambda^2
 // with lambda in micrometres. Formulas as collected in the Met Office UM radiation

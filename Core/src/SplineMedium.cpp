@@ -39,20 +39,16 @@ void centralDifference(const UniformGrid& g, const std::vector<double>& f, int a
   });
 }
 
-} // namespace
-
-template <class Scalar>
-SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
-                                   std::size_t sampleCount, double ambientIndex,
-                                   GradientMethod method, const ExecutionSettings& ex)
-    : grid_(grid), ambient_(ambientIndex), method_(method) {
-  grid_.validate();
-  const std::size_t count = grid_.sampleCount();
+// n - ambient at every sample, after checking the sizes, the ambient index,
+// the memory the build needs (bytesPerSample) and each sample.
+std::vector<double> perturbations(const UniformGrid& g, const double* samples,
+                                  std::size_t sampleCount, double ambientIndex,
+                                  double bytesPerSample) {
+  const std::size_t count = g.sampleCount();
   if (samples == nullptr || sampleCount != count) {
     std::ostringstream s;
     s << "refractive-index array has " << (samples ? sampleCount : 0) << " values but the "
-      << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2] << " grid needs "
-      << count;
+      << g.dims[0] << " x " << g.dims[1] << " x " << g.dims[2] << " grid needs " << count;
     throw InvalidInput(s.str());
   }
   if (!std::isfinite(ambientIndex) || !(ambientIndex > 0.0)) {
@@ -61,19 +57,16 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     throw InvalidInput(s.str());
   }
   {
-    // Building holds a double copy, the coefficients and (for the 4-channel
-    // methods) three double derivative volumes at once.
-    const double channels = method == GradientMethod::SplineDerivative ? 1.0 : 4.0;
     std::ostringstream s;
-    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2]
+    s << "a spline medium of " << g.dims[0] << " x " << g.dims[1] << " x " << g.dims[2]
       << " samples";
-    checkMemory(double(count) * (8.0 + channels * (sizeof(Scalar) + 8.0)), s.str());
+    checkMemory(double(count) * bytesPerSample, s.str());
   }
   std::vector<double> buf(count);
   for (std::size_t q = 0; q < count; ++q) {
     const double v = samples[q];
     if (!std::isfinite(v) || !(v > 0.0)) {
-      const auto c = Lattice(grid_.dims).ijk(q);
+      const auto c = Lattice(g.dims).ijk(q);
       std::ostringstream s;
       s << "refractive index at sample " << q << " (i, j, k = " << c[0] << ", " << c[1] << ", "
         << c[2] << ") is " << v << "; it must be finite and positive";
@@ -81,6 +74,23 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     }
     buf[q] = v - ambientIndex;
   }
+  return buf;
+}
+
+} // namespace
+
+template <class Scalar>
+SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
+                                   std::size_t sampleCount, double ambientIndex,
+                                   GradientMethod method, const ExecutionSettings& ex)
+    : grid_(grid), ambient_(ambientIndex), method_(method) {
+  grid_.validate();
+  const int channels = method == GradientMethod::SplineDerivative ? 1 : 4;
+  // Building holds a double copy, the coefficients and (for the 4-channel
+  // methods) three double derivative volumes at once.
+  std::vector<double> buf = perturbations(grid_, samples, sampleCount, ambientIndex,
+                                          8.0 + double(channels) * (sizeof(Scalar) + 8.0));
+  const std::size_t count = buf.size();
 
   invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
   uOrigin_ = grid_.worldFromIndex({0, 0, 0});
@@ -89,7 +99,6 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     hi_[a] = grid_.dims[a] - 1 - lo_;
   padded_ = Lattice(std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
                     std::size_t(grid_.dims[2] + 2 * kPad));
-  const int channels = method == GradientMethod::SplineDerivative ? 1 : 4;
   coeff_.assign(padded_.count() * std::size_t(channels), Scalar(0));
 
   const Mirror mirror = mirrorFor(grid_.centering);
