@@ -1,5 +1,6 @@
 #include "schlieren/Cutoff.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 
 #include <algorithm>
@@ -12,7 +13,6 @@ namespace schlieren {
 
 namespace {
 
-const double kPi = 3.14159265358979323846;
 
 // Alternative I of CutoffType is the shape with enum value I.
 template <std::size_t... I> constexpr bool inEnumOrder(std::index_sequence<I...>) {

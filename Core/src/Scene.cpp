@@ -1,5 +1,6 @@
 #include "schlieren/Scene.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Cutoff.h"
 #include "schlieren/Error.h"
 #include "schlieren/GladstoneDale.h"
@@ -12,7 +13,7 @@ namespace schlieren {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kDegree = kPi / 180.0;
 
 [[noreturn]] void refuse(const std::string& what) {
   throw InvalidInput(what);

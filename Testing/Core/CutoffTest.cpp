@@ -1,6 +1,7 @@
 // Cutoff types (Cutoff.h): names, checks, transmission in [0, 1], each shape's
 // exact passing fraction against a brute-force sum over the source image, the
 // sampled model's beam share, and resolution once before tracing.
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 #include "schlieren/Optics.h"
 
@@ -16,7 +17,7 @@ using namespace schlieren;
 
 namespace {
 
-const double kPi = std::acos(-1.0);
+using schlieren::kPi;
 
 SchlierenSetup bench(CutoffShape shape, SourceShape source, double angleDeg = 30) {
   SchlierenSetup s;

@@ -13,6 +13,8 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
+#include "schlieren/Constants.h"
+
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -21,7 +23,7 @@
 namespace schlierentest {
 
 inline int failures = 0;
-constexpr double kPi = 3.14159265358979323846;
+using schlieren::kPi;
 
 inline void Check(bool ok, const std::string& what) {
   if (!ok) {
