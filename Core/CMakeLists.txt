@@ -9,6 +9,7 @@ add_library(schlieren_core
   src/Memory.cpp
   src/Optics.cpp
   src/Rasterizer.cpp
+  src/RefractiveIndex.cpp
   src/SplineMedium.cpp
   src/Spectral.cpp
   src/Trace.cpp

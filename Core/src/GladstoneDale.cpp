@@ -1,5 +1,6 @@
 #include "schlieren/GladstoneDale.h"
 
+#include "Describe.h"
 #include "schlieren/Error.h"
 
 #include <algorithm>
@@ -164,16 +165,11 @@ std::string knownList() {
   throw InvalidInput("unknown species '" + name + "' (known species: " + knownList() + ")" + hint);
 }
 
-std::string formatValue(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+using detail::formatValue;
 
 void checkWavelength(double wavelength) {
   if (!(wavelength >= kGladstoneDaleMinWavelength && wavelength <= kGladstoneDaleMaxWavelength))
-    throw InvalidInput("Gladstone-Dale wavelength " + formatValue(wavelength) +
+    throw InvalidInput("Gladstone-Dale wavelength (Wavelength) " + formatValue(wavelength) +
                        " m is outside the supported range [" +
                        formatValue(kGladstoneDaleMinWavelength) + ", " +
                        formatValue(kGladstoneDaleMaxWavelength) + "] m");
@@ -202,7 +198,7 @@ double tableCoefficient(std::size_t index, double wavelength) {
   for (std::size_t k = 0; k < speciesNames.size(); ++k)
     arrays += ", '" + (fractionNames.empty() ? "Y_" + speciesNames[k] : fractionNames[k]) + "'";
   throw InvalidInput("refractive index: n = " + formatValue(n) + " at index " +
-                     std::to_string(index) + " is non-finite or <= 0 (from arrays " + arrays +
+                     std::to_string(index) + " " + indexRequirement(n) + " (from arrays " + arrays +
                      ", density " + formatValue(rho) + ")");
 }
 
@@ -230,7 +226,8 @@ double speciesMolarMass(const std::string& species) {
 double speciesMolarMass(const std::string& species,
                         const std::map<std::string, double>& overrides) {
   const std::size_t i = lookup(species);
-  const std::string wanted = toLower(i != kNotFound ? kSpecies[i].name : stripArrayWrapper(species));
+  const std::string wanted =
+      toLower(i != kNotFound ? kSpecies[i].name : stripArrayWrapper(species));
   for (const auto& entry : overrides) {
     const std::size_t j = lookup(entry.first);
     if (toLower(j != kNotFound ? kSpecies[j].name : stripArrayWrapper(entry.first)) != wanted)
@@ -242,6 +239,31 @@ double speciesMolarMass(const std::string& species,
   }
   if (i == kNotFound) throwUnknown(species, "; give its molar mass to use it");
   return kSpecies[i].molarMass;
+}
+
+void checkDistinctSpecies(const std::vector<std::string>& names) {
+  auto species = [](const std::string& name) {
+    const std::size_t i = lookup(name);
+    return i != kNotFound ? std::string(kSpecies[i].name) : stripArrayWrapper(name);
+  };
+  for (std::size_t a = 0; a < names.size(); ++a)
+    for (std::size_t b = a + 1; b < names.size(); ++b)
+      if (toLower(species(names[a])) == toLower(species(names[b])))
+        throw InvalidInput("mass fractions: '" + names[a] + "' and '" + names[b] +
+                           "' are the same species (" + species(names[a]) +
+                           "), which would be counted twice: give one of them");
+}
+
+std::string indexRequirement(double n) {
+  if (!(n > 0.0 && n <= DBL_MAX)) return "is non-finite or <= 0";
+  return "is outside [" + formatValue(kMinPlausibleIndex) + ", " + formatValue(kMaxPlausibleIndex) +
+         "], implausible for a gas or liquid";
+}
+
+std::string massFractionRequirement(double y) {
+  if (!std::isfinite(y)) return "mass fraction must be finite";
+  return "mass fraction must lie in [0, 1] within " + formatValue(kMassFractionTolerance) +
+         " (a solver's round-off)";
 }
 
 std::vector<std::string> knownSpecies() {
@@ -262,6 +284,7 @@ GladstoneDaleMixture::GladstoneDaleMixture(const std::vector<std::string>& speci
                                            const std::map<std::string, double>& overrides)
     : wavelength_(wavelengthMetres), airCoefficient_(0.0) {
   checkWavelength(wavelengthMetres);
+  checkDistinctSpecies(species);
 
   // Known names key by canonical name so "water" and "H2O" meet; others by stripped name.
   auto key = [](const std::string& name) {
@@ -357,9 +380,13 @@ void GladstoneDaleMixture::refractiveIndex(const double* density,
       sum += y * K[k];
     }
     const double n = 1.0 + rho * sum;
-    // Negative mass fractions can drive n below zero; such a field is not a gas.
-    if (!(n > 0.0 && n <= DBL_MAX))
-      throwBadRefractiveIndex(densityName, fractionNames, names_, j, rho, n);
+    // n first: a fraction far out of range usually shows as an n that is not
+    // a gas's, and that message names every array involved.
+    if (!plausibleIndex(n)) throwBadRefractiveIndex(densityName, fractionNames, names_, j, rho, n);
+    for (std::size_t k = 0; k < m; ++k)
+      if (!plausibleMassFraction(Y[k][j]))
+        throwBadElement(fractionNames.empty() ? "Y_" + names_[k] : fractionNames[k], j, Y[k][j],
+                        massFractionRequirement(Y[k][j]).c_str());
     nOut[j] = n;
   }
 }

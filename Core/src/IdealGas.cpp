@@ -1,5 +1,6 @@
 #include "schlieren/IdealGas.h"
 
+#include "Describe.h"
 #include "schlieren/Error.h"
 #include "schlieren/GladstoneDale.h"
 
@@ -9,13 +10,17 @@
 namespace schlieren {
 
 namespace {
-[[noreturn]] void bad(const std::string& array, std::size_t index, double value, const char* what) {
-  std::ostringstream s;
-  s << "ideal-gas density: " << array << " at index " << index << " is " << value << " (" << what
-    << ")";
-  throw InvalidInput(s.str());
+[[noreturn]] void bad(const std::string& array, std::size_t index, double value,
+                      const std::string& what) {
+  throw InvalidInput("ideal-gas density: " + array + " at index " + std::to_string(index) + " is " +
+                     detail::formatValue(value) + " (" + what + ")");
 }
 } // namespace
+
+std::string temperatureRequirement() {
+  return "must be finite and within [" + detail::formatValue(kMinPlausibleTemperature) + ", " +
+         detail::formatValue(kMaxPlausibleTemperature) + "] K";
+}
 
 void idealGasDensity(const double* pressure, const double* temperature, std::size_t count,
                      const std::vector<std::string>& species,
@@ -26,6 +31,7 @@ void idealGasDensity(const double* pressure, const double* temperature, std::siz
     throw InvalidInput("ideal-gas density: pressure, temperature and output arrays are required");
   if (species.size() != massFractions.size())
     throw InvalidInput("ideal-gas density: one mass-fraction array is needed per species");
+  checkDistinctSpecies(species);
   std::vector<double> inverseMolarMass;
   for (const std::string& name : species)
     inverseMolarMass.push_back(1.0 / speciesMolarMass(name, molarMasses));
@@ -43,13 +49,13 @@ void idealGasDensity(const double* pressure, const double* temperature, std::siz
   for (std::size_t j = 0; j < count; ++j) {
     const double p = pressure[j] + pressureOffset, T = temperature[j];
     if (!std::isfinite(p) || !(p > 0)) bad("pressure", j, p, "must be finite and positive, Pa");
-    if (!std::isfinite(T) || !(T > 0)) bad("temperature", j, T, "must be finite and positive, K");
+    if (!plausibleTemperature(T)) bad("temperature", j, T, temperatureRequirement());
     double R = specificGasConstant;
     if (!species.empty()) {
       double sum = 0;
       for (std::size_t k = 0; k < species.size(); ++k) {
         const double y = massFractions[k][j];
-        if (!std::isfinite(y)) bad("Y_" + species[k], j, y, "must be finite");
+        if (!plausibleMassFraction(y)) bad("Y_" + species[k], j, y, massFractionRequirement(y));
         sum += y * inverseMolarMass[k];
       }
       if (!(sum > 0)) bad("sum of Y_k / W_k", j, sum, "must be positive");

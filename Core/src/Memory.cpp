@@ -23,4 +23,12 @@ void checkMemory(double bytes, const std::string& what) {
   }
 }
 
+void throwOutOfMemory(const std::string& what, double bytes) {
+  std::ostringstream s;
+  s << "out of memory while allocating " << what << " (about " << bytes / 1e9
+    << " GB with what it needs beside it; this machine has " << physicalMemoryBytes() / 1e9
+    << " GB): lower the resolution or the sizes that set it";
+  throw InvalidInput(s.str());
+}
+
 } // namespace schlieren

@@ -8,6 +8,7 @@ add_executable(schlieren_core_tests
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   RayTest.cpp
+  RefractiveIndexTest.cpp
   SchlierenTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp

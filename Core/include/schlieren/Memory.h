@@ -12,4 +12,8 @@ double physicalMemoryBytes();
 // of physical memory.
 void checkMemory(double bytes, const std::string& what);
 
+// For a std::bad_alloc caught at an entry point: throws InvalidInput saying
+// what was being allocated and about how much.
+[[noreturn]] void throwOutOfMemory(const std::string& what, double bytes);
+
 } // namespace schlieren
