@@ -13,20 +13,34 @@ double BeamMesh::area(std::size_t t) const {
          ((u[q[1]] - u[q[0]]) * (v[q[2]] - v[q[0]]) - (u[q[2]] - u[q[0]]) * (v[q[1]] - v[q[0]]));
 }
 
-BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
+double BeamMeshSize::vertices() const {
+  const double even = std::ceil(0.5 * rows), odd = rows - even;
+  return even * (columns + 1) + odd * (columns + 2);
+}
+
+BeamMeshSize beamMeshSize(double u0, double v0, double u1, double v1, double edge) {
   if (!(std::isfinite(u0) && std::isfinite(v0) && std::isfinite(u1) && std::isfinite(v1)) ||
-      !(u1 > u0) || !(v1 > v0)) {
+      !(u1 - u0 > 0) || !(v1 - v0 > 0) || !std::isfinite(u1 - u0) || !std::isfinite(v1 - v0)) {
     std::ostringstream s;
-    s << "beam aperture [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1 << "] is empty";
+    s << "beam aperture [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1
+      << "] is empty or not finite";
     throw InvalidInput(s.str());
   }
   if (!std::isfinite(edge) || !(edge > 0.0))
     throw InvalidInput("beam mesh edge length must be finite and positive");
   // Row spacing as close to sqrt(3)/2 of the actual column spacing as the
   // rectangle allows, so the beams stay near-equilateral.
-  const double cols = std::ceil((u1 - u0) / edge);
-  const double rows =
-      std::max(1.0, std::round((v1 - v0) / ((u1 - u0) / cols * std::sqrt(3.0) / 2.0))) + 1.0;
+  BeamMeshSize size;
+  size.columns = std::max(1.0, std::ceil((u1 - u0) / edge));
+  size.rows =
+      std::max(1.0, std::round((v1 - v0) / ((u1 - u0) / size.columns * std::sqrt(3.0) / 2.0))) +
+      1.0;
+  return size;
+}
+
+BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
+  const BeamMeshSize size = beamMeshSize(u0, v0, u1, v1, edge);
+  const double cols = size.columns, rows = size.rows;
   if (cols * rows > double(1u << 31)) {
     std::ostringstream s;
     s << "beam mesh of " << cols << " x " << rows << " vertices is too large";

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <type_traits>
 
@@ -43,7 +44,7 @@ double det3(const Vec3& a, const Vec3& b, const Vec3& c) {
 CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
                                      std::size_t pointValueCount, const double* samples,
                                      std::size_t sampleCount, double ambientIndex, bool serial,
-                                     double quietTolerance)
+                                     double quietTolerance) try
     : dims_(dims), ambient_(ambientIndex) {
   for (int a = 0; a < 3; ++a)
     if (dims[a] < 4) {
@@ -333,6 +334,10 @@ CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const doubl
         q[3 + 3 * a + e] = rows[a][e] / det;
   }
   if (quietTolerance > 0.0) buildQuietMap(quietTolerance);
+} catch (const std::bad_alloc&) {
+  throwOutOfMemory("a curvilinear medium of " + gridText(dims) + " points",
+                   double(dims[0]) * double(dims[1]) * double(dims[2]) *
+                       (2 * kChannels * 8.0 + 14.0 + 28.0));
 }
 
 void CurvilinearMedium::buildQuietMap(double tolerance) {
@@ -393,8 +398,8 @@ void CurvilinearMedium::buildQuietMap(double tolerance) {
       for (int i = 0; i < dims_[0]; ++i) {
         // Cell (i, j, k) is what lookups with floor(xi) = (i, j, k) touch: taps
         // i-1 .. i+2, i.e. padded indices i+1 .. i+4, where the windows start.
-        const std::size_t q = (std::size_t(k + 1) * py_ + std::size_t(j + 1)) * px_ +
-                              std::size_t(i + 1);
+        const std::size_t q =
+            (std::size_t(k + 1) * py_ + std::size_t(j + 1)) * px_ + std::size_t(i + 1);
         if (!loud[q]) continue;
         long b0[3], b1[3];
         for (int a = 0; a < 3; ++a) {

@@ -2,21 +2,49 @@
 
 #include "schlieren/Memory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace schlieren {
 
-double ShadowgraphConfig::estimatedBytes() const {
-  const double sub = beamSubdivision, margin = 2.0 * apertureMargin;
-  const double verts = (double(width) + margin) * sub * ((double(height) + margin) * sub / 0.866);
-  // Per vertex: mesh (16), ray batch (61), detected point and fate (17); two
-  // beams per vertex: indices (12), power and flag (9), band bins (4 or more).
-  const double perVertex = 16 + 61 + 17 + 2 * (12 + 9 + 6);
+namespace {
+
+// The beam mesh makePlan builds over `film` plus the aperture margin.
+BeamMeshSize meshOver(const ShadowgraphConfig& c, const std::array<double, 4>& film) {
+  const double du = (film[2] - film[0]) / c.width, dv = (film[3] - film[1]) / c.height;
+  const double mu = c.apertureMargin * du, mv = c.apertureMargin * dv;
+  return beamMeshSize(film[0] - mu, film[1] - mv, film[2] + mu, film[3] + mv,
+                      std::min(du, dv) / c.beamSubdivision);
+}
+
+bool windowSet(const std::array<double, 4>& w) {
+  return w[2] > w[0] && w[3] > w[1];
+}
+
+std::string resolutionText(const ShadowgraphConfig& c) {
+  std::ostringstream s;
+  s << "image resolution (ImageResolution) " << c.width << " x " << c.height
+    << " with beam subdivision (BeamSubdivision) " << c.beamSubdivision;
+  return s.str();
+}
+
+} // namespace
+
+double ShadowgraphConfig::estimatedBytes(const std::array<double, 4>& film) const {
+  const BeamMeshSize mesh = meshOver(*this, film);
+  // Per vertex: mesh (16), ray batch (61), film and cutoff points and fate
+  // (33); per beam: indices (12), area and power (16), band bins (4 or more).
+  const double bytes = mesh.vertices() * (16 + 61 + 33) + mesh.triangles() * 32;
   const double pixels = double(width) * double(height);
   // Framebuffer and image (16), source map rays and outputs (61 + 24).
   const double perPixel = 16 + (sourceMap ? 85 : 0);
-  return verts * perVertex + pixels * perPixel;
+  return bytes + pixels * perPixel;
+}
+
+double ShadowgraphConfig::estimatedBytes() const {
+  if (windowSet(window)) return estimatedBytes(window);
+  return estimatedBytes({0.0, 0.0, double(width), double(height)}); // square pixels
 }
 
 void ShadowgraphConfig::validate() const {
@@ -24,21 +52,71 @@ void ShadowgraphConfig::validate() const {
   if (axis < 0 || axis > 2)
     s << "view axis must be 0 (x), 1 (y) or 2 (z), got " << axis;
   else if (width < 1 || height < 1 || width > 65536 || height > 65536)
-    s << "image resolution " << width << " x " << height << " is outside 1 .. 65536 per side";
+    s << "image resolution (ImageResolution) " << width << " x " << height
+      << " is outside 1 .. 65536 per side";
   else if (beamSubdivision < 1 || beamSubdivision > 64)
-    s << "beam subdivision must be 1 .. 64, got " << beamSubdivision;
+    s << "beam subdivision (BeamSubdivision) must be 1 .. 64, got " << beamSubdivision;
   else if (!std::isfinite(screenDistance))
-    s << "screen distance must be finite, got " << screenDistance;
-  else if (!std::isfinite(apertureMargin) || apertureMargin < 0)
-    s << "aperture margin must be finite and >= 0, got " << apertureMargin;
+    s << "screen distance (ScreenDistance) must be finite, got " << screenDistance;
+  else if (!std::isfinite(apertureMargin) || apertureMargin < 0 || apertureMargin > 64)
+    s << "aperture margin must be finite and within 0 .. 64 pixels, got " << apertureMargin;
   else if (!(std::isfinite(window[0]) && std::isfinite(window[1]) && std::isfinite(window[2]) &&
              std::isfinite(window[3])))
     s << "image window must be finite";
+  else if (!(maxRaySteps > 0))
+    s << "the ray-step budget (maxRaySteps) must be positive, got " << maxRaySteps;
   if (!s.str().empty()) throw InvalidInput(s.str());
   trace.validate();
-  s << "image resolution " << width << " x " << height << " with beam subdivision "
-    << beamSubdivision;
-  checkMemory(estimatedBytes(), s.str());
+  checkMemory(estimatedBytes(), resolutionText(*this));
+}
+
+RenderWork estimateWork(const ShadowgraphConfig& c, const std::array<double, 4>& film,
+                        const Box& bounds, int directions) {
+  RenderWork w;
+  w.vertexRays = meshOver(c, film).vertices();
+  w.directions = std::max(1, directions);
+  w.mapRays = c.sourceMap ? double(c.width) * double(c.height) : 0.0;
+  w.path = bounds.hi[c.axis] - bounds.lo[c.axis];
+  w.stepsPerRay = std::ceil(w.path / c.trace.stepSize);
+  return w;
+}
+
+void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& film,
+                       const Box& bounds, int directions) {
+  for (int a = 0; a < 3; ++a)
+    if (!(std::isfinite(bounds.lo[a]) && std::isfinite(bounds.hi[a]) &&
+          std::isfinite(bounds.hi[a] - bounds.lo[a]) && bounds.hi[a] >= bounds.lo[a])) {
+      std::ostringstream s;
+      s << "the medium's box along axis " << a << " [" << bounds.lo[a] << ", " << bounds.hi[a]
+        << "] is not finite";
+      throw InvalidInput(s.str());
+    }
+  {
+    std::ostringstream s;
+    s << resolutionText(c) << " over a film of " << film[2] - film[0] << " x " << film[3] - film[1]
+      << " m (pixels " << (film[2] - film[0]) / c.width << " x " << (film[3] - film[1]) / c.height
+      << " m: the beam mesh's edge follows the smaller side, so thin pixels make a fine mesh)";
+    checkMemory(c.estimatedBytes(film), s.str());
+  }
+  const RenderWork w = estimateWork(c, film, bounds, directions);
+  if (w.steps() <= c.maxRaySteps) return;
+  std::ostringstream s;
+  s << "the render would take about " << w.steps() << " ray steps, more than its budget of "
+    << c.maxRaySteps << ": " << w.vertexRays << " beam-mesh rays (" << resolutionText(c) << ") x "
+    << w.directions << " source direction(s) (SourceSamples)";
+  if (w.mapRays > 0) s << " + " << w.mapRays << " source-map rays";
+  s << ", each about " << w.stepsPerRay << " steps (the volume's depth " << w.path
+    << " m along the view over a step of " << c.trace.stepSize
+    << " m: StepSize times the smallest cell spacing, which very anisotropic cells make small)."
+    << " Lower ImageResolution, BeamSubdivision or SourceSamples, raise StepSize, or resample "
+       "the volume to less anisotropic cells";
+  throw InvalidInput(s.str());
+}
+
+std::uint32_t perRayStepLimit(const ShadowgraphConfig& c, const RenderWork& w) {
+  const double share = c.maxRaySteps / std::max(1.0, w.rays());
+  const double limit = std::max({1024.0, 64.0 * w.stepsPerRay, share});
+  return limit >= double(c.trace.maxSteps) ? c.trace.maxSteps : std::uint32_t(limit);
 }
 
 } // namespace schlieren

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <sstream>
 
 namespace schlieren {
@@ -94,7 +95,7 @@ std::vector<double> mapLines(const std::vector<double>& src, const std::array<in
 } // namespace
 
 std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<double>& samples,
-                                     int factor, UniformGrid& fine, bool serial) {
+                                     int factor, UniformGrid& fine, bool serial) try {
   grid.validate();
   if (samples.size() != grid.sampleCount())
     throw InvalidInput("spectral upsampling: sample count does not match the grid");
@@ -112,8 +113,8 @@ std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<
       fineCount *= grid.centering == Centering::Cell ? factor * double(grid.dims[a])
                                                      : factor * (grid.dims[a] - 1.0) + 1.0;
     std::ostringstream s;
-    s << "spectral upsampling of " << grid.dims[0] << " x " << grid.dims[1] << " x "
-      << grid.dims[2] << " samples by " << factor;
+    s << "spectral upsampling of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+      << " samples by " << factor;
     checkMemory(8.0 * (2.0 * fineCount + double(samples.size())), s.str());
   }
   const bool cell = grid.centering == Centering::Cell;
@@ -142,6 +143,11 @@ std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<
                  : fine.spacing.z) = grid.spacing[axis] / factor;
   }
   return data;
+} catch (const std::bad_alloc&) {
+  std::ostringstream s;
+  s << "spectral upsampling of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+    << " samples by " << factor << " (Upsampling)";
+  throwOutOfMemory(s.str(), 8.0 * double(samples.size()) * (2.0 * factor * factor * factor + 1));
 }
 
 std::vector<double> spectralDerivative(const UniformGrid& grid, const std::vector<double>& samples,

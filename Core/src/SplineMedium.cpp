@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <new>
 #include <sstream>
 
 namespace schlieren {
@@ -48,7 +49,7 @@ void centralDifference(const UniformGrid& g, const std::vector<double>& f, int a
 template <class Scalar>
 SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
                                    std::size_t sampleCount, double ambientIndex,
-                                   GradientMethod method, bool serial)
+                                   GradientMethod method, bool serial) try
     : grid_(grid), ambient_(ambientIndex), method_(method) {
   grid_.validate();
   const std::size_t count = grid_.sampleCount();
@@ -69,8 +70,8 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     // methods) three double derivative volumes at once.
     const double channels = method == GradientMethod::SplineDerivative ? 1.0 : 4.0;
     std::ostringstream s;
-    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x "
-      << grid_.dims[2] << " samples";
+    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2]
+      << " samples";
     checkMemory(double(count) * (8.0 + channels * (sizeof(Scalar) + 8.0)), s.str());
   }
   std::vector<double> buf(count);
@@ -140,6 +141,13 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   prefilterVolume(buf.data(), grid_.dims, mirror, serial);
   store(buf, 0);
   buildQuietMap();
+} catch (const std::bad_alloc&) {
+  std::ostringstream s;
+  s << "a spline medium of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+    << " samples";
+  throwOutOfMemory(s.str(), double(grid.sampleCount()) *
+                                (8.0 + (method == GradientMethod::SplineDerivative ? 1 : 4) *
+                                           (sizeof(Scalar) + 8.0)));
 }
 
 template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {

@@ -9,6 +9,7 @@ add_executable(schlieren_core_tests
   ImagerTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
+  RenderBudgetTest.cpp
   SchlierenTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp

@@ -49,12 +49,51 @@ struct ShadowgraphConfig {
   // Image window (u0, v0, u1, v1) in world metres on the image axes; when
   // unset (u1 <= u0), the medium's bounds projected along the view.
   std::array<double, 4> window{0, 0, 0, 0};
+  // The most ray steps one render may take, all passes together (see
+  // RenderWork): beyond it the render is refused before it starts rather than
+  // run for hours. 2e10 is about 45 minutes of one core at the 7 M RK4
+  // steps/s measured in Benchmarks/README.md; it passes a 2048^2 Reference
+  // render of a 256-cell-deep volume (1.0e10).
+  double maxRaySteps = 2e10;
   // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
   // exceed what this machine has (the message gives both amounts).
   void validate() const;
-  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps).
+  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps)
+  // with the film over `film` (u0, v0, u1, v1), m: the beam mesh's edge is
+  // min(du, dv) / beamSubdivision over the whole film, so thin pixels make a
+  // fine mesh. Without an argument over `window`, or, while that is unset, as
+  // if the pixels were square.
   double estimatedBytes() const;
+  double estimatedBytes(const std::array<double, 4>& film) const;
 };
+
+// What a render will trace, estimated before it starts: each ray is taken to
+// cross the medium's box along the view in steps of trace.stepSize (the
+// first and largest step of adaptive traces; quiet bricks make it less).
+struct RenderWork {
+  double vertexRays = 0;  // beam-mesh vertices, traced once per source direction
+  double directions = 1;  // source directions (the sampled source's samples)
+  double mapRays = 0;     // source-map rays, one per pixel
+  double path = 0;        // m, the box's depth along the view
+  double stepsPerRay = 0; // path / trace.stepSize
+  double rays() const { return vertexRays * directions + mapRays; }
+  double steps() const { return rays() * stepsPerRay; }
+};
+RenderWork estimateWork(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                        const Box& bounds, int directions);
+
+// Refuses, before anything large is allocated, a render over `film` through
+// a medium in `bounds` that needs more memory than this machine has or more
+// than config.maxRaySteps steps. The messages name ImageResolution,
+// BeamSubdivision, SourceSamples and StepSize with their amounts.
+void checkRenderBudget(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                       const Box& bounds, int directions);
+
+// The per-ray step limit a render traces with: trace.maxSteps, lowered for
+// large renders to each ray's share of the budget but never below 64 times
+// its estimated steps (and 1024). A ray that reaches it is Failed, so a few
+// rays that stall (adaptive steps at their floor) cannot hold the render.
+std::uint32_t perRayStepLimit(const ShadowgraphConfig& config, const RenderWork& work);
 
 // Where the light went, in units of source irradiance x m^2 (I_src = 1):
 // source = sensed + outside + blocked + failed + lost to round-off.

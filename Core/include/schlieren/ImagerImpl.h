@@ -1,6 +1,7 @@
 #pragma once
 // Implementation of renderShadowgraph (included by Imager.h).
 #include "schlieren/Error.h"
+#include "schlieren/Memory.h"
 #include "schlieren/Summation.h"
 
 #include <tbb/parallel_for.h>
@@ -8,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+#include <sstream>
+#include <string>
 
 namespace schlieren {
 
@@ -85,9 +89,12 @@ struct RenderPlan {
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
+  TraceSettings trace; // the config's, with the render's per-ray step limit
 };
 
-template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg) {
+// `directions`: how often the beam mesh is traced (the sampled source's count).
+template <class M>
+RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int directions = 1) {
   cfg.validate();
   RenderPlan plan;
   const Box box = medium.bounds();
@@ -105,6 +112,9 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   pg.du = (plan.window[2] - plan.window[0]) / cfg.width;
   pg.dv = (plan.window[3] - plan.window[1]) / cfg.height;
   if (!(pg.du > 0 && pg.dv > 0)) throw InvalidInput("the image window has zero size");
+  checkRenderBudget(cfg, plan.window, box, directions);
+  plan.trace = cfg.trace;
+  plan.trace.maxSteps = perRayStepLimit(cfg, estimateWork(cfg, plan.window, box, directions));
   // Beams over the window plus a margin of undisturbed light.
   const double mu = cfg.apertureMargin * pg.du, mv = cfg.apertureMargin * pg.dv;
   plan.mesh = makeBeamMesh(plan.window[0] - mu, plan.window[1] - mv, plan.window[2] + mu,
@@ -139,7 +149,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   rays.resize(mesh.vertexCount());
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
     rays.set(i, Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
-  const BatchStats st = traceBatch(medium, cfg.trace, rays, cfg.execution, progress);
+  const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
   stats.steps += st.steps;
   stats.exited += st.exited;
   stats.stepLimit += st.stepLimit;
@@ -282,7 +292,7 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
               Ray{f.point(img.origin[0] + i * img.spacing[0], img.origin[1] + j * img.spacing[1],
                           f.startPlane),
                   f.direction(), 0.0});
-  if (traceBatch(medium, cfg.trace, map, cfg.execution, progress).cancelled) return false;
+  if (traceBatch(medium, plan.trace, map, cfg.execution, progress).cancelled) return false;
   const double reference = plan.ambient * std::fabs(f.exitPlane - f.startPlane);
   img.deflection.assign(2 * n, std::nan(""));
   img.opticalPathDifference.assign(n, std::nan(""));
@@ -325,11 +335,9 @@ inline void lensFrame(const RenderPlan& plan, const Ray& r, Vec3& p, Vec3& d) {
   d = {r.w[f.uv[0]], r.w[f.uv[1]], f.sign * r.w[f.axis]};
 }
 
-} // namespace detail
-
 template <class M, class Optics>
-ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
-                                   ProgressObserver* progress, const Optics& optics) {
+ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
+                                  ProgressObserver* progress, const Optics& optics) {
   const detail::RenderPlan plan = detail::makePlan(medium, cfg);
   ShadowgraphImage img;
   detail::Budget budget;
@@ -349,10 +357,11 @@ ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg
 }
 
 template <class M>
-ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
-                                 const SchlierenSetup& bench, ProgressObserver* progress) {
+ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+                                const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
-  const detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  const bool sampled = bench.source.model == SourceModel::Sampled;
+  const detail::RenderPlan plan = detail::makePlan(medium, cfg, sampled ? bench.source.samples : 1);
   ShadowgraphImage img;
   detail::Budget budget;
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
@@ -413,6 +422,36 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
   }
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
   return img;
+}
+
+// A render that runs out of memory despite the estimate (other programs took
+// it) ends in InvalidInput, like one refused up front.
+template <class Render>
+ShadowgraphImage guardAllocations(const ShadowgraphConfig& cfg, Render&& r) {
+  try {
+    return r();
+  } catch (const std::bad_alloc&) {
+    std::ostringstream what;
+    what << "the render's beam mesh, rays and framebuffer for ImageResolution " << cfg.width
+         << " x " << cfg.height << " with BeamSubdivision " << cfg.beamSubdivision;
+    throwOutOfMemory(what.str(), cfg.estimatedBytes());
+  }
+}
+
+} // namespace detail
+
+template <class M, class Optics>
+ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
+                                   ProgressObserver* progress, const Optics& optics) {
+  return detail::guardAllocations(
+      cfg, [&] { return detail::traceShadowgraph(medium, cfg, progress, optics); });
+}
+
+template <class M>
+ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+                                 const SchlierenSetup& bench, ProgressObserver* progress) {
+  return detail::guardAllocations(
+      cfg, [&] { return detail::traceSchlieren(medium, cfg, bench, progress); });
 }
 
 } // namespace schlieren

@@ -1,0 +1,148 @@
+// The render's budget: memory for any pixel shape, the total ray steps, the
+// per-ray step limit, and an allocation that fails anyway.
+#include "schlieren/Imager.h"
+
+#include "schlieren/AnalyticMedia.h"
+#include "schlieren/BeamMesh.h"
+#include "schlieren/Error.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <new>
+
+using namespace schlieren;
+using schlieren::testing::expectThrowsWith;
+
+namespace {
+
+// Uniform n in a box of the given size (metres), centred on the origin.
+struct Slab {
+  Box box;
+  explicit Slab(double x, double y, double z)
+      : box{{-x / 2, -y / 2, -z / 2}, {x / 2, y / 2, z / 2}} {}
+  MediumSample sample(const Vec3&) const { return {1.0, {}}; }
+  Box bounds() const { return box; }
+  double ambientIndex() const { return 1.0; }
+};
+
+// Declares an interface just ahead of every point: the trace cuts each step
+// to land on it, so rays creep and never get out.
+struct Creeping : Slab {
+  using Slab::Slab;
+  double step = 1e-3;
+  double distanceToInterface(const Vec3&, const Vec3&) const { return 1e-6 * step; }
+};
+
+// Runs out of memory while tracing.
+struct Exhausting : Slab {
+  using Slab::Slab;
+  MediumSample sample(const Vec3&) const { throw std::bad_alloc(); }
+};
+
+ShadowgraphConfig config(int w, int h, double step) {
+  ShadowgraphConfig c;
+  c.width = w;
+  c.height = h;
+  c.trace.stepSize = step;
+  c.sourceMap = false;
+  return c;
+}
+
+} // namespace
+
+// The count without building is the mesh built, for square and thin rectangles.
+TEST(RenderBudget, MeshSizeMatchesTheMesh) {
+  const double rects[][5] = {{0, 0, 1, 1, 0.1},     {0, 0, 5, 1.001, 0.02}, {-1, -2, 1, 2, 0.3},
+                             {0, 0, 1e-3, 1, 1e-4}, {0, 0, 1, 1e-3, 1e-4},  {0, 0, 1, 1, 2.0}};
+  for (const auto& r : rects) {
+    const BeamMesh mesh = makeBeamMesh(r[0], r[1], r[2], r[3], r[4]);
+    const BeamMeshSize size = beamMeshSize(r[0], r[1], r[2], r[3], r[4]);
+    EXPECT_EQ(size.vertices(), double(mesh.vertexCount()));
+    EXPECT_EQ(size.triangles(), double(mesh.triangles.size()));
+  }
+}
+
+// The mesh's edge follows the smaller pixel side over the whole film, so a
+// 1 x 4000 image of a square film needs a mesh as fine as a 4000 x 4000 one
+// (and five times as wide with its margin); the estimate knows it, and such a
+// render is refused before it allocates.
+TEST(RenderBudget, ThinPixelsAreEstimatedAndRefused) {
+  ShadowgraphConfig c = config(64, 64, 1e-2);
+  const std::array<double, 4> film{-0.5, -0.5, 0.5, 0.5};
+  const double square = c.estimatedBytes(film);
+  c.width = 1;
+  c.height = 4000;
+  const double thin = c.estimatedBytes(film);
+  const BeamMeshSize mesh = beamMeshSize(-2.5, -0.5005, 2.5, 0.5005, 1.0 / 4000 / 2);
+  EXPECT_GT(thin, mesh.vertices() * 100);
+  EXPECT_GT(thin, 1000 * square);
+  c.beamSubdivision = 16; // about 4 TB: too much for any machine
+  const Slab slab(1, 1, 1);
+  expectThrowsWith([&] { renderShadowgraph(slab, c); },
+                   {"ImageResolution", "1 x 4000", "BeamSubdivision", "GB", "thin pixels"});
+}
+
+// Cells of 1e-4 x 1 x 1 m seen along z: the step follows the smallest spacing.
+TEST(RenderBudget, AnisotropicCellsExceedTheStepBudget) {
+  const Slab slab(1, 64, 64);
+  ShadowgraphConfig c = config(128, 128, 2e-4);
+  c.axis = 0; // along x: 0.0064 m deep, 5 steps per ray, fine
+  EXPECT_LT(estimateWork(c, {-32, -32, 32, 32}, slab.bounds(), 1).steps(), c.maxRaySteps);
+  c.axis = 2; // along z: 64 m at 2e-4 m, 3.2e5 steps per ray
+  const RenderWork w = estimateWork(c, {-0.5, -32, 0.5, 32}, slab.bounds(), 1);
+  EXPECT_EQ(w.stepsPerRay, 320000);
+  EXPECT_GT(w.steps(), c.maxRaySteps);
+  expectThrowsWith([&] { renderShadowgraph(slab, c); },
+                   {"ray steps", "budget", "ImageResolution", "BeamSubdivision", "SourceSamples",
+                    "StepSize", "anisotropic", "320000 steps"});
+}
+
+// The sampled source multiplies the work by its directions.
+TEST(RenderBudget, ManySourceSamplesExceedTheStepBudget) {
+  const Slab slab(0.02, 0.02, 0.01);
+  ShadowgraphConfig c = config(64, 64, 5e-4);
+  SchlierenSetup bench;
+  bench.source.model = SourceModel::Sampled;
+  bench.source.samples = 100000;
+  expectThrowsWith([&] { renderSchlieren(slab, c, bench); },
+                   {"ray steps", "100000 source direction(s) (SourceSamples)"});
+  bench.source.samples = 4;
+  const ShadowgraphImage img = renderSchlieren(slab, c, bench);
+  EXPECT_EQ(img.width, 64);
+}
+
+// Rays that stall are stopped at the per-ray limit and counted as failed.
+TEST(RenderBudget, StallingRaysFailAtThePerRayLimit) {
+  Creeping creep(0.01, 0.01, 0.01);
+  ShadowgraphConfig c = config(4, 4, creep.step);
+  c.beamSubdivision = 1;
+  const RenderWork w = estimateWork(c, {-0.005, -0.005, 0.005, 0.005}, creep.bounds(), 1);
+  c.maxRaySteps = 2 * w.steps();
+  const std::uint32_t limit = perRayStepLimit(c, w);
+  EXPECT_LT(limit, c.trace.maxSteps);
+  EXPECT_GE(limit, 1024u);
+  const ShadowgraphImage img = renderShadowgraph(creep, c);
+  // Every vertex ray inside the box stalls (those of the margin pass it by).
+  EXPECT_GT(img.vertexRays.stepLimit, 0u);
+  EXPECT_EQ(img.vertexRays.stepLimit + img.vertexRays.exited, img.vertices);
+  EXPECT_LE(img.vertexRays.steps, std::uint64_t(img.vertexRays.stepLimit) * limit);
+  EXPECT_GE(img.vertexRays.steps, std::uint64_t(img.vertexRays.stepLimit) * (limit - 1));
+  const PowerBudget& p = img.power;
+  EXPECT_NEAR(p.sensed + p.outside + p.blocked + p.lost + p.failed, p.source, 1e-12 * p.source);
+  EXPECT_GT(p.failed, 0.25 * p.source);
+  EXPECT_EQ(p.sensed, 0.0); // the film is the box's face: every beam on it touches a stalled ray
+  // Small renders keep the trace's own limit.
+  EXPECT_EQ(perRayStepLimit(config(4, 4, creep.step), w), c.trace.maxSteps);
+}
+
+TEST(RenderBudget, OutOfMemoryBecomesInvalidInput) {
+  const Exhausting m(0.01, 0.01, 0.01);
+  ShadowgraphConfig c = config(8, 8, 1e-3);
+  c.execution.serial = true;
+  expectThrowsWith([&] { renderShadowgraph(m, c); },
+                   {"out of memory", "ImageResolution 8 x 8", "BeamSubdivision 2", "GB"});
+  expectThrowsWith([&] { renderSchlieren(m, c, SchlierenSetup{}); }, {"out of memory"});
+}
