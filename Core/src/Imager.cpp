@@ -18,6 +18,8 @@ BeamMeshSize meshOver(const ShadowgraphConfig& c, const std::array<double, 4>& f
                       std::min(du, dv) / c.beamSubdivision);
 }
 
+constexpr double kMinPixelSize = 1e-100, kMaxPixelSize = 1e100; // m
+
 bool windowSet(const std::array<double, 4>& w) {
   return w[2] > w[0] && w[3] > w[1];
 }
@@ -26,6 +28,15 @@ std::string resolutionText(const ShadowgraphConfig& c) {
   std::ostringstream s;
   s << "image resolution (ImageResolution) " << c.width << " x " << c.height
     << " with beam subdivision (BeamSubdivision) " << c.beamSubdivision;
+  return s.str();
+}
+
+// What sets the beam mesh's size, for memory messages.
+std::string filmText(const ShadowgraphConfig& c, const std::array<double, 4>& film) {
+  std::ostringstream s;
+  s << resolutionText(c) << " over a film of " << film[2] - film[0] << " x " << film[3] - film[1]
+    << " m (pixels " << (film[2] - film[0]) / c.width << " x " << (film[3] - film[1]) / c.height
+    << " m: the beam mesh's edge follows the smaller side, so thin pixels make a fine mesh)";
   return s.str();
 }
 
@@ -67,7 +78,8 @@ void ShadowgraphConfig::validate() const {
     s << "the ray-step budget (maxRaySteps) must be positive, got " << maxRaySteps;
   if (!s.str().empty()) throw InvalidInput(s.str());
   trace.validate();
-  checkMemory(estimatedBytes(), resolutionText(*this));
+  checkMemory(estimatedBytes(),
+              windowSet(window) ? filmText(*this, window) : resolutionText(*this));
 }
 
 RenderWork estimateWork(const ShadowgraphConfig& c, const std::array<double, 4>& film,
@@ -77,7 +89,8 @@ RenderWork estimateWork(const ShadowgraphConfig& c, const std::array<double, 4>&
   w.directions = std::max(1, directions);
   w.mapRays = c.sourceMap ? double(c.width) * double(c.height) : 0.0;
   w.path = bounds.hi[c.axis] - bounds.lo[c.axis];
-  w.stepsPerRay = std::ceil(w.path / c.trace.stepSize);
+  // At least one: a ray costs its launch and landing even through no depth.
+  w.stepsPerRay = std::max(1.0, std::ceil(w.path / c.trace.stepSize));
   return w;
 }
 
@@ -91,13 +104,18 @@ void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
         << "] is not finite";
       throw InvalidInput(s.str());
     }
-  {
+  // Beam areas and irradiance are products of two pixel sides: outside these
+  // sizes they overflow or underflow a double.
+  const double du = (film[2] - film[0]) / c.width, dv = (film[3] - film[1]) / c.height;
+  if (!(du >= kMinPixelSize && du <= kMaxPixelSize && dv >= kMinPixelSize && dv <= kMaxPixelSize)) {
     std::ostringstream s;
-    s << resolutionText(c) << " over a film of " << film[2] - film[0] << " x " << film[3] - film[1]
-      << " m (pixels " << (film[2] - film[0]) / c.width << " x " << (film[3] - film[1]) / c.height
-      << " m: the beam mesh's edge follows the smaller side, so thin pixels make a fine mesh)";
-    checkMemory(c.estimatedBytes(film), s.str());
+    s << "the film's pixels are " << du << " x " << dv << " m (" << resolutionText(c)
+      << " over the volume's " << film[2] - film[0] << " x " << film[3] - film[1]
+      << " m); they must measure " << kMinPixelSize << " .. " << kMaxPixelSize
+      << " m: check the grid's spacing and LengthScale";
+    throw InvalidInput(s.str());
   }
+  checkMemory(c.estimatedBytes(film), filmText(c, film));
   const RenderWork w = estimateWork(c, film, bounds, directions);
   if (w.steps() <= c.maxRaySteps) return;
   std::ostringstream s;
@@ -107,7 +125,8 @@ void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
   if (w.mapRays > 0) s << " + " << w.mapRays << " source-map rays";
   s << ", each about " << w.stepsPerRay << " steps (the volume's depth " << w.path
     << " m along the view over a step of " << c.trace.stepSize
-    << " m: StepSize times the smallest cell spacing, which very anisotropic cells make small)."
+    << " m: StepSize times the smallest cell spacing, which very anisotropic cells make small)"
+    << " and " << RenderWork::kLaunchSteps << " for its launch and deposit."
     << " Lower ImageResolution, BeamSubdivision or SourceSamples, raise StepSize, or resample "
        "the volume to less anisotropic cells";
   throw InvalidInput(s.str());

@@ -108,7 +108,7 @@ bool toCutoffPlane(const SchlierenLens& lens, const Vec3& p, const Vec3& d, Poin
     if (outside(p + t * d)) return false;
     const double f = lens.focalLength;
     out = {f * d.x / d.z, f * d.y / d.z};
-    return true;
+    return std::isfinite(out.u) && std::isfinite(out.v);
   }
   const double n = lens.glassIndex;
   Vec3 h1, n1, w1, h2, n2, w2;

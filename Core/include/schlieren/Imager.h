@@ -50,11 +50,11 @@ struct ShadowgraphConfig {
   // unset (u1 <= u0), the medium's bounds projected along the view.
   std::array<double, 4> window{0, 0, 0, 0};
   // The most ray steps one render may take, all passes together (see
-  // RenderWork): beyond it the render is refused before it starts rather than
-  // run for hours. 2e10 is about 45 minutes of one core at the 7 M RK4
-  // steps/s measured in Benchmarks/README.md; it passes a 2048^2 Reference
-  // render of a 256-cell-deep volume (1.0e10).
-  double maxRaySteps = 2e10;
+  // RenderWork::steps): beyond it the render is refused before it starts
+  // rather than run for an hour. 1e10 is about 25 minutes of one core (0.15 us
+  // a step); it passes a 2048^2 Standard render of a 256-cell-deep volume
+  // (4.0e9) and refuses 100000 source samples even at 16 x 16 pixels (1.4e10).
+  double maxRaySteps = 1e10;
   // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
   // exceed what this machine has (the message gives both amounts).
   void validate() const;
@@ -71,20 +71,27 @@ struct ShadowgraphConfig {
 // cross the medium's box along the view in steps of trace.stepSize (the
 // first and largest step of adaptive traces; quiet bricks make it less).
 struct RenderWork {
+  // A ray's launch, landing and deposit cost about as much as this many
+  // steps (fitted on sampled-source renders on one core: 6.6 us a vertex and
+  // direction beside 0.15 us a step), which is what 100000 source samples of
+  // a shallow volume spend their time on.
+  static constexpr double kLaunchSteps = 40;
   double vertexRays = 0;  // beam-mesh vertices, traced once per source direction
   double directions = 1;  // source directions (the sampled source's samples)
   double mapRays = 0;     // source-map rays, one per pixel
   double path = 0;        // m, the box's depth along the view
-  double stepsPerRay = 0; // path / trace.stepSize
+  double stepsPerRay = 0; // path / trace.stepSize, at least 1
   double rays() const { return vertexRays * directions + mapRays; }
-  double steps() const { return rays() * stepsPerRay; }
+  // Every ray's steps and its launch.
+  double steps() const { return rays() * (stepsPerRay + kLaunchSteps); }
 };
 RenderWork estimateWork(const ShadowgraphConfig& config, const std::array<double, 4>& film,
                         const Box& bounds, int directions);
 
 // Refuses, before anything large is allocated, a render over `film` through
-// a medium in `bounds` that needs more memory than this machine has or more
-// than config.maxRaySteps steps. The messages name ImageResolution,
+// a medium in `bounds` that is not finite, whose pixels lie outside 1e-100 ..
+// 1e100 m, or that needs more memory than this machine has or more than
+// config.maxRaySteps steps. The messages name ImageResolution,
 // BeamSubdivision, SourceSamples and StepSize with their amounts.
 void checkRenderBudget(const ShadowgraphConfig& config, const std::array<double, 4>& film,
                        const Box& bounds, int directions);

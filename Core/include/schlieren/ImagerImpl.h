@@ -125,11 +125,20 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   return plan;
 }
 
+// Film coordinates beyond this (m) are not rasterised.
+constexpr double kFarOnFilm = 1e100;
+
 // What became of a vertex ray after the medium.
 enum class Fate : std::uint8_t { Ok = 0, Blocked = 1, Lost = 2, Failed = 3 };
 
+// The film's centre: film points are kept relative to it, so that clipping
+// and deposits keep their precision on a volume far from the origin.
+inline Point2 filmCentre(const RenderPlan& plan) {
+  return {0.5 * (plan.window[0] + plan.window[2]), 0.5 * (plan.window[1] + plan.window[3])};
+}
+
 struct VertexResult {
-  std::vector<Point2> film;   // position on the focus plane (image axes)
+  std::vector<Point2> film;   // position on the focus plane (image axes), from filmCentre
   std::vector<Point2> cutoff; // position on the cutoff plane (schlieren only)
   std::vector<Fate> fate;
 };
@@ -162,6 +171,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   out.film.assign(mesh.vertexCount(), Point2{});
   out.cutoff.assign(mesh.vertexCount(), Point2{});
   out.fate.assign(mesh.vertexCount(), Fate::Failed);
+  const Point2 centre = filmCentre(plan);
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
     if (rays.status[i] != RayStatus::Exited) continue;
     Ray r = rays.get(i);
@@ -169,9 +179,23 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     if (fate == Fate::Ok &&
         !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
       fate = Fate::Failed;
+    out.film[i] = {out.film[i].u - centre.u, out.film[i].v - centre.v};
+    // So far off (an absurd screen distance or deflection) that the products
+    // of clipping would overflow: no pixel could account for the beam.
+    if (!(std::fabs(out.film[i].u) < kFarOnFilm && std::fabs(out.film[i].v) < kFarOnFilm))
+      fate = Fate::Failed;
     out.fate[i] = fate;
   }
   return true;
+}
+
+// 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where
+// depositBox puts a beam collapsed to a point.
+inline double centroidOnFilm(const PixelGrid& g, const Point2& a, const Point2& b,
+                             const Point2& c) {
+  const double fi = std::floor(((a.u + b.u + c.u) / 3.0 - g.u0) / g.du);
+  const double fj = std::floor(((a.v + b.v + c.v) / 3.0 - g.v0) / g.dv);
+  return fi >= 0 && fj >= 0 && fi < g.width && fj < g.height ? 1.0 : 0.0;
 }
 
 // Deposits one pass of beams: beam t carries weight(t) x passWeight x A_src of
@@ -182,9 +206,15 @@ void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
                  double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
                  std::size_t& folded) {
   const BeamMesh& mesh = plan.mesh;
-  const PixelGrid& pg = plan.pixels;
-  const std::array<double, 4>& win = plan.window;
+  // Pixels and film rectangle in the film points' frame (see filmCentre).
+  const Point2 centre = filmCentre(plan);
+  PixelGrid pg = plan.pixels;
+  pg.u0 -= centre.u;
+  pg.v0 -= centre.v;
+  const std::array<double, 4> win{plan.window[0] - centre.u, plan.window[1] - centre.v,
+                                  plan.window[2] - centre.u, plan.window[3] - centre.v};
   const std::size_t nt = mesh.triangles.size();
+  const double degenerate = 1e-14 * pg.du * pg.dv; // below: a point (depositBox's rule)
   std::vector<double> power(nt, 0.0);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& q = mesh.triangles[t];
@@ -204,6 +234,12 @@ void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
       continue;
     }
     const double w = weight(t);
+    // A passing share no double could give (cutoff points near overflow, at
+    // an absurd focal length) leaves the beam unaccounted for: it failed.
+    if (!(w >= 0.0 && w <= 1.0)) {
+      budget.failed.add(p);
+      continue;
+    }
     budget.blocked.add(p * (1.0 - w));
     power[t] = p * w;
     const Point2 &a = vr.film[q[0]], &b = vr.film[q[1]], &c = vr.film[q[2]];
@@ -212,9 +248,12 @@ void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
     // counter-clockwise, so a clockwise beam on the film has folded over.
     if (signedA < 0) ++folded;
     // What lands off the film is measured by clipping against the film
-    // rectangle, independently of the pixel deposits.
+    // rectangle, independently of the pixel deposits; a beam collapsed to a
+    // point (a caustic) is on the film where its centroid is, as it is deposited.
     const double inside =
-        area > 0 ? std::min(1.0, overlapArea(a, b, c, win[0], win[1], win[2], win[3]) / area) : 1.0;
+        area > degenerate
+            ? std::min(1.0, overlapArea(a, b, c, win[0], win[1], win[2], win[3]) / area)
+            : centroidOnFilm(pg, a, b, c);
     budget.outside.add(power[t] * (1.0 - inside));
   }
   // Rasterise in bands of pixel rows: each band adds its beams in beam order, so
@@ -233,7 +272,6 @@ void depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
     for (int b = int(std::max(0.0, b0)); b <= int(std::min(double(bands - 1), b1)); ++b)
       binned[std::size_t(b)].push_back(std::uint32_t(t));
   }
-  const double degenerate = 1e-14 * pg.du * pg.dv;
   auto rasterBand = [&](int b) {
     const int r0 = b * kBand, r1 = std::min(cfg.height, r0 + kBand);
     for (std::uint32_t t : binned[std::size_t(b)]) {
