@@ -20,3 +20,11 @@ target_link_libraries(schlieren_core_tests PRIVATE schlieren::core GTest::gtest 
   schlieren_warnings)
 # One ctest entry per test case, so `ctest -j` spreads them over the cores.
 gtest_discover_tests(schlieren_core_tests DISCOVERY_TIMEOUT 60)
+
+# Hostile inputs through the core's entry points (fixed seeds). The timeout is
+# the hang guard: each case must end in InvalidInput or a sound image.
+add_executable(schlieren_fuzz_tests FuzzTest.cpp)
+target_link_libraries(schlieren_fuzz_tests PRIVATE schlieren::core GTest::gtest GTest::gtest_main
+  schlieren_warnings)
+gtest_discover_tests(schlieren_fuzz_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS Fuzz)
