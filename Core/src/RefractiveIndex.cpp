@@ -33,7 +33,7 @@ std::string trim(const std::string& s) {
 }
 
 [[noreturn]] void badSetting(const char* property, double value, const char* unit,
-                             const char* requirement) {
+                             const std::string& requirement) {
   throw InvalidInput(std::string(property) + " is " + formatValue(value) + " " + unit + "; " +
                      requirement);
 }
@@ -268,18 +268,21 @@ IndexField refractiveIndexField(const GasSamples& samples, const IndexSettings& 
     std::vector<double> rho;
     if (!samples.density.values) rho = idealGasDensity(samples, settings, composition, count);
     field.n = indexSamples(samples, settings, composition, rho, count);
+    rho = {};
+    if (field.masked) fillMaskedSamples(samples.dims, samples.valid, field.n.data());
   } catch (const std::bad_alloc&) {
-    throwOutOfMemory("the refractive-index samples", double(count) * 16.0);
+    throwOutOfMemory("the refractive-index samples and their masked-sample fill",
+                     double(count) * 24.0);
   }
   field.warning = fractionSumWarning(samples, composition, count);
-  if (field.masked) fillMaskedSamples(samples.dims, samples.valid, field.n.data());
   return field;
 }
 
 void IndexSettings::validate() const {
   if (!(wavelength >= kGladstoneDaleMinWavelength && wavelength <= kGladstoneDaleMaxWavelength))
     badSetting("Wavelength", wavelength, "m",
-               "it must lie in [2e-07, 2e-06] m (vacuum wavelength)");
+               "it must lie in [" + formatValue(kGladstoneDaleMinWavelength) + ", " +
+                   formatValue(kGladstoneDaleMaxWavelength) + "] m (vacuum wavelength)");
   if (!(gladstoneDaleCoefficient >= 0.0 && gladstoneDaleCoefficient <= DBL_MAX))
     badSetting("GladstoneDaleCoefficient", gladstoneDaleCoefficient, "m^3/kg",
                "it must be finite and >= 0 (0: standard dry air at the Wavelength)");
