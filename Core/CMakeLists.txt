@@ -11,6 +11,7 @@ add_library(schlieren_core
   src/Memory.cpp
   src/Optics.cpp
   src/Rasterizer.cpp
+  src/RefractiveIndex.cpp
   src/Scene.cpp
   src/SplineMedium.cpp
   src/Spectral.cpp

@@ -340,12 +340,7 @@ Plan MakePlan(const schlieren::Scene& scene, vtkDataSet* input,
 schlierenvtk::IndexField IndexFromArrays(vtkAlgorithm* self, const schlieren::Scene& scene,
                                          const schlierenvtk::IndexArrays& arrays,
                                          const schlierenvtk::InputGrid& grid) {
-  schlierenvtk::IndexSettings settings;
-  settings.wavelength = scene.medium.wavelength;
-  settings.gladstoneDaleCoefficient = scene.medium.gladstoneDaleCoefficient;
-  settings.gasConstant = scene.medium.gasConstant;
-  settings.backgroundPressure = scene.medium.backgroundPressure;
-  settings.speciesCoefficients = scene.medium.speciesCoefficients;
+  const schlierenvtk::IndexSettings& settings = scene.medium;
   schlierenvtk::IndexField field =
       schlierenvtk::ComputeRefractiveIndex(arrays, settings, grid.dims);
   if (!field.warning.empty()) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <type_traits>
 
@@ -121,7 +122,7 @@ void prefilterCoordinate(std::vector<double>& c, const Lattice& g, const Executi
 CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
                                      std::size_t pointValueCount, const double* samples,
                                      std::size_t sampleCount, double ambientIndex,
-                                     const ExecutionSettings& ex, double quietTolerance)
+                                     const ExecutionSettings& ex, double quietTolerance) try
     : dims_(dims), ambient_(ambientIndex) {
   checkInputs(dims, points, pointValueCount, samples, sampleCount, ambientIndex);
   grid_ = Lattice(dims);
@@ -139,6 +140,10 @@ CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const doubl
   checkSplineMap(ex);
   buildLocator(points, ex);
   if (quietTolerance > 0.0) buildQuietMap(quietTolerance, ex);
+} catch (const std::bad_alloc&) {
+  throwOutOfMemory("a curvilinear medium of " + gridText(dims) + " points",
+                   double(dims[0]) * double(dims[1]) * double(dims[2]) *
+                       (2 * kChannels * 8.0 + 14.0 + 28.0));
 }
 
 void CurvilinearMedium::scanPoints(const double* points, const double* samples) {

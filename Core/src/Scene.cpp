@@ -3,7 +3,6 @@
 #include "schlieren/Constants.h"
 #include "schlieren/Cutoff.h"
 #include "schlieren/Error.h"
-#include "schlieren/GladstoneDale.h"
 
 #include <cmath>
 #include <ostream>
@@ -49,17 +48,7 @@ template <class E> void choice(const char* name, E value, int count, const char*
 
 void validateMedium(const MediumSettings& m) {
   choice("DensitySource", m.densitySource, 2, "0 (Density Array), 1 (Ideal Gas)");
-  inRange("Wavelength", m.wavelength, kGladstoneDaleMinWavelength, kGladstoneDaleMaxWavelength,
-          " m");
-  if (!(std::isfinite(m.gladstoneDaleCoefficient) && m.gladstoneDaleCoefficient >= 0)) {
-    std::ostringstream s;
-    s << "GladstoneDaleCoefficient must be finite and >= 0 m^3/kg (0: dry air at the "
-         "wavelength), got "
-      << m.gladstoneDaleCoefficient;
-    refuse(s.str());
-  }
-  positive("GasConstant", m.gasConstant, " J/(kg K)");
-  finite("BackgroundPressure", m.backgroundPressure);
+  m.IndexSettings::validate();
   inRange("Upsampling", m.upsampling, 1, kMaxUpsampling);
   choice("Gradient", m.gradient, 3, "0 (Spline Derivative), 1 (Finite Difference), 2 (Spectral)");
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <sstream>
 
 namespace schlieren {
@@ -92,7 +93,7 @@ std::vector<double> mapLines(const std::vector<double>& src, const std::array<in
 } // namespace
 
 std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<double>& samples,
-                                     int factor, UniformGrid& fine, const ExecutionSettings& ex) {
+                                     int factor, UniformGrid& fine, const ExecutionSettings& ex) try {
   grid.validate();
   if (samples.size() != grid.sampleCount())
     throw InvalidInput("spectral upsampling: sample count does not match the grid");
@@ -140,6 +141,11 @@ std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<
                  : fine.spacing.z) = grid.spacing[axis] / factor;
   }
   return data;
+} catch (const std::bad_alloc&) {
+  std::ostringstream s;
+  s << "spectral upsampling of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+    << " samples by " << factor << " (Upsampling)";
+  throwOutOfMemory(s.str(), 8.0 * double(samples.size()) * (2.0 * factor * factor * factor + 1));
 }
 
 std::vector<double> spectralDerivative(const UniformGrid& grid, const std::vector<double>& samples,

@@ -5,6 +5,7 @@
 #include "schlieren/Spectral.h"
 
 #include <algorithm>
+#include <new>
 #include <sstream>
 
 namespace schlieren {
@@ -82,7 +83,7 @@ std::vector<double> perturbations(const UniformGrid& g, const double* samples,
 template <class Scalar>
 SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
                                    std::size_t sampleCount, double ambientIndex,
-                                   GradientMethod method, const ExecutionSettings& ex)
+                                   GradientMethod method, const ExecutionSettings& ex) try
     : grid_(grid), ambient_(ambientIndex), method_(method) {
   grid_.validate();
   const int channels = method == GradientMethod::SplineDerivative ? 1 : 4;
@@ -144,6 +145,13 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   prefilterVolume(buf.data(), grid_.dims, mirror, ex);
   store(buf, 0);
   buildQuietMap();
+} catch (const std::bad_alloc&) {
+  std::ostringstream s;
+  s << "a spline medium of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+    << " samples";
+  throwOutOfMemory(s.str(), double(grid.sampleCount()) *
+                                (8.0 + (method == GradientMethod::SplineDerivative ? 1 : 4) *
+                                           (sizeof(Scalar) + 8.0)));
 }
 
 template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {

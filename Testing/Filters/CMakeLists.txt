@@ -52,7 +52,7 @@ endforeach()
 # Generated hostile inputs and settings, fixed seeds; TIMEOUT is the hang guard.
 add_executable(TestSchlierenFuzz TestSchlierenFuzz.cxx)
 target_link_libraries(TestSchlierenFuzz PRIVATE
-  Schlieren::Filters schlieren_warnings
+  Schlieren::Filters schlieren::core schlieren_warnings
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 foreach(seed 1 2 3 4)
   add_test(NAME Filters.Fuzz${seed} COMMAND TestSchlierenFuzz ${seed} 60)
@@ -64,7 +64,7 @@ endforeach()
 get_property(schlieren_plugin_xml GLOBAL PROPERTY SCHLIEREN_PLUGIN_XML)
 add_executable(TestSchlierenXml TestSchlierenXml.cxx)
 target_link_libraries(TestSchlierenXml PRIVATE
-  Schlieren::Filters schlieren_warnings
+  Schlieren::Filters schlieren::core schlieren_warnings
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel ParaView::VTKExtensionsCore)
 foreach(case IN ITEMS Defaults Enumerations EnumRanges GroupsAndHints DetectsDrift)
   add_test(NAME Filters.Xml${case} COMMAND TestSchlierenXml ${case} "${schlieren_plugin_xml}")

@@ -49,12 +49,58 @@ struct ShadowgraphConfig {
   // Image window (u0, v0, u1, v1) in world metres on the image axes; when
   // unset (u1 <= u0), the medium's bounds projected along the view.
   std::array<double, 4> window{0, 0, 0, 0};
+  // The most ray steps one render may take, all passes together (see
+  // RenderWork::steps): beyond it the render is refused before it starts
+  // rather than run for an hour. 1e10 is about 25 minutes of one core (0.15 us
+  // a step); it passes a 2048^2 Standard render of a 256-cell-deep volume
+  // (4.0e9) and refuses 100000 source samples even at 16 x 16 pixels (1.4e10).
+  double maxRaySteps = 1e10;
   // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
   // exceed what this machine has (the message gives both amounts).
   void validate() const;
-  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps).
+  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps)
+  // with the film over `film` (u0, v0, u1, v1), m: the beam mesh's edge is
+  // min(du, dv) / beamSubdivision over the whole film, so thin pixels make a
+  // fine mesh. Without an argument over `window`, or, while that is unset, as
+  // if the pixels were square.
   double estimatedBytes() const;
+  double estimatedBytes(const std::array<double, 4>& film) const;
 };
+
+// What a render will trace, estimated before it starts: each ray is taken to
+// cross the medium's box along the view in steps of trace.stepSize (the
+// first and largest step of adaptive traces; quiet bricks make it less).
+struct RenderWork {
+  // A ray's launch, landing and deposit cost about as much as this many
+  // steps (fitted on sampled-source renders on one core: 6.6 us a vertex and
+  // direction beside 0.15 us a step), which is what 100000 source samples of
+  // a shallow volume spend their time on.
+  static constexpr double kLaunchSteps = 40;
+  double vertexRays = 0;  // beam-mesh vertices, traced once per source direction
+  double directions = 1;  // source directions (the sampled source's samples)
+  double mapRays = 0;     // source-map rays, one per pixel
+  double path = 0;        // m, the box's depth along the view
+  double stepsPerRay = 0; // path / trace.stepSize, at least 1
+  double rays() const { return vertexRays * directions + mapRays; }
+  // Every ray's steps and its launch.
+  double steps() const { return rays() * (stepsPerRay + kLaunchSteps); }
+};
+RenderWork estimateWork(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                        const Box& bounds, int directions);
+
+// Refuses, before anything large is allocated, a render over `film` through
+// a medium in `bounds` that is not finite, whose pixels lie outside 1e-100 ..
+// 1e100 m, or that needs more memory than this machine has or more than
+// config.maxRaySteps steps. The messages name ImageResolution,
+// BeamSubdivision, SourceSamples and StepSize with their amounts.
+void checkRenderBudget(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                       const Box& bounds, int directions);
+
+// The per-ray step limit a render traces with: trace.maxSteps, lowered for
+// large renders to each ray's share of the budget but never below 64 times
+// its estimated steps (and 1024). A ray that reaches it is Failed, so a few
+// rays that stall (adaptive steps at their floor) cannot hold the render.
+std::uint32_t perRayStepLimit(const ShadowgraphConfig& config, const RenderWork& work);
 
 // Where the light went, in units of source irradiance x m^2 (I_src = 1):
 // source = sensed + outside + blocked + failed + lost to round-off.

@@ -1,10 +1,14 @@
 #pragma once
 // Implementation of renderShadowgraph (included by Imager.h).
 #include "schlieren/Error.h"
+#include "schlieren/Memory.h"
 #include "schlieren/Summation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+#include <sstream>
+#include <string>
 
 namespace schlieren {
 
@@ -82,9 +86,12 @@ struct RenderPlan {
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
+  TraceSettings trace; // the config's, with the render's per-ray step limit
 };
 
-template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg) {
+// `directions`: how often the beam mesh is traced (the sampled source's count).
+template <class M>
+RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int directions = 1) {
   cfg.validate();
   RenderPlan plan;
   const Box box = medium.bounds();
@@ -99,6 +106,9 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   pg.v0 = plan.window[1];
   pg.du = layout.spacing[0];
   pg.dv = layout.spacing[1];
+  checkRenderBudget(cfg, plan.window, box, directions);
+  plan.trace = cfg.trace;
+  plan.trace.maxSteps = perRayStepLimit(cfg, estimateWork(cfg, plan.window, box, directions));
   // Beams over the window plus a margin of undisturbed light.
   const double mu = cfg.apertureMargin * pg.du, mv = cfg.apertureMargin * pg.dv;
   plan.mesh = makeBeamMesh(plan.window[0] - mu, plan.window[1] - mv, plan.window[2] + mu,
@@ -109,11 +119,29 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   return plan;
 }
 
+// Film coordinates beyond this (m) are not rasterised.
+constexpr double kFarOnFilm = 1e100;
+
 // What became of a vertex ray after the medium.
 enum class Fate : std::uint8_t { Ok = 0, Blocked = 1, Lost = 2, Failed = 3 };
 
+// The film's centre: film points are kept relative to it, so that clipping
+// and deposits keep their precision on a volume far from the origin.
+inline Point2 filmCentre(const RenderPlan& plan) {
+  return {0.5 * (plan.window[0] + plan.window[2]), 0.5 * (plan.window[1] + plan.window[3])};
+}
+
+// The film's pixels in the film points' frame (see filmCentre).
+inline PixelGrid centredPixels(const RenderPlan& plan) {
+  const Point2 centre = filmCentre(plan);
+  PixelGrid pg = plan.pixels;
+  pg.u0 -= centre.u;
+  pg.v0 -= centre.v;
+  return pg;
+}
+
 struct VertexResult {
-  std::vector<Point2> film;   // position on the focus plane (image axes)
+  std::vector<Point2> film;   // position on the focus plane (image axes), from filmCentre
   std::vector<Point2> cutoff; // position on the cutoff plane (schlieren only)
   std::vector<Fate> fate;
 };
@@ -139,7 +167,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   rays.resize(mesh.vertexCount());
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
     rays.set(i, Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
-  const BatchStats st = traceBatch(medium, cfg.trace, rays, cfg.execution, progress);
+  const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
   stats.steps += st.steps;
   stats.exited += st.exited;
   stats.stepLimit += st.stepLimit;
@@ -152,6 +180,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   out.film.assign(mesh.vertexCount(), Point2{});
   out.cutoff.assign(mesh.vertexCount(), Point2{});
   out.fate.assign(mesh.vertexCount(), Fate::Failed);
+  const Point2 centre = filmCentre(plan);
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
     if (rays.status[i] != RayStatus::Exited) continue;
     Ray r = rays.get(i);
@@ -159,9 +188,23 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     if (fate == Fate::Ok &&
         !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
       fate = Fate::Failed;
+    out.film[i] = {out.film[i].u - centre.u, out.film[i].v - centre.v};
+    // So far off (an absurd screen distance or deflection) that the products
+    // of clipping would overflow: no pixel could account for the beam.
+    if (!(std::fabs(out.film[i].u) < kFarOnFilm && std::fabs(out.film[i].v) < kFarOnFilm))
+      fate = Fate::Failed;
     out.fate[i] = fate;
   }
   return true;
+}
+
+// 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where
+// depositBox puts a beam collapsed to a point.
+inline double centroidOnFilm(const PixelGrid& g, const Point2& a, const Point2& b,
+                             const Point2& c) {
+  const double fi = std::floor(((a.u + b.u + c.u) / 3.0 - g.u0) / g.du);
+  const double fj = std::floor(((a.v + b.v + c.v) / 3.0 - g.v0) / g.dv);
+  return fi >= 0 && fj >= 0 && fi < g.width && fj < g.height ? 1.0 : 0.0;
 }
 
 // A pass's share of the render's progress: tracing its vertices, then
@@ -183,7 +226,11 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
                 const Weight& weight, std::vector<double>& power, Budget& budget,
                 std::size_t& folded, ProgressObserver* progress) {
   const BeamMesh& mesh = plan.mesh;
-  const std::array<double, 4>& win = plan.window;
+  const PixelGrid pg = centredPixels(plan);
+  const Point2 centre = filmCentre(plan);
+  const std::array<double, 4> win{plan.window[0] - centre.u, plan.window[1] - centre.v,
+                                  plan.window[2] - centre.u, plan.window[3] - centre.v};
+  const double degenerate = 1e-14 * pg.du * pg.dv; // below: a point (depositBox's rule)
   const std::size_t nt = mesh.triangles.size();
   constexpr std::size_t kCheck = std::size_t(1) << 16;
   power.assign(nt, 0.0);
@@ -207,6 +254,12 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
       continue;
     }
     const double w = weight(t);
+    // A passing share no double could give (cutoff points near overflow, at
+    // an absurd focal length) leaves the beam unaccounted for: it failed.
+    if (!(w >= 0.0 && w <= 1.0)) {
+      budget.failed.add(p);
+      continue;
+    }
     budget.blocked.add(p * (1.0 - w));
     power[t] = p * w;
     const Point2 &a = vr.film[q[0]], &b = vr.film[q[1]], &c = vr.film[q[2]];
@@ -215,9 +268,12 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
     // counter-clockwise, so a clockwise beam on the film has folded over.
     if (signedA < 0) ++folded;
     // What lands off the film is measured by clipping against the film
-    // rectangle, independently of the pixel deposits.
+    // rectangle, independently of the pixel deposits; a beam collapsed to a
+    // point (a caustic) is on the film where its centroid is, as it is deposited.
     const double inside =
-        area > 0 ? std::min(1.0, overlapArea(a, b, c, win[0], win[1], win[2], win[3]) / area) : 1.0;
+        area > degenerate
+            ? std::min(1.0, overlapArea(a, b, c, win[0], win[1], win[2], win[3]) / area)
+            : centroidOnFilm(pg, a, b, c);
     budget.outside.add(power[t] * (1.0 - inside));
   }
   return true;
@@ -230,7 +286,7 @@ inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, cons
                       const std::vector<double>& power, std::vector<double>& fb,
                       ProgressObserver* progress) {
   const BeamMesh& mesh = plan.mesh;
-  const PixelGrid& pg = plan.pixels;
+  const PixelGrid pg = centredPixels(plan);
   constexpr int kBand = 8;
   const int bands = (cfg.height + kBand - 1) / kBand;
   std::vector<std::vector<std::uint32_t>> binned(static_cast<std::size_t>(bands));
@@ -310,7 +366,7 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
               Ray{f.point(img.origin[0] + i * img.spacing[0], img.origin[1] + j * img.spacing[1],
                           f.startPlane),
                   f.direction(), 0.0});
-  if (traceBatch(medium, cfg.trace, map, cfg.execution, progress).cancelled) return false;
+  if (traceBatch(medium, plan.trace, map, cfg.execution, progress).cancelled) return false;
   const double reference = plan.ambient * std::fabs(f.exitPlane - f.startPlane);
   img.deflection.assign(2 * n, std::nan(""));
   img.opticalPathDifference.assign(n, std::nan(""));
@@ -353,11 +409,9 @@ inline void lensFrame(const RenderPlan& plan, const Ray& r, Vec3& p, Vec3& d) {
   d = {r.w[f.uv[0]], r.w[f.uv[1]], f.sign * r.w[f.axis]};
 }
 
-} // namespace detail
-
 template <class M, class Optics>
-ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
-                                   ProgressObserver* progress, const Optics& optics) {
+ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
+                                  ProgressObserver* progress, const Optics& optics) {
   const detail::RenderPlan plan = detail::makePlan(medium, cfg);
   ShadowgraphImage img;
   detail::Budget budget;
@@ -377,10 +431,11 @@ ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg
 }
 
 template <class M>
-ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
-                                 const SchlierenSetup& bench, ProgressObserver* progress) {
+ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+                                const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
-  const detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  const bool sampled = bench.source.model == SourceModel::Sampled;
+  const detail::RenderPlan plan = detail::makePlan(medium, cfg, sampled ? bench.source.samples : 1);
   checkLensFits(bench.lens, medium.bounds(), cfg);
   const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
   ShadowgraphImage img;
@@ -448,6 +503,36 @@ ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
   }
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
   return img;
+}
+
+// A render that runs out of memory despite the estimate (other programs took
+// it) ends in InvalidInput, like one refused up front.
+template <class Render>
+ShadowgraphImage guardAllocations(const ShadowgraphConfig& cfg, Render&& r) {
+  try {
+    return r();
+  } catch (const std::bad_alloc&) {
+    std::ostringstream what;
+    what << "the render's beam mesh, rays and framebuffer for ImageResolution " << cfg.width
+         << " x " << cfg.height << " with BeamSubdivision " << cfg.beamSubdivision;
+    throwOutOfMemory(what.str(), cfg.estimatedBytes());
+  }
+}
+
+} // namespace detail
+
+template <class M, class Optics>
+ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
+                                   ProgressObserver* progress, const Optics& optics) {
+  return detail::guardAllocations(
+      cfg, [&] { return detail::traceShadowgraph(medium, cfg, progress, optics); });
+}
+
+template <class M>
+ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+                                 const SchlierenSetup& bench, ProgressObserver* progress) {
+  return detail::guardAllocations(
+      cfg, [&] { return detail::traceSchlieren(medium, cfg, bench, progress); });
 }
 
 } // namespace schlieren

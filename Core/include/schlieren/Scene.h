@@ -9,6 +9,7 @@
 #include "schlieren/Imager.h"
 #include "schlieren/Integrators.h"
 #include "schlieren/Optics.h"
+#include "schlieren/RefractiveIndex.h"
 #include "schlieren/SplineMedium.h"
 
 #include <array>
@@ -23,15 +24,11 @@ enum class DensitySource {
   IdealGas,     // rho = p / (R T) from pressure (Pa) and temperature (K) arrays
 };
 
-// How the index is computed and reconstructed.
-struct MediumSettings {
+// How the index is computed (IndexSettings: wavelength, coefficients, gas
+// constant, background pressure, species table) and reconstructed.
+struct MediumSettings : IndexSettings {
   DensitySource densitySource = DensitySource::DensityArray;
-  double wavelength = 532e-9;          // m, vacuum
-  double gladstoneDaleCoefficient = 0; // m^3/kg without species; 0: dry air at the wavelength
-  double gasConstant = 287.05;         // J/(kg K), ideal gas without species (dry air)
-  double backgroundPressure = 0;       // Pa added to the pressure array
-  std::string speciesCoefficients;     // "NAME K [W]; ...": overrides of the species table
-  int upsampling = 1;                  // uniform grids: DCT upsampling factor, 1 .. 8
+  int upsampling = 1; // uniform grids: DCT upsampling factor, 1 .. 8
   GradientMethod gradient = GradientMethod::SplineDerivative;
 };
 
