@@ -1,6 +1,7 @@
 # The ParaView plugin: vtkSchlierenImageFilter (the Filters module, built into
 # the plugin library) and its server-manager XML. The library lands in
-# <build>/lib/paraview-5.11/plugins/Schlieren/Schlieren.so.
+# <build>/lib/paraview-5.11/plugins/Schlieren/Schlieren.so, and installs into
+# <prefix>/<libdir>/paraview-5.11/plugins/Schlieren/.
 
 # The panel's visibility conditions, each written once: SchlierenImage.xml.in
 # refers to them as @SHOW_IF_<NAME>@, in a property's or a group's <Hints>.
@@ -39,8 +40,8 @@ configure_file("${schlieren_xml_in}" "${schlieren_xml}" @ONLY)
 # For Testing/Filters (TestSchlierenXml), which checks it against the filter.
 set_property(GLOBAL PROPERTY SCHLIEREN_PLUGIN_XML "${schlieren_xml}")
 
+# Schlieren::Filters is built and installed by the top-level CMakeLists.txt.
 paraview_add_plugin(Schlieren
   VERSION "${PROJECT_VERSION}"
   MODULES Schlieren::Filters
-  MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
   SERVER_MANAGER_XML "${schlieren_xml}")
