@@ -1,0 +1,28 @@
+# Configure-only check that the CMake package is relocatable: pointed at the
+# Debian package unpacked into another root (CMAKE_PREFIX_PATH=<root>/usr),
+# every imported file and include directory of Schlieren::Core and
+# Schlieren::Filters lies in that root.
+cmake_minimum_required(VERSION 3.16)
+project(SchlierenRelocated LANGUAGES C CXX)
+find_package(Schlieren 0.1 REQUIRED COMPONENTS Core Filters)
+list(GET CMAKE_PREFIX_PATH 0 root)
+string(FIND "${Schlieren_DIR}" "${root}/" at)
+if(NOT at EQUAL 0)
+  message(FATAL_ERROR "Schlieren found at ${Schlieren_DIR}, not in ${root}")
+endif()
+foreach(target IN ITEMS Schlieren::Core Schlieren::Filters)
+  get_target_property(configs ${target} IMPORTED_CONFIGURATIONS)
+  set(files)
+  foreach(config IN LISTS configs)
+    get_target_property(file ${target} IMPORTED_LOCATION_${config})
+    list(APPEND files "${file}")
+  endforeach()
+  get_target_property(includes ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  foreach(path IN LISTS files includes)
+    string(FIND "${path}" "${root}/" at)
+    if(NOT at EQUAL 0 OR NOT EXISTS "${path}")
+      message(FATAL_ERROR "${target}: ${path} is not in ${root}")
+    endif()
+    message(STATUS "${target}: ${path}")
+  endforeach()
+endforeach()
