@@ -115,8 +115,10 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
          << r.use.cpu << ',' << std::setprecision(5) << r.use.peakMB << ',' << r.use.extraMB << ','
          << r.steps << ',' << r.rays << ',' << std::setprecision(4) << r.err.rms << ',' << r.err.max
          << ',';
-    if (r.buildSeconds >= 0) line << r.buildSeconds << ',' << r.bytesPerPoint;
-    else line << ',';
+    if (r.buildSeconds >= 0)
+      line << r.buildSeconds << ',' << r.bytesPerPoint;
+    else
+      line << ',';
     line << '\n';
     out << line.str();
   }

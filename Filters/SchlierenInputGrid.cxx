@@ -109,9 +109,9 @@ double TypicalCellSize(const std::array<int, 3>& dims, const std::vector<double>
 // The signed volume of the cell at the grid's middle, from its three edges.
 double MiddleOrientation(const std::array<int, 3>& dims, const std::vector<double>& p) {
   const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]);
-  const std::size_t id = static_cast<std::size_t>(dims[0] / 2) +
-                         nx * (static_cast<std::size_t>(dims[1] / 2) +
-                               ny * static_cast<std::size_t>(dims[2] / 2));
+  const std::size_t id =
+      static_cast<std::size_t>(dims[0] / 2) +
+      nx * (static_cast<std::size_t>(dims[1] / 2) + ny * static_cast<std::size_t>(dims[2] / 2));
   double e[3][3];
   const std::size_t stride[3] = {1, nx, nx * ny};
   for (int a = 0; a < 3; ++a) {
@@ -243,9 +243,8 @@ InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls) {
   std::vector<double> axis[3];
   for (int a = 0; a < 3; ++a) {
     for (int i = 0; i < g.dims[static_cast<std::size_t>(a)]; ++i) {
-      axis[a].push_back(cellData
-                            ? 0.5 * (coords[a]->GetTuple1(i) + coords[a]->GetTuple1(i + 1))
-                            : coords[a]->GetTuple1(i));
+      axis[a].push_back(cellData ? 0.5 * (coords[a]->GetTuple1(i) + coords[a]->GetTuple1(i + 1))
+                                 : coords[a]->GetTuple1(i));
     }
   }
   g.points.reserve(3 * static_cast<std::size_t>(g.dims[0]) * static_cast<std::size_t>(g.dims[1]) *

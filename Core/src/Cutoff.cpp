@@ -13,7 +13,6 @@ namespace schlieren {
 
 namespace {
 
-
 // Alternative I of CutoffType is the shape with enum value I.
 template <std::size_t... I> constexpr bool inEnumOrder(std::index_sequence<I...>) {
   return ((int(std::variant_alternative_t<I, CutoffType>::kShape) == int(I)) && ...);

@@ -1,7 +1,7 @@
 #include "schlieren/GladstoneDale.h"
 
-#include "schlieren/Constants.h"
 #include "Describe.h"
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
 
 #include <algorithm>

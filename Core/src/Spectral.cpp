@@ -93,7 +93,8 @@ std::vector<double> mapLines(const std::vector<double>& src, const std::array<in
 } // namespace
 
 std::vector<double> spectralUpsample(const UniformGrid& grid, const std::vector<double>& samples,
-                                     int factor, UniformGrid& fine, const ExecutionSettings& ex) try {
+                                     int factor, UniformGrid& fine,
+                                     const ExecutionSettings& ex) try {
   grid.validate();
   if (samples.size() != grid.sampleCount())
     throw InvalidInput("spectral upsampling: sample count does not match the grid");

@@ -369,16 +369,16 @@ TEST(IdealGas, MolarMassOverridesAndPressureOffset) {
   const double inverseW = 0.25 / 77.9454e-3 + 0.75 / 2.01588e-3;
   EXPECT_NEAR(rho[0], 101325.0 / (8.314462618 * inverseW * 500.0), 1e-14);
   // Without the override the unknown species is named, with the remedy.
-  const std::string message = thrownMessage(
-      [&] { schlieren::idealGasDensity(p, T, 1, {"AsH3", "H2"}, {yA, yH2}, 0.0, rho); });
+  const std::string message = thrownMessage([&] {
+    schlieren::idealGasDensity(p, T, 1, {"AsH3", "H2"}, {yA, yH2}, 0.0, rho);
+  });
   expectContains(message, {"AsH3", "molar mass"});
   // Overrides must be positive; they replace the table (H2 at twice its mass).
   EXPECT_THROW(schlieren::speciesMolarMass("AsH3", {{"AsH3", -1.0}}), schlieren::InvalidInput);
   EXPECT_DOUBLE_EQ(schlieren::speciesMolarMass("Y_H2", {{"hydrogen", 4.0e-3}}), 4.0e-3);
   EXPECT_DOUBLE_EQ(schlieren::speciesMolarMass("Y_H2", {{"AsH3", 1.0}}), 2.01588e-3);
   // An offset that leaves a non-positive pressure is named like any bad pressure.
-  expectContains(thrownMessage([&] {
-                   schlieren::idealGasDensity(p, T, 1, {}, {}, 287.05, rho, {}, -2000.0);
-                 }),
-                 {"pressure at index 0", "-1000"});
+  expectContains(
+      thrownMessage([&] { schlieren::idealGasDensity(p, T, 1, {}, {}, 287.05, rho, {}, -2000.0); }),
+      {"pressure at index 0", "-1000"});
 }

@@ -43,9 +43,9 @@ TEST(ValidMask, SlabContinuesTheValidField) {
     if (i == 4) step = std::max(step, std::fabs(values[id] - values[id - 1]));
   }
   const double ownStep = 3e-4; // along k; along j at most 2e-4 + 3.1e-5
-  std::cout << "[valid mask] slab: fill range " << fillLo << " .. " << fillHi << " within the rim's "
-            << rimLo << " .. " << rimHi << "; largest step at the rim " << step
-            << " (the field's own largest step " << ownStep << ")\n";
+  std::cout << "[valid mask] slab: fill range " << fillLo << " .. " << fillHi
+            << " within the rim's " << rimLo << " .. " << rimHi << "; largest step at the rim "
+            << step << " (the field's own largest step " << ownStep << ")\n";
   EXPECT_GE(fillLo, rimLo - 1e-15);
   EXPECT_LE(fillHi, rimHi + 1e-15);
   EXPECT_LT(step, 3 * ownStep);

@@ -35,10 +35,10 @@ namespace {
 
 using namespace schlierentest;
 
-constexpr double kK = 2.3e-4;      // m^3/kg, the Gladstone-Dale coefficient given
-constexpr double kScreen = 1.0;    // m from the mid-plane
-constexpr double kHalf = 25e-3;    // m: the bump (s = 5 mm) is 2e-5 of its peak at the faces
-constexpr int kResolution = 101;   // odd: a pixel centre on the axis
+constexpr double kK = 2.3e-4;    // m^3/kg, the Gladstone-Dale coefficient given
+constexpr double kScreen = 1.0;  // m from the mid-plane
+constexpr double kHalf = 25e-3;  // m: the bump (s = 5 mm) is 2e-5 of its peak at the faces
+constexpr int kResolution = 101; // odd: a pixel centre on the axis
 const Bump kBump{};
 
 using Map = std::function<void(const double xi[3], double x[3])>;
@@ -60,7 +60,8 @@ vtkSmartPointer<vtkImageData> MakeImage(int n, const double lo[3], const double 
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(n, n, n);
   image->SetOrigin(lo[0], lo[1], lo[2]);
-  image->SetSpacing((hi[0] - lo[0]) / (n - 1), (hi[1] - lo[1]) / (n - 1), (hi[2] - lo[2]) / (n - 1));
+  image->SetSpacing((hi[0] - lo[0]) / (n - 1), (hi[1] - lo[1]) / (n - 1),
+                    (hi[2] - lo[2]) / (n - 1));
   auto rho = RhoArray(image->GetNumberOfPoints());
   for (vtkIdType id = 0; id < image->GetNumberOfPoints(); ++id) {
     double p[3];
@@ -153,9 +154,9 @@ void Wavy(const double xi[3], double x[3]) {
   x[2] = xi[2] + a * std::sin(w * xi[0]);
 }
 
-vtkSmartPointer<vtkImageData> Film(vtkDataSet* input, bool cells = false,
-                                   const std::function<void(vtkSchlierenImageFilter*)>& configure =
-                                       {}) {
+vtkSmartPointer<vtkImageData>
+Film(vtkDataSet* input, bool cells = false,
+     const std::function<void(vtkSchlierenImageFilter*)>& configure = {}) {
   vtkNew<vtkSchlierenImageFilter> f;
   f->SetInputData(input);
   f->SetInputArrayToProcess(0, 0, 0,
@@ -223,8 +224,7 @@ void CheckThinLens(vtkImageData* film, const std::string& label, double toleranc
   }
   const double mean = sum / static_cast<double>(irradiance->GetNumberOfTuples());
   std::cout << label << ": centre irradiance " << got << ", thin-lens law " << expected
-            << ", relative error " << (got - expected) / expected << "; film mean " << mean
-            << "\n";
+            << ", relative error " << (got - expected) / expected << "; film mean " << mean << "\n";
   Check(std::fabs((got - expected) / expected) < tolerance,
         label + ": centre irradiance within tolerance of the law");
   Check(Near(mean, 1.0, 2e-3), label + ": film mean (power) within 0.2% of 1");
@@ -348,10 +348,10 @@ void IdealGas(bool species) {
   auto image = MakeCube(48);
   vtkDataArray* rho = image->GetPointData()->GetArray("rho");
   const double yN2 = 0.767, yO2 = 0.233;
-  const double R = species ? schlieren::kUniversalGasConstant *
-                                 (yN2 / schlieren::speciesMolarMass("N2") +
-                                  yO2 / schlieren::speciesMolarMass("O2"))
-                           : 287.05;
+  const double R =
+      species ? schlieren::kUniversalGasConstant * (yN2 / schlieren::speciesMolarMass("N2") +
+                                                    yO2 / schlieren::speciesMolarMass("O2"))
+              : 287.05;
   const double background = 101325.0;
   vtkNew<vtkDoubleArray> p, T, y1, y2;
   p->SetName("p_gauge");

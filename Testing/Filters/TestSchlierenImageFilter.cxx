@@ -204,8 +204,7 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
     const double area = dims[0] * h[0] * dims[1] * h[1] * spec.LengthScale * spec.LengthScale;
     Check(Near(budget->GetComponent(0, 1) / (mean * area), 1.0, 1e-6),
           std::string(label) + ": sensed power = mean irradiance x film area, to 1e-6");
-    Check(std::string(budget->GetComponentName(5)) == "Failed" &&
-              budget->GetComponent(0, 5) == 0,
+    Check(std::string(budget->GetComponentName(5)) == "Failed" && budget->GetComponent(0, 5) == 0,
           std::string(label) + ": no failed traces");
   }
 
@@ -368,8 +367,8 @@ void FarFromOrigin() {
     for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
       worst = std::max(worst, std::fabs(a->GetTuple1(i) - b->GetTuple1(i)));
     }
-    std::cout << "offset " << offset << ": max irradiance difference " << worst
-              << " (centre " << centre << ")\n";
+    std::cout << "offset " << offset << ": max irradiance difference " << worst << " (centre "
+              << centre << ")\n";
     // 1e10 m: positions keep ~2e-6 m of the 4e-2 m volume; 1e12: ~1e-4 m.
     Check(worst < (offset < 1e11 ? 1e-3 : 2e-2), "far from origin: the same image");
   }
@@ -1042,8 +1041,7 @@ void OutOfRange() {
       {"LengthScale", "0", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(0); }},
       {"LengthScale", "-1", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(-1); }},
       {"LengthScale", "nan", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(std::nan("")); }},
-      {"ScreenDistance", "inf",
-       [](vtkSchlierenImageFilter* f) { f->SetScreenDistance(HUGE_VAL); }},
+      {"ScreenDistance", "inf", [](vtkSchlierenImageFilter* f) { f->SetScreenDistance(HUGE_VAL); }},
       {"GladstoneDaleCoefficient", "-0.0002",
        [](vtkSchlierenImageFilter* f) { f->SetGladstoneDaleCoefficient(-2e-4); }},
       {"GasConstant", "0", [](vtkSchlierenImageFilter* f) { f->SetGasConstant(0); }},
