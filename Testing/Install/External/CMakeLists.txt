@@ -32,4 +32,5 @@ find_package(Schlieren 0.1 REQUIRED COMPONENTS Filters)
 add_executable(TestInstalledThinLens TestInstalledThinLens.cxx)
 target_include_directories(TestInstalledThinLens PRIVATE "${SCHLIEREN_SOURCE_DIR}/Testing/Filters")
 target_link_libraries(TestInstalledThinLens PRIVATE
-  Schlieren::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  Schlieren::Filters Schlieren::Core VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel)
