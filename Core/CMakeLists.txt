@@ -12,6 +12,7 @@ add_library(schlieren_core
   src/Optics.cpp
   src/Rasterizer.cpp
   src/Scene.cpp
+  src/Sensor.cpp
   src/SplineMedium.cpp
   src/Spectral.cpp
   src/Trace.cpp

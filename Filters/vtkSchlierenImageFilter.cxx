@@ -17,12 +17,14 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include "schlieren/Ambient.h"
 #include "schlieren/CurvilinearMedium.h"
 #include "schlieren/Error.h"
 #include "schlieren/Memory.h"
 #include "schlieren/Scene.h"
+#include "schlieren/Sensor.h"
 #include "schlieren/Spectral.h"
 #include "schlieren/SplineMedium.h"
 
@@ -56,6 +58,8 @@ static_assert(int(schlieren::CutoffShape::None) == vtkSchlierenImageFilter::NO_C
                   int(schlieren::CutoffShape::AnnularStop) == vtkSchlierenImageFilter::ANNULAR_STOP,
               "Cutoff shapes");
 static_assert(int(schlieren::ImagingMode::Schlieren) == vtkSchlierenImageFilter::SCHLIEREN &&
+                  int(schlieren::SensorType::Camera) == vtkSchlierenImageFilter::CAMERA &&
+                  int(schlieren::FilmPlane::XY) == vtkSchlierenImageFilter::XY_PLANE &&
                   int(schlieren::DensitySource::IdealGas) == vtkSchlierenImageFilter::IDEAL_GAS &&
                   int(schlieren::Sampling::Impulse) == vtkSchlierenImageFilter::IMPULSE &&
                   int(schlieren::GradientMethod::Spectral) == vtkSchlierenImageFilter::SPECTRAL &&
@@ -93,6 +97,16 @@ SCHLIEREN_PROPERTY(Accuracy, int, accuracy)
 SCHLIEREN_PROPERTY(ViewAxis, int, viewAxis)
 SCHLIEREN_PROPERTY(ScreenDistance, double, screenDistance)
 SCHLIEREN_PROPERTY(LengthScale, double, lengthScale)
+SCHLIEREN_PROPERTY(FilmPlane, int, filmPlane)
+SCHLIEREN_PROPERTY(Sensor, int, sensor)
+SCHLIEREN_PROPERTY(BitDepth, int, camera.bitDepth)
+SCHLIEREN_PROPERTY(FullWellCapacity, double, camera.fullWellCapacity)
+SCHLIEREN_PROPERTY(BackgroundLevel, double, camera.backgroundLevel)
+SCHLIEREN_PROPERTY(Gamma, double, camera.gamma)
+SCHLIEREN_PROPERTY(ReadNoise, double, camera.readNoise)
+SCHLIEREN_PROPERTY(ShotNoise, bool, camera.shotNoise)
+SCHLIEREN_PROPERTY(NoiseSeed, int, camera.noiseSeed)
+SCHLIEREN_PROPERTY(FillFactor, double, camera.fillFactor)
 SCHLIEREN_PROPERTY(Sampling, int, sampling)
 SCHLIEREN_PROPERTY(BeamSubdivision, int, custom.beamSubdivision)
 SCHLIEREN_PROPERTY(StepSize, double, custom.stepSize)
@@ -150,36 +164,74 @@ void vtkSchlierenImageFilter::GetImageResolution(int resolution[2]) const {
   resolution[1] = this->Internal->Scene.imageResolution[1];
 }
 
+void vtkSchlierenImageFilter::SetImageWindow(double u0, double v0, double u1, double v1) {
+  std::array<double, 4>& stored = this->Internal->Scene.imageWindow;
+  const std::array<double, 4> given{u0, v0, u1, v1};
+  if (!(stored == given)) {
+    stored = given;
+    this->Modified();
+  }
+}
+
+void vtkSchlierenImageFilter::SetImageWindow(const double window[4]) {
+  this->SetImageWindow(window[0], window[1], window[2], window[3]);
+}
+
+const double* vtkSchlierenImageFilter::GetImageWindow() const {
+  return this->Internal->Scene.imageWindow.data();
+}
+
+void vtkSchlierenImageFilter::GetImageWindow(double window[4]) const {
+  for (std::size_t c = 0; c < 4; ++c) {
+    window[c] = this->Internal->Scene.imageWindow[c];
+  }
+}
+
 namespace {
 
 using schlieren::InvalidInput;
 
-// Where an output lies, in dataset units, as VTK places an image.
+// Where an output lies, in dataset units, as VTK places an image; Axes are
+// the output's axes along image u and v.
 struct OutputGeometry {
   int Extent[6];
   double Origin[3];
   double Spacing[3];
+  int Axes[2];
 };
 
 // The core's layout (metres from the volume's centre) in dataset units: the
-// film on the focus plane, the map on the entry face. `layer` is the one-layer
-// images' spacing along the light.
+// film on the focus plane, the map on the entry face, or both in the x-y
+// plane at z = 0 (u along x, v along y). `layer` is the one-layer images'
+// spacing along the light.
 OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
                               const std::array<int, 2>& pixels, double plane,
-                              const double centre[3], double ls, double layer) {
+                              const double centre[3], double ls, double layer,
+                              schlieren::FilmPlane placement) {
   OutputGeometry o;
-  const int axis = layout.axis;
+  const bool flat = placement == schlieren::FilmPlane::XY;
+  const int axis = flat ? 2 : layout.axis;
   o.Extent[2 * axis] = o.Extent[2 * axis + 1] = 0;
   o.Spacing[axis] = layer;
-  o.Origin[axis] = centre[axis] + plane / ls;
+  o.Origin[axis] = flat ? 0.0 : centre[axis] + plane / ls;
   for (int c = 0; c < 2; ++c) {
-    const int a = layout.axes[static_cast<std::size_t>(c)];
+    const int world = layout.axes[static_cast<std::size_t>(c)];
+    const int a = flat ? c : world;
+    o.Axes[c] = a;
     o.Extent[2 * a] = 0;
     o.Extent[2 * a + 1] = pixels[static_cast<std::size_t>(c)] - 1;
     o.Spacing[a] = layout.spacing[static_cast<std::size_t>(c)] / ls;
-    o.Origin[a] = centre[a] + layout.origin[static_cast<std::size_t>(c)] / ls;
+    o.Origin[a] = centre[world] + layout.origin[static_cast<std::size_t>(c)] / ls;
   }
   return o;
+}
+
+// The film's active scalars: Counts with the camera, else Irradiance.
+int FilmScalarType(const schlieren::Scene& scene) {
+  if (scene.sensor != schlieren::SensorType::Camera) {
+    return VTK_FLOAT;
+  }
+  return scene.camera.bitDepth <= 8 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT;
 }
 
 // The medium's box in metres from its centre, from bounds in dataset units.
@@ -195,12 +247,12 @@ void Place(vtkImageData* data, const OutputGeometry& geometry) {
   data->SetSpacing(geometry.Spacing);
 }
 
-void SetOutputInformation(vtkInformation* info, const OutputGeometry& o) {
+void SetOutputInformation(vtkInformation* info, const OutputGeometry& o, int scalarType) {
   info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), o.Extent, 6);
   info->Set(vtkDataObject::ORIGIN(), o.Origin, 3);
   info->Set(vtkDataObject::SPACING(), o.Spacing, 3);
-  // Irradiance on the film, OpticalPathDifference on the source-plane map.
-  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
+  // Irradiance or Counts on the film, OpticalPathDifference on the map.
+  vtkDataObject::SetPointDataActiveScalarInfo(info, scalarType, 1);
 }
 
 // Forwards the core's progress to the filter; cancels when the user aborts.
@@ -322,7 +374,13 @@ Plan MakePlan(const schlieren::Scene& scene, vtkDataSet* input,
   Plan plan;
   plan.Grid = schlierenvtk::DescribeGrid(input, cells, scene.lengthScale);
   // Step sizes are in the input's cells (not the upsampled ones).
-  plan.Resolved = schlieren::resolveScene(scene, plan.Grid.cellSize);
+  const double* c = plan.Grid.centre;
+  plan.Resolved = schlieren::resolveScene(scene, plan.Grid.cellSize, {c[0], c[1], c[2]});
+  if (!plan.Grid.uniform) {
+    // No deflection bound for curvilinear media: launch light over the whole
+    // projection (only a smaller ImageWindow makes that more than its window).
+    plan.Resolved.config.maxDisplacement = INFINITY;
+  }
   plan.Resolved.config.validate();
   if (scene.mode == schlieren::ImagingMode::Schlieren) {
     plan.Resolved.bench.validate();
@@ -422,13 +480,38 @@ bool TraceCurvilinear(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& p
 }
 
 // The core stores u fastest; VTK stores x fastest: strides map one to the other.
-void WriteFilm(const schlieren::ShadowgraphImage& image, const OutputGeometry& geometry,
-               vtkImageData* film) {
-  Place(film, geometry);
+struct Strides {
+  vtkIdType U, V;
+};
+Strides PixelStrides(vtkImageData* data, const OutputGeometry& geometry) {
   int dims[3];
-  film->GetDimensions(dims);
+  data->GetDimensions(dims);
   const vtkIdType stride[3] = {1, dims[0], static_cast<vtkIdType>(dims[0]) * dims[1]};
-  const vtkIdType su = stride[image.axes[0]], sv = stride[image.axes[1]];
+  return {stride[geometry.Axes[0]], stride[geometry.Axes[1]]};
+}
+
+// The camera's counts of the film's pixels, as the core orders them.
+template <class ArrayT>
+void WriteCounts(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
+                 const Strides& st, vtkImageData* film) {
+  const std::vector<std::uint16_t> counts = schlieren::recordCounts(scene.camera, image.irradiance);
+  vtkNew<ArrayT> array;
+  array->SetName("Counts");
+  array->SetNumberOfTuples(static_cast<vtkIdType>(counts.size()));
+  using Value = typename ArrayT::ValueType;
+  for (vtkIdType j = 0; j < image.height; ++j) {
+    for (vtkIdType i = 0; i < image.width; ++i) {
+      array->SetValue(i * st.U + j * st.V,
+                      static_cast<Value>(counts[static_cast<std::size_t>(j * image.width + i)]));
+    }
+  }
+  film->GetPointData()->SetScalars(array);
+}
+
+void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
+               const OutputGeometry& geometry, vtkImageData* film) {
+  Place(film, geometry);
+  const Strides st = PixelStrides(film, geometry);
   const vtkIdType w = image.width, h = image.height;
   vtkNew<vtkFloatArray> irradiance;
   irradiance->SetName("Irradiance");
@@ -436,11 +519,22 @@ void WriteFilm(const schlieren::ShadowgraphImage& image, const OutputGeometry& g
   for (vtkIdType j = 0; j < h; ++j) {
     for (vtkIdType i = 0; i < w; ++i) {
       irradiance->SetValue(
-          i * su + j * sv,
+          i * st.U + j * st.V,
           static_cast<float>(image.irradiance[static_cast<std::size_t>(j * w + i)]));
     }
   }
-  film->GetPointData()->SetScalars(irradiance);
+  if (scene.sensor != schlieren::SensorType::Camera) {
+    film->GetPointData()->SetScalars(irradiance);
+  } else {
+    // Irradiance beside the counts, which are the scalars (setting them
+    // replaces the scalars array before them).
+    film->GetPointData()->AddArray(irradiance);
+    if (scene.camera.bitDepth <= 8) {
+      WriteCounts<vtkUnsignedCharArray>(scene, image, st, film);
+    } else {
+      WriteCounts<vtkUnsignedShortArray>(scene, image, st, film);
+    }
+  }
   // Where the light went (units of source irradiance x m^2): the last five add
   // up to Source; Sensed / Source is the share on the film.
   vtkNew<vtkDoubleArray> power;
@@ -460,10 +554,8 @@ void WriteFilm(const schlieren::ShadowgraphImage& image, const OutputGeometry& g
 void WriteMap(const schlieren::ShadowgraphImage& image, const OutputGeometry& geometry,
               vtkImageData* map) {
   Place(map, geometry);
-  int dims[3];
-  map->GetDimensions(dims);
-  const vtkIdType stride[3] = {1, dims[0], static_cast<vtkIdType>(dims[0]) * dims[1]};
-  const vtkIdType su = stride[image.axes[0]], sv = stride[image.axes[1]];
+  const Strides st = PixelStrides(map, geometry);
+  const vtkIdType su = st.U, sv = st.V;
   const vtkIdType w = image.width, h = image.height;
   vtkNew<vtkFloatArray> deflection;
   deflection->SetName("Deflection");
@@ -528,13 +620,13 @@ void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input
   }
   const schlieren::ImageLayout& layout = out.Layout;
   const double ls = scene.lengthScale, layer = plan.Grid.layer[layout.axis];
-  WriteFilm(
-      out.Image,
-      ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, plan.Grid.centre, ls, layer),
-      film);
+  WriteFilm(scene, out.Image,
+            ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, plan.Grid.centre, ls,
+                           layer, scene.filmPlane),
+            film);
   WriteMap(out.Image,
            ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, plan.Grid.centre, ls,
-                          layer),
+                          layer, scene.filmPlane),
            map);
   ReportLostLight(self, scene, out.Image);
 }
@@ -620,19 +712,22 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
     return 1;
   }
   const double ls = scene.lengthScale;
-  const schlieren::ShadowgraphConfig config = schlieren::viewConfig(scene);
+  const schlieren::ShadowgraphConfig config =
+      schlieren::viewConfig(scene, {centre[0], centre[1], centre[2]});
   try {
     const schlieren::ImageLayout layout =
         schlieren::imageLayout(BoxFromCentre(lo, hi, centre, ls), config);
     const double layer = spacing[layout.axis];
-    SetOutputInformation(
-        outputVector->GetInformationObject(0),
-        ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, centre, ls, layer));
-    SetOutputInformation(
-        outputVector->GetInformationObject(1),
-        ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, centre, ls, layer));
+    SetOutputInformation(outputVector->GetInformationObject(0),
+                         ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, centre,
+                                        ls, layer, scene.filmPlane),
+                         FilmScalarType(scene));
+    SetOutputInformation(outputVector->GetInformationObject(1),
+                         ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, centre,
+                                        ls, layer, scene.filmPlane),
+                         VTK_FLOAT);
   } catch (const std::exception&) {
-    // A view axis or resolution out of range, or an input of no extent.
+    // A view axis, resolution or window out of range, or an input of no extent.
   }
   return 1;
 }

@@ -168,6 +168,16 @@ public:
     SPECTRAL               ///< splined cosine-series derivatives (FFTW)
   };
 
+  enum Sensors {
+    IRRADIANCE = 0, ///< the film's irradiance alone
+    CAMERA          ///< and the counts a camera records from it
+  };
+
+  enum FilmPlanes {
+    FOCUS_PLANE = 0, ///< the outputs where they lie, in the volume's frame
+    XY_PLANE         ///< u along x, v along y, at z = 0, for image writers
+  };
+
   enum DensitySources {
     DENSITY_ARRAY = 0, ///< input array 0 is the density, kg/m^3
     IDEAL_GAS          ///< rho = p / (R T) from input arrays 1 (Pa) and 2 (K)
@@ -324,6 +334,119 @@ public:
    */
   void SetLengthScale(double value);
   double GetLengthScale() const;
+  ///@}
+
+  ///@{
+  /**
+   * The film's rectangle (u0, v0, u1, v1) on the focus plane, in dataset
+   * units along the image axes u and v: a zoom at full resolution. All 0 (the
+   * default): the volume's bounds projected along the view. Light is launched
+   * wherever it can land in the window (the window grown by the largest
+   * displacement the volume can cause, within its projection), so a window
+   * reproduces the corresponding pixels of the full film.
+   */
+  void SetImageWindow(double u0, double v0, double u1, double v1);
+  void SetImageWindow(const double window[4]);
+  const double* GetImageWindow() const;
+  void GetImageWindow(double window[4]) const;
+  ///@}
+
+  ///@{
+  /**
+   * Where the outputs lie: FOCUS_PLANE (the default; on the focus plane and
+   * the entry face, in the volume's frame) or XY_PLANE (image u along x, v
+   * along y, at z = 0, whatever the view axis: one flat image, as the PNG and
+   * TIFF writers want it).
+   */
+  void SetFilmPlane(int value);
+  int GetFilmPlane() const;
+  void SetFilmPlaneToFocusPlane() { this->SetFilmPlane(FOCUS_PLANE); }
+  void SetFilmPlaneToXYPlane() { this->SetFilmPlane(XY_PLANE); }
+  ///@}
+
+  ///@{
+  /**
+   * IRRADIANCE (the default) or CAMERA: the film then also carries "Counts"
+   * (unsigned char for 8 bits, unsigned short above; the active scalars), what
+   * a camera records: electrons e = BackgroundLevel x FullWellCapacity x I,
+   * with ShotNoise drawn from Poisson(e), plus Gaussian ReadNoise; signal s =
+   * clamp(e / FullWellCapacity, 0, 1); counts = round((2^BitDepth - 1) s^Gamma).
+   * The noise depends on NoiseSeed and the pixel only.
+   */
+  void SetSensor(int value);
+  int GetSensor() const;
+  void SetSensorToIrradiance() { this->SetSensor(IRRADIANCE); }
+  void SetSensorToCamera() { this->SetSensor(CAMERA); }
+  ///@}
+
+  ///@{
+  /**
+   * Camera: bits per count, 8, 10, 12 (the default), 14 or 16.
+   */
+  void SetBitDepth(int value);
+  int GetBitDepth() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera: electrons at full scale, > 0 and <= 1e9. Default 20000.
+   */
+  void SetFullWellCapacity(double value);
+  double GetFullWellCapacity() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera: the share of full scale that undisturbed light (irradiance 1)
+   * reaches, > 0 and <= 1. Default 0.5.
+   */
+  void SetBackgroundLevel(double value);
+  double GetBackgroundLevel() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera: exponent of the count law, > 0. Default 1 (linear).
+   */
+  void SetGamma(double value);
+  double GetGamma() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera: Gaussian read noise in electrons RMS, >= 0. Default 0.
+   */
+  void SetReadNoise(double value);
+  double GetReadNoise() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera: Poisson shot noise on the electrons. Default on.
+   */
+  void SetShotNoise(bool value);
+  bool GetShotNoise() const;
+  void ShotNoiseOn() { this->SetShotNoise(true); }
+  void ShotNoiseOff() { this->SetShotNoise(false); }
+  ///@}
+
+  ///@{
+  /**
+   * Camera: the noise's seed; the same seed gives the same counts, for any
+   * thread count. Default 0.
+   */
+  void SetNoiseSeed(int value);
+  int GetNoiseSeed() const;
+  ///@}
+
+  ///@{
+  /**
+   * Camera: the light-sensitive share of each pixel's area, > 0 and <= 1: a
+   * centred square, over which the irradiance is box-integrated (the
+   * Irradiance array too). Default 1.
+   */
+  void SetFillFactor(double value);
+  double GetFillFactor() const;
   ///@}
 
   ///@{

@@ -13,6 +13,7 @@ endfunction()
 schlieren_show_if(DENSITY_ARRAY DensitySource 0)
 schlieren_show_if(IDEAL_GAS DensitySource 1)
 schlieren_show_if(SCHLIEREN Mode 1)
+schlieren_show_if(CAMERA Sensor 1)
 schlieren_show_if(KNIFE_EDGE CutoffShape 1)
 schlieren_show_if(STOP CutoffShape "2 3") # circular or annular
 schlieren_show_if(ANNULAR_STOP CutoffShape 3)

@@ -14,14 +14,36 @@ from vtkmodules.vtkIOImage import vtkPNGWriter
 IMAGE_AXES = {"X": (1, 2), "Y": (2, 0), "Z": (0, 1)}  # world axes of u and v per view
 
 
-def irradiance_uv(film, view_axis):
-    """The film's Irradiance as a [v, u] array (rows up v, columns along u)."""
+def film_uv(film, view_axis, name="Irradiance"):
+    """A film array (Irradiance, Counts) as a [v, u] array (rows up v, columns
+    along u), for a film on the focus plane (FilmPlane 'Focus Plane')."""
     nx, ny, nz = film.GetDimensions()
     # VTK stores x fastest: numpy axis 2 - a holds world axis a.
-    cube = numpy_support.vtk_to_numpy(film.GetPointData().GetArray("Irradiance"))
+    cube = numpy_support.vtk_to_numpy(film.GetPointData().GetArray(name))
     cube = cube.reshape(nz, ny, nx)
     u, v = IMAGE_AXES[view_axis.strip("+-")]
     return cube.transpose(2 - v, 2 - u, 2 - (3 - u - v))[:, :, 0]
+
+
+def irradiance_uv(film, view_axis):
+    """The film's Irradiance as a [v, u] array (rows up v, columns along u)."""
+    return film_uv(film, view_axis, "Irradiance")
+
+
+def write_counts_png(path, counts):
+    """Writes a [v, u] array of camera counts as they are: an 8-bit PNG for
+    unsigned char counts, a 16-bit PNG for unsigned short; v points up."""
+    height, width = counts.shape
+    picture = vtkImageData()
+    picture.SetDimensions(width, height, 1)
+    pixels = numpy_support.numpy_to_vtk(np.ascontiguousarray(counts).ravel(), deep=True)
+    pixels.SetName("Counts")
+    picture.GetPointData().SetScalars(pixels)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(picture)
+    writer.Write()
 
 
 def write_grey_png(path, irradiance, grey_per_irradiance):

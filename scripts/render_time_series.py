@@ -2,7 +2,10 @@
 
     pvbatch scripts/render_time_series.py --plugin <Schlieren.so> --output-dir DIR
         [--density rho] [--resolution 256 256] [--mode Shadowgraph|Schlieren]
-        [--view-axis +Z] [--length-scale 1] [--screen-distance 1] FILE [FILE ...]
+        [--view-axis +Z] [--length-scale 1] [--screen-distance 1]
+        [--sensor Irradiance|Camera] [--bit-depth 12] [--full-well 20000]
+        [--background-level 0.5] [--gamma 1] [--read-noise 0] [--no-shot-noise]
+        [--noise-seed 0] [--fill-factor 1] FILE [FILE ...]
     mpiexec -n 2 pvbatch --symmetric scripts/render_time_series.py ...   (same arguments)
 
 FILE: .vti files forming a series (one step each, in the order given, timed
@@ -14,6 +17,11 @@ one fixed linear mapping, grey = 128 x irradiance clamped to 0 .. 255
 and between runs. A PNG is W x H pixels as --resolution says: columns along
 the filter's image axis u, rows up its axis v ((u, v) = (y, z) for a +-X view,
 (z, x) for +-Y, (x, y) for +-Z).
+
+With --sensor Camera the frames are the camera's counts as recorded (the
+filter's Counts array, not rescaled): 16-bit PNGs, 8-bit for --bit-depth 8.
+Step i uses noise seed --noise-seed + i, so that each frame has its own noise,
+as a camera's frames do; a frame's counts depend on its seed only.
 
 Under MPI, rank r of R renders steps r, r + R, ... on its own: each rank drives
 its local VTK pipeline for the whole volume (piece 0 of 1), so no rank waits
@@ -33,7 +41,7 @@ from paraview import servermanager
 from vtkmodules.vtkCommonDataModel import vtkDataObject
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from grey_png import irradiance_uv, write_grey_png  # noqa: E402 (next to this script)
+from grey_png import film_uv, write_counts_png, write_grey_png  # noqa: E402 (next to this script)
 
 # The fixed mapping: grey = 128 x irradiance, rounded, clamped to 0 .. 255
 # (irradiance 0 .. 2 onto 0 .. 256). Undisturbed light, 1, is 128 exactly: a
@@ -54,6 +62,20 @@ parser.add_argument("--view-axis", choices=["+X", "-X", "+Y", "-Y", "+Z", "-Z"],
 parser.add_argument("--length-scale", type=float, default=1.0, help="metres per dataset unit")
 parser.add_argument("--screen-distance", type=float, default=1.0,
                     help="metres from the volume's mid-plane to the focus plane")
+parser.add_argument("--sensor", choices=["Irradiance", "Camera"], default="Irradiance",
+                    help="Camera: write the camera's counts (16-bit PNGs, 8-bit for 8 bits)")
+camera = parser.add_argument_group("camera (with --sensor Camera; the filter's properties)")
+camera.add_argument("--bit-depth", type=int, default=12, help="BitDepth: 8, 10, 12, 14 or 16")
+camera.add_argument("--full-well", type=float, default=20000.0,
+                    help="FullWellCapacity, electrons")
+camera.add_argument("--background-level", type=float, default=0.5,
+                    help="BackgroundLevel: share of full scale for undisturbed light")
+camera.add_argument("--gamma", type=float, default=1.0, help="Gamma of the count law")
+camera.add_argument("--read-noise", type=float, default=0.0, help="ReadNoise, electrons RMS")
+camera.add_argument("--no-shot-noise", action="store_true", help="ShotNoise off")
+camera.add_argument("--noise-seed", type=int, default=0,
+                    help="NoiseSeed of step 0; step i uses this + i")
+camera.add_argument("--fill-factor", type=float, default=1.0, help="FillFactor, 0 .. 1")
 parser.add_argument("files", nargs="+", metavar="FILE", help=".vti files of a series, or one .pvd")
 args = parser.parse_args()
 
@@ -89,6 +111,15 @@ img.ViewAxis = args.view_axis
 img.ImageResolution = args.resolution
 img.LengthScale = args.length_scale
 img.ScreenDistance = args.screen_distance
+img.Sensor = args.sensor
+if args.sensor == "Camera":
+    img.BitDepth = args.bit_depth
+    img.FullWellCapacity = args.full_well
+    img.BackgroundLevel = args.background_level
+    img.Gamma = args.gamma
+    img.ReadNoise = args.read_noise
+    img.ShotNoise = 0 if args.no_shot_noise else 1
+    img.FillFactor = args.fill_factor
 alg = img.GetClientSideObject()  # this rank's own vtkSchlierenImageFilter
 
 times = [float(t) for t in reader.GetProperty("TimestepValues")]  # empty: no time information
@@ -105,12 +136,18 @@ if rank == 0:
 
 
 def write_png(film, name):
-    """Irradiance to 8-bit grey by the fixed mapping: columns along u, rows up v."""
-    write_grey_png(name, irradiance_uv(film, args.view_axis), GREY_PER_IRRADIANCE)
+    """Irradiance to 8-bit grey by the fixed mapping, or the camera's counts as
+    they are: columns along u, rows up v."""
+    if args.sensor == "Camera":
+        write_counts_png(name, film_uv(film, args.view_axis, "Counts"))
+    else:
+        write_grey_png(name, film_uv(film, args.view_axis), GREY_PER_IRRADIANCE)
 
 
 for i in range(rank, steps, ranks):
     start = time.perf_counter()
+    if args.sensor == "Camera":
+        alg.SetNoiseSeed(args.noise_seed + i)  # this rank's filter: set directly
     # Piece 0 of 1 on every rank: the filter renders piece 0 only.
     if times:
         alg.UpdateTimeStep(times[i], 0, 1, 0)

@@ -2,15 +2,18 @@
 
 #include "schlieren/Memory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 namespace schlieren {
 
-double ShadowgraphConfig::estimatedBytes() const {
+double ShadowgraphConfig::estimatedBytes(double launchU, double launchV) const {
   const double sub = beamSubdivision, margin = 2.0 * apertureMargin;
-  const double verts = (double(width) + margin) * sub * ((double(height) + margin) * sub / 0.866);
+  const double lu = launchU > 0 ? launchU : double(width) + margin;
+  const double lv = launchV > 0 ? launchV : double(height) + margin;
+  const double verts = lu * sub * (lv * sub / 0.866);
   // Per vertex: mesh (16), ray batch (61), detected point and fate (17); two
   // beams per vertex: indices (12), power and flag (9), band bins (4 or more).
   const double perVertex = 16 + 61 + 17 + 2 * (12 + 9 + 6);
@@ -42,6 +45,34 @@ ImageLayout imageLayout(const Box& box, const ShadowgraphConfig& cfg) {
   return l;
 }
 
+double displacementBound(double deflection, double depth, double screenDistance) {
+  if (!(deflection >= 0 && deflection < 0.25) || !std::isfinite(depth) ||
+      !std::isfinite(screenDistance))
+    return INFINITY;
+  // The unit direction turns by at most |grad n| / n per metre of path, and a
+  // path deflected by under 0.27 rad is at most 1.04 times longer than along
+  // the axis: 1.1 covers it. The slope is tan, not sin, of the angle.
+  const double s = 1.1 * deflection, slope = s / std::sqrt(1.0 - s * s);
+  return slope * (depth + std::fabs(screenDistance - 0.5 * depth));
+}
+
+std::array<double, 4> launchWindow(const Box& box, const ImageLayout& l, double displacement,
+                                   double marginPixels) {
+  const int u = l.axes[0], v = l.axes[1];
+  std::array<double, 4> r = l.window;
+  // The medium's projection within `displacement` of the window: light from
+  // there can be bent into it.
+  const double d = std::isnan(displacement) ? INFINITY : displacement;
+  const double lo[2] = {std::max(box.lo[u], l.window[0] - d), std::max(box.lo[v], l.window[1] - d)};
+  const double hi[2] = {std::min(box.hi[u], l.window[2] + d), std::min(box.hi[v], l.window[3] + d)};
+  if (lo[0] < hi[0] && lo[1] < hi[1]) {
+    r = {std::min(r[0], lo[0]), std::min(r[1], lo[1]), std::max(r[2], hi[0]),
+         std::max(r[3], hi[1])};
+  }
+  const double mu = marginPixels * l.spacing[0], mv = marginPixels * l.spacing[1];
+  return {r[0] - mu, r[1] - mv, r[2] + mu, r[3] + mv};
+}
+
 void checkLensFits(const SchlierenLens& lens, const Box& box, const ShadowgraphConfig& cfg) {
   const ImageLayout layout = imageLayout(box, cfg);
   lens.checkPlacement(0.5 * std::fabs(box.hi[layout.axis] - box.lo[layout.axis]));
@@ -60,6 +91,10 @@ void ShadowgraphConfig::validate() const {
     s << "screen distance must be finite, got " << screenDistance;
   else if (!std::isfinite(apertureMargin) || apertureMargin < 0)
     s << "aperture margin must be finite and >= 0, got " << apertureMargin;
+  else if (!(std::isnan(maxDisplacement) || maxDisplacement >= 0))
+    s << "largest displacement must be NaN (from the medium) or >= 0, got " << maxDisplacement;
+  else if (!(fillFactor > 0 && fillFactor <= 1))
+    s << "fill factor must be > 0 and <= 1, got " << fillFactor;
   else if (!(std::isfinite(window[0]) && std::isfinite(window[1]) && std::isfinite(window[2]) &&
              std::isfinite(window[3])))
     s << "image window must be finite";

@@ -83,16 +83,24 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
   const double fi0 = (umin - g.u0) / g.du, fi1 = (umax - g.u0) / g.du;
   const double fj0 = (vmin - g.v0) / g.dv, fj1 = (vmax - g.v0) / g.dv;
   if (fi1 < 0 || fj1 < 0 || fi0 >= g.width || fj0 >= g.height) return; // off the film
+  // The sensitive square of pixel i spans [i + lo, i + hi] pixels (0 and 1 at
+  // a fill factor of 1, where the clip lines below are the pixel's edges).
+  const double lo = 0.5 * (1.0 - std::sqrt(g.fillFactor)), hi = 1.0 - lo;
   if (!(area > degenerateArea)) { // a caustic point: all the power at the centroid
     const double cu = (a.u + b.u + c.u) / 3.0, cv = (a.v + b.v + c.v) / 3.0;
-    const double fi = std::floor((cu - g.u0) / g.du), fj = std::floor((cv - g.v0) / g.dv);
-    if (fi >= 0 && fj >= 0 && fi < g.width && fj < g.height && fj >= rowBegin && fj < rowEnd)
+    const double xu = (cu - g.u0) / g.du, xv = (cv - g.v0) / g.dv;
+    const double fi = std::floor(xu), fj = std::floor(xv);
+    const bool sensed =
+        g.fillFactor == 1.0 || (xu - fi >= lo && xu - fi <= hi && xv - fj >= lo && xv - fj <= hi);
+    if (sensed && fi >= 0 && fj >= 0 && fi < g.width && fj < g.height && fj >= rowBegin &&
+        fj < rowEnd)
       fb[std::size_t(fj) * std::size_t(g.width) + std::size_t(fi)] += power;
     return;
   }
-  // Entirely inside one pixel (fully on the film): no clipping needed.
-  if (fi0 >= 0 && fj0 >= 0 && fi1 < g.width && fj1 < g.height && int(fi0) == int(fi1) &&
-      int(fj0) == int(fj1)) {
+  // Entirely inside one pixel (fully on the film) that senses all of it: no
+  // clipping needed.
+  if (g.fillFactor == 1.0 && fi0 >= 0 && fj0 >= 0 && fi1 < g.width && fj1 < g.height &&
+      int(fi0) == int(fi1) && int(fj0) == int(fj1)) {
     if (int(fj0) >= rowBegin && int(fj0) < rowEnd)
       fb[std::size_t(fj0) * std::size_t(g.width) + std::size_t(fi0)] += power;
     return;
@@ -104,14 +112,14 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
   const Poly tri = triangle(a, b, c);
   for (int j = j0; j <= j1; ++j) {
     Poly t, row;
-    clip(tri, 1, g.v0 + j * g.dv, true, t);
-    clip(t, 1, g.v0 + (j + 1) * g.dv, false, row);
+    clip(tri, 1, g.v0 + (j + lo) * g.dv, true, t);
+    clip(t, 1, g.v0 + (j + hi) * g.dv, false, row);
     if (row.n == 0) continue;
     double* line = fb + std::size_t(j) * std::size_t(g.width);
     for (int i = i0; i <= i1; ++i) {
       Poly x, cell;
-      clip(row, 0, g.u0 + i * g.du, true, x);
-      clip(x, 0, g.u0 + (i + 1) * g.du, false, cell);
+      clip(row, 0, g.u0 + (i + lo) * g.du, true, x);
+      clip(x, 0, g.u0 + (i + hi) * g.du, false, cell);
       if (cell.n) line[i] += scale * polyArea(cell);
     }
   }
@@ -121,7 +129,7 @@ void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const 
                     double power, double* fb, int rowBegin, int rowEnd) {
   const double s = signedArea(a, b, c);
   if (s == 0.0) return;
-  const double value = power / std::fabs(s) * g.du * g.dv;
+  const double value = power / std::fabs(s) * g.du * g.dv * g.fillFactor;
   const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
   const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
   const int i0 = std::max(0, int(std::ceil((umin - g.u0) / g.du - 0.5)));

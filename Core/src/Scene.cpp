@@ -70,6 +70,18 @@ void validateCustom(const CustomNumerics& c) {
   inRange("SourceSamples", c.sourceSamples, 1, kMaxSourceSamples);
 }
 
+void validateWindow(const std::array<double, 4>& w) {
+  if (w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0) return; // the volume's projection
+  if (std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]) && std::isfinite(w[3]) &&
+      w[2] > w[0] && w[3] > w[1])
+    return;
+  std::ostringstream s;
+  s << "ImageWindow must be all 0 (the volume's projection) or finite u0 v0 u1 v1 with u1 > u0 "
+       "and v1 > v0, got "
+    << w[0] << " " << w[1] << " " << w[2] << " " << w[3];
+  refuse(s.str());
+}
+
 void validateBench(const Scene& scene) {
   const SchlierenSetup& b = scene.bench;
   positive("FocalLength", b.lens.focalLength, " m");
@@ -117,29 +129,42 @@ void validateScene(const Scene& scene) {
   }
   finite("ScreenDistance", scene.screenDistance);
   positive("LengthScale", scene.lengthScale, " m per dataset unit");
+  validateWindow(scene.imageWindow);
+  choice("FilmPlane", scene.filmPlane, 2, "0 (Focus Plane), 1 (XY Plane)");
+  choice("Sensor", scene.sensor, 2, "0 (Irradiance), 1 (Camera)");
+  if (scene.sensor == SensorType::Camera) scene.camera.validate();
   choice("Sampling", scene.sampling, 2, "0 (Box), 1 (Impulse)");
   choice("Accuracy", scene.accuracy, 4, "0 (Draft), 1 (Standard), 2 (Reference), 3 (Custom)");
   if (scene.accuracy == Accuracy::Custom) validateCustom(scene.custom);
   if (scene.mode == ImagingMode::Schlieren) validateBench(scene);
 }
 
-ShadowgraphConfig viewConfig(const Scene& scene) {
+ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre) {
   ShadowgraphConfig c;
   c.axis = scene.viewAxis / 2;
   c.negativeDirection = scene.viewAxis % 2 == 1;
   c.width = scene.imageResolution[0];
   c.height = scene.imageResolution[1];
   c.screenDistance = scene.screenDistance;
+  const std::array<double, 4>& w = scene.imageWindow;
+  if (!(w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0) && c.axis >= 0 && c.axis < 3) {
+    const std::array<int, 2> uv = imageAxes(c.axis);
+    const double ls = scene.lengthScale, cu = centre[std::size_t(uv[0])],
+                 cv = centre[std::size_t(uv[1])];
+    c.window = {(w[0] - cu) * ls, (w[1] - cv) * ls, (w[2] - cu) * ls, (w[3] - cv) * ls};
+  }
   return c;
 }
 
-ResolvedScene resolveScene(const Scene& scene, double cellSize) {
+ResolvedScene resolveScene(const Scene& scene, double cellSize,
+                           const std::array<double, 3>& centre) {
   validateScene(scene);
   positive("the grid's cell size", cellSize, " m");
   ResolvedScene r;
-  r.config = viewConfig(scene);
+  r.config = viewConfig(scene, centre);
   ShadowgraphConfig& c = r.config;
   c.sampling = scene.sampling;
+  if (scene.sensor == SensorType::Camera) c.fillFactor = scene.camera.fillFactor;
   r.bench = scene.bench;
   r.bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
   if (scene.accuracy == Accuracy::Custom) {
@@ -172,6 +197,18 @@ const char* gradientName(GradientMethod method) {
   static const char* const names[] = {"Spline Derivative", "Finite Difference", "Spectral"};
   const int k = static_cast<int>(method);
   return k >= 0 && k < 3 ? names[k] : "unknown";
+}
+
+const char* sensorName(SensorType sensor) {
+  return sensor == SensorType::Camera
+             ? "Camera"
+             : (sensor == SensorType::Irradiance ? "Irradiance" : "unknown");
+}
+
+const char* filmPlaneName(FilmPlane placement) {
+  return placement == FilmPlane::XY
+             ? "XY Plane"
+             : (placement == FilmPlane::FocusPlane ? "Focus Plane" : "unknown");
 }
 
 namespace {
@@ -216,6 +253,19 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
   os << in << "SourceSamples: " << n.sourceSamples << "\n";
 }
 
+void printSensor(std::ostream& os, const Scene& scene, const std::string& in) {
+  const SensorSettings& c = scene.camera;
+  os << in << "Sensor: " << sensorName(scene.sensor) << "\n";
+  os << in << "BitDepth: " << c.bitDepth << " bits\n";
+  os << in << "FullWellCapacity: " << c.fullWellCapacity << " electrons\n";
+  os << in << "BackgroundLevel: " << c.backgroundLevel << " of full scale\n";
+  os << in << "Gamma: " << c.gamma << "\n";
+  os << in << "ReadNoise: " << c.readNoise << " electrons RMS\n";
+  os << in << "ShotNoise: " << (c.shotNoise ? "On" : "Off") << "\n";
+  os << in << "NoiseSeed: " << c.noiseSeed << "\n";
+  os << in << "FillFactor: " << c.fillFactor << "\n";
+}
+
 void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
   const SchlierenSetup& b = scene.bench;
   os << in << "FocalLength: " << b.lens.focalLength << " m\n";
@@ -249,6 +299,12 @@ void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
      << "\n";
   os << in << "ScreenDistance: " << scene.screenDistance << " m\n";
   os << in << "LengthScale: " << scene.lengthScale << " m per dataset unit\n";
+  const std::array<double, 4>& w = scene.imageWindow;
+  os << in << "ImageWindow: " << w[0] << " " << w[1] << " " << w[2] << " " << w[3]
+     << (w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0 ? " (the volume's projection)\n"
+                                                          : " dataset units\n");
+  os << in << "FilmPlane: " << filmPlaneName(scene.filmPlane) << "\n";
+  printSensor(os, scene, in);
   printNumerics(os, scene, in);
   printBench(os, scene, in);
 }

@@ -69,8 +69,8 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     // methods) three double derivative volumes at once.
     const double channels = method == GradientMethod::SplineDerivative ? 1.0 : 4.0;
     std::ostringstream s;
-    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x "
-      << grid_.dims[2] << " samples";
+    s << "a spline medium of " << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2]
+      << " samples";
     checkMemory(double(count) * (8.0 + channels * (sizeof(Scalar) + 8.0)), s.str());
   }
   std::vector<double> buf(count);
@@ -193,6 +193,55 @@ template <class Scalar> double SplineMedium<Scalar>::quietFraction() const {
   for (std::uint8_t q : quiet_)
     n += q;
   return double(n) / double(quiet_.size());
+}
+
+template <class Scalar> double SplineMedium<Scalar>::deflectionBound(int axis) const {
+  // A cubic B-spline is a convex combination of its 4 x 4 x 4 taps, and its
+  // derivative along an axis one of the taps' differences along it (times
+  // 1 / spacing): the coefficients bound n from below and, slab by slab
+  // across `axis`, |grad n| from above. A path crosses each slab once.
+  const std::size_t channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
+  const std::size_t dims[3] = {std::size_t(grid_.dims[0] + 2 * kPad),
+                               std::size_t(grid_.dims[1] + 2 * kPad),
+                               std::size_t(grid_.dims[2] + 2 * kPad)};
+  const std::size_t stride[3] = {channels, dims[0] * channels, dims[0] * dims[1] * channels};
+  const int along = std::min(std::max(axis, 0), 2);
+  // planeMax[a][p]: the largest |dn / dx_a| that coefficient plane p takes part in.
+  std::vector<double> planeMax[3];
+  for (auto& m : planeMax)
+    m.assign(dims[along], 0.0);
+  double lowest = 0.0;
+  for (std::size_t k = 0; k < dims[2]; ++k)
+    for (std::size_t j = 0; j < dims[1]; ++j)
+      for (std::size_t i = 0; i < dims[0]; ++i) {
+        const std::size_t q = ((k * dims[1] + j) * dims[0] + i) * channels, index[3] = {i, j, k};
+        const std::size_t p = index[along];
+        lowest = std::min(lowest, double(coeff_[q]));
+        for (int a = 0; a < 3; ++a) {
+          double g = 0.0;
+          if (channels == 4)
+            g = std::fabs(double(coeff_[q + 1 + std::size_t(a)]));
+          else if (index[a] > 0)
+            g = std::fabs(double(coeff_[q]) - double(coeff_[q - stride[a]])) * invh_[a];
+          planeMax[a][p] = std::max(planeMax[a][p], g);
+        }
+      }
+  const double nMin = ambient_ + lowest;
+  if (!(nMin > 0)) return INFINITY;
+  // The slab between planes t + 1 and t + 2 looks up planes t .. t + 3.
+  double integral = 0.0;
+  for (std::size_t t = 0; t + 3 < dims[along]; ++t) {
+    double g2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      double m = 0.0;
+      for (std::size_t p = t; p < t + 4; ++p)
+        m = std::max(m, planeMax[a][p]);
+      g2 += m * m;
+    }
+    integral += std::sqrt(g2) * grid_.spacing[along];
+  }
+  // 1e-5: the float arithmetic of a lookup may exceed the exact bound a little.
+  return (1.0 + 1e-5) * integral / nMin;
 }
 
 template class SplineMedium<float>;

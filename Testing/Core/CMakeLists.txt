@@ -11,10 +11,12 @@ add_executable(schlieren_core_tests
   LensTest.cpp
   RayTest.cpp
   SchlierenTest.cpp
+  SensorTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp
   ValidMaskTest.cpp
+  WindowTest.cpp
 )
 target_link_libraries(schlieren_core_tests PRIVATE schlieren::core GTest::gtest GTest::gtest_main
   schlieren_warnings)

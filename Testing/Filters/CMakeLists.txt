@@ -70,3 +70,14 @@ foreach(case IN ITEMS Defaults Enumerations EnumRanges GroupsAndHints DetectsDri
   add_test(NAME Filters.Xml${case} COMMAND TestSchlierenXml ${case} "${schlieren_plugin_xml}")
   set_tests_properties(Filters.Xml${case} PROPERTIES TIMEOUT 300 LABELS Filters)
 endforeach()
+
+# ImageWindow, the camera's counts (a 16-bit PNG round trip among them), the
+# fill factor and the camera's bad settings.
+add_executable(TestSchlierenCamera TestSchlierenCamera.cxx)
+target_link_libraries(TestSchlierenCamera PRIVATE
+  Schlieren::Filters schlieren::core schlieren_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage)
+foreach(case IN ITEMS Window WindowViews Counts PngRoundTrip FillFactor BadSettings)
+  add_test(NAME Filters.Camera${case} COMMAND TestSchlierenCamera ${case} "${schlieren_test_temp}")
+  set_tests_properties(Filters.Camera${case} PROPERTIES TIMEOUT 300 LABELS Filters)
+endforeach()

@@ -125,10 +125,29 @@ std::vector<Expected> ImagingTable() {
                 return std::vector<double>{double(f->GetImageResolution()[0]),
                                            double(f->GetImageResolution()[1])};
               }),
+      Numbers("ImageWindow",
+              [](Filter* f) {
+                const double* w = f->GetImageWindow();
+                return std::vector<double>{w[0], w[1], w[2], w[3]};
+              }),
       SCHLIEREN_SCALAR(ScreenDistance),
       SCHLIEREN_SCALAR(LengthScale),
       SCHLIEREN_SCALAR(Wavelength),
-      SCHLIEREN_SCALAR(GladstoneDaleCoefficient)};
+      SCHLIEREN_SCALAR(GladstoneDaleCoefficient),
+      SCHLIEREN_ENUM(FilmPlane, {"Focus Plane", Filter::FOCUS_PLANE},
+                     {"XY Plane", Filter::XY_PLANE})};
+}
+
+std::vector<Expected> SensorTable() {
+  return {SCHLIEREN_ENUM(Sensor, {"Irradiance", Filter::IRRADIANCE}, {"Camera", Filter::CAMERA}),
+          SCHLIEREN_SCALAR(BitDepth),
+          SCHLIEREN_SCALAR(FullWellCapacity),
+          SCHLIEREN_SCALAR(BackgroundLevel),
+          SCHLIEREN_SCALAR(Gamma),
+          SCHLIEREN_SCALAR(ReadNoise),
+          SCHLIEREN_SCALAR(ShotNoise),
+          SCHLIEREN_SCALAR(NoiseSeed),
+          SCHLIEREN_SCALAR(FillFactor)};
 }
 
 std::vector<Expected> BenchTable() {
@@ -173,7 +192,7 @@ std::vector<Expected> NumericsTable() {
 
 std::vector<Expected> Table() {
   std::vector<Expected> t;
-  for (auto part : {InputTable(), ImagingTable(), BenchTable(), NumericsTable()}) {
+  for (auto part : {InputTable(), ImagingTable(), SensorTable(), BenchTable(), NumericsTable()}) {
     t.insert(t.end(), part.begin(), part.end());
   }
   return t;
@@ -566,7 +585,7 @@ void EnumRanges() {
     }
   }
   std::cout << enums << " enumerations probed one past either end\n";
-  Check(enums == 11, "11 enumerations in the table, found " + std::to_string(enums));
+  Check(enums == 13, "13 enumerations in the table, found " + std::to_string(enums));
 }
 
 void Summary(vtkPVXMLElement* proxy) {

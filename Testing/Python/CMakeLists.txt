@@ -59,6 +59,12 @@ add_test(NAME Python.TimeSeries2Ranks
   COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
           "${SCHLIEREN_PVBATCH}" --symmetric --force-offscreen-rendering "${series_script}"
           ${series_options} --output-dir "${series_dir}/2ranks" ${series_files})
+# The camera's counts, 16-bit frames, on 2 ranks (each step its own seed).
+add_test(NAME Python.TimeSeriesCamera
+  COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
+          "${SCHLIEREN_PVBATCH}" --symmetric --force-offscreen-rendering "${series_script}"
+          ${series_options} --sensor Camera --read-noise 3 --noise-seed 5
+          --output-dir "${series_dir}/camera" ${series_files})
 # Without --symmetric only rank 0 would run the script: it must say so and stop.
 add_test(NAME Python.TimeSeriesNeedsSymmetric
   COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
@@ -69,10 +75,12 @@ add_test(NAME Python.TimeSeriesCompare
           "${script_dir}/TestTimeSeries.py" "${plugin}" "${series_dir}" compare)
 
 set_tests_properties(Python.TimeSeriesGenerate Python.TimeSeries1Rank Python.TimeSeries2Ranks
-                     Python.TimeSeriesNeedsSymmetric Python.TimeSeriesCompare
+                     Python.TimeSeriesCamera Python.TimeSeriesNeedsSymmetric
+                     Python.TimeSeriesCompare
   PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.TimeSeriesGenerate PROPERTIES FIXTURES_SETUP schlieren_series)
-set_tests_properties(Python.TimeSeries1Rank Python.TimeSeries2Ranks PROPERTIES
+set_tests_properties(Python.TimeSeries1Rank Python.TimeSeries2Ranks Python.TimeSeriesCamera
+  PROPERTIES
   FIXTURES_REQUIRED schlieren_series FIXTURES_SETUP schlieren_series_frames)
 set_tests_properties(Python.TimeSeriesNeedsSymmetric PROPERTIES
   FIXTURES_REQUIRED schlieren_series PASS_REGULAR_EXPRESSION "add --symmetric")

@@ -158,6 +158,42 @@ for t in TIMES:
               "t=%g: output %d has DATA_TIME_STEP %s, %d points" % (
                   t, port, stamp, data.GetNumberOfPoints()))
 
+# The camera run (--sensor Camera --read-noise 3 --noise-seed 5, 2 ranks): each
+# frame is 16-bit counts equal to the filter's own for that step, seed 5 + i.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "scripts"))
+from grey_png import film_uv  # noqa: E402 (the script's own helper)
+
+found = sorted(os.path.basename(p) for p in glob.glob(os.path.join(work, "camera", "*.png")))
+check(found == expected, "camera: frames %s" % found)
+cam = SchlierenImage(Input=OpenDataFile(volumes))
+cam.Density = ["POINTS", "rho"]
+cam.ImageResolution = [WIDTH, WIDTH]
+cam.ScreenDistance = 1.0
+cam.Sensor = "Camera"
+cam.ReadNoise = 3.0
+cam_alg = cam.GetClientSideObject()
+for i, name in enumerate(expected):
+    if name not in found:
+        continue
+    frame = read_png(os.path.join(work, "camera", name))
+    cam_alg.SetNoiseSeed(5 + i)
+    cam_alg.UpdateTimeStep(TIMES[i])
+    own = film_uv(cam_alg.GetOutputDataObject(0), "+Z", "Counts")  # rows up v, as read_png
+    check(frame.dtype == np.uint16 and frame.shape == (WIDTH, WIDTH),
+          "camera frame %d: 16-bit, %s pixels" % (i, frame.shape))
+    check(np.array_equal(frame, own), "camera frame %d equals the filter's counts for seed %d"
+          % (i, 5 + i))
+    corner = frame[:16, :16].astype(np.float64)  # undisturbed light: 2047.5 +- 20.5
+    check(abs(corner.mean() - 2047.5) < 7 and 250 < corner.var() < 600,
+          "camera frame %d: undisturbed counts mean %.1f, variance %.0f (Poisson and read "
+          "noise: 420)" % (i, corner.mean(), corner.var()))
+if len(found) == len(expected):
+    first = read_png(os.path.join(work, "camera", expected[0]))
+    second = read_png(os.path.join(work, "camera", expected[1]))
+    check(not np.array_equal(first[:16, :16], second[:16, :16]),
+          "camera frames 0 and 1 carry their own noise")
+
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)

@@ -41,26 +41,35 @@ struct ShadowgraphConfig {
   int width = 512, height = 512;  // pixels along the image axes
   double screenDistance = 0.0;    // m, focus plane from the medium's mid-plane, along the light
   int beamSubdivision = 2;        // beam-mesh vertices per pixel edge, >= 1
-  double apertureMargin = 2.0;    // pixels of undisturbed light added around the image window
+  double apertureMargin = 2.0;    // pixels of undisturbed light added around the launched light
+  double fillFactor = 1.0;        // light-sensitive share of each pixel, a centred square
   Sampling sampling = Sampling::Box;
   TraceSettings trace; // stepSize in metres
   ExecutionSettings execution;
   bool sourceMap = true; // trace pixel-centre rays for deflection and OPD
   // Image window (u0, v0, u1, v1) in world metres on the image axes; when
-  // unset (u1 <= u0), the medium's bounds projected along the view.
+  // unset (u1 <= u0), the medium's bounds projected along the view. Light is
+  // launched wherever it can land in it (see launchWindow).
   std::array<double, 4> window{0, 0, 0, 0};
+  // The farthest (m) a ray can land on the focus plane from its launch point,
+  // which sets how far around the window light is launched. NaN: the bound of
+  // a medium that has deflectionBound(axis), else 0 (the window and margin
+  // alone: right when the window holds the medium's projection). INFINITY:
+  // light over the whole projection.
+  double maxDisplacement = NAN;
   // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
   // exceed what this machine has (the message gives both amounts).
   void validate() const;
-  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps).
-  double estimatedBytes() const;
+  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps), for
+  // light launched over launchU x launchV pixels (0: the window and margin).
+  double estimatedBytes(double launchU = 0, double launchV = 0) const;
 };
 
 // Where the light went, in units of source irradiance x m^2 (I_src = 1):
 // source = sensed + outside + blocked + failed + lost to round-off.
 struct PowerBudget {
   double source = 0;  // all beams of the mesh
-  double sensed = 0;  // deposited on the film's pixels
+  double sensed = 0;  // deposited on the film's pixels (fill factor < 1: reaching them)
   double outside = 0; // landed on the focus plane outside the film
   double blocked = 0; // stopped by a cutoff or stop (or by the shadowgraph's optics)
   double failed = 0;  // beams with a vertex whose trace failed (non-finite, reversed, step limit)
@@ -74,6 +83,7 @@ struct ShadowgraphImage {
   std::array<double, 2> spacing{1, 1}; // pixel size, m
   double planeCoordinate = 0;          // focus plane position along the view axis, m
   std::vector<double> irradiance;      // width x height, u fastest; undisturbed light = 1
+  std::array<double, 4> launched{};    // the source-plane rectangle light was launched over
   // Source-plane map, one pixel-centre ray per pixel (empty unless sourceMap):
   std::vector<double> deflection;            // 2 per pixel: angles towards +u and +v, rad
   std::vector<double> opticalPathDifference; // m, against undisturbed ambient light
@@ -99,6 +109,23 @@ struct ImageLayout {
 // Throws InvalidInput for a window of zero size, a view axis outside 0 .. 2
 // or fewer than 1 pixel per side.
 ImageLayout imageLayout(const Box& mediumBounds, const ShadowgraphConfig& config);
+
+// The farthest a ray can land on the focus plane from the point where it was
+// launched, through a medium `depth` metres deep along the light in which the
+// integral of |grad n| / n along its path is at most `deflection` (rad), with
+// the focus plane `screenDistance` from the mid-plane: the ray's slope stays
+// below sigma ~ deflection, so it moves at most sigma (depth + |screenDistance
+// - depth / 2|). INFINITY when there is no bound, or it would allow
+// deflections of 0.25 rad or more.
+double displacementBound(double deflection, double depth, double screenDistance);
+
+// Where to launch light: the source-plane rectangle (u0, v0, u1, v1) holding
+// every point whose light can land in the window, grown by `marginPixels`
+// pixels. Light outside the medium's projection travels straight, so that is
+// the window and the part of the medium's projection within `displacement` of
+// it; INFINITY takes the whole projection.
+std::array<double, 4> launchWindow(const Box& mediumBounds, const ImageLayout& layout,
+                                   double displacement, double marginPixels);
 
 // Throws InvalidInput when the schlieren lens cannot take this render's light:
 // placed inside the medium, or a thick lens narrower than the light.

@@ -1,6 +1,7 @@
 #pragma once
 // Implementation of renderShadowgraph (included by Imager.h).
 #include "schlieren/Error.h"
+#include "schlieren/Memory.h"
 #include "schlieren/Summation.h"
 
 #include <tbb/parallel_for.h>
@@ -8,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <type_traits>
+#include <utility>
 
 namespace schlieren {
 
@@ -77,11 +81,31 @@ inline bool toPlane(const ViewFrame& f, const Ray& r, double s, double nAmbient,
 
 namespace detail {
 
+// Media that bound their deflection (deflectionBound(axis)) let the launch
+// follow the largest displacement (cfg.maxDisplacement NaN); for the others it
+// is 0 unless the caller sets it.
+template <class M, class = void> struct BoundsDeflection : std::false_type {};
+template <class M>
+struct BoundsDeflection<M, std::void_t<decltype(std::declval<const M&>().deflectionBound(0))>>
+    : std::true_type {};
+
+template <class M> double largestDisplacement(const M& medium, const ShadowgraphConfig& cfg) {
+  if (!std::isnan(cfg.maxDisplacement)) return cfg.maxDisplacement;
+  if constexpr (BoundsDeflection<M>::value) {
+    const Box b = medium.bounds();
+    return displacementBound(medium.deflectionBound(cfg.axis),
+                             std::fabs(b.hi[cfg.axis] - b.lo[cfg.axis]), cfg.screenDistance);
+  } else {
+    return 0.0;
+  }
+}
+
 // Everything a render holds fixed across its passes.
 struct RenderPlan {
   ViewFrame frame;
   PixelGrid pixels;
-  std::array<double, 4> window; // film rectangle (u0, v0, u1, v1)
+  std::array<double, 4> window;   // film rectangle (u0, v0, u1, v1)
+  std::array<double, 4> launched; // the beams' rectangle on the source plane
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
@@ -102,10 +126,19 @@ template <class M> RenderPlan makePlan(const M& medium, const ShadowgraphConfig&
   pg.v0 = plan.window[1];
   pg.du = layout.spacing[0];
   pg.dv = layout.spacing[1];
-  // Beams over the window plus a margin of undisturbed light.
-  const double mu = cfg.apertureMargin * pg.du, mv = cfg.apertureMargin * pg.dv;
-  plan.mesh = makeBeamMesh(plan.window[0] - mu, plan.window[1] - mv, plan.window[2] + mu,
-                           plan.window[3] + mv, std::min(pg.du, pg.dv) / cfg.beamSubdivision);
+  pg.fillFactor = cfg.fillFactor;
+  // Beams wherever light can land on the film, plus a margin of undisturbed light.
+  const std::array<double, 4> l = plan.launched =
+      launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
+  const double lu = (l[2] - l[0]) / pg.du, lv = (l[3] - l[1]) / pg.dv;
+  if (lu > cfg.width + 2 * cfg.apertureMargin + 1e-9 * lu ||
+      lv > cfg.height + 2 * cfg.apertureMargin + 1e-9 * lv) {
+    std::ostringstream what;
+    what << "launching light over " << lu << " x " << lv
+         << " pixels, wherever it can land in the image window (ImageWindow)";
+    checkMemory(cfg.estimatedBytes(lu, lv), what.str());
+  }
+  plan.mesh = makeBeamMesh(l[0], l[1], l[2], l[3], std::min(pg.du, pg.dv) / cfg.beamSubdivision);
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
     plan.beamArea[t] = plan.mesh.area(t);
@@ -254,7 +287,8 @@ inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan,
   img.origin = {pg.u0 + 0.5 * pg.du, pg.v0 + 0.5 * pg.dv};
   img.vertices = plan.mesh.vertexCount();
   img.beams = plan.mesh.triangles.size();
-  const double pixelArea = pg.du * pg.dv;
+  img.launched = plan.launched;
+  const double pixelArea = pg.du * pg.dv * pg.fillFactor; // the sensitive area
   img.irradiance.resize(fb.size());
   for (std::size_t k = 0; k < fb.size(); ++k) {
     budget.sensed.add(fb[k]);
@@ -262,6 +296,11 @@ inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan,
   }
   img.power = {budget.source.value(),  budget.sensed.value(), budget.outside.value(),
                budget.blocked.value(), budget.failed.value(), budget.lost.value()};
+  // Pixels that sense part of their area: what reached the film is the rest
+  // of the budget.
+  if (pg.fillFactor < 1.0)
+    img.power.sensed = img.power.source - img.power.outside - img.power.blocked - img.power.failed -
+                       img.power.lost;
 }
 
 // One ray per pixel centre: deflection angles and optical path difference to

@@ -10,9 +10,12 @@
 namespace schlieren {
 
 // Pixel (i, j) covers [u0 + i du, u0 + (i+1) du] x [v0 + j dv, v0 + (j+1) dv].
+// Only a centred square of fillFactor times its area senses light (the box
+// deposit clips to it; impulse samples scale by it).
 struct PixelGrid {
   int width = 0, height = 0;
   double u0 = 0, v0 = 0, du = 1, dv = 1;
+  double fillFactor = 1.0;
 };
 
 struct Point2 {

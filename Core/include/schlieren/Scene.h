@@ -9,6 +9,7 @@
 #include "schlieren/Imager.h"
 #include "schlieren/Integrators.h"
 #include "schlieren/Optics.h"
+#include "schlieren/Sensor.h"
 #include "schlieren/SplineMedium.h"
 
 #include <array>
@@ -18,6 +19,14 @@
 namespace schlieren {
 
 enum class ImagingMode { Shadowgraph, Schlieren };
+enum class SensorType {
+  Irradiance, // the film's irradiance alone
+  Camera,     // and the counts a camera records (Scene::camera)
+};
+enum class FilmPlane {
+  FocusPlane, // the outputs where they lie: the film on the focus plane, in the volume's frame
+  XY,         // image u along x, v along y, at z = 0: flat in z, as image writers want
+};
 enum class DensitySource {
   DensityArray, // the density array, kg/m^3
   IdealGas,     // rho = p / (R T) from pressure (Pa) and temperature (K) arrays
@@ -51,6 +60,12 @@ struct Scene {
   std::array<int, 2> imageResolution{512, 512}; // pixels along u and v
   double screenDistance = 0;                    // m, focus plane from the volume's mid-plane
   double lengthScale = 1;                       // m per dataset unit
+  // (u0, v0, u1, v1) on the focus plane, dataset units; all 0: the volume's
+  // bounds projected along the view.
+  std::array<double, 4> imageWindow{0, 0, 0, 0};
+  FilmPlane filmPlane = FilmPlane::FocusPlane;
+  SensorType sensor = SensorType::Irradiance;
+  SensorSettings camera; // Camera sensor only
   Sampling sampling = Sampling::Box;
   Accuracy accuracy = Accuracy::Standard;
   CustomNumerics custom;
@@ -75,8 +90,10 @@ inline constexpr int kMaxSourceSamples = 100000;
 void validateScene(const Scene& scene);
 
 // The view part of the imager's configuration (axis, direction, resolution,
-// screen distance), unchecked: enough to lay out the outputs before a render.
-ShadowgraphConfig viewConfig(const Scene& scene);
+// screen distance, window), unchecked: enough to lay out the outputs before a
+// render. The core works in metres from the volume's centre: `centre` (dataset
+// units) places ImageWindow there.
+ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre);
 
 // The imager's configuration for a medium whose cells are `cellSize` metres
 // (what step sizes in cells refer to), with the presets applied.
@@ -84,7 +101,8 @@ struct ResolvedScene {
   ShadowgraphConfig config;
   SchlierenSetup bench;
 };
-ResolvedScene resolveScene(const Scene& scene, double cellSize);
+ResolvedScene resolveScene(const Scene& scene, double cellSize,
+                           const std::array<double, 3>& centre);
 
 // Every setting with its unit, one per line after `indent` (VTK's PrintSelf).
 void printScene(std::ostream& os, const Scene& scene, const std::string& indent);
@@ -93,5 +111,7 @@ void printScene(std::ostream& os, const Scene& scene, const std::string& indent)
 const char* viewAxisName(int viewAxis);      // "+X" .. "-Z"
 const char* accuracyName(Accuracy accuracy); // "Draft" .. "Custom"
 const char* gradientName(GradientMethod method);
+const char* sensorName(SensorType sensor);      // "Irradiance", "Camera"
+const char* filmPlaneName(FilmPlane placement); // "Focus Plane", "XY Plane"
 
 } // namespace schlieren

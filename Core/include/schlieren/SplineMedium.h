@@ -51,6 +51,10 @@ public:
   }
   Box bounds() const { return grid_.bounds(); }
   double ambientIndex() const { return ambient_; }
+  // An upper bound, from the coefficients, of the integral of |grad n| / n
+  // along any path that crosses the grid once along world axis `axis` (rad):
+  // what the imager's launch margin follows from. INFINITY if n may reach 0.
+  double deflectionBound(int axis) const;
   const UniformGrid& grid() const { return grid_; }
   GradientMethod gradientMethod() const { return method_; }
   std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }

@@ -1,0 +1,156 @@
+// The image window: a window reproduces the corresponding pixels of the full
+// film, because light is launched wherever it can land in it (the window grown
+// by the largest displacement, within the medium's projection). The bound is
+// checked against displacements measured by tracing, and a fixed margin is
+// shown to miss light.
+#include "schlieren/Imager.h"
+#include "schlieren/SplineMedium.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+using namespace schlieren;
+
+namespace {
+
+const double kPi = std::acos(-1.0);
+
+// A diverging Gaussian lens, n = 1 + A exp(-|r|^2 / (2 s^2)) with Phi0 = A
+// sqrt(2 pi) s = -2.8 um, on 65^3 points over an 8 mm cube: at 0.3 m it pushes
+// light outwards by up to 4 pixels of the 64 x 64 film (0.5 mm).
+struct Lens {
+  UniformGrid grid;
+  std::vector<double> n;
+  double s = 1e-3, A = -2.8e-6 / (std::sqrt(2 * kPi) * 1e-3);
+  Lens() {
+    grid.dims = {65, 65, 65};
+    grid.spacing = {0.125e-3, 0.125e-3, 0.125e-3};
+    grid.origin = {-4e-3, -4e-3, -4e-3};
+    n = schlieren::testing::sampleOn(
+        grid, [&](const Vec3& p) { return 1.0 + A * std::exp(-dot(p, p) / (2 * s * s)); });
+  }
+};
+
+ShadowgraphConfig film(int w, int h, std::array<double, 4> window) {
+  ShadowgraphConfig c;
+  c.width = w;
+  c.height = h;
+  c.window = window;
+  c.screenDistance = 0.3;
+  c.beamSubdivision = 3;
+  c.trace.stepSize = 0.5 * 0.125e-3;
+  c.sourceMap = false;
+  return c;
+}
+
+// Pixels [i0, i0 + 16) x [j0, j0 + 16) of the full 64 x 64 film over the
+// volume's projection, rendered as a 16 x 16 window of the same pixels.
+struct Comparison {
+  double worst = 0;
+  std::size_t vertices = 0;
+  std::array<double, 4> launched{};
+};
+template <class M>
+Comparison windowAgainstFull(const M& medium, double maxDisplacement, int i0, int j0) {
+  const ShadowgraphImage full = renderShadowgraph(medium, film(64, 64, {}));
+  const double du = full.spacing[0], dv = full.spacing[1];
+  const double u0 = full.origin[0] - 0.5 * du, v0 = full.origin[1] - 0.5 * dv;
+  ShadowgraphConfig c =
+      film(16, 16, {u0 + i0 * du, v0 + j0 * dv, u0 + (i0 + 16) * du, v0 + (j0 + 16) * dv});
+  c.maxDisplacement = maxDisplacement;
+  const ShadowgraphImage part = renderShadowgraph(medium, c);
+  Comparison out;
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i)
+      out.worst =
+          std::max(out.worst, std::fabs(part.irradiance[std::size_t(j * 16 + i)] -
+                                        full.irradiance[std::size_t((j0 + j) * 64 + i0 + i)]));
+  out.vertices = part.vertices;
+  out.launched = part.launched;
+  return out;
+}
+
+} // namespace
+
+TEST(Window, ReproducesTheFullFilmsPixels) {
+  const Lens lens;
+  const SplineMedium<double> medium(lens.grid, lens.n.data(), lens.n.size(), 1.0);
+  // Beside the lens, where light bent out of it lands: u in [1, 3] mm, which
+  // light launched from u = 0.63 mm on reaches (the 2-pixel margin starts at
+  // 0.75 mm).
+  const Comparison bounded = windowAgainstFull(medium, NAN, 40, 24);
+  const Comparison whole = windowAgainstFull(medium, INFINITY, 40, 24);
+  const Comparison fixed = windowAgainstFull(medium, 0.0, 40, 24);
+  std::cout << "[Window] 16 x 16 of 64 x 64 pixels beside the lens: largest difference from "
+               "the full film "
+            << bounded.worst << " launching over the bound (" << bounded.vertices << " vertices, u "
+            << bounded.launched[0] << " .. " << bounded.launched[2] << " m), " << whole.worst
+            << " over the whole projection (" << whole.vertices << " vertices), " << fixed.worst
+            << " with the 2-pixel margin alone (" << fixed.vertices << " vertices)\n";
+  // The meshes differ, so the pixels agree to the beams' discretisation; over
+  // the whole projection the mesh is the full film's.
+  EXPECT_LT(bounded.worst, 2e-3);
+  EXPECT_LT(whole.worst, 1e-12);
+  EXPECT_LT(bounded.vertices, whole.vertices);
+  // Light bent in from outside the window is missed without the bound.
+  EXPECT_GT(fixed.worst, 0.05);
+  // Over the lens's centre too.
+  EXPECT_LT(windowAgainstFull(medium, NAN, 24, 24).worst, 2e-3);
+}
+
+TEST(Window, DisplacementBoundHoldsForTracedRays) {
+  const Lens lens;
+  const SplineMedium<double> medium(lens.grid, lens.n.data(), lens.n.size(), 1.0);
+  const double depth = 8e-3, L = 0.3;
+  const double bound = displacementBound(medium.deflectionBound(2), depth, L);
+  TraceSettings ts;
+  ts.stepSize = 0.5 * 0.125e-3;
+  double largest = 0;
+  for (int j = 0; j <= 40; ++j)
+    for (int i = 0; i <= 40; ++i) {
+      const Vec3 start{-4e-3 + 8e-3 * i / 40, -4e-3 + 8e-3 * j / 40, -4e-3};
+      const TraceResult r = traceRay(medium, ts, Ray{start, {0, 0, 1}, 0});
+      const double t = (L - r.ray.r.z) / r.ray.w.z;
+      largest = std::max(largest, std::hypot(r.ray.r.x + t * r.ray.w.x - start.x,
+                                             r.ray.r.y + t * r.ray.w.y - start.y));
+    }
+  std::cout << "[Window] deflection bound " << medium.deflectionBound(2)
+            << " rad; displacement at 0.3 m: largest traced " << largest << " m, bound " << bound
+            << " m\n";
+  EXPECT_GT(largest, 3e-4); // the lens does bend light by several pixels
+  EXPECT_LT(largest, bound);
+  EXPECT_LT(bound, 3 * largest); // and the bound is not vacuous
+  // No bound without a gradient bound, or for deflections past small angles.
+  EXPECT_TRUE(std::isinf(displacementBound(INFINITY, depth, L)));
+  EXPECT_TRUE(std::isinf(displacementBound(0.3, depth, L)));
+  EXPECT_EQ(displacementBound(0.0, depth, L), 0.0);
+}
+
+TEST(Window, LaunchWindowCoversWhatCanLandInIt) {
+  ImageLayout l;
+  l.axes = {0, 1};
+  l.window = {1e-3, -1e-3, 3e-3, 1e-3};
+  l.spacing = {1e-4, 1e-4};
+  const Box box{{-4e-3, -4e-3, -4e-3}, {4e-3, 4e-3, 4e-3}};
+  // No displacement: the window and the margin.
+  std::array<double, 4> r = launchWindow(box, l, 0.0, 2.0);
+  EXPECT_NEAR(r[0], 0.8e-3, 1e-15);
+  EXPECT_NEAR(r[2], 3.2e-3, 1e-15);
+  // 2 mm: grown within the projection (u up to 4 mm, not 5).
+  r = launchWindow(box, l, 2e-3, 0.0);
+  EXPECT_NEAR(r[0], -1e-3, 1e-15);
+  EXPECT_NEAR(r[1], -3e-3, 1e-15);
+  EXPECT_NEAR(r[2], 4e-3, 1e-15);
+  EXPECT_NEAR(r[3], 3e-3, 1e-15);
+  // Unbounded: the whole projection and the window.
+  r = launchWindow(box, l, INFINITY, 0.0);
+  EXPECT_EQ(r, (std::array<double, 4>{-4e-3, -4e-3, 4e-3, 4e-3}));
+  // A window off the volume's projection by more than the displacement: only itself.
+  l.window = {10e-3, 0, 11e-3, 1e-3};
+  r = launchWindow(box, l, 1e-3, 0.0);
+  EXPECT_EQ(r, l.window);
+}
