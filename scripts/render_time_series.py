@@ -147,7 +147,7 @@ def write_png(film, name):
 for i in range(rank, steps, ranks):
     start = time.perf_counter()
     if args.sensor == "Camera":
-        alg.SetNoiseSeed(args.noise_seed + i)  # this rank's filter: set directly
+        img.NoiseSeed = args.noise_seed + i  # pushed to this rank's own filter
     # Piece 0 of 1 on every rank: the filter renders piece 0 only.
     if times:
         alg.UpdateTimeStep(times[i], 0, 1, 0)

@@ -61,10 +61,13 @@ defaults = {"MassFractions": [], "GladstoneDaleCoefficient": 0.0, "Wavelength": 
             "LensModel": "Ideal", "LensDistance": 1.0, "LensRadius1": 0.0, "LensRadius2": 0.0,
             "LensThickness": 0.01, "GlassIndex": 1.5, "LensAperture": 0.0,
             "DensitySource": "Density Array", "GasConstant": 287.05, "BackgroundPressure": 0.0,
-            "SpeciesCoefficients": "", "Upsampling": 1}
+            "SpeciesCoefficients": "", "Upsampling": 1, "ImageWindow": [0.0, 0.0, 0.0, 0.0],
+            "FilmPlane": "Focus Plane", "Sensor": "Irradiance", "BitDepth": 12,
+            "FullWellCapacity": 20000.0, "BackgroundLevel": 0.5, "Gamma": 1.0, "ReadNoise": 0.0,
+            "ShotNoise": 1, "NoiseSeed": 0, "FillFactor": 1.0}
 for name, value in defaults.items():
     got = img.GetPropertyValue(name)
-    got = list(got) if name in ("MassFractions", "ImageResolution") else got
+    got = list(got) if name in ("MassFractions", "ImageResolution", "ImageWindow") else got
     check(got == value, "default %s = %r (got %r)" % (name, value, got))
 img.Density = ["POINTS", "rho"]
 img.Mode = "Shadowgraph"
@@ -243,6 +246,43 @@ img.ScreenDistance = L
 rep = Show(img)
 check(rep.Representation == "Slice", "default representation is Slice (got %s)"
       % rep.Representation)
+
+# The camera's counts through ParaView's own writers, 16-bit PNG and TIFF, in
+# the x-y plane (here from a +Y view), and back.
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkTIFFReader  # noqa: E402
+import os  # noqa: E402
+import tempfile  # noqa: E402
+
+img.ViewAxis = "+Y"
+img.ImageResolution = [48, 40]
+img.Sensor = "Camera"
+img.BitDepth = 16
+img.ReadNoise = 4.0
+img.FilmPlane = "XY Plane"
+img.UpdatePipeline()
+camera_film = film_of(img)
+counts = numpy_support.vtk_to_numpy(camera_film.GetPointData().GetArray("Counts"))
+check(camera_film.GetDimensions() == (48, 40, 1) and counts.dtype == np.uint16,
+      "camera film: 48 x 40 x 1, unsigned short Counts")
+folder = tempfile.mkdtemp()
+for extension, reader_type in (("png", vtkPNGReader), ("tiff", vtkTIFFReader)):
+    path = os.path.join(folder, "counts." + extension)
+    SaveData(path, proxy=img)
+    reader = reader_type()
+    reader.SetFileName(path)
+    if extension == "tiff":
+        reader.SetOrientationType(4)  # rows from the bottom, as VTK stores them
+    reader.Update()
+    back = reader.GetOutput()
+    values = numpy_support.vtk_to_numpy(back.GetPointData().GetScalars())
+    check(back.GetDimensions() == (48, 40, 1) and values.dtype == np.uint16
+          and np.array_equal(values.ravel(), counts.ravel()),
+          "%s through SaveData: 16-bit, the counts exactly (%d .. %d)"
+          % (extension.upper(), counts.min(), counts.max()))
+img.Sensor = "Irradiance"
+img.FilmPlane = "Focus Plane"
+img.ViewAxis = "+Z"
+img.ImageResolution = [101, 101]
 
 # A bad input reports an error and leaves the output empty.
 bad = vtkImageData()

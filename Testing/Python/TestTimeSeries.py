@@ -177,7 +177,7 @@ for i, name in enumerate(expected):
     if name not in found:
         continue
     frame = read_png(os.path.join(work, "camera", name))
-    cam_alg.SetNoiseSeed(5 + i)
+    cam.NoiseSeed = 5 + i
     cam_alg.UpdateTimeStep(TIMES[i])
     own = film_uv(cam_alg.GetOutputDataObject(0), "+Z", "Counts")  # rows up v, as read_png
     check(frame.dtype == np.uint16 and frame.shape == (WIDTH, WIDTH),
