@@ -35,6 +35,7 @@ if(SCHLIEREN_BUILD_PARAVIEW)
   # would also ask for Qt's OpenGL development files.
   find_package(ParaView REQUIRED COMPONENTS
     RemotingCore RemotingServerManager RemotingClientServerStream ProcessXML WrapClientServer
+    RemotingViews # the film's grey colour map (Plugin/SchlierenFilmLook.cxx)
     VTKExtensionsCore) # vtkPVXMLParser, for the XML test
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath IOImage TestingRendering)

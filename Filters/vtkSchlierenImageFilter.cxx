@@ -548,6 +548,14 @@ void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage&
   }
   power->InsertNextTuple(values);
   film->GetFieldData()->AddArray(power);
+  // The scalars' range that puts undisturbed light at mid-grey (the plugin's
+  // first look takes its colour map's range from it).
+  vtkNew<vtkDoubleArray> grey;
+  grey->SetName("GreyRange");
+  const std::array<double, 2> range = schlieren::greyRange(scene);
+  grey->InsertNextValue(range[0]);
+  grey->InsertNextValue(range[1]);
+  film->GetFieldData()->AddArray(grey);
 }
 
 // Deflection and optical path difference, NaN where the map has no value.

@@ -76,14 +76,21 @@
  *
  * (w, h) = ImageResolution. A -axis view is thus the mirror image of what a
  * camera looking along the light would see. The image window is the volume's
- * bounds projected along the view, split into w x h pixels whose centres are
- * the image points.
+ * bounds projected along the view, or ImageWindow, split into w x h pixels
+ * whose centres are the image points. With FilmPlane XY_PLANE both outputs
+ * lie in the x-y plane instead (u along x, v along y, z = 0).
+ *
+ * With Sensor CAMERA the film also carries "Counts" (its active scalars),
+ * what a camera records from the irradiance (see SetSensor).
  *
  * Its field data "PowerBudget" (1 tuple, 6 components: Source, Sensed,
  * Outside, Blocked, Lost, Failed, in units of source irradiance x m^2) says
  * where the light went: Sensed on the film, Outside the window, Blocked by a
  * cutoff, Lost outside the lens aperture, Failed traces; the last five add up
- * to Source.
+ * to Source. Its field data "GreyRange" (2 values) is the range of the film's
+ * scalars that puts undisturbed light at mid-grey: 0 .. 2 x the undisturbed
+ * irradiance (1 for a shadowgraph, 1 - Cutoff behind a knife edge; 0 .. 1 for
+ * a dark field), or the counts' full scale.
  *
  * For vtkRectilinearGrid and vtkStructuredGrid inputs the bounds are known
  * only with the points, so RequestInformation announces the outputs' origin

@@ -44,4 +44,8 @@ paraview_add_plugin(Schlieren
   VERSION "${PROJECT_VERSION}"
   MODULES Schlieren::Filters
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
-  SERVER_MANAGER_XML "${schlieren_xml}")
+  SERVER_MANAGER_XML "${schlieren_xml}"
+  # The film's grey colour map on a client (see the file).
+  SOURCES SchlierenFilmLook.cxx)
+target_link_libraries(Schlieren PRIVATE
+  ParaView::RemotingServerManager ParaView::RemotingViews schlieren_warnings)

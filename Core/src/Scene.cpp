@@ -182,6 +182,25 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
   return r;
 }
 
+std::array<double, 2> greyRange(const Scene& scene) {
+  try {
+    validateScene(scene);
+  } catch (const InvalidInput&) {
+    return {0.0, 2.0};
+  }
+  if (scene.sensor == SensorType::Camera) return {0.0, double(scene.camera.maxCount())};
+  if (scene.mode != ImagingMode::Schlieren) return {0.0, 2.0};
+  SchlierenSetup bench = scene.bench;
+  bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
+  try {
+    // The undisturbed source image's passing share: the background.
+    const double background = resolveCutoff(bench).passing({0.0, 0.0});
+    return {0.0, background > 1e-3 ? 2.0 * background : 1.0};
+  } catch (const InvalidInput&) {
+    return {0.0, 2.0};
+  }
+}
+
 const char* viewAxisName(int viewAxis) {
   static const char* const names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
   return viewAxis >= 0 && viewAxis < 6 ? names[viewAxis] : "unknown";

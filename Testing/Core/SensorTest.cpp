@@ -271,3 +271,22 @@ TEST(Sensor, RefusesBadSettings) {
   s.bitDepth = 7;
   expectThrowsWith([&] { recordCounts(s, {1.0}); }, {"BitDepth"});
 }
+
+TEST(Sensor, GreyRangePutsUndisturbedLightAtMidGrey) {
+  Scene scene;
+  EXPECT_EQ(greyRange(scene), (std::array<double, 2>{0, 2}));
+  scene.mode = ImagingMode::Schlieren;
+  scene.bench.cutoff.blockedFraction = 0.3; // knife edge, slit: background 0.7
+  EXPECT_NEAR(greyRange(scene)[1], 1.4, 1e-12);
+  scene.bench.source.shape = SourceShape::Circle;
+  EXPECT_NEAR(greyRange(scene)[1], 1.4, 1e-9);
+  scene.bench.cutoff.shape = CutoffShape::CircularStop; // dark field
+  EXPECT_EQ(greyRange(scene), (std::array<double, 2>{0, 1}));
+  scene.bench.cutoff.shape = CutoffShape::None;
+  EXPECT_EQ(greyRange(scene), (std::array<double, 2>{0, 2}));
+  scene.sensor = SensorType::Camera;
+  scene.camera.bitDepth = 10;
+  EXPECT_EQ(greyRange(scene), (std::array<double, 2>{0, 1023}));
+  scene.camera.bitDepth = 7; // refused: the default range
+  EXPECT_EQ(greyRange(scene), (std::array<double, 2>{0, 2}));
+}

@@ -104,6 +104,13 @@ struct ResolvedScene {
 ResolvedScene resolveScene(const Scene& scene, double cellSize,
                            const std::array<double, 3>& centre);
 
+// The grey range of the film's first look: 0 .. 2 x the irradiance of
+// undisturbed light, which then sits at mid-grey (1 for a shadowgraph, 1 -
+// Cutoff behind a knife edge, what passes a stop), or 0 .. 1 where the cutoff
+// blocks undisturbed light (dark field); with the camera, 0 .. its full scale.
+// Settings out of range give 0 .. 2.
+std::array<double, 2> greyRange(const Scene& scene);
+
 // Every setting with its unit, one per line after `indent` (VTK's PrintSelf).
 void printScene(std::ostream& os, const Scene& scene, const std::string& indent);
 

@@ -1,0 +1,172 @@
+// The film's first look in ParaView: the Grayscale preset over the filter's
+// GreyRange (undisturbed light at mid-grey, or the counts' full scale), in a
+// colour map of its own, so that a shadowgraph's 0 .. 2 and a knife edge's
+// 0 .. 2 (1 - Cutoff) do not share one. The XML's hints choose the view and the
+// representation but cannot choose a colour map, so the plugin, once loaded
+// into a client, watches what the client registers: a film's new
+// representation is given a separate colour map, made grey. A map the user
+// edits later stays theirs.
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataObject.h"
+#include "vtkNew.h"
+#include "vtkPVArrayInformation.h"
+#include "vtkPVDataInformation.h"
+#include "vtkSMInputProperty.h"
+#include "vtkSMPVRepresentationProxy.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxyManager.h"
+#include "vtkSMRenderViewProxy.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSMTransferFunctionManager.h"
+#include "vtkSMTransferFunctionProxy.h"
+#include "vtkWeakPointer.h"
+
+#include <string>
+#include <vector>
+
+namespace {
+
+// The Schlieren Image filter whose film (output 0) a representation shows.
+vtkSMSourceProxy* FilmProducer(vtkSMProxy* representation) {
+  auto* input = vtkSMInputProperty::SafeDownCast(representation->GetProperty("Input"));
+  if (!input || input->GetNumberOfProxies() < 1 || input->GetOutputPortForConnection(0) != 0 ||
+      !representation->GetProperty("UseSeparateColorMap")) {
+    return nullptr;
+  }
+  auto* producer = vtkSMSourceProxy::SafeDownCast(input->GetProxy(0));
+  const char* name = producer ? producer->GetXMLName() : nullptr;
+  return name && std::string(name) == "SchlierenImage" ? producer : nullptr;
+}
+
+void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer) {
+  vtkPVDataInformation* data = producer->GetDataInformation(0);
+  vtkPVArrayInformation* grey =
+      data ? data->GetArrayInformation("GreyRange", vtkDataObject::FIELD) : nullptr;
+  if (!grey) {
+    return; // no film (the filter reported an error): ParaView's defaults stay
+  }
+  double range[2];
+  grey->GetComponentRange(0, range);
+  vtkSMTransferFunctionProxy::ApplyPreset(lut, "Grayscale", /*rescale=*/false);
+  vtkSMTransferFunctionProxy::RescaleTransferFunction(lut, range[0], range[1]);
+  // Kept when ParaView rescales colour maps to the data after each Apply.
+  vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(vtkSMTransferFunctionManager::NEVER);
+  lut->UpdateVTKObjects();
+}
+
+// Films' new representations, made grey once they are in a view: ParaView
+// sets up their colour maps after registering them.
+std::vector<vtkWeakPointer<vtkSMProxy>>& Pending() {
+  static std::vector<vtkWeakPointer<vtkSMProxy>> pending;
+  return pending;
+}
+
+void MakeFilmGrey(vtkSMProxy* representation) {
+  vtkSMSourceProxy* producer = FilmProducer(representation);
+  if (!producer || !vtkSMPVRepresentationProxy::GetUsingScalarColoring(representation)) {
+    return;
+  }
+  // Coloured by the film's scalars in the map shared by that array's name:
+  // the same array again, in a map of its own.
+  vtkSMPropertyHelper colour(representation, "ColorArrayName");
+  const std::string array = colour.GetInputArrayNameToProcess();
+  vtkSMPropertyHelper(representation, "UseSeparateColorMap").Set(1);
+  vtkSMPVRepresentationProxy::SetScalarColoring(representation, array.c_str(),
+                                                colour.GetInputArrayAssociation());
+  if (vtkSMProxy* lut = vtkSMPropertyHelper(representation, "LookupTable").GetAsProxy()) {
+    MakeGrey(lut, producer);
+  }
+  representation->UpdateVTKObjects();
+}
+
+void Registered(vtkObject*, unsigned long, void*, void* callData) {
+  auto* info = static_cast<vtkSMProxyManager::RegisteredProxyInformation*>(callData);
+  if (info && info->Type == vtkSMProxyManager::RegisteredProxyInformation::PROXY && info->Proxy &&
+      info->GroupName && std::string(info->GroupName) == "representations" &&
+      FilmProducer(info->Proxy)) {
+    Pending().emplace_back(info->Proxy);
+  }
+}
+
+// In a film view, the camera looks at a new film along its flat axis, with
+// image v up (as ParaView's GUI turns it for the first dataset of a view):
+// then a film joining a film view of another axis is not seen edge-on.
+void FaceFilm(vtkSMProxy* view, vtkSMProxy* representation) {
+  auto* render = vtkSMRenderViewProxy::SafeDownCast(view);
+  vtkSMSourceProxy* producer = FilmProducer(representation);
+  vtkPVDataInformation* data = producer ? producer->GetDataInformation(0) : nullptr;
+  if (!render || !data || std::string(view->GetXMLName()) != "SchlierenFilmView") {
+    return;
+  }
+  double b[6];
+  data->GetBounds(b);
+  for (int flat = 0; flat < 3; ++flat) {
+    if (b[2 * flat] == b[2 * flat + 1]) {
+      double focal[3], position[3], up[3] = {0, 0, 0};
+      for (int a = 0; a < 3; ++a) {
+        focal[a] = position[a] = 0.5 * (b[2 * a] + b[2 * a + 1]);
+      }
+      position[flat] += 1.0;
+      up[(flat + 2) % 3] = 1.0;
+      vtkSMPropertyHelper(view, "CameraFocalPoint").Set(focal, 3);
+      vtkSMPropertyHelper(view, "CameraPosition").Set(position, 3);
+      vtkSMPropertyHelper(view, "CameraViewUp").Set(up, 3);
+      view->UpdateVTKObjects();
+      render->ResetCamera(b);
+      return;
+    }
+  }
+}
+
+// A view's representations changed: the pending films in it are set up.
+void Modified(vtkObject*, unsigned long, void*, void* callData) {
+  auto* info = static_cast<vtkSMProxyManager::ModifiedPropertyInformation*>(callData);
+  if (Pending().empty() || !info || !info->Proxy || !info->PropertyName ||
+      std::string(info->PropertyName) != "Representations") {
+    return;
+  }
+  const std::vector<vtkWeakPointer<vtkSMProxy>> films = std::move(Pending());
+  Pending().clear();
+  for (vtkSMProxy* film : films) {
+    if (film) {
+      MakeFilmGrey(film);
+      FaceFilm(info->Proxy, film);
+    }
+  }
+}
+
+void Watch(vtkSMSessionProxyManager* pxm) {
+  static vtkSMSessionProxyManager* watched = nullptr;
+  if (!pxm || pxm == watched) {
+    return;
+  }
+  vtkNew<vtkCallbackCommand> registered, modified;
+  registered->SetCallback(Registered);
+  modified->SetCallback(Modified);
+  pxm->AddObserver(vtkCommand::RegisterEvent, registered);
+  pxm->AddObserver(vtkCommand::PropertyModifiedEvent, modified);
+  watched = pxm;
+}
+
+void SessionChanged(vtkObject*, unsigned long, void*, void*) {
+  Watch(vtkSMProxyManager::GetProxyManager()->GetActiveSessionProxyManager());
+}
+
+// Runs as the plugin library loads; only a client has a proxy manager.
+bool Install() {
+  if (!vtkSMProxyManager::IsInitialized()) {
+    return false;
+  }
+  vtkSMProxyManager* pm = vtkSMProxyManager::GetProxyManager();
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetCallback(SessionChanged);
+  pm->AddObserver(vtkSMProxyManager::ActiveSessionChanged, callback);
+  Watch(pm->GetActiveSessionProxyManager());
+  return true;
+}
+
+const bool installed = Install();
+
+} // namespace
