@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <sstream>
 #include <string>
 
 using namespace schlierentest;
@@ -291,6 +292,16 @@ void BadSettings() {
   f->SetBitDepth(7);
   f->Update();
   Check(f->GetOutput(0)->GetNumberOfPoints() == 64, "Irradiance sensor: BitDepth not checked");
+  // PrintSelf names every new setting, with its value.
+  f->SetImageWindow(90, -60, 110, -40);
+  std::ostringstream os;
+  f->Print(os);
+  for (const char* field :
+       {"ImageWindow: 90 -60 110 -40", "FilmPlane: Focus Plane", "Sensor: Irradiance",
+        "BitDepth: 7", "FullWellCapacity: 20000", "BackgroundLevel: 0.5", "Gamma: 1",
+        "ReadNoise: 0", "ShotNoise: On", "NoiseSeed: 0", "FillFactor: 1"}) {
+    Check(os.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
+  }
 }
 
 } // namespace
