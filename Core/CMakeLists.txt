@@ -13,6 +13,7 @@ add_library(schlieren_core
   src/Rasterizer.cpp
   src/RefractiveIndex.cpp
   src/Scene.cpp
+  src/Sensor.cpp
   src/SplineMedium.cpp
   src/Spectral.cpp
   src/Trace.cpp

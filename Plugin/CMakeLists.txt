@@ -14,6 +14,7 @@ endfunction()
 schlieren_show_if(DENSITY_ARRAY DensitySource 0)
 schlieren_show_if(IDEAL_GAS DensitySource 1)
 schlieren_show_if(SCHLIEREN Mode 1)
+schlieren_show_if(CAMERA Sensor 1)
 schlieren_show_if(KNIFE_EDGE CutoffShape 1)
 schlieren_show_if(STOP CutoffShape "2 3") # circular or annular
 schlieren_show_if(ANNULAR_STOP CutoffShape 3)
@@ -44,4 +45,8 @@ set_property(GLOBAL PROPERTY SCHLIEREN_PLUGIN_XML "${schlieren_xml}")
 paraview_add_plugin(Schlieren
   VERSION "${PROJECT_VERSION}"
   MODULES Schlieren::Filters
-  SERVER_MANAGER_XML "${schlieren_xml}")
+  SERVER_MANAGER_XML "${schlieren_xml}"
+  # The film's grey colour map on a client (see the file).
+  SOURCES SchlierenFilmLook.cxx)
+target_link_libraries(Schlieren PRIVATE
+  ParaView::RemotingServerManager ParaView::RemotingViews schlieren_warnings)
