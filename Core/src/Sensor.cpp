@@ -1,10 +1,8 @@
 #include "schlieren/Sensor.h"
 
+#include "schlieren/Constants.h"
 #include "schlieren/Error.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include "schlieren/Parallel.h"
 
 #include <cmath>
 #include <sstream>
@@ -13,7 +11,6 @@ namespace schlieren {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
 constexpr double kMaxFullWell = 1e9;
 
@@ -134,17 +131,10 @@ std::vector<std::uint16_t> recordCounts(const SensorSettings& s,
     }
   }
   std::vector<std::uint16_t> counts(irradiance.size());
-  auto record = [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k < r.end(); ++k)
+  parallelFor({0, counts.size(), 4096}, ex, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k)
       counts[k] = countsFromElectrons(s, pixelElectrons(s, irradiance[k], k));
-  };
-  const tbb::blocked_range<std::size_t> all(0, counts.size(), 4096);
-  if (ex.serial || ex.threads == 1) {
-    record(all);
-  } else {
-    tbb::task_arena arena(ex.threads > 0 ? ex.threads : tbb::task_arena::automatic);
-    arena.execute([&] { tbb::parallel_for(all, record); });
-  }
+  });
   return counts;
 }
 

@@ -3,6 +3,7 @@
 // by the largest displacement, within the medium's projection). The bound is
 // checked against displacements measured by tracing, and a fixed margin is
 // shown to miss light.
+#include "schlieren/Constants.h"
 #include "schlieren/Imager.h"
 #include "schlieren/SplineMedium.h"
 
@@ -17,7 +18,7 @@ using namespace schlieren;
 
 namespace {
 
-const double kPi = std::acos(-1.0);
+using schlieren::kPi;
 
 // A diverging Gaussian lens, n = 1 + A exp(-|r|^2 / (2 s^2)) with Phi0 = A
 // sqrt(2 pi) s = -2.8 um, on 65^3 points over an 8 mm cube: at 0.3 m it pushes
