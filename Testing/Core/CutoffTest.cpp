@@ -5,6 +5,8 @@
 #include "schlieren/Error.h"
 #include "schlieren/Optics.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +16,8 @@
 #include <vector>
 
 using namespace schlieren;
+using schlieren::testing::errorOf;
+using schlieren::testing::expectMentions;
 
 namespace {
 
@@ -62,21 +66,6 @@ double bruteShare(const ResolvedCutoff& c, const Point2& shift, int n) {
   return sum / double(count);
 }
 
-std::string errorOf(const Cutoff& c) {
-  try {
-    c.validate();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expectMentions(const std::string& message, const std::vector<std::string>& fragments) {
-  EXPECT_FALSE(message.empty());
-  for (const std::string& f : fragments)
-    EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
-}
-
 } // namespace
 
 TEST(Cutoff, NamesByEnumValue) {
@@ -93,34 +82,36 @@ TEST(Cutoff, NamesByEnumValue) {
 TEST(Cutoff, ChecksNamePropertyRangeAndValue) {
   Cutoff c;
   c.blockedFraction = 1.5;
-  expectMentions(errorOf(c), {"Cutoff", "cutoff", "[0, 1]", "1.5"});
+  expectMentions(errorOf([&] { c.validate(); }), {"Cutoff", "cutoff", "[0, 1]", "1.5"});
   c.blockedFraction = std::nan("");
-  expectMentions(errorOf(c), {"Cutoff", "[0, 1]", "nan"});
+  expectMentions(errorOf([&] { c.validate(); }), {"Cutoff", "[0, 1]", "nan"});
   c.blockedFraction = 0.5;
   c.angle = INFINITY;
-  expectMentions(errorOf(c), {"KnifeEdgeAngle", "finite", "inf"});
+  expectMentions(errorOf([&] { c.validate(); }), {"KnifeEdgeAngle", "finite", "inf"});
   c.angle = 0;
   c.shape = static_cast<CutoffShape>(7);
-  expectMentions(errorOf(c), {"CutoffShape", "0 None", "3 Annular Stop", "got 7"});
+  expectMentions(errorOf([&] { c.validate(); }),
+                 {"CutoffShape", "0 None", "3 Annular Stop", "got 7"});
   c.shape = CutoffShape::CircularStop;
   c.outerDiameter = 0;
-  expectMentions(errorOf(c), {"StopDiameter", "> 0", "got 0 m"});
+  expectMentions(errorOf([&] { c.validate(); }), {"StopDiameter", "> 0", "got 0 m"});
   c.shape = CutoffShape::AnnularStop;
   c.outerDiameter = 2e-3;
   c.innerDiameter = 3e-3;
-  expectMentions(errorOf(c), {"StopInnerDiameter", "annular stop",
-                              "outer diameter > inner diameter", "0.002", "got 0.003 m"});
+  expectMentions(errorOf([&] { c.validate(); }),
+                 {"StopInnerDiameter", "annular stop", "outer diameter > inner diameter", "0.002",
+                  "got 0.003 m"});
   c.innerDiameter = -1e-3;
-  expectMentions(errorOf(c), {"StopInnerDiameter", "got -0.001 m"});
+  expectMentions(errorOf([&] { c.validate(); }), {"StopInnerDiameter", "got -0.001 m"});
   // Each shape checks only its own properties.
   c = Cutoff{};
   c.shape = CutoffShape::None;
   c.blockedFraction = 2;
   c.outerDiameter = -1;
-  EXPECT_EQ(errorOf(c), "");
+  EXPECT_EQ(errorOf([&] { c.validate(); }), "");
   c.shape = CutoffShape::KnifeEdge;
   c.blockedFraction = 1;
-  EXPECT_EQ(errorOf(c), "");
+  EXPECT_EQ(errorOf([&] { c.validate(); }), "");
   // Resolution checks too.
   c.blockedFraction = -0.1;
   SchlierenSetup s;

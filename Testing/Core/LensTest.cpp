@@ -5,6 +5,8 @@
 #include "schlieren/Error.h"
 #include "schlieren/Imager.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,23 +14,10 @@
 #include <vector>
 
 using namespace schlieren;
+using schlieren::testing::errorOf;
+using schlieren::testing::expectMentions;
 
 namespace {
-
-template <class F> std::string errorOf(const F& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expectMentions(const std::string& message, const std::vector<std::string>& fragments) {
-  EXPECT_FALSE(message.empty());
-  for (const std::string& f : fragments)
-    EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
-}
 
 SchlierenLens thickLens() {
   SchlierenLens l;

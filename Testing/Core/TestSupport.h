@@ -37,6 +37,23 @@ inline void expectThrowsWith(const std::function<void()>& f,
   }
 }
 
+// The message of the InvalidInput that f throws; empty if it throws none.
+template <class F> std::string errorOf(const F& f) {
+  try {
+    f();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A non-empty message containing every one of `fragments`.
+inline void expectMentions(const std::string& message, const std::vector<std::string>& fragments) {
+  EXPECT_FALSE(message.empty());
+  for (const std::string& f : fragments)
+    EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
+}
+
 // The largest differences between two traces of the same rays.
 struct RayDifference {
   double direction = 0, position = 0, opticalPath = 0;
