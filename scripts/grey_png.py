@@ -30,37 +30,33 @@ def irradiance_uv(film, view_axis):
     return film_uv(film, view_axis, "Irradiance")
 
 
-def write_counts_png(path, counts):
-    """Writes a [v, u] array of camera counts as they are: an 8-bit PNG for
-    unsigned char counts, a 16-bit PNG for unsigned short; v points up."""
-    height, width = counts.shape
+def write_png(path, values, name):
+    """Writes a [v, u] array of unsigned 8- or 16-bit values as a PNG of that
+    depth; PNG rows run from the bottom, so v points up."""
+    height, width = values.shape
     picture = vtkImageData()
     picture.SetDimensions(width, height, 1)
-    pixels = numpy_support.numpy_to_vtk(np.ascontiguousarray(counts).ravel(), deep=True)
-    pixels.SetName("Counts")
+    pixels = numpy_support.numpy_to_vtk(np.ascontiguousarray(values).ravel(), deep=True)
+    pixels.SetName(name)
     picture.GetPointData().SetScalars(pixels)
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     writer = vtkPNGWriter()
     writer.SetFileName(path)
     writer.SetInputData(picture)
     writer.Write()
+
+
+def write_counts_png(path, counts):
+    """Writes a [v, u] array of camera counts as they are: an 8-bit PNG for
+    unsigned char counts, a 16-bit PNG for unsigned short; v points up."""
+    write_png(path, counts, "Counts")
 
 
 def write_grey_png(path, irradiance, grey_per_irradiance):
     """Writes a [v, u] irradiance array as grey = irradiance x scale, clamped to
-    0 .. 255; PNG rows run from the bottom, so v points up."""
+    0 .. 255; v points up."""
     grey = np.clip(np.rint(irradiance * grey_per_irradiance), 0, 255).astype(np.uint8)
-    height, width = grey.shape
-    picture = vtkImageData()
-    picture.SetDimensions(width, height, 1)
-    pixels = numpy_support.numpy_to_vtk(grey.ravel(), deep=True)
-    pixels.SetName("grey")
-    picture.GetPointData().SetScalars(pixels)
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(picture)
-    writer.Write()
+    write_png(path, grey, "grey")
 
 
 def render_to_png(img, output, background, label, view_axis, rows_along_u=False):
