@@ -28,6 +28,7 @@
 #include "schlieren/Spectral.h"
 #include "schlieren/SplineMedium.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -55,7 +56,11 @@ static_assert(int(schlieren::Accuracy::Draft) == vtkSchlierenImageFilter::DRAFT 
                   int(schlieren::Accuracy::Custom) == vtkSchlierenImageFilter::CUSTOM,
               "Accuracy presets");
 static_assert(int(schlieren::CutoffShape::None) == vtkSchlierenImageFilter::NO_CUTOFF &&
-                  int(schlieren::CutoffShape::AnnularStop) == vtkSchlierenImageFilter::ANNULAR_STOP,
+                  int(schlieren::CutoffShape::AnnularStop) ==
+                      vtkSchlierenImageFilter::ANNULAR_STOP &&
+                  int(schlieren::CutoffShape::GradedFilter) ==
+                      vtkSchlierenImageFilter::GRADED_FILTER &&
+                  int(schlieren::CutoffShape::ColourWheel) == vtkSchlierenImageFilter::COLOUR_WHEEL,
               "Cutoff shapes");
 static_assert(int(schlieren::ImagingMode::Schlieren) == vtkSchlierenImageFilter::SCHLIEREN &&
                   int(schlieren::SensorType::Camera) == vtkSchlierenImageFilter::CAMERA &&
@@ -126,6 +131,8 @@ SCHLIEREN_PROPERTY(CutoffShape, int, bench.cutoff.shape)
 SCHLIEREN_PROPERTY(Cutoff, double, bench.cutoff.blockedFraction)
 SCHLIEREN_PROPERTY(StopDiameter, double, bench.cutoff.outerDiameter)
 SCHLIEREN_PROPERTY(StopInnerDiameter, double, bench.cutoff.innerDiameter)
+SCHLIEREN_PROPERTY(GradedWidth, double, bench.cutoff.gradedWidth)
+SCHLIEREN_PROPERTY(ColourWheelRadius, double, bench.cutoff.colourWheelRadius)
 SCHLIEREN_PROPERTY(SourceShape, int, bench.source.shape)
 SCHLIEREN_PROPERTY(SourceSize, double, bench.source.size)
 SCHLIEREN_PROPERTY(SourceModel, int, bench.source.model)
@@ -503,6 +510,33 @@ void WriteCounts(const schlieren::Scene& scene, const schlieren::ShadowgraphImag
   film->GetPointData()->SetScalars(array);
 }
 
+// The colour wheel's Colour: the mean colour of each pixel's light (RGB,
+// 0 .. 1; black where no light lands).
+void WriteColour(const schlieren::ShadowgraphImage& image, const Strides& st, vtkImageData* film) {
+  const vtkIdType w = image.width, h = image.height;
+  if (image.colour.size() != static_cast<std::size_t>(3 * w * h)) {
+    return;
+  }
+  vtkNew<vtkFloatArray> colour;
+  colour->SetName("Colour");
+  colour->SetNumberOfComponents(3);
+  colour->SetNumberOfTuples(w * h);
+  for (vtkIdType j = 0; j < h; ++j) {
+    for (vtkIdType i = 0; i < w; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j * w + i);
+      const double irradiance = image.irradiance[k];
+      for (int c = 0; c < 3; ++c) {
+        const double value =
+            irradiance > 0 ? image.colour[3 * k + std::size_t(c)] / irradiance : 0.0;
+        // Held to 0 .. 1 against round-off only.
+        colour->SetTypedComponent(i * st.U + j * st.V, c,
+                                  static_cast<float>(std::min(1.0, std::max(0.0, value))));
+      }
+    }
+  }
+  film->GetPointData()->AddArray(colour);
+}
+
 void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
                const OutputGeometry& geometry, vtkImageData* film) {
   Place(film, geometry);
@@ -530,6 +564,7 @@ void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage&
       WriteCounts<vtkUnsignedShortArray>(scene, image, st, film);
     }
   }
+  WriteColour(image, st, film);
   // Where the light went (units of source irradiance x m^2): the last five add
   // up to Source; Sensed / Source is the share on the film.
   vtkNew<vtkDoubleArray> power;

@@ -142,7 +142,9 @@ public:
     NO_CUTOFF = 0, ///< nothing in the focal plane (only the lens aperture acts)
     KNIFE_EDGE,    ///< straight edge at KnifeEdgeAngle (the default)
     CIRCULAR_STOP, ///< opaque disc on the focal point: dark field
-    ANNULAR_STOP   ///< opaque ring between StopInnerDiameter and StopDiameter
+    ANNULAR_STOP,  ///< opaque ring between StopInnerDiameter and StopDiameter
+    GRADED_FILTER, ///< transmission ramping linearly across GradedWidth
+    COLOUR_WHEEL   ///< colour filter: hue from the deflection's direction (film array Colour)
   };
 
   enum SourceShapes { SLIT = 0, CIRCLE };
@@ -535,7 +537,7 @@ public:
   ///@{
   /**
    * What sits in the schlieren head's focal plane: NO_CUTOFF, KNIFE_EDGE (the
-   * default), CIRCULAR_STOP or ANNULAR_STOP.
+   * default), CIRCULAR_STOP, ANNULAR_STOP, GRADED_FILTER or COLOUR_WHEEL.
    */
   void SetCutoffShape(int value);
   int GetCutoffShape() const;
@@ -543,6 +545,28 @@ public:
   void SetCutoffShapeToKnifeEdge() { this->SetCutoffShape(KNIFE_EDGE); }
   void SetCutoffShapeToCircularStop() { this->SetCutoffShape(CIRCULAR_STOP); }
   void SetCutoffShapeToAnnularStop() { this->SetCutoffShape(ANNULAR_STOP); }
+  void SetCutoffShapeToGradedFilter() { this->SetCutoffShape(GRADED_FILTER); }
+  void SetCutoffShapeToColourWheel() { this->SetCutoffShape(COLOUR_WHEEL); }
+  ///@}
+
+  ///@{
+  /**
+   * Width in metres of the graded filter's linear ramp on the focal plane,
+   * across the knife edge's direction and centred on the undisturbed source
+   * image (transmission 0.5 there). Default 2e-3.
+   */
+  void SetGradedWidth(double value);
+  double GetGradedWidth() const;
+  ///@}
+
+  ///@{
+  /**
+   * Radius in metres on the focal plane at which the colour wheel reaches
+   * full saturation; its hue is the direction of the source image's shift
+   * from +u towards +v, red at 0 degrees. Default 1e-3.
+   */
+  void SetColourWheelRadius(double value);
+  double GetColourWheelRadius() const;
   ///@}
 
   ///@{

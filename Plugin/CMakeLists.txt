@@ -16,6 +16,9 @@ schlieren_show_if(IDEAL_GAS DensitySource 1)
 schlieren_show_if(SCHLIEREN Mode 1)
 schlieren_show_if(CAMERA Sensor 1)
 schlieren_show_if(KNIFE_EDGE CutoffShape 1)
+schlieren_show_if(EDGE_DIRECTION CutoffShape "1 4") # knife edge or graded filter
+schlieren_show_if(GRADED_FILTER CutoffShape 4)
+schlieren_show_if(COLOUR_WHEEL CutoffShape 5)
 schlieren_show_if(STOP CutoffShape "2 3") # circular or annular
 schlieren_show_if(ANNULAR_STOP CutoffShape 3)
 schlieren_show_if(SAMPLED_SOURCE SourceModel 1)

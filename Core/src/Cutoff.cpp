@@ -196,6 +196,105 @@ double AnnularStop::beam(const Point2& a, const Point2& b, const Point2& c) cons
   return latticeShare(*this, a, b, c);
 }
 
+namespace {
+// Mean of max(L, 0) over a triangle with vertex values of L: the corner
+// beyond L = 0 is a similar triangle, with L's mean there a third of its peak.
+double positiveMean(double la, double lb, double lc) {
+  double a = la, b = lb, c = lc; // sorted a <= b <= c
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  if (a >= 0) return (a + b + c) / 3.0;
+  if (c <= 0) return 0.0;
+  if (b <= 0) return c * c * c / (3.0 * (c - a) * (c - b));
+  return (a + b + c) / 3.0 - a * a * a / (3.0 * (b - a) * (c - a)); // mean L + mean (-L)_+
+}
+} // namespace
+
+double clampedLinearMean(double la, double lb, double lc) {
+  return std::clamp(positiveMean(la, lb, lc) - positiveMean(la - 1.0, lb - 1.0, lc - 1.0), 0.0,
+                    1.0);
+}
+
+void GradedFilter::check(const Cutoff& c) {
+  if (!(std::isfinite(c.gradedWidth) && c.gradedWidth > 0))
+    refuse("GradedWidth", "the graded filter's ramp width", "finite and > 0", c.gradedWidth, " m");
+}
+
+GradedFilter::GradedFilter(const Cutoff& c, const SourceImage& source)
+    : source_(source), width_(c.gradedWidth) {}
+
+double GradedFilter::transmission(const Point2& p) const {
+  return std::clamp(level(p), 0.0, 1.0);
+}
+
+double GradedFilter::passing(const Point2& shift) const {
+  const double s = source_.frame.across(shift), W = width_, h = source_.size;
+  if (source_.shape == SourceShape::Slit) {
+    // R(x): the ramp's integral from -infinity to x across the edge.
+    auto R = [W](double x) {
+      if (x <= -0.5 * W) return 0.0;
+      if (x >= 0.5 * W) return x;
+      return (x + 0.5 * W) * (x + 0.5 * W) / (2.0 * W);
+    };
+    return std::clamp((R(s + 0.5 * h) - R(s - 0.5 * h)) / h, 0.0, 1.0);
+  }
+  // Circle: the ramp is the mean over t in the ramp of [across > t], whose
+  // share of the disc is segmentFraction; G integrates that in closed form.
+  const double rho = 0.5 * h;
+  auto G = [](double t) {
+    if (t <= -1.0) return t;
+    if (t >= 1.0) return 0.0;
+    const double q = 1.0 - t * t;
+    return (t * std::acos(t) - std::sqrt(q) + q * std::sqrt(q) / 3.0) / kPi;
+  };
+  return std::clamp(rho / W * (G((0.5 * W - s) / rho) - G((-0.5 * W - s) / rho)), 0.0, 1.0);
+}
+
+double GradedFilter::beam(const Point2& a, const Point2& b, const Point2& c) const {
+  return clampedLinearMean(level(a), level(b), level(c));
+}
+
+void ColourWheel::check(const Cutoff& c) {
+  if (!(std::isfinite(c.colourWheelRadius) && c.colourWheelRadius > 0))
+    refuse("ColourWheelRadius", "the colour wheel's full-saturation radius", "finite and > 0",
+           c.colourWheelRadius, " m");
+}
+
+ColourWheel::ColourWheel(const Cutoff& c, const SourceImage&) : radius_(c.colourWheelRadius) {}
+
+std::array<double, 3> ColourWheel::colour(const Point2& p) const {
+  const double r = std::hypot(p.u, p.v);
+  const double sat = std::min(1.0, r / radius_);
+  if (!(sat > 0)) return {1.0, 1.0, 1.0};
+  double hue = std::atan2(p.v, p.u) / (2.0 * kPi); // turns
+  hue = 6.0 * (hue - std::floor(hue));             // sextants, 0 .. 6
+  // HSV with value 1: each channel 1 - sat x (1 - its hue ramp).
+  auto channel = [&](double n) {
+    const double k = std::fmod(n + hue, 6.0);
+    return 1.0 - sat * std::clamp(std::min(k, 4.0 - k), 0.0, 1.0);
+  };
+  return {channel(5.0), channel(3.0), channel(1.0)};
+}
+
+std::array<double, 3> ColourWheel::meanColour(const Point2& shift,
+                                              const std::vector<Point2>& offsets) const {
+  if (offsets.empty()) return colour(shift);
+  std::array<double, 3> sum{0, 0, 0};
+  for (const Point2& o : offsets) {
+    const std::array<double, 3> c = colour({shift.u + o.u, shift.v + o.v});
+    for (int k = 0; k < 3; ++k)
+      sum[std::size_t(k)] += c[std::size_t(k)];
+  }
+  const double n = double(offsets.size());
+  return {sum[0] / n, sum[1] / n, sum[2] / n};
+}
+
+std::array<double, 3> ColourWheel::beamColour(const Point2& a, const Point2& b,
+                                              const Point2& c) const {
+  return colour({(a.u + b.u + c.u) / 3.0, (a.v + b.v + c.v) / 3.0});
+}
+
 } // namespace cutoffs
 
 ResolvedCutoff::ResolvedCutoff(const Cutoff& cutoff, const SourceImage& source) : source_(source) {

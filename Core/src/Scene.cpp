@@ -283,6 +283,8 @@ void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
   os << in << "Cutoff: " << b.cutoff.blockedFraction << "\n";
   os << in << "StopDiameter: " << b.cutoff.outerDiameter << " m\n";
   os << in << "StopInnerDiameter: " << b.cutoff.innerDiameter << " m\n";
+  os << in << "GradedWidth: " << b.cutoff.gradedWidth << " m\n";
+  os << in << "ColourWheelRadius: " << b.cutoff.colourWheelRadius << " m\n";
   os << in << "SourceShape: " << (b.source.shape == SourceShape::Circle ? "Circle" : "Slit")
      << "\n";
   os << in << "SourceSize: " << b.source.size << " m\n";

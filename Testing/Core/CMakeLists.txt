@@ -6,6 +6,7 @@ add_executable(schlieren_core_tests
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
   CutoffTest.cpp
+  GradedColourTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   LensTest.cpp

@@ -69,8 +69,9 @@ double bruteShare(const ResolvedCutoff& c, const Point2& shift, int n) {
 } // namespace
 
 TEST(Cutoff, NamesByEnumValue) {
-  ASSERT_EQ(kCutoffShapeCount, 4);
-  const char* gui[] = {"None", "Knife Edge", "Circular Stop", "Annular Stop"};
+  ASSERT_EQ(kCutoffShapeCount, 6);
+  const char* gui[] = {"None",         "Knife Edge",    "Circular Stop",
+                       "Annular Stop", "Graded Filter", "Colour Wheel"};
   for (int k = 0; k < kCutoffShapeCount; ++k) {
     EXPECT_STREQ(cutoffName(k), gui[k]);
     EXPECT_STREQ(cutoffName(static_cast<CutoffShape>(k)), gui[k]);

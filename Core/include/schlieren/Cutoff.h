@@ -16,8 +16,10 @@
 // A new shape is one more type here, listed in `CutoffType` in enum order.
 #include "schlieren/Rasterizer.h"
 
+#include <array>
 #include <cstddef>
 #include <variant>
+#include <vector>
 
 namespace schlieren {
 
@@ -27,6 +29,8 @@ enum class CutoffShape {
   KnifeEdge,    // straight edge at `angle`; blocks the side the light is not deflected to
   CircularStop, // opaque disc centred on the focal point (dark field)
   AnnularStop,  // opaque ring between innerDiameter and outerDiameter
+  GradedFilter, // transmission ramping linearly across gradedWidth along the edge's normal
+  ColourWheel,  // clear colour filter: hue from the shift's direction, see cutoffs::ColourWheel
 };
 
 struct Cutoff {
@@ -37,6 +41,8 @@ struct Cutoff {
   double angle = 0.0;
   double blockedFraction = 0.5;                    // of the undisturbed source image, 0 .. 1
   double outerDiameter = 0.0, innerDiameter = 0.0; // stops, m
+  double gradedWidth = 2e-3;                       // graded filter's ramp, m
+  double colourWheelRadius = 1e-3;                 // colour wheel's full-saturation radius, m
   void validate() const;
 };
 
@@ -139,11 +145,60 @@ private:
   double inner_, outer_, inner2_, outer2_;
 };
 
+// Transmission 0.5 + (across the edge) / gradedWidth, held to 0 .. 1: centred
+// on the undisturbed source image, rising towards the edge's normal, so that
+// the response stays linear while the shifted image lies inside the ramp.
+class GradedFilter {
+public:
+  static constexpr CutoffShape kShape = CutoffShape::GradedFilter;
+  static constexpr const char* kName = "Graded Filter";
+  static constexpr bool kAcrossOnly = true;
+  static void check(const Cutoff& c);
+  GradedFilter(const Cutoff& c, const SourceImage& source);
+  double level(const Point2& p) const { return 0.5 + source_.frame.across(p) / width_; }
+  double transmission(const Point2& p) const;
+  // The ramp convolved with the source image, in closed form.
+  double passing(const Point2& shift) const;
+  // The clamped linear ramp's exact mean over the triangle.
+  double beam(const Point2& a, const Point2& b, const Point2& c) const;
+
+private:
+  SourceImage source_;
+  double width_;
+};
+
+// A clear filter (transmission 1) whose colour at a cutoff-plane point p has
+// hue atan2(p.v, p.u) (from +u towards +v, red at 0), saturation |p| / radius
+// up to 1 at the radius and value 1: undisturbed light stays white.
+class ColourWheel {
+public:
+  static constexpr CutoffShape kShape = CutoffShape::ColourWheel;
+  static constexpr const char* kName = "Colour Wheel";
+  static constexpr bool kAcrossOnly = false;
+  static void check(const Cutoff& c);
+  ColourWheel(const Cutoff& c, const SourceImage& source);
+  double transmission(const Point2&) const { return 1.0; }
+  double passing(const Point2&) const { return 1.0; }
+  double beam(const Point2&, const Point2&, const Point2&) const { return 1.0; }
+  std::array<double, 3> colour(const Point2& p) const; // RGB, 0 .. 1
+  // The mean colour of the source image centred at `shift` (analytic model),
+  // over the fixed points `offsets` of the source image (see sourceSamples).
+  std::array<double, 3> meanColour(const Point2& shift, const std::vector<Point2>& offsets) const;
+  // A beam's colour in the sampled model: that of its centroid.
+  std::array<double, 3> beamColour(const Point2& a, const Point2& b, const Point2& c) const;
+
+private:
+  double radius_;
+};
+
+// Mean over a triangle of clamp(L, 0, 1) for L linear with these vertex values.
+double clampedLinearMean(double la, double lb, double lc);
+
 } // namespace cutoffs
 
 // All shapes, in the order of CutoffShape's values.
-using CutoffType =
-    std::variant<cutoffs::None, cutoffs::KnifeEdge, cutoffs::CircularStop, cutoffs::AnnularStop>;
+using CutoffType = std::variant<cutoffs::None, cutoffs::KnifeEdge, cutoffs::CircularStop,
+                                cutoffs::AnnularStop, cutoffs::GradedFilter, cutoffs::ColourWheel>;
 constexpr int kCutoffShapeCount = int(std::variant_size_v<CutoffType>);
 
 // The name users see for a shape (ParaView's list), "unknown" outside the enum.

@@ -128,7 +128,11 @@ struct ShadowgraphImage {
   std::array<double, 2> spacing{1, 1}; // pixel size, m
   double planeCoordinate = 0;          // focus plane position along the view axis, m
   std::vector<double> irradiance;      // width x height, u fastest; undisturbed light = 1
-  std::array<double, 4> launched{};    // the source-plane rectangle light was launched over
+  // Colour Wheel cutoff only: 3 per pixel, the RGB irradiance (each beam's
+  // power times its colour, deposited as irradiance is); colour / irradiance
+  // is the mean colour of the light on the pixel.
+  std::vector<double> colour;
+  std::array<double, 4> launched{}; // the source-plane rectangle light was launched over
   // Source-plane map, one pixel-centre ray per pixel (empty unless sourceMap):
   std::vector<double> deflection;            // 2 per pixel: angles towards +u and +v, rad
   std::vector<double> opticalPathDifference; // m, against undisturbed ambient light

@@ -150,6 +150,9 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   return plan;
 }
 
+// Points of the source image the colour wheel's analytic model averages over.
+constexpr int kColourPoints = 64;
+
 // Film coordinates beyond this (m) are not rasterised.
 constexpr double kFarOnFilm = 1e100;
 
@@ -350,14 +353,50 @@ inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, cons
 }
 
 // Deposits one pass of beams (see beamPowers and rasterise); false if cancelled.
+// `keep`, if given, receives each beam's power.
 template <class Weight>
 bool depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
                  double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
-                 std::size_t& folded, ProgressObserver* progress) {
+                 std::size_t& folded, ProgressObserver* progress,
+                 std::vector<double>* keep = nullptr) {
   ProgressSpan powers(progress, 0.0, 0.5), raster(progress, 0.5, 1.0);
-  std::vector<double> power;
+  std::vector<double> local;
+  std::vector<double>& power = keep ? *keep : local;
   return beamPowers(plan, vr, passWeight, weight, power, budget, folded, powers.get()) &&
          rasterise(cfg, plan, vr, power, fb, raster.get());
+}
+
+// Colour framebuffers: red, green and blue power, each width x height.
+using ColourBuffers = std::array<std::vector<double>, 3>;
+
+// Adds each beam's power times its colour(t) (RGB, 0 .. 1) to the colour
+// framebuffers, rasterised as the irradiance is.
+template <class ColourOf>
+bool depositColour(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                   const std::vector<double>& power, const ColourOf& colour, ColourBuffers& fb) {
+  std::vector<std::array<double, 3>> rgb(power.size());
+  for (std::size_t t = 0; t < power.size(); ++t)
+    if (power[t] > 0) rgb[t] = colour(t);
+  std::vector<double> channel(power.size());
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (fb[c].empty()) fb[c].assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+    for (std::size_t t = 0; t < power.size(); ++t)
+      channel[t] = power[t] > 0 ? power[t] * rgb[t][c] : 0.0;
+    if (!rasterise(cfg, plan, vr, channel, fb[c], nullptr)) return false;
+  }
+  return true;
+}
+
+// The colour framebuffers as RGB irradiance, 3 per pixel.
+inline std::vector<double> colourImage(const RenderPlan& plan, const ColourBuffers& fb) {
+  const PixelGrid& pg = plan.pixels;
+  const double pixelArea = pg.du * pg.dv * pg.fillFactor;
+  const std::size_t n = fb[0].size();
+  std::vector<double> rgb(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t c = 0; c < 3; ++c)
+      rgb[3 * k + c] = fb[c][k] / pixelArea;
+  return rgb;
 }
 
 // Image geometry, irradiance and budget from the accumulated framebuffer.
@@ -478,6 +517,7 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
   ShadowgraphImage img;
   detail::Budget budget;
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+  detail::ColourBuffers colourFb; // the colour wheel's
   const double f2 = bench.lens.effectiveFocalLength();
   const detail::ViewFrame& vf = plan.frame;
   // Vertices through the schlieren head to the cutoff plane (lost if they miss
@@ -496,16 +536,26 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                  vr, classifier);
     if (done) {
       const auto& tris = plan.mesh.triangles;
+      auto shiftOf = [&](std::size_t t) {
+        const auto& q = tris[t];
+        return Point2{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
+                      (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
+      };
       cutoff.visit([&](const auto& shape) {
+        std::vector<double> power;
         done = detail::depositPass(
-            cfg, plan, vr, 1.0,
-            [&](std::size_t t) {
-              const auto& q = tris[t];
-              const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
-                                 (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
-              return shape.passing(shift);
-            },
-            fb, budget, img.foldedBeams, sp.deposit.get());
+            cfg, plan, vr, 1.0, [&](std::size_t t) { return shape.passing(shiftOf(t)); }, fb,
+            budget, img.foldedBeams, sp.deposit.get(), &power);
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
+          // The source image's mean colour by a fixed quadrature of its area.
+          ExtendedSource points = bench.source;
+          points.samples = kColourPoints;
+          const std::vector<Point2> offsets = sourceSamples(points, cutoff);
+          done = done && detail::depositColour(
+                             cfg, plan, vr, power,
+                             [&](std::size_t t) { return shape.meanColour(shiftOf(t), offsets); },
+                             colourFb);
+        }
       });
     }
   } else {
@@ -527,18 +577,30 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
         const auto& tris = plan.mesh.triangles;
         const bool exclude = bench.source.excludePartialBeams;
         cutoff.visit([&](const auto& shape) {
+          std::vector<double> power;
           done = detail::depositPass(
               cfg, plan, vr, weight,
               [&](std::size_t t) {
                 const auto& q = tris[t];
                 return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
               },
-              fb, budget, img.foldedBeams, sp.deposit.get());
+              fb, budget, img.foldedBeams, sp.deposit.get(), &power);
+          if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
+            done = done &&
+                   detail::depositColour(
+                       cfg, plan, vr, power,
+                       [&](std::size_t t) {
+                         const auto& q = tris[t];
+                         return shape.beamColour(vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]]);
+                       },
+                       colourFb);
+          }
         });
       }
     }
   }
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  if (!colourFb[0].empty()) img.colour = detail::colourImage(plan, colourFb);
   return img;
 }
 
