@@ -8,6 +8,7 @@ add_library(schlieren_core
   src/Grid.cpp
   src/IdealGas.cpp
   src/Imager.cpp
+  src/Interferometer.cpp
   src/Memory.cpp
   src/Optics.cpp
   src/Rasterizer.cpp

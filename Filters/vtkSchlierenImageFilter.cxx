@@ -63,6 +63,8 @@ static_assert(int(schlieren::CutoffShape::None) == vtkSchlierenImageFilter::NO_C
                   int(schlieren::CutoffShape::ColourWheel) == vtkSchlierenImageFilter::COLOUR_WHEEL,
               "Cutoff shapes");
 static_assert(int(schlieren::ImagingMode::Schlieren) == vtkSchlierenImageFilter::SCHLIEREN &&
+                  int(schlieren::ImagingMode::Interferometry) ==
+                      vtkSchlierenImageFilter::INTERFEROMETRY &&
                   int(schlieren::SensorType::Camera) == vtkSchlierenImageFilter::CAMERA &&
                   int(schlieren::FilmPlane::XY) == vtkSchlierenImageFilter::XY_PLANE &&
                   int(schlieren::DensitySource::IdealGas) == vtkSchlierenImageFilter::IDEAL_GAS &&
@@ -192,6 +194,28 @@ void vtkSchlierenImageFilter::GetImageWindow(double window[4]) const {
   for (std::size_t c = 0; c < 4; ++c) {
     window[c] = this->Internal->Scene.imageWindow[c];
   }
+}
+
+void vtkSchlierenImageFilter::SetReferenceTilt(double tu, double tv) {
+  std::array<double, 2>& stored = this->Internal->Scene.referenceTilt;
+  const std::array<double, 2> given{tu, tv};
+  if (!(stored == given)) {
+    stored = given;
+    this->Modified();
+  }
+}
+
+void vtkSchlierenImageFilter::SetReferenceTilt(const double tilt[2]) {
+  this->SetReferenceTilt(tilt[0], tilt[1]);
+}
+
+const double* vtkSchlierenImageFilter::GetReferenceTilt() const {
+  return this->Internal->Scene.referenceTilt.data();
+}
+
+void vtkSchlierenImageFilter::GetReferenceTilt(double tilt[2]) const {
+  tilt[0] = this->Internal->Scene.referenceTilt[0];
+  tilt[1] = this->Internal->Scene.referenceTilt[1];
 }
 
 namespace {
@@ -430,9 +454,16 @@ bool RenderThrough(vtkAlgorithm* self, const M& medium, const schlieren::Scene& 
   }
   ProgressAdapter progress(self, 0.1, 1.0);
   const schlieren::ResolvedScene& r = plan.Resolved;
-  out.Image = scene.mode == schlieren::ImagingMode::Schlieren
-                  ? schlieren::renderSchlieren(medium, r.config, r.bench, &progress)
-                  : schlieren::renderShadowgraph(medium, r.config, &progress);
+  switch (scene.mode) {
+  case schlieren::ImagingMode::Schlieren:
+    out.Image = schlieren::renderSchlieren(medium, r.config, r.bench, &progress);
+    break;
+  case schlieren::ImagingMode::Interferometry:
+    out.Image = schlieren::renderInterferogram(medium, r.config, r.interferometer, &progress);
+    break;
+  default:
+    out.Image = schlieren::renderShadowgraph(medium, r.config, &progress);
+  }
   out.Layout = schlieren::imageLayout(medium.bounds(), r.config);
   return !out.Image.cancelled;
 }

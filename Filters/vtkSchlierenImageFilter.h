@@ -134,7 +134,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
   // clang-format on
 
-  enum Modes { SHADOWGRAPH = 0, SCHLIEREN };
+  enum Modes { SHADOWGRAPH = 0, SCHLIEREN, INTERFEROMETRY };
 
   enum AccuracyPresets { DRAFT = 0, STANDARD, REFERENCE, CUSTOM };
 
@@ -280,13 +280,27 @@ public:
 
   ///@{
   /**
-   * Imaging mode: SHADOWGRAPH (the default), the light where it lands, or
-   * SCHLIEREN, the light that passes the cutoff of a schlieren bench.
+   * Imaging mode: SHADOWGRAPH (the default), the light where it lands,
+   * SCHLIEREN, the light that passes the cutoff of a schlieren bench, or
+   * INTERFEROMETRY, a Mach-Zehnder interferogram at Wavelength.
    */
   void SetMode(int value);
   int GetMode() const;
   void SetModeToShadowgraph() { this->SetMode(SHADOWGRAPH); }
   void SetModeToSchlieren() { this->SetMode(SCHLIEREN); }
+  void SetModeToInterferometry() { this->SetMode(INTERFEROMETRY); }
+  ///@}
+
+  ///@{
+  /**
+   * INTERFEROMETRY: the reference wave's tilt towards +u and +v in radians,
+   * each within +-0.1; the fringes are spaced Wavelength / |tilt|. 0 0 (the
+   * default): the infinite fringe.
+   */
+  void SetReferenceTilt(double tu, double tv);
+  void SetReferenceTilt(const double tilt[2]);
+  const double* GetReferenceTilt() const;
+  void GetReferenceTilt(double tilt[2]) const;
   ///@}
 
   ///@{

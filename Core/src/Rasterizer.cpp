@@ -63,6 +63,83 @@ int clampIndex(double x, int n) {
   return int(x);
 }
 
+// Calls f(cell, pixel) for the part `cell` of triangle abc inside each pixel's
+// sensitive square, pixel rows [rowBegin, rowEnd), `pixel` its framebuffer value.
+template <class F>
+void forEachCell(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                 int rowBegin, int rowEnd, const F& f, double* fb) {
+  const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
+  const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+  const double fi0 = (umin - g.u0) / g.du, fi1 = (umax - g.u0) / g.du;
+  const double fj0 = (vmin - g.v0) / g.dv, fj1 = (vmax - g.v0) / g.dv;
+  if (fi1 < 0 || fj1 < 0 || fi0 >= g.width || fj0 >= g.height) return; // off the film
+  const double lo = 0.5 * (1.0 - std::sqrt(g.fillFactor)), hi = 1.0 - lo;
+  const int i0 = clampIndex(fi0, g.width), i1 = clampIndex(fi1, g.width);
+  const int j0 = std::max(clampIndex(fj0, g.height), rowBegin);
+  const int j1 = std::min(clampIndex(fj1, g.height), rowEnd - 1);
+  const Poly tri = triangle(a, b, c);
+  for (int j = j0; j <= j1; ++j) {
+    Poly t, row;
+    clip(tri, 1, g.v0 + (j + lo) * g.dv, true, t);
+    clip(t, 1, g.v0 + (j + hi) * g.dv, false, row);
+    if (row.n == 0) continue;
+    double* line = fb + std::size_t(j) * std::size_t(g.width);
+    for (int i = i0; i <= i1; ++i) {
+      Poly x, cell;
+      clip(row, 0, g.u0 + (i + lo) * g.du, true, x);
+      clip(x, 0, g.u0 + (i + hi) * g.du, false, cell);
+      if (cell.n) f(cell, line[i]);
+    }
+  }
+}
+
+// sin(x) / x.
+double sinc(double x) {
+  return std::fabs(x) < 1e-4 ? 1.0 - x * x / 6.0 : std::sin(x) / x;
+}
+
+// The integral of cos(p0 + k . (x - a)) over the convex polygon q, exact: by
+// the divergence theorem it is the sum over the edges of (k . nu) sinc(beta /
+// 2) sin(phase at the edge's midpoint) / |k|^2, nu the edge's outward normal
+// times its length and beta = k . edge. Where the phase varies by less than
+// 1e-5 rad over the polygon (the sum would cancel), area x cos(phase at the
+// centroid), whose error is below 1e-10 of the area.
+double cosineIntegral(const Poly& q, const Point2& a, double p0, double ku, double kv) {
+  double umin = q.p[0].u, umax = umin, vmin = q.p[0].v, vmax = vmin;
+  for (int k = 1; k < q.n; ++k) {
+    umin = std::min(umin, q.p[k].u), umax = std::max(umax, q.p[k].u);
+    vmin = std::min(vmin, q.p[k].v), vmax = std::max(vmax, q.p[k].v);
+  }
+  const double k2 = ku * ku + kv * kv;
+  if (std::sqrt(k2) * std::hypot(umax - umin, vmax - vmin) < 1e-5) {
+    // Centroid of the fan's triangles, weighted by their areas.
+    double cu = 0, cv = 0, w = 0;
+    for (int k = 1; k + 1 < q.n; ++k) {
+      const double t = std::fabs(signedArea(q.p[0], q.p[k], q.p[k + 1]));
+      cu += t * (q.p[0].u + q.p[k].u + q.p[k + 1].u) / 3.0;
+      cv += t * (q.p[0].v + q.p[k].v + q.p[k + 1].v) / 3.0;
+      w += t;
+    }
+    if (!(w > 0)) return 0.0;
+    return w * std::cos(p0 + ku * (cu / w - a.u) + kv * (cv / w - a.v));
+  }
+  // The clipped polygon keeps the triangle's orientation: make it counter-clockwise.
+  double orient = 0;
+  for (int k = 1; k + 1 < q.n; ++k)
+    orient += signedArea(q.p[0], q.p[k], q.p[k + 1]);
+  const double sign = orient >= 0 ? 1.0 : -1.0;
+  double sum = 0;
+  for (int k = 0; k < q.n; ++k) {
+    const Point2& p = q.p[k];
+    const Point2& r = q.p[(k + 1) % q.n];
+    const double du = r.u - p.u, dv = r.v - p.v;
+    const double knu = sign * (ku * dv - kv * du), beta = ku * du + kv * dv;
+    const double mid = p0 + ku * (0.5 * (p.u + r.u) - a.u) + kv * (0.5 * (p.v + r.v) - a.v);
+    sum += knu * sinc(0.5 * beta) * std::sin(mid);
+  }
+  return sum / k2;
+}
+
 } // namespace
 
 double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0, double v0,
@@ -105,24 +182,27 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
       fb[std::size_t(fj0) * std::size_t(g.width) + std::size_t(fi0)] += power;
     return;
   }
-  const int i0 = clampIndex(fi0, g.width), i1 = clampIndex(fi1, g.width);
-  const int j0 = std::max(clampIndex(fj0, g.height), rowBegin);
-  const int j1 = std::min(clampIndex(fj1, g.height), rowEnd - 1);
   const double scale = power / area;
-  const Poly tri = triangle(a, b, c);
-  for (int j = j0; j <= j1; ++j) {
-    Poly t, row;
-    clip(tri, 1, g.v0 + (j + lo) * g.dv, true, t);
-    clip(t, 1, g.v0 + (j + hi) * g.dv, false, row);
-    if (row.n == 0) continue;
-    double* line = fb + std::size_t(j) * std::size_t(g.width);
-    for (int i = i0; i <= i1; ++i) {
-      Poly x, cell;
-      clip(row, 0, g.u0 + (i + lo) * g.du, true, x);
-      clip(x, 0, g.u0 + (i + hi) * g.du, false, cell);
-      if (cell.n) line[i] += scale * polyArea(cell);
-    }
-  }
+  forEachCell(
+      g, a, b, c, rowBegin, rowEnd,
+      [&](const Poly& cell, double& pixel) { pixel += scale * polyArea(cell); }, fb);
+}
+
+void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   double amplitude, const std::array<double, 3>& phase, double* fb, int rowBegin,
+                   int rowEnd, double degenerateArea) {
+  const double twice = 2.0 * signedArea(a, b, c);
+  if (!(std::fabs(twice) > 2.0 * degenerateArea)) return; // a point carries no area to integrate
+  // The phase's gradient k from its vertex values: phase(x) = phase[0] + k . (x - a).
+  const double eu = b.u - a.u, ev = b.v - a.v, fu = c.u - a.u, fv = c.v - a.v;
+  const double db = phase[1] - phase[0], dc = phase[2] - phase[0];
+  const double ku = (db * fv - dc * ev) / twice, kv = (dc * eu - db * fu) / twice;
+  forEachCell(
+      g, a, b, c, rowBegin, rowEnd,
+      [&](const Poly& cell, double& pixel) {
+        pixel += amplitude * cosineIntegral(cell, a, phase[0], ku, kv);
+      },
+      fb);
 }
 
 void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,

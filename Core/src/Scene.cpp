@@ -107,7 +107,8 @@ SchlierenSetup Scene::defaultBench() {
 
 void validateScene(const Scene& scene) {
   validateMedium(scene.medium);
-  choice("Mode", scene.mode, 2, "0 (Shadowgraph), 1 (Schlieren)");
+  choice("Mode", scene.mode, kImagingModeCount,
+         "0 (Shadowgraph), 1 (Schlieren), 2 (Interferometry)");
   inRange("ViewAxis", scene.viewAxis, 0, 5);
   for (int side : scene.imageResolution) {
     if (side < 1 || side > kMaxImageSide) {
@@ -127,6 +128,8 @@ void validateScene(const Scene& scene) {
   choice("Accuracy", scene.accuracy, 4, "0 (Draft), 1 (Standard), 2 (Reference), 3 (Custom)");
   if (scene.accuracy == Accuracy::Custom) validateCustom(scene.custom);
   if (scene.mode == ImagingMode::Schlieren) validateBench(scene);
+  if (scene.mode == ImagingMode::Interferometry)
+    InterferometerSetup{scene.medium.wavelength, scene.referenceTilt}.validate();
 }
 
 ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre) {
@@ -157,6 +160,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
   if (scene.sensor == SensorType::Camera) c.fillFactor = scene.camera.fillFactor;
   r.bench = scene.bench;
   r.bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
+  r.interferometer = {scene.medium.wavelength, scene.referenceTilt};
   if (scene.accuracy == Accuracy::Custom) {
     const CustomNumerics& n = scene.custom;
     c.beamSubdivision = n.beamSubdivision;
@@ -179,6 +183,7 @@ std::array<double, 2> greyRange(const Scene& scene) {
     return {0.0, 2.0};
   }
   if (scene.sensor == SensorType::Camera) return {0.0, double(scene.camera.maxCount())};
+  if (scene.mode == ImagingMode::Interferometry) return {0.0, 1.0}; // fringes about 1 / 2
   if (scene.mode != ImagingMode::Schlieren) return {0.0, 2.0};
   SchlierenSetup bench = scene.bench;
   bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
@@ -212,6 +217,12 @@ const char* sensorName(SensorType sensor) {
   return sensor == SensorType::Camera
              ? "Camera"
              : (sensor == SensorType::Irradiance ? "Irradiance" : "unknown");
+}
+
+const char* modeName(ImagingMode mode) {
+  static const char* const names[] = {"Shadowgraph", "Schlieren", "Interferometry"};
+  const int k = static_cast<int>(mode);
+  return k >= 0 && k < kImagingModeCount ? names[k] : "unknown";
 }
 
 const char* filmPlaneName(FilmPlane placement) {
@@ -303,8 +314,9 @@ void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
 
 void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
   printMedium(os, scene.medium, in);
-  os << in << "Mode: " << (scene.mode == ImagingMode::Schlieren ? "Schlieren" : "Shadowgraph")
-     << "\n";
+  os << in << "Mode: " << modeName(scene.mode) << "\n";
+  os << in << "ReferenceTilt: " << scene.referenceTilt[0] << " " << scene.referenceTilt[1]
+     << " rad\n";
   os << in << "ViewAxis: " << viewAxisName(scene.viewAxis) << "\n";
   os << in << "ImageResolution: " << scene.imageResolution[0] << " " << scene.imageResolution[1]
      << "\n";

@@ -9,6 +9,7 @@ add_executable(schlieren_core_tests
   GradedColourTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
+  InterferometerTest.cpp
   LensTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp

@@ -115,27 +115,33 @@ std::vector<Expected> InputTable() {
 }
 
 std::vector<Expected> ImagingTable() {
-  return {
-      SCHLIEREN_ENUM(Mode, {"Shadowgraph", Filter::SHADOWGRAPH}, {"Schlieren", Filter::SCHLIEREN}),
-      SCHLIEREN_ENUM(ViewAxis, {"+X", Filter::PLUS_X}, {"-X", Filter::MINUS_X},
-                     {"+Y", Filter::PLUS_Y}, {"-Y", Filter::MINUS_Y}, {"+Z", Filter::PLUS_Z},
-                     {"-Z", Filter::MINUS_Z}),
-      Numbers("ImageResolution",
-              [](Filter* f) {
-                return std::vector<double>{double(f->GetImageResolution()[0]),
-                                           double(f->GetImageResolution()[1])};
-              }),
-      Numbers("ImageWindow",
-              [](Filter* f) {
-                const double* w = f->GetImageWindow();
-                return std::vector<double>{w[0], w[1], w[2], w[3]};
-              }),
-      SCHLIEREN_SCALAR(ScreenDistance),
-      SCHLIEREN_SCALAR(LengthScale),
-      SCHLIEREN_SCALAR(Wavelength),
-      SCHLIEREN_SCALAR(GladstoneDaleCoefficient),
-      SCHLIEREN_ENUM(FilmPlane, {"Focus Plane", Filter::FOCUS_PLANE},
-                     {"XY Plane", Filter::XY_PLANE})};
+  return {SCHLIEREN_ENUM(Mode, {"Shadowgraph", Filter::SHADOWGRAPH},
+                         {"Schlieren", Filter::SCHLIEREN},
+                         {"Interferometry", Filter::INTERFEROMETRY}),
+          SCHLIEREN_ENUM(ViewAxis, {"+X", Filter::PLUS_X}, {"-X", Filter::MINUS_X},
+                         {"+Y", Filter::PLUS_Y}, {"-Y", Filter::MINUS_Y}, {"+Z", Filter::PLUS_Z},
+                         {"-Z", Filter::MINUS_Z}),
+          Numbers("ImageResolution",
+                  [](Filter* f) {
+                    return std::vector<double>{double(f->GetImageResolution()[0]),
+                                               double(f->GetImageResolution()[1])};
+                  }),
+          Numbers("ImageWindow",
+                  [](Filter* f) {
+                    const double* w = f->GetImageWindow();
+                    return std::vector<double>{w[0], w[1], w[2], w[3]};
+                  }),
+          Numbers("ReferenceTilt",
+                  [](Filter* f) {
+                    const double* t = f->GetReferenceTilt();
+                    return std::vector<double>{t[0], t[1]};
+                  }),
+          SCHLIEREN_SCALAR(ScreenDistance),
+          SCHLIEREN_SCALAR(LengthScale),
+          SCHLIEREN_SCALAR(Wavelength),
+          SCHLIEREN_SCALAR(GladstoneDaleCoefficient),
+          SCHLIEREN_ENUM(FilmPlane, {"Focus Plane", Filter::FOCUS_PLANE},
+                         {"XY Plane", Filter::XY_PLANE})};
 }
 
 std::vector<Expected> SensorTable() {

@@ -316,9 +316,11 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
 // Rasterises the beams of non-zero power into fb in bands of pixel rows: each
 // band adds its beams in beam order, so every pixel sums the same terms in the
 // same order for any thread count. Cancellable per band; false if cancelled.
-inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
-                      const std::vector<double>& power, std::vector<double>& fb,
-                      ProgressObserver* progress) {
+// `deposit(t, a, b, c, rowBegin, rowEnd)` adds beam t's share to the band's rows.
+template <class Deposit>
+bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                   const std::vector<double>& power, ProgressObserver* progress,
+                   const Deposit& deposit) {
   const BeamMesh& mesh = plan.mesh;
   const PixelGrid pg = centredPixels(plan);
   constexpr int kBand = 8;
@@ -335,21 +337,32 @@ inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, cons
     for (int b = int(std::max(0.0, b0)); b <= int(std::min(double(bands - 1), b1)); ++b)
       binned[std::size_t(b)].push_back(std::uint32_t(t));
   }
-  const double degenerate = 1e-14 * pg.du * pg.dv;
   auto rasterBands = [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
       const int r0 = int(b) * kBand, r1 = std::min(cfg.height, r0 + kBand);
       for (std::uint32_t t : binned[b]) {
         const auto& q = mesh.triangles[t];
-        const Point2 &a = vr.film[q[0]], &bb = vr.film[q[1]], &c = vr.film[q[2]];
-        if (cfg.sampling == Sampling::Box)
-          depositBox(pg, a, bb, c, power[t], fb.data(), r0, r1, degenerate);
-        else
-          depositImpulse(pg, a, bb, c, power[t], fb.data(), r0, r1);
+        deposit(t, vr.film[q[0]], vr.film[q[1]], vr.film[q[2]], r0, r1);
       }
     }
   };
   return parallelFor({0, std::size_t(bands)}, cfg.execution, rasterBands, progress);
+}
+
+// Each beam's power, spread evenly over its triangle on the film.
+inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                      const std::vector<double>& power, std::vector<double>& fb,
+                      ProgressObserver* progress) {
+  const PixelGrid pg = centredPixels(plan);
+  const double degenerate = 1e-14 * pg.du * pg.dv;
+  return rasteriseWith(
+      cfg, plan, vr, power, progress,
+      [&](std::uint32_t t, const Point2& a, const Point2& b, const Point2& c, int r0, int r1) {
+        if (cfg.sampling == Sampling::Box)
+          depositBox(pg, a, b, c, power[t], fb.data(), r0, r1, degenerate);
+        else
+          depositImpulse(pg, a, b, c, power[t], fb.data(), r0, r1);
+      });
 }
 
 // Deposits one pass of beams (see beamPowers and rasterise); false if cancelled.

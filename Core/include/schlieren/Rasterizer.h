@@ -37,6 +37,15 @@ double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0,
 void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
                 double* framebuffer, int rowBegin, int rowEnd, double degenerateArea = 0.0);
 
+// Adds amplitude x the integral of cos(phase) over each pixel's part of the
+// triangle (its sensitive square), the phase linear over the triangle with
+// these values at a, b and c: exact for any phase gradient (see
+// cosineIntegral in Rasterizer.cpp). Triangles of |area| at or below
+// degenerateArea add nothing.
+void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   double amplitude, const std::array<double, 3>& phase, double* framebuffer,
+                   int rowBegin, int rowEnd, double degenerateArea = 0.0);
+
 // Impulse sampling for comparison: every pixel whose centre lies inside the
 // triangle gets irradiance x pixel area, with irradiance = power / |area|.
 void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,

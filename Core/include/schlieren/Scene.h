@@ -8,6 +8,7 @@
 #include "schlieren/Accuracy.h"
 #include "schlieren/Imager.h"
 #include "schlieren/Integrators.h"
+#include "schlieren/Interferometer.h"
 #include "schlieren/Optics.h"
 #include "schlieren/RefractiveIndex.h"
 #include "schlieren/Sensor.h"
@@ -19,7 +20,8 @@
 
 namespace schlieren {
 
-enum class ImagingMode { Shadowgraph, Schlieren };
+enum class ImagingMode { Shadowgraph, Schlieren, Interferometry };
+inline constexpr int kImagingModeCount = 3;
 enum class SensorType {
   Irradiance, // the film's irradiance alone
   Camera,     // and the counts a camera records (Scene::camera)
@@ -68,6 +70,9 @@ struct Scene {
   CustomNumerics custom;
   double knifeEdgeAngle = 0; // degrees from u; sets bench.cutoff.angle
   SchlierenSetup bench = defaultBench();
+  // Interferometry: the reference wave's tilt towards +u and +v, rad (0 0:
+  // the infinite fringe); the wavelength is medium.wavelength.
+  std::array<double, 2> referenceTilt{0, 0};
 
   // The bench's defaults, with stops of 2 and 1.5 times the source image (a
   // 2 mm circular stop passes a 1 mm circle's light from (2 - 1) / 2 mm / f2 =
@@ -97,6 +102,7 @@ ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& ce
 struct ResolvedScene {
   ShadowgraphConfig config;
   SchlierenSetup bench;
+  InterferometerSetup interferometer;
 };
 ResolvedScene resolveScene(const Scene& scene, double cellSize,
                            const std::array<double, 3>& centre);
@@ -117,5 +123,6 @@ const char* accuracyName(Accuracy accuracy); // "Draft" .. "Custom"
 const char* gradientName(GradientMethod method);
 const char* sensorName(SensorType sensor);      // "Irradiance", "Camera"
 const char* filmPlaneName(FilmPlane placement); // "Focus Plane", "XY Plane"
+const char* modeName(ImagingMode mode);         // "Shadowgraph" .. "Interferometry"
 
 } // namespace schlieren
