@@ -205,6 +205,64 @@ void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const P
       fb);
 }
 
+double latticeMean(const Point2& a, const Point2& b, const Point2& c, const CellField& f) {
+  const double area = std::fabs(signedArea(a, b, c));
+  const double i0 = std::floor((std::min({a.u, b.u, c.u}) - f.u0) / f.du);
+  const double i1 = std::floor((std::max({a.u, b.u, c.u}) - f.u0) / f.du);
+  const double j0 = std::floor((std::min({a.v, b.v, c.v}) - f.v0) / f.dv);
+  const double j1 = std::floor((std::max({a.v, b.v, c.v}) - f.v0) / f.dv);
+  const double cells = (i1 - i0 + 1) * (j1 - j0 + 1);
+  if (!(area > 0) || !(cells <= double(1 << 20)))
+    return f.value(long(std::floor(((a.u + b.u + c.u) / 3.0 - f.u0) / f.du)),
+                   long(std::floor(((a.v + b.v + c.v) / 3.0 - f.v0) / f.dv)));
+  if (cells == 1) return f.value(long(i0), long(j0));
+  const Poly tri = triangle(a, b, c);
+  double sum = 0;
+  for (long j = long(j0); j <= long(j1); ++j) {
+    Poly t, row;
+    clip(tri, 1, f.v0 + double(j) * f.dv, true, t);
+    clip(t, 1, f.v0 + double(j + 1) * f.dv, false, row);
+    if (row.n == 0) continue;
+    for (long i = long(i0); i <= long(i1); ++i) {
+      Poly x, cell;
+      clip(row, 0, f.u0 + double(i) * f.du, true, x);
+      clip(x, 0, f.u0 + double(i + 1) * f.du, false, cell);
+      if (cell.n) sum += f.value(i, j) * polyArea(cell);
+    }
+  }
+  return sum / area;
+}
+
+void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   const Point2& A, const Point2& B, const Point2& C, const CellField& field,
+                   double* fb, int rowBegin, int rowEnd) {
+  const double twice = 2.0 * signedArea(a, b, c);
+  if (twice == 0.0) return; // no area on the film
+  // Barycentric weights of p in abc, then the same weights of A, B, C.
+  auto map = [&](const Point2& p) {
+    const double wb = ((p.u - a.u) * (c.v - a.v) - (c.u - a.u) * (p.v - a.v)) / twice;
+    const double wc = ((b.u - a.u) * (p.v - a.v) - (p.u - a.u) * (b.v - a.v)) / twice;
+    return Point2{A.u + wb * (B.u - A.u) + wc * (C.u - A.u),
+                  A.v + wb * (B.v - A.v) + wc * (C.v - A.v)};
+  };
+  forEachCell(
+      g, a, b, c, rowBegin, rowEnd,
+      [&](const Poly& cell, double& pixel) {
+        // The cell's image, fanned into triangles from its first vertex.
+        const Point2 p0 = map(cell.p[0]);
+        double sum = 0;
+        Point2 prev = map(cell.p[1]);
+        for (int k = 2; k < cell.n; ++k) {
+          const Point2 next = map(cell.p[k]);
+          const double w = std::fabs(signedArea(cell.p[0], cell.p[k - 1], cell.p[k]));
+          sum += w * latticeMean(p0, prev, next, field);
+          prev = next;
+        }
+        pixel += sum;
+      },
+      fb);
+}
+
 void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
                     double power, double* fb, int rowBegin, int rowEnd) {
   const double s = signedArea(a, b, c);

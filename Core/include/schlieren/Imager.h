@@ -132,6 +132,8 @@ struct ShadowgraphImage {
   // power times its colour, deposited as irradiance is); colour / irradiance
   // is the mean colour of the light on the pixel.
   std::vector<double> colour;
+  // Background-oriented schlieren only: the background without the medium.
+  std::vector<double> referenceIrradiance;
   std::array<double, 4> launched{}; // the source-plane rectangle light was launched over
   // Source-plane map, one pixel-centre ray per pixel (empty unless sourceMap):
   std::vector<double> deflection;            // 2 per pixel: angles towards +u and +v, rad

@@ -5,6 +5,7 @@
 // (negative orientation, past a caustic) deposit the same way with |area|.
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace schlieren {
@@ -45,6 +46,26 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
 void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
                    double amplitude, const std::array<double, 3>& phase, double* framebuffer,
                    int rowBegin, int rowEnd, double degenerateArea = 0.0);
+
+// A field constant on each cell of the lattice with a corner at (u0, v0) and
+// pitch (du, dv): value(i, j) on cell (i, j), any integers.
+struct CellField {
+  double u0 = 0, v0 = 0, du = 1, dv = 1;
+  std::function<double(long, long)> value;
+};
+
+// The field's mean over triangle abc, exact (area-weighted by clipping); a
+// triangle of zero area, or over more than 2^20 cells, takes the value of the
+// cell holding its centroid.
+double latticeMean(const Point2& a, const Point2& b, const Point2& c, const CellField& field);
+
+// Adds to each pixel, for its part P of triangle abc (its sensitive square),
+// area(P) x the field's mean over the image of P under the affine map taking
+// a, b, c to A, B, C: the exact box filter of the field seen through a
+// piecewise affine map.
+void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   const Point2& A, const Point2& B, const Point2& C, const CellField& field,
+                   double* framebuffer, int rowBegin, int rowEnd);
 
 // Impulse sampling for comparison: every pixel whose centre lies inside the
 // triangle gets irradiance x pixel area, with irradiance = power / |area|.
