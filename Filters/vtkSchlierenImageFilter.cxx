@@ -1,5 +1,6 @@
 #include "vtkSchlierenImageFilter.h"
 
+#include "SchlierenBackgroundImage.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 
@@ -65,6 +66,8 @@ static_assert(int(schlieren::CutoffShape::None) == vtkSchlierenImageFilter::NO_C
 static_assert(int(schlieren::ImagingMode::Schlieren) == vtkSchlierenImageFilter::SCHLIEREN &&
                   int(schlieren::ImagingMode::Interferometry) ==
                       vtkSchlierenImageFilter::INTERFEROMETRY &&
+                  int(schlieren::ImagingMode::BackgroundOrientedSchlieren) ==
+                      vtkSchlierenImageFilter::BACKGROUND_ORIENTED_SCHLIEREN &&
                   int(schlieren::SensorType::Camera) == vtkSchlierenImageFilter::CAMERA &&
                   int(schlieren::FilmPlane::XY) == vtkSchlierenImageFilter::XY_PLANE &&
                   int(schlieren::DensitySource::IdealGas) == vtkSchlierenImageFilter::IDEAL_GAS &&
@@ -138,7 +141,23 @@ SCHLIEREN_PROPERTY(ColourWheelRadius, double, bench.cutoff.colourWheelRadius)
 SCHLIEREN_PROPERTY(SourceShape, int, bench.source.shape)
 SCHLIEREN_PROPERTY(SourceSize, double, bench.source.size)
 SCHLIEREN_PROPERTY(SourceModel, int, bench.source.model)
+SCHLIEREN_PROPERTY(BackgroundDistance, double, bos.backgroundDistance)
+SCHLIEREN_PROPERTY(DotSize, double, bos.pattern.dotSize)
+SCHLIEREN_PROPERTY(DotDensity, double, bos.pattern.dotDensity)
+SCHLIEREN_PROPERTY(PatternSeed, int, bos.pattern.seed)
 #undef SCHLIEREN_PROPERTY
+
+void vtkSchlierenImageFilter::SetBackgroundImage(const char* fileName) {
+  const std::string given = fileName ? fileName : "";
+  if (this->Internal->Scene.backgroundImage != given) {
+    this->Internal->Scene.backgroundImage = given;
+    this->Modified();
+  }
+}
+
+const char* vtkSchlierenImageFilter::GetBackgroundImage() const {
+  return this->Internal->Scene.backgroundImage.c_str();
+}
 
 void vtkSchlierenImageFilter::SetSpeciesCoefficients(const char* text) {
   const std::string given = text ? text : "";
@@ -461,6 +480,14 @@ bool RenderThrough(vtkAlgorithm* self, const M& medium, const schlieren::Scene& 
   case schlieren::ImagingMode::Interferometry:
     out.Image = schlieren::renderInterferogram(medium, r.config, r.interferometer, &progress);
     break;
+  case schlieren::ImagingMode::BackgroundOrientedSchlieren: {
+    schlieren::BosSetup bos = r.bos;
+    if (!scene.backgroundImage.empty()) {
+      bos.pattern = schlierenvtk::ReadBackgroundImage(scene.backgroundImage);
+    }
+    out.Image = schlieren::renderBos(medium, r.config, bos, &progress);
+    break;
+  }
   default:
     out.Image = schlieren::renderShadowgraph(medium, r.config, &progress);
   }
@@ -541,6 +568,27 @@ void WriteCounts(const schlieren::Scene& scene, const schlieren::ShadowgraphImag
   film->GetPointData()->SetScalars(array);
 }
 
+// Background-oriented schlieren's ReferenceIrradiance: the background
+// without the volume.
+void WriteReference(const schlieren::ShadowgraphImage& image, const Strides& st,
+                    vtkImageData* film) {
+  const vtkIdType w = image.width, h = image.height;
+  if (image.referenceIrradiance.size() != static_cast<std::size_t>(w * h)) {
+    return;
+  }
+  vtkNew<vtkFloatArray> reference;
+  reference->SetName("ReferenceIrradiance");
+  reference->SetNumberOfTuples(w * h);
+  for (vtkIdType j = 0; j < h; ++j) {
+    for (vtkIdType i = 0; i < w; ++i) {
+      reference->SetValue(
+          i * st.U + j * st.V,
+          static_cast<float>(image.referenceIrradiance[static_cast<std::size_t>(j * w + i)]));
+    }
+  }
+  film->GetPointData()->AddArray(reference);
+}
+
 // The colour wheel's Colour: the mean colour of each pixel's light (RGB,
 // 0 .. 1; black where no light lands).
 void WriteColour(const schlieren::ShadowgraphImage& image, const Strides& st, vtkImageData* film) {
@@ -596,6 +644,7 @@ void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage&
     }
   }
   WriteColour(image, st, film);
+  WriteReference(image, st, film);
   // Where the light went (units of source irradiance x m^2): the last five add
   // up to Source; Sensed / Source is the share on the film.
   vtkNew<vtkDoubleArray> power;

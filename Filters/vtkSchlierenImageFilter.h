@@ -134,7 +134,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
   // clang-format on
 
-  enum Modes { SHADOWGRAPH = 0, SCHLIEREN, INTERFEROMETRY };
+  enum Modes { SHADOWGRAPH = 0, SCHLIEREN, INTERFEROMETRY, BACKGROUND_ORIENTED_SCHLIEREN };
 
   enum AccuracyPresets { DRAFT = 0, STANDARD, REFERENCE, CUSTOM };
 
@@ -281,14 +281,54 @@ public:
   ///@{
   /**
    * Imaging mode: SHADOWGRAPH (the default), the light where it lands,
-   * SCHLIEREN, the light that passes the cutoff of a schlieren bench, or
-   * INTERFEROMETRY, a Mach-Zehnder interferogram at Wavelength.
+   * SCHLIEREN, the light that passes the cutoff of a schlieren bench,
+   * INTERFEROMETRY, a Mach-Zehnder interferogram at Wavelength, or
+   * BACKGROUND_ORIENTED_SCHLIEREN, a background seen through the volume.
    */
   void SetMode(int value);
   int GetMode() const;
   void SetModeToShadowgraph() { this->SetMode(SHADOWGRAPH); }
   void SetModeToSchlieren() { this->SetMode(SCHLIEREN); }
   void SetModeToInterferometry() { this->SetMode(INTERFEROMETRY); }
+  void SetModeToBackgroundOrientedSchlieren() { this->SetMode(BACKGROUND_ORIENTED_SCHLIEREN); }
+  ///@}
+
+  ///@{
+  /**
+   * BACKGROUND_ORIENTED_SCHLIEREN: the background's distance in metres before
+   * the volume's mid-plane, on the side the light comes from (more than half
+   * the volume's depth). Default 0.5. The film's Irradiance is the
+   * background seen through the volume by a telecentric camera focused on it,
+   * ReferenceIrradiance the same without the volume; a uniform deflection eps
+   * shifts it by BackgroundDistance x eps.
+   */
+  void SetBackgroundDistance(double value);
+  double GetBackgroundDistance() const;
+  ///@}
+
+  ///@{
+  /**
+   * The random-dot background: square dots of side DotSize in metres (0, the
+   * default: 3 pixels) on a lattice from the film's corner, each cell dark
+   * with probability DotDensity (default 0.5), drawn from (PatternSeed, cell)
+   * alone, so the same for any thread count.
+   */
+  void SetDotSize(double value);
+  double GetDotSize() const;
+  void SetDotDensity(double value);
+  double GetDotDensity() const;
+  void SetPatternSeed(int value);
+  int GetPatternSeed() const;
+  ///@}
+
+  ///@{
+  /**
+   * A greyscale PNG file as the background instead of the dots (empty, the
+   * default: the dots), stretched over the film and mirrored beyond it;
+   * colour images are taken by their luminance.
+   */
+  void SetBackgroundImage(const char* fileName);
+  const char* GetBackgroundImage() const;
   ///@}
 
   ///@{

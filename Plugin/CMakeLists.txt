@@ -15,6 +15,7 @@ schlieren_show_if(DENSITY_ARRAY DensitySource 0)
 schlieren_show_if(IDEAL_GAS DensitySource 1)
 schlieren_show_if(SCHLIEREN Mode 1)
 schlieren_show_if(INTERFEROMETRY Mode 2)
+schlieren_show_if(BOS Mode 3)
 schlieren_show_if(CAMERA Sensor 1)
 schlieren_show_if(KNIFE_EDGE CutoffShape 1)
 schlieren_show_if(EDGE_DIRECTION CutoffShape "1 4") # knife edge or graded filter

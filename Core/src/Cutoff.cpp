@@ -261,7 +261,24 @@ void ColourWheel::check(const Cutoff& c) {
            c.colourWheelRadius, " m");
 }
 
-ColourWheel::ColourWheel(const Cutoff& c, const SourceImage&) : radius_(c.colourWheelRadius) {}
+ColourWheel::ColourWheel(const Cutoff& c, const SourceImage& source)
+    : radius_(c.colourWheelRadius) {
+  constexpr int rings = 4, angles = 12;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < angles; ++j) {
+      if (source.shape == SourceShape::Circle) {
+        const double r = 0.5 * source.size * std::sqrt((i + 0.5) / rings);
+        const double a = 2.0 * kPi * (j + 0.5 * (i % 2)) / angles;
+        offsets_.push_back({r * std::cos(a), r * std::sin(a)});
+      } else {
+        const double across = ((i + 0.5) / rings - 0.5) * source.size;
+        const double along = ((j + 0.5) / angles - 0.5) * source.length;
+        const EdgeFrame& f = source.frame;
+        offsets_.push_back(
+            {along * f.along.u + across * f.normal.u, along * f.along.v + across * f.normal.v});
+      }
+    }
+}
 
 std::array<double, 3> ColourWheel::colour(const Point2& p) const {
   const double r = std::hypot(p.u, p.v);
@@ -277,16 +294,14 @@ std::array<double, 3> ColourWheel::colour(const Point2& p) const {
   return {channel(5.0), channel(3.0), channel(1.0)};
 }
 
-std::array<double, 3> ColourWheel::meanColour(const Point2& shift,
-                                              const std::vector<Point2>& offsets) const {
-  if (offsets.empty()) return colour(shift);
+std::array<double, 3> ColourWheel::meanColour(const Point2& shift) const {
   std::array<double, 3> sum{0, 0, 0};
-  for (const Point2& o : offsets) {
+  for (const Point2& o : offsets_) {
     const std::array<double, 3> c = colour({shift.u + o.u, shift.v + o.v});
-    for (int k = 0; k < 3; ++k)
-      sum[std::size_t(k)] += c[std::size_t(k)];
+    for (std::size_t k = 0; k < 3; ++k)
+      sum[k] += c[k];
   }
-  const double n = double(offsets.size());
+  const double n = double(offsets_.size());
   return {sum[0] / n, sum[1] / n, sum[2] / n};
 }
 

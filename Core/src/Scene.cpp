@@ -108,7 +108,7 @@ SchlierenSetup Scene::defaultBench() {
 void validateScene(const Scene& scene) {
   validateMedium(scene.medium);
   choice("Mode", scene.mode, kImagingModeCount,
-         "0 (Shadowgraph), 1 (Schlieren), 2 (Interferometry)");
+         "0 (Shadowgraph), 1 (Schlieren), 2 (Interferometry), 3 (Background Oriented Schlieren)");
   inRange("ViewAxis", scene.viewAxis, 0, 5);
   for (int side : scene.imageResolution) {
     if (side < 1 || side > kMaxImageSide) {
@@ -130,6 +130,12 @@ void validateScene(const Scene& scene) {
   if (scene.mode == ImagingMode::Schlieren) validateBench(scene);
   if (scene.mode == ImagingMode::Interferometry)
     InterferometerSetup{scene.medium.wavelength, scene.referenceTilt}.validate();
+  if (scene.mode == ImagingMode::BackgroundOrientedSchlieren) {
+    // With an image the dots' settings are not used: check the distance only.
+    BosSetup bos = scene.bos;
+    if (!scene.backgroundImage.empty()) bos.pattern = BackgroundPattern{};
+    bos.validate();
+  }
 }
 
 ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre) {
@@ -161,6 +167,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
   r.bench = scene.bench;
   r.bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
   r.interferometer = {scene.medium.wavelength, scene.referenceTilt};
+  r.bos = scene.bos;
   if (scene.accuracy == Accuracy::Custom) {
     const CustomNumerics& n = scene.custom;
     c.beamSubdivision = n.beamSubdivision;
@@ -184,6 +191,7 @@ std::array<double, 2> greyRange(const Scene& scene) {
   }
   if (scene.sensor == SensorType::Camera) return {0.0, double(scene.camera.maxCount())};
   if (scene.mode == ImagingMode::Interferometry) return {0.0, 1.0}; // fringes about 1 / 2
+  if (scene.mode == ImagingMode::BackgroundOrientedSchlieren) return {0.0, 1.0}; // the pattern
   if (scene.mode != ImagingMode::Schlieren) return {0.0, 2.0};
   SchlierenSetup bench = scene.bench;
   bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
@@ -220,7 +228,8 @@ const char* sensorName(SensorType sensor) {
 }
 
 const char* modeName(ImagingMode mode) {
-  static const char* const names[] = {"Shadowgraph", "Schlieren", "Interferometry"};
+  static const char* const names[] = {"Shadowgraph", "Schlieren", "Interferometry",
+                                      "Background Oriented Schlieren"};
   const int k = static_cast<int>(mode);
   return k >= 0 && k < kImagingModeCount ? names[k] : "unknown";
 }
@@ -317,6 +326,13 @@ void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
   os << in << "Mode: " << modeName(scene.mode) << "\n";
   os << in << "ReferenceTilt: " << scene.referenceTilt[0] << " " << scene.referenceTilt[1]
      << " rad\n";
+  const BackgroundPattern& p = scene.bos.pattern;
+  os << in << "BackgroundDistance: " << scene.bos.backgroundDistance << " m\n";
+  os << in << "BackgroundImage: "
+     << (scene.backgroundImage.empty() ? "(none: random dots)" : scene.backgroundImage) << "\n";
+  os << in << "DotSize: " << p.dotSize << (p.dotSize > 0 ? " m\n" : " (3 pixels)\n");
+  os << in << "DotDensity: " << p.dotDensity << "\n";
+  os << in << "PatternSeed: " << p.seed << "\n";
   os << in << "ViewAxis: " << viewAxisName(scene.viewAxis) << "\n";
   os << in << "ImageResolution: " << scene.imageResolution[0] << " " << scene.imageResolution[1]
      << "\n";

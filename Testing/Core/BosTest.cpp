@@ -106,6 +106,9 @@ TEST(Bos, UniformDeflectionShiftsTheBackgroundByDistanceTimesEps) {
             << worstRef << "; cross-correlation shift (" << s[0] << ", " << s[1]
             << ") pixels, error " << std::hypot(s[0], s[1] - shift / pixel) << " pixels\n";
   EXPECT_LT(worstRef, 1e-12);
+  const PowerBudget& p = img.power;
+  EXPECT_NEAR((p.sensed + p.outside + p.failed) / p.source, 1.0, 1e-12);
+  EXPECT_NEAR(p.sensed, 0.02 * 0.02, 1e-12 * p.source); // the film, covered once
   EXPECT_LT(worst, 3e-3); // the shift varies by 1e-4 of itself with n across the slab
   // The three-point parabola of the correlation peak locks towards whole pixels.
   EXPECT_LT(std::hypot(s[0], s[1] - shift / pixel), 0.1);

@@ -194,6 +194,14 @@ TEST(ColourWheel, ColourIsHueOfTheShiftSaturatedAtTheRadius) {
   EXPECT_EQ(white[0] + white[1] + white[2], 3.0);
   EXPECT_NEAR(hueOf(pale[0], pale[1], pale[2]), kPi / 2, 1e-12);
   EXPECT_NEAR(1.0 - std::min({pale[0], pale[1], pale[2]}), 0.5, 1e-12); // saturation
+  // The analytic model's quadrature keeps undisturbed light neutral.
+  SourceImage disc;
+  disc.shape = SourceShape::Circle;
+  disc.size = 1.5e-3;
+  const auto grey = cutoffs::ColourWheel(s.cutoff, disc).meanColour({0, 0});
+  EXPECT_NEAR(grey[0], grey[1], 1e-14);
+  EXPECT_NEAR(grey[1], grey[2], 1e-14);
+  EXPECT_LT(grey[0], 1.0);
   for (double a = -3.0; a < 3.1; a += 0.25) {
     const auto c = w.colour({1e-3 * std::cos(a), 1e-3 * std::sin(a)});
     EXPECT_LT(angleBetween(hueOf(c[0], c[1], c[2]), a), 1e-12) << a;

@@ -81,3 +81,13 @@ foreach(case IN ITEMS Window WindowViews Counts PngRoundTrip FillFactor BadSetti
   add_test(NAME Filters.Camera${case} COMMAND TestSchlierenCamera ${case} "${schlieren_test_temp}")
   set_tests_properties(Filters.Camera${case} PROPERTIES TIMEOUT 300 LABELS Filters)
 endforeach()
+
+# The outputs of the colour wheel, the interferometer and background-oriented schlieren.
+add_executable(TestSchlierenModes TestSchlierenModes.cxx)
+target_link_libraries(TestSchlierenModes PRIVATE
+  Schlieren::Filters schlieren::core schlieren_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage)
+foreach(case ColourWheel Interferometry Bos BosImage)
+  add_test(NAME Filters.Modes${case} COMMAND TestSchlierenModes ${case} "${schlieren_test_temp}")
+  set_tests_properties(Filters.Modes${case} PROPERTIES TIMEOUT 300 LABELS Filters)
+endforeach()

@@ -108,6 +108,12 @@ public:
         {"LensThickness", [f](double v) { f->SetLensThickness(v); }},
         {"GlassIndex", [f](double v) { f->SetGlassIndex(v); }},
         {"LensAperture", [f](double v) { f->SetLensAperture(v); }},
+        {"GradedWidth", [f](double v) { f->SetGradedWidth(v); }},
+        {"ColourWheelRadius", [f](double v) { f->SetColourWheelRadius(v); }},
+        {"ReferenceTilt", [f](double v) { f->SetReferenceTilt(v, 0); }},
+        {"BackgroundDistance", [f](double v) { f->SetBackgroundDistance(v); }},
+        {"DotSize", [f](double v) { f->SetDotSize(v); }},
+        {"DotDensity", [f](double v) { f->SetDotDensity(v); }},
     };
     const std::vector<std::pair<const char*, std::function<void(int)>>> ints = {
         {"Mode", [f](int v) { f->SetMode(v); }},
@@ -120,6 +126,7 @@ public:
         {"LensModel", [f](int v) { f->SetLensModel(v); }},
         {"Upsampling", [f](int v) { f->SetUpsampling(v); }},
         {"Gradient", [f](int v) { f->SetGradient(v); }},
+        {"PatternSeed", [f](int v) { f->SetPatternSeed(v); }},
     };
     f->SetImageResolution(this->Int(1, 16), this->Int(1, 16));
     if (this->Chance(0.05)) {

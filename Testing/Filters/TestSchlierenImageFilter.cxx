@@ -1076,6 +1076,53 @@ void OutOfRange() {
          f->SetModeToSchlieren();
          f->SetFocalLength(-1);
        }},
+      {"GradedWidth", "0",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToSchlieren();
+         f->SetCutoffShapeToGradedFilter();
+         f->SetGradedWidth(0);
+       }},
+      {"ColourWheelRadius", "-0.001",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToSchlieren();
+         f->SetCutoffShapeToColourWheel();
+         f->SetColourWheelRadius(-1e-3);
+       }},
+      {"ReferenceTilt", "0.5",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToInterferometry();
+         f->SetReferenceTilt(0.5, 0);
+       }},
+      {"BackgroundDistance", "0",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToBackgroundOrientedSchlieren();
+         f->SetBackgroundDistance(0);
+       }},
+      {"BackgroundDistance", "1e-05",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToBackgroundOrientedSchlieren();
+         f->SetBackgroundDistance(1e-5); // inside the volume
+       }},
+      {"DotSize", "-1",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToBackgroundOrientedSchlieren();
+         f->SetDotSize(-1);
+       }},
+      {"DotDensity", "2",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToBackgroundOrientedSchlieren();
+         f->SetDotDensity(2);
+       }},
+      {"PatternSeed", "-3",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToBackgroundOrientedSchlieren();
+         f->SetPatternSeed(-3);
+       }},
+      {"BackgroundImage", "cannot be opened",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetModeToBackgroundOrientedSchlieren();
+         f->SetBackgroundImage("/nonexistent/background.png");
+       }},
   };
   for (const Case& c : cases) {
     vtkSmartPointer<vtkImageData> input = SmallVolume();

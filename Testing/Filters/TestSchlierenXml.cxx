@@ -117,7 +117,8 @@ std::vector<Expected> InputTable() {
 std::vector<Expected> ImagingTable() {
   return {SCHLIEREN_ENUM(Mode, {"Shadowgraph", Filter::SHADOWGRAPH},
                          {"Schlieren", Filter::SCHLIEREN},
-                         {"Interferometry", Filter::INTERFEROMETRY}),
+                         {"Interferometry", Filter::INTERFEROMETRY},
+                         {"Background Oriented Schlieren", Filter::BACKGROUND_ORIENTED_SCHLIEREN}),
           SCHLIEREN_ENUM(ViewAxis, {"+X", Filter::PLUS_X}, {"-X", Filter::MINUS_X},
                          {"+Y", Filter::PLUS_Y}, {"-Y", Filter::MINUS_Y}, {"+Z", Filter::PLUS_Z},
                          {"-Z", Filter::MINUS_Z}),
@@ -181,6 +182,17 @@ std::vector<Expected> BenchTable() {
           SCHLIEREN_SCALAR(LensAperture)};
 }
 
+std::vector<Expected> BosTable() {
+  std::vector<Expected> t = {SCHLIEREN_SCALAR(BackgroundDistance), SCHLIEREN_SCALAR(DotSize),
+                             SCHLIEREN_SCALAR(DotDensity), SCHLIEREN_SCALAR(PatternSeed)};
+  Expected image;
+  image.name = "BackgroundImage";
+  image.command = "SetBackgroundImage";
+  image.text = [](Filter* f) { return std::string(f->GetBackgroundImage()); };
+  t.push_back(image);
+  return t;
+}
+
 std::vector<Expected> NumericsTable() {
   return {SCHLIEREN_ENUM(Accuracy, {"Draft", Filter::DRAFT}, {"Standard", Filter::STANDARD},
                          {"Reference", Filter::REFERENCE}, {"Custom", Filter::CUSTOM}),
@@ -201,7 +213,8 @@ std::vector<Expected> NumericsTable() {
 
 std::vector<Expected> Table() {
   std::vector<Expected> t;
-  for (auto part : {InputTable(), ImagingTable(), SensorTable(), BenchTable(), NumericsTable()}) {
+  for (auto part :
+       {InputTable(), ImagingTable(), SensorTable(), BenchTable(), BosTable(), NumericsTable()}) {
     t.insert(t.end(), part.begin(), part.end());
   }
   return t;

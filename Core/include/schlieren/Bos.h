@@ -41,9 +41,9 @@ struct BosSetup {
 };
 
 // `irradiance`: the background seen through the medium; `referenceIrradiance`:
-// without it (white = 1). `power`: source, the camera-side area of the light
-// launched; failed, that of beams with a failed vertex; sensed, the
-// pattern-weighted light on the film.
+// without it (white = 1). `power` in camera-side area (m^2): source, the
+// light launched; sensed, the part on the film; outside, beside it; failed,
+// beams with a failed vertex.
 template <class M>
 ShadowgraphImage renderBos(const M& medium, const ShadowgraphConfig& config, const BosSetup& setup,
                            ProgressObserver* progress = nullptr);

@@ -54,11 +54,17 @@ ShadowgraphImage traceBos(const M& medium, const ShadowgraphConfig& cfg, const B
     std::vector<double> ok(plan.mesh.triangles.size(), 1.0);
     for (std::size_t t = 0; t < ok.size(); ++t) { // in beam order: the sums are deterministic
       const auto& q = plan.mesh.triangles[t];
-      budget.source.add(plan.beamArea[t]);
+      const double A = plan.beamArea[t];
+      budget.source.add(A);
       if (std::max({landed.fate[q[0]], landed.fate[q[1]], landed.fate[q[2]]}) != Fate::Ok) {
-        budget.failed.add(plan.beamArea[t]);
+        budget.failed.add(A);
         ok[t] = 0.0;
+        continue;
       }
+      const double on = std::min(A, overlapArea(camera.film[q[0]], camera.film[q[1]],
+                                                camera.film[q[2]], w[0], w[1], w[2], w[3]));
+      budget.sensed.add(on);
+      budget.outside.add(A - on);
     }
     const PixelGrid pg = centredPixels(plan);
     auto seen = [&](const VertexResult& through, std::vector<double>& out) {
@@ -80,7 +86,13 @@ ShadowgraphImage traceBos(const M& medium, const ShadowgraphConfig& cfg, const B
   forward.launched = plan.launched;
   forward.ambient = plan.ambient;
   forward.trace = plan.trace;
+  // The budget in camera-side area: what the film saw, what fell beside it,
+  // what failed (finish adds the film's pattern-weighted sums to `sensed`).
+  const PowerBudget area{budget.source.value(),  budget.sensed.value(),
+                         budget.outside.value(), 0.0,
+                         budget.failed.value(),  0.0};
   finish(medium, cfg, forward, fb, budget, done, progress, img);
+  img.power = area;
   img.vertices = plan.mesh.vertexCount();
   img.beams = plan.mesh.triangles.size();
   const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;

@@ -182,13 +182,17 @@ public:
   double beam(const Point2&, const Point2&, const Point2&) const { return 1.0; }
   std::array<double, 3> colour(const Point2& p) const; // RGB, 0 .. 1
   // The mean colour of the source image centred at `shift` (analytic model),
-  // over the fixed points `offsets` of the source image (see sourceSamples).
-  std::array<double, 3> meanColour(const Point2& shift, const std::vector<Point2>& offsets) const;
+  // by a fixed 48-point quadrature of its area: for a circle 4 rings of equal
+  // area times 12 angles, a multiple of 3, so that undisturbed light stays
+  // neutral (the three channels are the same ramp 120 degrees apart); for a
+  // slit 4 rows across times 12 along.
+  std::array<double, 3> meanColour(const Point2& shift) const;
   // A beam's colour in the sampled model: that of its centroid.
   std::array<double, 3> beamColour(const Point2& a, const Point2& b, const Point2& c) const;
 
 private:
   double radius_;
+  std::vector<Point2> offsets_; // the quadrature's points of the source image
 };
 
 // Mean over a triangle of clamp(L, 0, 1) for L linear with these vertex values.

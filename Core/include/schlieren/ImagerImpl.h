@@ -150,9 +150,6 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   return plan;
 }
 
-// Points of the source image the colour wheel's analytic model averages over.
-constexpr int kColourPoints = 64;
-
 // Film coordinates beyond this (m) are not rasterised.
 constexpr double kFarOnFilm = 1e100;
 
@@ -560,14 +557,9 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
             cfg, plan, vr, 1.0, [&](std::size_t t) { return shape.passing(shiftOf(t)); }, fb,
             budget, img.foldedBeams, sp.deposit.get(), &power);
         if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
-          // The source image's mean colour by a fixed quadrature of its area.
-          ExtendedSource points = bench.source;
-          points.samples = kColourPoints;
-          const std::vector<Point2> offsets = sourceSamples(points, cutoff);
           done = done && detail::depositColour(
                              cfg, plan, vr, power,
-                             [&](std::size_t t) { return shape.meanColour(shiftOf(t), offsets); },
-                             colourFb);
+                             [&](std::size_t t) { return shape.meanColour(shiftOf(t)); }, colourFb);
         }
       });
     }

@@ -6,6 +6,7 @@
 // type in ParaView and Python (`cutoff` is `Cutoff`), and so do the messages of
 // validateScene, which refuses every value out of range instead of clamping it.
 #include "schlieren/Accuracy.h"
+#include "schlieren/Bos.h"
 #include "schlieren/Imager.h"
 #include "schlieren/Integrators.h"
 #include "schlieren/Interferometer.h"
@@ -20,8 +21,8 @@
 
 namespace schlieren {
 
-enum class ImagingMode { Shadowgraph, Schlieren, Interferometry };
-inline constexpr int kImagingModeCount = 3;
+enum class ImagingMode { Shadowgraph, Schlieren, Interferometry, BackgroundOrientedSchlieren };
+inline constexpr int kImagingModeCount = 4;
 enum class SensorType {
   Irradiance, // the film's irradiance alone
   Camera,     // and the counts a camera records (Scene::camera)
@@ -73,6 +74,12 @@ struct Scene {
   // Interferometry: the reference wave's tilt towards +u and +v, rad (0 0:
   // the infinite fringe); the wavelength is medium.wavelength.
   std::array<double, 2> referenceTilt{0, 0};
+  // Background-oriented schlieren: the background's distance and its random
+  // dots (BackgroundDistance, DotSize, DotDensity, PatternSeed), or the
+  // greyscale image in the file backgroundImage (PNG, read by the filter)
+  // where that is set.
+  BosSetup bos;
+  std::string backgroundImage;
 
   // The bench's defaults, with stops of 2 and 1.5 times the source image (a
   // 2 mm circular stop passes a 1 mm circle's light from (2 - 1) / 2 mm / f2 =
@@ -103,6 +110,7 @@ struct ResolvedScene {
   ShadowgraphConfig config;
   SchlierenSetup bench;
   InterferometerSetup interferometer;
+  BosSetup bos; // without its image: the filter reads backgroundImage
 };
 ResolvedScene resolveScene(const Scene& scene, double cellSize,
                            const std::array<double, 3>& centre);
@@ -123,6 +131,6 @@ const char* accuracyName(Accuracy accuracy); // "Draft" .. "Custom"
 const char* gradientName(GradientMethod method);
 const char* sensorName(SensorType sensor);      // "Irradiance", "Camera"
 const char* filmPlaneName(FilmPlane placement); // "Focus Plane", "XY Plane"
-const char* modeName(ImagingMode mode);         // "Shadowgraph" .. "Interferometry"
+const char* modeName(ImagingMode mode);         // "Shadowgraph" .. "Background Oriented Schlieren"
 
 } // namespace schlieren

@@ -1,0 +1,183 @@
+// The filter's outputs of the colour wheel (Colour), the interferometer and
+// background-oriented schlieren (ReferenceIrradiance, a PNG background).
+//
+//   TestSchlierenModes <case> [temporary folder]
+//   cases: ColourWheel Interferometry Bos BosImage
+#include "FilterTestSupport.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkPNGWriter.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <string>
+
+using schlierentest::Check;
+using schlierentest::failures;
+
+namespace {
+
+// A Gaussian density bump in a 24^3 point grid of +-20 mm.
+vtkSmartPointer<vtkImageData> BumpVolume() {
+  const int n = 24;
+  const double half = 20e-3, h = 2 * half / (n - 1);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-half, -half, -half);
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfTuples(vtkIdType(n) * n * n);
+  const schlierentest::Bump bump;
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i, ++id) {
+        const double p[3] = {-half + i * h, -half + j * h, -half + k * h};
+        rho->SetValue(id, bump.Rho0 + bump.At(p));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(rho);
+  return image;
+}
+
+vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkImageData* input) {
+  auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+  f->SetInputData(input);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+  f->SetImageResolution(32, 32);
+  f->SetAccuracyToDraft();
+  return f;
+}
+
+vtkDataArray* Array(vtkImageData* film, const char* name) {
+  return film->GetPointData()->GetArray(name);
+}
+
+void ColourWheel() {
+  vtkSmartPointer<vtkImageData> input = BumpVolume();
+  auto f = Filter(input);
+  f->SetModeToSchlieren();
+  f->SetCutoffShapeToColourWheel();
+  f->SetSourceShapeToCircle();
+  f->SetSourceSize(2e-4);
+  f->SetColourWheelRadius(2e-4);
+  f->Update();
+  vtkImageData* film = f->GetOutput(0);
+  vtkDataArray* colour = Array(film, "Colour");
+  Check(colour && colour->GetNumberOfComponents() == 3 &&
+            colour->GetNumberOfTuples() == film->GetNumberOfPoints(),
+        "Colour: RGB per pixel");
+  if (!colour) {
+    return;
+  }
+  double lo = 1, hi = 0, spread = 0;
+  for (vtkIdType k = 0; k < colour->GetNumberOfTuples(); ++k) {
+    const double* c = colour->GetTuple3(k);
+    lo = std::min({lo, c[0], c[1], c[2]});
+    hi = std::max({hi, c[0], c[1], c[2]});
+    spread = std::max(spread, std::max({c[0], c[1], c[2]}) - std::min({c[0], c[1], c[2]}));
+  }
+  Check(lo >= 0 && hi <= 1, "Colour in 0 .. 1");
+  Check(spread > 0.5, "Colour: saturated hues around the bump");
+  // Undisturbed: neutral, the source image's colours averaged around the centre.
+  const double* corner = colour->GetTuple3(0);
+  Check(std::fabs(corner[0] - corner[1]) < 1e-5 && std::fabs(corner[1] - corner[2]) < 1e-5 &&
+            corner[0] > 0.5,
+        "Colour: neutral background");
+}
+
+void Interferometry() {
+  vtkSmartPointer<vtkImageData> input = BumpVolume();
+  auto f = Filter(input);
+  f->SetModeToInterferometry();
+  f->Update();
+  vtkFloatArray* I = schlierentest::Irradiance(f->GetOutput(0));
+  Check(I != nullptr, "Interferometry: Irradiance");
+  if (!I) {
+    return;
+  }
+  double lo = 1e300, hi = -1e300;
+  for (vtkIdType k = 0; k < I->GetNumberOfTuples(); ++k) {
+    lo = std::min(lo, double(I->GetValue(k)));
+    hi = std::max(hi, double(I->GetValue(k)));
+  }
+  Check(std::fabs(I->GetValue(0) - 1.0) < 1e-4, "Interferometry: undisturbed light in phase is 1");
+  Check(lo < 0.2 && hi > 0.9, "Interferometry: dark and bright fringes over the bump");
+  f->SetReferenceTilt(2e-3, 0);
+  f->Update();
+  Check(std::fabs(schlierentest::Irradiance(f->GetOutput(0))->GetValue(0) - 1.0) > 1e-3,
+        "Interferometry: a tilted reference moves the fringes");
+}
+
+void Bos(const std::string& image) {
+  vtkSmartPointer<vtkImageData> input = BumpVolume();
+  auto f = Filter(input);
+  f->SetModeToBackgroundOrientedSchlieren();
+  f->SetBackgroundDistance(0.5);
+  f->SetBackgroundImage(image.c_str());
+  f->Update();
+  vtkImageData* film = f->GetOutput(0);
+  vtkDataArray* I = Array(film, "Irradiance");
+  vtkDataArray* R = Array(film, "ReferenceIrradiance");
+  Check(I && R && R->GetNumberOfTuples() == film->GetNumberOfPoints(),
+        "BOS: Irradiance and ReferenceIrradiance");
+  if (!I || !R) {
+    return;
+  }
+  double differs = 0;
+  for (vtkIdType k = 0; k < I->GetNumberOfTuples(); ++k) {
+    differs = std::max(differs, std::fabs(I->GetTuple1(k) - R->GetTuple1(k)));
+  }
+  Check(differs > 0.05, "BOS: the bump moves the background");
+  Check(std::fabs(I->GetTuple1(0) - R->GetTuple1(0)) < 1e-3, "BOS: undisturbed corner");
+}
+
+// A 4 x 2 grey PNG: the reference shows it stretched over the film.
+void BosImage(const std::string& folder) {
+  const std::string file = folder + "/background.png";
+  vtkNew<vtkImageData> grey;
+  grey->SetDimensions(4, 2, 1);
+  grey->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  const unsigned char levels[8] = {0, 64, 128, 255, 255, 255, 255, 255};
+  for (int k = 0; k < 8; ++k) {
+    static_cast<unsigned char*>(grey->GetScalarPointer())[k] = levels[k];
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputData(grey);
+  writer->Write();
+  Bos(file);
+  vtkSmartPointer<vtkImageData> input = BumpVolume();
+  auto f = Filter(input);
+  f->SetModeToBackgroundOrientedSchlieren();
+  f->SetBackgroundImage(file.c_str());
+  f->SetViewAxisToPlusZ(); // image u, v = x, y
+  f->Update();
+  vtkDataArray* R = Array(f->GetOutput(0), "ReferenceIrradiance");
+  Check(R && std::fabs(R->GetTuple1(0) - 0.0) < 1e-6 && std::fabs(R->GetTuple1(31) - 1.0) < 1e-6 &&
+            std::fabs(R->GetTuple1(8) - 64.0 / 255.0) < 1e-6,
+        "BOS: the PNG stretched over the film");
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  const std::string name = argc > 1 ? argv[1] : "";
+  const std::string folder = argc > 2 ? argv[2] : ".";
+  if (name == "ColourWheel") {
+    ColourWheel();
+  } else if (name == "Interferometry") {
+    Interferometry();
+  } else if (name == "Bos") {
+    Bos("");
+  } else if (name == "BosImage") {
+    BosImage(folder);
+  } else {
+    std::cerr << "unknown case " << name << "\n";
+    return EXIT_FAILURE;
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
