@@ -49,9 +49,10 @@ double ShadowgraphConfig::estimatedBytes(const std::array<double, 4>& film) cons
   // (33); per beam: indices (12), area and power (16), band bins (4 or more).
   const double bytes = mesh.vertices() * (16 + 61 + 33) + mesh.triangles() * 32;
   const double pixels = double(width) * double(height);
-  // Framebuffer and image (16), source map rays and outputs (61 + 24).
-  const double perPixel = 16 + (sourceMap ? 85 : 0);
-  return bytes + pixels * perPixel;
+  // Framebuffer and image (16), source map outputs (24) and its pixel-centre
+  // rays (61) or its values at the vertices (24) and a pixel flag (1).
+  const double perPixel = 16 + (sourceMap ? 24 + (sourceMapTraced ? 61 : 1) : 0);
+  return bytes + (sourceMap && !sourceMapTraced ? 24 * mesh.vertices() : 0) + pixels * perPixel;
 }
 
 double ShadowgraphConfig::estimatedBytes() const {
@@ -148,7 +149,7 @@ RenderWork estimateWork(const ShadowgraphConfig& c, const std::array<double, 4>&
   RenderWork w;
   w.vertexRays = meshOver(c, film).vertices();
   w.directions = std::max(1, directions);
-  w.mapRays = c.sourceMap ? double(c.width) * double(c.height) : 0.0;
+  w.mapRays = c.sourceMap && c.sourceMapTraced ? double(c.width) * double(c.height) : 0.0;
   w.path = bounds.hi[c.axis] - bounds.lo[c.axis];
   // At least one: a ray costs its launch and landing even through no depth.
   w.stepsPerRay = std::max(1.0, std::ceil(w.path / c.trace.stepSize));

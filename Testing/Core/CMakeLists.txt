@@ -14,6 +14,7 @@ add_executable(schlieren_core_tests
   RenderBudgetTest.cpp
   SchlierenTest.cpp
   SensorTest.cpp
+  SourceMapTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp

@@ -46,7 +46,11 @@ struct ShadowgraphConfig {
   Sampling sampling = Sampling::Box;
   TraceSettings trace; // stepSize in metres
   ExecutionSettings execution;
-  bool sourceMap = true; // trace pixel-centre rays for deflection and OPD
+  bool sourceMap = true; // the source-plane map: deflection and OPD per pixel
+  // How: false, from the film's own vertex rays, interpolated over the beams
+  // (SourceMap.h; a sampled source, whose beams are tilted, traces); true, a
+  // second trace of one ray per pixel centre.
+  bool sourceMapTraced = false;
   // Image window (u0, v0, u1, v1) in world metres on the image axes; when
   // unset (u1 <= u0), the medium's bounds projected along the view. Light is
   // launched wherever it can land in it (see launchWindow).
@@ -129,7 +133,7 @@ struct ShadowgraphImage {
   double planeCoordinate = 0;          // focus plane position along the view axis, m
   std::vector<double> irradiance;      // width x height, u fastest; undisturbed light = 1
   std::array<double, 4> launched{};    // the source-plane rectangle light was launched over
-  // Source-plane map, one pixel-centre ray per pixel (empty unless sourceMap):
+  // Source-plane map at the pixel centres (empty unless sourceMap):
   std::vector<double> deflection;            // 2 per pixel: angles towards +u and +v, rad
   std::vector<double> opticalPathDifference; // m, against undisturbed ambient light
   PowerBudget power;

@@ -2,6 +2,7 @@
 // Implementation of renderShadowgraph (included by Imager.h).
 #include "schlieren/Error.h"
 #include "schlieren/Memory.h"
+#include "schlieren/SourceMap.h"
 #include "schlieren/Summation.h"
 
 #include <algorithm>
@@ -175,7 +176,26 @@ struct VertexResult {
   std::vector<Point2> film;   // position on the focus plane (image axes), from filmCentre
   std::vector<Point2> cutoff; // position on the cutoff plane (schlieren only)
   std::vector<Fate> fate;
+  bool withMap = false;    // set before the trace: fill `map`
+  std::vector<double> map; // 3 per vertex: deflection u, v and OPD at the exit (see mapValues)
 };
+
+// Deflection angles towards +u, +v and the optical path difference at the exit
+// plane of a ray that left the medium, against ambient light over the same
+// planes (`reference`); NaN where there is none.
+inline void mapValues(const ViewFrame& f, double ambient, double reference, const Ray& r,
+                      double* out) {
+  const double along = f.sign * r.w[f.axis];
+  out[0] = std::atan2(r.w[f.uv[0]], along);
+  out[1] = std::atan2(r.w[f.uv[1]], along);
+  Point2 ignored;
+  double opl;
+  out[2] = toPlane(f, r, f.exitPlane, ambient, ignored, &opl) ? opl - reference : std::nan("");
+}
+
+inline double ambientPath(const RenderPlan& plan) {
+  return plan.ambient * std::fabs(plan.frame.exitPlane - plan.frame.startPlane);
+}
 
 struct Budget {
   CompensatedSum source, sensed, outside, blocked, lost, failed;
@@ -211,10 +231,13 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   out.film.assign(mesh.vertexCount(), Point2{});
   out.cutoff.assign(mesh.vertexCount(), Point2{});
   out.fate.assign(mesh.vertexCount(), Fate::Failed);
+  if (out.withMap) out.map.assign(3 * mesh.vertexCount(), std::nan(""));
   const Point2 centre = filmCentre(plan);
+  const double reference = ambientPath(plan);
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
     if (rays.status[i] != RayStatus::Exited) continue;
     Ray r = rays.get(i);
+    if (out.withMap) mapValues(plan.frame, plan.ambient, reference, r, &out.map[3 * i]);
     Fate fate = classify(r, i, out);
     if (fate == Fate::Ok &&
         !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
@@ -404,32 +427,52 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
                           f.startPlane),
                   f.direction(), 0.0});
   if (traceBatch(medium, plan.trace, map, cfg.execution, progress).cancelled) return false;
-  const double reference = plan.ambient * std::fabs(f.exitPlane - f.startPlane);
+  const double reference = ambientPath(plan);
   img.deflection.assign(2 * n, std::nan(""));
   img.opticalPathDifference.assign(n, std::nan(""));
   for (std::size_t k = 0; k < n; ++k) {
     if (map.status[k] != RayStatus::Exited) continue; // stays NaN: no meaningful value
-    const Ray r = map.get(k);
-    const double along = f.sign * r.w[f.axis];
-    img.deflection[2 * k] = std::atan2(r.w[f.uv[0]], along);
-    img.deflection[2 * k + 1] = std::atan2(r.w[f.uv[1]], along);
-    Point2 ignored;
-    double opl;
-    if (toPlane(f, r, f.exitPlane, plan.ambient, ignored, &opl))
-      img.opticalPathDifference[k] = opl - reference;
+    double v[3];
+    mapValues(f, plan.ambient, reference, map.get(k), v);
+    img.deflection[2 * k] = v[0];
+    img.deflection[2 * k + 1] = v[1];
+    img.opticalPathDifference[k] = v[2];
   }
   return true;
 }
 
+// The map from the vertices' values (vr.map), interpolated to the pixel centres.
+inline void interpolatedMap(const RenderPlan& plan, const VertexResult& vr, ShadowgraphImage& img) {
+  const PixelCentres px{img.origin[0],  img.origin[1], img.spacing[0],
+                        img.spacing[1], img.width,     img.height};
+  const std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px);
+  const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+  img.deflection.resize(2 * n);
+  img.opticalPathDifference.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    img.deflection[2 * k] = v[3 * k];
+    img.deflection[2 * k + 1] = v[3 * k + 1];
+    img.opticalPathDifference[k] = v[3 * k + 2];
+  }
+}
+
+// Whether this render's map comes from the film's vertex rays.
+inline bool mapFromVertices(const ShadowgraphConfig& cfg) {
+  return cfg.sourceMap && !cfg.sourceMapTraced;
+}
+
 // The common ending of a render: the image from the framebuffer, then the
-// source-plane map unless the render was cancelled.
+// source-plane map unless the render was cancelled (from `vr`'s vertex values
+// when it has them, else traced).
 template <class M>
 void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
             const std::vector<double>& fb, Budget& budget, bool done, ProgressObserver* progress,
-            ShadowgraphImage& img) {
+            ShadowgraphImage& img, const VertexResult* vr = nullptr) {
   finishImage(cfg, plan, fb, budget, img);
-  img.cancelled = !done || (progress && !progress->report(cfg.sourceMap ? 0.9 : 1.0));
-  if (!img.cancelled && cfg.sourceMap) {
+  const bool traced = cfg.sourceMap && !(vr && vr->withMap);
+  img.cancelled = !done || (progress && !progress->report(traced ? 0.9 : 1.0));
+  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, *vr, img);
+  if (!img.cancelled && traced) {
     ProgressSpan mapProgress(progress, 0.9, 1.0);
     img.cancelled = !sourceMap(medium, cfg, plan, mapProgress.get(), img);
   }
@@ -453,7 +496,8 @@ ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
   ShadowgraphImage img;
   detail::Budget budget;
   detail::VertexResult vr;
-  detail::PassProgress sp(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
+  vr.withMap = detail::mapFromVertices(cfg);
+  detail::PassProgress sp(progress, 0.0, cfg.sourceMap && !vr.withMap ? 0.85 : 0.95);
   bool done =
       detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
                             img.vertexRays, vr, [&](Ray& r, std::size_t, detail::VertexResult&) {
@@ -463,15 +507,18 @@ ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
   done = done && detail::depositPass(
                      cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget,
                      img.foldedBeams, sp.deposit.get());
-  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
   return img;
 }
 
 template <class M>
-ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config,
                                 const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
   const bool sampled = bench.source.model == SourceModel::Sampled;
+  // A sampled source's beams are tilted: its map is traced.
+  ShadowgraphConfig cfg = config;
+  cfg.sourceMapTraced = cfg.sourceMapTraced || sampled;
   const detail::RenderPlan plan = detail::makePlan(medium, cfg, sampled ? bench.source.samples : 1);
   checkLensFits(bench.lens, medium.bounds(), cfg);
   const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
@@ -487,10 +534,11 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
     detail::lensFrame(plan, r, p, d);
     return toCutoffPlane(bench.lens, p, d, out.cutoff[i]) ? detail::Fate::Ok : detail::Fate::Lost;
   };
-  const double traceShare = cfg.sourceMap ? 0.85 : 0.95;
+  detail::VertexResult vr;
+  vr.withMap = detail::mapFromVertices(cfg);
+  const double traceShare = cfg.sourceMap && !vr.withMap ? 0.85 : 0.95;
   bool done = true;
-  if (bench.source.model == SourceModel::Analytic) {
-    detail::VertexResult vr;
+  if (!sampled) {
     detail::PassProgress sp(progress, 0.0, traceShare);
     done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays,
                                  vr, classifier);
@@ -518,7 +566,6 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
       d[vf.uv[0]] = samples[k].u / f2;
       d[vf.uv[1]] = samples[k].v / f2;
       const Vec3 dir = normalize({d[0], d[1], d[2]});
-      detail::VertexResult vr;
       detail::PassProgress sp(progress, traceShare * k / samples.size(),
                               traceShare * (k + 1) / samples.size());
       done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
@@ -538,7 +585,7 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
       }
     }
   }
-  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
   return img;
 }
 
