@@ -10,12 +10,14 @@ add_library(schlieren_core
   src/Imager.cpp
   src/Memory.cpp
   src/Optics.cpp
+  src/PrefilterInPlace.cpp
   src/Rasterizer.cpp
   src/RefractiveIndex.cpp
   src/Scene.cpp
   src/Sensor.cpp
   src/SourceMap.cpp
   src/SplineMedium.cpp
+  src/SplineMediumSlabs.cpp
   src/Spectral.cpp
   src/Trace.cpp
   src/ValidMask.cpp

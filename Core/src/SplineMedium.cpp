@@ -86,20 +86,28 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
                                    GradientMethod method, const ExecutionSettings& ex) try
     : grid_(grid), ambient_(ambientIndex), method_(method) {
   grid_.validate();
-  const int channels = method == GradientMethod::SplineDerivative ? 1 : 4;
+  if (method == GradientMethod::SplineDerivative) {
+    if (samples == nullptr || sampleCount != grid_.sampleCount()) {
+      std::ostringstream s;
+      s << "refractive-index array has " << (samples ? sampleCount : 0) << " values but the "
+        << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2] << " grid needs "
+        << grid_.sampleCount();
+      throw InvalidInput(s.str());
+    }
+    const std::size_t slab = std::size_t(grid_.dims[0]) * std::size_t(grid_.dims[1]);
+    buildFromSlabs(
+        [&](int k, double* out) { std::copy_n(samples + std::size_t(k) * slab, slab, out); }, false,
+        ex);
+    return;
+  }
+  const int channels = 4;
   // Building holds a double copy, the coefficients and (for the 4-channel
   // methods) three double derivative volumes at once.
   std::vector<double> buf = perturbations(grid_, samples, sampleCount, ambientIndex,
                                           8.0 + double(channels) * (sizeof(Scalar) + 8.0));
   const std::size_t count = buf.size();
 
-  invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
-  uOrigin_ = grid_.worldFromIndex({0, 0, 0});
-  lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
-  for (int a = 0; a < 3; ++a)
-    hi_[a] = grid_.dims[a] - 1 - lo_;
-  padded_ = Lattice(std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
-                    std::size_t(grid_.dims[2] + 2 * kPad));
+  initGeometry();
   coeff_.assign(padded_.count() * std::size_t(channels), Scalar(0));
 
   const Mirror mirror = mirrorFor(grid_.centering);
@@ -152,6 +160,16 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   throwOutOfMemory(s.str(), double(grid.sampleCount()) *
                                 (8.0 + (method == GradientMethod::SplineDerivative ? 1 : 4) *
                                            (sizeof(Scalar) + 8.0)));
+}
+
+template <class Scalar> void SplineMedium<Scalar>::initGeometry() {
+  invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
+  uOrigin_ = grid_.worldFromIndex({0, 0, 0});
+  lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
+  for (int a = 0; a < 3; ++a)
+    hi_[a] = grid_.dims[a] - 1 - lo_;
+  padded_ = Lattice(std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
+                    std::size_t(grid_.dims[2] + 2 * kPad));
 }
 
 template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {

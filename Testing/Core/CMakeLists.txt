@@ -9,6 +9,7 @@ add_executable(schlieren_core_tests
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   LensTest.cpp
+  PrefilterInPlaceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp

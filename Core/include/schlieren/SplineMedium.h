@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 namespace schlieren {
@@ -42,6 +43,16 @@ public:
                double ambientIndex, GradientMethod method = GradientMethod::SplineDerivative,
                const ExecutionSettings& ex = {});
 
+  // n slab by slab: fill(k, slab) writes slab k's dims[0] x dims[1] values of
+  // n (x fastest); called once per k, in order. It may throw.
+  using SlabSource = std::function<void(int k, double* slab)>;
+  // The spline derivative with no copy of the volume: each slab goes straight
+  // into the coefficients as n - ambient, which are then prefiltered in place.
+  // ambientIndex NaN: the mean of n over the grid's boundary samples (as
+  // boundaryMeanIndex, Ambient.h). Checks as the constructor above.
+  SplineMedium(const UniformGrid& grid, const SlabSource& slabs, double ambientIndex,
+               const ExecutionSettings& ex = {});
+
   MediumSample sample(const Vec3& worldPoint) const {
     // Index coordinates by multiplication: no division in the hot path.
     const Vec3 u{(worldPoint.x - uOrigin_.x) * invh_.x, (worldPoint.y - uOrigin_.y) * invh_.y,
@@ -60,11 +71,13 @@ public:
   const UniformGrid& grid() const { return grid_; }
   GradientMethod gradientMethod() const { return method_; }
   std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }
-  // Bytes held at the peak of building from `samples` values of n: the
-  // prefilter's double-precision volumes (3) and the stored channels.
+  // Bytes held at the peak of building from `samples` values of n (besides
+  // the caller's): the spline derivative prefilters its coefficients in place
+  // (sizeof(Scalar), with the pad and the quiet map about 1.1 of it); the
+  // 4-channel methods hold three double volumes and the stored channels.
   static double estimatedBuildBytes(double samples, GradientMethod method) {
-    const double channels = method == GradientMethod::SplineDerivative ? 1.0 : 4.0;
-    return samples * (3 * 8.0 + channels * 12.0);
+    if (method == GradientMethod::SplineDerivative) return samples * 1.1 * sizeof(Scalar);
+    return samples * (3 * 8.0 + 4.0 * (sizeof(Scalar) + 8.0));
   }
 
   // Marks bricks of brickCells^3 cells where every spline coefficient that a
@@ -90,6 +103,10 @@ public:
 
 private:
   static constexpr int kPad = 2;
+
+  void initGeometry(); // index mapping and the padded lattice, from grid_
+  // The spline derivative's coefficients from slabs of n (see SlabSource).
+  void buildFromSlabs(const SlabSource& slabs, bool boundaryAmbient, const ExecutionSettings& ex);
 
   // Locates the 4x4x4 tap block and the fractional weights for index point u.
   const Scalar* taps(const Vec3& u, int channels, Scalar t[3]) const {
