@@ -48,7 +48,7 @@ if(SCHLIEREN_BUILD_PARAVIEW)
     set(schlieren_vtk_python Python WrappingPythonCore)
   endif()
   find_package(VTK REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel CommonMath IOImage TestingRendering
+    CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersCore IOImage TestingRendering
     ${schlieren_vtk_python})
   include(cmake/SchlierenParaViewLayout.cmake)
 endif()

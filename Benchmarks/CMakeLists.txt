@@ -16,3 +16,10 @@ target_link_libraries(schlieren_peak_probe PRIVATE schlieren::core schlieren_war
 
 add_executable(schlieren_quiet_benchmark QuietBricks.cpp)
 target_link_libraries(schlieren_quiet_benchmark PRIVATE schlieren::core schlieren_warnings)
+
+# The filter end to end (needs the VTK build): time and resident peak.
+if(TARGET Schlieren::Filters)
+  add_executable(schlieren_filter_benchmark FilterScene.cxx)
+  target_link_libraries(schlieren_filter_benchmark PRIVATE Schlieren::Filters schlieren_warnings
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
+endif()

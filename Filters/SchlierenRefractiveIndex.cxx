@@ -23,21 +23,6 @@ struct CopyToDouble {
   }
 };
 
-void CheckArray(vtkDataArray* array, const std::string& name, const char* role, std::size_t count) {
-  if (array->GetNumberOfComponents() != 1) {
-    std::ostringstream s;
-    s << role << " array '" << name << "' has " << array->GetNumberOfComponents()
-      << " components; expected 1";
-    throw InvalidInput(s.str());
-  }
-  if (static_cast<std::size_t>(array->GetNumberOfTuples()) != count) {
-    std::ostringstream s;
-    s << role << " array '" << name << "' has " << array->GetNumberOfTuples()
-      << " values; the grid has " << count;
-    throw InvalidInput(s.str());
-  }
-}
-
 std::string NameOf(vtkDataArray* array) {
   return array->GetName() ? array->GetName() : "";
 }
@@ -49,7 +34,7 @@ public:
   explicit ArrayReader(std::size_t count) : Count(count) {}
 
   schlieren::NamedSamples Read(vtkDataArray* array, const std::string& name, const char* role) {
-    CheckArray(array, name, role, this->Count);
+    CheckIndexArray(array, name, role, this->Count);
     schlieren::NamedSamples out;
     out.name = name;
     if (auto* d = vtkDoubleArray::SafeDownCast(array)) {
@@ -67,7 +52,7 @@ public:
     if (!mask) {
       return {};
     }
-    CheckArray(mask, NameOf(mask), "Valid-point mask", this->Count);
+    CheckIndexArray(mask, NameOf(mask), "Valid-point mask", this->Count);
     const std::vector<double> m = this->Copy(mask);
     std::vector<unsigned char> valid(this->Count);
     std::transform(m.begin(), m.end(), valid.begin(), [](double v) { return v >= 0.5; });
@@ -88,6 +73,22 @@ private:
 };
 
 } // namespace
+
+void CheckIndexArray(vtkDataArray* array, const std::string& name, const char* role,
+                     std::size_t count) {
+  if (array->GetNumberOfComponents() != 1) {
+    std::ostringstream s;
+    s << role << " array '" << name << "' has " << array->GetNumberOfComponents()
+      << " components; expected 1";
+    throw InvalidInput(s.str());
+  }
+  if (static_cast<std::size_t>(array->GetNumberOfTuples()) != count) {
+    std::ostringstream s;
+    s << role << " array '" << name << "' has " << array->GetNumberOfTuples()
+      << " values; the grid has " << count;
+    throw InvalidInput(s.str());
+  }
+}
 
 IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings& settings,
                                   const std::array<int, 3>& dims) {

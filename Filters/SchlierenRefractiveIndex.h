@@ -30,6 +30,10 @@ using IndexField = schlieren::IndexField;       // n per sample, masked count, w
 // Throws schlieren::InvalidInput naming the array, index and value for bad
 // data, the setting for a bad setting, and the entry for a bad species table.
 // The arrays are only read.
+// Throws InvalidInput unless `array` has one component and `count` values.
+void CheckIndexArray(vtkDataArray* array, const std::string& name, const char* role,
+                     std::size_t count);
+
 IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings& settings,
                                   const std::array<int, 3>& dims);
 

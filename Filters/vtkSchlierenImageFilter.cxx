@@ -1,16 +1,20 @@
 #include "vtkSchlierenImageFilter.h"
 
+#include "SchlierenIndexSlabs.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationExecutivePortVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -345,8 +349,18 @@ struct Rendered {
   schlieren::ImageLayout Layout;
 };
 
-// Before the copies, what coexists at the peak: the arrays read as doubles and
-// n, the medium as it is built, and the render's own buffers.
+// The spline derivative of a uniform grid, from density or p and T alone:
+// the index goes slab by slab into the medium's coefficients.
+bool BuildsBySlabs(const schlieren::Scene& scene, const schlierenvtk::InputGrid& grid,
+                   const schlierenvtk::IndexArrays& arrays) {
+  return grid.uniform && scene.medium.upsampling == 1 &&
+         scene.medium.gradient == schlieren::GradientMethod::SplineDerivative &&
+         schlierenvtk::IndexBySlabs(arrays);
+}
+
+// Before the copies, what coexists at the peak: the medium as it is built,
+// the render's own buffers and, unless built by slabs, the arrays read as
+// doubles and n.
 void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
                  const schlierenvtk::IndexArrays& arrays) {
   const schlierenvtk::InputGrid& grid = plan.Grid;
@@ -354,6 +368,7 @@ void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
   const double count = double(grid.dims[0]) * double(grid.dims[1]) * double(grid.dims[2]);
   const double arraysRead = double(arrays.fractions.size()) + (arrays.density ? 1.0 : 2.0) +
                             (arrays.validMask ? 1.0 : 0.0);
+  const double index = BuildsBySlabs(scene, grid, arrays) ? 0.0 : count * 8.0 * (arraysRead + 1.0);
   const int up = scene.medium.upsampling;
   const double medium = grid.uniform ? schlieren::SplineMedium<float>::estimatedBuildBytes(
                                            count * std::pow(double(up), 3.0), scene.medium.gradient)
@@ -363,8 +378,7 @@ void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
        << grid.kind
        << (grid.uniform && up > 1 ? " (upsampled " + std::to_string(up) + " times)" : "") << " at "
        << config.width << " x " << config.height;
-  schlieren::checkMemory(count * 8.0 * (arraysRead + 1.0) + medium + config.estimatedBytes(),
-                         what.str());
+  schlieren::checkMemory(index + medium + config.estimatedBytes(), what.str());
 }
 
 // The settings checked and resolved for this grid, the memory checked.
@@ -441,6 +455,17 @@ bool TraceUniform(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
   const schlieren::SplineMedium<float> medium(samples, n.data(), n.size(), ambient,
                                               scene.medium.gradient);
   n = {};
+  return RenderThrough(self, medium, scene, plan, out);
+}
+
+// The spline derivative built slab by slab from the arrays (BuildsBySlabs):
+// no volume of doubles; the medium finds the boundary-mean ambient itself.
+bool TraceSlabs(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
+                const schlierenvtk::IndexArrays& arrays, Rendered& out) {
+  schlierenvtk::IndexSlabs slabs(arrays, scene.medium, plan.Grid.dims, plan.Grid.reversed);
+  const schlieren::SplineMedium<float> medium(
+      plan.Grid.grid, [&](int k, double* slab) { slabs(k, slab); }, std::nan(""));
+  self->UpdateProgress(0.05);
   return RenderThrough(self, medium, scene, plan, out);
 }
 
@@ -607,17 +632,29 @@ void ReportLostLight(vtkAlgorithm* self, const schlieren::Scene& scene,
 
 // The whole render: plan, index, trace, outputs. Throws on bad input; leaves
 // the outputs empty when the user aborts.
+// How many algorithms read output `port`.
+int Consumers(vtkInformationVector* outputVector, int port) {
+  return vtkExecutive::CONSUMERS()->Length(outputVector->GetInformationObject(port));
+}
+
+// map null: the source-plane map is not wanted.
 void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input,
             const schlierenvtk::IndexArrays& arrays, bool cells, vtkImageData* film,
             vtkImageData* map) {
   Plan plan = MakePlan(scene, input, arrays, cells);
-  schlierenvtk::IndexField field = IndexFromArrays(self, scene, arrays, plan.Grid);
-  self->UpdateProgress(0.05);
-  const double ambient = schlieren::boundaryMeanIndex(field.n.data(), plan.Grid.dims);
+  plan.Resolved.config.sourceMap = map != nullptr;
   Rendered out;
-  const bool done = plan.Grid.uniform
-                        ? TraceUniform(self, scene, plan, std::move(field.n), ambient, out)
-                        : TraceCurvilinear(self, scene, plan, std::move(field.n), ambient, out);
+  bool done = false;
+  if (BuildsBySlabs(scene, plan.Grid, arrays)) {
+    done = TraceSlabs(self, scene, plan, arrays, out);
+  } else {
+    schlierenvtk::IndexField field = IndexFromArrays(self, scene, arrays, plan.Grid);
+    self->UpdateProgress(0.05);
+    const double ambient = schlieren::boundaryMeanIndex(field.n.data(), plan.Grid.dims);
+    done = plan.Grid.uniform
+               ? TraceUniform(self, scene, plan, std::move(field.n), ambient, out)
+               : TraceCurvilinear(self, scene, plan, std::move(field.n), ambient, out);
+  }
   if (!done) {
     return;
   }
@@ -627,10 +664,12 @@ void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input
             ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, plan.Grid.centre, ls,
                            layer, scene.filmPlane),
             film);
-  WriteMap(out.Image,
-           ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, plan.Grid.centre, ls,
-                          layer, scene.filmPlane),
-           map);
+  if (map) {
+    WriteMap(out.Image,
+             ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, plan.Grid.centre, ls,
+                            layer, scene.filmPlane),
+             map);
+  }
   ReportLostLight(self, scene, out.Image);
 }
 
@@ -754,15 +793,39 @@ int vtkSchlierenImageFilter::RequestUpdateExtent(vtkInformation* vtkNotUsed(requ
 }
 
 //------------------------------------------------------------------------------
+vtkTypeBool vtkSchlierenImageFilter::ProcessRequest(vtkInformation* request,
+                                                    vtkInformationVector** inputVector,
+                                                    vtkInformationVector* outputVector) {
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_NOT_GENERATED())) {
+    // The map is wanted when asked for, when something reads it, and on a
+    // plain Update() (no consumers at all), whose caller may read either.
+    const bool wanted = (request->Has(vtkExecutive::FROM_OUTPUT_PORT()) &&
+                         request->Get(vtkExecutive::FROM_OUTPUT_PORT()) == 1) ||
+                        Consumers(outputVector, 1) > 0 || Consumers(outputVector, 0) == 0;
+    if (!wanted) {
+      outputVector->GetInformationObject(1)->Set(vtkDemandDrivenPipeline::DATA_NOT_GENERATED(), 1);
+    }
+    return 1;
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
 int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
                                          vtkInformationVector** inputVector,
                                          vtkInformationVector* outputVector) {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkInformation* filmInfo = outputVector->GetInformationObject(0);
   vtkImageData* film = vtkImageData::GetData(outputVector, 0);
-  vtkImageData* map = vtkImageData::GetData(outputVector, 1);
+  // Not generated (see ProcessRequest): left as it is, for the executive.
+  vtkImageData* map =
+      outputVector->GetInformationObject(1)->Get(vtkDemandDrivenPipeline::DATA_NOT_GENERATED())
+          ? nullptr
+          : vtkImageData::GetData(outputVector, 1);
   film->Initialize();
-  map->Initialize();
+  if (map) {
+    map->Initialize();
+  }
   // Rendering is not distributed yet: every piece holds the whole input (see
   // RequestUpdateExtent) and piece 0 alone renders.
   if (filmInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
@@ -787,7 +850,9 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< e.what());
   }
   film->Initialize();
-  map->Initialize();
+  if (map) {
+    map->Initialize();
+  }
   return 0;
 }
 

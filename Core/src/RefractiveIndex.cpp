@@ -49,6 +49,11 @@ struct Composition {
   bool userCoefficient = false;         // defaultK is the GladstoneDaleCoefficient
 };
 
+// The lattice messages place a sample in (see GasSamples::wholeDims).
+std::array<int, 3> labelDims(const GasSamples& s) {
+  return s.wholeDims[0] > 0 ? s.wholeDims : s.dims;
+}
+
 std::size_t checkedCount(const GasSamples& s) {
   std::size_t count = 1;
   for (int a = 0; a < 3; ++a) {
@@ -122,27 +127,28 @@ std::vector<double> idealGasDensity(const GasSamples& s, const IndexSettings& se
     if (s.valid && !s.valid[j]) continue;
     const double pj = p[j] + settings.backgroundPressure;
     if (!(pj > 0.0 && pj <= DBL_MAX))
-      badSample("ideal-gas density: pressure", s.pressure.name, j, s.dims, p[j],
+      badSample("ideal-gas density: pressure", s.pressure.name, s.firstIndex + j, labelDims(s),
+                p[j],
                 settings.backgroundPressure == 0
                     ? "must be finite and positive, Pa"
                     : "with the BackgroundPressure of " + formatValue(settings.backgroundPressure) +
                           " Pa added, must be finite and positive, Pa");
     if (!plausibleTemperature(T[j]))
-      badSample("ideal-gas density: temperature", s.temperature.name, j, s.dims, T[j],
-                temperatureRequirement());
+      badSample("ideal-gas density: temperature", s.temperature.name, s.firstIndex + j,
+                labelDims(s), T[j], temperatureRequirement());
     double R = settings.gasConstant;
     if (!c.arrays.empty()) {
       double sum = 0;
       for (std::size_t k = 0; k < c.arrays.size(); ++k) {
         const double y = c.fractions[k][j];
         if (!plausibleMassFraction(y))
-          badSample("ideal-gas density: mass fraction", c.arrays[k], j, s.dims, y,
-                    massFractionRequirement(y));
+          badSample("ideal-gas density: mass fraction", c.arrays[k], s.firstIndex + j, labelDims(s),
+                    y, massFractionRequirement(y));
         sum += y * c.inverseMolarMass[k];
       }
       if (!(sum > 0))
-        badSample("ideal-gas density: sum of Y_k / W_k", "(the mass fractions)", j, s.dims, sum,
-                  "must be positive");
+        badSample("ideal-gas density: sum of Y_k / W_k", "(the mass fractions)", s.firstIndex + j,
+                  labelDims(s), sum, "must be positive");
       R = kUniversalGasConstant * sum;
     }
     rho[j] = pj / (R * T[j]);
@@ -174,8 +180,9 @@ std::string likelyCause(const Composition& c, std::size_t j, double rho) {
 [[noreturn]] void implausibleIndex(const GasSamples& s, const IndexSettings& settings,
                                    const Composition& c, std::size_t j, double rho, double n) {
   std::ostringstream m;
-  m << "refractive index: n = " << formatShort(n) << " at " << sampleLabel(j, s.dims) << " "
-    << indexRequirement(n) << "; it comes from ";
+  m << "refractive index: n = " << formatShort(n) << " at "
+    << sampleLabel(s.firstIndex + j, labelDims(s)) << " " << indexRequirement(n)
+    << "; it comes from ";
   if (s.density.values) {
     m << "the density " << formatValue(rho) << " kg/m^3 in array '" << s.density.name << "'";
   } else {
@@ -208,7 +215,7 @@ std::vector<double> indexSamples(const GasSamples& s, const IndexSettings& setti
       rho = s.density.values[j];
       // One comparison pair rejects NaN, negative values and +Inf.
       if (!(rho >= 0.0 && rho <= DBL_MAX))
-        badSample("refractive index: density", s.density.name, j, s.dims, rho,
+        badSample("refractive index: density", s.density.name, s.firstIndex + j, labelDims(s), rho,
                   "must be finite and >= 0, kg/m^3");
     } else {
       rho = idealRho[j];
@@ -217,7 +224,8 @@ std::vector<double> indexSamples(const GasSamples& s, const IndexSettings& setti
     for (std::size_t k = 0; k < m; ++k) {
       const double y = c.fractions[k][j];
       if (!std::isfinite(y))
-        badSample("refractive index: mass fraction", c.arrays[k], j, s.dims, y, "must be finite");
+        badSample("refractive index: mass fraction", c.arrays[k], s.firstIndex + j, labelDims(s), y,
+                  "must be finite");
       sum += y * c.K[k];
     }
     n[j] = 1.0 + rho * sum;
@@ -226,8 +234,8 @@ std::vector<double> indexSamples(const GasSamples& s, const IndexSettings& setti
     if (!plausibleIndex(n[j])) implausibleIndex(s, settings, c, j, rho, n[j]);
     for (std::size_t k = 0; k < m; ++k)
       if (!plausibleMassFraction(c.fractions[k][j]))
-        badSample("refractive index: mass fraction", c.arrays[k], j, s.dims, c.fractions[k][j],
-                  massFractionRequirement(c.fractions[k][j]));
+        badSample("refractive index: mass fraction", c.arrays[k], s.firstIndex + j, labelDims(s),
+                  c.fractions[k][j], massFractionRequirement(c.fractions[k][j]));
   }
   return n;
 }

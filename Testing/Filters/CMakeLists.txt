@@ -81,3 +81,13 @@ foreach(case IN ITEMS Window WindowViews Counts PngRoundTrip FillFactor BadSetti
   add_test(NAME Filters.Camera${case} COMMAND TestSchlierenCamera ${case} "${schlieren_test_temp}")
   set_tests_properties(Filters.Camera${case} PROPERTIES TIMEOUT 300 LABELS Filters)
 endforeach()
+
+# Output 1 computed only when asked for; the index built slab by slab.
+add_executable(TestSchlierenSourceMap TestSchlierenSourceMap.cxx)
+target_link_libraries(TestSchlierenSourceMap PRIVATE
+  Schlieren::Filters schlieren::core schlieren_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
+foreach(case IN ITEMS OnlyWhenRequested SlabsMatchTheWholeVolume BadSampleNamed)
+  add_test(NAME Filters.SourceMap${case} COMMAND TestSchlierenSourceMap ${case})
+  set_tests_properties(Filters.SourceMap${case} PROPERTIES TIMEOUT 300 LABELS Filters)
+endforeach()

@@ -29,6 +29,10 @@ struct GasSamples {
   // values are neither read nor checked, and it takes a smooth continuation of
   // the valid field (ValidMask.h). Null: every sample is valid.
   const unsigned char* valid = nullptr;
+  // Messages count these samples as part of a larger lattice of wholeDims
+  // (unset: dims) that they enter at index firstIndex: a slab of a volume.
+  std::size_t firstIndex = 0;
+  std::array<int, 3> wholeDims{0, 0, 0};
 };
 
 // The settings, under the names of the filter's properties.

@@ -1,0 +1,138 @@
+// The filter end to end on a Gaussian density bump: wall time (best of
+// `repeats`) and the resident peak over the input's, per grid point.
+//   schlieren_filter_benchmark N WIDTH ACCURACY [SUBDIVISION STEP] [film|both] [repeats]
+// ACCURACY: draft, standard, reference or custom (then SUBDIVISION and STEP,
+// in cells). film: only output 0 is read (a consumer on port 0); both: a
+// consumer on each port.
+#include "vtkSchlierenImageFilter.h"
+
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPassThrough.h"
+#include "vtkPointData.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+double StatusMB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key, 0) == 0) {
+      return std::atof(line.c_str() + std::string(key).size() + 1) / 1024.0;
+    }
+  }
+  return 0;
+}
+
+void ResetPeak() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+}
+
+// rho = 1.2 + 2 exp(-r^2 / (2 s^2)) kg/m^3 on N^3 points over +-20 mm, s = 5 mm.
+vtkNew<vtkImageData> Volume(int n) {
+  vtkNew<vtkImageData> image;
+  const double h = 40e-3 / (n - 1), s = 5e-3;
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-20e-3, -20e-3, -20e-3);
+  vtkNew<vtkFloatArray> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfTuples(vtkIdType(n) * n * n);
+  float* p = rho->GetPointer(0);
+  for (vtkIdType k = 0; k < n; ++k) {
+    for (vtkIdType j = 0; j < n; ++j) {
+      for (vtkIdType i = 0; i < n; ++i) {
+        const double x = -20e-3 + i * h, y = -20e-3 + j * h, z = -20e-3 + k * h;
+        *p++ = static_cast<float>(1.2 + 2.0 * std::exp(-(x * x + y * y + z * z) / (2 * s * s)));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(rho);
+  return image;
+}
+
+// When the filter's progress first reaches 0.1: the medium is built and the
+// render starts (RenderThrough's first report).
+struct BuildClock : vtkCommand {
+  static BuildClock* New() { return new BuildClock; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    if (!this->Seen && data && *static_cast<double*>(data) >= 0.1) {
+      this->Seen = true;
+      this->At = std::chrono::steady_clock::now();
+    }
+  }
+  bool Seen = false;
+  std::chrono::steady_clock::time_point At;
+};
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  if (argc < 4) {
+    std::cerr << "usage: schlieren_filter_benchmark N WIDTH draft|standard|reference|custom "
+                 "[SUBDIVISION STEP] [film|both] [repeats]\n";
+    return EXIT_FAILURE;
+  }
+  const int n = std::atoi(argv[1]), width = std::atoi(argv[2]);
+  const std::string accuracy = argv[3];
+  int next = 4;
+  vtkNew<vtkSchlierenImageFilter> f;
+  if (accuracy == "custom") {
+    f->SetAccuracyToCustom();
+    f->SetBeamSubdivision(std::atoi(argv[next++]));
+    f->SetStepSize(std::atof(argv[next++]));
+  } else {
+    f->SetAccuracy(accuracy == "draft" ? 0 : accuracy == "standard" ? 1 : 2);
+  }
+  const std::string ports = argc > next ? argv[next++] : "film";
+  const int repeats = argc > next ? std::atoi(argv[next++]) : 3;
+  const double before = StatusMB("VmRSS");
+  vtkNew<vtkImageData> input = Volume(n);
+  const double withInput = StatusMB("VmRSS");
+  f->SetInputData(input);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+  f->SetModeToShadowgraph();
+  f->SetImageResolution(width, width);
+  f->SetScreenDistance(0.5);
+  vtkNew<vtkPassThrough> film, map;
+  film->SetInputConnection(f->GetOutputPort(0));
+  if (ports == "both") {
+    map->SetInputConnection(f->GetOutputPort(1));
+  }
+  vtkNew<BuildClock> clock;
+  f->AddObserver(vtkCommand::ProgressEvent, clock);
+  double best = INFINITY, build = INFINITY, peak = 0;
+  for (int r = 0; r < repeats; ++r) {
+    f->Modified();
+    ResetPeak();
+    clock->Seen = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    film->Update();
+    if (ports == "both") {
+      map->Update();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
+    build = std::min(build, std::chrono::duration<double>(clock->At - t0).count());
+    peak = std::max(peak, StatusMB("VmHWM"));
+  }
+  const double points = double(n) * n * n;
+  std::cout << n << "^3, " << width << "^2, " << accuracy << ", " << ports << ": best of "
+            << repeats << " " << best << " s (index and medium " << build << " s); input "
+            << withInput - before << " MB, peak " << peak << " MB, above the input "
+            << (peak - withInput) << " MB = " << (peak - withInput) * 1048576.0 / points
+            << " B/point; map "
+            << (f->GetOutput(1)->GetPointData()->GetArray("Deflection") ? "made" : "not made")
+            << "\n";
+  return EXIT_SUCCESS;
+}

@@ -1,0 +1,150 @@
+// The source-plane map (output 1) only when something asks for it, and the
+// index built slab by slab against the whole-volume route it replaces.
+#include "FilterTestSupport.h"
+
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPassThrough.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+using namespace schlierentest;
+
+// A 40^3 float density bump, 40 mm wide.
+vtkSmartPointer<vtkImageData> Volume() {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  const int n = 40;
+  const double h = 40e-3 / (n - 1);
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-20e-3, -20e-3, -20e-3);
+  vtkNew<vtkFloatArray> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfTuples(vtkIdType(n) * n * n);
+  const Bump bump;
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i, ++id) {
+        const double p[3] = {-20e-3 + i * h, -20e-3 + j * h, -20e-3 + k * h};
+        rho->SetValue(id, static_cast<float>(bump.Rho0 + bump.At(p)));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(rho);
+  return image;
+}
+
+vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkImageData* input) {
+  auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+  f->SetInputData(input);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+  f->SetModeToShadowgraph();
+  f->SetImageResolution(48, 48);
+  f->SetScreenDistance(0.5);
+  return f;
+}
+
+// Counts the filter's executions.
+struct Runs : vtkCommand {
+  static Runs* New() { return new Runs; }
+  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
+  int Count = 0;
+};
+
+bool HasMap(vtkImageData* map) {
+  return map->GetPointData()->GetArray("Deflection") && map->GetNumberOfPoints() == 48 * 48;
+}
+
+void OnlyWhenRequested() {
+  vtkSmartPointer<vtkImageData> input = Volume();
+  auto f = Filter(input);
+  vtkNew<Runs> runs;
+  f->AddObserver(vtkCommand::StartEvent, runs);
+  vtkNew<vtkPassThrough> film;
+  film->SetInputConnection(f->GetOutputPort(0));
+  film->Update();
+  Check(runs->Count == 1 && Irradiance(f->GetOutput(0)), "film through port 0: one render");
+  Check(f->GetOutput(1)->GetNumberOfPoints() == 0, "nothing reads port 1: no map");
+  f->Update(1);
+  Check(runs->Count == 2 && HasMap(f->GetOutput(1)), "port 1 asked for: rendered with the map");
+  f->Update(1);
+  film->Update();
+  Check(runs->Count == 2, "both outputs up to date: no further render");
+  // A reader of port 1: the map comes with the film.
+  vtkNew<vtkPassThrough> map;
+  map->SetInputConnection(f->GetOutputPort(1));
+  f->SetScreenDistance(0.4);
+  film->Update();
+  map->Update();
+  Check(runs->Count == 3 && HasMap(f->GetOutput(1)), "port 1 connected: one render, both outputs");
+  // A plain Update() keeps both, as before.
+  auto g = Filter(input);
+  g->Update();
+  Check(HasMap(g->GetOutput(1)), "plain Update(): the map too");
+}
+
+// A valid mask of ones takes the whole-volume route to the same samples.
+void SlabsMatchTheWholeVolume() {
+  vtkSmartPointer<vtkImageData> input = Volume();
+  auto slabs = Filter(input);
+  slabs->Update();
+  vtkSmartPointer<vtkImageData> masked = Volume();
+  vtkNew<vtkUnsignedCharArray> valid;
+  valid->SetName("vtkValidPointMask");
+  valid->SetNumberOfTuples(masked->GetNumberOfPoints());
+  valid->Fill(1);
+  masked->GetPointData()->AddArray(valid);
+  auto whole = Filter(masked);
+  whole->Update();
+  vtkFloatArray* a = Irradiance(slabs->GetOutput(0));
+  vtkFloatArray* b = Irradiance(whole->GetOutput(0));
+  Check(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples(), "both routes render");
+  if (!a || !b) {
+    return;
+  }
+  double worst = 0, range = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+    worst = std::max(worst, std::fabs(double(a->GetValue(i)) - double(b->GetValue(i))));
+    range = std::max(range, std::fabs(double(b->GetValue(i)) - 1.0));
+  }
+  std::cout << "slabs against the whole volume: largest difference " << worst << " (contrast up to "
+            << range << ")\n";
+  Check(range > 0.05, "the bump shows");
+  Check(worst < 1e-5, "slabs equal the whole volume to float round-off");
+}
+
+// A bad sample deep in the volume is named with its own (i, j, k).
+void BadSampleNamed() {
+  vtkSmartPointer<vtkImageData> input = Volume();
+  auto* rho = vtkFloatArray::SafeDownCast(input->GetPointData()->GetArray("rho"));
+  rho->SetValue((25 * 40 + 7) * 40 + 3, std::nanf(""));
+  auto f = Filter(input);
+  ExpectError(f, rho, {"(i, j, k = 3, 7, 25)"}, "bad sample");
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  const std::string name = argc > 1 ? argv[1] : "";
+  if (name == "OnlyWhenRequested") {
+    OnlyWhenRequested();
+  } else if (name == "SlabsMatchTheWholeVolume") {
+    SlabsMatchTheWholeVolume();
+  } else if (name == "BadSampleNamed") {
+    BadSampleNamed();
+  } else {
+    std::cerr << "usage: TestSchlierenSourceMap <case>\n";
+    return EXIT_FAILURE;
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
