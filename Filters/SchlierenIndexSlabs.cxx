@@ -4,7 +4,10 @@
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 
+#include "schlieren/Error.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace schlierenvtk {
 
@@ -45,26 +48,80 @@ void IndexSlabs::Read(vtkDataArray* array, std::size_t first, std::vector<double
   }
 }
 
-void IndexSlabs::operator()(int k, double* out) {
-  const std::size_t nx = std::size_t(this->Dims[0]), ny = std::size_t(this->Dims[1]);
-  const std::size_t slab = nx * ny;
-  const int source = this->Reversed[2] ? this->Dims[2] - 1 - k : k;
-  schlieren::GasSamples samples;
-  samples.dims = {this->Dims[0], this->Dims[1], 1};
+std::vector<double> IndexSlabs::Index(schlieren::GasSamples& samples, std::size_t first) {
   samples.wholeDims = this->Dims;
-  samples.firstIndex = std::size_t(source) * slab;
-  this->A.resize(slab);
+  samples.firstIndex = first;
   if (this->Arrays.density) {
-    this->Read(this->Arrays.density, samples.firstIndex, this->A);
     samples.density = {this->Arrays.densityName, this->A.data()};
   } else {
-    this->B.resize(slab);
-    this->Read(this->Arrays.pressure, samples.firstIndex, this->A);
-    this->Read(this->Arrays.temperature, samples.firstIndex, this->B);
     samples.pressure = {this->Arrays.pressureName, this->A.data()};
     samples.temperature = {this->Arrays.temperatureName, this->B.data()};
   }
-  const std::vector<double> n = schlieren::refractiveIndexField(samples, this->Settings).n;
+  return schlieren::refractiveIndexField(samples, this->Settings).n;
+}
+
+void IndexSlabs::Rim(int source, double* out) {
+  const vtkIdType nx = this->Dims[0], ny = this->Dims[1];
+  this->RimIds.clear();
+  for (vtkIdType j = 0; j < ny; ++j) {
+    for (vtkIdType i = 0; i < nx; i += (j == 0 || j == ny - 1 || i == nx - 1) ? 1 : nx - 1) {
+      this->RimIds.push_back(j * nx + i);
+    }
+  }
+  const vtkIdType first = vtkIdType(source) * nx * ny;
+  const std::size_t m = this->RimIds.size();
+  this->A.resize(m);
+  this->B.resize(m);
+  vtkDataArray* a = this->Arrays.density ? this->Arrays.density : this->Arrays.pressure;
+  for (std::size_t q = 0; q < m; ++q) {
+    this->A[q] = a->GetComponent(first + this->RimIds[q], 0);
+    if (!this->Arrays.density) {
+      this->B[q] = this->Arrays.temperature->GetComponent(first + this->RimIds[q], 0);
+    }
+  }
+  schlieren::GasSamples samples;
+  samples.dims = {int(m), 1, 1};
+  std::vector<double> n;
+  try {
+    n = this->Index(samples, 0);
+  } catch (const schlieren::InvalidInput&) {
+    n.assign(m, std::nan("")); // the full slab names the sample
+  }
+  // The rim is its own mirror image: reversed axes map it onto itself.
+  for (std::size_t q = 0; q < m; ++q) {
+    const vtkIdType i = this->RimIds[q] % nx, j = this->RimIds[q] / nx;
+    const vtkIdType ti = this->Reversed[0] ? nx - 1 - i : i;
+    const vtkIdType tj = this->Reversed[1] ? ny - 1 - j : j;
+    out[tj * nx + ti] = n[q];
+  }
+}
+
+void IndexSlabs::operator()(int k, double* out, bool rim) {
+  const std::size_t nx = std::size_t(this->Dims[0]), ny = std::size_t(this->Dims[1]);
+  const std::size_t slab = nx * ny;
+  const int source = this->Reversed[2] ? this->Dims[2] - 1 - k : k;
+  if (rim && k > 0 && k < this->Dims[2] - 1) {
+    this->Rim(source, out);
+    return;
+  }
+  this->A.resize(slab);
+  this->B.resize(slab);
+  const std::size_t first = std::size_t(source) * slab;
+  this->Read(this->Arrays.density ? this->Arrays.density : this->Arrays.pressure, first, this->A);
+  if (!this->Arrays.density) {
+    this->Read(this->Arrays.temperature, first, this->B);
+  }
+  schlieren::GasSamples samples;
+  samples.dims = {this->Dims[0], this->Dims[1], 1};
+  std::vector<double> n;
+  try {
+    n = this->Index(samples, first);
+  } catch (const schlieren::InvalidInput&) {
+    if (!rim) {
+      throw;
+    }
+    n.assign(slab, std::nan(""));
+  }
   for (std::size_t j = 0; j < ny; ++j) {
     const std::size_t sj = this->Reversed[1] ? ny - 1 - j : j;
     for (std::size_t i = 0; i < nx; ++i) {

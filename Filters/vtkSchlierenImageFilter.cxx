@@ -464,7 +464,7 @@ bool TraceSlabs(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
                 const schlierenvtk::IndexArrays& arrays, Rendered& out) {
   schlierenvtk::IndexSlabs slabs(arrays, scene.medium, plan.Grid.dims, plan.Grid.reversed);
   const schlieren::SplineMedium<float> medium(
-      plan.Grid.grid, [&](int k, double* slab) { slabs(k, slab); }, std::nan(""));
+      plan.Grid.grid, [&](int k, double* slab, bool rim) { slabs(k, slab, rim); }, std::nan(""));
   self->UpdateProgress(0.05);
   return RenderThrough(self, medium, scene, plan, out);
 }

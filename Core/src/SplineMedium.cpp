@@ -96,8 +96,8 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
     }
     const std::size_t slab = std::size_t(grid_.dims[0]) * std::size_t(grid_.dims[1]);
     buildFromSlabs(
-        [&](int k, double* out) { std::copy_n(samples + std::size_t(k) * slab, slab, out); }, false,
-        ex);
+        [&](int k, double* out, bool) { std::copy_n(samples + std::size_t(k) * slab, slab, out); },
+        false, ex);
     return;
   }
   const int channels = 4;

@@ -62,12 +62,18 @@ void SplineMedium<Scalar>::buildFromSlabs(const SlabSource& slabs, bool boundary
   const std::array<int, 3>& d = grid_.dims;
   const std::size_t nx = std::size_t(d[0]), ny = std::size_t(d[1]);
   std::vector<double> slab(nx * ny);
-  // Stored as n - offset: the ambient index when given; else the mean of the
-  // first slab (a boundary face) until the boundary's mean is known.
-  double offset = ambient_, sum = 0.0;
-  std::size_t count = 0;
+  if (boundaryAmbient) {
+    // A bad sample leaves the mean NaN: the second pass names it.
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (int k = 0; k < d[2]; ++k) {
+      slabs(k, slab.data(), true);
+      addBoundary(slab.data(), d, k, sum, count);
+    }
+    ambient_ = sum / double(count);
+  }
   for (int k = 0; k < d[2]; ++k) {
-    slabs(k, slab.data());
+    slabs(k, slab.data(), false);
     for (std::size_t q = 0; q < slab.size(); ++q) {
       const double v = slab[q];
       if (!std::isfinite(v) || !(v > 0.0)) {
@@ -78,25 +84,14 @@ void SplineMedium<Scalar>::buildFromSlabs(const SlabSource& slabs, bool boundary
         throw InvalidInput(s.str());
       }
     }
-    if (boundaryAmbient) {
-      addBoundary(slab.data(), d, k, sum, count);
-      if (k == 0) offset = sum / double(count);
-    }
     for (std::size_t j = 0; j < ny; ++j) {
       Scalar* row = coeff_.data() + padded_.index(kPad, j + kPad, std::size_t(k + kPad));
       for (std::size_t i = 0; i < nx; ++i)
-        row[i] = Scalar(slab[j * nx + i] - offset);
+        row[i] = Scalar(slab[j * nx + i] - ambient_);
     }
   }
   slab = {};
-  if (boundaryAmbient) {
-    ambient_ = sum / double(count);
-    checkAmbient(ambient_);
-    const double shift = ambient_ - offset;
-    if (shift != 0.0)
-      for (Scalar& c : coeff_)
-        c = Scalar(double(c) - shift);
-  }
+  checkAmbient(ambient_);
   prefilterPadded(coeff_.data(), grid_.dims, kPad, mirrorFor(grid_.centering), ex);
   buildQuietMap();
 } catch (const std::bad_alloc&) {

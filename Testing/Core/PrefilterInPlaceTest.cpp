@@ -108,22 +108,25 @@ TEST(SplineMediumSlabs, SlabsEqualTheArrayAndFindTheBoundaryMean) {
   for (double& v : n)
     v = 1.0003 + 1e-4 * v;
   const std::size_t slab = 12 * 10;
-  auto source = [&](int k, double* out) {
+  int rims = 0;
+  auto source = [&](int k, double* out, bool rim) {
+    rims += rim;
     std::copy_n(n.data() + std::size_t(k) * slab, slab, out);
   };
   const double ambient = boundaryMeanIndex(n.data(), g.dims);
   const SplineMedium<float> fromArray(g, n.data(), n.size(), ambient);
   const SplineMedium<float> fromSlabs(g, source, std::nan(""));
   EXPECT_EQ(fromSlabs.ambientIndex(), ambient);
+  EXPECT_EQ(rims, 9); // one first pass over the slabs' rims
   double worst = 0;
   for (double x = 0.5e-3; x < 11e-3; x += 0.73e-3)
     for (double z = 0.2e-3; z < 8e-3; z += 0.61e-3) {
       const MediumSample a = fromArray.sample({x, 4.3e-3, z}), b = fromSlabs.sample({x, 4.3e-3, z});
       worst = std::max({worst, std::fabs(a.n - b.n), 1e-3 * std::fabs(a.grad.x - b.grad.x)});
     }
-  // Only the float rounding of n - ambient differs (the slabs' first offset).
-  EXPECT_LT(worst, 1e-10);
+  EXPECT_EQ(worst, 0.0);
   const SplineMedium<float> given(g, source, ambient);
+  EXPECT_EQ(rims, 9); // none with the ambient given
   EXPECT_EQ(given.sample({3.3e-3, 4.1e-3, 5.2e-3}).n, fromArray.sample({3.3e-3, 4.1e-3, 5.2e-3}).n);
 }
 
@@ -131,7 +134,7 @@ TEST(SplineMediumSlabs, ABadSampleIsNamedWithItsSlab) {
   UniformGrid g;
   g.dims = {6, 5, 4};
   g.spacing = {1, 1, 1};
-  auto source = [](int k, double* out) {
+  auto source = [](int k, double* out, bool) {
     std::fill_n(out, 30, 1.0);
     if (k == 2) out[7] = -1.0;
   };

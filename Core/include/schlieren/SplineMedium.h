@@ -43,13 +43,15 @@ public:
                double ambientIndex, GradientMethod method = GradientMethod::SplineDerivative,
                const ExecutionSettings& ex = {});
 
-  // n slab by slab: fill(k, slab) writes slab k's dims[0] x dims[1] values of
-  // n (x fastest); called once per k, in order. It may throw.
-  using SlabSource = std::function<void(int k, double* slab)>;
+  // n slab by slab: fill(k, slab, rim) writes slab k's dims[0] x dims[1]
+  // values of n (x fastest), called for k in order; it may throw. rim: only
+  // the samples on the grid's boundary are read (the others may be left).
+  using SlabSource = std::function<void(int k, double* slab, bool rim)>;
   // The spline derivative with no copy of the volume: each slab goes straight
   // into the coefficients as n - ambient, which are then prefiltered in place.
-  // ambientIndex NaN: the mean of n over the grid's boundary samples (as
-  // boundaryMeanIndex, Ambient.h). Checks as the constructor above.
+  // ambientIndex NaN: the mean of n over the grid's boundary samples, exactly
+  // as boundaryMeanIndex (Ambient.h) adds them, from a first pass over the
+  // slabs' rims. Checks as the constructor above.
   SplineMedium(const UniformGrid& grid, const SlabSource& slabs, double ambientIndex,
                const ExecutionSettings& ex = {});
 
