@@ -23,3 +23,7 @@ if(TARGET Schlieren::Filters)
   target_link_libraries(schlieren_filter_benchmark PRIVATE Schlieren::Filters schlieren_warnings
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
 endif()
+
+# The prefilter, double whole-volume against float in place, and a medium build.
+add_executable(schlieren_prefilter_benchmark PrefilterSpeed.cpp)
+target_link_libraries(schlieren_prefilter_benchmark PRIVATE schlieren::core schlieren_warnings)
