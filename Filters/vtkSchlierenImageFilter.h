@@ -134,7 +134,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
   // clang-format on
 
-  enum Modes { SHADOWGRAPH = 0, SCHLIEREN };
+  enum Modes { SHADOWGRAPH = 0, SCHLIEREN, INTERFEROMETRY };
 
   enum AccuracyPresets { DRAFT = 0, STANDARD, REFERENCE, CUSTOM };
 
@@ -142,7 +142,9 @@ public:
     NO_CUTOFF = 0, ///< nothing in the focal plane (only the lens aperture acts)
     KNIFE_EDGE,    ///< straight edge at KnifeEdgeAngle (the default)
     CIRCULAR_STOP, ///< opaque disc on the focal point: dark field
-    ANNULAR_STOP   ///< opaque ring between StopInnerDiameter and StopDiameter
+    ANNULAR_STOP,  ///< opaque ring between StopInnerDiameter and StopDiameter
+    GRADED_FILTER, ///< transmission ramping linearly across GradedWidth
+    COLOUR_WHEEL   ///< colour filter: hue from the deflection's direction (film array Colour)
   };
 
   enum SourceShapes { SLIT = 0, CIRCLE };
@@ -278,13 +280,27 @@ public:
 
   ///@{
   /**
-   * Imaging mode: SHADOWGRAPH (the default), the light where it lands, or
-   * SCHLIEREN, the light that passes the cutoff of a schlieren bench.
+   * Imaging mode: SHADOWGRAPH (the default), the light where it lands,
+   * SCHLIEREN, the light that passes the cutoff of a schlieren bench, or
+   * INTERFEROMETRY, a Mach-Zehnder interferogram at Wavelength.
    */
   void SetMode(int value);
   int GetMode() const;
   void SetModeToShadowgraph() { this->SetMode(SHADOWGRAPH); }
   void SetModeToSchlieren() { this->SetMode(SCHLIEREN); }
+  void SetModeToInterferometry() { this->SetMode(INTERFEROMETRY); }
+  ///@}
+
+  ///@{
+  /**
+   * INTERFEROMETRY: the reference wave's tilt towards +u and +v in radians,
+   * each within +-0.1; the fringes are spaced Wavelength / |tilt|. 0 0 (the
+   * default): the infinite fringe.
+   */
+  void SetReferenceTilt(double tu, double tv);
+  void SetReferenceTilt(const double tilt[2]);
+  const double* GetReferenceTilt() const;
+  void GetReferenceTilt(double tilt[2]) const;
   ///@}
 
   ///@{
@@ -535,7 +551,7 @@ public:
   ///@{
   /**
    * What sits in the schlieren head's focal plane: NO_CUTOFF, KNIFE_EDGE (the
-   * default), CIRCULAR_STOP or ANNULAR_STOP.
+   * default), CIRCULAR_STOP, ANNULAR_STOP, GRADED_FILTER or COLOUR_WHEEL.
    */
   void SetCutoffShape(int value);
   int GetCutoffShape() const;
@@ -543,6 +559,28 @@ public:
   void SetCutoffShapeToKnifeEdge() { this->SetCutoffShape(KNIFE_EDGE); }
   void SetCutoffShapeToCircularStop() { this->SetCutoffShape(CIRCULAR_STOP); }
   void SetCutoffShapeToAnnularStop() { this->SetCutoffShape(ANNULAR_STOP); }
+  void SetCutoffShapeToGradedFilter() { this->SetCutoffShape(GRADED_FILTER); }
+  void SetCutoffShapeToColourWheel() { this->SetCutoffShape(COLOUR_WHEEL); }
+  ///@}
+
+  ///@{
+  /**
+   * Width in metres of the graded filter's linear ramp on the focal plane,
+   * across the knife edge's direction and centred on the undisturbed source
+   * image (transmission 0.5 there). Default 2e-3.
+   */
+  void SetGradedWidth(double value);
+  double GetGradedWidth() const;
+  ///@}
+
+  ///@{
+  /**
+   * Radius in metres on the focal plane at which the colour wheel reaches
+   * full saturation; its hue is the direction of the source image's shift
+   * from +u towards +v, red at 0 degrees. Default 1e-3.
+   */
+  void SetColourWheelRadius(double value);
+  double GetColourWheelRadius() const;
   ///@}
 
   ///@{

@@ -3,11 +3,14 @@ include(GoogleTest)
 
 add_executable(schlieren_core_tests
   BeamMeshTest.cpp
+  BosTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
   CutoffTest.cpp
+  GradedColourTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
+  InterferometerTest.cpp
   LensTest.cpp
   PrefilterInPlaceTest.cpp
   RayTest.cpp
