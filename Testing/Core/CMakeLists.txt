@@ -12,11 +12,13 @@ add_executable(schlieren_core_tests
   ImagerTest.cpp
   InterferometerTest.cpp
   LensTest.cpp
+  PrefilterInPlaceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp
   SchlierenTest.cpp
   SensorTest.cpp
+  SourceMapTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp
