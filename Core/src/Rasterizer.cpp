@@ -205,6 +205,13 @@ void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const P
       fb);
 }
 
+namespace {
+// A cell index from a floored coordinate, held where a long holds it.
+long cellIndex(double x) {
+  return long(std::clamp(x, -1e15, 1e15));
+}
+} // namespace
+
 double latticeMean(const Point2& a, const Point2& b, const Point2& c, const CellField& f) {
   const double area = std::fabs(signedArea(a, b, c));
   const double i0 = std::floor((std::min({a.u, b.u, c.u}) - f.u0) / f.du);
@@ -213,8 +220,8 @@ double latticeMean(const Point2& a, const Point2& b, const Point2& c, const Cell
   const double j1 = std::floor((std::max({a.v, b.v, c.v}) - f.v0) / f.dv);
   const double cells = (i1 - i0 + 1) * (j1 - j0 + 1);
   if (!(area > 0) || !(cells <= double(1 << 20)))
-    return f.value(long(std::floor(((a.u + b.u + c.u) / 3.0 - f.u0) / f.du)),
-                   long(std::floor(((a.v + b.v + c.v) / 3.0 - f.v0) / f.dv)));
+    return f.value(cellIndex(std::floor(((a.u + b.u + c.u) / 3.0 - f.u0) / f.du)),
+                   cellIndex(std::floor(((a.v + b.v + c.v) / 3.0 - f.v0) / f.dv)));
   if (cells == 1) return f.value(long(i0), long(j0));
   const Poly tri = triangle(a, b, c);
   double sum = 0;

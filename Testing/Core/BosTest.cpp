@@ -168,6 +168,8 @@ TEST(Bos, BadSettingsRefusedByName) {
   refused(s, {"DotSize", ">= 0", "-0.001"});
   s.pattern.dotSize = std::nan("");
   refused(s, {"DotSize"});
+  s.pattern.dotSize = 1e-300; // far below a pixel: refused, not 1e300 cells
+  refused(s, {"DotSize", "1/1000 of a pixel", "1e-300"});
   s = BosSetup{};
   s.pattern.dotDensity = 1.5;
   refused(s, {"DotDensity", "0 .. 1", "1.5"});

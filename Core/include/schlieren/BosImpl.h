@@ -23,6 +23,15 @@ ShadowgraphImage traceBos(const M& medium, const ShadowgraphConfig& cfg, const B
       << " m (the background lies before the volume), got " << setup.backgroundDistance;
     throw InvalidInput(s.str());
   }
+  const ImageLayout layout = imageLayout(box, cfg);
+  const double pixel = std::min(layout.spacing[0], layout.spacing[1]);
+  const double dot = setup.pattern.dotSize;
+  if (setup.pattern.image.empty() && dot > 0 && !(dot >= 1e-3 * pixel)) {
+    std::ostringstream s;
+    s << "DotSize must be 0 (3 pixels) or at least 1/1000 of a pixel, " << 1e-3 * pixel
+      << " m, got " << dot;
+    throw InvalidInput(s.str());
+  }
   // Against the light, from the camera's side, "focused" on the background.
   ShadowgraphConfig back = cfg;
   back.negativeDirection = !cfg.negativeDirection;
