@@ -14,6 +14,7 @@ add_library(schlieren_core
   src/RefractiveIndex.cpp
   src/Scene.cpp
   src/Sensor.cpp
+  src/PieceTrace.cpp
   src/SplineMedium.cpp
   src/Spectral.cpp
   src/Trace.cpp

@@ -3,7 +3,7 @@
 vtk_module_add_module(Schlieren::Filters
   FORCE_STATIC # part of the plugin library: one file to load
   CLASSES vtkSchlierenImageFilter
-  SOURCES SchlierenInputGrid.cxx SchlierenRefractiveIndex.cxx
-  PRIVATE_HEADERS SchlierenInputGrid.h SchlierenRefractiveIndex.h)
+  SOURCES SchlierenDistributed.cxx SchlierenInputGrid.cxx SchlierenRefractiveIndex.cxx
+  PRIVATE_HEADERS SchlierenDistributed.h SchlierenInputGrid.h SchlierenRefractiveIndex.h)
 # The core stays private: the filter's header shows VTK types only.
 vtk_module_link(Schlieren::Filters PRIVATE schlieren::core schlieren_warnings)

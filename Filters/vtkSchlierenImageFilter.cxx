@@ -1,5 +1,6 @@
 #include "vtkSchlierenImageFilter.h"
 
+#include "SchlierenDistributed.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 
@@ -23,6 +24,7 @@
 #include "schlieren/CurvilinearMedium.h"
 #include "schlieren/Error.h"
 #include "schlieren/Memory.h"
+#include "schlieren/PieceTrace.h"
 #include "schlieren/Scene.h"
 #include "schlieren/Sensor.h"
 #include "schlieren/Spectral.h"
@@ -255,19 +257,21 @@ void SetOutputInformation(vtkInformation* info, const OutputGeometry& o, int sca
   vtkDataObject::SetPointDataActiveScalarInfo(info, scalarType, 1);
 }
 
-// Forwards the core's progress to the filter; cancels when the user aborts.
+// Forwards the core's progress to the filter; cancels when the user aborts
+// (over several ranks the trace's rounds agree on that instead).
 class ProgressAdapter final : public schlieren::ProgressObserver {
 public:
-  ProgressAdapter(vtkAlgorithm* algorithm, double begin, double end)
-      : Algorithm(algorithm), Begin(begin), End(end) {}
+  ProgressAdapter(vtkAlgorithm* algorithm, double begin, double end, bool cancels)
+      : Algorithm(algorithm), Begin(begin), End(end), Cancels(cancels) {}
   bool report(double fraction) override {
     this->Algorithm->UpdateProgress(this->Begin + fraction * (this->End - this->Begin));
-    return !this->Algorithm->GetAbortExecute();
+    return !this->Cancels || !this->Algorithm->GetAbortExecute();
   }
 
 private:
   vtkAlgorithm* Algorithm;
   double Begin, End;
+  bool Cancels;
 };
 
 const char* AssociationName(int association) {
@@ -347,11 +351,13 @@ struct Rendered {
 
 // Before the copies, what coexists at the peak: the arrays read as doubles and
 // n, the medium as it is built, and the render's own buffers.
+// `held`: the samples this rank holds, when it renders a piece.
 void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
-                 const schlierenvtk::IndexArrays& arrays) {
+                 const schlierenvtk::IndexArrays& arrays, double held) {
   const schlierenvtk::InputGrid& grid = plan.Grid;
   const schlieren::ShadowgraphConfig& config = plan.Resolved.config;
-  const double count = double(grid.dims[0]) * double(grid.dims[1]) * double(grid.dims[2]);
+  const double count =
+      held >= 0 ? held : double(grid.dims[0]) * double(grid.dims[1]) * double(grid.dims[2]);
   const double arraysRead = double(arrays.fractions.size()) + (arrays.density ? 1.0 : 2.0) +
                             (arrays.validMask ? 1.0 : 0.0);
   const int up = scene.medium.upsampling;
@@ -361,6 +367,7 @@ void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
   std::ostringstream what;
   what << "rendering the " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2] << " "
        << grid.kind
+       << (held >= 0 ? " (this rank's piece: " + std::to_string(long(held)) + " samples)" : "")
        << (grid.uniform && up > 1 ? " (upsampled " + std::to_string(up) + " times)" : "") << " at "
        << config.width << " x " << config.height;
   schlieren::checkMemory(count * 8.0 * (arraysRead + 1.0) + medium + config.estimatedBytes(),
@@ -369,7 +376,7 @@ void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
 
 // The settings checked and resolved for this grid, the memory checked.
 Plan MakePlan(const schlieren::Scene& scene, vtkDataSet* input,
-              const schlierenvtk::IndexArrays& arrays, bool cells) {
+              const schlierenvtk::IndexArrays& arrays, bool cells, double held = -1) {
   schlieren::validateScene(scene);
   Plan plan;
   plan.Grid = schlierenvtk::DescribeGrid(input, cells, scene.lengthScale);
@@ -389,7 +396,7 @@ Plan MakePlan(const schlieren::Scene& scene, vtkDataSet* input,
         BoxFromCentre(plan.Grid.lo, plan.Grid.hi, plan.Grid.centre, scene.lengthScale),
         plan.Resolved.config);
   }
-  CheckMemory(scene, plan, arrays);
+  CheckMemory(scene, plan, arrays, held);
   return plan;
 }
 
@@ -416,12 +423,12 @@ schlierenvtk::IndexField IndexFromArrays(vtkAlgorithm* self, const schlieren::Sc
 // first. False if the user aborted before the trace.
 template <class M>
 bool RenderThrough(vtkAlgorithm* self, const M& medium, const schlieren::Scene& scene,
-                   const Plan& plan, Rendered& out) {
+                   const Plan& plan, Rendered& out, bool collective = false) {
   self->UpdateProgress(0.1);
-  if (self->GetAbortExecute()) {
+  if (!collective && self->GetAbortExecute()) {
     return false;
   }
-  ProgressAdapter progress(self, 0.1, 1.0);
+  ProgressAdapter progress(self, 0.1, 1.0, !collective);
   const schlieren::ResolvedScene& r = plan.Resolved;
   out.Image = scene.mode == schlieren::ImagingMode::Schlieren
                   ? schlieren::renderSchlieren(medium, r.config, r.bench, &progress)
@@ -634,6 +641,163 @@ void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input
   ReportLostLight(self, scene, out.Image);
 }
 
+// What a rank holds of a render over several ranks, before the medium.
+struct PieceSetup {
+  Plan Whole; // the whole volume's plan
+  schlierenvtk::InputGrid Grid;
+  schlierenvtk::PieceSamples Samples;
+  std::vector<double> N; // n over the piece and its ghosts
+};
+
+// The whole volume from the input's information, with no samples.
+vtkSmartPointer<vtkImageData> WholeStub(vtkInformation* inInfo, const int whole[6]) {
+  auto stub = vtkSmartPointer<vtkImageData>::New();
+  double origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
+  if (inInfo->Has(vtkDataObject::ORIGIN())) {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  if (inInfo->Has(vtkDataObject::SPACING())) {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  stub->SetExtent(const_cast<int*>(whole));
+  stub->SetOrigin(origin);
+  stub->SetSpacing(spacing);
+  return stub;
+}
+
+// This rank's plan and index (local work: errors are agreed on afterwards).
+void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                const schlierenvtk::Pieces& pieces, PieceSetup& setup) {
+  int asked[6], got[6];
+  schlierenvtk::RequestedExtent(pieces, asked);
+  const bool mine = asked[1] >= asked[0];
+  input->GetExtent(got);
+  for (int a = 0; mine && a < 3; ++a) {
+    if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
+      std::ostringstream what;
+      what << "rank " << pieces.Rank << "'s input holds the extent [" << got[0] << ", " << got[1]
+           << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
+           << "], not all of the piece and " << schlierenvtk::kGhostLevels
+           << " ghost layers it asked for, [" << asked[0] << ", " << asked[1] << "] x [" << asked[2]
+           << ", " << asked[3] << "] x [" << asked[4] << ", " << asked[5] << "]";
+      throw InvalidInput(what.str());
+    }
+  }
+  setup.Samples = schlierenvtk::SamplesOf(pieces, mine ? got : asked, cells);
+  const std::array<int, 3>& d = setup.Samples.Dims;
+  setup.Whole = MakePlan(scene, WholeStub(inInfo, pieces.Whole), arrays, cells,
+                         double(d[0]) * double(d[1]) * double(d[2]));
+  if (!mine) {
+    return;
+  }
+  if (arrays.validMask) {
+    for (vtkIdType i = 0; i < arrays.validMask->GetNumberOfTuples(); ++i) {
+      if (arrays.validMask->GetTuple1(i) == 0) {
+        throw InvalidInput("masked samples (vtkValidPointMask = 0) are filled over the whole "
+                           "volume, which is not distributed yet: render this input on one rank");
+      }
+    }
+  }
+  setup.Grid = setup.Whole.Grid;
+  setup.Grid.dims = d;
+  setup.Grid.grid.dims = d;
+  const schlieren::UniformGrid& g = setup.Whole.Grid.grid;
+  const std::array<int, 3>& o = setup.Samples.Offset;
+  setup.Grid.grid.origin = {g.origin.x + o[0] * g.spacing.x, g.origin.y + o[1] * g.spacing.y,
+                            g.origin.z + o[2] * g.spacing.z};
+  setup.N = IndexFromArrays(self, scene, arrays, setup.Grid).n;
+}
+
+// The medium over this rank's piece (an ambient stand-in for an empty one).
+std::unique_ptr<schlieren::SplineMedium<float>>
+BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambient) {
+  if (setup.N.empty()) {
+    schlieren::UniformGrid none;
+    const std::vector<double> n(none.sampleCount(), ambient);
+    return std::make_unique<schlieren::SplineMedium<float>>(none, n.data(), n.size(), ambient);
+  }
+  auto medium = std::make_unique<schlieren::SplineMedium<float>>(
+      setup.Grid.grid, setup.N.data(), setup.N.size(), ambient, scene.medium.gradient);
+  setup.N = {};
+  return medium;
+}
+
+// One rank's share of a render over several (SchlierenDistributed.h): its
+// piece's medium, the trace shared with the others, the outputs on rank 0.
+// `problem`: this rank's error so far; errors are agreed on before each
+// collective step, so that no rank waits for one that gave up.
+void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                  const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
+                  vtkImageData* map) {
+  schlierenvtk::ControllerExchange exchange(pieces.Controller);
+  schlierenvtk::Agree(exchange, problem);
+  // An empty piece has no arrays to say where the samples sit.
+  cells = exchange.allMax({cells ? 1.0 : 0.0})[0] > 0;
+  PieceSetup setup;
+  try {
+    SetUpPiece(self, scene, inInfo, input, arrays, cells, pieces, setup);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.N, setup.Samples);
+  std::unique_ptr<schlieren::SplineMedium<float>> piece;
+  try {
+    piece = BuildPieceMedium(scene, setup, ambient);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  const schlieren::UniformGrid& g = setup.Whole.Grid.grid;
+  const int axis = setup.Whole.Resolved.config.axis;
+  std::array<double, 3> bound{INFINITY, INFINITY, INFINITY};
+  bound[static_cast<std::size_t>(axis)] = schlierenvtk::WholeDeflectionBound(
+      exchange, setup.Samples.OwnedHi[0] > setup.Samples.OwnedLo[0] ? piece.get() : nullptr,
+      setup.Samples, axis, ambient, g.spacing[axis]);
+  const schlieren::Box box = g.bounds();
+  const schlieren::DistributedMedium<schlieren::SplineMedium<float>> medium(
+      *piece, exchange, box, schlierenvtk::OwnedBoxes(pieces, g, box), ambient, bound,
+      2.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}),
+      [self] { return self->GetAbortExecute() != 0; });
+  Rendered out;
+  if (!RenderThrough(self, medium, scene, setup.Whole, out, true) || pieces.Rank != 0) {
+    return;
+  }
+  const schlieren::ImageLayout& layout = out.Layout;
+  const schlierenvtk::InputGrid& grid = setup.Whole.Grid;
+  const double ls = scene.lengthScale, layer = grid.layer[layout.axis];
+  WriteFilm(scene, out.Image,
+            ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, grid.centre, ls, layer,
+                           scene.filmPlane),
+            film);
+  WriteMap(out.Image,
+           ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, grid.centre, ls, layer,
+                          scene.filmPlane),
+           map);
+  ReportLostLight(self, scene, out.Image);
+}
+
+// RenderPieces with its errors reported; 1 on success, else 0 and empty outputs.
+int RenderPiecesReporting(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                          vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                          const schlierenvtk::Pieces& pieces, const std::string& problem,
+                          vtkImageData* film, vtkImageData* map) {
+  try {
+    RenderPieces(self, scene, inInfo, input, arrays, cells, pieces, problem, film, map);
+    return 1;
+  } catch (const std::bad_alloc&) {
+    vtkErrorWithObjectMacro(self, "Out of memory while rendering: lower ImageResolution, "
+                                  "BeamSubdivision or the accuracy, or run on more ranks.");
+  } catch (const std::exception& e) {
+    vtkErrorWithObjectMacro(self, << e.what());
+  }
+  film->Initialize();
+  map->Initialize();
+  return 0;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -738,18 +902,14 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
 //------------------------------------------------------------------------------
 int vtkSchlierenImageFilter::RequestUpdateExtent(vtkInformation* vtkNotUsed(request),
                                                  vtkInformationVector** inputVector,
-                                                 vtkInformationVector* vtkNotUsed(outputVector)) {
-  // Every ray may cross the whole volume: ask for all of it, as one piece
-  // (piece-based readers would otherwise split it between ranks).
+                                                 vtkInformationVector* outputVector) {
+  // Over several ranks each asks for its piece and ghosts; else the whole
+  // volume as one piece (SchlierenDistributed.h).
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
-    int whole[6];
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
-  }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  std::string reason;
+  schlierenvtk::RequestPiece(inInfo,
+                             schlierenvtk::PlanPieces(outputVector->GetInformationObject(0), inInfo,
+                                                      this->Internal->Scene, reason));
   return 1;
 }
 
@@ -763,11 +923,47 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkImageData* map = vtkImageData::GetData(outputVector, 1);
   film->Initialize();
   map->Initialize();
-  // Rendering is not distributed yet: every piece holds the whole input (see
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  std::string reason;
+  const schlierenvtk::Pieces pieces =
+      schlierenvtk::PlanPieces(filmInfo, inInfo, this->Internal->Scene, reason);
+  if (pieces.Distributed()) {
+    std::string problem;
+    Arrays arrays;
+    try {
+      if (!vtkImageData::SafeDownCast(input)) {
+        throw InvalidInput("No input image on this rank.");
+      }
+      if (!pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty()) {
+        this->SelectArrays(input, arrays); // an empty piece has none
+      }
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+    // Other ranks' outputs stay empty; they stand for the whole image, so that
+    // the pipeline does not run them again alone (the others would not come).
+    for (int port = 0; port < 2; ++port) {
+      vtkInformation* info = outputVector->GetInformationObject(port);
+      if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
+        vtkDataObject::GetData(outputVector, port)
+            ->GetInformation()
+            ->Set(vtkDataObject::ALL_PIECES_EXTENT(),
+                  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+      }
+    }
+    return RenderPiecesReporting(
+        this, this->Internal->Scene, inInfo, vtkImageData::SafeDownCast(input), arrays,
+        arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, pieces, problem, film, map);
+  }
+  // Not distributed: every piece holds the whole input (see
   // RequestUpdateExtent) and piece 0 alone renders.
   if (filmInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
       filmInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0) {
     return 1;
+  }
+  if (!reason.empty()) {
+    vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: " << reason
+                                                                                       << ".");
   }
   if (!input) {
     vtkErrorMacro("No input dataset.");

@@ -212,20 +212,31 @@ template <class Scalar> double SplineMedium<Scalar>::deflectionBound(int axis) c
   // derivative along an axis one of the taps' differences along it (times
   // 1 / spacing): the coefficients bound n from below and, slab by slab
   // across `axis`, |grad n| from above. A path crosses each slab once.
+  const int along = std::min(std::max(axis, 0), 2);
+  const std::array<std::size_t, 3> lo{0, 0, 0},
+      hi{std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
+         std::size_t(grid_.dims[2] + 2 * kPad)};
+  std::vector<double> planeMax[3];
+  for (auto& m : planeMax)
+    m.assign(hi[std::size_t(along)], 0.0);
+  double lowest = 0.0;
+  deflectionPlanes(along, lo, hi, planeMax, lowest);
+  return deflectionFromPlanes(planeMax, lowest, ambient_, grid_.spacing[along]);
+}
+
+template <class Scalar>
+void SplineMedium<Scalar>::deflectionPlanes(int along, const std::array<std::size_t, 3>& lo,
+                                            const std::array<std::size_t, 3>& hi,
+                                            std::vector<double> planeMax[3], double& lowest) const {
   const std::size_t channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
   const std::size_t dims[3] = {std::size_t(grid_.dims[0] + 2 * kPad),
                                std::size_t(grid_.dims[1] + 2 * kPad),
                                std::size_t(grid_.dims[2] + 2 * kPad)};
   const std::size_t stride[3] = {channels, dims[0] * channels, dims[0] * dims[1] * channels};
-  const int along = std::min(std::max(axis, 0), 2);
   // planeMax[a][p]: the largest |dn / dx_a| that coefficient plane p takes part in.
-  std::vector<double> planeMax[3];
-  for (auto& m : planeMax)
-    m.assign(dims[along], 0.0);
-  double lowest = 0.0;
-  for (std::size_t k = 0; k < dims[2]; ++k)
-    for (std::size_t j = 0; j < dims[1]; ++j)
-      for (std::size_t i = 0; i < dims[0]; ++i) {
+  for (std::size_t k = lo[2]; k < std::min(hi[2], dims[2]); ++k)
+    for (std::size_t j = lo[1]; j < std::min(hi[1], dims[1]); ++j)
+      for (std::size_t i = lo[0]; i < std::min(hi[0], dims[0]); ++i) {
         const std::size_t q = ((k * dims[1] + j) * dims[0] + i) * channels, index[3] = {i, j, k};
         const std::size_t p = index[along];
         lowest = std::min(lowest, double(coeff_[q]));
@@ -238,11 +249,16 @@ template <class Scalar> double SplineMedium<Scalar>::deflectionBound(int axis) c
           planeMax[a][p] = std::max(planeMax[a][p], g);
         }
       }
-  const double nMin = ambient_ + lowest;
+}
+
+template <class Scalar>
+double SplineMedium<Scalar>::deflectionFromPlanes(const std::vector<double> planeMax[3],
+                                                  double lowest, double ambient, double spacing) {
+  const double nMin = ambient + lowest;
   if (!(nMin > 0)) return INFINITY;
   // The slab between planes t + 1 and t + 2 looks up planes t .. t + 3.
   double integral = 0.0;
-  for (std::size_t t = 0; t + 3 < dims[along]; ++t) {
+  for (std::size_t t = 0; t + 3 < planeMax[0].size(); ++t) {
     double g2 = 0.0;
     for (int a = 0; a < 3; ++a) {
       double m = 0.0;
@@ -250,7 +266,7 @@ template <class Scalar> double SplineMedium<Scalar>::deflectionBound(int axis) c
         m = std::max(m, planeMax[a][p]);
       g2 += m * m;
     }
-    integral += std::sqrt(g2) * grid_.spacing[along];
+    integral += std::sqrt(g2) * spacing;
   }
   // 1e-5: the float arithmetic of a lookup may exceed the exact bound a little.
   return (1.0 + 1e-5) * integral / nMin;

@@ -7,6 +7,7 @@
 #include "schlieren/Medium.h"
 #include "schlieren/QuietBricks.h"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -57,6 +58,16 @@ public:
   // along any path that crosses the grid once along world axis `axis` (rad):
   // what the imager's launch margin follows from. INFINITY if n may reach 0.
   double deflectionBound(int axis) const;
+  // deflectionBound in parts, for a medium over a piece of the volume: the
+  // maxima of coefficient planes along `along` (planeMax[a] indexed by plane)
+  // and the lowest coefficient, over padded-lattice indices [lo, hi) only, so
+  // that each piece adds what it owns; then the bound from the whole's maxima.
+  void deflectionPlanes(int along, const std::array<std::size_t, 3>& lo,
+                        const std::array<std::size_t, 3>& hi, std::vector<double> planeMax[3],
+                        double& lowest) const;
+  static double deflectionFromPlanes(const std::vector<double> planeMax[3], double lowest,
+                                     double ambient, double spacing);
+  static constexpr int padding() { return kPad; }
   const UniformGrid& grid() const { return grid_; }
   GradientMethod gradientMethod() const { return method_; }
   std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }

@@ -52,6 +52,33 @@ struct TraceResult {
   std::uint32_t steps = 0; // steps inside the medium
 };
 
+// A ray between the ranks of a distributed trace (PieceTrace.h): the
+// integrator's own state, so that the next rank takes the same steps.
+struct PieceRay {
+  OdeState y;   // d as the ray system holds it (w, or n w)
+  double h = 0; // next step; 0: not yet entered the medium (d is then w)
+  std::uint32_t steps = 0;
+  RayStatus status = RayStatus::Exited;
+  bool handoff = false; // left the owned region: its owner continues it
+  std::uint64_t id = 0; // which ray of the whole batch
+};
+
+// Where a piece's tracer may step: rays land on and leave the global box; a
+// ray whose position leaves the owned box is handed off. Owned boxes tile the
+// global box: [lo, hi) per axis, closed where hi is the global face.
+struct PieceRegion {
+  Box global, owned;
+  double quietReach = 0; // how far past the owned box a quiet run may carry a ray
+  bool owns(const Vec3& p) const {
+    for (int a = 0; a < 3; ++a) {
+      const bool top = owned.hi[a] == global.hi[a];
+      if (!(p[a] >= owned.lo[a] && (p[a] < owned.hi[a] || (top && p[a] <= owned.hi[a]))))
+        return false;
+    }
+    return true;
+  }
+};
+
 namespace detail {
 
 // A medium may declare surfaces where grad n jumps (an analytic lens's rim):
@@ -97,6 +124,13 @@ public:
       : medium_(medium), ts_(ts), in_(in), out_(out), box_(medium.bounds()),
         nAmb_(medium.ambientIndex()), h_(ts.stepSize), adaptive_(ts.tolerance > 0),
         hMin_(1e-4 * h_), errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {}
+  // A piece of a distributed trace: medium holds the owned box and ghosts.
+  LaneTracer(const M& medium, const TraceSettings& ts, const PieceRegion& region,
+             const double ambient, const PieceRay* in, PieceRay* out)
+      : medium_(medium), ts_(ts), in_(nullptr), out_(nullptr), region_(&region), pin_(in),
+        pout_(out), box_(region.global), nAmb_(ambient), h_(ts.stepSize),
+        adaptive_(ts.tolerance > 0), hMin_(1e-4 * h_),
+        errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {}
 
   void run(std::size_t n) {
     LaneState lanes[kLanes];
@@ -133,7 +167,12 @@ private:
     bool done[kLanes] = {};
   };
 
-  void finish(const LaneState& l, RayStatus status) const {
+  void finish(const LaneState& l, RayStatus status, bool handoff = false) const {
+    if (region_) {
+      PieceRay& p = pout_[l.index];
+      p.y = l.y, p.h = l.h, p.steps = l.steps, p.status = status, p.handoff = handoff;
+      return;
+    }
     TraceResult& r = out_[l.index];
     r.ray.r = l.y.r;
     r.ray.w = directionOf<S>(l.y);
@@ -145,6 +184,7 @@ private:
   // Straight to the entry face through the ambient medium; false if the ray
   // never meets the box (it is then finished as it came).
   bool enter(std::size_t i, LaneState& l) const {
+    if (region_) return enterPiece(i, l);
     const Ray& ray = in_[i];
     out_[i] = TraceResult{ray, RayStatus::Exited, 0};
     double t0, t1;
@@ -158,6 +198,31 @@ private:
     return true;
   }
 
+  // A piece's ray: resumed as it was handed over, or entered afresh; handed
+  // straight on if it is not this piece's.
+  bool enterPiece(std::size_t i, LaneState& l) const {
+    const PieceRay& p = pin_[i];
+    pout_[i] = p;
+    pout_[i].status = RayStatus::Exited;
+    pout_[i].handoff = false;
+    if (p.h == 0) {
+      const Ray ray{p.y.r, p.y.d, p.y.opl};
+      double t0, t1;
+      if (!intersectBox(box_, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
+      l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_};
+      if (t0 > 0.0) {
+        l.y.r += t0 * ray.w;
+        l.y.opl += nAmb_ * t0;
+      }
+      if constexpr (S == RaySystem::OpticalVector) l.y.d = medium_.sample(l.y.r).n * ray.w;
+    } else {
+      l = LaneState{p.y, p.steps, i, p.h};
+    }
+    if (region_->owns(l.y.r)) return true;
+    finish(l, RayStatus::StepLimit, true);
+    return false;
+  }
+
   // Accepts a step; returns the status that ends the ray, or StepLimit to go on.
   RayStatus accept(LaneState& l, const OdeState& next, bool landed) const {
     ++l.steps;
@@ -169,6 +234,14 @@ private:
     l.y = next;
     if (reversed && ts_.stopOnReversal) return RayStatus::Reversed;
     return landed ? RayStatus::Exited : RayStatus::StepLimit;
+  }
+
+  // After a step that goes on: true (and the ray finished as handed off) if it
+  // left this piece's owned box.
+  bool handOff(const LaneState& l) const {
+    if (!region_ || region_->owns(l.y.r)) return false;
+    finish(l, RayStatus::StepLimit, true);
+    return true;
   }
 
   // The step would leave the box: land on the exit face instead. A step of the
@@ -197,8 +270,9 @@ private:
   // Crosses the quiet region ahead of the lane as a straight line; true if that
   // took the ray out of the medium (it is then finished).
   bool crossQuiet(LaneState& l, const Vec3& dir) const {
-    const double q = medium_.quietDistance(l.y.r, dir);
+    double q = medium_.quietDistance(l.y.r, dir);
     if (!(q > h_)) return false;
+    if (region_) q = pieceQuiet(l, dir, q);
     if (std::isinf(q)) { // straight out: land exactly on the exit face
       int axis;
       double plane, t;
@@ -214,6 +288,21 @@ private:
     return false;
   }
 
+  // A quiet run in a piece ends a little past the owned box (the ghosts' flags
+  // are trusted that far); one to the piece's edge is straight out only where
+  // that edge is the global box's.
+  double pieceQuiet(const LaneState& l, const Vec3& dir, double q) const {
+    double t0, tOwned, tPiece, tGlobal;
+    if (!intersectBox(region_->owned, l.y.r, dir, t0, tOwned)) tOwned = 0;
+    const double reach = std::max(0.0, tOwned) + region_->quietReach;
+    if (q > reach) return reach;
+    if (!std::isinf(q)) return q;
+    if (!intersectBox(medium_.bounds(), l.y.r, dir, t0, tPiece) ||
+        !intersectBox(box_, l.y.r, dir, t0, tGlobal) || tPiece >= tGlobal * (1 - 1e-12))
+      return q;
+    return std::min(reach, tPiece);
+  }
+
   // Readies lane a for this round's step, or ends it; true if the ray is done.
   bool prepare(LaneState& l, int a, Round& round) const {
     if (l.steps >= ts_.maxSteps) {
@@ -222,7 +311,7 @@ private:
     }
     const Vec3 dir = directionOf<S>(l.y);
     if constexpr (HasQuietRegions<M>::value)
-      if (crossQuiet(l, dir)) return true;
+      if (crossQuiet(l, dir) || handOff(l)) return true;
     double hl = l.h;
     if constexpr (HasInterfaces<M>::value) {
       // Stop just short of the surface, then cross it in a step of 2 eps: every
@@ -237,7 +326,7 @@ private:
       return false;
     }
     const RayStatus st = land(l, hl);
-    if (st == RayStatus::StepLimit) return false;
+    if (st == RayStatus::StepLimit) return handOff(l);
     finish(l, st);
     return true;
   }
@@ -268,6 +357,8 @@ private:
       if (st != RayStatus::StepLimit) {
         finish(l, st);
         round.done[round.slot[c]] = true;
+      } else if (handOff(l)) {
+        round.done[round.slot[c]] = true;
       }
     }
   }
@@ -276,6 +367,9 @@ private:
   const TraceSettings& ts_;
   const Ray* in_;
   TraceResult* out_;
+  const PieceRegion* region_ = nullptr;
+  const PieceRay* pin_ = nullptr;
+  PieceRay* pout_ = nullptr;
   const Box box_;
   const double nAmb_, h_;
   const bool adaptive_;

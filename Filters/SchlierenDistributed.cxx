@@ -1,0 +1,283 @@
+#include "SchlierenDistributed.h"
+
+#include "vtkCommunicator.h"
+#include "vtkDataObject.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include "schlieren/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace schlierenvtk {
+
+namespace {
+using SDDP = vtkStreamingDemandDrivenPipeline;
+
+// A buffer MPI may read or write, also when empty.
+double* Data(std::vector<double>& v) {
+  static double none = 0;
+  return v.empty() ? &none : v.data();
+}
+const double* Data(const std::vector<double>& v) {
+  static const double none = 0;
+  return v.empty() ? &none : v.data();
+}
+} // namespace
+
+Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlieren::Scene& scene,
+                  std::string& reason) {
+  Pieces p;
+  reason.clear();
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  const int ranks = c ? c->GetNumberOfProcesses() : 1;
+  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+                         ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+                         : 1;
+  const int piece =
+      outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
+    inInfo->Get(SDDP::WHOLE_EXTENT(), p.Whole);
+  }
+  if (ranks < 2 || pieces != ranks || piece != c->GetLocalProcessId()) {
+    return p; // one rank, or each rank on its own (pvbatch --symmetric, piece 0 of 1)
+  }
+  vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (!input || !input->IsA("vtkImageData") || !inInfo->Has(SDDP::WHOLE_EXTENT())) {
+    reason = "only vtkImageData inputs are distributed yet (this input is " +
+             std::string(input ? input->GetClassName() : "unknown") + ")";
+  } else if (scene.medium.upsampling > 1) {
+    reason = "Upsampling (a cosine series over the whole volume) is not distributed yet";
+  } else if (scene.medium.gradient == schlieren::GradientMethod::Spectral) {
+    reason = "the Spectral gradient (a cosine series over the whole volume) is not distributed yet";
+  }
+  if (!reason.empty()) {
+    return p;
+  }
+  p.Controller = c;
+  p.Rank = piece;
+  p.Ranks = ranks;
+  const std::array<int, 3> cells{std::max(0, p.Whole[1] - p.Whole[0]),
+                                 std::max(0, p.Whole[3] - p.Whole[2]),
+                                 std::max(0, p.Whole[5] - p.Whole[4])};
+  p.Owned = schlieren::splitPieces(cells, ranks, kPieceAlign);
+  return p;
+}
+
+void RequestedExtent(const Pieces& pieces, int extent[6]) {
+  const int cells[3] = {pieces.Whole[1] - pieces.Whole[0], pieces.Whole[3] - pieces.Whole[2],
+                        pieces.Whole[5] - pieces.Whole[4]};
+  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
+  for (int a = 0; a < 3; ++a) {
+    if (own.empty()) {
+      extent[2 * a] = pieces.Whole[2 * a];
+      extent[2 * a + 1] = pieces.Whole[2 * a] - 1;
+      continue;
+    }
+    // Cells [lo, hi) are points [lo, hi]; the ghosts are cells (and points) around.
+    extent[2 * a] = pieces.Whole[2 * a] + std::max(0, own.lo[a] - kGhostLevels);
+    extent[2 * a + 1] = pieces.Whole[2 * a] + std::min(cells[a], own.hi[a] + kGhostLevels);
+  }
+}
+
+void RequestPiece(vtkInformation* inInfo, const Pieces& pieces) {
+  if (!pieces.Distributed()) {
+    // Every ray may cross the whole volume: ask for all of it, as one piece
+    // (piece-based readers would otherwise split it between ranks).
+    if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
+      int whole[6];
+      inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
+      inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
+    }
+    inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    return;
+  }
+  // The piece as an update extent that holds its ghosts: structured readers
+  // (.vti, .pvti) read just that. A piece number would have the pipeline cut
+  // it to its own split of the volume (vtkExtentTranslator's, not aligned
+  // to the bricks), so the request is piece 0 of 1 of this extent.
+  int extent[6];
+  RequestedExtent(pieces, extent);
+  inInfo->Set(SDDP::UPDATE_EXTENT(), extent, 6);
+  inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+int ControllerExchange::rank() const {
+  return this->C->GetLocalProcessId();
+}
+
+int ControllerExchange::size() const {
+  return this->C->GetNumberOfProcesses();
+}
+
+std::vector<double> ControllerExchange::allGather(const std::vector<double>& mine) {
+  std::vector<double> all(mine.size() * static_cast<std::size_t>(this->size()));
+  this->C->AllGather(Data(mine), Data(all), static_cast<vtkIdType>(mine.size()));
+  return all;
+}
+
+std::vector<double> ControllerExchange::allMax(const std::vector<double>& mine) {
+  std::vector<double> out(mine.size());
+  this->C->AllReduce(Data(mine), Data(out), static_cast<vtkIdType>(mine.size()),
+                     vtkCommunicator::MAX_OP);
+  return out;
+}
+
+std::vector<double> ControllerExchange::scatter(int root,
+                                                const std::vector<std::vector<double>>& parts,
+                                                std::size_t length) {
+  std::vector<double> send;
+  const std::size_t n = static_cast<std::size_t>(this->size());
+  std::vector<vtkIdType> lengths(n, 0), offsets(n, 0);
+  if (this->rank() == root) {
+    for (std::size_t r = 0; r < n; ++r) {
+      offsets[r] = static_cast<vtkIdType>(send.size());
+      lengths[r] = static_cast<vtkIdType>(parts[r].size());
+      send.insert(send.end(), parts[r].begin(), parts[r].end());
+    }
+  }
+  std::vector<double> got(length);
+  this->C->ScatterV(Data(send), Data(got), lengths.data(), offsets.data(),
+                    static_cast<vtkIdType>(length), root);
+  return got;
+}
+
+std::vector<double> ControllerExchange::gather(const std::vector<double>& mine,
+                                               const std::vector<std::size_t>& lengths) {
+  std::vector<vtkIdType> counts(lengths.size()), offsets(lengths.size());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < lengths.size(); ++r) {
+    offsets[r] = static_cast<vtkIdType>(total);
+    counts[r] = static_cast<vtkIdType>(lengths[r]);
+    total += lengths[r];
+  }
+  std::vector<double> all(this->rank() == 0 ? total : 0);
+  this->C->GatherV(Data(mine), Data(all), static_cast<vtkIdType>(mine.size()), counts.data(),
+                   offsets.data(), 0);
+  return all;
+}
+
+void Agree(schlieren::PieceExchange& exchange, const std::string& problem) {
+  const std::vector<double> failed = exchange.allGather({problem.empty() ? 0.0 : 1.0});
+  for (std::size_t r = 0; r < failed.size(); ++r) {
+    if (failed[r] != 0) {
+      throw schlieren::InvalidInput(!problem.empty() ? problem
+                                                     : "rank " + std::to_string(r) +
+                                                           " could not render its piece (see its "
+                                                           "error); no rank renders");
+    }
+  }
+}
+
+PieceSamples SamplesOf(const Pieces& pieces, const int extent[6], bool cells) {
+  PieceSamples s;
+  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
+  for (int a = 0; a < 3; ++a) {
+    const int wholeCells = pieces.Whole[2 * a + 1] - pieces.Whole[2 * a];
+    const int edge = cells ? 0 : 1;
+    s.GlobalDims[a] = wholeCells + edge;
+    s.Offset[a] = extent[2 * a] - pieces.Whole[2 * a];
+    s.Dims[a] = std::max(0, extent[2 * a + 1] - extent[2 * a] + edge);
+    s.OwnedLo[a] = own.lo[a];
+    // Point data: the last piece along an axis owns the last point too.
+    s.OwnedHi[a] = own.empty() ? own.lo[a] : own.hi[a] + (own.hi[a] == wholeCells ? edge : 0);
+  }
+  return s;
+}
+
+std::vector<schlieren::Box> OwnedBoxes(const Pieces& pieces, const schlieren::UniformGrid& grid,
+                                       const schlieren::Box& global) {
+  std::vector<schlieren::Box> boxes;
+  for (const schlieren::PieceExtent& e : pieces.Owned) {
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    if (!e.empty()) {
+      for (int a = 0; a < 3; ++a) {
+        const int wholeCells = pieces.Whole[2 * a + 1] - pieces.Whole[2 * a];
+        lo[a] = e.lo[a] == 0 ? global.lo[a] : grid.origin[a] + e.lo[a] * grid.spacing[a];
+        hi[a] = e.hi[a] == wholeCells ? global.hi[a] : grid.origin[a] + e.hi[a] * grid.spacing[a];
+      }
+    }
+    const schlieren::Box b{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<double>& n,
+                         const PieceSamples& s) {
+  double sum = 0, count = 0;
+  const std::array<int, 3>& g = s.GlobalDims;
+  for (int k = s.OwnedLo[2]; k < s.OwnedHi[2]; ++k) {
+    for (int j = s.OwnedLo[1]; j < s.OwnedHi[1]; ++j) {
+      for (int i = s.OwnedLo[0]; i < s.OwnedHi[0]; ++i) {
+        if (!(i == 0 || j == 0 || k == 0 || i == g[0] - 1 || j == g[1] - 1 || k == g[2] - 1)) {
+          continue;
+        }
+        const std::size_t q =
+            (std::size_t(k - s.Offset[2]) * std::size_t(s.Dims[1]) + std::size_t(j - s.Offset[1])) *
+                std::size_t(s.Dims[0]) +
+            std::size_t(i - s.Offset[0]);
+        sum += n[q];
+        count += 1;
+      }
+    }
+  }
+  const std::vector<double> all = exchange.allGather({sum, count});
+  sum = count = 0;
+  for (std::size_t r = 0; r + 1 < all.size(); r += 2) {
+    sum += all[r];
+    count += all[r + 1];
+  }
+  return count > 0 ? sum / count : 1.0;
+}
+
+double WholeDeflectionBound(schlieren::PieceExchange& exchange,
+                            const schlieren::SplineMedium<float>* piece, const PieceSamples& s,
+                            int axis, double ambient, double spacing) {
+  const int pad = schlieren::SplineMedium<float>::padding();
+  const std::size_t planes = std::size_t(s.GlobalDims[axis] + 2 * pad);
+  std::vector<double> whole(3 * planes + 1, 0.0);
+  if (piece && s.OwnedHi[0] > s.OwnedLo[0]) {
+    // The padded coefficients this rank owns, in its own padded indices.
+    std::array<std::size_t, 3> lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      const int gl = s.OwnedLo[a] == 0 ? 0 : s.OwnedLo[a] + pad;
+      const int gh =
+          s.OwnedHi[a] == s.GlobalDims[a] ? s.GlobalDims[a] + 2 * pad : s.OwnedHi[a] + pad;
+      lo[a] = std::size_t(gl - s.Offset[a]);
+      hi[a] = std::size_t(gh - s.Offset[a]);
+    }
+    std::vector<double> planeMax[3];
+    for (auto& m : planeMax) {
+      m.assign(std::size_t(s.Dims[axis] + 2 * pad), 0.0);
+    }
+    double lowest = 0;
+    piece->deflectionPlanes(axis, lo, hi, planeMax, lowest);
+    for (int a = 0; a < 3; ++a) {
+      for (std::size_t p = 0; p < planeMax[a].size(); ++p) {
+        const std::size_t g = p + std::size_t(s.Offset[axis]);
+        if (g < planes) {
+          whole[std::size_t(a) * planes + g] = planeMax[a][p];
+        }
+      }
+    }
+    whole[3 * planes] = -lowest;
+  }
+  const std::vector<double> all = exchange.allMax(whole);
+  std::vector<double> planeMax[3];
+  for (std::size_t a = 0; a < 3; ++a) {
+    planeMax[a].assign(all.begin() + std::ptrdiff_t(a * planes),
+                       all.begin() + std::ptrdiff_t((a + 1) * planes));
+  }
+  return schlieren::SplineMedium<float>::deflectionFromPlanes(planeMax, -all[3 * planes], ambient,
+                                                              spacing);
+}
+
+} // namespace schlierenvtk

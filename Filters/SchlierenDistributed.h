@@ -1,0 +1,96 @@
+#pragma once
+// vtkSchlierenImageFilter over MPI ranks: the piece of the volume each rank
+// asks for (its share plus ghost layers), the ranks' exchange over ParaView's
+// vtkMultiProcessController, and the whole volume's ambient index and
+// deflection bound from the pieces. Internal to the filter.
+#include "schlieren/PieceTrace.h"
+#include "schlieren/Scene.h"
+#include "schlieren/SplineMedium.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkInformation;
+class vtkMultiProcessController;
+
+namespace schlierenvtk {
+
+// Ghost layers around each piece: the cubic B-spline prefilter's response
+// decays as 0.268^k, so 16 layers leave the pieces' coefficients within
+// 0.268^14 ~ 1e-8 of the signal beyond the 2 taps and a step's reach; the
+// medium then differs from one rank's by float round-off (measured in
+// Testing/Core/PieceTraceTest.cpp).
+constexpr int kGhostLevels = 16;
+// Pieces start at multiples of the quiet bricks' edge, so each piece's bricks
+// are the whole volume's.
+constexpr int kPieceAlign = 8;
+
+// How one request is spread over the ranks.
+struct Pieces {
+  vtkMultiProcessController* Controller = nullptr;
+  int Rank = 0, Ranks = 1;
+  int Whole[6] = {0, -1, 0, -1, 0, -1};      // the input's whole extent, points
+  std::vector<schlieren::PieceExtent> Owned; // per rank, cells of the whole lattice
+  bool Distributed() const { return this->Ranks > 1; }
+};
+
+// The ranks a request goes over: several where the pipeline asks for piece
+// `rank` of as many pieces as the controller has processes and the input and
+// the settings allow it; else one, with `reason` saying what is not
+// distributed yet when there were several ranks.
+Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlieren::Scene& scene,
+                  std::string& reason);
+
+// Asks the input for this rank's cells and kGhostLevels more on every side
+// (distributed), or for the whole extent as one piece.
+void RequestPiece(vtkInformation* inInfo, const Pieces& pieces);
+
+// The point extent this rank asked for (empty: a rank with no cells).
+void RequestedExtent(const Pieces& pieces, int extent[6]);
+
+// MPI through the controller.
+class ControllerExchange final : public schlieren::PieceExchange {
+public:
+  explicit ControllerExchange(vtkMultiProcessController* controller) : C(controller) {}
+  int rank() const override;
+  int size() const override;
+  std::vector<double> allGather(const std::vector<double>& mine) override;
+  std::vector<double> allMax(const std::vector<double>& mine) override;
+  std::vector<double> scatter(int root, const std::vector<std::vector<double>>& parts,
+                              std::size_t length) override;
+  std::vector<double> gather(const std::vector<double>& mine,
+                             const std::vector<std::size_t>& lengths) override;
+
+private:
+  vtkMultiProcessController* C;
+};
+
+// Collective: throws InvalidInput on every rank when any rank's `problem` is
+// not empty (its own message where it has one).
+void Agree(schlieren::PieceExchange& exchange, const std::string& problem);
+
+// Where a rank's samples sit in the whole lattice of samples (points or cells).
+struct PieceSamples {
+  std::array<int, 3> GlobalDims{0, 0, 0};                // the whole lattice's samples
+  std::array<int, 3> Offset{0, 0, 0};                    // of the piece's first sample
+  std::array<int, 3> Dims{0, 0, 0};                      // the piece's samples, ghosts included
+  std::array<int, 3> OwnedLo{0, 0, 0}, OwnedHi{0, 0, 0}; // whole-lattice samples owned
+};
+PieceSamples SamplesOf(const Pieces& pieces, const int extent[6], bool cells);
+
+// The owned boxes of every rank in metres, within `global` (the whole
+// medium's box); grid: the whole lattice's sample grid.
+std::vector<schlieren::Box> OwnedBoxes(const Pieces& pieces, const schlieren::UniformGrid& grid,
+                                       const schlieren::Box& global);
+
+// Collective: the mean of n over the whole lattice's boundary samples.
+double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<double>& n,
+                         const PieceSamples& s);
+
+// Collective: the whole medium's deflection bound along `axis` from the pieces.
+double WholeDeflectionBound(schlieren::PieceExchange& exchange,
+                            const schlieren::SplineMedium<float>* piece, const PieceSamples& s,
+                            int axis, double ambient, double spacing);
+
+} // namespace schlierenvtk
