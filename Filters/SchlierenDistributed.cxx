@@ -73,8 +73,8 @@ void RequestedExtent(const Pieces& pieces, int extent[6]) {
   const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
   for (int a = 0; a < 3; ++a) {
     if (own.empty()) {
-      extent[2 * a] = pieces.Whole[2 * a];
-      extent[2 * a + 1] = pieces.Whole[2 * a] - 1;
+      // One point, which the rank ignores: readers refuse an empty extent.
+      extent[2 * a] = extent[2 * a + 1] = pieces.Whole[2 * a];
       continue;
     }
     // Cells [lo, hi) are points [lo, hi]; the ghosts are cells (and points) around.

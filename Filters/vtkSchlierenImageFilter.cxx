@@ -671,7 +671,7 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
                 const schlierenvtk::Pieces& pieces, PieceSetup& setup) {
   int asked[6], got[6];
   schlierenvtk::RequestedExtent(pieces, asked);
-  const bool mine = asked[1] >= asked[0];
+  const bool mine = !pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty();
   input->GetExtent(got);
   for (int a = 0; mine && a < 3; ++a) {
     if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
@@ -723,6 +723,34 @@ BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambien
   return medium;
 }
 
+// Collective: every rank's trace counts and owned cells, in rank order.
+std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
+                               const schlieren::PieceTraceStats& st,
+                               const schlierenvtk::Pieces& pieces) {
+  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
+  double cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    cells *= own.empty() ? 0.0 : double(own.hi[a] - own.lo[a]);
+  }
+  return exchange.allGather(
+      {double(st.rounds), double(st.handedOff), double(st.received), st.bytesSent, cells});
+}
+
+// The counts as the film's PieceTrace field data: one tuple per rank.
+void AddPieceStats(const std::vector<double>& stats, vtkImageData* film) {
+  vtkNew<vtkDoubleArray> array;
+  array->SetName("PieceTrace");
+  const char* const parts[] = {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells"};
+  array->SetNumberOfComponents(5);
+  for (int c = 0; c < 5; ++c) {
+    array->SetComponentName(c, parts[c]);
+  }
+  for (std::size_t k = 0; k + 5 <= stats.size(); k += 5) {
+    array->InsertNextTuple(stats.data() + k);
+  }
+  film->GetFieldData()->AddArray(array);
+}
+
 // One rank's share of a render over several (SchlierenDistributed.h): its
 // piece's medium, the trace shared with the others, the outputs on rank 0.
 // `problem`: this rank's error so far; errors are agreed on before each
@@ -762,7 +790,9 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
       2.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}),
       [self] { return self->GetAbortExecute() != 0; });
   Rendered out;
-  if (!RenderThrough(self, medium, scene, setup.Whole, out, true) || pieces.Rank != 0) {
+  const bool done = RenderThrough(self, medium, scene, setup.Whole, out, true);
+  const std::vector<double> stats = PieceStats(exchange, medium.stats(), pieces);
+  if (!done || pieces.Rank != 0) {
     return;
   }
   const schlieren::ImageLayout& layout = out.Layout;
@@ -777,6 +807,7 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
                           scene.filmPlane),
            map);
   ReportLostLight(self, scene, out.Image);
+  AddPieceStats(stats, film);
 }
 
 // RenderPieces with its errors reported; 1 on success, else 0 and empty outputs.

@@ -28,6 +28,24 @@ add_test(NAME Python.Parallel2Ranks
           "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
           "${script_dir}/TestSchlierenParallel.py" "${plugin}" "${work_dir}" compare)
 
+# Distributed tracing: partitioned volumes and 1-rank films written first, then
+# 2, 3 and 4 ranks (each tracing its own piece) must give the same films.
+set(distributed_dir "${CMAKE_CURRENT_BINARY_DIR}/Distributed")
+set(distributed_script "${script_dir}/TestSchlierenDistributed.py")
+add_test(NAME Python.DistributedReference
+  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+          "${distributed_script}" "${plugin}" "${distributed_dir}" write)
+set_tests_properties(Python.DistributedReference PROPERTIES TIMEOUT 300 LABELS Python
+  FIXTURES_SETUP schlieren_distributed)
+foreach(ranks 2 3 4)
+  add_test(NAME Python.Distributed${ranks}Ranks
+    COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+            "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+            "${distributed_script}" "${plugin}" "${distributed_dir}" compare)
+  set_tests_properties(Python.Distributed${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
+    FIXTURES_REQUIRED schlieren_distributed)
+endforeach()
+
 # ParaView's tutorial dataset through the Exodus reader and Resample To Image
 # (Data/disk_out_ref.ex2; its provenance is in Data/README.md).
 add_test(NAME Python.DiskOutRef

@@ -288,19 +288,19 @@ private:
     return false;
   }
 
-  // A quiet run in a piece ends a little past the owned box (the ghosts' flags
-  // are trusted that far); one to the piece's edge is straight out only where
-  // that edge is the global box's.
+  // A quiet run in a piece ends a little past the owned box (the ghosts'
+  // flags are trusted that far), unless it goes straight out of the global box
+  // within that reach.
   double pieceQuiet(const LaneState& l, const Vec3& dir, double q) const {
     double t0, tOwned, tPiece, tGlobal;
     if (!intersectBox(region_->owned, l.y.r, dir, t0, tOwned)) tOwned = 0;
     const double reach = std::max(0.0, tOwned) + region_->quietReach;
-    if (q > reach) return reach;
-    if (!std::isinf(q)) return q;
+    if (!std::isinf(q)) return std::min(q, reach);
     if (!intersectBox(medium_.bounds(), l.y.r, dir, t0, tPiece) ||
-        !intersectBox(box_, l.y.r, dir, t0, tGlobal) || tPiece >= tGlobal * (1 - 1e-12))
-      return q;
-    return std::min(reach, tPiece);
+        !intersectBox(box_, l.y.r, dir, t0, tGlobal))
+      return reach;
+    const double out = tGlobal * (1 - 1e-12);
+    return reach >= out && tPiece >= out ? q : std::min(reach, tPiece);
   }
 
   // Readies lane a for this round's step, or ends it; true if the ray is done.

@@ -1,0 +1,153 @@
+"""pvbatch test of distributed tracing: films rendered over N MPI ranks, each
+tracing through its own piece of a partitioned volume, equal the 1-rank films.
+
+    pvbatch TestSchlierenDistributed.py <Schlieren.so> <work-dir> write
+    mpiexec -n N pvbatch TestSchlierenDistributed.py <Schlieren.so> <work-dir> compare
+
+`write` (one rank) saves the volumes as partitioned .pvti files and the
+reference films; `compare` renders the same cases on N ranks. The cases: a
+strong lens on the corner where pieces meet (rays change owner several times),
+adaptive and fixed steps, along and across the pieces' cuts, the schlieren
+bench, the sampled source, cell data, and a volume too small for 4 pieces (a
+rank with an empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
+Fails by raising: under pvbatch a sys.exit() on rank 0 would leave the other
+ranks waiting and get them killed.
+"""
+
+import os
+import sys
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+
+plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+print("ranks: %d, mode: %s" % (ranks, mode))
+LoadPlugin(plugin, remote=True, ns=globals())
+
+H = 1e-3  # 1 mm cells
+BIG = os.path.join(work, "lens.pvti")
+SMALL = os.path.join(work, "small.pvti")
+# The cells 24 along x and 16 to 24 along z are where 2, 3 and 4 pieces meet.
+LENS = (24 * H, 18 * H, 20 * H)
+
+
+def bump(x, y, z, centre, sigma, amplitude):
+    r2 = (x - centre[0])**2 + (y - centre[1])**2 + (z - centre[2])**2
+    g = amplitude * np.exp(-r2 / (2 * sigma**2))
+    return np.where(g > 1e-14 * abs(amplitude), g, 0.0)  # quiet far out: bricks to skip
+
+
+def write_volume(path, dims, lens, cells):
+    x, y, z = (H * np.arange(d) for d in dims)
+    zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+    rho = (1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0) +
+           bump(xx, yy, zz, (10 * H, 12 * H, 34 * H), 3e-3, -0.6))
+    image = vtkImageData()
+    image.SetDimensions(*dims)
+    image.SetSpacing(H, H, H)
+    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    array.SetName("rho")
+    image.GetPointData().AddArray(array)
+    if cells:
+        c = [H * (np.arange(d - 1) + 0.5) for d in dims]
+        zc, yc, xc = np.meshgrid(c[2], c[1], c[0], indexing="ij")
+        rc = 1.2 + bump(xc, yc, zc, lens, 2.5e-3, 12.0)
+        carray = numpy_support.numpy_to_vtk(rc.ravel(), deep=True)
+        carray.SetName("rho_c")
+        image.GetCellData().AddArray(carray)
+    writer = vtkXMLPImageDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.SetNumberOfPieces(4)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(3)
+    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
+    # of appended data in some files.
+    writer.SetDataModeToBinary()
+    writer.Write()
+    del writer
+
+
+CASES = {
+    # name: (volume, settings)
+    "lens_z": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3)),
+    "lens_x_fixed": (BIG, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
+                               StepSize=0.5)),
+    "schlieren": (BIG, dict(ViewAxis="+Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
+                            ScreenDistance=0.3)),
+    "sampled": (BIG, dict(ViewAxis="-Z", Mode="Schlieren", SourceModel="Sampled",
+                          Accuracy="Draft", ScreenDistance=0.3)),
+    "cells": (BIG, dict(ViewAxis="+Y", Density=["CELLS", "rho_c"], ScreenDistance=0.3)),
+    "empty_piece": (SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3)),
+}
+
+
+def render(volume, settings):
+    reader = XMLPartitionedImageDataReader(FileName=[volume])
+    img = SchlierenImage(Input=reader)
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [48, 40]
+    for key, value in settings.items():
+        setattr(img, key, value)
+    img.UpdatePipeline()
+    data = servermanager.Fetch(img, 0)
+    values = data.GetPointData().GetArray("Irradiance")
+    if values is None:
+        raise RuntimeError("no Irradiance on rank 0")
+    stats = data.GetFieldData().GetArray("PieceTrace")
+    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, 5) if stats is not None
+            else np.zeros((0, 5)))
+    Delete(img)
+    Delete(reader)
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows
+
+
+if mode == "write":
+    os.makedirs(work, exist_ok=True)
+    write_volume(BIG, (41, 37, 45), LENS, True)
+    write_volume(SMALL, (25, 10, 10), (12 * H, 5 * H, 5 * H), False)
+
+problems = []
+films = {}
+for name, (volume, settings) in CASES.items():
+    film, rows = render(volume, settings)
+    films[name] = film
+    line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
+    if mode != "write":
+        ref = np.load(os.path.join(work, "distributed_reference.npz"))[name]
+        difference = float(np.max(np.abs(film - ref)))
+        line += ", largest difference from 1 rank %.3g" % difference
+        if difference > 1e-6:
+            problems.append("%s: the %d-rank film differs from the 1-rank film by %g"
+                            % (name, ranks, difference))
+        if rows.shape[0] != ranks:
+            problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
+        else:
+            line += "; rounds %d, handed over %d, bytes sent %d, cells per rank %s" % (
+                rows[:, 0].max(), rows[:, 1].sum(), rows[:, 3].sum(),
+                "/".join(str(int(c)) for c in rows[:, 4]))
+            # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
+            crossing = name in ("lens_z", "schlieren", "sampled") or (
+                name == "lens_x_fixed" and ranks >= 4)
+            if crossing and rows[:, 1].sum() == 0:
+                problems.append("%s: no ray was handed over" % name)
+            if name == "lens_z" and ranks >= 4 and rows[:, 0].max() < 3:
+                problems.append("lens_z: no ray changed owner twice on %d ranks" % ranks)
+            if name == "empty_piece" and ranks >= 4 and (rows[:, 4] > 0).all():
+                problems.append("empty_piece: every rank has cells on %d ranks" % ranks)
+    print(line)
+
+if mode == "write":
+    np.savez(os.path.join(work, "distributed_reference.npz"), **films)
+    print("wrote the references")
+elif ranks < 2:
+    problems.append("expected at least 2 ranks, got %d" % ranks)
+if problems:
+    raise RuntimeError("; ".join(problems))
+if mode != "write":
+    print("the %d-rank films equal the 1-rank films" % ranks)
