@@ -9,6 +9,7 @@ add_executable(schlieren_core_tests
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   LensTest.cpp
+  PieceTraceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp

@@ -1,0 +1,115 @@
+// Pieces of a distributed trace: the split of the lattice, and how far a
+// spline medium built over one piece and its ghost layers is from the one
+// built over the whole volume (the recursive prefilter sees a mirror boundary
+// at the ghosts' edge; its effect decays as 0.268^k).
+#include "schlieren/PieceTrace.h"
+#include "schlieren/SplineMedium.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using namespace schlieren;
+
+namespace {
+
+std::size_t cells(const PieceExtent& e) {
+  if (e.empty()) return 0;
+  return std::size_t(e.hi[0] - e.lo[0]) * std::size_t(e.hi[1] - e.lo[1]) *
+         std::size_t(e.hi[2] - e.lo[2]);
+}
+
+// Largest |n| and |grad n| differences inside piece `p`'s owned box, for a
+// medium over the piece with `ghosts` layers, against the whole's; relative
+// to the largest perturbation and gradient.
+std::array<double, 2> pieceDifference(int ghosts) {
+  const std::array<int, 3> dims{48, 40, 44};
+  UniformGrid g;
+  g.dims = dims;
+  g.spacing = {1e-3, 1e-3, 1e-3};
+  std::vector<double> n(g.sampleCount());
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i) {
+        const Vec3 r = g.worldFromIndex({double(i), double(j), double(k)});
+        const Vec3 d = r - Vec3{24e-3, 20e-3, 22e-3};
+        n[g.linearIndex(i, j, k)] = 1.0003 + 3e-3 * std::exp(-dot(d, d) / (2 * 36e-6)) +
+                                    1e-4 * std::sin(300 * r.x) * std::cos(200 * r.z);
+      }
+  const double ambient = 1.0003;
+  const SplineMedium<float> whole(g, n.data(), n.size(), ambient);
+  const std::vector<PieceExtent> pieces = splitPieces(dims, 4, 8);
+  double dn = 0, dg = 0, nMax = 0, gMax = 0;
+  std::mt19937 random(7);
+  for (const PieceExtent& own : pieces) {
+    const PieceExtent e = withGhosts(own, dims, ghosts);
+    UniformGrid pg = g;
+    for (int a = 0; a < 3; ++a)
+      pg.dims[std::size_t(a)] = e.hi[a] - e.lo[a];
+    pg.origin = g.worldFromIndex({double(e.lo[0]), double(e.lo[1]), double(e.lo[2])});
+    std::vector<double> pn(pg.sampleCount());
+    for (int k = 0; k < pg.dims[2]; ++k)
+      for (int j = 0; j < pg.dims[1]; ++j)
+        for (int i = 0; i < pg.dims[0]; ++i)
+          pn[pg.linearIndex(i, j, k)] = n[g.linearIndex(i + e.lo[0], j + e.lo[1], k + e.lo[2])];
+    const SplineMedium<float> piece(pg, pn.data(), pn.size(), ambient);
+    for (int s = 0; s < 4000; ++s) {
+      double u[3];
+      for (int a = 0; a < 3; ++a) {
+        const int hi = std::min(own.hi[a], dims[std::size_t(a)] - 1);
+        u[a] = std::uniform_real_distribution<double>(own.lo[a], hi)(random);
+      }
+      const Vec3 p = g.worldFromIndex({u[0], u[1], u[2]});
+      const MediumSample a = whole.sample(p), b = piece.sample(p);
+      dn = std::max(dn, std::fabs(a.n - b.n));
+      dg = std::max(dg, length(a.grad - b.grad));
+      nMax = std::max(nMax, std::fabs(a.n - ambient));
+      gMax = std::max(gMax, length(a.grad));
+    }
+  }
+  return {dn / nMax, dg / gMax};
+}
+
+} // namespace
+
+TEST(PieceTrace, SplitTilesTheLatticeAtBrickMultiples) {
+  const std::array<int, 3> dims{40, 36, 44};
+  for (int ranks = 1; ranks <= 8; ++ranks) {
+    const std::vector<PieceExtent> pieces = splitPieces(dims, ranks, 8);
+    ASSERT_EQ(pieces.size(), std::size_t(ranks));
+    std::size_t total = 0;
+    for (const PieceExtent& p : pieces) {
+      total += cells(p);
+      for (int a = 0; a < 3 && !p.empty(); ++a) {
+        EXPECT_TRUE(p.lo[a] % 8 == 0) << ranks << " ranks, axis " << a << " lo " << p.lo[a];
+        EXPECT_TRUE(p.hi[a] % 8 == 0 || p.hi[a] == dims[std::size_t(a)]);
+      }
+    }
+    EXPECT_EQ(total, std::size_t(40 * 36 * 44)) << ranks << " ranks";
+  }
+}
+
+TEST(PieceTrace, TooThinBlocksLeaveEmptyPieces) {
+  // 24 x 9 x 9 cells on 4 ranks: 16 | 8 along x, then the 8-wide block cannot split.
+  const std::vector<PieceExtent> pieces = splitPieces({24, 9, 9}, 4, 8);
+  EXPECT_EQ(cells(pieces[0]) + cells(pieces[1]) + cells(pieces[2]), std::size_t(24 * 81));
+  EXPECT_TRUE(pieces[3].empty());
+  const PieceExtent g = withGhosts(pieces[1], {24, 9, 9}, 16);
+  EXPECT_EQ(g.lo[0], 0);
+  EXPECT_EQ(g.hi[0], 24);
+}
+
+TEST(PieceTrace, PieceMediumMatchesTheWholeWithSixteenGhosts) {
+  const std::array<double, 2> d16 = pieceDifference(16), d4 = pieceDifference(4);
+  std::cout << "piece medium vs whole, relative to the largest perturbation / gradient: "
+            << "16 ghost layers " << d16[0] << " / " << d16[1] << ", 4 layers " << d4[0] << " / "
+            << d4[1] << "\n";
+  // Float coefficients round at ~6e-8 of their size.
+  EXPECT_LT(d16[0], 1e-6);
+  EXPECT_LT(d16[1], 1e-6);
+  // Too few ghost layers show: the check can fail.
+  EXPECT_GT(d4[0], 10 * d16[0]);
+}
