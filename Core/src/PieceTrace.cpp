@@ -72,21 +72,24 @@ PieceRay unpackPieceRay(const double* v) {
 }
 
 std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vector<PieceRay>>& out,
-                                   bool abort, std::size_t finished, bool& cancelled,
-                                   std::size_t& finishedAll, std::size_t& handedAll,
+                                   bool abort, std::size_t finished, std::size_t waiting,
+                                   bool& cancelled, std::size_t& finishedAll,
+                                   std::size_t& handedAll, std::size_t& waitingAll,
                                    PieceTraceStats& stats) {
-  const std::size_t n = std::size_t(ex.size()), me = std::size_t(ex.rank()), row = n + 2;
+  const std::size_t n = std::size_t(ex.size()), me = std::size_t(ex.rank()), row = n + 3;
   std::vector<double> counts(row);
   for (std::size_t r = 0; r < n; ++r)
     counts[r] = double(out[r].size());
   counts[n] = abort ? 1.0 : 0.0;
   counts[n + 1] = double(finished);
+  counts[n + 2] = double(waiting);
   const std::vector<double> all = ex.allGather(counts);
   cancelled = false;
-  finishedAll = handedAll = 0;
+  finishedAll = handedAll = waitingAll = 0;
   for (std::size_t s = 0; s < n; ++s) {
     cancelled = cancelled || all[s * row + n] != 0;
     finishedAll += std::size_t(all[s * row + n + 1]);
+    waitingAll += std::size_t(all[s * row + n + 2]);
     for (std::size_t r = 0; r < n; ++r)
       handedAll += std::size_t(all[s * row + r]);
   }

@@ -46,6 +46,17 @@ foreach(ranks 2 3 4)
     FIXTURES_REQUIRED schlieren_distributed)
 endforeach()
 
+# The client-server way: pvpython starts pvserver on 2 ranks and renders there.
+find_program(SCHLIEREN_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
+if(SCHLIEREN_PVSERVER)
+  add_test(NAME Python.DistributedServer
+    COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
+            "${script_dir}/TestSchlierenServer.py" "${plugin}" "${distributed_dir}"
+            "${SCHLIEREN_MPIEXEC}" "${SCHLIEREN_PVSERVER}")
+  set_tests_properties(Python.DistributedServer PROPERTIES TIMEOUT 300 LABELS Python
+    FIXTURES_REQUIRED schlieren_distributed)
+endif()
+
 # ParaView's tutorial dataset through the Exodus reader and Resample To Image
 # (Data/disk_out_ref.ex2; its provenance is in Data/README.md).
 add_test(NAME Python.DiskOutRef

@@ -177,9 +177,11 @@ private:
 // finished counts), then one scatter per sending rank. Returns the received
 // rays; `cancelled`, `finishedAll` and `handedAll` (rays handed over by all
 // ranks this round) are the same on every rank.
+// `waiting`: this rank's fresh rays not yet traced (waitingAll: everyone's).
 std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vector<PieceRay>>& out,
-                                   bool abort, std::size_t finished, bool& cancelled,
-                                   std::size_t& finishedAll, std::size_t& handedAll,
+                                   bool abort, std::size_t finished, std::size_t waiting,
+                                   bool& cancelled, std::size_t& finishedAll,
+                                   std::size_t& handedAll, std::size_t& waitingAll,
                                    PieceTraceStats& stats);
 
 // Rank 0 receives every rank's finished rays and writes them into `rays`;
@@ -197,10 +199,19 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
   validateRays(rays);
   PieceExchange& comm = medium.exchange();
   PieceTraceStats& stats = medium.stats();
-  std::vector<PieceRay> mine = detail::startingRays(medium, rays), out, finished;
+  // Fresh rays go in slices, so that ranks downstream along the light trace
+  // one slice while this rank traces the next (a pipeline, not N passes in turn).
+  std::vector<PieceRay> fresh = detail::startingRays(medium, rays), mine, out, finished;
+  const std::size_t slice =
+      std::max<std::size_t>(4096, rays.size() / (4 * std::size_t(comm.size())) + 1);
+  std::size_t next = 0;
   bool cancelled = false;
   std::size_t finishedAll = 0;
   for (;;) {
+    const std::size_t take = std::min(slice, fresh.size() - next);
+    mine.insert(mine.end(), fresh.begin() + std::ptrdiff_t(next),
+                fresh.begin() + std::ptrdiff_t(next + take));
+    next += take;
     detail::HeldProgress held(progress,
                               rays.size() ? double(finishedAll) / double(rays.size()) : 0);
     const bool traced = detail::tracePieceRound(medium, ts, mine, out, ex, &held);
@@ -214,10 +225,11 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
     }
     ++stats.rounds;
     const bool abort = !traced || medium.aborted();
-    std::size_t handedAll = 0;
-    mine = detail::exchangeRays(comm, leaving, abort, finished.size(), cancelled, finishedAll,
-                                handedAll, stats);
-    if (cancelled || handedAll == 0) break; // the same on every rank: the counts are everyone's
+    std::size_t handedAll = 0, waitingAll = 0;
+    mine = detail::exchangeRays(comm, leaving, abort, finished.size(), fresh.size() - next,
+                                cancelled, finishedAll, handedAll, waitingAll, stats);
+    // The same on every rank: the counts are everyone's.
+    if (cancelled || (handedAll == 0 && waitingAll == 0)) break;
   }
   if (cancelled) {
     std::fill(rays.status.begin(), rays.status.end(), RayStatus::StepLimit);

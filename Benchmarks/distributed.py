@@ -1,0 +1,83 @@
+"""Distributed tracing, measured: a partitioned .pvti volume rendered on N ranks.
+
+    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n>    # n^3 volume, 8 pieces
+    mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
+        pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline]
+
+`run` prints the render's wall time and, from the film's PieceTrace field data,
+each rank's rounds, rays handed over, bytes sent and owned cells; /usr/bin/time
+prints each rank's peak resident memory. `baseline` loads the plugin and the
+reader's information only (the memory pvbatch holds before any data).
+"""
+
+import os
+import sys
+import time
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+
+plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+volume = os.path.join(work, "volume.pvti")
+LoadPlugin(plugin, remote=True, ns=globals())
+
+if mode == "write":
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+    n = int(sys.argv[4])
+    h = 1e-3
+    x = h * (np.arange(n) - n / 2)
+    rho = np.full((n, n, n), 1.2, dtype=np.float32)
+    # Three bumps; the rest quiet (bricks to skip), as in a jet or a plume.
+    for (cx, cy, cz, s, a) in ((0.1, -0.05, 0.0, 0.06, 1.0), (-0.2, 0.15, 0.1, 0.04, -0.5),
+                               (0.05, 0.2, -0.25, 0.03, 0.8)):
+        gx = np.exp(-(x - cx * n * h)**2 / (2 * (s * n * h)**2))
+        gy = np.exp(-(x - cy * n * h)**2 / (2 * (s * n * h)**2))
+        gz = np.exp(-(x - cz * n * h)**2 / (2 * (s * n * h)**2))
+        g = a * gz[:, None, None] * gy[None, :, None] * gx[None, None, :]
+        rho += np.where(np.abs(g) > 1e-12, g, 0).astype(np.float32)
+    image = vtkImageData()
+    image.SetDimensions(n, n, n)
+    image.SetSpacing(h, h, h)
+    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    array.SetName("rho")
+    image.GetPointData().AddArray(array)
+    os.makedirs(work, exist_ok=True)
+    writer = vtkXMLPImageDataWriter()
+    writer.SetFileName(volume)
+    writer.SetInputData(image)
+    writer.SetNumberOfPieces(8)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(7)
+    writer.SetDataModeToBinary()
+    writer.Write()
+    print("wrote %s" % volume)
+    sys.exit(0)
+
+reader = XMLPartitionedImageDataReader(FileName=[volume])
+reader.PointArrayStatus = ["rho"]
+img = SchlierenImage(Input=reader)
+img.Density = ["POINTS", "rho"]
+img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
+img.ImageResolution = [256, 256]
+img.ScreenDistance = 0.5
+if len(sys.argv) > 4 and sys.argv[4] == "baseline":
+    reader.UpdatePipelineInformation()
+    print("baseline")
+    sys.exit(0)
+start = time.perf_counter()
+img.UpdatePipeline()
+wall = time.perf_counter() - start
+data = servermanager.Fetch(img, 0)
+stats = data.GetFieldData().GetArray("PieceTrace")
+print("wall %.2f s" % wall)
+if stats is not None:
+    rows = numpy_support.vtk_to_numpy(stats).reshape(-1, 5)
+    for r, row in enumerate(rows):
+        print("rank %d: rounds %d, handed over %d, received %d, bytes sent %d, owned cells %d"
+              % (r, row[0], row[1], row[2], row[3], row[4]))
+e = numpy_support.vtk_to_numpy(data.GetPointData().GetArray("Irradiance"))
+np.save(os.path.join(work, "film_%d.npy" % servermanager.vtkProcessModule.GetProcessModule()
+                     .GetNumberOfLocalPartitions()), e)
