@@ -1,6 +1,7 @@
 add_library(schlieren_core
   src/Ambient.cpp
   src/BeamMesh.cpp
+  src/Bos.cpp
   src/BSpline.cpp
   src/CurvilinearMedium.cpp
   src/Cutoff.cpp
@@ -8,14 +9,18 @@ add_library(schlieren_core
   src/Grid.cpp
   src/IdealGas.cpp
   src/Imager.cpp
+  src/Interferometer.cpp
   src/Memory.cpp
   src/Optics.cpp
+  src/PrefilterInPlace.cpp
   src/Rasterizer.cpp
   src/RefractiveIndex.cpp
   src/Scene.cpp
   src/Sensor.cpp
   src/PieceTrace.cpp
+  src/SourceMap.cpp
   src/SplineMedium.cpp
+  src/SplineMediumSlabs.cpp
   src/Spectral.cpp
   src/Trace.cpp
   src/ValidMask.cpp

@@ -3,18 +3,23 @@ include(GoogleTest)
 
 add_executable(schlieren_core_tests
   BeamMeshTest.cpp
+  BosTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
   CutoffTest.cpp
+  GradedColourTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
+  InterferometerTest.cpp
   LensTest.cpp
   PieceTraceTest.cpp
+  PrefilterInPlaceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp
   SchlierenTest.cpp
   SensorTest.cpp
+  SourceMapTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp

@@ -2,6 +2,7 @@
 // Implementation of renderShadowgraph (included by Imager.h).
 #include "schlieren/Error.h"
 #include "schlieren/Memory.h"
+#include "schlieren/SourceMap.h"
 #include "schlieren/Summation.h"
 
 #include <algorithm>
@@ -150,6 +151,9 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   return plan;
 }
 
+// Points of the source image the colour wheel's analytic model averages over.
+constexpr int kColourPoints = 64;
+
 // Film coordinates beyond this (m) are not rasterised.
 constexpr double kFarOnFilm = 1e100;
 
@@ -175,7 +179,26 @@ struct VertexResult {
   std::vector<Point2> film;   // position on the focus plane (image axes), from filmCentre
   std::vector<Point2> cutoff; // position on the cutoff plane (schlieren only)
   std::vector<Fate> fate;
+  bool withMap = false;    // set before the trace: fill `map`
+  std::vector<double> map; // 3 per vertex: deflection u, v and OPD at the exit (see mapValues)
 };
+
+// Deflection angles towards +u, +v and the optical path difference at the exit
+// plane of a ray that left the medium, against ambient light over the same
+// planes (`reference`); NaN where there is none.
+inline void mapValues(const ViewFrame& f, double ambient, double reference, const Ray& r,
+                      double* out) {
+  const double along = f.sign * r.w[f.axis];
+  out[0] = std::atan2(r.w[f.uv[0]], along);
+  out[1] = std::atan2(r.w[f.uv[1]], along);
+  Point2 ignored;
+  double opl;
+  out[2] = toPlane(f, r, f.exitPlane, ambient, ignored, &opl) ? opl - reference : std::nan("");
+}
+
+inline double ambientPath(const RenderPlan& plan) {
+  return plan.ambient * std::fabs(plan.frame.exitPlane - plan.frame.startPlane);
+}
 
 struct Budget {
   CompensatedSum source, sensed, outside, blocked, lost, failed;
@@ -211,10 +234,13 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   out.film.assign(mesh.vertexCount(), Point2{});
   out.cutoff.assign(mesh.vertexCount(), Point2{});
   out.fate.assign(mesh.vertexCount(), Fate::Failed);
+  if (out.withMap) out.map.assign(3 * mesh.vertexCount(), std::nan(""));
   const Point2 centre = filmCentre(plan);
+  const double reference = ambientPath(plan);
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
     if (rays.status[i] != RayStatus::Exited) continue;
     Ray r = rays.get(i);
+    if (out.withMap) mapValues(plan.frame, plan.ambient, reference, r, &out.map[3 * i]);
     Fate fate = classify(r, i, out);
     if (fate == Fate::Ok &&
         !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
@@ -313,9 +339,11 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
 // Rasterises the beams of non-zero power into fb in bands of pixel rows: each
 // band adds its beams in beam order, so every pixel sums the same terms in the
 // same order for any thread count. Cancellable per band; false if cancelled.
-inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
-                      const std::vector<double>& power, std::vector<double>& fb,
-                      ProgressObserver* progress) {
+// `deposit(t, a, b, c, rowBegin, rowEnd)` adds beam t's share to the band's rows.
+template <class Deposit>
+bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                   const std::vector<double>& power, ProgressObserver* progress,
+                   const Deposit& deposit) {
   const BeamMesh& mesh = plan.mesh;
   const PixelGrid pg = centredPixels(plan);
   constexpr int kBand = 8;
@@ -332,32 +360,79 @@ inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, cons
     for (int b = int(std::max(0.0, b0)); b <= int(std::min(double(bands - 1), b1)); ++b)
       binned[std::size_t(b)].push_back(std::uint32_t(t));
   }
-  const double degenerate = 1e-14 * pg.du * pg.dv;
   auto rasterBands = [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
       const int r0 = int(b) * kBand, r1 = std::min(cfg.height, r0 + kBand);
       for (std::uint32_t t : binned[b]) {
         const auto& q = mesh.triangles[t];
-        const Point2 &a = vr.film[q[0]], &bb = vr.film[q[1]], &c = vr.film[q[2]];
-        if (cfg.sampling == Sampling::Box)
-          depositBox(pg, a, bb, c, power[t], fb.data(), r0, r1, degenerate);
-        else
-          depositImpulse(pg, a, bb, c, power[t], fb.data(), r0, r1);
+        deposit(t, vr.film[q[0]], vr.film[q[1]], vr.film[q[2]], r0, r1);
       }
     }
   };
   return parallelFor({0, std::size_t(bands)}, cfg.execution, rasterBands, progress);
 }
 
+// Each beam's power, spread evenly over its triangle on the film.
+inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                      const std::vector<double>& power, std::vector<double>& fb,
+                      ProgressObserver* progress) {
+  const PixelGrid pg = centredPixels(plan);
+  const double degenerate = 1e-14 * pg.du * pg.dv;
+  return rasteriseWith(
+      cfg, plan, vr, power, progress,
+      [&](std::uint32_t t, const Point2& a, const Point2& b, const Point2& c, int r0, int r1) {
+        if (cfg.sampling == Sampling::Box)
+          depositBox(pg, a, b, c, power[t], fb.data(), r0, r1, degenerate);
+        else
+          depositImpulse(pg, a, b, c, power[t], fb.data(), r0, r1);
+      });
+}
+
 // Deposits one pass of beams (see beamPowers and rasterise); false if cancelled.
+// `keep`, if given, receives each beam's power.
 template <class Weight>
 bool depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
                  double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
-                 std::size_t& folded, ProgressObserver* progress) {
+                 std::size_t& folded, ProgressObserver* progress,
+                 std::vector<double>* keep = nullptr) {
   ProgressSpan powers(progress, 0.0, 0.5), raster(progress, 0.5, 1.0);
-  std::vector<double> power;
+  std::vector<double> local;
+  std::vector<double>& power = keep ? *keep : local;
   return beamPowers(plan, vr, passWeight, weight, power, budget, folded, powers.get()) &&
          rasterise(cfg, plan, vr, power, fb, raster.get());
+}
+
+// Colour framebuffers: red, green and blue power, each width x height.
+using ColourBuffers = std::array<std::vector<double>, 3>;
+
+// Adds each beam's power times its colour(t) (RGB, 0 .. 1) to the colour
+// framebuffers, rasterised as the irradiance is.
+template <class ColourOf>
+bool depositColour(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                   const std::vector<double>& power, const ColourOf& colour, ColourBuffers& fb) {
+  std::vector<std::array<double, 3>> rgb(power.size());
+  for (std::size_t t = 0; t < power.size(); ++t)
+    if (power[t] > 0) rgb[t] = colour(t);
+  std::vector<double> channel(power.size());
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (fb[c].empty()) fb[c].assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+    for (std::size_t t = 0; t < power.size(); ++t)
+      channel[t] = power[t] > 0 ? power[t] * rgb[t][c] : 0.0;
+    if (!rasterise(cfg, plan, vr, channel, fb[c], nullptr)) return false;
+  }
+  return true;
+}
+
+// The colour framebuffers as RGB irradiance, 3 per pixel.
+inline std::vector<double> colourImage(const RenderPlan& plan, const ColourBuffers& fb) {
+  const PixelGrid& pg = plan.pixels;
+  const double pixelArea = pg.du * pg.dv * pg.fillFactor;
+  const std::size_t n = fb[0].size();
+  std::vector<double> rgb(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t c = 0; c < 3; ++c)
+      rgb[3 * k + c] = fb[c][k] / pixelArea;
+  return rgb;
 }
 
 // Image geometry, irradiance and budget from the accumulated framebuffer.
@@ -404,32 +479,52 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
                           f.startPlane),
                   f.direction(), 0.0});
   if (traceBatch(medium, plan.trace, map, cfg.execution, progress).cancelled) return false;
-  const double reference = plan.ambient * std::fabs(f.exitPlane - f.startPlane);
+  const double reference = ambientPath(plan);
   img.deflection.assign(2 * n, std::nan(""));
   img.opticalPathDifference.assign(n, std::nan(""));
   for (std::size_t k = 0; k < n; ++k) {
     if (map.status[k] != RayStatus::Exited) continue; // stays NaN: no meaningful value
-    const Ray r = map.get(k);
-    const double along = f.sign * r.w[f.axis];
-    img.deflection[2 * k] = std::atan2(r.w[f.uv[0]], along);
-    img.deflection[2 * k + 1] = std::atan2(r.w[f.uv[1]], along);
-    Point2 ignored;
-    double opl;
-    if (toPlane(f, r, f.exitPlane, plan.ambient, ignored, &opl))
-      img.opticalPathDifference[k] = opl - reference;
+    double v[3];
+    mapValues(f, plan.ambient, reference, map.get(k), v);
+    img.deflection[2 * k] = v[0];
+    img.deflection[2 * k + 1] = v[1];
+    img.opticalPathDifference[k] = v[2];
   }
   return true;
 }
 
+// The map from the vertices' values (vr.map), interpolated to the pixel centres.
+inline void interpolatedMap(const RenderPlan& plan, const VertexResult& vr, ShadowgraphImage& img) {
+  const PixelCentres px{img.origin[0],  img.origin[1], img.spacing[0],
+                        img.spacing[1], img.width,     img.height};
+  const std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px);
+  const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+  img.deflection.resize(2 * n);
+  img.opticalPathDifference.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    img.deflection[2 * k] = v[3 * k];
+    img.deflection[2 * k + 1] = v[3 * k + 1];
+    img.opticalPathDifference[k] = v[3 * k + 2];
+  }
+}
+
+// Whether this render's map comes from the film's vertex rays.
+inline bool mapFromVertices(const ShadowgraphConfig& cfg) {
+  return cfg.sourceMap && !cfg.sourceMapTraced;
+}
+
 // The common ending of a render: the image from the framebuffer, then the
-// source-plane map unless the render was cancelled.
+// source-plane map unless the render was cancelled (from `vr`'s vertex values
+// when it has them, else traced).
 template <class M>
 void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
             const std::vector<double>& fb, Budget& budget, bool done, ProgressObserver* progress,
-            ShadowgraphImage& img) {
+            ShadowgraphImage& img, const VertexResult* vr = nullptr) {
   finishImage(cfg, plan, fb, budget, img);
-  img.cancelled = !done || (progress && !progress->report(cfg.sourceMap ? 0.9 : 1.0));
-  if (!img.cancelled && cfg.sourceMap) {
+  const bool traced = cfg.sourceMap && !(vr && vr->withMap);
+  img.cancelled = !done || (progress && !progress->report(traced ? 0.9 : 1.0));
+  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, *vr, img);
+  if (!img.cancelled && traced) {
     ProgressSpan mapProgress(progress, 0.9, 1.0);
     img.cancelled = !sourceMap(medium, cfg, plan, mapProgress.get(), img);
   }
@@ -453,7 +548,8 @@ ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
   ShadowgraphImage img;
   detail::Budget budget;
   detail::VertexResult vr;
-  detail::PassProgress sp(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
+  vr.withMap = detail::mapFromVertices(cfg);
+  detail::PassProgress sp(progress, 0.0, cfg.sourceMap && !vr.withMap ? 0.85 : 0.95);
   bool done =
       detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
                             img.vertexRays, vr, [&](Ray& r, std::size_t, detail::VertexResult&) {
@@ -463,21 +559,25 @@ ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
   done = done && detail::depositPass(
                      cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget,
                      img.foldedBeams, sp.deposit.get());
-  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
   return img;
 }
 
 template <class M>
-ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config,
                                 const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
   const bool sampled = bench.source.model == SourceModel::Sampled;
+  // A sampled source's beams are tilted: its map is traced.
+  ShadowgraphConfig cfg = config;
+  cfg.sourceMapTraced = cfg.sourceMapTraced || sampled;
   const detail::RenderPlan plan = detail::makePlan(medium, cfg, sampled ? bench.source.samples : 1);
   checkLensFits(bench.lens, medium.bounds(), cfg);
   const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
   ShadowgraphImage img;
   detail::Budget budget;
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+  detail::ColourBuffers colourFb; // the colour wheel's
   const double f2 = bench.lens.effectiveFocalLength();
   const detail::ViewFrame& vf = plan.frame;
   // Vertices through the schlieren head to the cutoff plane (lost if they miss
@@ -487,25 +587,36 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
     detail::lensFrame(plan, r, p, d);
     return toCutoffPlane(bench.lens, p, d, out.cutoff[i]) ? detail::Fate::Ok : detail::Fate::Lost;
   };
-  const double traceShare = cfg.sourceMap ? 0.85 : 0.95;
+  detail::VertexResult vr;
+  vr.withMap = detail::mapFromVertices(cfg);
+  const double traceShare = cfg.sourceMap && !vr.withMap ? 0.85 : 0.95;
   bool done = true;
-  if (bench.source.model == SourceModel::Analytic) {
-    detail::VertexResult vr;
+  if (!sampled) {
     detail::PassProgress sp(progress, 0.0, traceShare);
     done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays,
                                  vr, classifier);
     if (done) {
       const auto& tris = plan.mesh.triangles;
+      auto shiftOf = [&](std::size_t t) {
+        const auto& q = tris[t];
+        return Point2{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
+                      (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
+      };
       cutoff.visit([&](const auto& shape) {
+        std::vector<double> power;
         done = detail::depositPass(
-            cfg, plan, vr, 1.0,
-            [&](std::size_t t) {
-              const auto& q = tris[t];
-              const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
-                                 (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
-              return shape.passing(shift);
-            },
-            fb, budget, img.foldedBeams, sp.deposit.get());
+            cfg, plan, vr, 1.0, [&](std::size_t t) { return shape.passing(shiftOf(t)); }, fb,
+            budget, img.foldedBeams, sp.deposit.get(), &power);
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
+          // The source image's mean colour by a fixed quadrature of its area.
+          ExtendedSource points = bench.source;
+          points.samples = kColourPoints;
+          const std::vector<Point2> offsets = sourceSamples(points, cutoff);
+          done = done && detail::depositColour(
+                             cfg, plan, vr, power,
+                             [&](std::size_t t) { return shape.meanColour(shiftOf(t), offsets); },
+                             colourFb);
+        }
       });
     }
   } else {
@@ -518,7 +629,6 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
       d[vf.uv[0]] = samples[k].u / f2;
       d[vf.uv[1]] = samples[k].v / f2;
       const Vec3 dir = normalize({d[0], d[1], d[2]});
-      detail::VertexResult vr;
       detail::PassProgress sp(progress, traceShare * k / samples.size(),
                               traceShare * (k + 1) / samples.size());
       done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
@@ -527,18 +637,30 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
         const auto& tris = plan.mesh.triangles;
         const bool exclude = bench.source.excludePartialBeams;
         cutoff.visit([&](const auto& shape) {
+          std::vector<double> power;
           done = detail::depositPass(
               cfg, plan, vr, weight,
               [&](std::size_t t) {
                 const auto& q = tris[t];
                 return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
               },
-              fb, budget, img.foldedBeams, sp.deposit.get());
+              fb, budget, img.foldedBeams, sp.deposit.get(), &power);
+          if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
+            done = done &&
+                   detail::depositColour(
+                       cfg, plan, vr, power,
+                       [&](std::size_t t) {
+                         const auto& q = tris[t];
+                         return shape.beamColour(vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]]);
+                       },
+                       colourFb);
+          }
         });
       }
     }
   }
-  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
+  if (!colourFb[0].empty()) img.colour = detail::colourImage(plan, colourFb);
   return img;
 }
 
