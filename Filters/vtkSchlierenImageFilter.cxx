@@ -815,16 +815,32 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
   setup.N = IndexFromArrays(self, scene, arrays, setup.Grid).n;
 }
 
-// The medium over this rank's piece (an ambient stand-in for an empty one).
+// The medium over this rank's piece (an ambient stand-in for an empty one),
+// built as one rank builds it (by slabs where it would, see BuildsBySlabs), so
+// that the coefficients round alike.
 std::unique_ptr<schlieren::SplineMedium<float>>
-BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambient) {
+BuildPieceMedium(const schlieren::Scene& scene, const schlierenvtk::IndexArrays& arrays,
+                 PieceSetup& setup, double ambient) {
+  using Medium = schlieren::SplineMedium<float>;
   if (setup.N.empty()) {
     schlieren::UniformGrid none;
     const std::vector<double> n(none.sampleCount(), ambient);
-    return std::make_unique<schlieren::SplineMedium<float>>(none, n.data(), n.size(), ambient);
+    return std::make_unique<Medium>(none, n.data(), n.size(), ambient);
   }
-  auto medium = std::make_unique<schlieren::SplineMedium<float>>(
-      setup.Grid.grid, setup.N.data(), setup.N.size(), ambient, scene.medium.gradient);
+  std::unique_ptr<Medium> medium;
+  if (BuildsBySlabs(scene, setup.Whole.Grid, arrays)) {
+    const std::size_t slab = std::size_t(setup.Grid.dims[0]) * std::size_t(setup.Grid.dims[1]);
+    const double* n = setup.N.data();
+    medium = std::make_unique<Medium>(
+        setup.Grid.grid,
+        [n, slab](int k, double* out, bool) {
+          std::copy(n + std::size_t(k) * slab, n + std::size_t(k + 1) * slab, out);
+        },
+        ambient);
+  } else {
+    medium = std::make_unique<Medium>(setup.Grid.grid, setup.N.data(), setup.N.size(), ambient,
+                                      scene.medium.gradient);
+  }
   setup.N = {};
   return medium;
 }
@@ -882,7 +898,7 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
   const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.N, setup.Samples);
   std::unique_ptr<schlieren::SplineMedium<float>> piece;
   try {
-    piece = BuildPieceMedium(scene, setup, ambient);
+    piece = BuildPieceMedium(scene, arrays, setup, ambient);
   } catch (const std::exception& e) {
     problem = e.what();
   }

@@ -8,7 +8,8 @@ tracing through its own piece of a partitioned volume, equal the 1-rank films.
 reference films; `compare` renders the same cases on N ranks. The cases: a
 strong lens on the corner where pieces meet (rays change owner several times),
 adaptive and fixed steps, along and across the pieces' cuts, the schlieren
-bench, the sampled source, cell data, and a volume too small for 4 pieces (a
+bench, the sampled source, the interferometer (optical paths carried between
+ranks), cell data, and a volume too small for 4 pieces (a
 rank with an empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Fails by raising: under pvbatch a sys.exit() on rank 0 would leave the other
 ranks waiting and get them killed.
@@ -82,6 +83,7 @@ CASES = {
                             ScreenDistance=0.3)),
     "sampled": (BIG, dict(ViewAxis="-Z", Mode="Schlieren", SourceModel="Sampled",
                           Accuracy="Draft", ScreenDistance=0.3)),
+    "interferometry": (BIG, dict(ViewAxis="+Z", Mode="Interferometry")),
     "cells": (BIG, dict(ViewAxis="+Y", Density=["CELLS", "rho_c"], ScreenDistance=0.3)),
     "empty_piece": (SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3)),
 }
@@ -122,7 +124,11 @@ for name, (volume, settings) in CASES.items():
         ref = np.load(os.path.join(work, "distributed_reference.npz"))[name]
         difference = float(np.max(np.abs(film - ref)))
         line += ", largest difference from 1 rank %.3g" % difference
-        if difference > 1e-6:
+        # The spline derivative is prefiltered in place on float coefficients:
+        # each piece's recursion rounds differently from the whole line's, at
+        # the level of that float prefilter's own round-off (2.5e-5 on the
+        # lens against a double prefilter); the films agree to 5e-6.
+        if difference > 1e-5:
             problems.append("%s: the %d-rank film differs from the 1-rank film by %g"
                             % (name, ranks, difference))
         if rows.shape[0] != ranks:
@@ -132,7 +138,7 @@ for name, (volume, settings) in CASES.items():
                 rows[:, 0].max(), rows[:, 1].sum(), rows[:, 3].sum(),
                 "/".join(str(int(c)) for c in rows[:, 4]))
             # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
-            crossing = name in ("lens_z", "schlieren", "sampled") or (
+            crossing = name in ("lens_z", "schlieren", "sampled", "interferometry") or (
                 name == "lens_x_fixed" and ranks >= 4)
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)

@@ -54,7 +54,7 @@ try:
     difference = float(np.max(np.abs(film.astype(np.float64) - ref)))
     print("largest difference from the 1-rank film: %.3g; rays handed over %d"
           % (difference, stats[:, 1].sum()))
-    if difference > 1e-6 or stats.shape[0] != 2 or stats[:, 1].sum() == 0:
+    if difference > 1e-5 or stats.shape[0] != 2 or stats[:, 1].sum() == 0:
         raise RuntimeError("the pvserver film differs from the 1-rank film or was not shared")
     Disconnect()
     print("the 2-rank pvserver film equals the 1-rank film")
