@@ -2,7 +2,7 @@
 
     pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n>    # n^3 volume, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
-        pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline]
+        pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
 
 `run` prints the render's wall time and, from the film's PieceTrace field data,
 each rank's rounds, rays handed over, bytes sent and owned cells; /usr/bin/time
@@ -63,6 +63,10 @@ img.Density = ["POINTS", "rho"]
 img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
 img.ImageResolution = [256, 256]
 img.ScreenDistance = 0.5
+if "grid-gradient" in sys.argv[4:]:
+    # Built from the whole arrays on one rank too (not by slabs): the memory
+    # budget's case.
+    img.Gradient = "Finite Difference"
 if len(sys.argv) > 4 and sys.argv[4] == "baseline":
     reader.UpdatePipelineInformation()
     print("baseline")
