@@ -17,6 +17,7 @@ add_library(schlieren_core
   src/RefractiveIndex.cpp
   src/Scene.cpp
   src/Sensor.cpp
+  src/PieceTrace.cpp
   src/SourceMap.cpp
   src/SplineMedium.cpp
   src/SplineMediumSlabs.cpp

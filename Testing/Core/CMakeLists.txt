@@ -12,6 +12,7 @@ add_executable(schlieren_core_tests
   ImagerTest.cpp
   InterferometerTest.cpp
   LensTest.cpp
+  PieceTraceTest.cpp
   PrefilterInPlaceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
