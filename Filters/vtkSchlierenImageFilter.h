@@ -98,8 +98,12 @@
  *
  * Output 1, the source-plane map, on the same pixel grid in the plane where the
  * light enters the volume: "Deflection" (2 components, rad: towards +u and +v)
- * and "OpticalPathDifference" (m, against undisturbed light), one pixel-centre
- * ray each.
+ * and "OpticalPathDifference" (m, against undisturbed light) at the pixel
+ * centres: the film's own vertex rays, interpolated linearly over the beams
+ * (second order in the beam edge h, within h^2 / 2 of the map's largest second
+ * derivative; a sampled source traces one ray per pixel centre instead). It is
+ * made only when output 1 has a reader, is asked for, or on a plain Update();
+ * otherwise it is left not generated and asking for it later renders again.
  *
  * Errors (missing or multi-component arrays, unknown species, non-finite or
  * negative density, non-positive index, more memory than the machine has, a
