@@ -115,27 +115,33 @@ std::vector<Expected> InputTable() {
 }
 
 std::vector<Expected> ImagingTable() {
-  return {
-      SCHLIEREN_ENUM(Mode, {"Shadowgraph", Filter::SHADOWGRAPH}, {"Schlieren", Filter::SCHLIEREN}),
-      SCHLIEREN_ENUM(ViewAxis, {"+X", Filter::PLUS_X}, {"-X", Filter::MINUS_X},
-                     {"+Y", Filter::PLUS_Y}, {"-Y", Filter::MINUS_Y}, {"+Z", Filter::PLUS_Z},
-                     {"-Z", Filter::MINUS_Z}),
-      Numbers("ImageResolution",
-              [](Filter* f) {
-                return std::vector<double>{double(f->GetImageResolution()[0]),
-                                           double(f->GetImageResolution()[1])};
-              }),
-      Numbers("ImageWindow",
-              [](Filter* f) {
-                const double* w = f->GetImageWindow();
-                return std::vector<double>{w[0], w[1], w[2], w[3]};
-              }),
-      SCHLIEREN_SCALAR(ScreenDistance),
-      SCHLIEREN_SCALAR(LengthScale),
-      SCHLIEREN_SCALAR(Wavelength),
-      SCHLIEREN_SCALAR(GladstoneDaleCoefficient),
-      SCHLIEREN_ENUM(FilmPlane, {"Focus Plane", Filter::FOCUS_PLANE},
-                     {"XY Plane", Filter::XY_PLANE})};
+  return {SCHLIEREN_ENUM(Mode, {"Shadowgraph", Filter::SHADOWGRAPH},
+                         {"Schlieren", Filter::SCHLIEREN},
+                         {"Interferometry", Filter::INTERFEROMETRY}),
+          SCHLIEREN_ENUM(ViewAxis, {"+X", Filter::PLUS_X}, {"-X", Filter::MINUS_X},
+                         {"+Y", Filter::PLUS_Y}, {"-Y", Filter::MINUS_Y}, {"+Z", Filter::PLUS_Z},
+                         {"-Z", Filter::MINUS_Z}),
+          Numbers("ImageResolution",
+                  [](Filter* f) {
+                    return std::vector<double>{double(f->GetImageResolution()[0]),
+                                               double(f->GetImageResolution()[1])};
+                  }),
+          Numbers("ImageWindow",
+                  [](Filter* f) {
+                    const double* w = f->GetImageWindow();
+                    return std::vector<double>{w[0], w[1], w[2], w[3]};
+                  }),
+          Numbers("ReferenceTilt",
+                  [](Filter* f) {
+                    const double* t = f->GetReferenceTilt();
+                    return std::vector<double>{t[0], t[1]};
+                  }),
+          SCHLIEREN_SCALAR(ScreenDistance),
+          SCHLIEREN_SCALAR(LengthScale),
+          SCHLIEREN_SCALAR(Wavelength),
+          SCHLIEREN_SCALAR(GladstoneDaleCoefficient),
+          SCHLIEREN_ENUM(FilmPlane, {"Focus Plane", Filter::FOCUS_PLANE},
+                         {"XY Plane", Filter::XY_PLANE})};
 }
 
 std::vector<Expected> SensorTable() {
@@ -154,11 +160,14 @@ std::vector<Expected> BenchTable() {
   return {SCHLIEREN_SCALAR(FocalLength),
           SCHLIEREN_ENUM(
               CutoffShape, {"None", Filter::NO_CUTOFF}, {"Knife Edge", Filter::KNIFE_EDGE},
-              {"Circular Stop", Filter::CIRCULAR_STOP}, {"Annular Stop", Filter::ANNULAR_STOP}),
+              {"Circular Stop", Filter::CIRCULAR_STOP}, {"Annular Stop", Filter::ANNULAR_STOP},
+              {"Graded Filter", Filter::GRADED_FILTER}, {"Colour Wheel", Filter::COLOUR_WHEEL}),
           SCHLIEREN_SCALAR(KnifeEdgeAngle),
           SCHLIEREN_SCALAR(Cutoff),
           SCHLIEREN_SCALAR(StopDiameter),
           SCHLIEREN_SCALAR(StopInnerDiameter),
+          SCHLIEREN_SCALAR(GradedWidth),
+          SCHLIEREN_SCALAR(ColourWheelRadius),
           SCHLIEREN_ENUM(SourceShape, {"Slit", Filter::SLIT}, {"Circle", Filter::CIRCLE}),
           SCHLIEREN_SCALAR(SourceSize),
           SCHLIEREN_ENUM(SourceModel, {"Analytic", Filter::ANALYTIC}, {"Sampled", Filter::SAMPLED}),
