@@ -42,10 +42,11 @@ ShadowgraphImage traceInterferogram(const M& medium, const ShadowgraphConfig& cf
   ShadowgraphImage img;
   Budget budget;
   VertexResult vr;
+  vr.withMap = mapFromVertices(cfg);
   // Undisturbed ambient light's optical path from the entry face to the focus plane.
   const double reference = plan.ambient * f.sign * (f.focusPlane - f.startPlane);
   std::vector<double> opd(plan.mesh.vertexCount(), 0.0);
-  PassProgress sp(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
+  PassProgress sp(progress, 0.0, cfg.sourceMap && !vr.withMap ? 0.85 : 0.95);
   bool done = traceVertices(medium, cfg, plan, f.direction(), sp.trace.get(), img.vertexRays, vr,
                             [&](Ray& r, std::size_t i, VertexResult&) {
                               Point2 p;
@@ -62,7 +63,7 @@ ShadowgraphImage traceInterferogram(const M& medium, const ShadowgraphConfig& cf
              cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget, img.foldedBeams,
              sp.deposit.get(), &power) &&
          depositFringes(cfg, plan, vr, power, opd, setup, fringes, nullptr);
-  finish(medium, cfg, plan, fb, budget, done, progress, img);
+  finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
   const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;
   for (std::size_t k = 0; k < img.irradiance.size(); ++k)
     img.irradiance[k] = 0.25 * (img.irradiance[k] + 1.0) + fringes[k] / pixelArea;
