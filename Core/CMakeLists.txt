@@ -1,6 +1,7 @@
 add_library(schlieren_core
   src/Ambient.cpp
   src/BeamMesh.cpp
+  src/BeamRefinement.cpp
   src/BSpline.cpp
   src/CurvilinearMedium.cpp
   src/Cutoff.cpp

@@ -139,6 +139,7 @@ void ShadowgraphConfig::validate() const {
     s << "the ray-step budget (maxRaySteps) must be positive, got " << maxRaySteps;
   if (!s.str().empty()) throw InvalidInput(s.str());
   trace.validate();
+  refinement.validate();
   checkMemory(estimatedBytes(),
               windowSet(window) ? filmText(*this, window) : resolutionText(*this));
 }

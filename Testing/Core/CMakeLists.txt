@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(schlieren_core_tests
   BeamMeshTest.cpp
+  BeamRefinementTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
   CutoffTest.cpp

@@ -5,6 +5,7 @@
 // rasterisation: a beam of source area A_src landing on A_det deposits
 // irradiance A_src / |A_det| over its triangle (undisturbed light = 1).
 #include "schlieren/BeamMesh.h"
+#include "schlieren/BeamRefinement.h"
 #include "schlieren/Optics.h"
 #include "schlieren/Rasterizer.h"
 #include "schlieren/TraceBatch.h"
@@ -36,13 +37,14 @@ struct NoOptics {
 };
 
 struct ShadowgraphConfig {
-  int axis = 2;                   // view along world x (0), y (1) or z (2)
-  bool negativeDirection = false; // light travels towards -axis
-  int width = 512, height = 512;  // pixels along the image axes
-  double screenDistance = 0.0;    // m, focus plane from the medium's mid-plane, along the light
-  int beamSubdivision = 2;        // beam-mesh vertices per pixel edge, >= 1
-  double apertureMargin = 2.0;    // pixels of undisturbed light added around the launched light
-  double fillFactor = 1.0;        // light-sensitive share of each pixel, a centred square
+  int axis = 2;                      // view along world x (0), y (1) or z (2)
+  bool negativeDirection = false;    // light travels towards -axis
+  int width = 512, height = 512;     // pixels along the image axes
+  double screenDistance = 0.0;       // m, focus plane from the medium's mid-plane, along the light
+  int beamSubdivision = 2;           // beam-mesh vertices per pixel edge, >= 1
+  BeamRefinementSettings refinement; // Adaptive: refine the beam mesh where the film shows it
+  double apertureMargin = 2.0;       // pixels of undisturbed light added around the launched light
+  double fillFactor = 1.0;           // light-sensitive share of each pixel, a centred square
   Sampling sampling = Sampling::Box;
   TraceSettings trace; // stepSize in metres
   ExecutionSettings execution;
@@ -136,6 +138,8 @@ struct ShadowgraphImage {
   BatchStats vertexRays; // the beam-mesh vertices' trace
   std::size_t beams = 0, vertices = 0;
   std::size_t foldedBeams = 0; // beams turned over on the film (past a caustic)
+  std::size_t tracedRays = 0;  // beam-mesh vertex rays, all passes and refinement rounds
+  int refinementLevels = 0;    // the deepest refinement level a beam reached
   bool cancelled = false;
 };
 

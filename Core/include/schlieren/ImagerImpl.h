@@ -181,12 +181,13 @@ struct Budget {
   CompensatedSum source, sensed, outside, blocked, lost, failed;
 };
 
-// Traces the beam mesh with all vertices launched along `dir`; returns false if
-// cancelled. `classify(ray, index, result)` sets fate, film and cutoff points.
+// Traces the beam mesh's vertices from `first` on (the earlier ones are in
+// `out`), all launched along `dir`; returns false if cancelled.
+// `classify(ray, index, result)` sets fate, film and cutoff points.
 template <class M, class Classify>
 bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
-                   VertexResult& out, const Classify& classify) {
+                   VertexResult& out, const Classify& classify, std::size_t first = 0) {
   const BeamMesh& mesh = plan.mesh;
   // The mesh and the rays of a large image take a while to set up: an abort
   // while the mesh was built acts before the rays are.
@@ -194,10 +195,12 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     stats.cancelled = true;
     return false;
   }
+  const std::size_t n = mesh.vertexCount();
   RayBatch rays;
-  rays.resize(mesh.vertexCount());
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
-    rays.set(i, Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
+  rays.resize(n - first);
+  for (std::size_t i = first; i < n; ++i)
+    rays.set(i - first,
+             Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
   stats.steps += st.steps;
   stats.exited += st.exited;
@@ -208,13 +211,16 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     stats.cancelled = true;
     return false;
   }
-  out.film.assign(mesh.vertexCount(), Point2{});
-  out.cutoff.assign(mesh.vertexCount(), Point2{});
-  out.fate.assign(mesh.vertexCount(), Fate::Failed);
+  out.film.resize(first);
+  out.cutoff.resize(first);
+  out.fate.resize(first);
+  out.film.resize(n, Point2{});
+  out.cutoff.resize(n, Point2{});
+  out.fate.resize(n, Fate::Failed);
   const Point2 centre = filmCentre(plan);
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
-    if (rays.status[i] != RayStatus::Exited) continue;
-    Ray r = rays.get(i);
+  for (std::size_t i = first; i < n; ++i) {
+    if (rays.status[i - first] != RayStatus::Exited) continue;
+    Ray r = rays.get(i - first);
     Fate fate = classify(r, i, out);
     if (fate == Fate::Ok &&
         !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
@@ -446,24 +452,40 @@ inline void lensFrame(const RenderPlan& plan, const Ray& r, Vec3& p, Vec3& d) {
   d = {r.w[f.uv[0]], r.w[f.uv[1]], f.sign * r.w[f.axis]};
 }
 
+} // namespace detail
+} // namespace schlieren
+
+#include "schlieren/AdaptiveBeams.h" // refinement rounds between trace and deposit
+
+namespace schlieren {
+namespace detail {
+
 template <class M, class Optics>
 ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
                                   ProgressObserver* progress, const Optics& optics) {
-  const detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  const bool adaptive = cfg.refinement.mode == BeamRefinementMode::Adaptive;
   ShadowgraphImage img;
   detail::Budget budget;
   detail::VertexResult vr;
   detail::PassProgress sp(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
-  bool done =
-      detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
-                            img.vertexRays, vr, [&](Ray& r, std::size_t, detail::VertexResult&) {
-                              return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
-                            });
+  auto classify = [&](Ray& r, std::size_t, detail::VertexResult&) {
+    return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
+  };
+  auto whole = [](std::size_t) { return 1.0; };
+  RefinementTally tally{adaptive ? 0 : plan.mesh.vertexCount(), 0};
+  bool done = detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
+                                    img.vertexRays, vr, classify);
+  if (adaptive)
+    done = done && refineBeams(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
+                               img.vertexRays, vr, classify, whole,
+                               refinementRayBudget(cfg, plan, medium.bounds(), 1), tally);
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
-  done = done && detail::depositPass(
-                     cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget,
-                     img.foldedBeams, sp.deposit.get());
+  done = done && detail::depositPass(cfg, plan, vr, 1.0, whole, fb, budget, img.foldedBeams,
+                                     sp.deposit.get());
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
   return img;
 }
 
@@ -472,73 +494,80 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& cfg,
                                 const SchlierenSetup& bench, ProgressObserver* progress) {
   bench.validate();
   const bool sampled = bench.source.model == SourceModel::Sampled;
-  const detail::RenderPlan plan = detail::makePlan(medium, cfg, sampled ? bench.source.samples : 1);
+  const int directions = sampled ? bench.source.samples : 1;
+  detail::RenderPlan base = detail::makePlan(medium, cfg, directions);
   checkLensFits(bench.lens, medium.bounds(), cfg);
   const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
+  const bool adaptive = cfg.refinement.mode == BeamRefinementMode::Adaptive;
+  const double rayBudget =
+      adaptive ? refinementRayBudget(cfg, base, medium.bounds(), directions) : 0.0;
+  RefinementTally tally;
   ShadowgraphImage img;
   detail::Budget budget;
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
   const double f2 = bench.lens.effectiveFocalLength();
-  const detail::ViewFrame& vf = plan.frame;
+  const detail::ViewFrame& vf = base.frame;
   // Vertices through the schlieren head to the cutoff plane (lost if they miss
   // the aperture or are totally reflected); the cutoff acts per beam.
   auto classifier = [&](Ray& r, std::size_t i, detail::VertexResult& out) {
     Vec3 p, d;
-    detail::lensFrame(plan, r, p, d);
+    detail::lensFrame(base, r, p, d);
     return toCutoffPlane(bench.lens, p, d, out.cutoff[i]) ? detail::Fate::Ok : detail::Fate::Lost;
+  };
+  // One pass of the beams along `dir` with weight `passWeight`; `share(plan,
+  // vr, t)` is beam t's passing share. Adaptive passes refine a copy of the
+  // initial mesh of their own.
+  auto pass = [&](const Vec3& dir, double passWeight, double begin, double end, const auto& share) {
+    detail::RenderPlan refined;
+    if (adaptive) refined = base;
+    detail::RenderPlan& plan = adaptive ? refined : base;
+    detail::VertexResult vr;
+    detail::PassProgress sp(progress, begin, end);
+    auto shareOf = [&](std::size_t t) { return share(plan.mesh.triangles[t], vr); };
+    bool ok = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
+                                    classifier);
+    if (adaptive)
+      ok = ok && refineBeams(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr, classifier,
+                             shareOf, rayBudget, tally);
+    else
+      tally.tracedRays += plan.mesh.vertexCount();
+    return ok && detail::depositPass(cfg, plan, vr, passWeight, shareOf, fb, budget,
+                                     img.foldedBeams, sp.deposit.get());
   };
   const double traceShare = cfg.sourceMap ? 0.85 : 0.95;
   bool done = true;
   if (bench.source.model == SourceModel::Analytic) {
-    detail::VertexResult vr;
-    detail::PassProgress sp(progress, 0.0, traceShare);
-    done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays,
-                                 vr, classifier);
-    if (done) {
-      const auto& tris = plan.mesh.triangles;
-      cutoff.visit([&](const auto& shape) {
-        done = detail::depositPass(
-            cfg, plan, vr, 1.0,
-            [&](std::size_t t) {
-              const auto& q = tris[t];
-              const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
-                                 (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
-              return shape.passing(shift);
-            },
-            fb, budget, img.foldedBeams, sp.deposit.get());
-      });
-    }
+    cutoff.visit([&](const auto& shape) {
+      done = pass(
+          vf.direction(), 1.0, 0.0, traceShare, [&](const auto& q, const detail::VertexResult& vr) {
+            const Point2 shift{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
+                               (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
+            return shape.passing(shift);
+          });
+    });
   } else {
     // Each sample of the source is a collimated beam mesh tilted by offset / f2.
     const std::vector<Point2> samples = sourceSamples(bench.source, cutoff);
     const double weight = 1.0 / double(samples.size());
+    const bool exclude = bench.source.excludePartialBeams;
     for (std::size_t k = 0; k < samples.size() && done; ++k) {
       double d[3];
       d[vf.axis] = vf.sign;
       d[vf.uv[0]] = samples[k].u / f2;
       d[vf.uv[1]] = samples[k].v / f2;
       const Vec3 dir = normalize({d[0], d[1], d[2]});
-      detail::VertexResult vr;
-      detail::PassProgress sp(progress, traceShare * k / samples.size(),
-                              traceShare * (k + 1) / samples.size());
-      done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
-                                   classifier);
-      if (done) {
-        const auto& tris = plan.mesh.triangles;
-        const bool exclude = bench.source.excludePartialBeams;
-        cutoff.visit([&](const auto& shape) {
-          done = detail::depositPass(
-              cfg, plan, vr, weight,
-              [&](std::size_t t) {
-                const auto& q = tris[t];
-                return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
-              },
-              fb, budget, img.foldedBeams, sp.deposit.get());
-        });
-      }
+      cutoff.visit([&](const auto& shape) {
+        done = pass(
+            dir, weight, traceShare * k / samples.size(), traceShare * (k + 1) / samples.size(),
+            [&](const auto& q, const detail::VertexResult& vr) {
+              return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
+            });
+      });
     }
   }
-  detail::finish(medium, cfg, plan, fb, budget, done, progress, img);
+  detail::finish(medium, cfg, base, fb, budget, done, progress, img);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
   return img;
 }
 
