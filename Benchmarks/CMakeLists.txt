@@ -16,3 +16,7 @@ target_link_libraries(schlieren_peak_probe PRIVATE schlieren::core schlieren_war
 
 add_executable(schlieren_quiet_benchmark QuietBricks.cpp)
 target_link_libraries(schlieren_quiet_benchmark PRIVATE schlieren::core schlieren_warnings)
+
+# Adaptive beam refinement on a thin spherical shell with caustics.
+add_executable(schlieren_shell_refinement ShellRefinement.cpp Scenes.cpp Harness.cpp)
+target_link_libraries(schlieren_shell_refinement PRIVATE schlieren::core schlieren_warnings)

@@ -92,6 +92,8 @@ struct BeamOptions {
   Sampling sampling = Sampling::Box;
   SourceModel source = SourceModel::Analytic;
   int sourceSamples = 0;
+  double refinement = 0; // adaptive beams to this RefinementTolerance when > 0
+  int refinementLevels = 3;
 };
 
 BeamOptions beamAt(int subdivision, double stepCells) {
@@ -105,6 +107,7 @@ std::string label(const BeamOptions& o) {
   std::string s = "sub" + std::to_string(o.subdivision) + "_h" + num(o.stepCells);
   if (o.tolerance > 0) s += "_tol" + num(o.tolerance);
   if (o.source == SourceModel::Sampled) s += "_n" + std::to_string(o.sourceSamples);
+  if (o.refinement > 0) s += "_rt" + num(o.refinement) + "_L" + std::to_string(o.refinementLevels);
   return s;
 }
 
@@ -115,8 +118,11 @@ std::string describe(const BeamOptions& o, const Case& c, const std::string& med
                   (o.system == RaySystem::UnitDirection ? " unit-direction" : " optical-vector") +
                   (o.bfec ? " + BFEC" : "") +
                   (o.tolerance > 0 ? ", adaptive to " + num(o.tolerance) + " rad" : "") +
-                  (o.sampling == Sampling::Box ? "; box sampling" : "; impulse sampling") + "; " +
-                  medium;
+                  (o.sampling == Sampling::Box ? "; box sampling" : "; impulse sampling") +
+                  (o.refinement > 0 ? "; adaptive beams to " + num(o.refinement) + ", " +
+                                          std::to_string(o.refinementLevels) + " levels"
+                                    : "") +
+                  "; " + medium;
   if (c.setup)
     s += o.source == SourceModel::Analytic
              ? "; analytic source"
@@ -142,6 +148,8 @@ Rendered beams(const M& medium, const Case& c, const BeamOptions& o, const Optic
   cfg.trace.stepSize = o.stepCells * c.cell;
   cfg.execution = kOneCore;
   cfg.sourceMap = false;
+  if (o.refinement > 0)
+    cfg.refinement = {BeamRefinementMode::Adaptive, o.refinement, o.refinementLevels};
   ShadowgraphImage img;
   if (c.setup) {
     SchlierenSetup s = *c.setup;
@@ -151,21 +159,23 @@ Rendered beams(const M& medium, const Case& c, const BeamOptions& o, const Optic
   } else {
     img = renderShadowgraph(medium, cfg, nullptr, optics);
   }
-  return {std::move(img.irradiance), img.vertexRays.steps, img.vertices};
+  return {std::move(img.irradiance), img.vertexRays.steps,
+          o.refinement > 0 ? img.tracedRays : img.vertices};
 }
 
 // Which settings each family runs at, in cells (steps) and beams per pixel edge.
 struct Menu {
-  std::vector<int> subdivisions{1, 2, 4};         // beam-box at step 0.5
-  std::vector<double> steps{2, 1, 0.25};          // beam-box at subdivision 2
-  std::vector<int> impulse{1, 2, 4};              // impulse sampling at step 0.5
-  std::vector<double> splat{1, 4, 16};            // rays per pixel, step 0.5
-  std::vector<double> straight{0.5};              // straight-line node spacing
-  std::vector<double> opticalVector{1, 0.5};      // optical-vector RK4 steps
-  std::vector<double> bfec{0.5};                  // RK4 + BFEC steps
-  std::vector<double> euler{0.5, 0.25};           // forward Euler, with and without BFEC
-  std::vector<double> adaptive{1e-5, 1e-7, 1e-9}; // RK4 tolerances (rad), largest step 4 cells
-  std::vector<int> sampled{4, 16, 64};            // schlieren: source directions, subdivision 1
+  std::vector<int> subdivisions{1, 2, 4};            // beam-box at step 0.5
+  std::vector<double> steps{2, 1, 0.25};             // beam-box at subdivision 2
+  std::vector<int> impulse{1, 2, 4};                 // impulse sampling at step 0.5
+  std::vector<double> splat{1, 4, 16};               // rays per pixel, step 0.5
+  std::vector<double> straight{0.5};                 // straight-line node spacing
+  std::vector<double> opticalVector{1, 0.5};         // optical-vector RK4 steps
+  std::vector<double> bfec{0.5};                     // RK4 + BFEC steps
+  std::vector<double> euler{0.5, 0.25};              // forward Euler, with and without BFEC
+  std::vector<double> adaptive{1e-5, 1e-7, 1e-9};    // RK4 tolerances (rad), largest step 4 cells
+  std::vector<int> sampled{4, 16, 64};               // schlieren: source directions, subdivision 1
+  std::vector<double> refinement{0.03, 0.01, 0.003}; // adaptive beams from subdivision 2, 3 levels
 };
 
 template <class M, class Optics>
@@ -186,6 +196,14 @@ void runFamilies(Harness& h, const Case& c, const M& medium, const std::string& 
   for (double st : menu.steps)
     box.push_back(beamAt(2, st));
   runBeams(h, c, "beam-box", medium, mediumName, box, optics);
+
+  std::vector<BeamOptions> refined{beamAt(1, 0.5)};
+  refined.back().refinement = 0.01;
+  for (double tol : menu.refinement) {
+    refined.push_back(beamAt(2, 0.5));
+    refined.back().refinement = tol;
+  }
+  runBeams(h, c, "beam-adaptive", medium, mediumName, refined, optics);
 
   if (!c.setup) {
     std::vector<BeamOptions> impulse, vec, bfec, euler, eulerBfec, adaptive;

@@ -12,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -109,6 +110,9 @@ SCHLIEREN_PROPERTY(NoiseSeed, int, camera.noiseSeed)
 SCHLIEREN_PROPERTY(FillFactor, double, camera.fillFactor)
 SCHLIEREN_PROPERTY(Sampling, int, sampling)
 SCHLIEREN_PROPERTY(BeamSubdivision, int, custom.beamSubdivision)
+SCHLIEREN_PROPERTY(BeamRefinement, int, custom.refinement.mode)
+SCHLIEREN_PROPERTY(RefinementTolerance, double, custom.refinement.tolerance)
+SCHLIEREN_PROPERTY(MaxRefinementLevels, int, custom.refinement.maxLevels)
 SCHLIEREN_PROPERTY(StepSize, double, custom.stepSize)
 SCHLIEREN_PROPERTY(Integrator, int, custom.integrator)
 SCHLIEREN_PROPERTY(BFEC, bool, custom.bfec)
@@ -543,6 +547,15 @@ void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage&
   }
   power->InsertNextTuple(values);
   film->GetFieldData()->AddArray(power);
+  // The beam mesh's rays, all passes and refinement rounds, and its deepest level.
+  vtkNew<vtkDoubleArray> traced;
+  traced->SetName("TracedRays");
+  traced->InsertNextValue(double(image.tracedRays));
+  film->GetFieldData()->AddArray(traced);
+  vtkNew<vtkIntArray> levels;
+  levels->SetName("RefinementLevels");
+  levels->InsertNextValue(image.refinementLevels);
+  film->GetFieldData()->AddArray(levels);
   // The scalars' range that puts undisturbed light at mid-grey (the plugin's
   // first look takes its colour map's range from it).
   vtkNew<vtkDoubleArray> grey;

@@ -164,6 +164,11 @@ public:
     EULER_RK4       ///< RK4 on the classic optical-vector system
   };
 
+  enum BeamRefinements {
+    UNIFORM_BEAMS = 0, ///< the beam mesh as BeamSubdivision makes it
+    ADAPTIVE_BEAMS     ///< refined where the estimated error exceeds RefinementTolerance
+  };
+
   enum SamplingModes {
     BOX = 0, ///< exact pixel/triangle overlap area
     IMPULSE  ///< pixel centres only, for comparison
@@ -462,6 +467,36 @@ public:
    */
   void SetBeamSubdivision(int value);
   int GetBeamSubdivision() const;
+  ///@}
+
+  ///@{
+  /**
+   * UNIFORM_BEAMS (the default) or ADAPTIVE_BEAMS: bisect the beams whose
+   * estimated irradiance error exceeds RefinementTolerance, round after round,
+   * up to MaxRefinementLevels. CUSTOM accuracy only (the presets set their own).
+   */
+  void SetBeamRefinement(int value);
+  int GetBeamRefinement() const;
+  void SetBeamRefinementToUniform() { this->SetBeamRefinement(UNIFORM_BEAMS); }
+  void SetBeamRefinementToAdaptive() { this->SetBeamRefinement(ADAPTIVE_BEAMS); }
+  ///@}
+
+  ///@{
+  /**
+   * Adaptive refinement: the largest estimated irradiance error a beam may
+   * leave, in units of the undisturbed background; finite and > 0. Default 0.01.
+   */
+  void SetRefinementTolerance(double value);
+  double GetRefinementTolerance() const;
+  ///@}
+
+  ///@{
+  /**
+   * Adaptive refinement: how often a beam's edges may be halved, 0 to 12.
+   * Default 3.
+   */
+  void SetMaxRefinementLevels(int value);
+  int GetMaxRefinementLevels() const;
   ///@}
 
   ///@{

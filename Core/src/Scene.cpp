@@ -58,6 +58,8 @@ void validateCustom(const CustomNumerics& c) {
   inRange("BeamSubdivision", c.beamSubdivision, 1, kMaxBeamSubdivision);
   choice("Integrator", c.integrator, 2, "0 (Taylor RK4), 1 (Euler RK4)");
   inRange("SourceSamples", c.sourceSamples, 1, kMaxSourceSamples);
+  choice("BeamRefinement", c.refinement.mode, 2, "0 (Uniform), 1 (Adaptive)");
+  c.refinement.validate();
 }
 
 void validateWindow(const std::array<double, 4>& w) {
@@ -165,6 +167,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
     c.trace.bfec = n.bfec;
     c.trace.stepSize = n.stepSize * cellSize;
     c.trace.tolerance = 0.0;
+    c.refinement = n.refinement;
     r.bench.source.samples = n.sourceSamples;
   } else {
     applyAccuracy(scene.accuracy, cellSize, c, &r.bench);
@@ -260,6 +263,10 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
      << "\n";
   os << in << "BFEC: " << (n.bfec ? "On" : "Off") << "\n";
   os << in << "SourceSamples: " << n.sourceSamples << "\n";
+  os << in << "BeamRefinement: "
+     << (n.refinement.mode == BeamRefinementMode::Adaptive ? "Adaptive" : "Uniform") << "\n";
+  os << in << "RefinementTolerance: " << n.refinement.tolerance << "\n";
+  os << in << "MaxRefinementLevels: " << n.refinement.maxLevels << "\n";
 }
 
 void printSensor(std::ostream& os, const Scene& scene, const std::string& in) {

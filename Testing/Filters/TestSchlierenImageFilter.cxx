@@ -182,6 +182,13 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
   Check(Near(farMean, 1.0, 0.01), std::string(label) + ": far-field mean within 1% of 1");
   Check(Near(mean, 1.0, 2e-3), std::string(label) + ": film mean (power) within 0.2% of 1");
 
+  // The beam mesh's rays and refinement levels are published.
+  auto* traced = vtkDoubleArray::SafeDownCast(film->GetFieldData()->GetArray("TracedRays"));
+  auto* levels = film->GetFieldData()->GetArray("RefinementLevels");
+  Check(traced && traced->GetNumberOfTuples() == 1 && traced->GetValue(0) > 0 && levels &&
+            levels->GetNumberOfTuples() == 1 && levels->GetComponent(0, 0) >= 0,
+        std::string(label) + ": TracedRays and RefinementLevels field data");
+
   // The published budget closes, and nearly all the light is on the film.
   auto* budget = vtkDoubleArray::SafeDownCast(film->GetFieldData()->GetArray("PowerBudget"));
   Check(budget && budget->GetNumberOfComponents() == 6 && budget->GetNumberOfTuples() == 1,
@@ -1060,6 +1067,21 @@ void OutOfRange() {
        [](vtkSchlierenImageFilter* f) {
          f->SetAccuracyToCustom();
          f->SetSourceSamples(1000000);
+       }},
+      {"RefinementTolerance", "0",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetAccuracyToCustom();
+         f->SetRefinementTolerance(0);
+       }},
+      {"MaxRefinementLevels", "13",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetAccuracyToCustom();
+         f->SetMaxRefinementLevels(13);
+       }},
+      {"BeamRefinement", "5",
+       [](vtkSchlierenImageFilter* f) {
+         f->SetAccuracyToCustom();
+         f->SetBeamRefinement(5);
        }},
       {"CutoffShape", "9",
        [](vtkSchlierenImageFilter* f) {

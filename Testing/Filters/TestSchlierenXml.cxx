@@ -176,6 +176,10 @@ std::vector<Expected> NumericsTable() {
   return {SCHLIEREN_ENUM(Accuracy, {"Draft", Filter::DRAFT}, {"Standard", Filter::STANDARD},
                          {"Reference", Filter::REFERENCE}, {"Custom", Filter::CUSTOM}),
           SCHLIEREN_SCALAR(BeamSubdivision),
+          SCHLIEREN_ENUM(BeamRefinement, {"Uniform", Filter::UNIFORM_BEAMS},
+                         {"Adaptive", Filter::ADAPTIVE_BEAMS}),
+          SCHLIEREN_SCALAR(RefinementTolerance),
+          SCHLIEREN_SCALAR(MaxRefinementLevels),
           SCHLIEREN_SCALAR(StepSize),
           SCHLIEREN_ENUM(Integrator, {"Taylor RK4", Filter::TAYLOR_RK4},
                          {"Euler RK4", Filter::EULER_RK4}),
@@ -585,7 +589,7 @@ void EnumRanges() {
     }
   }
   std::cout << enums << " enumerations probed one past either end\n";
-  Check(enums == 13, "13 enumerations in the table, found " + std::to_string(enums));
+  Check(enums == 14, "14 enumerations in the table, found " + std::to_string(enums));
 }
 
 void Summary(vtkPVXMLElement* proxy) {

@@ -48,6 +48,8 @@ struct CustomNumerics {
   RaySystem integrator = RaySystem::UnitDirection;
   bool bfec = false;
   int sourceSamples = 256; // sampled source: directions
+  // BeamRefinement, RefinementTolerance, MaxRefinementLevels
+  BeamRefinementSettings refinement;
 };
 
 struct Scene {
