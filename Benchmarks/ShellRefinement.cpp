@@ -1,8 +1,8 @@
 // Adaptive beam refinement on a thin spherical shell (a blast front two cells
 // thick on a 96^3 grid, 128^2 shadowgraph 0.3 m past it, where beams fold into
 // caustics): RMS error against uniform subdivision 16, rays traced and wall
-// time on one core, for the uniform ladder, the Accuracy presets and a grid of
-// adaptive settings. Prints a Markdown table (Benchmarks/README.md).
+// (CPU) time on one core, for the runs named on the command line (see main). Prints
+// a Markdown table (Benchmarks/README.md).
 #include "Scenes.h"
 
 #include "schlieren/Accuracy.h"
@@ -10,7 +10,7 @@
 #include "schlieren/Imager.h"
 #include "schlieren/SplineMedium.h"
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -35,7 +35,7 @@ double rms(const std::vector<double>& a, const std::vector<double>& b) {
 
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
   bench::ShockScene s;
   s.points = 96;
   const double cell = 2 * s.half / (s.points - 1);
@@ -56,9 +56,10 @@ int main() {
   base.sourceMap = false;
   base.execution = {1, false, 64};
   auto render = [&](const std::string& label, ShadowgraphConfig c) {
-    const auto t0 = std::chrono::steady_clock::now();
+    // CPU time of the one thread: the machine is shared, its wall time drifts.
+    const std::clock_t t0 = std::clock();
     Run r{label, renderShadowgraph(medium, c), 0};
-    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.wall = double(std::clock() - t0) / CLOCKS_PER_SEC;
     std::fprintf(stderr, "%s: %.1f s\n", label.c_str(), r.wall);
     return r;
   };
@@ -67,49 +68,54 @@ int main() {
     applyAccuracy(a, cell, c);
     return c;
   };
-  std::vector<Run> runs;
-  const Run ref = [&] {
+  // The reference is cached in `ref` (argv[1], if given): it takes minutes.
+  std::vector<double> ref;
+  const std::string cache = argc > 1 ? argv[1] : "";
+  if (FILE* f = cache.empty() ? nullptr : std::fopen(cache.c_str(), "rb")) {
+    ref.resize(std::size_t(base.width) * base.height);
+    if (std::fread(ref.data(), sizeof(double), ref.size(), f) != ref.size()) ref.clear();
+    std::fclose(f);
+  }
+  if (cache == "none") ref.assign(std::size_t(base.width) * base.height, 0.0); // rays only
+  if (ref.empty()) {
     ShadowgraphConfig c = preset(Accuracy::Reference);
-    c.refinement.mode = BeamRefinementMode::Uniform;
     c.beamSubdivision = 16;
-    return render("uniform 16 (reference)", c);
-  }();
-  for (int sub : {1, 2, 4, 8}) {
-    ShadowgraphConfig c = preset(Accuracy::Reference);
-    c.refinement.mode = BeamRefinementMode::Uniform;
-    c.beamSubdivision = sub;
-    runs.push_back(render("uniform " + std::to_string(sub), c));
+    ref = render("uniform 16 (reference)", c).img.irradiance;
+    if (FILE* f = cache.empty() ? nullptr : std::fopen(cache.c_str(), "wb")) {
+      std::fwrite(ref.data(), sizeof(double), ref.size(), f);
+      std::fclose(f);
+    }
   }
-  const char* names[] = {"Draft", "Standard", "Reference"};
-  for (int a = 0; a < 3; ++a)
-    runs.push_back(render(std::string("preset ") + names[a], preset(Accuracy(a))));
-  struct Setting {
-    int sub;
-    double tolerance;
-    int levels;
-  };
-  for (const Setting& g : std::vector<Setting>{{1, 0.03, 2},
-                                               {1, 0.01, 2},
-                                               {2, 0.03, 2},
-                                               {2, 0.01, 2},
-                                               {2, 0.003, 2},
-                                               {2, 0.003, 3},
-                                               {2, 0.001, 3},
-                                               {2, 3e-4, 3},
-                                               {4, 0.001, 2}}) {
-    ShadowgraphConfig c = preset(Accuracy::Reference);
-    c.beamSubdivision = g.sub;
-    c.refinement = {BeamRefinementMode::Adaptive, g.tolerance, g.levels};
-    char label[96];
-    std::snprintf(label, sizeof label, "adaptive sub %d tol %g levels %d", g.sub, g.tolerance,
-                  g.levels);
-    runs.push_back(render(label, c));
-  }
-  std::printf("| run | rays | wall s | RMS | levels |\n|---|---|---|---|---|\n");
-  std::printf("| %s | %zu | %.1f | 0 | %d |\n", ref.label.c_str(), ref.img.tracedRays, ref.wall,
-              ref.img.refinementLevels);
-  for (const Run& r : runs)
+  std::printf("| run | rays | CPU s | RMS | levels |\n|---|---|---|---|---|\n");
+  auto row = [&](const Run& r) {
     std::printf("| %s | %zu | %.2f | %.2e | %d |\n", r.label.c_str(), r.img.tracedRays, r.wall,
-                rms(r.img.irradiance, ref.img.irradiance), r.img.refinementLevels);
+                rms(r.img.irradiance, ref), r.img.refinementLevels);
+    std::fflush(stdout);
+  };
+  // Arguments after the cache: "u4" (uniform, Reference's trace), "Draft",
+  // "Standard", "Reference" (the presets), "a2,0.01,3" (adaptive from
+  // subdivision 2 to 0.01 within 3 levels; a fourth number picks the trace
+  // of Draft 0, Standard 1 or Reference 2, the default).
+  const char* names[] = {"Draft", "Standard", "Reference"};
+  for (int k = 2; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg[0] == 'u') {
+      ShadowgraphConfig c = preset(Accuracy::Reference);
+      c.refinement.mode = BeamRefinementMode::Uniform;
+      c.beamSubdivision = std::stoi(arg.substr(1));
+      row(render("uniform " + arg.substr(1), c));
+    } else if (arg[0] == 'a') {
+      int sub = 2, levels = 3, trace = 2;
+      double tolerance = 0.01;
+      std::sscanf(arg.c_str() + 1, "%d,%lf,%d,%d", &sub, &tolerance, &levels, &trace);
+      ShadowgraphConfig c = preset(Accuracy(trace));
+      c.beamSubdivision = sub;
+      c.refinement = {BeamRefinementMode::Adaptive, tolerance, levels};
+      row(render("adaptive from " + std::to_string(sub) + " to " + arg.substr(3), c));
+    } else {
+      for (int a = 0; a < 3; ++a)
+        if (arg == names[a]) row(render("preset " + arg, preset(Accuracy(a))));
+    }
+  }
   return 0;
 }

@@ -201,6 +201,35 @@ std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
   std::vector<BeamMap> maps(nt);
   for (std::size_t t = 0; t < nt; ++t)
     maps[t] = beamMap(mesh, t, l, collapsed);
+  // Per edge shared by two landed beams: the Jacobian's jump, reaching from
+  // the edge's midpoint to each beam's opposite vertex, and the share's jump.
+  // Each beam keeps its largest (a maximum: the order of edges does not matter).
+  std::vector<double> stray(nt, 0.0), jump(nt, 0.0);
+  refiner.forEachSharedEdge(
+      [&](std::uint32_t a, std::uint32_t b, std::uint32_t t0, std::uint32_t t1) {
+        const BeamMap &m0 = maps[t0], &m1 = maps[t1];
+        if (!m0.landed || !m1.landed) return;
+        if ((m0.filmArea2 > 0) != (m1.filmArea2 > 0)) {
+          stray[t0] = stray[t1] = inf; // a fold runs between them
+          return;
+        }
+        const double mu = 0.5 * (mesh.u[a] + mesh.u[b]), mv = 0.5 * (mesh.v[a] + mesh.v[b]);
+        for (int side = 0; side < 2; ++side) {
+          const std::uint32_t t = side ? t1 : t0;
+          const BeamMap &bm = side ? m1 : m0, &other = side ? m0 : m1;
+          const auto& q = mesh.triangles[t];
+          const std::uint32_t o = q[0] + q[1] + q[2] - a - b; // the vertex off the edge
+          const double du = mesh.u[o] - mu, dv = mesh.v[o] - mv;
+          const double ju = (other.j[0] - bm.j[0]) * du + (other.j[1] - bm.j[1]) * dv;
+          const double jv = (other.j[2] - bm.j[2]) * du + (other.j[3] - bm.j[3]) * dv;
+          stray[t] = std::max(stray[t], 0.25 * std::hypot(ju, jv));
+        }
+        if (l.share) {
+          const double d = std::fabs((*l.share)[t0] - (*l.share)[t1]);
+          jump[t0] = std::max(jump[t0], d);
+          jump[t1] = std::max(jump[t1], d);
+        }
+      });
   std::vector<double> error(nt, 0.0);
   const auto& fate = *l.fate;
   for (std::size_t t = 0; t < nt; ++t) {
@@ -218,28 +247,7 @@ std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
     const double areaSrc2 = mesh.area(t) * 2;
     const double irradiance = areaSrc2 / std::fabs(bm.filmArea2);
     const double share = l.share ? (*l.share)[t] : 1.0;
-    const auto nb = refiner.neighbours(t);
-    double stray = 0, shareJump = 0;
-    for (int k = 0; k < 3; ++k) {
-      if (nb[k] == BeamRefiner::kNone) continue;
-      const BeamMap& other = maps[nb[k]];
-      if (!other.landed) continue;
-      if ((other.filmArea2 > 0) != (bm.filmArea2 > 0)) {
-        stray = inf; // a fold runs between them
-        break;
-      }
-      // From the shared edge's midpoint to the opposite vertex: the reach of
-      // the Jacobian's jump into this beam.
-      const std::uint32_t e0 = q[k], e1 = q[(k + 1) % 3], o = q[(k + 2) % 3];
-      const double du = mesh.u[o] - 0.5 * (mesh.u[e0] + mesh.u[e1]);
-      const double dv = mesh.v[o] - 0.5 * (mesh.v[e0] + mesh.v[e1]);
-      const double ju = (other.j[0] - bm.j[0]) * du + (other.j[1] - bm.j[1]) * dv;
-      const double jv = (other.j[2] - bm.j[2]) * du + (other.j[3] - bm.j[3]) * dv;
-      stray = std::max(stray, 0.25 * std::hypot(ju, jv));
-      if (l.share) shareJump = std::max(shareJump, std::fabs((*l.share)[nb[k]] - share));
-    }
-    const double size = std::sqrt(areaSrc2);
-    error[t] = irradiance * (share * stray + 0.5 * shareJump * size) / l.pixel;
+    error[t] = irradiance * (share * stray[t] + 0.5 * jump[t] * std::sqrt(areaSrc2)) / l.pixel;
   }
   return error;
 }

@@ -48,6 +48,12 @@ public:
   // The beams across edges (q0, q1), (q1, q2), (q2, q0) of beam t (edge k
   // runs from q[k] to q[k+1]), kNone on the aperture's rim.
   std::array<std::uint32_t, 3> neighbours(std::size_t t) const;
+  // f(a, b, t0, t1) for each edge (a, b) between two beams t0 and t1, in no
+  // particular order.
+  template <class F> void forEachSharedEdge(const F& f) const {
+    for (const auto& [k, beams] : onEdge_)
+      if (beams[1] != kNone) f(std::uint32_t(k >> 32), std::uint32_t(k), beams[0], beams[1]);
+  }
 
 private:
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
