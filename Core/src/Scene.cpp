@@ -254,6 +254,9 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
     os << " (tolerance " << preset.trace.tolerance << " rad, first and largest step "
        << preset.trace.stepSize << " cells, beam subdivision " << preset.beamSubdivision << ", "
        << bench.source.samples << " source samples)";
+    if (preset.refinement.mode == BeamRefinementMode::Adaptive)
+      os << ", beams refined adaptively to " << preset.refinement.tolerance << " within "
+         << preset.refinement.maxLevels << " levels";
   }
   os << "\n";
   os << in << "BeamSubdivision: " << n.beamSubdivision << "\n";
