@@ -20,3 +20,14 @@ target_link_libraries(schlieren_quiet_benchmark PRIVATE schlieren::core schliere
 # Adaptive beam refinement on a thin spherical shell with caustics.
 add_executable(schlieren_shell_refinement ShellRefinement.cpp Scenes.cpp Harness.cpp)
 target_link_libraries(schlieren_shell_refinement PRIVATE schlieren::core schlieren_warnings)
+
+# The filter end to end (needs the VTK build): time and resident peak.
+if(TARGET Schlieren::Filters)
+  add_executable(schlieren_filter_benchmark FilterScene.cxx)
+  target_link_libraries(schlieren_filter_benchmark PRIVATE Schlieren::Filters schlieren_warnings
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
+endif()
+
+# The prefilter, double whole-volume against float in place, and a medium build.
+add_executable(schlieren_prefilter_benchmark PrefilterSpeed.cpp)
+target_link_libraries(schlieren_prefilter_benchmark PRIVATE schlieren::core schlieren_warnings)

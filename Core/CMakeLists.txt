@@ -2,6 +2,7 @@ add_library(schlieren_core
   src/Ambient.cpp
   src/BeamMesh.cpp
   src/BeamRefinement.cpp
+  src/Bos.cpp
   src/BSpline.cpp
   src/CurvilinearMedium.cpp
   src/Cutoff.cpp
@@ -9,13 +10,17 @@ add_library(schlieren_core
   src/Grid.cpp
   src/IdealGas.cpp
   src/Imager.cpp
+  src/Interferometer.cpp
   src/Memory.cpp
   src/Optics.cpp
+  src/PrefilterInPlace.cpp
   src/Rasterizer.cpp
   src/RefractiveIndex.cpp
   src/Scene.cpp
   src/Sensor.cpp
+  src/SourceMap.cpp
   src/SplineMedium.cpp
+  src/SplineMediumSlabs.cpp
   src/Spectral.cpp
   src/Trace.cpp
   src/ValidMask.cpp

@@ -1,16 +1,20 @@
 #include "vtkSchlierenImageFilter.h"
 
+#include "SchlierenIndexSlabs.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationExecutivePortVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
@@ -29,6 +33,7 @@
 #include "schlieren/Spectral.h"
 #include "schlieren/SplineMedium.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -56,9 +61,15 @@ static_assert(int(schlieren::Accuracy::Draft) == vtkSchlierenImageFilter::DRAFT 
                   int(schlieren::Accuracy::Custom) == vtkSchlierenImageFilter::CUSTOM,
               "Accuracy presets");
 static_assert(int(schlieren::CutoffShape::None) == vtkSchlierenImageFilter::NO_CUTOFF &&
-                  int(schlieren::CutoffShape::AnnularStop) == vtkSchlierenImageFilter::ANNULAR_STOP,
+                  int(schlieren::CutoffShape::AnnularStop) ==
+                      vtkSchlierenImageFilter::ANNULAR_STOP &&
+                  int(schlieren::CutoffShape::GradedFilter) ==
+                      vtkSchlierenImageFilter::GRADED_FILTER &&
+                  int(schlieren::CutoffShape::ColourWheel) == vtkSchlierenImageFilter::COLOUR_WHEEL,
               "Cutoff shapes");
 static_assert(int(schlieren::ImagingMode::Schlieren) == vtkSchlierenImageFilter::SCHLIEREN &&
+                  int(schlieren::ImagingMode::Interferometry) ==
+                      vtkSchlierenImageFilter::INTERFEROMETRY &&
                   int(schlieren::SensorType::Camera) == vtkSchlierenImageFilter::CAMERA &&
                   int(schlieren::FilmPlane::XY) == vtkSchlierenImageFilter::XY_PLANE &&
                   int(schlieren::DensitySource::IdealGas) == vtkSchlierenImageFilter::IDEAL_GAS &&
@@ -130,6 +141,8 @@ SCHLIEREN_PROPERTY(CutoffShape, int, bench.cutoff.shape)
 SCHLIEREN_PROPERTY(Cutoff, double, bench.cutoff.blockedFraction)
 SCHLIEREN_PROPERTY(StopDiameter, double, bench.cutoff.outerDiameter)
 SCHLIEREN_PROPERTY(StopInnerDiameter, double, bench.cutoff.innerDiameter)
+SCHLIEREN_PROPERTY(GradedWidth, double, bench.cutoff.gradedWidth)
+SCHLIEREN_PROPERTY(ColourWheelRadius, double, bench.cutoff.colourWheelRadius)
 SCHLIEREN_PROPERTY(SourceShape, int, bench.source.shape)
 SCHLIEREN_PROPERTY(SourceSize, double, bench.source.size)
 SCHLIEREN_PROPERTY(SourceModel, int, bench.source.model)
@@ -189,6 +202,28 @@ void vtkSchlierenImageFilter::GetImageWindow(double window[4]) const {
   for (std::size_t c = 0; c < 4; ++c) {
     window[c] = this->Internal->Scene.imageWindow[c];
   }
+}
+
+void vtkSchlierenImageFilter::SetReferenceTilt(double tu, double tv) {
+  std::array<double, 2>& stored = this->Internal->Scene.referenceTilt;
+  const std::array<double, 2> given{tu, tv};
+  if (!(stored == given)) {
+    stored = given;
+    this->Modified();
+  }
+}
+
+void vtkSchlierenImageFilter::SetReferenceTilt(const double tilt[2]) {
+  this->SetReferenceTilt(tilt[0], tilt[1]);
+}
+
+const double* vtkSchlierenImageFilter::GetReferenceTilt() const {
+  return this->Internal->Scene.referenceTilt.data();
+}
+
+void vtkSchlierenImageFilter::GetReferenceTilt(double tilt[2]) const {
+  tilt[0] = this->Internal->Scene.referenceTilt[0];
+  tilt[1] = this->Internal->Scene.referenceTilt[1];
 }
 
 namespace {
@@ -349,8 +384,18 @@ struct Rendered {
   schlieren::ImageLayout Layout;
 };
 
-// Before the copies, what coexists at the peak: the arrays read as doubles and
-// n, the medium as it is built, and the render's own buffers.
+// The spline derivative of a uniform grid, from density or p and T alone:
+// the index goes slab by slab into the medium's coefficients.
+bool BuildsBySlabs(const schlieren::Scene& scene, const schlierenvtk::InputGrid& grid,
+                   const schlierenvtk::IndexArrays& arrays) {
+  return grid.uniform && scene.medium.upsampling == 1 &&
+         scene.medium.gradient == schlieren::GradientMethod::SplineDerivative &&
+         schlierenvtk::IndexBySlabs(arrays);
+}
+
+// Before the copies, what coexists at the peak: the medium as it is built,
+// the render's own buffers and, unless built by slabs, the arrays read as
+// doubles and n.
 void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
                  const schlierenvtk::IndexArrays& arrays) {
   const schlierenvtk::InputGrid& grid = plan.Grid;
@@ -358,6 +403,7 @@ void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
   const double count = double(grid.dims[0]) * double(grid.dims[1]) * double(grid.dims[2]);
   const double arraysRead = double(arrays.fractions.size()) + (arrays.density ? 1.0 : 2.0) +
                             (arrays.validMask ? 1.0 : 0.0);
+  const double index = BuildsBySlabs(scene, grid, arrays) ? 0.0 : count * 8.0 * (arraysRead + 1.0);
   const int up = scene.medium.upsampling;
   const double medium = grid.uniform ? schlieren::SplineMedium<float>::estimatedBuildBytes(
                                            count * std::pow(double(up), 3.0), scene.medium.gradient)
@@ -367,8 +413,7 @@ void CheckMemory(const schlieren::Scene& scene, const Plan& plan,
        << grid.kind
        << (grid.uniform && up > 1 ? " (upsampled " + std::to_string(up) + " times)" : "") << " at "
        << config.width << " x " << config.height;
-  schlieren::checkMemory(count * 8.0 * (arraysRead + 1.0) + medium + config.estimatedBytes(),
-                         what.str());
+  schlieren::checkMemory(index + medium + config.estimatedBytes(), what.str());
 }
 
 // The settings checked and resolved for this grid, the memory checked.
@@ -427,9 +472,16 @@ bool RenderThrough(vtkAlgorithm* self, const M& medium, const schlieren::Scene& 
   }
   ProgressAdapter progress(self, 0.1, 1.0);
   const schlieren::ResolvedScene& r = plan.Resolved;
-  out.Image = scene.mode == schlieren::ImagingMode::Schlieren
-                  ? schlieren::renderSchlieren(medium, r.config, r.bench, &progress)
-                  : schlieren::renderShadowgraph(medium, r.config, &progress);
+  switch (scene.mode) {
+  case schlieren::ImagingMode::Schlieren:
+    out.Image = schlieren::renderSchlieren(medium, r.config, r.bench, &progress);
+    break;
+  case schlieren::ImagingMode::Interferometry:
+    out.Image = schlieren::renderInterferogram(medium, r.config, r.interferometer, &progress);
+    break;
+  default:
+    out.Image = schlieren::renderShadowgraph(medium, r.config, &progress);
+  }
   out.Layout = schlieren::imageLayout(medium.bounds(), r.config);
   return !out.Image.cancelled;
 }
@@ -445,6 +497,17 @@ bool TraceUniform(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
   const schlieren::SplineMedium<float> medium(samples, n.data(), n.size(), ambient,
                                               scene.medium.gradient);
   n = {};
+  return RenderThrough(self, medium, scene, plan, out);
+}
+
+// The spline derivative built slab by slab from the arrays (BuildsBySlabs):
+// no volume of doubles; the medium finds the boundary-mean ambient itself.
+bool TraceSlabs(vtkAlgorithm* self, const schlieren::Scene& scene, Plan& plan,
+                const schlierenvtk::IndexArrays& arrays, Rendered& out) {
+  schlierenvtk::IndexSlabs slabs(arrays, scene.medium, plan.Grid.dims, plan.Grid.reversed);
+  const schlieren::SplineMedium<float> medium(
+      plan.Grid.grid, [&](int k, double* slab, bool rim) { slabs(k, slab, rim); }, std::nan(""));
+  self->UpdateProgress(0.05);
   return RenderThrough(self, medium, scene, plan, out);
 }
 
@@ -507,6 +570,33 @@ void WriteCounts(const schlieren::Scene& scene, const schlieren::ShadowgraphImag
   film->GetPointData()->SetScalars(array);
 }
 
+// The colour wheel's Colour: the mean colour of each pixel's light (RGB,
+// 0 .. 1; black where no light lands).
+void WriteColour(const schlieren::ShadowgraphImage& image, const Strides& st, vtkImageData* film) {
+  const vtkIdType w = image.width, h = image.height;
+  if (image.colour.size() != static_cast<std::size_t>(3 * w * h)) {
+    return;
+  }
+  vtkNew<vtkFloatArray> colour;
+  colour->SetName("Colour");
+  colour->SetNumberOfComponents(3);
+  colour->SetNumberOfTuples(w * h);
+  for (vtkIdType j = 0; j < h; ++j) {
+    for (vtkIdType i = 0; i < w; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j * w + i);
+      const double irradiance = image.irradiance[k];
+      for (int c = 0; c < 3; ++c) {
+        const double value =
+            irradiance > 0 ? image.colour[3 * k + std::size_t(c)] / irradiance : 0.0;
+        // Held to 0 .. 1 against round-off only.
+        colour->SetTypedComponent(i * st.U + j * st.V, c,
+                                  static_cast<float>(std::min(1.0, std::max(0.0, value))));
+      }
+    }
+  }
+  film->GetPointData()->AddArray(colour);
+}
+
 void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
                const OutputGeometry& geometry, vtkImageData* film) {
   Place(film, geometry);
@@ -534,6 +624,7 @@ void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage&
       WriteCounts<vtkUnsignedShortArray>(scene, image, st, film);
     }
   }
+  WriteColour(image, st, film);
   // Where the light went (units of source irradiance x m^2): the last five add
   // up to Source; Sensed / Source is the share on the film.
   vtkNew<vtkDoubleArray> power;
@@ -620,17 +711,29 @@ void ReportLostLight(vtkAlgorithm* self, const schlieren::Scene& scene,
 
 // The whole render: plan, index, trace, outputs. Throws on bad input; leaves
 // the outputs empty when the user aborts.
+// How many algorithms read output `port`.
+int Consumers(vtkInformationVector* outputVector, int port) {
+  return vtkExecutive::CONSUMERS()->Length(outputVector->GetInformationObject(port));
+}
+
+// map null: the source-plane map is not wanted.
 void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input,
             const schlierenvtk::IndexArrays& arrays, bool cells, vtkImageData* film,
             vtkImageData* map) {
   Plan plan = MakePlan(scene, input, arrays, cells);
-  schlierenvtk::IndexField field = IndexFromArrays(self, scene, arrays, plan.Grid);
-  self->UpdateProgress(0.05);
-  const double ambient = schlieren::boundaryMeanIndex(field.n.data(), plan.Grid.dims);
+  plan.Resolved.config.sourceMap = map != nullptr;
   Rendered out;
-  const bool done = plan.Grid.uniform
-                        ? TraceUniform(self, scene, plan, std::move(field.n), ambient, out)
-                        : TraceCurvilinear(self, scene, plan, std::move(field.n), ambient, out);
+  bool done = false;
+  if (BuildsBySlabs(scene, plan.Grid, arrays)) {
+    done = TraceSlabs(self, scene, plan, arrays, out);
+  } else {
+    schlierenvtk::IndexField field = IndexFromArrays(self, scene, arrays, plan.Grid);
+    self->UpdateProgress(0.05);
+    const double ambient = schlieren::boundaryMeanIndex(field.n.data(), plan.Grid.dims);
+    done = plan.Grid.uniform
+               ? TraceUniform(self, scene, plan, std::move(field.n), ambient, out)
+               : TraceCurvilinear(self, scene, plan, std::move(field.n), ambient, out);
+  }
   if (!done) {
     return;
   }
@@ -640,10 +743,12 @@ void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input
             ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, plan.Grid.centre, ls,
                            layer, scene.filmPlane),
             film);
-  WriteMap(out.Image,
-           ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, plan.Grid.centre, ls,
-                          layer, scene.filmPlane),
-           map);
+  if (map) {
+    WriteMap(out.Image,
+             ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, plan.Grid.centre, ls,
+                            layer, scene.filmPlane),
+             map);
+  }
   ReportLostLight(self, scene, out.Image);
 }
 
@@ -767,15 +872,39 @@ int vtkSchlierenImageFilter::RequestUpdateExtent(vtkInformation* vtkNotUsed(requ
 }
 
 //------------------------------------------------------------------------------
+vtkTypeBool vtkSchlierenImageFilter::ProcessRequest(vtkInformation* request,
+                                                    vtkInformationVector** inputVector,
+                                                    vtkInformationVector* outputVector) {
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_NOT_GENERATED())) {
+    // The map is wanted when asked for, when something reads it, and on a
+    // plain Update() (no consumers at all), whose caller may read either.
+    const bool wanted = (request->Has(vtkExecutive::FROM_OUTPUT_PORT()) &&
+                         request->Get(vtkExecutive::FROM_OUTPUT_PORT()) == 1) ||
+                        Consumers(outputVector, 1) > 0 || Consumers(outputVector, 0) == 0;
+    if (!wanted) {
+      outputVector->GetInformationObject(1)->Set(vtkDemandDrivenPipeline::DATA_NOT_GENERATED(), 1);
+    }
+    return 1;
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
 int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
                                          vtkInformationVector** inputVector,
                                          vtkInformationVector* outputVector) {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkInformation* filmInfo = outputVector->GetInformationObject(0);
   vtkImageData* film = vtkImageData::GetData(outputVector, 0);
-  vtkImageData* map = vtkImageData::GetData(outputVector, 1);
+  // Not generated (see ProcessRequest): left as it is, for the executive.
+  vtkImageData* map =
+      outputVector->GetInformationObject(1)->Get(vtkDemandDrivenPipeline::DATA_NOT_GENERATED())
+          ? nullptr
+          : vtkImageData::GetData(outputVector, 1);
   film->Initialize();
-  map->Initialize();
+  if (map) {
+    map->Initialize();
+  }
   // Rendering is not distributed yet: every piece holds the whole input (see
   // RequestUpdateExtent) and piece 0 alone renders.
   if (filmInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
@@ -800,7 +929,9 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< e.what());
   }
   film->Initialize();
-  map->Initialize();
+  if (map) {
+    map->Initialize();
+  }
   return 0;
 }
 

@@ -4,17 +4,22 @@ include(GoogleTest)
 add_executable(schlieren_core_tests
   BeamMeshTest.cpp
   BeamRefinementTest.cpp
+  BosTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
   CutoffTest.cpp
+  GradedColourTest.cpp
   GladstoneDaleTest.cpp
   ImagerTest.cpp
+  InterferometerTest.cpp
   LensTest.cpp
+  PrefilterInPlaceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp
   SchlierenTest.cpp
   SensorTest.cpp
+  SourceMapTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp
   TraceBatchTest.cpp
