@@ -10,9 +10,9 @@
 #include "schlieren/Imager.h"
 #include "schlieren/SplineMedium.h"
 
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 

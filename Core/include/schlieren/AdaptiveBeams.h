@@ -27,6 +27,14 @@ inline double refinementRayBudget(const ShadowgraphConfig& cfg, const RenderPlan
   return std::max(0.0, std::min(bySteps, byMemory));
 }
 
+// The plan's beams set to `mesh` (a pass's refinement starts from the initial mesh).
+inline void setBeams(RenderPlan& plan, const BeamMesh& mesh) {
+  plan.mesh = mesh;
+  plan.beamArea.resize(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    plan.beamArea[t] = mesh.area(t);
+}
+
 struct RefinementTally {
   std::size_t tracedRays = 0; // all passes' vertex rays
   int levels = 0;             // the deepest level any pass reached
@@ -83,7 +91,7 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
     left -= double(mesh.vertexCount() - before);
     plan.beamArea.resize(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      plan.beamArea[t] = mesh.area(t);
+      plan.beamArea[t] = mesh.area(t); // every beam: bisected ones keep their index
     if (!traceVertices(medium, cfg, plan, dir, hold.get(), stats, vr, classify, before))
       return false;
   }

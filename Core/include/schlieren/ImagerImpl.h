@@ -667,12 +667,7 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config
       const Vec3 dir = normalize({d[0], d[1], d[2]});
       detail::PassProgress sp(progress, traceShare * k / samples.size(),
                               traceShare * (k + 1) / samples.size());
-      if (adaptive && k > 0) {
-        plan.mesh = initialMesh;
-        plan.beamArea.resize(plan.mesh.triangles.size());
-        for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
-          plan.beamArea[t] = plan.mesh.area(t);
-      }
+      if (adaptive && k > 0) setBeams(plan, initialMesh);
       done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
                                    classifier);
       if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
