@@ -201,12 +201,13 @@ struct Budget {
   CompensatedSum source, sensed, outside, blocked, lost, failed;
 };
 
-// Traces the beam mesh with all vertices launched along `dir`; returns false if
-// cancelled. `classify(ray, index, result)` sets fate, film and cutoff points.
+// Traces the beam mesh's vertices from `first` on (the earlier ones are in
+// `out`), all launched along `dir`; returns false if cancelled.
+// `classify(ray, index, result)` sets fate, film and cutoff points.
 template <class M, class Classify>
 bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
-                   VertexResult& out, const Classify& classify) {
+                   VertexResult& out, const Classify& classify, std::size_t first = 0) {
   const BeamMesh& mesh = plan.mesh;
   // The mesh and the rays of a large image take a while to set up: an abort
   // while the mesh was built acts before the rays are.
@@ -214,10 +215,12 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     stats.cancelled = true;
     return false;
   }
+  const std::size_t n = mesh.vertexCount();
   RayBatch rays;
-  rays.resize(mesh.vertexCount());
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
-    rays.set(i, Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
+  rays.resize(n - first);
+  for (std::size_t i = first; i < n; ++i)
+    rays.set(i - first,
+             Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
   stats.steps += st.steps;
   stats.exited += st.exited;
@@ -228,15 +231,21 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     stats.cancelled = true;
     return false;
   }
-  out.film.assign(mesh.vertexCount(), Point2{});
-  out.cutoff.assign(mesh.vertexCount(), Point2{});
-  out.fate.assign(mesh.vertexCount(), Fate::Failed);
-  if (out.withMap) out.map.assign(3 * mesh.vertexCount(), std::nan(""));
+  out.film.resize(first);
+  out.cutoff.resize(first);
+  out.fate.resize(first);
+  out.film.resize(n, Point2{});
+  out.cutoff.resize(n, Point2{});
+  out.fate.resize(n, Fate::Failed);
+  if (out.withMap) {
+    out.map.resize(3 * first);
+    out.map.resize(3 * n, std::nan(""));
+  }
   const Point2 centre = filmCentre(plan);
   const double reference = ambientPath(plan);
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
-    if (rays.status[i] != RayStatus::Exited) continue;
-    Ray r = rays.get(i);
+  for (std::size_t i = first; i < n; ++i) {
+    if (rays.status[i - first] != RayStatus::Exited) continue;
+    Ray r = rays.get(i - first);
     if (out.withMap) mapValues(plan.frame, plan.ambient, reference, r, &out.map[3 * i]);
     Fate fate = classify(r, i, out);
     if (fate == Fate::Ok &&
@@ -538,25 +547,41 @@ inline void lensFrame(const RenderPlan& plan, const Ray& r, Vec3& p, Vec3& d) {
   d = {r.w[f.uv[0]], r.w[f.uv[1]], f.sign * r.w[f.axis]};
 }
 
+} // namespace detail
+} // namespace schlieren
+
+#include "schlieren/AdaptiveBeams.h" // refinement rounds between trace and deposit
+
+namespace schlieren {
+namespace detail {
+
 template <class M, class Optics>
 ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
                                   ProgressObserver* progress, const Optics& optics) {
-  const detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  const bool adaptive = cfg.refinement.mode == BeamRefinementMode::Adaptive;
   ShadowgraphImage img;
   detail::Budget budget;
   detail::VertexResult vr;
   vr.withMap = detail::mapFromVertices(cfg);
   detail::PassProgress sp(progress, 0.0, cfg.sourceMap && !vr.withMap ? 0.85 : 0.95);
-  bool done =
-      detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
-                            img.vertexRays, vr, [&](Ray& r, std::size_t, detail::VertexResult&) {
-                              return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
-                            });
+  auto classify = [&](Ray& r, std::size_t, detail::VertexResult&) {
+    return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
+  };
+  auto whole = [](std::size_t) { return 1.0; };
+  RefinementTally tally{adaptive ? 0 : plan.mesh.vertexCount(), 0};
+  bool done = detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
+                                    img.vertexRays, vr, classify);
+  if (adaptive)
+    done = done && refineBeams(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
+                               img.vertexRays, vr, classify, whole,
+                               refinementRayBudget(cfg, plan, medium.bounds(), 1), tally);
   std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
-  done = done && detail::depositPass(
-                     cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget,
-                     img.foldedBeams, sp.deposit.get());
+  done = done && detail::depositPass(cfg, plan, vr, 1.0, whole, fb, budget, img.foldedBeams,
+                                     sp.deposit.get());
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
   return img;
 }
 
@@ -568,8 +593,15 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config
   // A sampled source's beams are tilted: its map is traced.
   ShadowgraphConfig cfg = config;
   cfg.sourceMapTraced = cfg.sourceMapTraced || sampled;
-  const detail::RenderPlan plan = detail::makePlan(medium, cfg, sampled ? bench.source.samples : 1);
+  const int directions = sampled ? bench.source.samples : 1;
+  detail::RenderPlan plan = detail::makePlan(medium, cfg, directions);
   checkLensFits(bench.lens, medium.bounds(), cfg);
+  // Adaptive: each pass refines the initial mesh (kept here) its own way.
+  const bool adaptive = cfg.refinement.mode == BeamRefinementMode::Adaptive;
+  const double rayBudget =
+      adaptive ? refinementRayBudget(cfg, plan, medium.bounds(), directions) : 0.0;
+  const BeamMesh initialMesh = adaptive && sampled ? plan.mesh : BeamMesh{};
+  RefinementTally tally;
   const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
   ShadowgraphImage img;
   detail::Budget budget;
@@ -592,6 +624,7 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config
     detail::PassProgress sp(progress, 0.0, traceShare);
     done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays,
                                  vr, classifier);
+    if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
     if (done) {
       const auto& tris = plan.mesh.triangles;
       auto shiftOf = [&](std::size_t t) {
@@ -600,10 +633,13 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config
                       (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
       };
       cutoff.visit([&](const auto& shape) {
+        auto share = [&](std::size_t t) { return shape.passing(shiftOf(t)); };
+        if (adaptive)
+          done = refineBeams(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays, vr,
+                             classifier, share, rayBudget, tally);
         std::vector<double> power;
-        done = detail::depositPass(
-            cfg, plan, vr, 1.0, [&](std::size_t t) { return shape.passing(shiftOf(t)); }, fb,
-            budget, img.foldedBeams, sp.deposit.get(), &power);
+        done = done && detail::depositPass(cfg, plan, vr, 1.0, share, fb, budget, img.foldedBeams,
+                                           sp.deposit.get(), &power);
         if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
           done = done && detail::depositColour(
                              cfg, plan, vr, power,
@@ -623,20 +659,24 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config
       const Vec3 dir = normalize({d[0], d[1], d[2]});
       detail::PassProgress sp(progress, traceShare * k / samples.size(),
                               traceShare * (k + 1) / samples.size());
+      if (adaptive && k > 0) setBeams(plan, initialMesh);
       done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
                                    classifier);
+      if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
       if (done) {
         const auto& tris = plan.mesh.triangles;
         const bool exclude = bench.source.excludePartialBeams;
         cutoff.visit([&](const auto& shape) {
+          auto share = [&](std::size_t t) {
+            const auto& q = tris[t];
+            return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
+          };
+          if (adaptive)
+            done = refineBeams(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
+                               classifier, share, rayBudget, tally);
           std::vector<double> power;
-          done = detail::depositPass(
-              cfg, plan, vr, weight,
-              [&](std::size_t t) {
-                const auto& q = tris[t];
-                return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
-              },
-              fb, budget, img.foldedBeams, sp.deposit.get(), &power);
+          done = done && detail::depositPass(cfg, plan, vr, weight, share, fb, budget,
+                                             img.foldedBeams, sp.deposit.get(), &power);
           if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
             done = done &&
                    detail::depositColour(
@@ -653,6 +693,8 @@ ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config
   }
   detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
   if (!colourFb[0].empty()) img.colour = detail::colourImage(plan, colourFb);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
   return img;
 }
 
