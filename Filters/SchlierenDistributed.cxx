@@ -149,8 +149,8 @@ std::vector<double> ControllerExchange::scatter(int root,
   return got;
 }
 
-std::vector<double> ControllerExchange::gather(const std::vector<double>& mine,
-                                               const std::vector<std::size_t>& lengths) {
+std::vector<double> ControllerExchange::allGatherV(const std::vector<double>& mine,
+                                                   const std::vector<std::size_t>& lengths) {
   std::vector<vtkIdType> counts(lengths.size()), offsets(lengths.size());
   std::size_t total = 0;
   for (std::size_t r = 0; r < lengths.size(); ++r) {
@@ -158,9 +158,9 @@ std::vector<double> ControllerExchange::gather(const std::vector<double>& mine,
     counts[r] = static_cast<vtkIdType>(lengths[r]);
     total += lengths[r];
   }
-  std::vector<double> all(this->rank() == 0 ? total : 0);
-  this->C->GatherV(Data(mine), Data(all), static_cast<vtkIdType>(mine.size()), counts.data(),
-                   offsets.data(), 0);
+  std::vector<double> all(total);
+  this->C->AllGatherV(Data(mine), Data(all), static_cast<vtkIdType>(mine.size()), counts.data(),
+                      offsets.data());
   return all;
 }
 

@@ -59,8 +59,8 @@ public:
   std::vector<double> allMax(const std::vector<double>& mine) override;
   std::vector<double> scatter(int root, const std::vector<std::vector<double>>& parts,
                               std::size_t length) override;
-  std::vector<double> gather(const std::vector<double>& mine,
-                             const std::vector<std::size_t>& lengths) override;
+  std::vector<double> allGatherV(const std::vector<double>& mine,
+                                 const std::vector<std::size_t>& lengths) override;
 
 private:
   vtkMultiProcessController* C;

@@ -135,12 +135,7 @@ void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRa
   std::vector<std::size_t> lengths(counts.size());
   for (std::size_t r = 0; r < counts.size(); ++r)
     lengths[r] = std::size_t(counts[r]) * kPieceRayDoubles;
-  const std::vector<double> all = ex.gather(mine, lengths);
-  if (ex.rank() != 0) {
-    std::fill(rays.status.begin(), rays.status.end(), RayStatus::StepLimit);
-    std::fill(rays.steps.begin(), rays.steps.end(), 0u);
-    return;
-  }
+  const std::vector<double> all = ex.allGatherV(mine, lengths);
   // Rays that never met the box left as they came.
   std::fill(rays.status.begin(), rays.status.end(), RayStatus::Exited);
   std::fill(rays.steps.begin(), rays.steps.end(), 0u);

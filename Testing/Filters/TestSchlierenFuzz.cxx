@@ -67,7 +67,10 @@ public:
       h[a] = this->Chance(0.05) ? this->Hostile() : 1e-3 * this->Uniform(0.5, 2.0);
     }
     if (this->Chance(0.1)) {
-      h[this->Int(0, 2)] = 1e-7; // cells 1e-4 x 1 x 1
+      // Cells 1e-2 x 1 x 1. Steps follow the smallest spacing, so a ray
+      // crossing 1e-4 x 1 x 1 cells takes 1e5 steps: a valid render of
+      // minutes within the step budget, too slow for 60 cases.
+      h[this->Int(0, 2)] = 1e-5;
       what += " anisotropic";
     }
     const double far = this->Chance(0.1) ? 1e10 : 0.0;

@@ -11,10 +11,10 @@
 // The imager needs no change: DistributedMedium looks like a medium with the
 // whole volume's box, ambient index and deflection bound, and the traceBatch
 // overload below is what traceVertices and sourceMap call for it. Finished
-// rays are gathered to rank 0, which then deposits the film exactly as one
-// rank would (same vertex states, same beam order): the image does not depend
-// on the rank count. Other ranks return every ray unfinished, so their
-// deposits are empty and cheap.
+// rays are gathered to every rank, which then deposits the film exactly as
+// one rank would (same vertex states, same beam order): the image does not
+// depend on the rank count, and adaptive refinement chooses the same beams on
+// every rank. Rank 0's film is the output.
 #include "schlieren/Parallel.h"
 #include "schlieren/Progress.h"
 #include "schlieren/Trace.h"
@@ -58,10 +58,10 @@ public:
   // `length` values.
   virtual std::vector<double> scatter(int root, const std::vector<std::vector<double>>& parts,
                                       std::size_t length) = 0;
-  // Rank 0 returns every rank's `mine` (lengths[r] values each) in rank order;
-  // the others return nothing.
-  virtual std::vector<double> gather(const std::vector<double>& mine,
-                                     const std::vector<std::size_t>& lengths) = 0;
+  // Every rank returns every rank's `mine` (lengths[r] values each) in rank
+  // order.
+  virtual std::vector<double> allGatherV(const std::vector<double>& mine,
+                                         const std::vector<std::size_t>& lengths) = 0;
 };
 
 // Counts of the last distributed trace on this rank, for the benchmarks.
@@ -184,8 +184,9 @@ std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vec
                                    std::size_t& handedAll, std::size_t& waitingAll,
                                    PieceTraceStats& stats);
 
-// Rank 0 receives every rank's finished rays and writes them into `rays`;
-// the others mark every ray unfinished.
+// Every rank receives every rank's finished rays and writes them into
+// `rays`: what the imager decides from them (adaptive refinement's rounds,
+// which are collective) is then the same on every rank.
 void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
                   RayBatch& rays);
 
