@@ -1,6 +1,6 @@
 #pragma once
 // Phase objects with closed-form deflection and optical path, for the tests
-// of the graded filter, the colour wheel and the interferometer.
+// of the knife edge, the graded filter, the colour wheel and the interferometer.
 #include "schlieren/Constants.h"
 #include "schlieren/Medium.h"
 #include "schlieren/Trace.h"

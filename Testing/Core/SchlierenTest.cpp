@@ -1,6 +1,7 @@
 // Schlieren (NUMERICS.md 2.3): knife-edge contrast on a calibration lens (S6)
 // for both source models and several edge angles, dark field, the thick lens,
 // power bookkeeping with blocked and lost light, and the boundary-layer pattern.
+#include "PhaseObjects.h"
 #include "schlieren/AnalyticMedia.h"
 #include "schlieren/Constants.h"
 #include "schlieren/Imager.h"
@@ -16,17 +17,8 @@ using namespace schlieren;
 
 namespace {
 
-// A weak spherical calibration lens: a slab |z| < d/2 with n = n0 - k r^2 / 2.
-// It deflects by eps = -g (x, y), g ~ k d / n0, a lens of focal length -1/g.
-struct CalibrationLens {
-  double n0 = 1.0, k = 10.0, d = 0.01;
-  Box box{{-0.01, -0.01, -0.005}, {0.01, 0.01, 0.005}};
-  MediumSample sample(const Vec3& p) const {
-    return {n0 - 0.5 * k * (p.x * p.x + p.y * p.y), {-k * p.x, -k * p.y, 0.0}};
-  }
-  Box bounds() const { return box; }
-  double ambientIndex() const { return n0; }
-};
+// The weak spherical calibration lens (PhaseObjects.h): eps = -g (x, y).
+using CalibrationLens = schlieren::testing::CalibrationSlab;
 
 // Density rising across a layer at y = 0 (tanh), with streamwise waves in it.
 struct BoundaryLayer {
@@ -67,15 +59,6 @@ SchlierenSetup knife(double angleDeg, SourceModel model, int samples = 200) {
   s.source.model = model;
   s.source.samples = samples;
   return s;
-}
-
-// Deflection gain g of the calibration lens, from one traced paraxial ray.
-double calibrationGain(const CalibrationLens& m) {
-  TraceSettings ts;
-  ts.stepSize = 1e-5;
-  const double r0 = 1e-5;
-  const TraceResult r = traceRay(m, ts, Ray{{r0, 0, m.box.lo.z}, {0, 0, 1}, 0});
-  return -r.ray.w.x / r.ray.w.z / r0;
 }
 
 double relClosure(const PowerBudget& p) {
@@ -135,7 +118,7 @@ TEST(Schlieren, UndisturbedBackgroundIsOneMinusCutoff) {
 // saturation at -1 and (h - a)/a.
 TEST(Schlieren, S6_KnifeEdgeContrastOnCalibrationLens) {
   const CalibrationLens lens;
-  const double g = calibrationGain(lens), f2 = 1.0, h = 1e-3, a = 0.5 * h;
+  const double g = lens.gain(), f2 = 1.0, h = 1e-3, a = 0.5 * h;
   std::cout << "[S6] calibration lens focal length " << -1 / g
             << " m (k d / n0 = " << lens.k * lens.d / lens.n0 << " 1/m)\n";
   for (SourceModel model : {SourceModel::Analytic, SourceModel::Sampled})
@@ -213,7 +196,7 @@ TEST(Schlieren, SampledSourceConvergesToAnalytic) {
 
 TEST(Schlieren, DarkFieldCircularStop) {
   const CalibrationLens lens;
-  const double g = calibrationGain(lens), f2 = 1.0, h = 1e-3, D = 1.1e-3;
+  const double g = lens.gain(), f2 = 1.0, h = 1e-3, D = 1.1e-3;
   LinearGradientMedium calm;
   calm.box = lens.box;
   for (SourceModel model : {SourceModel::Analytic, SourceModel::Sampled}) {

@@ -7,11 +7,13 @@
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include "schlieren/Constants.h"
 
@@ -68,6 +70,31 @@ struct Bump {
     return this->D * std::exp(-r2 / (2 * this->S * this->S));
   }
 };
+
+// `bump` as the point array "rho" (of Array's type) on an n^3 grid over
+// +-half (m) on each axis.
+template <class Array>
+vtkSmartPointer<vtkImageData> BumpVolume(int n, double half, const Bump& bump = {}) {
+  const double h = 2 * half / (n - 1);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-half, -half, -half);
+  vtkNew<Array> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfTuples(vtkIdType(n) * n * n);
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i, ++id) {
+        const double p[3] = {-half + i * h, -half + j * h, -half + k * h};
+        rho->SetValue(id, static_cast<typename Array::ValueType>(bump.Rho0 + bump.At(p)));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(rho);
+  return image;
+}
 
 // Centre irradiance of a thin Gaussian lens seen at screenDistance:
 // 1 / (1 - L Phi0 / s^2)^2.

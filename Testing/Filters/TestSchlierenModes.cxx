@@ -20,27 +20,7 @@ namespace {
 
 // A Gaussian density bump in a 24^3 point grid of +-20 mm.
 vtkSmartPointer<vtkImageData> BumpVolume() {
-  const int n = 24;
-  const double half = 20e-3, h = 2 * half / (n - 1);
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(h, h, h);
-  image->SetOrigin(-half, -half, -half);
-  vtkNew<vtkDoubleArray> rho;
-  rho->SetName("rho");
-  rho->SetNumberOfTuples(vtkIdType(n) * n * n);
-  const schlierentest::Bump bump;
-  vtkIdType id = 0;
-  for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i, ++id) {
-        const double p[3] = {-half + i * h, -half + j * h, -half + k * h};
-        rho->SetValue(id, bump.Rho0 + bump.At(p));
-      }
-    }
-  }
-  image->GetPointData()->AddArray(rho);
-  return image;
+  return schlierentest::BumpVolume<vtkDoubleArray>(24, 20e-3);
 }
 
 vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkImageData* input) {

@@ -21,27 +21,7 @@ using namespace schlierentest;
 
 // A 40^3 float density bump, 40 mm wide.
 vtkSmartPointer<vtkImageData> Volume() {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  const int n = 40;
-  const double h = 40e-3 / (n - 1);
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(h, h, h);
-  image->SetOrigin(-20e-3, -20e-3, -20e-3);
-  vtkNew<vtkFloatArray> rho;
-  rho->SetName("rho");
-  rho->SetNumberOfTuples(vtkIdType(n) * n * n);
-  const Bump bump;
-  vtkIdType id = 0;
-  for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i, ++id) {
-        const double p[3] = {-20e-3 + i * h, -20e-3 + j * h, -20e-3 + k * h};
-        rho->SetValue(id, static_cast<float>(bump.Rho0 + bump.At(p)));
-      }
-    }
-  }
-  image->GetPointData()->AddArray(rho);
-  return image;
+  return BumpVolume<vtkFloatArray>(40, 20e-3);
 }
 
 vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkImageData* input) {

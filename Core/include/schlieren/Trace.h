@@ -187,6 +187,12 @@ private:
     if (region_) return enterPiece(i, l);
     const Ray& ray = in_[i];
     out_[i] = TraceResult{ray, RayStatus::Exited, 0};
+    return enterBox(ray, i, l);
+  }
+
+  // A fresh ray carried straight to where it meets the box; false if it
+  // never does.
+  bool enterBox(const Ray& ray, std::size_t i, LaneState& l) const {
     double t0, t1;
     if (!intersectBox(box_, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
     l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_};
@@ -206,15 +212,7 @@ private:
     pout_[i].status = RayStatus::Exited;
     pout_[i].handoff = false;
     if (p.h == 0) {
-      const Ray ray{p.y.r, p.y.d, p.y.opl};
-      double t0, t1;
-      if (!intersectBox(box_, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
-      l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_};
-      if (t0 > 0.0) {
-        l.y.r += t0 * ray.w;
-        l.y.opl += nAmb_ * t0;
-      }
-      if constexpr (S == RaySystem::OpticalVector) l.y.d = medium_.sample(l.y.r).n * ray.w;
+      if (!enterBox(Ray{p.y.r, p.y.d, p.y.opl}, i, l)) return false;
     } else {
       l = LaneState{p.y, p.steps, i, p.h};
     }
