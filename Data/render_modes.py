@@ -22,16 +22,14 @@ Prints each render time.
 import argparse
 import os
 import sys
-import time
 
 import numpy as np
-from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from vtkmodules.util import numpy_support
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
-from grey_png import IMAGE_AXES, film_uv, write_grey_png  # noqa: E402
+from grey_png import IMAGE_AXES, film_uv, render_film, write_grey_png  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGWriter  # noqa: E402
 
@@ -61,12 +59,7 @@ def render(label, **properties):
     img.ImageResolution = [args.resolution, args.resolution]
     for name, value in properties.items():
         setattr(img, name, value)
-    start = time.perf_counter()
-    img.UpdatePipeline()
-    seconds = time.perf_counter() - start
-    film = servermanager.Fetch(img, 0)
-    if film.GetPointData().GetArray("Irradiance") is None:
-        raise SystemExit("the filter produced no %s image (see the error above)" % label)
+    film, seconds = render_film(img, label)
     print("%s: render time %.2f s, %d x %d pixels" % (label, seconds, args.resolution,
                                                      args.resolution))
     return film

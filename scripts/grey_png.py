@@ -59,10 +59,9 @@ def write_grey_png(path, irradiance, grey_per_irradiance):
     write_png(path, grey, "grey")
 
 
-def render_to_png(img, output, background, label, view_axis, rows_along_u=False):
-    """Updates a Schlieren Image proxy, writes its film as a PNG with the
-    background irradiance mid-grey (rows up v, or up u with rows_along_u) and
-    returns a one-line summary with the render time."""
+def render_film(img, label):
+    """Updates a Schlieren Image proxy and returns its film (fetched) and the
+    render time in s; exits naming `label` if no film came out."""
     import time
 
     from paraview import servermanager
@@ -73,6 +72,14 @@ def render_to_png(img, output, background, label, view_axis, rows_along_u=False)
     film = servermanager.Fetch(img, 0)
     if film.GetPointData().GetArray("Irradiance") is None:
         raise SystemExit("the filter produced no %s image (see the error above)" % label)
+    return film, seconds
+
+
+def render_to_png(img, output, background, label, view_axis, rows_along_u=False):
+    """Updates a Schlieren Image proxy, writes its film as a PNG with the
+    background irradiance mid-grey (rows up v, or up u with rows_along_u) and
+    returns a one-line summary with the render time."""
+    film, seconds = render_film(img, label)
     irradiance = irradiance_uv(film, view_axis)
     if rows_along_u:
         irradiance = irradiance.T
