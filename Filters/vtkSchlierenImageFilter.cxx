@@ -89,14 +89,20 @@ static_assert(int(schlieren::ImagingMode::Schlieren) == vtkSchlierenImageFilter:
 //------------------------------------------------------------------------------
 // Each property reads and writes one field of the scene. Values are stored as
 // given; RequestData refuses those out of range, naming the property.
+namespace {
+// Stores `given` in a scene field, marking the filter modified if it differs.
+template <class T> void Store(vtkObject* self, T& stored, const T& given) {
+  if (!(stored == given)) {
+    stored = given;
+    self->Modified();
+  }
+}
+} // namespace
+
 #define SCHLIEREN_PROPERTY(Name, Type, field)                                                      \
   void vtkSchlierenImageFilter::Set##Name(Type value) {                                            \
     auto& stored = this->Internal->Scene.field;                                                    \
-    const auto given = static_cast<std::decay_t<decltype(stored)>>(value);                         \
-    if (!(stored == given)) {                                                                      \
-      stored = given;                                                                              \
-      this->Modified();                                                                            \
-    }                                                                                              \
+    Store(this, stored, static_cast<std::decay_t<decltype(stored)>>(value));                       \
   }                                                                                                \
   Type vtkSchlierenImageFilter::Get##Name() const {                                                \
     return static_cast<Type>(this->Internal->Scene.field);                                         \
@@ -158,11 +164,7 @@ SCHLIEREN_PROPERTY(PatternSeed, int, bos.pattern.seed)
 #undef SCHLIEREN_PROPERTY
 
 void vtkSchlierenImageFilter::SetBackgroundImage(const char* fileName) {
-  const std::string given = fileName ? fileName : "";
-  if (this->Internal->Scene.backgroundImage != given) {
-    this->Internal->Scene.backgroundImage = given;
-    this->Modified();
-  }
+  Store(this, this->Internal->Scene.backgroundImage, std::string(fileName ? fileName : ""));
 }
 
 const char* vtkSchlierenImageFilter::GetBackgroundImage() const {
@@ -170,11 +172,7 @@ const char* vtkSchlierenImageFilter::GetBackgroundImage() const {
 }
 
 void vtkSchlierenImageFilter::SetSpeciesCoefficients(const char* text) {
-  const std::string given = text ? text : "";
-  if (this->Internal->Scene.medium.speciesCoefficients != given) {
-    this->Internal->Scene.medium.speciesCoefficients = given;
-    this->Modified();
-  }
+  Store(this, this->Internal->Scene.medium.speciesCoefficients, std::string(text ? text : ""));
 }
 
 const char* vtkSchlierenImageFilter::GetSpeciesCoefficients() const {
@@ -182,11 +180,7 @@ const char* vtkSchlierenImageFilter::GetSpeciesCoefficients() const {
 }
 
 void vtkSchlierenImageFilter::SetImageResolution(int width, int height) {
-  std::array<int, 2>& stored = this->Internal->Scene.imageResolution;
-  if (stored[0] != width || stored[1] != height) {
-    stored = {width, height};
-    this->Modified();
-  }
+  Store(this, this->Internal->Scene.imageResolution, std::array<int, 2>{width, height});
 }
 
 void vtkSchlierenImageFilter::SetImageResolution(const int resolution[2]) {
@@ -203,12 +197,7 @@ void vtkSchlierenImageFilter::GetImageResolution(int resolution[2]) const {
 }
 
 void vtkSchlierenImageFilter::SetImageWindow(double u0, double v0, double u1, double v1) {
-  std::array<double, 4>& stored = this->Internal->Scene.imageWindow;
-  const std::array<double, 4> given{u0, v0, u1, v1};
-  if (!(stored == given)) {
-    stored = given;
-    this->Modified();
-  }
+  Store(this, this->Internal->Scene.imageWindow, std::array<double, 4>{u0, v0, u1, v1});
 }
 
 void vtkSchlierenImageFilter::SetImageWindow(const double window[4]) {
@@ -226,12 +215,7 @@ void vtkSchlierenImageFilter::GetImageWindow(double window[4]) const {
 }
 
 void vtkSchlierenImageFilter::SetReferenceTilt(double tu, double tv) {
-  std::array<double, 2>& stored = this->Internal->Scene.referenceTilt;
-  const std::array<double, 2> given{tu, tv};
-  if (!(stored == given)) {
-    stored = given;
-    this->Modified();
-  }
+  Store(this, this->Internal->Scene.referenceTilt, std::array<double, 2>{tu, tv});
 }
 
 void vtkSchlierenImageFilter::SetReferenceTilt(const double tilt[2]) {
