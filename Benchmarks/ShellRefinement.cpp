@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   if (cache == "none") ref.assign(std::size_t(base.width) * base.height, 0.0); // rays only
   if (ref.empty()) {
     ShadowgraphConfig c = preset(Accuracy::Reference);
+    c.refinement.mode = BeamRefinementMode::Uniform;
     c.beamSubdivision = 16;
     ref = render("uniform 16 (reference)", c).img.irradiance;
     if (FILE* f = cache.empty() ? nullptr : std::fopen(cache.c_str(), "wb")) {

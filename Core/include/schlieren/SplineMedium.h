@@ -67,6 +67,11 @@ public:
   }
   Box bounds() const { return grid_.bounds(); }
   double ambientIndex() const { return ambient_; }
+  // Where the spline's pieces meet: planes spaced knotSpacing() apart, with
+  // bounds().lo at knot coordinate boundsKnot() (0, or -1/2 for cell data).
+  // Adaptive steps end on them (Trace.h).
+  Vec3 knotSpacing() const { return grid_.spacing; }
+  double boundsKnot() const { return lo_; }
   // An upper bound, from the coefficients, of the integral of |grad n| / n
   // along any path that crosses the grid once along world axis `axis` (rad):
   // what the imager's launch margin follows from. INFINITY if n may reach 0.

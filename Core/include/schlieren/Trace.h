@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -92,6 +93,16 @@ struct HasInterfaces<
     M, std::void_t<decltype(std::declval<const M&>().distanceToInterface(Vec3{}, Vec3{}))>>
     : std::true_type {};
 
+// A gridded medium may say where its interpolant's pieces meet:
+//   Vec3 knotSpacing() const;  // metres between knot planes, per axis
+//   double boundsKnot() const; // knot coordinate of bounds().lo
+// Adaptive steps then end on knot planes (LaneTracer::alignedStep).
+template <class M, class = void> struct HasKnots : std::false_type {};
+template <class M>
+struct HasKnots<M, std::void_t<decltype(std::declval<const M&>().knotSpacing()),
+                               decltype(std::declval<const M&>().boundsKnot())>> : std::true_type {
+};
+
 struct LaneState {
   OdeState y;
   std::uint32_t steps = 0;
@@ -123,14 +134,18 @@ public:
   LaneTracer(const M& medium, const TraceSettings& ts, const Ray* in, TraceResult* out)
       : medium_(medium), ts_(ts), in_(in), out_(out), box_(medium.bounds()),
         nAmb_(medium.ambientIndex()), h_(ts.stepSize), adaptive_(ts.tolerance > 0),
-        hMin_(1e-4 * h_), errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {}
+        hMin_(1e-4 * h_), errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {
+    initKnots();
+  }
   // A piece of a distributed trace: medium holds the owned box and ghosts.
   LaneTracer(const M& medium, const TraceSettings& ts, const PieceRegion& region,
              const double ambient, const PieceRay* in, PieceRay* out)
       : medium_(medium), ts_(ts), in_(nullptr), out_(nullptr), region_(&region), pin_(in),
         pout_(out), box_(region.global), nAmb_(ambient), h_(ts.stepSize),
         adaptive_(ts.tolerance > 0), hMin_(1e-4 * h_),
-        errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {}
+        errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {
+    initKnots();
+  }
 
   void run(std::size_t n) {
     LaneState lanes[kLanes];
@@ -159,10 +174,21 @@ public:
 private:
   using L = Lanes<S, M>;
 
+  // Knot planes in the box's frame; a piece's box is the whole medium's, so
+  // every rank aligns its steps to the same planes.
+  void initKnots() {
+    if constexpr (HasKnots<M>::value) {
+      const Vec3 h = medium_.knotSpacing();
+      knotInv_ = {1 / h.x, 1 / h.y, 1 / h.z};
+      knotLow_ = medium_.boundsKnot();
+    }
+  }
+
   // The lanes that step together this round: states, step lengths, lane slots.
   struct Round {
     OdeState ys[kLanes];
     double hs[kLanes];
+    bool aligned[kLanes]; // shortened to end on a knot plane
     int slot[kLanes], count = 0;
     bool done[kLanes] = {};
   };
@@ -301,6 +327,40 @@ private:
     return reach >= out && tPiece >= out ? q : std::min(reach, tPiece);
   }
 
+  // An adaptive step of at most about h cut to end on the next knot plane of
+  // the direction's main axis, or on the next multiple of the largest power
+  // of two of knot spacings within h. Below one spacing a step then never
+  // crosses a knot: it integrates one spline piece, on which RK4 keeps its
+  // order; a step across a knot straddles a jump of the spline's third
+  // derivative. Above one spacing steps run from multiple to multiple, as
+  // fixed steps from the box's face do. On a thin shell (the beam-adaptive
+  // benchmark) fixed steps of 0.45 cell land 300 times farther off than
+  // steps of 0.5, and an adaptive step that shrank once at a front would
+  // otherwise stay off the knots for the rest of the ray.
+  double alignedStep(const Vec3& r, const Vec3& dir, double h) const {
+    int a = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::fabs(dir[k]) > std::fabs(dir[a])) a = k;
+    const double rate = std::fabs(dir[a]) * knotInv_[a]; // knots per metre along the ray
+    const double reach = h * rate * (1 + 1e-3);          // a slightly tilted ray keeps whole grains
+    double grain = powerOfTwoBelow(h * knotInv_[a] * (1 + 1e-9)); // the largest within h
+    const double q = (dir[a] > 0 ? 1 : -1) * ((r[a] - box_.lo[a]) * knotInv_[a] + knotLow_);
+    for (int halvings = 0; halvings < 8; ++halvings, grain *= 0.5) {
+      const double ahead = (std::floor(q / grain + 1e-6) + 1) * grain - q;
+      if (ahead <= reach) return ahead / rate;
+    }
+    return h;
+  }
+
+  // 2^floor(log2 x) for a positive normal x, from its exponent bits (no libm call).
+  static double powerOfTwoBelow(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    bits &= 0x7ff0000000000000ull;
+    std::memcpy(&x, &bits, sizeof bits);
+    return x;
+  }
+
   // Readies lane a for this round's step, or ends it; true if the ray is done.
   bool prepare(LaneState& l, int a, Round& round) const {
     if (l.steps >= ts_.maxSteps) {
@@ -311,6 +371,12 @@ private:
     if constexpr (HasQuietRegions<M>::value)
       if (crossQuiet(l, dir) || handOff(l)) return true;
     double hl = l.h;
+    bool aligned = false;
+    if constexpr (HasKnots<M>::value)
+      if (adaptive_) {
+        hl = alignedStep(l.y.r, dir, hl);
+        aligned = hl < l.h;
+      }
     if constexpr (HasInterfaces<M>::value) {
       // Stop just short of the surface, then cross it in a step of 2 eps: every
       // RK4 stage then samples one side only, the side its step lies on.
@@ -320,6 +386,7 @@ private:
     if (box_.contains(l.y.r + hl * dir)) {
       round.ys[round.count] = l.y;
       round.hs[round.count] = hl;
+      round.aligned[round.count] = aligned;
       round.slot[round.count++] = a;
       return false;
     }
@@ -349,7 +416,10 @@ private:
           ++l.steps;
           continue;
         }
-        if (hs >= l.h) l.h = std::min(h_, hs * std::min(2.0, std::max(1.0, factor)));
+        if (hs >= l.h)
+          l.h = std::min(h_, hs * std::min(2.0, std::max(1.0, factor)));
+        else if (round.aligned[c]) // a short step onto a knot plane: may grow, never shrink
+          l.h = std::min(h_, std::max(l.h, hs * std::min(2.0, factor)));
       }
       const RayStatus st = accept(l, next[c], false);
       if (st != RayStatus::StepLimit) {
@@ -372,6 +442,8 @@ private:
   const double nAmb_, h_;
   const bool adaptive_;
   const double hMin_, errPerLength_;
+  Vec3 knotInv_{};
+  double knotLow_ = 0;
 };
 
 template <class M>
