@@ -31,3 +31,12 @@ endif()
 # The prefilter, double whole-volume against float in place, and a medium build.
 add_executable(schlieren_prefilter_benchmark PrefilterSpeed.cpp)
 target_link_libraries(schlieren_prefilter_benchmark PRIVATE schlieren::core schlieren_warnings)
+
+# A Gaussian bump's deflection map against the thin-object law, and its grid
+# and density written as PLOT3D files for other programs.
+add_executable(schlieren_thin_deflection ThinDeflection.cpp Scenes.cpp Harness.cpp)
+target_link_libraries(schlieren_thin_deflection PRIVATE schlieren::core schlieren_warnings)
+
+# The medium's build (slabs, prefilter, quiet map) against a Standard render.
+add_executable(schlieren_build_share BuildShare.cpp Scenes.cpp Harness.cpp)
+target_link_libraries(schlieren_build_share PRIVATE schlieren::core schlieren_warnings)
