@@ -58,8 +58,10 @@
  * Accuracy. DRAFT, STANDARD (the default) and REFERENCE fix the numerics:
  * RK4 on the unit-direction system with adaptive steps (direction-error
  * tolerance 1e-5, 1e-7 and 1e-9 rad over the volume's diagonal; first and
- * largest step 2 cells), 1, 2 and 4 beam-mesh vertices per pixel edge, and
- * 64, 256 and 1024 directions for the sampled source. CUSTOM uses StepSize
+ * largest step 2, 1 and 1 cells, ending on the spline's knot planes), 1, 2
+ * and 4 beam-mesh vertices per pixel edge refined adaptively (to an estimated
+ * error of 0.1, 0.03 and 0.003 within 2, 1 and 2 levels), and 64, 256 and
+ * 1024 directions for the sampled source. CUSTOM uses StepSize
  * (fixed steps), BeamSubdivision, Integrator, BFEC and SourceSamples instead;
  * the presets ignore those five.
  *

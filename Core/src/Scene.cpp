@@ -271,12 +271,13 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
     ShadowgraphConfig preset;
     SchlierenSetup bench;
     applyAccuracy(scene.accuracy, 1.0, preset, &bench);
+    const auto plural = [](double v) { return v == 1 ? "" : "s"; };
     os << " (tolerance " << preset.trace.tolerance << " rad, first and largest step "
-       << preset.trace.stepSize << " cells, beam subdivision " << preset.beamSubdivision << ", "
-       << bench.source.samples << " source samples)";
+       << preset.trace.stepSize << " cell" << plural(preset.trace.stepSize) << ", beam subdivision "
+       << preset.beamSubdivision << ", " << bench.source.samples << " source samples)";
     if (preset.refinement.mode == BeamRefinementMode::Adaptive)
       os << ", beams refined adaptively to " << preset.refinement.tolerance << " within "
-         << preset.refinement.maxLevels << " levels";
+         << preset.refinement.maxLevels << " level" << plural(preset.refinement.maxLevels);
   }
   os << "\n";
   os << in << "BeamSubdivision: " << n.beamSubdivision << "\n";

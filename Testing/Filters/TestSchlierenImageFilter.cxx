@@ -849,11 +849,11 @@ void AccuracyPresets() {
   // The preset's numbers, as PrintSelf reports them from the core.
   const char* presets[] = {
       "Accuracy: Draft (tolerance 1e-05 rad, first and largest step 2 cells, beam subdivision 1, "
-      "64 source samples)",
-      "Accuracy: Standard (tolerance 1e-07 rad, first and largest step 2 cells, beam subdivision "
-      "2, 256 source samples)",
-      "Accuracy: Reference (tolerance 1e-09 rad, first and largest step 2 cells, beam subdivision "
-      "4, 1024 source samples)",
+      "64 source samples), beams refined adaptively to 0.1 within 2 levels",
+      "Accuracy: Standard (tolerance 1e-07 rad, first and largest step 1 cell, beam subdivision "
+      "2, 256 source samples), beams refined adaptively to 0.03 within 1 level",
+      "Accuracy: Reference (tolerance 1e-09 rad, first and largest step 1 cell, beam subdivision "
+      "4, 1024 source samples), beams refined adaptively to 0.003 within 2 levels",
       "Accuracy: Custom\n"};
   for (int a = vtkSchlierenImageFilter::DRAFT; a <= vtkSchlierenImageFilter::CUSTOM; ++a) {
     vtkNew<vtkSchlierenImageFilter> f;

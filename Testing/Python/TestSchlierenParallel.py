@@ -64,6 +64,9 @@ img.Density = ["POINTS", "rho"]
 img.ViewAxis = "+Z"
 img.ImageResolution = [96, 64]
 img.ScreenDistance = 1.0
+# Uniform beams and fixed steps: the presets' adaptive refinement may flip a
+# beam's decision on round-off between 1 and N ranks (TestSchlierenDistributed.py).
+img.Accuracy = "Custom"
 img.UpdatePipeline()
 
 # Rank 0 holds the image.
@@ -89,7 +92,9 @@ else:
         problems.append("%s pixels, the reference has %s" % (e.shape, ref.shape))
     else:
         difference = float(np.max(np.abs(e - ref)))
-        print("largest difference from the 1-rank image: %.3g" % difference)
+        print("largest difference from the 1-rank image: %.3g (%d of %d pixels over 1e-6, RMS %.2g)"
+              % (difference, int(np.count_nonzero(np.abs(e - ref) > 1e-6)), e.size,
+                 float(np.sqrt(np.mean((e - ref) ** 2)))))
         if difference > 1e-6:
             problems.append("the %d-rank image differs from the 1-rank image" % ranks)
     if problems:
