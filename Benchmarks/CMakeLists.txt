@@ -31,3 +31,7 @@ endif()
 # The prefilter, double whole-volume against float in place, and a medium build.
 add_executable(schlieren_prefilter_benchmark PrefilterSpeed.cpp)
 target_link_libraries(schlieren_prefilter_benchmark PRIVATE schlieren::core schlieren_warnings)
+
+# The render end to end against the plain kernel on the same ray steps.
+add_executable(schlieren_end_to_end EndToEnd.cpp NaiveKernel.cpp)
+target_link_libraries(schlieren_end_to_end PRIVATE schlieren::core schlieren_warnings)

@@ -5,6 +5,7 @@ add_executable(schlieren_core_tests
   BeamMeshTest.cpp
   BeamRefinementTest.cpp
   BosTest.cpp
+  BatchedSamplingTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
   CutoffTest.cpp

@@ -3,6 +3,9 @@
 // schemes, optional BFEC. Templated on the medium: no virtual call per step.
 #include "schlieren/Medium.h"
 
+#include <type_traits>
+#include <utility>
+
 namespace schlieren {
 
 enum class RaySystem {
@@ -45,7 +48,20 @@ inline OdeState axpy(const OdeState& y, double h, const OdeState& k) {
 // lookups overlap in the CPU instead of waiting on one ray's dependency chain.
 // Every lane runs the same instructions on its own data, so a ray's result does
 // not depend on which rays share its group.
-inline constexpr int kLanes = 8;
+inline constexpr int kLanes = kBatch;
+
+// A medium that samples a whole batch at once (Medium.h's sampleMany).
+template <class M, class = void> struct HasSampleMany : std::false_type {};
+template <class M>
+struct HasSampleMany<M, std::void_t<decltype(std::declval<const M&>().sampleMany(
+                            std::declval<const PointBatch&>(), 0, std::declval<SampleBatch&>()))>>
+    : std::true_type {};
+
+} // namespace schlieren
+
+#include "schlieren/LaneBatch.h"
+
+namespace schlieren {
 
 template <RaySystem S, class M> struct Lanes {
   using Ode = RayOde<S, M>;
@@ -54,6 +70,10 @@ template <RaySystem S, class M> struct Lanes {
   // h/6 |k4 - f(y_n+1)| of the direction's local error.
   static void stepOnce(const M& m, StepScheme sch, const OdeState* y, const double* h,
                        OdeState* out, int count, double* err = nullptr) {
+    if constexpr (HasSampleMany<M>::value) {
+      BatchLanes<S, M>::stepOnce(m, sch, y, h, out, count, err);
+      return;
+    }
     if (sch == StepScheme::ForwardEuler) {
       for (int k = 0; k < count; ++k)
         out[k] = axpy(y[k], h[k], Ode::rate(m, y[k]));

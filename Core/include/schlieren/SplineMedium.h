@@ -65,6 +65,15 @@ public:
       return {ambient_, {}};
     return method_ == GradientMethod::SplineDerivative ? sampleSpline(u) : sampleGridGradient(u);
   }
+  // sample() of count points at once (the tracer's lanes, one RK4 stage). The
+  // spline derivative then lays four rays across one vector
+  // (SplineMediumBatch.h); it agrees with sample() to float round-off, and a
+  // point's result does not depend on the others. GridGradient samples one by one.
+  inline void sampleMany(const PointBatch& p, int count, SampleBatch& s) const;
+  // Off: sampleMany is sample() point by point, the portable reference that
+  // the batched path is tested against. On by default.
+  void setBatchedSampling(bool on) { batched_ = on; }
+  bool batchedSampling() const { return batched_; }
   Box bounds() const { return grid_.bounds(); }
   double ambientIndex() const { return ambient_; }
   // An upper bound, from the coefficients, of the integral of |grad n| / n
@@ -139,6 +148,7 @@ private:
   // where present and to scalar code elsewhere.
   typedef Scalar Lanes __attribute__((vector_size(4 * sizeof(Scalar))));
   typedef Scalar Half __attribute__((vector_size(8 * sizeof(Scalar))));
+  typedef Scalar Quad __attribute__((vector_size(16 * sizeof(Scalar)))); // 4 rays x 4 lanes
   static Lanes load(const Scalar* p) {
     Lanes v;
     std::memcpy(&v, p, sizeof(v));
@@ -192,6 +202,9 @@ private:
             {double(gx) * invh_.x, double(gy) * invh_.y, double(gz) * invh_.z}};
   }
 
+  // The spline derivative of points g .. g + 3 of a batch (SplineMediumBatch.h).
+  inline void sampleSpline4(const PointBatch& p, int g, int count, SampleBatch& out) const;
+
   MediumSample sampleGridGradient(const Vec3& u) const {
     Scalar t[3];
     const Scalar* base = taps(u, 4, t);
@@ -235,7 +248,14 @@ private:
   std::vector<std::uint8_t> quiet_; // per brick, x fastest; empty: no skipping
   Lattice bricks_;
   double brick_ = 8.0; // cells per brick edge
+  bool batched_ = true;
 };
+
+} // namespace schlieren
+
+#include "schlieren/SplineMediumBatch.h"
+
+namespace schlieren {
 
 extern template class SplineMedium<float>;
 extern template class SplineMedium<double>;

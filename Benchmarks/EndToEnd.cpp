@@ -1,0 +1,112 @@
+// The render end to end against the plain kernel (NaiveKernel.h) on the same
+// ray steps: the filter's scene in the core. rho = 1.2 + 2 exp(-r^2 / 2 s^2)
+// kg/m^3, s = 5 mm, on N^3 points over +-20 mm, n = 1 + K rho (air, 532 nm);
+// shadowgraph at 0.5 m, WIDTH^2 pixels, one beam vertex per pixel corner,
+// fixed steps of 0.5 cell, film only, all threads given. Wall time, best of
+// `repeats`, for the batched lookup and the one-ray lookup of the spline
+// medium, then the plain kernel tracing parallel rays over the launched
+// rectangle, scaled to the render's step count.
+//   schlieren_end_to_end [N WIDTH THREADS repeats]   (default 128 512 2 3)
+#include "NaiveKernel.h"
+
+#include "schlieren/GladstoneDale.h"
+#include "schlieren/Imager.h"
+#include "schlieren/SplineMedium.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+using namespace schlieren;
+
+namespace {
+
+double seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const int N = argc > 1 ? std::atoi(argv[1]) : 128, width = argc > 2 ? std::atoi(argv[2]) : 512;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 2,
+            repeats = argc > 4 ? std::atoi(argv[4]) : 3;
+  UniformGrid g;
+  g.dims = {N, N, N};
+  const double h = 40e-3 / (N - 1), s = 5e-3;
+  g.spacing = {h, h, h};
+  g.origin = {-20e-3, -20e-3, -20e-3};
+  const double K = gladstoneDaleCoefficient("air", 532e-9);
+  std::vector<double> n(g.sampleCount());
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i) {
+        const Vec3 p = g.worldFromIndex({double(i), double(j), double(k)});
+        n[g.linearIndex(i, j, k)] = 1.0 + K * (1.2 + 2.0 * std::exp(-dot(p, p) / (2 * s * s)));
+      }
+  SplineMedium<float> medium(g, n.data(), n.size(), 1.0 + K * 1.2);
+
+  ShadowgraphConfig c;
+  c.width = c.height = width;
+  c.screenDistance = 0.5;
+  c.beamSubdivision = 1;
+  c.trace.stepSize = 0.5 * h;
+  c.sourceMap = false;
+  c.execution = {threads, false, 64};
+  double best[2] = {INFINITY, INFINITY};
+  ShadowgraphImage img[2];
+  for (int r = 0; r < repeats; ++r)
+    for (int batched = 1; batched >= 0; --batched) {
+      medium.setBatchedSampling(batched != 0);
+      const double t0 = seconds();
+      img[batched] = renderShadowgraph(medium, c);
+      best[batched] = std::min(best[batched], seconds() - t0);
+    }
+  double dI = 0;
+  for (std::size_t q = 0; q < img[0].irradiance.size(); ++q)
+    dI = std::max(dI, std::fabs(img[0].irradiance[q] - img[1].irradiance[q]));
+  const double steps = double(img[1].vertexRays.steps);
+
+  // The plain kernel: parallel rays along +z over the launched rectangle, a
+  // (WIDTH + 1)^2 lattice like the vertices, rows split over the threads.
+  const bench::NaiveMedium naive = bench::makeNaiveMedium(g, n);
+  const std::array<double, 4> L = img[1].launched;
+  const int side = width + 1;
+  double naiveBest = INFINITY, naiveSteps = 0;
+  for (int r = 0; r < repeats; ++r) {
+    std::atomic<std::uint64_t> total{0};
+    std::atomic<int> nextRow{0};
+    const double t0 = seconds();
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&] {
+        std::uint64_t mine = 0;
+        for (int j = nextRow++; j < side; j = nextRow++)
+          for (int i = 0; i < side; ++i) {
+            const Vec3 p{L[0] + (L[2] - L[0]) * i / (side - 1),
+                         L[1] + (L[3] - L[1]) * j / (side - 1), g.origin.z};
+            mine += bench::naiveTrace(naive, p, {0, 0, 1}, c.trace.stepSize);
+          }
+        total += mine;
+      });
+    for (std::thread& t : pool)
+      t.join();
+    naiveBest = std::min(naiveBest, seconds() - t0);
+    naiveSteps = double(total);
+  }
+  const double naiveForRender = naiveBest / naiveSteps * steps;
+  std::printf("%d^3, %d^2, %d thread(s), best of %d\n", N, width, threads, repeats);
+  std::printf("render, batched lookup:  %.3f s, %.0f ray steps (%.2f M steps/s)\n", best[1], steps,
+              steps / best[1] / 1e6);
+  std::printf("render, one-ray lookup:  %.3f s; largest |dI| against batched %.3g\n", best[0], dI);
+  std::printf("plain kernel:            %.3f s for %.0f steps, %.3f s for the render's steps\n",
+              naiveBest, naiveSteps, naiveForRender);
+  std::printf("plain / render: batched %.2f, one-ray %.2f\n", naiveForRender / best[1],
+              naiveForRender / best[0]);
+  return 0;
+}
