@@ -47,7 +47,9 @@ inline OdeState axpy(const OdeState& y, double h, const OdeState& k) {
 // the medium for every lane before the next stage starts, so the independent
 // lookups overlap in the CPU instead of waiting on one ray's dependency chain.
 // Every lane runs the same instructions on its own data, so a ray's result does
-// not depend on which rays share its group.
+// not depend on which rays share its group. 16 lanes: with a batched medium
+// (LaneBatch.h) four groups of four rays per stage keep the lookups' latency
+// hidden (8 lanes measured 15 % slower, 32 slightly slower).
 inline constexpr int kLanes = kBatch;
 
 // A medium that samples a whole batch at once (Medium.h's sampleMany).

@@ -19,7 +19,7 @@ struct MediumSample {
 
 // Points and samples of one batch, as structure of arrays: the layout that
 // lets both the medium and the integrator lay the arithmetic across rays.
-inline constexpr int kBatch = 8;
+inline constexpr int kBatch = 16;
 struct PointBatch {
   alignas(64) double x[kBatch], y[kBatch], z[kBatch];
 };

@@ -8,6 +8,10 @@
 // two, and builds without -march=native lower it to SSE2 or scalar code.
 // Included by SplineMedium.h; not for direct use.
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace schlieren {
 
 namespace splinebatch {
@@ -55,12 +59,17 @@ void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
       (ux >= lo_) & (ux <= hi_[0]) & (uy >= lo_) & (uy <= hi_[1]) & (uz >= lo_) & (uz <= hi_[2]);
   const D4 lo = D4{} + lo_;
   const D4 ua[3] = {inside ? ux : lo, inside ? uy : lo, inside ? uz : lo};
+  // floor as a truncation corrected below zero: exact for |u| < 2^52.
+  L4 cell[3];
   D4 fl[3];
-  for (int a = 0; a < 3; ++a)
-    for (int r = 0; r < 4; ++r)
-      fl[a][r] = std::floor(ua[a][r]);
-  const L4 cx = __builtin_convertvector(fl[0], L4), cy = __builtin_convertvector(fl[1], L4),
-           cz = __builtin_convertvector(fl[2], L4);
+  for (int a = 0; a < 3; ++a) {
+    const L4 c = __builtin_convertvector(ua[a], L4);
+    const D4 f = __builtin_convertvector(c, D4);
+    const L4 above = f > ua[a];
+    cell[a] = c + above; // true is -1
+    fl[a] = above ? f - 1.0 : f;
+  }
+  const L4 cx = cell[0], cy = cell[1], cz = cell[2];
   const long long sy = (long long)padded_.stride(1), sz = (long long)padded_.stride(2);
   const L4 off = (cx - 1 + kPad) + (cy - 1 + kPad) * sy + (cz - 1 + kPad) * sz;
   const Scalar* base[4];
@@ -68,16 +77,34 @@ void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
     base[r] = coeff_.data() + off[r];
   const D4 t[3] = {ua[0] - fl[0], ua[1] - fl[1], ua[2] - fl[2]};
   // Lane 4r + a: ray r, axis a (lane 3 of each group unused), as weights3.
-  const Quad T = {Scalar(t[0][0]), Scalar(t[1][0]), Scalar(t[2][0]), 0,
-                  Scalar(t[0][1]), Scalar(t[1][1]), Scalar(t[2][1]), 0,
-                  Scalar(t[0][2]), Scalar(t[1][2]), Scalar(t[2][2]), 0,
-                  Scalar(t[0][3]), Scalar(t[1][3]), Scalar(t[2][3]), 0};
+  typedef Scalar S4 __attribute__((vector_size(4 * sizeof(Scalar))));
+  const Pair t01 =
+                 __builtin_shufflevector(__builtin_convertvector(t[0], S4),
+                                         __builtin_convertvector(t[1], S4), 0, 1, 2, 3, 4, 5, 6, 7),
+             t2z = __builtin_shufflevector(__builtin_convertvector(t[2], S4), S4{}, 0, 1, 2, 3, 4,
+                                           5, 6, 7);
+  const Quad tAxis =
+      __builtin_shufflevector(t01, t2z, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const Quad T =
+      __builtin_shufflevector(tAxis, tAxis, 0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
   const Quad S = Scalar(1) - T, T2 = T * T, S2 = S * S;
   const Quad W[4] = {S2 * S * Scalar(1.0 / 6.0), Scalar(2.0 / 3.0) - T2 + Scalar(0.5) * T2 * T,
                      Scalar(2.0 / 3.0) - S2 + Scalar(0.5) * S2 * S, T2 * T * Scalar(1.0 / 6.0)};
   const Quad D[4] = {Scalar(-0.5) * S2, T * (Scalar(1.5) * T - Scalar(2)),
                      S * (Scalar(2) - Scalar(1.5) * S), Scalar(0.5) * T2};
+  // One 4-tap x-row of each ray: the four rays' rows side by side.
   auto row = [&](long long at) {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(Scalar) == 4) {
+      // Two-step inserts from memory: no cross-lane shuffle of a whole register.
+      const __m256 r01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(base[0] + at)),
+                                              _mm_loadu_ps(base[1] + at), 1);
+      const __m256 r23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(base[2] + at)),
+                                              _mm_loadu_ps(base[3] + at), 1);
+      return Quad(__builtin_shufflevector(Pair(r01), Pair(r23), 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10,
+                                          11, 12, 13, 14, 15));
+    }
+#endif
     const Lanes r0 = load(base[0] + at), r1 = load(base[1] + at), r2 = load(base[2] + at),
                 r3 = load(base[3] + at);
     const Pair p01 = __builtin_shufflevector(r0, r1, 0, 1, 2, 3, 4, 5, 6, 7);
@@ -112,7 +139,6 @@ void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
   // Channel-major (lane 4 ch + r), as the batch holds them.
   const Quad soa =
       __builtin_shufflevector(sum, sum, 0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
-  typedef Scalar S4 __attribute__((vector_size(4 * sizeof(Scalar))));
 #define SCHLIEREN_CHANNEL(ch)                                                                      \
   __builtin_convertvector(                                                                         \
       S4(__builtin_shufflevector(soa, soa, 4 * ch, 4 * ch + 1, 4 * ch + 2, 4 * ch + 3)), D4)
