@@ -3,7 +3,8 @@
 // kg/m^3, s = 5 mm, on N^3 points over +-20 mm, n = 1 + K rho (air, 532 nm);
 // shadowgraph at 0.5 m, WIDTH^2 pixels, one beam vertex per pixel corner,
 // fixed steps of 0.5 cell, film only, all threads given. Wall time, best of
-// `repeats`, for the batched lookup and the one-ray lookup of the spline
+// `repeats` (and the process's CPU time of that run: steadier on a shared
+// machine), for the batched lookup and the one-ray lookup of the spline
 // medium, then the plain kernel tracing parallel rays over the launched
 // rectangle, scaled to the render's step count.
 //   schlieren_end_to_end [N WIDTH THREADS repeats]   (default 128 512 2 3)
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <thread>
 #include <vector>
 
@@ -29,6 +31,18 @@ namespace {
 double seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
+
+double cpuSeconds() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+// Keeps the best wall time and the CPU time of that run.
+struct Best {
+  double wall = INFINITY, cpu = 0;
+  void add(double w, double c) {
+    if (w < wall) wall = w, cpu = c;
+  }
+};
 
 } // namespace
 
@@ -58,14 +72,14 @@ int main(int argc, char** argv) {
   c.trace.stepSize = 0.5 * h;
   c.sourceMap = false;
   c.execution = {threads, false, 64};
-  double best[2] = {INFINITY, INFINITY};
+  Best best[2];
   ShadowgraphImage img[2];
   for (int r = 0; r < repeats; ++r)
     for (int batched = 1; batched >= 0; --batched) {
       medium.setBatchedSampling(batched != 0);
-      const double t0 = seconds();
+      const double t0 = seconds(), c0 = cpuSeconds();
       img[batched] = renderShadowgraph(medium, c);
-      best[batched] = std::min(best[batched], seconds() - t0);
+      best[batched].add(seconds() - t0, cpuSeconds() - c0);
     }
   double dI = 0;
   for (std::size_t q = 0; q < img[0].irradiance.size(); ++q)
@@ -77,11 +91,12 @@ int main(int argc, char** argv) {
   const bench::NaiveMedium naive = bench::makeNaiveMedium(g, n);
   const std::array<double, 4> L = img[1].launched;
   const int side = width + 1;
-  double naiveBest = INFINITY, naiveSteps = 0;
+  Best naiveBest;
+  double naiveSteps = 0;
   for (int r = 0; r < repeats; ++r) {
     std::atomic<std::uint64_t> total{0};
     std::atomic<int> nextRow{0};
-    const double t0 = seconds();
+    const double t0 = seconds(), c0 = cpuSeconds();
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&] {
@@ -96,17 +111,21 @@ int main(int argc, char** argv) {
       });
     for (std::thread& t : pool)
       t.join();
-    naiveBest = std::min(naiveBest, seconds() - t0);
+    naiveBest.add(seconds() - t0, cpuSeconds() - c0);
     naiveSteps = double(total);
   }
-  const double naiveForRender = naiveBest / naiveSteps * steps;
-  std::printf("%d^3, %d^2, %d thread(s), best of %d\n", N, width, threads, repeats);
-  std::printf("render, batched lookup:  %.3f s, %.0f ray steps (%.2f M steps/s)\n", best[1], steps,
-              steps / best[1] / 1e6);
-  std::printf("render, one-ray lookup:  %.3f s; largest |dI| against batched %.3g\n", best[0], dI);
-  std::printf("plain kernel:            %.3f s for %.0f steps, %.3f s for the render's steps\n",
-              naiveBest, naiveSteps, naiveForRender);
-  std::printf("plain / render: batched %.2f, one-ray %.2f\n", naiveForRender / best[1],
-              naiveForRender / best[0]);
+  const double scale = steps / naiveSteps;
+  std::printf("%d^3, %d^2, %d thread(s), best of %d (wall s, CPU s of all threads)\n", N, width,
+              threads, repeats);
+  std::printf("render, batched lookup:  %.3f, %.3f; %.0f ray steps\n", best[1].wall, best[1].cpu,
+              steps);
+  std::printf("render, one-ray lookup:  %.3f, %.3f; largest |dI| against batched %.3g\n",
+              best[0].wall, best[0].cpu, dI);
+  std::printf("plain kernel:            %.3f, %.3f for %.0f steps; %.3f, %.3f for the render's\n",
+              naiveBest.wall, naiveBest.cpu, naiveSteps, naiveBest.wall * scale,
+              naiveBest.cpu * scale);
+  std::printf("plain / render, wall: batched %.2f, one-ray %.2f; CPU: batched %.2f, one-ray %.2f\n",
+              naiveBest.wall * scale / best[1].wall, naiveBest.wall * scale / best[0].wall,
+              naiveBest.cpu * scale / best[1].cpu, naiveBest.cpu * scale / best[0].cpu);
   return 0;
 }
