@@ -158,10 +158,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  // Work per RK4 step, counted from the kernel's source (SplineMedium.h,
-  // Integrators.h): ~485 flop per spline lookup with derivatives (4-wide float
-  // weights and taps), 4 lookups, ~95 for the RK4 combination and the
-  // unit-direction rate; 64 float taps (256 bytes) read per lookup.
+  // Work per RK4 step, counted from the kernel's source (SplineMediumBatch.h,
+  // LaneBatch.h): ~490 flop per spline lookup with derivatives (a group of
+  // four rays: weights on 16 lanes, 16 rows x 2 FMA and 4 slabs x 3 FMA on
+  // 16 lanes, the x weights and the reduction), 4 lookups, ~140 for the RK4
+  // combination and the unit-direction rate in double; 64 float taps (256
+  // bytes) read per lookup.
   const double flopPerStep = 2100, bytesPerStep = 4 * 64 * 4;
   // The machine's speed drifts (shared, virtualised): peak and kernel are
   // measured in alternation, and the fraction is the median of each round's.
