@@ -1,8 +1,9 @@
 #pragma once
 // SplineMedium's batched lookup: the spline derivative for four rays at once,
 // laid across one 16-lane vector as 4 rays x 4 x-taps. Each ray's x-row of taps
-// is 4 contiguous coefficients, so a register is four 4-wide row loads; the
-// y and z weights are broadcast within each ray's 4-lane group. Lanes of
+// is 4 contiguous coefficients, so a register is four 4-wide row loads (with
+// AVX-512: two loads, two inserts from memory, one 256-bit insert); the y and
+// z weights are broadcast within each ray's 4-lane group. Lanes of
 // different rays never mix: a ray's sample does not depend on its batch mates.
 // GCC/Clang vector extensions: AVX-512 holds a vector in one register, AVX2 in
 // two, and builds without -march=native lower it to SSE2 or scalar code.
@@ -14,7 +15,6 @@
 
 namespace schlieren {
 
-namespace splinebatch {
 // Lane 4r + c of the result takes lane 4r + k of v: within every ray's group,
 // broadcast element k.
 #define SCHLIEREN_SPLAT4(v, k)                                                                     \
@@ -30,7 +30,6 @@ namespace splinebatch {
   __builtin_shufflevector(a, b, 0, 1, 16, 17, 4, 5, 20, 21, 8, 9, 24, 25, 12, 13, 28, 29)
 #define SCHLIEREN_HIGH4(a, b)                                                                      \
   __builtin_shufflevector(a, b, 2, 3, 18, 19, 6, 7, 22, 23, 10, 11, 26, 27, 14, 15, 30, 31)
-} // namespace splinebatch
 
 template <class Scalar>
 void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
