@@ -40,3 +40,7 @@ target_link_libraries(schlieren_thin_deflection PRIVATE schlieren::core schliere
 # The medium's build (slabs, prefilter, quiet map) against a Standard render.
 add_executable(schlieren_build_share BuildShare.cpp Scenes.cpp Harness.cpp)
 target_link_libraries(schlieren_build_share PRIVATE schlieren::core schlieren_warnings)
+
+# The render end to end against the plain kernel on the same ray steps.
+add_executable(schlieren_end_to_end EndToEnd.cpp NaiveKernel.cpp)
+target_link_libraries(schlieren_end_to_end PRIVATE schlieren::core schlieren_warnings)
