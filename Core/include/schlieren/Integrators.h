@@ -24,7 +24,9 @@ struct OdeState {
 
 template <RaySystem S, class M> struct RayOde {
   static OdeState rate(const M& medium, const OdeState& y) {
-    const MediumSample m = medium.sample(y.r);
+    return rateFrom(medium.sample(y.r), y);
+  }
+  static OdeState rateFrom(const MediumSample& m, const OdeState& y) {
     if constexpr (S == RaySystem::UnitDirection) {
       const double inv = 1.0 / m.n;
       return {y.d, (m.grad - dot(m.grad, y.d) * y.d) * inv, m.n};
@@ -59,6 +61,16 @@ struct HasSampleMany<M, std::void_t<decltype(std::declval<const M&>().sampleMany
                             std::declval<const PointBatch&>(), 0, std::declval<SampleBatch&>()))>>
     : std::true_type {};
 
+// The medium's samples at each lane's start point (taken where `have` is
+// false, else reused) and, with an error estimate, at its end point: an
+// accepted step's last sample is the next step's first, and a rejected step's
+// first is its retry's. A sample is a function of the point alone, so reuse
+// changes no bit of the result; it saves one lookup in five per adaptive step.
+struct LaneSamples {
+  MediumSample start[kLanes], end[kLanes];
+  bool have[kLanes] = {};
+};
+
 } // namespace schlieren
 
 #include "schlieren/LaneBatch.h"
@@ -70,19 +82,28 @@ template <RaySystem S, class M> struct Lanes {
 
   // err (RK4 only, optional): per lane the embedded third-order estimate
   // h/6 |k4 - f(y_n+1)| of the direction's local error.
+  // cache (optional): the lanes' samples, see LaneSamples.
   static void stepOnce(const M& m, StepScheme sch, const OdeState* y, const double* h,
-                       OdeState* out, int count, double* err = nullptr) {
+                       OdeState* out, int count, double* err = nullptr,
+                       LaneSamples* cache = nullptr) {
     if constexpr (HasSampleMany<M>::value) {
-      BatchLanes<S, M>::stepOnce(m, sch, y, h, out, count, err);
+      BatchLanes<S, M>::stepOnce(m, sch, y, h, out, count, err, cache);
       return;
+    }
+    OdeState k1[kLanes];
+    for (int k = 0; k < count; ++k) {
+      if (!cache) {
+        k1[k] = Ode::rate(m, y[k]);
+        continue;
+      }
+      if (!cache->have[k]) cache->start[k] = m.sample(y[k].r), cache->have[k] = true;
+      k1[k] = Ode::rateFrom(cache->start[k], y[k]);
     }
     if (sch == StepScheme::ForwardEuler) {
       for (int k = 0; k < count; ++k)
-        out[k] = axpy(y[k], h[k], Ode::rate(m, y[k]));
+        out[k] = axpy(y[k], h[k], k1[k]);
     } else {
-      OdeState k1[kLanes], k2[kLanes], k3[kLanes], k4[kLanes];
-      for (int k = 0; k < count; ++k)
-        k1[k] = Ode::rate(m, y[k]);
+      OdeState k2[kLanes], k3[kLanes], k4[kLanes];
       for (int k = 0; k < count; ++k)
         k2[k] = Ode::rate(m, axpy(y[k], 0.5 * h[k], k1[k]));
       for (int k = 0; k < count; ++k)
@@ -97,7 +118,9 @@ template <RaySystem S, class M> struct Lanes {
       }
       if (err)
         for (int k = 0; k < count; ++k) {
-          const OdeState k5 = Ode::rate(m, out[k]);
+          const MediumSample last = m.sample(out[k].r);
+          if (cache) cache->end[k] = last;
+          const OdeState k5 = Ode::rateFrom(last, out[k]);
           err[k] = std::fabs(h[k]) / 6.0 * length(k4[k].d - k5.d);
         }
     }
@@ -110,8 +133,8 @@ template <RaySystem S, class M> struct Lanes {
   // by half the round-trip error, forward again. It raises odd-order schemes by
   // one order; RK4 (even order) is unchanged.
   static void step(const M& m, StepScheme sch, bool bfec, const OdeState* y, const double* h,
-                   OdeState* out, int count, double* err = nullptr) {
-    if (!bfec) return stepOnce(m, sch, y, h, out, count, err);
+                   OdeState* out, int count, double* err = nullptr, LaneSamples* cache = nullptr) {
+    if (!bfec) return stepOnce(m, sch, y, h, out, count, err, cache);
     OdeState fwd[kLanes], back[kLanes], start[kLanes];
     double neg[kLanes] = {};
     for (int k = 0; k < count; ++k)

@@ -25,13 +25,50 @@ template <RaySystem S, class M> struct BatchLanes {
     }
   }
 
-  // k = f(y) for all lanes, the medium sampled at y's positions in one call.
-  static void rate(const M& m, const State& y, int count, State& k) {
+  // The medium at y's positions, in one call.
+  static void sample(const M& m, const State& y, int count, SampleBatch& s) {
     PointBatch p;
     for (int i = 0; i < N; ++i)
       p.x[i] = y.rx[i], p.y[i] = y.ry[i], p.z[i] = y.rz[i];
-    SampleBatch s;
     m.sampleMany(p, count, s);
+  }
+
+  // The start samples: those the cache lacks taken in one call, then all
+  // read from it.
+  static void startSamples(const M& m, const State& y, int count, LaneSamples& cache,
+                           SampleBatch& s) {
+    PointBatch p;
+    int missing[N], nm = 0;
+    for (int i = 0; i < count; ++i)
+      if (!cache.have[i]) {
+        p.x[nm] = y.rx[i], p.y[nm] = y.ry[i], p.z[nm] = y.rz[i];
+        missing[nm++] = i;
+      }
+    if (nm > 0) {
+      for (int j = nm; j < N; ++j)
+        p.x[j] = p.x[0], p.y[j] = p.y[0], p.z[j] = p.z[0];
+      SampleBatch t;
+      m.sampleMany(p, nm, t);
+      for (int j = 0; j < nm; ++j) {
+        cache.start[missing[j]] = {t.n[j], {t.gx[j], t.gy[j], t.gz[j]}};
+        cache.have[missing[j]] = true;
+      }
+    }
+    for (int i = 0; i < count; ++i) {
+      const MediumSample& q = cache.start[i];
+      s.n[i] = q.n, s.gx[i] = q.grad.x, s.gy[i] = q.grad.y, s.gz[i] = q.grad.z;
+    }
+  }
+
+  // k = f(y) for all lanes, the medium sampled at y's positions in one call.
+  static void rate(const M& m, const State& y, int count, State& k) {
+    SampleBatch s;
+    sample(m, y, count, s);
+    rateFrom(s, y, count, k);
+  }
+
+  // k = f(y) from the samples s of lanes [0, count).
+  static void rateFrom(SampleBatch& s, const State& y, int count, State& k) {
     for (int i = count; i < N; ++i) // lanes past count: lane 0's sample
       s.n[i] = s.n[0], s.gx[i] = s.gx[0], s.gy[i] = s.gy[0], s.gz[i] = s.gz[0];
     for (int i = 0; i < N; ++i) {
@@ -62,17 +99,22 @@ template <RaySystem S, class M> struct BatchLanes {
   }
 
   static void stepOnce(const M& m, StepScheme sch, const OdeState* y0, const double* h0,
-                       OdeState* out, int count, double* err) {
+                       OdeState* out, int count, double* err, LaneSamples* cache) {
     State y, k1, k2, k3, k4, t, o;
     load(y0, count, y);
     alignas(64) double h[N];
     for (int i = 0; i < N; ++i)
       h[i] = h0[i < count ? i : 0];
-    if (sch == StepScheme::ForwardEuler) {
-      rate(m, y, count, k1);
-      axpy(y, 1.0, h, k1, o);
+    if (cache) {
+      SampleBatch s;
+      startSamples(m, y, count, *cache, s);
+      rateFrom(s, y, count, k1);
     } else {
       rate(m, y, count, k1);
+    }
+    if (sch == StepScheme::ForwardEuler) {
+      axpy(y, 1.0, h, k1, o);
+    } else {
       axpy(y, 0.5, h, k1, t);
       rate(m, t, count, k2);
       axpy(y, 0.5, h, k2, t);
@@ -90,7 +132,12 @@ template <RaySystem S, class M> struct BatchLanes {
           os[q][i] = ys[q][i] + h[i] / 6.0 * (a[q][i] + 2.0 * (b[q][i] + c[q][i]) + d[q][i]);
       if (err) {
         State k5;
-        rate(m, o, count, k5);
+        SampleBatch s;
+        sample(m, o, count, s);
+        if (cache)
+          for (int i = 0; i < count; ++i)
+            cache->end[i] = {s.n[i], {s.gx[i], s.gy[i], s.gz[i]}};
+        rateFrom(s, o, count, k5);
         for (int i = 0; i < count; ++i) {
           const Vec3 e{k4.dx[i] - k5.dx[i], k4.dy[i] - k5.dy[i], k4.dz[i] - k5.dz[i]};
           err[i] = std::fabs(h[i]) / 6.0 * length(e);

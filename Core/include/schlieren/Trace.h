@@ -108,6 +108,8 @@ struct LaneState {
   std::uint32_t steps = 0;
   std::size_t index = 0; // which ray
   double h = 0;          // next step (adaptive), else the fixed step
+  MediumSample at;       // the medium at y.r, if `have` (LaneSamples)
+  bool have = false;
 };
 
 template <RaySystem S> inline Vec3 directionOf(const OdeState& y) {
@@ -189,6 +191,7 @@ private:
     OdeState ys[kLanes];
     double hs[kLanes];
     bool aligned[kLanes]; // shortened to end on a knot plane
+    LaneSamples samples;
     int slot[kLanes], count = 0;
     bool done[kLanes] = {};
   };
@@ -288,6 +291,7 @@ private:
       L::step(medium_, ts_.scheme, ts_.bfec, &next, &delta, &corrected, 1);
       next = corrected;
     }
+    l.have = false;
     return accept(l, next, axis >= 0);
   }
 
@@ -309,6 +313,7 @@ private:
     }
     l.y.r += q * dir;
     l.y.opl += nAmb_ * q;
+    l.have = false;
     return false;
   }
 
@@ -387,6 +392,8 @@ private:
       round.ys[round.count] = l.y;
       round.hs[round.count] = hl;
       round.aligned[round.count] = aligned;
+      round.samples.start[round.count] = l.at;
+      round.samples.have[round.count] = l.have;
       round.slot[round.count++] = a;
       return false;
     }
@@ -402,7 +409,7 @@ private:
     OdeState next[kLanes];
     double err[kLanes];
     L::step(medium_, ts_.scheme, ts_.bfec, round.ys, round.hs, next, round.count,
-            adaptive_ ? err : nullptr);
+            adaptive_ ? err : nullptr, adaptive_ ? &round.samples : nullptr);
     for (int c = 0; c < round.count; ++c) {
       LaneState& l = lanes[round.slot[c]];
       const double hs = round.hs[c];
@@ -413,6 +420,7 @@ private:
         const double factor = e > 0 ? 0.9 * std::cbrt(allowed / e) : 2.0;
         if (e > allowed && hs > hMin_) { // reject: retry shorter (the work still counts)
           l.h = std::max(hMin_, hs * std::max(0.2, factor));
+          l.at = round.samples.start[c], l.have = true;
           ++l.steps;
           continue;
         }
@@ -422,6 +430,7 @@ private:
           l.h = std::min(h_, std::max(l.h, hs * std::min(2.0, factor)));
       }
       const RayStatus st = accept(l, next[c], false);
+      l.at = round.samples.end[c], l.have = adaptive_;
       if (st != RayStatus::StepLimit) {
         finish(l, st);
         round.done[round.slot[c]] = true;
