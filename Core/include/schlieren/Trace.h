@@ -224,7 +224,7 @@ private:
   bool enterBox(const Ray& ray, std::size_t i, LaneState& l) const {
     double t0, t1;
     if (!intersectBox(box_, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
-    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_};
+    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_, {}, false};
     if (t0 > 0.0) {
       l.y.r += t0 * ray.w;
       l.y.opl += nAmb_ * t0;
@@ -243,7 +243,7 @@ private:
     if (p.h == 0) {
       if (!enterBox(Ray{p.y.r, p.y.d, p.y.opl}, i, l)) return false;
     } else {
-      l = LaneState{p.y, p.steps, i, p.h};
+      l = LaneState{p.y, p.steps, i, p.h, {}, false};
     }
     if (region_->owns(l.y.r)) return true;
     finish(l, RayStatus::StepLimit, true);
