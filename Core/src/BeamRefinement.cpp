@@ -111,6 +111,8 @@ void BeamRefiner::bisect(std::uint32_t t, std::vector<std::uint32_t>& work) {
     const auto p = ordered(s);
     unlink(s);
     const std::uint32_t second = std::uint32_t(m.triangles.size());
+    changed_.push_back(s);
+    changed_.push_back(second);
     m.triangles[s] = {p[2], p[0], mid};
     m.triangles.push_back({p[1], p[2], mid});
     const std::uint8_t depth = std::uint8_t(depth_[s] + 1), target = target_[s];
@@ -138,6 +140,20 @@ void BeamRefiner::refine(const std::vector<char>& marked) {
     work.pop_back();
     if (depth_[t] < target_[t]) bisect(t, work);
   }
+}
+
+std::vector<std::uint32_t> BeamRefiner::affected() const {
+  std::vector<std::uint32_t> out;
+  out.reserve(4 * changed_.size());
+  for (std::uint32_t t : changed_) {
+    if (t >= mesh_->triangles.size()) continue;
+    out.push_back(t);
+    for (std::uint32_t n : neighbours(t))
+      if (n != kNone) out.push_back(n);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 int BeamRefiner::maxLevel() const {
@@ -193,62 +209,60 @@ BeamMap beamMap(const BeamMesh& mesh, std::size_t t, const LandedBeams& l, doubl
 
 } // namespace
 
+namespace {
+
+// Beam t's estimated error (see beamErrors) from its own map and its
+// neighbours' across each edge they share.
+double beamError(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& l,
+                 std::uint32_t t, double collapsed) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto& q = mesh.triangles[t];
+  const auto& fate = *l.fate;
+  if (fate[q[0]] != fate[q[1]] || fate[q[0]] != fate[q[2]]) return inf; // a fate's boundary
+  if (fate[q[0]]) return 0.0;                                           // none of its light lands
+  const BeamMap bm = beamMap(mesh, t, l, collapsed);
+  if (!bm.landed) return inf; // collapsed to a point: a caustic
+  // Per edge shared with a landed beam: the Jacobian's jump, reaching from
+  // the edge's midpoint to this beam's opposite vertex, and the share's jump;
+  // the largest of each.
+  double stray = 0.0, jump = 0.0;
+  const std::array<std::uint32_t, 3> across = refiner.neighbours(t);
+  for (int k = 0; k < 3; ++k) {
+    if (across[k] == BeamRefiner::kNone) continue;
+    const BeamMap other = beamMap(mesh, across[k], l, collapsed);
+    if (!other.landed) continue;
+    if ((bm.filmArea2 > 0) != (other.filmArea2 > 0)) return inf; // a fold runs between them
+    const std::uint32_t a = q[k], b = q[(k + 1) % 3], o = q[(k + 2) % 3];
+    const double du = mesh.u[o] - 0.5 * (mesh.u[a] + mesh.u[b]);
+    const double dv = mesh.v[o] - 0.5 * (mesh.v[a] + mesh.v[b]);
+    const double ju = (other.j[0] - bm.j[0]) * du + (other.j[1] - bm.j[1]) * dv;
+    const double jv = (other.j[2] - bm.j[2]) * du + (other.j[3] - bm.j[3]) * dv;
+    stray = std::max(stray, 0.25 * std::sqrt(ju * ju + jv * jv));
+    if (l.share) jump = std::max(jump, std::fabs((*l.share)[t] - (*l.share)[across[k]]));
+  }
+  const double areaSrc2 = mesh.area(t) * 2;
+  const double irradiance = areaSrc2 / std::fabs(bm.filmArea2);
+  const double share = l.share ? (*l.share)[t] : 1.0;
+  return irradiance * (share * stray + 0.5 * jump * std::sqrt(areaSrc2)) / l.pixel;
+}
+
+} // namespace
+
+void updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& l,
+                      const std::vector<std::uint32_t>& beams, std::vector<double>& error) {
+  const double collapsed = 2e-14 * l.pixel * l.pixel; // depositBox's point rule
+  error.resize(mesh.triangles.size(), 0.0);
+  for (std::uint32_t t : beams)
+    error[t] = beamError(mesh, refiner, l, t, collapsed);
+}
+
 std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
                                const LandedBeams& l) {
-  const std::size_t nt = mesh.triangles.size();
-  const double inf = std::numeric_limits<double>::infinity();
-  const double collapsed = 2e-14 * l.pixel * l.pixel; // depositBox's point rule
-  std::vector<BeamMap> maps(nt);
-  for (std::size_t t = 0; t < nt; ++t)
-    maps[t] = beamMap(mesh, t, l, collapsed);
-  // Per edge shared by two landed beams: the Jacobian's jump, reaching from
-  // the edge's midpoint to each beam's opposite vertex, and the share's jump.
-  // Each beam keeps its largest (a maximum: the order of edges does not matter).
-  std::vector<double> stray(nt, 0.0), jump(nt, 0.0);
-  refiner.forEachSharedEdge(
-      [&](std::uint32_t a, std::uint32_t b, std::uint32_t t0, std::uint32_t t1) {
-        const BeamMap &m0 = maps[t0], &m1 = maps[t1];
-        if (!m0.landed || !m1.landed) return;
-        if ((m0.filmArea2 > 0) != (m1.filmArea2 > 0)) {
-          stray[t0] = stray[t1] = inf; // a fold runs between them
-          return;
-        }
-        const double mu = 0.5 * (mesh.u[a] + mesh.u[b]), mv = 0.5 * (mesh.v[a] + mesh.v[b]);
-        for (int side = 0; side < 2; ++side) {
-          const std::uint32_t t = side ? t1 : t0;
-          const BeamMap &bm = side ? m1 : m0, &other = side ? m0 : m1;
-          const auto& q = mesh.triangles[t];
-          const std::uint32_t o = q[0] + q[1] + q[2] - a - b; // the vertex off the edge
-          const double du = mesh.u[o] - mu, dv = mesh.v[o] - mv;
-          const double ju = (other.j[0] - bm.j[0]) * du + (other.j[1] - bm.j[1]) * dv;
-          const double jv = (other.j[2] - bm.j[2]) * du + (other.j[3] - bm.j[3]) * dv;
-          stray[t] = std::max(stray[t], 0.25 * std::hypot(ju, jv));
-        }
-        if (l.share) {
-          const double d = std::fabs((*l.share)[t0] - (*l.share)[t1]);
-          jump[t0] = std::max(jump[t0], d);
-          jump[t1] = std::max(jump[t1], d);
-        }
-      });
-  std::vector<double> error(nt, 0.0);
-  const auto& fate = *l.fate;
-  for (std::size_t t = 0; t < nt; ++t) {
-    const auto& q = mesh.triangles[t];
-    if (fate[q[0]] != fate[q[1]] || fate[q[0]] != fate[q[2]]) {
-      error[t] = inf; // a fate's boundary runs through the beam
-      continue;
-    }
-    if (fate[q[0]]) continue; // none of its light lands
-    const BeamMap& bm = maps[t];
-    if (!bm.landed) {
-      error[t] = inf; // collapsed to a point: a caustic
-      continue;
-    }
-    const double areaSrc2 = mesh.area(t) * 2;
-    const double irradiance = areaSrc2 / std::fabs(bm.filmArea2);
-    const double share = l.share ? (*l.share)[t] : 1.0;
-    error[t] = irradiance * (share * stray[t] + 0.5 * jump[t] * std::sqrt(areaSrc2)) / l.pixel;
-  }
+  std::vector<std::uint32_t> all(mesh.triangles.size());
+  for (std::size_t t = 0; t < all.size(); ++t)
+    all[t] = std::uint32_t(t);
+  std::vector<double> error;
+  updateBeamErrors(mesh, refiner, l, all, error);
   return error;
 }
 

@@ -60,14 +60,27 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
   std::vector<char> marked;
   const LandedBeams landed{&vr.film, &fate, &shares, std::min(plan.pixels.du, plan.pixels.dv)};
   double left = std::floor(rayBudget);
+  std::vector<double> error;
   for (int round = 0; round <= 2 * rs.maxLevels + 1; ++round) {
+    // Only what the last refinement changed: new vertices' fates, the
+    // bisected and new beams' shares, and the errors of those beams and of
+    // their neighbours (the others' estimates depend on nothing that moved).
+    const std::size_t oldVertices = fate.size();
     fate.resize(vr.fate.size());
-    for (std::size_t i = 0; i < fate.size(); ++i)
+    for (std::size_t i = oldVertices; i < fate.size(); ++i)
       fate[i] = std::uint8_t(vr.fate[i]);
     shares.resize(mesh.triangles.size());
-    for (std::size_t t = 0; t < shares.size(); ++t)
-      shares[t] = share(t);
-    const std::vector<double> error = beamErrors(mesh, refiner, landed);
+    if (round == 0) {
+      for (std::size_t t = 0; t < shares.size(); ++t)
+        shares[t] = share(t);
+      error = beamErrors(mesh, refiner, landed);
+    } else {
+      const std::vector<std::uint32_t> affected = refiner.affected();
+      for (std::uint32_t t : affected)
+        shares[t] = share(t);
+      updateBeamErrors(mesh, refiner, landed, affected, error);
+    }
+    refiner.clearChanged();
     // A marked beam adds about 3 vertices, its closure a few more.
     std::size_t limit = std::size_t(left / 3);
     const std::size_t before = mesh.vertexCount();

@@ -40,6 +40,11 @@ public:
   // the others are appended, all in an order fixed by the marks alone.
   void refine(const std::vector<char>& marked);
 
+  // The beams bisected or made since clearChanged(), with their neighbours
+  // (whose error estimates they enter), sorted, each once.
+  std::vector<std::uint32_t> affected() const;
+  void clearChanged() { changed_.clear(); }
+
   // Levels a beam has completed: two bisections each.
   int level(std::size_t t) const { return depth_[t] / 2; }
   int maxDepth() const;
@@ -68,7 +73,8 @@ private:
 
   BeamMesh* mesh_;
   std::vector<std::uint8_t> depth_, target_, edge_;
-  std::unordered_map<std::uint64_t, std::uint32_t> midpoint_;              // edge -> vertex
+  std::vector<std::uint32_t> changed_;                        // beams bisected or made (may repeat)
+  std::unordered_map<std::uint64_t, std::uint32_t> midpoint_; // edge -> vertex
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> onEdge_; // edge -> beams
 };
 
@@ -90,6 +96,10 @@ struct LandedBeams {
 // through it) or it collapsed to a point (a caustic).
 std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
                                const LandedBeams& landed);
+// The same for `beams` only, into error (resized to the mesh's beams; the
+// others keep their values): after a refinement, its affected() beams.
+void updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& landed,
+                      const std::vector<std::uint32_t>& beams, std::vector<double>& error);
 
 // The beams to refine: those whose error exceeds `tolerance` and whose level
 // is below `maxLevels`, at most `limit` of them, the largest errors first
