@@ -5,9 +5,10 @@ image from one.
     mpiexec -n 2 pvbatch TestSchlierenParallel.py <Schlieren.so> <work-dir> compare
 
 `write` (one rank) saves the volume and the reference image into work-dir;
-`compare` renders the same volume read in parallel and compares. For now the
-filter asks for the whole volume on every rank and renders on rank 0 only (the
-other ranks' outputs are empty), so the images must agree to round-off.
+`compare` renders the same volume read in parallel and compares. The ranks
+trace their pieces together and rank 0 holds the film (the other ranks'
+outputs are empty); with uniform beams and fixed steps (Custom) the images
+must agree to round-off.
 Fails by raising: under pvbatch a sys.exit() on rank 0 would leave the other
 ranks waiting and get them killed.
 """
