@@ -407,7 +407,7 @@ private:
   // retried shorter.
   void advance(LaneState* lanes, Round& round) const {
     OdeState next[kLanes];
-    double err[kLanes];
+    double err[kLanes] = {};
     L::step(medium_, ts_.scheme, ts_.bfec, round.ys, round.hs, next, round.count,
             adaptive_ ? err : nullptr, adaptive_ ? &round.samples : nullptr);
     for (int c = 0; c < round.count; ++c) {
