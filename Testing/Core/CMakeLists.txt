@@ -13,6 +13,7 @@ add_executable(schlieren_core_tests
   GladstoneDaleTest.cpp
   ImagerTest.cpp
   InterferometerTest.cpp
+  KnotAlignedStepsTest.cpp
   LensTest.cpp
   PieceTraceTest.cpp
   PrefilterInPlaceTest.cpp
