@@ -142,17 +142,26 @@ void BeamRefiner::refine(const std::vector<char>& marked) {
   }
 }
 
+namespace {
+void sortUnique(std::vector<std::uint32_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+} // namespace
+
+std::vector<std::uint32_t> BeamRefiner::changed() const {
+  std::vector<std::uint32_t> out = changed_;
+  sortUnique(out);
+  return out;
+}
+
 std::vector<std::uint32_t> BeamRefiner::affected() const {
-  std::vector<std::uint32_t> out;
-  out.reserve(4 * changed_.size());
-  for (std::uint32_t t : changed_) {
-    if (t >= mesh_->triangles.size()) continue;
-    out.push_back(t);
-    for (std::uint32_t n : neighbours(t))
-      if (n != kNone) out.push_back(n);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  std::vector<std::uint32_t> out = changed();
+  const std::size_t n = out.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t t : neighbours(out[i]))
+      if (t != kNone) out.push_back(t);
+  sortUnique(out);
   return out;
 }
 

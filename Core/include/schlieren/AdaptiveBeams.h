@@ -75,10 +75,9 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
         shares[t] = share(t);
       error = beamErrors(mesh, refiner, landed);
     } else {
-      const std::vector<std::uint32_t> affected = refiner.affected();
-      for (std::uint32_t t : affected)
+      for (std::uint32_t t : refiner.changed())
         shares[t] = share(t);
-      updateBeamErrors(mesh, refiner, landed, affected, error);
+      updateBeamErrors(mesh, refiner, landed, refiner.affected(), error);
     }
     refiner.clearChanged();
     // A marked beam adds about 3 vertices, its closure a few more.

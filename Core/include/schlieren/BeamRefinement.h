@@ -40,8 +40,9 @@ public:
   // the others are appended, all in an order fixed by the marks alone.
   void refine(const std::vector<char>& marked);
 
-  // The beams bisected or made since clearChanged(), with their neighbours
-  // (whose error estimates they enter), sorted, each once.
+  // The beams bisected or made since clearChanged(), sorted, each once; and
+  // those with their neighbours (whose error estimates they enter).
+  std::vector<std::uint32_t> changed() const;
   std::vector<std::uint32_t> affected() const;
   void clearChanged() { changed_.clear(); }
 
@@ -53,12 +54,6 @@ public:
   // The beams across edges (q0, q1), (q1, q2), (q2, q0) of beam t (edge k
   // runs from q[k] to q[k+1]), kNone on the aperture's rim.
   std::array<std::uint32_t, 3> neighbours(std::size_t t) const;
-  // f(a, b, t0, t1) for each edge (a, b) between two beams t0 and t1, in no
-  // particular order.
-  template <class F> void forEachSharedEdge(const F& f) const {
-    for (const auto& [k, beams] : onEdge_)
-      if (beams[1] != kNone) f(std::uint32_t(k >> 32), std::uint32_t(k), beams[0], beams[1]);
-  }
 
 private:
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
@@ -73,8 +68,7 @@ private:
 
   BeamMesh* mesh_;
   std::vector<std::uint8_t> depth_, target_, edge_;
-  std::vector<std::uint32_t> changed_;                        // beams bisected or made (may repeat)
-  std::unordered_map<std::uint64_t, std::uint32_t> midpoint_; // edge -> vertex
+  std::vector<std::uint32_t> changed_; // beams bisected or made (may repeat)
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> onEdge_; // edge -> beams
 };
 
