@@ -10,10 +10,10 @@
 // Both support the schlieren bench with the analytic source (ideal lens).
 #include "Harness.h"
 
-#include "schlieren/BeamMesh.h"
-#include "schlieren/Imager.h"
-#include "schlieren/Optics.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/beams/BeamMesh.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/optics/Optics.h"
+#include "schlieren/rays/TraceBatch.h"
 
 #include <algorithm>
 #include <cmath>

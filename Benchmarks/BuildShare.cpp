@@ -9,11 +9,11 @@
 // um) on N^3 points over +-4 sigma, L = 0.1 m. "build": the build alone.
 #include "Scenes.h"
 
-#include "schlieren/Accuracy.h"
-#include "schlieren/Constants.h"
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/Imager.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Accuracy.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Constants.h"
 
 #include <chrono>
 #include <cmath>

@@ -10,9 +10,9 @@
 //   schlieren_end_to_end [N WIDTH THREADS repeats]   (default 128 512 2 3)
 #include "NaiveKernel.h"
 
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/Imager.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/SplineMedium.h"
 
 #include <algorithm>
 #include <atomic>

@@ -2,7 +2,7 @@
 // Shared pieces of the speed-against-error harness: the film every method
 // renders onto, the reference it is judged against, resource measurement and
 // the CSV rows.
-#include "schlieren/Rasterizer.h"
+#include "schlieren/sensor/Rasterizer.h"
 
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include "NaiveKernel.h"
 
-#include "schlieren/BSpline.h"
+#include "schlieren/medium/BSpline.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 // with a clamped index computed per tap, RK4 on the unit-direction system. It is
 // what a first straightforward implementation looks like, and the yardstick the
 // core's kernel is measured against.
-#include "schlieren/Grid.h"
-#include "schlieren/Vec3.h"
+#include "schlieren/medium/Grid.h"
+#include "schlieren/support/Vec3.h"
 
 #include <cstdint>
 #include <vector>

@@ -3,8 +3,8 @@
 // throughput as a fraction of both. Prints key,value lines (CSV) on stdout.
 //   schlieren_peak_probe [--mb SIZE]   (streamed array, default 1024 MB: well
 //                                       past the last-level cache)
-#include "schlieren/SplineMedium.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/TraceBatch.h"
 
 #include <immintrin.h>
 

@@ -3,8 +3,8 @@
 // in-place float one on the padded coefficients (prefilterPadded), and the
 // spline medium's whole build from slabs. Best of 3, wall time, all threads.
 //   schlieren_prefilter_benchmark [N]
-#include "schlieren/PrefilterInPlace.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/medium/PrefilterInPlace.h"
+#include "schlieren/medium/SplineMedium.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,9 +3,9 @@
 // with a wave on it, 256^3 points over the unit cube, 256^2 shadowgraph at
 // L = 0.3, step 0.5 cells, one thread. Prints wall times, steps and the image
 // difference between the two.
-#include "schlieren/Constants.h"
-#include "schlieren/Imager.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Constants.h"
 
 #include <chrono>
 #include <cmath>

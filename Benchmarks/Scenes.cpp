@@ -1,7 +1,7 @@
 #include "Scenes.h"
 
-#include "schlieren/Constants.h"
-#include "schlieren/Trace.h"
+#include "schlieren/rays/Trace.h"
+#include "schlieren/support/Constants.h"
 
 #include <algorithm>
 #include <stdexcept>

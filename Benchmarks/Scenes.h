@@ -2,9 +2,9 @@
 // The scenes of the speed-against-error harness and their reference images.
 #include "Harness.h"
 
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/Grid.h"
-#include "schlieren/Medium.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/medium/Grid.h"
+#include "schlieren/medium/Medium.h"
 
 #include <cmath>
 #include <vector>

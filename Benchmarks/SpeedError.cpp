@@ -11,10 +11,10 @@
 #include "TrilinearMedium.h"
 #include "VtiReader.h"
 
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/Imager.h"
-#include "schlieren/Spectral.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/Spectral.h"
+#include "schlieren/medium/SplineMedium.h"
 
 #include <cstdio>
 #include <fstream>

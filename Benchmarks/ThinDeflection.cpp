@@ -20,10 +20,10 @@
 // PHI0 (m, default 2e-6): the peak optical path difference of the whole line.
 #include "Scenes.h"
 
-#include "schlieren/Accuracy.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Imager.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Accuracy.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Constants.h"
 
 #include <cmath>
 #include <cstdint>

@@ -4,8 +4,8 @@
 // rays along +z through it, step 0.5 cells, float coefficient storage.
 #include "NaiveKernel.h"
 
-#include "schlieren/SplineMedium.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/TraceBatch.h"
 
 #include <benchmark/benchmark.h>
 

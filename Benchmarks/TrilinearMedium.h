@@ -5,9 +5,9 @@
 // but has kinks on every cell face, which a shadowgraph (the derivative of the
 // deflection) shows as the grid's imprint. Satisfies the medium concept of
 // schlieren/Medium.h.
-#include "schlieren/Error.h"
-#include "schlieren/Grid.h"
-#include "schlieren/Medium.h"
+#include "schlieren/medium/Grid.h"
+#include "schlieren/medium/Medium.h"
+#include "schlieren/support/Error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // Float32, inline base64 (format="binary", uncompressed), little-endian,
 // UInt64 headers — the layout of Data/demo_volume.vti. Anything else is
 // rejected with a message rather than misread.
-#include "schlieren/Grid.h"
+#include "schlieren/medium/Grid.h"
 
 #include <string>
 #include <vector>

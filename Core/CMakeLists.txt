@@ -1,34 +1,35 @@
 add_library(schlieren_core
-  src/Ambient.cpp
-  src/BeamMesh.cpp
-  src/BeamRefinement.cpp
-  src/Bos.cpp
-  src/BSpline.cpp
-  src/CurvilinearMedium.cpp
-  src/Cutoff.cpp
-  src/GladstoneDale.cpp
-  src/Grid.cpp
-  src/IdealGas.cpp
-  src/Imager.cpp
-  src/Interferometer.cpp
-  src/Memory.cpp
-  src/Optics.cpp
-  src/PrefilterInPlace.cpp
-  src/Rasterizer.cpp
-  src/RefractiveIndex.cpp
-  src/Scene.cpp
-  src/Sensor.cpp
-  src/PieceTrace.cpp
-  src/SourceMap.cpp
-  src/SplineMedium.cpp
-  src/SplineMediumSlabs.cpp
-  src/Spectral.cpp
-  src/Trace.cpp
-  src/ValidMask.cpp
+  src/beams/BeamMesh.cpp
+  src/beams/BeamRefinement.cpp
+  src/imager/Imager.cpp
+  src/imager/Scene.cpp
+  src/imager/SourceMap.cpp
+  src/medium/Ambient.cpp
+  src/medium/BSpline.cpp
+  src/medium/CurvilinearMedium.cpp
+  src/medium/GladstoneDale.cpp
+  src/medium/Grid.cpp
+  src/medium/IdealGas.cpp
+  src/medium/PrefilterInPlace.cpp
+  src/medium/RefractiveIndex.cpp
+  src/medium/Spectral.cpp
+  src/medium/SplineMedium.cpp
+  src/medium/SplineMediumSlabs.cpp
+  src/medium/ValidMask.cpp
+  src/modes/Bos.cpp
+  src/modes/Interferometer.cpp
+  src/optics/Cutoff.cpp
+  src/optics/Optics.cpp
+  src/rays/PieceTrace.cpp
+  src/rays/Trace.cpp
+  src/sensor/Rasterizer.cpp
+  src/sensor/Sensor.cpp
+  src/support/Memory.cpp
 )
 add_library(schlieren::core ALIAS schlieren_core)
-target_include_directories(schlieren_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(schlieren_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src) # the sources' own helpers (support/Describe.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(schlieren_core PUBLIC TBB::tbb PRIVATE PkgConfig::FFTW3 schlieren_warnings)

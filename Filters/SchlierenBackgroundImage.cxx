@@ -6,7 +6,7 @@
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <cmath>
 #include <fstream>

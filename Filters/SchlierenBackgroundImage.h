@@ -2,7 +2,7 @@
 // The background-oriented schlieren's image background from a PNG file, as
 // the core takes it: grey levels 0 .. 1, u (the image's x) fastest, from its
 // bottom row. Internal to the filter.
-#include "schlieren/Bos.h"
+#include "schlieren/modes/Bos.h"
 
 #include <string>
 

@@ -7,7 +7,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <algorithm>
 #include <cmath>

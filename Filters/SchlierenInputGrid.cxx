@@ -7,7 +7,7 @@
 #include "vtkRectilinearGrid.h"
 #include "vtkStructuredGrid.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <algorithm>
 #include <cmath>

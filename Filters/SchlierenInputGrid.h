@@ -3,7 +3,7 @@
 // (vtkImageData, or a vtkRectilinearGrid with evenly spaced coordinates) or a
 // curvilinear one (vtkStructuredGrid, unevenly spaced vtkRectilinearGrid),
 // with the samples' positions in metres. Internal to the filter.
-#include "schlieren/Grid.h"
+#include "schlieren/medium/Grid.h"
 
 #include <array>
 #include <string>

@@ -5,7 +5,7 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <algorithm>
 #include <sstream>

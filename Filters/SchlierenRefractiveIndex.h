@@ -4,7 +4,7 @@
 // gas), with optional species mass fractions, and ParaView's valid-point mask.
 // The physics and every check are the core's (schlieren/RefractiveIndex.h);
 // this only reads the VTK arrays. Internal to the filter.
-#include "schlieren/RefractiveIndex.h"
+#include "schlieren/medium/RefractiveIndex.h"
 
 #include <array>
 #include <string>

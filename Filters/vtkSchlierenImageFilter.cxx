@@ -26,15 +26,15 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
-#include "schlieren/Ambient.h"
-#include "schlieren/CurvilinearMedium.h"
-#include "schlieren/Error.h"
-#include "schlieren/Memory.h"
-#include "schlieren/PieceTrace.h"
-#include "schlieren/Scene.h"
-#include "schlieren/Sensor.h"
-#include "schlieren/Spectral.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Scene.h"
+#include "schlieren/medium/Ambient.h"
+#include "schlieren/medium/CurvilinearMedium.h"
+#include "schlieren/medium/Spectral.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/PieceTrace.h"
+#include "schlieren/sensor/Sensor.h"
+#include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
 // B1-B4 of NUMERICS.md section 7: the cubic B-spline prefilter and evaluation,
 // for both mirror conventions.
-#include "schlieren/BSpline.h"
-#include "schlieren/Constants.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/medium/BSpline.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Constants.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // against its one-ray reference path: samples and a whole shadowgraph agree to
 // float round-off, a point's sample does not depend on its batch mates, and the
 // image is bitwise the same for any thread count.
-#include "schlieren/Imager.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/SplineMedium.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The beam mesh tiles its rectangle exactly, and the rasteriser's areas are exact.
-#include "schlieren/BeamMesh.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Error.h"
-#include "schlieren/Rasterizer.h"
+#include "schlieren/beams/BeamMesh.h"
+#include "schlieren/sensor/Rasterizer.h"
+#include "schlieren/support/Constants.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

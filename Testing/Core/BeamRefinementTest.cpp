@@ -4,9 +4,9 @@
 // within its level cap and ray budget, with its power budget closed.
 #include "TestSupport.h"
 
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Imager.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/support/Constants.h"
 
 #include <gtest/gtest.h>
 

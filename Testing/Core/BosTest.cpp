@@ -3,8 +3,8 @@
 // means of the shifted pattern, and by cross-correlation with the
 // reference), undisturbed light shows the reference, the dots do not depend
 // on the thread count, an image background, refused settings.
-#include "schlieren/Bos.h"
-#include "schlieren/AnalyticMedia.h"
+#include "schlieren/modes/Bos.h"
+#include "schlieren/medium/AnalyticMedia.h"
 
 #include "TestSupport.h"
 

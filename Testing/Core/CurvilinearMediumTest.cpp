@@ -1,11 +1,11 @@
 // The curvilinear-grid medium: an affine grid against the equivalent uniform
 // SplineMedium, a polar grid against the analytic field (error and order), the
 // locator's round trip, and the errors bad grids must raise.
-#include "schlieren/CurvilinearMedium.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Error.h"
-#include "schlieren/SplineMedium.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/medium/CurvilinearMedium.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/TraceBatch.h"
+#include "schlieren/support/Constants.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

@@ -1,9 +1,9 @@
 // Cutoff types (Cutoff.h): names, checks, transmission in [0, 1], each shape's
 // exact passing fraction against a brute-force sum over the source image, the
 // sampled model's beam share, and resolution once before tracing.
-#include "schlieren/Constants.h"
-#include "schlieren/Error.h"
-#include "schlieren/Optics.h"
+#include "schlieren/optics/Optics.h"
+#include "schlieren/support/Constants.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

@@ -6,12 +6,12 @@
 // never another exception, a crash or a hang (ctest's TIMEOUT guards that).
 // SCHLIEREN_FUZZ_SEED=k shifts every seed by k, to explore beyond the fixed
 // cases ctest runs; SCHLIEREN_FUZZ_VERBOSE=1 prints each case before it runs.
-#include "schlieren/CurvilinearMedium.h"
-#include "schlieren/Error.h"
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/Imager.h"
-#include "schlieren/RefractiveIndex.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/CurvilinearMedium.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/RefractiveIndex.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

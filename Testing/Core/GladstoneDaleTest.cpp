@@ -1,7 +1,7 @@
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/IdealGas.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/IdealGas.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // brute force, the graded filter's linear response on the calibration lens
 // without saturation, the colour wheel's hue against the deflection's
 // direction on a Gaussian phase object, power bookkeeping, refused values.
-#include "schlieren/Imager.h"
-#include "schlieren/Optics.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/optics/Optics.h"
 
 #include "PhaseObjects.h"
 #include "TestSupport.h"

@@ -1,10 +1,10 @@
 // The film-plane imager against exact shadowgraphs (NUMERICS.md section 2):
 // uniform light, affine maps (S4), the linear ramp (S3), power bookkeeping (S5),
 // the Gaussian phase object (S1) and its caustics (S2).
-#include "schlieren/Imager.h"
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Error.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/support/Constants.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

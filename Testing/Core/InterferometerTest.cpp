@@ -2,7 +2,7 @@
 // integral over pixel cells, the infinite-fringe interferogram of a Gaussian
 // phase object against cos^2(pi OPD / lambda), finite fringes spaced lambda /
 // |t|, the power bookkeeping and the refused settings.
-#include "schlieren/Interferometer.h"
+#include "schlieren/modes/Interferometer.h"
 
 #include "PhaseObjects.h"
 #include "TestSupport.h"

@@ -3,8 +3,8 @@
 // the step error estimate does not see: off the knots, a tighter tolerance
 // could land rays farther off than a looser one (on a thin shell, 1e-7 rad was
 // 16 times worse than 1e-5). On the knots the error falls with the tolerance.
-#include "schlieren/SplineMedium.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/TraceBatch.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The schlieren lens's limits: a thick lens's clear diameter (where its
 // surfaces meet) and the refusal of light it cannot cover, and of a lens placed
 // inside the volume.
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/Error.h"
-#include "schlieren/Imager.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

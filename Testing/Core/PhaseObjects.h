@@ -1,9 +1,9 @@
 #pragma once
 // Phase objects with closed-form deflection and optical path, for the tests
 // of the knife edge, the graded filter, the colour wheel and the interferometer.
-#include "schlieren/Constants.h"
-#include "schlieren/Medium.h"
-#include "schlieren/Trace.h"
+#include "schlieren/medium/Medium.h"
+#include "schlieren/rays/Trace.h"
+#include "schlieren/support/Constants.h"
 
 #include <cmath>
 

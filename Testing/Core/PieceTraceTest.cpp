@@ -2,8 +2,8 @@
 // spline medium built over one piece and its ghost layers is from the one
 // built over the whole volume (the recursive prefilter sees a mirror boundary
 // at the ghosts' edge; its effect decays as 0.268^k).
-#include "schlieren/PieceTrace.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/rays/PieceTrace.h"
+#include "schlieren/medium/SplineMedium.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The in-place prefilter of padded float or double volumes and the slab-built
 // spline medium against the whole-volume double prefilter they replace.
-#include "schlieren/PrefilterInPlace.h"
-#include "schlieren/Ambient.h"
-#include "schlieren/Error.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/medium/PrefilterInPlace.h"
+#include "schlieren/medium/Ambient.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

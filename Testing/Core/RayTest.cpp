@@ -1,9 +1,9 @@
 // R1-R10 and T1 of NUMERICS.md section 7: the ray equation against closed-form
 // paths in graded-index media, vector Snell's law, and BFEC orders.
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Snell.h"
-#include "schlieren/Trace.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/optics/Snell.h"
+#include "schlieren/rays/Trace.h"
+#include "schlieren/support/Constants.h"
 
 #include <gtest/gtest.h>
 

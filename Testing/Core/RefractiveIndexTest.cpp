@@ -1,10 +1,10 @@
 // The refractive-index field from solver arrays: plausibility bounds, settings
 // named as the filter's properties, species given twice, masks.
-#include "schlieren/RefractiveIndex.h"
+#include "schlieren/medium/RefractiveIndex.h"
 
-#include "schlieren/Error.h"
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/IdealGas.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/IdealGas.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

@@ -1,10 +1,10 @@
 // The render's budget: memory for any pixel shape, the total ray steps, the
 // per-ray step limit, and an allocation that fails anyway.
-#include "schlieren/Imager.h"
+#include "schlieren/imager/Imager.h"
 
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/BeamMesh.h"
-#include "schlieren/Error.h"
+#include "schlieren/beams/BeamMesh.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

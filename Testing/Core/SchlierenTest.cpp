@@ -2,9 +2,9 @@
 // for both source models and several edge angles, dark field, the thick lens,
 // power bookkeeping with blocked and lost light, and the boundary-layer pattern.
 #include "PhaseObjects.h"
-#include "schlieren/AnalyticMedia.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Imager.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/support/Constants.h"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // noise against its variance, the gamma law, saturation without wrap-around,
 // noise that depends on the seed and the pixel only, the fill factor on a sharp
 // edge against its exact coverage, and every bad setting refused.
-#include "schlieren/Sensor.h"
-#include "schlieren/Imager.h"
-#include "schlieren/Rasterizer.h"
-#include "schlieren/Scene.h"
+#include "schlieren/sensor/Sensor.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/imager/Scene.h"
+#include "schlieren/sensor/Rasterizer.h"
 
 #include "TestSupport.h"
 

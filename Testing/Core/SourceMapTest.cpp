@@ -1,7 +1,7 @@
 // The source-plane map from the film's own vertex rays (SourceMap.h) against
 // one traced ray per pixel centre: within its stated bound h^2 / 2 max|D^2 f|,
 // second order in the beam edge h, and with no second trace.
-#include "schlieren/Imager.h"
+#include "schlieren/imager/Imager.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Spectral reconstruction: DCT upsampling and derivatives on their exact basis,
 // on smooth data, and the accuracy and cost of the three gradient methods on a
 // smooth field and on a sharp front. Also the ideal-gas helpers' inputs.
-#include "schlieren/Spectral.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Error.h"
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/medium/Spectral.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Constants.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

@@ -1,9 +1,9 @@
 // The gridded spline medium: tracing through a sampled analytic field against
 // the analytic field itself, and the errors bad grids and samples must raise.
-#include "schlieren/SplineMedium.h"
-#include "schlieren/Constants.h"
-#include "schlieren/Error.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/TraceBatch.h"
+#include "schlieren/support/Constants.h"
+#include "schlieren/support/Error.h"
 
 #include "TestSupport.h"
 

@@ -1,8 +1,8 @@
 #pragma once
 // Helpers shared by the core tests.
-#include "schlieren/Error.h"
-#include "schlieren/Grid.h"
-#include "schlieren/TraceBatch.h"
+#include "schlieren/medium/Grid.h"
+#include "schlieren/rays/TraceBatch.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

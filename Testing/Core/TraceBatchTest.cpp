@@ -1,8 +1,8 @@
 // The batch tracer: identical bits for any thread count, agreement with the
 // single-ray path, progress from the calling thread, cancellation, bad input.
-#include "schlieren/TraceBatch.h"
-#include "schlieren/Error.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/rays/TraceBatch.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

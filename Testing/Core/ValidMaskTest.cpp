@@ -1,6 +1,6 @@
-#include "schlieren/ValidMask.h"
+#include "schlieren/medium/ValidMask.h"
 
-#include "schlieren/Error.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 

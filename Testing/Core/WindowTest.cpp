@@ -3,9 +3,9 @@
 // by the largest displacement, within the medium's projection). The bound is
 // checked against displacements measured by tracing, and a fixed margin is
 // shown to miss light.
-#include "schlieren/Constants.h"
-#include "schlieren/Imager.h"
-#include "schlieren/SplineMedium.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Constants.h"
 
 #include "TestSupport.h"
 

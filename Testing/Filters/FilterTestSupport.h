@@ -15,7 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
-#include "schlieren/Constants.h"
+#include "schlieren/support/Constants.h"
 
 #include <cmath>
 #include <iostream>

@@ -20,9 +20,9 @@
 #include "vtkStructuredGrid.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/IdealGas.h"
-#include "schlieren/ValidMask.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/medium/IdealGas.h"
+#include "schlieren/medium/ValidMask.h"
 
 #include <cmath>
 #include <cstdlib>

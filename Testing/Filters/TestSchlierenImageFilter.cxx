@@ -33,8 +33,8 @@
 #include "vtkUniformGrid.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "schlieren/GladstoneDale.h"
-#include "schlieren/Optics.h"
+#include "schlieren/medium/GladstoneDale.h"
+#include "schlieren/optics/Optics.h"
 
 #include <algorithm>
 #include <chrono>

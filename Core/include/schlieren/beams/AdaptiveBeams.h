@@ -1,0 +1,116 @@
+#pragma once
+// The render's refinement rounds between the trace of the initial beam mesh
+// and the deposit (included by ImagerImpl.h after the pass helpers): estimate
+// each beam's error, bisect the worst, trace only the new vertices, repeat.
+#include "schlieren/beams/BeamRefinement.h"
+#include "schlieren/support/Memory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace schlieren {
+namespace detail {
+
+// Rays refinement may add to each pass: what is left of the step budget
+// (maxRaySteps) after the initial mesh and the source map, at the estimated
+// cost of a ray, and what half the machine's memory holds beside the
+// render's estimate (about 400 bytes a vertex: the ray, two beams, the edge
+// maps), whichever is less.
+inline double refinementRayBudget(const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                                  const Box& box, int directions) {
+  const RenderWork w = estimateWork(cfg, plan.window, box, directions);
+  const double perRay = w.stepsPerRay + RenderWork::kLaunchSteps;
+  const double bySteps = (cfg.maxRaySteps - w.steps()) / perRay / w.directions;
+  const double memory = physicalMemoryBytes();
+  const double byMemory = memory > 0 ? (0.5 * memory - cfg.estimatedBytes(plan.window)) / 400.0
+                                     : double(plan.mesh.vertexCount()) * 64;
+  return std::max(0.0, std::min(bySteps, byMemory));
+}
+
+// The plan's beams set to `mesh` (a pass's refinement starts from the initial mesh).
+inline void setBeams(RenderPlan& plan, const BeamMesh& mesh) {
+  plan.mesh = mesh;
+  plan.beamArea.resize(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    plan.beamArea[t] = mesh.area(t);
+}
+
+struct RefinementTally {
+  std::size_t tracedRays = 0; // all passes' vertex rays
+  int levels = 0;             // the deepest level any pass reached
+};
+
+// Refines plan's beam mesh for one pass traced along `dir` into vr (its
+// initial vertices already traced) until no beam's estimated error exceeds
+// the tolerance, the level cap or `rayBudget` new rays. `share(t)` is beam
+// t's passing share (1 for a shadowgraph). False if cancelled.
+template <class M, class Classify, class Share>
+bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan, const Vec3& dir,
+                 ProgressObserver* progress, BatchStats& stats, VertexResult& vr,
+                 const Classify& classify, const Share& share, double rayBudget,
+                 RefinementTally& tally) {
+  const BeamRefinementSettings& rs = cfg.refinement;
+  BeamMesh& mesh = plan.mesh;
+  BeamRefiner refiner(mesh);
+  // Rounds report no progress of their own (how many there are is not known)
+  // but honour a cancel.
+  ProgressSpan hold(progress, 1.0, 1.0);
+  std::vector<std::uint8_t> fate;
+  std::vector<double> shares;
+  std::vector<char> marked;
+  const LandedBeams landed{&vr.film, &fate, &shares, std::min(plan.pixels.du, plan.pixels.dv)};
+  double left = std::floor(rayBudget);
+  std::vector<double> error;
+  for (int round = 0; round <= 2 * rs.maxLevels + 1; ++round) {
+    // Only what the last refinement changed: new vertices' fates, the
+    // bisected and new beams' shares, and the errors of those beams and of
+    // their neighbours (the others' estimates depend on nothing that moved).
+    const std::size_t oldVertices = fate.size();
+    fate.resize(vr.fate.size());
+    for (std::size_t i = oldVertices; i < fate.size(); ++i)
+      fate[i] = std::uint8_t(vr.fate[i]);
+    shares.resize(mesh.triangles.size());
+    if (round == 0) {
+      for (std::size_t t = 0; t < shares.size(); ++t)
+        shares[t] = share(t);
+      error = beamErrors(mesh, refiner, landed);
+    } else {
+      for (std::uint32_t t : refiner.changed())
+        shares[t] = share(t);
+      updateBeamErrors(mesh, refiner, landed, refiner.affected(), error);
+    }
+    refiner.clearChanged();
+    // A marked beam adds about 3 vertices, its closure a few more.
+    std::size_t limit = std::size_t(left / 3);
+    const std::size_t before = mesh.vertexCount();
+    for (;;) {
+      const std::size_t n = markBeams(error, refiner, rs.tolerance, rs.maxLevels, limit, marked);
+      if (n == 0) break;
+      if (8.0 * double(n) < left) {
+        refiner.refine(marked);
+        break;
+      }
+      // Near the budget: undo a refinement that would exceed it.
+      const BeamMesh savedMesh = mesh;
+      const BeamRefiner savedRefiner = refiner;
+      refiner.refine(marked);
+      if (double(mesh.vertexCount() - before) <= left) break;
+      mesh = savedMesh;
+      refiner = savedRefiner;
+      limit = n / 2;
+    }
+    if (mesh.vertexCount() == before) break;
+    left -= double(mesh.vertexCount() - before);
+    plan.beamArea.resize(mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      plan.beamArea[t] = mesh.area(t); // every beam: bisected ones keep their index
+    if (!traceVertices(medium, cfg, plan, dir, hold.get(), stats, vr, classify, before))
+      return false;
+  }
+  tally.tracedRays += mesh.vertexCount();
+  tally.levels = std::max(tally.levels, refiner.maxLevel());
+  return true;
+}
+
+} // namespace detail
+} // namespace schlieren

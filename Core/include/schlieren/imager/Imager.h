@@ -1,0 +1,209 @@
+#pragma once
+// The film-plane imager (shadowgraph): collimated light as a conforming mesh of
+// triangular beams over the aperture, each vertex traced through the medium,
+// carried straight to the focus plane, and sensed by exact area-weighted
+// rasterisation: a beam of source area A_src landing on A_det deposits
+// irradiance A_src / |A_det| over its triangle (undisturbed light = 1).
+#include "schlieren/beams/BeamMesh.h"
+#include "schlieren/beams/BeamRefinement.h"
+#include "schlieren/optics/Optics.h"
+#include "schlieren/rays/TraceBatch.h"
+#include "schlieren/sensor/Rasterizer.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace schlieren {
+
+// Image axes for a view along world axis `axis` (0 x, 1 y, 2 z), whatever the
+// sign of the view direction: (y, z) for x, (z, x) for y, (x, y) for z. The image
+// lies in world coordinates, so pixel (i, j) images the focus-plane point at
+// u = origin[0] + i spacing[0] along the first, v likewise along the second.
+inline std::array<int, 2> imageAxes(int axis) {
+  return {(axis + 1) % 3, (axis + 2) % 3};
+}
+
+enum class Sampling {
+  Box,     // exact pixel/triangle overlap area (the default)
+  Impulse, // pixel centres only: for comparison
+};
+
+// Optics between the medium and the film: an object with
+//   bool apply(Ray& ray) const;   // false: the ray is blocked
+// applied to each vertex ray after it leaves the medium. The default passes all.
+struct NoOptics {
+  bool apply(Ray&) const { return true; }
+};
+
+struct ShadowgraphConfig {
+  int axis = 2;                      // view along world x (0), y (1) or z (2)
+  bool negativeDirection = false;    // light travels towards -axis
+  int width = 512, height = 512;     // pixels along the image axes
+  double screenDistance = 0.0;       // m, focus plane from the medium's mid-plane, along the light
+  int beamSubdivision = 2;           // beam-mesh vertices per pixel edge, >= 1
+  BeamRefinementSettings refinement; // Adaptive: refine the beam mesh where the film shows it
+  double apertureMargin = 2.0;       // pixels of undisturbed light added around the launched light
+  double fillFactor = 1.0;           // light-sensitive share of each pixel, a centred square
+  Sampling sampling = Sampling::Box;
+  TraceSettings trace; // stepSize in metres
+  ExecutionSettings execution;
+  bool sourceMap = true; // the source-plane map: deflection and OPD per pixel
+  // How: false, from the film's own vertex rays, interpolated over the beams
+  // (SourceMap.h; a sampled source, whose beams are tilted, traces); true, a
+  // second trace of one ray per pixel centre.
+  bool sourceMapTraced = false;
+  // Image window (u0, v0, u1, v1) in world metres on the image axes; when
+  // unset (u1 <= u0), the medium's bounds projected along the view. Light is
+  // launched wherever it can land in it (see launchWindow).
+  std::array<double, 4> window{0, 0, 0, 0};
+  // The most ray steps one render may take, all passes together (see
+  // RenderWork::steps): beyond it the render is refused before it starts
+  // rather than run for an hour. 1e10 is about 25 minutes of one core (0.15 us
+  // a step); it passes a 2048^2 Standard render of a 256-cell-deep volume
+  // (4.0e9) and refuses 100000 source samples even at 16 x 16 pixels (1.4e10).
+  double maxRaySteps = 1e10;
+  // The farthest (m) a ray can land on the focus plane from its launch point,
+  // which sets how far around the window light is launched. NaN: the bound of
+  // a medium that has deflectionBound(axis), else 0 (the window and margin
+  // alone: right when the window holds the medium's projection). INFINITY:
+  // light over the whole projection.
+  double maxDisplacement = NAN;
+  // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
+  // exceed what this machine has (the message gives both amounts).
+  void validate() const;
+  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps)
+  // with the film over `film` (u0, v0, u1, v1), m: the beam mesh's edge is
+  // min(du, dv) / beamSubdivision over the whole film, so thin pixels make a
+  // fine mesh. Without an argument over `window`, or, while that is unset, as
+  // if the pixels were square.
+  double estimatedBytes() const;
+  double estimatedBytes(const std::array<double, 4>& film) const;
+};
+
+// What a render will trace, estimated before it starts: each ray is taken to
+// cross the medium's box along the view in steps of trace.stepSize (the
+// first and largest step of adaptive traces; quiet bricks make it less).
+struct RenderWork {
+  // A ray's launch, landing and deposit cost about as much as this many
+  // steps (fitted on sampled-source renders on one core: 6.6 us a vertex and
+  // direction beside 0.15 us a step), which is what 100000 source samples of
+  // a shallow volume spend their time on.
+  static constexpr double kLaunchSteps = 40;
+  double vertexRays = 0;  // beam-mesh vertices, traced once per source direction
+  double directions = 1;  // source directions (the sampled source's samples)
+  double mapRays = 0;     // source-map rays, one per pixel
+  double path = 0;        // m, the box's depth along the view
+  double stepsPerRay = 0; // path / trace.stepSize, at least 1
+  double rays() const { return vertexRays * directions + mapRays; }
+  // Every ray's steps and its launch.
+  double steps() const { return rays() * (stepsPerRay + kLaunchSteps); }
+};
+RenderWork estimateWork(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                        const Box& bounds, int directions);
+
+// Refuses, before anything large is allocated, a render over `film` through
+// a medium in `bounds` that is not finite, whose pixels lie outside 1e-100 ..
+// 1e100 m, or that needs more memory than this machine has or more than
+// config.maxRaySteps steps. The messages name ImageResolution,
+// BeamSubdivision, SourceSamples and StepSize with their amounts.
+void checkRenderBudget(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                       const Box& bounds, int directions);
+
+// The per-ray step limit a render traces with: trace.maxSteps, lowered for
+// large renders to each ray's share of the budget but never below 64 times
+// its estimated steps (and 1024). A ray that reaches it is Failed, so a few
+// rays that stall (adaptive steps at their floor) cannot hold the render.
+std::uint32_t perRayStepLimit(const ShadowgraphConfig& config, const RenderWork& work);
+
+// Where the light went, in units of source irradiance x m^2 (I_src = 1):
+// source = sensed + outside + blocked + failed + lost to round-off.
+struct PowerBudget {
+  double source = 0;  // all beams of the mesh
+  double sensed = 0;  // deposited on the film's pixels (fill factor < 1: reaching them)
+  double outside = 0; // landed on the focus plane outside the film
+  double blocked = 0; // stopped by a cutoff or stop (or by the shadowgraph's optics)
+  double failed = 0;  // beams with a vertex whose trace failed (non-finite, reversed, step limit)
+  double lost = 0;    // beams with a vertex outside the lens aperture or totally reflected
+};
+
+struct ShadowgraphImage {
+  int width = 0, height = 0;
+  std::array<int, 2> axes{0, 1};       // world axes of image u and v
+  std::array<double, 2> origin{0, 0};  // world (u, v) of pixel (0, 0)'s centre, m
+  std::array<double, 2> spacing{1, 1}; // pixel size, m
+  double planeCoordinate = 0;          // focus plane position along the view axis, m
+  std::vector<double> irradiance;      // width x height, u fastest; undisturbed light = 1
+  // Colour Wheel cutoff only: 3 per pixel, the RGB irradiance (each beam's
+  // power times its colour, deposited as irradiance is); colour / irradiance
+  // is the mean colour of the light on the pixel.
+  std::vector<double> colour;
+  // Background-oriented schlieren only: the background without the medium.
+  std::vector<double> referenceIrradiance;
+  std::array<double, 4> launched{}; // the source-plane rectangle light was launched over
+  // Source-plane map at the pixel centres (empty unless sourceMap):
+  std::vector<double> deflection;            // 2 per pixel: angles towards +u and +v, rad
+  std::vector<double> opticalPathDifference; // m, against undisturbed ambient light
+  PowerBudget power;
+  BatchStats vertexRays; // the beam-mesh vertices' trace
+  std::size_t beams = 0, vertices = 0;
+  std::size_t foldedBeams = 0; // beams turned over on the film (past a caustic)
+  std::size_t tracedRays = 0;  // beam-mesh vertex rays, all passes and refinement rounds
+  int refinementLevels = 0;    // the deepest refinement level a beam reached
+  bool cancelled = false;
+};
+
+// Where a render's outputs lie, in world metres: the film's pixels on the focus
+// plane and the source-plane map's on the entry face, on the same (u, v) grid.
+// One function for the render and for announcing the outputs before it.
+struct ImageLayout {
+  std::array<int, 2> axes{0, 1};          // world axes of image u and v
+  int axis = 2;                           // world axis of the light
+  std::array<double, 4> window{};         // film rectangle (u0, v0, u1, v1)
+  std::array<double, 2> origin{0, 0};     // (u, v) of pixel (0, 0)'s centre
+  std::array<double, 2> spacing{1, 1};    // pixel size
+  double focusPlane = 0, sourcePlane = 0; // positions along the light's axis
+  double lightDiameter = 0; // diagonal of the launched light (window and margin), lens axis centred
+};
+// Throws InvalidInput for a window of zero size, a view axis outside 0 .. 2
+// or fewer than 1 pixel per side.
+ImageLayout imageLayout(const Box& mediumBounds, const ShadowgraphConfig& config);
+
+// The farthest a ray can land on the focus plane from the point where it was
+// launched, through a medium `depth` metres deep along the light in which the
+// integral of |grad n| / n along its path is at most `deflection` (rad), with
+// the focus plane `screenDistance` from the mid-plane: the ray's slope stays
+// below sigma ~ deflection, so it moves at most sigma (depth + |screenDistance
+// - depth / 2|). INFINITY when there is no bound, or it would allow
+// deflections of 0.25 rad or more.
+double displacementBound(double deflection, double depth, double screenDistance);
+
+// Where to launch light: the source-plane rectangle (u0, v0, u1, v1) holding
+// every point whose light can land in the window, grown by `marginPixels`
+// pixels. Light outside the medium's projection travels straight, so that is
+// the window and the part of the medium's projection within `displacement` of
+// it; INFINITY takes the whole projection.
+std::array<double, 4> launchWindow(const Box& mediumBounds, const ImageLayout& layout,
+                                   double displacement, double marginPixels);
+
+// Throws InvalidInput when the schlieren lens cannot take this render's light:
+// placed inside the medium, or a thick lens narrower than the light.
+void checkLensFits(const SchlierenLens& lens, const Box& mediumBounds,
+                   const ShadowgraphConfig& config);
+
+template <class M, class Optics = NoOptics>
+ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& config,
+                                   ProgressObserver* progress = nullptr,
+                                   const Optics& optics = Optics{});
+
+// Schlieren: the same beams through the schlieren head onto the cutoff, the
+// source extended (analytic or sampled). Irradiance stays normalised to the
+// unobstructed undisturbed light: behind a knife edge at cutoff c with a slit
+// source the undisturbed background is 1 - c.
+template <class M>
+ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& config,
+                                 const SchlierenSetup& bench, ProgressObserver* progress = nullptr);
+
+} // namespace schlieren
+
+#include "schlieren/imager/ImagerImpl.h"

@@ -1,0 +1,731 @@
+#pragma once
+// Implementation of renderShadowgraph (included by Imager.h).
+#include "schlieren/imager/SourceMap.h"
+#include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
+#include "schlieren/support/Summation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace schlieren {
+
+namespace detail {
+
+// Maps a sub-task's [0, 1] progress onto [begin, end] of the whole render.
+class ProgressSpan : public ProgressObserver {
+public:
+  ProgressSpan(ProgressObserver* parent, double begin, double end)
+      : parent_(parent), begin_(begin), end_(end) {}
+  bool report(double f) override {
+    return parent_ ? parent_->report(begin_ + f * (end_ - begin_)) : true;
+  }
+  ProgressObserver* get() { return parent_ ? this : nullptr; }
+
+private:
+  ProgressObserver* parent_;
+  double begin_, end_;
+};
+
+struct ViewFrame {
+  int axis;
+  double sign;           // +1 or -1: the light's direction along axis
+  std::array<int, 2> uv; // world axes of image u, v
+  double startPlane;     // where rays start: the entry face of the medium's box
+  double exitPlane;      // the exit face
+  double focusPlane;     // mid-plane + sign * screen distance
+
+  Vec3 point(double u, double v, double s) const {
+    double p[3];
+    p[axis] = s, p[uv[0]] = u, p[uv[1]] = v;
+    return {p[0], p[1], p[2]};
+  }
+  Vec3 direction() const {
+    double d[3] = {0, 0, 0};
+    d[axis] = sign;
+    return {d[0], d[1], d[2]};
+  }
+};
+
+inline ViewFrame viewFrame(const Box& b, const ShadowgraphConfig& c) {
+  ViewFrame f;
+  f.axis = c.axis;
+  f.sign = c.negativeDirection ? -1.0 : 1.0;
+  f.uv = imageAxes(c.axis);
+  const double lo = b.lo[c.axis], hi = b.hi[c.axis];
+  f.startPlane = f.sign > 0 ? lo : hi;
+  f.exitPlane = f.sign > 0 ? hi : lo;
+  f.focusPlane = 0.5 * (lo + hi) + f.sign * c.screenDistance;
+  return f;
+}
+
+// Carries a ray straight to the plane `s` along the view axis (forwards or
+// backwards: a virtual image when the plane lies inside the medium). False if
+// the ray runs parallel to the plane.
+inline bool toPlane(const ViewFrame& f, const Ray& r, double s, double nAmbient, Point2& out,
+                    double* opl = nullptr) {
+  const double wa = r.w[f.axis];
+  if (!(std::fabs(wa) > 1e-9)) return false;
+  const double t = (s - r.r[f.axis]) / wa;
+  out = {r.r[f.uv[0]] + t * r.w[f.uv[0]], r.r[f.uv[1]] + t * r.w[f.uv[1]]};
+  if (opl) *opl = r.opl + nAmbient * t;
+  return std::isfinite(out.u) && std::isfinite(out.v);
+}
+
+} // namespace detail
+
+namespace detail {
+
+// Media that bound their deflection (deflectionBound(axis)) let the launch
+// follow the largest displacement (cfg.maxDisplacement NaN); for the others it
+// is 0 unless the caller sets it.
+template <class M, class = void> struct BoundsDeflection : std::false_type {};
+template <class M>
+struct BoundsDeflection<M, std::void_t<decltype(std::declval<const M&>().deflectionBound(0))>>
+    : std::true_type {};
+
+template <class M> double largestDisplacement(const M& medium, const ShadowgraphConfig& cfg) {
+  if (!std::isnan(cfg.maxDisplacement)) return cfg.maxDisplacement;
+  if constexpr (BoundsDeflection<M>::value) {
+    const Box b = medium.bounds();
+    return displacementBound(medium.deflectionBound(cfg.axis),
+                             std::fabs(b.hi[cfg.axis] - b.lo[cfg.axis]), cfg.screenDistance);
+  } else {
+    return 0.0;
+  }
+}
+
+// Everything a render holds fixed across its passes.
+struct RenderPlan {
+  ViewFrame frame;
+  PixelGrid pixels;
+  std::array<double, 4> window;   // film rectangle (u0, v0, u1, v1)
+  std::array<double, 4> launched; // the beams' rectangle on the source plane
+  BeamMesh mesh;
+  std::vector<double> beamArea; // A_src per beam
+  double ambient = 1.0;
+  TraceSettings trace; // the config's, with the render's per-ray step limit
+};
+
+// `directions`: how often the beam mesh is traced (the sampled source's count).
+template <class M>
+RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int directions = 1) {
+  cfg.validate();
+  RenderPlan plan;
+  const Box box = medium.bounds();
+  plan.frame = viewFrame(box, cfg);
+  plan.ambient = medium.ambientIndex();
+  const ImageLayout layout = imageLayout(box, cfg);
+  plan.window = layout.window;
+  PixelGrid& pg = plan.pixels;
+  pg.width = cfg.width;
+  pg.height = cfg.height;
+  pg.u0 = plan.window[0];
+  pg.v0 = plan.window[1];
+  pg.du = layout.spacing[0];
+  pg.dv = layout.spacing[1];
+  pg.fillFactor = cfg.fillFactor;
+  checkRenderBudget(cfg, plan.window, box, directions);
+  plan.trace = cfg.trace;
+  plan.trace.maxSteps = perRayStepLimit(cfg, estimateWork(cfg, plan.window, box, directions));
+  // Beams wherever light can land on the film, plus a margin of undisturbed light.
+  const std::array<double, 4> l = plan.launched =
+      launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
+  const double lu = (l[2] - l[0]) / pg.du, lv = (l[3] - l[1]) / pg.dv;
+  if (lu > cfg.width + 2 * cfg.apertureMargin + 1e-9 * lu ||
+      lv > cfg.height + 2 * cfg.apertureMargin + 1e-9 * lv) {
+    std::ostringstream what;
+    what << "launching light over " << lu << " x " << lv
+         << " pixels, wherever it can land in the image window (ImageWindow)";
+    checkMemory(cfg.estimatedBytes(l), what.str());
+  }
+  plan.mesh = makeBeamMesh(l[0], l[1], l[2], l[3], std::min(pg.du, pg.dv) / cfg.beamSubdivision);
+  plan.beamArea.resize(plan.mesh.triangles.size());
+  for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
+    plan.beamArea[t] = plan.mesh.area(t);
+  return plan;
+}
+
+// Film coordinates beyond this (m) are not rasterised.
+constexpr double kFarOnFilm = 1e100;
+
+// What became of a vertex ray after the medium.
+enum class Fate : std::uint8_t { Ok = 0, Blocked = 1, Lost = 2, Failed = 3 };
+
+// The film's centre: film points are kept relative to it, so that clipping
+// and deposits keep their precision on a volume far from the origin.
+inline Point2 filmCentre(const RenderPlan& plan) {
+  return {0.5 * (plan.window[0] + plan.window[2]), 0.5 * (plan.window[1] + plan.window[3])};
+}
+
+// The film's pixels in the film points' frame (see filmCentre).
+inline PixelGrid centredPixels(const RenderPlan& plan) {
+  const Point2 centre = filmCentre(plan);
+  PixelGrid pg = plan.pixels;
+  pg.u0 -= centre.u;
+  pg.v0 -= centre.v;
+  return pg;
+}
+
+struct VertexResult {
+  std::vector<Point2> film;   // position on the focus plane (image axes), from filmCentre
+  std::vector<Point2> cutoff; // position on the cutoff plane (schlieren only)
+  std::vector<Fate> fate;
+  bool withMap = false;    // set before the trace: fill `map`
+  std::vector<double> map; // 3 per vertex: deflection u, v and OPD at the exit (see mapValues)
+};
+
+// Deflection angles towards +u, +v and the optical path difference at the exit
+// plane of a ray that left the medium, against ambient light over the same
+// planes (`reference`); NaN where there is none.
+inline void mapValues(const ViewFrame& f, double ambient, double reference, const Ray& r,
+                      double* out) {
+  const double along = f.sign * r.w[f.axis];
+  out[0] = std::atan2(r.w[f.uv[0]], along);
+  out[1] = std::atan2(r.w[f.uv[1]], along);
+  Point2 ignored;
+  double opl;
+  out[2] = toPlane(f, r, f.exitPlane, ambient, ignored, &opl) ? opl - reference : std::nan("");
+}
+
+inline double ambientPath(const RenderPlan& plan) {
+  return plan.ambient * std::fabs(plan.frame.exitPlane - plan.frame.startPlane);
+}
+
+struct Budget {
+  CompensatedSum source, sensed, outside, blocked, lost, failed;
+};
+
+// Traces the beam mesh's vertices from `first` on (the earlier ones are in
+// `out`), all launched along `dir`; returns false if cancelled.
+// `classify(ray, index, result)` sets fate, film and cutoff points.
+template <class M, class Classify>
+bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                   const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
+                   VertexResult& out, const Classify& classify, std::size_t first = 0) {
+  const BeamMesh& mesh = plan.mesh;
+  // The mesh and the rays of a large image take a while to set up: an abort
+  // while the mesh was built acts before the rays are.
+  if (progress && !progress->report(0.0)) {
+    stats.cancelled = true;
+    return false;
+  }
+  const std::size_t n = mesh.vertexCount();
+  RayBatch rays;
+  rays.resize(n - first);
+  for (std::size_t i = first; i < n; ++i)
+    rays.set(i - first,
+             Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
+  const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
+  stats.steps += st.steps;
+  stats.exited += st.exited;
+  stats.stepLimit += st.stepLimit;
+  stats.nonFinite += st.nonFinite;
+  stats.reversed += st.reversed;
+  if (st.cancelled) {
+    stats.cancelled = true;
+    return false;
+  }
+  out.film.resize(first);
+  out.cutoff.resize(first);
+  out.fate.resize(first);
+  out.film.resize(n, Point2{});
+  out.cutoff.resize(n, Point2{});
+  out.fate.resize(n, Fate::Failed);
+  if (out.withMap) {
+    out.map.resize(3 * first);
+    out.map.resize(3 * n, std::nan(""));
+  }
+  const Point2 centre = filmCentre(plan);
+  const double reference = ambientPath(plan);
+  for (std::size_t i = first; i < n; ++i) {
+    if (rays.status[i - first] != RayStatus::Exited) continue;
+    Ray r = rays.get(i - first);
+    if (out.withMap) mapValues(plan.frame, plan.ambient, reference, r, &out.map[3 * i]);
+    Fate fate = classify(r, i, out);
+    if (fate == Fate::Ok &&
+        !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
+      fate = Fate::Failed;
+    out.film[i] = {out.film[i].u - centre.u, out.film[i].v - centre.v};
+    // So far off (an absurd screen distance or deflection) that the products
+    // of clipping would overflow: no pixel could account for the beam.
+    if (!(std::fabs(out.film[i].u) < kFarOnFilm && std::fabs(out.film[i].v) < kFarOnFilm))
+      fate = Fate::Failed;
+    out.fate[i] = fate;
+  }
+  return true;
+}
+
+// 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where
+// depositBox puts a beam collapsed to a point.
+inline double centroidOnFilm(const PixelGrid& g, const Point2& a, const Point2& b,
+                             const Point2& c) {
+  const double fi = std::floor(((a.u + b.u + c.u) / 3.0 - g.u0) / g.du);
+  const double fj = std::floor(((a.v + b.v + c.v) / 3.0 - g.v0) / g.dv);
+  return fi >= 0 && fj >= 0 && fi < g.width && fj < g.height ? 1.0 : 0.0;
+}
+
+// A pass's share of the render's progress: tracing its vertices, then
+// depositing its beams.
+struct PassProgress {
+  ProgressSpan trace, deposit;
+  PassProgress(ProgressObserver* parent, double begin, double end)
+      : trace(parent, begin, begin + 0.9 * (end - begin)),
+        deposit(parent, begin + 0.9 * (end - begin), end) {}
+};
+
+// Each beam's power on the film, power[t], and the budget of what is not: beam
+// t carries weight(t) x passWeight x A_src of light; the rest of its share of
+// the pass is blocked. Beams with a vertex blocked, lost or failed are excluded
+// whole. In beam order on the calling thread (the budget's sums depend on the
+// order), with a cancel check every 2^16 beams; false if cancelled.
+template <class Weight>
+bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeight,
+                const Weight& weight, std::vector<double>& power, Budget& budget,
+                std::size_t& folded, ProgressObserver* progress) {
+  const BeamMesh& mesh = plan.mesh;
+  const PixelGrid pg = centredPixels(plan);
+  const Point2 centre = filmCentre(plan);
+  const std::array<double, 4> win{plan.window[0] - centre.u, plan.window[1] - centre.v,
+                                  plan.window[2] - centre.u, plan.window[3] - centre.v};
+  const double degenerate = 1e-14 * pg.du * pg.dv; // below: a point (depositBox's rule)
+  const std::size_t nt = mesh.triangles.size();
+  constexpr std::size_t kCheck = std::size_t(1) << 16;
+  power.assign(nt, 0.0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (progress && t % kCheck == 0 && t > 0 && !progress->report(double(t) / double(nt)))
+      return false;
+    const auto& q = mesh.triangles[t];
+    const double p = plan.beamArea[t] * passWeight; // I_src = 1
+    budget.source.add(p);
+    const Fate worst = std::max({vr.fate[q[0]], vr.fate[q[1]], vr.fate[q[2]]});
+    if (worst == Fate::Failed) {
+      budget.failed.add(p);
+      continue;
+    }
+    if (worst == Fate::Lost) {
+      budget.lost.add(p);
+      continue;
+    }
+    if (worst == Fate::Blocked) {
+      budget.blocked.add(p);
+      continue;
+    }
+    const double w = weight(t);
+    // A passing share no double could give (cutoff points near overflow, at
+    // an absurd focal length) leaves the beam unaccounted for: it failed.
+    if (!(w >= 0.0 && w <= 1.0)) {
+      budget.failed.add(p);
+      continue;
+    }
+    budget.blocked.add(p * (1.0 - w));
+    power[t] = p * w;
+    const Point2 &a = vr.film[q[0]], &b = vr.film[q[1]], &c = vr.film[q[2]];
+    const double signedA = signedArea(a, b, c), area = std::fabs(signedA);
+    // Source and film share the (u, v) axes and every source beam is
+    // counter-clockwise, so a clockwise beam on the film has folded over.
+    if (signedA < 0) ++folded;
+    // What lands off the film is measured by clipping against the film
+    // rectangle, independently of the pixel deposits; a beam collapsed to a
+    // point (a caustic) is on the film where its centroid is, as it is deposited.
+    const double inside =
+        area > degenerate
+            ? std::min(1.0, overlapArea(a, b, c, win[0], win[1], win[2], win[3]) / area)
+            : centroidOnFilm(pg, a, b, c);
+    budget.outside.add(power[t] * (1.0 - inside));
+  }
+  return true;
+}
+
+// Rasterises the beams of non-zero power into fb in bands of pixel rows: each
+// band adds its beams in beam order, so every pixel sums the same terms in the
+// same order for any thread count. Cancellable per band; false if cancelled.
+// `deposit(t, a, b, c, rowBegin, rowEnd)` adds beam t's share to the band's rows.
+template <class Deposit>
+bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                   const std::vector<double>& power, ProgressObserver* progress,
+                   const Deposit& deposit) {
+  const BeamMesh& mesh = plan.mesh;
+  const PixelGrid pg = centredPixels(plan);
+  constexpr int kBand = 8;
+  const int bands = (cfg.height + kBand - 1) / kBand;
+  std::vector<std::vector<std::uint32_t>> binned(static_cast<std::size_t>(bands));
+  for (std::size_t t = 0; t < power.size(); ++t) {
+    if (!(power[t] > 0)) continue;
+    const auto& q = mesh.triangles[t];
+    const double vmin = std::min({vr.film[q[0]].v, vr.film[q[1]].v, vr.film[q[2]].v});
+    const double vmax = std::max({vr.film[q[0]].v, vr.film[q[1]].v, vr.film[q[2]].v});
+    const double b0 = std::floor((vmin - pg.v0) / pg.dv / kBand);
+    const double b1 = std::floor((vmax - pg.v0) / pg.dv / kBand);
+    if (b1 < 0 || b0 >= bands) continue;
+    for (int b = int(std::max(0.0, b0)); b <= int(std::min(double(bands - 1), b1)); ++b)
+      binned[std::size_t(b)].push_back(std::uint32_t(t));
+  }
+  auto rasterBands = [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      const int r0 = int(b) * kBand, r1 = std::min(cfg.height, r0 + kBand);
+      for (std::uint32_t t : binned[b]) {
+        const auto& q = mesh.triangles[t];
+        deposit(t, vr.film[q[0]], vr.film[q[1]], vr.film[q[2]], r0, r1);
+      }
+    }
+  };
+  return parallelFor({0, std::size_t(bands)}, cfg.execution, rasterBands, progress);
+}
+
+// Each beam's power, spread evenly over its triangle on the film.
+inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                      const std::vector<double>& power, std::vector<double>& fb,
+                      ProgressObserver* progress) {
+  const PixelGrid pg = centredPixels(plan);
+  const double degenerate = 1e-14 * pg.du * pg.dv;
+  return rasteriseWith(
+      cfg, plan, vr, power, progress,
+      [&](std::uint32_t t, const Point2& a, const Point2& b, const Point2& c, int r0, int r1) {
+        if (cfg.sampling == Sampling::Box)
+          depositBox(pg, a, b, c, power[t], fb.data(), r0, r1, degenerate);
+        else
+          depositImpulse(pg, a, b, c, power[t], fb.data(), r0, r1);
+      });
+}
+
+// Deposits one pass of beams (see beamPowers and rasterise); false if cancelled.
+// `keep`, if given, receives each beam's power.
+template <class Weight>
+bool depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                 double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
+                 std::size_t& folded, ProgressObserver* progress,
+                 std::vector<double>* keep = nullptr) {
+  ProgressSpan powers(progress, 0.0, 0.5), raster(progress, 0.5, 1.0);
+  std::vector<double> local;
+  std::vector<double>& power = keep ? *keep : local;
+  return beamPowers(plan, vr, passWeight, weight, power, budget, folded, powers.get()) &&
+         rasterise(cfg, plan, vr, power, fb, raster.get());
+}
+
+// Colour framebuffers: red, green and blue power, each width x height.
+using ColourBuffers = std::array<std::vector<double>, 3>;
+
+// Adds each beam's power times its colour(t) (RGB, 0 .. 1) to the colour
+// framebuffers, rasterised as the irradiance is.
+template <class ColourOf>
+bool depositColour(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
+                   const std::vector<double>& power, const ColourOf& colour, ColourBuffers& fb) {
+  std::vector<std::array<double, 3>> rgb(power.size());
+  for (std::size_t t = 0; t < power.size(); ++t)
+    if (power[t] > 0) rgb[t] = colour(t);
+  std::vector<double> channel(power.size());
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (fb[c].empty()) fb[c].assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+    for (std::size_t t = 0; t < power.size(); ++t)
+      channel[t] = power[t] > 0 ? power[t] * rgb[t][c] : 0.0;
+    if (!rasterise(cfg, plan, vr, channel, fb[c], nullptr)) return false;
+  }
+  return true;
+}
+
+// The colour framebuffers as RGB irradiance, 3 per pixel.
+inline std::vector<double> colourImage(const RenderPlan& plan, const ColourBuffers& fb) {
+  const PixelGrid& pg = plan.pixels;
+  const double pixelArea = pg.du * pg.dv * pg.fillFactor;
+  const std::size_t n = fb[0].size();
+  std::vector<double> rgb(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t c = 0; c < 3; ++c)
+      rgb[3 * k + c] = fb[c][k] / pixelArea;
+  return rgb;
+}
+
+// Image geometry, irradiance and budget from the accumulated framebuffer.
+inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                        const std::vector<double>& fb, Budget& budget, ShadowgraphImage& img) {
+  const PixelGrid& pg = plan.pixels;
+  img.width = cfg.width;
+  img.height = cfg.height;
+  img.axes = plan.frame.uv;
+  img.planeCoordinate = plan.frame.focusPlane;
+  img.spacing = {pg.du, pg.dv};
+  img.origin = {pg.u0 + 0.5 * pg.du, pg.v0 + 0.5 * pg.dv};
+  img.vertices = plan.mesh.vertexCount();
+  img.beams = plan.mesh.triangles.size();
+  img.launched = plan.launched;
+  const double pixelArea = pg.du * pg.dv * pg.fillFactor; // the sensitive area
+  img.irradiance.resize(fb.size());
+  for (std::size_t k = 0; k < fb.size(); ++k) {
+    budget.sensed.add(fb[k]);
+    img.irradiance[k] = fb[k] / pixelArea;
+  }
+  img.power = {budget.source.value(),  budget.sensed.value(), budget.outside.value(),
+               budget.blocked.value(), budget.failed.value(), budget.lost.value()};
+  // Pixels that sense part of their area: what reached the film is the rest
+  // of the budget.
+  if (pg.fillFactor < 1.0)
+    img.power.sensed = img.power.source - img.power.outside - img.power.blocked - img.power.failed -
+                       img.power.lost;
+}
+
+// One ray per pixel centre: deflection angles and optical path difference to
+// the exit plane, against ambient light over the same planes.
+template <class M>
+bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+               ProgressObserver* progress, ShadowgraphImage& img) {
+  const ViewFrame& f = plan.frame;
+  const std::size_t n = std::size_t(cfg.width) * std::size_t(cfg.height);
+  RayBatch map;
+  map.resize(n);
+  for (int j = 0; j < cfg.height; ++j)
+    for (int i = 0; i < cfg.width; ++i)
+      map.set(std::size_t(j) * std::size_t(cfg.width) + std::size_t(i),
+              Ray{f.point(img.origin[0] + i * img.spacing[0], img.origin[1] + j * img.spacing[1],
+                          f.startPlane),
+                  f.direction(), 0.0});
+  if (traceBatch(medium, plan.trace, map, cfg.execution, progress).cancelled) return false;
+  const double reference = ambientPath(plan);
+  img.deflection.assign(2 * n, std::nan(""));
+  img.opticalPathDifference.assign(n, std::nan(""));
+  for (std::size_t k = 0; k < n; ++k) {
+    if (map.status[k] != RayStatus::Exited) continue; // stays NaN: no meaningful value
+    double v[3];
+    mapValues(f, plan.ambient, reference, map.get(k), v);
+    img.deflection[2 * k] = v[0];
+    img.deflection[2 * k + 1] = v[1];
+    img.opticalPathDifference[k] = v[2];
+  }
+  return true;
+}
+
+// The map from the vertices' values (vr.map), interpolated to the pixel centres.
+inline void interpolatedMap(const RenderPlan& plan, const VertexResult& vr, ShadowgraphImage& img) {
+  const PixelCentres px{img.origin[0],  img.origin[1], img.spacing[0],
+                        img.spacing[1], img.width,     img.height};
+  const std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px);
+  const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+  img.deflection.resize(2 * n);
+  img.opticalPathDifference.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    img.deflection[2 * k] = v[3 * k];
+    img.deflection[2 * k + 1] = v[3 * k + 1];
+    img.opticalPathDifference[k] = v[3 * k + 2];
+  }
+}
+
+// Whether this render's map comes from the film's vertex rays.
+inline bool mapFromVertices(const ShadowgraphConfig& cfg) {
+  return cfg.sourceMap && !cfg.sourceMapTraced;
+}
+
+// The common ending of a render: the image from the framebuffer, then the
+// source-plane map unless the render was cancelled (from `vr`'s vertex values
+// when it has them, else traced).
+template <class M>
+void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+            const std::vector<double>& fb, Budget& budget, bool done, ProgressObserver* progress,
+            ShadowgraphImage& img, const VertexResult* vr = nullptr) {
+  finishImage(cfg, plan, fb, budget, img);
+  const bool traced = cfg.sourceMap && !(vr && vr->withMap);
+  img.cancelled = !done || (progress && !progress->report(traced ? 0.9 : 1.0));
+  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, *vr, img);
+  if (!img.cancelled && traced) {
+    ProgressSpan mapProgress(progress, 0.9, 1.0);
+    img.cancelled = !sourceMap(medium, cfg, plan, mapProgress.get(), img);
+  }
+}
+
+// A ray in the schlieren lens frame: z along the light from the mid-plane,
+// (x, y) image (u, v) relative to the film window's centre (the lens axis).
+inline void lensFrame(const RenderPlan& plan, const Ray& r, Vec3& p, Vec3& d) {
+  const ViewFrame& f = plan.frame;
+  const double uc = 0.5 * (plan.window[0] + plan.window[2]),
+               vc = 0.5 * (plan.window[1] + plan.window[3]);
+  const double midPlane = 0.5 * (f.startPlane + f.exitPlane);
+  p = {r.r[f.uv[0]] - uc, r.r[f.uv[1]] - vc, f.sign * (r.r[f.axis] - midPlane)};
+  d = {r.w[f.uv[0]], r.w[f.uv[1]], f.sign * r.w[f.axis]};
+}
+
+} // namespace detail
+} // namespace schlieren
+
+#include "schlieren/beams/AdaptiveBeams.h" // refinement rounds between trace and deposit
+
+namespace schlieren {
+namespace detail {
+
+template <class M, class Optics>
+ShadowgraphImage traceShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
+                                  ProgressObserver* progress, const Optics& optics) {
+  detail::RenderPlan plan = detail::makePlan(medium, cfg);
+  const bool adaptive = cfg.refinement.mode == BeamRefinementMode::Adaptive;
+  ShadowgraphImage img;
+  detail::Budget budget;
+  detail::VertexResult vr;
+  vr.withMap = detail::mapFromVertices(cfg);
+  detail::PassProgress sp(progress, 0.0, cfg.sourceMap && !vr.withMap ? 0.85 : 0.95);
+  auto classify = [&](Ray& r, std::size_t, detail::VertexResult&) {
+    return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
+  };
+  auto whole = [](std::size_t) { return 1.0; };
+  RefinementTally tally{adaptive ? 0 : plan.mesh.vertexCount(), 0};
+  bool done = detail::traceVertices(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
+                                    img.vertexRays, vr, classify);
+  if (adaptive)
+    done = done && refineBeams(medium, cfg, plan, plan.frame.direction(), sp.trace.get(),
+                               img.vertexRays, vr, classify, whole,
+                               refinementRayBudget(cfg, plan, medium.bounds(), 1), tally);
+  std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+  done = done && detail::depositPass(cfg, plan, vr, 1.0, whole, fb, budget, img.foldedBeams,
+                                     sp.deposit.get());
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
+  return img;
+}
+
+template <class M>
+ShadowgraphImage traceSchlieren(const M& medium, const ShadowgraphConfig& config,
+                                const SchlierenSetup& bench, ProgressObserver* progress) {
+  bench.validate();
+  const bool sampled = bench.source.model == SourceModel::Sampled;
+  // A sampled source's beams are tilted: its map is traced.
+  ShadowgraphConfig cfg = config;
+  cfg.sourceMapTraced = cfg.sourceMapTraced || sampled;
+  const int directions = sampled ? bench.source.samples : 1;
+  detail::RenderPlan plan = detail::makePlan(medium, cfg, directions);
+  checkLensFits(bench.lens, medium.bounds(), cfg);
+  // Adaptive: each pass refines the initial mesh (kept here) its own way.
+  const bool adaptive = cfg.refinement.mode == BeamRefinementMode::Adaptive;
+  const double rayBudget =
+      adaptive ? refinementRayBudget(cfg, plan, medium.bounds(), directions) : 0.0;
+  const BeamMesh initialMesh = adaptive && sampled ? plan.mesh : BeamMesh{};
+  RefinementTally tally;
+  const ResolvedCutoff cutoff = resolveCutoff(bench); // once: no per-beam dispatch or solving
+  ShadowgraphImage img;
+  detail::Budget budget;
+  std::vector<double> fb(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+  detail::ColourBuffers colourFb; // the colour wheel's
+  const double f2 = bench.lens.effectiveFocalLength();
+  const detail::ViewFrame& vf = plan.frame;
+  // Vertices through the schlieren head to the cutoff plane (lost if they miss
+  // the aperture or are totally reflected); the cutoff acts per beam.
+  auto classifier = [&](Ray& r, std::size_t i, detail::VertexResult& out) {
+    Vec3 p, d;
+    detail::lensFrame(plan, r, p, d);
+    return toCutoffPlane(bench.lens, p, d, out.cutoff[i]) ? detail::Fate::Ok : detail::Fate::Lost;
+  };
+  detail::VertexResult vr;
+  vr.withMap = detail::mapFromVertices(cfg);
+  const double traceShare = cfg.sourceMap && !vr.withMap ? 0.85 : 0.95;
+  bool done = true;
+  if (!sampled) {
+    detail::PassProgress sp(progress, 0.0, traceShare);
+    done = detail::traceVertices(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays,
+                                 vr, classifier);
+    if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
+    if (done) {
+      const auto& tris = plan.mesh.triangles;
+      auto shiftOf = [&](std::size_t t) {
+        const auto& q = tris[t];
+        return Point2{(vr.cutoff[q[0]].u + vr.cutoff[q[1]].u + vr.cutoff[q[2]].u) / 3.0,
+                      (vr.cutoff[q[0]].v + vr.cutoff[q[1]].v + vr.cutoff[q[2]].v) / 3.0};
+      };
+      cutoff.visit([&](const auto& shape) {
+        auto share = [&](std::size_t t) { return shape.passing(shiftOf(t)); };
+        if (adaptive)
+          done = refineBeams(medium, cfg, plan, vf.direction(), sp.trace.get(), img.vertexRays, vr,
+                             classifier, share, rayBudget, tally);
+        std::vector<double> power;
+        done = done && detail::depositPass(cfg, plan, vr, 1.0, share, fb, budget, img.foldedBeams,
+                                           sp.deposit.get(), &power);
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
+          done = done && detail::depositColour(
+                             cfg, plan, vr, power,
+                             [&](std::size_t t) { return shape.meanColour(shiftOf(t)); }, colourFb);
+        }
+      });
+    }
+  } else {
+    // Each sample of the source is a collimated beam mesh tilted by offset / f2.
+    const std::vector<Point2> samples = sourceSamples(bench.source, cutoff);
+    const double weight = 1.0 / double(samples.size());
+    for (std::size_t k = 0; k < samples.size() && done; ++k) {
+      double d[3];
+      d[vf.axis] = vf.sign;
+      d[vf.uv[0]] = samples[k].u / f2;
+      d[vf.uv[1]] = samples[k].v / f2;
+      const Vec3 dir = normalize({d[0], d[1], d[2]});
+      detail::PassProgress sp(progress, traceShare * k / samples.size(),
+                              traceShare * (k + 1) / samples.size());
+      if (adaptive && k > 0) setBeams(plan, initialMesh);
+      done = detail::traceVertices(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
+                                   classifier);
+      if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
+      if (done) {
+        const auto& tris = plan.mesh.triangles;
+        const bool exclude = bench.source.excludePartialBeams;
+        cutoff.visit([&](const auto& shape) {
+          auto share = [&](std::size_t t) {
+            const auto& q = tris[t];
+            return beamShare(shape, vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]], exclude);
+          };
+          if (adaptive)
+            done = refineBeams(medium, cfg, plan, dir, sp.trace.get(), img.vertexRays, vr,
+                               classifier, share, rayBudget, tally);
+          std::vector<double> power;
+          done = done && detail::depositPass(cfg, plan, vr, weight, share, fb, budget,
+                                             img.foldedBeams, sp.deposit.get(), &power);
+          if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, cutoffs::ColourWheel>) {
+            done = done &&
+                   detail::depositColour(
+                       cfg, plan, vr, power,
+                       [&](std::size_t t) {
+                         const auto& q = tris[t];
+                         return shape.beamColour(vr.cutoff[q[0]], vr.cutoff[q[1]], vr.cutoff[q[2]]);
+                       },
+                       colourFb);
+          }
+        });
+      }
+    }
+  }
+  detail::finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
+  if (!colourFb[0].empty()) img.colour = detail::colourImage(plan, colourFb);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
+  return img;
+}
+
+// A render that runs out of memory despite the estimate (other programs took
+// it) ends in InvalidInput, like one refused up front.
+template <class Render>
+ShadowgraphImage guardAllocations(const ShadowgraphConfig& cfg, Render&& r) {
+  try {
+    return r();
+  } catch (const std::bad_alloc&) {
+    std::ostringstream what;
+    what << "the render's beam mesh, rays and framebuffer for ImageResolution " << cfg.width
+         << " x " << cfg.height << " with BeamSubdivision " << cfg.beamSubdivision;
+    throwOutOfMemory(what.str(), cfg.estimatedBytes());
+  }
+}
+
+} // namespace detail
+
+template <class M, class Optics>
+ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& cfg,
+                                   ProgressObserver* progress, const Optics& optics) {
+  return detail::guardAllocations(
+      cfg, [&] { return detail::traceShadowgraph(medium, cfg, progress, optics); });
+}
+
+template <class M>
+ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& cfg,
+                                 const SchlierenSetup& bench, ProgressObserver* progress) {
+  return detail::guardAllocations(
+      cfg, [&] { return detail::traceSchlieren(medium, cfg, bench, progress); });
+}
+
+} // namespace schlieren

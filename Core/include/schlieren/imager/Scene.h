@@ -1,0 +1,138 @@
+#pragma once
+// What a user asks for, in one place: the medium's settings, the view and the
+// film, the numerics and the schlieren bench, each with its default. Units are
+// the user's: metres, except step sizes (cells of the input grid) and the
+// knife edge's angle (degrees). Field names follow the property names users
+// type in ParaView and Python (`cutoff` is `Cutoff`), and so do the messages of
+// validateScene, which refuses every value out of range instead of clamping it.
+#include "schlieren/imager/Accuracy.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/RefractiveIndex.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Bos.h"
+#include "schlieren/modes/Interferometer.h"
+#include "schlieren/optics/Optics.h"
+#include "schlieren/rays/Integrators.h"
+#include "schlieren/sensor/Sensor.h"
+
+#include <array>
+#include <iosfwd>
+#include <string>
+
+namespace schlieren {
+
+enum class ImagingMode { Shadowgraph, Schlieren, Interferometry, BackgroundOrientedSchlieren };
+inline constexpr int kImagingModeCount = 4;
+enum class SensorType {
+  Irradiance, // the film's irradiance alone
+  Camera,     // and the counts a camera records (Scene::camera)
+};
+enum class FilmPlane {
+  FocusPlane, // the outputs where they lie: the film on the focus plane, in the volume's frame
+  XY,         // image u along x, v along y, at z = 0: flat in z, as image writers want
+};
+enum class DensitySource {
+  DensityArray, // the density array, kg/m^3
+  IdealGas,     // rho = p / (R T) from pressure (Pa) and temperature (K) arrays
+};
+
+// How the index is computed (IndexSettings: wavelength, coefficients, gas
+// constant, background pressure, species table) and reconstructed.
+struct MediumSettings : IndexSettings {
+  DensitySource densitySource = DensitySource::DensityArray;
+  int upsampling = 1; // uniform grids: DCT upsampling factor, 1 .. 8
+  GradientMethod gradient = GradientMethod::SplineDerivative;
+};
+
+// The numerics that Accuracy::Custom uses; the presets set their own.
+struct CustomNumerics {
+  double stepSize = 0.5;   // fixed ray step, cells of the input grid
+  int beamSubdivision = 2; // beam-mesh vertices per pixel edge
+  RaySystem integrator = RaySystem::UnitDirection;
+  bool bfec = false;
+  int sourceSamples = 256; // sampled source: directions
+  // BeamRefinement, RefinementTolerance, MaxRefinementLevels
+  BeamRefinementSettings refinement;
+};
+
+struct Scene {
+  MediumSettings medium;
+  ImagingMode mode = ImagingMode::Shadowgraph;
+  int viewAxis = 4;                             // 0 +X, 1 -X, 2 +Y, 3 -Y, 4 +Z, 5 -Z
+  std::array<int, 2> imageResolution{512, 512}; // pixels along u and v
+  double screenDistance = 0;                    // m, focus plane from the volume's mid-plane
+  double lengthScale = 1;                       // m per dataset unit
+  // (u0, v0, u1, v1) on the focus plane, dataset units; all 0: the volume's
+  // bounds projected along the view.
+  std::array<double, 4> imageWindow{0, 0, 0, 0};
+  FilmPlane filmPlane = FilmPlane::FocusPlane;
+  SensorType sensor = SensorType::Irradiance;
+  SensorSettings camera; // Camera sensor only
+  Sampling sampling = Sampling::Box;
+  Accuracy accuracy = Accuracy::Standard;
+  CustomNumerics custom;
+  double knifeEdgeAngle = 0; // degrees from u; sets bench.cutoff.angle
+  SchlierenSetup bench = defaultBench();
+  // Interferometry: the reference wave's tilt towards +u and +v, rad (0 0:
+  // the infinite fringe); the wavelength is medium.wavelength.
+  std::array<double, 2> referenceTilt{0, 0};
+  // Background-oriented schlieren: the background's distance and its random
+  // dots (BackgroundDistance, DotSize, DotDensity, PatternSeed), or the
+  // greyscale image in the file backgroundImage (PNG, read by the filter)
+  // where that is set.
+  BosSetup bos;
+  std::string backgroundImage;
+
+  // The bench's defaults, with stops of 2 and 1.5 times the source image (a
+  // 2 mm circular stop passes a 1 mm circle's light from (2 - 1) / 2 mm / f2 =
+  // 5e-4 rad of deflection on).
+  static SchlierenSetup defaultBench();
+};
+
+// Limits of the settings, one definition each (the messages quote them).
+inline constexpr int kMaxImageSide = 65536;
+inline constexpr int kMaxUpsampling = 8;
+inline constexpr int kMaxBeamSubdivision = 64;
+inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
+inline constexpr int kMaxSourceSamples = 100000;
+
+// Throws InvalidInput naming the first setting out of range (by its property
+// name), its range and its value. The bench is checked in schlieren mode only.
+void validateScene(const Scene& scene);
+
+// The view part of the imager's configuration (axis, direction, resolution,
+// screen distance, window), unchecked: enough to lay out the outputs before a
+// render. The core works in metres from the volume's centre: `centre` (dataset
+// units) places ImageWindow there.
+ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre);
+
+// The imager's configuration for a medium whose cells are `cellSize` metres
+// (what step sizes in cells refer to), with the presets applied.
+struct ResolvedScene {
+  ShadowgraphConfig config;
+  SchlierenSetup bench;
+  InterferometerSetup interferometer;
+  BosSetup bos; // without its image: the filter reads backgroundImage
+};
+ResolvedScene resolveScene(const Scene& scene, double cellSize,
+                           const std::array<double, 3>& centre);
+
+// The grey range of the film's first look: 0 .. 2 x the irradiance of
+// undisturbed light, which then sits at mid-grey (1 for a shadowgraph, 1 -
+// Cutoff behind a knife edge, what passes a stop), or 0 .. 1 where the cutoff
+// blocks undisturbed light (dark field); with the camera, 0 .. its full scale.
+// Settings out of range give 0 .. 2.
+std::array<double, 2> greyRange(const Scene& scene);
+
+// Every setting with its unit, one per line after `indent` (VTK's PrintSelf).
+void printScene(std::ostream& os, const Scene& scene, const std::string& indent);
+
+// Names users see, by enumeration value.
+const char* viewAxisName(int viewAxis);      // "+X" .. "-Z"
+const char* accuracyName(Accuracy accuracy); // "Draft" .. "Custom"
+const char* gradientName(GradientMethod method);
+const char* sensorName(SensorType sensor);      // "Irradiance", "Camera"
+const char* filmPlaneName(FilmPlane placement); // "Focus Plane", "XY Plane"
+const char* modeName(ImagingMode mode);         // "Shadowgraph" .. "Background Oriented Schlieren"
+
+} // namespace schlieren

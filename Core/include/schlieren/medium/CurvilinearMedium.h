@@ -1,0 +1,137 @@
+#pragma once
+// A refractive-index field on a curvilinear structured grid (vtkStructuredGrid
+// layout): point coordinates X(i,j,k) and point samples of n. Both the map
+// X(xi) and n(xi) are cardinal cubic B-splines in logical space xi; a world
+// point is located by Newton's method on X(xi) = p, and grad n = J^-T dn/dxi.
+//
+// Approximations, stated here once:
+//  - The map is the spline through the given points, so between points it is
+//    exact only for affine grids; otherwise its error is O(h^4) like n's.
+//  - The coordinates are extended past each face by point reflection
+//    (X(-k) = 2 X(0) - X(k)), which reproduces affine maps exactly but sets
+//    the map's second derivative across a face to zero there: near faces the
+//    map is only O(h^2) accurate on a curved grid.
+//  - n uses the whole-sample mirror of SplineMedium (point data): like there,
+//    fields should be near ambient at the faces.
+//  - Location assumes the map is one-to-one on [-1, N] per axis (beyond the
+//    faces, into the reflection). Periodic grids (a full 360-degree O-grid)
+//    and grids that fold onto themselves are not supported.
+#include "schlieren/medium/Lattice.h"
+#include "schlieren/medium/Medium.h"
+#include "schlieren/support/Parallel.h"
+#include "schlieren/support/Vec3.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace schlieren {
+
+class CurvilinearMedium {
+public:
+  // dims: points per axis (>= 4 each). points: 3 * count doubles, (x, y, z)
+  // per point, i fastest, then j, then k (VTK order). samples: count values of
+  // n. Throws InvalidInput for wrong sizes, non-finite coordinates or n,
+  // non-positive n or ambient index, and for cells where det(dX/dxi) <= 0 at a
+  // grid point (degenerate or left-handed grids; reverse one axis for the
+  // latter). The inputs are not modified.
+  // quietTolerance (units of n; 0: none) marks world-space bricks where n's
+  // spline stays that close to ambient; rays cross them as straight lines
+  // (see quietDistance). Building runs on as many threads as ex allows.
+  CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
+                    std::size_t pointValueCount, const double* samples, std::size_t sampleCount,
+                    double ambientIndex, const ExecutionSettings& ex = {},
+                    double quietTolerance = 1e-10);
+
+  // Bytes held at the peak of building from `samples` points: coordinates,
+  // the coefficients of the map and of n, the locator and the quiet map.
+  static double estimatedBuildBytes(double samples) {
+    return samples * (24.0 + 2 * 4 * 8.0 + 14.0 + 28.0);
+  }
+
+  // n and world-space grad n; the ambient index and zero gradient where p is not
+  // in the grid. Deterministic: depends on p alone, never on earlier calls.
+  MediumSample sample(const Vec3& worldPoint) const;
+  Box bounds() const { return bounds_; } // the points' bounding box
+  double ambientIndex() const { return ambient_; }
+
+  // Logical coordinates xi (in [0, N-1] per axis) with X(xi) = p to within
+  // ~1e-12 of the grid's extent; false where p lies outside the grid or Newton
+  // did not converge from any seed tried.
+  bool locate(const Vec3& worldPoint, Vec3& xi) const;
+  // The spline map X(xi) and its Jacobian columns dX/dxi_a (for tests).
+  Vec3 worldFromLogical(const Vec3& xi, Vec3* jacobianColumns = nullptr) const;
+
+  const std::array<int, 3>& dims() const { return dims_; }
+  std::size_t storageBytes() const {
+    return coeff_.size() * sizeof(double) + seeds_.size() * sizeof(std::uint32_t) +
+           predictors_.size() * sizeof(double) + quiet_.size();
+  }
+
+  // Straight-line distance from p along unit dir through quiet bricks only:
+  // 0 if p's brick is not quiet, INFINITY if the run reaches the bounds' edge.
+  // A brick is quiet when no grid cell whose image may reach into it (the box
+  // of its coordinate coefficients, which holds the spline's image) has an n
+  // coefficient in its support farther than the tolerance from ambient; the
+  // bounding box's parts outside the grid are ambient by definition.
+  double quietDistance(const Vec3& worldPoint, const Vec3& dir) const;
+  double quietFraction() const; // share of bricks marked quiet
+
+  // What locate() did for one point, for diagnostics and tests.
+  struct LocateInfo {
+    int iterations = 0; // Newton steps over all seeds tried
+    int seedsTried = 0;
+  };
+  bool locate(const Vec3& worldPoint, Vec3& xi, LocateInfo& info) const;
+
+private:
+  static constexpr int kPad = 2;
+  static constexpr int kChannels = 4; // x, y, z, n - ambient
+
+  // Construction, step by step (in this order; each throws InvalidInput).
+  void scanPoints(const double* points, const double* samples); // bounds_, tolerance_
+  void rejectClosedGrid(const double* points) const;
+  void checkCells(const double* points, const ExecutionSettings& ex) const;
+  void buildCoefficients(const double* points, const double* samples, const ExecutionSettings& ex);
+  void storePadded(const std::vector<double> (&unpadded)[kChannels], const ExecutionSettings& ex);
+  void checkSplineMap(const ExecutionSettings& ex) const;
+  void buildLocator(const double* points, const ExecutionSettings& ex);
+  std::vector<std::size_t> nearestPoints(const double* points) const;
+  void fillEmptyBins(std::vector<std::size_t>& seed, const double* points) const;
+  Vec3 binCentre(std::size_t bin) const;
+  void buildQuietMap(double tolerance, const ExecutionSettings& ex);
+
+  // Values of all 4 channels at xi and their derivatives along each xi axis.
+  void evaluate(const Vec3& xi, double value[4], double deriv[3][4]) const;
+  enum class Newton { Converged, Outside, Failed };
+  // On Converged, value and deriv hold the evaluation at the final xi.
+  Newton newton(const Vec3& p, Vec3& xi, int& iterations, double value[4],
+                double deriv[3][4]) const;
+  bool locate(const Vec3& p, Vec3& xi, LocateInfo& info, double value[4], double deriv[3][4]) const;
+  std::size_t binOf(const Vec3& p, long b[3]) const;
+
+  std::array<int, 3> dims_;
+  Lattice grid_; // the points
+  double ambient_;
+  Box bounds_;
+  double tolerance_;          // world-space residual accepted by Newton
+  Lattice padded_;            // the coefficients: grid_ and kPad more on every side
+  std::vector<double> coeff_; // padded, 4 channels interleaved per coefficient
+
+  // Quiet map: uniform world bricks over bounds_, 1 where quiet; empty: none.
+  Lattice qBricks_{1, 1, 1};
+  Vec3 qEdge_; // brick edge per axis, metres
+  std::vector<std::uint8_t> quiet_;
+
+  // Locator: uniform bins over bounds_, each holding the logical index of a grid
+  // point near its centre (empty bins inherit a neighbour's).
+  Lattice bins_{1, 1, 1};
+  Vec3 binInv_;                      // bins per metre
+  std::vector<std::uint32_t> seeds_; // 3 per bin
+  // Per bin, the seed's world position and inverse Jacobian (12 doubles): one
+  // free affine step towards p before Newton, which then needs fewer steps.
+  std::vector<double> predictors_;
+};
+
+} // namespace schlieren

@@ -1,0 +1,46 @@
+#pragma once
+// The walk both gridded media use to let rays cross quiet bricks (where n is
+// ambient) as straight lines: a 3D DDA over a uniform lattice of bricks.
+#include "schlieren/medium/Lattice.h"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace schlieren {
+
+// p and d in lattice units: brick (i, j, k) spans [i, i + 1) x [j, j + 1) x
+// [k, k + 1), and the ray is p + t d. quiet holds one flag per brick, i
+// fastest. Returns the t at which the run of quiet bricks from p ends: 0 if
+// p's brick is not quiet or p is outside the lattice, INFINITY if the run
+// leaves the lattice.
+inline double quietRun(const double p[3], const double d[3], const Lattice& bricks,
+                       const std::uint8_t* quiet) {
+  long b[3];
+  double tMax[3], tDelta[3];
+  for (int a = 0; a < 3; ++a) {
+    b[a] = long(std::floor(p[a]));
+    if (b[a] < 0 || std::size_t(b[a]) >= bricks.dims[a]) return 0.0;
+    if (d[a] > 0) {
+      tMax[a] = (double(b[a]) + 1.0 - p[a]) / d[a];
+      tDelta[a] = 1.0 / d[a];
+    } else if (d[a] < 0) {
+      tMax[a] = (double(b[a]) - p[a]) / d[a];
+      tDelta[a] = -1.0 / d[a];
+    } else {
+      tMax[a] = tDelta[a] = INFINITY;
+    }
+  }
+  double travelled = 0.0;
+  while (quiet[bricks.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]))]) {
+    const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+    if (std::isinf(tMax[a])) return INFINITY; // not moving: a zero direction
+    travelled = tMax[a];
+    b[a] += d[a] > 0 ? 1 : -1;
+    if (b[a] < 0 || std::size_t(b[a]) >= bricks.dims[a]) return INFINITY;
+    tMax[a] += tDelta[a];
+  }
+  return travelled;
+}
+
+} // namespace schlieren

@@ -1,0 +1,62 @@
+#pragma once
+// Background-oriented schlieren: a background pattern BackgroundDistance
+// before the volume's mid-plane (on the side the light comes from), seen
+// through the volume by a telecentric camera focused on it. The camera's
+// light is traced backwards: the beam mesh is launched over the film from the
+// camera side against the light, through the medium, and carried straight to
+// the background. Each beam takes the pattern's exact mean over the triangle
+// it lands on there (clipped against the pattern's cells, see latticeMean),
+// and deposits it over its own triangle on the camera's film, so a pixel
+// records the pattern averaged over the light that reaches it. The reference
+// is the same background without the medium: the pattern's mean over each
+// pixel. A uniform deflection eps shifts what a pixel sees by
+// BackgroundDistance x eps.
+#include "schlieren/imager/Imager.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace schlieren {
+
+struct BackgroundPattern {
+  // Random dots: square cells of side dotSize (m; 0: 3 pixels) on a lattice
+  // from the film window's corner, each a dark dot (0) with probability
+  // dotDensity, else white (1); cell (i, j) draws from (seed, i, j) alone.
+  double dotSize = 0.0;
+  double dotDensity = 0.5;
+  int seed = 0;
+  // A greyscale image (imageWidth x imageHeight, u fastest, 0 .. 1) stretched
+  // over the film window and mirrored beyond it; used when not empty.
+  int imageWidth = 0, imageHeight = 0;
+  std::vector<double> image;
+};
+
+struct BosSetup {
+  double backgroundDistance = 0.5; // m before the volume's mid-plane, on the source side
+  BackgroundPattern pattern;
+  // Throws InvalidInput naming BackgroundDistance, DotSize, DotDensity,
+  // PatternSeed or BackgroundImage.
+  void validate() const;
+};
+
+// `irradiance`: the background seen through the medium; `referenceIrradiance`:
+// without it (white = 1). `power` in camera-side area (m^2): source, the
+// light launched; sensed, the part on the film; outside, beside it; failed,
+// beams with a failed vertex.
+template <class M>
+ShadowgraphImage renderBos(const M& medium, const ShadowgraphConfig& config, const BosSetup& setup,
+                           ProgressObserver* progress = nullptr);
+
+namespace detail {
+
+// The pattern as a field on its lattice, in the film's centred coordinates
+// (window: the film rectangle there; pixelSize: the smaller pixel side).
+CellField patternLattice(const BackgroundPattern& pattern, const std::array<double, 4>& window,
+                         double pixelSize);
+
+} // namespace detail
+
+} // namespace schlieren
+
+#include "schlieren/modes/BosImpl.h"

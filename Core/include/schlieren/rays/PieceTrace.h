@@ -1,0 +1,244 @@
+#pragma once
+// Distributed tracing. Each rank holds a medium over its own piece of the
+// volume plus ghost layers; rays start on the rank that owns their entry
+// point, each rank advances the rays it owns until they leave its owned box,
+// and hands those to the rank that owns where they are, in rounds, until no
+// ray is handed over. Handed-over rays carry the integrator's whole state
+// (PieceRay), so the steps are those of one rank. The ranks talk through a
+// PieceExchange (the filter's: ParaView's vtkMultiProcessController); the core
+// knows nothing of MPI.
+//
+// The imager needs no change: DistributedMedium looks like a medium with the
+// whole volume's box, ambient index and deflection bound, and the traceBatch
+// overload below is what traceVertices and sourceMap call for it. Finished
+// rays are gathered to every rank, which then deposits the film exactly as
+// one rank would (same vertex states, same beam order): the image does not
+// depend on the rank count, and adaptive refinement chooses the same beams on
+// every rank. Rank 0's film is the output.
+#include "schlieren/rays/Trace.h"
+#include "schlieren/rays/TraceBatch.h"
+#include "schlieren/support/Parallel.h"
+#include "schlieren/support/Progress.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace schlieren {
+
+// Samples [lo, hi) along each axis of the whole volume's sample lattice.
+struct PieceExtent {
+  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+};
+
+// Splits a lattice of dims samples into `pieces` by recursive bisection of the
+// longest axis, in proportion to the pieces each side gets, at a multiple of
+// `align` samples (the quiet bricks', so that every piece's bricks are the
+// whole volume's). A block that cannot give both sides `align` samples goes
+// whole to its first piece; its other pieces are empty.
+std::vector<PieceExtent> splitPieces(const std::array<int, 3>& dims, int pieces, int align);
+
+// `extent` grown by `ghosts` samples on every side, within the lattice.
+PieceExtent withGhosts(const PieceExtent& extent, const std::array<int, 3>& dims, int ghosts);
+
+// What a distributed trace needs from the ranks. Every call is collective:
+// every rank makes the same calls in the same order.
+class PieceExchange {
+public:
+  virtual ~PieceExchange() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // Every rank's `mine` (of one length on all ranks), in rank order.
+  virtual std::vector<double> allGather(const std::vector<double>& mine) = 0;
+  // Element-wise maximum over the ranks.
+  virtual std::vector<double> allMax(const std::vector<double>& mine) = 0;
+  // Rank `root` sends parts[r] to rank r; every rank returns its part, of
+  // `length` values.
+  virtual std::vector<double> scatter(int root, const std::vector<std::vector<double>>& parts,
+                                      std::size_t length) = 0;
+  // Every rank returns every rank's `mine` (lengths[r] values each) in rank
+  // order.
+  virtual std::vector<double> allGatherV(const std::vector<double>& mine,
+                                         const std::vector<std::size_t>& lengths) = 0;
+};
+
+// Counts of the last distributed trace on this rank, for the benchmarks.
+struct PieceTraceStats {
+  std::size_t rounds = 0, handedOff = 0, received = 0;
+  double bytesSent = 0;
+};
+
+// The whole volume as the imager sees it, over this rank's piece.
+template <class M> class DistributedMedium {
+public:
+  // owned[r]: rank r's owned box (an empty piece's has lo > hi); piece: this
+  // rank's medium, over its owned box and ghosts. bound: the whole medium's
+  // deflectionBound per axis. aborted: this rank's user abort, agreed on
+  // between the ranks once per round.
+  DistributedMedium(const M& piece, PieceExchange& exchange, const Box& global,
+                    std::vector<Box> owned, double ambient, std::array<double, 3> bound,
+                    double quietReach, std::function<bool()> aborted)
+      : piece_(piece), exchange_(exchange), owned_(std::move(owned)), bound_(bound),
+        ambient_(ambient), aborted_(std::move(aborted)) {
+    region_.global = global;
+    region_.owned = owned_[std::size_t(exchange.rank())];
+    region_.quietReach = quietReach;
+  }
+  Box bounds() const { return region_.global; }
+  double ambientIndex() const { return ambient_; }
+  double deflectionBound(int axis) const { return bound_[std::size_t(axis)]; }
+
+  const M& piece() const { return piece_; }
+  PieceExchange& exchange() const { return exchange_; }
+  const PieceRegion& region() const { return region_; }
+  bool aborted() const { return aborted_ && aborted_(); }
+  // The rank owning p (-1 for a non-finite point).
+  int owner(const Vec3& p) const {
+    PieceRegion r = region_;
+    for (std::size_t k = 0; k < owned_.size(); ++k) {
+      r.owned = owned_[k];
+      if (r.owns(p)) return int(k);
+    }
+    return -1;
+  }
+  PieceTraceStats& stats() const { return stats_; }
+
+private:
+  const M& piece_;
+  PieceExchange& exchange_;
+  std::vector<Box> owned_;
+  PieceRegion region_;
+  std::array<double, 3> bound_;
+  double ambient_;
+  std::function<bool()> aborted_;
+  mutable PieceTraceStats stats_;
+};
+
+namespace detail {
+
+// Traces a round's rays through this rank's piece, in parallel blocks.
+template <class M>
+bool tracePieceRound(const DistributedMedium<M>& medium, const TraceSettings& ts,
+                     const std::vector<PieceRay>& in, std::vector<PieceRay>& out,
+                     const ExecutionSettings& ex, ProgressObserver* progress) {
+  out.resize(in.size());
+  auto range = [&](std::size_t b, std::size_t e) {
+    if (ts.system == RaySystem::UnitDirection)
+      LaneTracer<RaySystem::UnitDirection, M>(medium.piece(), ts, medium.region(),
+                                              medium.ambientIndex(), in.data() + b, out.data() + b)
+          .run(e - b);
+    else
+      LaneTracer<RaySystem::OpticalVector, M>(medium.piece(), ts, medium.region(),
+                                              medium.ambientIndex(), in.data() + b, out.data() + b)
+          .run(e - b);
+  };
+  return parallelFor({0, in.size(), std::max<std::size_t>(1, ex.blockSize)}, ex, range, progress);
+}
+
+// A ray's state as doubles on the wire, and back.
+constexpr std::size_t kPieceRayDoubles = 10;
+void packPieceRay(const PieceRay& p, std::vector<double>& out);
+PieceRay unpackPieceRay(const double* v);
+
+// The rays that enter the box where this rank owns, as fresh piece rays.
+template <class M>
+std::vector<PieceRay> startingRays(const DistributedMedium<M>& medium, const RayBatch& rays) {
+  std::vector<PieceRay> mine;
+  const int me = medium.exchange().rank();
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray ray = rays.get(i);
+    double t0, t1;
+    if (!intersectBox(medium.bounds(), ray.r, ray.w, t0, t1) || t1 <= 0.0) continue;
+    const Vec3 entry = t0 > 0.0 ? ray.r + t0 * ray.w : ray.r;
+    if (medium.owner(entry) != me) continue;
+    PieceRay p;
+    p.y = {ray.r, ray.w, ray.opl};
+    p.id = i;
+    mine.push_back(p);
+  }
+  return mine;
+}
+
+// Reports a fixed fraction (the rays done so far, over all ranks) while the
+// round's trace polls it: the parent cancels, progress never runs backwards.
+class HeldProgress : public ProgressObserver {
+public:
+  HeldProgress(ProgressObserver* parent, double fraction) : parent_(parent), f_(fraction) {}
+  bool report(double) override { return parent_ ? parent_->report(f_) : true; }
+
+private:
+  ProgressObserver* parent_;
+  double f_;
+};
+
+// One round's hand-over: every rank's counts to every rank (with its abort and
+// finished counts), then one scatter per sending rank. Returns the received
+// rays; `cancelled`, `finishedAll` and `handedAll` (rays handed over by all
+// ranks this round) are the same on every rank.
+// `waiting`: this rank's fresh rays not yet traced (waitingAll: everyone's).
+std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vector<PieceRay>>& out,
+                                   bool abort, std::size_t finished, std::size_t waiting,
+                                   bool& cancelled, std::size_t& finishedAll,
+                                   std::size_t& handedAll, std::size_t& waitingAll,
+                                   PieceTraceStats& stats);
+
+// Every rank receives every rank's finished rays and writes them into
+// `rays`: what the imager decides from them (adaptive refinement's rounds,
+// which are collective) is then the same on every rank.
+void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
+                  RayBatch& rays);
+
+} // namespace detail
+
+// The distributed trace of a batch every rank holds whole (see the top).
+template <class M>
+BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& ts, RayBatch& rays,
+                      const ExecutionSettings& ex, ProgressObserver* progress) {
+  ts.validate();
+  validateRays(rays);
+  PieceExchange& comm = medium.exchange();
+  PieceTraceStats& stats = medium.stats();
+  // Fresh rays go in slices, so that ranks downstream along the light trace
+  // one slice while this rank traces the next (a pipeline, not N passes in turn).
+  std::vector<PieceRay> fresh = detail::startingRays(medium, rays), mine, out, finished;
+  const std::size_t slice =
+      std::max<std::size_t>(4096, rays.size() / (4 * std::size_t(comm.size())) + 1);
+  std::size_t next = 0;
+  bool cancelled = false;
+  std::size_t finishedAll = 0;
+  for (;;) {
+    const std::size_t take = std::min(slice, fresh.size() - next);
+    mine.insert(mine.end(), fresh.begin() + std::ptrdiff_t(next),
+                fresh.begin() + std::ptrdiff_t(next + take));
+    next += take;
+    detail::HeldProgress held(progress,
+                              rays.size() ? double(finishedAll) / double(rays.size()) : 0);
+    const bool traced = detail::tracePieceRound(medium, ts, mine, out, ex, &held);
+    std::vector<std::vector<PieceRay>> leaving(std::size_t(comm.size()));
+    for (const PieceRay& p : out) {
+      const int to = p.handoff ? medium.owner(p.y.r) : -1;
+      if (to >= 0)
+        leaving[std::size_t(to)].push_back(p);
+      else
+        finished.push_back(p);
+    }
+    ++stats.rounds;
+    const bool abort = !traced || medium.aborted();
+    std::size_t handedAll = 0, waitingAll = 0;
+    mine = detail::exchangeRays(comm, leaving, abort, finished.size(), fresh.size() - next,
+                                cancelled, finishedAll, handedAll, waitingAll, stats);
+    // The same on every rank: the counts are everyone's.
+    if (cancelled || (handedAll == 0 && waitingAll == 0)) break;
+  }
+  if (cancelled) {
+    std::fill(rays.status.begin(), rays.status.end(), RayStatus::StepLimit);
+    std::fill(rays.steps.begin(), rays.steps.end(), 0u);
+    return summarize(rays, true);
+  }
+  detail::assembleRays(comm, ts.system, finished, rays);
+  return summarize(rays, false);
+}
+
+} // namespace schlieren

@@ -1,0 +1,95 @@
+#include "schlieren/beams/BeamMesh.h"
+
+#include "schlieren/support/Error.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace schlieren {
+
+double BeamMesh::area(std::size_t t) const {
+  const auto& q = triangles[t];
+  return 0.5 *
+         ((u[q[1]] - u[q[0]]) * (v[q[2]] - v[q[0]]) - (u[q[2]] - u[q[0]]) * (v[q[1]] - v[q[0]]));
+}
+
+double BeamMeshSize::vertices() const {
+  const double even = std::ceil(0.5 * rows), odd = rows - even;
+  return even * (columns + 1) + odd * (columns + 2);
+}
+
+BeamMeshSize beamMeshSize(double u0, double v0, double u1, double v1, double edge) {
+  if (!(std::isfinite(u0) && std::isfinite(v0) && std::isfinite(u1) && std::isfinite(v1)) ||
+      !(u1 - u0 > 0) || !(v1 - v0 > 0) || !std::isfinite(u1 - u0) || !std::isfinite(v1 - v0)) {
+    std::ostringstream s;
+    s << "beam aperture [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1
+      << "] is empty or not finite";
+    throw InvalidInput(s.str());
+  }
+  if (!std::isfinite(edge) || !(edge > 0.0))
+    throw InvalidInput("beam mesh edge length must be finite and positive");
+  // Row spacing as close to sqrt(3)/2 of the actual column spacing as the
+  // rectangle allows, so the beams stay near-equilateral.
+  BeamMeshSize size;
+  size.columns = std::max(1.0, std::ceil((u1 - u0) / edge));
+  size.rows =
+      std::max(1.0, std::round((v1 - v0) / ((u1 - u0) / size.columns * std::sqrt(3.0) / 2.0))) +
+      1.0;
+  return size;
+}
+
+BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
+  const BeamMeshSize size = beamMeshSize(u0, v0, u1, v1, edge);
+  const double cols = size.columns, rows = size.rows;
+  if (cols * rows > double(1u << 31)) {
+    std::ostringstream s;
+    s << "beam mesh of " << cols << " x " << rows << " vertices is too large";
+    throw InvalidInput(s.str());
+  }
+  const std::size_t nc = std::size_t(cols), nr = std::size_t(rows);
+  const double du = (u1 - u0) / double(nc), dv = (v1 - v0) / double(nr - 1);
+
+  BeamMesh m;
+  std::vector<std::uint32_t> rowStart(nr + 1);
+  for (std::size_t j = 0; j < nr; ++j) {
+    rowStart[j] = std::uint32_t(m.u.size());
+    const double vj = j + 1 == nr ? v1 : v0 + double(j) * dv;
+    auto add = [&](double uu) {
+      m.u.push_back(uu);
+      m.v.push_back(vj);
+    };
+    if (j % 2 == 0) {
+      for (std::size_t i = 0; i <= nc; ++i)
+        add(i == nc ? u1 : u0 + double(i) * du);
+    } else { // shifted row, closed by vertices on both sides
+      add(u0);
+      for (std::size_t i = 0; i < nc; ++i)
+        add(u0 + (double(i) + 0.5) * du);
+      add(u1);
+    }
+  }
+  rowStart[nr] = std::uint32_t(m.u.size());
+  m.triangles.reserve(4 * nc * nr);
+  // Zip each pair of rows: always advance along the row whose next vertex lies
+  // further left, which gives a valid strip for any two sorted rows; on a tie
+  // (the rows' last vertices) advance the row that lags behind, for fat beams.
+  for (std::size_t j = 0; j + 1 < nr; ++j) {
+    std::uint32_t a = rowStart[j], b = rowStart[j + 1];
+    const std::uint32_t aEnd = rowStart[j + 1] - 1, bEnd = rowStart[j + 2] - 1;
+    while (a < aEnd || b < bEnd) {
+      const bool advanceA =
+          b == bEnd ||
+          (a < aEnd && (m.u[a + 1] < m.u[b + 1] || (m.u[a + 1] == m.u[b + 1] && m.u[a] <= m.u[b])));
+      if (advanceA) {
+        m.triangles.push_back({a, a + 1, b});
+        ++a;
+      } else {
+        m.triangles.push_back({a, b + 1, b});
+        ++b;
+      }
+    }
+  }
+  return m;
+}
+
+} // namespace schlieren

@@ -1,0 +1,296 @@
+#include "schlieren/medium/SplineMedium.h"
+
+#include "schlieren/medium/Spectral.h"
+#include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
+
+#include <algorithm>
+#include <new>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+template <class F> void forEachSlice(int count, const ExecutionSettings& ex, F&& f) {
+  parallelFor({0, std::size_t(count)}, ex, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k)
+      f(int(k));
+  });
+}
+
+// 4th-order central difference along `axis` of the mirror-extended samples, per
+// world unit. The mirror makes it consistent with the spline's boundary model.
+void centralDifference(const UniformGrid& g, const std::vector<double>& f, int axis,
+                       std::vector<double>& out, const ExecutionSettings& ex) {
+  const Mirror m = mirrorFor(g.centering);
+  const long n = g.dims[axis];
+  const double inv12h = 1.0 / (12.0 * g.spacing[axis]);
+  forEachSlice(g.dims[2], ex, [&](int k) {
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i) {
+        const int ijk[3] = {i, j, k};
+        auto at = [&](long off) {
+          int q[3] = {i, j, k};
+          q[axis] = int(mirrorIndex(ijk[axis] + off, n, m));
+          return f[g.linearIndex(q[0], q[1], q[2])];
+        };
+        out[g.linearIndex(i, j, k)] = (at(-2) - 8.0 * at(-1) + 8.0 * at(1) - at(2)) * inv12h;
+      }
+  });
+}
+
+// n - ambient at every sample, after checking the sizes, the ambient index,
+// the memory the build needs (bytesPerSample) and each sample.
+std::vector<double> perturbations(const UniformGrid& g, const double* samples,
+                                  std::size_t sampleCount, double ambientIndex,
+                                  double bytesPerSample) {
+  const std::size_t count = g.sampleCount();
+  if (samples == nullptr || sampleCount != count) {
+    std::ostringstream s;
+    s << "refractive-index array has " << (samples ? sampleCount : 0) << " values but the "
+      << g.dims[0] << " x " << g.dims[1] << " x " << g.dims[2] << " grid needs " << count;
+    throw InvalidInput(s.str());
+  }
+  if (!std::isfinite(ambientIndex) || !(ambientIndex > 0.0)) {
+    std::ostringstream s;
+    s << "ambient refractive index must be finite and positive, got " << ambientIndex;
+    throw InvalidInput(s.str());
+  }
+  {
+    std::ostringstream s;
+    s << "a spline medium of " << g.dims[0] << " x " << g.dims[1] << " x " << g.dims[2]
+      << " samples";
+    checkMemory(double(count) * bytesPerSample, s.str());
+  }
+  std::vector<double> buf(count);
+  for (std::size_t q = 0; q < count; ++q) {
+    const double v = samples[q];
+    if (!std::isfinite(v) || !(v > 0.0)) {
+      const auto c = Lattice(g.dims).ijk(q);
+      std::ostringstream s;
+      s << "refractive index at sample " << q << " (i, j, k = " << c[0] << ", " << c[1] << ", "
+        << c[2] << ") is " << v << "; it must be finite and positive";
+      throw InvalidInput(s.str());
+    }
+    buf[q] = v - ambientIndex;
+  }
+  return buf;
+}
+
+} // namespace
+
+template <class Scalar>
+SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
+                                   std::size_t sampleCount, double ambientIndex,
+                                   GradientMethod method, const ExecutionSettings& ex) try
+    : grid_(grid), ambient_(ambientIndex), method_(method) {
+  grid_.validate();
+  if (method == GradientMethod::SplineDerivative) {
+    if (samples == nullptr || sampleCount != grid_.sampleCount()) {
+      std::ostringstream s;
+      s << "refractive-index array has " << (samples ? sampleCount : 0) << " values but the "
+        << grid_.dims[0] << " x " << grid_.dims[1] << " x " << grid_.dims[2] << " grid needs "
+        << grid_.sampleCount();
+      throw InvalidInput(s.str());
+    }
+    const std::size_t slab = std::size_t(grid_.dims[0]) * std::size_t(grid_.dims[1]);
+    buildFromSlabs(
+        [&](int k, double* out, bool) { std::copy_n(samples + std::size_t(k) * slab, slab, out); },
+        false, ex);
+    return;
+  }
+  const int channels = 4;
+  // Building holds a double copy, the coefficients and (for the 4-channel
+  // methods) three double derivative volumes at once.
+  std::vector<double> buf = perturbations(grid_, samples, sampleCount, ambientIndex,
+                                          8.0 + double(channels) * (sizeof(Scalar) + 8.0));
+  const std::size_t count = buf.size();
+
+  initGeometry();
+  coeff_.assign(padded_.count() * std::size_t(channels), Scalar(0));
+
+  const Mirror mirror = mirrorFor(grid_.centering);
+  // Coefficients of mirror-symmetric data are mirror-symmetric: the padding is
+  // the mirror image of the interior coefficients.
+  // A derivative channel is odd along its own axis, and so is its padding.
+  auto store = [&](const std::vector<double>& c, int channel) {
+    const int oddAxis = channel - 1;
+    auto sign = [&](long q, int axis) {
+      return mirrorSign(q, grid_.dims[axis], mirror, axis == oddAxis ? Parity::Odd : Parity::Even);
+    };
+    forEachSlice(int(padded_.dims[2]), ex, [&](int kp) {
+      const long k = mirrorIndex(kp - kPad, grid_.dims[2], mirror);
+      const double sk = sign(kp - kPad, 2);
+      for (std::size_t jp = 0; jp < padded_.dims[1]; ++jp) {
+        const long j = mirrorIndex(long(jp) - kPad, grid_.dims[1], mirror);
+        const double sjk = sk * sign(long(jp) - kPad, 1);
+        for (std::size_t ip = 0; ip < padded_.dims[0]; ++ip) {
+          const long i = mirrorIndex(long(ip) - kPad, grid_.dims[0], mirror);
+          const double v =
+              sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))];
+          // The prefilter's exponential tails reach far into uniform regions;
+          // below 1e-30 they would become denormal floats, which the CPU handles
+          // a hundred times slower, for no visible effect on n.
+          coeff_[padded_.index(ip, jp, std::size_t(kp)) * std::size_t(channels) +
+                 std::size_t(channel)] = std::fabs(v) < 1e-30 ? Scalar(0) : Scalar(v);
+        }
+      }
+    });
+  };
+
+  if (method != GradientMethod::SplineDerivative) {
+    std::vector<double> d(count);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (method == GradientMethod::Spectral)
+        d = spectralDerivative(grid_, buf, axis, ex);
+      else
+        centralDifference(grid_, buf, axis, d, ex);
+      prefilterVolume(d.data(), grid_.dims, mirror, ex, axis);
+      store(d, axis + 1);
+    }
+  }
+  prefilterVolume(buf.data(), grid_.dims, mirror, ex);
+  store(buf, 0);
+  buildQuietMap();
+} catch (const std::bad_alloc&) {
+  std::ostringstream s;
+  s << "a spline medium of " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2]
+    << " samples";
+  throwOutOfMemory(s.str(), double(grid.sampleCount()) *
+                                (8.0 + (method == GradientMethod::SplineDerivative ? 1 : 4) *
+                                           (sizeof(Scalar) + 8.0)));
+}
+
+template <class Scalar> void SplineMedium<Scalar>::initGeometry() {
+  invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
+  uOrigin_ = grid_.worldFromIndex({0, 0, 0});
+  lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
+  for (int a = 0; a < 3; ++a)
+    hi_[a] = grid_.dims[a] - 1 - lo_;
+  padded_ = Lattice(std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
+                    std::size_t(grid_.dims[2] + 2 * kPad));
+}
+
+template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {
+  quiet_.clear();
+  if (!(tolerance > 0.0)) return;
+  if (brickCells < 1) throw InvalidInput("quiet-map brick size must be at least 1 cell");
+  brick_ = double(brickCells);
+  const int channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
+  long bricks[3];
+  for (int a = 0; a < 3; ++a)
+    bricks[a] = long(std::ceil((hi_[a] - lo_) / brick_));
+  bricks_ = Lattice(bricks);
+  quiet_.assign(bricks_.count(), 0);
+  // Gradient channels are in 1/m: compare them per index step, like n.
+  const double scale[4] = {1.0, grid_.spacing.x, grid_.spacing.y, grid_.spacing.z};
+  for (long bz = 0; bz < bricks[2]; ++bz)
+    for (long by = 0; by < bricks[1]; ++by)
+      for (long bx = 0; bx < bricks[0]; ++bx) {
+        // Padded coefficient range any lookup with u in the brick touches.
+        long lo[3], hi[3];
+        const long bb[3] = {bx, by, bz};
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = std::max(0L, long(std::floor(lo_ + double(bb[a]) * brick_)) - 1 + kPad);
+          hi[a] = std::min(long(padded_.dims[std::size_t(a)]) - 1,
+                           long(std::floor(lo_ + double(bb[a] + 1) * brick_)) + 2 + kPad);
+        }
+        bool calm = true;
+        for (long k = lo[2]; k <= hi[2] && calm; ++k)
+          for (long j = lo[1]; j <= hi[1] && calm; ++j)
+            for (long i = lo[0]; i <= hi[0] && calm; ++i)
+              for (int ch = 0; ch < channels; ++ch) {
+                const double c =
+                    double(coeff_[padded_.index(std::size_t(i), std::size_t(j), std::size_t(k)) *
+                                      std::size_t(channels) +
+                                  std::size_t(ch)]) *
+                    scale[ch];
+                if (std::fabs(c) > tolerance) {
+                  calm = false;
+                  break;
+                }
+              }
+        quiet_[bricks_.index(std::size_t(bx), std::size_t(by), std::size_t(bz))] = calm;
+      }
+  // Nothing to skip: drop the map, so the trace loop does not look it up per step.
+  if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
+}
+
+template <class Scalar> double SplineMedium<Scalar>::quietFraction() const {
+  if (quiet_.empty()) return 0.0;
+  std::size_t n = 0;
+  for (std::uint8_t q : quiet_)
+    n += q;
+  return double(n) / double(quiet_.size());
+}
+
+template <class Scalar> double SplineMedium<Scalar>::deflectionBound(int axis) const {
+  // A cubic B-spline is a convex combination of its 4 x 4 x 4 taps, and its
+  // derivative along an axis one of the taps' differences along it (times
+  // 1 / spacing): the coefficients bound n from below and, slab by slab
+  // across `axis`, |grad n| from above. A path crosses each slab once.
+  const int along = std::min(std::max(axis, 0), 2);
+  const std::array<std::size_t, 3> lo{0, 0, 0},
+      hi{std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
+         std::size_t(grid_.dims[2] + 2 * kPad)};
+  std::vector<double> planeMax[3];
+  for (auto& m : planeMax)
+    m.assign(hi[std::size_t(along)], 0.0);
+  double lowest = 0.0;
+  deflectionPlanes(along, lo, hi, planeMax, lowest);
+  return deflectionFromPlanes(planeMax, lowest, ambient_, grid_.spacing[along]);
+}
+
+template <class Scalar>
+void SplineMedium<Scalar>::deflectionPlanes(int along, const std::array<std::size_t, 3>& lo,
+                                            const std::array<std::size_t, 3>& hi,
+                                            std::vector<double> planeMax[3], double& lowest) const {
+  const std::size_t channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
+  const std::size_t dims[3] = {std::size_t(grid_.dims[0] + 2 * kPad),
+                               std::size_t(grid_.dims[1] + 2 * kPad),
+                               std::size_t(grid_.dims[2] + 2 * kPad)};
+  const std::size_t stride[3] = {channels, dims[0] * channels, dims[0] * dims[1] * channels};
+  // planeMax[a][p]: the largest |dn / dx_a| that coefficient plane p takes part in.
+  for (std::size_t k = lo[2]; k < std::min(hi[2], dims[2]); ++k)
+    for (std::size_t j = lo[1]; j < std::min(hi[1], dims[1]); ++j)
+      for (std::size_t i = lo[0]; i < std::min(hi[0], dims[0]); ++i) {
+        const std::size_t q = ((k * dims[1] + j) * dims[0] + i) * channels, index[3] = {i, j, k};
+        const std::size_t p = index[along];
+        lowest = std::min(lowest, double(coeff_[q]));
+        for (int a = 0; a < 3; ++a) {
+          double g = 0.0;
+          if (channels == 4)
+            g = std::fabs(double(coeff_[q + 1 + std::size_t(a)]));
+          else if (index[a] > 0)
+            g = std::fabs(double(coeff_[q]) - double(coeff_[q - stride[a]])) * invh_[a];
+          planeMax[a][p] = std::max(planeMax[a][p], g);
+        }
+      }
+}
+
+template <class Scalar>
+double SplineMedium<Scalar>::deflectionFromPlanes(const std::vector<double> planeMax[3],
+                                                  double lowest, double ambient, double spacing) {
+  const double nMin = ambient + lowest;
+  if (!(nMin > 0)) return INFINITY;
+  // The slab between planes t + 1 and t + 2 looks up planes t .. t + 3.
+  double integral = 0.0;
+  for (std::size_t t = 0; t + 3 < planeMax[0].size(); ++t) {
+    double g2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      double m = 0.0;
+      for (std::size_t p = t; p < t + 4; ++p)
+        m = std::max(m, planeMax[a][p]);
+      g2 += m * m;
+    }
+    integral += std::sqrt(g2) * spacing;
+  }
+  // 1e-5: the float arithmetic of a lookup may exceed the exact bound a little.
+  return (1.0 + 1e-5) * integral / nMin;
+}
+
+template class SplineMedium<float>;
+template class SplineMedium<double>;
+
+} // namespace schlieren

@@ -1,0 +1,86 @@
+#include "schlieren/modes/Bos.h"
+
+#include "schlieren/sensor/Sensor.h"
+#include "schlieren/support/Error.h"
+
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+[[noreturn]] void refuse(const char* property, const std::string& range, double value) {
+  std::ostringstream s;
+  s << property << " must be " << range << ", got " << value;
+  throw InvalidInput(s.str());
+}
+
+// Index i of a lattice mirrored about the edges of [0, n).
+long mirrored(long i, long n) {
+  const long period = 2 * n;
+  long m = i % period;
+  if (m < 0) m += period;
+  return m < n ? m : period - 1 - m;
+}
+
+} // namespace
+
+void BosSetup::validate() const {
+  if (!(std::isfinite(backgroundDistance) && backgroundDistance > 0))
+    refuse("BackgroundDistance", "finite and > 0 m", backgroundDistance);
+  const BackgroundPattern& p = pattern;
+  if (!p.image.empty() || p.imageWidth != 0 || p.imageHeight != 0) {
+    if (p.imageWidth < 1 || p.imageHeight < 1 ||
+        p.image.size() != std::size_t(p.imageWidth) * std::size_t(p.imageHeight)) {
+      std::ostringstream s;
+      s << "BackgroundImage must have at least 1 x 1 pixels, one value each; got " << p.imageWidth
+        << " x " << p.imageHeight << " with " << p.image.size() << " values";
+      throw InvalidInput(s.str());
+    }
+    for (std::size_t k = 0; k < p.image.size(); ++k)
+      if (!(p.image[k] >= 0 && p.image[k] <= 1)) {
+        std::ostringstream s;
+        s << "BackgroundImage values must be in 0 .. 1 (grey levels), got " << p.image[k]
+          << " at pixel " << k;
+        throw InvalidInput(s.str());
+      }
+    return;
+  }
+  if (!(std::isfinite(p.dotSize) && p.dotSize >= 0))
+    refuse("DotSize", "finite and >= 0 m (0: about 3 pixels)", p.dotSize);
+  if (!(p.dotDensity >= 0 && p.dotDensity <= 1)) refuse("DotDensity", "in 0 .. 1", p.dotDensity);
+  if (p.seed < 0) refuse("PatternSeed", ">= 0", p.seed);
+}
+
+namespace detail {
+
+CellField patternLattice(const BackgroundPattern& p, const std::array<double, 4>& window,
+                         double pixelSize) {
+  CellField lat;
+  lat.u0 = window[0];
+  lat.v0 = window[1];
+  if (!p.image.empty()) {
+    const long w = p.imageWidth, h = p.imageHeight;
+    lat.du = (window[2] - window[0]) / double(w);
+    lat.dv = (window[3] - window[1]) / double(h);
+    const std::vector<double>* image = &p.image;
+    lat.value = [image, w, h](long i, long j) {
+      return (*image)[std::size_t(mirrored(j, h) * w + mirrored(i, w))];
+    };
+    return lat;
+  }
+  lat.du = lat.dv = p.dotSize > 0 ? p.dotSize : 3.0 * pixelSize;
+  const int seed = p.seed;
+  const double density = p.dotDensity;
+  lat.value = [seed, density](long i, long j) {
+    const std::uint64_t cell = (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
+    return PixelNoise(seed, cell, 7).uniform() < density ? 0.0 : 1.0;
+  };
+  return lat;
+}
+
+} // namespace detail
+
+} // namespace schlieren
