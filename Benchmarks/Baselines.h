@@ -12,6 +12,7 @@
 
 #include "schlieren/beams/BeamMesh.h"
 #include "schlieren/imager/Imager.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/optics/Optics.h"
 #include "schlieren/rays/TraceBatch.h"
 

@@ -13,6 +13,7 @@
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
 
 #include <chrono>

@@ -9,6 +9,7 @@
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Shadowgraph.h"
 
 #include <cmath>
 #include <cstdio>

@@ -15,6 +15,8 @@
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/Spectral.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
 
 #include <cstdio>
 #include <fstream>

@@ -23,6 +23,7 @@
 #include "schlieren/imager/Accuracy.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
 
 #include <cmath>

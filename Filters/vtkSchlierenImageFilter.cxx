@@ -31,6 +31,8 @@
 #include "schlieren/medium/CurvilinearMedium.h"
 #include "schlieren/medium/Spectral.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/rays/PieceTrace.h"
 #include "schlieren/sensor/Sensor.h"
 #include "schlieren/support/Error.h"

@@ -4,6 +4,7 @@
 // image is bitwise the same for any thread count.
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Shadowgraph.h"
 
 #include <gtest/gtest.h>
 

@@ -6,6 +6,8 @@
 
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
 
 #include <gtest/gtest.h>

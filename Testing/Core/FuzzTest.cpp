@@ -11,6 +11,8 @@
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/RefractiveIndex.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>

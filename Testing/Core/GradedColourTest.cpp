@@ -3,6 +3,7 @@
 // without saturation, the colour wheel's hue against the deflection's
 // direction on a Gaussian phase object, power bookkeeping, refused values.
 #include "schlieren/imager/Imager.h"
+#include "schlieren/modes/Schlieren.h"
 #include "schlieren/optics/Optics.h"
 
 #include "PhaseObjects.h"

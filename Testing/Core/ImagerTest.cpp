@@ -3,6 +3,7 @@
 // the Gaussian phase object (S1) and its caustics (S2).
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
 

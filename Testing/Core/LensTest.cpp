@@ -3,6 +3,7 @@
 // inside the volume.
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/modes/Schlieren.h"
 #include "schlieren/support/Error.h"
 
 #include "TestSupport.h"

@@ -1,6 +1,8 @@
 // The render's budget: memory for any pixel shape, the total ray steps, the
 // per-ray step limit, and an allocation that fails anyway.
 #include "schlieren/imager/Imager.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
 
 #include "schlieren/beams/BeamMesh.h"
 #include "schlieren/medium/AnalyticMedia.h"

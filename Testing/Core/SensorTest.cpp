@@ -5,6 +5,7 @@
 #include "schlieren/sensor/Sensor.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/imager/Scene.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/sensor/Rasterizer.h"
 
 #include "TestSupport.h"

@@ -2,6 +2,8 @@
 // one traced ray per pixel centre: within its stated bound h^2 / 2 max|D^2 f|,
 // second order in the beam edge h, and with no second trace.
 #include "schlieren/imager/Imager.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
 
 #include <gtest/gtest.h>
 

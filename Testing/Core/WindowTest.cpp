@@ -5,6 +5,7 @@
 // shown to miss light.
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
 
 #include "TestSupport.h"

@@ -29,13 +29,6 @@ enum class Sampling {
   Impulse, // pixel centres only: for comparison
 };
 
-// Optics between the medium and the film: an object with
-//   bool apply(Ray& ray) const;   // false: the ray is blocked
-// applied to each vertex ray after it leaves the medium. The default passes all.
-struct NoOptics {
-  bool apply(Ray&) const { return true; }
-};
-
 struct ShadowgraphConfig {
   int axis = 2;                      // view along world x (0), y (1) or z (2)
   bool negativeDirection = false;    // light travels towards -axis
@@ -190,19 +183,6 @@ std::array<double, 4> launchWindow(const Box& mediumBounds, const ImageLayout& l
 // placed inside the medium, or a thick lens narrower than the light.
 void checkLensFits(const SchlierenLens& lens, const Box& mediumBounds,
                    const ShadowgraphConfig& config);
-
-template <class M, class Optics = NoOptics>
-ShadowgraphImage renderShadowgraph(const M& medium, const ShadowgraphConfig& config,
-                                   ProgressObserver* progress = nullptr,
-                                   const Optics& optics = Optics{});
-
-// Schlieren: the same beams through the schlieren head onto the cutoff, the
-// source extended (analytic or sampled). Irradiance stays normalised to the
-// unobstructed undisturbed light: behind a knife edge at cutoff c with a slit
-// source the undisturbed background is 1 - c.
-template <class M>
-ShadowgraphImage renderSchlieren(const M& medium, const ShadowgraphConfig& config,
-                                 const SchlierenSetup& bench, ProgressObserver* progress = nullptr);
 
 } // namespace schlieren
 

@@ -1,5 +1,8 @@
 #pragma once
-// Implementation of renderBos (included by Bos.h).
+// Background-oriented schlieren as an imaging mode (see Bos.h): the camera's
+// beams traced backwards onto the background, each pixel recording the
+// pattern seen through the beams that cover it.
+#include "schlieren/imager/RenderSkeleton.h"
 #include "schlieren/support/Error.h"
 
 #include <cmath>
@@ -7,65 +10,79 @@
 #include <vector>
 
 namespace schlieren {
+namespace modes {
 
-namespace detail {
+struct Bos {
+  // Not refined: the refinement's estimate measures the error of forward
+  // deposits (A_src / A_det), while these beams record the pattern seen
+  // through them; a finer BeamSubdivision resolves the background.
+  static constexpr bool kRefines = false;
+  // Its vertices run against the light: the map is traced along it.
+  static constexpr bool kMapFromVertices = false;
+  const BosSetup& setup;
+  ShadowgraphConfig forward; // the configuration as asked, along the light
+  Box box;
+  std::vector<double> reference; // per pixel: the background without the medium
 
-template <class M>
-ShadowgraphImage traceBos(const M& medium, const ShadowgraphConfig& cfg, const BosSetup& setup,
-                          ProgressObserver* progress) {
-  setup.validate();
-  cfg.validate();
-  const Box box = medium.bounds();
-  const double half = 0.5 * std::fabs(box.hi[cfg.axis] - box.lo[cfg.axis]);
-  if (!(setup.backgroundDistance > half)) {
-    std::ostringstream s;
-    s << "BackgroundDistance must be more than half the volume's depth along the view, " << half
-      << " m (the background lies before the volume), got " << setup.backgroundDistance;
-    throw InvalidInput(s.str());
-  }
-  const ImageLayout layout = imageLayout(box, cfg);
-  const double pixel = std::min(layout.spacing[0], layout.spacing[1]);
-  const double dot = setup.pattern.dotSize;
-  if (setup.pattern.image.empty() && dot > 0 && !(dot >= 1e-3 * pixel)) {
-    std::ostringstream s;
-    s << "DotSize must be 0 (3 pixels) or at least 1/1000 of a pixel, " << 1e-3 * pixel
-      << " m, got " << dot;
-    throw InvalidInput(s.str());
-  }
   // Against the light, from the camera's side, "focused" on the background.
-  ShadowgraphConfig back = cfg;
-  back.negativeDirection = !cfg.negativeDirection;
-  back.screenDistance = setup.backgroundDistance;
-  back.maxDisplacement = 0.0; // camera rays over the film only
-  const RenderPlan plan = makePlan(medium, back);
-  ShadowgraphImage img;
-  VertexResult landed;
-  PassProgress sp(progress, 0.0, cfg.sourceMap ? 0.85 : 0.95);
-  bool done =
-      traceVertices(medium, back, plan, plan.frame.direction(), sp.trace.get(), img.vertexRays,
-                    landed, [](Ray&, std::size_t, VertexResult&) { return Fate::Ok; });
-  // The beams where they leave the camera's film, in the same centred frame.
-  const Point2 centre = filmCentre(plan);
-  VertexResult camera;
-  camera.fate.assign(plan.mesh.vertexCount(), Fate::Ok);
-  camera.film.resize(plan.mesh.vertexCount());
-  for (std::size_t i = 0; i < plan.mesh.vertexCount(); ++i)
-    camera.film[i] = {plan.mesh.u[i] - centre.u, plan.mesh.v[i] - centre.v};
-  const std::size_t n = std::size_t(cfg.width) * std::size_t(cfg.height);
-  std::vector<double> fb(n, 0.0), fbRef(n, 0.0);
-  Budget budget;
-  if (done) {
+  ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box& bounds) {
+    setup.validate();
+    config.validate();
+    forward = config;
+    box = bounds;
+    const double half = 0.5 * std::fabs(box.hi[config.axis] - box.lo[config.axis]);
+    if (!(setup.backgroundDistance > half)) {
+      std::ostringstream s;
+      s << "BackgroundDistance must be more than half the volume's depth along the view, " << half
+        << " m (the background lies before the volume), got " << setup.backgroundDistance;
+      throw InvalidInput(s.str());
+    }
+    const ImageLayout layout = imageLayout(box, config);
+    const double pixel = std::min(layout.spacing[0], layout.spacing[1]);
+    const double dot = setup.pattern.dotSize;
+    if (setup.pattern.image.empty() && dot > 0 && !(dot >= 1e-3 * pixel)) {
+      std::ostringstream s;
+      s << "DotSize must be 0 (3 pixels) or at least 1/1000 of a pixel, " << 1e-3 * pixel
+        << " m, got " << dot;
+      throw InvalidInput(s.str());
+    }
+    ShadowgraphConfig back = config;
+    back.negativeDirection = !config.negativeDirection;
+    back.screenDistance = setup.backgroundDistance;
+    back.maxDisplacement = 0.0; // camera rays over the film only
+    return back;
+  }
+  int directions() const { return 1; }
+  void prepare(const Box&, const ShadowgraphConfig&) {}
+  int passes() const { return 1; }
+  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
+  detail::Fate classify(const detail::RenderPlan&, Ray&, std::size_t, detail::VertexResult&) {
+    return detail::Fate::Ok;
+  }
+
+  template <class P> bool deposit(P& pass) {
+    const detail::RenderPlan& plan = pass.plan;
+    const detail::VertexResult& landed = pass.vertices;
+    detail::Budget& budget = pass.film.budget;
+    // The beams where they leave the camera's film, in the same centred frame.
+    const Point2 centre = detail::filmCentre(plan);
+    detail::VertexResult camera;
+    camera.fate.assign(plan.mesh.vertexCount(), detail::Fate::Ok);
+    camera.film.resize(plan.mesh.vertexCount());
+    for (std::size_t i = 0; i < plan.mesh.vertexCount(); ++i)
+      camera.film[i] = {plan.mesh.u[i] - centre.u, plan.mesh.v[i] - centre.v};
+    reference.assign(pass.film.power.size(), 0.0);
     const std::array<double, 4> w{plan.window[0] - centre.u, plan.window[1] - centre.v,
                                   plan.window[2] - centre.u, plan.window[3] - centre.v};
     const CellField lat =
-        patternLattice(setup.pattern, w, std::min(plan.pixels.du, plan.pixels.dv));
+        detail::patternLattice(setup.pattern, w, std::min(plan.pixels.du, plan.pixels.dv));
     // Beams with a failed vertex record nothing; the rest one each (rasterise's key).
     std::vector<double> ok(plan.mesh.triangles.size(), 1.0);
     for (std::size_t t = 0; t < ok.size(); ++t) { // in beam order: the sums are deterministic
       const auto& q = plan.mesh.triangles[t];
       const double A = plan.beamArea[t];
       budget.source.add(A);
-      if (std::max({landed.fate[q[0]], landed.fate[q[1]], landed.fate[q[2]]}) != Fate::Ok) {
+      if (std::max({landed.fate[q[0]], landed.fate[q[1]], landed.fate[q[2]]}) != detail::Fate::Ok) {
         budget.failed.add(A);
         ok[t] = 0.0;
         continue;
@@ -75,49 +92,55 @@ ShadowgraphImage traceBos(const M& medium, const ShadowgraphConfig& cfg, const B
       budget.sensed.add(on);
       budget.outside.add(A - on);
     }
-    const PixelGrid pg = centredPixels(plan);
-    auto seen = [&](const VertexResult& through, std::vector<double>& out) {
-      return rasteriseWith(
-          back, plan, camera, ok, nullptr,
+    const PixelGrid pg = detail::centredPixels(plan);
+    auto seen = [&](const detail::VertexResult& through, std::vector<double>& out) {
+      return detail::rasteriseWith(
+          pass.config, plan, camera, ok, nullptr,
           [&](std::uint32_t t, const Point2& a, const Point2& b, const Point2& c, int r0, int r1) {
             const auto& q = plan.mesh.triangles[t];
             depositMapped(pg, a, b, c, through.film[q[0]], through.film[q[1]], through.film[q[2]],
                           lat, out.data(), r0, r1);
           });
     };
-    done = seen(landed, fb) && seen(camera, fbRef);
+    return seen(landed, pass.film.power) && seen(camera, reference);
   }
-  // Outputs and the source map along the light, as the shadowgraph's.
-  RenderPlan forward;
-  forward.frame = viewFrame(box, cfg);
-  forward.pixels = plan.pixels;
-  forward.window = plan.window;
-  forward.launched = plan.launched;
-  forward.ambient = plan.ambient;
-  forward.trace = plan.trace;
-  // The budget in camera-side area: what the film saw, what fell beside it,
-  // what failed (finish adds the film's pattern-weighted sums to `sensed`).
-  const PowerBudget area{budget.source.value(),  budget.sensed.value(),
-                         budget.outside.value(), 0.0,
-                         budget.failed.value(),  0.0};
-  finish(medium, cfg, forward, fb, budget, done, progress, img);
-  img.power = area;
-  img.vertices = plan.mesh.vertexCount();
-  img.beams = plan.mesh.triangles.size();
-  const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;
-  img.referenceIrradiance.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    img.referenceIrradiance[k] = fbRef[k] / pixelArea;
-  return img;
-}
 
-} // namespace detail
+  // Outputs and the source map along the light, as the shadowgraph's.
+  template <class M>
+  void finish(const M& medium, detail::FinishInputs& end, ShadowgraphImage& img) {
+    const detail::RenderPlan& plan = end.plan;
+    detail::RenderPlan along;
+    along.frame = detail::viewFrame(box, forward);
+    along.pixels = plan.pixels;
+    along.window = plan.window;
+    along.launched = plan.launched;
+    along.ambient = plan.ambient;
+    along.trace = plan.trace;
+    // The budget in camera-side area: what the film saw, what fell beside it,
+    // what failed (finish adds the film's pattern-weighted sums to `sensed`).
+    const detail::Budget& b = end.film.budget;
+    const PowerBudget area{
+        b.source.value(), b.sensed.value(), b.outside.value(), 0.0, b.failed.value(), 0.0};
+    detail::finish(medium, forward, along, end.film.power, end.film.budget, end.done, end.progress,
+                   img);
+    img.power = area;
+    img.vertices = plan.mesh.vertexCount();
+    img.beams = plan.mesh.triangles.size();
+    const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;
+    reference.resize(img.irradiance.size(), 0.0);
+    img.referenceIrradiance.resize(reference.size());
+    for (std::size_t k = 0; k < reference.size(); ++k)
+      img.referenceIrradiance[k] = reference[k] / pixelArea;
+  }
+};
+
+} // namespace modes
 
 template <class M>
 ShadowgraphImage renderBos(const M& medium, const ShadowgraphConfig& cfg, const BosSetup& setup,
                            ProgressObserver* progress) {
-  return detail::guardAllocations(cfg,
-                                  [&] { return detail::traceBos(medium, cfg, setup, progress); });
+  modes::Bos mode{setup, {}, {}, {}};
+  return detail::renderWith(medium, cfg, mode, progress);
 }
 
 } // namespace schlieren

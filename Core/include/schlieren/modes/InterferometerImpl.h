@@ -1,5 +1,8 @@
 #pragma once
-// Implementation of renderInterferogram (included by Interferometer.h).
+// The interferometer as an imaging mode (see Interferometer.h): each vertex
+// carries its optical path difference at the focus plane; each beam deposits
+// its irradiance and its fringe term.
+#include "schlieren/imager/RenderSkeleton.h"
 #include "schlieren/support/Constants.h"
 
 #include <cmath>
@@ -33,50 +36,65 @@ inline bool depositFringes(const ShadowgraphConfig& cfg, const RenderPlan& plan,
       });
 }
 
-template <class M>
-ShadowgraphImage traceInterferogram(const M& medium, const ShadowgraphConfig& cfg,
-                                    const InterferometerSetup& setup, ProgressObserver* progress) {
-  setup.validate();
-  const RenderPlan plan = makePlan(medium, cfg);
-  const ViewFrame& f = plan.frame;
-  ShadowgraphImage img;
-  Budget budget;
-  VertexResult vr;
-  vr.withMap = mapFromVertices(cfg);
-  // Undisturbed ambient light's optical path from the entry face to the focus plane.
-  const double reference = plan.ambient * f.sign * (f.focusPlane - f.startPlane);
-  std::vector<double> opd(plan.mesh.vertexCount(), 0.0);
-  PassProgress sp(progress, 0.0, cfg.sourceMap && !vr.withMap ? 0.85 : 0.95);
-  bool done = traceVertices(medium, cfg, plan, f.direction(), sp.trace.get(), img.vertexRays, vr,
-                            [&](Ray& r, std::size_t i, VertexResult&) {
-                              Point2 p;
-                              double opl;
-                              if (!toPlane(f, r, f.focusPlane, plan.ambient, p, &opl))
-                                return Fate::Failed;
-                              opd[i] = opl - reference;
-                              return std::isfinite(opd[i]) ? Fate::Ok : Fate::Failed;
-                            });
-  const std::size_t n = std::size_t(cfg.width) * std::size_t(cfg.height);
-  std::vector<double> fb(n, 0.0), fringes(n, 0.0), power;
-  done = done &&
-         depositPass(
-             cfg, plan, vr, 1.0, [](std::size_t) { return 1.0; }, fb, budget, img.foldedBeams,
-             sp.deposit.get(), &power) &&
-         depositFringes(cfg, plan, vr, power, opd, setup, fringes, nullptr);
-  finish(medium, cfg, plan, fb, budget, done, progress, img, &vr);
-  const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;
-  for (std::size_t k = 0; k < img.irradiance.size(); ++k)
-    img.irradiance[k] = 0.25 * (img.irradiance[k] + 1.0) + fringes[k] / pixelArea;
-  return img;
-}
-
 } // namespace detail
+
+namespace modes {
+
+struct Interferometry {
+  // Not refined: the refinement's estimate follows the landing map (the
+  // irradiance), while a fringe's error follows the phase across a beam,
+  // which it does not see. A finer BeamSubdivision resolves the phase.
+  static constexpr bool kRefines = false;
+  static constexpr bool kMapFromVertices = true;
+  const InterferometerSetup& setup;
+  std::vector<double> opd;     // per vertex, m
+  std::vector<double> fringes; // per pixel: the fringe terms' power
+
+  ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box&) const {
+    setup.validate();
+    return config;
+  }
+  int directions() const { return 1; }
+  void prepare(const Box&, const ShadowgraphConfig&) {}
+  int passes() const { return 1; }
+  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
+  detail::Fate classify(const detail::RenderPlan& plan, Ray& r, std::size_t i,
+                        detail::VertexResult&) {
+    const detail::ViewFrame& f = plan.frame;
+    // Undisturbed ambient light's optical path from the entry face to the focus plane.
+    const double reference = plan.ambient * f.sign * (f.focusPlane - f.startPlane);
+    if (opd.size() < plan.mesh.vertexCount()) opd.resize(plan.mesh.vertexCount(), 0.0);
+    Point2 p;
+    double opl;
+    if (!detail::toPlane(f, r, f.focusPlane, plan.ambient, p, &opl)) return detail::Fate::Failed;
+    opd[i] = opl - reference;
+    return std::isfinite(opd[i]) ? detail::Fate::Ok : detail::Fate::Failed;
+  }
+  template <class P> bool deposit(P& pass) {
+    std::vector<double> power;
+    fringes.assign(pass.film.power.size(), 0.0);
+    return pass.deposit([](std::size_t) { return 1.0; }, &power) &&
+           detail::depositFringes(pass.config, pass.plan, pass.vertices, power, opd, setup, fringes,
+                                  nullptr);
+  }
+  template <class M>
+  void finish(const M& medium, detail::FinishInputs& end, ShadowgraphImage& img) {
+    detail::finishFilm(medium, end, img);
+    const PixelGrid& pg = end.plan.pixels;
+    const double pixelArea = pg.du * pg.dv * pg.fillFactor;
+    if (fringes.empty()) fringes.assign(img.irradiance.size(), 0.0); // cancelled before
+    for (std::size_t k = 0; k < img.irradiance.size(); ++k)
+      img.irradiance[k] = 0.25 * (img.irradiance[k] + 1.0) + fringes[k] / pixelArea;
+  }
+};
+
+} // namespace modes
 
 template <class M>
 ShadowgraphImage renderInterferogram(const M& medium, const ShadowgraphConfig& cfg,
                                      const InterferometerSetup& setup, ProgressObserver* progress) {
-  return detail::guardAllocations(
-      cfg, [&] { return detail::traceInterferogram(medium, cfg, setup, progress); });
+  modes::Interferometry mode{setup};
+  return detail::renderWith(medium, cfg, mode, progress);
 }
 
 } // namespace schlieren

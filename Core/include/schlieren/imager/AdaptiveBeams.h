@@ -3,6 +3,7 @@
 // and the deposit (included by ImagerImpl.h after the pass helpers): estimate
 // each beam's error, bisect the worst, trace only the new vertices, repeat.
 #include "schlieren/beams/BeamRefinement.h"
+#include "schlieren/imager/Imager.h"
 #include "schlieren/support/Memory.h"
 
 #include <algorithm>

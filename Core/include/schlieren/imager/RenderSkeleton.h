@@ -1,0 +1,152 @@
+#pragma once
+// The one render every imaging mode runs: plan the beams wherever light can
+// land on the film, then for each pass (a direction of the source) trace the
+// beam mesh's vertex rays, let the mode refine and deposit the beams, and
+// finish the outputs. What differs between modes is a small type (modes/):
+//
+//   struct SomeMode {
+//     static constexpr bool kRefines;  // adaptive refinement applies (else: why not)
+//     static constexpr bool kMapFromVertices; // the source map may come from its vertices
+//     // Checks the mode's settings; the configuration the light is traced with.
+//     ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box& bounds);
+//     int directions() const; // how often the mesh is traced, for the budget checks
+//     int passes() const;     // 1, or the sampled source's directions (after configure)
+//     Vec3 direction(const RenderPlan& plan, int pass) const;
+//     void prepare(const Box& bounds, const ShadowgraphConfig& config); // once planned
+//     // What a vertex ray carries past the medium (film, cutoff point, phase).
+//     Fate classify(const RenderPlan& plan, Ray& ray, std::size_t vertex, VertexResult& out);
+//     template <class P> bool deposit(P& pass);       // the pass's beams (Pass below)
+//     template <class M> void finish(const M&, FinishInputs&, ShadowgraphImage&);
+//   };
+//
+// A mode defined anywhere, a test's included, renders through renderWith.
+#include "schlieren/imager/AdaptiveBeams.h"
+#include "schlieren/imager/Imager.h"
+
+namespace schlieren {
+namespace detail {
+
+// The film's sums over all passes.
+struct Film {
+  std::vector<double> power; // per pixel, u fastest
+  ColourBuffers colour;      // the colour wheel's, when it deposits
+  Budget budget;
+};
+
+// What a mode's finish step has: the render as it ended.
+struct FinishInputs {
+  const ShadowgraphConfig& config; // as traced (the mode's configure)
+  const RenderPlan& plan;
+  Film& film;
+  const VertexResult& vertices;
+  bool done; // false: cancelled
+  ProgressObserver* progress;
+};
+
+// One pass of a render, as a mode's deposit sees it: refine(share) and
+// deposit(share) are the standard steps, share(t) beam t's passing share.
+template <class M, class Mode> struct Pass {
+  const M& medium;
+  const ShadowgraphConfig& config;
+  RenderPlan& plan;
+  Mode& mode;
+  Vec3 direction;
+  int index;     // 0 .. passes - 1
+  double weight; // the pass's share of the source's light
+  PassProgress& progress;
+  ShadowgraphImage& image;
+  VertexResult& vertices;
+  Film& film;
+  RefinementTally& tally;
+  bool adaptive; // the mode refines and the configuration asks for it
+  double rayBudget;
+
+  auto classifier() {
+    return
+        [this](Ray& r, std::size_t i, VertexResult& out) { return mode.classify(plan, r, i, out); };
+  }
+  bool trace() {
+    const bool done = traceVertices(medium, config, plan, direction, progress.trace.get(),
+                                    image.vertexRays, vertices, classifier());
+    if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
+    return done;
+  }
+  // Adaptive: bisect the beams where the film shows the mesh, tracing the new vertices.
+  template <class Share> bool refine(const Share& share) {
+    return !adaptive ||
+           refineBeams(medium, config, plan, direction, progress.trace.get(), image.vertexRays,
+                       vertices, classifier(), share, rayBudget, tally);
+  }
+  // Each beam's power times its share onto the film; `power`, if given, keeps
+  // each beam's power.
+  template <class Share> bool deposit(const Share& share, std::vector<double>* power = nullptr) {
+    return depositPass(config, plan, vertices, weight, share, film.power, film.budget,
+                       image.foldedBeams, progress.deposit.get(), power);
+  }
+};
+
+// A render that runs out of memory despite the estimate (other programs took
+// it) ends in InvalidInput, like one refused up front.
+template <class Render>
+ShadowgraphImage guardAllocations(const ShadowgraphConfig& cfg, Render&& r) {
+  try {
+    return r();
+  } catch (const std::bad_alloc&) {
+    std::ostringstream what;
+    what << "the render's beam mesh, rays and framebuffer for ImageResolution " << cfg.width
+         << " x " << cfg.height << " with BeamSubdivision " << cfg.beamSubdivision;
+    throwOutOfMemory(what.str(), cfg.estimatedBytes());
+  }
+}
+
+template <class M, class Mode>
+ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, Mode& mode,
+                              ProgressObserver* progress) {
+  const Box box = medium.bounds();
+  const ShadowgraphConfig cfg = mode.configure(config, box);
+  RenderPlan plan = makePlan(medium, cfg, mode.directions());
+  mode.prepare(box, cfg);
+  const int passes = mode.passes();
+  // Adaptive: each pass refines the initial mesh (kept here) its own way.
+  const bool adaptive = Mode::kRefines && cfg.refinement.mode == BeamRefinementMode::Adaptive;
+  const double rayBudget = adaptive ? refinementRayBudget(cfg, plan, box, mode.directions()) : 0.0;
+  const BeamMesh initialMesh = adaptive && passes > 1 ? plan.mesh : BeamMesh{};
+  ShadowgraphImage img;
+  Film film;
+  film.power.assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+  RefinementTally tally;
+  VertexResult vr;
+  vr.withMap = Mode::kMapFromVertices && mapFromVertices(cfg);
+  const double traceShare = cfg.sourceMap && !vr.withMap ? 0.85 : 0.95;
+  bool done = true;
+  for (int k = 0; k < passes && done; ++k) {
+    PassProgress sp(progress, traceShare * k / passes, traceShare * (k + 1) / passes);
+    if (adaptive && k > 0) setBeams(plan, initialMesh);
+    Pass<M, Mode> pass{medium, cfg,          plan,     mode,     mode.direction(plan, k),
+                       k,      1.0 / passes, sp,       img,      vr,
+                       film,   tally,        adaptive, rayBudget};
+    done = pass.trace() && mode.deposit(pass);
+  }
+  FinishInputs end{cfg, plan, film, vr, done, progress};
+  mode.finish(medium, end, img);
+  img.tracedRays = tally.tracedRays;
+  img.refinementLevels = tally.levels;
+  return img;
+}
+
+// The common ending: the image from the film's sums, then the source-plane
+// map unless cancelled (from the vertices' values when they have them).
+template <class M> void finishFilm(const M& medium, FinishInputs& end, ShadowgraphImage& img) {
+  finish(medium, end.config, end.plan, end.film.power, end.film.budget, end.done, end.progress, img,
+         &end.vertices);
+}
+
+// Renders through `medium` with imaging mode `mode` (see the top of this file).
+template <class M, class Mode>
+ShadowgraphImage renderWith(const M& medium, const ShadowgraphConfig& config, Mode& mode,
+                            ProgressObserver* progress = nullptr) {
+  return guardAllocations(config, [&] { return renderPasses(medium, config, mode, progress); });
+}
+
+} // namespace detail
+} // namespace schlieren
