@@ -21,6 +21,10 @@ add_library(schlieren_core
   src/optics/Cutoff.cpp
   src/optics/Optics.cpp
   src/rays/PieceTrace.cpp
+  src/render/Render.cpp
+  src/render/RenderCurvilinear.cpp
+  src/render/RenderDistributed.cpp
+  src/render/RenderUniform.cpp
   src/rays/Trace.cpp
   src/sensor/Rasterizer.cpp
   src/sensor/Sensor.cpp

@@ -13,13 +13,14 @@ namespace schlieren {
 namespace modes {
 
 struct Bos {
-  // Not refined: the refinement's estimate measures the error of forward
-  // deposits (A_src / A_det), while these beams record the pattern seen
-  // through them; a finer BeamSubdivision resolves the background.
   static constexpr bool kRefines = false;
+  static constexpr const char* kWhyNotRefined =
+      "the refinement's estimate measures forward deposits (source area over landed area), while "
+      "these beams record the background seen through them";
   // Its vertices run against the light: the map is traced along it.
   static constexpr bool kMapFromVertices = false;
   const BosSetup& setup;
+  explicit Bos(const BosSetup& s) : setup(s) {}
   ShadowgraphConfig forward; // the configuration as asked, along the light
   Box box;
   std::vector<double> reference; // per pixel: the background without the medium
@@ -139,7 +140,7 @@ struct Bos {
 template <class M>
 ShadowgraphImage renderBos(const M& medium, const ShadowgraphConfig& cfg, const BosSetup& setup,
                            ProgressObserver* progress) {
-  modes::Bos mode{setup, {}, {}, {}};
+  modes::Bos mode{setup};
   return detail::renderWith(medium, cfg, mode, progress);
 }
 

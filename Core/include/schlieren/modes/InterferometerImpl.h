@@ -41,12 +41,13 @@ inline bool depositFringes(const ShadowgraphConfig& cfg, const RenderPlan& plan,
 namespace modes {
 
 struct Interferometry {
-  // Not refined: the refinement's estimate follows the landing map (the
-  // irradiance), while a fringe's error follows the phase across a beam,
-  // which it does not see. A finer BeamSubdivision resolves the phase.
   static constexpr bool kRefines = false;
+  static constexpr const char* kWhyNotRefined =
+      "the refinement's estimate follows the irradiance, while a fringe's error follows the "
+      "phase across a beam, which it does not see";
   static constexpr bool kMapFromVertices = true;
   const InterferometerSetup& setup;
+  explicit Interferometry(const InterferometerSetup& s) : setup(s) {}
   std::vector<double> opd;     // per vertex, m
   std::vector<double> fringes; // per pixel: the fringe terms' power
 

@@ -19,6 +19,7 @@ struct Schlieren {
   static constexpr bool kRefines = true;
   static constexpr bool kMapFromVertices = true;
   const SchlierenSetup& bench;
+  explicit Schlieren(const SchlierenSetup& setup) : bench(setup) {}
   std::optional<ResolvedCutoff> cutoff; // once: no per-beam dispatch or solving
   std::vector<Point2> samples;          // sampled source: its directions' offsets at the cutoff
 

@@ -18,6 +18,7 @@ template <class Optics = NoOptics> struct Shadowgraph {
   static constexpr bool kRefines = true;
   static constexpr bool kMapFromVertices = true;
   const Optics& optics;
+  explicit Shadowgraph(const Optics& o) : optics(o) {}
 
   ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box&) const { return config; }
   int directions() const { return 1; }

@@ -1,0 +1,101 @@
+#pragma once
+// The core's entry point: a scene (what a user asks for, Scene.h) rendered
+// from a front end's samples, in the imaging mode the scene names. The core
+// checks every setting, the grid, the lens and the memory before anything
+// large exists, asks the front end for the refractive index (slab by slab
+// where that saves memory), builds the medium and renders. A front end only
+// describes its grid, reads its arrays and writes the outputs.
+#include "schlieren/imager/Scene.h"
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace schlieren {
+
+template <class Scalar> class SplineMedium;
+template <class M> class DistributedMedium;
+class CurvilinearMedium;
+
+// The grid a front end's samples lie on, in metres from `centre` (the
+// dataset's bounds' centre, dataset units): a volume far from the origin
+// keeps the precision of one near it.
+struct SampleGrid {
+  bool uniform = true;
+  UniformGrid grid;                 // uniform: the samples' placement
+  std::array<int, 3> dims{0, 0, 0}; // samples per logical axis
+  std::vector<double> points;       // curvilinear: (x, y, z) per sample
+  bool reversedI = false;           // curvilinear: i reversed to make the middle cell right-handed
+  Box bounds;                       // the dataset's bounds, metres from centre
+  std::array<double, 3> centre{0, 0, 0};
+  double cellSize = 0; // metres: what step sizes in cells refer to
+  std::string kind;    // for messages, e.g. "vtkImageData"
+  double samples() const { return double(dims[0]) * double(dims[1]) * double(dims[2]); }
+};
+
+// The refractive index at the grid's samples, as a front end reads it from
+// its arrays (RefractiveIndex.h does the physics and the checks).
+class IndexSource {
+public:
+  virtual ~IndexSource() = default;
+  // Whether slab() can give n slab by slab (no volume of doubles).
+  virtual bool bySlabs() const = 0;
+  // n over slab k in the grid's order (see SplineMedium::SlabSource).
+  virtual void slab(int k, double* out, bool rim) = 0;
+  // n at every sample in the grid's order; `warning` for the user, or empty.
+  virtual std::vector<double> all(std::string& warning) = 0;
+  // Doubles per sample all() holds at its peak, n included (memory checks).
+  virtual double valuesPerSample() const = 0;
+};
+
+// What one render produced: the image and where it lies.
+struct RenderOutputs {
+  ShadowgraphImage image;
+  ImageLayout layout;
+  bool cancelled = false;
+};
+
+struct RenderOptions {
+  bool sourceMap = true;        // the source-plane map is wanted
+  BackgroundPattern background; // BackgroundImage as the front end read it (empty: the dots)
+  // What the user should be told as it happens (masked samples filled,
+  // settings that do not apply, light lost); null: nothing is said.
+  std::function<void(const std::string&)> warn;
+  void warning(const std::string& text) const {
+    if (warn) warn(text);
+  }
+};
+
+// The scene resolved and checked for a grid: the step sizes in its cells, the
+// light launched over the whole projection where no deflection bound exists
+// (curvilinear), the lens and the memory. `heldSamples` (>= 0): the samples
+// this rank holds when it renders a piece; `index` says how they are read.
+ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const IndexSource& index,
+                        double heldSamples = -1);
+
+// The whole render on one node (the grid's points are freed once the medium
+// holds them). Throws InvalidInput naming the problem.
+RenderOutputs renderScene(const Scene& scene, SampleGrid grid, IndexSource& index,
+                          const RenderOptions& options, ProgressObserver* progress = nullptr);
+
+// The render through a medium the front end holds (a rank's piece of a
+// distributed one), planned by planScene. The ranks agree on a cancel
+// through the medium: `progress` reports only.
+RenderOutputs renderThrough(const DistributedMedium<SplineMedium<float>>& medium,
+                            const Scene& scene, const ResolvedScene& plan,
+                            const RenderOptions& options, ProgressObserver* progress);
+
+// Whether renderScene builds a uniform grid's medium slab by slab: the
+// spline derivative without upsampling, from a source that offers slabs.
+bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const IndexSource& index);
+
+// A uniform grid's spline medium from all its samples of n (freed as it is
+// built); `asSlabs`: built as the slab route builds it, so that a rank's
+// piece and the whole volume round alike.
+std::unique_ptr<SplineMedium<float>> splineFromSamples(const Scene& scene, const UniformGrid& grid,
+                                                       std::vector<double> n, double ambient,
+                                                       bool asSlabs);
+
+} // namespace schlieren

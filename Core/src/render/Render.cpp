@@ -1,0 +1,141 @@
+#include "schlieren/render/Render.h"
+
+#include "render/RenderModes.h"
+#include "schlieren/medium/Ambient.h"
+#include "schlieren/medium/CurvilinearMedium.h"
+#include "schlieren/medium/Spectral.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+// Before the copies, what coexists at the peak: the medium as it is built,
+// the render's own buffers and, unless built by slabs, the arrays read as
+// doubles and n. `held` >= 0: the samples of this rank's piece.
+void checkSceneMemory(const Scene& scene, const SampleGrid& grid, const IndexSource& index,
+                      double held, const ShadowgraphConfig& config) {
+  const double count = held >= 0 ? held : grid.samples();
+  const double read =
+      held < 0 && buildsBySlabs(scene, grid, index) ? 0.0 : count * 8.0 * index.valuesPerSample();
+  const int up = scene.medium.upsampling;
+  const double medium = grid.uniform ? SplineMedium<float>::estimatedBuildBytes(
+                                           count * std::pow(double(up), 3.0), scene.medium.gradient)
+                                     : CurvilinearMedium::estimatedBuildBytes(count);
+  std::ostringstream what;
+  what << "rendering the " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2] << " "
+       << grid.kind
+       << (held >= 0 ? " (this rank's piece: " + std::to_string(long(held)) + " samples)" : "")
+       << (grid.uniform && up > 1 ? " (upsampled " + std::to_string(up) + " times)" : "") << " at "
+       << config.width << " x " << config.height;
+  checkMemory(read + medium + config.estimatedBytes(), what.str());
+}
+
+RenderOutputs renderUniform(const Scene& scene, const SampleGrid& grid, std::vector<double> n,
+                            double ambient, const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress) {
+  UniformGrid samples = grid.grid;
+  if (scene.medium.upsampling > 1) {
+    UniformGrid fine;
+    n = spectralUpsample(samples, n, scene.medium.upsampling, fine);
+    samples = fine;
+  }
+  const SplineMedium<float> medium(samples, n.data(), n.size(), ambient, scene.medium.gradient);
+  n = {};
+  return detail::renderThrough(medium, scene, plan, options, progress);
+}
+
+// The spline of n in logical space, differentiated through the map; the
+// uniform-grid options have no meaning there.
+RenderOutputs renderCurvilinear(const Scene& scene, SampleGrid& grid, std::vector<double> n,
+                                double ambient, const ResolvedScene& plan,
+                                const RenderOptions& options, ProgressObserver* progress) {
+  if (scene.medium.upsampling > 1 || scene.medium.gradient != GradientMethod::SplineDerivative) {
+    options.warning("Upsampling and the Finite Difference and Spectral gradients apply to "
+                    "uniform grids; this " +
+                    grid.kind + " is curvilinear and uses the spline derivative as it is.");
+  }
+  std::unique_ptr<CurvilinearMedium> medium;
+  try {
+    medium = std::make_unique<CurvilinearMedium>(grid.dims, grid.points.data(), grid.points.size(),
+                                                 n.data(), n.size(), ambient);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string(e.what()) +
+                       (grid.reversedI ? " (this grid's i axis was reversed to make its middle "
+                                         "cell right-handed; a grid whose handedness changes "
+                                         "folds onto itself)"
+                                       : ""));
+  }
+  n = {};
+  grid.points = {};
+  return detail::renderThrough(*medium, scene, plan, options, progress);
+}
+
+} // namespace
+
+bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const IndexSource& index) {
+  return grid.uniform && scene.medium.upsampling == 1 &&
+         scene.medium.gradient == GradientMethod::SplineDerivative && index.bySlabs();
+}
+
+ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const IndexSource& index,
+                        double heldSamples) {
+  validateScene(scene);
+  // Step sizes are in the input's cells (not the upsampled ones).
+  ResolvedScene r = resolveScene(scene, grid.cellSize, grid.centre);
+  // No deflection bound for curvilinear media: launch light over the whole
+  // projection (only a smaller ImageWindow makes that more than its window).
+  if (!grid.uniform) r.config.maxDisplacement = INFINITY;
+  r.config.validate();
+  if (scene.mode == ImagingMode::Schlieren) {
+    r.bench.validate();
+    checkLensFits(r.bench.lens, grid.bounds, r.config);
+  }
+  checkSceneMemory(scene, grid, index, heldSamples, r.config);
+  return r;
+}
+
+RenderOutputs renderScene(const Scene& scene, SampleGrid grid, IndexSource& index,
+                          const RenderOptions& options, ProgressObserver* progress) {
+  const ResolvedScene plan = planScene(scene, grid, index);
+  if (buildsBySlabs(scene, grid, index)) {
+    // No volume of doubles; the medium finds the boundary-mean ambient itself.
+    const SplineMedium<float> medium(
+        grid.grid, [&](int k, double* slab, bool rim) { index.slab(k, slab, rim); }, std::nan(""));
+    if (progress) progress->report(0.05);
+    return detail::renderThrough(medium, scene, plan, options, progress);
+  }
+  std::string warning;
+  std::vector<double> n = index.all(warning);
+  if (!warning.empty()) options.warning(warning);
+  if (progress) progress->report(0.05);
+  const double ambient = boundaryMeanIndex(n.data(), grid.dims);
+  return grid.uniform
+             ? renderUniform(scene, grid, std::move(n), ambient, plan, options, progress)
+             : renderCurvilinear(scene, grid, std::move(n), ambient, plan, options, progress);
+}
+
+std::unique_ptr<SplineMedium<float>> splineFromSamples(const Scene& scene, const UniformGrid& grid,
+                                                       std::vector<double> n, double ambient,
+                                                       bool asSlabs) {
+  if (!asSlabs) {
+    return std::make_unique<SplineMedium<float>>(grid, n.data(), n.size(), ambient,
+                                                 scene.medium.gradient);
+  }
+  const std::size_t slab = std::size_t(grid.dims[0]) * std::size_t(grid.dims[1]);
+  const double* values = n.data();
+  return std::make_unique<SplineMedium<float>>(
+      grid,
+      [values, slab](int k, double* out, bool) {
+        std::copy(values + std::size_t(k) * slab, values + std::size_t(k + 1) * slab, out);
+      },
+      ambient);
+}
+
+} // namespace schlieren

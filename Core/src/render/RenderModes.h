@@ -1,0 +1,97 @@
+#pragma once
+// The render of a scene through a built medium, in the scene's imaging mode:
+// one template for every medium, instantiated once per medium type (one
+// source file each, so that they build side by side). Internal to the core.
+#include "schlieren/modes/Bos.h"
+#include "schlieren/modes/Interferometer.h"
+#include "schlieren/modes/Schlieren.h"
+#include "schlieren/modes/Shadowgraph.h"
+#include "schlieren/render/Render.h"
+
+#include <sstream>
+
+namespace schlieren {
+
+class CurvilinearMedium;
+
+namespace detail {
+
+// A mode that does not refine its beams says why (its kWhyNotRefined); a user
+// who asked for refinement by hand is told.
+template <class Mode> void warnIfNotRefined(const Scene& scene, const RenderOptions& options) {
+  if constexpr (!Mode::kRefines) {
+    if (scene.accuracy == Accuracy::Custom &&
+        scene.custom.refinement.mode == BeamRefinementMode::Adaptive)
+      options.warning(std::string("BeamRefinement Adaptive does not apply to ") +
+                      modeName(scene.mode) + ": " + Mode::kWhyNotRefined +
+                      "; its beams stay uniform (raise BeamSubdivision instead).");
+  }
+}
+
+// Light the schlieren head did not pass (outside its clear aperture, or
+// totally reflected) is accounted as Lost; say so when it is a visible share.
+inline void warnOfLostLight(const Scene& scene, const ShadowgraphImage& image,
+                            const RenderOptions& options) {
+  if (scene.mode != ImagingMode::Schlieren || !(image.power.source > 0)) return;
+  const double share = image.power.lost / image.power.source;
+  if (!(share > 1e-3)) return;
+  std::ostringstream s;
+  s << 100.0 * share
+    << " % of the light missed the schlieren lens (its clear aperture, LensAperture, or a thick "
+       "lens's rim, where LensRadius1, LensRadius2 and LensThickness make its surfaces meet) "
+       "and is lost; the PowerBudget field data has the amount.";
+  options.warning(s.str());
+}
+
+template <class M, class Mode>
+void renderIn(const M& medium, const ShadowgraphConfig& config, Mode&& mode, const Scene& scene,
+              const RenderOptions& options, ProgressObserver* progress, RenderOutputs& out) {
+  warnIfNotRefined<std::decay_t<Mode>>(scene, options);
+  out.image = renderWith(medium, config, mode, progress);
+}
+
+template <class M>
+RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScene& plan,
+                         const RenderOptions& options, ProgressObserver* progress) {
+  RenderOutputs out;
+  if (progress && !progress->report(0.1)) {
+    out.cancelled = true;
+    return out;
+  }
+  ProgressSpan trace(progress, 0.1, 1.0);
+  ShadowgraphConfig config = plan.config;
+  config.sourceMap = options.sourceMap;
+  switch (scene.mode) {
+  case ImagingMode::Schlieren:
+    renderIn(medium, config, modes::Schlieren{plan.bench}, scene, options, trace.get(), out);
+    break;
+  case ImagingMode::Interferometry:
+    renderIn(medium, config, modes::Interferometry{plan.interferometer}, scene, options,
+             trace.get(), out);
+    break;
+  case ImagingMode::BackgroundOrientedSchlieren: {
+    BosSetup bos = plan.bos;
+    if (!scene.backgroundImage.empty()) bos.pattern = options.background;
+    renderIn(medium, config, modes::Bos{bos}, scene, options, trace.get(), out);
+    break;
+  }
+  default:
+    const NoOptics none;
+    renderIn(medium, config, modes::Shadowgraph<>{none}, scene, options, trace.get(), out);
+  }
+  out.layout = imageLayout(medium.bounds(), config);
+  out.cancelled = out.image.cancelled;
+  if (!out.cancelled) warnOfLostLight(scene, out.image, options);
+  return out;
+}
+
+// One per medium type (RenderUniform.cpp, RenderCurvilinear.cpp).
+RenderOutputs renderThrough(const SplineMedium<float>& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress);
+RenderOutputs renderThrough(const CurvilinearMedium& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress);
+
+} // namespace detail
+} // namespace schlieren
