@@ -96,7 +96,7 @@ Reference GaussianScene::shadowgraph(const Film& f) const {
 Reference GaussianScene::schlieren(const Film& f, double f2, double sourceSize) const {
   // Camera focused on the mid-plane: the film shows the object undistorted, and
   // a slit image of height h behind a knife edge blocking half of it passes
-  // 1/2 + f2 eps_v / h (NUMERICS 2.3). The pixel mean of eps_v = d Phi / dv is
+  // 1/2 + f2 eps_v / h (docs/numerics.md 2.3). The pixel mean of eps_v = d Phi / dv is
   // exact by the divergence theorem: a difference of Phi along v, integrated
   // along u with erf.
   if (f.screenDistance != 0) throw std::invalid_argument("schlieren reference needs L = 0");
@@ -194,7 +194,7 @@ Film SelfocScene::film(int pixels) const {
 }
 
 double SelfocScene::filmRadius(double r0) const {
-  // NUMERICS 2.2: T_z = n(r0), Omega = n0 a / T_z; at the exit face
+  // docs/numerics.md 2.2: T_z = n(r0), Omega = n0 a / T_z; at the exit face
   // x = r0 cos(Omega d), T_r = -r0 n0 a sin(Omega d), kept across the face.
   const double Tz = n0 * std::sqrt(1.0 - a * a * r0 * r0), Om = n0 * a / Tz;
   const double x = r0 * std::cos(Om * d), Tr = -r0 * n0 * a * std::sin(Om * d);

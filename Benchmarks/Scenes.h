@@ -47,7 +47,7 @@ struct GaussianScene {
 };
 
 // Selfoc slab n^2 = n0^2 (1 - a^2 r^2), thickness d along z from z = 0, in air:
-// exact thick-object shadowgraph (NUMERICS.md 2.2, axisymmetric).
+// exact thick-object shadowgraph (docs/numerics.md 2.2, axisymmetric).
 struct SelfocScene {
   double n0 = 1.5, a = 1.5, d = 0.3, nOut = 1.0;
   double halfBox = 0.3, halfWindow = 0.25;

@@ -2,7 +2,7 @@
 // comparing with other programs on a common input. The bump n = 1 + A exp(-|r|^2
 // / 2 s^2), s = 1 mm, over +-4 s on an N^3 point grid; its exact deflection along
 // y over the box is eps = grad Phi, Phi(x, z) = A s sqrt(2 pi) erf(2 sqrt 2)
-// exp(-(x^2 + z^2) / 2 s^2) (NUMERICS 2.1, the box's faces cut the line).
+// exp(-(x^2 + z^2) / 2 s^2) (docs/numerics.md 2.1, the box's faces cut the line).
 //   schlieren_thin_deflection write DIR [N] [PHI0] [K]
 //     PLOT3D files (unformatted, double, one block): DIR/gaussian.gu, the grid,
 //     and DIR/gaussian.fu, the density (n - 1) / K (K in m^3/kg, default

@@ -1,4 +1,4 @@
-// B1-B4 of NUMERICS.md section 7: the cubic B-spline prefilter and evaluation,
+// B1-B4 of docs/numerics.md section 6: the cubic B-spline prefilter and evaluation,
 // for both mirror conventions.
 #include "schlieren/medium/BSpline.h"
 #include "schlieren/medium/SplineMedium.h"

@@ -51,7 +51,7 @@ void expectRoundsTo(double value, double table, int digits, double units = 0.5) 
 
 } // namespace
 
-// NUMERICS.md section 5, test G1: dry air assembled by mass from its components.
+// docs/numerics.md section 5, test G1: dry air assembled by mass from its components.
 TEST(GladstoneDale, G1DryAirMixtureMatchesCiddorAir) {
   const std::vector<std::string> species = {"N2", "O2", "Ar", "CO2"};
   const std::vector<double> y = {0.75518, 0.23135, 0.01288, 0.00059};

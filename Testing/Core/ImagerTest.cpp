@@ -1,4 +1,4 @@
-// The film-plane imager against exact shadowgraphs (NUMERICS.md section 2):
+// The film-plane imager against exact shadowgraphs (docs/numerics.md section 2):
 // uniform light, affine maps (S4), the linear ramp (S3), power bookkeeping (S5),
 // the Gaussian phase object (S1) and its caustics (S2).
 #include "schlieren/imager/Imager.h"

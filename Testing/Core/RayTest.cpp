@@ -1,4 +1,4 @@
-// R1-R10 and T1 of NUMERICS.md section 7: the ray equation against closed-form
+// R1-R10 and T1 of docs/numerics.md section 6: the ray equation against closed-form
 // paths in graded-index media, vector Snell's law, and BFEC orders.
 #include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/optics/Snell.h"
@@ -54,7 +54,7 @@ double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
   return length(a + t * ab - p);
 }
 
-// Exact catenary of n = n0 + g y (NUMERICS 1.2) at arc length s from the origin.
+// Exact catenary of n = n0 + g y (docs/numerics.md 1.2) at arc length s from the origin.
 Vec3 catenary(double n0, double g, double theta, double s) {
   const double C = n0 * std::cos(theta), Ty0 = n0 * std::sin(theta);
   const double n = std::sqrt(C * C + (Ty0 + g * s) * (Ty0 + g * s));
@@ -217,7 +217,7 @@ TEST(Rays, R6_EatonRetroReflection) {
     const double dirErr = length(r.ray.w - Vec3{-1, 0, 0});
     std::cout << "[R6] b=" << b << " exit direction error " << dirErr << " exit y " << r.ray.r.y
               << "\n";
-    EXPECT_LT(dirErr, 1e-4);  // NUMERICS.md R6
+    EXPECT_LT(dirErr, 1e-4);  // docs/numerics.md R6
     EXPECT_LT(dirErr, 1e-10); // what landing on the rim achieves
     EXPECT_NEAR(r.ray.r.x, -1.0, 1e-12);
     EXPECT_NEAR(r.ray.r.y, -b, 1e-8);

@@ -1,4 +1,4 @@
-// Schlieren (NUMERICS.md 2.3): knife-edge contrast on a calibration lens (S6)
+// Schlieren (docs/numerics.md 2.3): knife-edge contrast on a calibration lens (S6)
 // for both source models and several edge angles, dark field, the thick lens,
 // power bookkeeping with blocked and lost light, and the boundary-layer pattern.
 #include "PhaseObjects.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Graded-index media with closed-form ray paths (NUMERICS.md section 1), for
+// Graded-index media with closed-form ray paths (docs/numerics.md section 1), for
 // verifying the tracer independently of any grid. Each is valid inside its box.
 #include "schlieren/medium/Medium.h"
 #include "schlieren/optics/Snell.h"
