@@ -1,4 +1,5 @@
 add_subdirectory(Core)
+add_subdirectory(Docs)
 if(SCHLIEREN_BUILD_PARAVIEW)
   add_subdirectory(Filters)
   add_subdirectory(Python)
