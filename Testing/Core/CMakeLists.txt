@@ -20,6 +20,7 @@ add_executable(schlieren_core_tests
   RayTest.cpp
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp
+  RenderSceneTest.cpp
   SchlierenTest.cpp
   SensorTest.cpp
   SourceMapTest.cpp

@@ -1,0 +1,176 @@
+// The render skeleton and the core's entry point (render/Render.h): a mode
+// defined outside the core renders through the skeleton with no other file
+// touched; renderScene builds the medium from a front end's samples as a
+// caller building it by hand would (bitwise), checks before it reads, and
+// says when a mode does not honour refinement.
+#include "schlieren/imager/RenderSkeleton.h"
+#include "schlieren/medium/Ambient.h"
+#include "schlieren/medium/AnalyticMedia.h"
+#include "schlieren/medium/Lattice.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Interferometer.h"
+#include "schlieren/modes/Shadowgraph.h"
+#include "schlieren/render/Render.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace schlieren;
+using schlieren::testing::errorOf;
+using schlieren::testing::expectMentions;
+
+namespace {
+
+// A trivial mode: every beam passes a fixed share of its light. It is all a
+// new mode needs to render: this type, in this file.
+struct HalfLight {
+  static constexpr bool kRefines = true;
+  static constexpr bool kMapFromVertices = true;
+  double share = 0.5;
+  ShadowgraphConfig configure(const ShadowgraphConfig& c, const Box&) const { return c; }
+  int directions() const { return 1; }
+  void prepare(const Box&, const ShadowgraphConfig&) {}
+  int passes() const { return 1; }
+  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
+  detail::Fate classify(const detail::RenderPlan&, Ray&, std::size_t, detail::VertexResult&) {
+    return detail::Fate::Ok;
+  }
+  template <class P> bool deposit(P& pass) {
+    auto half = [this](std::size_t) { return share; };
+    return pass.refine(half) && pass.deposit(half);
+  }
+  template <class M> void finish(const M& m, detail::FinishInputs& end, ShadowgraphImage& img) {
+    detail::finishFilm(m, end, img);
+  }
+};
+
+ShadowgraphConfig smallFilm() {
+  ShadowgraphConfig c;
+  c.width = 24;
+  c.height = 20;
+  c.trace.stepSize = 1e-3;
+  return c;
+}
+
+// A Gaussian bump of n on a 16^3 grid of 1 mm cells.
+UniformGrid bumpGrid() {
+  UniformGrid g;
+  g.dims = {16, 16, 16};
+  g.spacing = {1e-3, 1e-3, 1e-3};
+  g.origin = {-7.5e-3, -7.5e-3, -7.5e-3};
+  return g;
+}
+std::vector<double> bumpSamples(const UniformGrid& g) {
+  return schlieren::testing::sampleOn(g, [](const Vec3& p) {
+    return 1.0 + 2e-3 * std::exp(-(p.x * p.x + p.y * p.y + p.z * p.z) / (3e-3 * 3e-3));
+  });
+}
+
+// The samples as a front end would give them, counting what was asked.
+class VectorSource final : public IndexSource {
+public:
+  VectorSource(std::vector<double> n, std::array<int, 3> dims, bool slabs)
+      : n_(std::move(n)), dims_(dims), slabs_(slabs) {}
+  bool bySlabs() const override { return slabs_; }
+  void slab(int k, double* out, bool) override {
+    ++slabReads;
+    const std::size_t s = std::size_t(dims_[0]) * std::size_t(dims_[1]);
+    std::copy(n_.begin() + std::ptrdiff_t(s * std::size_t(k)),
+              n_.begin() + std::ptrdiff_t(s * std::size_t(k + 1)), out);
+  }
+  std::vector<double> all(std::string&) override {
+    ++wholeReads;
+    return n_;
+  }
+  double valuesPerSample() const override { return 2.0; }
+  int slabReads = 0, wholeReads = 0;
+
+private:
+  std::vector<double> n_;
+  std::array<int, 3> dims_;
+  bool slabs_;
+};
+
+SampleGrid sampleGrid(const UniformGrid& g) {
+  SampleGrid s;
+  s.grid = g;
+  s.dims = g.dims;
+  s.bounds = g.bounds();
+  s.cellSize = g.spacing.x;
+  s.kind = "test grid";
+  return s;
+}
+
+} // namespace
+
+TEST(RenderSkeleton, RendersAModeDefinedOutsideTheCore) {
+  LinearGradientMedium uniform; // g = 0: undisturbed light everywhere
+  uniform.box = {{-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01}};
+  HalfLight mode;
+  const ShadowgraphImage img = detail::renderWith(uniform, smallFilm(), mode);
+  ASSERT_EQ(img.irradiance.size(), 24u * 20u);
+  for (double e : img.irradiance)
+    EXPECT_NEAR(e, 0.5, 1e-12);
+  EXPECT_NEAR(img.power.blocked, 0.5 * img.power.source, 1e-12 * img.power.source);
+  EXPECT_EQ(img.tracedRays, img.vertices);
+}
+
+TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
+  const UniformGrid g = bumpGrid();
+  const std::vector<double> n = bumpSamples(g);
+  Scene scene;
+  scene.imageResolution = {24, 20};
+  scene.screenDistance = 0.2;
+  for (bool slabs : {false, true}) {
+    VectorSource source(n, g.dims, slabs);
+    const RenderOutputs out = renderScene(scene, sampleGrid(g), source, RenderOptions{});
+    EXPECT_EQ(slabs ? 0 : 1, source.wholeReads);
+    EXPECT_EQ(slabs, source.slabReads > 0);
+    const ResolvedScene r = resolveScene(scene, g.spacing.x, {0, 0, 0});
+    const double ambient = slabs ? std::nan("") : boundaryMeanIndex(n.data(), g.dims);
+    const std::unique_ptr<SplineMedium<float>> medium =
+        slabs ? splineFromSamples(scene, g, n, ambient, true)
+              : std::make_unique<SplineMedium<float>>(g, n.data(), n.size(), ambient);
+    const ShadowgraphImage direct = renderShadowgraph(*medium, r.config);
+    EXPECT_EQ(direct.irradiance, out.image.irradiance) << (slabs ? "by slabs" : "whole");
+    EXPECT_EQ(out.layout.window, imageLayout(medium->bounds(), r.config).window);
+  }
+}
+
+TEST(RenderScene, RefusesABadSettingBeforeReadingTheSamples) {
+  const UniformGrid g = bumpGrid();
+  VectorSource source(bumpSamples(g), g.dims, false);
+  Scene scene;
+  scene.lengthScale = -1;
+  expectMentions(errorOf([&] { renderScene(scene, sampleGrid(g), source, RenderOptions{}); }),
+                 {"LengthScale"});
+  EXPECT_EQ(0, source.wholeReads);
+  EXPECT_EQ(0, source.slabReads);
+}
+
+TEST(RenderScene, SaysWhenAModeDoesNotRefineItsBeams) {
+  const UniformGrid g = bumpGrid();
+  for (ImagingMode mode : {ImagingMode::Interferometry, ImagingMode::Shadowgraph}) {
+    VectorSource source(bumpSamples(g), g.dims, false);
+    Scene scene;
+    scene.mode = mode;
+    scene.imageResolution = {16, 16};
+    scene.accuracy = Accuracy::Custom;
+    scene.custom.refinement.mode = BeamRefinementMode::Adaptive;
+    std::vector<std::string> said;
+    RenderOptions options;
+    options.warn = [&](const std::string& s) { said.push_back(s); };
+    renderScene(scene, sampleGrid(g), source, options);
+    if (mode == ImagingMode::Interferometry) {
+      ASSERT_EQ(1u, said.size());
+      expectMentions(said[0], {"BeamRefinement", "Interferometry", "BeamSubdivision"});
+    } else {
+      EXPECT_TRUE(said.empty());
+    }
+  }
+}
