@@ -26,6 +26,9 @@ if(TARGET Schlieren::Filters)
   add_executable(schlieren_filter_benchmark FilterScene.cxx)
   target_link_libraries(schlieren_filter_benchmark PRIVATE Schlieren::Filters schlieren_warnings
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
+  # The filter tests' density bump (Testing/Support/DensityBump.h).
+  target_include_directories(schlieren_filter_benchmark PRIVATE
+    "${PROJECT_SOURCE_DIR}/Testing/Support")
 endif()
 
 # The prefilter, double whole-volume against float in place, and a medium build.
@@ -44,3 +47,4 @@ target_link_libraries(schlieren_build_share PRIVATE schlieren::core schlieren_wa
 # The render end to end against the plain kernel on the same ray steps.
 add_executable(schlieren_end_to_end EndToEnd.cpp NaiveKernel.cpp)
 target_link_libraries(schlieren_end_to_end PRIVATE schlieren::core schlieren_warnings)
+target_include_directories(schlieren_end_to_end PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")

@@ -8,6 +8,7 @@
 // medium, then the plain kernel tracing parallel rays over the launched
 // rectangle, scaled to the render's step count.
 //   schlieren_end_to_end [N WIDTH THREADS repeats]   (default 128 512 2 3)
+#include "DensityBump.h"
 #include "NaiveKernel.h"
 
 #include "schlieren/imager/Imager.h"
@@ -52,7 +53,8 @@ int main(int argc, char** argv) {
             repeats = argc > 4 ? std::atoi(argv[4]) : 3;
   UniformGrid g;
   g.dims = {N, N, N};
-  const double h = 40e-3 / (N - 1), s = 5e-3;
+  const double h = 40e-3 / (N - 1);
+  const schlierentest::Bump bump;
   g.spacing = {h, h, h};
   g.origin = {-20e-3, -20e-3, -20e-3};
   const double K = gladstoneDaleCoefficient("air", 532e-9);
@@ -61,9 +63,9 @@ int main(int argc, char** argv) {
     for (int j = 0; j < N; ++j)
       for (int i = 0; i < N; ++i) {
         const Vec3 p = g.worldFromIndex({double(i), double(j), double(k)});
-        n[g.linearIndex(i, j, k)] = 1.0 + K * (1.2 + 2.0 * std::exp(-dot(p, p) / (2 * s * s)));
+        n[g.linearIndex(i, j, k)] = 1.0 + K * (bump.Rho0 + bump.Excess(dot(p, p)));
       }
-  SplineMedium<float> medium(g, n.data(), n.size(), 1.0 + K * 1.2);
+  SplineMedium<float> medium(g, n.data(), n.size(), 1.0 + K * bump.Rho0);
 
   ShadowgraphConfig c;
   c.width = c.height = width;

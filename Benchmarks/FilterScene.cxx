@@ -6,6 +6,8 @@
 // consumer on each port.
 #include "vtkSchlierenImageFilter.h"
 
+#include "DensityBump.h"
+
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -41,7 +43,8 @@ void ResetPeak() {
 // rho = 1.2 + 2 exp(-r^2 / (2 s^2)) kg/m^3 on N^3 points over +-20 mm, s = 5 mm.
 vtkNew<vtkImageData> Volume(int n) {
   vtkNew<vtkImageData> image;
-  const double h = 40e-3 / (n - 1), s = 5e-3;
+  const double h = 40e-3 / (n - 1);
+  const schlierentest::Bump bump;
   image->SetDimensions(n, n, n);
   image->SetSpacing(h, h, h);
   image->SetOrigin(-20e-3, -20e-3, -20e-3);
@@ -53,7 +56,7 @@ vtkNew<vtkImageData> Volume(int n) {
     for (vtkIdType j = 0; j < n; ++j) {
       for (vtkIdType i = 0; i < n; ++i) {
         const double x = -20e-3 + i * h, y = -20e-3 + j * h, z = -20e-3 + k * h;
-        *p++ = static_cast<float>(1.2 + 2.0 * std::exp(-(x * x + y * y + z * z) / (2 * s * s)));
+        *p++ = static_cast<float>(bump.Rho0 + bump.Excess(x * x + y * y + z * z));
       }
     }
   }

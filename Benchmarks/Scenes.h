@@ -12,16 +12,7 @@
 namespace bench {
 
 // Gaussian phase object n = 1 + A exp(-|r|^2 / (2 s^2)), Phi0 = A sqrt(2 pi) s.
-struct GaussianBump {
-  double A = 0, s = 1e-3;
-  schlieren::Box box;
-  schlieren::MediumSample sample(const schlieren::Vec3& p) const {
-    const double e = A * std::exp(-dot(p, p) / (2 * s * s));
-    return {1.0 + e, p * (-e / (s * s))};
-  }
-  schlieren::Box bounds() const { return box; }
-  double ambientIndex() const { return 1.0; }
-};
+using GaussianBump = schlieren::GaussianBumpMedium;
 
 struct GaussianScene {
   double sigma = 1e-3, Phi0 = 2e-6; // 1/f = Phi0 / sigma^2 = 2 m^-1

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # clang-format (the repo's .clang-format) over the project's own C++ sources:
-# Core, Filters, Testing, Benchmarks and Examples; not Data/ or the build tree.
+# Core, Filters, Plugin, Testing, Benchmarks and Examples; not Data/ or the build tree.
 #   bash scripts/check_format.sh         dry run: lists unformatted files, fails if any
 #   bash scripts/check_format.sh --fix   formats them in place
 set -euo pipefail
@@ -10,7 +10,7 @@ if ! command -v clang-format >/dev/null; then
   echo "check_format: clang-format not found (bash scripts/setup.sh installs it)" >&2
   exit 1
 fi
-mapfile -t files < <(find Core Filters Testing Benchmarks Examples -type f \
+mapfile -t files < <(find Core Filters Plugin Testing Benchmarks Examples -type f \
   \( -name '*.h' -o -name '*.hpp' -o -name '*.hxx' -o -name '*.c' -o -name '*.cc' \
      -o -name '*.cpp' -o -name '*.cxx' -o -name '*.txx' \) | sort)
 

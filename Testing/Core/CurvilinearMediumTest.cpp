@@ -2,6 +2,7 @@
 // SplineMedium, a polar grid against the analytic field (error and order), the
 // locator's round trip, and the errors bad grids must raise.
 #include "schlieren/medium/CurvilinearMedium.h"
+#include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/support/Constants.h"
@@ -26,17 +27,11 @@ using schlieren::testing::sampleOn;
 namespace {
 
 // n = 1 + A exp(-|r - c|^2 / (2 s^2)), in world space.
-struct Bump {
-  double A = 0.01, s = 0.07;
-  Vec3 c;
-  Box box;
-  MediumSample sample(const Vec3& p) const {
-    const Vec3 d = p - c;
-    const double e = A * std::exp(-dot(d, d) / (2 * s * s));
-    return {1.0 + e, d * (-e / (s * s))};
+struct Bump : GaussianBumpMedium {
+  Bump() {
+    A = 0.01;
+    s = 0.07;
   }
-  Box bounds() const { return box; }
-  double ambientIndex() const { return 1.0; }
 };
 
 // Points of a grid with `dims` points, X = map(i, j, k) (logical indices).

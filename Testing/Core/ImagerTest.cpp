@@ -17,15 +17,8 @@ namespace {
 
 // n = 1 + A exp(-|r|^2 / (2 s^2)): a thin-lens-like phase object with
 // Phi0 = A sqrt(2 pi) s (n_inf = 1).
-struct GaussianBump {
-  double A = 1e-3, s = 1e-3;
-  Box box{{-4e-3, -4e-3, -5e-3}, {4e-3, 4e-3, 5e-3}};
-  MediumSample sample(const Vec3& p) const {
-    const double e = A * std::exp(-dot(p, p) / (2 * s * s));
-    return {1.0 + e, p * (-e / (s * s))};
-  }
-  Box bounds() const { return box; }
-  double ambientIndex() const { return 1.0; }
+struct GaussianBump : GaussianBumpMedium {
+  GaussianBump() { box = {{-4e-3, -4e-3, -5e-3}, {4e-3, 4e-3, 5e-3}}; }
 };
 
 // A paraxial ideal thin lens at the ray's exit point, for light along +z.

@@ -1,6 +1,7 @@
 #pragma once
 // Phase objects with closed-form deflection and optical path, for the tests
 // of the knife edge, the graded filter, the colour wheel and the interferometer.
+#include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/medium/Medium.h"
 #include "schlieren/rays/Trace.h"
 #include "schlieren/support/Constants.h"
@@ -32,16 +33,14 @@ struct CalibrationSlab {
 // n = 1 + A exp(-|p|^2 / (2 s^2)) in a box of +-half: along z its optical path
 // difference is A s sqrt(2 pi) exp(-(x^2 + y^2) / (2 s^2)) (the box's faces at
 // 4 s or more cut off below 1e-4 of it).
-struct GaussianBall {
-  double A = 1e-4, s = 2e-3, half = 1e-2;
-  Box bounds() const { return {{-half, -half, -half}, {half, half, half}}; }
-  MediumSample sample(const Vec3& p) const {
-    const double e = A * std::exp(-dot(p, p) / (2 * s * s));
-    return {1.0 + e, p * (-e / (s * s))};
+struct GaussianBall : GaussianBumpMedium {
+  GaussianBall() {
+    A = 1e-4;
+    s = 2e-3;
+    box = {{-1e-2, -1e-2, -1e-2}, {1e-2, 1e-2, 1e-2}};
   }
-  double ambientIndex() const { return 1.0; }
   double opd(double x, double y) const {
-    return A * s * std::sqrt(2 * kPi) * std::exp(-(x * x + y * y) / (2 * s * s));
+    return A * s * std::sqrt(2 * kPi) * gaussianProfile(x * x + y * y, s);
   }
 };
 

@@ -2,6 +2,7 @@
 // one traced ray per pixel centre: within its stated bound h^2 / 2 max|D^2 f|,
 // second order in the beam edge h, and with no second trace.
 #include "schlieren/imager/Imager.h"
+#include "schlieren/medium/AnalyticMedia.h"
 
 #include <gtest/gtest.h>
 
@@ -14,16 +15,13 @@ using namespace schlieren;
 namespace {
 
 // n = 1 + A exp(-|r|^2 / (2 s^2)); counts its lookups.
-struct CountedGaussian {
-  double A = 1e-3, s = 1e-3;
+struct CountedGaussian : GaussianBumpMedium {
   mutable std::atomic<long> lookups{0};
+  CountedGaussian() { box = {{-4e-3, -4e-3, -5e-3}, {4e-3, 4e-3, 5e-3}}; }
   MediumSample sample(const Vec3& p) const {
     ++lookups;
-    const double e = A * std::exp(-dot(p, p) / (2 * s * s));
-    return {1.0 + e, p * (-e / (s * s))};
+    return GaussianBumpMedium::sample(p);
   }
-  Box bounds() const { return {{-4e-3, -4e-3, -5e-3}, {4e-3, 4e-3, 5e-3}}; }
-  double ambientIndex() const { return 1.0; }
 };
 
 ShadowgraphConfig mapConfig(int subdivision, bool traced) {

@@ -1,6 +1,7 @@
 // The gridded spline medium: tracing through a sampled analytic field against
 // the analytic field itself, and the errors bad grids and samples must raise.
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
@@ -22,16 +23,13 @@ namespace {
 
 // n = 1 + A exp(-|r - c|^2 / (2 s^2)) in the unit cube; negligible at the faces so
 // the mirror boundary does not matter.
-struct GaussianBump {
-  double A = 0.01, s = 0.1;
-  Vec3 c{0.5, 0.5, 0.5};
-  MediumSample sample(const Vec3& p) const {
-    const Vec3 d = p - c;
-    const double e = A * std::exp(-dot(d, d) / (2 * s * s));
-    return {1.0 + e, d * (-e / (s * s))};
+struct GaussianBump : GaussianBumpMedium {
+  GaussianBump() {
+    A = 0.01;
+    s = 0.1;
+    c = {0.5, 0.5, 0.5};
+    box = {{0, 0, 0}, {1, 1, 1}};
   }
-  Box bounds() const { return {{0, 0, 0}, {1, 1, 1}}; }
-  double ambientIndex() const { return 1.0; }
 };
 
 UniformGrid unitCubeGrid(int M, Centering centering) {

@@ -1,8 +1,7 @@
 #pragma once
-// What the filter's test executables share: checks that count failures, an
-// observer that records error and warning messages, the Gaussian bump and its
-// thin-lens law, and the bad-input contract (error named, outputs empty,
-// input untouched).
+// What the filter's tests share: an observer that records error and warning
+// messages, the density bump and its thin-lens law, and the bad-input
+// contract (error named, outputs empty, input untouched).
 #include "vtkSchlierenImageFilter.h"
 
 #include "vtkCommand.h"
@@ -15,7 +14,10 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include "DensityBump.h"
 #include "schlieren/support/Constants.h"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
@@ -24,15 +26,7 @@
 
 namespace schlierentest {
 
-inline int failures = 0;
 using schlieren::kPi;
-
-inline void Check(bool ok, const std::string& what) {
-  if (!ok) {
-    ++failures;
-    std::cerr << "FAILED: " << what << "\n";
-  }
-}
 
 inline bool Near(double a, double b, double tol) {
   return std::fabs(a - b) <= tol;
@@ -54,21 +48,6 @@ public:
     return false;
   }
   std::vector<std::string> Messages;
-};
-
-// rho = rho0 + D exp(-|r - c|^2 / (2 s^2)), SI units.
-struct Bump {
-  double Rho0 = 1.2;            // kg/m^3
-  double D = 2.0;               // kg/m^3
-  double S = 5e-3;              // m
-  double Centre[3] = {0, 0, 0}; // m
-  double At(const double p[3]) const {
-    double r2 = 0;
-    for (int a = 0; a < 3; ++a) {
-      r2 += (p[a] - this->Centre[a]) * (p[a] - this->Centre[a]);
-    }
-    return this->D * std::exp(-r2 / (2 * this->S * this->S));
-  }
 };
 
 // `bump` as the point array "rho" (of Array's type) on an n^3 grid over
@@ -115,38 +94,55 @@ inline double PixelAt(vtkImageData* film, const double world[3]) {
   return id < 0 ? std::nan("") : Irradiance(film)->GetValue(id);
 }
 
-// A bad input: the error names the problem, both outputs are empty, the
-// watched input array is untouched.
-inline void ExpectError(vtkSchlierenImageFilter* f, vtkDataArray* watched,
-                        const std::vector<std::string>& fragments, const std::string& label) {
+// The error messages of one update: the filter's own, and its executive's
+// "returned failure" note (kept apart so that it does not count).
+struct UpdateErrors {
+  std::vector<std::string> Filter, Executive;
+};
+
+inline UpdateErrors UpdateCollectingErrors(vtkAlgorithm* f) {
   vtkNew<MessageObserver> errors;
-  f->AddObserver(vtkCommand::ErrorEvent, errors);
-  // The executive's own "returned failure" note is expected: keep it quiet.
+  const unsigned long tag = f->AddObserver(vtkCommand::ErrorEvent, errors);
   vtkNew<MessageObserver> executiveErrors;
-  f->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
-  const vtkMTimeType before = watched ? watched->GetMTime() : 0;
+  const unsigned long executiveTag =
+      f->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
   f->Update();
+  f->RemoveObserver(tag);
+  f->GetExecutive()->RemoveObserver(executiveTag);
+  return {errors->Messages, executiveErrors->Messages};
+}
+
+// A bad input is refused: the filter's error names the problem (every
+// fragment), both outputs are empty, the watched input array is untouched.
+inline void ExpectRefused(vtkSchlierenImageFilter* f, const std::vector<std::string>& fragments,
+                          vtkDataArray* watched = nullptr) {
+  const vtkMTimeType before = watched ? watched->GetMTime() : 0;
+  const UpdateErrors errors = UpdateCollectingErrors(f);
   // The filter's own message must say it; the executive's failure note and
   // its information dump do not count.
   for (const std::string& fragment : fragments) {
-    Check(errors->Saw(fragment), label + ": error mentions '" + fragment + "'");
+    bool named = false;
+    for (const std::string& m : errors.Filter) {
+      named = named || m.find(fragment) != std::string::npos;
+    }
+    EXPECT_TRUE(named) << "error mentions '" << fragment << "'";
   }
-  for (const auto* list : {&errors->Messages, &executiveErrors->Messages}) {
+  for (const auto* list : {&errors.Filter, &errors.Executive}) {
     for (std::string m : *list) {
       // vtkErrorMacro's text is "ERROR: In file, line n\nclass (address): message\n".
       const std::size_t at = m.find("): ");
       m = at == std::string::npos ? m : m.substr(at + 3);
       m.erase(m.find_last_not_of('\n') + 1);
-      std::cout << label << ": reported \"" << m.substr(0, 400) << "\"\n";
+      std::cout << "reported \"" << m.substr(0, 400) << "\"\n";
     }
   }
-  Check(!errors->Messages.empty(), label + ": the filter reported an error");
+  EXPECT_FALSE(errors.Filter.empty()) << "the filter reported an error";
   for (int port = 0; port < 2; ++port) {
     vtkImageData* out = f->GetOutput(port);
-    Check(out->GetNumberOfPoints() == 0 && out->GetPointData()->GetNumberOfArrays() == 0,
-          label + ": output " + std::to_string(port) + " empty");
+    EXPECT_TRUE(out->GetNumberOfPoints() == 0 && out->GetPointData()->GetNumberOfArrays() == 0)
+        << "output " << port << " empty";
   }
-  Check(!watched || watched->GetMTime() == before, label + ": input unmodified");
+  EXPECT_TRUE(!watched || watched->GetMTime() == before) << "input unmodified";
 }
 
 } // namespace schlierentest

@@ -2,10 +2,8 @@
 // pixels, in dataset units, for any view axis), the Camera sensor's Counts
 // (type, scalars, statistics, the same for any thread count and seed-
 // dependent), a 16-bit PNG round trip of the counts in the x-y plane, the fill
-// factor, and every bad camera setting refused.
-//
-//   TestSchlierenCamera <case> <temp-dir>
-//   cases: Window WindowViews Counts PngRoundTrip FillFactor BadSettings
+// factor, and every bad camera setting refused. The PNG goes to
+// SCHLIEREN_TEST_TEMP, a folder CMake names.
 #include "FilterTestSupport.h"
 
 #include "vtkImageData.h"
@@ -43,6 +41,8 @@ vtkSmartPointer<vtkImageData> Volume(double density = 2.0) {
   vtkNew<vtkFloatArray> rho;
   rho->SetName("rho");
   rho->SetNumberOfTuples(vtkIdType(n) * n * n);
+  Bump bump;
+  bump.D = density;
   for (vtkIdType id = 0; id < rho->GetNumberOfTuples(); ++id) {
     double p[3];
     image->GetPoint(id, p);
@@ -51,7 +51,7 @@ vtkSmartPointer<vtkImageData> Volume(double density = 2.0) {
       const double d = (p[a] - kCentre[a] - (a == 0 ? 4.0 : 0.0)) * 1e-3;
       r2 += d * d;
     }
-    rho->SetValue(id, static_cast<float>(1.2 + density * std::exp(-r2 / (2 * 25e-6))));
+    rho->SetValue(id, static_cast<float>(bump.Rho0 + bump.Excess(r2)));
   }
   image->GetPointData()->AddArray(rho);
   return image;
@@ -88,7 +88,7 @@ void CompareWindow(int view, int i0, int j0, const std::string& label) {
   part->SetImageWindow(u0, v0, u0 + 24 * du, v0 + 20 * dv);
   part->Update();
   vtkImageData* b = part->GetOutput(0);
-  Check(b->GetNumberOfPoints() == 480, label + ": 24 x 20 pixels");
+  EXPECT_TRUE(b->GetNumberOfPoints() == 480) << label + ": 24 x 20 pixels";
   double worst = 0, placement = 0, brightest = 0;
   for (vtkIdType id = 0; id < b->GetNumberOfPoints(); ++id) {
     double p[3];
@@ -104,9 +104,9 @@ void CompareWindow(int view, int i0, int j0, const std::string& label) {
   std::cout << label << ": window pixels against the full film's: largest difference " << worst
             << " (the film departs from 1 by up to " << brightest << "), placement within "
             << placement << " mm\n";
-  Check(placement < 1e-9 * du, label + ": the window's pixels sit on the full film's");
-  Check(brightest > 0.05, label + ": the window sees the bump's light");
-  Check(worst < 2e-3, label + ": the window reproduces the full film's pixels");
+  EXPECT_TRUE(placement < 1e-9 * du) << label + ": the window's pixels sit on the full film's";
+  EXPECT_TRUE(brightest > 0.05) << label + ": the window sees the bump's light";
+  EXPECT_TRUE(worst < 2e-3) << label + ": the window reproduces the full film's pixels";
 }
 
 void Window() {
@@ -136,16 +136,16 @@ void Counts() {
     f->Update();
     vtkImageData* film = f->GetOutput(0);
     auto* counts = Counts<vtkUnsignedShortArray>(film);
-    Check(counts != nullptr, "12 bits: unsigned short Counts");
+    EXPECT_TRUE(counts != nullptr) << "12 bits: unsigned short Counts";
     if (!counts) {
       return;
     }
-    Check(film->GetPointData()->GetScalars() == counts, "Counts are the active scalars");
-    Check(Irradiance(film) != nullptr, "Irradiance beside the counts");
+    EXPECT_TRUE(film->GetPointData()->GetScalars() == counts) << "Counts are the active scalars";
+    EXPECT_TRUE(Irradiance(film) != nullptr) << "Irradiance beside the counts";
     runs[threads].assign(counts->GetPointer(0),
                          counts->GetPointer(0) + counts->GetNumberOfTuples());
   }
-  Check(runs[1] == runs[2], "the same counts on 1 and 2 threads");
+  EXPECT_TRUE(runs[1] == runs[2]) << "the same counts on 1 and 2 threads";
   // Counts against 0.5 x 4095 x I, with shot and read noise of variance
   // gain^2 (10000 I + 25) and rounding's 1/12 (gain = 4095 / 20000 counts per
   // electron), wherever the film is below saturation.
@@ -164,7 +164,7 @@ void Counts() {
   const double z = residual / std::sqrt(variance);
   std::cout << n << " pixels below saturation: counts - 2047.5 I average " << residual / n << " ("
             << z << " standard errors)\n";
-  Check(n > 1000 && std::fabs(z) < 5, "counts follow 0.5 x 4095 x irradiance");
+  EXPECT_TRUE(n > 1000 && std::fabs(z) < 5) << "counts follow 0.5 x 4095 x irradiance";
   f->SetNoiseSeed(7);
   f->Update();
   auto* other = Counts<vtkUnsignedShortArray>(f->GetOutput(0));
@@ -172,17 +172,17 @@ void Counts() {
   for (vtkIdType id = 0; other && id < other->GetNumberOfTuples(); ++id) {
     differ += other->GetValue(id) != runs[1][std::size_t(id)];
   }
-  Check(differ > 1700,
-        "another seed, other counts (" + std::to_string(differ) + " of 1920 differ)");
+  EXPECT_TRUE(differ > 1700) << "another seed, other counts (" + std::to_string(differ) +
+                                    " of 1920 differ)";
   f->SetBitDepth(8);
   f->Update();
   auto* bytes = Counts<vtkUnsignedCharArray>(f->GetOutput(0));
-  Check(bytes != nullptr && bytes->GetRange()[1] <= 255, "8 bits: unsigned char Counts");
+  EXPECT_TRUE(bytes != nullptr && bytes->GetRange()[1] <= 255) << "8 bits: unsigned char Counts";
   f->SetSensorToIrradiance();
   f->Update();
-  Check(f->GetOutput(0)->GetPointData()->GetArray("Counts") == nullptr &&
-            f->GetOutput(0)->GetPointData()->GetScalars() == Irradiance(f->GetOutput(0)),
-        "the irradiance sensor: no Counts, Irradiance the scalars");
+  EXPECT_TRUE(f->GetOutput(0)->GetPointData()->GetArray("Counts") == nullptr &&
+              f->GetOutput(0)->GetPointData()->GetScalars() == Irradiance(f->GetOutput(0)))
+      << "the irradiance sensor: no Counts, Irradiance the scalars";
 }
 
 // The counts of a +Y view, in the x-y plane, through vtkPNGWriter's 16 bits and back.
@@ -197,8 +197,8 @@ void PngRoundTrip(const std::string& dir) {
   vtkImageData* film = f->GetOutput(0);
   int dims[3];
   film->GetDimensions(dims);
-  Check(dims[0] == 48 && dims[1] == 40 && dims[2] == 1, "XY Plane: 48 x 40 x 1");
-  Check(film->GetOrigin()[2] == 0, "XY Plane: at z = 0");
+  EXPECT_TRUE(dims[0] == 48 && dims[1] == 40 && dims[2] == 1) << "XY Plane: 48 x 40 x 1";
+  EXPECT_TRUE(film->GetOrigin()[2] == 0) << "XY Plane: at z = 0";
   // The same pixels as on the focus plane, u along x.
   auto g = Filter(input, vtkSchlierenImageFilter::PLUS_Y, 48, 40);
   g->Update();
@@ -211,10 +211,10 @@ void PngRoundTrip(const std::string& dir) {
                          Irradiance(placed)->GetValue(vtkIdType(i) * 40 + j);
     }
   }
-  Check(same, "XY Plane holds the focus plane's pixels, u along x and v along y");
-  Check(Near(film->GetOrigin()[0], placed->GetOrigin()[2], 1e-12) &&
-            Near(film->GetOrigin()[1], placed->GetOrigin()[0], 1e-12),
-        "XY Plane keeps the u and v coordinates");
+  EXPECT_TRUE(same) << "XY Plane holds the focus plane's pixels, u along x and v along y";
+  EXPECT_TRUE(Near(film->GetOrigin()[0], placed->GetOrigin()[2], 1e-12) &&
+              Near(film->GetOrigin()[1], placed->GetOrigin()[0], 1e-12))
+      << "XY Plane keeps the u and v coordinates";
   const std::string path = dir + "/counts16.png";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(path.c_str());
@@ -226,15 +226,15 @@ void PngRoundTrip(const std::string& dir) {
   vtkImageData* back = reader->GetOutput();
   auto* read = vtkUnsignedShortArray::SafeDownCast(back->GetPointData()->GetScalars());
   auto* counts = Counts<vtkUnsignedShortArray>(film);
-  Check(read && counts && read->GetNumberOfTuples() == counts->GetNumberOfTuples(),
-        "the PNG reads back as 16-bit values, one per pixel");
+  EXPECT_TRUE(read && counts && read->GetNumberOfTuples() == counts->GetNumberOfTuples())
+      << "the PNG reads back as 16-bit values, one per pixel";
   int mismatches = 0;
   for (vtkIdType id = 0; read && counts && id < counts->GetNumberOfTuples(); ++id) {
     mismatches += read->GetValue(id) != counts->GetValue(id);
   }
   std::cout << "16-bit PNG: counts " << counts->GetRange()[0] << " .. " << counts->GetRange()[1]
             << ", " << mismatches << " mismatches after the round trip\n";
-  Check(mismatches == 0 && counts->GetRange()[1] > 255, "16-bit PNG round trip, exact");
+  EXPECT_TRUE(mismatches == 0 && counts->GetRange()[1] > 255) << "16-bit PNG round trip, exact";
 }
 
 void FillFactor() {
@@ -252,9 +252,9 @@ void FillFactor() {
   std::cout << "fill factor 0.3 on uniform light: irradiance " << range[0] << " .. " << range[1]
             << ", counts " << (counts ? counts->GetRange()[0] : -1) << " .. "
             << (counts ? counts->GetRange()[1] : -1) << "\n";
-  Check(counts && Near(range[0], 1, 1e-6) && Near(range[1], 1, 1e-6) &&
-            counts->GetRange()[0] == 2457 && counts->GetRange()[1] == 2457,
-        "fill factor 0.3: irradiance 1 and 2457 counts everywhere");
+  EXPECT_TRUE(counts && Near(range[0], 1, 1e-6) && Near(range[1], 1, 1e-6) &&
+              counts->GetRange()[0] == 2457 && counts->GetRange()[1] == 2457)
+      << "fill factor 0.3: irradiance 1 and 2457 counts everywhere";
 }
 
 void BadSettings() {
@@ -283,15 +283,16 @@ void BadSettings() {
     auto f = Filter(input, vtkSchlierenImageFilter::PLUS_Z, 8, 8);
     f->SetSensorToCamera();
     c.set(f);
-    ExpectError(f, input->GetPointData()->GetArray("rho"), {c.property, c.value},
-                std::string("bad ") + c.property);
+    SCOPED_TRACE(std::string("bad ") + c.property + " = " + c.value);
+    ExpectRefused(f, {c.property, c.value}, input->GetPointData()->GetArray("rho"));
   }
   // The irradiance sensor does not look at the camera's settings.
   vtkSmartPointer<vtkImageData> input = Volume();
   auto f = Filter(input, vtkSchlierenImageFilter::PLUS_Z, 8, 8);
   f->SetBitDepth(7);
   f->Update();
-  Check(f->GetOutput(0)->GetNumberOfPoints() == 64, "Irradiance sensor: BitDepth not checked");
+  EXPECT_TRUE(f->GetOutput(0)->GetNumberOfPoints() == 64)
+      << "Irradiance sensor: BitDepth not checked";
   // PrintSelf names every new setting, with its value.
   f->SetImageWindow(90, -60, 110, -40);
   std::ostringstream os;
@@ -300,29 +301,28 @@ void BadSettings() {
        {"ImageWindow: 90 -60 110 -40", "FilmPlane: Focus Plane", "Sensor: Irradiance",
         "BitDepth: 7", "FullWellCapacity: 20000", "BackgroundLevel: 0.5", "Gamma: 1",
         "ReadNoise: 0", "ShotNoise: On", "NoiseSeed: 0", "FillFactor: 1"}) {
-    Check(os.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
+    EXPECT_TRUE(os.str().find(field) != std::string::npos)
+        << std::string("PrintSelf shows ") + field;
   }
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  const std::string name = argc > 1 ? argv[1] : "", dir = argc > 2 ? argv[2] : ".";
-  if (name == "Window") {
-    Window();
-  } else if (name == "WindowViews") {
-    WindowViews();
-  } else if (name == "Counts") {
-    Counts();
-  } else if (name == "PngRoundTrip") {
-    PngRoundTrip(dir);
-  } else if (name == "FillFactor") {
-    FillFactor();
-  } else if (name == "BadSettings") {
-    BadSettings();
-  } else {
-    std::cerr << "usage: TestSchlierenCamera <case> <temp-dir>\n";
-    return EXIT_FAILURE;
-  }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+TEST(FilterCamera, WindowReproducesTheFullFilmsPixels) {
+  Window();
+}
+TEST(FilterCamera, WindowForEveryViewAxis) {
+  WindowViews();
+}
+TEST(FilterCamera, CountsAreReproducibleAndSeedDependent) {
+  Counts();
+}
+TEST(FilterCamera, CountsSurviveA16BitPngRoundTrip) {
+  PngRoundTrip(SCHLIEREN_TEST_TEMP);
+}
+TEST(FilterCamera, FillFactorLeavesUniformLightUniform) {
+  FillFactor();
+}
+TEST(FilterCamera, RefusesEveryBadCameraSetting) {
+  BadSettings();
 }

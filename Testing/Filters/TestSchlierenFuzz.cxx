@@ -174,25 +174,21 @@ double Checksum(vtkDataArray* a) {
 
 // Error with empty outputs, or a finite film whose power budget closes.
 void Judge(const Case& c, int& errors, int& images) {
-  vtkNew<MessageObserver> reported;
-  c.filter->AddObserver(vtkCommand::ErrorEvent, reported);
-  vtkNew<MessageObserver> executive;
-  c.filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executive);
   vtkDataArray* rho = c.input->GetPointData()->GetArray("rho");
   const double before = Checksum(rho);
   const vtkMTimeType mtime = rho->GetMTime();
-  c.filter->Update();
-  Check(Checksum(rho) == before && rho->GetMTime() == mtime, c.what + ": input unmodified");
+  const UpdateErrors reported = UpdateCollectingErrors(c.filter);
+  EXPECT_TRUE(Checksum(rho) == before && rho->GetMTime() == mtime) << c.what + ": input unmodified";
   vtkImageData* film = c.filter->GetOutput(0);
   vtkImageData* map = c.filter->GetOutput(1);
-  if (!reported->Messages.empty()) {
+  if (!reported.Filter.empty()) {
     ++errors;
-    Check(Empty(film) && Empty(map), c.what + ": outputs empty after an error");
+    EXPECT_TRUE(Empty(film) && Empty(map)) << c.what + ": outputs empty after an error";
     return;
   }
   ++images;
   vtkFloatArray* irradiance = Irradiance(film);
-  Check(irradiance != nullptr, c.what + ": a film without an error");
+  EXPECT_TRUE(irradiance != nullptr) << c.what + ": a film without an error";
   if (!irradiance) {
     return;
   }
@@ -200,25 +196,28 @@ void Judge(const Case& c, int& errors, int& images) {
   for (vtkIdType i = 0; i < irradiance->GetNumberOfTuples(); ++i) {
     finite = finite && std::isfinite(irradiance->GetValue(i));
   }
-  Check(finite, c.what + ": finite irradiance");
+  EXPECT_TRUE(finite) << c.what + ": finite irradiance";
   vtkDataArray* power = film->GetFieldData()->GetArray("PowerBudget");
-  Check(power && power->GetNumberOfComponents() == 6, c.what + ": power budget");
+  EXPECT_TRUE(power && power->GetNumberOfComponents() == 6) << c.what + ": power budget";
   if (power) {
     double parts = 0;
     for (int k = 1; k < 6; ++k) {
       parts += power->GetComponent(0, k);
     }
     const double source = power->GetComponent(0, 0);
-    Check(std::isfinite(source) && source > 0 && std::fabs(parts - source) <= 1e-6 * source,
-          c.what + ": the power budget closes (" + Str(parts) + " of " + Str(source) + ")");
+    EXPECT_TRUE(std::isfinite(source) && source > 0 && std::fabs(parts - source) <= 1e-6 * source)
+        << c.what + ": the power budget closes (" + Str(parts) + " of " + Str(source) + ")";
   }
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  const unsigned seed = argc > 1 ? unsigned(std::strtoul(argv[1], nullptr, 10)) : 1u;
-  const int count = argc > 2 ? std::atoi(argv[2]) : 60;
+// 60 generated cases for each seed.
+class FilterFuzz : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(FilterFuzz, RefusesOrRendersASoundFilm) {
+  const unsigned seed = GetParam();
+  const int count = 60;
   Generator g(seed);
   int errors = 0, images = 0;
   for (int k = 0; k < count; ++k) {
@@ -235,6 +234,10 @@ int main(int argc, char* argv[]) {
     Judge(c, errors, images);
   }
   std::cout << "seed " << seed << ": " << count << " cases, " << errors << " refused, " << images
-            << " rendered, " << failures << " failed checks\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+            << " rendered\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, FilterFuzz, ::testing::Values(1u, 2u, 3u, 4u),
+                         [](const ::testing::TestParamInfo<unsigned>& seed) {
+                           return "Seed" + std::to_string(seed.param);
+                         });

@@ -2,10 +2,6 @@
 // grids against the uniform-image path and the thin-lens law, density from
 // pressure and temperature, species coefficients, ParaView's valid-point mask,
 // and the errors each route can raise.
-//
-//   TestSchlierenGrids <case>
-//
-// Each case is its own ctest entry; the process exits non-zero on failure.
 
 #include "FilterTestSupport.h"
 #include "vtkSchlierenImageFilter.h"
@@ -185,15 +181,15 @@ Difference Compare(vtkImageData* a, vtkImageData* b, const std::string& label) {
   Difference d;
   vtkFloatArray* ia = Irradiance(a);
   vtkFloatArray* ib = Irradiance(b);
-  Check(ia && ib, label + ": both films have Irradiance");
+  EXPECT_TRUE(ia && ib) << label + ": both films have Irradiance";
   if (!ia || !ib || ia->GetNumberOfTuples() != ib->GetNumberOfTuples()) {
-    Check(false, label + ": same number of pixels");
+    ADD_FAILURE() << label + ": same number of pixels";
     return d;
   }
   for (int c = 0; c < 2; ++c) {
-    Check(Near(a->GetOrigin()[c], b->GetOrigin()[c], 1e-12) &&
-              Near(a->GetSpacing()[c], b->GetSpacing()[c], 1e-12),
-          label + ": same origin and spacing on axis " + std::to_string(c));
+    EXPECT_TRUE(Near(a->GetOrigin()[c], b->GetOrigin()[c], 1e-12) &&
+                Near(a->GetSpacing()[c], b->GetSpacing()[c], 1e-12))
+        << label + ": same origin and spacing on axis " + std::to_string(c);
   }
   double sum = 0;
   d.Max = 0;
@@ -211,7 +207,7 @@ Difference Compare(vtkImageData* a, vtkImageData* b, const std::string& label) {
 // redistributed within the window.
 void CheckThinLens(vtkImageData* film, const std::string& label, double tolerance = 0.01) {
   vtkFloatArray* irradiance = Irradiance(film);
-  Check(irradiance != nullptr, label + ": Irradiance array");
+  EXPECT_TRUE(irradiance != nullptr) << label + ": Irradiance array";
   if (!irradiance) {
     return;
   }
@@ -225,9 +221,9 @@ void CheckThinLens(vtkImageData* film, const std::string& label, double toleranc
   const double mean = sum / static_cast<double>(irradiance->GetNumberOfTuples());
   std::cout << label << ": centre irradiance " << got << ", thin-lens law " << expected
             << ", relative error " << (got - expected) / expected << "; film mean " << mean << "\n";
-  Check(std::fabs((got - expected) / expected) < tolerance,
-        label + ": centre irradiance within tolerance of the law");
-  Check(Near(mean, 1.0, 2e-3), label + ": film mean (power) within 0.2% of 1");
+  EXPECT_TRUE(std::fabs((got - expected) / expected) < tolerance)
+      << label + ": centre irradiance within tolerance of the law";
+  EXPECT_TRUE(Near(mean, 1.0, 2e-3)) << label + ": film mean (power) within 0.2% of 1";
 }
 
 // The same points as a vtkImageData, as a vtkStructuredGrid: the two paths
@@ -237,7 +233,7 @@ void StructuredIdentity() {
   auto image = MakeCube(n);
   auto grid = MakeStructured(n, Identity);
   const Difference d = Compare(Film(image), Film(grid), "identity structured grid");
-  Check(d.Max < 5e-6, "identity structured grid: equals the image within 5e-6");
+  EXPECT_TRUE(d.Max < 5e-6) << "identity structured grid: equals the image within 5e-6";
   CheckThinLens(Film(grid), "identity structured grid");
 }
 
@@ -252,8 +248,8 @@ void StructuredAffine() {
   auto image = MakeImage(64, lo, hi);
   auto sheared = Film(grid);
   const Difference d = Compare(Film(image), sheared, "sheared and rotated grid");
-  Check(d.Max < 5e-3 && d.Rms < 5e-4,
-        "sheared and rotated grid: equals the image within 5e-3 (max) and 5e-4 (RMS)");
+  EXPECT_TRUE(d.Max < 5e-3 && d.Rms < 5e-4)
+      << "sheared and rotated grid: equals the image within 5e-3 (max) and 5e-4 (RMS)";
   CheckThinLens(sheared, "sheared and rotated grid");
 }
 
@@ -266,7 +262,7 @@ void Curved(bool cells) {
 void StructuredLeftHanded() {
   const Difference d = Compare(Film(MakeStructured(40, Wavy)),
                                Film(MakeStructured(40, Wavy, false, true)), "left-handed grid");
-  Check(d.Max < 1e-6, "left-handed grid: equals the right-handed one within 1e-6");
+  EXPECT_TRUE(d.Max < 1e-6) << "left-handed grid: equals the right-handed one within 1e-6";
 }
 
 // Options that exist for uniform grids only: a warning, and no effect.
@@ -278,9 +274,10 @@ void CurvilinearIgnoresUniformOptions() {
     f->SetUpsampling(2);
     f->AddObserver(vtkCommand::WarningEvent, warnings);
   });
-  Check(warnings->Saw("uniform grids"), "curvilinear grid: warns that the options do not apply");
+  EXPECT_TRUE(warnings->Saw("uniform grids"))
+      << "curvilinear grid: warns that the options do not apply";
   const Difference d = Compare(Film(grid), tuned, "curvilinear grid, spectral and upsampling");
-  Check(d.Max == 0, "curvilinear grid: the options change nothing");
+  EXPECT_TRUE(d.Max == 0) << "curvilinear grid: the options change nothing";
 }
 
 vtkSmartPointer<vtkRectilinearGrid> MakeRectilinear(int n, bool stretched) {
@@ -310,7 +307,7 @@ void Rectilinear() {
   // Evenly spaced: the uniform path, the same image as vtkImageData.
   const Difference even = Compare(Film(MakeCube(48)), Film(MakeRectilinear(48, false)),
                                   "evenly spaced rectilinear grid");
-  Check(even.Max < 1e-6, "evenly spaced rectilinear grid: equals the image within 1e-6");
+  EXPECT_TRUE(even.Max < 1e-6) << "evenly spaced rectilinear grid: equals the image within 1e-6";
   // Evenly spaced but decreasing along y: still the uniform path, no warning.
   auto decreasing = MakeRectilinear(48, false);
   vtkNew<vtkDoubleArray> down;
@@ -333,13 +330,13 @@ void Rectilinear() {
   auto upFilm = Film(MakeRectilinear(48, false), false,
                      [](vtkSchlierenImageFilter* f) { f->SetGradientToSpectral(); });
   const Difference flipped = Compare(upFilm, downFilm, "decreasing rectilinear grid");
-  Check(flipped.Max < 1e-6 && warnings->Messages.empty(),
-        "decreasing rectilinear grid: the uniform path (no warning), same image within 1e-6");
+  EXPECT_TRUE(flipped.Max < 1e-6 && warnings->Messages.empty())
+      << "decreasing rectilinear grid: the uniform path (no warning), same image within 1e-6";
   // Stretched: the curvilinear path, against the law and the image.
   auto stretched = Film(MakeRectilinear(48, true));
   CheckThinLens(stretched, "stretched rectilinear grid");
   const Difference d = Compare(Film(MakeCube(48)), stretched, "stretched rectilinear grid");
-  Check(d.Max < 5e-3, "stretched rectilinear grid: equals the image within 5e-3");
+  EXPECT_TRUE(d.Max < 5e-3) << "stretched rectilinear grid: equals the image within 5e-3";
 }
 
 // rho = p / (R T) with T varying: the ideal-gas route equals the density route.
@@ -387,7 +384,7 @@ void IdealGas(bool species) {
     f->SetGasConstant(species ? 1.0 : R); // ignored with species
   });
   const Difference d = Compare(reference, gas, label);
-  Check(d.Max < 1e-6, label + ": equals the density route within 1e-6");
+  EXPECT_TRUE(d.Max < 1e-6) << label + ": equals the density route within 1e-6";
 }
 
 // A species the table lacks, given by Species Coefficients, behaves like the
@@ -405,7 +402,8 @@ void SpeciesCoefficients() {
     f->SetSpeciesCoefficients("AsH3 2.3e-4 77.945e-3; GaMe3 3.9e-4");
   });
   const Difference d = Compare(reference, species, "species coefficient for AsH3");
-  Check(d.Max < 1e-6, "species coefficient for AsH3: equals the given coefficient within 1e-6");
+  EXPECT_TRUE(d.Max < 1e-6)
+      << "species coefficient for AsH3: equals the given coefficient within 1e-6";
 }
 
 // vtkValidPointMask = 0 marks samples outside the data: they may hold
@@ -443,146 +441,172 @@ void ValidPointMask() {
             << " points masked\n";
   auto film = Film(masked);
   const Difference d = Compare(Film(byHand), film, "valid-point mask");
-  Check(d.Max < 1e-6, "valid-point mask: equals the volume filled by hand within 1e-6");
+  EXPECT_TRUE(d.Max < 1e-6) << "valid-point mask: equals the volume filled by hand within 1e-6";
   Compare(Film(clean), film, "valid-point mask against the unmasked field (reported only)");
-  Check(rho->GetMTime() == before && std::isnan(rho->GetTuple1(masked->GetNumberOfPoints() - 1)),
-        "valid-point mask: input unmodified");
+  EXPECT_TRUE(rho->GetMTime() == before &&
+              std::isnan(rho->GetTuple1(masked->GetNumberOfPoints() - 1)))
+      << "valid-point mask: input unmodified";
 }
 
-int RunErrorCase(const std::string& name) {
-  vtkSmartPointer<vtkDataSet> input = MakeCube(12);
-  vtkNew<vtkSchlierenImageFilter> f;
-  f->SetImageResolution(16, 16);
-  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
-  std::vector<std::string> expect;
-  auto add = [&](const char* arrayName, double value, vtkIdType at = -1, double atValue = 0) {
+// A 12^3 cube and a 16 x 16 film: each case spoils one thing of an input
+// route and expects the filter to refuse it.
+class FilterRefusesInput : public ::testing::Test {
+protected:
+  void SetUp() override {
+    this->F->SetImageResolution(16, 16);
+    this->F->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+  }
+  // A point array of that name filled with value, but atValue at index at.
+  void Add(const char* arrayName, double value, vtkIdType at = -1, double atValue = 0) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(arrayName);
-    a->SetNumberOfTuples(input->GetNumberOfPoints());
+    a->SetNumberOfTuples(this->Input->GetNumberOfPoints());
     a->Fill(value);
     if (at >= 0) {
       a->SetValue(at, atValue);
     }
-    input->GetPointData()->AddArray(a);
-  };
-  if (name == "UnstructuredInput") {
-    auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    vtkNew<vtkPoints> points;
-    points->InsertNextPoint(0, 0, 0);
-    ug->SetPoints(points);
-    input = ug;
-    expect = {"vtkUnstructuredGrid is not supported", "Resample"};
-  } else if (name == "NoPressure") {
-    f->SetDensitySourceToIdealGas();
-    expect = {"No pressure array selected", "SetInputArrayToProcess(1"};
-  } else if (name == "BadTemperature") {
-    add("p", 101325.0);
-    add("T", 300.0, 5, -1.0);
-    f->SetDensitySourceToIdealGas();
-    f->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "p");
-    f->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
-    expect = {"temperature at index 5", "'T'"};
-  } else if (name == "SamePressureAndTemperature") {
-    add("T", 300.0);
-    f->SetDensitySourceToIdealGas();
-    f->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
-    f->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
-    expect = {"Pressure and Temperature are the same array 'T'"};
-  } else if (name == "MixedAssociation") {
-    add("p", 101325.0);
-    vtkNew<vtkDoubleArray> T;
-    T->SetName("T");
-    T->SetNumberOfTuples(input->GetNumberOfCells());
-    T->Fill(300.0);
-    input->GetCellData()->AddArray(T);
-    f->SetDensitySourceToIdealGas();
-    f->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "p");
-    f->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "T");
-    expect = {"'p' is point data", "'T' is cell data"};
-  } else if (name == "UnknownSpeciesNoCoefficient") {
-    add("Y_AsH3", 1.0);
-    f->AddMassFractionArray("Y_AsH3");
-    expect = {"unknown species 'Y_AsH3'", "Species Coefficients"};
-  } else if (name == "BadSpeciesCoefficients") {
-    add("Y_AsH3", 1.0);
-    f->AddMassFractionArray("Y_AsH3");
-    f->SetSpeciesCoefficients("AsH3 abc");
-    expect = {"'AsH3 abc'", "coefficient"};
-  } else if (name == "MissingMolarMass") {
-    add("p", 101325.0);
-    add("T", 300.0);
-    add("Y_AsH3", 1.0);
-    f->AddMassFractionArray("Y_AsH3");
-    f->SetSpeciesCoefficients("AsH3 2.9e-4");
-    f->SetDensitySourceToIdealGas();
-    f->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "p");
-    f->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
-    expect = {"Y_AsH3", "molar mass"};
-  } else if (name == "FlatStructured") {
-    // Three points along k: no cubic spline.
-    auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
-    grid->SetDimensions(8, 8, 3);
-    vtkNew<vtkPoints> points;
-    for (int k = 0; k < 3; ++k) {
-      for (int j = 0; j < 8; ++j) {
-        for (int i = 0; i < 8; ++i) {
-          points->InsertNextPoint(i, j, k);
-        }
-      }
-    }
-    grid->SetPoints(points);
-    input = grid;
-    add("rho", 1.2);
-    expect = {"3 points along k", "at least 4"};
-  } else if (name == "FoldedStructured") {
-    // The j axis turns back on itself half way: not one-to-one.
-    auto grid = MakeStructured(12, [](const double xi[3], double x[3]) {
-      x[0] = xi[0];
-      x[1] = xi[1] < 0 ? xi[1] : -0.5 * xi[1];
-      x[2] = xi[2];
-    });
-    input = grid;
-    expect = {"det"};
-  } else {
-    std::cerr << "unknown case " << name << "\n";
-    return EXIT_FAILURE;
+    this->Input->GetPointData()->AddArray(a);
   }
-  f->SetInputData(input);
-  ExpectError(f, input->GetPointData()->GetArray("rho"), expect, name);
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
-}
+  // Pressure from "p" and temperature from "T", as point data.
+  void IdealGasFromPAndT() {
+    this->F->SetDensitySourceToIdealGas();
+    this->F->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "p");
+    this->F->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
+  }
+  void ExpectRefused(const std::vector<std::string>& fragments) {
+    this->F->SetInputData(this->Input);
+    schlierentest::ExpectRefused(this->F, fragments, this->Input->GetPointData()->GetArray("rho"));
+  }
+
+  vtkSmartPointer<vtkDataSet> Input = MakeCube(12);
+  vtkNew<vtkSchlierenImageFilter> F;
+};
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  const std::string name = argc > 1 ? argv[1] : "";
-  if (name == "StructuredIdentity") {
-    StructuredIdentity();
-  } else if (name == "StructuredAffine") {
-    StructuredAffine();
-  } else if (name == "StructuredCurved") {
-    Curved(false);
-  } else if (name == "StructuredCurvedCells") {
-    Curved(true);
-  } else if (name == "StructuredLeftHanded") {
-    StructuredLeftHanded();
-  } else if (name == "CurvilinearIgnoresUniformOptions") {
-    CurvilinearIgnoresUniformOptions();
-  } else if (name == "Rectilinear") {
-    Rectilinear();
-  } else if (name == "IdealGasConstant") {
-    IdealGas(false);
-  } else if (name == "IdealGasSpecies") {
-    IdealGas(true);
-  } else if (name == "SpeciesCoefficients") {
-    SpeciesCoefficients();
-  } else if (name == "ValidPointMask") {
-    ValidPointMask();
-  } else if (!name.empty()) {
-    return RunErrorCase(name);
-  } else {
-    std::cerr << "usage: TestSchlierenGrids <case>\n";
-    return EXIT_FAILURE;
+TEST(FilterGrids, StructuredIdentityMatchesTheImage) {
+  StructuredIdentity();
+}
+TEST(FilterGrids, StructuredAffineMatchesTheImage) {
+  StructuredAffine();
+}
+TEST(FilterGrids, StructuredCurvedPointData) {
+  Curved(false);
+}
+TEST(FilterGrids, StructuredCurvedCellData) {
+  Curved(true);
+}
+TEST(FilterGrids, StructuredLeftHanded) {
+  StructuredLeftHanded();
+}
+TEST(FilterGrids, CurvilinearIgnoresUniformOptions) {
+  CurvilinearIgnoresUniformOptions();
+}
+TEST(FilterGrids, RectilinearMatchesTheImage) {
+  Rectilinear();
+}
+TEST(FilterGrids, IdealGasWithTheGasConstant) {
+  IdealGas(false);
+}
+TEST(FilterGrids, IdealGasWithSpecies) {
+  IdealGas(true);
+}
+TEST(FilterGrids, SpeciesCoefficientsGivenByName) {
+  SpeciesCoefficients();
+}
+TEST(FilterGrids, HonoursTheValidPointMask) {
+  ValidPointMask();
+}
+
+TEST_F(FilterRefusesInput, AnUnstructuredGrid) {
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  ug->SetPoints(points);
+  this->Input = ug;
+  this->ExpectRefused({"vtkUnstructuredGrid is not supported", "Resample"});
+}
+
+TEST_F(FilterRefusesInput, IdealGasWithoutPressure) {
+  this->F->SetDensitySourceToIdealGas();
+  this->ExpectRefused({"No pressure array selected", "SetInputArrayToProcess(1"});
+}
+
+TEST_F(FilterRefusesInput, ANegativeTemperature) {
+  this->Add("p", 101325.0);
+  this->Add("T", 300.0, 5, -1.0);
+  this->IdealGasFromPAndT();
+  this->ExpectRefused({"temperature at index 5", "'T'"});
+}
+
+TEST_F(FilterRefusesInput, PressureAndTemperatureFromOneArray) {
+  this->Add("T", 300.0);
+  this->F->SetDensitySourceToIdealGas();
+  this->F->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
+  this->F->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
+  this->ExpectRefused({"Pressure and Temperature are the same array 'T'"});
+}
+
+TEST_F(FilterRefusesInput, PointPressureWithCellTemperature) {
+  this->Add("p", 101325.0);
+  vtkNew<vtkDoubleArray> T;
+  T->SetName("T");
+  T->SetNumberOfTuples(this->Input->GetNumberOfCells());
+  T->Fill(300.0);
+  this->Input->GetCellData()->AddArray(T);
+  this->F->SetDensitySourceToIdealGas();
+  this->F->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "p");
+  this->F->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "T");
+  this->ExpectRefused({"'p' is point data", "'T' is cell data"});
+}
+
+TEST_F(FilterRefusesInput, AnUnknownSpeciesWithoutACoefficient) {
+  this->Add("Y_AsH3", 1.0);
+  this->F->AddMassFractionArray("Y_AsH3");
+  this->ExpectRefused({"unknown species 'Y_AsH3'", "Species Coefficients"});
+}
+
+TEST_F(FilterRefusesInput, SpeciesCoefficientsThatDoNotParse) {
+  this->Add("Y_AsH3", 1.0);
+  this->F->AddMassFractionArray("Y_AsH3");
+  this->F->SetSpeciesCoefficients("AsH3 abc");
+  this->ExpectRefused({"'AsH3 abc'", "coefficient"});
+}
+
+TEST_F(FilterRefusesInput, IdealGasSpeciesWithoutAMolarMass) {
+  this->Add("p", 101325.0);
+  this->Add("T", 300.0);
+  this->Add("Y_AsH3", 1.0);
+  this->F->AddMassFractionArray("Y_AsH3");
+  this->F->SetSpeciesCoefficients("AsH3 2.9e-4");
+  this->IdealGasFromPAndT();
+  this->ExpectRefused({"Y_AsH3", "molar mass"});
+}
+
+TEST_F(FilterRefusesInput, AStructuredGridOfThreePointsAlongK) {
+  // Three points along k: no cubic spline.
+  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
+  grid->SetDimensions(8, 8, 3);
+  vtkNew<vtkPoints> points;
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 8; ++j) {
+      for (int i = 0; i < 8; ++i) {
+        points->InsertNextPoint(i, j, k);
+      }
+    }
   }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  grid->SetPoints(points);
+  this->Input = grid;
+  this->Add("rho", 1.2);
+  this->ExpectRefused({"3 points along k", "at least 4"});
+}
+
+TEST_F(FilterRefusesInput, AFoldedStructuredGrid) {
+  // The j axis turns back on itself half way: not one-to-one.
+  this->Input = MakeStructured(12, [](const double xi[3], double x[3]) {
+    x[0] = xi[0];
+    x[1] = xi[1] < 0 ? xi[1] : -0.5 * xi[1];
+    x[2] = xi[2];
+  });
+  this->ExpectRefused({"det"});
 }

@@ -3,11 +3,8 @@
 // every view axis and for inputs whose extent does not start at 0, knife-edge
 // and dark-field schlieren of a calibration lens, a headless image baseline,
 // progress and abort, and every bad-input case (error reported, outputs empty,
-// input untouched).
-//
-//   TestSchlierenImageFilter <case> [baseline.png temp-dir [--write]]
-//
-// Each case is its own ctest entry; the process exits non-zero on failure.
+// input untouched). The baseline's path and a temporary folder come from
+// CMake (SCHLIEREN_BASELINE_PNG, SCHLIEREN_TEST_TEMP).
 
 #include "FilterTestSupport.h"
 #include "vtkSchlierenImageFilter.h"
@@ -149,7 +146,7 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
   }
   f->Update();
   vtkImageData* film = f->GetOutput(0);
-  Check(Irradiance(film) != nullptr, std::string(label) + ": Irradiance array");
+  EXPECT_TRUE(Irradiance(film) != nullptr) << std::string(label) + ": Irradiance array";
   if (!Irradiance(film)) {
     return;
   }
@@ -160,7 +157,7 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
   const double error = (got - expected) / expected;
   std::cout << label << ": centre irradiance " << got << ", thin-lens law " << expected
             << ", relative error " << error << "\n";
-  Check(std::fabs(error) < 0.01, std::string(label) + ": centre irradiance within 1%");
+  EXPECT_TRUE(std::fabs(error) < 0.01) << std::string(label) + ": centre irradiance within 1%";
 
   // Far field: pixels farther than 3.5 s from the axis; and the whole film.
   double farSum = 0, sum = 0;
@@ -179,20 +176,20 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
   const double farMean = farSum / farCount, mean = sum / film->GetNumberOfPoints();
   std::cout << label << ": far-field mean " << farMean << " over " << farCount
             << " pixels, film mean " << mean << "\n";
-  Check(Near(farMean, 1.0, 0.01), std::string(label) + ": far-field mean within 1% of 1");
-  Check(Near(mean, 1.0, 2e-3), std::string(label) + ": film mean (power) within 0.2% of 1");
+  EXPECT_TRUE(Near(farMean, 1.0, 0.01)) << std::string(label) + ": far-field mean within 1% of 1";
+  EXPECT_TRUE(Near(mean, 1.0, 2e-3)) << std::string(label) + ": film mean (power) within 0.2% of 1";
 
   // The beam mesh's rays and refinement levels are published.
   auto* traced = vtkDoubleArray::SafeDownCast(film->GetFieldData()->GetArray("TracedRays"));
   auto* levels = film->GetFieldData()->GetArray("RefinementLevels");
-  Check(traced && traced->GetNumberOfTuples() == 1 && traced->GetValue(0) > 0 && levels &&
-            levels->GetNumberOfTuples() == 1 && levels->GetComponent(0, 0) >= 0,
-        std::string(label) + ": TracedRays and RefinementLevels field data");
+  EXPECT_TRUE(traced && traced->GetNumberOfTuples() == 1 && traced->GetValue(0) > 0 && levels &&
+              levels->GetNumberOfTuples() == 1 && levels->GetComponent(0, 0) >= 0)
+      << std::string(label) + ": TracedRays and RefinementLevels field data";
 
   // The published budget closes, and nearly all the light is on the film.
   auto* budget = vtkDoubleArray::SafeDownCast(film->GetFieldData()->GetArray("PowerBudget"));
-  Check(budget && budget->GetNumberOfComponents() == 6 && budget->GetNumberOfTuples() == 1,
-        std::string(label) + ": PowerBudget field data (6 components)");
+  EXPECT_TRUE(budget && budget->GetNumberOfComponents() == 6 && budget->GetNumberOfTuples() == 1)
+      << std::string(label) + ": PowerBudget field data (6 components)";
   if (budget && budget->GetNumberOfComponents() == 6) {
     const double source = budget->GetComponent(0, 0);
     double parts = 0;
@@ -202,25 +199,26 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
     std::cout << label << ": power budget source " << source << " m^2, sensed share "
               << budget->GetComponent(0, 1) / source << ", closure " << (parts - source) / source
               << "\n";
-    Check(source > 0 && std::fabs(parts - source) <= 1e-12 * source,
-          std::string(label) + ": budget closes to 1e-12");
+    EXPECT_TRUE(source > 0 && std::fabs(parts - source) <= 1e-12 * source)
+        << std::string(label) + ": budget closes to 1e-12";
     // Sensed power = the film's mean irradiance times its area (m^2).
     int dims[3];
     film->GetDimensions(dims);
     const double* h = film->GetSpacing();
     const double area = dims[0] * h[0] * dims[1] * h[1] * spec.LengthScale * spec.LengthScale;
-    Check(Near(budget->GetComponent(0, 1) / (mean * area), 1.0, 1e-6),
-          std::string(label) + ": sensed power = mean irradiance x film area, to 1e-6");
-    Check(std::string(budget->GetComponentName(5)) == "Failed" && budget->GetComponent(0, 5) == 0,
-          std::string(label) + ": no failed traces");
+    EXPECT_TRUE(Near(budget->GetComponent(0, 1) / (mean * area), 1.0, 1e-6))
+        << std::string(label) + ": sensed power = mean irradiance x film area, to 1e-6";
+    EXPECT_TRUE(std::string(budget->GetComponentName(5)) == "Failed" &&
+                budget->GetComponent(0, 5) == 0)
+        << std::string(label) + ": no failed traces";
   }
 
   // The source-plane map: a converging lens deflects towards the axis.
   vtkImageData* map = f->GetOutput(1);
   auto* deflection = vtkFloatArray::SafeDownCast(map->GetPointData()->GetArray("Deflection"));
   auto* opd = vtkFloatArray::SafeDownCast(map->GetPointData()->GetArray("OpticalPathDifference"));
-  Check(deflection && deflection->GetNumberOfComponents() == 2 && opd,
-        std::string(label) + ": source-plane arrays");
+  EXPECT_TRUE(deflection && deflection->GetNumberOfComponents() == 2 && opd)
+      << std::string(label) + ": source-plane arrays";
   if (deflection && opd) {
     const double nInf = 1 + k * spec.Bumps.front().Rho0;
     const double phi0 = k * spec.Bumps.front().D * std::sqrt(2 * kPi) * spec.Bumps.front().S / nInf;
@@ -230,15 +228,16 @@ void ThinLens(const VolumeSpec& spec, double k, Coefficient how, const char* lab
     const double opdExpected = nInf * phi0;
     std::cout << label << ": axis OPD " << opd->GetValue(id) << " m, expected " << opdExpected
               << "\n";
-    Check(std::fabs(opd->GetValue(id) / opdExpected - 1) < 0.01,
-          std::string(label) + ": axis OPD within 1%");
-    Check(std::fabs(deflection->GetTypedComponent(id, 0)) < 1e-9 &&
-              std::fabs(deflection->GetTypedComponent(id, 1)) < 1e-9,
-          std::string(label) + ": no deflection on the axis");
+    EXPECT_TRUE(std::fabs(opd->GetValue(id) / opdExpected - 1) < 0.01)
+        << std::string(label) + ": axis OPD within 1%";
+    EXPECT_TRUE(std::fabs(deflection->GetTypedComponent(id, 0)) < 1e-9 &&
+                std::fabs(deflection->GetTypedComponent(id, 1)) < 1e-9)
+        << std::string(label) + ": no deflection on the axis";
   }
 
-  Check(rho->GetMTime() == inputTime && rho->GetTuple1(rho->GetNumberOfTuples() / 2) == rhoBefore,
-        std::string(label) + ": input unmodified");
+  EXPECT_TRUE(rho->GetMTime() == inputTime &&
+              rho->GetTuple1(rho->GetNumberOfTuples() / 2) == rhoBefore)
+      << std::string(label) + ": input unmodified";
 }
 
 // Output extent, origin and spacing for an input whose extent starts at 10,
@@ -268,26 +267,27 @@ void NonZeroExtent() {
   const double expectedOrigin[3] = {-20 + du / 2, -20 + dv / 2, 0 + 250};
   const double expectedSpacing[2] = {du, dv};
   for (int a = 0; a < 6; ++a) {
-    Check(whole[a] == extent[a] && film->GetExtent()[a] == extent[a],
-          "extent " + std::to_string(a));
+    EXPECT_TRUE(whole[a] == extent[a] && film->GetExtent()[a] == extent[a])
+        << "extent " + std::to_string(a);
   }
   for (int a = 0; a < 3; ++a) {
-    Check(Near(origin[a], expectedOrigin[a], 1e-9) && Near(film->GetOrigin()[a], origin[a], 1e-9),
-          "origin " + std::to_string(a) + ": info " + std::to_string(origin[a]) + ", data " +
-              std::to_string(film->GetOrigin()[a]) + ", expected " +
-              std::to_string(expectedOrigin[a]));
+    EXPECT_TRUE(Near(origin[a], expectedOrigin[a], 1e-9) &&
+                Near(film->GetOrigin()[a], origin[a], 1e-9))
+        << "origin " + std::to_string(a) + ": info " + std::to_string(origin[a]) + ", data " +
+               std::to_string(film->GetOrigin()[a]) + ", expected " +
+               std::to_string(expectedOrigin[a]);
   }
   for (int a = 0; a < 2; ++a) {
-    Check(Near(spacing[a], expectedSpacing[a], 1e-12) &&
-              Near(film->GetSpacing()[a], spacing[a], 1e-12),
-          "spacing " + std::to_string(a));
+    EXPECT_TRUE(Near(spacing[a], expectedSpacing[a], 1e-12) &&
+                Near(film->GetSpacing()[a], spacing[a], 1e-12))
+        << "spacing " + std::to_string(a);
   }
   // The source-plane map lies where the light enters: z = -20 mm.
   double mapOrigin[3];
   f->GetOutputInformation(1)->Get(vtkDataObject::ORIGIN(), mapOrigin);
-  Check(Near(mapOrigin[2], -20, 1e-9) && Near(f->GetOutput(1)->GetOrigin()[2], -20, 1e-9),
-        "source-plane map at the entry face");
-  Check(f->GetOutput(1)->GetNumberOfPoints() == 60 * 40, "source-plane map size");
+  EXPECT_TRUE(Near(mapOrigin[2], -20, 1e-9) && Near(f->GetOutput(1)->GetOrigin()[2], -20, 1e-9))
+      << "source-plane map at the entry face";
+  EXPECT_TRUE(f->GetOutput(1)->GetNumberOfPoints() == 60 * 40) << "source-plane map size";
   std::cout << "non-zero extent: origin " << film->GetOrigin()[0] << " " << film->GetOrigin()[1]
             << " " << film->GetOrigin()[2] << ", spacing " << film->GetSpacing()[0] << " "
             << film->GetSpacing()[1] << "\n";
@@ -330,7 +330,7 @@ void UniformGridBlanking() {
   }
   vtkDataArray* a = Irradiance(films[0]);
   vtkDataArray* b = Irradiance(films[1]);
-  Check(hidden > 0 && a && b, "blanking: both films rendered");
+  EXPECT_TRUE(hidden > 0 && a && b) << "blanking: both films rendered";
   if (!a || !b) {
     return;
   }
@@ -339,7 +339,7 @@ void UniformGridBlanking() {
     worst = std::max(worst, std::fabs(a->GetTuple1(i) - b->GetTuple1(i)));
   }
   std::cout << "blanking: " << hidden << " points hidden, max difference " << worst << "\n";
-  Check(worst == 0, "blanking: the film of a blanked grid equals the masked one");
+  EXPECT_TRUE(worst == 0) << "blanking: the film of a blanked grid equals the masked one";
 }
 
 // The same volume far from the origin gives the same image: positions are
@@ -357,8 +357,8 @@ void FarFromOrigin() {
     f->SetScreenDistance(0.5);
     f->Update();
     vtkSmartPointer<vtkImageData> out = f->GetOutput(0);
-    Check(Near(out->GetOrigin()[2], offset + 0.5, 1e-6 * std::max(1.0, offset)),
-          "far from origin: the film lies on the focus plane");
+    EXPECT_TRUE(Near(out->GetOrigin()[2], offset + 0.5, 1e-6 * std::max(1.0, offset)))
+        << "far from origin: the film lies on the focus plane";
     return out;
   };
   vtkSmartPointer<vtkImageData> near = render(0.0);
@@ -366,7 +366,8 @@ void FarFromOrigin() {
     vtkSmartPointer<vtkImageData> far = render(offset);
     vtkDataArray* a = Irradiance(near);
     vtkDataArray* b = Irradiance(far);
-    Check(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples(), "far from origin: film");
+    EXPECT_TRUE(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples())
+        << "far from origin: film";
     if (!a || !b) {
       return;
     }
@@ -377,7 +378,7 @@ void FarFromOrigin() {
     std::cout << "offset " << offset << ": max irradiance difference " << worst << " (centre "
               << centre << ")\n";
     // 1e10 m: positions keep ~2e-6 m of the 4e-2 m volume; 1e12: ~1e-4 m.
-    Check(worst < (offset < 1e11 ? 1e-3 : 2e-2), "far from origin: the same image");
+    EXPECT_TRUE(worst < (offset < 1e11 ? 1e-3 : 2e-2)) << "far from origin: the same image";
   }
 }
 
@@ -411,28 +412,28 @@ void ViewAxes() {
     int whole[6];
     f->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
     for (int a = 0; a < 6; ++a) {
-      Check(film->GetExtent()[a] == expectedExtent[a] && whole[a] == expectedExtent[a],
-            name + ": extent");
+      EXPECT_TRUE(film->GetExtent()[a] == expectedExtent[a] && whole[a] == expectedExtent[a])
+          << name + ": extent";
     }
     const double half = spec.HalfWidth;
-    Check(Near(film->GetSpacing()[u], 2 * half / w, 1e-12) &&
-              Near(film->GetSpacing()[v], 2 * half / h, 1e-12),
-          name + ": spacing");
-    Check(Near(film->GetOrigin()[u], -half + half / w, 1e-12) &&
-              Near(film->GetOrigin()[v], -half + half / h, 1e-12),
-          name + ": origin on the image axes");
-    Check(Near(film->GetOrigin()[axis], sign * screen, 1e-12), name + ": focus plane");
+    EXPECT_TRUE(Near(film->GetSpacing()[u], 2 * half / w, 1e-12) &&
+                Near(film->GetSpacing()[v], 2 * half / h, 1e-12))
+        << name + ": spacing";
+    EXPECT_TRUE(Near(film->GetOrigin()[u], -half + half / w, 1e-12) &&
+                Near(film->GetOrigin()[v], -half + half / h, 1e-12))
+        << name + ": origin on the image axes";
+    EXPECT_TRUE(Near(film->GetOrigin()[axis], sign * screen, 1e-12)) << name + ": focus plane";
     double infoOrigin[3];
     f->GetOutputInformation(0)->Get(vtkDataObject::ORIGIN(), infoOrigin);
-    Check(Near(infoOrigin[axis], film->GetOrigin()[axis], 1e-12) &&
-              Near(infoOrigin[u], film->GetOrigin()[u], 1e-12) &&
-              Near(infoOrigin[v], film->GetOrigin()[v], 1e-12),
-          name + ": information matches data");
+    EXPECT_TRUE(Near(infoOrigin[axis], film->GetOrigin()[axis], 1e-12) &&
+                Near(infoOrigin[u], film->GetOrigin()[u], 1e-12) &&
+                Near(infoOrigin[v], film->GetOrigin()[v], 1e-12))
+        << name + ": information matches data";
 
     // The brightest pixel images the bump's centre.
     vtkFloatArray* irradiance = Irradiance(film);
     if (!irradiance) {
-      Check(false, name + ": Irradiance array");
+      ADD_FAILURE() << name + ": Irradiance array";
       continue;
     }
     vtkIdType best = 0;
@@ -446,9 +447,9 @@ void ViewAxes() {
     const double* c = spec.Bumps.front().Centre;
     std::cout << name << ": peak " << irradiance->GetValue(best) << " at (" << p[u] << ", " << p[v]
               << "), bump at (" << c[u] << ", " << c[v] << ")\n";
-    Check(Near(p[u], c[u], 1.01 * film->GetSpacing()[u]) &&
-              Near(p[v], c[v], 1.01 * film->GetSpacing()[v]),
-          name + ": peak at the bump's projection");
+    EXPECT_TRUE(Near(p[u], c[u], 1.01 * film->GetSpacing()[u]) &&
+                Near(p[v], c[v], 1.01 * film->GetSpacing()[v]))
+        << name + ": peak at the bump's projection";
   }
 }
 
@@ -475,13 +476,10 @@ vtkSmartPointer<vtkImageData> GreyImage(vtkImageData* film) {
 }
 
 // A dense and a light bump, +Z view, compared with Testing/Baseline/.
-void Baseline(int argc, char* argv[]) {
-  if (argc < 4) {
-    Check(false, "baseline: usage Baseline <baseline.png> <temp-dir> [--write]");
-    return;
-  }
-  const std::string baseline = argv[2], tempDir = argv[3];
-  const bool write = argc > 4 && std::string(argv[4]) == "--write";
+void Baseline() {
+  const std::string baseline = SCHLIEREN_BASELINE_PNG, tempDir = SCHLIEREN_TEST_TEMP;
+  // The schlieren_regenerate_baselines target sets it, after a deliberate change.
+  const bool write = std::getenv("SCHLIEREN_WRITE_BASELINE") != nullptr;
   VolumeSpec spec;
   spec.N = 48;
   Bump dense, light;
@@ -500,7 +498,7 @@ void Baseline(int argc, char* argv[]) {
   f->SetScreenDistance(1.0);
   f->Update();
   if (!Irradiance(f->GetOutput(0))) {
-    Check(false, "baseline: Irradiance array");
+    ADD_FAILURE() << "baseline: Irradiance array";
     return;
   }
   vtkSmartPointer<vtkImageData> grey = GreyImage(f->GetOutput(0));
@@ -520,8 +518,8 @@ void Baseline(int argc, char* argv[]) {
   testing->AddArgument(baseline.c_str());
   testing->AddArgument("-T");
   testing->AddArgument(tempDir.c_str());
-  Check(testing->RegressionTest(producer, 0.05) == vtkTesting::PASSED,
-        "baseline: vtkTesting regression test");
+  EXPECT_TRUE(testing->RegressionTest(producer, 0.05) == vtkTesting::PASSED)
+      << "baseline: vtkTesting regression test";
 
   // vtkTesting forgives small differences per pixel; grey levels are checked
   // here too, with a tolerance for floating-point differences between machines.
@@ -532,7 +530,7 @@ void Baseline(int argc, char* argv[]) {
   vtkDataArray* expected = valid->GetPointData()->GetScalars();
   vtkDataArray* got = grey->GetPointData()->GetScalars();
   if (!expected || expected->GetNumberOfTuples() != got->GetNumberOfTuples()) {
-    Check(false, "baseline: image sizes differ");
+    ADD_FAILURE() << "baseline: image sizes differ";
     return;
   }
   double maxDiff = 0, sumDiff = 0;
@@ -543,7 +541,7 @@ void Baseline(int argc, char* argv[]) {
   }
   const double meanDiff = sumDiff / got->GetNumberOfTuples();
   std::cout << "baseline: max grey difference " << maxDiff << ", mean " << meanDiff << "\n";
-  Check(maxDiff <= 3 && meanDiff <= 0.1, "baseline: grey levels within 3 (mean 0.1)");
+  EXPECT_TRUE(maxDiff <= 3 && meanDiff <= 0.1) << "baseline: grey levels within 3 (mean 0.1)";
 }
 
 // A weak spherical calibration lens for the schlieren cases: rho = rho_a +
@@ -686,7 +684,7 @@ void SchlierenKnifeEdge(double angleDeg, int view) {
   const std::vector<SchlierenPixel> pixels = Pixels(f);
   const std::string label = "knife " + std::to_string(static_cast<int>(angleDeg)) + " deg, " +
                             (view == vtkSchlierenImageFilter::PLUS_Z ? "+Z" : "-Z");
-  Check(!pixels.empty(), label + ": film and Deflection map");
+  EXPECT_TRUE(!pixels.empty()) << label + ": film and Deflection map";
   if (pixels.empty()) {
     return;
   }
@@ -724,14 +722,14 @@ void SchlierenKnifeEdge(double angleDeg, int view) {
             << ", relative error " << error << ", offset " << c0 << ", RMS residual " << rms
             << "; saturated " << darkCount << " pixels, worst |C + 1| " << worstDark << "; "
             << seconds << " s\n";
-  Check(backgroundCount > 100 && worstBackground < 5e-5, label + ": background 1 - Cutoff");
-  Check(q.size() > 200, label + ": pixels on the ramp");
+  EXPECT_TRUE(backgroundCount > 100 && worstBackground < 5e-5) << label + ": background 1 - Cutoff";
+  EXPECT_TRUE(q.size() > 200) << label + ": pixels on the ramp";
   // A converging lens deflects towards the axis, so eps_n falls along the
   // normal and the knife darkens the normal's side: C falls with q.
-  Check(gradient < 0 && slope < 0, label + ": contrast falls towards the edge normal");
-  Check(std::fabs(error) < 0.01, label + ": slope within 1% of f2 grad / a");
-  Check(std::fabs(c0) < 0.01 && rms < 0.01, label + ": a straight ramp through 0");
-  Check(darkCount > 50 && worstDark < 1e-6, label + ": saturated at C = -1");
+  EXPECT_TRUE(gradient < 0 && slope < 0) << label + ": contrast falls towards the edge normal";
+  EXPECT_TRUE(std::fabs(error) < 0.01) << label + ": slope within 1% of f2 grad / a";
+  EXPECT_TRUE(std::fabs(c0) < 0.01 && rms < 0.01) << label + ": a straight ramp through 0";
+  EXPECT_TRUE(darkCount > 50 && worstDark < 1e-6) << label + ": saturated at C = -1";
 
   // The sign, in words: angle 0 blocks from -v, so +v (where the lens sends
   // light towards -v) is dark; angle 90 blocks from +u, so +u (light sent
@@ -750,10 +748,10 @@ void SchlierenKnifeEdge(double angleDeg, int view) {
   const double d = 3e-3;
   if (angleDeg == 0) {
     std::cout << label << ": C at v = +3 mm " << at(0, d) << ", at v = -3 mm " << at(0, -d) << "\n";
-    Check(at(0, d) < -0.3 && at(0, -d) > 0.3, label + ": +v dark, -v bright");
+    EXPECT_TRUE(at(0, d) < -0.3 && at(0, -d) > 0.3) << label + ": +v dark, -v bright";
   } else if (angleDeg == 90) {
     std::cout << label << ": C at u = +3 mm " << at(d, 0) << ", at u = -3 mm " << at(-d, 0) << "\n";
-    Check(at(d, 0) > 0.3 && at(-d, 0) < -0.3, label + ": +u bright, -u dark");
+    EXPECT_TRUE(at(d, 0) > 0.3 && at(-d, 0) < -0.3) << label + ": +u bright, -u dark";
   }
 }
 
@@ -771,7 +769,7 @@ void SchlierenDarkField() {
   f->SetSourceSize(h);
   f->Update();
   const std::vector<SchlierenPixel> pixels = Pixels(f);
-  Check(!pixels.empty(), "dark field: film and Deflection map");
+  EXPECT_TRUE(!pixels.empty()) << "dark field: film and Deflection map";
   if (pixels.empty()) {
     return;
   }
@@ -793,11 +791,12 @@ void SchlierenDarkField() {
   std::cout << "dark field: brightest undisturbed pixel " << undisturbed << " over "
             << undisturbedCount << " pixels; brightest pixel " << brightest
             << "; worst |I - passing fraction| " << worst << "\n";
-  Check(undisturbedCount > 100 && undisturbed == 0, "dark field: undisturbed light stopped");
-  Check(brightest > 0.5, "dark field: the lens's deflected light passes");
+  EXPECT_TRUE(undisturbedCount > 100 && undisturbed == 0)
+      << "dark field: undisturbed light stopped";
+  EXPECT_TRUE(brightest > 0.5) << "dark field: the lens's deflected light passes";
   // The pixel-centre prediction misses the variation across a pixel where the
   // source image straddles the stop's rim.
-  Check(worst < 0.05, "dark field: passing fraction of the shifted source (within 0.05)");
+  EXPECT_TRUE(worst < 0.05) << "dark field: passing fraction of the shifted source (within 0.05)";
 }
 
 // The presets reach the thin-lens law; they ignore the Custom numerics, and
@@ -830,21 +829,22 @@ void AccuracyPresets() {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (e.size() != 101u * 101u) {
-      Check(false, std::string(names[a]) + ": rendered");
+      ADD_FAILURE() << std::string(names[a]) + ": rendered";
       continue;
     }
     const double error = e[50 * 101 + 50] / expected - 1;
     std::cout << names[a] << ": centre irradiance relative error " << error << ", " << seconds
               << " s\n";
-    Check(std::fabs(error) < 0.01, std::string(names[a]) + ": thin-lens law within 1%");
+    EXPECT_TRUE(std::fabs(error) < 0.01) << std::string(names[a]) + ": thin-lens law within 1%";
     if (a == vtkSchlierenImageFilter::STANDARD) {
       standard = e;
     }
   }
-  Check(render(vtkSchlierenImageFilter::STANDARD, 10.0) == standard, "Standard ignores Step Size");
-  Check(render(vtkSchlierenImageFilter::CUSTOM, 10.0) !=
-            render(vtkSchlierenImageFilter::CUSTOM, 0.5),
-        "Custom uses Step Size");
+  EXPECT_TRUE(render(vtkSchlierenImageFilter::STANDARD, 10.0) == standard)
+      << "Standard ignores Step Size";
+  EXPECT_TRUE(render(vtkSchlierenImageFilter::CUSTOM, 10.0) !=
+              render(vtkSchlierenImageFilter::CUSTOM, 0.5))
+      << "Custom uses Step Size";
 
   // The preset's numbers, as PrintSelf reports them from the core.
   const char* presets[] = {
@@ -860,8 +860,8 @@ void AccuracyPresets() {
     f->SetAccuracy(a);
     std::ostringstream os;
     f->Print(os);
-    Check(os.str().find(presets[a]) != std::string::npos,
-          std::string("PrintSelf shows ") + presets[a]);
+    EXPECT_TRUE(os.str().find(presets[a]) != std::string::npos)
+        << std::string("PrintSelf shows ") + presets[a];
   }
 }
 
@@ -897,59 +897,35 @@ void ProgressAndAbort() {
   const bool monotone = std::is_sorted(reports.begin(), reports.end());
   std::cout << "progress: " << reports.size() << " reports, last "
             << (reports.empty() ? -1 : reports.back()) << "\n";
-  Check(reports.size() > 5 && monotone && Near(reports.back(), 1.0, 1e-12),
-        "progress: several increasing reports ending at 1");
-  Check(Irradiance(f->GetOutput(0)) != nullptr, "progress: rendered");
+  EXPECT_TRUE(reports.size() > 5 && monotone && Near(reports.back(), 1.0, 1e-12))
+      << "progress: several increasing reports ending at 1";
+  EXPECT_TRUE(Irradiance(f->GetOutput(0)) != nullptr) << "progress: rendered";
 
   reports.clear();
   abortAt = true;
   f->Modified();
   f->Update();
-  Check(f->GetOutput(0)->GetNumberOfPoints() == 0 && !Irradiance(f->GetOutput(0)),
-        "abort: film empty");
-  Check(f->GetOutput(1)->GetNumberOfPoints() == 0, "abort: source-plane map empty");
-  Check(errors->Messages.empty(), "abort: no error");
+  EXPECT_TRUE(f->GetOutput(0)->GetNumberOfPoints() == 0 && !Irradiance(f->GetOutput(0)))
+      << "abort: film empty";
+  EXPECT_TRUE(f->GetOutput(1)->GetNumberOfPoints() == 0) << "abort: source-plane map empty";
+  EXPECT_TRUE(errors->Messages.empty()) << "abort: no error";
   // The executive itself reports 1 when RequestData returns.
   const double reached = reports.size() > 1 ? reports[reports.size() - 2] : -1;
   std::cout << "abort: the render stopped at progress " << reached << "\n";
-  Check(reached < 0.5, "abort: the render stopped early");
+  EXPECT_TRUE(reached < 0.5) << "abort: the render stopped early";
 
   abortAt = false;
   f->SetAbortExecute(0);
   f->Modified();
   f->Update();
-  Check(Irradiance(f->GetOutput(0)) != nullptr, "abort: renders again afterwards");
+  EXPECT_TRUE(Irradiance(f->GetOutput(0)) != nullptr) << "abort: renders again afterwards";
 }
 
-// The defaults (the same as the plugin XML's) and PrintSelf naming every field.
-void DefaultsAndPrintSelf() {
+// PrintSelf naming every field. The defaults themselves are checked against
+// the plugin XML (TestSchlierenXml), their one list.
+void PrintSelfNamesEveryField() {
   vtkNew<vtkSchlierenImageFilter> f;
-  Check(f->GetGladstoneDaleCoefficient() == 0 && f->GetWavelength() == 532e-9 &&
-            f->GetMode() == vtkSchlierenImageFilter::SHADOWGRAPH &&
-            f->GetViewAxis() == vtkSchlierenImageFilter::PLUS_Z &&
-            f->GetImageResolution()[0] == 512 && f->GetImageResolution()[1] == 512 &&
-            f->GetScreenDistance() == 0 && f->GetLengthScale() == 1 &&
-            f->GetBeamSubdivision() == 2 && f->GetStepSize() == 0.5 &&
-            f->GetIntegrator() == vtkSchlierenImageFilter::TAYLOR_RK4 && !f->GetBFEC() &&
-            f->GetSampling() == vtkSchlierenImageFilter::BOX &&
-            f->GetGradient() == vtkSchlierenImageFilter::SPLINE_DERIVATIVE &&
-            f->GetNumberOfMassFractionArrays() == 0 && f->GetNumberOfOutputPorts() == 2,
-        "defaults");
-  Check(f->GetAccuracy() == vtkSchlierenImageFilter::STANDARD && f->GetFocalLength() == 1 &&
-            f->GetCutoffShape() == vtkSchlierenImageFilter::KNIFE_EDGE &&
-            f->GetKnifeEdgeAngle() == 0 && f->GetCutoff() == 0.5 && f->GetStopDiameter() == 2e-3 &&
-            f->GetStopInnerDiameter() == 1.5e-3 &&
-            f->GetSourceShape() == vtkSchlierenImageFilter::SLIT && f->GetSourceSize() == 1e-3 &&
-            f->GetSourceModel() == vtkSchlierenImageFilter::ANALYTIC &&
-            f->GetSourceSamples() == 256 &&
-            f->GetLensModel() == vtkSchlierenImageFilter::IDEAL_LENS && f->GetLensDistance() == 1 &&
-            f->GetLensRadius1() == 0 && f->GetLensRadius2() == 0 && f->GetLensThickness() == 0.01 &&
-            f->GetGlassIndex() == 1.5 && f->GetLensAperture() == 0,
-        "schlieren and accuracy defaults");
-  Check(f->GetDensitySource() == vtkSchlierenImageFilter::DENSITY_ARRAY &&
-            f->GetGasConstant() == 287.05 && f->GetBackgroundPressure() == 0 &&
-            std::string(f->GetSpeciesCoefficients()).empty() && f->GetUpsampling() == 1,
-        "input-route defaults");
+  EXPECT_EQ(f->GetNumberOfOutputPorts(), 2) << "a film and a source-plane map";
   f->SetUpsampling(8);
   f->SetGradientToSpectral();
   f->SetDensitySourceToIdealGas();
@@ -961,9 +937,9 @@ void DefaultsAndPrintSelf() {
   f->SetViewAxisToMinusZ();
   f->AddMassFractionArray("Y_CH4");
   f->AddMassFractionArray("Y_H2");
-  Check(f->GetNumberOfMassFractionArrays() == 2 &&
-            std::string(f->GetMassFractionArray(1)) == "Y_H2" && !f->GetMassFractionArray(2),
-        "mass fraction list");
+  EXPECT_TRUE(f->GetNumberOfMassFractionArrays() == 2 &&
+              std::string(f->GetMassFractionArray(1)) == "Y_H2" && !f->GetMassFractionArray(2))
+      << "mass fraction list";
   f->BFECOn();
   std::ostringstream os;
   f->Print(os);
@@ -1005,15 +981,16 @@ void DefaultsAndPrintSelf() {
                             "LensThickness",
                             "GlassIndex",
                             "LensAperture"}) {
-    Check(os.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
+    EXPECT_TRUE(os.str().find(field) != std::string::npos)
+        << std::string("PrintSelf shows ") + field;
   }
   f->ClearMassFractionArrays();
-  Check(f->GetNumberOfMassFractionArrays() == 0, "mass fraction list cleared");
+  EXPECT_TRUE(f->GetNumberOfMassFractionArrays() == 0) << "mass fraction list cleared";
 }
 
-void ExpectError(vtkImageData* input, vtkSchlierenImageFilter* f,
-                 const std::vector<std::string>& fragments, const std::string& label) {
-  schlierentest::ExpectError(f, input->GetPointData()->GetArray("rho"), fragments, label);
+void ExpectRefused(vtkImageData* input, vtkSchlierenImageFilter* f,
+                   const std::vector<std::string>& fragments) {
+  schlierentest::ExpectRefused(f, fragments, input->GetPointData()->GetArray("rho"));
 }
 
 vtkSmartPointer<vtkImageData> SmallVolume() {
@@ -1151,7 +1128,8 @@ void OutOfRange() {
     auto f = MakeFilter(input);
     f->SetImageResolution(16, 16);
     c.set(f);
-    ExpectError(input, f, {c.property, c.value}, std::string("out of range ") + c.property);
+    SCOPED_TRACE(std::string("out of range ") + c.property + " = " + c.value);
+    ExpectRefused(input, f, {c.property, c.value});
   }
   // Stored as given: a getter returns what was set.
   vtkNew<vtkSchlierenImageFilter> f;
@@ -1159,147 +1137,201 @@ void OutOfRange() {
   f->SetWavelength(1.0);
   f->SetSourceSamples(0);
   f->SetGladstoneDaleCoefficient(-1);
-  Check(f->GetUpsampling() == 20 && f->GetWavelength() == 1.0 && f->GetSourceSamples() == 0 &&
-            f->GetGladstoneDaleCoefficient() == -1,
-        "settings are stored as given, not clamped");
+  EXPECT_TRUE(f->GetUpsampling() == 20 && f->GetWavelength() == 1.0 && f->GetSourceSamples() == 0 &&
+              f->GetGladstoneDaleCoefficient() == -1)
+      << "settings are stored as given, not clamped";
 }
 
-int RunErrorCase(const std::string& name) {
-  vtkSmartPointer<vtkImageData> input = SmallVolume();
-  auto f = MakeFilter(input);
-  f->SetImageResolution(16, 16);
-  std::vector<std::string> expect;
-  if (name == "NoArray") {
-    f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
-    f->SetInputData(input);
-    expect = {"No density array selected"};
-  } else if (name == "MissingArray") {
-    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "density");
-    expect = {"'density'", "not found"};
-  } else if (name == "MultiComponent") {
-    vtkNew<vtkDoubleArray> v;
-    v->SetNumberOfComponents(3);
-    AddArray(input, v, "velocity", 1.0);
-    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "velocity");
-    expect = {"'velocity'", "3 components"};
-  } else if (name == "UnknownSpecies") {
-    vtkNew<vtkFloatArray> y;
-    AddArray(input, y, "Y_XYZ", 0.1);
-    f->AddMassFractionArray("Y_XYZ");
-    expect = {"'Y_XYZ'", "unknown species"};
-  } else if (name == "MissingMassFraction") {
-    f->AddMassFractionArray("Y_CH4");
-    expect = {"'Y_CH4'", "not found"};
-  } else if (name == "NaNDensity" || name == "InfDensity") {
-    vtkDataArray* rho = input->GetPointData()->GetArray("rho");
-    rho->SetTuple1(77, name == "NaNDensity" ? std::nan("") : HUGE_VAL);
-    expect = {"'rho'", "77"};
-  } else if (name == "NegativeDensity") {
-    input->GetPointData()->GetArray("rho")->SetTuple1(123, -0.5);
-    expect = {"'rho'", "123", "-0.5"};
-  } else if (name == "NonPositiveIndex") {
-    // Mass fractions may be any finite number; this one drives n below zero.
-    vtkNew<vtkFloatArray> y;
-    AddArray(input, y, "Y_CH4", -1e4);
-    f->AddMassFractionArray("Y_CH4");
-    expect = {"n = "};
-  } else if (name == "TooMuchMemory") {
-    f->SetImageResolution(65536, 65536);
-    expect = {"GB", "65536 x 65536"};
-  } else if (name == "BadResolution") {
-    f->SetImageResolution(0, 16);
-    expect = {"ImageResolution", "0 x 16"};
-  } else if (name == "BadSourceSize" || name == "BadCutoff" || name == "BadFocalLength" ||
-             name == "BadStop" || name == "DivergingThickLens") {
-    // A bench that cannot exist, reported before anything is traced.
-    f->SetModeToSchlieren();
-    if (name == "BadSourceSize") {
-      f->SetSourceSize(0);
-      expect = {"SourceSize", "0"};
-    } else if (name == "BadCutoff") {
-      f->SetCutoff(1.5);
-      expect = {"cutoff", "[0, 1]", "1.5"};
-    } else if (name == "BadFocalLength") {
-      f->SetFocalLength(0);
-      expect = {"FocalLength", "0"};
-    } else if (name == "BadStop") {
-      f->SetCutoffShapeToAnnularStop();
-      f->SetStopInnerDiameter(3e-3); // larger than the outer one
-      expect = {"annular stop", "outer diameter > inner diameter"};
-    } else {
-      f->SetLensModelToThick();
-      f->SetLensRadius1(-0.5);
-      f->SetLensRadius2(0.5);
-      expect = {"thick lens", "does not converge"};
-    }
-  } else if (name == "TooFewSamples") {
-    // 3 points along z; an integer density array (any numeric type is read).
-    input = vtkSmartPointer<vtkImageData>::New();
-    input->SetExtent(0, 11, 0, 11, 0, 2);
-    vtkNew<vtkShortArray> rho;
-    AddArray(input, rho, "rho", 1);
-    f->SetInputData(input);
-    expect = {"3 samples along z"};
-  } else {
-    std::cerr << "unknown error case " << name << "\n";
-    return EXIT_FAILURE;
+// A small bump, a 16 x 16 film: each case spoils one thing and expects the
+// filter to refuse it.
+class FilterRefuses : public ::testing::Test {
+protected:
+  void ExpectRefused(const std::vector<std::string>& fragments) {
+    ::ExpectRefused(this->Input, this->F, fragments);
   }
-  ExpectError(input, f, expect, name);
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
-}
+  // The schlieren bench, for the cases of a bench that cannot exist (reported
+  // before anything is traced).
+  void Schlieren() { this->F->SetModeToSchlieren(); }
+
+  vtkSmartPointer<vtkImageData> Input = SmallVolume();
+  vtkSmartPointer<vtkSchlierenImageFilter> F = MakeFilter(this->Input);
+  void SetUp() override { this->F->SetImageResolution(16, 16); }
+};
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  const std::string name = argc > 1 ? argv[1] : "";
+const double kAirK = 2.3e-4; // m^3/kg
+
+TEST(Filter, ThinLensOnPointData) {
+  ThinLens(VolumeSpec{}, kAirK, Coefficient::Given, "point data");
+}
+
+TEST(Filter, ThinLensOnCellData) {
   VolumeSpec spec;
-  const double k = 2.3e-4; // m^3/kg
-  if (name == "ThinLens") {
-    ThinLens(spec, k, Coefficient::Given, "point data");
-  } else if (name == "ThinLensCellData") {
-    spec.CellData = true;
-    ThinLens(spec, k, Coefficient::Given, "cell data");
-  } else if (name == "ThinLensMillimetres") {
-    spec.LengthScale = 1e-3;
-    ThinLens(spec, k, Coefficient::Given, "millimetres");
-  } else if (name == "ThinLensSpecies") {
-    const double mix = 0.7670 * schlieren::gladstoneDaleCoefficient("N2", 532e-9) +
-                       0.2330 * schlieren::gladstoneDaleCoefficient("O2", 532e-9);
-    ThinLens(spec, mix, Coefficient::Species, "species");
-  } else if (name == "ThinLensDefaultAir") {
-    ThinLens(spec, schlieren::GladstoneDaleMixture::airCoefficient(532e-9), Coefficient::Default,
-             "default air");
-  } else if (name == "NonZeroExtent") {
-    NonZeroExtent();
-  } else if (name == "ViewAxes") {
-    ViewAxes();
-  } else if (name == "Baseline") {
-    Baseline(argc, argv);
-  } else if (name == "SchlierenKnifeEdge0") {
-    SchlierenKnifeEdge(0, vtkSchlierenImageFilter::PLUS_Z);
-  } else if (name == "SchlierenKnifeEdge90") {
-    SchlierenKnifeEdge(90, vtkSchlierenImageFilter::PLUS_Z);
-  } else if (name == "SchlierenKnifeEdgeMinusZ") {
-    SchlierenKnifeEdge(0, vtkSchlierenImageFilter::MINUS_Z);
-  } else if (name == "SchlierenDarkField") {
-    SchlierenDarkField();
-  } else if (name == "AccuracyPresets") {
-    AccuracyPresets();
-  } else if (name == "ProgressAndAbort") {
-    ProgressAndAbort();
-  } else if (name == "DefaultsAndPrintSelf") {
-    DefaultsAndPrintSelf();
-  } else if (name == "UniformGridBlanking") {
-    UniformGridBlanking();
-  } else if (name == "FarFromOrigin") {
-    FarFromOrigin();
-  } else if (name == "OutOfRange") {
-    OutOfRange();
-  } else if (!name.empty()) {
-    return RunErrorCase(name);
-  } else {
-    std::cerr << "usage: TestSchlierenImageFilter <case> [args]\n";
-    return EXIT_FAILURE;
-  }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  spec.CellData = true;
+  ThinLens(spec, kAirK, Coefficient::Given, "cell data");
+}
+
+TEST(Filter, ThinLensInMillimetres) {
+  VolumeSpec spec;
+  spec.LengthScale = 1e-3;
+  ThinLens(spec, kAirK, Coefficient::Given, "millimetres");
+}
+
+TEST(Filter, ThinLensOfAirAsSpecies) {
+  const double mix = 0.7670 * schlieren::gladstoneDaleCoefficient("N2", 532e-9) +
+                     0.2330 * schlieren::gladstoneDaleCoefficient("O2", 532e-9);
+  ThinLens(VolumeSpec{}, mix, Coefficient::Species, "species");
+}
+
+TEST(Filter, ThinLensWithTheDefaultAirCoefficient) {
+  ThinLens(VolumeSpec{}, schlieren::GladstoneDaleMixture::airCoefficient(532e-9),
+           Coefficient::Default, "default air");
+}
+
+TEST(Filter, PlacesTheFilmOfAnExtentNotStartingAtZero) {
+  NonZeroExtent();
+}
+TEST(Filter, PlacesTheFilmForEveryViewAxis) {
+  ViewAxes();
+}
+TEST(Filter, MatchesTheBaselineImage) {
+  Baseline();
+}
+TEST(Filter, KnifeEdgeAt0DegreesIsARampOfTheDeflection) {
+  SchlierenKnifeEdge(0, vtkSchlierenImageFilter::PLUS_Z);
+}
+TEST(Filter, KnifeEdgeAt90DegreesIsARampOfTheDeflection) {
+  SchlierenKnifeEdge(90, vtkSchlierenImageFilter::PLUS_Z);
+}
+TEST(Filter, KnifeEdgeViewedAlongMinusZ) {
+  SchlierenKnifeEdge(0, vtkSchlierenImageFilter::MINUS_Z);
+}
+TEST(Filter, DarkFieldPassesOnlyDeflectedLight) {
+  SchlierenDarkField();
+}
+TEST(Filter, AccuracyPresetsReachTheThinLensLaw) {
+  AccuracyPresets();
+}
+TEST(Filter, ReportsProgressAndStopsOnAbort) {
+  ProgressAndAbort();
+}
+TEST(Filter, PrintSelfNamesEveryField) {
+  PrintSelfNamesEveryField();
+}
+TEST(Filter, TreatsBlankedPointsAsOutsideTheData) {
+  UniformGridBlanking();
+}
+TEST(Filter, RendersTheSameImageFarFromTheOrigin) {
+  FarFromOrigin();
+}
+TEST(Filter, RefusesEverySettingOutOfRangeAtUpdate) {
+  OutOfRange();
+}
+
+TEST_F(FilterRefuses, NoDensityArraySelected) {
+  this->F = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+  this->F->SetInputData(this->Input);
+  this->ExpectRefused({"No density array selected"});
+}
+
+TEST_F(FilterRefuses, AMissingDensityArray) {
+  this->F->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "density");
+  this->ExpectRefused({"'density'", "not found"});
+}
+
+TEST_F(FilterRefuses, AMultiComponentDensity) {
+  vtkNew<vtkDoubleArray> v;
+  v->SetNumberOfComponents(3);
+  AddArray(this->Input, v, "velocity", 1.0);
+  this->F->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "velocity");
+  this->ExpectRefused({"'velocity'", "3 components"});
+}
+
+TEST_F(FilterRefuses, AnUnknownSpecies) {
+  vtkNew<vtkFloatArray> y;
+  AddArray(this->Input, y, "Y_XYZ", 0.1);
+  this->F->AddMassFractionArray("Y_XYZ");
+  this->ExpectRefused({"'Y_XYZ'", "unknown species"});
+}
+
+TEST_F(FilterRefuses, AMissingMassFraction) {
+  this->F->AddMassFractionArray("Y_CH4");
+  this->ExpectRefused({"'Y_CH4'", "not found"});
+}
+
+TEST_F(FilterRefuses, ANaNDensity) {
+  this->Input->GetPointData()->GetArray("rho")->SetTuple1(77, std::nan(""));
+  this->ExpectRefused({"'rho'", "77"});
+}
+
+TEST_F(FilterRefuses, AnInfiniteDensity) {
+  this->Input->GetPointData()->GetArray("rho")->SetTuple1(77, HUGE_VAL);
+  this->ExpectRefused({"'rho'", "77"});
+}
+
+TEST_F(FilterRefuses, ANegativeDensity) {
+  this->Input->GetPointData()->GetArray("rho")->SetTuple1(123, -0.5);
+  this->ExpectRefused({"'rho'", "123", "-0.5"});
+}
+
+TEST_F(FilterRefuses, ANonPositiveIndex) {
+  // Mass fractions may be any finite number; this one drives n below zero.
+  vtkNew<vtkFloatArray> y;
+  AddArray(this->Input, y, "Y_CH4", -1e4);
+  this->F->AddMassFractionArray("Y_CH4");
+  this->ExpectRefused({"n = "});
+}
+
+TEST_F(FilterRefuses, AFilmLargerThanTheMemory) {
+  this->F->SetImageResolution(65536, 65536);
+  this->ExpectRefused({"GB", "65536 x 65536"});
+}
+
+TEST_F(FilterRefuses, AZeroResolution) {
+  this->F->SetImageResolution(0, 16);
+  this->ExpectRefused({"ImageResolution", "0 x 16"});
+}
+
+TEST_F(FilterRefuses, ThreeSamplesAlongTheView) {
+  // An integer density array (any numeric type is read).
+  this->Input = vtkSmartPointer<vtkImageData>::New();
+  this->Input->SetExtent(0, 11, 0, 11, 0, 2);
+  vtkNew<vtkShortArray> rho;
+  AddArray(this->Input, rho, "rho", 1);
+  this->F->SetInputData(this->Input);
+  this->ExpectRefused({"3 samples along z"});
+}
+
+TEST_F(FilterRefuses, AZeroSourceSize) {
+  this->Schlieren();
+  this->F->SetSourceSize(0);
+  this->ExpectRefused({"SourceSize", "0"});
+}
+
+TEST_F(FilterRefuses, ACutoffOutsideZeroToOne) {
+  this->Schlieren();
+  this->F->SetCutoff(1.5);
+  this->ExpectRefused({"cutoff", "[0, 1]", "1.5"});
+}
+
+TEST_F(FilterRefuses, AZeroFocalLength) {
+  this->Schlieren();
+  this->F->SetFocalLength(0);
+  this->ExpectRefused({"FocalLength", "0"});
+}
+
+TEST_F(FilterRefuses, AnAnnularStopWiderInsideThanOutside) {
+  this->Schlieren();
+  this->F->SetCutoffShapeToAnnularStop();
+  this->F->SetStopInnerDiameter(3e-3); // larger than the outer one
+  this->ExpectRefused({"annular stop", "outer diameter > inner diameter"});
+}
+
+TEST_F(FilterRefuses, ADivergingThickLens) {
+  this->Schlieren();
+  this->F->SetLensModelToThick();
+  this->F->SetLensRadius1(-0.5);
+  this->F->SetLensRadius2(0.5);
+  this->ExpectRefused({"thick lens", "does not converge"});
 }

@@ -1,8 +1,6 @@
 // The filter's outputs of the colour wheel (Colour), the interferometer and
-// background-oriented schlieren (ReferenceIrradiance, a PNG background).
-//
-//   TestSchlierenModes <case> [temporary folder]
-//   cases: ColourWheel Interferometry Bos BosImage
+// background-oriented schlieren (ReferenceIrradiance, a PNG background, written
+// to SCHLIEREN_TEST_TEMP, a folder CMake names).
 #include "FilterTestSupport.h"
 
 #include "vtkDoubleArray.h"
@@ -12,9 +10,6 @@
 
 #include <cmath>
 #include <string>
-
-using schlierentest::Check;
-using schlierentest::failures;
 
 namespace {
 
@@ -47,9 +42,9 @@ void ColourWheel() {
   f->Update();
   vtkImageData* film = f->GetOutput(0);
   vtkDataArray* colour = Array(film, "Colour");
-  Check(colour && colour->GetNumberOfComponents() == 3 &&
-            colour->GetNumberOfTuples() == film->GetNumberOfPoints(),
-        "Colour: RGB per pixel");
+  EXPECT_TRUE(colour && colour->GetNumberOfComponents() == 3 &&
+              colour->GetNumberOfTuples() == film->GetNumberOfPoints())
+      << "Colour: RGB per pixel";
   if (!colour) {
     return;
   }
@@ -60,13 +55,13 @@ void ColourWheel() {
     hi = std::max({hi, c[0], c[1], c[2]});
     spread = std::max(spread, std::max({c[0], c[1], c[2]}) - std::min({c[0], c[1], c[2]}));
   }
-  Check(lo >= 0 && hi <= 1, "Colour in 0 .. 1");
-  Check(spread > 0.5, "Colour: saturated hues around the bump");
+  EXPECT_TRUE(lo >= 0 && hi <= 1) << "Colour in 0 .. 1";
+  EXPECT_TRUE(spread > 0.5) << "Colour: saturated hues around the bump";
   // Undisturbed: neutral, the source image's colours averaged around the centre.
   const double* corner = colour->GetTuple3(0);
-  Check(std::fabs(corner[0] - corner[1]) < 1e-5 && std::fabs(corner[1] - corner[2]) < 1e-5 &&
-            corner[0] > 0.5,
-        "Colour: neutral background");
+  EXPECT_TRUE(std::fabs(corner[0] - corner[1]) < 1e-5 && std::fabs(corner[1] - corner[2]) < 1e-5 &&
+              corner[0] > 0.5)
+      << "Colour: neutral background";
 }
 
 void Interferometry() {
@@ -75,7 +70,7 @@ void Interferometry() {
   f->SetModeToInterferometry();
   f->Update();
   vtkFloatArray* I = schlierentest::Irradiance(f->GetOutput(0));
-  Check(I != nullptr, "Interferometry: Irradiance");
+  EXPECT_TRUE(I != nullptr) << "Interferometry: Irradiance";
   if (!I) {
     return;
   }
@@ -84,12 +79,13 @@ void Interferometry() {
     lo = std::min(lo, double(I->GetValue(k)));
     hi = std::max(hi, double(I->GetValue(k)));
   }
-  Check(std::fabs(I->GetValue(0) - 1.0) < 1e-4, "Interferometry: undisturbed light in phase is 1");
-  Check(lo < 0.2 && hi > 0.9, "Interferometry: dark and bright fringes over the bump");
+  EXPECT_TRUE(std::fabs(I->GetValue(0) - 1.0) < 1e-4)
+      << "Interferometry: undisturbed light in phase is 1";
+  EXPECT_TRUE(lo < 0.2 && hi > 0.9) << "Interferometry: dark and bright fringes over the bump";
   f->SetReferenceTilt(2e-3, 0);
   f->Update();
-  Check(std::fabs(schlierentest::Irradiance(f->GetOutput(0))->GetValue(0) - 1.0) > 1e-3,
-        "Interferometry: a tilted reference moves the fringes");
+  EXPECT_TRUE(std::fabs(schlierentest::Irradiance(f->GetOutput(0))->GetValue(0) - 1.0) > 1e-3)
+      << "Interferometry: a tilted reference moves the fringes";
 }
 
 void Bos(const std::string& image) {
@@ -102,8 +98,8 @@ void Bos(const std::string& image) {
   vtkImageData* film = f->GetOutput(0);
   vtkDataArray* I = Array(film, "Irradiance");
   vtkDataArray* R = Array(film, "ReferenceIrradiance");
-  Check(I && R && R->GetNumberOfTuples() == film->GetNumberOfPoints(),
-        "BOS: Irradiance and ReferenceIrradiance");
+  EXPECT_TRUE(I && R && R->GetNumberOfTuples() == film->GetNumberOfPoints())
+      << "BOS: Irradiance and ReferenceIrradiance";
   if (!I || !R) {
     return;
   }
@@ -111,8 +107,8 @@ void Bos(const std::string& image) {
   for (vtkIdType k = 0; k < I->GetNumberOfTuples(); ++k) {
     differs = std::max(differs, std::fabs(I->GetTuple1(k) - R->GetTuple1(k)));
   }
-  Check(differs > 0.05, "BOS: the bump moves the background");
-  Check(std::fabs(I->GetTuple1(0) - R->GetTuple1(0)) < 1e-3, "BOS: undisturbed corner");
+  EXPECT_TRUE(differs > 0.05) << "BOS: the bump moves the background";
+  EXPECT_TRUE(std::fabs(I->GetTuple1(0) - R->GetTuple1(0)) < 1e-3) << "BOS: undisturbed corner";
 }
 
 // A 4 x 2 grey PNG: the reference shows it stretched over the film.
@@ -137,27 +133,23 @@ void BosImage(const std::string& folder) {
   f->SetViewAxisToPlusZ(); // image u, v = x, y
   f->Update();
   vtkDataArray* R = Array(f->GetOutput(0), "ReferenceIrradiance");
-  Check(R && std::fabs(R->GetTuple1(0) - 0.0) < 1e-6 && std::fabs(R->GetTuple1(31) - 1.0) < 1e-6 &&
-            std::fabs(R->GetTuple1(8) - 64.0 / 255.0) < 1e-6,
-        "BOS: the PNG stretched over the film");
+  EXPECT_TRUE(R && std::fabs(R->GetTuple1(0) - 0.0) < 1e-6 &&
+              std::fabs(R->GetTuple1(31) - 1.0) < 1e-6 &&
+              std::fabs(R->GetTuple1(8) - 64.0 / 255.0) < 1e-6)
+      << "BOS: the PNG stretched over the film";
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  const std::string name = argc > 1 ? argv[1] : "";
-  const std::string folder = argc > 2 ? argv[2] : ".";
-  if (name == "ColourWheel") {
-    ColourWheel();
-  } else if (name == "Interferometry") {
-    Interferometry();
-  } else if (name == "Bos") {
-    Bos("");
-  } else if (name == "BosImage") {
-    BosImage(folder);
-  } else {
-    std::cerr << "unknown case " << name << "\n";
-    return EXIT_FAILURE;
-  }
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+TEST(FilterModes, ColourWheelColoursTheDeflection) {
+  ColourWheel();
+}
+TEST(FilterModes, InterferometryShowsFringes) {
+  Interferometry();
+}
+TEST(FilterModes, BosShiftsTheGeneratedPattern) {
+  Bos("");
+}
+TEST(FilterModes, BosShiftsABackgroundImage) {
+  BosImage(SCHLIEREN_TEST_TEMP);
 }

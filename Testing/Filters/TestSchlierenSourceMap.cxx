@@ -53,24 +53,26 @@ void OnlyWhenRequested() {
   vtkNew<vtkPassThrough> film;
   film->SetInputConnection(f->GetOutputPort(0));
   film->Update();
-  Check(runs->Count == 1 && Irradiance(f->GetOutput(0)), "film through port 0: one render");
-  Check(f->GetOutput(1)->GetNumberOfPoints() == 0, "nothing reads port 1: no map");
+  EXPECT_TRUE(runs->Count == 1 && Irradiance(f->GetOutput(0))) << "film through port 0: one render";
+  EXPECT_TRUE(f->GetOutput(1)->GetNumberOfPoints() == 0) << "nothing reads port 1: no map";
   f->Update(1);
-  Check(runs->Count == 2 && HasMap(f->GetOutput(1)), "port 1 asked for: rendered with the map");
+  EXPECT_TRUE(runs->Count == 2 && HasMap(f->GetOutput(1)))
+      << "port 1 asked for: rendered with the map";
   f->Update(1);
   film->Update();
-  Check(runs->Count == 2, "both outputs up to date: no further render");
+  EXPECT_TRUE(runs->Count == 2) << "both outputs up to date: no further render";
   // A reader of port 1: the map comes with the film.
   vtkNew<vtkPassThrough> map;
   map->SetInputConnection(f->GetOutputPort(1));
   f->SetScreenDistance(0.4);
   film->Update();
   map->Update();
-  Check(runs->Count == 3 && HasMap(f->GetOutput(1)), "port 1 connected: one render, both outputs");
+  EXPECT_TRUE(runs->Count == 3 && HasMap(f->GetOutput(1)))
+      << "port 1 connected: one render, both outputs";
   // A plain Update() keeps both, as before.
   auto g = Filter(input);
   g->Update();
-  Check(HasMap(g->GetOutput(1)), "plain Update(): the map too");
+  EXPECT_TRUE(HasMap(g->GetOutput(1))) << "plain Update(): the map too";
 }
 
 // A valid mask of ones takes the whole-volume route to the same samples.
@@ -88,7 +90,7 @@ void SlabsMatchTheWholeVolume() {
   whole->Update();
   vtkFloatArray* a = Irradiance(slabs->GetOutput(0));
   vtkFloatArray* b = Irradiance(whole->GetOutput(0));
-  Check(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples(), "both routes render");
+  EXPECT_TRUE(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples()) << "both routes render";
   if (!a || !b) {
     return;
   }
@@ -99,8 +101,8 @@ void SlabsMatchTheWholeVolume() {
   }
   std::cout << "slabs against the whole volume: largest difference " << worst << " (contrast up to "
             << range << ")\n";
-  Check(range > 0.05, "the bump shows");
-  Check(worst < 1e-5, "slabs equal the whole volume to float round-off");
+  EXPECT_TRUE(range > 0.05) << "the bump shows";
+  EXPECT_TRUE(worst < 1e-5) << "slabs equal the whole volume to float round-off";
 }
 
 // A bad sample deep in the volume is named with its own (i, j, k).
@@ -109,22 +111,17 @@ void BadSampleNamed() {
   auto* rho = vtkFloatArray::SafeDownCast(input->GetPointData()->GetArray("rho"));
   rho->SetValue((25 * 40 + 7) * 40 + 3, std::nanf(""));
   auto f = Filter(input);
-  ExpectError(f, rho, {"(i, j, k = 3, 7, 25)"}, "bad sample");
+  ExpectRefused(f, {"(i, j, k = 3, 7, 25)"}, rho);
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  const std::string name = argc > 1 ? argv[1] : "";
-  if (name == "OnlyWhenRequested") {
-    OnlyWhenRequested();
-  } else if (name == "SlabsMatchTheWholeVolume") {
-    SlabsMatchTheWholeVolume();
-  } else if (name == "BadSampleNamed") {
-    BadSampleNamed();
-  } else {
-    std::cerr << "usage: TestSchlierenSourceMap <case>\n";
-    return EXIT_FAILURE;
-  }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+TEST(FilterSourceMap, ComputedOnlyWhenRequested) {
+  OnlyWhenRequested();
+}
+TEST(FilterSourceMap, SlabsMatchTheWholeVolume) {
+  SlabsMatchTheWholeVolume();
+}
+TEST(FilterSourceMap, NamesABadSampleByItsIndex) {
+  BadSampleNamed();
 }

@@ -4,10 +4,9 @@
 // enums, and every group and visibility hint against the properties they name.
 // A table below maps each XML property (its name, the Python name, and its
 // command) to the filter's getter; an XML property the table lacks, or a table
-// entry the XML lacks, is a failure.
-//
-//   TestSchlierenXml <case> <build>/Plugin/SchlierenImage.xml
-//   cases: Defaults Enumerations EnumRanges GroupsAndHints DetectsDrift
+// entry the XML lacks, is a failure. This table is the one list of the
+// filter's defaults the tests hold. The XML is the one CMake generates
+// (SCHLIEREN_PLUGIN_XML).
 #include "FilterTestSupport.h"
 
 #include "vtkCollection.h"
@@ -24,9 +23,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-using schlierentest::Check;
-using schlierentest::failures;
 
 namespace {
 
@@ -525,7 +521,7 @@ Problems XmlProblems(vtkPVXMLElement* proxy) {
 
 void Report(const Problems& problems, const std::string& what) {
   for (const std::string& p : problems) {
-    Check(false, what + ": " + p);
+    ADD_FAILURE() << what << ": " << p;
   }
 }
 
@@ -555,12 +551,7 @@ bool FilterRunsWith(const Expected& e, int value) {
   f->SetMode(Filter::SCHLIEREN);
   f->SetAccuracy(Filter::CUSTOM);
   e.set(f, value);
-  vtkNew<schlierentest::MessageObserver> errors;
-  f->AddObserver(vtkCommand::ErrorEvent, errors);
-  vtkNew<schlierentest::MessageObserver> executiveErrors;
-  f->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
-  f->Update();
-  return errors->Messages.empty();
+  return schlierentest::UpdateCollectingErrors(f).Filter.empty();
 }
 
 // Every listed value is accepted as it is; one past either end is clamped
@@ -611,7 +602,7 @@ void EnumRanges() {
     }
   }
   std::cout << enums << " enumerations probed one past either end\n";
-  Check(enums == 14, "14 enumerations in the table, found " + std::to_string(enums));
+  EXPECT_TRUE(enums == 14) << "14 enumerations in the table, found " + std::to_string(enums);
 }
 
 void Summary(vtkPVXMLElement* proxy) {
@@ -695,47 +686,49 @@ void DetectsDrift(const std::string& path) {
     try {
       mutate(proxy);
     } catch (const std::exception& error) {
-      Check(false, error.what());
+      ADD_FAILURE() << error.what();
       continue;
     }
     bool named = false;
     for (const std::string& p : XmlProblems(proxy)) {
       named = named || p.find(expected) != std::string::npos;
     }
-    Check(named, "a mutated XML is caught with a message naming '" + expected + "'");
+    EXPECT_TRUE(named) << "a mutated XML is caught with a message naming '" + expected + "'";
   }
   std::cout << mutations.size() << " mutations tried\n";
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-  if (argc != 3) {
-    std::cerr << "usage: TestSchlierenXml <case> <SchlierenImage.xml>\n";
-    return EXIT_FAILURE;
+class PluginXml : public ::testing::Test {
+protected:
+  void SetUp() override {
+    this->Proxy = ReadProxy(this->Path);
+    ASSERT_TRUE(this->Proxy) << "no SourceProxy SchlierenImage in " << this->Path;
   }
-  const std::string name = argv[1], path = argv[2];
-  vtkSmartPointer<vtkPVXMLElement> proxy = ReadProxy(path);
-  if (!proxy) {
-    std::cerr << "FAILED: no SourceProxy SchlierenImage in " << path << "\n";
-    return EXIT_FAILURE;
-  }
-  if (name == "Defaults") {
-    Summary(proxy);
-    Report(DefaultProblems(proxy, Table()), "defaults");
-  } else if (name == "Enumerations") {
-    Report(EnumerationProblems(proxy, Table()), "enumerations");
-  } else if (name == "EnumRanges") {
-    EnumRanges();
-  } else if (name == "GroupsAndHints") {
-    Report(GroupProblems(proxy), "groups");
-    Report(HintProblems(proxy), "hints");
-  } else if (name == "DetectsDrift") {
-    Check(XmlProblems(proxy).empty(), "the XML as built has no problems");
-    DetectsDrift(path);
-  } else {
-    std::cerr << "unknown case " << name << "\n";
-    return EXIT_FAILURE;
-  }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  const std::string Path = SCHLIEREN_PLUGIN_XML;
+  vtkSmartPointer<vtkPVXMLElement> Proxy;
+};
+
+TEST_F(PluginXml, DefaultsAreTheFilters) {
+  Summary(this->Proxy);
+  Report(DefaultProblems(this->Proxy, Table()), "defaults");
+}
+
+TEST_F(PluginXml, EnumerationsAreTheFilters) {
+  Report(EnumerationProblems(this->Proxy, Table()), "enumerations");
+}
+
+TEST_F(PluginXml, FilterEnumsHaveNoValueTheXmlLacks) {
+  EnumRanges();
+}
+
+TEST_F(PluginXml, GroupsAndHintsNameRealProperties) {
+  Report(GroupProblems(this->Proxy), "groups");
+  Report(HintProblems(this->Proxy), "hints");
+}
+
+TEST_F(PluginXml, CatchesEveryKindOfDrift) {
+  EXPECT_TRUE(XmlProblems(this->Proxy).empty()) << "the XML as built has no problems";
+  DetectsDrift(this->Path);
 }

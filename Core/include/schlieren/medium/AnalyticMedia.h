@@ -8,6 +8,28 @@
 
 namespace schlieren {
 
+// exp(-d2 / (2 s^2)), d2 the squared distance from the centre: the profile of
+// every Gaussian bump the tests and benchmarks use, in n or in density.
+inline double gaussianProfile(double d2, double s) {
+  return std::exp(-d2 / (2 * s * s));
+}
+
+// n = 1 + A exp(-|r - c|^2 / (2 s^2)): a thin Gaussian lens. Along any axis
+// through c its optical path difference is Phi0 exp(-rho^2 / (2 s^2)),
+// Phi0 = A s sqrt(2 pi), where the box's faces lie 4 s or more from c.
+struct GaussianBumpMedium {
+  double A = 1e-3, s = 1e-3;
+  Vec3 c;
+  Box box;
+  MediumSample sample(const Vec3& p) const {
+    const Vec3 d = p - c;
+    const double e = A * gaussianProfile(dot(d, d), s);
+    return {1.0 + e, d * (-e / (s * s))};
+  }
+  Box bounds() const { return box; }
+  double ambientIndex() const { return 1.0; }
+};
+
 // n = n0 + g . r : catenary paths.
 struct LinearGradientMedium {
   double n0 = 1.0;
