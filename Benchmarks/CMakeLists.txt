@@ -24,7 +24,8 @@ target_link_libraries(schlieren_shell_refinement PRIVATE schlieren::core schlier
 # The filter end to end (needs the VTK build): time and resident peak.
 if(TARGET Schlieren::Filters)
   add_executable(schlieren_filter_benchmark FilterScene.cxx)
-  target_link_libraries(schlieren_filter_benchmark PRIVATE Schlieren::Filters schlieren_warnings
+  target_link_libraries(schlieren_filter_benchmark PRIVATE Schlieren::Filters schlieren::core
+    schlieren_warnings
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
   # The filter tests' density bump (Testing/Support/DensityBump.h).
   target_include_directories(schlieren_filter_benchmark PRIVATE

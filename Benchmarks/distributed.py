@@ -24,7 +24,9 @@ volume = os.path.join(work, "volume.pvti")
 LoadPlugin(plugin, remote=True, ns=globals())
 
 if mode == "write":
-    from vtkmodules.vtkCommonDataModel import vtkImageData
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
+                                    "Python"))
+    from density_image import density_image  # Testing/Python/density_image.py
     from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
     n = int(sys.argv[4])
     h = 1e-3
@@ -38,12 +40,7 @@ if mode == "write":
         gz = np.exp(-(x - cz * n * h)**2 / (2 * (s * n * h)**2))
         g = a * gz[:, None, None] * gy[None, :, None] * gx[None, None, :]
         rho += np.where(np.abs(g) > 1e-12, g, 0).astype(np.float32)
-    image = vtkImageData()
-    image.SetDimensions(n, n, n)
-    image.SetSpacing(h, h, h)
-    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
-    array.SetName("rho")
-    image.GetPointData().AddArray(array)
+    image = density_image(rho, h)
     os.makedirs(work, exist_ok=True)
     writer = vtkXMLPImageDataWriter()
     writer.SetFileName(volume)

@@ -16,7 +16,6 @@ each render time and image size, the schlieren PNG's path and, last, the
 shadowgraph PNG's path.
 """
 
-import argparse
 import os
 import sys
 
@@ -25,34 +24,26 @@ from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
 from grey_png import render_to_png  # noqa: E402 (scripts/grey_png.py)
+from plugin_script import ROOT, add_knife_edge_arguments, load_plugin, plugin_parser  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(here)
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("--plugin", default=os.path.join(
-    root, "build", "lib", "paraview-5.11", "plugins", "Schlieren", "Schlieren.so"))
-parser.add_argument("--input", default=os.path.join(here, "demo_volume.vti"))
-parser.add_argument("--output", default=os.path.join(root, "build", "demo", "shadowgraph.png"),
+parser = plugin_parser(__doc__.splitlines()[0], os.path.join(here, "demo_volume.vti"))
+parser.add_argument("--output", default=os.path.join(ROOT, "build", "demo", "shadowgraph.png"),
                     help="the shadowgraph PNG")
 parser.add_argument("--schlieren-output",
-                    default=os.path.join(root, "build", "demo", "schlieren.png"),
+                    default=os.path.join(ROOT, "build", "demo", "schlieren.png"),
                     help="the schlieren PNG")
 parser.add_argument("--screen-distance", type=float, default=1.0,
                     help="shadowgraph: metres from the volume's mid-plane to the focus plane")
 parser.add_argument("--resolution", type=int, default=512, help="pixels per side")
 parser.add_argument("--focal-length", type=float, default=1.0,
                     help="schlieren: focal length of the schlieren head, m")
-parser.add_argument("--source-size", type=float, default=1e-3,
-                    help="schlieren: height of the slit's image on the knife edge, m")
-parser.add_argument("--cutoff", type=float, default=0.5,
-                    help="schlieren: fraction of the slit's image the knife edge covers")
+add_knife_edge_arguments(parser, source_size=1e-3)
 parser.add_argument("--knife-angle", type=float, default=0.0,
                     help="schlieren: knife edge angle from the image u (z) axis, degrees")
 args = parser.parse_args()
 
-if not os.path.exists(args.plugin):
-    sys.exit("render_demo: no plugin at %s (build it first: bash scripts/demo.sh)" % args.plugin)
-LoadPlugin(args.plugin, ns=globals())
+load_plugin(args.plugin, "render_demo", "build it first: bash scripts/demo.sh", globals())
 
 reader = XMLImageDataReader(FileName=[args.input])
 reader.PointArrayStatus = ["rho"]

@@ -36,7 +36,6 @@ camera focused on the volume's mid-plane. Prints each render time and image
 size, the schlieren PNG's path and, last, the shadowgraph PNG's path.
 """
 
-import argparse
 import os
 import sys
 
@@ -45,22 +44,19 @@ from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
 from grey_png import render_to_png  # noqa: E402 (scripts/grey_png.py)
+from plugin_script import ROOT, add_knife_edge_arguments, load_plugin, plugin_parser  # noqa: E402
 
 # Gladstone-Dale coefficient (m^3/kg) and molar mass (kg/mol) of the two species
 # the built-in table lacks; K = 3 R_m / (2 W) with R_m = 15 and 30 cm^3/mol.
 SPECIES_COEFFICIENTS = "AsH3 2.89e-4 77.945e-3; GaMe3 3.92e-4 114.83e-3"
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(here)
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("--plugin", default=os.path.join(
-    root, "build", "lib", "paraview-5.11", "plugins", "Schlieren", "Schlieren.so"))
-parser.add_argument("--input", default=os.path.join(here, "disk_out_ref.ex2"))
-parser.add_argument("--output", default=os.path.join(root, "build", "disk_out_ref",
+parser = plugin_parser(__doc__.splitlines()[0], os.path.join(here, "disk_out_ref.ex2"))
+parser.add_argument("--output", default=os.path.join(ROOT, "build", "disk_out_ref",
                                                      "shadowgraph.png"),
                     help="the shadowgraph PNG")
 parser.add_argument("--schlieren-output",
-                    default=os.path.join(root, "build", "disk_out_ref", "schlieren.png"),
+                    default=os.path.join(ROOT, "build", "disk_out_ref", "schlieren.png"),
                     help="the schlieren PNG")
 parser.add_argument("--samples", type=int, default=96,
                     help="Resample To Image points per axis")
@@ -68,15 +64,10 @@ parser.add_argument("--width", type=int, default=256,
                     help="image pixels along y (the height follows the aspect ratio)")
 parser.add_argument("--screen-distance", type=float, default=5.0,
                     help="shadowgraph: metres from the volume's mid-plane to the focus plane")
-parser.add_argument("--source-size", type=float, default=0.5e-3,
-                    help="schlieren: height of the slit's image on the knife edge, m")
-parser.add_argument("--cutoff", type=float, default=0.5,
-                    help="schlieren: fraction of the slit's image the knife edge covers")
+add_knife_edge_arguments(parser, source_size=0.5e-3)
 args = parser.parse_args()
 
-if not os.path.exists(args.plugin):
-    sys.exit("render_disk_out_ref: no plugin at %s (build it first)" % args.plugin)
-LoadPlugin(args.plugin, ns=globals())
+load_plugin(args.plugin, "render_disk_out_ref", "build it first", globals())
 
 reader = ExodusIIReader(FileName=[args.input])
 reader.PointVariables = ["Temp", "V", "Pres", "AsH3", "GaMe3", "CH4", "H2"]

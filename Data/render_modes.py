@@ -19,7 +19,6 @@ looking along +Y, z up) and writes, one image pixel per PNG pixel:
 Prints each render time.
 """
 
-import argparse
 import os
 import sys
 
@@ -29,23 +28,16 @@ from vtkmodules.util import numpy_support
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
-from grey_png import IMAGE_AXES, film_uv, render_film, write_grey_png  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
-from vtkmodules.vtkIOImage import vtkPNGWriter  # noqa: E402
+from grey_png import IMAGE_AXES, film_uv, render_film, write_grey_png, write_png  # noqa: E402
+from plugin_script import ROOT, load_plugin, plugin_parser  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(here)
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("--plugin", default=os.path.join(
-    root, "build", "lib", "paraview-5.11", "plugins", "Schlieren", "Schlieren.so"))
-parser.add_argument("--input", default=os.path.join(here, "demo_volume.vti"))
-parser.add_argument("--output-dir", default=os.path.join(root, "build", "demo"))
+parser = plugin_parser(__doc__.splitlines()[0], os.path.join(here, "demo_volume.vti"))
+parser.add_argument("--output-dir", default=os.path.join(ROOT, "build", "demo"))
 parser.add_argument("--resolution", type=int, default=256, help="pixels per side")
 args = parser.parse_args()
 
-if not os.path.exists(args.plugin):
-    sys.exit("render_modes: no plugin at %s (build it first: bash scripts/demo.sh)" % args.plugin)
-LoadPlugin(args.plugin, ns=globals())
+load_plugin(args.plugin, "render_modes", "build it first: bash scripts/demo.sh", globals())
 reader = XMLImageDataReader(FileName=[args.input])
 reader.PointArrayStatus = ["rho"]
 reader.UpdatePipeline()
@@ -77,21 +69,6 @@ def colour_uv(film):
     return cube.transpose(2 - v, 2 - u, 2 - (3 - u - v), 3)[:, :, 0, :].transpose(1, 0, 2)
 
 
-def write_rgb_png(path, rgb):
-    """Writes a [rows up, columns, 3] array of 0 .. 1 as an 8-bit RGB PNG."""
-    height, width, _ = rgb.shape
-    picture = vtkImageData()
-    picture.SetDimensions(width, height, 1)
-    values = np.clip(np.rint(rgb * 255), 0, 255).astype(np.uint8).reshape(-1, 3)
-    pixels = numpy_support.numpy_to_vtk(np.ascontiguousarray(values), deep=True)
-    picture.GetPointData().SetScalars(pixels)
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(picture)
-    writer.Write()
-
-
 out = args.output_dir
 film = render("graded filter", Mode="Schlieren", ScreenDistance=0.0, FocalLength=1.0,
               CutoffShape="Graded Filter", GradedWidth=5e-3, KnifeEdgeAngle=0.0,
@@ -102,7 +79,8 @@ film = render("colour wheel", Mode="Schlieren", ScreenDistance=0.0, FocalLength=
               CutoffShape="Colour Wheel", ColourWheelRadius=5e-4, SourceShape="Circle",
               SourceSize=2e-4)
 rgb = colour_uv(film) * np.minimum(grey(film), 1.0)[:, :, None]
-write_rgb_png(os.path.join(out, "colour_wheel.png"), rgb)
+write_png(os.path.join(out, "colour_wheel.png"),
+          np.clip(np.rint(rgb * 255), 0, 255).astype(np.uint8), "rgb")
 
 film = render("interferometry", Mode="Interferometry", ScreenDistance=0.0,
               Wavelength=532e-9, ReferenceTilt=[0.0, 0.0])

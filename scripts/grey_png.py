@@ -31,12 +31,14 @@ def irradiance_uv(film, view_axis):
 
 
 def write_png(path, values, name):
-    """Writes a [v, u] array of unsigned 8- or 16-bit values as a PNG of that
-    depth; PNG rows run from the bottom, so v points up."""
-    height, width = values.shape
+    """Writes a [v, u] array of unsigned 8- or 16-bit values (or [v, u, 3] of
+    8-bit RGB) as a PNG of that depth; PNG rows run from the bottom, so v
+    points up."""
+    height, width = values.shape[:2]
     picture = vtkImageData()
     picture.SetDimensions(width, height, 1)
-    pixels = numpy_support.numpy_to_vtk(np.ascontiguousarray(values).ravel(), deep=True)
+    pixels = numpy_support.numpy_to_vtk(
+        np.ascontiguousarray(values).reshape(height * width, -1), deep=True)
     pixels.SetName(name)
     picture.GetPointData().SetScalars(pixels)
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)

@@ -23,14 +23,14 @@ namespace {
 
 // n = 1 + A exp(-|r - c|^2 / (2 s^2)) in the unit cube; negligible at the faces so
 // the mirror boundary does not matter.
-struct GaussianBump : GaussianBumpMedium {
-  GaussianBump() {
-    A = 0.01;
-    s = 0.1;
-    c = {0.5, 0.5, 0.5};
-    box = {{0, 0, 0}, {1, 1, 1}};
-  }
-};
+GaussianBumpMedium unitCubeBump() {
+  GaussianBumpMedium bump;
+  bump.A = 0.01;
+  bump.s = 0.1;
+  bump.c = {0.5, 0.5, 0.5};
+  bump.box = {{0, 0, 0}, {1, 1, 1}};
+  return bump;
+}
 
 UniformGrid unitCubeGrid(int M, Centering centering) {
   UniformGrid g;
@@ -44,7 +44,7 @@ UniformGrid unitCubeGrid(int M, Centering centering) {
 // Largest exit-direction difference between the gridded and the analytic field,
 // over rays along +z through the bump at several offsets.
 template <class Scalar> double exitDirectionError(int M, Centering c, GradientMethod method) {
-  const GaussianBump bump;
+  const GaussianBumpMedium bump = unitCubeBump();
   const UniformGrid g = unitCubeGrid(M, c);
   const std::vector<double> s = sampleOn(g, [&](const Vec3& p) { return bump.sample(p).n; });
   const SplineMedium<Scalar> medium(g, s.data(), s.size(), 1.0, method);
@@ -64,7 +64,7 @@ template <class Scalar> double exitDirectionError(int M, Centering c, GradientMe
 } // namespace
 
 TEST(SplineMedium, TracedExitDirectionConvergesToAnalytic) {
-  const GaussianBump bump;
+  const GaussianBumpMedium bump = unitCubeBump();
   TraceSettings ts;
   ts.stepSize = 2e-3;
   const TraceResult ref = traceRay(bump, ts, Ray{{0.6, 0.5, -0.5}, {0, 0, 1}, 0});

@@ -138,13 +138,19 @@ opd = numpy_support.vtk_to_numpy(pd.GetArray("OpticalPathDifference")).reshape(1
 print("axis OPD %.4e m, expected %.4e m" % (opd[50, 50], n_inf * phi0))
 check(abs(opd[50, 50] / (n_inf * phi0) - 1) < 0.01, "source map: axis OPD within 1%")
 
+
+def set_numerics(integrator, bfec, gradient, sampling, subdivision, step):
+    """The Custom numerics, in the order the panel lists them."""
+    img.Integrator = integrator
+    img.BFEC = bfec
+    img.Gradient = gradient
+    img.Sampling = sampling
+    img.BeamSubdivision = subdivision
+    img.StepSize = step
+
+
 # The other numerics, set from Python, reach the same law.
-img.Integrator = "Euler RK4"
-img.BFEC = 1
-img.Gradient = "Finite Difference"
-img.Sampling = "Impulse"
-img.BeamSubdivision = 3
-img.StepSize = 0.25
+set_numerics("Euler RK4", 1, "Finite Difference", "Impulse", 3, 0.25)
 img.UpdatePipeline()
 check_film(film_of(img), "Euler RK4 + BFEC, finite differences, impulse", 0.02)
 
@@ -154,12 +160,7 @@ img.UpdatePipeline()
 check_film(film_of(img), "Euler RK4 + BFEC, spectral gradient, upsampling 2, impulse", 0.02)
 img.Upsampling = 1
 
-img.Integrator = "Taylor RK4"
-img.BFEC = 0
-img.Gradient = "Spline Derivative"
-img.Sampling = "Box"
-img.BeamSubdivision = 2
-img.StepSize = 0.5
+set_numerics("Taylor RK4", 0, "Spline Derivative", "Box", 2, 0.5)
 
 # The default preset reaches the same law.
 img.Accuracy = "Standard"

@@ -20,8 +20,9 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+from density_image import density_image
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 volume = os.path.join(work, "parallel_volume.vti")
@@ -41,13 +42,7 @@ if mode == "write":
     zz, yy, xx = np.meshgrid(x, x, x, indexing="ij")
     rho = (1.2 + 1.5 * np.exp(-((xx + 6e-3)**2 + (yy - 3e-3)**2 + zz**2) / (2 * 3e-3**2))
            - 0.8 * np.exp(-((xx - 7e-3)**2 + (yy + 4e-3)**2 + (zz - 2e-3)**2) / (2 * 4e-3**2)))
-    image = vtkImageData()
-    image.SetDimensions(n, n, n)
-    image.SetSpacing(h, h, h)
-    image.SetOrigin(-half, -half, -half)
-    array = numpy_support.numpy_to_vtk(rho.ravel().astype(np.float32), deep=True)
-    array.SetName("rho")
-    image.GetPointData().AddArray(array)
+    image = density_image(rho, h, (-half, -half, -half))
     os.makedirs(work, exist_ok=True)
     writer = vtkXMLImageDataWriter()
     writer.SetFileName(volume)

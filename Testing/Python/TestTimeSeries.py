@@ -20,10 +20,12 @@ import sys
 import numpy as np
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray
-from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData
+from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+from density_image import density_image
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 N, HALF, SIGMA, STEP = 40, 20e-3, 4e-3, 6e-3  # points, half width, bump radius, move (m)
@@ -46,13 +48,7 @@ if mode == "generate":
     zz, yy, xx = np.meshgrid(x, x, x, indexing="ij")  # x fastest, as VTK stores it
     for i, t in enumerate(TIMES):
         rho = 1.2 + np.exp(-((xx - centre(i))**2 + yy**2 + zz**2) / (2 * SIGMA**2))
-        image = vtkImageData()
-        image.SetDimensions(N, N, N)
-        image.SetSpacing(h, h, h)
-        image.SetOrigin(-HALF, -HALF, -HALF)
-        array = numpy_support.numpy_to_vtk(rho.ravel().astype(np.float32), deep=True)
-        array.SetName("rho")
-        image.GetPointData().AddArray(array)
+        image = density_image(rho, h, (-HALF, -HALF, -HALF))
         # The XML readers take a step's time from its TimeValue field data.
         time_value = vtkDoubleArray()
         time_value.SetName("TimeValue")
