@@ -1,6 +1,7 @@
 // The gridded spline medium: tracing through a sampled analytic field against
 // the analytic field itself, and the errors bad grids and samples must raise.
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
@@ -22,17 +23,14 @@ namespace {
 
 // n = 1 + A exp(-|r - c|^2 / (2 s^2)) in the unit cube; negligible at the faces so
 // the mirror boundary does not matter.
-struct GaussianBump {
-  double A = 0.01, s = 0.1;
-  Vec3 c{0.5, 0.5, 0.5};
-  MediumSample sample(const Vec3& p) const {
-    const Vec3 d = p - c;
-    const double e = A * std::exp(-dot(d, d) / (2 * s * s));
-    return {1.0 + e, d * (-e / (s * s))};
-  }
-  Box bounds() const { return {{0, 0, 0}, {1, 1, 1}}; }
-  double ambientIndex() const { return 1.0; }
-};
+GaussianBumpMedium unitCubeBump() {
+  GaussianBumpMedium bump;
+  bump.A = 0.01;
+  bump.s = 0.1;
+  bump.c = {0.5, 0.5, 0.5};
+  bump.box = {{0, 0, 0}, {1, 1, 1}};
+  return bump;
+}
 
 UniformGrid unitCubeGrid(int M, Centering centering) {
   UniformGrid g;
@@ -46,7 +44,7 @@ UniformGrid unitCubeGrid(int M, Centering centering) {
 // Largest exit-direction difference between the gridded and the analytic field,
 // over rays along +z through the bump at several offsets.
 template <class Scalar> double exitDirectionError(int M, Centering c, GradientMethod method) {
-  const GaussianBump bump;
+  const GaussianBumpMedium bump = unitCubeBump();
   const UniformGrid g = unitCubeGrid(M, c);
   const std::vector<double> s = sampleOn(g, [&](const Vec3& p) { return bump.sample(p).n; });
   const SplineMedium<Scalar> medium(g, s.data(), s.size(), 1.0, method);
@@ -66,7 +64,7 @@ template <class Scalar> double exitDirectionError(int M, Centering c, GradientMe
 } // namespace
 
 TEST(SplineMedium, TracedExitDirectionConvergesToAnalytic) {
-  const GaussianBump bump;
+  const GaussianBumpMedium bump = unitCubeBump();
   TraceSettings ts;
   ts.stepSize = 2e-3;
   const TraceResult ref = traceRay(bump, ts, Ray{{0.6, 0.5, -0.5}, {0, 0, 1}, 0});
