@@ -193,6 +193,51 @@ InputGrid FromImage(vtkImageData* image, bool cellData, double ls) {
   return g;
 }
 
+// An evenly spaced rectilinear grid as a uniform one.
+void PlaceUniform(InputGrid& g, double first[3], double step[3], const int pointDims[3],
+                  bool cellData, double ls) {
+  // Decreasing axes are traced increasing, with the samples reversed.
+  for (int a = 0; a < 3; ++a) {
+    if (step[a] < 0) {
+      first[a] += step[a] * (pointDims[a] - 1);
+      step[a] = -step[a];
+      g.reversed[static_cast<std::size_t>(a)] = true;
+    }
+  }
+  g.grid.centering = cellData ? schlieren::Centering::Cell : schlieren::Centering::Point;
+  SetCentre(g);
+  g.grid.origin = {(first[0] - g.centre[0]) * ls, (first[1] - g.centre[1]) * ls,
+                   (first[2] - g.centre[2]) * ls};
+  g.grid.spacing = {step[0] * ls, step[1] * ls, step[2] * ls};
+  g.grid.dims = g.dims;
+  g.grid.validate();
+  g.cellSize = std::min({step[0], step[1], step[2]}) * ls;
+  for (int a = 0; a < 3; ++a) {
+    g.layer[a] = step[a];
+  }
+}
+
+// An unevenly spaced rectilinear grid's sample points, x fastest.
+void RectilinearPoints(InputGrid& g, vtkDataArray* const coords[3], bool cellData) {
+  // Per axis: the coordinates, or the cells' midpoints.
+  std::vector<double> axis[3];
+  for (int a = 0; a < 3; ++a) {
+    for (int i = 0; i < g.dims[static_cast<std::size_t>(a)]; ++i) {
+      axis[a].push_back(cellData ? 0.5 * (coords[a]->GetTuple1(i) + coords[a]->GetTuple1(i + 1))
+                                 : coords[a]->GetTuple1(i));
+    }
+  }
+  g.points.reserve(3 * static_cast<std::size_t>(g.dims[0]) * static_cast<std::size_t>(g.dims[1]) *
+                   static_cast<std::size_t>(g.dims[2]));
+  for (double z : axis[2]) {
+    for (double y : axis[1]) {
+      for (double x : axis[0]) {
+        g.points.insert(g.points.end(), {x, y, z});
+      }
+    }
+  }
+}
+
 InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls) {
   InputGrid g;
   g.kind = "vtkRectilinearGrid";
@@ -217,45 +262,11 @@ InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls) {
     g.hi[a] = std::max(coords[a]->GetTuple1(0), coords[a]->GetTuple1(pointDims[a] - 1));
   }
   if (uniform) {
-    // Decreasing axes are traced increasing, with the samples reversed.
-    for (int a = 0; a < 3; ++a) {
-      if (step[a] < 0) {
-        first[a] += step[a] * (pointDims[a] - 1);
-        step[a] = -step[a];
-        g.reversed[static_cast<std::size_t>(a)] = true;
-      }
-    }
-    g.grid.centering = cellData ? schlieren::Centering::Cell : schlieren::Centering::Point;
-    SetCentre(g);
-    g.grid.origin = {(first[0] - g.centre[0]) * ls, (first[1] - g.centre[1]) * ls,
-                     (first[2] - g.centre[2]) * ls};
-    g.grid.spacing = {step[0] * ls, step[1] * ls, step[2] * ls};
-    g.grid.dims = g.dims;
-    g.grid.validate();
-    g.cellSize = std::min({step[0], step[1], step[2]}) * ls;
-    for (int a = 0; a < 3; ++a) {
-      g.layer[a] = step[a];
-    }
+    PlaceUniform(g, first, step, pointDims, cellData, ls);
     return g;
   }
   g.uniform = false;
-  // Sample positions per axis: the coordinates, or the cells' midpoints.
-  std::vector<double> axis[3];
-  for (int a = 0; a < 3; ++a) {
-    for (int i = 0; i < g.dims[static_cast<std::size_t>(a)]; ++i) {
-      axis[a].push_back(cellData ? 0.5 * (coords[a]->GetTuple1(i) + coords[a]->GetTuple1(i + 1))
-                                 : coords[a]->GetTuple1(i));
-    }
-  }
-  g.points.reserve(3 * static_cast<std::size_t>(g.dims[0]) * static_cast<std::size_t>(g.dims[1]) *
-                   static_cast<std::size_t>(g.dims[2]));
-  for (double z : axis[2]) {
-    for (double y : axis[1]) {
-      for (double x : axis[0]) {
-        g.points.insert(g.points.end(), {x, y, z});
-      }
-    }
-  }
+  RectilinearPoints(g, coords, cellData);
   FinishCurvilinear(g, ls);
   return g;
 }
@@ -355,6 +366,12 @@ void ReverseAxis(const std::array<int, 3>& dims, int axis, int components,
       }
     }
   }
+}
+
+schlieren::Box BoxFromCentre(const double lo[3], const double hi[3], const double centre[3],
+                             double ls) {
+  return {{(lo[0] - centre[0]) * ls, (lo[1] - centre[1]) * ls, (lo[2] - centre[2]) * ls},
+          {(hi[0] - centre[0]) * ls, (hi[1] - centre[1]) * ls, (hi[2] - centre[2]) * ls}};
 }
 
 } // namespace schlierenvtk

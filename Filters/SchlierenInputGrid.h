@@ -40,6 +40,10 @@ void CheckGridType(vtkDataSet* input);
 // (direction matrix), non-finite or too few points, or degenerate axes.
 InputGrid DescribeGrid(vtkDataSet* input, bool cellData, double lengthScale);
 
+// The medium's box in metres from its centre, from bounds in dataset units.
+schlieren::Box BoxFromCentre(const double lo[3], const double hi[3], const double centre[3],
+                             double ls);
+
 // Reverses the samples' order along logical axis `axis`, in place.
 void ReverseAxis(const std::array<int, 3>& dims, int axis, int components,
                  std::vector<double>& values);

@@ -112,8 +112,14 @@
  * schlieren bench that cannot exist: a non-positive focal length, source size
  * or stop diameter, a Cutoff outside 0 .. 1, a thick lens that does not
  * converge light) are reported with vtkErrorMacro and leave both outputs
- * empty. The input is never modified. In a parallel pipeline the filter asks for the whole input on
- * every piece and renders on piece 0 only; the other pieces are empty.
+ * empty. The input is never modified.
+ *
+ * Parallel pipelines. A vtkImageData on as many ranks as the pipeline has
+ * pieces renders distributed: each rank reads its share of the volume (and
+ * 16 ghost layers), the rays pass from rank to rank, and rank 0 holds both
+ * outputs; the other ranks' are empty. Other grids, Upsampling and the
+ * SPECTRAL gradient (not distributed yet, with a warning that says so) ask
+ * for the whole input on every rank and render on piece 0 only.
  *
  * @sa vtkImageSlab vtkResampleToImage
  */
@@ -129,6 +135,24 @@
 #include <vector> // For the mass-fraction array names
 
 class vtkDataSet;
+class vtkImageData;
+namespace schlierenvtk {
+struct Pieces;
+}
+
+// The 2- and 4-component properties, declared as VTK's vector macros declare
+// them (the wrappers and ParaView's XML call them so): Set(a, b[, c, d]),
+// Set(const T[n]), const T* Get() and Get(T[n]).
+#define SCHLIEREN_DECLARE_VECTOR(Name, Type, array, n)                                             \
+  void Set##Name(const Type array[n]);                                                             \
+  const Type* Get##Name() const;                                                                   \
+  void Get##Name(Type array[n]) const
+#define SCHLIEREN_DECLARE_VECTOR2(Name, Type, a, b, array)                                         \
+  void Set##Name(Type a, Type b);                                                                  \
+  SCHLIEREN_DECLARE_VECTOR(Name, Type, array, 2)
+#define SCHLIEREN_DECLARE_VECTOR4(Name, Type, a, b, c, d, array)                                   \
+  void Set##Name(Type a, Type b, Type c, Type d);                                                  \
+  SCHLIEREN_DECLARE_VECTOR(Name, Type, array, 4)
 
 class SCHLIERENFILTERS_EXPORT vtkSchlierenImageFilter : public vtkImageAlgorithm {
 public:
@@ -348,10 +372,7 @@ public:
    * each within +-0.1; the fringes are spaced Wavelength / |tilt|. 0 0 (the
    * default): the infinite fringe.
    */
-  void SetReferenceTilt(double tu, double tv);
-  void SetReferenceTilt(const double tilt[2]);
-  const double* GetReferenceTilt() const;
-  void GetReferenceTilt(double tilt[2]) const;
+  SCHLIEREN_DECLARE_VECTOR2(ReferenceTilt, double, tu, tv, tilt);
   ///@}
 
   ///@{
@@ -385,10 +406,7 @@ public:
   /**
    * Pixels of the film image along its u and v axes. Default 512 x 512.
    */
-  void SetImageResolution(int width, int height);
-  void SetImageResolution(const int resolution[2]);
-  const int* GetImageResolution() const;
-  void GetImageResolution(int resolution[2]) const;
+  SCHLIEREN_DECLARE_VECTOR2(ImageResolution, int, width, height, resolution);
   ///@}
 
   ///@{
@@ -419,10 +437,7 @@ public:
    * displacement the volume can cause, within its projection), so a window
    * reproduces the corresponding pixels of the full film.
    */
-  void SetImageWindow(double u0, double v0, double u1, double v1);
-  void SetImageWindow(const double window[4]);
-  const double* GetImageWindow() const;
-  void GetImageWindow(double window[4]) const;
+  SCHLIEREN_DECLARE_VECTOR4(ImageWindow, double, u0, v0, u1, v1, window);
   ///@}
 
   ///@{
@@ -813,11 +828,19 @@ private:
   std::string SelectDensity(vtkDataSet* input, Arrays& arrays, int& association);
   std::string SelectPressureAndTemperature(vtkDataSet* input, Arrays& arrays, int& association);
 
+  // RequestData's route over several ranks (SchlierenRenderPieces.h).
+  int RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlierenvtk::Pieces& pieces,
+                    vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
+
   // Every setting lives in the core's description of the scene (its defaults
   // included); the setters write straight into it.
   struct Internals;
   std::unique_ptr<Internals> Internal;
   std::vector<std::string> MassFractionArrays;
 };
+
+#undef SCHLIEREN_DECLARE_VECTOR4
+#undef SCHLIEREN_DECLARE_VECTOR2
+#undef SCHLIEREN_DECLARE_VECTOR
 
 #endif

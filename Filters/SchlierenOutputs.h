@@ -1,0 +1,70 @@
+#pragma once
+// The filter's two outputs: where they lie in dataset units (announced in
+// RequestInformation, placed in RequestData), the film's and the map's arrays
+// from the core's image, its field data, and the errors that leave both
+// empty. Internal to the filter.
+#include "SchlierenInputGrid.h"
+
+#include "schlieren/imager/Scene.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkImageData;
+class vtkInformation;
+
+namespace schlierenvtk {
+
+// Where an output lies, in dataset units, as VTK places an image; Axes are
+// the output's axes along image u and v.
+struct OutputGeometry {
+  int Extent[6];
+  double Origin[3];
+  double Spacing[3];
+  int Axes[2];
+};
+
+// The core's layout (metres from the volume's centre) in dataset units: the
+// film on the focus plane, the map on the entry face, or both in the x-y
+// plane at z = 0 (u along x, v along y). `layer` is the one-layer images'
+// spacing along the light.
+OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
+                              const std::array<int, 2>& pixels, double plane,
+                              const double centre[3], double ls, double layer,
+                              schlieren::FilmPlane placement);
+
+// The film's active scalars: Counts with the camera, else Irradiance.
+int FilmScalarType(const schlieren::Scene& scene);
+
+void Place(vtkImageData* data, const OutputGeometry& geometry);
+
+void SetOutputInformation(vtkInformation* info, const OutputGeometry& o, int scalarType);
+
+// The film's point arrays (Irradiance, Counts, Colour, ReferenceIrradiance)
+// and field data (PowerBudget, TracedRays, RefinementLevels, GreyRange).
+void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
+               const OutputGeometry& geometry, vtkImageData* film);
+
+// Deflection and optical path difference, NaN where the map has no value.
+void WriteMap(const schlieren::ShadowgraphImage& image, const OutputGeometry& geometry,
+              vtkImageData* map);
+
+// A finished render's film and, unless map is null, its map, placed by the
+// grid it went through; a warning when a visible share of the light is lost.
+void WriteOutputs(vtkAlgorithm* self, const schlieren::Scene& scene,
+                  const schlieren::ShadowgraphImage& image, const schlieren::ImageLayout& layout,
+                  const InputGrid& grid, vtkImageData* film, vtkImageData* map);
+
+// The distributed trace's counts as the film's PieceTrace field data, 5 per
+// rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells).
+void AddPieceStats(const std::vector<double>& stats, vtkImageData* film);
+
+// Runs `render`, reporting what it throws as the filter's error (with
+// `outOfMemory`, what to lower, for std::bad_alloc); 1 on success, else 0
+// with both outputs empty.
+int RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
+                          vtkImageData* map, const std::function<void()>& render);
+
+} // namespace schlierenvtk

@@ -1,0 +1,34 @@
+#pragma once
+// The render over several ranks (SchlierenDistributed.h): each rank indexes
+// its piece of a uniform grid, the trace passes rays between the pieces, and
+// rank 0 writes the outputs. Internal to the filter.
+#include "SchlierenDistributed.h"
+#include "SchlierenRefractiveIndex.h"
+
+#include "schlieren/imager/Scene.h"
+
+#include <string>
+
+class vtkAlgorithm;
+class vtkImageData;
+class vtkInformation;
+class vtkInformationVector;
+
+namespace schlierenvtk {
+
+// Collective: this rank's share of the render: its piece's medium, the
+// trace shared with the others, the outputs on rank 0 (the others' stay
+// empty). `problem`: this rank's error so far; errors are agreed on before
+// each collective step, so that no rank waits for one that gave up. Throws
+// the agreed error on every rank.
+void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                  const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
+                  vtkImageData* map);
+
+// Every rank's outputs stand for the whole image (ALL_PIECES_EXTENT), so
+// that the pipeline does not run one rank again alone: the others would not
+// come.
+void StandForWholeImage(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
+
+} // namespace schlierenvtk
