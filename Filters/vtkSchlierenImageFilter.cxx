@@ -57,8 +57,6 @@ static_assert(int(schlieren::CutoffShape::GradedFilter) == Filter::GRADED_FILTER
 static_assert(int(schlieren::CutoffShape::ColourWheel) == Filter::COLOUR_WHEEL);
 static_assert(int(schlieren::ImagingMode::Schlieren) == Filter::SCHLIEREN);
 static_assert(int(schlieren::ImagingMode::Interferometry) == Filter::INTERFEROMETRY);
-static_assert(int(schlieren::ImagingMode::BackgroundOrientedSchlieren) ==
-              Filter::BACKGROUND_ORIENTED_SCHLIEREN);
 static_assert(int(schlieren::SensorType::Camera) == Filter::CAMERA);
 static_assert(int(schlieren::FilmPlane::XY) == Filter::XY_PLANE);
 static_assert(int(schlieren::DensitySource::IdealGas) == Filter::IDEAL_GAS);
@@ -68,6 +66,8 @@ static_assert(int(schlieren::RaySystem::OpticalVector) == Filter::EULER_RK4);
 static_assert(int(schlieren::SourceShape::Circle) == Filter::CIRCLE);
 static_assert(int(schlieren::SourceModel::Sampled) == Filter::SAMPLED);
 static_assert(int(schlieren::LensModel::Thick) == Filter::THICK_LENS);
+static_assert(int(schlieren::ImagingMode::BackgroundOrientedSchlieren) ==
+              Filter::BACKGROUND_ORIENTED_SCHLIEREN);
 
 //------------------------------------------------------------------------------
 // Each property reads and writes one field of the scene. Values are stored as
