@@ -1,7 +1,8 @@
 // The render skeleton and the core's entry point (render/Render.h): a mode
 // defined outside the core renders through the skeleton with no other file
 // touched; renderScene builds the medium from a front end's samples as a
-// caller building it by hand would (bitwise), checks before it reads, and
+// caller building it by hand would (bitwise), checks the settings before it
+// asks for the grid or the samples, and
 // says when a mode does not honour refinement.
 #include "schlieren/imager/RenderSkeleton.h"
 #include "schlieren/medium/Ambient.h"
@@ -71,31 +72,6 @@ std::vector<double> bumpSamples(const UniformGrid& g) {
   });
 }
 
-// The samples as a front end would give them, counting what was asked.
-class VectorSource final : public IndexSource {
-public:
-  VectorSource(std::vector<double> n, std::array<int, 3> dims, bool slabs)
-      : n_(std::move(n)), dims_(dims), slabs_(slabs) {}
-  bool bySlabs() const override { return slabs_; }
-  void slab(int k, double* out, bool) override {
-    ++slabReads;
-    const std::size_t s = std::size_t(dims_[0]) * std::size_t(dims_[1]);
-    std::copy(n_.begin() + std::ptrdiff_t(s * std::size_t(k)),
-              n_.begin() + std::ptrdiff_t(s * std::size_t(k + 1)), out);
-  }
-  std::vector<double> all(std::string&) override {
-    ++wholeReads;
-    return n_;
-  }
-  double valuesPerSample() const override { return 2.0; }
-  int slabReads = 0, wholeReads = 0;
-
-private:
-  std::vector<double> n_;
-  std::array<int, 3> dims_;
-  bool slabs_;
-};
-
 SampleGrid sampleGrid(const UniformGrid& g) {
   SampleGrid s;
   s.grid = g;
@@ -105,6 +81,35 @@ SampleGrid sampleGrid(const UniformGrid& g) {
   s.kind = "test grid";
   return s;
 }
+
+// The samples as a front end would give them, counting what was asked.
+class VectorSource final : public SceneInput {
+public:
+  VectorSource(std::vector<double> n, const UniformGrid& g, bool slabs)
+      : n_(std::move(n)), grid_(g), slabs_(slabs) {}
+  SampleGrid describe(double) override {
+    ++described;
+    return sampleGrid(grid_);
+  }
+  bool bySlabs() const override { return slabs_; }
+  void slab(int k, double* out, bool) override {
+    ++slabReads;
+    const std::size_t s = std::size_t(grid_.dims[0]) * std::size_t(grid_.dims[1]);
+    std::copy(n_.begin() + std::ptrdiff_t(s * std::size_t(k)),
+              n_.begin() + std::ptrdiff_t(s * std::size_t(k + 1)), out);
+  }
+  std::vector<double> all(std::string&) override {
+    ++wholeReads;
+    return n_;
+  }
+  double valuesPerSample() const override { return 2.0; }
+  int described = 0, slabReads = 0, wholeReads = 0;
+
+private:
+  std::vector<double> n_;
+  UniformGrid grid_;
+  bool slabs_;
+};
 
 } // namespace
 
@@ -127,8 +132,8 @@ TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
   scene.imageResolution = {24, 20};
   scene.screenDistance = 0.2;
   for (bool slabs : {false, true}) {
-    VectorSource source(n, g.dims, slabs);
-    const RenderOutputs out = renderScene(scene, sampleGrid(g), source, RenderOptions{});
+    VectorSource source(n, g, slabs);
+    const RenderOutputs out = renderScene(scene, source, RenderOptions{});
     EXPECT_EQ(slabs ? 0 : 1, source.wholeReads);
     EXPECT_EQ(slabs, source.slabReads > 0);
     const ResolvedScene r = resolveScene(scene, g.spacing.x, {0, 0, 0});
@@ -144,11 +149,11 @@ TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
 
 TEST(RenderScene, RefusesABadSettingBeforeReadingTheSamples) {
   const UniformGrid g = bumpGrid();
-  VectorSource source(bumpSamples(g), g.dims, false);
+  VectorSource source(bumpSamples(g), g, false);
   Scene scene;
   scene.lengthScale = -1;
-  expectMentions(errorOf([&] { renderScene(scene, sampleGrid(g), source, RenderOptions{}); }),
-                 {"LengthScale"});
+  expectMentions(errorOf([&] { renderScene(scene, source, RenderOptions{}); }), {"LengthScale"});
+  EXPECT_EQ(0, source.described);
   EXPECT_EQ(0, source.wholeReads);
   EXPECT_EQ(0, source.slabReads);
 }
@@ -156,7 +161,7 @@ TEST(RenderScene, RefusesABadSettingBeforeReadingTheSamples) {
 TEST(RenderScene, SaysWhenAModeDoesNotRefineItsBeams) {
   const UniformGrid g = bumpGrid();
   for (ImagingMode mode : {ImagingMode::Interferometry, ImagingMode::Shadowgraph}) {
-    VectorSource source(bumpSamples(g), g.dims, false);
+    VectorSource source(bumpSamples(g), g, false);
     Scene scene;
     scene.mode = mode;
     scene.imageResolution = {16, 16};
@@ -165,7 +170,7 @@ TEST(RenderScene, SaysWhenAModeDoesNotRefineItsBeams) {
     std::vector<std::string> said;
     RenderOptions options;
     options.warn = [&](const std::string& s) { said.push_back(s); };
-    renderScene(scene, sampleGrid(g), source, options);
+    renderScene(scene, source, options);
     if (mode == ImagingMode::Interferometry) {
       ASSERT_EQ(1u, said.size());
       expectMentions(said[0], {"BeamRefinement", "Interferometry", "BeamSubdivision"});

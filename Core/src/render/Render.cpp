@@ -19,7 +19,7 @@ namespace {
 // Before the copies, what coexists at the peak: the medium as it is built,
 // the render's own buffers and, unless built by slabs, the arrays read as
 // doubles and n. `held` >= 0: the samples of this rank's piece.
-void checkSceneMemory(const Scene& scene, const SampleGrid& grid, const IndexSource& index,
+void checkSceneMemory(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                       double held, const ShadowgraphConfig& config) {
   const double count = held >= 0 ? held : grid.samples();
   const double read =
@@ -79,12 +79,12 @@ RenderOutputs renderCurvilinear(const Scene& scene, SampleGrid& grid, std::vecto
 
 } // namespace
 
-bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const IndexSource& index) {
+bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput& index) {
   return grid.uniform && scene.medium.upsampling == 1 &&
          scene.medium.gradient == GradientMethod::SplineDerivative && index.bySlabs();
 }
 
-ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const IndexSource& index,
+ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples) {
   validateScene(scene);
   // Step sizes are in the input's cells (not the upsampled ones).
@@ -101,8 +101,10 @@ ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const IndexS
   return r;
 }
 
-RenderOutputs renderScene(const Scene& scene, SampleGrid grid, IndexSource& index,
-                          const RenderOptions& options, ProgressObserver* progress) {
+RenderOutputs renderScene(const Scene& scene, SceneInput& index, const RenderOptions& options,
+                          ProgressObserver* progress) {
+  validateScene(scene);
+  SampleGrid grid = index.describe(scene.lengthScale);
   const ResolvedScene plan = planScene(scene, grid, index);
   if (buildsBySlabs(scene, grid, index)) {
     // No volume of doubles; the medium finds the boundary-mean ambient itself.

@@ -7,6 +7,7 @@
 #include "schlieren/modes/Schlieren.h"
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/render/Render.h"
+#include "schlieren/support/Error.h"
 
 #include <sstream>
 
@@ -71,7 +72,11 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
     break;
   case ImagingMode::BackgroundOrientedSchlieren: {
     BosSetup bos = plan.bos;
-    if (!scene.backgroundImage.empty()) bos.pattern = options.background;
+    if (!scene.backgroundImage.empty()) {
+      if (!options.readBackground)
+        throw InvalidInput("BackgroundImage is set but this front end reads no image files");
+      bos.pattern = options.readBackground(scene.backgroundImage);
+    }
     renderIn(medium, config, modes::Bos{bos}, scene, options, trace.get(), out);
     break;
   }

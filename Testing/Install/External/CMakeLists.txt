@@ -29,8 +29,10 @@ target_link_libraries(TestInstalledCore PRIVATE Schlieren::Core)
 add_subdirectory("${SCHLIEREN_SOURCE_DIR}/Examples" examples)
 
 find_package(Schlieren 0.1 REQUIRED COMPONENTS Filters)
+find_package(GTest REQUIRED)
 add_executable(TestInstalledThinLens TestInstalledThinLens.cxx)
-target_include_directories(TestInstalledThinLens PRIVATE "${SCHLIEREN_SOURCE_DIR}/Testing/Filters")
+target_include_directories(TestInstalledThinLens PRIVATE
+  "${SCHLIEREN_SOURCE_DIR}/Testing/Filters" "${SCHLIEREN_SOURCE_DIR}/Testing/Support")
 target_link_libraries(TestInstalledThinLens PRIVATE
   Schlieren::Filters Schlieren::Core VTK::CommonCore VTK::CommonDataModel
-  VTK::CommonExecutionModel)
+  VTK::CommonExecutionModel GTest::gtest GTest::gtest_main)

@@ -35,11 +35,16 @@ struct SampleGrid {
   double samples() const { return double(dims[0]) * double(dims[1]) * double(dims[2]); }
 };
 
-// The refractive index at the grid's samples, as a front end reads it from
+// A front end's data as the core asks for it: the grid the samples lie on,
+// then the refractive index at the samples, as the front end reads it from
 // its arrays (RefractiveIndex.h does the physics and the checks).
-class IndexSource {
+class SceneInput {
 public:
-  virtual ~IndexSource() = default;
+  virtual ~SceneInput() = default;
+  // The grid, in metres for `lengthScale` metres per dataset unit; throws
+  // InvalidInput for a grid the core cannot trace through. Asked for once the
+  // settings are checked, before the index.
+  virtual SampleGrid describe(double lengthScale) = 0;
   // Whether slab() can give n slab by slab (no volume of doubles).
   virtual bool bySlabs() const = 0;
   // n over slab k in the grid's order (see SplineMedium::SlabSource).
@@ -58,8 +63,10 @@ struct RenderOutputs {
 };
 
 struct RenderOptions {
-  bool sourceMap = true;        // the source-plane map is wanted
-  BackgroundPattern background; // BackgroundImage as the front end read it (empty: the dots)
+  bool sourceMap = true; // the source-plane map is wanted
+  // Reads the file BackgroundImage names (the core reads no image formats);
+  // asked for only when the scene's BOS uses it.
+  std::function<BackgroundPattern(const std::string& fileName)> readBackground;
   // What the user should be told as it happens (masked samples filled,
   // settings that do not apply, light lost); null: nothing is said.
   std::function<void(const std::string&)> warn;
@@ -72,13 +79,15 @@ struct RenderOptions {
 // light launched over the whole projection where no deflection bound exists
 // (curvilinear), the lens and the memory. `heldSamples` (>= 0): the samples
 // this rank holds when it renders a piece; `index` says how they are read.
-ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const IndexSource& index,
+ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples = -1);
 
-// The whole render on one node (the grid's points are freed once the medium
-// holds them). Throws InvalidInput naming the problem.
-RenderOutputs renderScene(const Scene& scene, SampleGrid grid, IndexSource& index,
-                          const RenderOptions& options, ProgressObserver* progress = nullptr);
+// The whole render on one node: the settings checked, then the grid, the
+// lens and the memory, then the index read and the medium built (the grid's
+// points freed once it holds them), then the trace. Throws InvalidInput
+// naming the problem.
+RenderOutputs renderScene(const Scene& scene, SceneInput& input, const RenderOptions& options,
+                          ProgressObserver* progress = nullptr);
 
 // The render through a medium the front end holds (a rank's piece of a
 // distributed one), planned by planScene. The ranks agree on a cancel
@@ -89,7 +98,7 @@ RenderOutputs renderThrough(const DistributedMedium<SplineMedium<float>>& medium
 
 // Whether renderScene builds a uniform grid's medium slab by slab: the
 // spline derivative without upsampling, from a source that offers slabs.
-bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const IndexSource& index);
+bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput& index);
 
 // A uniform grid's spline medium from all its samples of n (freed as it is
 // built); `asSlabs`: built as the slab route builds it, so that a rank's

@@ -1,0 +1,30 @@
+#include "SchlierenRender.h"
+
+#include "SchlierenBackgroundImage.h"
+#include "SchlierenOutputs.h"
+#include "SchlierenSceneInput.h"
+
+#include "vtkDataSet.h"
+
+namespace schlierenvtk {
+
+schlieren::RenderOptions OptionsFor(vtkAlgorithm* self, bool sourceMap) {
+  schlieren::RenderOptions options;
+  options.sourceMap = sourceMap;
+  options.warn = [self](const std::string& text) { vtkWarningWithObjectMacro(self, << text); };
+  options.readBackground = ReadBackgroundImage;
+  return options;
+}
+
+void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input,
+            const IndexArrays& arrays, bool cells, vtkImageData* film, vtkImageData* map) {
+  ArrayInput source(input, arrays, cells, scene.medium);
+  ProgressAdapter progress(self, true);
+  const schlieren::RenderOutputs out =
+      schlieren::renderScene(scene, source, OptionsFor(self, map != nullptr), &progress);
+  if (!out.cancelled) {
+    WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
+  }
+}
+
+} // namespace schlierenvtk

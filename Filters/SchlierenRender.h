@@ -1,0 +1,42 @@
+#pragma once
+// The render on one rank as one call into the core (schlieren/render/Render.h),
+// with what the core asks of the filter: progress and abort, warnings, the
+// background image. The distributed render (SchlierenRenderPieces.h) shares
+// them. Internal to the filter.
+#include "SchlierenRefractiveIndex.h"
+
+#include "vtkAlgorithm.h"
+
+#include "schlieren/render/Render.h"
+
+class vtkDataSet;
+class vtkImageData;
+
+namespace schlierenvtk {
+
+// Forwards the core's progress to the filter; cancels when the user aborts
+// (over several ranks the trace's rounds agree on that instead).
+class ProgressAdapter final : public schlieren::ProgressObserver {
+public:
+  ProgressAdapter(vtkAlgorithm* algorithm, bool cancels) : Algorithm(algorithm), Cancels(cancels) {}
+  bool report(double fraction) override {
+    this->Algorithm->UpdateProgress(fraction);
+    return !this->Cancels || !this->Algorithm->GetAbortExecute();
+  }
+
+private:
+  vtkAlgorithm* Algorithm;
+  bool Cancels;
+};
+
+// The core's options for this filter: its warnings as the filter's, the
+// BackgroundImage read as a PNG.
+schlieren::RenderOptions OptionsFor(vtkAlgorithm* self, bool sourceMap);
+
+// The whole render: the core's, then the outputs. Throws on bad input;
+// leaves the outputs empty when the user aborts. map null: the source-plane
+// map is not wanted.
+void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input,
+            const IndexArrays& arrays, bool cells, vtkImageData* film, vtkImageData* map);
+
+} // namespace schlierenvtk

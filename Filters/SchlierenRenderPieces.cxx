@@ -1,0 +1,202 @@
+#include "SchlierenRenderPieces.h"
+
+#include "SchlierenOutputs.h"
+#include "SchlierenRender.h"
+#include "SchlierenSceneInput.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/PieceTrace.h"
+#include "schlieren/support/Error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+namespace schlierenvtk {
+
+namespace {
+
+using schlieren::InvalidInput;
+
+// What a rank holds of a render over several ranks, before the medium.
+struct PieceSetup {
+  schlierenvtk::InputGrid Whole;     // the whole volume's grid, no samples
+  schlieren::ResolvedScene Resolved; // the whole volume's plan
+  bool BySlabs = false;              // built as one rank builds it (see BuildPieceMedium)
+  schlierenvtk::InputGrid Grid;      // this rank's piece and its ghosts
+  schlierenvtk::PieceSamples Samples;
+  std::vector<double> N; // n over the piece and its ghosts
+};
+
+// The whole volume from the input's information, with no samples.
+vtkSmartPointer<vtkImageData> WholeStub(vtkInformation* inInfo, const int whole[6]) {
+  auto stub = vtkSmartPointer<vtkImageData>::New();
+  double origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
+  if (inInfo->Has(vtkDataObject::ORIGIN())) {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  if (inInfo->Has(vtkDataObject::SPACING())) {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  stub->SetExtent(const_cast<int*>(whole));
+  stub->SetOrigin(origin);
+  stub->SetSpacing(spacing);
+  return stub;
+}
+
+// This rank's plan and index (local work: errors are agreed on afterwards).
+void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                const schlierenvtk::Pieces& pieces, PieceSetup& setup) {
+  int asked[6], got[6];
+  schlierenvtk::RequestedExtent(pieces, asked);
+  const bool mine = !pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty();
+  input->GetExtent(got);
+  for (int a = 0; mine && a < 3; ++a) {
+    if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
+      std::ostringstream what;
+      what << "rank " << pieces.Rank << "'s input holds the extent [" << got[0] << ", " << got[1]
+           << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
+           << "], not all of the piece and " << schlierenvtk::kGhostLevels
+           << " ghost layers it asked for, [" << asked[0] << ", " << asked[1] << "] x [" << asked[2]
+           << ", " << asked[3] << "] x [" << asked[4] << ", " << asked[5] << "]";
+      throw InvalidInput(what.str());
+    }
+  }
+  setup.Samples = schlierenvtk::SamplesOf(pieces, mine ? got : asked, cells);
+  const std::array<int, 3>& d = setup.Samples.Dims;
+  schlieren::validateScene(scene);
+  const vtkSmartPointer<vtkImageData> stub = WholeStub(inInfo, pieces.Whole);
+  ArrayInput whole(stub, arrays, cells, scene.medium);
+  const schlieren::SampleGrid wholeGrid = whole.describe(scene.lengthScale);
+  setup.Whole = whole.Grid;
+  setup.Resolved =
+      schlieren::planScene(scene, wholeGrid, whole, double(d[0]) * double(d[1]) * double(d[2]));
+  setup.BySlabs = schlieren::buildsBySlabs(scene, wholeGrid, whole);
+  if (!mine) {
+    return;
+  }
+  if (arrays.validMask) {
+    for (vtkIdType i = 0; i < arrays.validMask->GetNumberOfTuples(); ++i) {
+      if (arrays.validMask->GetTuple1(i) == 0) {
+        throw InvalidInput("masked samples (vtkValidPointMask = 0) are filled over the whole "
+                           "volume, which is not distributed yet: render this input on one rank");
+      }
+    }
+  }
+  setup.Grid = setup.Whole;
+  setup.Grid.dims = d;
+  setup.Grid.grid.dims = d;
+  const schlieren::UniformGrid& g = setup.Whole.grid;
+  const std::array<int, 3>& o = setup.Samples.Offset;
+  setup.Grid.grid.origin = {g.origin.x + o[0] * g.spacing.x, g.origin.y + o[1] * g.spacing.y,
+                            g.origin.z + o[2] * g.spacing.z};
+  ArrayInput piece(nullptr, arrays, cells, scene.medium);
+  piece.Grid = setup.Grid;
+  std::string warning;
+  setup.N = piece.all(warning);
+  if (!warning.empty()) {
+    vtkWarningWithObjectMacro(self, << warning);
+  }
+}
+
+// The medium over this rank's piece (an ambient stand-in for an empty one),
+// built as one rank builds it (by slabs where it would), so that the
+// coefficients round alike.
+std::unique_ptr<schlieren::SplineMedium<float>>
+BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambient) {
+  if (setup.N.empty()) {
+    schlieren::UniformGrid none;
+    const std::vector<double> n(none.sampleCount(), ambient);
+    return std::make_unique<schlieren::SplineMedium<float>>(none, n.data(), n.size(), ambient);
+  }
+  return schlieren::splineFromSamples(scene, setup.Grid.grid, std::move(setup.N), ambient,
+                                      setup.BySlabs);
+}
+
+// Collective: every rank's trace counts and owned cells, in rank order.
+std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
+                               const schlieren::PieceTraceStats& st,
+                               const schlierenvtk::Pieces& pieces) {
+  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
+  double cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    cells *= own.empty() ? 0.0 : double(own.hi[a] - own.lo[a]);
+  }
+  return exchange.allGather(
+      {double(st.rounds), double(st.handedOff), double(st.received), st.bytesSent, cells});
+}
+
+} // namespace
+
+void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                  const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
+                  vtkImageData* map) {
+  schlierenvtk::ControllerExchange exchange(pieces.Controller);
+  schlierenvtk::Agree(exchange, problem);
+  // An empty piece has no arrays to say where the samples sit; every rank
+  // traces the map's rays if any rank's map is wanted.
+  const std::vector<double> agreed = exchange.allMax({cells ? 1.0 : 0.0, map ? 1.0 : 0.0});
+  cells = agreed[0] > 0;
+  PieceSetup setup;
+  try {
+    SetUpPiece(self, scene, inInfo, input, arrays, cells, pieces, setup);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.N, setup.Samples);
+  std::unique_ptr<schlieren::SplineMedium<float>> piece;
+  try {
+    piece = BuildPieceMedium(scene, setup, ambient);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  const schlieren::UniformGrid& g = setup.Whole.grid;
+  const int axis = setup.Resolved.config.axis;
+  std::array<double, 3> bound{INFINITY, INFINITY, INFINITY};
+  bound[static_cast<std::size_t>(axis)] = schlierenvtk::WholeDeflectionBound(
+      exchange, setup.Samples.OwnedHi[0] > setup.Samples.OwnedLo[0] ? piece.get() : nullptr,
+      setup.Samples, axis, ambient, g.spacing[axis]);
+  const schlieren::Box box = g.bounds();
+  const schlieren::DistributedMedium<schlieren::SplineMedium<float>> medium(
+      *piece, exchange, box, schlierenvtk::OwnedBoxes(pieces, g, box), ambient, bound,
+      2.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}),
+      [self] { return self->GetAbortExecute() != 0; });
+  ProgressAdapter progress(self, false);
+  const schlieren::RenderOutputs out = schlieren::renderThrough(
+      medium, scene, setup.Resolved, OptionsFor(self, agreed[1] > 0), &progress);
+  const std::vector<double> stats = PieceStats(exchange, medium.stats(), pieces);
+  if (out.cancelled || pieces.Rank != 0) {
+    return;
+  }
+  WriteOutputs(scene, out.image, out.layout, setup.Whole, film, map);
+  AddPieceStats(stats, film);
+}
+
+void StandForWholeImage(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map) {
+  for (int port = 0; port < 2; ++port) {
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    vtkDataObject* out = port == 0 ? static_cast<vtkDataObject*>(film) : map;
+    if (out && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
+      out->GetInformation()->Set(vtkDataObject::ALL_PIECES_EXTENT(),
+                                 info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+  }
+}
+
+} // namespace schlierenvtk
