@@ -41,6 +41,32 @@ struct RefinementTally {
   int levels = 0;             // the deepest level any pass reached
 };
 
+// Bisects the beams over the tolerance (and their closure), adding at most
+// `left` vertices: near the budget, a refinement that would exceed it is
+// undone and half as many beams are marked.
+inline void bisectWithin(const std::vector<double>& error, const BeamRefinementSettings& rs,
+                         double left, BeamMesh& mesh, BeamRefiner& refiner,
+                         std::vector<char>& marked) {
+  // A marked beam adds about 3 vertices, its closure a few more.
+  std::size_t limit = std::size_t(left / 3);
+  const std::size_t before = mesh.vertexCount();
+  for (;;) {
+    const std::size_t n = markBeams(error, refiner, rs.tolerance, rs.maxLevels, limit, marked);
+    if (n == 0) return;
+    if (8.0 * double(n) < left) {
+      refiner.refine(marked);
+      return;
+    }
+    const BeamMesh savedMesh = mesh;
+    const BeamRefiner savedRefiner = refiner;
+    refiner.refine(marked);
+    if (double(mesh.vertexCount() - before) <= left) return;
+    mesh = savedMesh;
+    refiner = savedRefiner;
+    limit = n / 2;
+  }
+}
+
 // Refines plan's beam mesh for one pass traced along `dir` into vr (its
 // initial vertices already traced) until no beam's estimated error exceeds
 // the tolerance, the level cap or `rayBudget` new rays. `share(t)` is beam
@@ -81,25 +107,8 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
       updateBeamErrors(mesh, refiner, landed, refiner.affected(), error);
     }
     refiner.clearChanged();
-    // A marked beam adds about 3 vertices, its closure a few more.
-    std::size_t limit = std::size_t(left / 3);
     const std::size_t before = mesh.vertexCount();
-    for (;;) {
-      const std::size_t n = markBeams(error, refiner, rs.tolerance, rs.maxLevels, limit, marked);
-      if (n == 0) break;
-      if (8.0 * double(n) < left) {
-        refiner.refine(marked);
-        break;
-      }
-      // Near the budget: undo a refinement that would exceed it.
-      const BeamMesh savedMesh = mesh;
-      const BeamRefiner savedRefiner = refiner;
-      refiner.refine(marked);
-      if (double(mesh.vertexCount() - before) <= left) break;
-      mesh = savedMesh;
-      refiner = savedRefiner;
-      limit = n / 2;
-    }
+    bisectWithin(error, rs, left, mesh, refiner, marked);
     if (mesh.vertexCount() == before) break;
     left -= double(mesh.vertexCount() - before);
     plan.beamArea.resize(mesh.triangles.size());
