@@ -29,15 +29,11 @@ namespace {
 
 // A trivial mode: every beam passes a fixed share of its light. It is all a
 // new mode needs to render: this type, in this file.
-struct HalfLight {
+struct HalfLight : detail::OnePass {
   static constexpr bool kRefines = true;
   static constexpr bool kMapFromVertices = true;
   double share = 0.5;
   ShadowgraphConfig configure(const ShadowgraphConfig& c, const Box&) const { return c; }
-  int directions() const { return 1; }
-  void prepare(const Box&, const ShadowgraphConfig&) {}
-  int passes() const { return 1; }
-  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
   detail::Fate classify(const detail::RenderPlan&, Ray&, std::size_t, detail::VertexResult&) {
     return detail::Fate::Ok;
   }

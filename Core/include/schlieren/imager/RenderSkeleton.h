@@ -5,21 +5,23 @@
 // finish the outputs. What differs between modes is a small type (modes/):
 //
 //   struct SomeMode {
-//     static constexpr bool kRefines;  // adaptive refinement applies (else: why not)
+//     static constexpr bool kRefines; // adaptive refinement applies (if not: kWhyNotRefined)
 //     static constexpr bool kMapFromVertices; // the source map may come from its vertices
 //     // Checks the mode's settings; the configuration the light is traced with.
 //     ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box& bounds);
 //     int directions() const; // how often the mesh is traced, for the budget checks
-//     int passes() const;     // 1, or the sampled source's directions (after configure)
-//     Vec3 direction(const RenderPlan& plan, int pass) const;
 //     void prepare(const Box& bounds, const ShadowgraphConfig& config); // once planned
+//     int passes() const;     // 1, or the sampled source's directions (after prepare)
+//     Vec3 direction(const RenderPlan& plan, int pass) const;
 //     // What a vertex ray carries past the medium (film, cutoff point, phase).
 //     Fate classify(const RenderPlan& plan, Ray& ray, std::size_t vertex, VertexResult& out);
 //     template <class P> bool deposit(P& pass);       // the pass's beams (Pass below)
 //     template <class M> void finish(const M&, FinishInputs&, ShadowgraphImage&);
 //   };
 //
-// A mode defined anywhere, a test's included, renders through renderWith.
+// A mode of one pass along the view takes directions, prepare, passes and
+// direction from OnePass. A mode defined anywhere, a test's included,
+// renders through renderWith.
 #include "schlieren/imager/AdaptiveBeams.h"
 #include "schlieren/imager/Imager.h"
 
@@ -83,6 +85,14 @@ template <class M, class Mode> struct Pass {
     return depositPass(config, plan, vertices, weight, share, film.power, film.budget,
                        image.foldedBeams, progress.deposit.get(), power);
   }
+};
+
+// What most modes share: one pass along the view, nothing to prepare.
+struct OnePass {
+  int directions() const { return 1; }
+  void prepare(const Box&, const ShadowgraphConfig&) {}
+  int passes() const { return 1; }
+  Vec3 direction(const RenderPlan& plan, int) const { return plan.frame.direction(); }
 };
 
 // A render that runs out of memory despite the estimate (other programs took

@@ -12,7 +12,7 @@
 namespace schlieren {
 namespace modes {
 
-struct Bos {
+struct Bos : detail::OnePass {
   static constexpr bool kRefines = false;
   static constexpr const char* kWhyNotRefined =
       "the refinement's estimate measures forward deposits (source area over landed area), while "
@@ -53,10 +53,6 @@ struct Bos {
     back.maxDisplacement = 0.0; // camera rays over the film only
     return back;
   }
-  int directions() const { return 1; }
-  void prepare(const Box&, const ShadowgraphConfig&) {}
-  int passes() const { return 1; }
-  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
   detail::Fate classify(const detail::RenderPlan&, Ray&, std::size_t, detail::VertexResult&) {
     return detail::Fate::Ok;
   }

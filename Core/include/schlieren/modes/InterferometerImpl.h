@@ -40,7 +40,7 @@ inline bool depositFringes(const ShadowgraphConfig& cfg, const RenderPlan& plan,
 
 namespace modes {
 
-struct Interferometry {
+struct Interferometry : detail::OnePass {
   static constexpr bool kRefines = false;
   static constexpr const char* kWhyNotRefined =
       "the refinement's estimate follows the irradiance, while a fringe's error follows the "
@@ -55,10 +55,6 @@ struct Interferometry {
     setup.validate();
     return config;
   }
-  int directions() const { return 1; }
-  void prepare(const Box&, const ShadowgraphConfig&) {}
-  int passes() const { return 1; }
-  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
   detail::Fate classify(const detail::RenderPlan& plan, Ray& r, std::size_t i,
                         detail::VertexResult&) {
     const detail::ViewFrame& f = plan.frame;

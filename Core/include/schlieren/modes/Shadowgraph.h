@@ -14,17 +14,13 @@ struct NoOptics {
 
 namespace modes {
 
-template <class Optics = NoOptics> struct Shadowgraph {
+template <class Optics = NoOptics> struct Shadowgraph : detail::OnePass {
   static constexpr bool kRefines = true;
   static constexpr bool kMapFromVertices = true;
   const Optics& optics;
   explicit Shadowgraph(const Optics& o) : optics(o) {}
 
   ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box&) const { return config; }
-  int directions() const { return 1; }
-  void prepare(const Box&, const ShadowgraphConfig&) {}
-  int passes() const { return 1; }
-  Vec3 direction(const detail::RenderPlan& plan, int) const { return plan.frame.direction(); }
   detail::Fate classify(const detail::RenderPlan&, Ray& r, std::size_t, detail::VertexResult&) {
     return optics.apply(r) ? detail::Fate::Ok : detail::Fate::Blocked;
   }
