@@ -9,10 +9,10 @@
 // um) on N^3 points over +-4 sigma, L = 0.1 m. "build": the build alone.
 #include "Scenes.h"
 
-#include "schlieren/imager/Accuracy.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/scene/Accuracy.h"
 #include "schlieren/support/Constants.h"
 
 #include <chrono>

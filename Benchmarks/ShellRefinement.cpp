@@ -5,10 +5,10 @@
 // a Markdown table (Benchmarks/README.md).
 #include "Scenes.h"
 
-#include "schlieren/imager/Accuracy.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/scene/Accuracy.h"
 
 #include <cmath>
 #include <cstdio>

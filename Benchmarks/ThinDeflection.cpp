@@ -20,9 +20,9 @@
 // PHI0 (m, default 2e-6): the peak optical path difference of the whole line.
 #include "Scenes.h"
 
-#include "schlieren/imager/Accuracy.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/scene/Accuracy.h"
 #include "schlieren/support/Constants.h"
 
 #include <cmath>

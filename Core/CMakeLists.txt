@@ -2,7 +2,6 @@ add_library(schlieren_core
   src/beams/BeamMesh.cpp
   src/beams/BeamRefinement.cpp
   src/imager/Imager.cpp
-  src/imager/Scene.cpp
   src/imager/SourceMap.cpp
   src/medium/Ambient.cpp
   src/medium/BSpline.cpp
@@ -22,6 +21,7 @@ add_library(schlieren_core
   src/optics/Optics.cpp
   src/rays/PieceTrace.cpp
   src/rays/Trace.cpp
+  src/scene/Scene.cpp
   src/sensor/Rasterizer.cpp
   src/sensor/Sensor.cpp
   src/support/Memory.cpp

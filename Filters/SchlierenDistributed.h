@@ -3,9 +3,9 @@
 // asks for (its share plus ghost layers), the ranks' exchange over ParaView's
 // vtkMultiProcessController, and the whole volume's ambient index and
 // deflection bound from the pieces. Internal to the filter.
-#include "schlieren/imager/Scene.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/PieceTrace.h"
+#include "schlieren/scene/Scene.h"
 
 #include <array>
 #include <string>

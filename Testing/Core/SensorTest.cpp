@@ -4,7 +4,7 @@
 // edge against its exact coverage, and every bad setting refused.
 #include "schlieren/sensor/Sensor.h"
 #include "schlieren/imager/Imager.h"
-#include "schlieren/imager/Scene.h"
+#include "schlieren/scene/Scene.h"
 #include "schlieren/sensor/Rasterizer.h"
 
 #include "TestSupport.h"

@@ -116,20 +116,6 @@ void prefilterVolume(double* data, const std::array<int, 3>& dims, Mirror mirror
   }
 }
 
-double bsplineBasis(double x) {
-  const double a = std::fabs(x);
-  if (a < 1.0) return 2.0 / 3.0 - a * a + 0.5 * a * a * a;
-  if (a < 2.0) return (2.0 - a) * (2.0 - a) * (2.0 - a) / 6.0;
-  return 0.0;
-}
-
-double bsplineBasisDerivative(double x) {
-  const double a = std::fabs(x);
-  if (a < 1.0) return -2.0 * x + 1.5 * x * a;
-  if (a < 2.0) return -(x > 0 ? 1.0 : -1.0) * (2.0 - a) * (2.0 - a) / 2.0;
-  return 0.0;
-}
-
 void evaluateLine(const double* c, long n, Mirror mirror, double u, double& value,
                   double& derivative, Parity parity) {
   const double fl = std::floor(u);

@@ -70,18 +70,18 @@ void checkInputs(const std::array<int, 3>& dims, const double* points, std::size
   }
 }
 
-// The first point (i, j, k), in lattice order, where bad(i, j, k) holds, searched
-// one k-slab per task, so the answer does not depend on the thread count; false
-// if there is none.
-template <class Bad>
-bool firstWhere(const Lattice& g, const ExecutionSettings& ex, const Bad& bad,
-                std::array<std::size_t, 3>& at) {
+// The first point (i, j, k), in lattice order, where det(i, j, k) is not
+// positive (NaN included), searched one k-slab per task, so the answer does
+// not depend on the thread count; false if there is none.
+template <class Det>
+bool firstNonPositive(const Lattice& g, const ExecutionSettings& ex, const Det& det,
+                      std::array<std::size_t, 3>& at) {
   const std::size_t none = std::numeric_limits<std::size_t>::max(), slab = g.dims[0] * g.dims[1];
   std::vector<std::size_t> first(g.dims[2], none);
   parallelFor({0, g.dims[2]}, ex, [&](std::size_t k0, std::size_t k1) {
     for (std::size_t k = k0; k < k1; ++k)
       for (std::size_t q = 0; q < slab && first[k] == none; ++q)
-        if (bad(q % g.dims[0], q / g.dims[0], k)) first[k] = q;
+        if (!(det(q % g.dims[0], q / g.dims[0], k) > 0.0)) first[k] = q;
   });
   for (std::size_t k = 0; k < g.dims[2]; ++k)
     if (first[k] != none) {
@@ -219,11 +219,7 @@ void CurvilinearMedium::checkCells(const double* points, const ExecutionSettings
     return det3(e[0], e[1], e[2]);
   };
   std::array<std::size_t, 3> at;
-  if (!firstWhere(
-          grid_, ex,
-          [&](std::size_t i, std::size_t j, std::size_t k) { return !(cellDet(i, j, k) > 0.0); },
-          at))
-    return;
+  if (!firstNonPositive(grid_, ex, cellDet, at)) return;
   std::ostringstream s;
   s << "curvilinear grid cell at point (i, j, k = " << at[0] << ", " << at[1] << ", " << at[2]
     << ") is degenerate or left-handed: det of its edge vectors is " << cellDet(at[0], at[1], at[2])
@@ -298,11 +294,7 @@ void CurvilinearMedium::checkSplineMap(const ExecutionSettings& ex) const {
     return det3(col[0], col[1], col[2]);
   };
   std::array<std::size_t, 3> at;
-  if (!firstWhere(
-          grid_, ex,
-          [&](std::size_t i, std::size_t j, std::size_t k) { return !(splineDet(i, j, k) > 0.0); },
-          at))
-    return;
+  if (!firstNonPositive(grid_, ex, splineDet, at)) return;
   std::ostringstream s;
   s << "curvilinear grid is degenerate at point (i, j, k = " << at[0] << ", " << at[1] << ", "
     << at[2] << "): det(dX/dxi) of the spline map is " << splineDet(at[0], at[1], at[2])

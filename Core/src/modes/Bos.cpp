@@ -17,6 +17,13 @@ namespace {
   throw InvalidInput(s.str());
 }
 
+// What DotSize 0 stands for, in words.
+std::string dotPixels() {
+  std::ostringstream s;
+  s << kDefaultDotPixels << " pixels";
+  return s.str();
+}
+
 // Index i of a lattice mirrored about the edges of [0, n).
 long mirrored(long i, long n) {
   const long period = 2 * n;
@@ -49,7 +56,7 @@ void BosSetup::validate() const {
     return;
   }
   if (!(std::isfinite(p.dotSize) && p.dotSize >= 0))
-    refuse("DotSize", "finite and >= 0 m (0: about 3 pixels)", p.dotSize);
+    refuse("DotSize", "finite and >= 0 m (0: about " + dotPixels() + ")", p.dotSize);
   if (!(p.dotDensity >= 0 && p.dotDensity <= 1)) refuse("DotDensity", "in 0 .. 1", p.dotDensity);
   if (p.seed < 0) refuse("PatternSeed", ">= 0", p.seed);
 }
@@ -71,7 +78,7 @@ CellField patternLattice(const BackgroundPattern& p, const std::array<double, 4>
     };
     return lat;
   }
-  lat.du = lat.dv = p.dotSize > 0 ? p.dotSize : 3.0 * pixelSize;
+  lat.du = lat.dv = p.dotSize > 0 ? p.dotSize : kDefaultDotPixels * pixelSize;
   const int seed = p.seed;
   const double density = p.dotDensity;
   lat.value = [seed, density](long i, long j) {

@@ -6,20 +6,6 @@
 
 namespace schlieren {
 
-const char* toString(RayStatus s) {
-  switch (s) {
-  case RayStatus::Exited:
-    return "exited";
-  case RayStatus::StepLimit:
-    return "step limit";
-  case RayStatus::NonFinite:
-    return "non-finite";
-  case RayStatus::Reversed:
-    return "reversed";
-  }
-  return "unknown";
-}
-
 void TraceSettings::validate() const {
   if (!std::isfinite(stepSize) || !(stepSize > 0.0)) {
     std::ostringstream s;
@@ -60,22 +46,11 @@ void validateRays(const RayBatch& rays) {
 BatchStats summarize(const RayBatch& rays, bool cancelled) {
   BatchStats st;
   st.cancelled = cancelled;
+  // By RayStatus value.
+  std::size_t* const counts[] = {&st.exited, &st.stepLimit, &st.nonFinite, &st.reversed};
   for (std::size_t i = 0; i < rays.size(); ++i) {
     st.steps += rays.steps[i];
-    switch (rays.status[i]) {
-    case RayStatus::Exited:
-      ++st.exited;
-      break;
-    case RayStatus::StepLimit:
-      ++st.stepLimit;
-      break;
-    case RayStatus::NonFinite:
-      ++st.nonFinite;
-      break;
-    case RayStatus::Reversed:
-      ++st.reversed;
-      break;
-    }
+    ++*counts[std::size_t(rays.status[i])];
   }
   return st;
 }

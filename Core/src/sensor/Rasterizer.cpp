@@ -63,20 +63,31 @@ int clampIndex(double x, int n) {
   return int(x);
 }
 
+// Triangle abc's bounding box in pixels from the grid's corner (pixel i
+// spans [i, i + 1)).
+struct PixelExtent {
+  double fi0, fi1, fj0, fj1;
+  bool offFilm(const PixelGrid& g) const {
+    return fi1 < 0 || fj1 < 0 || fi0 >= g.width || fj0 >= g.height;
+  }
+};
+PixelExtent pixelExtent(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c) {
+  const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
+  const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+  return {(umin - g.u0) / g.du, (umax - g.u0) / g.du, (vmin - g.v0) / g.dv, (vmax - g.v0) / g.dv};
+}
+
 // Calls f(cell, pixel) for the part `cell` of triangle abc inside each pixel's
 // sensitive square, pixel rows [rowBegin, rowEnd), `pixel` its framebuffer value.
 template <class F>
 void forEachCell(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
                  int rowBegin, int rowEnd, const F& f, double* fb) {
-  const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
-  const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
-  const double fi0 = (umin - g.u0) / g.du, fi1 = (umax - g.u0) / g.du;
-  const double fj0 = (vmin - g.v0) / g.dv, fj1 = (vmax - g.v0) / g.dv;
-  if (fi1 < 0 || fj1 < 0 || fi0 >= g.width || fj0 >= g.height) return; // off the film
+  const PixelExtent e = pixelExtent(g, a, b, c);
+  if (e.offFilm(g)) return;
   const double lo = 0.5 * (1.0 - std::sqrt(g.fillFactor)), hi = 1.0 - lo;
-  const int i0 = clampIndex(fi0, g.width), i1 = clampIndex(fi1, g.width);
-  const int j0 = std::max(clampIndex(fj0, g.height), rowBegin);
-  const int j1 = std::min(clampIndex(fj1, g.height), rowEnd - 1);
+  const int i0 = clampIndex(e.fi0, g.width), i1 = clampIndex(e.fi1, g.width);
+  const int j0 = std::max(clampIndex(e.fj0, g.height), rowBegin);
+  const int j1 = std::min(clampIndex(e.fj1, g.height), rowEnd - 1);
   const Poly tri = triangle(a, b, c);
   for (int j = j0; j <= j1; ++j) {
     Poly t, row;
@@ -155,11 +166,8 @@ double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0,
 void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
                 double* fb, int rowBegin, int rowEnd, double degenerateArea) {
   const double area = std::fabs(signedArea(a, b, c));
-  const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
-  const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
-  const double fi0 = (umin - g.u0) / g.du, fi1 = (umax - g.u0) / g.du;
-  const double fj0 = (vmin - g.v0) / g.dv, fj1 = (vmax - g.v0) / g.dv;
-  if (fi1 < 0 || fj1 < 0 || fi0 >= g.width || fj0 >= g.height) return; // off the film
+  const PixelExtent e = pixelExtent(g, a, b, c);
+  if (e.offFilm(g)) return;
   // The sensitive square of pixel i spans [i + lo, i + hi] pixels (0 and 1 at
   // a fill factor of 1, where the clip lines below are the pixel's edges).
   const double lo = 0.5 * (1.0 - std::sqrt(g.fillFactor)), hi = 1.0 - lo;
@@ -176,10 +184,10 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
   }
   // Entirely inside one pixel (fully on the film) that senses all of it: no
   // clipping needed.
-  if (g.fillFactor == 1.0 && fi0 >= 0 && fj0 >= 0 && fi1 < g.width && fj1 < g.height &&
-      int(fi0) == int(fi1) && int(fj0) == int(fj1)) {
-    if (int(fj0) >= rowBegin && int(fj0) < rowEnd)
-      fb[std::size_t(fj0) * std::size_t(g.width) + std::size_t(fi0)] += power;
+  if (g.fillFactor == 1.0 && e.fi0 >= 0 && e.fj0 >= 0 && e.fi1 < g.width && e.fj1 < g.height &&
+      int(e.fi0) == int(e.fi1) && int(e.fj0) == int(e.fj1)) {
+    if (int(e.fj0) >= rowBegin && int(e.fj0) < rowEnd)
+      fb[std::size_t(e.fj0) * std::size_t(g.width) + std::size_t(e.fi0)] += power;
     return;
   }
   const double scale = power / area;

@@ -6,24 +6,14 @@
 // conforming (no hanging vertex, no crack) and never bisects a beam past the
 // depth of the one that asked for it.
 #include "schlieren/beams/BeamMesh.h"
-#include "schlieren/sensor/Rasterizer.h"
+#include "schlieren/beams/BeamRefinementSettings.h"
+#include "schlieren/support/Point2.h"
 
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
 
 namespace schlieren {
-
-enum class BeamRefinementMode { Uniform, Adaptive };
-
-struct BeamRefinementSettings {
-  BeamRefinementMode mode = BeamRefinementMode::Uniform;
-  double tolerance = 0.01; // estimated irradiance error, units of the undisturbed background
-  int maxLevels = 3;       // a level halves a beam's edges (two bisections)
-  void validate() const;   // throws InvalidInput naming RefinementTolerance, MaxRefinementLevels
-};
-
-inline constexpr int kMaxRefinementLevels = 12;
 
 // The beam mesh with what bisection needs: each beam's depth (bisections
 // since the initial mesh) and the beams on each edge (so closure finds the

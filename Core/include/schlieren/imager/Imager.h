@@ -6,6 +6,7 @@
 // irradiance A_src / |A_det| over its triangle (undisturbed light = 1).
 #include "schlieren/beams/BeamMesh.h"
 #include "schlieren/beams/BeamRefinement.h"
+#include "schlieren/imager/ImagerSettings.h"
 #include "schlieren/optics/Optics.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/sensor/Rasterizer.h"
@@ -16,69 +17,11 @@
 
 namespace schlieren {
 
-// Image axes for a view along world axis `axis` (0 x, 1 y, 2 z), whatever the
-// sign of the view direction: (y, z) for x, (z, x) for y, (x, y) for z. The image
-// lies in world coordinates, so pixel (i, j) images the focus-plane point at
-// u = origin[0] + i spacing[0] along the first, v likewise along the second.
-inline std::array<int, 2> imageAxes(int axis) {
-  return {(axis + 1) % 3, (axis + 2) % 3};
-}
-
-enum class Sampling {
-  Box,     // exact pixel/triangle overlap area (the default)
-  Impulse, // pixel centres only: for comparison
-};
-
 // Optics between the medium and the film: an object with
 //   bool apply(Ray& ray) const;   // false: the ray is blocked
 // applied to each vertex ray after it leaves the medium. The default passes all.
 struct NoOptics {
   bool apply(Ray&) const { return true; }
-};
-
-struct ShadowgraphConfig {
-  int axis = 2;                      // view along world x (0), y (1) or z (2)
-  bool negativeDirection = false;    // light travels towards -axis
-  int width = 512, height = 512;     // pixels along the image axes
-  double screenDistance = 0.0;       // m, focus plane from the medium's mid-plane, along the light
-  int beamSubdivision = 2;           // beam-mesh vertices per pixel edge, >= 1
-  BeamRefinementSettings refinement; // Adaptive: refine the beam mesh where the film shows it
-  double apertureMargin = 2.0;       // pixels of undisturbed light added around the launched light
-  double fillFactor = 1.0;           // light-sensitive share of each pixel, a centred square
-  Sampling sampling = Sampling::Box;
-  TraceSettings trace; // stepSize in metres
-  ExecutionSettings execution;
-  bool sourceMap = true; // the source-plane map: deflection and OPD per pixel
-  // How: false, from the film's own vertex rays, interpolated over the beams
-  // (SourceMap.h; a sampled source, whose beams are tilted, traces); true, a
-  // second trace of one ray per pixel centre.
-  bool sourceMapTraced = false;
-  // Image window (u0, v0, u1, v1) in world metres on the image axes; when
-  // unset (u1 <= u0), the medium's bounds projected along the view. Light is
-  // launched wherever it can land in it (see launchWindow).
-  std::array<double, 4> window{0, 0, 0, 0};
-  // The most ray steps one render may take, all passes together (see
-  // RenderWork::steps): beyond it the render is refused before it starts
-  // rather than run for an hour. 1e10 is about 25 minutes of one core (0.15 us
-  // a step); it passes a 2048^2 Standard render of a 256-cell-deep volume
-  // (4.0e9) and refuses 100000 source samples even at 16 x 16 pixels (1.4e10).
-  double maxRaySteps = 1e10;
-  // The farthest (m) a ray can land on the focus plane from its launch point,
-  // which sets how far around the window light is launched. NaN: the bound of
-  // a medium that has deflectionBound(axis), else 0 (the window and margin
-  // alone: right when the window holds the medium's projection). INFINITY:
-  // light over the whole projection.
-  double maxDisplacement = NAN;
-  // Throws InvalidInput for bad sizes, non-finite distances, or memory that would
-  // exceed what this machine has (the message gives both amounts).
-  void validate() const;
-  // Bytes the render will hold at its peak (rays, mesh, framebuffer, maps)
-  // with the film over `film` (u0, v0, u1, v1), m: the beam mesh's edge is
-  // min(du, dv) / beamSubdivision over the whole film, so thin pixels make a
-  // fine mesh. Without an argument over `window`, or, while that is unset, as
-  // if the pixels were square.
-  double estimatedBytes() const;
-  double estimatedBytes(const std::array<double, 4>& film) const;
 };
 
 // What a render will trace, estimated before it starts: each ray is taken to

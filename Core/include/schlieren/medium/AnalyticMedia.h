@@ -2,7 +2,6 @@
 // Graded-index media with closed-form ray paths (NUMERICS.md section 1), for
 // verifying the tracer independently of any grid. Each is valid inside its box.
 #include "schlieren/medium/Medium.h"
-#include "schlieren/optics/Snell.h"
 
 #include <cmath>
 

@@ -67,10 +67,6 @@ template <class T> inline void bsplineDerivativeWeights(T t, T d[4]) {
   d[3] = T(0.5) * t * t;
 }
 
-// The basis itself, beta3(x), and its derivative (for tests and references).
-double bsplineBasis(double x);
-double bsplineBasisDerivative(double x);
-
 // Sign of the mirror image of index k (odd data flip sign at each reflection).
 inline double mirrorSign(long k, long n, Mirror mirror, Parity parity) {
   if (parity == Parity::Even) return 1.0;

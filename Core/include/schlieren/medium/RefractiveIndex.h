@@ -5,6 +5,8 @@
 // Every sample is held to what a gas or liquid can be (the bounds in
 // GladstoneDale.h and IdealGas.h), so that a solver's fill value is named in
 // an error rather than traced.
+#include "schlieren/medium/IndexSettings.h"
+
 #include <array>
 #include <cstddef>
 #include <map>
@@ -33,17 +35,6 @@ struct GasSamples {
   // (unset: dims) that they enter at index firstIndex: a slab of a volume.
   std::size_t firstIndex = 0;
   std::array<int, 3> wholeDims{0, 0, 0};
-};
-
-// The settings, under the names of the filter's properties.
-struct IndexSettings {
-  double wavelength = 532e-9;            // Wavelength: vacuum, m, 0.2e-6 .. 2e-6
-  double gladstoneDaleCoefficient = 0.0; // GladstoneDaleCoefficient: m^3/kg without species; 0: air
-  double gasConstant = 287.05;           // GasConstant: J/(kg K), ideal gas without species
-  double backgroundPressure = 0.0;       // BackgroundPressure: Pa added to the pressure
-  std::string speciesCoefficients;       // SpeciesCoefficients: see parseSpeciesCoefficients
-  // Throws InvalidInput naming the property, its range and the value.
-  void validate() const;
 };
 
 struct IndexField {

@@ -2,6 +2,7 @@
 // A refractive-index field sampled on a uniform grid and reconstructed with
 // cardinal cubic B-splines: n and grad n anywhere inside the grid's bounds.
 #include "schlieren/medium/BSpline.h"
+#include "schlieren/medium/GradientSettings.h"
 #include "schlieren/medium/Grid.h"
 #include "schlieren/medium/Lattice.h"
 #include "schlieren/medium/Medium.h"
@@ -16,12 +17,6 @@
 #include <vector>
 
 namespace schlieren {
-
-enum class GradientMethod {
-  SplineDerivative, // analytic derivative of the spline of n: 1 channel stored
-  GridGradient,     // 4th-order central differences on the grid, splined like n: 4 channels
-  Spectral,         // cosine-series derivatives on the grid, splined like n: 4 channels
-};
 
 // Scalar is the coefficient storage type (float or double).
 //
@@ -96,7 +91,6 @@ public:
                                      double ambient, double spacing);
   static constexpr int padding() { return kPad; }
   const UniformGrid& grid() const { return grid_; }
-  GradientMethod gradientMethod() const { return method_; }
   std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }
   // Bytes held at the peak of building from `samples` values of n (besides
   // the caller's): the spline derivative prefilters its coefficients in place
@@ -173,18 +167,19 @@ private:
     D[2] = S * (Scalar(2) - Scalar(1.5) * S);
     D[3] = Scalar(0.5) * T2;
   }
+  // The four taps' weights on one axis, from weights3's W or D.
+  static Lanes onAxis(const Lanes L[4], int axis) {
+    const Lanes v = {L[0][axis], L[1][axis], L[2][axis], L[3][axis]};
+    return v;
+  }
 
   MediumSample sampleSpline(const Vec3& u) const {
     Scalar t[3];
     const Scalar* base = taps(u, 1, t);
     Lanes W[4], D[4];
     weights3(t, W, D);
-    const Scalar wy[4] = {W[0][1], W[1][1], W[2][1], W[3][1]},
-                 dy[4] = {D[0][1], D[1][1], D[2][1], D[3][1]},
-                 wz[4] = {W[0][2], W[1][2], W[2][2], W[3][2]},
-                 dz[4] = {D[0][2], D[1][2], D[2][2], D[3][2]};
-    const Lanes wx = {W[0][0], W[1][0], W[2][0], W[3][0]},
-                dx = {D[0][0], D[1][0], D[2][0], D[3][0]};
+    const Lanes wx = onAxis(W, 0), dx = onAxis(D, 0), wy = onAxis(W, 1), dy = onAxis(D, 1),
+                wz = onAxis(W, 2), dz = onAxis(D, 2);
     // Separably: each z-slab's x-rows summed over y with wy and dy, then the
     // slabs over z, giving x-rows weighted by (wy wz), (dy wz) and (wy dz).
     Lanes a = {}, b = {}, c = {};
@@ -215,9 +210,7 @@ private:
     const Scalar* base = taps(u, 4, t);
     Lanes W[4], D[4];
     weights3(t, W, D);
-    const Scalar wx[4] = {W[0][0], W[1][0], W[2][0], W[3][0]},
-                 wy[4] = {W[0][1], W[1][1], W[2][1], W[3][1]},
-                 wz[4] = {W[0][2], W[1][2], W[2][2], W[3][2]};
+    const Lanes wx = onAxis(W, 0), wy = onAxis(W, 1), wz = onAxis(W, 2);
     // One (y, z) row is 4 x-taps x 4 channels = 16 contiguous values, taken as
     // two 8-wide halves (x-taps 0-1 and 2-3); summed over y, then over z.
     Half acc0 = {}, acc1 = {};

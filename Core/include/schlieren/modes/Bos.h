@@ -12,33 +12,13 @@
 // pixel. A uniform deflection eps shifts what a pixel sees by
 // BackgroundDistance x eps.
 #include "schlieren/imager/Imager.h"
+#include "schlieren/modes/BosSettings.h"
 
 #include <array>
 #include <functional>
 #include <vector>
 
 namespace schlieren {
-
-struct BackgroundPattern {
-  // Random dots: square cells of side dotSize (m; 0: 3 pixels) on a lattice
-  // from the film window's corner, each a dark dot (0) with probability
-  // dotDensity, else white (1); cell (i, j) draws from (seed, i, j) alone.
-  double dotSize = 0.0;
-  double dotDensity = 0.5;
-  int seed = 0;
-  // A greyscale image (imageWidth x imageHeight, u fastest, 0 .. 1) stretched
-  // over the film window and mirrored beyond it; used when not empty.
-  int imageWidth = 0, imageHeight = 0;
-  std::vector<double> image;
-};
-
-struct BosSetup {
-  double backgroundDistance = 0.5; // m before the volume's mid-plane, on the source side
-  BackgroundPattern pattern;
-  // Throws InvalidInput naming BackgroundDistance, DotSize, DotDensity,
-  // PatternSeed or BackgroundImage.
-  void validate() const;
-};
 
 // `irradiance`: the background seen through the medium; `referenceIrradiance`:
 // without it (white = 1). `power` in camera-side area (m^2): source, the

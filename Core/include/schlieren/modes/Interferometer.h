@@ -16,21 +16,11 @@
 // than pi across a beam is beyond what its vertices resolve (use a finer
 // BeamSubdivision).
 #include "schlieren/imager/Imager.h"
+#include "schlieren/modes/InterferometerSettings.h"
 
 #include <array>
 
 namespace schlieren {
-
-struct InterferometerSetup {
-  double wavelength = 532e-9;       // vacuum, m (the scene's Wavelength)
-  std::array<double, 2> tilt{0, 0}; // reference wave towards +u and +v, rad (ReferenceTilt)
-  // Throws InvalidInput naming Wavelength or ReferenceTilt.
-  void validate() const;
-};
-
-// Largest |ReferenceTilt| component accepted, rad: beyond it the paraxial
-// phase t . x no longer describes a tilted plane wave.
-inline constexpr double kMaxReferenceTilt = 0.1;
 
 // The interferogram as `irradiance`; `power` is the object arm's budget (the
 // shadowgraph's), the source-plane map as for the shadowgraph.

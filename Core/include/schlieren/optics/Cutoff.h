@@ -1,7 +1,8 @@
 #pragma once
 // Cutoffs in the focal plane of the schlieren head, one type per shape.
 //
-// The user describes a cutoff with the plain `Cutoff` struct; before tracing
+// The user describes a cutoff with the plain `Cutoff` struct (BenchSettings.h);
+// before tracing
 // it is resolved once into the type of its shape (`ResolvedCutoff`), which
 // holds what tracing needs precomputed (the knife edge's offset and normal, the
 // stops' squared radii). Every shape type offers:
@@ -14,7 +15,8 @@
 //                      passes (the sampled source model);
 //   kAcrossOnly        true if transmission varies only across the edge normal.
 // A new shape is one more type here, listed in `CutoffType` in enum order.
-#include "schlieren/sensor/Rasterizer.h"
+#include "schlieren/optics/BenchSettings.h"
+#include "schlieren/support/Point2.h"
 
 #include <array>
 #include <cstddef>
@@ -22,29 +24,6 @@
 #include <vector>
 
 namespace schlieren {
-
-// The integer values are the VTK filter's and ParaView's CutoffShape.
-enum class CutoffShape {
-  None,
-  KnifeEdge,    // straight edge at `angle`; blocks the side the light is not deflected to
-  CircularStop, // opaque disc centred on the focal point (dark field)
-  AnnularStop,  // opaque ring between innerDiameter and outerDiameter
-  GradedFilter, // transmission ramping linearly across gradedWidth along the edge's normal
-  ColourWheel,  // clear colour filter: hue from the shift's direction, see cutoffs::ColourWheel
-};
-
-struct Cutoff {
-  CutoffShape shape = CutoffShape::KnifeEdge;
-  // Knife edge: the edge runs at `angle` (rad) from the image u axis, see
-  // EdgeFrame. Angle 0: edge along u, blocking from -v, so light deflected
-  // towards +v brightens. A slit source is aligned with the edge for every shape.
-  double angle = 0.0;
-  double blockedFraction = 0.5;                    // of the undisturbed source image, 0 .. 1
-  double outerDiameter = 0.0, innerDiameter = 0.0; // stops, m
-  double gradedWidth = 2e-3;                       // graded filter's ramp, m
-  double colourWheelRadius = 1e-3;                 // colour wheel's full-saturation radius, m
-  void validate() const;
-};
 
 // The edge's direction and its normal, normal = (-sin angle, cos angle). A knife
 // edge covers the side towards -normal; a slit's height runs along the normal.
@@ -54,8 +33,6 @@ struct EdgeFrame {
   double across(const Point2& p) const { return normal.u * p.u + normal.v * p.v; }
   double alongEdge(const Point2& p) const { return along.u * p.u + along.v * p.v; }
 };
-
-enum class SourceShape { Slit, Circle };
 
 // The undisturbed source image on the cutoff plane, centred on the focal point.
 struct SourceImage {

@@ -1,6 +1,7 @@
 #pragma once
 // Refraction at a sharp interface (lens surfaces, where grad n is undefined):
-// vector Snell's law, with total internal reflection as mirror reflection.
+// vector Snell's law, with total internal reflection as mirror reflection. The
+// surfaces' intersections are in Vec3.h.
 #include "schlieren/support/Vec3.h"
 
 #include <cmath>
@@ -24,30 +25,6 @@ inline bool refract(const Vec3& w, Vec3 normal, double n1, double n2, Vec3& out)
   }
   out = eta * w + (eta * cosi - std::sqrt(1.0 - sin2t)) * normal;
   return true;
-}
-
-// Nearest t > tMin where p + t d meets the sphere |x - centre| = radius (d unit);
-// false if it does not.
-inline bool intersectSphere(const Vec3& centre, double radius, const Vec3& p, const Vec3& d,
-                            double& t, double tMin = 0.0) {
-  const Vec3 oc = p - centre;
-  const double b = dot(oc, d), c = dot(oc, oc) - radius * radius;
-  const double disc = b * b - c;
-  if (disc < 0.0) return false;
-  const double s = std::sqrt(disc);
-  // Citardauq form for the near root keeps precision when b^2 >> c.
-  const double q = b > 0 ? -(b + s) : -(b - s);
-  double ta = q, tb = (q != 0.0) ? c / q : -b;
-  if (ta > tb) std::swap(ta, tb);
-  if (ta > tMin) {
-    t = ta;
-    return true;
-  }
-  if (tb > tMin) {
-    t = tb;
-    return true;
-  }
-  return false;
 }
 
 } // namespace schlieren

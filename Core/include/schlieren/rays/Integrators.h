@@ -2,18 +2,12 @@
 // Steps of the ray equation d/ds(n dr/ds) = grad n: two formulations, two
 // schemes, optional BFEC. Templated on the medium: no virtual call per step.
 #include "schlieren/medium/Medium.h"
+#include "schlieren/rays/TraceSettings.h"
 
 #include <type_traits>
 #include <utility>
 
 namespace schlieren {
-
-enum class RaySystem {
-  UnitDirection, // dr/ds = w, dw/ds = (grad n - (grad n . w) w)/n, |w| renormalised
-  OpticalVector, // classic "Euler" form, l = 0: dr/ds = v/n, dv/ds = grad n
-};
-
-enum class StepScheme { RK4, ForwardEuler };
 
 // Integration state. d is w (unit) for UnitDirection and v = n w for
 // OpticalVector; opl accumulates the optical path length, integral of n ds.

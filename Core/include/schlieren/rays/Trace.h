@@ -22,24 +22,6 @@ enum class RayStatus : std::uint8_t {
   NonFinite, // NaN or Inf appeared in the state
   Reversed,  // direction turned by more than 90 degrees in one step
 };
-const char* toString(RayStatus s);
-
-struct TraceSettings {
-  RaySystem system = RaySystem::UnitDirection;
-  StepScheme scheme = StepScheme::RK4;
-  bool bfec = false;
-  double stepSize = 0; // world units (metres), > 0; with a tolerance, the first and largest step
-  std::uint32_t maxSteps = 1u << 20;
-  bool stopOnReversal = true;
-  // Adaptive steps (RK4 only, no BFEC) when > 0: the direction error allowed
-  // over a path as long as the medium box's diagonal (rad), controlled per step
-  // by the embedded third-order estimate h/6 |k4 - f(y_n+1)|. Steps then grow
-  // where the field is calm and shrink at fronts, down to stepSize * 1e-4.
-  double tolerance = 0;
-  // Throws InvalidInput for a non-positive or non-finite step, zero maxSteps, or
-  // a tolerance with a scheme it does not support.
-  void validate() const;
-};
 
 // A ray as the caller sees it: position, unit direction, optical path so far.
 struct Ray {

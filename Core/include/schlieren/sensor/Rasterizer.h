@@ -3,6 +3,8 @@
 // pixel grid: each pixel receives power x (area of pixel and triangle) / (area
 // of triangle), computed by polygon clipping (the box filter). Folded triangles
 // (negative orientation, past a caustic) deposit the same way with |area|.
+#include "schlieren/support/Point2.h"
+
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -17,10 +19,6 @@ struct PixelGrid {
   int width = 0, height = 0;
   double u0 = 0, v0 = 0, du = 1, dv = 1;
   double fillFactor = 1.0;
-};
-
-struct Point2 {
-  double u = 0, v = 0;
 };
 
 // Signed area of triangle abc (positive counter-clockwise).

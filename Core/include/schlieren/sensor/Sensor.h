@@ -7,26 +7,12 @@
 // keyed by (seed, pixel index): it depends on nothing else, so the counts are
 // the same for any thread count and any order of the pixels.
 #include "schlieren/rays/TraceBatch.h"
+#include "schlieren/sensor/SensorSettings.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace schlieren {
-
-struct SensorSettings {
-  int bitDepth = 12;                 // 8, 10, 12, 14 or 16
-  double fullWellCapacity = 20000.0; // electrons at full scale
-  double backgroundLevel = 0.5;      // share of full scale that undisturbed light reaches
-  double gamma = 1.0;                // exponent of the count law
-  double readNoise = 0.0;            // electrons RMS
-  bool shotNoise = true;             // Poisson noise on the electrons
-  int noiseSeed = 0;                 // any value; the same seed gives the same noise
-  double fillFactor = 1.0;           // light-sensitive share of each pixel (the imager's)
-  // Throws InvalidInput naming the first setting out of range (by its property
-  // name: BitDepth, FullWellCapacity, ...), its range and its value.
-  void validate() const;
-  int maxCount() const { return (1 << bitDepth) - 1; }
-};
 
 // Uniform and normal draws of one pixel's stream: draw k of stream (seed,
 // pixel, channel) is a hash of those four numbers (SplitMix64's finaliser).

@@ -4,6 +4,7 @@
 // rasterisation) goes through parallelFor, so one ExecutionSettings decides the
 // thread count for all of them. Bodies treat each item on its own, so results
 // do not depend on how the range is cut, hence not on the thread count.
+#include "schlieren/support/ExecutionSettings.h"
 #include "schlieren/support/Progress.h"
 
 #include <tbb/blocked_range.h>
@@ -16,13 +17,6 @@
 #include <thread>
 
 namespace schlieren {
-
-struct ExecutionSettings {
-  int threads = 0;            // 0: all cores TBB offers; 1 behaves like serial
-  bool serial = false;        // plain loop on the calling thread (debugging)
-  std::size_t blockSize = 64; // rays per task
-  bool runsSerially() const { return serial || threads == 1; }
-};
 
 // Items [begin, end), handed out in pieces of at least `grain` items.
 struct IndexRange {

@@ -103,4 +103,28 @@ inline bool exitFace(const Box& b, const Vec3& p, const Vec3& d, int& axis, doub
   return true;
 }
 
+// Nearest t > tMin where p + t d meets the sphere |x - centre| = radius (d unit);
+// false if it does not.
+inline bool intersectSphere(const Vec3& centre, double radius, const Vec3& p, const Vec3& d,
+                            double& t, double tMin = 0.0) {
+  const Vec3 oc = p - centre;
+  const double b = dot(oc, d), c = dot(oc, oc) - radius * radius;
+  const double disc = b * b - c;
+  if (disc < 0.0) return false;
+  const double s = std::sqrt(disc);
+  // Citardauq form for the near root keeps precision when b^2 >> c.
+  const double q = b > 0 ? -(b + s) : -(b - s);
+  double ta = q, tb = (q != 0.0) ? c / q : -b;
+  if (ta > tb) std::swap(ta, tb);
+  if (ta > tMin) {
+    t = ta;
+    return true;
+  }
+  if (tb > tMin) {
+    t = tb;
+    return true;
+  }
+  return false;
+}
+
 } // namespace schlieren

@@ -5,15 +5,15 @@
 // knife edge's angle (degrees). Field names follow the property names users
 // type in ParaView and Python (`cutoff` is `Cutoff`), and so do the messages of
 // validateScene, which refuses every value out of range instead of clamping it.
-#include "schlieren/imager/Accuracy.h"
-#include "schlieren/imager/Imager.h"
-#include "schlieren/medium/RefractiveIndex.h"
-#include "schlieren/medium/SplineMedium.h"
-#include "schlieren/modes/Bos.h"
-#include "schlieren/modes/Interferometer.h"
-#include "schlieren/optics/Optics.h"
-#include "schlieren/rays/Integrators.h"
-#include "schlieren/sensor/Sensor.h"
+#include "schlieren/imager/ImagerSettings.h"
+#include "schlieren/medium/GradientSettings.h"
+#include "schlieren/medium/IndexSettings.h"
+#include "schlieren/modes/BosSettings.h"
+#include "schlieren/modes/InterferometerSettings.h"
+#include "schlieren/optics/BenchSettings.h"
+#include "schlieren/rays/TraceSettings.h"
+#include "schlieren/scene/Accuracy.h"
+#include "schlieren/sensor/SensorSettings.h"
 
 #include <array>
 #include <iosfwd>
@@ -71,10 +71,12 @@ struct Scene {
   Sampling sampling = Sampling::Box;
   Accuracy accuracy = Accuracy::Standard;
   CustomNumerics custom;
-  double knifeEdgeAngle = 0; // degrees from u; sets bench.cutoff.angle
+  // The knife edge's angle, degrees (Cutoff::angle says which way it turns):
+  // the bench's own cutoff.angle is not read, resolveScene sets it from this.
+  double knifeEdgeAngle = 0;
   SchlierenSetup bench = defaultBench();
-  // Interferometry: the reference wave's tilt towards +u and +v, rad (0 0:
-  // the infinite fringe); the wavelength is medium.wavelength.
+  // Interferometry: the reference wave's tilt, rad (InterferometerSetup::tilt;
+  // 0 0: the infinite fringe); the wavelength is medium.wavelength.
   std::array<double, 2> referenceTilt{0, 0};
   // Background-oriented schlieren: the background's distance and its random
   // dots (BackgroundDistance, DotSize, DotDensity, PatternSeed), or the
@@ -124,15 +126,8 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
 // Settings out of range give 0 .. 2.
 std::array<double, 2> greyRange(const Scene& scene);
 
-// Every setting with its unit, one per line after `indent` (VTK's PrintSelf).
+// Every setting with its unit and the names users see, one per line after
+// `indent` (VTK's PrintSelf).
 void printScene(std::ostream& os, const Scene& scene, const std::string& indent);
-
-// Names users see, by enumeration value.
-const char* viewAxisName(int viewAxis);      // "+X" .. "-Z"
-const char* accuracyName(Accuracy accuracy); // "Draft" .. "Custom"
-const char* gradientName(GradientMethod method);
-const char* sensorName(SensorType sensor);      // "Irradiance", "Camera"
-const char* filmPlaneName(FilmPlane placement); // "Focus Plane", "XY Plane"
-const char* modeName(ImagingMode mode);         // "Shadowgraph" .. "Background Oriented Schlieren"
 
 } // namespace schlieren

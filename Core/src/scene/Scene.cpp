@@ -1,10 +1,12 @@
-#include "schlieren/imager/Scene.h"
+#include "schlieren/scene/Scene.h"
 
 #include "schlieren/optics/Cutoff.h"
+#include "schlieren/optics/Optics.h"
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
 
 #include <cmath>
+#include <iterator>
 #include <ostream>
 #include <sstream>
 
@@ -37,28 +39,60 @@ void finite(const char* name, double value) {
   s << name << " must be finite, got " << value;
   refuse(s.str());
 }
-// An enumeration stored from an int: its value must be one of `count`.
-template <class E> void choice(const char* name, E value, int count, const char* names) {
-  const int v = static_cast<int>(value);
-  if (v >= 0 && v < count) return;
+
+// The names users see of each enumeration, in the order of its values: the
+// messages of validateScene and the name functions read these alone.
+constexpr const char* kDensitySourceNames[] = {"Density Array", "Ideal Gas"};
+constexpr const char* kGradientNames[] = {"Spline Derivative", "Finite Difference", "Spectral"};
+constexpr const char* kIntegratorNames[] = {"Taylor RK4", "Euler RK4"};
+constexpr const char* kRefinementNames[] = {"Uniform", "Adaptive"};
+constexpr const char* kModeNames[] = {"Shadowgraph", "Schlieren", "Interferometry",
+                                      "Background Oriented Schlieren"};
+constexpr const char* kViewAxisNames[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+constexpr const char* kFilmPlaneNames[] = {"Focus Plane", "XY Plane"};
+constexpr const char* kSensorNames[] = {"Irradiance", "Camera"};
+constexpr const char* kSamplingNames[] = {"Box", "Impulse"};
+constexpr const char* kAccuracyNames[] = {"Draft", "Standard", "Reference", "Custom"};
+constexpr const char* kLensModelNames[] = {"Ideal", "Thick"};
+constexpr const char* kSourceShapeNames[] = {"Slit", "Circle"};
+constexpr const char* kSourceModelNames[] = {"Analytic", "Sampled"};
+static_assert(std::size(kModeNames) == kImagingModeCount, "one name per imaging mode");
+
+// Entry `value` of a table, "unknown" outside it.
+template <class E, std::size_t N> const char* nameIn(const char* const (&names)[N], E value) {
+  const int k = static_cast<int>(value);
+  return k >= 0 && k < int(N) ? names[k] : "unknown";
+}
+
+// An enumeration stored from an int: its value must be one of the `count`
+// that nameAt(k) names.
+template <class F> void choiceOf(const char* property, int value, int count, F nameAt) {
+  if (value >= 0 && value < count) return;
   std::ostringstream s;
-  s << name << " must be one of " << names << ", got " << v;
+  s << property << " must be one of";
+  for (int k = 0; k < count; ++k)
+    s << (k ? ", " : " ") << k << " (" << nameAt(k) << ")";
+  s << ", got " << value;
   refuse(s.str());
+}
+template <class E, std::size_t N>
+void choice(const char* property, E value, const char* const (&names)[N]) {
+  choiceOf(property, static_cast<int>(value), int(N), [&](int k) { return names[k]; });
 }
 
 void validateMedium(const MediumSettings& m) {
-  choice("DensitySource", m.densitySource, 2, "0 (Density Array), 1 (Ideal Gas)");
+  choice("DensitySource", m.densitySource, kDensitySourceNames);
   m.IndexSettings::validate();
   inRange("Upsampling", m.upsampling, 1, kMaxUpsampling);
-  choice("Gradient", m.gradient, 3, "0 (Spline Derivative), 1 (Finite Difference), 2 (Spectral)");
+  choice("Gradient", m.gradient, kGradientNames);
 }
 
 void validateCustom(const CustomNumerics& c) {
   inRange("StepSize", c.stepSize, kMinStepCells, kMaxStepCells, " cells");
   inRange("BeamSubdivision", c.beamSubdivision, 1, kMaxBeamSubdivision);
-  choice("Integrator", c.integrator, 2, "0 (Taylor RK4), 1 (Euler RK4)");
+  choice("Integrator", c.integrator, kIntegratorNames);
   inRange("SourceSamples", c.sourceSamples, 1, kMaxSourceSamples);
-  choice("BeamRefinement", c.refinement.mode, 2, "0 (Uniform), 1 (Adaptive)");
+  choice("BeamRefinement", c.refinement.mode, kRefinementNames);
   c.refinement.validate();
 }
 
@@ -77,25 +111,31 @@ void validateWindow(const std::array<double, 4>& w) {
 void validateBench(const Scene& scene) {
   const SchlierenSetup& b = scene.bench;
   positive("FocalLength", b.lens.focalLength, " m");
-  choice("LensModel", b.lens.model, 2, "0 (Ideal), 1 (Thick)");
+  choice("LensModel", b.lens.model, kLensModelNames);
   positive("LensDistance", b.lens.distance, " m");
   if (!(std::isfinite(b.lens.aperture) && b.lens.aperture >= 0)) {
     std::ostringstream s;
     s << "LensAperture must be finite and >= 0 m (0: unlimited), got " << b.lens.aperture;
     refuse(s.str());
   }
-  if (int(b.cutoff.shape) < 0 || int(b.cutoff.shape) >= kCutoffShapeCount) {
-    std::ostringstream s;
-    s << "CutoffShape must be one of";
-    for (int k = 0; k < kCutoffShapeCount; ++k)
-      s << (k ? ", " : " ") << k << " (" << cutoffName(k) << ")";
-    s << ", got " << int(b.cutoff.shape);
-    refuse(s.str());
-  }
+  choiceOf("CutoffShape", int(b.cutoff.shape), kCutoffShapeCount,
+           [](int k) { return cutoffName(k); });
   finite("KnifeEdgeAngle", scene.knifeEdgeAngle);
-  choice("SourceShape", b.source.shape, 2, "0 (Slit), 1 (Circle)");
+  choice("SourceShape", b.source.shape, kSourceShapeNames);
   positive("SourceSize", b.source.size, " m");
-  choice("SourceModel", b.source.model, 2, "0 (Analytic), 1 (Sampled)");
+  choice("SourceModel", b.source.model, kSourceModelNames);
+}
+
+} // namespace
+
+namespace {
+
+// The bench as the optics take it: the knife edge's angle is knifeEdgeAngle,
+// in radians. The one place degrees become radians.
+SchlierenSetup benchInRadians(const Scene& scene) {
+  SchlierenSetup bench = scene.bench;
+  bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
+  return bench;
 }
 
 } // namespace
@@ -109,9 +149,8 @@ SchlierenSetup Scene::defaultBench() {
 
 void validateScene(const Scene& scene) {
   validateMedium(scene.medium);
-  choice("Mode", scene.mode, kImagingModeCount,
-         "0 (Shadowgraph), 1 (Schlieren), 2 (Interferometry), 3 (Background Oriented Schlieren)");
-  inRange("ViewAxis", scene.viewAxis, 0, 5);
+  choice("Mode", scene.mode, kModeNames);
+  inRange("ViewAxis", scene.viewAxis, 0, int(std::size(kViewAxisNames)) - 1);
   for (int side : scene.imageResolution) {
     if (side < 1 || side > kMaxImageSide) {
       std::ostringstream s;
@@ -123,11 +162,11 @@ void validateScene(const Scene& scene) {
   finite("ScreenDistance", scene.screenDistance);
   positive("LengthScale", scene.lengthScale, " m per dataset unit");
   validateWindow(scene.imageWindow);
-  choice("FilmPlane", scene.filmPlane, 2, "0 (Focus Plane), 1 (XY Plane)");
-  choice("Sensor", scene.sensor, 2, "0 (Irradiance), 1 (Camera)");
+  choice("FilmPlane", scene.filmPlane, kFilmPlaneNames);
+  choice("Sensor", scene.sensor, kSensorNames);
   if (scene.sensor == SensorType::Camera) scene.camera.validate();
-  choice("Sampling", scene.sampling, 2, "0 (Box), 1 (Impulse)");
-  choice("Accuracy", scene.accuracy, 4, "0 (Draft), 1 (Standard), 2 (Reference), 3 (Custom)");
+  choice("Sampling", scene.sampling, kSamplingNames);
+  choice("Accuracy", scene.accuracy, kAccuracyNames);
   if (scene.accuracy == Accuracy::Custom) validateCustom(scene.custom);
   if (scene.mode == ImagingMode::Schlieren) validateBench(scene);
   if (scene.mode == ImagingMode::Interferometry)
@@ -166,8 +205,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
   ShadowgraphConfig& c = r.config;
   c.sampling = scene.sampling;
   if (scene.sensor == SensorType::Camera) c.fillFactor = scene.camera.fillFactor;
-  r.bench = scene.bench;
-  r.bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
+  r.bench = benchInRadians(scene);
   r.interferometer = {scene.medium.wavelength, scene.referenceTilt};
   r.bos = scene.bos;
   if (scene.accuracy == Accuracy::Custom) {
@@ -196,60 +234,21 @@ std::array<double, 2> greyRange(const Scene& scene) {
   if (scene.mode == ImagingMode::Interferometry) return {0.0, 1.0}; // fringes about 1 / 2
   if (scene.mode == ImagingMode::BackgroundOrientedSchlieren) return {0.0, 1.0}; // the pattern
   if (scene.mode != ImagingMode::Schlieren) return {0.0, 2.0};
-  SchlierenSetup bench = scene.bench;
-  bench.cutoff.angle = scene.knifeEdgeAngle * kDegree;
   try {
     // The undisturbed source image's passing share: the background.
-    const double background = resolveCutoff(bench).passing({0.0, 0.0});
+    const double background = resolveCutoff(benchInRadians(scene)).passing({0.0, 0.0});
     return {0.0, background > 1e-3 ? 2.0 * background : 1.0};
   } catch (const InvalidInput&) {
     return {0.0, 2.0};
   }
 }
 
-const char* viewAxisName(int viewAxis) {
-  static const char* const names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
-  return viewAxis >= 0 && viewAxis < 6 ? names[viewAxis] : "unknown";
-}
-
-const char* accuracyName(Accuracy accuracy) {
-  static const char* const names[] = {"Draft", "Standard", "Reference", "Custom"};
-  const int k = static_cast<int>(accuracy);
-  return k >= 0 && k < 4 ? names[k] : "unknown";
-}
-
-const char* gradientName(GradientMethod method) {
-  static const char* const names[] = {"Spline Derivative", "Finite Difference", "Spectral"};
-  const int k = static_cast<int>(method);
-  return k >= 0 && k < 3 ? names[k] : "unknown";
-}
-
-const char* sensorName(SensorType sensor) {
-  return sensor == SensorType::Camera
-             ? "Camera"
-             : (sensor == SensorType::Irradiance ? "Irradiance" : "unknown");
-}
-
-const char* modeName(ImagingMode mode) {
-  static const char* const names[] = {"Shadowgraph", "Schlieren", "Interferometry",
-                                      "Background Oriented Schlieren"};
-  const int k = static_cast<int>(mode);
-  return k >= 0 && k < kImagingModeCount ? names[k] : "unknown";
-}
-
-const char* filmPlaneName(FilmPlane placement) {
-  return placement == FilmPlane::XY
-             ? "XY Plane"
-             : (placement == FilmPlane::FocusPlane ? "Focus Plane" : "unknown");
-}
-
 namespace {
 
 void printMedium(std::ostream& os, const MediumSettings& m, const std::string& in) {
-  os << in << "DensitySource: "
-     << (m.densitySource == DensitySource::IdealGas
-             ? "Ideal Gas (input arrays 1: pressure, 2: temperature)"
-             : "Density Array (input array 0)")
+  os << in << "DensitySource: " << nameIn(kDensitySourceNames, m.densitySource)
+     << (m.densitySource == DensitySource::IdealGas ? " (input arrays 1: pressure, 2: temperature)"
+                                                    : " (input array 0)")
      << "\n";
   os << in << "GasConstant: " << m.gasConstant << " J/(kg K)\n";
   os << in << "BackgroundPressure: " << m.backgroundPressure << " Pa\n";
@@ -258,14 +257,14 @@ void printMedium(std::ostream& os, const MediumSettings& m, const std::string& i
   os << in << "GladstoneDaleCoefficient: " << m.gladstoneDaleCoefficient
      << (m.gladstoneDaleCoefficient > 0 ? " m^3/kg\n" : " (air at the wavelength)\n");
   os << in << "Wavelength: " << m.wavelength << " m\n";
-  os << in << "Gradient: " << gradientName(m.gradient) << "\n";
+  os << in << "Gradient: " << nameIn(kGradientNames, m.gradient) << "\n";
   os << in << "Upsampling: " << m.upsampling << "\n";
 }
 
 void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) {
   const CustomNumerics& n = scene.custom;
-  os << in << "Sampling: " << (scene.sampling == Sampling::Impulse ? "Impulse" : "Box") << "\n";
-  os << in << "Accuracy: " << accuracyName(scene.accuracy);
+  os << in << "Sampling: " << nameIn(kSamplingNames, scene.sampling) << "\n";
+  os << in << "Accuracy: " << nameIn(kAccuracyNames, scene.accuracy);
   if (scene.accuracy != Accuracy::Custom) {
     // The preset's numbers as the core sets them (a cell of 1: steps in cells).
     ShadowgraphConfig preset;
@@ -282,20 +281,17 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
   os << "\n";
   os << in << "BeamSubdivision: " << n.beamSubdivision << "\n";
   os << in << "StepSize: " << n.stepSize << " cells\n";
-  os << in
-     << "Integrator: " << (n.integrator == RaySystem::OpticalVector ? "Euler RK4" : "Taylor RK4")
-     << "\n";
+  os << in << "Integrator: " << nameIn(kIntegratorNames, n.integrator) << "\n";
   os << in << "BFEC: " << (n.bfec ? "On" : "Off") << "\n";
   os << in << "SourceSamples: " << n.sourceSamples << "\n";
-  os << in << "BeamRefinement: "
-     << (n.refinement.mode == BeamRefinementMode::Adaptive ? "Adaptive" : "Uniform") << "\n";
+  os << in << "BeamRefinement: " << nameIn(kRefinementNames, n.refinement.mode) << "\n";
   os << in << "RefinementTolerance: " << n.refinement.tolerance << "\n";
   os << in << "MaxRefinementLevels: " << n.refinement.maxLevels << "\n";
 }
 
 void printSensor(std::ostream& os, const Scene& scene, const std::string& in) {
   const SensorSettings& c = scene.camera;
-  os << in << "Sensor: " << sensorName(scene.sensor) << "\n";
+  os << in << "Sensor: " << nameIn(kSensorNames, scene.sensor) << "\n";
   os << in << "BitDepth: " << c.bitDepth << " bits\n";
   os << in << "FullWellCapacity: " << c.fullWellCapacity << " electrons\n";
   os << in << "BackgroundLevel: " << c.backgroundLevel << " of full scale\n";
@@ -316,12 +312,10 @@ void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
   os << in << "StopInnerDiameter: " << b.cutoff.innerDiameter << " m\n";
   os << in << "GradedWidth: " << b.cutoff.gradedWidth << " m\n";
   os << in << "ColourWheelRadius: " << b.cutoff.colourWheelRadius << " m\n";
-  os << in << "SourceShape: " << (b.source.shape == SourceShape::Circle ? "Circle" : "Slit")
-     << "\n";
+  os << in << "SourceShape: " << nameIn(kSourceShapeNames, b.source.shape) << "\n";
   os << in << "SourceSize: " << b.source.size << " m\n";
-  os << in << "SourceModel: " << (b.source.model == SourceModel::Sampled ? "Sampled" : "Analytic")
-     << "\n";
-  os << in << "LensModel: " << (b.lens.model == LensModel::Thick ? "Thick" : "Ideal") << "\n";
+  os << in << "SourceModel: " << nameIn(kSourceModelNames, b.source.model) << "\n";
+  os << in << "LensModel: " << nameIn(kLensModelNames, b.lens.model) << "\n";
   os << in << "LensDistance: " << b.lens.distance << " m\n";
   os << in << "LensRadius1: " << b.lens.radius1 << " m\n";
   os << in << "LensRadius2: " << b.lens.radius2 << " m\n";
@@ -334,17 +328,21 @@ void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
 
 void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
   printMedium(os, scene.medium, in);
-  os << in << "Mode: " << modeName(scene.mode) << "\n";
+  os << in << "Mode: " << nameIn(kModeNames, scene.mode) << "\n";
   os << in << "ReferenceTilt: " << scene.referenceTilt[0] << " " << scene.referenceTilt[1]
      << " rad\n";
   const BackgroundPattern& p = scene.bos.pattern;
   os << in << "BackgroundDistance: " << scene.bos.backgroundDistance << " m\n";
   os << in << "BackgroundImage: "
      << (scene.backgroundImage.empty() ? "(none: random dots)" : scene.backgroundImage) << "\n";
-  os << in << "DotSize: " << p.dotSize << (p.dotSize > 0 ? " m\n" : " (3 pixels)\n");
+  os << in << "DotSize: " << p.dotSize;
+  if (p.dotSize > 0)
+    os << " m\n";
+  else
+    os << " (" << kDefaultDotPixels << " pixels)\n";
   os << in << "DotDensity: " << p.dotDensity << "\n";
   os << in << "PatternSeed: " << p.seed << "\n";
-  os << in << "ViewAxis: " << viewAxisName(scene.viewAxis) << "\n";
+  os << in << "ViewAxis: " << nameIn(kViewAxisNames, scene.viewAxis) << "\n";
   os << in << "ImageResolution: " << scene.imageResolution[0] << " " << scene.imageResolution[1]
      << "\n";
   os << in << "ScreenDistance: " << scene.screenDistance << " m\n";
@@ -353,7 +351,7 @@ void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
   os << in << "ImageWindow: " << w[0] << " " << w[1] << " " << w[2] << " " << w[3]
      << (w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0 ? " (the volume's projection)\n"
                                                           : " dataset units\n");
-  os << in << "FilmPlane: " << filmPlaneName(scene.filmPlane) << "\n";
+  os << in << "FilmPlane: " << nameIn(kFilmPlaneNames, scene.filmPlane) << "\n";
   printSensor(os, scene, in);
   printNumerics(os, scene, in);
   printBench(os, scene, in);

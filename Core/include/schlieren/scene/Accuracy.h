@@ -1,0 +1,58 @@
+#pragma once
+// Accuracy presets, so a user need not tune numerics: each fixes the trace's
+// direction-error tolerance (adaptive RK4 steps, which follow the field), the
+// beam subdivision and refinement, and the extended source's sample count.
+// Every preset refines its beams adaptively. On a thin shell with caustics
+// (the beam-adaptive benchmark, against uniform subdivision 16) that gives
+// Draft 1.3e-2 RMS (7.5e-2 uniform), Standard 6.1e-3 (1.6e-2) in 7 % of
+// uniform subdivision 8's time and Reference 5.9e-4 (3.8e-3), below
+// subdivision 8's 7.7e-4 (see Benchmarks/README.md).
+#include "schlieren/imager/ImagerSettings.h"
+#include "schlieren/optics/BenchSettings.h"
+
+namespace schlieren {
+
+enum class Accuracy {
+  Draft,     // coarse and quick
+  Standard,  // the default
+  Reference, // for comparisons
+  Custom,    // the numerics as the user sets them (Scene::custom)
+};
+
+// The numbers of each preset, in the order of Accuracy's values.
+struct AccuracyPreset {
+  double tolerance; // the trace's direction error, rad
+  double stepCells; // first and largest step, cells
+  int beamSubdivision;
+  double refineTo;  // beams bisected to this estimated error of the background
+  int refineLevels; // within this many levels
+  int sourceSamples;
+};
+// Draft's steps reach 2 cells; Standard's and Reference's stop at 1, where
+// each step integrates one spline piece (Trace.h's alignedStep): the step
+// error estimate does not see what a step across a knot misses.
+inline constexpr AccuracyPreset kAccuracyPresets[3] = {
+    {1e-5, 2.0, 1, 0.1, 2, 64},     // Draft
+    {1e-7, 1.0, 2, 0.03, 1, 256},   // Standard
+    {1e-9, 1.0, 4, 0.003, 2, 1024}, // Reference
+};
+
+// Sets config.trace (scheme RK4, no BFEC, adaptive with the preset's
+// tolerance and first and largest step in cells of `cellSize` metres),
+// config.beamSubdivision and refinement and, if given, the source's sample
+// count. Custom leaves them as they are.
+inline void applyAccuracy(Accuracy a, double cellSize, ShadowgraphConfig& config,
+                          SchlierenSetup* bench = nullptr) {
+  const int k = int(a);
+  if (k < 0 || k > 2) return;
+  const AccuracyPreset& p = kAccuracyPresets[k];
+  config.trace.scheme = StepScheme::RK4;
+  config.trace.bfec = false;
+  config.trace.tolerance = p.tolerance;
+  config.trace.stepSize = p.stepCells * cellSize;
+  config.beamSubdivision = p.beamSubdivision;
+  config.refinement = {BeamRefinementMode::Adaptive, p.refineTo, p.refineLevels};
+  if (bench) bench->source.samples = p.sourceSamples;
+}
+
+} // namespace schlieren
