@@ -1,11 +1,13 @@
 #pragma once
 // The interferometer's reference wave (Interferometer.h renders the fringes).
+#include "schlieren/medium/IndexSettings.h"
+
 #include <array>
 
 namespace schlieren {
 
 struct InterferometerSetup {
-  double wavelength = 532e-9;       // vacuum, m (the scene's Wavelength)
+  double wavelength = kDefaultWavelength; // vacuum, m (the scene's Wavelength)
   std::array<double, 2> tilt{0, 0}; // the reference wave's, rad (ReferenceTilt; signs: imageAxes)
   // Throws InvalidInput naming Wavelength or ReferenceTilt.
   void validate() const;
