@@ -5,11 +5,11 @@
 // a Markdown table (Benchmarks/README.md).
 #include "Scenes.h"
 
-#include "schlieren/imager/Accuracy.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/modes/Shadowgraph.h"
+#include "schlieren/scene/Accuracy.h"
 
 #include <cmath>
 #include <cstdio>

@@ -2,7 +2,6 @@ add_library(schlieren_core
   src/beams/BeamMesh.cpp
   src/beams/BeamRefinement.cpp
   src/imager/Imager.cpp
-  src/imager/Scene.cpp
   src/imager/SourceMap.cpp
   src/medium/Ambient.cpp
   src/medium/BSpline.cpp
@@ -26,6 +25,7 @@ add_library(schlieren_core
   src/render/RenderDistributed.cpp
   src/render/RenderUniform.cpp
   src/rays/Trace.cpp
+  src/scene/Scene.cpp
   src/sensor/Rasterizer.cpp
   src/sensor/Sensor.cpp
   src/support/Memory.cpp

@@ -5,7 +5,8 @@
 // empty. Internal to the filter.
 #include "SchlierenInputGrid.h"
 
-#include "schlieren/imager/Scene.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/scene/Scene.h"
 
 #include <array>
 #include <functional>

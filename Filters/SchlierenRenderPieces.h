@@ -5,7 +5,7 @@
 #include "SchlierenDistributed.h"
 #include "SchlierenRefractiveIndex.h"
 
-#include "schlieren/imager/Scene.h"
+#include "schlieren/scene/Scene.h"
 
 #include <string>
 

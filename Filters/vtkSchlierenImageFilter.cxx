@@ -21,7 +21,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "schlieren/imager/Scene.h"
+#include "schlieren/scene/Scene.h"
 #include "schlieren/support/Error.h"
 
 #include <algorithm>

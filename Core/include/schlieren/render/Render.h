@@ -5,7 +5,11 @@
 // large exists, asks the front end for the refractive index (slab by slab
 // where that saves memory), builds the medium and renders. A front end only
 // describes its grid, reads its arrays and writes the outputs.
-#include "schlieren/imager/Scene.h"
+#include "schlieren/imager/Imager.h"
+#include "schlieren/medium/Grid.h"
+#include "schlieren/modes/BosSettings.h"
+#include "schlieren/scene/Scene.h"
+#include "schlieren/support/Progress.h"
 
 #include <array>
 #include <functional>
