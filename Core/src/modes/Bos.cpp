@@ -3,6 +3,7 @@
 #include "schlieren/sensor/Sensor.h"
 #include "schlieren/support/Error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -62,6 +63,25 @@ void BosSetup::validate() const {
 }
 
 namespace detail {
+
+void checkBackgroundView(const BosSetup& setup, const Box& box, const ShadowgraphConfig& config) {
+  const double half = 0.5 * std::fabs(box.hi[config.axis] - box.lo[config.axis]);
+  if (!(setup.backgroundDistance > half)) {
+    std::ostringstream s;
+    s << "BackgroundDistance must be more than half the volume's depth along the view, " << half
+      << " m (the background lies before the volume), got " << setup.backgroundDistance;
+    throw InvalidInput(s.str());
+  }
+  const ImageLayout layout = imageLayout(box, config);
+  const double pixel = std::min(layout.spacing[0], layout.spacing[1]);
+  const double dot = setup.pattern.dotSize;
+  if (setup.pattern.image.empty() && dot > 0 && !(dot >= 1e-3 * pixel)) {
+    std::ostringstream s;
+    s << "DotSize must be 0 (" << dotPixels() << ") or at least 1/1000 of a pixel, " << 1e-3 * pixel
+      << " m, got " << dot;
+    throw InvalidInput(s.str());
+  }
+}
 
 CellField patternLattice(const BackgroundPattern& p, const std::array<double, 4>& window,
                          double pixelSize) {

@@ -30,6 +30,11 @@ ShadowgraphImage renderBos(const M& medium, const ShadowgraphConfig& config, con
 
 namespace detail {
 
+// Throws InvalidInput when the background cannot be seen as configured: it
+// must lie before the volume (BackgroundDistance over half its depth along
+// the view), and dots must not be smaller than 1/1000 of a pixel (DotSize).
+void checkBackgroundView(const BosSetup& setup, const Box& bounds, const ShadowgraphConfig& config);
+
 // The pattern as a field on its lattice, in the film's centred coordinates
 // (window: the film rectangle there; pixelSize: the smaller pixel side).
 CellField patternLattice(const BackgroundPattern& pattern, const std::array<double, 4>& window,

@@ -31,22 +31,7 @@ struct Bos : detail::OnePass {
     config.validate();
     forward = config;
     box = bounds;
-    const double half = 0.5 * std::fabs(box.hi[config.axis] - box.lo[config.axis]);
-    if (!(setup.backgroundDistance > half)) {
-      std::ostringstream s;
-      s << "BackgroundDistance must be more than half the volume's depth along the view, " << half
-        << " m (the background lies before the volume), got " << setup.backgroundDistance;
-      throw InvalidInput(s.str());
-    }
-    const ImageLayout layout = imageLayout(box, config);
-    const double pixel = std::min(layout.spacing[0], layout.spacing[1]);
-    const double dot = setup.pattern.dotSize;
-    if (setup.pattern.image.empty() && dot > 0 && !(dot >= 1e-3 * pixel)) {
-      std::ostringstream s;
-      s << "DotSize must be 0 (3 pixels) or at least 1/1000 of a pixel, " << 1e-3 * pixel
-        << " m, got " << dot;
-      throw InvalidInput(s.str());
-    }
+    detail::checkBackgroundView(setup, box, config);
     ShadowgraphConfig back = config;
     back.negativeDirection = !config.negativeDirection;
     back.screenDistance = setup.backgroundDistance;
