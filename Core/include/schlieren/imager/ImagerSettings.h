@@ -25,12 +25,16 @@ enum class Sampling {
   Impulse, // pixel centres only: for comparison
 };
 
+// The film's defaults: pixels per side, beam-mesh vertices per pixel edge.
+inline constexpr int kDefaultImageSide = 512;
+inline constexpr int kDefaultBeamSubdivision = 2;
+
 struct ShadowgraphConfig {
-  int axis = 2;                      // view along world x (0), y (1) or z (2)
-  bool negativeDirection = false;    // light travels towards -axis
-  int width = 512, height = 512;     // pixels along the image axes
-  double screenDistance = 0.0;       // m, focus plane from the medium's mid-plane, along the light
-  int beamSubdivision = 2;           // beam-mesh vertices per pixel edge, >= 1
+  int axis = 2;                   // view along world x (0), y (1) or z (2)
+  bool negativeDirection = false; // light travels towards -axis
+  int width = kDefaultImageSide, height = kDefaultImageSide; // pixels along the image axes
+  double screenDistance = 0.0; // m, focus plane from the medium's mid-plane, along the light
+  int beamSubdivision = kDefaultBeamSubdivision; // beam-mesh vertices per pixel edge, >= 1
   BeamRefinementSettings refinement; // Adaptive: refine the beam mesh where the film shows it
   double apertureMargin = 2.0;       // pixels of undisturbed light added around the launched light
   double fillFactor = 1.0;           // light-sensitive share of each pixel, a centred square

@@ -83,7 +83,8 @@ struct ExtendedSource {
   double size = 1e-3;
   double length = 0.0; // slit image length along the edge, m; 0 for 10 x size
   SourceModel model = SourceModel::Analytic;
-  int samples = 256; // sampled model: directions
+  static constexpr int kDefaultSamples = 256;
+  int samples = kDefaultSamples; // sampled model: directions
   // Sampled model: the method paper drops every beam with a blocked vertex,
   // which darkens by O(beam size x source-image gradient). By default a beam
   // passes the fraction of its cutoff-plane triangle on the open side instead.

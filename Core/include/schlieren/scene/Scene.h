@@ -46,11 +46,11 @@ struct MediumSettings : IndexSettings {
 
 // The numerics that Accuracy::Custom uses; the presets set their own.
 struct CustomNumerics {
-  double stepSize = 0.5;   // fixed ray step, cells of the input grid
-  int beamSubdivision = 2; // beam-mesh vertices per pixel edge
+  double stepSize = 0.5;                         // fixed ray step, cells of the input grid
+  int beamSubdivision = kDefaultBeamSubdivision; // beam-mesh vertices per pixel edge
   RaySystem integrator = RaySystem::UnitDirection;
   bool bfec = false;
-  int sourceSamples = 256; // sampled source: directions
+  int sourceSamples = ExtendedSource::kDefaultSamples; // sampled source: directions
   // BeamRefinement, RefinementTolerance, MaxRefinementLevels
   BeamRefinementSettings refinement;
 };
@@ -58,10 +58,10 @@ struct CustomNumerics {
 struct Scene {
   MediumSettings medium;
   ImagingMode mode = ImagingMode::Shadowgraph;
-  int viewAxis = 4;                             // 0 +X, 1 -X, 2 +Y, 3 -Y, 4 +Z, 5 -Z
-  std::array<int, 2> imageResolution{512, 512}; // pixels along u and v
-  double screenDistance = 0;                    // m, focus plane from the volume's mid-plane
-  double lengthScale = 1;                       // m per dataset unit
+  int viewAxis = 4; // 0 +X, 1 -X, 2 +Y, 3 -Y, 4 +Z, 5 -Z
+  std::array<int, 2> imageResolution{kDefaultImageSide, kDefaultImageSide}; // pixels along u, v
+  double screenDistance = 0; // m, focus plane from the volume's mid-plane
+  double lengthScale = 1;    // m per dataset unit
   // (u0, v0, u1, v1) on the focus plane, dataset units; all 0: the volume's
   // bounds projected along the view.
   std::array<double, 4> imageWindow{0, 0, 0, 0};
