@@ -81,6 +81,38 @@ std::vector<double> perturbations(const UniformGrid& g, const double* samples,
 } // namespace
 
 template <class Scalar>
+void SplineMedium<Scalar>::storeChannel(const std::vector<double>& c, int channel,
+                                        const ExecutionSettings& ex) {
+  const int channels = 4;
+  const Mirror mirror = mirrorFor(grid_.centering);
+  // Coefficients of mirror-symmetric data are mirror-symmetric: the padding is
+  // the mirror image of the interior coefficients.
+  // A derivative channel is odd along its own axis, and so is its padding.
+  const int oddAxis = channel - 1;
+  auto sign = [&](long q, int axis) {
+    return mirrorSign(q, grid_.dims[axis], mirror, axis == oddAxis ? Parity::Odd : Parity::Even);
+  };
+  forEachSlice(int(padded_.dims[2]), ex, [&](int kp) {
+    const long k = mirrorIndex(kp - kPad, grid_.dims[2], mirror);
+    const double sk = sign(kp - kPad, 2);
+    for (std::size_t jp = 0; jp < padded_.dims[1]; ++jp) {
+      const long j = mirrorIndex(long(jp) - kPad, grid_.dims[1], mirror);
+      const double sjk = sk * sign(long(jp) - kPad, 1);
+      for (std::size_t ip = 0; ip < padded_.dims[0]; ++ip) {
+        const long i = mirrorIndex(long(ip) - kPad, grid_.dims[0], mirror);
+        const double v =
+            sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))];
+        // The prefilter's exponential tails reach far into uniform regions;
+        // below 1e-30 they would become denormal floats, which the CPU handles
+        // a hundred times slower, for no visible effect on n.
+        coeff_[padded_.index(ip, jp, std::size_t(kp)) * std::size_t(channels) +
+               std::size_t(channel)] = std::fabs(v) < 1e-30 ? Scalar(0) : Scalar(v);
+      }
+    }
+  });
+}
+
+template <class Scalar>
 SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* samples,
                                    std::size_t sampleCount, double ambientIndex,
                                    GradientMethod method, const ExecutionSettings& ex) try
@@ -111,34 +143,6 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
   coeff_.assign(padded_.count() * std::size_t(channels), Scalar(0));
 
   const Mirror mirror = mirrorFor(grid_.centering);
-  // Coefficients of mirror-symmetric data are mirror-symmetric: the padding is
-  // the mirror image of the interior coefficients.
-  // A derivative channel is odd along its own axis, and so is its padding.
-  auto store = [&](const std::vector<double>& c, int channel) {
-    const int oddAxis = channel - 1;
-    auto sign = [&](long q, int axis) {
-      return mirrorSign(q, grid_.dims[axis], mirror, axis == oddAxis ? Parity::Odd : Parity::Even);
-    };
-    forEachSlice(int(padded_.dims[2]), ex, [&](int kp) {
-      const long k = mirrorIndex(kp - kPad, grid_.dims[2], mirror);
-      const double sk = sign(kp - kPad, 2);
-      for (std::size_t jp = 0; jp < padded_.dims[1]; ++jp) {
-        const long j = mirrorIndex(long(jp) - kPad, grid_.dims[1], mirror);
-        const double sjk = sk * sign(long(jp) - kPad, 1);
-        for (std::size_t ip = 0; ip < padded_.dims[0]; ++ip) {
-          const long i = mirrorIndex(long(ip) - kPad, grid_.dims[0], mirror);
-          const double v =
-              sjk * sign(long(ip) - kPad, 0) * c[grid_.linearIndex(int(i), int(j), int(k))];
-          // The prefilter's exponential tails reach far into uniform regions;
-          // below 1e-30 they would become denormal floats, which the CPU handles
-          // a hundred times slower, for no visible effect on n.
-          coeff_[padded_.index(ip, jp, std::size_t(kp)) * std::size_t(channels) +
-                 std::size_t(channel)] = std::fabs(v) < 1e-30 ? Scalar(0) : Scalar(v);
-        }
-      }
-    });
-  };
-
   if (method != GradientMethod::SplineDerivative) {
     std::vector<double> d(count);
     for (int axis = 0; axis < 3; ++axis) {
@@ -147,11 +151,11 @@ SplineMedium<Scalar>::SplineMedium(const UniformGrid& grid, const double* sample
       else
         centralDifference(grid_, buf, axis, d, ex);
       prefilterVolume(d.data(), grid_.dims, mirror, ex, axis);
-      store(d, axis + 1);
+      storeChannel(d, axis + 1, ex);
     }
   }
   prefilterVolume(buf.data(), grid_.dims, mirror, ex);
-  store(buf, 0);
+  storeChannel(buf, 0, ex);
   buildQuietMap();
 } catch (const std::bad_alloc&) {
   std::ostringstream s;

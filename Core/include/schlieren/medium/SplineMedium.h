@@ -128,6 +128,9 @@ private:
   void initGeometry(); // index mapping and the padded lattice, from grid_
   // The spline derivative's coefficients from slabs of n (see SlabSource).
   void buildFromSlabs(const SlabSource& slabs, bool boundaryAmbient, const ExecutionSettings& ex);
+  // Prefiltered coefficients `c` into channel `channel` of the 4-channel
+  // padded lattice, the padding mirrored (odd along a derivative's own axis).
+  void storeChannel(const std::vector<double>& c, int channel, const ExecutionSettings& ex);
 
   // Locates the 4x4x4 tap block and the fractional weights for index point u.
   const Scalar* taps(const Vec3& u, int channels, Scalar t[3]) const {
