@@ -400,6 +400,50 @@ void CurvilinearMedium::fillEmptyBins(std::vector<std::size_t>& seed, const doub
   }
 }
 
+namespace {
+
+// Each value combined with the next 3 along every axis of `lattice` in turn
+// (the 4^3 window a cell's spline lookups read, from its first tap).
+template <class V, class Combine>
+void slideWindows(const Lattice& lattice, V& values, const Combine& combine,
+                  const ExecutionSettings& ex) {
+  const std::size_t total = lattice.count();
+  for (int a = 0; a < 3; ++a) {
+    V out(total);
+    const std::size_t stride = lattice.stride(a), extent = lattice.dims[std::size_t(a)];
+    parallelFor({0, total, 4096}, ex, [&](std::size_t q0, std::size_t q1) {
+      for (std::size_t q = q0; q < q1; ++q) {
+        const std::size_t i = (q / stride) % extent;
+        auto acc = values[q];
+        for (std::size_t m = 1; m < 4 && i + m < extent; ++m)
+          acc = combine(acc, values[q + m * stride]);
+        out[q] = acc;
+      }
+    });
+    values.swap(out);
+  }
+}
+
+} // namespace
+
+std::array<long, 3> CurvilinearMedium::layQuietBricks() {
+  // Like the locator's bins but coarser.
+  const Vec3 ext = bounds_.hi - bounds_.lo;
+  double vol = 1.0;
+  int axes = 0;
+  for (int a = 0; a < 3; ++a)
+    if (ext[a] > 0) vol *= ext[a], ++axes;
+  const double edge =
+      std::pow(vol / std::max(1.0, double(grid_.count()) / 512.0), 1.0 / std::max(axes, 1));
+  std::array<long, 3> bricks;
+  for (int a = 0; a < 3; ++a) {
+    bricks[std::size_t(a)] = ext[a] > 0 ? std::clamp(long(std::ceil(ext[a] / edge)), 1L, 128L) : 1;
+    (a == 0 ? qEdge_.x : a == 1 ? qEdge_.y : qEdge_.z) = ext[a] / double(bricks[std::size_t(a)]);
+  }
+  qBricks_ = Lattice(std::size_t(bricks[0]), std::size_t(bricks[1]), std::size_t(bricks[2]));
+  return bricks;
+}
+
 void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings& ex) {
   // Per cell (i..i+1), over its 4^3 coefficient support: whether an n
   // coefficient is loud, and the box of the coordinate coefficients. B-spline
@@ -407,23 +451,7 @@ void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings&
   // that box, however curved the grid. Both by separable sliding windows
   // over the padded lattice (boxes in float, rounded outwards).
   const std::size_t total = padded_.count();
-  auto slide = [&](auto& values, auto combine) {
-    using V = std::decay_t<decltype(values)>;
-    for (int a = 0; a < 3; ++a) {
-      V out(total);
-      const std::size_t stride = padded_.stride(a), extent = padded_.dims[std::size_t(a)];
-      parallelFor({0, total, 4096}, ex, [&](std::size_t q0, std::size_t q1) {
-        for (std::size_t q = q0; q < q1; ++q) {
-          const std::size_t i = (q / stride) % extent;
-          auto acc = values[q];
-          for (std::size_t m = 1; m < 4 && i + m < extent; ++m)
-            acc = combine(acc, values[q + m * stride]);
-          out[q] = acc;
-        }
-      });
-      values.swap(out);
-    }
-  };
+  auto slide = [&](auto& values, auto combine) { slideWindows(padded_, values, combine, ex); };
   std::vector<std::uint8_t> loud(total);
   for (std::size_t q = 0; q < total; ++q)
     loud[q] = std::fabs(coeff_[q * kChannels + 3]) > tolerance;
@@ -441,20 +469,8 @@ void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings&
     slide(lo[c], [](float x, float y) { return std::min(x, y); });
     slide(hi[c], [](float x, float y) { return std::max(x, y); });
   }
-  // World bricks of about 8^3 points each, like the locator's bins but coarser.
   const Vec3 ext = bounds_.hi - bounds_.lo;
-  double vol = 1.0;
-  int axes = 0;
-  for (int a = 0; a < 3; ++a)
-    if (ext[a] > 0) vol *= ext[a], ++axes;
-  const double edge =
-      std::pow(vol / std::max(1.0, double(grid_.count()) / 512.0), 1.0 / std::max(axes, 1));
-  long bricks[3];
-  for (int a = 0; a < 3; ++a) {
-    bricks[a] = ext[a] > 0 ? std::clamp(long(std::ceil(ext[a] / edge)), 1L, 128L) : 1;
-    (a == 0 ? qEdge_.x : a == 1 ? qEdge_.y : qEdge_.z) = ext[a] / double(bricks[a]);
-  }
-  qBricks_ = Lattice(bricks);
+  const std::array<long, 3> bricks = layQuietBricks();
   quiet_.assign(qBricks_.count(), 1);
   for (std::size_t k = 0; k < grid_.dims[2]; ++k)
     for (std::size_t j = 0; j < grid_.dims[1]; ++j)

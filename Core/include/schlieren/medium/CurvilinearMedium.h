@@ -101,6 +101,9 @@ private:
   void fillEmptyBins(std::vector<std::size_t>& seed, const double* points) const;
   Vec3 binCentre(std::size_t bin) const;
   void buildQuietMap(double tolerance, const ExecutionSettings& ex);
+  // The quiet map's world bricks of about 8^3 points each over bounds_ (sets
+  // qBricks_ and qEdge_); the count per axis.
+  std::array<long, 3> layQuietBricks();
 
   // Values of all 4 channels at xi and their derivatives along each xi axis.
   void evaluate(const Vec3& xi, double value[4], double deriv[3][4]) const;
