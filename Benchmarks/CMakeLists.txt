@@ -3,6 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(schlieren_trace_benchmark TraceThroughput.cpp NaiveKernel.cpp)
 target_link_libraries(schlieren_trace_benchmark PRIVATE schlieren::core benchmark::benchmark
   schlieren_warnings)
+target_include_directories(schlieren_trace_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 
 # Speed against error (run.sh drives it): every method family on the same
 # scenes, timed on one core, errors against exact or converged references.
@@ -13,6 +14,7 @@ target_link_libraries(schlieren_speed_error PRIVATE schlieren::core schlieren_wa
 # kernel's throughput against it.
 add_executable(schlieren_peak_probe PeakProbe.cpp)
 target_link_libraries(schlieren_peak_probe PRIVATE schlieren::core schlieren_warnings)
+target_include_directories(schlieren_peak_probe PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 
 add_executable(schlieren_quiet_benchmark QuietBricks.cpp)
 target_link_libraries(schlieren_quiet_benchmark PRIVATE schlieren::core schlieren_warnings)

@@ -6,6 +6,8 @@
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/TraceBatch.h"
 
+#include "RayGrid.h"
+
 #include <immintrin.h>
 
 #include <algorithm>
@@ -34,28 +36,27 @@ double now() {
 double fmaPeak(int& lanesOut) {
   constexpr int kChains = 12;
   const long iterations = 10'000'000;
+  // The widest float vector this build targets, a broadcast and a fused multiply-add.
 #if defined(__AVX512F__)
   using V = __m512;
   constexpr int kLanes = 16;
-  const V a = _mm512_set1_ps(0.999999f), b = _mm512_set1_ps(1e-7f);
+  auto broadcast = [](float x) { return _mm512_set1_ps(x); };
   auto fma = [](V x, V y, V z) { return _mm512_fmadd_ps(x, y, z); };
-  auto init = [](int i) { return _mm512_set1_ps(0.01f * float(i)); };
 #elif defined(__FMA__)
   using V = __m256;
   constexpr int kLanes = 8;
-  const V a = _mm256_set1_ps(0.999999f), b = _mm256_set1_ps(1e-7f);
+  auto broadcast = [](float x) { return _mm256_set1_ps(x); };
   auto fma = [](V x, V y, V z) { return _mm256_fmadd_ps(x, y, z); };
-  auto init = [](int i) { return _mm256_set1_ps(0.01f * float(i)); };
 #else
   using V = float;
   constexpr int kLanes = 1;
-  const V a = 0.999999f, b = 1e-7f;
+  auto broadcast = [](float x) { return x; };
   auto fma = [](V x, V y, V z) { return std::fma(x, y, z); };
-  auto init = [](int i) { return 0.01f * float(i); };
 #endif
+  const V a = broadcast(0.999999f), b = broadcast(1e-7f);
   V acc[kChains];
   for (int i = 0; i < kChains; ++i)
-    acc[i] = init(i);
+    acc[i] = broadcast(0.01f * float(i));
   const double t0 = now();
   for (long it = 0; it < iterations; ++it)
     for (int i = 0; i < kChains; ++i)
@@ -125,15 +126,10 @@ struct TraceProbe {
     return n;
   }
   static RayBatch rays() {
-    RayBatch b;
-    const int side = 64;
-    b.resize(std::size_t(side * side));
-    for (int j = 0; j < side; ++j)
-      for (int i = 0; i < side; ++i)
-        b.set(
-            std::size_t(j * side + i),
-            Ray{{0.02 + 0.96 * i / (side - 1), 0.02 + 0.96 * j / (side - 1), -0.1}, {0, 0, 1}, 0});
-    return b;
+    constexpr int side = 64;
+    return schlierentest::raysAlongZ(side, [](int i, int j) {
+      return Vec3{0.02 + 0.96 * i / (side - 1), 0.02 + 0.96 * j / (side - 1), -0.1};
+    });
   }
   // One pass over the rays, one thread: steps per second.
   double once() const {

@@ -3,6 +3,7 @@
 // Scene: n = 1 + 1e-3 f on an N^3 unit cube, f a sum of smooth waves; 64 x 64
 // rays along +z through it, step 0.5 cells, float coefficient storage.
 #include "NaiveKernel.h"
+#include "RayGrid.h"
 
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/TraceBatch.h"
@@ -49,14 +50,10 @@ const SplineMedium<float>& medium(int N, GradientMethod method) {
 }
 
 RayBatch sceneRays() {
-  RayBatch b;
-  const int side = 64;
-  b.resize(std::size_t(side * side));
-  for (int j = 0; j < side; ++j)
-    for (int i = 0; i < side; ++i)
-      b.set(std::size_t(j * side + i),
-            Ray{{0.02 + 0.96 * i / (side - 1), 0.02 + 0.96 * j / (side - 1), -0.1}, {0, 0, 1}, 0});
-  return b;
+  constexpr int side = 64;
+  return schlierentest::raysAlongZ(side, [](int i, int j) {
+    return Vec3{0.02 + 0.96 * i / (side - 1), 0.02 + 0.96 * j / (side - 1), -0.1};
+  });
 }
 
 // Arguments: grid size N, gradient method (0 spline derivative, 1 grid gradient), threads.

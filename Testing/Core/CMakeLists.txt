@@ -32,6 +32,8 @@ add_executable(schlieren_core_tests
 )
 target_link_libraries(schlieren_core_tests PRIVATE schlieren::core GTest::gtest GTest::gtest_main
   schlieren_warnings)
+# What the tests share with the benchmarks (Testing/Support/RayGrid.h).
+target_include_directories(schlieren_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 # One ctest entry per test case, so `ctest -j` spreads them over the cores.
 gtest_discover_tests(schlieren_core_tests DISCOVERY_TIMEOUT 60)
 

@@ -18,6 +18,7 @@
 using namespace schlieren;
 using schlieren::testing::errorOf;
 using schlieren::testing::expectMentions;
+using schlieren::testing::triangleMean;
 
 namespace {
 
@@ -215,16 +216,9 @@ TEST(Cutoff, BeamShareMatchesBruteForceOverTheTriangle) {
   std::mt19937 gen(9);
   std::uniform_real_distribution<double> u(-8e-4, 8e-4);
   auto brute = [](const ResolvedCutoff& r, const Point2& a, const Point2& b, const Point2& c) {
-    const int n = 300;
-    double sum = 0;
-    long count = 0;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; i + j < n; ++j) {
-        const double wa = (i + 1.0 / 3.0) / n, wb = (j + 1.0 / 3.0) / n, wc = 1 - wa - wb;
-        sum += r.transmission({wa * a.u + wb * b.u + wc * c.u, wa * a.v + wb * b.v + wc * c.v});
-        ++count;
-      }
-    return sum / double(count);
+    return triangleMean(300, [&](double wa, double wb, double wc) {
+      return r.transmission({wa * a.u + wb * b.u + wc * c.u, wa * a.v + wb * b.v + wc * c.v});
+    });
   };
   for (CutoffShape shape : kShapes) {
     const ResolvedCutoff r = resolveCutoff(bench(shape, SourceShape::Slit));

@@ -213,17 +213,36 @@ double smallestSpacing(const UniformGrid& g) {
   return std::min({std::fabs(g.spacing.x), std::fabs(g.spacing.y), std::fabs(g.spacing.z)});
 }
 
+// `cases` cases from `seed`, each with its own hostility: body(f, tally, log)
+// builds and runs one, its log begun with "<label> case <c>".
+template <class Body>
+void fuzzCases(std::uint64_t seed, int cases, const char* label, Body&& body) {
+  Tally tally;
+  Fuzzer f(seed);
+  for (int c = 0; c < cases; ++c, ++tally.cases) {
+    f.nextCase();
+    std::ostringstream log;
+    log << label << " case " << c;
+    body(f, tally, log);
+  }
+}
+
+// The image render() returns must be sound, unless it refuses the case.
+template <class Render>
+void expectSoundRender(Tally& tally, const std::string& what, const ShadowgraphConfig& cfg,
+                       Render&& render) {
+  ShadowgraphImage img;
+  if (!tally.run(what, [&] { img = render(); })) return;
+  ++tally.rendered;
+  expectSound(img, cfg, what);
+}
+
 } // namespace
 
 // Solver arrays and settings through the refractive-index computation.
 TEST(Fuzz, RefractiveIndexField) {
-  Tally tally;
-  Fuzzer f(20240601);
   const char* names[] = {"Y_N2", "Y_O2", "N2", "Y_H2O", "water", "Y_Xe", "Y_CH4"};
-  for (int c = 0; c < 400; ++c, ++tally.cases) {
-    f.nextCase();
-    std::ostringstream log;
-    log << "index case " << c;
+  fuzzCases(20240601, 400, "index", [&](Fuzzer& f, Tally& tally, std::ostringstream& log) {
     GasSamples s;
     s.dims = {f.chance(f.rate) ? 0 : f.integer(1, 6), f.integer(1, 6), f.integer(1, 5)};
     const std::size_t count =
@@ -260,22 +279,18 @@ TEST(Fuzz, RefractiveIndexField) {
     if (f.chance(f.rate))
       settings.speciesCoefficients = f.pick({"Xe 5e-4 0.131", "Xe abc", "Xe 1e5"});
     IndexField field;
-    if (!tally.run(log.str(), [&] { field = refractiveIndexField(s, settings); })) continue;
+    if (!tally.run(log.str(), [&] { field = refractiveIndexField(s, settings); })) return;
     ++tally.rendered;
     ASSERT_EQ(field.n.size(), count) << log.str();
     for (double n : field.n)
       ASSERT_TRUE(n >= kMinPlausibleIndex && n <= kMaxPlausibleIndex) << log.str() << ": n " << n;
-  }
+  });
 }
 
 // Hostile grids and samples of n through the spline medium and a shadowgraph.
 TEST(Fuzz, SplineMediumShadowgraph) {
-  Tally tally;
-  Fuzzer f(7331);
-  for (int c = 0; c < 300; ++c, ++tally.cases) {
-    f.nextCase();
-    std::ostringstream log;
-    log << "spline case " << c << ": ";
+  fuzzCases(7331, 300, "spline", [](Fuzzer& f, Tally& tally, std::ostringstream& log) {
+    log << ": ";
     const UniformGrid g = hostileGrid(f, log);
     const std::size_t count = std::size_t(std::max(0, g.dims[0])) *
                               std::size_t(std::max(0, g.dims[1])) *
@@ -289,19 +304,14 @@ TEST(Fuzz, SplineMediumShadowgraph) {
               g, n.data(), n.size(), ambient,
               f.chance(0.2) ? GradientMethod::GridGradient : GradientMethod::SplineDerivative);
         }))
-      continue;
+      return;
     const ShadowgraphConfig cfg = hostileConfig(f, smallestSpacing(g), log);
-    ShadowgraphImage img;
-    if (!tally.run(log.str(), [&] { img = renderShadowgraph(*m, cfg); })) continue;
-    ++tally.rendered;
-    expectSound(img, cfg, log.str());
-  }
+    expectSoundRender(tally, log.str(), cfg, [&] { return renderShadowgraph(*m, cfg); });
+  });
 }
 
 // A sane medium (a Gaussian bump on 8^3) through hostile configurations and benches.
 TEST(Fuzz, Schlieren) {
-  Tally tally;
-  Fuzzer f(90210);
   UniformGrid g;
   g.dims = {8, 8, 6};
   g.spacing = {1e-3, 1e-3, 1e-3};
@@ -314,27 +324,18 @@ TEST(Fuzz, Schlieren) {
         n[g.linearIndex(i, j, k)] = 1.0 + 3e-4 * std::exp(-dot(p, p) / 4e-6);
       }
   const SplineMedium<float> m(g, n.data(), n.size(), 1.0);
-  for (int c = 0; c < 300; ++c, ++tally.cases) {
-    f.nextCase();
-    std::ostringstream log;
-    log << "schlieren case " << c << ": ";
+  fuzzCases(90210, 300, "schlieren", [&](Fuzzer& f, Tally& tally, std::ostringstream& log) {
+    log << ": ";
     const ShadowgraphConfig cfg = hostileConfig(f, 1e-3, log);
     const SchlierenSetup bench = hostileBench(f, log);
-    ShadowgraphImage img;
-    if (!tally.run(log.str(), [&] { img = renderSchlieren(m, cfg, bench); })) continue;
-    ++tally.rendered;
-    expectSound(img, cfg, log.str());
-  }
+    expectSoundRender(tally, log.str(), cfg, [&] { return renderSchlieren(m, cfg, bench); });
+  });
 }
 
 // Curvilinear grids: folded, collapsed, NaN or far-off points, hostile n.
 TEST(Fuzz, CurvilinearMedium) {
-  Tally tally;
-  Fuzzer f(4242);
-  for (int c = 0; c < 120; ++c, ++tally.cases) {
-    f.nextCase();
-    std::ostringstream log;
-    log << "curvilinear case " << c << ": ";
+  fuzzCases(4242, 120, "curvilinear", [](Fuzzer& f, Tally& tally, std::ostringstream& log) {
+    log << ": ";
     const std::array<int, 3> dims{f.chance(f.rate) ? 3 : f.integer(4, 6), f.integer(4, 6),
                                   f.integer(4, 5)};
     const double h[3] = {f.sometimes(1e-3, {1e-7, 1e3}), 1e-3, 1e-3};
@@ -357,23 +358,16 @@ TEST(Fuzz, CurvilinearMedium) {
           m = std::make_unique<CurvilinearMedium>(dims, points.data(), points.size(), n.data(),
                                                   n.size(), 1.0003);
         }))
-      continue;
+      return;
     const ShadowgraphConfig cfg = hostileConfig(f, 1e-3, log);
-    ShadowgraphImage img;
-    if (!tally.run(log.str(), [&] { img = renderShadowgraph(*m, cfg); })) continue;
-    ++tally.rendered;
-    expectSound(img, cfg, log.str());
-  }
+    expectSoundRender(tally, log.str(), cfg, [&] { return renderShadowgraph(*m, cfg); });
+  });
 }
 
 // The filter's route: solver arrays, the index field, the medium, the render.
 TEST(Fuzz, ArraysToImage) {
-  Tally tally;
-  Fuzzer f(1999);
-  for (int c = 0; c < 200; ++c, ++tally.cases) {
-    f.nextCase();
-    std::ostringstream log;
-    log << "end-to-end case " << c << ": ";
+  fuzzCases(1999, 200, "end-to-end", [](Fuzzer& f, Tally& tally, std::ostringstream& log) {
+    log << ": ";
     const UniformGrid g = hostileGrid(f, log);
     const std::size_t count = std::size_t(std::max(0, g.dims[0])) *
                               std::size_t(std::max(0, g.dims[1])) *
@@ -392,11 +386,8 @@ TEST(Fuzz, ArraysToImage) {
           m = std::make_unique<SplineMedium<float>>(g, field.n.data(), field.n.size(),
                                                     field.n.front());
         }))
-      continue;
+      return;
     const ShadowgraphConfig cfg = hostileConfig(f, smallestSpacing(g), log);
-    ShadowgraphImage img;
-    if (!tally.run(log.str(), [&] { img = renderShadowgraph(*m, cfg); })) continue;
-    ++tally.rendered;
-    expectSound(img, cfg, log.str());
-  }
+    expectSoundRender(tally, log.str(), cfg, [&] { return renderShadowgraph(*m, cfg); });
+  });
 }

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 using schlieren::canonicalSpeciesName;
@@ -145,18 +146,13 @@ TEST(GladstoneDale, WavelengthOutsideRangeRejected) {
 }
 
 TEST(GladstoneDale, AliasAndArrayNameResolution) {
-  EXPECT_EQ(canonicalSpeciesName("Y_CH4"), "CH4");
-  EXPECT_EQ(canonicalSpeciesName("Y(CH4)"), "CH4");
-  EXPECT_EQ(canonicalSpeciesName("MassFraction_CH4"), "CH4");
-  EXPECT_EQ(canonicalSpeciesName("ch4"), "CH4");
-  EXPECT_EQ(canonicalSpeciesName("methane"), "CH4");
-  EXPECT_EQ(canonicalSpeciesName("Air"), "air");
-  EXPECT_EQ(canonicalSpeciesName("AIR"), "air");
-  EXPECT_EQ(canonicalSpeciesName("air"), "air");
-  EXPECT_EQ(canonicalSpeciesName("water"), "H2O");
-  EXPECT_EQ(canonicalSpeciesName("Y_H2O"), "H2O");
-  EXPECT_EQ(canonicalSpeciesName("y_oh"), "OH");
-  EXPECT_EQ(canonicalSpeciesName("HE"), "He");
+  const std::pair<const char*, const char*> aliases[] = {
+      {"Y_CH4", "CH4"}, {"Y(CH4)", "CH4"},  {"MassFraction_CH4", "CH4"},
+      {"ch4", "CH4"},   {"methane", "CH4"}, {"Air", "air"},
+      {"AIR", "air"},   {"air", "air"},     {"water", "H2O"},
+      {"Y_H2O", "H2O"}, {"y_oh", "OH"},     {"HE", "He"}};
+  for (const auto& [alias, name] : aliases)
+    EXPECT_EQ(canonicalSpeciesName(alias), name) << alias;
   EXPECT_DOUBLE_EQ(gladstoneDaleCoefficient("Y_CH4", k589), gladstoneDaleCoefficient("CH4", k589));
 }
 

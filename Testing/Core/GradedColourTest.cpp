@@ -18,6 +18,7 @@
 using namespace schlieren;
 using schlieren::testing::errorOf;
 using schlieren::testing::expectMentions;
+using schlieren::testing::triangleMean;
 
 namespace {
 
@@ -64,17 +65,10 @@ TEST(GradedFilter, ClosedFormsMatchBruteForce) {
   double worstMean = 0;
   for (int k = 0; k < 200; ++k) {
     const double la = l(gen), lb = l(gen), lc = l(gen);
-    const int n = 400;
-    double sum = 0;
-    long count = 0;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; i + j < n; ++j) {
-        const double wa = (i + 1.0 / 3.0) / n, wb = (j + 1.0 / 3.0) / n, wc = 1 - wa - wb;
-        sum += std::clamp(wa * la + wb * lb + wc * lc, 0.0, 1.0);
-        ++count;
-      }
-    worstMean = std::max(worstMean,
-                         std::fabs(cutoffs::clampedLinearMean(la, lb, lc) - sum / double(count)));
+    const double brute = triangleMean(400, [&](double wa, double wb, double wc) {
+      return std::clamp(wa * la + wb * lb + wc * lc, 0.0, 1.0);
+    });
+    worstMean = std::max(worstMean, std::fabs(cutoffs::clampedLinearMean(la, lb, lc) - brute));
   }
   std::cout << "[graded] clamped linear mean: max |exact - brute force| " << worstMean << "\n";
   EXPECT_LT(worstMean, 1e-3); // the lattice sum resolves a kink to about 1 / 400

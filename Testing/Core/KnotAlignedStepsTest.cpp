@@ -6,6 +6,8 @@
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/TraceBatch.h"
 
+#include "RayGrid.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,16 +37,10 @@ SplineMedium<float> shell() {
 }
 
 RayBatch rays() {
-  RayBatch b;
-  const int side = 24;
-  b.resize(std::size_t(side * side));
-  for (int j = 0; j < side; ++j)
-    for (int i = 0; i < side; ++i)
-      b.set(std::size_t(j * side + i),
-            Ray{{-0.4 + 0.8 * (i + 0.37) / side, -0.4 + 0.8 * (j + 0.61) / side, -1.0},
-                {0, 0, 1},
-                0});
-  return b;
+  constexpr int side = 24;
+  return schlierentest::raysAlongZ(side, [](int i, int j) {
+    return Vec3{-0.4 + 0.8 * (i + 0.37) / side, -0.4 + 0.8 * (j + 0.61) / side, -1.0};
+  });
 }
 
 // The largest angle between each ray's exit direction and the reference's (rad).

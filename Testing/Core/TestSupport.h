@@ -24,6 +24,20 @@ template <class F> std::vector<double> sampleOn(const UniformGrid& g, const F& f
   return s;
 }
 
+// The mean of f(wa, wb, wc) over a triangle, by barycentric weights: a sum over
+// the n (n + 1) / 2 lattice cells, each at its centroid ((i + 1/3) / n, (j + 1/3) / n).
+template <class F> double triangleMean(int n, const F& f) {
+  double sum = 0;
+  long count = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; i + j < n; ++j) {
+      const double wa = (i + 1.0 / 3.0) / n, wb = (j + 1.0 / 3.0) / n, wc = 1 - wa - wb;
+      sum += f(wa, wb, wc);
+      ++count;
+    }
+  return sum / double(count);
+}
+
 // f must throw InvalidInput whose message contains every one of `words`.
 inline void expectThrowsWith(const std::function<void()>& f,
                              const std::vector<std::string>& words) {
