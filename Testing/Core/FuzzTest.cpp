@@ -209,6 +209,12 @@ SchlierenSetup hostileBench(Fuzzer& f, std::ostringstream& log) {
   return b;
 }
 
+// The samples a hostile grid's dims name, a negative one naming none.
+std::size_t samplesNamed(const UniformGrid& g) {
+  return std::size_t(std::max(0, g.dims[0])) * std::size_t(std::max(0, g.dims[1])) *
+         std::size_t(std::max(0, g.dims[2]));
+}
+
 double smallestSpacing(const UniformGrid& g) {
   return std::min({std::fabs(g.spacing.x), std::fabs(g.spacing.y), std::fabs(g.spacing.z)});
 }
@@ -292,11 +298,8 @@ TEST(Fuzz, SplineMediumShadowgraph) {
   fuzzCases(7331, 300, "spline", [](Fuzzer& f, Tally& tally, std::ostringstream& log) {
     log << ": ";
     const UniformGrid g = hostileGrid(f, log);
-    const std::size_t count = std::size_t(std::max(0, g.dims[0])) *
-                              std::size_t(std::max(0, g.dims[1])) *
-                              std::size_t(std::max(0, g.dims[2]));
     const std::vector<double> n =
-        hostileSamples(f, count, 1.0003, {kNaN, kInf, 0.0, -1.0, 1e30, 2.3e33, 1e300});
+        hostileSamples(f, samplesNamed(g), 1.0003, {kNaN, kInf, 0.0, -1.0, 1e30, 2.3e33, 1e300});
     const double ambient = f.sometimes(1.0003, {kNaN, 0.0, -1.0, 1e30});
     std::unique_ptr<SplineMedium<float>> m;
     if (!tally.run(log.str(), [&] {
@@ -369,11 +372,8 @@ TEST(Fuzz, ArraysToImage) {
   fuzzCases(1999, 200, "end-to-end", [](Fuzzer& f, Tally& tally, std::ostringstream& log) {
     log << ": ";
     const UniformGrid g = hostileGrid(f, log);
-    const std::size_t count = std::size_t(std::max(0, g.dims[0])) *
-                              std::size_t(std::max(0, g.dims[1])) *
-                              std::size_t(std::max(0, g.dims[2]));
     const std::vector<double> rho =
-        hostileSamples(f, count, 1.2, {kNaN, kInf, 1e30, 9.97e36, -0.5});
+        hostileSamples(f, samplesNamed(g), 1.2, {kNaN, kInf, 1e30, 9.97e36, -0.5});
     GasSamples s;
     s.dims = g.dims;
     s.density = {"rho", rho.data()};

@@ -6,6 +6,7 @@
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
@@ -73,6 +74,14 @@ vtkSmartPointer<vtkImageData> BumpVolume(int n, double half, const Bump& bump = 
   }
   image->GetPointData()->AddArray(rho);
   return image;
+}
+
+// array as the point array name of data, value at every point.
+inline void AddPointArray(vtkDataSet* data, vtkDataArray* array, const char* name, double value) {
+  array->SetName(name);
+  array->SetNumberOfTuples(data->GetNumberOfPoints());
+  array->Fill(value);
+  data->GetPointData()->AddArray(array);
 }
 
 // Centre irradiance of a thin Gaussian lens seen at screenDistance:

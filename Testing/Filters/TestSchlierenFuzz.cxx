@@ -21,6 +21,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -96,41 +97,39 @@ public:
 
   void Settings(vtkSchlierenImageFilter* f, std::string& what) {
     using F = vtkSchlierenImageFilter;
+    // Name is the log's name and the filter's Set name at once.
+#define SCHLIEREN_SETTER(Name) std::make_pair(#Name, [f](auto v) { f->Set##Name(v); })
     const std::vector<std::pair<const char*, std::function<void(double)>>> doubles = {
-        {"Wavelength", [f](double v) { f->SetWavelength(v); }},
-        {"GladstoneDaleCoefficient", [f](double v) { f->SetGladstoneDaleCoefficient(v); }},
-        {"ScreenDistance", [f](double v) { f->SetScreenDistance(v); }},
-        {"LengthScale", [f](double v) { f->SetLengthScale(v); }},
-        {"StepSize", [f](double v) { f->SetStepSize(v); }},
-        {"FocalLength", [f](double v) { f->SetFocalLength(v); }},
-        {"KnifeEdgeAngle", [f](double v) { f->SetKnifeEdgeAngle(v); }},
-        {"Cutoff", [f](double v) { f->SetCutoff(v); }},
-        {"StopDiameter", [f](double v) { f->SetStopDiameter(v); }},
-        {"SourceSize", [f](double v) { f->SetSourceSize(v); }},
-        {"LensDistance", [f](double v) { f->SetLensDistance(v); }},
-        {"LensThickness", [f](double v) { f->SetLensThickness(v); }},
-        {"GlassIndex", [f](double v) { f->SetGlassIndex(v); }},
-        {"LensAperture", [f](double v) { f->SetLensAperture(v); }},
-        {"GradedWidth", [f](double v) { f->SetGradedWidth(v); }},
-        {"ColourWheelRadius", [f](double v) { f->SetColourWheelRadius(v); }},
+        SCHLIEREN_SETTER(Wavelength),
+        SCHLIEREN_SETTER(GladstoneDaleCoefficient),
+        SCHLIEREN_SETTER(ScreenDistance),
+        SCHLIEREN_SETTER(LengthScale),
+        SCHLIEREN_SETTER(StepSize),
+        SCHLIEREN_SETTER(FocalLength),
+        SCHLIEREN_SETTER(KnifeEdgeAngle),
+        SCHLIEREN_SETTER(Cutoff),
+        SCHLIEREN_SETTER(StopDiameter),
+        SCHLIEREN_SETTER(SourceSize),
+        SCHLIEREN_SETTER(LensDistance),
+        SCHLIEREN_SETTER(LensThickness),
+        SCHLIEREN_SETTER(GlassIndex),
+        SCHLIEREN_SETTER(LensAperture),
+        SCHLIEREN_SETTER(GradedWidth),
+        SCHLIEREN_SETTER(ColourWheelRadius),
         {"ReferenceTilt", [f](double v) { f->SetReferenceTilt(v, 0); }},
-        {"BackgroundDistance", [f](double v) { f->SetBackgroundDistance(v); }},
-        {"DotSize", [f](double v) { f->SetDotSize(v); }},
-        {"DotDensity", [f](double v) { f->SetDotDensity(v); }},
+        SCHLIEREN_SETTER(BackgroundDistance),
+        SCHLIEREN_SETTER(DotSize),
+        SCHLIEREN_SETTER(DotDensity),
     };
     const std::vector<std::pair<const char*, std::function<void(int)>>> ints = {
-        {"Mode", [f](int v) { f->SetMode(v); }},
-        {"ViewAxis", [f](int v) { f->SetViewAxis(v); }},
-        {"Accuracy", [f](int v) { f->SetAccuracy(v); }},
-        {"BeamSubdivision", [f](int v) { f->SetBeamSubdivision(v); }},
-        {"SourceSamples", [f](int v) { f->SetSourceSamples(v); }},
-        {"CutoffShape", [f](int v) { f->SetCutoffShape(v); }},
-        {"SourceModel", [f](int v) { f->SetSourceModel(v); }},
-        {"LensModel", [f](int v) { f->SetLensModel(v); }},
-        {"Upsampling", [f](int v) { f->SetUpsampling(v); }},
-        {"Gradient", [f](int v) { f->SetGradient(v); }},
-        {"PatternSeed", [f](int v) { f->SetPatternSeed(v); }},
+        SCHLIEREN_SETTER(Mode),          SCHLIEREN_SETTER(ViewAxis),
+        SCHLIEREN_SETTER(Accuracy),      SCHLIEREN_SETTER(BeamSubdivision),
+        SCHLIEREN_SETTER(SourceSamples), SCHLIEREN_SETTER(CutoffShape),
+        SCHLIEREN_SETTER(SourceModel),   SCHLIEREN_SETTER(LensModel),
+        SCHLIEREN_SETTER(Upsampling),    SCHLIEREN_SETTER(Gradient),
+        SCHLIEREN_SETTER(PatternSeed),
     };
+#undef SCHLIEREN_SETTER
     f->SetImageResolution(this->Int(1, 16), this->Int(1, 16));
     if (this->Chance(0.05)) {
       f->SetImageResolution(1, 4000);

@@ -8,6 +8,7 @@
 
 #include "vtkCellData.h"
 #include "vtkCharArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkPoints.h"
@@ -51,6 +52,17 @@ vtkSmartPointer<vtkDoubleArray> RhoArray(vtkIdType count) {
   return rho;
 }
 
+// The point array rho: Rho at each of the data set's points.
+void AddRhoAtPoints(vtkDataSet* data) {
+  auto rho = RhoArray(data->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < data->GetNumberOfPoints(); ++id) {
+    double p[3];
+    data->GetPoint(id, p);
+    rho->SetValue(id, Rho(p));
+  }
+  data->GetPointData()->AddArray(rho);
+}
+
 // n^3 points evenly over [lo, hi] per axis, point array rho.
 vtkSmartPointer<vtkImageData> MakeImage(int n, const double lo[3], const double hi[3]) {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -58,13 +70,7 @@ vtkSmartPointer<vtkImageData> MakeImage(int n, const double lo[3], const double 
   image->SetOrigin(lo[0], lo[1], lo[2]);
   image->SetSpacing((hi[0] - lo[0]) / (n - 1), (hi[1] - lo[1]) / (n - 1),
                     (hi[2] - lo[2]) / (n - 1));
-  auto rho = RhoArray(image->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < image->GetNumberOfPoints(); ++id) {
-    double p[3];
-    image->GetPoint(id, p);
-    rho->SetValue(id, Rho(p));
-  }
-  image->GetPointData()->AddArray(rho);
+  AddRhoAtPoints(image);
   return image;
 }
 
@@ -96,11 +102,7 @@ vtkSmartPointer<vtkStructuredGrid> MakeStructured(int n, const Map& map, bool ce
   }
   grid->SetPoints(points);
   if (!cells) {
-    auto rho = RhoArray(grid->GetNumberOfPoints());
-    for (vtkIdType id = 0; id < grid->GetNumberOfPoints(); ++id) {
-      rho->SetValue(id, Rho(points->GetPoint(id)));
-    }
-    grid->GetPointData()->AddArray(rho);
+    AddRhoAtPoints(grid);
   } else {
     auto rho = RhoArray(grid->GetNumberOfCells());
     vtkIdType id = 0;
@@ -293,13 +295,7 @@ vtkSmartPointer<vtkRectilinearGrid> MakeRectilinear(int n, bool stretched) {
   grid->SetXCoordinates(c);
   grid->SetYCoordinates(c);
   grid->SetZCoordinates(c);
-  auto rho = RhoArray(grid->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < grid->GetNumberOfPoints(); ++id) {
-    double p[3];
-    grid->GetPoint(id, p);
-    rho->SetValue(id, Rho(p));
-  }
-  grid->GetPointData()->AddArray(rho);
+  AddRhoAtPoints(grid);
   return grid;
 }
 
@@ -315,13 +311,7 @@ void Rectilinear() {
     down->InsertNextValue(decreasing->GetYCoordinates()->GetTuple1(i));
   }
   decreasing->SetYCoordinates(down);
-  auto rhoDown = RhoArray(decreasing->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < decreasing->GetNumberOfPoints(); ++id) {
-    double p[3];
-    decreasing->GetPoint(id, p);
-    rhoDown->SetValue(id, Rho(p));
-  }
-  decreasing->GetPointData()->AddArray(rhoDown);
+  AddRhoAtPoints(decreasing);
   vtkNew<MessageObserver> warnings;
   auto downFilm = Film(decreasing, false, [&](vtkSchlierenImageFilter* f) {
     f->SetGradientToSpectral();
@@ -392,10 +382,7 @@ void IdealGas(bool species) {
 void SpeciesCoefficients() {
   auto image = MakeCube(40);
   vtkNew<vtkFloatArray> y;
-  y->SetName("Y_AsH3");
-  y->SetNumberOfTuples(image->GetNumberOfPoints());
-  y->Fill(1.0);
-  image->GetPointData()->AddArray(y);
+  AddPointArray(image, y, "Y_AsH3", 1.0);
   auto reference = Film(image);
   auto species = Film(image, false, [](vtkSchlierenImageFilter* f) {
     f->AddMassFractionArray("Y_AsH3");
@@ -459,13 +446,10 @@ protected:
   // A point array of that name filled with value, but atValue at index at.
   void Add(const char* arrayName, double value, vtkIdType at = -1, double atValue = 0) {
     vtkNew<vtkDoubleArray> a;
-    a->SetName(arrayName);
-    a->SetNumberOfTuples(this->Input->GetNumberOfPoints());
-    a->Fill(value);
+    AddPointArray(this->Input, a, arrayName, value);
     if (at >= 0) {
       a->SetValue(at, atValue);
     }
-    this->Input->GetPointData()->AddArray(a);
   }
   // Pressure from "p" and temperature from "T", as point data.
   void IdealGasFromPAndT() {

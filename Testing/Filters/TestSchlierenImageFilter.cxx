@@ -999,134 +999,81 @@ vtkSmartPointer<vtkImageData> SmallVolume() {
   return MakeVolume(spec);
 }
 
-void AddArray(vtkImageData* image, vtkDataArray* array, const char* name, double value) {
-  array->SetName(name);
-  array->SetNumberOfTuples(image->GetNumberOfPoints());
-  array->Fill(value);
-  image->GetPointData()->AddArray(array);
-}
-
 // Every setting out of range is stored as given (no clamp) and refused at
 // update, with a message naming the property and the value.
 void OutOfRange() {
+  using Setter = void (*)(vtkSchlierenImageFilter*);
+  // What a setting needs before it is read: the mode or the Custom accuracy.
+  const Setter asIs = [](vtkSchlierenImageFilter*) {};
+  const Setter custom = [](vtkSchlierenImageFilter* f) { f->SetAccuracyToCustom(); };
+  const Setter schlieren = [](vtkSchlierenImageFilter* f) { f->SetModeToSchlieren(); };
+  const Setter interferometry = [](vtkSchlierenImageFilter* f) { f->SetModeToInterferometry(); };
+  const Setter bos = [](vtkSchlierenImageFilter* f) { f->SetModeToBackgroundOrientedSchlieren(); };
   struct Case {
     const char* property;
     const char* value; // as the message prints it
-    void (*set)(vtkSchlierenImageFilter*);
+    Setter needs;
+    Setter set;
   };
   const Case cases[] = {
-      {"Upsampling", "20", [](vtkSchlierenImageFilter* f) { f->SetUpsampling(20); }},
-      {"Upsampling", "0", [](vtkSchlierenImageFilter* f) { f->SetUpsampling(0); }},
-      {"Gradient", "5", [](vtkSchlierenImageFilter* f) { f->SetGradient(5); }},
-      {"Mode", "7", [](vtkSchlierenImageFilter* f) { f->SetMode(7); }},
-      {"ViewAxis", "17", [](vtkSchlierenImageFilter* f) { f->SetViewAxis(17); }},
-      {"Wavelength", "1", [](vtkSchlierenImageFilter* f) { f->SetWavelength(1.0); }},
-      {"Wavelength", "nan", [](vtkSchlierenImageFilter* f) { f->SetWavelength(std::nan("")); }},
-      {"LengthScale", "0", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(0); }},
-      {"LengthScale", "-1", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(-1); }},
-      {"LengthScale", "nan", [](vtkSchlierenImageFilter* f) { f->SetLengthScale(std::nan("")); }},
-      {"ScreenDistance", "inf", [](vtkSchlierenImageFilter* f) { f->SetScreenDistance(HUGE_VAL); }},
-      {"GladstoneDaleCoefficient", "-0.0002",
+      {"Upsampling", "20", asIs, [](vtkSchlierenImageFilter* f) { f->SetUpsampling(20); }},
+      {"Upsampling", "0", asIs, [](vtkSchlierenImageFilter* f) { f->SetUpsampling(0); }},
+      {"Gradient", "5", asIs, [](vtkSchlierenImageFilter* f) { f->SetGradient(5); }},
+      {"Mode", "7", asIs, [](vtkSchlierenImageFilter* f) { f->SetMode(7); }},
+      {"ViewAxis", "17", asIs, [](vtkSchlierenImageFilter* f) { f->SetViewAxis(17); }},
+      {"Wavelength", "1", asIs, [](vtkSchlierenImageFilter* f) { f->SetWavelength(1.0); }},
+      {"Wavelength", "nan", asIs,
+       [](vtkSchlierenImageFilter* f) { f->SetWavelength(std::nan("")); }},
+      {"LengthScale", "0", asIs, [](vtkSchlierenImageFilter* f) { f->SetLengthScale(0); }},
+      {"LengthScale", "-1", asIs, [](vtkSchlierenImageFilter* f) { f->SetLengthScale(-1); }},
+      {"LengthScale", "nan", asIs,
+       [](vtkSchlierenImageFilter* f) { f->SetLengthScale(std::nan("")); }},
+      {"ScreenDistance", "inf", asIs,
+       [](vtkSchlierenImageFilter* f) { f->SetScreenDistance(HUGE_VAL); }},
+      {"GladstoneDaleCoefficient", "-0.0002", asIs,
        [](vtkSchlierenImageFilter* f) { f->SetGladstoneDaleCoefficient(-2e-4); }},
-      {"GasConstant", "0", [](vtkSchlierenImageFilter* f) { f->SetGasConstant(0); }},
-      {"Accuracy", "9", [](vtkSchlierenImageFilter* f) { f->SetAccuracy(9); }},
-      {"StepSize", "100",
+      {"GasConstant", "0", asIs, [](vtkSchlierenImageFilter* f) { f->SetGasConstant(0); }},
+      {"Accuracy", "9", asIs, [](vtkSchlierenImageFilter* f) { f->SetAccuracy(9); }},
+      {"StepSize", "100", custom, [](vtkSchlierenImageFilter* f) { f->SetStepSize(100); }},
+      {"BeamSubdivision", "0", custom,
+       [](vtkSchlierenImageFilter* f) { f->SetBeamSubdivision(0); }},
+      {"SourceSamples", "1000000", custom,
+       [](vtkSchlierenImageFilter* f) { f->SetSourceSamples(1000000); }},
+      {"RefinementTolerance", "0", custom,
+       [](vtkSchlierenImageFilter* f) { f->SetRefinementTolerance(0); }},
+      {"MaxRefinementLevels", "13", custom,
+       [](vtkSchlierenImageFilter* f) { f->SetMaxRefinementLevels(13); }},
+      {"BeamRefinement", "5", custom, [](vtkSchlierenImageFilter* f) { f->SetBeamRefinement(5); }},
+      {"CutoffShape", "9", schlieren, [](vtkSchlierenImageFilter* f) { f->SetCutoffShape(9); }},
+      {"SourceSize", "0", schlieren, [](vtkSchlierenImageFilter* f) { f->SetSourceSize(0); }},
+      {"FocalLength", "-1", schlieren, [](vtkSchlierenImageFilter* f) { f->SetFocalLength(-1); }},
+      {"GradedWidth", "0", schlieren,
        [](vtkSchlierenImageFilter* f) {
-         f->SetAccuracyToCustom();
-         f->SetStepSize(100);
-       }},
-      {"BeamSubdivision", "0",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetAccuracyToCustom();
-         f->SetBeamSubdivision(0);
-       }},
-      {"SourceSamples", "1000000",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetAccuracyToCustom();
-         f->SetSourceSamples(1000000);
-       }},
-      {"RefinementTolerance", "0",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetAccuracyToCustom();
-         f->SetRefinementTolerance(0);
-       }},
-      {"MaxRefinementLevels", "13",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetAccuracyToCustom();
-         f->SetMaxRefinementLevels(13);
-       }},
-      {"BeamRefinement", "5",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetAccuracyToCustom();
-         f->SetBeamRefinement(5);
-       }},
-      {"CutoffShape", "9",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToSchlieren();
-         f->SetCutoffShape(9);
-       }},
-      {"SourceSize", "0",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToSchlieren();
-         f->SetSourceSize(0);
-       }},
-      {"FocalLength", "-1",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToSchlieren();
-         f->SetFocalLength(-1);
-       }},
-      {"GradedWidth", "0",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToSchlieren();
          f->SetCutoffShapeToGradedFilter();
          f->SetGradedWidth(0);
        }},
-      {"ColourWheelRadius", "-0.001",
+      {"ColourWheelRadius", "-0.001", schlieren,
        [](vtkSchlierenImageFilter* f) {
-         f->SetModeToSchlieren();
          f->SetCutoffShapeToColourWheel();
          f->SetColourWheelRadius(-1e-3);
        }},
-      {"ReferenceTilt", "0.5",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToInterferometry();
-         f->SetReferenceTilt(0.5, 0);
-       }},
-      {"BackgroundDistance", "0",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToBackgroundOrientedSchlieren();
-         f->SetBackgroundDistance(0);
-       }},
-      {"BackgroundDistance", "1e-05",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToBackgroundOrientedSchlieren();
-         f->SetBackgroundDistance(1e-5); // inside the volume
-       }},
-      {"DotSize", "-1",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToBackgroundOrientedSchlieren();
-         f->SetDotSize(-1);
-       }},
-      {"DotDensity", "2",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToBackgroundOrientedSchlieren();
-         f->SetDotDensity(2);
-       }},
-      {"PatternSeed", "-3",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToBackgroundOrientedSchlieren();
-         f->SetPatternSeed(-3);
-       }},
-      {"BackgroundImage", "cannot be opened",
-       [](vtkSchlierenImageFilter* f) {
-         f->SetModeToBackgroundOrientedSchlieren();
-         f->SetBackgroundImage("/nonexistent/background.png");
-       }},
+      {"ReferenceTilt", "0.5", interferometry,
+       [](vtkSchlierenImageFilter* f) { f->SetReferenceTilt(0.5, 0); }},
+      {"BackgroundDistance", "0", bos,
+       [](vtkSchlierenImageFilter* f) { f->SetBackgroundDistance(0); }},
+      {"BackgroundDistance", "1e-05", bos,
+       [](vtkSchlierenImageFilter* f) { f->SetBackgroundDistance(1e-5); }}, // inside the volume
+      {"DotSize", "-1", bos, [](vtkSchlierenImageFilter* f) { f->SetDotSize(-1); }},
+      {"DotDensity", "2", bos, [](vtkSchlierenImageFilter* f) { f->SetDotDensity(2); }},
+      {"PatternSeed", "-3", bos, [](vtkSchlierenImageFilter* f) { f->SetPatternSeed(-3); }},
+      {"BackgroundImage", "cannot be opened", bos,
+       [](vtkSchlierenImageFilter* f) { f->SetBackgroundImage("/nonexistent/background.png"); }},
   };
   for (const Case& c : cases) {
     vtkSmartPointer<vtkImageData> input = SmallVolume();
     auto f = MakeFilter(input);
     f->SetImageResolution(16, 16);
+    c.needs(f);
     c.set(f);
     SCOPED_TRACE(std::string("out of range ") + c.property + " = " + c.value);
     ExpectRefused(input, f, {c.property, c.value});
@@ -1243,14 +1190,14 @@ TEST_F(FilterRefuses, AMissingDensityArray) {
 TEST_F(FilterRefuses, AMultiComponentDensity) {
   vtkNew<vtkDoubleArray> v;
   v->SetNumberOfComponents(3);
-  AddArray(this->Input, v, "velocity", 1.0);
+  AddPointArray(this->Input, v, "velocity", 1.0);
   this->F->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "velocity");
   this->ExpectRefused({"'velocity'", "3 components"});
 }
 
 TEST_F(FilterRefuses, AnUnknownSpecies) {
   vtkNew<vtkFloatArray> y;
-  AddArray(this->Input, y, "Y_XYZ", 0.1);
+  AddPointArray(this->Input, y, "Y_XYZ", 0.1);
   this->F->AddMassFractionArray("Y_XYZ");
   this->ExpectRefused({"'Y_XYZ'", "unknown species"});
 }
@@ -1278,7 +1225,7 @@ TEST_F(FilterRefuses, ANegativeDensity) {
 TEST_F(FilterRefuses, ANonPositiveIndex) {
   // Mass fractions may be any finite number; this one drives n below zero.
   vtkNew<vtkFloatArray> y;
-  AddArray(this->Input, y, "Y_CH4", -1e4);
+  AddPointArray(this->Input, y, "Y_CH4", -1e4);
   this->F->AddMassFractionArray("Y_CH4");
   this->ExpectRefused({"n = "});
 }
@@ -1298,7 +1245,7 @@ TEST_F(FilterRefuses, ThreeSamplesAlongTheView) {
   this->Input = vtkSmartPointer<vtkImageData>::New();
   this->Input->SetExtent(0, 11, 0, 11, 0, 2);
   vtkNew<vtkShortArray> rho;
-  AddArray(this->Input, rho, "rho", 1);
+  AddPointArray(this->Input, rho, "rho", 1);
   this->F->SetInputData(this->Input);
   this->ExpectRefused({"3 samples along z"});
 }

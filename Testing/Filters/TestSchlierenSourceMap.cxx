@@ -82,10 +82,7 @@ void SlabsMatchTheWholeVolume() {
   slabs->Update();
   vtkSmartPointer<vtkImageData> masked = Volume();
   vtkNew<vtkUnsignedCharArray> valid;
-  valid->SetName("vtkValidPointMask");
-  valid->SetNumberOfTuples(masked->GetNumberOfPoints());
-  valid->Fill(1);
-  masked->GetPointData()->AddArray(valid);
+  AddPointArray(masked, valid, "vtkValidPointMask", 1);
   auto whole = Filter(masked);
   whole->Update();
   vtkFloatArray* a = Irradiance(slabs->GetOutput(0));

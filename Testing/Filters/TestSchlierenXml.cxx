@@ -56,6 +56,14 @@ Expected Numbers(const std::string& name, std::function<std::vector<double>(Filt
   return e;
 }
 
+Expected Text(const std::string& name, std::function<std::string(Filter*)> text) {
+  Expected e;
+  e.name = name;
+  e.command = "Set" + name;
+  e.text = std::move(text);
+  return e;
+}
+
 Expected Enum(const std::string& name, std::function<void(Filter*, int)> set,
               std::function<int(Filter*)> get, std::vector<EnumEntry> entries) {
   Expected e = Numbers(name, [get](Filter* f) { return std::vector<double>{double(get(f))}; });
@@ -83,6 +91,7 @@ Expected InputArray(const std::string& name, int index) {
 // Name is the XML name, the Python name and the filter's Set/Get name at once.
 #define SCHLIEREN_SCALAR(Name)                                                                     \
   Numbers(#Name, [](Filter* f) { return std::vector<double>{double(f->Get##Name())}; })
+#define SCHLIEREN_TEXT(Name) Text(#Name, [](Filter* f) { return std::string(f->Get##Name()); })
 #define SCHLIEREN_ENUM(Name, ...)                                                                  \
   Enum(                                                                                            \
       #Name, [](Filter* f, int v) { f->Set##Name(v); }, [](Filter* f) { return f->Get##Name(); },  \
@@ -102,11 +111,7 @@ std::vector<Expected> InputTable() {
   // NoDefault in the XML: the list starts empty, in the filter too.
   species.none = [](Filter* f) { return f->GetNumberOfMassFractionArrays() == 0; };
   t.push_back(species);
-  Expected coefficients;
-  coefficients.name = "SpeciesCoefficients";
-  coefficients.command = "SetSpeciesCoefficients";
-  coefficients.text = [](Filter* f) { return std::string(f->GetSpeciesCoefficients()); };
-  t.push_back(coefficients);
+  t.push_back(SCHLIEREN_TEXT(SpeciesCoefficients));
   return t;
 }
 
@@ -179,14 +184,9 @@ std::vector<Expected> BenchTable() {
 }
 
 std::vector<Expected> BosTable() {
-  std::vector<Expected> t = {SCHLIEREN_SCALAR(BackgroundDistance), SCHLIEREN_SCALAR(DotSize),
-                             SCHLIEREN_SCALAR(DotDensity), SCHLIEREN_SCALAR(PatternSeed)};
-  Expected image;
-  image.name = "BackgroundImage";
-  image.command = "SetBackgroundImage";
-  image.text = [](Filter* f) { return std::string(f->GetBackgroundImage()); };
-  t.push_back(image);
-  return t;
+  return {SCHLIEREN_SCALAR(BackgroundDistance), SCHLIEREN_SCALAR(DotSize),
+          SCHLIEREN_SCALAR(DotDensity), SCHLIEREN_SCALAR(PatternSeed),
+          SCHLIEREN_TEXT(BackgroundImage)};
 }
 
 std::vector<Expected> NumericsTable() {
@@ -210,6 +210,7 @@ std::vector<Expected> NumericsTable() {
 
 #undef SCHLIEREN_SCALAR
 #undef SCHLIEREN_ENUM
+#undef SCHLIEREN_TEXT
 
 std::vector<Expected> Table() {
   std::vector<Expected> t;
