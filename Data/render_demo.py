@@ -24,15 +24,13 @@ from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
 from grey_png import render_to_png  # noqa: E402 (scripts/grey_png.py)
-from plugin_script import ROOT, add_knife_edge_arguments, load_plugin, plugin_parser  # noqa: E402
+from demo_volume import demo_image, demo_volume  # noqa: E402 (scripts/demo_volume.py)
+from plugin_script import (add_knife_edge_arguments, add_png_arguments, load_plugin,  # noqa: E402
+                           plugin_parser)
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = plugin_parser(__doc__.splitlines()[0], os.path.join(here, "demo_volume.vti"))
-parser.add_argument("--output", default=os.path.join(ROOT, "build", "demo", "shadowgraph.png"),
-                    help="the shadowgraph PNG")
-parser.add_argument("--schlieren-output",
-                    default=os.path.join(ROOT, "build", "demo", "schlieren.png"),
-                    help="the schlieren PNG")
+add_png_arguments(parser, "demo")
 parser.add_argument("--screen-distance", type=float, default=1.0,
                     help="shadowgraph: metres from the volume's mid-plane to the focus plane")
 parser.add_argument("--resolution", type=int, default=512, help="pixels per side")
@@ -45,19 +43,11 @@ args = parser.parse_args()
 
 load_plugin(args.plugin, "render_demo", "build it first: bash scripts/demo.sh", globals())
 
-reader = XMLImageDataReader(FileName=[args.input])
-reader.PointArrayStatus = ["rho"]
-reader.UpdatePipeline()
+reader = demo_volume(args.input)
 
 
 def make_image(**properties):
-    img = SchlierenImage(Input=reader)
-    img.Density = ["POINTS", "rho"]
-    img.ViewAxis = "+Y"
-    img.ImageResolution = [args.resolution, args.resolution]
-    for name, value in properties.items():
-        setattr(img, name, value)
-    return img
+    return demo_image(SchlierenImage(Input=reader), args.resolution, **properties)
 
 
 def render(img, output, background, label):

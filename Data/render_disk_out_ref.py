@@ -44,7 +44,8 @@ from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
 from grey_png import render_to_png  # noqa: E402 (scripts/grey_png.py)
-from plugin_script import ROOT, add_knife_edge_arguments, load_plugin, plugin_parser  # noqa: E402
+from plugin_script import (add_knife_edge_arguments, add_png_arguments, load_plugin,  # noqa: E402
+                           plugin_parser, with_properties)
 
 # Gladstone-Dale coefficient (m^3/kg) and molar mass (kg/mol) of the two species
 # the built-in table lacks; K = 3 R_m / (2 W) with R_m = 15 and 30 cm^3/mol.
@@ -52,12 +53,7 @@ SPECIES_COEFFICIENTS = "AsH3 2.89e-4 77.945e-3; GaMe3 3.92e-4 114.83e-3"
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = plugin_parser(__doc__.splitlines()[0], os.path.join(here, "disk_out_ref.ex2"))
-parser.add_argument("--output", default=os.path.join(ROOT, "build", "disk_out_ref",
-                                                     "shadowgraph.png"),
-                    help="the shadowgraph PNG")
-parser.add_argument("--schlieren-output",
-                    default=os.path.join(ROOT, "build", "disk_out_ref", "schlieren.png"),
-                    help="the schlieren PNG")
+add_png_arguments(parser, "disk_out_ref")
 parser.add_argument("--samples", type=int, default=96,
                     help="Resample To Image points per axis")
 parser.add_argument("--width", type=int, default=256,
@@ -90,9 +86,7 @@ def make_image(**properties):
     img.LengthScale = 0.01
     img.ViewAxis = "+X"
     img.ImageResolution = [args.width, height]
-    for name, value in properties.items():
-        setattr(img, name, value)
-    return img
+    return with_properties(img, properties)
 
 
 def render(img, output, background, label):

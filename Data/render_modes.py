@@ -29,6 +29,7 @@ from vtkmodules.util import numpy_support
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "scripts"))
 from grey_png import IMAGE_AXES, film_uv, render_film, write_grey_png, write_png  # noqa: E402
+from demo_volume import demo_image, demo_volume  # noqa: E402 (scripts/demo_volume.py)
 from plugin_script import ROOT, load_plugin, plugin_parser  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
@@ -38,19 +39,12 @@ parser.add_argument("--resolution", type=int, default=256, help="pixels per side
 args = parser.parse_args()
 
 load_plugin(args.plugin, "render_modes", "build it first: bash scripts/demo.sh", globals())
-reader = XMLImageDataReader(FileName=[args.input])
-reader.PointArrayStatus = ["rho"]
-reader.UpdatePipeline()
+reader = demo_volume(args.input)
 
 
 def render(label, **properties):
     """The film of one render (z up, x right) and its render time."""
-    img = SchlierenImage(Input=reader)
-    img.Density = ["POINTS", "rho"]
-    img.ViewAxis = "+Y"
-    img.ImageResolution = [args.resolution, args.resolution]
-    for name, value in properties.items():
-        setattr(img, name, value)
+    img = demo_image(SchlierenImage(Input=reader), args.resolution, **properties)
     film, seconds = render_film(img, label)
     print("%s: render time %.2f s, %d x %d pixels" % (label, seconds, args.resolution,
                                                      args.resolution))

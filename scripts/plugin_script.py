@@ -1,5 +1,5 @@
-"""What the rendering scripts of Data/ share: their common arguments and the
-plugin's loading."""
+"""What the rendering scripts of Data/ share: their common arguments, the
+plugin's loading and the setting of a filter's properties."""
 
 import argparse
 import os
@@ -17,6 +17,15 @@ def plugin_parser(description, default_input):
     return parser
 
 
+def add_png_arguments(parser, folder):
+    """--output and --schlieren-output, the two PNGs, by default in build/<folder>/."""
+    parser.add_argument("--output", default=os.path.join(ROOT, "build", folder, "shadowgraph.png"),
+                        help="the shadowgraph PNG")
+    parser.add_argument("--schlieren-output",
+                        default=os.path.join(ROOT, "build", folder, "schlieren.png"),
+                        help="the schlieren PNG")
+
+
 def add_knife_edge_arguments(parser, source_size):
     """--source-size and --cutoff of a knife-edge schlieren render."""
     parser.add_argument("--source-size", type=float, default=source_size,
@@ -31,3 +40,10 @@ def load_plugin(path, script, how_to_build, namespace):
     if not os.path.exists(path):
         sys.exit("%s: no plugin at %s (%s)" % (script, path, how_to_build))
     LoadPlugin(path, ns=namespace)
+
+
+def with_properties(proxy, properties):
+    """proxy, with each of properties (name: value) set on it in turn."""
+    for name, value in properties.items():
+        setattr(proxy, name, value)
+    return proxy
