@@ -619,6 +619,18 @@ bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi) const {
   return locate(p, xi, info);
 }
 
+Vec3 CurvilinearMedium::predictedSeed(std::size_t home, const Vec3& p) const {
+  // Within the layer Newton may search.
+  const double* q = &predictors_[12 * home];
+  const Vec3 r0{p.x - q[0], p.y - q[1], p.z - q[2]};
+  double u[3];
+  for (int a = 0; a < 3; ++a)
+    u[a] = std::clamp(double(seeds_[3 * home + std::size_t(a)]) + q[3 + 3 * a] * r0.x +
+                          q[4 + 3 * a] * r0.y + q[5 + 3 * a] * r0.z,
+                      -1.0, double(dims_[a]) - 1e-6);
+  return {u[0], u[1], u[2]};
+}
+
 bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi, LocateInfo& info) const {
   double v[4], d[3][4];
   return locate(p, xi, info, v, d);
@@ -645,22 +657,13 @@ bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi, LocateInfo& info, double
     ++info.seedsTried;
     result = newton(p, xi, info.iterations, v, d);
   };
+  // The home seed moved by its bin's affine predictor; if that fails, the
+  // plain seeds below.
   Newton r;
-  {
-    // The home seed moved by its bin's affine predictor, within the layer
-    // Newton may search; if that fails, the plain seeds below.
-    const double* q = &predictors_[12 * home];
-    const Vec3 r0{p.x - q[0], p.y - q[1], p.z - q[2]};
-    double u[3];
-    for (int a = 0; a < 3; ++a)
-      u[a] = std::clamp(double(seeds_[3 * home + std::size_t(a)]) + q[3 + 3 * a] * r0.x +
-                            q[4 + 3 * a] * r0.y + q[5 + 3 * a] * r0.z,
-                        -1.0, double(dims_[a]) - 1e-6);
-    xi = {u[0], u[1], u[2]};
-    ++info.seedsTried;
-    r = newton(p, xi, info.iterations, v, d);
-    if (r == Newton::Converged) return inside(xi);
-  }
+  xi = predictedSeed(home, p);
+  ++info.seedsTried;
+  r = newton(p, xi, info.iterations, v, d);
+  if (r == Newton::Converged) return inside(xi);
   trySeed(home, r);
   if (r == Newton::Converged) return inside(xi);
   if (r == Newton::Outside) return false;

@@ -112,6 +112,8 @@ private:
   Newton newton(const Vec3& p, Vec3& xi, int& iterations, double value[4],
                 double deriv[3][4]) const;
   bool locate(const Vec3& p, Vec3& xi, LocateInfo& info, double value[4], double deriv[3][4]) const;
+  // The first guess for p: bin `home`'s seed moved by the bin's affine predictor.
+  Vec3 predictedSeed(std::size_t home, const Vec3& p) const;
   std::size_t binOf(const Vec3& p, long b[3]) const;
 
   std::array<int, 3> dims_;
