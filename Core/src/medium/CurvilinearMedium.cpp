@@ -117,6 +117,23 @@ void prefilterCoordinate(std::vector<double>& c, const Lattice& g, const Executi
   }
 }
 
+// Bricks (or bins) over a box of extent `ext` holding `count` points, about
+// `perBrick` points each: cubes where the extents allow, 1 along a flat axis,
+// at most `maxPerAxis` along any.
+std::array<long, 3> bricksOver(const Vec3& ext, std::size_t count, double perBrick,
+                               long maxPerAxis) {
+  double vol = 1.0;
+  int axes = 0;
+  for (int a = 0; a < 3; ++a)
+    if (ext[a] > 0) vol *= ext[a], ++axes;
+  const double edge =
+      std::pow(vol / std::max(1.0, double(count) / perBrick), 1.0 / std::max(axes, 1));
+  std::array<long, 3> n;
+  for (int a = 0; a < 3; ++a)
+    n[std::size_t(a)] = ext[a] > 0 ? std::clamp(long(std::ceil(ext[a] / edge)), 1L, maxPerAxis) : 1;
+  return n;
+}
+
 } // namespace
 
 CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
@@ -303,21 +320,13 @@ void CurvilinearMedium::checkSplineMap(const ExecutionSettings& ex) const {
 }
 
 void CurvilinearMedium::buildLocator(const double* points, const ExecutionSettings& ex) {
-  // Bins: about 8 points per bin, cubes where the extents allow.
+  // Bins: about 8 points per bin.
   const Vec3 ext = bounds_.hi - bounds_.lo;
-  double vol = 1.0;
-  int axes = 0;
-  for (int a = 0; a < 3; ++a)
-    if (ext[a] > 0) vol *= ext[a], ++axes;
-  const double target = std::max(1.0, double(grid_.count()) / 8.0);
-  const double edge = std::pow(vol / target, 1.0 / std::max(axes, 1));
-  long bins[3];
+  const std::array<long, 3> bins = bricksOver(ext, grid_.count(), 8.0, 256);
   double inv[3];
-  for (int a = 0; a < 3; ++a) {
-    bins[a] = ext[a] > 0 ? std::clamp(long(std::ceil(ext[a] / edge)), 1L, 256L) : 1;
-    inv[a] = ext[a] > 0 ? double(bins[a]) / ext[a] : 0.0;
-  }
-  bins_ = Lattice(bins);
+  for (int a = 0; a < 3; ++a)
+    inv[a] = ext[a] > 0 ? double(bins[std::size_t(a)]) / ext[a] : 0.0;
+  bins_ = Lattice(std::size_t(bins[0]), std::size_t(bins[1]), std::size_t(bins[2]));
   binInv_ = {inv[0], inv[1], inv[2]};
   std::vector<std::size_t> seed = nearestPoints(points);
   fillEmptyBins(seed, points);
@@ -427,19 +436,11 @@ void slideWindows(const Lattice& lattice, V& values, const Combine& combine,
 } // namespace
 
 std::array<long, 3> CurvilinearMedium::layQuietBricks() {
-  // Like the locator's bins but coarser.
+  // Like the locator's bins but coarser: about 8^3 points each.
   const Vec3 ext = bounds_.hi - bounds_.lo;
-  double vol = 1.0;
-  int axes = 0;
+  const std::array<long, 3> bricks = bricksOver(ext, grid_.count(), 512.0, 128);
   for (int a = 0; a < 3; ++a)
-    if (ext[a] > 0) vol *= ext[a], ++axes;
-  const double edge =
-      std::pow(vol / std::max(1.0, double(grid_.count()) / 512.0), 1.0 / std::max(axes, 1));
-  std::array<long, 3> bricks;
-  for (int a = 0; a < 3; ++a) {
-    bricks[std::size_t(a)] = ext[a] > 0 ? std::clamp(long(std::ceil(ext[a] / edge)), 1L, 128L) : 1;
     (a == 0 ? qEdge_.x : a == 1 ? qEdge_.y : qEdge_.z) = ext[a] / double(bricks[std::size_t(a)]);
-  }
   qBricks_ = Lattice(std::size_t(bricks[0]), std::size_t(bricks[1]), std::size_t(bricks[2]));
   return bricks;
 }
@@ -451,11 +452,11 @@ void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings&
   // that box, however curved the grid. Both by separable sliding windows
   // over the padded lattice (boxes in float, rounded outwards).
   const std::size_t total = padded_.count();
-  auto slide = [&](auto& values, auto combine) { slideWindows(padded_, values, combine, ex); };
   std::vector<std::uint8_t> loud(total);
   for (std::size_t q = 0; q < total; ++q)
     loud[q] = std::fabs(coeff_[q * kChannels + 3]) > tolerance;
-  slide(loud, [](std::uint8_t x, std::uint8_t y) { return std::uint8_t(x | y); });
+  slideWindows(
+      padded_, loud, [](std::uint8_t x, std::uint8_t y) { return std::uint8_t(x | y); }, ex);
   std::vector<float> lo[3], hi[3];
   for (int c = 0; c < 3; ++c) {
     lo[c].resize(total);
@@ -466,8 +467,10 @@ void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings&
       lo[c][q] = double(f) <= v ? f : std::nextafter(f, -INFINITY);
       hi[c][q] = double(f) >= v ? f : std::nextafter(f, INFINITY);
     }
-    slide(lo[c], [](float x, float y) { return std::min(x, y); });
-    slide(hi[c], [](float x, float y) { return std::max(x, y); });
+    slideWindows(
+        padded_, lo[c], [](float x, float y) { return std::min(x, y); }, ex);
+    slideWindows(
+        padded_, hi[c], [](float x, float y) { return std::max(x, y); }, ex);
   }
   const Vec3 ext = bounds_.hi - bounds_.lo;
   const std::array<long, 3> bricks = layQuietBricks();
