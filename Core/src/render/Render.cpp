@@ -86,8 +86,8 @@ bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput&
 
 ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples) {
-  validateScene(scene);
-  // Step sizes are in the input's cells (not the upsampled ones).
+  // resolveScene checks the scene first. Step sizes are in the input's cells
+  // (not the upsampled ones).
   ResolvedScene r = resolveScene(scene, grid.cellSize, grid.centre);
   // No deflection bound for curvilinear media: launch light over the whole
   // projection (only a smaller ImageWindow makes that more than its window).

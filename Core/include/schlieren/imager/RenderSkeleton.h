@@ -53,7 +53,6 @@ template <class M, class Mode> struct Pass {
   RenderPlan& plan;
   Mode& mode;
   Vec3 direction;
-  int index;     // 0 .. passes - 1
   double weight; // the pass's share of the source's light
   PassProgress& progress;
   ShadowgraphImage& image;
@@ -132,9 +131,9 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
   for (int k = 0; k < passes && done; ++k) {
     PassProgress sp(progress, traceShare * k / passes, traceShare * (k + 1) / passes);
     if (adaptive && k > 0) setBeams(plan, initialMesh);
-    Pass<M, Mode> pass{medium, cfg,          plan,     mode,     mode.direction(plan, k),
-                       k,      1.0 / passes, sp,       img,      vr,
-                       film,   tally,        adaptive, rayBudget};
+    Pass<M, Mode> pass{medium,       cfg,      plan,     mode, mode.direction(plan, k),
+                       1.0 / passes, sp,       img,      vr,   film,
+                       tally,        adaptive, rayBudget};
     done = pass.trace() && mode.deposit(pass);
   }
   FinishInputs end{cfg, plan, film, vr, done, progress};
