@@ -11,6 +11,8 @@ add_library(schlieren_core
   src/medium/IdealGas.cpp
   src/medium/PrefilterInPlace.cpp
   src/medium/RefractiveIndex.cpp
+  src/medium/ScatteredFit.cpp
+  src/medium/SolidBodies.cpp
   src/medium/Spectral.cpp
   src/medium/SplineMedium.cpp
   src/medium/SplineMediumSlabs.cpp
@@ -21,8 +23,10 @@ add_library(schlieren_core
   src/optics/Optics.cpp
   src/rays/PieceTrace.cpp
   src/render/Render.cpp
+  src/render/RenderBodies.cpp
   src/render/RenderCurvilinear.cpp
   src/render/RenderDistributed.cpp
+  src/render/RenderScattered.cpp
   src/render/RenderUniform.cpp
   src/rays/Trace.cpp
   src/scene/Scene.cpp

@@ -5,9 +5,9 @@ vtk_module_add_module(Schlieren::Filters
   CLASSES vtkSchlierenImageFilter
   SOURCES SchlierenBackgroundImage.cxx SchlierenDistributed.cxx SchlierenIndexSlabs.cxx
     SchlierenInputGrid.cxx SchlierenOutputs.cxx SchlierenRefractiveIndex.cxx SchlierenRender.cxx
-    SchlierenRenderPieces.cxx SchlierenSceneInput.cxx
+    SchlierenRenderPieces.cxx SchlierenScatteredInput.cxx SchlierenSceneInput.cxx
   PRIVATE_HEADERS SchlierenBackgroundImage.h SchlierenDistributed.h SchlierenIndexSlabs.h
     SchlierenInputGrid.h SchlierenOutputs.h SchlierenRefractiveIndex.h SchlierenRender.h
-    SchlierenRenderPieces.h SchlierenSceneInput.h)
+    SchlierenRenderPieces.h SchlierenScatteredInput.h SchlierenSceneInput.h)
 # The core stays private: the filter's header shows VTK types only.
 vtk_module_link(Schlieren::Filters PRIVATE schlieren::core schlieren_warnings)

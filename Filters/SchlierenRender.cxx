@@ -27,4 +27,16 @@ void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input
   }
 }
 
+void RenderScattered(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
+                     const ScatteredInput::ArraySelection& select, vtkImageData* film,
+                     vtkImageData* map) {
+  ScatteredInput source(input, select, scene.medium);
+  ProgressAdapter progress(self, true);
+  const schlieren::RenderOutputs out =
+      schlieren::renderScene(scene, source, OptionsFor(self, map != nullptr), &progress);
+  if (!out.cancelled) {
+    WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
+  }
+}
+
 } // namespace schlierenvtk

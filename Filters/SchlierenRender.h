@@ -4,11 +4,13 @@
 // background image. The distributed render (SchlierenRenderPieces.h) shares
 // them. Internal to the filter.
 #include "SchlierenRefractiveIndex.h"
+#include "SchlierenScatteredInput.h"
 
 #include "vtkAlgorithm.h"
 
 #include "schlieren/render/Render.h"
 
+class vtkDataObject;
 class vtkDataSet;
 class vtkImageData;
 
@@ -38,5 +40,11 @@ schlieren::RenderOptions OptionsFor(vtkAlgorithm* self, bool sourceMap);
 // map is not wanted.
 void Render(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* input,
             const IndexArrays& arrays, bool cells, vtkImageData* film, vtkImageData* map);
+
+// The render of an unstructured or composite input as one scene, each
+// volumetric leaf's arrays selected by `select`.
+void RenderScattered(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
+                     const ScatteredInput::ArraySelection& select, vtkImageData* film,
+                     vtkImageData* map);
 
 } // namespace schlierenvtk

@@ -5,6 +5,7 @@
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
+#include "SchlierenScatteredInput.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
@@ -66,6 +67,8 @@ static_assert(int(schlieren::RaySystem::OpticalVector) == Filter::EULER_RK4);
 static_assert(int(schlieren::SourceShape::Circle) == Filter::CIRCLE);
 static_assert(int(schlieren::SourceModel::Sampled) == Filter::SAMPLED);
 static_assert(int(schlieren::LensModel::Thick) == Filter::THICK_LENS);
+static_assert(int(schlieren::SolidBodies::AllGaps) == Filter::SOLID_ALL_GAPS);
+static_assert(int(schlieren::SolidBodies::None) == Filter::SOLID_NONE);
 static_assert(int(schlieren::ImagingMode::BackgroundOrientedSchlieren) ==
               Filter::BACKGROUND_ORIENTED_SCHLIEREN);
 
@@ -95,6 +98,8 @@ SCHLIEREN_PROPERTY(DensitySource, int, medium.densitySource)
 SCHLIEREN_PROPERTY(GasConstant, double, medium.gasConstant)
 SCHLIEREN_PROPERTY(BackgroundPressure, double, medium.backgroundPressure)
 SCHLIEREN_PROPERTY(Upsampling, int, medium.upsampling)
+SCHLIEREN_PROPERTY(ReconstructionSpacing, double, medium.reconstruction.spacing)
+SCHLIEREN_PROPERTY(SolidBodies, int, medium.reconstruction.solidBodies)
 SCHLIEREN_PROPERTY(GladstoneDaleCoefficient, double, medium.gladstoneDaleCoefficient)
 SCHLIEREN_PROPERTY(Wavelength, double, medium.wavelength)
 SCHLIEREN_PROPERTY(Gradient, int, medium.gradient)
@@ -322,9 +327,11 @@ const char* vtkSchlierenImageFilter::GetMassFractionArray(int index) const {
 //------------------------------------------------------------------------------
 int vtkSchlierenImageFilter::FillInputPortInformation(int port, vtkInformation* info) {
   if (port == 0) {
-    // Any dataset reaches RequestData, which names the types it supports
-    // (image, rectilinear, structured) and what to do with the others.
+    // Any dataset or composite reaches RequestData: structured grids are
+    // traced as they are, the others reconstructed as one scene
+    // (SchlierenScatteredInput.h).
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
     return 1;
   }
   return 0;
@@ -417,7 +424,11 @@ vtkTypeBool vtkSchlierenImageFilter::ProcessRequest(vtkInformation* request,
 int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
                                          vtkInformationVector** inputVector,
                                          vtkInformationVector* outputVector) {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
+  vtkDataSet* input = vtkDataSet::SafeDownCast(inputObject);
+  if (vtkDataSet* sole = schlierenvtk::SoleStructuredLeaf(inputObject)) {
+    input = sole; // a composite of one grid: traced as that grid
+  }
   vtkInformation* filmInfo = outputVector->GetInformationObject(0);
   vtkImageData* film = vtkImageData::GetData(outputVector, 0);
   // Not generated (see ProcessRequest): left as it is, for the executive.
@@ -445,6 +456,19 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   if (!reason.empty()) {
     vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: " << reason
                                                                                        << ".");
+  }
+  if (schlierenvtk::IsScattered(inputObject)) {
+    return schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
+      schlierenvtk::RenderScattered(
+          this, this->Internal->Scene, inputObject,
+          [this](vtkDataSet* leaf, bool& cells) {
+            Arrays arrays;
+            this->SelectArrays(leaf, arrays);
+            cells = arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+            return static_cast<schlierenvtk::IndexArrays>(arrays);
+          },
+          film, map);
+    });
   }
   if (!input) {
     vtkErrorMacro("No input dataset.");

@@ -25,9 +25,15 @@
  * is splined as a uniform grid; a vtkStructuredGrid or an unevenly spaced
  * vtkRectilinearGrid through logical space (cubic splines of n and of the
  * coordinates, Newton location, grad n = J^-T dn/dxi), where Gradient and
- * Upsampling do not apply. Other datasets are refused with an error that
- * points to vtkResampleToImage; the points it marks vtkValidPointMask = 0 get
- * a smooth continuation of the valid field (not opacity).
+ * Upsampling do not apply. Points a resampling marks vtkValidPointMask = 0
+ * get a smooth continuation of the valid field (not opacity). Any other
+ * dataset (a vtkUnstructuredGrid with linear cells or polyhedra) and any
+ * composite (vtkMultiBlockDataSet, vtkPartitionedDataSet(Collection)) is one
+ * scene: the samples of every volumetric leaf (surface leaves are left out,
+ * blanked cells take no part) are reconstructed on a lattice by moving least
+ * squares (SetReconstructionSpacing), and the gaps no cell fills may be solid
+ * bodies that stop light (SetSolidBodies). A composite holding a single
+ * structured grid is traced as that grid.
  *
  * Units. The core works in SI metres. Dataset coordinates are multiplied by
  * LengthScale (metres per dataset unit) on the way in and divided by it on the
@@ -282,6 +288,30 @@ public:
    */
   void SetUpsampling(int value);
   int GetUpsampling() const;
+  ///@}
+
+  ///@{
+  /**
+   * Unstructured and composite inputs: the spacing of the lattice their field
+   * is reconstructed on, dataset units (>= 0). Default 0: the data's own cell
+   * size (the median over cells of its size across its thin directions).
+   */
+  void SetReconstructionSpacing(double value);
+  double GetReconstructionSpacing() const;
+  ///@}
+
+  ///@{
+  /**
+   * Unstructured and composite inputs: which regions inside the data's
+   * bounds that no cell fills stop light. SOLID_AUTOMATIC (default): gaps the
+   * mesh surrounds (touching no side of the bounds but the two the light
+   * crosses) and gaps whose outline along the view is convex (a step, a
+   * wedge); SOLID_ALL_GAPS: every gap; SOLID_NONE: none (gas, continued
+   * smoothly from the flow).
+   */
+  enum { SOLID_AUTOMATIC = 0, SOLID_ALL_GAPS = 1, SOLID_NONE = 2 };
+  void SetSolidBodies(int value);
+  int GetSolidBodies() const;
   ///@}
 
   ///@{

@@ -21,8 +21,10 @@ add_executable(schlieren_core_tests
   RefractiveIndexTest.cpp
   RenderBudgetTest.cpp
   RenderSceneTest.cpp
+  ScatteredFitTest.cpp
   SchlierenTest.cpp
   SensorTest.cpp
+  SolidBodiesTest.cpp
   SourceMapTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp

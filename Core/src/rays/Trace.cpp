@@ -47,7 +47,8 @@ BatchStats summarize(const RayBatch& rays, bool cancelled) {
   BatchStats st;
   st.cancelled = cancelled;
   // By RayStatus value.
-  std::size_t* const counts[] = {&st.exited, &st.stepLimit, &st.nonFinite, &st.reversed};
+  std::size_t* const counts[] = {&st.exited, &st.stepLimit, &st.nonFinite, &st.reversed,
+                                 &st.blocked};
   for (std::size_t i = 0; i < rays.size(); ++i) {
     st.steps += rays.steps[i];
     ++*counts[std::size_t(rays.status[i])];

@@ -1,6 +1,7 @@
 #include "schlieren/render/Render.h"
 
 #include "render/RenderModes.h"
+#include "render/RenderScattered.h"
 #include "schlieren/medium/Ambient.h"
 #include "schlieren/medium/CurvilinearMedium.h"
 #include "schlieren/medium/Spectral.h"
@@ -22,8 +23,11 @@ namespace {
 void checkSceneMemory(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                       double held, const ShadowgraphConfig& config) {
   const double count = held >= 0 ? held : grid.samples();
-  const double read =
-      held < 0 && buildsBySlabs(scene, grid, index) ? 0.0 : count * 8.0 * index.valuesPerSample();
+  // A scattered input's lattice holds its fitted values and their flags.
+  const double read = grid.scattered ? count * 9.0
+                      : held < 0 && buildsBySlabs(scene, grid, index)
+                          ? 0.0
+                          : count * 8.0 * index.valuesPerSample();
   const int up = scene.medium.upsampling;
   const double medium = grid.uniform ? SplineMedium<float>::estimatedBuildBytes(
                                            count * std::pow(double(up), 3.0), scene.medium.gradient)
@@ -79,6 +83,14 @@ RenderOutputs renderCurvilinear(const Scene& scene, SampleGrid& grid, std::vecto
 
 } // namespace
 
+ScatteredSamples SceneInput::scattered(std::string&) {
+  throw InvalidInput("this input gives no scattered samples");
+}
+
+std::vector<std::uint8_t> SceneInput::covered(const UniformGrid&, std::string&) {
+  throw InvalidInput("this input gives no cells to cover a lattice");
+}
+
 bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput& index) {
   return grid.uniform && scene.medium.upsampling == 1 &&
          scene.medium.gradient == GradientMethod::SplineDerivative && index.bySlabs();
@@ -105,6 +117,7 @@ RenderOutputs renderScene(const Scene& scene, SceneInput& index, const RenderOpt
                           ProgressObserver* progress) {
   validateScene(scene);
   SampleGrid grid = index.describe(scene.lengthScale);
+  if (grid.scattered) return detail::renderScattered(scene, grid, index, options, progress);
   const ResolvedScene plan = planScene(scene, grid, index);
   if (buildsBySlabs(scene, grid, index)) {
     // No volume of doubles; the medium finds the boundary-mean ambient itself.

@@ -14,6 +14,7 @@
 namespace schlieren {
 
 class CurvilinearMedium;
+class BodyMedium;
 
 namespace detail {
 
@@ -90,13 +91,15 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
   return out;
 }
 
-// One per medium type (RenderUniform.cpp, RenderCurvilinear.cpp).
+// One per medium type (RenderUniform.cpp, RenderCurvilinear.cpp, RenderBodies.cpp).
 RenderOutputs renderThrough(const SplineMedium<float>& medium, const Scene& scene,
                             const ResolvedScene& plan, const RenderOptions& options,
                             ProgressObserver* progress);
 RenderOutputs renderThrough(const CurvilinearMedium& medium, const Scene& scene,
                             const ResolvedScene& plan, const RenderOptions& options,
                             ProgressObserver* progress);
+RenderOutputs renderThrough(const BodyMedium& medium, const Scene& scene, const ResolvedScene& plan,
+                            const RenderOptions& options, ProgressObserver* progress);
 
 } // namespace detail
 } // namespace schlieren

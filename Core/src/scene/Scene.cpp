@@ -56,6 +56,8 @@ constexpr const char* kAccuracyNames[] = {"Draft", "Standard", "Reference", "Cus
 constexpr const char* kLensModelNames[] = {"Ideal", "Thick"};
 constexpr const char* kSourceShapeNames[] = {"Slit", "Circle"};
 constexpr const char* kSourceModelNames[] = {"Analytic", "Sampled"};
+constexpr const char* kSolidBodiesNames[] = {"Automatic", "All Gaps", "None"};
+static_assert(std::size(kSolidBodiesNames) == kSolidBodiesCount, "one name per rule");
 static_assert(std::size(kModeNames) == kImagingModeCount, "one name per imaging mode");
 
 // Entry `value` of a table, "unknown" outside it.
@@ -85,6 +87,14 @@ void validateMedium(const MediumSettings& m) {
   m.IndexSettings::validate();
   inRange("Upsampling", m.upsampling, 1, kMaxUpsampling);
   choice("Gradient", m.gradient, kGradientNames);
+  if (!(std::isfinite(m.reconstruction.spacing) && m.reconstruction.spacing >= 0)) {
+    std::ostringstream s;
+    s << "ReconstructionSpacing must be finite and >= 0 (dataset units; 0: the data's own cell "
+         "size), got "
+      << m.reconstruction.spacing;
+    refuse(s.str());
+  }
+  choice("SolidBodies", m.reconstruction.solidBodies, kSolidBodiesNames);
 }
 
 void validateCustom(const CustomNumerics& c) {
@@ -259,6 +269,9 @@ void printMedium(std::ostream& os, const MediumSettings& m, const std::string& i
   os << in << "Wavelength: " << m.wavelength << " m\n";
   os << in << "Gradient: " << nameIn(kGradientNames, m.gradient) << "\n";
   os << in << "Upsampling: " << m.upsampling << "\n";
+  os << in << "ReconstructionSpacing: " << m.reconstruction.spacing
+     << (m.reconstruction.spacing > 0 ? " (dataset units)\n" : " (the data's own cell size)\n");
+  os << in << "SolidBodies: " << nameIn(kSolidBodiesNames, m.reconstruction.solidBodies) << "\n";
 }
 
 void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) {

@@ -229,6 +229,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   stats.stepLimit += st.stepLimit;
   stats.nonFinite += st.nonFinite;
   stats.reversed += st.reversed;
+  stats.blocked += st.blocked;
   if (st.cancelled) {
     stats.cancelled = true;
     return false;
@@ -246,6 +247,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   const Point2 centre = filmCentre(plan);
   const double reference = ambientPath(plan);
   for (std::size_t i = first; i < n; ++i) {
+    if (rays.status[i - first] == RayStatus::Blocked) out.fate[i] = Fate::Blocked;
     if (rays.status[i - first] != RayStatus::Exited) continue;
     Ray r = rays.get(i - first);
     if (out.withMap) mapValues(plan.frame, plan.ambient, reference, r, &out.map[3 * i]);

@@ -21,6 +21,7 @@ enum class RayStatus : std::uint8_t {
   StepLimit, // still inside after maxSteps steps
   NonFinite, // NaN or Inf appeared in the state
   Reversed,  // direction turned by more than 90 degrees in one step
+  Blocked,   // stopped inside a solid body
 };
 
 // A ray as the caller sees it: position, unit direction, optical path so far.
@@ -93,6 +94,14 @@ struct LaneState {
   MediumSample at;       // the medium at y.r, if `have` (LaneSamples)
   bool have = false;
 };
+
+// A medium may hold solid bodies:
+//   bool blocks(const Vec3& r) const;  // r lies inside one
+// A ray is then stopped (Blocked) after the step that takes it in.
+template <class M, class = void> struct HasSolids : std::false_type {};
+template <class M>
+struct HasSolids<M, std::void_t<decltype(std::declval<const M&>().blocks(Vec3{}))>>
+    : std::true_type {};
 
 template <RaySystem S> inline Vec3 directionOf(const OdeState& y) {
   if constexpr (S == RaySystem::OpticalVector) return normalize(y.d);
@@ -241,6 +250,8 @@ private:
     }
     const bool reversed = dot(next.d, l.y.d) < 0.0;
     l.y = next;
+    if constexpr (HasSolids<M>::value)
+      if (medium_.blocks(next.r)) return RayStatus::Blocked;
     if (reversed && ts_.stopOnReversal) return RayStatus::Reversed;
     return landed ? RayStatus::Exited : RayStatus::StepLimit;
   }

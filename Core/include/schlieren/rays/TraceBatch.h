@@ -28,7 +28,7 @@ struct RayBatch {
 
 struct BatchStats {
   std::uint64_t steps = 0;
-  std::size_t exited = 0, stepLimit = 0, nonFinite = 0, reversed = 0;
+  std::size_t exited = 0, stepLimit = 0, nonFinite = 0, reversed = 0, blocked = 0;
   bool cancelled = false;
 };
 

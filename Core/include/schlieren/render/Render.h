@@ -7,11 +7,13 @@
 // describes its grid, reads its arrays and writes the outputs.
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/Grid.h"
+#include "schlieren/medium/ScatteredFit.h"
 #include "schlieren/modes/BosSettings.h"
 #include "schlieren/scene/Scene.h"
 #include "schlieren/support/Progress.h"
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -36,6 +38,11 @@ struct SampleGrid {
   std::array<double, 3> centre{0, 0, 0};
   double cellSize = 0; // metres: what step sizes in cells refer to
   std::string kind;    // for messages, e.g. "vtkImageData"
+  // Samples scattered over `bounds` (an unstructured or composite mesh): the
+  // core reconstructs n on a lattice of its choosing (ScatteredFit.h), which
+  // then stands in `grid`; `scatteredSamples` of them.
+  bool scattered = false;
+  double scatteredSamples = 0;
   double samples() const { return double(dims[0]) * double(dims[1]) * double(dims[2]); }
 };
 
@@ -57,6 +64,13 @@ public:
   virtual std::vector<double> all(std::string& warning) = 0;
   // Doubles per sample all() holds at its peak, n included (memory checks).
   virtual double valuesPerSample() const = 0;
+  // Scattered inputs only (SampleGrid::scattered): n at the samples, where
+  // they lie and the cells they stand for, in metres from the centre; and
+  // per node of `lattice` (point-centred, x fastest) 1 where a cell of the
+  // data holds it (where none does, a solid body may be: SolidBodies.h);
+  // `warning` for the user (leaves that overlap unblanked), or empty.
+  virtual ScatteredSamples scattered(std::string& warning);
+  virtual std::vector<std::uint8_t> covered(const UniformGrid& lattice, std::string& warning);
 };
 
 // What one render produced: the image and where it lies.
@@ -88,7 +102,8 @@ ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneI
 
 // The whole render on one node: the settings checked, then the grid, the
 // lens and the memory, then the index read and the medium built (the grid's
-// points freed once it holds them), then the trace. Throws InvalidInput
+// points freed once it holds them; scattered samples reconstructed on a
+// lattice, with their solid bodies), then the trace. Throws InvalidInput
 // naming the problem.
 RenderOutputs renderScene(const Scene& scene, SceneInput& input, const RenderOptions& options,
                           ProgressObserver* progress = nullptr);
@@ -99,6 +114,11 @@ RenderOutputs renderScene(const Scene& scene, SceneInput& input, const RenderOpt
 RenderOutputs renderThrough(const DistributedMedium<SplineMedium<float>>& medium,
                             const Scene& scene, const ResolvedScene& plan,
                             const RenderOptions& options, ProgressObserver* progress);
+
+// The lattice a scattered input is reconstructed on: points spanning
+// `bounds` (metres), `spacing` apart or a little less (so that they end on
+// the bounds' faces), at least 4 along every axis.
+UniformGrid reconstructionLattice(const Box& bounds, double spacing);
 
 // Whether renderScene builds a uniform grid's medium slab by slab: the
 // spline derivative without upsampling, from a source that offers slabs.

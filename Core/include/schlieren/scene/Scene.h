@@ -8,6 +8,7 @@
 #include "schlieren/imager/ImagerSettings.h"
 #include "schlieren/medium/GradientSettings.h"
 #include "schlieren/medium/IndexSettings.h"
+#include "schlieren/medium/ReconstructionSettings.h"
 #include "schlieren/modes/BosSettings.h"
 #include "schlieren/modes/InterferometerSettings.h"
 #include "schlieren/optics/BenchSettings.h"
@@ -42,6 +43,9 @@ struct MediumSettings : IndexSettings {
   DensitySource densitySource = DensitySource::DensityArray;
   int upsampling = 1; // uniform grids: DCT upsampling factor, 1 .. 8
   GradientMethod gradient = GradientMethod::SplineDerivative;
+  // Unstructured and composite inputs: ReconstructionSpacing (dataset units),
+  // SolidBodies.
+  ReconstructionSettings reconstruction;
 };
 
 // The numerics that Accuracy::Custom uses; the presets set their own.

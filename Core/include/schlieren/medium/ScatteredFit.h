@@ -1,0 +1,69 @@
+#pragma once
+// A smooth field from samples scattered over a volume (the cells or points of
+// an unstructured mesh, of several blocks that may overlap): its values on a
+// uniform lattice by moving least squares, which the cubic B-spline of the
+// lattice then interpolates (C2, as a shadowgraph needs; linear probing would
+// put the mesh's kinks into grad n).
+//
+// Each sample weighs in with a Wendland C4 function of its distance, scaled
+// by the sample's own reach: an axis-aligned ellipsoid from its cell's sides,
+// wide enough to hold about kFitNeighbours samples. The fit is therefore C4
+// wherever it is defined, follows graded meshes and blends overlapping blocks
+// without a seam. The basis is the 10 quadratics about the weighted centroid:
+// quadratics are reproduced exactly (second-order consistency), and where the
+// samples do not determine every term (all on one plane: a 2D mesh extruded
+// one cell thick; a corner of the data) the terms they leave undetermined are
+// dropped by a pivoted Cholesky factorisation, so the fit stays constant along
+// the missing direction.
+#include "schlieren/medium/Grid.h"
+#include "schlieren/support/Parallel.h"
+#include "schlieren/support/Progress.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace schlieren {
+
+// Samples a reach holds on average (the support's volume over the volume a
+// sample stands for; about 2.9 cells): enough that the Wendland weights'
+// effective count, (sum w)^2 / sum w^2, lets the quadratic terms be fitted
+// (measured: the node error then falls as h^3). The reach is never below the
+// cell's own sides.
+inline constexpr double kFitNeighbours = 120.0;
+
+struct ScatteredSamples {
+  std::vector<double> position; // 3 per sample, metres
+  std::vector<double> extent;   // 3 per sample: its cell's bounding-box sides, metres
+  std::vector<double> volume;   // per sample: the volume it stands for, m^3
+  std::vector<double> value;    // per sample
+  std::size_t size() const { return value.size(); }
+  // Throws InvalidInput (naming the sample) for mismatched sizes, non-finite
+  // positions or values, non-positive sides or volumes, or no sample at all.
+  void validate() const;
+};
+
+// The samples' resolving length, metres: the median over samples of
+// sqrt(volume / longest side) (a cell's size across its thin directions: a
+// cube's side, the in-plane size of a one-cell-thick slab).
+double typicalSampleSpacing(const ScatteredSamples& samples);
+
+// The support's half-axes of sample i, metres (3 values).
+void sampleReach(const ScatteredSamples& samples, std::size_t i, double reach[3]);
+
+struct LatticeFit {
+  std::vector<double> values;         // per lattice node, x fastest; NaN where no sample reaches
+  std::vector<unsigned char> reached; // 1 where some sample's support holds the node
+  std::size_t unreached = 0;
+};
+
+// The fit at every node of `lattice` (point-centred). Deterministic: each
+// node's sums run over its samples in their order, whatever the threads.
+// Returns empty values if cancelled through `progress`.
+LatticeFit fitOnLattice(const ScatteredSamples& samples, const UniformGrid& lattice,
+                        const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr);
+
+// Bytes the fit holds at its peak besides the samples: the lattice's values
+// and flags, and the bins' references to the samples.
+double estimatedFitBytes(double samples, double nodes);
+
+} // namespace schlieren

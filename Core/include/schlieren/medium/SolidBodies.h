@@ -1,0 +1,52 @@
+#pragma once
+// Solid bodies in the flow: the regions of a reconstruction lattice that no
+// cell of the data fills, classified as the user asked (SolidBodies), and the
+// occupancy that stops light inside them. A ray is stopped where the
+// trilinear interpolant of the nodes' 0/1 occupancy exceeds 1/2: the body's
+// outline to a fraction of a lattice cell, without the staircase of the
+// nodes themselves.
+#include "schlieren/medium/Grid.h"
+#include "schlieren/medium/Lattice.h"
+#include "schlieren/medium/ReconstructionSettings.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace schlieren {
+
+struct SolidClassification {
+  std::vector<std::uint8_t> solid; // per node, 1 inside a body
+  int bodies = 0;                  // connected gaps made solid
+  int gasGaps = 0;                 // connected gaps left as gas
+  std::size_t solidNodes = 0, gasGapNodes = 0;
+};
+
+// covered: per lattice node (x fastest), non-zero where a cell of the data
+// holds it. viewAxis: the world axis (0, 1, 2) the light travels along.
+SolidClassification classifyGaps(const std::array<int, 3>& dims,
+                                 const std::vector<std::uint8_t>& covered, SolidBodies rule,
+                                 int viewAxis);
+
+// Where light is stopped, on the lattice `grid` (point-centred).
+class SolidMask {
+public:
+  SolidMask() = default;
+  SolidMask(const UniformGrid& grid, std::vector<std::uint8_t> solid);
+  bool empty() const { return solid_.empty(); }
+  // Whether p (metres) lies inside a body.
+  bool blocks(const Vec3& p) const;
+  // Straight-line distance from p along unit dir before the first brick that
+  // holds a body's node: INFINITY if none lies ahead inside the lattice.
+  double clearDistance(const Vec3& p, const Vec3& dir) const;
+
+private:
+  UniformGrid grid_;
+  Lattice nodes_;
+  std::vector<std::uint8_t> solid_;
+  Lattice bricks_;
+  std::vector<std::uint8_t> clear_; // per brick: no solid node among its corners
+};
+
+} // namespace schlieren

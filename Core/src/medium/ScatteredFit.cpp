@@ -1,0 +1,317 @@
+#include "schlieren/medium/ScatteredFit.h"
+
+#include "schlieren/medium/Lattice.h"
+#include "schlieren/support/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+constexpr int kTerms = 10;      // 1, x, y, z, x^2, y^2, z^2, xy, xz, yz
+constexpr std::size_t kBin = 4; // lattice nodes per bin edge
+// A term whose part not explained by the terms before it is below this share
+// of its own weighted norm (squared) is left out: the samples do not determine it.
+constexpr double kPivotFloor = 1e-6;
+// Mean squared value of a term, in units of the fit's scale (twice the
+// lattice spacing), below which the samples do not spread along it.
+constexpr double kSpreadFloor = 1e-20;
+
+// Wendland's C4 function of compact support (psi_{3,2}), 1 at 0, 0 from 1 on.
+double wendlandC4(double q) {
+  const double s = 1.0 - q, s2 = s * s;
+  return s2 * s2 * s2 * (35.0 * q * q + 18.0 * q + 3.0) / 3.0;
+}
+
+void basis(const double d[3], double p[kTerms]) {
+  p[0] = 1.0;
+  p[1] = d[0], p[2] = d[1], p[3] = d[2];
+  p[4] = d[0] * d[0], p[5] = d[1] * d[1], p[6] = d[2] * d[2];
+  p[7] = d[0] * d[1], p[8] = d[0] * d[2], p[9] = d[1] * d[2];
+}
+
+// Solves A a = b for the terms the samples determine (pivoted Cholesky on the
+// unit-diagonal scaling of A, which is symmetric positive semi-definite);
+// the others get 0. A and b are overwritten.
+void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms], int terms) {
+  // A term whose values over the samples are round-off against the constant
+  // term's (a direction the samples do not spread along) is left out before
+  // the scaling could make it look like one.
+  double scale[kTerms];
+  for (int i = 0; i < kTerms; ++i)
+    scale[i] = A[i][i] > kSpreadFloor * A[0][0] ? 1.0 / std::sqrt(A[i][i]) : 0.0;
+  for (int i = 0; i < kTerms; ++i) {
+    for (int j = 0; j < kTerms; ++j)
+      A[i][j] *= scale[i] * scale[j];
+    b[i] *= scale[i];
+    a[i] = 0.0;
+  }
+  int perm[kTerms];
+  for (int i = 0; i < kTerms; ++i)
+    perm[i] = i;
+  int rank = 0;
+  for (int k = 0; k < terms; ++k) {
+    int best = k;
+    for (int j = k + 1; j < terms; ++j)
+      if (A[j][j] > A[best][best]) best = j;
+    if (!(A[best][best] > kPivotFloor)) break;
+    if (best != k) {
+      std::swap(perm[k], perm[best]);
+      std::swap(b[k], b[best]);
+      for (int j = 0; j < kTerms; ++j)
+        std::swap(A[k][j], A[best][j]);
+      for (int j = 0; j < kTerms; ++j)
+        std::swap(A[j][k], A[j][best]);
+    }
+    const double l = std::sqrt(A[k][k]);
+    A[k][k] = l;
+    for (int i = k + 1; i < kTerms; ++i)
+      A[i][k] /= l;
+    for (int i = k + 1; i < kTerms; ++i)
+      for (int j = k + 1; j <= i; ++j) {
+        A[i][j] -= A[i][k] * A[j][k];
+        A[j][i] = A[i][j];
+      }
+    ++rank;
+  }
+  // L y = b, then L^T x = y, over the determined terms.
+  double y[kTerms];
+  for (int i = 0; i < rank; ++i) {
+    double s = b[i];
+    for (int j = 0; j < i; ++j)
+      s -= A[i][j] * y[j];
+    y[i] = s / A[i][i];
+  }
+  double x[kTerms];
+  for (int i = rank - 1; i >= 0; --i) {
+    double s = y[i];
+    for (int j = i + 1; j < rank; ++j)
+      s -= A[j][i] * x[j];
+    x[i] = s / A[i][i];
+  }
+  for (int i = 0; i < rank; ++i)
+    a[perm[i]] = x[i] * scale[perm[i]];
+}
+
+// The bins (kBin^3 nodes each) and, per bin, the samples whose support
+// reaches one of its nodes, in sample order (compressed rows).
+struct Bins {
+  Lattice lattice;
+  std::vector<std::size_t> start; // per bin, then the end
+  std::vector<std::size_t> sample;
+};
+
+// Node index range [lo, hi] per axis that sample i's support box covers;
+// false if it covers none.
+bool coveredNodes(const ScatteredSamples& s, std::size_t i, const UniformGrid& g, long lo[3],
+                  long hi[3]) {
+  double reach[3];
+  sampleReach(s, i, reach);
+  for (int a = 0; a < 3; ++a) {
+    const double p = (s.position[3 * i + std::size_t(a)] - g.origin[a]) / g.spacing[a];
+    const double r = reach[a] / g.spacing[a];
+    const double first = std::ceil(p - r), last = std::floor(p + r);
+    lo[a] = long(std::max(0.0, first));
+    hi[a] = long(std::min(double(g.dims[std::size_t(a)] - 1), last));
+    if (!(first <= last) || lo[a] > hi[a]) return false;
+  }
+  return true;
+}
+
+Bins binSamples(const ScatteredSamples& s, const UniformGrid& g) {
+  Bins bins;
+  for (int a = 0; a < 3; ++a)
+    bins.lattice.dims[std::size_t(a)] = (std::size_t(g.dims[std::size_t(a)]) + kBin - 1) / kBin;
+  std::vector<std::size_t> count(bins.lattice.count() + 1, 0);
+  auto forBins = [&](std::size_t i, auto&& act) {
+    long lo[3], hi[3];
+    if (!coveredNodes(s, i, g, lo, hi)) return;
+    for (long k = lo[2] / long(kBin); k <= hi[2] / long(kBin); ++k)
+      for (long j = lo[1] / long(kBin); j <= hi[1] / long(kBin); ++j)
+        for (long b = lo[0] / long(kBin); b <= hi[0] / long(kBin); ++b)
+          act(bins.lattice.index(std::size_t(b), std::size_t(j), std::size_t(k)));
+  };
+  for (std::size_t i = 0; i < s.size(); ++i)
+    forBins(i, [&](std::size_t bin) { ++count[bin + 1]; });
+  for (std::size_t b = 1; b < count.size(); ++b)
+    count[b] += count[b - 1];
+  bins.start = count;
+  bins.sample.resize(count.back());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    forBins(i, [&](std::size_t bin) { bins.sample[count[bin]++] = i; });
+  return bins;
+}
+
+// One contributing sample: its weight and offset from the node (metres).
+struct Contribution {
+  double w, d[3], v;
+};
+
+// The fit at node x from the bin's candidate samples; NaN if none reaches.
+double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
+             const std::size_t* first, const std::size_t* last, const Vec3& x, const Vec3& scale,
+             double reference, std::vector<Contribution>& near) {
+  near.clear();
+  double wsum = 0, c[3] = {0, 0, 0};
+  for (const std::size_t* it = first; it != last; ++it) {
+    const std::size_t i = *it;
+    double q2 = 0, d[3];
+    for (int a = 0; a < 3; ++a) {
+      d[a] = s.position[3 * i + std::size_t(a)] - x[a];
+      const double u = d[a] * inverseReach[3 * i + std::size_t(a)];
+      q2 += u * u;
+    }
+    if (!(q2 < 1.0)) continue;
+    const double w = wendlandC4(std::sqrt(q2));
+    near.push_back({w, {d[0], d[1], d[2]}, s.value[i] - reference});
+    wsum += w;
+    for (int a = 0; a < 3; ++a)
+      c[a] += w * d[a];
+  }
+  if (near.empty() || !(wsum > 0)) return std::nan("");
+  for (double& ca : c)
+    ca /= wsum;
+  // Moments about the weighted centroid, in units of `scale`.
+  double A[kTerms][kTerms] = {}, b[kTerms] = {}, p[kTerms];
+  for (const Contribution& n : near) {
+    const double d[3] = {(n.d[0] - c[0]) / scale.x, (n.d[1] - c[1]) / scale.y,
+                         (n.d[2] - c[2]) / scale.z};
+    basis(d, p);
+    for (int r = 0; r < kTerms; ++r) {
+      const double wp = n.w * p[r];
+      b[r] += wp * n.v;
+      for (int q = 0; q <= r; ++q)
+        A[r][q] += wp * p[q];
+    }
+  }
+  for (int r = 0; r < kTerms; ++r)
+    for (int q = 0; q < r; ++q)
+      A[q][r] = A[r][q];
+  // Few samples (at the data's edges and corners) cannot hold a quadratic
+  // steady: the basis shrinks to the linear or the constant terms where the
+  // effective number of samples, (sum w)^2 / sum w^2, is below the number of
+  // terms (with 120 samples in reach, an interior node's count about 17).
+  double w2 = 0;
+  for (const Contribution& n : near)
+    w2 += n.w * n.w;
+  const double effective = wsum * wsum / w2;
+  // The directions the samples spread along (all but one for a 2D mesh
+  // extruded one cell thick) set how many terms each basis really has.
+  int spread = 0;
+  for (int a = 1; a <= 3; ++a)
+    if (A[a][a] > kSpreadFloor * A[0][0]) ++spread;
+  const double quadraticTerms = (spread + 1) * (spread + 2) / 2, linearTerms = spread + 1;
+  const int terms = effective >= quadraticTerms ? kTerms : effective >= linearTerms ? 4 : 1;
+  double a[kTerms];
+  solveDetermined(A, b, a, terms);
+  // The node sits at -centroid from the centroid.
+  const double at[3] = {-c[0] / scale.x, -c[1] / scale.y, -c[2] / scale.z};
+  basis(at, p);
+  double v = 0;
+  for (int r = 0; r < kTerms; ++r)
+    v += a[r] * p[r];
+  return v + reference;
+}
+
+} // namespace
+
+void ScatteredSamples::validate() const {
+  const std::size_t n = value.size();
+  if (n == 0) throw InvalidInput("no samples to reconstruct the field from");
+  if (position.size() != 3 * n || extent.size() != 3 * n || volume.size() != n)
+    throw InvalidInput("scattered samples: positions, extents, volumes and values differ in count");
+  for (std::size_t i = 0; i < n; ++i) {
+    bool ok = std::isfinite(value[i]) && volume[i] > 0 && std::isfinite(volume[i]);
+    for (int a = 0; a < 3; ++a) {
+      ok = ok && std::isfinite(position[3 * i + std::size_t(a)]) &&
+           extent[3 * i + std::size_t(a)] > 0 && std::isfinite(extent[3 * i + std::size_t(a)]);
+    }
+    if (!ok) {
+      std::ostringstream m;
+      m << "sample " << i
+        << " has a non-finite position or value, or a cell of no extent or volume "
+        << "(a degenerate cell)";
+      throw InvalidInput(m.str());
+    }
+  }
+}
+
+double typicalSampleSpacing(const ScatteredSamples& s) {
+  std::vector<double> length(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double* e = &s.extent[3 * i];
+    length[i] = std::sqrt(s.volume[i] / std::max({e[0], e[1], e[2]}));
+  }
+  if (length.empty()) return 0.0;
+  std::nth_element(length.begin(), length.begin() + long(length.size() / 2), length.end());
+  return length[length.size() / 2];
+}
+
+void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
+  const double* e = &s.extent[3 * i];
+  // The ellipsoid k e holds kFitNeighbours samples of this one's volume.
+  constexpr double kBall = 4.0 / 3.0 * 3.14159265358979323846;
+  const double k = std::cbrt(kFitNeighbours * s.volume[i] / (kBall * e[0] * e[1] * e[2]));
+  const double f = std::min(3.0, std::max(1.0, k));
+  for (int a = 0; a < 3; ++a)
+    reach[a] = f * e[a];
+}
+
+LatticeFit fitOnLattice(const ScatteredSamples& s, const UniformGrid& g,
+                        const ExecutionSettings& ex, ProgressObserver* progress) {
+  s.validate();
+  g.validate();
+  const Bins bins = binSamples(s, g);
+  std::vector<double> inverseReach(3 * s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double reach[3];
+    sampleReach(s, i, reach);
+    for (int a = 0; a < 3; ++a)
+      inverseReach[3 * i + std::size_t(a)] = 1.0 / reach[a];
+  }
+  double reference = 0;
+  for (double v : s.value)
+    reference += v;
+  reference /= double(s.size());
+  const Lattice nodes(g.dims);
+  LatticeFit fit;
+  fit.values.assign(nodes.count(), std::nan(""));
+  fit.reached.assign(nodes.count(), 0);
+  const Vec3 scale{2.0 * g.spacing.x, 2.0 * g.spacing.y, 2.0 * g.spacing.z};
+  auto fitBins = [&](std::size_t b0, std::size_t b1) {
+    std::vector<Contribution> near;
+    for (std::size_t bin = b0; bin < b1; ++bin) {
+      const std::size_t* first = bins.sample.data() + bins.start[bin];
+      const std::size_t* last = bins.sample.data() + bins.start[bin + 1];
+      if (first == last) continue;
+      const auto ijk = bins.lattice.ijk(bin);
+      for (std::size_t k = ijk[2] * kBin; k < std::min(nodes.dims[2], (ijk[2] + 1) * kBin); ++k)
+        for (std::size_t j = ijk[1] * kBin; j < std::min(nodes.dims[1], (ijk[1] + 1) * kBin); ++j)
+          for (std::size_t i = ijk[0] * kBin; i < std::min(nodes.dims[0], (ijk[0] + 1) * kBin);
+               ++i) {
+            const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+            const double v = fitAt(s, inverseReach, first, last, x, scale, reference, near);
+            if (std::isnan(v)) continue;
+            const std::size_t q = nodes.index(i, j, k);
+            fit.values[q] = v;
+            fit.reached[q] = 1;
+          }
+    }
+  };
+  if (!parallelFor({0, bins.lattice.count(), 1}, ex, fitBins, progress)) return {};
+  fit.unreached = std::size_t(std::count(fit.reached.begin(), fit.reached.end(), 0));
+  return fit;
+}
+
+double estimatedFitBytes(double samples, double nodes) {
+  // Values and flags per node; the inverse reach and about 8 bin references
+  // per sample; the bins.
+  return nodes * (8.0 + 1.0) + samples * (24.0 + 8.0 * 8.0) +
+         nodes / double(kBin * kBin * kBin) * 8.0;
+}
+
+} // namespace schlieren

@@ -1,0 +1,144 @@
+// A scattered input's render: reconstruction, solid bodies, then the uniform
+// grid's render through the reconstructed lattice.
+#include "render/RenderScattered.h"
+
+#include "render/RenderModes.h"
+#include "schlieren/medium/Ambient.h"
+#include "schlieren/medium/BodyMedium.h"
+#include "schlieren/medium/SolidBodies.h"
+#include "schlieren/medium/SplineMedium.h"
+#include "schlieren/medium/ValidMask.h"
+#include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+// More nodes than this is a spacing typed wrong, not a lattice to allocate.
+constexpr double kMaxLatticeNodes = 4e9;
+
+std::string latticeText(const UniformGrid& g) {
+  std::ostringstream s;
+  s << g.dims[0] << " x " << g.dims[1] << " x " << g.dims[2];
+  return s.str();
+}
+
+// What the user is told of the gaps the mesh leaves.
+void reportGaps(const SolidClassification& c, const Scene& scene, const RenderOptions& options) {
+  if (c.bodies == 0 && c.gasGaps == 0) return;
+  std::ostringstream s;
+  if (c.bodies > 0) {
+    s << c.bodies << " region" << (c.bodies > 1 ? "s" : "") << " inside the data's bounds that no "
+      << "cell fills (" << c.solidNodes << " lattice nodes) "
+      << (c.bodies > 1 ? "are solid bodies" : "is a solid body") << " and block"
+      << (c.bodies > 1 ? "" : "s") << " light";
+  }
+  if (c.gasGaps > 0) {
+    s << (c.bodies > 0 ? "; " : "") << c.gasGaps << " region" << (c.gasGaps > 1 ? "s" : "")
+      << " that no cell fills (" << c.gasGapNodes << " nodes) " << (c.gasGaps > 1 ? "are" : "is")
+      << " taken as gas, continued smoothly from the flow";
+  }
+  s << " (SolidBodies "
+    << (scene.medium.reconstruction.solidBodies == SolidBodies::Automatic ? "Automatic"
+        : scene.medium.reconstruction.solidBodies == SolidBodies::AllGaps ? "All Gaps"
+                                                                          : "None")
+    << ").";
+  options.warning(s.str());
+}
+
+} // namespace
+
+UniformGrid reconstructionLattice(const Box& bounds, double spacing) {
+  if (!(std::isfinite(spacing) && spacing > 0))
+    throw InvalidInput("the reconstruction's lattice spacing must be finite and > 0");
+  UniformGrid g;
+  g.centering = Centering::Point;
+  double nodes = 1, step[3], origin[3];
+  for (int a = 0; a < 3; ++a) {
+    const double extent = bounds.hi[a] - bounds.lo[a];
+    if (!(extent > 0))
+      throw InvalidInput(
+          "the data's cells have no extent along one axis (a surface, not a volume)");
+    const double cells = std::max(3.0, std::ceil(extent / spacing * (1 - 1e-9)));
+    nodes *= cells + 1;
+    if (!(nodes <= kMaxLatticeNodes)) {
+      std::ostringstream s;
+      s << "ReconstructionSpacing: a spacing of " << spacing << " m over the data's bounds gives "
+        << "more than " << kMaxLatticeNodes << " lattice nodes; set a larger spacing (or 0: the "
+        << "data's own cell size)";
+      throw InvalidInput(s.str());
+    }
+    g.dims[std::size_t(a)] = int(cells) + 1;
+    step[a] = extent / cells;
+    origin[a] = bounds.lo[a];
+  }
+  g.spacing = {step[0], step[1], step[2]};
+  g.origin = {origin[0], origin[1], origin[2]};
+  g.validate();
+  return g;
+}
+
+namespace detail {
+
+RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& input,
+                              const RenderOptions& options, ProgressObserver* progress) {
+  if (!(grid.scatteredSamples > 0)) throw InvalidInput(grid.kind + " holds no volumetric cells");
+  std::ostringstream reading;
+  reading << "reading the " << long(grid.scatteredSamples) << " samples of the " << grid.kind;
+  checkMemory(grid.scatteredSamples * 8.0 * (8.0 + input.valuesPerSample()), reading.str());
+  std::string warning;
+  ScatteredSamples samples = input.scattered(warning);
+  if (!warning.empty()) options.warning(warning);
+  samples.validate();
+  const double spacing = scene.medium.reconstruction.spacing > 0
+                             ? scene.medium.reconstruction.spacing * scene.lengthScale
+                             : typicalSampleSpacing(samples);
+  grid.grid = reconstructionLattice(grid.bounds, spacing);
+  grid.dims = grid.grid.dims;
+  grid.uniform = true;
+  grid.cellSize = std::min({grid.grid.spacing.x, grid.grid.spacing.y, grid.grid.spacing.z});
+  const double nodes = grid.samples();
+  checkMemory(double(samples.size()) * 8.0 * 8.0 + estimatedFitBytes(double(samples.size()), nodes),
+              "reconstructing the " + grid.kind + " on a lattice of " + latticeText(grid.grid) +
+                  " nodes (ReconstructionSpacing)");
+  const ResolvedScene plan = planScene(scene, grid, input);
+  if (scene.medium.upsampling > 1 || scene.medium.gradient != GradientMethod::SplineDerivative) {
+    options.warning("Upsampling and the Finite Difference and Spectral gradients apply to "
+                    "uniform grids; the " +
+                    grid.kind +
+                    " is reconstructed on its own lattice (ReconstructionSpacing) "
+                    "and traced with the spline derivative.");
+  }
+  const std::vector<std::uint8_t> covered = input.covered(grid.grid, warning);
+  if (!warning.empty()) options.warning(warning);
+  ProgressSpan fitting(progress, 0.0, 0.08);
+  LatticeFit fit = fitOnLattice(samples, grid.grid, plan.config.execution, fitting.get());
+  if (fit.values.empty()) {
+    RenderOutputs cancelled;
+    cancelled.cancelled = true;
+    return cancelled;
+  }
+  samples = {};
+  const SolidClassification gaps =
+      classifyGaps(grid.dims, covered, scene.medium.reconstruction.solidBodies, scene.viewAxis / 2);
+  reportGaps(gaps, scene, options);
+  if (fit.unreached > 0) fillMaskedSamples(grid.dims, fit.reached.data(), fit.values.data());
+  fit.reached = {};
+  const double ambient = boundaryMeanIndex(fit.values.data(), grid.dims);
+  auto spline = std::make_unique<SplineMedium<float>>(grid.grid, fit.values.data(),
+                                                      fit.values.size(), ambient);
+  fit.values = {};
+  if (progress) progress->report(0.09);
+  if (gaps.bodies == 0) return renderThrough(*spline, scene, plan, options, progress);
+  const BodyMedium medium(std::move(spline), SolidMask(grid.grid, gaps.solid));
+  return renderThrough(medium, scene, plan, options, progress);
+}
+
+} // namespace detail
+
+} // namespace schlieren

@@ -1,0 +1,165 @@
+#include "schlieren/medium/ScatteredFit.h"
+
+#include "schlieren/support/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <vector>
+
+namespace {
+
+using schlieren::ScatteredSamples;
+using schlieren::UniformGrid;
+using schlieren::Vec3;
+
+// Samples at the cell centres of an n^3 lattice over [-1, 1]^3 (cells of side
+// h), each moved by up to `jitter` h per axis, with f's value.
+ScatteredSamples jitteredSamples(int n, double jitter, const std::function<double(Vec3)>& f,
+                                 unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  const double h = 2.0 / n;
+  ScatteredSamples s;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Vec3 p{-1 + (i + 0.5 + u(rng)) * h, -1 + (j + 0.5 + u(rng)) * h,
+                     -1 + (k + 0.5 + u(rng)) * h};
+        s.position.insert(s.position.end(), {p.x, p.y, p.z});
+        s.extent.insert(s.extent.end(), {h, h, h});
+        s.volume.push_back(h * h * h);
+        s.value.push_back(f(p));
+      }
+  return s;
+}
+
+UniformGrid lattice(int n, double lo = -1, double hi = 1) {
+  UniformGrid g;
+  g.dims = {n, n, n};
+  const double h = (hi - lo) / (n - 1);
+  g.spacing = {h, h, h};
+  g.origin = {lo, lo, lo};
+  return g;
+}
+
+double quadratic(const Vec3& p) {
+  return 1.0003 + 1e-4 * (0.3 + p.x - 2 * p.y + 0.5 * p.z + p.x * p.x - 0.7 * p.y * p.z +
+                          0.25 * p.z * p.z + 0.4 * p.x * p.y);
+}
+
+double linear(const Vec3& p) {
+  return 1.0003 + 1e-4 * (0.3 + p.x - 2 * p.y + 0.5 * p.z);
+}
+
+// The largest |fit - f| over the nodes at least `margin` nodes inside the lattice.
+double worstError(const schlieren::LatticeFit& fit, const UniformGrid& g,
+                  const std::function<double(Vec3)>& f, int margin) {
+  double worst = 0;
+  for (int k = margin; k < g.dims[2] - margin; ++k)
+    for (int j = margin; j < g.dims[1] - margin; ++j)
+      for (int i = margin; i < g.dims[0] - margin; ++i) {
+        const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+        worst = std::max(worst, std::fabs(fit.values[g.linearIndex(i, j, k)] - f(x)));
+      }
+  return worst;
+}
+
+} // namespace
+
+// Second-order consistency: a quadratic field is reproduced to round-off at
+// the nodes whose neighbourhood holds the quadratic terms (3 cells in from
+// the data's faces), and a linear one at every node but the lattice's rim
+// (whose corners lie outside the samples' hull), from jittered samples.
+TEST(ScatteredFit, ReproducesQuadraticsInsideAndLinearFieldsEverywhere) {
+  const UniformGrid g = lattice(13, -0.95, 0.95);
+  const schlieren::LatticeFit q = schlieren::fitOnLattice(jitteredSamples(12, 0.3, quadratic), g);
+  ASSERT_EQ(q.unreached, 0u);
+  EXPECT_LT(worstError(q, g, quadratic, 3), 1e-12);
+  const schlieren::LatticeFit l = schlieren::fitOnLattice(jitteredSamples(12, 0.3, linear), g);
+  EXPECT_LT(worstError(l, g, linear, 1), 1e-12);
+}
+
+// Samples on one plane (a 2D mesh one cell thick): the fit is the in-plane
+// quadratic, constant across the plane, at nodes off it (2 cells in from the
+// data's edges).
+TEST(ScatteredFit, PlanarSamplesGiveAFieldConstantAcrossThePlane) {
+  ScatteredSamples s;
+  const int n = 16;
+  const double h = 2.0 / n;
+  auto f = [](double x, double y) { return 1.0 + 1e-4 * (x - 0.5 * y + x * y + 0.3 * y * y); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = -1 + (i + 0.5) * h, y = -1 + (j + 0.5) * h;
+      s.position.insert(s.position.end(), {x, y, 0.0});
+      s.extent.insert(s.extent.end(), {h, h, 0.2});
+      s.volume.push_back(h * h * 0.2);
+      s.value.push_back(f(x, y));
+    }
+  UniformGrid g;
+  g.dims = {9, 9, 4};
+  g.spacing = {0.2, 0.2, 0.2 / 3};
+  g.origin = {-0.8, -0.8, -0.1};
+  const schlieren::LatticeFit fit = schlieren::fitOnLattice(s, g);
+  ASSERT_EQ(fit.unreached, 0u);
+  double worst = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 2; j < 7; ++j)
+      for (int i = 2; i < 7; ++i) {
+        const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+        worst = std::max(worst, std::fabs(fit.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
+      }
+  EXPECT_LT(worst, 1e-12);
+}
+
+// A Gaussian from jittered samples: the nodes' error falls at least as h^2.5
+// when the samples and the lattice are refined together (second order or
+// better), and one thread gives the same bits as two.
+TEST(ScatteredFit, ConvergesOnASmoothFieldAndIsDeterministic) {
+  auto gauss = [](const Vec3& p) {
+    return 1.0 + 1e-3 * std::exp(-(p.x * p.x + p.y * p.y + p.z * p.z) / (2 * 0.3 * 0.3));
+  };
+  double error[2];
+  for (int level = 0; level < 2; ++level) {
+    const int n = level == 0 ? 16 : 32;
+    const ScatteredSamples s = jitteredSamples(n, 0.25, gauss, 11);
+    const UniformGrid g = lattice(n + 1);
+    schlieren::ExecutionSettings one;
+    one.threads = 1;
+    const schlieren::LatticeFit a = schlieren::fitOnLattice(s, g, one);
+    double worst = 0;
+    for (int k = 0; k <= n; ++k)
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+          const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+          worst = std::max(worst, std::fabs(a.values[g.linearIndex(i, j, k)] - gauss(x)));
+        }
+    error[level] = worst;
+    if (level == 1) {
+      schlieren::ExecutionSettings two;
+      two.threads = 2;
+      const schlieren::LatticeFit b = schlieren::fitOnLattice(s, g, two);
+      ASSERT_EQ(a.values.size(), b.values.size());
+      for (std::size_t q = 0; q < a.values.size(); ++q)
+        ASSERT_EQ(a.values[q], b.values[q]) << q;
+    }
+  }
+  const double order = std::log2(error[0] / error[1]);
+  std::cout << "max node error " << error[0] << " -> " << error[1] << ": order " << order << "\n";
+  EXPECT_GT(order, 2.5);
+  EXPECT_LT(error[1], 2e-5);
+}
+
+TEST(ScatteredFit, RefusesDegenerateSamples) {
+  ScatteredSamples s = jitteredSamples(4, 0.0, quadratic);
+  s.volume[5] = 0;
+  EXPECT_THROW(schlieren::fitOnLattice(s, lattice(5)), schlieren::InvalidInput);
+  s = jitteredSamples(4, 0.0, quadratic);
+  s.value[3] = NAN;
+  EXPECT_THROW(schlieren::fitOnLattice(s, lattice(5)), schlieren::InvalidInput);
+  s.value.clear();
+  EXPECT_THROW(s.validate(), schlieren::InvalidInput);
+}

@@ -1,0 +1,85 @@
+#include "schlieren/medium/SolidBodies.h"
+#include "schlieren/medium/BodyMedium.h"
+#include "schlieren/rays/Trace.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+using schlieren::SolidBodies;
+
+// A 40 x 20 x 6 lattice viewed along z, with the nodes `gap(i, j)` leaves
+// uncovered (the same in every z layer: a 2D mesh extruded).
+std::vector<std::uint8_t> coverage(const std::array<int, 3>& d, bool (*gap)(int, int)) {
+  const std::size_t count = std::size_t(d[0]) * std::size_t(d[1]) * std::size_t(d[2]);
+  std::vector<std::uint8_t> c(count, 1);
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i)
+        if (gap(i, j)) c[std::size_t(i + d[0] * (j + d[1] * k))] = 0;
+  return c;
+}
+
+constexpr std::array<int, 3> kDims{40, 20, 6};
+
+bool cylinder(int i, int j) {
+  return (i - 12) * (i - 12) + (j - 10) * (j - 10) <= 16;
+}
+bool step(int i, int j) {
+  return i >= 10 && j <= 4;
+}
+// The corners outside a round outer boundary (radius 19 about the middle, so
+// that its gaps reach the lattice's sides along x and y).
+bool roundDomain(int i, int j) {
+  const double x = (i - 19.5) / 2.0, y = j - 9.5;
+  return x * x + y * y > 10.0 * 10.0;
+}
+
+} // namespace
+
+// Automatic: an immersed body (touching only the faces the light crosses)
+// and a step on the wall (convex outline) are solid; the corners of a round
+// domain are gas. All Gaps makes every gap solid, None none.
+TEST(SolidBodies, AutomaticTellsBodiesFromTheSpaceAroundARoundDomain) {
+  auto classify = [](bool (*gap)(int, int), SolidBodies rule) {
+    return schlieren::classifyGaps(kDims, coverage(kDims, gap), rule, 2);
+  };
+  EXPECT_EQ(classify(cylinder, SolidBodies::Automatic).bodies, 1);
+  EXPECT_EQ(classify(step, SolidBodies::Automatic).bodies, 1);
+  const auto corners = classify(roundDomain, SolidBodies::Automatic);
+  EXPECT_EQ(corners.bodies, 0);
+  EXPECT_EQ(corners.gasGaps, 4);
+  EXPECT_EQ(classify(roundDomain, SolidBodies::AllGaps).bodies, 4);
+  const auto none = classify(cylinder, SolidBodies::None);
+  EXPECT_EQ(none.bodies, 0);
+  EXPECT_EQ(none.solidNodes, 0u);
+  EXPECT_EQ(none.gasGaps, 1);
+}
+
+// A ray through the cylinder is stopped there; one beside it crosses the box.
+TEST(SolidBodies, RaysAreStoppedInsideABody) {
+  schlieren::UniformGrid g;
+  g.dims = kDims;
+  g.spacing = {0.01, 0.01, 0.01};
+  g.origin = {0, 0, 0};
+  const auto gaps =
+      schlieren::classifyGaps(kDims, coverage(kDims, cylinder), SolidBodies::Automatic, 2);
+  std::vector<double> n(g.sampleCount(), 1.0003);
+  auto spline = std::make_unique<schlieren::SplineMedium<float>>(g, n.data(), n.size(), 1.0003);
+  const schlieren::BodyMedium medium(std::move(spline), schlieren::SolidMask(g, gaps.solid));
+  schlieren::TraceSettings ts;
+  ts.stepSize = 0.002;
+  const auto through =
+      schlieren::traceRay(medium, ts, schlieren::Ray{{0.12, 0.10, -1}, {0, 0, 1}, 0});
+  EXPECT_EQ(through.status, schlieren::RayStatus::Blocked);
+  const auto beside =
+      schlieren::traceRay(medium, ts, schlieren::Ray{{0.30, 0.10, -1}, {0, 0, 1}, 0});
+  EXPECT_EQ(beside.status, schlieren::RayStatus::Exited);
+  // The outline lies where the nodes' occupancy crosses 1/2: half a cell
+  // beyond the last solid node (4 cells from the axis).
+  EXPECT_TRUE(medium.blocks({0.12 + 0.044, 0.10, 0.02}));
+  EXPECT_FALSE(medium.blocks({0.12 + 0.046, 0.10, 0.02}));
+}

@@ -1,0 +1,144 @@
+"""pvpython test of the Schlieren plugin on real solver output read as a user
+reads it: rhoCentralFoam's forwardStep and wedge15Ma5 tutorials (Data/openfoam,
+solved by the scripts there), straight from ParaView's OpenFOAM reader, with
+nothing set but the density array.
+
+    pvpython --force-offscreen-rendering TestOpenFOAM.py <Schlieren.so> <Data/openfoam>
+
+Checks: the step and the wedge cast their shadows (the share of the light a
+shadowgraph loses to them is their outline's share of the view, within 1 %
+of the view; every pixel well inside the step is dark); the knife-edge
+schlieren shows the bow shock ahead of the step and a background of
+1 - Cutoff upstream of it; the reader's boundary patches (surfaces) change
+nothing, to the bit; the polyhedral mesh of the same flow (polyDualMesh)
+renders with the same shadow; a reader output with only patches is refused
+with a named error and empty outputs. Prints what it measured; times are
+printed, never asserted. Exits non-zero on failure.
+"""
+
+import os
+import sys
+import time
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok     " if ok else "FAILED ") + what)
+    if not ok:
+        failures.append(what)
+
+
+plugin, data = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, ns=globals())
+
+
+def reader(case, **kw):
+    r = OpenFOAMReader(FileName=os.path.join(data, case, case + ".foam"), **kw)
+    r.UpdatePipelineInformation()
+    return r, max(r.TimestepValues)
+
+
+def film(source, t, **settings):
+    f = SchlierenImage(Input=source)
+    f.Density = ["CELLS", "rho"]
+    for k, v in settings.items():
+        setattr(f, k, v)
+    start = time.time()
+    f.UpdatePipeline(t)
+    d = servermanager.Fetch(f)
+    elapsed = time.time() - start
+    out = {"elapsed": elapsed}
+    irr = d.GetPointData().GetArray("Irradiance") if d else None
+    if irr is not None:
+        nx, ny, _ = d.GetDimensions()
+        out["irradiance"] = numpy_support.vtk_to_numpy(irr).reshape(ny, nx)
+        budget = d.GetFieldData().GetArray("PowerBudget")
+        out["budget"] = [budget.GetValue(k) for k in range(budget.GetNumberOfValues())]
+        out["origin"], out["spacing"] = d.GetOrigin(), d.GetSpacing()
+    Delete(f)
+    return out
+
+
+def pixel(out, x, y):
+    """Column and row of the pixel at (x, y), dataset units."""
+    o, s = out["origin"], out["spacing"]
+    return int(round((x - o[0]) / s[0])), int(round((y - o[1]) / s[1]))
+
+
+def blocked_share(out):
+    source, _, _, blocked = out["budget"][:4]
+    return blocked / source
+
+
+# forwardStep: Mach 3 onto a step 0.2 high from x = 0.6 on, in a 3 x 1 channel.
+step, t = reader("forwardStep")
+shadow = film(step, t, Mode="Shadowgraph", ScreenDistance=0.5, ImageResolution=[600, 200])
+print("forwardStep shadowgraph: %.2f s" % shadow["elapsed"])
+share = blocked_share(shadow)
+check(abs(share - 2.4 * 0.2 / 3.0) < 0.01,
+      "the step blocks %.4f of the light (its outline: %.4f)" % (share, 2.4 * 0.2 / 3.0))
+i0, j0 = pixel(shadow, 0.7, 0.02)
+i1, j1 = pixel(shadow, 2.9, 0.17)
+inside = shadow["irradiance"][j0:j1, i0:i1]
+check(inside.size > 1000 and inside.max() == 0.0,
+      "the %d pixels well inside the step are dark (largest %.3g)" % (inside.size, inside.max()))
+
+schlieren = film(step, t, Mode="Schlieren", ImageResolution=[600, 200])
+img = schlieren["irradiance"]
+print("forwardStep schlieren: %.2f s, irradiance %.3f .. %.3f" % (schlieren["elapsed"], img.min(),
+                                                                img.max()))
+i0, j0 = pixel(schlieren, 0.05, 0.6)
+i1, j1 = pixel(schlieren, 0.25, 0.9)
+upstream = img[j0:j1, i0:i1]
+check(abs(np.median(upstream) - 0.5) < 0.02,
+      "upstream of the bow shock the film is 1 - Cutoff (median %.4f)" % np.median(upstream))
+# The bow shock crosses the row y = 0.3 ahead of the step's face (x = 0.6).
+_, j = pixel(schlieren, 0, 0.3)
+i0, _ = pixel(schlieren, 0.3, 0)
+i1, _ = pixel(schlieren, 0.6, 0)
+row = img[j, i0:i1]
+check(np.abs(row - 0.5).max() > 0.3,
+      "the bow shock shows ahead of the step (largest |I - 0.5| on y = 0.3: %.3f)"
+      % np.abs(row - 0.5).max())
+
+# The reader with its boundary patches: surfaces bend no light.
+with_patches, _ = reader("forwardStep")
+with_patches.MeshRegions = ["internalMesh", "patch/obstacle", "patch/inlet", "patch/outlet"]
+again = film(with_patches, t, Mode="Schlieren", ImageResolution=[600, 200])
+check("irradiance" in again and np.array_equal(again["irradiance"], img),
+      "boundary patches change nothing (same film, to the bit)")
+
+# Patches alone: no volume to trace through.
+patches, _ = reader("forwardStep")
+patches.MeshRegions = ["patch/obstacle"]
+refused = film(patches, t)
+check("irradiance" not in refused, "a reader output of patches alone is refused, outputs empty")
+
+# The same flow on polyhedra (the dual mesh), as the reader gives them undecomposed.
+poly, tp = reader("forwardStepPoly", Decomposepolyhedra=0)
+poly_shadow = film(poly, tp, Mode="Shadowgraph", ScreenDistance=0.5, ImageResolution=[600, 200])
+share = blocked_share(poly_shadow)
+print("forwardStepPoly shadowgraph: %.2f s" % poly_shadow["elapsed"])
+check(abs(share - 2.4 * 0.2 / 3.0) < 0.01,
+      "on polyhedra the step blocks %.4f of the light (its outline: %.4f)"
+      % (share, 2.4 * 0.2 / 3.0))
+
+# wedge15Ma5: Mach 5 onto a 15 degree ramp from x = 0 to the outlet at 0.3048.
+wedge, tw = reader("wedge15Ma5")
+wedge_shadow = film(wedge, tw, Mode="Shadowgraph", ScreenDistance=0.5, ImageResolution=[600, 200])
+ramp = 0.5 * 0.3048 * 0.3048 * np.tan(np.radians(15))
+view = (0.3048 + 0.15242) * 0.1524
+share = blocked_share(wedge_shadow)
+check(abs(share - ramp / view) < 0.01,
+      "the wedge blocks %.4f of the light (its outline: %.4f)" % (share, ramp / view))
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")
