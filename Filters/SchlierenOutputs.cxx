@@ -246,11 +246,11 @@ void AddPieceStats(const std::vector<double>& stats, vtkImageData* film) {
                                 {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells"});
 }
 
-int RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
-                          vtkImageData* map, const std::function<void()>& render) {
+bool RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
+                           vtkImageData* map, const std::function<void()>& render) {
   try {
     render();
-    return 1;
+    return true;
   } catch (const std::bad_alloc&) {
     vtkErrorWithObjectMacro(self, "Out of memory while rendering: " << outOfMemory);
   } catch (const std::exception& e) {
@@ -260,7 +260,7 @@ int RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageD
   if (map) {
     map->Initialize();
   }
-  return 0;
+  return false;
 }
 
 } // namespace schlierenvtk

@@ -62,10 +62,10 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
 // rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells).
 void AddPieceStats(const std::vector<double>& stats, vtkImageData* film);
 
-// Runs `render`, reporting what it throws as the filter's error (with
-// `outOfMemory`, what to lower, for std::bad_alloc); 1 on success, else 0
-// with both outputs empty.
-int RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
-                          vtkImageData* map, const std::function<void()>& render);
+// Runs `render`, reporting what it throws as the filter's error, once (with
+// `outOfMemory`, what to lower, for std::bad_alloc); true on success, else
+// false with both outputs empty.
+bool RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
+                           vtkImageData* map, const std::function<void()>& render);
 
 } // namespace schlierenvtk

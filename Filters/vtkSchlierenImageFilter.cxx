@@ -1,5 +1,6 @@
 #include "vtkSchlierenImageFilter.h"
 
+#include "SchlierenArrayNames.h"
 #include "SchlierenDistributed.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenOutputs.h"
@@ -10,6 +11,7 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDemandDrivenPipeline.h"
+#include "vtkErrorCode.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -215,6 +217,35 @@ bool ArraySelected(vtkAlgorithm* algorithm, int index) {
   vtkInformation* info = algorithm->GetInputArrayInformation(index);
   return info && (info->Has(vtkDataObject::FIELD_NAME()) ||
                   info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()));
+}
+
+// Whether the selection at `index` asks for the array by name: unset, named
+// "" or Automatic (the XML's default), or by attribute (vtkImageAlgorithm's
+// default: the active scalars) where the input has no such attribute.
+bool ByNameWanted(vtkAlgorithm* algorithm, int index, vtkDataArray* selected) {
+  if (!ArraySelected(algorithm, index)) {
+    return true;
+  }
+  vtkInformation* info = algorithm->GetInputArrayInformation(index);
+  return info->Has(vtkDataObject::FIELD_NAME())
+             ? schlierenvtk::IsAutomatic(info->Get(vtkDataObject::FIELD_NAME()))
+             : !selected;
+}
+
+// The array named like `quantity` (in `association`'s data when that is set),
+// or a problem that lists the input's arrays: never another quantity.
+vtkDataArray* ByName(vtkDataSet* input, schlierenvtk::Quantity quantity, const char* what,
+                     const char* remedy, int& association, std::string& name,
+                     std::string& problem) {
+  vtkDataArray* array = schlierenvtk::FindByName(input, quantity, association);
+  if (array) {
+    name = array->GetName();
+    return array;
+  }
+  problem = std::string("No ") + what + " array selected, and none of the input's arrays (" +
+            schlierenvtk::ListArrays(input) + ") is named like a " + what + " (" +
+            schlierenvtk::CandidateNames(quantity) + "): " + remedy;
+  return nullptr;
 }
 
 // An input array by its index in SetInputArrayToProcess, with its name for
@@ -434,8 +465,17 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   const schlierenvtk::Pieces pieces =
       schlierenvtk::PlanPieces(filmInfo, inInfo, this->Internal->Scene, reason);
   if (pieces.Distributed()) {
-    return this->RequestPieces(inInfo, input, pieces, outputVector, film, map);
+    this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
+    return this->RequestPieces(inInfo, input, pieces, outputVector, film, map) ? 1
+                                                                               : this->Refused();
   }
+  // Asked again (for the map, the second port) with nothing changed since a
+  // refusal: refused again without repeating the error. (Over several ranks
+  // each render is collective, so each runs.)
+  if (this->RunKey() == this->RefusedFor) {
+    return 1;
+  }
+  this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
   // Not distributed: every piece holds the whole input (see
   // RequestUpdateExtent) and piece 0 alone renders.
   if (filmInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
@@ -448,22 +488,42 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (!input) {
     vtkErrorMacro("No input dataset.");
-    return 0;
+    return this->Refused();
   }
-  return schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
+  const bool rendered = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
     schlierenvtk::CheckGridType(input);
     Arrays arrays;
     this->SelectArrays(input, arrays);
     schlierenvtk::Render(this, this->Internal->Scene, input, arrays,
                          arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, film, map);
   });
+  return rendered ? 1 : this->Refused();
 }
 
 //------------------------------------------------------------------------------
-int vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* input,
-                                           const schlierenvtk::Pieces& pieces,
-                                           vtkInformationVector* outputVector, vtkImageData* film,
-                                           vtkImageData* map) {
+int vtkSchlierenImageFilter::Refused() {
+  // The error is reported and the outputs are empty. Returning 1 lets the
+  // pipeline count the request as done: after a 0 ParaView re-runs the filter
+  // once per output port (the error printed each time) and, in its GUI, not
+  // at all after the user fixes the setting. GetErrorCode() tells scripts.
+  this->ErrorCode = vtkErrorCode::UserError;
+  this->RefusedFor = this->RunKey();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkSchlierenImageFilter::RunKey() {
+  // The settings' and every upstream algorithm's (the input's data object is
+  // touched by each request, changed or not).
+  auto* executive = vtkDemandDrivenPipeline::SafeDownCast(this->GetExecutive());
+  return std::max(this->GetMTime(), executive ? executive->GetPipelineMTime() : 0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* input,
+                                            const schlierenvtk::Pieces& pieces,
+                                            vtkInformationVector* outputVector, vtkImageData* film,
+                                            vtkImageData* map) {
   // This rank's error is agreed on with the others' inside the render.
   std::string problem;
   Arrays arrays;
@@ -478,11 +538,14 @@ int vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* i
     problem = e.what();
   }
   schlierenvtk::StandForWholeImage(outputVector, film, map);
-  return schlierenvtk::RenderReportingErrors(this, kOutOfMemoryOnRanks, film, map, [&] {
-    schlierenvtk::RenderPieces(
-        this, this->Internal->Scene, inInfo, vtkImageData::SafeDownCast(input), arrays,
-        arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, pieces, problem, film, map);
-  });
+  const bool rendered =
+      schlierenvtk::RenderReportingErrors(this, kOutOfMemoryOnRanks, film, map, [&] {
+        schlierenvtk::RenderPieces(this, this->Internal->Scene, inInfo,
+                                   vtkImageData::SafeDownCast(input), arrays,
+                                   arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS,
+                                   pieces, problem, film, map);
+      });
+  return rendered;
 }
 
 //------------------------------------------------------------------------------
@@ -501,6 +564,15 @@ void vtkSchlierenImageFilter::SelectArrays(vtkDataSet* input, Arrays& arrays) {
             : static_cast<vtkDataSetAttributes*>(input->GetPointData());
   // Mass-fraction arrays, with the state's association.
   for (const std::string& name : this->MassFractionArrays) {
+    using schlierenvtk::NamedLike;
+    using Q = schlierenvtk::Quantity;
+    if (name == arrays.densityName || name == arrays.pressureName ||
+        name == arrays.temperatureName || NamedLike(name.c_str(), Q::Density) ||
+        NamedLike(name.c_str(), Q::Pressure) || NamedLike(name.c_str(), Q::Temperature)) {
+      throw InvalidInput("Mass fraction array '" + name +
+                         "' is the density, pressure or temperature (or named like one), not "
+                         "a species' mass fraction: remove it from MassFractions.");
+    }
     vtkDataArray* y = attributes->GetArray(name.c_str());
     if (!y) {
       throw InvalidInput("Mass fraction array '" + name + "' not found in the input's " +
@@ -523,6 +595,15 @@ std::string vtkSchlierenImageFilter::SelectDensity(vtkDataSet* input, Arrays& ar
                                                    int& association) {
   std::string problem;
   vtkDataArray* density = this->GetInputArrayToProcess(0, input, association);
+  if (ByNameWanted(this, 0, density)) {
+    association = -1;
+    arrays.density =
+        ByName(input, schlierenvtk::Quantity::Density, "density",
+               "select it in Density (SetInputArrayToProcess(0, ...) from VTK), or use Density "
+               "Source Ideal Gas with the pressure and temperature arrays.",
+               association, arrays.densityName, problem);
+    return problem;
+  }
   arrays.density = SelectedArray(
       this->GetInputArrayInformation(0), density, association, "Density",
       ", and the input has no active scalars: call SetInputArrayToProcess(0, ...) with a "
@@ -541,17 +622,33 @@ std::string vtkSchlierenImageFilter::SelectPressureAndTemperature(vtkDataSet* in
   // (Each lookup sets its association before SelectedArray reads it.)
   vtkDataArray* pressure =
       ArraySelected(this, 1) ? this->GetInputArrayToProcess(1, input, association) : nullptr;
-  arrays.pressure = SelectedArray(this->GetInputArrayInformation(1), pressure, association,
-                                  "Pressure", how, arrays.pressureName, problem);
+  if (ByNameWanted(this, 1, pressure)) {
+    association = -1;
+    arrays.pressure = ByName(input, schlierenvtk::Quantity::Pressure, "pressure",
+                             "select it in Pressure (SetInputArrayToProcess(1, ...) from VTK).",
+                             association, arrays.pressureName, problem);
+  } else {
+    arrays.pressure = SelectedArray(this->GetInputArrayInformation(1), pressure, association,
+                                    "Pressure", how, arrays.pressureName, problem);
+  }
   if (!arrays.pressure) {
     return problem;
   }
   vtkDataArray* temperature = ArraySelected(this, 2)
                                   ? this->GetInputArrayToProcess(2, input, temperatureAssociation)
                                   : nullptr;
-  arrays.temperature =
-      SelectedArray(this->GetInputArrayInformation(2), temperature, temperatureAssociation,
-                    "Temperature", how, arrays.temperatureName, problem);
+  if (ByNameWanted(this, 2, temperature)) {
+    // Looked for with the pressure's association.
+    temperatureAssociation = association;
+    arrays.temperature =
+        ByName(input, schlierenvtk::Quantity::Temperature, "temperature",
+               "select it in Temperature (SetInputArrayToProcess(2, ...) from VTK).",
+               temperatureAssociation, arrays.temperatureName, problem);
+  } else {
+    arrays.temperature =
+        SelectedArray(this->GetInputArrayInformation(2), temperature, temperatureAssociation,
+                      "Temperature", how, arrays.temperatureName, problem);
+  }
   if (arrays.temperature && arrays.temperature == arrays.pressure) {
     // ParaView's lists both default to the first array: p / (R p) is uniform.
     return "Pressure and Temperature are the same array '" + arrays.pressureName +

@@ -11,7 +11,8 @@
  *
  * Refractive index. n = 1 + rho sum_k Y_k K_k(lambda) (Gladstone-Dale), with
  * rho the array selected by SetInputArrayToProcess(0, ...) (1 component, any
- * numeric type; by default the active point scalars) and Y_k the mass-fraction
+ * numeric type; unset, "" or "Automatic": the array named like a density, rho
+ * or density in any case, see GetAutomaticArrayName) and Y_k the mass-fraction
  * arrays named with AddMassFractionArray() (same association as the density;
  * each name resolves to a species: "Y_CH4", "CH4", "Y(CH4)",
  * "MassFraction_CH4"). Without mass fractions n = 1 + K rho, with
@@ -111,8 +112,10 @@
  * negative density, non-positive index, more memory than the machine has, a
  * schlieren bench that cannot exist: a non-positive focal length, source size
  * or stop diameter, a Cutoff outside 0 .. 1, a thick lens that does not
- * converge light) are reported with vtkErrorMacro and leave both outputs
- * empty. The input is never modified.
+ * converge light) are reported once with vtkErrorMacro and leave both outputs
+ * empty, with GetErrorCode() vtkErrorCode::UserError (NoError after a render).
+ * RequestData still returns 1, so that a pipeline runs the filter again once
+ * the setting is fixed. The input is never modified.
  *
  * Parallel pipelines. A vtkImageData on as many ranks as the pipeline has
  * pieces renders distributed: each rank reads its share of the volume (and
@@ -165,6 +168,16 @@ public:
   // clang-format on
 
   enum Modes { SHADOWGRAPH = 0, SCHLIEREN, INTERFEROMETRY, BACKGROUND_ORIENTED_SCHLIEREN };
+
+  /**
+   * The array name ("Automatic", the plugin's default) that, like an unset
+   * or empty SetInputArrayToProcess(0 .. 2, ...), asks for the density,
+   * pressure or temperature array by its name: rho, density, dens; p,
+   * pressure, pres, absolute_pressure; T, temperature, temp (any case, '_'
+   * aside; point data first). None fitting is an error that lists the input's
+   * arrays: another quantity is never taken instead.
+   */
+  static const char* GetAutomaticArrayName() { return "Automatic"; }
 
   enum AccuracyPresets { DRAFT = 0, STANDARD, REFERENCE, CUSTOM };
 
@@ -828,9 +841,16 @@ private:
   std::string SelectDensity(vtkDataSet* input, Arrays& arrays, int& association);
   std::string SelectPressureAndTemperature(vtkDataSet* input, Arrays& arrays, int& association);
 
-  // RequestData's route over several ranks (SchlierenRenderPieces.h).
-  int RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlierenvtk::Pieces& pieces,
-                    vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
+  // After an error (reported, outputs empty): RequestData's 1, with
+  // GetErrorCode() set, and the settings and input it was for.
+  int Refused();
+  vtkMTimeType RunKey();
+  vtkMTimeType RefusedFor = 0;
+
+  // RequestData's route over several ranks (SchlierenRenderPieces.h): true
+  // when rendered, false after an error.
+  bool RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlierenvtk::Pieces& pieces,
+                     vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
 
   // Every setting lives in the core's description of the scene (its defaults
   // included); the setters write straight into it.

@@ -35,10 +35,15 @@ def _xml_default(element):
     tag = element.tag
     if tag == "InputProperty":
         return "none"
-    if element.find("ArrayListDomain") is not None:
+    domain = element.find("ArrayListDomain")
+    if domain is not None:
         hints = element.find("Hints")
         if hints is not None and hints.find("NoDefault") is not None:
             return "[]"
+        # A default naming the domain's none entry (the lookup by name).
+        named = (element.get("default_values") or "").split(";")[-1]
+        if domain.get("none_string") and named == domain.get("none_string"):
+            return "'%s'" % named
         return "first array"
     values = element.get("default_values")
     entries = element.findall("EnumerationDomain/Entry")

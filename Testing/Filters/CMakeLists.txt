@@ -38,6 +38,9 @@ schlieren_filter_test(TestSchlierenXml ParaView::VTKExtensionsCore)
 schlieren_filter_test(TestSchlierenCamera VTK::IOImage)
 # Output 1 computed only when asked for; the index built slab by slab.
 schlieren_filter_test(TestSchlierenSourceMap VTK::FiltersCore)
+# Density, pressure and temperature found by name; errors reported once that
+# leave the filter usable.
+schlieren_filter_test(TestSchlierenArrayNames VTK::FiltersCore)
 # The outputs of the colour wheel, the interferometer and background-oriented schlieren.
 schlieren_filter_test(TestSchlierenModes VTK::IOImage)
 

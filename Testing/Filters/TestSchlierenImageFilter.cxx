@@ -1177,9 +1177,14 @@ TEST(Filter, RefusesEverySettingOutOfRangeAtUpdate) {
 }
 
 TEST_F(FilterRefuses, NoDensityArraySelected) {
+  // Unset, the density is looked for by name: "rho" would be found.
+  vtkSmartPointer<vtkImageData> input = SmallVolume();
+  input->GetPointData()->GetArray("rho")->SetName("pressure");
   this->F = vtkSmartPointer<vtkSchlierenImageFilter>::New();
-  this->F->SetInputData(this->Input);
-  this->ExpectRefused({"No density array selected"});
+  this->F->SetInputData(input);
+  this->F->SetImageResolution(16, 16);
+  schlierentest::ExpectRefused(this->F, {"No density array selected", "pressure (point data)"},
+                               input->GetPointData()->GetArray("pressure"));
 }
 
 TEST_F(FilterRefuses, AMissingDensityArray) {

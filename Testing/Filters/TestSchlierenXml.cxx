@@ -75,16 +75,15 @@ Expected Enum(const std::string& name, std::function<void(Filter*, int)> set,
 
 // The filter reads the density from input array 0, pressure from 1 and
 // temperature from 2 (vtkSchlierenImageFilter.h); the XML's default_values is
-// that index. The density has none: ParaView's default index is 0.
+// that index with the name that asks for the array by name, which is what
+// the filter does with the array unset.
 Expected InputArray(const std::string& name, int index) {
   Expected e;
   e.name = name;
   e.command = "SetInputArrayToProcess";
-  if (index == 0) {
-    e.none = [](Filter*) { return true; };
-  } else {
-    e.numbers = [index](Filter*) { return std::vector<double>{double(index)}; };
-  }
+  e.text = [index](Filter*) {
+    return std::to_string(index) + ";0;0;0;" + Filter::GetAutomaticArrayName();
+  };
   return e;
 }
 

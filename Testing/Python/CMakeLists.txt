@@ -57,6 +57,12 @@ if(SCHLIEREN_PVSERVER)
     FIXTURES_REQUIRED schlieren_distributed)
 endif()
 
+# First sight: an error then its fix renders again; arrays found by name.
+add_test(NAME Python.FirstSight
+  COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
+          "${script_dir}/TestFirstSight.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/demo_volume.vti")
+set_tests_properties(Python.FirstSight PROPERTIES TIMEOUT 300 LABELS Python)
+
 # ParaView's tutorial dataset through the Exodus reader and Resample To Image
 # (Data/disk_out_ref.ex2; its provenance is in Data/README.md).
 add_test(NAME Python.DiskOutRef
