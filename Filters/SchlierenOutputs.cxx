@@ -50,7 +50,7 @@ OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
 
 int FilmScalarType(const schlieren::Scene& scene) {
   if (scene.sensor != schlieren::SensorType::Camera) {
-    return VTK_FLOAT;
+    return VTK_UNSIGNED_CHAR; // Grey8
   }
   return scene.camera.bitDepth <= 8 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT;
 }
@@ -128,11 +128,21 @@ void AddFieldArray(vtkImageData* film, const char* name, const std::vector<doubl
 
 // The camera's counts of the film's pixels, as the core orders them.
 template <class ArrayT>
-void WriteCounts(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
-                 const Pixels& px, vtkImageData* film) {
-  const std::vector<std::uint16_t> counts = schlieren::recordCounts(scene.camera, image.irradiance);
+void WriteCounts(const std::vector<std::uint16_t>& counts, const Pixels& px, vtkImageData* film) {
   film->GetPointData()->SetScalars(
       PixelArray<ArrayT>("Counts", 1, px, [&](std::size_t k, int) { return counts[k]; }));
+}
+
+// Grey8: the film's scalars (counts or irradiance) over GreyRange as 0 .. 255,
+// held there: the picture the view shows, which PNG and TIFF writers take.
+template <class Value>
+vtkSmartPointer<vtkUnsignedCharArray> Grey8(const std::vector<Value>& values,
+                                            const std::array<double, 2>& range, const Pixels& px) {
+  const double scale = 255.0 / (range[1] - range[0]);
+  return PixelArray<vtkUnsignedCharArray>("Grey8", 1, px, [&](std::size_t k, int) {
+    const double level = std::round((double(values[k]) - range[0]) * scale);
+    return std::isfinite(level) ? std::min(255.0, std::max(0.0, level)) : 0.0;
+  });
 }
 
 // Background-oriented schlieren's ReferenceIrradiance: the background
@@ -188,16 +198,19 @@ void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage&
   const Pixels px = PixelsOf(image, film, geometry);
   vtkSmartPointer<vtkFloatArray> irradiance = PixelArray<vtkFloatArray>(
       "Irradiance", 1, px, [&](std::size_t k, int) { return image.irradiance[k]; });
+  // Irradiance beside the scalars: Counts with the camera, else Grey8.
+  film->GetPointData()->AddArray(irradiance);
+  const std::array<double, 2> range = schlieren::greyRange(scene);
   if (scene.sensor != schlieren::SensorType::Camera) {
-    film->GetPointData()->SetScalars(irradiance);
+    film->GetPointData()->SetScalars(Grey8(image.irradiance, range, px));
   } else {
-    // Irradiance beside the counts, which are the scalars (setting them
-    // replaces the scalars array before them).
-    film->GetPointData()->AddArray(irradiance);
+    const std::vector<std::uint16_t> counts =
+        schlieren::recordCounts(scene.camera, image.irradiance);
+    film->GetPointData()->AddArray(Grey8(counts, range, px));
     if (scene.camera.bitDepth <= 8) {
-      WriteCounts<vtkUnsignedCharArray>(scene, image, px, film);
+      WriteCounts<vtkUnsignedCharArray>(counts, px, film);
     } else {
-      WriteCounts<vtkUnsignedShortArray>(scene, image, px, film);
+      WriteCounts<vtkUnsignedShortArray>(counts, px, film);
     }
   }
   WriteColour(image, px, film);

@@ -36,14 +36,14 @@ OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
                               const double centre[3], double ls, double layer,
                               schlieren::FilmPlane placement);
 
-// The film's active scalars: Counts with the camera, else Irradiance.
+// The film's active scalars: Counts with the camera, else Grey8.
 int FilmScalarType(const schlieren::Scene& scene);
 
 void Place(vtkImageData* data, const OutputGeometry& geometry);
 
 void SetOutputInformation(vtkInformation* info, const OutputGeometry& o, int scalarType);
 
-// The film's point arrays (Irradiance, Counts, Colour, ReferenceIrradiance)
+// The film's point arrays (Irradiance, Grey8, Counts, Colour, ReferenceIrradiance)
 // and field data (PowerBudget, TracedRays, RefinementLevels, GreyRange).
 void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
                const OutputGeometry& geometry, vtkImageData* film);

@@ -83,8 +83,11 @@
  * whose centres are the image points. With FilmPlane XY_PLANE both outputs
  * lie in the x-y plane instead (u along x, v along y, z = 0).
  *
- * With Sensor CAMERA the film also carries "Counts" (its active scalars),
- * what a camera records from the irradiance (see SetSensor).
+ * Its active scalars "Grey8" (unsigned char) are the picture: Irradiance over
+ * GreyRange (below) as 0 .. 255, held there, which image writers take. With
+ * Sensor CAMERA the film also carries "Counts" (then its active scalars, and
+ * Grey8 their full scale as 0 .. 255), what a camera records from the
+ * irradiance (see SetSensor).
  *
  * Its field data "PowerBudget" (1 tuple, 6 components: Source, Sensed,
  * Outside, Blocked, Lost, Failed, in units of source irradiance x m^2) says

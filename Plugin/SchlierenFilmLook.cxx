@@ -40,15 +40,19 @@ vtkSMSourceProxy* FilmProducer(vtkSMProxy* representation) {
   return name && std::string(name) == "SchlierenImage" ? producer : nullptr;
 }
 
-void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer) {
+void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer, const std::string& array) {
   vtkPVDataInformation* data = producer->GetDataInformation(0);
   vtkPVArrayInformation* grey =
       data ? data->GetArrayInformation("GreyRange", vtkDataObject::FIELD) : nullptr;
   if (!grey) {
     return; // no film (the filter reported an error): ParaView's defaults stay
   }
-  double range[2];
-  grey->GetComponentRange(0, range);
+  // Grey8 holds GreyRange as 0 .. 255 already; Counts and Irradiance are in
+  // GreyRange's units.
+  double range[2] = {0, 255};
+  if (array != "Grey8") {
+    grey->GetComponentRange(0, range);
+  }
   vtkSMTransferFunctionProxy::ApplyPreset(lut, "Grayscale", /*rescale=*/false);
   vtkSMTransferFunctionProxy::RescaleTransferFunction(lut, range[0], range[1]);
   // Kept when ParaView rescales colour maps to the data after each Apply.
@@ -76,7 +80,7 @@ void MakeFilmGrey(vtkSMProxy* representation) {
   vtkSMPVRepresentationProxy::SetScalarColoring(representation, array.c_str(),
                                                 colour.GetInputArrayAssociation());
   if (vtkSMProxy* lut = vtkSMPropertyHelper(representation, "LookupTable").GetAsProxy()) {
-    MakeGrey(lut, producer);
+    MakeGrey(lut, producer, array);
   }
   representation->UpdateVTKObjects();
 }

@@ -180,9 +180,11 @@ void Counts() {
   EXPECT_TRUE(bytes != nullptr && bytes->GetRange()[1] <= 255) << "8 bits: unsigned char Counts";
   f->SetSensorToIrradiance();
   f->Update();
+  vtkDataArray* scalars = f->GetOutput(0)->GetPointData()->GetScalars();
   EXPECT_TRUE(f->GetOutput(0)->GetPointData()->GetArray("Counts") == nullptr &&
-              f->GetOutput(0)->GetPointData()->GetScalars() == Irradiance(f->GetOutput(0)))
-      << "the irradiance sensor: no Counts, Irradiance the scalars";
+              Irradiance(f->GetOutput(0)) != nullptr && scalars &&
+              std::string(scalars->GetName()) == "Grey8")
+      << "the irradiance sensor: no Counts, Irradiance beside Grey8, the scalars";
 }
 
 // The counts of a +Y view, in the x-y plane, through vtkPNGWriter's 16 bits and back.

@@ -1,7 +1,8 @@
 """pvpython test of what a new user meets first, through paraview.simple as the
 GUI drives it: an error then a fix renders a new film; Density, Pressure and
 Temperature default to the arrays named like them on an OpenFOAM-like set of
-arrays (p first), and an input without a density-like array is an error.
+arrays (p first), and an input without a density-like array is an error; the
+film saves as PNG and TIFF from Save Data with the default sensor (Grey8).
 
     pvpython --force-offscreen-rendering TestFirstSight.py <Schlieren.so> <demo_volume.vti>
 
@@ -135,6 +136,42 @@ bare.UpdatePipeline()
 check(film_points(bare) == 0 and len(errors) == 1 and "p, T, U, alphat" in errors[0]
       and "named like a density" in errors[0],
       "no density-like array: an error listing the arrays, an empty film")
+
+# --- Save Data as PNG and TIFF with the default sensor ------------------------
+import os  # noqa: E402
+import tempfile  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkTIFFReader  # noqa: E402
+
+saved = SchlierenImage(Input=reader)
+saved.ImageResolution = [40, 30]
+saved.FilmPlane = "XY Plane"  # flat in z, as image writers want it
+saved.UpdatePipeline()
+film = servermanager.Fetch(saved)
+grey = numpy_support.vtk_to_numpy(film.GetPointData().GetArray("Grey8"))
+lit = numpy_support.vtk_to_numpy(film.GetPointData().GetArray("Irradiance"))
+low, high = [film.GetFieldData().GetArray("GreyRange").GetValue(i) for i in range(2)]
+expected = np.clip(np.round((lit - low) * 255.0 / (high - low)), 0, 255)
+# (Within a level: Grey8 comes from the double irradiance, the array is float.)
+check(film.GetPointData().GetScalars().GetName() == "Grey8" and grey.dtype == np.uint8
+      and np.abs(grey - expected).max() <= 1,
+      "Grey8: the film's scalars, Irradiance over GreyRange as 0 .. 255 (%d .. %d)"
+      % (grey.min(), grey.max()))
+folder = tempfile.mkdtemp()
+for extension, reader_type in (("png", vtkPNGReader), ("tiff", vtkTIFFReader)):
+    path = os.path.join(folder, "film." + extension)
+    SaveData(path, proxy=saved)
+    back_reader = reader_type()
+    back_reader.SetFileName(path)
+    if extension == "tiff":
+        back_reader.SetOrientationType(4)  # rows from the bottom, as VTK stores them
+    back_reader.Update()
+    back = back_reader.GetOutput()
+    values = (numpy_support.vtk_to_numpy(back.GetPointData().GetScalars())
+              if back.GetPointData().GetScalars() else np.zeros(0))
+    check(back.GetDimensions() == (40, 30, 1) and values.dtype == np.uint8
+          and np.array_equal(values.ravel(), grey.ravel()),
+          "%s through Save Data with the default sensor: 8-bit, Grey8 exactly"
+          % extension.upper())
 
 if failures:
     print("%d check(s) failed" % len(failures))
