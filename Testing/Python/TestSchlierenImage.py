@@ -243,8 +243,9 @@ img.Mode = "Shadowgraph"
 img.ImageResolution = [101, 101]
 img.ScreenDistance = L
 
-# Shown as a slice by default, in a film view of its own, in grey over 0 .. 2
-# (undisturbed light at mid-grey) in a colour map of its own, facing the camera.
+# Shown as a slice by default, in a film view of its own, as Grey8 in grey
+# over 0 .. 255 (GreyRange 0 .. 2: undisturbed light at mid-grey) in a colour
+# map of its own, facing the camera.
 rep = Show(img)
 check(rep.Representation == "Slice", "default representation is Slice (got %s)"
       % rep.Representation)
@@ -252,19 +253,29 @@ film_view = GetActiveView()
 check(film_view.GetXMLName() == "SchlierenFilmView", "shown in a Schlieren Film view (got %s)"
       % film_view.GetXMLName())
 lut = rep.LookupTable
-check(rep.UseSeparateColorMap == 1 and lut is not None
-      and list(lut.RGBPoints) == [0.0, 0.0, 0.0, 0.0, 2.0, 1.0, 1.0, 1.0]
+check(rep.UseSeparateColorMap == 1 and lut is not None and rep.ColorArrayName[1] == "Grey8"
+      and list(lut.RGBPoints) == [0.0, 0.0, 0.0, 0.0, 255.0, 1.0, 1.0, 1.0]
       and lut.AutomaticRescaleRangeMode == "Never",
-      "the film's own colour map: Grayscale over 0 .. 2, kept (got %s)"
-      % (list(lut.RGBPoints) if lut else None))
+      "the film's own colour map: Grey8 in Grayscale over 0 .. 255, kept (got %s, %s)"
+      % (list(rep.ColorArrayName), list(lut.RGBPoints) if lut else None))
+
+
+def grey_range(proxy):
+    field = servermanager.Fetch(proxy).GetFieldData().GetArray("GreyRange")
+    return [field.GetValue(0), field.GetValue(1)]
+
+
+check(grey_range(img) == [0.0, 2.0], "the shadowgraph's GreyRange: 0 .. 2")
 film_view.UpdatePropertyInformation()
 direction = np.subtract(film_view.CameraPosition, film_view.CameraFocalPoint)
 check(abs(direction[0]) < 1e-9 and abs(direction[1]) < 1e-9 and direction[2] > 0
       and list(film_view.CameraViewUp) == [0.0, 1.0, 0.0],
       "the camera looks down on the +Z film, v up (from %s, up %s)"
       % (list(direction), list(film_view.CameraViewUp)))
-# A knife edge's film: 0 .. 2 (1 - Cutoff); the camera's: its full scale.
-for mode, sensor, top in (("Schlieren", "Irradiance", 2 * (1 - 0.375)), ("Shadowgraph", "Camera", 4095)):
+# A knife edge's film: GreyRange 0 .. 2 (1 - Cutoff), shown as Grey8 over
+# 0 .. 255; the camera's: Counts over their full scale.
+for mode, sensor, top, shown in (("Schlieren", "Irradiance", 2 * (1 - 0.375), 255),
+                                 ("Shadowgraph", "Camera", 4095, 4095)):
     other = SchlierenImage(Input=source)
     other.Density = ["POINTS", "rho"]
     other.ImageResolution = [32, 32]
@@ -273,8 +284,10 @@ for mode, sensor, top in (("Schlieren", "Irradiance", 2 * (1 - 0.375)), ("Shadow
     other.Sensor = sensor
     other_rep = Show(other, film_view)
     points = list(other_rep.LookupTable.RGBPoints)
-    check(abs(points[4] - top) < 1e-12 and points[:4] == [0.0, 0.0, 0.0, 0.0],
-          "%s, %s: grey over 0 .. %g (got %s)" % (mode, sensor, top, points))
+    check(abs(points[4] - shown) < 1e-12 and points[:4] == [0.0, 0.0, 0.0, 0.0]
+          and abs(grey_range(other)[1] - top) < 1e-12,
+          "%s, %s: GreyRange 0 .. %g, grey over 0 .. %g (got %s)"
+          % (mode, sensor, top, shown, points))
     Delete(other)
 
 # The camera's counts through ParaView's own writers, 16-bit PNG and TIFF, in
