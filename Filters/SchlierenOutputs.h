@@ -36,14 +36,14 @@ OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
                               const double centre[3], double ls, double layer,
                               schlieren::FilmPlane placement);
 
-// The film's active scalars: Counts with the camera, else Irradiance.
+// The film's active scalars: Counts with the camera, else Grey8.
 int FilmScalarType(const schlieren::Scene& scene);
 
 void Place(vtkImageData* data, const OutputGeometry& geometry);
 
 void SetOutputInformation(vtkInformation* info, const OutputGeometry& o, int scalarType);
 
-// The film's point arrays (Irradiance, Counts, Colour, ReferenceIrradiance)
+// The film's point arrays (Irradiance, Grey8, Counts, Colour, ReferenceIrradiance)
 // and field data (PowerBudget, TracedRays, RefinementLevels, GreyRange).
 void WriteFilm(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
                const OutputGeometry& geometry, vtkImageData* film);
@@ -62,10 +62,10 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
 // rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells).
 void AddPieceStats(const std::vector<double>& stats, vtkImageData* film);
 
-// Runs `render`, reporting what it throws as the filter's error (with
-// `outOfMemory`, what to lower, for std::bad_alloc); 1 on success, else 0
-// with both outputs empty.
-int RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
-                          vtkImageData* map, const std::function<void()>& render);
+// Runs `render`, reporting what it throws as the filter's error, once (with
+// `outOfMemory`, what to lower, for std::bad_alloc); true on success, else
+// false with both outputs empty.
+bool RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,
+                           vtkImageData* map, const std::function<void()>& render);
 
 } // namespace schlierenvtk
