@@ -204,7 +204,10 @@ std::vector<Expected> NumericsTable() {
           SCHLIEREN_ENUM(Gradient, {"Spline Derivative", Filter::SPLINE_DERIVATIVE},
                          {"Finite Difference", Filter::FINITE_DIFFERENCE},
                          {"Spectral", Filter::SPECTRAL}),
-          SCHLIEREN_SCALAR(Upsampling)};
+          SCHLIEREN_SCALAR(Upsampling),
+          SCHLIEREN_SCALAR(ReconstructionSpacing),
+          SCHLIEREN_ENUM(SolidBodies, {"Automatic", Filter::SOLID_AUTOMATIC},
+                         {"All Gaps", Filter::SOLID_ALL_GAPS}, {"None", Filter::SOLID_NONE})};
 }
 
 #undef SCHLIEREN_SCALAR
@@ -602,7 +605,7 @@ void EnumRanges() {
     }
   }
   std::cout << enums << " enumerations probed one past either end\n";
-  EXPECT_TRUE(enums == 14) << "14 enumerations in the table, found " + std::to_string(enums);
+  EXPECT_TRUE(enums == 15) << "15 enumerations in the table, found " + std::to_string(enums);
 }
 
 void Summary(vtkPVXMLElement* proxy) {
