@@ -502,13 +502,15 @@ TEST(FilterGrids, HonoursTheValidPointMask) {
   ValidPointMask();
 }
 
-TEST_F(FilterRefusesInput, AnUnstructuredGrid) {
+// Unstructured grids are reconstructed; one with no volumetric cell has
+// nothing to trace through.
+TEST_F(FilterRefusesInput, AnUnstructuredGridWithoutCells) {
   auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> points;
   points->InsertNextPoint(0, 0, 0);
   ug->SetPoints(points);
   this->Input = ug;
-  this->ExpectRefused({"vtkUnstructuredGrid is not supported", "Resample"});
+  this->ExpectRefused({"vtkUnstructuredGrid holds no volumetric cells", "give the volume"});
 }
 
 TEST_F(FilterRefusesInput, IdealGasWithoutPressure) {
