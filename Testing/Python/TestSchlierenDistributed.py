@@ -87,10 +87,22 @@ CASES = {
     "cells": (BIG, dict(ViewAxis="+Y", Density=["CELLS", "rho_c"], ScreenDistance=0.3)),
     "empty_piece": (SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3)),
 }
+TINY = (4, 5, 6, 8, 12)
+for _n in TINY:
+    for _preset in ("Draft", "Standard", "Reference", "Custom"):
+        CASES["tiny_%d_%s" % (_n, _preset)] = (_n, dict(Accuracy=_preset, ImageResolution=[32, 32]))
+
+
+def source(volume):
+    """The partitioned file, or for a number n the Wavelet on n^3 points."""
+    if isinstance(volume, int):
+        wavelet = Wavelet(WholeExtent=[0, volume - 1] * 3)
+        return Calculator(Input=wavelet, ResultArrayName="rho", Function="1.2+RTData*1e-3")
+    return XMLPartitionedImageDataReader(FileName=[volume])
 
 
 def render(volume, settings):
-    reader = XMLPartitionedImageDataReader(FileName=[volume])
+    reader = source(volume)
     img = SchlierenImage(Input=reader)
     img.Density = ["POINTS", "rho"]
     img.ImageResolution = [48, 40]
@@ -105,7 +117,8 @@ def render(volume, settings):
     rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, 5) if stats is not None
             else np.zeros((0, 5)))
     Delete(img)
-    Delete(reader)
+    for proxy in [reader] + ([reader.Input] if isinstance(volume, int) else []):
+        Delete(proxy)
     return numpy_support.vtk_to_numpy(values).astype(np.float64), rows
 
 
@@ -135,7 +148,10 @@ for name, (volume, settings) in CASES.items():
         # can flip the decision, and the pixels of that beam differ (at a
         # caustic, by O(1)). Such renders may differ in at most 1 % of pixels.
         refined = settings.get("Accuracy", "Standard") != "Custom"
-        if difference > 1e-5 and (not refined or off > 0.01 * film.size):
+        if isinstance(volume, int) and difference != 0:
+            problems.append("%s: the %d-rank film of a volume too small to cut differs from the "
+                            "1-rank film by %g in %d pixels" % (name, ranks, difference, off))
+        elif difference > 1e-5 and (not refined or off > 0.01 * film.size):
             problems.append("%s: the %d-rank film differs from the 1-rank film by %g in %d pixels"
                             % (name, ranks, difference, off))
         if rows.shape[0] != ranks:
@@ -151,7 +167,8 @@ for name, (volume, settings) in CASES.items():
                 problems.append("%s: no ray was handed over" % name)
             if name == "lens_z" and ranks >= 4 and rows[:, 0].max() < 3:
                 problems.append("lens_z: no ray changed owner twice on %d ranks" % ranks)
-            if name == "empty_piece" and ranks >= 4 and (rows[:, 4] > 0).all():
+            if (name == "empty_piece" or isinstance(volume, int)) and ranks >= 4 and (
+                    rows[:, 4] > 0).all():
                 problems.append("empty_piece: every rank has cells on %d ranks" % ranks)
     print(line)
 

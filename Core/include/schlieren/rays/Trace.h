@@ -60,6 +60,9 @@ struct PieceRegion {
     }
     return true;
   }
+  // A point past the whole box (by a step's round-off) is no rank's: the rank
+  // holding the ray lands it on the exit face, as one rank would.
+  bool keeps(const Vec3& p) const { return owns(p) || !global.contains(p); }
 };
 
 namespace detail {
@@ -227,7 +230,7 @@ private:
     } else {
       l = LaneState{p.y, p.steps, i, p.h, {}, false};
     }
-    if (region_->owns(l.y.r)) return true;
+    if (region_->keeps(l.y.r)) return true;
     finish(l, RayStatus::StepLimit, true);
     return false;
   }
@@ -248,7 +251,7 @@ private:
   // After a step that goes on: true (and the ray finished as handed off) if it
   // left this piece's owned box.
   bool handOff(const LaneState& l) const {
-    if (!region_ || region_->owns(l.y.r)) return false;
+    if (!region_ || region_->keeps(l.y.r)) return false;
     finish(l, RayStatus::StepLimit, true);
     return true;
   }
