@@ -1,5 +1,7 @@
 #include "SchlierenBackgroundImage.h"
 
+#include "SchlierenPngCheck.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -19,6 +21,11 @@ schlieren::BackgroundPattern ReadBackgroundImage(const std::string& fileName) {
   };
   if (!std::ifstream(fileName).good()) {
     return refuse("cannot be opened");
+  }
+  // Checked whole first: libpng takes the process down on some broken files.
+  const std::string problem = PngProblem(fileName);
+  if (!problem.empty()) {
+    return refuse(problem + " (give a whole PNG file, saved again from the image)");
   }
   vtkNew<vtkPNGReader> reader;
   if (!reader->CanReadFile(fileName.c_str())) {

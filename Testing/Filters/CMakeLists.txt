@@ -39,7 +39,7 @@ schlieren_filter_test(TestSchlierenCamera VTK::IOImage)
 # Output 1 computed only when asked for; the index built slab by slab.
 schlieren_filter_test(TestSchlierenSourceMap VTK::FiltersCore)
 # The outputs of the colour wheel, the interferometer and background-oriented schlieren.
-schlieren_filter_test(TestSchlierenModes VTK::IOImage)
+schlieren_filter_test(TestSchlierenModes VTK::IOImage VTK::zlib)
 
 # Rewrites the baseline from the current build, after a deliberate change:
 #   cmake --build build --target schlieren_regenerate_baselines
