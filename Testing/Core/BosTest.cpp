@@ -170,6 +170,12 @@ TEST(Bos, BadSettingsRefusedByName) {
   refused(s, {"DotSize"});
   s.pattern.dotSize = 1e-300; // far below a pixel: refused, not 1e300 cells
   refused(s, {"DotSize", "1/1000 of a pixel", "1e-300"});
+  // Above 1/1000 of a pixel, but 4e8 dots under a 32 x 32 film to clip every
+  // beam against (a minute's work): refused by count, with the smallest size.
+  s.pattern.dotSize = 1e-6;
+  expectMentions(errorOf([&] { renderBos(m, camera(32), s); }),
+                 {"DotSize 1e-06 m", "4.0004e+08 dots under the film", "at least 2e-06 m"});
+
   s = BosSetup{};
   s.pattern.dotDensity = 1.5;
   refused(s, {"DotDensity", "0 .. 1", "1.5"});

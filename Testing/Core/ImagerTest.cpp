@@ -280,7 +280,7 @@ TEST(Imager, DeterministicForAnyThreadCountAndProgress) {
 
 // Progress and cancellation act per block of vertex rays, not per image row:
 // on a one-column image (whose beam mesh follows the short pixel side, so it
-// holds about 10^5 vertices here) a cancel at the first report of tracing
+// holds about 9 x 10^4 vertices here) a cancel at the first report of tracing
 // progress stops the trace after one block, as on a one-row image.
 TEST(Imager, CancelActsWithinABlockOfRaysWhateverTheImageShape) {
   struct CancelAtFirst : ProgressObserver {
@@ -291,7 +291,7 @@ TEST(Imager, CancelActsWithinABlockOfRaysWhateverTheImageShape) {
     }
   };
   const GaussianBump m;
-  for (const auto& shape : {std::array<int, 2>{1, 64}, std::array<int, 2>{64, 1}}) {
+  for (const auto& shape : {std::array<int, 2>{1, 128}, std::array<int, 2>{128, 1}}) {
     ShadowgraphConfig c = baseConfig(shape[0], shape[1], 0.0, 1e-4);
     c.execution = {1, true, 64};
     CancelAtFirst stop;

@@ -7,12 +7,16 @@
 #include "schlieren/beams/BeamMesh.h"
 #include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
 
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <new>
 
 using namespace schlieren;
@@ -69,7 +73,7 @@ TEST(RenderBudget, MeshSizeMatchesTheMesh) {
 
 // The mesh's edge follows the smaller pixel side over the whole film, so a
 // 1 x 4000 image of a square film needs a mesh as fine as a 4000 x 4000 one
-// (and five times as wide with its margin); the estimate knows it, and such a
+// (its margin too is in the smaller side); the estimate knows it, and such a
 // render is refused before it allocates.
 TEST(RenderBudget, ThinPixelsAreEstimatedAndRefused) {
   ShadowgraphConfig c = config(64, 64, 1e-2);
@@ -78,7 +82,7 @@ TEST(RenderBudget, ThinPixelsAreEstimatedAndRefused) {
   c.width = 1;
   c.height = 4000;
   const double thin = c.estimatedBytes(film);
-  const BeamMeshSize mesh = beamMeshSize(-2.5, -0.5005, 2.5, 0.5005, 1.0 / 4000 / 2);
+  const BeamMeshSize mesh = beamMeshSize(-0.5005, -0.5005, 0.5005, 0.5005, 1.0 / 4000 / 2);
   EXPECT_GT(thin, mesh.vertices() * 100);
   EXPECT_GT(thin, 1000 * square);
   c.beamSubdivision = 16; // about 4 TB: too much for any machine
@@ -147,4 +151,120 @@ TEST(RenderBudget, OutOfMemoryBecomesInvalidInput) {
   expectThrowsWith([&] { renderShadowgraph(m, c); },
                    {"out of memory", "ImageResolution 8 x 8", "BeamSubdivision 2", "GB"});
   expectThrowsWith([&] { renderSchlieren(m, c, SchlierenSetup{}); }, {"out of memory"});
+}
+
+// The aperture margin is in the smaller pixel side: a 1 x 1000 film of a
+// square volume launches about the rays of a 1000 x 1000 one, not five times
+// as many (the long side's margin, 2 pixels of the film's width each side).
+TEST(RenderBudget, ThinPixelsGetAMarginOfTheirOwnSize) {
+  const Slab slab(0.04, 0.04, 0.02);
+  const std::array<double, 4> film{-0.02, -0.02, 0.02, 0.02};
+  const RenderWork square = estimateWork(config(1000, 1000, 1e-3), film, slab.bounds(), 1);
+  const RenderWork thin = estimateWork(config(1, 1000, 1e-3), film, slab.bounds(), 1);
+  std::cout << "[budget] 1 x 1000: " << thin.vertexRays
+            << " rays, 1000 x 1000: " << square.vertexRays << "\n";
+  EXPECT_LT(thin.vertexRays, 1.01 * square.vertexRays);
+  EXPECT_GT(thin.vertexRays, 0.99 * square.vertexRays);
+  const ShadowgraphImage img = renderShadowgraph(Slab(0.04, 0.04, 0.02), config(1, 40, 1e-3));
+  EXPECT_NEAR(img.irradiance[20], 1.0, 1e-12); // still fully lit to the film's edges
+  EXPECT_NEAR(img.irradiance[0], 1.0, 1e-12);
+}
+
+// A deep zoom where light can come from anywhere in the volume's projection:
+// the launched mesh at the film's beam size is counted before it is built,
+// and refused naming ImageWindow.
+TEST(RenderBudget, ZoomedWindowsLaunchedLightIsCounted) {
+  const Slab slab(0.04, 0.04, 0.02);
+  ShadowgraphConfig c = config(512, 512, 1e-3);
+  c.maxDisplacement = INFINITY;  // light over the whole projection
+  c.window = {0, 0, 1e-4, 1e-4}; // 0.1 mm of a 40 mm volume: a 400x zoom
+  expectThrowsWith([&] { renderShadowgraph(slab, c); },
+                   {"light launched over 0.04", "204804 x 204804 pixels", "1.93735e+11 rays",
+                    "widen ImageWindow", "BeamSubdivision", "GB"});
+  // A zoom whose launched light fits the memory but not the step budget.
+  c = config(64, 64, 1e-3);
+  c.maxDisplacement = INFINITY;
+  c.window = {0, 0, 4e-3, 4e-3}; // 1.9e6 rays of 60 steps
+  c.maxRaySteps = 1e8;
+  expectThrowsWith([&] { renderShadowgraph(slab, c); },
+                   {"light launched over", "ray steps", "budget of 1e+08", "ImageWindow"});
+}
+
+// A pixel size no film can have, through a window: the message names the window.
+TEST(RenderBudget, HugeWindowNamesImageWindow) {
+  ShadowgraphConfig c = config(8, 8, 1e-3);
+  c.window = {-1e300, -1e300, 1e300, 1e300};
+  expectThrowsWith([&] { renderShadowgraph(Slab(0.01, 0.01, 0.01), c); },
+                   {"ImageWindow", "-1e+300 .. 1e+300", "1e-100 .. 1e+100"});
+}
+
+// MaxRefinementLevels beyond beams of 1/1024 pixel is refused with the range
+// that BeamSubdivision leaves.
+TEST(RenderBudget, RefinementLevelsBoundedByThePixels) {
+  ShadowgraphConfig c = config(8, 8, 1e-3);
+  c.refinement.mode = BeamRefinementMode::Adaptive;
+  c.refinement.tolerance = 1e-12;
+  c.refinement.maxLevels = 12;
+  expectThrowsWith([&] { renderShadowgraph(Slab(0.01, 0.01, 0.01), c); },
+                   {"MaxRefinementLevels", "12", "BeamSubdivision", "2", "1/8192", "0 .. 9"});
+  c.beamSubdivision = 16;
+  c.refinement.maxLevels = 7;
+  expectThrowsWith([&] { renderShadowgraph(Slab(0.01, 0.01, 0.01), c); },
+                   {"MaxRefinementLevels", "0 .. 6"});
+  c.refinement.maxLevels = 6;
+  EXPECT_EQ(renderShadowgraph(Slab(0.01, 0.01, 0.01), c).width, 8);
+}
+
+// A tolerance nothing meets, on a caustic: the refinement's new rays are
+// counted against half the memory allowance before they are made, it stops
+// there and says how many beams it left.
+TEST(RenderBudget, RunawayRefinementStopsAtItsMemoryBudget) {
+  RadialGrinMedium m; // a Selfoc slab focusing to a caustic
+  m.box = {{-0.3, -0.3, 0}, {0.3, 0.3, 0.17}};
+  ShadowgraphConfig c = config(16, 16, 1e-2);
+  c.screenDistance = 0.085;
+  c.refinement.mode = BeamRefinementMode::Adaptive;
+  c.refinement.tolerance = 1e-12;
+  c.refinement.maxLevels = 9;
+  const double budget = 80e6; // bytes: 40 MB for refinement, about 100000 rays
+  setenv("SCHLIEREN_MEMORY_BUDGET", "80e6", 1);
+  const ShadowgraphImage img = renderShadowgraph(m, c);
+  unsetenv("SCHLIEREN_MEMORY_BUDGET");
+  ShadowgraphConfig uniform = c;
+  uniform.refinement.mode = BeamRefinementMode::Uniform;
+  const double initial = double(renderShadowgraph(m, uniform).tracedRays);
+  std::cout << "[budget] refined to " << img.tracedRays << " rays (budget " << img.refinementBudget
+            << " new), " << img.unrefinedBeams << " beams left\n";
+  EXPECT_GT(img.refinementBudget, 0.0);
+  EXPECT_LT(img.refinementBudget, 0.5 * budget / 400);
+  EXPECT_GT(img.unrefinedBeams, 0u);
+  EXPECT_LE(double(img.tracedRays), initial + img.refinementBudget);
+  EXPECT_GT(double(img.tracedRays), initial + 0.9 * img.refinementBudget);
+}
+
+// A ulimit on the address space counts as this process's memory.
+TEST(RenderBudget, AddressSpaceLimitIsThisProcesssMemory) {
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_AS, &saved), 0);
+  rlimit capped = saved;
+  capped.rlim_cur = rlim_t(8) << 30; // 8 GiB
+  if (saved.rlim_max != RLIM_INFINITY && saved.rlim_max < capped.rlim_cur)
+    capped.rlim_cur = saved.rlim_max;
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &capped), 0);
+  const double have = processMemoryBytes();
+  ShadowgraphConfig c = config(16, 16, 1e-3);
+  c.beamSubdivision = 64;
+  c.width = c.height = 2048; // about 100 GB... refused either way; 8 GiB names the ulimit
+  std::string message;
+  try {
+    renderShadowgraph(Slab(0.01, 0.01, 0.01), c);
+  } catch (const InvalidInput& e) {
+    message = e.what();
+  }
+  setrlimit(RLIMIT_AS, &saved);
+  EXPECT_LE(have, double(capped.rlim_cur));
+  if (physicalMemoryBytes() > double(capped.rlim_cur)) {
+    EXPECT_NE(message.find("memory limit (ulimit)"), std::string::npos) << message;
+  }
+  EXPECT_FALSE(message.empty());
 }

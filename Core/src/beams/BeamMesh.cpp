@@ -43,7 +43,8 @@ BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
   const double cols = size.columns, rows = size.rows;
   if (cols * rows > double(1u << 31)) {
     std::ostringstream s;
-    s << "beam mesh of " << cols << " x " << rows << " vertices is too large";
+    s << "beam mesh of " << cols << " x " << rows
+      << " vertices is too large (ImageResolution, BeamSubdivision and ImageWindow set its size)";
     throw InvalidInput(s.str());
   }
   const std::size_t nc = std::size_t(cols), nr = std::size_t(rows);

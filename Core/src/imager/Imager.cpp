@@ -14,8 +14,8 @@ namespace {
 // The beam mesh makePlan builds over `film` plus the aperture margin.
 BeamMeshSize meshOver(const ShadowgraphConfig& c, const std::array<double, 4>& film) {
   const double du = (film[2] - film[0]) / c.width, dv = (film[3] - film[1]) / c.height;
-  const double mu = c.apertureMargin * du, mv = c.apertureMargin * dv;
-  return beamMeshSize(film[0] - mu, film[1] - mv, film[2] + mu, film[3] + mv,
+  const double m = c.apertureMargin * std::min(du, dv); // see launchWindow
+  return beamMeshSize(film[0] - m, film[1] - m, film[2] + m, film[3] + m,
                       std::min(du, dv) / c.beamSubdivision);
 }
 
@@ -41,18 +41,22 @@ std::string filmText(const ShadowgraphConfig& c, const std::array<double, 4>& fi
   return s.str();
 }
 
+// Per vertex: mesh (16), ray batch (61), film and cutoff points and fate
+// (33), the source map's values there (24) unless traced; per beam: indices
+// (12), area and power (16), band bins (4 or more).
+double meshBytes(const ShadowgraphConfig& c, const BeamMeshSize& mesh) {
+  const double map = c.sourceMap && !c.sourceMapTraced ? 24 : 0;
+  return mesh.vertices() * (16 + 61 + 33 + map) + mesh.triangles() * 32;
+}
+
 } // namespace
 
 double ShadowgraphConfig::estimatedBytes(const std::array<double, 4>& film) const {
-  const BeamMeshSize mesh = meshOver(*this, film);
-  // Per vertex: mesh (16), ray batch (61), film and cutoff points and fate
-  // (33); per beam: indices (12), area and power (16), band bins (4 or more).
-  const double bytes = mesh.vertices() * (16 + 61 + 33) + mesh.triangles() * 32;
   const double pixels = double(width) * double(height);
   // Framebuffer and image (16), source map outputs (24) and its pixel-centre
-  // rays (61) or its values at the vertices (24) and a pixel flag (1).
+  // rays (61) or a pixel flag (1).
   const double perPixel = 16 + (sourceMap ? 24 + (sourceMapTraced ? 61 : 1) : 0);
-  return bytes + (sourceMap && !sourceMapTraced ? 24 * mesh.vertices() : 0) + pixels * perPixel;
+  return meshBytes(*this, meshOver(*this, film)) + pixels * perPixel;
 }
 
 double ShadowgraphConfig::estimatedBytes() const {
@@ -76,9 +80,9 @@ ImageLayout imageLayout(const Box& box, const ShadowgraphConfig& cfg) {
   l.origin = {l.window[0] + 0.5 * l.spacing[0], l.window[1] + 0.5 * l.spacing[1]};
   l.focusPlane = f.focusPlane;
   l.sourcePlane = f.startPlane;
-  const double mu = cfg.apertureMargin * l.spacing[0], mv = cfg.apertureMargin * l.spacing[1];
+  const double m = cfg.apertureMargin * std::min(l.spacing[0], l.spacing[1]);
   l.lightDiameter =
-      std::hypot(l.window[2] - l.window[0] + 2 * mu, l.window[3] - l.window[1] + 2 * mv);
+      std::hypot(l.window[2] - l.window[0] + 2 * m, l.window[3] - l.window[1] + 2 * m);
   return l;
 }
 
@@ -106,8 +110,10 @@ std::array<double, 4> launchWindow(const Box& box, const ImageLayout& l, double 
     r = {std::min(r[0], lo[0]), std::min(r[1], lo[1]), std::max(r[2], hi[0]),
          std::max(r[3], hi[1])};
   }
-  const double mu = marginPixels * l.spacing[0], mv = marginPixels * l.spacing[1];
-  return {r[0] - mu, r[1] - mv, r[2] + mu, r[3] + mv};
+  // In the smaller pixel side, the beam mesh's scale: on thin pixels the long
+  // side's margin would launch several films' worth of light beside the film.
+  const double m = marginPixels * std::min(l.spacing[0], l.spacing[1]);
+  return {r[0] - m, r[1] - m, r[2] + m, r[3] + m};
 }
 
 void checkLensFits(const SchlierenLens& lens, const Box& box, const ShadowgraphConfig& cfg) {
@@ -141,6 +147,21 @@ void ShadowgraphConfig::validate() const {
   if (!s.str().empty()) throw InvalidInput(s.str());
   trace.validate();
   refinement.validate();
+  if (refinement.mode == BeamRefinementMode::Adaptive &&
+      double(beamSubdivision) * std::ldexp(1.0, refinement.maxLevels) > kFinestBeamsPerPixel) {
+    int most = 0;
+    while (double(beamSubdivision) * std::ldexp(1.0, most + 1) <= kFinestBeamsPerPixel)
+      ++most;
+    std::ostringstream r;
+    r << "refinement levels (MaxRefinementLevels) " << refinement.maxLevels
+      << " with beam subdivision (BeamSubdivision) " << beamSubdivision
+      << " would bisect beams to 1/"
+      << double(beamSubdivision) * std::ldexp(1.0, refinement.maxLevels)
+      << " of a pixel; beams stop at 1/" << kFinestBeamsPerPixel
+      << ", so MaxRefinementLevels must be 0 .. " << most
+      << " here: lower MaxRefinementLevels or BeamSubdivision";
+    throw InvalidInput(r.str());
+  }
   checkMemory(estimatedBytes(),
               windowSet(window) ? filmText(*this, window) : resolutionText(*this));
 }
@@ -172,10 +193,16 @@ void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
   const double du = (film[2] - film[0]) / c.width, dv = (film[3] - film[1]) / c.height;
   if (!(du >= kMinPixelSize && du <= kMaxPixelSize && dv >= kMinPixelSize && dv <= kMaxPixelSize)) {
     std::ostringstream s;
-    s << "the film's pixels are " << du << " x " << dv << " m (" << resolutionText(c)
-      << " over the volume's " << film[2] - film[0] << " x " << film[3] - film[1]
-      << " m); they must measure " << kMinPixelSize << " .. " << kMaxPixelSize
-      << " m: check the grid's spacing and LengthScale";
+    s << "the film's pixels are " << du << " x " << dv << " m (" << resolutionText(c);
+    if (windowSet(c.window))
+      s << " over the image window (ImageWindow) " << c.window[0] << " .. " << c.window[2] << " x "
+        << c.window[1] << " .. " << c.window[3] << " m); they must measure " << kMinPixelSize
+        << " .. " << kMaxPixelSize
+        << " m: set an ImageWindow of a sensible size around the volume, or none";
+    else
+      s << " over the volume's " << film[2] - film[0] << " x " << film[3] - film[1]
+        << " m); they must measure " << kMinPixelSize << " .. " << kMaxPixelSize
+        << " m: check the grid's spacing and LengthScale";
     throw InvalidInput(s.str());
   }
   checkMemory(c.estimatedBytes(film), filmText(c, film));
@@ -192,6 +219,37 @@ void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
     << " and " << RenderWork::kLaunchSteps << " for its launch and deposit."
     << " Lower ImageResolution, BeamSubdivision or SourceSamples, raise StepSize, or resample "
        "the volume to less anisotropic cells";
+  throw InvalidInput(s.str());
+}
+
+void checkLaunchBudget(const ShadowgraphConfig& c, const std::array<double, 4>& film,
+                       const std::array<double, 4>& l, const Box& bounds, int directions) {
+  const double du = (film[2] - film[0]) / c.width, dv = (film[3] - film[1]) / c.height;
+  const BeamMeshSize mesh =
+      beamMeshSize(l[0], l[1], l[2], l[3], std::min(du, dv) / c.beamSubdivision);
+  const BeamMeshSize onFilm = meshOver(c, film);
+  if (!(mesh.vertices() > onFilm.vertices())) return; // the film's own, checked already
+  const RenderWork w = estimateWork(c, film, bounds, directions);
+  const double rays = mesh.vertices() * w.directions + w.mapRays;
+  const double steps = rays * (w.stepsPerRay + RenderWork::kLaunchSteps);
+  const double bytes = c.estimatedBytes(film) + meshBytes(c, mesh) - meshBytes(c, onFilm);
+  std::ostringstream what;
+  what << "light launched over " << l[2] - l[0] << " x " << l[3] - l[1] << " m ("
+       << (l[2] - l[0]) / du << " x " << (l[3] - l[1]) / dv
+       << " pixels: wherever the medium can bend light into the image window (ImageWindow) of "
+       << film[2] - film[0] << " x " << film[3] - film[1] << " m) at the film's beam size, "
+       << mesh.vertices() << " rays with " << resolutionText(c);
+  const std::string remedy =
+      ": widen ImageWindow (zoom less), or lower ImageResolution or BeamSubdivision";
+  try {
+    checkMemory(bytes, what.str());
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(e.what() + remedy);
+  }
+  if (steps <= c.maxRaySteps) return;
+  std::ostringstream s;
+  s << what.str() << " would take about " << steps
+    << " ray steps, more than the render's budget of " << c.maxRaySteps << remedy;
   throw InvalidInput(s.str());
 }
 

@@ -81,6 +81,18 @@ void checkBackgroundView(const BosSetup& setup, const Box& box, const Shadowgrap
       << " m, got " << dot;
     throw InvalidInput(s.str());
   }
+  // Each beam's record is clipped against every dot under it: counted before.
+  const double width = layout.window[2] - layout.window[0];
+  const double height = layout.window[3] - layout.window[1];
+  const double dots = dot > 0 ? (width / dot + 1) * (height / dot + 1) : 0;
+  if (setup.pattern.image.empty() && dots > kMaxPatternDots) {
+    std::ostringstream s;
+    s << "DotSize " << dot << " m puts about " << dots << " dots under the film of " << width
+      << " x " << height << " m, more than the " << kMaxPatternDots
+      << " the background's clipping may take; DotSize must be at least "
+      << std::sqrt(width * height / kMaxPatternDots) << " m here (or 0: " << dotPixels() << ")";
+    throw InvalidInput(s.str());
+  }
 }
 
 CellField patternLattice(const BackgroundPattern& p, const std::array<double, 4>& window,

@@ -44,6 +44,22 @@ inline void warnOfLostLight(const Scene& scene, const ShadowgraphImage& image,
   options.warning(s.str());
 }
 
+// A refinement the ray budget stopped short of its tolerance says so: the
+// image is then refined only where its errors were largest.
+inline void warnOfUnrefinedBeams(const Scene& scene, const ShadowgraphImage& image,
+                                 const RenderOptions& options) {
+  if (image.unrefinedBeams == 0) return;
+  std::ostringstream s;
+  s << "beam refinement stopped at its budget of " << image.refinementBudget
+    << " new rays per pass (the ray-step budget, or half the memory this process may have) with "
+    << image.unrefinedBeams << " beams still over the tolerance and under the level cap; "
+    << (scene.accuracy == Accuracy::Custom
+            ? "raise RefinementTolerance or lower MaxRefinementLevels"
+            : "choose a coarser Accuracy")
+    << " (or lower ImageResolution) for a render refined to its tolerance.";
+  options.warning(s.str());
+}
+
 template <class M, class Mode>
 void renderIn(const M& medium, const ShadowgraphConfig& config, Mode&& mode, const Scene& scene,
               const RenderOptions& options, ProgressObserver* progress, RenderOutputs& out) {
@@ -86,7 +102,10 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
   }
   out.layout = imageLayout(medium.bounds(), config);
   out.cancelled = out.image.cancelled;
-  if (!out.cancelled) warnOfLostLight(scene, out.image, options);
+  if (!out.cancelled) {
+    warnOfLostLight(scene, out.image, options);
+    warnOfUnrefinedBeams(scene, out.image, options);
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include "schlieren/support/Error.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -16,6 +17,24 @@ double physicalMemoryBytes() {
 }
 
 namespace {
+// The soft limit of one resource in bytes; 0 for none.
+double limitBytes(int resource) {
+  rlimit r{};
+  if (getrlimit(resource, &r) != 0 || r.rlim_cur == RLIM_INFINITY) return 0.0;
+  return double(r.rlim_cur);
+}
+} // namespace
+
+double processMemoryBytes() {
+  double have = physicalMemoryBytes();
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    const double cap = limitBytes(resource);
+    if (cap > 0 && (have <= 0 || cap < have)) have = cap;
+  }
+  return have;
+}
+
+namespace {
 // SCHLIEREN_MEMORY_BUDGET (bytes): a per-process budget below the machine's,
 // as a cluster's batch system gives each rank; 0 or unset: none.
 double memoryBudget() {
@@ -25,6 +44,11 @@ double memoryBudget() {
 }
 } // namespace
 
+double memoryAllowanceBytes() {
+  const double have = processMemoryBytes(), budget = memoryBudget();
+  return budget > 0 && (have <= 0 || budget < have) ? budget : have;
+}
+
 void checkMemory(double bytes, const std::string& what) {
   const double budget = memoryBudget();
   if (budget > 0 && bytes > budget) {
@@ -33,11 +57,13 @@ void checkMemory(double bytes, const std::string& what) {
       << budget / 1e9 << " GB (SCHLIEREN_MEMORY_BUDGET)";
     throw InvalidInput(s.str());
   }
-  const double have = physicalMemoryBytes();
+  const double have = processMemoryBytes();
   if (have > 0 && bytes > 0.8 * have) {
     std::ostringstream s;
     s << what << " needs about " << bytes / 1e9 << " GB, more than the " << 0.8 * have / 1e9
-      << " GB (80 % of " << have / 1e9 << " GB) this machine can give";
+      << " GB (80 % of " << have / 1e9 << " GB) "
+      << (have < physicalMemoryBytes() ? "this process's memory limit (ulimit) allows"
+                                       : "this machine can give");
     throw InvalidInput(s.str());
   }
 }
@@ -45,7 +71,7 @@ void checkMemory(double bytes, const std::string& what) {
 void throwOutOfMemory(const std::string& what, double bytes) {
   std::ostringstream s;
   s << "out of memory while allocating " << what << " (about " << bytes / 1e9
-    << " GB with what it needs beside it; this machine has " << physicalMemoryBytes() / 1e9
+    << " GB with what it needs beside it; this process may have " << processMemoryBytes() / 1e9
     << " GB): lower the resolution or the sizes that set it";
   throw InvalidInput(s.str());
 }

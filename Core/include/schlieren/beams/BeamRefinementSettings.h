@@ -14,5 +14,9 @@ struct BeamRefinementSettings {
 };
 
 inline constexpr int kMaxRefinementLevels = 12;
+// Refined beams stop at 1/1024 of a pixel's side (BeamSubdivision x
+// 2^MaxRefinementLevels at most this): finer ones change no pixel but a
+// caustic's, and a tolerance nothing meets would bisect every beam that far.
+inline constexpr int kFinestBeamsPerPixel = 1024;
 
 } // namespace schlieren

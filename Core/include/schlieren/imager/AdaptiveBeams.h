@@ -8,22 +8,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+#include <sstream>
 
 namespace schlieren {
 namespace detail {
 
+// A refined vertex's bytes: the ray, two beams, the edge maps, its error and
+// share (measured: 360 at the peak of a refinement to level 4).
+inline constexpr double kRefinedVertexBytes = 400;
+
 // Rays refinement may add to each pass: what is left of the step budget
-// (maxRaySteps) after the initial mesh and the source map, at the estimated
-// cost of a ray, and what half the machine's memory holds beside the
-// render's estimate (about 400 bytes a vertex: the ray, two beams, the edge
-// maps), whichever is less.
+// (maxRaySteps) after the launched mesh and the source map, at the estimated
+// cost of a ray, and what half the memory this process may have (its ulimit,
+// SCHLIEREN_MEMORY_BUDGET) holds beside the render's estimate, whichever is
+// less.
 inline double refinementRayBudget(const ShadowgraphConfig& cfg, const RenderPlan& plan,
                                   const Box& box, int directions) {
-  const RenderWork w = estimateWork(cfg, plan.window, box, directions);
+  RenderWork w = estimateWork(cfg, plan.window, box, directions);
+  w.vertexRays = std::max(w.vertexRays, double(plan.mesh.vertexCount()));
   const double perRay = w.stepsPerRay + RenderWork::kLaunchSteps;
   const double bySteps = (cfg.maxRaySteps - w.steps()) / perRay / w.directions;
-  const double memory = physicalMemoryBytes();
-  const double byMemory = memory > 0 ? (0.5 * memory - cfg.estimatedBytes(plan.window)) / 400.0
+  const double memory = memoryAllowanceBytes();
+  const double held =
+      cfg.estimatedBytes(plan.window) + kRefinedVertexBytes * double(plan.mesh.vertexCount());
+  const double byMemory = memory > 0 ? (0.5 * memory - held) / kRefinedVertexBytes
                                      : double(plan.mesh.vertexCount()) * 64;
   return std::max(0.0, std::min(bySteps, byMemory));
 }
@@ -39,6 +48,10 @@ inline void setBeams(RenderPlan& plan, const BeamMesh& mesh) {
 struct RefinementTally {
   std::size_t tracedRays = 0; // all passes' vertex rays
   int levels = 0;             // the deepest level any pass reached
+  // Beams left over the tolerance and under the level cap when the budget
+  // stopped a pass's refinement (the largest over the passes), and that budget.
+  std::size_t unrefined = 0;
+  double budget = 0;
 };
 
 // Bisects the beams over the tolerance (and their closure), adding at most
@@ -88,34 +101,52 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
   const LandedBeams landed{&vr.film, &fate, &shares, std::min(plan.pixels.du, plan.pixels.dv)};
   double left = std::floor(rayBudget);
   std::vector<double> error;
-  for (int round = 0; round <= 2 * rs.maxLevels + 1; ++round) {
-    // Only what the last refinement changed: new vertices' fates, the
-    // bisected and new beams' shares, and the errors of those beams and of
-    // their neighbours (the others' estimates depend on nothing that moved).
-    const std::size_t oldVertices = fate.size();
-    fate.resize(vr.fate.size());
-    for (std::size_t i = oldVertices; i < fate.size(); ++i)
-      fate[i] = std::uint8_t(vr.fate[i]);
-    shares.resize(mesh.triangles.size());
-    if (round == 0) {
-      for (std::size_t t = 0; t < shares.size(); ++t)
-        shares[t] = share(t);
-      error = beamErrors(mesh, refiner, landed);
-    } else {
-      for (std::uint32_t t : refiner.changed())
-        shares[t] = share(t);
-      updateBeamErrors(mesh, refiner, landed, refiner.affected(), error);
+  std::size_t unrefined = 0;
+  try {
+    for (int round = 0; round <= 2 * rs.maxLevels + 1; ++round) {
+      // Only what the last refinement changed: new vertices' fates, the
+      // bisected and new beams' shares, and the errors of those beams and of
+      // their neighbours (the others' estimates depend on nothing that moved).
+      const std::size_t oldVertices = fate.size();
+      fate.resize(vr.fate.size());
+      for (std::size_t i = oldVertices; i < fate.size(); ++i)
+        fate[i] = std::uint8_t(vr.fate[i]);
+      shares.resize(mesh.triangles.size());
+      if (round == 0) {
+        for (std::size_t t = 0; t < shares.size(); ++t)
+          shares[t] = share(t);
+        error = beamErrors(mesh, refiner, landed);
+      } else {
+        for (std::uint32_t t : refiner.changed())
+          shares[t] = share(t);
+        updateBeamErrors(mesh, refiner, landed, refiner.affected(), error);
+      }
+      refiner.clearChanged();
+      const std::size_t before = mesh.vertexCount();
+      bisectWithin(error, rs, left, mesh, refiner, marked);
+      if (mesh.vertexCount() == before) {
+        // Beams still to refine that no budget left room for.
+        unrefined = markBeams(error, refiner, rs.tolerance, rs.maxLevels, error.size(), marked);
+        break;
+      }
+      left -= double(mesh.vertexCount() - before);
+      plan.beamArea.resize(mesh.triangles.size());
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        plan.beamArea[t] = mesh.area(t); // every beam: bisected ones keep their index
+      if (!traceVertices(medium, cfg, plan, dir, hold.get(), stats, vr, classify, before))
+        return false;
     }
-    refiner.clearChanged();
-    const std::size_t before = mesh.vertexCount();
-    bisectWithin(error, rs, left, mesh, refiner, marked);
-    if (mesh.vertexCount() == before) break;
-    left -= double(mesh.vertexCount() - before);
-    plan.beamArea.resize(mesh.triangles.size());
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      plan.beamArea[t] = mesh.area(t); // every beam: bisected ones keep their index
-    if (!traceVertices(medium, cfg, plan, dir, hold.get(), stats, vr, classify, before))
-      return false;
+  } catch (const std::bad_alloc&) {
+    std::ostringstream what;
+    what << "the refined beam mesh of " << mesh.vertexCount() << " rays (RefinementTolerance "
+         << rs.tolerance << ", MaxRefinementLevels " << rs.maxLevels
+         << "; raise the first or lower the second)";
+    throwOutOfMemory(what.str(),
+                     cfg.estimatedBytes() + kRefinedVertexBytes * double(mesh.vertexCount()));
+  }
+  if (unrefined > tally.unrefined) {
+    tally.unrefined = unrefined;
+    tally.budget = rayBudget;
   }
   tally.tracedRays += mesh.vertexCount();
   tally.levels = std::max(tally.levels, refiner.maxLevel());

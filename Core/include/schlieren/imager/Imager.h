@@ -48,6 +48,15 @@ RenderWork estimateWork(const ShadowgraphConfig& config, const std::array<double
 void checkRenderBudget(const ShadowgraphConfig& config, const std::array<double, 4>& film,
                        const Box& bounds, int directions);
 
+// Refuses, before the beam mesh is built, light launched over `launched`
+// (wider than the film when light from around it can land on it: a zoomed
+// ImageWindow, a strong deflection) at the film's mesh edge, when its rays
+// need more memory than this process may have or more than
+// config.maxRaySteps steps. The message names ImageWindow, ImageResolution
+// and BeamSubdivision with the amounts.
+void checkLaunchBudget(const ShadowgraphConfig& config, const std::array<double, 4>& film,
+                       const std::array<double, 4>& launched, const Box& bounds, int directions);
+
 // The per-ray step limit a render traces with: trace.maxSteps, lowered for
 // large renders to each ray's share of the budget but never below 64 times
 // its estimated steps (and 1024). A ray that reaches it is Failed, so a few
@@ -88,6 +97,10 @@ struct ShadowgraphImage {
   std::size_t foldedBeams = 0; // beams turned over on the film (past a caustic)
   std::size_t tracedRays = 0;  // beam-mesh vertex rays, all passes and refinement rounds
   int refinementLevels = 0;    // the deepest refinement level a beam reached
+  // Beams the refinement's ray budget (steps, memory) left over the tolerance
+  // and under the level cap, and that budget of new rays per pass (0: none left).
+  std::size_t unrefinedBeams = 0;
+  double refinementBudget = 0;
   bool cancelled = false;
 };
 
@@ -120,7 +133,8 @@ double displacementBound(double deflection, double depth, double screenDistance)
 // every point whose light can land in the window, grown by `marginPixels`
 // pixels. Light outside the medium's projection travels straight, so that is
 // the window and the part of the medium's projection within `displacement` of
-// it; INFINITY takes the whole projection.
+// it; INFINITY takes the whole projection. The margin is in the smaller pixel
+// side (the beam mesh's scale) on both axes.
 std::array<double, 4> launchWindow(const Box& mediumBounds, const ImageLayout& layout,
                                    double displacement, double marginPixels);
 

@@ -138,14 +138,7 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   // Beams wherever light can land on the film, plus a margin of undisturbed light.
   const std::array<double, 4> l = plan.launched =
       launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
-  const double lu = (l[2] - l[0]) / pg.du, lv = (l[3] - l[1]) / pg.dv;
-  if (lu > cfg.width + 2 * cfg.apertureMargin + 1e-9 * lu ||
-      lv > cfg.height + 2 * cfg.apertureMargin + 1e-9 * lv) {
-    std::ostringstream what;
-    what << "launching light over " << lu << " x " << lv
-         << " pixels, wherever it can land in the image window (ImageWindow)";
-    checkMemory(cfg.estimatedBytes(l), what.str());
-  }
+  checkLaunchBudget(cfg, plan.window, l, box, directions);
   plan.mesh = makeBeamMesh(l[0], l[1], l[2], l[3], std::min(pg.du, pg.dv) / cfg.beamSubdivision);
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)

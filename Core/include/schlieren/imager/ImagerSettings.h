@@ -36,7 +36,7 @@ struct ShadowgraphConfig {
   double screenDistance = 0.0; // m, focus plane from the medium's mid-plane, along the light
   int beamSubdivision = kDefaultBeamSubdivision; // beam-mesh vertices per pixel edge, >= 1
   BeamRefinementSettings refinement; // Adaptive: refine the beam mesh where the film shows it
-  double apertureMargin = 2.0;       // pixels of undisturbed light added around the launched light
+  double apertureMargin = 2.0;       // smaller pixel sides of undisturbed light added around
   double fillFactor = 1.0;           // light-sensitive share of each pixel, a centred square
   Sampling sampling = Sampling::Box;
   TraceSettings trace; // stepSize in metres

@@ -140,6 +140,8 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
   mode.finish(medium, end, img);
   img.tracedRays = tally.tracedRays;
   img.refinementLevels = tally.levels;
+  img.unrefinedBeams = tally.unrefined;
+  img.refinementBudget = tally.budget;
   return img;
 }
 

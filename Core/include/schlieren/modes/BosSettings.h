@@ -8,6 +8,9 @@ namespace schlieren {
 // DotSize 0, the default, makes dots this many of the film's smaller pixel
 // sides wide: big enough to be seen, small enough to show small shifts.
 inline constexpr double kDefaultDotPixels = 3.0;
+// The most dots under the film: each beam's record is clipped against every
+// dot under it, about 50 ns a dot (1e9 took 55 s).
+inline constexpr double kMaxPatternDots = 1e8;
 
 struct BackgroundPattern {
   // Random dots: square cells of side dotSize (m; 0: kDefaultDotPixels) on a lattice
