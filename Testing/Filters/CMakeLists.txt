@@ -42,7 +42,7 @@ schlieren_filter_test(TestSchlierenSourceMap VTK::FiltersCore)
 # leave the filter usable.
 schlieren_filter_test(TestSchlierenArrayNames VTK::FiltersCore)
 # The outputs of the colour wheel, the interferometer and background-oriented schlieren.
-schlieren_filter_test(TestSchlierenModes VTK::IOImage)
+schlieren_filter_test(TestSchlierenModes VTK::IOImage VTK::zlib)
 
 # Rewrites the baseline from the current build, after a deliberate change:
 #   cmake --build build --target schlieren_regenerate_baselines
