@@ -376,7 +376,9 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
   // grids' bounds are known only with their points: until then the whole
   // extent in index units stands in, and RequestData places the outputs.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int extent[6] = {0, 0, 0, 0, 0, 0};
+  // Unstructured and composite inputs announce no extent: a unit box stands
+  // in, so that the film's extent (and the views that read it) is its own.
+  int extent[6] = {0, 1, 0, 1, 0, 1};
   double origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
   if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);

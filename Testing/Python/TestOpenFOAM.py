@@ -51,6 +51,9 @@ def film(source, t, **settings):
         setattr(f, k, v)
     start = time.time()
     f.UpdatePipeline(t)
+    # Views draw the extent the pipeline announces: it must be the film's.
+    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+    announced = f.GetClientSideObject().GetOutputInformation(0).Get(SDDP.WHOLE_EXTENT())
     d = servermanager.Fetch(f)
     elapsed = time.time() - start
     out = {"elapsed": elapsed}
@@ -61,6 +64,7 @@ def film(source, t, **settings):
         budget = d.GetFieldData().GetArray("PowerBudget")
         out["budget"] = [budget.GetValue(k) for k in range(budget.GetNumberOfValues())]
         out["origin"], out["spacing"] = d.GetOrigin(), d.GetSpacing()
+        out["extents agree"] = tuple(announced) == tuple(d.GetExtent())
     Delete(f)
     return out
 
@@ -80,6 +84,7 @@ def blocked_share(out):
 step, t = reader("forwardStep")
 shadow = film(step, t, Mode="Shadowgraph", ScreenDistance=0.5, ImageResolution=[600, 200])
 print("forwardStep shadowgraph: %.2f s" % shadow["elapsed"])
+check(shadow["extents agree"], "the film's announced extent is its data's (views draw it)")
 share = blocked_share(shadow)
 check(abs(share - 2.4 * 0.2 / 3.0) < 0.01,
       "the step blocks %.4f of the light (its outline: %.4f)" % (share, 2.4 * 0.2 / 3.0))
