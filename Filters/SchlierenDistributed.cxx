@@ -165,15 +165,36 @@ std::vector<double> ControllerExchange::allGatherV(const std::vector<double>& mi
 }
 
 void Agree(schlieren::PieceExchange& exchange, const std::string& problem) {
-  const std::vector<double> failed = exchange.allGather({problem.empty() ? 0.0 : 1.0});
-  for (std::size_t r = 0; r < failed.size(); ++r) {
-    if (failed[r] != 0) {
-      throw schlieren::InvalidInput(!problem.empty() ? problem
-                                                     : "rank " + std::to_string(r) +
-                                                           " could not render its piece (see its "
-                                                           "error); no rank renders");
-    }
+  // Each rank's message length (0: no problem), then the messages, one
+  // character a value: every rank then reports the first failing rank's own.
+  const std::string mine = problem.substr(0, kAgreedMessageChars);
+  const std::vector<double> lengths = exchange.allGather({double(mine.size())});
+  std::size_t first = lengths.size();
+  for (std::size_t r = 0; r < lengths.size() && first == lengths.size(); ++r) {
+    first = lengths[r] > 0 ? r : first;
   }
+  if (first == lengths.size()) {
+    return;
+  }
+  std::vector<std::size_t> counts(lengths.size());
+  for (std::size_t r = 0; r < lengths.size(); ++r) {
+    counts[r] = std::size_t(lengths[r]);
+  }
+  const std::vector<double> text =
+      exchange.allGatherV(std::vector<double>(mine.begin(), mine.end()), counts);
+  if (!problem.empty()) {
+    throw schlieren::InvalidInput(problem);
+  }
+  std::size_t at = 0;
+  for (std::size_t r = 0; r < first; ++r) {
+    at += counts[r];
+  }
+  std::string theirs;
+  for (std::size_t k = 0; k < counts[first]; ++k) {
+    theirs += static_cast<char>(text[at + k]);
+  }
+  throw schlieren::InvalidInput("rank " + std::to_string(first) +
+                                " could not render its piece: " + theirs + " (no rank renders)");
 }
 
 PieceSamples SamplesOf(const Pieces& pieces, const int extent[6], bool cells) {

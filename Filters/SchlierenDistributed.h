@@ -67,7 +67,9 @@ private:
 };
 
 // Collective: throws InvalidInput on every rank when any rank's `problem` is
-// not empty (its own message where it has one).
+// not empty: its own message where it has one, else the first failing
+// rank's (its first kAgreedMessageChars characters), so that rank 0 prints it.
+constexpr std::size_t kAgreedMessageChars = 4000;
 void Agree(schlieren::PieceExchange& exchange, const std::string& problem);
 
 // Where a rank's samples sit in the whole lattice of samples (points or cells).

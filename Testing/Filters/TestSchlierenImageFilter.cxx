@@ -1282,3 +1282,55 @@ TEST_F(FilterRefuses, ADivergingThickLens) {
   this->F->SetLensRadius2(0.5);
   this->ExpectRefused({"thick lens", "does not converge"});
 }
+
+// Each message names the property and prints the value as given, to the
+// digits that tell it from the limit.
+TEST_F(FilterRefuses, ValuesJustPastTheirLimitsReadAsGiven) {
+  this->F->SetModeToInterferometry();
+  this->F->SetReferenceTilt(0.1000001, 0);
+  this->ExpectRefused({"ReferenceTilt", "got 0.1000001 0"});
+}
+
+TEST_F(FilterRefuses, ACutoffJustPastOne) {
+  this->Schlieren();
+  this->F->SetCutoff(1.0000001);
+  this->ExpectRefused({"Cutoff", "got 1.0000001"});
+}
+
+TEST_F(FilterRefuses, AThickLensOfGlassIndexOne) {
+  this->Schlieren();
+  this->F->SetLensModelToThick();
+  this->F->SetGlassIndex(1.0);
+  this->ExpectRefused({"GlassIndex", "> 1", "got 1"});
+}
+
+TEST_F(FilterRefuses, AThickLensOfNoThickness) {
+  this->Schlieren();
+  this->F->SetLensModelToThick();
+  this->F->SetLensThickness(-1e-3);
+  this->ExpectRefused({"LensThickness", "> 0 m", "got -0.001"});
+}
+
+TEST_F(FilterRefuses, AnImageWindowOfAstronomicalSize) {
+  this->F->SetImageWindow(-1e300, -1e300, 1e300, 1e300);
+  this->ExpectRefused({"ImageWindow", "-1e+300 .. 1e+300", "sensible size"});
+}
+
+// A background so far that the rays carried to it fail: a warning saying so.
+TEST(FilterWarns, BosOfAFarBackgroundSaysTheLightFailed) {
+  vtkSmartPointer<vtkImageData> input = SmallVolume();
+  auto f = MakeFilter(input);
+  f->SetImageResolution(16, 16);
+  f->SetModeToBackgroundOrientedSchlieren();
+  f->SetBackgroundDistance(1e300);
+  vtkNew<MessageObserver> warnings;
+  f->AddObserver(vtkCommand::WarningEvent, warnings);
+  f->Update();
+  vtkDataArray* budget = f->GetOutput(0)->GetFieldData()->GetArray("PowerBudget");
+  ASSERT_TRUE(budget != nullptr);
+  const double failed = budget->GetComponent(0, 5) / budget->GetComponent(0, 0);
+  std::cout << "failed share " << failed << "\n";
+  EXPECT_GT(failed, 0.01);
+  EXPECT_TRUE(warnings->Saw("% of the light failed") && warnings->Saw("BackgroundDistance"))
+      << "a warning naming the failed light and BackgroundDistance";
+}

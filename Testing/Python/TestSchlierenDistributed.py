@@ -11,6 +11,12 @@ adaptive and fixed steps, along and across the pieces' cuts, the schlieren
 bench, the sampled source, the interferometer (optical paths carried between
 ranks), cell data, and a volume too small for 4 pieces (a
 rank with an empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
+Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
+cut: rank 0 traces them whole) on every preset must give the 1-rank film
+exactly: rays whose last step ends a round-off past the box are no rank's to
+take on. A volume with one negative density at its far corner (in no ghost
+layer of rank 0's piece) is refused on every rank, and rank 0's error gives
+the failing rank's own message.
 Fails by raising: under pvbatch a sys.exit() on rank 0 would leave the other
 ranks waiting and get them killed.
 """
@@ -22,6 +28,8 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
 
@@ -33,6 +41,7 @@ LoadPlugin(plugin, remote=True, ns=globals())
 H = 1e-3  # 1 mm cells
 BIG = os.path.join(work, "lens.pvti")
 SMALL = os.path.join(work, "small.pvti")
+BAD = os.path.join(work, "bad_corner.pvti")
 # The cells 24 along x and 16 to 24 along z are where 2, 3 and 4 pieces meet.
 LENS = (24 * H, 18 * H, 20 * H)
 
@@ -43,11 +52,13 @@ def bump(x, y, z, centre, sigma, amplitude):
     return np.where(g > 1e-14 * abs(amplitude), g, 0.0)  # quiet far out: bricks to skip
 
 
-def write_volume(path, dims, lens, cells):
+def write_volume(path, dims, lens, cells, bad_corner=False):
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     rho = (1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0) +
            bump(xx, yy, zz, (10 * H, 12 * H, 34 * H), 3e-3, -0.6))
+    if bad_corner:
+        rho[-1, -1, -1] = -1.0
     image = vtkImageData()
     image.SetDimensions(*dims)
     image.SetSpacing(H, H, H)
@@ -126,6 +137,28 @@ if mode == "write":
     os.makedirs(work, exist_ok=True)
     write_volume(BIG, (41, 37, 45), LENS, True)
     write_volume(SMALL, (25, 10, 10), (12 * H, 5 * H, 5 * H), False)
+    write_volume(BAD, (41, 37, 45), LENS, False, bad_corner=True)
+
+
+def refusal(volume):
+    """The errors of a render of `volume` on rank 0, and its film's size."""
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        errors.append(str(message))
+
+    reader = XMLPartitionedImageDataReader(FileName=[volume])
+    img = SchlierenImage(Input=reader)
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [16, 16]
+    tag = img.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    img.UpdatePipeline()
+    img.GetClientSideObject().RemoveObserver(tag)
+    points = servermanager.Fetch(img, 0).GetNumberOfPoints()
+    Delete(img)
+    Delete(reader)
+    return " ".join(errors), points
 
 problems = []
 films = {}
@@ -171,6 +204,16 @@ for name, (volume, settings) in CASES.items():
                     rows[:, 4] > 0).all():
                 problems.append("empty_piece: every rank has cells on %d ranks" % ranks)
     print(line)
+
+print("(errors about a negative density are expected next)")
+message, points = refusal(BAD)
+print("bad corner: %s" % message.strip()[:400])
+if "in array 'rho' is -1" not in message or points != 0:
+    problems.append("bad corner: no error naming the negative density, or a film of %d points"
+                    % points)
+if ranks >= 2 and ("could not render its piece: refractive index: density" not in message
+                   or "see its error" in message):
+    problems.append("bad corner: rank 0 does not give the failing rank's own message")
 
 if mode == "write":
     np.savez(os.path.join(work, "distributed_reference.npz"), **films)

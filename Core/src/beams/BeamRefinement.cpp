@@ -1,4 +1,5 @@
 #include "schlieren/beams/BeamRefinement.h"
+#include "support/Describe.h"
 
 #include "schlieren/support/Error.h"
 
@@ -12,7 +13,8 @@ namespace schlieren {
 void BeamRefinementSettings::validate() const {
   std::ostringstream s;
   if (!(std::isfinite(tolerance) && tolerance > 0))
-    s << "refinement tolerance (RefinementTolerance) must be finite and > 0, got " << tolerance;
+    s << "refinement tolerance (RefinementTolerance) must be finite and > 0, got "
+      << detail::formatValue(tolerance);
   else if (maxLevels < 0 || maxLevels > kMaxRefinementLevels)
     s << "refinement levels (MaxRefinementLevels) must be 0 .. " << kMaxRefinementLevels << ", got "
       << maxLevels;

@@ -1,4 +1,5 @@
 #include "schlieren/imager/Imager.h"
+#include "support/Describe.h"
 
 #include "schlieren/support/Memory.h"
 
@@ -132,13 +133,14 @@ void ShadowgraphConfig::validate() const {
   else if (beamSubdivision < 1 || beamSubdivision > 64)
     s << "beam subdivision (BeamSubdivision) must be 1 .. 64, got " << beamSubdivision;
   else if (!std::isfinite(screenDistance))
-    s << "screen distance (ScreenDistance) must be finite, got " << screenDistance;
+    s << "screen distance (ScreenDistance) must be finite, got "
+      << detail::formatValue(screenDistance);
   else if (!std::isfinite(apertureMargin) || apertureMargin < 0 || apertureMargin > 64)
     s << "aperture margin must be finite and within 0 .. 64 pixels, got " << apertureMargin;
   else if (!(std::isnan(maxDisplacement) || maxDisplacement >= 0))
     s << "largest displacement must be NaN (from the medium) or >= 0, got " << maxDisplacement;
   else if (!(fillFactor > 0 && fillFactor <= 1))
-    s << "fill factor (FillFactor) must be > 0 and <= 1, got " << fillFactor;
+    s << "fill factor (FillFactor) must be > 0 and <= 1, got " << detail::formatValue(fillFactor);
   else if (!(std::isfinite(window[0]) && std::isfinite(window[1]) && std::isfinite(window[2]) &&
              std::isfinite(window[3])))
     s << "image window must be finite";

@@ -1,4 +1,5 @@
 #include "schlieren/modes/Bos.h"
+#include "support/Describe.h"
 
 #include "schlieren/sensor/Sensor.h"
 #include "schlieren/support/Error.h"
@@ -14,7 +15,7 @@ namespace {
 
 [[noreturn]] void refuse(const char* property, const std::string& range, double value) {
   std::ostringstream s;
-  s << property << " must be " << range << ", got " << value;
+  s << property << " must be " << range << ", got " << detail::formatValue(value);
   throw InvalidInput(s.str());
 }
 
@@ -69,7 +70,8 @@ void checkBackgroundView(const BosSetup& setup, const Box& box, const Shadowgrap
   if (!(setup.backgroundDistance > half)) {
     std::ostringstream s;
     s << "BackgroundDistance must be more than half the volume's depth along the view, " << half
-      << " m (the background lies before the volume), got " << setup.backgroundDistance;
+      << " m (the background lies before the volume), got "
+      << detail::formatValue(setup.backgroundDistance);
     throw InvalidInput(s.str());
   }
   const ImageLayout layout = imageLayout(box, config);
@@ -78,7 +80,7 @@ void checkBackgroundView(const BosSetup& setup, const Box& box, const Shadowgrap
   if (setup.pattern.image.empty() && dot > 0 && !(dot >= 1e-3 * pixel)) {
     std::ostringstream s;
     s << "DotSize must be 0 (" << dotPixels() << ") or at least 1/1000 of a pixel, " << 1e-3 * pixel
-      << " m, got " << dot;
+      << " m, got " << detail::formatValue(dot);
     throw InvalidInput(s.str());
   }
   // Each beam's record is clipped against every dot under it: counted before.
@@ -87,9 +89,9 @@ void checkBackgroundView(const BosSetup& setup, const Box& box, const Shadowgrap
   const double dots = dot > 0 ? (width / dot + 1) * (height / dot + 1) : 0;
   if (setup.pattern.image.empty() && dots > kMaxPatternDots) {
     std::ostringstream s;
-    s << "DotSize " << dot << " m puts about " << dots << " dots under the film of " << width
-      << " x " << height << " m, more than the " << kMaxPatternDots
-      << " the background's clipping may take; DotSize must be at least "
+    s << "DotSize " << detail::formatValue(dot) << " m puts about " << dots
+      << " dots under the film of " << width << " x " << height << " m, more than the "
+      << kMaxPatternDots << " the background's clipping may take; DotSize must be at least "
       << std::sqrt(width * height / kMaxPatternDots) << " m here (or 0: " << dotPixels() << ")";
     throw InvalidInput(s.str());
   }

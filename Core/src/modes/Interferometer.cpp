@@ -1,4 +1,5 @@
 #include "schlieren/modes/Interferometer.h"
+#include "support/Describe.h"
 
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/support/Error.h"
@@ -12,14 +13,15 @@ void InterferometerSetup::validate() const {
   if (!(wavelength >= kGladstoneDaleMinWavelength && wavelength <= kGladstoneDaleMaxWavelength)) {
     std::ostringstream s;
     s << "Wavelength must be in " << kGladstoneDaleMinWavelength << " .. "
-      << kGladstoneDaleMaxWavelength << " m, got " << wavelength;
+      << kGladstoneDaleMaxWavelength << " m, got " << detail::formatValue(wavelength);
     throw InvalidInput(s.str());
   }
   for (double t : tilt)
     if (!(std::fabs(t) <= kMaxReferenceTilt)) {
       std::ostringstream s;
       s << "ReferenceTilt must be two angles in -" << kMaxReferenceTilt << " .. "
-        << kMaxReferenceTilt << " rad, got " << tilt[0] << " " << tilt[1];
+        << kMaxReferenceTilt << " rad, got " << detail::formatValue(tilt[0]) << " "
+        << detail::formatValue(tilt[1]);
       throw InvalidInput(s.str());
     }
 }

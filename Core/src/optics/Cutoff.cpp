@@ -1,4 +1,5 @@
 #include "schlieren/optics/Cutoff.h"
+#include "support/Describe.h"
 
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
@@ -49,7 +50,8 @@ template <class T> std::string text(const T& v) {
 [[noreturn]] void refuse(const char* property, const char* what, const std::string& range,
                          double value, const char* unit = "") {
   std::ostringstream s;
-  s << property << " (" << what << ") must be " << range << unit << ", got " << value << unit;
+  s << property << " (" << what << ") must be " << range << unit << ", got "
+    << detail::formatValue(value) << unit;
   throw InvalidInput(s.str());
 }
 

@@ -1,4 +1,5 @@
 #include "schlieren/optics/Optics.h"
+#include "support/Describe.h"
 
 #include "schlieren/optics/Snell.h"
 #include "schlieren/support/Constants.h"
@@ -53,14 +54,23 @@ double SchlierenLens::cutoffDistance() const {
 }
 
 void SchlierenLens::validate() const {
+  const auto got = [](double v) { return ", got " + detail::formatValue(v); };
   require(std::isfinite(focalLength) && focalLength > 0,
-          "schlieren focal length must be finite and positive");
-  require(std::isfinite(distance) && distance > 0, "schlieren lens distance must be positive");
-  require(std::isfinite(aperture) && aperture >= 0, "lens aperture must be finite and >= 0");
+          "schlieren focal length (FocalLength) must be finite and > 0 m" + got(focalLength));
+  require(std::isfinite(distance) && distance > 0,
+          "schlieren lens distance (LensDistance) must be finite and > 0 m" + got(distance));
+  require(std::isfinite(aperture) && aperture >= 0,
+          "lens aperture (LensAperture) must be finite and >= 0 m" + got(aperture));
   if (model == LensModel::Thick) {
-    require(std::isfinite(glassIndex) && glassIndex > 1.0, "lens glass index must exceed 1");
-    require(std::isfinite(thickness) && thickness > 0, "lens thickness must be positive");
-    require(std::isfinite(radius1) && std::isfinite(radius2), "lens radii must be finite");
+    require(std::isfinite(glassIndex) && glassIndex > 1.0,
+            "lens glass index (GlassIndex) must be finite and > 1 for a Thick lens" +
+                got(glassIndex));
+    require(std::isfinite(thickness) && thickness > 0,
+            "lens thickness (LensThickness) must be finite and > 0 m for a Thick lens" +
+                got(thickness));
+    require(std::isfinite(radius1) && std::isfinite(radius2),
+            "lens radii (LensRadius1, LensRadius2) must be finite, got " +
+                detail::formatValue(radius1) + " and " + detail::formatValue(radius2));
     const double f = effectiveFocalLength();
     std::ostringstream s;
     s << "thick lens (R1 = " << frontRadius() << ", R2 = " << backRadius() << ", t = " << thickness
@@ -104,8 +114,8 @@ void SchlierenLens::checkPlacement(double mediumHalfDepth) const {
   if (distance > mediumHalfDepth) return;
   std::ostringstream s;
   s << "LensDistance (from the volume's mid-plane to the schlieren lens) must be > "
-    << mediumHalfDepth << " m, half the volume's depth along the light, got " << distance
-    << " m: the lens would sit inside the volume";
+    << mediumHalfDepth << " m, half the volume's depth along the light, got "
+    << detail::formatValue(distance) << " m: the lens would sit inside the volume";
   throw InvalidInput(s.str());
 }
 

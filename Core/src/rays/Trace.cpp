@@ -1,4 +1,5 @@
 #include "schlieren/rays/TraceBatch.h"
+#include "support/Describe.h"
 
 #include "schlieren/support/Error.h"
 
@@ -9,7 +10,7 @@ namespace schlieren {
 void TraceSettings::validate() const {
   if (!std::isfinite(stepSize) || !(stepSize > 0.0)) {
     std::ostringstream s;
-    s << "trace step size must be finite and positive, got " << stepSize;
+    s << "trace step size must be finite and positive, got " << detail::formatValue(stepSize);
     throw InvalidInput(s.str());
   }
   if (maxSteps == 0) throw InvalidInput("trace step limit must be at least 1");

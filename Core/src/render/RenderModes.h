@@ -8,6 +8,7 @@
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/render/Render.h"
 #include "schlieren/support/Error.h"
+#include "support/Describe.h"
 
 #include <sstream>
 
@@ -41,6 +42,25 @@ inline void warnOfLostLight(const Scene& scene, const ShadowgraphImage& image,
     << " % of the light missed the schlieren lens (its clear aperture, LensAperture, or a thick "
        "lens's rim, where LensRadius1, LensRadius2 and LensThickness make its surfaces meet) "
        "and is lost; the PowerBudget field data has the amount.";
+  options.warning(s.str());
+}
+
+// Light whose rays failed (non-finite, turned back, or stopped at their step
+// limit) is dark on the film: a visible share is said, with the likely causes.
+inline void warnOfFailedLight(const Scene& scene, const ShadowgraphImage& image,
+                              const RenderOptions& options) {
+  if (!(image.power.source > 0)) return;
+  const double share = image.power.failed / image.power.source;
+  if (!(share > 1e-2)) return;
+  std::ostringstream s;
+  s << 100.0 * share << " % of the light failed (rays that became non-finite, turned back or "
+    << "reached their step limit) and is missing from the film; ";
+  if (scene.mode == ImagingMode::BackgroundOrientedSchlieren)
+    s << "a BackgroundDistance of " << detail::formatValue(scene.bos.backgroundDistance)
+      << " m carries the rays far past any pattern the film can resolve: bring the background "
+         "closer. ";
+  s << "Check the index field for jumps, or lower StepSize; the PowerBudget field data has the "
+       "amount.";
   options.warning(s.str());
 }
 
@@ -105,6 +125,7 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
   if (!out.cancelled) {
     warnOfLostLight(scene, out.image, options);
     warnOfUnrefinedBeams(scene, out.image, options);
+    warnOfFailedLight(scene, out.image, options);
   }
   return out;
 }

@@ -1,4 +1,5 @@
 #include "schlieren/scene/Scene.h"
+#include "support/Describe.h"
 
 #include "schlieren/optics/Cutoff.h"
 #include "schlieren/optics/Optics.h"
@@ -24,19 +25,20 @@ constexpr double kDegree = kPi / 180.0;
 template <class T> void inRange(const char* name, T value, T lo, T hi, const char* unit = "") {
   if (value >= lo && value <= hi) return;
   std::ostringstream s;
-  s << name << " must be in " << lo << " .. " << hi << unit << ", got " << value;
+  s << name << " must be in " << lo << " .. " << hi << unit << ", got "
+    << detail::formatValue(double(value));
   refuse(s.str());
 }
 void positive(const char* name, double value, const char* unit) {
   if (std::isfinite(value) && value > 0) return;
   std::ostringstream s;
-  s << name << " must be finite and > 0" << unit << ", got " << value;
+  s << name << " must be finite and > 0" << unit << ", got " << detail::formatValue(value);
   refuse(s.str());
 }
 void finite(const char* name, double value) {
   if (std::isfinite(value)) return;
   std::ostringstream s;
-  s << name << " must be finite, got " << value;
+  s << name << " must be finite, got " << detail::formatValue(value);
   refuse(s.str());
 }
 
@@ -104,7 +106,8 @@ void validateWindow(const std::array<double, 4>& w) {
   std::ostringstream s;
   s << "ImageWindow must be all 0 (the volume's projection) or finite u0 v0 u1 v1 with u1 > u0 "
        "and v1 > v0, got "
-    << w[0] << " " << w[1] << " " << w[2] << " " << w[3];
+    << detail::formatValue(w[0]) << " " << detail::formatValue(w[1]) << " "
+    << detail::formatValue(w[2]) << " " << detail::formatValue(w[3]);
   refuse(s.str());
 }
 
@@ -115,7 +118,8 @@ void validateBench(const Scene& scene) {
   positive("LensDistance", b.lens.distance, " m");
   if (!(std::isfinite(b.lens.aperture) && b.lens.aperture >= 0)) {
     std::ostringstream s;
-    s << "LensAperture must be finite and >= 0 m (0: unlimited), got " << b.lens.aperture;
+    s << "LensAperture must be finite and >= 0 m (0: unlimited), got "
+      << detail::formatValue(b.lens.aperture);
     refuse(s.str());
   }
   choiceOf("CutoffShape", int(b.cutoff.shape), kCutoffShapeCount,

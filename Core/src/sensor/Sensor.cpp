@@ -1,4 +1,5 @@
 #include "schlieren/sensor/Sensor.h"
+#include "support/Describe.h"
 
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
@@ -23,7 +24,7 @@ std::uint64_t scramble(std::uint64_t z) {
 
 [[noreturn]] void refuse(const char* name, const char* range, double value) {
   std::ostringstream s;
-  s << name << " must be " << range << ", got " << value;
+  s << name << " must be " << range << ", got " << detail::formatValue(value);
   throw InvalidInput(s.str());
 }
 
