@@ -161,6 +161,39 @@ TEST(GradedFilter, LinearResponseWithoutSaturationOnCalibrationLens) {
     }
 }
 
+// A ramp far wider than any shift (1e9 m): every beam passes half its light,
+// so the film is a uniform 0.5 in both source models (the closed form's
+// difference of two ramp integrals cancelled to a std of 0.018 here).
+TEST(GradedFilter, AVeryWideRampPassesHalfEverywhere) {
+  const schlieren::testing::CalibrationSlab lens;
+  ShadowgraphConfig cfg;
+  cfg.window = {-0.009, -0.009, 0.009, 0.009};
+  cfg.width = cfg.height = 24;
+  cfg.trace.stepSize = 5e-4;
+  cfg.sourceMap = false;
+  for (SourceShape shape : {SourceShape::Slit, SourceShape::Circle}) {
+    std::vector<double> films[2];
+    for (SourceModel model : {SourceModel::Analytic, SourceModel::Sampled}) {
+      SchlierenSetup s = graded(shape, 30, 1e9);
+      s.source.model = model;
+      s.source.samples = 16;
+      const ShadowgraphImage img = renderSchlieren(lens, cfg, s);
+      double worst = 0;
+      for (double I : img.irradiance)
+        worst = std::max(worst, std::fabs(I - 0.5));
+      std::cout << "[graded] 1e9 m wide, " << (shape == SourceShape::Slit ? "slit" : "circle")
+                << ", " << (model == SourceModel::Analytic ? "analytic" : "sampled(16)")
+                << ": max |I - 0.5| " << worst << "\n";
+      EXPECT_LT(worst, 1e-6);
+      films[model == SourceModel::Analytic ? 0 : 1] = img.irradiance;
+    }
+    double apart = 0;
+    for (std::size_t k = 0; k < films[0].size(); ++k)
+      apart = std::max(apart, std::fabs(films[0][k] - films[1][k]));
+    EXPECT_LT(apart, 1e-6) << "the sampled and analytic models agree";
+  }
+}
+
 TEST(GradedFilter, BadWidthOrRadiusRefusedByName) {
   for (double bad : {0.0, -1e-3, std::nan(""), double(INFINITY)}) {
     SchlierenSetup s = graded(SourceShape::Slit, 0, bad);

@@ -177,6 +177,34 @@ TEST(Interferometer, FiniteFringesAreSpacedLambdaOverTilt) {
     EXPECT_NEAR(I, 1.0, 1e-12);
 }
 
+// Fringes the pixels resolve are not counted as aliased; the same ball with
+// 100 times the path (250 waves) at 24 x 24 pixels is, and so is a tilt of
+// more than half a wave a pixel across undisturbed light.
+TEST(Interferometer, AliasedFringesAreCounted) {
+  InterferometerSetup setup;
+  schlieren::testing::GaussianBall ball;
+  ball.A = 2.5 * setup.wavelength / (ball.s * std::sqrt(2 * kPi));
+  const ShadowgraphImage resolved = renderInterferogram(ball, film(96, 6e-3), setup);
+  EXPECT_EQ(resolved.aliasedFringeBeams, 0u);
+  EXPECT_GT(resolved.fringeWavesPerPixel, 0.05);
+  EXPECT_LT(resolved.fringeWavesPerPixel, 0.5);
+  ball.A *= 100;
+  const ShadowgraphImage aliased = renderInterferogram(ball, film(24, 6e-3), setup);
+  std::cout << "[interferometer] 250 waves at 24 x 24: " << aliased.aliasedFringeBeams
+            << " aliased beams, up to " << aliased.fringeWavesPerPixel << " waves a pixel\n";
+  EXPECT_GT(aliased.aliasedFringeBeams, 100u);
+  EXPECT_GT(aliased.fringeWavesPerPixel, 5.0);
+  schlieren::testing::GaussianBall empty;
+  empty.A = 0;
+  const ShadowgraphConfig c = film(16, 6e-3); // pixels of 0.75 mm
+  setup.tilt = {0.6 * setup.wavelength / 0.75e-3, 0};
+  const ShadowgraphImage tilted = renderInterferogram(empty, c, setup);
+  EXPECT_GT(tilted.aliasedFringeBeams, 0u);
+  EXPECT_NEAR(tilted.fringeWavesPerPixel, 0.6, 1e-9);
+  setup.tilt = {0.4 * setup.wavelength / 0.75e-3, 0};
+  EXPECT_EQ(renderInterferogram(empty, c, setup).aliasedFringeBeams, 0u);
+}
+
 TEST(Interferometer, BadSettingsRefusedByName) {
   schlieren::testing::GaussianBall ball;
   for (double bad : {0.1e-6, 3e-6, std::nan("")}) {

@@ -155,6 +155,15 @@ TEST(RefractiveIndex, SameSpeciesTwiceIsRefused) {
   w.addSpecies("water", 0.5);
   w.addSpecies("Y(H2O)", 0.5);
   expectThrowsWith([&] { refractiveIndexField(w.idealGas(), {}); }, {"'water'", "'Y(H2O)'"});
+  // A species given twice in SpeciesCoefficients (any case): refused, not the
+  // last entry used.
+  Arrays y;
+  y.addSpecies("Y_AsH3", 1.0);
+  IndexSettings s;
+  s.speciesCoefficients = "AsH3 2.89e-4 77.945e-3; ash3 3e-4";
+  expectThrowsWith(
+      [&] { refractiveIndexField(y.density(), s); },
+      {"SpeciesCoefficients", "'ash3' is given twice", "'AsH3 2.89e-4 77.945e-3'", "'ash3 3e-4'"});
 }
 
 // Round-off undershoots pass as they are; anything beyond the tolerance is named.

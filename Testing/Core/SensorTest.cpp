@@ -170,6 +170,20 @@ TEST(Sensor, GammaLaw) {
   }
 }
 
+// A uniform film whose irradiance carries round-off about 1 at the default
+// level (0.5 x 4095 = 2047.5, a half): one count value, not 2047 and 2048.
+TEST(Sensor, HalvesRoundAlikeThroughRoundOff) {
+  SensorSettings s;
+  s.shotNoise = false;
+  const std::vector<double> film = {1.0, 1.0 - 2.2e-16, 1.0 + 2.2e-16, 1.0 - 1e-13, 1.0 + 1e-13};
+  const std::vector<std::uint16_t> counts = recordCounts(s, film, ExecutionSettings{});
+  for (std::uint16_t c : counts)
+    EXPECT_EQ(c, 2048);
+  // Beyond round-off the nearest count wins as before.
+  EXPECT_EQ(countsFromElectrons(s, pixelElectrons(s, 1.0 - 1e-6, 0)), 2047); // 2047.4980
+  EXPECT_EQ(countsFromElectrons(s, pixelElectrons(s, 1.0 + 1e-6, 0)), 2048);
+}
+
 TEST(Sensor, ClipsAtFullScaleWithoutWrapAround) {
   for (int bits : {8, 10, 12, 14, 16}) {
     SensorSettings s;

@@ -8,8 +8,10 @@
 #include "support/Describe.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cfloat>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -306,6 +308,7 @@ SpeciesCoefficients parseSpeciesCoefficients(const std::string& text) {
   std::replace(entries.begin(), entries.end(), '\n', ';');
   std::istringstream list(entries);
   std::string entry;
+  std::map<std::string, std::string> seen; // lower-cased name -> its entry
   while (std::getline(list, entry, ';')) {
     entry = trim(entry);
     if (entry.empty()) continue;
@@ -328,6 +331,14 @@ SpeciesCoefficients parseSpeciesCoefficients(const std::string& text) {
     if (k.empty() || !extra.empty())
       throw InvalidInput("species coefficients (SpeciesCoefficients): entry '" + entry +
                          "' must read 'NAME K [W]' (K in m^3/kg, W in kg/mol)");
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    const auto first = seen.emplace(lower, entry);
+    if (!first.second)
+      throw InvalidInput("species coefficients (SpeciesCoefficients): species '" + name +
+                         "' is given twice, in '" + first.first->second + "' and '" + entry +
+                         "'; give each species once");
     if (k != "-") out.gladstoneDale[name] = number(k, "coefficient");
     if (!w.empty()) out.molarMass[name] = number(w, "molar mass");
   }

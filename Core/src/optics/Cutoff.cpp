@@ -233,13 +233,15 @@ double GradedFilter::transmission(const Point2& p) const {
 double GradedFilter::passing(const Point2& shift) const {
   const double s = source_.frame.across(shift), W = width_, h = source_.size;
   if (source_.shape == SourceShape::Slit) {
-    // R(x): the ramp's integral from -infinity to x across the edge.
-    auto R = [W](double x) {
-      if (x <= -0.5 * W) return 0.0;
-      if (x >= 0.5 * W) return x;
-      return (x + 0.5 * W) * (x + 0.5 * W) / (2.0 * W);
-    };
-    return std::clamp((R(s + 0.5 * h) - R(s - 0.5 * h)) / h, 0.0, 1.0);
+    // The ramp's integral over the slit's image [lo, hi], piece by piece: on
+    // the ramp as the width times the mean level (the difference of the
+    // integral's ends would cancel to noise on a ramp far wider than the
+    // slit), past it as the length.
+    const double lo = s - 0.5 * h, hi = s + 0.5 * h;
+    const double a = std::max(lo, -0.5 * W), b = std::min(hi, 0.5 * W);
+    const double onRamp = b > a ? (b - a) * (0.5 + 0.5 * (a + b) / W) : 0.0;
+    const double beyond = std::max(0.0, hi - std::max(lo, 0.5 * W));
+    return std::clamp((onRamp + beyond) / h, 0.0, 1.0);
   }
   // Circle: the ramp is the mean over t in the ramp of [across > t], whose
   // share of the disc is segmentFraction; G integrates that in closed form.

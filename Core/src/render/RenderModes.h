@@ -64,6 +64,20 @@ inline void warnOfFailedLight(const Scene& scene, const ShadowgraphImage& image,
   options.warning(s.str());
 }
 
+// Fringes finer than two pixels alias into false, coarser ones: said, with
+// the remedies.
+inline void warnOfAliasedFringes(const Scene& scene, const ShadowgraphImage& image,
+                                 const RenderOptions& options) {
+  if (scene.mode != ImagingMode::Interferometry || image.aliasedFringeBeams == 0) return;
+  std::ostringstream s;
+  s << "the interferogram's fringes are aliased: the optical path changes by up to "
+    << image.fringeWavesPerPixel << " waves across a pixel (more than half a wave) in "
+    << image.aliasedFringeBeams
+    << " beams, so the film shows false, coarser fringes there; raise ImageResolution, zoom in "
+       "with ImageWindow, or tilt the reference (ReferenceTilt) against the path's gradient.";
+  options.warning(s.str());
+}
+
 // A refinement the ray budget stopped short of its tolerance says so: the
 // image is then refined only where its errors were largest.
 inline void warnOfUnrefinedBeams(const Scene& scene, const ShadowgraphImage& image,
@@ -126,6 +140,7 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
     warnOfLostLight(scene, out.image, options);
     warnOfUnrefinedBeams(scene, out.image, options);
     warnOfFailedLight(scene, out.image, options);
+    warnOfAliasedFringes(scene, out.image, options);
   }
   return out;
 }

@@ -117,7 +117,13 @@ double pixelElectrons(const SensorSettings& s, double irradiance, std::uint64_t 
 std::uint16_t countsFromElectrons(const SensorSettings& s, double electrons) {
   const double signal = std::fmin(std::fmax(electrons / s.fullWellCapacity, 0.0), 1.0);
   // The clamp keeps NaN out too: fmax(NaN, 0) is 0.
-  return std::uint16_t(std::lround(double(s.maxCount()) * std::pow(signal, s.gamma)));
+  const double x = double(s.maxCount()) * std::pow(signal, s.gamma);
+  // A half rounds up, and so does anything within round-off of one: the
+  // irradiance of undisturbed light is 1 to about 1e-15, and 0.5 x 4095 is
+  // 2047.5 (lround alone splits such a film between 2047 and 2048).
+  const double below = std::floor(x);
+  const bool half = std::fabs(x - below - 0.5) <= kHalfCountTolerance * std::fmax(1.0, x);
+  return std::uint16_t(half ? below + 1.0 : std::round(x));
 }
 
 std::vector<std::uint16_t> recordCounts(const SensorSettings& s,

@@ -101,6 +101,11 @@ struct ShadowgraphImage {
   // and under the level cap, and that budget of new rays per pass (0: none left).
   std::size_t unrefinedBeams = 0;
   double refinementBudget = 0;
+  // Interferometry: beams on the film whose fringes the pixels alias (the
+  // path, tilt included, changing by over half a wave across a pixel), and
+  // the largest change across a pixel, in waves.
+  std::size_t aliasedFringeBeams = 0;
+  double fringeWavesPerPixel = 0;
   bool cancelled = false;
 };
 

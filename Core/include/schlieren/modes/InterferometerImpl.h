@@ -5,6 +5,7 @@
 #include "schlieren/imager/RenderSkeleton.h"
 #include "schlieren/support/Constants.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -36,6 +37,39 @@ inline bool depositFringes(const ShadowgraphConfig& cfg, const RenderPlan& plan,
       });
 }
 
+// Beams on the film whose fringes the pixels alias: the phase (tilt
+// included) changing by more than pi, half a wave, across a pixel along u or
+// v. Returns how many, and the largest change in waves.
+inline std::size_t aliasedFringes(const RenderPlan& plan, const VertexResult& vr,
+                                  const std::vector<double>& opd, const InterferometerSetup& setup,
+                                  double& mostWaves) {
+  const PixelGrid pg = centredPixels(plan);
+  const double degenerate = 1e-14 * pg.du * pg.dv;
+  const double u1 = pg.u0 + pg.width * pg.du, v1 = pg.v0 + pg.height * pg.dv;
+  std::size_t count = 0;
+  mostWaves = 0;
+  for (std::size_t t = 0; t < plan.mesh.triangles.size(); ++t) {
+    const auto& q = plan.mesh.triangles[t];
+    if (vr.fate[q[0]] != Fate::Ok || vr.fate[q[1]] != Fate::Ok || vr.fate[q[2]] != Fate::Ok)
+      continue;
+    const Point2 &a = vr.film[q[0]], &b = vr.film[q[1]], &c = vr.film[q[2]];
+    const double cu = (a.u + b.u + c.u) / 3, cv = (a.v + b.v + c.v) / 3;
+    if (!(cu >= pg.u0 && cu <= u1 && cv >= pg.v0 && cv <= v1)) continue;
+    const double area2 = (b.u - a.u) * (c.v - a.v) - (c.u - a.u) * (b.v - a.v);
+    if (!(std::fabs(area2) > 2 * degenerate)) continue; // a caustic's point: no gradient
+    const auto path = [&](std::size_t i, const Point2& p) {
+      return opd[i] - setup.tilt[0] * p.u - setup.tilt[1] * p.v;
+    };
+    const double d1 = path(q[1], b) - path(q[0], a), d2 = path(q[2], c) - path(q[0], a);
+    const double gu = (d1 * (c.v - a.v) - d2 * (b.v - a.v)) / area2;
+    const double gv = ((b.u - a.u) * d2 - (c.u - a.u) * d1) / area2;
+    const double waves = std::max(std::fabs(gu) * pg.du, std::fabs(gv) * pg.dv) / setup.wavelength;
+    if (waves > 0.5) ++count;
+    if (waves > mostWaves) mostWaves = waves;
+  }
+  return count;
+}
+
 } // namespace detail
 
 namespace modes {
@@ -50,6 +84,8 @@ struct Interferometry : detail::OnePass {
   explicit Interferometry(const InterferometerSetup& s) : setup(s) {}
   std::vector<double> opd;     // per vertex, m
   std::vector<double> fringes; // per pixel: the fringe terms' power
+  std::size_t aliased = 0;     // beams whose fringes the pixels alias
+  double mostWaves = 0;        // the largest path change across a pixel, waves
 
   ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box&) const {
     setup.validate();
@@ -70,9 +106,12 @@ struct Interferometry : detail::OnePass {
   template <class P> bool deposit(P& pass) {
     std::vector<double> power;
     fringes.assign(pass.film.power.size(), 0.0);
-    return pass.deposit([](std::size_t) { return 1.0; }, &power) &&
-           detail::depositFringes(pass.config, pass.plan, pass.vertices, power, opd, setup, fringes,
-                                  nullptr);
+    if (!pass.deposit([](std::size_t) { return 1.0; }, &power) ||
+        !detail::depositFringes(pass.config, pass.plan, pass.vertices, power, opd, setup, fringes,
+                                nullptr))
+      return false;
+    aliased = detail::aliasedFringes(pass.plan, pass.vertices, opd, setup, mostWaves);
+    return true;
   }
   template <class M>
   void finish(const M& medium, detail::FinishInputs& end, ShadowgraphImage& img) {
@@ -82,6 +121,8 @@ struct Interferometry : detail::OnePass {
     if (fringes.empty()) fringes.assign(img.irradiance.size(), 0.0); // cancelled before
     for (std::size_t k = 0; k < img.irradiance.size(); ++k)
       img.irradiance[k] = 0.25 * (img.irradiance[k] + 1.0) + fringes[k] / pixelArea;
+    img.aliasedFringeBeams = aliased;
+    img.fringeWavesPerPixel = mostWaves;
   }
 };
 

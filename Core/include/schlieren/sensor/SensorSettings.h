@@ -3,6 +3,9 @@
 
 namespace schlieren {
 
+// Counts within this share of a half (of the count) round up, as the half does.
+inline constexpr double kHalfCountTolerance = 1e-9;
+
 struct SensorSettings {
   int bitDepth = 12;                 // 8, 10, 12, 14 or 16
   double fullWellCapacity = 20000.0; // electrons at full scale
