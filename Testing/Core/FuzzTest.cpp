@@ -1,7 +1,9 @@
 // Hostile inputs through the core's entry points, generated from fixed seeds:
 // fields with NaN, Inf, fill values and negative densities, tiny, huge and
 // anisotropic spacings, short axes; configurations with empty, thin or huge
-// images, NaN distances and steps, impossible benches. Every case must end in
+// images, NaN distances and steps, impossible benches; settings that run away
+// (deep zooms, thin films, refinement without end, tiny dots, vast ramps,
+// fringes finer than the pixels). Every case must end in
 // schlieren::InvalidInput, or in a finite image whose power budget closes:
 // never another exception, a crash or a hang (ctest's TIMEOUT guards that).
 // SCHLIEREN_FUZZ_SEED=k shifts every seed by k, to explore beyond the fixed
@@ -11,6 +13,8 @@
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/RefractiveIndex.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/modes/Bos.h"
+#include "schlieren/modes/Interferometer.h"
 #include "schlieren/modes/Schlieren.h"
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Error.h"
@@ -389,5 +393,85 @@ TEST(Fuzz, ArraysToImage) {
       return;
     const ShadowgraphConfig cfg = hostileConfig(f, smallestSpacing(g), log);
     expectSoundRender(tally, log.str(), cfg, [&] { return renderShadowgraph(*m, cfg); });
+  });
+}
+
+// Settings that can run away: a deep ImageWindow over light from the whole
+// projection, thin films, a refinement tolerance nothing meets up to 12
+// levels, tiny BOS dots, vast graded ramps, fringes finer than the pixels.
+// Each must be refused up front or render within its budget, counted in
+// rays: no ray beyond the step budget's share (every ray costs at least its
+// launch).
+TEST(Fuzz, RunawaySettings) {
+  UniformGrid g;
+  g.dims = {8, 8, 6};
+  g.spacing = {1e-3, 1e-3, 1e-3};
+  g.origin = {-3.5e-3, -3.5e-3, -2.5e-3};
+  std::vector<double> n(g.sampleCount());
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const Vec3 p = g.worldFromIndex({double(i), double(j), double(k)});
+        n[g.linearIndex(i, j, k)] = 1.0 + 3e-3 * std::exp(-dot(p, p) / 4e-6);
+      }
+  const SplineMedium<float> m(g, n.data(), n.size(), 1.0);
+  fuzzCases(2611, 200, "runaway", [&](Fuzzer& f, Tally& tally, std::ostringstream& log) {
+    ShadowgraphConfig c;
+    c.width = f.integer(1, 12);
+    c.height = f.integer(1, 12);
+    if (f.chance(0.2)) (f.chance(0.5) ? c.width : c.height) = f.pick({200, 1000, 4000});
+    c.trace.stepSize = 1e-3;
+    c.sourceMap = f.chance(0.5);
+    c.maxRaySteps = kStepBudget;
+    c.beamSubdivision = f.pick({1, 2, 4, 16});
+    if (f.chance(0.3)) {
+      const double w = f.pick({1e-7, 1e-5, 1e-4, 1e-3});
+      c.window = {-0.5 * w, -0.5 * w, 0.5 * w, 0.5 * w};
+      c.maxDisplacement = f.pick({kNaN, kInf});
+    } else if (f.chance(0.1)) {
+      c.window = {-1e300, -1e300, 1e300, 1e300};
+    }
+    if (f.chance(0.5)) {
+      c.refinement.mode = BeamRefinementMode::Adaptive;
+      c.refinement.tolerance = f.pick({1e-12, 1e-6, 1e-3, 0.03});
+      c.refinement.maxLevels = f.integer(0, 12);
+    }
+    const int mode = f.integer(0, 3);
+    log << ": mode " << mode << " " << c.width << "x" << c.height << " sub " << c.beamSubdivision
+        << " window " << c.window[2] - c.window[0] << " refine "
+        << (c.refinement.mode == BeamRefinementMode::Adaptive ? c.refinement.tolerance : 0.0) << "/"
+        << c.refinement.maxLevels;
+    ShadowgraphImage img;
+    int directions = 1;
+    const bool done = tally.run(log.str(), [&] {
+      if (mode == 0) {
+        img = renderShadowgraph(m, c);
+      } else if (mode == 1) {
+        SchlierenSetup b;
+        b.cutoff.shape = CutoffShape::GradedFilter;
+        b.cutoff.gradedWidth = f.pick({1e-4, 1e-3, 1e3, 1e9, 1e300});
+        b.source.model = f.chance(0.5) ? SourceModel::Sampled : SourceModel::Analytic;
+        b.source.samples = f.integer(1, 8);
+        directions = b.source.model == SourceModel::Sampled ? b.source.samples : 1;
+        log << " graded " << b.cutoff.gradedWidth;
+        img = renderSchlieren(m, c, b);
+      } else if (mode == 2) {
+        BosSetup b;
+        b.backgroundDistance = f.pick({0.5, 1e3, 1e300});
+        b.pattern.dotSize = f.pick({0.0, 1e-4, 1.3e-6, 1e-8, 1e-300});
+        log << " bos " << b.backgroundDistance << " dots " << b.pattern.dotSize;
+        img = renderBos(m, c, b);
+      } else {
+        InterferometerSetup s;
+        s.tilt = {f.pick({0.0, 1e-3, 0.09}), 0.0};
+        log << " tilt " << s.tilt[0];
+        img = renderInterferogram(m, c, s);
+      }
+    });
+    if (!done) return;
+    ++tally.rendered;
+    expectSound(img, c, log.str());
+    EXPECT_LE(double(img.tracedRays), c.maxRaySteps / RenderWork::kLaunchSteps * directions)
+        << log.str() << ": rays within the step budget";
   });
 }

@@ -4,6 +4,9 @@
 // property set to NaN, Inf, zero, negative or absurd values. Each case must end
 // either in an error with both outputs empty, or in a finite film whose power
 // budget closes; the input is never modified. ctest's TIMEOUT is the hang guard.
+// Broken BackgroundImage files (a whole PNG truncated, its bytes flipped, its
+// chunk lengths spoilt) and settings that run away (refinement without end,
+// tiny dots, a window of 1e300 m, vast graded ramps) go through the same judge.
 #include "FilterTestSupport.h"
 
 #include "vtkDoubleArray.h"
@@ -11,13 +14,16 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <string>
@@ -240,3 +246,92 @@ INSTANTIATE_TEST_SUITE_P(Seeds, FilterFuzz, ::testing::Values(1u, 2u, 3u, 4u),
                          [](const ::testing::TestParamInfo<unsigned>& seed) {
                            return "Seed" + std::to_string(seed.param);
                          });
+
+namespace {
+
+// A whole 24 x 16 grey PNG, as bytes.
+std::vector<char> WholePng(const std::string& file) {
+  vtkNew<vtkImageData> grey;
+  grey->SetDimensions(24, 16, 1);
+  grey->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* pixels = static_cast<unsigned char*>(grey->GetScalarPointer());
+  for (int k = 0; k < 24 * 16; ++k) {
+    pixels[k] = static_cast<unsigned char>((k * 53) % 241);
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputData(grey);
+  writer->Write();
+  std::ifstream in(file, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+// Broken backgrounds and runaway settings, from a fixed seed: each case ends in
+// an error with empty outputs or a sound film, and the process survives.
+TEST(FilterFuzz, BrokenBackgroundsAndRunawaySettings) {
+  std::mt19937 random(2611);
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(random); };
+  const std::string folder = SCHLIEREN_TEST_TEMP;
+  const std::vector<char> png = WholePng(folder + "/fuzz_whole.png");
+  ASSERT_GT(png.size(), 60u);
+  int errors = 0, images = 0;
+  for (int k = 0; k < 40; ++k) {
+    Case c;
+    c.what = "broken case " + std::to_string(k) + ":";
+    Generator g(unsigned(100 + k));
+    c.input = g.Volume(c.what);
+    c.filter = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+    c.filter->SetInputData(c.input);
+    c.filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+    c.filter->SetImageResolution(pick(1, 12), pick(1, 12));
+    c.filter->SetAccuracyToDraft();
+    const int kind = pick(0, 5);
+    if (kind <= 2) {
+      // A spoilt copy of the whole file: cut short, bytes flipped, or a
+      // chunk length changed; a quarter of them left whole.
+      std::vector<char> bytes = png;
+      const int how = pick(0, 3);
+      if (how == 0) {
+        bytes.resize(std::size_t(pick(0, int(png.size()) - 1)));
+      } else if (how == 1) {
+        for (int f = pick(1, 8); f > 0; --f) {
+          bytes[std::size_t(pick(8, int(png.size()) - 1))] ^= char(1 << pick(0, 7));
+        }
+      } else if (how == 2) {
+        bytes[std::size_t(pick(8, 40))] = char(pick(0, 255));
+      }
+      const std::string file = folder + "/fuzz_" + std::to_string(k) + ".png";
+      std::ofstream(file, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+      c.filter->SetModeToBackgroundOrientedSchlieren();
+      c.filter->SetBackgroundImage(file.c_str());
+      c.what += " PNG spoilt by " + std::to_string(how);
+    } else if (kind == 3) {
+      c.filter->SetAccuracyToCustom();
+      c.filter->SetBeamRefinementToAdaptive();
+      c.filter->SetRefinementTolerance(1e-12);
+      c.filter->SetMaxRefinementLevels(pick(10, 12));
+      c.what += " refinement to 1e-12 over 10 .. 12 levels";
+    } else if (kind == 4) {
+      c.filter->SetModeToBackgroundOrientedSchlieren();
+      c.filter->SetDotSize(1.3e-6);
+      c.filter->SetImageWindow(-1e300, -1e300, 1e300, 1e300);
+      if (pick(0, 1) == 0) {
+        c.filter->SetImageWindow(0, 0, 0, 0);
+      }
+      c.what += " dots of 1.3e-6 m";
+    } else {
+      c.filter->SetModeToSchlieren();
+      c.filter->SetCutoffShapeToGradedFilter();
+      c.filter->SetGradedWidth(1e9);
+      c.filter->SetSourceModel(pick(0, 1));
+      c.what += " graded ramp of 1e9 m";
+    }
+    std::cout << c.what << "\n" << std::flush;
+    Judge(c, errors, images);
+  }
+  std::cout << "broken: 40 cases, " << errors << " refused, " << images << " rendered\n";
+  EXPECT_GT(errors, 10);
+  EXPECT_GT(images, 5);
+}

@@ -311,6 +311,27 @@ TEST(FilterModes, ColourWheelColoursTheDeflection) {
 TEST(FilterModes, InterferometryShowsFringes) {
   Interferometry();
 }
+// The bump's path changes by up to 1.65 waves across a pixel at 32 x 32 and
+// 7.3 at 6 x 6: its fringes alias, and the filter says so; at 160 x 160
+// (0.33 waves) they are resolved.
+TEST(FilterModes, InterferometryWarnsOfAliasedFringes) {
+  for (const int side : {160, 32, 6}) {
+    vtkSmartPointer<vtkImageData> input = BumpVolume();
+    auto f = Filter(input);
+    f->SetModeToInterferometry();
+    f->SetImageResolution(side, side);
+    vtkNew<schlierentest::MessageObserver> warnings;
+    f->AddObserver(vtkCommand::WarningEvent, warnings);
+    f->Update();
+    for (const std::string& m : warnings->Messages) {
+      std::cout << side << " x " << side << ": " << m.substr(m.find("): ") + 3) << "\n";
+    }
+    EXPECT_EQ(warnings->Saw("fringes are aliased"), side < 160) << side << " x " << side;
+    if (side < 160) {
+      EXPECT_TRUE(warnings->Saw("waves across a pixel") && warnings->Saw("ImageResolution"));
+    }
+  }
+}
 TEST(FilterModes, BosShiftsTheGeneratedPattern) {
   Bos("");
 }
