@@ -168,8 +168,10 @@ TEST(RenderScene, SaysWhenAModeDoesNotRefineItsBeams) {
     options.warn = [&](const std::string& s) { said.push_back(s); };
     renderScene(scene, source, options);
     if (mode == ImagingMode::Interferometry) {
-      ASSERT_EQ(1u, said.size());
+      // And, at 16 x 16, that the bump's fringes (5.5 waves a pixel) alias.
+      ASSERT_EQ(2u, said.size());
       expectMentions(said[0], {"BeamRefinement", "Interferometry", "BeamSubdivision"});
+      expectMentions(said[1], {"fringes are aliased", "ImageResolution"});
     } else {
       EXPECT_TRUE(said.empty());
     }

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <ostream>
 #include <sstream>
+#include <type_traits>
 
 namespace schlieren {
 
@@ -25,8 +26,11 @@ constexpr double kDegree = kPi / 180.0;
 template <class T> void inRange(const char* name, T value, T lo, T hi, const char* unit = "") {
   if (value >= lo && value <= hi) return;
   std::ostringstream s;
-  s << name << " must be in " << lo << " .. " << hi << unit << ", got "
-    << detail::formatValue(double(value));
+  s << name << " must be in " << lo << " .. " << hi << unit << ", got ";
+  if constexpr (std::is_integral_v<T>)
+    s << value;
+  else
+    s << detail::formatValue(double(value));
   refuse(s.str());
 }
 void positive(const char* name, double value, const char* unit) {
