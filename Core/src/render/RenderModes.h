@@ -8,6 +8,7 @@
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/render/Render.h"
 #include "schlieren/support/Error.h"
+#include "support/Describe.h"
 
 #include <sstream>
 
@@ -42,6 +43,39 @@ inline void warnOfLostLight(const Scene& scene, const ShadowgraphImage& image,
     << " % of the light missed the schlieren lens (its clear aperture, LensAperture, or a thick "
        "lens's rim, where LensRadius1, LensRadius2 and LensThickness make its surfaces meet) "
        "and is lost; the PowerBudget field data has the amount.";
+  options.warning(s.str());
+}
+
+// Light whose rays failed (non-finite, turned back, or stopped at their step
+// limit) is dark on the film: a visible share is said, with the likely causes.
+inline void warnOfFailedLight(const Scene& scene, const ShadowgraphImage& image,
+                              const RenderOptions& options) {
+  if (!(image.power.source > 0)) return;
+  const double share = image.power.failed / image.power.source;
+  if (!(share > 1e-2)) return;
+  std::ostringstream s;
+  s << 100.0 * share << " % of the light failed (rays that became non-finite, turned back or "
+    << "reached their step limit) and is missing from the film; ";
+  if (scene.mode == ImagingMode::BackgroundOrientedSchlieren)
+    s << "a BackgroundDistance of " << detail::formatValue(scene.bos.backgroundDistance)
+      << " m carries the rays far past any pattern the film can resolve: bring the background "
+         "closer. ";
+  s << "Check the index field for jumps, or lower StepSize; the PowerBudget field data has the "
+       "amount.";
+  options.warning(s.str());
+}
+
+// Fringes finer than two pixels alias into false, coarser ones: said, with
+// the remedies.
+inline void warnOfAliasedFringes(const Scene& scene, const ShadowgraphImage& image,
+                                 const RenderOptions& options) {
+  if (scene.mode != ImagingMode::Interferometry || image.aliasedFringeBeams == 0) return;
+  std::ostringstream s;
+  s << "the interferogram's fringes are aliased: the optical path changes by up to "
+    << image.fringeWavesPerPixel << " waves across a pixel (more than half a wave) in "
+    << image.aliasedFringeBeams
+    << " beams, so the film shows false, coarser fringes there; raise ImageResolution, zoom in "
+       "with ImageWindow, or tilt the reference (ReferenceTilt) against the path's gradient.";
   options.warning(s.str());
 }
 
@@ -106,6 +140,8 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
   if (!out.cancelled) {
     warnOfLostLight(scene, out.image, options);
     warnOfUnrefinedBeams(scene, out.image, options);
+    warnOfFailedLight(scene, out.image, options);
+    warnOfAliasedFringes(scene, out.image, options);
   }
   return out;
 }

@@ -1,4 +1,5 @@
 #include "schlieren/scene/Scene.h"
+#include "support/Describe.h"
 
 #include "schlieren/optics/Cutoff.h"
 #include "schlieren/optics/Optics.h"
@@ -9,6 +10,7 @@
 #include <iterator>
 #include <ostream>
 #include <sstream>
+#include <type_traits>
 
 namespace schlieren {
 
@@ -24,19 +26,23 @@ constexpr double kDegree = kPi / 180.0;
 template <class T> void inRange(const char* name, T value, T lo, T hi, const char* unit = "") {
   if (value >= lo && value <= hi) return;
   std::ostringstream s;
-  s << name << " must be in " << lo << " .. " << hi << unit << ", got " << value;
+  s << name << " must be in " << lo << " .. " << hi << unit << ", got ";
+  if constexpr (std::is_integral_v<T>)
+    s << value;
+  else
+    s << detail::formatValue(double(value));
   refuse(s.str());
 }
 void positive(const char* name, double value, const char* unit) {
   if (std::isfinite(value) && value > 0) return;
   std::ostringstream s;
-  s << name << " must be finite and > 0" << unit << ", got " << value;
+  s << name << " must be finite and > 0" << unit << ", got " << detail::formatValue(value);
   refuse(s.str());
 }
 void finite(const char* name, double value) {
   if (std::isfinite(value)) return;
   std::ostringstream s;
-  s << name << " must be finite, got " << value;
+  s << name << " must be finite, got " << detail::formatValue(value);
   refuse(s.str());
 }
 
@@ -114,7 +120,8 @@ void validateWindow(const std::array<double, 4>& w) {
   std::ostringstream s;
   s << "ImageWindow must be all 0 (the volume's projection) or finite u0 v0 u1 v1 with u1 > u0 "
        "and v1 > v0, got "
-    << w[0] << " " << w[1] << " " << w[2] << " " << w[3];
+    << detail::formatValue(w[0]) << " " << detail::formatValue(w[1]) << " "
+    << detail::formatValue(w[2]) << " " << detail::formatValue(w[3]);
   refuse(s.str());
 }
 
@@ -125,7 +132,8 @@ void validateBench(const Scene& scene) {
   positive("LensDistance", b.lens.distance, " m");
   if (!(std::isfinite(b.lens.aperture) && b.lens.aperture >= 0)) {
     std::ostringstream s;
-    s << "LensAperture must be finite and >= 0 m (0: unlimited), got " << b.lens.aperture;
+    s << "LensAperture must be finite and >= 0 m (0: unlimited), got "
+      << detail::formatValue(b.lens.aperture);
     refuse(s.str());
   }
   choiceOf("CutoffShape", int(b.cutoff.shape), kCutoffShapeCount,
