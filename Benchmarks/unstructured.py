@@ -35,7 +35,8 @@ def density(x, y, z):
 
 
 def set_rho(ds):
-    pts = numpy_support.vtk_to_numpy(ds.GetPoints().GetData()) if ds.GetPoints() else None
+    pts = (numpy_support.vtk_to_numpy(ds.GetPoints().GetData())
+           if hasattr(ds, "GetPoints") and ds.GetPoints() else None)
     if pts is None:
         n = ds.GetNumberOfPoints()
         pts = np.array([ds.GetPoint(i) for i in range(n)])
@@ -90,6 +91,34 @@ def graded():
     return set_rho(app.GetOutput())
 
 
+def blocks():
+    """The image's samples as 4 blocks (quadrants in x and y), the second
+    overlapping the first by 2 cells whose copies it blanks (hidden cells and
+    points), as an overset grid would."""
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet, vtkDataSetAttributes
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+    h = SIDE / (N - 1)
+    half = (N - 1) // 2
+    mb = vtkMultiBlockDataSet()
+    ranges = [((0, half), (0, half)), ((half - 2, N - 1), (0, half)),
+              ((0, half), (half, N - 1)), ((half, N - 1), (half, N - 1))]
+    for b, ((i0, i1), (j0, j1)) in enumerate(ranges):
+        img = vtkImageData()
+        img.SetExtent(i0, i1, j0, j1, 0, N - 1)
+        img.SetSpacing(h, h, h)
+        set_rho(img)
+        if b == 1:  # blank the overlap's cells and its points left of the seam
+            cells = vtkUnsignedCharArray()
+            cells.SetName(vtkDataSetAttributes.GhostArrayName())
+            cells.SetNumberOfTuples(img.GetNumberOfCells())
+            for c in range(img.GetNumberOfCells()):  # cells run x fastest
+                i = i0 + c % (i1 - i0)
+                cells.SetValue(c, vtkDataSetAttributes.HIDDENCELL if i < half else 0)
+            img.GetCellData().AddArray(cells)
+        mb.SetBlock(b, img)
+    return mb
+
+
 def render(source, **kw):
     f = SchlierenImage(Input=source)
     f.Density = ["POINTS", "rho"]
@@ -127,3 +156,20 @@ for name, mesh in (("(b) jittered tetrahedra", tets(0.25)), ("(c) hexahedra grad
     linear, t_l = render(resampled)
     print("%-34s %12.3e %8.2f" % (name + ", reconstructed", rms(smooth), t_s))
     print("%-34s %12.3e %8.2f" % (name + ", Resample To Image", rms(linear), t_l))
+
+# (d) 4 blocks, one overlapping with blanking: the same samples as (a).
+four, t_b = render(producer(blocks()))
+print("%-34s %12.3e %8.2f" % ("(d) 4 blocks, overlap blanked", rms(four), t_b))
+# Lines at the seams: the largest difference, within 2 cells of the seams
+# x = y = SIDE / 2, from the same samples as one unstructured leaf, against
+# that leaf's RMS error everywhere.
+app = vtkAppendFilter()
+app.SetInputData(image(N))
+app.Update()
+one, _ = render(producer(app.GetOutput()))
+u = (np.arange(RES[0]) + 0.5) / RES[0] * SIDE
+near = np.abs(u - 0.5 * SIDE) < 2 * SIDE / (N - 1)
+seam = near[None, :] | near[:, None]
+print("(d) one leaf of the same samples: RMS %.3e; the blocks differ from it by at most %.3e "
+      "within 2 cells of the seams (%.2f of that RMS)"
+      % (rms(one), np.abs(four - one)[seam].max(), np.abs(four - one)[seam].max() / rms(one)))

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace schlierenvtk {
@@ -321,6 +322,10 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
     s.volume.push_back(volume * ls * ls * ls);
     s.value.push_back(n);
   };
+  std::map<std::array<long long, 3>, std::size_t> shared; // point samples by position
+  const double quantum =
+      1e-6 * std::max({this->Grid.hi[0] - this->Grid.lo[0], this->Grid.hi[1] - this->Grid.lo[1],
+                       this->Grid.hi[2] - this->Grid.lo[2]});
   for (const Leaf& leaf : this->Leaves) {
     vtkDataSet* ds = leaf.Data;
     const vtkIdType tuples = leaf.Cells ? ds->GetNumberOfCells() : ds->GetNumberOfPoints();
@@ -369,6 +374,19 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
       ds->GetPoint(static_cast<vtkIdType>(p), x);
       for (int a = 0; a < 3; ++a)
         mean[a] = sides[3 * p + static_cast<std::size_t>(a)] / around[p];
+      // A point that leaves share (their common face) is one sample, standing
+      // for the cells of both: counted twice it would weigh double there.
+      // (Positions to float precision of the data's size: leaves in float
+      // and in double points meet at the same face.)
+      const std::array<long long, 3> key{std::llround((x[0] - centre[0]) / quantum),
+                                         std::llround((x[1] - centre[1]) / quantum),
+                                         std::llround((x[2] - centre[2]) / quantum)};
+      const auto known = shared.find(key);
+      if (known != shared.end()) {
+        s.volume[known->second] += volume[p] * ls * ls * ls;
+        continue;
+      }
+      shared.emplace(key, s.size());
       add(x, mean, volume[p], field.n[p]);
     }
   }
@@ -381,15 +399,16 @@ std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& 
   std::vector<std::uint8_t> covered(nodes, 0), twice(nodes, 0);
   const double ls = this->LengthScale;
   const double* centre = this->Grid.centre;
-  const double *lo = this->Grid.lo, *hi = this->Grid.hi;
-  const double tolerance =
-      1e-6 * std::min({lattice.spacing.x, lattice.spacing.y, lattice.spacing.z}) / ls;
+  const double step = std::min({lattice.spacing.x, lattice.spacing.y, lattice.spacing.z}) / ls;
+  const double tolerance = 1e-6 * step, slack = 1e-4 * step;
   const schlieren::Lattice index(lattice.dims);
   for (const Leaf& leaf : this->Leaves) {
     auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
     locator->SetDataSet(leaf.Data);
     locator->BuildLocator();
     const int maxPoints = std::max(8, leaf.Data->GetMaxCellSize());
+    double box[6];
+    leaf.Data->GetBounds(box);
     vtkSMPThreadLocalObject<vtkGenericCell> cells;
     vtkSMPTools::For(0, static_cast<vtkIdType>(nodes), [&](vtkIdType begin, vtkIdType end) {
       vtkGenericCell* cell = cells.Local();
@@ -398,10 +417,14 @@ std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& 
         const auto ijk = index.ijk(static_cast<std::size_t>(q));
         const schlieren::Vec3 p =
             lattice.worldFromIndex({double(ijk[0]), double(ijk[1]), double(ijk[2])});
-        // The lattice's last nodes lie on the bounds' faces up to round-off.
+        // Nodes on a leaf's faces lie off them by round-off (float points,
+        // the lattice's own spacing): moved onto them, or the locator, which
+        // looks only inside the leaf's bounds, would miss them.
         double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
-        for (int a = 0; a < 3; ++a)
-          x[a] = std::min(std::max(x[a], lo[a]), hi[a]);
+        for (int a = 0; a < 3; ++a) {
+          if (x[a] < box[2 * a] && x[a] > box[2 * a] - slack) x[a] = box[2 * a];
+          if (x[a] > box[2 * a + 1] && x[a] < box[2 * a + 1] + slack) x[a] = box[2 * a + 1];
+        }
         int sub;
         double pcoords[3];
         const vtkIdType c =

@@ -70,13 +70,18 @@ add_test(NAME Python.DiskOutRef
           "${script_dir}/TestDiskOutRef.py" "${plugin}"
           "${PROJECT_SOURCE_DIR}/Data/disk_out_ref.ex2")
 
+# Composite input as one scene: halves of the demo volume as a multiblock.
+add_test(NAME Python.Composite
+  COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
+          "${script_dir}/TestComposite.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/demo_volume.vti")
+
 # Real solver output (rhoCentralFoam tutorials) straight from the OpenFOAM reader.
 add_test(NAME Python.OpenFOAM
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestOpenFOAM.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/openfoam")
 
 set_tests_properties(Python.SchlierenImage Python.ParallelReference Python.Parallel2Ranks
-  Python.DiskOutRef Python.OpenFOAM PROPERTIES TIMEOUT 300 LABELS Python)
+  Python.DiskOutRef Python.OpenFOAM Python.Composite PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.ParallelReference PROPERTIES FIXTURES_SETUP schlieren_parallel)
 set_tests_properties(Python.Parallel2Ranks PROPERTIES FIXTURES_REQUIRED schlieren_parallel)
 
