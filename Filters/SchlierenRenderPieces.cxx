@@ -71,7 +71,10 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
            << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
            << "], not all of the piece and " << schlierenvtk::kGhostLevels
            << " ghost layers it asked for, [" << asked[0] << ", " << asked[1] << "] x [" << asked[2]
-           << ", " << asked[3] << "] x [" << asked[4] << ", " << asked[5] << "]";
+           << ", " << asked[3] << "] x [" << asked[4] << ", " << asked[5]
+           << "]: the filter upstream serves a split of its own (ParaView's Resample To Image "
+              "on several ranks does); give the unstructured data to this filter directly, "
+              "which reconstructs it as one scene, or save the resampled image and read it back";
       throw InvalidInput(what.str());
     }
   }

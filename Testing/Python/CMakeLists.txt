@@ -46,6 +46,13 @@ foreach(ranks 2 3 4)
     FIXTURES_REQUIRED schlieren_distributed)
 endforeach()
 
+# Resample To Image on 2 ranks serves its own split: every rank stops, naming why.
+add_test(NAME Python.ResampleOnRanks
+  COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
+          "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+          "${script_dir}/TestResampleOnRanks.py" "${plugin}")
+set_tests_properties(Python.ResampleOnRanks PROPERTIES TIMEOUT 300 LABELS Python)
+
 # The client-server way: pvpython starts pvserver on 2 ranks and renders there.
 find_program(SCHLIEREN_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
 if(SCHLIEREN_PVSERVER)
