@@ -43,11 +43,7 @@ void reportGaps(const SolidClassification& c, const Scene& scene, const RenderOp
       << " that no cell fills (" << c.gasGapNodes << " nodes) " << (c.gasGaps > 1 ? "are" : "is")
       << " taken as gas, continued smoothly from the flow";
   }
-  s << " (SolidBodies "
-    << (scene.medium.reconstruction.solidBodies == SolidBodies::Automatic ? "Automatic"
-        : scene.medium.reconstruction.solidBodies == SolidBodies::AllGaps ? "All Gaps"
-                                                                          : "None")
-    << ").";
+  s << " (SolidBodies " << solidBodiesName(scene.medium.reconstruction.solidBodies) << ").";
   options.warning(s.str());
 }
 

@@ -351,6 +351,10 @@ const char* modeName(ImagingMode mode) {
   return nameIn(kModeNames, mode);
 }
 
+const char* solidBodiesName(SolidBodies rule) {
+  return nameIn(kSolidBodiesNames, rule);
+}
+
 void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
   printMedium(os, scene.medium, in);
   os << in << "Mode: " << nameIn(kModeNames, scene.mode) << "\n";

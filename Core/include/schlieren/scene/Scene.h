@@ -136,5 +136,7 @@ void printScene(std::ostream& os, const Scene& scene, const std::string& indent)
 
 // The name users see of an imaging mode ("unknown" outside the enumeration).
 const char* modeName(ImagingMode mode);
+// The name users see of a SolidBodies rule ("unknown" outside the enumeration).
+const char* solidBodiesName(SolidBodies rule);
 
 } // namespace schlieren
