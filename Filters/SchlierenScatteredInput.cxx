@@ -78,14 +78,19 @@ vtkDataArray* IBlankArray(vtkDataSet* ds) {
   return nullptr;
 }
 
-// Per cell: volumetric, not hidden or duplicated, and no corner hidden or blanked.
+// Per cell: volumetric, not hidden, duplicated or refined, and no corner hidden
+// or blanked.
 std::vector<char> UsableCells(vtkDataSet* ds) {
   const vtkIdType n = ds->GetNumberOfCells();
   std::vector<char> use(static_cast<std::size_t>(n), 0);
   vtkDataArray* cellGhosts = ds->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
   vtkDataArray* pointGhosts = ds->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
   vtkDataArray* iblank = IBlankArray(ds);
-  const int hiddenCell = vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL;
+  // REFINEDCELL: an AMR level's cells that a finer level covers (VTK's AMR
+  // blanking); vtkUniformGrid hides them, the same cells as any other leaf
+  // type must be left out too.
+  const int hiddenCell = vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL |
+                         vtkDataSetAttributes::REFINEDCELL;
   auto ids = vtkSmartPointer<vtkIdList>::New();
   for (vtkIdType c = 0; c < n; ++c) {
     if (vtkCellTypes::GetDimension(static_cast<unsigned char>(ds->GetCellType(c))) != 3) continue;

@@ -4,8 +4,9 @@
 // blocks of a multiblock or partitioned dataset) as one scene of scattered
 // samples, which the core reconstructs on a lattice (schlieren/medium/
 // ScatteredFit.h). Surface leaves (boundary patches) bend no light and are
-// left out; blanked cells (vtkGhostType hidden or duplicate cells, hidden
-// points, a PLOT3D IBlank of 0) take no part. Internal to the filter.
+// left out; blanked cells (vtkGhostType hidden, duplicate or refined cells,
+// the last an AMR level's that a finer level covers; hidden points, a PLOT3D
+// IBlank of 0) take no part. Internal to the filter.
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 

@@ -82,13 +82,19 @@ add_test(NAME Python.Composite
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestComposite.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/demo_volume.vti")
 
+# vtkOverlappingAMR through the composite route: ParaView's AMR pulse source
+# and 2-level hierarchies (the finest data wins; a level with no grid).
+add_test(NAME Python.AMR
+  COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
+          "${script_dir}/TestAMR.py" "${plugin}")
+
 # Real solver output (rhoCentralFoam tutorials) straight from the OpenFOAM reader.
 add_test(NAME Python.OpenFOAM
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestOpenFOAM.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/openfoam")
 
 set_tests_properties(Python.SchlierenImage Python.ParallelReference Python.Parallel2Ranks
-  Python.DiskOutRef Python.OpenFOAM Python.Composite PROPERTIES TIMEOUT 300 LABELS Python)
+  Python.DiskOutRef Python.OpenFOAM Python.Composite Python.AMR PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.ParallelReference PROPERTIES FIXTURES_SETUP schlieren_parallel)
 set_tests_properties(Python.Parallel2Ranks PROPERTIES FIXTURES_REQUIRED schlieren_parallel)
 

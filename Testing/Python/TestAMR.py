@@ -1,0 +1,270 @@
+"""pvpython test of vtkOverlappingAMR input through the composite route: every
+level's grids are leaves of one scene, the coarse cells that a finer level
+covers are blanked (vtkGhostType hidden cells, as VTK's AMR sources and
+readers set them: REFINEDCELL) and take no part.
+
+    pvpython --force-offscreen-rendering TestAMR.py <Schlieren.so>
+
+Checks: ParaView's AMR Gaussian Pulse Source, through a Calculator, renders
+within 1.3 x the error of its formula on a uniform image at the fine spacing,
+and its covered coarse cells are the blanked ones (vtkGhostType REFINEDCELL);
+on a 2-level hierarchy (ratio 2) the finest data wins where levels overlap
+(covered coarse cells given a wrong density change no bit of the film, and do
+once unblanked; the levels as plain image leaves of a multiblock, which do
+not hide refined cells themselves, give the same film to the bit); the
+hierarchy's film is within its measured error of the analytic field's, and
+its error at the level boundary within a bound; no gap is taken for a solid
+body; a level with no grid, or no grid at all, renders the rest or is
+refused by name, never a crash. Exits non-zero on failure.
+"""
+
+import sys
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import (vtkAMRBox, vtkAMRUtilities, vtkDataSetAttributes,
+                                           vtkImageData, vtkMultiBlockDataSet, vtkOverlappingAMR,
+                                           vtkUniformGrid)
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok     " if ok else "FAILED ") + what)
+    if not ok:
+        failures.append(what)
+
+
+LoadPlugin(sys.argv[1], ns=globals())
+SIDE = 0.1  # m
+NC = 32  # coarse cells per side
+RES = [96, 96]
+HF = SIDE / (2 * NC)  # the fine level's spacing
+FINE_LO, FINE_CELLS = [NC // 2] * 3, [NC] * 3  # the middle half, in fine cells
+
+
+def density(x, y, z):
+    r2 = (x - 0.5 * SIDE) ** 2 + (y - 0.5 * SIDE) ** 2 + (z - 0.5 * SIDE) ** 2
+    return 1.2 + 0.6 * np.exp(-r2 / (2 * (0.12 * SIDE) ** 2))
+
+
+def grid(lo, cells, h, rho):
+    g = vtkUniformGrid()
+    g.SetDimensions(cells[0] + 1, cells[1] + 1, cells[2] + 1)
+    g.SetOrigin(lo[0] * h, lo[1] * h, lo[2] * h)
+    g.SetSpacing(h, h, h)
+    c = [(lo[a] + np.arange(cells[a]) + 0.5) * h for a in range(3)]
+    z, y, x = np.meshgrid(c[2], c[1], c[0], indexing="ij")
+    a = numpy_support.numpy_to_vtk(rho(x, y, z).ravel(), deep=True)
+    a.SetName("rho")
+    g.GetCellData().AddArray(a)
+    return g
+
+
+def hierarchy(coarse_rho=density, fine=True, blank=True, level_count=2):
+    """NC^3 coarse cells over the cube, and (fine) the middle half at twice
+    the resolution; coarse_rho gives the coarse level's values."""
+    h = SIDE / NC
+    amr = vtkOverlappingAMR()
+    amr.Initialize(level_count, [1] * level_count)
+    amr.SetOrigin([0, 0, 0])
+    for level in range(level_count):
+        amr.SetSpacing(level, [h / 2 ** level] * 3)
+        amr.SetRefinementRatio(level, 2)
+    amr.SetAMRBox(0, 0, vtkAMRBox([0, 0, 0], [NC - 1] * 3))
+    amr.SetDataSet(0, 0, grid([0, 0, 0], [NC] * 3, h, coarse_rho))
+    if level_count > 1:
+        hi = [FINE_LO[a] + FINE_CELLS[a] - 1 for a in range(3)]
+        amr.SetAMRBox(1, 0, vtkAMRBox(FINE_LO, hi))
+        if fine:
+            amr.SetDataSet(1, 0, grid(FINE_LO, FINE_CELLS, HF, density))
+    if blank:
+        vtkAMRUtilities.BlankCells(amr)
+    return amr
+
+
+def image(n):
+    img = vtkImageData()
+    img.SetDimensions(n, n, n)
+    h = SIDE / (n - 1)
+    img.SetSpacing(h, h, h)
+    xs = np.arange(n) * h
+    z, y, x = np.meshgrid(xs, xs, xs, indexing="ij")
+    rho = numpy_support.numpy_to_vtk(density(x, y, z).ravel(), deep=True)
+    rho.SetName("rho")
+    img.GetPointData().AddArray(rho)
+    return img
+
+
+def producer(data):
+    p = PVTrivialProducer()
+    p.GetClientSideObject().SetOutput(data)
+    return p
+
+
+def film(source, association="CELLS", array="rho", budget=None, screen=0.5):
+    f = SchlierenImage(Input=source)
+    f.Density = [association, array]
+    f.ScreenDistance = screen
+    f.ImageResolution = RES
+    f.UpdatePipeline()
+    out = servermanager.Fetch(f)
+    irradiance = out.GetPointData().GetArray("Irradiance") if out else None
+    if irradiance is not None and budget is not None:
+        b = out.GetFieldData().GetArray("PowerBudget")
+        budget.extend(b.GetValue(k) for k in range(b.GetNumberOfValues()))
+    Delete(f)
+    if irradiance is None:
+        return None
+    return numpy_support.vtk_to_numpy(irradiance).astype(np.float64).reshape(RES[1], RES[0])
+
+
+# ParaView's AMR source: its covered coarse cells are hidden cells.
+pulse = AMRGaussianPulseSource()
+density_of_pulse = Calculator(Input=pulse)
+density_of_pulse.AttributeType = "Cell Data"
+density_of_pulse.ResultArrayName = "rho"
+density_of_pulse.Function = '1.2 + 0.5*"Gaussian-Pulse"'
+density_of_pulse.UpdatePipeline()
+data = density_of_pulse.GetClientSideObject().GetOutputDataObject(0)
+check(data.IsA("vtkOverlappingAMR") and data.GetNumberOfLevels() == 2,
+      "the pulse source gives a 2-level vtkOverlappingAMR (%s)" % data.GetClassName())
+coarse = data.GetDataSet(0, 0)
+ghosts = numpy_support.vtk_to_numpy(coarse.GetCellData().GetArray("vtkGhostType"))
+hidden = int(np.count_nonzero(ghosts & vtkDataSetAttributes.REFINEDCELL))
+fine_cells = sum(data.GetDataSet(1, k).GetNumberOfCells() for k in range(data.GetNumberOfDataSets(1)))
+check(hidden * 8 == fine_cells,
+      "its refined coarse cells are those the fine level covers (%d coarse, %d fine)"
+      % (hidden, fine_cells))
+pulse_film = film(density_of_pulse, screen=10)  # its domain is 2.5 m wide
+# Against the source's own formula (amplitude exp(-sum (x - x0)^2 / w^2),
+# evaluated at cell centres; checked at the peak cell) on an image 4x
+# finer than the fine level over the same bounds, against the same formula on
+# an image at the fine level's spacing. The pulse is 1 coarse cell wide: both
+# are far from it, the question is whether the hierarchy does worse.
+b = [0.0] * 6
+data.GetBounds(b)
+
+
+def pulse_image(n):
+    """The source's formula on n^3 points over its bounds."""
+    img = vtkImageData()
+    img.SetDimensions(n, n, n)
+    img.SetOrigin(b[0], b[2], b[4])
+    img.SetSpacing(*[(b[2 * a + 1] - b[2 * a]) / (n - 1) for a in range(3)])
+    axes = [b[2 * a] + np.arange(n) * (b[2 * a + 1] - b[2 * a]) / (n - 1) for a in range(3)]
+    pz, py, px = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+    values = 1.2 + 0.5 * 0.5 * np.exp(-(px ** 2 + py ** 2 + pz ** 2) / 0.5 ** 2)
+    rho = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
+    rho.SetName("rho")
+    img.GetPointData().AddArray(rho)
+    return img
+
+
+peak = numpy_support.vtk_to_numpy(data.GetDataSet(1, 1).GetCellData().GetArray("rho")).max()
+check(abs(peak - (1.2 + 0.25 * np.exp(-3 * 0.125 ** 2 / 0.25))) < 1e-12,
+      "the source's formula gives its peak cell (%.6f)" % peak)
+analytic_film = film(producer(pulse_image(41)), "POINTS", screen=10)
+pulse_uniform = film(producer(pulse_image(11)), "POINTS", screen=10)  # the fine level's spacing
+ok = pulse_film is not None and analytic_film is not None
+correlation = np.corrcoef(pulse_film.ravel(), analytic_film.ravel())[0, 1] if ok else 0
+rms_pulse = float(np.sqrt(np.mean((pulse_film - analytic_film) ** 2))) if ok else np.inf
+rms_uniform_pulse = float(np.sqrt(np.mean((pulse_uniform - analytic_film) ** 2)))
+print("pulse uniform at the fine spacing: RMS %.3e, correlation %.3f" % (rms_uniform_pulse,
+      np.corrcoef(pulse_uniform.ravel(), analytic_film.ravel())[0, 1]))
+print("pulse: contrast %.3e, analytic contrast %.3e, RMS difference %.3e, correlation %.3f"
+      % (pulse_film.std() if ok else 0, analytic_film.std() if ok else 0, rms_pulse, correlation))
+# Measured: RMS 1.05e-3 against the uniform image's 1.01e-3 (1.04 x).
+check(ok and pulse_film.std() > 2e-4 and rms_pulse < 1.3 * rms_uniform_pulse,
+      "the pulse renders, within 1.3 x the error of the same field on a uniform image at the fine "
+      "spacing (%.2f x; correlation %.3f)" % (rms_pulse / rms_uniform_pulse, correlation))
+
+# The finest data wins: covered coarse cells with a wrong density change nothing.
+budget = []
+right = film(producer(hierarchy()), budget=budget)
+wrong = film(producer(hierarchy(coarse_rho=lambda x, y, z: density(x, y, z) + 0.5)))
+wrong_inside = lambda x, y, z: np.where(  # noqa: E731
+    np.all([(c > FINE_LO[0] * HF) & (c < (FINE_LO[0] + FINE_CELLS[0]) * HF) for c in (x, y, z)],
+           axis=0), 3.0, density(x, y, z))
+covered_wrong = film(producer(hierarchy(coarse_rho=wrong_inside)))
+check(right is not None and np.array_equal(right, covered_wrong),
+      "covered coarse cells given a wrong density change no bit of the film")
+unblanked = film(producer(hierarchy(coarse_rho=wrong_inside, blank=False)))
+check(unblanked is not None and np.abs(unblanked - right).max() > 0.1,
+      "unblanked, the same wrong cells show (largest change %.3f)"
+      % (np.abs(unblanked - right).max() if unblanked is not None else 0))
+
+def image_leaves(amr):
+    """The hierarchy's grids as vtkImageData leaves of a multiblock, ghost arrays kept."""
+    mb = vtkMultiBlockDataSet()
+    for level in range(amr.GetNumberOfLevels()):
+        for k in range(amr.GetNumberOfDataSets(level)):
+            leaf = vtkImageData()
+            leaf.DeepCopy(amr.GetDataSet(level, k))
+            mb.SetBlock(mb.GetNumberOfBlocks(), leaf)
+    return mb
+
+
+as_images = film(producer(image_leaves(hierarchy(coarse_rho=wrong_inside))))
+check(as_images is not None and np.array_equal(as_images, right),
+      "the levels as image leaves of a multiblock, refined cells marked, give the same film")
+check(wrong is not None and np.abs(wrong - right).max() > 1e-3,
+      "a change outside the fine level shows (largest change %.4f)"
+      % (np.abs(wrong - right).max() if wrong is not None else 0))
+check(len(budget) == 6 and budget[3] == 0.0,
+      "no gap at the level boundary is taken for a solid body (blocked %s)"
+      % (budget[3] if budget else None))
+
+# Against the analytic field (a 3x finer image than the fine level): the
+# hierarchy's error, and the largest within 3 fine cells of the level
+# boundary (the fine box's outline on the film) against the RMS elsewhere.
+# Measured: RMS 9.8e-5 (the same field on a uniform image at the fine
+# spacing: 8.1e-6), the boundary's largest 5.9e-4, 11.4 x the RMS elsewhere:
+# the level boundary draws a line (one lattice, fitted across a jump in the
+# samples' spacing); the bounds hold that, not less.
+truth = film(producer(image(6 * NC + 1)), "POINTS")
+uniform = film(producer(image(2 * NC + 1)), "POINTS")
+u = (np.arange(RES[0]) + 0.5) / RES[0] * SIDE
+b0, b1 = FINE_LO[0] * HF, (FINE_LO[0] + FINE_CELLS[0]) * HF
+across = (u > b0 - 3 * HF) & (u < b1 + 3 * HF)
+edge = (np.abs(u - b0) < 3 * HF) | (np.abs(u - b1) < 3 * HF)
+band = (edge[None, :] & across[:, None]) | (edge[:, None] & across[None, :])
+error = np.abs(right - truth)
+rms = float(np.sqrt(np.mean(error ** 2)))
+rms_uniform = float(np.sqrt(np.mean((uniform - truth) ** 2)))
+rms_elsewhere = float(np.sqrt(np.mean(error[~band] ** 2)))
+print("hierarchy RMS %.3e, uniform at the fine spacing %.3e; at the level boundary %.3e, "
+      "elsewhere RMS %.3e (ratio %.2f)" % (rms, rms_uniform, error[band].max(), rms_elsewhere,
+                                           error[band].max() / rms_elsewhere))
+check(rms < 1.5e-4, "the hierarchy's film within 1.5e-4 RMS of the analytic field's (%.3e)" % rms)
+check(error[band].max() < 16 * rms_elsewhere,
+      "at the level boundary within 16 x the RMS elsewhere (%.2f)" % (error[band].max() / rms_elsewhere))
+
+# Bad input: a level without its grid renders the rest; no grid at all is refused.
+coarse_only = film(producer(hierarchy(level_count=1)))
+no_fine = film(producer(hierarchy(fine=False, blank=False)))
+check(no_fine is not None and np.array_equal(no_fine, coarse_only),
+      "a level without its grid renders the coarse level alone, as a 1-level hierarchy does")
+no_blocks = vtkOverlappingAMR()
+no_blocks.Initialize(2, [1, 0])
+no_blocks.SetOrigin([0, 0, 0])
+no_blocks.SetSpacing(0, [SIDE / NC] * 3)
+no_blocks.SetSpacing(1, [HF] * 3)
+no_blocks.SetAMRBox(0, 0, vtkAMRBox([0, 0, 0], [NC - 1] * 3))
+no_blocks.SetDataSet(0, 0, grid([0, 0, 0], [NC] * 3, SIDE / NC, density))
+level_film = film(producer(no_blocks))
+check(level_film is not None and np.array_equal(level_film, coarse_only),
+      "a level of no blocks renders the coarse level alone")
+empty = vtkOverlappingAMR()
+empty.Initialize(2, [1, 0])
+empty.SetOrigin([0, 0, 0])
+empty.SetSpacing(0, [SIDE / NC] * 3)
+empty.SetSpacing(1, [HF] * 3)
+check(film(producer(empty)) is None, "a hierarchy holding no grid is refused")
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")
