@@ -6,8 +6,12 @@ wall; each rendered as a shadowgraph at 0.5 m, against the same field on a
 reconstruction (moving least squares, then the spline) and, for comparison,
 through Resample To Image (linear) at the same lattice. Prints RMS errors in
 units of the undisturbed irradiance, and the largest within 2 cells of a
-tetrahedral block boundary against the RMS elsewhere. Figures only: nothing
-is asserted.
+tetrahedral block boundary against the RMS elsewhere. (e) a 2-level
+vtkOverlappingAMR (ratio 2, the fine level over the middle half or quarter,
+cell data) against the same reference, with the largest error within 3 fine
+cells of the level boundary against the RMS elsewhere, on the automatic
+lattice and on lattices at the fine and the coarse spacing. Figures only:
+nothing is asserted.
 
     pvpython --force-offscreen-rendering Benchmarks/unstructured.py <Schlieren.so>
 """
@@ -119,9 +123,9 @@ def blocks():
     return mb
 
 
-def render(source, **kw):
+def render(source, association="POINTS", **kw):
     f = SchlierenImage(Input=source)
-    f.Density = ["POINTS", "rho"]
+    f.Density = [association, "rho"]
     f.ScreenDistance = 0.5
     f.ImageResolution = RES
     for k, v in kw.items():
@@ -173,3 +177,62 @@ seam = near[None, :] | near[:, None]
 print("(d) one leaf of the same samples: RMS %.3e; the blocks differ from it by at most %.3e "
       "within 2 cells of the seams (%.2f of that RMS)"
       % (rms(one), np.abs(four - one)[seam].max(), np.abs(four - one)[seam].max() / rms(one)))
+
+
+def amr(fine_lo, fine_cells):
+    """N - 1 coarse cells per side over the cube, the fine level (twice the
+    resolution) over the box given in fine cells, blanked as VTK blanks AMR."""
+    from vtkmodules.vtkCommonDataModel import vtkAMRBox, vtkAMRUtilities, vtkOverlappingAMR
+    from vtkmodules.vtkCommonDataModel import vtkUniformGrid
+
+    def level(lo, cells, h):
+        g = vtkUniformGrid()
+        g.SetDimensions(*[c + 1 for c in cells])
+        g.SetOrigin(*[i * h for i in lo])
+        g.SetSpacing(h, h, h)
+        c = [(lo[a] + np.arange(cells[a]) + 0.5) * h for a in range(3)]
+        z, y, x = np.meshgrid(c[2], c[1], c[0], indexing="ij")
+        rho = numpy_support.numpy_to_vtk(density(x, y, z).ravel(), deep=True)
+        rho.SetName("rho")
+        g.GetCellData().AddArray(rho)
+        return g
+
+    nc, h = N - 1, SIDE / (N - 1)
+    a = vtkOverlappingAMR()
+    a.Initialize(2, [1, 1])
+    a.SetOrigin([0, 0, 0])
+    a.SetSpacing(0, [h] * 3)
+    a.SetSpacing(1, [h / 2] * 3)
+    a.SetRefinementRatio(0, 2)
+    a.SetAMRBox(0, 0, vtkAMRBox([0, 0, 0], [nc - 1] * 3))
+    a.SetDataSet(0, 0, level([0, 0, 0], [nc] * 3, h))
+    a.SetAMRBox(1, 0, vtkAMRBox(fine_lo, [fine_lo[k] + fine_cells[k] - 1 for k in range(3)]))
+    a.SetDataSet(1, 0, level(fine_lo, fine_cells, h / 2))
+    vtkAMRUtilities.BlankCells(a)
+    return a
+
+
+# (e) AMR. The same field on a uniform image at the fine spacing first.
+hf = SIDE / (2 * (N - 1))
+fine_uniform, t_fu = render(producer(image(2 * (N - 1) + 1)))
+print("(e) uniform image at the AMR's fine spacing (%d^3): RMS %.3e, %.2f s"
+      % (2 * (N - 1) + 1, rms(fine_uniform), t_fu))
+for name, lo, cells in (("middle half", [(N - 1) // 2] * 3, [N - 1] * 3),
+                        ("middle quarter", [3 * (N - 1) // 4] * 3, [(N - 1) // 2] * 3)):
+    b0, b1 = lo[0] * hf, (lo[0] + cells[0]) * hf
+    across = (u > b0 - 3 * hf) & (u < b1 + 3 * hf)
+    edge = (np.abs(u - b0) < 3 * hf) | (np.abs(u - b1) < 3 * hf)
+    band = (edge[None, :] & across[:, None]) | (edge[:, None] & across[None, :])
+    coarse = (N - 1) ** 3 - (cells[0] // 2) ** 3
+    print("(e) fine level over the %s: %d coarse + %d fine samples" % (name, coarse, cells[0] ** 3))
+    for label, spacing in (("automatic", 0.0), ("fine", hf), ("coarse", 2 * hf)):
+        film, t = render(producer(amr(lo, cells)), "CELLS", ReconstructionSpacing=spacing)
+        err = np.abs(film - reference)
+        elsewhere = float(np.sqrt(np.mean(err[~band] ** 2)))
+        print("    lattice %-9s RMS %.3e (%.1f x the fine image's), at the level boundary %.3e "
+              "= %.1f x the RMS elsewhere, %.2f s"
+              % (label, rms(film), rms(film) / rms(fine_uniform), err[band].max(),
+                 err[band].max() / elsewhere, t))
+    err = np.abs(fine_uniform - reference)
+    print("    the fine image in the same band: %.1f x its RMS elsewhere"
+          % (err[band].max() / np.sqrt(np.mean(err[~band] ** 2))))
