@@ -173,7 +173,34 @@ TEST(RenderScene, SaysWhenAModeDoesNotRefineItsBeams) {
       expectMentions(said[0], {"BeamRefinement", "Interferometry", "BeamSubdivision"});
       expectMentions(said[1], {"fringes are aliased", "ImageResolution"});
     } else {
-      EXPECT_TRUE(said.empty());
+      // The default ScreenDistance 0: a uniform film, and why.
+      ASSERT_EQ(1u, said.size());
+      expectMentions(said[0], {"less than one grey level", "ScreenDistance 0"});
     }
   }
+}
+
+// A film that shows nothing says why: at ScreenDistance 0, where no shadow
+// forms; elsewhere, an index that barely varies (normalised solver units).
+// One that shows the flow says nothing.
+TEST(RenderScene, SaysWhenTheFilmIsUniform) {
+  const UniformGrid g = bumpGrid();
+  auto warnings = [&](double screen, double scale) {
+    std::vector<double> n = bumpSamples(g);
+    for (double& v : n)
+      v = 1.0 + (v - 1.0) * scale;
+    VectorSource source(n, g, false);
+    Scene scene;
+    scene.imageResolution = {32, 32};
+    scene.screenDistance = screen;
+    std::vector<std::string> said;
+    RenderOptions options;
+    options.warn = [&](const std::string& s) { said.push_back(s); };
+    renderScene(scene, source, options);
+    return said;
+  };
+  const auto weak = warnings(1.0, 1e-6);
+  ASSERT_EQ(1u, weak.size());
+  expectMentions(weak[0], {"less than one grey level", "normalised units", "GasConstant"});
+  EXPECT_TRUE(warnings(1.0, 1.0).empty());
 }

@@ -10,6 +10,9 @@
 #include "schlieren/support/Error.h"
 #include "support/Describe.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <sstream>
 
 namespace schlieren {
@@ -95,6 +98,36 @@ inline void warnOfUnrefinedBeams(const Scene& scene, const ShadowgraphImage& ima
   options.warning(s.str());
 }
 
+// A film whose lit pixels' irradiance varies by less than one grey level of
+// 256 over its grey range (standard deviation) shows nothing: say why it likely is (the
+// first Apply's ScreenDistance 0, or an index that barely varies, as
+// normalised solver units give).
+inline void warnIfUniform(const Scene& scene, const ShadowgraphImage& image,
+                          const RenderOptions& options) {
+  double sum = 0, sum2 = 0, count = 0;
+  // Pixels no light reaches (a solid body's shadow, a dark field) are left
+  // out: a body's black outline is no sign that the flow shows.
+  for (double v : image.irradiance)
+    if (std::isfinite(v) && v != 0) sum += v, sum2 += v * v, ++count;
+  if (!(count > 1)) return;
+  const double mean = sum / count, sd = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+  const std::array<double, 2> grey = greyRange(scene);
+  if (!(sd * 256.0 < grey[1] - grey[0])) return;
+  std::ostringstream s;
+  s << "The film shows almost nothing: its lit pixels' irradiance varies by " << sd
+    << " (standard deviation), less than one grey level of 256 over " << grey[0] << " .. "
+    << grey[1] << ". ";
+  if (scene.mode == ImagingMode::Shadowgraph && scene.screenDistance == 0)
+    s << "A shadowgraph at ScreenDistance 0 lies on the volume's mid-plane, where no shadow has "
+         "formed yet: set ScreenDistance (m) to the film's distance from it (shadows grow with "
+         "it).";
+  else
+    s << "The refractive index barely varies: check the density's units. A solver in "
+         "normalised units (p and T of order 1) needs that system's GasConstant with Ideal Gas, "
+         "or a GladstoneDaleCoefficient for its density; check LengthScale too.";
+  options.warning(s.str());
+}
+
 template <class M, class Mode>
 void renderIn(const M& medium, const ShadowgraphConfig& config, Mode&& mode, const Scene& scene,
               const RenderOptions& options, ProgressObserver* progress, RenderOutputs& out) {
@@ -142,6 +175,7 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
     warnOfUnrefinedBeams(scene, out.image, options);
     warnOfFailedLight(scene, out.image, options);
     warnOfAliasedFringes(scene, out.image, options);
+    warnIfUniform(scene, out.image, options);
   }
   return out;
 }
