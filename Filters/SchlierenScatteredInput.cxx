@@ -18,6 +18,7 @@
 #include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkStructuredGrid.h"
+#include "vtkTetra.h"
 
 #include "schlieren/support/Error.h"
 
@@ -120,15 +121,7 @@ double CellVolume(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
     double p[4][3];
     for (int k = 0; k < 4; ++k)
       tets->GetPoint(t + k, p[k]);
-    double e[3][3];
-    for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c)
-        e[a][c] = p[a + 1][c] - p[0][c];
-    }
-    v += std::fabs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                   e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                   e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
-         6.0;
+    v += std::fabs(vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]));
   }
   return v;
 }
@@ -194,11 +187,8 @@ std::string OverlapWarning(const schlieren::Lattice& index,
 
 } // namespace
 
-bool IsScattered(vtkDataObject* input) {
-  return input && !IsStructured(input) && !SoleStructuredLeaf(input);
-}
-
-vtkDataSet* SoleStructuredLeaf(vtkDataObject* input) {
+vtkDataSet* StructuredGrid(vtkDataObject* input) {
+  if (IsStructured(input)) return vtkDataSet::SafeDownCast(input);
   if (!vtkCompositeDataSet::SafeDownCast(input)) return nullptr;
   vtkDataSet* sole = nullptr;
   int volumetric = 0;

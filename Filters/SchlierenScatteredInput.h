@@ -23,14 +23,11 @@ class vtkDataSet;
 
 namespace schlierenvtk {
 
-// Whether `input` goes through the scattered route: anything but an image,
-// rectilinear or structured grid (a composite holding one of those alone is
-// handed on as that grid: see SoleStructuredLeaf).
-bool IsScattered(vtkDataObject* input);
-
-// A composite whose only volumetric leaf is an image, rectilinear or
-// structured grid: that leaf; else null.
-vtkDataSet* SoleStructuredLeaf(vtkDataObject* input);
+// The grid `input` is traced as directly: the input itself if it is an image,
+// rectilinear or structured grid, the leaf of a composite whose only
+// volumetric leaf is one; else null, and the input goes through the
+// scattered route (ScatteredInput).
+vtkDataSet* StructuredGrid(vtkDataObject* input);
 
 class ScatteredInput final : public schlieren::SceneInput {
 public:

@@ -458,10 +458,10 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
                                          vtkInformationVector** inputVector,
                                          vtkInformationVector* outputVector) {
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
-  vtkDataSet* input = vtkDataSet::SafeDownCast(inputObject);
-  if (vtkDataSet* sole = schlierenvtk::SoleStructuredLeaf(inputObject)) {
-    input = sole; // a composite of one grid: traced as that grid
-  }
+  // A composite of one grid is traced as that grid; other inputs that are
+  // no such grid are reconstructed (SchlierenScatteredInput.h).
+  vtkDataSet* const structured = schlierenvtk::StructuredGrid(inputObject);
+  vtkDataSet* input = structured ? structured : vtkDataSet::SafeDownCast(inputObject);
   vtkInformation* filmInfo = outputVector->GetInformationObject(0);
   vtkImageData* film = vtkImageData::GetData(outputVector, 0);
   // Not generated (see ProcessRequest): left as it is, for the executive.
@@ -499,7 +499,7 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: " << reason
                                                                                        << ".");
   }
-  if (schlierenvtk::IsScattered(inputObject)) {
+  if (inputObject && !structured) {
     return schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
       schlierenvtk::RenderScattered(
           this, this->Internal->Scene, inputObject,

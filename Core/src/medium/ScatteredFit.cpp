@@ -105,12 +105,10 @@ struct Bins {
   std::vector<std::size_t> sample;
 };
 
-// Node index range [lo, hi] per axis that sample i's support box covers;
-// false if it covers none.
-bool coveredNodes(const ScatteredSamples& s, std::size_t i, const UniformGrid& g, long lo[3],
-                  long hi[3]) {
-  double reach[3];
-  sampleReach(s, i, reach);
+// Node index range [lo, hi] per axis that sample i's support box (its
+// half-axes `reach`) covers; false if it covers none.
+bool coveredNodes(const ScatteredSamples& s, std::size_t i, const double reach[3],
+                  const UniformGrid& g, long lo[3], long hi[3]) {
   for (int a = 0; a < 3; ++a) {
     const double p = (s.position[3 * i + std::size_t(a)] - g.origin[a]) / g.spacing[a];
     const double r = reach[a] / g.spacing[a];
@@ -122,14 +120,14 @@ bool coveredNodes(const ScatteredSamples& s, std::size_t i, const UniformGrid& g
   return true;
 }
 
-Bins binSamples(const ScatteredSamples& s, const UniformGrid& g) {
+Bins binSamples(const ScatteredSamples& s, const std::vector<double>& reach, const UniformGrid& g) {
   Bins bins;
   for (int a = 0; a < 3; ++a)
     bins.lattice.dims[std::size_t(a)] = (std::size_t(g.dims[std::size_t(a)]) + kBin - 1) / kBin;
   std::vector<std::size_t> count(bins.lattice.count() + 1, 0);
   auto forBins = [&](std::size_t i, auto&& act) {
     long lo[3], hi[3];
-    if (!coveredNodes(s, i, g, lo, hi)) return;
+    if (!coveredNodes(s, i, &reach[3 * i], g, lo, hi)) return;
     for (long k = lo[2] / long(kBin); k <= hi[2] / long(kBin); ++k)
       for (long j = lo[1] / long(kBin); j <= hi[1] / long(kBin); ++j)
         for (long b = lo[0] / long(kBin); b <= hi[0] / long(kBin); ++b)
@@ -265,14 +263,15 @@ LatticeFit fitOnLattice(const ScatteredSamples& s, const UniformGrid& g,
                         const ExecutionSettings& ex, ProgressObserver* progress) {
   s.validate();
   g.validate();
-  const Bins bins = binSamples(s, g);
-  std::vector<double> inverseReach(3 * s.size());
+  // Each sample's reach once: the bins and the weights both read it.
+  std::vector<double> reach(3 * s.size()), inverseReach(3 * s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    double reach[3];
-    sampleReach(s, i, reach);
-    for (int a = 0; a < 3; ++a)
-      inverseReach[3 * i + std::size_t(a)] = 1.0 / reach[a];
+    sampleReach(s, i, &reach[3 * i]);
+    for (std::size_t a = 0; a < 3; ++a)
+      inverseReach[3 * i + a] = 1.0 / reach[3 * i + a];
   }
+  const Bins bins = binSamples(s, reach, g);
+  reach = {};
   double reference = 0;
   for (double v : s.value)
     reference += v;

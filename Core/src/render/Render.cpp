@@ -60,11 +60,9 @@ RenderOutputs renderUniform(const Scene& scene, const SampleGrid& grid, std::vec
 RenderOutputs renderCurvilinear(const Scene& scene, SampleGrid& grid, std::vector<double> n,
                                 double ambient, const ResolvedScene& plan,
                                 const RenderOptions& options, ProgressObserver* progress) {
-  if (scene.medium.upsampling > 1 || scene.medium.gradient != GradientMethod::SplineDerivative) {
-    options.warning("Upsampling and the Finite Difference and Spectral gradients apply to "
-                    "uniform grids; this " +
-                    grid.kind + " is curvilinear and uses the spline derivative as it is.");
-  }
+  detail::warnOfUniformGridOptions(scene, options,
+                                   "this " + grid.kind +
+                                       " is curvilinear and uses the spline derivative as it is.");
   std::unique_ptr<CurvilinearMedium> medium;
   try {
     medium = std::make_unique<CurvilinearMedium>(grid.dims, grid.points.data(), grid.points.size(),

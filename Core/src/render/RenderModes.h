@@ -98,10 +98,21 @@ inline void warnOfUnrefinedBeams(const Scene& scene, const ShadowgraphImage& ima
   options.warning(s.str());
 }
 
+// Upsampling and the gradients other than the spline derivative need a
+// uniform grid's samples; a medium built otherwise says it ignores them and
+// `how` it is traced instead.
+inline void warnOfUniformGridOptions(const Scene& scene, const RenderOptions& options,
+                                     const std::string& how) {
+  if (scene.medium.upsampling > 1 || scene.medium.gradient != GradientMethod::SplineDerivative)
+    options.warning("Upsampling and the Finite Difference and Spectral gradients apply to "
+                    "uniform grids; " +
+                    how);
+}
+
 // A film whose lit pixels' irradiance varies by less than one grey level of
-// 256 over its grey range (standard deviation) shows nothing: say why it likely is (the
-// first Apply's ScreenDistance 0, or an index that barely varies, as
-// normalised solver units give).
+// 256 over its grey range (standard deviation) shows nothing: say why it
+// likely is (the first Apply's ScreenDistance 0, or an index that barely
+// varies, as normalised solver units give).
 inline void warnIfUniform(const Scene& scene, const ShadowgraphImage& image,
                           const RenderOptions& options) {
   double sum = 0, sum2 = 0, count = 0;

@@ -103,13 +103,12 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
               "reconstructing the " + grid.kind + " on a lattice of " + latticeText(grid.grid) +
                   " nodes (ReconstructionSpacing)");
   const ResolvedScene plan = planScene(scene, grid, input);
-  if (scene.medium.upsampling > 1 || scene.medium.gradient != GradientMethod::SplineDerivative) {
-    options.warning("Upsampling and the Finite Difference and Spectral gradients apply to "
-                    "uniform grids; the " +
-                    grid.kind +
-                    " is reconstructed on its own lattice (ReconstructionSpacing) "
-                    "and traced with the spline derivative.");
-  }
+  warnOfUniformGridOptions(scene, options,
+                           "the " + grid.kind +
+                               " is reconstructed on its own lattice (ReconstructionSpacing) "
+                               "and traced with the spline derivative.");
+  // The covering's warning replaces the samples' (said above).
+  warning.clear();
   const std::vector<std::uint8_t> covered = input.covered(grid.grid, warning);
   if (!warning.empty()) options.warning(warning);
   ProgressSpan fitting(progress, 0.0, 0.08);
@@ -123,7 +122,8 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
   const SolidClassification gaps =
       classifyGaps(grid.dims, covered, scene.medium.reconstruction.solidBodies, scene.viewAxis / 2);
   reportGaps(gaps, scene, options);
-  if (fit.unreached > 0) fillMaskedSamples(grid.dims, fit.reached.data(), fit.values.data());
+  if (fit.unreached > 0)
+    fillMaskedSamples(grid.dims, fit.reached.data(), fit.values.data(), plan.config.execution);
   fit.reached = {};
   const double ambient = boundaryMeanIndex(fit.values.data(), grid.dims);
   auto spline = std::make_unique<SplineMedium<float>>(grid.grid, fit.values.data(),
