@@ -185,7 +185,7 @@ TEST(RenderScene, SaysWhenAModeDoesNotRefineItsBeams) {
 // One that shows the flow says nothing.
 TEST(RenderScene, SaysWhenTheFilmIsUniform) {
   const UniformGrid g = bumpGrid();
-  auto warnings = [&](double screen, double scale) {
+  auto warnings = [&](double screen, double scale, SensorType sensor = SensorType::Irradiance) {
     std::vector<double> n = bumpSamples(g);
     for (double& v : n)
       v = 1.0 + (v - 1.0) * scale;
@@ -193,6 +193,7 @@ TEST(RenderScene, SaysWhenTheFilmIsUniform) {
     Scene scene;
     scene.imageResolution = {32, 32};
     scene.screenDistance = screen;
+    scene.sensor = sensor;
     std::vector<std::string> said;
     RenderOptions options;
     options.warn = [&](const std::string& s) { said.push_back(s); };
@@ -203,4 +204,8 @@ TEST(RenderScene, SaysWhenTheFilmIsUniform) {
   ASSERT_EQ(1u, weak.size());
   expectMentions(weak[0], {"less than one grey level", "normalised units", "GasConstant"});
   EXPECT_TRUE(warnings(1.0, 1.0).empty());
+  // The camera's counts span its full scale; the irradiance's spread is
+  // still measured against the irradiance's own grey range.
+  EXPECT_TRUE(warnings(1.0, 1.0, SensorType::Camera).empty());
+  EXPECT_EQ(1u, warnings(1.0, 1e-6, SensorType::Camera).size());
 }
