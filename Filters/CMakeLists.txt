@@ -13,3 +13,5 @@ vtk_module_add_module(Schlieren::Filters
     SchlierenScatteredInput.h SchlierenSceneInput.h)
 # The core stays private: the filter's header shows VTK types only.
 vtk_module_link(Schlieren::Filters PRIVATE schlieren::core schlieren_warnings)
+# The version GetVersion() reports (image sets record it beside each image).
+vtk_module_definitions(Schlieren::Filters PRIVATE SCHLIEREN_VERSION="${PROJECT_VERSION}")

@@ -527,6 +527,28 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
 }
 
 //------------------------------------------------------------------------------
+std::string vtkSchlierenImageFilter::CheckSettings() const {
+  try {
+    // The checks of a render's plan that need no input: a nominal 1 m cell
+    // (the step sizes' unit) and the volume centred on the origin.
+    const schlieren::Scene& scene = this->Internal->Scene;
+    const schlieren::ResolvedScene plan = schlieren::resolveScene(scene, 1.0, {0.0, 0.0, 0.0});
+    plan.config.validate();
+    if (scene.mode == schlieren::ImagingMode::Schlieren) {
+      plan.bench.validate();
+    }
+  } catch (const schlieren::InvalidInput& problem) {
+    return problem.what();
+  }
+  return {};
+}
+
+//------------------------------------------------------------------------------
+const char* vtkSchlierenImageFilter::GetVersion() const {
+  return SCHLIEREN_VERSION;
+}
+
+//------------------------------------------------------------------------------
 int vtkSchlierenImageFilter::Refused() {
   // The error is reported and the outputs are empty. Returning 1 lets the
   // pipeline count the request as done: after a 0 ParaView re-runs the filter

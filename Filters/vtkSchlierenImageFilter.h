@@ -188,6 +188,19 @@ public:
    */
   static const char* GetAutomaticArrayName() { return "Automatic"; }
 
+  /**
+   * Checks every setting against its range, as a render does first, without
+   * rendering: the first one out of range, named with its range and value,
+   * or an empty string. Limits that depend on the input (the launched mesh's
+   * size, MaxRefinementLevels' bound, DotSize) are checked by the render.
+   */
+  std::string CheckSettings() const;
+
+  /**
+   * The project's version, "major.minor.patch", as the plugin announces it.
+   */
+  const char* GetVersion() const;
+
   enum AccuracyPresets { DRAFT = 0, STANDARD, REFERENCE, CUSTOM };
 
   enum CutoffShapes {

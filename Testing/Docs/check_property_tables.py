@@ -81,6 +81,8 @@ def read_xml(path):
     for element in proxy:
         if not element.tag.endswith("Property") or element.tag == "PropertyGroup":
             continue
+        if element.get("information_only") == "1":
+            continue  # a report scripts read (docs/guide/image-sets.md), not a setting
         label = element.get("label") or element.get("name")
         name = label.replace(" ", "")
         properties[name] = Property(

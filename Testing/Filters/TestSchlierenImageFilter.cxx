@@ -1339,3 +1339,28 @@ TEST(FilterWarns, BosOfAFarBackgroundSaysTheLightFailed) {
   EXPECT_TRUE(warnings->Saw("% of the light failed") && warnings->Saw("BackgroundDistance"))
       << "a warning naming the failed light and BackgroundDistance";
 }
+
+// CheckSettings runs the render's own range checks on the settings alone (no
+// input needed): the batch renderer refuses a bad plan with it before any
+// render.
+TEST(Filter, ChecksSettingsWithoutRendering) {
+  vtkNew<vtkSchlierenImageFilter> f;
+  EXPECT_EQ("", f->CheckSettings());
+  f->SetModeToSchlieren();
+  EXPECT_EQ("", f->CheckSettings());
+  f->SetCutoff(1.5);
+  const std::string cutoff = f->CheckSettings();
+  EXPECT_NE(std::string::npos, cutoff.find("Cutoff")) << cutoff;
+  EXPECT_NE(std::string::npos, cutoff.find("[0, 1], got 1.5")) << cutoff;
+  f->SetCutoff(0.5);
+  f->SetFocalLength(-1.0);
+  EXPECT_NE(std::string::npos, f->CheckSettings().find("FocalLength")) << f->CheckSettings();
+  f->SetFocalLength(1.0);
+  f->SetImageResolution(0, 64);
+  EXPECT_NE(std::string::npos, f->CheckSettings().find("ImageResolution")) << f->CheckSettings();
+  f->SetImageResolution(64, 64);
+  EXPECT_EQ("", f->CheckSettings());
+  // major.minor.patch
+  const std::string version = f->GetVersion();
+  EXPECT_EQ(2, std::count(version.begin(), version.end(), '.')) << version;
+}

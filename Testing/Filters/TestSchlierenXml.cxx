@@ -246,13 +246,15 @@ bool EndsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// The proxy's settings: every *Property element but the input.
+// The proxy's settings: every *Property element but the input and the
+// information-only ones (reports that scripts read, set by no one).
 std::vector<vtkPVXMLElement*> Settings(vtkPVXMLElement* proxy) {
   std::vector<vtkPVXMLElement*> out;
   for (unsigned i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
     vtkPVXMLElement* e = proxy->GetNestedElement(i);
     const std::string tag = e->GetName();
-    if (EndsWith(tag, "Property") && tag != "InputProperty") {
+    if (EndsWith(tag, "Property") && tag != "InputProperty" &&
+        std::string(e->GetAttributeOrEmpty("information_only")) != "1") {
       out.push_back(e);
     }
   }

@@ -144,3 +144,39 @@ set_tests_properties(Python.TimeSeriesNeedsSymmetric PROPERTIES
   FIXTURES_REQUIRED schlieren_series PASS_REGULAR_EXPRESSION "add --symmetric")
 set_tests_properties(Python.TimeSeriesCompare PROPERTIES
   FIXTURES_REQUIRED "schlieren_series;schlieren_series_frames")
+
+# scripts/render_image_set.py over TestTimeSeries.py's series: 12 images (2 snapshots x 3
+# knife-edge angles x 2 drawn noise seeds) on 1 rank and on 2, byte for byte the same;
+# resumed after a kill; rendered again from the stored properties; bad plans refused.
+set(image_set_dir "${CMAKE_CURRENT_BINARY_DIR}/ImageSet")
+set(image_set_test "${script_dir}/TestImageSet.py" "${plugin}" "${series_dir}" "${image_set_dir}")
+set(image_set_run "${PROJECT_SOURCE_DIR}/scripts/render_image_set.py" --plugin "${plugin}"
+                  --plan "${image_set_dir}/plan.json" ${series_files})
+add_test(NAME Python.ImageSetPlan
+  COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering ${image_set_test} plans)
+add_test(NAME Python.ImageSet1Rank
+  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering ${image_set_run}
+          --output "${image_set_dir}/1rank")
+add_test(NAME Python.ImageSet2Ranks
+  COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
+          "${SCHLIEREN_PVBATCH}" --symmetric --force-offscreen-rendering ${image_set_run}
+          --output "${image_set_dir}/2ranks")
+foreach(step Resume Compare BadPlans Examples)
+  string(REGEX REPLACE "([a-z])([A-Z])" "\\1-\\2" word "${step}")
+  string(TOLOWER "${word}" word)
+  add_test(NAME Python.ImageSet${step}
+    COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering ${image_set_test} ${word})
+endforeach()
+set_tests_properties(Python.ImageSetPlan Python.ImageSet1Rank Python.ImageSet2Ranks
+                     Python.ImageSetResume Python.ImageSetCompare Python.ImageSetBadPlans
+                     Python.ImageSetExamples
+  PROPERTIES TIMEOUT 300 LABELS Python)
+set_tests_properties(Python.ImageSetPlan PROPERTIES
+  FIXTURES_REQUIRED schlieren_series FIXTURES_SETUP schlieren_image_set_plan)
+set_tests_properties(Python.ImageSet1Rank Python.ImageSet2Ranks PROPERTIES
+  FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan"
+  FIXTURES_SETUP schlieren_image_sets)
+set_tests_properties(Python.ImageSetResume Python.ImageSetCompare Python.ImageSetExamples
+  PROPERTIES FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan;schlieren_image_sets")
+set_tests_properties(Python.ImageSetBadPlans PROPERTIES
+  FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan")
