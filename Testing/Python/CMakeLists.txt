@@ -161,15 +161,17 @@ add_test(NAME Python.ImageSet2Ranks
   COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
           "${SCHLIEREN_PVBATCH}" --symmetric --force-offscreen-rendering ${image_set_run}
           --output "${image_set_dir}/2ranks")
-foreach(step Resume Compare BadPlans Examples)
-  string(REGEX REPLACE "([a-z])([A-Z])" "\\1-\\2" word "${step}")
-  string(TOLOWER "${word}" word)
+foreach(pair Resume:resume Compare:compare BadPlans:bad-plans Examples:examples
+             OpenFOAM:openfoam)
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 step)
+  list(GET pair 1 word)
   add_test(NAME Python.ImageSet${step}
     COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering ${image_set_test} ${word})
 endforeach()
 set_tests_properties(Python.ImageSetPlan Python.ImageSet1Rank Python.ImageSet2Ranks
                      Python.ImageSetResume Python.ImageSetCompare Python.ImageSetBadPlans
-                     Python.ImageSetExamples
+                     Python.ImageSetExamples Python.ImageSetOpenFOAM
   PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.ImageSetPlan PROPERTIES
   FIXTURES_REQUIRED schlieren_series FIXTURES_SETUP schlieren_image_set_plan)
@@ -178,5 +180,5 @@ set_tests_properties(Python.ImageSet1Rank Python.ImageSet2Ranks PROPERTIES
   FIXTURES_SETUP schlieren_image_sets)
 set_tests_properties(Python.ImageSetResume Python.ImageSetCompare Python.ImageSetExamples
   PROPERTIES FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan;schlieren_image_sets")
-set_tests_properties(Python.ImageSetBadPlans PROPERTIES
+set_tests_properties(Python.ImageSetBadPlans Python.ImageSetOpenFOAM PROPERTIES
   FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan")

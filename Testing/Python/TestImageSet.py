@@ -6,6 +6,7 @@
     pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> compare
     pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> bad-plans
     pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> examples
+    pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> openfoam
 
 The series is TestTimeSeries.py's (a density bump moving along x, 3 steps). The plan:
 snapshots 0 and 2, a knife edge at 3 angles, 2 camera noise seeds drawn per angle, all four
@@ -14,7 +15,8 @@ the uninterrupted run's files byte for byte (then damages one image and wants it
 again); `compare` wants the 1- and 2-rank sets byte for byte, and each image rendered again
 from its stored properties through a fresh pipeline to the same bits; `bad-plans` wants
 each bad plan refused, naming its fault, before any image is written; `examples` runs
-Examples/image_sets/ on the set (the knife edge's calibration slope within 2 % of its law). Exits non-zero on
+Examples/image_sets/ on the set (the knife edge's calibration slope within 2 % of its law);
+`openfoam` renders OpenFOAM's forward-step case (Data/openfoam) as a set. Exits non-zero on
 failure.
 """
 
@@ -200,6 +202,27 @@ elif mode == "bad-plans":
               "bad plan %d refused before any render, saying %s" % (k, wanted))
         if run.returncode == 0 or not all(w in said for w in wanted):
             print(said[-2000:])
+
+elif mode == "openfoam":
+    # A solver's own case as the input: OpenFOAM's forward step (Data/openfoam), one snapshot.
+    case = os.path.join(here, "..", "..", "Data", "openfoam", "forwardStep", "forwardStep.foam")
+    plan_path, out = os.path.join(work, "openfoam.json"), os.path.join(work, "openfoam")
+    shutil.rmtree(out, ignore_errors=True)
+    with open(plan_path, "w") as f:
+        json.dump({"set": {"Density": ["CELLS", "rho"], "Mode": "Schlieren", "Accuracy": "Draft",
+                           "ImageResolution": [240, 80]},
+                   "sweep": {"KnifeEdgeAngle": [0, 90]}}, f)
+    pv = command(plan_path, out)
+    run = subprocess.run(pv[:-len(INPUTS)] + [case], capture_output=True, text=True)
+    print(run.stdout[-2000:], run.stderr[-2000:])
+    check(run.returncode == 0, "the OpenFOAM case renders as a set")
+    if run.returncode == 0:
+        images, rows = image_set.load(out)
+        check(images["irradiance"].shape == (2, 80, 240)
+              and rows[0]["input_sha256"] == rows[1]["input_sha256"]
+              and rows[0]["time"] == rows[1]["time"] == 4.0
+              and not np.array_equal(images["irradiance"][0], images["irradiance"][1]),
+              "2 images of the case's last time (t = 4), one input hash, the two edges differ")
 
 elif mode == "examples":
     one = os.path.join(work, "1rank")
