@@ -40,6 +40,39 @@ vtkSMSourceProxy* FilmProducer(vtkSMProxy* representation) {
   return name && std::string(name) == "SchlierenImage" ? producer : nullptr;
 }
 
+// The film's arrays the grey look applies to.
+bool FilmArray(const std::string& array) {
+  return array == "Grey8" || array == "Irradiance" || array == "Counts";
+}
+
+// The range each colour map was last made grey over: a map whose range still
+// is that one follows the film's GreyRange; one the user rescaled stays theirs.
+struct GreyMap {
+  vtkWeakPointer<vtkSMProxy> lut;
+  double range[2];
+};
+std::vector<GreyMap>& GreyMaps() {
+  static std::vector<GreyMap> maps;
+  return maps;
+}
+
+GreyMap* Recorded(vtkSMProxy* lut) {
+  for (GreyMap& m : GreyMaps()) {
+    if (m.lut == lut) {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+bool StillOurs(vtkSMProxy* lut) {
+  const GreyMap* m = Recorded(lut);
+  vtkSMPropertyHelper points(lut, "RGBPoints");
+  const unsigned n = points.GetNumberOfElements();
+  return m && n >= 4 && points.GetAsDouble(0) == m->range[0] &&
+         points.GetAsDouble(n - 4) == m->range[1];
+}
+
 void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer, const std::string& array) {
   vtkPVDataInformation* data = producer->GetDataInformation(0);
   vtkPVArrayInformation* grey =
@@ -58,6 +91,62 @@ void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer, const std::string& ar
   // Kept when ParaView rescales colour maps to the data after each Apply.
   vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(vtkSMTransferFunctionManager::NEVER);
   lut->UpdateVTKObjects();
+  GreyMap* m = Recorded(lut);
+  if (!m) {
+    GreyMaps().push_back({lut, {0, 0}});
+    m = &GreyMaps().back();
+  }
+  m->range[0] = range[0];
+  m->range[1] = range[1];
+}
+
+// The films' representations set up so far, to follow their settings.
+std::vector<vtkWeakPointer<vtkSMProxy>>& Films() {
+  static std::vector<vtkWeakPointer<vtkSMProxy>> films;
+  return films;
+}
+
+bool IsFilm(vtkSMProxy* representation) {
+  for (vtkSMProxy* f : Films()) {
+    if (f == representation) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A film was rendered again (Mode, Cutoff or Sensor may have moved its
+// GreyRange): its grey maps that are still ours follow.
+void FilmUpdated(vtkObject* caller, unsigned long, void*, void*) {
+  for (vtkSMProxy* representation : Films()) {
+    vtkSMSourceProxy* producer = representation ? FilmProducer(representation) : nullptr;
+    if (producer != caller) {
+      continue;
+    }
+    const std::string array =
+        vtkSMPropertyHelper(representation, "ColorArrayName").GetInputArrayNameToProcess();
+    vtkSMProxy* lut = vtkSMPropertyHelper(representation, "LookupTable").GetAsProxy();
+    if (lut && FilmArray(array) && StillOurs(lut)) {
+      MakeGrey(lut, producer, array);
+    }
+  }
+}
+
+void Follow(vtkSMProxy* representation, vtkSMSourceProxy* producer) {
+  if (IsFilm(representation)) {
+    return;
+  }
+  Films().emplace_back(representation);
+  static std::vector<vtkWeakPointer<vtkSMSourceProxy>> watched;
+  for (vtkSMSourceProxy* p : watched) {
+    if (p == producer) {
+      return;
+    }
+  }
+  watched.emplace_back(producer);
+  vtkNew<vtkCallbackCommand> updated;
+  updated->SetCallback(FilmUpdated);
+  producer->AddObserver(vtkCommand::UpdateDataEvent, updated);
 }
 
 // Films' new representations, made grey once they are in a view: ParaView
@@ -83,6 +172,7 @@ void MakeFilmGrey(vtkSMProxy* representation) {
     MakeGrey(lut, producer, array);
   }
   representation->UpdateVTKObjects();
+  Follow(representation, producer);
 }
 
 void Registered(vtkObject*, unsigned long, void*, void* callData) {
@@ -101,8 +191,20 @@ void FaceFilm(vtkSMProxy* view, vtkSMProxy* representation) {
   auto* render = vtkSMRenderViewProxy::SafeDownCast(view);
   vtkSMSourceProxy* producer = FilmProducer(representation);
   vtkPVDataInformation* data = producer ? producer->GetDataInformation(0) : nullptr;
-  if (!render || !data || std::string(view->GetXMLName()) != "SchlierenFilmView") {
+  if (!render || !data) {
     return;
+  }
+  // A 3D view is turned only when the film is all it shows, as the GUI turns
+  // a view to the first flat dataset it shows.
+  if (std::string(view->GetXMLName()) != "SchlierenFilmView") {
+    vtkSMPropertyHelper shown(view, "Representations");
+    for (unsigned k = 0; k < shown.GetNumberOfElements(); ++k) {
+      vtkSMProxy* other = shown.GetAsProxy(k);
+      if (other && other != representation && other->GetProperty("Visibility") &&
+          vtkSMPropertyHelper(other, "Visibility").GetAsInt() != 0) {
+        return;
+      }
+    }
   }
   double b[6];
   data->GetBounds(b);
@@ -124,9 +226,27 @@ void FaceFilm(vtkSMProxy* view, vtkSMProxy* representation) {
   }
 }
 
-// A view's representations changed: the pending films in it are set up.
+// A film coloured by another of its arrays (the toolbar, ColorBy): that
+// array's map made grey over GreyRange too, unless the user made it theirs.
+void Recoloured(vtkSMProxy* representation) {
+  vtkSMSourceProxy* producer = FilmProducer(representation);
+  const std::string array =
+      vtkSMPropertyHelper(representation, "ColorArrayName").GetInputArrayNameToProcess();
+  vtkSMProxy* lut = vtkSMPropertyHelper(representation, "LookupTable").GetAsProxy();
+  if (producer && lut && FilmArray(array) && (!Recorded(lut) || StillOurs(lut))) {
+    MakeGrey(lut, producer, array);
+  }
+}
+
+// A view's representations changed: the pending films in it are set up. A
+// film's colour map changed: Recoloured.
 void Modified(vtkObject*, unsigned long, void*, void* callData) {
   auto* info = static_cast<vtkSMProxyManager::ModifiedPropertyInformation*>(callData);
+  if (info && info->Proxy && info->PropertyName &&
+      std::string(info->PropertyName) == "LookupTable" && IsFilm(info->Proxy)) {
+    Recoloured(info->Proxy);
+    return;
+  }
   if (Pending().empty() || !info || !info->Proxy || !info->PropertyName ||
       std::string(info->PropertyName) != "Representations") {
     return;

@@ -12,6 +12,7 @@ packages=(
   # ParaView 5.11 (its own VTK 9.2) for Filters/, Plugin/ and their tests, with
   # the -dev packages its CMake configuration looks for.
   paraview paraview-dev python3-paraview python3-numpy python3-dev openmpi-bin
+  xvfb  # scripts/headless.sh: a display for the screenshot test (ParaView renders through X)
   qtbase5-dev libqt5svg5-dev qttools5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev
   libutfcpp-dev libhdf5-openmpi-dev libopenmpi-dev libogg-dev libtheora-dev libnetcdf-dev
   libgdal-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libgl2ps-dev

@@ -182,3 +182,11 @@ set_tests_properties(Python.ImageSetResume Python.ImageSetCompare Python.ImageSe
   PROPERTIES FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan;schlieren_image_sets")
 set_tests_properties(Python.ImageSetBadPlans Python.ImageSetOpenFOAM PROPERTIES
   FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan")
+
+# The film on screen, headless: Show and SaveScreenshot in the film view and in
+# a 3D view, under a display of its own (scripts/headless.sh: Xvfb).
+add_test(NAME Python.FilmScreenshot
+  COMMAND "${PROJECT_SOURCE_DIR}/scripts/headless.sh" "${SCHLIEREN_PVBATCH}"
+          "${script_dir}/TestFilmScreenshot.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/demo_volume.vti"
+          "${CMAKE_CURRENT_BINARY_DIR}/FilmScreenshot")
+set_tests_properties(Python.FilmScreenshot PROPERTIES TIMEOUT 300 LABELS Python)
