@@ -26,6 +26,10 @@ schlieren_show_if(ANNULAR_STOP CutoffShape 3)
 schlieren_show_if(SAMPLED_SOURCE SourceModel 1)
 schlieren_show_if(THICK_LENS LensModel 1)
 schlieren_show_if(CUSTOM_ACCURACY Accuracy 3)
+# Refinement's tolerance and depth: Custom numerics with adaptive beams only.
+schlieren_show_if(ADAPTIVE_BEAMS BeamRefinement 1)
+set(SHOW_IF_CUSTOM_ADAPTIVE_BEAMS
+  "<PropertyWidgetDecorator type=\"CompositeDecorator\"><Expression type=\"and\">${SHOW_IF_CUSTOM_ACCURACY}${SHOW_IF_ADAPTIVE_BEAMS}</Expression></PropertyWidgetDecorator>")
 
 # configure_file would turn a misspelt @NAME@ into nothing, and a hint would
 # vanish without a word: refuse any name not defined above.

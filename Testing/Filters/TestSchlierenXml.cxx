@@ -147,7 +147,7 @@ std::vector<Expected> ImagingTable() {
 
 std::vector<Expected> SensorTable() {
   return {SCHLIEREN_ENUM(Sensor, {"Irradiance", Filter::IRRADIANCE}, {"Camera", Filter::CAMERA}),
-          SCHLIEREN_SCALAR(BitDepth),
+          SCHLIEREN_ENUM(BitDepth, {"8", 8}, {"10", 10}, {"12", 12}, {"14", 14}, {"16", 16}),
           SCHLIEREN_SCALAR(FullWellCapacity),
           SCHLIEREN_SCALAR(BackgroundLevel),
           SCHLIEREN_SCALAR(Gamma),
@@ -555,11 +555,12 @@ bool FilterRunsWith(const Expected& e, int value) {
   f->SetImageResolution(2, 2);
   f->SetMode(Filter::SCHLIEREN);
   f->SetAccuracy(Filter::CUSTOM);
+  f->SetSensor(Filter::CAMERA); // BitDepth is checked with the camera only
   e.set(f, value);
   return schlierentest::UpdateCollectingErrors(f).Filter.empty();
 }
 
-// Every listed value is accepted as it is; one past either end is clamped
+// Every listed value is accepted as it is; one past either end, and any gap, is clamped
 // into the listed range or refused when the filter runs. So the filter's enum
 // has exactly the listed values, and the XML (compared above) as many entries.
 Problems RangeProblems(const Expected& e) {
@@ -575,15 +576,20 @@ Problems RangeProblems(const Expected& e) {
     values.insert(entry.value);
   }
   const int lo = *values.begin(), hi = *values.rbegin();
-  if (hi - lo + 1 != int(values.size())) {
-    problems.push_back(e.name + ": values with gaps, the probes below would miss them");
-  }
   // A refusal means something only if the same run passes with a listed value.
   vtkNew<Filter> fresh;
   if (!FilterRunsWith(e, e.get(fresh))) {
     problems.push_back(e.name + ": the probe run fails even at the default");
   }
-  for (int probe : {lo - 1, hi + 1}) {
+  // One past either end, and every gap between listed values (BitDepth's 9,
+  // 11, ...).
+  std::vector<int> probes = {lo - 1, hi + 1};
+  for (int v = lo; v < hi; ++v) {
+    if (!values.count(v)) {
+      probes.push_back(v);
+    }
+  }
+  for (int probe : probes) {
     vtkNew<Filter> f;
     e.set(f, probe);
     const int kept = e.get(f);
@@ -607,7 +613,7 @@ void EnumRanges() {
     }
   }
   std::cout << enums << " enumerations probed one past either end\n";
-  EXPECT_TRUE(enums == 15) << "15 enumerations in the table, found " + std::to_string(enums);
+  EXPECT_TRUE(enums == 16) << "16 enumerations in the table, found " + std::to_string(enums);
 }
 
 void Summary(vtkPVXMLElement* proxy) {

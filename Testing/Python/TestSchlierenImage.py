@@ -62,7 +62,7 @@ defaults = {"MassFractions": [], "GladstoneDaleCoefficient": 0.0, "Wavelength": 
             "LensThickness": 0.01, "GlassIndex": 1.5, "LensAperture": 0.0,
             "DensitySource": "Density Array", "GasConstant": 287.05, "BackgroundPressure": 0.0,
             "SpeciesCoefficients": "", "Upsampling": 1, "ImageWindow": [0.0, 0.0, 0.0, 0.0],
-            "FilmPlane": "Focus Plane", "Sensor": "Irradiance", "BitDepth": 12,
+            "FilmPlane": "Focus Plane", "Sensor": "Irradiance", "BitDepth": "12",
             "FullWellCapacity": 20000.0, "BackgroundLevel": 0.5, "Gamma": 1.0, "ReadNoise": 0.0,
             "ShotNoise": 1, "NoiseSeed": 0, "FillFactor": 1.0}
 for name, value in defaults.items():
