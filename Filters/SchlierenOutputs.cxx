@@ -188,6 +188,12 @@ void WriteFieldData(const schlieren::Scene& scene, const schlieren::ShadowgraphI
   // first look takes its colour map's range from it).
   const std::array<double, 2> range = schlieren::greyRange(scene);
   AddFieldArray<vtkDoubleArray>(film, "GreyRange", {range[0], range[1]});
+  // The same for the Irradiance array itself (GreyRange is the counts' full
+  // scale under a camera).
+  schlieren::Scene irradiance = scene;
+  irradiance.sensor = schlieren::SensorType::Irradiance;
+  const std::array<double, 2> light = schlieren::greyRange(irradiance);
+  AddFieldArray<vtkDoubleArray>(film, "IrradianceGreyRange", {light[0], light[1]});
 }
 
 } // namespace

@@ -75,13 +75,14 @@ bool StillOurs(vtkSMProxy* lut) {
 
 void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer, const std::string& array) {
   vtkPVDataInformation* data = producer->GetDataInformation(0);
+  // Counts over GreyRange (the counts' full scale under a camera), Irradiance
+  // over its own IrradianceGreyRange; Grey8 holds GreyRange as 0 .. 255.
+  const char* field = array == "Irradiance" ? "IrradianceGreyRange" : "GreyRange";
   vtkPVArrayInformation* grey =
-      data ? data->GetArrayInformation("GreyRange", vtkDataObject::FIELD) : nullptr;
+      data ? data->GetArrayInformation(field, vtkDataObject::FIELD) : nullptr;
   if (!grey) {
     return; // no film (the filter reported an error): ParaView's defaults stay
   }
-  // Grey8 holds GreyRange as 0 .. 255 already; Counts and Irradiance are in
-  // GreyRange's units.
   double range[2] = {0, 255};
   if (array != "Grey8") {
     grey->GetComponentRange(0, range);

@@ -9,7 +9,8 @@ film pixels span many grey levels), the film fills the view's middle; a +Y film 
 3D view faces the camera (it covers a large share of the picture, not an edge-on line);
 after Sensor = 'Camera' and an Apply the film view still shows grey, over the counts' full
 scale; after Mode = 'Schlieren' the colour map's range follows the film's new GreyRange when
-the film is coloured by Irradiance. Exits non-zero on failure.
+the film is coloured by Irradiance, and stays on the irradiance's own range under the camera.
+Exits non-zero on failure.
 """
 
 import os
@@ -114,6 +115,15 @@ rgb = shot(film_view, "film_view_irradiance.png")
 check(before == [0.0, 2.0] and after == [0.0, 1.0] and is_grey(rgb),
       "coloured by Irradiance, the map spans GreyRange: %s, then %s after Mode = 'Schlieren'"
       % (before, after))
+
+# Under the camera GreyRange is the counts' full scale; Irradiance keeps its own range.
+img.Sensor = "Camera"
+img.UpdatePipeline()
+Render(film_view)
+camera_range = list(lut.RGBPoints[0::4][::len(lut.RGBPoints[0::4]) - 1])
+rgb = shot(film_view, "film_view_camera_irradiance.png")
+check(camera_range == [0.0, 1.0] and len(np.unique(rgb[150:250, 150:250, 0])) > 20,
+      "with the camera, Irradiance stays grey over its own range %s" % camera_range)
 
 # Views go before the exit: pvbatch 5.11 leaving through sys.exit with a view
 # alive dies of an X error (GLXBadContext, status 1), plugin or not.
