@@ -17,6 +17,13 @@
 //   schlieren_thin_deflection score PIXELS.gu FUNCTIONS.fu [PHI0]
 //     a map read from a 2D PLOT3D grid (the sample points' x, z) and function
 //     file whose functions 2 and 3 are the deflections along x and z.
+//   schlieren_thin_deflection map [N] [PIXELS,...] [PHI0] [PRESET] [REPEATS]
+//     the source map against bent rays: one ray per pixel centre traced
+//     through the analytic bump (fixed RK4 steps of sigma / 200), for the map
+//     from the film's vertex rays and for the traced map (one more ray per
+//     pixel), on the float spline medium of N^3 points; max and RMS deflection
+//     and OPD errors, and the CPU time of the render (best of REPEATS, one
+//     thread) with each map and with the film alone.
 // PHI0 (m, default 2e-6): the peak optical path difference of the whole line.
 #include "Scenes.h"
 
@@ -26,6 +33,7 @@
 #include "schlieren/scene/Accuracy.h"
 #include "schlieren/support/Constants.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -233,6 +241,100 @@ int ours(int points, int pixels, const Bump& b, const std::string& presetSpec, b
   return 0;
 }
 
+ShadowgraphConfig mapConfig(int pixels, double cell, Accuracy preset) {
+  ShadowgraphConfig c;
+  c.axis = 1; // along +y: image u = z, v = x
+  c.width = c.height = pixels;
+  c.window = {-4 * kSigma, -4 * kSigma, 4 * kSigma, 4 * kSigma};
+  c.screenDistance = 0.1;
+  c.execution = {1, false, 64};
+  applyAccuracy(preset, cell, c);
+  return c;
+}
+
+template <class M>
+double bestSeconds(const M& medium, const ShadowgraphConfig& c, int repeats,
+                   ShadowgraphImage* out = nullptr) {
+  double best = INFINITY;
+  for (int r = 0; r < repeats; ++r) {
+    const std::clock_t t0 = std::clock();
+    ShadowgraphImage img = renderShadowgraph(medium, c);
+    best = std::min(best, double(std::clock() - t0) / CLOCKS_PER_SEC);
+    if (out) *out = std::move(img);
+  }
+  return best;
+}
+
+// Max and RMS of a map's deflection error (|eps - eps_ref|, of the peak
+// deflection) and OPD error (of Phi0) against the reference's, over the map.
+void scoreAgainst(const char* what, const ShadowgraphImage& img, const ShadowgraphImage& ref,
+                  const Bump& b, double seconds, double filmSeconds) {
+  struct Sums {
+    double d2 = 0, dMax = 0, o2 = 0, oMax = 0;
+    std::size_t n = 0;
+    void add(double e, double o) {
+      d2 += e * e, dMax = std::max(dMax, e), o2 += o * o, oMax = std::max(oMax, o), ++n;
+    }
+  } all, inner;
+  for (int j = 0; j < ref.height; ++j)
+    for (int i = 0; i < ref.width; ++i) {
+      const std::size_t k = std::size_t(j) * std::size_t(ref.width) + std::size_t(i);
+      const double e = std::hypot(img.deflection[2 * k] - ref.deflection[2 * k],
+                                  img.deflection[2 * k + 1] - ref.deflection[2 * k + 1]);
+      const double o = std::fabs(img.opticalPathDifference[k] - ref.opticalPathDifference[k]);
+      if (!std::isfinite(e) || !std::isfinite(o)) continue;
+      all.add(e, o);
+      const double u = ref.origin[0] + i * ref.spacing[0], v = ref.origin[1] + j * ref.spacing[1];
+      if (std::fabs(u) <= 3.5 * kSigma && std::fabs(v) <= 3.5 * kSigma) inner.add(e, o);
+    }
+  const double peak = b.peak(), phi = b.linePhi();
+  std::printf("  %-11s CPU %.3f s, %.2f x the film's\n", what, seconds, seconds / filmSeconds);
+  for (const Sums* s : {&all, &inner})
+    std::printf("    %-16s deflection max %.3e RMS %.3e, OPD max %.3e RMS %.3e (%zu pixels)\n",
+                s == &all ? "whole map" : "within 3.5 sigma", s->dMax / peak,
+                std::sqrt(s->d2 / double(s->n)) / peak, s->oMax / phi,
+                std::sqrt(s->o2 / double(s->n)) / phi, s->n);
+}
+
+int mapErrors(int points, const std::string& pixelList, const Bump& b, const std::string& preset,
+              int repeats) {
+  const bench::GaussianScene g = scene(points, b);
+  const UniformGrid grid = g.grid();
+  const double cell = grid.spacing.x;
+  const Accuracy a = preset == "Reference"  ? Accuracy::Reference
+                     : preset == "Standard" ? Accuracy::Standard
+                                            : Accuracy::Draft;
+  const std::vector<double> n = g.samples();
+  const SplineMedium<float> medium(grid, n.data(), n.size(), 1.0, GradientMethod::SplineDerivative,
+                                   {1, false, 64});
+  const bench::GaussianBump exact = g.exact();
+  std::printf("%d^3 points (cell %.4g m), preset %s, Phi0 %g m; errors of the peak deflection "
+              "%.4g rad and of Phi0\n",
+              points, cell, preset.c_str(), b.phi0, b.peak());
+  for (std::size_t at = 0; at < pixelList.size();) {
+    const std::size_t comma = std::min(pixelList.find(',', at), pixelList.size());
+    const int pixels = std::stoi(pixelList.substr(at, comma - at));
+    at = comma + 1;
+    ShadowgraphConfig r = mapConfig(pixels, cell, Accuracy::Custom);
+    r.trace.stepSize = kSigma / 200; // fixed steps
+    r.sourceMap = r.sourceMapTraced = true;
+    r.execution = {0, false, 64};
+    const ShadowgraphImage ref = renderShadowgraph(exact, r);
+    ShadowgraphConfig c = mapConfig(pixels, cell, a);
+    c.sourceMap = false;
+    const double film = bestSeconds(medium, c, repeats);
+    c.sourceMap = true;
+    ShadowgraphImage vertices, traced;
+    const double fromVertices = bestSeconds(medium, c, repeats, &vertices);
+    c.sourceMapTraced = true;
+    const double fromTrace = bestSeconds(medium, c, repeats, &traced);
+    std::printf("%d^2 pixels: film alone %.3f s CPU\n", pixels, film);
+    scoreAgainst("vertex rays", vertices, ref, b, fromVertices, film);
+    scoreAgainst("traced", traced, ref, b, fromTrace, film);
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -252,6 +354,11 @@ int main(int argc, char** argv) {
       return ours(std::stoi(arg(2, "121")), std::stoi(arg(3, "1000")), b, arg(5, "Draft"),
                   arg(6, "") == "exact");
     }
+    if (mode == "map") {
+      b.phi0 = std::stod(arg(4, "2e-6"));
+      return mapErrors(std::stoi(arg(2, "61")), arg(3, "100,200,1000"), b, arg(5, "Draft"),
+                       std::stoi(arg(6, "3")));
+    }
     if (mode == "score" && argc > 3) {
       b.phi0 = std::stod(arg(4, "2e-6"));
       return score(argv[2], argv[3], b);
@@ -262,7 +369,8 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr,
                "usage: %s write DIR [N] [PHI0] [K] | ours [N] [PIXELS] [PHI0] [PRESET] "
-               "[exact] | score PIXELS.gu FUNCTIONS.fu [PHI0]\n",
+               "[exact] | map [N] [PIXELS,...] [PHI0] [PRESET] [REPEATS] | score PIXELS.gu "
+               "FUNCTIONS.fu [PHI0]\n",
                argv[0]);
   return 2;
 }

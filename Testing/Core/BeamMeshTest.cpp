@@ -46,6 +46,54 @@ TEST(BeamMesh, TilesTheRectangleWatertight) {
   EXPECT_THROW(makeBeamMesh(0, 0, 1, 1, 0.0), InvalidInput);
 }
 
+// The lattice the map's cubic interpolation reads: rows of equal v whose
+// vertices run from u0 to u1, in the order BeamLattice gives.
+TEST(BeamMesh, RecordsItsLattice) {
+  const double u0 = -0.3, v0 = 0.1, u1 = 0.7, v1 = 0.55;
+  const BeamMesh m = makeBeamMesh(u0, v0, u1, v1, 0.013);
+  const BeamLattice& l = m.lattice;
+  ASSERT_EQ(l.vertices(), m.vertexCount());
+  for (std::size_t j = 0; j < l.rows; ++j) {
+    const std::size_t first = l.rowStart(j), n = l.rowLength(j);
+    EXPECT_EQ(m.u[first], u0);
+    EXPECT_EQ(m.u[first + n - 1], u1);
+    EXPECT_NEAR(m.v[first], v0 + (v1 - v0) * double(j) / double(l.rows - 1), 1e-15);
+    for (std::size_t i = 1; i < n; ++i) {
+      EXPECT_EQ(m.v[first + i], m.v[first]);
+      EXPECT_GT(m.u[first + i], m.u[first + i - 1]);
+    }
+  }
+}
+
+// A cancel stops the mesh within kBeamMeshPoll vertices: a thin image's mesh
+// (here 1.3 x 10^6 beams) took seconds to lay with no poll at all.
+TEST(BeamMesh, LayingStopsAtACancel) {
+  struct Polls : ProgressObserver {
+    bool goOn = true;
+    int calls = 0;
+    bool report(double) override {
+      ++calls;
+      return goOn;
+    }
+  };
+  Polls never;
+  never.goOn = false;
+  BeamMesh part;
+  EXPECT_FALSE(layBeamMesh(0, 0, 1, 1, 1.0 / 700, &never, part));
+  EXPECT_EQ(never.calls, 1);
+  EXPECT_LE(part.vertexCount(), kBeamMeshPoll);
+  EXPECT_TRUE(part.triangles.empty());
+  Polls always;
+  BeamMesh whole;
+  ASSERT_TRUE(layBeamMesh(0, 0, 1, 1, 1.0 / 700, &always, whole));
+  const BeamMesh plain = makeBeamMesh(0, 0, 1, 1, 1.0 / 700);
+  EXPECT_EQ(whole.u, plain.u);
+  EXPECT_EQ(whole.v, plain.v);
+  EXPECT_EQ(whole.triangles, plain.triangles);
+  EXPECT_EQ(std::size_t(always.calls), (whole.vertexCount() - 1) / kBeamMeshPoll +
+                                           (whole.triangles.size() - 1) / kBeamMeshPoll);
+}
+
 TEST(Rasterizer, OneTriangleInsideSumsToItsPower) {
   PixelGrid g;
   g.width = 20, g.height = 15, g.u0 = -1.0, g.v0 = -0.5, g.du = 0.1, g.dv = 0.1;

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -296,4 +297,42 @@ TEST(BeamRefinement, SettingsAreChecked) {
   c.refinement.maxLevels = -1;
   schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { c.validate(); }),
                                      {"MaxRefinementLevels"});
+}
+
+// Linking a large mesh's beams and estimating all their errors took seconds
+// on a thin image's mesh with no poll: both now stop within kBeamMeshPoll
+// beams of a cancel (counted by the beams estimated).
+TEST(BeamRefinement, LinkingAndEstimatesStopAtACancel) {
+  struct Stop : ProgressObserver {
+    int calls = 0;
+    bool report(double) override {
+      ++calls;
+      return false;
+    }
+  };
+  const double edge = 1.0 / 600;
+  BeamMesh mesh = makeBeamMesh(0, 0, 1, 1, edge);
+  ASSERT_GT(mesh.triangles.size(), 10 * kBeamMeshPoll);
+  Stop linking;
+  EXPECT_FALSE(BeamRefiner(mesh, &linking).complete());
+  EXPECT_EQ(linking.calls, 1);
+  const BeamRefiner refiner(mesh);
+  ASSERT_TRUE(refiner.complete());
+  // A curved landing map: every beam's Jacobian differs from its neighbours'.
+  std::vector<Point2> film(mesh.vertexCount());
+  for (std::size_t i = 0; i < film.size(); ++i)
+    film[i] = {mesh.u[i] + 0.3 * mesh.u[i] * mesh.u[i], mesh.v[i] + 0.2 * mesh.u[i] * mesh.v[i]};
+  const std::vector<std::uint8_t> fate(mesh.vertexCount(), 0);
+  const LandedBeams landed{&film, &fate, nullptr, edge};
+  auto estimated = [](const std::vector<double>& error) {
+    return std::size_t(std::count_if(error.begin(), error.end(), [](double e) { return e > 0; }));
+  };
+  std::vector<double> error;
+  Stop estimating;
+  EXPECT_FALSE(beamErrors(mesh, refiner, landed, &estimating, error));
+  EXPECT_EQ(estimating.calls, 1);
+  EXPECT_LE(estimated(error), kBeamMeshPoll);
+  ASSERT_TRUE(beamErrors(mesh, refiner, landed, nullptr, error));
+  EXPECT_EQ(estimated(error), mesh.triangles.size());
+  EXPECT_EQ(error, beamErrors(mesh, refiner, landed));
 }

@@ -308,6 +308,37 @@ TEST(Imager, CancelActsWithinABlockOfRaysWhateverTheImageShape) {
   }
 }
 
+// An abort before the trace acts while the beam mesh is laid: a one-column
+// or one-row image's mesh follows the short pixel side (here 1.2 x 10^6
+// vertices, which were all laid, linked and set up as rays before the first
+// poll), and the render returns within one poll's vertices, none traced.
+TEST(Imager, CancelActsWhileAThinImagesMeshIsLaid) {
+  struct CancelAtOnce : ProgressObserver {
+    int calls = 0;
+    bool report(double) override {
+      ++calls;
+      return false;
+    }
+  };
+  const GaussianBump m;
+  for (const auto& shape : {std::array<int, 2>{1, 512}, std::array<int, 2>{512, 1}}) {
+    ShadowgraphConfig c = baseConfig(shape[0], shape[1], 0.0, 1e-4);
+    c.refinement.mode = BeamRefinementMode::Adaptive;
+    c.sourceMap = true;
+    CancelAtOnce stop;
+    const ShadowgraphImage img = renderShadowgraph(m, c, &stop);
+    const auto& l = img.launched;
+    const double whole = beamMeshSize(l[0], l[1], l[2], l[3], 8e-3 / 512 / 2).vertices();
+    std::cout << "[cancel] " << shape[0] << " x " << shape[1] << ": " << img.vertices
+              << " vertices laid of " << whole << "\n";
+    EXPECT_GT(whole, 10.0 * double(kBeamMeshPoll));
+    EXPECT_TRUE(img.cancelled);
+    EXPECT_EQ(stop.calls, 1);
+    EXPECT_LE(img.vertices, kBeamMeshPoll);
+    EXPECT_EQ(img.vertexRays.steps, 0u);
+  }
+}
+
 TEST(Imager, RejectsBadConfigurations) {
   const GaussianBump m;
   ShadowgraphConfig c = baseConfig(10, 10, 0.0, 1e-4);

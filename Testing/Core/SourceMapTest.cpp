@@ -1,6 +1,7 @@
 // The source-plane map from the film's own vertex rays (SourceMap.h) against
 // one traced ray per pixel centre: within its stated bound h^2 / 2 max|D^2 f|,
-// second order in the beam edge h, and with no second trace.
+// second order in the beam edge h, and with no second trace; against the
+// exact rays of a Selfoc slab, cubic at coarse pixels.
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/modes/Schlieren.h"
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <iostream>
@@ -76,7 +78,81 @@ MapError worst(const ShadowgraphImage& a, const ShadowgraphImage& b) {
   return e;
 }
 
+// Selfoc slab n^2 = n0^2 (1 - a^2 r^2) from z = 0 to L: a ray launched along
+// z at r0 runs r = r0 cos(Omega z), Omega = a / sqrt(1 - a^2 r0^2) (n cos theta
+// = n(r0) along it), so at the exit its slope is -r0 Omega sin(Omega L) and its
+// optical path (n0^2 / n(r0)) (L - a^2 r0^2 (L / 2 + sin(2 Omega L) / (4 Omega))).
+struct SelfocMap {
+  RadialGrinMedium medium;
+  double length = 0.17;
+  SelfocMap() {
+    medium.a = 1.0; // Omega rises by 6 % to the window's corners
+    medium.box = {{-0.3, -0.3, 0}, {0.3, 0.3, length}};
+  }
+  ShadowgraphConfig config(int pixels) const {
+    ShadowgraphConfig c;
+    c.width = c.height = pixels;
+    c.beamSubdivision = 1;
+    c.window = {-0.3, -0.3, 0.3, 0.3};
+    c.trace.stepSize = 1e-3; // fixed RK4 steps: rays to about 1e-12
+    c.sourceMap = true;
+    return c;
+  }
+  // Deflection towards +x, +y and OPD of the ray launched at (x, y).
+  std::array<double, 3> exact(double x, double y) const {
+    const double a = medium.a, n0 = medium.n0, r2 = x * x + y * y;
+    const double root = std::sqrt(1 - a * a * r2), omega = a / root, L = length;
+    const double slope = -omega * std::sin(omega * L);
+    const double path =
+        n0 / root * (L - a * a * r2 * (0.5 * L + std::sin(2 * omega * L) / (4 * omega)));
+    return {std::atan(x * slope), std::atan(y * slope), path - n0 * L};
+  }
+};
+
+// The largest deflection and OPD errors of a render's map, in units of the
+// largest exact value over the map.
+MapError exactError(const SelfocMap& s, const ShadowgraphImage& img) {
+  MapError e, peak;
+  for (int j = 0; j < img.height; ++j)
+    for (int i = 0; i < img.width; ++i) {
+      const std::size_t k = std::size_t(j) * std::size_t(img.width) + std::size_t(i);
+      const auto x =
+          s.exact(img.origin[0] + i * img.spacing[0], img.origin[1] + j * img.spacing[1]);
+      for (int c = 0; c < 2; ++c) {
+        e.deflection = std::max(e.deflection, std::fabs(img.deflection[2 * k + c] - x[c]));
+        peak.deflection = std::max(peak.deflection, std::fabs(x[c]));
+      }
+      e.opd = std::max(e.opd, std::fabs(img.opticalPathDifference[k] - x[2]));
+      peak.opd = std::max(peak.opd, std::fabs(x[2]));
+    }
+  return {e.deflection / peak.deflection, e.opd / peak.opd};
+}
+
 } // namespace
+
+// Light is launched 2 pixels around the slab, where the map jumps to that of
+// undisturbed light. Linear interpolation over the beams was off there by 0.14
+// of the peak deflection at 16^2 pixels (and 0.09 at 32^2: beams across the
+// jump), and by 1.4e-3 inside; the cubic map keeps to the slab's side and its
+// error falls at about fourth order: 1.1e-4, 5.7e-6, 6.1e-7 at 16^2, 32^2, 64^2.
+TEST(SourceMap, CubicAgainstTheExactRaysOfASelfocSlab) {
+  const SelfocMap s;
+  MapError previous;
+  for (int pixels : {16, 32, 64}) {
+    const ShadowgraphImage img = renderShadowgraph(s.medium, s.config(pixels));
+    const MapError e = exactError(s, img);
+    std::cout << "[Selfoc map] " << pixels << "^2: largest deflection error " << e.deflection
+              << " of the peak, OPD " << e.opd << "\n";
+    if (pixels == 16) {
+      EXPECT_LT(e.deflection, 2e-4);
+      EXPECT_LT(e.opd, 2e-4);
+    } else { // faster than second order's 4 per halving
+      EXPECT_LT(e.deflection, previous.deflection / 5);
+      EXPECT_LT(e.opd, previous.opd / 5);
+    }
+    previous = e;
+  }
+}
 
 TEST(SourceMap, InterpolatedWithinItsBoundAndSecondOrder) {
   const CountedGaussian m;

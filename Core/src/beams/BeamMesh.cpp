@@ -39,6 +39,13 @@ BeamMeshSize beamMeshSize(double u0, double v0, double u1, double v1, double edg
 }
 
 BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
+  BeamMesh m;
+  layBeamMesh(u0, v0, u1, v1, edge, nullptr, m);
+  return m;
+}
+
+bool layBeamMesh(double u0, double v0, double u1, double v1, double edge,
+                 ProgressObserver* progress, BeamMesh& m) {
   const BeamMeshSize size = beamMeshSize(u0, v0, u1, v1, edge);
   const double cols = size.columns, rows = size.rows;
   if (cols * rows > double(1u << 31)) {
@@ -50,27 +57,35 @@ BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
   const std::size_t nc = std::size_t(cols), nr = std::size_t(rows);
   const double du = (u1 - u0) / double(nc), dv = (v1 - v0) / double(nr - 1);
 
-  BeamMesh m;
+  m = BeamMesh{};
+  m.lattice = {nc, nr};
+  std::size_t nextPoll = kBeamMeshPoll;
+  auto goOn = [&](std::size_t laid) {
+    if (!progress || laid < nextPoll) return true;
+    nextPoll = laid + kBeamMeshPoll;
+    return progress->report(0.0);
+  };
+  m.u.reserve(std::size_t(size.vertices()));
+  m.v.reserve(std::size_t(size.vertices()));
   std::vector<std::uint32_t> rowStart(nr + 1);
   for (std::size_t j = 0; j < nr; ++j) {
     rowStart[j] = std::uint32_t(m.u.size());
     const double vj = j + 1 == nr ? v1 : v0 + double(j) * dv;
-    auto add = [&](double uu) {
-      m.u.push_back(uu);
+    // Even rows hold u0 + i du, i <= nc; the shifted ones are closed by
+    // vertices on both sides.
+    const bool shifted = j % 2 == 1;
+    const std::size_t count = shifted ? nc + 2 : nc + 1;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!goOn(m.u.size())) return false;
+      m.u.push_back(i + 1 == count ? u1
+                    : shifted      ? (i == 0 ? u0 : u0 + (double(i) - 0.5) * du)
+                                   : u0 + double(i) * du);
       m.v.push_back(vj);
-    };
-    if (j % 2 == 0) {
-      for (std::size_t i = 0; i <= nc; ++i)
-        add(i == nc ? u1 : u0 + double(i) * du);
-    } else { // shifted row, closed by vertices on both sides
-      add(u0);
-      for (std::size_t i = 0; i < nc; ++i)
-        add(u0 + (double(i) + 0.5) * du);
-      add(u1);
     }
   }
   rowStart[nr] = std::uint32_t(m.u.size());
-  m.triangles.reserve(4 * nc * nr);
+  m.triangles.reserve(std::size_t(size.triangles()));
+  nextPoll = kBeamMeshPoll;
   // Zip each pair of rows: always advance along the row whose next vertex lies
   // further left, which gives a valid strip for any two sorted rows; on a tie
   // (the rows' last vertices) advance the row that lags behind, for fat beams.
@@ -78,6 +93,7 @@ BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
     std::uint32_t a = rowStart[j], b = rowStart[j + 1];
     const std::uint32_t aEnd = rowStart[j + 1] - 1, bEnd = rowStart[j + 2] - 1;
     while (a < aEnd || b < bEnd) {
+      if (!goOn(m.triangles.size())) return false;
       const bool advanceA =
           b == bEnd ||
           (a < aEnd && (m.u[a + 1] < m.u[b + 1] || (m.u[a + 1] == m.u[b + 1] && m.u[a] <= m.u[b])));
@@ -90,7 +106,7 @@ BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
       }
     }
   }
-  return m;
+  return true;
 }
 
 } // namespace schlieren

@@ -21,7 +21,7 @@ void BeamRefinementSettings::validate() const {
   if (!s.str().empty()) throw InvalidInput(s.str());
 }
 
-BeamRefiner::BeamRefiner(BeamMesh& mesh) : mesh_(&mesh) {
+BeamRefiner::BeamRefiner(BeamMesh& mesh, ProgressObserver* progress) : mesh_(&mesh) {
   const std::size_t nt = mesh.triangles.size();
   depth_.assign(nt, 0);
   target_.assign(nt, 0);
@@ -32,6 +32,10 @@ BeamRefiner::BeamRefiner(BeamMesh& mesh) : mesh_(&mesh) {
   // bisects a beam finer than the one it serves); else the longest. The
   // beams keep their vertex order, so an unrefined mesh deposits as before.
   for (std::size_t t = 0; t < nt; ++t) {
+    if (progress && t % kBeamMeshPoll == 0 && t > 0 && !progress->report(0.0)) {
+      complete_ = false;
+      return;
+    }
     const auto& q = mesh.triangles[t];
     int k = -1;
     for (int e = 0; e < 3 && k < 0; ++e)
@@ -259,21 +263,31 @@ double beamError(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedB
 
 } // namespace
 
-void updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& l,
-                      const std::vector<std::uint32_t>& beams, std::vector<double>& error) {
+bool updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& l,
+                      const std::vector<std::uint32_t>& beams, std::vector<double>& error,
+                      ProgressObserver* progress) {
   const double collapsed = 2e-14 * l.pixel * l.pixel; // depositBox's point rule
   error.resize(mesh.triangles.size(), 0.0);
-  for (std::uint32_t t : beams)
-    error[t] = beamError(mesh, refiner, l, t, collapsed);
+  for (std::size_t k = 0; k < beams.size(); ++k) {
+    if (progress && k % kBeamMeshPoll == 0 && k > 0 && !progress->report(0.0)) return false;
+    error[beams[k]] = beamError(mesh, refiner, l, beams[k], collapsed);
+  }
+  return true;
+}
+
+bool beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& l,
+                ProgressObserver* progress, std::vector<double>& error) {
+  std::vector<std::uint32_t> all(mesh.triangles.size());
+  for (std::size_t t = 0; t < all.size(); ++t)
+    all[t] = std::uint32_t(t);
+  error.clear();
+  return updateBeamErrors(mesh, refiner, l, all, error, progress);
 }
 
 std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
                                const LandedBeams& l) {
-  std::vector<std::uint32_t> all(mesh.triangles.size());
-  for (std::size_t t = 0; t < all.size(); ++t)
-    all[t] = std::uint32_t(t);
   std::vector<double> error;
-  updateBeamErrors(mesh, refiner, l, all, error);
+  beamErrors(mesh, refiner, l, nullptr, error);
   return error;
 }
 

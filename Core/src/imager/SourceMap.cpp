@@ -1,12 +1,13 @@
 #include "schlieren/imager/SourceMap.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
 namespace schlieren {
 
-std::vector<double> interpolateToPixels(const BeamMesh& mesh, const std::vector<double>& values,
+std::vector<double> interpolateLinearly(const BeamMesh& mesh, const std::vector<double>& values,
                                         int channels, const PixelCentres& px) {
   const std::size_t k = std::size_t(channels);
   const std::size_t n = std::size_t(px.width) * std::size_t(px.height);
@@ -41,6 +42,107 @@ std::vector<double> interpolateToPixels(const BeamMesh& mesh, const std::vector<
           out[p * k + c] =
               wa * values[q[0] * k + c] + wb * values[q[1] * k + c] + wc * values[q[2] * k + c];
       }
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Lagrange weights at `at` of the nodes x[0 .. 3].
+void cubicWeights(const double* x, double at, double* w) {
+  for (int a = 0; a < 4; ++a) {
+    double p = 1;
+    for (int b = 0; b < 4; ++b)
+      if (b != a) p *= (at - x[b]) / (x[a] - x[b]);
+    w[a] = p;
+  }
+}
+
+// Lattice vertices that belong to a refined beam (one with a vertex that
+// refinement added): the map changes there on a scale the lattice misses.
+std::vector<std::uint8_t> refinedVertices(const BeamMesh& mesh, std::size_t latticeVertices) {
+  std::vector<std::uint8_t> refined(latticeVertices, 0);
+  for (const auto& q : mesh.triangles) {
+    if (q[0] < latticeVertices && q[1] < latticeVertices && q[2] < latticeVertices) continue;
+    for (std::uint32_t i : q)
+      if (i < latticeVertices) refined[i] = 1;
+  }
+  return refined;
+}
+
+// The vertices strictly inside (lo, hi) of n sorted ones from x: [first,
+// last]; first > last when there are none. Those on the edge are left out:
+// whether their rays met the medium is a matter of round-off.
+std::array<std::size_t, 2> inside(const double* x, std::size_t n, double lo, double hi) {
+  const double tol = 1e-9 * (x[n - 1] - x[0]);
+  const std::size_t first = std::size_t(std::upper_bound(x, x + n, lo + tol) - x);
+  const std::size_t end = std::size_t(std::lower_bound(x, x + n, hi - tol) - x);
+  return {first, end > 0 ? end - 1 : 0};
+}
+
+} // namespace
+
+std::vector<double> interpolateToPixels(const BeamMesh& mesh, const std::vector<double>& values,
+                                        int channels, const PixelCentres& px,
+                                        const std::array<double, 4>& smooth) {
+  std::vector<double> out = interpolateLinearly(mesh, values, channels, px);
+  const BeamLattice& lat = mesh.lattice;
+  if (lat.rows < 4 || lat.columns < 3 || mesh.vertexCount() < lat.vertices()) return out;
+  const std::size_t k = std::size_t(channels), nc = lat.columns, rows = lat.rows;
+  const std::vector<std::uint8_t> refined = refinedVertices(mesh, lat.vertices());
+  const double u0 = mesh.u[0], du = (mesh.u[nc] - u0) / double(nc);
+  std::vector<double> rowV(rows);
+  std::vector<std::array<std::size_t, 2>> rowInside(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    rowV[r] = mesh.v[lat.rowStart(r)];
+    rowInside[r] = inside(&mesh.u[lat.rowStart(r)], lat.rowLength(r), smooth[0], smooth[2]);
+  }
+  const std::array<std::size_t, 2> rowsInside = inside(rowV.data(), rows, smooth[1], smooth[3]);
+  if (rowsInside[0] > rowsInside[1] || rowsInside[1] - rowsInside[0] < 3) return out;
+  const double dv = (rowV[rows - 1] - rowV[0]) / double(rows - 1);
+  // The first of 4 consecutive nodes in [lo, hi] around interval `at`.
+  auto stencil = [](double at, const std::array<std::size_t, 2>& range) {
+    return std::size_t(std::clamp(std::floor(at) - 1.0, double(range[0]), double(range[1] - 3)));
+  };
+  std::vector<double> sum(k);
+  for (int j = 0; j < px.height; ++j) {
+    const double pv = px.v0 + j * px.dv;
+    if (!(pv >= smooth[1] && pv <= smooth[3])) continue;
+    const std::size_t r0 = stencil((pv - rowV[0]) / dv, rowsInside);
+    double wv[4];
+    cubicWeights(&rowV[r0], pv, wv);
+    for (int i = 0; i < px.width; ++i) {
+      const double pu = px.u0 + i * px.du;
+      if (!(pu >= smooth[0] && pu <= smooth[2])) continue;
+      std::fill(sum.begin(), sum.end(), 0.0);
+      bool full = true;
+      for (std::size_t r = 0; r < 4 && full; ++r) {
+        const std::size_t row = r0 + r;
+        const std::array<std::size_t, 2>& in = rowInside[row];
+        if (in[0] > in[1] || in[1] - in[0] < 3) {
+          full = false;
+          break;
+        }
+        // Even rows hold u0 + i du; the shifted ones u0, u0 + (i - 1/2) du, u1.
+        const double at = (pu - u0) / du + (row % 2 ? 0.5 : 0.0);
+        const std::size_t n0 = lat.rowStart(row) + stencil(at, in);
+        double w[4];
+        cubicWeights(&mesh.u[n0], pu, w);
+        for (std::size_t a = 0; a < 4 && full; ++a) {
+          const std::size_t vertex = n0 + a;
+          full = !refined[vertex];
+          for (std::size_t c = 0; c < k && full; ++c) {
+            const double value = values[vertex * k + c];
+            full = std::isfinite(value);
+            sum[c] += wv[r] * w[a] * value;
+          }
+        }
+      }
+      if (!full) continue;
+      const std::size_t p = std::size_t(j) * std::size_t(px.width) + std::size_t(i);
+      for (std::size_t c = 0; c < k; ++c)
+        out[p * k + c] = sum[c];
     }
   }
   return out;

@@ -2,15 +2,32 @@
 // Collimated light as a conforming mesh of triangular beams over a rectangle of
 // the source plane: vertices are rays, adjacent beams share them, and the
 // triangles tile the rectangle exactly (watertight, no gaps, no overlaps).
+#include "schlieren/support/Progress.h"
+
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace schlieren {
 
+// The lattice makeBeamMesh lays: rows of vertices equally spaced in v, even
+// rows at columns + 1 equal steps in u, odd ones at u0, the columns' midpoints
+// and u1. Its vertices come first in the mesh, row by row, before any that
+// refinement adds. rows == 0: a mesh made otherwise.
+struct BeamLattice {
+  std::size_t columns = 0, rows = 0;
+  std::size_t rowStart(std::size_t j) const {
+    return (j + 1) / 2 * (columns + 1) + j / 2 * (columns + 2);
+  }
+  std::size_t rowLength(std::size_t j) const { return j % 2 ? columns + 2 : columns + 1; }
+  std::size_t vertices() const { return rowStart(rows); }
+};
+
 struct BeamMesh {
   std::vector<double> u, v;                            // vertex positions, m
   std::vector<std::array<std::uint32_t, 3>> triangles; // counter-clockwise in (u, v)
+  BeamLattice lattice;
 
   std::size_t vertexCount() const { return u.size(); }
   double area(std::size_t t) const; // source area A_src of beam t, m^2
@@ -31,5 +48,13 @@ BeamMeshSize beamMeshSize(double u0, double v0, double u1, double v1, double edg
 // Each row ends exactly on the rectangle's sides. Throws InvalidInput for an
 // empty rectangle, a non-positive edge, or more than 2^31 vertices.
 BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge);
+
+// The same, asking `progress` (if given) every kBeamMeshPoll vertices and
+// beams whether to go on: report(0), as the render has not advanced. A large
+// mesh (a thin image's follows its short pixel side) takes seconds to lay.
+// False if it said no: `out` then stops where the build did.
+inline constexpr std::size_t kBeamMeshPoll = std::size_t(1) << 16;
+bool layBeamMesh(double u0, double v0, double u1, double v1, double edge,
+                 ProgressObserver* progress, BeamMesh& out);
 
 } // namespace schlieren

@@ -22,7 +22,11 @@ namespace schlieren {
 class BeamRefiner {
 public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
-  explicit BeamRefiner(BeamMesh& mesh);
+  // `progress`, if given, is asked every kBeamMeshPoll beams linked whether
+  // to go on (report(0)); once it says no, complete() is false and the
+  // refiner must not be used.
+  explicit BeamRefiner(BeamMesh& mesh, ProgressObserver* progress = nullptr);
+  bool complete() const { return complete_; }
 
   // Bisects each marked beam until its level rises by one, and its
   // neighbours as closure needs (never past that depth). New vertices are
@@ -60,6 +64,7 @@ private:
   std::vector<std::uint8_t> depth_, target_, edge_;
   std::vector<std::uint32_t> changed_; // beams bisected or made (may repeat)
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> onEdge_; // edge -> beams
+  bool complete_ = true;
 };
 
 // What a render knows of one beam's vertices after their trace.
@@ -82,8 +87,14 @@ std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
                                const LandedBeams& landed);
 // The same for `beams` only, into error (resized to the mesh's beams; the
 // others keep their values): after a refinement, its affected() beams.
-void updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& landed,
-                      const std::vector<std::uint32_t>& beams, std::vector<double>& error);
+// `progress`, if given, is asked every kBeamMeshPoll beams whether to go on
+// (report(0)); false if it said no (error then holds only part of them).
+bool updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& landed,
+                      const std::vector<std::uint32_t>& beams, std::vector<double>& error,
+                      ProgressObserver* progress = nullptr);
+// Every beam's, as beamErrors, polling `progress` as updateBeamErrors does.
+bool beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& landed,
+                ProgressObserver* progress, std::vector<double>& error);
 
 // The beams to refine: those whose error exceeds `tolerance` and whose level
 // is below `maxLevels`, at most `limit` of them, the largest errors first

@@ -91,10 +91,12 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
                  RefinementTally& tally) {
   const BeamRefinementSettings& rs = cfg.refinement;
   BeamMesh& mesh = plan.mesh;
-  BeamRefiner refiner(mesh);
   // Rounds report no progress of their own (how many there are is not known)
-  // but honour a cancel.
+  // but honour a cancel, also while the refiner links the beams and the first
+  // round estimates them all (seconds on a large mesh).
   ProgressSpan hold(progress, 1.0, 1.0);
+  BeamRefiner refiner(mesh, hold.get());
+  if (!refiner.complete()) return false;
   std::vector<std::uint8_t> fate;
   std::vector<double> shares;
   std::vector<char> marked;
@@ -115,11 +117,12 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
       if (round == 0) {
         for (std::size_t t = 0; t < shares.size(); ++t)
           shares[t] = share(t);
-        error = beamErrors(mesh, refiner, landed);
+        if (!beamErrors(mesh, refiner, landed, hold.get(), error)) return false;
       } else {
         for (std::uint32_t t : refiner.changed())
           shares[t] = share(t);
-        updateBeamErrors(mesh, refiner, landed, refiner.affected(), error);
+        if (!updateBeamErrors(mesh, refiner, landed, refiner.affected(), error, hold.get()))
+          return false;
       }
       refiner.clearChanged();
       const std::size_t before = mesh.vertexCount();

@@ -111,12 +111,15 @@ struct RenderPlan {
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
-  TraceSettings trace; // the config's, with the render's per-ray step limit
+  TraceSettings trace;    // the config's, with the render's per-ray step limit
+  bool cancelled = false; // the mesh was stopped part-laid: nothing to render
 };
 
 // `directions`: how often the beam mesh is traced (the sampled source's count).
+// `progress` is polled while the mesh is laid (see layBeamMesh).
 template <class M>
-RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int directions = 1) {
+RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int directions = 1,
+                    ProgressObserver* progress = nullptr) {
   cfg.validate();
   RenderPlan plan;
   const Box box = medium.bounds();
@@ -139,7 +142,9 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   const std::array<double, 4> l = plan.launched =
       launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
   checkLaunchBudget(cfg, plan.window, l, box, directions);
-  plan.mesh = makeBeamMesh(l[0], l[1], l[2], l[3], std::min(pg.du, pg.dv) / cfg.beamSubdivision);
+  plan.cancelled = !layBeamMesh(l[0], l[1], l[2], l[3],
+                                std::min(pg.du, pg.dv) / cfg.beamSubdivision, progress, plan.mesh);
+  if (plan.cancelled) return plan;
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
     plan.beamArea[t] = plan.mesh.area(t);
@@ -204,18 +209,24 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
                    VertexResult& out, const Classify& classify, std::size_t first = 0) {
   const BeamMesh& mesh = plan.mesh;
-  // The mesh and the rays of a large image take a while to set up: an abort
-  // while the mesh was built acts before the rays are.
+  // The rays of a large mesh take a while to set up and to carry on: polled
+  // every kCheck of them.
   if (progress && !progress->report(0.0)) {
     stats.cancelled = true;
     return false;
   }
   const std::size_t n = mesh.vertexCount();
+  constexpr std::size_t kCheck = std::size_t(1) << 16;
   RayBatch rays;
   rays.resize(n - first);
-  for (std::size_t i = first; i < n; ++i)
+  for (std::size_t i = first; i < n; ++i) {
+    if (progress && (i - first) % kCheck == 0 && i > first && !progress->report(0.0)) {
+      stats.cancelled = true;
+      return false;
+    }
     rays.set(i - first,
              Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
+  }
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
   stats.steps += st.steps;
   stats.exited += st.exited;
@@ -239,7 +250,13 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   }
   const Point2 centre = filmCentre(plan);
   const double reference = ambientPath(plan);
+  // Carrying the rays on takes a while too on a large mesh: polled as the
+  // trace finished (report(1)).
   for (std::size_t i = first; i < n; ++i) {
+    if (progress && (i - first) % kCheck == 0 && i > first && !progress->report(1.0)) {
+      stats.cancelled = true;
+      return false;
+    }
     if (rays.status[i - first] == RayStatus::Blocked) out.fate[i] = Fate::Blocked;
     if (rays.status[i - first] != RayStatus::Exited) continue;
     Ray r = rays.get(i - first);
@@ -496,11 +513,16 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
   return true;
 }
 
-// The map from the vertices' values (vr.map), interpolated to the pixel centres.
-inline void interpolatedMap(const RenderPlan& plan, const VertexResult& vr, ShadowgraphImage& img) {
+// The map from the vertices' values (vr.map), interpolated to the pixel
+// centres; smooth within the projection of the medium's `bounds`.
+inline void interpolatedMap(const RenderPlan& plan, const Box& bounds, const VertexResult& vr,
+                            ShadowgraphImage& img) {
   const PixelCentres px{img.origin[0],  img.origin[1], img.spacing[0],
                         img.spacing[1], img.width,     img.height};
-  const std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px);
+  const std::array<int, 2>& uv = plan.frame.uv;
+  const std::array<double, 4> smooth{bounds.lo[uv[0]], bounds.lo[uv[1]], bounds.hi[uv[0]],
+                                     bounds.hi[uv[1]]};
+  const std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px, smooth);
   const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
   img.deflection.resize(2 * n);
   img.opticalPathDifference.resize(n);
@@ -526,7 +548,7 @@ void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& pla
   finishImage(cfg, plan, fb, budget, img);
   const bool traced = cfg.sourceMap && !(vr && vr->withMap);
   img.cancelled = !done || (progress && !progress->report(traced ? 0.9 : 1.0));
-  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, *vr, img);
+  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, medium.bounds(), *vr, img);
   if (!img.cancelled && traced) {
     ProgressSpan mapProgress(progress, 0.9, 1.0);
     img.cancelled = !sourceMap(medium, cfg, plan, mapProgress.get(), img);

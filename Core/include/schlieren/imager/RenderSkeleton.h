@@ -113,14 +113,20 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
                               ProgressObserver* progress) {
   const Box box = medium.bounds();
   const ShadowgraphConfig cfg = mode.configure(config, box);
-  RenderPlan plan = makePlan(medium, cfg, mode.directions());
+  RenderPlan plan = makePlan(medium, cfg, mode.directions(), progress);
+  ShadowgraphImage img;
+  if (plan.cancelled) { // nothing traced: an empty image, with the vertices laid
+    img.vertices = plan.mesh.vertexCount();
+    img.launched = plan.launched;
+    img.cancelled = true;
+    return img;
+  }
   mode.prepare(box, cfg);
   const int passes = mode.passes();
   // Adaptive: each pass refines the initial mesh (kept here) its own way.
   const bool adaptive = Mode::kRefines && cfg.refinement.mode == BeamRefinementMode::Adaptive;
   const double rayBudget = adaptive ? refinementRayBudget(cfg, plan, box, mode.directions()) : 0.0;
   const BeamMesh initialMesh = adaptive && passes > 1 ? plan.mesh : BeamMesh{};
-  ShadowgraphImage img;
   Film film;
   film.power.assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
   RefinementTally tally;
