@@ -1,9 +1,12 @@
 // The filter end to end on a Gaussian density bump: wall time (best of
 // `repeats`) and the resident peak over the input's, per grid point.
-//   schlieren_filter_benchmark N WIDTH ACCURACY [SUBDIVISION STEP] [film|both] [repeats]
+//   schlieren_filter_benchmark N WIDTH[xHEIGHT] ACCURACY [SUBDIVISION STEP] [film|both|abortT]
+//                              [repeats]
 // ACCURACY: draft, standard, reference or custom (then SUBDIVISION and STEP,
 // in cells). film: only output 0 is read (a consumer on port 0); both: a
-// consumer on each port.
+// consumer on each port; abortT: the user aborts T seconds after the render
+// starts (from another thread, as a GUI would), and the time from the abort
+// to the filter's return is reported.
 #include "vtkSchlierenImageFilter.h"
 
 #include "DensityBump.h"
@@ -15,12 +18,15 @@
 #include "vtkPassThrough.h"
 #include "vtkPointData.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -69,13 +75,26 @@ vtkNew<vtkImageData> Volume(int n) {
 struct BuildClock : vtkCommand {
   static BuildClock* New() { return new BuildClock; }
   void Execute(vtkObject*, unsigned long, void* data) override {
-    if (!this->Seen && data && *static_cast<double*>(data) >= 0.1) {
+    const auto now = std::chrono::steady_clock::now();
+    const double p = data ? *static_cast<double*>(data) : -1;
+    if (!this->Seen && p >= 0.1) {
       this->Seen = true;
-      this->At = std::chrono::steady_clock::now();
+      this->At = now;
     }
+    // The longest stretch without a progress event (a poll for an abort).
+    const double gap = std::chrono::duration<double>(now - this->Last).count();
+    if (this->Polls++ > 0 && gap > this->LongestGap) {
+      this->LongestGap = gap;
+      this->GapFrom = this->LastProgress;
+      this->GapTo = p;
+    }
+    this->Last = now;
+    this->LastProgress = p;
   }
   bool Seen = false;
-  std::chrono::steady_clock::time_point At;
+  std::chrono::steady_clock::time_point At, Last;
+  long Polls = 0;
+  double LongestGap = 0, GapFrom = 0, GapTo = 0, LastProgress = 0;
 };
 
 } // namespace
@@ -87,6 +106,8 @@ int main(int argc, char* argv[]) {
     return EXIT_FAILURE;
   }
   const int n = std::atoi(argv[1]), width = std::atoi(argv[2]);
+  const char* by = std::strchr(argv[2], 'x');
+  const int height = by ? std::atoi(by + 1) : width;
   const std::string accuracy = argv[3];
   int next = 4;
   vtkNew<vtkSchlierenImageFilter> f;
@@ -105,7 +126,7 @@ int main(int argc, char* argv[]) {
   f->SetInputData(input);
   f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
   f->SetModeToShadowgraph();
-  f->SetImageResolution(width, width);
+  f->SetImageResolution(width, height);
   f->SetScreenDistance(0.5);
   vtkNew<vtkPassThrough> film, map;
   film->SetInputConnection(f->GetOutputPort(0));
@@ -114,13 +135,43 @@ int main(int argc, char* argv[]) {
   }
   vtkNew<BuildClock> clock;
   f->AddObserver(vtkCommand::ProgressEvent, clock);
-  double best = INFINITY, build = INFINITY, peak = 0;
+  const bool aborts = ports.rfind("abort", 0) == 0;
+  const double abortAfter = aborts ? std::atof(ports.c_str() + 5) : 0.0;
+  double best = INFINITY, build = INFINITY, peak = 0, slowestAbort = 0;
   for (int r = 0; r < repeats; ++r) {
     f->Modified();
+    f->SetAbortExecute(0);
     ResetPeak();
     clock->Seen = false;
+    clock->Polls = 0;
+    clock->LongestGap = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    std::atomic<bool> returned{false};
+    std::chrono::steady_clock::time_point abortedAt = t0;
+    std::thread user;
+    if (aborts) {
+      user = std::thread([&] {
+        const auto at = t0 + std::chrono::duration<double>(abortAfter);
+        while (!returned.load() && std::chrono::steady_clock::now() < at) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        abortedAt = std::chrono::steady_clock::now();
+        f->SetAbortExecute(1);
+      });
+    }
     film->Update();
+    returned = true;
+    if (aborts) {
+      user.join();
+      const double late =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - abortedAt).count();
+      std::cout << "abort " << abortAfter << " s after the start: the filter returned " << late
+                << " s later\n";
+      slowestAbort = std::max(slowestAbort, late);
+    } else {
+      std::cout << "longest stretch without a progress event " << clock->LongestGap
+                << " s, from progress " << clock->GapFrom << " to " << clock->GapTo << "\n";
+    }
     if (ports == "both") {
       map->Update();
     }
@@ -128,6 +179,11 @@ int main(int argc, char* argv[]) {
     best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
     build = std::min(build, std::chrono::duration<double>(clock->At - t0).count());
     peak = std::max(peak, StatusMB("VmHWM"));
+  }
+  if (aborts) {
+    std::cout << n << "^3, " << width << " x " << height << ", " << accuracy
+              << ": the slowest return after an abort " << slowestAbort << " s\n";
+    return EXIT_SUCCESS;
   }
   const double points = double(n) * n * n;
   std::cout << n << "^3, " << width << "^2, " << accuracy << ", " << ports << ": best of "

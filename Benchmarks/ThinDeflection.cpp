@@ -19,7 +19,7 @@
 //     file whose functions 2 and 3 are the deflections along x and z.
 //   schlieren_thin_deflection map [N] [PIXELS,...] [PHI0] [PRESET] [REPEATS]
 //     the source map against bent rays: one ray per pixel centre traced
-//     through the analytic bump (fixed RK4 steps of sigma / 200), for the map
+//     through the analytic bump (fixed RK4 steps of sigma / 50), for the map
 //     from the film's vertex rays and for the traced map (one more ray per
 //     pixel), on the float spline medium of N^3 points; max and RMS deflection
 //     and OPD errors, and the CPU time of the render (best of REPEATS, one
@@ -316,7 +316,7 @@ int mapErrors(int points, const std::string& pixelList, const Bump& b, const std
     const int pixels = std::stoi(pixelList.substr(at, comma - at));
     at = comma + 1;
     ShadowgraphConfig r = mapConfig(pixels, cell, Accuracy::Custom);
-    r.trace.stepSize = kSigma / 200; // fixed steps
+    r.trace.stepSize = kSigma / 50; // fixed steps: sigma / 200 changes no digit shown
     r.sourceMap = r.sourceMapTraced = true;
     r.execution = {0, false, 64};
     const ShadowgraphImage ref = renderShadowgraph(exact, r);
@@ -331,6 +331,7 @@ int mapErrors(int points, const std::string& pixelList, const Bump& b, const std
     std::printf("%d^2 pixels: film alone %.3f s CPU\n", pixels, film);
     scoreAgainst("vertex rays", vertices, ref, b, fromVertices, film);
     scoreAgainst("traced", traced, ref, b, fromTrace, film);
+    std::fflush(stdout);
   }
   return 0;
 }
