@@ -25,6 +25,13 @@ public:
     this->Algorithm->UpdateProgress(fraction);
     return !this->Cancels || !this->Algorithm->GetAbortExecute();
   }
+  // ParaView's progress bar shows the text beside the filter's name; a
+  // report at the progress reached shows it at once.
+  void stage(const char* what) override {
+    this->Algorithm->SetProgressText(what);
+    this->Algorithm->UpdateProgress(this->Algorithm->GetProgress());
+  }
+  ~ProgressAdapter() override { this->Algorithm->SetProgressText(nullptr); }
 
 private:
   vtkAlgorithm* Algorithm;

@@ -1364,3 +1364,33 @@ TEST(Filter, ChecksSettingsWithoutRendering) {
   const std::string version = f->GetVersion();
   EXPECT_EQ(2, std::count(version.begin(), version.end(), '.')) << version;
 }
+
+// The progress bar's label names each stage of the render as it runs (the
+// Standard preset refines its beams), and is cleared once the render is done.
+TEST(Filter, ProgressNamesEachStage) {
+  VolumeSpec spec;
+  spec.N = 24;
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  auto f = MakeFilter(input);
+  f->SetImageResolution(32, 32);
+  std::vector<std::string> stages;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&stages);
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
+    auto* seen = static_cast<std::vector<std::string>*>(clientData);
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    if (text && (seen->empty() || seen->back() != text)) {
+      seen->push_back(text);
+    }
+  });
+  f->AddObserver(vtkCommand::ProgressEvent, progress);
+  f->Update();
+  const std::vector<std::string> expected = {"building the medium", "tracing the light",
+                                             "refining the beams", "depositing the beams"};
+  std::string said;
+  for (const std::string& s : stages) {
+    said += "'" + s + "' ";
+  }
+  EXPECT_EQ(expected, stages) << said;
+  EXPECT_EQ(nullptr, f->GetProgressText()) << "the label is cleared after the render";
+}

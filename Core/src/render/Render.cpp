@@ -117,6 +117,7 @@ RenderOutputs renderScene(const Scene& scene, SceneInput& index, const RenderOpt
   SampleGrid grid = index.describe(scene.lengthScale);
   if (grid.scattered) return detail::renderScattered(scene, grid, index, options, progress);
   const ResolvedScene plan = planScene(scene, grid, index);
+  if (progress) progress->stage("building the medium");
   if (buildsBySlabs(scene, grid, index)) {
     // No volume of doubles; the medium finds the boundary-mean ambient itself.
     const SplineMedium<float> medium(

@@ -112,6 +112,7 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
   const std::vector<std::uint8_t> covered = input.covered(grid.grid, warning);
   if (!warning.empty()) options.warning(warning);
   ProgressSpan fitting(progress, 0.0, 0.08);
+  fitting.stage("fitting the samples");
   LatticeFit fit = fitOnLattice(samples, grid.grid, plan.config.execution, fitting.get());
   if (fit.values.empty()) {
     RenderOutputs cancelled;

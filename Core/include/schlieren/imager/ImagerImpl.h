@@ -27,6 +27,9 @@ public:
   bool report(double f) override {
     return parent_ ? parent_->report(begin_ + f * (end_ - begin_)) : true;
   }
+  void stage(const char* what) override {
+    if (parent_) parent_->stage(what);
+  }
   ProgressObserver* get() { return parent_ ? this : nullptr; }
 
 private:
@@ -551,6 +554,7 @@ void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& pla
   if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, medium.bounds(), *vr, img);
   if (!img.cancelled && traced) {
     ProgressSpan mapProgress(progress, 0.9, 1.0);
+    mapProgress.stage("tracing the source-plane map");
     img.cancelled = !sourceMap(medium, cfg, plan, mapProgress.get(), img);
   }
 }

@@ -67,6 +67,7 @@ template <class M, class Mode> struct Pass {
         [this](Ray& r, std::size_t i, VertexResult& out) { return mode.classify(plan, r, i, out); };
   }
   bool trace() {
+    progress.trace.stage("tracing the light");
     const bool done = traceVertices(medium, config, plan, direction, progress.trace.get(),
                                     image.vertexRays, vertices, classifier());
     if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
@@ -74,6 +75,7 @@ template <class M, class Mode> struct Pass {
   }
   // Adaptive: bisect the beams where the film shows the mesh, tracing the new vertices.
   template <class Share> bool refine(const Share& share) {
+    if (adaptive) progress.trace.stage("refining the beams");
     return !adaptive ||
            refineBeams(medium, config, plan, direction, progress.trace.get(), image.vertexRays,
                        vertices, classifier(), share, rayBudget, tally);
@@ -81,6 +83,7 @@ template <class M, class Mode> struct Pass {
   // Each beam's power times its share onto the film; `power`, if given, keeps
   // each beam's power.
   template <class Share> bool deposit(const Share& share, std::vector<double>* power = nullptr) {
+    progress.deposit.stage("depositing the beams");
     return depositPass(config, plan, vertices, weight, share, film.power, film.budget,
                        image.foldedBeams, progress.deposit.get(), power);
   }

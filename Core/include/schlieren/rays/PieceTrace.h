@@ -167,6 +167,9 @@ class HeldProgress : public ProgressObserver {
 public:
   HeldProgress(ProgressObserver* parent, double fraction) : parent_(parent), f_(fraction) {}
   bool report(double) override { return parent_ ? parent_->report(f_) : true; }
+  void stage(const char* what) override {
+    if (parent_) parent_->stage(what);
+  }
 
 private:
   ProgressObserver* parent_;
