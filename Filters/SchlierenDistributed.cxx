@@ -8,6 +8,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "schlieren/support/Error.h"
+#include "schlieren/support/Summation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -233,7 +234,9 @@ std::vector<schlieren::Box> OwnedBoxes(const Pieces& pieces, const schlieren::Un
 
 double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<double>& n,
                          const PieceSamples& s) {
-  double sum = 0, count = 0;
+  // Exact sums: the ranks' parts add up to one rank's sum bit for bit.
+  schlieren::ExactSum sum;
+  double count = 0;
   const std::array<int, 3>& g = s.GlobalDims;
   for (int k = s.OwnedLo[2]; k < s.OwnedHi[2]; ++k) {
     for (int j = s.OwnedLo[1]; j < s.OwnedHi[1]; ++j) {
@@ -245,18 +248,24 @@ double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<d
             (std::size_t(k - s.Offset[2]) * std::size_t(s.Dims[1]) + std::size_t(j - s.Offset[1])) *
                 std::size_t(s.Dims[0]) +
             std::size_t(i - s.Offset[0]);
-        sum += n[q];
+        sum.add(n[q]);
         count += 1;
       }
     }
   }
-  const std::vector<double> all = exchange.allGather({sum, count});
-  sum = count = 0;
-  for (std::size_t r = 0; r + 1 < all.size(); r += 2) {
-    sum += all[r];
-    count += all[r + 1];
+  constexpr std::size_t parts = schlieren::ExactSum::kParts;
+  std::vector<double> mine(parts + 1);
+  const std::array<double, parts> p = sum.parts();
+  std::copy(p.begin(), p.end(), mine.begin());
+  mine[parts] = count;
+  const std::vector<double> all = exchange.allGather(mine);
+  schlieren::ExactSum whole;
+  count = 0;
+  for (std::size_t r = 0; r + parts < all.size(); r += parts + 1) {
+    whole.add(schlieren::ExactSum::fromParts(all.data() + r));
+    count += all[r + parts];
   }
-  return count > 0 ? sum / count : 1.0;
+  return count > 0 ? whole.value() / count : 1.0;
 }
 
 double WholeDeflectionBound(schlieren::PieceExchange& exchange,

@@ -117,7 +117,7 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
 
 // The medium over this rank's piece (an ambient stand-in for an empty one),
 // built as one rank builds it (by slabs where it would), so that the
-// coefficients round alike.
+// coefficients are the same.
 std::unique_ptr<schlieren::SplineMedium<float>>
 BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambient) {
   if (setup.N.empty()) {
@@ -125,8 +125,12 @@ BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambien
     const std::vector<double> n(none.sampleCount(), ambient);
     return std::make_unique<schlieren::SplineMedium<float>>(none, n.data(), n.size(), ambient);
   }
-  return schlieren::splineFromSamples(scene, setup.Grid.grid, std::move(setup.N), ambient,
-                                      setup.BySlabs);
+  auto medium = schlieren::splineFromSamples(scene, setup.Grid.grid, std::move(setup.N), ambient,
+                                             setup.BySlabs);
+  // Lookups in the whole volume's index frame: with the whole's coefficients
+  // (the prefilter's direct form), the same floats as on one rank.
+  medium->placeInWhole(setup.Whole.grid, setup.Samples.Offset);
+  return medium;
 }
 
 // Collective: every rank's trace counts and owned cells, in rank order.

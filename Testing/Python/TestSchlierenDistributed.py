@@ -169,22 +169,13 @@ for name, (volume, settings) in CASES.items():
     if mode != "write":
         ref = np.load(os.path.join(work, "distributed_reference.npz"))[name]
         difference = float(np.max(np.abs(film - ref)))
-        off = int(np.count_nonzero(np.abs(film - ref) > 1e-5))
-        line += ", largest difference from 1 rank %.3g (%d of %d pixels over 1e-5, RMS %.2g)" % (
+        off = int(np.count_nonzero(film != ref))
+        line += ", largest difference from 1 rank %.3g (%d of %d pixels differ, RMS %.2g)" % (
             difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
-        # The spline derivative is prefiltered in place on float coefficients:
-        # each piece's recursion rounds differently from the whole line's, at
-        # the level of that float prefilter's own round-off (2.5e-5 on the
-        # lens against a double prefilter); the films agree to 5e-6. The
-        # presets also refine their beams adaptively: where a beam's error
-        # estimate or an adaptive step's sits on its threshold, that round-off
-        # can flip the decision, and the pixels of that beam differ (at a
-        # caustic, by O(1)). Such renders may differ in at most 1 % of pixels.
-        refined = settings.get("Accuracy", "Standard") != "Custom"
-        if isinstance(volume, int) and difference != 0:
-            problems.append("%s: the %d-rank film of a volume too small to cut differs from the "
-                            "1-rank film by %g in %d pixels" % (name, ranks, difference, off))
-        elif difference > 1e-5 and (not refined or off > 0.01 * film.size):
+        # Bitwise: each piece's spline coefficients are the whole volume's
+        # floats (the prefilter's direct form reaches 13 samples, inside the
+        # ghost layers), so every step, refinement decision and pixel is too.
+        if difference != 0:
             problems.append("%s: the %d-rank film differs from the 1-rank film by %g in %d pixels"
                             % (name, ranks, difference, off))
         if rows.shape[0] != ranks:

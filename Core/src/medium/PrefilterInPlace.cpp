@@ -8,63 +8,32 @@
 namespace schlieren {
 
 namespace {
-constexpr double z1 = kBSplinePole;
 constexpr std::size_t B = kPrefilterLines;
+constexpr std::size_t KMax = std::size_t(kPrefilterReachDouble);
 
-// The causal initial values of B lines (see causalInit in BSpline.cpp).
-void causalInitLines(const double* c, std::size_t n, Mirror mirror, double* out) {
-  const long N = long(n);
-  double sum[B];
-  for (std::size_t b = 0; b < B; ++b)
-    sum[b] = c[b];
-  if (mirror == Mirror::WholeSample) {
-    const double zn = std::pow(z1, double(N - 1));
+// e: B interleaved lines of n samples and K mirrored ones on either side
+// (e[(k + K) * B + b] is sample k of line b); out(k, c) takes the B
+// coefficients of sample k. Each sum adds its symmetric pairs from the
+// outermost in (the small terms first), then the centre: the same
+// operations for every sample, wherever it lies in its line. This file is
+// built without floating-point contraction, so no code path fuses them
+// differently from another.
+template <class Out> void directBlock(const double* e, std::size_t n, std::size_t K, Out&& out) {
+  const std::array<double, KMax + 1>& h = prefilterTaps();
+  double acc[B];
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* c = e + (k + K) * B;
     for (std::size_t b = 0; b < B; ++b)
-      sum[b] += zn * c[std::size_t(N - 1) * B + b];
-    double zk = z1, z2n = zn * zn / z1;
-    for (long k = 1; k <= N - 2; ++k) {
-      const double w = zk + z2n;
+      acc[b] = h[K] * ((c - K * B)[b] + (c + K * B)[b]);
+    for (std::size_t m = K - 1; m >= 1; --m) {
+      const double *lo = c - m * B, *hi = c + m * B;
       for (std::size_t b = 0; b < B; ++b)
-        sum[b] += w * c[std::size_t(k) * B + b];
-      zk *= z1;
-      z2n /= z1;
+        acc[b] += h[m] * (lo[b] + hi[b]);
     }
     for (std::size_t b = 0; b < B; ++b)
-      out[b] = sum[b] / (1.0 - zn * zn);
-    return;
+      acc[b] += h[0] * c[b];
+    out(k, acc);
   }
-  double zj = z1;
-  for (long j = 1; j <= N; ++j, zj *= z1)
-    for (std::size_t b = 0; b < B; ++b)
-      sum[b] += zj * c[std::size_t(j - 1) * B + b];
-  for (long j = N + 1; j <= 2 * N - 1; ++j, zj *= z1)
-    for (std::size_t b = 0; b < B; ++b)
-      sum[b] += zj * c[std::size_t(2 * N - j) * B + b];
-  for (std::size_t b = 0; b < B; ++b)
-    out[b] = sum[b] / (1.0 - zj);
-}
-
-// prefilterLine's recursions on B interleaved lines.
-void prefilterBlock(double* c, std::size_t n, Mirror mirror) {
-  const std::size_t N = n;
-  for (std::size_t q = 0; q < N * B; ++q)
-    c[q] *= 6.0;
-  double init[B];
-  causalInitLines(c, n, mirror, init);
-  std::memcpy(c, init, sizeof(init));
-  for (std::size_t k = 1; k < N; ++k)
-    for (std::size_t b = 0; b < B; ++b)
-      c[k * B + b] += z1 * c[(k - 1) * B + b];
-  double* last = c + (N - 1) * B;
-  if (mirror == Mirror::WholeSample)
-    for (std::size_t b = 0; b < B; ++b)
-      last[b] = z1 / (z1 * z1 - 1.0) * (last[b] + z1 * last[b - B]);
-  else
-    for (std::size_t b = 0; b < B; ++b)
-      last[b] = z1 / (z1 - 1.0) * last[b];
-  for (std::size_t k = N - 1; k-- > 0;)
-    for (std::size_t b = 0; b < B; ++b)
-      c[k * B + b] = z1 * (c[(k + 1) * B + b] - c[k * B + b]);
 }
 
 template <class Scalar> Scalar flushed(double v) {
@@ -76,27 +45,29 @@ template <class Scalar> Scalar flushed(double v) {
 template <class Scalar>
 void filterAxis(Scalar* data, const std::array<int, 3>& dims, const std::size_t stride[3],
                 std::size_t origin, int axis, Mirror mirror, const ExecutionSettings& ex) {
+  const std::size_t K = std::size_t(prefilterReach<Scalar>());
   const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
   const std::size_t n = std::size_t(dims[axis]), na = std::size_t(dims[ax]);
+  if (n < 2) return; // one sample is its own coefficient
   const std::size_t blocks = (na + B - 1) / B;
   auto run = [&](std::size_t t0, std::size_t t1) {
-    std::vector<double> buf(n * B);
+    std::vector<double> buf((n + 2 * K) * B);
     for (std::size_t t = t0; t < t1; ++t) {
       const std::size_t b = t / blocks, a0 = (t % blocks) * B, m = std::min(B, na - a0);
       Scalar* base = data + origin + b * stride[bx] + a0 * stride[ax];
       // Short blocks repeat their last line: the lanes stay busy, nothing is
       // written. Along y and z the B lines of a sample are contiguous.
-      for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t q = 0; q < n + 2 * K; ++q) {
+        const std::size_t k = std::size_t(mirrorIndex(long(q) - long(K), long(n), mirror));
         const Scalar* p = base + k * stride[axis];
         for (std::size_t l = 0; l < B; ++l)
-          buf[k * B + l] = double(p[std::min(l, m - 1) * stride[ax]]);
+          buf[q * B + l] = double(p[std::min(l, m - 1) * stride[ax]]);
       }
-      prefilterBlock(buf.data(), n, mirror);
-      for (std::size_t k = 0; k < n; ++k) {
+      directBlock(buf.data(), n, K, [&](std::size_t k, const double* c) {
         Scalar* p = base + k * stride[axis];
         for (std::size_t l = 0; l < m; ++l)
-          p[l * stride[ax]] = flushed<Scalar>(buf[k * B + l]);
-      }
+          p[l * stride[ax]] = flushed<Scalar>(c[l]);
+      });
     }
   };
   parallelFor({0, blocks * std::size_t(dims[bx])}, ex, run);
@@ -129,17 +100,32 @@ void mirrorPad(Scalar* data, const std::array<int, 3>& dims, int pad, Mirror mir
 
 } // namespace
 
-void prefilterLines(double* c, std::size_t n, std::size_t lines, Mirror mirror) {
-  std::vector<double> buf(n * B);
+const std::array<double, KMax + 1>& prefilterTaps() {
+  static const std::array<double, KMax + 1> taps = [] {
+    std::array<double, KMax + 1> h{};
+    double zk = 1.0;
+    for (std::size_t k = 0; k <= KMax; ++k, zk *= kBSplinePole)
+      h[k] = 1.7320508075688772 * zk; // sqrt(3) = -6 z / (1 - z^2)
+    return h;
+  }();
+  return taps;
+}
+
+void prefilterLines(double* c, std::size_t n, std::size_t lines, Mirror mirror, int reach) {
+  if (n < 2) return;
+  const std::size_t K = std::size_t(std::clamp(reach, 1, kPrefilterReachDouble));
+  std::vector<double> buf((n + 2 * K) * B);
   for (std::size_t l0 = 0; l0 < lines; l0 += B) {
     const std::size_t m = std::min(B, lines - l0);
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t q = 0; q < n + 2 * K; ++q) {
+      const std::size_t k = std::size_t(mirrorIndex(long(q) - long(K), long(n), mirror));
       for (std::size_t l = 0; l < B; ++l)
-        buf[k * B + l] = c[k * lines + l0 + std::min(l, m - 1)];
-    prefilterBlock(buf.data(), n, mirror);
-    for (std::size_t k = 0; k < n; ++k)
+        buf[q * B + l] = c[k * lines + l0 + std::min(l, m - 1)];
+    }
+    directBlock(buf.data(), n, K, [&](std::size_t k, const double* v) {
       for (std::size_t l = 0; l < m; ++l)
-        c[k * lines + l0 + l] = buf[k * B + l];
+        c[k * lines + l0 + l] = v[l];
+    });
   }
 }
 

@@ -170,17 +170,45 @@ template <class Scalar> void SplineMedium<Scalar>::initGeometry() {
   invh_ = {1.0 / grid_.spacing.x, 1.0 / grid_.spacing.y, 1.0 / grid_.spacing.z};
   uOrigin_ = grid_.worldFromIndex({0, 0, 0});
   lo_ = grid_.centering == Centering::Cell ? -0.5 : 0.0;
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < 3; ++a) {
     hi_[a] = grid_.dims[a] - 1 - lo_;
+    uLo_[a] = lo_;
+    uHi_[a] = hi_[a];
+  }
   padded_ = Lattice(std::size_t(grid_.dims[0] + 2 * kPad), std::size_t(grid_.dims[1] + 2 * kPad),
                     std::size_t(grid_.dims[2] + 2 * kPad));
+}
+
+template <class Scalar>
+void SplineMedium<Scalar>::placeInWhole(const UniformGrid& whole, const std::array<int, 3>& offset) {
+  const long brick = long(brick_);
+  for (int a = 0; a < 3; ++a) {
+    if (offset[a] < 0 || offset[a] % brick != 0 || whole.spacing[a] != grid_.spacing[a] ||
+        whole.centering != grid_.centering) {
+      std::ostringstream s;
+      s << "a piece of the volume must start at a multiple of " << brick
+        << " samples of a grid of the same spacing and centering (offset " << offset[0] << ", "
+        << offset[1] << ", " << offset[2] << ")";
+      throw InvalidInput(s.str());
+    }
+    shift_[a] = offset[a];
+    brickShift_[a] = offset[a] / brick;
+    uLo_[a] = lo_ + double(offset[a]);
+    uHi_[a] = hi_[a] + double(offset[a]);
+  }
+  uOrigin_ = whole.worldFromIndex({0, 0, 0});
 }
 
 template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {
   quiet_.clear();
   if (!(tolerance > 0.0)) return;
   if (brickCells < 1) throw InvalidInput("quiet-map brick size must be at least 1 cell");
+  for (int a = 0; a < 3; ++a)
+    if (shift_[a] % brickCells != 0)
+      throw InvalidInput("quiet-map bricks must tile the whole volume this piece is placed in");
   brick_ = double(brickCells);
+  for (int a = 0; a < 3; ++a)
+    brickShift_[a] = shift_[a] / brickCells;
   const int channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
   long bricks[3];
   for (int a = 0; a < 3; ++a)

@@ -4,6 +4,7 @@
 #include "schlieren/medium/PrefilterInPlace.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/Memory.h"
+#include "schlieren/support/Summation.h"
 
 #include <new>
 #include <sstream>
@@ -26,9 +27,9 @@ void checkAmbient(double a) {
   }
 }
 
-// Sum and count of slab k's samples on the grid's boundary, in the order
+// Sum and count of slab k's samples on the grid's boundary, as
 // boundaryMeanIndex adds them.
-void addBoundary(const double* slab, const std::array<int, 3>& dims, int k, double& sum,
+void addBoundary(const double* slab, const std::array<int, 3>& dims, int k, ExactSum& sum,
                  std::size_t& count) {
   const int interiorStep = std::max(1, dims[0] - 1);
   const bool kFace = k == 0 || k == dims[2] - 1;
@@ -36,7 +37,7 @@ void addBoundary(const double* slab, const std::array<int, 3>& dims, int k, doub
     const bool jFace = kFace || j == 0 || j == dims[1] - 1;
     const double* row = slab + std::size_t(j) * std::size_t(dims[0]);
     for (int i = 0; i < dims[0]; i += (jFace || i == dims[0] - 1) ? 1 : interiorStep) {
-      sum += row[i];
+      sum.add(row[i]);
       ++count;
     }
   }
@@ -64,13 +65,13 @@ void SplineMedium<Scalar>::buildFromSlabs(const SlabSource& slabs, bool boundary
   std::vector<double> slab(nx * ny);
   if (boundaryAmbient) {
     // A bad sample leaves the mean NaN: the second pass names it.
-    double sum = 0.0;
+    ExactSum sum;
     std::size_t count = 0;
     for (int k = 0; k < d[2]; ++k) {
       slabs(k, slab.data(), true);
       addBoundary(slab.data(), d, k, sum, count);
     }
-    ambient_ = sum / double(count);
+    ambient_ = sum.value() / double(count);
   }
   for (int k = 0; k < d[2]; ++k) {
     slabs(k, slab.data(), false);

@@ -13,14 +13,17 @@ namespace schlieren {
 // [k, k + 1), and the ray is p + t d. quiet holds one flag per brick, i
 // fastest. Returns the t at which the run of quiet bricks from p ends: 0 if
 // p's brick is not quiet or p is outside the lattice, INFINITY if the run
-// leaves the lattice.
+// leaves the lattice. shift: with p in a larger lattice's frame, the index
+// there of this lattice's first brick (the walk then rounds as that
+// lattice's own would).
 inline double quietRun(const double p[3], const double d[3], const Lattice& bricks,
-                       const std::uint8_t* quiet) {
-  long b[3];
+                       const std::uint8_t* quiet, const long shift[3] = nullptr) {
+  long b[3], s[3] = {0, 0, 0};
   double tMax[3], tDelta[3];
   for (int a = 0; a < 3; ++a) {
+    if (shift) s[a] = shift[a];
     b[a] = long(std::floor(p[a]));
-    if (b[a] < 0 || std::size_t(b[a]) >= bricks.dims[a]) return 0.0;
+    if (b[a] < s[a] || std::size_t(b[a] - s[a]) >= bricks.dims[a]) return 0.0;
     if (d[a] > 0) {
       tMax[a] = (double(b[a]) + 1.0 - p[a]) / d[a];
       tDelta[a] = 1.0 / d[a];
@@ -32,12 +35,13 @@ inline double quietRun(const double p[3], const double d[3], const Lattice& bric
     }
   }
   double travelled = 0.0;
-  while (quiet[bricks.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]))]) {
+  while (quiet[bricks.index(std::size_t(b[0] - s[0]), std::size_t(b[1] - s[1]),
+                           std::size_t(b[2] - s[2]))]) {
     const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
     if (std::isinf(tMax[a])) return INFINITY; // not moving: a zero direction
     travelled = tMax[a];
     b[a] += d[a] > 0 ? 1 : -1;
-    if (b[a] < 0 || std::size_t(b[a]) >= bricks.dims[a]) return INFINITY;
+    if (b[a] < s[a] || std::size_t(b[a] - s[a]) >= bricks.dims[a]) return INFINITY;
     tMax[a] += tDelta[a];
   }
   return travelled;

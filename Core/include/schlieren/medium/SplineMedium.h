@@ -55,8 +55,8 @@ public:
     // Index coordinates by multiplication: no division in the hot path.
     const Vec3 u{(worldPoint.x - uOrigin_.x) * invh_.x, (worldPoint.y - uOrigin_.y) * invh_.y,
                  (worldPoint.z - uOrigin_.z) * invh_.z};
-    if (!(u.x >= lo_ && u.x <= hi_[0] && u.y >= lo_ && u.y <= hi_[1] && u.z >= lo_ &&
-          u.z <= hi_[2]))
+    if (!(u.x >= uLo_[0] && u.x <= uHi_[0] && u.y >= uLo_[1] && u.y <= uHi_[1] &&
+          u.z >= uLo_[2] && u.z <= uHi_[2]))
       return {ambient_, {}};
     return method_ == GradientMethod::SplineDerivative ? sampleSpline(u) : sampleGridGradient(u);
   }
@@ -90,6 +90,12 @@ public:
   static double deflectionFromPlanes(const std::vector<double> planeMax[3], double lowest,
                                      double ambient, double spacing);
   static constexpr int padding() { return kPad; }
+  // A medium over a piece of `whole` (same spacing and centering) whose first
+  // sample is the whole's sample `offset`, a multiple of the quiet bricks'
+  // edge along each axis: lookups then take their index coordinates, tap
+  // fractions and brick coordinates in the whole's frame, so that with the
+  // whole's coefficients they round as the whole medium's do.
+  void placeInWhole(const UniformGrid& whole, const std::array<int, 3>& offset);
   const UniformGrid& grid() const { return grid_; }
   std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }
   // Bytes held at the peak of building from `samples` values of n (besides
@@ -119,7 +125,7 @@ public:
                          ((worldPoint.z - uOrigin_.z) * invh_.z - lo_) / brick_};
     const double d[3] = {dir.x * invh_.x / brick_, dir.y * invh_.y / brick_,
                          dir.z * invh_.z / brick_};
-    return quietRun(p, d, bricks_, quiet_.data());
+    return quietRun(p, d, bricks_, quiet_.data(), brickShift_);
   }
 
 private:
@@ -140,8 +146,9 @@ private:
     t[0] = Scalar(u.x - double(ix));
     t[1] = Scalar(u.y - double(iy));
     t[2] = Scalar(u.z - double(iz));
-    const std::size_t i = std::size_t(ix - 1 + kPad), j = std::size_t(iy - 1 + kPad),
-                      k = std::size_t(iz - 1 + kPad);
+    const std::size_t i = std::size_t(ix - shift_[0] - 1 + kPad),
+                      j = std::size_t(iy - shift_[1] - 1 + kPad),
+                      k = std::size_t(iz - shift_[2] - 1 + kPad);
     return coeff_.data() + padded_.index(i, j, k) * std::size_t(channels);
   }
 
@@ -244,6 +251,10 @@ private:
   Vec3 uOrigin_;   // world point at index coordinate 0
   double lo_;      // lowest valid index coordinate (0 or -1/2)
   double hi_[3];   // highest valid index coordinate per axis
+  // The same in the frame lookups use (a whole's, see placeInWhole), where
+  // this grid's first sample is at shift_ and its first brick at brickShift_.
+  double uLo_[3], uHi_[3];
+  long shift_[3] = {0, 0, 0}, brickShift_[3] = {0, 0, 0};
   Lattice padded_; // the coefficients: the grid and kPad more on every side
   std::vector<Scalar> coeff_;
   std::vector<std::uint8_t> quiet_; // per brick, x fastest; empty: no skipping

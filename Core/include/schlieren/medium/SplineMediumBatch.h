@@ -55,9 +55,10 @@ void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
   const D4 ux = (wx4 - uOrigin_.x) * invh_.x, uy = (wy4 - uOrigin_.y) * invh_.y,
            uz = (wz4 - uOrigin_.z) * invh_.z;
   const L4 inside =
-      (ux >= lo_) & (ux <= hi_[0]) & (uy >= lo_) & (uy <= hi_[1]) & (uz >= lo_) & (uz <= hi_[2]);
-  const D4 lo = D4{} + lo_;
-  const D4 ua[3] = {inside ? ux : lo, inside ? uy : lo, inside ? uz : lo};
+      (ux >= uLo_[0]) & (ux <= uHi_[0]) & (uy >= uLo_[1]) & (uy <= uHi_[1]) & (uz >= uLo_[2]) &
+      (uz <= uHi_[2]);
+  const D4 ua[3] = {inside ? ux : D4{} + uLo_[0], inside ? uy : D4{} + uLo_[1],
+                    inside ? uz : D4{} + uLo_[2]};
   // floor as a truncation corrected below zero: exact for |u| < 2^52.
   L4 cell[3];
   D4 fl[3];
@@ -70,7 +71,8 @@ void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
   }
   const L4 cx = cell[0], cy = cell[1], cz = cell[2];
   const long long sy = (long long)padded_.stride(1), sz = (long long)padded_.stride(2);
-  const L4 off = (cx - 1 + kPad) + (cy - 1 + kPad) * sy + (cz - 1 + kPad) * sz;
+  const L4 off = (cx - (shift_[0] + 1 - kPad)) + (cy - (shift_[1] + 1 - kPad)) * sy +
+                 (cz - (shift_[2] + 1 - kPad)) * sz;
   const Scalar* base[4];
   for (int r = 0; r < 4; ++r)
     base[r] = coeff_.data() + off[r];
