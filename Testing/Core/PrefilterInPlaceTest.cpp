@@ -190,8 +190,8 @@ TEST(PrefilterInPlace, APieceWithSixteenGhostsHasTheWholeCoefficients) {
     for (int k = elo[2]; k < ehi[2]; ++k)
       for (int j = elo[1]; j < ehi[1]; ++j)
         for (int i = elo[0]; i < ehi[0]; ++i)
-          unequal += at(whole, wx, wy, i, j, k) !=
-                     at(piece, px, py, i - lo[0], j - lo[1], k - lo[2]);
+          unequal +=
+              at(whole, wx, wy, i, j, k) != at(piece, px, py, i - lo[0], j - lo[1], k - lo[2]);
     EXPECT_EQ(unequal, 0u) << "owned " << o[0] << ".." << o[1] << " x " << o[2] << ".." << o[3]
                            << " x " << o[4] << ".." << o[5];
     // One sample farther out than the reach allows, below a cut along x.
@@ -199,7 +199,8 @@ TEST(PrefilterInPlace, APieceWithSixteenGhostsHasTheWholeCoefficients) {
       const int i = o[0] - exact - 1;
       for (int k = elo[2]; k < ehi[2]; ++k)
         for (int j = elo[1]; j < ehi[1]; ++j)
-          farther += at(whole, wx, wy, i, j, k) != at(piece, px, py, i - lo[0], j - lo[1], k - lo[2]);
+          farther +=
+              at(whole, wx, wy, i, j, k) != at(piece, px, py, i - lo[0], j - lo[1], k - lo[2]);
     }
   }
   EXPECT_GT(farther, 0);

@@ -180,7 +180,8 @@ template <class Scalar> void SplineMedium<Scalar>::initGeometry() {
 }
 
 template <class Scalar>
-void SplineMedium<Scalar>::placeInWhole(const UniformGrid& whole, const std::array<int, 3>& offset) {
+void SplineMedium<Scalar>::placeInWhole(const UniformGrid& whole,
+                                        const std::array<int, 3>& offset) {
   const long brick = long(brick_);
   for (int a = 0; a < 3; ++a) {
     if (offset[a] < 0 || offset[a] % brick != 0 || whole.spacing[a] != grid_.spacing[a] ||

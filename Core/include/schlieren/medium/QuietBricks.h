@@ -36,7 +36,7 @@ inline double quietRun(const double p[3], const double d[3], const Lattice& bric
   }
   double travelled = 0.0;
   while (quiet[bricks.index(std::size_t(b[0] - s[0]), std::size_t(b[1] - s[1]),
-                           std::size_t(b[2] - s[2]))]) {
+                            std::size_t(b[2] - s[2]))]) {
     const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
     if (std::isinf(tMax[a])) return INFINITY; // not moving: a zero direction
     travelled = tMax[a];

@@ -55,8 +55,8 @@ public:
     // Index coordinates by multiplication: no division in the hot path.
     const Vec3 u{(worldPoint.x - uOrigin_.x) * invh_.x, (worldPoint.y - uOrigin_.y) * invh_.y,
                  (worldPoint.z - uOrigin_.z) * invh_.z};
-    if (!(u.x >= uLo_[0] && u.x <= uHi_[0] && u.y >= uLo_[1] && u.y <= uHi_[1] &&
-          u.z >= uLo_[2] && u.z <= uHi_[2]))
+    if (!(u.x >= uLo_[0] && u.x <= uHi_[0] && u.y >= uLo_[1] && u.y <= uHi_[1] && u.z >= uLo_[2] &&
+          u.z <= uHi_[2]))
       return {ambient_, {}};
     return method_ == GradientMethod::SplineDerivative ? sampleSpline(u) : sampleGridGradient(u);
   }
@@ -248,9 +248,9 @@ private:
   double ambient_;
   GradientMethod method_;
   Vec3 invh_;
-  Vec3 uOrigin_;   // world point at index coordinate 0
-  double lo_;      // lowest valid index coordinate (0 or -1/2)
-  double hi_[3];   // highest valid index coordinate per axis
+  Vec3 uOrigin_; // world point at index coordinate 0
+  double lo_;    // lowest valid index coordinate (0 or -1/2)
+  double hi_[3]; // highest valid index coordinate per axis
   // The same in the frame lookups use (a whole's, see placeInWhole), where
   // this grid's first sample is at shift_ and its first brick at brickShift_.
   double uLo_[3], uHi_[3];

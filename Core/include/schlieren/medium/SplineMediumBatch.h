@@ -54,9 +54,8 @@ void SplineMedium<Scalar>::sampleSpline4(const PointBatch& p, int g, int count,
   }
   const D4 ux = (wx4 - uOrigin_.x) * invh_.x, uy = (wy4 - uOrigin_.y) * invh_.y,
            uz = (wz4 - uOrigin_.z) * invh_.z;
-  const L4 inside =
-      (ux >= uLo_[0]) & (ux <= uHi_[0]) & (uy >= uLo_[1]) & (uy <= uHi_[1]) & (uz >= uLo_[2]) &
-      (uz <= uHi_[2]);
+  const L4 inside = (ux >= uLo_[0]) & (ux <= uHi_[0]) & (uy >= uLo_[1]) & (uy <= uHi_[1]) &
+                    (uz >= uLo_[2]) & (uz <= uHi_[2]);
   const D4 ua[3] = {inside ? ux : D4{} + uLo_[0], inside ? uy : D4{} + uLo_[1],
                     inside ? uz : D4{} + uLo_[2]};
   // floor as a truncation corrected below zero: exact for |u| < 2^52.
