@@ -1,7 +1,9 @@
-// The cubic B-spline prefilter of an N^3 volume: the whole-volume double
-// prefilter (prefilterVolume, what the medium used before) against the
-// in-place float one on the padded coefficients (prefilterPadded), and the
-// spline medium's whole build from slabs. Best of 3, wall time, all threads.
+// The cubic B-spline prefilter of an N^3 volume: the whole-volume recursive
+// double prefilter (prefilterVolume) against the in-place direct one on the
+// padded float coefficients (prefilterPadded, which the spline derivative
+// builds with), their largest difference relative to the largest
+// coefficient, and the spline medium's whole build from slabs. Best of 3,
+// wall time, all threads.
 //   schlieren_prefilter_benchmark [N]
 #include "schlieren/medium/PrefilterInPlace.h"
 #include "schlieren/medium/SplineMedium.h"
@@ -39,8 +41,8 @@ int main(int argc, char* argv[]) {
   const std::array<int, 3> dims{n, n, n};
   const std::size_t N = std::size_t(n), count = N * N * N;
   const double points = double(count);
+  std::vector<double> d(count);
   {
-    std::vector<double> d(count);
     const double t = bestOf3([&] {
       for (std::size_t q = 0; q < count; ++q)
         d[q] = value(q % N, (q / N) % N, q / (N * N));
@@ -66,6 +68,16 @@ int main(int argc, char* argv[]) {
               << " s; prefilter " << (t - fill)
               << " s = " << 3 * 2 * 4.0 * points / (t - fill) / 1e9
               << " GB/s (3 passes, read and write)\n";
+    double worst = 0, largest = 0;
+    for (std::size_t k = 0; k < N; ++k)
+      for (std::size_t j = 0; j < N; ++j)
+        for (std::size_t i = 0; i < N; ++i) {
+          const double r = d[(k * N + j) * N + i];
+          worst = std::max(worst, std::fabs(double(c[((k + 2) * P + j + 2) * P + i + 2]) - r));
+          largest = std::max(largest, std::fabs(r));
+        }
+    std::cout << n << "^3 float direct against double recursive: largest difference "
+              << worst / largest << " of the largest coefficient\n";
   }
   UniformGrid g;
   g.dims = dims;

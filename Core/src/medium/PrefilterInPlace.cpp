@@ -58,7 +58,9 @@ void filterAxis(Scalar* data, const std::array<int, 3>& dims, const std::size_t 
       // Short blocks repeat their last line: the lanes stay busy, nothing is
       // written. Along y and z the B lines of a sample are contiguous.
       for (std::size_t q = 0; q < n + 2 * K; ++q) {
-        const std::size_t k = std::size_t(mirrorIndex(long(q) - long(K), long(n), mirror));
+        const std::size_t k = q >= K && q < n + K
+                                  ? q - K
+                                  : std::size_t(mirrorIndex(long(q) - long(K), long(n), mirror));
         const Scalar* p = base + k * stride[axis];
         for (std::size_t l = 0; l < B; ++l)
           buf[q * B + l] = double(p[std::min(l, m - 1) * stride[ax]]);
