@@ -81,6 +81,21 @@ if mode == "plans":
     with open(os.path.join(work, "plan.json"), "w") as f:
         json.dump(PLAN, f, indent=1)
     check(len(INPUTS) == 3, "the series has 3 steps (%d)" % len(INPUTS))
+    # The same plan in TOML (docs/guide/image-sets.md) lists the same images.
+    from image_set_plan import Plan, read_plan
+    toml = os.path.join(work, "plan.toml")
+    with open(toml, "w") as f:
+        f.write('snapshots = [0, 2]\n'
+                'outputs = ["Irradiance", "Counts", "Deflection", "OpticalPathDifference"]\n'
+                '[set]\nMode = "Schlieren"\nImageResolution = [160, 160]\n'
+                'Accuracy = "Standard"\nSensor = "Camera"\nReadNoise = 2.0\nCutoff = 0.5\n'
+                'SourceSize = 0.002\n'
+                '[sweep]\nKnifeEdgeAngle = { range = [0, 90], count = 3 }\n'
+                '[draw]\ncount = 2\nseed = 11\nNoiseSeed = { integers = [0, 1000000] }\n')
+    from_toml, from_json = Plan(read_plan(toml)).images(3), Plan(PLAN).images(3)
+    check(from_toml == from_json and len(from_json) == IMAGES,
+          "the TOML plan lists the JSON plan's %d images, settings and draws alike"
+          % len(from_toml))
 
 elif mode == "resume":
     plan_path = os.path.join(work, "plan.json")
