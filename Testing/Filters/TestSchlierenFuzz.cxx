@@ -34,6 +34,12 @@ namespace {
 
 using namespace schlierentest;
 
+// A 4 GB per-process budget (unless one is set), as a batch system's limit:
+// cases beyond it must be refused by the memory check, one of the outcomes
+// judged here, instead of rendering 13 GB beside the suite's other tests (one
+// seed took 144 s and 13 GB without it, 24 s and 0.26 GB with it).
+const bool kBudgetSet = setenv("SCHLIEREN_MEMORY_BUDGET", "4000000000", /*overwrite=*/0) == 0;
+
 const double kNaN = std::nan("");
 const double kInf = HUGE_VAL;
 
