@@ -113,24 +113,35 @@ std::vector<char> UsableCells(vtkDataSet* ds) {
   return use;
 }
 
-// A cell's volume from its tetrahedra (VTK's own decomposition, polyhedra included).
-double CellVolume(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
+// What one cell contributes: its centroid, bounding-box sides and volume,
+// in dataset units; tangled: it turns inside out in part (below).
+struct CellShape {
+  double centroid[3], sides[3], volume;
+  bool tangled;
+};
+
+// A cell's volume from its tetrahedra (VTK's own decomposition, polyhedra
+// included). For the linear types with a fixed node order, VTK's tetrahedra
+// of a sound cell all have one orientation (all negative for a cell whose
+// nodes run the other way, which is harmless); both orientations mean the
+// cell folds through itself, and its volume and centroid mean nothing.
+void CellVolume(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets, CellShape& s) {
   cell->Triangulate(0, ids, tets);
-  double v = 0;
+  double positive = 0, negative = 0;
   for (vtkIdType t = 0; t + 3 < tets->GetNumberOfPoints(); t += 4) {
     double p[4][3];
     for (int k = 0; k < 4; ++k)
       tets->GetPoint(t + k, p[k]);
-    v += std::fabs(vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]));
+    const double v = vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]);
+    (v > 0 ? positive : negative) += std::fabs(v);
   }
-  return v;
+  s.volume = positive + negative;
+  const int type = cell->GetCellType();
+  const bool fixedOrder =
+      type == VTK_TETRA || type == VTK_HEXAHEDRON || type == VTK_WEDGE || type == VTK_PYRAMID;
+  // Round-off on a collapsed edge stays far below a millionth of the volume.
+  s.tangled = fixedOrder && std::min(positive, negative) > 1e-6 * s.volume;
 }
-
-// What one cell contributes: its centroid, bounding-box sides and volume,
-// in dataset units.
-struct CellShape {
-  double centroid[3], sides[3], volume;
-};
 
 CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
   CellShape s{};
@@ -148,8 +159,18 @@ CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
   }
   for (int a = 0; a < 3; ++a)
     s.sides[a] = hi[a] - lo[a];
-  s.volume = CellVolume(cell, ids, tets);
+  CellVolume(cell, ids, tets, s);
   return s;
+}
+
+[[noreturn]] void Tangled(const std::string& leaf, vtkIdType cell, const CellShape& s) {
+  std::ostringstream m;
+  m << (leaf.empty() ? std::string() : leaf + ": ") << "cell " << cell
+    << " is tangled: it folds through itself (its nodes out of order, or moved past each other; "
+       "bounding box "
+    << s.sides[0] << " x " << s.sides[1] << " x " << s.sides[2]
+    << " dataset units): repair the mesh or blank the cell";
+  throw InvalidInput(m.str());
 }
 
 [[noreturn]] void Degenerate(const std::string& leaf, vtkIdType cell, const CellShape& s) {
@@ -340,6 +361,7 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
         ds->GetCell(c, cell);
         const CellShape shape = ShapeOf(cell, ids, tets);
         if (!(shape.volume > 0)) Degenerate(leaf.Name, c, shape);
+        if (shape.tangled) Tangled(leaf.Name, c, shape);
         add(shape.centroid, shape.sides, shape.volume, field.n[static_cast<std::size_t>(c)]);
       }
       continue;
@@ -353,6 +375,7 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
       ds->GetCell(c, cell);
       const CellShape shape = ShapeOf(cell, ids, tets);
       if (!(shape.volume > 0)) Degenerate(leaf.Name, c, shape);
+      if (shape.tangled) Tangled(leaf.Name, c, shape);
       vtkIdList* corners = cell->GetPointIds();
       const vtkIdType k = corners->GetNumberOfIds();
       for (vtkIdType q = 0; q < k; ++q) {

@@ -7,10 +7,12 @@
 #include "vtkSchlierenImageFilter.h"
 
 #include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkCharArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkSmartPointer.h"
@@ -21,11 +23,13 @@
 #include "schlieren/medium/IdealGas.h"
 #include "schlieren/medium/ValidMask.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -595,4 +599,74 @@ TEST_F(FilterRefusesInput, AFoldedStructuredGrid) {
     x[2] = xi[2];
   });
   this->ExpectRefused({"det"});
+}
+
+namespace {
+
+// n^3 hexahedra over the unit cube with point array rho (a bump); `order`
+// maps each hexahedron's 8 corners (VTK's order) to the ones written.
+vtkSmartPointer<vtkUnstructuredGrid> HexGrid(int n, const std::array<int, 8>& order,
+                                             vtkIdType tangle = -1) {
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("rho");
+  const int m = n + 1;
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) {
+        const double x = double(i) / n, y = double(j) / n, z = double(k) / n;
+        points->InsertNextPoint(x, y, z);
+        const double r2 = (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) + (z - 0.5) * (z - 0.5);
+        rho->InsertNextValue(1.2 + 0.5 * std::exp(-r2 / 0.02));
+      }
+  ug->SetPoints(points);
+  ug->GetPointData()->AddArray(rho);
+  auto id = [m](int i, int j, int k) { return vtkIdType(i + m * (j + m * k)); };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const vtkIdType corner[8] = {
+            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        vtkIdType written[8];
+        for (int c = 0; c < 8; ++c)
+          written[c] = corner[order[std::size_t(c)]];
+        if (ug->GetNumberOfCells() == tangle) {
+          std::swap(written[6], written[7]); // the top face's diagonal crossed
+        }
+        ug->InsertNextCell(VTK_HEXAHEDRON, 8, written);
+      }
+  return ug;
+}
+
+} // namespace
+
+// A hexahedron whose top face is crossed (two corners swapped) folds through
+// itself: refused naming the cell. Cells whose nodes all run the other way
+// (mirrored, not folded) are sound and render as the ordered ones do.
+TEST_F(FilterRefusesInput, ATangledHexahedron) {
+  const std::array<int, 8> vtkOrder = {0, 1, 2, 3, 4, 5, 6, 7};
+  this->Input = HexGrid(6, vtkOrder, /*tangle=*/37);
+  this->ExpectRefused({"cell 37 is tangled", "repair the mesh or blank the cell"});
+}
+
+TEST(FilterGrids, HexahedraOfEitherOrientationRenderAlike) {
+  auto film = [](vtkUnstructuredGrid* ug) {
+    vtkNew<vtkSchlierenImageFilter> f;
+    f->SetInputData(ug);
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+    f->SetImageResolution(24, 24);
+    f->SetScreenDistance(0.5);
+    const schlierentest::UpdateErrors errors = schlierentest::UpdateCollectingErrors(f);
+    EXPECT_TRUE(errors.Filter.empty()) << (errors.Filter.empty() ? "" : errors.Filter[0]);
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->DeepCopy(f->GetOutput(0));
+    return copy;
+  };
+  // Bottom and top faces swapped: every cell's nodes run the other way round.
+  auto ordered = film(HexGrid(6, {0, 1, 2, 3, 4, 5, 6, 7}));
+  auto mirrored = film(HexGrid(6, {4, 5, 6, 7, 0, 1, 2, 3}));
+  const Difference d = Compare(ordered, mirrored, "mirrored hexahedra");
+  EXPECT_TRUE(d.Max == 0) << "mirrored hexahedra: the same film";
 }
