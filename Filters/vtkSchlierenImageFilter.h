@@ -637,6 +637,17 @@ public:
 
   ///@{
   /**
+   * The most ray steps one render may plan, all passes and source directions
+   * together, 1e3 to 1e15; a render that needs more is refused before it
+   * starts, naming what to lower. Default 1e10, about 25 minutes of one core
+   * (0.15 us a step). Any preset.
+   */
+  void SetStepBudget(double value);
+  double GetStepBudget() const;
+  ///@}
+
+  ///@{
+  /**
    * Fixed ray step in cells (multiples of the smallest grid spacing), 1e-3 to
    * 10. Default 0.5. CUSTOM accuracy only.
    */

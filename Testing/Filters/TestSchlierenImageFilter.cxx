@@ -1394,3 +1394,25 @@ TEST(Filter, ProgressNamesEachStage) {
   EXPECT_EQ(expected, stages) << said;
   EXPECT_EQ(nullptr, f->GetProgressText()) << "the label is cleared after the render";
 }
+
+// StepBudget bounds the ray steps a render may plan: a render over it is
+// refused naming it, the same render passes once it is raised, and a budget
+// out of its range is an error naming the range.
+TEST(Filter, StepBudgetIsAProperty) {
+  VolumeSpec spec;
+  spec.N = 16;
+  vtkSmartPointer<vtkImageData> input = MakeVolume(spec);
+  auto f = MakeFilter(input);
+  f->SetImageResolution(32, 32);
+  EXPECT_EQ(1e10, f->GetStepBudget());
+  f->SetStepBudget(1e4);
+  schlierentest::ExpectRefused(
+      f, {"more than its budget of 10000 (StepBudget)", "raise StepBudget"}, nullptr);
+  f->SetStepBudget(1e8);
+  const schlierentest::UpdateErrors passed = schlierentest::UpdateCollectingErrors(f);
+  EXPECT_TRUE(passed.Filter.empty() && Irradiance(f->GetOutput(0)))
+      << "a budget of 1e8 renders the 32 x 32 film";
+  f->SetStepBudget(10);
+  EXPECT_NE(std::string::npos, f->CheckSettings().find("StepBudget must be in 1000 .. 1e+15"))
+      << f->CheckSettings();
+}

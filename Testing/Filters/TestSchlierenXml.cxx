@@ -195,6 +195,7 @@ std::vector<Expected> NumericsTable() {
           SCHLIEREN_ENUM(BeamRefinement, {"Uniform", Filter::UNIFORM_BEAMS},
                          {"Adaptive", Filter::ADAPTIVE_BEAMS}),
           SCHLIEREN_SCALAR(RefinementTolerance),
+          SCHLIEREN_SCALAR(StepBudget),
           SCHLIEREN_SCALAR(MaxRefinementLevels),
           SCHLIEREN_SCALAR(StepSize),
           SCHLIEREN_ENUM(Integrator, {"Taylor RK4", Filter::TAYLOR_RK4},

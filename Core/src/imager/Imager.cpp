@@ -212,15 +212,15 @@ void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
   if (w.steps() <= c.maxRaySteps) return;
   std::ostringstream s;
   s << "the render would take about " << w.steps() << " ray steps, more than its budget of "
-    << c.maxRaySteps << ": " << w.vertexRays << " beam-mesh rays (" << resolutionText(c) << ") x "
-    << w.directions << " source direction(s) (SourceSamples)";
+    << c.maxRaySteps << " (StepBudget): " << w.vertexRays << " beam-mesh rays ("
+    << resolutionText(c) << ") x " << w.directions << " source direction(s) (SourceSamples)";
   if (w.mapRays > 0) s << " + " << w.mapRays << " source-map rays";
   s << ", each about " << w.stepsPerRay << " steps (the volume's depth " << w.path
     << " m along the view over a step of " << c.trace.stepSize
     << " m: StepSize times the smallest cell spacing, which very anisotropic cells make small)"
     << " and " << RenderWork::kLaunchSteps << " for its launch and deposit."
-    << " Lower ImageResolution, BeamSubdivision or SourceSamples, raise StepSize, or resample "
-       "the volume to less anisotropic cells";
+    << " Lower ImageResolution, BeamSubdivision or SourceSamples, raise StepSize, resample "
+       "the volume to less anisotropic cells, or raise StepBudget if the time is acceptable";
   throw InvalidInput(s.str());
 }
 
@@ -251,7 +251,8 @@ void checkLaunchBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
   if (steps <= c.maxRaySteps) return;
   std::ostringstream s;
   s << what.str() << " would take about " << steps
-    << " ray steps, more than the render's budget of " << c.maxRaySteps << remedy;
+    << " ray steps, more than the render's budget of " << c.maxRaySteps << " (StepBudget)"
+    << remedy;
   throw InvalidInput(s.str());
 }
 

@@ -186,6 +186,7 @@ void validateScene(const Scene& scene) {
   choice("Sampling", scene.sampling, kSamplingNames);
   choice("Accuracy", scene.accuracy, kAccuracyNames);
   if (scene.accuracy == Accuracy::Custom) validateCustom(scene.custom);
+  inRange("StepBudget", scene.stepBudget, kMinStepBudget, kMaxStepBudget, " ray steps");
   if (scene.mode == ImagingMode::Schlieren) validateBench(scene);
   if (scene.mode == ImagingMode::Interferometry)
     InterferometerSetup{scene.medium.wavelength, scene.referenceTilt}.validate();
@@ -222,6 +223,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
   r.config = viewConfig(scene, centre);
   ShadowgraphConfig& c = r.config;
   c.sampling = scene.sampling;
+  c.maxRaySteps = scene.stepBudget;
   if (scene.sensor == SensorType::Camera) c.fillFactor = scene.camera.fillFactor;
   r.bench = benchInRadians(scene);
   r.interferometer = {scene.medium.wavelength, scene.referenceTilt};
@@ -308,6 +310,7 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
   os << in << "BeamRefinement: " << nameIn(kRefinementNames, n.refinement.mode) << "\n";
   os << in << "RefinementTolerance: " << n.refinement.tolerance << "\n";
   os << in << "MaxRefinementLevels: " << n.refinement.maxLevels << "\n";
+  os << in << "StepBudget: " << scene.stepBudget << " ray steps\n";
 }
 
 void printSensor(std::ostream& os, const Scene& scene, const std::string& in) {

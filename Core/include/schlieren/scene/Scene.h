@@ -75,6 +75,9 @@ struct Scene {
   Sampling sampling = Sampling::Box;
   Accuracy accuracy = Accuracy::Standard;
   CustomNumerics custom;
+  // StepBudget: the most ray steps one render may plan, all passes together
+  // (ShadowgraphConfig::maxRaySteps); beyond it the render is refused.
+  double stepBudget = 1e10;
   // The knife edge's angle, degrees (Cutoff::angle says which way it turns):
   // the bench's own cutoff.angle is not read, resolveScene sets it from this.
   double knifeEdgeAngle = 0;
@@ -101,6 +104,7 @@ inline constexpr int kMaxUpsampling = 8;
 inline constexpr int kMaxBeamSubdivision = 64;
 inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
 inline constexpr int kMaxSourceSamples = 100000;
+inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray steps
 
 // Throws InvalidInput naming the first setting out of range (by its property
 // name), its range and its value. The bench is checked in schlieren mode only.
