@@ -45,11 +45,12 @@ bool FilmArray(const std::string& array) {
   return array == "Grey8" || array == "Irradiance" || array == "Counts";
 }
 
-// The range each colour map was last made grey over: a map whose range still
-// is that one follows the film's GreyRange; one the user rescaled stays theirs.
+// Each colour map's control points as the plugin last set them: a map that
+// still holds them follows the film's GreyRange; one the user rescaled or
+// edited in any way stays theirs.
 struct GreyMap {
   vtkWeakPointer<vtkSMProxy> lut;
-  double range[2];
+  std::vector<double> points;
 };
 std::vector<GreyMap>& GreyMaps() {
   static std::vector<GreyMap> maps;
@@ -65,12 +66,18 @@ GreyMap* Recorded(vtkSMProxy* lut) {
   return nullptr;
 }
 
+std::vector<double> ControlPoints(vtkSMProxy* lut) {
+  vtkSMPropertyHelper points(lut, "RGBPoints");
+  std::vector<double> out(points.GetNumberOfElements());
+  for (unsigned k = 0; k < out.size(); ++k) {
+    out[k] = points.GetAsDouble(k);
+  }
+  return out;
+}
+
 bool StillOurs(vtkSMProxy* lut) {
   const GreyMap* m = Recorded(lut);
-  vtkSMPropertyHelper points(lut, "RGBPoints");
-  const unsigned n = points.GetNumberOfElements();
-  return m && n >= 4 && points.GetAsDouble(0) == m->range[0] &&
-         points.GetAsDouble(n - 4) == m->range[1];
+  return m && ControlPoints(lut) == m->points;
 }
 
 void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer, const std::string& array) {
@@ -94,11 +101,10 @@ void MakeGrey(vtkSMProxy* lut, vtkSMSourceProxy* producer, const std::string& ar
   lut->UpdateVTKObjects();
   GreyMap* m = Recorded(lut);
   if (!m) {
-    GreyMaps().push_back({lut, {0, 0}});
+    GreyMaps().push_back({lut, {}});
     m = &GreyMaps().back();
   }
-  m->range[0] = range[0];
-  m->range[1] = range[1];
+  m->points = ControlPoints(lut); // as read back (a degenerate range is widened)
 }
 
 // The films' representations set up so far, to follow their settings.
@@ -234,7 +240,10 @@ void Recoloured(vtkSMProxy* representation) {
   const std::string array =
       vtkSMPropertyHelper(representation, "ColorArrayName").GetInputArrayNameToProcess();
   vtkSMProxy* lut = vtkSMPropertyHelper(representation, "LookupTable").GetAsProxy();
-  if (producer && lut && FilmArray(array) && (!Recorded(lut) || StillOurs(lut))) {
+  // A map shared with other datasets (Use Separate Color Map off) is left
+  // alone: making it grey would change them too.
+  const bool separate = vtkSMPropertyHelper(representation, "UseSeparateColorMap").GetAsInt() != 0;
+  if (producer && lut && separate && FilmArray(array) && (!Recorded(lut) || StillOurs(lut))) {
     MakeGrey(lut, producer, array);
   }
 }

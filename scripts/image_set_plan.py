@@ -14,8 +14,9 @@ A plan is a JSON or TOML file (docs/guide/image-sets.md) with these sections, al
 
 Images run over snapshots, then cases, then the sweep's combinations, then the draws.
 Property names and values are those of paraview.simple's SchlierenImage. A property is
-named in one section only. Draws are seeded by (seed, image index): an image's values
-do not depend on how many images, ranks or runs there are.
+named in one section only. Draws are seeded by (seed, image index): the same plan gives
+the same values on any number of ranks and in any run, resumed or not (an edit that adds
+or removes images renumbers the images after it, and so redraws them).
 """
 
 import itertools
@@ -50,6 +51,10 @@ def _is_number(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x)
 
 
+def _is_int(x):
+    return isinstance(x, int) and not isinstance(x, bool)
+
+
 def _sweep_values(name, spec):
     if isinstance(spec, list):
         if not spec:
@@ -61,7 +66,7 @@ def _sweep_values(name, spec):
                 and all(_is_number(v) for v in first_last)):
             raise PlanError("sweep.%s.range: give [first, last], two finite numbers, got %r"
                             % (name, first_last))
-        if not (isinstance(count, int) and count >= 1):
+        if not (_is_int(count) and count >= 1):
             raise PlanError("sweep.%s.count: an integer >= 1, got %r" % (name, count))
         # Exact ends; a one-value range is its first value.
         return [float(v) for v in np.linspace(first_last[0], first_last[1], count)]
@@ -82,7 +87,7 @@ def _check_distribution(name, spec):
             and arg[0] <= arg[1]):
         raise PlanError("draw.%s.%s: give [low, high], finite numbers with low <= high, got %r"
                         % (name, kind, arg))
-    if kind == "integers" and not all(isinstance(v, int) for v in arg):
+    if kind == "integers" and not all(_is_int(v) for v in arg):
         raise PlanError("draw.%s.integers: integer bounds, got %r" % (name, arg))
     if kind == "log_uniform" and arg[0] <= 0:
         raise PlanError("draw.%s.log_uniform: bounds > 0, got %r" % (name, arg))
@@ -121,19 +126,22 @@ class Plan:
         if not isinstance(sweep, dict):
             raise PlanError("sweep: a table of Property: values")
         self.sweep = [(name, _sweep_values(name, spec)) for name, spec in sweep.items()]
-        draw = dict(plan.get("draw", {}))
         if not isinstance(plan.get("draw", {}), dict):
             raise PlanError("draw: a table with count, seed and Property: distribution")
-        self.draw_count = draw.pop("count", 1 if not draw else None)
+        draw = dict(plan.get("draw", {}))
+        self.draw_count = draw.pop("count", 1)
         self.seed = draw.pop("seed", 0)
-        if not (isinstance(self.draw_count, int) and self.draw_count >= 1):
+        if not (_is_int(self.draw_count) and self.draw_count >= 1):
             raise PlanError("draw.count: an integer >= 1 (the draws per combination), got %r"
                             % (self.draw_count,))
-        if not (isinstance(self.seed, int) and self.seed >= 0):
+        if not (_is_int(self.seed) and self.seed >= 0):
             raise PlanError("draw.seed: an integer >= 0, got %r" % (self.seed,))
         for name, spec in draw.items():
             _check_distribution(name, spec)
         self.draws = list(draw.items())
+        if self.draw_count > 1 and not self.draws:
+            raise PlanError("draw.count is %d but draw names no property to draw: the draws "
+                            "would be %d identical images" % (self.draw_count, self.draw_count))
         self.outputs = plan.get("outputs", ["Irradiance"])
         if not (isinstance(self.outputs, list) and self.outputs
                 and all(o in OUTPUTS for o in self.outputs)
@@ -177,14 +185,16 @@ class Plan:
             return list(range(count))
         if isinstance(spec, dict) and set(spec) == {"every"}:
             every = spec["every"]
-            if not (isinstance(every, int) and every >= 1):
+            if not (_is_int(every) and every >= 1):
                 raise PlanError("snapshots.every: an integer >= 1, got %r" % (every,))
             return list(range(0, count, every))
-        if isinstance(spec, list) and spec and all(isinstance(i, int) for i in spec):
+        if isinstance(spec, list) and spec and all(_is_int(i) for i in spec):
             bad = [i for i in spec if not 0 <= i < count]
             if bad:
                 raise PlanError("snapshots: indices %s outside 0 .. %d (the input has %d)"
                                 % (bad, count - 1, count))
+            if len(set(spec)) != len(spec):
+                raise PlanError("snapshots: %s names a snapshot twice" % (spec,))
             return spec
         raise PlanError("snapshots: \"all\", a list of indices or {\"every\": k}, got %r"
                         % (spec,))

@@ -90,6 +90,8 @@ def jsonable(value):
     """A property's value as JSON holds it: numbers, strings, lists."""
     if hasattr(value, "GetData"):  # ParaView's property objects: their plain value
         value = value.GetData()
+    if isinstance(value, float) and not np.isfinite(value):
+        return None  # JSON has no NaN or Inf
     if isinstance(value, (str, bool, int, float)) or value is None:
         return value
     if hasattr(value, "__iter__"):
@@ -147,9 +149,13 @@ def describe(image):
                                          ", " + varied if varied else "")
 
 
+varied_names = plan.varied_names()
 for image in images:
     where = describe(image)
     image["properties"] = apply(image["settings"], where)
+    # As read back, and for every varied property (a case that leaves one
+    # unset has the filter's default).
+    image["varied"] = {n: image["properties"][n] for n in varied_names}
     img.UpdatePropertyInformation()
     problem = img.GetProperty("SettingsProblem").GetElement(0)
     if problem:
@@ -159,7 +165,11 @@ for image in images:
              "%r)" % (args.plan, where, image["properties"]["Sensor"]))
 
 img.UpdatePropertyInformation()
-software = {"schlieren": img.GetProperty("Version").GetElement(0),
+with open(args.plugin, "rb") as f:
+    plugin_sha256 = hashlib.sha256(f.read()).hexdigest()
+# The plugin's bytes too: a rebuilt plugin of the same version renders the
+# set again on resume instead of keeping what another build made.
+software = {"schlieren": img.GetProperty("Version").GetElement(0), "plugin_sha256": plugin_sha256,
             "paraview": "%d.%d.%d" % (servermanager.vtkSMProxyManager.GetVersionMajor(),
                                       servermanager.vtkSMProxyManager.GetVersionMinor(),
                                       servermanager.vtkSMProxyManager.GetVersionPatch())}
@@ -264,6 +274,7 @@ def field_data(film):
         if array is None:
             continue
         values = numpy_support.vtk_to_numpy(array).reshape(array.GetNumberOfTuples(), -1).tolist()
+        values = [[jsonable(v) for v in row] for row in values]
         parts = [array.GetComponentName(c) for c in range(array.GetNumberOfComponents())]
         if len(values) == 1 and all(parts) and len(parts) > 1:
             out[array.GetName()] = dict(zip(parts, values[0]))
@@ -314,39 +325,48 @@ def render(image, t, expected):
 
 # --- this rank's images ----------------------------------------------------------------------
 os.makedirs(os.path.join(args.output, "images"), exist_ok=True)
+if rank == 0:
+    # An index of an earlier plan must not stand beside this run's images.
+    for stale in ("images.csv", "set.json"):
+        if os.path.exists(os.path.join(args.output, stale)):
+            os.remove(os.path.join(args.output, stale))
 mine = images[rank::ranks]
 reader_alg = reader.GetClientSideObject()
 hashes = {}
 failed = 0
-rendered = 0
-started = time.perf_counter()
+rendered = kept = 0
+render_seconds = 0.0
 for done, image in enumerate(mine, 1):
-    s = image["snapshot"]
-    t = times[s] if times else None
-    if s not in hashes:
-        update(reader_alg, 0, t)
-        hashes[s] = input_sha256(reader_alg.GetOutputDataObject(0))
-    name = image_set.image_name(image["image"])
-    path = os.path.join(args.output, name)
-    expected = expected_metadata(image, t, hashes[s])
-    tag = "%s%s" % ("rank %d: " % rank if ranks > 1 else "", describe(image))
-    if is_done(path, expected):
-        print("%s: done and verified, kept (%d/%d)" % (tag, done, len(mine)), flush=True)
-        continue
-    start = time.perf_counter()
+    # Any failure stops this rank's images but still reaches the ranks'
+    # meeting below, so that no rank waits there for one that died.
     try:
+        s = image["snapshot"]
+        t = times[s] if times else None
+        if s not in hashes:
+            update(reader_alg, 0, t)
+            hashes[s] = input_sha256(reader_alg.GetOutputDataObject(0))
+        name = image_set.image_name(image["image"])
+        path = os.path.join(args.output, name)
+        expected = expected_metadata(image, t, hashes[s])
+        tag = "%s%s" % ("rank %d: " % rank if ranks > 1 else "", describe(image))
+        if is_done(path, expected):
+            kept += 1
+            print("%s: done and verified, kept (%d/%d)" % (tag, done, len(mine)), flush=True)
+            continue
+        start = time.perf_counter()
         arrays, metadata = render(image, t, expected)
-    except RuntimeError as e:
-        print("%s: %s" % (PROGRAM, e), file=sys.stderr, flush=True)
+        image_set.write_record(path, arrays, metadata)
+    except Exception as e:  # noqa: BLE001 (reported, then the ranks meet)
+        print("%s: %s: %s" % (PROGRAM, describe(image), e), file=sys.stderr, flush=True)
         failed = 1
         break
-    image_set.write_record(path, arrays, metadata)
     rendered += 1
     took = time.perf_counter() - start
-    # Time left from this run's own renders (kept images cost nothing).
-    rate = (time.perf_counter() - started) / done
+    render_seconds += took
+    # Time left from this run's renders alone (kept images cost nothing).
+    left = render_seconds / rendered * (len(mine) - done)
     print("%s -> %s (%d/%d, %.2f s, about %.0f s left)"
-          % (tag, name, done, len(mine), took, rate * (len(mine) - done)), flush=True)
+          % (tag, name, done, len(mine), took, left), flush=True)
 
 # --- the ranks meet once: the index ------------------------------------------------------------
 if ranks > 1:
@@ -384,6 +404,5 @@ if rank == 0:
                    for k, v in first.items()},
     }
     image_set.write_index(args.output, manifest, records)
-    print("%s: %d images in %s (%d rendered by rank 0, %.1f s)"
-          % (PROGRAM, len(images), args.output, rendered, time.perf_counter() - started),
-          flush=True)
+    print("%s: %d images in %s (rank 0 rendered %d and kept %d; %.1f s of rendering)"
+          % (PROGRAM, len(images), args.output, rendered, kept, render_seconds), flush=True)

@@ -162,7 +162,7 @@ add_test(NAME Python.ImageSet2Ranks
           "${SCHLIEREN_PVBATCH}" --symmetric --force-offscreen-rendering ${image_set_run}
           --output "${image_set_dir}/2ranks")
 foreach(pair Resume:resume Compare:compare BadPlans:bad-plans Examples:examples
-             OpenFOAM:openfoam)
+             OpenFOAM:openfoam RankFails:rank-fails)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 step)
   list(GET pair 1 word)
@@ -171,7 +171,7 @@ foreach(pair Resume:resume Compare:compare BadPlans:bad-plans Examples:examples
 endforeach()
 set_tests_properties(Python.ImageSetPlan Python.ImageSet1Rank Python.ImageSet2Ranks
                      Python.ImageSetResume Python.ImageSetCompare Python.ImageSetBadPlans
-                     Python.ImageSetExamples Python.ImageSetOpenFOAM
+                     Python.ImageSetExamples Python.ImageSetOpenFOAM Python.ImageSetRankFails
   PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.ImageSetPlan PROPERTIES
   FIXTURES_REQUIRED schlieren_series FIXTURES_SETUP schlieren_image_set_plan)
@@ -180,7 +180,8 @@ set_tests_properties(Python.ImageSet1Rank Python.ImageSet2Ranks PROPERTIES
   FIXTURES_SETUP schlieren_image_sets)
 set_tests_properties(Python.ImageSetResume Python.ImageSetCompare Python.ImageSetExamples
   PROPERTIES FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan;schlieren_image_sets")
-set_tests_properties(Python.ImageSetBadPlans Python.ImageSetOpenFOAM PROPERTIES
+set_tests_properties(Python.ImageSetBadPlans Python.ImageSetOpenFOAM Python.ImageSetRankFails
+  PROPERTIES
   FIXTURES_REQUIRED "schlieren_series;schlieren_image_set_plan")
 
 # The film on screen, headless: Show and SaveScreenshot in the film view and in

@@ -7,6 +7,7 @@
     pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> bad-plans
     pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> examples
     pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> openfoam
+    pvpython TestImageSet.py <Schlieren.so> <series-dir> <work-dir> rank-fails
 
 The series is TestTimeSeries.py's (a density bump moving along x, 3 steps). The plan:
 snapshots 0 and 2, a knife edge at 3 angles, 2 camera noise seeds drawn per angle, all four
@@ -16,7 +17,8 @@ again); `compare` wants the 1- and 2-rank sets byte for byte, and each image ren
 from its stored properties through a fresh pipeline to the same bits; `bad-plans` wants
 each bad plan refused, naming its fault, before any image is written; `examples` runs
 Examples/image_sets/ on the set (the knife edge's calibration slope within 2 % of its law);
-`openfoam` renders OpenFOAM's forward-step case (Data/openfoam) as a set. Exits non-zero on
+`openfoam` renders OpenFOAM's forward-step case (Data/openfoam) as a set; `rank-fails` wants a
+rank that cannot write its image to stop both ranks with the image named. Exits non-zero on
 failure.
 """
 
@@ -204,6 +206,9 @@ elif mode == "bad-plans":
         ({"sweeps": {}}, ["unknown plan section(s) sweeps"]),
         ({"snapshots": [0, 7]}, ["snapshots: indices [7] outside 0 .. 2"]),
         ({"set": {"ImageResolution": [0, 64]}}, ["ImageResolution must be 1 .. 65536"]),
+        ({"draw": {"count": 3}}, ["draw names no property to draw", "3 identical images"]),
+        ({"snapshots": [0, 0]}, ["snapshots: [0, 0] names a snapshot twice"]),
+        ({"snapshots": [True]}, ["snapshots: \"all\", a list of indices"]),
     ]
     for k, (plan, wanted) in enumerate(cases):
         path = os.path.join(work, "bad_%d.json" % k)
@@ -217,6 +222,33 @@ elif mode == "bad-plans":
               "bad plan %d refused before any render, saying %s" % (k, wanted))
         if run.returncode == 0 or not all(w in said for w in wanted):
             print(said[-2000:])
+
+elif mode == "rank-fails":
+    # A rank whose image cannot be written (a folder where its temporary file
+    # goes) stops with the image named; the other rank does not wait for it.
+    out = os.path.join(work, "rank_fails")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(os.path.join(out, image_set.image_name(1) + ".part"))
+    small = dict(PLAN, set=dict(PLAN["set"], ImageResolution=[32, 32], Accuracy="Draft"))
+    plan_path = os.path.join(work, "small.json")
+    with open(plan_path, "w") as f:
+        json.dump(small, f)
+    try:
+        # pvpython is an MPI process of its own: its Open MPI settings must not
+        # reach the mpiexec started here.
+        env = {k: v for k, v in os.environ.items()
+               if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+        run = subprocess.run(command(plan_path, out, ranks=2), capture_output=True, text=True,
+                             timeout=200, env=env)
+        said = run.stdout + run.stderr
+        ok = (run.returncode != 0 and "image 1 (snapshot 0" in said
+              and "1 rank(s) stopped on an error" in said
+              and not os.path.exists(os.path.join(out, "images.csv")))
+        check(ok, "a rank that fails names its image, and both ranks stop without an index")
+        if not ok:
+            print(said[-3000:])
+    except subprocess.TimeoutExpired:
+        check(False, "a rank that fails names its image, and both ranks stop (they hung)")
 
 elif mode == "openfoam":
     # A solver's own case as the input: OpenFOAM's forward step (Data/openfoam), one snapshot.
