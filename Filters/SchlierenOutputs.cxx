@@ -190,9 +190,7 @@ void WriteFieldData(const schlieren::Scene& scene, const schlieren::ShadowgraphI
   AddFieldArray<vtkDoubleArray>(film, "GreyRange", {range[0], range[1]});
   // The same for the Irradiance array itself (GreyRange is the counts' full
   // scale under a camera).
-  schlieren::Scene irradiance = scene;
-  irradiance.sensor = schlieren::SensorType::Irradiance;
-  const std::array<double, 2> light = schlieren::greyRange(irradiance);
+  const std::array<double, 2> light = schlieren::irradianceGreyRange(scene);
   AddFieldArray<vtkDoubleArray>(film, "IrradianceGreyRange", {light[0], light[1]});
 }
 

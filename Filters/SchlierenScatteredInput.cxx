@@ -181,6 +181,17 @@ CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
   throw InvalidInput(m.str());
 }
 
+// Cell c of ds, taken into `cell`: its shape, or an error naming it when it
+// has no volume or folds through itself.
+CellShape SoundShape(vtkDataSet* ds, vtkIdType c, const std::string& leaf, vtkGenericCell* cell,
+                     vtkIdList* ids, vtkPoints* tets) {
+  ds->GetCell(c, cell);
+  const CellShape shape = ShapeOf(cell, ids, tets);
+  if (!(shape.volume > 0)) Degenerate(leaf, c, shape);
+  if (shape.tangled) Tangled(leaf, c, shape);
+  return shape;
+}
+
 // Nodes that two leaves hold and whose six neighbours they hold too (so not
 // just a face the leaves share): leaves that overlap without blanking.
 std::string OverlapWarning(const schlieren::Lattice& index,
@@ -358,10 +369,7 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
     if (leaf.Cells) {
       for (vtkIdType c = 0; c < cells; ++c) {
         if (!leaf.Use[static_cast<std::size_t>(c)]) continue;
-        ds->GetCell(c, cell);
-        const CellShape shape = ShapeOf(cell, ids, tets);
-        if (!(shape.volume > 0)) Degenerate(leaf.Name, c, shape);
-        if (shape.tangled) Tangled(leaf.Name, c, shape);
+        const CellShape shape = SoundShape(ds, c, leaf.Name, cell, ids, tets);
         add(shape.centroid, shape.sides, shape.volume, field.n[static_cast<std::size_t>(c)]);
       }
       continue;
@@ -372,10 +380,7 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
     std::vector<int> around(points, 0);
     for (vtkIdType c = 0; c < cells; ++c) {
       if (!leaf.Use[static_cast<std::size_t>(c)]) continue;
-      ds->GetCell(c, cell);
-      const CellShape shape = ShapeOf(cell, ids, tets);
-      if (!(shape.volume > 0)) Degenerate(leaf.Name, c, shape);
-      if (shape.tangled) Tangled(leaf.Name, c, shape);
+      const CellShape shape = SoundShape(ds, c, leaf.Name, cell, ids, tets);
       vtkIdList* corners = cell->GetPointIds();
       const vtkIdType k = corners->GetNumberOfIds();
       for (vtkIdType q = 0; q < k; ++q) {

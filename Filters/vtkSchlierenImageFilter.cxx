@@ -24,6 +24,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "schlieren/render/Render.h"
 #include "schlieren/scene/Scene.h"
 #include "schlieren/support/Error.h"
 
@@ -530,14 +531,7 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
 //------------------------------------------------------------------------------
 std::string vtkSchlierenImageFilter::CheckSettings() const {
   try {
-    // The checks of a render's plan that need no input: a nominal 1 m cell
-    // (the step sizes' unit) and the volume centred on the origin.
-    const schlieren::Scene& scene = this->Internal->Scene;
-    const schlieren::ResolvedScene plan = schlieren::resolveScene(scene, 1.0, {0.0, 0.0, 0.0});
-    plan.config.validate();
-    if (scene.mode == schlieren::ImagingMode::Schlieren) {
-      plan.bench.validate();
-    }
+    schlieren::checkSettings(this->Internal->Scene);
   } catch (const schlieren::InvalidInput& problem) {
     return problem.what();
   }

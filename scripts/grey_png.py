@@ -15,14 +15,17 @@ IMAGE_AXES = {"X": (1, 2), "Y": (2, 0), "Z": (0, 1)}  # world axes of u and v pe
 
 
 def film_uv(film, view_axis, name="Irradiance"):
-    """A film array (Irradiance, Counts) as a [v, u] array (rows up v, columns
-    along u), for a film on the focus plane (FilmPlane 'Focus Plane')."""
+    """A film or source-map array (Irradiance, Counts, Deflection, ...) as a
+    [v, u] array ([v, u, components] for several components; rows up v,
+    columns along u), for a film on the focus plane (FilmPlane 'Focus
+    Plane')."""
     nx, ny, nz = film.GetDimensions()
     # VTK stores x fastest: numpy axis 2 - a holds world axis a.
     cube = numpy_support.vtk_to_numpy(film.GetPointData().GetArray(name))
-    cube = cube.reshape(nz, ny, nx)
+    cube = cube.reshape(nz, ny, nx, -1)
     u, v = IMAGE_AXES[view_axis.strip("+-")]
-    return cube.transpose(2 - v, 2 - u, 2 - (3 - u - v))[:, :, 0]
+    picture = cube.transpose(2 - v, 2 - u, 2 - (3 - u - v), 3)[:, :, 0, :]
+    return picture[:, :, 0] if picture.shape[2] == 1 else picture
 
 
 def irradiance_uv(film, view_axis):

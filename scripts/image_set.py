@@ -91,17 +91,21 @@ def read_record(path):
     return arrays, metadata
 
 
-def record_is_sound(path):
-    """True when `path` is a whole NPZ: every member's CRC checks and the
-    metadata parses."""
+def sound_record(path):
+    """(arrays, metadata) as read_record gives them when `path` is a whole
+    NPZ (every member's CRC checks, the metadata parses), else None."""
     try:
         with zipfile.ZipFile(path) as z:
             if z.testzip() is not None:
-                return False
-        read_record(path)
-        return True
+                return None
+        return read_record(path)
     except (OSError, ValueError, zipfile.BadZipFile, KeyError, EOFError):
-        return False
+        return None
+
+
+def record_is_sound(path):
+    """True when `path` is a whole NPZ (see sound_record)."""
+    return sound_record(path) is not None
 
 
 def file_sha256(path):

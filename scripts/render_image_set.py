@@ -43,13 +43,13 @@ from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessControlle
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import image_set  # noqa: E402 (next to this script)
+from grey_png import film_uv  # noqa: E402
 from image_set_plan import Plan, PlanError, read_plan  # noqa: E402
 
 PROGRAM = "render_image_set"
 # Properties that are no settings: the pipeline's input and what the filter reports.
 NOT_SETTINGS = ("Input", "SettingsProblem", "Version")
 MAP_ARRAYS = ("Deflection", "OpticalPathDifference")
-IMAGE_AXES = {"X": (1, 2), "Y": (2, 0), "Z": (0, 1)}  # world axes of u and v per view
 
 
 def fail(message):
@@ -251,19 +251,6 @@ def input_sha256(data):
     return digest.hexdigest()
 
 
-def uv_array(data, view_axis, name):
-    """A film or map array as [v, u] ([v, u, components] for several):
-    rows along v, upwards, columns along u."""
-    array = data.GetPointData().GetArray(name)
-    if array is None:
-        return None
-    nx, ny, nz = data.GetDimensions()
-    cube = numpy_support.vtk_to_numpy(array).reshape(nz, ny, nx, -1)
-    u, v = IMAGE_AXES[view_axis.strip("+-")]
-    picture = cube.transpose(2 - v, 2 - u, 2 - (3 - u - v), 3)[:, :, 0, :]
-    return picture[:, :, 0] if picture.shape[2] == 1 else picture
-
-
 def field_data(film):
     """The film's field data: scalars, {component: value} for named
     components, lists otherwise."""
@@ -293,10 +280,8 @@ def expected_metadata(image, t, digest):
 
 
 def is_done(path, expected):
-    if not os.path.exists(path) or not image_set.record_is_sound(path):
-        return False
-    _, metadata = image_set.read_record(path)
-    return all(metadata.get(k) == v for k, v in expected.items())
+    record = image_set.sound_record(path) if os.path.exists(path) else None
+    return record is not None and all(record[1].get(k) == v for k, v in expected.items())
 
 
 def render(image, t, expected):
@@ -314,10 +299,9 @@ def render(image, t, expected):
     arrays = {}
     for output in plan.outputs:
         source = alg.GetOutputDataObject(1) if output in MAP_ARRAYS else film
-        values = uv_array(source, view, output)
-        if values is None:
+        if source.GetPointData().GetArray(output) is None:
             raise RuntimeError("%s: the filter gave no %s array" % (describe(image), output))
-        arrays[image_set.ARRAYS[output]] = values
+        arrays[image_set.ARRAYS[output]] = film_uv(source, view, output)
     metadata = dict(expected)
     metadata["field_data"] = field_data(film)
     return arrays, metadata
@@ -380,16 +364,18 @@ if failed:
     fail("%d rank(s) stopped on an error: the set is incomplete (rerun to resume)" % failed)
 if rank == 0:
     records = []
+    first = None  # image 0's arrays: the layout set.json gives
     for image in images:
         path = os.path.join(args.output, image_set.image_name(image["image"]))
-        if not image_set.record_is_sound(path):
+        record = image_set.sound_record(path)
+        if record is None:
             fail("%s is missing or damaged after the run" % path)
-        records.append(image_set.read_record(path)[1])
+        first = record[0] if first is None else first
+        records.append(record[1])
     snapshots = {}
     for m in records:
         snapshots.setdefault(m["snapshot"], {"snapshot": m["snapshot"], "time": m["time"],
                                              "input_sha256": m["input_sha256"]})
-    first, _ = image_set.read_record(os.path.join(args.output, image_set.image_name(0)))
     manifest = {
         "format": image_set.FORMAT,
         "software": software,

@@ -94,6 +94,21 @@ bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput&
          scene.medium.gradient == GradientMethod::SplineDerivative && index.bySlabs();
 }
 
+namespace {
+
+// The resolved scene's own checks: the imager's configuration, and the bench
+// in schlieren mode.
+void validatePlan(const Scene& scene, const ResolvedScene& r) {
+  r.config.validate();
+  if (scene.mode == ImagingMode::Schlieren) r.bench.validate();
+}
+
+} // namespace
+
+void checkSettings(const Scene& scene) {
+  validatePlan(scene, resolveScene(scene, 1.0, {0.0, 0.0, 0.0}));
+}
+
 ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples) {
   // resolveScene checks the scene first. Step sizes are in the input's cells
@@ -102,11 +117,8 @@ ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneI
   // No deflection bound for curvilinear media: launch light over the whole
   // projection (only a smaller ImageWindow makes that more than its window).
   if (!grid.uniform) r.config.maxDisplacement = INFINITY;
-  r.config.validate();
-  if (scene.mode == ImagingMode::Schlieren) {
-    r.bench.validate();
-    checkLensFits(r.bench.lens, grid.bounds, r.config);
-  }
+  validatePlan(scene, r);
+  if (scene.mode == ImagingMode::Schlieren) checkLensFits(r.bench.lens, grid.bounds, r.config);
   checkSceneMemory(scene, grid, index, heldSamples, r.config);
   return r;
 }

@@ -122,11 +122,8 @@ inline void warnIfUniform(const Scene& scene, const ShadowgraphImage& image,
     if (std::isfinite(v) && v != 0) sum += v, sum2 += v * v, ++count;
   if (!(count > 1)) return;
   const double mean = sum / count, sd = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
-  // The irradiance's own grey range, also under a camera (whose counts span
-  // its full scale).
-  Scene irradiance = scene;
-  irradiance.sensor = SensorType::Irradiance;
-  const std::array<double, 2> grey = greyRange(irradiance);
+  // The irradiance's own grey range, also under a camera.
+  const std::array<double, 2> grey = irradianceGreyRange(scene);
   if (!(sd * 256.0 < grey[1] - grey[0])) return;
   std::ostringstream s;
   s << "The film shows almost nothing: its lit pixels' irradiance varies by " << sd

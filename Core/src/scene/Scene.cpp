@@ -263,6 +263,12 @@ std::array<double, 2> greyRange(const Scene& scene) {
   }
 }
 
+std::array<double, 2> irradianceGreyRange(const Scene& scene) {
+  Scene light = scene;
+  light.sensor = SensorType::Irradiance;
+  return greyRange(light);
+}
+
 namespace {
 
 void printMedium(std::ostream& os, const MediumSettings& m, const std::string& in) {

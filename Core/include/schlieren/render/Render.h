@@ -100,6 +100,12 @@ struct RenderOptions {
 ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples = -1);
 
+// planScene's checks that need no input, on a nominal 1 m cell (the step
+// sizes' unit) centred on the origin: throws InvalidInput naming the first
+// setting out of range. What depends on the grid (the lens's fit, the
+// memory, the launched mesh) is checked by the render.
+void checkSettings(const Scene& scene);
+
 // The whole render on one node: the settings checked, then the grid, the
 // lens and the memory, then the index read and the medium built (the grid's
 // points freed once it holds them; scattered samples reconstructed on a

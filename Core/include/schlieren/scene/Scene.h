@@ -133,6 +133,9 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize,
 // blocks undisturbed light (dark field); with the camera, 0 .. its full scale.
 // Settings out of range give 0 .. 2.
 std::array<double, 2> greyRange(const Scene& scene);
+// The same for the irradiance itself, whatever the sensor (under a camera
+// greyRange is the counts' full scale).
+std::array<double, 2> irradianceGreyRange(const Scene& scene);
 
 // Every setting with its unit and the names users see, one per line after
 // `indent` (VTK's PrintSelf).
