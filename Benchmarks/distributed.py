@@ -57,6 +57,7 @@ reader = XMLPartitionedImageDataReader(FileName=[volume])
 reader.PointArrayStatus = ["rho"]
 img = SchlierenImage(Input=reader)
 img.Density = ["POINTS", "rho"]
+img.Mode = "Shadowgraph"
 img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
 img.ImageResolution = [256, 256]
 img.ScreenDistance = 0.5

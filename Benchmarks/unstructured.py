@@ -126,6 +126,7 @@ def blocks():
 def render(source, association="POINTS", **kw):
     f = SchlierenImage(Input=source)
     f.Density = [association, "rho"]
+    f.Mode = "Shadowgraph"
     f.ScreenDistance = 0.5
     f.ImageResolution = RES
     for k, v in kw.items():

@@ -7,6 +7,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -26,8 +27,7 @@
 
 namespace schlierenvtk {
 
-OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
-                              const std::array<int, 2>& pixels, double plane,
+OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout, double plane,
                               const double centre[3], double ls, double layer,
                               schlieren::FilmPlane placement) {
   OutputGeometry o;
@@ -41,7 +41,7 @@ OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
     const int a = flat ? c : world;
     o.Axes[c] = a;
     o.Extent[2 * a] = 0;
-    o.Extent[2 * a + 1] = pixels[static_cast<std::size_t>(c)] - 1;
+    o.Extent[2 * a + 1] = layout.pixels[static_cast<std::size_t>(c)] - 1;
     o.Spacing[a] = layout.spacing[static_cast<std::size_t>(c)] / ls;
     o.Origin[a] = centre[world] + layout.origin[static_cast<std::size_t>(c)] / ls;
   }
@@ -247,14 +247,25 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
                   vtkImageData* map) {
   const double ls = scene.lengthScale, layer = grid.layer[layout.axis];
   WriteFilm(scene, image,
-            ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, grid.centre, ls, layer,
-                           scene.filmPlane),
+            ToDatasetUnits(layout, layout.focusPlane, grid.centre, ls, layer, scene.filmPlane),
             film);
   if (map) {
     WriteMap(image,
-             ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, grid.centre, ls,
-                            layer, scene.filmPlane),
+             ToDatasetUnits(layout, layout.sourcePlane, grid.centre, ls, layer, scene.filmPlane),
              map);
+  }
+}
+
+void AnnouncePlacement(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map) {
+  for (int port = 0; port < 2; ++port) {
+    vtkImageData* data = port == 0 ? film : map;
+    if (!data || data->GetNumberOfPoints() == 0) {
+      continue;
+    }
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), data->GetExtent(), 6);
+    info->Set(vtkDataObject::ORIGIN(), data->GetOrigin(), 3);
+    info->Set(vtkDataObject::SPACING(), data->GetSpacing(), 3);
   }
 }
 

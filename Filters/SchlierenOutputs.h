@@ -15,6 +15,7 @@
 class vtkAlgorithm;
 class vtkImageData;
 class vtkInformation;
+class vtkInformationVector;
 
 namespace schlierenvtk {
 
@@ -31,8 +32,7 @@ struct OutputGeometry {
 // film on the focus plane, the map on the entry face, or both in the x-y
 // plane at z = 0 (u along x, v along y). `layer` is the one-layer images'
 // spacing along the light.
-OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout,
-                              const std::array<int, 2>& pixels, double plane,
+OutputGeometry ToDatasetUnits(const schlieren::ImageLayout& layout, double plane,
                               const double centre[3], double ls, double layer,
                               schlieren::FilmPlane placement);
 
@@ -57,6 +57,12 @@ void WriteMap(const schlieren::ShadowgraphImage& image, const OutputGeometry& ge
 void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
                   const schlieren::ImageLayout& layout, const InputGrid& grid, vtkImageData* film,
                   vtkImageData* map);
+
+// Announces the rendered outputs' extent, origin and spacing as each port's
+// whole extent, where they differ from what RequestInformation announced
+// (grids whose bounds it could not know, and the automatic resolution they
+// shape): downstream then asks for what exists. Empty outputs are left out.
+void AnnouncePlacement(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
 
 // The distributed trace's counts as the film's PieceTrace field data, 5 per
 // rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells).

@@ -403,20 +403,19 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
     return 1;
   }
   const double ls = scene.lengthScale;
-  const schlieren::ShadowgraphConfig config =
-      schlieren::viewConfig(scene, {centre[0], centre[1], centre[2]});
   try {
-    const schlieren::ImageLayout layout =
-        schlieren::imageLayout(BoxFromCentre(lo, hi, centre, ls), config);
+    const schlieren::Box box = BoxFromCentre(lo, hi, centre, ls);
+    const schlieren::ShadowgraphConfig config =
+        schlieren::viewConfig(scene, {centre[0], centre[1], centre[2]}, box);
+    const schlieren::ImageLayout layout = schlieren::imageLayout(box, config);
     const double layer = spacing[layout.axis];
-    SetOutputInformation(outputVector->GetInformationObject(0),
-                         ToDatasetUnits(layout, scene.imageResolution, layout.focusPlane, centre,
-                                        ls, layer, scene.filmPlane),
-                         FilmScalarType(scene));
-    SetOutputInformation(outputVector->GetInformationObject(1),
-                         ToDatasetUnits(layout, scene.imageResolution, layout.sourcePlane, centre,
-                                        ls, layer, scene.filmPlane),
-                         VTK_FLOAT);
+    SetOutputInformation(
+        outputVector->GetInformationObject(0),
+        ToDatasetUnits(layout, layout.focusPlane, centre, ls, layer, scene.filmPlane),
+        FilmScalarType(scene));
+    SetOutputInformation(
+        outputVector->GetInformationObject(1),
+        ToDatasetUnits(layout, layout.sourcePlane, centre, ls, layer, scene.filmPlane), VTK_FLOAT);
   } catch (const std::exception&) {
     // A view axis, resolution or window out of range, or an input of no extent.
   }
@@ -502,7 +501,7 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
                                                                                        << ".");
   }
   if (inputObject && !structured) {
-    return schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
+    const bool fitted = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
       schlierenvtk::RenderScattered(
           this, this->Internal->Scene, inputObject,
           [this](vtkDataSet* leaf, bool& cells) {
@@ -513,6 +512,11 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
           },
           film, map);
     });
+    if (!fitted) {
+      return this->Refused();
+    }
+    schlierenvtk::AnnouncePlacement(outputVector, film, map);
+    return 1;
   }
   if (!input) {
     vtkErrorMacro("No input dataset.");
@@ -525,7 +529,11 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     schlierenvtk::Render(this, this->Internal->Scene, input, arrays,
                          arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, film, map);
   });
-  return rendered ? 1 : this->Refused();
+  if (!rendered) {
+    return this->Refused();
+  }
+  schlierenvtk::AnnouncePlacement(outputVector, film, map);
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -83,11 +83,11 @@
  *   view  +-Y: u = z, v = x, extent [0,h-1] x [0,0] x [0,w-1]
  *   view  +-Z: u = x, v = y, extent [0,w-1] x [0,h-1] x [0,0]
  *
- * (w, h) = ImageResolution. A -axis view is thus the mirror image of what a
- * camera looking along the light would see. The image window is the volume's
- * bounds projected along the view, or ImageWindow, split into w x h pixels
- * whose centres are the image points. With FilmPlane XY_PLANE both outputs
- * lie in the x-y plane instead (u along x, v along y, z = 0).
+ * (w, h) = ImageResolution, as resolved for square pixels where a side is 0. A -axis view is thus
+ * the mirror image of what a camera looking along the light would see. The image window is the
+ * volume's bounds projected along the view, or ImageWindow, split into w x h pixels whose centres
+ * are the image points. With FilmPlane XY_PLANE both outputs lie in the x-y plane instead (u along
+ * x, v along y, z = 0).
  *
  * Its active scalars "Grey8" (unsigned char) are the picture: Irradiance over
  * GreyRange (below) as 0 .. 255, held there, which image writers take. With
@@ -374,8 +374,8 @@ public:
 
   ///@{
   /**
-   * Imaging mode: SHADOWGRAPH (the default), the light where it lands,
-   * SCHLIEREN, the light that passes the cutoff of a schlieren bench,
+   * Imaging mode: SHADOWGRAPH, the light where it lands, SCHLIEREN (the
+   * default), the light that passes the cutoff of a schlieren bench,
    * INTERFEROMETRY, a Mach-Zehnder interferogram at Wavelength, or
    * BACKGROUND_ORIENTED_SCHLIEREN, a background seen through the volume.
    */
@@ -463,7 +463,9 @@ public:
 
   ///@{
   /**
-   * Pixels of the film image along its u and v axes. Default 512 x 512.
+   * Pixels of the film image along its u and v axes, 1 .. 65536 each. A side
+   * of 0 follows from the other for square pixels over the image window;
+   * 0 x 0 (the default) gives the window's long side 512 pixels.
    */
   SCHLIEREN_DECLARE_VECTOR2(ImageResolution, int, width, height, resolution);
   ///@}
@@ -833,7 +835,8 @@ public:
   ///@{
   /**
    * Distance in metres from the volume's mid-plane to the lens (its first
-   * vertex). Default 1.
+   * vertex), beyond half the volume's depth. 0 (the default): 1 m, or 1.05
+   * times the half depth of a volume deeper than 1.9 m.
    */
   void SetLensDistance(double value);
   double GetLensDistance() const;

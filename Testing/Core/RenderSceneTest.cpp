@@ -125,6 +125,7 @@ TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
   const UniformGrid g = bumpGrid();
   const std::vector<double> n = bumpSamples(g);
   Scene scene;
+  scene.mode = ImagingMode::Shadowgraph;
   scene.imageResolution = {24, 20};
   scene.screenDistance = 0.2;
   for (bool slabs : {false, true}) {
@@ -132,11 +133,11 @@ TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
     const RenderOutputs out = renderScene(scene, source, RenderOptions{});
     EXPECT_EQ(slabs ? 0 : 1, source.wholeReads);
     EXPECT_EQ(slabs, source.slabReads > 0);
-    const ResolvedScene r = resolveScene(scene, g.spacing.x, {0, 0, 0});
     const double ambient = slabs ? std::nan("") : boundaryMeanIndex(n.data(), g.dims);
     const std::unique_ptr<SplineMedium<float>> medium =
         slabs ? splineFromSamples(scene, g, n, ambient, true)
               : std::make_unique<SplineMedium<float>>(g, n.data(), n.size(), ambient);
+    const ResolvedScene r = resolveScene(scene, g.spacing.x, {0, 0, 0}, medium->bounds());
     const ShadowgraphImage direct = renderShadowgraph(*medium, r.config);
     EXPECT_EQ(direct.irradiance, out.image.irradiance) << (slabs ? "by slabs" : "whole");
     EXPECT_EQ(out.layout.window, imageLayout(medium->bounds(), r.config).window);

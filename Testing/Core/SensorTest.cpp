@@ -289,6 +289,7 @@ TEST(Sensor, RefusesBadSettings) {
 
 TEST(Sensor, GreyRangePutsUndisturbedLightAtMidGrey) {
   Scene scene;
+  scene.mode = ImagingMode::Shadowgraph;
   EXPECT_EQ(greyRange(scene), (std::array<double, 2>{0, 2}));
   scene.mode = ImagingMode::Schlieren;
   scene.bench.cutoff.blockedFraction = 0.3; // knife edge, slit: background 0.7

@@ -61,6 +61,7 @@ vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkImageData* input, int view, i
   auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
   f->SetInputData(input);
   f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
+  f->SetModeToShadowgraph();
   f->SetLengthScale(1e-3);
   f->SetViewAxis(view);
   f->SetImageResolution(w, h);

@@ -165,6 +165,7 @@ Film(vtkDataSet* input, bool cells = false,
                             cells ? vtkDataObject::FIELD_ASSOCIATION_CELLS
                                   : vtkDataObject::FIELD_ASSOCIATION_POINTS,
                             "rho");
+  f->SetModeToShadowgraph();
   f->SetGladstoneDaleCoefficient(kK);
   f->SetImageResolution(kResolution, kResolution);
   f->SetScreenDistance(kScreen);

@@ -948,7 +948,7 @@ void PrintSelfNamesEveryField() {
                             "Wavelength",
                             "Mode",
                             "ViewAxis: -Z",
-                            "ImageResolution: 512 512",
+                            "ImageResolution: 0 0",
                             "ScreenDistance",
                             "LengthScale",
                             "BeamSubdivision",
@@ -1240,9 +1240,17 @@ TEST_F(FilterRefuses, AFilmLargerThanTheMemory) {
   this->ExpectRefused({"GB", "65536 x 65536"});
 }
 
-TEST_F(FilterRefuses, AZeroResolution) {
-  this->F->SetImageResolution(0, 16);
-  this->ExpectRefused({"ImageResolution", "0 x 16"});
+TEST_F(FilterRefuses, ANegativeResolution) {
+  this->F->SetImageResolution(-1, 16);
+  this->ExpectRefused({"ImageResolution", "-1 x 16", "0 for a side that follows"});
+}
+
+TEST_F(FilterRefuses, AnAutomaticSideBeyondTheLargest) {
+  // 65536 along u on a window 4 times as tall: v would be 4 x 65536 for
+  // square pixels.
+  this->F->SetImageWindow(0, 0, 1, 4);
+  this->F->SetImageResolution(65536, 0);
+  this->ExpectRefused({"ImageResolution 65536 x 0", "square pixels", "more than 65536"});
 }
 
 TEST_F(FilterRefuses, ThreeSamplesAlongTheView) {
@@ -1356,8 +1364,10 @@ TEST(Filter, ChecksSettingsWithoutRendering) {
   f->SetFocalLength(-1.0);
   EXPECT_NE(std::string::npos, f->CheckSettings().find("FocalLength")) << f->CheckSettings();
   f->SetFocalLength(1.0);
-  f->SetImageResolution(0, 64);
+  f->SetImageResolution(-1, 64);
   EXPECT_NE(std::string::npos, f->CheckSettings().find("ImageResolution")) << f->CheckSettings();
+  f->SetImageResolution(0, 64); // u follows from v
+  EXPECT_EQ("", f->CheckSettings());
   f->SetImageResolution(64, 64);
   EXPECT_EQ("", f->CheckSettings());
   // major.minor.patch

@@ -53,6 +53,7 @@ def proxy_irradiance(volume):
     img.Density = ["POINTS", "rho"]
     img.ViewAxis = "+Y"
     img.ImageResolution = [RESOLUTION, RESOLUTION]
+    img.Mode = "Shadowgraph"
     img.ScreenDistance = 1.0
     img.UpdatePipeline()
     film = servermanager.Fetch(img)

@@ -107,6 +107,7 @@ def producer(data):
 def film(source, association="CELLS", array="rho", budget=None, screen=0.5):
     f = SchlierenImage(Input=source)
     f.Density = [association, array]
+    f.Mode = "Shadowgraph"
     f.ScreenDistance = screen
     f.ImageResolution = RES
     f.UpdatePipeline()

@@ -58,6 +58,7 @@ reader = XMLImageDataReader(FileName=[demo])
 reader.UpdatePipeline()
 img = SchlierenImage(Input=reader)
 img.Density = ["POINTS", "rho"]
+img.Mode = "Shadowgraph"
 img.ViewAxis = "+Y"
 img.ScreenDistance = 1.0
 img.ImageResolution = [256, 256]

@@ -205,7 +205,7 @@ elif mode == "bad-plans":
         ({"set": {"Cutoff": 0.4}, "sweep": {"Cutoff": [0.3]}}, ["Cutoff is named in both"]),
         ({"sweeps": {}}, ["unknown plan section(s) sweeps"]),
         ({"snapshots": [0, 7]}, ["snapshots: indices [7] outside 0 .. 2"]),
-        ({"set": {"ImageResolution": [0, 64]}}, ["ImageResolution must be 1 .. 65536"]),
+        ({"set": {"ImageResolution": [-1, 64]}}, ["ImageResolution must be 1 .. 65536"]),
         ({"draw": {"count": 3}}, ["draw names no property to draw", "3 identical images"]),
         ({"snapshots": [0, 0]}, ["snapshots: [0, 0] names a snapshot twice"]),
         ({"snapshots": [True]}, ["snapshots: \"all\", a list of indices"]),

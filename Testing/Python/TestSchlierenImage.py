@@ -51,14 +51,14 @@ source.GetClientSideObject().SetOutput(image)
 img = SchlierenImage(Input=source)
 # The defaults, as the XML gives them to Python.
 defaults = {"MassFractions": [], "GladstoneDaleCoefficient": 0.0, "Wavelength": 532e-9,
-            "Mode": "Shadowgraph", "ViewAxis": "+Z", "ImageResolution": [512, 512],
+            "Mode": "Schlieren", "ViewAxis": "+Z", "ImageResolution": [0, 0],
             "ScreenDistance": 0.0, "LengthScale": 1.0, "BeamSubdivision": 2, "StepSize": 0.5,
             "Integrator": "Taylor RK4", "BFEC": 0, "Sampling": "Box",
             "Gradient": "Spline Derivative", "Accuracy": "Standard", "FocalLength": 1.0,
             "CutoffShape": "Knife Edge", "KnifeEdgeAngle": 0.0, "Cutoff": 0.5,
             "StopDiameter": 2e-3, "StopInnerDiameter": 1.5e-3, "SourceShape": "Slit",
             "SourceSize": 1e-3, "SourceModel": "Analytic", "SourceSamples": 256,
-            "LensModel": "Ideal", "LensDistance": 1.0, "LensRadius1": 0.0, "LensRadius2": 0.0,
+            "LensModel": "Ideal", "LensDistance": 0.0, "LensRadius1": 0.0, "LensRadius2": 0.0,
             "LensThickness": 0.01, "GlassIndex": 1.5, "LensAperture": 0.0,
             "DensitySource": "Density Array", "GasConstant": 287.05, "BackgroundPressure": 0.0,
             "SpeciesCoefficients": "", "Upsampling": 1, "ImageWindow": [0.0, 0.0, 0.0, 0.0],

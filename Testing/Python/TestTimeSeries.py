@@ -164,6 +164,7 @@ found = sorted(os.path.basename(p) for p in glob.glob(os.path.join(work, "camera
 check(found == expected, "camera: frames %s" % found)
 cam = SchlierenImage(Input=OpenDataFile(volumes))
 cam.Density = ["POINTS", "rho"]
+cam.Mode = "Shadowgraph"  # the script's default
 cam.ImageResolution = [WIDTH, WIDTH]
 cam.ScreenDistance = 1.0
 cam.Sensor = "Camera"

@@ -79,6 +79,7 @@ ImageLayout imageLayout(const Box& box, const ShadowgraphConfig& cfg) {
   l.spacing = {(l.window[2] - l.window[0]) / cfg.width, (l.window[3] - l.window[1]) / cfg.height};
   if (!(l.spacing[0] > 0 && l.spacing[1] > 0)) throw InvalidInput("the image window has zero size");
   l.origin = {l.window[0] + 0.5 * l.spacing[0], l.window[1] + 0.5 * l.spacing[1]};
+  l.pixels = {cfg.width, cfg.height};
   l.focusPlane = f.focusPlane;
   l.sourcePlane = f.startPlane;
   const double m = cfg.apertureMargin * std::min(l.spacing[0], l.spacing[1]);

@@ -106,14 +106,17 @@ void validatePlan(const Scene& scene, const ResolvedScene& r) {
 } // namespace
 
 void checkSettings(const Scene& scene) {
-  validatePlan(scene, resolveScene(scene, 1.0, {0.0, 0.0, 0.0}));
+  // A nominal unit cube stands for the volume: the automatic resolution it
+  // gives is checked again against the input's own shape by planScene.
+  validatePlan(scene,
+               resolveScene(scene, 1.0, {0.0, 0.0, 0.0}, Box{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}}));
 }
 
 ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples) {
   // resolveScene checks the scene first. Step sizes are in the input's cells
   // (not the upsampled ones).
-  ResolvedScene r = resolveScene(scene, grid.cellSize, grid.centre);
+  ResolvedScene r = resolveScene(scene, grid.cellSize, grid.centre, grid.bounds);
   // No deflection bound for curvilinear media: launch light over the whole
   // projection (only a smaller ImageWindow makes that more than its window).
   if (!grid.uniform) r.config.maxDisplacement = INFINITY;

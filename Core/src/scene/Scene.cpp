@@ -6,6 +6,7 @@
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <ostream>
@@ -129,7 +130,12 @@ void validateBench(const Scene& scene) {
   const SchlierenSetup& b = scene.bench;
   positive("FocalLength", b.lens.focalLength, " m");
   choice("LensModel", b.lens.model, kLensModelNames);
-  positive("LensDistance", b.lens.distance, " m");
+  if (!(std::isfinite(b.lens.distance) && b.lens.distance >= 0)) {
+    std::ostringstream s;
+    s << "LensDistance must be finite and >= 0 m (0: automatic, " << kAutoLensDistance
+      << " m or just past a deeper volume), got " << detail::formatValue(b.lens.distance);
+    refuse(s.str());
+  }
   if (!(std::isfinite(b.lens.aperture) && b.lens.aperture >= 0)) {
     std::ostringstream s;
     s << "LensAperture must be finite and >= 0 m (0: unlimited), got "
@@ -160,6 +166,7 @@ SchlierenSetup benchInRadians(const Scene& scene) {
 
 SchlierenSetup Scene::defaultBench() {
   SchlierenSetup bench;
+  bench.lens.distance = 0; // automatic
   bench.cutoff.outerDiameter = 2.0 * bench.source.size;
   bench.cutoff.innerDiameter = 1.5 * bench.source.size;
   return bench;
@@ -170,9 +177,10 @@ void validateScene(const Scene& scene) {
   choice("Mode", scene.mode, kModeNames);
   inRange("ViewAxis", scene.viewAxis, 0, int(std::size(kViewAxisNames)) - 1);
   for (int side : scene.imageResolution) {
-    if (side < 1 || side > kMaxImageSide) {
+    if (side < 0 || side > kMaxImageSide) {
       std::ostringstream s;
-      s << "ImageResolution must be 1 .. " << kMaxImageSide << " pixels per side, got "
+      s << "ImageResolution must be 1 .. " << kMaxImageSide
+        << " pixels per side, or 0 for a side that follows from the other (square pixels), got "
         << scene.imageResolution[0] << " x " << scene.imageResolution[1];
       refuse(s.str());
     }
@@ -198,34 +206,74 @@ void validateScene(const Scene& scene) {
   }
 }
 
-ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre) {
+std::array<int, 2> filmResolution(const std::array<int, 2>& asked, double width, double height) {
+  if (asked[0] > 0 && asked[1] > 0) return asked;
+  if (!(width > 0 && height > 0 && std::isfinite(width) && std::isfinite(height)))
+    return {asked[0] > 0 ? asked[0] : kDefaultImageSide,
+            asked[1] > 0 ? asked[1] : kDefaultImageSide};
+  const bool wide = width >= height;
+  // The side given (or the long one), then the other at the film's aspect.
+  const int given = asked[0] > 0 ? 0 : asked[1] > 0 ? 1 : wide ? 0 : 1;
+  const double side = asked[std::size_t(given)] > 0 ? asked[std::size_t(given)] : kDefaultImageSide;
+  const double other =
+      std::max(1.0, std::round(given == 0 ? side * height / width : side * width / height));
+  if (other > kMaxImageSide) {
+    std::ostringstream s;
+    s << "ImageResolution " << asked[0] << " x " << asked[1] << " asks for square pixels, " << other
+      << " along " << (given == 0 ? "v" : "u") << " on a film of aspect ratio " << width / height
+      << ", more than " << kMaxImageSide << ": give both sides, or a smaller one";
+    refuse(s.str());
+  }
+  std::array<int, 2> r{};
+  r[std::size_t(given)] = int(side);
+  r[std::size_t(1 - given)] = int(other);
+  return r;
+}
+
+ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre,
+                             const Box& bounds) {
   ShadowgraphConfig c;
   c.axis = scene.viewAxis / 2;
   c.negativeDirection = scene.viewAxis % 2 == 1;
-  c.width = scene.imageResolution[0];
-  c.height = scene.imageResolution[1];
   c.screenDistance = scene.screenDistance;
   const std::array<double, 4>& w = scene.imageWindow;
-  if (!(w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0) && c.axis >= 0 && c.axis < 3) {
+  const bool windowed = !(w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0);
+  double width = 0, height = 0; // the film's sides, for an automatic resolution
+  if (c.axis >= 0 && c.axis < 3) {
     const std::array<int, 2> uv = imageAxes(c.axis);
-    const double ls = scene.lengthScale, cu = centre[std::size_t(uv[0])],
-                 cv = centre[std::size_t(uv[1])];
-    c.window = {(w[0] - cu) * ls, (w[1] - cv) * ls, (w[2] - cu) * ls, (w[3] - cv) * ls};
+    if (windowed) {
+      const double ls = scene.lengthScale, cu = centre[std::size_t(uv[0])],
+                   cv = centre[std::size_t(uv[1])];
+      c.window = {(w[0] - cu) * ls, (w[1] - cv) * ls, (w[2] - cu) * ls, (w[3] - cv) * ls};
+      width = w[2] - w[0];
+      height = w[3] - w[1];
+    } else {
+      width = bounds.hi[uv[0]] - bounds.lo[uv[0]];
+      height = bounds.hi[uv[1]] - bounds.lo[uv[1]];
+    }
   }
+  const std::array<int, 2> px = filmResolution(scene.imageResolution, width, height);
+  c.width = px[0];
+  c.height = px[1];
   return c;
 }
 
-ResolvedScene resolveScene(const Scene& scene, double cellSize,
-                           const std::array<double, 3>& centre) {
+ResolvedScene resolveScene(const Scene& scene, double cellSize, const std::array<double, 3>& centre,
+                           const Box& bounds) {
   validateScene(scene);
   positive("the grid's cell size", cellSize, " m");
   ResolvedScene r;
-  r.config = viewConfig(scene, centre);
+  r.config = viewConfig(scene, centre, bounds);
   ShadowgraphConfig& c = r.config;
   c.sampling = scene.sampling;
   c.maxRaySteps = scene.stepBudget;
   if (scene.sensor == SensorType::Camera) c.fillFactor = scene.camera.fillFactor;
   r.bench = benchInRadians(scene);
+  if (r.bench.lens.distance == 0 && c.axis >= 0 && c.axis < 3) {
+    // Automatic: 1 m, or 5 % of its half depth past a deeper volume's exit face.
+    const double halfDepth = 0.5 * (bounds.hi[c.axis] - bounds.lo[c.axis]);
+    r.bench.lens.distance = std::max(kAutoLensDistance, 1.05 * halfDepth);
+  }
   r.interferometer = {scene.medium.wavelength, scene.referenceTilt};
   r.bos = scene.bos;
   if (scene.accuracy == Accuracy::Custom) {

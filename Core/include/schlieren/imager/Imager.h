@@ -118,6 +118,7 @@ struct ImageLayout {
   std::array<double, 4> window{};         // film rectangle (u0, v0, u1, v1)
   std::array<double, 2> origin{0, 0};     // (u, v) of pixel (0, 0)'s centre
   std::array<double, 2> spacing{1, 1};    // pixel size
+  std::array<int, 2> pixels{1, 1};        // pixels along u and v
   double focusPlane = 0, sourcePlane = 0; // positions along the light's axis
   double lightDiameter = 0; // diagonal of the launched light (window and margin), lens axis centred
 };

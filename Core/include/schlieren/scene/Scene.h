@@ -15,6 +15,7 @@
 #include "schlieren/rays/TraceSettings.h"
 #include "schlieren/scene/Accuracy.h"
 #include "schlieren/sensor/SensorSettings.h"
+#include "schlieren/support/Vec3.h"
 
 #include <array>
 #include <iosfwd>
@@ -61,9 +62,13 @@ struct CustomNumerics {
 
 struct Scene {
   MediumSettings medium;
-  ImagingMode mode = ImagingMode::Shadowgraph;
+  // A knife edge at the focus: it shows any flow's first derivatives at
+  // once, where a shadowgraph at ScreenDistance 0 shows almost nothing.
+  ImagingMode mode = ImagingMode::Schlieren;
   int viewAxis = 4; // 0 +X, 1 -X, 2 +Y, 3 -Y, 4 +Z, 5 -Z
-  std::array<int, 2> imageResolution{kDefaultImageSide, kDefaultImageSide}; // pixels along u, v
+  // Pixels along u, v; a side of 0 follows from the other for square pixels,
+  // and 0 0 gives the long side kDefaultImageSide (filmResolution).
+  std::array<int, 2> imageResolution{0, 0};
   double screenDistance = 0; // m, focus plane from the volume's mid-plane
   double lengthScale = 1;    // m per dataset unit
   // (u0, v0, u1, v1) on the focus plane, dataset units; all 0: the volume's
@@ -92,7 +97,8 @@ struct Scene {
   BosSetup bos;
   std::string backgroundImage;
 
-  // The bench's defaults, with stops of 2 and 1.5 times the source image (a
+  // The bench's defaults: LensDistance automatic (resolveScene), stops of 2
+  // and 1.5 times the source image (a
   // 2 mm circular stop passes a 1 mm circle's light from (2 - 1) / 2 mm / f2 =
   // 5e-4 rad of deflection on).
   static SchlierenSetup defaultBench();
@@ -105,16 +111,28 @@ inline constexpr int kMaxBeamSubdivision = 64;
 inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
 inline constexpr int kMaxSourceSamples = 100000;
 inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray steps
+// LensDistance 0 (the default) places the lens this far from the mid-plane
+// (m), or just past a volume deeper than twice that.
+inline constexpr double kAutoLensDistance = 1.0;
 
 // Throws InvalidInput naming the first setting out of range (by its property
 // name), its range and its value. The bench is checked in schlieren mode only.
 void validateScene(const Scene& scene);
 
+// ImageResolution `asked` as rendered on a film `width` x `height` (any one
+// unit): a side of 0 follows from the other for square pixels, rounded; 0 0
+// makes the long side kDefaultImageSide. Throws InvalidInput where a side so
+// derived would exceed kMaxImageSide.
+std::array<int, 2> filmResolution(const std::array<int, 2>& asked, double width, double height);
+
 // The view part of the imager's configuration (axis, direction, resolution,
-// screen distance, window), unchecked: enough to lay out the outputs before a
-// render. The core works in metres from the volume's centre: `centre` (dataset
-// units) places ImageWindow there.
-ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre);
+// screen distance, window), its ranges unchecked: enough to lay out the
+// outputs before a render. The core works in metres from the volume's centre:
+// `centre` (dataset units) places ImageWindow there, and `bounds` (metres from
+// the centre) is the volume, whose projection is the film where ImageWindow
+// is all 0 (and the aspect ratio an automatic ImageResolution follows).
+ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& centre,
+                             const Box& bounds);
 
 // The imager's configuration for a medium whose cells are `cellSize` metres
 // (what step sizes in cells refer to), with the presets applied.
@@ -124,8 +142,8 @@ struct ResolvedScene {
   InterferometerSetup interferometer;
   BosSetup bos; // without its image: the filter reads backgroundImage
 };
-ResolvedScene resolveScene(const Scene& scene, double cellSize,
-                           const std::array<double, 3>& centre);
+ResolvedScene resolveScene(const Scene& scene, double cellSize, const std::array<double, 3>& centre,
+                           const Box& bounds);
 
 // The grey range of the film's first look: 0 .. 2 x the irradiance of
 // undisturbed light, which then sits at mid-grey (1 for a shadowgraph, 1 -
