@@ -93,8 +93,15 @@ add_test(NAME Python.OpenFOAM
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestOpenFOAM.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/openfoam")
 
+# Each solver family's reader (OpenFOAM, Fluent, SU2's Tecplot and .vtm, PLOT3D, CGNS,
+# AMReX) on a tiny sample written by solver_samples.py, as docs/guide/input-*.md open it.
+add_test(NAME Python.SolverReaders
+  COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
+          "${script_dir}/TestSolverReaders.py" "${plugin}" "${CMAKE_CURRENT_BINARY_DIR}/SolverReaders")
+
 set_tests_properties(Python.SchlierenImage Python.ParallelReference Python.Parallel2Ranks
-  Python.DiskOutRef Python.OpenFOAM Python.Composite Python.AMR PROPERTIES TIMEOUT 300 LABELS Python)
+  Python.DiskOutRef Python.OpenFOAM Python.Composite Python.AMR Python.SolverReaders
+  PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.ParallelReference PROPERTIES FIXTURES_SETUP schlieren_parallel)
 set_tests_properties(Python.Parallel2Ranks PROPERTIES FIXTURES_REQUIRED schlieren_parallel)
 
