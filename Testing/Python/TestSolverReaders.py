@@ -13,7 +13,8 @@ rhoCentralFoam's normalised units need GasConstant 1/1.4 on the ideal-gas
 route (the default 287.05 flattens the film), a decomposed case's cell data
 gives the whole case's film to the bit. Fluent: species named in the case
 file are mass fractions by those names. SU2: the Tecplot ASCII volume, and a
-multiblock with its boundary surfaces renders as the volume alone. PLOT3D:
+multiblock with its boundary surfaces renders as the volume alone; a planar
+2D mesh is refused and renders once extruded to a slab (samples.extrude). PLOT3D:
 two overlapping blocks blanked by IBlank: a wrong density at the blanked nodes
 changes no bit, and does once IBlank is dropped. CGNS: the reader's arrays
 are off until selected; the Fluent sample through ParaView's CGNS writer
@@ -179,6 +180,18 @@ writer.SetInputData(zone)
 writer.Write()
 vtm = XMLMultiBlockDataReader(FileName=[os.path.join(work, "flow.vtm")])
 check(same(film(vtm), su2), "SU2: the .vtm with its boundary surfaces gives the volume's film")
+
+# SU2 in 2D: quadrilaterals in a plane bend no light; the slab of them does.
+samples.write_tecplot_planar(os.path.join(work, "flow2d.dat"), N[:2], 0.6)
+planar = MergeBlocks(Input=TecplotReader(FileNames=[os.path.join(work, "flow2d.dat")]))
+check(film(planar) is None, "SU2 2D: a planar mesh is refused (no volumetric cells)")
+slab = PVTrivialProducer()
+slab.GetClientSideObject().SetOutput(samples.extrude(servermanager.Fetch(planar), samples.LZ))
+slab_film = film(slab)
+check_edge(slab_film, 0.6, "SU2 2D extruded to a slab 0.1 m deep")
+check(slab_film is not None and np.abs(slab_film - su2).max() < 1e-3,
+      "SU2 2D: the slab's film is the 3D output's (largest difference %.2g)"
+      % (np.abs(slab_film - su2).max() if slab_film is not None else np.inf))
 
 # PLOT3D: two blocks overlapping over 0.45 .. 0.55, each blanked past x = 0.5.
 blocks = [((23, 21, 2), (0.0, 0.0, 0.0), (0.55, 0.5, 0.1), lambda x, y: x < 0.51),

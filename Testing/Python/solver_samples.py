@@ -370,3 +370,48 @@ def write_amrex(root, coarse, fine_box, x_step, covered_density=None):
                                              len(names), maxs))
     with open(os.path.join(root, "Header"), "w") as f:
         f.write("\n".join(header) + "\n")
+
+
+# A planar mesh as a slab (the route docs/guide/input-fluent-su2.md gives) ----------
+
+def extrude(flat, depth):
+    """A planar vtkUnstructuredGrid (triangles, quadrilaterals in z = 0) as a slab
+    of wedges and hexahedra from z = 0 to depth, its point data on both faces."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_WEDGE, vtkUnstructuredGrid
+
+    n = flat.GetNumberOfPoints()
+    xyz = vtk_to_numpy(flat.GetPoints().GetData())
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.vstack([xyz, xyz + [0, 0, depth]]), deep=True))
+    slab = vtkUnstructuredGrid()
+    slab.SetPoints(points)
+    for c in range(flat.GetNumberOfCells()):
+        cell = flat.GetCell(c)
+        ids = [cell.GetPointId(k) for k in range(cell.GetNumberOfPoints())]
+        kind = {3: VTK_WEDGE, 4: VTK_HEXAHEDRON}[len(ids)]
+        slab.InsertNextCell(kind, 2 * len(ids), ids + [i + n for i in ids])
+    for k in range(flat.GetPointData().GetNumberOfArrays()):
+        a = flat.GetPointData().GetArray(k)
+        b = numpy_to_vtk(np.concatenate([vtk_to_numpy(a)] * 2), deep=True)
+        b.SetName(a.GetName())
+        slab.GetPointData().AddArray(b)
+    slab.GetCellData().ShallowCopy(flat.GetCellData())
+    return slab
+
+
+def write_tecplot_planar(path, n, x_step):
+    """SU2's Tecplot ASCII output of a 2D case: x, y, Density, FEQUADRILATERAL."""
+    nx, ny = n
+    points = lattice((nx, ny, 0), hi=(LX, LY, 0.0))
+    with open(path, "w") as f:
+        f.write('VARIABLES = "x","y","Density"\n')
+        f.write("ZONE NODES= %d, ELEMENTS= %d, DATAPACKING=POINT, ZONETYPE=FEQUADRILATERAL\n"
+                % (len(points), nx * ny))
+        for p in points:
+            f.write("%.9g %.9g %.9g\n" % (p[0], p[1], density(p[0], x_step)))
+        for j in range(ny):
+            for i in range(nx):
+                a = i + (nx + 1) * j
+                f.write("%d %d %d %d\n" % (a + 1, a + 2, a + nx + 3, a + nx + 2))
