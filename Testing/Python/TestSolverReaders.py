@@ -16,10 +16,12 @@ file are mass fractions by those names. SU2: the Tecplot ASCII volume, and a
 multiblock with its boundary surfaces renders as the volume alone; a planar
 2D mesh is refused and renders once extruded to a slab (samples.extrude). PLOT3D:
 two overlapping blocks blanked by IBlank: a wrong density at the blanked nodes
-changes no bit, and does once IBlank is dropped. CGNS: the reader's arrays
+changes no bit, and does with IBlank 1 everywhere; ASCII files as binary ones. CGNS: the reader's arrays
 are off until selected; the Fluent sample through ParaView's CGNS writer
 gives the Fluent film to the bit. AMReX: a wrong density under the fine level
-changes no bit. Times are printed, never asserted. Exits non-zero on failure.
+changes no bit; Level 0 reads the coarse level alone; the hierarchy written to
+.vthb reads its coarse level alone by default, and gives the same film with
+both levels. Times are printed, never asserted. Exits non-zero on failure.
 """
 
 import os
@@ -217,6 +219,12 @@ changed = film(plot3d("unblanked"), **gd)
 check(changed is not None and not same(changed, clean),
       "PLOT3D: with IBlank 1 everywhere the wrong density shows (largest change %.3f)"
       % (np.abs(changed - clean).max() if changed is not None else np.nan))
+samples.write_plot3d(os.path.join(work, "ascii"), blocks, 0.6, ascii=True)
+ascii = PLOT3DReader(FileName=os.path.join(work, "ascii.xyz"),
+                     QFileName=[os.path.join(work, "ascii.q")], AutoDetectFormat=0, BinaryFile=0,
+                     MultiGrid=1, IBlanking=1)
+check(same(film(ascii, **gd), clean), "PLOT3D: the ASCII files (format set by hand) give the "
+      "binary files' film to the bit")
 check(same(film(plot3d("clean"), **gd), film(plot3d("clean"), Density=["POINTS", "Density"],
                                                **gd)),
       "PLOT3D: Automatic takes Density")
@@ -247,6 +255,22 @@ top = covered.CellData["density"].GetRange()[1]
 check(top == 5.0 and same(film(covered), amr_film),
       "AMReX: a wrong density (%.1f) in the coarse cells under the fine level changes no bit"
       % top)
+
+coarse_only = AMReXBoxLibGridReader(FileNames=[os.path.join(work, "plt00000")],
+                                    CellArrayStatus=["density"], Level=0)
+coarse_only.UpdatePipeline()
+check(coarse_only.GetDataInformation().GetNumberOfCells() == 32 * 16 * 4,
+      "AMReX: Level 0 reads the coarse level alone")
+# ParaView's own AMR files (.vthb), the route for a hierarchy built in a script.
+vthb = os.path.join(work, "step.vthb")
+XMLUniformGridAMRWriter(FileName=vthb, Input=amr).UpdatePipeline()
+vthb_reader = XMLUniformGridAMRReader(FileName=[vthb])
+vthb_reader.UpdatePipeline()
+check(vthb_reader.GetDataInformation().GetNumberOfCells() == 32 * 16 * 4,
+      "AMR: the .vthb reader reads the coarse level alone by default")
+vthb_reader.DefaultNumberOfLevels = 2
+check(same(film(vthb_reader), amr_film),
+      "AMR: with DefaultNumberOfLevels 2, the .vthb gives the AMReX film to the bit")
 
 if failures:
     print("%d check(s) failed" % len(failures))

@@ -263,32 +263,41 @@ def write_fluent(path, n, x_step, species=None):
 
 # PLOT3D -----------------------------------------------------------------------
 
-def write_plot3d(stem, blocks, x_step, gamma=1.4, blanked_density=None, write_iblank=True):
-    """Multi-grid 3D PLOT3D files, whole-file binary, little endian, no Fortran
-    records: stem.xyz (x, y, z, then IBlank) and stem.q (the Q variables,
-    normalised: rho / rho_inf with rho_inf = RHO0, the fluid at rest).
+def write_plot3d(stem, blocks, x_step, gamma=1.4, blanked_density=None, write_iblank=True,
+                 ascii=False):
+    """Multi-grid 3D PLOT3D files, whole-file binary (little endian, no Fortran
+    records) or ASCII: stem.xyz (x, y, z, then IBlank) and stem.q (the Q
+    variables, normalised: rho / rho_inf with rho_inf = RHO0, the fluid at rest).
     blocks: [(n nodes per axis, lo, hi, iblank function of x, y or None)];
     blanked_density: the normalised density at blanked nodes (else the step's);
     write_iblank False: IBlank 1 everywhere (the same densities)."""
-    dims = np.array([b[0] for b in blocks], dtype="<i4")
-    with open(stem + ".xyz", "wb") as g, open(stem + ".q", "wb") as q:
+    mode = "w" if ascii else "wb"
+
+    def put(f, values, kind):
+        values = np.asarray(values, dtype="<i4" if kind == "i" else "<f4").ravel()
+        if ascii:
+            f.write(" ".join(("%d" if kind == "i" else "%.9g") % v for v in values) + "\n")
+        else:
+            values.tofile(f)
+
+    with open(stem + ".xyz", mode) as g, open(stem + ".q", mode) as q:
         for f in (g, q):
-            np.array([len(blocks)], dtype="<i4").tofile(f)
-            dims.tofile(f)
+            put(f, [len(blocks)], "i")
+            put(f, [b[0] for b in blocks], "i")
         for shape, lo, hi, blank in blocks:
             axes = [np.linspace(lo[a], hi[a], shape[a]) for a in range(3)]
             z, y, x = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
             for c in (x, y, z):
-                c.astype("<f4").tofile(g)
+                put(g, c, "f")
             ib = np.ones(x.shape, dtype="<i4") if blank is None else blank(x, y).astype("<i4")
-            (ib if write_iblank else np.ones_like(ib)).tofile(g)
-            np.array([0.5, 0.0, 1e6, 0.0], dtype="<f4").tofile(q)  # Mach, alpha, Re, time
+            put(g, ib if write_iblank else np.ones_like(ib), "i")
+            put(q, [0.5, 0.0, 1e6, 0.0], "f")  # Mach, alpha, Re, time
             rho = density(x, x_step) / RHO0
             if blanked_density is not None:
                 rho[ib == 0] = blanked_density
             energy = 1.0 / (gamma * (gamma - 1.0)) * np.ones_like(rho)  # p = 1/gamma
             for c in (rho, 0 * rho, 0 * rho, 0 * rho, energy):
-                c.astype("<f4").tofile(q)
+                put(q, c, "f")
 
 
 # Tecplot ASCII (SU2's TECPLOT_ASCII output) -------------------------------------
