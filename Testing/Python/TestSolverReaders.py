@@ -256,6 +256,12 @@ check(top == 5.0 and same(film(covered), amr_film),
       "AMReX: a wrong density (%.1f) in the coarse cells under the fine level changes no bit"
       % top)
 
+# A code in CGS units: the density in g/cm^3, the coefficient 1000 times larger.
+cgs = Calculator(Input=amr, AttributeType="Cell Data", ResultArrayName="density_cgs",
+                 Function="density / 1000")
+cgs_film = film(cgs, Density=["CELLS", "density_cgs"], GladstoneDaleCoefficient=0.227)
+check(cgs_film is not None and np.abs(cgs_film - film(amr, GladstoneDaleCoefficient=2.27e-4)).max()
+      < 1e-6, "AMReX: a density in g/cm^3 with GladstoneDaleCoefficient 0.227 gives the SI film")
 coarse_only = AMReXBoxLibGridReader(FileNames=[os.path.join(work, "plt00000")],
                                     CellArrayStatus=["density"], Level=0)
 coarse_only.UpdatePipeline()
