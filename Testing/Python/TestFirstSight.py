@@ -1,5 +1,8 @@
 """pvpython test of what a new user meets first, through paraview.simple as the
-GUI drives it: an error then a fix renders a new film; Density, Pressure and
+GUI drives it: the demo volume's film at every default shows the flow (a
+contrast floor); square pixels by default, on image data and on an
+unstructured grid, whose film is announced where it lies; an error then a fix
+renders a new film, on image data and on an unstructured grid; Density, Pressure and
 Temperature default to the arrays named like them on an OpenFOAM-like set of
 arrays (p first), and an input without a density-like array is an error; the
 film saves as PNG and TIFF from Save Data with the default sensor (Grey8).
@@ -18,6 +21,7 @@ from vtkmodules.util import numpy_support
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
 failures = []
 
@@ -68,6 +72,98 @@ img.UpdatePipeline()
 check(film_points(img) == 40 * 40, "fixed: a new 40 x 40 film (%d points)" % film_points(img))
 check(len(errors) == 1, "fixed: no further error")
 Delete(img)
+
+# --- The first Apply: every default, the demo volume ------------------------
+first = SchlierenImage(Input=reader)
+first.UpdatePipeline()
+film = servermanager.Fetch(first)
+grey = numpy_support.vtk_to_numpy(film.GetPointData().GetArray("Grey8")).astype(float)
+levels = len(np.unique(grey))
+print("first Apply: %s, %s pixels, Grey8 standard deviation %.1f levels, %d distinct levels"
+      % (first.Mode, film.GetDimensions(), grey.std(), levels))
+# Measured: 32.0 levels, 256 distinct (a shadowgraph at ScreenDistance 0, the
+# earlier default: 0.5 levels, 5 distinct).
+check(grey.std() > 16 and levels > 128,
+      "first Apply: the film shows the flow (Grey8 spread above 16 levels, over 128 levels)")
+Delete(first)
+
+
+# --- Square pixels by default --------------------------------------------------
+def slab(nx, ny, nz):
+    """A 3:1 (x:y) volume of air with a density bump, as image data."""
+    image = vtkImageData()
+    image.SetDimensions(nx, ny, nz)
+    image.SetSpacing(1e-3, 1e-3, 1e-3)
+    zz, yy, xx = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")
+    rho = 1.2 + 0.5 * np.exp(-((xx - nx / 2) ** 2 + (yy - ny / 2) ** 2) / 8.0)
+    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    array.SetName("rho")
+    image.GetPointData().AddArray(array)
+    source = PVTrivialProducer()
+    source.GetClientSideObject().SetOutput(image)
+    source.UpdatePipeline()
+    return source
+
+
+def placed(proxy):
+    """The film's dimensions, pixel spacing, and the whole extent announced for it."""
+    alg = proxy.GetClientSideObject()
+    data = alg.GetOutputDataObject(0)
+    whole = alg.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT())
+    return data.GetDimensions(), data.GetSpacing(), tuple(whole), tuple(data.GetExtent())
+
+
+wide = slab(61, 21, 5)  # 60 x 20 mm across the +Z view
+square = SchlierenImage(Input=wide)
+square.UpdatePipeline()
+dims, spacing, whole, extent = placed(square)
+check(dims[:2] == (512, 171) and abs(spacing[0] / spacing[1] - 1) < 0.01,
+      "0 0 on a 3:1 window: 512 x 171 pixels, square to 1%% (%s, spacing %.4g x %.4g mm)"
+      % (dims, spacing[0] * 1e3, spacing[1] * 1e3))
+square.ImageResolution = [0, 40]
+square.UpdatePipeline()
+dims = placed(square)[0]
+check(dims[:2] == (120, 40), "0 40: u follows from v, 120 x 40 pixels (%s)" % (dims,))
+square.ImageResolution = [0, 0]
+square.ImageWindow = [0.0, 0.0, 0.02, 0.01]  # 2:1
+square.UpdatePipeline()
+dims = placed(square)[0]
+check(dims[:2] == (512, 256), "0 0 on a 2:1 Image Window: 512 x 256 pixels (%s)" % (dims,))
+Delete(square)
+
+# An unstructured grid's bounds are known only once it is read: the film is
+# announced where it was placed, so that what follows asks for what exists,
+# and a second update does not render again.
+cells = Tetrahedralize(Input=wide)
+loose = SchlierenImage(Input=cells)
+loose.ImageResolution = [0, 0]
+loose.UpdatePipeline()
+dims, spacing, whole, extent = placed(loose)
+check(dims[:2] == (512, 171) and whole == extent,
+      "unstructured 3:1: 512 x 171 pixels, announced as they lie (whole %s, extent %s)"
+      % (whole, extent))
+stamp = loose.GetClientSideObject().GetOutputDataObject(0).GetMTime()
+loose.UpdatePipeline()
+below = Calculator(Input=loose, Function="Irradiance")
+below.UpdatePipeline()
+check(loose.GetClientSideObject().GetOutputDataObject(0).GetMTime() == stamp
+      and below.GetDataInformation().GetNumberOfPoints() == 512 * 171,
+      "unstructured: updated again and read downstream without a new render")
+
+# An error, then the fix, on the unstructured grid: one error, then a film.
+errors = watch_errors(loose)
+loose.Wavelength = 1.0
+print("(an error message about Wavelength is expected next)")
+loose.UpdatePipeline()
+check(film_points(loose) == 0 and len(errors) == 1,
+      "unstructured, Wavelength 1: an empty film and one error (got %d)" % len(errors))
+loose.Wavelength = 532e-9
+loose.UpdatePipeline()
+check(film_points(loose) == 512 * 171 and len(errors) == 1,
+      "unstructured, fixed: a new film, no further error")
+Delete(below)
+Delete(loose)
+Delete(cells)
 
 # --- Arrays by name on an OpenFOAM-like set ----------------------------------
 N = 24

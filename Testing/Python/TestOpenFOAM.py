@@ -9,7 +9,8 @@ Checks: the step and the wedge cast their shadows (the share of the light a
 shadowgraph loses to them is their outline's share of the view, within 1 %
 of the view; every pixel well inside the step is dark); the knife-edge
 schlieren shows the bow shock ahead of the step and a background of
-1 - Cutoff upstream of it; the reader's boundary patches (surfaces) change
+1 - Cutoff upstream of it; normalised p and T read with air's gas constant
+are warned of, the step's outline notwithstanding; the reader's boundary patches (surfaces) change
 nothing, to the bit; the polyhedral mesh of the same flow (polyDualMesh)
 renders with the same shadow; a reader output with only patches is refused
 with a named error and empty outputs. Prints what it measured; times are
@@ -69,6 +70,25 @@ def film(source, t, **settings):
     return out
 
 
+def warnings_of(source, t, **settings):
+    """The filter's warnings for one render with `settings`."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    f = SchlierenImage(Input=source)
+    for k, v in settings.items():
+        setattr(f, k, v)
+    said = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(caller, event, message):
+        said.append(message)
+
+    f.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+    f.UpdatePipeline(t)
+    Delete(f)
+    return said
+
+
 def pixel(out, x, y):
     """Column and row of the pixel at (x, y), dataset units."""
     o, s = out["origin"], out["spacing"]
@@ -103,6 +123,16 @@ i1, j1 = pixel(schlieren, 0.25, 0.9)
 upstream = img[j0:j1, i0:i1]
 check(abs(np.median(upstream) - 0.5) < 0.02,
       "upstream of the bow shock the film is 1 - Cutoff (median %.4f)" % np.median(upstream))
+# The tutorial's normalised units (p of order 1 Pa, T of order 1 K) through
+# Ideal Gas with air's GasConstant give a density about 400 times too small:
+# the flow all but vanishes, and the step's dark outline must not hide that.
+said = warnings_of(step, t, DensitySource="Ideal Gas", ImageResolution=[300, 100])
+check(any("barely varies" in w and "normalised units" in w for w in said),
+      "normalised p and T with air's GasConstant: warned that the index barely varies, the "
+      "step's outline notwithstanding (%d warning(s))" % len(said))
+said = warnings_of(step, t, Density=["CELLS", "rho"], ImageResolution=[300, 100])
+check(not any("almost nothing" in w for w in said), "rho: no low-contrast warning")
+
 # The bow shock crosses the row y = 0.3 ahead of the step's face (x = 0.6).
 _, j = pixel(schlieren, 0, 0.3)
 i0, _ = pixel(schlieren, 0.3, 0)

@@ -110,16 +110,40 @@ inline void warnOfUniformGridOptions(const Scene& scene, const RenderOptions& op
 }
 
 // A film whose lit pixels' irradiance varies by less than one grey level of
-// 256 over its grey range (standard deviation) shows nothing: say why it
+// 256 over its grey range (standard deviation, away from unlit pixels)
+// shows nothing: say why it
 // likely is (the first Apply's ScreenDistance 0, or an index that barely
 // varies, as normalised solver units give).
 inline void warnIfUniform(const Scene& scene, const ShadowgraphImage& image,
                           const RenderOptions& options) {
   double sum = 0, sum2 = 0, count = 0;
   // Pixels no light reaches (a solid body's shadow, a dark field) are left
-  // out: a body's black outline is no sign that the flow shows.
-  for (double v : image.irradiance)
-    if (std::isfinite(v) && v != 0) sum += v, sum2 += v * v, ++count;
+  // out, and so are those within kEdge pixels of them: a body's outline, dark
+  // and partly lit, is no sign that the flow shows.
+  constexpr int kEdge = 2;
+  const int w = image.width, h = image.height;
+  const std::vector<double>& e = image.irradiance;
+  if (w < 1 || h < 1 || e.size() != std::size_t(w) * std::size_t(h)) return;
+  const auto dark = [&](int i, int j) {
+    const double v = e[std::size_t(j) * std::size_t(w) + std::size_t(i)];
+    return !std::isfinite(v) || v == 0;
+  };
+  // Rows first: the distance along u to the nearest dark pixel, capped.
+  std::vector<int> nearU(e.size(), kEdge + 1);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      if (dark(i, j))
+        for (int k = std::max(0, i - kEdge); k <= std::min(w - 1, i + kEdge); ++k)
+          nearU[std::size_t(j) * std::size_t(w) + std::size_t(k)] = 0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      bool edge = false;
+      for (int k = std::max(0, j - kEdge); k <= std::min(h - 1, j + kEdge) && !edge; ++k)
+        edge = nearU[std::size_t(k) * std::size_t(w) + std::size_t(i)] == 0;
+      if (edge) continue;
+      const double v = e[std::size_t(j) * std::size_t(w) + std::size_t(i)];
+      sum += v, sum2 += v * v, ++count;
+    }
   if (!(count > 1)) return;
   const double mean = sum / count, sd = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
   // The irradiance's own grey range, also under a camera.
