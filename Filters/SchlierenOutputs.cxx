@@ -7,7 +7,6 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -253,19 +252,6 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
     WriteMap(image,
              ToDatasetUnits(layout, layout.sourcePlane, grid.centre, ls, layer, scene.filmPlane),
              map);
-  }
-}
-
-void AnnouncePlacement(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map) {
-  for (int port = 0; port < 2; ++port) {
-    vtkImageData* data = port == 0 ? film : map;
-    if (!data || data->GetNumberOfPoints() == 0) {
-      continue;
-    }
-    vtkInformation* info = outputVector->GetInformationObject(port);
-    info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), data->GetExtent(), 6);
-    info->Set(vtkDataObject::ORIGIN(), data->GetOrigin(), 3);
-    info->Set(vtkDataObject::SPACING(), data->GetSpacing(), 3);
   }
 }
 

@@ -15,7 +15,6 @@
 class vtkAlgorithm;
 class vtkImageData;
 class vtkInformation;
-class vtkInformationVector;
 
 namespace schlierenvtk {
 
@@ -57,12 +56,6 @@ void WriteMap(const schlieren::ShadowgraphImage& image, const OutputGeometry& ge
 void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphImage& image,
                   const schlieren::ImageLayout& layout, const InputGrid& grid, vtkImageData* film,
                   vtkImageData* map);
-
-// Announces the rendered outputs' extent, origin and spacing as each port's
-// whole extent, where they differ from what RequestInformation announced
-// (grids whose bounds it could not know, and the automatic resolution they
-// shape): downstream then asks for what exists. Empty outputs are left out.
-void AnnouncePlacement(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
 
 // The distributed trace's counts as the film's PieceTrace field data, 5 per
 // rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells).

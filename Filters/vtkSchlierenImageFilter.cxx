@@ -2,6 +2,7 @@
 
 #include "SchlierenArrayNames.h"
 #include "SchlierenDistributed.h"
+#include "SchlierenFilmSize.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
@@ -22,6 +23,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTimeStamp.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "schlieren/render/Render.h"
@@ -41,6 +43,14 @@ vtkStandardNewMacro(vtkSchlierenImageFilter);
 
 struct vtkSchlierenImageFilter::Internals {
   schlieren::Scene Scene;
+  // The input's bounds at the last render: they size the film of an input
+  // not yet read when RequestInformation comes (SchlierenFilmSize.h).
+  std::array<double, 6> LastBounds{};
+  bool HaveLastBounds = false;
+  // A render kept pixels announced before its input was read: the next
+  // GetMTime (after that render is stamped done) moves ResizeTime on.
+  bool ResizePending = false;
+  vtkTimeStamp ResizeTime;
 };
 
 // The arrays RequestData found, with their association.
@@ -375,8 +385,9 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
                                                 vtkInformationVector** inputVector,
                                                 vtkInformationVector* outputVector) {
   // Images announce where the outputs will lie, by the core's layout. Other
-  // grids' bounds are known only with their points: until then the whole
-  // extent in index units stands in, and RequestData places the outputs.
+  // grids' bounds are known only with their points: those of the input as
+  // last read stand in (or of the last render, or the whole extent in index
+  // units), and RequestData places the outputs, keeping the announced pixels.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   // Unstructured and composite inputs announce no extent: a unit box stands
   // in, so that the film's extent (and the views that read it) is its own.
@@ -395,11 +406,35 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
   for (int a = 0; a < 3; ++a) {
     lo[a] = origin[a] + extent[2 * a] * spacing[a];
     hi[a] = origin[a] + extent[2 * a + 1] * spacing[a];
+  }
+  vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
+  double bounds[6];
+  if (!vtkImageData::SafeDownCast(input)) {
+    if (schlierenvtk::InputBounds(input, bounds)) {
+      this->Internal->LastBounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
+      this->Internal->HaveLastBounds = true;
+    }
+    if (this->Internal->HaveLastBounds) {
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = this->Internal->LastBounds[static_cast<std::size_t>(2 * a)];
+        hi[a] = this->Internal->LastBounds[static_cast<std::size_t>(2 * a + 1)];
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
     centre[a] = 0.5 * (lo[a] + hi[a]);
   }
   // Settings out of range announce nothing: RequestData refuses them.
   const schlieren::Scene& scene = this->Internal->Scene;
+  // An earlier announcement must not size the next render (SchlierenFilmSize.h).
+  const auto announceNothing = [outputVector] {
+    for (int port = 0; port < 2; ++port) {
+      outputVector->GetInformationObject(port)->Remove(
+          vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    }
+  };
   if (!(std::isfinite(scene.lengthScale) && scene.lengthScale > 0)) {
+    announceNothing();
     return 1;
   }
   const double ls = scene.lengthScale;
@@ -418,6 +453,7 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
         ToDatasetUnits(layout, layout.sourcePlane, centre, ls, layer, scene.filmPlane), VTK_FLOAT);
   } catch (const std::exception&) {
     // A view axis, resolution or window out of range, or an input of no extent.
+    announceNothing();
   }
   return 1;
 }
@@ -475,9 +511,15 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     map->Initialize();
   }
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  std::string reason;
-  const schlierenvtk::Pieces pieces =
-      schlierenvtk::PlanPieces(filmInfo, inInfo, this->Internal->Scene, reason);
+  std::string reason, resized;
+  const schlieren::Scene scene =
+      schlierenvtk::KeepAnnouncedPixels(this->Internal->Scene, filmInfo, inputObject, resized);
+  double bounds[6];
+  if (!vtkImageData::SafeDownCast(inputObject) && schlierenvtk::InputBounds(inputObject, bounds)) {
+    this->Internal->LastBounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
+    this->Internal->HaveLastBounds = true;
+  }
+  const schlierenvtk::Pieces pieces = schlierenvtk::PlanPieces(filmInfo, inInfo, scene, reason);
   if (pieces.Distributed()) {
     this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
     return this->RequestPieces(inInfo, input, pieces, outputVector, film, map) ? 1
@@ -503,7 +545,7 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   if (inputObject && !structured) {
     const bool fitted = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
       schlierenvtk::RenderScattered(
-          this, this->Internal->Scene, inputObject,
+          this, scene, inputObject,
           [this](vtkDataSet* leaf, bool& cells) {
             Arrays arrays;
             this->SelectArrays(leaf, arrays);
@@ -515,7 +557,10 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     if (!fitted) {
       return this->Refused();
     }
-    schlierenvtk::AnnouncePlacement(outputVector, film, map);
+    if (!resized.empty()) {
+      vtkWarningMacro(<< resized);
+      this->Internal->ResizePending = true;
+    }
     return 1;
   }
   if (!input) {
@@ -526,14 +571,26 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     schlierenvtk::CheckGridType(input);
     Arrays arrays;
     this->SelectArrays(input, arrays);
-    schlierenvtk::Render(this, this->Internal->Scene, input, arrays,
+    schlierenvtk::Render(this, scene, input, arrays,
                          arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, film, map);
   });
   if (!rendered) {
     return this->Refused();
   }
-  schlierenvtk::AnnouncePlacement(outputVector, film, map);
+  if (!resized.empty()) {
+    vtkWarningMacro(<< resized);
+    this->Internal->ResizePending = true;
+  }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkSchlierenImageFilter::GetMTime() {
+  if (this->Internal->ResizePending) {
+    this->Internal->ResizePending = false;
+    this->Internal->ResizeTime.Modified();
+  }
+  return std::max(this->Superclass::GetMTime(), this->Internal->ResizeTime.GetMTime());
 }
 
 //------------------------------------------------------------------------------

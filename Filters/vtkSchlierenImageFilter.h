@@ -879,6 +879,10 @@ protected:
   vtkSchlierenImageFilter();
   ~vtkSchlierenImageFilter() override;
 
+  // The settings' time, and later than a render whose film was sized before
+  // its input was read: the next update then sizes it for square pixels.
+  vtkMTimeType GetMTime() override;
+
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
                          vtkInformationVector* outputVector) override;

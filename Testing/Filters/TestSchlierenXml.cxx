@@ -413,6 +413,33 @@ Problems EnumerationProblems(vtkPVXMLElement* proxy, const std::vector<Expected>
   return problems;
 }
 
+// The help page shows an enumeration's default as its raw value ("1"): each
+// one's documentation names its default entry in words instead.
+Problems UnnamedEnumerationDefaults(vtkPVXMLElement* proxy) {
+  Problems problems;
+  for (vtkPVXMLElement* xml : Settings(proxy)) {
+    vtkPVXMLElement* domain = Child(xml, "EnumerationDomain");
+    vtkPVXMLElement* doc = Child(xml, "Documentation");
+    if (!domain) {
+      continue;
+    }
+    std::string text;
+    std::istringstream words(doc && doc->GetCharacterData() ? doc->GetCharacterData() : "");
+    for (std::string w; words >> w;) {
+      text += (text.empty() ? "" : " ") + w;
+    }
+    const int value = std::atoi(xml->GetAttributeOrEmpty("default_values"));
+    for (const EnumEntry& entry : XmlEntries(domain)) {
+      if (entry.value == value && text.find(entry.text + " (the default)") == std::string::npos &&
+          text.find(entry.text + " is the default") == std::string::npos) {
+        problems.push_back(std::string(xml->GetAttributeOrEmpty("name")) +
+                           ": the documentation does not name its default, " + entry.text);
+      }
+    }
+  }
+  return problems;
+}
+
 // --- Groups and visibility hints --------------------------------------------
 
 std::vector<vtkPVXMLElement*> Nested(vtkPVXMLElement* e, const char* name) {
@@ -729,6 +756,10 @@ TEST_F(PluginXml, DefaultsAreTheFilters) {
 
 TEST_F(PluginXml, EnumerationsAreTheFilters) {
   Report(EnumerationProblems(this->Proxy, Table()), "enumerations");
+}
+
+TEST_F(PluginXml, EnumerationDocsNameTheirDefault) {
+  Report(UnnamedEnumerationDefaults(this->Proxy), "enumeration defaults");
 }
 
 TEST_F(PluginXml, FilterEnumsHaveNoValueTheXmlLacks) {

@@ -207,7 +207,9 @@ void validateScene(const Scene& scene) {
 }
 
 std::array<int, 2> filmResolution(const std::array<int, 2>& asked, double width, double height) {
-  if (asked[0] > 0 && asked[1] > 0) return asked;
+  // Only 0 is automatic: a negative side stays for validateScene to refuse.
+  if (asked[0] != 0 && asked[1] != 0) return asked;
+  if (asked[0] < 0 || asked[1] < 0) return asked;
   if (!(width > 0 && height > 0 && std::isfinite(width) && std::isfinite(height)))
     return {asked[0] > 0 ? asked[0] : kDefaultImageSide,
             asked[1] > 0 ? asked[1] : kDefaultImageSide};
