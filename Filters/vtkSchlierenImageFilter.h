@@ -68,9 +68,10 @@
  * largest step 2, 1 and 1 cells, ending on the spline's knot planes), 1, 2
  * and 4 beam-mesh vertices per pixel edge refined adaptively (to an estimated
  * error of 0.1, 0.03 and 0.003 within 2, 1 and 2 levels), and 64, 256 and
- * 1024 directions for the sampled source. CUSTOM uses StepSize
- * (fixed steps), BeamSubdivision, Integrator, BFEC and SourceSamples instead;
- * the presets ignore those five.
+ * 1024 directions for the sampled source. CUSTOM uses StepSize,
+ * StepTolerance, BeamSubdivision, BeamRefinement (RefinementTolerance,
+ * MaxRefinementLevels), Integrator, BFEC and SourceSamples instead, whose
+ * defaults are STANDARD's: choosing CUSTOM changes no pixel until one is set.
  *
  * Output 0, the film-plane image: point array "Irradiance" (float, 1 where the
  * light is undisturbed and unobstructed). The image lies in world (dataset)
@@ -437,7 +438,7 @@ public:
   ///@{
   /**
    * Numerics preset: DRAFT, STANDARD (the default), REFERENCE, or CUSTOM for
-   * StepSize, BeamSubdivision, Integrator, BFEC and SourceSamples as set.
+   * the numerics as set (starting from STANDARD's).
    */
   void SetAccuracy(int value);
   int GetAccuracy() const;
@@ -609,9 +610,10 @@ public:
 
   ///@{
   /**
-   * UNIFORM_BEAMS (the default) or ADAPTIVE_BEAMS: bisect the beams whose
-   * estimated irradiance error exceeds RefinementTolerance, round after round,
-   * up to MaxRefinementLevels. CUSTOM accuracy only (the presets set their own).
+   * UNIFORM_BEAMS or ADAPTIVE_BEAMS (the default, as STANDARD): bisect the
+   * beams whose estimated irradiance error exceeds RefinementTolerance (default
+   * 0.03), round after round, up to MaxRefinementLevels (default 1). CUSTOM
+   * accuracy only (the presets set their own).
    */
   void SetBeamRefinement(int value);
   int GetBeamRefinement() const;
@@ -622,7 +624,7 @@ public:
   ///@{
   /**
    * Adaptive refinement: the largest estimated irradiance error a beam may
-   * leave, in units of the undisturbed background; finite and > 0. Default 0.01.
+   * leave, in units of the undisturbed background; finite and > 0. Default 0.03.
    */
   void SetRefinementTolerance(double value);
   double GetRefinementTolerance() const;
@@ -631,7 +633,7 @@ public:
   ///@{
   /**
    * Adaptive refinement: how often a beam's edges may be halved, 0 to 12.
-   * Default 3.
+   * Default 1.
    */
   void SetMaxRefinementLevels(int value);
   int GetMaxRefinementLevels() const;
@@ -650,11 +652,22 @@ public:
 
   ///@{
   /**
-   * Fixed ray step in cells (multiples of the smallest grid spacing), 1e-3 to
-   * 10. Default 0.5. CUSTOM accuracy only.
+   * Ray step in cells (multiples of the smallest grid spacing), 1e-3 to 10:
+   * fixed, or with a StepTolerance the first and largest step. Default 1, as
+   * the STANDARD preset. CUSTOM accuracy only.
    */
   void SetStepSize(double value);
   double GetStepSize() const;
+  ///@}
+
+  ///@{
+  /**
+   * The direction error in radians each ray step may make, 0 to 0.01: steps
+   * adapt to the field, StepSize the first and largest. 0: fixed steps (BFEC
+   * needs them). Default 1e-7, as the STANDARD preset. CUSTOM accuracy only.
+   */
+  void SetStepTolerance(double value);
+  double GetStepTolerance() const;
   ///@}
 
   ///@{

@@ -1348,6 +1348,31 @@ TEST(FilterWarns, BosOfAFarBackgroundSaysTheLightFailed) {
       << "a warning naming the failed light and BackgroundDistance";
 }
 
+// Custom starts from the Standard preset: choosing it changes no pixel until a
+// value is set. Fixed steps are one setting away, and BFEC asks for them.
+TEST(Filter, CustomStartsFromTheStandardPreset) {
+  vtkSmartPointer<vtkImageData> input = MakeVolume(VolumeSpec{});
+  auto render = [&](vtkSchlierenImageFilter* f) {
+    f->SetImageResolution(40, 40);
+    f->SetScreenDistance(0.5);
+    f->Update();
+    vtkFloatArray* e = schlierentest::Irradiance(f->GetOutput());
+    return std::vector<float>(e->GetPointer(0), e->GetPointer(0) + e->GetNumberOfValues());
+  };
+  auto standard = MakeFilter(input);
+  const std::vector<float> preset = render(standard);
+  auto custom = MakeFilter(input);
+  custom->SetAccuracyToCustom();
+  EXPECT_EQ(preset, render(custom)) << "Custom at its defaults renders Standard's bits";
+  custom->SetStepTolerance(0.0); // fixed steps of 1 cell
+  const std::vector<float> fixed = render(custom);
+  EXPECT_NE(preset, fixed) << "StepTolerance 0: fixed steps, another film";
+  custom->BFECOn();
+  EXPECT_EQ(fixed.size(), render(custom).size()) << "BFEC with fixed steps renders";
+  custom->SetStepTolerance(1e-7);
+  schlierentest::ExpectRefused(custom, {"BFEC needs fixed steps", "StepTolerance"});
+}
+
 // CheckSettings runs the render's own range checks on the settings alone (no
 // input needed): the batch renderer refuses a bad plan with it before any
 // render.

@@ -198,6 +198,7 @@ std::vector<Expected> NumericsTable() {
           SCHLIEREN_SCALAR(StepBudget),
           SCHLIEREN_SCALAR(MaxRefinementLevels),
           SCHLIEREN_SCALAR(StepSize),
+          SCHLIEREN_SCALAR(StepTolerance),
           SCHLIEREN_ENUM(Integrator, {"Taylor RK4", Filter::TAYLOR_RK4},
                          {"Euler RK4", Filter::EULER_RK4}),
           SCHLIEREN_SCALAR(BFEC),

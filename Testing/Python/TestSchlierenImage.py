@@ -52,7 +52,7 @@ img = SchlierenImage(Input=source)
 # The defaults, as the XML gives them to Python.
 defaults = {"MassFractions": [], "GladstoneDaleCoefficient": 0.0, "Wavelength": 532e-9,
             "Mode": "Schlieren", "ViewAxis": "+Z", "ImageResolution": [0, 0],
-            "ScreenDistance": 0.0, "LengthScale": 1.0, "BeamSubdivision": 2, "StepSize": 0.5,
+            "ScreenDistance": 0.0, "LengthScale": 1.0, "BeamSubdivision": 2, "StepSize": 1.0, "StepTolerance": 1e-7,
             "Integrator": "Taylor RK4", "BFEC": 0, "Sampling": "Box",
             "Gradient": "Spline Derivative", "Accuracy": "Standard", "FocalLength": 1.0,
             "CutoffShape": "Knife Edge", "KnifeEdgeAngle": 0.0, "Cutoff": 0.5,
@@ -146,7 +146,9 @@ def set_numerics(integrator, bfec, gradient, sampling, subdivision, step):
     img.Gradient = gradient
     img.Sampling = sampling
     img.BeamSubdivision = subdivision
+    img.BeamRefinement = "Uniform"
     img.StepSize = step
+    img.StepTolerance = 0.0  # fixed steps (BFEC needs them)
 
 
 # The other numerics, set from Python, reach the same law.

@@ -106,6 +106,10 @@ void validateMedium(const MediumSettings& m) {
 
 void validateCustom(const CustomNumerics& c) {
   inRange("StepSize", c.stepSize, kMinStepCells, kMaxStepCells, " cells");
+  inRange("StepTolerance", c.stepTolerance, 0.0, kMaxStepTolerance, " rad (0: fixed steps)");
+  if (c.bfec && c.stepTolerance > 0)
+    refuse("BFEC needs fixed steps: set StepTolerance to 0 (got " +
+           detail::formatValue(c.stepTolerance) + " rad), or turn BFEC off");
   inRange("BeamSubdivision", c.beamSubdivision, 1, kMaxBeamSubdivision);
   choice("Integrator", c.integrator, kIntegratorNames);
   inRange("SourceSamples", c.sourceSamples, 1, kMaxSourceSamples);
@@ -285,7 +289,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize, const std::array
     c.trace.scheme = StepScheme::RK4;
     c.trace.bfec = n.bfec;
     c.trace.stepSize = n.stepSize * cellSize;
-    c.trace.tolerance = 0.0;
+    c.trace.tolerance = n.stepTolerance;
     c.refinement = n.refinement;
     r.bench.source.samples = n.sourceSamples;
   } else {
@@ -360,6 +364,7 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
   os << "\n";
   os << in << "BeamSubdivision: " << n.beamSubdivision << "\n";
   os << in << "StepSize: " << n.stepSize << " cells\n";
+  os << in << "StepTolerance: " << n.stepTolerance << " rad\n";
   os << in << "Integrator: " << nameIn(kIntegratorNames, n.integrator) << "\n";
   os << in << "BFEC: " << (n.bfec ? "On" : "Off") << "\n";
   os << in << "SourceSamples: " << n.sourceSamples << "\n";

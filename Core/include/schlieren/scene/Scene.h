@@ -50,14 +50,21 @@ struct MediumSettings : IndexSettings {
 };
 
 // The numerics that Accuracy::Custom uses; the presets set their own.
+// Custom starts from the Standard preset's values, so that choosing it
+// changes no pixel until a value is changed.
 struct CustomNumerics {
-  double stepSize = 0.5;                         // fixed ray step, cells of the input grid
-  int beamSubdivision = kDefaultBeamSubdivision; // beam-mesh vertices per pixel edge
+  static constexpr const AccuracyPreset& kStart = kAccuracyPresets[int(Accuracy::Standard)];
+  // Ray step, cells of the input grid: fixed, or with a StepTolerance the
+  // first and largest step of steps that adapt to the field.
+  double stepSize = kStart.stepCells;
+  double stepTolerance = kStart.tolerance; // rad of direction error per step; 0: fixed steps
+  int beamSubdivision = kStart.beamSubdivision; // beam-mesh vertices per pixel edge
   RaySystem integrator = RaySystem::UnitDirection;
   bool bfec = false;
-  int sourceSamples = ExtendedSource::kDefaultSamples; // sampled source: directions
+  int sourceSamples = kStart.sourceSamples; // sampled source: directions
   // BeamRefinement, RefinementTolerance, MaxRefinementLevels
-  BeamRefinementSettings refinement;
+  BeamRefinementSettings refinement{BeamRefinementMode::Adaptive, kStart.refineTo,
+                                    kStart.refineLevels};
 };
 
 struct Scene {
@@ -109,6 +116,7 @@ inline constexpr int kMaxImageSide = 65536;
 inline constexpr int kMaxUpsampling = 8;
 inline constexpr int kMaxBeamSubdivision = 64;
 inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
+inline constexpr double kMaxStepTolerance = 1e-2; // rad
 inline constexpr int kMaxSourceSamples = 100000;
 inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray steps
 // LensDistance 0 (the default) places the lens this far from the mid-plane
