@@ -339,6 +339,18 @@ void CheckGridType(vtkDataSet* input) {
   }
 }
 
+std::string UnsupportedInput(vtkDataObject* input) {
+  const std::string type = input ? input->GetClassName() : "(none)";
+  std::string remedy = "give a dataset (image, rectilinear, structured or unstructured grid) or a "
+                       "composite of them";
+  if (input && input->IsA("vtkHyperTreeGrid")) {
+    remedy += ": Hyper Tree Grid To Dual Grid (vtkHyperTreeGridToDualGrid) makes one";
+  } else if (input && input->IsA("vtkTable")) {
+    remedy += ": Table To Structured Grid (vtkTableToStructuredGrid) makes one of its columns";
+  }
+  return "input of type " + type + " is not supported: " + remedy;
+}
+
 InputGrid DescribeGrid(vtkDataSet* input, bool cellData, double lengthScale) {
   CheckGridType(input);
   if (auto* image = vtkImageData::SafeDownCast(input)) {

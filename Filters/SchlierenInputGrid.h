@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataObject;
 class vtkDataSet;
 
 namespace schlierenvtk {
@@ -35,6 +36,10 @@ struct InputGrid {
 // Throws schlieren::InvalidInput, naming what to do, for a dataset type the
 // filter cannot trace through.
 void CheckGridType(vtkDataSet* input);
+
+// Why an input that is neither a dataset nor a composite of them cannot be
+// traced, and which filter makes one of it.
+std::string UnsupportedInput(vtkDataObject* input);
 
 // Throws schlieren::InvalidInput for unsupported types, a rotated image
 // (direction matrix), non-finite or too few points, or degenerate axes.

@@ -10,6 +10,7 @@
 #include "SchlierenScatteredInput.h"
 
 #include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDemandDrivenPipeline.h"
@@ -371,11 +372,11 @@ const char* vtkSchlierenImageFilter::GetMassFractionArray(int index) const {
 //------------------------------------------------------------------------------
 int vtkSchlierenImageFilter::FillInputPortInformation(int port, vtkInformation* info) {
   if (port == 0) {
-    // Any dataset or composite reaches RequestData: structured grids are
-    // traced as they are, the others reconstructed as one scene
-    // (SchlierenScatteredInput.h).
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+    // Any data object reaches RequestData: structured grids are traced as
+    // they are, other datasets and composites reconstructed as one scene
+    // (SchlierenScatteredInput.h), and the rest refused there by name (an
+    // input type the pipeline refused would leave no message at all).
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
     return 1;
   }
   return 0;
@@ -412,7 +413,8 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
   double bounds[6];
   if (!vtkImageData::SafeDownCast(input)) {
     if (schlierenvtk::InputBounds(input, bounds)) {
-      this->Internal->LastBounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
+      this->Internal->LastBounds = {bounds[0], bounds[1], bounds[2],
+                                    bounds[3], bounds[4], bounds[5]};
       this->Internal->HaveLastBounds = true;
     }
     if (this->Internal->HaveLastBounds) {
@@ -542,6 +544,11 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   if (!reason.empty()) {
     vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: " << reason
                                                                                        << ".");
+  }
+  if (inputObject && !vtkDataSet::SafeDownCast(inputObject) &&
+      !vtkCompositeDataSet::SafeDownCast(inputObject)) {
+    vtkErrorMacro(<< schlierenvtk::UnsupportedInput(inputObject));
+    return this->Refused();
   }
   if (inputObject && !structured) {
     const bool fitted = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {

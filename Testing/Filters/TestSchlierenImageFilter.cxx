@@ -16,6 +16,7 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkHyperTreeGrid.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
@@ -25,6 +26,7 @@
 #include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
 #include "vtkTesting.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUniformGrid.h"
@@ -1238,6 +1240,26 @@ TEST_F(FilterRefuses, ANonPositiveIndex) {
 TEST_F(FilterRefuses, AFilmLargerThanTheMemory) {
   this->F->SetImageResolution(65536, 65536);
   this->ExpectRefused({"GB", "65536 x 65536"});
+}
+
+// Neither a dataset nor a composite: refused by name, with the filter that
+// converts it, and the outputs left empty.
+TEST(FilterRefusesInput, ATableOrAHyperTreeGrid) {
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("rho");
+  rho->SetNumberOfValues(4);
+  rho->Fill(1.2);
+  table->AddColumn(rho);
+  vtkNew<vtkHyperTreeGrid> htg;
+  for (vtkDataObject* input : std::initializer_list<vtkDataObject*>{table, htg}) {
+    vtkNew<vtkSchlierenImageFilter> f;
+    f->SetInputData(input);
+    f->SetImageResolution(8, 8);
+    schlierentest::ExpectRefused(
+        f, {std::string("input of type ") + input->GetClassName() + " is not supported",
+            input == table.Get() ? "Table To Structured Grid" : "Hyper Tree Grid To Dual Grid"});
+  }
 }
 
 TEST_F(FilterRefuses, ANegativeResolution) {

@@ -57,7 +57,7 @@ struct CustomNumerics {
   // Ray step, cells of the input grid: fixed, or with a StepTolerance the
   // first and largest step of steps that adapt to the field.
   double stepSize = kStart.stepCells;
-  double stepTolerance = kStart.tolerance; // rad of direction error per step; 0: fixed steps
+  double stepTolerance = kStart.tolerance;      // rad of direction error per step; 0: fixed steps
   int beamSubdivision = kStart.beamSubdivision; // beam-mesh vertices per pixel edge
   RaySystem integrator = RaySystem::UnitDirection;
   bool bfec = false;
