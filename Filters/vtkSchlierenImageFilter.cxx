@@ -24,7 +24,6 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTimeStamp.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "schlieren/render/Render.h"
@@ -44,14 +43,8 @@ vtkStandardNewMacro(vtkSchlierenImageFilter);
 
 struct vtkSchlierenImageFilter::Internals {
   schlieren::Scene Scene;
-  // The input's bounds at the last render: they size the film of an input
-  // not yet read when RequestInformation comes (SchlierenFilmSize.h).
-  std::array<double, 6> LastBounds{};
-  bool HaveLastBounds = false;
-  // A render kept pixels announced before its input was read: the next
-  // GetMTime (after that render is stamped done) moves ResizeTime on.
-  bool ResizePending = false;
-  vtkTimeStamp ResizeTime;
+  // An automatic ImageResolution's pixels on inputs that are no image.
+  schlierenvtk::FilmSizer Sizer;
 };
 
 // The arrays RequestData found, with their association.
@@ -410,19 +403,8 @@ int vtkSchlierenImageFilter::RequestInformation(vtkInformation* vtkNotUsed(reque
     hi[a] = origin[a] + extent[2 * a + 1] * spacing[a];
   }
   vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
-  double bounds[6];
   if (!vtkImageData::SafeDownCast(input)) {
-    if (schlierenvtk::InputBounds(input, bounds)) {
-      this->Internal->LastBounds = {bounds[0], bounds[1], bounds[2],
-                                    bounds[3], bounds[4], bounds[5]};
-      this->Internal->HaveLastBounds = true;
-    }
-    if (this->Internal->HaveLastBounds) {
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = this->Internal->LastBounds[static_cast<std::size_t>(2 * a)];
-        hi[a] = this->Internal->LastBounds[static_cast<std::size_t>(2 * a + 1)];
-      }
-    }
+    this->Internal->Sizer.BoundsToAnnounce(input, lo, hi);
   }
   for (int a = 0; a < 3; ++a) {
     centre[a] = 0.5 * (lo[a] + hi[a]);
@@ -515,13 +497,8 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   std::string reason, resized;
-  const schlieren::Scene scene =
-      schlierenvtk::KeepAnnouncedPixels(this->Internal->Scene, filmInfo, inputObject, resized);
-  double bounds[6];
-  if (!vtkImageData::SafeDownCast(inputObject) && schlierenvtk::InputBounds(inputObject, bounds)) {
-    this->Internal->LastBounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
-    this->Internal->HaveLastBounds = true;
-  }
+  const schlieren::Scene scene = this->Internal->Sizer.SceneToRender(
+      this->Internal->Scene, filmInfo, inputObject, this->Superclass::GetMTime(), resized);
   const schlierenvtk::Pieces pieces = schlierenvtk::PlanPieces(filmInfo, inInfo, scene, reason);
   if (pieces.Distributed()) {
     this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
@@ -550,8 +527,12 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< schlierenvtk::UnsupportedInput(inputObject));
     return this->Refused();
   }
-  if (inputObject && !structured) {
-    const bool fitted = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
+  if (!inputObject) {
+    vtkErrorMacro("No input dataset.");
+    return this->Refused();
+  }
+  const bool rendered = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
+    if (!structured) {
       schlierenvtk::RenderScattered(
           this, scene, inputObject,
           [this](vtkDataSet* leaf, bool& cells) {
@@ -561,21 +542,8 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
             return static_cast<schlierenvtk::IndexArrays>(arrays);
           },
           film, map);
-    });
-    if (!fitted) {
-      return this->Refused();
+      return;
     }
-    if (!resized.empty()) {
-      vtkWarningMacro(<< resized);
-      this->Internal->ResizePending = true;
-    }
-    return 1;
-  }
-  if (!input) {
-    vtkErrorMacro("No input dataset.");
-    return this->Refused();
-  }
-  const bool rendered = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
     schlierenvtk::CheckGridType(input);
     Arrays arrays;
     this->SelectArrays(input, arrays);
@@ -587,18 +555,13 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (!resized.empty()) {
     vtkWarningMacro(<< resized);
-    this->Internal->ResizePending = true;
   }
   return 1;
 }
 
 //------------------------------------------------------------------------------
 vtkMTimeType vtkSchlierenImageFilter::GetMTime() {
-  if (this->Internal->ResizePending) {
-    this->Internal->ResizePending = false;
-    this->Internal->ResizeTime.Modified();
-  }
-  return std::max(this->Superclass::GetMTime(), this->Internal->ResizeTime.GetMTime());
+  return this->Internal->Sizer.MTime(this->Superclass::GetMTime());
 }
 
 //------------------------------------------------------------------------------

@@ -662,8 +662,9 @@ public:
 
   ///@{
   /**
-   * The direction error in radians each ray step may make, 0 to 0.01: steps
-   * adapt to the field, StepSize the first and largest. 0: fixed steps (BFEC
+   * The direction error in radians allowed over a path as long as the
+   * volume's diagonal, 0 to 0.01: steps adapt to the field, StepSize the
+   * first and largest. 0: fixed steps (BFEC
    * needs them). Default 1e-7, as the STANDARD preset. CUSTOM accuracy only.
    */
   void SetStepTolerance(double value);

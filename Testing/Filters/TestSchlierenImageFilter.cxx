@@ -955,6 +955,7 @@ void PrintSelfNamesEveryField() {
                             "LengthScale",
                             "BeamSubdivision",
                             "StepSize",
+                            "StepTolerance",
                             "Integrator",
                             "BFEC: On",
                             "Sampling",
@@ -1037,6 +1038,8 @@ void OutOfRange() {
       {"GasConstant", "0", asIs, [](vtkSchlierenImageFilter* f) { f->SetGasConstant(0); }},
       {"Accuracy", "9", asIs, [](vtkSchlierenImageFilter* f) { f->SetAccuracy(9); }},
       {"StepSize", "100", custom, [](vtkSchlierenImageFilter* f) { f->SetStepSize(100); }},
+      {"StepTolerance", "0.5", custom,
+       [](vtkSchlierenImageFilter* f) { f->SetStepTolerance(0.5); }},
       {"BeamSubdivision", "0", custom,
        [](vtkSchlierenImageFilter* f) { f->SetBeamSubdivision(0); }},
       {"SourceSamples", "1000000", custom,
@@ -1049,6 +1052,7 @@ void OutOfRange() {
       {"CutoffShape", "9", schlieren, [](vtkSchlierenImageFilter* f) { f->SetCutoffShape(9); }},
       {"SourceSize", "0", schlieren, [](vtkSchlierenImageFilter* f) { f->SetSourceSize(0); }},
       {"FocalLength", "-1", schlieren, [](vtkSchlierenImageFilter* f) { f->SetFocalLength(-1); }},
+      {"LensDistance", "-1", schlieren, [](vtkSchlierenImageFilter* f) { f->SetLensDistance(-1); }},
       {"GradedWidth", "0", schlieren,
        [](vtkSchlierenImageFilter* f) {
          f->SetCutoffShapeToGradedFilter();

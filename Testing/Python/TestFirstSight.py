@@ -150,6 +150,98 @@ check(loose.GetClientSideObject().GetOutputDataObject(0).GetMTime() == stamp
       and below.GetDataInformation().GetNumberOfPoints() == 512 * 171,
       "unstructured: updated again and read downstream without a new render")
 
+# Sized once: a grid already read renders once however often it is updated
+# (bounds whose square pixel count rounds at a half once re-rendered on every
+# update), and a time series whose bounds move is sized again once, not at
+# every step.
+from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid  # noqa: E402
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase  # noqa: E402
+
+
+def renders_of(proxy):
+    """A counter of the filter's renders (its StartEvents)."""
+    count = [0]
+
+    def on_start(caller, event):
+        count[0] += 1
+
+    proxy.GetClientSideObject().AddObserver("StartEvent", on_start)
+    return count
+
+
+def rectilinear(x1, y1, nx=33, ny=9, nz=5):
+    grid = vtkRectilinearGrid()
+    grid.SetDimensions(nx, ny, nz)
+    for axis, (lo, hi, n) in enumerate(((-0.02, x1, nx), (-0.02, y1, ny), (0.0, 0.1, nz))):
+        c = numpy_support.numpy_to_vtk(np.linspace(lo, hi, n), deep=True)
+        (grid.SetXCoordinates, grid.SetYCoordinates, grid.SetZCoordinates)[axis](c)
+    xx = np.tile(np.linspace(-0.02, x1, nx), ny * nz)
+    rho = numpy_support.numpy_to_vtk(1.2 + 0.3 * np.exp(-((xx - 0.5 * x1) / 0.05) ** 2),
+                                     deep=True)
+    rho.SetName("rho")
+    grid.GetPointData().AddArray(rho)
+    return grid
+
+
+held = PVTrivialProducer()
+held.GetClientSideObject().SetOutput(rectilinear(1.004, 0.121))
+held.UpdatePipeline()
+once = SchlierenImage(Input=held)
+count = renders_of(once)
+once.UpdatePipeline()
+first = count[0]
+for _ in range(3):
+    once.UpdatePipeline()
+    once.GetClientSideObject().Update(0)
+check(count[0] == first and placed(once)[0][:2] == (512, 71),
+      "a grid already read: %d render(s), none more after 3 updates (%d); %s pixels"
+      % (first, count[0], placed(once)[0][:2]))
+Delete(once)
+Delete(held)
+
+
+class MovingBounds(VTKPythonAlgorithmBase):
+    """A rectilinear grid 0.1 (1 + t) long at times 0 .. 3."""
+
+    def __init__(self):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1,
+                                        outputType="vtkRectilinearGrid")
+
+    def RequestInformation(self, request, inInfo, outInfo):
+        info = outInfo.GetInformationObject(0)
+        info.Set(vtkStreamingDemandDrivenPipeline.TIME_STEPS(), [0.0, 1.0, 2.0, 3.0], 4)
+        info.Set(vtkStreamingDemandDrivenPipeline.TIME_RANGE(), [0.0, 3.0], 2)
+        return 1
+
+    def RequestData(self, request, inInfo, outInfo):
+        info = outInfo.GetInformationObject(0)
+        t = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()) if info.Has(
+            vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()) else 0.0
+        vtkRectilinearGrid.GetData(outInfo).ShallowCopy(
+            rectilinear(0.1 * (1 + t) - 0.02, 0.08, nx=17, ny=9))
+        return 1
+
+
+moving = MovingBounds()
+stand_in = PVTrivialProducer()
+stand_in.GetClientSideObject().SetOutput(rectilinear(0.08, 0.08, nx=17, ny=9))
+series = SchlierenImage(Input=stand_in)
+algorithm = series.GetClientSideObject()  # the filter, on a time-aware VTK source
+algorithm.SetInputConnection(moving.GetOutputPort())
+algorithm.SetInputArrayToProcess(0, 0, 0, 0, "rho")
+starts = [0]
+algorithm.AddObserver("StartEvent", lambda caller, event: starts.__setitem__(0, starts[0] + 1))
+sizes = []
+for t in (0.0, 1.0, 2.0, 3.0):
+    algorithm.UpdateTimeStep(t)
+    algorithm.Update(1)  # the map too, as UpdatePipeline asks for both
+    sizes.append(algorithm.GetOutputDataObject(0).GetDimensions()[:2])
+print("moving bounds: films %s in %d renders" % (sizes, starts[0]))
+check(starts[0] <= 5, "moving bounds: %d renders for 4 steps (at most one more, to size the "
+      "film again)" % starts[0])
+Delete(series)
+Delete(stand_in)
+
 # An error, then the fix, on the unstructured grid: one error, then a film.
 errors = watch_errors(loose)
 loose.Wavelength = 1.0

@@ -123,6 +123,17 @@ i1, j1 = pixel(schlieren, 0.25, 0.9)
 upstream = img[j0:j1, i0:i1]
 check(abs(np.median(upstream) - 0.5) < 0.02,
       "upstream of the bow shock the film is 1 - Cutoff (median %.4f)" % np.median(upstream))
+# Every default (Density found by name): square pixels on the 3:1 channel and
+# a film that shows the flow (measured 56.6 levels of Grey8, 256 distinct).
+f = SchlierenImage(Input=step)
+f.UpdatePipeline(t)
+d = servermanager.Fetch(f)
+grey = numpy_support.vtk_to_numpy(d.GetPointData().GetArray("Grey8")).astype(float)
+check(d.GetDimensions()[:2] == (512, 171) and grey.std() > 40 and len(np.unique(grey)) > 200,
+      "every default: %s pixels, Grey8 spread %.1f levels, %d distinct"
+      % (d.GetDimensions()[:2], grey.std(), len(np.unique(grey))))
+Delete(f)
+
 # The tutorial's normalised units (p of order 1 Pa, T of order 1 K) through
 # Ideal Gas with air's GasConstant give a density about 400 times too small:
 # the flow all but vanishes, and the step's dark outline must not hide that.

@@ -120,7 +120,8 @@ inline constexpr double kMaxStepTolerance = 1e-2; // rad
 inline constexpr int kMaxSourceSamples = 100000;
 inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray steps
 // LensDistance 0 (the default) places the lens this far from the mid-plane
-// (m), or just past a volume deeper than twice that.
+// (m), or at 1.05 times the half depth of a volume deeper than 2 / 1.05 times
+// that (1.9 m).
 inline constexpr double kAutoLensDistance = 1.0;
 
 // Throws InvalidInput naming the first setting out of range (by its property
