@@ -3,12 +3,12 @@
 vtk_module_add_module(Schlieren::Filters
   FORCE_STATIC # part of the plugin library: one file to load
   CLASSES vtkSchlierenImageFilter
-  SOURCES SchlierenArrayNames.cxx SchlierenBackgroundImage.cxx SchlierenDistributed.cxx
+  SOURCES SchlierenAMRCheck.cxx SchlierenArrayNames.cxx SchlierenBackgroundImage.cxx SchlierenDistributed.cxx
     SchlierenFilmSize.cxx
     SchlierenIndexSlabs.cxx SchlierenInputGrid.cxx SchlierenOutputs.cxx SchlierenPngCheck.cxx
     SchlierenRefractiveIndex.cxx SchlierenRender.cxx SchlierenRenderPieces.cxx
     SchlierenScatteredInput.cxx SchlierenSceneInput.cxx
-  PRIVATE_HEADERS SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenDistributed.h
+  PRIVATE_HEADERS SchlierenAMRCheck.h SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenDistributed.h
     SchlierenFilmSize.h
     SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenOutputs.h SchlierenPngCheck.h
     SchlierenRefractiveIndex.h SchlierenRender.h SchlierenRenderPieces.h

@@ -1,5 +1,7 @@
 #include "SchlierenScatteredInput.h"
 
+#include "SchlierenAMRCheck.h"
+
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkCompositeDataIterator.h"
@@ -222,6 +224,8 @@ std::string OverlapWarning(const schlieren::Lattice& index,
 vtkDataSet* StructuredGrid(vtkDataObject* input) {
   if (IsStructured(input)) return vtkDataSet::SafeDownCast(input);
   if (!vtkCompositeDataSet::SafeDownCast(input)) return nullptr;
+  // A faulty AMR is refused on the scattered route, by name (ScatteredInput::describe).
+  if (!AMRProblem(input).empty()) return nullptr;
   vtkDataSet* sole = nullptr;
   int volumetric = 0;
   ForEachLeaf(input, [&](vtkDataSet* ds, const std::string&) {
@@ -240,6 +244,8 @@ ScatteredInput::ScatteredInput(vtkDataObject* input, ArraySelection select,
 schlieren::SampleGrid ScatteredInput::describe(double lengthScale) {
   this->LengthScale = lengthScale;
   this->Leaves.clear();
+  const std::string amr = AMRProblem(this->Input);
+  if (!amr.empty()) throw InvalidInput(amr);
   int leaves = 0;
   ForEachLeaf(this->Input, [&](vtkDataSet* ds, const std::string& name) {
     ++leaves;

@@ -43,6 +43,8 @@ schlieren_filter_test(TestSchlierenSourceMap VTK::FiltersCore)
 schlieren_filter_test(TestSchlierenArrayNames VTK::FiltersCore)
 # The outputs of the colour wheel, the interferometer and background-oriented schlieren.
 schlieren_filter_test(TestSchlierenModes VTK::IOImage VTK::zlib)
+# AMR hierarchies: faulty ones refused by level and block, sound ones rendered.
+schlieren_filter_test(TestSchlierenAMR)
 
 # Rewrites the baseline from the current build, after a deliberate change:
 #   cmake --build build --target schlieren_regenerate_baselines

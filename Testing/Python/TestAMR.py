@@ -14,8 +14,8 @@ once unblanked; the levels as plain image leaves of a multiblock, which do
 not hide refined cells themselves, give the same film to the bit); the
 hierarchy's film is within its measured error of the analytic field's, and
 its error at the level boundary within a bound; no gap is taken for a solid
-body; a level with no grid, or no grid at all, renders the rest or is
-refused by name, never a crash. Exits non-zero on failure.
+body; a level of no blocks or of blocks without grids, or no grid at all,
+is refused by name, never a crash. Exits non-zero on failure.
 """
 
 import sys
@@ -23,6 +23,8 @@ import sys
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
+from vtkmodules.vtkCommonCore import VTK_STRING
+from vtkmodules.util.misc import calldata_type
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import (vtkAMRBox, vtkAMRUtilities, vtkDataSetAttributes,
                                            vtkImageData, vtkMultiBlockDataSet, vtkOverlappingAMR,
@@ -104,8 +106,14 @@ def producer(data):
     return p
 
 
-def film(source, association="CELLS", array="rho", budget=None, screen=0.5):
+def film(source, association="CELLS", array="rho", budget=None, screen=0.5, errors=None):
     f = SchlierenImage(Input=source)
+    if errors is not None:
+        @calldata_type(VTK_STRING)
+        def on_error(caller, event, message):
+            errors.append(message.strip().split("\n")[-1])
+
+        f.GetClientSideObject().AddObserver("ErrorEvent", on_error)
     f.Density = [association, array]
     f.Mode = "Shadowgraph"
     f.ScreenDistance = screen
@@ -243,11 +251,17 @@ check(rms < 1.5e-4, "the hierarchy's film within 1.5e-4 RMS of the analytic fiel
 check(error[band].max() < 16 * rms_elsewhere,
       "at the level boundary within 16 x the RMS elsewhere (%.2f)" % (error[band].max() / rms_elsewhere))
 
-# Bad input: a level without its grid renders the rest; no grid at all is refused.
-coarse_only = film(producer(hierarchy(level_count=1)))
-no_fine = film(producer(hierarchy(fine=False, blank=False)))
-check(no_fine is not None and np.array_equal(no_fine, coarse_only),
-      "a level without its grid renders the coarse level alone, as a 1-level hierarchy does")
+# Bad input: a level without its grids (whose coarse cells under it would be
+# left out, a hole), a level of no blocks, no grid at all: refused by name.
+def refused(amr, fragment, what):
+    errors = []
+    out = film(producer(amr), errors=errors)
+    check(out is None and any(fragment in e for e in errors),
+          "%s is refused, naming '%s' (%s)" % (what, fragment, errors[-1] if errors else None))
+
+
+refused(hierarchy(fine=False), "level 1 of 2: none of its 1 blocks holds a grid",
+        "a level whose grid is missing")
 no_blocks = vtkOverlappingAMR()
 no_blocks.Initialize(2, [1, 0])
 no_blocks.SetOrigin([0, 0, 0])
@@ -255,15 +269,13 @@ no_blocks.SetSpacing(0, [SIDE / NC] * 3)
 no_blocks.SetSpacing(1, [HF] * 3)
 no_blocks.SetAMRBox(0, 0, vtkAMRBox([0, 0, 0], [NC - 1] * 3))
 no_blocks.SetDataSet(0, 0, grid([0, 0, 0], [NC] * 3, SIDE / NC, density))
-level_film = film(producer(no_blocks))
-check(level_film is not None and np.array_equal(level_film, coarse_only),
-      "a level of no blocks renders the coarse level alone")
+refused(no_blocks, "level 1 of 2 holds no blocks", "a level of no blocks")
 empty = vtkOverlappingAMR()
 empty.Initialize(2, [1, 0])
 empty.SetOrigin([0, 0, 0])
 empty.SetSpacing(0, [SIDE / NC] * 3)
 empty.SetSpacing(1, [HF] * 3)
-check(film(producer(empty)) is None, "a hierarchy holding no grid is refused")
+refused(empty, "level 0 of 2: none of its 1 blocks holds a grid", "a hierarchy holding no grid")
 
 if failures:
     print("%d check(s) failed" % len(failures))

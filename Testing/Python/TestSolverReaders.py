@@ -20,7 +20,8 @@ changes no bit, and does with IBlank 1 everywhere; ASCII files as binary ones. C
 are off until selected; the Fluent sample through ParaView's CGNS writer
 gives the Fluent film to the bit. AMReX: a wrong density under the fine level
 changes no bit; Level 0 reads the coarse level alone; the hierarchy written to
-.vthb reads its coarse level alone by default, and gives the same film with
+.vthb reads its coarse level alone by default (refused: the fine level's
+boxes hold no grids), and gives the same film with
 both levels. Times are printed, never asserted. Exits non-zero on failure.
 """
 
@@ -274,6 +275,10 @@ vthb_reader = XMLUniformGridAMRReader(FileName=[vthb])
 vthb_reader.UpdatePipeline()
 check(vthb_reader.GetDataInformation().GetNumberOfCells() == 32 * 16 * 4,
       "AMR: the .vthb reader reads the coarse level alone by default")
+# Its fine level then holds boxes without grids, the coarse cells under them
+# blanked: a hole where the step is, refused rather than rendered without it.
+check(film(vthb_reader) is None,
+      "AMR: the .vthb read at its default (the fine level's grids not read) is refused")
 vthb_reader.DefaultNumberOfLevels = 2
 check(same(film(vthb_reader), amr_film),
       "AMR: with DefaultNumberOfLevels 2, the .vthb gives the AMReX film to the bit")
