@@ -14,11 +14,14 @@ once unblanked; the levels as plain image leaves of a multiblock, which do
 not hide refined cells themselves, give the same film to the bit); the
 hierarchy's film is within its measured error of the analytic field's, and
 its error at the level boundary within a bound; no gap is taken for a solid
-body; a level of no blocks or of blocks without grids, or no grid at all,
+body; a vtkNonOverlappingAMR of the same cells (built, and read from a .vth)
+gives the same film; a level of no blocks or of blocks without grids, or no grid at all,
 is refused by name, never a crash. Exits non-zero on failure.
 """
 
+import os
 import sys
+import tempfile
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
@@ -27,7 +30,8 @@ from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import (vtkAMRBox, vtkAMRUtilities, vtkDataSetAttributes,
-                                           vtkImageData, vtkMultiBlockDataSet, vtkOverlappingAMR,
+                                           vtkImageData, vtkMultiBlockDataSet,
+                                           vtkNonOverlappingAMR, vtkOverlappingAMR,
                                            vtkUniformGrid)
 
 failures = []
@@ -250,6 +254,50 @@ print("hierarchy RMS %.3e, uniform at the fine spacing %.3e; at the level bounda
 check(rms < 1.5e-4, "the hierarchy's film within 1.5e-4 RMS of the analytic field's (%.3e)" % rms)
 check(error[band].max() < 16 * rms_elsewhere,
       "at the level boundary within 16 x the RMS elsewhere (%.2f)" % (error[band].max() / rms_elsewhere))
+
+# A vtkNonOverlappingAMR of the same cells: the coarse level as 6 slabs
+# around the fine box, which the fine level fills. The same samples as the
+# blanked hierarchy, so within its tolerance of the analytic field; and the
+# same again through ParaView's own files (.vth, XMLUniformGridAMRReader).
+def non_overlapping():
+    amr = vtkNonOverlappingAMR()
+    lo, hi = NC // 4, 3 * NC // 4  # the fine box in coarse cells
+    slabs = [([0, 0, 0], [lo, NC, NC]), ([hi, 0, 0], [NC - hi, NC, NC]),
+             ([lo, 0, 0], [hi - lo, lo, NC]), ([lo, hi, 0], [hi - lo, NC - hi, NC]),
+             ([lo, lo, 0], [hi - lo, hi - lo, lo]), ([lo, lo, hi], [hi - lo, hi - lo, NC - hi])]
+    amr.Initialize(2, [len(slabs), 1])
+    for k, (corner, cells) in enumerate(slabs):
+        amr.SetDataSet(0, k, grid(corner, cells, SIDE / NC, density))
+    amr.SetDataSet(1, 0, grid(FINE_LO, FINE_CELLS, HF, density))
+    return amr
+
+
+tiled = film(producer(non_overlapping()))
+rms_tiled = float(np.sqrt(np.mean((tiled - truth) ** 2))) if tiled is not None else np.inf
+print("vtkNonOverlappingAMR: RMS %.3e against the analytic field (the blanked hierarchy's %.3e), "
+      "largest difference from the blanked hierarchy's film %.2e"
+      % (rms_tiled, rms, np.abs(tiled - right).max() if tiled is not None else np.inf))
+check(rms_tiled < 1.5e-4, "a vtkNonOverlappingAMR of the same cells renders within 1.5e-4 RMS of "
+      "the analytic field's (%.3e)" % rms_tiled)
+check(tiled is not None and np.abs(tiled - right).max() < 1e-4,
+      "it gives the blanked hierarchy's film (largest difference %.2e)"
+      % (np.abs(tiled - right).max() if tiled is not None else np.inf))
+vth = os.path.join(tempfile.mkdtemp(), "tiled.vth")
+XMLUniformGridAMRWriter(FileName=vth, Input=producer(non_overlapping())).UpdatePipeline()
+tiled_reader = XMLUniformGridAMRReader(FileName=[vth])
+errors = []
+check(film(tiled_reader, errors=errors) is None
+      and any("DefaultNumberOfLevels" in e for e in errors),
+      "read at its default (1 level: the fine level's grids not read, a hole) it is refused, "
+      "naming DefaultNumberOfLevels")
+tiled_reader.DefaultNumberOfLevels = 2
+tiled_reader.UpdatePipeline()
+read_back = tiled_reader.GetClientSideObject().GetOutputDataObject(0)
+from_file = film(tiled_reader)
+check(read_back.IsA("vtkNonOverlappingAMR") and from_file is not None
+      and np.array_equal(from_file, tiled),
+      "the same through a .vth file and XMLUniformGridAMRReader (%s), to the bit"
+      % read_back.GetClassName())
 
 # Bad input: a level without its grids (whose coarse cells under it would be
 # left out, a hole), a level of no blocks, no grid at all: refused by name.
