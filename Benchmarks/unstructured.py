@@ -16,6 +16,7 @@ nothing is asserted.
     pvpython --force-offscreen-rendering Benchmarks/unstructured.py <Schlieren.so>
 """
 
+import os
 import sys
 import time
 
@@ -26,6 +27,9 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 from vtkmodules.vtkFiltersCore import vtkAppendFilter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import amr_hierarchy  # noqa: E402
 
 LoadPlugin(sys.argv[1], ns=globals())
 N = 33          # points per axis of the coarse samples
@@ -183,34 +187,9 @@ print("(d) one leaf of the same samples: RMS %.3e; the blocks differ from it by 
 def amr(fine_lo, fine_cells):
     """N - 1 coarse cells per side over the cube, the fine level (twice the
     resolution) over the box given in fine cells, blanked as VTK blanks AMR."""
-    from vtkmodules.vtkCommonDataModel import vtkAMRBox, vtkAMRUtilities, vtkOverlappingAMR
-    from vtkmodules.vtkCommonDataModel import vtkUniformGrid
-
-    def level(lo, cells, h):
-        g = vtkUniformGrid()
-        g.SetDimensions(*[c + 1 for c in cells])
-        g.SetOrigin(*[i * h for i in lo])
-        g.SetSpacing(h, h, h)
-        c = [(lo[a] + np.arange(cells[a]) + 0.5) * h for a in range(3)]
-        z, y, x = np.meshgrid(c[2], c[1], c[0], indexing="ij")
-        rho = numpy_support.numpy_to_vtk(density(x, y, z).ravel(), deep=True)
-        rho.SetName("rho")
-        g.GetCellData().AddArray(rho)
-        return g
-
-    nc, h = N - 1, SIDE / (N - 1)
-    a = vtkOverlappingAMR()
-    a.Initialize(2, [1, 1])
-    a.SetOrigin([0, 0, 0])
-    a.SetSpacing(0, [h] * 3)
-    a.SetSpacing(1, [h / 2] * 3)
-    a.SetRefinementRatio(0, 2)
-    a.SetAMRBox(0, 0, vtkAMRBox([0, 0, 0], [nc - 1] * 3))
-    a.SetDataSet(0, 0, level([0, 0, 0], [nc] * 3, h))
-    a.SetAMRBox(1, 0, vtkAMRBox(fine_lo, [fine_lo[k] + fine_cells[k] - 1 for k in range(3)]))
-    a.SetDataSet(1, 0, level(fine_lo, fine_cells, h / 2))
-    vtkAMRUtilities.BlankCells(a)
-    return a
+    nc = N - 1
+    return amr_hierarchy.overlapping([[([0, 0, 0], [nc] * 3)], [(fine_lo, fine_cells)]],
+                                     SIDE / nc, density)
 
 
 # (e) AMR. The same field on a uniform image at the fine spacing first.
