@@ -77,11 +77,23 @@ bool Near(double a, double b, double tolerance) {
 std::string InconsistentSpacing(vtkOverlappingAMR* amr, std::vector<int>& ratios) {
   vtkAMRInformation* info = amr->GetAMRInfo();
   const unsigned levels = amr->GetNumberOfLevels();
+  // An axis every grid is one point thick along (a 2-D hierarchy's third):
+  // its spacing means nothing (such a hierarchy is refused later as a surface).
+  bool flat[3] = {true, true, true};
+  for (unsigned l = 0; l < levels; ++l) {
+    for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k) {
+      int dims[3];
+      amr->GetDataSet(l, k)->GetDimensions(dims);
+      for (int a = 0; a < 3; ++a)
+        flat[a] = flat[a] && dims[a] <= 1;
+    }
+  }
   ratios.assign(levels, 0);
   std::vector<std::array<double, 3>> spacing(levels);
   for (unsigned l = 0; l < levels; ++l) {
     info->GetSpacing(l, spacing[l].data());
     for (int a = 0; a < 3; ++a) {
+      if (flat[a]) continue;
       if (!(spacing[l][a] > 0) || !std::isfinite(spacing[l][a])) {
         std::ostringstream m;
         m << "level " << l << "'s spacing along "
@@ -98,7 +110,9 @@ std::string InconsistentSpacing(vtkOverlappingAMR* amr, std::vector<int>& ratios
                                : static_cast<int>(spacing[l][0] / spacing[l + 1][0]);
     ratios[l] = ratio;
     for (int a = 0; a < 3; ++a) {
-      if (ratio >= 2 && Near(spacing[l + 1][a] * ratio, spacing[l][a], 1e-5)) continue;
+      if (flat[a] || (ratio >= 2 && Near(spacing[l + 1][a] * ratio, spacing[l][a], 1e-5))) {
+        continue;
+      }
       std::ostringstream m;
       m << "level " << l + 1 << "'s spacing along "
         << "xyz"[a] << " (" << spacing[l + 1][a] << ") is not level " << l << "'s ("
@@ -115,7 +129,7 @@ std::string InconsistentSpacing(vtkOverlappingAMR* amr, std::vector<int>& ratios
       vtkUniformGrid* g = amr->GetDataSet(l, k);
       const double* h = g->GetSpacing();
       for (int a = 0; a < 3; ++a) {
-        if (Near(h[a], spacing[l][a], 1e-4)) continue;
+        if (flat[a] || Near(h[a], spacing[l][a], 1e-4)) continue;
         std::ostringstream m;
         m << Where(l, k) << ": its grid's spacing along "
           << "xyz"[a] << " is " << h[a] << ", its level's " << spacing[l][a]

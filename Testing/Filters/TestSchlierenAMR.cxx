@@ -229,3 +229,33 @@ TEST_F(FilterAMR, NonOverlappingRendersAndItsEmptyLevelIsRefused) {
     }
   }
 }
+
+// A 2-D hierarchy (one point thick along z, its z spacing not refined, as
+// ParaView's AMR Gaussian Pulse Source makes it): no volume, refused as a
+// surface, not for its z spacing.
+TEST_F(FilterAMR, ATwoDimensionalHierarchyIsRefusedAsASurface) {
+  auto amr = vtkSmartPointer<vtkOverlappingAMR>::New();
+  const int blocks[2] = {1, 1};
+  amr->Initialize(2, blocks);
+  const double origin[3] = {0, 0, 0};
+  amr->SetOrigin(origin);
+  for (unsigned l = 0; l < 2; ++l) {
+    const double h = kH / (l + 1), spacing[3] = {h, h, kH};
+    amr->SetSpacing(l, spacing);
+    amr->SetRefinementRatio(l, 2);
+    const int lo = l == 0 ? 0 : kCoarse / 2, cells = kCoarse;
+    const int boxLo[3] = {lo, lo, 0}, boxHi[3] = {lo + cells - 1, lo + cells - 1, -1};
+    amr->SetAMRBox(l, 0, vtkAMRBox(boxLo, boxHi));
+    auto g = vtkSmartPointer<vtkUniformGrid>::New();
+    g->SetDimensions(cells + 1, cells + 1, 1);
+    g->SetOrigin(lo * h, lo * h, 0);
+    g->SetSpacing(spacing);
+    vtkNew<vtkDoubleArray> rho;
+    rho->SetName("rho");
+    rho->SetNumberOfTuples(g->GetNumberOfCells());
+    rho->Fill(1.2);
+    g->GetCellData()->AddArray(rho);
+    amr->SetDataSet(l, 0, g);
+  }
+  this->Refused(amr, {"vtkOverlappingAMR holds no volumetric cells", "give the volume"});
+}
