@@ -25,13 +25,8 @@ bool Automatic(const std::array<int, 2>& asked) {
   return (asked[0] == 0 || asked[1] == 0) && asked[0] >= 0 && asked[1] >= 0;
 }
 
-bool Windowed(const schlieren::Scene& scene) {
-  const std::array<double, 4>& w = scene.imageWindow;
-  return !(w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0);
-}
-
-} // namespace
-
+// The bounds (x0 x1 y0 y1 z0 z1, dataset units) of the input's points, or
+// false for an input with none (not yet read).
 bool InputBounds(vtkDataObject* input, double bounds[6]) {
   if (auto* data = vtkDataSet::SafeDownCast(input)) {
     if (data->GetNumberOfPoints() == 0) {
@@ -51,6 +46,8 @@ bool InputBounds(vtkDataObject* input, double bounds[6]) {
   return true;
 }
 
+// The film's pixels along u and v as `filmInfo` announces them for `scene`,
+// or {0, 0} where nothing was announced.
 std::array<int, 2> AnnouncedPixels(vtkInformation* filmInfo, const schlieren::Scene& scene) {
   if (!filmInfo || !filmInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()) ||
       scene.viewAxis < 0 || scene.viewAxis > 5) {
@@ -68,6 +65,8 @@ std::array<int, 2> AnnouncedPixels(vtkInformation* filmInfo, const schlieren::Sc
   }
   return pixels[0] > 0 && pixels[1] > 0 ? pixels : std::array<int, 2>{0, 0};
 }
+
+} // namespace
 
 void FilmSizer::BoundsToAnnounce(vtkDataObject* input, double lo[3], double hi[3]) {
   this->AnnouncedKnown = false;
@@ -102,7 +101,8 @@ schlieren::Scene FilmSizer::SceneToRender(const schlieren::Scene& scene, vtkInfo
   kept.imageResolution = announced;
   double b[6];
   // An image's bounds and a window's shape are known when announced.
-  if (vtkImageData::SafeDownCast(input) || Windowed(scene) || !InputBounds(input, b)) {
+  if (vtkImageData::SafeDownCast(input) || schlieren::windowIsSet(scene.imageWindow) ||
+      !InputBounds(input, b)) {
     return kept;
   }
   const std::array<double, 6> now{b[0], b[1], b[2], b[3], b[4], b[5]};

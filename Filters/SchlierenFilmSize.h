@@ -23,14 +23,6 @@ class vtkInformation;
 
 namespace schlierenvtk {
 
-// The bounds (x0 x1 y0 y1 z0 z1, dataset units) of the input's points, or
-// false for an input with none (not yet read).
-bool InputBounds(vtkDataObject* input, double bounds[6]);
-
-// The film's pixels along u and v as `filmInfo` announces them for `scene`,
-// or {0, 0} where nothing was announced.
-std::array<int, 2> AnnouncedPixels(vtkInformation* filmInfo, const schlieren::Scene& scene);
-
 class FilmSizer {
 public:
   // RequestInformation, for an input that is no image: replaces lo and hi

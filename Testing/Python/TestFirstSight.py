@@ -229,8 +229,7 @@ series = SchlierenImage(Input=stand_in)
 algorithm = series.GetClientSideObject()  # the filter, on a time-aware VTK source
 algorithm.SetInputConnection(moving.GetOutputPort())
 algorithm.SetInputArrayToProcess(0, 0, 0, 0, "rho")
-starts = [0]
-algorithm.AddObserver("StartEvent", lambda caller, event: starts.__setitem__(0, starts[0] + 1))
+starts = renders_of(series)
 sizes = []
 for t in (0.0, 1.0, 2.0, 3.0):
     algorithm.UpdateTimeStep(t)

@@ -118,7 +118,7 @@ void validateCustom(const CustomNumerics& c) {
 }
 
 void validateWindow(const std::array<double, 4>& w) {
-  if (w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0) return; // the volume's projection
+  if (!windowIsSet(w)) return; // the volume's projection
   if (std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]) && std::isfinite(w[3]) &&
       w[2] > w[0] && w[3] > w[1])
     return;
@@ -243,7 +243,7 @@ ShadowgraphConfig viewConfig(const Scene& scene, const std::array<double, 3>& ce
   c.negativeDirection = scene.viewAxis % 2 == 1;
   c.screenDistance = scene.screenDistance;
   const std::array<double, 4>& w = scene.imageWindow;
-  const bool windowed = !(w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0);
+  const bool windowed = windowIsSet(w);
   double width = 0, height = 0; // the film's sides, for an automatic resolution
   if (c.axis >= 0 && c.axis < 3) {
     const std::array<int, 2> uv = imageAxes(c.axis);
@@ -442,8 +442,7 @@ void printScene(std::ostream& os, const Scene& scene, const std::string& in) {
   os << in << "LengthScale: " << scene.lengthScale << " m per dataset unit\n";
   const std::array<double, 4>& w = scene.imageWindow;
   os << in << "ImageWindow: " << w[0] << " " << w[1] << " " << w[2] << " " << w[3]
-     << (w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0 ? " (the volume's projection)\n"
-                                                          : " dataset units\n");
+     << (!windowIsSet(w) ? " (the volume's projection)\n" : " dataset units\n");
   os << in << "FilmPlane: " << nameIn(kFilmPlaneNames, scene.filmPlane) << "\n";
   printSensor(os, scene, in);
   printNumerics(os, scene, in);

@@ -124,6 +124,11 @@ inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray step
 // that (1.9 m).
 inline constexpr double kAutoLensDistance = 1.0;
 
+// Whether ImageWindow is given (all 0: the volume's projection).
+inline bool windowIsSet(const std::array<double, 4>& w) {
+  return !(w[0] == 0 && w[1] == 0 && w[2] == 0 && w[3] == 0);
+}
+
 // Throws InvalidInput naming the first setting out of range (by its property
 // name), its range and its value. The bench is checked in schlieren mode only.
 void validateScene(const Scene& scene);
