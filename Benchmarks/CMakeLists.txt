@@ -51,3 +51,8 @@ target_link_libraries(schlieren_build_share PRIVATE schlieren::core schlieren_wa
 add_executable(schlieren_end_to_end EndToEnd.cpp NaiveKernel.cpp)
 target_link_libraries(schlieren_end_to_end PRIVATE schlieren::core schlieren_warnings)
 target_include_directories(schlieren_end_to_end PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
+
+# Zoomed films of the demo volume: time, rays and the launch region against
+# the light that lands in the window.
+add_executable(schlieren_zoom_launch ZoomLaunch.cpp VtiReader.cpp)
+target_link_libraries(schlieren_zoom_launch PRIVATE schlieren::core schlieren_warnings)

@@ -2,6 +2,7 @@ add_library(schlieren_core
   src/beams/BeamMesh.cpp
   src/beams/BeamRefinement.cpp
   src/imager/Imager.cpp
+  src/imager/LaunchRegion.cpp
   src/imager/SourceMap.cpp
   src/medium/Ambient.cpp
   src/medium/BSpline.cpp
@@ -13,6 +14,7 @@ add_library(schlieren_core
   src/medium/RefractiveIndex.cpp
   src/medium/ScatteredFit.cpp
   src/medium/SolidBodies.cpp
+  src/medium/SplineColumns.cpp
   src/medium/Spectral.cpp
   src/medium/SplineMedium.cpp
   src/medium/SplineMediumSlabs.cpp

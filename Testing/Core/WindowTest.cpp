@@ -156,3 +156,113 @@ TEST(Window, LaunchWindowCoversWhatCanLandInIt) {
   r = launchWindow(box, l, 1e-3, 0.0);
   EXPECT_EQ(r, l.window);
 }
+
+namespace {
+
+// Where rays launched along +z from a lattice over the lens's projection land
+// on the plane z = L, and the tile each was launched from.
+struct Traced {
+  double u0, v0, u, v;
+  std::size_t tile;
+};
+template <class M>
+std::vector<Traced> traceLattice(const M& medium, const DeflectionColumns& cols, double L, int n) {
+  TraceSettings ts;
+  ts.stepSize = 0.5 * 0.125e-3;
+  std::vector<Traced> out;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const Vec3 start{-4e-3 + 8e-3 * i / n, -4e-3 + 8e-3 * j / n, -4e-3};
+      const TraceResult r = traceRay(medium, ts, Ray{start, {0, 0, 1}, 0});
+      const double t = (L - r.ray.r.z) / r.ray.w.z;
+      const int tu = std::min(cols.tiles[0] - 1,
+                              int(std::floor((start.x - cols.origin[0]) / cols.tileSize[0])));
+      const int tv = std::min(cols.tiles[1] - 1,
+                              int(std::floor((start.y - cols.origin[1]) / cols.tileSize[1])));
+      out.push_back({start.x, start.y, r.ray.r.x + t * r.ray.w.x, r.ray.r.y + t * r.ray.w.y,
+                     std::size_t(tv) * std::size_t(cols.tiles[0]) + std::size_t(tu)});
+    }
+  return out;
+}
+
+} // namespace
+
+TEST(Window, ColumnBoundsHoldForTracedRays) {
+  const Lens lens;
+  const SplineMedium<double> medium(lens.grid, lens.n.data(), lens.n.size(), 1.0);
+  const DeflectionColumns cols = medium.deflectionColumns(2);
+  ASSERT_EQ(cols.uv, (std::array<int, 2>{0, 1}));
+  ASSERT_GT(cols.tiles[0] * cols.tiles[1], 16);
+  const double depth = 8e-3;
+  const double whole = displacementBound(medium.deflectionBound(2), depth, 0.3);
+  // The focus plane behind the volume, on its mid-plane (a schlieren camera's
+  // default) and in front of it (a virtual image).
+  for (double L : {0.3, 0.0, -0.2}) {
+    const std::vector<double> reach = columnDisplacements(cols, L);
+    const std::vector<Traced> rays = traceLattice(medium, cols, L, 64);
+    double largest = 0, worstRatio = 0;
+    for (const Traced& r : rays) {
+      const double d = std::hypot(r.u - r.u0, r.v - r.v0);
+      largest = std::max(largest, d);
+      worstRatio = std::max(worstRatio, d / reach[r.tile]);
+    }
+    const double most = *std::max_element(reach.begin(), reach.end());
+    std::cout << "[Window] focus plane at " << L << " m: largest traced displacement " << largest
+              << " m, largest column bound " << most << " m (the whole volume's at 0.3 m " << whole
+              << " m); worst traced / bound " << worstRatio << "\n";
+    EXPECT_LE(worstRatio, 1.0); // every ray within its own column's bound
+    EXPECT_GT(largest, L == 0.0 ? 0.0 : 1e-4);
+    if (L == 0.3) {
+      EXPECT_LT(most, 3 * largest); // not vacuous
+      EXPECT_LE(most, whole);
+      // The corner columns, 5.6 sigma from the lens's centre, bend by far less.
+      EXPECT_LT(reach[0], 0.05 * most);
+    }
+    if (L == 0.0) {
+      EXPECT_LT(most, 0.2 * whole); // the lever is half the depth at most
+    }
+  }
+  // No bound where n may reach 0.
+  DeflectionColumns broken = cols;
+  broken.lowestIndex = 0;
+  EXPECT_TRUE(std::isinf(columnDisplacements(broken, 0.3)[0]));
+}
+
+TEST(Window, LaunchesOnlyWhereLightCanReachTheWindow) {
+  const Lens lens;
+  const SplineMedium<double> medium(lens.grid, lens.n.data(), lens.n.size(), 1.0);
+  const double whole = displacementBound(medium.deflectionBound(2), 8e-3, 0.3);
+  const DeflectionColumns cols = medium.deflectionColumns(2);
+  const std::vector<Traced> rays = traceLattice(medium, cols, 0.3, 160);
+  // Beside the lens (u 1 .. 3 mm) and in a corner of the film (u, v 2 .. 4 mm).
+  for (const std::array<int, 2> at : {std::array<int, 2>{40, 24}, std::array<int, 2>{48, 48}}) {
+    const Comparison columns = windowAgainstFull(medium, NAN, at[0], at[1]);
+    const Comparison global = windowAgainstFull(medium, whole, at[0], at[1]);
+    std::cout << "[Window] window at pixel " << at[0] << ", " << at[1] << ": " << columns.vertices
+              << " vertices from the columns' bounds (largest difference from the full film "
+              << columns.worst << "), " << global.vertices << " from the whole volume's ("
+              << global.worst << ")\n";
+    EXPECT_LT(columns.worst, 2e-3);
+    EXPECT_LT(columns.vertices, global.vertices);
+    // Every traced ray that lands in the window was launched in the rectangle.
+    const double du = 8e-3 / 64;
+    const std::array<double, 4> w{-4e-3 + at[0] * du, -4e-3 + at[1] * du, -4e-3 + (at[0] + 16) * du,
+                                  -4e-3 + (at[1] + 16) * du};
+    // Without the aperture margin too: the bound alone holds that light.
+    const std::array<double, 4> bare = columnLaunchWindow(
+        cols, medium.bounds(), imageLayout(medium.bounds(), film(16, 16, w)), 0.0);
+    std::size_t landed = 0, outside = 0;
+    for (const Traced& r : rays) {
+      if (r.u < w[0] || r.u > w[2] || r.v < w[1] || r.v > w[3]) continue;
+      ++landed;
+      if (r.u0 < w[0] || r.u0 > w[2] || r.v0 < w[1] || r.v0 > w[3]) ++outside;
+      for (const std::array<double, 4>& l : {columns.launched, bare})
+        EXPECT_TRUE(r.u0 >= l[0] && r.u0 <= l[2] && r.v0 >= l[1] && r.v0 <= l[3])
+            << "launched at " << r.u0 << ", " << r.v0 << ", landed at " << r.u << ", " << r.v;
+    }
+    EXPECT_GT(landed, 500u);
+    if (at[0] == 40) {
+      EXPECT_GT(outside, 50u); // light bent in from beside the window
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #include "schlieren/beams/BeamMesh.h"
 #include "schlieren/beams/BeamRefinement.h"
 #include "schlieren/imager/ImagerSettings.h"
+#include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/optics/Optics.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/sensor/Rasterizer.h"
@@ -143,6 +144,19 @@ double displacementBound(double deflection, double depth, double screenDistance)
 // side (the beam mesh's scale) on both axes.
 std::array<double, 4> launchWindow(const Box& mediumBounds, const ImageLayout& layout,
                                    double displacement, double marginPixels);
+
+// Per tile of `columns` (u fastest), the farthest a ray launched there along
+// the view axis can land from its launch point on the plane at `focusPlane`
+// (world position along columns.axis), m: the displacement integrated layer
+// by layer from the gradients the ray can meet (LaunchRegion.cpp says why it
+// holds). All INFINITY where there is no bound (n may reach 0, or deflections
+// of 0.25 rad or more).
+std::vector<double> columnDisplacements(const DeflectionColumns& columns, double focusPlane);
+
+// launchWindow from a medium's columns: the window and every tile of the
+// medium's projection whose light can land in it, grown by `marginPixels`.
+std::array<double, 4> columnLaunchWindow(const DeflectionColumns& columns, const Box& mediumBounds,
+                                         const ImageLayout& layout, double marginPixels);
 
 // Throws InvalidInput when the schlieren lens cannot take this render's light:
 // placed inside the medium, or a thick lens narrower than the light.

@@ -105,6 +105,32 @@ template <class M> double largestDisplacement(const M& medium, const Shadowgraph
   }
 }
 
+// Media that bound their gradients column by column (deflectionColumns(axis))
+// launch only the light that can reach the window (columnLaunchWindow).
+template <class M, class = void> struct BoundsColumns : std::false_type {};
+template <class M>
+struct BoundsColumns<M, std::void_t<decltype(std::declval<const M&>().deflectionColumns(0))>>
+    : std::true_type {};
+
+// Where to launch the beams. Tilted beams (a sampled source's directions)
+// keep the whole volume's bound; a window that holds the medium's projection
+// needs none.
+template <class M>
+std::array<double, 4> launchRegion(const M& medium, const ShadowgraphConfig& cfg,
+                                   const ImageLayout& layout, int directions) {
+  const Box box = medium.bounds();
+  const int u = layout.axes[0], v = layout.axes[1];
+  const std::array<double, 4>& w = layout.window;
+  if (w[0] <= box.lo[u] && w[1] <= box.lo[v] && w[2] >= box.hi[u] && w[3] >= box.hi[v])
+    return launchWindow(box, layout, 0.0, cfg.apertureMargin);
+  if constexpr (BoundsColumns<M>::value) {
+    if (std::isnan(cfg.maxDisplacement) && directions <= 1)
+      return columnLaunchWindow(medium.deflectionColumns(cfg.axis), box, layout,
+                                cfg.apertureMargin);
+  }
+  return launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
+}
+
 // Everything a render holds fixed across its passes.
 struct RenderPlan {
   ViewFrame frame;
@@ -142,8 +168,7 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   plan.trace = cfg.trace;
   plan.trace.maxSteps = perRayStepLimit(cfg, estimateWork(cfg, plan.window, box, directions));
   // Beams wherever light can land on the film, plus a margin of undisturbed light.
-  const std::array<double, 4> l = plan.launched =
-      launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
+  const std::array<double, 4> l = plan.launched = launchRegion(medium, cfg, layout, directions);
   checkLaunchBudget(cfg, plan.window, l, box, directions);
   plan.cancelled = !layBeamMesh(l[0], l[1], l[2], l[3],
                                 std::min(pg.du, pg.dv) / cfg.beamSubdivision, progress, plan.mesh);

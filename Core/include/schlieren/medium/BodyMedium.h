@@ -25,6 +25,7 @@ public:
   Vec3 knotSpacing() const { return spline_->knotSpacing(); }
   double boundsKnot() const { return spline_->boundsKnot(); }
   double deflectionBound(int axis) const { return spline_->deflectionBound(axis); }
+  DeflectionColumns deflectionColumns(int axis) const { return spline_->deflectionColumns(axis); }
   double quietDistance(const Vec3& p, const Vec3& dir) const {
     const double q = spline_->quietDistance(p, dir);
     return q > 0 ? std::min(q, bodies_.clearDistance(p, dir)) : q;

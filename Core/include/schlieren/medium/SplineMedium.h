@@ -2,6 +2,7 @@
 // A refractive-index field sampled on a uniform grid and reconstructed with
 // cardinal cubic B-splines: n and grad n anywhere inside the grid's bounds.
 #include "schlieren/medium/BSpline.h"
+#include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/medium/GradientSettings.h"
 #include "schlieren/medium/Grid.h"
 #include "schlieren/medium/Lattice.h"
@@ -89,6 +90,9 @@ public:
                         double& lowest) const;
   static double deflectionFromPlanes(const std::vector<double> planeMax[3], double lowest,
                                      double ambient, double spacing);
+  // The same bound tile by tile across `axis` and layer by layer along it
+  // (SplineColumns.cpp): what a ray launched in one place can meet.
+  DeflectionColumns deflectionColumns(int axis) const;
   static constexpr int padding() { return kPad; }
   // A medium over a piece of `whole` (same spacing and centering) whose first
   // sample is the whole's sample `offset`, a multiple of the quiet bricks'

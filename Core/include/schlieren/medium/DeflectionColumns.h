@@ -1,0 +1,33 @@
+#pragma once
+// Where a medium can bend light, column by column: across the view axis the
+// volume is cut into tiles, along it into layers of cells, and each tile's
+// layer holds an upper bound of |grad n| anywhere in it. A ray's deflection
+// and displacement then follow from the layers it can cross (see
+// columnDisplacements in the imager), not from the strongest gradient of the
+// whole volume.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace schlieren {
+
+struct DeflectionColumns {
+  int axis = 2;                         // world axis along the layers
+  std::array<int, 2> uv{0, 1};          // world axes of the tiles (the image axes)
+  std::array<int, 2> tiles{0, 0};       // tiles along uv
+  std::array<double, 2> origin{0, 0};   // world (u, v) of tile (0, 0)'s low corner, m
+  std::array<double, 2> tileSize{0, 0}; // m
+  int layers = 0;
+  double layerOrigin = 0, layerSize = 0; // world position of layer 0's low face, layer depth, m
+  double lowestIndex = 0;                // n is at least this everywhere
+  // layers x tiles[1] x tiles[0], tile u fastest: |grad n| (1/m) is at most
+  // this in the tile's part of the layer.
+  std::vector<float> gradient;
+  float at(int layer, int tu, int tv) const {
+    return gradient[(std::size_t(layer) * std::size_t(tiles[1]) + std::size_t(tv)) *
+                        std::size_t(tiles[0]) +
+                    std::size_t(tu)];
+  }
+};
+
+} // namespace schlieren

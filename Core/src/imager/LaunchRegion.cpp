@@ -1,0 +1,111 @@
+// Where light must be launched for a film: per-column displacement bounds.
+//
+// Why the bound holds. Along the view axis z a ray's direction w turns at
+// |dw/ds| <= |grad n| / n =: g, and its slope p = w_perp / w_z (p = 0 at
+// launch) then changes at |dp/dz| <= g / cos^3(theta), theta its angle to the
+// axis. Carried straight from the exit to the focus plane z_f (forwards or
+// back), it lands displaced by
+//   D = int p'(z) (z_f - z) dz,   so   |D| <= sec^3(theta_max) int g |z_f - z| dz,
+// where g is at most the gradient bound of the layer and tile the ray is in,
+// over n's lower bound. theta_max <= 1.1 sigma for sigma = int g dz < 0.25
+// (theta <= sigma / cos(theta_max)): as displacementBound. Inside the medium
+// the ray stays within R = tan(1.1 sigma) depth of its launch column (sigma
+// of the whole volume), so the tiles within R of its own tile are the only
+// ones whose gradients it can meet; quiet parts of the volume then bound
+// their light by nothing, and light is launched only where it can reach the
+// window.
+#include "schlieren/imager/Imager.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace schlieren {
+
+namespace {
+
+// The float arithmetic of a lookup may exceed the exact bound a little (as
+// in deflectionBound).
+constexpr double kSlack = 1.0 + 1e-5;
+
+// out[i] = the largest of in[i - r .. i + r] along rows (u) or columns (v).
+void maxFilter(const std::vector<double>& in, std::vector<double>& out, int nu, int nv, int r,
+               bool alongU) {
+  out.assign(in.size(), 0.0);
+  for (int v = 0; v < nv; ++v)
+    for (int u = 0; u < nu; ++u) {
+      double m = 0.0;
+      const int c = alongU ? u : v, n = alongU ? nu : nv;
+      for (int o = std::max(0, c - r); o <= std::min(n - 1, c + r); ++o)
+        m = std::max(m, in[std::size_t(alongU ? v * nu + o : o * nu + u)]);
+      out[std::size_t(v * nu + u)] = m;
+    }
+}
+
+} // namespace
+
+std::vector<double> columnDisplacements(const DeflectionColumns& c, double focusPlane) {
+  const int nu = c.tiles[0], nv = c.tiles[1];
+  const std::size_t tiles = std::size_t(nu) * std::size_t(nv);
+  std::vector<double> out(tiles, INFINITY);
+  const double nMin = c.lowestIndex, h = c.layerSize, depth = h * c.layers;
+  if (!(nMin > 0) || !(h > 0) || tiles == 0 || c.gradient.size() != tiles * std::size_t(c.layers))
+    return out;
+  // The whole volume's deflection bounds how far any ray drifts inside it.
+  double sigma = 0.0;
+  for (int l = 0; l < c.layers; ++l)
+    sigma +=
+        double(*std::max_element(c.gradient.begin() + std::ptrdiff_t(tiles * std::size_t(l)),
+                                 c.gradient.begin() + std::ptrdiff_t(tiles * std::size_t(l + 1)))) *
+        h;
+  sigma *= kSlack / nMin;
+  const double drift = displacementBound(sigma, depth, 0.5 * depth);
+  if (!std::isfinite(drift)) return out;
+  const int ru = drift > 0 ? int(std::min(double(nu), std::ceil(drift / c.tileSize[0]))) : 0;
+  const int rv = drift > 0 ? int(std::min(double(nv), std::ceil(drift / c.tileSize[1]))) : 0;
+  std::vector<double> deflection(tiles, 0.0), weighted(tiles, 0.0), layer(tiles), rows, tube;
+  for (int l = 0; l < c.layers; ++l) {
+    for (std::size_t t = 0; t < tiles; ++t)
+      layer[t] = double(c.gradient[std::size_t(l) * tiles + t]);
+    maxFilter(layer, rows, nu, nv, ru, true);
+    maxFilter(rows, tube, nu, nv, rv, false);
+    const double z0 = c.layerOrigin + l * h, z1 = z0 + h;
+    const double lever = std::max(std::fabs(focusPlane - z0), std::fabs(focusPlane - z1));
+    for (std::size_t t = 0; t < tiles; ++t) {
+      deflection[t] += tube[t] * h;
+      weighted[t] += tube[t] * h * lever;
+    }
+  }
+  for (std::size_t t = 0; t < tiles; ++t) {
+    const double s = deflection[t] * kSlack / nMin;
+    if (!(s < 0.25)) continue;
+    const double cosine = std::cos(1.1 * s);
+    out[t] = weighted[t] * kSlack / nMin / (cosine * cosine * cosine);
+  }
+  return out;
+}
+
+std::array<double, 4> columnLaunchWindow(const DeflectionColumns& c, const Box& box,
+                                         const ImageLayout& l, double marginPixels) {
+  const std::vector<double> reach = columnDisplacements(c, l.focusPlane);
+  const int u = l.axes[0], v = l.axes[1];
+  const std::array<double, 4>& w = l.window;
+  std::array<double, 4> r = w;
+  for (int tv = 0; tv < c.tiles[1]; ++tv)
+    for (int tu = 0; tu < c.tiles[0]; ++tu) {
+      const double d = reach[std::size_t(tv) * std::size_t(c.tiles[0]) + std::size_t(tu)];
+      // The tile's points within d of the window and within the medium's
+      // projection (light launched beside it travels straight).
+      const double lo[2] = {std::max({box.lo[u], c.origin[0] + tu * c.tileSize[0], w[0] - d}),
+                            std::max({box.lo[v], c.origin[1] + tv * c.tileSize[1], w[1] - d})};
+      const double hi[2] = {
+          std::min({box.hi[u], c.origin[0] + (tu + 1) * c.tileSize[0], w[2] + d}),
+          std::min({box.hi[v], c.origin[1] + (tv + 1) * c.tileSize[1], w[3] + d})};
+      if (!(lo[0] <= hi[0] && lo[1] <= hi[1])) continue;
+      r = {std::min(r[0], lo[0]), std::min(r[1], lo[1]), std::max(r[2], hi[0]),
+           std::max(r[3], hi[1])};
+    }
+  const double m = marginPixels * std::min(l.spacing[0], l.spacing[1]); // as launchWindow
+  return {r[0] - m, r[1] - m, r[2] + m, r[3] + m};
+}
+
+} // namespace schlieren
