@@ -6,7 +6,7 @@ Renders Data/demo_volume.vti along +Y at 512 x 512: the full film, and 2x and
 4x ImageWindows (on the full film's pixel edges) around the plume and around
 the blast wave; Shadowgraph at ScreenDistance 0.5 m and Schlieren at 0 (the
 demo's knife-edge bench). Prints one line per render: mode, window, seconds
-(the filter's update), TracedRays, and the largest difference of the window's
+(the filter's update, and the process's CPU time), TracedRays, and the largest difference of the window's
 pixels, averaged over each full-film pixel, from the full film's. Writes each
 film's irradiance to DIR/<label>-<mode>-<window>.npy. Run it once per build
 and alternate the builds: the machine's speed drifts.
@@ -60,9 +60,9 @@ for mode in args.modes.split(","):
         if name != "full":
             img.ImageWindow = [LO + i0 * PIXEL, LO + j0 * PIXEL, LO + (i0 + side) * PIXEL,
                                LO + (j0 + side) * PIXEL]
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         img.UpdatePipeline()
-        seconds = time.perf_counter() - t0
+        seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
         film = servermanager.Fetch(img)
         if film.IsA("vtkMultiBlockDataSet"):
             film = film.GetBlock(0)
@@ -79,6 +79,6 @@ for mode in args.modes.split(","):
             zoom = N // side
             binned = picture.reshape(side, zoom, side, zoom).mean(axis=(1, 3))
             worst = float(np.abs(binned - full[i0:i0 + side, j0:j0 + side]).max())
-        print("%s %s %s %.2f s %d rays, largest pixel difference from the full film %.3g"
-              % (args.label, mode, name, seconds, rays, worst), flush=True)
+        print("%s %s %s %.2f s (CPU %.2f s) %d rays, largest pixel difference from the full "
+              "film %.3g" % (args.label, mode, name, seconds, cpu, rays, worst), flush=True)
         Delete(img)

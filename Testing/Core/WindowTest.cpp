@@ -213,7 +213,7 @@ TEST(Window, ColumnBoundsHoldForTracedRays) {
     EXPECT_LE(worstRatio, 1.0); // every ray within its own column's bound
     EXPECT_GT(largest, L == 0.0 ? 0.0 : 1e-4);
     if (L == 0.3) {
-      EXPECT_LT(most, 3 * largest); // not vacuous
+      EXPECT_LT(most, 2 * largest); // not vacuous
       EXPECT_LE(most, whole);
       // The corner columns, 5.6 sigma from the lens's centre, bend by far less.
       EXPECT_LT(reach[0], 0.05 * most);

@@ -1,19 +1,18 @@
 // Where light must be launched for a film: per-column displacement bounds.
 //
 // Why the bound holds. Along the view axis z a ray's direction w turns at
-// |dw/ds| <= |grad n| / n =: g, and its slope p = w_perp / w_z (p = 0 at
-// launch) then changes at |dp/dz| <= g / cos^3(theta), theta its angle to the
-// axis. Carried straight from the exit to the focus plane z_f (forwards or
-// back), it lands displaced by
+// |dw/ds| = |grad n across w| / n <= (|grad n across z| + sin(theta) |dn/dz|) / n =: g,
+// theta its angle to the axis, and its slope p = w_perp / w_z (0 at launch)
+// changes at |dp/dz| <= g / cos^3(theta). Carried straight from the exit to
+// the focus plane z_f (forwards or back), it lands displaced by
 //   D = int p'(z) (z_f - z) dz,   so   |D| <= sec^3(theta_max) int g |z_f - z| dz,
-// where g is at most the gradient bound of the layer and tile the ray is in,
-// over n's lower bound. theta_max <= 1.1 sigma for sigma = int g dz < 0.25
-// (theta <= sigma / cos(theta_max)): as displacementBound. Inside the medium
-// the ray stays within R = tan(1.1 sigma) depth of its launch column (sigma
-// of the whole volume), so the tiles within R of its own tile are the only
-// ones whose gradients it can meet; quiet parts of the volume then bound
-// their light by nothing, and light is launched only where it can reach the
-// window.
+// with each layer's and tile's gradient bounds over n's lower bound in g.
+// theta_max <= 1.1 sigma for sigma = int g dz < 0.25 (theta <= sigma /
+// cos(theta_max)): as displacementBound. The whole volume's sigma (from the
+// whole gradient) bounds every ray's theta, and its drift inside the volume
+// to R = tan(1.1 sigma) depth: the tiles within R of its own tile are the only
+// ones whose gradients it can meet. Quiet columns then reach nowhere, and
+// light is launched only where it can reach the window.
 #include "schlieren/imager/Imager.h"
 
 #include <algorithm>
@@ -45,27 +44,32 @@ void maxFilter(const std::vector<double>& in, std::vector<double>& out, int nu, 
 
 std::vector<double> columnDisplacements(const DeflectionColumns& c, double focusPlane) {
   const int nu = c.tiles[0], nv = c.tiles[1];
-  const std::size_t tiles = std::size_t(nu) * std::size_t(nv);
+  const std::size_t tiles = std::size_t(nu) * std::size_t(nv),
+                    cells = tiles * std::size_t(std::max(0, c.layers));
   std::vector<double> out(tiles, INFINITY);
   const double nMin = c.lowestIndex, h = c.layerSize, depth = h * c.layers;
-  if (!(nMin > 0) || !(h > 0) || tiles == 0 || c.gradient.size() != tiles * std::size_t(c.layers))
+  if (!(nMin > 0) || !(h > 0) || tiles == 0 || c.across.size() != cells || c.along.size() != cells)
     return out;
-  // The whole volume's deflection bounds how far any ray drifts inside it.
+  // The whole volume's deflection, from the whole gradient, bounds every
+  // ray's tilt and how far it drifts inside the volume.
   double sigma = 0.0;
-  for (int l = 0; l < c.layers; ++l)
-    sigma +=
-        double(*std::max_element(c.gradient.begin() + std::ptrdiff_t(tiles * std::size_t(l)),
-                                 c.gradient.begin() + std::ptrdiff_t(tiles * std::size_t(l + 1)))) *
-        h;
+  for (int l = 0; l < c.layers; ++l) {
+    double most = 0.0;
+    for (std::size_t t = std::size_t(l) * tiles; t < std::size_t(l + 1) * tiles; ++t)
+      most = std::max(most, std::hypot(double(c.across[t]), double(c.along[t])));
+    sigma += most * h;
+  }
   sigma *= kSlack / nMin;
   const double drift = displacementBound(sigma, depth, 0.5 * depth);
   if (!std::isfinite(drift)) return out;
+  const double tilt = std::sin(1.1 * sigma);
   const int ru = drift > 0 ? int(std::min(double(nu), std::ceil(drift / c.tileSize[0]))) : 0;
   const int rv = drift > 0 ? int(std::min(double(nv), std::ceil(drift / c.tileSize[1]))) : 0;
   std::vector<double> deflection(tiles, 0.0), weighted(tiles, 0.0), layer(tiles), rows, tube;
   for (int l = 0; l < c.layers; ++l) {
     for (std::size_t t = 0; t < tiles; ++t)
-      layer[t] = double(c.gradient[std::size_t(l) * tiles + t]);
+      layer[t] = double(c.across[std::size_t(l) * tiles + t]) +
+                 tilt * double(c.along[std::size_t(l) * tiles + t]);
     maxFilter(layer, rows, nu, nv, ru, true);
     maxFilter(rows, tube, nu, nv, rv, false);
     const double z0 = c.layerOrigin + l * h, z1 = z0 + h;

@@ -93,18 +93,20 @@ template <class Scalar> DeflectionColumns SplineMedium<Scalar>::deflectionColumn
   d.lowestIndex = ambient_ + lowest;
 
   // A layer of cells looks up the planes of its footprint along `along`.
-  d.gradient.assign(std::size_t(d.layers) * tiles, 0.0f);
+  d.across.assign(std::size_t(d.layers) * tiles, 0.0f);
+  d.along.assign(std::size_t(d.layers) * tiles, 0.0f);
+  const std::size_t u = std::size_t(d.uv[0]), v = std::size_t(d.uv[1]), z = std::size_t(along);
   for (long l = 0; l < d.layers; ++l) {
     long lo, hi;
     foot(along, 1.0, l, lo, hi);
     for (std::size_t t = 0; t < tiles; ++t) {
       double m[3] = {0, 0, 0};
       for (long p = lo; p <= hi; ++p)
-        for (int a = 0; a < 3; ++a)
-          m[a] =
-              std::max(m[a], double(planeMax[(std::size_t(p) * tiles + t) * 3 + std::size_t(a)]));
-      d.gradient[std::size_t(l) * tiles + t] =
-          std::nextafter(float(std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2])), INFINITY);
+        for (std::size_t a = 0; a < 3; ++a)
+          m[a] = std::max(m[a], double(planeMax[(std::size_t(p) * tiles + t) * 3 + a]));
+      d.across[std::size_t(l) * tiles + t] =
+          std::nextafter(float(std::hypot(m[u], m[v])), INFINITY);
+      d.along[std::size_t(l) * tiles + t] = std::nextafter(float(m[z]), INFINITY);
     }
   }
   return d;

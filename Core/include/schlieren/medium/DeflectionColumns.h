@@ -20,13 +20,14 @@ struct DeflectionColumns {
   int layers = 0;
   double layerOrigin = 0, layerSize = 0; // world position of layer 0's low face, layer depth, m
   double lowestIndex = 0;                // n is at least this everywhere
-  // layers x tiles[1] x tiles[0], tile u fastest: |grad n| (1/m) is at most
-  // this in the tile's part of the layer.
-  std::vector<float> gradient;
-  float at(int layer, int tu, int tv) const {
-    return gradient[(std::size_t(layer) * std::size_t(tiles[1]) + std::size_t(tv)) *
-                        std::size_t(tiles[0]) +
-                    std::size_t(tu)];
+  // layers x tiles[1] x tiles[0], tile u fastest: in the tile's part of the
+  // layer, the gradient across the axis (|(dn/du, dn/dv)|, 1/m) and along it
+  // (|dn/dz|) are at most these. Light along the axis turns with the first;
+  // tilted by theta, with at most sin(theta) of the second besides.
+  std::vector<float> across, along;
+  std::size_t index(int layer, int tu, int tv) const {
+    return (std::size_t(layer) * std::size_t(tiles[1]) + std::size_t(tv)) * std::size_t(tiles[0]) +
+           std::size_t(tu);
   }
 };
 
