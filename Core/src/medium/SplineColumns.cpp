@@ -26,10 +26,12 @@ template <class Scalar> DeflectionColumns SplineMedium<Scalar>::deflectionColumn
   const Vec3 first = grid_.worldFromIndex({0, 0, 0});
   const long pd[3] = {long(padded_.dims[0]), long(padded_.dims[1]), long(padded_.dims[2])};
   // The padded coefficients any lookup with index coordinate in
-  // [lo_ + t e, lo_ + (t + 1) e] along axis a touches (as the quiet map's).
+  // [lo_ + t e, lo_ + (t + 1) e] along axis a gives weight: floor(u) - 1 ..
+  // floor(u) + 2, where on a knot the last one's weight, and its difference's,
+  // is 0 (the cubic's t^3 / 6, the quadratic's t^2 / 2 at t = 0).
   const auto foot = [&](int a, double e, long t, long& lo, long& hi) {
     lo = std::max(0L, long(std::floor(lo_ + double(t) * e)) - 1 + kPad);
-    hi = std::min(pd[a] - 1, long(std::floor(lo_ + double(t + 1) * e)) + 2 + kPad);
+    hi = std::min(pd[a] - 1, long(std::ceil(lo_ + double(t + 1) * e)) + 1 + kPad);
   };
   double edge[2];
   std::vector<long> tileLo[2], tileHi[2]; // per lateral coefficient index: the tiles holding it
