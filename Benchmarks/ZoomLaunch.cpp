@@ -136,12 +136,14 @@ int main(int argc, char** argv) {
         for (const Landing& l : land)
           largest = std::max(largest, std::hypot(l.u - l.u0, l.v - l.v0));
         const Box b = medium->bounds();
+        const std::vector<double> columns =
+            columnDisplacements(medium->deflectionColumns(1), scene.screenDistance);
         std::printf(
-            "%s: deflection bound %.4g rad, displacement bound %.4g m, largest traced "
-            "%.4g m (%zu rays)\n",
+            "%s: deflection bound %.4g rad, displacement bound %.4g m, largest column "
+            "bound %.4g m, largest traced %.4g m (%zu rays)\n",
             mode ? "Schlieren" : "Shadowgraph", medium->deflectionBound(1),
             displacementBound(medium->deflectionBound(1), b.hi.y - b.lo.y, scene.screenDistance),
-            largest, land.size());
+            *std::max_element(columns.begin(), columns.end()), largest, land.size());
       }
       // How far beyond the window light had to be launched, and was.
       double needed = 0;

@@ -28,6 +28,9 @@ parser.add_argument("--input", default=os.path.join(ROOT, "Data", "demo_volume.v
 parser.add_argument("--out", default=os.path.join(ROOT, "build", "zoom"))
 parser.add_argument("--label", default="run")
 parser.add_argument("--modes", default="Shadowgraph,Schlieren")
+parser.add_argument("--guide", action="store_true",
+                    help="instead: the view-and-film guide's 4x window on the blast wave's edge "
+                         "(u -9 .. 13 mm, v -17 .. 5 mm), shadowgraph at 1 m, and its full film")
 args = parser.parse_args()
 LoadPlugin(args.plugin, ns=globals())
 os.makedirs(args.out, exist_ok=True)
@@ -48,16 +51,22 @@ reader = XMLImageDataReader(FileName=[args.input])
 reader.PointArrayStatus = ["rho"]
 reader.UpdatePipeline()
 
-for mode in args.modes.split(","):
+if args.guide:
+    MODES = {"Shadowgraph": dict(Mode="Shadowgraph", ScreenDistance=1.0)}
+    WINDOWS = {"full": (0, 0, N), "guide4x": (-0.009, -0.017, 0.013, 0.005)}
+for mode in args.modes.split(",") if not args.guide else ["Shadowgraph"]:
     full = None
-    for name, (i0, j0, side) in WINDOWS.items():
+    for name, where in WINDOWS.items():
         img = SchlierenImage(Input=reader)
         img.Density = ["POINTS", "rho"]
         img.ViewAxis = "+Y"
         img.ImageResolution = [N, N]
         for key, value in MODES[mode].items():
             setattr(img, key, value)
-        if name != "full":
+        if len(where) == 4:
+            img.ImageWindow = list(where)  # not on the full film's pixel edges
+        elif name != "full":
+            i0, j0, side = where
             img.ImageWindow = [LO + i0 * PIXEL, LO + j0 * PIXEL, LO + (i0 + side) * PIXEL,
                                LO + (j0 + side) * PIXEL]
         t0, c0 = time.perf_counter(), time.process_time()
@@ -75,6 +84,8 @@ for mode in args.modes.split(","):
         if full is None:
             full = picture
             worst = 0.0
+        elif len(where) == 4:
+            worst = float("nan")
         else:
             zoom = N // side
             binned = picture.reshape(side, zoom, side, zoom).mean(axis=(1, 3))
