@@ -27,6 +27,20 @@ const double* Data(const std::vector<double>& v) {
   static const double none = 0;
   return v.empty() ? &none : v.data();
 }
+
+// The padded coefficients this rank owns, in its own padded indices: each
+// coefficient of the whole lattice is owned by one rank.
+void OwnedCoefficients(const PieceSamples& s, std::array<std::size_t, 3>& lo,
+                       std::array<std::size_t, 3>& hi) {
+  const int pad = schlieren::SplineMedium<float>::padding();
+  for (int a = 0; a < 3; ++a) {
+    const int gl = s.OwnedLo[a] == 0 ? 0 : s.OwnedLo[a] + pad;
+    const int gh = s.OwnedHi[a] == s.GlobalDims[a] ? s.GlobalDims[a] + 2 * pad : s.OwnedHi[a] + pad;
+    lo[a] = std::size_t(gl - s.Offset[a]);
+    hi[a] = std::size_t(gh - s.Offset[a]);
+  }
+}
+
 } // namespace
 
 Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlieren::Scene& scene,
@@ -268,6 +282,29 @@ double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<d
   return count > 0 ? whole.value() / count : 1.0;
 }
 
+schlieren::DeflectionColumns WholeDeflectionColumns(schlieren::PieceExchange& exchange,
+                                                    const schlieren::SplineMedium<float>& piece,
+                                                    const PieceSamples& s,
+                                                    const schlieren::UniformGrid& whole, int axis,
+                                                    double ambient) {
+  // A rank that owns nothing adds an empty range (zeros of the whole's size).
+  std::array<std::size_t, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  if (s.OwnedHi[0] > s.OwnedLo[0]) {
+    OwnedCoefficients(s, lo, hi);
+  }
+  double lowest = 0;
+  std::vector<float> planes = piece.columnPlanes(whole, axis, lo, hi, lowest);
+  // Maxima as doubles on the wire (each float exactly), the lowest negated.
+  std::vector<double> mine(planes.begin(), planes.end());
+  mine.push_back(-lowest);
+  const std::vector<double> all = exchange.allMax(mine);
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    planes[i] = float(all[i]);
+  }
+  return schlieren::SplineMedium<float>::columnsFromPlanes(whole, axis, planes, -all.back(),
+                                                           ambient);
+}
+
 double WholeDeflectionBound(schlieren::PieceExchange& exchange,
                             const schlieren::SplineMedium<float>* piece, const PieceSamples& s,
                             int axis, double ambient, double spacing) {
@@ -275,15 +312,8 @@ double WholeDeflectionBound(schlieren::PieceExchange& exchange,
   const std::size_t planes = std::size_t(s.GlobalDims[axis] + 2 * pad);
   std::vector<double> whole(3 * planes + 1, 0.0);
   if (piece && s.OwnedHi[0] > s.OwnedLo[0]) {
-    // The padded coefficients this rank owns, in its own padded indices.
     std::array<std::size_t, 3> lo, hi;
-    for (int a = 0; a < 3; ++a) {
-      const int gl = s.OwnedLo[a] == 0 ? 0 : s.OwnedLo[a] + pad;
-      const int gh =
-          s.OwnedHi[a] == s.GlobalDims[a] ? s.GlobalDims[a] + 2 * pad : s.OwnedHi[a] + pad;
-      lo[a] = std::size_t(gl - s.Offset[a]);
-      hi[a] = std::size_t(gh - s.Offset[a]);
-    }
+    OwnedCoefficients(s, lo, hi);
     std::vector<double> planeMax[3];
     for (auto& m : planeMax) {
       m.assign(std::size_t(s.Dims[axis] + 2 * pad), 0.0);

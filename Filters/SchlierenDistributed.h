@@ -95,4 +95,13 @@ double WholeDeflectionBound(schlieren::PieceExchange& exchange,
                             const schlieren::SplineMedium<float>* piece, const PieceSamples& s,
                             int axis, double ambient, double spacing);
 
+// Collective: the whole medium's column bounds across `axis` from the pieces
+// (what a window's launch follows), the same as one rank's; whole: the whole
+// lattice's sample grid.
+schlieren::DeflectionColumns WholeDeflectionColumns(schlieren::PieceExchange& exchange,
+                                                    const schlieren::SplineMedium<float>& piece,
+                                                    const PieceSamples& s,
+                                                    const schlieren::UniformGrid& whole, int axis,
+                                                    double ambient);
+
 } // namespace schlierenvtk

@@ -14,6 +14,7 @@
 
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/PieceTrace.h"
+#include "schlieren/scene/Scene.h"
 #include "schlieren/support/Error.h"
 
 #include <algorithm>
@@ -180,10 +181,16 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
       exchange, setup.Samples.OwnedHi[0] > setup.Samples.OwnedLo[0] ? piece.get() : nullptr,
       setup.Samples, axis, ambient, g.spacing[axis]);
   const schlieren::Box box = g.bounds();
-  const schlieren::DistributedMedium<schlieren::SplineMedium<float>> medium(
+  schlieren::DistributedMedium<schlieren::SplineMedium<float>> medium(
       *piece, exchange, box, schlierenvtk::OwnedBoxes(pieces, g, box), ambient, bound,
       2.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}),
       [self] { return self->GetAbortExecute() != 0; });
+  // A window launches light by the columns' bounds, as on one rank.
+  const schlieren::ShadowgraphConfig& config = setup.Resolved.config;
+  if (schlieren::windowIsSet(config.window) && std::isnan(config.maxDisplacement)) {
+    medium.setColumns(
+        schlierenvtk::WholeDeflectionColumns(exchange, *piece, setup.Samples, g, axis, ambient));
+  }
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(
       medium, scene, setup.Resolved, OptionsFor(self, agreed[1] > 0), &progress);

@@ -74,7 +74,74 @@ std::array<double, 2> pieceDifference(int ghosts) {
   return {dn / nMax, dg / gMax};
 }
 
+// The column bounds from pieces with `ghosts` layers (each adding the padded
+// coefficients it owns, the largest of each kept) against the whole's: the
+// number of tile-layer bounds that differ, over every axis.
+std::size_t columnDifferences(int ghosts) {
+  const std::array<int, 3> dims{40, 36, 44};
+  UniformGrid g;
+  g.dims = dims;
+  g.spacing = {1e-3, 1e-3, 1e-3};
+  std::vector<double> n(g.sampleCount());
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i) {
+        const Vec3 d =
+            g.worldFromIndex({double(i), double(j), double(k)}) - Vec3{24e-3, 18e-3, 20e-3};
+        n[g.linearIndex(i, j, k)] = 1.0003 + 3e-3 * std::exp(-dot(d, d) / (2 * 6.25e-6));
+      }
+  const double ambient = 1.0003;
+  const SplineMedium<float> whole(g, n.data(), n.size(), ambient);
+  const int pad = SplineMedium<float>::padding();
+  std::size_t differ = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<float> most;
+    double lowest = 0;
+    for (const PieceExtent& own : splitPieces(dims, 3, 8)) {
+      const PieceExtent e = withGhosts(own, dims, ghosts);
+      UniformGrid pg = g;
+      for (int a = 0; a < 3; ++a)
+        pg.dims[std::size_t(a)] = e.hi[a] - e.lo[a];
+      pg.origin = g.worldFromIndex({double(e.lo[0]), double(e.lo[1]), double(e.lo[2])});
+      std::vector<double> pn(pg.sampleCount());
+      for (int k = 0; k < pg.dims[2]; ++k)
+        for (int j = 0; j < pg.dims[1]; ++j)
+          for (int i = 0; i < pg.dims[0]; ++i)
+            pn[pg.linearIndex(i, j, k)] = n[g.linearIndex(i + e.lo[0], j + e.lo[1], k + e.lo[2])];
+      SplineMedium<float> piece(pg, pn.data(), pn.size(), ambient);
+      piece.placeInWhole(g, {e.lo[0], e.lo[1], e.lo[2]});
+      std::array<std::size_t, 3> lo, hi;
+      for (int a = 0; a < 3; ++a) {
+        const int d = dims[std::size_t(a)];
+        lo[std::size_t(a)] = std::size_t((own.lo[a] == 0 ? 0 : own.lo[a] + pad) - e.lo[a]);
+        hi[std::size_t(a)] =
+            std::size_t((own.hi[a] == d ? d + 2 * pad : own.hi[a] + pad) - e.lo[a]);
+      }
+      const std::vector<float> planes = piece.columnPlanes(g, axis, lo, hi, lowest);
+      most.resize(planes.size(), 0.0f);
+      for (std::size_t i = 0; i < planes.size(); ++i)
+        most[i] = std::max(most[i], planes[i]);
+    }
+    const DeflectionColumns a = whole.deflectionColumns(axis),
+                            b = SplineMedium<float>::columnsFromPlanes(g, axis, most, lowest,
+                                                                       ambient);
+    EXPECT_EQ(a.lowestIndex, b.lowestIndex) << "axis " << axis << ", " << ghosts << " ghosts";
+    EXPECT_EQ(a.across.size(), b.across.size());
+    for (std::size_t i = 0; i < std::min(a.across.size(), b.across.size()); ++i)
+      differ += (a.across[i] != b.across[i]) + (a.along[i] != b.along[i]);
+  }
+  return differ;
+}
+
 } // namespace
+
+TEST(PieceTrace, PiecesGiveTheWholesColumnBounds) {
+  // What a zoomed film launches by, from its pieces: on N ranks the same
+  // launch, and film, as on one.
+  EXPECT_EQ(columnDifferences(16), 0u);
+  // With too few ghost layers the pieces' coefficients differ: the check can fail.
+  EXPECT_GT(columnDifferences(8), 0u);
+}
 
 TEST(PieceTrace, SplitTilesTheLatticeAtBrickMultiples) {
   const std::array<int, 3> dims{40, 36, 44};

@@ -7,10 +7,10 @@ tracing through its own piece of a partitioned volume, equal the 1-rank films.
 `write` (one rank) saves the volumes as partitioned .pvti files and the
 reference films; `compare` renders the same cases on N ranks. The cases: a
 strong lens on the corner where pieces meet (rays change owner several times),
-adaptive and fixed steps, along and across the pieces' cuts, the schlieren
-bench, the sampled source, the interferometer (optical paths carried between
-ranks), cell data, and a volume too small for 4 pieces (a
-rank with an empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
+adaptive and fixed steps, along and across the pieces' cuts, a window on the
+lens (its launch follows the columns' bounds), the schlieren bench, the
+sampled source, the interferometer (optical paths carried between ranks), cell
+data, and a volume too small for 4 pieces (a rank with an empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -97,6 +97,10 @@ CASES = {
     "interferometry": (BIG, dict(ViewAxis="+Z", Mode="Interferometry")),
     "cells": (BIG, dict(ViewAxis="+Y", Density=["CELLS", "rho_c"], ScreenDistance=0.3)),
     "empty_piece": (SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3)),
+    # A window on the lens launches light by the columns' bounds, gathered
+    # from the pieces as one rank computes them.
+    "zoom": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageWindow=[0.016, 0.010, 0.032, 0.026],
+                       ImageResolution=[48, 48])),
 }
 TINY = (4, 5, 6, 8, 12)
 for _n in TINY:

@@ -124,9 +124,10 @@ std::array<double, 4> launchRegion(const M& medium, const ShadowgraphConfig& cfg
   if (w[0] <= box.lo[u] && w[1] <= box.lo[v] && w[2] >= box.hi[u] && w[3] >= box.hi[v])
     return launchWindow(box, layout, 0.0, cfg.apertureMargin);
   if constexpr (BoundsColumns<M>::value) {
-    if (std::isnan(cfg.maxDisplacement) && directions <= 1)
-      return columnLaunchWindow(medium.deflectionColumns(cfg.axis), box, layout,
-                                cfg.apertureMargin);
+    if (std::isnan(cfg.maxDisplacement) && directions <= 1) {
+      const DeflectionColumns columns = medium.deflectionColumns(cfg.axis);
+      if (columns.layers > 0) return columnLaunchWindow(columns, box, layout, cfg.apertureMargin);
+    }
   }
   return launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
 }

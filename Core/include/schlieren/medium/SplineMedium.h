@@ -93,6 +93,16 @@ public:
   // The same bound tile by tile across `axis` and layer by layer along it
   // (SplineColumns.cpp): what a ray launched in one place can meet.
   DeflectionColumns deflectionColumns(int axis) const;
+  // deflectionColumns in parts, as deflectionPlanes, for a medium placed in
+  // `whole` (placeInWhole): the maxima over this medium's padded coefficients
+  // [lo, hi) per whole coefficient plane along `axis`, tile and axis (3 each),
+  // and the lowest coefficient; then the columns from the whole's maxima.
+  std::vector<float> columnPlanes(const UniformGrid& whole, int axis,
+                                  const std::array<std::size_t, 3>& lo,
+                                  const std::array<std::size_t, 3>& hi, double& lowest) const;
+  static DeflectionColumns columnsFromPlanes(const UniformGrid& whole, int axis,
+                                             const std::vector<float>& planes, double lowest,
+                                             double ambient);
   static constexpr int padding() { return kPad; }
   // A medium over a piece of `whole` (same spacing and centering) whose first
   // sample is the whole's sample `offset`, a multiple of the quiet bricks'

@@ -15,6 +15,7 @@
 // one rank would (same vertex states, same beam order): the image does not
 // depend on the rank count, and adaptive refinement chooses the same beams on
 // every rank. Rank 0's film is the output.
+#include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/rays/Trace.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/support/Parallel.h"
@@ -23,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace schlieren {
@@ -89,6 +91,13 @@ public:
   Box bounds() const { return region_.global; }
   double ambientIndex() const { return ambient_; }
   double deflectionBound(int axis) const { return bound_[std::size_t(axis)]; }
+  // The whole medium's column bounds (from every rank's pieces), so that a
+  // window launches the light one rank would; without them (none given, or
+  // another axis), no layers: the whole volume's bound then serves.
+  void setColumns(DeflectionColumns columns) { columns_ = std::move(columns); }
+  DeflectionColumns deflectionColumns(int axis) const {
+    return columns_.axis == axis ? columns_ : DeflectionColumns{};
+  }
 
   const M& piece() const { return piece_; }
   PieceExchange& exchange() const { return exchange_; }
@@ -111,6 +120,7 @@ private:
   std::vector<Box> owned_;
   PieceRegion region_;
   std::array<double, 3> bound_;
+  DeflectionColumns columns_; // no layers: none given
   double ambient_;
   std::function<bool()> aborted_;
   mutable PieceTraceStats stats_;
