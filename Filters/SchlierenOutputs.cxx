@@ -183,6 +183,13 @@ void WriteFieldData(const schlieren::Scene& scene, const schlieren::ShadowgraphI
   // The beam mesh's rays, all passes and refinement rounds, and its deepest level.
   AddFieldArray<vtkDoubleArray>(film, "TracedRays", {double(image.tracedRays)});
   AddFieldArray<vtkIntArray>(film, "RefinementLevels", {double(image.refinementLevels)});
+  // A perturbed sampled source: its check direction's error against the
+  // traced rays (film pixels, share of the source image on the cutoff plane).
+  if (!std::isnan(image.perturbationFilmError)) {
+    AddFieldArray<vtkDoubleArray>(film, "SourcePerturbationError",
+                                  {image.perturbationFilmError, image.perturbationCutoffError},
+                                  {"FilmPixels", "SourceImage"});
+  }
   // The scalars' range that puts undisturbed light at mid-grey (the plugin's
   // first look takes its colour map's range from it).
   const std::array<double, 2> range = schlieren::greyRange(scene);

@@ -73,6 +73,7 @@ static_assert(int(schlieren::GradientMethod::Spectral) == Filter::SPECTRAL);
 static_assert(int(schlieren::RaySystem::OpticalVector) == Filter::EULER_RK4);
 static_assert(int(schlieren::SourceShape::Circle) == Filter::CIRCLE);
 static_assert(int(schlieren::SourceModel::Sampled) == Filter::SAMPLED);
+static_assert(int(schlieren::SourceDirections::Perturbed) == Filter::PERTURBED);
 static_assert(int(schlieren::LensModel::Thick) == Filter::THICK_LENS);
 static_assert(int(schlieren::SolidBodies::AllGaps) == Filter::SOLID_ALL_GAPS);
 static_assert(int(schlieren::SolidBodies::None) == Filter::SOLID_NONE);
@@ -154,6 +155,7 @@ SCHLIEREN_PROPERTY(ColourWheelRadius, double, bench.cutoff.colourWheelRadius)
 SCHLIEREN_PROPERTY(SourceShape, int, bench.source.shape)
 SCHLIEREN_PROPERTY(SourceSize, double, bench.source.size)
 SCHLIEREN_PROPERTY(SourceModel, int, bench.source.model)
+SCHLIEREN_PROPERTY(SourceDirections, int, bench.source.directions)
 SCHLIEREN_PROPERTY(BackgroundDistance, double, bos.backgroundDistance)
 SCHLIEREN_PROPERTY(DotSize, double, bos.pattern.dotSize)
 SCHLIEREN_PROPERTY(DotDensity, double, bos.pattern.dotDensity)

@@ -219,6 +219,10 @@ public:
     ANALYTIC = 0, ///< one trace; exact passing fraction of each beam's shifted source image
     SAMPLED       ///< one trace per source direction (SourceSamples of them)
   };
+  enum SourceDirectionsModes {
+    TRACED = 0, ///< every direction of the SAMPLED source traced
+    PERTURBED   ///< predicted from the centre's and the extreme tilts' traces
+  };
 
   enum LensModels {
     IDEAL_LENS = 0, ///< paraxial: the focal-plane point is f2 times the ray's slope
@@ -825,6 +829,19 @@ public:
   int GetSourceModel() const;
   void SetSourceModelToAnalytic() { this->SetSourceModel(ANALYTIC); }
   void SetSourceModelToSampled() { this->SetSourceModel(SAMPLED); }
+  ///@}
+
+  ///@{
+  /**
+   * How the SAMPLED source's directions leave the medium: TRACED (the
+   * default), each traced; or PERTURBED, predicted from 5 traces (the centre
+   * and the extreme tilts along u and v) quadratically in each tilt, checked
+   * against one more traced direction (field data SourcePerturbationError).
+   */
+  void SetSourceDirections(int value);
+  int GetSourceDirections() const;
+  void SetSourceDirectionsToTraced() { this->SetSourceDirections(TRACED); }
+  void SetSourceDirectionsToPerturbed() { this->SetSourceDirections(PERTURBED); }
   ///@}
 
   ///@{

@@ -173,6 +173,8 @@ std::vector<Expected> BenchTable() {
           SCHLIEREN_SCALAR(SourceSize),
           SCHLIEREN_ENUM(SourceModel, {"Analytic", Filter::ANALYTIC}, {"Sampled", Filter::SAMPLED}),
           SCHLIEREN_SCALAR(SourceSamples),
+          SCHLIEREN_ENUM(SourceDirections, {"Traced", Filter::TRACED},
+                         {"Perturbed", Filter::PERTURBED}),
           SCHLIEREN_ENUM(LensModel, {"Ideal", Filter::IDEAL_LENS}, {"Thick", Filter::THICK_LENS}),
           SCHLIEREN_SCALAR(LensDistance),
           SCHLIEREN_SCALAR(LensRadius1),
@@ -642,7 +644,7 @@ void EnumRanges() {
     }
   }
   std::cout << enums << " enumerations probed one past either end\n";
-  EXPECT_TRUE(enums == 16) << "16 enumerations in the table, found " + std::to_string(enums);
+  EXPECT_TRUE(enums == 17) << "17 enumerations in the table, found " + std::to_string(enums);
 }
 
 void Summary(vtkPVXMLElement* proxy) {

@@ -82,6 +82,24 @@ inline void warnOfAliasedFringes(const Scene& scene, const ShadowgraphImage& ima
   options.warning(s.str());
 }
 
+// A perturbed source whose check direction lands far from its prediction
+// says so: the film is then only as right as that error. A quarter pixel on
+// the film, or 5 % of the source image on the cutoff plane (where it moves
+// the light a beam passes by about as much).
+constexpr double kPerturbationWarnPixels = 0.25, kPerturbationWarnSource = 0.05;
+inline void warnOfPerturbationError(const ShadowgraphImage& image, const RenderOptions& options) {
+  const double film = image.perturbationFilmError, cutoff = image.perturbationCutoffError;
+  if (!(film > kPerturbationWarnPixels || cutoff > kPerturbationWarnSource)) return;
+  std::ostringstream s;
+  s << "the perturbed source's check direction left the medium up to " << film
+    << " pixels on the film and " << cutoff
+    << " of the source image on the cutoff plane from where its prediction put it (more than "
+    << kPerturbationWarnPixels << " pixel or " << kPerturbationWarnSource
+    << "): set SourceDirections to Traced for every direction traced, or make the source smaller "
+       "(SourceSize).";
+  options.warning(s.str());
+}
+
 // A refinement the ray budget stopped short of its tolerance says so: the
 // image is then refined only where its errors were largest.
 inline void warnOfUnrefinedBeams(const Scene& scene, const ShadowgraphImage& image,
@@ -209,6 +227,7 @@ RenderOutputs renderMode(const M& medium, const Scene& scene, const ResolvedScen
   if (!out.cancelled) {
     warnOfLostLight(scene, out.image, options);
     warnOfUnrefinedBeams(scene, out.image, options);
+    warnOfPerturbationError(out.image, options);
     warnOfFailedLight(scene, out.image, options);
     warnOfAliasedFringes(scene, out.image, options);
     warnIfUniform(scene, out.image, options);

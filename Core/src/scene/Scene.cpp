@@ -63,6 +63,7 @@ constexpr const char* kAccuracyNames[] = {"Draft", "Standard", "Reference", "Cus
 constexpr const char* kLensModelNames[] = {"Ideal", "Thick"};
 constexpr const char* kSourceShapeNames[] = {"Slit", "Circle"};
 constexpr const char* kSourceModelNames[] = {"Analytic", "Sampled"};
+constexpr const char* kSourceDirectionsNames[] = {"Traced", "Perturbed"};
 constexpr const char* kSolidBodiesNames[] = {"Automatic", "All Gaps", "None"};
 static_assert(std::size(kSolidBodiesNames) == kSolidBodiesCount, "one name per rule");
 static_assert(std::size(kModeNames) == kImagingModeCount, "one name per imaging mode");
@@ -152,6 +153,7 @@ void validateBench(const Scene& scene) {
   choice("SourceShape", b.source.shape, kSourceShapeNames);
   positive("SourceSize", b.source.size, " m");
   choice("SourceModel", b.source.model, kSourceModelNames);
+  choice("SourceDirections", b.source.directions, kSourceDirectionsNames);
 }
 
 } // namespace
@@ -400,6 +402,7 @@ void printBench(std::ostream& os, const Scene& scene, const std::string& in) {
   os << in << "SourceShape: " << nameIn(kSourceShapeNames, b.source.shape) << "\n";
   os << in << "SourceSize: " << b.source.size << " m\n";
   os << in << "SourceModel: " << nameIn(kSourceModelNames, b.source.model) << "\n";
+  os << in << "SourceDirections: " << nameIn(kSourceDirectionsNames, b.source.directions) << "\n";
   os << in << "LensModel: " << nameIn(kLensModelNames, b.lens.model) << "\n";
   os << in << "LensDistance: " << b.lens.distance << " m\n";
   os << in << "LensRadius1: " << b.lens.radius1 << " m\n";

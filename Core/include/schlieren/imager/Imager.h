@@ -15,6 +15,7 @@
 #include "schlieren/sensor/Rasterizer.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -107,6 +108,13 @@ struct ShadowgraphImage {
   // the largest change across a pixel, in waves.
   std::size_t aliasedFringeBeams = 0;
   double fringeWavesPerPixel = 0;
+  // A perturbed sampled source: over the check direction's vertices, the
+  // largest distance between the predicted and the traced exit ray on the
+  // film (pixels) and on the cutoff plane (in units of the source image's
+  // extent); vertices whose rays did not all leave the medium, traced per
+  // direction instead. NaN: not perturbed.
+  double perturbationFilmError = std::nan(""), perturbationCutoffError = std::nan("");
+  std::size_t perturbationTracedVertices = 0;
   bool cancelled = false;
 };
 

@@ -230,23 +230,21 @@ struct Budget {
   CompensatedSum source, sensed, outside, blocked, lost, failed;
 };
 
-// Traces the beam mesh's vertices from `first` on (the earlier ones are in
-// `out`), all launched along `dir`; returns false if cancelled.
-// `classify(ray, index, result)` sets fate, film and cutoff points.
-template <class M, class Classify>
-bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
-                   const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
-                   VertexResult& out, const Classify& classify, std::size_t first = 0) {
+// Traces the beam mesh's vertices from `first` on, all launched along `dir`,
+// into `rays` (one per vertex from `first`, as they leave the medium);
+// returns false if cancelled.
+template <class M>
+bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                const Vec3& dir, ProgressObserver* progress, BatchStats& stats, RayBatch& rays,
+                std::size_t first = 0) {
   const BeamMesh& mesh = plan.mesh;
-  // The rays of a large mesh take a while to set up and to carry on: polled
-  // every kCheck of them.
+  // The rays of a large mesh take a while to set up: polled every kCheck.
   if (progress && !progress->report(0.0)) {
     stats.cancelled = true;
     return false;
   }
   const std::size_t n = mesh.vertexCount();
   constexpr std::size_t kCheck = std::size_t(1) << 16;
-  RayBatch rays;
   rays.resize(n - first);
   for (std::size_t i = first; i < n; ++i) {
     if (progress && (i - first) % kCheck == 0 && i > first && !progress->report(0.0)) {
@@ -267,6 +265,18 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     stats.cancelled = true;
     return false;
   }
+  return true;
+}
+
+// What the vertices from `first` on carry past the medium, from their exit
+// rays (traceExits'); returns false if cancelled.
+// `classify(ray, index, result)` sets fate, film and cutoff points.
+template <class Classify>
+bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserver* progress,
+                   BatchStats& stats, VertexResult& out, const Classify& classify,
+                   std::size_t first = 0) {
+  const std::size_t n = first + rays.size();
+  constexpr std::size_t kCheck = std::size_t(1) << 16;
   out.film.resize(first);
   out.cutoff.resize(first);
   out.fate.resize(first);
@@ -302,6 +312,18 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
     out.fate[i] = fate;
   }
   return true;
+}
+
+// Traces the beam mesh's vertices from `first` on (the earlier ones are in
+// `out`), all launched along `dir`; returns false if cancelled.
+// `classify(ray, index, result)` sets fate, film and cutoff points.
+template <class M, class Classify>
+bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                   const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
+                   VertexResult& out, const Classify& classify, std::size_t first = 0) {
+  RayBatch rays;
+  return traceExits(medium, cfg, plan, dir, progress, stats, rays, first) &&
+         classifyExits(plan, rays, progress, stats, out, classify, first);
 }
 
 // 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where

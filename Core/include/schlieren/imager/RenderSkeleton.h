@@ -15,87 +15,21 @@
 //     Vec3 direction(const RenderPlan& plan, int pass) const;
 //     // What a vertex ray carries past the medium (film, cutoff point, phase).
 //     Fate classify(const RenderPlan& plan, Ray& ray, std::size_t vertex, VertexResult& out);
-//     template <class P> bool deposit(P& pass);       // the pass's beams (Pass below)
+//     template <class P> bool deposit(P& pass);       // the pass's beams (Pass.h)
 //     template <class M> void finish(const M&, FinishInputs&, ShadowgraphImage&);
+//     // Optional (PerturbedPasses.h): the passes predicted from a few traces.
+//     bool perturbed() const; Point2 tilt(int pass) const;
+//     Vec3 tilted(const RenderPlan& plan, const Point2& tilt) const;
 //   };
 //
 // A mode of one pass along the view takes directions, prepare, passes and
 // direction from OnePass. A mode defined anywhere, a test's included,
 // renders through renderWith.
-#include "schlieren/imager/AdaptiveBeams.h"
-#include "schlieren/imager/Imager.h"
+#include "schlieren/imager/Pass.h"
+#include "schlieren/imager/PerturbedPasses.h"
 
 namespace schlieren {
 namespace detail {
-
-// The film's sums over all passes.
-struct Film {
-  std::vector<double> power; // per pixel, u fastest
-  ColourBuffers colour;      // the colour wheel's, when it deposits
-  Budget budget;
-};
-
-// What a mode's finish step has: the render as it ended.
-struct FinishInputs {
-  const ShadowgraphConfig& config; // as traced (the mode's configure)
-  const RenderPlan& plan;
-  Film& film;
-  const VertexResult& vertices;
-  bool done; // false: cancelled
-  ProgressObserver* progress;
-};
-
-// One pass of a render, as a mode's deposit sees it: refine(share) and
-// deposit(share) are the standard steps, share(t) beam t's passing share.
-template <class M, class Mode> struct Pass {
-  const M& medium;
-  const ShadowgraphConfig& config;
-  RenderPlan& plan;
-  Mode& mode;
-  Vec3 direction;
-  double weight; // the pass's share of the source's light
-  PassProgress& progress;
-  ShadowgraphImage& image;
-  VertexResult& vertices;
-  Film& film;
-  RefinementTally& tally;
-  bool adaptive; // the mode refines and the configuration asks for it
-  double rayBudget;
-
-  auto classifier() {
-    return
-        [this](Ray& r, std::size_t i, VertexResult& out) { return mode.classify(plan, r, i, out); };
-  }
-  bool trace() {
-    progress.trace.stage("tracing the light");
-    const bool done = traceVertices(medium, config, plan, direction, progress.trace.get(),
-                                    image.vertexRays, vertices, classifier());
-    if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
-    return done;
-  }
-  // Adaptive: bisect the beams where the film shows the mesh, tracing the new vertices.
-  template <class Share> bool refine(const Share& share) {
-    if (adaptive) progress.trace.stage("refining the beams");
-    return !adaptive ||
-           refineBeams(medium, config, plan, direction, progress.trace.get(), image.vertexRays,
-                       vertices, classifier(), share, rayBudget, tally);
-  }
-  // Each beam's power times its share onto the film; `power`, if given, keeps
-  // each beam's power.
-  template <class Share> bool deposit(const Share& share, std::vector<double>* power = nullptr) {
-    progress.deposit.stage("depositing the beams");
-    return depositPass(config, plan, vertices, weight, share, film.power, film.budget,
-                       image.foldedBeams, progress.deposit.get(), power);
-  }
-};
-
-// What most modes share: one pass along the view, nothing to prepare.
-struct OnePass {
-  int directions() const { return 1; }
-  void prepare(const Box&, const ShadowgraphConfig&) {}
-  int passes() const { return 1; }
-  Vec3 direction(const RenderPlan& plan, int) const { return plan.frame.direction(); }
-};
 
 // A render that runs out of memory despite the estimate (other programs took
 // it) ends in InvalidInput, like one refused up front.
@@ -129,7 +63,7 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
   // Adaptive: each pass refines the initial mesh (kept here) its own way.
   const bool adaptive = Mode::kRefines && cfg.refinement.mode == BeamRefinementMode::Adaptive;
   const double rayBudget = adaptive ? refinementRayBudget(cfg, plan, box, mode.directions()) : 0.0;
-  const BeamMesh initialMesh = adaptive && passes > 1 ? plan.mesh : BeamMesh{};
+  const BeamMesh initialMesh = adaptive && passes > 1 && !perturbs(mode) ? plan.mesh : BeamMesh{};
   Film film;
   film.power.assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
   RefinementTally tally;
@@ -137,13 +71,18 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
   vr.withMap = Mode::kMapFromVertices && mapFromVertices(cfg);
   const double traceShare = cfg.sourceMap && !vr.withMap ? 0.85 : 0.95;
   bool done = true;
-  for (int k = 0; k < passes && done; ++k) {
-    PassProgress sp(progress, traceShare * k / passes, traceShare * (k + 1) / passes);
-    if (adaptive && k > 0) setBeams(plan, initialMesh);
-    Pass<M, Mode> pass{medium,       cfg,      plan,     mode, mode.direction(plan, k),
-                       1.0 / passes, sp,       img,      vr,   film,
-                       tally,        adaptive, rayBudget};
-    done = pass.trace() && mode.deposit(pass);
+  if (perturbs(mode) && passes > 1) {
+    done = perturbedPasses(medium, cfg, plan, mode, traceShare, progress, img, vr, film, tally,
+                           adaptive, rayBudget);
+  } else {
+    for (int k = 0; k < passes && done; ++k) {
+      PassProgress sp(progress, traceShare * k / passes, traceShare * (k + 1) / passes);
+      if (adaptive && k > 0) setBeams(plan, initialMesh);
+      Pass<M, Mode> pass{medium,       cfg,      plan,     mode, mode.direction(plan, k),
+                         1.0 / passes, sp,       img,      vr,   film,
+                         tally,        adaptive, rayBudget};
+      done = pass.trace() && mode.deposit(pass);
+    }
   }
   FinishInputs end{cfg, plan, film, vr, done, progress};
   mode.finish(medium, end, img);

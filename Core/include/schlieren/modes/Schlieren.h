@@ -40,13 +40,23 @@ struct Schlieren {
   int passes() const { return sampled() ? int(samples.size()) : 1; }
   // Each sample of the source is a collimated beam mesh tilted by offset / f2.
   Vec3 direction(const detail::RenderPlan& plan, int pass) const {
+    return sampled() ? tilted(plan, tilt(pass)) : plan.frame.direction();
+  }
+  // The predicted passes (imager/PerturbedPasses.h).
+  bool perturbed() const {
+    return sampled() && bench.source.directions == SourceDirections::Perturbed;
+  }
+  double focal() const { return bench.lens.effectiveFocalLength(); }
+  Point2 tilt(int pass) const {
+    const Point2& s = samples[std::size_t(pass)];
+    return {s.u / focal(), s.v / focal()};
+  }
+  Vec3 tilted(const detail::RenderPlan& plan, const Point2& t) const {
     const detail::ViewFrame& vf = plan.frame;
-    if (!sampled()) return vf.direction();
-    const double f2 = bench.lens.effectiveFocalLength();
     double d[3];
     d[vf.axis] = vf.sign;
-    d[vf.uv[0]] = samples[std::size_t(pass)].u / f2;
-    d[vf.uv[1]] = samples[std::size_t(pass)].v / f2;
+    d[vf.uv[0]] = t.u;
+    d[vf.uv[1]] = t.v;
     return normalize({d[0], d[1], d[2]});
   }
   // Through the schlieren head to the cutoff plane: lost if a ray misses the

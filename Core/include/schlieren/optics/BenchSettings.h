@@ -75,6 +75,12 @@ enum class SourceModel {
             // do
 };
 
+// How a sampled source's directions leave the medium.
+enum class SourceDirections {
+  Traced,    // each direction traced
+  Perturbed, // predicted from the centre's and the extreme tilts' traces (PerturbedPasses.h)
+};
+
 struct ExtendedSource {
   SourceShape shape = SourceShape::Slit;
   // Size of the source's image on the cutoff plane, m: the slit's height
@@ -89,6 +95,11 @@ struct ExtendedSource {
   // which darkens by O(beam size x source-image gradient). By default a beam
   // passes the fraction of its cutoff-plane triangle on the open side instead.
   bool excludePartialBeams = false;
+  // Sampled model: Perturbed traces the source's centre and its extreme tilts
+  // along u and v only (5 directions, and 1 more to check) and predicts each
+  // direction's exit rays quadratically in each tilt, the cross term left out
+  // (imager/PerturbedPasses.h).
+  SourceDirections directions = SourceDirections::Traced;
   double slitLength() const { return length > 0 ? length : 10.0 * size; }
   void validate() const;
 };
