@@ -84,6 +84,37 @@ void RequestedExtent(const Pieces& pieces, int extent[6]) {
   }
 }
 
+bool SplitsScattered(vtkInformation* outInfo, vtkInformation* inInfo) {
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  const int ranks = c ? c->GetNumberOfProcesses() : 1;
+  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+                         ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+                         : 1;
+  const int piece =
+      outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  if (ranks < 2 || pieces != ranks || piece != c->GetLocalProcessId()) {
+    return false;
+  }
+  // Structured grids (image, rectilinear, curvilinear) are read whole or by
+  // extent (PlanPieces); the rest as pieces of cells.
+  vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
+  return input && !input->IsA("vtkImageData") && !input->IsA("vtkRectilinearGrid") &&
+         !input->IsA("vtkStructuredGrid");
+}
+
+void RequestScatteredPiece(vtkInformation* outInfo, vtkInformation* inInfo) {
+  // Blanked duplicates of cells on other ranks take no part, so no ghosts.
+  // (A whole extent left from a structured source upstream is not the film's.)
+  if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
+    int whole[6];
+    inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
+    inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
+  }
+  inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()));
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()));
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
 void RequestPiece(vtkInformation* inInfo, const Pieces& pieces) {
   if (!pieces.Distributed()) {
     // Every ray may cross the whole volume: ask for all of it, as one piece
@@ -163,6 +194,31 @@ std::vector<double> ControllerExchange::allGatherV(const std::vector<double>& mi
   this->C->AllGatherV(Data(mine), Data(all), static_cast<vtkIdType>(mine.size()), counts.data(),
                       offsets.data());
   return all;
+}
+
+std::vector<double> ControllerExchange::gatherV(int root, const std::vector<double>& mine) {
+  const std::vector<double> lengths = this->allGather({double(mine.size())});
+  std::vector<vtkIdType> counts(lengths.size()), offsets(lengths.size());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < lengths.size(); ++r) {
+    offsets[r] = static_cast<vtkIdType>(total);
+    counts[r] = static_cast<vtkIdType>(lengths[r]);
+    total += static_cast<std::size_t>(lengths[r]);
+  }
+  std::vector<double> all(this->rank() == root ? total : 0);
+  this->C->GatherV(Data(mine), Data(all), static_cast<vtkIdType>(mine.size()), counts.data(),
+                   offsets.data(), root);
+  return all;
+}
+
+std::vector<std::uint8_t> ControllerExchange::maxOnRoot(int root,
+                                                        const std::vector<std::uint8_t>& mine) {
+  static const unsigned char none = 0;
+  std::vector<std::uint8_t> out(this->rank() == root ? mine.size() : 0);
+  unsigned char sink = 0;
+  this->C->Reduce(mine.empty() ? &none : mine.data(), out.empty() ? &sink : out.data(),
+                  static_cast<vtkIdType>(mine.size()), vtkCommunicator::MAX_OP, root);
+  return out;
 }
 
 void Agree(schlieren::PieceExchange& exchange, const std::string& problem) {

@@ -8,6 +8,7 @@
 #include "schlieren/scene/Scene.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,13 @@ struct Pieces {
 Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlieren::Scene& scene,
                   std::string& reason);
 
+// Whether the request splits an unstructured or composite input over the
+// ranks: several ranks, each asked for its own piece. Each rank then asks its
+// input for its piece (RequestScatteredPiece) and the ranks gather the samples
+// on rank 0 (SchlierenScatteredInput.h).
+bool SplitsScattered(vtkInformation* outInfo, vtkInformation* inInfo);
+void RequestScatteredPiece(vtkInformation* outInfo, vtkInformation* inInfo);
+
 // Asks the input for this rank's cells and kGhostLevels more on every side
 // (distributed), or for the whole extent as one piece.
 void RequestPiece(vtkInformation* inInfo, const Pieces& pieces);
@@ -61,6 +69,10 @@ public:
                               std::size_t length) override;
   std::vector<double> allGatherV(const std::vector<double>& mine,
                                  const std::vector<std::size_t>& lengths) override;
+  // Every rank's `mine` on `root` in rank order (empty elsewhere).
+  std::vector<double> gatherV(int root, const std::vector<double>& mine);
+  // The element-wise maximum over the ranks, on `root` (empty elsewhere).
+  std::vector<std::uint8_t> maxOnRoot(int root, const std::vector<std::uint8_t>& mine);
 
 private:
   vtkMultiProcessController* C;

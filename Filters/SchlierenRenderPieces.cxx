@@ -6,9 +6,12 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -193,6 +196,42 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
   }
   WriteOutputs(scene, out.image, out.layout, setup.Whole, film, map);
   AddPieceStats(stats, film);
+}
+
+void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
+                            const ScatteredInput::ArraySelection& select, vtkImageData* film,
+                            vtkImageData* map) {
+  schlierenvtk::ControllerExchange exchange(vtkMultiProcessController::GetGlobalController());
+  // The settings first, as one rank checks them before the input.
+  std::string problem;
+  try {
+    schlieren::checkSettings(scene);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  ScatteredInput source(input, select, scene.medium);
+  source.Gather(exchange, scene);
+  const std::vector<double> sent = exchange.allGather({source.SentSamples, source.SentBytes});
+  if (exchange.rank() != 0) {
+    return;
+  }
+  ProgressAdapter progress(self, true);
+  const schlieren::RenderOutputs out =
+      schlieren::renderScene(scene, source, OptionsFor(self, map != nullptr), &progress);
+  if (out.cancelled) {
+    return;
+  }
+  WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
+  auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
+  gathered->SetName("ScatteredGather");
+  gathered->SetNumberOfComponents(2);
+  gathered->SetComponentName(0, "SamplesSent");
+  gathered->SetComponentName(1, "BytesSent");
+  for (std::size_t r = 0; r + 1 < sent.size(); r += 2) {
+    gathered->InsertNextTuple2(sent[r], sent[r + 1]);
+  }
+  film->GetFieldData()->AddArray(gathered);
 }
 
 void StandForWholeImage(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map) {

@@ -4,12 +4,14 @@
 // rank 0 writes the outputs. Internal to the filter.
 #include "SchlierenDistributed.h"
 #include "SchlierenRefractiveIndex.h"
+#include "SchlierenScatteredInput.h"
 
 #include "schlieren/scene/Scene.h"
 
 #include <string>
 
 class vtkAlgorithm;
+class vtkDataObject;
 class vtkImageData;
 class vtkInformation;
 class vtkInformationVector;
@@ -25,6 +27,15 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
                   vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
                   const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
                   vtkImageData* map);
+
+// Collective: an unstructured or composite input whose cells the ranks
+// share out: the samples gathered on rank 0 (ScatteredInput::Gather), which
+// renders the film one rank holding the whole input renders; the others'
+// outputs stay empty. Rank 0's film holds every rank's samples sent and bytes
+// sent (field data "ScatteredGather"). Throws the agreed error on every rank.
+void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
+                            const ScatteredInput::ArraySelection& select, vtkImageData* film,
+                            vtkImageData* map);
 
 // Every rank's outputs stand for the whole image (ALL_PIECES_EXTENT), so
 // that the pipeline does not run one rank again alone: the others would not

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 namespace schlierenvtk {
 
@@ -45,7 +46,7 @@ bool IsStructured(vtkDataObject* d) {
 template <class F> void ForEachLeaf(vtkDataObject* input, const F& f) {
   auto* composite = vtkCompositeDataSet::SafeDownCast(input);
   if (!composite) {
-    if (auto* ds = vtkDataSet::SafeDownCast(input)) f(ds, std::string());
+    if (auto* ds = vtkDataSet::SafeDownCast(input)) f(ds, std::string(), 0u);
     return;
   }
   vtkSmartPointer<vtkCompositeDataIterator> it;
@@ -59,7 +60,7 @@ template <class F> void ForEachLeaf(vtkDataObject* input, const F& f) {
       name = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
     }
     if (name.empty()) name = "block " + std::to_string(it->GetCurrentFlatIndex());
-    f(ds, name);
+    f(ds, name, it->GetCurrentFlatIndex());
   }
 }
 
@@ -219,6 +220,85 @@ std::string OverlapWarning(const schlieren::Lattice& index,
   return m.str();
 }
 
+// Exact, order-free sums of a point's cell shares (its volume and sides):
+// each share as an integer count of a unit fixed by the data's largest
+// extent, so that the shares of a point whose cells lie on several ranks add
+// up to one rank's sum bit for bit. With 2^100 units over the extent (cubed
+// for volumes) a share below 2^-48 of the largest loses bits only beyond a
+// double's 53.
+__extension__ typedef unsigned __int128 Wide;
+constexpr int kUnitBits = 100, kChunkBits = 43, kChunks = 3;
+
+int UnitExponent(double extent, int power) {
+  return power * (std::ilogb(extent) + 1) - kUnitBits;
+}
+Wide Quantised(double x, int unit) {
+  return Wide(std::nearbyint(std::ldexp(x, -unit)));
+}
+double Dequantised(Wide q, int unit) {
+  return std::ldexp(double(q), unit);
+}
+// As doubles (each chunk exact), for the exchange.
+void PutChunks(Wide q, std::vector<double>& out) {
+  const Wide mask = (Wide(1) << kChunkBits) - 1;
+  for (int k = 0; k < kChunks; ++k)
+    out.push_back(double((q >> (kChunkBits * k)) & mask));
+}
+Wide Chunks(const double* c) {
+  Wide q = 0;
+  for (int k = 0; k < kChunks; ++k)
+    q += Wide(c[k]) << (kChunkBits * k);
+  return q;
+}
+
+// A cell sample's record: centroid, sides, volume (dataset units), n.
+constexpr std::size_t kCellRecord = 8;
+// A point sample's record: position, n (least and most: leaves may differ),
+// cells around, the volume and the sides' sum (chunks), the leaf's index.
+constexpr std::size_t kPointRecord = 6 + 4 * kChunks + 1;
+constexpr std::size_t kVolumeAt = 6, kSidesAt = kVolumeAt + kChunks, kLeafAt = kPointRecord - 1;
+
+double LargestExtent(const InputGrid& g) {
+  return std::max({g.hi[0] - g.lo[0], g.hi[1] - g.lo[1], g.hi[2] - g.lo[2]});
+}
+
+// The samples in one order whatever their ranks: by position, then value,
+// volume and sides (samples equal in all are interchangeable).
+void SortCanonically(schlieren::ScatteredSamples& s) {
+  std::vector<std::size_t> order(s.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  auto key = [&s](std::size_t i) {
+    return std::array<double, 8>{s.position[3 * i],   s.position[3 * i + 1], s.position[3 * i + 2],
+                                 s.value[i],          s.volume[i],           s.extent[3 * i],
+                                 s.extent[3 * i + 1], s.extent[3 * i + 2]};
+  };
+  std::sort(order.begin(), order.end(),
+            [&key](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  schlieren::ScatteredSamples sorted;
+  sorted.position.resize(s.position.size());
+  sorted.extent.resize(s.extent.size());
+  sorted.volume.resize(s.size());
+  sorted.value.resize(s.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    for (std::size_t a = 0; a < 3; ++a) {
+      sorted.position[3 * k + a] = s.position[3 * i + a];
+      sorted.extent[3 * k + a] = s.extent[3 * i + a];
+    }
+    sorted.volume[k] = s.volume[i];
+    sorted.value[k] = s.value[i];
+  }
+  s = std::move(sorted);
+}
+
+std::string NoVolumeMessage(const std::string& type, int leaves) {
+  return "the " + type + " holds no volumetric cells that are not blanked (" +
+         std::to_string(leaves) +
+         " dataset leaves, all surfaces, empty or hidden): give the volume "
+         "(for OpenFOAM, its internalMesh)";
+}
+
 } // namespace
 
 vtkDataSet* StructuredGrid(vtkDataObject* input) {
@@ -228,7 +308,7 @@ vtkDataSet* StructuredGrid(vtkDataObject* input) {
   if (!AMRProblem(input).empty()) return nullptr;
   vtkDataSet* sole = nullptr;
   int volumetric = 0;
-  ForEachLeaf(input, [&](vtkDataSet* ds, const std::string&) {
+  ForEachLeaf(input, [&](vtkDataSet* ds, const std::string&, unsigned) {
     if (HasVolumetricCells(ds)) {
       ++volumetric;
       sole = ds;
@@ -241,18 +321,18 @@ ScatteredInput::ScatteredInput(vtkDataObject* input, ArraySelection select,
                                const IndexSettings& settings)
     : Input(input), Select(std::move(select)), Settings(settings) {}
 
-schlieren::SampleGrid ScatteredInput::describe(double lengthScale) {
-  this->LengthScale = lengthScale;
+int ScatteredInput::FindLeaves() {
   this->Leaves.clear();
   const std::string amr = AMRProblem(this->Input);
   if (!amr.empty()) throw InvalidInput(amr);
   int leaves = 0;
-  ForEachLeaf(this->Input, [&](vtkDataSet* ds, const std::string& name) {
+  ForEachLeaf(this->Input, [&](vtkDataSet* ds, const std::string& name, unsigned id) {
     ++leaves;
     if (!HasVolumetricCells(ds)) return; // a surface: bends no light
     Leaf leaf;
     leaf.Data = ds;
     leaf.Name = name;
+    leaf.Id = double(id);
     try {
       leaf.Arrays = this->Select(ds, leaf.Cells);
     } catch (const InvalidInput& e) {
@@ -276,21 +356,19 @@ schlieren::SampleGrid ScatteredInput::describe(double lengthScale) {
     }
     if (leaf.Samples > 0) this->Leaves.push_back(std::move(leaf));
   });
-  const std::string type = this->Input ? this->Input->GetClassName() : "(none)";
-  if (this->Leaves.empty()) {
-    throw InvalidInput("the " + type + " holds no volumetric cells that are not blanked (" +
-                       std::to_string(leaves) +
-                       " dataset leaves, all surfaces, empty or hidden): give the volume "
-                       "(for OpenFOAM, its internalMesh)");
-  }
-  InputGrid& g = this->Grid;
-  g = InputGrid{};
+  return leaves;
+}
+
+namespace {
+
+// The bounds of `leaves` into lo, hi (dataset units).
+void LeafBounds(const std::vector<ScatteredInput::Leaf>& leaves, const std::string& type,
+                double lo[3], double hi[3]) {
   for (int a = 0; a < 3; ++a) {
-    g.lo[a] = INFINITY;
-    g.hi[a] = -INFINITY;
+    lo[a] = INFINITY;
+    hi[a] = -INFINITY;
   }
-  double samples = 0;
-  for (const Leaf& leaf : this->Leaves) {
+  for (const ScatteredInput::Leaf& leaf : leaves) {
     double b[6];
     leaf.Data->GetBounds(b);
     for (int a = 0; a < 3; ++a) {
@@ -298,22 +376,29 @@ schlieren::SampleGrid ScatteredInput::describe(double lengthScale) {
         throw InvalidInput((leaf.Name.empty() ? type : leaf.Name) +
                            ": a point has a non-finite coordinate");
       }
-      g.lo[a] = std::min(g.lo[a], b[2 * a]);
-      g.hi[a] = std::max(g.hi[a], b[2 * a + 1]);
+      lo[a] = std::min(lo[a], b[2 * a]);
+      hi[a] = std::max(hi[a], b[2 * a + 1]);
     }
-    samples += static_cast<double>(leaf.Samples);
   }
+}
+
+// The grid of bounds lo, hi holding `samples` samples in `leaves` volumetric leaves.
+schlieren::SampleGrid Described(InputGrid& g, const double lo[3], const double hi[3],
+                                double samples, std::size_t leaves, bool composite,
+                                const std::string& type, double lengthScale) {
+  g = InputGrid{};
   double volume = 1;
   for (int a = 0; a < 3; ++a) {
+    g.lo[a] = lo[a];
+    g.hi[a] = hi[a];
     g.centre[a] = 0.5 * (g.lo[a] + g.hi[a]);
     volume *= g.hi[a] - g.lo[a];
   }
   const double layer = std::cbrt(volume / samples);
   for (double& l : g.layer)
     l = layer > 0 ? layer : 1.0;
-  g.kind = this->Leaves.size() == 1 && !vtkCompositeDataSet::SafeDownCast(this->Input)
-               ? type
-               : type + " (" + std::to_string(this->Leaves.size()) + " volumetric leaves)";
+  g.kind = leaves == 1 && !composite ? type
+                                     : type + " (" + std::to_string(leaves) + " volumetric leaves)";
   schlieren::SampleGrid s;
   s.scattered = true;
   s.scatteredSamples = samples;
@@ -321,6 +406,22 @@ schlieren::SampleGrid ScatteredInput::describe(double lengthScale) {
   s.centre = {g.centre[0], g.centre[1], g.centre[2]};
   s.kind = g.kind;
   return s;
+}
+
+} // namespace
+
+schlieren::SampleGrid ScatteredInput::describe(double lengthScale) {
+  if (this->Whole.Done) return this->Whole.Description;
+  this->LengthScale = lengthScale;
+  const int leaves = this->FindLeaves();
+  const std::string type = this->Input ? this->Input->GetClassName() : "(none)";
+  if (this->Leaves.empty()) throw InvalidInput(NoVolumeMessage(type, leaves));
+  double lo[3], hi[3], samples = 0;
+  LeafBounds(this->Leaves, type, lo, hi);
+  for (const Leaf& leaf : this->Leaves)
+    samples += static_cast<double>(leaf.Samples);
+  return Described(this->Grid, lo, hi, samples, this->Leaves.size(),
+                   vtkCompositeDataSet::SafeDownCast(this->Input) != nullptr, type, lengthScale);
 }
 
 void ScatteredInput::slab(int, double*, bool) {
@@ -340,25 +441,13 @@ double ScatteredInput::valuesPerSample() const {
   return most;
 }
 
-schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
-  schlieren::ScatteredSamples s;
-  const double ls = this->LengthScale;
-  const double* centre = this->Grid.centre;
+void ScatteredInput::Records(std::vector<double>& records, std::vector<double>& points,
+                             std::string& warning) {
   auto cell = vtkSmartPointer<vtkGenericCell>::New();
   auto ids = vtkSmartPointer<vtkIdList>::New();
   auto tets = vtkSmartPointer<vtkPoints>::New();
-  auto add = [&](const double p[3], const double sides[3], double volume, double n) {
-    for (int a = 0; a < 3; ++a) {
-      s.position.push_back((p[a] - centre[a]) * ls);
-      s.extent.push_back(sides[a] * ls);
-    }
-    s.volume.push_back(volume * ls * ls * ls);
-    s.value.push_back(n);
-  };
-  std::map<std::array<long long, 3>, std::size_t> shared; // point samples by position
-  const double quantum =
-      1e-6 * std::max({this->Grid.hi[0] - this->Grid.lo[0], this->Grid.hi[1] - this->Grid.lo[1],
-                       this->Grid.hi[2] - this->Grid.lo[2]});
+  const double extent = LargestExtent(this->Grid);
+  const int volumeUnit = UnitExponent(extent, 3), sideUnit = UnitExponent(extent, 1);
   for (const Leaf& leaf : this->Leaves) {
     vtkDataSet* ds = leaf.Data;
     const vtkIdType tuples = leaf.Cells ? ds->GetNumberOfCells() : ds->GetNumberOfPoints();
@@ -376,98 +465,303 @@ schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
       for (vtkIdType c = 0; c < cells; ++c) {
         if (!leaf.Use[static_cast<std::size_t>(c)]) continue;
         const CellShape shape = SoundShape(ds, c, leaf.Name, cell, ids, tets);
-        add(shape.centroid, shape.sides, shape.volume, field.n[static_cast<std::size_t>(c)]);
+        records.insert(records.end(), shape.centroid, shape.centroid + 3);
+        records.insert(records.end(), shape.sides, shape.sides + 3);
+        records.push_back(shape.volume);
+        records.push_back(field.n[static_cast<std::size_t>(c)]);
       }
       continue;
     }
     // Point data: each used point stands for its share of the cells around it.
-    const std::size_t points = static_cast<std::size_t>(ds->GetNumberOfPoints());
-    std::vector<double> volume(points, 0.0), sides(3 * points, 0.0);
-    std::vector<int> around(points, 0);
+    const std::size_t count = static_cast<std::size_t>(ds->GetNumberOfPoints());
+    std::vector<Wide> volume(count, 0), sides(3 * count, 0);
+    std::vector<int> around(count, 0);
     for (vtkIdType c = 0; c < cells; ++c) {
       if (!leaf.Use[static_cast<std::size_t>(c)]) continue;
       const CellShape shape = SoundShape(ds, c, leaf.Name, cell, ids, tets);
       vtkIdList* corners = cell->GetPointIds();
       const vtkIdType k = corners->GetNumberOfIds();
+      const Wide share = Quantised(shape.volume / static_cast<double>(k), volumeUnit);
+      Wide side[3];
+      for (int a = 0; a < 3; ++a)
+        side[a] = Quantised(shape.sides[a], sideUnit);
       for (vtkIdType q = 0; q < k; ++q) {
         const std::size_t p = static_cast<std::size_t>(corners->GetId(q));
-        volume[p] += shape.volume / static_cast<double>(k);
+        volume[p] += share;
         for (int a = 0; a < 3; ++a)
-          sides[3 * p + static_cast<std::size_t>(a)] += shape.sides[a];
+          sides[3 * p + static_cast<std::size_t>(a)] += side[a];
         ++around[p];
       }
     }
-    for (std::size_t p = 0; p < points; ++p) {
+    for (std::size_t p = 0; p < count; ++p) {
       if (around[p] == 0) continue;
-      double x[3], mean[3];
+      double x[3];
       ds->GetPoint(static_cast<vtkIdType>(p), x);
-      for (int a = 0; a < 3; ++a)
-        mean[a] = sides[3 * p + static_cast<std::size_t>(a)] / around[p];
-      // A point that leaves share (their common face) is one sample, standing
-      // for the cells of both: counted twice it would weigh double there.
-      // (Positions to float precision of the data's size: leaves in float
-      // and in double points meet at the same face.)
-      const std::array<long long, 3> key{std::llround((x[0] - centre[0]) / quantum),
-                                         std::llround((x[1] - centre[1]) / quantum),
-                                         std::llround((x[2] - centre[2]) / quantum)};
-      const auto known = shared.find(key);
-      if (known != shared.end()) {
-        s.volume[known->second] += volume[p] * ls * ls * ls;
-        continue;
-      }
-      shared.emplace(key, s.size());
-      add(x, mean, volume[p], field.n[p]);
+      points.insert(points.end(), x, x + 3);
+      points.push_back(field.n[p]);
+      points.push_back(field.n[p]);
+      points.push_back(double(around[p]));
+      PutChunks(volume[p], points);
+      for (std::size_t a = 0; a < 3; ++a)
+        PutChunks(sides[3 * p + a], points);
+      points.push_back(leaf.Id);
     }
   }
+}
+
+schlieren::ScatteredSamples ScatteredInput::Canonical(const std::vector<double>& records,
+                                                      const std::vector<double>& points,
+                                                      double* perLeafSamples) const {
+  schlieren::ScatteredSamples s;
+  const double ls = this->LengthScale;
+  const double* centre = this->Grid.centre;
+  auto add = [&](const double p[3], const double sides[3], double volume, double n) {
+    for (int a = 0; a < 3; ++a) {
+      s.position.push_back((p[a] - centre[a]) * ls);
+      s.extent.push_back(sides[a] * ls);
+    }
+    s.volume.push_back(volume * ls * ls * ls);
+    s.value.push_back(n);
+  };
+  for (std::size_t r = 0; r + kCellRecord <= records.size(); r += kCellRecord) {
+    const double* c = &records[r];
+    add(c, c + 3, c[6], c[7]);
+  }
+  double samples = double(records.size() / kCellRecord);
+  // A point that cells on several ranks or leaves share (their common face)
+  // is one sample, standing for all its cells: counted twice it would weigh
+  // double there. (Positions to float precision of the data's size: leaves
+  // in float and in double points meet at the same face.)
+  const double quantum = 1e-6 * LargestExtent(this->Grid);
+  const std::size_t n = points.size() / kPointRecord;
+  std::vector<std::array<long long, 3>> keys(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t a = 0; a < 3; ++a)
+      keys[i][a] = std::llround((points[i * kPointRecord + a] - centre[a]) / quantum);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = i;
+  auto rank = [&](std::size_t i) {
+    const double* p = &points[i * kPointRecord];
+    return std::make_tuple(keys[i], p[kLeafAt], p[0], p[1], p[2]);
+  };
+  std::sort(order.begin(), order.end(),
+            [&rank](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
+  const double extent = LargestExtent(this->Grid);
+  const int volumeUnit = UnitExponent(extent, 3), sideUnit = UnitExponent(extent, 1);
+  for (std::size_t first = 0; first < n;) {
+    std::size_t last = first;
+    const double* lead = &points[order[first] * kPointRecord];
+    double x[3] = {lead[0], lead[1], lead[2]}, least = lead[3], most = lead[4], around = 0;
+    Wide volume = 0, sides[3] = {0, 0, 0};
+    double leaf = -1;
+    for (; last < n && keys[order[last]] == keys[order[first]]; ++last) {
+      const double* p = &points[order[last] * kPointRecord];
+      if (std::lexicographical_compare(p, p + 3, x, x + 3)) std::copy(p, p + 3, x);
+      least = std::min(least, p[3]);
+      most = std::max(most, p[4]);
+      around += p[5];
+      volume += Chunks(p + kVolumeAt);
+      for (std::size_t a = 0; a < 3; ++a)
+        sides[a] += Chunks(p + kSidesAt + kChunks * a);
+      if (p[kLeafAt] != leaf) samples += 1; // one sample per leaf, as describe counts
+      leaf = p[kLeafAt];
+    }
+    // Leaves that disagree at a shared point meet halfway.
+    const double value = least == most ? least : 0.5 * (least + most);
+    double mean[3];
+    for (std::size_t a = 0; a < 3; ++a)
+      mean[a] = Dequantised(sides[a], sideUnit) / around;
+    add(x, mean, Dequantised(volume, volumeUnit), value);
+    first = last;
+  }
+  if (perLeafSamples) *perLeafSamples = samples;
+  // NaN values are named first (validate): they have no place in an order.
+  s.validate();
+  SortCanonically(s);
   return s;
 }
 
-std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& lattice,
-                                                  std::string& warning) {
+schlieren::ScatteredSamples ScatteredInput::scattered(std::string& warning) {
+  if (this->Whole.Done) {
+    warning = this->Whole.SamplesWarning;
+    return std::move(this->Whole.Samples);
+  }
+  std::vector<double> records, points;
+  this->Records(records, points, warning);
+  return this->Canonical(records, points, nullptr);
+}
+
+std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
+                                                   const schlieren::UniformGrid& lattice) const {
   const std::size_t nodes = lattice.sampleCount();
-  std::vector<std::uint8_t> covered(nodes, 0), twice(nodes, 0);
+  std::vector<std::uint8_t> covered(nodes, 0);
   const double ls = this->LengthScale;
   const double* centre = this->Grid.centre;
   const double step = std::min({lattice.spacing.x, lattice.spacing.y, lattice.spacing.z}) / ls;
   const double tolerance = 1e-6 * step, slack = 1e-4 * step;
   const schlieren::Lattice index(lattice.dims);
-  for (const Leaf& leaf : this->Leaves) {
-    auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-    locator->SetDataSet(leaf.Data);
-    locator->BuildLocator();
-    const int maxPoints = std::max(8, leaf.Data->GetMaxCellSize());
-    double box[6];
-    leaf.Data->GetBounds(box);
-    vtkSMPThreadLocalObject<vtkGenericCell> cells;
-    vtkSMPTools::For(0, static_cast<vtkIdType>(nodes), [&](vtkIdType begin, vtkIdType end) {
-      vtkGenericCell* cell = cells.Local();
-      std::vector<double> weights(static_cast<std::size_t>(maxPoints));
-      for (vtkIdType q = begin; q < end; ++q) {
-        const auto ijk = index.ijk(static_cast<std::size_t>(q));
-        const schlieren::Vec3 p =
-            lattice.worldFromIndex({double(ijk[0]), double(ijk[1]), double(ijk[2])});
-        // Nodes on a leaf's faces lie off them by round-off (float points,
-        // the lattice's own spacing): moved onto them, or the locator, which
-        // looks only inside the leaf's bounds, would miss them.
-        double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
-        for (int a = 0; a < 3; ++a) {
-          if (x[a] < box[2 * a] && x[a] > box[2 * a] - slack) x[a] = box[2 * a];
-          if (x[a] > box[2 * a + 1] && x[a] < box[2 * a + 1] + slack) x[a] = box[2 * a + 1];
-        }
-        int sub;
-        double pcoords[3];
-        const vtkIdType c =
-            locator->FindCell(x, tolerance * tolerance, cell, sub, pcoords, weights.data());
-        if (c >= 0 && leaf.Use[static_cast<std::size_t>(c)]) {
-          std::uint8_t& seen = covered[static_cast<std::size_t>(q)];
-          if (seen) twice[static_cast<std::size_t>(q)] = 1;
-          seen = 1;
-        }
+  auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+  locator->SetDataSet(leaf.Data);
+  locator->BuildLocator();
+  const int maxPoints = std::max(8, leaf.Data->GetMaxCellSize());
+  double box[6];
+  leaf.Data->GetBounds(box);
+  vtkSMPThreadLocalObject<vtkGenericCell> cells;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(nodes), [&](vtkIdType begin, vtkIdType end) {
+    vtkGenericCell* cell = cells.Local();
+    std::vector<double> weights(static_cast<std::size_t>(maxPoints));
+    for (vtkIdType q = begin; q < end; ++q) {
+      const auto ijk = index.ijk(static_cast<std::size_t>(q));
+      const schlieren::Vec3 p =
+          lattice.worldFromIndex({double(ijk[0]), double(ijk[1]), double(ijk[2])});
+      // Nodes on a leaf's faces lie off them by round-off (float points,
+      // the lattice's own spacing): moved onto them, or the locator, which
+      // looks only inside the leaf's bounds, would miss them.
+      double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
+      for (int a = 0; a < 3; ++a) {
+        if (x[a] < box[2 * a] && x[a] > box[2 * a] - slack) x[a] = box[2 * a];
+        if (x[a] > box[2 * a + 1] && x[a] < box[2 * a + 1] + slack) x[a] = box[2 * a + 1];
       }
-    });
-  }
-  warning = OverlapWarning(index, twice);
+      int sub;
+      double pcoords[3];
+      const vtkIdType c =
+          locator->FindCell(x, tolerance * tolerance, cell, sub, pcoords, weights.data());
+      if (c >= 0 && leaf.Use[static_cast<std::size_t>(c)]) {
+        covered[static_cast<std::size_t>(q)] = 1;
+      }
+    }
+  });
   return covered;
+}
+
+std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& lattice,
+                                                  std::string& warning) {
+  if (this->Whole.Done) {
+    const schlieren::UniformGrid& g = this->Whole.Lattice;
+    bool same = g.dims == lattice.dims;
+    for (int a = 0; a < 3; ++a)
+      same = same && g.origin[a] == lattice.origin[a] && g.spacing[a] == lattice.spacing[a];
+    if (!same) {
+      throw InvalidInput("the gathered samples' lattice differs from the render's: render on one "
+                         "rank and report the input");
+    }
+    warning = this->Whole.CoverWarning;
+    return std::move(this->Whole.Covered);
+  }
+  const std::size_t nodes = lattice.sampleCount();
+  std::vector<std::uint8_t> covered(nodes, 0), twice(nodes, 0);
+  for (const Leaf& leaf : this->Leaves) {
+    const std::vector<std::uint8_t> mine = this->Coverage(leaf, lattice);
+    for (std::size_t q = 0; q < nodes; ++q) {
+      if (!mine[q]) continue;
+      if (covered[q]) twice[q] = 1;
+      covered[q] = 1;
+    }
+  }
+  warning = OverlapWarning(schlieren::Lattice(lattice.dims), twice);
+  return covered;
+}
+
+void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene& scene) {
+  const bool root = exchange.rank() == 0;
+  this->LengthScale = scene.lengthScale;
+  this->SentSamples = this->SentBytes = 0;
+  const std::string type = this->Input ? this->Input->GetClassName() : "(none)";
+  // This rank's leaves and bounds.
+  std::string problem;
+  int leaves = 0;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  try {
+    leaves = this->FindLeaves();
+    LeafBounds(this->Leaves, type, lo, hi);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  // The whole input's bounds and leaves, as one rank holding it sees them.
+  std::vector<double> mine{-lo[0], -lo[1], -lo[2], hi[0], hi[1], hi[2]};
+  const std::vector<double> bounds = exchange.allMax(mine);
+  std::vector<double> ids;
+  for (const Leaf& leaf : this->Leaves)
+    ids.push_back(leaf.Id);
+  const std::vector<double> counts = exchange.allGather({double(ids.size()), double(leaves)});
+  std::vector<std::size_t> lengths;
+  double datasetLeaves = 0;
+  for (std::size_t r = 0; r + 1 < counts.size(); r += 2) {
+    lengths.push_back(std::size_t(counts[r]));
+    datasetLeaves = std::max(datasetLeaves, counts[r + 1]);
+  }
+  std::vector<double> leafIds = exchange.allGatherV(ids, lengths);
+  std::sort(leafIds.begin(), leafIds.end());
+  leafIds.erase(std::unique(leafIds.begin(), leafIds.end()), leafIds.end());
+  if (leafIds.empty()) throw InvalidInput(NoVolumeMessage(type, int(datasetLeaves)));
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = -bounds[std::size_t(a)];
+    hi[a] = bounds[std::size_t(a) + 3];
+  }
+  const bool composite = vtkCompositeDataSet::SafeDownCast(this->Input) != nullptr;
+  // Bounds first: the samples' positions and units refer to them.
+  Described(this->Grid, lo, hi, 1.0, leafIds.size(), composite, type, scene.lengthScale);
+  std::vector<double> records, points;
+  std::string warning;
+  try {
+    this->Records(records, points, warning);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  this->SentSamples = double(records.size() / kCellRecord + points.size() / kPointRecord);
+  this->SentBytes = 8.0 * double(records.size() + points.size());
+  std::vector<double> allRecords = exchange.gatherV(0, records);
+  records = {};
+  std::vector<double> allPoints = exchange.gatherV(0, points);
+  points = {};
+  // Rank 0: the whole input's samples and the lattice's spacing.
+  double spacing = 0;
+  try {
+    if (root) {
+      double samples = 0;
+      this->Whole.Samples = this->Canonical(allRecords, allPoints, &samples);
+      this->Whole.Description = Described(this->Grid, lo, hi, samples, leafIds.size(), composite,
+                                          type, scene.lengthScale);
+      this->Whole.SamplesWarning = warning;
+      spacing = scene.medium.reconstruction.spacing > 0
+                    ? scene.medium.reconstruction.spacing * scene.lengthScale
+                    : schlieren::typicalSampleSpacing(this->Whole.Samples);
+      schlieren::reconstructionLattice(this->Whole.Description.bounds, spacing);
+    }
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  allRecords = {};
+  allPoints = {};
+  Agree(exchange, problem);
+  spacing = exchange.allMax({spacing})[0];
+  // Every rank's coverage of the lattice, leaf by leaf (a leaf's cells may
+  // lie on several ranks; two leaves holding a node overlap).
+  const schlieren::UniformGrid lattice = schlieren::reconstructionLattice(
+      BoxFromCentre(lo, hi, this->Grid.centre, scene.lengthScale), spacing);
+  const std::size_t nodes = lattice.sampleCount();
+  std::vector<std::uint8_t> covered(root ? nodes : 0, 0), twice(root ? nodes : 0, 0);
+  for (const double id : leafIds) {
+    std::vector<std::uint8_t> part(nodes, 0);
+    for (const Leaf& leaf : this->Leaves)
+      if (leaf.Id == id) part = this->Coverage(leaf, lattice);
+    this->SentBytes += double(nodes);
+    const std::vector<std::uint8_t> whole = exchange.maxOnRoot(0, part);
+    for (std::size_t q = 0; q < whole.size(); ++q) {
+      if (!whole[q]) continue;
+      if (covered[q]) twice[q] = 1;
+      covered[q] = 1;
+    }
+  }
+  if (root) {
+    this->Whole.Lattice = lattice;
+    this->Whole.Covered = std::move(covered);
+    this->Whole.CoverWarning = OverlapWarning(schlieren::Lattice(lattice.dims), twice);
+    this->Whole.Done = true;
+  }
 }
 
 } // namespace schlierenvtk

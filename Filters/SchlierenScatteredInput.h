@@ -6,7 +6,12 @@
 // ScatteredFit.h). Surface leaves (boundary patches) bend no light and are
 // left out; blanked cells (vtkGhostType hidden, duplicate or refined cells,
 // the last an AMR level's that a finer level covers; hidden points, a PLOT3D
-// IBlank of 0) take no part. Internal to the filter.
+// IBlank of 0) take no part. Over several ranks, each holding its own cells,
+// Gather brings the whole input's samples to rank 0, which renders the film
+// one rank holding everything renders: the samples are put in one canonical
+// order (by position, then value), and a point that cells on several ranks
+// share sums their parts exactly. Internal to the filter.
+#include "SchlierenDistributed.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 
@@ -45,8 +50,20 @@ public:
   std::vector<std::uint8_t> covered(const schlieren::UniformGrid& lattice,
                                     std::string& warning) override;
 
+  // Collective over the ranks, each holding its own cells (any may hold
+  // none): the ranks agree on the whole input's bounds, rank 0 receives every
+  // rank's samples and the lattice's coverage and then renders as one rank
+  // holding the whole input would. Throws the first failing rank's error on
+  // every rank.
+  void Gather(ControllerExchange& exchange, const schlieren::Scene& scene);
+  bool Gathered() const { return this->Whole.Done; }
+
   // Where the outputs lie, in dataset units (bounds, centre, layer).
   InputGrid Grid;
+
+  // What this rank gave in Gather: its samples (cells, or points before
+  // those the ranks share are merged) and the bytes it sent.
+  double SentSamples = 0, SentBytes = 0;
 
   struct Leaf {
     vtkSmartPointer<vtkDataSet> Data;
@@ -55,9 +72,31 @@ public:
     bool Cells = true;       // the arrays are cell data
     std::vector<char> Use;   // per cell: volumetric and not blanked
     std::size_t Samples = 0; // cells used (cell data) or their points (point data)
+    double Id = 0;           // the leaf's flat index in the composite: the same on every rank
   };
 
 private:
+  // The leaves of this rank's input; the number of dataset leaves.
+  int FindLeaves();
+  // This rank's samples as records (SchlierenScatteredInput.cxx).
+  void Records(std::vector<double>& cells, std::vector<double>& points, std::string& warning);
+  // The samples, in canonical order, from every rank's records.
+  schlieren::ScatteredSamples Canonical(const std::vector<double>& cells,
+                                        const std::vector<double>& points,
+                                        double* perLeafSamples) const;
+  // Per node of `lattice`: 1 where a used cell of `leaf` holds it.
+  std::vector<std::uint8_t> Coverage(const Leaf& leaf, const schlieren::UniformGrid& lattice) const;
+
+  // Rank 0's share after Gather.
+  struct WholeInput {
+    bool Done = false;
+    schlieren::SampleGrid Description;
+    schlieren::ScatteredSamples Samples;
+    schlieren::UniformGrid Lattice;
+    std::vector<std::uint8_t> Covered;
+    std::string SamplesWarning, CoverWarning;
+  } Whole;
+
   vtkDataObject* Input;
   ArraySelection Select;
   const IndexSettings& Settings;

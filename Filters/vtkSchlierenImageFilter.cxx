@@ -20,6 +20,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationExecutivePortVectorKey.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -450,6 +451,12 @@ int vtkSchlierenImageFilter::RequestUpdateExtent(vtkInformation* vtkNotUsed(requ
   // Over several ranks each asks for its piece and ghosts; else the whole
   // volume as one piece (SchlierenDistributed.h).
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  // Unstructured or composite input: each rank its own piece of the cells,
+  // gathered in RequestData.
+  if (schlierenvtk::SplitsScattered(outputVector->GetInformationObject(0), inInfo)) {
+    schlierenvtk::RequestScatteredPiece(outputVector->GetInformationObject(0), inInfo);
+    return 1;
+  }
   std::string reason;
   schlierenvtk::RequestPiece(inInfo,
                              schlierenvtk::PlanPieces(outputVector->GetInformationObject(0), inInfo,
@@ -499,6 +506,12 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   std::string reason, resized;
   const schlieren::Scene scene = this->Internal->Sizer.SceneToRender(
       this->Internal->Scene, filmInfo, inputObject, this->Superclass::GetMTime(), resized);
+  if (schlierenvtk::SplitsScattered(filmInfo, inInfo)) {
+    this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
+    return this->RequestScatteredPieces(inputObject, scene, outputVector, film, map)
+               ? 1
+               : this->Refused();
+  }
   const schlierenvtk::Pieces pieces = schlierenvtk::PlanPieces(filmInfo, inInfo, scene, reason);
   if (pieces.Distributed()) {
     this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
@@ -625,6 +638,60 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
                                    pieces, problem, film, map);
       });
   return rendered;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSchlierenImageFilter::RequestScatteredPieces(vtkDataObject* input,
+                                                     const schlieren::Scene& scene,
+                                                     vtkInformationVector* outputVector,
+                                                     vtkImageData* film, vtkImageData* map) {
+  schlierenvtk::StandForWholeImage(outputVector, film, map);
+  return schlierenvtk::RenderReportingErrors(this, kOutOfMemoryOnRanks, film, map, [&] {
+    // A composite of one structured grid is traced as that grid: on rank 0
+    // alone when no other rank holds a volume (a multiblock reader hands a
+    // block to one piece); the ranks agree on which.
+    vtkDataSet* sole = schlierenvtk::StructuredGrid(input);
+    vtkIdType held = 0;
+    if (auto* ds = vtkDataSet::SafeDownCast(input)) {
+      held = ds->GetNumberOfCells();
+    } else if (auto* composite = vtkCompositeDataSet::SafeDownCast(input)) {
+      held = composite->GetNumberOfCells();
+    }
+    // Per rank: 2 a grid traced as it is, 1 other cells, 0 none.
+    schlierenvtk::ControllerExchange exchange(vtkMultiProcessController::GetGlobalController());
+    const std::vector<double> kinds = exchange.allGather({sole ? 2.0 : held > 0 ? 1.0 : 0.0});
+    int grids = 0, others = 0;
+    for (double k : kinds) {
+      grids += k == 2 ? 1 : 0;
+      others += k == 1 ? 1 : 0;
+    }
+    if (grids > 0 && others == 0) {
+      if (grids > 1 || kinds[0] != 2) {
+        throw InvalidInput("the composite's structured grid is split over the ranks (" +
+                           std::to_string(grids) +
+                           " hold a part): give it whole, or as a vtkImageData, which is "
+                           "traced distributed");
+      }
+      if (exchange.rank() == 0) {
+        schlierenvtk::CheckGridType(sole);
+        Arrays arrays;
+        this->SelectArrays(sole, arrays);
+        schlierenvtk::Render(this, scene, sole, arrays,
+                             arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, film,
+                             map);
+      }
+      return;
+    }
+    schlierenvtk::RenderScatteredOnRanks(
+        this, scene, input,
+        [this](vtkDataSet* leaf, bool& cells) {
+          Arrays arrays;
+          this->SelectArrays(leaf, arrays);
+          cells = arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+          return static_cast<schlierenvtk::IndexArrays>(arrays);
+        },
+        film, map);
+  });
 }
 
 //------------------------------------------------------------------------------

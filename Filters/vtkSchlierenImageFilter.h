@@ -149,6 +149,9 @@
 
 class vtkDataSet;
 class vtkImageData;
+namespace schlieren {
+struct Scene;
+}
 namespace schlierenvtk {
 struct Pieces;
 }
@@ -927,6 +930,11 @@ private:
 
   // RequestData's route over several ranks (SchlierenRenderPieces.h): true
   // when rendered, false after an error.
+  // An unstructured or composite input split over the ranks: its samples
+  // gathered on rank 0, which renders (SchlierenRenderPieces.h).
+  bool RequestScatteredPieces(vtkDataObject* input, const schlieren::Scene& scene,
+                              vtkInformationVector* outputVector, vtkImageData* film,
+                              vtkImageData* map);
   bool RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlierenvtk::Pieces& pieces,
                      vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
 
