@@ -109,6 +109,8 @@ void RequestScatteredPiece(vtkInformation* outInfo, vtkInformation* inInfo) {
     int whole[6];
     inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
     inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
+  } else {
+    inInfo->Remove(SDDP::UPDATE_EXTENT());
   }
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()));
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()));
@@ -119,10 +121,15 @@ void RequestPiece(vtkInformation* inInfo, const Pieces& pieces) {
   if (!pieces.Distributed()) {
     // Every ray may cross the whole volume: ask for all of it, as one piece
     // (piece-based readers would otherwise split it between ranks).
+    // With no whole extent (a composite) the film's extent, which the
+    // pipeline copies upstream by default, would reach structured sources
+    // behind it: no extent is asked for.
     if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
       int whole[6];
       inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
       inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
+    } else {
+      inInfo->Remove(SDDP::UPDATE_EXTENT());
     }
     inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
     inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);

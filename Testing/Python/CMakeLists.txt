@@ -46,6 +46,25 @@ foreach(ranks 2 3 4)
     FIXTURES_REQUIRED schlieren_distributed)
 endforeach()
 
+# Unstructured and composite inputs split over ranks (RedistributeDataSet, a
+# one-piece file, a decomposed OpenFOAM case): the 1-rank films first, then
+# 2, 3 and 4 ranks must give them to the bit.
+set(scattered_dir "${CMAKE_CURRENT_BINARY_DIR}/ScatteredOnRanks")
+set(scattered_script "${script_dir}/TestScatteredOnRanks.py")
+add_test(NAME Python.ScatteredReference
+  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+          "${scattered_script}" "${plugin}" "${scattered_dir}" write)
+set_tests_properties(Python.ScatteredReference PROPERTIES TIMEOUT 300 LABELS Python
+  FIXTURES_SETUP schlieren_scattered)
+foreach(ranks 2 3 4)
+  add_test(NAME Python.Scattered${ranks}Ranks
+    COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+            "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+            "${scattered_script}" "${plugin}" "${scattered_dir}" compare)
+  set_tests_properties(Python.Scattered${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
+    FIXTURES_REQUIRED schlieren_scattered)
+endforeach()
+
 # Resample To Image on 2 ranks serves its own split: every rank stops, naming why.
 add_test(NAME Python.ResampleOnRanks
   COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2

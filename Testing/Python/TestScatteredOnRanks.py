@@ -1,0 +1,186 @@
+"""pvbatch test: unstructured and composite inputs whose cells are split over
+MPI ranks (RedistributeDataSet, a one-piece file, a decomposed OpenFOAM
+case) give the film one rank holding the whole input gives, to the bit.
+
+    pvbatch TestScatteredOnRanks.py <Schlieren.so> <work-dir> write
+    mpiexec -n N pvbatch TestScatteredOnRanks.py <Schlieren.so> <work-dir> compare
+
+`write` (one rank) saves the inputs that are files and the 1-rank films;
+`compare` renders them on N ranks, each holding only its own cells, and
+compares bit for bit. Rank 0 holds the film and, in its field data
+"ScatteredGather", every rank's samples sent: the cells must really be
+split. A NaN density in some rank's cells stops every rank with the
+message. Fails by raising: a sys.exit() on one rank would leave the others
+waiting.
+"""
+
+import os
+import sys
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import solver_samples as samples  # noqa: E402
+
+plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+rank = vtkMultiProcessController.GetGlobalController().GetLocalProcessId()
+print("ranks: %d, mode: %s" % (ranks, mode))
+LoadPlugin(plugin, remote=True, ns=globals())
+
+SINGLE = os.path.join(work, "tetra_wavelet.vtu")
+FOAM = os.path.join(work, "stepFoamDecomposed")
+RHO = "1.2+RTData*1e-3"
+
+
+def wavelet(function=RHO, cells=False):
+    """The Wavelet on 17^3 points, its density as asked, as tetrahedra."""
+    source = Wavelet(WholeExtent=[0, 16] * 3)
+    density = Calculator(Input=source, ResultArrayName="rho", Function=function)
+    density.ReplaceInvalidResults = 0  # a NaN stays one
+    if cells:
+        density = PointDatatoCellData(Input=density)
+    return Tetrahedralize(Input=density)
+
+
+def tetrahedra():
+    """The tetrahedra as one file: the same cells on any number of ranks
+    (Tetrahedralize cuts each rank's piece of the Wavelet by its own
+    parity)."""
+    return XMLUnstructuredGridReader(FileName=[SINGLE])
+
+
+def redistributed(cells=False):
+    split = RedistributeDataSet(Input=tetrahedra())
+    return PointDatatoCellData(Input=split) if cells else split
+
+
+def two_blocks():
+    """A multiblock of two unstructured blocks (the tetrahedra either side of
+    x = 8.5, sharing their faces there), each split over the ranks."""
+    blocks = []
+    for invert in (1, 0):
+        half = Clip(Input=tetrahedra(), ClipType="Plane", Crinkleclip=1, Invert=invert)
+        half.ClipType.Origin = [8.5, 0, 0]
+        half.ClipType.Normal = [1, 0, 0]
+        blocks.append(RedistributeDataSet(Input=half))
+    return GroupDatasets(Input=blocks)
+
+
+def openfoam():
+    reader = OpenFOAMReader(FileName=os.path.join(FOAM, "stepFoamDecomposed.foam"),
+                            CaseType="Decomposed Case")
+    reader.MeshRegions = ["internalMesh"]
+    reader.CellArrays = ["rho"]
+    reader.UpdatePipeline(0.5)
+    return reader
+
+
+# name: (source, density array, whether several ranks must send samples)
+CASES = {
+    "tetra_points": (lambda: redistributed(), ["POINTS", "rho"], True),
+    "tetra_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True),
+    "two_blocks": (two_blocks, ["POINTS", "rho"], True),
+    "empty_ranks": (tetrahedra, ["POINTS", "rho"], False),
+    "openfoam": (openfoam, ["CELLS", "rho"], True),
+}
+
+
+def render(name):
+    make, density, split = CASES[name]
+    source = make()
+    img = SchlierenImage(Input=source)
+    img.Density = density
+    img.ImageResolution = [40, 32]
+    if name == "openfoam":
+        img.ScreenDistance = 0.5
+        UpdatePipeline(time=0.5, proxy=img)
+    else:
+        img.UpdatePipeline()
+    data = servermanager.Fetch(img, 0)
+    values = data.GetPointData().GetArray("Irradiance")
+    if values is None:
+        raise RuntimeError("%s: no Irradiance on rank 0" % name)
+    gathered = data.GetFieldData().GetArray("ScatteredGather")
+    sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 2) if gathered is not None
+            else np.zeros((0, 2)))
+    others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
+    Delete(img)
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, others
+
+
+if mode == "write":
+    os.makedirs(work, exist_ok=True)
+    tets = wavelet()
+    SaveData(SINGLE, proxy=tets, DataMode="Binary")
+    samples.write_openfoam(FOAM, (24, 12, 1), [("0.5", 0.6)], processors=2)
+
+problems = []
+films = {}
+for name in CASES:
+    film, sent, others = render(name)
+    films[name] = film
+    line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
+    if mode == "compare":
+        ref = np.load(os.path.join(work, "scattered_reference.npz"))[name]
+        difference = float(np.max(np.abs(film - ref)))
+        off = int(np.count_nonzero(film != ref))
+        line += ", largest difference from 1 rank %.3g (%d of %d pixels differ, RMS %.2g)" % (
+            difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
+        if difference != 0:
+            problems.append("%s: the %d-rank film differs from the 1-rank film by %g in %d pixels"
+                            % (name, ranks, difference, off))
+        if sent.shape[0] != ranks:
+            problems.append("%s: ScatteredGather has %d rows for %d ranks"
+                            % (name, sent.shape[0], ranks))
+        else:
+            line += "; samples sent per rank %s, bytes %d" % (
+                "/".join(str(int(s)) for s in sent[:, 0]), int(sent[:, 1].sum()))
+            senders = int(np.count_nonzero(sent[:, 0] > 0))
+            if CASES[name][2] and senders < 2:
+                problems.append("%s: the cells are not split (%d rank(s) sent samples)"
+                                % (name, senders))
+            if name == "empty_ranks" and senders != 1:
+                problems.append("empty_ranks: %d ranks hold cells, expected rank 0 alone" % senders)
+        if any(others):
+            problems.append("%s: a rank other than 0 has a film" % name)
+    print(line)
+
+if mode == "write":
+    np.savez(os.path.join(work, "scattered_reference.npz"), **films)
+else:
+    # A NaN density at the points x > 13 (on whichever ranks hold them):
+    # every rank stops with the message, every film empty.
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        errors.append(str(message))
+
+    print("(errors about a density that is not a number are expected next)")
+    bad = RedistributeDataSet(Input=wavelet(RHO + "+1e-9*sqrt(13-coordsX)"))
+    img = SchlierenImage(Input=bad)
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [16, 16]
+    tag = img.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    img.UpdatePipeline()
+    img.GetClientSideObject().RemoveObserver(tag)
+    mine = img.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
+    said = " ".join(errors)
+    named = "rho" in said
+    flags = vtkMultiProcessController.GetGlobalController()
+    print("rank %d: %d error(s), film points %d, density named: %s" % (rank, len(errors), mine,
+                                                                      named))
+    if not named or mine != 0:
+        problems.append("rank %d: the NaN density did not stop it with its message (%r)"
+                        % (rank, said[:300]))
+if problems:
+    raise RuntimeError("; ".join(problems))
+print("every film on %d rank(s) is the 1-rank film" % ranks if mode == "compare"
+      else "wrote the 1-rank films")
