@@ -181,7 +181,7 @@ int score(const std::string& gridFile, const std::string& funcFile, const Bump& 
 
 template <class M>
 void render(const M& medium, double cell, int pixels, Accuracy preset, double stepCells,
-            const Bump& b, double buildSeconds) {
+            double longestCells, const Bump& b, double buildSeconds) {
   ShadowgraphConfig c;
   c.axis = 1; // along +y: image u = z, v = x
   c.width = c.height = pixels;
@@ -191,6 +191,9 @@ void render(const M& medium, double cell, int pixels, Accuracy preset, double st
   c.sourceMap = true;
   applyAccuracy(preset, cell, c);
   if (stepCells > 0) c.trace.stepSize = stepCells * cell;
+  if (longestCells >= 0) c.trace.longestStep = longestCells * cell;
+  if (c.trace.longestStep > 0 && c.trace.longestStep < c.trace.stepSize)
+    c.trace.longestStep = c.trace.stepSize;
   const std::clock_t t0 = std::clock();
   const ShadowgraphImage img = renderShadowgraph(medium, c);
   const double seconds = double(std::clock() - t0) / CLOCKS_PER_SEC;
@@ -214,30 +217,33 @@ void render(const M& medium, double cell, int pixels, Accuracy preset, double st
   s.print(b);
 }
 
-// presetSpec: Draft, Standard or Reference, optionally ",C": the first and
-// largest step C cells instead of the preset's 2.
+// presetSpec: Draft, Standard or Reference, optionally ",C": the first step
+// (and the largest where the medium has no step bounds) C cells instead of
+// the preset's, then ",L": the largest step where the bricks allow, L cells
+// (0: C caps every step).
 int ours(int points, int pixels, const Bump& b, const std::string& presetSpec, bool exact) {
   const bench::GaussianScene g = scene(points, b);
   const UniformGrid grid = g.grid();
   const double cell = grid.spacing.x;
   const std::string presetName = presetSpec.substr(0, presetSpec.find(','));
-  const double stepCells = presetName.size() < presetSpec.size()
-                               ? std::stod(presetSpec.substr(presetName.size() + 1))
-                               : 0.0;
+  double stepCells = 0, longestCells = -1;
+  if (presetName.size() < presetSpec.size())
+    std::sscanf(presetSpec.c_str() + presetName.size() + 1, "%lf,%lf", &stepCells, &longestCells);
   const Accuracy preset = presetName == "Reference"  ? Accuracy::Reference
                           : presetName == "Standard" ? Accuracy::Standard
                                                      : Accuracy::Draft;
   std::printf("%d^3 points (cell %.4g m), %d^2 pixels, preset %s, %s\n", points, cell, pixels,
               presetSpec.c_str(), exact ? "exact analytic medium" : "float spline medium");
   if (exact) {
-    render(g.exact(), cell, pixels, preset, stepCells, b, 0.0);
+    render(g.exact(), cell, pixels, preset, stepCells, longestCells, b, 0.0);
     return 0;
   }
   const std::clock_t t0 = std::clock();
   const std::vector<double> n = g.samples();
   const SplineMedium<float> medium(grid, n.data(), n.size(), 1.0, GradientMethod::SplineDerivative,
                                    {1, false, 64});
-  render(medium, cell, pixels, preset, stepCells, b, double(std::clock() - t0) / CLOCKS_PER_SEC);
+  render(medium, cell, pixels, preset, stepCells, longestCells, b,
+         double(std::clock() - t0) / CLOCKS_PER_SEC);
   return 0;
 }
 

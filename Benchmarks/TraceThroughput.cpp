@@ -7,6 +7,7 @@
 
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/TraceBatch.h"
+#include "schlieren/scene/Accuracy.h"
 
 #include <benchmark/benchmark.h>
 
@@ -79,6 +80,34 @@ void BM_TraceSplineMedium(benchmark::State& state) {
       ", " + std::to_string(threads) + " thread(s)");
 }
 
+// The presets' adaptive trace (Accuracy.h) on the same scene: steps per ray
+// and per second. Arguments: grid size N, preset (0 Draft, 1 Standard, 2
+// Reference), longest step (1: the preset's, 0: the first step caps all).
+void BM_TracePreset(benchmark::State& state) {
+  const int N = int(state.range(0));
+  const AccuracyPreset& p = kAccuracyPresets[state.range(1)];
+  const SplineMedium<float>& m = medium(N, GradientMethod::SplineDerivative);
+  TraceSettings ts;
+  ts.tolerance = p.tolerance;
+  ts.stepSize = p.stepCells / (N - 1);
+  ts.longestStep = state.range(2) ? p.longestCells / (N - 1) : 0.0;
+  const RayBatch start = sceneRays();
+  std::uint64_t steps = 0, traces = 0;
+  for (auto _ : state) {
+    RayBatch rays = start;
+    steps += traceBatch(m, ts, rays, {1, false, 16}).steps;
+    ++traces;
+    benchmark::DoNotOptimize(rays.x.data());
+  }
+  state.SetItemsProcessed(std::int64_t(steps));
+  state.counters["steps_per_ray"] = double(steps) / double(traces * start.size());
+  state.counters["rays_per_s"] =
+      benchmark::Counter(double(traces * start.size()), benchmark::Counter::kIsRate);
+  const char* names[] = {"Draft", "Standard", "Reference"};
+  state.SetLabel(std::string(names[state.range(1)]) +
+                 (state.range(2) ? ", longest step the preset's" : ", first step caps all"));
+}
+
 void BM_TraceNaiveScalar(benchmark::State& state) {
   const int N = int(state.range(0));
   const UniformGrid g = sceneGrid(N);
@@ -104,6 +133,10 @@ BENCHMARK(BM_TraceSplineMedium)
     ->ArgsProduct({{128, 256}, {0, 1}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
+    ->MinTime(1.0);
+BENCHMARK(BM_TracePreset)
+    ->ArgsProduct({{128}, {0, 1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 BENCHMARK(BM_TraceNaiveScalar)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 

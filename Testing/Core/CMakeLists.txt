@@ -28,6 +28,7 @@ add_executable(schlieren_core_tests
   SourceMapTest.cpp
   SpectralTest.cpp
   SplineMediumTest.cpp
+  StepBoundsTest.cpp
   TraceBatchTest.cpp
   ValidMaskTest.cpp
   WindowTest.cpp

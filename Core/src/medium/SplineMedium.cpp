@@ -202,7 +202,7 @@ void SplineMedium<Scalar>::placeInWhole(const UniformGrid& whole,
 
 template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells, double tolerance) {
   quiet_.clear();
-  if (!(tolerance > 0.0)) return;
+  stepBound_.clear();
   if (brickCells < 1) throw InvalidInput("quiet-map brick size must be at least 1 cell");
   for (int a = 0; a < 3; ++a)
     if (shift_[a] % brickCells != 0)
@@ -210,11 +210,13 @@ template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells,
   brick_ = double(brickCells);
   for (int a = 0; a < 3; ++a)
     brickShift_[a] = shift_[a] / brickCells;
-  const int channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
   long bricks[3];
   for (int a = 0; a < 3; ++a)
     bricks[a] = long(std::ceil((hi_[a] - lo_) / brick_));
   bricks_ = Lattice(bricks);
+  buildStepBounds();
+  if (!(tolerance > 0.0)) return;
+  const int channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
   quiet_.assign(bricks_.count(), 0);
   // Gradient channels are in 1/m: compare them per index step, like n.
   const double scale[4] = {1.0, grid_.spacing.x, grid_.spacing.y, grid_.spacing.z};
@@ -248,6 +250,74 @@ template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells,
       }
   // Nothing to skip: drop the map, so the trace loop does not look it up per step.
   if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
+}
+
+template <class Scalar> void SplineMedium<Scalar>::buildStepBounds() {
+  if (method_ != GradientMethod::SplineDerivative || bricks_.count() == 0) return;
+  // A brick's lookups read padded coefficients [c0, c0 + brick + 3] along
+  // each axis (c0 its first knot - 1 + kPad); a fifth difference is taken
+  // from six coefficients, and any that overlaps that range counts (windows
+  // from c0 - 5 on), as do up to g - 1 more beyond: the differences are first
+  // reduced to blocks of g^3 (g = 4 where the brick edge allows it), and a
+  // brick takes the blocks its windows fall in.
+  const long brick = long(brick_), g = brick % 4 == 0 ? 4 : 1;
+  const long origin = long(std::floor(lo_)) - 1 + kPad - 5; // first window of brick 0
+  long blocks[3], dims[3];
+  for (int a = 0; a < 3; ++a) {
+    dims[a] = long(padded_.dims[std::size_t(a)]);
+    blocks[a] = (long(bricks_.dims[std::size_t(a)]) * brick + 8) / g + 1;
+  }
+  const Lattice blockLattice(blocks);
+  std::vector<float> blockMax(3 * blockLattice.count(), 0.0f);
+  const long stride[3] = {1, dims[0], dims[0] * dims[1]};
+  const double inv = 1.0 / ambient_;
+  for (long k = 0; k < dims[2]; ++k)
+    for (long j = 0; j < dims[1]; ++j)
+      for (long i = 0; i < dims[0]; ++i) {
+        const long q[3] = {i, j, k};
+        long bq[3];
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) {
+          const long off = q[a] - origin;
+          bq[a] = off / g;
+          inside = inside && off >= 0 && bq[a] < blocks[a];
+        }
+        if (!inside) continue;
+        const Scalar* c = coeff_.data() + (k * dims[1] + j) * dims[0] + i;
+        float* m = blockMax.data() + 3 * blockLattice.index(std::size_t(bq[0]), std::size_t(bq[1]),
+                                                            std::size_t(bq[2]));
+        for (int a = 0; a < 3; ++a) {
+          if (q[a] + 5 >= dims[a]) continue;
+          const long s = stride[a];
+          const double d5 = double(c[5 * s]) - 5.0 * double(c[4 * s]) + 10.0 * double(c[3 * s]) -
+                            10.0 * double(c[2 * s]) + 5.0 * double(c[s]) - double(c[0]);
+          m[a] = std::max(m[a], float(std::fabs(d5) * inv));
+        }
+      }
+  stepBound_.assign(3 * bricks_.count(), 0.0f);
+  for (std::size_t bz = 0; bz < bricks_.dims[2]; ++bz)
+    for (std::size_t by = 0; by < bricks_.dims[1]; ++by)
+      for (std::size_t bx = 0; bx < bricks_.dims[0]; ++bx) {
+        const std::size_t b[3] = {bx, by, bz};
+        long lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = long(b[a]) * brick / g;
+          hi[a] = std::min(blocks[a] - 1, (long(b[a]) * brick + brick + 8) / g);
+        }
+        float q[3] = {0, 0, 0};
+        for (long z = lo[2]; z <= hi[2]; ++z)
+          for (long y = lo[1]; y <= hi[1]; ++y)
+            for (long x = lo[0]; x <= hi[0]; ++x) {
+              const float* m =
+                  blockMax.data() +
+                  3 * blockLattice.index(std::size_t(x), std::size_t(y), std::size_t(z));
+              for (int a = 0; a < 3; ++a)
+                q[a] = std::max(q[a], m[a]);
+            }
+        float* e = stepBound_.data() + 3 * bricks_.index(bx, by, bz);
+        for (int a = 0; a < 3; ++a)
+          e[a] = q[a] > 0 ? float(-std::log2(double(q[a])) / 3.0) : 64.0f;
+      }
 }
 
 template <class Scalar> double SplineMedium<Scalar>::quietFraction() const {

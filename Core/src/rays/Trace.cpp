@@ -16,6 +16,13 @@ void TraceSettings::validate() const {
   if (maxSteps == 0) throw InvalidInput("trace step limit must be at least 1");
   if (!std::isfinite(tolerance) || tolerance < 0)
     throw InvalidInput("trace tolerance must be finite and >= 0");
+  if (!std::isfinite(longestStep) || longestStep < 0 ||
+      (longestStep > 0 && longestStep < stepSize)) {
+    std::ostringstream s;
+    s << "trace longest step must be 0 or finite and at least the step size "
+      << detail::formatValue(stepSize) << ", got " << detail::formatValue(longestStep);
+    throw InvalidInput(s.str());
+  }
   if (tolerance > 0 && (scheme != StepScheme::RK4 || bfec))
     throw InvalidInput("adaptive steps (a trace tolerance) need RK4 without BFEC");
 }

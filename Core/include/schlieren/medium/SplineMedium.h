@@ -101,7 +101,9 @@ public:
   // whole's coefficients they round as the whole medium's do.
   void placeInWhole(const UniformGrid& whole, const std::array<int, 3>& offset);
   const UniformGrid& grid() const { return grid_; }
-  std::size_t storageBytes() const { return coeff_.size() * sizeof(Scalar) + quiet_.size(); }
+  std::size_t storageBytes() const {
+    return coeff_.size() * sizeof(Scalar) + quiet_.size() + stepBound_.size() * sizeof(float);
+  }
   // Bytes held at the peak of building from `samples` values of n (besides
   // the caller's): the spline derivative prefilters its coefficients in place
   // (sizeof(Scalar), with the pad and the quiet map about 1.1 of it); the
@@ -116,7 +118,8 @@ public:
   // that tolerance, grad n ~ 0): rays then cross runs of such bricks as straight
   // lines. tolerance is in units of n; 0 disables skipping. The constructor
   // builds the default map (8-cell bricks, 1e-10: far below any gas's
-  // refractivity, 2.3e-4 for air at 1 kg/m^3).
+  // refractivity, 2.3e-4 for air at 1 kg/m^3). It also bounds each brick's
+  // steps (boundedStep; the spline derivative only).
   void buildQuietMap(int brickCells = 8, double tolerance = 1e-10);
   double quietFraction() const; // share of bricks marked quiet
 
@@ -132,8 +135,35 @@ public:
     return quietRun(p, d, bricks_, quiet_.data(), brickShift_);
   }
 
+  // Per brick and axis, what the trace's steps may span: a cubic spline's
+  // third derivative jumps at every knot, which the step error estimate does
+  // not see. Where the field is smooth the jumps change slowly and their errors
+  // cancel within a step (Simpson's rule, which RK4 is on a straight path, is
+  // exact on cubics); what is left grows with the jumps' change from knot to
+  // knot, the fifth difference of the coefficients. stepScale(b, a) is
+  // log2(q^(-1/3)), q the largest |fifth difference| / n along axis a that a
+  // lookup in brick b, or a step a few cells past it, meets (64 where q = 0).
+  bool hasStepBounds() const { return !stepBound_.empty(); }
+  float stepScale(std::size_t brick, int axis) const { return stepBound_[3 * brick + axis]; }
+  const Lattice& brickLattice() const { return bricks_; }
+  // The longest step, up to h metres, from worldPoint along unit dir that
+  // passes into no brick allowing less: brick b allows 2^floor(stepScale(b,
+  // a) + level) cells, at least one, along axis a (QuietBricks.h). h where the
+  // medium has no bounds.
+  double boundedStep(const Vec3& worldPoint, const Vec3& dir, double h, double level) const {
+    if (stepBound_.empty()) return h;
+    const double p[3] = {((worldPoint.x - uOrigin_.x) * invh_.x - lo_) / brick_,
+                         ((worldPoint.y - uOrigin_.y) * invh_.y - lo_) / brick_,
+                         ((worldPoint.z - uOrigin_.z) * invh_.z - lo_) / brick_};
+    const double d[3] = {dir.x * invh_.x / brick_, dir.y * invh_.y / brick_,
+                         dir.z * invh_.z / brick_};
+    return schlieren::boundedStep(p, d, bricks_, stepBound_.data(), brick_, level, h, brickShift_);
+  }
+
 private:
   static constexpr int kPad = 2;
+
+  void buildStepBounds(); // stepBound_ over bricks_, from the coefficients
 
   void initGeometry(); // index mapping and the padded lattice, from grid_
   // The spline derivative's coefficients from slabs of n (see SlabSource).
@@ -262,6 +292,7 @@ private:
   Lattice padded_; // the coefficients: the grid and kPad more on every side
   std::vector<Scalar> coeff_;
   std::vector<std::uint8_t> quiet_; // per brick, x fastest; empty: no skipping
+  std::vector<float> stepBound_;    // per brick, 3 axes (stepScale); empty: no bounds
   Lattice bricks_;
   double brick_ = 8.0; // cells per brick edge
   bool batched_ = true;

@@ -98,6 +98,27 @@ struct LaneState {
   bool have = false;
 };
 
+// A gridded medium may bound its steps by the features of each brick:
+//   double boundedStep(const Vec3& r, const Vec3& dir, double h, double level) const;
+//   bool hasStepBounds() const;
+// (the longest step up to h from r along dir; see SplineMedium.h). Adaptive
+// steps may then grow to TraceSettings::longestStep where the bricks allow.
+template <class M, class = void> struct HasStepBounds : std::false_type {};
+template <class M>
+struct HasStepBounds<
+    M, std::void_t<decltype(std::declval<const M&>().boundedStep(Vec3{}, Vec3{}, 0.0, 0.0)),
+                   decltype(std::declval<const M&>().hasStepBounds())>> : std::true_type {};
+
+// The bricks' bounds at a tolerance: a brick whose largest fifth difference
+// of the coefficients (per n) is q allows steps of 2^floor(log2((C tol /
+// q)^(1/3))) cells along an axis, C = kStepBoundScale (the level passed to
+// boundedStep is log2(C tol) / 3). Measured on the Gaussian bump and on a
+// one-cell shell at 8 sub-cell offsets (StepBoundsTest): on the bump at 61^3
+// points (a cell sigma / 7.5) Draft keeps its errors against bent rays at
+// C = 1 and loses 3 to 20 times in optical path at C = 3 to 30; the shell is
+// stepped over from C = 1e6.
+inline constexpr double kStepBoundScale = 1.0;
+
 // A medium may hold solid bodies:
 //   bool blocks(const Vec3& r) const;  // r lies inside one
 // A ray is then stopped (Blocked) after the step that takes it in.
@@ -132,6 +153,7 @@ public:
         nAmb_(medium.ambientIndex()), h_(ts.stepSize), adaptive_(ts.tolerance > 0),
         hMin_(1e-4 * h_), errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {
     initKnots();
+    initBounds();
   }
   // A piece of a distributed trace: medium holds the owned box and ghosts.
   LaneTracer(const M& medium, const TraceSettings& ts, const PieceRegion& region,
@@ -141,6 +163,7 @@ public:
         adaptive_(ts.tolerance > 0), hMin_(1e-4 * h_),
         errPerLength_(ts.tolerance / length(box_.hi - box_.lo)) {
     initKnots();
+    initBounds();
   }
 
   void run(std::size_t n) {
@@ -178,6 +201,16 @@ private:
       knotInv_ = {1 / h.x, 1 / h.y, 1 / h.z};
       knotLow_ = medium_.boundsKnot();
     }
+  }
+
+  // Steps longer than stepSize where the medium bounds its bricks.
+  void initBounds() {
+    if constexpr (HasStepBounds<M>::value)
+      if (adaptive_ && ts_.longestStep > h_ && medium_.hasStepBounds()) {
+        bounded_ = true;
+        hCap_ = ts_.longestStep;
+        level_ = std::log2(kStepBoundScale * ts_.tolerance) / 3.0;
+      }
   }
 
   // The lanes that step together this round: states, step lengths, lane slots.
@@ -372,7 +405,10 @@ private:
     if constexpr (HasQuietRegions<M>::value)
       if (crossQuiet(l, dir) || handOff(l)) return true;
     double hl = l.h;
-    bool aligned = false;
+    if constexpr (HasStepBounds<M>::value)
+      if (bounded_) // never below what the cap of stepSize would give
+        hl = std::max(medium_.boundedStep(l.y.r, dir, hl, level_), std::min(hl, h_));
+    bool aligned = hl < l.h;
     if constexpr (HasKnots<M>::value)
       if (adaptive_) {
         hl = alignedStep(l.y.r, dir, hl);
@@ -421,9 +457,9 @@ private:
           continue;
         }
         if (hs >= l.h)
-          l.h = std::min(h_, hs * std::min(2.0, std::max(1.0, factor)));
-        else if (round.aligned[c]) // a short step onto a knot plane: may grow, never shrink
-          l.h = std::min(h_, std::max(l.h, hs * std::min(2.0, factor)));
+          l.h = std::min(hCap_, hs * std::min(2.0, std::max(1.0, factor)));
+        else if (round.aligned[c]) // cut by a knot plane or a bound: may grow, never shrink
+          l.h = std::min(hCap_, std::max(l.h, hs * std::min(2.0, factor)));
       }
       const RayStatus st = accept(l, next[c], false);
       l.at = round.samples.end[c], l.have = adaptive_;
@@ -449,6 +485,8 @@ private:
   const double hMin_, errPerLength_;
   Vec3 knotInv_{};
   double knotLow_ = 0;
+  bool bounded_ = false; // steps bounded per brick, up to hCap_
+  double hCap_ = h_, level_ = 0;
 };
 
 template <class M>

@@ -23,8 +23,14 @@ struct TraceSettings {
   // by the embedded third-order estimate h/6 |k4 - f(y_n+1)|. Steps then grow
   // where the field is calm and shrink at fronts, down to stepSize * 1e-4.
   double tolerance = 0;
-  // Throws InvalidInput for a non-positive or non-finite step, zero maxSteps, or
-  // a tolerance with a scheme it does not support.
+  // With a tolerance, in a medium that bounds its steps by the features of
+  // each brick (SplineMedium::boundedStep), the largest step (m) where those
+  // bounds allow it; stepSize stays the first step and the one every bound
+  // allows. 0: stepSize caps every step.
+  double longestStep = 0;
+  // Throws InvalidInput for a non-positive or non-finite step, zero maxSteps, a
+  // longest step that is neither 0 nor finite and at least stepSize, or a
+  // tolerance with a scheme it does not support.
   void validate() const;
 };
 

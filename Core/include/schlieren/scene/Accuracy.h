@@ -21,8 +21,9 @@ enum class Accuracy {
 
 // The numbers of each preset, in the order of Accuracy's values.
 struct AccuracyPreset {
-  double tolerance; // the trace's direction error, rad
-  double stepCells; // first and largest step, cells
+  double tolerance;    // the trace's direction error, rad
+  double stepCells;    // first step, cells, and the largest where the medium has no step bounds
+  double longestCells; // the largest step, cells, where the medium's bricks allow it
   int beamSubdivision;
   double refineTo;  // beams bisected to this estimated error of the background
   int refineLevels; // within this many levels
@@ -32,9 +33,9 @@ struct AccuracyPreset {
 // each step integrates one spline piece (Trace.h's alignedStep): the step
 // error estimate does not see what a step across a knot misses.
 inline constexpr AccuracyPreset kAccuracyPresets[3] = {
-    {1e-5, 2.0, 1, 0.1, 2, 64},     // Draft
-    {1e-7, 1.0, 2, 0.03, 1, 256},   // Standard
-    {1e-9, 1.0, 4, 0.003, 2, 1024}, // Reference
+    {1e-5, 2.0, 8.0, 1, 0.1, 2, 64},     // Draft
+    {1e-7, 1.0, 8.0, 2, 0.03, 1, 256},   // Standard
+    {1e-9, 1.0, 8.0, 4, 0.003, 2, 1024}, // Reference
 };
 
 // Sets config.trace (scheme RK4, no BFEC, adaptive with the preset's
@@ -50,6 +51,7 @@ inline void applyAccuracy(Accuracy a, double cellSize, ShadowgraphConfig& config
   config.trace.bfec = false;
   config.trace.tolerance = p.tolerance;
   config.trace.stepSize = p.stepCells * cellSize;
+  config.trace.longestStep = p.longestCells * cellSize;
   config.beamSubdivision = p.beamSubdivision;
   config.refinement = {BeamRefinementMode::Adaptive, p.refineTo, p.refineLevels};
   if (bench) bench->source.samples = p.sourceSamples;
