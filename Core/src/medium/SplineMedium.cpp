@@ -250,6 +250,12 @@ template <class Scalar> void SplineMedium<Scalar>::buildQuietMap(int brickCells,
       }
   // Nothing to skip: drop the map, so the trace loop does not look it up per step.
   if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
+  if (stepBound_.empty()) return;
+  largestScale_ = -64;
+  for (std::size_t b = 0; b < bricks_.count(); ++b)
+    if (quiet_.empty() || !quiet_[b])
+      for (int a = 0; a < 3; ++a)
+        largestScale_ = std::max(largestScale_, double(stepBound_[3 * b + std::size_t(a)]));
 }
 
 template <class Scalar> void SplineMedium<Scalar>::buildStepBounds() {
@@ -318,6 +324,7 @@ template <class Scalar> void SplineMedium<Scalar>::buildStepBounds() {
         for (int a = 0; a < 3; ++a)
           e[a] = q[a] > 0 ? float(-std::log2(double(q[a])) / 3.0) : 64.0f;
       }
+  largestScale_ = *std::max_element(stepBound_.begin(), stepBound_.end());
 }
 
 template <class Scalar> double SplineMedium<Scalar>::quietFraction() const {

@@ -144,6 +144,9 @@ public:
   // log2(q^(-1/3)), q the largest |fifth difference| / n along axis a that a
   // lookup in brick b, or a step a few cells past it, meets (64 where q = 0).
   bool hasStepBounds() const { return !stepBound_.empty(); }
+  // The largest stepScale over the bricks that are not quiet: a trace whose
+  // level leaves it below 1 gains nothing from the walk (Trace.h skips it).
+  double largestStepScale() const { return largestScale_; }
   float stepScale(std::size_t brick, int axis) const { return stepBound_[3 * brick + axis]; }
   const Lattice& brickLattice() const { return bricks_; }
   // The longest step, up to h metres, from worldPoint along unit dir that
@@ -293,6 +296,7 @@ private:
   std::vector<Scalar> coeff_;
   std::vector<std::uint8_t> quiet_; // per brick, x fastest; empty: no skipping
   std::vector<float> stepBound_;    // per brick, 3 axes (stepScale); empty: no bounds
+  double largestScale_ = 64;
   Lattice bricks_;
   double brick_ = 8.0; // cells per brick edge
   bool batched_ = true;

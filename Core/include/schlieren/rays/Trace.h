@@ -101,6 +101,7 @@ struct LaneState {
 // A gridded medium may bound its steps by the features of each brick:
 //   double boundedStep(const Vec3& r, const Vec3& dir, double h, double level) const;
 //   bool hasStepBounds() const;
+//   double largestStepScale() const;
 // (the longest step up to h from r along dir; see SplineMedium.h). Adaptive
 // steps may then grow to TraceSettings::longestStep where the bricks allow.
 template <class M, class = void> struct HasStepBounds : std::false_type {};
@@ -207,9 +208,10 @@ private:
   void initBounds() {
     if constexpr (HasStepBounds<M>::value)
       if (adaptive_ && ts_.longestStep > h_ && medium_.hasStepBounds()) {
-        bounded_ = true;
-        hCap_ = ts_.longestStep;
         level_ = std::log2(kStepBoundScale * ts_.tolerance) / 3.0;
+        // No brick allows 2 cells: the walk would only cost time.
+        bounded_ = std::floor(medium_.largestStepScale() + level_) >= 1.0;
+        if (bounded_) hCap_ = ts_.longestStep;
       }
   }
 

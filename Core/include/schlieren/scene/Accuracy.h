@@ -29,13 +29,19 @@ struct AccuracyPreset {
   int refineLevels; // within this many levels
   int sourceSamples;
 };
-// Draft's steps reach 2 cells; Standard's and Reference's stop at 1, where
-// each step integrates one spline piece (Trace.h's alignedStep): the step
-// error estimate does not see what a step across a knot misses.
+// Draft's steps start at 2 cells and, in a spline medium's bricks whose
+// bound allows (SplineMedium::boundedStep), grow to 8; where a medium has no
+// bounds they stop at 2. Standard's and Reference's stop at 1, where each
+// step integrates one spline piece (Trace.h's alignedStep): the step error
+// estimate does not see what a step across a knot misses. Standard at 8 cells
+// took 0.64 times the CPU with the same errors on the bump at 121^3 (Benchmarks
+// README), but Custom starts from Standard bit for bit and has no longest
+// step of its own yet; Reference's tolerance leaves no brick of the bump above
+// one cell.
 inline constexpr AccuracyPreset kAccuracyPresets[3] = {
     {1e-5, 2.0, 8.0, 1, 0.1, 2, 64},     // Draft
-    {1e-7, 1.0, 8.0, 2, 0.03, 1, 256},   // Standard
-    {1e-9, 1.0, 8.0, 4, 0.003, 2, 1024}, // Reference
+    {1e-7, 1.0, 1.0, 2, 0.03, 1, 256},   // Standard
+    {1e-9, 1.0, 1.0, 4, 0.003, 2, 1024}, // Reference
 };
 
 // Sets config.trace (scheme RK4, no BFEC, adaptive with the preset's
