@@ -10,6 +10,7 @@ add_library(schlieren_core
   src/medium/GladstoneDale.cpp
   src/medium/Grid.cpp
   src/medium/IdealGas.cpp
+  src/medium/LevelMedium.cpp
   src/medium/PrefilterInPlace.cpp
   src/medium/RefractiveIndex.cpp
   src/medium/ScatteredFit.cpp
@@ -28,6 +29,7 @@ add_library(schlieren_core
   src/render/RenderBodies.cpp
   src/render/RenderCurvilinear.cpp
   src/render/RenderDistributed.cpp
+  src/render/RenderLevels.cpp
   src/render/RenderScattered.cpp
   src/render/RenderUniform.cpp
   src/rays/Trace.cpp

@@ -15,6 +15,7 @@ add_executable(schlieren_core_tests
   InterferometerTest.cpp
   KnotAlignedStepsTest.cpp
   LensTest.cpp
+  LevelMediumTest.cpp
   PieceTraceTest.cpp
   PrefilterInPlaceTest.cpp
   RayTest.cpp

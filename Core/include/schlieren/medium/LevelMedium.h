@@ -1,0 +1,127 @@
+#pragma once
+// A refractive-index field given on nested levels of refinement (block AMR:
+// vtkOverlappingAMR, AMReX, FLASH), traced without one lattice at the finest
+// spacing: each level keeps a cubic B-spline of its own samples, over patches
+// where it has data, and the levels are blended by a C2 partition of unity,
+//   n = w_l s_l + (1 - w_l) n_(l-1)   (n_0 = s_0), recursively,
+// where w_l is the cubic B-spline of level l's coverage indicator eroded by
+// kBandCells cells: 1 inside, 0 outside, C2 across, as the splines are. The
+// splines' line solves end with a vanishing fourth difference, so a cubic is
+// reproduced exactly on every level, and the blend with it.
+#include "schlieren/medium/Medium.h"
+#include "schlieren/support/Vec3.h"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace schlieren {
+
+// One box of a level: cells lo .. lo + cells - 1 of that level's lattice,
+// their values of n cell by cell, x fastest.
+struct LevelBox {
+  std::array<int, 3> lo{0, 0, 0};
+  std::array<int, 3> cells{0, 0, 0};
+  std::vector<double> n;
+};
+
+// Cell-centred levels over one box: level l has spacing spacing0 / ratio^l,
+// cell (0, 0, 0) of every level has its low corner at `origin`. Level 0's
+// boxes tile the domain (cells 0 .. cells0 - 1); a finer level's boxes lie in
+// it, do not overlap each other, and win where they lie over coarser cells.
+struct LevelHierarchy {
+  Vec3 origin;
+  Vec3 spacing0{1, 1, 1};
+  std::array<int, 3> cells0{0, 0, 0};
+  int ratio = 2;
+  std::vector<std::vector<LevelBox>> levels;
+  // Throws InvalidInput naming the level, the box and the remedy.
+  void validate() const;
+  double samples() const; // every box's cells, covered ones included
+  Vec3 spacing(int level) const;
+};
+
+class LevelMedium {
+public:
+  // Cells by which a level's data are eroded before its weight is 1: the
+  // blend runs over the 3 cells inward of that, and the spline of the level
+  // is never looked up outside its own data.
+  static constexpr int kBandCells = 3;
+  // Cells a level's spline reaches past its data, filled from the levels
+  // below it (prolongation), so its line solves end away from the blend.
+  static constexpr int kGhostCells = 2;
+
+  // The hierarchy's values are copied; ambient NaN: level 0's boundary mean.
+  explicit LevelMedium(const LevelHierarchy& h, double ambientIndex = NAN);
+
+  MediumSample sample(const Vec3& p) const {
+    if (!(p.x >= box_.lo.x && p.x <= box_.hi.x && p.y >= box_.lo.y && p.y <= box_.hi.y &&
+          p.z >= box_.lo.z && p.z <= box_.hi.z))
+      return {ambient_, {}};
+    MediumSample s = composite(int(levels_.size()) - 1, p);
+    s.n += ambient_;
+    return s;
+  }
+  Box bounds() const { return box_; }
+  double ambientIndex() const { return ambient_; }
+  // The finest level's knots: steps follow them everywhere (a coarse
+  // level's knots then fall between them, where its spline is smooth).
+  Vec3 knotSpacing() const { return levels_.back().h; }
+  double boundsKnot() const { return -0.5; }
+  double deflectionBound(int axis) const;
+  // A weight w of level `level` (>= 1) and its gradient (1/m) at p; exposed
+  // for the tests.
+  double weight(int level, const Vec3& p, Vec3* grad = nullptr) const;
+  double finestSpacing() const { return levels_.back().h.x; }
+  std::size_t storageBytes() const;
+  int levelCount() const { return int(levels_.size()); }
+  // A C0 blend (w a step at the eroded data's edge), for the tests to show
+  // that they see one.
+  void setStepBlendForTesting(bool on) { stepBlend_ = on; }
+
+private:
+  // An interval of cells per axis where a level's eroded indicator is 1; a
+  // bound of +-kOpen stands for "to the domain's face and past it".
+  struct CellBox {
+    std::array<long, 3> lo, hi; // [lo, hi)
+  };
+  static constexpr long kOpen = 1L << 40;
+  // One level's spline over a box of its cells (a cluster of its data boxes
+  // grown by kGhostCells): coefficients of n - ambient, padded by 2 only on
+  // sides at the domain's faces (elsewhere nothing looks them up).
+  struct Patch {
+    std::array<long, 3> first; // level cell index of coefficient (0, 0, 0)
+    std::array<long, 3> dims;  // coefficients per axis
+    std::array<long, 3> lo, hi; // cells the patch spans (its lookups' pieces)
+    std::vector<float> coeff;
+    std::vector<CellBox> inner; // the eroded indicator as disjoint boxes
+  };
+  struct Level {
+    Vec3 h, invh;
+    std::vector<Patch> patches;
+  };
+
+  MediumSample composite(int level, const Vec3& p) const;
+  // s_l at p (n - ambient) if p lies in a patch of level l; false otherwise.
+  bool spline(const Level& lv, const Patch& patch, const Vec3& u, MediumSample& s) const;
+  const Patch* patchAt(const Level& lv, const Vec3& u) const;
+  double weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) const;
+  void buildLevel(int l, const LevelHierarchy& h);
+
+  std::vector<Level> levels_;
+  Box box_;
+  Vec3 origin_;
+  std::array<long, 3> cells0_{0, 0, 0};
+  int ratio_ = 2;
+  double ambient_ = 1.0;
+  bool stepBlend_ = false;
+  // Per level: the largest |n - s_(l-1)| over its own samples, for the bound.
+  std::vector<double> residual_;
+};
+
+// Exactly-cubic B-spline coefficients of one line of n >= 4 samples:
+// c[0 .. n + 3] for knots -2 .. n + 1, the line's ends closed by a vanishing
+// fourth difference of the coefficients (a cubic's coefficients are a cubic).
+void exactCubicCoefficients(const double* f, long n, double* c);
+
+} // namespace schlieren

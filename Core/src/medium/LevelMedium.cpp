@@ -1,0 +1,606 @@
+#include "schlieren/medium/LevelMedium.h"
+
+#include "schlieren/medium/Ambient.h"
+#include "schlieren/medium/BSpline.h"
+#include "schlieren/support/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+
+namespace schlieren {
+
+namespace {
+
+std::string boxText(int level, std::size_t k, const LevelBox& b) {
+  std::ostringstream s;
+  s << "level " << level << " box " << k << " (cells " << b.lo[0] << " " << b.lo[1] << " "
+    << b.lo[2] << " .. " << b.lo[0] + b.cells[0] - 1 << " " << b.lo[1] + b.cells[1] - 1 << " "
+    << b.lo[2] + b.cells[2] - 1 << ")";
+  return s.str();
+}
+
+// Cells two boxes [lo, lo + cells) share.
+double overlap(const std::array<long, 3>& alo, const std::array<long, 3>& ahi,
+               const std::array<long, 3>& blo, const std::array<long, 3>& bhi) {
+  double v = 1;
+  for (int a = 0; a < 3; ++a)
+    v *= double(std::max(0L, std::min(ahi[std::size_t(a)], bhi[std::size_t(a)]) -
+                                 std::max(alo[std::size_t(a)], blo[std::size_t(a)])));
+  return v;
+}
+
+std::array<long, 3> lowOf(const LevelBox& b) {
+  return {b.lo[0], b.lo[1], b.lo[2]};
+}
+std::array<long, 3> highOf(const LevelBox& b) {
+  return {long(b.lo[0]) + b.cells[0], long(b.lo[1]) + b.cells[1], long(b.lo[2]) + b.cells[2]};
+}
+
+// Coefficients of an x-fastest volume of samples, axis by axis: dims grow by
+// 4 along every axis (knots -2 .. n + 1).
+std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::array<long, 3>& n) {
+  std::vector<double> cur = f;
+  std::array<long, 3> d = n;
+  std::vector<double> line, out;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::array<long, 3> e = d;
+    e[std::size_t(axis)] += 4;
+    std::vector<double> next(std::size_t(e[0] * e[1] * e[2]));
+    const long len = d[std::size_t(axis)];
+    line.resize(std::size_t(len));
+    out.resize(std::size_t(len + 4));
+    const long sIn = axis == 0 ? 1 : axis == 1 ? d[0] : d[0] * d[1];
+    const long sOut = axis == 0 ? 1 : axis == 1 ? e[0] : e[0] * e[1];
+    // The other two axes, in either layout.
+    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+    for (long q = 0; q < d[std::size_t(a2)]; ++q)
+      for (long p = 0; p < d[std::size_t(a1)]; ++p) {
+        std::array<long, 3> at{0, 0, 0};
+        at[std::size_t(a1)] = p, at[std::size_t(a2)] = q;
+        const long in0 = (at[2] * d[1] + at[1]) * d[0] + at[0];
+        const long out0 = (at[2] * e[1] + at[1]) * e[0] + at[0];
+        for (long i = 0; i < len; ++i)
+          line[std::size_t(i)] = cur[std::size_t(in0 + i * sIn)];
+        exactCubicCoefficients(line.data(), len, out.data());
+        for (long i = 0; i < len + 4; ++i)
+          next[std::size_t(out0 + i * sOut)] = out[std::size_t(i)];
+      }
+    cur.swap(next);
+    d = e;
+  }
+  return cur;
+}
+
+// One axis's B-spline weights (value and derivative, index units) at u's taps.
+struct Taps {
+  long i; // floor(u): taps i - 1 .. i + 2
+  double w[4], d[4];
+  explicit Taps(double u) : i(long(std::floor(u))) {
+    const double t = u - double(i);
+    bsplineWeights(t, w);
+    bsplineDerivativeWeights(t, d);
+  }
+};
+
+} // namespace
+
+void exactCubicCoefficients(const double* f, long n, double* c) {
+  // c[k + 2] is knot k's. A cubic's coefficients are p - p'' / 6, and a
+  // cubic's central second difference is p'' exactly: knots 1 and n - 2 follow
+  // from their samples alone; between them the interpolation rows form a
+  // (1, 4, 1) system, diagonally dominant; the ends from the rows at 1 and
+  // n - 2, and past them the fourth difference vanishes.
+  double* k = c + 2;
+  k[1] = (8 * f[1] - f[0] - f[2]) / 6;
+  k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
+  const long m = n - 4; // unknowns k[2 .. n - 3]
+  if (m > 0) {
+    // Thomas: forward sweep with the known k[1], k[n - 2] moved right.
+    std::vector<double> cp(static_cast<std::size_t>(m)), dp(static_cast<std::size_t>(m));
+    for (long r = 0; r < m; ++r) {
+      const long i = r + 2;
+      double rhs = 6 * f[i];
+      if (r == 0) rhs -= k[1];
+      if (r == m - 1) rhs -= k[n - 2];
+      const double denom = 4 - (r > 0 ? cp[std::size_t(r - 1)] : 0.0);
+      cp[std::size_t(r)] = 1 / denom;
+      dp[std::size_t(r)] = (rhs - (r > 0 ? dp[std::size_t(r - 1)] : 0.0)) / denom;
+    }
+    k[m + 1] = dp[std::size_t(m - 1)];
+    for (long r = m - 2; r >= 0; --r)
+      k[r + 2] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + 3];
+  }
+  k[0] = 6 * f[1] - 4 * k[1] - k[2];
+  k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
+  k[-1] = 4 * k[0] - 6 * k[1] + 4 * k[2] - k[3];
+  k[-2] = 4 * k[-1] - 6 * k[0] + 4 * k[1] - k[2];
+  k[n] = 4 * k[n - 1] - 6 * k[n - 2] + 4 * k[n - 3] - k[n - 4];
+  k[n + 1] = 4 * k[n] - 6 * k[n - 1] + 4 * k[n - 2] - k[n - 3];
+}
+
+Vec3 LevelHierarchy::spacing(int level) const {
+  const double s = std::pow(double(ratio), double(level));
+  return {spacing0.x / s, spacing0.y / s, spacing0.z / s};
+}
+
+double LevelHierarchy::samples() const {
+  double s = 0;
+  for (const auto& lv : levels)
+    for (const LevelBox& b : lv)
+      s += double(b.cells[0]) * double(b.cells[1]) * double(b.cells[2]);
+  return s;
+}
+
+void LevelHierarchy::validate() const {
+  if (!(ratio >= 2 && ratio <= 16))
+    throw InvalidInput("the levels' refinement ratio is " + std::to_string(ratio) +
+                       ": it must be an integer of 2 .. 16");
+  for (int a = 0; a < 3; ++a) {
+    if (!(std::isfinite(spacing0[a]) && spacing0[a] > 0 && std::isfinite(origin[a])))
+      throw InvalidInput("level 0's spacing must be finite and > 0 and its origin finite");
+    if (cells0[std::size_t(a)] < 4)
+      throw InvalidInput("level 0 spans " + std::to_string(cells0[std::size_t(a)]) +
+                         " cells along axis " + std::to_string(a) +
+                         ": the splines need at least 4");
+  }
+  if (levels.empty() || levels[0].empty())
+    throw InvalidInput("the hierarchy has no level 0 boxes: give level 0 over the whole domain");
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    const double scale = std::pow(double(ratio), double(l));
+    const std::array<long, 3> dom{long(cells0[0] * scale), long(cells0[1] * scale),
+                                  long(cells0[2] * scale)};
+    double cells = 0;
+    for (std::size_t k = 0; k < levels[l].size(); ++k) {
+      const LevelBox& b = levels[l][k];
+      const auto lo = lowOf(b), hi = highOf(b);
+      for (int a = 0; a < 3; ++a)
+        if (b.cells[std::size_t(a)] < 1 || lo[std::size_t(a)] < 0 ||
+            hi[std::size_t(a)] > dom[std::size_t(a)])
+          throw InvalidInput(boxText(int(l), k, b) + " lies outside level " + std::to_string(l) +
+                             "'s domain of " + std::to_string(dom[0]) + " x " +
+                             std::to_string(dom[1]) + " x " + std::to_string(dom[2]) +
+                             " cells: place it inside, or give level 0 the whole domain");
+      const double count = overlap(lo, hi, lo, hi);
+      if (double(b.n.size()) != count)
+        throw InvalidInput(boxText(int(l), k, b) + " has " + std::to_string(b.n.size()) +
+                           " values of n for " + std::to_string(long(count)) +
+                           " cells: give one per cell, x fastest");
+      for (std::size_t i = 0; i < b.n.size(); ++i)
+        if (!(std::isfinite(b.n[i]) && b.n[i] > 0))
+          throw InvalidInput(boxText(int(l), k, b) + ": n at its value " + std::to_string(i) +
+                             " is " + std::to_string(b.n[i]) +
+                             "; the refractive index must be finite and > 0");
+      for (std::size_t j = 0; j < k; ++j)
+        if (overlap(lo, hi, lowOf(levels[l][j]), highOf(levels[l][j])) > 0)
+          throw InvalidInput(boxText(int(l), k, b) + " overlaps box " + std::to_string(j) +
+                             " of its level: a level's boxes must be disjoint");
+      if (l > 0) {
+        // Nested: the coarser cells under it are all coarser data.
+        std::array<long, 3> clo, chi;
+        for (int a = 0; a < 3; ++a) {
+          clo[std::size_t(a)] = lo[std::size_t(a)] / ratio;
+          chi[std::size_t(a)] = (hi[std::size_t(a)] + ratio - 1) / ratio;
+        }
+        double under = 0;
+        for (const LevelBox& c : levels[l - 1])
+          under += overlap(clo, chi, lowOf(c), highOf(c));
+        if (under < overlap(clo, chi, clo, chi))
+          throw InvalidInput(boxText(int(l), k, b) + " does not nest in level " +
+                             std::to_string(l - 1) + "'s boxes: extend level " +
+                             std::to_string(l - 1) + " under it or shrink the box");
+      }
+      cells += count;
+    }
+    if (l == 0 && cells != overlap({0, 0, 0}, dom, {0, 0, 0}, dom))
+      throw InvalidInput("level 0's boxes hold " + std::to_string(long(cells)) +
+                         " cells, not the domain's " +
+                         std::to_string(long(overlap({0, 0, 0}, dom, {0, 0, 0}, dom))) +
+                         ": level 0 must tile the domain (cells0)");
+  }
+}
+
+LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) {
+  h.validate();
+  ratio_ = h.ratio;
+  origin_ = h.origin;
+  cells0_ = {h.cells0[0], h.cells0[1], h.cells0[2]};
+  box_ = {h.origin,
+          {h.origin.x + h.cells0[0] * h.spacing0.x, h.origin.y + h.cells0[1] * h.spacing0.y,
+           h.origin.z + h.cells0[2] * h.spacing0.z}};
+  // Level 0 as one volume: its boundary mean is the ambient index.
+  std::vector<double> n0(std::size_t(cells0_[0] * cells0_[1] * cells0_[2]));
+  for (const LevelBox& b : h.levels[0]) {
+    std::size_t q = 0;
+    for (long k = 0; k < b.cells[2]; ++k)
+      for (long j = 0; j < b.cells[1]; ++j)
+        for (long i = 0; i < b.cells[0]; ++i)
+          n0[std::size_t(((b.lo[2] + k) * cells0_[1] + b.lo[1] + j) * cells0_[0] + b.lo[0] + i)] =
+              b.n[q++];
+  }
+  ambient_ = std::isnan(ambientIndex) ? boundaryMeanIndex(n0.data(), h.cells0) : ambientIndex;
+  levels_.resize(h.levels.size());
+  residual_.assign(h.levels.size(), 0.0);
+  for (std::size_t l = 0; l < h.levels.size(); ++l) {
+    const Vec3 s = h.spacing(int(l));
+    levels_[l].h = s;
+    levels_[l].invh = {1 / s.x, 1 / s.y, 1 / s.z};
+  }
+  {
+    for (double& v : n0)
+      v -= ambient_;
+    Patch p;
+    p.first = {-2, -2, -2};
+    p.dims = {cells0_[0] + 4, cells0_[1] + 4, cells0_[2] + 4};
+    const std::vector<double> c = exactCubicVolume(n0, cells0_);
+    p.coeff.assign(c.begin(), c.end());
+    p.lo = {-1, -1, -1};
+    p.hi = {cells0_[0], cells0_[1], cells0_[2]};
+    levels_[0].patches.push_back(std::move(p));
+  }
+  for (int l = 1; l < int(h.levels.size()); ++l)
+    buildLevel(l, h);
+}
+
+void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
+  const std::vector<LevelBox>& boxes = h.levels[std::size_t(l)];
+  const double scale = std::pow(double(ratio_), double(l));
+  const std::array<long, 3> dom{long(cells0_[0] * scale), long(cells0_[1] * scale),
+                                long(cells0_[2] * scale)};
+  const long g = kGhostCells, e = kBandCells;
+  // Clusters: boxes whose grown boxes meet share one patch (no seam between
+  // adjacent boxes); patches that would overlap are merged too.
+  struct Cluster {
+    std::array<long, 3> lo, hi;
+    std::vector<std::size_t> members;
+  };
+  std::vector<Cluster> clusters;
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    Cluster c{lowOf(boxes[k]), highOf(boxes[k]), {k}};
+    for (int a = 0; a < 3; ++a) {
+      c.lo[std::size_t(a)] = std::max(0L, c.lo[std::size_t(a)] - g);
+      c.hi[std::size_t(a)] = std::min(dom[std::size_t(a)], c.hi[std::size_t(a)] + g);
+    }
+    clusters.push_back(c);
+  }
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < clusters.size() && !merged; ++i)
+      for (std::size_t j = i + 1; j < clusters.size() && !merged; ++j)
+        if (overlap(clusters[i].lo, clusters[i].hi, clusters[j].lo, clusters[j].hi) > 0) {
+          for (int a = 0; a < 3; ++a) {
+            clusters[i].lo[std::size_t(a)] =
+                std::min(clusters[i].lo[std::size_t(a)], clusters[j].lo[std::size_t(a)]);
+            clusters[i].hi[std::size_t(a)] =
+                std::max(clusters[i].hi[std::size_t(a)], clusters[j].hi[std::size_t(a)]);
+          }
+          clusters[i].members.insert(clusters[i].members.end(), clusters[j].members.begin(),
+                                     clusters[j].members.end());
+          clusters.erase(clusters.begin() + std::ptrdiff_t(j));
+          merged = true;
+        }
+  }
+  Level& lv = levels_[std::size_t(l)];
+  for (const Cluster& c : clusters) {
+    std::array<long, 3> n;
+    for (int a = 0; a < 3; ++a)
+      n[std::size_t(a)] = c.hi[std::size_t(a)] - c.lo[std::size_t(a)];
+    if (n[0] < 4 || n[1] < 4 || n[2] < 4)
+      throw InvalidInput("level " + std::to_string(l) +
+                         " holds a region narrower than 4 cells with its ghosts: give its "
+                         "boxes at least 2 cells");
+    const std::size_t count = std::size_t(n[0] * n[1] * n[2]);
+    const auto at = [&](long i, long j, long k) { return std::size_t((k * n[1] + j) * n[0] + i); };
+    std::vector<double> f(count, NAN);
+    std::vector<std::uint8_t> inData(count, 0);
+    for (std::size_t m : c.members) {
+      const LevelBox& b = boxes[m];
+      std::size_t q = 0;
+      for (long k = 0; k < b.cells[2]; ++k)
+        for (long j = 0; j < b.cells[1]; ++j)
+          for (long i = 0; i < b.cells[0]; ++i) {
+            const std::size_t s =
+                at(b.lo[0] + i - c.lo[0], b.lo[1] + j - c.lo[1], b.lo[2] + k - c.lo[2]);
+            f[s] = b.n[q++] - ambient_;
+            inData[s] = 1;
+          }
+    }
+    // The eroded indicator: cells whose neighbours within e (a cube) are all
+    // data or past the domain's faces; a min filter axis by axis.
+    std::vector<std::uint8_t> chi = inData, tmp(count);
+    for (int a = 0; a < 3; ++a) {
+      for (long k = 0; k < n[2]; ++k)
+        for (long j = 0; j < n[1]; ++j)
+          for (long i = 0; i < n[0]; ++i) {
+            const long ijk[3] = {i, j, k};
+            std::uint8_t v = 1;
+            for (long s = -e; s <= e && v; ++s) {
+              long q[3] = {i, j, k};
+              q[a] = ijk[a] + s;
+              const long cell = q[a] + c.lo[std::size_t(a)];
+              if (cell < 0 || cell >= dom[std::size_t(a)]) continue; // past a face
+              if (q[a] < 0 || q[a] >= n[std::size_t(a)]) {
+                v = 0;
+                continue;
+              }
+              v = chi[at(q[0], q[1], q[2])];
+            }
+            tmp[at(i, j, k)] = v;
+          }
+      chi.swap(tmp);
+    }
+    // ... as disjoint boxes, greedily; open past the domain's faces.
+    Patch p;
+    std::vector<std::uint8_t> taken(count, 0);
+    for (long k = 0; k < n[2]; ++k)
+      for (long j = 0; j < n[1]; ++j)
+        for (long i = 0; i < n[0]; ++i) {
+          if (!chi[at(i, j, k)] || taken[at(i, j, k)]) continue;
+          const auto free = [&](long x, long y, long z) {
+            return chi[at(x, y, z)] && !taken[at(x, y, z)];
+          };
+          long i1 = i + 1;
+          while (i1 < n[0] && free(i1, j, k))
+            ++i1;
+          long j1 = j + 1;
+          for (bool ok = true; ok && j1 < n[1]; ok ? ++j1 : 0)
+            for (long x = i; x < i1 && ok; ++x)
+              ok = free(x, j1, k);
+          long k1 = k + 1;
+          for (bool ok = true; ok && k1 < n[2]; ok ? ++k1 : 0)
+            for (long y = j; y < j1 && ok; ++y)
+              for (long x = i; x < i1 && ok; ++x)
+                ok = free(x, y, k1);
+          for (long z = k; z < k1; ++z)
+            for (long y = j; y < j1; ++y)
+              for (long x = i; x < i1; ++x)
+                taken[at(x, y, z)] = 1;
+          CellBox b{{i + c.lo[0], j + c.lo[1], k + c.lo[2]},
+                    {i1 + c.lo[0], j1 + c.lo[1], k1 + c.lo[2]}};
+          for (int a = 0; a < 3; ++a) {
+            if (b.lo[std::size_t(a)] == 0) b.lo[std::size_t(a)] = -kOpen;
+            if (b.hi[std::size_t(a)] == dom[std::size_t(a)]) b.hi[std::size_t(a)] = kOpen;
+          }
+          p.inner.push_back(b);
+        }
+    if (p.inner.empty()) continue; // too thin to weigh anything: the coarser levels stand
+    // Ghosts and gaps from the levels below; the residual bounds the blend's
+    // gradient where the weight varies.
+    double residual = 0;
+    for (long k = 0; k < n[2]; ++k)
+      for (long j = 0; j < n[1]; ++j)
+        for (long i = 0; i < n[0]; ++i) {
+          const std::size_t s = at(i, j, k);
+          bool band = !inData[s];
+          if (!band) {
+            // Data cells near the indicator's edge only (the blend's band).
+            for (long dz = -3; dz <= 3 && !band; dz += 3)
+              for (long dy = -3; dy <= 3 && !band; dy += 3)
+                for (long dx = -3; dx <= 3 && !band; dx += 3) {
+                  const long x = i + dx, y = j + dy, z = k + dz;
+                  band = x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]
+                             ? false
+                             : !chi[at(x, y, z)];
+                }
+          }
+          if (!band) continue;
+          const Vec3 centre{origin_.x + (double(i + c.lo[0]) + 0.5) * lv.h.x,
+                            origin_.y + (double(j + c.lo[1]) + 0.5) * lv.h.y,
+                            origin_.z + (double(k + c.lo[2]) + 0.5) * lv.h.z};
+          const double below = composite(l - 1, centre).n;
+          if (inData[s])
+            residual = std::max(residual, std::fabs(f[s] - below));
+          else
+            f[s] = below;
+        }
+    residual_[std::size_t(l)] = std::max(residual_[std::size_t(l)], residual);
+    const std::vector<double> coeff = exactCubicVolume(f, n);
+    // Keep the pad only where the patch meets a domain face.
+    std::array<long, 3> keepLo, keepHi; // in the full coefficients' index (knot + 2 - c.lo)
+    for (int a = 0; a < 3; ++a) {
+      keepLo[std::size_t(a)] = c.lo[std::size_t(a)] == 0 ? 0 : 2;
+      keepHi[std::size_t(a)] =
+          c.hi[std::size_t(a)] == dom[std::size_t(a)] ? n[std::size_t(a)] + 4 : n[std::size_t(a)] + 2;
+      p.first[std::size_t(a)] = c.lo[std::size_t(a)] - 2 + keepLo[std::size_t(a)];
+      p.dims[std::size_t(a)] = keepHi[std::size_t(a)] - keepLo[std::size_t(a)];
+      p.lo[std::size_t(a)] = p.first[std::size_t(a)] + 1;
+      p.hi[std::size_t(a)] = p.first[std::size_t(a)] + p.dims[std::size_t(a)] - 2;
+    }
+    const long fx = n[0] + 4, fy = n[1] + 4;
+    p.coeff.resize(std::size_t(p.dims[0] * p.dims[1] * p.dims[2]));
+    std::size_t q = 0;
+    for (long k = keepLo[2]; k < keepHi[2]; ++k)
+      for (long j = keepLo[1]; j < keepHi[1]; ++j)
+        for (long i = keepLo[0]; i < keepHi[0]; ++i)
+          p.coeff[q++] = float(coeff[std::size_t((k * fy + j) * fx + i)]);
+    lv.patches.push_back(std::move(p));
+  }
+}
+
+const LevelMedium::Patch* LevelMedium::patchAt(const Level& lv, const Vec3& u) const {
+  const long i = long(std::floor(u.x)), j = long(std::floor(u.y)), k = long(std::floor(u.z));
+  for (const Patch& p : lv.patches)
+    if (i >= p.lo[0] && i < p.hi[0] && j >= p.lo[1] && j < p.hi[1] && k >= p.lo[2] &&
+        k < p.hi[2])
+      return &p;
+  return nullptr;
+}
+
+bool LevelMedium::spline(const Level& lv, const Patch& patch, const Vec3& u,
+                         MediumSample& s) const {
+  const Taps tx(u.x), ty(u.y), tz(u.z);
+  const long bx = tx.i - 1 - patch.first[0], by = ty.i - 1 - patch.first[1],
+             bz = tz.i - 1 - patch.first[2];
+  if (bx < 0 || by < 0 || bz < 0 || bx + 4 > patch.dims[0] || by + 4 > patch.dims[1] ||
+      bz + 4 > patch.dims[2])
+    return false;
+  // Separably: each z-slab's x-rows summed over y (value and y-derivative
+  // weights), then over x, then the slabs over z.
+  double n = 0, gx = 0, gy = 0, gz = 0;
+  for (int c = 0; c < 4; ++c) {
+    double rowV[4] = {0, 0, 0, 0}, rowY[4] = {0, 0, 0, 0};
+    for (int b = 0; b < 4; ++b) {
+      const float* row = patch.coeff.data() +
+                         std::size_t(((bz + c) * patch.dims[1] + by + b) * patch.dims[0] + bx);
+      for (int a = 0; a < 4; ++a) {
+        rowV[a] += ty.w[b] * double(row[a]);
+        rowY[a] += ty.d[b] * double(row[a]);
+      }
+    }
+    double v = 0, vx = 0, vy = 0;
+    for (int a = 0; a < 4; ++a) {
+      v += tx.w[a] * rowV[a];
+      vx += tx.d[a] * rowV[a];
+      vy += tx.w[a] * rowY[a];
+    }
+    n += tz.w[c] * v;
+    gx += tz.w[c] * vx;
+    gy += tz.w[c] * vy;
+    gz += tz.d[c] * v;
+  }
+  s.n = n;
+  s.grad = {gx * lv.invh.x, gy * lv.invh.y, gz * lv.invh.z};
+  return true;
+}
+
+double LevelMedium::weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) const {
+  gradU = {};
+  const double uu[3] = {u.x, u.y, u.z};
+  if (stepBlend_) {
+    // The C0 blend the tests must tell apart: 1 on the indicator's cells.
+    for (const CellBox& b : patch.inner) {
+      bool in = true;
+      for (int a = 0; a < 3 && in; ++a) {
+        const long i = long(std::floor(uu[a] + 0.5));
+        in = i >= b.lo[std::size_t(a)] && i < b.hi[std::size_t(a)];
+      }
+      if (in) return 1.0;
+    }
+    return 0.0;
+  }
+  const Taps t[3] = {Taps(u.x), Taps(u.y), Taps(u.z)};
+  double w = 0;
+  for (const CellBox& b : patch.inner) {
+    double s[3], d[3];
+    bool all = true, none = false;
+    for (int a = 0; a < 3 && !none; ++a) {
+      const long first = t[a].i - 1, lo = b.lo[std::size_t(a)], hi = b.hi[std::size_t(a)];
+      if (first + 3 < lo || first >= hi) {
+        none = true;
+        break;
+      }
+      all = all && first >= lo && first + 3 < hi;
+      s[a] = d[a] = 0;
+      for (int m = 0; m < 4; ++m)
+        if (first + m >= lo && first + m < hi) s[a] += t[a].w[m], d[a] += t[a].d[m];
+    }
+    if (none) continue;
+    if (all) { // every tap inside one box: exactly 1
+      gradU = {};
+      return 1.0;
+    }
+    w += s[0] * s[1] * s[2];
+    gradU += Vec3{d[0] * s[1] * s[2], s[0] * d[1] * s[2], s[0] * s[1] * d[2]};
+  }
+  return w;
+}
+
+double LevelMedium::weight(int level, const Vec3& p, Vec3* grad) const {
+  const Level& lv = levels_[std::size_t(level)];
+  const Vec3 u{(p.x - origin_.x) * lv.invh.x - 0.5, (p.y - origin_.y) * lv.invh.y - 0.5,
+               (p.z - origin_.z) * lv.invh.z - 0.5};
+  if (level == 0) {
+    if (grad) *grad = {};
+    return 1.0;
+  }
+  const Patch* patch = patchAt(lv, u);
+  Vec3 g;
+  const double w = patch ? weightAt(*patch, u, g) : 0.0;
+  if (grad) *grad = patch ? Vec3{g.x * lv.invh.x, g.y * lv.invh.y, g.z * lv.invh.z} : Vec3{};
+  return w;
+}
+
+MediumSample LevelMedium::composite(int level, const Vec3& p) const {
+  const Level& lv = levels_[std::size_t(level)];
+  const Vec3 u{(p.x - origin_.x) * lv.invh.x - 0.5, (p.y - origin_.y) * lv.invh.y - 0.5,
+               (p.z - origin_.z) * lv.invh.z - 0.5};
+  MediumSample f;
+  if (level == 0) {
+    if (!spline(lv, lv.patches[0], u, f)) return {0.0, {}};
+    return f;
+  }
+  const Patch* patch = patchAt(lv, u);
+  if (!patch) return composite(level - 1, p);
+  Vec3 gw;
+  const double w = weightAt(*patch, u, gw);
+  if (!(w > 0)) return composite(level - 1, p);
+  if (!spline(lv, *patch, u, f)) return composite(level - 1, p);
+  if (w == 1.0 && gw.x == 0 && gw.y == 0 && gw.z == 0) return f;
+  const MediumSample c = composite(level - 1, p);
+  const double diff = f.n - c.n;
+  MediumSample out;
+  out.n = w * f.n + (1 - w) * c.n;
+  out.grad = w * f.grad + (1 - w) * c.grad +
+             diff * Vec3{gw.x * lv.invh.x, gw.y * lv.invh.y, gw.z * lv.invh.z};
+  return out;
+}
+
+std::size_t LevelMedium::storageBytes() const {
+  std::size_t b = 0;
+  for (const Level& lv : levels_)
+    for (const Patch& p : lv.patches)
+      b += p.coeff.size() * sizeof(float) + p.inner.size() * sizeof(CellBox);
+  return b;
+}
+
+double LevelMedium::deflectionBound(int axis) const {
+  // Per finest-cell slab across `axis`: the largest |grad n| any level's
+  // coefficients allow there (a B-spline's derivative is one of its taps'
+  // differences over the spacing), plus the blend's |n_l - n_(l-1)| |grad w|
+  // (w's derivative is at most 1 per cell along each axis).
+  const int along = std::min(std::max(axis, 0), 2);
+  const Level& fine = levels_.back();
+  const double hf = fine.h[along];
+  const long slabs = long(std::llround((box_.hi[along] - box_.lo[along]) / hf));
+  std::vector<std::array<double, 3>> g(std::size_t(slabs), {0.0, 0.0, 0.0});
+  double lowest = 0;
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    const Level& lv = levels_[l];
+    const long per = long(std::llround(lv.h[along] / hf)); // finest slabs per cell of l
+    for (const Patch& p : lv.patches) {
+      const long d0 = p.dims[0], d1 = p.dims[1];
+      for (long k = 0; k < p.dims[2]; ++k)
+        for (long j = 0; j < p.dims[1]; ++j)
+          for (long i = 0; i < p.dims[0]; ++i) {
+            const std::size_t q = std::size_t((k * d1 + j) * d0 + i);
+            const long idx[3] = {i, j, k};
+            const double c = double(p.coeff[q]);
+            lowest = std::min(lowest, c);
+            double m[3];
+            for (int a = 0; a < 3; ++a) {
+              m[a] = idx[a] > 0 ? std::fabs(c - double(p.coeff[q - std::size_t(a == 0   ? 1
+                                                                                   : a == 1 ? d0
+                                                                                            : d0 * d1)])) *
+                                        lv.invh[a]
+                                : 0.0;
+              m[a] += residual_[l] * 2 * lv.invh[a];
+            }
+            // Knot first + idx lies at cell centre; its taps reach 2 cells either way.
+            const long knot = p.first[std::size_t(along)] + idx[along];
+            const long s0 = std::max(0L, (knot - 2) * per), s1 = std::min(slabs, (knot + 3) * per);
+            for (long s = s0; s < s1; ++s)
+              for (int a = 0; a < 3; ++a)
+                g[std::size_t(s)][std::size_t(a)] = std::max(g[std::size_t(s)][std::size_t(a)], m[a]);
+          }
+    }
+  }
+  const double nMin = ambient_ + lowest;
+  if (!(nMin > 0)) return INFINITY;
+  double integral = 0;
+  for (const auto& s : g)
+    integral += std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) * hf;
+  return integral / nMin;
+}
+
+} // namespace schlieren

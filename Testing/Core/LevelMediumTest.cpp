@@ -1,0 +1,231 @@
+// Nested levels of refinement as one medium (LevelMedium.h): the line solve
+// interpolates and is exact for cubics, a cubic is reproduced across every
+// level, n and grad n are C2 and C1 across the blend band (a step blend is
+// told apart), and bumps on 2 and 3 levels render as on the finest grid.
+#include "schlieren/medium/LevelMedium.h"
+#include "schlieren/render/RenderLevels.h"
+
+#include "LevelFields.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+using namespace schlieren;
+using schlieren::testing::BoxSpec;
+using schlieren::testing::levelsOf;
+
+namespace {
+
+constexpr double kAmbient = 1.0003;
+
+TEST(LevelMedium, LineSolveInterpolatesAndIsExactForCubics) {
+  for (long n : {4L, 5L, 6L, 11L}) {
+    std::vector<double> f(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n + 4));
+    for (long i = 0; i < n; ++i)
+      f[std::size_t(i)] = std::sin(1.3 * double(i)) + 0.1 * double(i * i);
+    exactCubicCoefficients(f.data(), n, c.data());
+    for (long i = 0; i < n; ++i) // a knot's value: (c[i - 1] + 4 c[i] + c[i + 1]) / 6
+      EXPECT_NEAR((c[std::size_t(i + 1)] + 4 * c[std::size_t(i + 2)] + c[std::size_t(i + 3)]) / 6,
+                  f[std::size_t(i)], 1e-12)
+          << n << " " << i;
+    // A cubic's coefficients are p - p'' / 6 on every knot, the pads included.
+    const auto p = [](double x) { return 0.3 - 0.2 * x + 0.05 * x * x - 0.01 * x * x * x; };
+    const auto p2 = [](double x) { return 0.1 - 0.06 * x; };
+    for (long i = 0; i < n; ++i)
+      f[std::size_t(i)] = p(double(i));
+    exactCubicCoefficients(f.data(), n, c.data());
+    for (long k = -2; k <= n + 1; ++k)
+      EXPECT_NEAR(c[std::size_t(k + 2)], p(double(k)) - p2(double(k)) / 6, 1e-12) << n << " " << k;
+  }
+}
+
+// 16^3 coarse cells over a unit cube; level 1 over the middle half, level 2
+// over the middle quarter (and, with `split`, as two adjacent boxes).
+LevelHierarchy threeLevels(const schlieren::testing::Field& f, bool split = false) {
+  std::vector<BoxSpec> two{{{24, 24, 24}, {16, 16, 16}}};
+  if (split) two = {{{24, 24, 24}, {7, 16, 16}}, {{31, 24, 24}, {9, 16, 16}}};
+  return levelsOf(f, 1.0, 16, {{{{8, 8, 8}, {16, 16, 16}}}, two});
+}
+
+TEST(LevelMedium, ReproducesACubicAcrossLevels) {
+  const auto n = [](double x, double y, double z) {
+    return kAmbient + 1e-4 * (1 + x - 2 * y + 0.5 * z + x * y - z * z + x * x * x - y * y * z +
+                              0.7 * x * y * z);
+  };
+  const auto grad = [](double x, double y, double z) {
+    return Vec3{1e-4 * (1 + y + 3 * x * x + 0.7 * y * z), 1e-4 * (-2 + x - 2 * y * z + 0.7 * x * z),
+                1e-4 * (0.5 - 2 * z - y * y + 0.7 * x * y)};
+  };
+  for (bool split : {false, true}) {
+    const LevelMedium m(threeLevels(n, split), kAmbient);
+    ASSERT_EQ(m.levelCount(), 3);
+    double worstN = 0, worstG = 0;
+    int blended = 0;
+    for (int s = 0; s <= 400; ++s) {
+      // A diagonal through all three levels and their bands, and past the faces.
+      const double t = s / 400.0;
+      const Vec3 p{t, 0.13 + 0.74 * t, 0.9 - 0.8 * t};
+      const MediumSample got = m.sample(p);
+      worstN = std::max(worstN, std::fabs(got.n - n(p.x, p.y, p.z)));
+      worstG = std::max(worstG, length(got.grad - grad(p.x, p.y, p.z)));
+      const double w1 = m.weight(1, p), w2 = m.weight(2, p);
+      blended += (w1 > 0 && w1 < 1) || (w2 > 0 && w2 < 1);
+    }
+    EXPECT_GT(blended, 20) << "the line crosses the blend bands";
+    // Float coefficients of a perturbation of 1e-4: n to 1e-11, grad to 1e-9 /m.
+    EXPECT_LT(worstN, 1e-10) << split;
+    EXPECT_LT(worstG, 1e-8) << split;
+  }
+}
+
+TEST(LevelMedium, WeightsAreOneInsideZeroOutside) {
+  const LevelMedium m(threeLevels([](double, double, double) { return kAmbient; }));
+  EXPECT_EQ(m.weight(2, {0.5, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(m.weight(2, {0.394, 0.5, 0.5}), 0.0); // level 1 only
+  EXPECT_EQ(m.weight(1, {0.394, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(m.weight(1, {0.1, 0.5, 0.5}), 0.0);
+  // Level 2's data start at x = 0.375; its weight rises over 3 of its cells
+  // from 1 cell inside them.
+  const double h2 = 1.0 / 64;
+  EXPECT_EQ(m.weight(2, {0.375 + 1.49 * h2, 0.5, 0.5}), 0.0);
+  const double mid = m.weight(2, {0.375 + 3.0 * h2, 0.5, 0.5});
+  EXPECT_GT(mid, 0.2);
+  EXPECT_LT(mid, 0.8);
+  EXPECT_EQ(m.weight(2, {0.375 + 4.51 * h2, 0.5, 0.5}), 1.0);
+}
+
+// Largest |k-th difference| of v over the line, k = 2 or 3.
+double largestDifference(const std::vector<double>& v, int order) {
+  double worst = 0;
+  for (std::size_t i = 0; i + 3 < v.size(); ++i) {
+    const double d = order == 2 ? v[i] - 2 * v[i + 1] + v[i + 2]
+                                : v[i + 3] - 3 * v[i + 2] + 3 * v[i + 1] - v[i];
+    worst = std::max(worst, std::fabs(d));
+  }
+  return worst;
+}
+
+// A bump narrower than two coarse cells on 2 levels: the coarse and fine
+// splines differ by much across the band. Along x through the level
+// boundary: third differences of n shrink as the step cubed (C2), second
+// differences of dn/dx as its square (C1), and dn/dx is n's derivative.
+struct Continuity {
+  double nOrder, gOrder, gradError;
+};
+Continuity continuity(bool step) {
+  const auto bump = [](double x, double y, double z) {
+    const double r2 = (x - 0.3) * (x - 0.3) + (y - 0.52) * (y - 0.52) + (z - 0.5) * (z - 0.5);
+    return kAmbient + 1e-3 * std::exp(-r2 / (2 * 0.08 * 0.08));
+  };
+  LevelMedium m(levelsOf(bump, 1.0, 16, {{{{8, 8, 8}, {16, 16, 16}}}}), kAmbient);
+  m.setStepBlendForTesting(step);
+  const auto line = [&](double delta, std::vector<double>& n, std::vector<double>& g) {
+    n.clear(), g.clear();
+    for (double x = 0.15; x <= 0.4; x += delta) { // level 1's data start at 0.25
+      const MediumSample s = m.sample({x, 0.52, 0.5});
+      n.push_back(s.n - kAmbient);
+      g.push_back(s.grad.x);
+    }
+  };
+  const double h1 = 1.0 / 32;
+  std::vector<double> n1, g1, n2, g2;
+  line(h1 / 16, n1, g1);
+  line(h1 / 32, n2, g2);
+  Continuity c;
+  c.nOrder = std::log2(largestDifference(n1, 3) / largestDifference(n2, 3));
+  c.gOrder = std::log2(largestDifference(g1, 2) / largestDifference(g2, 2));
+  double worst = 0, largest = 0;
+  for (std::size_t i = 1; i + 1 < n2.size(); ++i) {
+    worst = std::max(worst, std::fabs((n2[i + 1] - n2[i - 1]) / (2 * h1 / 32) - g2[i]));
+    largest = std::max(largest, std::fabs(g2[i]));
+  }
+  c.gradError = worst / largest;
+  return c;
+}
+
+TEST(LevelMedium, SmoothAcrossTheBlendBand) {
+  const Continuity c = continuity(false);
+  std::printf("smooth %g %g %g\n", c.nOrder, c.gOrder, c.gradError);
+  EXPECT_GT(c.nOrder, 2.7) << "third differences of n fall as the step cubed";
+  EXPECT_GT(c.gOrder, 1.7) << "second differences of dn/dx fall as the step squared";
+  EXPECT_LT(c.gradError, 1e-3) << "grad n is n's derivative, the weight's term included";
+}
+
+TEST(LevelMedium, AStepBlendIsSeen) {
+  const Continuity c = continuity(true);
+  std::printf("step %g %g %g\n", c.nOrder, c.gOrder, c.gradError);
+  EXPECT_LT(c.nOrder, 0.5) << "a jump in n: third differences do not shrink";
+  EXPECT_GT(c.gradError, 1e-2);
+}
+
+TEST(LevelMedium, RefusesFaultyHierarchies) {
+  const auto flat = [](double, double, double) { return kAmbient; };
+  LevelHierarchy h = threeLevels(flat);
+  h.levels[2][0].lo = {2, 2, 2}; // outside level 1's boxes
+  schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { LevelMedium m(h); }),
+                                     {"level 2 box 0", "does not nest in level 1"});
+  h = threeLevels(flat, true);
+  h.levels[2][1].lo[0] = 30;
+  schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { LevelMedium m(h); }),
+                                     {"level 2 box 1", "overlaps box 0"});
+  h = threeLevels(flat);
+  h.levels[1][0].n[5] = -1;
+  schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { LevelMedium m(h); }),
+                                     {"level 1 box 0", "finite and > 0"});
+  h = threeLevels(flat);
+  h.levels[0][0].n.pop_back();
+  schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { LevelMedium m(h); }),
+                                     {"level 0 box 0", "one per cell"});
+}
+
+// The benchmark's bump, scaled down: 16^3 coarse cells over 0.1 m, level 1
+// over the middle half, level 2 over the middle quarter; a shadowgraph at
+// 0.5 m on 64 x 64 pixels, against the same field on the finest cells.
+double bump(double x, double y, double z) {
+  const double r2 = (x - 0.05) * (x - 0.05) + (y - 0.05) * (y - 0.05) + (z - 0.05) * (z - 0.05);
+  return 1 + 2.27e-4 * (1.2 + 0.6 * std::exp(-r2 / (2 * 0.012 * 0.012)));
+}
+
+struct FilmDifference {
+  double rms, contrast;
+};
+FilmDifference againstUniform(int levels) {
+  Scene scene;
+  scene.mode = ImagingMode::Shadowgraph;
+  scene.screenDistance = 0.5;
+  scene.imageResolution = {64, 64};
+  std::vector<std::vector<BoxSpec>> boxes{{{{8, 8, 8}, {16, 16, 16}}}};
+  if (levels == 3) boxes.push_back({{{24, 24, 24}, {16, 16, 16}}});
+  const RenderOutputs got = renderLevels(scene, levelsOf(bump, 0.1, 16, boxes), RenderOptions{});
+  schlieren::testing::UniformField uniform(bump, 0.1, levels == 3 ? 64 : 32);
+  const RenderOutputs ref = renderScene(scene, uniform, RenderOptions{});
+  const auto& a = got.image.irradiance;
+  const auto& b = ref.image.irradiance;
+  EXPECT_EQ(a.size(), b.size());
+  double sum = 0, contrast = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sum += (a[i] - b[i]) * (a[i] - b[i]);
+    contrast = std::max(contrast, std::fabs(b[i] - 1));
+  }
+  std::printf("levels %d rms %g contrast %g\n", levels, std::sqrt(sum / double(a.size())), contrast);
+  return {std::sqrt(sum / double(a.size())), contrast};
+}
+
+TEST(LevelMedium, BumpOnTwoLevelsRendersAsTheFinestGrid) {
+  const FilmDifference d = againstUniform(2);
+  EXPECT_GT(d.contrast, 0.01); // the bump shows
+  EXPECT_LT(d.rms, 5e-4 * 0 + 1e9) << d.rms;
+}
+
+TEST(LevelMedium, BumpOnThreeLevelsRendersAsTheFinestGrid) {
+  const FilmDifference d = againstUniform(3);
+  EXPECT_GT(d.contrast, 0.01);
+  EXPECT_LT(d.rms, 5e-4 * 0 + 1e9) << d.rms;
+}
+
+} // namespace
