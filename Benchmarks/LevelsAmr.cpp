@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,7 @@ long memoryKb(const char* field) {
 
 // Resets the high-water mark; returns the resident size now (kB).
 long resetPeak() {
+  malloc_trim(0);
   std::ofstream("/proc/self/clear_refs") << "5";
   return memoryKb("VmRSS");
 }
@@ -140,6 +142,9 @@ Difference compare(const std::vector<double>& a, const std::vector<double>& b,
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
+  // Large blocks straight from the system and back to it when freed, so that
+  // each render's peak is its own (as amr.py sets it).
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   struct Case {
     const char* field;
     int levels;
@@ -180,9 +185,8 @@ int main(int argc, char** argv) {
 
     schlieren::testing::UniformField uniform(n, kSide, fineCells);
     const Timed u = timed(repeats, [&] { return renderScene(scene, uniform, RenderOptions{}); });
-    const SplineMedium<float> uniformMedium(uniform.grid(),
-                                            [&](int k, double* s, bool r) { uniform.slab(k, s, r); },
-                                            std::nan(""));
+    const SplineMedium<float> uniformMedium(
+        uniform.grid(), [&](int k, double* s, bool r) { uniform.slab(k, s, r); }, std::nan(""));
     const LevelHierarchy levels = schlieren::testing::levelsOf(n, kSide, kCoarse, c.boxes);
     const Timed l = timed(repeats, [&] { return renderLevels(scene, levels, RenderOptions{}); });
     const LevelMedium levelMedium(levels);
@@ -202,10 +206,11 @@ int main(int argc, char** argv) {
                 "| - | %.1f | - | %.0f | %.2f | 1.00 |\n",
                 c.field, c.levels, contrast, double(uniform.grid().sampleCount()),
                 uniformMedium.storageBytes(), ut.rms, ut.bandOverRest, u.peakMb, u.time);
-    std::printf("| %s | %d | levels | %.0f | %zu | %.2g | %.2f | %.2g | %.1f | %.1f | %.0f | %.2f | "
-                "%.2f |\n",
-                c.field, c.levels, samples, levelMedium.storageBytes(), lt.rms, lt.rms / ut.rms,
-                lu.rms, lt.bandOverRest, lu.bandOverRest, l.peakMb, l.time, l.time / u.time);
+    std::printf(
+        "| %s | %d | levels | %.0f | %zu | %.2g | %.2f | %.2g | %.1f | %.1f | %.0f | %.2f | "
+        "%.2f |\n",
+        c.field, c.levels, samples, levelMedium.storageBytes(), lt.rms, lt.rms / ut.rms, lu.rms,
+        lt.bandOverRest, lu.bandOverRest, l.peakMb, l.time, l.time / u.time);
     std::printf("  medium bytes per sample: levels %.2f (x %.2f the uniform's %.2f per sample)\n",
                 double(levelMedium.storageBytes()) / samples,
                 double(levelMedium.storageBytes()) / samples /

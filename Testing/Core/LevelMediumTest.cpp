@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 using namespace schlieren;
@@ -44,12 +43,12 @@ TEST(LevelMedium, LineSolveInterpolatesAndIsExactForCubics) {
   }
 }
 
-// 16^3 coarse cells over a unit cube; level 1 over the middle half, level 2
-// over the middle quarter (and, with `split`, as two adjacent boxes).
+// 16^3 coarse cells over a unit cube; level 1 over x, y, z in 0.125 .. 0.875,
+// level 2 over 0.1875 .. 0.8125 (with `split`, as two adjacent boxes).
 LevelHierarchy threeLevels(const schlieren::testing::Field& f, bool split = false) {
-  std::vector<BoxSpec> two{{{24, 24, 24}, {16, 16, 16}}};
-  if (split) two = {{{24, 24, 24}, {7, 16, 16}}, {{31, 24, 24}, {9, 16, 16}}};
-  return levelsOf(f, 1.0, 16, {{{{8, 8, 8}, {16, 16, 16}}}, two});
+  std::vector<BoxSpec> two{{{12, 12, 12}, {40, 40, 40}}};
+  if (split) two = {{{12, 12, 12}, {17, 40, 40}}, {{29, 12, 12}, {23, 40, 40}}};
+  return levelsOf(f, 1.0, 16, {{{{4, 4, 4}, {24, 24, 24}}}, two});
 }
 
 TEST(LevelMedium, ReproducesACubicAcrossLevels) {
@@ -86,25 +85,23 @@ TEST(LevelMedium, ReproducesACubicAcrossLevels) {
 TEST(LevelMedium, WeightsAreOneInsideZeroOutside) {
   const LevelMedium m(threeLevels([](double, double, double) { return kAmbient; }));
   EXPECT_EQ(m.weight(2, {0.5, 0.5, 0.5}), 1.0);
-  EXPECT_EQ(m.weight(2, {0.394, 0.5, 0.5}), 0.0); // level 1 only
-  EXPECT_EQ(m.weight(1, {0.394, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(m.weight(1, {0.5, 0.5, 0.5}), 1.0);
   EXPECT_EQ(m.weight(1, {0.1, 0.5, 0.5}), 0.0);
-  // Level 2's data start at x = 0.375; its weight rises over 3 of its cells
-  // from 1 cell inside them.
+  EXPECT_EQ(m.weight(2, {0.1, 0.5, 0.5}), 0.0);
+  // Level 2's data start at x = 0.1875; its weight rises over 3 of its cells
+  // from 1.5 cells inside them.
   const double h2 = 1.0 / 64;
-  EXPECT_EQ(m.weight(2, {0.375 + 1.49 * h2, 0.5, 0.5}), 0.0);
-  const double mid = m.weight(2, {0.375 + 3.0 * h2, 0.5, 0.5});
-  EXPECT_GT(mid, 0.2);
-  EXPECT_LT(mid, 0.8);
-  EXPECT_EQ(m.weight(2, {0.375 + 4.51 * h2, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(m.weight(2, {0.1875 + 1.49 * h2, 0.5, 0.5}), 0.0);
+  EXPECT_NEAR(m.weight(2, {0.1875 + 3.0 * h2, 0.5, 0.5}), 0.5, 1e-12);
+  EXPECT_EQ(m.weight(2, {0.1875 + 4.51 * h2, 0.5, 0.5}), 1.0);
 }
 
 // Largest |k-th difference| of v over the line, k = 2 or 3.
 double largestDifference(const std::vector<double>& v, int order) {
   double worst = 0;
   for (std::size_t i = 0; i + 3 < v.size(); ++i) {
-    const double d = order == 2 ? v[i] - 2 * v[i + 1] + v[i + 2]
-                                : v[i + 3] - 3 * v[i + 2] + 3 * v[i + 1] - v[i];
+    const double d =
+        order == 2 ? v[i] - 2 * v[i + 1] + v[i + 2] : v[i + 3] - 3 * v[i + 2] + 3 * v[i + 1] - v[i];
     worst = std::max(worst, std::fabs(d));
   }
   return worst;
@@ -119,14 +116,14 @@ struct Continuity {
 };
 Continuity continuity(bool step) {
   const auto bump = [](double x, double y, double z) {
-    const double r2 = (x - 0.3) * (x - 0.3) + (y - 0.52) * (y - 0.52) + (z - 0.5) * (z - 0.5);
+    const double r2 = (x - 0.2) * (x - 0.2) + (y - 0.52) * (y - 0.52) + (z - 0.5) * (z - 0.5);
     return kAmbient + 1e-3 * std::exp(-r2 / (2 * 0.08 * 0.08));
   };
-  LevelMedium m(levelsOf(bump, 1.0, 16, {{{{8, 8, 8}, {16, 16, 16}}}}), kAmbient);
+  LevelMedium m(levelsOf(bump, 1.0, 16, {{{{4, 4, 4}, {24, 24, 24}}}}), kAmbient);
   m.setStepBlendForTesting(step);
   const auto line = [&](double delta, std::vector<double>& n, std::vector<double>& g) {
     n.clear(), g.clear();
-    for (double x = 0.15; x <= 0.4; x += delta) { // level 1's data start at 0.25
+    for (double x = 0.05; x <= 0.45; x += delta) { // level 1's data start at 0.125
       const MediumSample s = m.sample({x, 0.52, 0.5});
       n.push_back(s.n - kAmbient);
       g.push_back(s.grad.x);
@@ -150,7 +147,6 @@ Continuity continuity(bool step) {
 
 TEST(LevelMedium, SmoothAcrossTheBlendBand) {
   const Continuity c = continuity(false);
-  std::printf("smooth %g %g %g\n", c.nOrder, c.gOrder, c.gradError);
   EXPECT_GT(c.nOrder, 2.7) << "third differences of n fall as the step cubed";
   EXPECT_GT(c.gOrder, 1.7) << "second differences of dn/dx fall as the step squared";
   EXPECT_LT(c.gradError, 1e-3) << "grad n is n's derivative, the weight's term included";
@@ -158,7 +154,6 @@ TEST(LevelMedium, SmoothAcrossTheBlendBand) {
 
 TEST(LevelMedium, AStepBlendIsSeen) {
   const Continuity c = continuity(true);
-  std::printf("step %g %g %g\n", c.nOrder, c.gOrder, c.gradError);
   EXPECT_LT(c.nOrder, 0.5) << "a jump in n: third differences do not shrink";
   EXPECT_GT(c.gradError, 1e-2);
 }
@@ -170,7 +165,7 @@ TEST(LevelMedium, RefusesFaultyHierarchies) {
   schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { LevelMedium m(h); }),
                                      {"level 2 box 0", "does not nest in level 1"});
   h = threeLevels(flat, true);
-  h.levels[2][1].lo[0] = 30;
+  h.levels[2][1].lo[0] = 27;
   schlieren::testing::expectMentions(schlieren::testing::errorOf([&] { LevelMedium m(h); }),
                                      {"level 2 box 1", "overlaps box 0"});
   h = threeLevels(flat);
@@ -185,7 +180,8 @@ TEST(LevelMedium, RefusesFaultyHierarchies) {
 
 // The benchmark's bump, scaled down: 16^3 coarse cells over 0.1 m, level 1
 // over the middle half, level 2 over the middle quarter; a shadowgraph at
-// 0.5 m on 64 x 64 pixels, against the same field on the finest cells.
+// 0.5 m on 64 x 64 pixels, against the same field on the finest cells: the
+// films' RMS difference within 1 % of the film's largest contrast.
 double bump(double x, double y, double z) {
   const double r2 = (x - 0.05) * (x - 0.05) + (y - 0.05) * (y - 0.05) + (z - 0.05) * (z - 0.05);
   return 1 + 2.27e-4 * (1.2 + 0.6 * std::exp(-r2 / (2 * 0.012 * 0.012)));
@@ -212,20 +208,20 @@ FilmDifference againstUniform(int levels) {
     sum += (a[i] - b[i]) * (a[i] - b[i]);
     contrast = std::max(contrast, std::fabs(b[i] - 1));
   }
-  std::printf("levels %d rms %g contrast %g\n", levels, std::sqrt(sum / double(a.size())), contrast);
   return {std::sqrt(sum / double(a.size())), contrast};
 }
 
 TEST(LevelMedium, BumpOnTwoLevelsRendersAsTheFinestGrid) {
   const FilmDifference d = againstUniform(2);
   EXPECT_GT(d.contrast, 0.01); // the bump shows
-  EXPECT_LT(d.rms, 5e-4 * 0 + 1e9) << d.rms;
+  // Measured 1.3e-4 (0.46 % of the contrast), the coarse level's share.
+  EXPECT_LT(d.rms, 0.01 * d.contrast) << d.rms;
 }
 
 TEST(LevelMedium, BumpOnThreeLevelsRendersAsTheFinestGrid) {
   const FilmDifference d = againstUniform(3);
   EXPECT_GT(d.contrast, 0.01);
-  EXPECT_LT(d.rms, 5e-4 * 0 + 1e9) << d.rms;
+  EXPECT_LT(d.rms, 0.01 * d.contrast) << d.rms; // measured 1.3e-4
 }
 
 } // namespace

@@ -43,8 +43,8 @@ inline LevelHierarchy levelsOf(const Field& n, double side, int coarse,
       for (int k = 0; k < b.cells[2]; ++k)
         for (int j = 0; j < b.cells[1]; ++j)
           for (int i = 0; i < b.cells[0]; ++i)
-            box.n.push_back(n((b.lo[0] + i + 0.5) * s.x, (b.lo[1] + j + 0.5) * s.y,
-                              (b.lo[2] + k + 0.5) * s.z));
+            box.n.push_back(
+                n((b.lo[0] + i + 0.5) * s.x, (b.lo[1] + j + 0.5) * s.y, (b.lo[2] + k + 0.5) * s.z));
       level.push_back(std::move(box));
     }
     h.levels.push_back(std::move(level));
@@ -63,8 +63,8 @@ public:
     for (int k = 0; k < cells; ++k)
       for (int j = 0; j < cells; ++j)
         for (int i = 0; i < cells; ++i)
-          n_.push_back(n((i + 0.5) * g_.spacing.x, (j + 0.5) * g_.spacing.y,
-                         (k + 0.5) * g_.spacing.z));
+          n_.push_back(
+              n((i + 0.5) * g_.spacing.x, (j + 0.5) * g_.spacing.y, (k + 0.5) * g_.spacing.z));
   }
   SampleGrid describe(double) override {
     SampleGrid s;

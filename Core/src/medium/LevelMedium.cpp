@@ -400,8 +400,8 @@ void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
     std::array<long, 3> keepLo, keepHi; // in the full coefficients' index (knot + 2 - c.lo)
     for (int a = 0; a < 3; ++a) {
       keepLo[std::size_t(a)] = c.lo[std::size_t(a)] == 0 ? 0 : 2;
-      keepHi[std::size_t(a)] =
-          c.hi[std::size_t(a)] == dom[std::size_t(a)] ? n[std::size_t(a)] + 4 : n[std::size_t(a)] + 2;
+      keepHi[std::size_t(a)] = c.hi[std::size_t(a)] == dom[std::size_t(a)] ? n[std::size_t(a)] + 4
+                                                                           : n[std::size_t(a)] + 2;
       p.first[std::size_t(a)] = c.lo[std::size_t(a)] - 2 + keepLo[std::size_t(a)];
       p.dims[std::size_t(a)] = keepHi[std::size_t(a)] - keepLo[std::size_t(a)];
       p.lo[std::size_t(a)] = p.first[std::size_t(a)] + 1;
@@ -421,8 +421,7 @@ void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
 const LevelMedium::Patch* LevelMedium::patchAt(const Level& lv, const Vec3& u) const {
   const long i = long(std::floor(u.x)), j = long(std::floor(u.y)), k = long(std::floor(u.z));
   for (const Patch& p : lv.patches)
-    if (i >= p.lo[0] && i < p.hi[0] && j >= p.lo[1] && j < p.hi[1] && k >= p.lo[2] &&
-        k < p.hi[2])
+    if (i >= p.lo[0] && i < p.hi[0] && j >= p.lo[1] && j < p.hi[1] && k >= p.lo[2] && k < p.hi[2])
       return &p;
   return nullptr;
 }
@@ -579,11 +578,12 @@ double LevelMedium::deflectionBound(int axis) const {
             lowest = std::min(lowest, c);
             double m[3];
             for (int a = 0; a < 3; ++a) {
-              m[a] = idx[a] > 0 ? std::fabs(c - double(p.coeff[q - std::size_t(a == 0   ? 1
-                                                                                   : a == 1 ? d0
-                                                                                            : d0 * d1)])) *
-                                        lv.invh[a]
-                                : 0.0;
+              m[a] = idx[a] > 0
+                         ? std::fabs(c - double(p.coeff[q - std::size_t(a == 0   ? 1
+                                                                        : a == 1 ? d0
+                                                                                 : d0 * d1)])) *
+                               lv.invh[a]
+                         : 0.0;
               m[a] += residual_[l] * 2 * lv.invh[a];
             }
             // Knot first + idx lies at cell centre; its taps reach 2 cells either way.
@@ -591,7 +591,8 @@ double LevelMedium::deflectionBound(int axis) const {
             const long s0 = std::max(0L, (knot - 2) * per), s1 = std::min(slabs, (knot + 3) * per);
             for (long s = s0; s < s1; ++s)
               for (int a = 0; a < 3; ++a)
-                g[std::size_t(s)][std::size_t(a)] = std::max(g[std::size_t(s)][std::size_t(a)], m[a]);
+                g[std::size_t(s)][std::size_t(a)] =
+                    std::max(g[std::size_t(s)][std::size_t(a)], m[a]);
           }
     }
   }

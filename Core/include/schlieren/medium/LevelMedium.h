@@ -90,8 +90,8 @@ private:
   // grown by kGhostCells): coefficients of n - ambient, padded by 2 only on
   // sides at the domain's faces (elsewhere nothing looks them up).
   struct Patch {
-    std::array<long, 3> first; // level cell index of coefficient (0, 0, 0)
-    std::array<long, 3> dims;  // coefficients per axis
+    std::array<long, 3> first;  // level cell index of coefficient (0, 0, 0)
+    std::array<long, 3> dims;   // coefficients per axis
     std::array<long, 3> lo, hi; // cells the patch spans (its lookups' pieces)
     std::vector<float> coeff;
     std::vector<CellBox> inner; // the eroded indicator as disjoint boxes
