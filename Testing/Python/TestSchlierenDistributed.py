@@ -9,8 +9,9 @@ reference films; `compare` renders the same cases on N ranks. The cases: a
 strong lens on the corner where pieces meet (rays change owner several times),
 adaptive and fixed steps, along and across the pieces' cuts, a window on the
 lens (its launch follows the columns' bounds), the schlieren bench, the
-sampled source, the interferometer (optical paths carried between ranks), cell
-data, and a volume too small for 4 pieces (a rank with an empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
+sampled source traced and perturbed, the interferometer (optical paths carried
+between ranks), cell data, and a volume too small for 4 pieces (a rank with an
+empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -94,6 +95,9 @@ CASES = {
                             ScreenDistance=0.3)),
     "sampled": (BIG, dict(ViewAxis="-Z", Mode="Schlieren", SourceModel="Sampled",
                           Accuracy="Draft", ScreenDistance=0.3)),
+    "perturbed": (BIG, dict(ViewAxis="+Z", Mode="Schlieren", SourceModel="Sampled",
+                            SourceDirections="Perturbed", SourceShape="Circle",
+                            ScreenDistance=0.3)),
     "interferometry": (BIG, dict(ViewAxis="+Z", Mode="Interferometry")),
     "cells": (BIG, dict(ViewAxis="+Y", Density=["CELLS", "rho_c"], ScreenDistance=0.3)),
     "empty_piece": (SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3)),
