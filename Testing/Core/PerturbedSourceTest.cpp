@@ -101,3 +101,15 @@ TEST(PerturbedSource, ReportsTheCrossTermItLeavesOut) {
   EXPECT_LT(small.perturbationFilmError, 1e-3);
   EXPECT_GT(large.perturbationFilmError, 100 * small.perturbationFilmError);
 }
+
+TEST(PerturbedSource, TheStepBudgetCountsItsTraces) {
+  // A budget of 20 traces of the mesh: 64 directions traced exceed it, their
+  // perturbed prediction (at most 6 traces) does not.
+  schlieren::testing::GaussianBall ball;
+  ShadowgraphConfig cfg = filmConfig(24);
+  cfg.maxRaySteps = 20 * estimateWork(cfg, cfg.window, ball.bounds(), 1).steps();
+  EXPECT_THROW(renderSchlieren(ball, cfg, bench(SourceShape::Circle, 2e-3, false)), InvalidInput);
+  const ShadowgraphImage img = renderSchlieren(ball, cfg, bench(SourceShape::Circle, 2e-3, true));
+  EXPECT_EQ(img.width, 24);
+  EXPECT_FALSE(std::isnan(img.perturbationFilmError));
+}

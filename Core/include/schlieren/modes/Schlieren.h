@@ -9,6 +9,7 @@
 #include "schlieren/optics/Cutoff.h"
 #include "schlieren/optics/Optics.h"
 
+#include <algorithm>
 #include <optional>
 #include <type_traits>
 
@@ -31,7 +32,12 @@ struct Schlieren {
     cfg.sourceMapTraced = cfg.sourceMapTraced || sampled(); // tilted beams: the map is traced
     return cfg;
   }
-  int directions() const { return sampled() ? bench.source.samples : 1; }
+  // Traces of the mesh, for the budgets: a perturbed source's centre, its
+  // extreme tilts and its check (PerturbedPasses.h), at most 6.
+  int directions() const {
+    if (!sampled()) return 1;
+    return perturbed() ? std::min(bench.source.samples, 6) : bench.source.samples;
+  }
   void prepare(const Box& bounds, const ShadowgraphConfig& cfg) {
     checkLensFits(bench.lens, bounds, cfg);
     cutoff = resolveCutoff(bench);
