@@ -9,6 +9,7 @@
 //   schlieren_zoom_launch [demo_volume.vti] [repeats]
 #include "VtiReader.h"
 
+#include "UniformInput.h"
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/GladstoneDale.h"
 #include "schlieren/medium/SplineMedium.h"
@@ -25,32 +26,6 @@
 using namespace schlieren;
 
 namespace {
-
-class Source final : public SceneInput {
-public:
-  Source(const std::vector<double>& n, const UniformGrid& g) : n_(n), g_(g) {}
-  SampleGrid describe(double) override {
-    SampleGrid s;
-    s.grid = g_;
-    s.dims = g_.dims;
-    s.bounds = g_.bounds();
-    s.cellSize = g_.spacing.x;
-    s.kind = "demo volume";
-    return s;
-  }
-  bool bySlabs() const override { return true; }
-  void slab(int k, double* out, bool) override {
-    const std::size_t s = std::size_t(g_.dims[0]) * std::size_t(g_.dims[1]);
-    std::copy(n_.begin() + std::ptrdiff_t(s * std::size_t(k)),
-              n_.begin() + std::ptrdiff_t(s * std::size_t(k + 1)), out);
-  }
-  std::vector<double> all(std::string&) override { return n_; }
-  double valuesPerSample() const override { return 1.0; }
-
-private:
-  const std::vector<double>& n_;
-  UniformGrid g_;
-};
 
 struct Landing {
   double u0, v0, u, v; // launch and landing on the focus plane (image axes)
@@ -116,7 +91,7 @@ int main(int argc, char** argv) {
       std::vector<double> times;
       RenderOutputs out;
       for (int r = 0; r < repeats; ++r) {
-        Source source(n, vol.grid);
+        testing::UniformInput source(n, vol.grid, "demo volume");
         const auto t0 = std::chrono::steady_clock::now();
         out = renderScene(scene, source, RenderOptions{});
         times.push_back(
@@ -126,7 +101,7 @@ int main(int argc, char** argv) {
       const ShadowgraphImage& img = out.image;
       const std::array<double, 4> win = out.layout.window;
       if (land.empty()) {
-        Source source(n, vol.grid);
+        testing::UniformInput source(n, vol.grid, "demo volume");
         const SampleGrid grid = source.describe(1.0);
         const ResolvedScene plan = planScene(scene, grid, source);
         const std::unique_ptr<SplineMedium<float>> medium =

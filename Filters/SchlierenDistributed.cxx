@@ -28,6 +28,18 @@ const double* Data(const std::vector<double>& v) {
   return v.empty() ? &none : v.data();
 }
 
+// The pipeline asks for piece `rank` of as many pieces as there are ranks
+// (and there are several).
+bool AskedForThisRanksPiece(vtkInformation* outInfo, vtkMultiProcessController* c) {
+  const int ranks = c ? c->GetNumberOfProcesses() : 1;
+  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+                         ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+                         : 1;
+  const int piece =
+      outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  return ranks >= 2 && pieces == ranks && piece == c->GetLocalProcessId();
+}
+
 // The padded coefficients this rank owns, in its own padded indices: each
 // coefficient of the whole lattice is owned by one rank.
 void OwnedCoefficients(const PieceSamples& s, std::array<std::size_t, 3>& lo,
@@ -49,15 +61,10 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
   reason.clear();
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   const int ranks = c ? c->GetNumberOfProcesses() : 1;
-  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
-                         ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
-                         : 1;
-  const int piece =
-      outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
   if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
     inInfo->Get(SDDP::WHOLE_EXTENT(), p.Whole);
   }
-  if (ranks < 2 || pieces != ranks || piece != c->GetLocalProcessId()) {
+  if (!AskedForThisRanksPiece(outInfo, c)) {
     return p; // one rank, or each rank on its own (pvbatch --symmetric, piece 0 of 1)
   }
   vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
@@ -73,7 +80,7 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
     return p;
   }
   p.Controller = c;
-  p.Rank = piece;
+  p.Rank = c->GetLocalProcessId();
   p.Ranks = ranks;
   const std::array<int, 3> cells{std::max(0, p.Whole[1] - p.Whole[0]),
                                  std::max(0, p.Whole[3] - p.Whole[2]),
@@ -99,14 +106,7 @@ void RequestedExtent(const Pieces& pieces, int extent[6]) {
 }
 
 bool SplitsScattered(vtkInformation* outInfo, vtkInformation* inInfo) {
-  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
-  const int ranks = c ? c->GetNumberOfProcesses() : 1;
-  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
-                         ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
-                         : 1;
-  const int piece =
-      outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
-  if (ranks < 2 || pieces != ranks || piece != c->GetLocalProcessId()) {
+  if (!AskedForThisRanksPiece(outInfo, vtkMultiProcessController::GetGlobalController())) {
     return false;
   }
   // Structured grids (image, rectilinear, curvilinear) are read whole or by

@@ -22,6 +22,27 @@ std::size_t cells(const PieceExtent& e) {
          std::size_t(e.hi[2] - e.lo[2]);
 }
 
+// The medium over `own` and `ghosts` layers of the whole's samples `n` on `g`
+// (placed in the whole where its start allows), and its extent.
+SplineMedium<float> pieceMedium(const UniformGrid& g, const std::vector<double>& n,
+                                const PieceExtent& own, int ghosts, double ambient,
+                                PieceExtent& e) {
+  e = withGhosts(own, g.dims, ghosts);
+  UniformGrid pg = g;
+  for (int a = 0; a < 3; ++a)
+    pg.dims[std::size_t(a)] = e.hi[a] - e.lo[a];
+  pg.origin = g.worldFromIndex({double(e.lo[0]), double(e.lo[1]), double(e.lo[2])});
+  std::vector<double> pn(pg.sampleCount());
+  for (int k = 0; k < pg.dims[2]; ++k)
+    for (int j = 0; j < pg.dims[1]; ++j)
+      for (int i = 0; i < pg.dims[0]; ++i)
+        pn[pg.linearIndex(i, j, k)] = n[g.linearIndex(i + e.lo[0], j + e.lo[1], k + e.lo[2])];
+  SplineMedium<float> piece(pg, pn.data(), pn.size(), ambient);
+  if (e.lo[0] % 8 == 0 && e.lo[1] % 8 == 0 && e.lo[2] % 8 == 0)
+    piece.placeInWhole(g, {e.lo[0], e.lo[1], e.lo[2]});
+  return piece;
+}
+
 // Largest |n| and |grad n| differences inside piece `p`'s owned box, for a
 // medium over the piece with `ghosts` layers, against the whole's; relative
 // to the largest perturbation and gradient.
@@ -45,18 +66,8 @@ std::array<double, 2> pieceDifference(int ghosts) {
   double dn = 0, dg = 0, nMax = 0, gMax = 0;
   std::mt19937 random(7);
   for (const PieceExtent& own : pieces) {
-    const PieceExtent e = withGhosts(own, dims, ghosts);
-    UniformGrid pg = g;
-    for (int a = 0; a < 3; ++a)
-      pg.dims[std::size_t(a)] = e.hi[a] - e.lo[a];
-    pg.origin = g.worldFromIndex({double(e.lo[0]), double(e.lo[1]), double(e.lo[2])});
-    std::vector<double> pn(pg.sampleCount());
-    for (int k = 0; k < pg.dims[2]; ++k)
-      for (int j = 0; j < pg.dims[1]; ++j)
-        for (int i = 0; i < pg.dims[0]; ++i)
-          pn[pg.linearIndex(i, j, k)] = n[g.linearIndex(i + e.lo[0], j + e.lo[1], k + e.lo[2])];
-    SplineMedium<float> piece(pg, pn.data(), pn.size(), ambient);
-    if (ghosts % 8 == 0) piece.placeInWhole(g, {e.lo[0], e.lo[1], e.lo[2]});
+    PieceExtent e;
+    const SplineMedium<float> piece = pieceMedium(g, n, own, ghosts, ambient, e);
     for (int s = 0; s < 4000; ++s) {
       double u[3];
       for (int a = 0; a < 3; ++a) {
@@ -98,18 +109,8 @@ std::size_t columnDifferences(int ghosts) {
     std::vector<float> most;
     double lowest = 0;
     for (const PieceExtent& own : splitPieces(dims, 3, 8)) {
-      const PieceExtent e = withGhosts(own, dims, ghosts);
-      UniformGrid pg = g;
-      for (int a = 0; a < 3; ++a)
-        pg.dims[std::size_t(a)] = e.hi[a] - e.lo[a];
-      pg.origin = g.worldFromIndex({double(e.lo[0]), double(e.lo[1]), double(e.lo[2])});
-      std::vector<double> pn(pg.sampleCount());
-      for (int k = 0; k < pg.dims[2]; ++k)
-        for (int j = 0; j < pg.dims[1]; ++j)
-          for (int i = 0; i < pg.dims[0]; ++i)
-            pn[pg.linearIndex(i, j, k)] = n[g.linearIndex(i + e.lo[0], j + e.lo[1], k + e.lo[2])];
-      SplineMedium<float> piece(pg, pn.data(), pn.size(), ambient);
-      piece.placeInWhole(g, {e.lo[0], e.lo[1], e.lo[2]});
+      PieceExtent e;
+      const SplineMedium<float> piece = pieceMedium(g, n, own, ghosts, ambient, e);
       std::array<std::size_t, 3> lo, hi;
       for (int a = 0; a < 3; ++a) {
         const int d = dims[std::size_t(a)];

@@ -3,6 +3,7 @@
 // benchmarks' AMR hierarchies): every level's boxes of cell-centre values,
 // and the same field on one uniform grid at the finest spacing, as a front
 // end would hand either to the core.
+#include "UniformInput.h"
 #include "schlieren/medium/Grid.h"
 #include "schlieren/medium/LevelMedium.h"
 #include "schlieren/render/Render.h"
@@ -53,41 +54,31 @@ inline LevelHierarchy levelsOf(const Field& n, double side, int coarse,
 }
 
 // The same field on cells of `cells` per side: the uniform path's input.
-class UniformField final : public SceneInput {
-public:
-  UniformField(const Field& n, double side, int cells) {
-    g_.centering = Centering::Cell;
-    g_.dims = {cells, cells, cells};
-    g_.spacing = {side / cells, side / cells, side / cells};
-    g_.origin = {0, 0, 0};
-    for (int k = 0; k < cells; ++k)
-      for (int j = 0; j < cells; ++j)
-        for (int i = 0; i < cells; ++i)
-          n_.push_back(
-              n((i + 0.5) * g_.spacing.x, (j + 0.5) * g_.spacing.y, (k + 0.5) * g_.spacing.z));
-  }
-  SampleGrid describe(double) override {
-    SampleGrid s;
-    s.grid = g_;
-    s.dims = g_.dims;
-    s.bounds = g_.bounds();
-    s.cellSize = g_.spacing.x;
-    s.kind = "uniform field";
-    return s;
-  }
-  bool bySlabs() const override { return true; }
-  void slab(int k, double* out, bool) override {
-    const std::size_t s = std::size_t(g_.dims[0]) * std::size_t(g_.dims[1]);
-    std::copy(n_.begin() + std::ptrdiff_t(s * std::size_t(k)),
-              n_.begin() + std::ptrdiff_t(s * std::size_t(k + 1)), out);
-  }
-  std::vector<double> all(std::string&) override { return n_; }
-  double valuesPerSample() const override { return 1.0; }
-  const UniformGrid& grid() const { return g_; }
+inline UniformGrid uniformCells(double side, int cells) {
+  UniformGrid g;
+  g.centering = Centering::Cell;
+  g.dims = {cells, cells, cells};
+  g.spacing = {side / cells, side / cells, side / cells};
+  g.origin = {0, 0, 0};
+  return g;
+}
 
-private:
-  UniformGrid g_;
-  std::vector<double> n_;
+inline std::vector<double> uniformValues(const Field& n, const UniformGrid& g) {
+  std::vector<double> values;
+  values.reserve(g.sampleCount());
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i)
+        values.push_back(
+            n((i + 0.5) * g.spacing.x, (j + 0.5) * g.spacing.y, (k + 0.5) * g.spacing.z));
+  return values;
+}
+
+class UniformField final : public UniformInput {
+public:
+  UniformField(const Field& n, double side, int cells)
+      : UniformInput(uniformValues(n, uniformCells(side, cells)), uniformCells(side, cells),
+                     "uniform field") {}
 };
 
 } // namespace schlieren::testing
