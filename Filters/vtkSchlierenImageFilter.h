@@ -64,12 +64,13 @@
  *
  * Accuracy. DRAFT, STANDARD (the default) and REFERENCE fix the numerics:
  * RK4 on the unit-direction system with adaptive steps (direction-error
- * tolerance 1e-5, 1e-7 and 1e-9 rad over the volume's diagonal; first and
- * largest step 2, 1 and 1 cells, ending on the spline's knot planes), 1, 2
+ * tolerance 1e-5, 1e-7 and 1e-9 rad over the volume's diagonal; first step
+ * 2, 1 and 1 cells, longest 8, 8 and 1 where the spline's bricks allow,
+ * ending on the spline's knot planes), 1, 2
  * and 4 beam-mesh vertices per pixel edge refined adaptively (to an estimated
  * error of 0.1, 0.03 and 0.003 within 2, 1 and 2 levels), and 64, 256 and
  * 1024 directions for the sampled source. CUSTOM uses StepSize,
- * StepTolerance, BeamSubdivision, BeamRefinement (RefinementTolerance,
+ * StepTolerance, LongestStep, BeamSubdivision, BeamRefinement (RefinementTolerance,
  * MaxRefinementLevels), Integrator, BFEC and SourceSamples instead, whose
  * defaults are STANDARD's: choosing CUSTOM changes no pixel until one is set.
  *
@@ -660,7 +661,8 @@ public:
   ///@{
   /**
    * Ray step in cells (multiples of the smallest grid spacing), 1e-3 to 10:
-   * fixed, or with a StepTolerance the first and largest step. Default 1, as
+   * fixed, or with a StepTolerance the first step (and the largest where
+   * LongestStep is 0 or the medium has no step bounds). Default 1, as
    * the STANDARD preset. CUSTOM accuracy only.
    */
   void SetStepSize(double value);
@@ -671,11 +673,23 @@ public:
   /**
    * The direction error in radians allowed over a path as long as the
    * volume's diagonal, 0 to 0.01: steps adapt to the field, StepSize the
-   * first and largest. 0: fixed steps (BFEC
+   * first, LongestStep the largest. 0: fixed steps (BFEC
    * needs them). Default 1e-7, as the STANDARD preset. CUSTOM accuracy only.
    */
   void SetStepTolerance(double value);
   double GetStepTolerance() const;
+  ///@}
+
+  ///@{
+  /**
+   * With a StepTolerance, the longest step in cells where the spline
+   * medium's bricks allow it (each 8-cell brick bounds its steps by the
+   * field's fifth differences); StepSize stays the first step and the one
+   * every brick allows. 0, or StepSize to 10; 0: StepSize caps every step.
+   * Default 8, as the STANDARD preset. CUSTOM accuracy only.
+   */
+  void SetLongestStep(double value);
+  double GetLongestStep() const;
   ///@}
 
   ///@{

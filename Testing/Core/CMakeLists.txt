@@ -8,6 +8,7 @@ add_executable(schlieren_core_tests
   BatchedSamplingTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
+  CustomNumericsTest.cpp
   CutoffTest.cpp
   GradedColourTest.cpp
   GladstoneDaleTest.cpp

@@ -850,12 +850,12 @@ void AccuracyPresets() {
 
   // The preset's numbers, as PrintSelf reports them from the core.
   const char* presets[] = {
-      "Accuracy: Draft (tolerance 1e-05 rad, first and largest step 2 cells, beam subdivision 1, "
-      "64 source samples), beams refined adaptively to 0.1 within 2 levels",
-      "Accuracy: Standard (tolerance 1e-07 rad, first and largest step 1 cell, beam subdivision "
-      "2, 256 source samples), beams refined adaptively to 0.03 within 1 level",
-      "Accuracy: Reference (tolerance 1e-09 rad, first and largest step 1 cell, beam subdivision "
-      "4, 1024 source samples), beams refined adaptively to 0.003 within 2 levels",
+      "Accuracy: Draft (tolerance 1e-05 rad, first step 2 cells, longest 8 cells, beam subdivision "
+      "1, 64 source samples), beams refined adaptively to 0.1 within 2 levels",
+      "Accuracy: Standard (tolerance 1e-07 rad, first step 1 cell, longest 8 cells, beam "
+      "subdivision 2, 256 source samples), beams refined adaptively to 0.03 within 1 level",
+      "Accuracy: Reference (tolerance 1e-09 rad, first step 1 cell, longest 1 cell, beam "
+      "subdivision 4, 1024 source samples), beams refined adaptively to 0.003 within 2 levels",
       "Accuracy: Custom\n"};
   for (int a = vtkSchlierenImageFilter::DRAFT; a <= vtkSchlierenImageFilter::CUSTOM; ++a) {
     vtkNew<vtkSchlierenImageFilter> f;
@@ -1040,6 +1040,8 @@ void OutOfRange() {
       {"StepSize", "100", custom, [](vtkSchlierenImageFilter* f) { f->SetStepSize(100); }},
       {"StepTolerance", "0.5", custom,
        [](vtkSchlierenImageFilter* f) { f->SetStepTolerance(0.5); }},
+      {"LongestStep", "0.5", custom, [](vtkSchlierenImageFilter* f) { f->SetLongestStep(0.5); }},
+      {"LongestStep", "11", custom, [](vtkSchlierenImageFilter* f) { f->SetLongestStep(11); }},
       {"BeamSubdivision", "0", custom,
        [](vtkSchlierenImageFilter* f) { f->SetBeamSubdivision(0); }},
       {"SourceSamples", "1000000", custom,

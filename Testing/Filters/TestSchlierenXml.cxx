@@ -201,6 +201,7 @@ std::vector<Expected> NumericsTable() {
           SCHLIEREN_SCALAR(MaxRefinementLevels),
           SCHLIEREN_SCALAR(StepSize),
           SCHLIEREN_SCALAR(StepTolerance),
+          SCHLIEREN_SCALAR(LongestStep),
           SCHLIEREN_ENUM(Integrator, {"Taylor RK4", Filter::TAYLOR_RK4},
                          {"Euler RK4", Filter::EULER_RK4}),
           SCHLIEREN_SCALAR(BFEC),

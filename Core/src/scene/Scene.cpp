@@ -108,6 +108,14 @@ void validateMedium(const MediumSettings& m) {
 void validateCustom(const CustomNumerics& c) {
   inRange("StepSize", c.stepSize, kMinStepCells, kMaxStepCells, " cells");
   inRange("StepTolerance", c.stepTolerance, 0.0, kMaxStepTolerance, " rad (0: fixed steps)");
+  if (c.longestStep != 0 &&
+      !(c.longestStep >= c.stepSize && c.longestStep <= kMaxLongestStepCells)) {
+    std::ostringstream s;
+    s << "LongestStep must be 0 (StepSize caps every step) or in StepSize .. "
+      << kMaxLongestStepCells << " cells (StepSize is " << detail::formatValue(c.stepSize)
+      << "), got " << detail::formatValue(c.longestStep);
+    refuse(s.str());
+  }
   if (c.bfec && c.stepTolerance > 0)
     refuse("BFEC needs fixed steps: set StepTolerance to 0 (got " +
            detail::formatValue(c.stepTolerance) + " rad), or turn BFEC off");
@@ -292,6 +300,7 @@ ResolvedScene resolveScene(const Scene& scene, double cellSize, const std::array
     c.trace.bfec = n.bfec;
     c.trace.stepSize = n.stepSize * cellSize;
     c.trace.tolerance = n.stepTolerance;
+    c.trace.longestStep = n.longestStep * cellSize;
     c.refinement = n.refinement;
     r.bench.source.samples = n.sourceSamples;
   } else {
@@ -356,8 +365,9 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
     SchlierenSetup bench;
     applyAccuracy(scene.accuracy, 1.0, preset, &bench);
     const auto plural = [](double v) { return v == 1 ? "" : "s"; };
-    os << " (tolerance " << preset.trace.tolerance << " rad, first and largest step "
-       << preset.trace.stepSize << " cell" << plural(preset.trace.stepSize) << ", beam subdivision "
+    os << " (tolerance " << preset.trace.tolerance << " rad, first step " << preset.trace.stepSize
+       << " cell" << plural(preset.trace.stepSize) << ", longest " << preset.trace.longestStep
+       << " cell" << plural(preset.trace.longestStep) << ", beam subdivision "
        << preset.beamSubdivision << ", " << bench.source.samples << " source samples)";
     if (preset.refinement.mode == BeamRefinementMode::Adaptive)
       os << ", beams refined adaptively to " << preset.refinement.tolerance << " within "
@@ -367,6 +377,7 @@ void printNumerics(std::ostream& os, const Scene& scene, const std::string& in) 
   os << in << "BeamSubdivision: " << n.beamSubdivision << "\n";
   os << in << "StepSize: " << n.stepSize << " cells\n";
   os << in << "StepTolerance: " << n.stepTolerance << " rad\n";
+  os << in << "LongestStep: " << n.longestStep << " cells\n";
   os << in << "Integrator: " << nameIn(kIntegratorNames, n.integrator) << "\n";
   os << in << "BFEC: " << (n.bfec ? "On" : "Off") << "\n";
   os << in << "SourceSamples: " << n.sourceSamples << "\n";

@@ -29,18 +29,16 @@ struct AccuracyPreset {
   int refineLevels; // within this many levels
   int sourceSamples;
 };
-// Draft's steps start at 2 cells and, in a spline medium's bricks whose
-// bound allows (SplineMedium::boundedStep), grow to 8; where a medium has no
-// bounds they stop at 2. Standard's and Reference's stop at 1, where each
-// step integrates one spline piece (Trace.h's alignedStep): the step error
-// estimate does not see what a step across a knot misses. Standard at 8 cells
-// took 0.64 times the CPU with the same errors on the bump at 121^3 (Benchmarks
-// README), but Custom starts from Standard bit for bit and has no longest
-// step of its own yet; Reference's tolerance leaves no brick of the bump above
-// one cell.
+// Draft's steps start at 2 cells, Standard's at 1, and, in a spline medium's
+// bricks whose bound allows (SplineMedium::boundedStep), grow to 8; where a
+// medium has no bounds they stop at the first step. Reference's stop at 1,
+// where each step integrates one spline piece (Trace.h's alignedStep): its
+// tolerance leaves no brick of the bump above one cell. Standard at 8 cells
+// took 0.64 times the CPU with the same errors on the bump at 121^3
+// (Benchmarks README).
 inline constexpr AccuracyPreset kAccuracyPresets[3] = {
     {1e-5, 2.0, 8.0, 1, 0.1, 2, 64},     // Draft
-    {1e-7, 1.0, 1.0, 2, 0.03, 1, 256},   // Standard
+    {1e-7, 1.0, 8.0, 2, 0.03, 1, 256},   // Standard
     {1e-9, 1.0, 1.0, 4, 0.003, 2, 1024}, // Reference
 };
 

@@ -57,7 +57,10 @@ struct CustomNumerics {
   // Ray step, cells of the input grid: fixed, or with a StepTolerance the
   // first and largest step of steps that adapt to the field.
   double stepSize = kStart.stepCells;
-  double stepTolerance = kStart.tolerance;      // rad of direction error per step; 0: fixed steps
+  double stepTolerance = kStart.tolerance; // rad of direction error per step; 0: fixed steps
+  // With a StepTolerance, the longest step (cells) where a spline medium's
+  // bricks allow it; 0: stepSize caps every step.
+  double longestStep = kStart.longestCells;
   int beamSubdivision = kStart.beamSubdivision; // beam-mesh vertices per pixel edge
   RaySystem integrator = RaySystem::UnitDirection;
   bool bfec = false;
@@ -116,6 +119,9 @@ inline constexpr int kMaxImageSide = 65536;
 inline constexpr int kMaxUpsampling = 8;
 inline constexpr int kMaxBeamSubdivision = 64;
 inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
+// LongestStep: 0, or StepSize .. this many cells (a step's lookups reach
+// about 2 cells past it: within the distributed pieces' 16 ghost layers).
+inline constexpr double kMaxLongestStepCells = 10.0;
 inline constexpr double kMaxStepTolerance = 1e-2; // rad
 inline constexpr int kMaxSourceSamples = 100000;
 inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray steps
