@@ -17,12 +17,13 @@ class vtkMultiProcessController;
 
 namespace schlierenvtk {
 
-// Ghost layers around each piece: the cubic B-spline prefilter's response
-// decays as 0.268^k, so 16 layers leave the pieces' coefficients within
-// 0.268^14 ~ 1e-8 of the signal beyond the 2 taps and a step's reach; the
-// medium then differs from one rank's by float round-off (measured in
-// Testing/Core/PieceTraceTest.cpp).
-constexpr int kGhostLevels = 16;
+// Ghost layers around each piece: the float prefilter's direct form reaches
+// 13 samples (kPrefilterReach), so 24 layers keep a piece's coefficients the
+// whole volume's bit for bit to 11 samples past its owned box: an 8-cell step
+// (LongestStep's largest) that leaves the box looks up 10 past it, and the
+// bound of the brick it passes into reads the same. With 16, films on 3 and 4
+// ranks differed from 1 rank's by up to 3.6e-7 where 8-cell steps crossed a cut.
+constexpr int kGhostLevels = 24;
 // Pieces start at multiples of the quiet bricks' edge, so each piece's bricks
 // are the whole volume's.
 constexpr int kPieceAlign = 8;

@@ -65,7 +65,7 @@
  * Accuracy. DRAFT, STANDARD (the default) and REFERENCE fix the numerics:
  * RK4 on the unit-direction system with adaptive steps (direction-error
  * tolerance 1e-5, 1e-7 and 1e-9 rad over the volume's diagonal; first step
- * 2, 1 and 1 cells, longest 8, 8 and 1 where the spline's bricks allow,
+ * 2, 1 and 1 cells, longest 8, 1 and 1 where the spline's bricks allow,
  * ending on the spline's knot planes), 1, 2
  * and 4 beam-mesh vertices per pixel edge refined adaptively (to an estimated
  * error of 0.1, 0.03 and 0.003 within 2, 1 and 2 levels), and 64, 256 and
@@ -130,7 +130,7 @@
  *
  * Parallel pipelines. A vtkImageData on as many ranks as the pipeline has
  * pieces renders distributed: each rank reads its share of the volume (and
- * 16 ghost layers), the rays pass from rank to rank, and rank 0 holds both
+ * 24 ghost layers), the rays pass from rank to rank, and rank 0 holds both
  * outputs; the other ranks' are empty. Other grids, Upsampling and the
  * SPECTRAL gradient (not distributed yet, with a warning that says so) ask
  * for the whole input on every rank and render on piece 0 only.
@@ -685,8 +685,8 @@ public:
    * With a StepTolerance, the longest step in cells where the spline
    * medium's bricks allow it (each 8-cell brick bounds its steps by the
    * field's fifth differences); StepSize stays the first step and the one
-   * every brick allows. 0, or StepSize to 10; 0: StepSize caps every step.
-   * Default 8, as the STANDARD preset. CUSTOM accuracy only.
+   * every brick allows. 0, or StepSize to 8; 0: StepSize caps every step.
+   * Default 1, as the STANDARD preset (DRAFT's is 8). CUSTOM accuracy only.
    */
   void SetLongestStep(double value);
   double GetLongestStep() const;

@@ -35,19 +35,11 @@ TEST(CustomNumerics, StartFromTheStandardPresetsTrace) {
   EXPECT_EQ(s.longestStep, kAccuracyPresets[int(Accuracy::Standard)].longestCells * kCell);
 }
 
-TEST(CustomNumerics, StandardStepsGrowToEightCells) {
-  // Measured on the bump, the thin shell and the demo volume (Benchmarks
-  // README): the same errors in fewer steps.
-  EXPECT_EQ(kAccuracyPresets[int(Accuracy::Standard)].longestCells, 8.0);
-  const Scene standard;
-  EXPECT_EQ(resolvedTrace(standard).longestStep, 8.0 * kCell);
-}
-
 TEST(CustomNumerics, LongestStepIsInCells) {
   Scene scene;
   scene.accuracy = Accuracy::Custom;
   scene.custom.stepSize = 0.5;
-  for (double cells : {0.0, 0.5, 3.0, 10.0}) {
+  for (double cells : {0.0, 0.5, 3.0, 8.0}) {
     scene.custom.longestStep = cells;
     EXPECT_NO_THROW(validateScene(scene)) << cells;
     EXPECT_EQ(resolvedTrace(scene).longestStep, cells * kCell) << cells;
@@ -58,10 +50,10 @@ TEST(CustomNumerics, RefusesALongestStepOutOfRange) {
   Scene scene;
   scene.accuracy = Accuracy::Custom;
   scene.custom.stepSize = 2;
-  for (double bad : {-1.0, 1.0, 10.5, double(INFINITY), double(NAN)}) {
+  for (double bad : {-1.0, 1.0, 8.5, double(INFINITY), double(NAN)}) {
     scene.custom.longestStep = bad;
     expectThrowsWith([&] { validateScene(scene); },
-                     {"LongestStep", "StepSize .. 10 cells", "StepSize is 2", "got "});
+                     {"LongestStep", "StepSize .. 8 cells", "StepSize is 2", "got "});
   }
   // The presets ignore it.
   scene.accuracy = Accuracy::Standard;

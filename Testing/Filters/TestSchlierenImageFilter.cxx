@@ -852,7 +852,7 @@ void AccuracyPresets() {
   const char* presets[] = {
       "Accuracy: Draft (tolerance 1e-05 rad, first step 2 cells, longest 8 cells, beam subdivision "
       "1, 64 source samples), beams refined adaptively to 0.1 within 2 levels",
-      "Accuracy: Standard (tolerance 1e-07 rad, first step 1 cell, longest 8 cells, beam "
+      "Accuracy: Standard (tolerance 1e-07 rad, first step 1 cell, longest 1 cell, beam "
       "subdivision 2, 256 source samples), beams refined adaptively to 0.03 within 1 level",
       "Accuracy: Reference (tolerance 1e-09 rad, first step 1 cell, longest 1 cell, beam "
       "subdivision 4, 1024 source samples), beams refined adaptively to 0.003 within 2 levels",
@@ -1041,7 +1041,7 @@ void OutOfRange() {
       {"StepTolerance", "0.5", custom,
        [](vtkSchlierenImageFilter* f) { f->SetStepTolerance(0.5); }},
       {"LongestStep", "0.5", custom, [](vtkSchlierenImageFilter* f) { f->SetLongestStep(0.5); }},
-      {"LongestStep", "11", custom, [](vtkSchlierenImageFilter* f) { f->SetLongestStep(11); }},
+      {"LongestStep", "9", custom, [](vtkSchlierenImageFilter* f) { f->SetLongestStep(9); }},
       {"BeamSubdivision", "0", custom,
        [](vtkSchlierenImageFilter* f) { f->SetBeamSubdivision(0); }},
       {"SourceSamples", "1000000", custom,

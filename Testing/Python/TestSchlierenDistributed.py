@@ -90,6 +90,9 @@ CASES = {
     "lens_z": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3)),
     "lens_x_fixed": (BIG, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
                                StepSize=0.5)),
+    # 8-cell steps across the cuts: lookups 10 cells past a piece's box.
+    "lens_x_long": (BIG, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
+                              StepSize=0.5, LongestStep=8.0)),
     "schlieren": (BIG, dict(ViewAxis="+Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
                             ScreenDistance=0.3)),
     "sampled": (BIG, dict(ViewAxis="-Z", Mode="Schlieren", SourceModel="Sampled",

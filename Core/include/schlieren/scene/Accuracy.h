@@ -29,16 +29,17 @@ struct AccuracyPreset {
   int refineLevels; // within this many levels
   int sourceSamples;
 };
-// Draft's steps start at 2 cells, Standard's at 1, and, in a spline medium's
-// bricks whose bound allows (SplineMedium::boundedStep), grow to 8; where a
-// medium has no bounds they stop at the first step. Reference's stop at 1,
-// where each step integrates one spline piece (Trace.h's alignedStep): its
-// tolerance leaves no brick of the bump above one cell. Standard at 8 cells
-// took 0.64 times the CPU with the same errors on the bump at 121^3
-// (Benchmarks README).
+// Draft's steps start at 2 cells and, in a spline medium's bricks whose
+// bound allows (SplineMedium::boundedStep), grow to 8; where a medium has no
+// bounds they stop at 2. Standard's and Reference's stop at 1, where each
+// step integrates one spline piece (Trace.h's alignedStep). Standard at 8
+// cells gave the same errors everywhere measured but took 0.65 times the CPU
+// only on the bump at 121^3: 1.15 times at 61^3 and 1.2 times on the demo
+// volume, where few bricks allow more than a cell and the walk costs
+// (Benchmarks README); Custom's LongestStep sets it.
 inline constexpr AccuracyPreset kAccuracyPresets[3] = {
     {1e-5, 2.0, 8.0, 1, 0.1, 2, 64},     // Draft
-    {1e-7, 1.0, 8.0, 2, 0.03, 1, 256},   // Standard
+    {1e-7, 1.0, 1.0, 2, 0.03, 1, 256},   // Standard
     {1e-9, 1.0, 1.0, 4, 0.003, 2, 1024}, // Reference
 };
 

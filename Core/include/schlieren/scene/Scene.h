@@ -119,9 +119,10 @@ inline constexpr int kMaxImageSide = 65536;
 inline constexpr int kMaxUpsampling = 8;
 inline constexpr int kMaxBeamSubdivision = 64;
 inline constexpr double kMinStepCells = 1e-3, kMaxStepCells = 10.0;
-// LongestStep: 0, or StepSize .. this many cells (a step's lookups reach
-// about 2 cells past it: within the distributed pieces' 16 ghost layers).
-inline constexpr double kMaxLongestStepCells = 10.0;
+// LongestStep: 0, or StepSize .. this many cells: one brick, whose lookups
+// past a distributed piece's box stay within its exact ghost layers
+// (Filters/SchlierenDistributed.h).
+inline constexpr double kMaxLongestStepCells = 8.0;
 inline constexpr double kMaxStepTolerance = 1e-2; // rad
 inline constexpr int kMaxSourceSamples = 100000;
 inline constexpr double kMinStepBudget = 1e3, kMaxStepBudget = 1e15; // ray steps
