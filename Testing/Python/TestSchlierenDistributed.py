@@ -144,7 +144,8 @@ if mode == "write":
     os.makedirs(work, exist_ok=True)
     write_volume(BIG, (41, 37, 45), LENS, True)
     write_volume(SMALL, (25, 10, 10), (12 * H, 5 * H, 5 * H), False)
-    write_volume(BAD, (41, 37, 45), LENS, False, bad_corner=True)
+    # Long enough that the far corner lies past rank 0's 24 ghost layers.
+    write_volume(BAD, (41, 37, 73), LENS, False, bad_corner=True)
 
 
 def refusal(volume):
