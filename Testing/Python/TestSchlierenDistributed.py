@@ -91,6 +91,9 @@ CASES = {
     "lens_z": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3)),
     "lens_x_fixed": (BIG, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
                                StepSize=0.5)),
+    # 8-cell steps across the cuts: lookups 10 cells past a piece's box.
+    "lens_x_long": (BIG, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
+                              StepSize=0.5, LongestStep=8.0)),
     "schlieren": (BIG, dict(ViewAxis="+Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
                             ScreenDistance=0.3)),
     "sampled": (BIG, dict(ViewAxis="-Z", Mode="Schlieren", SourceModel="Sampled",
@@ -145,7 +148,8 @@ if mode == "write":
     os.makedirs(work, exist_ok=True)
     write_volume(BIG, (41, 37, 45), LENS, True)
     write_volume(SMALL, (25, 10, 10), (12 * H, 5 * H, 5 * H), False)
-    write_volume(BAD, (41, 37, 45), LENS, False, bad_corner=True)
+    # Long enough that the far corner lies past rank 0's 24 ghost layers.
+    write_volume(BAD, (41, 37, 73), LENS, False, bad_corner=True)
 
 
 def refusal(volume):
