@@ -4,6 +4,7 @@
 #include "SchlierenDistributed.h"
 #include "SchlierenFilmSize.h"
 #include "SchlierenInputGrid.h"
+#include "SchlierenLevelInput.h"
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
@@ -22,6 +23,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOverlappingAMR.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -548,15 +550,26 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   const bool rendered = schlierenvtk::RenderReportingErrors(this, kOutOfMemory, film, map, [&] {
     if (!structured) {
-      schlierenvtk::RenderScattered(
-          this, scene, inputObject,
-          [this](vtkDataSet* leaf, bool& cells) {
-            Arrays arrays;
-            this->SelectArrays(leaf, arrays);
-            cells = arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-            return static_cast<schlierenvtk::IndexArrays>(arrays);
-          },
-          film, map);
+      const auto select = [this](vtkDataSet* leaf, bool& cells) {
+        Arrays arrays;
+        this->SelectArrays(leaf, arrays);
+        cells = arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+        return static_cast<schlierenvtk::IndexArrays>(arrays);
+      };
+      // Block AMR of cell data: through its levels (SchlierenLevelInput.h).
+      bool tell = false;
+      const std::string why = schlierenvtk::LevelsRouteRefusal(inputObject, scene, select, tell);
+      if (why.empty()) {
+        schlierenvtk::RenderLevels(this, scene, vtkOverlappingAMR::SafeDownCast(inputObject),
+                                   select, film, map);
+        return;
+      }
+      if (tell) {
+        vtkWarningMacro("The AMR goes through the composite route (one lattice at the finest "
+                        "spacing, which draws a line on the level boundaries): "
+                        << why << ".");
+      }
+      schlierenvtk::RenderScattered(this, scene, inputObject, select, film, map);
       return;
     }
     schlierenvtk::CheckGridType(input);

@@ -101,7 +101,8 @@ add_test(NAME Python.Composite
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestComposite.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/demo_volume.vti")
 
-# vtkOverlappingAMR through the composite route: ParaView's AMR pulse source
+# vtkOverlappingAMR through the levels route (and the composite route with
+# ReconstructionSpacing set): ParaView's AMR pulse source
 # and 2-level hierarchies (the finest data wins; a level with no grid).
 add_test(NAME Python.AMR
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering

@@ -1,7 +1,11 @@
-"""pvpython test of vtkOverlappingAMR input through the composite route: every
-level's grids are leaves of one scene, the coarse cells that a finer level
-covers are blanked (vtkGhostType hidden cells, as VTK's AMR sources and
-readers set them: REFINEDCELL) and take no part.
+"""pvpython test of vtkOverlappingAMR input. Cell data take the levels route
+(each level's spline, blended across the level boundaries: the film's field
+data AMRLevels holds the level count), the coarse cells a finer level covers
+replaced by the mean of the finer cells over them. With ReconstructionSpacing
+set (and for a vtkNonOverlappingAMR) the composite route: every level's grids
+are leaves of one scene, the coarse cells that a finer level covers are
+blanked (vtkGhostType hidden cells, as VTK's AMR sources and readers set
+them: REFINEDCELL) and take no part.
 
     pvpython --force-offscreen-rendering TestAMR.py <Schlieren.so>
 
@@ -10,7 +14,8 @@ within 1.3 x the error of its formula on a uniform image at the fine spacing,
 and its covered coarse cells are the blanked ones (vtkGhostType REFINEDCELL);
 on a 2-level hierarchy (ratio 2) the finest data wins where levels overlap
 (covered coarse cells given a wrong density change no bit of the film, and do
-once unblanked; the levels as plain image leaves of a multiblock, which do
+once unblanked on the composite route, not on the levels route, which goes by
+the boxes; the levels as plain image leaves of a multiblock, which do
 not hide refined cells themselves, give the same film to the bit); the
 hierarchy's film is within its measured error of the analytic field's, and
 its error at the level boundary within a bound; no gap is taken for a solid
@@ -24,6 +29,9 @@ import sys
 import tempfile
 
 import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "Benchmarks"))
+import amr_hierarchy  # noqa: E402
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 from vtkmodules.vtkCommonCore import VTK_STRING
@@ -110,8 +118,12 @@ def producer(data):
     return p
 
 
-def film(source, association="CELLS", array="rho", budget=None, screen=0.5, errors=None):
+def film(source, association="CELLS", array="rho", budget=None, screen=0.5, errors=None,
+         spacing=0.0, levels=None):
+    """spacing > 0: the composite route's lattice at that spacing; levels: a list
+    given the film's AMRLevels (0 when it has none)."""
     f = SchlierenImage(Input=source)
+    f.ReconstructionSpacing = spacing
     if errors is not None:
         @calldata_type(VTK_STRING)
         def on_error(caller, event, message):
@@ -128,6 +140,9 @@ def film(source, association="CELLS", array="rho", budget=None, screen=0.5, erro
     if irradiance is not None and budget is not None:
         b = out.GetFieldData().GetArray("PowerBudget")
         budget.extend(b.GetValue(k) for k in range(b.GetNumberOfValues()))
+    if out is not None and levels is not None:
+        marker = out.GetFieldData().GetArray("AMRLevels")
+        levels.append(marker.GetValue(0) if marker is not None else 0)
     Delete(f)
     if irradiance is None:
         return None
@@ -151,7 +166,9 @@ fine_cells = sum(data.GetDataSet(1, k).GetNumberOfCells() for k in range(data.Ge
 check(hidden * 8 == fine_cells,
       "its refined coarse cells are those the fine level covers (%d coarse, %d fine)"
       % (hidden, fine_cells))
-pulse_film = film(density_of_pulse, screen=10)  # its domain is 2.5 m wide
+pulse_levels = []
+pulse_film = film(density_of_pulse, screen=10, levels=pulse_levels)  # its domain is 2.5 m wide
+check(pulse_levels == [2], "the pulse takes the levels route (AMRLevels %s)" % pulse_levels)
 # Against the source's own formula (amplitude exp(-sum (x - x0)^2 / w^2),
 # evaluated at cell centres; checked at the peak cell) on an image 4x
 # finer than the fine level over the same bounds, against the same formula on
@@ -189,14 +206,21 @@ print("pulse uniform at the fine spacing: RMS %.3e, correlation %.3f" % (rms_uni
       np.corrcoef(pulse_uniform.ravel(), analytic_film.ravel())[0, 1]))
 print("pulse: contrast %.3e, analytic contrast %.3e, RMS difference %.3e, correlation %.3f"
       % (pulse_film.std() if ok else 0, analytic_film.std() if ok else 0, rms_pulse, correlation))
-# Measured: RMS 1.05e-3 against the uniform image's 1.01e-3 (1.04 x).
+# Measured: RMS 1.04e-3 against the uniform image's 1.01e-3 (1.03 x; the
+# composite route: 1.05e-3, 1.04 x).
 check(ok and pulse_film.std() > 2e-4 and rms_pulse < 1.3 * rms_uniform_pulse,
       "the pulse renders, within 1.3 x the error of the same field on a uniform image at the fine "
       "spacing (%.2f x; correlation %.3f)" % (rms_pulse / rms_uniform_pulse, correlation))
 
 # The finest data wins: covered coarse cells with a wrong density change nothing.
-budget = []
-right = film(producer(hierarchy()), budget=budget)
+budget, right_levels, composite_levels = [], [], []
+right = film(producer(hierarchy()), budget=budget, levels=right_levels)
+# The composite route, at the lattice it takes by default (the median
+# sample's spacing: the fine level's here).
+composite = film(producer(hierarchy()), spacing=HF, levels=composite_levels)
+check(right_levels == [2] and composite_levels == [0],
+      "cell data take the levels route, ReconstructionSpacing the composite route (AMRLevels %s, %s)"
+      % (right_levels, composite_levels))
 wrong = film(producer(hierarchy(coarse_rho=lambda x, y, z: density(x, y, z) + 0.5)))
 wrong_inside = lambda x, y, z: np.where(  # noqa: E731
     np.all([(c > FINE_LO[0] * HF) & (c < (FINE_LO[0] + FINE_CELLS[0]) * HF) for c in (x, y, z)],
@@ -204,10 +228,15 @@ wrong_inside = lambda x, y, z: np.where(  # noqa: E731
 covered_wrong = film(producer(hierarchy(coarse_rho=wrong_inside)))
 check(right is not None and np.array_equal(right, covered_wrong),
       "covered coarse cells given a wrong density change no bit of the film")
+check(np.array_equal(film(producer(hierarchy(coarse_rho=wrong_inside)), spacing=HF), composite),
+      "on the composite route too")
 unblanked = film(producer(hierarchy(coarse_rho=wrong_inside, blank=False)))
-check(unblanked is not None and np.abs(unblanked - right).max() > 0.1,
-      "unblanked, the same wrong cells show (largest change %.3f)"
-      % (np.abs(unblanked - right).max() if unblanked is not None else 0))
+check(unblanked is not None and np.array_equal(unblanked, right),
+      "unblanked, the same wrong cells change no bit on the levels route (it goes by the boxes)")
+unblanked = film(producer(hierarchy(coarse_rho=wrong_inside, blank=False)), spacing=HF)
+check(unblanked is not None and np.abs(unblanked - composite).max() > 0.1,
+      "unblanked, they show on the composite route (largest change %.3f)"
+      % (np.abs(unblanked - composite).max() if unblanked is not None else 0))
 
 def image_leaves(amr):
     """The hierarchy's grids as vtkImageData leaves of a multiblock, ghost arrays kept."""
@@ -220,9 +249,10 @@ def image_leaves(amr):
     return mb
 
 
-as_images = film(producer(image_leaves(hierarchy(coarse_rho=wrong_inside))))
-check(as_images is not None and np.array_equal(as_images, right),
-      "the levels as image leaves of a multiblock, refined cells marked, give the same film")
+as_images = film(producer(image_leaves(hierarchy(coarse_rho=wrong_inside))), spacing=HF)
+check(as_images is not None and np.array_equal(as_images, composite),
+      "the levels as image leaves of a multiblock, refined cells marked, give the composite "
+      "route's film")
 check(wrong is not None and np.abs(wrong - right).max() > 1e-3,
       "a change outside the fine level shows (largest change %.4f)"
       % (np.abs(wrong - right).max() if wrong is not None else 0))
@@ -230,30 +260,78 @@ check(len(budget) == 6 and budget[3] == 0.0,
       "no gap at the level boundary is taken for a solid body (blocked %s)"
       % (budget[3] if budget else None))
 
-# Against the analytic field (a 3x finer image than the fine level): the
-# hierarchy's error, and the largest within 3 fine cells of the level
-# boundary (the fine box's outline on the film) against the RMS elsewhere.
-# Measured: RMS 9.8e-5 (the same field on a uniform image at the fine
-# spacing: 8.1e-6), the boundary's largest 5.9e-4, 11.4 x the RMS elsewhere:
-# the level boundary draws a line (one lattice, fitted across a jump in the
-# samples' spacing); the bounds hold that, not less.
+# Against the analytic field (a 3x finer point image than the fine level):
+# each film's RMS error, and its largest within 3 fine cells of the level
+# boundary (the fine box's outline on the film) against the RMS elsewhere;
+# beside the same field's cells on a uniform image at the finest spacing (the
+# levels route's own reference: cell-centre samples, as the hierarchy's).
 truth = film(producer(image(6 * NC + 1)), "POINTS")
 uniform = film(producer(image(2 * NC + 1)), "POINTS")
-u = (np.arange(RES[0]) + 0.5) / RES[0] * SIDE
-b0, b1 = FINE_LO[0] * HF, (FINE_LO[0] + FINE_CELLS[0]) * HF
-across = (u > b0 - 3 * HF) & (u < b1 + 3 * HF)
-edge = (np.abs(u - b0) < 3 * HF) | (np.abs(u - b1) < 3 * HF)
-band = (edge[None, :] & across[:, None]) | (edge[:, None] & across[None, :])
-error = np.abs(right - truth)
-rms = float(np.sqrt(np.mean(error ** 2)))
+
+
+def band_of(boxes):
+    """Pixels within 3 finest cells of a box's face; boxes: (lo, hi) in metres."""
+    u = (np.arange(RES[0]) + 0.5) / RES[0] * SIDE
+    band = np.zeros((RES[1], RES[0]), dtype=bool)
+    for b0, b1, hf in boxes:
+        across = (u > b0 - 3 * hf) & (u < b1 + 3 * hf)
+        edge = (np.abs(u - b0) < 3 * hf) | (np.abs(u - b1) < 3 * hf)
+        band |= (edge[None, :] & across[:, None]) | (edge[:, None] & across[None, :])
+    return band
+
+
+def errors_of(f, band):
+    error = np.abs(f - truth)
+    rms_all = float(np.sqrt(np.mean(error ** 2)))
+    return rms_all, float(error[band].max()), float(np.sqrt(np.mean(error[~band] ** 2)))
+
+
+band = band_of([(FINE_LO[0] * HF, (FINE_LO[0] + FINE_CELLS[0]) * HF, HF)])
 rms_uniform = float(np.sqrt(np.mean((uniform - truth) ** 2)))
-rms_elsewhere = float(np.sqrt(np.mean(error[~band] ** 2)))
-print("hierarchy RMS %.3e, uniform at the fine spacing %.3e; at the level boundary %.3e, "
-      "elsewhere RMS %.3e (ratio %.2f)" % (rms, rms_uniform, error[band].max(), rms_elsewhere,
-                                           error[band].max() / rms_elsewhere))
+rms_cells = errors_of(film(producer(amr_hierarchy.cell_image(2 * NC, HF, density))), band)[0]
+rms, edge, rms_elsewhere = errors_of(right, band)
+rms_c, edge_c, rms_elsewhere_c = errors_of(composite, band)
+print("2 levels: uniform cells at the fine spacing RMS %.3e (points %.3e); levels route RMS "
+      "%.3e (%.2f x), boundary %.3e, %.2f x the RMS elsewhere; composite route RMS %.3e (%.2f x), "
+      "boundary %.2f x" % (rms_cells, rms_uniform, rms, rms / rms_cells, edge,
+                           edge / rms_elsewhere, rms_c, rms_c / rms_cells,
+                           edge_c / rms_elsewhere_c))
+# Measured: the uniform cells 4.76e-6; the levels route 1.18e-5 (2.48 x),
+# the boundary 5.0 x the RMS elsewhere; the composite route 9.85e-5
+# (20.7 x) and 11.4 x (one lattice, fitted across a jump in the samples'
+# spacing, draws a line).
+check(rms < 3 * rms_cells, "the levels route within 3 x the uniform cells' RMS (%.2f x)"
+      % (rms / rms_cells))
+check(edge < 6 * rms_elsewhere,
+      "its level boundary within 6 x the RMS elsewhere (%.2f)" % (edge / rms_elsewhere))
 check(rms < 1.5e-4, "the hierarchy's film within 1.5e-4 RMS of the analytic field's (%.3e)" % rms)
-check(error[band].max() < 16 * rms_elsewhere,
-      "at the level boundary within 16 x the RMS elsewhere (%.2f)" % (error[band].max() / rms_elsewhere))
+check(edge < 16 * rms_elsewhere,
+      "at the level boundary within 16 x the RMS elsewhere (%.2f)" % (edge / rms_elsewhere))
+check(rms_c < 1.5e-4 and edge_c < 16 * rms_elsewhere_c,
+      "the composite route's film within 1.5e-4 RMS (%.3e), its boundary within 16 x (%.2f)"
+      % (rms_c, edge_c / rms_elsewhere_c))
+
+# 3 levels (Benchmarks/amr_hierarchy.py, the bump of Benchmarks/amr.py):
+# level 1 over the middle three quarters, level 2 over the middle half.
+three = amr_hierarchy.overlapping(
+    [[([0] * 3, [NC] * 3)], [([NC // 4] * 3, [3 * NC // 2] * 3)], [([NC] * 3, [2 * NC] * 3)]],
+    SIDE / NC, density)
+three_levels = []
+three_film = film(producer(three), levels=three_levels)
+h1, h2 = SIDE / (2 * NC), SIDE / (4 * NC)
+band3 = band_of([(0.125 * SIDE, 0.875 * SIDE, h2), (0.25 * SIDE, 0.75 * SIDE, h2)])
+rms3_cells = errors_of(film(producer(amr_hierarchy.cell_image(4 * NC, h2, density))), band3)[0]
+rms3, edge3, rms3_elsewhere = errors_of(three_film, band3)
+rms3_c = errors_of(film(producer(three), spacing=h2), band3)[0]
+print("3 levels: uniform cells at the finest spacing RMS %.3e; levels route RMS %.3e (%.2f x), "
+      "boundary %.2f x the RMS elsewhere; composite route RMS %.3e (%.2f x)"
+      % (rms3_cells, rms3, rms3 / rms3_cells, edge3 / rms3_elsewhere, rms3_c, rms3_c / rms3_cells))
+# Measured: the uniform cells 5.21e-6; the levels route 9.80e-6 (1.88 x),
+# the boundaries 1.8 x the RMS elsewhere; the composite route 5.37e-5 (10.3 x).
+check(three_levels == [3], "3 levels take the levels route (AMRLevels %s)" % three_levels)
+check(rms3 < 2.5 * rms3_cells and edge3 < 2.5 * rms3_elsewhere,
+      "3 levels within 2.5 x the uniform cells' RMS (%.2f x), the boundaries within 2.5 x the "
+      "RMS elsewhere (%.2f)" % (rms3 / rms3_cells, edge3 / rms3_elsewhere))
 
 # A vtkNonOverlappingAMR of the same cells: the coarse level as 6 slabs
 # around the fine box, which the fine level fills. The same samples as the
@@ -275,13 +353,13 @@ def non_overlapping():
 tiled = film(producer(non_overlapping()))
 rms_tiled = float(np.sqrt(np.mean((tiled - truth) ** 2))) if tiled is not None else np.inf
 print("vtkNonOverlappingAMR: RMS %.3e against the analytic field (the blanked hierarchy's %.3e), "
-      "largest difference from the blanked hierarchy's film %.2e"
-      % (rms_tiled, rms, np.abs(tiled - right).max() if tiled is not None else np.inf))
+      "largest difference from the blanked hierarchy's composite film %.2e"
+      % (rms_tiled, rms_c, np.abs(tiled - composite).max() if tiled is not None else np.inf))
 check(rms_tiled < 1.5e-4, "a vtkNonOverlappingAMR of the same cells renders within 1.5e-4 RMS of "
       "the analytic field's (%.3e)" % rms_tiled)
-check(tiled is not None and np.abs(tiled - right).max() < 1e-4,
-      "it gives the blanked hierarchy's film (largest difference %.2e)"
-      % (np.abs(tiled - right).max() if tiled is not None else np.inf))
+check(tiled is not None and np.abs(tiled - composite).max() < 1e-4,
+      "it gives the blanked hierarchy's film on the composite route (largest difference %.2e)"
+      % (np.abs(tiled - composite).max() if tiled is not None else np.inf))
 vth = os.path.join(tempfile.mkdtemp(), "tiled.vth")
 XMLUniformGridAMRWriter(FileName=vth, Input=producer(non_overlapping())).UpdatePipeline()
 tiled_reader = XMLUniformGridAMRReader(FileName=[vth])
