@@ -5,12 +5,12 @@ vtk_module_add_module(Schlieren::Filters
   CLASSES vtkSchlierenImageFilter
   SOURCES SchlierenAMRCheck.cxx SchlierenArrayNames.cxx SchlierenBackgroundImage.cxx SchlierenDistributed.cxx
     SchlierenFilmSize.cxx
-    SchlierenIndexSlabs.cxx SchlierenInputGrid.cxx SchlierenLevelInput.cxx SchlierenOutputs.cxx SchlierenPngCheck.cxx
+    SchlierenIndexSlabs.cxx SchlierenInputGrid.cxx SchlierenLevelInput.cxx SchlierenLevelsOnRanks.cxx SchlierenOutputs.cxx SchlierenPngCheck.cxx
     SchlierenRefractiveIndex.cxx SchlierenRender.cxx SchlierenRenderPieces.cxx
     SchlierenScatteredInput.cxx SchlierenSceneInput.cxx
   PRIVATE_HEADERS SchlierenAMRCheck.h SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenDistributed.h
     SchlierenFilmSize.h
-    SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenLevelInput.h SchlierenOutputs.h SchlierenPngCheck.h
+    SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenLevelInput.h SchlierenLevelsOnRanks.h SchlierenOutputs.h SchlierenPngCheck.h
     SchlierenRefractiveIndex.h SchlierenRender.h SchlierenRenderPieces.h
     SchlierenScatteredInput.h SchlierenSceneInput.h)
 # The core stays private: the filter's header shows VTK types only.

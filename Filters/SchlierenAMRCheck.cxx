@@ -34,7 +34,7 @@ Box Cells(const vtkAMRBox& b) {
 }
 
 // A level of no blocks, or of blocks without grids: the first such, or empty.
-std::string EmptyLevel(vtkUniformGridAMR* amr) {
+std::string EmptyLevel(vtkUniformGridAMR* amr, bool heldElsewhere) {
   const unsigned levels = amr->GetNumberOfLevels();
   for (unsigned l = 0; l < levels; ++l) {
     const unsigned blocks = amr->GetNumberOfDataSets(l);
@@ -43,6 +43,7 @@ std::string EmptyLevel(vtkUniformGridAMR* amr) {
              " holds no blocks: give the hierarchy only the levels that hold grids, or read "
              "that level's grids";
     }
+    if (heldElsewhere) continue;
     unsigned missing = 0, first = blocks;
     for (unsigned k = 0; k < blocks; ++k) {
       if (!amr->GetDataSet(l, k)) {
@@ -82,6 +83,7 @@ std::string InconsistentSpacing(vtkOverlappingAMR* amr, std::vector<int>& ratios
   bool flat[3] = {true, true, true};
   for (unsigned l = 0; l < levels; ++l) {
     for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k) {
+      if (!amr->GetDataSet(l, k)) continue; // another rank's
       int dims[3];
       amr->GetDataSet(l, k)->GetDimensions(dims);
       for (int a = 0; a < 3; ++a)
@@ -127,6 +129,7 @@ std::string InconsistentSpacing(vtkOverlappingAMR* amr, std::vector<int>& ratios
   for (unsigned l = 0; l < levels; ++l) {
     for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k) {
       vtkUniformGrid* g = amr->GetDataSet(l, k);
+      if (!g) continue; // another rank's
       const double* h = g->GetSpacing();
       for (int a = 0; a < 3; ++a) {
         if (flat[a] || Near(h[a], spacing[l][a], 1e-4)) continue;
@@ -153,6 +156,7 @@ std::string NotNested(vtkOverlappingAMR* amr, const std::vector<int>& ratios) {
       if (box.IsInvalid()) {
         return Where(l, k) + " has no AMR box: set one (vtkOverlappingAMR::SetAMRBox)";
       }
+      if (!amr->GetDataSet(l, k)) continue; // another rank's
       double expected[3];
       amr->GetOrigin(l, k, expected);
       const double* origin = amr->GetDataSet(l, k)->GetOrigin();
@@ -222,11 +226,11 @@ std::string NotNested(vtkOverlappingAMR* amr, const std::vector<int>& ratios) {
 
 } // namespace
 
-std::string AMRProblem(vtkDataObject* input) {
+std::string AMRProblem(vtkDataObject* input, bool heldElsewhere) {
   auto* amr = vtkUniformGridAMR::SafeDownCast(input);
   if (!amr) return {};
   const std::string type = amr->GetClassName();
-  std::string problem = EmptyLevel(amr);
+  std::string problem = EmptyLevel(amr, heldElsewhere);
   if (problem.empty()) {
     if (auto* overlapping = vtkOverlappingAMR::SafeDownCast(amr)) {
       std::vector<int> ratios;

@@ -13,7 +13,8 @@ class vtkDataObject;
 namespace schlierenvtk {
 
 // Empty when `input` is no AMR or a sound one; else what is wrong, naming
-// the level and block and what to fix.
-std::string AMRProblem(vtkDataObject* input);
+// the level and block and what to fix. heldElsewhere: blocks without a grid
+// are other ranks' (each rank then checks the grids it holds).
+std::string AMRProblem(vtkDataObject* input, bool heldElsewhere = false);
 
 } // namespace schlierenvtk

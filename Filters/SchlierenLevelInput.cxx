@@ -146,11 +146,13 @@ void Restrict(std::vector<schlieren::LevelBox>& coarse,
 } // namespace
 
 std::string LevelsRouteRefusal(vtkDataObject* input, const schlieren::Scene& scene,
-                               const ScatteredInput::ArraySelection& select, bool& tell) {
+                               const ScatteredInput::ArraySelection& select, bool& tell,
+                               bool heldElsewhere) {
   tell = false;
   auto* amr = vtkOverlappingAMR::SafeDownCast(input);
   if (!amr || amr->GetNumberOfLevels() < 1) return "not a vtkOverlappingAMR";
-  if (!AMRProblem(amr).empty()) return "a faulty AMR (the composite route names what)";
+  if (!AMRProblem(amr, heldElsewhere).empty())
+    return "a faulty AMR (the composite route names what)";
   if (scene.medium.reconstruction.spacing > 0) {
     return "ReconstructionSpacing is set: the composite route's lattice at that spacing";
   }
@@ -173,6 +175,7 @@ std::string LevelsRouteRefusal(vtkDataObject* input, const schlieren::Scene& sce
         return "a level's spacing is not level 0's over the ratio";
     for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k) {
       vtkUniformGrid* grid = amr->GetDataSet(l, k);
+      if (!grid && heldElsewhere) continue;
       if (!grid) return BlockText(l, k) + " holds no grid";
       Cells lo, cells;
       BoxCells(amr->GetAMRBox(l, k), lo, cells);
@@ -211,10 +214,32 @@ std::string LevelsRouteRefusal(vtkDataObject* input, const schlieren::Scene& sce
   return {};
 }
 
-schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr,
-                                   const ScatteredInput::ArraySelection& select,
-                                   const IndexSettings& settings, double lengthScale,
-                                   const double centre[3], std::string& warning) {
+std::vector<double> BlockIndex(vtkOverlappingAMR* amr, unsigned level, unsigned k,
+                               const ScatteredInput::ArraySelection& select,
+                               const IndexSettings& settings, std::string& warning) {
+  vtkUniformGrid* grid = amr->GetDataSet(level, k);
+  bool cells = true;
+  IndexArrays arrays = select(grid, cells);
+  arrays.validMask = nullptr; // covered cells are replaced, blanked or not
+  const int count = int(grid->GetNumberOfCells());
+  schlieren::IndexField field;
+  try {
+    field = ComputeRefractiveIndex(arrays, settings, {count, 1, 1});
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(BlockText(level, k) + ": " + e.what());
+  }
+  if (!field.warning.empty()) warning += (warning.empty() ? "" : " ") + field.warning;
+  return std::move(field.n);
+}
+
+std::size_t BlockCells(vtkOverlappingAMR* amr, unsigned level, unsigned k) {
+  Cells lo, cells;
+  BoxCells(amr->GetAMRBox(level, k), lo, cells);
+  return std::size_t(cells[0]) * std::size_t(cells[1]) * std::size_t(cells[2]);
+}
+
+schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr, std::vector<std::vector<double>> n,
+                                   double lengthScale, const double centre[3]) {
   schlieren::LevelHierarchy h;
   const unsigned levels = amr->GetNumberOfLevels();
   h.ratio = levels > 1 ? amr->GetRefinementRatio(0u) : 2;
@@ -231,25 +256,14 @@ schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr,
   h.origin = {o[0], o[1], o[2]};
   h.levels.resize(levels);
   long scale = 1;
+  std::size_t block = 0;
   for (unsigned l = 0; l < levels; ++l, scale *= h.ratio) {
-    for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k) {
-      vtkUniformGrid* grid = amr->GetDataSet(l, k);
+    for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k, ++block) {
       schlieren::LevelBox box;
       BoxCells(amr->GetAMRBox(l, k), box.lo, box.cells);
       for (std::size_t a = 0; a < 3; ++a)
         box.lo[a] -= int(dlo[a] * scale);
-      bool cells = true;
-      IndexArrays arrays = select(grid, cells);
-      arrays.validMask = nullptr; // covered cells are replaced below, blanked or not
-      const int count = int(grid->GetNumberOfCells());
-      schlieren::IndexField field;
-      try {
-        field = ComputeRefractiveIndex(arrays, settings, {count, 1, 1});
-      } catch (const InvalidInput& e) {
-        throw InvalidInput(BlockText(l, k) + ": " + e.what());
-      }
-      if (!field.warning.empty()) warning += (warning.empty() ? "" : " ") + field.warning;
-      box.n = std::move(field.n);
+      box.n = std::move(n[block]);
       h.levels[l].push_back(std::move(box));
     }
   }
@@ -258,29 +272,38 @@ schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr,
   return h;
 }
 
-void RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
-                  const ScatteredInput::ArraySelection& select, vtkImageData* film,
-                  vtkImageData* map) {
+bool RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
+                  std::vector<std::vector<double>> n, vtkImageData* film, vtkImageData* map) {
   InputGrid g;
   DomainBounds(amr, g.lo, g.hi, g.centre);
   double hf[3];
   amr->GetSpacing(amr->GetNumberOfLevels() - 1, hf);
   std::copy(hf, hf + 3, g.layer);
   g.kind = "vtkOverlappingAMR";
-  std::string warning;
-  const schlieren::LevelHierarchy levels =
-      LevelsOf(amr, select, scene.medium, scene.lengthScale, g.centre, warning);
-  if (!warning.empty()) vtkWarningWithObjectMacro(self, << warning);
+  const schlieren::LevelHierarchy levels = LevelsOf(amr, std::move(n), scene.lengthScale, g.centre);
   ProgressAdapter progress(self, true);
   const schlieren::RenderOutputs out =
       schlieren::renderLevels(scene, levels, OptionsFor(self, map != nullptr), &progress,
                               {g.centre[0], g.centre[1], g.centre[2]});
-  if (out.cancelled) return;
+  if (out.cancelled) return false;
   WriteOutputs(scene, out.image, out.layout, g, film, map);
   vtkNew<vtkIntArray> marker;
   marker->SetName("AMRLevels");
   marker->InsertNextValue(int(levels.levels.size()));
   film->GetFieldData()->AddArray(marker);
+  return true;
+}
+
+void RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
+                  const ScatteredInput::ArraySelection& select, vtkImageData* film,
+                  vtkImageData* map) {
+  std::string warning;
+  std::vector<std::vector<double>> n;
+  for (unsigned l = 0; l < amr->GetNumberOfLevels(); ++l)
+    for (unsigned k = 0; k < amr->GetNumberOfDataSets(l); ++k)
+      n.push_back(BlockIndex(amr, l, k, select, scene.medium, warning));
+  if (!warning.empty()) vtkWarningWithObjectMacro(self, << warning);
+  RenderLevels(self, scene, amr, std::move(n), film, map);
 }
 
 } // namespace schlierenvtk

@@ -12,6 +12,7 @@
 #include "schlieren/medium/LevelMedium.h"
 
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkDataObject;
@@ -22,19 +23,32 @@ namespace schlierenvtk {
 
 // Why `input` takes the composite route instead (empty: the levels route
 // takes it); `tell`: whether the user would care (a warning). Not for a
-// faulty AMR (AMRProblem), which both routes refuse.
+// faulty AMR (AMRProblem), which both routes refuse. heldElsewhere: blocks
+// without a grid are another rank's (SchlierenLevelsOnRanks.h).
 std::string LevelsRouteRefusal(vtkDataObject* input, const schlieren::Scene& scene,
-                               const ScatteredInput::ArraySelection& select, bool& tell);
+                               const ScatteredInput::ArraySelection& select, bool& tell,
+                               bool heldElsewhere = false);
 
-// The hierarchy in metres from `centre` (dataset units); throws InvalidInput
-// naming the level and block for bad values.
-schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr,
-                                   const ScatteredInput::ArraySelection& select,
-                                   const IndexSettings& settings, double lengthScale,
-                                   const double centre[3], std::string& warning);
+// Block k of `level`'s n, one per cell; throws InvalidInput naming the level
+// and block for bad values.
+std::vector<double> BlockIndex(vtkOverlappingAMR* amr, unsigned level, unsigned k,
+                               const ScatteredInput::ArraySelection& select,
+                               const IndexSettings& settings, std::string& warning);
 
-// The render through the levels; the film's field data "AMRLevels" holds the
-// level count.
+// Block k of `level`'s cells, from its box (known on every rank).
+std::size_t BlockCells(vtkOverlappingAMR* amr, unsigned level, unsigned k);
+
+// The hierarchy in metres from `centre` (dataset units); n: every block's,
+// by level, then block.
+schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr, std::vector<std::vector<double>> n,
+                                   double lengthScale, const double centre[3]);
+
+// The render through the levels of every block's n (by level, then block),
+// which needs only the AMR's boxes; the film's field data "AMRLevels" holds
+// the level count. False when cancelled.
+bool RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
+                  std::vector<std::vector<double>> n, vtkImageData* film, vtkImageData* map);
+// The same, with every block's grid here.
 void RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
                   const ScatteredInput::ArraySelection& select, vtkImageData* film,
                   vtkImageData* map);

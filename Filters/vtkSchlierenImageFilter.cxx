@@ -5,6 +5,7 @@
 #include "SchlierenFilmSize.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenLevelInput.h"
+#include "SchlierenLevelsOnRanks.h"
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
@@ -697,15 +698,17 @@ bool vtkSchlierenImageFilter::RequestScatteredPieces(vtkDataObject* input,
       }
       return;
     }
-    schlierenvtk::RenderScatteredOnRanks(
-        this, scene, input,
-        [this](vtkDataSet* leaf, bool& cells) {
-          Arrays arrays;
-          this->SelectArrays(leaf, arrays);
-          cells = arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-          return static_cast<schlierenvtk::IndexArrays>(arrays);
-        },
-        film, map);
+    const auto select = [this](vtkDataSet* leaf, bool& cells) {
+      Arrays arrays;
+      this->SelectArrays(leaf, arrays);
+      cells = arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+      return static_cast<schlierenvtk::IndexArrays>(arrays);
+    };
+    // Block AMR of cell data through its levels, as on one rank.
+    if (schlierenvtk::RenderLevelsOnRanks(this, scene, input, select, film, map)) {
+      return;
+    }
+    schlierenvtk::RenderScatteredOnRanks(this, scene, input, select, film, map);
   });
 }
 

@@ -108,6 +108,25 @@ add_test(NAME Python.AMR
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestAMR.py" "${plugin}")
 
+# vtkOverlappingAMR whose blocks are spread over ranks (a .vth of the AMR
+# pulse, its reader handing each rank its blocks): the levels route on 2, 3
+# and 4 ranks gives the 1-rank film to the bit.
+set(amr_ranks_dir "${CMAKE_CURRENT_BINARY_DIR}/AMROnRanks")
+set(amr_ranks_script "${script_dir}/TestAMROnRanks.py")
+add_test(NAME Python.AMRReference
+  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+          "${amr_ranks_script}" "${plugin}" "${amr_ranks_dir}" write)
+set_tests_properties(Python.AMRReference PROPERTIES TIMEOUT 300 LABELS Python
+  FIXTURES_SETUP schlieren_amr_ranks)
+foreach(ranks 2 3 4)
+  add_test(NAME Python.AMR${ranks}Ranks
+    COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+            "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+            "${amr_ranks_script}" "${plugin}" "${amr_ranks_dir}" compare)
+  set_tests_properties(Python.AMR${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
+    FIXTURES_REQUIRED schlieren_amr_ranks)
+endforeach()
+
 # Real solver output (rhoCentralFoam tutorials) straight from the OpenFOAM reader.
 add_test(NAME Python.OpenFOAM
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
