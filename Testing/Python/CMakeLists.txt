@@ -28,42 +28,35 @@ add_test(NAME Python.Parallel2Ranks
           "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
           "${script_dir}/TestSchlierenParallel.py" "${plugin}" "${work_dir}" compare)
 
+# A test script run twice over: `write` on one rank (its 1-rank films, in
+# `dir`), then `compare` on 2, 3 and 4 ranks, which must give those films:
+# tests Python.<name>Reference and Python.<name><N>Ranks.
+function(schlieren_rank_tests name script dir)
+  string(TOLOWER "schlieren_${name}" fixture)
+  add_test(NAME Python.${name}Reference
+    COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering "${script}" "${plugin}" "${dir}" write)
+  set_tests_properties(Python.${name}Reference PROPERTIES TIMEOUT 300 LABELS Python
+    FIXTURES_SETUP ${fixture})
+  foreach(ranks 2 3 4)
+    add_test(NAME Python.${name}${ranks}Ranks
+      COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+              "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
+              "${script}" "${plugin}" "${dir}" compare)
+    set_tests_properties(Python.${name}${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
+      FIXTURES_REQUIRED ${fixture})
+  endforeach()
+endfunction()
+
 # Distributed tracing: partitioned volumes and 1-rank films written first, then
 # 2, 3 and 4 ranks (each tracing its own piece) must give the same films.
 set(distributed_dir "${CMAKE_CURRENT_BINARY_DIR}/Distributed")
-set(distributed_script "${script_dir}/TestSchlierenDistributed.py")
-add_test(NAME Python.DistributedReference
-  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
-          "${distributed_script}" "${plugin}" "${distributed_dir}" write)
-set_tests_properties(Python.DistributedReference PROPERTIES TIMEOUT 300 LABELS Python
-  FIXTURES_SETUP schlieren_distributed)
-foreach(ranks 2 3 4)
-  add_test(NAME Python.Distributed${ranks}Ranks
-    COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
-            "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
-            "${distributed_script}" "${plugin}" "${distributed_dir}" compare)
-  set_tests_properties(Python.Distributed${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
-    FIXTURES_REQUIRED schlieren_distributed)
-endforeach()
+schlieren_rank_tests(Distributed "${script_dir}/TestSchlierenDistributed.py" "${distributed_dir}")
 
 # Unstructured and composite inputs split over ranks (RedistributeDataSet, a
 # one-piece file, a decomposed OpenFOAM case): the 1-rank films first, then
 # 2, 3 and 4 ranks must give them to the bit.
-set(scattered_dir "${CMAKE_CURRENT_BINARY_DIR}/ScatteredOnRanks")
-set(scattered_script "${script_dir}/TestScatteredOnRanks.py")
-add_test(NAME Python.ScatteredReference
-  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
-          "${scattered_script}" "${plugin}" "${scattered_dir}" write)
-set_tests_properties(Python.ScatteredReference PROPERTIES TIMEOUT 300 LABELS Python
-  FIXTURES_SETUP schlieren_scattered)
-foreach(ranks 2 3 4)
-  add_test(NAME Python.Scattered${ranks}Ranks
-    COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
-            "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
-            "${scattered_script}" "${plugin}" "${scattered_dir}" compare)
-  set_tests_properties(Python.Scattered${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
-    FIXTURES_REQUIRED schlieren_scattered)
-endforeach()
+schlieren_rank_tests(Scattered "${script_dir}/TestScatteredOnRanks.py"
+                     "${CMAKE_CURRENT_BINARY_DIR}/ScatteredOnRanks")
 
 # Resample To Image on 2 ranks serves its own split: every rank stops, naming why.
 add_test(NAME Python.ResampleOnRanks
@@ -111,21 +104,7 @@ add_test(NAME Python.AMR
 # vtkOverlappingAMR whose blocks are spread over ranks (a .vth of the AMR
 # pulse, its reader handing each rank its blocks): the levels route on 2, 3
 # and 4 ranks gives the 1-rank film to the bit.
-set(amr_ranks_dir "${CMAKE_CURRENT_BINARY_DIR}/AMROnRanks")
-set(amr_ranks_script "${script_dir}/TestAMROnRanks.py")
-add_test(NAME Python.AMRReference
-  COMMAND "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
-          "${amr_ranks_script}" "${plugin}" "${amr_ranks_dir}" write)
-set_tests_properties(Python.AMRReference PROPERTIES TIMEOUT 300 LABELS Python
-  FIXTURES_SETUP schlieren_amr_ranks)
-foreach(ranks 2 3 4)
-  add_test(NAME Python.AMR${ranks}Ranks
-    COMMAND "${SCHLIEREN_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
-            "${SCHLIEREN_PVBATCH}" --force-offscreen-rendering
-            "${amr_ranks_script}" "${plugin}" "${amr_ranks_dir}" compare)
-  set_tests_properties(Python.AMR${ranks}Ranks PROPERTIES TIMEOUT 300 LABELS Python
-    FIXTURES_REQUIRED schlieren_amr_ranks)
-endforeach()
+schlieren_rank_tests(AMR "${script_dir}/TestAMROnRanks.py" "${CMAKE_CURRENT_BINARY_DIR}/AMROnRanks")
 
 # Real solver output (rhoCentralFoam tutorials) straight from the OpenFOAM reader.
 add_test(NAME Python.OpenFOAM
