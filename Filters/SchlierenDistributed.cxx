@@ -28,6 +28,19 @@ const double* Data(const std::vector<double>& v) {
   return v.empty() ? &none : v.data();
 }
 
+// The whole extent where the input has one; else no extent at all (a
+// composite: the film's extent, which the pipeline copies upstream by
+// default, would reach structured sources behind it).
+void AskForTheWholeExtent(vtkInformation* inInfo) {
+  if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
+    int whole[6];
+    inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
+    inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
+  } else {
+    inInfo->Remove(SDDP::UPDATE_EXTENT());
+  }
+}
+
 // The pipeline asks for piece `rank` of as many pieces as there are ranks
 // (and there are several).
 bool AskedForThisRanksPiece(vtkInformation* outInfo, vtkMultiProcessController* c) {
@@ -119,13 +132,7 @@ bool SplitsScattered(vtkInformation* outInfo, vtkInformation* inInfo) {
 void RequestScatteredPiece(vtkInformation* outInfo, vtkInformation* inInfo) {
   // Blanked duplicates of cells on other ranks take no part, so no ghosts.
   // (A whole extent left from a structured source upstream is not the film's.)
-  if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
-    int whole[6];
-    inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
-    inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
-  } else {
-    inInfo->Remove(SDDP::UPDATE_EXTENT());
-  }
+  AskForTheWholeExtent(inInfo);
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()));
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()));
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
@@ -135,16 +142,7 @@ void RequestPiece(vtkInformation* inInfo, const Pieces& pieces) {
   if (!pieces.Distributed()) {
     // Every ray may cross the whole volume: ask for all of it, as one piece
     // (piece-based readers would otherwise split it between ranks).
-    // With no whole extent (a composite) the film's extent, which the
-    // pipeline copies upstream by default, would reach structured sources
-    // behind it: no extent is asked for.
-    if (inInfo->Has(SDDP::WHOLE_EXTENT())) {
-      int whole[6];
-      inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
-      inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
-    } else {
-      inInfo->Remove(SDDP::UPDATE_EXTENT());
-    }
+    AskForTheWholeExtent(inInfo);
     inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
     inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
     inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);

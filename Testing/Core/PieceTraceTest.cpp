@@ -22,6 +22,19 @@ std::size_t cells(const PieceExtent& e) {
          std::size_t(e.hi[2] - e.lo[2]);
 }
 
+// n(r) at the points of a grid of `dims` samples 1 mm apart (set in `g`).
+template <class F>
+std::vector<double> sampled(const std::array<int, 3>& dims, UniformGrid& g, const F& n) {
+  g.dims = dims;
+  g.spacing = {1e-3, 1e-3, 1e-3};
+  std::vector<double> values(g.sampleCount());
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+        values[g.linearIndex(i, j, k)] = n(g.worldFromIndex({double(i), double(j), double(k)}));
+  return values;
+}
+
 // The medium over `own` and `ghosts` layers of the whole's samples `n` on `g`
 // (placed in the whole where its start allows), and its extent.
 SplineMedium<float> pieceMedium(const UniformGrid& g, const std::vector<double>& n,
@@ -49,17 +62,11 @@ SplineMedium<float> pieceMedium(const UniformGrid& g, const std::vector<double>&
 std::array<double, 2> pieceDifference(int ghosts) {
   const std::array<int, 3> dims{48, 40, 44};
   UniformGrid g;
-  g.dims = dims;
-  g.spacing = {1e-3, 1e-3, 1e-3};
-  std::vector<double> n(g.sampleCount());
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i) {
-        const Vec3 r = g.worldFromIndex({double(i), double(j), double(k)});
-        const Vec3 d = r - Vec3{24e-3, 20e-3, 22e-3};
-        n[g.linearIndex(i, j, k)] = 1.0003 + 3e-3 * std::exp(-dot(d, d) / (2 * 36e-6)) +
-                                    1e-4 * std::sin(300 * r.x) * std::cos(200 * r.z);
-      }
+  const std::vector<double> n = sampled(dims, g, [](const Vec3& r) {
+    const Vec3 d = r - Vec3{24e-3, 20e-3, 22e-3};
+    return 1.0003 + 3e-3 * std::exp(-dot(d, d) / (2 * 36e-6)) +
+           1e-4 * std::sin(300 * r.x) * std::cos(200 * r.z);
+  });
   const double ambient = 1.0003;
   const SplineMedium<float> whole(g, n.data(), n.size(), ambient);
   const std::vector<PieceExtent> pieces = splitPieces(dims, 4, 8);
@@ -91,16 +98,10 @@ std::array<double, 2> pieceDifference(int ghosts) {
 std::size_t columnDifferences(int ghosts) {
   const std::array<int, 3> dims{40, 36, 44};
   UniformGrid g;
-  g.dims = dims;
-  g.spacing = {1e-3, 1e-3, 1e-3};
-  std::vector<double> n(g.sampleCount());
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i) {
-        const Vec3 d =
-            g.worldFromIndex({double(i), double(j), double(k)}) - Vec3{24e-3, 18e-3, 20e-3};
-        n[g.linearIndex(i, j, k)] = 1.0003 + 3e-3 * std::exp(-dot(d, d) / (2 * 6.25e-6));
-      }
+  const std::vector<double> n = sampled(dims, g, [](const Vec3& r) {
+    const Vec3 d = r - Vec3{24e-3, 18e-3, 20e-3};
+    return 1.0003 + 3e-3 * std::exp(-dot(d, d) / (2 * 6.25e-6));
+  });
   const double ambient = 1.0003;
   const SplineMedium<float> whole(g, n.data(), n.size(), ambient);
   const int pad = SplineMedium<float>::padding();

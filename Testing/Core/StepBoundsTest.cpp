@@ -17,6 +17,7 @@
 
 using namespace schlieren;
 using schlieren::testing::sampleOn;
+using schlierentest::largestTurnError;
 
 namespace {
 
@@ -44,20 +45,7 @@ SplineMedium<float> shell(double offset) {
 }
 
 RayBatch rays() {
-  constexpr int side = 16;
-  return schlierentest::raysAlongZ(side, [](int i, int j) {
-    return Vec3{-0.4 + 0.8 * (i + 0.37) / side, -0.4 + 0.8 * (j + 0.61) / side, -1.0};
-  });
-}
-
-// The largest difference of each ray's exit direction from the reference's (rad).
-double largestTurnError(const RayBatch& a, const RayBatch& ref) {
-  double worst = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    const Vec3 wa{a.wx[k], a.wy[k], a.wz[k]}, wr{ref.wx[k], ref.wy[k], ref.wz[k]};
-    worst = std::max(worst, length(wa - wr));
-  }
-  return worst;
+  return schlierentest::offsetSquareAlongZ(16);
 }
 
 struct Traced {

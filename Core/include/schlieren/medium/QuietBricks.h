@@ -11,6 +11,28 @@
 
 namespace schlieren {
 
+// The DDA's start for the ray p + t d (lattice units) in a lattice whose first
+// brick is at `shift`: p's brick b, and per axis the t of the next face
+// (tMax) and between faces (tDelta), INFINITY along an axis d does not move
+// on. False if p lies outside the lattice.
+inline bool startBrickWalk(const double p[3], const double d[3], const Lattice& bricks,
+                           const long shift[3], long b[3], double tMax[3], double tDelta[3]) {
+  for (int a = 0; a < 3; ++a) {
+    b[a] = long(std::floor(p[a]));
+    if (b[a] < shift[a] || std::size_t(b[a] - shift[a]) >= bricks.dims[a]) return false;
+    if (d[a] > 0) {
+      tMax[a] = (double(b[a]) + 1.0 - p[a]) / d[a];
+      tDelta[a] = 1.0 / d[a];
+    } else if (d[a] < 0) {
+      tMax[a] = (double(b[a]) - p[a]) / d[a];
+      tDelta[a] = -1.0 / d[a];
+    } else {
+      tMax[a] = tDelta[a] = INFINITY;
+    }
+  }
+  return true;
+}
+
 // p and d in lattice units: brick (i, j, k) spans [i, i + 1) x [j, j + 1) x
 // [k, k + 1), and the ray is p + t d. quiet holds one flag per brick, i
 // fastest. Returns the t at which the run of quiet bricks from p ends: 0 if
@@ -22,20 +44,10 @@ inline double quietRun(const double p[3], const double d[3], const Lattice& bric
                        const std::uint8_t* quiet, const long shift[3] = nullptr) {
   long b[3], s[3] = {0, 0, 0};
   double tMax[3], tDelta[3];
-  for (int a = 0; a < 3; ++a) {
-    if (shift) s[a] = shift[a];
-    b[a] = long(std::floor(p[a]));
-    if (b[a] < s[a] || std::size_t(b[a] - s[a]) >= bricks.dims[a]) return 0.0;
-    if (d[a] > 0) {
-      tMax[a] = (double(b[a]) + 1.0 - p[a]) / d[a];
-      tDelta[a] = 1.0 / d[a];
-    } else if (d[a] < 0) {
-      tMax[a] = (double(b[a]) - p[a]) / d[a];
-      tDelta[a] = -1.0 / d[a];
-    } else {
-      tMax[a] = tDelta[a] = INFINITY;
-    }
-  }
+  if (shift)
+    for (int a = 0; a < 3; ++a)
+      s[a] = shift[a];
+  if (!startBrickWalk(p, d, bricks, s, b, tMax, tDelta)) return 0.0;
   double travelled = 0.0;
   while (quiet[bricks.index(std::size_t(b[0] - s[0]), std::size_t(b[1] - s[1]),
                             std::size_t(b[2] - s[2]))]) {
@@ -61,20 +73,10 @@ inline double boundedStep(const double p[3], const double d[3], const Lattice& b
                           const long shift[3]) {
   long b[3];
   double tMax[3], tDelta[3], cellT[3]; // cellT: t per cell along each axis
+  if (!startBrickWalk(p, d, bricks, shift, b, tMax, tDelta)) return h;
   for (int a = 0; a < 3; ++a) {
-    b[a] = long(std::floor(p[a]));
-    if (b[a] < shift[a] || std::size_t(b[a] - shift[a]) >= bricks.dims[a]) return h;
     const double ad = std::fabs(d[a]);
     cellT[a] = ad > 0 ? 1.0 / (ad * brickCells) : INFINITY;
-    if (d[a] > 0) {
-      tMax[a] = (double(b[a]) + 1.0 - p[a]) / d[a];
-      tDelta[a] = 1.0 / d[a];
-    } else if (d[a] < 0) {
-      tMax[a] = (double(b[a]) - p[a]) / d[a];
-      tDelta[a] = -1.0 / d[a];
-    } else {
-      tMax[a] = tDelta[a] = INFINITY;
-    }
   }
   double step = h, entered = 0.0;
   for (;;) {
