@@ -3,6 +3,7 @@
 // level, n and grad n are C2 and C1 across the blend band (a step blend is
 // told apart), and bumps on 2 and 3 levels render as on the finest grid.
 #include "schlieren/medium/LevelMedium.h"
+#include "schlieren/medium/SplineMedium.h"
 #include "schlieren/render/RenderLevels.h"
 
 #include "LevelFields.h"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 using namespace schlieren;
@@ -43,6 +45,32 @@ TEST(LevelMedium, LineSolveInterpolatesAndIsExactForCubics) {
   }
 }
 
+// A mirrored end interpolates as well, and its pads mirror the coefficients
+// about the face (c[-1] = c[0], c[-2] = c[1]), on either end or both; the
+// other end stays exact for cubics.
+TEST(LevelMedium, LineSolveWithMirroredEnds) {
+  const LineEnd exact = LineEnd::ExactCubic, mirror = LineEnd::MirrorHalfSample;
+  const std::pair<LineEnd, LineEnd> ends[] = {{mirror, exact}, {exact, mirror}, {mirror, mirror}};
+  for (long n : {4L, 5L, 6L, 11L})
+    for (const auto& [lo, hi] : ends) {
+      std::vector<double> f(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n + 4));
+      for (long i = 0; i < n; ++i)
+        f[std::size_t(i)] = std::sin(1.3 * double(i)) + 0.1 * double(i * i);
+      exactCubicCoefficients(f.data(), n, c.data(), lo, hi);
+      const auto at = [&](long k) { return c[std::size_t(k + 2)]; };
+      for (long i = 0; i < n; ++i)
+        EXPECT_NEAR((at(i - 1) + 4 * at(i) + at(i + 1)) / 6, f[std::size_t(i)], 1e-12) << n << i;
+      if (lo == mirror) {
+        EXPECT_EQ(at(-1), at(0));
+        EXPECT_EQ(at(-2), at(1));
+      }
+      if (hi == mirror) {
+        EXPECT_EQ(at(n), at(n - 1));
+        EXPECT_EQ(at(n + 1), at(n - 2));
+      }
+    }
+}
+
 // 16^3 coarse cells over a unit cube; level 1 over x, y, z in 0.125 .. 0.875,
 // level 2 over 0.1875 .. 0.8125 (with `split`, as two adjacent boxes).
 LevelHierarchy threeLevels(const schlieren::testing::Field& f, bool split = false) {
@@ -61,7 +89,8 @@ TEST(LevelMedium, ReproducesACubicAcrossLevels) {
                 1e-4 * (0.5 - 2 * z - y * y + 0.7 * x * y)};
   };
   for (bool split : {false, true}) {
-    const LevelMedium m(threeLevels(n, split), kAmbient);
+    // The faces closed as a cubic too, so that the cubic holds to them.
+    const LevelMedium m(threeLevels(n, split), kAmbient, LineEnd::ExactCubic);
     ASSERT_EQ(m.levelCount(), 3);
     double worstN = 0, worstG = 0;
     int blended = 0;
@@ -80,6 +109,45 @@ TEST(LevelMedium, ReproducesACubicAcrossLevels) {
     EXPECT_LT(worstN, 1e-10) << split;
     EXPECT_LT(worstG, 1e-8) << split;
   }
+}
+
+// At the domain's faces the levels end as the uniform route's cell data do
+// (mirrored), so one level is the uniform route's medium: n and grad n agree
+// to float storage everywhere, within half a cell of the faces too. A narrow
+// bump next to one face of a level of 5 cells (ParaView's AMR pulse source is
+// such a level) then puts nothing on the far face, where closing the lines
+// as cubics extrapolates the bump's coefficients into a gradient of the
+// bump's own order there.
+TEST(LevelMedium, FacesEndAsTheUniformRoutesCells) {
+  const auto pulse = [](double x, double y, double z) {
+    const double dx = x - 0.5, dy = y - 0.45, dz = z - 0.5;
+    return kAmbient + 1e-4 * std::exp(-(dx * dx + dy * dy + dz * dz) / 0.01);
+  };
+  const int cells = 5;
+  const LevelHierarchy one = levelsOf(pulse, 0.5, cells, {});
+  const LevelMedium mirrored(one, kAmbient), cubic(one, kAmbient, LineEnd::ExactCubic);
+  const UniformGrid grid = schlieren::testing::uniformCells(0.5, cells);
+  const std::vector<double> values = schlieren::testing::uniformValues(pulse, grid);
+  const SplineMedium<float> uniform(grid, values.data(), values.size(), kAmbient);
+  double worstN = 0, worstG = 0, peakG = 0, farMirrored = 0, farCubic = 0;
+  for (int s = 0; s <= 200; ++s)
+    for (int r = 0; r <= 20; ++r) {
+      const Vec3 p{0.5 * r / 20.0, 0.5 * s / 200.0, 0.45};
+      const MediumSample a = mirrored.sample(p), b = uniform.sample(p), c = cubic.sample(p);
+      worstN = std::max(worstN, std::fabs(a.n - b.n));
+      worstG = std::max(worstG, length(a.grad - b.grad));
+      peakG = std::max(peakG, length(b.grad));
+      if (p.y < 0.05) { // the half cell at the far face
+        farMirrored = std::max(farMirrored, length(a.grad));
+        farCubic = std::max(farCubic, length(c.grad));
+      }
+    }
+  EXPECT_GT(peakG, 1e-4); // the bump bends light
+  EXPECT_LT(worstN, 1e-10);
+  EXPECT_LT(worstG, 1e-6 * peakG) << worstG;
+  std::cout << "[faces] n " << worstN << ", grad " << worstG << " of " << peakG << "; far face: mirrored " << farMirrored << ", cubic " << farCubic << "\n";
+  EXPECT_LT(farMirrored, 0.05 * peakG) << farMirrored << " of " << peakG;
+  EXPECT_GT(farCubic, 0.2 * peakG) << farCubic << " of " << peakG; // what the mirror avoids
 }
 
 TEST(LevelMedium, WeightsAreOneInsideZeroOutside) {

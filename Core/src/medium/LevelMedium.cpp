@@ -39,8 +39,10 @@ std::array<long, 3> highOf(const LevelBox& b) {
 }
 
 // Coefficients of an x-fastest volume of samples, axis by axis: dims grow by
-// 4 along every axis (knots -2 .. n + 1).
-std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::array<long, 3>& n) {
+// 4 along every axis (knots -2 .. n + 1); each axis's ends as given.
+std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::array<long, 3>& n,
+                                     const std::array<LineEnd, 3>& lo,
+                                     const std::array<LineEnd, 3>& hi) {
   std::vector<double> cur = f;
   std::array<long, 3> d = n;
   std::vector<double> line, out;
@@ -63,7 +65,8 @@ std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::ar
         const long out0 = (at[2] * e[1] + at[1]) * e[0] + at[0];
         for (long i = 0; i < len; ++i)
           line[std::size_t(i)] = cur[std::size_t(in0 + i * sIn)];
-        exactCubicCoefficients(line.data(), len, out.data());
+        exactCubicCoefficients(line.data(), len, out.data(), lo[std::size_t(axis)],
+                               hi[std::size_t(axis)]);
         for (long i = 0; i < len + 4; ++i)
           next[std::size_t(out0 + i * sOut)] = out[std::size_t(i)];
       }
@@ -86,38 +89,58 @@ struct Taps {
 
 } // namespace
 
-void exactCubicCoefficients(const double* f, long n, double* c) {
+void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo, LineEnd hi) {
   // c[k + 2] is knot k's. A cubic's coefficients are p - p'' / 6, and a
-  // cubic's central second difference is p'' exactly: knots 1 and n - 2 follow
-  // from their samples alone; between them the interpolation rows form a
-  // (1, 4, 1) system, diagonally dominant; the ends from the rows at 1 and
-  // n - 2, and past them the fourth difference vanishes.
+  // cubic's central second difference is p'' exactly: at an exact-cubic end,
+  // knot 1 (or n - 2) follows from its samples alone, knot 0 from the
+  // interpolation row at 1, and past it the fourth difference vanishes. At a
+  // mirrored end the coefficients mirror about the face half a knot out
+  // (c[-1] = c[0]), as the uniform route's cell data do. Between, the
+  // interpolation rows form a (1, 4, 1) system, diagonally dominant.
   double* k = c + 2;
-  k[1] = (8 * f[1] - f[0] - f[2]) / 6;
-  k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
-  const long m = n - 4; // unknowns k[2 .. n - 3]
+  const bool mLo = lo == LineEnd::MirrorHalfSample, mHi = hi == LineEnd::MirrorHalfSample;
+  if (!mLo)
+    k[1] = (8 * f[1] - f[0] - f[2]) / 6;
+  if (!mHi)
+    k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
+  const long a = mLo ? 0 : 2, b = mHi ? n - 1 : n - 3; // unknowns k[a .. b]
+  const long m = b - a + 1;
   if (m > 0) {
     // Thomas: forward sweep with the known k[1], k[n - 2] moved right.
     std::vector<double> cp(static_cast<std::size_t>(m)), dp(static_cast<std::size_t>(m));
     for (long r = 0; r < m; ++r) {
-      const long i = r + 2;
+      const long i = r + a;
       double rhs = 6 * f[i];
-      if (r == 0) rhs -= k[1];
-      if (r == m - 1) rhs -= k[n - 2];
-      const double denom = 4 - (r > 0 ? cp[std::size_t(r - 1)] : 0.0);
+      if (i == 2 && !mLo) rhs -= k[1];
+      if (i == n - 3 && !mHi) rhs -= k[n - 2];
+      const double diag = (i == 0 && mLo) || (i == n - 1 && mHi) ? 5.0 : 4.0;
+      const double denom = diag - (r > 0 ? cp[std::size_t(r - 1)] : 0.0);
       cp[std::size_t(r)] = 1 / denom;
       dp[std::size_t(r)] = (rhs - (r > 0 ? dp[std::size_t(r - 1)] : 0.0)) / denom;
     }
-    k[m + 1] = dp[std::size_t(m - 1)];
+    k[b] = dp[std::size_t(m - 1)];
     for (long r = m - 2; r >= 0; --r)
-      k[r + 2] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + 3];
+      k[r + a] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + a + 1];
   }
-  k[0] = 6 * f[1] - 4 * k[1] - k[2];
-  k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
-  k[-1] = 4 * k[0] - 6 * k[1] + 4 * k[2] - k[3];
-  k[-2] = 4 * k[-1] - 6 * k[0] + 4 * k[1] - k[2];
-  k[n] = 4 * k[n - 1] - 6 * k[n - 2] + 4 * k[n - 3] - k[n - 4];
-  k[n + 1] = 4 * k[n] - 6 * k[n - 1] + 4 * k[n - 2] - k[n - 3];
+  // The rows at 1 and n - 2 first: at n = 4 each end's pads need the other's.
+  if (!mLo)
+    k[0] = 6 * f[1] - 4 * k[1] - k[2];
+  if (!mHi)
+    k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
+  if (mLo) {
+    k[-1] = k[0];
+    k[-2] = k[1];
+  } else {
+    k[-1] = 4 * k[0] - 6 * k[1] + 4 * k[2] - k[3];
+    k[-2] = 4 * k[-1] - 6 * k[0] + 4 * k[1] - k[2];
+  }
+  if (mHi) {
+    k[n] = k[n - 1];
+    k[n + 1] = k[n - 2];
+  } else {
+    k[n] = 4 * k[n - 1] - 6 * k[n - 2] + 4 * k[n - 3] - k[n - 4];
+    k[n + 1] = 4 * k[n] - 6 * k[n - 1] + 4 * k[n - 2] - k[n - 3];
+  }
 }
 
 Vec3 LevelHierarchy::spacing(int level) const {
@@ -201,7 +224,8 @@ void LevelHierarchy::validate() const {
   }
 }
 
-LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) {
+LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex, LineEnd faces)
+    : faceEnd_(faces) {
   h.validate();
   ratio_ = h.ratio;
   origin_ = h.origin;
@@ -233,7 +257,8 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) {
     Patch p;
     p.first = {-2, -2, -2};
     p.dims = {cells0_[0] + 4, cells0_[1] + 4, cells0_[2] + 4};
-    const std::vector<double> c = exactCubicVolume(n0, cells0_);
+    const std::array<LineEnd, 3> ends{faceEnd_, faceEnd_, faceEnd_};
+    const std::vector<double> c = exactCubicVolume(n0, cells0_, ends, ends);
     p.coeff.assign(c.begin(), c.end());
     p.lo = {-1, -1, -1};
     p.hi = {cells0_[0], cells0_[1], cells0_[2]};
@@ -395,7 +420,15 @@ void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
             f[s] = below;
         }
     residual_[std::size_t(l)] = std::max(residual_[std::size_t(l)], residual);
-    const std::vector<double> coeff = exactCubicVolume(f, n);
+    // Lines that end at a domain face close as the faces do; the others end
+    // in ghosts, past the blend, exact for cubics.
+    std::array<LineEnd, 3> ends[2];
+    for (int a = 0; a < 3; ++a) {
+      ends[0][std::size_t(a)] = c.lo[std::size_t(a)] == 0 ? faceEnd_ : LineEnd::ExactCubic;
+      ends[1][std::size_t(a)] =
+          c.hi[std::size_t(a)] == dom[std::size_t(a)] ? faceEnd_ : LineEnd::ExactCubic;
+    }
+    const std::vector<double> coeff = exactCubicVolume(f, n, ends[0], ends[1]);
     // Keep the pad only where the patch meets a domain face.
     std::array<long, 3> keepLo, keepHi; // in the full coefficients' index (knot + 2 - c.lo)
     for (int a = 0; a < 3; ++a) {

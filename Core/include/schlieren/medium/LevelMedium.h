@@ -17,6 +17,9 @@
 
 namespace schlieren {
 
+// How a level's spline line ends (see exactCubicCoefficients).
+enum class LineEnd { ExactCubic, MirrorHalfSample };
+
 // One box of a level: cells lo .. lo + cells - 1 of that level's lattice,
 // their values of n cell by cell, x fastest.
 struct LevelBox {
@@ -52,7 +55,12 @@ public:
   static constexpr int kGhostCells = 2;
 
   // The hierarchy's values are copied; ambient NaN: level 0's boundary mean.
-  explicit LevelMedium(const LevelHierarchy& h, double ambientIndex = NAN);
+  // `faces`: how the splines end at the domain's faces. The default mirrors
+  // the cells there, as the uniform route does (local: a feature near one
+  // face cannot ring at the far one on a level of a few cells); ExactCubic
+  // extends the data as a cubic (for the tests of cubic reproduction).
+  explicit LevelMedium(const LevelHierarchy& h, double ambientIndex = NAN,
+                       LineEnd faces = LineEnd::MirrorHalfSample);
 
   MediumSample sample(const Vec3& p) const {
     if (!(p.x >= box_.lo.x && p.x <= box_.hi.x && p.y >= box_.lo.y && p.y <= box_.hi.y &&
@@ -115,13 +123,16 @@ private:
   int ratio_ = 2;
   double ambient_ = 1.0;
   bool stepBlend_ = false;
+  LineEnd faceEnd_ = LineEnd::MirrorHalfSample;
   // Per level: the largest |n - s_(l-1)| over its own samples, for the bound.
   std::vector<double> residual_;
 };
 
-// Exactly-cubic B-spline coefficients of one line of n >= 4 samples:
-// c[0 .. n + 3] for knots -2 .. n + 1, the line's ends closed by a vanishing
-// fourth difference of the coefficients (a cubic's coefficients are a cubic).
-void exactCubicCoefficients(const double* f, long n, double* c);
+// Cubic B-spline coefficients of one line of n >= 4 samples: c[0 .. n + 3]
+// for knots -2 .. n + 1. An ExactCubic end closes the line by a vanishing
+// fourth difference of the coefficients (a cubic's coefficients are a cubic);
+// a MirrorHalfSample end mirrors them about the face half a knot out.
+void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo = LineEnd::ExactCubic,
+                            LineEnd hi = LineEnd::ExactCubic);
 
 } // namespace schlieren
