@@ -145,7 +145,8 @@ TEST(LevelMedium, FacesEndAsTheUniformRoutesCells) {
   EXPECT_GT(peakG, 1e-4); // the bump bends light
   EXPECT_LT(worstN, 1e-10);
   EXPECT_LT(worstG, 1e-6 * peakG) << worstG;
-  std::cout << "[faces] n " << worstN << ", grad " << worstG << " of " << peakG << "; far face: mirrored " << farMirrored << ", cubic " << farCubic << "\n";
+  std::cout << "[faces] n " << worstN << ", grad " << worstG << " of " << peakG
+            << "; far face: mirrored " << farMirrored << ", cubic " << farCubic << "\n";
   EXPECT_LT(farMirrored, 0.05 * peakG) << farMirrored << " of " << peakG;
   EXPECT_GT(farCubic, 0.2 * peakG) << farCubic << " of " << peakG; // what the mirror avoids
 }

@@ -10,8 +10,9 @@ them: REFINEDCELL) and take no part.
     pvpython --force-offscreen-rendering TestAMR.py <Schlieren.so>
 
 Checks: ParaView's AMR Gaussian Pulse Source, through a Calculator, renders
-within 1.3 x the error of its formula on a uniform image at the fine spacing,
-and its covered coarse cells are the blanked ones (vtkGhostType REFINEDCELL);
+within 1.3 x the error of its formula on a uniform image at the fine spacing
+and closer to it than level 0's cells alone, with nothing at the faces far
+from the pulse (a level's lines end mirrored at the faces), and its covered coarse cells are the blanked ones (vtkGhostType REFINEDCELL);
 on a 2-level hierarchy (ratio 2) the finest data wins where levels overlap
 (covered coarse cells given a wrong density change no bit of the film, and do
 once unblanked on the composite route, not on the levels route, which goes by
@@ -193,6 +194,22 @@ def pulse_image(n):
     return img
 
 
+def pulse_cells(n):
+    """The source's formula at the centres of n^3 cells over its bounds."""
+    img = vtkImageData()
+    img.SetDimensions(n + 1, n + 1, n + 1)
+    img.SetOrigin(b[0], b[2], b[4])
+    h = [(b[2 * a + 1] - b[2 * a]) / n for a in range(3)]
+    img.SetSpacing(*h)
+    axes = [b[2 * a] + (np.arange(n) + 0.5) * h[a] for a in range(3)]
+    pz, py, px = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+    values = 1.2 + 0.5 * 0.5 * np.exp(-(px ** 2 + py ** 2 + pz ** 2) / 0.5 ** 2)
+    rho = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
+    rho.SetName("rho")
+    img.GetCellData().AddArray(rho)
+    return img
+
+
 peak = numpy_support.vtk_to_numpy(data.GetDataSet(1, 1).GetCellData().GetArray("rho")).max()
 check(abs(peak - (1.2 + 0.25 * np.exp(-3 * 0.125 ** 2 / 0.25))) < 1e-12,
       "the source's formula gives its peak cell (%.6f)" % peak)
@@ -206,11 +223,29 @@ print("pulse uniform at the fine spacing: RMS %.3e, correlation %.3f" % (rms_uni
       np.corrcoef(pulse_uniform.ravel(), analytic_film.ravel())[0, 1]))
 print("pulse: contrast %.3e, analytic contrast %.3e, RMS difference %.3e, correlation %.3f"
       % (pulse_film.std() if ok else 0, analytic_film.std() if ok else 0, rms_pulse, correlation))
-# Measured: RMS 1.04e-3 against the uniform image's 1.01e-3 (1.03 x; the
-# composite route: 1.05e-3, 1.04 x).
+pulse_coarse = film(producer(pulse_cells(5)), screen=10)  # level 0's cells alone
+rms_coarse_pulse = float(np.sqrt(np.mean((pulse_coarse - analytic_film) ** 2)))
+# The half coarse cell at the faces far from the pulse (x, y < -1.75 m): the
+# field is flat there (the pulse's tail is below 1e-6 of its peak).
+u = b[0] + (np.arange(RES[0]) + 0.5) / RES[0] * (b[1] - b[0])
+far = (u[None, :] < b[0] + 0.25) | (u[:, None] < b[2] + 0.25)
+far_error = float(np.abs(pulse_film - analytic_film)[far].max()) if ok else np.inf
+print("pulse: level 0's cells alone RMS %.3e; largest difference at the far faces %.3e (%.3f of "
+      "the analytic contrast)" % (rms_coarse_pulse, far_error,
+                                  far_error / np.abs(analytic_film - 1).max()))
+# Measured: RMS 1.25e-3 against the uniform image's 1.01e-3 (1.24 x) and level
+# 0's cells' 1.31e-3: the source's fine blocks are 4 fine cells thick, less
+# than the blend's 4.5, so level 0 carries most of the pulse. At the far
+# faces 4.6e-5 (0.003 of the contrast); lines closed as cubics at the faces
+# put 6.9e-3 (0.46) there, bands on a flat field (and an RMS of 1.04e-3).
 check(ok and pulse_film.std() > 2e-4 and rms_pulse < 1.3 * rms_uniform_pulse,
       "the pulse renders, within 1.3 x the error of the same field on a uniform image at the fine "
       "spacing (%.2f x; correlation %.3f)" % (rms_pulse / rms_uniform_pulse, correlation))
+check(rms_pulse < rms_coarse_pulse,
+      "the pulse's film closer to the analytic field than level 0's cells alone (%.3e, %.3e)"
+      % (rms_pulse, rms_coarse_pulse))
+check(far_error < 0.05 * np.abs(analytic_film - 1).max(),
+      "nothing at the faces far from the pulse (%.3e)" % far_error)
 
 # The finest data wins: covered coarse cells with a wrong density change nothing.
 budget, right_levels, composite_levels = [], [], []
@@ -296,14 +331,16 @@ print("2 levels: uniform cells at the fine spacing RMS %.3e (points %.3e); level
       "boundary %.2f x" % (rms_cells, rms_uniform, rms, rms / rms_cells, edge,
                            edge / rms_elsewhere, rms_c, rms_c / rms_cells,
                            edge_c / rms_elsewhere_c))
-# Measured: the uniform cells 4.76e-6; the levels route 1.18e-5 (2.48 x),
-# the boundary 5.0 x the RMS elsewhere; the composite route 9.85e-5
-# (20.7 x) and 11.4 x (one lattice, fitted across a jump in the samples'
-# spacing, draws a line).
-check(rms < 3 * rms_cells, "the levels route within 3 x the uniform cells' RMS (%.2f x)"
+# Measured: the uniform cells 4.76e-6; the levels route 8.38e-6 (1.76 x),
+# the boundary 5.61e-5, 8.6 x the RMS elsewhere (5.0 x, of an RMS of 1.18e-5,
+# when the faces closed as cubics); the composite route 9.85e-5 (20.7 x) and
+# 11.4 x (one lattice, fitted across a jump in the samples' spacing, draws a
+# line).
+check(rms < 2 * rms_cells, "the levels route within 2 x the uniform cells' RMS (%.2f x)"
       % (rms / rms_cells))
-check(edge < 6 * rms_elsewhere,
-      "its level boundary within 6 x the RMS elsewhere (%.2f)" % (edge / rms_elsewhere))
+check(edge < 10 * rms_elsewhere and edge < 6e-5,
+      "its level boundary within 10 x the RMS elsewhere (%.2f) and within 6e-5 (%.3e)"
+      % (edge / rms_elsewhere, edge))
 check(rms < 1.5e-4, "the hierarchy's film within 1.5e-4 RMS of the analytic field's (%.3e)" % rms)
 check(edge < 16 * rms_elsewhere,
       "at the level boundary within 16 x the RMS elsewhere (%.2f)" % (edge / rms_elsewhere))
@@ -326,11 +363,12 @@ rms3_c = errors_of(film(producer(three), spacing=h2), band3)[0]
 print("3 levels: uniform cells at the finest spacing RMS %.3e; levels route RMS %.3e (%.2f x), "
       "boundary %.2f x the RMS elsewhere; composite route RMS %.3e (%.2f x)"
       % (rms3_cells, rms3, rms3 / rms3_cells, edge3 / rms3_elsewhere, rms3_c, rms3_c / rms3_cells))
-# Measured: the uniform cells 5.21e-6; the levels route 9.80e-6 (1.88 x),
-# the boundaries 1.8 x the RMS elsewhere; the composite route 5.37e-5 (10.3 x).
+# Measured: the uniform cells 5.21e-6; the levels route 5.37e-6 (1.03 x; 9.80e-6
+# when the faces closed as cubics), the boundaries 3.45 x the RMS elsewhere;
+# the composite route 5.37e-5 (10.3 x).
 check(three_levels == [3], "3 levels take the levels route (AMRLevels %s)" % three_levels)
-check(rms3 < 2.5 * rms3_cells and edge3 < 2.5 * rms3_elsewhere,
-      "3 levels within 2.5 x the uniform cells' RMS (%.2f x), the boundaries within 2.5 x the "
+check(rms3 < 1.5 * rms3_cells and edge3 < 4.5 * rms3_elsewhere,
+      "3 levels within 1.5 x the uniform cells' RMS (%.2f x), the boundaries within 4.5 x the "
       "RMS elsewhere (%.2f)" % (rms3 / rms3_cells, edge3 / rms3_elsewhere))
 
 # A vtkNonOverlappingAMR of the same cells: the coarse level as 6 slabs

@@ -99,10 +99,8 @@ void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo, Line
   // interpolation rows form a (1, 4, 1) system, diagonally dominant.
   double* k = c + 2;
   const bool mLo = lo == LineEnd::MirrorHalfSample, mHi = hi == LineEnd::MirrorHalfSample;
-  if (!mLo)
-    k[1] = (8 * f[1] - f[0] - f[2]) / 6;
-  if (!mHi)
-    k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
+  if (!mLo) k[1] = (8 * f[1] - f[0] - f[2]) / 6;
+  if (!mHi) k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
   const long a = mLo ? 0 : 2, b = mHi ? n - 1 : n - 3; // unknowns k[a .. b]
   const long m = b - a + 1;
   if (m > 0) {
@@ -123,10 +121,8 @@ void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo, Line
       k[r + a] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + a + 1];
   }
   // The rows at 1 and n - 2 first: at n = 4 each end's pads need the other's.
-  if (!mLo)
-    k[0] = 6 * f[1] - 4 * k[1] - k[2];
-  if (!mHi)
-    k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
+  if (!mLo) k[0] = 6 * f[1] - 4 * k[1] - k[2];
+  if (!mHi) k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
   if (mLo) {
     k[-1] = k[0];
     k[-2] = k[1];
