@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 using namespace schlieren;
 
@@ -112,4 +113,34 @@ TEST(PerturbedSource, TheStepBudgetCountsItsTraces) {
   const ShadowgraphImage img = renderSchlieren(ball, cfg, bench(SourceShape::Circle, 2e-3, true));
   EXPECT_EQ(img.width, 24);
   EXPECT_FALSE(std::isnan(img.perturbationFilmError));
+}
+
+TEST(PerturbedSource, TheMemoryEstimateCountsItsTraces) {
+  // The predicted passes hold the exits of the centre, the 4 extreme tilts
+  // and the check, and the predicted batch: 7 ray batches of the mesh, 6 more
+  // than a traced pass holds. A memory budget between the two estimates
+  // refuses the perturbed render before it starts, naming the budget.
+  schlieren::testing::GaussianBall ball;
+  const ShadowgraphConfig cfg = filmConfig(96);
+  const SchlierenSetup traced = bench(SourceShape::Circle, 2e-3, false);
+  const SchlierenSetup perturbed = bench(SourceShape::Circle, 2e-3, true);
+  const ShadowgraphConfig a = modes::Schlieren(traced).configure(cfg, ball.bounds());
+  const ShadowgraphConfig b = modes::Schlieren(perturbed).configure(cfg, ball.bounds());
+  EXPECT_EQ(a.heldRayBatches, 1);
+  EXPECT_EQ(b.heldRayBatches, 7);
+  const double extra = b.estimatedBytes() - a.estimatedBytes();
+  const double vertices = estimateWork(a, a.window, ball.bounds(), 1).vertexRays;
+  EXPECT_NEAR(extra, 6 * 61 * vertices, 1.0);
+  const std::string between = std::to_string(0.5 * (a.estimatedBytes() + b.estimatedBytes()));
+  setenv("SCHLIEREN_MEMORY_BUDGET", between.c_str(), 1);
+  std::string message;
+  try {
+    renderSchlieren(ball, cfg, perturbed);
+  } catch (const InvalidInput& e) {
+    message = e.what();
+  }
+  unsetenv("SCHLIEREN_MEMORY_BUDGET");
+  EXPECT_NE(message.find("SCHLIEREN_MEMORY_BUDGET"), std::string::npos) << message;
+  const ShadowgraphImage img = renderSchlieren(ball, cfg, perturbed);
+  EXPECT_EQ(img.width, 96);
 }

@@ -42,12 +42,13 @@ std::string filmText(const ShadowgraphConfig& c, const std::array<double, 4>& fi
   return s.str();
 }
 
-// Per vertex: mesh (16), ray batch (61), film and cutoff points and fate
-// (33), the source map's values there (24) unless traced; per beam: indices
-// (12), area and power (16), band bins (4 or more).
+// Per vertex: mesh (16), ray batches (61 each), film and cutoff points and
+// fate (33), the source map's values there (24) unless traced; per beam:
+// indices (12), area and power (16), band bins (4 or more).
 double meshBytes(const ShadowgraphConfig& c, const BeamMeshSize& mesh) {
   const double map = c.sourceMap && !c.sourceMapTraced ? 24 : 0;
-  return mesh.vertices() * (16 + 61 + 33 + map) + mesh.triangles() * 32;
+  const double rays = 61.0 * std::max(1, c.heldRayBatches);
+  return mesh.vertices() * (16 + rays + 33 + map) + mesh.triangles() * 32;
 }
 
 } // namespace

@@ -46,6 +46,10 @@ struct ShadowgraphConfig {
   // (SourceMap.h; a sampled source, whose beams are tilted, traces); true, a
   // second trace of one ray per pixel centre.
   bool sourceMapTraced = false;
+  // Vertex ray batches the render holds at once: 1, or a perturbed sampled
+  // source's traces' exits and its predicted batch (PerturbedPasses.h); set by
+  // the mode, for the memory estimate.
+  int heldRayBatches = 1;
   // Image window (u0, v0, u1, v1) in world metres on the image axes; when
   // unset (u1 <= u0), the medium's bounds projected along the view. Light is
   // launched wherever it can land in it (see launchWindow).

@@ -30,6 +30,8 @@ struct Schlieren {
     bench.validate();
     ShadowgraphConfig cfg = config;
     cfg.sourceMapTraced = cfg.sourceMapTraced || sampled(); // tilted beams: the map is traced
+    // Predicted passes hold every trace's exits and the predicted batch.
+    if (perturbed()) cfg.heldRayBatches = directions() + 1;
     return cfg;
   }
   // Traces of the mesh, for the budgets: a perturbed source's centre, its
