@@ -2,6 +2,7 @@
 
 #include "schlieren/medium/Ambient.h"
 #include "schlieren/medium/BSpline.h"
+#include "schlieren/medium/QuietBricks.h"
 #include "schlieren/support/Error.h"
 
 #include <algorithm>
@@ -241,6 +242,61 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) {
   }
   for (int l = 1; l < int(h.levels.size()); ++l)
     buildLevel(l, h);
+  markStepLevels();
+}
+
+void LevelMedium::markStepLevels() {
+  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  stepLevel_.assign(cells.count(), 0);
+  for (std::size_t l = 1; l < levels_.size(); ++l) {
+    // Level l's weight is > 0 where a tap of its B-spline reaches an inner
+    // box: knot coordinates u in [lo - 2, hi + 1), cells [lo - 1.5, hi + 1.5).
+    const double per = std::pow(double(ratio_), double(l)); // level-l cells per level-0 cell
+    for (const Patch& p : levels_[l].patches)
+      for (const CellBox& b : p.inner) {
+        long c0[3], c1[3];
+        for (int a = 0; a < 3; ++a) {
+          const double lo = std::max(-1.0, (double(b.lo[std::size_t(a)]) - 1.5) / per);
+          const double hi = std::min(double(cells0_[std::size_t(a)]) + 1,
+                                     (double(b.hi[std::size_t(a)]) + 1.5) / per);
+          c0[a] = std::max(0L, long(std::floor(lo)));
+          c1[a] = std::min(cells0_[std::size_t(a)], long(std::ceil(hi)));
+        }
+        for (long k = c0[2]; k < c1[2]; ++k)
+          for (long j = c0[1]; j < c1[1]; ++j)
+            for (long i = c0[0]; i < c1[0]; ++i) {
+              std::uint8_t& m =
+                  stepLevel_[cells.index(std::size_t(i), std::size_t(j), std::size_t(k))];
+              m = std::max(m, std::uint8_t(l));
+            }
+      }
+  }
+}
+
+int LevelMedium::stepLevel(const Vec3& r, const Vec3& dir, double reach) const {
+  const int finest = int(levels_.size()) - 1;
+  if (finestSteps_ || finest == 0) return finest;
+  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Vec3& inv = levels_[0].invh;
+  const double p[3] = {(r.x - origin_.x) * inv.x, (r.y - origin_.y) * inv.y,
+                       (r.z - origin_.z) * inv.z};
+  const double d[3] = {dir.x * inv.x, dir.y * inv.y, dir.z * inv.z};
+  const long shift[3] = {0, 0, 0};
+  long b[3];
+  double tMax[3], tDelta[3];
+  if (!startBrickWalk(p, d, cells, shift, b, tMax, tDelta)) return finest; // on a face
+  int best = stepLevel_[cells.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]))];
+  while (best < finest) {
+    const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+    if (!(tMax[a] <= reach)) break;
+    b[a] += d[a] > 0 ? 1 : -1;
+    if (b[a] < 0 || b[a] >= cells0_[std::size_t(a)]) break;
+    best = std::max(
+        best,
+        int(stepLevel_[cells.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]))]));
+    tMax[a] += tDelta[a];
+  }
+  return best;
 }
 
 void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
@@ -550,7 +606,7 @@ std::size_t LevelMedium::storageBytes() const {
   for (const Level& lv : levels_)
     for (const Patch& p : lv.patches)
       b += p.coeff.size() * sizeof(float) + p.inner.size() * sizeof(CellBox);
-  return b;
+  return b + stepLevel_.size();
 }
 
 double LevelMedium::deflectionBound(int axis) const {

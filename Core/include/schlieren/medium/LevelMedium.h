@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace schlieren {
@@ -64,10 +65,16 @@ public:
   }
   Box bounds() const { return box_; }
   double ambientIndex() const { return ambient_; }
-  // The finest level's knots: steps follow them everywhere (a coarse
-  // level's knots then fall between them, where its spline is smooth).
+  // The finest level's knots; knotSpacing(level) a level's. Every level's
+  // cell centres are its knots, so bounds().lo is at knot -1/2 on each.
   Vec3 knotSpacing() const { return levels_.back().h; }
+  Vec3 knotSpacing(int level) const { return levels_[std::size_t(level)].h; }
   double boundsKnot() const { return -0.5; }
+  // The finest level whose data shape n anywhere on the segment r .. r +
+  // reach dir (a level's weight above 0 there): the trace steps on that
+  // level's knots (Trace.h). A walk over level 0's cells, each marked with
+  // the finest level whose weight reaches into it.
+  int stepLevel(const Vec3& r, const Vec3& dir, double reach) const;
   double deflectionBound(int axis) const;
   // A weight w of level `level` (>= 1) and its gradient (1/m) at p; exposed
   // for the tests.
@@ -78,6 +85,8 @@ public:
   // A C0 blend (w a step at the eroded data's edge), for the tests to show
   // that they see one.
   void setStepBlendForTesting(bool on) { stepBlend_ = on; }
+  // Steps on the finest level's knots everywhere, for the tests to compare.
+  void setFinestStepsForTesting(bool on) { finestSteps_ = on; }
 
 private:
   // An interval of cells per axis where a level's eroded indicator is 1; a
@@ -107,6 +116,7 @@ private:
   const Patch* patchAt(const Level& lv, const Vec3& u) const;
   double weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) const;
   void buildLevel(int l, const LevelHierarchy& h);
+  void markStepLevels();
 
   std::vector<Level> levels_;
   Box box_;
@@ -115,6 +125,9 @@ private:
   int ratio_ = 2;
   double ambient_ = 1.0;
   bool stepBlend_ = false;
+  bool finestSteps_ = false;
+  // Per level-0 cell (x fastest): the finest level whose weight is > 0 in it.
+  std::vector<std::uint8_t> stepLevel_;
   // Per level: the largest |n - s_(l-1)| over its own samples, for the bound.
   std::vector<double> residual_;
 };

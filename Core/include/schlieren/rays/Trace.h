@@ -89,6 +89,22 @@ struct HasKnots<M, std::void_t<decltype(std::declval<const M&>().knotSpacing()),
                                decltype(std::declval<const M&>().boundsKnot())>> : std::true_type {
 };
 
+// A medium of nested levels (LevelMedium.h) may say which level's knots n
+// follows near a ray:
+//   int levelCount() const;
+//   Vec3 knotSpacing(int level) const; // bounds().lo at boundsKnot() on each
+//   int stepLevel(const Vec3& r, const Vec3& dir, double reach) const;
+// (the finest level whose data shape n on r .. r + reach dir). Adaptive steps
+// then grow to stepSize times that level's spacing over the finest's and end
+// on its knots: a coarse level's steps where only it contributes.
+template <class M, class = void> struct HasLevelKnots : std::false_type {};
+template <class M>
+struct HasLevelKnots<M,
+                     std::void_t<decltype(std::declval<const M&>().stepLevel(Vec3{}, Vec3{}, 0.0)),
+                                 decltype(std::declval<const M&>().knotSpacing(0)),
+                                 decltype(std::declval<const M&>().levelCount())>>
+    : std::true_type {};
+
 struct LaneState {
   OdeState y;
   std::uint32_t steps = 0;
@@ -202,6 +218,17 @@ private:
       knotInv_ = {1 / h.x, 1 / h.y, 1 / h.z};
       knotLow_ = medium_.boundsKnot();
     }
+    if constexpr (HasLevelKnots<M>::value)
+      if (adaptive_) {
+        const int levels = medium_.levelCount();
+        const Vec3 finest = medium_.knotSpacing(levels - 1);
+        for (int l = 0; l < levels; ++l) {
+          const Vec3 h = medium_.knotSpacing(l);
+          levelKnotInv_.push_back({1 / h.x, 1 / h.y, 1 / h.z});
+          levelCap_.push_back(h_ * h.x / finest.x);
+        }
+        hCap_ = levelCap_[0];
+      }
   }
 
   // Steps longer than stepSize where the medium bounds its bricks.
@@ -373,14 +400,14 @@ private:
   // benchmark) fixed steps of 0.45 cell land 300 times farther off than
   // steps of 0.5, and an adaptive step that shrank once at a front would
   // otherwise stay off the knots for the rest of the ray.
-  double alignedStep(const Vec3& r, const Vec3& dir, double h) const {
+  double alignedStep(const Vec3& r, const Vec3& dir, double h, const Vec3& knotInv) const {
     int a = 0;
     for (int k = 1; k < 3; ++k)
       if (std::fabs(dir[k]) > std::fabs(dir[a])) a = k;
-    const double rate = std::fabs(dir[a]) * knotInv_[a]; // knots per metre along the ray
-    const double reach = h * rate * (1 + 1e-3);          // a slightly tilted ray keeps whole grains
-    double grain = powerOfTwoBelow(h * knotInv_[a] * (1 + 1e-9)); // the largest within h
-    const double q = (dir[a] > 0 ? 1 : -1) * ((r[a] - box_.lo[a]) * knotInv_[a] + knotLow_);
+    const double rate = std::fabs(dir[a]) * knotInv[a]; // knots per metre along the ray
+    const double reach = h * rate * (1 + 1e-3);         // a slightly tilted ray keeps whole grains
+    double grain = powerOfTwoBelow(h * knotInv[a] * (1 + 1e-9)); // the largest within h
+    const double q = (dir[a] > 0 ? 1 : -1) * ((r[a] - box_.lo[a]) * knotInv[a] + knotLow_);
     for (int halvings = 0; halvings < 8; ++halvings, grain *= 0.5) {
       const double ahead = (std::floor(q / grain + 1e-6) + 1) * grain - q;
       if (ahead <= reach) return ahead / rate;
@@ -411,11 +438,19 @@ private:
       if (bounded_) // never below what the cap of stepSize would give
         hl = std::max(medium_.boundedStep(l.y.r, dir, hl, level_), std::min(hl, h_));
     bool aligned = hl < l.h;
-    if constexpr (HasKnots<M>::value)
-      if (adaptive_) {
-        hl = alignedStep(l.y.r, dir, hl);
+    if constexpr (HasLevelKnots<M>::value) {
+      if (adaptive_) { // the level's cap and knots; cut by either, l.h may grow
+        const int level = medium_.stepLevel(l.y.r, dir, hl);
+        hl = alignedStep(l.y.r, dir, std::min(hl, levelCap_[std::size_t(level)]),
+                         levelKnotInv_[std::size_t(level)]);
         aligned = hl < l.h;
       }
+    } else if constexpr (HasKnots<M>::value) {
+      if (adaptive_) {
+        hl = alignedStep(l.y.r, dir, hl, knotInv_);
+        aligned = hl < l.h;
+      }
+    }
     if constexpr (HasInterfaces<M>::value) {
       // Stop just short of the surface, then cross it in a step of 2 eps: every
       // RK4 stage then samples one side only, the side its step lies on.
@@ -487,7 +522,9 @@ private:
   const double hMin_, errPerLength_;
   Vec3 knotInv_{};
   double knotLow_ = 0;
-  bool bounded_ = false; // steps bounded per brick, up to hCap_
+  std::vector<Vec3> levelKnotInv_; // per level of a HasLevelKnots medium
+  std::vector<double> levelCap_;   // its longest step
+  bool bounded_ = false;           // steps bounded per brick, up to hCap_
   double hCap_ = h_, level_ = 0;
 };
 
