@@ -17,6 +17,7 @@ add_executable(schlieren_core_tests
   KnotAlignedStepsTest.cpp
   LensTest.cpp
   LevelMediumTest.cpp
+  LevelStepsTest.cpp
   PerturbedSourceTest.cpp
   PieceTraceTest.cpp
   PrefilterInPlaceTest.cpp
