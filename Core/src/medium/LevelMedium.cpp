@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 
 namespace schlieren {
@@ -74,18 +75,21 @@ std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::ar
   return cur;
 }
 
-// One axis's B-spline weights (value and derivative, index units) at u's taps.
-struct Taps {
-  long i; // floor(u): taps i - 1 .. i + 2
-  double w[4], d[4];
-  explicit Taps(double u) : i(long(std::floor(u))) {
-    const double t = u - double(i);
-    bsplineWeights(t, w);
-    bsplineDerivativeWeights(t, d);
+} // namespace
+
+// Each axis's B-spline weights (value and derivative, index units).
+struct LevelMedium::Taps {
+  long i[3]; // floor(u): taps i - 1 .. i + 2
+  double w[3][4], d[3][4];
+  explicit Taps(const Vec3& u) {
+    for (int a = 0; a < 3; ++a) {
+      i[a] = long(std::floor(u[a]));
+      const double t = u[a] - double(i[a]);
+      bsplineWeights(t, w[a]);
+      bsplineDerivativeWeights(t, d[a]);
+    }
   }
 };
-
-} // namespace
 
 void exactCubicCoefficients(const double* f, long n, double* c) {
   // c[k + 2] is knot k's. A cubic's coefficients are p - p'' / 6, and a
@@ -482,44 +486,47 @@ const LevelMedium::Patch* LevelMedium::patchAt(const Level& lv, const Vec3& u) c
   return nullptr;
 }
 
-bool LevelMedium::spline(const Level& lv, const Patch& patch, const Vec3& u,
+bool LevelMedium::spline(const Level& lv, const Patch& patch, const Taps& t,
                          MediumSample& s) const {
-  const Taps tx(u.x), ty(u.y), tz(u.z);
-  const long bx = tx.i - 1 - patch.first[0], by = ty.i - 1 - patch.first[1],
-             bz = tz.i - 1 - patch.first[2];
+  const long bx = t.i[0] - 1 - patch.first[0], by = t.i[1] - 1 - patch.first[1],
+             bz = t.i[2] - 1 - patch.first[2];
   if (bx < 0 || by < 0 || bz < 0 || bx + 4 > patch.dims[0] || by + 4 > patch.dims[1] ||
       bz + 4 > patch.dims[2])
     return false;
-  // Separably: each z-slab's x-rows summed over y (value and y-derivative
-  // weights), then over x, then the slabs over z.
-  double n = 0, gx = 0, gy = 0, gz = 0;
+  // Separably, an x-row of 4 taps per vector: the rows summed over y and z
+  // with value and derivative weights (v, v_y, v_z), then each over x.
+  typedef double D4 __attribute__((vector_size(32)));
+  typedef float F4 __attribute__((vector_size(16)));
+  D4 v{}, vy{}, vz{};
   for (int c = 0; c < 4; ++c) {
-    double rowV[4] = {0, 0, 0, 0}, rowY[4] = {0, 0, 0, 0};
+    D4 slab{}, slabY{};
     for (int b = 0; b < 4; ++b) {
-      const float* row = patch.coeff.data() +
-                         std::size_t(((bz + c) * patch.dims[1] + by + b) * patch.dims[0] + bx);
-      for (int a = 0; a < 4; ++a) {
-        rowV[a] += ty.w[b] * double(row[a]);
-        rowY[a] += ty.d[b] * double(row[a]);
-      }
+      F4 row;
+      std::memcpy(&row,
+                  patch.coeff.data() +
+                      std::size_t(((bz + c) * patch.dims[1] + by + b) * patch.dims[0] + bx),
+                  sizeof row);
+      const D4 r = __builtin_convertvector(row, D4);
+      slab += t.w[1][b] * r;
+      slabY += t.d[1][b] * r;
     }
-    double v = 0, vx = 0, vy = 0;
-    for (int a = 0; a < 4; ++a) {
-      v += tx.w[a] * rowV[a];
-      vx += tx.d[a] * rowV[a];
-      vy += tx.w[a] * rowY[a];
-    }
-    n += tz.w[c] * v;
-    gx += tz.w[c] * vx;
-    gy += tz.w[c] * vy;
-    gz += tz.d[c] * v;
+    v += t.w[2][c] * slab;
+    vy += t.w[2][c] * slabY;
+    vz += t.d[2][c] * slab;
+  }
+  double n = 0, gx = 0, gy = 0, gz = 0;
+  for (int a = 0; a < 4; ++a) {
+    n += t.w[0][a] * v[a];
+    gx += t.d[0][a] * v[a];
+    gy += t.w[0][a] * vy[a];
+    gz += t.w[0][a] * vz[a];
   }
   s.n = n;
   s.grad = {gx * lv.invh.x, gy * lv.invh.y, gz * lv.invh.z};
   return true;
 }
 
-double LevelMedium::weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) const {
+double LevelMedium::weightAt(const Patch& patch, const Vec3& u, const Taps& t, Vec3& gradU) const {
   gradU = {};
   const double uu[3] = {u.x, u.y, u.z};
   if (stepBlend_) {
@@ -534,13 +541,12 @@ double LevelMedium::weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) con
     }
     return 0.0;
   }
-  const Taps t[3] = {Taps(u.x), Taps(u.y), Taps(u.z)};
   double w = 0;
   for (const CellBox& b : patch.inner) {
     double s[3], d[3];
     bool all = true, none = false;
     for (int a = 0; a < 3 && !none; ++a) {
-      const long first = t[a].i - 1, lo = b.lo[std::size_t(a)], hi = b.hi[std::size_t(a)];
+      const long first = t.i[a] - 1, lo = b.lo[std::size_t(a)], hi = b.hi[std::size_t(a)];
       if (first + 3 < lo || first >= hi) {
         none = true;
         break;
@@ -548,7 +554,7 @@ double LevelMedium::weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) con
       all = all && first >= lo && first + 3 < hi;
       s[a] = d[a] = 0;
       for (int m = 0; m < 4; ++m)
-        if (first + m >= lo && first + m < hi) s[a] += t[a].w[m], d[a] += t[a].d[m];
+        if (first + m >= lo && first + m < hi) s[a] += t.w[a][m], d[a] += t.d[a][m];
     }
     if (none) continue;
     if (all) { // every tap inside one box: exactly 1
@@ -571,7 +577,7 @@ double LevelMedium::weight(int level, const Vec3& p, Vec3* grad) const {
   }
   const Patch* patch = patchAt(lv, u);
   Vec3 g;
-  const double w = patch ? weightAt(*patch, u, g) : 0.0;
+  const double w = patch ? weightAt(*patch, u, Taps(u), g) : 0.0;
   if (grad) *grad = patch ? Vec3{g.x * lv.invh.x, g.y * lv.invh.y, g.z * lv.invh.z} : Vec3{};
   return w;
 }
@@ -582,15 +588,16 @@ MediumSample LevelMedium::composite(int level, const Vec3& p) const {
                (p.z - origin_.z) * lv.invh.z - 0.5};
   MediumSample f;
   if (level == 0) {
-    if (!spline(lv, lv.patches[0], u, f)) return {0.0, {}};
+    if (!spline(lv, lv.patches[0], Taps(u), f)) return {0.0, {}};
     return f;
   }
   const Patch* patch = patchAt(lv, u);
   if (!patch) return composite(level - 1, p);
+  const Taps t(u);
   Vec3 gw;
-  const double w = weightAt(*patch, u, gw);
+  const double w = weightAt(*patch, u, t, gw);
   if (!(w > 0)) return composite(level - 1, p);
-  if (!spline(lv, *patch, u, f)) return composite(level - 1, p);
+  if (!spline(lv, *patch, t, f)) return composite(level - 1, p);
   if (w == 1.0 && gw.x == 0 && gw.y == 0 && gw.z == 0) return f;
   const MediumSample c = composite(level - 1, p);
   const double diff = f.n - c.n;

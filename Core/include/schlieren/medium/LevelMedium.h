@@ -110,11 +110,14 @@ private:
     std::vector<Patch> patches;
   };
 
+  // The B-spline weights at u's taps, per axis: one set for a level's spline
+  // and its weight.
+  struct Taps;
   MediumSample composite(int level, const Vec3& p) const;
   // s_l at p (n - ambient) if p lies in a patch of level l; false otherwise.
-  bool spline(const Level& lv, const Patch& patch, const Vec3& u, MediumSample& s) const;
+  bool spline(const Level& lv, const Patch& patch, const Taps& t, MediumSample& s) const;
   const Patch* patchAt(const Level& lv, const Vec3& u) const;
-  double weightAt(const Patch& patch, const Vec3& u, Vec3& gradU) const;
+  double weightAt(const Patch& patch, const Vec3& u, const Taps& t, Vec3& gradU) const;
   void buildLevel(int l, const LevelHierarchy& h);
   void markStepLevels();
 
