@@ -63,6 +63,17 @@ public:
     s.n += ambient_;
     return s;
   }
+  // A batch of points (Medium.h), each sampled as above: the trace then
+  // runs its stages across the rays (LaneBatch.h); lanes past count repeat
+  // point 0's sample.
+  void sampleMany(const PointBatch& p, int count, SampleBatch& s) const {
+    for (int i = 0; i < kBatch; ++i) {
+      const MediumSample q = i < count || i == 0
+                                 ? sample({p.x[i], p.y[i], p.z[i]})
+                                 : MediumSample{s.n[0], {s.gx[0], s.gy[0], s.gz[0]}};
+      s.n[i] = q.n, s.gx[i] = q.grad.x, s.gy[i] = q.grad.y, s.gz[i] = q.grad.z;
+    }
+  }
   Box bounds() const { return box_; }
   double ambientIndex() const { return ambient_; }
   // The finest level's knots; knotSpacing(level) a level's. Every level's
