@@ -9,13 +9,19 @@
 // (units of the undisturbed irradiance), the largest difference within 3
 // finest cells of a level boundary (seen along z) over the RMS elsewhere,
 // the medium's bytes, the render's peak resident memory above what the
-// process held before it (MB) and its wall time. Figures only.
+// process held before it (MB) and its wall time; then the steps per ray
+// along z through either medium, and within 3 finest cells of a level
+// boundary the levels film's largest difference from the analytic one
+// against that of level 0 alone (the field on level 0's cells everywhere).
+// Figures only.
 //   schlieren_levels_benchmark [repeats]
 #include "LevelFields.h"
+#include "RayGrid.h"
 
 #include "schlieren/medium/LevelMedium.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/modes/Shadowgraph.h"
+#include "schlieren/rays/TraceBatch.h"
 #include "schlieren/render/RenderLevels.h"
 
 #include <algorithm>
@@ -190,6 +196,11 @@ int main(int argc, char** argv) {
     const LevelHierarchy levels = schlieren::testing::levelsOf(n, kSide, kCoarse, c.boxes);
     const Timed l = timed(repeats, [&] { return renderLevels(scene, levels, RenderOptions{}); });
     const LevelMedium levelMedium(levels);
+    LevelMedium finestSteps(levels); // the steps of the finest level everywhere, for the count
+    finestSteps.setFinestStepsForTesting(true);
+    // Level 0 alone: the same field on level 0's cells everywhere.
+    schlieren::testing::UniformField coarse(n, kSide, kCoarse);
+    const RenderOutputs c0 = renderScene(scene, coarse, RenderOptions{});
 
     // Samples: cells not under a finer level's.
     double samples = levels.samples();
@@ -199,6 +210,20 @@ int main(int argc, char** argv) {
     const Difference ut = compare(u.film, truth.irradiance, band);
     const Difference lt = compare(l.film, truth.irradiance, band);
     const Difference lu = compare(l.film, u.film, band);
+    double bandLevels = 0, bandCoarse = 0;
+    for (std::size_t i = 0; i < band.size(); ++i)
+      if (band[i]) {
+        bandLevels = std::max(bandLevels, std::fabs(l.film[i] - truth.irradiance[i]));
+        bandCoarse = std::max(bandCoarse, std::fabs(c0.image.irradiance[i] - truth.irradiance[i]));
+      }
+    // Steps per ray along z through each medium, with the render's settings.
+    const auto stepsPerRay = [&](const auto& medium) {
+      RayBatch rays = schlierentest::raysAlongZ(64, [](int i, int j) {
+        return Vec3{kSide * (i + 0.37) / 64, kSide * (j + 0.61) / 64, -0.01};
+      });
+      const BatchStats st = traceBatch(medium, plan.config.trace, rays);
+      return double(st.steps) / double(rays.size());
+    };
     double contrast = 0;
     for (double v : truth.irradiance)
       contrast = std::max(contrast, std::fabs(v - 1));
@@ -211,6 +236,12 @@ int main(int argc, char** argv) {
         "%.2f |\n",
         c.field, c.levels, samples, levelMedium.storageBytes(), lt.rms, lt.rms / ut.rms, lu.rms,
         lt.bandOverRest, lu.bandOverRest, l.peakMb, l.time, l.time / u.time);
+    std::printf(
+        "  steps per ray along z: uniform finest %.1f, levels %.1f; within 3 finest cells of "
+        "a level boundary, the largest difference from the analytic film: levels %.2g, "
+        "level 0 alone (uniform at its spacing) %.2g (x %.2f)\n",
+        stepsPerRay(uniformMedium), stepsPerRay(levelMedium), bandLevels, bandCoarse,
+        bandLevels / bandCoarse);
     std::printf("  medium bytes per sample: levels %.2f (x %.2f the uniform's %.2f per sample)\n",
                 double(levelMedium.storageBytes()) / samples,
                 double(levelMedium.storageBytes()) / samples /
