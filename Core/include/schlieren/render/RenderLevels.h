@@ -10,7 +10,8 @@
 
 namespace schlieren {
 
-// Steps are in the finest level's cells; `centre` (dataset units) is where
+// Steps are in the finest level's cells, grown to a coarser level's where
+// only it shapes n (Trace.h, HasLevelKnots); `centre` (dataset units) is where
 // the front end's metres are measured from, for ImageWindow. Throws
 // InvalidInput naming the setting, or the level and box at fault.
 RenderOutputs renderLevels(const Scene& scene, const LevelHierarchy& levels,
