@@ -237,11 +237,12 @@ int main(int argc, char** argv) {
         c.field, c.levels, samples, levelMedium.storageBytes(), lt.rms, lt.rms / ut.rms, lu.rms,
         lt.bandOverRest, lu.bandOverRest, l.peakMb, l.time, l.time / u.time);
     std::printf(
-        "  steps per ray along z: uniform finest %.1f, levels %.1f; within 3 finest cells of "
-        "a level boundary, the largest difference from the analytic film: levels %.2g, "
-        "level 0 alone (uniform at its spacing) %.2g (x %.2f)\n",
-        stepsPerRay(uniformMedium), stepsPerRay(levelMedium), bandLevels, bandCoarse,
-        bandLevels / bandCoarse);
+        "  steps per ray along z: uniform finest %.1f, levels %.1f (on the finest level's knots "
+        "everywhere %.1f); within 3 finest cells of a level boundary, the largest difference "
+        "from the analytic film: levels %.2g, level 0 alone (uniform at its spacing) %.2g "
+        "(x %.2f)\n",
+        stepsPerRay(uniformMedium), stepsPerRay(levelMedium), stepsPerRay(finestSteps), bandLevels,
+        bandCoarse, bandLevels / bandCoarse);
     std::printf("  medium bytes per sample: levels %.2f (x %.2f the uniform's %.2f per sample)\n",
                 double(levelMedium.storageBytes()) / samples,
                 double(levelMedium.storageBytes()) / samples /
