@@ -10,6 +10,7 @@ add_library(schlieren_core
   src/medium/GladstoneDale.cpp
   src/medium/Grid.cpp
   src/medium/IdealGas.cpp
+  src/medium/GradedLevels.cpp
   src/medium/LevelMedium.cpp
   src/medium/PrefilterInPlace.cpp
   src/medium/RefractiveIndex.cpp

@@ -16,6 +16,7 @@ add_executable(schlieren_core_tests
   InterferometerTest.cpp
   KnotAlignedStepsTest.cpp
   LensTest.cpp
+  GradedLevelsTest.cpp
   LevelMediumTest.cpp
   PerturbedSourceTest.cpp
   PieceTraceTest.cpp

@@ -5,9 +5,11 @@
 #include "render/RenderModes.h"
 #include "schlieren/medium/Ambient.h"
 #include "schlieren/medium/BodyMedium.h"
+#include "schlieren/medium/GradedLevels.h"
 #include "schlieren/medium/SolidBodies.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/medium/ValidMask.h"
+#include "schlieren/render/RenderLevels.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/Memory.h"
 
@@ -45,6 +47,35 @@ void reportGaps(const SolidClassification& c, const Scene& scene, const RenderOp
   }
   s << " (SolidBodies " << solidBodiesName(scene.medium.reconstruction.solidBodies) << ").";
   options.warning(s.str());
+}
+
+// The samples on nested levels (GradedLevels.h), level 0 at `spacing`.
+RenderOutputs renderGraded(const Scene& scene, const SampleGrid& grid, ScatteredSamples& samples,
+                           double spacing, const RenderOptions& options,
+                           ProgressObserver* progress) {
+  const int asked = scene.medium.reconstruction.levels;
+  LevelHierarchy levels =
+      planGradedLevels(samples, grid.bounds, spacing, asked >= 2 ? asked : kMaxGradedLevels);
+  std::ostringstream what;
+  what << "reconstructing the " << grid.kind << " on " << levels.levels.size() << " levels of "
+       << long(gradedCells(levels)) << " cells (ReconstructionLevels; 1: one lattice)";
+  checkMemory(double(samples.size()) * 8.0 * 8.0 +
+                  estimatedGradedBytes(levels, double(samples.size())) +
+                  estimatedLevelBuildBytes(levels),
+              what.str());
+  const ExecutionSettings ex;
+  detail::ProgressSpan fitting(progress, 0.0, 0.08);
+  fitting.stage("fitting the samples on levels");
+  if (!fillGradedLevels(samples, levels, ex, fitting.get())) {
+    RenderOutputs cancelled;
+    cancelled.cancelled = true;
+    return cancelled;
+  }
+  samples = {};
+  detail::ProgressSpan rendering(progress, 0.08, 1.0);
+  RenderOutputs out = renderLevels(scene, levels, options, rendering.get(), grid.centre);
+  out.reconstructionLevels = int(levels.levels.size());
+  return out;
 }
 
 } // namespace
@@ -98,6 +129,28 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
   grid.dims = grid.grid.dims;
   grid.uniform = true;
   grid.cellSize = std::min({grid.grid.spacing.x, grid.grid.spacing.y, grid.grid.spacing.z});
+  // Levels where asked for, or where the spacings differ a lot and the
+  // spacing is the data's own; solid bodies keep the one lattice (their mask
+  // is a lattice's).
+  const int levels = scene.medium.reconstruction.levels;
+  const bool tryLevels =
+      levels >= 2 ||
+      (levels == 0 && !(scene.medium.reconstruction.spacing > 0) && samplesAreGraded(samples));
+  std::vector<std::uint8_t> covered;
+  if (tryLevels) {
+    warning.clear();
+    covered = input.covered(grid.grid, warning);
+    if (!warning.empty()) options.warning(warning);
+    const SolidClassification gaps = classifyGaps(
+        grid.dims, covered, scene.medium.reconstruction.solidBodies, scene.viewAxis / 2);
+    if (gaps.bodies == 0) {
+      reportGaps(gaps, scene, options);
+      return renderGraded(scene, grid, samples, spacing, options, progress);
+    }
+    options.warning("the " + grid.kind +
+                    " holds solid bodies: reconstructed on one lattice, "
+                    "not on levels (ReconstructionLevels), as the bodies' mask is a lattice's.");
+  }
   const double nodes = grid.samples();
   checkMemory(double(samples.size()) * 8.0 * 8.0 + estimatedFitBytes(double(samples.size()), nodes),
               "reconstructing the " + grid.kind + " on a lattice of " + latticeText(grid.grid) +
@@ -107,10 +160,12 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
                            "the " + grid.kind +
                                " is reconstructed on its own lattice (ReconstructionSpacing) "
                                "and traced with the spline derivative.");
-  // The covering's warning replaces the samples' (said above).
-  warning.clear();
-  const std::vector<std::uint8_t> covered = input.covered(grid.grid, warning);
-  if (!warning.empty()) options.warning(warning);
+  if (!tryLevels) {
+    // The covering's warning replaces the samples' (said above).
+    warning.clear();
+    covered = input.covered(grid.grid, warning);
+    if (!warning.empty()) options.warning(warning);
+  }
   ProgressSpan fitting(progress, 0.0, 0.08);
   fitting.stage("fitting the samples");
   LatticeFit fit = fitOnLattice(samples, grid.grid, plan.config.execution, fitting.get());
@@ -131,9 +186,13 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
                                                       fit.values.size(), ambient);
   fit.values = {};
   if (progress) progress->report(0.09);
-  if (gaps.bodies == 0) return renderThrough(*spline, scene, plan, options, progress);
-  const BodyMedium medium(std::move(spline), SolidMask(grid.grid, gaps.solid));
-  return renderThrough(medium, scene, plan, options, progress);
+  RenderOutputs out =
+      gaps.bodies == 0
+          ? renderThrough(*spline, scene, plan, options, progress)
+          : renderThrough(BodyMedium(std::move(spline), SolidMask(grid.grid, gaps.solid)), scene,
+                          plan, options, progress);
+  out.reconstructionLevels = 1;
+  return out;
 }
 
 } // namespace detail

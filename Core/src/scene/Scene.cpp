@@ -1,6 +1,7 @@
 #include "schlieren/scene/Scene.h"
 #include "support/Describe.h"
 
+#include "schlieren/medium/GradedLevels.h"
 #include "schlieren/optics/Cutoff.h"
 #include "schlieren/optics/Optics.h"
 #include "schlieren/support/Constants.h"
@@ -103,6 +104,8 @@ void validateMedium(const MediumSettings& m) {
     refuse(s.str());
   }
   choice("SolidBodies", m.reconstruction.solidBodies, kSolidBodiesNames);
+  inRange("ReconstructionLevels", m.reconstruction.levels, 0, kMaxGradedLevels,
+          " (0: automatic, 1: one lattice)");
 }
 
 void validateCustom(const CustomNumerics& c) {

@@ -21,6 +21,10 @@ struct ReconstructionSettings {
   // (typicalSampleSpacing).
   double spacing = 0;
   SolidBodies solidBodies = SolidBodies::Automatic;
+  // 0: automatic (nested levels where the samples' spacings differ a lot and
+  // the spacing is automatic, GradedLevels.h; one lattice otherwise); 1: one
+  // lattice; 2 .. kMaxGradedLevels: levels, at most that many.
+  int levels = 0;
 };
 
 } // namespace schlieren

@@ -78,6 +78,8 @@ struct RenderOutputs {
   ShadowgraphImage image;
   ImageLayout layout;
   bool cancelled = false;
+  // Scattered inputs: the levels n was reconstructed on (1: one lattice).
+  int reconstructionLevels = 0;
 };
 
 struct RenderOptions {

@@ -1,0 +1,64 @@
+#pragma once
+// A scattered field on a strongly graded mesh (wall-bounded CFD: cells a
+// hundred times thinner at the wall than in the far field) as nested levels
+// of refinement (LevelMedium.h) instead of one lattice at one spacing: one
+// lattice at the typical spacing blurs the wall's layers, one at the finest
+// spacing holds the far field a million times over.
+//
+// Level 0 tiles the samples' bounds at the typical spacing; level l (ratio 2)
+// covers, in bricks of kGradedBrick of its cells grown by one brick, the
+// samples whose resolving length is below kGradedRefine times level l - 1's
+// spacing, and the bricks of level l + 1 (so the levels nest). Each box is
+// the moving-least-squares fit (ScatteredFit.h) at its cell centres.
+#include "schlieren/medium/Grid.h"
+#include "schlieren/medium/LevelMedium.h"
+#include "schlieren/medium/ScatteredFit.h"
+#include "schlieren/support/Parallel.h"
+#include "schlieren/support/Progress.h"
+
+namespace schlieren {
+
+// Levels at most, level 0 included (a spacing ratio of 128).
+inline constexpr int kMaxGradedLevels = 8;
+// The automatic route takes levels when the 5th percentile of the samples'
+// resolving lengths lies below the median over this (a mesh graded 100:1
+// along one axis: about 3).
+inline constexpr double kGradedSpread = 2.5;
+// A sample asks for level l where its length is below this times level
+// l - 1's spacing (it resolves finer than that level by a clear margin).
+inline constexpr double kGradedRefine = 0.7;
+// Cells per brick side of a level's mask; one brick of margin keeps a level's
+// blend band (LevelMedium::kBandCells, twice) off its fine samples.
+inline constexpr int kGradedBrick = 8;
+
+// Sample i's resolving length, metres (as typicalSampleSpacing measures it).
+double sampleSpacing(const ScatteredSamples& samples, std::size_t i);
+
+// The 5th percentile of the samples' resolving lengths, metres.
+double fineSampleSpacing(const ScatteredSamples& samples);
+
+// Whether the spacings differ enough for levels (fineSampleSpacing below
+// typicalSampleSpacing / kGradedSpread).
+bool samplesAreGraded(const ScatteredSamples& samples);
+
+// The levels' boxes over `bounds` (metres), level 0 at about `spacing0`,
+// at most `maxLevels` (1 .. kMaxGradedLevels) levels; the boxes' values are
+// left empty (fillGradedLevels). Deterministic. Throws InvalidInput for a
+// non-positive spacing or a level count out of range.
+LevelHierarchy planGradedLevels(const ScatteredSamples& samples, const Box& bounds, double spacing0,
+                                int maxLevels);
+
+// Cells over every level's boxes, and the most in one box.
+double gradedCells(const LevelHierarchy& plan, double* largestBox = nullptr);
+
+// Bytes the fill holds at its peak besides the samples: every level's values,
+// and one box's fit in flight.
+double estimatedGradedBytes(const LevelHierarchy& plan, double samples);
+
+// Fills every box of `plan` with the fit at its cell centres (cells no sample
+// reaches: continued smoothly from those it does, as the one lattice is).
+// Deterministic whatever the threads. Returns false if cancelled.
+bool fillGradedLevels(const ScatteredSamples& samples, LevelHierarchy& plan,
+                      const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr);
+
+} // namespace schlieren
