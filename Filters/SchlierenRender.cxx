@@ -5,6 +5,10 @@
 #include "SchlierenSceneInput.h"
 
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
 
 namespace schlierenvtk {
 
@@ -36,7 +40,15 @@ void RenderScattered(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataO
       schlieren::renderScene(scene, source, OptionsFor(self, map != nullptr), &progress);
   if (!out.cancelled) {
     WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
+    MarkReconstruction(film, out.reconstructionLevels);
   }
+}
+
+void MarkReconstruction(vtkImageData* film, int levels) {
+  vtkNew<vtkIntArray> marker;
+  marker->SetName("ReconstructionLevels");
+  marker->InsertNextValue(levels);
+  film->GetFieldData()->AddArray(marker);
 }
 
 } // namespace schlierenvtk

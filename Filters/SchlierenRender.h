@@ -54,4 +54,9 @@ void RenderScattered(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataO
                      const ScatteredInput::ArraySelection& select, vtkImageData* film,
                      vtkImageData* map);
 
+// Tells the film's reader how a scattered input was reconstructed: its
+// field data's "ReconstructionLevels" (1: one lattice; more: nested levels
+// that follow the mesh's grading).
+void MarkReconstruction(vtkImageData* film, int levels);
+
 } // namespace schlierenvtk

@@ -354,6 +354,21 @@ public:
 
   ///@{
   /**
+   * Unstructured and composite inputs: the levels their field is
+   * reconstructed on (0 .. 8). Default 0: automatic, nested levels of
+   * refinement (ratio 2, up to 8) that follow the mesh's spacing where its
+   * cells' sizes differ a lot (the 5th percentile below 0.4 times the median:
+   * a mesh graded toward a wall) and ReconstructionSpacing is 0, one lattice
+   * otherwise; 1: one lattice; 2 .. 8: levels, at most that many. Inputs
+   * with solid bodies keep one lattice. The film's field data
+   * "ReconstructionLevels" says which was taken.
+   */
+  void SetReconstructionLevels(int value);
+  int GetReconstructionLevels() const;
+  ///@}
+
+  ///@{
+  /**
    * Mass-fraction arrays, by name, with the same association as the density.
    * Each name must resolve to a known species. None (the default): one
    * Gladstone-Dale coefficient for the whole mixture.

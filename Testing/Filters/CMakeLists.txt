@@ -45,6 +45,8 @@ schlieren_filter_test(TestSchlierenArrayNames VTK::FiltersCore)
 schlieren_filter_test(TestSchlierenModes VTK::IOImage VTK::zlib)
 # AMR hierarchies: faulty ones refused by level and block, sound ones rendered.
 schlieren_filter_test(TestSchlierenAMR)
+# Meshes graded toward a wall: nested levels, the one lattice, their refusals.
+schlieren_filter_test(TestSchlierenGraded)
 
 # Rewrites the baseline from the current build, after a deliberate change:
 #   cmake --build build --target schlieren_regenerate_baselines

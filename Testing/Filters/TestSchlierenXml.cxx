@@ -212,7 +212,8 @@ std::vector<Expected> NumericsTable() {
           SCHLIEREN_SCALAR(Upsampling),
           SCHLIEREN_SCALAR(ReconstructionSpacing),
           SCHLIEREN_ENUM(SolidBodies, {"Automatic", Filter::SOLID_AUTOMATIC},
-                         {"All Gaps", Filter::SOLID_ALL_GAPS}, {"None", Filter::SOLID_NONE})};
+                         {"All Gaps", Filter::SOLID_ALL_GAPS}, {"None", Filter::SOLID_NONE}),
+          SCHLIEREN_SCALAR(ReconstructionLevels)};
 }
 
 #undef SCHLIEREN_SCALAR

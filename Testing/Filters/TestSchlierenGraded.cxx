@@ -1,0 +1,126 @@
+// Unstructured meshes graded toward a wall: reconstructed on nested levels
+// that follow the grading (GradedLevels.h), one lattice where asked for or
+// where the mesh is not graded, and the level count said in the film.
+#include "FilterTestSupport.h"
+#include "vtkSchlierenImageFilter.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+using namespace schlierentest;
+
+// n x n hexahedra across the unit cube, `layers` along y graded geometrically
+// toward y = 0 (the last layer `stretch` times the first); cell array rho: a
+// thin layer at the wall and a bump.
+vtkSmartPointer<vtkUnstructuredGrid> GradedHexes(int n, int layers, double stretch) {
+  const double r = std::pow(stretch, 1.0 / (layers - 1));
+  std::vector<double> y{0.0};
+  for (int j = 0; j < layers; ++j)
+    y.push_back(stretch == 1 ? double(j + 1) / layers
+                             : y.back() + (r - 1) / (std::pow(r, layers) - 1) * std::pow(r, j));
+  y.back() = 1;
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= layers; ++j)
+      for (int i = 0; i <= n; ++i)
+        points->InsertNextPoint(double(i) / n, y[std::size_t(j)], double(k) / n);
+  ug->SetPoints(points);
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("rho");
+  auto id = [n, layers](int i, int j, int k) {
+    return vtkIdType(i + (n + 1) * (j + (layers + 1) * k));
+  };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < layers; ++j)
+      for (int i = 0; i < n; ++i) {
+        const vtkIdType c[8] = {
+            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        ug->InsertNextCell(VTK_HEXAHEDRON, 8, c);
+        const double x = (i + 0.5) / n, z = (k + 0.5) / n;
+        const double yc = 0.5 * (y[std::size_t(j)] + y[std::size_t(j + 1)]);
+        const double r2 = (x - 0.5) * (x - 0.5) + (yc - 0.1) * (yc - 0.1) + (z - 0.5) * (z - 0.5);
+        rho->InsertNextValue(1.2 - 0.3 * std::exp(-yc / 0.02) + 0.2 * std::exp(-r2 / 0.01));
+      }
+  ug->GetCellData()->AddArray(rho);
+  return ug;
+}
+
+vtkSmartPointer<vtkSchlierenImageFilter> FilterOf(vtkUnstructuredGrid* ug) {
+  auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+  f->SetInputData(ug);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "rho");
+  f->SetImageResolution(24, 24);
+  f->SetScreenDistance(0.5);
+  return f;
+}
+
+// The film's ReconstructionLevels, or -1 when it has none (or no film came).
+int LevelsTaken(vtkSchlierenImageFilter* f) {
+  const UpdateErrors errors = UpdateCollectingErrors(f);
+  EXPECT_TRUE(errors.Filter.empty()) << (errors.Filter.empty() ? "" : errors.Filter[0]);
+  vtkDataArray* a = f->GetOutput(0)->GetFieldData()->GetArray("ReconstructionLevels");
+  return a ? int(a->GetTuple1(0)) : -1;
+}
+
+} // namespace
+
+// 100:1 toward the wall takes levels by itself; ReconstructionLevels 1 and a
+// ReconstructionSpacing keep the one lattice, and so does a uniform mesh.
+TEST(FilterGraded, GradedMeshesTakeLevelsOthersOneLattice) {
+  auto graded = GradedHexes(10, 24, 100);
+  auto f = FilterOf(graded);
+  const int automatic = LevelsTaken(f);
+  EXPECT_GE(automatic, 3);
+  auto levels = vtkSmartPointer<vtkImageData>::New();
+  levels->DeepCopy(f->GetOutput(0));
+  f->SetReconstructionLevels(2);
+  EXPECT_EQ(LevelsTaken(f), 2);
+  f->SetReconstructionLevels(1);
+  EXPECT_EQ(LevelsTaken(f), 1);
+  // The two routes differ where the wall's layer is.
+  vtkFloatArray *a = Irradiance(levels), *b = Irradiance(f->GetOutput(0));
+  ASSERT_TRUE(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples());
+  double most = 0;
+  for (vtkIdType q = 0; q < a->GetNumberOfTuples(); ++q)
+    most = std::max(most, std::fabs(double(a->GetValue(q)) - double(b->GetValue(q))));
+  EXPECT_GT(most, 1e-3);
+  f->SetReconstructionLevels(0);
+  f->SetReconstructionSpacing(0.05);
+  EXPECT_EQ(LevelsTaken(f), 1);
+  EXPECT_EQ(LevelsTaken(FilterOf(GradedHexes(10, 10, 1))), 1);
+}
+
+TEST(FilterGraded, LevelCountOutOfRangeIsRefusedByName) {
+  for (int bad : {-1, 9}) {
+    auto f = FilterOf(GradedHexes(6, 12, 100));
+    f->SetReconstructionLevels(bad);
+    ExpectRefused(f, {"ReconstructionLevels", "0 .. 8", std::to_string(bad)});
+  }
+}
+
+// The levels' memory is counted before any is allocated: refused naming the
+// levels and the remedy's property.
+TEST(FilterGraded, LevelsThatWouldNotFitAreRefused) {
+  auto f = FilterOf(GradedHexes(10, 24, 100));
+  f->SetReconstructionLevels(8);
+  setenv("SCHLIEREN_MEMORY_BUDGET", "3e6", 1);
+  ExpectRefused(f, {"levels of", "ReconstructionLevels"});
+  unsetenv("SCHLIEREN_MEMORY_BUDGET");
+}
