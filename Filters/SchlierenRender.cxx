@@ -5,6 +5,7 @@
 #include "SchlierenSceneInput.h"
 
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -40,15 +41,19 @@ void RenderScattered(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataO
       schlieren::renderScene(scene, source, OptionsFor(self, map != nullptr), &progress);
   if (!out.cancelled) {
     WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
-    MarkReconstruction(film, out.reconstructionLevels);
+    MarkReconstruction(film, out);
   }
 }
 
-void MarkReconstruction(vtkImageData* film, int levels) {
-  vtkNew<vtkIntArray> marker;
-  marker->SetName("ReconstructionLevels");
-  marker->InsertNextValue(levels);
-  film->GetFieldData()->AddArray(marker);
+void MarkReconstruction(vtkImageData* film, const schlieren::RenderOutputs& out) {
+  vtkNew<vtkIntArray> levels;
+  levels->SetName("ReconstructionLevels");
+  levels->InsertNextValue(out.reconstructionLevels);
+  film->GetFieldData()->AddArray(levels);
+  vtkNew<vtkDoubleArray> samples;
+  samples->SetName("ReconstructionSamples");
+  samples->InsertNextValue(out.reconstructionSamples);
+  film->GetFieldData()->AddArray(samples);
 }
 
 } // namespace schlierenvtk

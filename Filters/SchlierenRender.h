@@ -56,7 +56,8 @@ void RenderScattered(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataO
 
 // Tells the film's reader how a scattered input was reconstructed: its
 // field data's "ReconstructionLevels" (1: one lattice; more: nested levels
-// that follow the mesh's grading).
-void MarkReconstruction(vtkImageData* film, int levels);
+// that follow the mesh's grading) and "ReconstructionSamples" (their nodes
+// or cells).
+void MarkReconstruction(vtkImageData* film, const schlieren::RenderOutputs& out);
 
 } // namespace schlierenvtk

@@ -230,7 +230,7 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
     return;
   }
   WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
-  MarkReconstruction(film, out.reconstructionLevels);
+  MarkReconstruction(film, out);
   auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
   gathered->SetName("ScatteredGather");
   gathered->SetNumberOfComponents(2);

@@ -75,6 +75,7 @@ RenderOutputs renderGraded(const Scene& scene, const SampleGrid& grid, Scattered
   detail::ProgressSpan rendering(progress, 0.08, 1.0);
   RenderOutputs out = renderLevels(scene, levels, options, rendering.get(), grid.centre);
   out.reconstructionLevels = int(levels.levels.size());
+  out.reconstructionSamples = gradedCells(levels);
   return out;
 }
 
@@ -192,6 +193,7 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
           : renderThrough(BodyMedium(std::move(spline), SolidMask(grid.grid, gaps.solid)), scene,
                           plan, options, progress);
   out.reconstructionLevels = 1;
+  out.reconstructionSamples = nodes;
   return out;
 }
 

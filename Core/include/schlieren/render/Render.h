@@ -78,8 +78,10 @@ struct RenderOutputs {
   ShadowgraphImage image;
   ImageLayout layout;
   bool cancelled = false;
-  // Scattered inputs: the levels n was reconstructed on (1: one lattice).
+  // Scattered inputs: the levels n was reconstructed on (1: one lattice),
+  // and their samples (the lattice's nodes, or every level's cells).
   int reconstructionLevels = 0;
+  double reconstructionSamples = 0;
 };
 
 struct RenderOptions {
