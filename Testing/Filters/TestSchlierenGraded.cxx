@@ -26,8 +26,10 @@ using namespace schlierentest;
 
 // n x n hexahedra across the unit cube, `layers` along y graded geometrically
 // toward y = 0 (the last layer `stretch` times the first); cell array rho: a
-// thin layer at the wall and a bump.
-vtkSmartPointer<vtkUnstructuredGrid> GradedHexes(int n, int layers, double stretch) {
+// thin layer at the wall and a bump. hole: no cells over x, y in 0.4 .. 0.6
+// (a body the mesh surrounds, across z).
+vtkSmartPointer<vtkUnstructuredGrid> GradedHexes(int n, int layers, double stretch,
+                                                 bool hole = false) {
   const double r = std::pow(stretch, 1.0 / (layers - 1));
   std::vector<double> y{0.0};
   for (int j = 0; j < layers; ++j)
@@ -52,9 +54,10 @@ vtkSmartPointer<vtkUnstructuredGrid> GradedHexes(int n, int layers, double stret
         const vtkIdType c[8] = {
             id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
             id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
-        ug->InsertNextCell(VTK_HEXAHEDRON, 8, c);
         const double x = (i + 0.5) / n, z = (k + 0.5) / n;
         const double yc = 0.5 * (y[std::size_t(j)] + y[std::size_t(j + 1)]);
+        if (hole && std::fabs(x - 0.5) < 0.1 && std::fabs(yc - 0.5) < 0.1) continue;
+        ug->InsertNextCell(VTK_HEXAHEDRON, 8, c);
         const double r2 = (x - 0.5) * (x - 0.5) + (yc - 0.1) * (yc - 0.1) + (z - 0.5) * (z - 0.5);
         rho->InsertNextValue(1.2 - 0.3 * std::exp(-yc / 0.02) + 0.2 * std::exp(-r2 / 0.01));
       }
@@ -105,6 +108,18 @@ TEST(FilterGraded, GradedMeshesTakeLevelsOthersOneLattice) {
   f->SetReconstructionSpacing(0.05);
   EXPECT_EQ(LevelsTaken(f), 1);
   EXPECT_EQ(LevelsTaken(FilterOf(GradedHexes(10, 10, 1))), 1);
+}
+
+// A body the mesh surrounds: its mask is the one lattice's, so the graded
+// mesh keeps that lattice, and the filter says why.
+TEST(FilterGraded, SolidBodiesKeepTheOneLattice) {
+  auto f = FilterOf(GradedHexes(10, 24, 100, /*hole=*/true));
+  vtkNew<MessageObserver> warnings;
+  f->AddObserver(vtkCommand::WarningEvent, warnings);
+  EXPECT_EQ(LevelsTaken(f), 1);
+  EXPECT_TRUE(warnings->Saw("holds solid bodies: reconstructed on one lattice"));
+  f->SetSolidBodies(vtkSchlierenImageFilter::SOLID_NONE);
+  EXPECT_GE(LevelsTaken(f), 3);
 }
 
 TEST(FilterGraded, LevelCountOutOfRangeIsRefusedByName) {
