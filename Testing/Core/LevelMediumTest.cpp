@@ -45,12 +45,16 @@ TEST(LevelMedium, LineSolveInterpolatesAndIsExactForCubics) {
   }
 }
 
-// A mirrored end interpolates as well, and its pads mirror the coefficients
-// about the face (c[-1] = c[0], c[-2] = c[1]), on either end or both; the
-// other end stays exact for cubics.
-TEST(LevelMedium, LineSolveWithMirroredEnds) {
-  const LineEnd exact = LineEnd::ExactCubic, mirror = LineEnd::MirrorHalfSample;
-  const std::pair<LineEnd, LineEnd> ends[] = {{mirror, exact}, {exact, mirror}, {mirror, mirror}};
+// Mirrored and linear ends interpolate as well: a mirrored end's pads mirror
+// the coefficients about the face (c[-1] = c[0], c[-2] = c[1]), a linear
+// end's continue them as a line (and a line's samples are reproduced to the
+// end), on either end or both, beside any other end.
+TEST(LevelMedium, LineSolveWithMirroredAndLinearEnds) {
+  const LineEnd exact = LineEnd::ExactCubic, mirror = LineEnd::MirrorHalfSample,
+                line = LineEnd::Linear;
+  const std::pair<LineEnd, LineEnd> ends[] = {{mirror, exact}, {exact, mirror}, {mirror, mirror},
+                                              {line, exact},   {exact, line},   {line, line},
+                                              {line, mirror},  {mirror, line}};
   for (long n : {4L, 5L, 6L, 11L})
     for (const auto& [lo, hi] : ends) {
       std::vector<double> f(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n + 4));
@@ -67,6 +71,23 @@ TEST(LevelMedium, LineSolveWithMirroredEnds) {
       if (hi == mirror) {
         EXPECT_EQ(at(n), at(n - 1));
         EXPECT_EQ(at(n + 1), at(n - 2));
+      }
+      if (lo == line) {
+        EXPECT_EQ(at(0), f[0]);
+        EXPECT_NEAR(at(-1) - 2 * at(0) + at(1), 0, 1e-12);
+        EXPECT_NEAR(at(-2) - 2 * at(-1) + at(0), 0, 1e-12);
+      }
+      if (hi == line) {
+        EXPECT_EQ(at(n - 1), f[std::size_t(n - 1)]);
+        EXPECT_NEAR(at(n) - 2 * at(n - 1) + at(n - 2), 0, 1e-12);
+        EXPECT_NEAR(at(n + 1) - 2 * at(n) + at(n - 1), 0, 1e-12);
+      }
+      if (lo != mirror && hi != mirror) { // a line's coefficients are the line, pads too
+        for (long i = 0; i < n; ++i)
+          f[std::size_t(i)] = 0.4 - 0.3 * double(i);
+        exactCubicCoefficients(f.data(), n, c.data(), lo, hi);
+        for (long q = -2; q <= n + 1; ++q)
+          EXPECT_NEAR(at(q), 0.4 - 0.3 * double(q), 1e-12) << n << " " << q;
       }
     }
 }
@@ -90,7 +111,9 @@ TEST(LevelMedium, ReproducesACubicAcrossLevels) {
   };
   for (bool split : {false, true}) {
     // The faces closed as a cubic too, so that the cubic holds to them.
-    const LevelMedium m(threeLevels(n, split), kAmbient, LineEnd::ExactCubic);
+    LevelHierarchy h = threeLevels(n, split);
+    h.faces = LineEnd::ExactCubic;
+    const LevelMedium m(h, kAmbient);
     ASSERT_EQ(m.levelCount(), 3);
     double worstN = 0, worstG = 0;
     int blended = 0;
@@ -125,7 +148,9 @@ TEST(LevelMedium, FacesEndAsTheUniformRoutesCells) {
   };
   const int cells = 5;
   const LevelHierarchy one = levelsOf(pulse, 0.5, cells, {});
-  const LevelMedium mirrored(one, kAmbient), cubic(one, kAmbient, LineEnd::ExactCubic);
+  LevelHierarchy asCubic = one;
+  asCubic.faces = LineEnd::ExactCubic;
+  const LevelMedium mirrored(one, kAmbient), cubic(asCubic, kAmbient);
   const UniformGrid grid = schlieren::testing::uniformCells(0.5, cells);
   const std::vector<double> values = schlieren::testing::uniformValues(pulse, grid);
   const SplineMedium<float> uniform(grid, values.data(), values.size(), kAmbient);

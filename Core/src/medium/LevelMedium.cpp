@@ -100,47 +100,68 @@ void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo, Line
   // knot 1 (or n - 2) follows from its samples alone, knot 0 from the
   // interpolation row at 1, and past it the fourth difference vanishes. At a
   // mirrored end the coefficients mirror about the face half a knot out
-  // (c[-1] = c[0]), as the uniform route's cell data do. Between, the
-  // interpolation rows form a (1, 4, 1) system, diagonally dominant.
+  // (c[-1] = c[0]), as the uniform route's cell data do. At a linear end
+  // their second difference vanishes past knot 0 (the spline goes on as a
+  // straight line: c[0] = f[0]). Between, the interpolation rows form a
+  // (1, 4, 1) system, diagonally dominant.
   double* k = c + 2;
-  const bool mLo = lo == LineEnd::MirrorHalfSample, mHi = hi == LineEnd::MirrorHalfSample;
-  if (!mLo) k[1] = (8 * f[1] - f[0] - f[2]) / 6;
-  if (!mHi) k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
-  const long a = mLo ? 0 : 2, b = mHi ? n - 1 : n - 3; // unknowns k[a .. b]
+  const bool xLo = lo == LineEnd::ExactCubic, xHi = hi == LineEnd::ExactCubic;
+  if (xLo) k[1] = (8 * f[1] - f[0] - f[2]) / 6;
+  if (xHi) k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
+  const long a = xLo ? 2 : 0, b = xHi ? n - 3 : n - 1; // unknowns k[a .. b]
   const long m = b - a + 1;
   if (m > 0) {
-    // Thomas: forward sweep with the known k[1], k[n - 2] moved right.
+    // Thomas: forward sweep with the known k[1], k[n - 2] moved right; the
+    // end rows of a mirrored (5, 1) or linear (6, 0) end.
     std::vector<double> cp(static_cast<std::size_t>(m)), dp(static_cast<std::size_t>(m));
     for (long r = 0; r < m; ++r) {
       const long i = r + a;
-      double rhs = 6 * f[i];
-      if (i == 2 && !mLo) rhs -= k[1];
-      if (i == n - 3 && !mHi) rhs -= k[n - 2];
-      const double diag = (i == 0 && mLo) || (i == n - 1 && mHi) ? 5.0 : 4.0;
-      const double denom = diag - (r > 0 ? cp[std::size_t(r - 1)] : 0.0);
-      cp[std::size_t(r)] = 1 / denom;
-      dp[std::size_t(r)] = (rhs - (r > 0 ? dp[std::size_t(r - 1)] : 0.0)) / denom;
+      double rhs = 6 * f[i], lower = r > 0 ? 1.0 : 0.0, diag = 4.0, upper = 1.0;
+      if (i == 2 && xLo) rhs -= k[1];
+      if (i == n - 3 && xHi) rhs -= k[n - 2];
+      if (i == 0 && lo == LineEnd::MirrorHalfSample) diag = 5.0;
+      if (i == 0 && lo == LineEnd::Linear) diag = 6.0, upper = 0.0;
+      if (i == n - 1) upper = 0.0;
+      if (i == n - 1 && hi == LineEnd::MirrorHalfSample) diag = 5.0;
+      if (i == n - 1 && hi == LineEnd::Linear) diag = 6.0, lower = 0.0;
+      const double denom = diag - (r > 0 ? lower * cp[std::size_t(r - 1)] : 0.0);
+      cp[std::size_t(r)] = upper / denom;
+      dp[std::size_t(r)] = (rhs - (r > 0 ? lower * dp[std::size_t(r - 1)] : 0.0)) / denom;
     }
     k[b] = dp[std::size_t(m - 1)];
     for (long r = m - 2; r >= 0; --r)
       k[r + a] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + a + 1];
   }
   // The rows at 1 and n - 2 first: at n = 4 each end's pads need the other's.
-  if (!mLo) k[0] = 6 * f[1] - 4 * k[1] - k[2];
-  if (!mHi) k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
-  if (mLo) {
+  if (xLo) k[0] = 6 * f[1] - 4 * k[1] - k[2];
+  if (xHi) k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
+  switch (lo) {
+  case LineEnd::MirrorHalfSample:
     k[-1] = k[0];
     k[-2] = k[1];
-  } else {
+    break;
+  case LineEnd::Linear:
+    k[-1] = 2 * k[0] - k[1];
+    k[-2] = 2 * k[-1] - k[0];
+    break;
+  case LineEnd::ExactCubic:
     k[-1] = 4 * k[0] - 6 * k[1] + 4 * k[2] - k[3];
     k[-2] = 4 * k[-1] - 6 * k[0] + 4 * k[1] - k[2];
+    break;
   }
-  if (mHi) {
+  switch (hi) {
+  case LineEnd::MirrorHalfSample:
     k[n] = k[n - 1];
     k[n + 1] = k[n - 2];
-  } else {
+    break;
+  case LineEnd::Linear:
+    k[n] = 2 * k[n - 1] - k[n - 2];
+    k[n + 1] = 2 * k[n] - k[n - 1];
+    break;
+  case LineEnd::ExactCubic:
     k[n] = 4 * k[n - 1] - 6 * k[n - 2] + 4 * k[n - 3] - k[n - 4];
     k[n + 1] = 4 * k[n] - 6 * k[n - 1] + 4 * k[n - 2] - k[n - 3];
+    break;
   }
 }
 
@@ -225,8 +246,7 @@ void LevelHierarchy::validate() const {
   }
 }
 
-LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex, LineEnd faces)
-    : faceEnd_(faces) {
+LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) : faceEnd_(h.faces) {
   h.validate();
   ratio_ = h.ratio;
   origin_ = h.origin;

@@ -19,7 +19,7 @@
 namespace schlieren {
 
 // How a level's spline line ends (see exactCubicCoefficients).
-enum class LineEnd { ExactCubic, MirrorHalfSample };
+enum class LineEnd { ExactCubic, MirrorHalfSample, Linear };
 
 // One box of a level: cells lo .. lo + cells - 1 of that level's lattice,
 // their values of n cell by cell, x fastest.
@@ -39,6 +39,13 @@ struct LevelHierarchy {
   std::array<int, 3> cells0{0, 0, 0};
   int ratio = 2;
   std::vector<std::vector<LevelBox>> levels;
+  // How every level's spline ends at the domain's faces. Mirrored (the
+  // default) as the uniform route's cells are: local, so a feature near one
+  // face cannot ring at the far one on a level of a few cells, and exact at
+  // a symmetry plane. Linear continues the data's slope (a wall at the face:
+  // graded meshes); ExactCubic continues them as a cubic (the tests of cubic
+  // reproduction; it rings where a feature lies a few cells in).
+  LineEnd faces = LineEnd::MirrorHalfSample;
   // Throws InvalidInput naming the level, the box and the remedy.
   void validate() const;
   double samples() const; // every box's cells, covered ones included
@@ -56,12 +63,7 @@ public:
   static constexpr int kGhostCells = 2;
 
   // The hierarchy's values are copied; ambient NaN: level 0's boundary mean.
-  // `faces`: how the splines end at the domain's faces. The default mirrors
-  // the cells there, as the uniform route does (local: a feature near one
-  // face cannot ring at the far one on a level of a few cells); ExactCubic
-  // extends the data as a cubic (for the tests of cubic reproduction).
-  explicit LevelMedium(const LevelHierarchy& h, double ambientIndex = NAN,
-                       LineEnd faces = LineEnd::MirrorHalfSample);
+  explicit LevelMedium(const LevelHierarchy& h, double ambientIndex = NAN);
 
   MediumSample sample(const Vec3& p) const {
     if (!(p.x >= box_.lo.x && p.x <= box_.hi.x && p.y >= box_.lo.y && p.y <= box_.hi.y &&
@@ -158,7 +160,8 @@ private:
 // Cubic B-spline coefficients of one line of n >= 4 samples: c[0 .. n + 3]
 // for knots -2 .. n + 1. An ExactCubic end closes the line by a vanishing
 // fourth difference of the coefficients (a cubic's coefficients are a cubic);
-// a MirrorHalfSample end mirrors them about the face half a knot out.
+// a MirrorHalfSample end mirrors them about the face half a knot out; a
+// Linear end makes their second difference vanish past the end (c[0] = f[0]).
 void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo = LineEnd::ExactCubic,
                             LineEnd hi = LineEnd::ExactCubic);
 
