@@ -114,14 +114,14 @@ TEST(GradedLevels, ReproduceTheWallLayerBetterThanOneLattice) {
             << ", one lattice of " << cells << " cells: " << eOne << "\n";
   EXPECT_LT(eLevels, eOne / 5);
   EXPECT_LT(eLevels, 2e-6); // 2 % of the layer's 1e-4
-  // The wall is the mesh's face: the levels continue its slope there.
-  // Mirrored as the uniform route's cells (measured 2.1e-6 against 5.9e-7).
-  EXPECT_EQ(h.faces, schlieren::LineEnd::Linear);
+  // The wall is the mesh's face: the levels go on as cubics there. Mirrored
+  // as the uniform route's cells: measured 2.1e-6 against 6.1e-8.
+  EXPECT_EQ(h.faces, schlieren::LineEnd::ExactCubic);
   LevelHierarchy mirrored = h;
   mirrored.faces = schlieren::LineEnd::MirrorHalfSample;
   const double eMirrored = wallError(schlieren::LevelMedium(mirrored));
   std::cout << "[graded] mirrored at the faces: wall error " << eMirrored << "\n";
-  EXPECT_GT(eMirrored, 2 * eLevels);
+  EXPECT_GT(eMirrored, 10 * eLevels);
 }
 
 // The levels nest (validate), and every sample that asks for level l lies in

@@ -42,9 +42,10 @@ struct LevelHierarchy {
   // How every level's spline ends at the domain's faces. Mirrored (the
   // default) as the uniform route's cells are: local, so a feature near one
   // face cannot ring at the far one on a level of a few cells, and exact at
-  // a symmetry plane. Linear continues the data's slope (a wall at the face:
-  // graded meshes); ExactCubic continues them as a cubic (the tests of cubic
-  // reproduction; it rings where a feature lies a few cells in).
+  // a symmetry plane. Linear continues the data's slope; ExactCubic
+  // continues them as a cubic (graded meshes, whose faces hold the wall's
+  // layer; the tests of cubic reproduction; on a level of a few cells it
+  // rings where a feature lies a few cells in from a face).
   LineEnd faces = LineEnd::MirrorHalfSample;
   // Throws InvalidInput naming the level, the box and the remedy.
   void validate() const;
