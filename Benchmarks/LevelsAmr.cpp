@@ -4,16 +4,16 @@
 // itself (its exact n and grad n traced with the same settings). The scenes
 // are Benchmarks/amr.py's: 32^3 coarse cells over a 0.1 m cube, ratio 2, a
 // Gaussian bump and a planar tanh front 3 finest cells thick on 2 and 3
-// levels; a shadowgraph at 0.5 m along z, 256 x 256 pixels. Per render: RMS
-// of the film's difference from the analytic film and from the uniform one
-// (units of the undisturbed irradiance), the largest difference within 3
-// finest cells of a level boundary (seen along z) over the RMS elsewhere,
-// the medium's bytes, the render's peak resident memory above what the
-// process held before it (MB) and its wall time; then the steps per ray
-// along z through either medium, and within 3 finest cells of a level
-// boundary the levels film's largest difference from the analytic one
-// against that of level 0 alone (the field on level 0's cells everywhere).
-// Figures only.
+// levels, and a narrow bump (ambient to 1e-10 past about 5 sigma, where the
+// level-0 cells are quiet) on the bump's levels; a shadowgraph at 0.5 m along z, 256 x 256 pixels.
+// Per render: RMS of the film's difference from the analytic film and from the uniform one (units
+// of the undisturbed irradiance), the largest difference within 3 finest cells of a level boundary
+// (seen along z) over the RMS elsewhere, the medium's bytes, the render's peak resident memory
+// above what the process held before it (MB) and its wall time; then the steps per ray along z
+// through either medium, and within 3 finest cells of a level boundary the levels film's largest
+// difference from the analytic one against that of level 0 alone (the field on level 0's cells
+// everywhere); then the levels' quiet cells, steps per ray and film time with and without crossing
+// them straight, and the two films' largest difference. Figures only.
 //   schlieren_levels_benchmark [repeats]
 #include "LevelFields.h"
 #include "RayGrid.h"
@@ -52,9 +52,9 @@ struct AnalyticMedium {
   double ambientIndex() const { return ambient; }
 };
 
-MediumSample bumpAt(const Vec3& p) {
+MediumSample bumpAt(const Vec3& p, double s) {
   const Vec3 d = p - Vec3{0.05, 0.05, 0.05};
-  const double s = 0.012, e = 0.6 * std::exp(-dot(d, d) / (2 * s * s));
+  const double e = 0.6 * std::exp(-dot(d, d) / (2 * s * s));
   return {1 + kGd * (1.2 + e), d * (-kGd * e / (s * s))};
 }
 
@@ -155,12 +155,16 @@ int main(int argc, char** argv) {
     const char* field;
     int levels;
     std::vector<std::vector<BoxSpec>> boxes; // levels 1 ..
+    double sigma = 0;                        // a bump's; 0: the shock
   };
   const std::vector<Case> cases = {
-      {"bump", 2, {{{{16, 16, 16}, {32, 32, 32}}}}},
-      {"bump", 3, {{{{8, 8, 8}, {48, 48, 48}}}, {{{32, 32, 32}, {64, 64, 64}}}}},
+      {"bump", 2, {{{{16, 16, 16}, {32, 32, 32}}}}, 0.012},
+      {"bump", 3, {{{{8, 8, 8}, {48, 48, 48}}}, {{{32, 32, 32}, {64, 64, 64}}}}, 0.012},
       {"shock", 2, {{{{24, 0, 0}, {16, 64, 64}}}}},
       {"shock", 3, {{{{16, 0, 0}, {32, 64, 64}}}, {{{48, 0, 0}, {32, 128, 128}}}}},
+      // Ambient (to 1e-10) beyond about 3 sigma: quiet cells around it.
+      {"narrow bump", 2, {{{{16, 16, 16}, {32, 32, 32}}}}, 0.006},
+      {"narrow bump", 3, {{{{8, 8, 8}, {48, 48, 48}}}, {{{32, 32, 32}, {64, 64, 64}}}}, 0.006},
   };
   Scene scene;
   scene.mode = ImagingMode::Shadowgraph;
@@ -175,9 +179,11 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     const int fineCells = kCoarse << (c.levels - 1);
     const double hf = kSide / fineCells;
+    const double sigma = c.sigma;
     const std::function<MediumSample(const Vec3&)> exact =
-        c.field[0] == 'b' ? std::function<MediumSample(const Vec3&)>(bumpAt)
-                          : [hf](const Vec3& p) { return shockAt(p, hf); };
+        sigma > 0 ? std::function<MediumSample(const Vec3&)>(
+                        [sigma](const Vec3& p) { return bumpAt(p, sigma); })
+                  : [hf](const Vec3& p) { return shockAt(p, hf); };
     const schlieren::testing::Field n = [&](double x, double y, double z) {
       return exact({x, y, z}).n;
     };
@@ -198,6 +204,8 @@ int main(int argc, char** argv) {
     const LevelMedium levelMedium(levels);
     LevelMedium finestSteps(levels); // the steps of the finest level everywhere, for the count
     finestSteps.setFinestStepsForTesting(true);
+    LevelMedium noSkipping(levels); // stepping through the quiet cells too
+    noSkipping.setQuietSkippingForTesting(false);
     // Level 0 alone: the same field on level 0's cells everywhere.
     schlieren::testing::UniformField coarse(n, kSide, kCoarse);
     const RenderOutputs c0 = renderScene(scene, coarse, RenderOptions{});
@@ -243,6 +251,25 @@ int main(int argc, char** argv) {
         "(x %.2f)\n",
         stepsPerRay(uniformMedium), stepsPerRay(levelMedium), stepsPerRay(finestSteps), bandLevels,
         bandCoarse, bandLevels / bandCoarse);
+    // The film with and without quiet skipping, through the same medium.
+    double skipTime = INFINITY, stepTime = INFINITY, skipDiff = 0;
+    for (int r = 0; r < repeats; ++r) {
+      auto t0 = std::chrono::steady_clock::now();
+      const ShadowgraphImage a = renderShadowgraph(levelMedium, plan.config);
+      skipTime = std::min(skipTime, seconds(t0));
+      t0 = std::chrono::steady_clock::now();
+      const ShadowgraphImage b = renderShadowgraph(noSkipping, plan.config);
+      stepTime = std::min(stepTime, seconds(t0));
+      skipDiff = 0;
+      for (std::size_t i = 0; i < a.irradiance.size(); ++i)
+        skipDiff = std::max(skipDiff, std::fabs(a.irradiance[i] - b.irradiance[i]));
+    }
+    std::printf("  quiet skipping: %.1f %% of level-0 cells quiet; steps per ray along z %.1f "
+                "(without skipping %.1f); film %.2f s (without %.2f s, x %.2f); largest film "
+                "difference %.2g of the largest |I - 1|\n",
+                100 * levelMedium.quietFraction(), stepsPerRay(levelMedium),
+                stepsPerRay(noSkipping), skipTime, stepTime, skipTime / stepTime,
+                skipDiff / contrast);
     std::printf("  medium bytes per sample: levels %.2f (x %.2f the uniform's %.2f per sample)\n",
                 double(levelMedium.storageBytes()) / samples,
                 double(levelMedium.storageBytes()) / samples /

@@ -18,6 +18,7 @@ add_executable(schlieren_core_tests
   LensTest.cpp
   GradedLevelsTest.cpp
   LevelMediumTest.cpp
+  LevelQuietTest.cpp
   LevelStepsTest.cpp
   PerturbedSourceTest.cpp
   PieceTraceTest.cpp

@@ -31,7 +31,9 @@ LevelMedium twoLevels() {
     return kAmbient + 1e-3 * std::exp(-a / (2 * 0.05 * 0.05)) +
            4e-4 * std::exp(-b / (2 * 0.1 * 0.1));
   };
-  return LevelMedium(levelsOf(n, 1.0, 16, {{{{4, 4, 4}, {12, 12, 12}}}}), kAmbient);
+  LevelMedium m(levelsOf(n, 1.0, 16, {{{{4, 4, 4}, {12, 12, 12}}}}), kAmbient);
+  m.setQuietSkippingForTesting(false); // steps only: the counts are the levels' (LevelQuietTest)
+  return m;
 }
 
 TEST(LevelSteps, TheLevelFollowsTheFinestDataWithinReach) {

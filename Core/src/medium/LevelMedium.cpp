@@ -268,6 +268,53 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex, LineEnd f
   for (int l = 1; l < int(h.levels.size()); ++l)
     buildLevel(l, h);
   markStepLevels();
+  markQuietCells();
+}
+
+void LevelMedium::markQuietCells() {
+  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  quiet_.assign(cells.count(), 1);
+  const auto floorDiv = [](long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    // A point of level-0 cell c has level-l knot coordinates u in [c per -
+    // 1/2, (c + 1) per - 1/2]: its taps are knots c per - 2 .. (c + 1) per + 1.
+    const long per = std::lround(std::pow(double(ratio_), double(l)));
+    for (const Patch& p : levels_[l].patches)
+      for (long k = 0; k < p.dims[2]; ++k)
+        for (long j = 0; j < p.dims[1]; ++j)
+          for (long i = 0; i < p.dims[0]; ++i) {
+            const float c = p.coeff[std::size_t((k * p.dims[1] + j) * p.dims[0] + i)];
+            if (!(std::fabs(double(c)) > kQuietTolerance)) continue;
+            const long idx[3] = {i, j, k};
+            long c0[3], c1[3];
+            for (int a = 0; a < 3; ++a) {
+              const long knot = p.first[std::size_t(a)] + idx[a];
+              c0[a] = std::max(0L, floorDiv(knot - 2 + per, per) - 1);
+              c1[a] = std::min(cells0_[std::size_t(a)] - 1, floorDiv(knot + 2, per));
+            }
+            for (long z = c0[2]; z <= c1[2]; ++z)
+              for (long y = c0[1]; y <= c1[1]; ++y)
+                for (long x = c0[0]; x <= c1[0]; ++x)
+                  quiet_[cells.index(std::size_t(x), std::size_t(y), std::size_t(z))] = 0;
+          }
+  }
+  // Nothing to skip: the trace then walks no cells.
+  if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
+}
+
+double LevelMedium::quietDistance(const Vec3& r, const Vec3& dir) const {
+  if (quiet_.empty() || !skipQuiet_) return 0.0;
+  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Vec3& inv = levels_[0].invh;
+  const double p[3] = {(r.x - origin_.x) * inv.x, (r.y - origin_.y) * inv.y,
+                       (r.z - origin_.z) * inv.z};
+  const double d[3] = {dir.x * inv.x, dir.y * inv.y, dir.z * inv.z};
+  return quietRun(p, d, cells, quiet_.data());
+}
+
+double LevelMedium::quietFraction() const {
+  if (quiet_.empty()) return 0.0;
+  return double(std::count(quiet_.begin(), quiet_.end(), 1)) / double(quiet_.size());
 }
 
 void LevelMedium::markStepLevels() {
@@ -642,7 +689,7 @@ std::size_t LevelMedium::storageBytes() const {
   for (const Level& lv : levels_)
     for (const Patch& p : lv.patches)
       b += p.coeff.size() * sizeof(float) + p.inner.size() * sizeof(CellBox);
-  return b + stepLevel_.size();
+  return b + stepLevel_.size() + quiet_.size();
 }
 
 double LevelMedium::deflectionBound(int axis) const {

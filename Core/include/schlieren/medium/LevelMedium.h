@@ -94,6 +94,15 @@ public:
   // level's knots (Trace.h). A walk over level 0's cells, each marked with
   // the finest level whose weight reaches into it.
   int stepLevel(const Vec3& r, const Vec3& dir, double reach) const;
+  // Straight-line distance from r along unit dir through quiet level-0
+  // cells only: cells where every coefficient of every level that a lookup
+  // there can touch is within kQuietTolerance of ambient (the uniform
+  // medium's test), so n is ambient and its gradient 0 there, blends
+  // included. 0 if r's cell is not quiet, INFINITY if the run leaves the box.
+  // The trace crosses such runs straight (Trace.h's HasQuietRegions).
+  double quietDistance(const Vec3& r, const Vec3& dir) const;
+  double quietFraction() const; // share of level-0 cells marked quiet
+  static constexpr double kQuietTolerance = 1e-10;
   double deflectionBound(int axis) const;
   // A weight w of level `level` (>= 1) and its gradient (1/m) at p; exposed
   // for the tests.
@@ -106,6 +115,8 @@ public:
   void setStepBlendForTesting(bool on) { stepBlend_ = on; }
   // Steps on the finest level's knots everywhere, for the tests to compare.
   void setFinestStepsForTesting(bool on) { finestSteps_ = on; }
+  // Steps through the quiet cells too, for the tests to compare.
+  void setQuietSkippingForTesting(bool on) { skipQuiet_ = on; }
 
 private:
   // An interval of cells per axis where a level's eroded indicator is 1; a
@@ -139,6 +150,7 @@ private:
   double weightAt(const Patch& patch, const Vec3& u, const Taps& t, Vec3& gradU) const;
   void buildLevel(int l, const LevelHierarchy& h);
   void markStepLevels();
+  void markQuietCells();
 
   std::vector<Level> levels_;
   Box box_;
@@ -151,6 +163,9 @@ private:
   bool finestSteps_ = false;
   // Per level-0 cell (x fastest): the finest level whose weight is > 0 in it.
   std::vector<std::uint8_t> stepLevel_;
+  // Per level-0 cell (x fastest): 1 if quiet; empty if no cell is.
+  std::vector<std::uint8_t> quiet_;
+  bool skipQuiet_ = true;
   // Per level: the largest |n - s_(l-1)| over its own samples, for the bound.
   std::vector<double> residual_;
 };
