@@ -4,6 +4,7 @@
 // checked against displacements measured by tracing, and a fixed margin is
 // shown to miss light.
 #include "schlieren/imager/Imager.h"
+#include "schlieren/medium/LevelMedium.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
@@ -265,4 +266,69 @@ TEST(Window, LaunchesOnlyWhereLightCanReachTheWindow) {
       EXPECT_GT(outside, 50u); // light bent in from beside the window
     }
   }
+}
+
+namespace {
+
+// The lens on nested levels: 32^3 coarse cells over the cube, level 1 over
+// the middle half (2 sigma either way of the centre).
+LevelMedium levelLens() {
+  const Lens lens;
+  LevelHierarchy h;
+  h.origin = {-4e-3, -4e-3, -4e-3};
+  h.spacing0 = {0.25e-3, 0.25e-3, 0.25e-3};
+  h.cells0 = {32, 32, 32};
+  const auto box = [&](int level, int lo, int cells) {
+    LevelBox b;
+    b.lo = {lo, lo, lo};
+    b.cells = {cells, cells, cells};
+    const Vec3 s = h.spacing(level);
+    for (int k = 0; k < cells; ++k)
+      for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+          const Vec3 p{h.origin.x + (lo + i + 0.5) * s.x, h.origin.y + (lo + j + 0.5) * s.y,
+                       h.origin.z + (lo + k + 0.5) * s.z};
+          b.n.push_back(1.0 + lens.A * std::exp(-dot(p, p) / (2 * lens.s * lens.s)));
+        }
+    return b;
+  };
+  h.levels = {{box(0, 0, 32)}, {box(1, 16, 32)}};
+  return LevelMedium(h, 1.0);
+}
+
+} // namespace
+
+TEST(Window, LevelColumnBoundsHoldAndLaunchOnlyWhereLightCanReach) {
+  const LevelMedium medium = levelLens();
+  const DeflectionColumns cols = medium.deflectionColumns(2);
+  ASSERT_EQ(cols.uv, (std::array<int, 2>{0, 1}));
+  ASSERT_EQ(cols.tiles, (std::array<int, 2>{32, 32}));
+  const double whole = displacementBound(medium.deflectionBound(2), 8e-3, 0.3);
+  const std::vector<double> reach = columnDisplacements(cols, 0.3);
+  const std::vector<Traced> rays = traceLattice(medium, cols, 0.3, 64);
+  double largest = 0, worstRatio = 0;
+  for (const Traced& r : rays) {
+    const double d = std::hypot(r.u - r.u0, r.v - r.v0);
+    largest = std::max(largest, d);
+    worstRatio = std::max(worstRatio, d / reach[r.tile]);
+  }
+  const double most = *std::max_element(reach.begin(), reach.end());
+  std::cout << "[Window] levels: largest traced displacement " << largest
+            << " m, largest column bound " << most << " m (the whole volume's " << whole
+            << " m); worst traced / bound " << worstRatio << "\n";
+  EXPECT_LE(worstRatio, 1.0);
+  EXPECT_GT(largest, 1e-4);
+  EXPECT_LT(most, 3 * largest);
+  EXPECT_LE(most, whole * (1 + 1e-6));
+  EXPECT_LT(reach[0], 0.05 * most); // a corner column, far from the lens
+  // A window in a corner of the film launches fewer beams than the whole
+  // volume's bound asks, and makes the full film's pixels.
+  const Comparison columns = windowAgainstFull(medium, NAN, 48, 48);
+  const Comparison global = windowAgainstFull(medium, whole, 48, 48);
+  std::cout << "[Window] levels, window at pixel 48, 48: " << columns.vertices
+            << " vertices from the columns' bounds (largest difference from the full film "
+            << columns.worst << "), " << global.vertices << " from the whole volume's ("
+            << global.worst << ")\n";
+  EXPECT_LT(columns.worst, 2e-3);
+  EXPECT_LT(columns.vertices, global.vertices);
 }

@@ -271,9 +271,7 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex, LineEnd f
   markQuietCells();
 }
 
-void LevelMedium::markQuietCells() {
-  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
-  quiet_.assign(cells.count(), 1);
+template <class F> void LevelMedium::forEachCoefficient(F&& f) const {
   const auto floorDiv = [](long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
   for (std::size_t l = 0; l < levels_.size(); ++l) {
     // A point of level-0 cell c has level-l knot coordinates u in [c per -
@@ -283,23 +281,106 @@ void LevelMedium::markQuietCells() {
       for (long k = 0; k < p.dims[2]; ++k)
         for (long j = 0; j < p.dims[1]; ++j)
           for (long i = 0; i < p.dims[0]; ++i) {
-            const float c = p.coeff[std::size_t((k * p.dims[1] + j) * p.dims[0] + i)];
-            if (!(std::fabs(double(c)) > kQuietTolerance)) continue;
             const long idx[3] = {i, j, k};
-            long c0[3], c1[3];
+            std::array<long, 3> c0, c1;
             for (int a = 0; a < 3; ++a) {
               const long knot = p.first[std::size_t(a)] + idx[a];
-              c0[a] = std::max(0L, floorDiv(knot - 2 + per, per) - 1);
-              c1[a] = std::min(cells0_[std::size_t(a)] - 1, floorDiv(knot + 2, per));
+              c0[std::size_t(a)] = std::max(0L, floorDiv(knot - 2 + per, per) - 1);
+              c1[std::size_t(a)] = std::min(cells0_[std::size_t(a)] - 1, floorDiv(knot + 2, per));
             }
-            for (long z = c0[2]; z <= c1[2]; ++z)
-              for (long y = c0[1]; y <= c1[1]; ++y)
-                for (long x = c0[0]; x <= c1[0]; ++x)
-                  quiet_[cells.index(std::size_t(x), std::size_t(y), std::size_t(z))] = 0;
+            f(int(l), p, idx, c0, c1);
           }
   }
+}
+
+void LevelMedium::markQuietCells() {
+  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  quiet_.assign(cells.count(), 1);
+  forEachCoefficient([&](int, const Patch& p, const long* idx, const std::array<long, 3>& c0,
+                         const std::array<long, 3>& c1) {
+    const float c = p.coeff[std::size_t((idx[2] * p.dims[1] + idx[1]) * p.dims[0] + idx[0])];
+    if (!(std::fabs(double(c)) > kQuietTolerance)) return;
+    for (long z = c0[2]; z <= c1[2]; ++z)
+      for (long y = c0[1]; y <= c1[1]; ++y)
+        for (long x = c0[0]; x <= c1[0]; ++x)
+          quiet_[cells.index(std::size_t(x), std::size_t(y), std::size_t(z))] = 0;
+  });
   // Nothing to skip: the trace then walks no cells.
   if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
+}
+
+DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
+  // Per level-0 cell, a bound on |dn/dx_a| there: the largest tap difference
+  // over the spacing of any level a lookup there taps (a blend is a convex
+  // combination of its levels' gradients), plus each tapped level's blend
+  // term, its residual times |grad w| (as deflectionBound). Tiles of at most
+  // kMostTiles a side of level-0 cells, a layer per level-0 cell.
+  constexpr long kMostTiles = 96;
+  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  std::vector<float> g(3 * cells.count(), 0.0f);
+  std::vector<std::uint32_t> tapped(cells.count(), 0); // levels with a blend term, bit per level
+  double lowest = 0;
+  forEachCoefficient([&](int l, const Patch& p, const long* idx, const std::array<long, 3>& c0,
+                         const std::array<long, 3>& c1) {
+    const Level& lv = levels_[std::size_t(l)];
+    const long stride[3] = {1, p.dims[0], p.dims[0] * p.dims[1]};
+    const std::size_t q = std::size_t((idx[2] * p.dims[1] + idx[1]) * p.dims[0] + idx[0]);
+    const double c = double(p.coeff[q]);
+    lowest = std::min(lowest, c);
+    float m[3];
+    for (int a = 0; a < 3; ++a)
+      m[a] = std::nextafter(
+          float((idx[a] > 0 ? std::fabs(c - double(p.coeff[q - std::size_t(stride[a])])) : 0.0) *
+                lv.invh[a]),
+          INFINITY);
+    const std::uint32_t bit = residual_[std::size_t(l)] > 0 ? 1u << std::min(l, 31) : 0u;
+    for (long z = c0[2]; z <= c1[2]; ++z)
+      for (long y = c0[1]; y <= c1[1]; ++y)
+        for (long x = c0[0]; x <= c1[0]; ++x) {
+          const std::size_t cell = cells.index(std::size_t(x), std::size_t(y), std::size_t(z));
+          float* e = &g[3 * cell];
+          for (int a = 0; a < 3; ++a)
+            e[a] = std::max(e[a], m[a]);
+          tapped[cell] |= bit;
+        }
+  });
+  for (std::size_t cell = 0; cell < cells.count(); ++cell)
+    for (std::size_t l = 1; l < levels_.size() && tapped[cell]; ++l)
+      if (tapped[cell] & (1u << std::min(l, std::size_t(31))))
+        for (int a = 0; a < 3; ++a)
+          g[3 * cell + std::size_t(a)] = std::nextafter(
+              float(double(g[3 * cell + std::size_t(a)]) + residual_[l] * 2 * levels_[l].invh[a]),
+              INFINITY);
+  DeflectionColumns d;
+  d.axis = std::min(std::max(axis, 0), 2);
+  d.uv = {(d.axis + 1) % 3, (d.axis + 2) % 3};
+  const std::size_t along = std::size_t(d.axis);
+  long edge[2];
+  for (std::size_t s = 0; s < 2; ++s) {
+    const std::size_t a = std::size_t(d.uv[s]);
+    edge[s] = (cells0_[a] + kMostTiles - 1) / kMostTiles;
+    d.tiles[s] = int((cells0_[a] + edge[s] - 1) / edge[s]);
+    d.origin[s] = box_.lo[int(a)];
+    d.tileSize[s] = double(edge[s]) * levels_[0].h[int(a)];
+  }
+  d.layers = int(cells0_[along]);
+  d.layerOrigin = box_.lo[d.axis];
+  d.layerSize = levels_[0].h[d.axis];
+  d.lowestIndex = ambient_ + lowest;
+  const std::size_t tiles = std::size_t(d.tiles[0]) * std::size_t(d.tiles[1]);
+  d.across.assign(std::size_t(d.layers) * tiles, 0.0f);
+  d.along.assign(std::size_t(d.layers) * tiles, 0.0f);
+  for (std::size_t q = 0; q < cells.count(); ++q) {
+    const std::array<std::size_t, 3> ijk = cells.ijk(q);
+    const std::size_t t =
+        d.index(int(ijk[along]), int(ijk[std::size_t(d.uv[0])] / std::size_t(edge[0])),
+                int(ijk[std::size_t(d.uv[1])] / std::size_t(edge[1])));
+    const float* e = &g[3 * q];
+    d.across[t] =
+        std::max(d.across[t], std::nextafter(std::hypot(e[d.uv[0]], e[d.uv[1]]), INFINITY));
+    d.along[t] = std::max(d.along[t], e[along]);
+  }
+  return d;
 }
 
 double LevelMedium::quietDistance(const Vec3& r, const Vec3& dir) const {

@@ -8,6 +8,7 @@
 // kBandCells cells: 1 inside, 0 outside, C2 across, as the splines are. The
 // splines' line solves end with a vanishing fourth difference, so a cubic is
 // reproduced exactly on every level, and the blend with it.
+#include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/medium/Medium.h"
 #include "schlieren/support/Vec3.h"
 
@@ -104,6 +105,10 @@ public:
   double quietFraction() const; // share of level-0 cells marked quiet
   static constexpr double kQuietTolerance = 1e-10;
   double deflectionBound(int axis) const;
+  // deflectionBound column by column (DeflectionColumns.h): tiles of level-0
+  // cells across `axis`, a layer per level-0 cell along it, so that a zoomed
+  // window launches only the light that can reach it.
+  DeflectionColumns deflectionColumns(int axis) const;
   // A weight w of level `level` (>= 1) and its gradient (1/m) at p; exposed
   // for the tests.
   double weight(int level, const Vec3& p, Vec3* grad = nullptr) const;
@@ -151,6 +156,9 @@ private:
   void buildLevel(int l, const LevelHierarchy& h);
   void markStepLevels();
   void markQuietCells();
+  // f(level, patch, index, c0, c1) for every coefficient of every level, with
+  // the level-0 cells c0 .. c1 (per axis, inclusive) whose lookups tap it.
+  template <class F> void forEachCoefficient(F&& f) const;
 
   std::vector<Level> levels_;
   Box box_;
