@@ -271,40 +271,70 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex, LineEnd f
   markQuietCells();
 }
 
-template <class F> void LevelMedium::forEachCoefficient(F&& f) const {
+template <class T, class Merge>
+void LevelMedium::spreadOntoCells(int l, const Patch& p, const std::vector<T>& v,
+                                  std::vector<T>& cells, Merge merge) const {
+  // A point of level-0 cell c has level-l knot coordinates u in [c per -
+  // 1/2, (c + 1) per - 1/2]: its taps are knots c per - 2 .. (c + 1) per + 1,
+  // so knot K is tapped from cells ceil((K - 1) / per) - 1 .. floor((K + 2) /
+  // per). Axis by axis (a max or an or is separable), over the cells the
+  // patch reaches.
   const auto floorDiv = [](long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
-  for (std::size_t l = 0; l < levels_.size(); ++l) {
-    // A point of level-0 cell c has level-l knot coordinates u in [c per -
-    // 1/2, (c + 1) per - 1/2]: its taps are knots c per - 2 .. (c + 1) per + 1.
-    const long per = std::lround(std::pow(double(ratio_), double(l)));
-    for (const Patch& p : levels_[l].patches)
-      for (long k = 0; k < p.dims[2]; ++k)
-        for (long j = 0; j < p.dims[1]; ++j)
-          for (long i = 0; i < p.dims[0]; ++i) {
-            const long idx[3] = {i, j, k};
-            std::array<long, 3> c0, c1;
-            for (int a = 0; a < 3; ++a) {
-              const long knot = p.first[std::size_t(a)] + idx[a];
-              c0[std::size_t(a)] = std::max(0L, floorDiv(knot - 2 + per, per) - 1);
-              c1[std::size_t(a)] = std::min(cells0_[std::size_t(a)] - 1, floorDiv(knot + 2, per));
-            }
-            f(int(l), p, idx, c0, c1);
-          }
+  const long per = std::lround(std::pow(double(ratio_), double(l)));
+  std::array<std::vector<long>, 3> lo, hi;
+  std::array<long, 3> first, n, d = p.dims;
+  for (std::size_t a = 0; a < 3; ++a) {
+    lo[a].resize(std::size_t(d[a]));
+    hi[a].resize(std::size_t(d[a]));
+    long c0 = cells0_[a], c1 = -1;
+    for (long i = 0; i < d[a]; ++i) {
+      const long knot = p.first[a] + i;
+      lo[a][std::size_t(i)] = std::max(0L, floorDiv(knot - 2 + per, per) - 1);
+      hi[a][std::size_t(i)] = std::min(cells0_[a] - 1, floorDiv(knot + 2, per));
+      if (lo[a][std::size_t(i)] <= hi[a][std::size_t(i)])
+        c0 = std::min(c0, lo[a][std::size_t(i)]), c1 = std::max(c1, hi[a][std::size_t(i)]);
+    }
+    if (c1 < c0) return;
+    first[a] = c0;
+    n[a] = c1 - c0 + 1;
   }
+  std::vector<T> x(std::size_t(n[0] * d[1] * d[2]), T{});
+  for (long k = 0; k < d[2]; ++k)
+    for (long j = 0; j < d[1]; ++j)
+      for (long i = 0; i < d[0]; ++i)
+        for (long c = lo[0][std::size_t(i)]; c <= hi[0][std::size_t(i)]; ++c)
+          merge(x[std::size_t((k * d[1] + j) * n[0] + c - first[0])],
+                v[std::size_t((k * d[1] + j) * d[0] + i)]);
+  std::vector<T> xy(std::size_t(n[0] * n[1] * d[2]), T{});
+  for (long k = 0; k < d[2]; ++k)
+    for (long j = 0; j < d[1]; ++j)
+      for (long c = lo[1][std::size_t(j)]; c <= hi[1][std::size_t(j)]; ++c)
+        for (long i = 0; i < n[0]; ++i)
+          merge(xy[std::size_t((k * n[1] + c - first[1]) * n[0] + i)],
+                x[std::size_t((k * d[1] + j) * n[0] + i)]);
+  const Lattice all{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  for (long k = 0; k < d[2]; ++k)
+    for (long c = lo[2][std::size_t(k)]; c <= hi[2][std::size_t(k)]; ++c)
+      for (long j = 0; j < n[1]; ++j)
+        for (long i = 0; i < n[0]; ++i)
+          merge(cells[all.index(std::size_t(i + first[0]), std::size_t(j + first[1]),
+                                std::size_t(c))],
+                xy[std::size_t((k * n[1] + j) * n[0] + i)]);
 }
 
 void LevelMedium::markQuietCells() {
   const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
-  quiet_.assign(cells.count(), 1);
-  forEachCoefficient([&](int, const Patch& p, const long* idx, const std::array<long, 3>& c0,
-                         const std::array<long, 3>& c1) {
-    const float c = p.coeff[std::size_t((idx[2] * p.dims[1] + idx[1]) * p.dims[0] + idx[0])];
-    if (!(std::fabs(double(c)) > kQuietTolerance)) return;
-    for (long z = c0[2]; z <= c1[2]; ++z)
-      for (long y = c0[1]; y <= c1[1]; ++y)
-        for (long x = c0[0]; x <= c1[0]; ++x)
-          quiet_[cells.index(std::size_t(x), std::size_t(y), std::size_t(z))] = 0;
-  });
+  std::vector<std::uint8_t> loud(cells.count(), 0), v;
+  for (std::size_t l = 0; l < levels_.size(); ++l)
+    for (const Patch& p : levels_[l].patches) {
+      v.resize(p.coeff.size());
+      for (std::size_t q = 0; q < v.size(); ++q)
+        v[q] = std::fabs(double(p.coeff[q])) > kQuietTolerance;
+      spreadOntoCells(int(l), p, v, loud, [](std::uint8_t& a, std::uint8_t b) { a |= b; });
+    }
+  quiet_.resize(cells.count());
+  for (std::size_t q = 0; q < cells.count(); ++q)
+    quiet_[q] = !loud[q];
   // Nothing to skip: the trace then walks no cells.
   if (std::find(quiet_.begin(), quiet_.end(), 1) == quiet_.end()) quiet_.clear();
 }
@@ -317,40 +347,50 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
   // kMostTiles a side of level-0 cells, a layer per level-0 cell.
   constexpr long kMostTiles = 96;
   const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
-  std::vector<float> g(3 * cells.count(), 0.0f);
-  std::vector<std::uint32_t> tapped(cells.count(), 0); // levels with a blend term, bit per level
+  struct Bound {
+    float g[3];
+    std::uint32_t levels; // those with a blend term, a bit each
+  };
+  const auto merge = [](Bound& a, const Bound& b) {
+    for (int k = 0; k < 3; ++k)
+      a.g[k] = std::max(a.g[k], b.g[k]);
+    a.levels |= b.levels;
+  };
+  std::vector<Bound> g(cells.count(), Bound{}), v;
   double lowest = 0;
-  forEachCoefficient([&](int l, const Patch& p, const long* idx, const std::array<long, 3>& c0,
-                         const std::array<long, 3>& c1) {
-    const Level& lv = levels_[std::size_t(l)];
-    const long stride[3] = {1, p.dims[0], p.dims[0] * p.dims[1]};
-    const std::size_t q = std::size_t((idx[2] * p.dims[1] + idx[1]) * p.dims[0] + idx[0]);
-    const double c = double(p.coeff[q]);
-    lowest = std::min(lowest, c);
-    float m[3];
-    for (int a = 0; a < 3; ++a)
-      m[a] = std::nextafter(
-          float((idx[a] > 0 ? std::fabs(c - double(p.coeff[q - std::size_t(stride[a])])) : 0.0) *
-                lv.invh[a]),
-          INFINITY);
-    const std::uint32_t bit = residual_[std::size_t(l)] > 0 ? 1u << std::min(l, 31) : 0u;
-    for (long z = c0[2]; z <= c1[2]; ++z)
-      for (long y = c0[1]; y <= c1[1]; ++y)
-        for (long x = c0[0]; x <= c1[0]; ++x) {
-          const std::size_t cell = cells.index(std::size_t(x), std::size_t(y), std::size_t(z));
-          float* e = &g[3 * cell];
-          for (int a = 0; a < 3; ++a)
-            e[a] = std::max(e[a], m[a]);
-          tapped[cell] |= bit;
-        }
-  });
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    const Level& lv = levels_[l];
+    const std::uint32_t bit = residual_[l] > 0 ? 1u << std::min(l, std::size_t(31)) : 0u;
+    for (const Patch& p : lv.patches) {
+      v.resize(p.coeff.size());
+      const long stride[3] = {1, p.dims[0], p.dims[0] * p.dims[1]};
+      for (long k = 0; k < p.dims[2]; ++k)
+        for (long j = 0; j < p.dims[1]; ++j)
+          for (long i = 0; i < p.dims[0]; ++i) {
+            const long idx[3] = {i, j, k};
+            const std::size_t q = std::size_t((k * p.dims[1] + j) * p.dims[0] + i);
+            const double c = double(p.coeff[q]);
+            lowest = std::min(lowest, c);
+            v[q].levels = bit;
+            for (int a = 0; a < 3; ++a)
+              v[q].g[a] = std::nextafter(
+                  float((idx[a] > 0 ? std::fabs(c - double(p.coeff[q - std::size_t(stride[a])]))
+                                    : 0.0) *
+                        lv.invh[a]),
+                  INFINITY);
+          }
+      spreadOntoCells(int(l), p, v, g, merge);
+    }
+  }
+  std::vector<float> e(3 * cells.count());
   for (std::size_t cell = 0; cell < cells.count(); ++cell)
-    for (std::size_t l = 1; l < levels_.size() && tapped[cell]; ++l)
-      if (tapped[cell] & (1u << std::min(l, std::size_t(31))))
-        for (int a = 0; a < 3; ++a)
-          g[3 * cell + std::size_t(a)] = std::nextafter(
-              float(double(g[3 * cell + std::size_t(a)]) + residual_[l] * 2 * levels_[l].invh[a]),
-              INFINITY);
+    for (int a = 0; a < 3; ++a) {
+      double b = g[cell].g[a];
+      for (std::size_t l = 1; l < levels_.size(); ++l)
+        if (g[cell].levels & (1u << std::min(l, std::size_t(31))))
+          b += residual_[l] * 2 * levels_[l].invh[a];
+      e[3 * cell + std::size_t(a)] = std::nextafter(float(b), INFINITY);
+    }
   DeflectionColumns d;
   d.axis = std::min(std::max(axis, 0), 2);
   d.uv = {(d.axis + 1) % 3, (d.axis + 2) % 3};
@@ -375,10 +415,10 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
     const std::size_t t =
         d.index(int(ijk[along]), int(ijk[std::size_t(d.uv[0])] / std::size_t(edge[0])),
                 int(ijk[std::size_t(d.uv[1])] / std::size_t(edge[1])));
-    const float* e = &g[3 * q];
+    const float* b = &e[3 * q];
     d.across[t] =
-        std::max(d.across[t], std::nextafter(std::hypot(e[d.uv[0]], e[d.uv[1]]), INFINITY));
-    d.along[t] = std::max(d.along[t], e[along]);
+        std::max(d.across[t], std::nextafter(std::hypot(b[d.uv[0]], b[d.uv[1]]), INFINITY));
+    d.along[t] = std::max(d.along[t], b[along]);
   }
   return d;
 }

@@ -156,9 +156,11 @@ private:
   void buildLevel(int l, const LevelHierarchy& h);
   void markStepLevels();
   void markQuietCells();
-  // f(level, patch, index, c0, c1) for every coefficient of every level, with
-  // the level-0 cells c0 .. c1 (per axis, inclusive) whose lookups tap it.
-  template <class F> void forEachCoefficient(F&& f) const;
+  // Merges each coefficient's v (patch p of level l, as its coefficients)
+  // into every level-0 cell (cells, x fastest) whose lookups tap it.
+  template <class T, class Merge>
+  void spreadOntoCells(int l, const Patch& p, const std::vector<T>& v, std::vector<T>& cells,
+                       Merge merge) const;
 
   std::vector<Level> levels_;
   Box box_;
