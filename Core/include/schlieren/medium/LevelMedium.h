@@ -8,6 +8,7 @@
 // kBandCells cells: 1 inside, 0 outside, C2 across, as the splines are. The
 // splines' line solves end with a vanishing fourth difference, so a cubic is
 // reproduced exactly on every level, and the blend with it.
+#include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/medium/Medium.h"
 #include "schlieren/support/Vec3.h"
 
@@ -97,7 +98,20 @@ public:
   // level's knots (Trace.h). A walk over level 0's cells, each marked with
   // the finest level whose weight reaches into it.
   int stepLevel(const Vec3& r, const Vec3& dir, double reach) const;
+  // Straight-line distance from r along unit dir through quiet level-0
+  // cells only: cells where every coefficient of every level that a lookup
+  // there can touch is within kQuietTolerance of ambient (the uniform
+  // medium's test), so n is ambient and its gradient 0 there, blends
+  // included. 0 if r's cell is not quiet, INFINITY if the run leaves the box.
+  // The trace crosses such runs straight (Trace.h's HasQuietRegions).
+  double quietDistance(const Vec3& r, const Vec3& dir) const;
+  double quietFraction() const; // share of level-0 cells marked quiet
+  static constexpr double kQuietTolerance = 1e-10;
   double deflectionBound(int axis) const;
+  // deflectionBound column by column (DeflectionColumns.h): tiles of level-0
+  // cells across `axis`, a layer per level-0 cell along it, so that a zoomed
+  // window launches only the light that can reach it.
+  DeflectionColumns deflectionColumns(int axis) const;
   // A weight w of level `level` (>= 1) and its gradient (1/m) at p; exposed
   // for the tests.
   double weight(int level, const Vec3& p, Vec3* grad = nullptr) const;
@@ -109,6 +123,8 @@ public:
   void setStepBlendForTesting(bool on) { stepBlend_ = on; }
   // Steps on the finest level's knots everywhere, for the tests to compare.
   void setFinestStepsForTesting(bool on) { finestSteps_ = on; }
+  // Steps through the quiet cells too, for the tests to compare.
+  void setQuietSkippingForTesting(bool on) { skipQuiet_ = on; }
 
 private:
   // An interval of cells per axis where a level's eroded indicator is 1; a
@@ -142,6 +158,12 @@ private:
   double weightAt(const Patch& patch, const Vec3& u, const Taps& t, Vec3& gradU) const;
   void buildLevel(int l, const LevelHierarchy& h);
   void markStepLevels();
+  void markQuietCells();
+  // Merges each coefficient's v (patch p of level l, as its coefficients)
+  // into every level-0 cell (cells, x fastest) whose lookups tap it.
+  template <class T, class Merge>
+  void spreadOntoCells(int l, const Patch& p, const std::vector<T>& v, std::vector<T>& cells,
+                       Merge merge) const;
 
   std::vector<Level> levels_;
   Box box_;
@@ -154,6 +176,9 @@ private:
   bool finestSteps_ = false;
   // Per level-0 cell (x fastest): the finest level whose weight is > 0 in it.
   std::vector<std::uint8_t> stepLevel_;
+  // Per level-0 cell (x fastest): 1 if quiet; empty if no cell is.
+  std::vector<std::uint8_t> quiet_;
+  bool skipQuiet_ = true;
   // Per level: the largest |n - s_(l-1)| over its own samples, for the bound.
   std::vector<double> residual_;
 };
