@@ -186,6 +186,21 @@ std::vector<Traced> traceLattice(const M& medium, const DeflectionColumns& cols,
   return out;
 }
 
+// The largest traced displacement on the focus plane, and the largest over
+// its column's bound.
+struct Landings {
+  double largest = 0, worstRatio = 0;
+};
+Landings landings(const std::vector<Traced>& rays, const std::vector<double>& reach) {
+  Landings l;
+  for (const Traced& r : rays) {
+    const double d = std::hypot(r.u - r.u0, r.v - r.v0);
+    l.largest = std::max(l.largest, d);
+    l.worstRatio = std::max(l.worstRatio, d / reach[r.tile]);
+  }
+  return l;
+}
+
 } // namespace
 
 TEST(Window, ColumnBoundsHoldForTracedRays) {
@@ -200,13 +215,7 @@ TEST(Window, ColumnBoundsHoldForTracedRays) {
   // default) and in front of it (a virtual image).
   for (double L : {0.3, 0.0, -0.2}) {
     const std::vector<double> reach = columnDisplacements(cols, L);
-    const std::vector<Traced> rays = traceLattice(medium, cols, L, 64);
-    double largest = 0, worstRatio = 0;
-    for (const Traced& r : rays) {
-      const double d = std::hypot(r.u - r.u0, r.v - r.v0);
-      largest = std::max(largest, d);
-      worstRatio = std::max(worstRatio, d / reach[r.tile]);
-    }
+    const auto [largest, worstRatio] = landings(traceLattice(medium, cols, L, 64), reach);
     const double most = *std::max_element(reach.begin(), reach.end());
     std::cout << "[Window] focus plane at " << L << " m: largest traced displacement " << largest
               << " m, largest column bound " << most << " m (the whole volume's at 0.3 m " << whole
@@ -305,13 +314,7 @@ TEST(Window, LevelColumnBoundsHoldAndLaunchOnlyWhereLightCanReach) {
   ASSERT_EQ(cols.tiles, (std::array<int, 2>{32, 32}));
   const double whole = displacementBound(medium.deflectionBound(2), 8e-3, 0.3);
   const std::vector<double> reach = columnDisplacements(cols, 0.3);
-  const std::vector<Traced> rays = traceLattice(medium, cols, 0.3, 64);
-  double largest = 0, worstRatio = 0;
-  for (const Traced& r : rays) {
-    const double d = std::hypot(r.u - r.u0, r.v - r.v0);
-    largest = std::max(largest, d);
-    worstRatio = std::max(worstRatio, d / reach[r.tile]);
-  }
+  const auto [largest, worstRatio] = landings(traceLattice(medium, cols, 0.3, 64), reach);
   const double most = *std::max_element(reach.begin(), reach.end());
   std::cout << "[Window] levels: largest traced displacement " << largest
             << " m, largest column bound " << most << " m (the whole volume's " << whole

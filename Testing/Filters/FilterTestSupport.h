@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -152,6 +153,13 @@ inline void ExpectRefused(vtkSchlierenImageFilter* f, const std::vector<std::str
         << "output " << port << " empty";
   }
   EXPECT_TRUE(!watched || watched->GetMTime() == before) << "input unmodified";
+}
+
+// The point ids of hexahedron (i, j, k) of a block of points, in VTK's
+// order; id(i, j, k) numbers the block's points.
+template <class Id> std::array<vtkIdType, 8> hexCorners(const Id& id, int i, int j, int k) {
+  return {id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
 }
 
 } // namespace schlierentest

@@ -51,13 +51,11 @@ vtkSmartPointer<vtkUnstructuredGrid> GradedHexes(int n, int layers, double stret
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < layers; ++j)
       for (int i = 0; i < n; ++i) {
-        const vtkIdType c[8] = {
-            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
-            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        const std::array<vtkIdType, 8> c = schlierentest::hexCorners(id, i, j, k);
         const double x = (i + 0.5) / n, z = (k + 0.5) / n;
         const double yc = 0.5 * (y[std::size_t(j)] + y[std::size_t(j + 1)]);
         if (hole && std::fabs(x - 0.5) < 0.1 && std::fabs(yc - 0.5) < 0.1) continue;
-        ug->InsertNextCell(VTK_HEXAHEDRON, 8, c);
+        ug->InsertNextCell(VTK_HEXAHEDRON, 8, c.data());
         const double r2 = (x - 0.5) * (x - 0.5) + (yc - 0.1) * (yc - 0.1) + (z - 0.5) * (z - 0.5);
         rho->InsertNextValue(1.2 - 0.3 * std::exp(-yc / 0.02) + 0.2 * std::exp(-r2 / 0.01));
       }

@@ -627,9 +627,7 @@ vtkSmartPointer<vtkUnstructuredGrid> HexGrid(int n, const std::array<int, 8>& or
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        const vtkIdType corner[8] = {
-            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
-            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        const std::array<vtkIdType, 8> corner = schlierentest::hexCorners(id, i, j, k);
         vtkIdType written[8];
         for (int c = 0; c < 8; ++c)
           written[c] = corner[order[std::size_t(c)]];

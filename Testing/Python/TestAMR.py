@@ -179,34 +179,21 @@ b = [0.0] * 6
 data.GetBounds(b)
 
 
-def pulse_image(n):
-    """The source's formula on n^3 points over its bounds."""
+def pulse_image(n, cells=False):
+    """The source's formula on n^3 points over its bounds, or at the centres
+    of n^3 cells (cell data) with cells."""
     img = vtkImageData()
-    img.SetDimensions(n, n, n)
+    m = n + 1 if cells else n
+    img.SetDimensions(m, m, m)
     img.SetOrigin(b[0], b[2], b[4])
-    img.SetSpacing(*[(b[2 * a + 1] - b[2 * a]) / (n - 1) for a in range(3)])
-    axes = [b[2 * a] + np.arange(n) * (b[2 * a + 1] - b[2 * a]) / (n - 1) for a in range(3)]
-    pz, py, px = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
-    values = 1.2 + 0.5 * 0.5 * np.exp(-(px ** 2 + py ** 2 + pz ** 2) / 0.5 ** 2)
-    rho = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
-    rho.SetName("rho")
-    img.GetPointData().AddArray(rho)
-    return img
-
-
-def pulse_cells(n):
-    """The source's formula at the centres of n^3 cells over its bounds."""
-    img = vtkImageData()
-    img.SetDimensions(n + 1, n + 1, n + 1)
-    img.SetOrigin(b[0], b[2], b[4])
-    h = [(b[2 * a + 1] - b[2 * a]) / n for a in range(3)]
+    h = [(b[2 * a + 1] - b[2 * a]) / (n if cells else n - 1) for a in range(3)]
     img.SetSpacing(*h)
-    axes = [b[2 * a] + (np.arange(n) + 0.5) * h[a] for a in range(3)]
+    axes = [b[2 * a] + (np.arange(n) + (0.5 if cells else 0.0)) * h[a] for a in range(3)]
     pz, py, px = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
     values = 1.2 + 0.5 * 0.5 * np.exp(-(px ** 2 + py ** 2 + pz ** 2) / 0.5 ** 2)
     rho = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
     rho.SetName("rho")
-    img.GetCellData().AddArray(rho)
+    (img.GetCellData() if cells else img.GetPointData()).AddArray(rho)
     return img
 
 
@@ -223,7 +210,7 @@ print("pulse uniform at the fine spacing: RMS %.3e, correlation %.3f" % (rms_uni
       np.corrcoef(pulse_uniform.ravel(), analytic_film.ravel())[0, 1]))
 print("pulse: contrast %.3e, analytic contrast %.3e, RMS difference %.3e, correlation %.3f"
       % (pulse_film.std() if ok else 0, analytic_film.std() if ok else 0, rms_pulse, correlation))
-pulse_coarse = film(producer(pulse_cells(5)), screen=10)  # level 0's cells alone
+pulse_coarse = film(producer(pulse_image(5, cells=True)), screen=10)  # level 0's cells alone
 rms_coarse_pulse = float(np.sqrt(np.mean((pulse_coarse - analytic_film) ** 2)))
 # The half coarse cell at the faces far from the pulse (x, y < -1.75 m): the
 # field is flat there (the pulse's tail is below 1e-6 of its peak).
