@@ -178,7 +178,9 @@ RenderWork estimateWork(const ShadowgraphConfig& c, const std::array<double, 4>&
   w.mapRays = c.sourceMap && c.sourceMapTraced ? double(c.width) * double(c.height) : 0.0;
   w.path = bounds.hi[c.axis] - bounds.lo[c.axis];
   // At least one: a ray costs its launch and landing even through no depth.
-  w.stepsPerRay = std::max(1.0, std::ceil(w.path / c.trace.stepSize));
+  const Vec3 view{c.axis == 0 ? 1.0 : 0.0, c.axis == 1 ? 1.0 : 0.0, c.axis == 2 ? 1.0 : 0.0};
+  w.step = c.trace.stepSize * c.trace.stepScale(view); // StepSize in cells along the view
+  w.stepsPerRay = std::max(1.0, std::ceil(w.path / w.step));
   return w;
 }
 
@@ -218,11 +220,13 @@ void checkRenderBudget(const ShadowgraphConfig& c, const std::array<double, 4>& 
     << resolutionText(c) << ") x " << w.directions << " source direction(s) (SourceSamples)";
   if (w.mapRays > 0) s << " + " << w.mapRays << " source-map rays";
   s << ", each about " << w.stepsPerRay << " steps (the volume's depth " << w.path
-    << " m along the view over a step of " << c.trace.stepSize
-    << " m: StepSize times the smallest cell spacing, which very anisotropic cells make small)"
+    << " m along the view over a step of " << w.step
+    << " m: StepSize times the cell spacing along the view, which thin cells along it, "
+       "anisotropic or not, make small)"
     << " and " << RenderWork::kLaunchSteps << " for its launch and deposit."
     << " Lower ImageResolution, BeamSubdivision or SourceSamples, raise StepSize, resample "
-       "the volume to less anisotropic cells, or raise StepBudget if the time is acceptable";
+       "the volume to coarser cells along the view, or raise StepBudget if the time is "
+       "acceptable";
   throw InvalidInput(s.str());
 }
 

@@ -23,6 +23,14 @@ void TraceSettings::validate() const {
       << detail::formatValue(stepSize) << ", got " << detail::formatValue(longestStep);
     throw InvalidInput(s.str());
   }
+  if (anisotropic())
+    for (int a = 0; a < 3; ++a)
+      if (!(std::isfinite(cellScale[a]) && cellScale[a] > 0)) {
+        std::ostringstream s;
+        s << "trace cell scale along axis " << a << " must be finite and positive, got "
+          << detail::formatValue(cellScale[a]);
+        throw InvalidInput(s.str());
+      }
   if (tolerance > 0 && (scheme != StepScheme::RK4 || bfec))
     throw InvalidInput("adaptive steps (a trace tolerance) need RK4 without BFEC");
 }

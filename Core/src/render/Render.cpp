@@ -117,6 +117,11 @@ ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneI
   // resolveScene checks the scene first. Step sizes are in the input's cells
   // (not the upsampled ones).
   ResolvedScene r = resolveScene(scene, grid.cellSize, grid.centre, grid.bounds);
+  // Cells thinner along some axes: each ray steps in cells of the axis it
+  // crosses fastest (TraceSettings::cellScale), not the thinnest one's.
+  const Vec3 h = grid.grid.spacing;
+  if (grid.uniform && !(h.x == h.y && h.y == h.z))
+    r.config.trace.cellScale = {h.x / grid.cellSize, h.y / grid.cellSize, h.z / grid.cellSize};
   // No deflection bound for curvilinear media: launch light over the whole
   // projection (only a smaller ImageWindow makes that more than its window).
   if (!grid.uniform) r.config.maxDisplacement = INFINITY;

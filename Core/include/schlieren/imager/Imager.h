@@ -22,8 +22,9 @@
 namespace schlieren {
 
 // What a render will trace, estimated before it starts: each ray is taken to
-// cross the medium's box along the view in steps of trace.stepSize (the
-// first and largest step of adaptive traces; quiet bricks make it less).
+// cross the medium's box along the view in steps of trace.stepSize times
+// its stepScale along the view (the first and largest step of adaptive
+// traces; quiet bricks make it less).
 struct RenderWork {
   // A ray's launch, landing and deposit cost about as much as this many
   // steps (fitted on sampled-source renders on one core: 6.6 us a vertex and
@@ -34,7 +35,8 @@ struct RenderWork {
   double directions = 1;  // source directions (the sampled source's samples)
   double mapRays = 0;     // source-map rays, one per pixel
   double path = 0;        // m, the box's depth along the view
-  double stepsPerRay = 0; // path / trace.stepSize, at least 1
+  double step = 0;        // m, a step along the view
+  double stepsPerRay = 0; // path / step, at least 1
   double rays() const { return vertexRays * directions + mapRays; }
   // Every ray's steps and its launch.
   double steps() const { return rays() * (stepsPerRay + kLaunchSteps); }

@@ -247,6 +247,7 @@ private:
     OdeState ys[kLanes];
     double hs[kLanes];
     bool aligned[kLanes]; // shortened to end on a knot plane
+    double scale[kLanes]; // TraceSettings::stepScale of the lane's direction
     LaneSamples samples;
     int slot[kLanes], count = 0;
     bool done[kLanes] = {};
@@ -280,7 +281,7 @@ private:
   bool enterBox(const Ray& ray, std::size_t i, LaneState& l) const {
     double t0, t1;
     if (!intersectBox(box_, ray.r, ray.w, t0, t1) || t1 <= 0.0) return false;
-    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_, {}, false};
+    l = LaneState{{ray.r, ray.w, ray.opl}, 0, i, h_ * ts_.stepScale(ray.w), {}, false};
     if (t0 > 0.0) {
       l.y.r += t0 * ray.w;
       l.y.opl += nAmb_ * t0;
@@ -403,7 +404,9 @@ private:
   double alignedStep(const Vec3& r, const Vec3& dir, double h, const Vec3& knotInv) const {
     int a = 0;
     for (int k = 1; k < 3; ++k)
-      if (std::fabs(dir[k]) > std::fabs(dir[a])) a = k;
+      if (ts_.anisotropic() ? std::fabs(dir[k]) * knotInv[k] > std::fabs(dir[a]) * knotInv[a]
+                            : std::fabs(dir[k]) > std::fabs(dir[a]))
+        a = k;                                          // the axis whose knots it crosses fastest
     const double rate = std::fabs(dir[a]) * knotInv[a]; // knots per metre along the ray
     const double reach = h * rate * (1 + 1e-3);         // a slightly tilted ray keeps whole grains
     double grain = powerOfTwoBelow(h * knotInv[a] * (1 + 1e-9)); // the largest within h
@@ -434,14 +437,15 @@ private:
     if constexpr (HasQuietRegions<M>::value)
       if (crossQuiet(l, dir) || handOff(l)) return true;
     double hl = l.h;
+    const double scale = ts_.stepScale(dir); // stepSize in cells along dir
     if constexpr (HasStepBounds<M>::value)
       if (bounded_) // never below what the cap of stepSize would give
-        hl = std::max(medium_.boundedStep(l.y.r, dir, hl, level_), std::min(hl, h_));
+        hl = std::max(medium_.boundedStep(l.y.r, dir, hl, level_), std::min(hl, h_ * scale));
     bool aligned = hl < l.h;
     if constexpr (HasLevelKnots<M>::value) {
       if (adaptive_) { // the level's cap and knots; cut by either, l.h may grow
         const int level = medium_.stepLevel(l.y.r, dir, hl);
-        hl = alignedStep(l.y.r, dir, std::min(hl, levelCap_[std::size_t(level)]),
+        hl = alignedStep(l.y.r, dir, std::min(hl, levelCap_[std::size_t(level)] * scale),
                          levelKnotInv_[std::size_t(level)]);
         aligned = hl < l.h;
       }
@@ -461,6 +465,7 @@ private:
       round.ys[round.count] = l.y;
       round.hs[round.count] = hl;
       round.aligned[round.count] = aligned;
+      round.scale[round.count] = scale;
       round.samples.start[round.count] = l.at;
       round.samples.have[round.count] = l.have;
       round.slot[round.count++] = a;
@@ -493,10 +498,11 @@ private:
           ++l.steps;
           continue;
         }
+        const double cap = hCap_ * round.scale[c];
         if (hs >= l.h)
-          l.h = std::min(hCap_, hs * std::min(2.0, std::max(1.0, factor)));
+          l.h = std::min(cap, hs * std::min(2.0, std::max(1.0, factor)));
         else if (round.aligned[c]) // cut by a knot plane or a bound: may grow, never shrink
-          l.h = std::min(hCap_, std::max(l.h, hs * std::min(2.0, factor)));
+          l.h = std::min(cap, std::max(l.h, hs * std::min(2.0, factor)));
       }
       const RayStatus st = accept(l, next[c], false);
       l.at = round.samples.end[c], l.have = adaptive_;

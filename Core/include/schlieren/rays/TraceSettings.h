@@ -1,5 +1,8 @@
 #pragma once
 // How rays are traced: the ray equation's form, the scheme and the steps.
+#include "schlieren/support/Vec3.h"
+
+#include <cmath>
 #include <cstdint>
 
 namespace schlieren {
@@ -28,9 +31,24 @@ struct TraceSettings {
   // bounds allow it; stepSize stays the first step and the one every bound
   // allows. 0: stepSize caps every step.
   double longestStep = 0;
+  // Cells thinner along some axes: each axis's spacing in units of the one
+  // stepSize and longestStep are counted in (positive, finite). A ray along
+  // unit d then steps stepScale(d) times as far: as many cells of the axis it
+  // crosses fastest. Zeros (the default): the same steps along every direction.
+  Vec3 cellScale{0, 0, 0};
+  bool anisotropic() const { return cellScale.x != 0 || cellScale.y != 0 || cellScale.z != 0; }
+  // 1 / max_a(|d_a| / cellScale_a); exactly 1 without cellScale.
+  double stepScale(const Vec3& d) const {
+    if (!anisotropic()) return 1.0;
+    const double rate =
+        std::fmax(std::fabs(d.x) / cellScale.x,
+                  std::fmax(std::fabs(d.y) / cellScale.y, std::fabs(d.z) / cellScale.z));
+    return 1.0 / rate;
+  }
   // Throws InvalidInput for a non-positive or non-finite step, zero maxSteps, a
   // longest step that is neither 0 nor finite and at least stepSize, or a
-  // tolerance with a scheme it does not support.
+  // tolerance with a scheme it does not support, or a cellScale that is
+  // neither zeros nor positive and finite.
   void validate() const;
 };
 
