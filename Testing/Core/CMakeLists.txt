@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(schlieren_core_tests
+  AnisotropicStepsTest.cpp
   BeamMeshTest.cpp
   BeamRefinementTest.cpp
   BosTest.cpp

@@ -91,19 +91,35 @@ TEST(RenderBudget, ThinPixelsAreEstimatedAndRefused) {
                    {"ImageResolution", "1 x 4000", "BeamSubdivision", "GB", "thin pixels"});
 }
 
-// Cells of 1e-4 x 1 x 1 m seen along z: the step follows the smallest spacing.
-TEST(RenderBudget, AnisotropicCellsExceedTheStepBudget) {
-  const Slab slab(1, 64, 64);
+// Cells of 2e-4 x 1 x 1 m (cellScale as renderScene sets it): the step
+// follows the spacing along the view, so the view along z is cheap; along
+// x, 64 m deep in cells of 2e-4 m, is not.
+TEST(RenderBudget, StepsAlongTheThinAxisExceedTheStepBudget) {
+  const Slab slab(64, 64, 64);
   ShadowgraphConfig c = config(128, 128, 2e-4);
-  c.axis = 0; // along x: 0.0064 m deep, 5 steps per ray, fine
-  EXPECT_LT(estimateWork(c, {-32, -32, 32, 32}, slab.bounds(), 1).steps(), c.maxRaySteps);
-  c.axis = 2; // along z: 64 m at 2e-4 m, 3.2e5 steps per ray
-  const RenderWork w = estimateWork(c, {-0.5, -32, 0.5, 32}, slab.bounds(), 1);
-  EXPECT_EQ(w.stepsPerRay, 320000);
-  EXPECT_GT(w.steps(), c.maxRaySteps);
+  c.trace.cellScale = {1, 5000, 5000};
+  c.axis = 2; // along z: 64 m in steps of 1 m
+  const RenderWork w = estimateWork(c, {-32, -32, 32, 32}, slab.bounds(), 1);
+  EXPECT_EQ(w.step, 1.0);
+  EXPECT_EQ(w.stepsPerRay, 64);
+  EXPECT_LT(w.steps(), c.maxRaySteps);
+  const ShadowgraphImage img = renderShadowgraph(slab, c);
+  ASSERT_EQ(img.irradiance.size(), 128u * 128u);
+  EXPECT_GT(img.vertexRays.exited, 0u);
+  EXPECT_LE(img.vertexRays.steps, 65 * img.vertexRays.exited);
+  for (double e : img.irradiance) // uniform n: the undisturbed light
+    EXPECT_NEAR(e, 1.0, 1e-9);
+  c.axis = 0; // along x: 3.2e5 steps per ray
+  const RenderWork x = estimateWork(c, {-32, -32, 32, 32}, slab.bounds(), 1);
+  EXPECT_EQ(x.stepsPerRay, 320000);
+  EXPECT_GT(x.steps(), c.maxRaySteps);
   expectThrowsWith([&] { renderShadowgraph(slab, c); },
                    {"ray steps", "budget", "ImageResolution", "BeamSubdivision", "SourceSamples",
-                    "StepSize", "anisotropic", "320000 steps"});
+                    "StepSize", "cell spacing along the view", "320000 steps"});
+  // Without cellScale every view steps in the smallest spacing.
+  c.trace.cellScale = {0, 0, 0};
+  c.axis = 2;
+  EXPECT_EQ(estimateWork(c, {-32, -32, 32, 32}, slab.bounds(), 1).stepsPerRay, 320000);
 }
 
 // The sampled source multiplies the work by its directions.
