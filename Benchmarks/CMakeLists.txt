@@ -63,3 +63,7 @@ target_include_directories(schlieren_zoom_launch PRIVATE "${PROJECT_SOURCE_DIR}/
 add_executable(schlieren_levels_benchmark LevelsAmr.cpp)
 target_link_libraries(schlieren_levels_benchmark PRIVATE schlieren::core schlieren_warnings)
 target_include_directories(schlieren_levels_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
+
+# Steps in cells along the ray on anisotropic cells against the smallest spacing.
+add_executable(schlieren_anisotropic_steps AnisotropicSteps.cpp)
+target_link_libraries(schlieren_anisotropic_steps PRIVATE schlieren::core schlieren_warnings)

@@ -40,8 +40,9 @@
  * LengthScale (metres per dataset unit) on the way in and divided by it on the
  * way out, so the outputs lie in dataset units. ScreenDistance and Wavelength
  * are in metres, GladstoneDaleCoefficient in m^3/kg, density in kg/m^3.
- * StepSize is in cells: the ray step is StepSize * (smallest spacing) *
- * LengthScale metres. The schlieren bench's lengths (FocalLength, SourceSize,
+ * StepSize is in cells along the ray: on a uniform grid of spacings h_a a
+ * ray of direction d steps StepSize / max_a(|d_a| / h_a) * LengthScale metres
+ * (cells of the axis it crosses fastest). The schlieren bench's lengths (FocalLength, SourceSize,
  * stop diameters, lens geometry) are in metres; KnifeEdgeAngle in degrees.
  *
  * Schlieren. After the volume the light meets a schlieren head of focal length
