@@ -22,10 +22,11 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkIOXML import vtkXMLUniformGridAMRWriter
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rank_checks import against_one_rank, stops_with_its_message  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -104,14 +105,7 @@ line = "pulse: grids per rank %s, mean %.6f min %.4f max %.4f" % (
 if levels is None or int(levels[0]) != 2:
     problems.append("the film has no AMRLevels of 2 (%s): not the levels route" % levels)
 if mode == "compare":
-    ref = np.load(REFERENCE)
-    difference = float(np.max(np.abs(film - ref)))
-    off = int(np.count_nonzero(film != ref))
-    line += ", largest difference from 1 rank %.3g (%d of %d pixels differ)" % (
-        difference, off, film.size)
-    if difference != 0:
-        problems.append("the %d-rank film differs from the 1-rank film by %g in %d pixels"
-                        % (ranks, difference, off))
+    line += against_one_rank(film, np.load(REFERENCE), ranks, problems)
     if sum(1 for h in held if h > 0) < 2:
         problems.append("the blocks are not spread (grids per rank %s)" % held)
     if gather is None or gather.size != 2 * ranks:
@@ -133,27 +127,11 @@ else:
     # A NaN density near the pulse's peak (level 1 block 1 alone, on a rank
     # other than 0 when the blocks are spread): every
     # rank stops with the message, every film empty.
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(caller, event, message):
-        errors.append(str(message))
-
     print("(errors about a density that is not a number are expected next)")
     bad = SchlierenImage(Input=pulse(RHO + ' + 1e-9*sqrt(0.3 - "Gaussian-Pulse")'))
     bad.Density = ["CELLS", "rho"]
     bad.ImageResolution = [16, 16]
-    tag = bad.GetClientSideObject().AddObserver("ErrorEvent", on_error)
-    bad.UpdatePipeline()
-    bad.GetClientSideObject().RemoveObserver(tag)
-    mine = bad.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
-    said = " ".join(errors)
-    named = "rho" in said and "level" in said
-    print("rank %d: %d error(s), film points %d, density named: %s" % (rank, len(errors), mine,
-                                                                      named))
-    if not named or mine != 0:
-        problems.append("rank %d: the NaN density did not stop it with its message (%r)"
-                        % (rank, said[:300]))
+    stops_with_its_message(bad, rank, problems, ["rho", "level"])
 if problems:
     raise RuntimeError("; ".join(problems))
 print("the film on %d rank(s) is the 1-rank film" % ranks if mode == "compare"

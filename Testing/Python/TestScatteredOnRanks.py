@@ -21,12 +21,11 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import solver_samples as samples  # noqa: E402
+from rank_checks import against_one_rank, stops_with_its_message  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -129,13 +128,7 @@ for name in CASES:
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode == "compare":
         ref = np.load(os.path.join(work, "scattered_reference.npz"))[name]
-        difference = float(np.max(np.abs(film - ref)))
-        off = int(np.count_nonzero(film != ref))
-        line += ", largest difference from 1 rank %.3g (%d of %d pixels differ, RMS %.2g)" % (
-            difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
-        if difference != 0:
-            problems.append("%s: the %d-rank film differs from the 1-rank film by %g in %d pixels"
-                            % (name, ranks, difference, off))
+        line += against_one_rank(film, ref, ranks, problems, name)
         if sent.shape[0] != ranks:
             problems.append("%s: ScatteredGather has %d rows for %d ranks"
                             % (name, sent.shape[0], ranks))
@@ -157,29 +150,12 @@ if mode == "write":
 else:
     # A NaN density at the points x > 13 (on whichever ranks hold them):
     # every rank stops with the message, every film empty.
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(caller, event, message):
-        errors.append(str(message))
-
     print("(errors about a density that is not a number are expected next)")
     bad = RedistributeDataSet(Input=wavelet(RHO + "+1e-9*sqrt(13-coordsX)"))
     img = SchlierenImage(Input=bad)
     img.Density = ["POINTS", "rho"]
     img.ImageResolution = [16, 16]
-    tag = img.GetClientSideObject().AddObserver("ErrorEvent", on_error)
-    img.UpdatePipeline()
-    img.GetClientSideObject().RemoveObserver(tag)
-    mine = img.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
-    said = " ".join(errors)
-    named = "rho" in said
-    flags = vtkMultiProcessController.GetGlobalController()
-    print("rank %d: %d error(s), film points %d, density named: %s" % (rank, len(errors), mine,
-                                                                      named))
-    if not named or mine != 0:
-        problems.append("rank %d: the NaN density did not stop it with its message (%r)"
-                        % (rank, said[:300]))
+    stops_with_its_message(img, rank, problems, ["rho"])
 if problems:
     raise RuntimeError("; ".join(problems))
 print("every film on %d rank(s) is the 1-rank film" % ranks if mode == "compare"

@@ -29,10 +29,11 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rank_checks import against_one_rank, errors_of  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -154,19 +155,11 @@ if mode == "write":
 
 def refusal(volume):
     """The errors of a render of `volume` on rank 0, and its film's size."""
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(caller, event, message):
-        errors.append(str(message))
-
     reader = XMLPartitionedImageDataReader(FileName=[volume])
     img = SchlierenImage(Input=reader)
     img.Density = ["POINTS", "rho"]
     img.ImageResolution = [16, 16]
-    tag = img.GetClientSideObject().AddObserver("ErrorEvent", on_error)
-    img.UpdatePipeline()
-    img.GetClientSideObject().RemoveObserver(tag)
+    errors = errors_of(img)
     points = servermanager.Fetch(img, 0).GetNumberOfPoints()
     Delete(img)
     Delete(reader)
@@ -180,16 +173,10 @@ for name, (volume, settings) in CASES.items():
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode != "write":
         ref = np.load(os.path.join(work, "distributed_reference.npz"))[name]
-        difference = float(np.max(np.abs(film - ref)))
-        off = int(np.count_nonzero(film != ref))
-        line += ", largest difference from 1 rank %.3g (%d of %d pixels differ, RMS %.2g)" % (
-            difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
         # Bitwise: each piece's spline coefficients are the whole volume's
         # floats (the prefilter's direct form reaches 13 samples, inside the
         # ghost layers), so every step, refinement decision and pixel is too.
-        if difference != 0:
-            problems.append("%s: the %d-rank film differs from the 1-rank film by %g in %d pixels"
-                            % (name, ranks, difference, off))
+        line += against_one_rank(film, ref, ranks, problems, name)
         if rows.shape[0] != ranks:
             problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
         else:

@@ -1,0 +1,47 @@
+"""What the MPI tests check alike: a film against the 1-rank film, to the
+bit, and a render's errors as this rank sees them."""
+
+import numpy as np
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+
+
+def against_one_rank(film, ref, ranks, problems, name=None):
+    """The film's difference from the 1-rank film `ref`, as text for the
+    test's line; a problem unless the two are the same bits."""
+    difference = float(np.max(np.abs(film - ref)))
+    off = int(np.count_nonzero(film != ref))
+    if difference != 0:
+        problems.append("%sthe %d-rank film differs from the 1-rank film by %g in %d pixels"
+                        % (name + ": " if name else "", ranks, difference, off))
+    return ", largest difference from 1 rank %.3g (%d of %d pixels differ, RMS %.2g)" % (
+        difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
+
+
+def errors_of(img):
+    """Updates `img` (a SchlierenImage proxy) and returns the errors it
+    raised on this rank."""
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        errors.append(str(message))
+
+    tag = img.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    img.UpdatePipeline()
+    img.GetClientSideObject().RemoveObserver(tag)
+    return errors
+
+
+def stops_with_its_message(img, rank, problems, words):
+    """A render of a faulty density: on this rank it must raise an error
+    holding every one of `words` and leave the film empty."""
+    errors = errors_of(img)
+    mine = img.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
+    said = " ".join(errors)
+    named = all(w in said for w in words)
+    print("rank %d: %d error(s), film points %d, density named: %s" % (rank, len(errors), mine,
+                                                                      named))
+    if not named or mine != 0:
+        problems.append("rank %d: the NaN density did not stop it with its message (%r)"
+                        % (rank, said[:300]))
