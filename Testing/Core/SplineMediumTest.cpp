@@ -18,19 +18,9 @@
 using namespace schlieren;
 using schlieren::testing::expectThrowsWith;
 using schlieren::testing::sampleOn;
+using schlieren::testing::unitCubeBump;
 
 namespace {
-
-// n = 1 + A exp(-|r - c|^2 / (2 s^2)) in the unit cube; negligible at the faces so
-// the mirror boundary does not matter.
-GaussianBumpMedium unitCubeBump() {
-  GaussianBumpMedium bump;
-  bump.A = 0.01;
-  bump.s = 0.1;
-  bump.c = {0.5, 0.5, 0.5};
-  bump.box = {{0, 0, 0}, {1, 1, 1}};
-  return bump;
-}
 
 UniformGrid unitCubeGrid(int M, Centering centering) {
   UniformGrid g;

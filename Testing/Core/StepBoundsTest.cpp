@@ -17,6 +17,7 @@
 
 using namespace schlieren;
 using schlieren::testing::sampleOn;
+using schlieren::testing::unitCubeBump;
 using schlierentest::largestTurnError;
 
 namespace {
@@ -96,16 +97,6 @@ TEST(StepBounds, AThinShellIsNeverSteppedOver) {
 }
 
 namespace {
-
-// n = 1 + 0.01 exp(-|r - c|^2 / (2 0.1^2)) in the unit cube (SplineMediumTest's).
-GaussianBumpMedium unitCubeBump() {
-  GaussianBumpMedium bump;
-  bump.A = 0.01;
-  bump.s = 0.1;
-  bump.c = {0.5, 0.5, 0.5};
-  bump.box = {{0, 0, 0}, {1, 1, 1}};
-  return bump;
-}
 
 // The largest exit-direction error against the analytic bump, over rays
 // along +z, and the steps taken, at `longestCells` (0: 1-cell steps at most).

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the core tests.
+#include "schlieren/medium/AnalyticMedia.h"
 #include "schlieren/medium/Grid.h"
 #include "schlieren/rays/TraceBatch.h"
 #include "schlieren/support/Error.h"
@@ -81,6 +82,17 @@ inline RayDifference worstDifference(const RayBatch& a, const RayBatch& b) {
     d.opticalPath = std::max(d.opticalPath, std::fabs(ra.opl - rb.opl));
   }
   return d;
+}
+
+// n = 1 + 0.01 exp(-|r - c|^2 / (2 0.1^2)) in the unit cube, c its centre:
+// negligible at the faces, so the mirror boundary does not matter.
+inline GaussianBumpMedium unitCubeBump() {
+  GaussianBumpMedium bump;
+  bump.A = 0.01;
+  bump.s = 0.1;
+  bump.c = {0.5, 0.5, 0.5};
+  bump.box = {{0, 0, 0}, {1, 1, 1}};
+  return bump;
 }
 
 } // namespace schlieren::testing
