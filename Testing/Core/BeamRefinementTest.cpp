@@ -141,6 +141,40 @@ TEST(BeamRefinement, RefinedMeshTilesTheApertureExactly) {
   EXPECT_NEAR(rim, 3.4, 1e-12);
 }
 
+// The beams across each edge that the refiner keeps through its bisections
+// are those a fresh count of the mesh's edges finds, after every round.
+TEST(BeamRefinement, NeighboursAreTheBeamsAcrossEachEdge) {
+  BeamMesh mesh = makeBeamMesh(0, 0, 1, 0.7, 0.1);
+  BeamRefiner refiner(mesh);
+  std::vector<char> marked;
+  std::size_t checked = 0;
+  for (int round = 0; round <= 6; ++round) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edges;
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        edges[std::minmax(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3])].push_back(t);
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto across = refiner.neighbours(t);
+      for (int k = 0; k < 3; ++k) {
+        const auto& on =
+            edges.at(std::minmax(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]));
+        ASSERT_LE(on.size(), 2u);
+        const std::uint32_t other =
+            on.size() < 2 ? BeamRefiner::kNone : (on[0] == t ? on[1] : on[0]);
+        ASSERT_EQ(across[std::size_t(k)], other) << "round " << round << " beam " << t;
+        ++checked;
+      }
+    }
+    std::vector<double> error(mesh.triangles.size(), 0.0);
+    for (std::size_t t = std::size_t(round); t < error.size(); t += 3 + std::size_t(round))
+      error[t] = 1.0;
+    markBeams(error, refiner, 0.5, 4, error.size(), marked);
+    refiner.refine(marked);
+  }
+  EXPECT_GT(refiner.maxLevel(), 2);
+  EXPECT_GT(checked, 3000u);
+}
+
 TEST(BeamRefinement, RefinedMeshLeavesNoCrackOnTheFilm) {
   // Through a smooth non-affine map, each beam deposited with its own landed
   // area covers every pixel inside the landed aperture exactly once: a crack

@@ -22,11 +22,26 @@ void BeamRefinementSettings::validate() const {
 }
 
 BeamRefiner::BeamRefiner(BeamMesh& mesh, ProgressObserver* progress) : mesh_(&mesh) {
-  const std::size_t nt = mesh.triangles.size();
+  const std::size_t nt = mesh.triangles.size(), nv = mesh.u.size();
   depth_.assign(nt, 0);
   target_.assign(nt, 0);
-  onEdge_.reserve(2 * nt);
   edge_.assign(nt, 0);
+  across_.assign(nt, {kNone, kNone, kNone});
+  // The beams at each vertex, in beam order (a counting sort): an edge's
+  // other beam is the one at its first vertex that also holds its second.
+  std::vector<std::size_t> first(nv + 1, 0);
+  for (const auto& q : mesh.triangles)
+    for (std::uint32_t a : q)
+      ++first[a + 1];
+  for (std::size_t i = 0; i < nv; ++i)
+    first[i + 1] += first[i];
+  std::vector<std::uint32_t> at(3 * nt);
+  {
+    std::vector<std::size_t> next(first.begin(), first.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (std::uint32_t a : mesh.triangles[t])
+        at[next[a]++] = std::uint32_t(t);
+  }
   // Each beam's refinement edge: the lattice's row edge, which the beam
   // across it shares as its own (a compatible labelling, so closure never
   // bisects a beam finer than the one it serves); else the longest. The
@@ -41,26 +56,16 @@ BeamRefiner::BeamRefiner(BeamMesh& mesh, ProgressObserver* progress) : mesh_(&me
     for (int e = 0; e < 3 && k < 0; ++e)
       if (mesh.v[q[e]] == mesh.v[q[(e + 1) % 3]]) k = e;
     edge_[t] = std::uint8_t(k < 0 ? longestEdge(std::uint32_t(t)) : std::uint32_t(k));
-    link(std::uint32_t(t));
-  }
-}
-
-void BeamRefiner::link(std::uint32_t t) {
-  const auto& q = mesh_->triangles[t];
-  for (int k = 0; k < 3; ++k) {
-    auto it = onEdge_.try_emplace(key(q[k], q[(k + 1) % 3]), std::array{kNone, kNone}).first;
-    (it->second[0] == kNone ? it->second[0] : it->second[1]) = t;
-  }
-}
-
-void BeamRefiner::unlink(std::uint32_t t) {
-  const auto& q = mesh_->triangles[t];
-  for (int k = 0; k < 3; ++k) {
-    auto it = onEdge_.find(key(q[k], q[(k + 1) % 3]));
-    auto& s = it->second;
-    if (s[0] == t) s[0] = s[1];
-    s[1] = kNone;
-    if (s[0] == kNone) onEdge_.erase(it);
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::uint32_t a = q[e], b = q[(e + 1) % 3];
+      for (std::size_t i = first[a]; i < first[a + 1]; ++i) {
+        const auto& o = mesh.triangles[at[i]];
+        if (at[i] != t && (o[0] == b || o[1] == b || o[2] == b)) {
+          across_[t][e] = at[i];
+          break;
+        }
+      }
+    }
   }
 }
 
@@ -87,10 +92,7 @@ std::array<std::uint32_t, 3> BeamRefiner::ordered(std::uint32_t t) const {
 }
 
 std::uint32_t BeamRefiner::across(std::uint32_t t) const {
-  const auto q = ordered(t);
-  const auto it = onEdge_.find(key(q[0], q[1]));
-  if (it == onEdge_.end()) return kNone;
-  return it->second[0] == t ? it->second[1] : it->second[0];
+  return across_[t][edge_[t]];
 }
 
 // Newest-vertex bisection of beam (a, b, c) across its refinement edge (a, b)
@@ -112,25 +114,43 @@ void BeamRefiner::bisect(std::uint32_t t, std::vector<std::uint32_t>& work) {
   const std::uint32_t mid = std::uint32_t(m.u.size());
   m.u.push_back(0.5 * (m.u[q[0]] + m.u[q[1]]));
   m.v.push_back(0.5 * (m.v[q[0]] + m.v[q[1]]));
-  for (std::uint32_t s : {t, n}) {
+  std::uint32_t seconds[2] = {kNone, kNone};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::uint32_t s = i == 0 ? t : n;
     if (s == kNone) continue;
     const auto p = ordered(s);
-    unlink(s);
+    const std::size_t k = edge_[s];
+    const std::uint32_t beyond12 = across_[s][(k + 1) % 3]; // across (p1, p2)
+    const std::uint32_t beyond20 = across_[s][(k + 2) % 3]; // across (p2, p0)
     const std::uint32_t second = std::uint32_t(m.triangles.size());
+    seconds[i] = second;
     changed_.push_back(s);
     changed_.push_back(second);
     m.triangles[s] = {p[2], p[0], mid};
     m.triangles.push_back({p[1], p[2], mid});
+    // The children's edges from their first vertex; those along the bisected
+    // edge meet the other beam's children below.
+    across_[s] = {beyond20, kNone, second};
+    across_.push_back({beyond12, s, kNone});
+    if (beyond12 != kNone)
+      for (std::uint32_t& o : across_[beyond12])
+        if (o == s) o = second;
     const std::uint8_t depth = std::uint8_t(depth_[s] + 1), target = target_[s];
     depth_[s] = depth;
     depth_.push_back(depth);
     target_.push_back(target);
     edge_[s] = 0;
     edge_.push_back(0);
-    link(s);
-    link(second);
     work.push_back(second);
     work.push_back(s);
+  }
+  if (n != kNone) {
+    // t's (c, a, mid) meets n's (a, c', mid) along (a, mid), t's (b, c, mid)
+    // n's (c', b, mid) along (mid, b).
+    across_[t][1] = seconds[1];
+    across_[seconds[1]][2] = t;
+    across_[seconds[0]][2] = n;
+    across_[n][1] = seconds[0];
   }
 }
 
@@ -180,17 +200,6 @@ int BeamRefiner::maxLevel() const {
 
 int BeamRefiner::maxDepth() const {
   return depth_.empty() ? 0 : *std::max_element(depth_.begin(), depth_.end());
-}
-
-std::array<std::uint32_t, 3> BeamRefiner::neighbours(std::size_t t) const {
-  const auto& q = mesh_->triangles[t];
-  std::array<std::uint32_t, 3> n{kNone, kNone, kNone};
-  for (int k = 0; k < 3; ++k) {
-    const auto it = onEdge_.find(key(q[k], q[(k + 1) % 3]));
-    if (it == onEdge_.end()) continue;
-    n[k] = it->second[0] == t ? it->second[1] : it->second[0];
-  }
-  return n;
 }
 
 namespace {

@@ -9,14 +9,14 @@
 #include "schlieren/beams/BeamRefinementSettings.h"
 #include "schlieren/support/Point2.h"
 
+#include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace schlieren {
 
 // The beam mesh with what bisection needs: each beam's depth (bisections
-// since the initial mesh) and the beams on each edge (so closure finds the
+// since the initial mesh), the beams across its edges (so closure finds the
 // neighbour, and an edge's midpoint, its new ray, is made once), and each
 // beam's refinement edge.
 class BeamRefiner {
@@ -47,14 +47,9 @@ public:
   int maxLevel() const;
   // The beams across edges (q0, q1), (q1, q2), (q2, q0) of beam t (edge k
   // runs from q[k] to q[k+1]), kNone on the aperture's rim.
-  std::array<std::uint32_t, 3> neighbours(std::size_t t) const;
+  std::array<std::uint32_t, 3> neighbours(std::size_t t) const { return across_[t]; }
 
 private:
-  static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
-    return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
-  }
-  void link(std::uint32_t t);
-  void unlink(std::uint32_t t);
   std::uint32_t longestEdge(std::uint32_t t) const; // 0, 1, 2: edge (q[k], q[k+1])
   std::uint32_t across(std::uint32_t t) const;      // the beam across t's refinement edge
   std::array<std::uint32_t, 3> ordered(std::uint32_t t) const; // from the refinement edge
@@ -62,8 +57,8 @@ private:
 
   BeamMesh* mesh_;
   std::vector<std::uint8_t> depth_, target_, edge_;
-  std::vector<std::uint32_t> changed_; // beams bisected or made (may repeat)
-  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> onEdge_; // edge -> beams
+  std::vector<std::uint32_t> changed_;               // beams bisected or made (may repeat)
+  std::vector<std::array<std::uint32_t, 3>> across_; // per beam, as neighbours()
   bool complete_ = true;
 };
 

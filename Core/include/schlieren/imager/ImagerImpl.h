@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <new>
 #include <sstream>
 #include <string>
@@ -236,14 +237,14 @@ struct Budget {
 template <class M>
 bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                 const Vec3& dir, ProgressObserver* progress, BatchStats& stats, RayBatch& rays,
-                std::size_t first = 0) {
+                std::size_t first = 0, std::size_t last = SIZE_MAX) {
   const BeamMesh& mesh = plan.mesh;
   // The rays of a large mesh take a while to set up: polled every kCheck.
   if (progress && !progress->report(0.0)) {
     stats.cancelled = true;
     return false;
   }
-  const std::size_t n = mesh.vertexCount();
+  const std::size_t n = std::min(last, mesh.vertexCount());
   constexpr std::size_t kCheck = std::size_t(1) << 16;
   rays.resize(n - first);
   for (std::size_t i = first; i < n; ++i) {
@@ -314,16 +315,39 @@ bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserve
   return true;
 }
 
+// Vertices traced at a time: one chunk's exit rays are held (in cache, and
+// no fresh memory for each trace of a large mesh).
+inline constexpr std::size_t kVertexChunk = std::size_t(1) << 16;
+
 // Traces the beam mesh's vertices from `first` on (the earlier ones are in
-// `out`), all launched along `dir`; returns false if cancelled.
+// `out`), all launched along `dir`, in chunks (whole through a collective
+// trace); returns false if cancelled.
 // `classify(ray, index, result)` sets fate, film and cutoff points.
 template <class M, class Classify>
 bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
                    VertexResult& out, const Classify& classify, std::size_t first = 0) {
+  const std::size_t n = plan.mesh.vertexCount(), count = n > first ? n - first : 0;
+  const std::size_t chunk =
+      CollectiveTrace<M>::value ? std::max<std::size_t>(1, count) : kVertexChunk;
+  out.film.reserve(n);
+  out.cutoff.reserve(n);
+  out.fate.reserve(n);
+  if (out.withMap) out.map.reserve(3 * n);
   RayBatch rays;
-  return traceExits(medium, cfg, plan, dir, progress, stats, rays, first) &&
-         classifyExits(plan, rays, progress, stats, out, classify, first);
+  std::size_t b = first;
+  do {
+    const std::size_t e = std::min(n, b + chunk);
+    ProgressSpan part(progress, count ? double(b - first) / double(count) : 0.0,
+                      count ? double(e - first) / double(count) : 1.0);
+    if (!traceExits(medium, cfg, plan, dir, part.get(), stats, rays, b, e) ||
+        !classifyExits(plan, rays, part.get(), stats, out, classify, b)) {
+      stats.stepLimit += n - e; // the later chunks are left untraced, as a cancelled batch's rest
+      return false;
+    }
+    b = e;
+  } while (b < n);
+  return true;
 }
 
 // 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where

@@ -126,6 +126,8 @@ private:
   mutable PieceTraceStats stats_;
 };
 
+template <class M> struct CollectiveTrace<DistributedMedium<M>> : std::true_type {};
+
 namespace detail {
 
 // Traces a round's rays through this rank's piece, in parallel blocks.

@@ -490,8 +490,10 @@ private:
       if (adaptive_) {
         // Local error per unit length against the budget per unit length; the
         // embedded estimate is O(h^4), the budget O(h): scale by the cube root.
+        // Past a ratio of 11 the factor exceeds 2, the most a step grows:
+        // no cube root is needed (most steps of a smooth field).
         const double allowed = errPerLength_ * hs, e = err[c];
-        const double factor = e > 0 ? 0.9 * std::cbrt(allowed / e) : 2.0;
+        const double factor = e > 0 && allowed < 11.0 * e ? 0.9 * std::cbrt(allowed / e) : 2.0;
         if (e > allowed && hs > hMin_) { // reject: retry shorter (the work still counts)
           l.h = std::max(hMin_, hs * std::max(0.2, factor));
           l.at = round.samples.start[c], l.have = true;

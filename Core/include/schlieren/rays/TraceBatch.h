@@ -6,6 +6,7 @@
 #include "schlieren/support/Progress.h"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace schlieren {
 
@@ -37,6 +38,10 @@ struct BatchStats {
 template <class M>
 BatchStats traceBatch(const M& medium, const TraceSettings& ts, RayBatch& rays,
                       const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr);
+
+// Whether a medium's trace is collective, every rank tracing the batch
+// together (PieceTrace.h): its batches are traced whole, not in chunks.
+template <class M> struct CollectiveTrace : std::false_type {};
 
 void validateRays(const RayBatch& rays);
 BatchStats summarize(const RayBatch& rays, bool cancelled);
