@@ -87,7 +87,7 @@ inline double boundedStep(const double p[3], const double d[3], const Lattice& b
     for (int a = 0; a < 3; ++a) {
       if (std::isinf(cellT[a])) continue;
       const int k = int(std::min(30.0, std::max(0.0, std::floor(double(e[a]) + level))));
-      allowed = std::min(allowed, std::ldexp(cellT[a], k));
+      allowed = std::min(allowed, cellT[a] * double(1u << k)); // exact, as ldexp, and cheaper
     }
     step = std::min(step, std::max(allowed, entered));
     const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
