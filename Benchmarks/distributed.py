@@ -4,22 +4,55 @@
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
 
+    python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
+
 `run` prints the render's wall time and, from the film's PieceTrace field data,
-each rank's rounds, rays handed over, bytes sent and owned cells; /usr/bin/time
-prints each rank's peak resident memory. `baseline` loads the plugin and the
-reader's information only (the memory pvbatch holds before any data).
+each rank's rounds, rays handed over and received, bytes sent and owned cells,
+and from PieceMemory its piece's samples and the piece build's bytes a sample at
+its peak (the memory check's estimate); /usr/bin/time prints each rank's peak
+resident memory. `baseline` loads the plugin and the reader's information only
+(the memory pvbatch holds before any data). `measure` runs both on each rank
+count (default 1 2 4; Open MPI's --oversubscribe) and prints each rank's peak
+and its rise over the baseline of the same rank.
 """
 
 import os
+import re
+import subprocess
 import sys
 import time
+
+plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+
+if mode == "measure":
+    def launch(ranks, what):
+        # Each rank's own /usr/bin/time, named by its rank.
+        wrapped = ('/usr/bin/time -f "rank ${OMPI_COMM_WORLD_RANK:-0} maxrss %M KB" '
+                   'pvbatch --force-offscreen-rendering "$0" "$@"')
+        out = subprocess.run(["mpiexec", "--oversubscribe", "-n", str(ranks), "sh", "-c", wrapped,
+                              os.path.abspath(__file__), plugin, work, "run"] + what,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
+        peaks = {int(r): int(kb) / 1024 for r, kb in re.findall(r"rank (\d+) maxrss (\d+) KB", out)}
+        return peaks, out
+
+    for ranks in [int(a) for a in sys.argv[4:]] or [1, 2, 4]:
+        base, _ = launch(ranks, ["baseline"])
+        peak, out = launch(ranks, [])
+        print("%d rank(s):" % ranks)
+        for line in out.splitlines():
+            if line.startswith(("wall", "rank ")) and "maxrss" not in line:
+                print("  " + line)
+        for r in sorted(peak):
+            print("  rank %d: peak %.0f MB, rise %+.0f MB over the baseline's %.0f MB"
+                  % (r, peak[r], peak[r] - base.get(r, 0), base.get(r, 0)))
+        sys.stdout.flush()
+    sys.exit(0)
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 from vtkmodules.util import numpy_support
 
-plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 volume = os.path.join(work, "volume.pvti")
 LoadPlugin(plugin, remote=True, ns=globals())
 
@@ -65,21 +98,38 @@ if "grid-gradient" in sys.argv[4:]:
     # Built from the whole arrays on one rank too (not by slabs): the memory
     # budget's case.
     img.Gradient = "Finite Difference"
+
+
+def render():
+    start = time.perf_counter()
+    img.UpdatePipeline()
+    wall = time.perf_counter() - start
+    data = servermanager.Fetch(img, 0)
+    stats = data.GetFieldData().GetArray("PieceTrace")
+    print("wall %.2f s" % wall)
+    if stats is not None:
+        rows = numpy_support.vtk_to_numpy(stats).reshape(-1, 5)
+        for r, row in enumerate(rows):
+            # The ray states are all of one size: what a rank receives, in bytes.
+            per_ray = rows[:, 3].sum() / max(1, rows[:, 1].sum())
+            print("rank %d: rounds %d, handed over %d, received %d, bytes sent %d, bytes "
+                  "received %d, owned cells %d"
+                  % (r, row[0], row[1], row[2], row[3], row[2] * per_ray, row[4]))
+    memory = data.GetFieldData().GetArray("PieceMemory")
+    if memory is not None:
+        rows = numpy_support.vtk_to_numpy(memory).reshape(-1, 3)
+        for r, row in enumerate(rows):
+            print("rank %d: piece of %d samples, %d of n held whole, its build %.2f bytes a "
+                  "sample at the peak" % (r, row[0], row[1], row[2]))
+    e = numpy_support.vtk_to_numpy(data.GetPointData().GetArray("Irradiance"))
+    np.save(os.path.join(work, "film_%d.npy" % servermanager.vtkProcessModule.GetProcessModule()
+                         .GetNumberOfLocalPartitions()), e)
+
+
+# The baseline ends as the run does (an early exit would end the other ranks
+# before their /usr/bin/time reports).
 if len(sys.argv) > 4 and sys.argv[4] == "baseline":
     reader.UpdatePipelineInformation()
     print("baseline")
-    sys.exit(0)
-start = time.perf_counter()
-img.UpdatePipeline()
-wall = time.perf_counter() - start
-data = servermanager.Fetch(img, 0)
-stats = data.GetFieldData().GetArray("PieceTrace")
-print("wall %.2f s" % wall)
-if stats is not None:
-    rows = numpy_support.vtk_to_numpy(stats).reshape(-1, 5)
-    for r, row in enumerate(rows):
-        print("rank %d: rounds %d, handed over %d, received %d, bytes sent %d, owned cells %d"
-              % (r, row[0], row[1], row[2], row[3], row[4]))
-e = numpy_support.vtk_to_numpy(data.GetPointData().GetArray("Irradiance"))
-np.save(os.path.join(work, "film_%d.npy" % servermanager.vtkProcessModule.GetProcessModule()
-                     .GetNumberOfLocalPartitions()), e)
+else:
+    render()

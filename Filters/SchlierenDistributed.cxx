@@ -307,35 +307,34 @@ std::vector<schlieren::Box> OwnedBoxes(const Pieces& pieces, const schlieren::Un
   return boxes;
 }
 
-double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<double>& n,
-                         const PieceSamples& s) {
-  // Exact sums: the ranks' parts add up to one rank's sum bit for bit.
-  schlieren::ExactSum sum;
-  double count = 0;
+void BoundarySum::AddSlab(const double* slab, int k, const PieceSamples& s) {
   const std::array<int, 3>& g = s.GlobalDims;
-  for (int k = s.OwnedLo[2]; k < s.OwnedHi[2]; ++k) {
-    for (int j = s.OwnedLo[1]; j < s.OwnedHi[1]; ++j) {
-      for (int i = s.OwnedLo[0]; i < s.OwnedHi[0]; ++i) {
-        if (!(i == 0 || j == 0 || k == 0 || i == g[0] - 1 || j == g[1] - 1 || k == g[2] - 1)) {
-          continue;
-        }
-        const std::size_t q =
-            (std::size_t(k - s.Offset[2]) * std::size_t(s.Dims[1]) + std::size_t(j - s.Offset[1])) *
-                std::size_t(s.Dims[0]) +
-            std::size_t(i - s.Offset[0]);
-        sum.add(n[q]);
-        count += 1;
+  const int gk = k + s.Offset[2];
+  if (gk < s.OwnedLo[2] || gk >= s.OwnedHi[2]) {
+    return;
+  }
+  const bool kFace = gk == 0 || gk == g[2] - 1;
+  for (int j = s.OwnedLo[1]; j < s.OwnedHi[1]; ++j) {
+    const double* row = slab + std::size_t(j - s.Offset[1]) * std::size_t(s.Dims[0]);
+    const bool jFace = kFace || j == 0 || j == g[1] - 1;
+    for (int i = s.OwnedLo[0]; i < s.OwnedHi[0]; ++i) {
+      if (jFace || i == 0 || i == g[0] - 1) {
+        this->Sum.add(row[i - s.Offset[0]]);
+        this->Count += 1;
       }
     }
   }
+}
+
+double WholeBoundaryMean(schlieren::PieceExchange& exchange, const BoundarySum& mine) {
   constexpr std::size_t parts = schlieren::ExactSum::kParts;
-  std::vector<double> mine(parts + 1);
-  const std::array<double, parts> p = sum.parts();
-  std::copy(p.begin(), p.end(), mine.begin());
-  mine[parts] = count;
-  const std::vector<double> all = exchange.allGather(mine);
+  std::vector<double> send(parts + 1);
+  const std::array<double, parts> p = mine.Sum.parts();
+  std::copy(p.begin(), p.end(), send.begin());
+  send[parts] = mine.Count;
+  const std::vector<double> all = exchange.allGather(send);
   schlieren::ExactSum whole;
-  count = 0;
+  double count = 0;
   for (std::size_t r = 0; r + parts < all.size(); r += parts + 1) {
     whole.add(schlieren::ExactSum::fromParts(all.data() + r));
     count += all[r + parts];

@@ -6,6 +6,7 @@
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/PieceTrace.h"
 #include "schlieren/scene/Scene.h"
+#include "schlieren/support/Summation.h"
 
 #include <array>
 #include <cstdint>
@@ -91,6 +92,7 @@ struct PieceSamples {
   std::array<int, 3> Offset{0, 0, 0};                    // of the piece's first sample
   std::array<int, 3> Dims{0, 0, 0};                      // the piece's samples, ghosts included
   std::array<int, 3> OwnedLo{0, 0, 0}, OwnedHi{0, 0, 0}; // whole-lattice samples owned
+  double samples() const { return double(Dims[0]) * double(Dims[1]) * double(Dims[2]); }
 };
 PieceSamples SamplesOf(const Pieces& pieces, const int extent[6], bool cells);
 
@@ -99,9 +101,18 @@ PieceSamples SamplesOf(const Pieces& pieces, const int extent[6], bool cells);
 std::vector<schlieren::Box> OwnedBoxes(const Pieces& pieces, const schlieren::UniformGrid& grid,
                                        const schlieren::Box& global);
 
+// n summed over the whole lattice's boundary samples that this rank owns,
+// slab by slab of its piece (exactly: the ranks' parts add up to one rank's
+// sum bit for bit, in any order).
+struct BoundarySum {
+  schlieren::ExactSum Sum;
+  double Count = 0;
+  // slab: n over the piece's slab k (its own index, ghosts included).
+  void AddSlab(const double* slab, int k, const PieceSamples& s);
+};
+
 // Collective: the mean of n over the whole lattice's boundary samples.
-double WholeBoundaryMean(schlieren::PieceExchange& exchange, const std::vector<double>& n,
-                         const PieceSamples& s);
+double WholeBoundaryMean(schlieren::PieceExchange& exchange, const BoundarySum& mine);
 
 // Collective: the whole medium's deflection bound along `axis` from the pieces.
 double WholeDeflectionBound(schlieren::PieceExchange& exchange,

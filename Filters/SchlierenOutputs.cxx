@@ -262,9 +262,12 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
   }
 }
 
-void AddPieceStats(const std::vector<double>& stats, vtkImageData* film) {
-  AddFieldArray<vtkDoubleArray>(film, "PieceTrace", stats,
+void AddPieceStats(const std::vector<double>& trace, const std::vector<double>& memory,
+                   vtkImageData* film) {
+  AddFieldArray<vtkDoubleArray>(film, "PieceTrace", trace,
                                 {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells"});
+  AddFieldArray<vtkDoubleArray>(film, "PieceMemory", memory,
+                                {"Samples", "HeldWhole", "BuildBytesPerSample"});
 }
 
 bool RenderReportingErrors(vtkAlgorithm* self, const char* outOfMemory, vtkImageData* film,

@@ -58,8 +58,12 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
                   vtkImageData* map);
 
 // The distributed trace's counts as the film's PieceTrace field data, 5 per
-// rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells).
-void AddPieceStats(const std::vector<double>& stats, vtkImageData* film);
+// rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells),
+// and each rank's piece as PieceMemory, 3 per rank (Samples, ghosts included;
+// HeldWhole, the values of n it held whole, 0 where built slab by slab;
+// BuildBytesPerSample, the memory check's figure for its medium's build).
+void AddPieceStats(const std::vector<double>& trace, const std::vector<double>& memory,
+                   vtkImageData* film);
 
 // Runs `render`, reporting what it throws as the filter's error, once (with
 // `outOfMemory`, what to lower, for std::bad_alloc); true on success, else

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -41,7 +42,13 @@ struct PieceSetup {
   bool BySlabs = false;              // built as one rank builds it (see BuildPieceMedium)
   schlierenvtk::InputGrid Grid;      // this rank's piece and its ghosts
   schlierenvtk::PieceSamples Samples;
-  std::vector<double> N; // n over the piece and its ghosts
+  // n over the piece and its ghosts: slab by slab from its arrays where one
+  // rank builds by slabs, else read whole.
+  std::optional<ArrayInput> Slabs;
+  std::vector<double> N;
+  schlierenvtk::BoundarySum Boundary; // this rank's part of the ambient index
+  double HeldWhole = 0;               // values of n held whole at the build's peak
+  double BuildBytes = 0;              // the memory check's figure for the build
 };
 
 // The whole volume from the input's information, with no samples.
@@ -95,6 +102,8 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
   if (!mine) {
     return;
   }
+  setup.BuildBytes =
+      schlieren::estimatedMediumBytes(scene, wholeGrid, whole, setup.Samples.samples());
   if (arrays.validMask) {
     for (vtkIdType i = 0; i < arrays.validMask->GetNumberOfTuples(); ++i) {
       if (arrays.validMask->GetTuple1(i) == 0) {
@@ -110,6 +119,19 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
   const std::array<int, 3>& o = setup.Samples.Offset;
   setup.Grid.grid.origin = {g.origin.x + o[0] * g.spacing.x, g.origin.y + o[1] * g.spacing.y,
                             g.origin.z + o[2] * g.spacing.z};
+  const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
+  if (setup.BySlabs) {
+    // Every slab read once here, for the checks (bad data stops every rank
+    // before any builds) and the boundary's part; the build reads them again.
+    setup.Slabs.emplace(nullptr, arrays, cells, scene.medium);
+    setup.Slabs->Grid = setup.Grid;
+    std::vector<double> n(slab);
+    for (int k = 0; k < d[2]; ++k) {
+      setup.Slabs->slab(k, n.data(), false);
+      setup.Boundary.AddSlab(n.data(), k, setup.Samples);
+    }
+    return;
+  }
   ArrayInput piece(nullptr, arrays, cells, scene.medium);
   piece.Grid = setup.Grid;
   std::string warning;
@@ -117,37 +139,53 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
   if (!warning.empty()) {
     vtkWarningWithObjectMacro(self, << warning);
   }
+  setup.HeldWhole = double(setup.N.size());
+  for (int k = 0; k < d[2]; ++k) {
+    setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
+  }
 }
 
 // The medium over this rank's piece (an ambient stand-in for an empty one),
-// built as one rank builds it (by slabs where it would), so that the
-// coefficients are the same.
+// built as one rank builds it (by slabs from the arrays where it would), so
+// that the coefficients are the same.
 std::unique_ptr<schlieren::SplineMedium<float>>
 BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambient) {
-  if (setup.N.empty()) {
+  std::unique_ptr<schlieren::SplineMedium<float>> medium;
+  if (setup.Slabs) {
+    ArrayInput& source = *setup.Slabs;
+    medium = std::make_unique<schlieren::SplineMedium<float>>(
+        setup.Grid.grid, [&source](int k, double* out, bool rim) { source.slab(k, out, rim); },
+        ambient);
+    setup.Slabs.reset();
+  } else if (!setup.N.empty()) {
+    medium =
+        schlieren::splineFromSamples(scene, setup.Grid.grid, std::move(setup.N), ambient, false);
+  } else {
     schlieren::UniformGrid none;
     const std::vector<double> n(none.sampleCount(), ambient);
     return std::make_unique<schlieren::SplineMedium<float>>(none, n.data(), n.size(), ambient);
   }
-  auto medium = schlieren::splineFromSamples(scene, setup.Grid.grid, std::move(setup.N), ambient,
-                                             setup.BySlabs);
   // Lookups in the whole volume's index frame: with the whole's coefficients
   // (the prefilter's direct form), the same floats as on one rank.
   medium->placeInWhole(setup.Whole.grid, setup.Samples.Offset);
   return medium;
 }
 
-// Collective: every rank's trace counts and owned cells, in rank order.
+// Collective: every rank's trace counts and owned cells, then its piece's
+// memory (kPieceMemory values), in rank order.
+constexpr std::size_t kPieceTrace = 5, kPieceMemory = 3;
 std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
-                               const schlieren::PieceTraceStats& st,
+                               const schlieren::PieceTraceStats& st, const PieceSetup& setup,
                                const schlierenvtk::Pieces& pieces) {
   const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
   double cells = 1;
   for (int a = 0; a < 3; ++a) {
     cells *= own.empty() ? 0.0 : double(own.hi[a] - own.lo[a]);
   }
-  return exchange.allGather(
-      {double(st.rounds), double(st.handedOff), double(st.received), st.bytesSent, cells});
+  const double samples = cells > 0 ? setup.Samples.samples() : 0.0;
+  return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
+                             st.bytesSent, cells, samples, setup.HeldWhole,
+                             samples > 0 ? setup.BuildBytes / samples : 0.0});
 }
 
 } // namespace
@@ -169,7 +207,7 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
     problem = e.what();
   }
   schlierenvtk::Agree(exchange, problem);
-  const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.N, setup.Samples);
+  const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.Boundary);
   std::unique_ptr<schlieren::SplineMedium<float>> piece;
   try {
     piece = BuildPieceMedium(scene, setup, ambient);
@@ -197,12 +235,19 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(
       medium, scene, setup.Resolved, OptionsFor(self, agreed[1] > 0), &progress);
-  const std::vector<double> stats = PieceStats(exchange, medium.stats(), pieces);
+  const std::vector<double> stats = PieceStats(exchange, medium.stats(), setup, pieces);
   if (out.cancelled || pieces.Rank != 0) {
     return;
   }
   WriteOutputs(scene, out.image, out.layout, setup.Whole, film, map);
-  AddPieceStats(stats, film);
+  std::vector<double> trace, memory;
+  for (std::size_t at = 0; at < stats.size(); at += kPieceTrace + kPieceMemory) {
+    trace.insert(trace.end(), stats.begin() + std::ptrdiff_t(at),
+                 stats.begin() + std::ptrdiff_t(at + kPieceTrace));
+    memory.insert(memory.end(), stats.begin() + std::ptrdiff_t(at + kPieceTrace),
+                  stats.begin() + std::ptrdiff_t(at + kPieceTrace + kPieceMemory));
+  }
+  AddPieceStats(trace, memory, film);
 }
 
 void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,

@@ -139,10 +139,13 @@ def render(volume, settings):
     stats = data.GetFieldData().GetArray("PieceTrace")
     rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, 5) if stats is not None
             else np.zeros((0, 5)))
+    memory = data.GetFieldData().GetArray("PieceMemory")
+    held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
+            else np.zeros((0, 3)))
     Delete(img)
     for proxy in [reader] + ([reader.Input] if isinstance(volume, int) else []):
         Delete(proxy)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held
 
 
 if mode == "write":
@@ -168,7 +171,7 @@ def refusal(volume):
 problems = []
 films = {}
 for name, (volume, settings) in CASES.items():
-    film, rows = render(volume, settings)
+    film, rows, held = render(volume, settings)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode != "write":
@@ -193,6 +196,18 @@ for name, (volume, settings) in CASES.items():
             if (name == "empty_piece" or isinstance(volume, int)) and ranks >= 4 and (
                     rows[:, 4] > 0).all():
                 problems.append("empty_piece: every rank has cells on %d ranks" % ranks)
+        # Each piece built slab by slab from its arrays, as one rank builds:
+        # no n held whole, the float coefficients' 4.4 bytes a sample at the
+        # peak (n read whole as doubles with the density was 20.4).
+        if held.shape[0] != ranks:
+            problems.append("%s: PieceMemory has %d rows for %d ranks" % (name, held.shape[0],
+                                                                          ranks))
+        else:
+            mine = held[:, 0] > 0
+            if not mine.any() or (held[mine, 1] != 0).any() or (held[mine, 2] > 4.4 + 1e-9).any():
+                problems.append("%s: pieces not built slab by slab (samples, held whole, bytes "
+                                "a sample: %s)" % (name, held.tolist()))
+            line += "; piece bytes a sample %s" % "/".join("%.1f" % b for b in held[mine, 2])
     print(line)
 
 print("(errors about a negative density are expected next)")

@@ -17,28 +17,20 @@ namespace schlieren {
 
 namespace {
 
-// Before the copies, what coexists at the peak: the medium as it is built,
-// the render's own buffers and, unless built by slabs, the arrays read as
-// doubles and n. `held` >= 0: the samples of this rank's piece.
+// Before the copies, what coexists at the peak: the medium as it is built
+// and the render's own buffers. `held` >= 0: the samples of this rank's piece.
 void checkSceneMemory(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                       double held, const ShadowgraphConfig& config) {
   const double count = held >= 0 ? held : grid.samples();
-  // A scattered input's lattice holds its fitted values and their flags.
-  const double read = grid.scattered ? count * 9.0
-                      : held < 0 && buildsBySlabs(scene, grid, index)
-                          ? 0.0
-                          : count * 8.0 * index.valuesPerSample();
   const int up = scene.medium.upsampling;
-  const double medium = grid.uniform ? SplineMedium<float>::estimatedBuildBytes(
-                                           count * std::pow(double(up), 3.0), scene.medium.gradient)
-                                     : CurvilinearMedium::estimatedBuildBytes(count);
   std::ostringstream what;
   what << "rendering the " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2] << " "
        << grid.kind
        << (held >= 0 ? " (this rank's piece: " + std::to_string(long(held)) + " samples)" : "")
        << (grid.uniform && up > 1 ? " (upsampled " + std::to_string(up) + " times)" : "") << " at "
        << config.width << " x " << config.height;
-  checkMemory(read + medium + config.estimatedBytes(), what.str());
+  checkMemory(estimatedMediumBytes(scene, grid, index, count) + config.estimatedBytes(),
+              what.str());
 }
 
 RenderOutputs renderUniform(const Scene& scene, const SampleGrid& grid, std::vector<double> n,
@@ -92,6 +84,20 @@ std::vector<std::uint8_t> SceneInput::covered(const UniformGrid&, std::string&) 
 bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput& index) {
   return grid.uniform && scene.medium.upsampling == 1 &&
          scene.medium.gradient == GradientMethod::SplineDerivative && index.bySlabs();
+}
+
+double estimatedMediumBytes(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
+                            double samples) {
+  // A scattered input's lattice holds its fitted values and their flags.
+  const double read = grid.scattered                      ? samples * 9.0
+                      : buildsBySlabs(scene, grid, index) ? 0.0
+                                                          : samples * 8.0 * index.valuesPerSample();
+  const int up = scene.medium.upsampling;
+  const double medium =
+      grid.uniform ? SplineMedium<float>::estimatedBuildBytes(samples * std::pow(double(up), 3.0),
+                                                              scene.medium.gradient)
+                   : CurvilinearMedium::estimatedBuildBytes(samples);
+  return read + medium;
 }
 
 namespace {

@@ -134,6 +134,12 @@ UniformGrid reconstructionLattice(const Box& bounds, double spacing);
 // spline derivative without upsampling, from a source that offers slabs.
 bool buildsBySlabs(const Scene& scene, const SampleGrid& grid, const SceneInput& index);
 
+// Bytes that building the medium of `samples` (the grid's, or the piece's a
+// rank holds) holds at its peak, the render's buffers aside: the arrays read
+// as doubles and n unless built by slabs, and the medium's build.
+double estimatedMediumBytes(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
+                            double samples);
+
 // A uniform grid's spline medium from all its samples of n (freed as it is
 // built); `asSlabs`: built as the slab route builds it, so that a rank's
 // piece and the whole volume round alike.
