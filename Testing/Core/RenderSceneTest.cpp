@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -142,6 +143,28 @@ TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
     EXPECT_EQ(direct.irradiance, out.image.irradiance) << (slabs ? "by slabs" : "whole");
     EXPECT_EQ(out.layout.window, imageLayout(medium->bounds(), r.config).window);
   }
+}
+
+// A rank's piece built by slabs holds no n whole: its memory check counts the
+// float coefficients' build alone (4.4 bytes a sample), as one rank's does.
+TEST(RenderScene, BudgetsAPieceBuiltBySlabsForItsCoefficientsAlone) {
+  const UniformGrid g = bumpGrid();
+  const std::vector<double> n = bumpSamples(g);
+  Scene scene;
+  scene.mode = ImagingMode::Shadowgraph;
+  scene.imageResolution = {24, 20};
+  scene.screenDistance = 0.2;
+  const SampleGrid grid = sampleGrid(g);
+  VectorSource slabs(n, g, true), whole(n, g, false);
+  const double held = 1e8; // a rank's piece, samples
+  EXPECT_DOUBLE_EQ(held * 1.1 * 4, estimatedMediumBytes(scene, grid, slabs, held));
+  EXPECT_DOUBLE_EQ(held * (8.0 * 2.0 + 1.1 * 4), estimatedMediumBytes(scene, grid, whole, held));
+  setenv("SCHLIEREN_MEMORY_BUDGET", "1e9", 1); // 0.44 GB by slabs, 2.04 GB read whole
+  EXPECT_NO_THROW(planScene(scene, grid, slabs, held));
+  expectMentions(errorOf([&] { planScene(scene, grid, whole, held); }),
+                 {"this rank's piece: 100000000 samples", "SCHLIEREN_MEMORY_BUDGET"});
+  unsetenv("SCHLIEREN_MEMORY_BUDGET");
+  EXPECT_EQ(0, slabs.slabReads + slabs.wholeReads + whole.wholeReads);
 }
 
 TEST(RenderScene, RefusesABadSettingBeforeReadingTheSamples) {
