@@ -7,9 +7,9 @@
     python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
 
 `run` prints the render's wall time and, from the film's PieceTrace field data,
-each rank's rounds, rays handed over and received, bytes sent and owned cells,
-and from PieceMemory its piece's samples and the piece build's bytes a sample at
-its peak (the memory check's estimate); /usr/bin/time prints each rank's peak
+each rank's rounds, rays handed over and received, bytes sent and received and
+owned cells, and from PieceMemory its piece's samples, the values of n it held
+whole and its build's bytes a sample at the peak (the memory check's figure); /usr/bin/time prints each rank's peak
 resident memory. `baseline` loads the plugin and the reader's information only
 (the memory pvbatch holds before any data). `measure` runs both on each rank
 count (default 1 2 4; Open MPI's --oversubscribe) and prints each rank's peak
