@@ -146,6 +146,7 @@ TEST(BeamRefinement, RefinedMeshTilesTheApertureExactly) {
 TEST(BeamRefinement, NeighboursAreTheBeamsAcrossEachEdge) {
   BeamMesh mesh = makeBeamMesh(0, 0, 1, 0.7, 0.1);
   BeamRefiner refiner(mesh);
+  ASSERT_TRUE(refiner.fromLattice());
   std::vector<char> marked;
   std::size_t checked = 0;
   for (int round = 0; round <= 6; ++round) {
@@ -173,6 +174,16 @@ TEST(BeamRefinement, NeighboursAreTheBeamsAcrossEachEdge) {
   }
   EXPECT_GT(refiner.maxLevel(), 2);
   EXPECT_GT(checked, 3000u);
+  // The lattice's neighbours, read from its strips, are those a mesh made
+  // otherwise (no lattice) gets from its edges.
+  const BeamMesh lattice = makeBeamMesh(0, 0, 1, 0.7, 0.1);
+  BeamMesh plain = lattice, latticeCopy = lattice;
+  plain.lattice = {};
+  const BeamRefiner fromStrips(latticeCopy), fromEdges(plain);
+  ASSERT_TRUE(fromStrips.fromLattice());
+  ASSERT_FALSE(fromEdges.fromLattice());
+  for (std::size_t t = 0; t < lattice.triangles.size(); ++t)
+    ASSERT_EQ(fromStrips.neighbours(t), fromEdges.neighbours(t)) << t;
 }
 
 TEST(BeamRefinement, RefinedMeshLeavesNoCrackOnTheFilm) {

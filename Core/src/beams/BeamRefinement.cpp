@@ -21,22 +21,78 @@ void BeamRefinementSettings::validate() const {
   if (!s.str().empty()) throw InvalidInput(s.str());
 }
 
+namespace {
+
+// The beams across each edge of an unrefined lattice mesh (layBeamMesh's
+// zipped row pairs), from its structure: along a strip a beam's diagonal
+// edges meet the beams before and after it, and a row edge (v, v + 1) meets
+// the beam on its other side, found by one pass over the strips. False (and
+// `across` left as it was) unless every beam is where the zip puts it.
+bool latticeNeighbours(const BeamMesh& m, std::vector<std::array<std::uint32_t, 3>>& across) {
+  constexpr std::uint32_t none = BeamRefiner::kNone;
+  const BeamLattice& l = m.lattice;
+  const std::size_t nv = m.u.size();
+  if (l.rows < 2 || l.vertices() != nv || m.triangles.size() != (l.rows - 1) * (2 * l.columns + 1))
+    return false;
+  // The beam over (above) and under (below) each row edge (v, v + 1).
+  std::vector<std::uint32_t> over(nv, none), under(nv, none);
+  std::size_t t = 0;
+  for (std::size_t j = 0; j + 1 < l.rows; ++j) {
+    std::uint32_t a = std::uint32_t(l.rowStart(j)), b = std::uint32_t(l.rowStart(j + 1));
+    const std::uint32_t aEnd = b - 1, bEnd = std::uint32_t(l.rowStart(j + 2) - 1);
+    const std::size_t strip = t;
+    while (a < aEnd || b < bEnd) {
+      const auto& q = m.triangles[t];
+      if (q[0] != a) return false;
+      if (q[1] == a + 1 && q[2] == b && a < aEnd)
+        over[a++] = std::uint32_t(t);
+      else if (q[1] == b + 1 && q[2] == b && b < bEnd)
+        under[b++] = std::uint32_t(t);
+      else
+        return false;
+      ++t;
+    }
+    if (t - strip != 2 * l.columns + 1) return false;
+  }
+  // Strips end on the rim: the first beam's edge (b, a) and the last's next.
+  std::size_t stripStart = 0;
+  for (std::size_t j = 0; j + 1 < l.rows; ++j) {
+    const std::size_t end = stripStart + 2 * l.columns + 1;
+    for (t = stripStart; t < end; ++t) {
+      const auto& q = m.triangles[t];
+      const std::uint32_t prev = t > stripStart ? std::uint32_t(t - 1) : none;
+      const std::uint32_t next = t + 1 < end ? std::uint32_t(t + 1) : none;
+      if (q[1] == q[0] + 1) // (a, a + 1, b): its row edge first
+        across[t] = {under[q[0]], next, prev};
+      else // (a, b + 1, b): its row edge second
+        across[t] = {next, over[q[2]], prev};
+    }
+    stripStart = end;
+  }
+  return true;
+}
+
+} // namespace
+
 BeamRefiner::BeamRefiner(BeamMesh& mesh, ProgressObserver* progress) : mesh_(&mesh) {
   const std::size_t nt = mesh.triangles.size(), nv = mesh.u.size();
   depth_.assign(nt, 0);
   target_.assign(nt, 0);
   edge_.assign(nt, 0);
   across_.assign(nt, {kNone, kNone, kNone});
-  // The beams at each vertex, in beam order (a counting sort): an edge's
-  // other beam is the one at its first vertex that also holds its second.
-  std::vector<std::size_t> first(nv + 1, 0);
-  for (const auto& q : mesh.triangles)
-    for (std::uint32_t a : q)
-      ++first[a + 1];
-  for (std::size_t i = 0; i < nv; ++i)
-    first[i + 1] += first[i];
-  std::vector<std::uint32_t> at(3 * nt);
-  {
+  const bool lattice = fromLattice_ = latticeNeighbours(mesh, across_);
+  // Otherwise the beams at each vertex, in beam order (a counting sort): an
+  // edge's other beam is the one at its first vertex that also holds its second.
+  std::vector<std::size_t> first;
+  std::vector<std::uint32_t> at;
+  if (!lattice) {
+    first.assign(nv + 1, 0);
+    for (const auto& q : mesh.triangles)
+      for (std::uint32_t a : q)
+        ++first[a + 1];
+    for (std::size_t i = 0; i < nv; ++i)
+      first[i + 1] += first[i];
+    at.resize(3 * nt);
     std::vector<std::size_t> next(first.begin(), first.end() - 1);
     for (std::size_t t = 0; t < nt; ++t)
       for (std::uint32_t a : mesh.triangles[t])
@@ -56,6 +112,7 @@ BeamRefiner::BeamRefiner(BeamMesh& mesh, ProgressObserver* progress) : mesh_(&me
     for (int e = 0; e < 3 && k < 0; ++e)
       if (mesh.v[q[e]] == mesh.v[q[(e + 1) % 3]]) k = e;
     edge_[t] = std::uint8_t(k < 0 ? longestEdge(std::uint32_t(t)) : std::uint32_t(k));
+    if (lattice) continue;
     for (std::size_t e = 0; e < 3; ++e) {
       const std::uint32_t a = q[e], b = q[(e + 1) % 3];
       for (std::size_t i = first[a]; i < first[a + 1]; ++i) {

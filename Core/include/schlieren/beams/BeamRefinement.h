@@ -27,6 +27,9 @@ public:
   // refiner must not be used.
   explicit BeamRefiner(BeamMesh& mesh, ProgressObserver* progress = nullptr);
   bool complete() const { return complete_; }
+  // Whether the neighbours were read from an unrefined lattice's strips
+  // (else found from the edges' vertices).
+  bool fromLattice() const { return fromLattice_; }
 
   // Bisects each marked beam until its level rises by one, and its
   // neighbours as closure needs (never past that depth). New vertices are
@@ -60,6 +63,7 @@ private:
   std::vector<std::uint32_t> changed_;               // beams bisected or made (may repeat)
   std::vector<std::array<std::uint32_t, 3>> across_; // per beam, as neighbours()
   bool complete_ = true;
+  bool fromLattice_ = false;
 };
 
 // What a render knows of one beam's vertices after their trace.
