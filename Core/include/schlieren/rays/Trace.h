@@ -201,7 +201,10 @@ public:
       advance(lanes, round);
       int kept = 0;
       for (int a = 0; a < active; ++a)
-        if (!round.done[a]) lanes[kept++] = lanes[a];
+        if (!round.done[a]) {
+          if (kept != a) lanes[kept] = lanes[a]; // most rounds finish no lane: no copies
+          ++kept;
+        }
       active = kept;
       refill();
     }
@@ -410,9 +413,11 @@ private:
     const double rate = std::fabs(dir[a]) * knotInv[a]; // knots per metre along the ray
     const double reach = h * rate * (1 + 1e-3);         // a slightly tilted ray keeps whole grains
     double grain = powerOfTwoBelow(h * knotInv[a] * (1 + 1e-9)); // the largest within h
+    // q / grain as q times its reciprocal: the same bits for a power of two.
+    double perGrain = reciprocalOfPowerOfTwo(grain);
     const double q = (dir[a] > 0 ? 1 : -1) * ((r[a] - box_.lo[a]) * knotInv[a] + knotLow_);
-    for (int halvings = 0; halvings < 8; ++halvings, grain *= 0.5) {
-      const double ahead = (std::floor(q / grain + 1e-6) + 1) * grain - q;
+    for (int halvings = 0; halvings < 8; ++halvings, grain *= 0.5, perGrain *= 2.0) {
+      const double ahead = (std::floor(q * perGrain + 1e-6) + 1) * grain - q;
       if (ahead <= reach) return ahead / rate;
     }
     return h;
@@ -423,6 +428,17 @@ private:
     std::uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
     bits &= 0x7ff0000000000000ull;
+    std::memcpy(&x, &bits, sizeof bits);
+    return x;
+  }
+
+  // 1 / x for x a power of two, from its exponent bits where both are normal
+  // numbers well inside the range (no division).
+  static double reciprocalOfPowerOfTwo(double x) {
+    if (!(x >= 0x1p-1000 && x <= 0x1p1000)) return 1.0 / x;
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    bits = 0x7fe0000000000000ull - bits;
     std::memcpy(&x, &bits, sizeof bits);
     return x;
   }
