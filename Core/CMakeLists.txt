@@ -6,6 +6,7 @@ add_library(schlieren_core
   src/imager/SourceMap.cpp
   src/medium/Ambient.cpp
   src/medium/BSpline.cpp
+  src/medium/CurvilinearColumns.cpp
   src/medium/CurvilinearMedium.cpp
   src/medium/GladstoneDale.cpp
   src/medium/Grid.cpp

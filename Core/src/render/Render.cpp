@@ -128,9 +128,6 @@ ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneI
   const Vec3 h = grid.grid.spacing;
   if (grid.uniform && !(h.x == h.y && h.y == h.z))
     r.config.trace.cellScale = {h.x / grid.cellSize, h.y / grid.cellSize, h.z / grid.cellSize};
-  // No deflection bound for curvilinear media: launch light over the whole
-  // projection (only a smaller ImageWindow makes that more than its window).
-  if (!grid.uniform) r.config.maxDisplacement = INFINITY;
   validatePlan(scene, r);
   if (scene.mode == ImagingMode::Schlieren) checkLensFits(r.bench.lens, grid.bounds, r.config);
   checkSceneMemory(scene, grid, index, heldSamples, r.config);

@@ -16,6 +16,7 @@
 //  - Location assumes the map is one-to-one on [-1, N] per axis (beyond the
 //    faces, into the reflection). Periodic grids (a full 360-degree O-grid)
 //    and grids that fold onto themselves are not supported.
+#include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/medium/Lattice.h"
 #include "schlieren/medium/Medium.h"
 #include "schlieren/support/Parallel.h"
@@ -62,6 +63,15 @@ public:
   bool locate(const Vec3& worldPoint, Vec3& xi) const;
   // The spline map X(xi) and its Jacobian columns dX/dxi_a (for tests).
   Vec3 worldFromLogical(const Vec3& xi, Vec3* jacobianColumns = nullptr) const;
+
+  // An upper bound of the integral of |grad n| / n along any path that
+  // crosses the bounds once along world axis `axis` (rad), and the same tile
+  // by tile across the axis and layer by layer along it (DeflectionColumns.h),
+  // from the coefficients of n and of the map (CurvilinearColumns.cpp): what
+  // the imager's launch margin follows from. INFINITY where n may reach 0, or
+  // a tile's where a cell's Jacobian cannot be kept from singular.
+  double deflectionBound(int axis) const;
+  DeflectionColumns deflectionColumns(int axis) const;
 
   const std::array<int, 3>& dims() const { return dims_; }
   std::size_t storageBytes() const {

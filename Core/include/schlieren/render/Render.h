@@ -97,9 +97,8 @@ struct RenderOptions {
   }
 };
 
-// The scene resolved and checked for a grid: the step sizes in its cells, the
-// light launched over the whole projection where no deflection bound exists
-// (curvilinear), the lens and the memory. `heldSamples` (>= 0): the samples
+// The scene resolved and checked for a grid: the step sizes in its cells,
+// the lens and the memory. `heldSamples` (>= 0): the samples
 // this rank holds when it renders a piece; `index` says how they are read.
 ResolvedScene planScene(const Scene& scene, const SampleGrid& grid, const SceneInput& index,
                         double heldSamples = -1);
