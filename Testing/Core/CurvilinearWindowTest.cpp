@@ -4,6 +4,7 @@
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/CurvilinearMedium.h"
 #include "schlieren/modes/Shadowgraph.h"
+#include "schlieren/render/Render.h"
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,34 @@ Comparison windowAgainstFull(const CurvilinearMedium& medium, double maxDisplace
   return out;
 }
 
+// The lens's grid as a front end hands it over: metres from its box's centre.
+class PolarInput : public SceneInput {
+public:
+  explicit PolarInput(const PolarLens& l) : lens_(l) {}
+  SampleGrid describe(double) override {
+    SampleGrid g;
+    g.uniform = false;
+    g.dims = lens_.dims;
+    const CurvilinearMedium m = lens_.medium();
+    const Box b = m.bounds();
+    g.centre = {0.5 * (b.lo.x + b.hi.x), 0.5 * (b.lo.y + b.hi.y), 0.5 * (b.lo.z + b.hi.z)};
+    for (std::size_t q = 0; q < lens_.points.size(); ++q)
+      g.points.push_back(lens_.points[q] - g.centre[q % 3]);
+    const Vec3 c{g.centre[0], g.centre[1], g.centre[2]};
+    g.bounds = {b.lo - c, b.hi - c};
+    g.cellSize = 0.2e-3;
+    g.kind = "polar sector";
+    return g;
+  }
+  bool bySlabs() const override { return false; }
+  void slab(int, double*, bool) override {}
+  std::vector<double> all(std::string&) override { return lens_.n; }
+  double valuesPerSample() const override { return 1.0; }
+
+private:
+  const PolarLens& lens_;
+};
+
 } // namespace
 
 TEST(CurvilinearWindow, ColumnBoundsHoldForTracedRays) {
@@ -181,4 +210,27 @@ TEST(CurvilinearWindow, LaunchesOnlyWhereLightCanReachTheWindow) {
       EXPECT_GT(outside, 20u); // light bent in from beside the window
     }
   }
+}
+
+// Through renderScene: a 4 x zoom into a quiet corner of the film at the same
+// pixels traces about the full film's rays (over the whole projection at its
+// pitch it would trace about 16 times as many).
+TEST(CurvilinearWindow, ZoomedSceneTracesOnlyItsLight) {
+  const PolarLens lens;
+  const Box b = lens.medium().bounds();
+  Scene scene;
+  scene.mode = ImagingMode::Shadowgraph;
+  scene.viewAxis = 4; // +Z: u = x, v = y
+  scene.imageResolution = {32, 32};
+  scene.screenDistance = 0.3;
+  PolarInput full(lens);
+  const RenderOutputs whole = renderScene(scene, full, RenderOptions{});
+  scene.imageWindow = {b.lo.x, b.lo.y, b.lo.x + 0.25 * (b.hi.x - b.lo.x),
+                       b.lo.y + 0.25 * (b.hi.y - b.lo.y)};
+  PolarInput corner(lens);
+  const RenderOutputs zoom = renderScene(scene, corner, RenderOptions{});
+  std::cout << "[CurvilinearWindow] renderScene: full film " << whole.image.tracedRays
+            << " rays, a 4 x window in its corner " << zoom.image.tracedRays << "\n";
+  EXPECT_GT(zoom.image.tracedRays, 0u);
+  EXPECT_LT(zoom.image.tracedRays, 2 * whole.image.tracedRays);
 }
