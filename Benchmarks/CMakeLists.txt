@@ -57,6 +57,10 @@ target_include_directories(schlieren_end_to_end PRIVATE "${PROJECT_SOURCE_DIR}/T
 add_executable(schlieren_zoom_launch ZoomLaunch.cpp VtiReader.cpp)
 target_link_libraries(schlieren_zoom_launch PRIVATE schlieren::core schlieren_warnings)
 target_include_directories(schlieren_zoom_launch PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
+# A 4 x zoom's CPU time against the full film's, uniform and curvilinear.
+add_executable(schlieren_zoom_curvilinear ZoomCurvilinear.cpp VtiReader.cpp)
+target_link_libraries(schlieren_zoom_curvilinear PRIVATE schlieren::core schlieren_warnings)
+target_include_directories(schlieren_zoom_curvilinear PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 
 # Nested levels of refinement through the multi-resolution medium against the
 # uniform finest grid and the analytic field (the AMR scenes of amr.py).
