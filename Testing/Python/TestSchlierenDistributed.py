@@ -137,8 +137,8 @@ def render(volume, settings):
     if values is None:
         raise RuntimeError("no Irradiance on rank 0")
     stats = data.GetFieldData().GetArray("PieceTrace")
-    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, 5) if stats is not None
-            else np.zeros((0, 5)))
+    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, 6) if stats is not None
+            else np.zeros((0, 6)))
     memory = data.GetFieldData().GetArray("PieceMemory")
     held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
             else np.zeros((0, 3)))
@@ -183,9 +183,10 @@ for name, (volume, settings) in CASES.items():
         if rows.shape[0] != ranks:
             problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
         else:
-            line += "; rounds %d, handed over %d, bytes sent %d, cells per rank %s" % (
+            line += "; rounds %d, handed over %d, bytes sent %d, cells per rank %s, rows %s" % (
                 rows[:, 0].max(), rows[:, 1].sum(), rows[:, 3].sum(),
-                "/".join(str(int(c)) for c in rows[:, 4]))
+                "/".join(str(int(c)) for c in rows[:, 4]),
+                "/".join(str(int(r)) for r in rows[:, 5]))
             # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
             crossing = name in ("lens_z", "schlieren", "sampled", "interferometry") or (
                 name == "lens_x_fixed" and ranks >= 4)
@@ -193,6 +194,11 @@ for name, (volume, settings) in CASES.items():
                 problems.append("%s: no ray was handed over" % name)
             if name == "lens_z" and ranks >= 4 and rows[:, 0].max() < 3:
                 problems.append("lens_z: no ray changed owner twice on %d ranks" % ranks)
+            # Each rank deposits its own share of the film's rows, once.
+            height = settings.get("ImageResolution", [48, 40])[1]
+            if rows[:, 5].sum() != height or (ranks > 1 and (rows[:, 5] == height).any()):
+                problems.append("%s: deposited rows per rank %s for a film of %d rows" % (
+                    name, "/".join(str(int(r)) for r in rows[:, 5]), height))
             if (name == "empty_piece" or isinstance(volume, int)) and ranks >= 4 and (
                     rows[:, 4] > 0).all():
                 problems.append("empty_piece: every rank has cells on %d ranks" % ranks)

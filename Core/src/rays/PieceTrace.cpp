@@ -149,6 +149,33 @@ void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRa
   }
 }
 
+bool assembleRows(PieceExchange& ex, bool done, std::size_t width, std::size_t height,
+                  std::size_t bands, std::size_t bandRows,
+                  const std::vector<std::vector<double>*>& buffers, std::size_t& depositedRows) {
+  // A rank stopped while depositing stops every rank here.
+  if (ex.allMax({done ? 0.0 : 1.0})[0] > 0) return false;
+  const int ranks = ex.size();
+  auto rowsOf = [&](int r) {
+    const auto b = rankBands(r, ranks, bands);
+    return std::pair<std::size_t, std::size_t>{std::min(height, b.first * bandRows),
+                                               std::min(height, b.second * bandRows)};
+  };
+  const auto mine = rowsOf(ex.rank());
+  depositedRows += mine.second - mine.first;
+  std::vector<std::size_t> lengths(static_cast<std::size_t>(ranks));
+  for (int r = 0; r < ranks; ++r) {
+    const auto rows = rowsOf(r);
+    lengths[std::size_t(r)] = (rows.second - rows.first) * width;
+  }
+  for (std::vector<double>* fb : buffers) {
+    if (fb->size() != width * height) continue; // none deposited (the same on every rank)
+    const std::vector<double> own(fb->begin() + std::ptrdiff_t(mine.first * width),
+                                  fb->begin() + std::ptrdiff_t(mine.second * width));
+    *fb = ex.allGatherV(own, lengths); // the shares run in rank order: the whole film
+  }
+  return true;
+}
+
 } // namespace detail
 
 } // namespace schlieren

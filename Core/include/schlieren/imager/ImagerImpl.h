@@ -13,6 +13,7 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -134,11 +135,26 @@ std::array<double, 4> launchRegion(const M& medium, const ShadowgraphConfig& cfg
 }
 
 // Everything a render holds fixed across its passes.
+// The film is deposited in bands of this many pixel rows.
+inline constexpr int kFilmBand = 8;
+
+// The film's row bands a process deposits: all of them; a distributed
+// medium's rank its share (PieceTrace.h), which assembleFilm brings together.
+template <class M> std::pair<std::size_t, std::size_t> filmBands(const M&, std::size_t bands) {
+  return {0, bands};
+}
+template <class M>
+bool assembleFilm(const M&, bool done, std::size_t, std::size_t, std::size_t, std::size_t,
+                  const std::vector<std::vector<double>*>&) {
+  return done;
+}
+
 struct RenderPlan {
   ViewFrame frame;
   PixelGrid pixels;
-  std::array<double, 4> window;   // film rectangle (u0, v0, u1, v1)
-  std::array<double, 4> launched; // the beams' rectangle on the source plane
+  std::size_t bands = 0, bandBegin = 0, bandEnd = 0; // film row bands; those deposited here
+  std::array<double, 4> window;                      // film rectangle (u0, v0, u1, v1)
+  std::array<double, 4> launched;                    // the beams' rectangle on the source plane
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
@@ -161,6 +177,8 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   PixelGrid& pg = plan.pixels;
   pg.width = cfg.width;
   pg.height = cfg.height;
+  plan.bands = std::size_t((cfg.height + kFilmBand - 1) / kFilmBand);
+  std::tie(plan.bandBegin, plan.bandEnd) = filmBands(medium, plan.bands);
   pg.u0 = plan.window[0];
   pg.v0 = plan.window[1];
   pg.du = layout.spacing[0];
@@ -441,30 +459,31 @@ bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const V
                    const Deposit& deposit) {
   const BeamMesh& mesh = plan.mesh;
   const PixelGrid pg = centredPixels(plan);
-  constexpr int kBand = 8;
-  const int bands = (cfg.height + kBand - 1) / kBand;
-  std::vector<std::vector<std::uint32_t>> binned(static_cast<std::size_t>(bands));
+  // This process's bands [first, last) of the film's (plan.bandBegin, bandEnd).
+  const double first = double(plan.bandBegin), last = double(plan.bandEnd);
+  std::vector<std::vector<std::uint32_t>> binned(plan.bandEnd - plan.bandBegin);
   for (std::size_t t = 0; t < power.size(); ++t) {
     if (!(power[t] > 0)) continue;
     const auto& q = mesh.triangles[t];
     const double vmin = std::min({vr.film[q[0]].v, vr.film[q[1]].v, vr.film[q[2]].v});
     const double vmax = std::max({vr.film[q[0]].v, vr.film[q[1]].v, vr.film[q[2]].v});
-    const double b0 = std::floor((vmin - pg.v0) / pg.dv / kBand);
-    const double b1 = std::floor((vmax - pg.v0) / pg.dv / kBand);
-    if (b1 < 0 || b0 >= bands) continue;
-    for (int b = int(std::max(0.0, b0)); b <= int(std::min(double(bands - 1), b1)); ++b)
-      binned[std::size_t(b)].push_back(std::uint32_t(t));
+    const double b0 = std::floor((vmin - pg.v0) / pg.dv / kFilmBand);
+    const double b1 = std::floor((vmax - pg.v0) / pg.dv / kFilmBand);
+    if (b1 < first || b0 >= last) continue;
+    for (std::size_t b = std::size_t(std::max(first, b0)); b <= std::size_t(std::min(last - 1, b1));
+         ++b)
+      binned[b - plan.bandBegin].push_back(std::uint32_t(t));
   }
   auto rasterBands = [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
-      const int r0 = int(b) * kBand, r1 = std::min(cfg.height, r0 + kBand);
-      for (std::uint32_t t : binned[b]) {
+      const int r0 = int(b) * kFilmBand, r1 = std::min(cfg.height, r0 + kFilmBand);
+      for (std::uint32_t t : binned[b - plan.bandBegin]) {
         const auto& q = mesh.triangles[t];
         deposit(t, vr.film[q[0]], vr.film[q[1]], vr.film[q[2]], r0, r1);
       }
     }
   };
-  return parallelFor({0, std::size_t(bands)}, cfg.execution, rasterBands, progress);
+  return parallelFor({plan.bandBegin, plan.bandEnd}, cfg.execution, rasterBands, progress);
 }
 
 // Each beam's power, spread evenly over its triangle on the film.

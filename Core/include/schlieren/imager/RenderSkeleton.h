@@ -20,6 +20,9 @@
 //     // Optional (PerturbedPasses.h): the passes predicted from a few traces.
 //     bool perturbed() const; Point2 tilt(int pass) const;
 //     Vec3 tilted(const RenderPlan& plan, const Point2& tilt) const;
+//     // Optional: framebuffers of the film's size it deposits into beside
+//     // the film's own (brought together over ranks before finish).
+//     void framebuffers(std::vector<std::vector<double>*>& out);
 //   };
 //
 // A mode of one pass along the view takes directions, prepare, passes and
@@ -30,6 +33,27 @@
 
 namespace schlieren {
 namespace detail {
+
+template <class Mode, class = void> struct HasFramebuffers : std::false_type {};
+template <class Mode>
+struct HasFramebuffers<Mode, std::void_t<decltype(std::declval<Mode&>().framebuffers(
+                                 std::declval<std::vector<std::vector<double>*>&>()))>>
+    : std::true_type {};
+
+// Collective over a distributed medium's ranks: each deposited its share of
+// the film's rows (RenderPlan::bandBegin .. bandEnd); every rank then holds
+// every row of the film's sums and of the mode's own framebuffers. False on
+// every rank if any was cancelled.
+template <class M, class Mode>
+bool assembleFilms(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                   Film& film, Mode& mode, bool done) {
+  std::vector<std::vector<double>*> buffers{&film.power};
+  for (auto& c : film.colour)
+    if (!c.empty()) buffers.push_back(&c);
+  if constexpr (HasFramebuffers<Mode>::value) mode.framebuffers(buffers);
+  return assembleFilm(medium, done, std::size_t(cfg.width), std::size_t(cfg.height), plan.bands,
+                      std::size_t(kFilmBand), buffers);
+}
 
 // A render that runs out of memory despite the estimate (other programs took
 // it) ends in InvalidInput, like one refused up front.
@@ -84,6 +108,7 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
       done = pass.trace() && mode.deposit(pass);
     }
   }
+  done = assembleFilms(medium, cfg, plan, film, mode, done);
   FinishInputs end{cfg, plan, film, vr, done, progress};
   mode.finish(medium, end, img);
   img.tracedRays = tally.tracedRays;

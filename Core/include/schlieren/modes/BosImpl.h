@@ -87,6 +87,8 @@ struct Bos : detail::OnePass {
     return seen(landed, pass.film.power) && seen(camera, reference);
   }
 
+  void framebuffers(std::vector<std::vector<double>*>& out) { out.push_back(&reference); }
+
   // Outputs and the source map along the light, as the shadowgraph's.
   template <class M>
   void finish(const M& medium, detail::FinishInputs& end, ShadowgraphImage& img) {

@@ -113,6 +113,9 @@ struct Interferometry : detail::OnePass {
     aliased = detail::aliasedFringes(pass.plan, pass.vertices, opd, setup, mostWaves);
     return true;
   }
+  void framebuffers(std::vector<std::vector<double>*>& out) {
+    if (!fringes.empty()) out.push_back(&fringes);
+  }
   template <class M>
   void finish(const M& medium, detail::FinishInputs& end, ShadowgraphImage& img) {
     detail::finishFilm(medium, end, img);

@@ -70,7 +70,15 @@ public:
 struct PieceTraceStats {
   std::size_t rounds = 0, handedOff = 0, received = 0;
   double bytesSent = 0;
+  std::size_t depositedRows = 0; // film rows this rank deposited (filmBands)
 };
+
+// Rank `rank`'s share of the film's row bands [0, bands): an even,
+// contiguous share in rank order.
+inline std::pair<std::size_t, std::size_t> rankBands(int rank, int ranks, std::size_t bands) {
+  return {bands * std::size_t(rank) / std::size_t(ranks),
+          bands * std::size_t(rank + 1) / std::size_t(ranks)};
+}
 
 // The whole volume as the imager sees it, over this rank's piece.
 template <class M> class DistributedMedium {
@@ -127,6 +135,30 @@ private:
 };
 
 template <class M> struct CollectiveTrace<DistributedMedium<M>> : std::true_type {};
+
+// Each rank deposits its own share of the film's row bands (every rank holds
+// every beam, so each row sums the terms one rank would, in the same order),
+// and assembleFilm brings the rows together.
+template <class M>
+std::pair<std::size_t, std::size_t> filmBands(const DistributedMedium<M>& m, std::size_t bands) {
+  return rankBands(m.exchange().rank(), m.exchange().size(), bands);
+}
+
+namespace detail {
+// Collective: every rank's rows of each buffer (width x height, its bands of
+// `bandRows` rows) to every rank; false on every rank if any rank's `done` is.
+bool assembleRows(PieceExchange& ex, bool done, std::size_t width, std::size_t height,
+                  std::size_t bands, std::size_t bandRows,
+                  const std::vector<std::vector<double>*>& buffers, std::size_t& depositedRows);
+} // namespace detail
+
+template <class M>
+bool assembleFilm(const DistributedMedium<M>& m, bool done, std::size_t width, std::size_t height,
+                  std::size_t bands, std::size_t bandRows,
+                  const std::vector<std::vector<double>*>& buffers) {
+  return detail::assembleRows(m.exchange(), done, width, height, bands, bandRows, buffers,
+                              m.stats().depositedRows);
+}
 
 namespace detail {
 
