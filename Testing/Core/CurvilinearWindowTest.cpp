@@ -6,6 +6,8 @@
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/render/Render.h"
 
+#include "ColumnLanding.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <vector>
 
 using namespace schlieren;
+using schlierentest::Traced;
 
 namespace {
 
@@ -53,32 +56,12 @@ ShadowgraphConfig film(int w, int h, std::array<double, 4> window) {
   return c;
 }
 
-// Where rays launched along +z from an n x n lattice over the projection land
-// on the plane z = L, and the tile each was launched from.
-struct Traced {
-  double u0, v0, u, v;
-  std::size_t tile;
-};
+// Where rays launched along +z from a lattice over the projection land on the
+// plane z = L, and the tile each was launched from.
 std::vector<Traced> traceLattice(const CurvilinearMedium& medium, const DeflectionColumns& cols,
                                  double L, int n) {
   const Box b = medium.bounds();
-  TraceSettings ts;
-  ts.stepSize = 0.1e-3;
-  std::vector<Traced> out;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const Vec3 start{b.lo.x + (b.hi.x - b.lo.x) * i / n, b.lo.y + (b.hi.y - b.lo.y) * j / n,
-                       b.lo.z};
-      const TraceResult r = traceRay(medium, ts, Ray{start, {0, 0, 1}, 0});
-      const double t = (L - r.ray.r.z) / r.ray.w.z;
-      const int tu = std::min(cols.tiles[0] - 1,
-                              int(std::floor((start.x - cols.origin[0]) / cols.tileSize[0])));
-      const int tv = std::min(cols.tiles[1] - 1,
-                              int(std::floor((start.y - cols.origin[1]) / cols.tileSize[1])));
-      out.push_back({start.x, start.y, r.ray.r.x + t * r.ray.w.x, r.ray.r.y + t * r.ray.w.y,
-                     std::size_t(tv) * std::size_t(cols.tiles[0]) + std::size_t(tu)});
-    }
-  return out;
+  return schlierentest::traceLattice(medium, cols, L, n, b.lo, b.hi, 0.1e-3);
 }
 
 // Pixels [i0, i0 + 8) x [j0, j0 + 8) of the full 32 x 32 film over the
@@ -149,12 +132,8 @@ TEST(CurvilinearWindow, ColumnBoundsHoldForTracedRays) {
   const double whole = displacementBound(medium.deflectionBound(2), b.hi.z - b.lo.z, 0.3);
   for (double L : {0.3, 0.0, -0.2}) {
     const std::vector<double> reach = columnDisplacements(cols, L);
-    double largest = 0, worstRatio = 0;
-    for (const Traced& r : traceLattice(medium, cols, L, 64)) {
-      const double d = std::hypot(r.u - r.u0, r.v - r.v0);
-      largest = std::max(largest, d);
-      worstRatio = std::max(worstRatio, d / reach[r.tile]);
-    }
+    const auto [largest, worstRatio] =
+        schlierentest::landings(traceLattice(medium, cols, L, 64), reach);
     const double most = *std::max_element(reach.begin(), reach.end());
     std::cout << "[CurvilinearWindow] focus plane at " << L << " m: largest traced displacement "
               << largest << " m, largest column bound " << most

@@ -9,6 +9,7 @@
 #include "schlieren/modes/Shadowgraph.h"
 #include "schlieren/support/Constants.h"
 
+#include "ColumnLanding.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,8 @@
 #include <iostream>
 
 using namespace schlieren;
+using schlierentest::landings;
+using schlierentest::Traced;
 
 namespace {
 
@@ -162,43 +165,10 @@ namespace {
 
 // Where rays launched along +z from a lattice over the lens's projection land
 // on the plane z = L, and the tile each was launched from.
-struct Traced {
-  double u0, v0, u, v;
-  std::size_t tile;
-};
 template <class M>
 std::vector<Traced> traceLattice(const M& medium, const DeflectionColumns& cols, double L, int n) {
-  TraceSettings ts;
-  ts.stepSize = 0.5 * 0.125e-3;
-  std::vector<Traced> out;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const Vec3 start{-4e-3 + 8e-3 * i / n, -4e-3 + 8e-3 * j / n, -4e-3};
-      const TraceResult r = traceRay(medium, ts, Ray{start, {0, 0, 1}, 0});
-      const double t = (L - r.ray.r.z) / r.ray.w.z;
-      const int tu = std::min(cols.tiles[0] - 1,
-                              int(std::floor((start.x - cols.origin[0]) / cols.tileSize[0])));
-      const int tv = std::min(cols.tiles[1] - 1,
-                              int(std::floor((start.y - cols.origin[1]) / cols.tileSize[1])));
-      out.push_back({start.x, start.y, r.ray.r.x + t * r.ray.w.x, r.ray.r.y + t * r.ray.w.y,
-                     std::size_t(tv) * std::size_t(cols.tiles[0]) + std::size_t(tu)});
-    }
-  return out;
-}
-
-// The largest traced displacement on the focus plane, and the largest over
-// its column's bound.
-struct Landings {
-  double largest = 0, worstRatio = 0;
-};
-Landings landings(const std::vector<Traced>& rays, const std::vector<double>& reach) {
-  Landings l;
-  for (const Traced& r : rays) {
-    const double d = std::hypot(r.u - r.u0, r.v - r.v0);
-    l.largest = std::max(l.largest, d);
-    l.worstRatio = std::max(l.worstRatio, d / reach[r.tile]);
-  }
-  return l;
+  return schlierentest::traceLattice(medium, cols, L, n, {-4e-3, -4e-3, -4e-3}, {4e-3, 4e-3, 0},
+                                     0.5 * 0.125e-3);
 }
 
 } // namespace

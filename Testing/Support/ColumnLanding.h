@@ -1,0 +1,61 @@
+#pragma once
+// Rays launched along +z from an (n + 1)^2 lattice over a rectangle of the
+// start plane, traced and carried straight on to the plane z = L, each with
+// the column tile it starts in: what the window tests hold the media's column
+// bounds (DeflectionColumns) against.
+#include "schlieren/medium/DeflectionColumns.h"
+#include "schlieren/rays/Trace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace schlierentest {
+
+struct Traced {
+  double u0, v0, u, v; // launched at, landed at
+  std::size_t tile;
+};
+
+// lo: the lattice's first corner (its z the start plane), hi: the opposite
+// corner in x and y; steps: the trace's fixed step (m).
+template <class M>
+std::vector<Traced> traceLattice(const M& medium, const schlieren::DeflectionColumns& cols,
+                                 double L, int n, const schlieren::Vec3& lo,
+                                 const schlieren::Vec3& hi, double step) {
+  schlieren::TraceSettings ts;
+  ts.stepSize = step;
+  std::vector<Traced> out;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const schlieren::Vec3 start{lo.x + (hi.x - lo.x) * i / n, lo.y + (hi.y - lo.y) * j / n, lo.z};
+      const schlieren::TraceResult r =
+          schlieren::traceRay(medium, ts, schlieren::Ray{start, {0, 0, 1}, 0});
+      const double t = (L - r.ray.r.z) / r.ray.w.z;
+      const int tu = std::min(cols.tiles[0] - 1,
+                              int(std::floor((start.x - cols.origin[0]) / cols.tileSize[0])));
+      const int tv = std::min(cols.tiles[1] - 1,
+                              int(std::floor((start.y - cols.origin[1]) / cols.tileSize[1])));
+      out.push_back({start.x, start.y, r.ray.r.x + t * r.ray.w.x, r.ray.r.y + t * r.ray.w.y,
+                     std::size_t(tv) * std::size_t(cols.tiles[0]) + std::size_t(tu)});
+    }
+  return out;
+}
+
+// The largest traced displacement on the plane, and the largest over its
+// column's bound (reach, per tile).
+struct Landings {
+  double largest = 0, worstRatio = 0;
+};
+inline Landings landings(const std::vector<Traced>& rays, const std::vector<double>& reach) {
+  Landings l;
+  for (const Traced& r : rays) {
+    const double d = std::hypot(r.u - r.u0, r.v - r.v0);
+    l.largest = std::max(l.largest, d);
+    l.worstRatio = std::max(l.worstRatio, d / reach[r.tile]);
+  }
+  return l;
+}
+
+} // namespace schlierentest
