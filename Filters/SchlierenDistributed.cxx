@@ -200,6 +200,32 @@ std::vector<double> ControllerExchange::scatter(int root,
   return got;
 }
 
+std::vector<double> ControllerExchange::scatterV(int root, std::vector<double> send,
+                                                 const std::vector<std::size_t>& lengths,
+                                                 std::size_t length) {
+  const std::size_t n = static_cast<std::size_t>(this->size());
+  std::vector<vtkIdType> counts(n, 0), offsets(n, 0);
+  if (this->rank() == root) {
+    std::size_t at = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+      offsets[r] = static_cast<vtkIdType>(at);
+      counts[r] = static_cast<vtkIdType>(lengths[r]);
+      at += lengths[r];
+    }
+  }
+  std::vector<double> got(length);
+  this->C->ScatterV(Data(send), Data(got), counts.data(), offsets.data(),
+                    static_cast<vtkIdType>(length), root);
+  return got;
+}
+
+std::vector<double> ControllerExchange::broadcast(int root, std::vector<double> values,
+                                                  std::size_t length) {
+  values.resize(length);
+  this->C->Broadcast(Data(values), static_cast<vtkIdType>(length), root);
+  return values;
+}
+
 std::vector<double> ControllerExchange::allGatherV(const std::vector<double>& mine,
                                                    const std::vector<std::size_t>& lengths) {
   std::vector<vtkIdType> counts(lengths.size()), offsets(lengths.size());

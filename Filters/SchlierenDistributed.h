@@ -73,6 +73,13 @@ public:
                                  const std::vector<std::size_t>& lengths) override;
   // Every rank's `mine` on `root` in rank order (empty elsewhere).
   std::vector<double> gatherV(int root, const std::vector<double>& mine);
+  // Rank r's `lengths[r]` values of `send` (root's, the ranks' parts in rank
+  // order) on rank r, which expects `length` of them (`send` moved in, so
+  // that root holds the parts once).
+  std::vector<double> scatterV(int root, std::vector<double> send,
+                               const std::vector<std::size_t>& lengths, std::size_t length);
+  // Root's `values` (`length` of them) on every rank.
+  std::vector<double> broadcast(int root, std::vector<double> values, std::size_t length);
   // The element-wise maximum over the ranks, on `root` (empty elsewhere).
   std::vector<std::uint8_t> maxOnRoot(int root, const std::vector<std::uint8_t>& mine);
 

@@ -47,8 +47,11 @@ struct PieceSetup {
   std::optional<ArrayInput> Slabs;
   std::vector<double> N;
   schlierenvtk::BoundarySum Boundary; // this rank's part of the ambient index
-  double HeldWhole = 0;               // values of n held whole at the build's peak
-  double BuildBytes = 0;              // the memory check's figure for the build
+  // n fitted on a scattered input's lattice: its spline as the core builds
+  // it (the spline derivative, whatever the Gradient asked for).
+  bool Reconstructed = false;
+  double HeldWhole = 0;  // values of n held whole at the build's peak
+  double BuildBytes = 0; // the memory check's figure for the build
 };
 
 // The whole volume from the input's information, with no samples.
@@ -157,6 +160,10 @@ BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambien
         setup.Grid.grid, [&source](int k, double* out, bool rim) { source.slab(k, out, rim); },
         ambient);
     setup.Slabs.reset();
+  } else if (!setup.N.empty() && setup.Reconstructed) {
+    medium = std::make_unique<schlieren::SplineMedium<float>>(setup.Grid.grid, setup.N.data(),
+                                                              setup.N.size(), ambient);
+    setup.N = {};
   } else if (!setup.N.empty()) {
     medium =
         schlieren::splineFromSamples(scene, setup.Grid.grid, std::move(setup.N), ambient, false);
@@ -188,26 +195,19 @@ std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
                              samples > 0 ? setup.BuildBytes / samples : 0.0});
 }
 
-} // namespace
+// What the trace over the pieces gives: the film (rank 0) and every rank's
+// PieceStats.
+struct PieceRender {
+  schlieren::RenderOutputs Out;
+  std::vector<double> Stats;
+};
 
-void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
-                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
-                  const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
-                  vtkImageData* map) {
-  schlierenvtk::ControllerExchange exchange(pieces.Controller);
-  schlierenvtk::Agree(exchange, problem);
-  // An empty piece has no arrays to say where the samples sit; every rank
-  // traces the map's rays if any rank's map is wanted.
-  const std::vector<double> agreed = exchange.allMax({cells ? 1.0 : 0.0, map ? 1.0 : 0.0});
-  cells = agreed[0] > 0;
-  PieceSetup setup;
-  try {
-    SetUpPiece(self, scene, inInfo, input, arrays, cells, pieces, setup);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  schlierenvtk::Agree(exchange, problem);
-  const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.Boundary);
+// Collective: this rank's piece's medium, the trace shared with the others,
+// every rank's stats. `problem`: this rank's error so far.
+PieceRender TracePiece(vtkAlgorithm* self, const schlieren::Scene& scene, PieceSetup& setup,
+                       const schlierenvtk::Pieces& pieces,
+                       schlierenvtk::ControllerExchange& exchange, double ambient, bool sourceMap,
+                       std::string problem) {
   std::unique_ptr<schlieren::SplineMedium<float>> piece;
   try {
     piece = BuildPieceMedium(scene, setup, ambient);
@@ -233,13 +233,15 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
         schlierenvtk::WholeDeflectionColumns(exchange, *piece, setup.Samples, g, axis, ambient));
   }
   ProgressAdapter progress(self, false);
-  const schlieren::RenderOutputs out = schlieren::renderThrough(
-      medium, scene, setup.Resolved, OptionsFor(self, agreed[1] > 0), &progress);
-  const std::vector<double> stats = PieceStats(exchange, medium.stats(), setup, pieces);
-  if (out.cancelled || pieces.Rank != 0) {
-    return;
-  }
-  WriteOutputs(scene, out.image, out.layout, setup.Whole, film, map);
+  PieceRender render;
+  render.Out = schlieren::renderThrough(medium, scene, setup.Resolved, OptionsFor(self, sourceMap),
+                                        &progress);
+  render.Stats = PieceStats(exchange, medium.stats(), setup, pieces);
+  return render;
+}
+
+// The film's PieceTrace and PieceMemory from every rank's PieceStats.
+void AddStats(const std::vector<double>& stats, vtkImageData* film) {
   std::vector<double> trace, memory;
   for (std::size_t at = 0; at < stats.size(); at += kPieceTrace + kPieceMemory) {
     trace.insert(trace.end(), stats.begin() + std::ptrdiff_t(at),
@@ -248,6 +250,191 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
                   stats.begin() + std::ptrdiff_t(at + kPieceTrace + kPieceMemory));
   }
   AddPieceStats(trace, memory, film);
+}
+
+// What every rank needs of rank 0's reconstructed lattice: whether one
+// follows, the grid the core planned it on (SampleGrid), the ambient index
+// and whether the map is wanted.
+constexpr std::size_t kLatticeWords = 23;
+
+std::vector<double> LatticeWords(const schlieren::ScatteredLattice* lattice, bool sourceMap) {
+  std::vector<double> w(kLatticeWords, 0.0);
+  if (!lattice) {
+    return w;
+  }
+  const schlieren::SampleGrid& g = lattice->grid;
+  std::size_t at = 0;
+  w[at++] = 1;
+  for (int a = 0; a < 3; ++a) {
+    w[at++] = g.grid.origin[a];
+    w[at++] = g.grid.spacing[a];
+    w[at++] = g.grid.dims[std::size_t(a)];
+    w[at++] = g.bounds.lo[a];
+    w[at++] = g.bounds.hi[a];
+    w[at++] = g.centre[std::size_t(a)];
+  }
+  w[at++] = g.cellSize;
+  w[at++] = g.scatteredSamples;
+  w[at++] = lattice->ambient;
+  w[at++] = sourceMap ? 1 : 0;
+  return w;
+}
+
+// The SampleGrid of LatticeWords, as the core described it on rank 0.
+schlieren::SampleGrid LatticeGrid(const std::vector<double>& w, const std::string& kind) {
+  schlieren::SampleGrid g;
+  std::size_t at = 1;
+  double origin[3], spacing[3], lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    origin[a] = w[at++];
+    spacing[a] = w[at++];
+    g.grid.dims[std::size_t(a)] = int(w[at++]);
+    lo[a] = w[at++];
+    hi[a] = w[at++];
+    g.centre[std::size_t(a)] = w[at++];
+  }
+  g.grid.origin = {origin[0], origin[1], origin[2]};
+  g.grid.spacing = {spacing[0], spacing[1], spacing[2]};
+  g.grid.centering = schlieren::Centering::Point;
+  g.bounds = {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+  g.dims = g.grid.dims;
+  g.uniform = true;
+  g.scattered = true;
+  g.cellSize = w[at++];
+  g.scatteredSamples = w[at++];
+  g.kind = kind;
+  return g;
+}
+
+// The lattice of `grid` cut as a uniform volume is (PlanPieces): its nodes
+// as the points of the whole extent.
+schlierenvtk::Pieces LatticePieces(schlieren::PieceExchange& exchange,
+                                   const schlieren::UniformGrid& grid) {
+  schlierenvtk::Pieces p;
+  p.Controller = vtkMultiProcessController::GetGlobalController();
+  p.Rank = exchange.rank();
+  p.Ranks = exchange.size();
+  std::array<int, 3> cells{};
+  for (int a = 0; a < 3; ++a) {
+    p.Whole[2 * a] = 0;
+    p.Whole[2 * a + 1] = grid.dims[std::size_t(a)] - 1;
+    cells[std::size_t(a)] = grid.dims[std::size_t(a)] - 1;
+  }
+  p.Owned = schlieren::splitPieces(cells, p.Ranks, schlierenvtk::kPieceAlign);
+  return p;
+}
+
+// Rank r's piece and ghosts as its samples (none for a rank that owns no cells).
+schlierenvtk::PieceSamples LatticePiece(schlierenvtk::Pieces pieces, int rank, bool& owns) {
+  pieces.Rank = rank;
+  owns = !pieces.Owned[static_cast<std::size_t>(rank)].empty();
+  int extent[6];
+  schlierenvtk::RequestedExtent(pieces, extent);
+  return schlierenvtk::SamplesOf(pieces, extent, false);
+}
+
+// Rank 0: every rank's piece of `values` (the whole lattice, freed), in rank order.
+std::vector<double> LatticeParts(const schlierenvtk::Pieces& pieces, const std::array<int, 3>& dims,
+                                 std::vector<double> values, std::vector<std::size_t>& lengths) {
+  std::vector<double> send;
+  lengths.assign(static_cast<std::size_t>(pieces.Ranks), 0);
+  for (int r = 0; r < pieces.Ranks; ++r) {
+    bool owns = false;
+    const schlierenvtk::PieceSamples s = LatticePiece(pieces, r, owns);
+    if (!owns) {
+      continue;
+    }
+    const std::size_t before = send.size();
+    for (int k = 0; k < s.Dims[2]; ++k) {
+      for (int j = 0; j < s.Dims[1]; ++j) {
+        const std::size_t row =
+            (std::size_t(k + s.Offset[2]) * std::size_t(dims[1]) + std::size_t(j + s.Offset[1])) *
+                std::size_t(dims[0]) +
+            std::size_t(s.Offset[0]);
+        send.insert(send.end(), values.begin() + std::ptrdiff_t(row),
+                    values.begin() + std::ptrdiff_t(row + std::size_t(s.Dims[0])));
+      }
+    }
+    lengths[static_cast<std::size_t>(r)] = send.size() - before;
+  }
+  return send;
+}
+
+// Collective: a scattered input's reconstructed lattice traced over the
+// ranks as a uniform volume's pieces are: rank 0 (`lattice`: its fit; null
+// elsewhere) sends each rank its piece of n with the ghosts, and each builds
+// its piece's spline and traces. `bytesSent`: what rank 0 sent of n.
+PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene,
+                                schlierenvtk::ControllerExchange& exchange, ScatteredInput& source,
+                                const std::vector<double>& words,
+                                schlieren::ScatteredLattice* lattice, double& bytesSent) {
+  const schlieren::SampleGrid grid = LatticeGrid(words, source.Grid.kind);
+  const double ambient = words[kLatticeWords - 2];
+  const bool sourceMap = words[kLatticeWords - 1] > 0;
+  const schlierenvtk::Pieces pieces = LatticePieces(exchange, grid.grid);
+  PieceSetup setup;
+  setup.Reconstructed = true;
+  bool mine = false;
+  setup.Samples = LatticePiece(pieces, pieces.Rank, mine);
+  setup.Whole.grid = grid.grid;
+  setup.Whole.dims = grid.dims;
+  setup.Grid = setup.Whole;
+  const std::array<int, 3>& d = setup.Samples.Dims;
+  const std::array<int, 3>& o = setup.Samples.Offset;
+  setup.Grid.dims = d;
+  setup.Grid.grid.dims = d;
+  const schlieren::UniformGrid& g = grid.grid;
+  setup.Grid.grid.origin = {g.origin.x + o[0] * g.spacing.x, g.origin.y + o[1] * g.spacing.y,
+                            g.origin.z + o[2] * g.spacing.z};
+  const double samples = mine ? setup.Samples.samples() : 0.0;
+  std::string problem;
+  std::vector<double> send;
+  std::vector<std::size_t> lengths;
+  try {
+    // Rank 0's plan is the core's; the others plan alike on the same grid,
+    // with the memory of their piece.
+    setup.Resolved = lattice ? lattice->plan : schlieren::planScene(scene, grid, source, samples);
+    setup.BuildBytes = mine ? schlieren::estimatedMediumBytes(scene, grid, source, samples) : 0.0;
+    setup.HeldWhole = lattice ? double(g.sampleCount()) : samples;
+    if (lattice) {
+      send = LatticeParts(pieces, g.dims, std::move(lattice->values), lengths);
+      bytesSent = 8.0 * double(send.size() - lengths[0]);
+    }
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  setup.N = exchange.scatterV(0, std::move(send), lengths, std::size_t(samples));
+  return TracePiece(self, scene, setup, pieces, exchange, ambient, sourceMap, problem);
+}
+
+} // namespace
+
+void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
+                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                  const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
+                  vtkImageData* map) {
+  schlierenvtk::ControllerExchange exchange(pieces.Controller);
+  schlierenvtk::Agree(exchange, problem);
+  // An empty piece has no arrays to say where the samples sit; every rank
+  // traces the map's rays if any rank's map is wanted.
+  const std::vector<double> agreed = exchange.allMax({cells ? 1.0 : 0.0, map ? 1.0 : 0.0});
+  cells = agreed[0] > 0;
+  PieceSetup setup;
+  try {
+    SetUpPiece(self, scene, inInfo, input, arrays, cells, pieces, setup);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.Boundary);
+  const PieceRender render =
+      TracePiece(self, scene, setup, pieces, exchange, ambient, agreed[1] > 0, problem);
+  if (render.Out.cancelled || pieces.Rank != 0) {
+    return;
+  }
+  WriteOutputs(scene, render.Out.image, render.Out.layout, setup.Whole, film, map);
+  AddStats(render.Stats, film);
 }
 
 void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
@@ -265,12 +452,40 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
   ScatteredInput source(input, select, scene.medium);
   source.Gather(exchange, scene);
   const std::vector<double> sent = exchange.allGather({source.SentSamples, source.SentBytes});
+  // Rank 0 reconstructs; then it says whether a lattice follows for the
+  // ranks to trace (levels and solid bodies it traces alone: nested
+  // lattices and a bodies' mask are not cut into pieces).
+  double latticeBytes = 0;
   if (exchange.rank() != 0) {
+    const std::vector<double> words = exchange.broadcast(0, {}, kLatticeWords);
+    if (words[0] > 0) {
+      TraceLatticeOnRanks(self, scene, exchange, source, words, nullptr, latticeBytes);
+    }
     return;
   }
+  bool told = false;
+  PieceRender render;
+  schlieren::RenderOptions options = OptionsFor(self, map != nullptr);
+  options.traceLattice = [&](schlieren::ScatteredLattice& lattice) {
+    const std::vector<double> words =
+        exchange.broadcast(0, LatticeWords(&lattice, map != nullptr), kLatticeWords);
+    told = true;
+    render = TraceLatticeOnRanks(self, scene, exchange, source, words, &lattice, latticeBytes);
+    return render.Out;
+  };
   ProgressAdapter progress(self, true);
-  const schlieren::RenderOutputs out =
-      schlieren::renderScene(scene, source, OptionsFor(self, map != nullptr), &progress);
+  schlieren::RenderOutputs out;
+  try {
+    out = schlieren::renderScene(scene, source, options, &progress);
+  } catch (...) {
+    if (!told) {
+      exchange.broadcast(0, LatticeWords(nullptr, false), kLatticeWords);
+    }
+    throw;
+  }
+  if (!told) {
+    exchange.broadcast(0, LatticeWords(nullptr, false), kLatticeWords);
+  }
   if (out.cancelled) {
     return;
   }
@@ -278,13 +493,17 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
   MarkReconstruction(film, out);
   auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
   gathered->SetName("ScatteredGather");
-  gathered->SetNumberOfComponents(2);
+  gathered->SetNumberOfComponents(3);
   gathered->SetComponentName(0, "SamplesSent");
   gathered->SetComponentName(1, "BytesSent");
+  gathered->SetComponentName(2, "LatticeBytesSent");
   for (std::size_t r = 0; r + 1 < sent.size(); r += 2) {
-    gathered->InsertNextTuple2(sent[r], sent[r + 1]);
+    gathered->InsertNextTuple3(sent[r], sent[r + 1], r == 0 ? latticeBytes : 0.0);
   }
   film->GetFieldData()->AddArray(gathered);
+  if (told) {
+    AddStats(render.Stats, film);
+  }
 }
 
 void StandForWholeImage(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map) {

@@ -9,7 +9,8 @@ case) give the film one rank holding the whole input gives, to the bit.
 `compare` renders them on N ranks, each holding only its own cells, and
 compares bit for bit. Rank 0 holds the film and, in its field data
 "ScatteredGather", every rank's samples sent: the cells must really be
-split. A NaN density in some rank's cells stops every rank with the
+split; in "PieceTrace", every rank's owned cells of the reconstructed
+lattice: the trace must run in pieces on several ranks. A NaN density in some rank's cells stops every rank with the
 message. Fails by raising: a sys.exit() on one rank would leave the others
 waiting.
 """
@@ -107,11 +108,14 @@ def render(name):
     if values is None:
         raise RuntimeError("%s: no Irradiance on rank 0" % name)
     gathered = data.GetFieldData().GetArray("ScatteredGather")
-    sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 2) if gathered is not None
-            else np.zeros((0, 2)))
+    sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 3) if gathered is not None
+            else np.zeros((0, 3)))
+    traced = data.GetFieldData().GetArray("PieceTrace")
+    owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, 5)[:, 4] if traced is not None
+             else np.zeros(0))
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, others
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others
 
 
 if mode == "write":
@@ -123,7 +127,7 @@ if mode == "write":
 problems = []
 films = {}
 for name in CASES:
-    film, sent, others = render(name)
+    film, sent, owned, others = render(name)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode == "compare":
@@ -141,6 +145,14 @@ for name in CASES:
                                 % (name, senders))
             if name == "empty_ranks" and senders != 1:
                 problems.append("empty_ranks: %d ranks hold cells, expected rank 0 alone" % senders)
+        # The lattice is traced in pieces: each rank owns some of its cells
+        # (PieceTrace's OwnedCells) and rank 0 sent the others their n.
+        tracers = int(np.count_nonzero(owned > 0))
+        line += "; lattice cells owned per rank %s" % "/".join(str(int(c)) for c in owned)
+        if len(owned) != ranks or tracers < min(ranks, 2) or sent[0, 2] <= 0:
+            problems.append("%s: the lattice is not traced in pieces (PieceTrace %s, lattice "
+                            "bytes sent %s)" % (name, owned.tolist(), sent[:, 2].tolist()
+                                                if len(sent) else "none"))
         if any(others):
             problems.append("%s: a rank other than 0 has a film" % name)
     print(line)

@@ -183,6 +183,13 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
     fillMaskedSamples(grid.dims, fit.reached.data(), fit.values.data(), plan.config.execution);
   fit.reached = {};
   const double ambient = boundaryMeanIndex(fit.values.data(), grid.dims);
+  if (gaps.bodies == 0 && options.traceLattice) {
+    ScatteredLattice lattice{grid, plan, std::move(fit.values), ambient};
+    RenderOutputs out = options.traceLattice(lattice);
+    out.reconstructionLevels = 1;
+    out.reconstructionSamples = nodes;
+    return out;
+  }
   auto spline = std::make_unique<SplineMedium<float>>(grid.grid, fit.values.data(),
                                                       fit.values.size(), ambient);
   fit.values = {};

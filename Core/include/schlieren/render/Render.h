@@ -84,8 +84,22 @@ struct RenderOutputs {
   double reconstructionSamples = 0;
 };
 
+// A scattered input reconstructed on one lattice without solid bodies, as
+// the core traces it (a spline of `values` with `ambient` outside): what a
+// front end that traces it elsewhere (over ranks) needs.
+struct ScatteredLattice {
+  const SampleGrid& grid; // the lattice in grid.grid
+  const ResolvedScene& plan;
+  std::vector<double> values; // n per node, x fastest, gaps filled
+  double ambient;
+};
+
 struct RenderOptions {
   bool sourceMap = true; // the source-plane map is wanted
+  // A scattered input's lattice traced by the front end instead of the core
+  // (the film one rank holding it traces, over MPI ranks); null: the core
+  // traces it. Levels and solid bodies are always traced by the core.
+  std::function<RenderOutputs(ScatteredLattice& lattice)> traceLattice;
   // Reads the file BackgroundImage names (the core reads no image formats);
   // asked for only when the scene's BOS uses it.
   std::function<BackgroundPattern(const std::string& fileName)> readBackground;
