@@ -73,6 +73,15 @@ def two_blocks():
     return GroupDatasets(Input=blocks)
 
 
+def with_a_body():
+    """The tetrahedra less a ball in the middle (a solid body), split: rank 0
+    traces alone, through the body's mask."""
+    hollow = Clip(Input=tetrahedra(), ClipType="Sphere", Crinkleclip=1, Invert=0)
+    hollow.ClipType.Center = [8, 8, 8]
+    hollow.ClipType.Radius = 4
+    return RedistributeDataSet(Input=hollow)
+
+
 def openfoam():
     reader = OpenFOAMReader(FileName=os.path.join(FOAM, "stepFoamDecomposed.foam"),
                             CaseType="Decomposed Case")
@@ -82,18 +91,20 @@ def openfoam():
     return reader
 
 
-# name: (source, density array, whether several ranks must send samples)
+# name: (source, density array, whether several ranks must send samples,
+# whether the lattice is traced in pieces)
 CASES = {
-    "tetra_points": (lambda: redistributed(), ["POINTS", "rho"], True),
-    "tetra_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True),
-    "two_blocks": (two_blocks, ["POINTS", "rho"], True),
-    "empty_ranks": (tetrahedra, ["POINTS", "rho"], False),
-    "openfoam": (openfoam, ["CELLS", "rho"], True),
+    "tetra_points": (lambda: redistributed(), ["POINTS", "rho"], True, True),
+    "tetra_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
+    "two_blocks": (two_blocks, ["POINTS", "rho"], True, True),
+    "empty_ranks": (tetrahedra, ["POINTS", "rho"], False, True),
+    "body": (with_a_body, ["POINTS", "rho"], True, False),
+    "openfoam": (openfoam, ["CELLS", "rho"], True, True),
 }
 
 
 def render(name):
-    make, density, split = CASES[name]
+    make, density = CASES[name][:2]
     source = make()
     img = SchlierenImage(Input=source)
     img.Density = density
@@ -146,13 +157,17 @@ for name in CASES:
             if name == "empty_ranks" and senders != 1:
                 problems.append("empty_ranks: %d ranks hold cells, expected rank 0 alone" % senders)
         # The lattice is traced in pieces: each rank owns some of its cells
-        # (PieceTrace's OwnedCells) and rank 0 sent the others their n.
+        # (PieceTrace's OwnedCells) and rank 0 sent the others their n; a
+        # solid body's lattice is traced on rank 0 alone.
         tracers = int(np.count_nonzero(owned > 0))
-        line += "; lattice cells owned per rank %s" % "/".join(str(int(c)) for c in owned)
-        if len(owned) != ranks or tracers < min(ranks, 2) or sent[0, 2] <= 0:
+        lattice_sent = float(sent[0, 2]) if len(sent) else 0.0
+        line += "; lattice cells owned per rank %s, n sent %d bytes" % (
+            "/".join(str(int(c)) for c in owned) or "-", int(lattice_sent))
+        if CASES[name][3] and (len(owned) != ranks or tracers < 2 or lattice_sent <= 0):
             problems.append("%s: the lattice is not traced in pieces (PieceTrace %s, lattice "
-                            "bytes sent %s)" % (name, owned.tolist(), sent[:, 2].tolist()
-                                                if len(sent) else "none"))
+                            "bytes sent %g)" % (name, owned.tolist(), lattice_sent))
+        if not CASES[name][3] and (len(owned) or lattice_sent):
+            problems.append("%s: the lattice of a solid body is traced in pieces" % name)
         if any(others):
             problems.append("%s: a rank other than 0 has a film" % name)
     print(line)

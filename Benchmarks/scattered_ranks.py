@@ -1,0 +1,114 @@
+"""An unstructured mesh decomposed over MPI ranks, measured: the Wavelet's
+points as tetrahedra (point `rho`), split by RedistributeDataSet and
+rendered as a 128 x 128 shadowgraph.
+
+    pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> write <n>   # n^3 points
+    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline]
+    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...]
+
+`run` prints the filter's wall time (the split input updated first) and,
+from the film's field data, each rank's samples and bytes sent to rank 0
+(ScatteredGather: the gather, and the lattice's n that rank 0 sends out),
+its owned lattice cells, rays handed over and bytes of the trace
+(PieceTrace) and its piece's samples and the values of n it held whole
+(PieceMemory). `baseline` loads the plugin and splits the input only.
+`measure` runs both on each rank count (default 1 2 4; Open MPI's
+--oversubscribe), each rank under its own /usr/bin/time, and prints each
+rank's peak resident memory and CPU time (user and system), and their rise
+over the baseline's (on a shared machine the CPU time, not the wall time,
+says what a rank did).
+"""
+
+import os
+import re
+import subprocess
+import sys
+import time
+
+plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+
+if mode == "measure":
+    def launch(ranks, what):
+        wrapped = ('/usr/bin/time -f "rank ${OMPI_COMM_WORLD_RANK:-0} maxrss %M KB cpu %U %S" '
+                   'pvbatch --force-offscreen-rendering "$0" "$@"')
+        out = subprocess.run(["mpiexec", "--oversubscribe", "-n", str(ranks), "sh", "-c", wrapped,
+                              os.path.abspath(__file__), plugin, work, "run"] + what,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
+        found = re.findall(r"rank (\d+) maxrss (\d+) KB cpu ([\d.]+) ([\d.]+)", out)
+        peaks = {int(r): (int(kb) / 1024, float(u) + float(s)) for r, kb, u, s in found}
+        return peaks, out
+
+    for ranks in [int(a) for a in sys.argv[4:]] or [1, 2, 4]:
+        base, _ = launch(ranks, ["baseline"])
+        peak, out = launch(ranks, [])
+        print("%d rank(s):" % ranks)
+        for line in out.splitlines():
+            if line.startswith(("wall", "rank ", "  ")) and "maxrss" not in line:
+                print("  " + line)
+        for r in sorted(peak):
+            b = base.get(r, (0, 0))
+            print("  rank %d: peak %.0f MB, rise %+.0f MB over the baseline's %.0f MB; CPU %.1f s, "
+                  "%+.1f s over the baseline's" % (r, peak[r][0], peak[r][0] - b[0], b[0],
+                                                   peak[r][1], peak[r][1] - b[1]))
+        sys.stdout.flush()
+    sys.exit(0)
+
+import numpy as np  # noqa: E402
+from paraview.simple import *  # noqa: F401,F403,E402
+from paraview import servermanager  # noqa: E402
+from vtkmodules.util import numpy_support  # noqa: E402
+
+mesh = os.path.join(work, "wavelet_tetrahedra.vtu")
+LoadPlugin(plugin, remote=True, ns=globals())
+
+if mode == "write":
+    n = int(sys.argv[4])
+    os.makedirs(work, exist_ok=True)
+    source = Wavelet(WholeExtent=[0, n - 1] * 3)
+    rho = Calculator(Input=source, ResultArrayName="rho", Function="1.2+RTData*1e-3")
+    SaveData(mesh, proxy=Tetrahedralize(Input=rho), DataMode="Binary")
+    print("wrote %s" % mesh)
+    sys.exit(0)
+
+split = RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh]))
+split.UpdatePipeline()
+
+
+def rows(fields, name, width):
+    a = fields.GetArray(name)
+    return numpy_support.vtk_to_numpy(a).reshape(-1, width) if a is not None else None
+
+
+def render():
+    img = SchlierenImage(Input=split)
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [128, 128]
+    start = time.time()
+    img.UpdatePipeline()
+    print("wall %.2f s (the filter)" % (time.time() - start))
+    data = servermanager.Fetch(img, 0)
+    fields = data.GetFieldData()
+    gathered = fields.GetArray("ScatteredGather")  # none on one rank
+    gather = (rows(fields, "ScatteredGather", gathered.GetNumberOfComponents()) if gathered
+              else np.zeros((0, 2)))
+    trace, memory = rows(fields, "PieceTrace", 5), rows(fields, "PieceMemory", 3)
+    for r in range(gather.shape[0]):
+        line = "  rank %d: sent %d samples, %.1f MB" % (r, gather[r, 0], gather[r, 1] / 1e6)
+        if gather.shape[1] > 2:
+            line += ", lattice n %.1f MB" % (gather[r, 2] / 1e6)
+        if trace is not None:
+            line += "; owns %d lattice cells, handed off %d rays, trace %.1f MB sent" % (
+                trace[r, 4], trace[r, 1], trace[r, 3] / 1e6)
+        if memory is not None:
+            line += "; piece %d samples, %d held whole" % (memory[r, 0], memory[r, 1])
+        print(line)
+    print("  film mean %.6f" % float(np.mean(numpy_support.vtk_to_numpy(
+        data.GetPointData().GetArray("Irradiance")))))
+
+
+# The baseline ends as the run does (an early exit would end the other ranks
+# before their /usr/bin/time reports).
+if sys.argv[4:] == ["baseline"]:
+    print("baseline")
+else:
+    render()
