@@ -1,10 +1,10 @@
 """An unstructured mesh decomposed over MPI ranks, measured: the Wavelet's
 points as tetrahedra (point `rho`), split by RedistributeDataSet and
-rendered as a 128 x 128 shadowgraph.
+rendered as a 128 x 128 shadowgraph (film=<side>: side x side).
 
     pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> write <n>   # n^3 points
-    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline]
-    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...]
+    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline | film=<side>]
+    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...] [film=<side>]
 
 `run` prints the filter's wall time (the split input updated first) and,
 from the film's field data, each rank's samples and bytes sent to rank 0
@@ -38,9 +38,10 @@ if mode == "measure":
         peaks = {int(r): (int(kb) / 1024, float(u) + float(s)) for r, kb, u, s in found}
         return peaks, out
 
-    for ranks in [int(a) for a in sys.argv[4:]] or [1, 2, 4]:
+    film = [a for a in sys.argv[4:] if a.startswith("film=")]
+    for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"])
-        peak, out = launch(ranks, [])
+        peak, out = launch(ranks, film)
         print("%d rank(s):" % ranks)
         for line in out.splitlines():
             if line.startswith(("wall", "rank ", "  ")) and "maxrss" not in line:
@@ -82,7 +83,8 @@ def rows(fields, name, width):
 def render():
     img = SchlierenImage(Input=split)
     img.Density = ["POINTS", "rho"]
-    img.ImageResolution = [128, 128]
+    side = int(([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["128"])[0])
+    img.ImageResolution = [side, side]
     start = time.time()
     img.UpdatePipeline()
     print("wall %.2f s (the filter)" % (time.time() - start))

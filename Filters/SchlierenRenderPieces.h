@@ -30,9 +30,13 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformat
 
 // Collective: an unstructured or composite input whose cells the ranks
 // share out: the samples gathered on rank 0 (ScatteredInput::Gather), which
-// renders the film one rank holding the whole input renders; the others'
-// outputs stay empty. Rank 0's film holds every rank's samples sent and bytes
-// sent (field data "ScatteredGather"). Throws the agreed error on every rank.
+// reconstructs them as one rank holding the whole input does; its lattice is
+// then cut into pieces as a uniform volume is, each rank traces its piece
+// (RenderPieces' trace), and rank 0 holds the film one rank renders (levels
+// and solid bodies rank 0 traces alone). The others' outputs stay empty.
+// Rank 0's film holds every rank's samples and bytes sent and the bytes of n
+// rank 0 sent out (field data "ScatteredGather"), and where the lattice was
+// cut, PieceTrace and PieceMemory. Throws the agreed error on every rank.
 void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
                             const ScatteredInput::ArraySelection& select, vtkImageData* film,
                             vtkImageData* map);

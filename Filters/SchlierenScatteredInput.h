@@ -7,10 +7,10 @@
 // left out; blanked cells (vtkGhostType hidden, duplicate or refined cells,
 // the last an AMR level's that a finer level covers; hidden points, a PLOT3D
 // IBlank of 0) take no part. Over several ranks, each holding its own cells,
-// Gather brings the whole input's samples to rank 0, which renders the film
-// one rank holding everything renders: the samples are put in one canonical
-// order (by position, then value), and a point that cells on several ranks
-// share sums their parts exactly. Internal to the filter.
+// Gather brings the whole input's samples to rank 0, which reconstructs the
+// lattice one rank holding everything reconstructs: the samples are put in
+// one canonical order (by position, then value), and a point that cells on
+// several ranks share sums their parts exactly. Internal to the filter.
 #include "SchlierenDistributed.h"
 #include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
