@@ -9,7 +9,8 @@ case) give the film one rank holding the whole input gives, to the bit.
 `compare` renders them on N ranks, each holding only its own cells, and
 compares bit for bit. Rank 0 holds the film and, in its field data
 "ScatteredGather", every rank's samples sent: the cells must really be
-split. A NaN density in some rank's cells stops every rank with the
+split; in "PieceTrace", every rank's owned cells of the reconstructed
+lattice: the trace must run in pieces on several ranks. A NaN density in some rank's cells stops every rank with the
 message. Fails by raising: a sys.exit() on one rank would leave the others
 waiting.
 """
@@ -72,6 +73,15 @@ def two_blocks():
     return GroupDatasets(Input=blocks)
 
 
+def with_a_body():
+    """The tetrahedra less a ball in the middle (a solid body), split: rank 0
+    traces alone, through the body's mask."""
+    hollow = Clip(Input=tetrahedra(), ClipType="Sphere", Crinkleclip=1, Invert=0)
+    hollow.ClipType.Center = [8, 8, 8]
+    hollow.ClipType.Radius = 4
+    return RedistributeDataSet(Input=hollow)
+
+
 def openfoam():
     reader = OpenFOAMReader(FileName=os.path.join(FOAM, "stepFoamDecomposed.foam"),
                             CaseType="Decomposed Case")
@@ -81,18 +91,20 @@ def openfoam():
     return reader
 
 
-# name: (source, density array, whether several ranks must send samples)
+# name: (source, density array, whether several ranks must send samples,
+# whether the lattice is traced in pieces)
 CASES = {
-    "tetra_points": (lambda: redistributed(), ["POINTS", "rho"], True),
-    "tetra_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True),
-    "two_blocks": (two_blocks, ["POINTS", "rho"], True),
-    "empty_ranks": (tetrahedra, ["POINTS", "rho"], False),
-    "openfoam": (openfoam, ["CELLS", "rho"], True),
+    "tetra_points": (lambda: redistributed(), ["POINTS", "rho"], True, True),
+    "tetra_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
+    "two_blocks": (two_blocks, ["POINTS", "rho"], True, True),
+    "empty_ranks": (tetrahedra, ["POINTS", "rho"], False, True),
+    "body": (with_a_body, ["POINTS", "rho"], True, False),
+    "openfoam": (openfoam, ["CELLS", "rho"], True, True),
 }
 
 
 def render(name):
-    make, density, split = CASES[name]
+    make, density = CASES[name][:2]
     source = make()
     img = SchlierenImage(Input=source)
     img.Density = density
@@ -107,11 +119,14 @@ def render(name):
     if values is None:
         raise RuntimeError("%s: no Irradiance on rank 0" % name)
     gathered = data.GetFieldData().GetArray("ScatteredGather")
-    sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 2) if gathered is not None
-            else np.zeros((0, 2)))
+    sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 3) if gathered is not None
+            else np.zeros((0, 3)))
+    traced = data.GetFieldData().GetArray("PieceTrace")
+    owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, 5)[:, 4] if traced is not None
+             else np.zeros(0))
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, others
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others
 
 
 if mode == "write":
@@ -123,7 +138,7 @@ if mode == "write":
 problems = []
 films = {}
 for name in CASES:
-    film, sent, others = render(name)
+    film, sent, owned, others = render(name)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode == "compare":
@@ -141,6 +156,18 @@ for name in CASES:
                                 % (name, senders))
             if name == "empty_ranks" and senders != 1:
                 problems.append("empty_ranks: %d ranks hold cells, expected rank 0 alone" % senders)
+        # The lattice is traced in pieces: each rank owns some of its cells
+        # (PieceTrace's OwnedCells) and rank 0 sent the others their n; a
+        # solid body's lattice is traced on rank 0 alone.
+        tracers = int(np.count_nonzero(owned > 0))
+        lattice_sent = float(sent[0, 2]) if len(sent) else 0.0
+        line += "; lattice cells owned per rank %s, n sent %d bytes" % (
+            "/".join(str(int(c)) for c in owned) or "-", int(lattice_sent))
+        if CASES[name][3] and (len(owned) != ranks or tracers < 2 or lattice_sent <= 0):
+            problems.append("%s: the lattice is not traced in pieces (PieceTrace %s, lattice "
+                            "bytes sent %g)" % (name, owned.tolist(), lattice_sent))
+        if not CASES[name][3] and (len(owned) or lattice_sent):
+            problems.append("%s: the lattice of a solid body is traced in pieces" % name)
         if any(others):
             problems.append("%s: a rank other than 0 has a film" % name)
     print(line)
