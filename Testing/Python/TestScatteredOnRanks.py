@@ -122,7 +122,7 @@ def render(name):
     sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 3) if gathered is not None
             else np.zeros((0, 3)))
     traced = data.GetFieldData().GetArray("PieceTrace")
-    owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, 5)[:, 4] if traced is not None
+    owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, 6)[:, 4] if traced is not None
              else np.zeros(0))
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
