@@ -231,15 +231,10 @@ TEST(Window, LaunchesOnlyWhereLightCanReachTheWindow) {
     // Without the aperture margin too: the bound alone holds that light.
     const std::array<double, 4> bare = columnLaunchWindow(
         cols, medium.bounds(), imageLayout(medium.bounds(), film(16, 16, w)), 0.0);
-    std::size_t landed = 0, outside = 0;
-    for (const Traced& r : rays) {
-      if (r.u < w[0] || r.u > w[2] || r.v < w[1] || r.v > w[3]) continue;
-      ++landed;
-      if (r.u0 < w[0] || r.u0 > w[2] || r.v0 < w[1] || r.v0 > w[3]) ++outside;
-      for (const std::array<double, 4>& l : {columns.launched, bare})
-        EXPECT_TRUE(r.u0 >= l[0] && r.u0 <= l[2] && r.v0 >= l[1] && r.v0 <= l[3])
-            << "launched at " << r.u0 << ", " << r.v0 << ", landed at " << r.u << ", " << r.v;
-    }
+    const auto [landed, outside, strays, stray] =
+        schlierentest::landIn(rays, w, {columns.launched, bare});
+    EXPECT_EQ(strays, 0u) << "launched at " << stray.u0 << ", " << stray.v0 << ", landed at "
+                          << stray.u << ", " << stray.v;
     EXPECT_GT(landed, 500u);
     if (at[0] == 40) {
       EXPECT_GT(outside, 50u); // light bent in from beside the window

@@ -7,6 +7,7 @@
 #include "schlieren/rays/Trace.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -54,6 +55,30 @@ inline Landings landings(const std::vector<Traced>& rays, const std::vector<doub
     const double d = std::hypot(r.u - r.u0, r.v - r.v0);
     l.largest = std::max(l.largest, d);
     l.worstRatio = std::max(l.worstRatio, d / reach[r.tile]);
+  }
+  return l;
+}
+
+// Of the rays that land in the window w (u0, v0, u1, v1): how many, how many
+// of those were launched outside it (bent in), and how many were launched
+// outside one of the rectangles `launches` (which must hold them all); the
+// first of those, if any.
+struct WindowLandings {
+  std::size_t landed = 0, outside = 0, strays = 0;
+  Traced firstStray{};
+};
+inline WindowLandings landIn(const std::vector<Traced>& rays, const std::array<double, 4>& w,
+                             const std::vector<std::array<double, 4>>& launches) {
+  WindowLandings l;
+  for (const Traced& r : rays) {
+    if (r.u < w[0] || r.u > w[2] || r.v < w[1] || r.v > w[3]) continue;
+    ++l.landed;
+    if (r.u0 < w[0] || r.u0 > w[2] || r.v0 < w[1] || r.v0 > w[3]) ++l.outside;
+    for (const std::array<double, 4>& b : launches)
+      if (!(r.u0 >= b[0] && r.u0 <= b[2] && r.v0 >= b[1] && r.v0 <= b[3])) {
+        if (l.strays++ == 0) l.firstStray = r;
+        break;
+      }
   }
   return l;
 }
