@@ -45,15 +45,7 @@ struct PolarLens {
 };
 
 ShadowgraphConfig film(int w, int h, std::array<double, 4> window) {
-  ShadowgraphConfig c;
-  c.width = w;
-  c.height = h;
-  c.window = window;
-  c.screenDistance = 0.3;
-  c.beamSubdivision = 3;
-  c.trace.stepSize = 0.1e-3;
-  c.sourceMap = false;
-  return c;
+  return schlierentest::windowFilm(w, h, window, 0.1e-3);
 }
 
 // Where rays launched along +z from a lattice over the projection land on the

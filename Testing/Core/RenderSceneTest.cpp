@@ -69,6 +69,15 @@ std::vector<double> bumpSamples(const UniformGrid& g) {
   });
 }
 
+// A small shadowgraph of the bump.
+Scene bumpShadowgraph() {
+  Scene scene;
+  scene.mode = ImagingMode::Shadowgraph;
+  scene.imageResolution = {24, 20};
+  scene.screenDistance = 0.2;
+  return scene;
+}
+
 SampleGrid sampleGrid(const UniformGrid& g) {
   SampleGrid s;
   s.grid = g;
@@ -125,10 +134,7 @@ TEST(RenderSkeleton, RendersAModeDefinedOutsideTheCore) {
 TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
   const UniformGrid g = bumpGrid();
   const std::vector<double> n = bumpSamples(g);
-  Scene scene;
-  scene.mode = ImagingMode::Shadowgraph;
-  scene.imageResolution = {24, 20};
-  scene.screenDistance = 0.2;
+  const Scene scene = bumpShadowgraph();
   for (bool slabs : {false, true}) {
     VectorSource source(n, g, slabs);
     const RenderOutputs out = renderScene(scene, source, RenderOptions{});
@@ -150,10 +156,7 @@ TEST(RenderScene, BuildsTheMediumAsACallerWouldAndRendersTheSameBits) {
 TEST(RenderScene, BudgetsAPieceBuiltBySlabsForItsCoefficientsAlone) {
   const UniformGrid g = bumpGrid();
   const std::vector<double> n = bumpSamples(g);
-  Scene scene;
-  scene.mode = ImagingMode::Shadowgraph;
-  scene.imageResolution = {24, 20};
-  scene.screenDistance = 0.2;
+  const Scene scene = bumpShadowgraph();
   const SampleGrid grid = sampleGrid(g);
   VectorSource slabs(n, g, true), whole(n, g, false);
   const double held = 1e8; // a rank's piece, samples

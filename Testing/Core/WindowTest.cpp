@@ -42,15 +42,7 @@ struct Lens {
 };
 
 ShadowgraphConfig film(int w, int h, std::array<double, 4> window) {
-  ShadowgraphConfig c;
-  c.width = w;
-  c.height = h;
-  c.window = window;
-  c.screenDistance = 0.3;
-  c.beamSubdivision = 3;
-  c.trace.stepSize = 0.5 * 0.125e-3;
-  c.sourceMap = false;
-  return c;
+  return schlierentest::windowFilm(w, h, window, 0.5 * 0.125e-3);
 }
 
 // Pixels [i0, i0 + 16) x [j0, j0 + 16) of the full 64 x 64 film over the

@@ -3,6 +3,7 @@
 // start plane, traced and carried straight on to the plane z = L, each with
 // the column tile it starts in: what the window tests hold the media's column
 // bounds (DeflectionColumns) against.
+#include "schlieren/imager/ImagerSettings.h"
 #include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/rays/Trace.h"
 
@@ -13,6 +14,22 @@
 #include <vector>
 
 namespace schlierentest {
+
+// The window tests' film: w x h pixels over `window` (unset: the whole
+// projection), the screen 0.3 m on, 3 beams a pixel, fixed steps of
+// `step` metres, no source map.
+inline schlieren::ShadowgraphConfig windowFilm(int w, int h, std::array<double, 4> window,
+                                               double step) {
+  schlieren::ShadowgraphConfig c;
+  c.width = w;
+  c.height = h;
+  c.window = window;
+  c.screenDistance = 0.3;
+  c.beamSubdivision = 3;
+  c.trace.stepSize = step;
+  c.sourceMap = false;
+  return c;
+}
 
 struct Traced {
   double u0, v0, u, v; // launched at, landed at
