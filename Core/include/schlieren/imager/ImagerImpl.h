@@ -334,20 +334,20 @@ bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserve
 }
 
 // Vertices traced at a time: one chunk's exit rays are held (in cache, and
-// no fresh memory for each trace of a large mesh).
+// no fresh memory for each trace of a large mesh). A distributed trace takes
+// the same chunks on every rank (they follow from the mesh, which every rank
+// holds), so its handed-over and gathered rays are a chunk's, not the mesh's.
 inline constexpr std::size_t kVertexChunk = std::size_t(1) << 16;
 
 // Traces the beam mesh's vertices from `first` on (the earlier ones are in
-// `out`), all launched along `dir`, in chunks (whole through a collective
-// trace); returns false if cancelled.
+// `out`), all launched along `dir`, in chunks; returns false if cancelled.
 // `classify(ray, index, result)` sets fate, film and cutoff points.
 template <class M, class Classify>
 bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
                    VertexResult& out, const Classify& classify, std::size_t first = 0) {
   const std::size_t n = plan.mesh.vertexCount(), count = n > first ? n - first : 0;
-  const std::size_t chunk =
-      CollectiveTrace<M>::value ? std::max<std::size_t>(1, count) : kVertexChunk;
+  const std::size_t chunk = kVertexChunk;
   out.film.reserve(n);
   out.cutoff.reserve(n);
   out.fate.reserve(n);

@@ -134,8 +134,6 @@ private:
   mutable PieceTraceStats stats_;
 };
 
-template <class M> struct CollectiveTrace<DistributedMedium<M>> : std::true_type {};
-
 // Each rank deposits its own share of the film's row bands (every rank holds
 // every beam, so each row sums the terms one rank would, in the same order),
 // and assembleFilm brings the rows together.

@@ -39,10 +39,6 @@ template <class M>
 BatchStats traceBatch(const M& medium, const TraceSettings& ts, RayBatch& rays,
                       const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr);
 
-// Whether a medium's trace is collective, every rank tracing the batch
-// together (PieceTrace.h): its batches are traced whole, not in chunks.
-template <class M> struct CollectiveTrace : std::false_type {};
-
 void validateRays(const RayBatch& rays);
 BatchStats summarize(const RayBatch& rays, bool cancelled);
 
