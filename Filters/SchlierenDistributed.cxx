@@ -81,8 +81,13 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
     return p; // one rank, or each rank on its own (pvbatch --symmetric, piece 0 of 1)
   }
   vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
-  if (!input || !input->IsA("vtkImageData") || !inInfo->Has(SDDP::WHOLE_EXTENT())) {
-    reason = "only vtkImageData inputs are distributed yet (this input is " +
+  // A rectilinear grid's coordinates come with its data: whether it is
+  // evenly spaced is found on the pieces (vtkSchlierenImageFilter::RequestPieces).
+  if (input && input->IsA("vtkStructuredGrid")) {
+    reason = "curvilinear grids (vtkStructuredGrid) are not distributed yet";
+  } else if (!input || !(input->IsA("vtkImageData") || input->IsA("vtkRectilinearGrid")) ||
+             !inInfo->Has(SDDP::WHOLE_EXTENT())) {
+    reason = "only vtkImageData and vtkRectilinearGrid inputs are distributed yet (this input is " +
              std::string(input ? input->GetClassName() : "unknown") + ")";
   } else if (scene.medium.upsampling > 1) {
     reason = "Upsampling (a cosine series over the whole volume) is not distributed yet";

@@ -329,6 +329,18 @@ InputGrid FromStructured(vtkStructuredGrid* sg, bool cellData, double ls) {
 
 } // namespace
 
+bool EvenlySpaced(vtkRectilinearGrid* grid) {
+  vtkDataArray* coords[3] = {grid->GetXCoordinates(), grid->GetYCoordinates(),
+                             grid->GetZCoordinates()};
+  for (vtkDataArray* c : coords) {
+    double first = 0, step = 0;
+    if (!c || c->GetNumberOfTuples() < 1 || !IsUniform(c, first, step)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void CheckGridType(vtkDataSet* input) {
   if (!vtkImageData::SafeDownCast(input) && !vtkRectilinearGrid::SafeDownCast(input) &&
       !vtkStructuredGrid::SafeDownCast(input)) {

@@ -11,6 +11,7 @@
 
 class vtkDataObject;
 class vtkDataSet;
+class vtkRectilinearGrid;
 
 namespace schlierenvtk {
 
@@ -44,6 +45,11 @@ std::string UnsupportedInput(vtkDataObject* input);
 // Throws schlieren::InvalidInput for unsupported types, a rotated image
 // (direction matrix), non-finite or too few points, or degenerate axes.
 InputGrid DescribeGrid(vtkDataSet* input, bool cellData, double lengthScale);
+
+// Whether a rectilinear grid's coordinates are evenly spaced along every
+// axis (increasing or decreasing), as DescribeGrid tells it: it then takes
+// the uniform route.
+bool EvenlySpaced(vtkRectilinearGrid* grid);
 
 // The medium's box in metres from its centre, from bounds in dataset units.
 schlieren::Box BoxFromCentre(const double lo[3], const double hi[3], const double centre[3],

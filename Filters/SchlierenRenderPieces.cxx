@@ -3,6 +3,7 @@
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenSceneInput.h"
+#include "SchlierenWholeGrid.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -54,32 +55,22 @@ struct PieceSetup {
   double BuildBytes = 0; // the memory check's figure for the build
 };
 
-// The whole volume from the input's information, with no samples.
-vtkSmartPointer<vtkImageData> WholeStub(vtkInformation* inInfo, const int whole[6]) {
-  auto stub = vtkSmartPointer<vtkImageData>::New();
-  double origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
-  if (inInfo->Has(vtkDataObject::ORIGIN())) {
-    inInfo->Get(vtkDataObject::ORIGIN(), origin);
-  }
-  if (inInfo->Has(vtkDataObject::SPACING())) {
-    inInfo->Get(vtkDataObject::SPACING(), spacing);
-  }
-  stub->SetExtent(const_cast<int*>(whole));
-  stub->SetOrigin(origin);
-  stub->SetSpacing(spacing);
-  return stub;
-}
-
 // This rank's plan and index (local work: errors are agreed on afterwards).
-void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
-                vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
-                const schlierenvtk::Pieces& pieces, PieceSetup& setup) {
+// pieces: in the traced order (Mirrored along `reversed`).
+void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* wholeSet,
+                vtkDataSet* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                const schlierenvtk::Pieces& pieces, const std::array<bool, 3>& reversed,
+                PieceSetup& setup) {
   int asked[6], got[6];
   schlierenvtk::RequestedExtent(pieces, asked);
   const bool mine = !pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty();
-  input->GetExtent(got);
+  schlierenvtk::ExtentOf(input, got);
+  schlierenvtk::MirrorExtent(pieces.Whole, reversed, got);
   for (int a = 0; mine && a < 3; ++a) {
     if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
+      // As the input's extents, not the traced order's.
+      schlierenvtk::MirrorExtent(pieces.Whole, reversed, got);
+      schlierenvtk::MirrorExtent(pieces.Whole, reversed, asked);
       std::ostringstream what;
       what << "rank " << pieces.Rank << "'s input holds the extent [" << got[0] << ", " << got[1]
            << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
@@ -95,8 +86,7 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformatio
   setup.Samples = schlierenvtk::SamplesOf(pieces, mine ? got : asked, cells);
   const std::array<int, 3>& d = setup.Samples.Dims;
   schlieren::validateScene(scene);
-  const vtkSmartPointer<vtkImageData> stub = WholeStub(inInfo, pieces.Whole);
-  ArrayInput whole(stub, arrays, cells, scene.medium);
+  ArrayInput whole(wholeSet, arrays, cells, scene.medium);
   const schlieren::SampleGrid wholeGrid = whole.describe(scene.lengthScale);
   setup.Whole = whole.Grid;
   setup.Resolved =
@@ -410,19 +400,23 @@ PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scen
 
 } // namespace
 
-void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
-                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
-                  const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
+void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* whole,
+                  vtkDataSet* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                  const schlierenvtk::Pieces& given, std::string problem, vtkImageData* film,
                   vtkImageData* map) {
-  schlierenvtk::ControllerExchange exchange(pieces.Controller);
+  schlierenvtk::ControllerExchange exchange(given.Controller);
   schlierenvtk::Agree(exchange, problem);
   // An empty piece has no arrays to say where the samples sit; every rank
   // traces the map's rays if any rank's map is wanted.
   const std::vector<double> agreed = exchange.allMax({cells ? 1.0 : 0.0, map ? 1.0 : 0.0});
   cells = agreed[0] > 0;
   PieceSetup setup;
+  // Decreasing rectilinear axes are traced increasing, as on one rank: so
+  // are the pieces' cells.
+  const std::array<bool, 3> reversed = schlierenvtk::DecreasingAxes(whole);
+  const schlierenvtk::Pieces pieces = schlierenvtk::Mirrored(given, reversed);
   try {
-    SetUpPiece(self, scene, inInfo, input, arrays, cells, pieces, setup);
+    SetUpPiece(self, scene, whole, input, arrays, cells, pieces, reversed, setup);
   } catch (const std::exception& e) {
     problem = e.what();
   }

@@ -1,7 +1,8 @@
 #pragma once
 // The render over several ranks (SchlierenDistributed.h): each rank indexes
-// its piece of a uniform grid, the trace passes rays between the pieces, and
-// rank 0 writes the outputs. Internal to the filter.
+// its piece of a uniform grid (an image, or an evenly spaced rectilinear
+// grid), the trace passes rays between the pieces, and rank 0 writes the
+// outputs. Internal to the filter.
 #include "SchlierenDistributed.h"
 #include "SchlierenRefractiveIndex.h"
 #include "SchlierenScatteredInput.h"
@@ -12,6 +13,7 @@
 
 class vtkAlgorithm;
 class vtkDataObject;
+class vtkDataSet;
 class vtkImageData;
 class vtkInformation;
 class vtkInformationVector;
@@ -23,8 +25,10 @@ namespace schlierenvtk {
 // empty). `problem`: this rank's error so far; errors are agreed on before
 // each collective step, so that no rank waits for one that gave up. Throws
 // the agreed error on every rank.
-void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkInformation* inInfo,
-                  vtkImageData* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+// whole: the whole grid without samples (WholeGrid); input: this rank's
+// piece of an image or an evenly spaced rectilinear grid.
+void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* whole,
+                  vtkDataSet* input, const schlierenvtk::IndexArrays& arrays, bool cells,
                   const schlierenvtk::Pieces& pieces, std::string problem, vtkImageData* film,
                   vtkImageData* map);
 

@@ -10,6 +10,7 @@
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
 #include "SchlierenScatteredInput.h"
+#include "SchlierenWholeGrid.h"
 
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
@@ -26,6 +27,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOverlappingAMR.h"
 #include "vtkPointData.h"
+#include "vtkRectilinearGrid.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
@@ -522,8 +524,9 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
   const schlierenvtk::Pieces pieces = schlierenvtk::PlanPieces(filmInfo, inInfo, scene, reason);
   if (pieces.Distributed()) {
     this->ErrorCode = vtkErrorCode::NoError; // (SetErrorCode would modify the filter)
-    return this->RequestPieces(inInfo, input, pieces, outputVector, film, map) ? 1
-                                                                               : this->Refused();
+    return this->RequestPieces(inInfo, input, scene, pieces, outputVector, film, map)
+               ? 1
+               : this->Refused();
   }
   // Asked again (for the map, the second port) with nothing changed since a
   // refusal: refused again without repeating the error. (Over several ranks
@@ -631,6 +634,7 @@ vtkMTimeType vtkSchlierenImageFilter::RunKey() {
 
 //------------------------------------------------------------------------------
 bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* input,
+                                            const schlieren::Scene& scene,
                                             const schlierenvtk::Pieces& pieces,
                                             vtkInformationVector* outputVector, vtkImageData* film,
                                             vtkImageData* map) {
@@ -638,8 +642,8 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
   std::string problem;
   Arrays arrays;
   try {
-    if (!vtkImageData::SafeDownCast(input)) {
-      throw InvalidInput("No input image on this rank.");
+    if (!vtkImageData::SafeDownCast(input) && !vtkRectilinearGrid::SafeDownCast(input)) {
+      throw InvalidInput("No input grid on this rank.");
     }
     if (!pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty()) {
       this->SelectArrays(input, arrays); // an empty piece has none
@@ -650,12 +654,41 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
   schlierenvtk::StandForWholeImage(outputVector, film, map);
   const bool rendered =
       schlierenvtk::RenderReportingErrors(this, kOutOfMemoryOnRanks, film, map, [&] {
-        schlierenvtk::RenderPieces(this, this->Internal->Scene, inInfo,
-                                   vtkImageData::SafeDownCast(input), arrays,
+        schlierenvtk::ControllerExchange exchange(pieces.Controller);
+        schlierenvtk::Agree(exchange, problem);
+        const vtkSmartPointer<vtkDataSet> whole =
+            schlierenvtk::WholeGrid(exchange, inInfo, input, pieces);
+        auto* axes = vtkRectilinearGrid::SafeDownCast(whole);
+        if (axes && !schlierenvtk::EvenlySpaced(axes)) {
+          this->RenderWholeOnRankZero(scene, pieces, film, map);
+          return;
+        }
+        schlierenvtk::RenderPieces(this, this->Internal->Scene, whole, input, arrays,
                                    arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS,
                                    pieces, problem, film, map);
       });
   return rendered;
+}
+
+//------------------------------------------------------------------------------
+void vtkSchlierenImageFilter::RenderWholeOnRankZero(const schlieren::Scene& scene,
+                                                    const schlierenvtk::Pieces& pieces,
+                                                    vtkImageData* film, vtkImageData* map) {
+  // Found on the pieces, after each rank read its own: the input is read
+  // again whole on every rank, and rank 0 renders, as when not distributed.
+  if (pieces.Rank == 0) {
+    vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: stretched "
+                    "(unevenly spaced) rectilinear grids are not distributed yet.");
+  }
+  vtkDataSet* input = schlierenvtk::ReadWhole(this, pieces.Whole);
+  if (pieces.Rank != 0) {
+    return;
+  }
+  schlierenvtk::CheckGridType(input);
+  Arrays arrays;
+  this->SelectArrays(input, arrays);
+  schlierenvtk::Render(this, scene, input, arrays,
+                       arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, film, map);
 }
 
 //------------------------------------------------------------------------------

@@ -129,12 +129,14 @@
  * RequestData still returns 1, so that a pipeline runs the filter again once
  * the setting is fixed. The input is never modified.
  *
- * Parallel pipelines. A vtkImageData on as many ranks as the pipeline has
- * pieces renders distributed: each rank reads its share of the volume (and
- * 24 ghost layers), the rays pass from rank to rank, and rank 0 holds both
- * outputs; the other ranks' are empty. Other grids, Upsampling and the
- * SPECTRAL gradient (not distributed yet, with a warning that says so) ask
- * for the whole input on every rank and render on piece 0 only.
+ * Parallel pipelines. A vtkImageData or an evenly spaced vtkRectilinearGrid
+ * on as many ranks as the pipeline has pieces renders distributed: each rank
+ * reads its share of the volume (and 24 ghost layers), the rays pass from
+ * rank to rank, and rank 0 holds both outputs; the other ranks' are empty.
+ * Curvilinear grids, Upsampling and the SPECTRAL gradient (not distributed
+ * yet, with a warning that says so) ask for the whole input on every rank and
+ * render on piece 0 only; a stretched rectilinear grid, found so on the
+ * pieces, is read again whole and rendered on rank 0.
  *
  * @sa vtkImageSlab vtkResampleToImage
  */
@@ -982,8 +984,15 @@ private:
   bool RequestScatteredPieces(vtkDataObject* input, const schlieren::Scene& scene,
                               vtkInformationVector* outputVector, vtkImageData* film,
                               vtkImageData* map);
-  bool RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlierenvtk::Pieces& pieces,
-                     vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map);
+  // An image or rectilinear grid, each rank holding its piece (scene: the
+  // one a render on one rank takes, for a grid found stretched).
+  bool RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlieren::Scene& scene,
+                     const schlierenvtk::Pieces& pieces, vtkInformationVector* outputVector,
+                     vtkImageData* film, vtkImageData* map);
+  // Collective: a grid found stretched on the pieces read again whole, and
+  // rendered on rank 0 alone.
+  void RenderWholeOnRankZero(const schlieren::Scene& scene, const schlierenvtk::Pieces& pieces,
+                             vtkImageData* film, vtkImageData* map);
 
   // Every setting lives in the core's description of the scene (its defaults
   // included); the setters write straight into it.

@@ -12,6 +12,10 @@ lens (its launch follows the columns' bounds), the schlieren bench, the
 sampled source traced and perturbed, the interferometer (optical paths carried
 between ranks), cell data, and a volume too small for 4 pieces (a rank with an
 empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
+Rectilinear grids (.pvtr): evenly spaced ones, one with decreasing z, are
+traced distributed as images are (each rank reads only its piece: 97 points
+along z, longer than a piece and its ghosts); a stretched one is read again
+whole and rendered on rank 0 alone, with a warning that says why.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -29,11 +33,11 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkRectilinearGrid
+from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter, vtkXMLPRectilinearGridWriter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rank_checks import against_one_rank, errors_of  # noqa: E402
+from rank_checks import against_one_rank, errors_of, warnings_of  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -44,6 +48,11 @@ H = 1e-3  # 1 mm cells
 BIG = os.path.join(work, "lens.pvti")
 SMALL = os.path.join(work, "small.pvti")
 BAD = os.path.join(work, "bad_corner.pvti")
+RECT = os.path.join(work, "rect.pvtr")
+RECT_DOWN = os.path.join(work, "rect_down.pvtr")
+STRETCHED = os.path.join(work, "stretched.pvtr")
+RECT_DIMS = (33, 29, 97)
+RECT_LENS = (16 * H, 14 * H, 48 * H)  # on the 2- and 4-rank cuts along z
 # The cells 24 along x and 16 to 24 along z are where 2, 3 and 4 pieces meet.
 LENS = (24 * H, 18 * H, 20 * H)
 
@@ -87,6 +96,33 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
     del writer
 
 
+def write_rectilinear(path, z):
+    """A rectilinear grid of RECT_DIMS points, z coordinates `z`, as 4 pieces."""
+    x, y = (H * np.arange(d) for d in RECT_DIMS[:2])
+    zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+    rho = 1.2 + bump(xx, yy, zz, RECT_LENS, 2.5e-3, 12.0)
+    grid = vtkRectilinearGrid()
+    grid.SetDimensions(*RECT_DIMS)
+    for axis, values in zip("XYZ", (x, y, z)):
+        getattr(grid, "Set%sCoordinates" % axis)(numpy_support.numpy_to_vtk(values, deep=True))
+    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    array.SetName("rho")
+    grid.GetPointData().AddArray(array)
+    c = 0.5 * (rho[1:, 1:, 1:] + rho[:-1, :-1, :-1])
+    carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
+    carray.SetName("rho_c")
+    grid.GetCellData().AddArray(carray)
+    writer = vtkXMLPRectilinearGridWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(grid)
+    writer.SetNumberOfPieces(4)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(3)
+    writer.SetDataModeToBinary()
+    writer.Write()
+    del writer
+
+
 CASES = {
     # name: (volume, settings)
     "lens_z": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3)),
@@ -110,6 +146,19 @@ CASES = {
     "zoom": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageWindow=[0.016, 0.010, 0.032, 0.026],
                        ImageResolution=[48, 48])),
 }
+# Rectilinear grids: evenly spaced (the uniform route, distributed), z
+# decreasing (traced increasing, its pieces too), stretched (rank 0 alone).
+RECT_CASES = {
+    "rect_z": (RECT, dict(ViewAxis="+Z", ScreenDistance=0.3)),
+    "rect_x_long": (RECT, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
+                               StepSize=0.5, LongestStep=8.0)),
+    "rect_cells": (RECT, dict(ViewAxis="+Y", Density=["CELLS", "rho_c"], ScreenDistance=0.3)),
+    "rect_down_z": (RECT_DOWN, dict(ViewAxis="-Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
+                                    ScreenDistance=0.3)),
+    "rect_down_x": (RECT_DOWN, dict(ViewAxis="+X", ScreenDistance=0.3)),
+    "stretched": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
+}
+CASES.update(RECT_CASES)
 TINY = (4, 5, 6, 8, 12)
 for _n in TINY:
     for _preset in ("Draft", "Standard", "Reference", "Custom"):
@@ -121,6 +170,8 @@ def source(volume):
     if isinstance(volume, int):
         wavelet = Wavelet(WholeExtent=[0, volume - 1] * 3)
         return Calculator(Input=wavelet, ResultArrayName="rho", Function="1.2+RTData*1e-3")
+    if volume.endswith(".pvtr"):
+        return XMLPartitionedRectilinearGridReader(FileName=[volume])
     return XMLPartitionedImageDataReader(FileName=[volume])
 
 
@@ -131,7 +182,7 @@ def render(volume, settings):
     img.ImageResolution = [48, 40]
     for key, value in settings.items():
         setattr(img, key, value)
-    img.UpdatePipeline()
+    warnings = warnings_of(img)
     data = servermanager.Fetch(img, 0)
     values = data.GetPointData().GetArray("Irradiance")
     if values is None:
@@ -145,7 +196,7 @@ def render(volume, settings):
     Delete(img)
     for proxy in [reader] + ([reader.Input] if isinstance(volume, int) else []):
         Delete(proxy)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held, warnings
 
 
 if mode == "write":
@@ -154,6 +205,11 @@ if mode == "write":
     write_volume(SMALL, (25, 10, 10), (12 * H, 5 * H, 5 * H), False)
     # Long enough that the far corner lies past rank 0's 24 ghost layers.
     write_volume(BAD, (41, 37, 73), LENS, False, bad_corner=True)
+    z = H * np.arange(RECT_DIMS[2])
+    write_rectilinear(RECT, z)
+    write_rectilinear(RECT_DOWN, z[::-1].copy())
+    write_rectilinear(STRETCHED, H * (np.arange(RECT_DIMS[2]) +
+                                      0.004 * np.arange(RECT_DIMS[2]) ** 2))
 
 
 def refusal(volume):
@@ -171,7 +227,7 @@ def refusal(volume):
 problems = []
 films = {}
 for name, (volume, settings) in CASES.items():
-    film, rows, held = render(volume, settings)
+    film, rows, held, warnings = render(volume, settings)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode != "write":
@@ -180,6 +236,15 @@ for name, (volume, settings) in CASES.items():
         # floats (the prefilter's direct form reaches 13 samples, inside the
         # ghost layers), so every step, refinement decision and pixel is too.
         line += against_one_rank(film, ref, ranks, problems, name)
+        if name == "stretched":
+            # Found stretched on the pieces: read again whole, rank 0 alone.
+            said = " ".join(warnings)
+            if rows.shape[0] != 0 or "stretched (unevenly spaced) rectilinear grids are not " \
+                    "distributed yet" not in said:
+                problems.append("stretched: traced distributed, or no warning saying why (%r)"
+                                % said[:300])
+            print(line)
+            continue
         if rows.shape[0] != ranks:
             problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
         else:
@@ -214,6 +279,12 @@ for name, (volume, settings) in CASES.items():
                 problems.append("%s: pieces not built slab by slab (samples, held whole, bytes "
                                 "a sample: %s)" % (name, held.tolist()))
             line += "; piece bytes a sample %s" % "/".join("%.1f" % b for b in held[mine, 2])
+            # Each rank read only its piece and ghosts: 97 points along z
+            # are more than any piece's 48 cells and 24 ghost layers.
+            if name in RECT_CASES and (held[:, 0] >= float(np.prod(RECT_DIMS))).any():
+                problems.append("%s: a rank read the whole grid (samples per rank %s)" % (
+                    name, "/".join(str(int(v)) for v in held[:, 0])))
+            line += "; samples per rank %s" % "/".join(str(int(v)) for v in held[:, 0])
     print(line)
 
 print("(errors about a negative density are expected next)")

@@ -33,6 +33,20 @@ def errors_of(img):
     return errors
 
 
+def warnings_of(img):
+    """Updates `img` and returns the warnings it gave on this rank."""
+    warnings = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(caller, event, message):
+        warnings.append(str(message))
+
+    tag = img.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+    img.UpdatePipeline()
+    img.GetClientSideObject().RemoveObserver(tag)
+    return warnings
+
+
 def stops_with_its_message(img, rank, problems, words):
     """A render of a faulty density: on this rank it must raise an error
     holding every one of `words` and leave the film empty."""
