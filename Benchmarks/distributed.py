@@ -1,10 +1,14 @@
 """Distributed tracing, measured: a partitioned .pvti volume rendered on N ranks.
 
-    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n>    # n^3 volume, 8 pieces
+    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n> [rectilinear]  # n^3, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
+            [rectilinear]
 
-    python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
+    python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...] [rectilinear]
+
+`rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
+`XMLPartitionedRectilinearGridReader`), which takes the uniform route.
 
 `run` prints the render's wall time and, from the film's PieceTrace field data,
 each rank's rounds, rays handed over and received, bytes sent and received and
@@ -35,9 +39,10 @@ if mode == "measure":
         peaks = {int(r): int(kb) / 1024 for r, kb in re.findall(r"rank (\d+) maxrss (\d+) KB", out)}
         return peaks, out
 
-    for ranks in [int(a) for a in sys.argv[4:]] or [1, 2, 4]:
-        base, _ = launch(ranks, ["baseline"])
-        peak, out = launch(ranks, [])
+    kind = [a for a in sys.argv[4:] if a == "rectilinear"]
+    for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
+        base, _ = launch(ranks, ["baseline"] + kind)
+        peak, out = launch(ranks, kind)
         print("%d rank(s):" % ranks)
         for line in out.splitlines():
             if line.startswith(("wall", "rank ")) and "maxrss" not in line:
@@ -53,7 +58,8 @@ from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 from vtkmodules.util import numpy_support
 
-volume = os.path.join(work, "volume.pvti")
+rectilinear = "rectilinear" in sys.argv[4:]
+volume = os.path.join(work, "volume.pvtr" if rectilinear else "volume.pvti")
 LoadPlugin(plugin, remote=True, ns=globals())
 
 if mode == "write":
@@ -76,6 +82,18 @@ if mode == "write":
     image = density_image(rho, h)
     os.makedirs(work, exist_ok=True)
     writer = vtkXMLPImageDataWriter()
+    if rectilinear:
+        from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
+        from vtkmodules.vtkIOParallelXML import vtkXMLPRectilinearGridWriter
+        grid = vtkRectilinearGrid()
+        grid.SetDimensions(n, n, n)
+        axis = numpy_support.numpy_to_vtk(h * np.arange(n), deep=True)
+        grid.SetXCoordinates(axis)
+        grid.SetYCoordinates(axis)
+        grid.SetZCoordinates(axis)
+        grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
+        image = grid
+        writer = vtkXMLPRectilinearGridWriter()
     writer.SetFileName(volume)
     writer.SetInputData(image)
     writer.SetNumberOfPieces(8)
@@ -86,7 +104,8 @@ if mode == "write":
     print("wrote %s" % volume)
     sys.exit(0)
 
-reader = XMLPartitionedImageDataReader(FileName=[volume])
+reader = (XMLPartitionedRectilinearGridReader if rectilinear else
+          XMLPartitionedImageDataReader)(FileName=[volume])
 reader.PointArrayStatus = ["rho"]
 img = SchlierenImage(Input=reader)
 img.Density = ["POINTS", "rho"]
