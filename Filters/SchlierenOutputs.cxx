@@ -266,7 +266,8 @@ void AddPieceStats(const std::vector<double>& trace, const std::vector<double>& 
                    vtkImageData* film) {
   AddFieldArray<vtkDoubleArray>(
       film, "PieceTrace", trace,
-      {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells", "DepositedRows"});
+      {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells", "DepositedRows",
+       "GatheredRays"});
   AddFieldArray<vtkDoubleArray>(film, "PieceMemory", memory,
                                 {"Samples", "HeldWhole", "BuildBytesPerSample"});
 }

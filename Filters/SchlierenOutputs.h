@@ -57,8 +57,9 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
                   const schlieren::ImageLayout& layout, const InputGrid& grid, vtkImageData* film,
                   vtkImageData* map);
 
-// The distributed trace's counts as the film's PieceTrace field data, 5 per
-// rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells),
+// The distributed trace's counts as the film's PieceTrace field data, 7 per
+// rank in rank order (Rounds, HandedOff, Received, BytesSent, OwnedCells,
+// DepositedRows, GatheredRays),
 // and each rank's piece as PieceMemory, 3 per rank (Samples, ghosts included;
 // HeldWhole, the values of n it held whole, 0 where built slab by slab;
 // BuildBytesPerSample, the memory check's figure for its medium's build).

@@ -170,7 +170,7 @@ BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambien
 
 // Collective: every rank's trace counts and owned cells, then its piece's
 // memory (kPieceMemory values), in rank order.
-constexpr std::size_t kPieceTrace = 6, kPieceMemory = 3;
+constexpr std::size_t kPieceTrace = 7, kPieceMemory = 3;
 std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
                                const schlieren::PieceTraceStats& st, const PieceSetup& setup,
                                const schlierenvtk::Pieces& pieces) {
@@ -181,7 +181,8 @@ std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
   }
   const double samples = cells > 0 ? setup.Samples.samples() : 0.0;
   return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
-                             st.bytesSent, cells, double(st.depositedRows), samples,
+                             st.bytesSent, cells, double(st.depositedRows),
+                             double(st.gatheredRays), samples,
                              setup.HeldWhole, samples > 0 ? setup.BuildBytes / samples : 0.0});
 }
 

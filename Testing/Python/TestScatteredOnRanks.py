@@ -122,8 +122,8 @@ def render(name):
     sent = (numpy_support.vtk_to_numpy(gathered).reshape(-1, 3) if gathered is not None
             else np.zeros((0, 3)))
     traced = data.GetFieldData().GetArray("PieceTrace")
-    owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, 6)[:, 4] if traced is not None
-             else np.zeros(0))
+    owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, traced.GetNumberOfComponents())[:, 4]
+             if traced is not None else np.zeros(0))
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
     return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others

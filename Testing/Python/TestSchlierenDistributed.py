@@ -10,7 +10,8 @@ strong lens on the corner where pieces meet (rays change owner several times),
 adaptive and fixed steps, along and across the pieces' cuts, a window on the
 lens (its launch follows the columns' bounds), the schlieren bench, the
 sampled source traced and perturbed, the interferometer (optical paths carried
-between ranks), cell data, and a volume too small for 4 pieces (a rank with an
+between ranks), cell data, a film of more vertex rays than one chunk (no rank
+holds them all at once), and a volume too small for 4 pieces (a rank with an
 empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Rectilinear grids (.pvtr): evenly spaced ones, one with decreasing z, are
 traced distributed as images are (each rank reads only its piece: 97 points
@@ -145,7 +146,11 @@ CASES = {
     # from the pieces as one rank computes them.
     "zoom": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageWindow=[0.016, 0.010, 0.032, 0.026],
                        ImageResolution=[48, 48])),
+    # More vertex rays than one chunk (CHUNK): traced chunk by chunk, so no
+    # rank holds every vertex's exit state at once.
+    "chunks": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageResolution=[136, 136])),
 }
+CHUNK = 65536
 # Rectilinear grids: evenly spaced (the uniform route, distributed), z
 # decreasing (traced increasing, its pieces too), stretched (rank 0 alone).
 RECT_CASES = {
@@ -175,6 +180,9 @@ def source(volume):
     return XMLPartitionedImageDataReader(FileName=[volume])
 
 
+traced = [0]  # the last render's vertex rays (TracedRays)
+
+
 def render(volume, settings):
     reader = source(volume)
     img = SchlierenImage(Input=reader)
@@ -188,11 +196,12 @@ def render(volume, settings):
     if values is None:
         raise RuntimeError("no Irradiance on rank 0")
     stats = data.GetFieldData().GetArray("PieceTrace")
-    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, 6) if stats is not None
-            else np.zeros((0, 6)))
+    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, stats.GetNumberOfComponents())
+            if stats is not None else np.zeros((0, 7)))
     memory = data.GetFieldData().GetArray("PieceMemory")
     held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
             else np.zeros((0, 3)))
+    traced[0] = data.GetFieldData().GetArray("TracedRays").GetValue(0)
     Delete(img)
     for proxy in [reader] + ([reader.Input] if isinstance(volume, int) else []):
         Delete(proxy)
@@ -257,6 +266,9 @@ for name, (volume, settings) in CASES.items():
                 name == "lens_x_fixed" and ranks >= 4)
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)
+            if rows[:, 6].max() > CHUNK or (name == "chunks" and traced[0] <= CHUNK):
+                problems.append("%s: a rank held %d exit states at once (%d vertex rays)" % (
+                    name, rows[:, 6].max(), traced[0]))
             if name == "lens_z" and ranks >= 4 and rows[:, 0].max() < 3:
                 problems.append("lens_z: no ray changed owner twice on %d ranks" % ranks)
             # Each rank deposits its own share of the film's rows, once.

@@ -49,7 +49,8 @@ try:
     img.UpdatePipeline()
     data = servermanager.Fetch(img, 0)
     film = numpy_support.vtk_to_numpy(data.GetPointData().GetArray("Irradiance"))
-    stats = numpy_support.vtk_to_numpy(data.GetFieldData().GetArray("PieceTrace")).reshape(-1, 6)
+    trace = data.GetFieldData().GetArray("PieceTrace")
+    stats = numpy_support.vtk_to_numpy(trace).reshape(-1, trace.GetNumberOfComponents())
     ref = np.load(os.path.join(work, "distributed_reference.npz"))["lens_z"]
     difference = float(np.max(np.abs(film.astype(np.float64) - ref)))
     print("largest difference from the 1-rank film: %.3g; rays handed over %d"

@@ -122,7 +122,7 @@ std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vec
 }
 
 void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
-                  RayBatch& rays) {
+                  RayBatch& rays, PieceTraceStats& stats) {
   // Status and step count ride in the id's slot pair: packed as (steps,
   // id * 4 + status) to keep one wire format.
   std::vector<double> mine;
@@ -136,6 +136,7 @@ void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRa
   for (std::size_t r = 0; r < counts.size(); ++r)
     lengths[r] = std::size_t(counts[r]) * kPieceRayDoubles;
   const std::vector<double> all = ex.allGatherV(mine, lengths);
+  stats.gatheredRays = std::max(stats.gatheredRays, all.size() / kPieceRayDoubles);
   // Rays that never met the box left as they came.
   std::fill(rays.status.begin(), rays.status.end(), RayStatus::Exited);
   std::fill(rays.steps.begin(), rays.steps.end(), 0u);

@@ -71,6 +71,7 @@ struct PieceTraceStats {
   std::size_t rounds = 0, handedOff = 0, received = 0;
   double bytesSent = 0;
   std::size_t depositedRows = 0; // film rows this rank deposited (filmBands)
+  std::size_t gatheredRays = 0;  // the most exit states it held from one trace (a chunk's)
 };
 
 // Rank `rank`'s share of the film's row bands [0, bands): an even,
@@ -233,7 +234,7 @@ std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vec
 // `rays`: what the imager decides from them (adaptive refinement's rounds,
 // which are collective) is then the same on every rank.
 void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
-                  RayBatch& rays);
+                  RayBatch& rays, PieceTraceStats& stats);
 
 } // namespace detail
 
@@ -282,7 +283,7 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
     std::fill(rays.steps.begin(), rays.steps.end(), 0u);
     return summarize(rays, true);
   }
-  detail::assembleRays(comm, ts.system, finished, rays);
+  detail::assembleRays(comm, ts.system, finished, rays, stats);
   return summarize(rays, false);
 }
 
