@@ -22,6 +22,7 @@ add_executable(schlieren_core_tests
   LevelMediumTest.cpp
   LevelQuietTest.cpp
   LevelStepsTest.cpp
+  LevelThinBandTest.cpp
   PerturbedSourceTest.cpp
   PieceTraceTest.cpp
   PrefilterInPlaceTest.cpp

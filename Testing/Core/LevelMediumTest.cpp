@@ -183,11 +183,13 @@ TEST(LevelMedium, WeightsAreOneInsideZeroOutside) {
   EXPECT_EQ(m.weight(1, {0.1, 0.5, 0.5}), 0.0);
   EXPECT_EQ(m.weight(2, {0.1, 0.5, 0.5}), 0.0);
   // Level 2's data start at x = 0.1875; its weight rises over 3 of its cells
-  // from 1.5 cells inside them.
+  // from half a cell outside them.
   const double h2 = 1.0 / 64;
-  EXPECT_EQ(m.weight(2, {0.1875 + 1.49 * h2, 0.5, 0.5}), 0.0);
-  EXPECT_NEAR(m.weight(2, {0.1875 + 3.0 * h2, 0.5, 0.5}), 0.5, 1e-12);
-  EXPECT_EQ(m.weight(2, {0.1875 + 4.51 * h2, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(m.weight(2, {0.1875 - 0.51 * h2, 0.5, 0.5}), 0.0);
+  EXPECT_GT(m.weight(2, {0.1875 - 0.49 * h2, 0.5, 0.5}), 0.0);
+  EXPECT_NEAR(m.weight(2, {0.1875 + 1.0 * h2, 0.5, 0.5}), 0.5, 1e-12);
+  EXPECT_LT(m.weight(2, {0.1875 + 2.49 * h2, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(m.weight(2, {0.1875 + 2.51 * h2, 0.5, 0.5}), 1.0);
 }
 
 // Largest |k-th difference| of v over the line, k = 2 or 3.

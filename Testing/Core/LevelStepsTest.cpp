@@ -39,12 +39,12 @@ LevelMedium twoLevels() {
 TEST(LevelSteps, TheLevelFollowsTheFinestDataWithinReach) {
   const LevelMedium m = twoLevels();
   const Vec3 z{0, 0, 1};
-  // Level 1's weight is > 0 from fine cell 5.5 to 14.5 (0.17 .. 0.45 m), in
-  // level-0 cells 2 .. 7 (0.125 .. 0.5 m).
+  // Level 1's weight is > 0 from fine cell 3.5 to 16.5 (0.11 .. 0.52 m), in
+  // level-0 cells 1 .. 8 (0.0625 .. 0.5625 m).
   EXPECT_EQ(m.stepLevel({0.3, 0.3, 0.3}, z, 0.0625), 1);
   EXPECT_EQ(m.stepLevel({0.8, 0.8, 0.05}, z, 0.0625), 0);
   EXPECT_EQ(m.stepLevel({0.3, 0.3, 0.75}, z, 0.0625), 0); // past the data
-  EXPECT_EQ(m.stepLevel({0.3, 0.3, 0.05}, z, 0.0625), 0); // the data a cell ahead
+  EXPECT_EQ(m.stepLevel({0.3, 0.3, 0.05}, z, 0.01), 0);   // the data just out of reach
   EXPECT_EQ(m.stepLevel({0.3, 0.3, 0.05}, z, 0.1), 1);    // within reach
   EXPECT_EQ(m.stepLevel({0.3, 0.3, 0.75}, -1.0 * z, 0.3), 1);
   LevelMedium finest = twoLevels();

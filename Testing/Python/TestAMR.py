@@ -10,7 +10,7 @@ them: REFINEDCELL) and take no part.
     pvpython --force-offscreen-rendering TestAMR.py <Schlieren.so>
 
 Checks: ParaView's AMR Gaussian Pulse Source, through a Calculator, renders
-within 1.3 x the error of its formula on a uniform image at the fine spacing
+within 1.2 x the error of its formula on a uniform image at the fine spacing
 and closer to it than level 0's cells alone, with nothing at the faces far
 from the pulse (a level's lines end mirrored at the faces), and its covered coarse cells are the blanked ones (vtkGhostType REFINEDCELL);
 on a 2-level hierarchy (ratio 2) the finest data wins where levels overlap
@@ -220,13 +220,14 @@ far_error = float(np.abs(pulse_film - analytic_film)[far].max()) if ok else np.i
 print("pulse: level 0's cells alone RMS %.3e; largest difference at the far faces %.3e (%.3f of "
       "the analytic contrast)" % (rms_coarse_pulse, far_error,
                                   far_error / np.abs(analytic_film - 1).max()))
-# Measured: RMS 1.25e-3 against the uniform image's 1.01e-3 (1.24 x) and level
-# 0's cells' 1.31e-3: the source's fine blocks are 4 fine cells thick, less
-# than the blend's 4.5, so level 0 carries most of the pulse. At the far
-# faces 4.6e-5 (0.003 of the contrast); lines closed as cubics at the faces
-# put 6.9e-3 (0.46) there, bands on a flat field (and an RMS of 1.04e-3).
-check(ok and pulse_film.std() > 2e-4 and rms_pulse < 1.3 * rms_uniform_pulse,
-      "the pulse renders, within 1.3 x the error of the same field on a uniform image at the fine "
+# Measured: RMS 1.18e-3 against the uniform image's 1.01e-3 (1.17 x) and level
+# 0's cells' 1.31e-3: the source's fine blocks are 4 fine cells thick, and
+# the fine weight reaches 1 over their last 2. With the weight rising over
+# 4.5 cells from the data's edge (1.25e-3, 1.24 x) level 0 carried most of
+# the pulse. At the far faces 4.6e-5 (0.003 of the contrast); lines closed
+# as cubics at the faces put 6.9e-3 (0.46) there, bands on a flat field.
+check(ok and pulse_film.std() > 2e-4 and rms_pulse < 1.2 * rms_uniform_pulse,
+      "the pulse renders, within 1.2 x the error of the same field on a uniform image at the fine "
       "spacing (%.2f x; correlation %.3f)" % (rms_pulse / rms_uniform_pulse, correlation))
 check(rms_pulse < rms_coarse_pulse,
       "the pulse's film closer to the analytic field than level 0's cells alone (%.3e, %.3e)"
@@ -318,15 +319,16 @@ print("2 levels: uniform cells at the fine spacing RMS %.3e (points %.3e); level
       "boundary %.2f x" % (rms_cells, rms_uniform, rms, rms / rms_cells, edge,
                            edge / rms_elsewhere, rms_c, rms_c / rms_cells,
                            edge_c / rms_elsewhere_c))
-# Measured: the uniform cells 4.76e-6; the levels route 8.38e-6 (1.76 x),
-# the boundary 5.61e-5, 8.6 x the RMS elsewhere (5.0 x, of an RMS of 1.18e-5,
-# when the faces closed as cubics); the composite route 9.85e-5 (20.7 x) and
+# Measured: the uniform cells 4.76e-6; the levels route 6.49e-6 (1.37 x),
+# the boundary 2.63e-5, 4.2 x the RMS elsewhere (8.38e-6, 1.76 x and 5.61e-5,
+# 8.6 x with the weight rising over 4.5 cells from the data's edge instead
+# of from half a cell past it); the composite route 9.85e-5 (20.7 x) and
 # 11.4 x (one lattice, fitted across a jump in the samples' spacing, draws a
 # line).
-check(rms < 2 * rms_cells, "the levels route within 2 x the uniform cells' RMS (%.2f x)"
+check(rms < 1.5 * rms_cells, "the levels route within 1.5 x the uniform cells' RMS (%.2f x)"
       % (rms / rms_cells))
-check(edge < 10 * rms_elsewhere and edge < 6e-5,
-      "its level boundary within 10 x the RMS elsewhere (%.2f) and within 6e-5 (%.3e)"
+check(edge < 6 * rms_elsewhere and edge < 4e-5,
+      "its level boundary within 6 x the RMS elsewhere (%.2f) and within 4e-5 (%.3e)"
       % (edge / rms_elsewhere, edge))
 check(rms < 1.5e-4, "the hierarchy's film within 1.5e-4 RMS of the analytic field's (%.3e)" % rms)
 check(edge < 16 * rms_elsewhere,
@@ -350,12 +352,13 @@ rms3_c = errors_of(film(producer(three), spacing=h2), band3)[0]
 print("3 levels: uniform cells at the finest spacing RMS %.3e; levels route RMS %.3e (%.2f x), "
       "boundary %.2f x the RMS elsewhere; composite route RMS %.3e (%.2f x)"
       % (rms3_cells, rms3, rms3 / rms3_cells, edge3 / rms3_elsewhere, rms3_c, rms3_c / rms3_cells))
-# Measured: the uniform cells 5.21e-6; the levels route 5.37e-6 (1.03 x; 9.80e-6
-# when the faces closed as cubics), the boundaries 3.45 x the RMS elsewhere;
-# the composite route 5.37e-5 (10.3 x).
+# Measured: the uniform cells 5.21e-6; the levels route 5.02e-6 (0.96 x), the
+# boundaries 1.88 x the RMS elsewhere (5.37e-6, 1.03 x and 3.45 x with the
+# weight rising over 4.5 cells from the data's edge); the composite route
+# 5.37e-5 (10.3 x).
 check(three_levels == [3], "3 levels take the levels route (AMRLevels %s)" % three_levels)
-check(rms3 < 1.5 * rms3_cells and edge3 < 4.5 * rms3_elsewhere,
-      "3 levels within 1.5 x the uniform cells' RMS (%.2f x), the boundaries within 4.5 x the "
+check(rms3 < 1.2 * rms3_cells and edge3 < 3 * rms3_elsewhere,
+      "3 levels within 1.2 x the uniform cells' RMS (%.2f x), the boundaries within 3 x the "
       "RMS elsewhere (%.2f)" % (rms3 / rms3_cells, edge3 / rms3_elsewhere))
 
 # A vtkNonOverlappingAMR of the same cells: the coarse level as 6 slabs

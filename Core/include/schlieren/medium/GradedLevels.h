@@ -28,7 +28,7 @@ inline constexpr double kGradedSpread = 2.5;
 // l - 1's spacing (it resolves finer than that level by a clear margin).
 inline constexpr double kGradedRefine = 0.7;
 // Cells per brick side of a level's mask; one brick of margin keeps a level's
-// blend band (LevelMedium::kBandCells, twice) off its fine samples.
+// blend band (LevelMedium::kFullWeightCells, twice) off its fine samples.
 inline constexpr int kGradedBrick = 8;
 
 // Sample i's resolving length, metres (as typicalSampleSpacing measures it).

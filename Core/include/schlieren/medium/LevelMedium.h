@@ -5,7 +5,9 @@
 // where it has data, and the levels are blended by a C2 partition of unity,
 //   n = w_l s_l + (1 - w_l) n_(l-1)   (n_0 = s_0), recursively,
 // where w_l is the cubic B-spline of level l's coverage indicator eroded by
-// kBandCells cells: 1 inside, 0 outside, C2 across, as the splines are. The
+// kBandCells cell: 1 from 2.5 cells inside its data, 0 from half a cell past
+// them (where the level's ghosts, the levels below, still hold its spline),
+// C2 across, as the splines are. The
 // splines' line solves end with a vanishing fourth difference, so a cubic is
 // reproduced exactly on every level, and the blend with it.
 #include "schlieren/medium/DeflectionColumns.h"
@@ -56,10 +58,15 @@ struct LevelHierarchy {
 
 class LevelMedium {
 public:
-  // Cells by which a level's data are eroded before its weight is 1: the
-  // blend runs over the 3 cells inward of that, and the spline of the level
-  // is never looked up outside its own data.
-  static constexpr int kBandCells = 3;
+  // Cells by which a level's data are eroded before the indicator's spline
+  // makes its weight: the least that keeps its lookups within its ghosts.
+  // The blend then runs over the 3 cells from half a cell past the data, so
+  // that a level as thin as 4 cells (ParaView's AMR Gaussian Pulse Source's
+  // blocks) reaches full weight; an erosion of 3 left such a level at most
+  // 5/6 and the coarse level, unresolved there, carried the feature.
+  static constexpr int kBandCells = 1;
+  // Cells inward of a level's data edge from which its weight is 1.
+  static constexpr double kFullWeightCells = kBandCells + 1.5;
   // Cells a level's spline reaches past its data, filled from the levels
   // below it (prolongation), so its line solves end away from the blend.
   static constexpr int kGhostCells = 2;
