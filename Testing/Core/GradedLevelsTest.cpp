@@ -146,7 +146,7 @@ TEST(GradedLevels, BoxesNestAndCoverTheFineSamples) {
         bool in = true;
         for (int a = 0; a < 3; ++a) {
           const double lo = b.lo[std::size_t(a)], hi = lo + b.cells[std::size_t(a)];
-          const double margin = 2 * schlieren::LevelMedium::kFullWeightCells;
+          const double margin = 6; // over twice LevelMedium::kFullWeightCells
           in = in && (lo == 0 || u[a] >= lo + margin) && (hi == dom[a] || u[a] <= hi - margin);
         }
         inside = inside || in;
