@@ -264,10 +264,9 @@ void WriteOutputs(const schlieren::Scene& scene, const schlieren::ShadowgraphIma
 
 void AddPieceStats(const std::vector<double>& trace, const std::vector<double>& memory,
                    vtkImageData* film) {
-  AddFieldArray<vtkDoubleArray>(
-      film, "PieceTrace", trace,
-      {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells", "DepositedRows",
-       "GatheredRays"});
+  AddFieldArray<vtkDoubleArray>(film, "PieceTrace", trace,
+                                {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells",
+                                 "DepositedRows", "GatheredRays"});
   AddFieldArray<vtkDoubleArray>(film, "PieceMemory", memory,
                                 {"Samples", "HeldWhole", "BuildBytesPerSample"});
 }

@@ -181,9 +181,9 @@ std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
   }
   const double samples = cells > 0 ? setup.Samples.samples() : 0.0;
   return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
-                             st.bytesSent, cells, double(st.depositedRows),
-                             double(st.gatheredRays), samples,
-                             setup.HeldWhole, samples > 0 ? setup.BuildBytes / samples : 0.0});
+                             st.bytesSent, cells, double(st.depositedRows), double(st.gatheredRays),
+                             samples, setup.HeldWhole,
+                             samples > 0 ? setup.BuildBytes / samples : 0.0});
 }
 
 // What the trace over the pieces gives: the film (rank 0) and every rank's
