@@ -7,7 +7,7 @@ vtk_module_add_module(Schlieren::Filters
     SchlierenFilmSize.cxx
     SchlierenIndexSlabs.cxx SchlierenInputGrid.cxx SchlierenLevelInput.cxx SchlierenLevelsOnRanks.cxx SchlierenOutputs.cxx SchlierenPngCheck.cxx
     SchlierenRefractiveIndex.cxx SchlierenRender.cxx SchlierenRenderPieces.cxx
-    SchlierenScatteredInput.cxx SchlierenSceneInput.cxx
+    SchlierenScatteredInput.cxx SchlierenScatteredPieces.cxx SchlierenSceneInput.cxx
   PRIVATE_HEADERS SchlierenAMRCheck.h SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenDistributed.h
     SchlierenFilmSize.h
     SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenLevelInput.h SchlierenLevelsOnRanks.h SchlierenOutputs.h SchlierenPngCheck.h

@@ -2,6 +2,7 @@
 
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
+#include "SchlierenScatteredPieces.h"
 #include "SchlierenSceneInput.h"
 
 #include "vtkAlgorithm.h"
@@ -14,6 +15,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/PieceTrace.h"
@@ -364,10 +366,12 @@ std::vector<double> LatticeParts(const schlierenvtk::Pieces& pieces, const std::
 // ranks as a uniform volume's pieces are: rank 0 (`lattice`: its fit; null
 // elsewhere) sends each rank its piece of n with the ghosts, and each builds
 // its piece's spline and traces. `bytesSent`: what rank 0 sent of n.
+// `fitted`: this rank's piece as it fitted it (no lattice then).
 PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene,
                                 schlierenvtk::ControllerExchange& exchange, ScatteredInput& source,
                                 const std::vector<double>& words,
-                                schlieren::ScatteredLattice* lattice, double& bytesSent) {
+                                schlieren::ScatteredLattice* lattice, double& bytesSent,
+                                std::vector<double>* fitted = nullptr) {
   const schlieren::SampleGrid grid = LatticeGrid(words, source.Grid.kind);
   const double ambient = words[kLatticeWords - 2];
   const bool sourceMap = words[kLatticeWords - 1] > 0;
@@ -404,8 +408,72 @@ PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scen
     problem = e.what();
   }
   schlierenvtk::Agree(exchange, problem);
-  setup.N = exchange.scatterV(0, std::move(send), lengths, std::size_t(samples));
+  setup.N = fitted ? std::move(*fitted)
+                   : exchange.scatterV(0, std::move(send), lengths, std::size_t(samples));
   return TracePiece(self, scene, setup, pieces, exchange, ambient, sourceMap, problem);
+}
+
+// ScatteredFit: per rank the samples it held and the lattice nodes it
+// fitted, the whole input's samples and nodes, and the route.
+void AddScatteredFit(vtkImageData* film, const std::vector<double>& held, double samples,
+                     double nodes, const std::string& route) {
+  auto fit = vtkSmartPointer<vtkDoubleArray>::New();
+  fit->SetName("ScatteredFit");
+  fit->SetNumberOfComponents(4);
+  fit->SetComponentName(0, "SamplesHeld");
+  fit->SetComponentName(1, "NodesFitted");
+  fit->SetComponentName(2, "WholeSamples");
+  fit->SetComponentName(3, "WholeNodes");
+  for (std::size_t r = 0; r + 1 < held.size(); r += 2) {
+    fit->InsertNextTuple4(held[r], held[r + 1], samples, nodes);
+  }
+  film->GetFieldData()->AddArray(fit);
+  auto why = vtkSmartPointer<vtkStringArray>::New();
+  why->SetName("ScatteredFitRoute");
+  why->InsertNextValue(route);
+  film->GetFieldData()->AddArray(why);
+}
+
+// Collective: the lattice fitted in pieces (SchlierenScatteredPieces.h) and
+// traced over the ranks; false where the input stays on the rank-0 route.
+bool RenderFittedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
+                        schlierenvtk::ControllerExchange& exchange, ScatteredInput& source,
+                        vtkImageData* film, vtkImageData* map, std::string& route) {
+  const schlieren::RenderOptions options = OptionsFor(self, map != nullptr);
+  schlierenvtk::ScatteredPieces fitted =
+      schlierenvtk::FitScatteredPieces(exchange, source, scene, options.warn);
+  if (!fitted.Fitted) {
+    route = "rank 0: " + fitted.Reason;
+    return false;
+  }
+  const std::vector<double> sent = exchange.allGather({source.SentSamples, source.SentBytes});
+  schlieren::ResolvedScene unused;
+  schlieren::ScatteredLattice lattice{fitted.Grid, unused, {}, fitted.Ambient};
+  const std::vector<double> words =
+      exchange.broadcast(0, LatticeWords(&lattice, map != nullptr), kLatticeWords);
+  double latticeBytes = 0;
+  PieceRender render =
+      TraceLatticeOnRanks(self, scene, exchange, source, words, nullptr, latticeBytes, &fitted.N);
+  if (exchange.rank() != 0 || render.Out.cancelled) {
+    return true;
+  }
+  render.Out.reconstructionLevels = 1;
+  render.Out.reconstructionSamples = fitted.WholeNodes;
+  WriteOutputs(scene, render.Out.image, render.Out.layout, source.Grid, film, map);
+  MarkReconstruction(film, render.Out);
+  auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
+  gathered->SetName("ScatteredGather");
+  gathered->SetNumberOfComponents(3);
+  gathered->SetComponentName(0, "SamplesSent");
+  gathered->SetComponentName(1, "BytesSent");
+  gathered->SetComponentName(2, "LatticeBytesSent");
+  for (std::size_t r = 0; r + 1 < sent.size(); r += 2) {
+    gathered->InsertNextTuple3(sent[r], sent[r + 1], 0.0);
+  }
+  film->GetFieldData()->AddArray(gathered);
+  AddScatteredFit(film, fitted.Held, fitted.WholeSamples, fitted.WholeNodes, "pieces");
+  AddStats(render.Stats, film);
+  return true;
 }
 
 } // namespace
@@ -450,6 +518,10 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
   }
   schlierenvtk::Agree(exchange, problem);
   ScatteredInput source(input, select, scene.medium);
+  std::string route;
+  if (RenderFittedPieces(self, scene, exchange, source, film, map, route)) {
+    return;
+  }
   source.Gather(exchange, scene);
   const std::vector<double> sent = exchange.allGather({source.SentSamples, source.SentBytes});
   // Rank 0 reconstructs; then it says whether a lattice follows for the
@@ -501,6 +573,11 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
     gathered->InsertNextTuple3(sent[r], sent[r + 1], r == 0 ? latticeBytes : 0.0);
   }
   film->GetFieldData()->AddArray(gathered);
+  const std::size_t ranks = sent.size() / 2;
+  std::vector<double> held(2 * ranks, 0.0);
+  held[0] = out.reconstructionLevels == 1 ? source.SpreadGrid().scatteredSamples : 0.0;
+  held[1] = out.reconstructionLevels == 1 ? out.reconstructionSamples : 0.0;
+  AddScatteredFit(film, held, held[0], held[1], route);
   if (told) {
     AddStats(render.Stats, film);
   }

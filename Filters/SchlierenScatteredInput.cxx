@@ -264,7 +264,7 @@ double LargestExtent(const InputGrid& g) {
 
 // The samples in one order whatever their ranks: by position, then value,
 // volume and sides (samples equal in all are interchangeable).
-void SortCanonically(schlieren::ScatteredSamples& s) {
+void SortSamples(schlieren::ScatteredSamples& s) {
   std::vector<std::size_t> order(s.size());
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = i;
@@ -578,7 +578,7 @@ schlieren::ScatteredSamples ScatteredInput::Canonical(const std::vector<double>&
   if (perLeafSamples) *perLeafSamples = samples;
   // NaN values are named first (validate): they have no place in an order.
   s.validate();
-  SortCanonically(s);
+  SortSamples(s);
   return s;
 }
 
@@ -663,15 +663,17 @@ std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& 
   return covered;
 }
 
-void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene& scene) {
-  const bool root = exchange.rank() == 0;
+void ScatteredInput::AgreeOnBounds(ControllerExchange& exchange, const schlieren::Scene& scene,
+                                   double lo[3], double hi[3]) {
   this->LengthScale = scene.lengthScale;
-  this->SentSamples = this->SentBytes = 0;
   const std::string type = this->Input ? this->Input->GetClassName() : "(none)";
   // This rank's leaves and bounds.
   std::string problem;
   int leaves = 0;
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = INFINITY;
+    hi[a] = -INFINITY;
+  }
   try {
     leaves = this->FindLeaves();
     LeafBounds(this->Leaves, type, lo, hi);
@@ -687,15 +689,16 @@ void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene
     ids.push_back(leaf.Id);
   const std::vector<double> counts = exchange.allGather({double(ids.size()), double(leaves)});
   std::vector<std::size_t> lengths;
-  double datasetLeaves = 0;
+  this->DatasetLeaves = 0;
   for (std::size_t r = 0; r + 1 < counts.size(); r += 2) {
     lengths.push_back(std::size_t(counts[r]));
-    datasetLeaves = std::max(datasetLeaves, counts[r + 1]);
+    this->DatasetLeaves = std::max(this->DatasetLeaves, counts[r + 1]);
   }
-  std::vector<double> leafIds = exchange.allGatherV(ids, lengths);
+  this->LeafIds = exchange.allGatherV(ids, lengths);
+  std::vector<double>& leafIds = this->LeafIds;
   std::sort(leafIds.begin(), leafIds.end());
   leafIds.erase(std::unique(leafIds.begin(), leafIds.end()), leafIds.end());
-  if (leafIds.empty()) throw InvalidInput(NoVolumeMessage(type, int(datasetLeaves)));
+  if (leafIds.empty()) throw InvalidInput(NoVolumeMessage(type, int(this->DatasetLeaves)));
   for (int a = 0; a < 3; ++a) {
     lo[a] = -bounds[std::size_t(a)];
     hi[a] = bounds[std::size_t(a) + 3];
@@ -703,6 +706,17 @@ void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene
   const bool composite = vtkCompositeDataSet::SafeDownCast(this->Input) != nullptr;
   // Bounds first: the samples' positions and units refer to them.
   Described(this->Grid, lo, hi, 1.0, leafIds.size(), composite, type, scene.lengthScale);
+}
+
+void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene& scene) {
+  const bool root = exchange.rank() == 0;
+  this->SentSamples = this->SentBytes = 0;
+  const std::string type = this->Input ? this->Input->GetClassName() : "(none)";
+  std::string problem;
+  double lo[3], hi[3];
+  this->AgreeOnBounds(exchange, scene, lo, hi);
+  const std::vector<double>& leafIds = this->LeafIds;
+  const bool composite = vtkCompositeDataSet::SafeDownCast(this->Input) != nullptr;
   std::vector<double> records, points;
   std::string warning;
   try {
@@ -738,13 +752,27 @@ void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene
   allPoints = {};
   Agree(exchange, problem);
   spacing = exchange.allMax({spacing})[0];
-  // Every rank's coverage of the lattice, leaf by leaf (a leaf's cells may
-  // lie on several ranks; two leaves holding a node overlap).
   const schlieren::UniformGrid lattice = schlieren::reconstructionLattice(
       BoxFromCentre(lo, hi, this->Grid.centre, scene.lengthScale), spacing);
+  std::string overlap;
+  std::vector<std::uint8_t> covered = this->CoverageOnRoot(exchange, lattice, overlap);
+  if (root) {
+    this->Whole.Lattice = lattice;
+    this->Whole.Covered = std::move(covered);
+    this->Whole.CoverWarning = overlap;
+    this->Whole.Done = true;
+  }
+}
+
+std::vector<std::uint8_t> ScatteredInput::CoverageOnRoot(ControllerExchange& exchange,
+                                                         const schlieren::UniformGrid& lattice,
+                                                         std::string& warning) {
+  // Every rank's coverage of the lattice, leaf by leaf (a leaf's cells may
+  // lie on several ranks; two leaves holding a node overlap).
+  const bool root = exchange.rank() == 0;
   const std::size_t nodes = lattice.sampleCount();
   std::vector<std::uint8_t> covered(root ? nodes : 0, 0), twice(root ? nodes : 0, 0);
-  for (const double id : leafIds) {
+  for (const double id : this->LeafIds) {
     std::vector<std::uint8_t> part(nodes, 0);
     for (const Leaf& leaf : this->Leaves)
       if (leaf.Id == id) part = this->Coverage(leaf, lattice);
@@ -756,12 +784,71 @@ void ScatteredInput::Gather(ControllerExchange& exchange, const schlieren::Scene
       covered[q] = 1;
     }
   }
-  if (root) {
-    this->Whole.Lattice = lattice;
-    this->Whole.Covered = std::move(covered);
-    this->Whole.CoverWarning = OverlapWarning(schlieren::Lattice(lattice.dims), twice);
-    this->Whole.Done = true;
+  warning = root ? OverlapWarning(schlieren::Lattice(lattice.dims), twice) : std::string();
+  return covered;
+}
+
+schlieren::ScatteredSamples ScatteredInput::Spread(ControllerExchange& exchange,
+                                                   const schlieren::Scene& scene,
+                                                   std::string& warning) {
+  this->SentSamples = this->SentBytes = 0;
+  double lo[3], hi[3];
+  this->AgreeOnBounds(exchange, scene, lo, hi);
+  std::vector<double> records, points;
+  std::string problem;
+  try {
+    this->Records(records, points, warning);
+  } catch (const std::exception& e) {
+    problem = e.what();
   }
+  Agree(exchange, problem);
+  if (exchange.rank() != 0) warning.clear();
+  // A point's shares go to one rank, by its key (as Canonical merges them).
+  const int ranks = exchange.size();
+  const double quantum = 1e-6 * LargestExtent(this->Grid);
+  std::vector<std::vector<double>> parts(static_cast<std::size_t>(ranks));
+  for (std::size_t r = 0; r + kPointRecord <= points.size(); r += kPointRecord) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const long long key = std::llround((points[r + a] - this->Grid.centre[a]) / quantum);
+      h = (h ^ std::uint64_t(key)) * 1099511628211ull;
+    }
+    std::vector<double>& to = parts[std::size_t(h % std::uint64_t(ranks))];
+    to.insert(to.end(), points.begin() + std::ptrdiff_t(r),
+              points.begin() + std::ptrdiff_t(r + kPointRecord));
+  }
+  points = {};
+  std::vector<double> mine;
+  for (int r = 0; r < ranks; ++r) {
+    if (r != exchange.rank()) {
+      this->SentSamples += double(parts[std::size_t(r)].size() / kPointRecord);
+      this->SentBytes += 8.0 * double(parts[std::size_t(r)].size());
+    }
+    std::vector<double> got = exchange.gatherV(r, parts[std::size_t(r)]);
+    parts[std::size_t(r)] = {};
+    if (r == exchange.rank()) mine = std::move(got);
+  }
+  schlieren::ScatteredSamples samples;
+  double counted = 0;
+  try {
+    samples = this->Canonical(records, mine, &counted);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  // The whole input's sample count, as one rank's describe() gives it.
+  double total = 0;
+  for (double c : exchange.allGather({counted}))
+    total += c;
+  const std::string type = this->Input ? this->Input->GetClassName() : "(none)";
+  this->Whole.Description =
+      Described(this->Grid, lo, hi, total, this->LeafIds.size(),
+                vtkCompositeDataSet::SafeDownCast(this->Input) != nullptr, type, scene.lengthScale);
+  return samples;
+}
+
+void SortCanonically(schlieren::ScatteredSamples& samples) {
+  SortSamples(samples);
 }
 
 } // namespace schlierenvtk

@@ -34,6 +34,11 @@ namespace schlierenvtk {
 // scattered route (ScatteredInput).
 vtkDataSet* StructuredGrid(vtkDataObject* input);
 
+// Samples in the canonical order Gather puts them in (by position, then
+// value, volume and sides): any subset of the whole input's comes out in the
+// whole's order.
+void SortCanonically(schlieren::ScatteredSamples& samples);
+
 class ScatteredInput final : public schlieren::SceneInput {
 public:
   // The arrays of one leaf, as the filter selects them (throws naming what
@@ -58,6 +63,20 @@ public:
   void Gather(ControllerExchange& exchange, const schlieren::Scene& scene);
   bool Gathered() const { return this->Whole.Done; }
 
+  // Collective, for a fit in pieces (SchlierenScatteredPieces.h): the ranks
+  // agree on the whole input's bounds (describe() then gives the whole
+  // input's grid on every rank); each rank gets its share of the whole
+  // input's samples, every sample on one rank (a point that cells on several
+  // ranks share merged on one), in canonical order. `warning`: rank 0's.
+  schlieren::ScatteredSamples Spread(ControllerExchange& exchange, const schlieren::Scene& scene,
+                                     std::string& warning);
+  // Collective after Spread: the lattice's coverage on rank 0 (empty
+  // elsewhere), as Gather gathers it; `warning` (rank 0): leaves that overlap.
+  const schlieren::SampleGrid& SpreadGrid() const { return this->Whole.Description; }
+  std::vector<std::uint8_t> CoverageOnRoot(ControllerExchange& exchange,
+                                           const schlieren::UniformGrid& lattice,
+                                           std::string& warning);
+
   // Where the outputs lie, in dataset units (bounds, centre, layer).
   InputGrid Grid;
 
@@ -78,6 +97,10 @@ public:
 private:
   // The leaves of this rank's input; the number of dataset leaves.
   int FindLeaves();
+  // Collective: this rank's leaves, the whole input's bounds and leaves'
+  // ids (Grid set from the bounds); throws on every rank if one fails.
+  void AgreeOnBounds(ControllerExchange& exchange, const schlieren::Scene& scene, double lo[3],
+                     double hi[3]);
   // This rank's samples as records (SchlierenScatteredInput.cxx).
   void Records(std::vector<double>& cells, std::vector<double>& points, std::string& warning);
   // The samples, in canonical order, from every rank's records.
@@ -102,6 +125,8 @@ private:
   const IndexSettings& Settings;
   double LengthScale = 1;
   std::vector<Leaf> Leaves;
+  std::vector<double> LeafIds; // the whole input's volumetric leaves (AgreeOnBounds)
+  double DatasetLeaves = 0;
 };
 
 } // namespace schlierenvtk

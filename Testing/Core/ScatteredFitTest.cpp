@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -162,4 +163,47 @@ TEST(ScatteredFit, RefusesDegenerateSamples) {
   EXPECT_THROW(schlieren::fitOnLattice(s, lattice(5)), schlieren::InvalidInput);
   s.value.clear();
   EXPECT_THROW(s.validate(), schlieren::InvalidInput);
+}
+
+// A piece of the lattice fitted from only the samples that reach it (as a
+// rank holding its piece fits it) is the whole fit's, bit for bit, and the
+// reference is the same whatever the samples' order.
+TEST(ScatteredFit, APieceFromTheSamplesReachingItIsTheWholeFit) {
+  auto gauss = [](const Vec3& p) {
+    return 1.0 + 1e-3 * std::exp(-(p.x * p.x + p.y * p.y + p.z * p.z) / (2 * 0.3 * 0.3));
+  };
+  const ScatteredSamples s = jitteredSamples(16, 0.25, gauss, 5);
+  const UniformGrid g = lattice(19);
+  const schlieren::LatticeFit whole = schlieren::fitOnLattice(s, g);
+  const schlieren::NodeBox box{{3, 0, 7}, {9, 19, 6}};
+  ScatteredSamples near;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    long lo[3], hi[3];
+    if (!schlieren::sampleCoversNodes(s, i, g, lo, hi)) continue;
+    bool meets = true;
+    for (std::size_t a = 0; a < 3; ++a)
+      meets = meets && hi[a] >= box.lo[a] && lo[a] < box.lo[a] + box.dims[a];
+    if (!meets) continue;
+    near.position.insert(near.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
+    near.extent.insert(near.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
+    near.volume.push_back(s.volume[i]);
+    near.value.push_back(s.value[i]);
+  }
+  ASSERT_LT(near.size(), s.size());
+  ScatteredSamples reversed = s;
+  std::reverse(reversed.value.begin(), reversed.value.end());
+  const double reference = schlieren::fitReference(s);
+  EXPECT_EQ(reference, schlieren::fitReference(reversed));
+  const schlieren::LatticeFit piece = schlieren::fitLatticePiece(near, g, box, reference);
+  ASSERT_EQ(piece.values.size(), std::size_t(9 * 19 * 6));
+  EXPECT_EQ(piece.unreached, 0u);
+  std::size_t q = 0;
+  for (int k = 0; k < box.dims[2]; ++k)
+    for (int j = 0; j < box.dims[1]; ++j)
+      for (int i = 0; i < box.dims[0]; ++i, ++q)
+        ASSERT_EQ(piece.values[q],
+                  whole.values[g.linearIndex(i + box.lo[0], j + box.lo[1], k + box.lo[2])])
+            << i << " " << j << " " << k;
+  const schlieren::NodeBox outside{{12, 0, 0}, {9, 19, 19}};
+  EXPECT_THROW(schlieren::fitLatticePiece(near, g, outside, reference), schlieren::InvalidInput);
 }

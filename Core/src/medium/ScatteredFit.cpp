@@ -2,6 +2,7 @@
 
 #include "schlieren/medium/Lattice.h"
 #include "schlieren/support/Error.h"
+#include "schlieren/support/Summation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -105,29 +106,36 @@ struct Bins {
   std::vector<std::size_t> sample;
 };
 
-// Node index range [lo, hi] per axis that sample i's support box (its
-// half-axes `reach`) covers; false if it covers none.
+// Node index range [lo, hi] per axis, within `box`, that sample i's support
+// box (its half-axes `reach`) covers; false if it covers none.
 bool coveredNodes(const ScatteredSamples& s, std::size_t i, const double reach[3],
-                  const UniformGrid& g, long lo[3], long hi[3]) {
+                  const UniformGrid& g, const NodeBox& box, long lo[3], long hi[3]) {
   for (int a = 0; a < 3; ++a) {
-    const double p = (s.position[3 * i + std::size_t(a)] - g.origin[a]) / g.spacing[a];
+    const std::size_t u = std::size_t(a);
+    const double p = (s.position[3 * i + u] - g.origin[a]) / g.spacing[a];
     const double r = reach[a] / g.spacing[a];
     const double first = std::ceil(p - r), last = std::floor(p + r);
-    lo[a] = long(std::max(0.0, first));
-    hi[a] = long(std::min(double(g.dims[std::size_t(a)] - 1), last));
+    lo[a] = long(std::max(double(box.lo[u]), first));
+    hi[a] = long(std::min(double(box.lo[u] + box.dims[u] - 1), last));
     if (!(first <= last) || lo[a] > hi[a]) return false;
   }
   return true;
 }
 
-Bins binSamples(const ScatteredSamples& s, const std::vector<double>& reach, const UniformGrid& g) {
+// Bins over `box`, counted from its first node.
+Bins binSamples(const ScatteredSamples& s, const std::vector<double>& reach, const UniformGrid& g,
+                const NodeBox& box) {
   Bins bins;
   for (int a = 0; a < 3; ++a)
-    bins.lattice.dims[std::size_t(a)] = (std::size_t(g.dims[std::size_t(a)]) + kBin - 1) / kBin;
+    bins.lattice.dims[std::size_t(a)] = (std::size_t(box.dims[std::size_t(a)]) + kBin - 1) / kBin;
   std::vector<std::size_t> count(bins.lattice.count() + 1, 0);
   auto forBins = [&](std::size_t i, auto&& act) {
     long lo[3], hi[3];
-    if (!coveredNodes(s, i, &reach[3 * i], g, lo, hi)) return;
+    if (!coveredNodes(s, i, &reach[3 * i], g, box, lo, hi)) return;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] -= box.lo[std::size_t(a)];
+      hi[a] -= box.lo[std::size_t(a)];
+    }
     for (long k = lo[2] / long(kBin); k <= hi[2] / long(kBin); ++k)
       for (long j = lo[1] / long(kBin); j <= hi[1] / long(kBin); ++j)
         for (long b = lo[0] / long(kBin); b <= hi[0] / long(kBin); ++b)
@@ -259,10 +267,33 @@ void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
     reach[a] = f * e[a];
 }
 
+double fitReference(const ScatteredSamples& s) {
+  ExactSum sum;
+  for (double v : s.value)
+    sum.add(v);
+  return s.size() ? sum.value() / double(s.size()) : 0.0;
+}
+
+bool sampleCoversNodes(const ScatteredSamples& s, std::size_t i, const UniformGrid& g, long lo[3],
+                       long hi[3]) {
+  double reach[3];
+  sampleReach(s, i, reach);
+  return coveredNodes(s, i, reach, g, NodeBox{{0, 0, 0}, g.dims}, lo, hi);
+}
+
 LatticeFit fitOnLattice(const ScatteredSamples& s, const UniformGrid& g,
                         const ExecutionSettings& ex, ProgressObserver* progress) {
   s.validate();
+  return fitLatticePiece(s, g, NodeBox{{0, 0, 0}, g.dims}, fitReference(s), ex, progress);
+}
+
+LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, const NodeBox& box,
+                           double reference, const ExecutionSettings& ex,
+                           ProgressObserver* progress) {
   g.validate();
+  for (std::size_t a = 0; a < 3; ++a)
+    if (box.dims[a] < 1 || box.lo[a] < 0 || box.lo[a] + box.dims[a] > g.dims[a])
+      throw InvalidInput("a piece of the reconstruction's lattice lies outside it");
   // Each sample's reach once: the bins and the weights both read it.
   std::vector<double> reach(3 * s.size()), inverseReach(3 * s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -270,17 +301,14 @@ LatticeFit fitOnLattice(const ScatteredSamples& s, const UniformGrid& g,
     for (std::size_t a = 0; a < 3; ++a)
       inverseReach[3 * i + a] = 1.0 / reach[3 * i + a];
   }
-  const Bins bins = binSamples(s, reach, g);
+  const Bins bins = binSamples(s, reach, g, box);
   reach = {};
-  double reference = 0;
-  for (double v : s.value)
-    reference += v;
-  reference /= double(s.size());
-  const Lattice nodes(g.dims);
+  const Lattice nodes(box.dims);
   LatticeFit fit;
   fit.values.assign(nodes.count(), std::nan(""));
   fit.reached.assign(nodes.count(), 0);
   const Vec3 scale{2.0 * g.spacing.x, 2.0 * g.spacing.y, 2.0 * g.spacing.z};
+  const std::size_t o[3] = {std::size_t(box.lo[0]), std::size_t(box.lo[1]), std::size_t(box.lo[2])};
   auto fitBins = [&](std::size_t b0, std::size_t b1) {
     std::vector<Contribution> near;
     for (std::size_t bin = b0; bin < b1; ++bin) {
@@ -292,7 +320,8 @@ LatticeFit fitOnLattice(const ScatteredSamples& s, const UniformGrid& g,
         for (std::size_t j = ijk[1] * kBin; j < std::min(nodes.dims[1], (ijk[1] + 1) * kBin); ++j)
           for (std::size_t i = ijk[0] * kBin; i < std::min(nodes.dims[0], (ijk[0] + 1) * kBin);
                ++i) {
-            const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+            // In the whole lattice's index frame: the same node on every rank.
+            const Vec3 x = g.worldFromIndex({double(i + o[0]), double(j + o[1]), double(k + o[2])});
             const double v = fitAt(s, inverseReach, first, last, x, scale, reference, near);
             if (std::isnan(v)) continue;
             const std::size_t q = nodes.index(i, j, k);

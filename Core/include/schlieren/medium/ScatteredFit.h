@@ -19,6 +19,7 @@
 #include "schlieren/support/Parallel.h"
 #include "schlieren/support/Progress.h"
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -61,6 +62,29 @@ struct LatticeFit {
 // Returns empty values if cancelled through `progress`.
 LatticeFit fitOnLattice(const ScatteredSamples& samples, const UniformGrid& lattice,
                         const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr);
+
+// The nodes [lo, lo + dims) of a lattice (a piece of it and its ghosts).
+struct NodeBox {
+  std::array<int, 3> lo{0, 0, 0}, dims{0, 0, 0};
+};
+
+// The fit at the nodes `box` of `lattice` (values x fastest over the box),
+// the samples' values taken about `reference` (fitReference of the whole
+// input's samples). Each node's sums are fitOnLattice's bit for bit when
+// `samples` holds every sample whose support reaches the box, in the whole
+// input's order: a piece fitted on each rank is then the whole fit's.
+LatticeFit fitLatticePiece(const ScatteredSamples& samples, const UniformGrid& lattice,
+                           const NodeBox& box, double reference, const ExecutionSettings& ex = {},
+                           ProgressObserver* progress = nullptr);
+
+// The value the fit takes the samples about: their mean, summed exactly
+// (ExactSum), so that ranks holding parts of them agree on it bit for bit.
+double fitReference(const ScatteredSamples& samples);
+
+// Node index range [lo, hi] per axis of `lattice` that sample i's support
+// covers; false if it covers none.
+bool sampleCoversNodes(const ScatteredSamples& samples, std::size_t i, const UniformGrid& lattice,
+                       long lo[3], long hi[3]);
 
 // Bytes the fit holds at its peak besides the samples: the lattice's values
 // and flags, and the bins' references to the samples.

@@ -1,0 +1,268 @@
+#include "SchlierenScatteredPieces.h"
+
+#include "vtkMultiProcessController.h"
+
+#include "schlieren/medium/GradedLevels.h"
+#include "schlieren/medium/SolidBodies.h"
+#include "schlieren/support/Error.h"
+#include "schlieren/support/Memory.h"
+#include "schlieren/support/Summation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <sstream>
+
+namespace schlierenvtk {
+
+namespace {
+
+// A sample as sent: position, sides, volume, value.
+constexpr std::size_t kSampleWords = 8;
+
+std::uint64_t Bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+// Collective: the k-th smallest (from 0) of every rank's positive `mine`,
+// exactly as one rank's nth_element finds it: a bisection on the doubles'
+// bits (their order for positive values), counting over the ranks.
+double KthSmallest(schlieren::PieceExchange& exchange, std::vector<double> mine, double k) {
+  std::vector<std::uint64_t> bits(mine.size());
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    bits[i] = Bits(mine[i]);
+  std::sort(bits.begin(), bits.end());
+  std::uint64_t lo = 0, hi = Bits(INFINITY);
+  while (lo < hi) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    const double below = double(std::upper_bound(bits.begin(), bits.end(), mid) - bits.begin());
+    double total = 0;
+    for (double c : exchange.allGather({below}))
+      total += c;
+    if (total >= k + 1) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  double x;
+  std::memcpy(&x, &lo, sizeof x);
+  return x;
+}
+
+// Collective: the mean of every rank's values, summed exactly.
+double WholeMean(schlieren::PieceExchange& exchange, const schlieren::ScatteredSamples& mine,
+                 double count) {
+  schlieren::ExactSum sum;
+  for (double v : mine.value)
+    sum.add(v);
+  const auto parts = sum.parts();
+  const std::vector<double> all =
+      exchange.allGather(std::vector<double>(parts.begin(), parts.end()));
+  schlieren::ExactSum whole;
+  for (std::size_t at = 0; at + parts.size() <= all.size(); at += parts.size())
+    whole.add(schlieren::ExactSum::fromParts(&all[at]));
+  return count > 0 ? whole.value() / count : 0.0;
+}
+
+// This rank's part of the whole lattice's node box for each rank's piece.
+schlieren::NodeBox BoxOf(const PieceSamples& s) {
+  return schlieren::NodeBox{s.Offset, s.Dims};
+}
+
+// Collective: each rank's samples whose support reaches its piece (`boxes`,
+// per rank; empty: none), in canonical order. `sentSamples`, `sentBytes`:
+// this rank's to the others.
+schlieren::ScatteredSamples
+Route(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
+      const schlieren::UniformGrid& lattice, const std::vector<schlieren::NodeBox>& boxes,
+      const std::vector<char>& owns, double& sentSamples, double& sentBytes) {
+  const int ranks = exchange.size();
+  std::vector<std::vector<double>> parts(static_cast<std::size_t>(ranks));
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    long lo[3], hi[3];
+    if (!schlieren::sampleCoversNodes(mine, i, lattice, lo, hi)) continue;
+    for (std::size_t r = 0; r < parts.size(); ++r) {
+      if (!owns[r]) continue;
+      bool meets = true;
+      for (std::size_t a = 0; a < 3 && meets; ++a)
+        meets = hi[a] >= boxes[r].lo[a] && lo[a] < boxes[r].lo[a] + boxes[r].dims[a];
+      if (!meets) continue;
+      std::vector<double>& to = parts[r];
+      to.insert(to.end(), &mine.position[3 * i], &mine.position[3 * i] + 3);
+      to.insert(to.end(), &mine.extent[3 * i], &mine.extent[3 * i] + 3);
+      to.push_back(mine.volume[i]);
+      to.push_back(mine.value[i]);
+    }
+  }
+  std::vector<double> got;
+  for (int r = 0; r < ranks; ++r) {
+    if (r != exchange.rank()) {
+      sentSamples += double(parts[std::size_t(r)].size() / kSampleWords);
+      sentBytes += 8.0 * double(parts[std::size_t(r)].size());
+    }
+    std::vector<double> in = exchange.gatherV(r, parts[std::size_t(r)]);
+    parts[std::size_t(r)] = {};
+    if (r == exchange.rank()) got = std::move(in);
+  }
+  schlieren::ScatteredSamples s;
+  const std::size_t n = got.size() / kSampleWords;
+  s.position.reserve(3 * n);
+  s.extent.reserve(3 * n);
+  s.volume.reserve(n);
+  s.value.reserve(n);
+  for (std::size_t at = 0; at + kSampleWords <= got.size(); at += kSampleWords) {
+    s.position.insert(s.position.end(), &got[at], &got[at] + 3);
+    s.extent.insert(s.extent.end(), &got[at + 3], &got[at + 6]);
+    s.volume.push_back(got[at + 6]);
+    s.value.push_back(got[at + 7]);
+  }
+  SortCanonically(s);
+  return s;
+}
+
+} // namespace
+
+Pieces LatticePiecesOf(const schlieren::UniformGrid& lattice, int ranks, int rank) {
+  Pieces p;
+  p.Controller = vtkMultiProcessController::GetGlobalController();
+  p.Rank = rank;
+  p.Ranks = ranks;
+  std::array<int, 3> cells{};
+  for (int a = 0; a < 3; ++a) {
+    p.Whole[2 * a] = 0;
+    p.Whole[2 * a + 1] = lattice.dims[std::size_t(a)] - 1;
+    cells[std::size_t(a)] = lattice.dims[std::size_t(a)] - 1;
+  }
+  p.Owned = schlieren::splitPieces(cells, p.Ranks, kPieceAlign);
+  return p;
+}
+
+PieceSamples LatticePieceOf(Pieces pieces, int rank, bool& owns) {
+  pieces.Rank = rank;
+  owns = !pieces.Owned[static_cast<std::size_t>(rank)].empty();
+  int extent[6];
+  RequestedExtent(pieces, extent);
+  return SamplesOf(pieces, extent, false);
+}
+
+ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput& source,
+                                   const schlieren::Scene& scene,
+                                   const std::function<void(const std::string&)>& warn) {
+  ScatteredPieces out;
+  const bool root = exchange.rank() == 0;
+  const schlieren::ReconstructionSettings& asked = scene.medium.reconstruction;
+  if (asked.levels >= 2) {
+    out.Reason = "ReconstructionLevels of 2 or more: the levels are fitted on rank 0";
+    return out;
+  }
+  std::string samplesWarning;
+  schlieren::ScatteredSamples mine = source.Spread(exchange, scene, samplesWarning);
+  schlieren::SampleGrid grid = source.SpreadGrid();
+  double count = 0;
+  for (double c : exchange.allGather({double(mine.size())}))
+    count += c;
+  // The spacing (and whether the mesh is graded) as one rank's median finds it.
+  std::vector<double> length(mine.size());
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    length[i] = schlieren::sampleSpacing(mine, i);
+  const bool given = asked.spacing > 0;
+  const double typical = given ? 0.0 : KthSmallest(exchange, length, std::floor(count / 2));
+  if (!given && asked.levels == 0) {
+    const double fine = KthSmallest(exchange, length, std::floor(count / 20));
+    if (fine < typical / schlieren::kGradedSpread) {
+      out.Reason = "a graded mesh: its levels are fitted on rank 0";
+      return out;
+    }
+  }
+  length = {};
+  const double spacing = given ? asked.spacing * scene.lengthScale : typical;
+  std::string problem;
+  schlieren::UniformGrid lattice;
+  try {
+    lattice = schlieren::reconstructionLattice(grid.bounds, spacing);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  // Gaps in the mesh (solid bodies, gas gaps) are classified on the whole
+  // lattice's coverage, on rank 0.
+  std::string overlap;
+  const std::vector<std::uint8_t> covered = source.CoverageOnRoot(exchange, lattice, overlap);
+  double gaps = 0;
+  if (root) {
+    const schlieren::SolidClassification c =
+        schlieren::classifyGaps(lattice.dims, covered, asked.solidBodies, scene.viewAxis / 2);
+    gaps = double(c.bodies + c.gasGaps);
+  }
+  if (exchange.allMax({gaps})[0] > 0) {
+    out.Reason = "gaps in the mesh (solid bodies or gas): classified and fitted on rank 0";
+    return out;
+  }
+  grid.grid = lattice;
+  grid.dims = lattice.dims;
+  grid.uniform = true;
+  grid.cellSize = std::min({lattice.spacing.x, lattice.spacing.y, lattice.spacing.z});
+  // Each rank's piece and ghosts, and the samples that reach it.
+  const int ranks = exchange.size();
+  const Pieces pieces = LatticePiecesOf(lattice, ranks, exchange.rank());
+  std::vector<schlieren::NodeBox> boxes;
+  std::vector<char> owns;
+  PieceSamples piece;
+  for (int r = 0; r < ranks; ++r) {
+    bool o = false;
+    const PieceSamples s = LatticePieceOf(pieces, r, o);
+    boxes.push_back(BoxOf(s));
+    owns.push_back(o ? 1 : 0);
+    if (r == exchange.rank()) piece = s;
+  }
+  const double reference = WholeMean(exchange, mine, count);
+  const schlieren::ScatteredSamples near =
+      Route(exchange, mine, lattice, boxes, owns, source.SentSamples, source.SentBytes);
+  mine = {};
+  const bool owned = owns[std::size_t(exchange.rank())] != 0;
+  schlieren::LatticeFit fit;
+  try {
+    if (owned) {
+      const double nodes = piece.samples();
+      std::ostringstream what;
+      what << "reconstructing this rank's piece of the " << grid.kind << " (" << piece.Dims[0]
+           << " x " << piece.Dims[1] << " x " << piece.Dims[2] << " nodes, ReconstructionSpacing)";
+      schlieren::checkMemory(double(near.size()) * 8.0 * 8.0 +
+                                 schlieren::estimatedFitBytes(double(near.size()), nodes),
+                             what.str());
+      fit = schlieren::fitLatticePiece(near, lattice, BoxOf(piece), reference);
+    }
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  const std::vector<double> held =
+      exchange.allGather({double(near.size()), double(fit.values.size())});
+  if (exchange.allMax({double(fit.unreached)})[0] > 0) {
+    out.Reason = "lattice nodes that no sample reaches: filled over the whole lattice on rank 0";
+    return out;
+  }
+  BoundarySum boundary;
+  const std::size_t slab = std::size_t(piece.Dims[0]) * std::size_t(piece.Dims[1]);
+  for (int k = 0; owned && k < piece.Dims[2]; ++k)
+    boundary.AddSlab(fit.values.data() + std::size_t(k) * slab, k, piece);
+  out.Ambient = WholeBoundaryMean(exchange, boundary);
+  if (root && warn) {
+    if (!samplesWarning.empty()) warn(samplesWarning);
+    if (!overlap.empty()) warn(overlap);
+  }
+  out.Fitted = true;
+  out.Grid = grid;
+  out.N = std::move(fit.values);
+  out.Held = held;
+  out.WholeSamples = count;
+  out.WholeNodes = double(lattice.sampleCount());
+  return out;
+}
+
+} // namespace schlierenvtk

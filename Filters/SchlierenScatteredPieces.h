@@ -1,0 +1,47 @@
+#pragma once
+// An unstructured or composite input over several ranks reconstructed in
+// pieces: each rank fits the lattice nodes of its own piece and ghosts
+// (schlieren::fitLatticePiece) from the samples whose support reaches them,
+// which the ranks send each other, so that no rank holds every sample nor
+// the whole lattice, and each node's fit is the one rank's bit for bit (the
+// same samples in the same canonical order, the same reference and node
+// positions). Graded meshes (levels), solid bodies or other gaps in the mesh,
+// and nodes no sample reaches stay on the rank-0 route (Gather), which says
+// why in its field data. Internal to the filter.
+#include "SchlierenDistributed.h"
+#include "SchlierenScatteredInput.h"
+
+#include "schlieren/render/Render.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace schlierenvtk {
+
+struct ScatteredPieces {
+  bool Fitted = false;        // false: render on the rank-0 route, for `Reason`
+  std::string Reason;         // why not (rank 0), for the field data
+  schlieren::SampleGrid Grid; // the reconstruction's lattice, as the core plans it
+  double Ambient = 1;         // the whole lattice's boundary mean
+  std::vector<double> N;      // n over this rank's piece and ghosts
+  // Every rank's samples held and nodes fitted, then the whole input's
+  // samples and lattice nodes (on every rank).
+  std::vector<double> Held;
+  double WholeSamples = 0, WholeNodes = 0;
+};
+
+// Collective over the ranks of `exchange` (each holding its own cells): the
+// lattice fitted in pieces where the input allows it. `warn`: what the user
+// is told (rank 0), once the pieces are fitted.
+ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput& source,
+                                   const schlieren::Scene& scene,
+                                   const std::function<void(const std::string&)>& warn);
+
+// The lattice's piece for rank `rank` with its ghosts, as a uniform volume's
+// pieces are cut (LatticePieces in SchlierenRenderPieces.cxx); `owns`: it
+// owns cells.
+Pieces LatticePiecesOf(const schlieren::UniformGrid& lattice, int ranks, int rank);
+PieceSamples LatticePieceOf(Pieces pieces, int rank, bool& owns);
+
+} // namespace schlierenvtk
