@@ -831,7 +831,8 @@ schlieren::ScatteredSamples ScatteredInput::Spread(ControllerExchange& exchange,
   schlieren::ScatteredSamples samples;
   double counted = 0;
   try {
-    samples = this->Canonical(records, mine, &counted);
+    // A rank may hold none (its cells elsewhere).
+    if (!records.empty() || !mine.empty()) samples = this->Canonical(records, mine, &counted);
   } catch (const std::exception& e) {
     problem = e.what();
   }

@@ -72,6 +72,13 @@ public:
                                      std::string& warning);
   // Collective after Spread: the lattice's coverage on rank 0 (empty
   // elsewhere), as Gather gathers it; `warning` (rank 0): leaves that overlap.
+  // Whether this rank's leaves are point data (their samples, merged, are
+  // not this rank's own: SentSamples counts the shares it sent).
+  bool HasPointSamples() const {
+    for (const Leaf& leaf : this->Leaves)
+      if (!leaf.Cells) return true;
+    return false;
+  }
   const schlieren::SampleGrid& SpreadGrid() const { return this->Whole.Description; }
   std::vector<std::uint8_t> CoverageOnRoot(ControllerExchange& exchange,
                                            const schlieren::UniformGrid& lattice,

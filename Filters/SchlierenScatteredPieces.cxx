@@ -80,7 +80,7 @@ schlieren::NodeBox BoxOf(const PieceSamples& s) {
 schlieren::ScatteredSamples
 Route(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
       const schlieren::UniformGrid& lattice, const std::vector<schlieren::NodeBox>& boxes,
-      const std::vector<char>& owns, double& sentSamples, double& sentBytes) {
+      const std::vector<char>& owns, bool countSamples, double& sentSamples, double& sentBytes) {
   const int ranks = exchange.size();
   std::vector<std::vector<double>> parts(static_cast<std::size_t>(ranks));
   for (std::size_t i = 0; i < mine.size(); ++i) {
@@ -102,7 +102,7 @@ Route(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
   std::vector<double> got;
   for (int r = 0; r < ranks; ++r) {
     if (r != exchange.rank()) {
-      sentSamples += double(parts[std::size_t(r)].size() / kSampleWords);
+      if (countSamples) sentSamples += double(parts[std::size_t(r)].size() / kSampleWords);
       sentBytes += 8.0 * double(parts[std::size_t(r)].size());
     }
     std::vector<double> in = exchange.gatherV(r, parts[std::size_t(r)]);
@@ -222,7 +222,8 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   }
   const double reference = WholeMean(exchange, mine, count);
   const schlieren::ScatteredSamples near =
-      Route(exchange, mine, lattice, boxes, owns, source.SentSamples, source.SentBytes);
+      Route(exchange, mine, lattice, boxes, owns, !source.HasPointSamples(), source.SentSamples,
+            source.SentBytes);
   mine = {};
   const bool owned = owns[std::size_t(exchange.rank())] != 0;
   schlieren::LatticeFit fit;

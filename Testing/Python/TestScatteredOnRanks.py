@@ -10,7 +10,9 @@ case) give the film one rank holding the whole input gives, to the bit.
 compares bit for bit. Rank 0 holds the film and, in its field data
 "ScatteredGather", every rank's samples sent: the cells must really be
 split; in "PieceTrace", every rank's owned cells of the reconstructed
-lattice: the trace must run in pieces on several ranks. A NaN density in some rank's cells stops every rank with the
+lattice: the trace must run in pieces on several ranks; in "ScatteredFit",
+every rank's samples held and lattice nodes fitted: the fit must run in
+pieces, no rank holding every sample or fitting every node. A NaN density in some rank's cells stops every rank with the
 message. Fails by raising: a sys.exit() on one rank would leave the others
 waiting.
 """
@@ -100,6 +102,9 @@ CASES = {
     "empty_ranks": (tetrahedra, ["POINTS", "rho"], False, True),
     "body": (with_a_body, ["POINTS", "rho"], True, False),
     "openfoam": (openfoam, ["CELLS", "rho"], True, True),
+    # A lattice fine enough that each rank's piece and ghosts are less than
+    # the whole: no rank holds every sample or fits every node.
+    "fine_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
 }
 
 
@@ -109,6 +114,8 @@ def render(name):
     img = SchlierenImage(Input=source)
     img.Density = density
     img.ImageResolution = [40, 32]
+    if name == "fine_cells":
+        img.ReconstructionSpacing = 0.15
     if name == "openfoam":
         img.ScreenDistance = 0.5
         UpdatePipeline(time=0.5, proxy=img)
@@ -124,9 +131,12 @@ def render(name):
     traced = data.GetFieldData().GetArray("PieceTrace")
     owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, 6)[:, 4] if traced is not None
              else np.zeros(0))
+    fitted = data.GetFieldData().GetArray("ScatteredFit")
+    held = (numpy_support.vtk_to_numpy(fitted).reshape(-1, 4) if fitted is not None
+            else np.zeros((0, 4)))
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others, held
 
 
 if mode == "write":
@@ -138,7 +148,7 @@ if mode == "write":
 problems = []
 films = {}
 for name in CASES:
-    film, sent, owned, others = render(name)
+    film, sent, owned, others, held = render(name)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode == "compare":
@@ -156,16 +166,28 @@ for name in CASES:
                                 % (name, senders))
             if name == "empty_ranks" and senders != 1:
                 problems.append("empty_ranks: %d ranks hold cells, expected rank 0 alone" % senders)
-        # The lattice is traced in pieces: each rank owns some of its cells
-        # (PieceTrace's OwnedCells) and rank 0 sent the others their n; a
-        # solid body's lattice is traced on rank 0 alone.
+        # The lattice is fitted and traced in pieces: each rank owns some of
+        # its cells (PieceTrace's OwnedCells) and fits its piece's nodes from
+        # the samples that reach them (ScatteredFit), no rank holding every
+        # sample or fitting every node; a solid body's lattice is fitted and
+        # traced on rank 0 alone.
         tracers = int(np.count_nonzero(owned > 0))
         lattice_sent = float(sent[0, 2]) if len(sent) else 0.0
         line += "; lattice cells owned per rank %s, n sent %d bytes" % (
             "/".join(str(int(c)) for c in owned) or "-", int(lattice_sent))
-        if CASES[name][3] and (len(owned) != ranks or tracers < 2 or lattice_sent <= 0):
-            problems.append("%s: the lattice is not traced in pieces (PieceTrace %s, lattice "
-                            "bytes sent %g)" % (name, owned.tolist(), lattice_sent))
+        if held.shape[0] == ranks:
+            line += "; samples held per rank %s of %d, nodes fitted %s of %d" % (
+                "/".join(str(int(h)) for h in held[:, 0]), held[0, 2],
+                "/".join(str(int(h)) for h in held[:, 1]), held[0, 3])
+        if CASES[name][3] and (len(owned) != ranks or tracers < 2):
+            problems.append("%s: the lattice is not traced in pieces (PieceTrace %s)"
+                            % (name, owned.tolist()))
+        whole = name == "fine_cells" and (np.any(held[:, 0] >= held[:, 2])
+                                          or np.any(held[:, 1] >= held[:, 3]))
+        if CASES[name][3] and (held.shape[0] != ranks or whole
+                               or np.count_nonzero(held[:, 1]) < 2 or lattice_sent):
+            problems.append("%s: the lattice is not fitted in pieces (ScatteredFit %s, lattice "
+                            "bytes sent %g)" % (name, held.tolist(), lattice_sent))
         if not CASES[name][3] and (len(owned) or lattice_sent):
             problems.append("%s: the lattice of a solid body is traced in pieces" % name)
         if any(others):
