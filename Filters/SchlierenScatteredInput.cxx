@@ -813,6 +813,11 @@ schlieren::ScatteredSamples ScatteredInput::Spread(ControllerExchange& exchange,
       const long long key = std::llround((points[r + a] - this->Grid.centre[a]) / quantum);
       h = (h ^ std::uint64_t(key)) * 1099511628211ull;
     }
+    // Mixed (splitmix64's finaliser): the low bits alone would send a
+    // rank's shares to few ranks.
+    h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+    h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+    h ^= h >> 31;
     std::vector<double>& to = parts[std::size_t(h % std::uint64_t(ranks))];
     to.insert(to.end(), points.begin() + std::ptrdiff_t(r),
               points.begin() + std::ptrdiff_t(r + kPointRecord));

@@ -72,12 +72,13 @@ public:
                                      std::string& warning);
   // Collective after Spread: the lattice's coverage on rank 0 (empty
   // elsewhere), as Gather gathers it; `warning` (rank 0): leaves that overlap.
-  // Whether this rank's leaves are point data (their samples, merged, are
-  // not this rank's own: SentSamples counts the shares it sent).
-  bool HasPointSamples() const {
+  // Whether this rank holds leaves, all of cell data: the samples it sends
+  // for the fit are then its own (of point data, merged from shares that may
+  // be other ranks': SentSamples counts the shares it sent).
+  bool HasCellSamplesOnly() const {
     for (const Leaf& leaf : this->Leaves)
-      if (!leaf.Cells) return true;
-    return false;
+      if (!leaf.Cells) return false;
+    return !this->Leaves.empty();
   }
   const schlieren::SampleGrid& SpreadGrid() const { return this->Whole.Description; }
   std::vector<std::uint8_t> CoverageOnRoot(ControllerExchange& exchange,

@@ -222,7 +222,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   }
   const double reference = WholeMean(exchange, mine, count);
   const schlieren::ScatteredSamples near =
-      Route(exchange, mine, lattice, boxes, owns, !source.HasPointSamples(), source.SentSamples,
+      Route(exchange, mine, lattice, boxes, owns, source.HasCellSamplesOnly(), source.SentSamples,
             source.SentBytes);
   mine = {};
   const bool owned = owns[std::size_t(exchange.rank())] != 0;
