@@ -3,12 +3,16 @@
     pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n> [rectilinear]  # n^3, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
-            [rectilinear]
+            [rectilinear] [film=256]
 
     python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...] [rectilinear]
+        [film=256]
 
 `rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
 `XMLPartitionedRectilinearGridReader`), which takes the uniform route.
+
+`film=N`: an N x N film (default 256), to tell what grows with the film from
+what falls with the rank count.
 
 `run` prints the render's wall time and, from the film's PieceTrace field data,
 each rank's rounds, rays handed over and received, bytes sent and received and
@@ -39,7 +43,7 @@ if mode == "measure":
         peaks = {int(r): int(kb) / 1024 for r, kb in re.findall(r"rank (\d+) maxrss (\d+) KB", out)}
         return peaks, out
 
-    kind = [a for a in sys.argv[4:] if a == "rectilinear"]
+    kind = [a for a in sys.argv[4:] if a == "rectilinear" or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"] + kind)
         peak, out = launch(ranks, kind)
@@ -111,7 +115,8 @@ img = SchlierenImage(Input=reader)
 img.Density = ["POINTS", "rho"]
 img.Mode = "Shadowgraph"
 img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
-img.ImageResolution = [256, 256]
+side = int(([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["256"])[0])
+img.ImageResolution = [side, side]
 img.ScreenDistance = 0.5
 if "grid-gradient" in sys.argv[4:]:
     # Built from the whole arrays on one rank too (not by slabs): the memory
