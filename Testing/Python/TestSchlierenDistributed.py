@@ -6,7 +6,8 @@ tracing through its own piece of a partitioned volume, equal the 1-rank films.
 
 `write` (one rank) saves the volumes as partitioned .pvti files and the
 reference films; `compare` renders the same cases on N ranks. The cases: a
-strong lens on the corner where pieces meet (rays change owner several times),
+strong lens on the corner where pieces meet (rays change owner several times; its
+caustic takes the film from 0 to 6 times the background), on every preset,
 adaptive and fixed steps, along and across the pieces' cuts, a window on the
 lens (its launch follows the columns' bounds), the schlieren bench, the
 sampled source traced and perturbed, the interferometer (optical paths carried
@@ -149,6 +150,10 @@ CASES = {
     # More vertex rays than one chunk (CHUNK): traced chunk by chunk, so no
     # rank holds every vertex's exit state at once.
     "chunks": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageResolution=[136, 136])),
+    # The other presets across the cuts (their own steps, subdivision and
+    # refinement), where the lens's caustic folds the beams.
+    "lens_draft": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
+    "lens_reference": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Reference")),
 }
 CHUNK = 65536
 # Rectilinear grids: evenly spaced (the uniform route, distributed), z
@@ -262,7 +267,8 @@ for name, (volume, settings) in CASES.items():
                 "/".join(str(int(c)) for c in rows[:, 4]),
                 "/".join(str(int(r)) for r in rows[:, 5]))
             # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
-            crossing = name in ("lens_z", "schlieren", "sampled", "interferometry") or (
+            crossing = name in ("lens_z", "schlieren", "sampled", "interferometry", "lens_draft",
+                                "lens_reference") or (
                 name == "lens_x_fixed" and ranks >= 4)
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)
