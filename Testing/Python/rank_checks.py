@@ -18,33 +18,29 @@ def against_one_rank(film, ref, ranks, problems, name=None):
         difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
 
 
-def errors_of(img):
-    """Updates `img` (a SchlierenImage proxy) and returns the errors it
-    raised on this rank."""
-    errors = []
+def messages_of(img, event):
+    """Updates `img` (a SchlierenImage proxy) and returns the messages of
+    `event` ("ErrorEvent", "WarningEvent") it gave on this rank."""
+    messages = []
 
     @calldata_type(VTK_STRING)
-    def on_error(caller, event, message):
-        errors.append(str(message))
+    def on_message(caller, name, message):
+        messages.append(str(message))
 
-    tag = img.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    tag = img.GetClientSideObject().AddObserver(event, on_message)
     img.UpdatePipeline()
     img.GetClientSideObject().RemoveObserver(tag)
-    return errors
+    return messages
+
+
+def errors_of(img):
+    """The errors an update of `img` raised on this rank."""
+    return messages_of(img, "ErrorEvent")
 
 
 def warnings_of(img):
-    """Updates `img` and returns the warnings it gave on this rank."""
-    warnings = []
-
-    @calldata_type(VTK_STRING)
-    def on_warning(caller, event, message):
-        warnings.append(str(message))
-
-    tag = img.GetClientSideObject().AddObserver("WarningEvent", on_warning)
-    img.UpdatePipeline()
-    img.GetClientSideObject().RemoveObserver(tag)
-    return warnings
+    """The warnings an update of `img` gave on this rank."""
+    return messages_of(img, "WarningEvent")
 
 
 def stops_with_its_message(img, rank, problems, words):
