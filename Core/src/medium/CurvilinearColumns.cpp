@@ -111,12 +111,24 @@ bool boundCell(const double* base, const std::size_t stride[3], int axis, double
 } // namespace
 
 DeflectionColumns CurvilinearMedium::deflectionColumns(int axis) const {
+  std::array<long, 3> lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    lo[std::size_t(a)] = off_[std::size_t(a)] == 0 ? -1 : off_[std::size_t(a)];
+    hi[std::size_t(a)] = off_[std::size_t(a)] + dims_[std::size_t(a)] == whole_[std::size_t(a)]
+                             ? whole_[std::size_t(a)]
+                             : off_[std::size_t(a)] + dims_[std::size_t(a)] - 1;
+  }
+  return deflectionColumns(axis, lo, hi);
+}
+
+DeflectionColumns CurvilinearMedium::deflectionColumns(int axis, const std::array<long, 3>& cellLo,
+                                                       const std::array<long, 3>& cellHi) const {
   DeflectionColumns d;
   d.axis = std::min(std::max(axis, 0), 2);
   d.uv = {(d.axis + 1) % 3, (d.axis + 2) % 3};
-  // Tiles and layers of about a cell, over the points' bounding box.
-  const Vec3 ext = bounds_.hi - bounds_.lo;
-  const double cells = double(dims_[0] - 1) * double(dims_[1] - 1) * double(dims_[2] - 1);
+  // Tiles and layers of about a cell, over the whole grid's bounding box.
+  const Vec3 ext = frame_.hi - frame_.lo;
+  const double cells = double(whole_[0] - 1) * double(whole_[1] - 1) * double(whole_[2] - 1);
   const double edge = std::cbrt(ext.x * ext.y * ext.z / cells);
   long count[3];
   for (int a = 0; a < 3; ++a)
@@ -124,15 +136,30 @@ DeflectionColumns CurvilinearMedium::deflectionColumns(int axis) const {
   for (int s = 0; s < 2; ++s) {
     const int a = d.uv[std::size_t(s)];
     d.tiles[std::size_t(s)] = int(count[a]);
-    d.origin[std::size_t(s)] = bounds_.lo[a];
+    d.origin[std::size_t(s)] = frame_.lo[a];
     d.tileSize[std::size_t(s)] = ext[a] / double(count[a]);
   }
   d.layers = int(count[d.axis]);
-  d.layerOrigin = bounds_.lo[d.axis];
+  d.layerOrigin = frame_.lo[d.axis];
   d.layerSize = ext[d.axis] / double(count[d.axis]);
+  // The cells asked for, in this grid's padded indices of their first taps
+  // (cell c's are c + 1 .. c + 4); cells -1 .. N - 1 of the whole are all of it.
+  long c0[3], c1[3];
+  for (int a = 0; a < 3; ++a) {
+    c0[a] = std::max(cellLo[std::size_t(a)] - off_[std::size_t(a)], -1L) + 1;
+    c1[a] =
+        std::min(cellHi[std::size_t(a)] - off_[std::size_t(a)], long(dims_[std::size_t(a)])) + 1;
+    c1[a] = std::max(c1[a], c0[a]);
+  }
   double lowest = 0; // outside the grid n is ambient
-  for (std::size_t q = 0; q < padded_.count(); ++q)
-    lowest = std::min(lowest, coeff_[q * kChannels + 3]);
+  for (long k = c0[2]; k < c1[2] + 3; ++k)
+    for (long j = c0[1]; j < c1[1] + 3; ++j)
+      for (long i = c0[0]; i < c1[0] + 3; ++i)
+        if (c1[0] > c0[0] && c1[1] > c0[1] && c1[2] > c0[2])
+          lowest = std::min(
+              lowest,
+              coeff_[padded_.index(std::size_t(i), std::size_t(j), std::size_t(k)) * kChannels +
+                     3]);
   d.lowestIndex = ambient_ + lowest;
   const std::size_t tiles = std::size_t(d.tiles[0]) * std::size_t(d.tiles[1]);
   d.across.assign(std::size_t(d.layers) * tiles, 0.0f);
@@ -140,7 +167,7 @@ DeflectionColumns CurvilinearMedium::deflectionColumns(int axis) const {
   // Cells -1 .. N - 1 per axis: lookups clamped onto a face may floor to -1.
   // Their first taps are the padded coefficients (i + 1, j + 1, k + 1).
   const std::size_t stride[3] = {padded_.stride(0), padded_.stride(1), padded_.stride(2)};
-  const long n[3] = {dims_[0] + 1, dims_[1] + 1, dims_[2] + 1};
+  const long n[3] = {c1[0] - c0[0], c1[1] - c0[1], c1[2] - c0[2]};
   const double slack = tolerance_;
   const auto tileOf = [&](double x, double origin, double size, int last) {
     return std::clamp(int(std::floor((x - origin) / size)), 0, last - 1);
@@ -151,15 +178,18 @@ DeflectionColumns CurvilinearMedium::deflectionColumns(int axis) const {
     const std::size_t rows = std::size_t(n[0]) * std::size_t(n[1]);
     slab.resize(rows);
     loud.assign(rows, 0);
-    parallelFor(
-        {0, std::size_t(n[1]), 4}, ExecutionSettings{}, [&](std::size_t j0, std::size_t j1) {
-          for (std::size_t j = j0; j < j1; ++j)
-            for (std::size_t i = 0; i < std::size_t(n[0]); ++i) {
-              const double* base = coeff_.data() + padded_.index(i, j, std::size_t(k)) * kChannels;
-              const std::size_t q = j * std::size_t(n[0]) + i;
-              loud[q] = boundCell(base, stride, d.axis, slack, slab[q]);
-            }
-        });
+    parallelFor({0, std::size_t(n[1]), 4}, ExecutionSettings{},
+                [&](std::size_t j0, std::size_t j1) {
+                  for (std::size_t j = j0; j < j1; ++j)
+                    for (std::size_t i = 0; i < std::size_t(n[0]); ++i) {
+                      const double* base = coeff_.data() + padded_.index(i + std::size_t(c0[0]),
+                                                                         j + std::size_t(c0[1]),
+                                                                         std::size_t(k + c0[2])) *
+                                                               kChannels;
+                      const std::size_t q = j * std::size_t(n[0]) + i;
+                      loud[q] = boundCell(base, stride, d.axis, slack, slab[q]);
+                    }
+                });
     for (std::size_t q = 0; q < rows; ++q) {
       if (!loud[q]) continue;
       const CellBound& c = slab[q];
@@ -183,9 +213,12 @@ DeflectionColumns CurvilinearMedium::deflectionColumns(int axis) const {
 }
 
 double CurvilinearMedium::deflectionBound(int axis) const {
+  return boundOf(deflectionColumns(axis));
+}
+
+double CurvilinearMedium::boundOf(const DeflectionColumns& d) {
   // Per layer, the largest gradient of any tile: a path crossing the bounds
   // once along `axis` meets each layer once.
-  const DeflectionColumns d = deflectionColumns(axis);
   if (!(d.lowestIndex > 0)) return INFINITY;
   const std::size_t tiles = std::size_t(d.tiles[0]) * std::size_t(d.tiles[1]);
   double integral = 0;

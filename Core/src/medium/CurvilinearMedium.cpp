@@ -2,6 +2,7 @@
 
 #include "schlieren/medium/BSpline.h"
 #include "schlieren/medium/Lattice.h"
+#include "schlieren/medium/PrefilterInPlace.h"
 #include "schlieren/medium/QuietBricks.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/Memory.h"
@@ -91,32 +92,6 @@ bool firstNonPositive(const Lattice& g, const ExecutionSettings& ex, const Det& 
   return false;
 }
 
-// Coordinates: the point-reflection extension of a line is its chord L plus an
-// odd (whole-sample) extension of the remainder, so prefilter f - L as odd data
-// and add L back (splines reproduce linear data exactly).
-void prefilterCoordinate(std::vector<double>& c, const Lattice& g, const ExecutionSettings& ex) {
-  for (int axis = 0; axis < 3; ++axis) {
-    const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
-    const std::size_t len = g.dims[std::size_t(axis)], step = g.stride(axis);
-    parallelFor({0, g.dims[std::size_t(bx)]}, ex, [&](std::size_t b0, std::size_t b1) {
-      std::vector<double> line(len), chord(len);
-      for (std::size_t b = b0; b < b1; ++b)
-        for (std::size_t a = 0; a < g.dims[std::size_t(ax)]; ++a) {
-          double* p = c.data() + a * g.stride(ax) + b * g.stride(bx);
-          const double f0 = p[0], f1 = p[(len - 1) * step];
-          for (std::size_t k = 0; k < len; ++k) {
-            chord[k] = f0 + (f1 - f0) * double(k) / double(len - 1);
-            line[k] = p[k * step] - chord[k];
-          }
-          line.front() = line.back() = 0.0;
-          prefilterLine(line.data(), len, 1, Mirror::WholeSample, Parity::Odd);
-          for (std::size_t k = 0; k < len; ++k)
-            p[k * step] = line[k] + chord[k];
-        }
-    });
-  }
-}
-
 // Bricks (or bins) over a box of extent `ext` holding `count` points, about
 // `perBrick` points each: cubes where the extents allow, 1 along a flat axis,
 // at most `maxPerAxis` along any.
@@ -139,9 +114,17 @@ std::array<long, 3> bricksOver(const Vec3& ext, std::size_t count, double perBri
 CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
                                      std::size_t pointValueCount, const double* samples,
                                      std::size_t sampleCount, double ambientIndex,
-                                     const ExecutionSettings& ex, double quietTolerance) try
-    : dims_(dims), ambient_(ambientIndex) {
+                                     const ExecutionSettings& ex, double quietTolerance,
+                                     const CurvilinearFrame& frame) try
+    : dims_(dims), whole_(frame.isWhole() ? dims : frame.wholeDims), ambient_(ambientIndex) {
   checkInputs(dims, points, pointValueCount, samples, sampleCount, ambientIndex);
+  for (int a = 0; a < 3; ++a) {
+    off_[std::size_t(a)] = frame.isWhole() ? 0 : frame.offset[std::size_t(a)];
+    if (off_[std::size_t(a)] < 0 ||
+        off_[std::size_t(a)] + dims[std::size_t(a)] > whole_[std::size_t(a)])
+      throw InvalidInput("curvilinear piece " + gridText(dims) +
+                         " does not lie in its whole grid " + gridText(whole_));
+  }
   grid_ = Lattice(dims);
   // Four double channels, unpadded while prefiltering and padded after, the
   // locator's bins (about 1 in 8 points, 108 bytes each) and the quiet map's
@@ -149,6 +132,7 @@ CurvilinearMedium::CurvilinearMedium(const std::array<int, 3>& dims, const doubl
   checkMemory(double(grid_.count()) * (2 * kChannels * 8.0 + 14.0 + 28.0),
               "a curvilinear medium of " + gridText(dims) + " points");
   scanPoints(points, samples);
+  placeFrame(frame);
   rejectClosedGrid(points);
   // Discrete cell check first: it sees coincident points, which the spline's
   // smooth Jacobian can hide.
@@ -188,15 +172,25 @@ void CurvilinearMedium::scanPoints(const double* points, const double* samples) 
     }
   }
   bounds_ = {lo, hi};
+  (void)maxAbs;
+}
+
+void CurvilinearMedium::placeFrame(const CurvilinearFrame& frame) {
+  frame_ = frame.isWhole() ? bounds_ : frame.wholeBounds;
   // Round-off in a 64-tap sum of coordinates ~|X| is ~1e-15 |X|: leave a margin.
-  tolerance_ = 1e-12 * (length(hi - lo) + maxAbs);
+  // (The largest |coordinate| of any point is that of the bounds' corners.)
+  double maxAbs = 0.0;
+  for (int a = 0; a < 3; ++a)
+    maxAbs = std::max({maxAbs, std::fabs(frame_.lo[a]), std::fabs(frame_.hi[a])});
+  tolerance_ = 1e-12 * (length(frame_.hi - frame_.lo) + maxAbs);
 }
 
 // A grid whose first and last layers along an axis coincide closes on itself
 // (an O-grid): its seam would be treated as two mirrored faces.
 void CurvilinearMedium::rejectClosedGrid(const double* points) const {
-  const double tol = 1e-9 * length(bounds_.hi - bounds_.lo);
+  const double tol = 1e-9 * length(frame_.hi - frame_.lo);
   for (int a = 0; a < 3; ++a) {
+    if (dims_[std::size_t(a)] != whole_[std::size_t(a)]) continue; // a piece's cut is no seam
     const int b = (a + 1) % 3, c = (a + 2) % 3;
     const std::size_t na = grid_.dims[std::size_t(a)];
     bool closed = true;
@@ -257,9 +251,10 @@ void CurvilinearMedium::buildCoefficients(const double* points, const double* sa
   c[3].resize(count);
   for (std::size_t q = 0; q < count; ++q)
     c[3][q] = samples[q] - ambient_; // like SplineMedium: keeps n's small perturbation exact
-  prefilterVolume(c[3].data(), dims_, Mirror::WholeSample, ex);
+  // The direct form: a piece's coefficients are the whole's (CurvilinearFrame).
+  prefilterDirect(c[3].data(), dims_, Mirror::WholeSample, false, ex);
   for (int ch = 0; ch < 3; ++ch)
-    prefilterCoordinate(c[ch], grid_, ex);
+    prefilterDirect(c[ch].data(), dims_, Mirror::WholeSample, true, ex);
   storePadded(c, ex);
 }
 
@@ -307,7 +302,9 @@ void CurvilinearMedium::storePadded(const std::vector<double> (&c)[kChannels],
 void CurvilinearMedium::checkSplineMap(const ExecutionSettings& ex) const {
   auto splineDet = [&](std::size_t i, std::size_t j, std::size_t k) {
     Vec3 col[3];
-    worldFromLogical({double(i), double(j), double(k)}, col);
+    worldFromLogical({double(i + std::size_t(off_[0])), double(j + std::size_t(off_[1])),
+                      double(k + std::size_t(off_[2]))},
+                     col);
     return det3(col[0], col[1], col[2]);
   };
   std::array<std::size_t, 3> at;
@@ -320,14 +317,24 @@ void CurvilinearMedium::checkSplineMap(const ExecutionSettings& ex) const {
 }
 
 void CurvilinearMedium::buildLocator(const double* points, const ExecutionSettings& ex) {
-  // Bins: about 8 points per bin.
-  const Vec3 ext = bounds_.hi - bounds_.lo;
-  const std::array<long, 3> bins = bricksOver(ext, grid_.count(), 8.0, 256);
+  // Bins: about 8 points per bin of the whole grid, over its bounds; a piece
+  // keeps those over its own.
+  const Vec3 ext = frame_.hi - frame_.lo;
+  const std::array<long, 3> bins = bricksOver(ext, Lattice(whole_).count(), 8.0, 256);
   double inv[3];
   for (int a = 0; a < 3; ++a)
     inv[a] = ext[a] > 0 ? double(bins[std::size_t(a)]) / ext[a] : 0.0;
-  bins_ = Lattice(std::size_t(bins[0]), std::size_t(bins[1]), std::size_t(bins[2]));
   binInv_ = {inv[0], inv[1], inv[2]};
+  long hiBin[3];
+  for (int a = 0; a < 3; ++a) {
+    wholeBins_[a] = bins[std::size_t(a)];
+    binLo_[a] = std::clamp(long(std::floor((bounds_.lo[a] - frame_.lo[a]) * inv[a])), 0L,
+                           wholeBins_[a] - 1);
+    hiBin[a] = std::clamp(long(std::floor((bounds_.hi[a] - frame_.lo[a]) * inv[a])), 0L,
+                          wholeBins_[a] - 1);
+  }
+  bins_ = Lattice(std::size_t(hiBin[0] - binLo_[0] + 1), std::size_t(hiBin[1] - binLo_[1] + 1),
+                  std::size_t(hiBin[2] - binLo_[2] + 1));
   std::vector<std::size_t> seed = nearestPoints(points);
   fillEmptyBins(seed, points);
   const std::size_t nb = bins_.count();
@@ -335,7 +342,8 @@ void CurvilinearMedium::buildLocator(const double* points, const ExecutionSettin
   for (std::size_t bi = 0; bi < nb; ++bi) {
     const auto s = grid_.ijk(seed[bi]);
     for (int a = 0; a < 3; ++a)
-      seeds_[3 * bi + std::size_t(a)] = std::uint32_t(s[std::size_t(a)]);
+      seeds_[3 * bi + std::size_t(a)] =
+          std::uint32_t(long(s[std::size_t(a)]) + off_[std::size_t(a)]);
   }
   predictors_.resize(12 * nb);
   parallelFor({0, nb}, ex, [&](std::size_t b0, std::size_t b1) {
@@ -357,11 +365,14 @@ void CurvilinearMedium::buildLocator(const double* points, const ExecutionSettin
 
 Vec3 CurvilinearMedium::binCentre(std::size_t bi) const {
   const auto b = bins_.ijk(bi);
-  const Vec3 ext = bounds_.hi - bounds_.lo;
+  const Vec3 ext = frame_.hi - frame_.lo;
   Vec3 r;
-  r.x = bounds_.lo.x + (double(b[0]) + 0.5) * ext.x / double(bins_.dims[0]);
-  r.y = bounds_.lo.y + (double(b[1]) + 0.5) * ext.y / double(bins_.dims[1]);
-  r.z = bounds_.lo.z + (double(b[2]) + 0.5) * ext.z / double(bins_.dims[2]);
+  r.x = frame_.lo.x +
+        (double(static_cast<long>(b[0]) + binLo_[0]) + 0.5) * ext.x / double(wholeBins_[0]);
+  r.y = frame_.lo.y +
+        (double(static_cast<long>(b[1]) + binLo_[1]) + 0.5) * ext.y / double(wholeBins_[1]);
+  r.z = frame_.lo.z +
+        (double(static_cast<long>(b[2]) + binLo_[2]) + 0.5) * ext.z / double(wholeBins_[2]);
   return r;
 }
 
@@ -436,9 +447,9 @@ void slideWindows(const Lattice& lattice, V& values, const Combine& combine,
 } // namespace
 
 std::array<long, 3> CurvilinearMedium::layQuietBricks() {
-  // Like the locator's bins but coarser: about 8^3 points each.
-  const Vec3 ext = bounds_.hi - bounds_.lo;
-  const std::array<long, 3> bricks = bricksOver(ext, grid_.count(), 512.0, 128);
+  // Like the locator's bins but coarser: about 8^3 points each, over the whole.
+  const Vec3 ext = frame_.hi - frame_.lo;
+  const std::array<long, 3> bricks = bricksOver(ext, Lattice(whole_).count(), 512.0, 128);
   for (int a = 0; a < 3; ++a)
     (a == 0 ? qEdge_.x : a == 1 ? qEdge_.y : qEdge_.z) = ext[a] / double(bricks[std::size_t(a)]);
   qBricks_ = Lattice(std::size_t(bricks[0]), std::size_t(bricks[1]), std::size_t(bricks[2]));
@@ -472,22 +483,37 @@ void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings&
     slideWindows(
         padded_, hi[c], [](float x, float y) { return std::max(x, y); }, ex);
   }
-  const Vec3 ext = bounds_.hi - bounds_.lo;
+  const Vec3 ext = frame_.hi - frame_.lo;
   const std::array<long, 3> bricks = layQuietBricks();
   quiet_.assign(qBricks_.count(), 1);
+  // A piece's cells within the prefilter's reach of a cut (not a face of the
+  // whole) have coefficients of their own: taken as loud, they fence the
+  // piece's trusted flags off from the bricks beyond it, which other pieces'
+  // cells may reach.
+  const long band = kPrefilterReachDouble + 3;
+  auto trusted = [&](std::size_t i, std::size_t j, std::size_t k) {
+    const std::size_t ijk[3] = {i, j, k};
+    for (int a = 0; a < 3; ++a) {
+      const long c = long(ijk[a]), n = dims_[std::size_t(a)];
+      if ((off_[std::size_t(a)] > 0 && c < band) ||
+          (off_[std::size_t(a)] + n < whole_[std::size_t(a)] && c >= n - band))
+        return false;
+    }
+    return true;
+  };
   for (std::size_t k = 0; k < grid_.dims[2]; ++k)
     for (std::size_t j = 0; j < grid_.dims[1]; ++j)
       for (std::size_t i = 0; i < grid_.dims[0]; ++i) {
         // Cell (i, j, k) is what lookups with floor(xi) = (i, j, k) touch: taps
         // i-1 .. i+2, i.e. padded indices i+1 .. i+4, where the windows start.
         const std::size_t q = padded_.index(i + 1, j + 1, k + 1);
-        if (!loud[q]) continue;
+        if (!loud[q] && trusted(i, j, k)) continue;
         std::size_t b0[3], b1[3];
         for (int a = 0; a < 3; ++a) {
           const double inv = ext[a] > 0 ? double(bricks[a]) / ext[a] : 0.0;
-          b0[a] = std::size_t(std::clamp(long(std::floor((double(lo[a][q]) - bounds_.lo[a]) * inv)),
+          b0[a] = std::size_t(std::clamp(long(std::floor((double(lo[a][q]) - frame_.lo[a]) * inv)),
                                          0L, bricks[a] - 1));
-          b1[a] = std::size_t(std::clamp(long(std::floor((double(hi[a][q]) - bounds_.lo[a]) * inv)),
+          b1[a] = std::size_t(std::clamp(long(std::floor((double(hi[a][q]) - frame_.lo[a]) * inv)),
                                          0L, bricks[a] - 1));
         }
         for (std::size_t bz = b0[2]; bz <= b1[2]; ++bz)
@@ -506,21 +532,25 @@ double CurvilinearMedium::quietFraction() const {
 
 double CurvilinearMedium::quietDistance(const Vec3& p, const Vec3& dir) const {
   if (quiet_.empty()) return 0.0;
-  const double q[3] = {(p.x - bounds_.lo.x) / qEdge_.x, (p.y - bounds_.lo.y) / qEdge_.y,
-                       (p.z - bounds_.lo.z) / qEdge_.z};
+  const double q[3] = {(p.x - frame_.lo.x) / qEdge_.x, (p.y - frame_.lo.y) / qEdge_.y,
+                       (p.z - frame_.lo.z) / qEdge_.z};
   const double d[3] = {dir.x / qEdge_.x, dir.y / qEdge_.y, dir.z / qEdge_.z};
   return quietRun(q, d, qBricks_, quiet_.data());
 }
 
 std::size_t CurvilinearMedium::binOf(const Vec3& p, long b[3]) const {
   for (int a = 0; a < 3; ++a)
-    b[a] = std::clamp(long(std::floor((p[a] - bounds_.lo[a]) * binInv_[a])), 0L,
-                      long(bins_.dims[std::size_t(a)]) - 1);
+    b[a] = std::clamp(
+        std::clamp(long(std::floor((p[a] - frame_.lo[a]) * binInv_[a])), 0L, wholeBins_[a] - 1) -
+            binLo_[a],
+        0L, long(bins_.dims[std::size_t(a)]) - 1);
   return bins_.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]));
 }
 
 void CurvilinearMedium::evaluate(const Vec3& u, double value[4], double deriv[3][4]) const {
-  // u lies in [-1, N) per axis, so the taps floor(u)-1 .. floor(u)+2 stay in the padding.
+  // u (the whole's indices) lies in [-1, N) per axis, so the taps floor(u)-1 ..
+  // floor(u)+2 stay in the padding; a piece's lookups past its own padding
+  // (never those of its owned cells) read its edge cells.
   const long ix = long(std::floor(u.x)), iy = long(std::floor(u.y)), iz = long(std::floor(u.z));
   double wx[4], wy[4], wz[4], dx[4], dy[4], dz[4];
   bsplineWeights(u.x - double(ix), wx);
@@ -529,10 +559,11 @@ void CurvilinearMedium::evaluate(const Vec3& u, double value[4], double deriv[3]
   bsplineDerivativeWeights(u.x - double(ix), dx);
   bsplineDerivativeWeights(u.y - double(iy), dy);
   bsplineDerivativeWeights(u.z - double(iz), dz);
-  const double* base =
-      coeff_.data() + padded_.index(std::size_t(ix - 1 + kPad), std::size_t(iy - 1 + kPad),
-                                    std::size_t(iz - 1 + kPad)) *
-                          kChannels;
+  const long at[3] = {ix - off_[0], iy - off_[1], iz - off_[2]};
+  std::size_t tap[3];
+  for (int a = 0; a < 3; ++a)
+    tap[a] = std::size_t(std::clamp(at[a], -1L, long(dims_[std::size_t(a)]) - 1) - 1 + kPad);
+  const double* base = coeff_.data() + padded_.index(tap[0], tap[1], tap[2]) * kChannels;
   // The four channels of a coefficient are one 4-wide vector (GCC/Clang vector
   // extensions: AVX where present, scalar code elsewhere); the sums are
   // separable, rows first.
@@ -573,7 +604,7 @@ void CurvilinearMedium::evaluate(const Vec3& u, double value[4], double deriv[3]
 Vec3 CurvilinearMedium::worldFromLogical(const Vec3& xi, Vec3* col) const {
   Vec3 u;
   for (int a = 0; a < 3; ++a) // the padding reaches one cell beyond each face
-    (a == 0 ? u.x : a == 1 ? u.y : u.z) = std::clamp(xi[a], -1.0, double(dims_[a]) - 1e-6);
+    (a == 0 ? u.x : a == 1 ? u.y : u.z) = std::clamp(xi[a], -1.0, double(whole_[a]) - 1e-6);
   double v[4], d[3][4];
   evaluate(u, v, d);
   if (col)
@@ -605,7 +636,7 @@ CurvilinearMedium::Newton CurvilinearMedium::newton(const Vec3& p, Vec3& xi, int
     bool hit = false;
     double u[3] = {xi.x + s[0], xi.y + s[1], xi.z + s[2]};
     for (int a = 0; a < 3; ++a) {
-      const double lo = -1.0, hi = double(dims_[a]) - 1e-6;
+      const double lo = -1.0, hi = double(whole_[a]) - 1e-6;
       if (u[a] < lo || u[a] > hi) hit = true, u[a] = std::clamp(u[a], lo, hi);
     }
     xi = {u[0], u[1], u[2]};
@@ -630,7 +661,7 @@ Vec3 CurvilinearMedium::predictedSeed(std::size_t home, const Vec3& p) const {
   for (int a = 0; a < 3; ++a)
     u[a] = std::clamp(double(seeds_[3 * home + std::size_t(a)]) + q[3 + 3 * a] * r0.x +
                           q[4 + 3 * a] * r0.y + q[5 + 3 * a] * r0.z,
-                      -1.0, double(dims_[a]) - 1e-6);
+                      -1.0, double(whole_[a]) - 1e-6);
   return {u[0], u[1], u[2]};
 }
 
@@ -648,7 +679,7 @@ bool CurvilinearMedium::locate(const Vec3& p, Vec3& xi, LocateInfo& info, double
   auto inside = [&](Vec3& x) {
     double u[3] = {x.x, x.y, x.z};
     for (int a = 0; a < 3; ++a) {
-      const double hi = double(dims_[a] - 1);
+      const double hi = double(whole_[a] - 1);
       if (u[a] < -kInsideSlack || u[a] > hi + kInsideSlack) return false;
       u[a] = std::clamp(u[a], 0.0, hi);
     }

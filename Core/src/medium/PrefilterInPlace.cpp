@@ -42,9 +42,23 @@ template <class Scalar> Scalar flushed(double v) {
 
 // Filters the interior lines along `axis`: blocks of B lines adjacent along
 // the fastest other axis, gathered into the buffer and scattered back.
+// Sample g of a line of n (step `stride`) extended past both faces by point
+// reflection, X(-k) = 2 X(0) - X(k), as often as g needs.
+template <class Scalar>
+double pointReflected(const Scalar* line, std::size_t stride, long g, long n) {
+  double add = 0, sign = 1;
+  while (g < 0 || g > n - 1) {
+    add += sign * 2.0 * double(line[g < 0 ? 0 : std::size_t(n - 1) * stride]);
+    g = g < 0 ? -g : 2 * (n - 1) - g;
+    sign = -sign;
+  }
+  return add + sign * double(line[std::size_t(g) * stride]);
+}
+
 template <class Scalar>
 void filterAxis(Scalar* data, const std::array<int, 3>& dims, const std::size_t stride[3],
-                std::size_t origin, int axis, Mirror mirror, const ExecutionSettings& ex) {
+                std::size_t origin, int axis, Mirror mirror, const ExecutionSettings& ex,
+                bool pointReflect = false) {
   const std::size_t K = std::size_t(prefilterReach<Scalar>());
   const int ax = axis == 0 ? 1 : 0, bx = axis == 2 ? 1 : 2;
   const std::size_t n = std::size_t(dims[axis]), na = std::size_t(dims[ax]);
@@ -58,6 +72,12 @@ void filterAxis(Scalar* data, const std::array<int, 3>& dims, const std::size_t 
       // Short blocks repeat their last line: the lanes stay busy, nothing is
       // written. Along y and z the B lines of a sample are contiguous.
       for (std::size_t q = 0; q < n + 2 * K; ++q) {
+        if (pointReflect && (q < K || q >= n + K)) {
+          for (std::size_t l = 0; l < B; ++l)
+            buf[q * B + l] = pointReflected(base + std::min(l, m - 1) * stride[ax], stride[axis],
+                                            long(q) - long(K), long(n));
+          continue;
+        }
         const std::size_t k = q >= K && q < n + K
                                   ? q - K
                                   : std::size_t(mirrorIndex(long(q) - long(K), long(n), mirror));
@@ -140,6 +160,14 @@ void prefilterPadded(Scalar* data, const std::array<int, 3>& dims, int pad, Mirr
   for (int axis = 0; axis < 3; ++axis)
     filterAxis(data, dims, stride, origin, axis, mirror, ex);
   mirrorPad(data, dims, pad, mirror);
+}
+
+void prefilterDirect(double* data, const std::array<int, 3>& dims, Mirror mirror, bool pointReflect,
+                     const ExecutionSettings& ex) {
+  const std::size_t px = std::size_t(dims[0]), py = std::size_t(dims[1]);
+  const std::size_t stride[3] = {1, px, px * py};
+  for (int axis = 0; axis < 3; ++axis)
+    filterAxis(data, dims, stride, 0, axis, mirror, ex, pointReflect);
 }
 
 template void prefilterPadded<float>(float*, const std::array<int, 3>&, int, Mirror,

@@ -29,6 +29,21 @@
 
 namespace schlieren {
 
+// Where a grid lies in the whole grid it is a piece of (a distributed
+// render). The construction then takes from the whole what would otherwise
+// depend on the piece: Newton's tolerance, the locator's bins and the quiet
+// bricks laid over the whole's bounds, logical coordinates in the whole's
+// indices. With kGhosts ghost layers around its owned cells, a piece's
+// coefficients, seeds, quiet flags and located xi over those cells are the
+// whole's bit for bit (the prefilter's direct form reaches 28 samples).
+struct CurvilinearFrame {
+  static constexpr int kGhosts = 48;
+  std::array<int, 3> wholeDims{0, 0, 0}; // points per axis; 0: this grid is the whole
+  std::array<int, 3> offset{0, 0, 0};    // this grid's first point in the whole's indices
+  Box wholeBounds;                       // the whole grid's points' bounding box
+  bool isWhole() const { return wholeDims[0] == 0; }
+};
+
 class CurvilinearMedium {
 public:
   // dims: points per axis (>= 4 each). points: 3 * count doubles, (x, y, z)
@@ -43,7 +58,7 @@ public:
   CurvilinearMedium(const std::array<int, 3>& dims, const double* points,
                     std::size_t pointValueCount, const double* samples, std::size_t sampleCount,
                     double ambientIndex, const ExecutionSettings& ex = {},
-                    double quietTolerance = 1e-10);
+                    double quietTolerance = 1e-10, const CurvilinearFrame& frame = {});
 
   // Bytes held at the peak of building from `samples` points: coordinates,
   // the coefficients of the map and of n, the locator and the quiet map.
@@ -57,9 +72,9 @@ public:
   Box bounds() const { return bounds_; } // the points' bounding box
   double ambientIndex() const { return ambient_; }
 
-  // Logical coordinates xi (in [0, N-1] per axis) with X(xi) = p to within
-  // ~1e-12 of the grid's extent; false where p lies outside the grid or Newton
-  // did not converge from any seed tried.
+  // Logical coordinates xi (in [0, N-1] per axis, the whole grid's indices)
+  // with X(xi) = p to within ~1e-12 of the whole grid's extent; false where p
+  // lies outside the grid or Newton did not converge from any seed tried.
   bool locate(const Vec3& worldPoint, Vec3& xi) const;
   // The spline map X(xi) and its Jacobian columns dX/dxi_a (for tests).
   Vec3 worldFromLogical(const Vec3& xi, Vec3* jacobianColumns = nullptr) const;
@@ -72,6 +87,13 @@ public:
   // a tile's where a cell's Jacobian cannot be kept from singular.
   double deflectionBound(int axis) const;
   DeflectionColumns deflectionColumns(int axis) const;
+  // Those of the cells floor(xi) in [cellLo, cellHi) (whole indices, -1 ..
+  // N - 1 per axis) over the whole grid's tiles: the ranks' pieces, each of its
+  // owned cells, combine by maxima (and the lowest index by minimum) into the
+  // whole's. boundOf: deflectionBound from whole columns.
+  DeflectionColumns deflectionColumns(int axis, const std::array<long, 3>& cellLo,
+                                      const std::array<long, 3>& cellHi) const;
+  static double boundOf(const DeflectionColumns& columns);
 
   const std::array<int, 3>& dims() const { return dims_; }
   std::size_t storageBytes() const {
@@ -100,7 +122,8 @@ private:
   static constexpr int kChannels = 4; // x, y, z, n - ambient
 
   // Construction, step by step (in this order; each throws InvalidInput).
-  void scanPoints(const double* points, const double* samples); // bounds_, tolerance_
+  void scanPoints(const double* points, const double* samples); // bounds_
+  void placeFrame(const CurvilinearFrame& frame);               // frame_, tolerance_
   void rejectClosedGrid(const double* points) const;
   void checkCells(const double* points, const ExecutionSettings& ex) const;
   void buildCoefficients(const double* points, const double* samples, const ExecutionSettings& ex);
@@ -111,7 +134,7 @@ private:
   void fillEmptyBins(std::vector<std::size_t>& seed, const double* points) const;
   Vec3 binCentre(std::size_t bin) const;
   void buildQuietMap(double tolerance, const ExecutionSettings& ex);
-  // The quiet map's world bricks of about 8^3 points each over bounds_ (sets
+  // The quiet map's world bricks of about 8^3 points each over frame_ (sets
   // qBricks_ and qEdge_); the count per axis.
   std::array<long, 3> layQuietBricks();
 
@@ -127,6 +150,11 @@ private:
   std::size_t binOf(const Vec3& p, long b[3]) const;
 
   std::array<int, 3> dims_;
+  std::array<int, 3> whole_;  // the whole grid's points per axis (dims_ when whole)
+  std::array<long, 3> off_{}; // this grid's first point in the whole's indices
+  Box frame_;                 // the whole grid's bounds: bins and bricks lie over it
+  long binLo_[3] = {0, 0, 0}; // this grid's first bin in the whole's bins
+  long wholeBins_[3] = {1, 1, 1};
   Lattice grid_; // the points
   double ambient_;
   Box bounds_;
@@ -134,13 +162,13 @@ private:
   Lattice padded_;            // the coefficients: grid_ and kPad more on every side
   std::vector<double> coeff_; // padded, 4 channels interleaved per coefficient
 
-  // Quiet map: uniform world bricks over bounds_, 1 where quiet; empty: none.
+  // Quiet map: uniform world bricks over frame_, 1 where quiet; empty: none.
   Lattice qBricks_{1, 1, 1};
   Vec3 qEdge_; // brick edge per axis, metres
   std::vector<std::uint8_t> quiet_;
 
-  // Locator: uniform bins over bounds_, each holding the logical index of a grid
-  // point near its centre (empty bins inherit a neighbour's).
+  // Locator: uniform bins over frame_ (those over bounds_ kept), each holding the logical index of
+  // a grid point near its centre (empty bins inherit a neighbour's).
   Lattice bins_{1, 1, 1};
   Vec3 binInv_;                      // bins per metre
   std::vector<std::uint32_t> seeds_; // 3 per bin

@@ -50,4 +50,12 @@ template <class Scalar>
 void prefilterPadded(Scalar* data, const std::array<int, 3>& dims, int pad, Mirror mirror,
                      const ExecutionSettings& ex = {});
 
+// The same in doubles to kPrefilterReachDouble on an unpadded x-fastest
+// volume: n mirrored (`mirror`), or, with pointReflect, coordinates extended
+// by point reflection at the faces (X(-k) = 2 X(0) - X(k), which keeps affine
+// maps exact). A piece whose ghosts reach that far past its owned samples
+// gets the whole volume's coefficients there bit for bit.
+void prefilterDirect(double* data, const std::array<int, 3>& dims, Mirror mirror, bool pointReflect,
+                     const ExecutionSettings& ex = {});
+
 } // namespace schlieren
