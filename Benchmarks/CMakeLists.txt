@@ -16,6 +16,9 @@ add_executable(schlieren_peak_probe PeakProbe.cpp)
 target_link_libraries(schlieren_peak_probe PRIVATE schlieren::core schlieren_warnings)
 target_include_directories(schlieren_peak_probe PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 
+add_executable(schlieren_curvilinear_build CurvilinearBuild.cpp)
+target_link_libraries(schlieren_curvilinear_build PRIVATE schlieren::core schlieren_warnings)
+
 add_executable(schlieren_quiet_benchmark QuietBricks.cpp)
 target_link_libraries(schlieren_quiet_benchmark PRIVATE schlieren::core schlieren_warnings)
 
