@@ -12,6 +12,7 @@ add_library(schlieren_core
   src/medium/Grid.cpp
   src/medium/IdealGas.cpp
   src/medium/GradedLevels.cpp
+  src/medium/LevelCoefficients.cpp
   src/medium/LevelMedium.cpp
   src/medium/PrefilterInPlace.cpp
   src/medium/RefractiveIndex.cpp
@@ -44,8 +45,8 @@ add_library(schlieren::core ALIAS schlieren_core)
 # The direct prefilter adds in one fixed order for every sample, so that a
 # piece's coefficients are the whole volume's bit for bit: no fused
 # multiply-adds that one code path takes and another does not.
-set_source_files_properties(src/medium/PrefilterInPlace.cpp PROPERTIES COMPILE_OPTIONS
-  -ffp-contract=off)
+set_source_files_properties(src/medium/PrefilterInPlace.cpp src/medium/LevelCoefficients.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(schlieren_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src) # the sources' own helpers (support/Describe.h)

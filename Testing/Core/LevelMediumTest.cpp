@@ -12,8 +12,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <random>
 #include <vector>
 
 using namespace schlieren;
@@ -90,6 +92,78 @@ TEST(LevelMedium, LineSolveWithMirroredAndLinearEnds) {
           EXPECT_NEAR(at(q), 0.4 - 0.3 * double(q), 1e-12) << n << " " << q;
       }
     }
+}
+
+// A piece of a line, cut kLevelCoefficientCells samples past the knots it
+// looks up (its cut closed as any end), gives the whole line's coefficients
+// there to the bit, beside every kind of end; and so do a volume's pieces,
+// cut along every axis (the levels traced in pieces rely on it).
+TEST(LevelMedium, PieceOfALineHasTheWholeLinesCoefficients) {
+  // Random lines: the recursive solve's rounding differs in a few of them
+  // this far from the cut (about 1 line in 80).
+  const LineEnd ends[] = {LineEnd::ExactCubic, LineEnd::MirrorHalfSample, LineEnd::Linear};
+  const long n = 100, cut = kLevelCoefficientCells;
+  std::mt19937_64 random(7);
+  std::vector<double> f(static_cast<std::size_t>(n)), whole(std::size_t(n + 4));
+  std::size_t compared = 0;
+  for (int line = 0; line < 1800; ++line) {
+    for (double& v : f)
+      v = 1e-4 * (double(random() >> 11) * 0x1p-53 - 0.5);
+    const LineEnd lo = ends[line % 3], hi = ends[(line / 3) % 3],
+                  atCut = line % 2 ? LineEnd::ExactCubic : LineEnd::MirrorHalfSample;
+    exactCubicCoefficients(f.data(), n, whole.data(), lo, hi);
+    // [0, 70) keeps the low end: knots -2 .. 70 - cut - 1 are the whole's.
+    std::vector<double> part(std::size_t(70 + 4));
+    exactCubicCoefficients(f.data(), 70, part.data(), lo, atCut);
+    for (long k = -2; k < 70 - cut; ++k, ++compared)
+      ASSERT_EQ(part[std::size_t(k + 2)], whole[std::size_t(k + 2)]) << line << " " << k;
+    // [30, 100) keeps the high end.
+    exactCubicCoefficients(f.data() + 30, 70, part.data(), atCut, hi);
+    for (long k = cut; k <= 71; ++k, ++compared)
+      ASSERT_EQ(part[std::size_t(k + 2)], whole[std::size_t(k + 30 + 2)]) << line << " " << k;
+  }
+  EXPECT_EQ(compared, 1800u * (70 - cut + 2 + 72 - cut));
+  // A volume cut along every axis.
+  const std::array<long, 3> dims{90, 80, 76}, lo{12, 0, 5}, hi{90, 79, 70};
+  std::vector<double> v(std::size_t(dims[0] * dims[1] * dims[2]));
+  for (std::size_t q = 0; q < v.size(); ++q)
+    v[q] = std::sin(0.61 * double(q)) * 1e-4;
+  const std::array<LineEnd, 3> face{LineEnd::MirrorHalfSample, LineEnd::ExactCubic,
+                                    LineEnd::Linear};
+  const std::vector<double> all = exactCubicVolume(v, dims, face, face);
+  std::array<long, 3> pd;
+  std::array<LineEnd, 3> plo = face, phi = face;
+  for (int a = 0; a < 3; ++a) {
+    pd[std::size_t(a)] = hi[std::size_t(a)] - lo[std::size_t(a)];
+    if (lo[std::size_t(a)] > 0) plo[std::size_t(a)] = LineEnd::ExactCubic;
+    if (hi[std::size_t(a)] < dims[std::size_t(a)]) phi[std::size_t(a)] = LineEnd::ExactCubic;
+  }
+  std::vector<double> pv(std::size_t(pd[0] * pd[1] * pd[2]));
+  for (long k = 0; k < pd[2]; ++k)
+    for (long j = 0; j < pd[1]; ++j)
+      for (long i = 0; i < pd[0]; ++i)
+        pv[std::size_t((k * pd[1] + j) * pd[0] + i)] =
+            v[std::size_t(((k + lo[2]) * dims[1] + j + lo[1]) * dims[0] + i + lo[0])];
+  const std::vector<double> piece = exactCubicVolume(pv, pd, plo, phi);
+  // Knots of the piece at least `cut` from a cut, in the whole's index.
+  std::array<long, 3> k0, k1;
+  for (int a = 0; a < 3; ++a) {
+    k0[std::size_t(a)] = lo[std::size_t(a)] > 0 ? lo[std::size_t(a)] + cut : -2;
+    k1[std::size_t(a)] = hi[std::size_t(a)] < dims[std::size_t(a)] ? hi[std::size_t(a)] - cut
+                                                                   : dims[std::size_t(a)] + 2;
+  }
+  std::size_t same = 0;
+  for (long k = k0[2]; k < k1[2]; ++k)
+    for (long j = k0[1]; j < k1[1]; ++j)
+      for (long i = k0[0]; i < k1[0]; ++i) {
+        const double w =
+            all[std::size_t(((k + 2) * (dims[1] + 4) + j + 2) * (dims[0] + 4) + i + 2)];
+        const double p = piece[std::size_t(
+            ((k - lo[2] + 2) * (pd[1] + 4) + j - lo[1] + 2) * (pd[0] + 4) + i - lo[0] + 2)];
+        ASSERT_EQ(p, w) << i << " " << j << " " << k;
+        ++same;
+      }
+  EXPECT_GT(same, 1000u);
 }
 
 // 16^3 coarse cells over a unit cube; level 1 over x, y, z in 0.125 .. 0.875,

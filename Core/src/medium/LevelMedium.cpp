@@ -40,44 +40,6 @@ std::array<long, 3> highOf(const LevelBox& b) {
   return {long(b.lo[0]) + b.cells[0], long(b.lo[1]) + b.cells[1], long(b.lo[2]) + b.cells[2]};
 }
 
-// Coefficients of an x-fastest volume of samples, axis by axis: dims grow by
-// 4 along every axis (knots -2 .. n + 1); each axis's ends as given.
-std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::array<long, 3>& n,
-                                     const std::array<LineEnd, 3>& lo,
-                                     const std::array<LineEnd, 3>& hi) {
-  std::vector<double> cur = f;
-  std::array<long, 3> d = n;
-  std::vector<double> line, out;
-  for (int axis = 0; axis < 3; ++axis) {
-    std::array<long, 3> e = d;
-    e[std::size_t(axis)] += 4;
-    std::vector<double> next(std::size_t(e[0] * e[1] * e[2]));
-    const long len = d[std::size_t(axis)];
-    line.resize(std::size_t(len));
-    out.resize(std::size_t(len + 4));
-    const long sIn = axis == 0 ? 1 : axis == 1 ? d[0] : d[0] * d[1];
-    const long sOut = axis == 0 ? 1 : axis == 1 ? e[0] : e[0] * e[1];
-    // The other two axes, in either layout.
-    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-    for (long q = 0; q < d[std::size_t(a2)]; ++q)
-      for (long p = 0; p < d[std::size_t(a1)]; ++p) {
-        std::array<long, 3> at{0, 0, 0};
-        at[std::size_t(a1)] = p, at[std::size_t(a2)] = q;
-        const long in0 = (at[2] * d[1] + at[1]) * d[0] + at[0];
-        const long out0 = (at[2] * e[1] + at[1]) * e[0] + at[0];
-        for (long i = 0; i < len; ++i)
-          line[std::size_t(i)] = cur[std::size_t(in0 + i * sIn)];
-        exactCubicCoefficients(line.data(), len, out.data(), lo[std::size_t(axis)],
-                               hi[std::size_t(axis)]);
-        for (long i = 0; i < len + 4; ++i)
-          next[std::size_t(out0 + i * sOut)] = out[std::size_t(i)];
-      }
-    cur.swap(next);
-    d = e;
-  }
-  return cur;
-}
-
 } // namespace
 
 // Each axis's B-spline weights (value and derivative, index units).
@@ -93,77 +55,6 @@ struct LevelMedium::Taps {
     }
   }
 };
-
-void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo, LineEnd hi) {
-  // c[k + 2] is knot k's. A cubic's coefficients are p - p'' / 6, and a
-  // cubic's central second difference is p'' exactly: at an exact-cubic end,
-  // knot 1 (or n - 2) follows from its samples alone, knot 0 from the
-  // interpolation row at 1, and past it the fourth difference vanishes. At a
-  // mirrored end the coefficients mirror about the face half a knot out
-  // (c[-1] = c[0]), as the uniform route's cell data do. At a linear end
-  // their second difference vanishes past knot 0 (the spline goes on as a
-  // straight line: c[0] = f[0]). Between, the interpolation rows form a
-  // (1, 4, 1) system, diagonally dominant.
-  double* k = c + 2;
-  const bool xLo = lo == LineEnd::ExactCubic, xHi = hi == LineEnd::ExactCubic;
-  if (xLo) k[1] = (8 * f[1] - f[0] - f[2]) / 6;
-  if (xHi) k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
-  const long a = xLo ? 2 : 0, b = xHi ? n - 3 : n - 1; // unknowns k[a .. b]
-  const long m = b - a + 1;
-  if (m > 0) {
-    // Thomas: forward sweep with the known k[1], k[n - 2] moved right; the
-    // end rows of a mirrored (5, 1) or linear (6, 0) end.
-    std::vector<double> cp(static_cast<std::size_t>(m)), dp(static_cast<std::size_t>(m));
-    for (long r = 0; r < m; ++r) {
-      const long i = r + a;
-      double rhs = 6 * f[i], lower = r > 0 ? 1.0 : 0.0, diag = 4.0, upper = 1.0;
-      if (i == 2 && xLo) rhs -= k[1];
-      if (i == n - 3 && xHi) rhs -= k[n - 2];
-      if (i == 0 && lo == LineEnd::MirrorHalfSample) diag = 5.0;
-      if (i == 0 && lo == LineEnd::Linear) diag = 6.0, upper = 0.0;
-      if (i == n - 1) upper = 0.0;
-      if (i == n - 1 && hi == LineEnd::MirrorHalfSample) diag = 5.0;
-      if (i == n - 1 && hi == LineEnd::Linear) diag = 6.0, lower = 0.0;
-      const double denom = diag - (r > 0 ? lower * cp[std::size_t(r - 1)] : 0.0);
-      cp[std::size_t(r)] = upper / denom;
-      dp[std::size_t(r)] = (rhs - (r > 0 ? lower * dp[std::size_t(r - 1)] : 0.0)) / denom;
-    }
-    k[b] = dp[std::size_t(m - 1)];
-    for (long r = m - 2; r >= 0; --r)
-      k[r + a] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + a + 1];
-  }
-  // The rows at 1 and n - 2 first: at n = 4 each end's pads need the other's.
-  if (xLo) k[0] = 6 * f[1] - 4 * k[1] - k[2];
-  if (xHi) k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
-  switch (lo) {
-  case LineEnd::MirrorHalfSample:
-    k[-1] = k[0];
-    k[-2] = k[1];
-    break;
-  case LineEnd::Linear:
-    k[-1] = 2 * k[0] - k[1];
-    k[-2] = 2 * k[-1] - k[0];
-    break;
-  case LineEnd::ExactCubic:
-    k[-1] = 4 * k[0] - 6 * k[1] + 4 * k[2] - k[3];
-    k[-2] = 4 * k[-1] - 6 * k[0] + 4 * k[1] - k[2];
-    break;
-  }
-  switch (hi) {
-  case LineEnd::MirrorHalfSample:
-    k[n] = k[n - 1];
-    k[n + 1] = k[n - 2];
-    break;
-  case LineEnd::Linear:
-    k[n] = 2 * k[n - 1] - k[n - 2];
-    k[n + 1] = 2 * k[n] - k[n - 1];
-    break;
-  case LineEnd::ExactCubic:
-    k[n] = 4 * k[n - 1] - 6 * k[n - 2] + 4 * k[n - 3] - k[n - 4];
-    k[n + 1] = 4 * k[n] - 6 * k[n - 1] + 4 * k[n - 2] - k[n - 3];
-    break;
-  }
-}
 
 Vec3 LevelHierarchy::spacing(int level) const {
   const double s = std::pow(double(ratio), double(level));

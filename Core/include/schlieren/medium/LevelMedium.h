@@ -195,7 +195,23 @@ private:
 // fourth difference of the coefficients (a cubic's coefficients are a cubic);
 // a MirrorHalfSample end mirrors them about the face half a knot out; a
 // Linear end makes their second difference vanish past the end (c[0] = f[0]).
+// In a form of limited reach (LevelCoefficients.cpp): a coefficient depends
+// only on the samples within kLevelCoefficientReach of it and on a line end
+// within that reach, so that a piece of the line that holds
+// kLevelCoefficientCells more samples on a side than it looks up gives the
+// whole line's coefficients there to the bit, whatever it does at its cut.
 void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo = LineEnd::ExactCubic,
                             LineEnd hi = LineEnd::ExactCubic);
+inline constexpr int kLevelCoefficientReach = 28; // the double direct prefilter's
+inline constexpr int kLevelCoefficientCells = kLevelCoefficientReach + 3;
+// The same on `lines` interleaved lines in place: c[(i + 2) lines + b] is
+// knot i of line b, the samples at knots 0 .. n - 1 on entry.
+void exactCubicLines(double* c, long n, long lines, LineEnd lo, LineEnd hi);
+// Coefficients of an x-fastest volume of samples (n per axis), axis by axis:
+// dims grow by 4 along every axis (knots -2 .. n + 1); each axis's ends as
+// given.
+std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::array<long, 3>& n,
+                                     const std::array<LineEnd, 3>& lo,
+                                     const std::array<LineEnd, 3>& hi);
 
 } // namespace schlieren
