@@ -27,6 +27,7 @@ add_library(schlieren_core
   src/modes/Interferometer.cpp
   src/optics/Cutoff.cpp
   src/optics/Optics.cpp
+  src/rays/LevelPieces.cpp
   src/rays/PieceTrace.cpp
   src/render/Render.cpp
   src/render/RenderBodies.cpp

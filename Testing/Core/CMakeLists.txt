@@ -20,6 +20,7 @@ add_executable(schlieren_core_tests
   LensTest.cpp
   GradedLevelsTest.cpp
   LevelMediumTest.cpp
+  LevelPiecesTest.cpp
   LevelQuietTest.cpp
   LevelStepsTest.cpp
   LevelThinBandTest.cpp

@@ -83,21 +83,37 @@ void LevelHierarchy::validate() const {
   }
   if (levels.empty() || levels[0].empty())
     throw InvalidInput("the hierarchy has no level 0 boxes: give level 0 over the whole domain");
+  const bool piece = isPiece();
+  for (int a = 0; a < 3 && piece; ++a)
+    if (!(regionLo[std::size_t(a)] >= 0 && regionLo[std::size_t(a)] < regionHi[std::size_t(a)] &&
+          regionHi[std::size_t(a)] <= cells0[std::size_t(a)]))
+      throw InvalidInput("the levels' region spans level-0 cells " +
+                         std::to_string(regionLo[std::size_t(a)]) + " .. " +
+                         std::to_string(regionHi[std::size_t(a)] - 1) + " along axis " +
+                         std::to_string(a) + ", outside the domain's 0 .. " +
+                         std::to_string(cells0[std::size_t(a)] - 1) +
+                         ": cut the piece from the whole (cutLevels)");
   for (std::size_t l = 0; l < levels.size(); ++l) {
     const double scale = std::pow(double(ratio), double(l));
-    const std::array<long, 3> dom{long(cells0[0] * scale), long(cells0[1] * scale),
-                                  long(cells0[2] * scale)};
+    // The region in level l's cells: the domain, or the piece's.
+    std::array<long, 3> dom0, dom;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t s = std::size_t(a);
+      dom0[s] = piece ? long(regionLo[s] * scale) : 0;
+      dom[s] = long((piece ? regionHi[s] : cells0[s]) * scale);
+    }
     double cells = 0;
     for (std::size_t k = 0; k < levels[l].size(); ++k) {
       const LevelBox& b = levels[l][k];
       const auto lo = lowOf(b), hi = highOf(b);
       for (int a = 0; a < 3; ++a)
-        if (b.cells[std::size_t(a)] < 1 || lo[std::size_t(a)] < 0 ||
+        if (b.cells[std::size_t(a)] < 1 || lo[std::size_t(a)] < dom0[std::size_t(a)] ||
             hi[std::size_t(a)] > dom[std::size_t(a)])
-          throw InvalidInput(boxText(int(l), k, b) + " lies outside level " + std::to_string(l) +
-                             "'s domain of " + std::to_string(dom[0]) + " x " +
-                             std::to_string(dom[1]) + " x " + std::to_string(dom[2]) +
-                             " cells: place it inside, or give level 0 the whole domain");
+          throw InvalidInput(
+              boxText(int(l), k, b) + " lies outside level " + std::to_string(l) + "'s " +
+              (piece ? "region" : "domain") + " of " + std::to_string(dom[0] - dom0[0]) + " x " +
+              std::to_string(dom[1] - dom0[1]) + " x " + std::to_string(dom[2] - dom0[2]) +
+              " cells: place it inside, or give level 0 the whole domain");
       const double count = overlap(lo, hi, lo, hi);
       if (double(b.n.size()) != count)
         throw InvalidInput(boxText(int(l), k, b) + " has " + std::to_string(b.n.size()) +
@@ -129,16 +145,23 @@ void LevelHierarchy::validate() const {
       }
       cells += count;
     }
-    if (l == 0 && cells != overlap({0, 0, 0}, dom, {0, 0, 0}, dom))
+    if (l == 0 && cells != overlap(dom0, dom, dom0, dom))
       throw InvalidInput("level 0's boxes hold " + std::to_string(long(cells)) +
-                         " cells, not the domain's " +
-                         std::to_string(long(overlap({0, 0, 0}, dom, {0, 0, 0}, dom))) +
-                         ": level 0 must tile the domain (cells0)");
+                         " cells, not the " + (piece ? "region's " : "domain's ") +
+                         std::to_string(long(overlap(dom0, dom, dom0, dom))) +
+                         ": level 0 must tile the " + (piece ? "region" : "domain (cells0)"));
   }
+}
+
+bool LevelHierarchy::isPiece() const {
+  return regionHi[0] != 0 || regionHi[1] != 0 || regionHi[2] != 0;
 }
 
 LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) : faceEnd_(h.faces) {
   h.validate();
+  if (h.isPiece())
+    throw InvalidInput("the levels' medium is built over the whole domain: give it the whole "
+                       "hierarchy, not a piece cut by cutLevels");
   ratio_ = h.ratio;
   origin_ = h.origin;
   cells0_ = {h.cells0[0], h.cells0[1], h.cells0[2]};

@@ -50,6 +50,12 @@ struct LevelHierarchy {
   // layer; the tests of cubic reproduction; on a level of a few cells it
   // rings where a feature lies a few cells in from a face).
   LineEnd faces = LineEnd::MirrorHalfSample;
+  // The level-0 cells [regionLo, regionHi) that the boxes cover: the whole
+  // domain (regionHi 0), or a piece of it cut from the whole (cutLevels,
+  // LevelPieces.h), every level's boxes clipped to it in the whole's cell
+  // indices. A piece's faces inside the domain are cuts, not data edges.
+  std::array<int, 3> regionLo{0, 0, 0}, regionHi{0, 0, 0};
+  bool isPiece() const;
   // Throws InvalidInput naming the level, the box and the remedy.
   void validate() const;
   double samples() const; // every box's cells, covered ones included
