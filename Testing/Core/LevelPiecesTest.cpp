@@ -92,6 +92,29 @@ TEST(LevelPieces, EachLevelIsClippedToTheGrownPieceWithTheWholesValues) {
   }
 }
 
+// The ambient index: each piece's face cells summed exactly, merged, give
+// the whole's boundary mean to the bit.
+TEST(LevelPieces, ThePiecesFaceSumsGiveTheWholesAmbient) {
+  LevelHierarchy whole = threeLevels();
+  // Values with many bits, so that an inexact sum would round differently.
+  for (double& v : whole.levels[0][0].n)
+    v += 1e-7 * std::sin(1e3 * v);
+  const double ambient = LevelMedium(whole).ambientIndex();
+  for (int pieces : {1, 2, 3, 4}) {
+    ExactSum all;
+    std::size_t cells = 0;
+    for (const PieceExtent& o : levelPieces(whole, pieces)) {
+      if (o.empty()) continue;
+      std::size_t count = 0;
+      all.add(
+          levelFaceSum(cutLevels(whole, withGhosts(o, whole.cells0, kLevelGhostCells)), o, count));
+      cells += count;
+    }
+    EXPECT_EQ(cells, std::size_t(96 * 96 * 96 - 94 * 94 * 94));
+    EXPECT_EQ(all.value() / double(cells), ambient) << pieces;
+  }
+}
+
 TEST(LevelPieces, APieceIsToldApartAndBadRegionsAreNamed) {
   const LevelHierarchy whole = threeLevels();
   EXPECT_FALSE(whole.isPiece());

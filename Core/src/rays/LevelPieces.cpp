@@ -53,4 +53,27 @@ LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region)
   return piece;
 }
 
+ExactSum levelFaceSum(const LevelHierarchy& piece, const PieceExtent& owned, std::size_t& count) {
+  ExactSum sum;
+  count = 0;
+  if (piece.levels.empty()) return sum;
+  for (const LevelBox& b : piece.levels[0]) {
+    std::size_t q = 0;
+    for (int k = 0; k < b.cells[2]; ++k)
+      for (int j = 0; j < b.cells[1]; ++j)
+        for (int i = 0; i < b.cells[0]; ++i, ++q) {
+          const int ijk[3] = {b.lo[0] + i, b.lo[1] + j, b.lo[2] + k};
+          bool mine = true, face = false;
+          for (int a = 0; a < 3; ++a) {
+            mine = mine && ijk[a] >= owned.lo[a] && ijk[a] < owned.hi[a];
+            face = face || ijk[a] == 0 || ijk[a] == piece.cells0[std::size_t(a)] - 1;
+          }
+          if (!mine || !face) continue;
+          sum.add(b.n[q]);
+          ++count;
+        }
+  }
+  return sum;
+}
+
 } // namespace schlieren

@@ -6,6 +6,9 @@
 // its piece's lookups can reach.
 #include "schlieren/medium/LevelMedium.h"
 #include "schlieren/rays/PieceTrace.h"
+#include "schlieren/support/Summation.h"
+
+#include <cstddef>
 
 #include <vector>
 
@@ -27,5 +30,11 @@ std::vector<PieceExtent> levelPieces(const LevelHierarchy& whole, int pieces);
 // (LevelHierarchy::regionLo, regionHi). Throws InvalidInput for an empty
 // region or one outside the domain.
 LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region);
+
+// n over the level-0 cells of `owned` (within the piece's region) that lie
+// on the domain's faces, summed exactly, and their count: the pieces' sums
+// merged (ExactSum::add, or their parts() added over the ranks) over their
+// counts give the whole's ambient index (boundaryMeanIndex) to the bit.
+ExactSum levelFaceSum(const LevelHierarchy& piece, const PieceExtent& owned, std::size_t& count);
 
 } // namespace schlieren
