@@ -40,44 +40,6 @@ std::array<long, 3> highOf(const LevelBox& b) {
   return {long(b.lo[0]) + b.cells[0], long(b.lo[1]) + b.cells[1], long(b.lo[2]) + b.cells[2]};
 }
 
-// Coefficients of an x-fastest volume of samples, axis by axis: dims grow by
-// 4 along every axis (knots -2 .. n + 1); each axis's ends as given.
-std::vector<double> exactCubicVolume(const std::vector<double>& f, const std::array<long, 3>& n,
-                                     const std::array<LineEnd, 3>& lo,
-                                     const std::array<LineEnd, 3>& hi) {
-  std::vector<double> cur = f;
-  std::array<long, 3> d = n;
-  std::vector<double> line, out;
-  for (int axis = 0; axis < 3; ++axis) {
-    std::array<long, 3> e = d;
-    e[std::size_t(axis)] += 4;
-    std::vector<double> next(std::size_t(e[0] * e[1] * e[2]));
-    const long len = d[std::size_t(axis)];
-    line.resize(std::size_t(len));
-    out.resize(std::size_t(len + 4));
-    const long sIn = axis == 0 ? 1 : axis == 1 ? d[0] : d[0] * d[1];
-    const long sOut = axis == 0 ? 1 : axis == 1 ? e[0] : e[0] * e[1];
-    // The other two axes, in either layout.
-    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-    for (long q = 0; q < d[std::size_t(a2)]; ++q)
-      for (long p = 0; p < d[std::size_t(a1)]; ++p) {
-        std::array<long, 3> at{0, 0, 0};
-        at[std::size_t(a1)] = p, at[std::size_t(a2)] = q;
-        const long in0 = (at[2] * d[1] + at[1]) * d[0] + at[0];
-        const long out0 = (at[2] * e[1] + at[1]) * e[0] + at[0];
-        for (long i = 0; i < len; ++i)
-          line[std::size_t(i)] = cur[std::size_t(in0 + i * sIn)];
-        exactCubicCoefficients(line.data(), len, out.data(), lo[std::size_t(axis)],
-                               hi[std::size_t(axis)]);
-        for (long i = 0; i < len + 4; ++i)
-          next[std::size_t(out0 + i * sOut)] = out[std::size_t(i)];
-      }
-    cur.swap(next);
-    d = e;
-  }
-  return cur;
-}
-
 } // namespace
 
 // Each axis's B-spline weights (value and derivative, index units).
@@ -93,77 +55,6 @@ struct LevelMedium::Taps {
     }
   }
 };
-
-void exactCubicCoefficients(const double* f, long n, double* c, LineEnd lo, LineEnd hi) {
-  // c[k + 2] is knot k's. A cubic's coefficients are p - p'' / 6, and a
-  // cubic's central second difference is p'' exactly: at an exact-cubic end,
-  // knot 1 (or n - 2) follows from its samples alone, knot 0 from the
-  // interpolation row at 1, and past it the fourth difference vanishes. At a
-  // mirrored end the coefficients mirror about the face half a knot out
-  // (c[-1] = c[0]), as the uniform route's cell data do. At a linear end
-  // their second difference vanishes past knot 0 (the spline goes on as a
-  // straight line: c[0] = f[0]). Between, the interpolation rows form a
-  // (1, 4, 1) system, diagonally dominant.
-  double* k = c + 2;
-  const bool xLo = lo == LineEnd::ExactCubic, xHi = hi == LineEnd::ExactCubic;
-  if (xLo) k[1] = (8 * f[1] - f[0] - f[2]) / 6;
-  if (xHi) k[n - 2] = (8 * f[n - 2] - f[n - 3] - f[n - 1]) / 6;
-  const long a = xLo ? 2 : 0, b = xHi ? n - 3 : n - 1; // unknowns k[a .. b]
-  const long m = b - a + 1;
-  if (m > 0) {
-    // Thomas: forward sweep with the known k[1], k[n - 2] moved right; the
-    // end rows of a mirrored (5, 1) or linear (6, 0) end.
-    std::vector<double> cp(static_cast<std::size_t>(m)), dp(static_cast<std::size_t>(m));
-    for (long r = 0; r < m; ++r) {
-      const long i = r + a;
-      double rhs = 6 * f[i], lower = r > 0 ? 1.0 : 0.0, diag = 4.0, upper = 1.0;
-      if (i == 2 && xLo) rhs -= k[1];
-      if (i == n - 3 && xHi) rhs -= k[n - 2];
-      if (i == 0 && lo == LineEnd::MirrorHalfSample) diag = 5.0;
-      if (i == 0 && lo == LineEnd::Linear) diag = 6.0, upper = 0.0;
-      if (i == n - 1) upper = 0.0;
-      if (i == n - 1 && hi == LineEnd::MirrorHalfSample) diag = 5.0;
-      if (i == n - 1 && hi == LineEnd::Linear) diag = 6.0, lower = 0.0;
-      const double denom = diag - (r > 0 ? lower * cp[std::size_t(r - 1)] : 0.0);
-      cp[std::size_t(r)] = upper / denom;
-      dp[std::size_t(r)] = (rhs - (r > 0 ? lower * dp[std::size_t(r - 1)] : 0.0)) / denom;
-    }
-    k[b] = dp[std::size_t(m - 1)];
-    for (long r = m - 2; r >= 0; --r)
-      k[r + a] = dp[std::size_t(r)] - cp[std::size_t(r)] * k[r + a + 1];
-  }
-  // The rows at 1 and n - 2 first: at n = 4 each end's pads need the other's.
-  if (xLo) k[0] = 6 * f[1] - 4 * k[1] - k[2];
-  if (xHi) k[n - 1] = 6 * f[n - 2] - 4 * k[n - 2] - k[n - 3];
-  switch (lo) {
-  case LineEnd::MirrorHalfSample:
-    k[-1] = k[0];
-    k[-2] = k[1];
-    break;
-  case LineEnd::Linear:
-    k[-1] = 2 * k[0] - k[1];
-    k[-2] = 2 * k[-1] - k[0];
-    break;
-  case LineEnd::ExactCubic:
-    k[-1] = 4 * k[0] - 6 * k[1] + 4 * k[2] - k[3];
-    k[-2] = 4 * k[-1] - 6 * k[0] + 4 * k[1] - k[2];
-    break;
-  }
-  switch (hi) {
-  case LineEnd::MirrorHalfSample:
-    k[n] = k[n - 1];
-    k[n + 1] = k[n - 2];
-    break;
-  case LineEnd::Linear:
-    k[n] = 2 * k[n - 1] - k[n - 2];
-    k[n + 1] = 2 * k[n] - k[n - 1];
-    break;
-  case LineEnd::ExactCubic:
-    k[n] = 4 * k[n - 1] - 6 * k[n - 2] + 4 * k[n - 3] - k[n - 4];
-    k[n + 1] = 4 * k[n] - 6 * k[n - 1] + 4 * k[n - 2] - k[n - 3];
-    break;
-  }
-}
 
 Vec3 LevelHierarchy::spacing(int level) const {
   const double s = std::pow(double(ratio), double(level));
@@ -192,21 +83,37 @@ void LevelHierarchy::validate() const {
   }
   if (levels.empty() || levels[0].empty())
     throw InvalidInput("the hierarchy has no level 0 boxes: give level 0 over the whole domain");
+  const bool piece = isPiece();
+  for (int a = 0; a < 3 && piece; ++a)
+    if (!(regionLo[std::size_t(a)] >= 0 && regionLo[std::size_t(a)] < regionHi[std::size_t(a)] &&
+          regionHi[std::size_t(a)] <= cells0[std::size_t(a)]))
+      throw InvalidInput("the levels' region spans level-0 cells " +
+                         std::to_string(regionLo[std::size_t(a)]) + " .. " +
+                         std::to_string(regionHi[std::size_t(a)] - 1) + " along axis " +
+                         std::to_string(a) + ", outside the domain's 0 .. " +
+                         std::to_string(cells0[std::size_t(a)] - 1) +
+                         ": cut the piece from the whole (cutLevels)");
   for (std::size_t l = 0; l < levels.size(); ++l) {
     const double scale = std::pow(double(ratio), double(l));
-    const std::array<long, 3> dom{long(cells0[0] * scale), long(cells0[1] * scale),
-                                  long(cells0[2] * scale)};
+    // The region in level l's cells: the domain, or the piece's.
+    std::array<long, 3> dom0, dom;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t s = std::size_t(a);
+      dom0[s] = piece ? long(regionLo[s] * scale) : 0;
+      dom[s] = long((piece ? regionHi[s] : cells0[s]) * scale);
+    }
     double cells = 0;
     for (std::size_t k = 0; k < levels[l].size(); ++k) {
       const LevelBox& b = levels[l][k];
       const auto lo = lowOf(b), hi = highOf(b);
       for (int a = 0; a < 3; ++a)
-        if (b.cells[std::size_t(a)] < 1 || lo[std::size_t(a)] < 0 ||
+        if (b.cells[std::size_t(a)] < 1 || lo[std::size_t(a)] < dom0[std::size_t(a)] ||
             hi[std::size_t(a)] > dom[std::size_t(a)])
-          throw InvalidInput(boxText(int(l), k, b) + " lies outside level " + std::to_string(l) +
-                             "'s domain of " + std::to_string(dom[0]) + " x " +
-                             std::to_string(dom[1]) + " x " + std::to_string(dom[2]) +
-                             " cells: place it inside, or give level 0 the whole domain");
+          throw InvalidInput(
+              boxText(int(l), k, b) + " lies outside level " + std::to_string(l) + "'s " +
+              (piece ? "region" : "domain") + " of " + std::to_string(dom[0] - dom0[0]) + " x " +
+              std::to_string(dom[1] - dom0[1]) + " x " + std::to_string(dom[2] - dom0[2]) +
+              " cells: place it inside, or give level 0 the whole domain");
       const double count = overlap(lo, hi, lo, hi);
       if (double(b.n.size()) != count)
         throw InvalidInput(boxText(int(l), k, b) + " has " + std::to_string(b.n.size()) +
@@ -238,16 +145,23 @@ void LevelHierarchy::validate() const {
       }
       cells += count;
     }
-    if (l == 0 && cells != overlap({0, 0, 0}, dom, {0, 0, 0}, dom))
+    if (l == 0 && cells != overlap(dom0, dom, dom0, dom))
       throw InvalidInput("level 0's boxes hold " + std::to_string(long(cells)) +
-                         " cells, not the domain's " +
-                         std::to_string(long(overlap({0, 0, 0}, dom, {0, 0, 0}, dom))) +
-                         ": level 0 must tile the domain (cells0)");
+                         " cells, not the " + (piece ? "region's " : "domain's ") +
+                         std::to_string(long(overlap(dom0, dom, dom0, dom))) +
+                         ": level 0 must tile the " + (piece ? "region" : "domain (cells0)"));
   }
+}
+
+bool LevelHierarchy::isPiece() const {
+  return regionHi[0] != 0 || regionHi[1] != 0 || regionHi[2] != 0;
 }
 
 LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) : faceEnd_(h.faces) {
   h.validate();
+  if (h.isPiece())
+    throw InvalidInput("the levels' medium is built over the whole domain: give it the whole "
+                       "hierarchy, not a piece cut by cutLevels");
   ratio_ = h.ratio;
   origin_ = h.origin;
   cells0_ = {h.cells0[0], h.cells0[1], h.cells0[2]};
