@@ -22,6 +22,7 @@ add_library(schlieren_core
   src/medium/SplineMedium.cpp
   src/medium/SplineMediumSlabs.cpp
   src/medium/ValidMask.cpp
+  src/medium/ValidMaskNodes.cpp
   src/modes/Bos.cpp
   src/modes/Interferometer.cpp
   src/optics/Cutoff.cpp

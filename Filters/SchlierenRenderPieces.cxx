@@ -18,6 +18,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include "schlieren/medium/BodyMedium.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/PieceTrace.h"
 #include "schlieren/scene/Scene.h"
@@ -55,6 +56,10 @@ struct PieceSetup {
   bool Reconstructed = false;
   double HeldWhole = 0;  // values of n held whole at the build's peak
   double BuildBytes = 0; // the memory check's figure for the build
+  // Solid bodies in a scattered input's lattice: the piece's marks (as N's
+  // nodes; empty on a rank that owns no piece).
+  bool Bodies = false;
+  std::vector<std::uint8_t> Solid;
 };
 
 // This rank's plan and index (local work: errors are agreed on afterwards).
@@ -195,35 +200,29 @@ struct PieceRender {
   std::vector<double> Stats;
 };
 
-// Collective: this rank's piece's medium, the trace shared with the others,
-// every rank's stats. `problem`: this rank's error so far.
-PieceRender TracePiece(vtkAlgorithm* self, const schlieren::Scene& scene, PieceSetup& setup,
-                       const schlierenvtk::Pieces& pieces,
-                       schlierenvtk::ControllerExchange& exchange, double ambient, bool sourceMap,
-                       std::string problem) {
-  std::unique_ptr<schlieren::SplineMedium<float>> piece;
-  try {
-    piece = BuildPieceMedium(scene, setup, ambient);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  schlierenvtk::Agree(exchange, problem);
+// Collective: the trace of this rank's piece `m` (`spline`: its spline)
+// shared with the others, every rank's stats.
+template <class M>
+PieceRender TraceThrough(vtkAlgorithm* self, const schlieren::Scene& scene, PieceSetup& setup,
+                         const schlierenvtk::Pieces& pieces,
+                         schlierenvtk::ControllerExchange& exchange, double ambient, bool sourceMap,
+                         const M& m, const schlieren::SplineMedium<float>& spline) {
   const schlieren::UniformGrid& g = setup.Whole.grid;
   const int axis = setup.Resolved.config.axis;
   std::array<double, 3> bound{INFINITY, INFINITY, INFINITY};
   bound[static_cast<std::size_t>(axis)] = schlierenvtk::WholeDeflectionBound(
-      exchange, setup.Samples.OwnedHi[0] > setup.Samples.OwnedLo[0] ? piece.get() : nullptr,
+      exchange, setup.Samples.OwnedHi[0] > setup.Samples.OwnedLo[0] ? &spline : nullptr,
       setup.Samples, axis, ambient, g.spacing[axis]);
   const schlieren::Box box = g.bounds();
-  schlieren::DistributedMedium<schlieren::SplineMedium<float>> medium(
-      *piece, exchange, box, schlierenvtk::OwnedBoxes(pieces, g, box), ambient, bound,
-      2.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}),
-      [self] { return self->GetAbortExecute() != 0; });
+  schlieren::DistributedMedium<M> medium(m, exchange, box, schlierenvtk::OwnedBoxes(pieces, g, box),
+                                         ambient, bound,
+                                         2.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}),
+                                         [self] { return self->GetAbortExecute() != 0; });
   // A window launches light by the columns' bounds, as on one rank.
   const schlieren::ShadowgraphConfig& config = setup.Resolved.config;
   if (schlieren::windowIsSet(config.window) && std::isnan(config.maxDisplacement)) {
     medium.setColumns(
-        schlierenvtk::WholeDeflectionColumns(exchange, *piece, setup.Samples, g, axis, ambient));
+        schlierenvtk::WholeDeflectionColumns(exchange, spline, setup.Samples, g, axis, ambient));
   }
   ProgressAdapter progress(self, false);
   PieceRender render;
@@ -231,6 +230,37 @@ PieceRender TracePiece(vtkAlgorithm* self, const schlieren::Scene& scene, PieceS
                                         &progress);
   render.Stats = PieceStats(exchange, medium.stats(), setup, pieces);
   return render;
+}
+
+// Collective: this rank's piece's medium (with its solid bodies where the
+// lattice holds any), the trace shared with the others, every rank's stats.
+// `problem`: this rank's error so far.
+PieceRender TracePiece(vtkAlgorithm* self, const schlieren::Scene& scene, PieceSetup& setup,
+                       const schlierenvtk::Pieces& pieces,
+                       schlierenvtk::ControllerExchange& exchange, double ambient, bool sourceMap,
+                       std::string problem) {
+  std::unique_ptr<schlieren::SplineMedium<float>> piece;
+  std::unique_ptr<schlieren::BodyMedium> bodies;
+  try {
+    piece = BuildPieceMedium(scene, setup, ambient);
+    if (setup.Bodies) {
+      schlieren::SolidMask mask;
+      if (!setup.Solid.empty()) {
+        mask = schlieren::SolidMask(setup.Grid.grid, std::move(setup.Solid));
+        mask.placeInWhole(setup.Whole.grid, setup.Samples.Offset);
+      }
+      setup.Solid = {};
+      bodies = std::make_unique<schlieren::BodyMedium>(std::move(piece), std::move(mask));
+    }
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::Agree(exchange, problem);
+  if (bodies) {
+    return TraceThrough(self, scene, setup, pieces, exchange, ambient, sourceMap, *bodies,
+                        bodies->spline());
+  }
+  return TraceThrough(self, scene, setup, pieces, exchange, ambient, sourceMap, *piece, *piece);
 }
 
 // The film's PieceTrace and PieceMemory from every rank's PieceStats.
@@ -362,7 +392,8 @@ PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scen
                                 schlierenvtk::ControllerExchange& exchange, ScatteredInput& source,
                                 const std::vector<double>& words,
                                 schlieren::ScatteredLattice* lattice, double& bytesSent,
-                                std::vector<double>* fitted = nullptr) {
+                                std::vector<double>* fitted = nullptr,
+                                schlierenvtk::ScatteredPieces* bodies = nullptr) {
   const schlieren::SampleGrid grid = LatticeGrid(words, source.Grid.kind);
   const double ambient = words[kLatticeWords - 2];
   const bool sourceMap = words[kLatticeWords - 1] > 0;
@@ -401,6 +432,10 @@ PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scen
   schlierenvtk::Agree(exchange, problem);
   setup.N = fitted ? std::move(*fitted)
                    : exchange.scatterV(0, std::move(send), lengths, std::size_t(samples));
+  if (bodies && bodies->Bodies) {
+    setup.Bodies = true;
+    setup.Solid = std::move(bodies->Solid);
+  }
   return TracePiece(self, scene, setup, pieces, exchange, ambient, sourceMap, problem);
 }
 
@@ -443,8 +478,8 @@ bool RenderFittedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   const std::vector<double> words =
       exchange.broadcast(0, LatticeWords(&lattice, map != nullptr), kLatticeWords);
   double latticeBytes = 0;
-  PieceRender render =
-      TraceLatticeOnRanks(self, scene, exchange, source, words, nullptr, latticeBytes, &fitted.N);
+  PieceRender render = TraceLatticeOnRanks(self, scene, exchange, source, words, nullptr,
+                                           latticeBytes, &fitted.N, &fitted);
   if (exchange.rank() != 0 || render.Out.cancelled) {
     return true;
   }

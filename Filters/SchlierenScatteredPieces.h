@@ -13,6 +13,7 @@
 
 #include "schlieren/render/Render.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct ScatteredPieces {
   schlieren::SampleGrid Grid; // the reconstruction's lattice, as the core plans it
   double Ambient = 1;         // the whole lattice's boundary mean
   std::vector<double> N;      // n over this rank's piece and ghosts
+  // Solid bodies: whether the lattice holds any (every rank), and this
+  // rank's piece's marks (1 inside a body, as N's nodes).
+  bool Bodies = false;
+  std::vector<std::uint8_t> Solid;
   // Every rank's samples held and nodes fitted, then the whole input's
   // samples and lattice nodes (on every rank).
   std::vector<double> Held;

@@ -76,12 +76,24 @@ def two_blocks():
 
 
 def with_a_body():
-    """The tetrahedra less a ball in the middle (a solid body), split: rank 0
-    traces alone, through the body's mask."""
+    """The tetrahedra less a ball in the middle (a solid body), split: each
+    rank fits and traces its piece, its rays stopped in its part of the body."""
     hollow = Clip(Input=tetrahedra(), ClipType="Sphere", Crinkleclip=1, Invert=0)
     hollow.ClipType.Center = [8, 8, 8]
     hollow.ClipType.Radius = 4
     return RedistributeDataSet(Input=hollow)
+
+
+def forward_step():
+    """rhoCentralFoam's forwardStep (Data/openfoam), its step a solid body,
+    read by ParaView's OpenFOAM reader and split by RedistributeDataSet."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    case = os.path.join(here, "..", "..", "Data", "openfoam", "forwardStep", "forwardStep.foam")
+    reader = OpenFOAMReader(FileName=os.path.normpath(case))
+    reader.MeshRegions = ["internalMesh"]
+    reader.CellArrays = ["rho"]
+    reader.UpdatePipelineInformation()
+    return RedistributeDataSet(Input=reader)
 
 
 def openfoam():
@@ -100,7 +112,8 @@ CASES = {
     "tetra_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
     "two_blocks": (two_blocks, ["POINTS", "rho"], True, True),
     "empty_ranks": (tetrahedra, ["POINTS", "rho"], False, True),
-    "body": (with_a_body, ["POINTS", "rho"], True, False),
+    "body": (with_a_body, ["POINTS", "rho"], True, True),
+    "forward_step": (forward_step, ["CELLS", "rho"], True, True),
     "openfoam": (openfoam, ["CELLS", "rho"], True, True),
     # A lattice fine enough that each rank's piece and ghosts are less than
     # the whole: no rank holds every sample or fits every node.
@@ -116,7 +129,14 @@ def render(name):
     img.ImageResolution = [40, 32]
     if name == "fine_cells":
         img.ReconstructionSpacing = 0.15
-    if name == "openfoam":
+    if name == "body":
+        img.ReconstructionSpacing = 0.25
+    if name == "forward_step":
+        # The shadowgraph: the step's black shadow, the beams refined about it.
+        img.ScreenDistance = 0.5
+        img.ImageResolution = [96, 32]
+        UpdatePipeline(time=4, proxy=img)
+    elif name == "openfoam":
         img.ScreenDistance = 0.5
         UpdatePipeline(time=0.5, proxy=img)
     else:
@@ -132,11 +152,14 @@ def render(name):
     owned = (numpy_support.vtk_to_numpy(traced).reshape(-1, traced.GetNumberOfComponents())[:, 4]
              if traced is not None else np.zeros(0))
     fitted = data.GetFieldData().GetArray("ScatteredFit")
+    way = data.GetFieldData().GetAbstractArray("ScatteredFitRoute")
+    route = way.GetValue(0) if way is not None and way.GetNumberOfValues() else ""
     held = (numpy_support.vtk_to_numpy(fitted).reshape(-1, 4) if fitted is not None
             else np.zeros((0, 4)))
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others, held
+    return (numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others, held,
+            route)
 
 
 if mode == "write":
@@ -148,7 +171,7 @@ if mode == "write":
 problems = []
 films = {}
 for name in CASES:
-    film, sent, owned, others, held = render(name)
+    film, sent, owned, others, held, route = render(name)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
     if mode == "compare":
@@ -169,8 +192,8 @@ for name in CASES:
         # The lattice is fitted and traced in pieces: each rank owns some of
         # its cells (PieceTrace's OwnedCells) and fits its piece's nodes from
         # the samples that reach them (ScatteredFit), no rank holding every
-        # sample or fitting every node; a solid body's lattice is fitted and
-        # traced on rank 0 alone.
+        # sample or fitting every node (solid bodies included: each rank's
+        # rays stop in its part of them).
         tracers = int(np.count_nonzero(owned > 0))
         lattice_sent = float(sent[0, 2]) if len(sent) else 0.0
         line += "; lattice cells owned per rank %s, n sent %d bytes" % (
@@ -182,14 +205,14 @@ for name in CASES:
         if CASES[name][3] and (len(owned) != ranks or tracers < 2):
             problems.append("%s: the lattice is not traced in pieces (PieceTrace %s)"
                             % (name, owned.tolist()))
-        whole = name == "fine_cells" and (np.any(held[:, 0] >= held[:, 2])
-                                          or np.any(held[:, 1] >= held[:, 3]))
+        whole = name in ("fine_cells", "body", "forward_step") and (
+            np.any(held[:, 0] >= held[:, 2]) or np.any(held[:, 1] >= held[:, 3]))
+        if CASES[name][3] and route != "pieces":
+            problems.append("%s: ScatteredFitRoute is %r, not the pieces route" % (name, route))
         if CASES[name][3] and (held.shape[0] != ranks or whole
                                or np.count_nonzero(held[:, 1]) < 2 or lattice_sent):
             problems.append("%s: the lattice is not fitted in pieces (ScatteredFit %s, lattice "
                             "bytes sent %g)" % (name, held.tolist(), lattice_sent))
-        if not CASES[name][3] and (len(owned) or lattice_sent):
-            problems.append("%s: the lattice of a solid body is traced in pieces" % name)
         if any(others):
             problems.append("%s: a rank other than 0 has a film" % name)
     print(line)

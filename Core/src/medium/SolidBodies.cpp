@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace schlieren {
@@ -166,9 +167,23 @@ SolidMask::SolidMask(const UniformGrid& grid, std::vector<std::uint8_t> solid)
   }
 }
 
+void SolidMask::placeInWhole(const UniformGrid& whole, const std::array<int, 3>& offset) {
+  for (int a = 0; a < 3; ++a) {
+    if (offset[std::size_t(a)] < 0 || offset[std::size_t(a)] % int(kBrick) != 0 ||
+        whole.spacing[a] != grid_.spacing[a])
+      throw InvalidInput("solid bodies: a piece's mask must start at a multiple of " +
+                         std::to_string(kBrick) + " nodes of a lattice of the same spacing");
+    shift_[a] = double(offset[std::size_t(a)]);
+    brickShift_[a] = long(offset[std::size_t(a)]) / long(kBrick);
+  }
+  grid_ = whole;
+}
+
 bool SolidMask::blocks(const Vec3& p) const {
   if (solid_.empty()) return false;
-  const Vec3 u = grid_.indexFromWorld(p);
+  // The whole's index less an integer: exact, so the fractions are the whole's.
+  const Vec3 whole = grid_.indexFromWorld(p);
+  const Vec3 u{whole.x - shift_[0], whole.y - shift_[1], whole.z - shift_[2]};
   std::size_t base[3];
   double t[3];
   for (int a = 0; a < 3; ++a) {
@@ -199,7 +214,7 @@ double SolidMask::clearDistance(const Vec3& p, const Vec3& dir) const {
   const double at[3] = {u.x / b, u.y / b, u.z / b};
   const double d[3] = {dir.x / grid_.spacing.x / b, dir.y / grid_.spacing.y / b,
                        dir.z / grid_.spacing.z / b};
-  return quietRun(at, d, bricks_, clear_.data());
+  return quietRun(at, d, bricks_, clear_.data(), brickShift_);
 }
 
 } // namespace schlieren

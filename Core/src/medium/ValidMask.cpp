@@ -1,5 +1,7 @@
 #include "schlieren/medium/ValidMask.h"
 
+#include "medium/MaskedFill.h"
+
 #include "schlieren/medium/Lattice.h"
 #include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
@@ -12,14 +14,9 @@
 namespace schlieren {
 
 namespace {
-// Red-black SOR sweeps: 4 per filled layer, at most 64. That removes the
-// short-wavelength steps where layers from different sides meet, and gets an
-// enclosed 10-cell hole to 1e-5 of the harmonic fill; in holes deeper than 16
-// layers the long-wavelength part converges only partly (a 256^3 volume with
-// 29 % masked fills in 3 s on two cores).
-constexpr int kSweepsPerLayer = 4;
-constexpr int kMaxSweeps = 64;
 
+using detail::kMaxSweeps;
+using detail::kSweepsPerLayer;
 // Calls f(neighbour) for each of id's 6-neighbours inside the grid.
 template <class F> void forNeighbours(const Lattice& grid, std::size_t id, F&& f) {
   const auto index = grid.ijk(id);

@@ -1,5 +1,6 @@
 // The scene's render through a rank's piece of a distributed spline medium.
 #include "render/RenderModes.h"
+#include "schlieren/medium/BodyMedium.h"
 #include "schlieren/medium/SplineMedium.h"
 #include "schlieren/rays/PieceTrace.h"
 
@@ -8,6 +9,12 @@ namespace schlieren {
 RenderOutputs renderThrough(const DistributedMedium<SplineMedium<float>>& medium,
                             const Scene& scene, const ResolvedScene& plan,
                             const RenderOptions& options, ProgressObserver* progress) {
+  return detail::renderMode(medium, scene, plan, options, progress);
+}
+
+RenderOutputs renderThrough(const DistributedMedium<BodyMedium>& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress) {
   return detail::renderMode(medium, scene, plan, options, progress);
 }
 

@@ -30,23 +30,9 @@ std::string latticeText(const UniformGrid& g) {
   return s.str();
 }
 
-// What the user is told of the gaps the mesh leaves.
 void reportGaps(const SolidClassification& c, const Scene& scene, const RenderOptions& options) {
-  if (c.bodies == 0 && c.gasGaps == 0) return;
-  std::ostringstream s;
-  if (c.bodies > 0) {
-    s << c.bodies << " region" << (c.bodies > 1 ? "s" : "") << " inside the data's bounds that no "
-      << "cell fills (" << c.solidNodes << " lattice nodes) "
-      << (c.bodies > 1 ? "are solid bodies" : "is a solid body") << " and block"
-      << (c.bodies > 1 ? "" : "s") << " light";
-  }
-  if (c.gasGaps > 0) {
-    s << (c.bodies > 0 ? "; " : "") << c.gasGaps << " region" << (c.gasGaps > 1 ? "s" : "")
-      << " that no cell fills (" << c.gasGapNodes << " nodes) " << (c.gasGaps > 1 ? "are" : "is")
-      << " taken as gas, continued smoothly from the flow";
-  }
-  s << " (SolidBodies " << solidBodiesName(scene.medium.reconstruction.solidBodies) << ").";
-  options.warning(s.str());
+  const std::string s = gapsWarning(c, scene.medium.reconstruction.solidBodies);
+  if (!s.empty()) options.warning(s);
 }
 
 // The samples on nested levels (GradedLevels.h), level 0 at `spacing`.
@@ -80,6 +66,24 @@ RenderOutputs renderGraded(const Scene& scene, const SampleGrid& grid, Scattered
 }
 
 } // namespace
+
+std::string gapsWarning(const SolidClassification& c, SolidBodies rule) {
+  if (c.bodies == 0 && c.gasGaps == 0) return {};
+  std::ostringstream s;
+  if (c.bodies > 0) {
+    s << c.bodies << " region" << (c.bodies > 1 ? "s" : "") << " inside the data's bounds that no "
+      << "cell fills (" << c.solidNodes << " lattice nodes) "
+      << (c.bodies > 1 ? "are solid bodies" : "is a solid body") << " and block"
+      << (c.bodies > 1 ? "" : "s") << " light";
+  }
+  if (c.gasGaps > 0) {
+    s << (c.bodies > 0 ? "; " : "") << c.gasGaps << " region" << (c.gasGaps > 1 ? "s" : "")
+      << " that no cell fills (" << c.gasGapNodes << " nodes) " << (c.gasGaps > 1 ? "are" : "is")
+      << " taken as gas, continued smoothly from the flow";
+  }
+  s << " (SolidBodies " << solidBodiesName(rule) << ").";
+  return s.str();
+}
 
 UniformGrid reconstructionLattice(const Box& bounds, double spacing) {
   if (!(std::isfinite(spacing) && spacing > 0))

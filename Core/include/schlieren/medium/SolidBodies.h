@@ -35,6 +35,10 @@ public:
   SolidMask() = default;
   SolidMask(const UniformGrid& grid, std::vector<std::uint8_t> solid);
   bool empty() const { return solid_.empty(); }
+  // A mask over a piece of `whole` (same spacing) whose first node is the
+  // whole's node `offset`, a multiple of the bricks' edge: lookups then take
+  // their coordinates in the whole's frame and round as the whole mask's do.
+  void placeInWhole(const UniformGrid& whole, const std::array<int, 3>& offset);
   // Whether p (metres) lies inside a body.
   bool blocks(const Vec3& p) const;
   // Straight-line distance from p along unit dir before the first brick that
@@ -42,7 +46,9 @@ public:
   double clearDistance(const Vec3& p, const Vec3& dir) const;
 
 private:
-  UniformGrid grid_;
+  UniformGrid grid_; // the frame lookups use (a whole's, see placeInWhole)
+  double shift_[3] = {0, 0, 0};
+  long brickShift_[3] = {0, 0, 0};
   Lattice nodes_;
   std::vector<std::uint8_t> solid_;
   Lattice bricks_;

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 namespace schlieren {
 
@@ -25,5 +26,16 @@ namespace schlieren {
 // (in parallel as ex allows).
 std::size_t fillMaskedSamples(const std::array<int, 3>& dims, const unsigned char* valid,
                               double* values, const ExecutionSettings& ex = {});
+
+// The same fill where no one holds the whole lattice (its pieces on MPI
+// ranks): masked, every masked node's id (x fastest, ascending); rimIds and
+// rimValues, every valid node next to a masked one (ascending). Returns the
+// masked nodes' values in masked's order, fillMaskedSamples's bit for bit:
+// each node reads the same neighbours in the same order.
+std::vector<double> fillMaskedNodes(const std::array<int, 3>& dims,
+                                    const std::vector<std::size_t>& masked,
+                                    const std::vector<std::size_t>& rimIds,
+                                    const std::vector<double>& rimValues,
+                                    const ExecutionSettings& ex = {});
 
 } // namespace schlieren

@@ -8,6 +8,7 @@
 #include "schlieren/imager/Imager.h"
 #include "schlieren/medium/Grid.h"
 #include "schlieren/medium/ScatteredFit.h"
+#include "schlieren/medium/SolidBodies.h"
 #include "schlieren/modes/BosSettings.h"
 #include "schlieren/scene/Scene.h"
 #include "schlieren/support/Progress.h"
@@ -23,6 +24,7 @@ namespace schlieren {
 
 template <class Scalar> class SplineMedium;
 template <class M> class DistributedMedium;
+class BodyMedium;
 class CurvilinearMedium;
 
 // The grid a front end's samples lie on, in metres from `centre` (the
@@ -137,6 +139,15 @@ RenderOutputs renderScene(const Scene& scene, SceneInput& input, const RenderOpt
 RenderOutputs renderThrough(const DistributedMedium<SplineMedium<float>>& medium,
                             const Scene& scene, const ResolvedScene& plan,
                             const RenderOptions& options, ProgressObserver* progress);
+// The same with solid bodies in the pieces: a ray that enters one is
+// finished (Blocked) on whichever rank it meets it.
+RenderOutputs renderThrough(const DistributedMedium<BodyMedium>& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress);
+
+// What the user is told of the gaps a mesh leaves in its lattice (solid
+// bodies, gas gaps); empty if none.
+std::string gapsWarning(const SolidClassification& gaps, SolidBodies rule);
 
 // The lattice a scattered input is reconstructed on: points spanning
 // `bounds` (metres), `spacing` apart or a little less (so that they end on
