@@ -93,7 +93,7 @@ def forward_step():
     reader.MeshRegions = ["internalMesh"]
     reader.CellArrays = ["rho"]
     reader.UpdatePipelineInformation()
-    return RedistributeDataSet(Input=reader)
+    return RedistributeDataSet(Input=MergeBlocks(Input=reader))
 
 
 def openfoam():

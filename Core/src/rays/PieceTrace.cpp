@@ -124,11 +124,12 @@ std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vec
 void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
                   RayBatch& rays, PieceTraceStats& stats) {
   // Status and step count ride in the id's slot pair: packed as (steps,
-  // id * 4 + status) to keep one wire format.
+  // id * kStatusSlots + status) to keep one wire format (Blocked is 4).
+  constexpr std::uint64_t kStatusSlots = 8;
   std::vector<double> mine;
   mine.reserve(finished.size() * kPieceRayDoubles);
   for (PieceRay p : finished) {
-    p.id = p.id * 4 + std::uint64_t(p.status);
+    p.id = p.id * kStatusSlots + std::uint64_t(p.status);
     packPieceRay(p, mine);
   }
   const std::vector<double> counts = ex.allGather({double(finished.size())});
@@ -142,10 +143,10 @@ void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRa
   std::fill(rays.steps.begin(), rays.steps.end(), 0u);
   for (std::size_t k = 0; k + kPieceRayDoubles <= all.size(); k += kPieceRayDoubles) {
     const PieceRay p = unpackPieceRay(all.data() + k);
-    const std::size_t i = std::size_t(p.id / 4);
+    const std::size_t i = std::size_t(p.id / kStatusSlots);
     const Vec3 w = system == RaySystem::OpticalVector ? normalize(p.y.d) : p.y.d;
     rays.set(i, Ray{p.y.r, w, p.y.opl});
-    rays.status[i] = RayStatus(p.id % 4);
+    rays.status[i] = RayStatus(p.id % kStatusSlots);
     rays.steps[i] = p.steps;
   }
 }
