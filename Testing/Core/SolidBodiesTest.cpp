@@ -1,10 +1,13 @@
 #include "schlieren/medium/SolidBodies.h"
 #include "schlieren/medium/BodyMedium.h"
 #include "schlieren/rays/Trace.h"
+#include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace {
@@ -82,4 +85,58 @@ TEST(SolidBodies, RaysAreStoppedInsideABody) {
   // beyond the last solid node (4 cells from the axis).
   EXPECT_TRUE(medium.blocks({0.12 + 0.044, 0.10, 0.02}));
   EXPECT_FALSE(medium.blocks({0.12 + 0.046, 0.10, 0.02}));
+}
+
+// A piece's mask placed in the whole lattice (a rank's part of a body)
+// blocks and clears as the whole mask does, to the bit, wherever the piece
+// holds the nodes around: a ball on 41 x 29 x 21 nodes, the piece from node
+// (8, 4, 0) on.
+TEST(SolidBodies, PieceMaskPlacedInWholeMatchesTheWhole) {
+  schlieren::UniformGrid whole;
+  whole.origin = {-0.31, 0.17, -0.05};
+  whole.spacing = {0.013, 0.011, 0.017};
+  whole.dims = {41, 29, 21};
+  std::vector<std::uint8_t> solid(whole.sampleCount(), 0);
+  const schlieren::Lattice nodes(whole.dims);
+  for (std::size_t q = 0; q < solid.size(); ++q) {
+    const auto ijk = nodes.ijk(q);
+    const double dx = double(ijk[0]) - 22.3, dy = double(ijk[1]) - 14.6, dz = double(ijk[2]) - 9.1;
+    solid[q] = dx * dx + dy * dy + dz * dz < 49 ? 1 : 0;
+  }
+  const std::array<int, 3> offset{8, 4, 0}, dims{33, 25, 21};
+  std::vector<std::uint8_t> part;
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+        part.push_back(solid[nodes.index(std::size_t(i + offset[0]), std::size_t(j + offset[1]),
+                                         std::size_t(k + offset[2]))]);
+  schlieren::UniformGrid grid = whole;
+  grid.dims = dims;
+  grid.origin = {whole.origin.x + offset[0] * whole.spacing.x,
+                 whole.origin.y + offset[1] * whole.spacing.y,
+                 whole.origin.z + offset[2] * whole.spacing.z};
+  const schlieren::SolidMask all(whole, solid);
+  schlieren::SolidMask piece(grid, part);
+  piece.placeInWhole(whole, offset);
+  int differ = 0, blocked = 0;
+  for (int s = 0; s < 4000; ++s) {
+    // Points inside the piece, a node or more from its low faces.
+    const double u[3] = {9 + 30.0 * std::fmod(s * 0.618034, 1.0),
+                         5 + 22.0 * std::fmod(s * 0.414214, 1.0),
+                         19.0 * std::fmod(s * 0.732051, 1.0)};
+    const schlieren::Vec3 p{whole.origin.x + u[0] * whole.spacing.x,
+                            whole.origin.y + u[1] * whole.spacing.y,
+                            whole.origin.z + u[2] * whole.spacing.z};
+    const schlieren::Vec3 dir = schlieren::normalize(schlieren::Vec3{-1.0, 0.3, 0.2});
+    blocked += all.blocks(p) ? 1 : 0;
+    if (all.blocks(p) != piece.blocks(p)) ++differ;
+    const double a = all.clearDistance(p, dir), b = piece.clearDistance(p, dir);
+    // The whole's run may reach past the piece's low x face (INFINITY there).
+    if (!(a == b || (std::isinf(b) && p.x + a * dir.x < grid.origin.x))) ++differ;
+  }
+  EXPECT_GT(blocked, 100);
+  EXPECT_EQ(differ, 0);
+  // A piece that does not start on a brick is refused.
+  schlieren::SolidMask odd(grid, part);
+  EXPECT_THROW(odd.placeInWhole(whole, {6, 4, 0}), schlieren::InvalidInput);
 }

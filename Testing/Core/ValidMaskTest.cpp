@@ -1,5 +1,7 @@
 #include "schlieren/medium/ValidMask.h"
 
+#include "schlieren/medium/Lattice.h"
+
 #include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
@@ -91,4 +93,50 @@ TEST(ValidMask, AllValidIsUntouchedAndNoneValidThrows) {
   } catch (const schlieren::InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("none of the 64 samples"), std::string::npos) << e.what();
   }
+}
+
+// The fill from the masked nodes and their rim alone (a lattice held in
+// pieces) is the whole lattice's fill to the bit: a ball and a slab at a face
+// masked, on an uneven field.
+TEST(ValidMask, NodesAloneFillAsTheWholeLattice) {
+  const std::array<int, 3> dims{23, 17, 11};
+  const std::size_t n = std::size_t(dims[0]) * dims[1] * dims[2];
+  std::vector<unsigned char> valid(n, 1);
+  std::vector<double> values(n);
+  for (std::size_t id = 0; id < n; ++id) {
+    const int i = int(id % 23), j = int(id / 23 % 17), k = int(id / (23 * 17));
+    values[id] = 1.0003 + 1e-4 * std::sin(0.37 * i + 0.11 * j * j) * std::cos(0.5 * k);
+    const double r2 = (i - 9) * (i - 9) + (j - 8) * (j - 8) + (k - 5) * (k - 5);
+    if (r2 < 16 || i >= 20) valid[id] = 0;
+  }
+  const schlieren::Lattice grid(dims);
+  std::vector<std::size_t> masked, rimIds;
+  std::vector<double> rimValues;
+  for (std::size_t id = 0; id < n; ++id) {
+    if (!valid[id]) {
+      masked.push_back(id);
+      continue;
+    }
+    const auto ijk = grid.ijk(id);
+    bool rim = false;
+    for (int a = 0; a < 3; ++a) {
+      if (ijk[std::size_t(a)] > 0 && !valid[id - grid.stride(a)]) rim = true;
+      if (ijk[std::size_t(a)] + 1 < grid.dims[std::size_t(a)] && !valid[id + grid.stride(a)])
+        rim = true;
+    }
+    if (rim) rimIds.push_back(id), rimValues.push_back(values[id]);
+  }
+  ASSERT_GT(masked.size(), 300u);
+  const std::vector<double> alone = schlieren::fillMaskedNodes(dims, masked, rimIds, rimValues);
+  schlieren::fillMaskedSamples(dims, valid.data(), values.data());
+  ASSERT_EQ(alone.size(), masked.size());
+  std::size_t differ = 0;
+  for (std::size_t q = 0; q < masked.size(); ++q)
+    differ += alone[q] != values[masked[q]] ? 1 : 0;
+  EXPECT_EQ(differ, 0u);
+  // A rim that misses a neighbour is an error, not a guess.
+  rimIds.pop_back();
+  rimValues.pop_back();
+  EXPECT_THROW(schlieren::fillMaskedNodes(dims, masked, rimIds, rimValues),
+               schlieren::InvalidInput);
 }
