@@ -68,7 +68,8 @@ bool IsUniform(vtkDataArray* c, double& first, double& step) {
 // not the minimum: a boundary-layer grid's wall cells would otherwise set the
 // step everywhere, where the adaptive controller refines by itself where the
 // field needs it.
-double TypicalCellSize(const std::array<int, 3>& dims, const std::vector<double>& p) {
+// point(id, q): sample id's position (x, y, z) in q.
+template <class Point> double TypicalCellSize(const std::array<int, 3>& dims, Point point) {
   const std::size_t n[3] = {static_cast<std::size_t>(dims[0]), static_cast<std::size_t>(dims[1]),
                             static_cast<std::size_t>(dims[2])};
   const std::size_t stride[3] = {1, n[0], n[0] * n[1]};
@@ -87,8 +88,10 @@ double TypicalCellSize(const std::array<int, 3>& dims, const std::vector<double>
             continue;
           }
           const std::size_t id = i + j * stride[1] + k * stride[2], next = id + stride[a];
-          const double dx = p[3 * next] - p[3 * id], dy = p[3 * next + 1] - p[3 * id + 1],
-                       dz = p[3 * next + 2] - p[3 * id + 2];
+          double p[3], q[3];
+          point(id, p);
+          point(next, q);
+          const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
           lengths.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
         }
       }
@@ -131,6 +134,16 @@ void SetCentre(InputGrid& g) {
   }
 }
 
+template <class Point> void FinishCellSize(InputGrid& g, Point point) {
+  g.cellSize = TypicalCellSize(g.dims, point);
+  if (!(g.cellSize > 0)) {
+    throw InvalidInput(g.kind + ": all points coincide (the grid has no extent)");
+  }
+  for (int a = 0; a < 3; ++a) {
+    g.layer[a] = (g.hi[a] - g.lo[a]) / std::max(1, g.dims[static_cast<std::size_t>(a)] - 1);
+  }
+}
+
 void FinishCurvilinear(InputGrid& g, double ls) {
   for (std::size_t i = 0; i < g.points.size(); ++i) {
     if (!std::isfinite(g.points[i])) {
@@ -147,13 +160,9 @@ void FinishCurvilinear(InputGrid& g, double ls) {
     ReverseAxis(g.dims, 0, 3, g.points);
     g.reversed[0] = !g.reversed[0];
   }
-  g.cellSize = TypicalCellSize(g.dims, g.points);
-  if (!(g.cellSize > 0)) {
-    throw InvalidInput(g.kind + ": all points coincide (the grid has no extent)");
-  }
-  for (int a = 0; a < 3; ++a) {
-    g.layer[a] = (g.hi[a] - g.lo[a]) / std::max(1, g.dims[static_cast<std::size_t>(a)] - 1);
-  }
+  const std::vector<double>& p = g.points;
+  FinishCellSize(g,
+                 [&p](std::size_t id, double q[3]) { std::copy(&p[3 * id], &p[3 * id + 3], q); });
 }
 
 InputGrid FromImage(vtkImageData* image, bool cellData, double ls) {
@@ -238,7 +247,10 @@ void RectilinearPoints(InputGrid& g, vtkDataArray* const coords[3], bool cellDat
   }
 }
 
-InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls) {
+// withPoints false: an unevenly spaced grid is described without its points
+// (DescribeStretched).
+InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls,
+                          bool withPoints = true) {
   InputGrid g;
   g.kind = "vtkRectilinearGrid";
   int pointDims[3];
@@ -266,6 +278,20 @@ InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls) {
     return g;
   }
   g.uniform = false;
+  if (!withPoints) {
+    // Increasing axes (the caller's): the points' positions, as
+    // FinishCurvilinear places them, straight from the coordinates.
+    SetCentre(g);
+    const std::size_t nx = std::size_t(g.dims[0]), ny = std::size_t(g.dims[1]);
+    FinishCellSize(g, [&](std::size_t id, double q[3]) {
+      const vtkIdType ijk[3] = {vtkIdType(id % nx), vtkIdType(id / nx % ny),
+                                vtkIdType(id / (nx * ny))};
+      for (int a = 0; a < 3; ++a) {
+        q[a] = (coords[a]->GetTuple1(ijk[a]) - g.centre[a]) * ls;
+      }
+    });
+    return g;
+  }
   RectilinearPoints(g, coords, cellData);
   FinishCurvilinear(g, ls);
   return g;
@@ -328,6 +354,10 @@ InputGrid FromStructured(vtkStructuredGrid* sg, bool cellData, double ls) {
 }
 
 } // namespace
+
+InputGrid DescribeStretched(vtkRectilinearGrid* grid, double lengthScale) {
+  return FromRectilinear(grid, false, lengthScale, false);
+}
 
 bool EvenlySpaced(vtkRectilinearGrid* grid) {
   vtkDataArray* coords[3] = {grid->GetXCoordinates(), grid->GetYCoordinates(),

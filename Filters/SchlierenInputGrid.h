@@ -46,6 +46,11 @@ std::string UnsupportedInput(vtkDataObject* input);
 // (direction matrix), non-finite or too few points, or degenerate axes.
 InputGrid DescribeGrid(vtkDataSet* input, bool cellData, double lengthScale);
 
+// An unevenly spaced rectilinear grid of point data with increasing axes as
+// DescribeGrid describes it, without building its points (a distributed
+// render's whole grid: each rank builds only its piece's).
+InputGrid DescribeStretched(vtkRectilinearGrid* grid, double lengthScale);
+
 // Whether a rectilinear grid's coordinates are evenly spaced along every
 // axis (increasing or decreasing), as DescribeGrid tells it: it then takes
 // the uniform route.

@@ -170,9 +170,6 @@ BuildPieceMedium(const schlieren::Scene& scene, PieceSetup& setup, double ambien
   return medium;
 }
 
-// Collective: every rank's trace counts and owned cells, then its piece's
-// memory (kPieceMemory values), in rank order.
-constexpr std::size_t kPieceTrace = 7, kPieceMemory = 3;
 std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
                                const schlieren::PieceTraceStats& st, const PieceSetup& setup,
                                const schlierenvtk::Pieces& pieces) {
@@ -182,10 +179,7 @@ std::vector<double> PieceStats(schlieren::PieceExchange& exchange,
     cells *= own.empty() ? 0.0 : double(own.hi[a] - own.lo[a]);
   }
   const double samples = cells > 0 ? setup.Samples.samples() : 0.0;
-  return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
-                             st.bytesSent, cells, double(st.depositedRows), double(st.gatheredRays),
-                             samples, setup.HeldWhole,
-                             samples > 0 ? setup.BuildBytes / samples : 0.0});
+  return GatherPieceStats(exchange, st, cells, samples, setup.HeldWhole, setup.BuildBytes);
 }
 
 // What the trace over the pieces gives: the film (rank 0) and every rank's
@@ -233,16 +227,8 @@ PieceRender TracePiece(vtkAlgorithm* self, const schlieren::Scene& scene, PieceS
   return render;
 }
 
-// The film's PieceTrace and PieceMemory from every rank's PieceStats.
 void AddStats(const std::vector<double>& stats, vtkImageData* film) {
-  std::vector<double> trace, memory;
-  for (std::size_t at = 0; at < stats.size(); at += kPieceTrace + kPieceMemory) {
-    trace.insert(trace.end(), stats.begin() + std::ptrdiff_t(at),
-                 stats.begin() + std::ptrdiff_t(at + kPieceTrace));
-    memory.insert(memory.end(), stats.begin() + std::ptrdiff_t(at + kPieceTrace),
-                  stats.begin() + std::ptrdiff_t(at + kPieceTrace + kPieceMemory));
-  }
-  AddPieceStats(trace, memory, film);
+  AddGatheredStats(stats, film);
 }
 
 // What every rank needs of rank 0's reconstructed lattice: whether one
@@ -576,6 +562,28 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
   if (told) {
     AddStats(render.Stats, film);
   }
+}
+
+// Per rank: kPieceTrace trace counts, then kPieceMemory values of its piece.
+constexpr std::size_t kPieceTrace = 7, kPieceMemory = 3;
+
+std::vector<double> GatherPieceStats(schlieren::PieceExchange& exchange,
+                                     const schlieren::PieceTraceStats& st, double cells,
+                                     double samples, double heldWhole, double buildBytes) {
+  return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
+                             st.bytesSent, cells, double(st.depositedRows), double(st.gatheredRays),
+                             samples, heldWhole, samples > 0 ? buildBytes / samples : 0.0});
+}
+
+void AddGatheredStats(const std::vector<double>& stats, vtkImageData* film) {
+  std::vector<double> trace, memory;
+  for (std::size_t at = 0; at < stats.size(); at += kPieceTrace + kPieceMemory) {
+    trace.insert(trace.end(), stats.begin() + std::ptrdiff_t(at),
+                 stats.begin() + std::ptrdiff_t(at + kPieceTrace));
+    memory.insert(memory.end(), stats.begin() + std::ptrdiff_t(at + kPieceTrace),
+                  stats.begin() + std::ptrdiff_t(at + kPieceTrace + kPieceMemory));
+  }
+  AddPieceStats(trace, memory, film);
 }
 
 void StandForWholeImage(vtkInformationVector* outputVector, vtkImageData* film, vtkImageData* map) {

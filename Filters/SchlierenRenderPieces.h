@@ -10,6 +10,7 @@
 #include "schlieren/scene/Scene.h"
 
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkDataObject;
@@ -44,6 +45,15 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet*
 void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
                             const ScatteredInput::ArraySelection& select, vtkImageData* film,
                             vtkImageData* map);
+
+// Collective: every rank's trace counts and piece (its owned cells, its
+// samples with the ghosts, the values of n it held whole, the memory check's
+// bytes for its build), in rank order; AddGatheredStats puts them on the
+// film as PieceTrace and PieceMemory.
+std::vector<double> GatherPieceStats(schlieren::PieceExchange& exchange,
+                                     const schlieren::PieceTraceStats& st, double cells,
+                                     double samples, double heldWhole, double buildBytes);
+void AddGatheredStats(const std::vector<double>& stats, vtkImageData* film);
 
 // Every rank's outputs stand for the whole image (ALL_PIECES_EXTENT), so
 // that the pipeline does not run one rank again alone: the others would not

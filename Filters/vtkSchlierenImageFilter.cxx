@@ -10,6 +10,7 @@
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
 #include "SchlierenScatteredInput.h"
+#include "SchlierenStretchedPieces.h"
 #include "SchlierenWholeGrid.h"
 
 #include "vtkCellData.h"
@@ -660,7 +661,7 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
             schlierenvtk::WholeGrid(exchange, inInfo, input, pieces);
         auto* axes = vtkRectilinearGrid::SafeDownCast(whole);
         if (axes && !schlierenvtk::EvenlySpaced(axes)) {
-          this->RenderWholeOnRankZero(scene, pieces, film, map);
+          this->RenderStretched(scene, axes, pieces, arrays, film, map);
           return;
         }
         schlierenvtk::RenderPieces(this, this->Internal->Scene, whole, input, arrays,
@@ -671,14 +672,49 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
 }
 
 //------------------------------------------------------------------------------
+void vtkSchlierenImageFilter::RenderStretched(const schlieren::Scene& scene,
+                                              vtkRectilinearGrid* axes,
+                                              const schlierenvtk::Pieces& pieces,
+                                              const Arrays& arrays, vtkImageData* film,
+                                              vtkImageData* map) {
+  // Found on the pieces, after each rank read its own with the uniform
+  // route's ghosts: each reads its piece again with a curvilinear piece's.
+  schlierenvtk::ControllerExchange exchange(pieces.Controller);
+  const bool cells =
+      exchange.allMax(
+          {arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? 1.0 : 0.0})[0] > 0;
+  const std::string why = schlierenvtk::StretchedRefusal(axes, pieces, cells);
+  if (!why.empty()) {
+    this->RenderWholeOnRankZero(scene, pieces, why, film, map);
+    return;
+  }
+  int extent[6];
+  schlierenvtk::StretchedExtent(axes, pieces, extent);
+  vtkDataSet* piece = schlierenvtk::ReadWhole(this, extent);
+  std::string problem;
+  Arrays read;
+  try {
+    if (!vtkRectilinearGrid::SafeDownCast(piece)) {
+      throw InvalidInput("No input grid on this rank.");
+    }
+    this->SelectArrays(piece, read);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  schlierenvtk::RenderStretchedPieces(this, this->Internal->Scene, axes, piece, read, pieces,
+                                      problem, film, map);
+}
+
+//------------------------------------------------------------------------------
 void vtkSchlierenImageFilter::RenderWholeOnRankZero(const schlieren::Scene& scene,
                                                     const schlierenvtk::Pieces& pieces,
-                                                    vtkImageData* film, vtkImageData* map) {
+                                                    const std::string& reason, vtkImageData* film,
+                                                    vtkImageData* map) {
   // Found on the pieces, after each rank read its own: the input is read
   // again whole on every rank, and rank 0 renders, as when not distributed.
   if (pieces.Rank == 0) {
-    vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: stretched "
-                    "(unevenly spaced) rectilinear grids are not distributed yet.");
+    vtkWarningMacro("Rendering on rank 0 alone, with the whole volume on every rank: " << reason
+                                                                                       << ".");
   }
   vtkDataSet* input = schlierenvtk::ReadWhole(this, pieces.Whole);
   if (pieces.Rank != 0) {

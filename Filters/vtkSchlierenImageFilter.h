@@ -153,6 +153,7 @@
 
 class vtkDataSet;
 class vtkImageData;
+class vtkRectilinearGrid;
 namespace schlieren {
 struct Scene;
 }
@@ -989,10 +990,15 @@ private:
   bool RequestPieces(vtkInformation* inInfo, vtkDataSet* input, const schlieren::Scene& scene,
                      const schlierenvtk::Pieces& pieces, vtkInformationVector* outputVector,
                      vtkImageData* film, vtkImageData* map);
-  // Collective: a grid found stretched on the pieces read again whole, and
-  // rendered on rank 0 alone.
+  // Collective: a grid found stretched on the pieces (axes: its whole axes),
+  // each rank's piece read again with a curvilinear piece's ghosts and
+  // traced over the ranks, or where not (`reason`) read again whole and
+  // rendered on rank 0 alone. arrays: those of this rank's first piece.
+  void RenderStretched(const schlieren::Scene& scene, vtkRectilinearGrid* axes,
+                       const schlierenvtk::Pieces& pieces, const Arrays& arrays, vtkImageData* film,
+                       vtkImageData* map);
   void RenderWholeOnRankZero(const schlieren::Scene& scene, const schlierenvtk::Pieces& pieces,
-                             vtkImageData* film, vtkImageData* map);
+                             const std::string& reason, vtkImageData* film, vtkImageData* map);
 
   // Every setting lives in the core's description of the scene (its defaults
   // included); the setters write straight into it.

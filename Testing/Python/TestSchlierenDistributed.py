@@ -16,8 +16,9 @@ holds them all at once), and a volume too small for 4 pieces (a rank with an
 empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Rectilinear grids (.pvtr): evenly spaced ones, one with decreasing z, are
 traced distributed as images are (each rank reads only its piece: 97 points
-along z, longer than a piece and its ghosts); a stretched one is read again
-whole and rendered on rank 0 alone, with a warning that says why.
+along z, longer than a piece and its ghosts); a stretched one (161 points
+along z, longer than a piece and its 48 curvilinear ghost layers) is read
+again as pieces with those ghosts and traced distributed too.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -54,6 +55,7 @@ RECT = os.path.join(work, "rect.pvtr")
 RECT_DOWN = os.path.join(work, "rect_down.pvtr")
 STRETCHED = os.path.join(work, "stretched.pvtr")
 RECT_DIMS = (33, 29, 97)
+STRETCHED_DIMS = (33, 29, 161)
 RECT_LENS = (16 * H, 14 * H, 48 * H)  # on the 2- and 4-rank cuts along z
 # The cells 24 along x and 16 to 24 along z are where 2, 3 and 4 pieces meet.
 LENS = (24 * H, 18 * H, 20 * H)
@@ -98,13 +100,13 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
     del writer
 
 
-def write_rectilinear(path, z):
-    """A rectilinear grid of RECT_DIMS points, z coordinates `z`, as 4 pieces."""
-    x, y = (H * np.arange(d) for d in RECT_DIMS[:2])
+def write_rectilinear(path, z, dims=RECT_DIMS):
+    """A rectilinear grid of `dims` points, z coordinates `z`, as 4 pieces."""
+    x, y = (H * np.arange(d) for d in dims[:2])
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     rho = 1.2 + bump(xx, yy, zz, RECT_LENS, 2.5e-3, 12.0)
     grid = vtkRectilinearGrid()
-    grid.SetDimensions(*RECT_DIMS)
+    grid.SetDimensions(*dims)
     for axis, values in zip("XYZ", (x, y, z)):
         getattr(grid, "Set%sCoordinates" % axis)(numpy_support.numpy_to_vtk(values, deep=True))
     array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
@@ -157,7 +159,7 @@ CASES = {
 }
 CHUNK = 65536
 # Rectilinear grids: evenly spaced (the uniform route, distributed), z
-# decreasing (traced increasing, its pieces too), stretched (rank 0 alone).
+# decreasing (traced increasing, its pieces too), stretched (curvilinear pieces).
 RECT_CASES = {
     "rect_z": (RECT, dict(ViewAxis="+Z", ScreenDistance=0.3)),
     "rect_x_long": (RECT, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
@@ -222,8 +224,8 @@ if mode == "write":
     z = H * np.arange(RECT_DIMS[2])
     write_rectilinear(RECT, z)
     write_rectilinear(RECT_DOWN, z[::-1].copy())
-    write_rectilinear(STRETCHED, H * (np.arange(RECT_DIMS[2]) +
-                                      0.004 * np.arange(RECT_DIMS[2]) ** 2))
+    k = np.arange(STRETCHED_DIMS[2])
+    write_rectilinear(STRETCHED, H * (k + 0.004 * k ** 2), STRETCHED_DIMS)
 
 
 def refusal(volume):
@@ -250,15 +252,8 @@ for name, (volume, settings) in CASES.items():
         # floats (the prefilter's direct form reaches 13 samples, inside the
         # ghost layers), so every step, refinement decision and pixel is too.
         line += against_one_rank(film, ref, ranks, problems, name)
-        if name == "stretched":
-            # Found stretched on the pieces: read again whole, rank 0 alone.
-            said = " ".join(warnings)
-            if rows.shape[0] != 0 or "stretched (unevenly spaced) rectilinear grids are not " \
-                    "distributed yet" not in said:
-                problems.append("stretched: traced distributed, or no warning saying why (%r)"
-                                % said[:300])
-            print(line)
-            continue
+        if name == "stretched" and "rank 0 alone" in " ".join(warnings):
+            problems.append("stretched: rendered on rank 0 alone (%r)" % " ".join(warnings)[:300])
         if rows.shape[0] != ranks:
             problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
         else:
@@ -293,13 +288,18 @@ for name, (volume, settings) in CASES.items():
                                                                           ranks))
         else:
             mine = held[:, 0] > 0
-            if not mine.any() or (held[mine, 1] != 0).any() or (held[mine, 2] > 4.4 + 1e-9).any():
+            # A stretched grid's pieces hold n whole (the curvilinear medium's build).
+            whole_n = held[mine, 1] != (held[mine, 0] if name == "stretched" else 0)
+            bytes_cap = 4.4 if name != "stretched" else 150.0
+            if not mine.any() or whole_n.any() or (held[mine, 2] > bytes_cap + 1e-9).any():
                 problems.append("%s: pieces not built slab by slab (samples, held whole, bytes "
                                 "a sample: %s)" % (name, held.tolist()))
             line += "; piece bytes a sample %s" % "/".join("%.1f" % b for b in held[mine, 2])
             # Each rank read only its piece and ghosts: 97 points along z
-            # are more than any piece's 48 cells and 24 ghost layers.
-            if name in RECT_CASES and (held[:, 0] >= float(np.prod(RECT_DIMS))).any():
+            # are more than any piece's 48 cells and 24 ghost layers (161
+            # more than 80 cells and 48 for the stretched grid).
+            dims = STRETCHED_DIMS if name == "stretched" else RECT_DIMS
+            if name in RECT_CASES and (held[:, 0] >= float(np.prod(dims))).any():
                 problems.append("%s: a rank read the whole grid (samples per rank %s)" % (
                     name, "/".join(str(int(v)) for v in held[:, 0])))
             line += "; samples per rank %s" % "/".join(str(int(v)) for v in held[:, 0])

@@ -137,6 +137,11 @@ RenderOutputs renderScene(const Scene& scene, SceneInput& input, const RenderOpt
 RenderOutputs renderThrough(const DistributedMedium<SplineMedium<float>>& medium,
                             const Scene& scene, const ResolvedScene& plan,
                             const RenderOptions& options, ProgressObserver* progress);
+// The same through a rank's piece of a curvilinear grid (a stretched
+// rectilinear one), with one rank's warnings; kind: the grid's, for them.
+RenderOutputs renderThrough(const DistributedMedium<CurvilinearMedium>& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress, const std::string& kind);
 
 // The lattice a scattered input is reconstructed on: points spanning
 // `bounds` (metres), `spacing` apart or a little less (so that they end on
