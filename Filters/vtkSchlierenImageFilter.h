@@ -135,8 +135,10 @@
  * rank to rank, and rank 0 holds both outputs; the other ranks' are empty.
  * Curvilinear grids, Upsampling and the SPECTRAL gradient (not distributed
  * yet, with a warning that says so) ask for the whole input on every rank and
- * render on piece 0 only; a stretched rectilinear grid, found so on the
- * pieces, is read again whole and rendered on rank 0.
+ * render on piece 0 only. A stretched rectilinear grid, found so on the
+ * pieces, is read again as pieces with 48 or more ghost layers and traced
+ * through its curvilinear pieces (decreasing axes and cell data: read again
+ * whole and rendered on rank 0, with a warning).
  *
  * @sa vtkImageSlab vtkResampleToImage
  */
