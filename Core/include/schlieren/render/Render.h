@@ -148,6 +148,11 @@ RenderOutputs renderThrough(const DistributedMedium<BodyMedium>& medium, const S
 // What the user is told of the gaps a mesh leaves in its lattice (solid
 // bodies, gas gaps); empty if none.
 std::string gapsWarning(const SolidClassification& gaps, SolidBodies rule);
+// The same through a rank's piece of a curvilinear grid (a stretched
+// rectilinear one), with one rank's warnings; kind: the grid's, for them.
+RenderOutputs renderThrough(const DistributedMedium<CurvilinearMedium>& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress, const std::string& kind);
 
 // The lattice a scattered input is reconstructed on: points spanning
 // `bounds` (metres), `spacing` apart or a little less (so that they end on
