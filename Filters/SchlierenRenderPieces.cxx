@@ -428,6 +428,21 @@ PieceRender TraceLatticeOnRanks(vtkAlgorithm* self, const schlieren::Scene& scen
 
 // ScatteredFit: per rank the samples it held and the lattice nodes it
 // fitted, the whole input's samples and nodes, and the route.
+// The film's ScatteredGather: each rank's samples and bytes sent (`sent`, 2
+// a rank) and the bytes of n rank 0 sent out (`latticeBytes`, 0 for none).
+void AddScatteredGather(vtkImageData* film, const std::vector<double>& sent, double latticeBytes) {
+  auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
+  gathered->SetName("ScatteredGather");
+  gathered->SetNumberOfComponents(3);
+  gathered->SetComponentName(0, "SamplesSent");
+  gathered->SetComponentName(1, "BytesSent");
+  gathered->SetComponentName(2, "LatticeBytesSent");
+  for (std::size_t r = 0; r + 1 < sent.size(); r += 2) {
+    gathered->InsertNextTuple3(sent[r], sent[r + 1], r == 0 ? latticeBytes : 0.0);
+  }
+  film->GetFieldData()->AddArray(gathered);
+}
+
 void AddScatteredFit(vtkImageData* film, const std::vector<double>& held, double samples,
                      double nodes, const std::string& route) {
   auto fit = vtkSmartPointer<vtkDoubleArray>::New();
@@ -474,16 +489,7 @@ bool RenderFittedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   render.Out.reconstructionSamples = fitted.WholeNodes;
   WriteOutputs(scene, render.Out.image, render.Out.layout, source.Grid, film, map);
   MarkReconstruction(film, render.Out);
-  auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
-  gathered->SetName("ScatteredGather");
-  gathered->SetNumberOfComponents(3);
-  gathered->SetComponentName(0, "SamplesSent");
-  gathered->SetComponentName(1, "BytesSent");
-  gathered->SetComponentName(2, "LatticeBytesSent");
-  for (std::size_t r = 0; r + 1 < sent.size(); r += 2) {
-    gathered->InsertNextTuple3(sent[r], sent[r + 1], 0.0);
-  }
-  film->GetFieldData()->AddArray(gathered);
+  AddScatteredGather(film, sent, 0.0);
   AddScatteredFit(film, fitted.Held, fitted.WholeSamples, fitted.WholeNodes, "pieces");
   AddStats(render.Stats, film);
   return true;
@@ -580,16 +586,7 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
   }
   WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
   MarkReconstruction(film, out);
-  auto gathered = vtkSmartPointer<vtkDoubleArray>::New();
-  gathered->SetName("ScatteredGather");
-  gathered->SetNumberOfComponents(3);
-  gathered->SetComponentName(0, "SamplesSent");
-  gathered->SetComponentName(1, "BytesSent");
-  gathered->SetComponentName(2, "LatticeBytesSent");
-  for (std::size_t r = 0; r + 1 < sent.size(); r += 2) {
-    gathered->InsertNextTuple3(sent[r], sent[r + 1], r == 0 ? latticeBytes : 0.0);
-  }
-  film->GetFieldData()->AddArray(gathered);
+  AddScatteredGather(film, sent, latticeBytes);
   const std::size_t ranks = sent.size() / 2;
   std::vector<double> held(2 * ranks, 0.0);
   held[0] = out.reconstructionLevels == 1 ? source.SpreadGrid().scatteredSamples : 0.0;

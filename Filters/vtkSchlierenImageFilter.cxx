@@ -579,11 +579,7 @@ int vtkSchlierenImageFilter::RequestData(vtkInformation* vtkNotUsed(request),
       schlierenvtk::RenderScattered(this, scene, inputObject, select, film, map);
       return;
     }
-    schlierenvtk::CheckGridType(input);
-    Arrays arrays;
-    this->SelectArrays(input, arrays);
-    schlierenvtk::Render(this, scene, input, arrays,
-                         arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS, film, map);
+    this->RenderGrid(scene, input, film, map);
   });
   if (!rendered) {
     return this->Refused();
@@ -720,6 +716,12 @@ void vtkSchlierenImageFilter::RenderWholeOnRankZero(const schlieren::Scene& scen
   if (pieces.Rank != 0) {
     return;
   }
+  this->RenderGrid(scene, input, film, map);
+}
+
+//------------------------------------------------------------------------------
+void vtkSchlierenImageFilter::RenderGrid(const schlieren::Scene& scene, vtkDataSet* input,
+                                         vtkImageData* film, vtkImageData* map) {
   schlierenvtk::CheckGridType(input);
   Arrays arrays;
   this->SelectArrays(input, arrays);

@@ -971,6 +971,10 @@ private:
   struct Arrays;
   // RequestData's array lookups: a problem naming the array, or nothing.
   void SelectArrays(vtkDataSet* input, Arrays& arrays); // throws
+  // One structured grid (image, rectilinear, curvilinear) on this process:
+  // its arrays selected and rendered. Throws on bad input.
+  void RenderGrid(const schlieren::Scene& scene, vtkDataSet* input, vtkImageData* film,
+                  vtkImageData* map);
   std::string SelectDensity(vtkDataSet* input, Arrays& arrays, int& association);
   std::string SelectPressureAndTemperature(vtkDataSet* input, Arrays& arrays, int& association);
 

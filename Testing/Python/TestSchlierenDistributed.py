@@ -67,6 +67,19 @@ def bump(x, y, z, centre, sigma, amplitude):
     return np.where(g > 1e-14 * abs(amplitude), g, 0.0)  # quiet far out: bricks to skip
 
 
+def write_pieces(writer, data, path):
+    """`data` written by the parallel XML `writer` as 4 pieces."""
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    writer.SetNumberOfPieces(4)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(3)
+    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
+    # of appended data in some files.
+    writer.SetDataModeToBinary()
+    writer.Write()
+
+
 def write_volume(path, dims, lens, cells, bad_corner=False):
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
@@ -87,17 +100,7 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
         carray = numpy_support.numpy_to_vtk(rc.ravel(), deep=True)
         carray.SetName("rho_c")
         image.GetCellData().AddArray(carray)
-    writer = vtkXMLPImageDataWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(image)
-    writer.SetNumberOfPieces(4)
-    writer.SetStartPiece(0)
-    writer.SetEndPiece(3)
-    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
-    # of appended data in some files.
-    writer.SetDataModeToBinary()
-    writer.Write()
-    del writer
+    write_pieces(vtkXMLPImageDataWriter(), image, path)
 
 
 def write_rectilinear(path, z, dims=RECT_DIMS):
@@ -116,15 +119,7 @@ def write_rectilinear(path, z, dims=RECT_DIMS):
     carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
     carray.SetName("rho_c")
     grid.GetCellData().AddArray(carray)
-    writer = vtkXMLPRectilinearGridWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(grid)
-    writer.SetNumberOfPieces(4)
-    writer.SetStartPiece(0)
-    writer.SetEndPiece(3)
-    writer.SetDataModeToBinary()
-    writer.Write()
-    del writer
+    write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
 CASES = {
