@@ -25,23 +25,17 @@ and its rise over the baseline of the same rank.
 """
 
 import os
-import re
-import subprocess
 import sys
 import time
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 
 if mode == "measure":
+    from rank_runs import launch_ranks
+
     def launch(ranks, what):
-        # Each rank's own /usr/bin/time, named by its rank.
-        wrapped = ('/usr/bin/time -f "rank ${OMPI_COMM_WORLD_RANK:-0} maxrss %M KB" '
-                   'pvbatch --force-offscreen-rendering "$0" "$@"')
-        out = subprocess.run(["mpiexec", "--oversubscribe", "-n", str(ranks), "sh", "-c", wrapped,
-                              os.path.abspath(__file__), plugin, work, "run"] + what,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
-        peaks = {int(r): int(kb) / 1024 for r, kb in re.findall(r"rank (\d+) maxrss (\d+) KB", out)}
-        return peaks, out
+        peaks, out = launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
+        return {r: mb for r, (mb, _) in peaks.items()}, out
 
     kind = [a for a in sys.argv[4:] if a == "rectilinear" or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:

@@ -13,22 +13,16 @@ CPU time and their rise over the baseline's.
 """
 
 import os
-import re
-import subprocess
 import sys
 import time
 
 plugin, mode = sys.argv[1], sys.argv[2]
 
 if mode == "measure":
+    from rank_runs import launch_ranks
+
     def launch(ranks, what):
-        wrapped = ('/usr/bin/time -f "rank ${OMPI_COMM_WORLD_RANK:-0} maxrss %M KB cpu %U %S" '
-                   'pvbatch --force-offscreen-rendering "$0" "$@"')
-        out = subprocess.run(["mpiexec", "--oversubscribe", "-n", str(ranks), "sh", "-c", wrapped,
-                              os.path.abspath(__file__), plugin, what],
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
-        found = re.findall(r"rank (\d+) maxrss (\d+) KB cpu ([\d.]+) ([\d.]+)", out)
-        return {int(r): (int(kb) / 1024, float(u) + float(s)) for r, kb, u, s in found}, out
+        return launch_ranks(ranks, os.path.abspath(__file__), [plugin, what])
 
     for ranks in [int(a) for a in sys.argv[3:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, "baseline")

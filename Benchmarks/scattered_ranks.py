@@ -20,23 +20,16 @@ says what a rank did).
 """
 
 import os
-import re
-import subprocess
 import sys
 import time
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 
 if mode == "measure":
+    from rank_runs import launch_ranks
+
     def launch(ranks, what):
-        wrapped = ('/usr/bin/time -f "rank ${OMPI_COMM_WORLD_RANK:-0} maxrss %M KB cpu %U %S" '
-                   'pvbatch --force-offscreen-rendering "$0" "$@"')
-        out = subprocess.run(["mpiexec", "--oversubscribe", "-n", str(ranks), "sh", "-c", wrapped,
-                              os.path.abspath(__file__), plugin, work, "run"] + what,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
-        found = re.findall(r"rank (\d+) maxrss (\d+) KB cpu ([\d.]+) ([\d.]+)", out)
-        peaks = {int(r): (int(kb) / 1024, float(u) + float(s)) for r, kb, u, s in found}
-        return peaks, out
+        return launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
 
     film = [a for a in sys.argv[4:] if a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
