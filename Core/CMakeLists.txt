@@ -42,6 +42,7 @@ add_library(schlieren_core
   src/scene/Scene.cpp
   src/sensor/Rasterizer.cpp
   src/sensor/Sensor.cpp
+  src/support/FixedFilm.cpp
   src/support/Memory.cpp
 )
 add_library(schlieren::core ALIAS schlieren_core)

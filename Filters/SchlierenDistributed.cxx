@@ -186,6 +186,13 @@ std::vector<double> ControllerExchange::allMax(const std::vector<double>& mine) 
   return out;
 }
 
+std::vector<double> ControllerExchange::allSum(const std::vector<double>& mine) {
+  std::vector<double> out(mine.size());
+  this->C->AllReduce(Data(mine), Data(out), static_cast<vtkIdType>(mine.size()),
+                     vtkCommunicator::SUM_OP);
+  return out;
+}
+
 std::vector<double> ControllerExchange::scatter(int root,
                                                 const std::vector<std::vector<double>>& parts,
                                                 std::size_t length) {

@@ -67,6 +67,7 @@ public:
   int size() const override;
   std::vector<double> allGather(const std::vector<double>& mine) override;
   std::vector<double> allMax(const std::vector<double>& mine) override;
+  std::vector<double> allSum(const std::vector<double>& mine) override;
   std::vector<double> scatter(int root, const std::vector<std::vector<double>>& parts,
                               std::size_t length) override;
   std::vector<double> allGatherV(const std::vector<double>& mine,

@@ -604,8 +604,9 @@ std::vector<double> GatherPieceStats(schlieren::PieceExchange& exchange,
                                      const schlieren::PieceTraceStats& st, double cells,
                                      double samples, double heldWhole, double buildBytes) {
   return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
-                             st.bytesSent, cells, double(st.depositedRows), double(st.gatheredRays),
-                             samples, heldWhole, samples > 0 ? buildBytes / samples : 0.0});
+                             st.bytesSent, cells, double(st.depositedBeams),
+                             double(st.gatheredRays), samples, heldWhole,
+                             samples > 0 ? buildBytes / samples : 0.0});
 }
 
 void AddGatheredStats(const std::vector<double>& stats, vtkImageData* film) {

@@ -252,7 +252,7 @@ for name, (volume, settings) in CASES.items():
         if rows.shape[0] != ranks:
             problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
         else:
-            line += "; rounds %d, handed over %d, bytes sent %d, cells per rank %s, rows %s" % (
+            line += "; rounds %d, handed over %d, bytes sent %d, cells per rank %s, beams %s" % (
                 rows[:, 0].max(), rows[:, 1].sum(), rows[:, 3].sum(),
                 "/".join(str(int(c)) for c in rows[:, 4]),
                 "/".join(str(int(r)) for r in rows[:, 5]))
@@ -267,11 +267,11 @@ for name, (volume, settings) in CASES.items():
                     name, rows[:, 6].max(), traced[0]))
             if name == "lens_z" and ranks >= 4 and rows[:, 0].max() < 3:
                 problems.append("lens_z: no ray changed owner twice on %d ranks" % ranks)
-            # Each rank deposits its own share of the film's rows, once.
-            height = settings.get("ImageResolution", [48, 40])[1]
-            if rows[:, 5].sum() != height or (ranks > 1 and (rows[:, 5] == height).any()):
-                problems.append("%s: deposited rows per rank %s for a film of %d rows" % (
-                    name, "/".join(str(int(r)) for r in rows[:, 5]), height))
+            # Each rank deposits the beams of its own strips of the lattice:
+            # every rank some, none all of them.
+            if rows[:, 5].min() <= 0 or (ranks > 1 and (rows[:, 5] >= rows[:, 5].sum()).any()):
+                problems.append("%s: beams deposited per rank %s" % (
+                    name, "/".join(str(int(r)) for r in rows[:, 5])))
             if (name == "empty_piece" or isinstance(volume, int)) and ranks >= 4 and (
                     rows[:, 4] > 0).all():
                 problems.append("empty_piece: every rank has cells on %d ranks" % ranks)

@@ -151,30 +151,25 @@ void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRa
   }
 }
 
-bool assembleRows(PieceExchange& ex, bool done, std::size_t width, std::size_t height,
-                  std::size_t bands, std::size_t bandRows,
-                  const std::vector<std::vector<double>*>& buffers, std::size_t& depositedRows) {
+bool assembleSums(PieceExchange& ex, bool done, const std::vector<FixedFilm*>& films,
+                  const std::vector<ExactSum*>& sums, const std::vector<std::size_t*>& counts) {
   // A rank stopped while depositing stops every rank here.
   if (ex.allMax({done ? 0.0 : 1.0})[0] > 0) return false;
-  const int ranks = ex.size();
-  auto rowsOf = [&](int r) {
-    const auto b = rankBands(r, ranks, bands);
-    return std::pair<std::size_t, std::size_t>{std::min(height, b.first * bandRows),
-                                               std::min(height, b.second * bandRows)};
-  };
-  const auto mine = rowsOf(ex.rank());
-  depositedRows += mine.second - mine.first;
-  std::vector<std::size_t> lengths(static_cast<std::size_t>(ranks));
-  for (int r = 0; r < ranks; ++r) {
-    const auto rows = rowsOf(r);
-    lengths[std::size_t(r)] = (rows.second - rows.first) * width;
+  for (FixedFilm* film : films)
+    film->setFromLimbs(ex.allSum(film->limbs()));
+  // The sums' digits and the counts in one exchange: integers, exact as doubles.
+  std::vector<double> mine;
+  for (const ExactSum* s : sums) {
+    const auto parts = s->parts();
+    mine.insert(mine.end(), parts.begin(), parts.end());
   }
-  for (std::vector<double>* fb : buffers) {
-    if (fb->size() != width * height) continue; // none deposited (the same on every rank)
-    const std::vector<double> own(fb->begin() + std::ptrdiff_t(mine.first * width),
-                                  fb->begin() + std::ptrdiff_t(mine.second * width));
-    *fb = ex.allGatherV(own, lengths); // the shares run in rank order: the whole film
-  }
+  for (const std::size_t* c : counts)
+    mine.push_back(double(*c));
+  const std::vector<double> all = ex.allSum(mine);
+  for (std::size_t k = 0; k < sums.size(); ++k)
+    *sums[k] = ExactSum::fromParts(all.data() + k * ExactSum::kParts);
+  for (std::size_t k = 0; k < counts.size(); ++k)
+    *counts[k] = std::size_t(all[sums.size() * ExactSum::kParts + k]);
   return true;
 }
 

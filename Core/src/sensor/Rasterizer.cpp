@@ -77,11 +77,22 @@ PixelExtent pixelExtent(const PixelGrid& g, const Point2& a, const Point2& b, co
   return {(umin - g.u0) / g.du, (umax - g.u0) / g.du, (vmin - g.v0) / g.dv, (vmax - g.v0) / g.dv};
 }
 
-// Calls f(cell, pixel) for the part `cell` of triangle abc inside each pixel's
-// sensitive square, pixel rows [rowBegin, rowEnd), `pixel` its framebuffer value.
-template <class F>
+// Where deposits go: plain doubles, or a fixed-point film.
+struct DoubleSink {
+  double* fb;
+  void add(std::size_t k, double x) const { fb[k] += x; }
+};
+struct FixedSink {
+  FixedFilm* fb;
+  void add(std::size_t k, double x) const { fb->add(k, x); }
+};
+
+// Calls f(cell) for the part `cell` of triangle abc inside each pixel's
+// sensitive square, pixel rows [rowBegin, rowEnd), and adds what it returns
+// to the pixel.
+template <class F, class Sink>
 void forEachCell(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
-                 int rowBegin, int rowEnd, const F& f, double* fb) {
+                 int rowBegin, int rowEnd, const F& f, const Sink& fb) {
   const PixelExtent e = pixelExtent(g, a, b, c);
   if (e.offFilm(g)) return;
   const double lo = 0.5 * (1.0 - std::sqrt(g.fillFactor)), hi = 1.0 - lo;
@@ -94,12 +105,12 @@ void forEachCell(const PixelGrid& g, const Point2& a, const Point2& b, const Poi
     clip(tri, 1, g.v0 + (j + lo) * g.dv, true, t);
     clip(t, 1, g.v0 + (j + hi) * g.dv, false, row);
     if (row.n == 0) continue;
-    double* line = fb + std::size_t(j) * std::size_t(g.width);
+    const std::size_t line = std::size_t(j) * std::size_t(g.width);
     for (int i = i0; i <= i1; ++i) {
       Poly x, cell;
       clip(row, 0, g.u0 + (i + lo) * g.du, true, x);
       clip(x, 0, g.u0 + (i + hi) * g.du, false, cell);
-      if (cell.n) f(cell, line[i]);
+      if (cell.n) fb.add(line + std::size_t(i), f(cell));
     }
   }
 }
@@ -163,8 +174,11 @@ double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0,
   return polyArea(p);
 }
 
-void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
-                double* fb, int rowBegin, int rowEnd, double degenerateArea) {
+namespace {
+
+template <class Sink>
+void boxInto(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
+             const Sink& fb, int rowBegin, int rowEnd, double degenerateArea) {
   const double area = std::fabs(signedArea(a, b, c));
   const PixelExtent e = pixelExtent(g, a, b, c);
   if (e.offFilm(g)) return;
@@ -179,7 +193,7 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
         g.fillFactor == 1.0 || (xu - fi >= lo && xu - fi <= hi && xv - fj >= lo && xv - fj <= hi);
     if (sensed && fi >= 0 && fj >= 0 && fi < g.width && fj < g.height && fj >= rowBegin &&
         fj < rowEnd)
-      fb[std::size_t(fj) * std::size_t(g.width) + std::size_t(fi)] += power;
+      fb.add(std::size_t(fj) * std::size_t(g.width) + std::size_t(fi), power);
     return;
   }
   // Entirely inside one pixel (fully on the film) that senses all of it: no
@@ -187,18 +201,18 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
   if (g.fillFactor == 1.0 && e.fi0 >= 0 && e.fj0 >= 0 && e.fi1 < g.width && e.fj1 < g.height &&
       int(e.fi0) == int(e.fi1) && int(e.fj0) == int(e.fj1)) {
     if (int(e.fj0) >= rowBegin && int(e.fj0) < rowEnd)
-      fb[std::size_t(e.fj0) * std::size_t(g.width) + std::size_t(e.fi0)] += power;
+      fb.add(std::size_t(e.fj0) * std::size_t(g.width) + std::size_t(e.fi0), power);
     return;
   }
   const double scale = power / area;
   forEachCell(
-      g, a, b, c, rowBegin, rowEnd,
-      [&](const Poly& cell, double& pixel) { pixel += scale * polyArea(cell); }, fb);
+      g, a, b, c, rowBegin, rowEnd, [&](const Poly& cell) { return scale * polyArea(cell); }, fb);
 }
 
-void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
-                   double amplitude, const std::array<double, 3>& phase, double* fb, int rowBegin,
-                   int rowEnd, double degenerateArea) {
+template <class Sink>
+void cosineInto(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                double amplitude, const std::array<double, 3>& phase, const Sink& fb, int rowBegin,
+                int rowEnd, double degenerateArea) {
   const double twice = 2.0 * signedArea(a, b, c);
   if (!(std::fabs(twice) > 2.0 * degenerateArea)) return; // a point carries no area to integrate
   // The phase's gradient k from its vertex values: phase(x) = phase[0] + k . (x - a).
@@ -207,10 +221,29 @@ void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const P
   const double ku = (db * fv - dc * ev) / twice, kv = (dc * eu - db * fu) / twice;
   forEachCell(
       g, a, b, c, rowBegin, rowEnd,
-      [&](const Poly& cell, double& pixel) {
-        pixel += amplitude * cosineIntegral(cell, a, phase[0], ku, kv);
-      },
-      fb);
+      [&](const Poly& cell) { return amplitude * cosineIntegral(cell, a, phase[0], ku, kv); }, fb);
+}
+
+} // namespace
+
+void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
+                double* fb, int rowBegin, int rowEnd, double degenerateArea) {
+  boxInto(g, a, b, c, power, DoubleSink{fb}, rowBegin, rowEnd, degenerateArea);
+}
+void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
+                FixedFilm& fb, int rowBegin, int rowEnd, double degenerateArea) {
+  boxInto(g, a, b, c, power, FixedSink{&fb}, rowBegin, rowEnd, degenerateArea);
+}
+
+void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   double amplitude, const std::array<double, 3>& phase, double* fb, int rowBegin,
+                   int rowEnd, double degenerateArea) {
+  cosineInto(g, a, b, c, amplitude, phase, DoubleSink{fb}, rowBegin, rowEnd, degenerateArea);
+}
+void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   double amplitude, const std::array<double, 3>& phase, FixedFilm& fb,
+                   int rowBegin, int rowEnd, double degenerateArea) {
+  cosineInto(g, a, b, c, amplitude, phase, FixedSink{&fb}, rowBegin, rowEnd, degenerateArea);
 }
 
 namespace {
@@ -248,9 +281,11 @@ double latticeMean(const Point2& a, const Point2& b, const Point2& c, const Cell
   return sum / area;
 }
 
-void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
-                   const Point2& A, const Point2& B, const Point2& C, const CellField& field,
-                   double* fb, int rowBegin, int rowEnd) {
+namespace {
+template <class Sink>
+void mappedInto(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                const Point2& A, const Point2& B, const Point2& C, const CellField& field,
+                const Sink& fb, int rowBegin, int rowEnd) {
   const double twice = 2.0 * signedArea(a, b, c);
   if (twice == 0.0) return; // no area on the film
   // Barycentric weights of p in abc, then the same weights of A, B, C.
@@ -262,7 +297,7 @@ void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const P
   };
   forEachCell(
       g, a, b, c, rowBegin, rowEnd,
-      [&](const Poly& cell, double& pixel) {
+      [&](const Poly& cell) {
         // The cell's image, fanned into triangles from its first vertex.
         const Point2 p0 = map(cell.p[0]);
         double sum = 0;
@@ -273,13 +308,14 @@ void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const P
           sum += w * latticeMean(p0, prev, next, field);
           prev = next;
         }
-        pixel += sum;
+        return sum;
       },
       fb);
 }
 
-void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
-                    double power, double* fb, int rowBegin, int rowEnd) {
+template <class Sink>
+void impulseInto(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                 double power, const Sink& fb, int rowBegin, int rowEnd) {
   const double s = signedArea(a, b, c);
   if (s == 0.0) return;
   const double value = power / std::fabs(s) * g.du * g.dv * g.fillFactor;
@@ -297,8 +333,29 @@ void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const 
       const double w0 = sign * signedArea(b, c, p), w1 = sign * signedArea(c, a, p),
                    w2 = sign * signedArea(a, b, p);
       if (w0 >= 0 && w1 >= 0 && w2 >= 0 && (w0 > 0 || w1 > 0 || w2 > 0))
-        fb[std::size_t(j) * std::size_t(g.width) + std::size_t(i)] += value;
+        fb.add(std::size_t(j) * std::size_t(g.width) + std::size_t(i), value);
     }
+}
+} // namespace
+
+void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   const Point2& A, const Point2& B, const Point2& C, const CellField& field,
+                   double* fb, int rowBegin, int rowEnd) {
+  mappedInto(g, a, b, c, A, B, C, field, DoubleSink{fb}, rowBegin, rowEnd);
+}
+void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   const Point2& A, const Point2& B, const Point2& C, const CellField& field,
+                   FixedFilm& fb, int rowBegin, int rowEnd) {
+  mappedInto(g, a, b, c, A, B, C, field, FixedSink{&fb}, rowBegin, rowEnd);
+}
+
+void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                    double power, double* fb, int rowBegin, int rowEnd) {
+  impulseInto(g, a, b, c, power, DoubleSink{fb}, rowBegin, rowEnd);
+}
+void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                    double power, FixedFilm& fb, int rowBegin, int rowEnd) {
+  impulseInto(g, a, b, c, power, FixedSink{&fb}, rowBegin, rowEnd);
 }
 
 } // namespace schlieren

@@ -4,6 +4,7 @@
 // source-plane map. RenderSkeleton.h puts them in order; the modes choose.
 #include "schlieren/imager/SourceMap.h"
 #include "schlieren/support/Error.h"
+#include "schlieren/support/FixedFilm.h"
 #include "schlieren/support/Memory.h"
 #include "schlieren/support/Summation.h"
 
@@ -134,32 +135,52 @@ std::array<double, 4> launchRegion(const M& medium, const ShadowgraphConfig& cfg
   return launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);
 }
 
-// Everything a render holds fixed across its passes.
 // The film is deposited in bands of this many pixel rows.
 inline constexpr int kFilmBand = 8;
 
-// The film's row bands a process deposits: all of them; a distributed
-// medium's rank its share (PieceTrace.h), which assembleFilm brings together.
-template <class M> std::pair<std::size_t, std::size_t> filmBands(const M&, std::size_t bands) {
-  return {0, bands};
+// The strips of the beam lattice (between its rows j and j + 1) whose beams
+// a process deposits: all of them; a distributed medium's rank its share
+// (PieceTrace.h). assembleFilm then sums the films, budgets and counts of
+// the ranks, exactly, so that the image is the same on any number of them.
+template <class M> std::pair<std::size_t, std::size_t> beamStrips(const M&, std::size_t strips) {
+  return {0, strips};
 }
 template <class M>
-bool assembleFilm(const M&, bool done, std::size_t, std::size_t, std::size_t, std::size_t,
-                  const std::vector<std::vector<double>*>&) {
+bool assembleFilm(const M&, bool done, const std::vector<FixedFilm*>&,
+                  const std::vector<ExactSum*>&, const std::vector<std::size_t*>&, std::size_t) {
   return done;
 }
 
+// Everything a render holds fixed across its passes.
 struct RenderPlan {
   ViewFrame frame;
   PixelGrid pixels;
-  std::size_t bands = 0, bandBegin = 0, bandEnd = 0; // film row bands; those deposited here
-  std::array<double, 4> window;                      // film rectangle (u0, v0, u1, v1)
-  std::array<double, 4> launched;                    // the beams' rectangle on the source plane
+  std::size_t bands = 0;          // film row bands
+  std::array<double, 4> window;   // film rectangle (u0, v0, u1, v1)
+  std::array<double, 4> launched; // the beams' rectangle on the source plane
   BeamMesh mesh;
   std::vector<double> beamArea; // A_src per beam
   double ambient = 1.0;
   TraceSettings trace;    // the config's, with the render's per-ray step limit
   bool cancelled = false; // the mesh was stopped part-laid: nothing to render
+  // The source-plane rows (v) between which this process owns the beams
+  // (beamStrips): a beam is owned where its centroid lies, which is inside
+  // the lattice strip its first beam laid, however far it was bisected.
+  double ownedLo = -HUGE_VAL, ownedHi = HUGE_VAL;
+
+  bool ownsBeam(std::size_t t) const {
+    const auto& q = mesh.triangles[t];
+    const double c = (mesh.v[q[0]] + mesh.v[q[1]] + mesh.v[q[2]]) / 3.0;
+    return c >= ownedLo && c < ownedHi;
+  }
+
+  // A film of the plan's pixels whose bound is the launched power (a pixel
+  // cannot receive more light than the source sends, nor a mode's sums more
+  // than a few times it).
+  FixedFilm film() const {
+    const double launchedPower = (launched[2] - launched[0]) * (launched[3] - launched[1]);
+    return FixedFilm(std::size_t(pixels.width) * std::size_t(pixels.height), 4 * launchedPower);
+  }
 };
 
 // `directions`: how often the beam mesh is traced (the sampled source's count).
@@ -178,7 +199,6 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   pg.width = cfg.width;
   pg.height = cfg.height;
   plan.bands = std::size_t((cfg.height + kFilmBand - 1) / kFilmBand);
-  std::tie(plan.bandBegin, plan.bandEnd) = filmBands(medium, plan.bands);
   pg.u0 = plan.window[0];
   pg.v0 = plan.window[1];
   pg.du = layout.spacing[0];
@@ -193,6 +213,10 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   plan.cancelled = !layBeamMesh(l[0], l[1], l[2], l[3],
                                 std::min(pg.du, pg.dv) / cfg.beamSubdivision, progress, plan.mesh);
   if (plan.cancelled) return plan;
+  const BeamLattice& lattice = plan.mesh.lattice;
+  const auto strips = beamStrips(medium, lattice.rows - 1);
+  if (strips.first > 0) plan.ownedLo = plan.mesh.v[lattice.rowStart(strips.first)];
+  if (strips.second < lattice.rows - 1) plan.ownedHi = plan.mesh.v[lattice.rowStart(strips.second)];
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
     plan.beamArea[t] = plan.mesh.area(t);
@@ -245,8 +269,9 @@ inline double ambientPath(const RenderPlan& plan) {
   return plan.ambient * std::fabs(plan.frame.exitPlane - plan.frame.startPlane);
 }
 
+// Summed exactly: the same for any order of the beams, or split of them.
 struct Budget {
-  CompensatedSum source, sensed, outside, blocked, lost, failed;
+  ExactSum source, sensed, outside, blocked, lost, failed;
 };
 
 // Traces the beam mesh's vertices from `first` on, all launched along `dir`,
@@ -389,8 +414,8 @@ struct PassProgress {
 // Each beam's power on the film, power[t], and the budget of what is not: beam
 // t carries weight(t) x passWeight x A_src of light; the rest of its share of
 // the pass is blocked. Beams with a vertex blocked, lost or failed are excluded
-// whole. In beam order on the calling thread (the budget's sums depend on the
-// order), with a cancel check every 2^16 beams; false if cancelled.
+// whole, and the beams this process does not own (RenderPlan::ownsBeam) left
+// to their owner. With a cancel check every 2^16 beams; false if cancelled.
 template <class Weight>
 bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeight,
                 const Weight& weight, std::vector<double>& power, Budget& budget,
@@ -407,6 +432,7 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
   for (std::size_t t = 0; t < nt; ++t) {
     if (progress && t % kCheck == 0 && t > 0 && !progress->report(double(t) / double(nt)))
       return false;
+    if (!plan.ownsBeam(t)) continue;
     const auto& q = mesh.triangles[t];
     const double p = plan.beamArea[t] * passWeight; // I_src = 1
     budget.source.add(p);
@@ -449,9 +475,9 @@ bool beamPowers(const RenderPlan& plan, const VertexResult& vr, double passWeigh
   return true;
 }
 
-// Rasterises the beams of non-zero power into fb in bands of pixel rows: each
-// band adds its beams in beam order, so every pixel sums the same terms in the
-// same order for any thread count. Cancellable per band; false if cancelled.
+// Rasterises the beams of non-zero power into fb in bands of pixel rows, the
+// bands in parallel (a FixedFilm's sums do not depend on their order).
+// Cancellable per band; false if cancelled.
 // `deposit(t, a, b, c, rowBegin, rowEnd)` adds beam t's share to the band's rows.
 template <class Deposit>
 bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
@@ -459,9 +485,8 @@ bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const V
                    const Deposit& deposit) {
   const BeamMesh& mesh = plan.mesh;
   const PixelGrid pg = centredPixels(plan);
-  // This process's bands [first, last) of the film's (plan.bandBegin, bandEnd).
-  const double first = double(plan.bandBegin), last = double(plan.bandEnd);
-  std::vector<std::vector<std::uint32_t>> binned(plan.bandEnd - plan.bandBegin);
+  const double last = double(plan.bands);
+  std::vector<std::vector<std::uint32_t>> binned(plan.bands);
   for (std::size_t t = 0; t < power.size(); ++t) {
     if (!(power[t] > 0)) continue;
     const auto& q = mesh.triangles[t];
@@ -469,36 +494,35 @@ bool rasteriseWith(const ShadowgraphConfig& cfg, const RenderPlan& plan, const V
     const double vmax = std::max({vr.film[q[0]].v, vr.film[q[1]].v, vr.film[q[2]].v});
     const double b0 = std::floor((vmin - pg.v0) / pg.dv / kFilmBand);
     const double b1 = std::floor((vmax - pg.v0) / pg.dv / kFilmBand);
-    if (b1 < first || b0 >= last) continue;
-    for (std::size_t b = std::size_t(std::max(first, b0)); b <= std::size_t(std::min(last - 1, b1));
+    if (b1 < 0 || b0 >= last) continue;
+    for (std::size_t b = std::size_t(std::max(0.0, b0)); b <= std::size_t(std::min(last - 1, b1));
          ++b)
-      binned[b - plan.bandBegin].push_back(std::uint32_t(t));
+      binned[b].push_back(std::uint32_t(t));
   }
   auto rasterBands = [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
       const int r0 = int(b) * kFilmBand, r1 = std::min(cfg.height, r0 + kFilmBand);
-      for (std::uint32_t t : binned[b - plan.bandBegin]) {
+      for (std::uint32_t t : binned[b]) {
         const auto& q = mesh.triangles[t];
         deposit(t, vr.film[q[0]], vr.film[q[1]], vr.film[q[2]], r0, r1);
       }
     }
   };
-  return parallelFor({plan.bandBegin, plan.bandEnd}, cfg.execution, rasterBands, progress);
+  return parallelFor({0, plan.bands}, cfg.execution, rasterBands, progress);
 }
 
 // Each beam's power, spread evenly over its triangle on the film.
 inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
-                      const std::vector<double>& power, std::vector<double>& fb,
-                      ProgressObserver* progress) {
+                      const std::vector<double>& power, FixedFilm& fb, ProgressObserver* progress) {
   const PixelGrid pg = centredPixels(plan);
   const double degenerate = 1e-14 * pg.du * pg.dv;
   return rasteriseWith(
       cfg, plan, vr, power, progress,
       [&](std::uint32_t t, const Point2& a, const Point2& b, const Point2& c, int r0, int r1) {
         if (cfg.sampling == Sampling::Box)
-          depositBox(pg, a, b, c, power[t], fb.data(), r0, r1, degenerate);
+          depositBox(pg, a, b, c, power[t], fb, r0, r1, degenerate);
         else
-          depositImpulse(pg, a, b, c, power[t], fb.data(), r0, r1);
+          depositImpulse(pg, a, b, c, power[t], fb, r0, r1);
       });
 }
 
@@ -506,7 +530,7 @@ inline bool rasterise(const ShadowgraphConfig& cfg, const RenderPlan& plan, cons
 // `keep`, if given, receives each beam's power.
 template <class Weight>
 bool depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const VertexResult& vr,
-                 double passWeight, const Weight& weight, std::vector<double>& fb, Budget& budget,
+                 double passWeight, const Weight& weight, FixedFilm& fb, Budget& budget,
                  std::size_t& folded, ProgressObserver* progress,
                  std::vector<double>* keep = nullptr) {
   ProgressSpan powers(progress, 0.0, 0.5), raster(progress, 0.5, 1.0);
@@ -517,7 +541,7 @@ bool depositPass(const ShadowgraphConfig& cfg, const RenderPlan& plan, const Ver
 }
 
 // Colour framebuffers: red, green and blue power, each width x height.
-using ColourBuffers = std::array<std::vector<double>, 3>;
+using ColourBuffers = std::array<FixedFilm, 3>;
 
 // Adds each beam's power times its colour(t) (RGB, 0 .. 1) to the colour
 // framebuffers, rasterised as the irradiance is.
@@ -529,7 +553,7 @@ bool depositColour(const ShadowgraphConfig& cfg, const RenderPlan& plan, const V
     if (power[t] > 0) rgb[t] = colour(t);
   std::vector<double> channel(power.size());
   for (std::size_t c = 0; c < 3; ++c) {
-    if (fb[c].empty()) fb[c].assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+    if (fb[c].empty()) fb[c] = plan.film();
     for (std::size_t t = 0; t < power.size(); ++t)
       channel[t] = power[t] > 0 ? power[t] * rgb[t][c] : 0.0;
     if (!rasterise(cfg, plan, vr, channel, fb[c], nullptr)) return false;
@@ -545,13 +569,13 @@ inline std::vector<double> colourImage(const RenderPlan& plan, const ColourBuffe
   std::vector<double> rgb(3 * n);
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t c = 0; c < 3; ++c)
-      rgb[3 * k + c] = fb[c][k] / pixelArea;
+      rgb[3 * k + c] = fb[c].value(k) / pixelArea;
   return rgb;
 }
 
 // Image geometry, irradiance and budget from the accumulated framebuffer.
-inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan,
-                        const std::vector<double>& fb, Budget& budget, ShadowgraphImage& img) {
+inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan, const FixedFilm& fb,
+                        Budget& budget, ShadowgraphImage& img) {
   const PixelGrid& pg = plan.pixels;
   img.width = cfg.width;
   img.height = cfg.height;
@@ -565,8 +589,9 @@ inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan,
   const double pixelArea = pg.du * pg.dv * pg.fillFactor; // the sensitive area
   img.irradiance.resize(fb.size());
   for (std::size_t k = 0; k < fb.size(); ++k) {
-    budget.sensed.add(fb[k]);
-    img.irradiance[k] = fb[k] / pixelArea;
+    const double sensed = fb.value(k);
+    budget.sensed.add(sensed);
+    img.irradiance[k] = sensed / pixelArea;
   }
   img.power = {budget.source.value(),  budget.sensed.value(), budget.outside.value(),
                budget.blocked.value(), budget.failed.value(), budget.lost.value()};
@@ -637,7 +662,7 @@ inline bool mapFromVertices(const ShadowgraphConfig& cfg) {
 // when it has them, else traced).
 template <class M>
 void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
-            const std::vector<double>& fb, Budget& budget, bool done, ProgressObserver* progress,
+            const FixedFilm& fb, Budget& budget, bool done, ProgressObserver* progress,
             ShadowgraphImage& img, const VertexResult* vr = nullptr) {
   finishImage(cfg, plan, fb, budget, img);
   const bool traced = cfg.sourceMap && !(vr && vr->withMap);

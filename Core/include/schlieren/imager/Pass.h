@@ -10,8 +10,8 @@ namespace detail {
 
 // The film's sums over all passes.
 struct Film {
-  std::vector<double> power; // per pixel, u fastest
-  ColourBuffers colour;      // the colour wheel's, when it deposits
+  FixedFilm power;      // per pixel, u fastest
+  ColourBuffers colour; // the colour wheel's, when it deposits
   Budget budget;
 };
 

@@ -22,7 +22,7 @@
 //     Vec3 tilted(const RenderPlan& plan, const Point2& tilt) const;
 //     // Optional: framebuffers of the film's size it deposits into beside
 //     // the film's own (brought together over ranks before finish).
-//     void framebuffers(std::vector<std::vector<double>*>& out);
+//     void framebuffers(std::vector<FixedFilm*>& out);
 //   };
 //
 // A mode of one pass along the view takes directions, prepare, passes and
@@ -37,22 +37,26 @@ namespace detail {
 template <class Mode, class = void> struct HasFramebuffers : std::false_type {};
 template <class Mode>
 struct HasFramebuffers<Mode, std::void_t<decltype(std::declval<Mode&>().framebuffers(
-                                 std::declval<std::vector<std::vector<double>*>&>()))>>
-    : std::true_type {};
+                                 std::declval<std::vector<FixedFilm*>&>()))>> : std::true_type {};
 
-// Collective over a distributed medium's ranks: each deposited its share of
-// the film's rows (RenderPlan::bandBegin .. bandEnd); every rank then holds
-// every row of the film's sums and of the mode's own framebuffers. False on
-// every rank if any was cancelled.
+// Collective over a distributed medium's ranks: each deposited the beams it
+// owns (RenderPlan::ownsBeam); every rank then holds the sums of every
+// rank's film, mode framebuffers, budget and folded beams. False on every
+// rank if any was cancelled.
 template <class M, class Mode>
-bool assembleFilms(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
-                   Film& film, Mode& mode, bool done) {
-  std::vector<std::vector<double>*> buffers{&film.power};
+bool assembleFilms(const M& medium, const RenderPlan& plan, Film& film, Mode& mode,
+                   ShadowgraphImage& img, bool done) {
+  std::vector<FixedFilm*> buffers{&film.power};
   for (auto& c : film.colour)
     if (!c.empty()) buffers.push_back(&c);
   if constexpr (HasFramebuffers<Mode>::value) mode.framebuffers(buffers);
-  return assembleFilm(medium, done, std::size_t(cfg.width), std::size_t(cfg.height), plan.bands,
-                      std::size_t(kFilmBand), buffers);
+  Budget& b = film.budget;
+  std::size_t owned = 0;
+  for (std::size_t t = 0; t < plan.mesh.triangles.size(); ++t)
+    owned += plan.ownsBeam(t) ? 1 : 0;
+  return assembleFilm(medium, done, buffers,
+                      {&b.source, &b.sensed, &b.outside, &b.blocked, &b.lost, &b.failed},
+                      {&img.foldedBeams}, owned);
 }
 
 // A render that runs out of memory despite the estimate (other programs took
@@ -89,7 +93,7 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
   const double rayBudget = adaptive ? refinementRayBudget(cfg, plan, box, mode.directions()) : 0.0;
   const BeamMesh initialMesh = adaptive && passes > 1 && !perturbs(mode) ? plan.mesh : BeamMesh{};
   Film film;
-  film.power.assign(std::size_t(cfg.width) * std::size_t(cfg.height), 0.0);
+  film.power = plan.film();
   RefinementTally tally;
   VertexResult vr;
   vr.withMap = Mode::kMapFromVertices && mapFromVertices(cfg);
@@ -108,7 +112,7 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
       done = pass.trace() && mode.deposit(pass);
     }
   }
-  done = assembleFilms(medium, cfg, plan, film, mode, done);
+  done = assembleFilms(medium, plan, film, mode, img, done);
   FinishInputs end{cfg, plan, film, vr, done, progress};
   mode.finish(medium, end, img);
   img.tracedRays = tally.tracedRays;

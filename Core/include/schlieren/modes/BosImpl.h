@@ -23,7 +23,7 @@ struct Bos : detail::OnePass {
   explicit Bos(const BosSetup& s) : setup(s) {}
   ShadowgraphConfig forward; // the configuration as asked, along the light
   Box box;
-  std::vector<double> reference; // per pixel: the background without the medium
+  FixedFilm reference; // per pixel: the background without the medium
 
   // Against the light, from the camera's side, "focused" on the background.
   ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box& bounds) {
@@ -53,14 +53,18 @@ struct Bos : detail::OnePass {
     camera.film.resize(plan.mesh.vertexCount());
     for (std::size_t i = 0; i < plan.mesh.vertexCount(); ++i)
       camera.film[i] = {plan.mesh.u[i] - centre.u, plan.mesh.v[i] - centre.v};
-    reference.assign(pass.film.power.size(), 0.0);
+    reference = plan.film();
     const std::array<double, 4> w{plan.window[0] - centre.u, plan.window[1] - centre.v,
                                   plan.window[2] - centre.u, plan.window[3] - centre.v};
     const CellField lat =
         detail::patternLattice(setup.pattern, w, std::min(plan.pixels.du, plan.pixels.dv));
     // Beams with a failed vertex record nothing; the rest one each (rasterise's key).
     std::vector<double> ok(plan.mesh.triangles.size(), 1.0);
-    for (std::size_t t = 0; t < ok.size(); ++t) { // in beam order: the sums are deterministic
+    for (std::size_t t = 0; t < ok.size(); ++t) {
+      if (!plan.ownsBeam(t)) { // its owner's to record
+        ok[t] = 0.0;
+        continue;
+      }
       const auto& q = plan.mesh.triangles[t];
       const double A = plan.beamArea[t];
       budget.source.add(A);
@@ -75,19 +79,19 @@ struct Bos : detail::OnePass {
       budget.outside.add(A - on);
     }
     const PixelGrid pg = detail::centredPixels(plan);
-    auto seen = [&](const detail::VertexResult& through, std::vector<double>& out) {
+    auto seen = [&](const detail::VertexResult& through, FixedFilm& out) {
       return detail::rasteriseWith(
           pass.config, plan, camera, ok, nullptr,
           [&](std::uint32_t t, const Point2& a, const Point2& b, const Point2& c, int r0, int r1) {
             const auto& q = plan.mesh.triangles[t];
             depositMapped(pg, a, b, c, through.film[q[0]], through.film[q[1]], through.film[q[2]],
-                          lat, out.data(), r0, r1);
+                          lat, out, r0, r1);
           });
     };
     return seen(landed, pass.film.power) && seen(camera, reference);
   }
 
-  void framebuffers(std::vector<std::vector<double>*>& out) { out.push_back(&reference); }
+  void framebuffers(std::vector<FixedFilm*>& out) { out.push_back(&reference); }
 
   // Outputs and the source map along the light, as the shadowgraph's.
   template <class M>
@@ -111,10 +115,10 @@ struct Bos : detail::OnePass {
     img.vertices = plan.mesh.vertexCount();
     img.beams = plan.mesh.triangles.size();
     const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;
-    reference.resize(img.irradiance.size(), 0.0);
-    img.referenceIrradiance.resize(reference.size());
-    for (std::size_t k = 0; k < reference.size(); ++k)
-      img.referenceIrradiance[k] = reference[k] / pixelArea;
+    img.referenceIrradiance.assign(img.irradiance.size(), 0.0);
+    if (!reference.empty()) // not cancelled before
+      for (std::size_t k = 0; k < reference.size(); ++k)
+        img.referenceIrradiance[k] = reference.value(k) / pixelArea;
   }
 };
 

@@ -18,7 +18,7 @@ namespace detail {
 inline bool depositFringes(const ShadowgraphConfig& cfg, const RenderPlan& plan,
                            const VertexResult& vr, const std::vector<double>& power,
                            const std::vector<double>& opd, const InterferometerSetup& setup,
-                           std::vector<double>& fb, ProgressObserver* progress) {
+                           FixedFilm& fb, ProgressObserver* progress) {
   const PixelGrid pg = centredPixels(plan);
   const double degenerate = 1e-14 * pg.du * pg.dv;
   const double k = 2.0 * kPi / setup.wavelength;
@@ -32,8 +32,8 @@ inline bool depositFringes(const ShadowgraphConfig& cfg, const RenderPlan& plan,
         const double area = std::fabs(signedArea(a, b, c));
         if (!(area > degenerate)) return;
         const double amplitude = 0.5 * std::sqrt(power[t] / area);
-        depositCosine(pg, a, b, c, amplitude, {phase(q[0]), phase(q[1]), phase(q[2])}, fb.data(),
-                      r0, r1, degenerate);
+        depositCosine(pg, a, b, c, amplitude, {phase(q[0]), phase(q[1]), phase(q[2])}, fb, r0, r1,
+                      degenerate);
       });
 }
 
@@ -82,10 +82,10 @@ struct Interferometry : detail::OnePass {
   static constexpr bool kMapFromVertices = true;
   const InterferometerSetup& setup;
   explicit Interferometry(const InterferometerSetup& s) : setup(s) {}
-  std::vector<double> opd;     // per vertex, m
-  std::vector<double> fringes; // per pixel: the fringe terms' power
-  std::size_t aliased = 0;     // beams whose fringes the pixels alias
-  double mostWaves = 0;        // the largest path change across a pixel, waves
+  std::vector<double> opd; // per vertex, m
+  FixedFilm fringes;       // per pixel: the fringe terms' power
+  std::size_t aliased = 0; // beams whose fringes the pixels alias
+  double mostWaves = 0;    // the largest path change across a pixel, waves
 
   ShadowgraphConfig configure(const ShadowgraphConfig& config, const Box&) const {
     setup.validate();
@@ -105,7 +105,7 @@ struct Interferometry : detail::OnePass {
   }
   template <class P> bool deposit(P& pass) {
     std::vector<double> power;
-    fringes.assign(pass.film.power.size(), 0.0);
+    fringes = pass.plan.film();
     if (!pass.deposit([](std::size_t) { return 1.0; }, &power) ||
         !detail::depositFringes(pass.config, pass.plan, pass.vertices, power, opd, setup, fringes,
                                 nullptr))
@@ -113,7 +113,7 @@ struct Interferometry : detail::OnePass {
     aliased = detail::aliasedFringes(pass.plan, pass.vertices, opd, setup, mostWaves);
     return true;
   }
-  void framebuffers(std::vector<std::vector<double>*>& out) {
+  void framebuffers(std::vector<FixedFilm*>& out) {
     if (!fringes.empty()) out.push_back(&fringes);
   }
   template <class M>
@@ -121,9 +121,9 @@ struct Interferometry : detail::OnePass {
     detail::finishFilm(medium, end, img);
     const PixelGrid& pg = end.plan.pixels;
     const double pixelArea = pg.du * pg.dv * pg.fillFactor;
-    if (fringes.empty()) fringes.assign(img.irradiance.size(), 0.0); // cancelled before
     for (std::size_t k = 0; k < img.irradiance.size(); ++k)
-      img.irradiance[k] = 0.25 * (img.irradiance[k] + 1.0) + fringes[k] / pixelArea;
+      img.irradiance[k] =
+          0.25 * (img.irradiance[k] + 1.0) + (fringes.empty() ? 0.0 : fringes.value(k)) / pixelArea;
     img.aliasedFringeBeams = aliased;
     img.fringeWavesPerPixel = mostWaves;
   }

@@ -18,8 +18,10 @@
 #include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/rays/Trace.h"
 #include "schlieren/rays/TraceBatch.h"
+#include "schlieren/support/FixedFilm.h"
 #include "schlieren/support/Parallel.h"
 #include "schlieren/support/Progress.h"
+#include "schlieren/support/Summation.h"
 
 #include <array>
 #include <cstdint>
@@ -64,18 +66,21 @@ public:
   // order.
   virtual std::vector<double> allGatherV(const std::vector<double>& mine,
                                          const std::vector<std::size_t>& lengths) = 0;
+  // Element-wise sum over the ranks (of one length on all ranks), exact where
+  // every value is an integer and every sum of them below 2^53: a
+  // FixedFilm's limbs.
+  virtual std::vector<double> allSum(const std::vector<double>& mine) = 0;
 };
 
 // Counts of the last distributed trace on this rank, for the benchmarks.
 struct PieceTraceStats {
   std::size_t rounds = 0, handedOff = 0, received = 0;
   double bytesSent = 0;
-  std::size_t depositedRows = 0; // film rows this rank deposited (filmBands)
-  std::size_t gatheredRays = 0;  // the most exit states it held from one trace (a chunk's)
+  std::size_t depositedBeams = 0; // beams this rank deposited (beamStrips)
+  std::size_t gatheredRays = 0;   // the most exit states it held from one trace (a chunk's)
 };
 
-// Rank `rank`'s share of the film's row bands [0, bands): an even,
-// contiguous share in rank order.
+// Rank `rank`'s share of [0, bands): an even, contiguous share in rank order.
 inline std::pair<std::size_t, std::size_t> rankBands(int rank, int ranks, std::size_t bands) {
   return {bands * std::size_t(rank) / std::size_t(ranks),
           bands * std::size_t(rank + 1) / std::size_t(ranks)};
@@ -135,28 +140,28 @@ private:
   mutable PieceTraceStats stats_;
 };
 
-// Each rank deposits its own share of the film's row bands (every rank holds
-// every beam, so each row sums the terms one rank would, in the same order),
-// and assembleFilm brings the rows together.
+// Each rank deposits the beams of its own share of the beam lattice's
+// strips, an even, contiguous share in rank order; assembleFilm sums the
+// ranks' films, budgets and counts exactly (fixed point and ExactSum), so
+// that the image is the same on any number of ranks.
 template <class M>
-std::pair<std::size_t, std::size_t> filmBands(const DistributedMedium<M>& m, std::size_t bands) {
-  return rankBands(m.exchange().rank(), m.exchange().size(), bands);
+std::pair<std::size_t, std::size_t> beamStrips(const DistributedMedium<M>& m, std::size_t strips) {
+  return rankBands(m.exchange().rank(), m.exchange().size(), strips);
 }
 
 namespace detail {
-// Collective: every rank's rows of each buffer (width x height, its bands of
-// `bandRows` rows) to every rank; false on every rank if any rank's `done` is.
-bool assembleRows(PieceExchange& ex, bool done, std::size_t width, std::size_t height,
-                  std::size_t bands, std::size_t bandRows,
-                  const std::vector<std::vector<double>*>& buffers, std::size_t& depositedRows);
+// Collective: each film, sum and count summed over the ranks, exactly, on
+// every rank; false on every rank if any rank's `done` is.
+bool assembleSums(PieceExchange& ex, bool done, const std::vector<FixedFilm*>& films,
+                  const std::vector<ExactSum*>& sums, const std::vector<std::size_t*>& counts);
 } // namespace detail
 
 template <class M>
-bool assembleFilm(const DistributedMedium<M>& m, bool done, std::size_t width, std::size_t height,
-                  std::size_t bands, std::size_t bandRows,
-                  const std::vector<std::vector<double>*>& buffers) {
-  return detail::assembleRows(m.exchange(), done, width, height, bands, bandRows, buffers,
-                              m.stats().depositedRows);
+bool assembleFilm(const DistributedMedium<M>& m, bool done, const std::vector<FixedFilm*>& films,
+                  const std::vector<ExactSum*>& sums, const std::vector<std::size_t*>& counts,
+                  std::size_t ownedBeams) {
+  m.stats().depositedBeams += ownedBeams;
+  return detail::assembleSums(m.exchange(), done, films, sums, counts);
 }
 
 namespace detail {

@@ -3,6 +3,7 @@
 // pixel grid: each pixel receives power x (area of pixel and triangle) / (area
 // of triangle), computed by polygon clipping (the box filter). Folded triangles
 // (negative orientation, past a caustic) deposit the same way with |area|.
+#include "schlieren/support/FixedFilm.h"
 #include "schlieren/support/Point2.h"
 
 #include <array>
@@ -33,8 +34,11 @@ double overlapArea(const Point2& a, const Point2& b, const Point2& c, double u0,
 // Adds the triangle's power to the power framebuffer (width x height, u fastest),
 // restricted to pixel rows [rowBegin, rowEnd). Triangles with |area| at or
 // below degenerateArea put all their power in the pixel holding their centroid.
+// Each deposit below has a form for plain doubles and one for a FixedFilm.
 void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
                 double* framebuffer, int rowBegin, int rowEnd, double degenerateArea = 0.0);
+void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c, double power,
+                FixedFilm& framebuffer, int rowBegin, int rowEnd, double degenerateArea = 0.0);
 
 // Adds amplitude x the integral of cos(phase) over each pixel's part of the
 // triangle (its sensitive square), the phase linear over the triangle with
@@ -43,6 +47,9 @@ void depositBox(const PixelGrid& g, const Point2& a, const Point2& b, const Poin
 // degenerateArea add nothing.
 void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
                    double amplitude, const std::array<double, 3>& phase, double* framebuffer,
+                   int rowBegin, int rowEnd, double degenerateArea = 0.0);
+void depositCosine(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   double amplitude, const std::array<double, 3>& phase, FixedFilm& framebuffer,
                    int rowBegin, int rowEnd, double degenerateArea = 0.0);
 
 // A field constant on each cell of the lattice with a corner at (u0, v0) and
@@ -64,10 +71,15 @@ double latticeMean(const Point2& a, const Point2& b, const Point2& c, const Cell
 void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
                    const Point2& A, const Point2& B, const Point2& C, const CellField& field,
                    double* framebuffer, int rowBegin, int rowEnd);
+void depositMapped(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                   const Point2& A, const Point2& B, const Point2& C, const CellField& field,
+                   FixedFilm& framebuffer, int rowBegin, int rowEnd);
 
 // Impulse sampling for comparison: every pixel whose centre lies inside the
 // triangle gets irradiance x pixel area, with irradiance = power / |area|.
 void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
                     double power, double* framebuffer, int rowBegin, int rowEnd);
+void depositImpulse(const PixelGrid& g, const Point2& a, const Point2& b, const Point2& c,
+                    double power, FixedFilm& framebuffer, int rowBegin, int rowEnd);
 
 } // namespace schlieren
