@@ -86,7 +86,9 @@ def render():
     gathered = fields.GetArray("ScatteredGather")  # none on one rank
     gather = (rows(fields, "ScatteredGather", gathered.GetNumberOfComponents()) if gathered
               else np.zeros((0, 2)))
-    trace, memory = rows(fields, "PieceTrace", 7), rows(fields, "PieceMemory", 3)
+    traced = fields.GetArray("PieceTrace")
+    trace = rows(fields, "PieceTrace", traced.GetNumberOfComponents()) if traced else None
+    memory = rows(fields, "PieceMemory", 3)
     for r in range(gather.shape[0]):
         line = "  rank %d: sent %d samples, %.1f MB" % (r, gather[r, 0], gather[r, 1] / 1e6)
         if gather.shape[1] > 2:

@@ -266,7 +266,7 @@ void AddPieceStats(const std::vector<double>& trace, const std::vector<double>& 
                    vtkImageData* film) {
   AddFieldArray<vtkDoubleArray>(film, "PieceTrace", trace,
                                 {"Rounds", "HandedOff", "Received", "BytesSent", "OwnedCells",
-                                 "DepositedRows", "GatheredRays"});
+                                 "DepositedBeams", "GatheredRays", "HeldVertices"});
   AddFieldArray<vtkDoubleArray>(film, "PieceMemory", memory,
                                 {"Samples", "HeldWhole", "BuildBytesPerSample"});
 }

@@ -598,14 +598,14 @@ void RenderScatteredOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, v
 }
 
 // Per rank: kPieceTrace trace counts, then kPieceMemory values of its piece.
-constexpr std::size_t kPieceTrace = 7, kPieceMemory = 3;
+constexpr std::size_t kPieceTrace = 8, kPieceMemory = 3;
 
 std::vector<double> GatherPieceStats(schlieren::PieceExchange& exchange,
                                      const schlieren::PieceTraceStats& st, double cells,
                                      double samples, double heldWhole, double buildBytes) {
   return exchange.allGather({double(st.rounds), double(st.handedOff), double(st.received),
                              st.bytesSent, cells, double(st.depositedBeams),
-                             double(st.gatheredRays), samples, heldWhole,
+                             double(st.gatheredRays), double(st.heldVertices), samples, heldWhole,
                              samples > 0 ? buildBytes / samples : 0.0});
 }
 

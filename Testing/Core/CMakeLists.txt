@@ -27,6 +27,7 @@ add_executable(schlieren_core_tests
   LevelThinBandTest.cpp
   PerturbedSourceTest.cpp
   PieceTraceTest.cpp
+  LocalBeamsTest.cpp
   PrefilterInPlaceTest.cpp
   RayTest.cpp
   RefractiveIndexTest.cpp

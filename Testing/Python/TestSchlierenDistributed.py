@@ -145,7 +145,8 @@ CASES = {
     "zoom": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageWindow=[0.016, 0.010, 0.032, 0.026],
                        ImageResolution=[48, 48])),
     # More vertex rays than one chunk (CHUNK): traced chunk by chunk, so no
-    # rank holds every vertex's exit state at once.
+    # rank holds every vertex's exit state at once; and more strips of beams
+    # than the halo, so that no rank holds the whole beam mesh.
     "chunks": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, ImageResolution=[136, 136])),
     # The other presets across the cuts (their own steps, subdivision and
     # refinement), where the lens's caustic folds the beams.
@@ -199,7 +200,7 @@ def render(volume, settings):
         raise RuntimeError("no Irradiance on rank 0")
     stats = data.GetFieldData().GetArray("PieceTrace")
     rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, stats.GetNumberOfComponents())
-            if stats is not None else np.zeros((0, 7)))
+            if stats is not None else np.zeros((0, 8)))
     memory = data.GetFieldData().GetArray("PieceMemory")
     held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
             else np.zeros((0, 3)))
@@ -265,6 +266,11 @@ for name, (volume, settings) in CASES.items():
             if rows[:, 6].max() > CHUNK or (name == "chunks" and traced[0] <= CHUNK):
                 problems.append("%s: a rank held %d exit states at once (%d vertex rays)" % (
                     name, rows[:, 6].max(), traced[0]))
+            # Local beams: a rank holds its own strips of the beam mesh and a
+            # halo, not the whole mesh (its vertices are TracedRays here).
+            if name == "chunks" and ranks > 1 and rows[:, 7].max() > 0.75 * traced[0]:
+                problems.append("chunks: a rank held %d of the mesh's %d vertices" % (
+                    rows[:, 7].max(), traced[0]))
             if name == "lens_z" and ranks >= 4 and rows[:, 0].max() < 3:
                 problems.append("lens_z: no ray changed owner twice on %d ranks" % ranks)
             # Each rank deposits the beams of its own strips of the lattice:

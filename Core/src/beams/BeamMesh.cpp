@@ -2,6 +2,7 @@
 
 #include "schlieren/support/Error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -45,7 +46,7 @@ BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge) {
 }
 
 bool layBeamMesh(double u0, double v0, double u1, double v1, double edge,
-                 ProgressObserver* progress, BeamMesh& m) {
+                 ProgressObserver* progress, BeamMesh& m, std::array<std::size_t, 2> window) {
   const BeamMeshSize size = beamMeshSize(u0, v0, u1, v1, edge);
   const double cols = size.columns, rows = size.rows;
   if (cols * rows > double(1u << 31)) {
@@ -54,11 +55,15 @@ bool layBeamMesh(double u0, double v0, double u1, double v1, double edge,
       << " vertices is too large (ImageResolution, BeamSubdivision and ImageWindow set its size)";
     throw InvalidInput(s.str());
   }
-  const std::size_t nc = std::size_t(cols), nr = std::size_t(rows);
-  const double du = (u1 - u0) / double(nc), dv = (v1 - v0) / double(nr - 1);
+  const std::size_t nc = std::size_t(cols), whole = std::size_t(rows);
+  const double du = (u1 - u0) / double(nc);
+  const std::size_t first = std::min(window[0], whole), last = std::min(window[1], whole);
+  if (first % 2 || last < first)
+    throw InvalidInput("a beam lattice's window must start on an even row and not end before it");
+  const std::size_t nr = last - first;
 
   m = BeamMesh{};
-  m.lattice = {nc, nr};
+  m.lattice = {nc, nr, first, whole, v0, v1};
   std::size_t nextPoll = kBeamMeshPoll;
   auto goOn = [&](std::size_t laid) {
     if (!progress || laid < nextPoll) return true;
@@ -70,7 +75,7 @@ bool layBeamMesh(double u0, double v0, double u1, double v1, double edge,
   std::vector<std::uint32_t> rowStart(nr + 1);
   for (std::size_t j = 0; j < nr; ++j) {
     rowStart[j] = std::uint32_t(m.u.size());
-    const double vj = j + 1 == nr ? v1 : v0 + double(j) * dv;
+    const double vj = latticeRowV(v0, v1, whole, first + j);
     // Even rows hold u0 + i du, i <= nc; the shifted ones are closed by
     // vertices on both sides.
     const bool shifted = j % 2 == 1;

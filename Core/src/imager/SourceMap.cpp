@@ -1,4 +1,5 @@
 #include "schlieren/imager/SourceMap.h"
+#include "schlieren/support/Point2.h"
 
 #include <algorithm>
 #include <array>
@@ -12,10 +13,14 @@ std::vector<double> interpolateLinearly(const BeamMesh& mesh, const std::vector<
   const std::size_t k = std::size_t(channels);
   const std::size_t n = std::size_t(px.width) * std::size_t(px.height);
   std::vector<double> out(n * k, std::nan(""));
-  std::vector<std::uint8_t> done(n, 0);
-  // Barycentric weights may dip below 0 by round-off on a shared edge; the
-  // first beam that takes the pixel keeps it.
+  // Barycentric weights may dip below 0 by round-off on a shared edge. Of the
+  // beams that hold a pixel, the one that holds it deepest inside (the
+  // largest least weight) gives it its value, ties to the lower centroid
+  // (v, then u): the choice does not depend on the beams' order, so a window
+  // of the mesh interpolates its pixels as the whole mesh does.
   constexpr double kEdge = -1e-12;
+  std::vector<double> depth(n, -HUGE_VAL);
+  std::vector<Point2> key(n);
   for (const auto& q : mesh.triangles) {
     const double ua = mesh.u[q[0]], va = mesh.v[q[0]];
     const double ub = mesh.u[q[1]] - ua, vb = mesh.v[q[1]] - va;
@@ -28,16 +33,22 @@ std::vector<double> interpolateLinearly(const BeamMesh& mesh, const std::vector<
     const int i1 = std::min(px.width - 1, int(std::floor((umax - px.u0) / px.du + 1e-9)));
     const int j0 = std::max(0, int(std::ceil((vmin - px.v0) / px.dv - 1e-9)));
     const int j1 = std::min(px.height - 1, int(std::floor((vmax - px.v0) / px.dv + 1e-9)));
+    const Point2 centroid{(mesh.u[q[0]] + mesh.u[q[1]] + mesh.u[q[2]]) / 3.0,
+                          (mesh.v[q[0]] + mesh.v[q[1]] + mesh.v[q[2]]) / 3.0};
     for (int j = j0; j <= j1; ++j) {
       const double dv = px.v0 + j * px.dv - va;
       for (int i = i0; i <= i1; ++i) {
         const std::size_t p = std::size_t(j) * std::size_t(px.width) + std::size_t(i);
-        if (done[p]) continue;
         const double du = px.u0 + i * px.du - ua;
         const double wb = (du * vc - uc * dv) / det, wc = (ub * dv - du * vb) / det;
         const double wa = 1.0 - wb - wc;
-        if (wa < kEdge || wb < kEdge || wc < kEdge) continue;
-        done[p] = 1;
+        const double least = std::min({wa, wb, wc});
+        if (least < kEdge || least < depth[p]) continue;
+        if (least == depth[p] &&
+            (centroid.v > key[p].v || (centroid.v == key[p].v && centroid.u >= key[p].u)))
+          continue;
+        depth[p] = least;
+        key[p] = centroid;
         for (std::size_t c = 0; c < k; ++c)
           out[p * k + c] =
               wa * values[q[0] * k + c] + wb * values[q[1] * k + c] + wc * values[q[2] * k + c];
@@ -98,9 +109,16 @@ std::vector<double> interpolateToPixels(const BeamMesh& mesh, const std::vector<
     rowV[r] = mesh.v[lat.rowStart(r)];
     rowInside[r] = inside(&mesh.u[lat.rowStart(r)], lat.rowLength(r), smooth[0], smooth[2]);
   }
-  const std::array<std::size_t, 2> rowsInside = inside(rowV.data(), rows, smooth[1], smooth[3]);
+  // The rows inside `smooth` and the stencils in the whole lattice's rows, so
+  // that a window of it (from lat.firstRow) picks the whole mesh's stencils.
+  const bool window = lat.wholeRows > 0;
+  const std::size_t whole = window ? lat.wholeRows : rows, first = window ? lat.firstRow : 0;
+  std::vector<double> wholeV(whole);
+  for (std::size_t r = 0; r < whole; ++r)
+    wholeV[r] = window ? lat.wholeRowV(r) : rowV[r];
+  const std::array<std::size_t, 2> rowsInside = inside(wholeV.data(), whole, smooth[1], smooth[3]);
   if (rowsInside[0] > rowsInside[1] || rowsInside[1] - rowsInside[0] < 3) return out;
-  const double dv = (rowV[rows - 1] - rowV[0]) / double(rows - 1);
+  const double dv = (wholeV[whole - 1] - wholeV[0]) / double(whole - 1);
   // The first of 4 consecutive nodes in [lo, hi] around interval `at`.
   auto stencil = [](double at, const std::array<std::size_t, 2>& range) {
     return std::size_t(std::clamp(std::floor(at) - 1.0, double(range[0]), double(range[1] - 3)));
@@ -109,7 +127,9 @@ std::vector<double> interpolateToPixels(const BeamMesh& mesh, const std::vector<
   for (int j = 0; j < px.height; ++j) {
     const double pv = px.v0 + j * px.dv;
     if (!(pv >= smooth[1] && pv <= smooth[3])) continue;
-    const std::size_t r0 = stencil((pv - rowV[0]) / dv, rowsInside);
+    const std::size_t w0 = stencil((pv - wholeV[0]) / dv, rowsInside);
+    if (w0 < first || w0 + 4 > first + rows) continue; // its stencil lies beyond the window
+    const std::size_t r0 = w0 - first;
     double wv[4];
     cubicWeights(&rowV[r0], pv, wv);
     for (int i = 0; i < px.width; ++i) {
@@ -118,7 +138,7 @@ std::vector<double> interpolateToPixels(const BeamMesh& mesh, const std::vector<
       std::fill(sum.begin(), sum.end(), 0.0);
       bool full = true;
       for (std::size_t r = 0; r < 4 && full; ++r) {
-        const std::size_t row = r0 + r;
+        const std::size_t row = r0 + r; // even or odd as the whole lattice's (first is even)
         const std::array<std::size_t, 2>& in = rowInside[row];
         if (in[0] > in[1] || in[1] - in[0] < 3) {
           full = false;

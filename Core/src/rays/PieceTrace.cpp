@@ -121,29 +121,44 @@ std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vec
   return received;
 }
 
-void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
-                  RayBatch& rays, PieceTraceStats& stats) {
-  // Status and step count ride in the id's slot pair: packed as (steps,
-  // id * kStatusSlots + status) to keep one wire format (Blocked is 4).
+namespace {
+// One exchange of rays between the ranks, outside the trace's rounds: its
+// traffic counts as bytes sent, not as hand-overs.
+std::vector<PieceRay> sendRays(PieceExchange& ex, const std::vector<std::vector<PieceRay>>& out,
+                               std::size_t& total, PieceTraceStats& stats) {
+  const std::size_t handedOff = stats.handedOff, received = stats.received;
+  bool cancelled;
+  std::size_t finishedAll, waitingAll;
+  std::vector<PieceRay> in =
+      exchangeRays(ex, out, false, 0, 0, cancelled, finishedAll, total, waitingAll, stats);
+  stats.handedOff = handedOff;
+  stats.received = received;
+  return in;
+}
+} // namespace
+
+std::vector<PieceRay> routeToEntries(PieceExchange& ex,
+                                     const std::vector<std::vector<PieceRay>>& entering,
+                                     std::size_t& total, PieceTraceStats& stats) {
+  return sendRays(ex, entering, total, stats);
+}
+
+void returnRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
+                RayBatch& rays, PieceTraceStats& stats) {
+  // Status rides in the id's slot: id * kStatusSlots + status (Blocked is 4).
   constexpr std::uint64_t kStatusSlots = 8;
-  std::vector<double> mine;
-  mine.reserve(finished.size() * kPieceRayDoubles);
+  const std::uint64_t ranks = std::uint64_t(ex.size());
+  std::vector<std::vector<PieceRay>> home(static_cast<std::size_t>(ranks));
   for (PieceRay p : finished) {
+    const std::size_t origin = std::size_t(p.id % ranks);
     p.id = p.id * kStatusSlots + std::uint64_t(p.status);
-    packPieceRay(p, mine);
+    home[origin].push_back(p);
   }
-  const std::vector<double> counts = ex.allGather({double(finished.size())});
-  std::vector<std::size_t> lengths(counts.size());
-  for (std::size_t r = 0; r < counts.size(); ++r)
-    lengths[r] = std::size_t(counts[r]) * kPieceRayDoubles;
-  const std::vector<double> all = ex.allGatherV(mine, lengths);
-  stats.gatheredRays = std::max(stats.gatheredRays, all.size() / kPieceRayDoubles);
-  // Rays that never met the box left as they came.
-  std::fill(rays.status.begin(), rays.status.end(), RayStatus::Exited);
-  std::fill(rays.steps.begin(), rays.steps.end(), 0u);
-  for (std::size_t k = 0; k + kPieceRayDoubles <= all.size(); k += kPieceRayDoubles) {
-    const PieceRay p = unpackPieceRay(all.data() + k);
-    const std::size_t i = std::size_t(p.id / kStatusSlots);
+  std::size_t total = 0;
+  const std::vector<PieceRay> back = sendRays(ex, home, total, stats);
+  stats.gatheredRays = std::max(stats.gatheredRays, back.size());
+  for (const PieceRay& p : back) {
+    const std::size_t i = std::size_t(p.id / kStatusSlots / ranks);
     const Vec3 w = system == RaySystem::OpticalVector ? normalize(p.y.d) : p.y.d;
     rays.set(i, Ray{p.y.r, w, p.y.opl});
     rays.status[i] = RayStatus(p.id % kStatusSlots);

@@ -14,14 +14,19 @@ namespace schlieren {
 // The lattice makeBeamMesh lays: rows of vertices equally spaced in v, even
 // rows at columns + 1 equal steps in u, odd ones at u0, the columns' midpoints
 // and u1. Its vertices come first in the mesh, row by row, before any that
-// refinement adds. rows == 0: a mesh made otherwise.
+// refinement adds. rows == 0: a mesh made otherwise. A window of the whole
+// lattice (layBeamMesh's rows) holds its rows from `firstRow`, an even one,
+// of `wholeRows`, each at the v the whole lattice puts it.
 struct BeamLattice {
   std::size_t columns = 0, rows = 0;
+  std::size_t firstRow = 0, wholeRows = 0;
+  double v0 = 0, v1 = 0; // the whole lattice's first and last rows
   std::size_t rowStart(std::size_t j) const {
     return (j + 1) / 2 * (columns + 1) + j / 2 * (columns + 2);
   }
   std::size_t rowLength(std::size_t j) const { return j % 2 ? columns + 2 : columns + 1; }
   std::size_t vertices() const { return rowStart(rows); }
+  double wholeRowV(std::size_t j) const;
 };
 
 struct BeamMesh {
@@ -52,9 +57,20 @@ BeamMesh makeBeamMesh(double u0, double v0, double u1, double v1, double edge);
 // The same, asking `progress` (if given) every kBeamMeshPoll vertices and
 // beams whether to go on: report(0), as the render has not advanced. A large
 // mesh (a thin image's follows its short pixel side) takes seconds to lay.
-// False if it said no: `out` then stops where the build did.
+// False if it said no: `out` then stops where the build did. `rows`, if
+// given, lays only rows [rows[0], rows[1]) of the whole lattice (rows[0]
+// even), vertices and beams as the whole mesh holds them.
 inline constexpr std::size_t kBeamMeshPoll = std::size_t(1) << 16;
 bool layBeamMesh(double u0, double v0, double u1, double v1, double edge,
-                 ProgressObserver* progress, BeamMesh& out);
+                 ProgressObserver* progress, BeamMesh& out,
+                 std::array<std::size_t, 2> rows = {0, SIZE_MAX});
+
+// Row j's v in the lattice makeBeamMesh lays over [v0, v1] with `rows` rows.
+inline double latticeRowV(double v0, double v1, std::size_t rows, std::size_t j) {
+  return j + 1 == rows ? v1 : v0 + double(j) * ((v1 - v0) / double(rows - 1));
+}
+inline double BeamLattice::wholeRowV(std::size_t j) const {
+  return latticeRowV(v0, v1, wholeRows, j);
+}
 
 } // namespace schlieren

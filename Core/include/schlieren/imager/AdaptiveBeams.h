@@ -7,7 +7,10 @@
 #include "schlieren/support/Memory.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <sstream>
 
@@ -18,22 +21,34 @@ namespace detail {
 // share (measured: 360 at the peak of a refinement to level 4).
 inline constexpr double kRefinedVertexBytes = 400;
 
+// The vertices of the whole mesh: those each process owns, summed.
+template <class M> double wholeVertices(const M& medium, const RenderPlan& plan) {
+  std::vector<double> n{0.0};
+  for (std::size_t i = 0; i < plan.mesh.vertexCount(); ++i)
+    n[0] += plan.ownsVertex(i) ? 1.0 : 0.0;
+  sumOverRanks(medium, n);
+  return n[0];
+}
+
 // Rays refinement may add to each pass: what is left of the step budget
 // (maxRaySteps) after the launched mesh and the source map, at the estimated
 // cost of a ray, and what half the memory this process may have (its ulimit,
 // SCHLIEREN_MEMORY_BUDGET) holds beside the render's estimate, whichever is
-// less.
-inline double refinementRayBudget(const ShadowgraphConfig& cfg, const RenderPlan& plan,
-                                  const Box& box, int directions) {
+// less. The same on every process of a render: of the whole mesh, and the
+// least memory any of them may have.
+template <class M>
+double refinementRayBudget(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
+                           const Box& box, int directions) {
+  const double vertices = wholeVertices(medium, plan);
   RenderWork w = estimateWork(cfg, plan.window, box, directions);
-  w.vertexRays = std::max(w.vertexRays, double(plan.mesh.vertexCount()));
+  w.vertexRays = std::max(w.vertexRays, vertices);
   const double perRay = w.stepsPerRay + RenderWork::kLaunchSteps;
   const double bySteps = (cfg.maxRaySteps - w.steps()) / perRay / w.directions;
-  const double memory = memoryAllowanceBytes();
-  const double held =
-      cfg.estimatedBytes(plan.window) + kRefinedVertexBytes * double(plan.mesh.vertexCount());
-  const double byMemory = memory > 0 ? (0.5 * memory - held) / kRefinedVertexBytes
-                                     : double(plan.mesh.vertexCount()) * 64;
+  std::vector<double> least{-memoryAllowanceBytes()};
+  maxOverRanks(medium, least);
+  const double memory = -least[0];
+  const double held = cfg.estimatedBytes(plan.window) + kRefinedVertexBytes * vertices;
+  const double byMemory = memory > 0 ? (0.5 * memory - held) / kRefinedVertexBytes : vertices * 64;
   return std::max(0.0, std::min(bySteps, byMemory));
 }
 
@@ -54,29 +69,116 @@ struct RefinementTally {
   double budget = 0;
 };
 
+// A double as an unsigned integer of the same order (not NaN).
+inline std::uint64_t orderedBits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b >> 63 ? ~b : b | (std::uint64_t(1) << 63);
+}
+
+// Marks the beams whose error exceeds the tolerance below the level cap, at
+// most `limit` of the whole mesh's (the largest errors first, ties to the
+// lower centroid: v, then u), and returns how many of the whole mesh's it
+// marked. A process marks its halo's beams as their owners do, so that its
+// closure matches theirs. Where the limit binds, the cut is found digit by
+// digit over the processes' own beams (64 sums per key), so that it is the
+// one the whole mesh would have on one process.
+template <class M>
+double markOwned(const M& medium, const RenderPlan& plan, const std::vector<double>& error,
+                 const BeamRefiner& refiner, const BeamRefinementSettings& rs, double limit,
+                 std::vector<char>& marked) {
+  const BeamMesh& mesh = plan.mesh;
+  marked.assign(error.size(), 0);
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t t = 0; t < error.size(); ++t)
+    if (error[t] > rs.tolerance && refiner.level(t) < rs.maxLevels)
+      candidates.push_back(std::uint32_t(t));
+  auto ownedCount = [&](const std::vector<char>* only) {
+    std::vector<double> n{0.0};
+    for (std::uint32_t t : candidates)
+      n[0] += plan.ownsBeam(t) && (!only || (*only)[t]) ? 1.0 : 0.0;
+    sumOverRanks(medium, n);
+    return n[0];
+  };
+  if (ownedCount(nullptr) > limit) {
+    using Key = std::array<std::uint64_t, 3>;
+    std::vector<Key> keys(candidates.size());
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const auto& q = mesh.triangles[candidates[c]];
+      const double cv = (mesh.v[q[0]] + mesh.v[q[1]] + mesh.v[q[2]]) / 3.0;
+      const double cu = (mesh.u[q[0]] + mesh.u[q[1]] + mesh.u[q[2]]) / 3.0;
+      keys[c] = {orderedBits(error[candidates[c]]), orderedBits(-cv), orderedBits(-cu)};
+    }
+    // The limit-th largest key, one component at a time: `cut` holds the
+    // components found, `above` how many owned keys already exceed them.
+    Key cut{0, 0, 0};
+    double above = 0;
+    for (std::size_t d = 0; d < 3; ++d) {
+      auto atLeast = [&](std::uint64_t x, bool strictly) {
+        std::vector<double> n{0.0};
+        for (std::size_t c = 0; c < candidates.size(); ++c) {
+          if (!plan.ownsBeam(candidates[c])) continue;
+          bool prefix = true;
+          for (std::size_t e = 0; e < d && prefix; ++e)
+            prefix = keys[c][e] == cut[e];
+          n[0] += prefix && (strictly ? keys[c][d] > x : keys[c][d] >= x) ? 1.0 : 0.0;
+        }
+        sumOverRanks(medium, n);
+        return n[0];
+      };
+      std::uint64_t x = 0;
+      for (int bit = 63; bit >= 0; --bit) {
+        const std::uint64_t trial = x | (std::uint64_t(1) << bit);
+        if (above + atLeast(trial, false) >= limit) x = trial;
+      }
+      cut[d] = x;
+      above += atLeast(x, true);
+    }
+    std::vector<std::uint32_t> kept;
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      if (keys[c] >= cut) kept.push_back(candidates[c]);
+    candidates.swap(kept);
+  }
+  for (std::uint32_t t : candidates)
+    marked[t] = 1;
+  return ownedCount(&marked);
+}
+
+// The vertices of the whole mesh from `before` on (each process's own, summed).
+template <class M>
+double addedVertices(const M& medium, const RenderPlan& plan, std::size_t before) {
+  std::vector<double> n{0.0};
+  for (std::size_t i = before; i < plan.mesh.vertexCount(); ++i)
+    n[0] += plan.ownsVertex(i) ? 1.0 : 0.0;
+  sumOverRanks(medium, n);
+  return n[0];
+}
+
 // Bisects the beams over the tolerance (and their closure), adding at most
-// `left` vertices: near the budget, a refinement that would exceed it is
-// undone and half as many beams are marked.
-inline void bisectWithin(const std::vector<double>& error, const BeamRefinementSettings& rs,
-                         double left, BeamMesh& mesh, BeamRefiner& refiner,
-                         std::vector<char>& marked) {
+// `left` vertices to the whole mesh: near the budget, a refinement that would
+// exceed it is undone and half as many beams are marked.
+template <class M>
+void bisectWithin(const M& medium, RenderPlan& plan, const std::vector<double>& error,
+                  const BeamRefinementSettings& rs, double left, BeamRefiner& refiner,
+                  std::vector<char>& marked) {
+  BeamMesh& mesh = plan.mesh;
   // A marked beam adds about 3 vertices, its closure a few more.
-  std::size_t limit = std::size_t(left / 3);
+  double limit = std::floor(left / 3);
   const std::size_t before = mesh.vertexCount();
   for (;;) {
-    const std::size_t n = markBeams(error, refiner, rs.tolerance, rs.maxLevels, limit, marked);
+    const double n = markOwned(medium, plan, error, refiner, rs, limit, marked);
     if (n == 0) return;
-    if (8.0 * double(n) < left) {
+    if (8.0 * n < left) {
       refiner.refine(marked);
       return;
     }
     const BeamMesh savedMesh = mesh;
     const BeamRefiner savedRefiner = refiner;
     refiner.refine(marked);
-    if (double(mesh.vertexCount() - before) <= left) return;
+    if (addedVertices(medium, plan, before) <= left) return;
     mesh = savedMesh;
     refiner = savedRefiner;
-    limit = n / 2;
+    limit = std::floor(n / 2);
   }
 }
 
@@ -126,13 +228,14 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
       }
       refiner.clearChanged();
       const std::size_t before = mesh.vertexCount();
-      bisectWithin(error, rs, left, mesh, refiner, marked);
-      if (mesh.vertexCount() == before) {
+      bisectWithin(medium, plan, error, rs, left, refiner, marked);
+      const double added = addedVertices(medium, plan, before);
+      if (added == 0) {
         // Beams still to refine that no budget left room for.
-        unrefined = markBeams(error, refiner, rs.tolerance, rs.maxLevels, error.size(), marked);
+        unrefined = std::size_t(markOwned(medium, plan, error, refiner, rs, HUGE_VAL, marked));
         break;
       }
-      left -= double(mesh.vertexCount() - before);
+      left -= added;
       plan.beamArea.resize(mesh.triangles.size());
       for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         plan.beamArea[t] = mesh.area(t); // every beam: bisected ones keep their index
@@ -151,8 +254,12 @@ bool refineBeams(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& plan
     tally.unrefined = unrefined;
     tally.budget = rayBudget;
   }
-  tally.tracedRays += mesh.vertexCount();
-  tally.levels = std::max(tally.levels, refiner.maxLevel());
+  tally.tracedRays += std::size_t(wholeVertices(medium, plan));
+  std::vector<double> level{0.0};
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (plan.ownsBeam(t)) level[0] = std::max(level[0], double(refiner.level(t)));
+  maxOverRanks(medium, level);
+  tally.levels = std::max(tally.levels, int(level[0]));
   return true;
 }
 

@@ -147,9 +147,20 @@ template <class M> std::pair<std::size_t, std::size_t> beamStrips(const M&, std:
 }
 template <class M>
 bool assembleFilm(const M&, bool done, const std::vector<FixedFilm*>&,
-                  const std::vector<ExactSum*>&, const std::vector<std::size_t*>&, std::size_t) {
+                  const std::vector<ExactSum*>&, const std::vector<std::size_t*>&, std::size_t,
+                  std::size_t) {
   return done;
 }
+// Strips beyond its own that a process lays, traces and refines as its
+// neighbours do, so that its own beams come out as the whole mesh's; none
+// where it owns every strip.
+template <class M> std::size_t beamHalo(const M&, bool /*adaptive*/, int /*levels*/) {
+  return 0;
+}
+// Sums (exact for integers below 2^53) and maxima over the processes that
+// share a render: a distributed medium's ranks (PieceTrace.h), or this one.
+template <class M> void sumOverRanks(const M&, std::vector<double>&) {}
+template <class M> void maxOverRanks(const M&, std::vector<double>&) {}
 
 // Everything a render holds fixed across its passes.
 struct RenderPlan {
@@ -173,6 +184,9 @@ struct RenderPlan {
     const double c = (mesh.v[q[0]] + mesh.v[q[1]] + mesh.v[q[2]]) / 3.0;
     return c >= ownedLo && c < ownedHi;
   }
+  // A vertex on the row between two processes' strips is the upper one's:
+  // each vertex of the whole mesh is counted by one process.
+  bool ownsVertex(std::size_t i) const { return mesh.v[i] >= ownedLo && mesh.v[i] < ownedHi; }
 
   // A film of the plan's pixels whose bound is the launched power (a pixel
   // cannot receive more light than the source sends, nor a mode's sums more
@@ -210,13 +224,21 @@ RenderPlan makePlan(const M& medium, const ShadowgraphConfig& cfg, int direction
   // Beams wherever light can land on the film, plus a margin of undisturbed light.
   const std::array<double, 4> l = plan.launched = launchRegion(medium, cfg, layout, directions);
   checkLaunchBudget(cfg, plan.window, l, box, directions);
-  plan.cancelled = !layBeamMesh(l[0], l[1], l[2], l[3],
-                                std::min(pg.du, pg.dv) / cfg.beamSubdivision, progress, plan.mesh);
+  // This process's strips of the lattice and a halo of them (a window of its
+  // rows, from an even one); the beams outside it are other processes'.
+  const double edge = std::min(pg.du, pg.dv) / cfg.beamSubdivision;
+  const std::size_t rows = std::size_t(beamMeshSize(l[0], l[1], l[2], l[3], edge).rows);
+  const auto own = beamStrips(medium, rows - 1);
+  const std::size_t halo = beamHalo(medium, cfg.refinement.mode == BeamRefinementMode::Adaptive,
+                                    cfg.refinement.maxLevels);
+  std::size_t first = own.first > halo ? own.first - halo : 0;
+  first -= first % 2;
+  const std::size_t last = std::min(rows, std::max(own.second + 1 + halo, first + 2));
+  if (own.first > 0) plan.ownedLo = latticeRowV(l[1], l[3], rows, own.first);
+  if (own.second < rows - 1) plan.ownedHi = latticeRowV(l[1], l[3], rows, own.second);
+  if (own.first == own.second) plan.ownedLo = plan.ownedHi = HUGE_VAL; // more ranks than strips
+  plan.cancelled = !layBeamMesh(l[0], l[1], l[2], l[3], edge, progress, plan.mesh, {first, last});
   if (plan.cancelled) return plan;
-  const BeamLattice& lattice = plan.mesh.lattice;
-  const auto strips = beamStrips(medium, lattice.rows - 1);
-  if (strips.first > 0) plan.ownedLo = plan.mesh.v[lattice.rowStart(strips.first)];
-  if (strips.second < lattice.rows - 1) plan.ownedHi = plan.mesh.v[lattice.rowStart(strips.second)];
   plan.beamArea.resize(plan.mesh.triangles.size());
   for (std::size_t t = 0; t < plan.beamArea.size(); ++t)
     plan.beamArea[t] = plan.mesh.area(t);
@@ -299,12 +321,14 @@ bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan&
              Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
   }
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
-  stats.steps += st.steps;
-  stats.exited += st.exited;
-  stats.stepLimit += st.stepLimit;
-  stats.nonFinite += st.nonFinite;
-  stats.reversed += st.reversed;
-  stats.blocked += st.blocked;
+  // The vertices this process owns (the others' are counted by their owners).
+  std::size_t* const counts[] = {&stats.exited, &stats.stepLimit, &stats.nonFinite, &stats.reversed,
+                                 &stats.blocked};
+  for (std::size_t i = first; i < n; ++i) {
+    if (!plan.ownsVertex(i)) continue;
+    stats.steps += rays.steps[i - first];
+    ++*counts[std::size_t(rays.status[i - first])];
+  }
   if (st.cancelled) {
     stats.cancelled = true;
     return false;
@@ -378,18 +402,21 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   out.fate.reserve(n);
   if (out.withMap) out.map.reserve(3 * n);
   RayBatch rays;
-  std::size_t b = first;
-  do {
-    const std::size_t e = std::min(n, b + chunk);
+  // As many chunks as the process with the most (each trace is collective
+  // over a distributed medium's ranks), at least one.
+  std::vector<double> chunks{double((count + chunk - 1) / chunk)};
+  maxOverRanks(medium, chunks);
+  for (std::size_t c = 0; c < std::max<std::size_t>(1, std::size_t(chunks[0])); ++c) {
+    const std::size_t b = std::min(n, first + c * chunk), e = std::min(n, b + chunk);
     ProgressSpan part(progress, count ? double(b - first) / double(count) : 0.0,
                       count ? double(e - first) / double(count) : 1.0);
     if (!traceExits(medium, cfg, plan, dir, part.get(), stats, rays, b, e) ||
         !classifyExits(plan, rays, part.get(), stats, out, classify, b)) {
-      stats.stepLimit += n - e; // the later chunks are left untraced, as a cancelled batch's rest
+      for (std::size_t i = e; i < n; ++i) // the later chunks are left untraced, as a batch's rest
+        stats.stepLimit += plan.ownsVertex(i) ? 1 : 0;
       return false;
     }
-    b = e;
-  } while (b < n);
+  }
   return true;
 }
 
@@ -583,9 +610,8 @@ inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan, co
   img.planeCoordinate = plan.frame.focusPlane;
   img.spacing = {pg.du, pg.dv};
   img.origin = {pg.u0 + 0.5 * pg.du, pg.v0 + 0.5 * pg.dv};
-  img.vertices = plan.mesh.vertexCount();
-  img.beams = plan.mesh.triangles.size();
-  img.launched = plan.launched;
+  img.launched = plan.launched; // vertices and beams: assembleFilms'
+
   const double pixelArea = pg.du * pg.dv * pg.fillFactor; // the sensitive area
   img.irradiance.resize(fb.size());
   for (std::size_t k = 0; k < fb.size(); ++k) {
@@ -633,15 +659,26 @@ bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& 
 }
 
 // The map from the vertices' values (vr.map), interpolated to the pixel
-// centres; smooth within the projection of the medium's `bounds`.
-inline void interpolatedMap(const RenderPlan& plan, const Box& bounds, const VertexResult& vr,
-                            ShadowgraphImage& img) {
+// centres; smooth within the projection of the medium's `bounds`. Each
+// process gives the pixels whose centres lie in its own strips (0 elsewhere),
+// and the processes' maps are summed: each pixel is one process's value.
+template <class M>
+void interpolatedMap(const M& medium, const RenderPlan& plan, const VertexResult& vr,
+                     ShadowgraphImage& img) {
+  const Box bounds = medium.bounds();
   const PixelCentres px{img.origin[0],  img.origin[1], img.spacing[0],
                         img.spacing[1], img.width,     img.height};
   const std::array<int, 2>& uv = plan.frame.uv;
   const std::array<double, 4> smooth{bounds.lo[uv[0]], bounds.lo[uv[1]], bounds.hi[uv[0]],
                                      bounds.hi[uv[1]]};
-  const std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px, smooth);
+  std::vector<double> v = interpolateToPixels(plan.mesh, vr.map, 3, px, smooth);
+  for (int j = 0; j < img.height; ++j) {
+    const double pv = px.v0 + j * px.dv;
+    if (pv >= plan.ownedLo && pv < plan.ownedHi) continue;
+    std::fill(v.begin() + std::ptrdiff_t(3 * std::size_t(j) * std::size_t(img.width)),
+              v.begin() + std::ptrdiff_t(3 * std::size_t(j + 1) * std::size_t(img.width)), 0.0);
+  }
+  sumOverRanks(medium, v);
   const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
   img.deflection.resize(2 * n);
   img.opticalPathDifference.resize(n);
@@ -667,7 +704,10 @@ void finish(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& pla
   finishImage(cfg, plan, fb, budget, img);
   const bool traced = cfg.sourceMap && !(vr && vr->withMap);
   img.cancelled = !done || (progress && !progress->report(traced ? 0.9 : 1.0));
-  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(plan, medium.bounds(), *vr, img);
+  std::vector<double> stop{img.cancelled ? 1.0 : 0.0}; // the map is collective: all or none
+  maxOverRanks(medium, stop);
+  img.cancelled = stop[0] > 0;
+  if (!img.cancelled && cfg.sourceMap && !traced) interpolatedMap(medium, plan, *vr, img);
   if (!img.cancelled && traced) {
     ProgressSpan mapProgress(progress, 0.9, 1.0);
     mapProgress.stage("tracing the source-plane map");

@@ -50,7 +50,7 @@ template <class M, class Mode> struct Pass {
     progress.trace.stage("tracing the light");
     const bool done = traceVertices(medium, config, plan, direction, progress.trace.get(),
                                     image.vertexRays, vertices, classifier());
-    if (!adaptive) tally.tracedRays += plan.mesh.vertexCount();
+    if (!adaptive) tally.tracedRays += std::size_t(wholeVertices(medium, plan));
     return done;
   }
   // Adaptive: bisect the beams where the film shows the mesh, tracing the new vertices.

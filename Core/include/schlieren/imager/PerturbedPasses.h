@@ -148,7 +148,7 @@ bool perturbedPasses(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& 
       if (!traceExits(medium, cfg, plan, mode.tilted(plan, traces[t]), sp.trace.get(),
                       img.vertexRays, exits[t]))
         return false;
-      tally.tracedRays += n;
+      tally.tracedRays += std::size_t(wholeVertices(medium, plan));
     }
     RayBatch checkExits = std::move(exits.back());
     exits.pop_back();
@@ -160,7 +160,11 @@ bool perturbedPasses(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& 
           own.push_back(i);
           break;
         }
-    img.perturbationTracedVertices = own.size();
+    std::vector<double> aloneCount{0.0};
+    for (std::size_t i : own)
+      aloneCount[0] += plan.ownsVertex(i) ? 1.0 : 0.0;
+    sumOverRanks(medium, aloneCount);
+    img.perturbationTracedVertices = std::size_t(aloneCount[0]);
     RayBatch rays, alone;
     VertexResult checked;
     for (int k = 0; k < passes; ++k) {
@@ -169,16 +173,16 @@ bool perturbedPasses(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& 
       PassProgress sp(progress, traced + (traceShare - traced) * k / passes,
                       traced + (traceShare - traced) * (k + 1) / passes);
       predictExits(exits, reach, along(tilt), rays);
-      if (!own.empty()) {
+      { // on every process: the trace is collective over a distributed medium's ranks
         alone.resize(own.size());
         for (std::size_t j = 0; j < own.size(); ++j)
           alone.set(j, Ray{plan.frame.point(plan.mesh.u[own[j]], plan.mesh.v[own[j]],
                                             plan.frame.startPlane),
                            dir, 0.0});
-        const BatchStats st = traceBatch(medium, plan.trace, alone, cfg.execution, nullptr);
-        img.vertexRays.steps += st.steps;
-        tally.tracedRays += own.size();
+        traceBatch(medium, plan.trace, alone, cfg.execution, nullptr);
+        tally.tracedRays += img.perturbationTracedVertices;
         for (std::size_t j = 0; j < own.size(); ++j) {
+          if (plan.ownsVertex(own[j])) img.vertexRays.steps += alone.steps[j];
           rays.set(own[j], alone.get(j));
           rays.status[own[j]] = alone.status[j];
           rays.steps[own[j]] = alone.steps[j];
@@ -199,12 +203,15 @@ bool perturbedPasses(const M& medium, const ShadowgraphConfig& cfg, RenderPlan& 
     if (!classifyExits(plan, checkExits, nullptr, img.vertexRays, truth, classify)) return false;
     double onFilm = 0.0, onCutoff = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (truth.fate[i] != Fate::Ok || checked.fate[i] != Fate::Ok) continue;
+      if (!plan.ownsVertex(i) || truth.fate[i] != Fate::Ok || checked.fate[i] != Fate::Ok) continue;
       onFilm = std::max(onFilm, std::hypot(truth.film[i].u - checked.film[i].u,
                                            truth.film[i].v - checked.film[i].v));
       onCutoff = std::max(onCutoff, std::hypot(truth.cutoff[i].u - checked.cutoff[i].u,
                                                truth.cutoff[i].v - checked.cutoff[i].v));
     }
+    std::vector<double> most{onFilm, onCutoff};
+    maxOverRanks(medium, most);
+    onFilm = most[0], onCutoff = most[1];
     img.perturbationFilmError = onFilm / std::min(plan.pixels.du, plan.pixels.dv);
     img.perturbationCutoffError = onCutoff / (2.0 * std::max(reach[0], reach[1]) * mode.focal());
     return true;

@@ -51,12 +51,18 @@ bool assembleFilms(const M& medium, const RenderPlan& plan, Film& film, Mode& mo
     if (!c.empty()) buffers.push_back(&c);
   if constexpr (HasFramebuffers<Mode>::value) mode.framebuffers(buffers);
   Budget& b = film.budget;
-  std::size_t owned = 0;
+  img.vertices = img.beams = 0;
+  for (std::size_t i = 0; i < plan.mesh.vertexCount(); ++i)
+    img.vertices += plan.ownsVertex(i) ? 1 : 0;
   for (std::size_t t = 0; t < plan.mesh.triangles.size(); ++t)
-    owned += plan.ownsBeam(t) ? 1 : 0;
+    img.beams += plan.ownsBeam(t) ? 1 : 0;
+  const std::size_t owned = img.beams;
+  BatchStats& st = img.vertexRays;
   return assembleFilm(medium, done, buffers,
                       {&b.source, &b.sensed, &b.outside, &b.blocked, &b.lost, &b.failed},
-                      {&img.foldedBeams}, owned);
+                      {&img.foldedBeams, &img.vertices, &img.beams, &st.steps, &st.exited,
+                       &st.stepLimit, &st.nonFinite, &st.reversed, &st.blocked},
+                      owned, plan.mesh.vertexCount());
 }
 
 // A render that runs out of memory despite the estimate (other programs took
@@ -90,7 +96,8 @@ ShadowgraphImage renderPasses(const M& medium, const ShadowgraphConfig& config, 
   const int passes = mode.passes();
   // Adaptive: each pass refines the initial mesh (kept here) its own way.
   const bool adaptive = Mode::kRefines && cfg.refinement.mode == BeamRefinementMode::Adaptive;
-  const double rayBudget = adaptive ? refinementRayBudget(cfg, plan, box, mode.directions()) : 0.0;
+  const double rayBudget =
+      adaptive ? refinementRayBudget(medium, cfg, plan, box, mode.directions()) : 0.0;
   const BeamMesh initialMesh = adaptive && passes > 1 && !perturbs(mode) ? plan.mesh : BeamMesh{};
   Film film;
   film.power = plan.film();

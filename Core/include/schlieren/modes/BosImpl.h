@@ -112,8 +112,6 @@ struct Bos : detail::OnePass {
     detail::finish(medium, forward, along, end.film.power, end.film.budget, end.done, end.progress,
                    img);
     img.power = area;
-    img.vertices = plan.mesh.vertexCount();
-    img.beams = plan.mesh.triangles.size();
     const double pixelArea = plan.pixels.du * plan.pixels.dv * plan.pixels.fillFactor;
     img.referenceIrradiance.assign(img.irradiance.size(), 0.0);
     if (!reference.empty()) // not cancelled before

@@ -49,6 +49,7 @@ inline std::size_t aliasedFringes(const RenderPlan& plan, const VertexResult& vr
   std::size_t count = 0;
   mostWaves = 0;
   for (std::size_t t = 0; t < plan.mesh.triangles.size(); ++t) {
+    if (!plan.ownsBeam(t)) continue; // its owner's to count
     const auto& q = plan.mesh.triangles[t];
     if (vr.fate[q[0]] != Fate::Ok || vr.fate[q[1]] != Fate::Ok || vr.fate[q[2]] != Fate::Ok)
       continue;
@@ -124,8 +125,12 @@ struct Interferometry : detail::OnePass {
     for (std::size_t k = 0; k < img.irradiance.size(); ++k)
       img.irradiance[k] =
           0.25 * (img.irradiance[k] + 1.0) + (fringes.empty() ? 0.0 : fringes.value(k)) / pixelArea;
-    img.aliasedFringeBeams = aliased;
-    img.fringeWavesPerPixel = mostWaves;
+    std::vector<double> count{double(aliased)}, most{mostWaves};
+    using detail::maxOverRanks, detail::sumOverRanks; // and a distributed medium's (ADL)
+    sumOverRanks(medium, count);
+    maxOverRanks(medium, most);
+    img.aliasedFringeBeams = std::size_t(count[0]);
+    img.fringeWavesPerPixel = most[0];
   }
 };
 

@@ -8,13 +8,18 @@
 // PieceExchange (the filter's: ParaView's vtkMultiProcessController); the core
 // knows nothing of MPI.
 //
-// The imager needs no change: DistributedMedium looks like a medium with the
-// whole volume's box, ambient index and deflection bound, and the traceBatch
-// overload below is what traceVertices and sourceMap call for it. Finished
-// rays are gathered to every rank, which then deposits the film exactly as
-// one rank would (same vertex states, same beam order): the image does not
-// depend on the rank count, and adaptive refinement chooses the same beams on
-// every rank. Rank 0's film is the output.
+// To the imager DistributedMedium looks like a medium with the whole
+// volume's box, ambient index and deflection bound; the overloads below
+// (traceBatch, beamStrips, beamHalo, sumOverRanks, maxOverRanks,
+// assembleFilm) are what the render calls for it. Each rank holds its own
+// strips of the beam mesh and a halo of them (beamStrips, beamHalo): its
+// batch's rays go to the ranks that own their entry points and come back
+// traced, so no rank holds every vertex's exit state. Its halo's beams it
+// traces and refines as their owners do, with the refinement's budget and
+// cut agreed over the ranks (sumOverRanks), so its own beams are the whole
+// mesh's; it deposits only those, in fixed point, and the ranks' films are
+// summed exactly (assembleFilm): the image does not depend on the rank
+// count. Every rank holds the summed film.
 #include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/rays/Trace.h"
 #include "schlieren/rays/TraceBatch.h"
@@ -78,6 +83,7 @@ struct PieceTraceStats {
   double bytesSent = 0;
   std::size_t depositedBeams = 0; // beams this rank deposited (beamStrips)
   std::size_t gatheredRays = 0;   // the most exit states it held from one trace (a chunk's)
+  std::size_t heldVertices = 0;   // the beam mesh's vertices it held (its strips and halo)
 };
 
 // Rank `rank`'s share of [0, bands): an even, contiguous share in rank order.
@@ -149,6 +155,25 @@ std::pair<std::size_t, std::size_t> beamStrips(const DistributedMedium<M>& m, st
   return rankBands(m.exchange().rank(), m.exchange().size(), strips);
 }
 
+// The strips around its own that a rank lays, traces and refines as well, so
+// that its own beams come out as the whole mesh's: a beam's error needs its
+// neighbours (1 strip), a round's closure reaches at most a beam's depth plus
+// one (2 L + 2 strips, L the refinement levels), and beams that miss what lies
+// beyond the halo can be wrong one error's reach and one closure's further in
+// each round (2 L + 2 rounds). Without refinement, the map's cubic stencils
+// need 3.
+template <class M> std::size_t beamHalo(const DistributedMedium<M>&, bool adaptive, int levels) {
+  const std::size_t l = std::size_t(std::max(levels, 0));
+  return adaptive ? (2 * l + 2) * (2 * l + 3) + 2 : 3;
+}
+
+template <class M> void sumOverRanks(const DistributedMedium<M>& m, std::vector<double>& v) {
+  v = m.exchange().allSum(v);
+}
+template <class M> void maxOverRanks(const DistributedMedium<M>& m, std::vector<double>& v) {
+  v = m.exchange().allMax(v);
+}
+
 namespace detail {
 // Collective: each film, sum and count summed over the ranks, exactly, on
 // every rank; false on every rank if any rank's `done` is.
@@ -159,8 +184,9 @@ bool assembleSums(PieceExchange& ex, bool done, const std::vector<FixedFilm*>& f
 template <class M>
 bool assembleFilm(const DistributedMedium<M>& m, bool done, const std::vector<FixedFilm*>& films,
                   const std::vector<ExactSum*>& sums, const std::vector<std::size_t*>& counts,
-                  std::size_t ownedBeams) {
+                  std::size_t ownedBeams, std::size_t heldVertices) {
   m.stats().depositedBeams += ownedBeams;
+  m.stats().heldVertices = std::max(m.stats().heldVertices, heldVertices);
   return detail::assembleSums(m.exchange(), done, films, sums, counts);
 }
 
@@ -190,25 +216,6 @@ constexpr std::size_t kPieceRayDoubles = 10;
 void packPieceRay(const PieceRay& p, std::vector<double>& out);
 PieceRay unpackPieceRay(const double* v);
 
-// The rays that enter the box where this rank owns, as fresh piece rays.
-template <class M>
-std::vector<PieceRay> startingRays(const DistributedMedium<M>& medium, const RayBatch& rays) {
-  std::vector<PieceRay> mine;
-  const int me = medium.exchange().rank();
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    const Ray ray = rays.get(i);
-    double t0, t1;
-    if (!intersectBox(medium.bounds(), ray.r, ray.w, t0, t1) || t1 <= 0.0) continue;
-    const Vec3 entry = t0 > 0.0 ? ray.r + t0 * ray.w : ray.r;
-    if (medium.owner(entry) != me) continue;
-    PieceRay p;
-    p.y = {ray.r, ray.w, ray.opl};
-    p.id = i;
-    mine.push_back(p);
-  }
-  return mine;
-}
-
 // Reports a fixed fraction (the rays done so far, over all ranks) while the
 // round's trace polls it: the parent cancels, progress never runs backwards.
 class HeldProgress : public ProgressObserver {
@@ -235,15 +242,19 @@ std::vector<PieceRay> exchangeRays(PieceExchange& ex, const std::vector<std::vec
                                    std::size_t& handedAll, std::size_t& waitingAll,
                                    PieceTraceStats& stats);
 
-// Every rank receives every rank's finished rays and writes them into
-// `rays`: what the imager decides from them (adaptive refinement's rounds,
-// which are collective) is then the same on every rank.
-void assembleRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
-                  RayBatch& rays, PieceTraceStats& stats);
+// Each rank's rays to the ranks that own where they enter the box (they
+// start there), and the finished ones back to the rank they came from,
+// written into its batch: a ray's id is its index there times the rank count
+// plus that rank.
+std::vector<PieceRay> routeToEntries(PieceExchange& ex,
+                                     const std::vector<std::vector<PieceRay>>& entering,
+                                     std::size_t& total, PieceTraceStats& stats);
+void returnRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
+                RayBatch& rays, PieceTraceStats& stats);
 
 } // namespace detail
 
-// The distributed trace of a batch every rank holds whole (see the top).
+// The distributed trace of each rank's own batch (see the top).
 template <class M>
 BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& ts, RayBatch& rays,
                       const ExecutionSettings& ex, ProgressObserver* progress) {
@@ -251,11 +262,29 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
   validateRays(rays);
   PieceExchange& comm = medium.exchange();
   PieceTraceStats& stats = medium.stats();
+  const std::size_t ranks = std::size_t(comm.size()), me = std::size_t(comm.rank());
+  // Rays that never meet the box leave as they came; the others start on the
+  // rank owning their entry point.
+  std::fill(rays.status.begin(), rays.status.end(), RayStatus::Exited);
+  std::fill(rays.steps.begin(), rays.steps.end(), 0u);
+  std::vector<std::vector<PieceRay>> entering(ranks);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray ray = rays.get(i);
+    double t0, t1;
+    if (!intersectBox(medium.bounds(), ray.r, ray.w, t0, t1) || t1 <= 0.0) continue;
+    const int owner = medium.owner(t0 > 0.0 ? ray.r + t0 * ray.w : ray.r);
+    if (owner < 0) continue;
+    PieceRay p;
+    p.y = {ray.r, ray.w, ray.opl};
+    p.id = i * ranks + me;
+    entering[std::size_t(owner)].push_back(p);
+  }
+  std::size_t total = 0; // every rank's rays that meet the box
   // Fresh rays go in slices, so that ranks downstream along the light trace
   // one slice while this rank traces the next (a pipeline, not N passes in turn).
-  std::vector<PieceRay> fresh = detail::startingRays(medium, rays), mine, out, finished;
-  const std::size_t slice =
-      std::max<std::size_t>(4096, rays.size() / (4 * std::size_t(comm.size())) + 1);
+  std::vector<PieceRay> fresh = detail::routeToEntries(comm, entering, total, stats), mine, out,
+                        finished;
+  const std::size_t slice = std::max<std::size_t>(4096, fresh.size() / 4 + 1);
   std::size_t next = 0;
   bool cancelled = false;
   std::size_t finishedAll = 0;
@@ -264,8 +293,7 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
     mine.insert(mine.end(), fresh.begin() + std::ptrdiff_t(next),
                 fresh.begin() + std::ptrdiff_t(next + take));
     next += take;
-    detail::HeldProgress held(progress,
-                              rays.size() ? double(finishedAll) / double(rays.size()) : 0);
+    detail::HeldProgress held(progress, total ? double(finishedAll) / double(total) : 0);
     const bool traced = detail::tracePieceRound(medium, ts, mine, out, ex, &held);
     std::vector<std::vector<PieceRay>> leaving(std::size_t(comm.size()));
     for (const PieceRay& p : out) {
@@ -288,7 +316,7 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
     std::fill(rays.steps.begin(), rays.steps.end(), 0u);
     return summarize(rays, true);
   }
-  detail::assembleRays(comm, ts.system, finished, rays, stats);
+  detail::returnRays(comm, ts.system, finished, rays, stats);
   return summarize(rays, false);
 }
 
