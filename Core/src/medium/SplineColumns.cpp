@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace schlieren {
 
@@ -13,12 +12,10 @@ namespace {
 // small beside the volume.
 constexpr double kMostTiles = 96;
 
-// The whole volume's tiles and layers (arrays left empty), and per lateral
-// padded coefficient index the tiles whose lookups give it weight.
+// The whole volume's tiles and layers (arrays left empty).
 struct ColumnFrame {
   DeflectionColumns d;
   long pd[3]; // the whole's padded coefficients per axis
-  std::vector<long> tileLo[2], tileHi[2];
   std::size_t tiles() const { return std::size_t(d.tiles[0]) * std::size_t(d.tiles[1]); }
 };
 
@@ -32,14 +29,6 @@ ColumnFrame columnFrame(const UniformGrid& whole, int axis, int pad) {
   const Vec3 first = whole.worldFromIndex({0, 0, 0});
   for (int a = 0; a < 3; ++a)
     f.pd[a] = long(whole.dims[a]) + 2 * pad;
-  // The padded coefficients any lookup with index coordinate in
-  // [lo + t e, lo + (t + 1) e] along axis a gives weight: floor(u) - 1 ..
-  // floor(u) + 2, where on a knot the last one's weight, and its difference's,
-  // is 0 (the cubic's t^3 / 6, the quadratic's t^2 / 2 at t = 0).
-  const auto foot = [&](int a, double e, long t, long& l, long& h) {
-    l = std::max(0L, long(std::floor(lo + double(t) * e)) - 1 + pad);
-    h = std::min(f.pd[a] - 1, long(std::ceil(lo + double(t + 1) * e)) + 1 + pad);
-  };
   for (int s = 0; s < 2; ++s) {
     const int a = d.uv[std::size_t(s)];
     const double cells = double(whole.dims[a] - 1) - 2 * lo;
@@ -47,16 +36,6 @@ ColumnFrame columnFrame(const UniformGrid& whole, int axis, int pad) {
     d.tiles[std::size_t(s)] = std::max(1, int(std::ceil(cells / edge)));
     d.origin[std::size_t(s)] = first[a] + lo * whole.spacing[a];
     d.tileSize[std::size_t(s)] = edge * whole.spacing[a];
-    f.tileLo[s].assign(std::size_t(f.pd[a]), std::numeric_limits<long>::max());
-    f.tileHi[s].assign(std::size_t(f.pd[a]), -1);
-    for (long t = 0; t < d.tiles[std::size_t(s)]; ++t) {
-      long l, h;
-      foot(a, edge, t, l, h);
-      for (long c = l; c <= h; ++c) {
-        f.tileLo[s][std::size_t(c)] = std::min(f.tileLo[s][std::size_t(c)], t);
-        f.tileHi[s][std::size_t(c)] = std::max(f.tileHi[s][std::size_t(c)], t);
-      }
-    }
   }
   d.layers = std::max(1, int(std::ceil(double(whole.dims[along] - 1) - 2 * lo)));
   d.layerOrigin = first[along] + lo * whole.spacing[along];
@@ -64,11 +43,61 @@ ColumnFrame columnFrame(const UniformGrid& whole, int axis, int pad) {
   return f;
 }
 
-// Layer l's padded coefficient planes along the frame's axis.
-void layerFoot(const UniformGrid& whole, int pad, long l, long pd, long& lo, long& hi) {
-  const double o = whole.centering == Centering::Cell ? -0.5 : 0.0;
-  lo = std::max(0L, long(std::floor(o + double(l))) - 1 + pad);
-  hi = std::min(pd - 1, long(std::ceil(o + double(l + 1))) + 1 + pad);
+// Bernstein coefficients, in place, of a cell's uniform B-spline pieces along
+// axis a of a block [x][y][z] (strides 16, 4, 1) with `size` taps along each
+// axis: a cubic (4 taps) or a quadratic (3: a derivative's differences). The
+// piece is a convex combination of them, and they lie closer together than
+// the taps.
+void toBernstein(double* b, const int size[3], int a) {
+  const int st[3] = {16, 4, 1};
+  const int o0 = a == 0 ? 1 : 0, o1 = a == 2 ? 1 : 2, s = st[a];
+  for (int p = 0; p < size[o0]; ++p)
+    for (int q = 0; q < size[o1]; ++q) {
+      double* r = b + p * st[o0] + q * st[o1];
+      if (size[a] == 4) {
+        const double c0 = r[0], c1 = r[s], c2 = r[2 * s], c3 = r[3 * s];
+        r[0] = (c0 + 4 * c1 + c2) / 6;
+        r[s] = (2 * c1 + c2) / 3;
+        r[2 * s] = (c1 + 2 * c2) / 3;
+        r[3 * s] = (c1 + 4 * c2 + c3) / 6;
+      } else {
+        const double d0 = r[0], d1 = r[s], d2 = r[2 * s];
+        r[0] = 0.5 * (d0 + d1);
+        r[2 * s] = 0.5 * (d1 + d2);
+      }
+    }
+}
+
+// The whole's spline cells [b, b + 1] (index coordinates, b from `base`) per
+// axis, and per cell the first and last tile ([0], [1]: along uv) and layer
+// ([2]) it overlaps.
+struct CellFrame {
+  long base = 0, cells[3] = {0, 0, 0};
+  std::vector<int> first[3], last[3];
+};
+
+CellFrame cellFrame(const UniformGrid& g, const DeflectionColumns& d) {
+  CellFrame cf;
+  const double lo = g.centering == Centering::Cell ? -0.5 : 0.0;
+  cf.base = long(std::floor(lo));
+  const int axes[3] = {d.uv[0], d.uv[1], d.axis}, counts[3] = {d.tiles[0], d.tiles[1], d.layers};
+  for (int s = 0; s < 3; ++s) {
+    const int a = axes[s];
+    cf.cells[a] = long(std::ceil(double(g.dims[a] - 1) - lo)) - cf.base;
+    const double e = s < 2 ? std::round(d.tileSize[std::size_t(s)] / g.spacing[a]) : 1.0;
+    cf.first[s].assign(std::size_t(cf.cells[a]), counts[s]);
+    cf.last[s].assign(std::size_t(cf.cells[a]), -1);
+    for (long c = 0; c < cf.cells[a]; ++c) {
+      const double c0 = double(cf.base + c);
+      const int t0 = std::max(0, int(std::floor((c0 - lo) / e)) - 1);
+      for (int t = t0; t < std::min(counts[s], t0 + 4); ++t)
+        if (c0 < lo + (t + 1) * e && c0 + 1 > lo + t * e) {
+          cf.first[s][std::size_t(c)] = std::min(cf.first[s][std::size_t(c)], t);
+          cf.last[s][std::size_t(c)] = std::max(cf.last[s][std::size_t(c)], t);
+        }
+    }
+  }
+  return cf;
 }
 
 } // namespace
@@ -78,48 +107,89 @@ std::vector<float> SplineMedium<Scalar>::columnPlanes(const UniformGrid& whole, 
                                                       const std::array<std::size_t, 3>& lo,
                                                       const std::array<std::size_t, 3>& hi,
                                                       double& lowest) const {
-  // As deflectionBound: a lookup is a convex combination of its 4 x 4 x 4
-  // taps, its derivative along an axis one of the taps' differences along it
-  // (or of the stored gradient's taps), so the largest of each over the taps
-  // a tile's layer can touch bounds |grad n| there, component by component.
+  // A lookup in the spline's cell [b, b + 1]^3 (index coordinates) is a
+  // polynomial of its 4 x 4 x 4 taps, b - 1 .. b + 2; its derivative along an
+  // axis one of the taps' differences along it (or of the stored gradient's
+  // taps). In Bernstein form that polynomial is a convex combination of its
+  // coefficients, so their extremes bound |grad n| on the cell, component by
+  // component. Each cell is counted by the piece that owns its tap b.
   const ColumnFrame f = columnFrame(whole, axis, kPad);
   const DeflectionColumns& d = f.d;
+  const CellFrame cf = cellFrame(whole, d);
   const int along = d.axis;
   const std::size_t tiles = f.tiles();
-  // planes[(p * tiles + tile) * 3 + a]: the largest |dn / dx_a| of whole
-  // coefficient plane p (along `along`) within the tile's footprint.
+  // planes[(c * tiles + tile) * 3]: the largest |grad n| across the axis and
+  // (+ 1) along it of whole cell plane c (along `along`) within the tile.
   std::vector<float> planes(std::size_t(f.pd[along]) * tiles * 3, 0.0f);
   const long pd[3] = {long(padded_.dims[0]), long(padded_.dims[1]), long(padded_.dims[2])};
-  const std::size_t channels = method_ == GradientMethod::SplineDerivative ? 1 : 4;
+  const bool spline = method_ == GradientMethod::SplineDerivative;
+  const std::size_t channels = spline ? 1 : 4;
   const std::size_t stride[3] = {padded_.stride(0), padded_.stride(1), padded_.stride(2)};
+  double taps[4][64], b[64];
   for (long k = long(lo[2]); k < std::min(long(hi[2]), pd[2]); ++k)
     for (long j = long(lo[1]); j < std::min(long(hi[1]), pd[1]); ++j)
       for (long i = long(lo[0]); i < std::min(long(hi[0]), pd[0]); ++i) {
         const std::size_t q = padded_.index(std::size_t(i), std::size_t(j), std::size_t(k));
-        const long index[3] = {i, j, k};
-        const double c = double(coeff_[q * channels]);
-        lowest = std::min(lowest, c);
-        double g[3];
+        lowest = std::min(lowest, double(coeff_[q * channels]));
+        // The cell whose tap b this is, in the whole's cells.
+        const long index[3] = {i, j, k}, w[3] = {i + shift_[0], j + shift_[1], k + shift_[2]};
+        long cell[3];
+        bool inside = true;
         for (int a = 0; a < 3; ++a) {
-          if (channels == 4)
-            g[a] = std::fabs(double(coeff_[q * channels + 1 + std::size_t(a)]));
-          else
-            g[a] = index[a] > 0
-                       ? std::fabs(c - double(coeff_[(q - stride[a]) * channels])) * invh_[a]
-                       : 0.0;
+          cell[a] = w[a] - kPad - cf.base;
+          inside = inside && cell[a] >= 0 && cell[a] < cf.cells[a] && index[a] >= 1 &&
+                   index[a] + 2 < pd[a];
         }
-        if (g[0] == 0.0 && g[1] == 0.0 && g[2] == 0.0) continue;
-        // In the whole's padded indices.
-        const long w[3] = {i + shift_[0], j + shift_[1], k + shift_[2]};
-        const long iu = w[d.uv[0]], iv = w[d.uv[1]], p = w[along];
-        if (iu >= f.pd[d.uv[0]] || iv >= f.pd[d.uv[1]] || p >= f.pd[along]) continue;
-        for (long tv = f.tileLo[1][std::size_t(iv)]; tv <= f.tileHi[1][std::size_t(iv)]; ++tv)
-          for (long tu = f.tileLo[0][std::size_t(iu)]; tu <= f.tileHi[0][std::size_t(iu)]; ++tu) {
-            float* m = &planes[(std::size_t(p) * tiles + std::size_t(tv) * std::size_t(d.tiles[0]) +
-                                std::size_t(tu)) *
-                               3];
-            for (int a = 0; a < 3; ++a)
-              m[a] = std::max(m[a], std::nextafter(float(g[a]), INFINITY));
+        if (!inside) continue;
+        const Scalar* base = coeff_.data() + (q - stride[0] - stride[1] - stride[2]) * channels;
+        bool quiet = true;
+        for (int z = 0; z < 4; ++z)
+          for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 4; ++x) {
+              const Scalar* t = base + (std::size_t(z) * stride[2] + std::size_t(y) * stride[1] +
+                                        std::size_t(x) * stride[0]) *
+                                           channels;
+              for (std::size_t c = 0; c < channels; ++c) {
+                taps[c][(x * 4 + y) * 4 + z] = double(t[c]);
+                quiet = quiet && (spline ? t[c] == base[0] : c == 0 || t[c] == Scalar(0));
+              }
+            }
+        if (quiet) continue;
+        double m[3];
+        for (int a = 0; a < 3; ++a) {
+          int size[3] = {4, 4, 4};
+          if (spline) {
+            // The derivative along a: the taps' differences along it.
+            const int st = a == 0 ? 16 : a == 1 ? 4 : 1;
+            size[a] = 3;
+            for (int x = 0; x < size[0]; ++x)
+              for (int y = 0; y < size[1]; ++y)
+                for (int z = 0; z < size[2]; ++z) {
+                  const int p = (x * 4 + y) * 4 + z;
+                  b[p] = taps[0][p + st] - taps[0][p];
+                }
+          } else {
+            std::copy(taps[1 + a], taps[1 + a] + 64, b);
+          }
+          for (int e = 0; e < 3; ++e)
+            toBernstein(b, size, e);
+          double most = 0.0;
+          for (int x = 0; x < size[0]; ++x)
+            for (int y = 0; y < size[1]; ++y)
+              for (int z = 0; z < size[2]; ++z)
+                most = std::max(most, std::fabs(b[(x * 4 + y) * 4 + z]));
+          m[a] = spline ? most * invh_[a] : most;
+        }
+        const float across = std::nextafter(float(std::hypot(m[d.uv[0]], m[d.uv[1]])), INFINITY);
+        const float up = std::nextafter(float(m[along]), INFINITY);
+        const long cu = cell[d.uv[0]], cv = cell[d.uv[1]], p = cell[along];
+        for (int tv = cf.first[1][std::size_t(cv)]; tv <= cf.last[1][std::size_t(cv)]; ++tv)
+          for (int tu = cf.first[0][std::size_t(cu)]; tu <= cf.last[0][std::size_t(cu)]; ++tu) {
+            float* out = &planes[(std::size_t(p) * tiles +
+                                  std::size_t(tv) * std::size_t(d.tiles[0]) + std::size_t(tu)) *
+                                 3];
+            out[0] = std::max(out[0], across);
+            out[1] = std::max(out[1], up);
           }
       }
   return planes;
@@ -131,28 +201,22 @@ DeflectionColumns SplineMedium<Scalar>::columnsFromPlanes(const UniformGrid& who
                                                           double lowest, double ambient) {
   const ColumnFrame f = columnFrame(whole, axis, kPad);
   DeflectionColumns d = f.d;
+  const CellFrame cf = cellFrame(whole, d);
   const int along = d.axis;
   const std::size_t tiles = f.tiles();
   if (planes.size() != std::size_t(f.pd[along]) * tiles * 3)
     throw InvalidInput("column bounds: the planes' maxima do not match the volume's tiles");
   d.lowestIndex = ambient + lowest;
-  // A layer of cells looks up the planes of its footprint along `along`.
+  // A layer of cells takes the cell planes it overlaps along `along`.
   d.across.assign(std::size_t(d.layers) * tiles, 0.0f);
   d.along.assign(std::size_t(d.layers) * tiles, 0.0f);
-  const std::size_t u = std::size_t(d.uv[0]), v = std::size_t(d.uv[1]), z = std::size_t(along);
-  for (long l = 0; l < d.layers; ++l) {
-    long lo, hi;
-    layerFoot(whole, kPad, l, f.pd[along], lo, hi);
-    for (std::size_t t = 0; t < tiles; ++t) {
-      double m[3] = {0, 0, 0};
-      for (long p = lo; p <= hi; ++p)
-        for (std::size_t a = 0; a < 3; ++a)
-          m[a] = std::max(m[a], double(planes[(std::size_t(p) * tiles + t) * 3 + a]));
-      d.across[std::size_t(l) * tiles + t] =
-          std::nextafter(float(std::hypot(m[u], m[v])), INFINITY);
-      d.along[std::size_t(l) * tiles + t] = std::nextafter(float(m[z]), INFINITY);
-    }
-  }
+  for (long c = 0; c < cf.cells[along]; ++c)
+    for (int l = cf.first[2][std::size_t(c)]; l <= cf.last[2][std::size_t(c)]; ++l)
+      for (std::size_t t = 0; t < tiles; ++t) {
+        const float* m = &planes[(std::size_t(c) * tiles + t) * 3];
+        d.across[std::size_t(l) * tiles + t] = std::max(d.across[std::size_t(l) * tiles + t], m[0]);
+        d.along[std::size_t(l) * tiles + t] = std::max(d.along[std::size_t(l) * tiles + t], m[1]);
+      }
   return d;
 }
 
