@@ -5,7 +5,8 @@
 // by up to 2 mm, a sine of another), shadowgraph 0.5 m, its window launched
 // over the whole projection (as before curvilinear media had bounds) and by
 // the column bounds (the whole projection only once: it is slow). Along +Y,
-// Standard accuracy, at 512 x 512 (the curvilinear films at `side`).
+// Standard accuracy, at 512 x 512 (the curvilinear films at `side`; 0: the
+// uniform scenes only).
 //   schlieren_zoom_curvilinear [demo_volume.vti] [repeats] [side, 256]
 #include "VtiReader.h"
 
@@ -122,6 +123,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
 
+  if (side < 1) return 0;
   // The warped grid: the demo's spline sampled at its points.
   const SplineMedium<double> demo(vol.grid, n.data(), n.size(),
                                   boundaryMeanIndex(n.data(), vol.grid.dims));

@@ -185,7 +185,9 @@ TEST(Window, ColumnBoundsHoldForTracedRays) {
     EXPECT_LE(worstRatio, 1.0); // every ray within its own column's bound
     EXPECT_GT(largest, L == 0.0 ? 0.0 : 1e-4);
     if (L == 0.3) {
-      EXPECT_LT(most, 2 * largest); // not vacuous
+      // Each cell's own gradient bounds its layer (its taps' differences
+      // would allow 1.48 times the largest traced).
+      EXPECT_LT(most, 1.25 * largest);
       EXPECT_LE(most, whole);
       // The corner columns, 5.6 sigma from the lens's centre, bend by far less.
       EXPECT_LT(reach[0], 0.05 * most);
@@ -198,6 +200,23 @@ TEST(Window, ColumnBoundsHoldForTracedRays) {
   DeflectionColumns broken = cols;
   broken.lowestIndex = 0;
   EXPECT_TRUE(std::isinf(columnDisplacements(broken, 0.3)[0]));
+}
+
+TEST(Window, GridGradientColumnBoundsHoldForTracedRays) {
+  // The stored gradient's own cubic, bounded cell by cell as the spline's.
+  const Lens lens;
+  const SplineMedium<double> medium(lens.grid, lens.n.data(), lens.n.size(), 1.0,
+                                    GradientMethod::GridGradient);
+  const DeflectionColumns cols = medium.deflectionColumns(2);
+  const std::vector<double> reach = columnDisplacements(cols, 0.3);
+  const auto [largest, worstRatio] = landings(traceLattice(medium, cols, 0.3, 64), reach);
+  const double most = *std::max_element(reach.begin(), reach.end());
+  std::cout << "[Window] grid gradient: largest traced displacement " << largest
+            << " m, largest column bound " << most << " m; worst traced / bound " << worstRatio
+            << "\n";
+  EXPECT_LE(worstRatio, 1.0);
+  EXPECT_GT(largest, 1e-4);
+  EXPECT_LT(most, 1.25 * largest); // the stored taps' own bound: 1.44
 }
 
 TEST(Window, LaunchesOnlyWhereLightCanReachTheWindow) {
