@@ -21,6 +21,7 @@ add_executable(schlieren_core_tests
   LensTest.cpp
   GradedLevelsTest.cpp
   LevelMediumTest.cpp
+  LevelPieceMediumTest.cpp
   LevelPiecesTest.cpp
   LevelQuietTest.cpp
   LevelStepsTest.cpp

@@ -53,7 +53,8 @@ TEST(LevelPieces, EachLevelIsClippedToTheGrownPieceWithTheWholesValues) {
     double ownedCells = 0;
     for (const PieceExtent& o : owned) {
       ownedCells += double(o.hi[0] - o.lo[0]) * (o.hi[1] - o.lo[1]) * (o.hi[2] - o.lo[2]);
-      const PieceExtent region = withGhosts(o, whole.cells0, kLevelGhostCells);
+      // Fewer ghosts than a trace needs, so that 96 cells split at all.
+      const PieceExtent region = withGhosts(o, whole.cells0, 34);
       const LevelHierarchy piece = cutLevels(whole, region);
       EXPECT_NO_THROW(piece.validate());
       EXPECT_TRUE(piece.isPiece());
@@ -122,8 +123,8 @@ TEST(LevelPieces, APieceIsToldApartAndBadRegionsAreNamed) {
   region.lo = {40, 0, 0};
   region.hi = {96, 96, 96};
   const LevelHierarchy piece = cutLevels(whole, region);
-  // The medium is built over the whole domain only (for now): a piece is
-  // refused by name, not read as a domain whose faces are data edges.
+  // A piece's medium takes the whole's ambient index: without it the piece
+  // is refused by name, not read as a domain whose faces are data edges.
   try {
     LevelMedium m(piece);
     FAIL() << "a piece was taken for the whole";

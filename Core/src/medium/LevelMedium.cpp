@@ -93,6 +93,20 @@ void LevelHierarchy::validate() const {
                          std::to_string(a) + ", outside the domain's 0 .. " +
                          std::to_string(cells0[std::size_t(a)] - 1) +
                          ": cut the piece from the whole (cutLevels)");
+  for (int a = 0; a < 3 && piece; ++a)
+    if (!(ownedLo[std::size_t(a)] >= regionLo[std::size_t(a)] &&
+          ownedLo[std::size_t(a)] < ownedHi[std::size_t(a)] &&
+          ownedHi[std::size_t(a)] <= regionHi[std::size_t(a)]))
+      throw InvalidInput("the piece owns level-0 cells " + std::to_string(ownedLo[std::size_t(a)]) +
+                         " .. " + std::to_string(ownedHi[std::size_t(a)] - 1) + " along axis " +
+                         std::to_string(a) + ", not within its region's " +
+                         std::to_string(regionLo[std::size_t(a)]) + " .. " +
+                         std::to_string(regionHi[std::size_t(a)] - 1) +
+                         ": cut the piece from the whole (cutLevels)");
+  if (piece && layout.size() != levels.size())
+    throw InvalidInput("the piece holds the whole's boxes of " + std::to_string(layout.size()) +
+                       " levels for its " + std::to_string(levels.size()) +
+                       ": cut the piece from the whole (cutLevels)");
   for (std::size_t l = 0; l < levels.size(); ++l) {
     const double scale = std::pow(double(ratio), double(l));
     // The region in level l's cells: the domain, or the piece's.
@@ -159,24 +173,38 @@ bool LevelHierarchy::isPiece() const {
 
 LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) : faceEnd_(h.faces) {
   h.validate();
-  if (h.isPiece())
-    throw InvalidInput("the levels' medium is built over the whole domain: give it the whole "
-                       "hierarchy, not a piece cut by cutLevels");
+  const bool piece = h.isPiece();
+  if (piece && std::isnan(ambientIndex))
+    throw InvalidInput("a piece of the levels (cutLevels) takes the whole's ambient index: merge "
+                       "the pieces' levelFaceSum and give it");
   ratio_ = h.ratio;
   origin_ = h.origin;
   cells0_ = {h.cells0[0], h.cells0[1], h.cells0[2]};
-  box_ = {h.origin,
-          {h.origin.x + h.cells0[0] * h.spacing0.x, h.origin.y + h.cells0[1] * h.spacing0.y,
-           h.origin.z + h.cells0[2] * h.spacing0.z}};
-  // Level 0 as one volume: its boundary mean is the ambient index.
-  std::vector<double> n0(std::size_t(cells0_[0] * cells0_[1] * cells0_[2]));
+  for (std::size_t a = 0; a < 3; ++a) {
+    regionLo_[a] = piece ? h.regionLo[a] : 0;
+    regionHi_[a] = piece ? h.regionHi[a] : h.cells0[a];
+    ownedLo_[a] = piece ? h.ownedLo[a] : 0;
+    ownedHi_[a] = piece ? h.ownedHi[a] : h.cells0[a];
+  }
+  box_ = {{h.origin.x + double(regionLo_[0]) * h.spacing0.x,
+           h.origin.y + double(regionLo_[1]) * h.spacing0.y,
+           h.origin.z + double(regionLo_[2]) * h.spacing0.z},
+          {h.origin.x + double(regionHi_[0]) * h.spacing0.x,
+           h.origin.y + double(regionHi_[1]) * h.spacing0.y,
+           h.origin.z + double(regionHi_[2]) * h.spacing0.z}};
+  // Level 0 as one volume over the region: its boundary mean is the ambient
+  // index (the whole's).
+  const std::array<long, 3> span{regionHi_[0] - regionLo_[0], regionHi_[1] - regionLo_[1],
+                                 regionHi_[2] - regionLo_[2]};
+  std::vector<double> n0(std::size_t(span[0] * span[1] * span[2]));
   for (const LevelBox& b : h.levels[0]) {
     std::size_t q = 0;
     for (long k = 0; k < b.cells[2]; ++k)
       for (long j = 0; j < b.cells[1]; ++j)
         for (long i = 0; i < b.cells[0]; ++i)
-          n0[std::size_t(((b.lo[2] + k) * cells0_[1] + b.lo[1] + j) * cells0_[0] + b.lo[0] + i)] =
-              b.n[q++];
+          n0[std::size_t(((b.lo[2] + k - regionLo_[2]) * span[1] + b.lo[1] + j - regionLo_[1]) *
+                             span[0] +
+                         b.lo[0] + i - regionLo_[0])] = b.n[q++];
   }
   ambient_ = std::isnan(ambientIndex) ? boundaryMeanIndex(n0.data(), h.cells0) : ambientIndex;
   levels_.resize(h.levels.size());
@@ -189,20 +217,50 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) : faceEnd
   {
     for (double& v : n0)
       v -= ambient_;
+    // A cut is no data edge: its lines end exact for cubics, past every
+    // lookup of the owned cells (kLevelCoefficientCells).
+    std::array<LineEnd, 3> lo, hi;
+    for (std::size_t a = 0; a < 3; ++a) {
+      lo[a] = regionLo_[a] == 0 ? faceEnd_ : LineEnd::ExactCubic;
+      hi[a] = regionHi_[a] == cells0_[a] ? faceEnd_ : LineEnd::ExactCubic;
+    }
     Patch p;
-    p.first = {-2, -2, -2};
-    p.dims = {cells0_[0] + 4, cells0_[1] + 4, cells0_[2] + 4};
-    const std::array<LineEnd, 3> ends{faceEnd_, faceEnd_, faceEnd_};
-    const std::vector<double> c = exactCubicVolume(n0, cells0_, ends, ends);
+    p.first = {regionLo_[0] - 2, regionLo_[1] - 2, regionLo_[2] - 2};
+    p.dims = {span[0] + 4, span[1] + 4, span[2] + 4};
+    const std::vector<double> c = exactCubicVolume(n0, span, lo, hi);
     p.coeff.assign(c.begin(), c.end());
-    p.lo = {-1, -1, -1};
-    p.hi = {cells0_[0], cells0_[1], cells0_[2]};
+    p.lo = {regionLo_[0] - 1, regionLo_[1] - 1, regionLo_[2] - 1};
+    p.hi = {regionHi_[0], regionHi_[1], regionHi_[2]};
     levels_[0].patches.push_back(std::move(p));
   }
   for (int l = 1; l < int(h.levels.size()); ++l)
     buildLevel(l, h);
   markStepLevels();
   markQuietCells();
+}
+
+Lattice LevelMedium::regionCells() const {
+  return {std::size_t(regionHi_[0] - regionLo_[0]), std::size_t(regionHi_[1] - regionLo_[1]),
+          std::size_t(regionHi_[2] - regionLo_[2])};
+}
+
+bool LevelMedium::ownsKnot(int level, const std::array<long, 3>& knot) const {
+  // Knot K of level l is the centre of its cell K, in level-0 cell floor(K / per).
+  const long per = std::lround(std::pow(double(ratio_), double(level)));
+  for (std::size_t a = 0; a < 3; ++a) {
+    const long k = knot[a];
+    const long cell = std::clamp(k >= 0 ? k / per : -((-k + per - 1) / per), 0L, cells0_[a] - 1);
+    if (cell < ownedLo_[a] || cell >= ownedHi_[a]) return false;
+  }
+  return true;
+}
+
+void LevelMedium::setResiduals(const std::vector<double>& r) {
+  if (r.size() != residual_.size())
+    throw InvalidInput("the levels' residuals number " + std::to_string(r.size()) + " for " +
+                       std::to_string(residual_.size()) +
+                       " levels: give the pieces' maxima, one a level");
+  residual_ = r;
 }
 
 template <class T, class Merge>
@@ -220,11 +278,11 @@ void LevelMedium::spreadOntoCells(int l, const Patch& p, const std::vector<T>& v
   for (std::size_t a = 0; a < 3; ++a) {
     lo[a].resize(std::size_t(d[a]));
     hi[a].resize(std::size_t(d[a]));
-    long c0 = cells0_[a], c1 = -1;
+    long c0 = regionHi_[a], c1 = regionLo_[a] - 1;
     for (long i = 0; i < d[a]; ++i) {
       const long knot = p.first[a] + i;
-      lo[a][std::size_t(i)] = std::max(0L, floorDiv(knot - 2 + per, per) - 1);
-      hi[a][std::size_t(i)] = std::min(cells0_[a] - 1, floorDiv(knot + 2, per));
+      lo[a][std::size_t(i)] = std::max(regionLo_[a], floorDiv(knot - 2 + per, per) - 1);
+      hi[a][std::size_t(i)] = std::min(regionHi_[a] - 1, floorDiv(knot + 2, per));
       if (lo[a][std::size_t(i)] <= hi[a][std::size_t(i)])
         c0 = std::min(c0, lo[a][std::size_t(i)]), c1 = std::max(c1, hi[a][std::size_t(i)]);
     }
@@ -246,18 +304,19 @@ void LevelMedium::spreadOntoCells(int l, const Patch& p, const std::vector<T>& v
         for (long i = 0; i < n[0]; ++i)
           merge(xy[std::size_t((k * n[1] + c - first[1]) * n[0] + i)],
                 x[std::size_t((k * d[1] + j) * n[0] + i)]);
-  const Lattice all{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Lattice all = regionCells();
   for (long k = 0; k < d[2]; ++k)
     for (long c = lo[2][std::size_t(k)]; c <= hi[2][std::size_t(k)]; ++c)
       for (long j = 0; j < n[1]; ++j)
         for (long i = 0; i < n[0]; ++i)
-          merge(cells[all.index(std::size_t(i + first[0]), std::size_t(j + first[1]),
-                                std::size_t(c))],
+          merge(cells[all.index(std::size_t(i + first[0] - regionLo_[0]),
+                                std::size_t(j + first[1] - regionLo_[1]),
+                                std::size_t(c - regionLo_[2]))],
                 xy[std::size_t((k * n[1] + j) * n[0] + i)]);
 }
 
 void LevelMedium::markQuietCells() {
-  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Lattice cells = regionCells();
   std::vector<std::uint8_t> loud(cells.count(), 0), v;
   for (std::size_t l = 0; l < levels_.size(); ++l)
     for (const Patch& p : levels_[l].patches) {
@@ -280,7 +339,7 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
   // term, its residual times |grad w| (as deflectionBound). Tiles of at most
   // kMostTiles a side of level-0 cells, a layer per level-0 cell.
   constexpr long kMostTiles = 96;
-  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Lattice cells = regionCells();
   struct Bound {
     float g[3];
     std::uint32_t levels; // those with a blend term, a bit each
@@ -304,7 +363,8 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
             const long idx[3] = {i, j, k};
             const std::size_t q = std::size_t((k * p.dims[1] + j) * p.dims[0] + i);
             const double c = double(p.coeff[q]);
-            lowest = std::min(lowest, c);
+            if (ownsKnot(int(l), {p.first[0] + i, p.first[1] + j, p.first[2] + k}))
+              lowest = std::min(lowest, c);
             v[q].levels = bit;
             for (int a = 0; a < 3; ++a)
               v[q].g[a] = std::nextafter(
@@ -345,7 +405,13 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
   d.across.assign(std::size_t(d.layers) * tiles, 0.0f);
   d.along.assign(std::size_t(d.layers) * tiles, 0.0f);
   for (std::size_t q = 0; q < cells.count(); ++q) {
-    const std::array<std::size_t, 3> ijk = cells.ijk(q);
+    std::array<std::size_t, 3> ijk = cells.ijk(q);
+    bool owned = true;
+    for (std::size_t a = 0; a < 3; ++a) {
+      ijk[a] += std::size_t(regionLo_[a]); // the whole's cell
+      owned = owned && long(ijk[a]) >= ownedLo_[a] && long(ijk[a]) < ownedHi_[a];
+    }
+    if (!owned) continue;
     const std::size_t t =
         d.index(int(ijk[along]), int(ijk[std::size_t(d.uv[0])] / std::size_t(edge[0])),
                 int(ijk[std::size_t(d.uv[1])] / std::size_t(edge[1])));
@@ -359,12 +425,11 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
 
 double LevelMedium::quietDistance(const Vec3& r, const Vec3& dir) const {
   if (quiet_.empty() || !skipQuiet_) return 0.0;
-  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
   const Vec3& inv = levels_[0].invh;
   const double p[3] = {(r.x - origin_.x) * inv.x, (r.y - origin_.y) * inv.y,
                        (r.z - origin_.z) * inv.z};
   const double d[3] = {dir.x * inv.x, dir.y * inv.y, dir.z * inv.z};
-  return quietRun(p, d, cells, quiet_.data());
+  return quietRun(p, d, regionCells(), quiet_.data(), regionLo_.data());
 }
 
 double LevelMedium::quietFraction() const {
@@ -373,7 +438,7 @@ double LevelMedium::quietFraction() const {
 }
 
 void LevelMedium::markStepLevels() {
-  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Lattice cells = regionCells();
   stepLevel_.assign(cells.count(), 0);
   for (std::size_t l = 1; l < levels_.size(); ++l) {
     // Level l's weight is > 0 where a tap of its B-spline reaches an inner
@@ -386,14 +451,15 @@ void LevelMedium::markStepLevels() {
           const double lo = std::max(-1.0, (double(b.lo[std::size_t(a)]) - 1.5) / per);
           const double hi = std::min(double(cells0_[std::size_t(a)]) + 1,
                                      (double(b.hi[std::size_t(a)]) + 1.5) / per);
-          c0[a] = std::max(0L, long(std::floor(lo)));
-          c1[a] = std::min(cells0_[std::size_t(a)], long(std::ceil(hi)));
+          c0[a] = std::max(regionLo_[std::size_t(a)], long(std::floor(lo)));
+          c1[a] = std::min(regionHi_[std::size_t(a)], long(std::ceil(hi)));
         }
         for (long k = c0[2]; k < c1[2]; ++k)
           for (long j = c0[1]; j < c1[1]; ++j)
             for (long i = c0[0]; i < c1[0]; ++i) {
-              std::uint8_t& m =
-                  stepLevel_[cells.index(std::size_t(i), std::size_t(j), std::size_t(k))];
+              std::uint8_t& m = stepLevel_[cells.index(std::size_t(i - regionLo_[0]),
+                                                       std::size_t(j - regionLo_[1]),
+                                                       std::size_t(k - regionLo_[2]))];
               m = std::max(m, std::uint8_t(l));
             }
       }
@@ -403,34 +469,43 @@ void LevelMedium::markStepLevels() {
 int LevelMedium::stepLevel(const Vec3& r, const Vec3& dir, double reach) const {
   const int finest = int(levels_.size()) - 1;
   if (finestSteps_ || finest == 0) return finest;
-  const Lattice cells{std::size_t(cells0_[0]), std::size_t(cells0_[1]), std::size_t(cells0_[2])};
+  const Lattice cells = regionCells();
   const Vec3& inv = levels_[0].invh;
   const double p[3] = {(r.x - origin_.x) * inv.x, (r.y - origin_.y) * inv.y,
                        (r.z - origin_.z) * inv.z};
   const double d[3] = {dir.x * inv.x, dir.y * inv.y, dir.z * inv.z};
-  const long shift[3] = {0, 0, 0};
+  const long* shift = regionLo_.data();
   long b[3];
   double tMax[3], tDelta[3];
   if (!startBrickWalk(p, d, cells, shift, b, tMax, tDelta)) return finest; // on a face
-  int best = stepLevel_[cells.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]))];
+  const auto mark = [&] {
+    return int(stepLevel_[cells.index(std::size_t(b[0] - shift[0]), std::size_t(b[1] - shift[1]),
+                                      std::size_t(b[2] - shift[2]))]);
+  };
+  int best = mark();
   while (best < finest) {
     const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
     if (!(tMax[a] <= reach)) break;
     b[a] += d[a] > 0 ? 1 : -1;
-    if (b[a] < 0 || b[a] >= cells0_[std::size_t(a)]) break;
-    best = std::max(
-        best,
-        int(stepLevel_[cells.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]))]));
+    if (b[a] < shift[a] || b[a] >= regionHi_[std::size_t(a)]) break;
+    best = std::max(best, mark());
     tMax[a] += tDelta[a];
   }
   return best;
 }
 
 void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
-  const std::vector<LevelBox>& boxes = h.levels[std::size_t(l)];
+  // The whole's boxes lay the clusters and weights (a piece's as the
+  // whole's); the values come from the boxes held, over the region.
+  const std::vector<LevelBox>& boxes =
+      h.isPiece() ? h.layout[std::size_t(l)] : h.levels[std::size_t(l)];
+  const std::vector<LevelBox>& held = h.levels[std::size_t(l)];
   const double scale = std::pow(double(ratio_), double(l));
+  const long per = std::lround(scale);
   const std::array<long, 3> dom{long(cells0_[0] * scale), long(cells0_[1] * scale),
                                 long(cells0_[2] * scale)};
+  const std::array<long, 3> rlo{regionLo_[0] * per, regionLo_[1] * per, regionLo_[2] * per},
+      rhi{regionHi_[0] * per, regionHi_[1] * per, regionHi_[2] * per};
   const long g = kGhostCells, e = kBandCells;
   // Clusters: boxes whose grown boxes meet share one patch (no seam between
   // adjacent boxes); patches that would overlap are merged too.
@@ -466,28 +541,29 @@ void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
   }
   Level& lv = levels_[std::size_t(l)];
   for (const Cluster& c : clusters) {
-    std::array<long, 3> n;
-    for (int a = 0; a < 3; ++a)
-      n[std::size_t(a)] = c.hi[std::size_t(a)] - c.lo[std::size_t(a)];
+    std::array<long, 3> n, lo, hi, m;
+    bool outside = false;
+    for (std::size_t a = 0; a < 3; ++a) {
+      n[a] = c.hi[a] - c.lo[a];
+      lo[a] = std::max(c.lo[a], rlo[a]);
+      hi[a] = std::min(c.hi[a], rhi[a]);
+      m[a] = hi[a] - lo[a];
+      outside = outside || m[a] <= 0;
+    }
     if (n[0] < 4 || n[1] < 4 || n[2] < 4)
       throw InvalidInput("level " + std::to_string(l) +
                          " holds a region narrower than 4 cells with its ghosts: give its "
                          "boxes at least 2 cells");
+    if (outside) continue; // another piece's
     const std::size_t count = std::size_t(n[0] * n[1] * n[2]);
     const auto at = [&](long i, long j, long k) { return std::size_t((k * n[1] + j) * n[0] + i); };
-    std::vector<double> f(count, NAN);
     std::vector<std::uint8_t> inData(count, 0);
-    for (std::size_t m : c.members) {
-      const LevelBox& b = boxes[m];
-      std::size_t q = 0;
-      for (long k = 0; k < b.cells[2]; ++k)
-        for (long j = 0; j < b.cells[1]; ++j)
-          for (long i = 0; i < b.cells[0]; ++i) {
-            const std::size_t s =
-                at(b.lo[0] + i - c.lo[0], b.lo[1] + j - c.lo[1], b.lo[2] + k - c.lo[2]);
-            f[s] = b.n[q++] - ambient_;
-            inData[s] = 1;
-          }
+    for (std::size_t k : c.members) {
+      const LevelBox& b = boxes[k];
+      for (long z = 0; z < b.cells[2]; ++z)
+        for (long y = 0; y < b.cells[1]; ++y)
+          for (long x = 0; x < b.cells[0]; ++x)
+            inData[at(b.lo[0] + x - c.lo[0], b.lo[1] + y - c.lo[1], b.lo[2] + z - c.lo[2])] = 1;
     }
     // The eroded indicator: cells whose neighbours within e (a cube) are all
     // data or past the domain's faces; a min filter axis by axis.
@@ -547,58 +623,89 @@ void LevelMedium::buildLevel(int l, const LevelHierarchy& h) {
           }
           p.inner.push_back(b);
         }
+    taken = {};
+    tmp = {};
     if (p.inner.empty()) continue; // too thin to weigh anything: the coarser levels stand
+    // A sliver at the region's edge: no lookup of the owned cells reaches it.
+    if (m[0] < 4 || m[1] < 4 || m[2] < 4) continue;
+    // The values over the cluster's part in the region (all of it for the
+    // whole): no other cluster's boxes meet it.
+    const auto part = [&](long i, long j, long k) {
+      return std::size_t((k * m[1] + j) * m[0] + i);
+    };
+    std::vector<double> f(std::size_t(m[0] * m[1] * m[2]), NAN);
+    for (const LevelBox& b : held) {
+      std::array<long, 3> blo, bhi;
+      for (std::size_t a = 0; a < 3; ++a) {
+        blo[a] = std::max(long(b.lo[a]), lo[a]);
+        bhi[a] = std::min(long(b.lo[a]) + b.cells[a], hi[a]);
+      }
+      if (bhi[0] <= blo[0] || bhi[1] <= blo[1] || bhi[2] <= blo[2]) continue;
+      for (long z = blo[2]; z < bhi[2]; ++z)
+        for (long y = blo[1]; y < bhi[1]; ++y)
+          for (long x = blo[0]; x < bhi[0]; ++x)
+            f[part(x - lo[0], y - lo[1], z - lo[2])] =
+                b.n[std::size_t(((z - b.lo[2]) * b.cells[1] + y - b.lo[1]) * b.cells[0] + x -
+                                b.lo[0])] -
+                ambient_;
+    }
     // Ghosts and gaps from the levels below; the residual bounds the blend's
-    // gradient where the weight varies.
+    // gradient where the weight varies (over the owned cells: the pieces'
+    // maxima are the whole's).
     double residual = 0;
-    for (long k = 0; k < n[2]; ++k)
-      for (long j = 0; j < n[1]; ++j)
-        for (long i = 0; i < n[0]; ++i) {
-          const std::size_t s = at(i, j, k);
+    for (long k = 0; k < m[2]; ++k)
+      for (long j = 0; j < m[1]; ++j)
+        for (long i = 0; i < m[0]; ++i) {
+          const long ci = i + lo[0] - c.lo[0], cj = j + lo[1] - c.lo[1], ck = k + lo[2] - c.lo[2];
+          const std::size_t s = at(ci, cj, ck);
           bool band = !inData[s];
           if (!band) {
             // Data cells near the indicator's edge only (the blend's band).
             for (long dz = -3; dz <= 3 && !band; dz += 3)
               for (long dy = -3; dy <= 3 && !band; dy += 3)
                 for (long dx = -3; dx <= 3 && !band; dx += 3) {
-                  const long x = i + dx, y = j + dy, z = k + dz;
+                  const long x = ci + dx, y = cj + dy, z = ck + dz;
                   band = x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]
                              ? false
                              : !chi[at(x, y, z)];
                 }
           }
           if (!band) continue;
-          const Vec3 centre{origin_.x + (double(i + c.lo[0]) + 0.5) * lv.h.x,
-                            origin_.y + (double(j + c.lo[1]) + 0.5) * lv.h.y,
-                            origin_.z + (double(k + c.lo[2]) + 0.5) * lv.h.z};
+          const long cell[3] = {i + lo[0], j + lo[1], k + lo[2]};
+          const Vec3 centre{origin_.x + (double(cell[0]) + 0.5) * lv.h.x,
+                            origin_.y + (double(cell[1]) + 0.5) * lv.h.y,
+                            origin_.z + (double(cell[2]) + 0.5) * lv.h.z};
           const double below = composite(l - 1, centre).n;
-          if (inData[s])
-            residual = std::max(residual, std::fabs(f[s] - below));
-          else
-            f[s] = below;
+          if (!inData[s]) {
+            f[part(i, j, k)] = below;
+            continue;
+          }
+          bool owned = true;
+          for (std::size_t a = 0; a < 3; ++a)
+            owned = owned && cell[a] / per >= ownedLo_[a] && cell[a] / per < ownedHi_[a];
+          if (owned) residual = std::max(residual, std::fabs(f[part(i, j, k)] - below));
         }
     residual_[std::size_t(l)] = std::max(residual_[std::size_t(l)], residual);
     // Lines that end at a domain face close as the faces do; the others end
-    // in ghosts, past the blend, exact for cubics.
+    // in ghosts, past the blend, exact for cubics; a cut is no data edge, and
+    // lies past every lookup of the owned cells.
     std::array<LineEnd, 3> ends[2];
-    for (int a = 0; a < 3; ++a) {
-      ends[0][std::size_t(a)] = c.lo[std::size_t(a)] == 0 ? faceEnd_ : LineEnd::ExactCubic;
-      ends[1][std::size_t(a)] =
-          c.hi[std::size_t(a)] == dom[std::size_t(a)] ? faceEnd_ : LineEnd::ExactCubic;
+    for (std::size_t a = 0; a < 3; ++a) {
+      ends[0][a] = lo[a] == 0 ? faceEnd_ : LineEnd::ExactCubic;
+      ends[1][a] = hi[a] == dom[a] ? faceEnd_ : LineEnd::ExactCubic;
     }
-    const std::vector<double> coeff = exactCubicVolume(f, n, ends[0], ends[1]);
+    const std::vector<double> coeff = exactCubicVolume(f, m, ends[0], ends[1]);
     // Keep the pad only where the patch meets a domain face.
-    std::array<long, 3> keepLo, keepHi; // in the full coefficients' index (knot + 2 - c.lo)
-    for (int a = 0; a < 3; ++a) {
-      keepLo[std::size_t(a)] = c.lo[std::size_t(a)] == 0 ? 0 : 2;
-      keepHi[std::size_t(a)] = c.hi[std::size_t(a)] == dom[std::size_t(a)] ? n[std::size_t(a)] + 4
-                                                                           : n[std::size_t(a)] + 2;
-      p.first[std::size_t(a)] = c.lo[std::size_t(a)] - 2 + keepLo[std::size_t(a)];
-      p.dims[std::size_t(a)] = keepHi[std::size_t(a)] - keepLo[std::size_t(a)];
-      p.lo[std::size_t(a)] = p.first[std::size_t(a)] + 1;
-      p.hi[std::size_t(a)] = p.first[std::size_t(a)] + p.dims[std::size_t(a)] - 2;
+    std::array<long, 3> keepLo, keepHi; // in the full coefficients' index (knot + 2 - lo)
+    for (std::size_t a = 0; a < 3; ++a) {
+      keepLo[a] = lo[a] == 0 ? 0 : 2;
+      keepHi[a] = hi[a] == dom[a] ? m[a] + 4 : m[a] + 2;
+      p.first[a] = lo[a] - 2 + keepLo[a];
+      p.dims[a] = keepHi[a] - keepLo[a];
+      p.lo[a] = p.first[a] + 1;
+      p.hi[a] = p.first[a] + p.dims[a] - 2;
     }
-    const long fx = n[0] + 4, fy = n[1] + 4;
+    const long fx = m[0] + 4, fy = m[1] + 4;
     p.coeff.resize(std::size_t(p.dims[0] * p.dims[1] * p.dims[2]));
     std::size_t q = 0;
     for (long k = keepLo[2]; k < keepHi[2]; ++k)
@@ -748,6 +855,12 @@ std::size_t LevelMedium::storageBytes() const {
 }
 
 double LevelMedium::deflectionBound(int axis) const {
+  double lowest = 0;
+  const std::vector<double> slabs = deflectionSlabs(axis, lowest);
+  return boundOfSlabs(axis, slabs, lowest);
+}
+
+std::vector<double> LevelMedium::deflectionSlabs(int axis, double& lowest) const {
   // Per finest-cell slab across `axis`: the largest |grad n| any level's
   // coefficients allow there (a B-spline's derivative is one of its taps'
   // differences over the spacing), plus the blend's |n_l - n_(l-1)| |grad w|
@@ -755,9 +868,11 @@ double LevelMedium::deflectionBound(int axis) const {
   const int along = std::min(std::max(axis, 0), 2);
   const Level& fine = levels_.back();
   const double hf = fine.h[along];
-  const long slabs = long(std::llround((box_.hi[along] - box_.lo[along]) / hf));
-  std::vector<std::array<double, 3>> g(std::size_t(slabs), {0.0, 0.0, 0.0});
-  double lowest = 0;
+  const double lo0 = origin_[along];
+  const double hi0 = lo0 + double(cells0_[std::size_t(along)]) * levels_[0].h[along];
+  const long slabs = long(std::llround((hi0 - lo0) / hf));
+  std::vector<double> g(3 * std::size_t(slabs), 0.0);
+  lowest = 0;
   for (std::size_t l = 0; l < levels_.size(); ++l) {
     const Level& lv = levels_[l];
     const long per = long(std::llround(lv.h[along] / hf)); // finest slabs per cell of l
@@ -766,6 +881,7 @@ double LevelMedium::deflectionBound(int axis) const {
       for (long k = 0; k < p.dims[2]; ++k)
         for (long j = 0; j < p.dims[1]; ++j)
           for (long i = 0; i < p.dims[0]; ++i) {
+            if (!ownsKnot(int(l), {p.first[0] + i, p.first[1] + j, p.first[2] + k})) continue;
             const std::size_t q = std::size_t((k * d1 + j) * d0 + i);
             const long idx[3] = {i, j, k};
             const double c = double(p.coeff[q]);
@@ -784,17 +900,24 @@ double LevelMedium::deflectionBound(int axis) const {
             const long knot = p.first[std::size_t(along)] + idx[along];
             const long s0 = std::max(0L, (knot - 2) * per), s1 = std::min(slabs, (knot + 3) * per);
             for (long s = s0; s < s1; ++s)
-              for (int a = 0; a < 3; ++a)
-                g[std::size_t(s)][std::size_t(a)] =
-                    std::max(g[std::size_t(s)][std::size_t(a)], m[a]);
+              for (std::size_t a = 0; a < 3; ++a)
+                g[3 * std::size_t(s) + a] = std::max(g[3 * std::size_t(s) + a], m[a]);
           }
     }
   }
+  return g;
+}
+
+double LevelMedium::boundOfSlabs(int axis, const std::vector<double>& slabs, double lowest) const {
+  const int along = std::min(std::max(axis, 0), 2);
+  const double hf = levels_.back().h[along];
   const double nMin = ambient_ + lowest;
   if (!(nMin > 0)) return INFINITY;
   double integral = 0;
-  for (const auto& s : g)
-    integral += std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) * hf;
+  for (std::size_t s = 0; s + 2 < slabs.size(); s += 3)
+    integral +=
+        std::sqrt(slabs[s] * slabs[s] + slabs[s + 1] * slabs[s + 1] + slabs[s + 2] * slabs[s + 2]) *
+        hf;
   return integral / nMin;
 }
 

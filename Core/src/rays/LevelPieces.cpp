@@ -11,7 +11,40 @@ std::vector<PieceExtent> levelPieces(const LevelHierarchy& whole, int pieces) {
   return splitPieces(whole.cells0, pieces, 1);
 }
 
-LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region) {
+int levelGhostCells(int ratio) {
+  const int r = std::max(ratio, 2);
+  return (33 * r + r - 2) / (r - 1) + 4; // ceil(33 r / (r - 1)) + 4
+}
+
+PieceExtent levelRegion(const LevelHierarchy& whole, const PieceExtent& owned) {
+  return withGhosts(owned, whole.cells0, levelGhostCells(whole.ratio));
+}
+
+std::vector<Box> levelOwnedBoxes(const LevelHierarchy& whole,
+                                 const std::vector<PieceExtent>& owned) {
+  std::vector<Box> boxes;
+  for (const PieceExtent& e : owned) {
+    if (e.empty()) {
+      boxes.push_back({{1, 1, 1}, {0, 0, 0}});
+      continue;
+    }
+    // As LevelMedium places its bounds: origin + cells * spacing.
+    Box b;
+    for (int a = 0; a < 3; ++a) {
+      (a == 0   ? b.lo.x
+       : a == 1 ? b.lo.y
+                : b.lo.z) = whole.origin[a] + double(e.lo[a]) * whole.spacing0[a];
+      (a == 0   ? b.hi.x
+       : a == 1 ? b.hi.y
+                : b.hi.z) = whole.origin[a] + double(e.hi[a]) * whole.spacing0[a];
+    }
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
+                         const PieceExtent& owned) {
   for (int a = 0; a < 3; ++a)
     if (region.empty() || region.lo[a] < 0 || region.hi[a] > whole.cells0[std::size_t(a)])
       throw InvalidInput("the piece's level-0 cells " + std::to_string(region.lo[a]) + " .. " +
@@ -19,9 +52,21 @@ LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region)
                          " are empty or outside the domain's 0 .. " +
                          std::to_string(whole.cells0[std::size_t(a)] - 1) +
                          ": cut a piece of levelPieces grown by withGhosts");
-  LevelHierarchy piece = whole;
+  LevelHierarchy piece;
+  piece.origin = whole.origin;
+  piece.spacing0 = whole.spacing0;
+  piece.cells0 = whole.cells0;
+  piece.ratio = whole.ratio;
+  piece.faces = whole.faces;
+  piece.levels.resize(whole.levels.size());
   piece.regionLo = region.lo;
   piece.regionHi = region.hi;
+  piece.ownedLo = owned.empty() ? region.lo : owned.lo;
+  piece.ownedHi = owned.empty() ? region.hi : owned.hi;
+  piece.layout.resize(whole.levels.size());
+  for (std::size_t l = 0; l < whole.levels.size(); ++l)
+    for (const LevelBox& b : whole.levels[l])
+      piece.layout[l].push_back({b.lo, b.cells, {}});
   long per = 1;
   for (std::size_t l = 0; l < whole.levels.size(); ++l, per *= whole.ratio) {
     std::vector<LevelBox>& out = piece.levels[l];
@@ -37,6 +82,12 @@ LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region)
         c.cells[a] = int(hi - lo);
       }
       if (empty) continue;
+      if (b.n.size() != std::size_t(b.cells[0]) * std::size_t(b.cells[1]) * std::size_t(b.cells[2]))
+        throw InvalidInput("level " + std::to_string(l) + "'s box at cells " +
+                           std::to_string(b.lo[0]) + " " + std::to_string(b.lo[1]) + " " +
+                           std::to_string(b.lo[2]) + " meets the piece but holds " +
+                           std::to_string(b.n.size()) +
+                           " values: give every box that meets the piece's region its values");
       c.n.reserve(std::size_t(c.cells[0]) * std::size_t(c.cells[1]) * std::size_t(c.cells[2]));
       for (int k = 0; k < c.cells[2]; ++k)
         for (int j = 0; j < c.cells[1]; ++j) {

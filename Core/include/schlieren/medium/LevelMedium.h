@@ -11,6 +11,7 @@
 // splines' line solves end with a vanishing fourth difference, so a cubic is
 // reproduced exactly on every level, and the blend with it.
 #include "schlieren/medium/DeflectionColumns.h"
+#include "schlieren/medium/Lattice.h"
 #include "schlieren/medium/Medium.h"
 #include "schlieren/support/Vec3.h"
 
@@ -55,6 +56,13 @@ struct LevelHierarchy {
   // LevelPieces.h), every level's boxes clipped to it in the whole's cell
   // indices. A piece's faces inside the domain are cuts, not data edges.
   std::array<int, 3> regionLo{0, 0, 0}, regionHi{0, 0, 0};
+  // A piece's owned level-0 cells [ownedLo, ownedHi), within its region: the
+  // cells whose residuals and bounds it answers for (the others are another
+  // piece's).
+  std::array<int, 3> ownedLo{0, 0, 0}, ownedHi{0, 0, 0};
+  // A piece's copy of the whole's boxes per level, their cells only (n
+  // empty): its clusters, weights and marks are laid as the whole's.
+  std::vector<std::vector<LevelBox>> layout;
   bool isPiece() const;
   // Throws InvalidInput naming the level, the box and the remedy.
   void validate() const;
@@ -78,6 +86,9 @@ public:
   static constexpr int kGhostCells = 2;
 
   // The hierarchy's values are copied; ambient NaN: level 0's boundary mean.
+  // A piece (cutLevels) is the whole's medium over its region: every lookup
+  // in its owned cells gives the whole's n and grad n to the bit; it takes
+  // the whole's ambient index (the pieces' levelFaceSum merged).
   explicit LevelMedium(const LevelHierarchy& h, double ambientIndex = NAN);
 
   MediumSample sample(const Vec3& p) const {
@@ -121,9 +132,22 @@ public:
   double quietFraction() const; // share of level-0 cells marked quiet
   static constexpr double kQuietTolerance = 1e-10;
   double deflectionBound(int axis) const;
+  // deflectionBound's parts: per slab of the finest level's cells across
+  // `axis` (the whole domain's), the largest |dn/dx_a| (3 per slab) that the
+  // coefficients of the owned cells allow; `lowest` their least coefficient.
+  // The pieces' maxima (and least `lowest`) are the whole's, which
+  // boundOfSlabs turns into its bound.
+  std::vector<double> deflectionSlabs(int axis, double& lowest) const;
+  double boundOfSlabs(int axis, const std::vector<double>& slabs, double lowest) const;
+  // Per level, the largest |n - s_(l-1)| over its owned samples in the
+  // blend band (the bounds' blend term); a piece's must be set to the
+  // whole's (the pieces' maxima) before its bounds are asked for.
+  const std::vector<double>& residuals() const { return residual_; }
+  void setResiduals(const std::vector<double>& r);
   // deflectionBound column by column (DeflectionColumns.h): tiles of level-0
   // cells across `axis`, a layer per level-0 cell along it, so that a zoomed
-  // window launches only the light that can reach it.
+  // window launches only the light that can reach it. A piece's over its
+  // owned cells (the others' 0): the pieces' maxima are the whole's.
   DeflectionColumns deflectionColumns(int axis) const;
   // A weight w of level `level` (>= 1) and its gradient (1/m) at p; exposed
   // for the tests.
@@ -172,6 +196,11 @@ private:
   void buildLevel(int l, const LevelHierarchy& h);
   void markStepLevels();
   void markQuietCells();
+  // The region's level-0 cells as a lattice (the per-cell marks'), and
+  // whether a coefficient at `knot` of `level` is the owned cells' (pads at
+  // the domain's faces go with the face cells).
+  Lattice regionCells() const;
+  bool ownsKnot(int level, const std::array<long, 3>& knot) const;
   // Merges each coefficient's v (patch p of level l, as its coefficients)
   // into every level-0 cell (cells, x fastest) whose lookups tap it.
   template <class T, class Merge>
@@ -182,14 +211,19 @@ private:
   Box box_;
   Vec3 origin_;
   std::array<long, 3> cells0_{0, 0, 0};
+  // The level-0 cells the medium spans (its region: the whole domain, or a
+  // piece's) and those it owns, [lo, hi) each.
+  std::array<long, 3> regionLo_{0, 0, 0}, regionHi_{0, 0, 0};
+  std::array<long, 3> ownedLo_{0, 0, 0}, ownedHi_{0, 0, 0};
   int ratio_ = 2;
   double ambient_ = 1.0;
   bool stepBlend_ = false;
   LineEnd faceEnd_ = LineEnd::MirrorHalfSample;
   bool finestSteps_ = false;
-  // Per level-0 cell (x fastest): the finest level whose weight is > 0 in it.
+  // Per level-0 cell of the region (x fastest): the finest level whose
+  // weight is > 0 in it.
   std::vector<std::uint8_t> stepLevel_;
-  // Per level-0 cell (x fastest): 1 if quiet; empty if no cell is.
+  // Per level-0 cell of the region (x fastest): 1 if quiet; empty if no cell is.
   std::vector<std::uint8_t> quiet_;
   bool skipQuiet_ = true;
   // Per level: the largest |n - s_(l-1)| over its own samples, for the bound.
