@@ -35,6 +35,7 @@ add_library(schlieren_core
   src/render/RenderCurvilinear.cpp
   src/render/RenderDistributed.cpp
   src/render/RenderDistributedCurvilinear.cpp
+  src/render/RenderDistributedLevels.cpp
   src/render/RenderLevels.cpp
   src/render/RenderScattered.cpp
   src/render/RenderUniform.cpp

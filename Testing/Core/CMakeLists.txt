@@ -22,6 +22,7 @@ add_executable(schlieren_core_tests
   GradedLevelsTest.cpp
   LevelMediumTest.cpp
   LevelPieceMediumTest.cpp
+  LevelPieceRenderTest.cpp
   LevelPiecesTest.cpp
   LevelQuietTest.cpp
   LevelStepsTest.cpp

@@ -6,6 +6,8 @@
 #include "schlieren/rays/LevelPieces.h"
 #include "schlieren/support/Error.h"
 
+#include "LevelFields.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,64 +15,16 @@
 #include <random>
 
 using namespace schlieren;
+using schlieren::testing::longLevels;
 
 namespace {
-
-struct Spec {
-  std::array<int, 3> lo, cells;
-};
-
-// 200 x 20 x 16 level-0 cells of 5 mm; bumps along x, each under level-1
-// boxes (one touching the y face, one the x face, two merged into one
-// cluster across a cut), level 2 inside two of them.
-LevelHierarchy hierarchy() {
-  const auto n = [](double x, double y, double z) {
-    double v = 1.0003;
-    for (double c : {0.15, 0.28, 0.45, 0.62, 0.9}) {
-      const double d2 = (x - c) * (x - c) + (y - 0.05) * (y - 0.05) + (z - 0.04) * (z - 0.04);
-      v += 2e-4 * std::exp(-d2 / (2 * 1e-4));
-    }
-    return v;
-  };
-  const std::vector<std::vector<Spec>> boxes{
-      {{{0, 0, 0}, {200, 20, 16}}},
-      {{{40, 0, 4}, {40, 20, 24}},
-       {{90, 4, 6}, {25, 12, 20}},
-       {{118, 20, 6}, {22, 16, 20}},
-       {{160, 8, 6}, {60, 24, 20}},
-       {{226, 6, 6}, {44, 28, 20}},
-       {{340, 10, 0}, {60, 20, 32}}},
-      {{{340, 24, 20}, {80, 32, 24}}, {{700, 24, 8}, {90, 32, 48}}}};
-  LevelHierarchy h;
-  h.origin = {-0.5, -0.05, -0.04};
-  h.spacing0 = {5e-3, 5e-3, 5e-3};
-  h.cells0 = {200, 20, 16};
-  h.ratio = 2;
-  for (std::size_t l = 0; l < boxes.size(); ++l) {
-    const Vec3 s = h.spacing(int(l));
-    std::vector<LevelBox> level;
-    for (const Spec& b : boxes[l]) {
-      LevelBox box;
-      box.lo = b.lo;
-      box.cells = b.cells;
-      for (int k = 0; k < b.cells[2]; ++k)
-        for (int j = 0; j < b.cells[1]; ++j)
-          for (int i = 0; i < b.cells[0]; ++i)
-            box.n.push_back(
-                n((b.lo[0] + i + 0.5) * s.x, (b.lo[1] + j + 0.5) * s.y, (b.lo[2] + k + 0.5) * s.z));
-      level.push_back(std::move(box));
-    }
-    h.levels.push_back(std::move(level));
-  }
-  return h;
-}
 
 Box boxOf(const LevelHierarchy& h, const PieceExtent& e) {
   return levelOwnedBoxes(h, {e})[0];
 }
 
 TEST(LevelPieceMedium, OwnedLookupsAreTheWholesToTheBit) {
-  const LevelHierarchy whole = hierarchy();
+  const LevelHierarchy whole = longLevels();
   const LevelMedium all(whole);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -129,7 +83,7 @@ TEST(LevelPieceMedium, OwnedLookupsAreTheWholesToTheBit) {
 }
 
 TEST(LevelPieceMedium, ThePiecesMaximaAreTheWholesBounds) {
-  const LevelHierarchy whole = hierarchy();
+  const LevelHierarchy whole = longLevels();
   const LevelMedium all(whole);
   for (int pieces : {2, 3, 4}) {
     const std::vector<PieceExtent> owned = levelPieces(whole, pieces);
@@ -153,6 +107,15 @@ TEST(LevelPieceMedium, ThePiecesMaximaAreTheWholesBounds) {
         m.setResiduals(residuals);
         const DeflectionColumns d = m.deflectionColumns(axis);
         ASSERT_EQ(d.across.size(), across.size());
+        // Laid in the whole's frame.
+        EXPECT_EQ(d.axis, c.axis);
+        EXPECT_EQ(d.uv, c.uv);
+        EXPECT_EQ(d.tiles, c.tiles);
+        EXPECT_EQ(d.origin, c.origin);
+        EXPECT_EQ(d.tileSize, c.tileSize);
+        EXPECT_EQ(d.layers, c.layers);
+        EXPECT_EQ(d.layerOrigin, c.layerOrigin);
+        EXPECT_EQ(d.layerSize, c.layerSize);
         for (std::size_t q = 0; q < across.size(); ++q) {
           across[q] = std::max(across[q], d.across[q]);
           along[q] = std::max(along[q], d.along[q]);
@@ -176,7 +139,7 @@ TEST(LevelPieceMedium, ThePiecesMaximaAreTheWholesBounds) {
 }
 
 TEST(LevelPieceMedium, APieceNeedsTheWholesAmbientAndItsBoxesValues) {
-  const LevelHierarchy whole = hierarchy();
+  const LevelHierarchy whole = longLevels();
   const PieceExtent own = levelPieces(whole, 2)[0];
   EXPECT_THROW(LevelMedium(cutLevels(whole, levelRegion(whole, own), own)), InvalidInput);
   LevelHierarchy held = whole;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -38,6 +39,52 @@ inline LevelHierarchy levelsOf(const Field& n, double side, int coarse,
     const Vec3 s = h.spacing(int(l));
     std::vector<LevelBox> level;
     for (const BoxSpec& b : all[l]) {
+      LevelBox box;
+      box.lo = b.lo;
+      box.cells = b.cells;
+      for (int k = 0; k < b.cells[2]; ++k)
+        for (int j = 0; j < b.cells[1]; ++j)
+          for (int i = 0; i < b.cells[0]; ++i)
+            box.n.push_back(
+                n((b.lo[0] + i + 0.5) * s.x, (b.lo[1] + j + 0.5) * s.y, (b.lo[2] + k + 0.5) * s.z));
+      level.push_back(std::move(box));
+    }
+    h.levels.push_back(std::move(level));
+  }
+  return h;
+}
+
+// Levels long enough to cut into pieces (LevelPieces.h): 200 x 20 x 16
+// level-0 cells of 5 mm; bumps along x, each under level-1
+// boxes (one touching the y face, one the x face, two merged into one
+// cluster across a cut), level 2 inside two of them.
+inline LevelHierarchy longLevels() {
+  const auto n = [](double x, double y, double z) {
+    double v = 1.0003;
+    for (double c : {0.15, 0.28, 0.45, 0.62, 0.9}) {
+      const double d2 = (x - c) * (x - c) + (y - 0.05) * (y - 0.05) + (z - 0.04) * (z - 0.04);
+      v += 2e-4 * std::exp(-d2 / (2 * 1e-4));
+    }
+    return v;
+  };
+  const std::vector<std::vector<BoxSpec>> boxes{
+      {{{0, 0, 0}, {200, 20, 16}}},
+      {{{40, 0, 4}, {40, 20, 24}},
+       {{90, 4, 6}, {25, 12, 20}},
+       {{118, 20, 6}, {22, 16, 20}},
+       {{160, 8, 6}, {60, 24, 20}},
+       {{226, 6, 6}, {44, 28, 20}},
+       {{340, 10, 0}, {60, 20, 32}}},
+      {{{340, 24, 20}, {80, 32, 24}}, {{700, 24, 8}, {90, 32, 48}}}};
+  LevelHierarchy h;
+  h.origin = {-0.5, -0.05, -0.04};
+  h.spacing0 = {5e-3, 5e-3, 5e-3};
+  h.cells0 = {200, 20, 16};
+  h.ratio = 2;
+  for (std::size_t l = 0; l < boxes.size(); ++l) {
+    const Vec3 s = h.spacing(int(l));
+    std::vector<LevelBox> level;
+    for (const BoxSpec& b : boxes[l]) {
       LevelBox box;
       box.lo = b.lo;
       box.cells = b.cells;

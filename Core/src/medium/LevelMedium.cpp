@@ -186,6 +186,9 @@ LevelMedium::LevelMedium(const LevelHierarchy& h, double ambientIndex) : faceEnd
     ownedLo_[a] = piece ? h.ownedLo[a] : 0;
     ownedHi_[a] = piece ? h.ownedHi[a] : h.cells0[a];
   }
+  whole_ = {h.origin,
+            {h.origin.x + h.cells0[0] * h.spacing0.x, h.origin.y + h.cells0[1] * h.spacing0.y,
+             h.origin.z + h.cells0[2] * h.spacing0.z}};
   box_ = {{h.origin.x + double(regionLo_[0]) * h.spacing0.x,
            h.origin.y + double(regionLo_[1]) * h.spacing0.y,
            h.origin.z + double(regionLo_[2]) * h.spacing0.z},
@@ -394,11 +397,11 @@ DeflectionColumns LevelMedium::deflectionColumns(int axis) const {
     const std::size_t a = std::size_t(d.uv[s]);
     edge[s] = (cells0_[a] + kMostTiles - 1) / kMostTiles;
     d.tiles[s] = int((cells0_[a] + edge[s] - 1) / edge[s]);
-    d.origin[s] = box_.lo[int(a)];
+    d.origin[s] = whole_.lo[int(a)];
     d.tileSize[s] = double(edge[s]) * levels_[0].h[int(a)];
   }
   d.layers = int(cells0_[along]);
-  d.layerOrigin = box_.lo[d.axis];
+  d.layerOrigin = whole_.lo[d.axis];
   d.layerSize = levels_[0].h[d.axis];
   d.lowestIndex = ambient_ + lowest;
   const std::size_t tiles = std::size_t(d.tiles[0]) * std::size_t(d.tiles[1]);
@@ -868,9 +871,7 @@ std::vector<double> LevelMedium::deflectionSlabs(int axis, double& lowest) const
   const int along = std::min(std::max(axis, 0), 2);
   const Level& fine = levels_.back();
   const double hf = fine.h[along];
-  const double lo0 = origin_[along];
-  const double hi0 = lo0 + double(cells0_[std::size_t(along)]) * levels_[0].h[along];
-  const long slabs = long(std::llround((hi0 - lo0) / hf));
+  const long slabs = long(std::llround((whole_.hi[along] - whole_.lo[along]) / hf));
   std::vector<double> g(3 * std::size_t(slabs), 0.0);
   lowest = 0;
   for (std::size_t l = 0; l < levels_.size(); ++l) {

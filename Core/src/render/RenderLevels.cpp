@@ -24,13 +24,10 @@ double estimatedLevelBuildBytes(const LevelHierarchy& levels) {
   return levels.samples() * 1.3 * sizeof(float) + largest * 1.5 * 3 * sizeof(double);
 }
 
-RenderOutputs renderLevels(const Scene& scene, const LevelHierarchy& levels,
-                           const RenderOptions& options, ProgressObserver* progress,
-                           const std::array<double, 3>& centre) {
+ResolvedScene planLevels(const Scene& scene, const LevelHierarchy& levels,
+                         const std::array<double, 3>& centre) {
   validateScene(scene);
   levels.validate();
-  detail::warnOfUniformGridOptions(scene, options,
-                                   "these levels use each level's spline derivative as it is.");
   const Vec3 hf = levels.spacing(int(levels.levels.size()) - 1);
   const Box bounds{levels.origin,
                    {levels.origin.x + levels.cells0[0] * levels.spacing0.x,
@@ -46,6 +43,17 @@ RenderOutputs renderLevels(const Scene& scene, const LevelHierarchy& levels,
   what << "rendering " << levels.levels.size() << " levels of " << long(levels.samples())
        << " samples at " << plan.config.width << " x " << plan.config.height;
   checkMemory(estimatedLevelBuildBytes(levels) + plan.config.estimatedBytes(), what.str());
+  return plan;
+}
+
+RenderOutputs renderLevels(const Scene& scene, const LevelHierarchy& levels,
+                           const RenderOptions& options, ProgressObserver* progress,
+                           const std::array<double, 3>& centre) {
+  validateScene(scene);
+  levels.validate();
+  detail::warnOfUniformGridOptions(scene, options,
+                                   "these levels use each level's spline derivative as it is.");
+  const ResolvedScene plan = planLevels(scene, levels, centre);
   if (progress) progress->stage("building the medium");
   const LevelMedium medium(levels);
   if (progress) progress->report(0.05);

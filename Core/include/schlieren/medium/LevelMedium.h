@@ -208,7 +208,8 @@ private:
                        Merge merge) const;
 
   std::vector<Level> levels_;
-  Box box_;
+  Box box_;   // the region's
+  Box whole_; // the domain's
   Vec3 origin_;
   std::array<long, 3> cells0_{0, 0, 0};
   // The level-0 cells the medium spans (its region: the whole domain, or a

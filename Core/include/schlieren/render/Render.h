@@ -26,6 +26,7 @@ template <class Scalar> class SplineMedium;
 template <class M> class DistributedMedium;
 class BodyMedium;
 class CurvilinearMedium;
+class LevelMedium;
 
 // The grid a front end's samples lie on, in metres from `centre` (the
 // dataset's bounds' centre, dataset units): a volume far from the origin
@@ -153,6 +154,12 @@ std::string gapsWarning(const SolidClassification& gaps, SolidBodies rule);
 RenderOutputs renderThrough(const DistributedMedium<CurvilinearMedium>& medium, const Scene& scene,
                             const ResolvedScene& plan, const RenderOptions& options,
                             ProgressObserver* progress, const std::string& kind);
+
+// The same through a rank's piece of nested levels (RenderLevels.h), with
+// one rank's warnings.
+RenderOutputs renderThrough(const DistributedMedium<LevelMedium>& medium, const Scene& scene,
+                            const ResolvedScene& plan, const RenderOptions& options,
+                            ProgressObserver* progress);
 
 // The lattice a scattered input is reconstructed on: points spanning
 // `bounds` (metres), `spacing` apart or a little less (so that they end on
