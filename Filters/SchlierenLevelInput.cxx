@@ -88,6 +88,7 @@ void CubicWeights(double t, int cells, int& first, double w[4]) {
 void Restrict(std::vector<schlieren::LevelBox>& coarse,
               const std::vector<schlieren::LevelBox>& fine, int r) {
   for (schlieren::LevelBox& c : coarse) {
+    if (c.n.empty()) continue; // another rank's
     const std::size_t count = c.n.size();
     std::vector<double> sum(count, 0.0);
     std::vector<int> seen(count, 0);
@@ -95,6 +96,7 @@ void Restrict(std::vector<schlieren::LevelBox>& coarse,
       return std::size_t(ci[0] + c.cells[0] * (ci[1] + long(c.cells[1]) * ci[2]));
     };
     for (const schlieren::LevelBox& f : fine) {
+      if (f.n.empty()) continue;
       for (int k = 0; k < f.cells[2]; ++k)
         for (int j = 0; j < f.cells[1]; ++j)
           for (int i = 0; i < f.cells[0]; ++i) {
@@ -114,7 +116,7 @@ void Restrict(std::vector<schlieren::LevelBox>& coarse,
     for (std::size_t q = 0; q < count; ++q)
       if (seen[q] == whole) c.n[q] = sum[q] / whole;
     for (const schlieren::LevelBox& f : fine) {
-      if (std::min({f.cells[0], f.cells[1], f.cells[2]}) < 4) continue;
+      if (f.n.empty() || std::min({f.cells[0], f.cells[1], f.cells[2]}) < 4) continue;
       long lo[3], hi[3]; // coarse cells whose r^3 finer cells lie in f
       for (std::size_t a = 0; a < 3; ++a) {
         lo[a] = std::max<long>((f.lo[a] + r - 1) / r, c.lo[a]);
@@ -272,14 +274,26 @@ schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr, std::vector<std::vect
   return h;
 }
 
-bool RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
-                  std::vector<std::vector<double>> n, vtkImageData* film, vtkImageData* map) {
+InputGrid LevelsGrid(vtkOverlappingAMR* amr) {
   InputGrid g;
   DomainBounds(amr, g.lo, g.hi, g.centre);
   double hf[3];
   amr->GetSpacing(amr->GetNumberOfLevels() - 1, hf);
   std::copy(hf, hf + 3, g.layer);
   g.kind = "vtkOverlappingAMR";
+  return g;
+}
+
+void AddLevelsMarker(const schlieren::LevelHierarchy& levels, vtkImageData* film) {
+  vtkNew<vtkIntArray> marker;
+  marker->SetName("AMRLevels");
+  marker->InsertNextValue(int(levels.levels.size()));
+  film->GetFieldData()->AddArray(marker);
+}
+
+bool RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlappingAMR* amr,
+                  std::vector<std::vector<double>> n, vtkImageData* film, vtkImageData* map) {
+  const InputGrid g = LevelsGrid(amr);
   const schlieren::LevelHierarchy levels = LevelsOf(amr, std::move(n), scene.lengthScale, g.centre);
   ProgressAdapter progress(self, true);
   const schlieren::RenderOutputs out =
@@ -287,10 +301,7 @@ bool RenderLevels(vtkAlgorithm* self, const schlieren::Scene& scene, vtkOverlapp
                               {g.centre[0], g.centre[1], g.centre[2]});
   if (out.cancelled) return false;
   WriteOutputs(scene, out.image, out.layout, g, film, map);
-  vtkNew<vtkIntArray> marker;
-  marker->SetName("AMRLevels");
-  marker->InsertNextValue(int(levels.levels.size()));
-  film->GetFieldData()->AddArray(marker);
+  AddLevelsMarker(levels, film);
   return true;
 }
 

@@ -7,6 +7,7 @@
 // level covers take the finer level's values at their centres (a cubic
 // through its cells), so that only the finest data counts, blanked or not.
 // Internal to the filter.
+#include "SchlierenInputGrid.h"
 #include "SchlierenScatteredInput.h"
 
 #include "schlieren/medium/LevelMedium.h"
@@ -39,9 +40,16 @@ std::vector<double> BlockIndex(vtkOverlappingAMR* amr, unsigned level, unsigned 
 std::size_t BlockCells(vtkOverlappingAMR* amr, unsigned level, unsigned k);
 
 // The hierarchy in metres from `centre` (dataset units); n: every block's,
-// by level, then block.
+// by level, then block. A block whose n is empty (another rank's) keeps its
+// box without values and takes no part in the coarse cells' values: those
+// of the cells it covers are then another rank's too.
 schlieren::LevelHierarchy LevelsOf(vtkOverlappingAMR* amr, std::vector<std::vector<double>> n,
                                    double lengthScale, const double centre[3]);
+
+// The film's grid for the levels (their domain, the finest spacing).
+InputGrid LevelsGrid(vtkOverlappingAMR* amr);
+// The film's field data "AMRLevels": the level count (the levels route).
+void AddLevelsMarker(const schlieren::LevelHierarchy& levels, vtkImageData* film);
 
 // The render through the levels of every block's n (by level, then block),
 // which needs only the AMR's boxes; the film's field data "AMRLevels" holds
