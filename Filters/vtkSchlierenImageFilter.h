@@ -138,7 +138,9 @@
  * render on piece 0 only. A stretched rectilinear grid, found so on the
  * pieces, is read again as pieces with 48 or more ghost layers and traced
  * through its curvilinear pieces (decreasing axes and cell data: read again
- * whole and rendered on rank 0, with a warning).
+ * whole and rendered on rank 0, with a warning). A vtkOverlappingAMR of cell
+ * data is traced in pieces of its level 0: each block goes to the ranks whose
+ * piece and ghosts it meets, and each rank traces its piece of the levels.
  *
  * @sa vtkImageSlab vtkResampleToImage
  */
