@@ -21,6 +21,8 @@ add_executable(schlieren_core_tests
   LensTest.cpp
   GradedLevelsTest.cpp
   LevelMediumTest.cpp
+  LevelPieceMediumTest.cpp
+  LevelPieceRenderTest.cpp
   LevelPiecesTest.cpp
   LevelQuietTest.cpp
   LevelStepsTest.cpp
