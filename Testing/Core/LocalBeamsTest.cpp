@@ -1,4 +1,4 @@
-// Local beams: ranks (here threads, talking through an in-process exchange)
+// Local beams: ranks (here threads, ThreadExchange.h)
 // each hold their own strips of the beam mesh and a halo, trace them through
 // the distributed medium, refine them with the cut agreed over the ranks,
 // deposit only their own beams in fixed point and sum the films. The image,
@@ -9,90 +9,17 @@
 #include "schlieren/rays/PieceTrace.h"
 #include "schlieren/scene/Accuracy.h"
 
+#include "ThreadExchange.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
-#include <mutex>
-#include <thread>
 
 using namespace schlieren;
 
 namespace {
-
-// Collectives between threads: each call writes this rank's part, waits for
-// every rank, reads, and waits again before the parts are reused.
-class ThreadExchange final : public PieceExchange {
-public:
-  struct Shared {
-    explicit Shared(int n) : ranks(n), parts(std::size_t(n)), scattered(std::size_t(n)) {}
-    int ranks;
-    std::mutex m;
-    std::condition_variable cv;
-    int arrived = 0;
-    long generation = 0;
-    std::vector<std::vector<double>> parts;
-    std::vector<std::vector<double>> scattered;
-    void wait() {
-      std::unique_lock<std::mutex> lock(m);
-      const long g = generation;
-      if (++arrived == ranks) {
-        arrived = 0;
-        ++generation;
-        cv.notify_all();
-      } else {
-        cv.wait(lock, [&] { return generation != g; });
-      }
-    }
-  };
-  ThreadExchange(Shared& s, int rank) : s_(s), rank_(rank) {}
-  int rank() const override { return rank_; }
-  int size() const override { return s_.ranks; }
-  std::vector<double> allGather(const std::vector<double>& mine) override { return gather(mine); }
-  std::vector<double> allGatherV(const std::vector<double>& mine,
-                                 const std::vector<std::size_t>&) override {
-    return gather(mine);
-  }
-  std::vector<double> allMax(const std::vector<double>& mine) override {
-    return reduce(mine, [](double a, double b) { return std::max(a, b); });
-  }
-  std::vector<double> allSum(const std::vector<double>& mine) override {
-    return reduce(mine, [](double a, double b) { return a + b; });
-  }
-  std::vector<double> scatter(int root, const std::vector<std::vector<double>>& parts,
-                              std::size_t) override {
-    if (rank_ == root) s_.scattered = parts;
-    s_.wait();
-    std::vector<double> out = s_.scattered[std::size_t(rank_)];
-    s_.wait();
-    return out;
-  }
-
-private:
-  std::vector<double> gather(const std::vector<double>& mine) {
-    s_.parts[std::size_t(rank_)] = mine;
-    s_.wait();
-    std::vector<double> all;
-    for (const auto& p : s_.parts)
-      all.insert(all.end(), p.begin(), p.end());
-    s_.wait();
-    return all;
-  }
-  template <class Op> std::vector<double> reduce(const std::vector<double>& mine, const Op& op) {
-    s_.parts[std::size_t(rank_)] = mine;
-    s_.wait();
-    std::vector<double> out = s_.parts[0];
-    for (std::size_t r = 1; r < s_.parts.size(); ++r)
-      for (std::size_t k = 0; k < out.size(); ++k)
-        out[k] = op(out[k], s_.parts[r][k]);
-    s_.wait();
-    return out;
-  }
-  Shared& s_;
-  int rank_;
-};
 
 // A lens: a Gaussian bump of n on a 41 x 37 x 45 lattice 1 mm apart, whose
 // caustic at 0.3 m folds the beams.
@@ -141,19 +68,13 @@ std::vector<RankRender> onRanks(const SplineMedium<float>& medium, int ranks, in
   }
   const std::array<double, 3> bound{medium.deflectionBound(0), medium.deflectionBound(1),
                                     medium.deflectionBound(2)};
-  ThreadExchange::Shared shared(ranks);
   std::vector<RankRender> out(static_cast<std::size_t>(ranks));
-  std::vector<std::thread> threads;
-  for (int r = 0; r < ranks; ++r)
-    threads.emplace_back([&, r] {
-      ThreadExchange ex(shared, r);
-      DistributedMedium<SplineMedium<float>> d(medium, ex, box, owned, medium.ambientIndex(), bound,
-                                               0.0, nullptr);
-      out[std::size_t(r)].image = render(d);
-      out[std::size_t(r)].stats = d.stats();
-    });
-  for (auto& t : threads)
-    t.join();
+  schlieren::testing::onRanks(ranks, [&](PieceExchange& ex) {
+    DistributedMedium<SplineMedium<float>> d(medium, ex, box, owned, medium.ambientIndex(), bound,
+                                             0.0, nullptr);
+    out[std::size_t(ex.rank())].image = render(d);
+    out[std::size_t(ex.rank())].stats = d.stats();
+  });
   return out;
 }
 

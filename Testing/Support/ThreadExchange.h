@@ -87,6 +87,13 @@ public:
                                  const std::vector<std::size_t>&) override {
     return allGather(mine);
   }
+  std::vector<double> allSum(const std::vector<double>& mine) override {
+    std::vector<double> out(mine.size(), 0.0);
+    for (const std::vector<double>& v : board_.share(rank_, mine)) // in rank order, as MPI may not
+      for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] += v[i];
+    return out;
+  }
 
 private:
   ThreadBoard& board_;
