@@ -28,6 +28,7 @@ add_library(schlieren_core
   src/modes/Interferometer.cpp
   src/optics/Cutoff.cpp
   src/optics/Optics.cpp
+  src/rays/CurvilinearOwner.cpp
   src/rays/LevelPieces.cpp
   src/rays/PieceTrace.cpp
   src/render/Render.cpp

@@ -9,6 +9,7 @@ add_executable(schlieren_core_tests
   BatchedSamplingTest.cpp
   BSplineTest.cpp
   CurvilinearMediumTest.cpp
+  CurvilinearOwnerTest.cpp
   CurvilinearPieceTest.cpp
   CurvilinearWindowTest.cpp
   CustomNumericsTest.cpp

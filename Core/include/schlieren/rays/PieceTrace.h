@@ -66,6 +66,16 @@ public:
                                          const std::vector<std::size_t>& lengths) = 0;
 };
 
+// Ownership by something other than boxes (PieceOwnership), and which fresh
+// rays each rank starts under it.
+class PieceOwner : public PieceOwnership {
+public:
+  // Collective: the rays of `rays` this rank starts, in order: each ray that
+  // meets `global` is started by exactly one rank.
+  virtual std::vector<std::size_t> starting(const RayBatch& rays, const Box& global,
+                                            PieceExchange& exchange) const = 0;
+};
+
 // Counts of the last distributed trace on this rank, for the benchmarks.
 struct PieceTraceStats {
   std::size_t rounds = 0, handedOff = 0, received = 0;
@@ -112,8 +122,20 @@ public:
   PieceExchange& exchange() const { return exchange_; }
   const PieceRegion& region() const { return region_; }
   bool aborted() const { return aborted_ && aborted_(); }
+  // Ownership by `cells` (kept by the caller) instead of the owned boxes,
+  // which then only bound quiet runs.
+  void setOwner(const PieceOwner* cells) {
+    cells_ = cells;
+    region_.cells = cells;
+    region_.rank = exchange_.rank();
+  }
+  const PieceOwner* cellOwner() const { return cells_; }
   // The rank owning p (-1 for a non-finite point).
   int owner(const Vec3& p) const {
+    if (cells_) {
+      const int o = cells_->owner(p);
+      return o == PieceOwnership::kHolderKeeps ? exchange_.rank() : o;
+    }
     PieceRegion r = region_;
     for (std::size_t k = 0; k < owned_.size(); ++k) {
       r.owned = owned_[k];
@@ -130,6 +152,7 @@ private:
   PieceRegion region_;
   std::array<double, 3> bound_;
   DeflectionColumns columns_; // no layers: none given
+  const PieceOwner* cells_ = nullptr;
   double ambient_;
   std::function<bool()> aborted_;
   mutable PieceTraceStats stats_;
@@ -189,6 +212,16 @@ PieceRay unpackPieceRay(const double* v);
 template <class M>
 std::vector<PieceRay> startingRays(const DistributedMedium<M>& medium, const RayBatch& rays) {
   std::vector<PieceRay> mine;
+  if (const PieceOwner* cells = medium.cellOwner()) {
+    for (std::size_t i : cells->starting(rays, medium.bounds(), medium.exchange())) {
+      const Ray ray = rays.get(i);
+      PieceRay p;
+      p.y = {ray.r, ray.w, ray.opl};
+      p.id = i;
+      mine.push_back(p);
+    }
+    return mine;
+  }
   const int me = medium.exchange().rank();
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const Ray ray = rays.get(i);

@@ -47,13 +47,31 @@ struct PieceRay {
   std::uint64_t id = 0; // which ray of the whole batch
 };
 
+// Ownership by something other than boxes (a curvilinear piece's logical
+// cells, CurvilinearOwner.h): the rank owning p, kHolderKeeps where p lies in
+// no rank's cells (outside a curved grid: the rank holding the ray goes on),
+// -1 for a non-finite p.
+class PieceOwnership {
+public:
+  static constexpr int kHolderKeeps = -2;
+  virtual ~PieceOwnership() = default;
+  virtual int owner(const Vec3& p) const = 0;
+};
+
 // Where a piece's tracer may step: rays land on and leave the global box; a
 // ray whose position leaves the owned box is handed off. Owned boxes tile the
-// global box: [lo, hi) per axis, closed where hi is the global face.
+// global box: [lo, hi) per axis, closed where hi is the global face. With
+// `cells`, ownership is theirs and `owned` only bounds quiet runs.
 struct PieceRegion {
   Box global, owned;
   double quietReach = 0; // how far past the owned box a quiet run may carry a ray
+  const PieceOwnership* cells = nullptr;
+  int rank = 0; // this piece's, where `cells` decide
   bool owns(const Vec3& p) const {
+    if (cells) {
+      const int o = cells->owner(p);
+      return o == rank || o == PieceOwnership::kHolderKeeps;
+    }
     for (int a = 0; a < 3; ++a) {
       const bool top = owned.hi[a] == global.hi[a];
       if (!(p[a] >= owned.lo[a] && (p[a] < owned.hi[a] || (top && p[a] <= owned.hi[a]))))
