@@ -9,12 +9,13 @@ vtk_module_add_module(Schlieren::Filters
     SchlierenRefractiveIndex.cxx SchlierenRender.cxx SchlierenRenderPieces.cxx
     SchlierenScatteredInput.cxx SchlierenScatteredPieces.cxx SchlierenSceneInput.cxx
     SchlierenStretchedPieces.cxx
+    SchlierenCurvilinearPieces.cxx
     SchlierenWholeGrid.cxx
   PRIVATE_HEADERS SchlierenAMRCheck.h SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenDistributed.h
     SchlierenFilmSize.h
     SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenLevelInput.h SchlierenLevelsOnRanks.h SchlierenOutputs.h SchlierenPngCheck.h
     SchlierenRefractiveIndex.h SchlierenRender.h SchlierenRenderPieces.h
-    SchlierenScatteredInput.h SchlierenScatteredPieces.h SchlierenSceneInput.h SchlierenStretchedPieces.h SchlierenWholeGrid.h)
+    SchlierenScatteredInput.h SchlierenScatteredPieces.h SchlierenSceneInput.h SchlierenStretchedPieces.h SchlierenCurvilinearPieces.h SchlierenWholeGrid.h)
 # The core stays private: the filter's header shows VTK types only.
 vtk_module_link(Schlieren::Filters PRIVATE schlieren::core schlieren_warnings)
 # The version GetVersion() reports (image sets record it beside each image).

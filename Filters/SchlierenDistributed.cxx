@@ -7,6 +7,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "schlieren/medium/CurvilinearMedium.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/Summation.h"
 
@@ -82,12 +83,13 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
   }
   vtkDataObject* input = inInfo->Get(vtkDataObject::DATA_OBJECT());
   // A rectilinear grid's coordinates come with its data: whether it is
-  // evenly spaced is found on the pieces (vtkSchlierenImageFilter::RequestPieces).
-  if (input && input->IsA("vtkStructuredGrid")) {
-    reason = "curvilinear grids (vtkStructuredGrid) are not distributed yet";
-  } else if (!input || !(input->IsA("vtkImageData") || input->IsA("vtkRectilinearGrid")) ||
-             !inInfo->Has(SDDP::WHOLE_EXTENT())) {
-    reason = "only vtkImageData and vtkRectilinearGrid inputs are distributed yet (this input is " +
+  // evenly spaced is found on the pieces (vtkSchlierenImageFilter::RequestPieces);
+  // a structured grid's pieces are curvilinear ones (SchlierenCurvilinearPieces.h).
+  const bool curvilinear = input && input->IsA("vtkStructuredGrid");
+  if (!input || !(input->IsA("vtkImageData") || input->IsA("vtkRectilinearGrid") || curvilinear) ||
+      !inInfo->Has(SDDP::WHOLE_EXTENT())) {
+    reason = "only vtkImageData, vtkRectilinearGrid and vtkStructuredGrid inputs are distributed "
+             "yet (this input is " +
              std::string(input ? input->GetClassName() : "unknown") + ")";
   } else if (scene.medium.upsampling > 1) {
     reason = "Upsampling (a cosine series over the whole volume) is not distributed yet";
@@ -104,6 +106,7 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
                                  std::max(0, p.Whole[3] - p.Whole[2]),
                                  std::max(0, p.Whole[5] - p.Whole[4])};
   p.Owned = schlieren::splitPieces(cells, ranks, kPieceAlign);
+  p.Ghosts = curvilinear ? schlieren::CurvilinearFrame::kGhosts : kGhostLevels;
   return p;
 }
 
@@ -118,8 +121,8 @@ void RequestedExtent(const Pieces& pieces, int extent[6]) {
       continue;
     }
     // Cells [lo, hi) are points [lo, hi]; the ghosts are cells (and points) around.
-    extent[2 * a] = pieces.Whole[2 * a] + std::max(0, own.lo[a] - kGhostLevels);
-    extent[2 * a + 1] = pieces.Whole[2 * a] + std::min(cells[a], own.hi[a] + kGhostLevels);
+    extent[2 * a] = pieces.Whole[2 * a] + std::max(0, own.lo[a] - pieces.Ghosts);
+    extent[2 * a + 1] = pieces.Whole[2 * a] + std::min(cells[a], own.hi[a] + pieces.Ghosts);
   }
 }
 

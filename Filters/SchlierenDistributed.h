@@ -35,6 +35,9 @@ struct Pieces {
   int Rank = 0, Ranks = 1;
   int Whole[6] = {0, -1, 0, -1, 0, -1};      // the input's whole extent, points
   std::vector<schlieren::PieceExtent> Owned; // per rank, cells of the whole lattice
+  // Ghost layers each rank reads: kGhostLevels, or a curvilinear piece's
+  // (CurvilinearFrame::kGhosts) for a structured grid.
+  int Ghosts = kGhostLevels;
   bool Distributed() const { return this->Ranks > 1; }
 };
 
@@ -52,7 +55,7 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
 bool SplitsScattered(vtkInformation* outInfo, vtkInformation* inInfo);
 void RequestScatteredPiece(vtkInformation* outInfo, vtkInformation* inInfo);
 
-// Asks the input for this rank's cells and kGhostLevels more on every side
+// Asks the input for this rank's cells and Ghosts more on every side
 // (distributed), or for the whole extent as one piece.
 void RequestPiece(vtkInformation* inInfo, const Pieces& pieces);
 

@@ -1,5 +1,6 @@
 #include "SchlierenStretchedPieces.h"
 
+#include "SchlierenCurvilinearPieces.h"
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
@@ -128,32 +129,6 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
   }
 }
 
-// Collective: the whole medium's column bounds across `axis`: each rank's
-// over its owned cells (the whole's -1 and N - 1 at its faces), by maxima.
-schlieren::DeflectionColumns WholeColumns(schlieren::PieceExchange& exchange,
-                                          const schlieren::CurvilinearMedium& piece,
-                                          const Pieces& pieces, const PieceSamples& s, int axis) {
-  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
-  std::array<long, 3> lo{}, hi{};
-  for (int a = 0; a < 3; ++a) {
-    const int cells = s.GlobalDims[std::size_t(a)] - 1;
-    lo[std::size_t(a)] = own.lo[a] == 0 ? -1 : own.lo[a];
-    hi[std::size_t(a)] = own.hi[a] == cells ? cells + 1 : own.hi[a];
-  }
-  schlieren::DeflectionColumns c = piece.deflectionColumns(axis, lo, hi);
-  std::vector<double> v(c.across.begin(), c.across.end());
-  v.insert(v.end(), c.along.begin(), c.along.end());
-  v.push_back(-c.lowestIndex);
-  v = exchange.allMax(v);
-  const std::size_t n = c.across.size();
-  for (std::size_t q = 0; q < n; ++q) {
-    c.across[q] = float(v[q]);
-    c.along[q] = float(v[n + q]);
-  }
-  c.lowestIndex = -v.back();
-  return c;
-}
-
 // Every rank's owned box in metres: a logical piece of a rectilinear grid
 // is the box between its axes' coordinates at the cuts.
 std::vector<schlieren::Box> OwnedBoxes(vtkRectilinearGrid* whole, const Pieces& pieces,
@@ -261,7 +236,7 @@ void RenderStretchedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   Agree(exchange, problem);
   const int axis = setup.Resolved.config.axis;
   const schlieren::DeflectionColumns columns =
-      WholeColumns(exchange, *medium, pieces, setup.Samples, axis);
+      WholeCurvilinearColumns(exchange, *medium, pieces, setup.Samples, axis);
   std::array<double, 3> bound{INFINITY, INFINITY, INFINITY};
   bound[static_cast<std::size_t>(axis)] = schlieren::CurvilinearMedium::boundOf(columns);
   const double ls = scene.lengthScale;

@@ -10,6 +10,7 @@
 #include "vtkNew.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredGrid.h"
 
 #include <cmath>
 
@@ -106,6 +107,8 @@ void ExtentOf(vtkDataSet* piece, int extent[6]) {
     image->GetExtent(extent);
   } else if (auto* rg = vtkRectilinearGrid::SafeDownCast(piece)) {
     rg->GetExtent(extent);
+  } else if (auto* sg = vtkStructuredGrid::SafeDownCast(piece)) {
+    sg->GetExtent(extent);
   }
 }
 

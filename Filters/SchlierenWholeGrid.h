@@ -20,7 +20,7 @@ namespace schlierenvtk {
 vtkSmartPointer<vtkDataSet> WholeGrid(schlieren::PieceExchange& exchange, vtkInformation* inInfo,
                                       vtkDataSet* piece, const Pieces& pieces);
 
-// The point extent of a structured piece (image or rectilinear grid).
+// The point extent of a structured piece (image, rectilinear or structured grid).
 void ExtentOf(vtkDataSet* piece, int extent[6]);
 
 // The axes of a whole rectilinear grid whose coordinates decrease (none for

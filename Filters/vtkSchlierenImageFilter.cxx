@@ -1,6 +1,7 @@
 #include "vtkSchlierenImageFilter.h"
 
 #include "SchlierenArrayNames.h"
+#include "SchlierenCurvilinearPieces.h"
 #include "SchlierenDistributed.h"
 #include "SchlierenFilmSize.h"
 #include "SchlierenInputGrid.h"
@@ -31,6 +32,7 @@
 #include "vtkRectilinearGrid.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "schlieren/render/Render.h"
@@ -639,7 +641,8 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
   std::string problem;
   Arrays arrays;
   try {
-    if (!vtkImageData::SafeDownCast(input) && !vtkRectilinearGrid::SafeDownCast(input)) {
+    if (!vtkImageData::SafeDownCast(input) && !vtkRectilinearGrid::SafeDownCast(input) &&
+        !vtkStructuredGrid::SafeDownCast(input)) {
       throw InvalidInput("No input grid on this rank.");
     }
     if (!pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty()) {
@@ -651,6 +654,11 @@ bool vtkSchlierenImageFilter::RequestPieces(vtkInformation* inInfo, vtkDataSet* 
   schlierenvtk::StandForWholeImage(outputVector, film, map);
   const bool rendered =
       schlierenvtk::RenderReportingErrors(this, kOutOfMemoryOnRanks, film, map, [&] {
+        if (vtkStructuredGrid::SafeDownCast(input)) {
+          this->RenderCurvilinear(scene, vtkStructuredGrid::SafeDownCast(input), pieces, arrays,
+                                  problem, film, map);
+          return;
+        }
         schlierenvtk::ControllerExchange exchange(pieces.Controller);
         schlierenvtk::Agree(exchange, problem);
         const vtkSmartPointer<vtkDataSet> whole =
@@ -699,6 +707,28 @@ void vtkSchlierenImageFilter::RenderStretched(const schlieren::Scene& scene,
   }
   schlierenvtk::RenderStretchedPieces(this, this->Internal->Scene, axes, piece, read, pieces,
                                       problem, film, map);
+}
+
+//------------------------------------------------------------------------------
+void vtkSchlierenImageFilter::RenderCurvilinear(const schlieren::Scene& scene,
+                                                vtkStructuredGrid* piece,
+                                                const schlierenvtk::Pieces& pieces,
+                                                const Arrays& arrays, const std::string& problem,
+                                                vtkImageData* film, vtkImageData* map) {
+  // Each rank read its own logical piece and a curvilinear piece's ghosts.
+  schlierenvtk::ControllerExchange exchange(pieces.Controller);
+  schlierenvtk::Agree(exchange, problem);
+  const bool cells =
+      exchange.allMax(
+          {arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? 1.0 : 0.0})[0] > 0;
+  std::string why = schlierenvtk::CurvilinearRefusal(pieces, cells);
+  if (why.empty()) {
+    why = schlierenvtk::RenderCurvilinearPieces(this, this->Internal->Scene, piece, arrays, pieces,
+                                                problem, film, map);
+  }
+  if (!why.empty()) {
+    this->RenderWholeOnRankZero(scene, pieces, why, film, map);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -156,6 +156,7 @@
 class vtkDataSet;
 class vtkImageData;
 class vtkRectilinearGrid;
+class vtkStructuredGrid;
 namespace schlieren {
 struct Scene;
 }
@@ -1003,6 +1004,12 @@ private:
   void RenderStretched(const schlieren::Scene& scene, vtkRectilinearGrid* axes,
                        const schlierenvtk::Pieces& pieces, const Arrays& arrays, vtkImageData* film,
                        vtkImageData* map);
+  // Collective: a structured grid, each rank's piece (read with a curvilinear
+  // piece's ghosts) traced over the ranks, or where not read again whole and
+  // rendered on rank 0 alone. problem: this rank's error so far.
+  void RenderCurvilinear(const schlieren::Scene& scene, vtkStructuredGrid* piece,
+                         const schlierenvtk::Pieces& pieces, const Arrays& arrays,
+                         const std::string& problem, vtkImageData* film, vtkImageData* map);
   void RenderWholeOnRankZero(const schlieren::Scene& scene, const schlierenvtk::Pieces& pieces,
                              const std::string& reason, vtkImageData* film, vtkImageData* map);
 

@@ -19,6 +19,12 @@ traced distributed as images are (each rank reads only its piece: 97 points
 along z, longer than a piece and its ghosts); a stretched one (161 points
 along z, longer than a piece and its 48 curvilinear ghost layers) is read
 again as pieces with those ghosts and traced distributed too.
+Curvilinear grids (.pvts, 33 x 29 x 161 points): one warped inside and on
+its k faces, so that the pieces are not boxes and light enters through a
+curved face from outside the grid, on every preset along and across the
+pieces' cuts (each rank reads only its logical piece and 48 ghost layers);
+and one with a collapsed layer past rank 0's ghosts, which stops every
+rank with the failing rank's message.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -36,8 +42,10 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkRectilinearGrid
-from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter, vtkXMLPRectilinearGridWriter
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkRectilinearGrid, vtkStructuredGrid
+from vtkmodules.vtkIOParallelXML import (vtkXMLPImageDataWriter, vtkXMLPRectilinearGridWriter,
+                                         vtkXMLPStructuredGridWriter)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from rank_checks import against_one_rank, errors_of, warnings_of  # noqa: E402
@@ -54,9 +62,13 @@ BAD = os.path.join(work, "bad_corner.pvti")
 RECT = os.path.join(work, "rect.pvtr")
 RECT_DOWN = os.path.join(work, "rect_down.pvtr")
 STRETCHED = os.path.join(work, "stretched.pvtr")
+CURVED = os.path.join(work, "curved.pvts")
+FOLDED = os.path.join(work, "folded.pvts")
+CURVED_DIMS = (33, 29, 161)
 RECT_DIMS = (33, 29, 97)
 STRETCHED_DIMS = (33, 29, 161)
 RECT_LENS = (16 * H, 14 * H, 48 * H)  # on the 2- and 4-rank cuts along z
+CURVED_LENS = (16 * H, 14 * H, 80 * H)  # on the 2- and 4-rank cuts along z
 # The cells 24 along x and 16 to 24 along z are where 2, 3 and 4 pieces meet.
 LENS = (24 * H, 18 * H, 20 * H)
 
@@ -122,6 +134,32 @@ def write_rectilinear(path, z, dims=RECT_DIMS):
     write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
+def write_curved(path, fold=False):
+    """A warped structured grid of CURVED_DIMS points as 4 pieces: its k
+    layers (the pieces' cuts) bent along x and y, its k faces too, its
+    points moved along x inside. `fold`: layer 140 collapsed onto 139 (in
+    no ghost layer of rank 0's piece)."""
+    nx, ny, nz = CURVED_DIMS
+    x, y, z = (H * np.arange(d) for d in CURVED_DIMS)
+    zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+    lx, ly, lz = x[-1], y[-1], z[-1]
+    wz = zz + 1.5 * H * np.sin(2 * np.pi * xx / lx) * np.cos(np.pi * yy / ly)
+    wx = xx + 1.0 * H * np.sin(np.pi * xx / lx) * np.sin(np.pi * zz / lz)
+    if fold:
+        wz[140] = wz[139]
+    points = vtkPoints()
+    points.SetData(numpy_support.numpy_to_vtk(
+        np.stack([wx.ravel(), yy.ravel(), wz.ravel()], axis=1).copy(), deep=True))
+    rho = 1.2 + bump(wx, yy, wz, CURVED_LENS, 2.5e-3, 12.0)
+    grid = vtkStructuredGrid()
+    grid.SetDimensions(nx, ny, nz)
+    grid.SetPoints(points)
+    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    array.SetName("rho")
+    grid.GetPointData().AddArray(array)
+    write_pieces(vtkXMLPStructuredGridWriter(), grid, path)
+
+
 CASES = {
     # name: (volume, settings)
     "lens_z": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3)),
@@ -166,6 +204,22 @@ RECT_CASES = {
     "stretched": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
 }
 CASES.update(RECT_CASES)
+# Curvilinear grids: light along z enters through the curved k = 0 face
+# (from outside the grid) and crosses the bent cuts; along x, it crosses
+# them sideways; every preset.
+CURVED_CASES = {
+    "curved_z": (CURVED, dict(ViewAxis="+Z", ScreenDistance=0.3)),
+    "curved_z_draft": (CURVED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
+    "curved_z_reference": (CURVED, dict(ViewAxis="+Z", ScreenDistance=0.3,
+                                        Accuracy="Reference")),
+    "curved_x_custom": (CURVED, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
+                                     StepSize=0.5, LongestStep=8.0)),
+    "curved_schlieren": (CURVED, dict(ViewAxis="-Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
+                                      ScreenDistance=0.3)),
+}
+CASES.update(CURVED_CASES)
+# Whose pieces hold n whole (a curvilinear medium's build).
+WHOLE_N = ["stretched"] + list(CURVED_CASES)
 TINY = (4, 5, 6, 8, 12)
 for _n in TINY:
     for _preset in ("Draft", "Standard", "Reference", "Custom"):
@@ -179,6 +233,8 @@ def source(volume):
         return Calculator(Input=wavelet, ResultArrayName="rho", Function="1.2+RTData*1e-3")
     if volume.endswith(".pvtr"):
         return XMLPartitionedRectilinearGridReader(FileName=[volume])
+    if volume.endswith(".pvts"):
+        return XMLPartitionedStructuredGridReader(FileName=[volume])
     return XMLPartitionedImageDataReader(FileName=[volume])
 
 
@@ -221,6 +277,8 @@ if mode == "write":
     write_rectilinear(RECT_DOWN, z[::-1].copy())
     k = np.arange(STRETCHED_DIMS[2])
     write_rectilinear(STRETCHED, H * (k + 0.004 * k ** 2), STRETCHED_DIMS)
+    write_curved(CURVED)
+    write_curved(FOLDED, fold=True)
 
 
 def refusal(volume):
@@ -247,8 +305,9 @@ for name, (volume, settings) in CASES.items():
         # floats (the prefilter's direct form reaches 13 samples, inside the
         # ghost layers), so every step, refinement decision and pixel is too.
         line += against_one_rank(film, ref, ranks, problems, name)
-        if name == "stretched" and "rank 0 alone" in " ".join(warnings):
-            problems.append("stretched: rendered on rank 0 alone (%r)" % " ".join(warnings)[:300])
+        if name in WHOLE_N and "rank 0 alone" in " ".join(warnings):
+            problems.append("%s: rendered on rank 0 alone (%r)" % (name,
+                                                                   " ".join(warnings)[:300]))
         if rows.shape[0] != ranks:
             problems.append("%s: PieceTrace has %d rows for %d ranks" % (name, rows.shape[0], ranks))
         else:
@@ -258,7 +317,8 @@ for name, (volume, settings) in CASES.items():
                 "/".join(str(int(r)) for r in rows[:, 5]))
             # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
             crossing = name in ("lens_z", "schlieren", "sampled", "interferometry", "lens_draft",
-                                "lens_reference") or (
+                                "lens_reference", "curved_z", "curved_z_draft",
+                                "curved_z_reference", "curved_schlieren") or (
                 name == "lens_x_fixed" and ranks >= 4)
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)
@@ -283,9 +343,10 @@ for name, (volume, settings) in CASES.items():
                                                                           ranks))
         else:
             mine = held[:, 0] > 0
-            # A stretched grid's pieces hold n whole (the curvilinear medium's build).
-            whole_n = held[mine, 1] != (held[mine, 0] if name == "stretched" else 0)
-            bytes_cap = 4.4 if name != "stretched" else 150.0
+            # A stretched or curvilinear grid's pieces hold n whole (the
+            # curvilinear medium's build).
+            whole_n = held[mine, 1] != (held[mine, 0] if name in WHOLE_N else 0)
+            bytes_cap = 4.4 if name not in WHOLE_N else 150.0
             if not mine.any() or whole_n.any() or (held[mine, 2] > bytes_cap + 1e-9).any():
                 problems.append("%s: pieces not built slab by slab (samples, held whole, bytes "
                                 "a sample: %s)" % (name, held.tolist()))
@@ -293,8 +354,10 @@ for name, (volume, settings) in CASES.items():
             # Each rank read only its piece and ghosts: 97 points along z
             # are more than any piece's 48 cells and 24 ghost layers (161
             # more than 80 cells and 48 for the stretched grid).
-            dims = STRETCHED_DIMS if name == "stretched" else RECT_DIMS
-            if name in RECT_CASES and (held[:, 0] >= float(np.prod(dims))).any():
+            dims = (STRETCHED_DIMS if name == "stretched" else
+                    CURVED_DIMS if name in CURVED_CASES else RECT_DIMS)
+            if (name in RECT_CASES or name in CURVED_CASES) and (
+                    held[:, 0] >= float(np.prod(dims))).any():
                 problems.append("%s: a rank read the whole grid (samples per rank %s)" % (
                     name, "/".join(str(int(v)) for v in held[:, 0])))
             line += "; samples per rank %s" % "/".join(str(int(v)) for v in held[:, 0])
@@ -309,6 +372,23 @@ if "in array 'rho' is -1" not in message or points != 0:
 if ranks >= 2 and ("could not render its piece: refractive index: density" not in message
                    or "see its error" in message):
     problems.append("bad corner: rank 0 does not give the failing rank's own message")
+
+# A collapsed layer of a curvilinear grid, in one rank's piece only: every
+# rank stops, with that rank's message (rank 0 with its own on one rank).
+reader = XMLPartitionedStructuredGridReader(FileName=[FOLDED])
+img = SchlierenImage(Input=reader)
+img.Density = ["POINTS", "rho"]
+img.ImageResolution = [16, 16]
+said = " ".join(errors_of(img))
+points = img.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
+Delete(img)
+Delete(reader)
+print("folded: %s" % said.strip()[:300])
+if "0, 0, 139) is degenerate or left-handed" not in said or points != 0:
+    problems.append("folded: no error naming the collapsed cell (0, 0, 139), or a film of %d points "
+                    "(%r)" % (points, said[:300]))
+if ranks >= 2 and "could not render its piece" not in said:
+    problems.append("folded: rank 0 does not give the failing rank's message (%r)" % said[:300])
 
 if mode == "write":
     np.savez(os.path.join(work, "distributed_reference.npz"), **films)

@@ -232,7 +232,9 @@ void CurvilinearMedium::checkCells(const double* points, const ExecutionSettings
   std::array<std::size_t, 3> at;
   if (!firstNonPositive(grid_, ex, cellDet, at)) return;
   std::ostringstream s;
-  s << "curvilinear grid cell at point (i, j, k = " << at[0] << ", " << at[1] << ", " << at[2]
+  // In the whole grid's indices (a piece's first point is off_).
+  s << "curvilinear grid cell at point (i, j, k = " << long(at[0]) + off_[0] << ", "
+    << long(at[1]) + off_[1] << ", " << long(at[2]) + off_[2]
     << ") is degenerate or left-handed: det of its edge vectors is " << cellDet(at[0], at[1], at[2])
     << "; it must be positive (reverse one axis if the grid is left-handed)";
   throw InvalidInput(s.str());
