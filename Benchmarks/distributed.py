@@ -1,15 +1,18 @@
 """Distributed tracing, measured: a partitioned .pvti volume rendered on N ranks.
 
-    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n> [rectilinear]  # n^3, 8 pieces
+    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n> [rectilinear | curvilinear]
+        # n^3, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
-            [rectilinear] [film=256]
+            [rectilinear | curvilinear] [film=256]
 
-    python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...] [rectilinear]
-        [film=256]
+    python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
+        [rectilinear | curvilinear] [film=256]
 
 `rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
-`XMLPartitionedRectilinearGridReader`), which takes the uniform route.
+`XMLPartitionedRectilinearGridReader`), which takes the uniform route. `curvilinear`: the same
+volume on a vtkStructuredGrid whose points are moved by a cell's sine waves (`.pvts`, read with
+`XMLPartitionedStructuredGridReader`): pieces of the curvilinear medium, owned by logical cells.
 
 `film=N`: an N x N film (default 256), to tell what grows with the film from
 what falls with the rank count.
@@ -37,7 +40,7 @@ if mode == "measure":
         peaks, out = launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
         return {r: mb for r, (mb, _) in peaks.items()}, out
 
-    kind = [a for a in sys.argv[4:] if a == "rectilinear" or a.startswith("film=")]
+    kind = [a for a in sys.argv[4:] if a in ("rectilinear", "curvilinear") or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"] + kind)
         peak, out = launch(ranks, kind)
@@ -57,7 +60,9 @@ from paraview import servermanager
 from vtkmodules.util import numpy_support
 
 rectilinear = "rectilinear" in sys.argv[4:]
-volume = os.path.join(work, "volume.pvtr" if rectilinear else "volume.pvti")
+curvilinear = "curvilinear" in sys.argv[4:]
+volume = os.path.join(work, "volume.pvtr" if rectilinear else
+                      "volume.pvts" if curvilinear else "volume.pvti")
 LoadPlugin(plugin, remote=True, ns=globals())
 
 if mode == "write":
@@ -92,6 +97,24 @@ if mode == "write":
         grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
         image = grid
         writer = vtkXMLPRectilinearGridWriter()
+    if curvilinear:
+        from vtkmodules.vtkCommonCore import vtkPoints
+        from vtkmodules.vtkCommonDataModel import vtkStructuredGrid
+        from vtkmodules.vtkIOParallelXML import vtkXMLPStructuredGridWriter
+        zz, yy, xx = np.meshgrid(x, x, x, indexing="ij")
+        span = x[-1] - x[0]
+        # Interior waves of a cell: the faces stay planes, the pieces are not boxes.
+        xs = xx + h * np.sin(np.pi * (xx - x[0]) / span) * np.sin(2 * np.pi * zz / span)
+        zs = zz + h * np.sin(np.pi * (zz - x[0]) / span) * np.sin(2 * np.pi * yy / span)
+        points = vtkPoints()
+        points.SetData(numpy_support.numpy_to_vtk(
+            np.stack([xs.ravel(), yy.ravel(), zs.ravel()], axis=1).copy(), deep=True))
+        grid = vtkStructuredGrid()
+        grid.SetDimensions(n, n, n)
+        grid.SetPoints(points)
+        grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
+        image = grid
+        writer = vtkXMLPStructuredGridWriter()
     writer.SetFileName(volume)
     writer.SetInputData(image)
     writer.SetNumberOfPieces(8)
@@ -103,6 +126,7 @@ if mode == "write":
     sys.exit(0)
 
 reader = (XMLPartitionedRectilinearGridReader if rectilinear else
+          XMLPartitionedStructuredGridReader if curvilinear else
           XMLPartitionedImageDataReader)(FileName=[volume])
 reader.PointArrayStatus = ["rho"]
 img = SchlierenImage(Input=reader)
