@@ -25,6 +25,10 @@ curved face from outside the grid, on every preset along and across the
 pieces' cuts (each rank reads only its logical piece and 48 ghost layers);
 and one with a collapsed layer past rank 0's ghosts, which stops every
 rank with the failing rank's message.
+What is not distributed yet renders on rank 0 alone with a warning saying
+why, and gives the 1-rank film: stretched grids with z decreasing, of cell
+data or too small to give every rank a piece; structured grids of cell data
+or too small.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -65,6 +69,10 @@ STRETCHED = os.path.join(work, "stretched.pvtr")
 CURVED = os.path.join(work, "curved.pvts")
 FOLDED = os.path.join(work, "folded.pvts")
 CURVED_DIMS = (33, 29, 161)
+STRETCHED_DOWN = os.path.join(work, "stretched_down.pvtr")
+STRETCHED_SMALL = os.path.join(work, "stretched_small.pvtr")
+CURVED_SMALL = os.path.join(work, "curved_small.pvts")
+SMALL_LENS = (6 * H, 5 * H, 7 * H)
 RECT_DIMS = (33, 29, 97)
 STRETCHED_DIMS = (33, 29, 161)
 RECT_LENS = (16 * H, 14 * H, 48 * H)  # on the 2- and 4-rank cuts along z
@@ -115,11 +123,11 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
     write_pieces(vtkXMLPImageDataWriter(), image, path)
 
 
-def write_rectilinear(path, z, dims=RECT_DIMS):
+def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS):
     """A rectilinear grid of `dims` points, z coordinates `z`, as 4 pieces."""
     x, y = (H * np.arange(d) for d in dims[:2])
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
-    rho = 1.2 + bump(xx, yy, zz, RECT_LENS, 2.5e-3, 12.0)
+    rho = 1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0)
     grid = vtkRectilinearGrid()
     grid.SetDimensions(*dims)
     for axis, values in zip("XYZ", (x, y, z)):
@@ -134,13 +142,13 @@ def write_rectilinear(path, z, dims=RECT_DIMS):
     write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
-def write_curved(path, fold=False):
+def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS):
     """A warped structured grid of CURVED_DIMS points as 4 pieces: its k
     layers (the pieces' cuts) bent along x and y, its k faces too, its
     points moved along x inside. `fold`: layer 140 collapsed onto 139 (in
     no ghost layer of rank 0's piece)."""
-    nx, ny, nz = CURVED_DIMS
-    x, y, z = (H * np.arange(d) for d in CURVED_DIMS)
+    nx, ny, nz = dims
+    x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     lx, ly, lz = x[-1], y[-1], z[-1]
     wz = zz + 1.5 * H * np.sin(2 * np.pi * xx / lx) * np.cos(np.pi * yy / ly)
@@ -150,13 +158,17 @@ def write_curved(path, fold=False):
     points = vtkPoints()
     points.SetData(numpy_support.numpy_to_vtk(
         np.stack([wx.ravel(), yy.ravel(), wz.ravel()], axis=1).copy(), deep=True))
-    rho = 1.2 + bump(wx, yy, wz, CURVED_LENS, 2.5e-3, 12.0)
+    rho = 1.2 + bump(wx, yy, wz, lens, 2.5e-3, 12.0)
     grid = vtkStructuredGrid()
     grid.SetDimensions(nx, ny, nz)
     grid.SetPoints(points)
     array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
     array.SetName("rho")
     grid.GetPointData().AddArray(array)
+    c = 0.5 * (rho[1:, 1:, 1:] + rho[:-1, :-1, :-1])
+    carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
+    carray.SetName("rho_c")
+    grid.GetCellData().AddArray(carray)
     write_pieces(vtkXMLPStructuredGridWriter(), grid, path)
 
 
@@ -218,6 +230,22 @@ CURVED_CASES = {
                                       ScreenDistance=0.3)),
 }
 CASES.update(CURVED_CASES)
+# Rendered on rank 0 alone, the warning naming why.
+FALLBACKS = {
+    "stretched_down": (STRETCHED_DOWN, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft"),
+                       "with decreasing coordinates are not distributed yet"),
+    "stretched_cells": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft",
+                                        Density=["CELLS", "rho_c"]),
+                        "rectilinear grids of cell data are not distributed yet"),
+    "stretched_small": (STRETCHED_SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3),
+                        "too small to give every rank a piece"),
+    "curved_cells": (CURVED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft",
+                                  Density=["CELLS", "rho_c"]),
+                     "(vtkStructuredGrid) of cell data are not distributed yet"),
+    "curved_small": (CURVED_SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3),
+                     "too small to give every rank a piece"),
+}
+CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
 # Whose pieces hold n whole (a curvilinear medium's build).
 WHOLE_N = ["stretched"] + list(CURVED_CASES)
 TINY = (4, 5, 6, 8, 12)
@@ -279,6 +307,10 @@ if mode == "write":
     write_rectilinear(STRETCHED, H * (k + 0.004 * k ** 2), STRETCHED_DIMS)
     write_curved(CURVED)
     write_curved(FOLDED, fold=True)
+    write_curved(CURVED_SMALL, dims=(12, 10, 14), lens=SMALL_LENS)
+    write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS)
+    ks = np.arange(14)
+    write_rectilinear(STRETCHED_SMALL, H * (ks + 0.02 * ks ** 2), (12, 10, 14), SMALL_LENS)
 
 
 def refusal(volume):
@@ -305,6 +337,13 @@ for name, (volume, settings) in CASES.items():
         # floats (the prefilter's direct form reaches 13 samples, inside the
         # ghost layers), so every step, refinement decision and pixel is too.
         line += against_one_rank(film, ref, ranks, problems, name)
+        if name in FALLBACKS:
+            said = " ".join(warnings)
+            if "rank 0 alone" not in said or FALLBACKS[name][2] not in said:
+                problems.append("%s: not rendered on rank 0 alone for want of %r (%r)" % (
+                    name, FALLBACKS[name][2], said[:300]))
+            print(line + "; on rank 0 alone: " + said.split("every rank: ")[-1].strip()[:120])
+            continue
         if name in WHOLE_N and "rank 0 alone" in " ".join(warnings):
             problems.append("%s: rendered on rank 0 alone (%r)" % (name,
                                                                    " ".join(warnings)[:300]))
