@@ -143,6 +143,44 @@ std::vector<PieceRay> routeToEntries(PieceExchange& ex,
   return sendRays(ex, entering, total, stats);
 }
 
+std::vector<PieceRay> startingByCells(const PieceOwner& cells, const Box& global, PieceExchange& ex,
+                                      const RayBatch& rays, std::size_t& total) {
+  constexpr std::size_t kRayDoubles = 7;
+  std::vector<double> mine;
+  mine.reserve(kRayDoubles * rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray r = rays.get(i);
+    const double v[kRayDoubles] = {r.r.x, r.r.y, r.r.z, r.w.x, r.w.y, r.w.z, r.opl};
+    mine.insert(mine.end(), v, v + kRayDoubles);
+  }
+  const std::vector<double> counts = ex.allGather({double(rays.size())});
+  const std::size_t ranks = counts.size();
+  std::vector<std::size_t> lengths(ranks), first(ranks + 1, 0);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    lengths[r] = std::size_t(counts[r]) * kRayDoubles;
+    first[r + 1] = first[r] + std::size_t(counts[r]);
+  }
+  const std::vector<double> all = ex.allGatherV(mine, lengths);
+  RayBatch every;
+  every.resize(first[ranks]);
+  for (std::size_t k = 0; k < first[ranks]; ++k) {
+    const double* v = all.data() + kRayDoubles * k;
+    every.set(k, Ray{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]});
+  }
+  total = every.size();
+  std::vector<PieceRay> fresh;
+  for (std::size_t k : cells.starting(every, global, ex)) {
+    const std::size_t origin =
+        std::size_t(std::upper_bound(first.begin(), first.end(), k) - first.begin()) - 1;
+    const Ray ray = every.get(k);
+    PieceRay p;
+    p.y = {ray.r, ray.w, ray.opl};
+    p.id = (k - first[origin]) * ranks + origin;
+    fresh.push_back(p);
+  }
+  return fresh;
+}
+
 void returnRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
                 RayBatch& rays, PieceTraceStats& stats) {
   // Status rides in the id's slot: id * kStatusSlots + status (Blocked is 4).

@@ -77,6 +77,16 @@ public:
   virtual std::vector<double> allSum(const std::vector<double>& mine) = 0;
 };
 
+// Ownership by something other than boxes (PieceOwnership), and which fresh
+// rays each rank starts under it.
+class PieceOwner : public PieceOwnership {
+public:
+  // Collective: the rays of `rays` this rank starts, in order: each ray that
+  // meets `global` is started by exactly one rank.
+  virtual std::vector<std::size_t> starting(const RayBatch& rays, const Box& global,
+                                            PieceExchange& exchange) const = 0;
+};
+
 // Counts of the last distributed trace on this rank, for the benchmarks.
 struct PieceTraceStats {
   std::size_t rounds = 0, handedOff = 0, received = 0;
@@ -123,8 +133,20 @@ public:
   PieceExchange& exchange() const { return exchange_; }
   const PieceRegion& region() const { return region_; }
   bool aborted() const { return aborted_ && aborted_(); }
+  // Ownership by `cells` (kept by the caller) instead of the owned boxes,
+  // which then only bound quiet runs.
+  void setOwner(const PieceOwner* cells) {
+    cells_ = cells;
+    region_.cells = cells;
+    region_.rank = exchange_.rank();
+  }
+  const PieceOwner* cellOwner() const { return cells_; }
   // The rank owning p (-1 for a non-finite point).
   int owner(const Vec3& p) const {
+    if (cells_) {
+      const int o = cells_->owner(p);
+      return o == PieceOwnership::kHolderKeeps ? exchange_.rank() : o;
+    }
     PieceRegion r = region_;
     for (std::size_t k = 0; k < owned_.size(); ++k) {
       r.owned = owned_[k];
@@ -141,6 +163,7 @@ private:
   PieceRegion region_;
   std::array<double, 3> bound_;
   DeflectionColumns columns_; // no layers: none given
+  const PieceOwner* cells_ = nullptr;
   double ambient_;
   std::function<bool()> aborted_;
   mutable PieceTraceStats stats_;
@@ -251,6 +274,11 @@ std::vector<PieceRay> routeToEntries(PieceExchange& ex,
                                      std::size_t& total, PieceTraceStats& stats);
 void returnRays(PieceExchange& ex, RaySystem system, const std::vector<PieceRay>& finished,
                 RayBatch& rays, PieceTraceStats& stats);
+// Under ownership by cells, which rank starts a ray needs every rank's view
+// of it (PieceOwner::starting): every rank's batch, gathered, decides; this
+// rank's fresh rays come with their ids as above. `total`: the rays gathered.
+std::vector<PieceRay> startingByCells(const PieceOwner& cells, const Box& global, PieceExchange& ex,
+                                      const RayBatch& rays, std::size_t& total);
 
 } // namespace detail
 
@@ -268,7 +296,7 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
   std::fill(rays.status.begin(), rays.status.end(), RayStatus::Exited);
   std::fill(rays.steps.begin(), rays.steps.end(), 0u);
   std::vector<std::vector<PieceRay>> entering(ranks);
-  for (std::size_t i = 0; i < rays.size(); ++i) {
+  for (std::size_t i = 0; i < rays.size() && !medium.cellOwner(); ++i) {
     const Ray ray = rays.get(i);
     double t0, t1;
     if (!intersectBox(medium.bounds(), ray.r, ray.w, t0, t1) || t1 <= 0.0) continue;
@@ -282,8 +310,11 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
   std::size_t total = 0; // every rank's rays that meet the box
   // Fresh rays go in slices, so that ranks downstream along the light trace
   // one slice while this rank traces the next (a pipeline, not N passes in turn).
-  std::vector<PieceRay> fresh = detail::routeToEntries(comm, entering, total, stats), mine, out,
-                        finished;
+  std::vector<PieceRay> fresh =
+      medium.cellOwner()
+          ? detail::startingByCells(*medium.cellOwner(), medium.bounds(), comm, rays, total)
+          : detail::routeToEntries(comm, entering, total, stats);
+  std::vector<PieceRay> mine, out, finished;
   const std::size_t slice = std::max<std::size_t>(4096, fresh.size() / 4 + 1);
   std::size_t next = 0;
   bool cancelled = false;
