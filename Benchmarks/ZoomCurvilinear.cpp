@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     double full = INFINITY, zoom = INFINITY;
     std::size_t fullRays = 0, zoomRays = 0;
+    std::array<double, 4> launched{};
     for (int r = 0; r < repeats; ++r) {
       Scene s = scene;
       s.screenDistance = c.screen;
@@ -115,11 +116,16 @@ int main(int argc, char** argv) {
       s.imageWindow = c.window;
       zoom = std::min(zoom, cpuSeconds([&] {
                         testing::UniformInput in(n, vol.grid, "demo volume");
-                        zoomRays = renderScene(s, in, RenderOptions{}).image.tracedRays;
+                        const RenderOutputs out = renderScene(s, in, RenderOptions{});
+                        zoomRays = out.image.tracedRays;
+                        launched = out.image.launched;
                       }));
     }
-    std::printf("uniform %-22s full %7.2f s CPU %8zu rays, zoom %7.2f s CPU %8zu rays: %.2f x\n",
-                c.name, full, fullRays, zoom, zoomRays, zoom / full);
+    const std::array<double, 4>& w = c.window;
+    std::printf("uniform %-22s full %7.2f s CPU %8zu rays, zoom %7.2f s CPU %8zu rays: %.2f x; "
+                "launched beyond the window (left/bottom/right/top) %.2f/%.2f/%.2f/%.2f mm\n",
+                c.name, full, fullRays, zoom, zoomRays, zoom / full, 1e3 * (w[0] - launched[0]),
+                1e3 * (w[1] - launched[1]), 1e3 * (launched[2] - w[2]), 1e3 * (launched[3] - w[3]));
     std::fflush(stdout);
   }
 
