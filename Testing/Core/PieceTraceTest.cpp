@@ -131,6 +131,15 @@ std::size_t columnDifferences(int ghosts) {
     EXPECT_EQ(a.across.size(), b.across.size());
     for (std::size_t i = 0; i < std::min(a.across.size(), b.across.size()); ++i)
       differ += (a.across[i] != b.across[i]) + (a.along[i] != b.along[i]);
+    // The signed bounds, merged by their largest per sign.
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_EQ(a.rise(s).size(), a.across.size());
+      EXPECT_EQ(a.fall(s).size(), a.across.size());
+      EXPECT_EQ(b.rise(s).size(), a.rise(s).size());
+      EXPECT_EQ(b.fall(s).size(), a.fall(s).size());
+      for (std::size_t i = 0; i < std::min(a.rise(s).size(), b.rise(s).size()); ++i)
+        differ += (a.rise(s)[i] != b.rise(s)[i]) + (a.fall(s)[i] != b.fall(s)[i]);
+    }
   }
   return differ;
 }

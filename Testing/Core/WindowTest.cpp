@@ -53,13 +53,17 @@ struct Comparison {
   std::array<double, 4> launched{};
 };
 template <class M>
-Comparison windowAgainstFull(const M& medium, double maxDisplacement, int i0, int j0) {
-  const ShadowgraphImage full = renderShadowgraph(medium, film(64, 64, {}));
+Comparison windowAgainstFull(const M& medium, double maxDisplacement, int i0, int j0,
+                             bool negativeDirection = false) {
+  ShadowgraphConfig whole = film(64, 64, {});
+  whole.negativeDirection = negativeDirection;
+  const ShadowgraphImage full = renderShadowgraph(medium, whole);
   const double du = full.spacing[0], dv = full.spacing[1];
   const double u0 = full.origin[0] - 0.5 * du, v0 = full.origin[1] - 0.5 * dv;
   ShadowgraphConfig c =
       film(16, 16, {u0 + i0 * du, v0 + j0 * dv, u0 + (i0 + 16) * du, v0 + (j0 + 16) * dv});
   c.maxDisplacement = maxDisplacement;
+  c.negativeDirection = negativeDirection;
   const ShadowgraphImage part = renderShadowgraph(medium, c);
   Comparison out;
   for (int j = 0; j < 16; ++j)
@@ -184,6 +188,9 @@ TEST(Window, ColumnBoundsHoldForTracedRays) {
               << " m); worst traced / bound " << worstRatio << "\n";
     EXPECT_LE(worstRatio, 1.0); // every ray within its own column's bound
     EXPECT_GT(largest, L == 0.0 ? 0.0 : 1e-4);
+    // And along each axis and sign within its column's bound that way.
+    const std::vector<std::array<double, 4>> side = columnSideDisplacements(cols, L);
+    EXPECT_LE(schlierentest::worstSideRatio(traceLattice(medium, cols, L, 64), side), 1.0);
     if (L == 0.3) {
       // Each cell's own gradient bounds its layer (its taps' differences
       // would allow 1.48 times the largest traced).
@@ -217,6 +224,9 @@ TEST(Window, GridGradientColumnBoundsHoldForTracedRays) {
   EXPECT_LE(worstRatio, 1.0);
   EXPECT_GT(largest, 1e-4);
   EXPECT_LT(most, 1.25 * largest); // the stored taps' own bound: 1.44
+  EXPECT_LE(schlierentest::worstSideRatio(traceLattice(medium, cols, 0.3, 64),
+                                          columnSideDisplacements(cols, 0.3)),
+            1.0);
 }
 
 TEST(Window, LaunchesOnlyWhereLightCanReachTheWindow) {
@@ -249,6 +259,97 @@ TEST(Window, LaunchesOnlyWhereLightCanReachTheWindow) {
     EXPECT_GT(landed, 500u);
     if (at[0] == 40) {
       EXPECT_GT(outside, 50u); // light bent in from beside the window
+    }
+  }
+}
+
+namespace {
+
+// n rising along +x only, a smoothed step across the middle within a slab of
+// z: every ray bends towards +x, by up to 0.47 mm (4 pixels) at 0.3 m, and
+// none along y.
+struct Ramp {
+  UniformGrid grid;
+  std::vector<double> n;
+  double s = 1e-3, A = 1.1e-3;
+  Ramp() {
+    grid = Lens().grid;
+    n = schlieren::testing::sampleOn(grid, [&](const Vec3& p) {
+      return 1.0 + A * 0.5 * (1 + std::erf(p.x / s)) * std::exp(-p.z * p.z / (2 * s * s));
+    });
+  }
+};
+
+std::array<double, 4> windowAt(int i0, int j0) {
+  const double du = 8e-3 / 64;
+  return {-4e-3 + i0 * du, -4e-3 + j0 * du, -4e-3 + (i0 + 16) * du, -4e-3 + (j0 + 16) * du};
+}
+
+} // namespace
+
+TEST(Window, OneSignedDeflectionBoundsEachSide) {
+  const Ramp ramp;
+  const SplineMedium<double> medium(ramp.grid, ramp.n.data(), ramp.n.size(), 1.0);
+  const DeflectionColumns cols = medium.deflectionColumns(2);
+  ASSERT_EQ(cols.riseU.size(), cols.across.size());
+  for (double L : {0.3, 0.0, -0.2}) {
+    const std::vector<std::array<double, 4>> side = columnSideDisplacements(cols, L);
+    const std::vector<Traced> rays = traceLattice(medium, cols, L, 64);
+    const double worst = schlierentest::worstSideRatio(rays, side);
+    const std::array<double, 4> most = schlierentest::largestSides(side);
+    const std::vector<double> any = columnDisplacements(cols, L);
+    const double unsignedMost = *std::max_element(any.begin(), any.end());
+    std::cout << "[Window] step, focus plane at " << L
+              << " m: largest bound towards -u, -v, +u, +v " << most[0] << ", " << most[1] << ", "
+              << most[2] << ", " << most[3] << " m (unsigned " << unsignedMost
+              << " m); worst traced / bound " << worst << "\n";
+    EXPECT_LE(worst, 1.0); // every ray within its column's bound on each side
+    // Along y nothing bends; along x light bends only towards +x, which
+    // behind the focus plane (a virtual image) lands towards -x.
+    EXPECT_LT(std::max(most[1], most[3]), 0.05 * unsignedMost);
+    if (L == 0.3) {
+      EXPECT_LT(most[0], 0.05 * most[2]);
+    }
+    if (L == -0.2) {
+      EXPECT_LT(most[2], 0.05 * most[0]);
+    }
+    EXPECT_GT(std::max(most[0], most[2]), 0.5 * unsignedMost);
+  }
+  // The film: a window whose right edge lies on the step (light from its
+  // right bends away) and one whose left edge does (light bent in from the
+  // left), both ways along z.
+  DeflectionColumns bare = cols;
+  bare.riseU.clear(); // the unsigned bound alone
+  const std::vector<Traced> rays = traceLattice(medium, cols, 0.3, 160);
+  for (const std::array<int, 2> at : {std::array<int, 2>{20, 24}, std::array<int, 2>{32, 24}}) {
+    const Comparison c = windowAgainstFull(medium, NAN, at[0], at[1]);
+    const Comparison back = windowAgainstFull(medium, NAN, at[0], at[1], true);
+    const std::array<double, 4> w = windowAt(at[0], at[1]);
+    const ImageLayout layout = imageLayout(medium.bounds(), film(16, 16, w));
+    const std::array<double, 4> sided = columnLaunchWindow(cols, medium.bounds(), layout, 0.0),
+                                whole = columnLaunchWindow(bare, medium.bounds(), layout, 0.0);
+    const auto [landed, outside, strays, stray] =
+        schlierentest::landIn(rays, w, {c.launched, sided});
+    std::cout << "[Window] step, window at pixel " << at[0] << ", " << at[1]
+              << ": launched beyond it (left, bottom, right, top) " << w[0] - sided[0] << ", "
+              << w[1] - sided[1] << ", " << sided[2] - w[2] << ", " << sided[3] - w[3]
+              << " m by the signed bounds, " << w[0] - whole[0] << ", " << w[1] - whole[1] << ", "
+              << whole[2] - w[2] << ", " << whole[3] - w[3] << " m unsigned; " << c.vertices
+              << " vertices; largest difference from the full film " << c.worst << " ("
+              << back.worst << " along -z); " << outside << " of " << landed << " rays bent in\n";
+    EXPECT_LT(c.worst, 2e-3);
+    EXPECT_LT(back.worst, 2e-3);
+    EXPECT_EQ(strays, 0u) << "launched at " << stray.u0 << ", " << stray.v0 << ", landed at "
+                          << stray.u << ", " << stray.v;
+    EXPECT_GT(landed, 500u);
+    // Nothing reaches the bottom or top edge from beyond them.
+    EXPECT_LT(std::max(w[1] - sided[1], sided[3] - w[3]),
+              0.05 * std::min(w[1] - whole[1], whole[3] - w[3]));
+    if (at[0] == 20) {
+      EXPECT_LT(sided[2] - w[2], 0.05 * (whole[2] - w[2])); // light from the right bends away
+    } else {
+      EXPECT_GT(outside, 50u); // light bent in from the left
+      EXPECT_GT(w[0] - sided[0], 0.9 * (w[0] - whole[0]));
     }
   }
 }

@@ -76,6 +76,28 @@ inline Landings landings(const std::vector<Traced>& rays, const std::vector<doub
   return l;
 }
 
+// The largest traced displacement along an image axis and sign over its
+// column's bound that way (side: per tile {-u, -v, +u, +v}).
+inline double worstSideRatio(const std::vector<Traced>& rays,
+                             const std::vector<std::array<double, 4>>& side) {
+  double worst = 0;
+  for (const Traced& r : rays) {
+    const double d[2] = {r.u - r.u0, r.v - r.v0};
+    for (std::size_t s = 0; s < 2; ++s)
+      if (d[s] != 0) worst = std::max(worst, std::fabs(d[s]) / side[r.tile][d[s] > 0 ? 2 + s : s]);
+  }
+  return worst;
+}
+
+// The largest of each side's bound over the tiles.
+inline std::array<double, 4> largestSides(const std::vector<std::array<double, 4>>& side) {
+  std::array<double, 4> most{0, 0, 0, 0};
+  for (const std::array<double, 4>& t : side)
+    for (std::size_t e = 0; e < 4; ++e)
+      most[e] = std::max(most[e], t[e]);
+  return most;
+}
+
 // Of the rays that land in the window w (u0, v0, u1, v1): how many, how many
 // of those were launched outside it (bent in), and how many were launched
 // outside one of the rectangles `launches` (which must hold them all); the

@@ -13,6 +13,14 @@
 // to R = tan(1.1 sigma) depth: the tiles within R of its own tile are the only
 // ones whose gradients it can meet. Quiet columns then reach nowhere, and
 // light is launched only where it can reach the window.
+//
+// Signed. Exactly, p_u' = (dn/du - p_u dn/dz) sec^2(theta) / n, so with
+// dn/du within [-fall, rise] and |p_u| <= tan(theta_max), p_u' lies within
+// [-F, R] for R = (rise + tan(theta_max) |dn/dz|) sec^2(theta_max) / n_min
+// (F likewise). A layer whose lever z_f - z (signed along the light) lies in
+// [a, b] moves the landing by at most h max(R b+, F a-) towards +u and
+// h max(F b+, R a-) towards -u: light reaches a window's low edge only from
+// columns whose n can rise towards it (ahead of the focus plane).
 #include "schlieren/imager/Imager.h"
 
 #include <algorithm>
@@ -42,14 +50,28 @@ void maxFilter(const std::vector<double>& in, std::vector<double>& out, int nu, 
 
 } // namespace
 
-std::vector<double> columnDisplacements(const DeflectionColumns& c, double focusPlane) {
+namespace {
+
+// Per tile the unsigned reach and, where the columns have signed bounds, the
+// reach towards -u, -v, +u, +v (else the unsigned reach on each side).
+struct Reaches {
+  std::vector<double> any;
+  std::vector<std::array<double, 4>> side;
+};
+
+Reaches reaches(const DeflectionColumns& c, double focusPlane, double sign) {
   const int nu = c.tiles[0], nv = c.tiles[1];
   const std::size_t tiles = std::size_t(nu) * std::size_t(nv),
                     cells = tiles * std::size_t(std::max(0, c.layers));
-  std::vector<double> out(tiles, INFINITY);
+  Reaches out;
+  out.any.assign(tiles, INFINITY);
+  out.side.assign(tiles, {INFINITY, INFINITY, INFINITY, INFINITY});
   const double nMin = c.lowestIndex, h = c.layerSize, depth = h * c.layers;
   if (!(nMin > 0) || !(h > 0) || tiles == 0 || c.across.size() != cells || c.along.size() != cells)
     return out;
+  bool signs = true;
+  for (int s = 0; s < 2; ++s)
+    signs = signs && c.rise(s).size() == cells && c.fall(s).size() == cells;
   // The whole volume's deflection, from the whole gradient, bounds every
   // ray's tilt and how far it drifts inside the volume.
   double sigma = 0.0;
@@ -62,14 +84,18 @@ std::vector<double> columnDisplacements(const DeflectionColumns& c, double focus
   sigma *= kSlack / nMin;
   const double drift = displacementBound(sigma, depth, 0.5 * depth);
   if (!std::isfinite(drift)) return out;
-  const double tilt = std::sin(1.1 * sigma);
+  const double tilt = std::sin(1.1 * sigma), slope = std::tan(1.1 * sigma);
   const int ru = drift > 0 ? int(std::min(double(nu), std::ceil(drift / c.tileSize[0]))) : 0;
   const int rv = drift > 0 ? int(std::min(double(nv), std::ceil(drift / c.tileSize[1]))) : 0;
   std::vector<double> deflection(tiles, 0.0), weighted(tiles, 0.0), layer(tiles), rows, tube;
+  // Signed: per tile the lever-weighted rise and fall towards each side
+  // ({-u, -v, +u, +v}), and per layer the tube's rise and fall (u, v).
+  std::vector<std::array<double, 4>> toward(signs ? tiles : 0, {0, 0, 0, 0});
+  std::vector<double> slopes[4];
   for (int l = 0; l < c.layers; ++l) {
+    const std::size_t at = std::size_t(l) * tiles;
     for (std::size_t t = 0; t < tiles; ++t)
-      layer[t] = double(c.across[std::size_t(l) * tiles + t]) +
-                 tilt * double(c.along[std::size_t(l) * tiles + t]);
+      layer[t] = double(c.across[at + t]) + tilt * double(c.along[at + t]);
     maxFilter(layer, rows, nu, nv, ru, true);
     maxFilter(rows, tube, nu, nv, rv, false);
     const double z0 = c.layerOrigin + l * h, z1 = z0 + h;
@@ -78,32 +104,71 @@ std::vector<double> columnDisplacements(const DeflectionColumns& c, double focus
       deflection[t] += tube[t] * h;
       weighted[t] += tube[t] * h * lever;
     }
+    if (!signs) continue;
+    // The slope's rate dp_u/dz = (dn/du - p_u dn/dz) sec^2(theta) / n rises
+    // at most by (rise_u + tan(theta) |dn/dz|) sec^2 / n (fall likewise), and
+    // carries to the focus plane by its lever, ahead of the layer (towards
+    // the light) or behind it.
+    for (int e = 0; e < 4; ++e) {
+      const std::vector<float>& g = e % 2 == 0 ? c.rise(e / 2) : c.fall(e / 2);
+      for (std::size_t t = 0; t < tiles; ++t)
+        layer[t] = double(g[at + t]) + slope * double(c.along[at + t]);
+      maxFilter(layer, rows, nu, nv, ru, true);
+      maxFilter(rows, slopes[e], nu, nv, rv, false);
+    }
+    const double l0 = sign * (focusPlane - z0), l1 = sign * (focusPlane - z1);
+    const double ahead = std::max({l0, l1, 0.0}), behind = std::max({-l0, -l1, 0.0});
+    for (std::size_t t = 0; t < tiles; ++t)
+      for (int s = 0; s < 2; ++s) {
+        const double up = slopes[2 * s][t], down = slopes[2 * s + 1][t];
+        toward[t][std::size_t(2 + s)] += h * std::max(up * ahead, down * behind);
+        toward[t][std::size_t(s)] += h * std::max(down * ahead, up * behind);
+      }
   }
   for (std::size_t t = 0; t < tiles; ++t) {
     const double s = deflection[t] * kSlack / nMin;
     if (!(s < 0.25)) continue;
     const double cosine = std::cos(1.1 * s);
-    out[t] = weighted[t] * kSlack / nMin / (cosine * cosine * cosine);
+    out.any[t] = weighted[t] * kSlack / nMin / (cosine * cosine * cosine);
+    for (std::size_t e = 0; e < 4; ++e)
+      out.side[t][e] = signs
+                           ? std::min(out.any[t], toward[t][e] * kSlack / nMin / (cosine * cosine))
+                           : out.any[t];
   }
   return out;
 }
 
+} // namespace
+
+std::vector<double> columnDisplacements(const DeflectionColumns& c, double focusPlane) {
+  return reaches(c, focusPlane, 1.0).any;
+}
+
+std::vector<std::array<double, 4>>
+columnSideDisplacements(const DeflectionColumns& c, double focusPlane, bool negativeDirection) {
+  return reaches(c, focusPlane, negativeDirection ? -1.0 : 1.0).side;
+}
+
 std::array<double, 4> columnLaunchWindow(const DeflectionColumns& c, const Box& box,
-                                         const ImageLayout& l, double marginPixels) {
-  const std::vector<double> reach = columnDisplacements(c, l.focusPlane);
+                                         const ImageLayout& l, double marginPixels,
+                                         bool negativeDirection) {
+  const std::vector<std::array<double, 4>> reach =
+      columnSideDisplacements(c, l.focusPlane, negativeDirection);
   const int u = l.axes[0], v = l.axes[1];
   const std::array<double, 4>& w = l.window;
   std::array<double, 4> r = w;
   for (int tv = 0; tv < c.tiles[1]; ++tv)
     for (int tu = 0; tu < c.tiles[0]; ++tu) {
-      const double d = reach[std::size_t(tv) * std::size_t(c.tiles[0]) + std::size_t(tu)];
-      // The tile's points within d of the window and within the medium's
+      const std::array<double, 4>& d =
+          reach[std::size_t(tv) * std::size_t(c.tiles[0]) + std::size_t(tu)];
+      // The tile's points whose light can land in the window (below its low
+      // edge only light that moves up reaches it) and within the medium's
       // projection (light launched beside it travels straight).
-      const double lo[2] = {std::max({box.lo[u], c.origin[0] + tu * c.tileSize[0], w[0] - d}),
-                            std::max({box.lo[v], c.origin[1] + tv * c.tileSize[1], w[1] - d})};
+      const double lo[2] = {std::max({box.lo[u], c.origin[0] + tu * c.tileSize[0], w[0] - d[2]}),
+                            std::max({box.lo[v], c.origin[1] + tv * c.tileSize[1], w[1] - d[3]})};
       const double hi[2] = {
-          std::min({box.hi[u], c.origin[0] + (tu + 1) * c.tileSize[0], w[2] + d}),
-          std::min({box.hi[v], c.origin[1] + (tv + 1) * c.tileSize[1], w[3] + d})};
+          std::min({box.hi[u], c.origin[0] + (tu + 1) * c.tileSize[0], w[2] + d[0]}),
+          std::min({box.hi[v], c.origin[1] + (tv + 1) * c.tileSize[1], w[3] + d[1]})};
       if (!(lo[0] <= hi[0] && lo[1] <= hi[1])) continue;
       r = {std::min(r[0], lo[0]), std::min(r[1], lo[1]), std::max(r[2], hi[0]),
            std::max(r[3], hi[1])};

@@ -112,15 +112,18 @@ std::vector<float> SplineMedium<Scalar>::columnPlanes(const UniformGrid& whole, 
   // axis one of the taps' differences along it (or of the stored gradient's
   // taps). In Bernstein form that polynomial is a convex combination of its
   // coefficients, so their extremes bound |grad n| on the cell, component by
-  // component. Each cell is counted by the piece that owns its tap b.
+  // component, and their signed extremes bound it from either side. Each cell
+  // is counted by the piece that owns its tap b.
   const ColumnFrame f = columnFrame(whole, axis, kPad);
   const DeflectionColumns& d = f.d;
   const CellFrame cf = cellFrame(whole, d);
   const int along = d.axis;
   const std::size_t tiles = f.tiles();
-  // planes[(c * tiles + tile) * 3]: the largest |grad n| across the axis and
-  // (+ 1) along it of whole cell plane c (along `along`) within the tile.
-  std::vector<float> planes(std::size_t(f.pd[along]) * tiles * 3, 0.0f);
+  // planes[(c * tiles + tile) * F]: the largest |grad n| across the axis and
+  // (+ 1) along it of whole cell plane c (along `along`) within the tile, then
+  // (+ 2 + 2 s, + 3 + 2 s) the largest dn/du_s and -dn/du_s, at least 0.
+  constexpr std::size_t F = kColumnFields;
+  std::vector<float> planes(std::size_t(f.pd[along]) * tiles * F, 0.0f);
   const long pd[3] = {long(padded_.dims[0]), long(padded_.dims[1]), long(padded_.dims[2])};
   const bool spline = method_ == GradientMethod::SplineDerivative;
   const std::size_t channels = spline ? 1 : 4;
@@ -155,7 +158,7 @@ std::vector<float> SplineMedium<Scalar>::columnPlanes(const UniformGrid& whole, 
               }
             }
         if (quiet) continue;
-        double m[3];
+        double m[3], up[3], down[3];
         for (int a = 0; a < 3; ++a) {
           int size[3] = {4, 4, 4};
           if (spline) {
@@ -173,23 +176,36 @@ std::vector<float> SplineMedium<Scalar>::columnPlanes(const UniformGrid& whole, 
           }
           for (int e = 0; e < 3; ++e)
             toBernstein(b, size, e);
-          double most = 0.0;
+          double rise = 0.0, fall = 0.0;
           for (int x = 0; x < size[0]; ++x)
             for (int y = 0; y < size[1]; ++y)
-              for (int z = 0; z < size[2]; ++z)
-                most = std::max(most, std::fabs(b[(x * 4 + y) * 4 + z]));
-          m[a] = spline ? most * invh_[a] : most;
+              for (int z = 0; z < size[2]; ++z) {
+                rise = std::max(rise, b[(x * 4 + y) * 4 + z]);
+                fall = std::max(fall, -b[(x * 4 + y) * 4 + z]);
+              }
+          const double scale = spline ? invh_[a] : 1.0;
+          up[a] = rise * scale;
+          down[a] = fall * scale;
+          m[a] = std::max(rise, fall) * scale;
         }
         const float across = std::nextafter(float(std::hypot(m[d.uv[0]], m[d.uv[1]])), INFINITY);
-        const float up = std::nextafter(float(m[along]), INFINITY);
+        const float high = std::nextafter(float(m[along]), INFINITY);
+        float sign[4];
+        for (int s = 0; s < 2; ++s) {
+          const int a = d.uv[std::size_t(s)];
+          sign[2 * s] = up[a] > 0 ? std::nextafter(float(up[a]), INFINITY) : 0.0f;
+          sign[2 * s + 1] = down[a] > 0 ? std::nextafter(float(down[a]), INFINITY) : 0.0f;
+        }
         const long cu = cell[d.uv[0]], cv = cell[d.uv[1]], p = cell[along];
         for (int tv = cf.first[1][std::size_t(cv)]; tv <= cf.last[1][std::size_t(cv)]; ++tv)
           for (int tu = cf.first[0][std::size_t(cu)]; tu <= cf.last[0][std::size_t(cu)]; ++tu) {
             float* out = &planes[(std::size_t(p) * tiles +
                                   std::size_t(tv) * std::size_t(d.tiles[0]) + std::size_t(tu)) *
-                                 3];
+                                 F];
             out[0] = std::max(out[0], across);
-            out[1] = std::max(out[1], up);
+            out[1] = std::max(out[1], high);
+            for (int e = 0; e < 4; ++e)
+              out[2 + e] = std::max(out[2 + e], sign[e]);
           }
       }
   return planes;
@@ -204,18 +220,26 @@ DeflectionColumns SplineMedium<Scalar>::columnsFromPlanes(const UniformGrid& who
   const CellFrame cf = cellFrame(whole, d);
   const int along = d.axis;
   const std::size_t tiles = f.tiles();
-  if (planes.size() != std::size_t(f.pd[along]) * tiles * 3)
+  constexpr std::size_t F = kColumnFields;
+  if (planes.size() != std::size_t(f.pd[along]) * tiles * F)
     throw InvalidInput("column bounds: the planes' maxima do not match the volume's tiles");
   d.lowestIndex = ambient + lowest;
   // A layer of cells takes the cell planes it overlaps along `along`.
   d.across.assign(std::size_t(d.layers) * tiles, 0.0f);
   d.along.assign(std::size_t(d.layers) * tiles, 0.0f);
+  for (int s = 0; s < 2; ++s) {
+    d.rise(s).assign(std::size_t(d.layers) * tiles, 0.0f);
+    d.fall(s).assign(std::size_t(d.layers) * tiles, 0.0f);
+  }
+  std::vector<float>* out[F] = {&d.across,  &d.along,   &d.rise(0),
+                                &d.fall(0), &d.rise(1), &d.fall(1)};
   for (long c = 0; c < cf.cells[along]; ++c)
     for (int l = cf.first[2][std::size_t(c)]; l <= cf.last[2][std::size_t(c)]; ++l)
       for (std::size_t t = 0; t < tiles; ++t) {
-        const float* m = &planes[(std::size_t(c) * tiles + t) * 3];
-        d.across[std::size_t(l) * tiles + t] = std::max(d.across[std::size_t(l) * tiles + t], m[0]);
-        d.along[std::size_t(l) * tiles + t] = std::max(d.along[std::size_t(l) * tiles + t], m[1]);
+        const float* m = &planes[(std::size_t(c) * tiles + t) * F];
+        const std::size_t q = std::size_t(l) * tiles + t;
+        for (std::size_t e = 0; e < F; ++e)
+          (*out[e])[q] = std::max((*out[e])[q], m[e]);
       }
   return d;
 }

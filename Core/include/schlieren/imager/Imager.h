@@ -163,10 +163,19 @@ std::array<double, 4> launchWindow(const Box& mediumBounds, const ImageLayout& l
 // of 0.25 rad or more).
 std::vector<double> columnDisplacements(const DeflectionColumns& columns, double focusPlane);
 
+// The same along each image axis and sign, per tile {towards -u, -v, +u, +v}
+// for light travelling towards +axis (or -axis): from the columns' signed
+// bounds where they have them (at most columnDisplacements), else
+// columnDisplacements on every side.
+std::vector<std::array<double, 4>> columnSideDisplacements(const DeflectionColumns& columns,
+                                                           double focusPlane,
+                                                           bool negativeDirection = false);
+
 // launchWindow from a medium's columns: the window and every tile of the
 // medium's projection whose light can land in it, grown by `marginPixels`.
 std::array<double, 4> columnLaunchWindow(const DeflectionColumns& columns, const Box& mediumBounds,
-                                         const ImageLayout& layout, double marginPixels);
+                                         const ImageLayout& layout, double marginPixels,
+                                         bool negativeDirection = false);
 
 // Throws InvalidInput when the schlieren lens cannot take this render's light:
 // placed inside the medium, or a thick lens narrower than the light.

@@ -128,7 +128,8 @@ std::array<double, 4> launchRegion(const M& medium, const ShadowgraphConfig& cfg
   if constexpr (BoundsColumns<M>::value) {
     if (std::isnan(cfg.maxDisplacement) && directions <= 1) {
       const DeflectionColumns columns = medium.deflectionColumns(cfg.axis);
-      if (columns.layers > 0) return columnLaunchWindow(columns, box, layout, cfg.apertureMargin);
+      if (columns.layers > 0)
+        return columnLaunchWindow(columns, box, layout, cfg.apertureMargin, cfg.negativeDirection);
     }
   }
   return launchWindow(box, layout, largestDisplacement(medium, cfg), cfg.apertureMargin);

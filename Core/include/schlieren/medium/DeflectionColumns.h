@@ -25,6 +25,16 @@ struct DeflectionColumns {
   // (|dn/dz|) are at most these. Light along the axis turns with the first;
   // tilted by theta, with at most sin(theta) of the second besides.
   std::vector<float> across, along;
+  // Signed, as across, per image axis s (world axis uv[s]): dn/du_s is at
+  // most rise(s) and at least -fall(s) (both >= 0) in the tile's part of the
+  // layer. Light bends towards higher n, so a column whose n never rises
+  // along +u_s bends next to none of its light that way. Empty: unknown (the
+  // displacement then follows from across alone).
+  std::vector<float> riseU, fallU, riseV, fallV;
+  std::vector<float>& rise(int s) { return s == 0 ? riseU : riseV; }
+  std::vector<float>& fall(int s) { return s == 0 ? fallU : fallV; }
+  const std::vector<float>& rise(int s) const { return s == 0 ? riseU : riseV; }
+  const std::vector<float>& fall(int s) const { return s == 0 ? fallU : fallV; }
   std::size_t index(int layer, int tu, int tv) const {
     return (std::size_t(layer) * std::size_t(tiles[1]) + std::size_t(tv)) * std::size_t(tiles[0]) +
            std::size_t(tu);

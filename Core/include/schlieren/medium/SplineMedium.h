@@ -95,7 +95,8 @@ public:
   DeflectionColumns deflectionColumns(int axis) const;
   // deflectionColumns in parts, as deflectionPlanes, for a medium placed in
   // `whole` (placeInWhole): the maxima over this medium's padded coefficients
-  // [lo, hi) per whole coefficient plane along `axis`, tile and axis (3 each),
+  // [lo, hi) per whole coefficient plane along `axis` and tile (kColumnFields
+  // each: |grad n| across and along the axis, then rise and fall along u and v),
   // and the lowest coefficient; then the columns from the whole's maxima.
   std::vector<float> columnPlanes(const UniformGrid& whole, int axis,
                                   const std::array<std::size_t, 3>& lo,
@@ -104,6 +105,7 @@ public:
                                              const std::vector<float>& planes, double lowest,
                                              double ambient);
   static constexpr int padding() { return kPad; }
+  static constexpr std::size_t kColumnFields = 6;
   // A medium over a piece of `whole` (same spacing and centering) whose first
   // sample is the whole's sample `offset`, a multiple of the quiet bricks'
   // edge along each axis: lookups then take their index coordinates, tap
