@@ -156,8 +156,10 @@ def render():
             per_ray = rows[:, 3].sum() / max(1, rows[:, 1].sum())
             print("rank %d: rounds %d, handed over %d, received %d, bytes sent %d, bytes "
                   "received %d, owned cells %d, beams deposited %d, exit states held at "
-                  "once %d" % (r, row[0], row[1], row[2], row[3], row[2] * per_ray, row[4],
-                               row[5], row[6] if row.size > 6 else -1))
+                  "once %d, beam vertices held %d" % (r, row[0], row[1], row[2], row[3],
+                                                    row[2] * per_ray, row[4], row[5],
+                                                    row[6] if row.size > 6 else -1,
+                                                    row[7] if row.size > 7 else -1))
     memory = data.GetFieldData().GetArray("PieceMemory")
     if memory is not None:
         rows = numpy_support.vtk_to_numpy(memory).reshape(-1, 3)

@@ -161,6 +161,10 @@ template <class M> std::size_t beamHalo(const M&, bool /*adaptive*/, int /*level
 // Sums (exact for integers below 2^53) and maxima over the processes that
 // share a render: a distributed medium's ranks (PieceTrace.h), or this one.
 template <class M> void sumOverRanks(const M&, std::vector<double>&) {}
+// The processes whose vertex rays one chunk of a trace holds at once where
+// they meet (a distributed medium's ranks: all finish on the ranks at the
+// exit face), so that a chunk takes their share of kVertexChunk.
+template <class M> std::size_t chunkSharers(const M&) { return 1; }
 template <class M> void maxOverRanks(const M&, std::vector<double>&) {}
 
 // Everything a render holds fixed across its passes.
@@ -384,9 +388,9 @@ bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserve
 }
 
 // Vertices traced at a time: one chunk's exit rays are held (in cache, and
-// no fresh memory for each trace of a large mesh). A distributed trace takes
-// the same chunks on every rank (they follow from the mesh, which every rank
-// holds), so its handed-over and gathered rays are a chunk's, not the mesh's.
+// no fresh memory for each trace of a large mesh). On N ranks each takes
+// chunks of 1/N of it, as many as the rank with the most, so that the rays
+// in flight, and those that finish on one rank, are a chunk's, not the mesh's.
 inline constexpr std::size_t kVertexChunk = std::size_t(1) << 16;
 
 // Traces the beam mesh's vertices from `first` on (the earlier ones are in
@@ -397,7 +401,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
                    const Vec3& dir, ProgressObserver* progress, BatchStats& stats,
                    VertexResult& out, const Classify& classify, std::size_t first = 0) {
   const std::size_t n = plan.mesh.vertexCount(), count = n > first ? n - first : 0;
-  const std::size_t chunk = kVertexChunk;
+  const std::size_t chunk = std::max<std::size_t>(4096, kVertexChunk / chunkSharers(medium));
   out.film.reserve(n);
   out.cutoff.reserve(n);
   out.fate.reserve(n);

@@ -196,6 +196,9 @@ template <class M> void sumOverRanks(const DistributedMedium<M>& m, std::vector<
 template <class M> void maxOverRanks(const DistributedMedium<M>& m, std::vector<double>& v) {
   v = m.exchange().allMax(v);
 }
+template <class M> std::size_t chunkSharers(const DistributedMedium<M>& m) {
+  return std::size_t(m.exchange().size());
+}
 
 namespace detail {
 // Collective: each film, sum and count summed over the ranks, exactly, on
