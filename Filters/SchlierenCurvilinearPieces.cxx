@@ -330,21 +330,9 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
   }
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
   const schlieren::Box box = setup.WholeGrid.bounds;
-  std::unique_ptr<schlieren::CurvilinearMedium> medium;
-  try {
-    schlieren::CurvilinearFrame frame;
-    frame.wholeDims = setup.Samples.GlobalDims;
-    frame.offset = setup.Samples.Offset;
-    frame.wholeBounds = box;
-    medium = std::make_unique<schlieren::CurvilinearMedium>(
-        setup.Samples.Dims, setup.Points.data(), setup.Points.size(), setup.N.data(),
-        setup.N.size(), ambient, schlieren::ExecutionSettings{}, 1e-10, frame);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  setup.N = {};
-  const schlieren::Box owned = problem.empty() ? OwnedBox(setup) : box;
-  setup.Points = {};
+  const schlieren::Box owned = OwnedBox(setup);
+  const std::unique_ptr<schlieren::CurvilinearMedium> medium =
+      CurvilinearPiece(setup.Samples, setup.Points, setup.N, box, ambient, problem);
   Agree(exchange, problem);
   const int axis = setup.Resolved.config.axis;
   const schlieren::DeflectionColumns columns =
@@ -370,20 +358,48 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(
       distributed, scene, setup.Resolved, OptionsFor(self, sourceMap), &progress, setup.Whole.kind);
-  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
-  double ownedCells = 1;
-  for (int a = 0; a < 3; ++a) {
-    ownedCells *= double(own.hi[a] - own.lo[a]);
-  }
-  const double samples = setup.Samples.samples();
-  const std::vector<double> stats = GatherPieceStats(exchange, distributed.stats(), ownedCells,
-                                                     samples, samples, setup.BuildBytes);
-  if (out.cancelled || pieces.Rank != 0) {
-    return {};
-  }
-  WriteOutputs(scene, out.image, out.layout, setup.Whole, film, map);
-  AddGatheredStats(stats, film);
+  WritePieceRender(exchange, distributed.stats(), pieces, setup.Samples, setup.BuildBytes, scene,
+                   out, setup.Whole, film, map);
   return {};
+}
+
+std::unique_ptr<schlieren::CurvilinearMedium>
+CurvilinearPiece(const PieceSamples& s, std::vector<double>& points, std::vector<double>& n,
+                 const schlieren::Box& whole, double ambient, std::string& problem) {
+  std::unique_ptr<schlieren::CurvilinearMedium> medium;
+  try {
+    schlieren::CurvilinearFrame frame;
+    frame.wholeDims = s.GlobalDims;
+    frame.offset = s.Offset;
+    frame.wholeBounds = whole;
+    medium = std::make_unique<schlieren::CurvilinearMedium>(
+        s.Dims, points.data(), points.size(), n.data(), n.size(), ambient,
+        schlieren::ExecutionSettings{}, 1e-10, frame);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  points = {};
+  n = {};
+  return medium;
+}
+
+void WritePieceRender(schlieren::PieceExchange& exchange, const schlieren::PieceTraceStats& stats,
+                      const Pieces& pieces, const PieceSamples& s, double buildBytes,
+                      const schlieren::Scene& scene, const schlieren::RenderOutputs& out,
+                      const InputGrid& whole, vtkImageData* film, vtkImageData* map) {
+  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
+  double cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    cells *= double(own.hi[a] - own.lo[a]);
+  }
+  const double samples = s.samples();
+  const std::vector<double> gathered =
+      GatherPieceStats(exchange, stats, cells, samples, samples, buildBytes);
+  if (out.cancelled || pieces.Rank != 0) {
+    return;
+  }
+  WriteOutputs(scene, out.image, out.layout, whole, film, map);
+  AddGatheredStats(gathered, film);
 }
 
 } // namespace schlierenvtk

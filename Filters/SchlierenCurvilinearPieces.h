@@ -7,12 +7,17 @@
 // medium, owning rays by its logical cells (schlieren::CurvilinearOwner).
 // Internal to the filter.
 #include "SchlierenDistributed.h"
+#include "SchlierenInputGrid.h"
 #include "SchlierenRefractiveIndex.h"
 
 #include "schlieren/medium/CurvilinearMedium.h"
+#include "schlieren/rays/PieceTrace.h"
+#include "schlieren/render/Render.h"
 #include "schlieren/scene/Scene.h"
 
+#include <memory>
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkImageData;
@@ -43,5 +48,19 @@ schlieren::DeflectionColumns WholeCurvilinearColumns(schlieren::PieceExchange& e
                                                      const schlieren::CurvilinearMedium& piece,
                                                      const Pieces& pieces, const PieceSamples& s,
                                                      int axis);
+
+// This rank's piece of the whole curvilinear medium from its point samples
+// `s` (points and n, freed here), built as the whole grid (its bounds
+// `whole`) would over them; null, with `problem` set, where it fails.
+std::unique_ptr<schlieren::CurvilinearMedium>
+CurvilinearPiece(const PieceSamples& s, std::vector<double>& points, std::vector<double>& n,
+                 const schlieren::Box& whole, double ambient, std::string& problem);
+
+// Collective: each rank's trace counts and piece memory to rank 0, whose
+// outputs get the render's film and map with them (the others' stay empty).
+void WritePieceRender(schlieren::PieceExchange& exchange, const schlieren::PieceTraceStats& stats,
+                      const Pieces& pieces, const PieceSamples& s, double buildBytes,
+                      const schlieren::Scene& scene, const schlieren::RenderOutputs& out,
+                      const InputGrid& whole, vtkImageData* film, vtkImageData* map);
 
 } // namespace schlierenvtk

@@ -219,20 +219,8 @@ void RenderStretchedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   Agree(exchange, problem);
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
   const schlieren::Box box = setup.WholeGrid.bounds;
-  std::unique_ptr<schlieren::CurvilinearMedium> medium;
-  try {
-    schlieren::CurvilinearFrame frame;
-    frame.wholeDims = setup.Samples.GlobalDims;
-    frame.offset = setup.Samples.Offset;
-    frame.wholeBounds = box;
-    medium = std::make_unique<schlieren::CurvilinearMedium>(
-        setup.Samples.Dims, setup.Points.data(), setup.Points.size(), setup.N.data(),
-        setup.N.size(), ambient, schlieren::ExecutionSettings{}, 1e-10, frame);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  setup.N = {};
-  setup.Points = {};
+  const std::unique_ptr<schlieren::CurvilinearMedium> medium =
+      CurvilinearPiece(setup.Samples, setup.Points, setup.N, box, ambient, problem);
   Agree(exchange, problem);
   const int axis = setup.Resolved.config.axis;
   const schlieren::DeflectionColumns columns =
@@ -247,19 +235,8 @@ void RenderStretchedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(
       distributed, scene, setup.Resolved, OptionsFor(self, sourceMap), &progress, setup.Whole.kind);
-  const schlieren::PieceExtent& own = pieces.Owned[static_cast<std::size_t>(pieces.Rank)];
-  double cells = 1;
-  for (int a = 0; a < 3; ++a) {
-    cells *= double(own.hi[a] - own.lo[a]);
-  }
-  const double samples = setup.Samples.samples();
-  const std::vector<double> stats =
-      GatherPieceStats(exchange, distributed.stats(), cells, samples, samples, setup.BuildBytes);
-  if (out.cancelled || pieces.Rank != 0) {
-    return;
-  }
-  WriteOutputs(scene, out.image, out.layout, setup.Whole, film, map);
-  AddGatheredStats(stats, film);
+  WritePieceRender(exchange, distributed.stats(), pieces, setup.Samples, setup.BuildBytes, scene,
+                   out, setup.Whole, film, map);
 }
 
 } // namespace schlierenvtk

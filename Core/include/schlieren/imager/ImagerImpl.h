@@ -164,7 +164,9 @@ template <class M> void sumOverRanks(const M&, std::vector<double>&) {}
 // The processes whose vertex rays one chunk of a trace holds at once where
 // they meet (a distributed medium's ranks: all finish on the ranks at the
 // exit face), so that a chunk takes their share of kVertexChunk.
-template <class M> std::size_t chunkSharers(const M&) { return 1; }
+template <class M> std::size_t chunkSharers(const M&) {
+  return 1;
+}
 template <class M> void maxOverRanks(const M&, std::vector<double>&) {}
 
 // Everything a render holds fixed across its passes.
