@@ -161,13 +161,13 @@ template <class M> std::size_t beamHalo(const M&, bool /*adaptive*/, int /*level
 // Sums (exact for integers below 2^53) and maxima over the processes that
 // share a render: a distributed medium's ranks (PieceTrace.h), or this one.
 template <class M> void sumOverRanks(const M&, std::vector<double>&) {}
+template <class M> void maxOverRanks(const M&, std::vector<double>&) {}
 // The processes whose vertex rays one chunk of a trace holds at once where
 // they meet (a distributed medium's ranks: all finish on the ranks at the
 // exit face), so that a chunk takes their share of kVertexChunk.
 template <class M> std::size_t chunkSharers(const M&) {
   return 1;
 }
-template <class M> void maxOverRanks(const M&, std::vector<double>&) {}
 
 // Everything a render holds fixed across its passes.
 struct RenderPlan {
