@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace schlierenvtk {
 
@@ -108,6 +109,26 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
   p.Owned = schlieren::splitPieces(cells, ranks, kPieceAlign);
   p.Ghosts = curvilinear ? schlieren::CurvilinearFrame::kGhosts : kGhostLevels;
   return p;
+}
+
+bool CoversExtent(const int asked[6], const int got[6]) {
+  for (int a = 0; a < 3; ++a) {
+    if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void ThrowExtentShortfall(const Pieces& pieces, const int asked[6], const int got[6],
+                          const std::string& held, const std::string& remedy) {
+  std::ostringstream what;
+  what << "rank " << pieces.Rank << "'s input holds the extent [" << got[0] << ", " << got[1]
+       << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
+       << "], not all of " << held << " it asked for, [" << asked[0] << ", " << asked[1] << "] x ["
+       << asked[2] << ", " << asked[3] << "] x [" << asked[4] << ", " << asked[5]
+       << "]: the filter upstream serves a split of its own" << remedy;
+  throw schlieren::InvalidInput(what.str());
 }
 
 void RequestedExtent(const Pieces& pieces, int extent[6]) {

@@ -61,6 +61,13 @@ void RequestPiece(vtkInformation* inInfo, const Pieces& pieces);
 
 // The point extent this rank asked for (empty: a rank with no cells).
 void RequestedExtent(const Pieces& pieces, int extent[6]);
+// Whether extent `got` holds all of `asked`.
+bool CoversExtent(const int asked[6], const int got[6]);
+// Throws InvalidInput: this rank's input holds `got`, not all of `asked`
+// (`held`: what was asked for, as "the piece and ..."), as an upstream
+// filter that serves a split of its own gives; `remedy` follows.
+[[noreturn]] void ThrowExtentShortfall(const Pieces& pieces, const int asked[6], const int got[6],
+                                       const std::string& held, const std::string& remedy);
 
 // MPI through the controller.
 class ControllerExchange final : public schlieren::PieceExchange {

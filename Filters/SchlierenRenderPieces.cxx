@@ -73,22 +73,16 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* w
   const bool mine = !pieces.Owned[static_cast<std::size_t>(pieces.Rank)].empty();
   schlierenvtk::ExtentOf(input, got);
   schlierenvtk::MirrorExtent(pieces.Whole, reversed, got);
-  for (int a = 0; mine && a < 3; ++a) {
-    if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
-      // As the input's extents, not the traced order's.
-      schlierenvtk::MirrorExtent(pieces.Whole, reversed, got);
-      schlierenvtk::MirrorExtent(pieces.Whole, reversed, asked);
-      std::ostringstream what;
-      what << "rank " << pieces.Rank << "'s input holds the extent [" << got[0] << ", " << got[1]
-           << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
-           << "], not all of the piece and " << schlierenvtk::kGhostLevels
-           << " ghost layers it asked for, [" << asked[0] << ", " << asked[1] << "] x [" << asked[2]
-           << ", " << asked[3] << "] x [" << asked[4] << ", " << asked[5]
-           << "]: the filter upstream serves a split of its own (ParaView's Resample To Image "
-              "on several ranks does); give the unstructured data to this filter directly, "
-              "which reconstructs it as one scene, or save the resampled image and read it back";
-      throw InvalidInput(what.str());
-    }
+  if (mine && !schlierenvtk::CoversExtent(asked, got)) {
+    // As the input's extents, not the traced order's.
+    schlierenvtk::MirrorExtent(pieces.Whole, reversed, got);
+    schlierenvtk::MirrorExtent(pieces.Whole, reversed, asked);
+    schlierenvtk::ThrowExtentShortfall(
+        pieces, asked, got,
+        "the piece and " + std::to_string(schlierenvtk::kGhostLevels) + " ghost layers",
+        " (ParaView's Resample To Image on several ranks does); give the unstructured data to "
+        "this filter directly, which reconstructs it as one scene, or save the resampled image "
+        "and read it back");
   }
   setup.Samples = schlierenvtk::SamplesOf(pieces, mine ? got : asked, cells);
   const std::array<int, 3>& d = setup.Samples.Dims;

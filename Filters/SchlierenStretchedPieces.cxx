@@ -73,17 +73,9 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
   int asked[6], got[6];
   StretchedExtent(whole, pieces, asked);
   ExtentOf(piece, got);
-  for (int a = 0; a < 3; ++a) {
-    if (got[2 * a] > asked[2 * a] || got[2 * a + 1] < asked[2 * a + 1]) {
-      std::ostringstream what;
-      what << "rank " << pieces.Rank << "'s input holds the extent [" << got[0] << ", " << got[1]
-           << "] x [" << got[2] << ", " << got[3] << "] x [" << got[4] << ", " << got[5]
-           << "], not all of the stretched grid's piece and ghost layers it asked for, ["
-           << asked[0] << ", " << asked[1] << "] x [" << asked[2] << ", " << asked[3] << "] x ["
-           << asked[4] << ", " << asked[5]
-           << "]: the filter upstream serves a split of its own; save its output and read it back";
-      throw InvalidInput(what.str());
-    }
+  if (!CoversExtent(asked, got)) {
+    ThrowExtentShortfall(pieces, asked, got, "the stretched grid's piece and ghost layers",
+                         "; save its output and read it back");
   }
   setup.Samples = SamplesOf(pieces, got, false);
   const std::array<int, 3>& d = setup.Samples.Dims;
