@@ -23,6 +23,14 @@ using namespace schlieren;
 
 namespace {
 
+// The beams whose error exceeds 0.5, below level 4.
+void markAbove(const std::vector<double>& error, const BeamRefiner& refiner,
+               std::vector<char>& marked) {
+  marked.assign(error.size(), 0);
+  for (std::size_t t = 0; t < error.size(); ++t)
+    marked[t] = error[t] > 0.5 && refiner.level(t) < 4 ? 1 : 0;
+}
+
 // A refined mesh over [0, 1] x [0, 0.7]: six rounds marking scattered beams,
 // capped at level 4. Its deepest level, which closure must not push past the
 // cap (nor a beam past 8 bisections).
@@ -34,7 +42,7 @@ int refinedMesh(BeamMesh& mesh) {
     std::vector<double> error(mesh.triangles.size(), 0.0);
     for (std::size_t t = std::size_t(round); t < error.size(); t += 3 + std::size_t(round))
       error[t] = 1.0;
-    markBeams(error, refiner, 0.5, 4, error.size(), marked);
+    markAbove(error, refiner, marked);
     refiner.refine(marked);
   }
   EXPECT_LE(refiner.maxDepth(), 8);
@@ -169,7 +177,7 @@ TEST(BeamRefinement, NeighboursAreTheBeamsAcrossEachEdge) {
     std::vector<double> error(mesh.triangles.size(), 0.0);
     for (std::size_t t = std::size_t(round); t < error.size(); t += 3 + std::size_t(round))
       error[t] = 1.0;
-    markBeams(error, refiner, 0.5, 4, error.size(), marked);
+    markAbove(error, refiner, marked);
     refiner.refine(marked);
   }
   EXPECT_GT(refiner.maxLevel(), 2);

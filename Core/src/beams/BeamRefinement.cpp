@@ -357,23 +357,4 @@ std::vector<double> beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner,
   return error;
 }
 
-std::size_t markBeams(const std::vector<double>& error, const BeamRefiner& refiner,
-                      double tolerance, int maxLevels, std::size_t limit,
-                      std::vector<char>& marked) {
-  std::vector<std::uint32_t> candidates;
-  for (std::size_t t = 0; t < error.size(); ++t)
-    if (error[t] > tolerance && refiner.level(t) < maxLevels)
-      candidates.push_back(std::uint32_t(t));
-  if (candidates.size() > limit) {
-    std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return error[a] > error[b] || (error[a] == error[b] && a < b);
-    });
-    candidates.resize(limit);
-  }
-  marked.assign(error.size(), 0);
-  for (std::uint32_t t : candidates)
-    marked[t] = 1;
-  return candidates.size();
-}
-
 } // namespace schlieren

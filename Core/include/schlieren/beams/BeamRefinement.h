@@ -95,11 +95,4 @@ bool updateBeamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const La
 bool beamErrors(const BeamMesh& mesh, const BeamRefiner& refiner, const LandedBeams& landed,
                 ProgressObserver* progress, std::vector<double>& error);
 
-// The beams to refine: those whose error exceeds `tolerance` and whose level
-// is below `maxLevels`, at most `limit` of them, the largest errors first
-// (ties by index: the choice does not depend on threads). Returns how many.
-std::size_t markBeams(const std::vector<double>& error, const BeamRefiner& refiner,
-                      double tolerance, int maxLevels, std::size_t limit,
-                      std::vector<char>& marked);
-
 } // namespace schlieren
