@@ -1,18 +1,21 @@
 """Distributed tracing, measured: a partitioned .pvti volume rendered on N ranks.
 
-    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n> [rectilinear | curvilinear]
-        # n^3, 8 pieces
+    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n>
+        [rectilinear | curvilinear | masked]  # n^3, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
-            [rectilinear | curvilinear] [film=256]
+            [rectilinear | curvilinear | masked] [film=256]
 
     python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
-        [rectilinear | curvilinear] [film=256]
+        [rectilinear | curvilinear | masked] [film=256]
 
 `rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
 `XMLPartitionedRectilinearGridReader`), which takes the uniform route. `curvilinear`: the same
 volume on a vtkStructuredGrid whose points are moved by a cell's sine waves (`.pvts`, read with
 `XMLPartitionedStructuredGridReader`): pieces of the curvilinear medium, owned by logical cells.
+`masked`: the `.pvti` volume with a ball of radius n/8 points outside the data
+(`vtkValidPointMask` = 0, as Resample To Image marks a body): n is read whole on each piece and the
+masked samples are filled over the whole volume.
 
 `film=N`: an N x N film (default 256), to tell what grows with the film from
 what falls with the rank count.
@@ -40,7 +43,7 @@ if mode == "measure":
         peaks, out = launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
         return {r: mb for r, (mb, _) in peaks.items()}, out
 
-    kind = [a for a in sys.argv[4:] if a in ("rectilinear", "curvilinear") or a.startswith("film=")]
+    kind = [a for a in sys.argv[4:] if a in ("rectilinear", "curvilinear", "masked") or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"] + kind)
         peak, out = launch(ranks, kind)
@@ -61,8 +64,10 @@ from vtkmodules.util import numpy_support
 
 rectilinear = "rectilinear" in sys.argv[4:]
 curvilinear = "curvilinear" in sys.argv[4:]
+masked = "masked" in sys.argv[4:]
 volume = os.path.join(work, "volume.pvtr" if rectilinear else
-                      "volume.pvts" if curvilinear else "volume.pvti")
+                      "volume.pvts" if curvilinear else
+                      "volume_masked.pvti" if masked else "volume.pvti")
 LoadPlugin(plugin, remote=True, ns=globals())
 
 if mode == "write":
@@ -83,6 +88,13 @@ if mode == "write":
         g = a * gz[:, None, None] * gy[None, :, None] * gx[None, None, :]
         rho += np.where(np.abs(g) > 1e-12, g, 0).astype(np.float32)
     image = density_image(rho, h)
+    if masked:
+        zz, yy, xx = np.meshgrid(x, x, x, indexing="ij")
+        outside = xx**2 + yy**2 + zz**2 < (n * h / 8)**2
+        valid = numpy_support.numpy_to_vtk((~outside).astype(np.uint8).ravel(), deep=True)
+        valid.SetName("vtkValidPointMask")
+        image.GetPointData().AddArray(valid)
+        del zz, yy, xx, outside
     os.makedirs(work, exist_ok=True)
     writer = vtkXMLPImageDataWriter()
     if rectilinear:
@@ -128,7 +140,7 @@ if mode == "write":
 reader = (XMLPartitionedRectilinearGridReader if rectilinear else
           XMLPartitionedStructuredGridReader if curvilinear else
           XMLPartitionedImageDataReader)(FileName=[volume])
-reader.PointArrayStatus = ["rho"]
+reader.PointArrayStatus = ["rho"] + (["vtkValidPointMask"] if masked else [])
 img = SchlierenImage(Input=reader)
 img.Density = ["POINTS", "rho"]
 img.Mode = "Shadowgraph"

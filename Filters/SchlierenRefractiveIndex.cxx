@@ -91,7 +91,7 @@ void CheckIndexArray(vtkDataArray* array, const std::string& name, const char* r
 }
 
 IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings& settings,
-                                  const std::array<int, 3>& dims) {
+                                  const std::array<int, 3>& dims, bool fillMasked) {
   ArrayReader reader(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
                      static_cast<std::size_t>(dims[2]));
   schlieren::GasSamples samples;
@@ -107,6 +107,7 @@ IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings
   }
   const std::vector<unsigned char> valid = reader.ReadMask(arrays.validMask);
   samples.valid = valid.empty() ? nullptr : valid.data();
+  samples.fillMasked = fillMasked;
   return schlieren::refractiveIndexField(samples, settings);
 }
 

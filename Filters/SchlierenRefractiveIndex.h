@@ -34,8 +34,9 @@ using IndexField = schlieren::IndexField;       // n per sample, masked count, w
 void CheckIndexArray(vtkDataArray* array, const std::string& name, const char* role,
                      std::size_t count);
 
+// fillMasked false: masked samples are left unfilled (GasSamples::fillMasked).
 IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings& settings,
-                                  const std::array<int, 3>& dims);
+                                  const std::array<int, 3>& dims, bool fillMasked = true);
 
 using SpeciesCoefficients = schlieren::SpeciesCoefficients;
 inline SpeciesCoefficients ParseSpeciesCoefficients(const std::string& text) {

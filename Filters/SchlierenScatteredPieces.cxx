@@ -1,10 +1,11 @@
 #include "SchlierenScatteredPieces.h"
 
+#include "SchlierenMaskedPieces.h"
+
 #include "vtkMultiProcessController.h"
 
 #include "schlieren/medium/GradedLevels.h"
 #include "schlieren/medium/SolidBodies.h"
-#include "schlieren/medium/ValidMask.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/Memory.h"
 #include "schlieren/support/Summation.h"
@@ -129,14 +130,6 @@ Route(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
   return s;
 }
 
-// Node (i, j, k) of the whole lattice inside `box`: its index there, or -1.
-long InBox(const schlieren::NodeBox& box, long i, long j, long k) {
-  const long at[3] = {i - box.lo[0], j - box.lo[1], k - box.lo[2]};
-  for (int a = 0; a < 3; ++a)
-    if (at[a] < 0 || at[a] >= box.dims[a]) return -1;
-  return at[0] + long(box.dims[0]) * (at[1] + long(box.dims[1]) * at[2]);
-}
-
 // Collective: rank 0's solid marks (`solid`, the whole lattice's) cut to each
 // rank's piece and ghosts (`boxes`), eight marks a value on the wire.
 std::vector<std::uint8_t> SolidOfPieces(ControllerExchange& exchange,
@@ -175,102 +168,6 @@ std::vector<std::uint8_t> SolidOfPieces(ControllerExchange& exchange,
   std::vector<std::uint8_t> marks(count(boxes[std::size_t(exchange.rank())]));
   std::memcpy(marks.data(), got.data(), marks.size());
   return marks;
-}
-
-// Collective: the nodes no sample reaches (in bodies and gas gaps) filled as
-// one rank's fillMaskedSamples fills them. Each rank sends rank 0 its owned
-// nodes' share: the unreached nodes' ids and their reached neighbours' values
-// (id, 0 or 1 and value, three values a node); rank 0 fills them
-// (fillMaskedNodes: the masked nodes and their rim, not the whole lattice)
-// and sends each rank the values of the unreached nodes of its piece and
-// ghosts, in their order there.
-void FillUnreached(ControllerExchange& exchange, const schlieren::UniformGrid& lattice,
-                   const PieceSamples& piece, bool owned,
-                   const std::vector<schlieren::NodeBox>& boxes, const std::vector<char>& owns,
-                   schlieren::LatticeFit& fit, std::string& problem) {
-  const std::array<int, 3>& dims = lattice.dims;
-  const schlieren::NodeBox box = BoxOf(piece);
-  std::vector<double> share;
-  for (long k = owned ? piece.OwnedLo[2] : 0; owned && k < std::min(piece.OwnedHi[2] + 1, dims[2]);
-       ++k)
-    for (long j = piece.OwnedLo[1]; j < std::min(piece.OwnedHi[1] + 1, dims[1]); ++j)
-      for (long i = piece.OwnedLo[0]; i < std::min(piece.OwnedHi[0] + 1, dims[0]); ++i) {
-        const long at = InBox(box, i, j, k);
-        if (at < 0 || fit.reached[std::size_t(at)]) continue;
-        const long ijk[3] = {i, j, k};
-        share.insert(share.end(), {double(i + long(dims[0]) * (j + long(dims[1]) * k)), 0.0, 0.0});
-        for (int a = 0; a < 3; ++a)
-          for (long step : {-1L, 1L}) {
-            long q[3] = {ijk[0], ijk[1], ijk[2]};
-            q[a] += step;
-            if (q[a] < 0 || q[a] >= dims[std::size_t(a)]) continue;
-            const long near = InBox(box, q[0], q[1], q[2]);
-            if (near < 0 || !fit.reached[std::size_t(near)]) continue;
-            share.insert(share.end(), {double(q[0] + long(dims[0]) * (q[1] + long(dims[1]) * q[2])),
-                                       1.0, fit.values[std::size_t(near)]});
-          }
-      }
-  std::vector<double> all = exchange.gatherV(0, share);
-  share = {};
-  std::vector<std::size_t> masked;
-  std::vector<double> filled;
-  if (exchange.rank() == 0) {
-    std::vector<std::pair<std::size_t, double>> rim;
-    for (std::size_t at = 0; at + 3 <= all.size(); at += 3) {
-      if (all[at + 1] > 0)
-        rim.emplace_back(std::size_t(all[at]), all[at + 2]);
-      else
-        masked.push_back(std::size_t(all[at]));
-    }
-    all = {};
-    std::sort(masked.begin(), masked.end());
-    masked.erase(std::unique(masked.begin(), masked.end()), masked.end());
-    std::sort(rim.begin(), rim.end());
-    rim.erase(std::unique(rim.begin(), rim.end(),
-                          [](const auto& a, const auto& b) { return a.first == b.first; }),
-              rim.end());
-    std::vector<std::size_t> rimIds(rim.size());
-    std::vector<double> rimValues(rim.size());
-    for (std::size_t q = 0; q < rim.size(); ++q)
-      rimIds[q] = rim[q].first, rimValues[q] = rim[q].second;
-    rim = {};
-    try {
-      filled = schlieren::fillMaskedNodes(dims, masked, rimIds, rimValues);
-    } catch (const std::exception& e) {
-      problem = e.what();
-    }
-  }
-  Agree(exchange, problem);
-  std::vector<std::size_t> lengths(boxes.size(), 0);
-  std::vector<double> send;
-  for (std::size_t r = 0; exchange.rank() == 0 && r < boxes.size(); ++r) {
-    if (!owns[r]) continue;
-    const std::size_t from = send.size();
-    const std::size_t sx = std::size_t(dims[0]), sxy = sx * std::size_t(dims[1]);
-    for (std::size_t q = 0; q < masked.size(); ++q) {
-      const std::size_t id = masked[q];
-      if (InBox(boxes[r], long(id % sx), long(id % sxy / sx), long(id / sxy)) >= 0)
-        send.push_back(filled[q]);
-    }
-    lengths[r] = send.size() - from;
-  }
-  masked = {};
-  filled = {};
-  // Each rank expects its own count: rank 0's must match it.
-  const std::size_t mine = owned ? fit.unreached : 0;
-  const std::vector<double> counts = exchange.allGather({double(mine)});
-  for (std::size_t r = 0; exchange.rank() == 0 && r < lengths.size(); ++r)
-    if (double(lengths[r]) != counts[r] && problem.empty())
-      problem = "filling the lattice nodes no sample reaches: rank " + std::to_string(r) +
-                "'s piece holds " + std::to_string(long(counts[r])) + " of them, rank 0 found " +
-                std::to_string(lengths[r]);
-  Agree(exchange, problem);
-  const std::vector<double> got = exchange.scatterV(0, std::move(send), lengths, mine);
-  std::size_t next = 0;
-  for (std::size_t at = 0; owned && at < fit.values.size(); ++at)
-    if (!fit.reached[at]) fit.values[at] = got[next++];
-  fit.reached = {};
-  fit.unreached = 0;
 }
 
 } // namespace
@@ -390,8 +287,12 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   Agree(exchange, problem);
   const std::vector<double> held =
       exchange.allGather({double(near.size()), double(fit.values.size())});
+  // The nodes no sample reaches (in bodies and gas gaps) filled as one
+  // rank's fillMaskedSamples fills them.
   if (exchange.allMax({double(fit.unreached)})[0] > 0)
-    FillUnreached(exchange, lattice, piece, owned, boxes, owns, fit, problem);
+    FillMaskedOnRanks(exchange, lattice.dims, piece, owned, fit.values, fit.reached);
+  fit.reached = {};
+  fit.unreached = 0;
   if (bodies) out.Solid = SolidOfPieces(exchange, std::move(gaps.solid), lattice.dims, boxes, owns);
   gaps.solid = {};
   BoundarySum boundary;

@@ -11,7 +11,8 @@ caustic takes the film from 0 to 6 times the background), on every preset,
 adaptive and fixed steps, along and across the pieces' cuts, a window on the
 lens (its launch follows the columns' bounds), the schlieren bench, the
 sampled source traced and perturbed, the interferometer (optical paths carried
-between ranks), cell data, a film of more vertex rays than one chunk (no rank
+between ranks), cell data, masked samples (vtkValidPointMask; filled over
+the whole volume as one rank fills it), a film of more vertex rays than one chunk (no rank
 holds them all at once), and a volume too small for 4 pieces (a rank with an
 empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Rectilinear grids (.pvtr): evenly spaced ones, one with decreasing z, are
@@ -63,6 +64,7 @@ H = 1e-3  # 1 mm cells
 BIG = os.path.join(work, "lens.pvti")
 SMALL = os.path.join(work, "small.pvti")
 BAD = os.path.join(work, "bad_corner.pvti")
+MASKED = os.path.join(work, "masked.pvti")
 RECT = os.path.join(work, "rect.pvtr")
 RECT_DOWN = os.path.join(work, "rect_down.pvtr")
 STRETCHED = os.path.join(work, "stretched.pvtr")
@@ -100,7 +102,7 @@ def write_pieces(writer, data, path):
     writer.Write()
 
 
-def write_volume(path, dims, lens, cells, bad_corner=False):
+def write_volume(path, dims, lens, cells, bad_corner=False, masked=False):
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     rho = (1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0) +
@@ -110,6 +112,16 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
     image = vtkImageData()
     image.SetDimensions(*dims)
     image.SetSpacing(H, H, H)
+    if masked:
+        # Outside the data, as Resample To Image marks it: a ball on the
+        # cuts where 2, 3 and 4 pieces meet (its fill reaches over them) and
+        # a corner; their densities NaN, never read.
+        inside = ((xx - 21 * H)**2 + (yy - 18 * H)**2 + (zz - 22 * H)**2 < (6 * H)**2) | (
+            (xx > 34 * H) & (yy > 30 * H))
+        rho[inside] = np.nan
+        valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
+        valid.SetName("vtkValidPointMask")
+        image.GetPointData().AddArray(valid)
     array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
     array.SetName("rho")
     image.GetPointData().AddArray(array)
@@ -123,8 +135,9 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
     write_pieces(vtkXMLPImageDataWriter(), image, path)
 
 
-def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS):
-    """A rectilinear grid of `dims` points, z coordinates `z`, as 4 pieces."""
+def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS, masked=False):
+    """A rectilinear grid of `dims` points, z coordinates `z`, as 4 pieces.
+    `masked`: a ball across the 2- and 4-rank cuts outside the data."""
     x, y = (H * np.arange(d) for d in dims[:2])
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     rho = 1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0)
@@ -139,6 +152,12 @@ def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS):
     carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
     carray.SetName("rho_c")
     grid.GetCellData().AddArray(carray)
+    if masked:
+        inside = (xx - 12 * H)**2 + (yy - 14 * H)**2 + (zz - 50 * H)**2 < (5 * H)**2
+        rho[inside] = np.nan
+        valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
+        valid.SetName("vtkValidPointMask")
+        grid.GetPointData().AddArray(valid)
     write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
@@ -202,10 +221,14 @@ CASES = {
     # refinement), where the lens's caustic folds the beams.
     "lens_draft": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
     "lens_reference": (BIG, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Reference")),
+    # Masked samples filled over the whole volume as on one rank.
+    "masked_z": (MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3)),
+    "masked_x": (MASKED, dict(ViewAxis="-X", ScreenDistance=0.3, Accuracy="Draft")),
 }
 CHUNK = 65536
 # Rectilinear grids: evenly spaced (the uniform route, distributed), z
-# decreasing (traced increasing, its pieces too), stretched (curvilinear pieces).
+# decreasing (traced increasing, its pieces too; masked samples filled in the
+# input's order), stretched (curvilinear pieces).
 RECT_CASES = {
     "rect_z": (RECT, dict(ViewAxis="+Z", ScreenDistance=0.3)),
     "rect_x_long": (RECT, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
@@ -247,8 +270,8 @@ FALLBACKS = {
                      "too small to give every rank a piece"),
 }
 CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
-# Whose pieces hold n whole (a curvilinear medium's build).
-WHOLE_N = ["stretched"] + list(CURVED_CASES)
+# Whose pieces hold n whole (a curvilinear medium's build, a masked fill).
+WHOLE_N = ["stretched", "masked_z", "masked_x", "rect_down_z", "rect_down_x"] + list(CURVED_CASES)
 TINY = (4, 5, 6, 8, 12)
 for _n in TINY:
     for _preset in ("Draft", "Standard", "Reference", "Custom"):
@@ -301,9 +324,10 @@ if mode == "write":
     write_volume(SMALL, (25, 10, 10), (12 * H, 5 * H, 5 * H), False)
     # Long enough that the far corner lies past rank 0's 24 ghost layers.
     write_volume(BAD, (41, 37, 73), LENS, False, bad_corner=True)
+    write_volume(MASKED, (41, 37, 45), LENS, False, masked=True)
     z = H * np.arange(RECT_DIMS[2])
     write_rectilinear(RECT, z)
-    write_rectilinear(RECT_DOWN, z[::-1].copy())
+    write_rectilinear(RECT_DOWN, z[::-1].copy(), masked=True)
     k = np.arange(STRETCHED_DIMS[2])
     write_rectilinear(STRETCHED, H * (k + 0.004 * k ** 2), STRETCHED_DIMS)
     write_curved(CURVED)
@@ -358,7 +382,7 @@ for name, (volume, settings) in CASES.items():
             # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
             crossing = name in ("lens_z", "schlieren", "sampled", "interferometry", "lens_draft",
                                 "lens_reference", "curved_z", "curved_z_draft",
-                                "curved_z_reference", "curved_schlieren") or (
+                                "curved_z_reference", "curved_schlieren", "masked_z") or (
                 name == "lens_x_fixed" and ranks >= 4)
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)

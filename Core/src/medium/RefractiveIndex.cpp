@@ -279,7 +279,8 @@ IndexField refractiveIndexField(const GasSamples& samples, const IndexSettings& 
     if (!samples.density.values) rho = idealGasDensity(samples, settings, composition, count);
     field.n = indexSamples(samples, settings, composition, rho, count);
     rho = {};
-    if (field.masked) fillMaskedSamples(samples.dims, samples.valid, field.n.data());
+    if (field.masked && samples.fillMasked)
+      fillMaskedSamples(samples.dims, samples.valid, field.n.data());
   } catch (const std::bad_alloc&) {
     throwOutOfMemory("the refractive-index samples and their masked-sample fill",
                      double(count) * 24.0);

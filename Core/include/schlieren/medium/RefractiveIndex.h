@@ -31,6 +31,10 @@ struct GasSamples {
   // values are neither read nor checked, and it takes a smooth continuation of
   // the valid field (ValidMask.h). Null: every sample is valid.
   const unsigned char* valid = nullptr;
+  // false: masked samples are left as computed (anything, NaN included), for a
+  // lattice in pieces whose masked samples are filled over the whole of it
+  // (fillMaskedNodes).
+  bool fillMasked = true;
   // Messages count these samples as part of a larger lattice of wholeDims
   // (unset: dims) that they enter at index firstIndex: a slab of a volume.
   std::size_t firstIndex = 0;

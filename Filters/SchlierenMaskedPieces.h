@@ -1,0 +1,27 @@
+#pragma once
+// Samples without a value (masked, or lattice nodes no sample reaches) in a
+// lattice held in pieces over MPI ranks, filled as one rank's
+// schlieren::fillMaskedSamples fills the whole lattice, bit for bit: each
+// rank sends rank 0 its owned masked samples and their valid neighbours'
+// values, rank 0 fills those (fillMaskedNodes: the masked samples and their
+// rim, not the whole lattice) and sends each rank the values of the masked
+// samples of its piece and ghosts. Internal to the filter.
+#include "SchlierenDistributed.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace schlierenvtk {
+
+// Collective over `exchange`. dims: the whole lattice's samples, in the order
+// one rank fills them; piece: this rank's samples in that order (Offset, Dims,
+// its owned OwnedLo..OwnedHi), `owned` false where it owns none; values and
+// valid (non-zero: the sample has a value) over the piece, x fastest. Fills
+// values where valid is 0. A failure (no valid sample at all, pieces that
+// disagree) is agreed on: every rank throws it.
+void FillMaskedOnRanks(ControllerExchange& exchange, const std::array<int, 3>& dims,
+                       const PieceSamples& piece, bool owned, std::vector<double>& values,
+                       const std::vector<unsigned char>& valid);
+
+} // namespace schlierenvtk
