@@ -144,3 +144,30 @@ TEST(LocalBeams, SchlierenAndItsSampledSourceGiveOneProcesssFilm) {
       expectSameImage(one, run.image, sampled ? "sampled" : "schlieren");
   }
 }
+
+// A traced source map (SourceMapTraced; a sampled source's too): each rank
+// traces the pixel rows in its own strips, one process's map to the bit.
+TEST(LocalBeams, TracedMapSharesItsRowsOverRanks) {
+  const SplineMedium<float> medium = lens();
+  ShadowgraphConfig traced = config(Accuracy::Draft, 2);
+  traced.sourceMapTraced = true;
+  ShadowgraphConfig none = traced;
+  none.sourceMap = false;
+  const ShadowgraphImage one = renderShadowgraph(medium, traced);
+  ASSERT_EQ(one.deflection.size(), 2u * 48u * 40u);
+  for (int ranks : {2, 3, 4}) {
+    const auto withMap =
+        onRanks(medium, ranks, 2, [&](const auto& d) { return renderShadowgraph(d, traced); });
+    const auto without =
+        onRanks(medium, ranks, 2, [&](const auto& d) { return renderShadowgraph(d, none); });
+    std::size_t mapRays = 0;
+    for (int r = 0; r < ranks; ++r) {
+      expectSameImage(one, withMap[std::size_t(r)].image, "traced map");
+      const std::size_t mine =
+          withMap[std::size_t(r)].stats.launchedRays - without[std::size_t(r)].stats.launchedRays;
+      EXPECT_LT(mine, 48u * 40u) << "rank " << r << " of " << ranks;
+      mapRays += mine;
+    }
+    EXPECT_EQ(mapRays, 48u * 40u) << ranks << " ranks";
+  }
+}

@@ -636,31 +636,46 @@ inline void finishImage(const ShadowgraphConfig& cfg, const RenderPlan& plan, co
 }
 
 // One ray per pixel centre: deflection angles and optical path difference to
-// the exit plane, against ambient light over the same planes.
+// the exit plane, against ambient light over the same planes. Each process
+// traces the rows whose centres lie in its own strips (every row on one), and
+// the processes' maps are summed: each pixel is one process's value.
 template <class M>
 bool sourceMap(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                ProgressObserver* progress, ShadowgraphImage& img) {
   const ViewFrame& f = plan.frame;
-  const std::size_t n = std::size_t(cfg.width) * std::size_t(cfg.height);
+  const std::size_t width = std::size_t(cfg.width), n = width * std::size_t(cfg.height);
+  std::vector<int> rows;
+  for (int j = 0; j < cfg.height; ++j) {
+    const double pv = img.origin[1] + j * img.spacing[1];
+    if (pv >= plan.ownedLo && pv < plan.ownedHi) rows.push_back(j);
+  }
   RayBatch map;
-  map.resize(n);
-  for (int j = 0; j < cfg.height; ++j)
-    for (int i = 0; i < cfg.width; ++i)
-      map.set(std::size_t(j) * std::size_t(cfg.width) + std::size_t(i),
-              Ray{f.point(img.origin[0] + i * img.spacing[0], img.origin[1] + j * img.spacing[1],
-                          f.startPlane),
-                  f.direction(), 0.0});
+  map.resize(rows.size() * width);
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t i = 0; i < width; ++i)
+      map.set(r * width + i, Ray{f.point(img.origin[0] + double(i) * img.spacing[0],
+                                         img.origin[1] + rows[r] * img.spacing[1], f.startPlane),
+                                 f.direction(), 0.0});
   if (traceBatch(medium, plan.trace, map, cfg.execution, progress).cancelled) return false;
   const double reference = ambientPath(plan);
-  img.deflection.assign(2 * n, std::nan(""));
-  img.opticalPathDifference.assign(n, std::nan(""));
+  std::vector<double> v(3 * n, 0.0);
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t i = 0; i < width; ++i) {
+      const std::size_t q = r * width + i, k = std::size_t(rows[r]) * width + i;
+      if (map.status[q] != RayStatus::Exited) { // NaN: no meaningful value
+        v[3 * k] = v[3 * k + 1] = v[3 * k + 2] = std::nan("");
+        continue;
+      }
+      mapValues(f, plan.ambient, reference, map.get(q), &v[3 * k]);
+    }
+  map = {};
+  sumOverRanks(medium, v);
+  img.deflection.resize(2 * n);
+  img.opticalPathDifference.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (map.status[k] != RayStatus::Exited) continue; // stays NaN: no meaningful value
-    double v[3];
-    mapValues(f, plan.ambient, reference, map.get(k), v);
-    img.deflection[2 * k] = v[0];
-    img.deflection[2 * k + 1] = v[1];
-    img.opticalPathDifference[k] = v[2];
+    img.deflection[2 * k] = v[3 * k];
+    img.deflection[2 * k + 1] = v[3 * k + 1];
+    img.opticalPathDifference[k] = v[3 * k + 2];
   }
   return true;
 }

@@ -94,6 +94,7 @@ struct PieceTraceStats {
   std::size_t depositedBeams = 0; // beams this rank deposited (beamStrips)
   std::size_t gatheredRays = 0;   // the most exit states it held from one trace (a chunk's)
   std::size_t heldVertices = 0;   // the beam mesh's vertices it held (its strips and halo)
+  std::size_t launchedRays = 0;   // the rays of its own batches, over every trace
 };
 
 // Rank `rank`'s share of [0, bands): an even, contiguous share in rank order.
@@ -293,6 +294,7 @@ BatchStats traceBatch(const DistributedMedium<M>& medium, const TraceSettings& t
   validateRays(rays);
   PieceExchange& comm = medium.exchange();
   PieceTraceStats& stats = medium.stats();
+  stats.launchedRays += rays.size();
   const std::size_t ranks = std::size_t(comm.size()), me = std::size_t(comm.rank());
   // Rays that never meet the box leave as they came; the others start on the
   // rank owning their entry point.
