@@ -228,12 +228,10 @@ void PlaceUniform(InputGrid& g, double first[3], double step[3], const int point
 
 // An unevenly spaced rectilinear grid's sample points, x fastest.
 void RectilinearPoints(InputGrid& g, vtkDataArray* const coords[3], bool cellData) {
-  // Per axis: the coordinates, or the cells' midpoints.
   std::vector<double> axis[3];
   for (int a = 0; a < 3; ++a) {
     for (int i = 0; i < g.dims[static_cast<std::size_t>(a)]; ++i) {
-      axis[a].push_back(cellData ? 0.5 * (coords[a]->GetTuple1(i) + coords[a]->GetTuple1(i + 1))
-                                 : coords[a]->GetTuple1(i));
+      axis[a].push_back(RectilinearSample(coords[a], i, cellData));
     }
   }
   g.points.reserve(3 * static_cast<std::size_t>(g.dims[0]) * static_cast<std::size_t>(g.dims[1]) *
@@ -279,15 +277,27 @@ InputGrid FromRectilinear(vtkRectilinearGrid* rg, bool cellData, double ls,
   }
   g.uniform = false;
   if (!withPoints) {
-    // Increasing axes (the caller's): the points' positions, as
-    // FinishCurvilinear places them, straight from the coordinates.
+    // The samples' positions as FinishCurvilinear places them (i reversed
+    // where the middle cell is left-handed), straight from the coordinates.
     SetCentre(g);
+    const auto at = [&](int a, int i) {
+      return (RectilinearSample(coords[a], i, cellData) - g.centre[a]) * ls;
+    };
+    // A rectilinear middle cell's signed volume is the product of its edges.
+    double volume = 1;
+    for (int a = 0; a < 3; ++a) {
+      const int mid = g.dims[static_cast<std::size_t>(a)] / 2;
+      volume *= at(a, mid + 1) - at(a, mid);
+    }
+    g.reversed[0] = volume < 0;
     const std::size_t nx = std::size_t(g.dims[0]), ny = std::size_t(g.dims[1]);
     FinishCellSize(g, [&](std::size_t id, double q[3]) {
-      const vtkIdType ijk[3] = {vtkIdType(id % nx), vtkIdType(id / nx % ny),
-                                vtkIdType(id / (nx * ny))};
+      int ijk[3] = {int(id % nx), int(id / nx % ny), int(id / (nx * ny))};
+      if (g.reversed[0]) {
+        ijk[0] = g.dims[0] - 1 - ijk[0];
+      }
       for (int a = 0; a < 3; ++a) {
-        q[a] = (coords[a]->GetTuple1(ijk[a]) - g.centre[a]) * ls;
+        q[a] = at(a, ijk[a]);
       }
     });
     return g;
@@ -355,8 +365,12 @@ InputGrid FromStructured(vtkStructuredGrid* sg, bool cellData, double ls) {
 
 } // namespace
 
-InputGrid DescribeStretched(vtkRectilinearGrid* grid, double lengthScale) {
-  return FromRectilinear(grid, false, lengthScale, false);
+InputGrid DescribeStretched(vtkRectilinearGrid* grid, bool cellData, double lengthScale) {
+  return FromRectilinear(grid, cellData, lengthScale, false);
+}
+
+double RectilinearSample(vtkDataArray* axis, int i, bool cellData) {
+  return cellData ? 0.5 * (axis->GetTuple1(i) + axis->GetTuple1(i + 1)) : axis->GetTuple1(i);
 }
 
 bool EvenlySpaced(vtkRectilinearGrid* grid) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkDataObject;
 class vtkDataSet;
 class vtkRectilinearGrid;
@@ -46,10 +47,15 @@ std::string UnsupportedInput(vtkDataObject* input);
 // (direction matrix), non-finite or too few points, or degenerate axes.
 InputGrid DescribeGrid(vtkDataSet* input, bool cellData, double lengthScale);
 
-// An unevenly spaced rectilinear grid of point data with increasing axes as
-// DescribeGrid describes it, without building its points (a distributed
-// render's whole grid: each rank builds only its piece's).
-InputGrid DescribeStretched(vtkRectilinearGrid* grid, double lengthScale);
+// An unevenly spaced rectilinear grid as DescribeGrid describes it (its i
+// reversed where its middle cell is left-handed), without building its
+// points (a distributed render's whole grid: each rank builds only its
+// piece's).
+InputGrid DescribeStretched(vtkRectilinearGrid* grid, bool cellData, double lengthScale);
+
+// A rectilinear grid's sample i along one axis, dataset units: its point i,
+// or the midpoint of its cell i for cell data.
+double RectilinearSample(vtkDataArray* axis, int i, bool cellData);
 
 // Whether a rectilinear grid's coordinates are evenly spaced along every
 // axis (increasing or decreasing), as DescribeGrid tells it: it then takes

@@ -55,19 +55,37 @@ struct StretchedSetup {
   InputGrid Whole; // no points
   schlieren::SampleGrid WholeGrid;
   schlieren::ResolvedScene Resolved;
+  // The pieces in the traced order: mirrored along i where one rank
+  // reverses it (a left-handed middle cell), so that each piece is a block
+  // of the whole medium's lattice.
+  Pieces Traced;
   PieceSamples Samples;
   std::vector<double> N, Points;
   BoundarySum Boundary;
   double BuildBytes = 0;
 };
 
+double& Along(schlieren::Vec3& v, int a) {
+  return a == 0 ? v.x : a == 1 ? v.y : v.z;
+}
+
+// Sample i (traced order) along axis a in metres from the whole grid's
+// centre, as one rank places it; cells false: point i (a cut between cells).
+double TracedSample(vtkRectilinearGrid* whole, const InputGrid& g, bool cells, double ls, int a,
+                    int i) {
+  vtkDataArray* c = Axis(whole, a);
+  const int last = int(c->GetNumberOfTuples()) - (cells ? 2 : 1);
+  const int at = g.reversed[std::size_t(a)] ? last - i : i;
+  return (RectilinearSample(c, at, cells) - g.centre[a]) * ls;
+}
+
 // This rank's plan, n and points (local work: errors are agreed on afterwards).
 void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid* whole,
-           vtkDataSet* piece, const IndexArrays& arrays, const Pieces& pieces,
+           vtkDataSet* piece, const IndexArrays& arrays, bool cells, const Pieces& pieces,
            StretchedSetup& setup) {
   schlieren::validateScene(scene);
   const double ls = scene.lengthScale;
-  setup.Whole = DescribeStretched(whole, ls);
+  setup.Whole = DescribeStretched(whole, cells, ls);
   InputGrid described = setup.Whole;
   setup.WholeGrid = ToSampleGrid(described, ls);
   int asked[6], got[6];
@@ -77,9 +95,12 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
     ThrowExtentShortfall(pieces, asked, got, "the stretched grid's piece and ghost layers",
                          "; save its output and read it back");
   }
-  setup.Samples = SamplesOf(pieces, got, false);
+  setup.Traced = Mirrored(pieces, setup.Whole.reversed);
+  MirrorExtent(pieces.Whole, setup.Whole.reversed, got);
+  setup.Samples = SamplesOf(setup.Traced, got, cells);
   const std::array<int, 3>& d = setup.Samples.Dims;
-  ArrayInput input(nullptr, arrays, false, scene.medium);
+  // n comes in the piece's order and is reversed as the whole's (Grid.reversed).
+  ArrayInput input(nullptr, arrays, cells, scene.medium);
   input.Grid = setup.Whole;
   input.Grid.dims = d;
   setup.Resolved = schlieren::planScene(scene, setup.WholeGrid, input, setup.Samples.samples());
@@ -102,13 +123,11 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
   for (int k = 0; k < d[2]; ++k) {
     setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
   }
-  // The piece's points centred on the whole grid's centre, as one rank places them.
   std::vector<double> axis[3];
   for (int a = 0; a < 3; ++a) {
-    vtkDataArray* c = Axis(whole, a);
     for (int i = 0; i < d[std::size_t(a)]; ++i) {
       axis[a].push_back(
-          (c->GetTuple1(i + setup.Samples.Offset[std::size_t(a)]) - setup.Whole.centre[a]) * ls);
+          TracedSample(whole, setup.Whole, cells, ls, a, i + setup.Samples.Offset[std::size_t(a)]));
     }
   }
   setup.Points.reserve(3 * setup.N.size());
@@ -121,33 +140,53 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
   }
 }
 
+// The whole medium's box in metres: its samples' (the cells' midpoints for
+// cell data), as the whole curvilinear medium bounds its points.
+schlieren::Box SampleBox(vtkRectilinearGrid* whole, const InputGrid& g, bool cells, double ls) {
+  schlieren::Box b;
+  for (int a = 0; a < 3; ++a) {
+    const double first = TracedSample(whole, g, cells, ls, a, 0);
+    const double last = TracedSample(whole, g, cells, ls, a, g.dims[std::size_t(a)] - 1);
+    Along(b.lo, a) = std::min(first, last);
+    Along(b.hi, a) = std::max(first, last);
+  }
+  return b;
+}
+
 // Every rank's owned box in metres: a logical piece of a rectilinear grid
-// is the box between its axes' coordinates at the cuts.
-std::vector<schlieren::Box> OwnedBoxes(vtkRectilinearGrid* whole, const Pieces& pieces,
+// is the box between its axes' coordinates at the cuts (the cells' faces),
+// either way round along a decreasing axis. traced: the pieces in the
+// traced order.
+std::vector<schlieren::Box> OwnedBoxes(vtkRectilinearGrid* whole, const Pieces& traced,
                                        const InputGrid& g, double ls, const schlieren::Box& box) {
   std::vector<schlieren::Box> boxes;
-  for (const schlieren::PieceExtent& e : pieces.Owned) {
+  for (const schlieren::PieceExtent& e : traced.Owned) {
     schlieren::Box b = box;
     for (int a = 0; a < 3; ++a) {
-      vtkDataArray* c = Axis(whole, a);
-      const int cells = int(c->GetNumberOfTuples()) - 1;
-      double& lo = a == 0 ? b.lo.x : a == 1 ? b.lo.y : b.lo.z;
-      double& hi = a == 0 ? b.hi.x : a == 1 ? b.hi.y : b.hi.z;
-      lo = e.lo[a] == 0 ? lo : (c->GetTuple1(e.lo[a]) - g.centre[a]) * ls;
-      hi = e.hi[a] == cells ? hi : (c->GetTuple1(e.hi[a]) - g.centre[a]) * ls;
+      const int cells = traced.Whole[2 * a + 1] - traced.Whole[2 * a];
+      const double start = TracedSample(whole, g, false, ls, a, 0);
+      const double end = TracedSample(whole, g, false, ls, a, cells);
+      // The box's faces where a cut is the grid's own end.
+      const double first = start < end ? box.lo[a] : box.hi[a];
+      const double last = start < end ? box.hi[a] : box.lo[a];
+      const double from = e.lo[a] == 0 ? first : TracedSample(whole, g, false, ls, a, e.lo[a]);
+      const double to = e.hi[a] == cells ? last : TracedSample(whole, g, false, ls, a, e.hi[a]);
+      Along(b.lo, a) = std::min(from, to);
+      Along(b.hi, a) = std::max(from, to);
     }
     boxes.push_back(b);
   }
   return boxes;
 }
 
-// The smallest cell along any axis, metres.
-double SmallestCell(vtkRectilinearGrid* whole, double ls) {
+// The smallest step between neighbouring samples along any axis, metres.
+double SmallestCell(vtkRectilinearGrid* whole, const InputGrid& g, bool cells, double ls) {
   double least = INFINITY;
   for (int a = 0; a < 3; ++a) {
-    vtkDataArray* c = Axis(whole, a);
-    for (vtkIdType i = 0; i + 1 < c->GetNumberOfTuples(); ++i) {
-      least = std::min(least, std::fabs(c->GetTuple1(i + 1) - c->GetTuple1(i)) * ls);
+    for (int i = 0; i + 1 < g.dims[std::size_t(a)]; ++i) {
+      least = std::min(least, std::fabs(RectilinearSample(Axis(whole, a), i + 1, cells) -
+                                        RectilinearSample(Axis(whole, a), i, cells)) *
+                                  ls);
     }
   }
   return least;
@@ -155,15 +194,7 @@ double SmallestCell(vtkRectilinearGrid* whole, double ls) {
 
 } // namespace
 
-std::string StretchedRefusal(vtkRectilinearGrid* whole, const Pieces& pieces, bool cells) {
-  const std::array<bool, 3> down = DecreasingAxes(whole);
-  if (down[0] || down[1] || down[2]) {
-    return "stretched (unevenly spaced) rectilinear grids with decreasing coordinates are not "
-           "distributed yet";
-  }
-  if (cells) {
-    return "stretched (unevenly spaced) rectilinear grids of cell data are not distributed yet";
-  }
+std::string StretchedRefusal(vtkRectilinearGrid* whole, const Pieces& pieces) {
   for (const schlieren::PieceExtent& e : pieces.Owned) {
     if (e.empty()) {
       return "this stretched (unevenly spaced) rectilinear grid is too small to give every rank "
@@ -196,33 +227,34 @@ void StretchedExtent(vtkRectilinearGrid* whole, const Pieces& pieces, int extent
 
 void RenderStretchedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
                            vtkRectilinearGrid* whole, vtkDataSet* piece, const IndexArrays& arrays,
-                           const Pieces& pieces, std::string problem, vtkImageData* film,
-                           vtkImageData* map) {
+                           bool cells, const Pieces& pieces, std::string problem,
+                           vtkImageData* film, vtkImageData* map) {
   ControllerExchange exchange(pieces.Controller);
   Agree(exchange, problem);
   // Every rank traces the map's rays if any rank's map is wanted.
   const bool sourceMap = exchange.allMax({map ? 1.0 : 0.0})[0] > 0;
   StretchedSetup setup;
   try {
-    SetUp(self, scene, whole, piece, arrays, pieces, setup);
+    SetUp(self, scene, whole, piece, arrays, cells, pieces, setup);
   } catch (const std::exception& e) {
     problem = e.what();
   }
   Agree(exchange, problem);
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
-  const schlieren::Box box = setup.WholeGrid.bounds;
+  const double ls = scene.lengthScale;
+  const schlieren::Box box = SampleBox(whole, setup.Whole, cells, ls);
   const std::unique_ptr<schlieren::CurvilinearMedium> medium =
       CurvilinearPiece(setup.Samples, setup.Points, setup.N, box, ambient, problem);
   Agree(exchange, problem);
   const int axis = setup.Resolved.config.axis;
   const schlieren::DeflectionColumns columns =
-      WholeCurvilinearColumns(exchange, *medium, pieces, setup.Samples, axis);
+      WholeCurvilinearColumns(exchange, *medium, setup.Traced, setup.Samples, axis);
   std::array<double, 3> bound{INFINITY, INFINITY, INFINITY};
   bound[static_cast<std::size_t>(axis)] = schlieren::CurvilinearMedium::boundOf(columns);
-  const double ls = scene.lengthScale;
   schlieren::DistributedMedium<schlieren::CurvilinearMedium> distributed(
-      *medium, exchange, box, OwnedBoxes(whole, pieces, setup.Whole, ls, box), ambient, bound,
-      2.0 * SmallestCell(whole, ls), [self] { return self->GetAbortExecute() != 0; });
+      *medium, exchange, box, OwnedBoxes(whole, setup.Traced, setup.Whole, ls, box), ambient, bound,
+      2.0 * SmallestCell(whole, setup.Whole, cells, ls),
+      [self] { return self->GetAbortExecute() != 0; });
   distributed.setColumns(columns);
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(

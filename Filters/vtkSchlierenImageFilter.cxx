@@ -687,7 +687,7 @@ void vtkSchlierenImageFilter::RenderStretched(const schlieren::Scene& scene,
   const bool cells =
       exchange.allMax(
           {arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? 1.0 : 0.0})[0] > 0;
-  const std::string why = schlierenvtk::StretchedRefusal(axes, pieces, cells);
+  const std::string why = schlierenvtk::StretchedRefusal(axes, pieces);
   if (!why.empty()) {
     this->RenderWholeOnRankZero(scene, pieces, why, film, map);
     return;
@@ -705,7 +705,7 @@ void vtkSchlierenImageFilter::RenderStretched(const schlieren::Scene& scene,
   } catch (const std::exception& e) {
     problem = e.what();
   }
-  schlierenvtk::RenderStretchedPieces(this, this->Internal->Scene, axes, piece, read, pieces,
+  schlierenvtk::RenderStretchedPieces(this, this->Internal->Scene, axes, piece, read, cells, pieces,
                                       problem, film, map);
 }
 

@@ -16,9 +16,11 @@ holds them all at once), and a volume too small for 4 pieces (a rank with an
 empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Rectilinear grids (.pvtr): evenly spaced ones, one with decreasing z, are
 traced distributed as images are (each rank reads only its piece: 97 points
-along z, longer than a piece and its ghosts); a stretched one (161 points
-along z, longer than a piece and its 48 curvilinear ghost layers) is read
-again as pieces with those ghosts and traced distributed too.
+along z, longer than a piece and its ghosts); stretched ones (161 points
+along z, longer than a piece and its 48 curvilinear ghost layers: z
+increasing, z decreasing, x and z decreasing; and one 161 points long along
+x, cut there, with z decreasing, so that i is reversed; point and cell data)
+are read again as pieces with those ghosts and traced distributed too.
 Curvilinear grids (.pvts, 33 x 29 x 161 points): one warped inside and on
 its k faces, so that the pieces are not boxes and light enters through a
 curved face from outside the grid, on every preset along and across the
@@ -26,9 +28,8 @@ pieces' cuts (each rank reads only its logical piece and 48 ghost layers);
 and one with a collapsed layer past rank 0's ghosts, which stops every
 rank with the failing rank's message.
 What is not distributed yet renders on rank 0 alone with a warning saying
-why, and gives the 1-rank film: stretched grids with z decreasing, of cell
-data or too small to give every rank a piece; structured grids of cell data
-or too small.
+why, and gives the 1-rank film: stretched grids too small to give every rank
+a piece; structured grids of cell data or too small.
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -70,6 +71,10 @@ CURVED = os.path.join(work, "curved.pvts")
 FOLDED = os.path.join(work, "folded.pvts")
 CURVED_DIMS = (33, 29, 161)
 STRETCHED_DOWN = os.path.join(work, "stretched_down.pvtr")
+STRETCHED_DOWN_XZ = os.path.join(work, "stretched_down_xz.pvtr")
+# Long along x (cut there), stretched along x, z decreasing: i reversed.
+STRETCHED_LONG_X = os.path.join(work, "stretched_long_x.pvtr")
+LONG_X_DIMS = (161, 29, 33)
 STRETCHED_SMALL = os.path.join(work, "stretched_small.pvtr")
 CURVED_SMALL = os.path.join(work, "curved_small.pvts")
 SMALL_LENS = (6 * H, 5 * H, 7 * H)
@@ -123,9 +128,11 @@ def write_volume(path, dims, lens, cells, bad_corner=False):
     write_pieces(vtkXMLPImageDataWriter(), image, path)
 
 
-def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS):
-    """A rectilinear grid of `dims` points, z coordinates `z`, as 4 pieces."""
-    x, y = (H * np.arange(d) for d in dims[:2])
+def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS, x=None):
+    """A rectilinear grid of `dims` points, z coordinates `z` (x too where
+    given), as 4 pieces."""
+    x = H * np.arange(dims[0]) if x is None else x
+    y = H * np.arange(dims[1])
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     rho = 1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0)
     grid = vtkRectilinearGrid()
@@ -205,7 +212,7 @@ CASES = {
 }
 CHUNK = 65536
 # Rectilinear grids: evenly spaced (the uniform route, distributed), z
-# decreasing (traced increasing, its pieces too), stretched (curvilinear pieces).
+# decreasing (traced increasing, its pieces too).
 RECT_CASES = {
     "rect_z": (RECT, dict(ViewAxis="+Z", ScreenDistance=0.3)),
     "rect_x_long": (RECT, dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
@@ -214,9 +221,30 @@ RECT_CASES = {
     "rect_down_z": (RECT_DOWN, dict(ViewAxis="-Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
                                     ScreenDistance=0.3)),
     "rect_down_x": (RECT_DOWN, dict(ViewAxis="+X", ScreenDistance=0.3)),
-    "stretched": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
 }
 CASES.update(RECT_CASES)
+# Stretched grids: each piece a block of the curvilinear medium one rank
+# builds; z decreasing (the middle cell left-handed: i reversed, so the
+# pieces are mirrored along x), x and z decreasing (right-handed, nothing
+# reversed), point and cell data.
+STRETCHED_CASES = {
+    "stretched": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
+    "stretched_down": (STRETCHED_DOWN, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
+    "stretched_cells": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft",
+                                        Density=["CELLS", "rho_c"])),
+    "stretched_down_cells_x": (STRETCHED_DOWN, dict(ViewAxis="+X", ScreenDistance=0.3,
+                                                    Density=["CELLS", "rho_c"])),
+    "stretched_down_xz_cells": (STRETCHED_DOWN_XZ, dict(ViewAxis="-Z", Mode="Schlieren",
+                                                        KnifeEdgeAngle=30.0, ScreenDistance=0.3,
+                                                        Accuracy="Draft",
+                                                        Density=["CELLS", "rho_c"])),
+    # Cut along the reversed i: each rank's piece mirrored, its cuts too.
+    "stretched_long_x": (STRETCHED_LONG_X, dict(ViewAxis="+X", ScreenDistance=0.3,
+                                                Accuracy="Draft")),
+    "stretched_long_x_cells": (STRETCHED_LONG_X, dict(ViewAxis="+Z", ScreenDistance=0.3,
+                                                      Density=["CELLS", "rho_c"])),
+}
+CASES.update(STRETCHED_CASES)
 # Curvilinear grids: light along z enters through the curved k = 0 face
 # (from outside the grid) and crosses the bent cuts; along x, it crosses
 # them sideways; every preset.
@@ -233,11 +261,6 @@ CURVED_CASES = {
 CASES.update(CURVED_CASES)
 # Rendered on rank 0 alone, the warning naming why.
 FALLBACKS = {
-    "stretched_down": (STRETCHED_DOWN, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft"),
-                       "with decreasing coordinates are not distributed yet"),
-    "stretched_cells": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft",
-                                        Density=["CELLS", "rho_c"]),
-                        "rectilinear grids of cell data are not distributed yet"),
     "stretched_small": (STRETCHED_SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3),
                         "too small to give every rank a piece"),
     "curved_cells": (CURVED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft",
@@ -248,7 +271,7 @@ FALLBACKS = {
 }
 CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
 # Whose pieces hold n whole (a curvilinear medium's build).
-WHOLE_N = ["stretched"] + list(CURVED_CASES)
+WHOLE_N = list(STRETCHED_CASES) + list(CURVED_CASES)
 TINY = (4, 5, 6, 8, 12)
 for _n in TINY:
     for _preset in ("Draft", "Standard", "Reference", "Custom"):
@@ -310,6 +333,10 @@ if mode == "write":
     write_curved(FOLDED, fold=True)
     write_curved(CURVED_SMALL, dims=(12, 10, 14), lens=SMALL_LENS)
     write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS)
+    write_rectilinear(STRETCHED_DOWN_XZ, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS,
+                      x=H * np.arange(STRETCHED_DIMS[0])[::-1].copy())
+    write_rectilinear(STRETCHED_LONG_X, H * np.arange(LONG_X_DIMS[2])[::-1].copy(), LONG_X_DIMS,
+                      (105 * H, 14 * H, 16 * H), x=H * (k + 0.004 * k ** 2))
     ks = np.arange(14)
     write_rectilinear(STRETCHED_SMALL, H * (ks + 0.02 * ks ** 2), (12, 10, 14), SMALL_LENS)
 
@@ -358,7 +385,9 @@ for name, (volume, settings) in CASES.items():
             # The light crosses the cuts along z (+Z, 2 ranks on) and along x (+X, 4).
             crossing = name in ("lens_z", "schlieren", "sampled", "interferometry", "lens_draft",
                                 "lens_reference", "curved_z", "curved_z_draft",
-                                "curved_z_reference", "curved_schlieren") or (
+                                "curved_z_reference", "curved_schlieren", "stretched_down",
+                                "stretched_cells", "stretched_down_xz_cells",
+                                "stretched_long_x") or (
                 name == "lens_x_fixed" and ranks >= 4)
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)
@@ -398,10 +427,13 @@ for name, (volume, settings) in CASES.items():
             line += "; piece bytes a sample %s" % "/".join("%.1f" % b for b in held[mine, 2])
             # Each rank read only its piece and ghosts: 97 points along z
             # are more than any piece's 48 cells and 24 ghost layers (161
-            # more than 80 cells and 48 for the stretched grid).
-            dims = (STRETCHED_DIMS if name == "stretched" else
+            # more than 80 cells and 48 for the stretched grids).
+            dims = (LONG_X_DIMS if name.startswith("stretched_long_x") else
+                    STRETCHED_DIMS if name in STRETCHED_CASES else
                     CURVED_DIMS if name in CURVED_CASES else RECT_DIMS)
-            if (name in RECT_CASES or name in CURVED_CASES) and (
+            if "CELLS" in settings.get("Density", []):
+                dims = tuple(d - 1 for d in dims)
+            if (name in RECT_CASES or name in STRETCHED_CASES or name in CURVED_CASES) and (
                     held[:, 0] >= float(np.prod(dims))).any():
                 problems.append("%s: a rank read the whole grid (samples per rank %s)" % (
                     name, "/".join(str(int(v)) for v in held[:, 0])))
