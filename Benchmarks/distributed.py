@@ -1,18 +1,21 @@
 """Distributed tracing, measured: a partitioned .pvti volume rendered on N ranks.
 
-    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n> [rectilinear | curvilinear]
-        # n^3, 8 pieces
+    pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> write <n>
+        [rectilinear | curvilinear | stretched]  # n^3 samples, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
-            [rectilinear | curvilinear] [film=256]
+            [rectilinear | curvilinear | stretched] [film=256]
 
     python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
-        [rectilinear | curvilinear] [film=256]
+        [rectilinear | curvilinear | stretched] [film=256]
 
 `rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
 `XMLPartitionedRectilinearGridReader`), which takes the uniform route. `curvilinear`: the same
 volume on a vtkStructuredGrid whose points are moved by a cell's sine waves (`.pvts`, read with
 `XMLPartitionedStructuredGridReader`): pieces of the curvilinear medium, owned by logical cells.
+`stretched`: the density as cell data of a stretched vtkRectilinearGrid (`.pvtr`, n + 1 points a
+side, its cells growing from 1 to 2 mm across each axis): pieces of the curvilinear medium
+cut by the grid's logical extent.
 
 `film=N`: an N x N film (default 256), to tell what grows with the film from
 what falls with the rank count.
@@ -40,7 +43,8 @@ if mode == "measure":
         peaks, out = launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
         return {r: mb for r, (mb, _) in peaks.items()}, out
 
-    kind = [a for a in sys.argv[4:] if a in ("rectilinear", "curvilinear") or a.startswith("film=")]
+    kind = [a for a in sys.argv[4:]
+            if a in ("rectilinear", "curvilinear", "stretched") or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"] + kind)
         peak, out = launch(ranks, kind)
@@ -61,8 +65,10 @@ from vtkmodules.util import numpy_support
 
 rectilinear = "rectilinear" in sys.argv[4:]
 curvilinear = "curvilinear" in sys.argv[4:]
+stretched = "stretched" in sys.argv[4:]
 volume = os.path.join(work, "volume.pvtr" if rectilinear else
-                      "volume.pvts" if curvilinear else "volume.pvti")
+                      "volume.pvts" if curvilinear else
+                      "stretched.pvtr" if stretched else "volume.pvti")
 LoadPlugin(plugin, remote=True, ns=globals())
 
 if mode == "write":
@@ -73,6 +79,12 @@ if mode == "write":
     n = int(sys.argv[4])
     h = 1e-3
     x = h * (np.arange(n) - n / 2)
+    if stretched:
+        # Cells from h to 2h wide; the samples at their midpoints.
+        i = np.arange(n + 1)
+        edges = h * (i + 0.5 * i**2 / n)
+        edges -= 0.5 * (edges[0] + edges[-1])
+        x = 0.5 * (edges[1:] + edges[:-1])
     rho = np.full((n, n, n), 1.2, dtype=np.float32)
     # Three bumps; the rest quiet (bricks to skip), as in a jet or a plume.
     for (cx, cy, cz, s, a) in ((0.1, -0.05, 0.0, 0.06, 1.0), (-0.2, 0.15, 0.1, 0.04, -0.5),
@@ -95,6 +107,18 @@ if mode == "write":
         grid.SetYCoordinates(axis)
         grid.SetZCoordinates(axis)
         grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
+        image = grid
+        writer = vtkXMLPRectilinearGridWriter()
+    if stretched:
+        from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
+        from vtkmodules.vtkIOParallelXML import vtkXMLPRectilinearGridWriter
+        grid = vtkRectilinearGrid()
+        grid.SetDimensions(n + 1, n + 1, n + 1)
+        axis = numpy_support.numpy_to_vtk(edges, deep=True)
+        grid.SetXCoordinates(axis)
+        grid.SetYCoordinates(axis)
+        grid.SetZCoordinates(axis)
+        grid.GetCellData().AddArray(image.GetPointData().GetArray("rho"))
         image = grid
         writer = vtkXMLPRectilinearGridWriter()
     if curvilinear:
@@ -125,12 +149,15 @@ if mode == "write":
     print("wrote %s" % volume)
     sys.exit(0)
 
-reader = (XMLPartitionedRectilinearGridReader if rectilinear else
+reader = (XMLPartitionedRectilinearGridReader if rectilinear or stretched else
           XMLPartitionedStructuredGridReader if curvilinear else
           XMLPartitionedImageDataReader)(FileName=[volume])
-reader.PointArrayStatus = ["rho"]
+if stretched:
+    reader.CellArrayStatus = ["rho"]
+else:
+    reader.PointArrayStatus = ["rho"]
 img = SchlierenImage(Input=reader)
-img.Density = ["POINTS", "rho"]
+img.Density = ["CELLS" if stretched else "POINTS", "rho"]
 img.Mode = "Shadowgraph"
 img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
 side = int(([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["256"])[0])
