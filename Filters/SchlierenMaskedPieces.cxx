@@ -1,5 +1,9 @@
 #include "SchlierenMaskedPieces.h"
 
+#include "SchlierenInputGrid.h"
+
+#include "vtkDataArray.h"
+
 #include "schlieren/medium/ValidMask.h"
 
 #include <algorithm>
@@ -126,6 +130,31 @@ void FillMaskedOnRanks(ControllerExchange& exchange, const std::array<int, 3>& d
   std::size_t next = 0;
   for (std::size_t at = 0; owned && at < values.size(); ++at)
     if (!valid[at]) values[at] = got[next++];
+}
+
+std::vector<double> ReadMaskedPiece(const IndexArrays& arrays, const IndexSettings& settings,
+                                    const PieceSamples& inputOrder, MaskedPiece& piece,
+                                    std::string& warning) {
+  IndexField field = ComputeRefractiveIndex(arrays, settings, inputOrder.Dims, false);
+  warning = field.warning;
+  piece.Masked = true;
+  piece.InputOrder = inputOrder;
+  piece.Valid.resize(field.n.size());
+  for (std::size_t i = 0; i < piece.Valid.size(); ++i)
+    piece.Valid[i] = arrays.validMask->GetTuple1(vtkIdType(i)) >= 0.5; // as the reader reads it
+  return std::move(field.n);
+}
+
+bool FillMaskedPiece(ControllerExchange& exchange, const std::array<bool, 3>& reversed,
+                     MaskedPiece& piece, std::vector<double>& n) {
+  if (!(exchange.allMax({piece.Masked ? 1.0 : 0.0})[0] > 0)) return false;
+  FillMaskedOnRanks(exchange, piece.InputOrder.GlobalDims, piece.InputOrder, piece.Masked, n,
+                    piece.Valid);
+  piece.Valid = {};
+  if (!piece.Masked) return false;
+  for (int a = 0; a < 3; ++a)
+    if (reversed[std::size_t(a)]) ReverseAxis(piece.InputOrder.Dims, a, 1, n);
+  return true;
 }
 
 } // namespace schlierenvtk

@@ -61,11 +61,9 @@ struct PieceSetup {
   // nodes; empty on a rank that owns no piece).
   bool Bodies = false;
   std::vector<std::uint8_t> Solid;
-  // Masked samples (a valid-sample mask): N and Valid in the input's order
-  // over InputSamples, filled over the whole volume before the build.
-  bool Masked = false;
-  schlierenvtk::PieceSamples InputSamples;
-  std::vector<unsigned char> Valid;
+  // Masked samples (a valid-sample mask): N in the input's order, filled over
+  // the whole volume before the build.
+  schlierenvtk::MaskedPiece Mask;
 };
 
 // This rank's plan and index (local work: errors are agreed on afterwards).
@@ -128,21 +126,15 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* w
   }
   std::string warning;
   if (arrays.validMask) {
-    // n in the input's order, its masked samples left for FillMasked.
-    setup.Masked = true;
-    setup.InputSamples =
-        schlierenvtk::SamplesOf(schlierenvtk::Mirrored(pieces, reversed), inInputOrder, cells);
-    schlierenvtk::IndexField field =
-        schlierenvtk::ComputeRefractiveIndex(arrays, scene.medium, d, false);
-    if (!field.warning.empty()) {
-      vtkWarningWithObjectMacro(self, << field.warning);
+    // Its masked samples are filled over the whole volume (FillMaskedPiece).
+    setup.N = schlierenvtk::ReadMaskedPiece(
+        arrays, scene.medium,
+        schlierenvtk::SamplesOf(schlierenvtk::Mirrored(pieces, reversed), inInputOrder, cells),
+        setup.Mask, warning);
+    if (!warning.empty()) {
+      vtkWarningWithObjectMacro(self, << warning);
     }
-    setup.N = std::move(field.n);
     setup.HeldWhole = double(setup.N.size());
-    setup.Valid.resize(setup.N.size());
-    for (std::size_t i = 0; i < setup.Valid.size(); ++i) {
-      setup.Valid[i] = arrays.validMask->GetTuple1(vtkIdType(i)) >= 0.5;
-    }
     return;
   }
   ArrayInput piece(nullptr, arrays, cells, scene.medium);
@@ -152,28 +144,6 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* w
     vtkWarningWithObjectMacro(self, << warning);
   }
   setup.HeldWhole = double(setup.N.size());
-  for (int k = 0; k < d[2]; ++k) {
-    setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
-  }
-}
-
-// Collective: masked samples filled as one rank fills the whole volume (in
-// the input's order), then n in the traced order and its boundary's part.
-void FillMasked(schlierenvtk::ControllerExchange& exchange, const std::array<bool, 3>& reversed,
-                PieceSetup& setup) {
-  schlierenvtk::FillMaskedOnRanks(exchange, setup.Samples.GlobalDims, setup.InputSamples,
-                                  setup.Masked, setup.N, setup.Valid);
-  setup.Valid = {};
-  if (!setup.Masked) {
-    return;
-  }
-  const std::array<int, 3>& d = setup.Samples.Dims;
-  for (int a = 0; a < 3; ++a) {
-    if (reversed[std::size_t(a)]) {
-      schlierenvtk::ReverseAxis(d, a, 1, setup.N);
-    }
-  }
-  const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
   for (int k = 0; k < d[2]; ++k) {
     setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
   }
@@ -552,8 +522,12 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet*
     problem = e.what();
   }
   schlierenvtk::Agree(exchange, problem);
-  if (exchange.allMax({setup.Masked ? 1.0 : 0.0})[0] > 0) {
-    FillMasked(exchange, reversed, setup);
+  if (schlierenvtk::FillMaskedPiece(exchange, reversed, setup.Mask, setup.N)) {
+    const std::array<int, 3>& d = setup.Samples.Dims;
+    const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
+    for (int k = 0; k < d[2]; ++k) {
+      setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
+    }
   }
   const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.Boundary);
   const PieceRender render =

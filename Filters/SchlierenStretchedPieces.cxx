@@ -1,6 +1,7 @@
 #include "SchlierenStretchedPieces.h"
 
 #include "SchlierenCurvilinearPieces.h"
+#include "SchlierenMaskedPieces.h"
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
@@ -63,6 +64,9 @@ struct StretchedSetup {
   std::vector<double> N, Points;
   BoundarySum Boundary;
   double BuildBytes = 0;
+  // Masked samples: N in the input's order, filled over the whole grid
+  // before the build.
+  MaskedPiece Mask;
 };
 
 double& Along(schlieren::Vec3& v, int a) {
@@ -77,6 +81,15 @@ double TracedSample(vtkRectilinearGrid* whole, const InputGrid& g, bool cells, d
   const int last = int(c->GetNumberOfTuples()) - (cells ? 2 : 1);
   const int at = g.reversed[std::size_t(a)] ? last - i : i;
   return (RectilinearSample(c, at, cells) - g.centre[a]) * ls;
+}
+
+// This rank's part of the whole grid's boundary mean.
+void AddBoundary(StretchedSetup& setup) {
+  const std::array<int, 3>& d = setup.Samples.Dims;
+  const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
+  for (int k = 0; k < d[2]; ++k) {
+    setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
+  }
 }
 
 // This rank's plan, n and points (local work: errors are agreed on afterwards).
@@ -96,6 +109,7 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
                          "; save its output and read it back");
   }
   setup.Traced = Mirrored(pieces, setup.Whole.reversed);
+  const PieceSamples inputOrder = SamplesOf(pieces, got, cells);
   MirrorExtent(pieces.Whole, setup.Whole.reversed, got);
   setup.Samples = SamplesOf(setup.Traced, got, cells);
   const std::array<int, 3>& d = setup.Samples.Dims;
@@ -106,22 +120,16 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
   setup.Resolved = schlieren::planScene(scene, setup.WholeGrid, input, setup.Samples.samples());
   setup.BuildBytes =
       schlieren::estimatedMediumBytes(scene, setup.WholeGrid, input, setup.Samples.samples());
-  if (arrays.validMask) {
-    for (vtkIdType i = 0; i < arrays.validMask->GetNumberOfTuples(); ++i) {
-      if (arrays.validMask->GetTuple1(i) == 0) {
-        throw InvalidInput("masked samples (vtkValidPointMask = 0) are filled over the whole "
-                           "volume, which is not distributed yet: render this input on one rank");
-      }
-    }
-  }
   std::string warning;
-  setup.N = input.all(warning);
+  // Masked samples are filled over the whole grid (FillMaskedPiece).
+  setup.N = arrays.validMask
+                ? ReadMaskedPiece(arrays, scene.medium, inputOrder, setup.Mask, warning)
+                : input.all(warning);
   if (!warning.empty()) {
     vtkWarningWithObjectMacro(self, << warning);
   }
-  const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
-  for (int k = 0; k < d[2]; ++k) {
-    setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
+  if (!setup.Mask.Masked) {
+    AddBoundary(setup);
   }
   std::vector<double> axis[3];
   for (int a = 0; a < 3; ++a) {
@@ -240,6 +248,9 @@ void RenderStretchedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
     problem = e.what();
   }
   Agree(exchange, problem);
+  if (FillMaskedPiece(exchange, setup.Whole.reversed, setup.Mask, setup.N)) {
+    AddBoundary(setup);
+  }
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
   const double ls = scene.lengthScale;
   const schlieren::Box box = SampleBox(whole, setup.Whole, cells, ls);

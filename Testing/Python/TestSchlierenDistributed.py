@@ -249,7 +249,8 @@ CASES.update(RECT_CASES)
 # Stretched grids: each piece a block of the curvilinear medium one rank
 # builds; z decreasing (the middle cell left-handed: i reversed, so the
 # pieces are mirrored along x), x and z decreasing (right-handed, nothing
-# reversed), point and cell data.
+# reversed), point and cell data; z decreasing with masked samples (filled
+# over the whole grid in the input's order).
 STRETCHED_CASES = {
     "stretched": (STRETCHED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
     "stretched_down": (STRETCHED_DOWN, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
@@ -293,9 +294,10 @@ FALLBACKS = {
                      "too small to give every rank a piece"),
 }
 CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
+# Whose volumes have masked samples.
+MASKED_CASES = ["masked_z", "masked_x", "rect_down_z", "rect_down_x", "stretched_down"]
 # Whose pieces hold n whole (a curvilinear medium's build, a masked fill).
-WHOLE_N = (list(STRETCHED_CASES) + list(CURVED_CASES) +
-           ["masked_z", "masked_x", "rect_down_z", "rect_down_x"])
+WHOLE_N = list(STRETCHED_CASES) + list(CURVED_CASES) + MASKED_CASES
 TINY = (4, 5, 6, 8, 12)
 for _n in TINY:
     for _preset in ("Draft", "Standard", "Reference", "Custom"):
@@ -357,7 +359,8 @@ if mode == "write":
     write_curved(CURVED)
     write_curved(FOLDED, fold=True)
     write_curved(CURVED_SMALL, dims=(12, 10, 14), lens=SMALL_LENS)
-    write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS)
+    write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS,
+                      masked=True)
     write_rectilinear(STRETCHED_DOWN_XZ, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS,
                       x=H * np.arange(STRETCHED_DIMS[0])[::-1].copy())
     write_rectilinear(STRETCHED_LONG_X, H * np.arange(LONG_X_DIMS[2])[::-1].copy(), LONG_X_DIMS,
@@ -445,7 +448,9 @@ for name, (volume, settings) in CASES.items():
             # A stretched or curvilinear grid's pieces hold n whole (the
             # curvilinear medium's build).
             whole_n = held[mine, 1] != (held[mine, 0] if name in WHOLE_N else 0)
-            bytes_cap = 4.4 if name not in WHOLE_N else 150.0
+            # A valid-sample mask is read as doubles too (8 bytes a sample).
+            bytes_cap = (4.4 if name not in WHOLE_N else 150.0) + (
+                8.0 if name in MASKED_CASES else 0.0)
             if not mine.any() or whole_n.any() or (held[mine, 2] > bytes_cap + 1e-9).any():
                 problems.append("%s: pieces not built slab by slab (samples, held whole, bytes "
                                 "a sample: %s)" % (name, held.tolist()))
