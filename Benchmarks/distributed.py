@@ -4,15 +4,18 @@
         # n^3, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
-            [rectilinear | curvilinear] [film=256]
+            [rectilinear | curvilinear] [cells] [film=256]
 
     python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
-        [rectilinear | curvilinear] [film=256]
+        [rectilinear | curvilinear] [cells] [film=256]
 
 `rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
 `XMLPartitionedRectilinearGridReader`), which takes the uniform route. `curvilinear`: the same
 volume on a vtkStructuredGrid whose points are moved by a cell's sine waves (`.pvts`, read with
 `XMLPartitionedStructuredGridReader`): pieces of the curvilinear medium, owned by logical cells.
+
+`cells`: the curvilinear grid's density as cell data (`rho_c`, the mean of each cell's corners,
+written with it), whose samples are the cells' centres.
 
 `film=N`: an N x N film (default 256), to tell what grows with the film from
 what falls with the rank count.
@@ -40,7 +43,8 @@ if mode == "measure":
         peaks, out = launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
         return {r: mb for r, (mb, _) in peaks.items()}, out
 
-    kind = [a for a in sys.argv[4:] if a in ("rectilinear", "curvilinear") or a.startswith("film=")]
+    kind = [a for a in sys.argv[4:]
+            if a in ("rectilinear", "curvilinear", "cells") or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"] + kind)
         peak, out = launch(ranks, kind)
@@ -113,6 +117,13 @@ if mode == "write":
         grid.SetDimensions(n, n, n)
         grid.SetPoints(points)
         grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
+        c = rho.astype(np.float64)
+        c = 0.5 * (c[1:] + c[:-1])
+        c = 0.5 * (c[:, 1:] + c[:, :-1])
+        c = 0.5 * (c[:, :, 1:] + c[:, :, :-1])
+        cells = numpy_support.numpy_to_vtk(c.astype(np.float32).ravel(), deep=True)
+        cells.SetName("rho_c")
+        grid.GetCellData().AddArray(cells)
         image = grid
         writer = vtkXMLPStructuredGridWriter()
     writer.SetFileName(volume)
@@ -128,9 +139,13 @@ if mode == "write":
 reader = (XMLPartitionedRectilinearGridReader if rectilinear else
           XMLPartitionedStructuredGridReader if curvilinear else
           XMLPartitionedImageDataReader)(FileName=[volume])
-reader.PointArrayStatus = ["rho"]
+if "cells" in sys.argv[4:]:
+    reader.CellArrayStatus = ["rho_c"]
+    reader.PointArrayStatus = []
+else:
+    reader.PointArrayStatus = ["rho"]
 img = SchlierenImage(Input=reader)
-img.Density = ["POINTS", "rho"]
+img.Density = ["CELLS", "rho_c"] if "cells" in sys.argv[4:] else ["POINTS", "rho"]
 img.Mode = "Shadowgraph"
 img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
 side = int(([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["256"])[0])

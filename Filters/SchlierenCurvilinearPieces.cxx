@@ -32,8 +32,13 @@ using schlieren::InvalidInput;
 
 // What a rank holds of the render before the medium.
 struct CurvilinearSetup {
+  // The lattice of the medium's samples, as one rank builds it (FromStructured):
+  // the grid's points, or its cells' centres for cell data. Its pieces, and
+  // this rank's extent of it.
+  Pieces Lattice;
+  int Extent[6] = {0, -1, 0, -1, 0, -1};
   PieceSamples Samples;
-  std::vector<double> Points; // dataset units, then metres from the whole's centre
+  std::vector<double> Points; // the samples' positions: dataset units, then metres from the centre
   double Lo[3] = {INFINITY, INFINITY, INFINITY}, Hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   InputGrid Whole; // no points
   schlieren::SampleGrid WholeGrid;
@@ -50,8 +55,50 @@ std::size_t PointId(const PieceSamples& s, int i, int j, int k) {
              (std::size_t(j - s.Offset[1]) + std::size_t(s.Dims[1]) * std::size_t(k - s.Offset[2]));
 }
 
-// This rank's extent and points in dataset units (local: errors are agreed on afterwards).
-void ReadPoints(vtkStructuredGrid* piece, const Pieces& pieces, CurvilinearSetup& setup) {
+// The pieces of the lattice of a grid's cells' centres: a centre per cell,
+// the whole's last cell layer lost by the last piece along each axis.
+Pieces CellCentres(const Pieces& pieces) {
+  Pieces c = pieces;
+  for (int a = 0; a < 3; ++a) {
+    c.Whole[2 * a + 1] = std::max(c.Whole[2 * a], c.Whole[2 * a + 1] - 1);
+    const int cells = c.Whole[2 * a + 1] - c.Whole[2 * a];
+    for (schlieren::PieceExtent& e : c.Owned) {
+      e.hi[a] = std::min(e.hi[a], cells);
+    }
+  }
+  return c;
+}
+
+// Each cell's centre, the mean of its eight corners as FromStructured takes
+// it; p: the points of a piece of `dims` points, i fastest.
+std::vector<double> CentresOf(const std::array<int, 3>& dims, const std::vector<double>& p) {
+  const std::size_t px = std::size_t(dims[0]), py = std::size_t(dims[1]);
+  std::vector<double> centres;
+  centres.reserve(3 * (px - 1) * (py - 1) * std::size_t(dims[2] - 1));
+  for (int k = 0; k + 1 < dims[2]; ++k) {
+    for (int j = 0; j + 1 < dims[1]; ++j) {
+      for (int i = 0; i + 1 < dims[0]; ++i) {
+        double c[3] = {0, 0, 0};
+        for (int corner = 0; corner < 8; ++corner) {
+          const std::size_t id =
+              std::size_t(i + (corner & 1)) +
+              px * (std::size_t(j + ((corner >> 1) & 1)) + py * std::size_t(k + (corner >> 2)));
+          for (int a = 0; a < 3; ++a) {
+            c[a] += 0.125 * p[3 * id + std::size_t(a)];
+          }
+        }
+        centres.insert(centres.end(), c, c + 3);
+      }
+    }
+  }
+  return centres;
+}
+
+// This rank's extent and samples' positions in dataset units, and the
+// bounds of its points (local: errors are agreed on afterwards). cells: the
+// samples are the cells' centres.
+void ReadPoints(vtkStructuredGrid* piece, const Pieces& pieces, bool cells,
+                CurvilinearSetup& setup) {
   int asked[6], got[6];
   RequestedExtent(pieces, asked);
   piece->GetExtent(got);
@@ -59,9 +106,15 @@ void ReadPoints(vtkStructuredGrid* piece, const Pieces& pieces, CurvilinearSetup
     ThrowExtentShortfall(pieces, asked, got, "the curvilinear grid's piece and ghost layers",
                          "; save its output and read it back");
   }
-  setup.Samples = SamplesOf(pieces, got, false);
+  const PieceSamples read = SamplesOf(pieces, got, false);
+  setup.Lattice = cells ? CellCentres(pieces) : pieces;
+  std::copy(got, got + 6, setup.Extent);
+  for (int a = 0; cells && a < 3; ++a) {
+    setup.Extent[2 * a + 1] = std::max(got[2 * a], got[2 * a + 1] - 1);
+  }
+  setup.Samples = SamplesOf(setup.Lattice, setup.Extent, false);
   vtkPoints* points = piece->GetPoints();
-  const std::size_t count = std::size_t(setup.Samples.samples());
+  const std::size_t count = std::size_t(read.samples());
   if (!points || std::size_t(points->GetNumberOfPoints()) != count) {
     throw InvalidInput("vtkStructuredGrid: the number of points does not match its dimensions");
   }
@@ -80,6 +133,21 @@ void ReadPoints(vtkStructuredGrid* piece, const Pieces& pieces, CurvilinearSetup
       setup.Hi[a] = std::max(setup.Hi[a], p[a]);
     }
   }
+  if (cells) {
+    setup.Points = CentresOf(read.Dims, setup.Points);
+  }
+}
+
+// Collective: the bounding box of the whole lattice's samples, metres (the
+// whole medium's bounds: the cells' centres' for cell data).
+schlieren::Box SamplesBox(schlieren::PieceExchange& exchange, const std::vector<double>& p) {
+  std::vector<double> far(6, -INFINITY);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    far[i % 3] = std::max(far[i % 3], -p[i]);
+    far[3 + i % 3] = std::max(far[3 + i % 3], p[i]);
+  }
+  far = exchange.allMax(far);
+  return {{-far[0], -far[1], -far[2]}, {far[3], far[4], far[5]}};
 }
 
 // Collective: the signed volume of the whole grid's middle cell (as
@@ -164,7 +232,7 @@ void CellSizes(ControllerExchange& exchange, const CurvilinearSetup& setup, doub
 }
 
 // Collective, after ReadPoints: the whole grid as one rank describes it
-// (FromStructured), this rank's points in metres from its centre, the plan
+// (FromStructured), this rank's samples in metres from its centre, the plan
 // and n. Returns why the grid is not traced on the ranks (else empty).
 std::string SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlieren::Scene& scene,
                   const IndexArrays& arrays, CurvilinearSetup& setup) {
@@ -259,17 +327,16 @@ schlieren::Box OwnedBox(const CurvilinearSetup& setup) {
 } // namespace
 
 std::string CurvilinearRefusal(const Pieces& pieces, bool cells) {
-  if (cells) {
-    return "curvilinear grids (vtkStructuredGrid) of cell data are not distributed yet";
-  }
-  for (const schlieren::PieceExtent& e : pieces.Owned) {
+  const Pieces lattice = cells ? CellCentres(pieces) : pieces;
+  for (const schlieren::PieceExtent& e : lattice.Owned) {
     if (e.empty()) {
       return "this curvilinear grid (vtkStructuredGrid) is too small to give every rank a piece";
     }
   }
   for (int a = 0; a < 3; ++a) {
-    if (pieces.Whole[2 * a + 1] - pieces.Whole[2 * a] + 1 < 4) {
-      return "this curvilinear grid (vtkStructuredGrid) has fewer than 4 points along an axis";
+    if (lattice.Whole[2 * a + 1] - lattice.Whole[2 * a] + 1 < 4) {
+      return std::string("this curvilinear grid (vtkStructuredGrid) has fewer than 4 ") +
+             (cells ? "cells" : "points") + " along an axis";
     }
   }
   return {};
@@ -302,8 +369,8 @@ schlieren::DeflectionColumns WholeCurvilinearColumns(schlieren::PieceExchange& e
 
 std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
                                     vtkStructuredGrid* piece, const IndexArrays& arrays,
-                                    const Pieces& pieces, std::string problem, vtkImageData* film,
-                                    vtkImageData* map) {
+                                    const Pieces& pieces, bool cells, std::string problem,
+                                    vtkImageData* film, vtkImageData* map) {
   ControllerExchange exchange(pieces.Controller);
   Agree(exchange, problem);
   // Every rank traces the map's rays if any rank's map is wanted.
@@ -311,7 +378,7 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
   CurvilinearSetup setup;
   try {
     schlieren::validateScene(scene);
-    ReadPoints(piece, pieces, setup);
+    ReadPoints(piece, pieces, cells, setup);
   } catch (const std::exception& e) {
     problem = e.what();
   }
@@ -321,14 +388,15 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
     return why;
   }
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
-  const schlieren::Box box = setup.WholeGrid.bounds;
+  const schlieren::Box box = SamplesBox(exchange, setup.Points);
   const schlieren::Box owned = OwnedBox(setup);
   const std::unique_ptr<schlieren::CurvilinearMedium> medium =
       CurvilinearPiece(setup.Samples, setup.Points, setup.N, box, ambient, problem);
   Agree(exchange, problem);
+  const Pieces& lattice = setup.Lattice;
   const int axis = setup.Resolved.config.axis;
   const schlieren::DeflectionColumns columns =
-      WholeCurvilinearColumns(exchange, *medium, pieces, setup.Samples, axis);
+      WholeCurvilinearColumns(exchange, *medium, lattice, setup.Samples, axis);
   std::array<double, 3> bound{INFINITY, INFINITY, INFINITY};
   bound[static_cast<std::size_t>(axis)] = schlieren::CurvilinearMedium::boundOf(columns);
   // Only this rank's box counts (it bounds quiet runs): the cells own. A
@@ -337,20 +405,21 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
   // quiet runs go 4 of the smallest cells past the owned box: a run cut
   // short of the whole's (2 cells) ended a cell from a loud brick on 3 ranks,
   // and the rank that went on landed a round-off off one rank's ray.
-  std::vector<schlieren::Box> boxes(pieces.Owned.size(), owned);
+  std::vector<schlieren::Box> boxes(lattice.Owned.size(), owned);
   schlieren::DistributedMedium<schlieren::CurvilinearMedium> distributed(
       *medium, exchange, box, boxes, ambient, bound, 4.0 * setup.Smallest,
       [self] { return self->GetAbortExecute() != 0; });
   distributed.setColumns(columns);
-  const std::array<int, 3> cells{setup.Samples.GlobalDims[0] - 1, setup.Samples.GlobalDims[1] - 1,
-                                 setup.Samples.GlobalDims[2] - 1};
-  const schlieren::CurvilinearOwner owner(*medium, pieces.Owned, cells, pieces.Rank,
+  const std::array<int, 3> wholeCells{setup.Samples.GlobalDims[0] - 1,
+                                      setup.Samples.GlobalDims[1] - 1,
+                                      setup.Samples.GlobalDims[2] - 1};
+  const schlieren::CurvilinearOwner owner(*medium, lattice.Owned, wholeCells, lattice.Rank,
                                           0.5 * setup.Smallest);
   distributed.setOwner(&owner);
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(
       distributed, scene, setup.Resolved, OptionsFor(self, sourceMap), &progress, setup.Whole.kind);
-  WritePieceRender(exchange, distributed.stats(), pieces, setup.Samples, setup.BuildBytes, scene,
+  WritePieceRender(exchange, distributed.stats(), lattice, setup.Samples, setup.BuildBytes, scene,
                    out, setup.Whole, film, map);
   return {};
 }

@@ -1,10 +1,11 @@
 #pragma once
 // A curvilinear grid (vtkStructuredGrid) over MPI ranks: each rank reads its
-// logical piece with CurvilinearFrame::kGhosts ghost layers, the ranks
-// reduce the whole grid's facts from their pieces (bounds, the typical and
-// smallest cell, the middle cell's handedness, the ambient index, the
-// column bounds), and each traces its piece of the whole grid's curvilinear
-// medium, owning rays by its logical cells (schlieren::CurvilinearOwner).
+// logical piece with CurvilinearFrame::kGhosts ghost layers (one more for
+// cell data, whose samples are the cells' centres), the ranks reduce the
+// whole grid's facts from their pieces (bounds, the typical and smallest
+// cell, the middle cell's handedness, the ambient index, the column bounds),
+// and each traces its piece of the whole grid's curvilinear medium, owning
+// rays by its logical cells (schlieren::CurvilinearOwner).
 // Internal to the filter.
 #include "SchlierenDistributed.h"
 #include "SchlierenInputGrid.h"
@@ -25,21 +26,23 @@ class vtkStructuredGrid;
 
 namespace schlierenvtk {
 
-// Why a structured grid is rendered on rank 0 alone, found before the
-// pieces' points are read; empty where the ranks trace it. cells: its index
-// is cell data on some rank.
+// Why a structured grid is rendered on rank 0 alone (too small to give
+// every rank a piece of its samples, or too few of them for the spline),
+// found before the pieces' points are read; empty where the ranks trace it.
+// cells: its index is cell data on some rank.
 std::string CurvilinearRefusal(const Pieces& pieces, bool cells);
 
 // Collective: the render through the pieces; rank 0's outputs hold the film
 // (the others' stay empty), with PieceTrace and PieceMemory. piece: this
-// rank's piece of the input (RequestedExtent); `problem`: its error so far.
+// rank's piece of the input (RequestedExtent); cells: its index is cell
+// data (sampled at the cells' centres); `problem`: its error so far.
 // Returns why the grid is rendered on rank 0 alone instead (found on the
 // pieces: a left-handed middle cell), else empty. Throws the agreed error
 // on every rank.
 std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
                                     vtkStructuredGrid* piece, const IndexArrays& arrays,
-                                    const Pieces& pieces, std::string problem, vtkImageData* film,
-                                    vtkImageData* map);
+                                    const Pieces& pieces, bool cells, std::string problem,
+                                    vtkImageData* film, vtkImageData* map);
 
 // Collective: the whole curvilinear medium's column bounds across `axis`:
 // each rank's over its owned cells (the whole's -1 and N - 1 at its faces),

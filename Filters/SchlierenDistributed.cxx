@@ -107,7 +107,9 @@ Pieces PlanPieces(vtkInformation* outInfo, vtkInformation* inInfo, const schlier
                                  std::max(0, p.Whole[3] - p.Whole[2]),
                                  std::max(0, p.Whole[5] - p.Whole[4])};
   p.Owned = schlieren::splitPieces(cells, ranks, kPieceAlign);
-  p.Ghosts = curvilinear ? schlieren::CurvilinearFrame::kGhosts : kGhostLevels;
+  // One layer more than a curvilinear piece's: cell data's samples are the
+  // cells' centres, a layer fewer than the points.
+  p.Ghosts = curvilinear ? schlieren::CurvilinearFrame::kGhosts + 1 : kGhostLevels;
   return p;
 }
 

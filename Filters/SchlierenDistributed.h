@@ -36,7 +36,7 @@ struct Pieces {
   int Whole[6] = {0, -1, 0, -1, 0, -1};      // the input's whole extent, points
   std::vector<schlieren::PieceExtent> Owned; // per rank, cells of the whole lattice
   // Ghost layers each rank reads: kGhostLevels, or a curvilinear piece's
-  // (CurvilinearFrame::kGhosts) for a structured grid.
+  // (CurvilinearFrame::kGhosts, and one for cell data) for a structured grid.
   int Ghosts = kGhostLevels;
   bool Distributed() const { return this->Ranks > 1; }
 };

@@ -724,7 +724,7 @@ void vtkSchlierenImageFilter::RenderCurvilinear(const schlieren::Scene& scene,
   std::string why = schlierenvtk::CurvilinearRefusal(pieces, cells);
   if (why.empty()) {
     why = schlierenvtk::RenderCurvilinearPieces(this, this->Internal->Scene, piece, arrays, pieces,
-                                                problem, film, map);
+                                                cells, problem, film, map);
   }
   if (!why.empty()) {
     this->RenderWholeOnRankZero(scene, pieces, why, film, map);

@@ -52,6 +52,11 @@ endfunction()
 set(distributed_dir "${CMAKE_CURRENT_BINARY_DIR}/Distributed")
 schlieren_rank_tests(Distributed "${script_dir}/TestSchlierenDistributed.py" "${distributed_dir}")
 
+# Curvilinear grids of cell data and left-handed ones, each rank tracing its
+# own piece: the 1-rank films first, then 2, 3 and 4 ranks must give them.
+schlieren_rank_tests(CurvilinearOnRanks "${script_dir}/TestCurvilinearOnRanks.py"
+                     "${CMAKE_CURRENT_BINARY_DIR}/CurvilinearOnRanks")
+
 # Unstructured and composite inputs split over ranks (RedistributeDataSet, a
 # one-piece file, a decomposed OpenFOAM case): the 1-rank films first, then
 # 2, 3 and 4 ranks must give them to the bit.

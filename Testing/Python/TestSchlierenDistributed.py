@@ -22,13 +22,14 @@ again as pieces with those ghosts and traced distributed too.
 Curvilinear grids (.pvts, 33 x 29 x 161 points): one warped inside and on
 its k faces, so that the pieces are not boxes and light enters through a
 curved face from outside the grid, on every preset along and across the
-pieces' cuts (each rank reads only its logical piece and 48 ghost layers);
+pieces' cuts (each rank reads only its logical piece and 49 ghost layers);
 and one with a collapsed layer past rank 0's ghosts, which stops every
 rank with the failing rank's message.
 What is not distributed yet renders on rank 0 alone with a warning saying
 why, and gives the 1-rank film: stretched grids with z decreasing, of cell
-data or too small to give every rank a piece; structured grids of cell data
-or too small.
+data or too small to give every rank a piece; structured grids too small
+(those of cell data or left-handed are traced distributed:
+TestCurvilinearOnRanks.py).
 Tiny volumes (ParaView's Wavelet source, 4^3 to 12^3 points, too small to
 cut: rank 0 traces them whole) on every preset must give the 1-rank film
 exactly: rays whose last step ends a round-off past the box are no rank's to
@@ -240,9 +241,6 @@ FALLBACKS = {
                         "rectilinear grids of cell data are not distributed yet"),
     "stretched_small": (STRETCHED_SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3),
                         "too small to give every rank a piece"),
-    "curved_cells": (CURVED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft",
-                                  Density=["CELLS", "rho_c"]),
-                     "(vtkStructuredGrid) of cell data are not distributed yet"),
     "curved_small": (CURVED_SMALL, dict(ViewAxis="+Z", ScreenDistance=0.3),
                      "too small to give every rank a piece"),
 }

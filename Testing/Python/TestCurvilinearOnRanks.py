@@ -1,0 +1,181 @@
+"""pvbatch test of curvilinear grids (.pvts) of cell data over MPI ranks:
+one rank samples them at the cells' centres (a lattice a point shorter per
+axis); each rank reads only its logical piece and ghost layers (one more
+than for point data), takes its cells' centres and traces them; the films
+equal the 1-rank films to the bit.
+
+    pvbatch TestCurvilinearOnRanks.py <Schlieren.so> <work-dir> write
+    mpiexec -n N pvbatch TestCurvilinearOnRanks.py <Schlieren.so> <work-dir> compare
+
+The grid is long along k (cut along k), with light across and along the
+cuts. Every case must go through the pieces (PieceTrace rows for every
+rank, no "Rendering on rank 0 alone" warning), hand rays over where light
+crosses the cuts, and have no rank read the whole grid. A grid long along
+i whose i runs down x (its middle cell left-handed) still renders on rank
+0 alone, with the warning saying why, and gives the 1-rank film.
+Fails by raising: under pvbatch a sys.exit() on rank 0 would leave the other
+ranks waiting and get them killed.
+"""
+
+import os
+import sys
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403 (the ParaView scripting API)
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkStructuredGrid
+from vtkmodules.vtkIOParallelXML import vtkXMLPStructuredGridWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rank_checks import against_one_rank, warnings_of  # noqa: E402
+
+plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+print("ranks: %d, mode: %s" % (ranks, mode))
+LoadPlugin(plugin, remote=True, ns=globals())
+
+H = 1e-3  # 1 mm cells
+# name: (points per axis, the lens's centre, i down x); more points along
+# the long axis than a piece of 60 cells and its 49 ghost layers.
+GRIDS = {
+    "long_k": ((25, 21, 121), (12 * H, 10 * H, 60 * H), False),
+    "left": ((121, 21, 25), (60 * H, 10 * H, 12 * H), True),
+}
+
+
+def path_of(grid):
+    return os.path.join(work, grid + ".pvts")
+
+
+def write_grid(grid):
+    """A warped structured grid as 4 pieces: its k layers bent along x and
+    y, its points moved along x inside; point data rho and cell data rho_c
+    (the mean of each cell's corners' rho)."""
+    dims, lens, left = GRIDS[grid]
+    x, y, z = (H * np.arange(d) for d in dims)
+    zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+    lx, ly, lz = x[-1], y[-1], z[-1]
+    wz = zz + 1.5 * H * np.sin(2 * np.pi * xx / lx) * np.cos(np.pi * yy / ly)
+    wx = xx + 1.0 * H * np.sin(np.pi * xx / lx) * np.sin(np.pi * zz / lz)
+    r2 = (wx - lens[0])**2 + (yy - lens[1])**2 + (wz - lens[2])**2
+    g = 12.0 * np.exp(-r2 / (2 * 2.5e-3**2))
+    rho = 1.2 + np.where(g > 1e-14 * 12.0, g, 0.0)  # quiet far out: bricks to skip
+    if left:
+        wx, yy, wz, rho = (np.ascontiguousarray(v[:, :, ::-1]) for v in (wx, yy, wz, rho))
+    points = vtkPoints()
+    points.SetData(numpy_support.numpy_to_vtk(
+        np.stack([wx.ravel(), yy.ravel(), wz.ravel()], axis=1).copy(), deep=True))
+    sg = vtkStructuredGrid()
+    sg.SetDimensions(*dims)
+    sg.SetPoints(points)
+    array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    array.SetName("rho")
+    sg.GetPointData().AddArray(array)
+    c = 0.5 * (rho[1:] + rho[:-1])
+    c = 0.5 * (c[:, 1:] + c[:, :-1])
+    c = 0.5 * (c[:, :, 1:] + c[:, :, :-1])
+    carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
+    carray.SetName("rho_c")
+    sg.GetCellData().AddArray(carray)
+    writer = vtkXMLPStructuredGridWriter()
+    writer.SetFileName(path_of(grid))
+    writer.SetInputData(sg)
+    writer.SetNumberOfPieces(4)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(3)
+    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
+    # of appended data in some files.
+    writer.SetDataModeToBinary()
+    writer.Write()
+
+
+CELLS = dict(Density=["CELLS", "rho_c"])
+CASES = {
+    # name: (grid, settings, whether the light crosses the cuts)
+    "cells_z": ("long_k", dict(ViewAxis="+Z", ScreenDistance=0.3, **CELLS), True),
+    "cells_x_custom": ("long_k", dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
+                                      StepSize=0.5, LongestStep=8.0, **CELLS), False),
+    "left_cells": ("left", dict(ViewAxis="-X", ScreenDistance=0.3, Accuracy="Draft", **CELLS),
+                   None),
+}
+# Rendered on rank 0 alone (crossing None), the warning naming why.
+LEFT_HANDED = "whose middle cell is left-handed (traced with i reversed) are not distributed yet"
+
+
+def render(grid, settings):
+    reader = XMLPartitionedStructuredGridReader(FileName=[path_of(grid)])
+    img = SchlierenImage(Input=reader)
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [48, 40]
+    for key, value in settings.items():
+        setattr(img, key, value)
+    warnings = warnings_of(img)
+    data = servermanager.Fetch(img, 0)
+    values = data.GetPointData().GetArray("Irradiance")
+    if values is None:
+        raise RuntimeError("no Irradiance on rank 0")
+    stats = data.GetFieldData().GetArray("PieceTrace")
+    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, stats.GetNumberOfComponents())
+            if stats is not None else np.zeros((0, 8)))
+    memory = data.GetFieldData().GetArray("PieceMemory")
+    held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
+            else np.zeros((0, 3)))
+    Delete(img)
+    Delete(reader)
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held, warnings
+
+
+if mode == "write":
+    os.makedirs(work, exist_ok=True)
+    for grid in GRIDS:
+        write_grid(grid)
+
+problems = []
+films = {}
+for name, (grid, settings, crossing) in CASES.items():
+    film, rows, held, warnings = render(grid, settings)
+    films[name] = film
+    line = "%-14s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
+    if mode != "write":
+        ref = np.load(os.path.join(work, "curvilinear_reference.npz"))[name]
+        line += against_one_rank(film, ref, ranks, problems, name)
+        said = " ".join(warnings)
+        if crossing is None:
+            if "rank 0 alone" not in said or LEFT_HANDED not in said:
+                problems.append("%s: not rendered on rank 0 alone for want of %r (%r)" % (
+                    name, LEFT_HANDED, said[:300]))
+            print(line + "; on rank 0 alone")
+            continue
+        if "rank 0 alone" in said:
+            problems.append("%s: rendered on rank 0 alone (%r)" % (name, said[:300]))
+        if rows.shape[0] != ranks or held.shape[0] != ranks:
+            problems.append("%s: PieceTrace and PieceMemory have %d and %d rows for %d ranks"
+                            % (name, rows.shape[0], held.shape[0], ranks))
+        else:
+            line += "; rounds %d, handed over %d, cells per rank %s, samples per rank %s" % (
+                rows[:, 0].max(), rows[:, 1].sum(), "/".join(str(int(c)) for c in rows[:, 4]),
+                "/".join(str(int(v)) for v in held[:, 0]))
+            if crossing and rows[:, 1].sum() == 0:
+                problems.append("%s: no ray was handed over" % name)
+            # The samples: the points, or the cells' centres (one fewer per axis).
+            dims = np.array(GRIDS[grid][0]) - (1 if "Density" in settings else 0)
+            if (held[:, 0] <= 0).any() or (held[:, 0] >= float(np.prod(dims))).any():
+                problems.append("%s: a rank read the whole grid or none of it (samples per "
+                                "rank %s)" % (name, "/".join(str(int(v)) for v in held[:, 0])))
+            # Each rank owns its share of the whole lattice's cells.
+            if rows[:, 4].sum() != float(np.prod(dims - 1)):
+                problems.append("%s: the ranks own %d cells of the lattice's %d" % (
+                    name, rows[:, 4].sum(), np.prod(dims - 1)))
+    print(line)
+
+if mode == "write":
+    np.savez(os.path.join(work, "curvilinear_reference.npz"), **films)
+    print("wrote the references")
+elif ranks < 2:
+    problems.append("expected at least 2 ranks, got %d" % ranks)
+if problems:
+    raise RuntimeError("; ".join(problems))
+if mode != "write":
+    print("the %d-rank films equal the 1-rank films" % ranks)
