@@ -37,11 +37,11 @@ print("ranks: %d, mode: %s" % (ranks, mode))
 LoadPlugin(plugin, remote=True, ns=globals())
 
 H = 1e-3  # 1 mm cells
-# name: (points per axis, the lens's centre, i down x); more points along
-# the long axis than a piece of 60 cells and its 49 ghost layers.
+# name: (points per axis, the lens's centre, i down x); long_k has more
+# points along k than a piece of 60 cells and its 49 ghost layers.
 GRIDS = {
     "long_k": ((25, 21, 121), (12 * H, 10 * H, 60 * H), False),
-    "left": ((121, 21, 25), (60 * H, 10 * H, 12 * H), True),
+    "left": ((41, 21, 25), (20 * H, 10 * H, 12 * H), True),
 }
 
 
@@ -159,11 +159,13 @@ for name, (grid, settings, crossing) in CASES.items():
                 "/".join(str(int(v)) for v in held[:, 0]))
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)
-            # The samples: the points, or the cells' centres (one fewer per axis).
-            dims = np.array(GRIDS[grid][0]) - (1 if "Density" in settings else 0)
-            if (held[:, 0] <= 0).any() or (held[:, 0] >= float(np.prod(dims))).any():
-                problems.append("%s: a rank read the whole grid or none of it (samples per "
-                                "rank %s)" % (name, "/".join(str(int(v)) for v in held[:, 0])))
+            # The samples: the cells' centres (one fewer per axis than the
+            # points). Rank 0's piece, at a face, holds at most 60 cells and
+            # 49 layers of its 120 (a middle piece on 3 ranks may hold all).
+            dims = np.array(GRIDS[grid][0]) - 1
+            if (held[:, 0] <= 0).any() or held[0, 0] >= float(np.prod(dims)):
+                problems.append("%s: rank 0 read the whole grid or a rank none of it (samples "
+                                "per rank %s)" % (name, "/".join(str(int(v)) for v in held[:, 0])))
             # Each rank owns its share of the whole lattice's cells.
             if rows[:, 4].sum() != float(np.prod(dims - 1)):
                 problems.append("%s: the ranks own %d cells of the lattice's %d" % (
