@@ -4,10 +4,10 @@
         [rectilinear | curvilinear | stretched | masked]  # n^3 samples, 8 pieces
     mpiexec -n N /usr/bin/time -f "maxrss %M KB" \\
         pvbatch Benchmarks/distributed.py <Schlieren.so> <dir> run [baseline | grid-gradient]
-            [rectilinear | curvilinear | stretched | masked] [film=256]
+            [rectilinear | curvilinear | stretched | masked] [cells] [film=256]
 
     python3 Benchmarks/distributed.py <Schlieren.so> <dir> measure [ranks ...]
-        [rectilinear | curvilinear | stretched | masked] [film=256]
+        [rectilinear | curvilinear | stretched | masked] [cells] [film=256]
 
 `rectilinear`: the same volume as an evenly spaced vtkRectilinearGrid (`.pvtr`, read with
 `XMLPartitionedRectilinearGridReader`), which takes the uniform route. `curvilinear`: the same
@@ -19,6 +19,9 @@ cut by the grid's logical extent.
 `masked`: the `.pvti` volume with a ball of radius n/8 points outside the data
 (`vtkValidPointMask` = 0, as Resample To Image marks a body): n is read whole on each piece and the
 masked samples are filled over the whole volume.
+
+`cells`: the curvilinear grid's density as cell data (`rho_c`, the mean of each cell's corners,
+written with it), whose samples are the cells' centres.
 
 `film=N`: an N x N film (default 256), to tell what grows with the film from
 what falls with the rank count.
@@ -47,7 +50,8 @@ if mode == "measure":
         return {r: mb for r, (mb, _) in peaks.items()}, out
 
     kind = [a for a in sys.argv[4:]
-            if a in ("rectilinear", "curvilinear", "stretched", "masked") or a.startswith("film=")]
+            if a in ("rectilinear", "curvilinear", "stretched", "masked", "cells")
+            or a.startswith("film=")]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
         base, _ = launch(ranks, ["baseline"] + kind)
         peak, out = launch(ranks, kind)
@@ -149,6 +153,13 @@ if mode == "write":
         grid.SetDimensions(n, n, n)
         grid.SetPoints(points)
         grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
+        c = rho.astype(np.float64)
+        c = 0.5 * (c[1:] + c[:-1])
+        c = 0.5 * (c[:, 1:] + c[:, :-1])
+        c = 0.5 * (c[:, :, 1:] + c[:, :, :-1])
+        cells = numpy_support.numpy_to_vtk(c.astype(np.float32).ravel(), deep=True)
+        cells.SetName("rho_c")
+        grid.GetCellData().AddArray(cells)
         image = grid
         writer = vtkXMLPStructuredGridWriter()
     writer.SetFileName(volume)
@@ -166,10 +177,14 @@ reader = (XMLPartitionedRectilinearGridReader if rectilinear or stretched else
           XMLPartitionedImageDataReader)(FileName=[volume])
 if stretched:
     reader.CellArrayStatus = ["rho"]
+elif "cells" in sys.argv[4:]:
+    reader.CellArrayStatus = ["rho_c"]
+    reader.PointArrayStatus = []
 else:
     reader.PointArrayStatus = ["rho"] + (["vtkValidPointMask"] if masked else [])
 img = SchlierenImage(Input=reader)
-img.Density = ["CELLS" if stretched else "POINTS", "rho"]
+img.Density = (["CELLS", "rho"] if stretched else
+               ["CELLS", "rho_c"] if "cells" in sys.argv[4:] else ["POINTS", "rho"])
 img.Mode = "Shadowgraph"
 img.ViewAxis = "+X"  # across the first cuts: every ray is handed over
 side = int(([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["256"])[0])
