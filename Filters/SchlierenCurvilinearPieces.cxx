@@ -1,5 +1,7 @@
 #include "SchlierenCurvilinearPieces.h"
 
+#include "SchlierenMaskedPieces.h"
+
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
 #include "SchlierenRenderPieces.h"
@@ -47,6 +49,8 @@ struct CurvilinearSetup {
   BoundarySum Boundary;
   double BuildBytes = 0;
   double Smallest = 0; // the whole grid's shortest edge, metres
+  // Masked samples: N filled over the whole grid before the build.
+  MaskedPiece Mask;
 };
 
 std::size_t PointId(const PieceSamples& s, int i, int j, int k) {
@@ -276,29 +280,25 @@ std::string SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlie
     const double samples = setup.Samples.samples();
     setup.Resolved = schlieren::planScene(scene, setup.WholeGrid, input, samples);
     setup.BuildBytes = schlieren::estimatedMediumBytes(scene, setup.WholeGrid, input, samples);
-    if (arrays.validMask) {
-      for (vtkIdType i = 0; i < arrays.validMask->GetNumberOfTuples(); ++i) {
-        if (arrays.validMask->GetTuple1(i) == 0) {
-          throw InvalidInput("masked samples (vtkValidPointMask = 0) are filled over the whole "
-                             "volume, which is not distributed yet: render this input on one "
-                             "rank");
-        }
-      }
-    }
     std::string warning;
-    setup.N = input.all(warning);
+    // Masked samples are filled over the whole grid (FillMaskedPiece; the
+    // traced order is the input's: left-handed grids stay on rank 0).
+    setup.N = arrays.validMask
+                  ? ReadMaskedPiece(arrays, scene.medium, setup.Samples, setup.Mask, warning)
+                  : input.all(warning);
     if (!warning.empty()) {
       vtkWarningWithObjectMacro(self, << warning);
     }
-    const std::array<int, 3>& d = setup.Samples.Dims;
-    const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
-    for (int k = 0; k < d[2]; ++k) {
-      setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
+    if (!setup.Mask.Masked) {
+      setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
     }
   } catch (const std::exception& e) {
     problem = e.what();
   }
   Agree(exchange, problem);
+  if (FillMaskedPiece(exchange, {false, false, false}, setup.Mask, setup.N)) {
+    setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
+  }
   return {};
 }
 

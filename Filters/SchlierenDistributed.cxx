@@ -371,6 +371,13 @@ std::vector<schlieren::Box> OwnedBoxes(const Pieces& pieces, const schlieren::Un
   return boxes;
 }
 
+void BoundarySum::AddPiece(const double* n, const PieceSamples& s) {
+  const std::size_t slab = std::size_t(s.Dims[0]) * std::size_t(s.Dims[1]);
+  for (int k = 0; k < s.Dims[2]; ++k) {
+    this->AddSlab(n + std::size_t(k) * slab, k, s);
+  }
+}
+
 void BoundarySum::AddSlab(const double* slab, int k, const PieceSamples& s) {
   const std::array<int, 3>& g = s.GlobalDims;
   const int gk = k + s.Offset[2];

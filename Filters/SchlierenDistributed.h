@@ -127,6 +127,8 @@ struct BoundarySum {
   double Count = 0;
   // slab: n over the piece's slab k (its own index, ghosts included).
   void AddSlab(const double* slab, int k, const PieceSamples& s);
+  // n over the whole piece, ghosts included (s.Dims samples, x fastest).
+  void AddPiece(const double* n, const PieceSamples& s);
 };
 
 // Collective: the mean of n over the whole lattice's boundary samples.

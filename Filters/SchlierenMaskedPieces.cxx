@@ -140,8 +140,8 @@ std::vector<double> ReadMaskedPiece(const IndexArrays& arrays, const IndexSettin
   piece.Masked = true;
   piece.InputOrder = inputOrder;
   piece.Valid.resize(field.n.size());
-  for (std::size_t i = 0; i < piece.Valid.size(); ++i)
-    piece.Valid[i] = arrays.validMask->GetTuple1(vtkIdType(i)) >= 0.5; // as the reader reads it
+  for (std::size_t i = 0; i < piece.Valid.size(); ++i) // as the reader reads it
+    piece.Valid[i] = !arrays.validMask || arrays.validMask->GetTuple1(vtkIdType(i)) >= 0.5;
   return std::move(field.n);
 }
 

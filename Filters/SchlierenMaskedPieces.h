@@ -34,7 +34,8 @@ struct MaskedPiece {
 };
 
 // n over the piece (`inputOrder`'s Dims, the arrays' order), recording the
-// piece in `piece`; bad data throws as ComputeRefractiveIndex does.
+// piece in `piece` (every sample valid where the arrays carry no mask); bad
+// data throws as ComputeRefractiveIndex does.
 std::vector<double> ReadMaskedPiece(const IndexArrays& arrays, const IndexSettings& settings,
                                     const PieceSamples& inputOrder, MaskedPiece& piece,
                                     std::string& warning);

@@ -67,9 +67,10 @@ struct PieceSetup {
 };
 
 // This rank's plan and index (local work: errors are agreed on afterwards).
-// pieces: in the traced order (Mirrored along `reversed`).
+// pieces: in the traced order (Mirrored along `reversed`). masked: some
+// rank's piece has a valid-sample mask (one rank then builds from n whole).
 void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* wholeSet,
-                vtkDataSet* input, const schlierenvtk::IndexArrays& arrays, bool cells,
+                vtkDataSet* input, const schlierenvtk::IndexArrays& arrays, bool cells, bool masked,
                 const schlierenvtk::Pieces& pieces, const std::array<bool, 3>& reversed,
                 PieceSetup& setup) {
   int asked[6], got[6];
@@ -98,7 +99,7 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* w
   setup.Whole = whole.Grid;
   setup.Resolved =
       schlieren::planScene(scene, wholeGrid, whole, double(d[0]) * double(d[1]) * double(d[2]));
-  setup.BySlabs = schlieren::buildsBySlabs(scene, wholeGrid, whole);
+  setup.BySlabs = schlieren::buildsBySlabs(scene, wholeGrid, whole) && !masked;
   if (!mine) {
     return;
   }
@@ -125,7 +126,7 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* w
     return;
   }
   std::string warning;
-  if (arrays.validMask) {
+  if (masked) {
     // Its masked samples are filled over the whole volume (FillMaskedPiece).
     setup.N = schlierenvtk::ReadMaskedPiece(
         arrays, scene.medium,
@@ -144,9 +145,7 @@ void SetUpPiece(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet* w
     vtkWarningWithObjectMacro(self, << warning);
   }
   setup.HeldWhole = double(setup.N.size());
-  for (int k = 0; k < d[2]; ++k) {
-    setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
-  }
+  setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
 }
 
 // The medium over this rank's piece (an ambient stand-in for an empty one),
@@ -508,8 +507,11 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet*
   schlierenvtk::ControllerExchange exchange(given.Controller);
   schlierenvtk::Agree(exchange, problem);
   // An empty piece has no arrays to say where the samples sit; every rank
-  // traces the map's rays if any rank's map is wanted.
-  const std::vector<double> agreed = exchange.allMax({cells ? 1.0 : 0.0, map ? 1.0 : 0.0});
+  // traces the map's rays if any rank's map is wanted; a mask on any piece
+  // (blanking can hide samples of some pieces only) sends every piece the
+  // masked way, as one rank goes.
+  const std::vector<double> agreed =
+      exchange.allMax({cells ? 1.0 : 0.0, map ? 1.0 : 0.0, arrays.validMask ? 1.0 : 0.0});
   cells = agreed[0] > 0;
   PieceSetup setup;
   // Decreasing rectilinear axes are traced increasing, as on one rank: so
@@ -517,17 +519,13 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet*
   const std::array<bool, 3> reversed = schlierenvtk::DecreasingAxes(whole);
   const schlierenvtk::Pieces pieces = schlierenvtk::Mirrored(given, reversed);
   try {
-    SetUpPiece(self, scene, whole, input, arrays, cells, pieces, reversed, setup);
+    SetUpPiece(self, scene, whole, input, arrays, cells, agreed[2] > 0, pieces, reversed, setup);
   } catch (const std::exception& e) {
     problem = e.what();
   }
   schlierenvtk::Agree(exchange, problem);
   if (schlierenvtk::FillMaskedPiece(exchange, reversed, setup.Mask, setup.N)) {
-    const std::array<int, 3>& d = setup.Samples.Dims;
-    const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
-    for (int k = 0; k < d[2]; ++k) {
-      setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
-    }
+    setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
   }
   const double ambient = schlierenvtk::WholeBoundaryMean(exchange, setup.Boundary);
   const PieceRender render =

@@ -296,9 +296,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   if (bodies) out.Solid = SolidOfPieces(exchange, std::move(gaps.solid), lattice.dims, boxes, owns);
   gaps.solid = {};
   BoundarySum boundary;
-  const std::size_t slab = std::size_t(piece.Dims[0]) * std::size_t(piece.Dims[1]);
-  for (int k = 0; owned && k < piece.Dims[2]; ++k)
-    boundary.AddSlab(fit.values.data() + std::size_t(k) * slab, k, piece);
+  if (owned) boundary.AddPiece(fit.values.data(), piece);
   out.Ambient = WholeBoundaryMean(exchange, boundary);
   if (root && warn) {
     if (!samplesWarning.empty()) warn(samplesWarning);

@@ -83,15 +83,6 @@ double TracedSample(vtkRectilinearGrid* whole, const InputGrid& g, bool cells, d
   return (RectilinearSample(c, at, cells) - g.centre[a]) * ls;
 }
 
-// This rank's part of the whole grid's boundary mean.
-void AddBoundary(StretchedSetup& setup) {
-  const std::array<int, 3>& d = setup.Samples.Dims;
-  const std::size_t slab = std::size_t(d[0]) * std::size_t(d[1]);
-  for (int k = 0; k < d[2]; ++k) {
-    setup.Boundary.AddSlab(setup.N.data() + std::size_t(k) * slab, k, setup.Samples);
-  }
-}
-
 // This rank's plan, n and points (local work: errors are agreed on afterwards).
 void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid* whole,
            vtkDataSet* piece, const IndexArrays& arrays, bool cells, const Pieces& pieces,
@@ -129,7 +120,7 @@ void SetUp(vtkAlgorithm* self, const schlieren::Scene& scene, vtkRectilinearGrid
     vtkWarningWithObjectMacro(self, << warning);
   }
   if (!setup.Mask.Masked) {
-    AddBoundary(setup);
+    setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
   }
   std::vector<double> axis[3];
   for (int a = 0; a < 3; ++a) {
@@ -249,7 +240,7 @@ void RenderStretchedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   }
   Agree(exchange, problem);
   if (FillMaskedPiece(exchange, setup.Whole.reversed, setup.Mask, setup.N)) {
-    AddBoundary(setup);
+    setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
   }
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
   const double ls = scene.lengthScale;

@@ -12,7 +12,8 @@ adaptive and fixed steps, along and across the pieces' cuts, a window on the
 lens (its launch follows the columns' bounds), the schlieren bench, the
 sampled source traced and perturbed, the interferometer (optical paths carried
 between ranks), cell data, masked samples (vtkValidPointMask; filled over
-the whole volume as one rank fills it), a film of more vertex rays than one chunk (no rank
+the whole volume as one rank fills it; hidden points in one piece alone send
+every piece that way), a film of more vertex rays than one chunk (no rank
 holds them all at once), and a volume too small for 4 pieces (a rank with an
 empty piece). Volumes of 41 x 37 x 45 points do not divide evenly.
 Rectilinear grids (.pvtr): evenly spaced ones, one with decreasing z, are
@@ -67,10 +68,12 @@ BIG = os.path.join(work, "lens.pvti")
 SMALL = os.path.join(work, "small.pvti")
 BAD = os.path.join(work, "bad_corner.pvti")
 MASKED = os.path.join(work, "masked.pvti")
+BLANKED = os.path.join(work, "blanked.pvti")
 RECT = os.path.join(work, "rect.pvtr")
 RECT_DOWN = os.path.join(work, "rect_down.pvtr")
 STRETCHED = os.path.join(work, "stretched.pvtr")
 CURVED = os.path.join(work, "curved.pvts")
+CURVED_MASKED = os.path.join(work, "curved_masked.pvts")
 FOLDED = os.path.join(work, "folded.pvts")
 CURVED_DIMS = (33, 29, 161)
 STRETCHED_DOWN = os.path.join(work, "stretched_down.pvtr")
@@ -108,7 +111,7 @@ def write_pieces(writer, data, path):
     writer.Write()
 
 
-def write_volume(path, dims, lens, cells, bad_corner=False, masked=False):
+def write_volume(path, dims, lens, cells, bad_corner=False, masked=False, blanked=False):
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
     rho = (1.2 + bump(xx, yy, zz, lens, 2.5e-3, 12.0) +
@@ -128,6 +131,13 @@ def write_volume(path, dims, lens, cells, bad_corner=False, masked=False):
         valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
         valid.SetName("vtkValidPointMask")
         image.GetPointData().AddArray(valid)
+    if blanked:
+        # Hidden points (vtkGhostType HIDDENPOINT) in a corner that one
+        # rank's piece holds: the other pieces hold none.
+        hidden = (xx - 6 * H)**2 + (yy - 6 * H)**2 + (zz - 6 * H)**2 < (4 * H)**2
+        ghosts = numpy_support.numpy_to_vtk((2 * hidden).astype(np.uint8).ravel(), deep=True)
+        ghosts.SetName("vtkGhostType")
+        image.GetPointData().AddArray(ghosts)
     array = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
     array.SetName("rho")
     image.GetPointData().AddArray(array)
@@ -169,11 +179,12 @@ def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS, x=None, masked=Fa
     write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
-def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS):
+def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=False):
     """A warped structured grid of CURVED_DIMS points as 4 pieces: its k
     layers (the pieces' cuts) bent along x and y, its k faces too, its
     points moved along x inside. `fold`: layer 140 collapsed onto 139 (in
-    no ghost layer of rank 0's piece)."""
+    no ghost layer of rank 0's piece). `masked`: a ball across the 2- and
+    4-rank cuts outside the data."""
     nx, ny, nz = dims
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
@@ -196,6 +207,11 @@ def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS):
     carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
     carray.SetName("rho_c")
     grid.GetCellData().AddArray(carray)
+    if masked:
+        inside = (wx - 12 * H)**2 + (yy - 14 * H)**2 + (wz - 80 * H)**2 < (5 * H)**2
+        valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
+        valid.SetName("vtkValidPointMask")
+        grid.GetPointData().AddArray(valid)
     write_pieces(vtkXMLPStructuredGridWriter(), grid, path)
 
 
@@ -232,6 +248,7 @@ CASES = {
     # Masked samples filled over the whole volume as on one rank.
     "masked_z": (MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3)),
     "masked_x": (MASKED, dict(ViewAxis="-X", ScreenDistance=0.3, Accuracy="Draft")),
+    "blanked": (BLANKED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
 }
 CHUNK = 65536
 # Rectilinear grids: evenly spaced (the uniform route, distributed), z
@@ -282,6 +299,8 @@ CURVED_CASES = {
                                      StepSize=0.5, LongestStep=8.0)),
     "curved_schlieren": (CURVED, dict(ViewAxis="-Z", Mode="Schlieren", KnifeEdgeAngle=30.0,
                                       ScreenDistance=0.3)),
+    # Masked samples filled over the whole grid as on one rank.
+    "curved_masked": (CURVED_MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
 }
 CASES.update(CURVED_CASES)
 # Rendered on rank 0 alone, the warning naming why.
@@ -293,7 +312,8 @@ FALLBACKS = {
 }
 CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
 # Whose volumes have masked samples.
-MASKED_CASES = ["masked_z", "masked_x", "rect_down_z", "rect_down_x", "stretched_down"]
+MASKED_CASES = ["masked_z", "masked_x", "blanked", "rect_down_z", "rect_down_x",
+                "stretched_down", "curved_masked"]
 # Whose pieces hold n whole (a curvilinear medium's build, a masked fill).
 WHOLE_N = list(STRETCHED_CASES) + list(CURVED_CASES) + MASKED_CASES
 TINY = (4, 5, 6, 8, 12)
@@ -349,12 +369,14 @@ if mode == "write":
     # Long enough that the far corner lies past rank 0's 24 ghost layers.
     write_volume(BAD, (41, 37, 73), LENS, False, bad_corner=True)
     write_volume(MASKED, (41, 37, 45), LENS, False, masked=True)
+    write_volume(BLANKED, (41, 37, 45), LENS, False, blanked=True)
     z = H * np.arange(RECT_DIMS[2])
     write_rectilinear(RECT, z)
     write_rectilinear(RECT_DOWN, z[::-1].copy(), masked=True)
     k = np.arange(STRETCHED_DIMS[2])
     write_rectilinear(STRETCHED, H * (k + 0.004 * k ** 2), STRETCHED_DIMS)
     write_curved(CURVED)
+    write_curved(CURVED_MASKED, masked=True)
     write_curved(FOLDED, fold=True)
     write_curved(CURVED_SMALL, dims=(12, 10, 14), lens=SMALL_LENS)
     write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS,
