@@ -29,7 +29,7 @@ from vtkmodules.vtkCommonDataModel import vtkStructuredGrid
 from vtkmodules.vtkIOParallelXML import vtkXMLPStructuredGridWriter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rank_checks import against_one_rank, warnings_of  # noqa: E402
+from rank_checks import against_one_rank, piece_render  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -107,24 +107,10 @@ LEFT_HANDED = "whose middle cell is left-handed (traced with i reversed) are not
 def render(grid, settings):
     reader = XMLPartitionedStructuredGridReader(FileName=[path_of(grid)])
     img = SchlierenImage(Input=reader)
-    img.Density = ["POINTS", "rho"]
-    img.ImageResolution = [48, 40]
-    for key, value in settings.items():
-        setattr(img, key, value)
-    warnings = warnings_of(img)
-    data = servermanager.Fetch(img, 0)
-    values = data.GetPointData().GetArray("Irradiance")
-    if values is None:
-        raise RuntimeError("no Irradiance on rank 0")
-    stats = data.GetFieldData().GetArray("PieceTrace")
-    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, stats.GetNumberOfComponents())
-            if stats is not None else np.zeros((0, 8)))
-    memory = data.GetFieldData().GetArray("PieceMemory")
-    held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
-            else np.zeros((0, 3)))
+    film, rows, held, warnings, _ = piece_render(img, settings)
     Delete(img)
     Delete(reader)
-    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held, warnings
+    return film, rows, held, warnings
 
 
 if mode == "write":

@@ -55,3 +55,28 @@ def stops_with_its_message(img, rank, problems, words):
     if not named or mine != 0:
         problems.append("rank %d: the NaN density did not stop it with its message (%r)"
                         % (rank, said[:300]))
+
+
+def piece_render(img, settings):
+    """`img` (a SchlierenImage proxy, Density "rho" at 48 x 40 unless
+    `settings` say otherwise) rendered: rank 0's film, its PieceTrace and
+    PieceMemory rows, this rank's warnings and the film's TracedRays."""
+    from paraview import servermanager
+    from vtkmodules.util import numpy_support
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [48, 40]
+    for key, value in settings.items():
+        setattr(img, key, value)
+    warnings = warnings_of(img)
+    data = servermanager.Fetch(img, 0)
+    values = data.GetPointData().GetArray("Irradiance")
+    if values is None:
+        raise RuntimeError("no Irradiance on rank 0")
+    stats = data.GetFieldData().GetArray("PieceTrace")
+    rows = (numpy_support.vtk_to_numpy(stats).reshape(-1, stats.GetNumberOfComponents())
+            if stats is not None else np.zeros((0, 8)))
+    memory = data.GetFieldData().GetArray("PieceMemory")
+    held = (numpy_support.vtk_to_numpy(memory).reshape(-1, 3) if memory is not None
+            else np.zeros((0, 3)))
+    traced = data.GetFieldData().GetArray("TracedRays").GetValue(0)
+    return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held, warnings, traced
