@@ -26,7 +26,8 @@ written with it), whose samples are the cells' centres.
 `film=N`: an N x N film (default 256), to tell what grows with the film from
 what falls with the rank count.
 
-`run` prints the render's wall time and, from the film's PieceTrace field data,
+`run` prints the render's wall time, rank 0's time in each stage its progress names, and,
+from the film's PieceTrace field data,
 each rank's rounds, rays handed over and received, bytes sent and received and
 owned cells, and from PieceMemory its piece's samples, the values of n it held
 whole and its build's bytes a sample at the peak (the memory check's figure); /usr/bin/time prints each rank's peak
@@ -196,10 +197,28 @@ if "grid-gradient" in sys.argv[4:]:
     img.Gradient = "Finite Difference"
 
 
+# Rank 0's time in each stage its progress names (the film's assembly is
+# "depositing the beams": each rank's own beams, then the films summed).
+stages = []
+
+
+def on_progress(caller, event):
+    text = caller.GetProgressText() or ""
+    if not stages or stages[-1][0] != text:
+        stages.append((text, time.perf_counter()))
+
+
 def render():
     start = time.perf_counter()
+    tag = img.GetClientSideObject().AddObserver("ProgressEvent", on_progress)
     img.UpdatePipeline()
     wall = time.perf_counter() - start
+    img.GetClientSideObject().RemoveObserver(tag)
+    spent = {}
+    for (text, at), (_, until) in zip(stages, stages[1:] + [("", start + wall)]):
+        spent[text] = spent.get(text, 0.0) + until - at
+    print("rank 0's stages: " + ", ".join("%s %.2f s" % (t or "(unnamed)", v)
+                                         for t, v in spent.items()))
     data = servermanager.Fetch(img, 0)
     stats = data.GetFieldData().GetArray("PieceTrace")
     print("wall %.2f s" % wall)
