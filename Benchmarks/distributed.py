@@ -114,28 +114,19 @@ if mode == "write":
         del zz, yy, xx, outside
     os.makedirs(work, exist_ok=True)
     writer = vtkXMLPImageDataWriter()
-    if rectilinear:
+    if rectilinear or stretched:
+        # The same coordinates along each axis: the points, or the cells' edges.
         from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
         from vtkmodules.vtkIOParallelXML import vtkXMLPRectilinearGridWriter
+        coordinates = edges if stretched else h * np.arange(n)
         grid = vtkRectilinearGrid()
-        grid.SetDimensions(n, n, n)
-        axis = numpy_support.numpy_to_vtk(h * np.arange(n), deep=True)
+        grid.SetDimensions(*[coordinates.size] * 3)
+        axis = numpy_support.numpy_to_vtk(coordinates, deep=True)
         grid.SetXCoordinates(axis)
         grid.SetYCoordinates(axis)
         grid.SetZCoordinates(axis)
-        grid.GetPointData().AddArray(image.GetPointData().GetArray("rho"))
-        image = grid
-        writer = vtkXMLPRectilinearGridWriter()
-    if stretched:
-        from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
-        from vtkmodules.vtkIOParallelXML import vtkXMLPRectilinearGridWriter
-        grid = vtkRectilinearGrid()
-        grid.SetDimensions(n + 1, n + 1, n + 1)
-        axis = numpy_support.numpy_to_vtk(edges, deep=True)
-        grid.SetXCoordinates(axis)
-        grid.SetYCoordinates(axis)
-        grid.SetZCoordinates(axis)
-        grid.GetCellData().AddArray(image.GetPointData().GetArray("rho"))
+        data = grid.GetCellData() if stretched else grid.GetPointData()
+        data.AddArray(image.GetPointData().GetArray("rho"))
         image = grid
         writer = vtkXMLPRectilinearGridWriter()
     if curvilinear:

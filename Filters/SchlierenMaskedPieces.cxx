@@ -2,8 +2,6 @@
 
 #include "SchlierenInputGrid.h"
 
-#include "vtkDataArray.h"
-
 #include "schlieren/medium/ValidMask.h"
 
 #include <algorithm>
@@ -135,13 +133,10 @@ void FillMaskedOnRanks(ControllerExchange& exchange, const std::array<int, 3>& d
 std::vector<double> ReadMaskedPiece(const IndexArrays& arrays, const IndexSettings& settings,
                                     const PieceSamples& inputOrder, MaskedPiece& piece,
                                     std::string& warning) {
-  IndexField field = ComputeRefractiveIndex(arrays, settings, inputOrder.Dims, false);
+  IndexField field = ComputeRefractiveIndex(arrays, settings, inputOrder.Dims, &piece.Valid);
   warning = field.warning;
   piece.Masked = true;
   piece.InputOrder = inputOrder;
-  piece.Valid.resize(field.n.size());
-  for (std::size_t i = 0; i < piece.Valid.size(); ++i) // as the reader reads it
-    piece.Valid[i] = !arrays.validMask || arrays.validMask->GetTuple1(vtkIdType(i)) >= 0.5;
   return std::move(field.n);
 }
 

@@ -91,7 +91,8 @@ void CheckIndexArray(vtkDataArray* array, const std::string& name, const char* r
 }
 
 IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings& settings,
-                                  const std::array<int, 3>& dims, bool fillMasked) {
+                                  const std::array<int, 3>& dims,
+                                  std::vector<unsigned char>* unfilled) {
   ArrayReader reader(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
                      static_cast<std::size_t>(dims[2]));
   schlieren::GasSamples samples;
@@ -105,10 +106,15 @@ IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings
   for (vtkDataArray* y : arrays.fractions) {
     samples.massFractions.push_back(reader.Read(y, NameOf(y), "Mass fraction"));
   }
-  const std::vector<unsigned char> valid = reader.ReadMask(arrays.validMask);
+  std::vector<unsigned char> valid = reader.ReadMask(arrays.validMask);
   samples.valid = valid.empty() ? nullptr : valid.data();
-  samples.fillMasked = fillMasked;
-  return schlieren::refractiveIndexField(samples, settings);
+  samples.fillMasked = !unfilled;
+  IndexField field = schlieren::refractiveIndexField(samples, settings);
+  if (unfilled) {
+    valid.resize(field.n.size(), 1);
+    *unfilled = std::move(valid);
+  }
+  return field;
 }
 
 } // namespace schlierenvtk

@@ -34,9 +34,11 @@ using IndexField = schlieren::IndexField;       // n per sample, masked count, w
 void CheckIndexArray(vtkDataArray* array, const std::string& name, const char* role,
                      std::size_t count);
 
-// fillMasked false: masked samples are left unfilled (GasSamples::fillMasked).
+// unfilled given: masked samples are left unfilled (GasSamples::fillMasked)
+// and it receives the samples' valid marks (1 everywhere without a mask).
 IndexField ComputeRefractiveIndex(const IndexArrays& arrays, const IndexSettings& settings,
-                                  const std::array<int, 3>& dims, bool fillMasked = true);
+                                  const std::array<int, 3>& dims,
+                                  std::vector<unsigned char>* unfilled = nullptr);
 
 using SpeciesCoefficients = schlieren::SpeciesCoefficients;
 inline SpeciesCoefficients ParseSpeciesCoefficients(const std::string& text) {

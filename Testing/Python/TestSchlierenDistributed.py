@@ -111,6 +111,14 @@ def write_pieces(writer, data, path):
     writer.Write()
 
 
+def add_valid_mask(data, inside):
+    """vtkValidPointMask on `data`'s points: 0 where `inside` (outside the
+    data, as Resample To Image marks it)."""
+    valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
+    valid.SetName("vtkValidPointMask")
+    data.GetPointData().AddArray(valid)
+
+
 def write_volume(path, dims, lens, cells, bad_corner=False, masked=False, blanked=False):
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
@@ -128,9 +136,7 @@ def write_volume(path, dims, lens, cells, bad_corner=False, masked=False, blanke
         inside = ((xx - 21 * H)**2 + (yy - 18 * H)**2 + (zz - 22 * H)**2 < (6 * H)**2) | (
             (xx > 34 * H) & (yy > 30 * H))
         rho[inside] = np.nan
-        valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
-        valid.SetName("vtkValidPointMask")
-        image.GetPointData().AddArray(valid)
+        add_valid_mask(image, inside)
     if blanked:
         # Hidden points (vtkGhostType HIDDENPOINT) in a corner that one
         # rank's piece holds: the other pieces hold none.
@@ -171,11 +177,7 @@ def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS, x=None, masked=Fa
     carray.SetName("rho_c")
     grid.GetCellData().AddArray(carray)
     if masked:
-        inside = (xx - 12 * H)**2 + (yy - 14 * H)**2 + (zz - 50 * H)**2 < (5 * H)**2
-        rho[inside] = np.nan
-        valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
-        valid.SetName("vtkValidPointMask")
-        grid.GetPointData().AddArray(valid)
+        add_valid_mask(grid, (xx - 12 * H)**2 + (yy - 14 * H)**2 + (zz - 50 * H)**2 < (5 * H)**2)
     write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
@@ -208,10 +210,7 @@ def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=Fa
     carray.SetName("rho_c")
     grid.GetCellData().AddArray(carray)
     if masked:
-        inside = (wx - 12 * H)**2 + (yy - 14 * H)**2 + (wz - 80 * H)**2 < (5 * H)**2
-        valid = numpy_support.numpy_to_vtk((~inside).astype(np.uint8).ravel(), deep=True)
-        valid.SetName("vtkValidPointMask")
-        grid.GetPointData().AddArray(valid)
+        add_valid_mask(grid, (wx - 12 * H)**2 + (yy - 14 * H)**2 + (wz - 80 * H)**2 < (5 * H)**2)
     write_pieces(vtkXMLPStructuredGridWriter(), grid, path)
 
 
