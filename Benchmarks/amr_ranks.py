@@ -23,23 +23,11 @@ plugin, mode, work = sys.argv[1], sys.argv[2], sys.argv[3]
 FILE = os.path.join(work, "amr_ranks.vth")
 
 if mode == "measure":
-    from rank_runs import launch_ranks
+    from rank_runs import print_rises
 
-    def launch(ranks, what):
-        return launch_ranks(ranks, os.path.abspath(__file__), [plugin, what, work])
-
-    for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
-        base, _ = launch(ranks, "baseline")
-        peak, out = launch(ranks, "run")
-        print("%d rank(s):" % ranks)
-        for line in out.splitlines():
-            if line.startswith(("wall", "held", "memory")):
-                print("  " + line)
-        for r in sorted(peak):
-            b = base.get(r, (0, 0))
-            print("  rank %d: peak %.0f MB, rise %+.0f MB; CPU %.1f s, %+.1f s over the baseline's"
-                  % (r, peak[r][0], peak[r][0] - b[0], peak[r][1], peak[r][1] - b[1]))
-        sys.stdout.flush()
+    print_rises(os.path.abspath(__file__),
+                [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4],
+                lambda what: [plugin, what, work], ("wall", "held", "memory"))
     sys.exit(0)
 
 import numpy as np  # noqa: E402

@@ -19,23 +19,11 @@ import time
 plugin, mode = sys.argv[1], sys.argv[2]
 
 if mode == "measure":
-    from rank_runs import launch_ranks
+    from rank_runs import print_rises
 
-    def launch(ranks, what):
-        return launch_ranks(ranks, os.path.abspath(__file__), [plugin, what])
-
-    for ranks in [int(a) for a in sys.argv[3:] if a.isdigit()] or [1, 2, 4]:
-        base, _ = launch(ranks, "baseline")
-        peak, out = launch(ranks, "run")
-        print("%d rank(s):" % ranks)
-        for line in out.splitlines():
-            if line.startswith("wall"):
-                print("  " + line)
-        for r in sorted(peak):
-            b = base.get(r, (0, 0))
-            print("  rank %d: peak %.0f MB, rise %+.0f MB; CPU %.1f s, %+.1f s over the baseline's"
-                  % (r, peak[r][0], peak[r][0] - b[0], peak[r][1], peak[r][1] - b[1]))
-        sys.stdout.flush()
+    print_rises(os.path.abspath(__file__),
+                [int(a) for a in sys.argv[3:] if a.isdigit()] or [1, 2, 4],
+                lambda what: [plugin, what], ("wall",))
     sys.exit(0)
 
 from paraview.simple import *  # noqa: F401,F403,E402

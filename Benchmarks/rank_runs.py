@@ -4,6 +4,7 @@ rank's peak resident memory and CPU time can be told apart."""
 
 import re
 import subprocess
+import sys
 
 
 def launch_ranks(ranks, script, args):
@@ -16,3 +17,21 @@ def launch_ranks(ranks, script, args):
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
     found = re.findall(r"rank (\d+) maxrss (\d+) KB cpu ([\d.]+) ([\d.]+)", out)
     return {int(r): (int(kb) / 1024, float(u) + float(s)) for r, kb, u, s in found}, out
+
+
+def print_rises(script, counts, args_of, shown):
+    """For each rank count: `script` run with args_of("baseline") and then
+    args_of("run"); prints the run's output lines starting with `shown` and
+    each rank's peak memory and CPU time with their rise over the baseline's."""
+    for ranks in counts:
+        base, _ = launch_ranks(ranks, script, args_of("baseline"))
+        peak, out = launch_ranks(ranks, script, args_of("run"))
+        print("%d rank(s):" % ranks)
+        for line in out.splitlines():
+            if line.startswith(shown):
+                print("  " + line)
+        for r in sorted(peak):
+            b = base.get(r, (0, 0))
+            print("  rank %d: peak %.0f MB, rise %+.0f MB; CPU %.1f s, %+.1f s over the baseline's"
+                  % (r, peak[r][0], peak[r][0] - b[0], peak[r][1], peak[r][1] - b[1]))
+        sys.stdout.flush()

@@ -24,21 +24,14 @@ struct BoxSpec {
   std::array<int, 3> lo, cells;
 };
 
-// A cube of `side` m from the origin, `coarse` cells of level 0 along each
-// axis; boxes[l] the boxes of level l + 1.
-inline LevelHierarchy levelsOf(const Field& n, double side, int coarse,
-                               const std::vector<std::vector<BoxSpec>>& boxes, int ratio = 2) {
-  LevelHierarchy h;
-  h.origin = {0, 0, 0};
-  h.spacing0 = {side / coarse, side / coarse, side / coarse};
-  h.cells0 = {coarse, coarse, coarse};
-  h.ratio = ratio;
-  std::vector<std::vector<BoxSpec>> all{{BoxSpec{{0, 0, 0}, {coarse, coarse, coarse}}}};
-  all.insert(all.end(), boxes.begin(), boxes.end());
-  for (std::size_t l = 0; l < all.size(); ++l) {
+// h's levels (its origin, spacing and ratio set): boxes[l] level l's boxes,
+// n at their cells' centres.
+inline void addLevels(LevelHierarchy& h, const Field& n,
+                      const std::vector<std::vector<BoxSpec>>& boxes) {
+  for (std::size_t l = 0; l < boxes.size(); ++l) {
     const Vec3 s = h.spacing(int(l));
     std::vector<LevelBox> level;
-    for (const BoxSpec& b : all[l]) {
+    for (const BoxSpec& b : boxes[l]) {
       LevelBox box;
       box.lo = b.lo;
       box.cells = b.cells;
@@ -51,6 +44,20 @@ inline LevelHierarchy levelsOf(const Field& n, double side, int coarse,
     }
     h.levels.push_back(std::move(level));
   }
+}
+
+// A cube of `side` m from the origin, `coarse` cells of level 0 along each
+// axis; boxes[l] the boxes of level l + 1.
+inline LevelHierarchy levelsOf(const Field& n, double side, int coarse,
+                               const std::vector<std::vector<BoxSpec>>& boxes, int ratio = 2) {
+  LevelHierarchy h;
+  h.origin = {0, 0, 0};
+  h.spacing0 = {side / coarse, side / coarse, side / coarse};
+  h.cells0 = {coarse, coarse, coarse};
+  h.ratio = ratio;
+  std::vector<std::vector<BoxSpec>> all{{BoxSpec{{0, 0, 0}, {coarse, coarse, coarse}}}};
+  all.insert(all.end(), boxes.begin(), boxes.end());
+  addLevels(h, n, all);
   return h;
 }
 
@@ -81,22 +88,7 @@ inline LevelHierarchy longLevels() {
   h.spacing0 = {5e-3, 5e-3, 5e-3};
   h.cells0 = {200, 20, 16};
   h.ratio = 2;
-  for (std::size_t l = 0; l < boxes.size(); ++l) {
-    const Vec3 s = h.spacing(int(l));
-    std::vector<LevelBox> level;
-    for (const BoxSpec& b : boxes[l]) {
-      LevelBox box;
-      box.lo = b.lo;
-      box.cells = b.cells;
-      for (int k = 0; k < b.cells[2]; ++k)
-        for (int j = 0; j < b.cells[1]; ++j)
-          for (int i = 0; i < b.cells[0]; ++i)
-            box.n.push_back(
-                n((b.lo[0] + i + 0.5) * s.x, (b.lo[1] + j + 0.5) * s.y, (b.lo[2] + k + 0.5) * s.z));
-      level.push_back(std::move(box));
-    }
-    h.levels.push_back(std::move(level));
-  }
+  addLevels(h, n, boxes);
   return h;
 }
 
