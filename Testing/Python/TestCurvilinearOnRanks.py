@@ -29,7 +29,7 @@ from vtkmodules.vtkCommonDataModel import vtkStructuredGrid
 from vtkmodules.vtkIOParallelXML import vtkXMLPStructuredGridWriter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rank_checks import against_one_rank, piece_render  # noqa: E402
+from rank_checks import against_one_rank, piece_render, write_pieces  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -79,16 +79,7 @@ def write_grid(grid):
     carray = numpy_support.numpy_to_vtk(c.ravel(), deep=True)
     carray.SetName("rho_c")
     sg.GetCellData().AddArray(carray)
-    writer = vtkXMLPStructuredGridWriter()
-    writer.SetFileName(path_of(grid))
-    writer.SetInputData(sg)
-    writer.SetNumberOfPieces(4)
-    writer.SetStartPiece(0)
-    writer.SetEndPiece(3)
-    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
-    # of appended data in some files.
-    writer.SetDataModeToBinary()
-    writer.Write()
+    write_pieces(vtkXMLPStructuredGridWriter(), sg, path_of(grid))
 
 
 CELLS = dict(Density=["CELLS", "rho_c"])

@@ -56,7 +56,7 @@ from vtkmodules.vtkIOParallelXML import (vtkXMLPImageDataWriter, vtkXMLPRectilin
                                          vtkXMLPStructuredGridWriter)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rank_checks import against_one_rank, errors_of, piece_render  # noqa: E402
+from rank_checks import against_one_rank, errors_of, piece_render, write_pieces  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -96,19 +96,6 @@ def bump(x, y, z, centre, sigma, amplitude):
     r2 = (x - centre[0])**2 + (y - centre[1])**2 + (z - centre[2])**2
     g = amplitude * np.exp(-r2 / (2 * sigma**2))
     return np.where(g > 1e-14 * abs(amplitude), g, 0.0)  # quiet far out: bricks to skip
-
-
-def write_pieces(writer, data, path):
-    """`data` written by the parallel XML `writer` as 4 pieces."""
-    writer.SetFileName(path)
-    writer.SetInputData(data)
-    writer.SetNumberOfPieces(4)
-    writer.SetStartPiece(0)
-    writer.SetEndPiece(3)
-    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
-    # of appended data in some files.
-    writer.SetDataModeToBinary()
-    writer.Write()
 
 
 def add_valid_mask(data, inside):

@@ -1,5 +1,6 @@
-"""What the MPI tests check alike: a film against the 1-rank film, to the
-bit, and a render's errors as this rank sees them."""
+"""What the MPI tests do alike: a film against the 1-rank film, to the bit,
+a render's errors as this rank sees them, a render's film and piece stats,
+and a volume written as 4 pieces."""
 
 import numpy as np
 from vtkmodules.util.misc import calldata_type
@@ -80,3 +81,16 @@ def piece_render(img, settings):
             else np.zeros((0, 3)))
     traced = data.GetFieldData().GetArray("TracedRays").GetValue(0)
     return numpy_support.vtk_to_numpy(values).astype(np.float64), rows, held, warnings, traced
+
+
+def write_pieces(writer, data, path):
+    """`data` written by the parallel XML `writer` as 4 pieces."""
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    writer.SetNumberOfPieces(4)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(3)
+    # Inline binary, not appended: Debian 12's expat breaks VTK 9.2's reading
+    # of appended data in some files.
+    writer.SetDataModeToBinary()
+    writer.Write()
