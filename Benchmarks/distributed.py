@@ -39,7 +39,6 @@ and its rise over the baseline of the same rank.
 
 import os
 import sys
-import time
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 
@@ -70,6 +69,7 @@ import numpy as np
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 from vtkmodules.util import numpy_support
+from rank_runs import StageClock  # noqa: E402
 
 rectilinear = "rectilinear" in sys.argv[4:]
 curvilinear = "curvilinear" in sys.argv[4:]
@@ -188,28 +188,14 @@ if "grid-gradient" in sys.argv[4:]:
     img.Gradient = "Finite Difference"
 
 
-# Rank 0's time in each stage its progress names (the film's assembly is
-# "depositing the beams": each rank's own beams, then the films summed).
-stages = []
-
-
-def on_progress(caller, event):
-    text = caller.GetProgressText() or ""
-    if not stages or stages[-1][0] != text:
-        stages.append((text, time.perf_counter()))
-
-
 def render():
-    start = time.perf_counter()
-    tag = img.GetClientSideObject().AddObserver("ProgressEvent", on_progress)
+    # Rank 0's time in each stage its progress names (the film's assembly is
+    # "depositing the beams": each rank's own beams, then the films summed).
+    clock = StageClock(img.GetClientSideObject())
+    clock.start()
     img.UpdatePipeline()
-    wall = time.perf_counter() - start
-    img.GetClientSideObject().RemoveObserver(tag)
-    spent = {}
-    for (text, at), (_, until) in zip(stages, stages[1:] + [("", start + wall)]):
-        spent[text] = spent.get(text, 0.0) + until - at
-    print("rank 0's stages: " + ", ".join("%s %.2f s" % (t or "(unnamed)", v)
-                                         for t, v in spent.items()))
+    wall = clock.stop()
+    print("rank 0's stages: " + clock.report())
     data = servermanager.Fetch(img, 0)
     stats = data.GetFieldData().GetArray("PieceTrace")
     print("wall %.2f s" % wall)

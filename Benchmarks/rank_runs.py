@@ -5,6 +5,7 @@ rank's peak resident memory and CPU time can be told apart."""
 import re
 import subprocess
 import sys
+import time
 
 
 def launch_ranks(ranks, script, args):
@@ -35,3 +36,34 @@ def print_rises(script, counts, args_of, shown):
             print("  rank %d: peak %.0f MB, rise %+.0f MB; CPU %.1f s, %+.1f s over the baseline's"
                   % (r, peak[r][0], peak[r][0] - b[0], peak[r][1], peak[r][1] - b[1]))
         sys.stdout.flush()
+
+
+class StageClock:
+    """This rank's time in each stage a filter's progress names, from its
+    ProgressEvent (on `algorithm`, the filter's client-side object) while it
+    runs between start() and stop()."""
+
+    def __init__(self, algorithm):
+        self.algorithm, self.stages, self.tag = algorithm, [], None
+
+    def _seen(self, caller, event):
+        text = caller.GetProgressText() or ""
+        if not self.stages or self.stages[-1][0] != text:
+            self.stages.append((text, time.perf_counter()))
+
+    def start(self):
+        self.begun = time.perf_counter()
+        self.tag = self.algorithm.AddObserver("ProgressEvent", self._seen)
+
+    def stop(self):
+        """The wall time since start(), seconds; report() then gives the stages."""
+        self.wall = time.perf_counter() - self.begun
+        self.algorithm.RemoveObserver(self.tag)
+        return self.wall
+
+    def report(self):
+        spent = {}
+        ends = self.stages[1:] + [("", self.begun + self.wall)]
+        for (text, at), (_, until) in zip(self.stages, ends):
+            spent[text] = spent.get(text, 0.0) + until - at
+        return ", ".join("%s %.2f s" % (t or "(unnamed)", v) for t, v in spent.items())

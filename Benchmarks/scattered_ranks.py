@@ -1,10 +1,13 @@
 """An unstructured mesh decomposed over MPI ranks, measured: the Wavelet's
 points as tetrahedra (point `rho`), split by RedistributeDataSet and
-rendered as a 128 x 128 shadowgraph (film=<side>: side x side).
+rendered as a 128 x 128 shadowgraph (film=<side>: side x side, or
+film=<w>x<h>); with `graded`, a graded channel of hexahedra instead (cell
+`rho`, reconstructed on nested levels: solver_samples.write_graded_channel,
+<n> cells of 0.5 mm along x; give it a film of about one pixel a cell).
 
-    pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> write <n>   # n^3 points
-    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline | film=<side>]
-    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...] [film=<side>]
+    pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> write <n> [graded]   # n^3 points
+    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline | film=<side>] [graded]
+    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...] [film=<side>] [graded]
 
 `run` prints the filter's wall time (the split input updated first) and,
 from the film's field data, each rank's samples and bytes sent to rank 0
@@ -21,7 +24,6 @@ says what a rank did).
 
 import os
 import sys
-import time
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 
@@ -31,9 +33,9 @@ if mode == "measure":
     def launch(ranks, what):
         return launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
 
-    film = [a for a in sys.argv[4:] if a.startswith("film=")]
+    film = [a for a in sys.argv[4:] if a.startswith("film=") or a == "graded"]
     for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
-        base, _ = launch(ranks, ["baseline"])
+        base, _ = launch(ranks, ["baseline"] + [a for a in film if a == "graded"])
         peak, out = launch(ranks, film)
         print("%d rank(s):" % ranks)
         for line in out.splitlines():
@@ -51,13 +53,22 @@ import numpy as np  # noqa: E402
 from paraview.simple import *  # noqa: F401,F403,E402
 from paraview import servermanager  # noqa: E402
 from vtkmodules.util import numpy_support  # noqa: E402
+from rank_runs import StageClock  # noqa: E402
 
-mesh = os.path.join(work, "wavelet_tetrahedra.vtu")
+GRADED = "graded" in sys.argv[4:]
+mesh = os.path.join(work, "graded_channel.vtu" if GRADED else "wavelet_tetrahedra.vtu")
 LoadPlugin(plugin, remote=True, ns=globals())
 
 if mode == "write":
     n = int(sys.argv[4])
     os.makedirs(work, exist_ok=True)
+    if GRADED:
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
+                                        "Testing", "Python"))
+        import solver_samples  # noqa: E402
+        solver_samples.write_graded_channel(mesh, n)
+        print("wrote %s" % mesh)
+        sys.exit(0)
     source = Wavelet(WholeExtent=[0, n - 1] * 3)
     rho = Calculator(Input=source, ResultArrayName="rho", Function="1.2+RTData*1e-3")
     SaveData(mesh, proxy=Tetrahedralize(Input=rho), DataMode="Binary")
@@ -75,12 +86,14 @@ def rows(fields, name, width):
 
 def render():
     img = SchlierenImage(Input=split)
-    img.Density = ["POINTS", "rho"]
-    side = int(([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["128"])[0])
-    img.ImageResolution = [side, side]
-    start = time.time()
+    img.Density = ["CELLS" if GRADED else "POINTS", "rho"]
+    film = ([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["128"])[0]
+    img.ImageResolution = [int(v) for v in film.split("x")] if "x" in film else [int(film)] * 2
+    clock = StageClock(img.GetClientSideObject())
+    clock.start()
     img.UpdatePipeline()
-    print("wall %.2f s (the filter)" % (time.time() - start))
+    print("wall %.2f s (the filter)" % clock.stop())
+    print("  rank 0's stages: " + clock.report())
     data = servermanager.Fetch(img, 0)
     fields = data.GetFieldData()
     gathered = fields.GetArray("ScatteredGather")  # none on one rank
@@ -99,13 +112,19 @@ def render():
         if memory is not None:
             line += "; piece %d samples, %d held whole" % (memory[r, 0], memory[r, 1])
         print(line)
+    fit = rows(fields, "ScatteredFit", 4)
+    if fit is not None:
+        levels = fields.GetArray("ReconstructionLevels")
+        print("  %d level(s); samples held per rank %s of %d, cells or nodes fitted %s of %d" % (
+            levels.GetValue(0) if levels else 0, "/".join("%d" % h for h in fit[:, 0]),
+            fit[0, 2], "/".join("%d" % h for h in fit[:, 1]), fit[0, 3]))
     print("  film mean %.6f" % float(np.mean(numpy_support.vtk_to_numpy(
         data.GetPointData().GetArray("Irradiance")))))
 
 
 # The baseline ends as the run does (an early exit would end the other ranks
 # before their /usr/bin/time reports).
-if sys.argv[4:] == ["baseline"]:
+if [a for a in sys.argv[4:] if a != "graded"] == ["baseline"]:
     print("baseline")
 else:
     render()

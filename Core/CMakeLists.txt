@@ -29,6 +29,7 @@ add_library(schlieren_core
   src/optics/Cutoff.cpp
   src/optics/Optics.cpp
   src/rays/CurvilinearOwner.cpp
+  src/rays/GradedPieces.cpp
   src/rays/LevelPieces.cpp
   src/rays/PieceTrace.cpp
   src/render/Render.cpp

@@ -7,7 +7,8 @@ vtk_module_add_module(Schlieren::Filters
     SchlierenFilmSize.cxx
     SchlierenIndexSlabs.cxx SchlierenInputGrid.cxx SchlierenLevelInput.cxx SchlierenLevelsOnRanks.cxx SchlierenOutputs.cxx SchlierenPngCheck.cxx
     SchlierenRefractiveIndex.cxx SchlierenRender.cxx SchlierenRenderPieces.cxx
-    SchlierenScatteredInput.cxx SchlierenMaskedPieces.cxx SchlierenScatteredPieces.cxx SchlierenSceneInput.cxx
+    SchlierenScatteredInput.cxx SchlierenMaskedPieces.cxx SchlierenScatteredPieces.cxx SchlierenGradedPieces.cxx
+    SchlierenSceneInput.cxx
     SchlierenStretchedPieces.cxx
     SchlierenCurvilinearPieces.cxx
     SchlierenWholeGrid.cxx
@@ -15,7 +16,7 @@ vtk_module_add_module(Schlieren::Filters
     SchlierenFilmSize.h
     SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenLevelInput.h SchlierenLevelsOnRanks.h SchlierenOutputs.h SchlierenPngCheck.h
     SchlierenRefractiveIndex.h SchlierenRender.h SchlierenRenderPieces.h
-    SchlierenScatteredInput.h SchlierenMaskedPieces.h SchlierenScatteredPieces.h SchlierenSceneInput.h SchlierenStretchedPieces.h SchlierenCurvilinearPieces.h SchlierenWholeGrid.h)
+    SchlierenScatteredInput.h SchlierenMaskedPieces.h SchlierenScatteredPieces.h SchlierenGradedPieces.h SchlierenSceneInput.h SchlierenStretchedPieces.h SchlierenCurvilinearPieces.h SchlierenWholeGrid.h)
 # The core stays private: the filter's header shows VTK types only.
 vtk_module_link(Schlieren::Filters PRIVATE schlieren::core schlieren_warnings)
 # The version GetVersion() reports (image sets record it beside each image).

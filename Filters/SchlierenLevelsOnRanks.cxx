@@ -118,6 +118,52 @@ void AddPieceSamples(const std::vector<double>& perRank, const schlieren::LevelH
 
 } // namespace
 
+LevelTrace TraceLevelPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
+                            ControllerExchange& exchange, const schlieren::LevelHierarchy& shape,
+                            const std::vector<schlieren::PieceExtent>& owned,
+                            const schlieren::LevelHierarchy& piece, const double centre[3],
+                            bool sourceMap) {
+  std::string problem;
+  const schlieren::PieceExtent& own = owned[std::size_t(exchange.rank())];
+  schlieren::ResolvedScene plan;
+  std::unique_ptr<schlieren::LevelMedium> medium;
+  try {
+    plan = schlieren::planLevels(scene, piece, {centre[0], centre[1], centre[2]});
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  const double ambient = schlieren::wholeLevelAmbient(exchange, piece);
+  try {
+    medium = std::make_unique<schlieren::LevelMedium>(piece, ambient);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
+  const int axis = plan.config.axis;
+  schlieren::DeflectionColumns columns;
+  const std::array<double, 3> bound = schlieren::wholeLevelBounds(exchange, *medium, axis, columns);
+  schlieren::PieceExtent whole;
+  whole.hi = shape.cells0;
+  const schlieren::Box global = schlieren::levelOwnedBoxes(shape, {whole})[0];
+  const schlieren::Vec3& h0 = shape.spacing0;
+  schlieren::DistributedMedium<schlieren::LevelMedium> distributed(
+      *medium, exchange, global, schlieren::levelOwnedBoxes(shape, owned), ambient, bound,
+      2.0 * std::min({h0.x, h0.y, h0.z}), [self] { return self->GetAbortExecute() != 0; });
+  distributed.setColumns(columns);
+  ProgressAdapter progress(self, false);
+  LevelTrace traced;
+  traced.Out =
+      schlieren::renderThrough(distributed, scene, plan, OptionsFor(self, sourceMap), &progress);
+  double cells = 1;
+  for (int a = 0; a < 3; ++a)
+    cells *= double(own.hi[a] - own.lo[a]);
+  const double samples = piece.samples();
+  traced.Stats = GatherPieceStats(exchange, distributed.stats(), cells, samples, samples,
+                                  schlieren::estimatedLevelBuildBytes(piece));
+  return traced;
+}
+
 bool RenderLevelsOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataObject* input,
                          const ScatteredInput::ArraySelection& select, vtkImageData* film,
                          vtkImageData* map) {
@@ -210,47 +256,19 @@ bool RenderLevelsOnRanks(vtkAlgorithm* self, const schlieren::Scene& scene, vtkD
   const std::vector<double> sent = exchange.allGather({sentBlocks, sentValues});
   const schlieren::PieceExtent& own = owned[std::size_t(me)];
   schlieren::LevelHierarchy piece;
-  schlieren::ResolvedScene plan;
-  std::unique_ptr<schlieren::LevelMedium> medium;
-  const std::array<double, 3> centre{g.centre[0], g.centre[1], g.centre[2]};
   try {
     const schlieren::LevelHierarchy held = LevelsOf(amr, std::move(n), scene.lengthScale, g.centre);
     piece = schlieren::cutLevels(held, schlieren::levelRegion(held, own), own);
-    plan = schlieren::planLevels(scene, piece, centre);
   } catch (const std::exception& e) {
     problem = e.what();
   }
   Agree(exchange, problem);
-  const double ambient = schlieren::wholeLevelAmbient(exchange, piece);
-  try {
-    medium = std::make_unique<schlieren::LevelMedium>(piece, ambient);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  Agree(exchange, problem);
-  const int axis = plan.config.axis;
-  schlieren::DeflectionColumns columns;
-  const std::array<double, 3> bound = schlieren::wholeLevelBounds(exchange, *medium, axis, columns);
-  schlieren::PieceExtent whole;
-  whole.hi = shape.cells0;
-  const schlieren::Box global = schlieren::levelOwnedBoxes(shape, {whole})[0];
-  const schlieren::Vec3& h0 = shape.spacing0;
-  schlieren::DistributedMedium<schlieren::LevelMedium> distributed(
-      *medium, exchange, global, schlieren::levelOwnedBoxes(shape, owned), ambient, bound,
-      2.0 * std::min({h0.x, h0.y, h0.z}), [self] { return self->GetAbortExecute() != 0; });
-  distributed.setColumns(columns);
   // Every rank traces the map's rays if any rank's map is wanted.
   const bool sourceMap = exchange.allMax({map ? 1.0 : 0.0})[0] > 0;
-  ProgressAdapter progress(self, false);
-  const schlieren::RenderOutputs out =
-      schlieren::renderThrough(distributed, scene, plan, OptionsFor(self, sourceMap), &progress);
-  double cells = 1;
-  for (int a = 0; a < 3; ++a)
-    cells *= double(own.hi[a] - own.lo[a]);
-  const double samples = piece.samples();
-  const std::vector<double> stats =
-      GatherPieceStats(exchange, distributed.stats(), cells, samples, samples,
-                       schlieren::estimatedLevelBuildBytes(piece));
+  const LevelTrace traced =
+      TraceLevelPieces(self, scene, exchange, shape, owned, piece, g.centre, sourceMap);
+  const schlieren::RenderOutputs& out = traced.Out;
+  const std::vector<double>& stats = traced.Stats;
   std::vector<double> levelSamples;
   for (const auto& lv : piece.levels) {
     double s = 0;

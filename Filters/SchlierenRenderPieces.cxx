@@ -1,5 +1,6 @@
 #include "SchlierenRenderPieces.h"
 
+#include "SchlierenLevelsOnRanks.h"
 #include "SchlierenMaskedPieces.h"
 #include "SchlierenOutputs.h"
 #include "SchlierenRender.h"
@@ -32,6 +33,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace schlierenvtk {
@@ -478,23 +480,38 @@ bool RenderFittedPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
     return false;
   }
   const std::vector<double> sent = exchange.allGather({source.SentSamples, source.SentBytes});
-  schlieren::ResolvedScene unused;
-  schlieren::ScatteredLattice lattice{fitted.Grid, unused, {}, fitted.Ambient};
-  const std::vector<double> words =
-      exchange.broadcast(0, LatticeWords(&lattice, map != nullptr), kLatticeWords);
-  double latticeBytes = 0;
-  PieceRender render = TraceLatticeOnRanks(self, scene, exchange, source, words, nullptr,
-                                           latticeBytes, &fitted.N, &fitted);
-  if (exchange.rank() != 0 || render.Out.cancelled) {
+  schlieren::RenderOutputs out;
+  std::vector<double> stats;
+  if (fitted.Levels.Fitted) {
+    // A graded mesh's levels, traced in their pieces.
+    const bool sourceMap = exchange.allMax({map ? 1.0 : 0.0})[0] > 0;
+    schlierenvtk::LevelTrace traced = schlierenvtk::TraceLevelPieces(
+        self, scene, exchange, fitted.Levels.Shape, fitted.Levels.Owned, fitted.Levels.Piece,
+        source.Grid.centre, sourceMap);
+    out = std::move(traced.Out);
+    stats = std::move(traced.Stats);
+    out.reconstructionLevels = int(fitted.Levels.Shape.levels.size());
+  } else {
+    schlieren::ResolvedScene unused;
+    schlieren::ScatteredLattice lattice{fitted.Grid, unused, {}, fitted.Ambient};
+    const std::vector<double> words =
+        exchange.broadcast(0, LatticeWords(&lattice, map != nullptr), kLatticeWords);
+    double latticeBytes = 0;
+    PieceRender render = TraceLatticeOnRanks(self, scene, exchange, source, words, nullptr,
+                                             latticeBytes, &fitted.N, &fitted);
+    out = std::move(render.Out);
+    stats = std::move(render.Stats);
+    out.reconstructionLevels = 1;
+  }
+  if (exchange.rank() != 0 || out.cancelled) {
     return true;
   }
-  render.Out.reconstructionLevels = 1;
-  render.Out.reconstructionSamples = fitted.WholeNodes;
-  WriteOutputs(scene, render.Out.image, render.Out.layout, source.Grid, film, map);
-  MarkReconstruction(film, render.Out);
+  out.reconstructionSamples = fitted.WholeNodes;
+  WriteOutputs(scene, out.image, out.layout, source.Grid, film, map);
+  MarkReconstruction(film, out);
   AddScatteredGather(film, sent, 0.0);
   AddScatteredFit(film, fitted.Held, fitted.WholeSamples, fitted.WholeNodes, "pieces");
-  AddStats(render.Stats, film);
+  AddStats(stats, film);
   return true;
 }
 

@@ -37,8 +37,9 @@ void RenderPieces(vtkAlgorithm* self, const schlieren::Scene& scene, vtkDataSet*
 // share out: the samples gathered on rank 0 (ScatteredInput::Gather), which
 // reconstructs them as one rank holding the whole input does; its lattice is
 // then cut into pieces as a uniform volume is, each rank traces its piece
-// (RenderPieces' trace), and rank 0 holds the film one rank renders (levels
-// and solid bodies rank 0 traces alone). The others' outputs stay empty.
+// (RenderPieces' trace), and rank 0 holds the film one rank renders. Where
+// the ranks can, each fits its own piece instead (lattices and graded levels:
+// SchlierenScatteredPieces.h). The others' outputs stay empty.
 // Rank 0's film holds every rank's samples and bytes sent and the bytes of n
 // rank 0 sent out (field data "ScatteredGather"), and where the lattice was
 // cut, PieceTrace and PieceMemory. Throws the agreed error on every rank.

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -59,75 +60,29 @@ double KthSmallest(schlieren::PieceExchange& exchange, std::vector<double> mine,
   return x;
 }
 
-// Collective: the mean of every rank's values, summed exactly.
-double WholeMean(schlieren::PieceExchange& exchange, const schlieren::ScatteredSamples& mine,
-                 double count) {
-  schlieren::ExactSum sum;
-  for (double v : mine.value)
-    sum.add(v);
-  const auto parts = sum.parts();
-  const std::vector<double> all =
-      exchange.allGather(std::vector<double>(parts.begin(), parts.end()));
-  schlieren::ExactSum whole;
-  for (std::size_t at = 0; at + parts.size() <= all.size(); at += parts.size())
-    whole.add(schlieren::ExactSum::fromParts(&all[at]));
-  return count > 0 ? whole.value() / count : 0.0;
-}
-
 // This rank's part of the whole lattice's node box for each rank's piece.
 schlieren::NodeBox BoxOf(const PieceSamples& s) {
   return schlieren::NodeBox{s.Offset, s.Dims};
 }
 
 // Collective: each rank's samples whose support reaches its piece (`boxes`,
-// per rank; empty: none), in canonical order. `sentSamples`, `sentBytes`:
-// this rank's to the others.
+// per rank; ranks not in `owns`: none), in canonical order.
 schlieren::ScatteredSamples
 Route(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
       const schlieren::UniformGrid& lattice, const std::vector<schlieren::NodeBox>& boxes,
       const std::vector<char>& owns, bool countSamples, double& sentSamples, double& sentBytes) {
-  const int ranks = exchange.size();
-  std::vector<std::vector<double>> parts(static_cast<std::size_t>(ranks));
-  for (std::size_t i = 0; i < mine.size(); ++i) {
+  const auto targets = [&](std::size_t i, std::vector<int>& to) {
     long lo[3], hi[3];
-    if (!schlieren::sampleCoversNodes(mine, i, lattice, lo, hi)) continue;
-    for (std::size_t r = 0; r < parts.size(); ++r) {
+    if (!schlieren::sampleCoversNodes(mine, i, lattice, lo, hi)) return;
+    for (std::size_t r = 0; r < boxes.size(); ++r) {
       if (!owns[r]) continue;
       bool meets = true;
       for (std::size_t a = 0; a < 3 && meets; ++a)
         meets = hi[a] >= boxes[r].lo[a] && lo[a] < boxes[r].lo[a] + boxes[r].dims[a];
-      if (!meets) continue;
-      std::vector<double>& to = parts[r];
-      to.insert(to.end(), &mine.position[3 * i], &mine.position[3 * i] + 3);
-      to.insert(to.end(), &mine.extent[3 * i], &mine.extent[3 * i] + 3);
-      to.push_back(mine.volume[i]);
-      to.push_back(mine.value[i]);
+      if (meets) to.push_back(int(r));
     }
-  }
-  std::vector<double> got;
-  for (int r = 0; r < ranks; ++r) {
-    if (r != exchange.rank()) {
-      if (countSamples) sentSamples += double(parts[std::size_t(r)].size() / kSampleWords);
-      sentBytes += 8.0 * double(parts[std::size_t(r)].size());
-    }
-    std::vector<double> in = exchange.gatherV(r, parts[std::size_t(r)]);
-    parts[std::size_t(r)] = {};
-    if (r == exchange.rank()) got = std::move(in);
-  }
-  schlieren::ScatteredSamples s;
-  const std::size_t n = got.size() / kSampleWords;
-  s.position.reserve(3 * n);
-  s.extent.reserve(3 * n);
-  s.volume.reserve(n);
-  s.value.reserve(n);
-  for (std::size_t at = 0; at + kSampleWords <= got.size(); at += kSampleWords) {
-    s.position.insert(s.position.end(), &got[at], &got[at] + 3);
-    s.extent.insert(s.extent.end(), &got[at + 3], &got[at + 6]);
-    s.volume.push_back(got[at + 6]);
-    s.value.push_back(got[at + 7]);
-  }
-  SortCanonically(s);
-  return s;
+  };
+  return RouteSamples(exchange, mine, targets, countSamples, sentSamples, sentBytes);
 }
 
 // Collective: rank 0's solid marks (`solid`, the whole lattice's) cut to each
@@ -172,6 +127,64 @@ std::vector<std::uint8_t> SolidOfPieces(ControllerExchange& exchange,
 
 } // namespace
 
+double WholeMean(schlieren::PieceExchange& exchange, const schlieren::ScatteredSamples& mine,
+                 double count) {
+  schlieren::ExactSum sum;
+  for (double v : mine.value)
+    sum.add(v);
+  const auto parts = sum.parts();
+  const std::vector<double> all =
+      exchange.allGather(std::vector<double>(parts.begin(), parts.end()));
+  schlieren::ExactSum whole;
+  for (std::size_t at = 0; at + parts.size() <= all.size(); at += parts.size())
+    whole.add(schlieren::ExactSum::fromParts(&all[at]));
+  return count > 0 ? whole.value() / count : 0.0;
+}
+
+schlieren::ScatteredSamples
+RouteSamples(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
+             const std::function<void(std::size_t, std::vector<int>&)>& targets, bool countSamples,
+             double& sentSamples, double& sentBytes) {
+  const int ranks = exchange.size();
+  std::vector<std::vector<double>> parts(static_cast<std::size_t>(ranks));
+  std::vector<int> to;
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    to.clear();
+    targets(i, to);
+    for (int r : to) {
+      std::vector<double>& part = parts[std::size_t(r)];
+      part.insert(part.end(), &mine.position[3 * i], &mine.position[3 * i] + 3);
+      part.insert(part.end(), &mine.extent[3 * i], &mine.extent[3 * i] + 3);
+      part.push_back(mine.volume[i]);
+      part.push_back(mine.value[i]);
+    }
+  }
+  std::vector<double> got;
+  for (int r = 0; r < ranks; ++r) {
+    if (r != exchange.rank()) {
+      if (countSamples) sentSamples += double(parts[std::size_t(r)].size() / kSampleWords);
+      sentBytes += 8.0 * double(parts[std::size_t(r)].size());
+    }
+    std::vector<double> in = exchange.gatherV(r, parts[std::size_t(r)]);
+    parts[std::size_t(r)] = {};
+    if (r == exchange.rank()) got = std::move(in);
+  }
+  schlieren::ScatteredSamples s;
+  const std::size_t n = got.size() / kSampleWords;
+  s.position.reserve(3 * n);
+  s.extent.reserve(3 * n);
+  s.volume.reserve(n);
+  s.value.reserve(n);
+  for (std::size_t at = 0; at + kSampleWords <= got.size(); at += kSampleWords) {
+    s.position.insert(s.position.end(), &got[at], &got[at] + 3);
+    s.extent.insert(s.extent.end(), &got[at + 3], &got[at + 6]);
+    s.volume.push_back(got[at + 6]);
+    s.value.push_back(got[at + 7]);
+  }
+  SortCanonically(s);
+  return s;
+}
+
 Pieces LatticePiecesOf(const schlieren::UniformGrid& lattice, int ranks, int rank) {
   Pieces p;
   p.Controller = vtkMultiProcessController::GetGlobalController();
@@ -201,10 +214,6 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   ScatteredPieces out;
   const bool root = exchange.rank() == 0;
   const schlieren::ReconstructionSettings& asked = scene.medium.reconstruction;
-  if (asked.levels >= 2) {
-    out.Reason = "ReconstructionLevels of 2 or more: the levels are fitted on rank 0";
-    return out;
-  }
   std::string samplesWarning;
   schlieren::ScatteredSamples mine = source.Spread(exchange, scene, samplesWarning);
   schlieren::SampleGrid grid = source.SpreadGrid();
@@ -217,12 +226,12 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
     length[i] = schlieren::sampleSpacing(mine, i);
   const bool given = asked.spacing > 0;
   const double typical = given ? 0.0 : KthSmallest(exchange, length, std::floor(count / 2));
+  // Levels where asked for, or (as one rank decides) where the spacings
+  // differ a lot and the spacing is the data's own.
+  bool levels = asked.levels >= 2;
   if (!given && asked.levels == 0) {
     const double fine = KthSmallest(exchange, length, std::floor(count / 20));
-    if (fine < typical / schlieren::kGradedSpread) {
-      out.Reason = "a graded mesh: its levels are fitted on rank 0";
-      return out;
-    }
+    levels = fine < typical / schlieren::kGradedSpread;
   }
   length = {};
   const double spacing = given ? asked.spacing * scene.lengthScale : typical;
@@ -246,6 +255,34 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
     }
   }
   const bool bodies = exchange.allMax({double(gaps.bodies)})[0] > 0;
+  const auto tell = [&] {
+    if (!root || !warn) return;
+    if (!samplesWarning.empty()) warn(samplesWarning);
+    if (!overlap.empty()) warn(overlap);
+    if (!gapsText.empty()) warn(gapsText);
+  };
+  if (levels && !bodies) {
+    const double reference = WholeMean(exchange, mine, count);
+    const int most = asked.levels >= 2 ? asked.levels : schlieren::kMaxGradedLevels;
+    out.Levels =
+        FitGradedPieces(exchange, std::move(mine), grid.bounds, spacing, most, reference, grid.kind,
+                        source.HasCellSamplesOnly(), source.SentSamples, source.SentBytes);
+    if (!out.Levels.Fitted) {
+      out.Reason = out.Levels.Reason;
+      return out;
+    }
+    tell();
+    out.Fitted = true;
+    out.Grid = grid;
+    out.Held = out.Levels.Held;
+    out.WholeSamples = count;
+    out.WholeNodes = schlieren::gradedCells(out.Levels.Shape);
+    return out;
+  }
+  if (levels && root && warn)
+    warn("the " + grid.kind +
+         " holds solid bodies: reconstructed on one lattice, not on levels "
+         "(ReconstructionLevels), as the bodies' mask is a lattice's.");
   grid.grid = lattice;
   grid.dims = lattice.dims;
   grid.uniform = true;
@@ -298,11 +335,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   BoundarySum boundary;
   if (owned) boundary.AddPiece(fit.values.data(), piece);
   out.Ambient = WholeBoundaryMean(exchange, boundary);
-  if (root && warn) {
-    if (!samplesWarning.empty()) warn(samplesWarning);
-    if (!overlap.empty()) warn(overlap);
-    if (!gapsText.empty()) warn(gapsText);
-  }
+  tell();
   out.Bodies = bodies;
   out.Fitted = true;
   out.Grid = grid;

@@ -5,10 +5,12 @@
 // which the ranks send each other, so that no rank holds every sample nor
 // the whole lattice, and each node's fit is the one rank's bit for bit (the
 // same samples in the same canonical order, the same reference and node
-// positions). Graded meshes (levels), solid bodies or other gaps in the mesh,
-// and nodes no sample reaches stay on the rank-0 route (Gather), which says
-// why in its field data. Internal to the filter.
+// positions); graded meshes on nested levels alike (SchlierenGradedPieces.h).
+// Levels with solid bodies, level 0 too small to cut, and level cells no
+// sample reaches stay on the rank-0 route (Gather), which says why in its
+// field data. Internal to the filter.
 #include "SchlierenDistributed.h"
+#include "SchlierenGradedPieces.h"
 #include "SchlierenScatteredInput.h"
 
 #include "schlieren/render/Render.h"
@@ -34,6 +36,8 @@ struct ScatteredPieces {
   // samples and lattice nodes (on every rank).
   std::vector<double> Held;
   double WholeSamples = 0, WholeNodes = 0;
+  // A graded mesh: its levels' pieces (Levels.Fitted), not a lattice.
+  GradedPieces Levels;
 };
 
 // Collective over the ranks of `exchange` (each holding its own cells): the
@@ -42,6 +46,20 @@ struct ScatteredPieces {
 ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput& source,
                                    const schlieren::Scene& scene,
                                    const std::function<void(const std::string&)>& warn);
+
+// Collective: the mean of every rank's sample values (`count` in all),
+// summed exactly: fitReference of the whole's samples, to the bit.
+double WholeMean(schlieren::PieceExchange& exchange, const schlieren::ScatteredSamples& mine,
+                 double count);
+
+// Collective: each rank's samples sent to the ranks `targets` names for
+// each (appended to its vector), every rank's received samples returned in
+// canonical order. `sentSamples`, `sentBytes`: this rank's to the others
+// (the samples counted where `countSamples`).
+schlieren::ScatteredSamples
+RouteSamples(ControllerExchange& exchange, const schlieren::ScatteredSamples& mine,
+             const std::function<void(std::size_t, std::vector<int>&)>& targets, bool countSamples,
+             double& sentSamples, double& sentBytes);
 
 // The lattice's piece for rank `rank` with its ghosts, as a uniform volume's
 // pieces are cut (LatticePieces in SchlierenRenderPieces.cxx); `owns`: it

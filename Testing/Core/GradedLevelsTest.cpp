@@ -2,10 +2,12 @@
 
 #include "schlieren/medium/Ambient.h"
 #include "schlieren/medium/SplineMedium.h"
+#include "schlieren/rays/GradedPieces.h"
 #include "schlieren/support/Error.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -193,4 +195,79 @@ TEST(GradedLevels, CapAndBadCounts) {
   const LevelHierarchy plan = schlieren::planGradedLevels(s, kUnitBox, h0, 8);
   EXPECT_GT(schlieren::estimatedGradedBytes(plan, double(s.size())),
             8.0 * schlieren::gradedCells(plan));
+}
+
+// Ranks holding parts of the samples lay the whole's levels from the union of
+// their bricks, and each fits its region's cells as the whole's fill does, to
+// the bit, from the samples whose support meets the region alone.
+TEST(GradedLevels, PiecesFitTheWholesCellsBitForBit) {
+  const ScatteredSamples s = gradedMesh(10, 24, 100, wallLayer).samples;
+  const double h0 = schlieren::typicalSampleSpacing(s);
+  const LevelHierarchy whole = filledLevels(s);
+  ASSERT_GE(whole.levels.size(), 3u);
+  // Three ranks' samples (every third one each), their bricks merged.
+  const LevelHierarchy shape = schlieren::gradedShape(kUnitBox, h0);
+  schlieren::GradedBricks merged;
+  for (std::size_t part = 0; part < 3; ++part) {
+    ScatteredSamples mine;
+    for (std::size_t i = part; i < s.size(); i += 3) {
+      mine.position.insert(mine.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
+      mine.extent.insert(mine.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
+      mine.volume.push_back(s.volume[i]);
+      mine.value.push_back(s.value[i]);
+    }
+    const schlieren::GradedBricks b =
+        schlieren::gradedBricks(mine, shape, schlieren::kMaxGradedLevels);
+    merged.resize(std::max(merged.size(), b.size()));
+    for (std::size_t l = 0; l < b.size(); ++l)
+      merged[l].insert(merged[l].end(), b[l].begin(), b[l].end());
+  }
+  for (auto& level : merged) {
+    std::sort(level.begin(), level.end());
+    level.erase(std::unique(level.begin(), level.end()), level.end());
+  }
+  const LevelHierarchy laid = schlieren::layGradedLevels(shape, merged);
+  ASSERT_EQ(laid.levels.size(), whole.levels.size());
+  for (std::size_t l = 0; l < laid.levels.size(); ++l) {
+    ASSERT_EQ(laid.levels[l].size(), whole.levels[l].size()) << "level " << l;
+    for (std::size_t k = 0; k < laid.levels[l].size(); ++k) {
+      EXPECT_EQ(laid.levels[l][k].lo, whole.levels[l][k].lo);
+      EXPECT_EQ(laid.levels[l][k].cells, whole.levels[l][k].cells);
+    }
+  }
+  // Regions cut across the wall layer and along it.
+  const int c0 = whole.cells0[0], c1 = whole.cells0[1];
+  ASSERT_GE(std::min(c0, c1), 6);
+  const double reference = schlieren::fitReference(s);
+  std::size_t compared = 0;
+  for (const schlieren::PieceExtent& region :
+       {schlieren::PieceExtent{{0, 0, 0}, {3, c1, whole.cells0[2]}},
+        schlieren::PieceExtent{{2, 0, 1}, {c0, 2, whole.cells0[2]}},
+        schlieren::PieceExtent{{1, 3, 0}, {c0 - 1, c1, 4}}}) {
+    ScatteredSamples near;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!schlieren::sampleMeetsRegion(s, i, laid, region)) continue;
+      near.position.insert(near.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
+      near.extent.insert(near.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
+      near.volume.push_back(s.volume[i]);
+      near.value.push_back(s.value[i]);
+    }
+    EXPECT_LT(near.size(), s.size());
+    const schlieren::GradedPiece piece =
+        schlieren::fillGradedPiece(near, laid, region, {}, reference);
+    EXPECT_EQ(piece.unreached, 0u);
+    const LevelHierarchy expected = schlieren::cutLevels(whole, region);
+    ASSERT_EQ(piece.levels.levels.size(), expected.levels.size());
+    for (std::size_t l = 0; l < expected.levels.size(); ++l) {
+      ASSERT_EQ(piece.levels.levels[l].size(), expected.levels[l].size()) << "level " << l;
+      for (std::size_t k = 0; k < expected.levels[l].size(); ++k) {
+        const auto &a = piece.levels.levels[l][k].n, &b = expected.levels[l][k].n;
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0)
+            << "level " << l << " box " << k;
+        compared += a.size();
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000u);
 }

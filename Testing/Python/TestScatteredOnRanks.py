@@ -37,6 +37,7 @@ print("ranks: %d, mode: %s" % (ranks, mode))
 LoadPlugin(plugin, remote=True, ns=globals())
 
 SINGLE = os.path.join(work, "tetra_wavelet.vtu")
+GRADED = os.path.join(work, "graded_channel.vtu")
 FOAM = os.path.join(work, "stepFoamDecomposed")
 RHO = "1.2+RTData*1e-3"
 
@@ -49,6 +50,10 @@ def wavelet(function=RHO, cells=False):
     if cells:
         density = PointDatatoCellData(Input=density)
     return Tetrahedralize(Input=density)
+
+
+def graded():
+    return RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[GRADED]))
 
 
 def tetrahedra():
@@ -118,7 +123,13 @@ CASES = {
     # A lattice fine enough that each rank's piece and ghosts are less than
     # the whole: no rank holds every sample or fits every node.
     "fine_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
+    # A graded mesh: its nested levels fitted and traced in pieces.
+    "graded": (graded, ["CELLS", "rho"], True, True),
+    # Levels asked for on a mesh that is not graded: level 0 alone.
+    "levels_asked": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
 }
+# The cases on nested levels, and how many levels each must have.
+LEVELS = {"graded": 2, "levels_asked": 1}
 
 
 def render(name):
@@ -131,6 +142,10 @@ def render(name):
         img.ReconstructionSpacing = 0.15
     if name == "body":
         img.ReconstructionSpacing = 0.25
+    if name == "levels_asked":
+        img.ReconstructionLevels = 2
+    if name == "graded":
+        img.ScreenDistance = 0.05
     if name == "forward_step":
         # The shadowgraph: the step's black shadow, the beams refined about it.
         img.ScreenDistance = 0.5
@@ -156,10 +171,12 @@ def render(name):
     route = way.GetValue(0) if way is not None and way.GetNumberOfValues() else ""
     held = (numpy_support.vtk_to_numpy(fitted).reshape(-1, 4) if fitted is not None
             else np.zeros((0, 4)))
+    marker = data.GetFieldData().GetArray("ReconstructionLevels")
+    levels = int(marker.GetValue(0)) if marker is not None else 0
     others = [servermanager.Fetch(img, r).GetNumberOfPoints() for r in range(1, ranks)]
     Delete(img)
     return (numpy_support.vtk_to_numpy(values).astype(np.float64), sent, owned, others, held,
-            route)
+            route, levels)
 
 
 if mode == "write":
@@ -167,13 +184,17 @@ if mode == "write":
     tets = wavelet()
     SaveData(SINGLE, proxy=tets, DataMode="Binary")
     samples.write_openfoam(FOAM, (24, 12, 1), [("0.5", 0.6)], processors=2)
+    samples.write_graded_channel(GRADED)
 
 problems = []
 films = {}
 for name in CASES:
-    film, sent, owned, others, held, route = render(name)
+    film, sent, owned, others, held, route, levels = render(name)
     films[name] = film
     line = "%-13s mean %.6f min %.4f max %.4f" % (name, film.mean(), film.min(), film.max())
+    if levels != LEVELS.get(name, 1):
+        problems.append("%s: ReconstructionLevels %d, expected %d"
+                        % (name, levels, LEVELS.get(name, 1)))
     if mode == "compare":
         ref = np.load(os.path.join(work, "scattered_reference.npz"))[name]
         line += against_one_rank(film, ref, ranks, problems, name)
@@ -205,7 +226,7 @@ for name in CASES:
         if CASES[name][3] and (len(owned) != ranks or tracers < 2):
             problems.append("%s: the lattice is not traced in pieces (PieceTrace %s)"
                             % (name, owned.tolist()))
-        whole = name in ("fine_cells", "body", "forward_step") and (
+        whole = name in ("fine_cells", "body", "forward_step", "graded") and (
             np.any(held[:, 0] >= held[:, 2]) or np.any(held[:, 1] >= held[:, 3]))
         if CASES[name][3] and route != "pieces":
             problems.append("%s: ScatteredFitRoute is %r, not the pieces route" % (name, route))

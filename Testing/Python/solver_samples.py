@@ -424,3 +424,37 @@ def write_tecplot_planar(path, n, x_step):
             for i in range(nx):
                 a = i + (nx + 1) * j
                 f.write("%d %d %d %d\n" % (a + 1, a + 2, a + nx + 3, a + nx + 2))
+
+
+def write_graded_channel(path, cells_x=200):
+    """A graded mesh of hexahedra along a wall (y = 0), as a .vtu: cells
+    0.5 mm across, `cells_x` along x and 4 along z, 12 layers along y growing
+    1.4 times from 0.05 mm; cell data `rho` of a thin layer at the wall and a
+    bump on it (at 60 % of the length). At 200 cells its levels' level 0 is
+    long enough along x for each of 2 to 4 ranks to fit a part of it."""
+    from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
+    from vtkmodules.vtkFiltersCore import vtkAppendFilter
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    from vtkmodules.util import numpy_support
+    h = 5e-4
+    layers = np.concatenate([[0], np.cumsum(0.1 * h * 1.4 ** np.arange(12))])
+    axes = [np.arange(cells_x + 1) * h, layers, np.arange(5) * h]
+    grid = vtkRectilinearGrid()
+    grid.SetDimensions(*[len(a) for a in axes])
+    for setter, a in zip((grid.SetXCoordinates, grid.SetYCoordinates, grid.SetZCoordinates), axes):
+        setter(numpy_support.numpy_to_vtk(a, deep=True))
+    hexes = vtkAppendFilter()
+    hexes.SetInputData(grid)
+    hexes.Update()
+    mesh = hexes.GetOutput()
+    z, y, x = np.meshgrid(*[0.5 * (a[1:] + a[:-1]) for a in axes[::-1]], indexing="ij")
+    bump = np.exp(-((x - 0.6 * cells_x * h) ** 2 + y ** 2) / 2e-6)
+    rho = 1.2 - 0.05 * np.exp(-y / 4e-4) + 0.02 * bump
+    values = numpy_support.numpy_to_vtk(rho.ravel(), deep=True)
+    values.SetName("rho")
+    mesh.GetCellData().AddArray(values)
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(mesh)
+    writer.SetDataModeToBinary()
+    writer.Write()

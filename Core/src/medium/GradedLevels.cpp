@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace schlieren {
@@ -32,12 +33,13 @@ struct BrickMask {
   }
 };
 
-BrickMask emptyMask(const Index3& cells) {
+// `flags` false: the mask's shape only (no flag per brick).
+BrickMask emptyMask(const Index3& cells, bool flags = true) {
   BrickMask m;
   m.cells = cells;
   for (std::size_t a = 0; a < 3; ++a)
     m.bricks[a] = std::max(1L, cells[a] / kGradedBrick);
-  m.on.assign(std::size_t(m.bricks[0] * m.bricks[1] * m.bricks[2]), 0);
+  if (flags) m.on.assign(std::size_t(m.bricks[0] * m.bricks[1] * m.bricks[2]), 0);
   return m;
 }
 
@@ -121,19 +123,6 @@ std::vector<LevelBox> boxesOf(const BrickMask& m) {
   return boxes;
 }
 
-// Progress of one box's fit within the whole fill.
-class BoxProgress : public ProgressObserver {
-public:
-  BoxProgress(ProgressObserver* parent, double begin, double end)
-      : parent_(parent), begin_(begin), end_(end) {}
-  bool report(double f) override { return parent_->report(begin_ + f * (end_ - begin_)); }
-  void stage(const char* what) override { parent_->stage(what); }
-
-private:
-  ProgressObserver* parent_;
-  double begin_, end_;
-};
-
 } // namespace
 
 double sampleSpacing(const ScatteredSamples& s, std::size_t i) {
@@ -155,13 +144,9 @@ bool samplesAreGraded(const ScatteredSamples& s) {
   return s.size() > 0 && fineSampleSpacing(s) < typicalSampleSpacing(s) / kGradedSpread;
 }
 
-LevelHierarchy planGradedLevels(const ScatteredSamples& s, const Box& bounds, double spacing0,
-                                int maxLevels) {
+LevelHierarchy gradedShape(const Box& bounds, double spacing0) {
   if (!(std::isfinite(spacing0) && spacing0 > 0))
     throw InvalidInput("the graded levels' coarse spacing must be finite and > 0");
-  if (maxLevels < 1 || maxLevels > kMaxGradedLevels)
-    throw InvalidInput("ReconstructionLevels: at most " + std::to_string(maxLevels) +
-                       " levels asked for; give 1 .. " + std::to_string(kMaxGradedLevels));
   LevelHierarchy h;
   h.ratio = 2;
   h.origin = bounds.lo;
@@ -179,43 +164,84 @@ LevelHierarchy planGradedLevels(const ScatteredSamples& s, const Box& bounds, do
     step[a] = extent / h.cells0[std::size_t(a)];
   }
   h.spacing0 = {step[0], step[1], step[2]};
-  const double h0 = std::min({h.spacing0.x, h.spacing0.y, h.spacing0.z});
+  LevelBox whole;
+  whole.cells = h.cells0;
+  h.levels.push_back({whole});
+  return h;
+}
+
+GradedBricks gradedBricks(const ScatteredSamples& s, const LevelHierarchy& shape, int maxLevels) {
+  if (maxLevels < 1 || maxLevels > kMaxGradedLevels)
+    throw InvalidInput("ReconstructionLevels: at most " + std::to_string(maxLevels) +
+                       " levels asked for; give 1 .. " + std::to_string(kMaxGradedLevels));
+  const double h0 = std::min({shape.spacing0.x, shape.spacing0.y, shape.spacing0.z});
   std::vector<double> length(s.size());
   for (std::size_t i = 0; i < s.size(); ++i)
     length[i] = sampleSpacing(s, i);
-  // Each level's own bricks: those holding a sample finer than the level above.
-  std::vector<BrickMask> masks;
+  GradedBricks bricks(std::size_t(maxLevels - 1));
   for (int l = 1; l < maxLevels; ++l) {
     const double scale = std::ldexp(1.0, l);
     const double coarser = h0 / std::ldexp(1.0, l - 1);
-    BrickMask m = emptyMask(
-        {long(h.cells0[0] * scale), long(h.cells0[1] * scale), long(h.cells0[2] * scale)});
-    bool any = false;
+    const BrickMask m = emptyMask({long(shape.cells0[0] * scale), long(shape.cells0[1] * scale),
+                                   long(shape.cells0[2] * scale)},
+                                  false);
+    std::vector<std::uint64_t>& on = bricks[std::size_t(l - 1)];
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!(length[i] < kGradedRefine * coarser)) continue;
       long b[3];
       for (int a = 0; a < 3; ++a) {
         const double u =
-            (s.position[3 * i + std::size_t(a)] - bounds.lo[a]) / (h.spacing0[a] / scale);
+            (s.position[3 * i + std::size_t(a)] - shape.origin[a]) / (shape.spacing0[a] / scale);
         b[a] = m.brickOfCell(
             a, long(std::clamp(std::floor(u), 0.0, double(m.cells[std::size_t(a)] - 1))));
       }
-      m.on[m.at(b[0], b[1], b[2])] = 1;
-      any = true;
+      on.push_back(std::uint64_t(m.at(b[0], b[1], b[2])));
     }
-    if (!any) break;
+    std::sort(on.begin(), on.end());
+    on.erase(std::unique(on.begin(), on.end()), on.end());
+    if (on.empty()) break; // a sample finer than level l is finer than level l - 1
+  }
+  return bricks;
+}
+
+LevelHierarchy layGradedLevels(LevelHierarchy h, const GradedBricks& bricks) {
+  // Each level's own bricks (those up to the first level none asks for),
+  // grown by one brick.
+  std::vector<BrickMask> masks;
+  for (std::size_t l = 0; l < bricks.size() && !bricks[l].empty(); ++l) {
+    const double scale = std::ldexp(1.0, int(l) + 1);
+    BrickMask m = emptyMask(
+        {long(h.cells0[0] * scale), long(h.cells0[1] * scale), long(h.cells0[2] * scale)});
+    for (std::uint64_t b : bricks[l]) {
+      if (b >= m.on.size()) throw InvalidInput("a graded level's brick lies outside its level");
+      m.on[std::size_t(b)] = 1;
+    }
     masks.push_back(grown(m));
   }
   // Nested: each level holds the bricks under the next finer one.
   for (std::size_t l = masks.size(); l-- > 1;)
     markParents(masks[l], masks[l - 1]);
   h.levels.resize(1 + masks.size());
-  LevelBox whole;
-  whole.cells = h.cells0;
-  h.levels[0].push_back(whole);
   for (std::size_t l = 0; l < masks.size(); ++l)
     h.levels[l + 1] = boxesOf(masks[l]);
   return h;
+}
+
+LevelHierarchy planGradedLevels(const ScatteredSamples& s, const Box& bounds, double spacing0,
+                                int maxLevels) {
+  const LevelHierarchy shape = gradedShape(bounds, spacing0);
+  return layGradedLevels(shape, gradedBricks(s, shape, maxLevels));
+}
+
+UniformGrid gradedBoxLattice(const LevelHierarchy& plan, int level, const LevelBox& box) {
+  const Vec3 h = plan.spacing(level);
+  UniformGrid g;
+  g.centering = Centering::Point;
+  g.dims = box.cells;
+  g.spacing = h;
+  g.origin = {plan.origin.x + (box.lo[0] + 0.5) * h.x, plan.origin.y + (box.lo[1] + 0.5) * h.y,
+              plan.origin.z + (box.lo[2] + 0.5) * h.z};
+  return g;
 }
 
 double gradedCells(const LevelHierarchy& plan, double* largestBox) {
@@ -241,16 +267,10 @@ bool fillGradedLevels(const ScatteredSamples& s, LevelHierarchy& plan, const Exe
   const double total = gradedCells(plan);
   double done = 0;
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
-    const Vec3 h = plan.spacing(int(l));
     for (LevelBox& box : plan.levels[l]) {
-      UniformGrid g;
-      g.centering = Centering::Point;
-      g.dims = box.cells;
-      g.spacing = h;
-      g.origin = {plan.origin.x + (box.lo[0] + 0.5) * h.x, plan.origin.y + (box.lo[1] + 0.5) * h.y,
-                  plan.origin.z + (box.lo[2] + 0.5) * h.z};
+      const UniformGrid g = gradedBoxLattice(plan, int(l), box);
       const double cells = double(g.sampleCount());
-      BoxProgress part(progress, done / total, (done + cells) / total);
+      ProgressPart part(progress, done / total, (done + cells) / total);
       LatticeFit fit = fitOnLattice(s, g, ex, progress ? &part : nullptr);
       if (fit.values.empty()) return false;
       if (fit.unreached == fit.values.size()) {

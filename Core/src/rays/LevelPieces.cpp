@@ -43,8 +43,9 @@ std::vector<Box> levelOwnedBoxes(const LevelHierarchy& whole,
   return boxes;
 }
 
-LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
-                         const PieceExtent& owned) {
+LevelHierarchy cutLevelBoxes(const LevelHierarchy& whole, const PieceExtent& region,
+                             const PieceExtent& owned,
+                             std::vector<std::vector<std::size_t>>* from) {
   for (int a = 0; a < 3; ++a)
     if (region.empty() || region.lo[a] < 0 || region.hi[a] > whole.cells0[std::size_t(a)])
       throw InvalidInput("the piece's level-0 cells " + std::to_string(region.lo[a]) + " .. " +
@@ -67,11 +68,11 @@ LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
   for (std::size_t l = 0; l < whole.levels.size(); ++l)
     for (const LevelBox& b : whole.levels[l])
       piece.layout[l].push_back({b.lo, b.cells, {}});
+  if (from) from->assign(whole.levels.size(), {});
   long per = 1;
   for (std::size_t l = 0; l < whole.levels.size(); ++l, per *= whole.ratio) {
-    std::vector<LevelBox>& out = piece.levels[l];
-    out.clear();
-    for (const LevelBox& b : whole.levels[l]) {
+    for (std::size_t k = 0; k < whole.levels[l].size(); ++k) {
+      const LevelBox& b = whole.levels[l][k];
       LevelBox c;
       bool empty = false;
       for (std::size_t a = 0; a < 3; ++a) {
@@ -82,6 +83,21 @@ LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
         c.cells[a] = int(hi - lo);
       }
       if (empty) continue;
+      piece.levels[l].push_back(std::move(c));
+      if (from) (*from)[l].push_back(k);
+    }
+  }
+  return piece;
+}
+
+LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
+                         const PieceExtent& owned) {
+  std::vector<std::vector<std::size_t>> from;
+  LevelHierarchy piece = cutLevelBoxes(whole, region, owned, &from);
+  for (std::size_t l = 0; l < piece.levels.size(); ++l)
+    for (std::size_t k = 0; k < piece.levels[l].size(); ++k) {
+      const LevelBox& b = whole.levels[l][from[l][k]];
+      LevelBox& c = piece.levels[l][k];
       if (b.n.size() != std::size_t(b.cells[0]) * std::size_t(b.cells[1]) * std::size_t(b.cells[2]))
         throw InvalidInput("level " + std::to_string(l) + "'s box at cells " +
                            std::to_string(b.lo[0]) + " " + std::to_string(b.lo[1]) + " " +
@@ -89,18 +105,16 @@ LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
                            std::to_string(b.n.size()) +
                            " values: give every box that meets the piece's region its values");
       c.n.reserve(std::size_t(c.cells[0]) * std::size_t(c.cells[1]) * std::size_t(c.cells[2]));
-      for (int k = 0; k < c.cells[2]; ++k)
+      for (int k2 = 0; k2 < c.cells[2]; ++k2)
         for (int j = 0; j < c.cells[1]; ++j) {
-          const std::size_t row = (std::size_t(c.lo[2] - b.lo[2] + k) * std::size_t(b.cells[1]) +
+          const std::size_t row = (std::size_t(c.lo[2] - b.lo[2] + k2) * std::size_t(b.cells[1]) +
                                    std::size_t(c.lo[1] - b.lo[1] + j)) *
                                       std::size_t(b.cells[0]) +
                                   std::size_t(c.lo[0] - b.lo[0]);
           c.n.insert(c.n.end(), b.n.begin() + std::ptrdiff_t(row),
                      b.n.begin() + std::ptrdiff_t(row + std::size_t(c.cells[0])));
         }
-      out.push_back(std::move(c));
     }
-  }
   return piece;
 }
 

@@ -16,6 +16,9 @@
 #include "schlieren/support/Parallel.h"
 #include "schlieren/support/Progress.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace schlieren {
 
 // Levels at most, level 0 included (a spacing ratio of 128).
@@ -44,9 +47,32 @@ bool samplesAreGraded(const ScatteredSamples& samples);
 // The levels' boxes over `bounds` (metres), level 0 at about `spacing0`,
 // at most `maxLevels` (1 .. kMaxGradedLevels) levels; the boxes' values are
 // left empty (fillGradedLevels). Deterministic. Throws InvalidInput for a
-// non-positive spacing or a level count out of range.
+// non-positive spacing or a level count out of range. The same as
+// layGradedLevels(shape, gradedBricks(samples, shape, maxLevels)), shape =
+// gradedShape(bounds, spacing0): ranks holding parts of the samples merge
+// their bricks (a union) and lay the whole's levels alike.
 LevelHierarchy planGradedLevels(const ScatteredSamples& samples, const Box& bounds, double spacing0,
                                 int maxLevels);
+
+// Level 0 alone over `bounds` at about `spacing0` (the plan's origin, cells
+// and faces).
+LevelHierarchy gradedShape(const Box& bounds, double spacing0);
+
+// Per level l = 1 .. maxLevels - 1, the bricks (indices into level l's
+// brick mask, sorted, each once) that `samples` ask for; the lists end with
+// the first empty one (a sample finer than a level is finer than the one
+// above it).
+using GradedBricks = std::vector<std::vector<std::uint64_t>>;
+GradedBricks gradedBricks(const ScatteredSamples& samples, const LevelHierarchy& shape,
+                          int maxLevels);
+
+// The levels of `shape` that `bricks` ask for, each grown by one brick and
+// holding the next finer one's, as few boxes (n empty).
+LevelHierarchy layGradedLevels(LevelHierarchy shape, const GradedBricks& bricks);
+
+// The point lattice of a box's cell centres (level `level` of `plan`), which
+// its fit fills.
+UniformGrid gradedBoxLattice(const LevelHierarchy& plan, int level, const LevelBox& box);
 
 // Cells over every level's boxes, and the most in one box.
 double gradedCells(const LevelHierarchy& plan, double* largestBox = nullptr);

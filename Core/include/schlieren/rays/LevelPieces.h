@@ -38,6 +38,12 @@ std::vector<PieceExtent> levelPieces(const LevelHierarchy& whole, int pieces);
 LevelHierarchy cutLevels(const LevelHierarchy& whole, const PieceExtent& region,
                          const PieceExtent& owned = {});
 
+// cutLevels' boxes without their values (n empty); `from`, if given: each
+// clipped box's index among its level's boxes in the whole.
+LevelHierarchy cutLevelBoxes(const LevelHierarchy& whole, const PieceExtent& region,
+                             const PieceExtent& owned = {},
+                             std::vector<std::vector<std::size_t>>* from = nullptr);
+
 // The region of the piece owning `owned`: grown by levelGhostCells.
 PieceExtent levelRegion(const LevelHierarchy& whole, const PieceExtent& owned);
 

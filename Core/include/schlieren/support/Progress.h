@@ -14,4 +14,18 @@ public:
   virtual void stage(const char* /*what*/) {}
 };
 
+// The part [begin, end] of `parent`'s progress (not null) that one piece of
+// work fills.
+class ProgressPart : public ProgressObserver {
+public:
+  ProgressPart(ProgressObserver* parent, double begin, double end)
+      : parent_(parent), begin_(begin), end_(end) {}
+  bool report(double f) override { return parent_->report(begin_ + f * (end_ - begin_)); }
+  void stage(const char* what) override { parent_->stage(what); }
+
+private:
+  ProgressObserver* parent_;
+  double begin_, end_;
+};
+
 } // namespace schlieren
