@@ -81,8 +81,9 @@ def tets(jitter, seed=3):
     return set_rho(ug)
 
 
-def graded():
-    """Hexahedra graded 20:1 toward the wall y = 0 (a geometric progression)."""
+def graded(structured=False):
+    """Hexahedra graded 20:1 toward the wall y = 0 (a geometric progression);
+    `structured`: the rectilinear grid itself, point data on its points."""
     from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
     rg = vtkRectilinearGrid()
     rg.SetDimensions(N, N, N)
@@ -93,6 +94,12 @@ def graded():
     for setter, values in ((rg.SetXCoordinates, even), (rg.SetYCoordinates, ys),
                            (rg.SetZCoordinates, even)):
         setter(numpy_support.numpy_to_vtk(values, deep=True))
+    if structured:
+        z, y, x = np.meshgrid(even, ys, even, indexing="ij")
+        rho = numpy_support.numpy_to_vtk(density(x, y, z).ravel(), deep=True)
+        rho.SetName("rho")
+        rg.GetPointData().AddArray(rho)
+        return rg
     app = vtkAppendFilter()  # as an unstructured grid of hexahedra
     app.SetInputData(rg)
     app.Update()
@@ -160,11 +167,17 @@ print("%-34s %12.3e %8.2f" % ("(a) uniform image", rms(uniform), t_u))
 for name, mesh in (("(b) jittered tetrahedra", tets(0.25)), ("(c) hexahedra graded 20:1", graded())):
     src = producer(mesh)
     smooth, t_s = render(src)
+    cubic, t_c = render(src, ReconstructionDegree=3)
     resampled = ResampleToImage(Input=src)
     resampled.SamplingDimensions = [N, N, N]
     linear, t_l = render(resampled)
     print("%-34s %12.3e %8.2f" % (name + ", reconstructed", rms(smooth), t_s))
+    print("%-34s %12.3e %8.2f" % (name + ", degree 3", rms(cubic), t_c))
     print("%-34s %12.3e %8.2f" % (name + ", Resample To Image", rms(linear), t_l))
+# (c)'s samples as they are, a stretched rectilinear grid (the structured
+# route, no reconstruction): what the graded samples themselves allow.
+structured, t_r = render(producer(graded(structured=True)))
+print("%-34s %12.3e %8.2f" % ("(c) as a rectilinear grid", rms(structured), t_r))
 
 # (d) 4 blocks, one overlapping with blanking: the same samples as (a).
 four, t_b = render(producer(blocks()))

@@ -170,6 +170,7 @@ RouteSamples(ControllerExchange& exchange, const schlieren::ScatteredSamples& mi
     if (r == exchange.rank()) got = std::move(in);
   }
   schlieren::ScatteredSamples s;
+  s.degree = mine.degree;
   const std::size_t n = got.size() / kSampleWords;
   s.position.reserve(3 * n);
   s.extent.reserve(3 * n);
@@ -216,6 +217,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   const schlieren::ReconstructionSettings& asked = scene.medium.reconstruction;
   std::string samplesWarning;
   schlieren::ScatteredSamples mine = source.Spread(exchange, scene, samplesWarning);
+  mine.degree = asked.degree;
   schlieren::SampleGrid grid = source.SpreadGrid();
   double count = 0;
   for (double c : exchange.allGather({double(mine.size())}))
@@ -313,9 +315,10 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
       std::ostringstream what;
       what << "reconstructing this rank's piece of the " << grid.kind << " (" << piece.Dims[0]
            << " x " << piece.Dims[1] << " x " << piece.Dims[2] << " nodes, ReconstructionSpacing)";
-      schlieren::checkMemory(double(near.size()) * 8.0 * 8.0 +
-                                 schlieren::estimatedFitBytes(double(near.size()), nodes),
-                             what.str());
+      schlieren::checkMemory(
+          double(near.size()) * 8.0 * 8.0 +
+              schlieren::estimatedFitBytes(double(near.size()), nodes, near.degree),
+          what.str());
       fit = schlieren::fitLatticePiece(near, lattice, BoxOf(piece), reference);
     }
   } catch (const std::exception& e) {

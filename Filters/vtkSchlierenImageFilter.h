@@ -378,6 +378,19 @@ public:
 
   ///@{
   /**
+   * Unstructured and composite inputs: the polynomial degree of the moving
+   * least squares that fits the samples on the lattice. 2 (the default):
+   * quadratics. 3: cubics too, where enough samples reach, over twice the
+   * samples: on scattered samples (a jittered tetrahedral mesh, a graded
+   * one) 2 to 4 times less error in the film, at about 3 times the fit's
+   * cost. Out of 2 .. 3 is an error.
+   */
+  void SetReconstructionDegree(int value);
+  int GetReconstructionDegree() const;
+  ///@}
+
+  ///@{
+  /**
    * Mass-fraction arrays, by name, with the same association as the density.
    * Each name must resolve to a known species. None (the default): one
    * Gladstone-Dale coefficient for the whole mixture.

@@ -154,6 +154,35 @@ TEST(ScatteredFit, ConvergesOnASmoothFieldAndIsDeterministic) {
   EXPECT_LT(error[1], 2e-5);
 }
 
+double cubic(const Vec3& p) {
+  return quadratic(p) + 1e-4 * (0.6 * p.x * p.x * p.x - 0.3 * p.x * p.y * p.z +
+                                0.8 * p.y * p.y * p.z - 0.5 * p.z * p.z * p.z);
+}
+
+// Degree 3: a cubic field is reproduced to round-off where the cubic terms
+// hold in full (4 cells in from the faces, where the effective count of
+// samples passes 26), which the quadratic fit misses; one thread gives two's
+// bits. (Its gain is in the film: the node errors vary smoothly from node to
+// node, so the spline's second derivatives carry less noise; see
+// docs/guide/input-unstructured.md.)
+TEST(ScatteredFit, DegreeThreeReproducesCubics) {
+  const UniformGrid g = lattice(21, -0.95, 0.95);
+  ScatteredSamples s = jitteredSamples(20, 0.3, cubic);
+  const double quadraticError = worstError(schlieren::fitOnLattice(s, g), g, cubic, 4);
+  s.degree = 3;
+  schlieren::ExecutionSettings one, both;
+  one.threads = 1;
+  both.threads = 2;
+  const schlieren::LatticeFit a = schlieren::fitOnLattice(s, g, one);
+  const schlieren::LatticeFit b = schlieren::fitOnLattice(s, g, both);
+  ASSERT_EQ(a.unreached, 0u);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  for (std::size_t q = 0; q < a.values.size(); ++q)
+    ASSERT_EQ(a.values[q], b.values[q]) << q;
+  EXPECT_LT(worstError(a, g, cubic, 4), 1e-12);
+  EXPECT_GT(quadraticError, 1e-8);
+}
+
 TEST(ScatteredFit, RefusesDegenerateSamples) {
   ScatteredSamples s = jitteredSamples(4, 0.0, quadratic);
   s.volume[5] = 0;

@@ -213,7 +213,8 @@ std::vector<Expected> NumericsTable() {
           SCHLIEREN_SCALAR(ReconstructionSpacing),
           SCHLIEREN_ENUM(SolidBodies, {"Automatic", Filter::SOLID_AUTOMATIC},
                          {"All Gaps", Filter::SOLID_ALL_GAPS}, {"None", Filter::SOLID_NONE}),
-          SCHLIEREN_SCALAR(ReconstructionLevels)};
+          SCHLIEREN_SCALAR(ReconstructionLevels),
+          SCHLIEREN_SCALAR(ReconstructionDegree)};
 }
 
 #undef SCHLIEREN_SCALAR

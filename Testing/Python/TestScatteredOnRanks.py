@@ -125,6 +125,8 @@ CASES = {
     "fine_cells": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
     # A graded mesh: its nested levels fitted and traced in pieces.
     "graded": (graded, ["CELLS", "rho"], True, True),
+    # The cubic fit (ReconstructionDegree 3), its wider reach routed alike.
+    "cubic": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
     # Levels asked for on a mesh that is not graded: level 0 alone.
     "levels_asked": (lambda: redistributed(cells=True), ["CELLS", "rho"], True, True),
 }
@@ -144,6 +146,9 @@ def render(name):
         img.ReconstructionSpacing = 0.25
     if name == "levels_asked":
         img.ReconstructionLevels = 2
+    if name == "cubic":
+        img.ReconstructionDegree = 3
+        img.ReconstructionSpacing = 0.15
     if name == "graded":
         img.ScreenDistance = 0.05
     if name == "forward_step":
@@ -226,7 +231,7 @@ for name in CASES:
         if CASES[name][3] and (len(owned) != ranks or tracers < 2):
             problems.append("%s: the lattice is not traced in pieces (PieceTrace %s)"
                             % (name, owned.tolist()))
-        whole = name in ("fine_cells", "body", "forward_step", "graded") and (
+        whole = name in ("fine_cells", "body", "forward_step", "graded", "cubic") and (
             np.any(held[:, 0] >= held[:, 2]) or np.any(held[:, 1] >= held[:, 3]))
         if CASES[name][3] and route != "pieces":
             problems.append("%s: ScatteredFitRoute is %r, not the pieces route" % (name, route))

@@ -13,7 +13,14 @@ namespace schlieren {
 
 namespace {
 
-constexpr int kTerms = 10;      // 1, x, y, z, x^2, y^2, z^2, xy, xz, yz
+// 1, x, y, z, x^2, y^2, z^2, xy, xz, yz, then the cubic terms.
+constexpr int kTerms = 20;
+constexpr int kQuadraticTerms = 10;
+// The cubic terms take over from the quadratic fit as the effective number
+// of samples rises from kTerms to this: one smooth step, so that nodes near
+// the data's edges, where fewer samples reach, do not switch bases abruptly
+// (a switch node by node drew noise into the shadowgraph).
+constexpr double kCubicFullFrom = 26.0;
 constexpr std::size_t kBin = 4; // lattice nodes per bin edge
 // A term whose part not explained by the terms before it is below this share
 // of its own weighted norm (squared) is left out: the samples do not determine it.
@@ -33,26 +40,32 @@ void basis(const double d[3], double p[kTerms]) {
   p[1] = d[0], p[2] = d[1], p[3] = d[2];
   p[4] = d[0] * d[0], p[5] = d[1] * d[1], p[6] = d[2] * d[2];
   p[7] = d[0] * d[1], p[8] = d[0] * d[2], p[9] = d[1] * d[2];
+  p[10] = d[0] * d[0] * d[0], p[11] = d[1] * d[1] * d[1], p[12] = d[2] * d[2] * d[2];
+  p[13] = d[0] * d[0] * d[1], p[14] = d[0] * d[0] * d[2], p[15] = d[1] * d[1] * d[0];
+  p[16] = d[1] * d[1] * d[2], p[17] = d[2] * d[2] * d[0], p[18] = d[2] * d[2] * d[1];
+  p[19] = d[0] * d[1] * d[2];
 }
 
 // Solves A a = b for the terms the samples determine (pivoted Cholesky on the
 // unit-diagonal scaling of A, which is symmetric positive semi-definite);
-// the others get 0. A and b are overwritten.
-void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms], int terms) {
+// the others get 0. Only the first `dim` terms are held; `terms` (<= dim) of
+// them are tried. A and b are overwritten.
+void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms], int terms,
+                     int dim) {
   // A term whose values over the samples are round-off against the constant
   // term's (a direction the samples do not spread along) is left out before
   // the scaling could make it look like one.
-  double scale[kTerms];
-  for (int i = 0; i < kTerms; ++i)
+  double scale[kTerms] = {};
+  for (int i = 0; i < dim; ++i)
     scale[i] = A[i][i] > kSpreadFloor * A[0][0] ? 1.0 / std::sqrt(A[i][i]) : 0.0;
-  for (int i = 0; i < kTerms; ++i) {
-    for (int j = 0; j < kTerms; ++j)
+  for (int i = 0; i < dim; ++i) {
+    for (int j = 0; j < dim; ++j)
       A[i][j] *= scale[i] * scale[j];
     b[i] *= scale[i];
     a[i] = 0.0;
   }
   int perm[kTerms];
-  for (int i = 0; i < kTerms; ++i)
+  for (int i = 0; i < dim; ++i)
     perm[i] = i;
   int rank = 0;
   for (int k = 0; k < terms; ++k) {
@@ -63,16 +76,16 @@ void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms
     if (best != k) {
       std::swap(perm[k], perm[best]);
       std::swap(b[k], b[best]);
-      for (int j = 0; j < kTerms; ++j)
+      for (int j = 0; j < dim; ++j)
         std::swap(A[k][j], A[best][j]);
-      for (int j = 0; j < kTerms; ++j)
+      for (int j = 0; j < dim; ++j)
         std::swap(A[j][k], A[j][best]);
     }
     const double l = std::sqrt(A[k][k]);
     A[k][k] = l;
-    for (int i = k + 1; i < kTerms; ++i)
+    for (int i = k + 1; i < dim; ++i)
       A[i][k] /= l;
-    for (int i = k + 1; i < kTerms; ++i)
+    for (int i = k + 1; i < dim; ++i)
       for (int j = k + 1; j <= i; ++j) {
         A[i][j] -= A[i][k] * A[j][k];
         A[j][i] = A[i][j];
@@ -181,13 +194,24 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
   if (near.empty() || !(wsum > 0)) return std::nan("");
   for (double& ca : c)
     ca /= wsum;
+  // Few samples (at the data's edges and corners) cannot hold a quadratic
+  // steady: the basis shrinks to the linear or the constant terms where the
+  // effective number of samples, (sum w)^2 / sum w^2, is below the number of
+  // terms (with kFitNeighbours samples in reach, an interior node's count
+  // about 17; about 35 with kCubicFitNeighbours).
+  double w2 = 0;
+  for (const Contribution& n : near)
+    w2 += n.w * n.w;
+  const double effective = wsum * wsum / w2;
+  const bool cubic = s.degree == 3 && effective > kTerms;
+  const int built = cubic ? kTerms : kQuadraticTerms;
   // Moments about the weighted centroid, in units of `scale`.
-  double A[kTerms][kTerms] = {}, b[kTerms] = {}, p[kTerms];
+  double A[kTerms][kTerms] = {}, b[kTerms] = {}, p[kTerms] = {};
   for (const Contribution& n : near) {
     const double d[3] = {(n.d[0] - c[0]) / scale.x, (n.d[1] - c[1]) / scale.y,
                          (n.d[2] - c[2]) / scale.z};
     basis(d, p);
-    for (int r = 0; r < kTerms; ++r) {
+    for (int r = 0; r < built; ++r) {
       const double wp = n.w * p[r];
       b[r] += wp * n.v;
       for (int q = 0; q <= r; ++q)
@@ -197,29 +221,36 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
   for (int r = 0; r < kTerms; ++r)
     for (int q = 0; q < r; ++q)
       A[q][r] = A[r][q];
-  // Few samples (at the data's edges and corners) cannot hold a quadratic
-  // steady: the basis shrinks to the linear or the constant terms where the
-  // effective number of samples, (sum w)^2 / sum w^2, is below the number of
-  // terms (with 120 samples in reach, an interior node's count about 17).
-  double w2 = 0;
-  for (const Contribution& n : near)
-    w2 += n.w * n.w;
-  const double effective = wsum * wsum / w2;
   // The directions the samples spread along (all but one for a 2D mesh
   // extruded one cell thick) set how many terms each basis really has.
   int spread = 0;
   for (int a = 1; a <= 3; ++a)
     if (A[a][a] > kSpreadFloor * A[0][0]) ++spread;
   const double quadraticTerms = (spread + 1) * (spread + 2) / 2, linearTerms = spread + 1;
-  const int terms = effective >= quadraticTerms ? kTerms : effective >= linearTerms ? 4 : 1;
-  double a[kTerms];
-  solveDetermined(A, b, a, terms);
+  const int terms = effective >= quadraticTerms ? kQuadraticTerms
+                    : effective >= linearTerms  ? 4
+                                                : 1;
   // The node sits at -centroid from the centroid.
   const double at[3] = {-c[0] / scale.x, -c[1] / scale.y, -c[2] / scale.z};
   basis(at, p);
-  double v = 0;
-  for (int r = 0; r < kTerms; ++r)
-    v += a[r] * p[r];
+  const auto solved = [&](int count, int dim, bool keep) {
+    double copyA[kTerms][kTerms], copyB[kTerms], a[kTerms] = {};
+    if (keep) {
+      std::copy(&A[0][0], &A[0][0] + kTerms * kTerms, &copyA[0][0]);
+      std::copy(b, b + kTerms, copyB);
+    }
+    solveDetermined(keep ? copyA : A, keep ? copyB : b, a, count, dim);
+    double v = 0;
+    for (int r = 0; r < dim; ++r)
+      v += a[r] * p[r];
+    return v;
+  };
+  double v = solved(terms, built, cubic);
+  if (cubic && spread == 3) {
+    const double t = std::min(1.0, (effective - kTerms) / (kCubicFullFrom - kTerms));
+    const double smooth = t * t * (3.0 - 2.0 * t);
+    v += smooth * (solved(kTerms, kTerms, false) - v);
+  }
   return v + reference;
 }
 
@@ -261,8 +292,12 @@ void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
   const double* e = &s.extent[3 * i];
   // The ellipsoid k e holds kFitNeighbours samples of this one's volume.
   constexpr double kBall = 4.0 / 3.0 * 3.14159265358979323846;
-  const double k = std::cbrt(kFitNeighbours * s.volume[i] / (kBall * e[0] * e[1] * e[2]));
-  const double f = std::min(3.0, std::max(1.0, k));
+  const double held = s.degree == 3 ? kCubicFitNeighbours : kFitNeighbours;
+  const double k = std::cbrt(held * s.volume[i] / (kBall * e[0] * e[1] * e[2]));
+  // The reach stays within a few of the cell's own sides (wider for the
+  // cubic fit, which needs twice the samples), so a sliver's reach does not
+  // run across the mesh.
+  const double f = std::min(s.degree == 3 ? 6.0 : 3.0, std::max(1.0, k));
   for (int a = 0; a < 3; ++a)
     reach[a] = f * e[a];
 }
@@ -335,10 +370,11 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
   return fit;
 }
 
-double estimatedFitBytes(double samples, double nodes) {
+double estimatedFitBytes(double samples, double nodes, int degree) {
   // Values and flags per node; the inverse reach and about 8 bin references
-  // per sample; the bins.
-  return nodes * (8.0 + 1.0) + samples * (24.0 + 8.0 * 8.0) +
+  // per sample (twice that over the cubic fit's wider reach); the bins.
+  const double references = degree == 3 ? 16.0 : 8.0;
+  return nodes * (8.0 + 1.0) + samples * (24.0 + 8.0 * references) +
          nodes / double(kBin * kBin * kBin) * 8.0;
 }
 

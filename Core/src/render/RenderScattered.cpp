@@ -127,6 +127,7 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
   ScatteredSamples samples = input.scattered(warning);
   if (!warning.empty()) options.warning(warning);
   samples.validate();
+  samples.degree = scene.medium.reconstruction.degree;
   const double spacing = scene.medium.reconstruction.spacing > 0
                              ? scene.medium.reconstruction.spacing * scene.lengthScale
                              : typicalSampleSpacing(samples);
@@ -157,7 +158,8 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
                     "not on levels (ReconstructionLevels), as the bodies' mask is a lattice's.");
   }
   const double nodes = grid.samples();
-  checkMemory(double(samples.size()) * 8.0 * 8.0 + estimatedFitBytes(double(samples.size()), nodes),
+  checkMemory(double(samples.size()) * 8.0 * 8.0 +
+                  estimatedFitBytes(double(samples.size()), nodes, samples.degree),
               "reconstructing the " + grid.kind + " on a lattice of " + latticeText(grid.grid) +
                   " nodes (ReconstructionSpacing)");
   const ResolvedScene plan = planScene(scene, grid, input);

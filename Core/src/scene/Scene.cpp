@@ -106,6 +106,7 @@ void validateMedium(const MediumSettings& m) {
   choice("SolidBodies", m.reconstruction.solidBodies, kSolidBodiesNames);
   inRange("ReconstructionLevels", m.reconstruction.levels, 0, kMaxGradedLevels,
           " (0: automatic, 1: one lattice)");
+  inRange("ReconstructionDegree", m.reconstruction.degree, 2, 3, " (2: quadratic, 3: cubic)");
 }
 
 void validateCustom(const CustomNumerics& c) {

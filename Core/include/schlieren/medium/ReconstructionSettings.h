@@ -25,6 +25,9 @@ struct ReconstructionSettings {
   // the spacing is automatic, GradedLevels.h; one lattice otherwise); 1: one
   // lattice; 2 .. kMaxGradedLevels: levels, at most that many.
   int levels = 0;
+  // The moving-least-squares basis's polynomial degree, 2 or 3
+  // (ScatteredSamples::degree).
+  int degree = 2;
 };
 
 } // namespace schlieren

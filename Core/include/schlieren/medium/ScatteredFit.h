@@ -31,12 +31,20 @@ namespace schlieren {
 // (measured: the node error then falls as h^3). The reach is never below the
 // cell's own sides.
 inline constexpr double kFitNeighbours = 120.0;
+// Samples a reach holds for the cubic basis (degree 3): its 20 terms need an
+// effective count of 20 to 30 (about 35 at this reach).
+inline constexpr double kCubicFitNeighbours = 250.0;
 
 struct ScatteredSamples {
   std::vector<double> position; // 3 per sample, metres
   std::vector<double> extent;   // 3 per sample: its cell's bounding-box sides, metres
   std::vector<double> volume;   // per sample: the volume it stands for, m^3
   std::vector<double> value;    // per sample
+  // The fit's polynomial degree: 2, the quadratics (the default); 3, the
+  // cubics too, where enough samples reach (kCubicFitNeighbours in reach,
+  // at about 3 times the quadratic fit's cost), which lowers a film's error
+  // from scattered samples by 2 to 4 times (ReconstructionDegree).
+  int degree = 2;
   std::size_t size() const { return value.size(); }
   // Throws InvalidInput (naming the sample) for mismatched sizes, non-finite
   // positions or values, non-positive sides or volumes, or no sample at all.
@@ -88,6 +96,7 @@ bool sampleCoversNodes(const ScatteredSamples& samples, std::size_t i, const Uni
 
 // Bytes the fit holds at its peak besides the samples: the lattice's values
 // and flags, and the bins' references to the samples.
-double estimatedFitBytes(double samples, double nodes);
+// `degree`: the fit's (ScatteredSamples::degree).
+double estimatedFitBytes(double samples, double nodes, int degree = 2);
 
 } // namespace schlieren
