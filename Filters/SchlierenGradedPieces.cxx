@@ -59,8 +59,14 @@ GradedPieces FitGradedPieces(ControllerExchange& exchange, schlieren::ScatteredS
     problem = e.what();
   }
   Agree(exchange, problem);
-  shape = schlieren::layGradedLevels(std::move(shape), MergedBricks(exchange, bricks, maxLevels));
+  const schlieren::GradedBricks merged = MergedBricks(exchange, bricks, maxLevels);
   bricks = {};
+  try {
+    shape = schlieren::layGradedLevels(std::move(shape), merged);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  Agree(exchange, problem);
   const int ranks = exchange.size();
   const std::size_t me = std::size_t(exchange.rank());
   out.Owned = schlieren::levelPieces(shape, ranks);
@@ -88,10 +94,11 @@ GradedPieces FitGradedPieces(ControllerExchange& exchange, schlieren::ScatteredS
     what << "reconstructing this rank's piece of the " << kind << " on " << shape.levels.size()
          << " levels of " << long(schlieren::gradedCells(boxes))
          << " cells (ReconstructionLevels; 1: one lattice)";
-    schlieren::checkMemory(double(near.size()) * 8.0 * 8.0 +
-                               schlieren::estimatedGradedBytes(boxes, double(near.size())) +
-                               schlieren::estimatedLevelBuildBytes(boxes),
-                           what.str());
+    schlieren::checkMemory(
+        double(near.size()) * 8.0 * 8.0 +
+            schlieren::estimatedGradedBytes(boxes, double(near.size()), near.degree) +
+            schlieren::estimatedLevelBuildBytes(boxes),
+        what.str());
     fit = schlieren::fillGradedPiece(near, shape, regions[me], out.Owned[me], reference);
   } catch (const std::exception& e) {
     problem = e.what();

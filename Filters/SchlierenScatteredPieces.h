@@ -5,10 +5,11 @@
 // which the ranks send each other, so that no rank holds every sample nor
 // the whole lattice, and each node's fit is the one rank's bit for bit (the
 // same samples in the same canonical order, the same reference and node
-// positions); graded meshes on nested levels alike (SchlierenGradedPieces.h).
-// Levels with solid bodies, level 0 too small to cut, and level cells no
-// sample reaches stay on the rank-0 route (Gather), which says why in its
-// field data. Internal to the filter.
+// positions); graded meshes on nested levels alike (SchlierenGradedPieces.h;
+// with solid bodies they take the one lattice, as on one rank). Levels whose
+// level 0 is too small to cut, and level cells no sample reaches, stay on the
+// rank-0 route (Gather), which says why in its field data. Internal to the
+// filter.
 #include "SchlierenDistributed.h"
 #include "SchlierenGradedPieces.h"
 #include "SchlierenScatteredInput.h"

@@ -256,10 +256,10 @@ double gradedCells(const LevelHierarchy& plan, double* largestBox) {
   return cells;
 }
 
-double estimatedGradedBytes(const LevelHierarchy& plan, double samples) {
+double estimatedGradedBytes(const LevelHierarchy& plan, double samples, int degree) {
   double largest = 0;
   const double cells = gradedCells(plan, &largest);
-  return cells * 8.0 + estimatedFitBytes(samples, largest);
+  return cells * 8.0 + estimatedFitBytes(samples, largest, degree);
 }
 
 bool fillGradedLevels(const ScatteredSamples& s, LevelHierarchy& plan, const ExecutionSettings& ex,

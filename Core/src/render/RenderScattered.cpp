@@ -46,7 +46,7 @@ RenderOutputs renderGraded(const Scene& scene, const SampleGrid& grid, Scattered
   what << "reconstructing the " << grid.kind << " on " << levels.levels.size() << " levels of "
        << long(gradedCells(levels)) << " cells (ReconstructionLevels; 1: one lattice)";
   checkMemory(double(samples.size()) * 8.0 * 8.0 +
-                  estimatedGradedBytes(levels, double(samples.size())) +
+                  estimatedGradedBytes(levels, double(samples.size()), samples.degree) +
                   estimatedLevelBuildBytes(levels),
               what.str());
   const ExecutionSettings ex;

@@ -78,8 +78,8 @@ UniformGrid gradedBoxLattice(const LevelHierarchy& plan, int level, const LevelB
 double gradedCells(const LevelHierarchy& plan, double* largestBox = nullptr);
 
 // Bytes the fill holds at its peak besides the samples: every level's values,
-// and one box's fit in flight.
-double estimatedGradedBytes(const LevelHierarchy& plan, double samples);
+// and one box's fit in flight (`degree`: the fit's, ScatteredSamples::degree).
+double estimatedGradedBytes(const LevelHierarchy& plan, double samples, int degree = 2);
 
 // Fills every box of `plan` with the fit at its cell centres (cells no sample
 // reaches: continued smoothly from those it does, as the one lattice is).

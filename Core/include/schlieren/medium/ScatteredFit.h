@@ -7,10 +7,14 @@
 //
 // Each sample weighs in with a Wendland C4 function of its distance, scaled
 // by the sample's own reach: an axis-aligned ellipsoid from its cell's sides,
-// wide enough to hold about kFitNeighbours samples. The fit is therefore C4
-// wherever it is defined, follows graded meshes and blends overlapping blocks
-// without a seam. The basis is the 10 quadratics about the weighted centroid:
-// quadratics are reproduced exactly (second-order consistency), and where the
+// wide enough to hold about kFitNeighbours samples (kCubicFitNeighbours at
+// degree 3). The fit is therefore smooth wherever its basis stays the same
+// (it shrinks near the data's edges), follows graded meshes and blends
+// overlapping blocks without a seam. The basis is the 10 quadratics about the
+// weighted centroid (degree 3: and the 10 cubics, blended in as more samples
+// reach, where the samples spread along all three axes; on a plane the fit
+// stays quadratic): quadratics are reproduced exactly (second-order
+// consistency), and where the
 // samples do not determine every term (all on one plane: a 2D mesh extruded
 // one cell thick; a corner of the data) the terms they leave undetermined are
 // dropped by a pivoted Cholesky factorisation, so the fit stays constant along
@@ -31,8 +35,9 @@ namespace schlieren {
 // (measured: the node error then falls as h^3). The reach is never below the
 // cell's own sides.
 inline constexpr double kFitNeighbours = 120.0;
-// Samples a reach holds for the cubic basis (degree 3): its 20 terms need an
-// effective count of 20 to 30 (about 35 at this reach).
+// Samples a reach holds for the cubic basis (degree 3): its 20 terms are
+// blended in as the effective count rises from 20 to 26 (about 35 at this
+// reach).
 inline constexpr double kCubicFitNeighbours = 250.0;
 
 struct ScatteredSamples {
