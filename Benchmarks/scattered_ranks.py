@@ -28,25 +28,15 @@ import sys
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 
 if mode == "measure":
-    from rank_runs import launch_ranks
+    from rank_runs import print_rises
 
-    def launch(ranks, what):
-        return launch_ranks(ranks, os.path.abspath(__file__), [plugin, work, "run"] + what)
-
-    film = [a for a in sys.argv[4:] if a.startswith("film=") or a == "graded"]
-    for ranks in [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4]:
-        base, _ = launch(ranks, ["baseline"] + [a for a in film if a == "graded"])
-        peak, out = launch(ranks, film)
-        print("%d rank(s):" % ranks)
-        for line in out.splitlines():
-            if line.startswith(("wall", "rank ", "  ")) and "maxrss" not in line:
-                print("  " + line)
-        for r in sorted(peak):
-            b = base.get(r, (0, 0))
-            print("  rank %d: peak %.0f MB, rise %+.0f MB over the baseline's %.0f MB; CPU %.1f s, "
-                  "%+.1f s over the baseline's" % (r, peak[r][0], peak[r][0] - b[0], b[0],
-                                                   peak[r][1], peak[r][1] - b[1]))
-        sys.stdout.flush()
+    graded = ["graded"] if "graded" in sys.argv[4:] else []
+    options = [a for a in sys.argv[4:] if a.startswith("film=")] + graded
+    print_rises(os.path.abspath(__file__),
+                [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4],
+                lambda what: [plugin, work, "run"] + (["baseline"] + graded
+                                                     if what == "baseline" else options),
+                ("wall", "  "))
     sys.exit(0)
 
 import numpy as np  # noqa: E402

@@ -304,6 +304,15 @@ std::vector<std::uint8_t> ControllerExchange::maxOnRoot(int root,
   return out;
 }
 
+std::vector<double> AllGatherAny(schlieren::PieceExchange& exchange,
+                                 const std::vector<double>& mine) {
+  std::vector<std::size_t> lengths;
+  for (double n : exchange.allGather({double(mine.size())})) {
+    lengths.push_back(std::size_t(n));
+  }
+  return exchange.allGatherV(mine, lengths);
+}
+
 void Agree(schlieren::PieceExchange& exchange, const std::string& problem) {
   // Each rank's message length (0: no problem), then the messages, one
   // character a value: every rank then reports the first failing rank's own.

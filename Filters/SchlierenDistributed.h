@@ -98,6 +98,10 @@ private:
   vtkMultiProcessController* C;
 };
 
+// Collective: every rank's `mine`, of any length, in rank order.
+std::vector<double> AllGatherAny(schlieren::PieceExchange& exchange,
+                                 const std::vector<double>& mine);
+
 // Collective: throws InvalidInput on every rank when any rank's `problem` is
 // not empty: its own message where it has one, else the first failing
 // rank's (its first kAgreedMessageChars characters), so that rank 0 prints it.

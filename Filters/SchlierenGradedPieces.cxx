@@ -27,10 +27,7 @@ schlieren::GradedBricks MergedBricks(ControllerExchange& exchange,
     if (l < mine.size())
       for (std::uint64_t b : mine[l])
         own.push_back(double(b)); // brick indices are far below 2^53
-    std::vector<std::size_t> lengths;
-    for (double n : exchange.allGather({double(own.size())}))
-      lengths.push_back(std::size_t(n));
-    const std::vector<double> all = exchange.allGatherV(own, lengths);
+    const std::vector<double> all = AllGatherAny(exchange, own);
     if (all.empty()) break;
     std::vector<std::uint64_t> level(all.size());
     std::transform(all.begin(), all.end(), level.begin(),

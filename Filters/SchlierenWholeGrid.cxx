@@ -58,13 +58,7 @@ std::vector<double> PieceAxes(vtkRectilinearGrid* piece, const int whole[6]) {
 // point (the grid's own check then names it).
 vtkSmartPointer<vtkRectilinearGrid> WholeAxes(schlieren::PieceExchange& exchange,
                                               vtkRectilinearGrid* piece, const int whole[6]) {
-  const std::vector<double> mine = PieceAxes(piece, whole);
-  const std::vector<double> sizes = exchange.allGather({double(mine.size())});
-  std::vector<std::size_t> lengths;
-  for (double s : sizes) {
-    lengths.push_back(std::size_t(s));
-  }
-  const std::vector<double> all = exchange.allGatherV(mine, lengths);
+  const std::vector<double> all = AllGatherAny(exchange, PieceAxes(piece, whole));
   vtkNew<vtkDoubleArray> axes[3];
   for (int a = 0; a < 3; ++a) {
     const vtkIdType n = whole[2 * a + 1] - whole[2 * a] + 1;
@@ -72,7 +66,7 @@ vtkSmartPointer<vtkRectilinearGrid> WholeAxes(schlieren::PieceExchange& exchange
     axes[a]->Fill(NAN);
   }
   std::size_t at = 0;
-  for (std::size_t r = 0; r < lengths.size(); ++r) {
+  for (int r = 0; r < exchange.size(); ++r) {
     for (int a = 0; a < 3; ++a) {
       const vtkIdType first = vtkIdType(all[at]), count = vtkIdType(all[at + 1]);
       at += 2;

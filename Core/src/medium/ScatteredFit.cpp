@@ -35,11 +35,13 @@ double wendlandC4(double q) {
   return s2 * s2 * s2 * (35.0 * q * q + 18.0 * q + 3.0) / 3.0;
 }
 
-void basis(const double d[3], double p[kTerms]) {
+// The first `terms` (kQuadraticTerms or kTerms) basis values at d.
+void basis(const double d[3], double p[kTerms], int terms) {
   p[0] = 1.0;
   p[1] = d[0], p[2] = d[1], p[3] = d[2];
   p[4] = d[0] * d[0], p[5] = d[1] * d[1], p[6] = d[2] * d[2];
   p[7] = d[0] * d[1], p[8] = d[0] * d[2], p[9] = d[1] * d[2];
+  if (terms <= kQuadraticTerms) return;
   p[10] = d[0] * d[0] * d[0], p[11] = d[1] * d[1] * d[1], p[12] = d[2] * d[2] * d[2];
   p[13] = d[0] * d[0] * d[1], p[14] = d[0] * d[0] * d[2], p[15] = d[1] * d[1] * d[0];
   p[16] = d[1] * d[1] * d[2], p[17] = d[2] * d[2] * d[0], p[18] = d[2] * d[2] * d[1];
@@ -210,7 +212,7 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
   for (const Contribution& n : near) {
     const double d[3] = {(n.d[0] - c[0]) / scale.x, (n.d[1] - c[1]) / scale.y,
                          (n.d[2] - c[2]) / scale.z};
-    basis(d, p);
+    basis(d, p, built);
     for (int r = 0; r < built; ++r) {
       const double wp = n.w * p[r];
       b[r] += wp * n.v;
@@ -218,7 +220,7 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
         A[r][q] += wp * p[q];
     }
   }
-  for (int r = 0; r < kTerms; ++r)
+  for (int r = 0; r < built; ++r)
     for (int q = 0; q < r; ++q)
       A[q][r] = A[r][q];
   // The directions the samples spread along (all but one for a 2D mesh
@@ -232,12 +234,15 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
                                                 : 1;
   // The node sits at -centroid from the centroid.
   const double at[3] = {-c[0] / scale.x, -c[1] / scale.y, -c[2] / scale.z};
-  basis(at, p);
+  basis(at, p, built);
+  // The quadratic solve reads only the leading kQuadraticTerms block (on a
+  // copy where the cubic one follows on the whole).
   const auto solved = [&](int count, int dim, bool keep) {
     double copyA[kTerms][kTerms], copyB[kTerms], a[kTerms] = {};
     if (keep) {
-      std::copy(&A[0][0], &A[0][0] + kTerms * kTerms, &copyA[0][0]);
-      std::copy(b, b + kTerms, copyB);
+      for (int r = 0; r < dim; ++r)
+        std::copy(A[r], A[r] + dim, copyA[r]);
+      std::copy(b, b + dim, copyB);
     }
     solveDetermined(keep ? copyA : A, keep ? copyB : b, a, count, dim);
     double v = 0;
@@ -245,7 +250,7 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
       v += a[r] * p[r];
     return v;
   };
-  double v = solved(terms, built, cubic);
+  double v = solved(terms, kQuadraticTerms, cubic);
   if (cubic && spread == 3) {
     const double t = std::min(1.0, (effective - kTerms) / (kCubicFullFrom - kTerms));
     const double smooth = t * t * (3.0 - 2.0 * t);
