@@ -1,13 +1,13 @@
 """An unstructured mesh decomposed over MPI ranks, measured: the Wavelet's
 points as tetrahedra (point `rho`), split by RedistributeDataSet and
 rendered as a 128 x 128 shadowgraph (film=<side>: side x side, or
-film=<w>x<h>); with `graded`, a graded channel of hexahedra instead (cell
+film=<w>x<h>; degree=<2|3>: ReconstructionDegree); with `graded`, a graded channel of hexahedra instead (cell
 `rho`, reconstructed on nested levels: solver_samples.write_graded_channel,
 <n> cells of 0.5 mm along x; give it a film of about one pixel a cell).
 
     pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> write <n> [graded]   # n^3 points
-    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline | film=<side>] [graded]
-    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...] [film=<side>] [graded]
+    mpiexec -n N pvbatch Benchmarks/scattered_ranks.py <Schlieren.so> <dir> run [baseline | film=<side>] [degree=<d>] [graded]
+    python3 Benchmarks/scattered_ranks.py <Schlieren.so> <dir> measure [ranks ...] [film=<side>] [degree=<d>] [graded]
 
 `run` prints the filter's wall time (the split input updated first) and,
 from the film's field data, each rank's samples and bytes sent to rank 0
@@ -31,7 +31,7 @@ if mode == "measure":
     from rank_runs import print_rises
 
     graded = ["graded"] if "graded" in sys.argv[4:] else []
-    options = [a for a in sys.argv[4:] if a.startswith("film=")] + graded
+    options = [a for a in sys.argv[4:] if a.startswith(("film=", "degree="))] + graded
     print_rises(os.path.abspath(__file__),
                 [int(a) for a in sys.argv[4:] if a.isdigit()] or [1, 2, 4],
                 lambda what: [plugin, work, "run"] + (["baseline"] + graded
@@ -79,6 +79,9 @@ def render():
     img.Density = ["CELLS" if GRADED else "POINTS", "rho"]
     film = ([a[5:] for a in sys.argv[4:] if a.startswith("film=")] or ["128"])[0]
     img.ImageResolution = [int(v) for v in film.split("x")] if "x" in film else [int(film)] * 2
+    for a in sys.argv[4:]:
+        if a.startswith("degree="):
+            img.ReconstructionDegree = int(a[7:])
     clock = StageClock(img.GetClientSideObject())
     clock.start()
     img.UpdatePipeline()

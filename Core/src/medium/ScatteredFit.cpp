@@ -48,6 +48,73 @@ void basis(const double d[3], double p[kTerms], int terms) {
   p[19] = d[0] * d[1] * d[2];
 }
 
+// The monomials of degree <= D in d, by degree, each degree's x^a y^b z^c in
+// the order: x times the previous degree's, then y times its x-free tail,
+// then z^D (the x-free ones of every degree close its block).
+constexpr int monomialCount(int degree) {
+  return (degree + 1) * (degree + 2) * (degree + 3) / 6;
+}
+constexpr int kMoments = monomialCount(6);
+
+// Each monomial after the first as its parent (one degree lower) times one
+// axis, in that order.
+struct MonomialSteps {
+  std::array<int, kMoments> parent{}, axis{};
+};
+constexpr MonomialSteps monomialSteps() {
+  MonomialSteps m{};
+  int prev = 0, at = 1;
+  for (int g = 1; g <= 6; ++g) {
+    const int len = g * (g + 1) / 2; // the previous degree's count
+    for (int i = 0; i < len; ++i)
+      m.parent[std::size_t(at + i)] = prev + i, m.axis[std::size_t(at + i)] = 0;
+    for (int i = 0; i < g; ++i)
+      m.parent[std::size_t(at + len + i)] = prev + len - g + i,
+                                      m.axis[std::size_t(at + len + i)] = 1;
+    m.parent[std::size_t(at + len + g)] = prev + len - 1, m.axis[std::size_t(at + len + g)] = 2;
+    prev = at;
+    at += len + g + 1;
+  }
+  return m;
+}
+constexpr MonomialSteps kSteps = monomialSteps();
+
+// Where each basis term and each product of two lies among the monomials.
+struct MonomialTables {
+  int basis[kTerms];
+  int product[kTerms][kTerms];
+};
+
+const MonomialTables& monomialTables() {
+  static const MonomialTables tables = [] {
+    // Each monomial's exponents.
+    std::array<std::array<int, 3>, kMoments> e{};
+    for (std::size_t k = 1; k < std::size_t(kMoments); ++k) {
+      e[k] = e[std::size_t(kSteps.parent[k])];
+      ++e[k][std::size_t(kSteps.axis[k])];
+    }
+    const auto find = [&](const std::array<int, 3>& x) {
+      for (int k = 0; k < kMoments; ++k)
+        if (e[std::size_t(k)] == x) return k;
+      return -1;
+    };
+    // basis()'s terms as exponents, in its order.
+    const int terms[kTerms][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0},
+                                  {0, 2, 0}, {0, 0, 2}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1},
+                                  {3, 0, 0}, {0, 3, 0}, {0, 0, 3}, {2, 1, 0}, {2, 0, 1},
+                                  {1, 2, 0}, {0, 2, 1}, {1, 0, 2}, {0, 1, 2}, {1, 1, 1}};
+    MonomialTables t{};
+    for (int r = 0; r < kTerms; ++r) {
+      t.basis[r] = find({terms[r][0], terms[r][1], terms[r][2]});
+      for (int q = 0; q < kTerms; ++q)
+        t.product[r][q] =
+            find({terms[r][0] + terms[q][0], terms[r][1] + terms[q][1], terms[r][2] + terms[q][2]});
+    }
+    return t;
+  }();
+  return tables;
+}
+
 // Solves A a = b for the terms the samples determine (pivoted Cholesky on the
 // unit-diagonal scaling of A, which is symmetric positive semi-definite);
 // the others get 0. Only the first `dim` terms are held; `terms` (<= dim) of
@@ -172,23 +239,106 @@ struct Contribution {
   double w, d[3], v;
 };
 
+// The weighted sums of the monomials up to degree 2 Degree (m) and of the
+// value times those up to Degree (mv), about the centroid c in units of
+// scale. The samples go kLanes at a time, each lane summing its own (the
+// lanes' sums then added in a fixed order), so the sums vectorise and stay
+// the same bits on any number of threads or ranks.
+constexpr std::size_t kLanes = 8; // the lanes' sum below adds 8
+template <int Degree>
+void accumulateMoments(const std::vector<Contribution>& near, const double c[3], const Vec3& scale,
+                       double* m, double* mv) {
+  constexpr int moments = monomialCount(2 * Degree), values = monomialCount(Degree);
+  alignas(64) double acc[moments][kLanes] = {}, accv[values][kLanes] = {};
+  alignas(64) double p[moments][kLanes], d[3][kLanes], w[kLanes], wv[kLanes];
+  const double inverse[3] = {1.0 / scale.x, 1.0 / scale.y, 1.0 / scale.z};
+  for (std::size_t first = 0; first < near.size(); first += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const bool in = first + l < near.size();
+      const Contribution& n = near[in ? first + l : 0];
+      for (std::size_t a = 0; a < 3; ++a)
+        d[a][l] = in ? (n.d[a] - c[a]) * inverse[a] : 0.0;
+      w[l] = in ? n.w : 0.0;
+      wv[l] = in ? n.w * n.v : 0.0;
+      p[0][l] = 1.0;
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      acc[0][l] += w[l];
+      accv[0][l] += wv[l];
+    }
+    for (int k = 1; k < moments; ++k) {
+      // Through a local row: the compiler cannot tell that the parent row
+      // is another, and would not vectorise the product in place.
+      const double* from = p[kSteps.parent[std::size_t(k)]];
+      const double* along = d[kSteps.axis[std::size_t(k)]];
+      double row[kLanes];
+      for (std::size_t l = 0; l < kLanes; ++l)
+        row[l] = from[l] * along[l];
+      std::copy(row, row + kLanes, p[k]);
+      for (std::size_t l = 0; l < kLanes; ++l)
+        acc[k][l] += w[l] * row[l];
+      if (k < values)
+        for (std::size_t l = 0; l < kLanes; ++l)
+          accv[k][l] += wv[l] * row[l];
+    }
+  }
+  const auto lanes = [](const double* x) {
+    return ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
+  };
+  for (int k = 0; k < moments; ++k)
+    m[k] = lanes(acc[k]);
+  for (int k = 0; k < values; ++k)
+    mv[k] = lanes(accv[k]);
+}
+
+// One bin's candidate samples, copied out in their order (axis by axis), so
+// that its nodes read them in sequence rather than across the whole input.
+struct BinCandidates {
+  std::vector<double> position[3], inverseReach[3], value;
+  std::vector<double> q2; // per candidate, for the node at hand
+
+  void gather(const ScatteredSamples& s, const std::vector<double>& inverse,
+              const std::size_t* first, const std::size_t* last) {
+    const std::size_t count = std::size_t(last - first);
+    for (std::size_t a = 0; a < 3; ++a) {
+      position[a].resize(count);
+      inverseReach[a].resize(count);
+    }
+    value.resize(count);
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::size_t i = first[j];
+      for (std::size_t a = 0; a < 3; ++a) {
+        position[a][j] = s.position[3 * i + a];
+        inverseReach[a][j] = inverse[3 * i + a];
+      }
+      value[j] = s.value[i];
+    }
+  }
+};
+
 // The fit at node x from the bin's candidate samples; NaN if none reaches.
-double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
-             const std::size_t* first, const std::size_t* last, const Vec3& x, const Vec3& scale,
-             double reference, std::vector<Contribution>& near) {
+double fitAt(BinCandidates& bin, int degree, const Vec3& x, const Vec3& scale, double reference,
+             std::vector<Contribution>& near) {
   near.clear();
-  double wsum = 0, c[3] = {0, 0, 0};
-  for (const std::size_t* it = first; it != last; ++it) {
-    const std::size_t i = *it;
-    double q2 = 0, d[3];
-    for (int a = 0; a < 3; ++a) {
-      d[a] = s.position[3 * i + std::size_t(a)] - x[a];
-      const double u = d[a] * inverseReach[3 * i + std::size_t(a)];
+  const std::size_t candidates = bin.value.size();
+  // Every candidate's distance first, in a loop that vectorises; the few
+  // within reach then weigh in, in the samples' order.
+  bin.q2.resize(candidates);
+  for (std::size_t j = 0; j < candidates; ++j) {
+    double q2 = 0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double u = (bin.position[a][j] - x[a]) * bin.inverseReach[a][j];
       q2 += u * u;
     }
-    if (!(q2 < 1.0)) continue;
-    const double w = wendlandC4(std::sqrt(q2));
-    near.push_back({w, {d[0], d[1], d[2]}, s.value[i] - reference});
+    bin.q2[j] = q2;
+  }
+  double wsum = 0, c[3] = {0, 0, 0};
+  for (std::size_t j = 0; j < candidates; ++j) {
+    if (!(bin.q2[j] < 1.0)) continue;
+    const double w = wendlandC4(std::sqrt(bin.q2[j]));
+    const double d[3] = {bin.position[0][j] - x[0], bin.position[1][j] - x[1],
+                         bin.position[2][j] - x[2]};
+    near.push_back({w, {d[0], d[1], d[2]}, bin.value[j] - reference});
     wsum += w;
     for (int a = 0; a < 3; ++a)
       c[a] += w * d[a];
@@ -205,24 +355,24 @@ double fitAt(const ScatteredSamples& s, const std::vector<double>& inverseReach,
   for (const Contribution& n : near)
     w2 += n.w * n.w;
   const double effective = wsum * wsum / w2;
-  const bool cubic = s.degree == 3 && effective > kTerms;
+  const bool cubic = degree == 3 && effective > kTerms;
   const int built = cubic ? kTerms : kQuadraticTerms;
-  // Moments about the weighted centroid, in units of `scale`.
-  double A[kTerms][kTerms] = {}, b[kTerms] = {}, p[kTerms] = {};
-  for (const Contribution& n : near) {
-    const double d[3] = {(n.d[0] - c[0]) / scale.x, (n.d[1] - c[1]) / scale.y,
-                         (n.d[2] - c[2]) / scale.z};
-    basis(d, p, built);
-    for (int r = 0; r < built; ++r) {
-      const double wp = n.w * p[r];
-      b[r] += wp * n.v;
-      for (int q = 0; q <= r; ++q)
-        A[r][q] += wp * p[q];
-    }
+  // Moments about the weighted centroid, in units of `scale`: A[r][q] is the
+  // weighted sum of the monomial p_r p_q, so the sums of every monomial up to
+  // twice the basis' degree (35 or 84 of them) give A whole, at far fewer
+  // operations than its 55 or 210 products per sample.
+  double m[kMoments] = {}, mv[kTerms] = {}, p[kMoments];
+  if (cubic)
+    accumulateMoments<3>(near, c, scale, m, mv);
+  else
+    accumulateMoments<2>(near, c, scale, m, mv);
+  const MonomialTables& tables = monomialTables();
+  double A[kTerms][kTerms], b[kTerms];
+  for (int r = 0; r < built; ++r) {
+    b[r] = mv[tables.basis[r]];
+    for (int q = 0; q < built; ++q)
+      A[r][q] = m[tables.product[r][q]];
   }
-  for (int r = 0; r < built; ++r)
-    for (int q = 0; q < r; ++q)
-      A[q][r] = A[r][q];
   // The directions the samples spread along (all but one for a 2D mesh
   // extruded one cell thick) set how many terms each basis really has.
   int spread = 0;
@@ -351,10 +501,12 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
   const std::size_t o[3] = {std::size_t(box.lo[0]), std::size_t(box.lo[1]), std::size_t(box.lo[2])};
   auto fitBins = [&](std::size_t b0, std::size_t b1) {
     std::vector<Contribution> near;
+    BinCandidates candidates;
     for (std::size_t bin = b0; bin < b1; ++bin) {
       const std::size_t* first = bins.sample.data() + bins.start[bin];
       const std::size_t* last = bins.sample.data() + bins.start[bin + 1];
       if (first == last) continue;
+      candidates.gather(s, inverseReach, first, last);
       const auto ijk = bins.lattice.ijk(bin);
       for (std::size_t k = ijk[2] * kBin; k < std::min(nodes.dims[2], (ijk[2] + 1) * kBin); ++k)
         for (std::size_t j = ijk[1] * kBin; j < std::min(nodes.dims[1], (ijk[1] + 1) * kBin); ++j)
@@ -362,7 +514,7 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
                ++i) {
             // In the whole lattice's index frame: the same node on every rank.
             const Vec3 x = g.worldFromIndex({double(i + o[0]), double(j + o[1]), double(k + o[2])});
-            const double v = fitAt(s, inverseReach, first, last, x, scale, reference, near);
+            const double v = fitAt(candidates, s.degree, x, scale, reference, near);
             if (std::isnan(v)) continue;
             const std::size_t q = nodes.index(i, j, k);
             fit.values[q] = v;
