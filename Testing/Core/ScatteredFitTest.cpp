@@ -236,3 +236,37 @@ TEST(ScatteredFit, APieceFromTheSamplesReachingItIsTheWholeFit) {
   const schlieren::NodeBox outside{{12, 0, 0}, {9, 19, 19}};
   EXPECT_THROW(schlieren::fitLatticePiece(near, g, outside, reference), schlieren::InvalidInput);
 }
+
+// Point data of a 2D mesh extruded one cell thick: the two planes of points
+// hold too few samples in each reach (sized for a volume) for the quadratic
+// terms, and the fit says at how many nodes it fell to the linear ones (all);
+// from jittered samples filling a volume only nodes on its faces do.
+TEST(ScatteredFit, CountsTheNodesWhereTooFewSamplesHoldTheQuadratics) {
+  ScatteredSamples s;
+  const int n = 24;
+  const double h = 2.0 / n, depth = 0.2;
+  for (double z : {0.0, depth})
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const double x = -1 + i * h, y = -1 + j * h;
+        s.position.insert(s.position.end(), {x, y, z});
+        s.extent.insert(s.extent.end(), {h, h, depth});
+        s.volume.push_back(h * h * depth / 2);
+        s.value.push_back(1.0 + 1e-4 * (x * x - y));
+      }
+  UniformGrid g;
+  g.dims = {11, 11, 5};
+  g.spacing = {0.2, 0.2, depth / 4};
+  g.origin = {-1.0, -1.0, 0.0};
+  const schlieren::LatticeFit slab = schlieren::fitOnLattice(s, g);
+  ASSERT_EQ(slab.unreached, 0u);
+  EXPECT_EQ(slab.reduced, slab.values.size());
+
+  const UniformGrid cube = lattice(13);
+  const schlieren::LatticeFit volume =
+      schlieren::fitOnLattice(jitteredSamples(12, 0.3, quadratic), cube);
+  EXPECT_GT(volume.reduced, 0u);
+  EXPECT_LE(volume.reduced, std::size_t(13 * 13 * 13 - 11 * 11 * 11)); // the faces' nodes at most
+  // The quadratic itself is reproduced where the basis held it.
+  EXPECT_LT(worstError(volume, cube, quadratic, 3), 1e-12);
+}

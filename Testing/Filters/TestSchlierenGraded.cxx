@@ -11,11 +11,13 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -136,4 +138,49 @@ TEST(FilterGraded, LevelsThatWouldNotFitAreRefused) {
   setenv("SCHLIEREN_MEMORY_BUDGET", "3e6", 1);
   ExpectRefused(f, {"levels of", "ReconstructionLevels"});
   unsetenv("SCHLIEREN_MEMORY_BUDGET");
+}
+
+// A 2D case extruded one cell thick: its points lie on two planes, too few
+// in each reach for the quadratics, and the filter says so, naming the cell
+// data as the way out; the same mesh's cell data fits the quadratics.
+TEST(FilterWarns, PointsOfAMeshOneCellThickSayTheFitIsLinear) {
+  const int n = 20;
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> atPoints, atCells;
+  atPoints->SetName("rho");
+  atCells->SetName("rho");
+  const auto rho = [](double x, double y) {
+    return 1.2 + 0.3 * std::exp(-((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5)) / 0.02);
+  };
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        points->InsertNextPoint(double(i) / n, double(j) / n, 0.1 * k);
+        atPoints->InsertNextValue(rho(double(i) / n, double(j) / n));
+      }
+  ug->SetPoints(points);
+  auto id = [n](int i, int j, int k) { return vtkIdType(i + (n + 1) * (j + (n + 1) * k)); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::array<vtkIdType, 8> c = schlierentest::hexCorners(id, i, j, 0);
+      ug->InsertNextCell(VTK_HEXAHEDRON, 8, c.data());
+      atCells->InsertNextValue(rho((i + 0.5) / n, (j + 0.5) / n));
+    }
+  ug->GetPointData()->AddArray(atPoints);
+  ug->GetCellData()->AddArray(atCells);
+  for (const int association :
+       {vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataObject::FIELD_ASSOCIATION_CELLS}) {
+    auto f = FilterOf(ug);
+    f->SetInputArrayToProcess(0, 0, 0, association, "rho");
+    vtkNew<MessageObserver> warnings;
+    f->AddObserver(vtkCommand::WarningEvent, warnings);
+    f->Update();
+    const bool atTwoPlanes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    EXPECT_EQ(warnings->Saw("holds only linear terms"), atTwoPlanes)
+        << (atTwoPlanes ? "point data on two planes: a warning" : "cell data: none");
+    if (atTwoPlanes) {
+      EXPECT_TRUE(warnings->Saw("CELLS")) << "the warning names the cell data";
+    }
+  }
 }

@@ -5,6 +5,7 @@
 #include "schlieren/support/Summation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -317,8 +318,9 @@ struct BinCandidates {
 };
 
 // The fit at node x from the bin's candidate samples; NaN if none reaches.
+// `reduced` is set where the basis fell below the quadratics.
 double fitAt(BinCandidates& bin, int degree, const Vec3& x, const Vec3& scale, double reference,
-             std::vector<Contribution>& near) {
+             std::vector<Contribution>& near, bool& reduced) {
   near.clear();
   const std::size_t candidates = bin.value.size();
   // Every candidate's distance first, in a loop that vectorises; the few
@@ -382,6 +384,7 @@ double fitAt(BinCandidates& bin, int degree, const Vec3& x, const Vec3& scale, d
   const int terms = effective >= quadraticTerms ? kQuadraticTerms
                     : effective >= linearTerms  ? 4
                                                 : 1;
+  reduced = terms < kQuadraticTerms;
   // The node sits at -centroid from the centroid.
   const double at[3] = {-c[0] / scale.x, -c[1] / scale.y, -c[2] / scale.z};
   basis(at, p, built);
@@ -499,7 +502,9 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
   fit.reached.assign(nodes.count(), 0);
   const Vec3 scale{2.0 * g.spacing.x, 2.0 * g.spacing.y, 2.0 * g.spacing.z};
   const std::size_t o[3] = {std::size_t(box.lo[0]), std::size_t(box.lo[1]), std::size_t(box.lo[2])};
+  std::atomic<std::size_t> reduced{0};
   auto fitBins = [&](std::size_t b0, std::size_t b1) {
+    std::size_t fewer = 0;
     std::vector<Contribution> near;
     BinCandidates candidates;
     for (std::size_t bin = b0; bin < b1; ++bin) {
@@ -514,16 +519,20 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
                ++i) {
             // In the whole lattice's index frame: the same node on every rank.
             const Vec3 x = g.worldFromIndex({double(i + o[0]), double(j + o[1]), double(k + o[2])});
-            const double v = fitAt(candidates, s.degree, x, scale, reference, near);
+            bool linear = false;
+            const double v = fitAt(candidates, s.degree, x, scale, reference, near, linear);
             if (std::isnan(v)) continue;
+            fewer += linear;
             const std::size_t q = nodes.index(i, j, k);
             fit.values[q] = v;
             fit.reached[q] = 1;
           }
     }
+    reduced += fewer;
   };
   if (!parallelFor({0, bins.lattice.count(), 1}, ex, fitBins, progress)) return {};
   fit.unreached = std::size_t(std::count(fit.reached.begin(), fit.reached.end(), 0));
+  fit.reduced = reduced.load();
   return fit;
 }
 

@@ -68,6 +68,12 @@ struct LatticeFit {
   std::vector<double> values;         // per lattice node, x fastest; NaN where no sample reaches
   std::vector<unsigned char> reached; // 1 where some sample's support holds the node
   std::size_t unreached = 0;
+  // Reached nodes where fewer samples than the quadratic terms weighed in
+  // (the effective count, (sum w)^2 / sum w^2, below 10 in a volume), so the
+  // fit there holds only the linear or the constant terms: the data's edges
+  // and corners, and all of the points of a 2D mesh extruded one cell thick
+  // (its two planes hold too few points in each reach).
+  std::size_t reduced = 0;
 };
 
 // The fit at every node of `lattice` (point-centred). Deterministic: each
