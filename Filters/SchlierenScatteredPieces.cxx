@@ -327,6 +327,29 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   Agree(exchange, problem);
   const std::vector<double> held =
       exchange.allGather({double(near.size()), double(fit.values.size())});
+  {
+    // The owned nodes' count of fits that held fewer than the quadratics, as
+    // one rank counts them over the whole lattice.
+    double reached = 0, reduced = 0;
+    // Owned nodes: OwnedLo .. OwnedHi - 1, each node on one rank.
+    const auto end = [&](int a) { return std::min(piece.OwnedHi[a], lattice.dims[a]); };
+    for (long k = piece.OwnedLo[2]; owned && k < end(2); ++k)
+      for (long j = piece.OwnedLo[1]; j < end(1); ++j)
+        for (long i = piece.OwnedLo[0]; i < end(0); ++i) {
+          const std::size_t q =
+              std::size_t((i - piece.Offset[0]) +
+                          long(piece.Dims[0]) * ((j - piece.Offset[1]) +
+                                                 long(piece.Dims[1]) * (k - piece.Offset[2])));
+          reached += fit.reached[q] != 0;
+          reduced += fit.reached[q] == 2;
+        }
+    double wholeReached = 0, wholeReduced = 0;
+    const std::vector<double> counts = exchange.allGather({reached, reduced});
+    for (std::size_t r = 0; r + 1 < counts.size(); r += 2)
+      wholeReached += counts[r], wholeReduced += counts[r + 1];
+    const std::string text = schlieren::reducedFitWarning(wholeReduced, wholeReached);
+    if (root && warn && !text.empty()) warn(text);
+  }
   // The nodes no sample reaches (in bodies and gas gaps) filled as one
   // rank's fillMaskedSamples fills them.
   if (exchange.allMax({double(fit.unreached)})[0] > 0)

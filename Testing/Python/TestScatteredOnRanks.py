@@ -28,7 +28,7 @@ from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import solver_samples as samples  # noqa: E402
-from rank_checks import against_one_rank, stops_with_its_message  # noqa: E402
+from rank_checks import against_one_rank, messages_of, stops_with_its_message  # noqa: E402
 
 plugin, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -242,6 +242,25 @@ for name in CASES:
         if any(others):
             problems.append("%s: a rank other than 0 has a film" % name)
     print(line)
+
+# The decomposed case's point data (the reader's cell-to-point average) lies
+# on the mesh's two planes: rank 0 warns that the fit held only the linear
+# terms, on one rank and on N, as each counts the whole lattice's nodes.
+img = SchlierenImage(Input=openfoam())
+img.Density = ["POINTS", "rho"]
+img.ImageResolution = [40, 32]
+linear = [w[w.index("holds only"):w.index(" %)")] for w in
+          messages_of(img, "WarningEvent", time=0.5) if "holds only linear terms" in w]
+Delete(img)
+if rank == 0:
+    said = os.path.join(work, "linear_fit_warning.txt")
+    print("point data of the one-cell-thick case: %s" % (linear or "no warning"))
+    if mode == "write" and linear:
+        with open(said, "w") as f:
+            f.write(linear[0])
+    elif mode == "compare" and linear != [open(said).read()]:
+        problems.append("the one-cell-thick case's point data: %s, on 1 rank: %s"
+                        % (linear or "no warning of the linear fit", open(said).read()))
 
 if mode == "write":
     np.savez(os.path.join(work, "scattered_reference.npz"), **films)

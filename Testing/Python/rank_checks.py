@@ -19,9 +19,10 @@ def against_one_rank(film, ref, ranks, problems, name=None):
         difference, off, film.size, float(np.sqrt(np.mean((film - ref) ** 2))))
 
 
-def messages_of(img, event):
-    """Updates `img` (a SchlierenImage proxy) and returns the messages of
-    `event` ("ErrorEvent", "WarningEvent") it gave on this rank."""
+def messages_of(img, event, time=None):
+    """Updates `img` (a SchlierenImage proxy; at `time` if given) and returns
+    the messages of `event` ("ErrorEvent", "WarningEvent") it gave on this
+    rank."""
     messages = []
 
     @calldata_type(VTK_STRING)
@@ -29,7 +30,7 @@ def messages_of(img, event):
         messages.append(str(message))
 
     tag = img.GetClientSideObject().AddObserver(event, on_message)
-    img.UpdatePipeline()
+    img.UpdatePipeline(time) if time is not None else img.UpdatePipeline()
     img.GetClientSideObject().RemoveObserver(tag)
     return messages
 

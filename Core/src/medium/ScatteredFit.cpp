@@ -525,7 +525,7 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
             fewer += linear;
             const std::size_t q = nodes.index(i, j, k);
             fit.values[q] = v;
-            fit.reached[q] = 1;
+            fit.reached[q] = linear ? 2 : 1;
           }
     }
     reduced += fewer;
@@ -534,6 +534,18 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
   fit.unreached = std::size_t(std::count(fit.reached.begin(), fit.reached.end(), 0));
   fit.reduced = reduced.load();
   return fit;
+}
+
+std::string reducedFitWarning(double reduced, double reached) {
+  if (!(reached > 0) || !(2 * reduced > reached)) return {};
+  std::ostringstream s;
+  s << "the reconstruction holds only linear terms at " << static_cast<long long>(reduced)
+    << " of its " << static_cast<long long>(reached) << " lattice nodes ("
+    << int(100.0 * reduced / reached + 0.5)
+    << " %): too few samples reach each node to fit the quadratics, so the film's second "
+       "derivatives of n are coarse. Point data of a mesh one cell thick (a 2D case extruded) "
+       "does this: take its cell data (Density ['CELLS', ...]) instead";
+  return s.str();
 }
 
 double estimatedFitBytes(double samples, double nodes, int degree) {

@@ -30,22 +30,6 @@ std::string latticeText(const UniformGrid& g) {
   return s.str();
 }
 
-// Where most reached nodes held only the linear terms the film's second
-// derivatives are the linear fit's: a 2D mesh's points extruded one cell
-// thick do this (their two planes hold too few points in a reach sized for a
-// volume), its cells' centres do not.
-void warnOfReducedFit(const LatticeFit& fit, const RenderOptions& options) {
-  const std::size_t reached = fit.values.size() - fit.unreached;
-  if (reached == 0 || 2 * fit.reduced <= reached) return;
-  std::ostringstream s;
-  s << "the reconstruction holds only linear terms at " << fit.reduced << " of its " << reached
-    << " lattice nodes (" << int(100.0 * double(fit.reduced) / double(reached) + 0.5)
-    << " %): too few samples reach each node to fit the quadratics, so the film's second "
-       "derivatives of n are coarse. Point data of a mesh one cell thick (a 2D case extruded) "
-       "does this: take its cell data (Density ['CELLS', ...]) instead";
-  options.warning(s.str());
-}
-
 void reportGaps(const SolidClassification& c, const Scene& scene, const RenderOptions& options) {
   const std::string s = gapsWarning(c, scene.medium.reconstruction.solidBodies);
   if (!s.empty()) options.warning(s);
@@ -198,7 +182,11 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
     return cancelled;
   }
   samples = {};
-  warnOfReducedFit(fit, options);
+  // Where most nodes held only the linear terms, the film's second
+  // derivatives are the linear fit's.
+  const std::string reduced =
+      reducedFitWarning(double(fit.reduced), double(fit.values.size() - fit.unreached));
+  if (!reduced.empty()) options.warning(reduced);
   const SolidClassification gaps =
       classifyGaps(grid.dims, covered, scene.medium.reconstruction.solidBodies, scene.viewAxis / 2);
   reportGaps(gaps, scene, options);

@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace schlieren {
@@ -65,8 +66,10 @@ double typicalSampleSpacing(const ScatteredSamples& samples);
 void sampleReach(const ScatteredSamples& samples, std::size_t i, double reach[3]);
 
 struct LatticeFit {
-  std::vector<double> values;         // per lattice node, x fastest; NaN where no sample reaches
-  std::vector<unsigned char> reached; // 1 where some sample's support holds the node
+  std::vector<double> values; // per lattice node, x fastest; NaN where no sample reaches
+  // Per node: 0 where no sample's support holds it; 1 where the fit holds the
+  // quadratics; 2 where it holds fewer terms (counted in `reduced`).
+  std::vector<unsigned char> reached;
   std::size_t unreached = 0;
   // Reached nodes where fewer samples than the quadratic terms weighed in
   // (the effective count, (sum w)^2 / sum w^2, below 10 in a volume), so the
@@ -104,6 +107,10 @@ double fitReference(const ScatteredSamples& samples);
 // covers; false if it covers none.
 bool sampleCoversNodes(const ScatteredSamples& samples, std::size_t i, const UniformGrid& lattice,
                        long lo[3], long hi[3]);
+
+// The warning for a fit that held only the linear terms at most of its
+// reached nodes (LatticeFit::reduced), empty otherwise.
+std::string reducedFitWarning(double reduced, double reached);
 
 // Bytes the fit holds at its peak besides the samples: the lattice's values
 // and flags, and the bins' references to the samples.
