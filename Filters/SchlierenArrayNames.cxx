@@ -101,8 +101,16 @@ std::string CandidateNames(Quantity quantity) {
 vtkDataArray* FindByName(vtkDataSet* input, Quantity quantity, int& association) {
   const bool given = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
                      association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  for (int where :
-       {vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataObject::FIELD_ASSOCIATION_CELLS}) {
+  // An unstructured mesh's cell values are the solver's own (a reader's
+  // point data is its interpolation, per processor for a decomposed case),
+  // and a mesh one cell thick has its points on two planes, too few for the
+  // reconstruction's quadratics: its cell data first.
+  const bool cellsFirst = input->IsA("vtkUnstructuredGrid") != 0;
+  const int order[2] = {cellsFirst ? vtkDataObject::FIELD_ASSOCIATION_CELLS
+                                   : vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                        cellsFirst ? vtkDataObject::FIELD_ASSOCIATION_POINTS
+                                   : vtkDataObject::FIELD_ASSOCIATION_CELLS};
+  for (int where : order) {
     if (given && where != association) {
       continue;
     }

@@ -25,7 +25,8 @@ std::string CandidateNames(Quantity quantity);
 
 // The first 1-component array named like the quantity: in `association`'s
 // data when that is point or cell data (and it is set), else in point data,
-// then cell data; association set to where it was found. Null if none.
+// then cell data (cell data first on a vtkUnstructuredGrid); association set
+// to where it was found. Null if none.
 vtkDataArray* FindByName(vtkDataSet* input, Quantity quantity, int& association);
 
 // The input's arrays for messages: "p, T, U (point data); rho (cell data)".

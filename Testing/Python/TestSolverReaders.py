@@ -125,8 +125,8 @@ for (name, x_step), t in zip(STEPS, (0.0, 0.25, 0.5)):
 auto = film(foam, 0.5)
 points = film(foam, 0.5, Density=["POINTS", "rho"])
 cells = film(foam, 0.5, Density=["CELLS", "rho"])
-check(same(auto, points) and not same(auto, cells),
-      "OpenFOAM: Automatic takes the reader's point rho (p, T, rho)")
+check(same(auto, cells) and not same(auto, points),
+      "OpenFOAM: Automatic takes the cell rho (the solver's own), not the reader's point rho")
 check_edge(points, 0.6, "OpenFOAM point rho")
 ideal = film(foam, 0.5, DensitySource="Ideal Gas", GasConstant=1 / 1.4,
              Pressure=["CELLS", "p"], Temperature=["CELLS", "T"])
