@@ -1,7 +1,8 @@
 """An unstructured mesh decomposed over MPI ranks, measured: the Wavelet's
 points as tetrahedra (point `rho`), split by RedistributeDataSet and
 rendered as a 128 x 128 shadowgraph (film=<side>: side x side, or
-film=<w>x<h>; degree=<2|3>: ReconstructionDegree); with `graded`, a graded channel of hexahedra instead (cell
+film=<w>x<h>; degree=<2|3>: ReconstructionDegree); with `graded`, a graded
+channel of hexahedra instead (cell
 `rho`, reconstructed on nested levels: solver_samples.write_graded_channel,
 <n> cells of 0.5 mm along x; give it a film of about one pixel a cell).
 

@@ -257,10 +257,12 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
     }
   }
   const bool bodies = exchange.allMax({double(gaps.bodies)})[0] > 0;
+  std::string reducedText; // the lattice's fit, as one rank says it: before the gaps
   const auto tell = [&] {
     if (!root || !warn) return;
     if (!samplesWarning.empty()) warn(samplesWarning);
     if (!overlap.empty()) warn(overlap);
+    if (!reducedText.empty()) warn(reducedText);
     if (!gapsText.empty()) warn(gapsText);
   };
   if (levels && !bodies) {
@@ -347,8 +349,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
     const std::vector<double> counts = exchange.allGather({reached, reduced});
     for (std::size_t r = 0; r + 1 < counts.size(); r += 2)
       wholeReached += counts[r], wholeReduced += counts[r + 1];
-    const std::string text = schlieren::reducedFitWarning(wholeReduced, wholeReached);
-    if (root && warn && !text.empty()) warn(text);
+    reducedText = schlieren::reducedFitWarning(wholeReduced, wholeReached);
   }
   // The nodes no sample reaches (in bodies and gas gaps) filled as one
   // rank's fillMaskedSamples fills them.

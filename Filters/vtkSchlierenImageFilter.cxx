@@ -891,7 +891,12 @@ std::string vtkSchlierenImageFilter::SelectPressureAndTemperature(vtkDataSet* in
   vtkDataArray* pressure =
       ArraySelected(this, 1) ? this->GetInputArrayToProcess(1, input, association) : nullptr;
   if (ByNameWanted(this, 1, pressure)) {
-    association = -1;
+    // Beside a temperature selected by hand, in that one's data (point or
+    // cell data first would otherwise depend on the grid's type).
+    int byHand = -1;
+    vtkDataArray* given =
+        ArraySelected(this, 2) ? this->GetInputArrayToProcess(2, input, byHand) : nullptr;
+    association = ByNameWanted(this, 2, given) ? -1 : byHand;
     arrays.pressure = ByName(input, schlierenvtk::Quantity::Pressure, "pressure",
                              "select it in Pressure (SetInputArrayToProcess(1, ...) from VTK).",
                              association, arrays.pressureName, problem);

@@ -197,7 +197,8 @@ public:
    * or empty SetInputArrayToProcess(0 .. 2, ...), asks for the density,
    * pressure or temperature array by its name: rho, density, dens; p,
    * pressure, pres, absolute_pressure; T, temperature, temp (any case, '_'
-   * aside; point data first). None fitting is an error that lists the input's
+   * aside; point data first, cell data first on a vtkUnstructuredGrid). None
+   * fitting is an error that lists the input's
    * arrays: another quantity is never taken instead.
    */
   static const char* GetAutomaticArrayName() { return "Automatic"; }

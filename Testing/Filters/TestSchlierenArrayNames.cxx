@@ -3,8 +3,11 @@
 // usable: reported once, outputs empty, the next update after a fix renders.
 #include "FilterTestSupport.h"
 
+#include "vtkAppendFilter.h"
+#include "vtkCellData.h"
 #include "vtkErrorCode.h"
 #include "vtkPassThrough.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <string>
 
@@ -158,4 +161,67 @@ TEST(Errors, ReportedOnceAndTheFixRendersAgain) {
   EXPECT_EQ(f->GetErrorCode(), static_cast<unsigned long>(vtkErrorCode::NoError))
       << "fixed: no error code";
   EXPECT_EQ(f->GetOutput(0)->GetNumberOfPoints(), 24 * 24) << "fixed: a new film";
+}
+
+namespace {
+
+// The OpenFOAM-like bump as an unstructured grid with its arrays twice, as
+// the OpenFOAM reader gives them: the cells' (a uniform density, so its film
+// is another) and the points'.
+vtkSmartPointer<vtkUnstructuredGrid> BothAssociations(vtkImageData* volume) {
+  vtkNew<vtkAppendFilter> append;
+  append->SetInputData(volume);
+  append->Update();
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  ug->DeepCopy(append->GetOutput());
+  for (const char* name : {"rho", "p", "T"}) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(ug->GetNumberOfCells());
+    a->FillValue(name[0] == 'r' ? 1.2 : name[0] == 'p' ? 101325.0 : 300.0);
+    ug->GetCellData()->AddArray(a);
+  }
+  return ug;
+}
+
+vtkSmartPointer<vtkImageData> FilmOf(vtkDataSet* input, int association, const char* name,
+                                     bool idealGas = false, int temperature = -1) {
+  auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
+  f->SetInputData(input);
+  f->SetImageResolution(24, 24);
+  f->SetScreenDistance(1.0);
+  if (idealGas) {
+    f->SetDensitySourceToIdealGas();
+    f->SetInputArrayToProcess(1, 0, 0, association, name);
+    if (temperature >= 0) f->SetInputArrayToProcess(2, 0, 0, temperature, "T");
+  } else {
+    f->SetInputArrayToProcess(0, 0, 0, association, name);
+  }
+  const schlierentest::UpdateErrors errors = UpdateCollectingErrors(f);
+  EXPECT_TRUE(errors.Filter.empty()) << (errors.Filter.empty() ? "" : errors.Filter[0]);
+  auto film = vtkSmartPointer<vtkImageData>::New();
+  film->DeepCopy(f->GetOutput(0));
+  return film;
+}
+
+} // namespace
+
+// On an unstructured grid Automatic takes the cell data (the solver's own
+// values), on an image the point data; an Automatic pressure beside a
+// temperature chosen by hand is looked for in that one's data.
+TEST(ArrayNames, AutomaticTakesAnUnstructuredGridsCellData) {
+  vtkSmartPointer<vtkImageData> volume = OpenFoamLike();
+  vtkSmartPointer<vtkUnstructuredGrid> ug = BothAssociations(volume);
+  const char* automatic = vtkSchlierenImageFilter::GetAutomaticArrayName();
+  const int points = vtkDataObject::FIELD_ASSOCIATION_POINTS,
+            cells = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  vtkSmartPointer<vtkImageData> byName = FilmOf(ug, points, automatic);
+  EXPECT_EQ(Difference(byName, FilmOf(ug, cells, "rho")), 0) << "the cell rho's film";
+  EXPECT_GT(Difference(byName, FilmOf(ug, points, "rho")), 1e-3) << "not the point rho's";
+  EXPECT_EQ(Difference(FilmOf(volume, points, automatic), FilmOf(volume, points, "rho")), 0)
+      << "an image: its point rho";
+  // p Automatic, T the points': the points' p.
+  EXPECT_EQ(Difference(FilmOf(ug, points, automatic, true, points),
+                       FilmOf(ug, points, "p", true, points)),
+            0);
 }

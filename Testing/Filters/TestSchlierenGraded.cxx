@@ -177,7 +177,7 @@ TEST(FilterWarns, PointsOfAMeshOneCellThickSayTheFitIsLinear) {
     f->AddObserver(vtkCommand::WarningEvent, warnings);
     f->Update();
     const bool atTwoPlanes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    EXPECT_EQ(warnings->Saw("holds only linear terms"), atTwoPlanes)
+    EXPECT_EQ(warnings->Saw("holds only linear or constant terms"), atTwoPlanes)
         << (atTwoPlanes ? "point data on two planes: a warning" : "cell data: none");
     if (atTwoPlanes) {
       EXPECT_TRUE(warnings->Saw("CELLS")) << "the warning names the cell data";

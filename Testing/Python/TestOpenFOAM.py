@@ -124,7 +124,8 @@ upstream = img[j0:j1, i0:i1]
 check(abs(np.median(upstream) - 0.5) < 0.02,
       "upstream of the bow shock the film is 1 - Cutoff (median %.4f)" % np.median(upstream))
 # Every default (Density found by name): square pixels on the 3:1 channel and
-# a film that shows the flow (measured 56.6 levels of Grey8, 256 distinct).
+# a film that shows the flow (measured 57.0 levels of Grey8, 256 distinct, from
+# the cell rho that Automatic takes).
 f = SchlierenImage(Input=step)
 f.UpdatePipeline(t)
 d = servermanager.Fetch(f)

@@ -244,23 +244,28 @@ for name in CASES:
     print(line)
 
 # The decomposed case's point data (the reader's cell-to-point average) lies
-# on the mesh's two planes: rank 0 warns that the fit held only the linear
-# terms, on one rank and on N, as each counts the whole lattice's nodes.
+# on the mesh's two planes: rank 0 warns that the fit held fewer than the
+# quadratic terms, with the same count on one rank and on N.
 img = SchlierenImage(Input=openfoam())
 img.Density = ["POINTS", "rho"]
 img.ImageResolution = [40, 32]
 linear = [w[w.index("holds only"):w.index(" %)")] for w in
-          messages_of(img, "WarningEvent", time=0.5) if "holds only linear terms" in w]
+          messages_of(img, "WarningEvent", time=0.5) if "holds only linear or constant terms" in w]
 Delete(img)
 if rank == 0:
     said = os.path.join(work, "linear_fit_warning.txt")
     print("point data of the one-cell-thick case: %s" % (linear or "no warning"))
-    if mode == "write" and linear:
+    if mode == "write":
+        if not linear:
+            problems.append("the one-cell-thick case's point data: no warning of the linear fit")
         with open(said, "w") as f:
-            f.write(linear[0])
-    elif mode == "compare" and linear != [open(said).read()]:
-        problems.append("the one-cell-thick case's point data: %s, on 1 rank: %s"
-                        % (linear or "no warning of the linear fit", open(said).read()))
+            f.write(linear[0] if linear else "")
+    else:
+        with open(said) as f:
+            one = f.read()
+        if linear != [one]:
+            problems.append("the one-cell-thick case's point data: %s, on 1 rank: %s"
+                            % (linear or "no warning of the linear fit", one))
 
 if mode == "write":
     np.savez(os.path.join(work, "scattered_reference.npz"), **films)

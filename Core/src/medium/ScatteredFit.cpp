@@ -49,16 +49,16 @@ void basis(const double d[3], double p[kTerms], int terms) {
   p[19] = d[0] * d[1] * d[2];
 }
 
-// The monomials of degree <= D in d, by degree, each degree's x^a y^b z^c in
-// the order: x times the previous degree's, then y times its x-free tail,
-// then z^D (the x-free ones of every degree close its block).
+// How many monomials of degree <= `degree` in three variables.
 constexpr int monomialCount(int degree) {
   return (degree + 1) * (degree + 2) * (degree + 3) / 6;
 }
 constexpr int kMoments = monomialCount(6);
 
-// Each monomial after the first as its parent (one degree lower) times one
-// axis, in that order.
+// The monomials up to degree 6, by degree, each degree's x^a y^b z^c in the
+// order: x times the previous degree's, then y times its x-free tail, then
+// z^D (the x-free ones close every degree's block). Each after the first as
+// its parent (one degree lower) times one axis.
 struct MonomialSteps {
   std::array<int, kMoments> parent{}, axis{};
 };
@@ -67,12 +67,16 @@ constexpr MonomialSteps monomialSteps() {
   int prev = 0, at = 1;
   for (int g = 1; g <= 6; ++g) {
     const int len = g * (g + 1) / 2; // the previous degree's count
-    for (int i = 0; i < len; ++i)
-      m.parent[std::size_t(at + i)] = prev + i, m.axis[std::size_t(at + i)] = 0;
-    for (int i = 0; i < g; ++i)
-      m.parent[std::size_t(at + len + i)] = prev + len - g + i,
-                                      m.axis[std::size_t(at + len + i)] = 1;
-    m.parent[std::size_t(at + len + g)] = prev + len - 1, m.axis[std::size_t(at + len + g)] = 2;
+    for (int i = 0; i < len; ++i) {
+      m.parent[std::size_t(at + i)] = prev + i;
+      m.axis[std::size_t(at + i)] = 0;
+    }
+    for (int i = 0; i < g; ++i) {
+      m.parent[std::size_t(at + len + i)] = prev + len - g + i;
+      m.axis[std::size_t(at + len + i)] = 1;
+    }
+    m.parent[std::size_t(at + len + g)] = prev + len - 1;
+    m.axis[std::size_t(at + len + g)] = 2;
     prev = at;
     at += len + g + 1;
   }
@@ -245,7 +249,7 @@ struct Contribution {
 // scale. The samples go kLanes at a time, each lane summing its own (the
 // lanes' sums then added in a fixed order), so the sums vectorise and stay
 // the same bits on any number of threads or ranks.
-constexpr std::size_t kLanes = 8; // the lanes' sum below adds 8
+constexpr std::size_t kLanes = 8;
 template <int Degree>
 void accumulateMoments(const std::vector<Contribution>& near, const double c[3], const Vec3& scale,
                        double* m, double* mv) {
@@ -283,6 +287,7 @@ void accumulateMoments(const std::vector<Contribution>& near, const double c[3],
           accv[k][l] += wv[l] * row[l];
     }
   }
+  static_assert(kLanes == 8, "the lanes' sum adds 8");
   const auto lanes = [](const double* x) {
     return ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
   };
@@ -363,7 +368,7 @@ double fitAt(BinCandidates& bin, int degree, const Vec3& x, const Vec3& scale, d
   // weighted sum of the monomial p_r p_q, so the sums of every monomial up to
   // twice the basis' degree (35 or 84 of them) give A whole, at far fewer
   // operations than its 55 or 210 products per sample.
-  double m[kMoments] = {}, mv[kTerms] = {}, p[kMoments];
+  double m[kMoments], mv[kTerms], p[kTerms];
   if (cubic)
     accumulateMoments<3>(near, c, scale, m, mv);
   else
@@ -519,13 +524,13 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
                ++i) {
             // In the whole lattice's index frame: the same node on every rank.
             const Vec3 x = g.worldFromIndex({double(i + o[0]), double(j + o[1]), double(k + o[2])});
-            bool linear = false;
-            const double v = fitAt(candidates, s.degree, x, scale, reference, near, linear);
+            bool reducedHere = false;
+            const double v = fitAt(candidates, s.degree, x, scale, reference, near, reducedHere);
             if (std::isnan(v)) continue;
-            fewer += linear;
+            fewer += reducedHere;
             const std::size_t q = nodes.index(i, j, k);
             fit.values[q] = v;
-            fit.reached[q] = linear ? 2 : 1;
+            fit.reached[q] = reducedHere ? 2 : 1;
           }
     }
     reduced += fewer;
@@ -539,12 +544,13 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
 std::string reducedFitWarning(double reduced, double reached) {
   if (!(reached > 0) || !(2 * reduced > reached)) return {};
   std::ostringstream s;
-  s << "the reconstruction holds only linear terms at " << static_cast<long long>(reduced)
-    << " of its " << static_cast<long long>(reached) << " lattice nodes ("
-    << int(100.0 * reduced / reached + 0.5)
+  s << "the reconstruction holds only linear or constant terms at "
+    << static_cast<long long>(reduced) << " of its " << static_cast<long long>(reached)
+    << " lattice nodes (" << int(100.0 * reduced / reached + 0.5)
     << " %): too few samples reach each node to fit the quadratics, so the film's second "
-       "derivatives of n are coarse. Point data of a mesh one cell thick (a 2D case extruded) "
-       "does this: take its cell data (Density ['CELLS', ...]) instead";
+       "derivatives of n are coarse. A mesh one cell thick whose density is point data (a 2D "
+       "case extruded) does this: use cell data there (Density ['CELLS', ...], or Point Data "
+       "to Cell Data where the mesh has none)";
   return s.str();
 }
 

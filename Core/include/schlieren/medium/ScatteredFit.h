@@ -71,11 +71,8 @@ struct LatticeFit {
   // quadratics; 2 where it holds fewer terms (counted in `reduced`).
   std::vector<unsigned char> reached;
   std::size_t unreached = 0;
-  // Reached nodes where fewer samples than the quadratic terms weighed in
-  // (the effective count, (sum w)^2 / sum w^2, below 10 in a volume), so the
-  // fit there holds only the linear or the constant terms: the data's edges
-  // and corners, and all of the points of a 2D mesh extruded one cell thick
-  // (its two planes hold too few points in each reach).
+  // Reached nodes of this fit (a piece's ghosts included) whose effective
+  // count of samples was below the quadratic terms, so the fit held fewer.
   std::size_t reduced = 0;
 };
 
@@ -108,8 +105,8 @@ double fitReference(const ScatteredSamples& samples);
 bool sampleCoversNodes(const ScatteredSamples& samples, std::size_t i, const UniformGrid& lattice,
                        long lo[3], long hi[3]);
 
-// The warning for a fit that held only the linear terms at most of its
-// reached nodes (LatticeFit::reduced), empty otherwise.
+// The warning for a fit that held fewer than the quadratic terms at most of
+// its reached nodes (LatticeFit::reduced), empty otherwise.
 std::string reducedFitWarning(double reduced, double reached);
 
 // Bytes the fit holds at its peak besides the samples: the lattice's values
