@@ -345,11 +345,8 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
           reached += fit.reached[q] != 0;
           reduced += fit.reached[q] == 2;
         }
-    double wholeReached = 0, wholeReduced = 0;
-    const std::vector<double> counts = exchange.allGather({reached, reduced});
-    for (std::size_t r = 0; r + 1 < counts.size(); r += 2)
-      wholeReached += counts[r], wholeReduced += counts[r + 1];
-    reducedText = schlieren::reducedFitWarning(wholeReduced, wholeReached);
+    const std::vector<double> whole = exchange.allSum({reached, reduced}); // exact: counts
+    reducedText = schlieren::reducedFitWarning(whole[1], whole[0]);
   }
   // The nodes no sample reaches (in bodies and gas gaps) filled as one
   // rank's fillMaskedSamples fills them.

@@ -888,15 +888,16 @@ std::string vtkSchlierenImageFilter::SelectPressureAndTemperature(vtkDataSet* in
   const char* how = " for the ideal-gas route: call SetInputArrayToProcess(1, ...) for "
                     "pressure and (2, ...) for temperature.";
   // (Each lookup sets its association before SelectedArray reads it.)
+  vtkDataArray* temperature = ArraySelected(this, 2)
+                                  ? this->GetInputArrayToProcess(2, input, temperatureAssociation)
+                                  : nullptr;
+  const bool temperatureByName = ByNameWanted(this, 2, temperature);
   vtkDataArray* pressure =
       ArraySelected(this, 1) ? this->GetInputArrayToProcess(1, input, association) : nullptr;
   if (ByNameWanted(this, 1, pressure)) {
     // Beside a temperature selected by hand, in that one's data (point or
     // cell data first would otherwise depend on the grid's type).
-    int byHand = -1;
-    vtkDataArray* given =
-        ArraySelected(this, 2) ? this->GetInputArrayToProcess(2, input, byHand) : nullptr;
-    association = ByNameWanted(this, 2, given) ? -1 : byHand;
+    association = temperatureByName ? -1 : temperatureAssociation;
     arrays.pressure = ByName(input, schlierenvtk::Quantity::Pressure, "pressure",
                              "select it in Pressure (SetInputArrayToProcess(1, ...) from VTK).",
                              association, arrays.pressureName, problem);
@@ -907,10 +908,7 @@ std::string vtkSchlierenImageFilter::SelectPressureAndTemperature(vtkDataSet* in
   if (!arrays.pressure) {
     return problem;
   }
-  vtkDataArray* temperature = ArraySelected(this, 2)
-                                  ? this->GetInputArrayToProcess(2, input, temperatureAssociation)
-                                  : nullptr;
-  if (ByNameWanted(this, 2, temperature)) {
+  if (temperatureByName) {
     // Looked for with the pressure's association.
     temperatureAssociation = association;
     arrays.temperature =

@@ -39,7 +39,7 @@ vtkSmartPointer<vtkImageData> OpenFoamLike(bool withRho = true) {
   return volume;
 }
 
-vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkImageData* input) {
+vtkSmartPointer<vtkSchlierenImageFilter> Filter(vtkDataSet* input) {
   auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
   f->SetInputData(input);
   f->SetImageResolution(24, 24);
@@ -63,11 +63,20 @@ double Difference(vtkImageData* a, vtkImageData* b) {
   return worst;
 }
 
-// The film with the density selected explicitly.
-vtkSmartPointer<vtkImageData> ExplicitRhoFilm(vtkImageData* input) {
+// The film of the density (or, through Ideal Gas, the pressure) `name` in
+// `association`'s data; the temperature's too where `temperature` is set.
+vtkSmartPointer<vtkImageData> FilmOf(vtkDataSet* input, int association, const char* name,
+                                     bool idealGas = false, int temperature = -1) {
   auto f = Filter(input);
-  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
-  f->Update();
+  if (idealGas) {
+    f->SetDensitySourceToIdealGas();
+    f->SetInputArrayToProcess(1, 0, 0, association, name);
+    if (temperature >= 0) f->SetInputArrayToProcess(2, 0, 0, temperature, "T");
+  } else {
+    f->SetInputArrayToProcess(0, 0, 0, association, name);
+  }
+  const schlierentest::UpdateErrors errors = UpdateCollectingErrors(f);
+  EXPECT_TRUE(errors.Filter.empty()) << (errors.Filter.empty() ? "" : errors.Filter[0]);
   auto film = vtkSmartPointer<vtkImageData>::New();
   film->DeepCopy(f->GetOutput(0));
   return film;
@@ -77,7 +86,8 @@ vtkSmartPointer<vtkImageData> ExplicitRhoFilm(vtkImageData* input) {
 
 TEST(ArrayNames, UnsetDensityTakesRhoNotTheFirstArray) {
   vtkSmartPointer<vtkImageData> input = OpenFoamLike();
-  vtkSmartPointer<vtkImageData> expected = ExplicitRhoFilm(input);
+  vtkSmartPointer<vtkImageData> expected =
+      FilmOf(input, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
   auto f = Filter(input);
   EXPECT_TRUE(UpdateCollectingErrors(f).Filter.empty()) << "unset Density: no error";
   EXPECT_TRUE(Difference(f->GetOutput(0), expected) == 0) << "unset Density: rho's film";
@@ -85,7 +95,8 @@ TEST(ArrayNames, UnsetDensityTakesRhoNotTheFirstArray) {
 
 TEST(ArrayNames, AutomaticDensityTakesRho) {
   vtkSmartPointer<vtkImageData> input = OpenFoamLike();
-  vtkSmartPointer<vtkImageData> expected = ExplicitRhoFilm(input);
+  vtkSmartPointer<vtkImageData> expected =
+      FilmOf(input, vtkDataObject::FIELD_ASSOCIATION_POINTS, "rho");
   auto f = Filter(input);
   // As the plugin's default sets it.
   f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
@@ -182,26 +193,6 @@ vtkSmartPointer<vtkUnstructuredGrid> BothAssociations(vtkImageData* volume) {
     ug->GetCellData()->AddArray(a);
   }
   return ug;
-}
-
-vtkSmartPointer<vtkImageData> FilmOf(vtkDataSet* input, int association, const char* name,
-                                     bool idealGas = false, int temperature = -1) {
-  auto f = vtkSmartPointer<vtkSchlierenImageFilter>::New();
-  f->SetInputData(input);
-  f->SetImageResolution(24, 24);
-  f->SetScreenDistance(1.0);
-  if (idealGas) {
-    f->SetDensitySourceToIdealGas();
-    f->SetInputArrayToProcess(1, 0, 0, association, name);
-    if (temperature >= 0) f->SetInputArrayToProcess(2, 0, 0, temperature, "T");
-  } else {
-    f->SetInputArrayToProcess(0, 0, 0, association, name);
-  }
-  const schlierentest::UpdateErrors errors = UpdateCollectingErrors(f);
-  EXPECT_TRUE(errors.Filter.empty()) << (errors.Filter.empty() ? "" : errors.Filter[0]);
-  auto film = vtkSmartPointer<vtkImageData>::New();
-  film->DeepCopy(f->GetOutput(0));
-  return film;
 }
 
 } // namespace
