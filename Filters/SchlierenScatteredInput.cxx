@@ -195,6 +195,55 @@ CellShape SoundShape(vtkDataSet* ds, vtkIdType c, const std::string& leaf, vtkGe
   return shape;
 }
 
+// The solid angle that the tetrahedron's faces opposite its vertex o subtend
+// there (Van Oosterom and Strackee's formula).
+double SolidAngle(const double o[3], const double p[3], const double q[3], const double r[3]) {
+  double a[3], b[3], c[3];
+  for (int i = 0; i < 3; ++i) {
+    a[i] = p[i] - o[i];
+    b[i] = q[i] - o[i];
+    c[i] = r[i] - o[i];
+  }
+  const auto dot = [](const double* u, const double* v) {
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  };
+  const double triple = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                        a[2] * (b[0] * c[1] - b[1] * c[0]);
+  const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), lc = std::sqrt(dot(c, c));
+  const double below = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+  return 2.0 * std::atan2(std::fabs(triple), below);
+}
+
+// The volume each corner of a cell stands for: the cell's volume shared in
+// proportion to the solid angle the cell fills at the corner (from its
+// tetrahedra, `ids` and `tets` as CellVolume leaves them). A point's samples
+// then count the space around it, not how many cells meet there: equal
+// shares give the even and odd points of a grid cut into 5 tetrahedra a
+// cube 5 to 1 apart in volume, and so reaches that hold too few samples.
+void CornerShares(vtkIdList* corners, vtkIdList* ids, vtkPoints* tets, double volume,
+                  std::vector<double>& shares) {
+  const vtkIdType k = corners->GetNumberOfIds();
+  shares.assign(static_cast<std::size_t>(k), 0.0);
+  double total = 0;
+  for (vtkIdType t = 0; t + 3 < ids->GetNumberOfIds(); t += 4) {
+    double p[4][3];
+    for (int v = 0; v < 4; ++v)
+      tets->GetPoint(t + v, p[v]);
+    for (int v = 0; v < 4; ++v) {
+      const vtkIdType id = ids->GetId(t + v);
+      vtkIdType q = 0;
+      while (q < k && corners->GetId(q) != id)
+        ++q;
+      if (q == k) continue; // a point the decomposition added
+      const double omega = SolidAngle(p[v], p[(v + 1) % 4], p[(v + 2) % 4], p[(v + 3) % 4]);
+      shares[static_cast<std::size_t>(q)] += omega;
+      total += omega;
+    }
+  }
+  for (double& s : shares)
+    s = total > 0 ? volume * s / total : volume / static_cast<double>(k);
+}
+
 // Nodes that two leaves hold and whose six neighbours they hold too (so not
 // just a face the leaves share): leaves that overlap without blanking.
 std::string OverlapWarning(const schlieren::Lattice& index,
@@ -277,6 +326,7 @@ void SortSamples(schlieren::ScatteredSamples& s) {
             [&key](std::size_t a, std::size_t b) { return key(a) < key(b); });
   schlieren::ScatteredSamples sorted;
   sorted.degree = s.degree;
+  sorted.thickness = s.thickness;
   sorted.position.resize(s.position.size());
   sorted.extent.resize(s.extent.size());
   sorted.volume.resize(s.size());
@@ -477,18 +527,19 @@ void ScatteredInput::Records(std::vector<double>& records, std::vector<double>& 
     const std::size_t count = static_cast<std::size_t>(ds->GetNumberOfPoints());
     std::vector<Wide> volume(count, 0), sides(3 * count, 0);
     std::vector<int> around(count, 0);
+    std::vector<double> shares;
     for (vtkIdType c = 0; c < cells; ++c) {
       if (!leaf.Use[static_cast<std::size_t>(c)]) continue;
       const CellShape shape = SoundShape(ds, c, leaf.Name, cell, ids, tets);
       vtkIdList* corners = cell->GetPointIds();
       const vtkIdType k = corners->GetNumberOfIds();
-      const Wide share = Quantised(shape.volume / static_cast<double>(k), volumeUnit);
+      CornerShares(corners, ids, tets, shape.volume, shares);
       Wide side[3];
       for (int a = 0; a < 3; ++a)
         side[a] = Quantised(shape.sides[a], sideUnit);
       for (vtkIdType q = 0; q < k; ++q) {
         const std::size_t p = static_cast<std::size_t>(corners->GetId(q));
-        volume[p] += share;
+        volume[p] += Quantised(shares[static_cast<std::size_t>(q)], volumeUnit);
         for (int a = 0; a < 3; ++a)
           sides[3 * p + static_cast<std::size_t>(a)] += side[a];
         ++around[p];

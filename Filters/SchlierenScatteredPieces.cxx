@@ -171,6 +171,7 @@ RouteSamples(ControllerExchange& exchange, const schlieren::ScatteredSamples& mi
   }
   schlieren::ScatteredSamples s;
   s.degree = mine.degree;
+  s.thickness = mine.thickness;
   const std::size_t n = got.size() / kSampleWords;
   s.position.reserve(3 * n);
   s.extent.reserve(3 * n);
@@ -219,6 +220,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   schlieren::ScatteredSamples mine = source.Spread(exchange, scene, samplesWarning);
   mine.degree = asked.degree;
   schlieren::SampleGrid grid = source.SpreadGrid();
+  mine.setThickness(grid.bounds);
   double count = 0;
   for (double c : exchange.allGather({double(mine.size())}))
     count += c;

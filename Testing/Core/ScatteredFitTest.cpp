@@ -104,16 +104,21 @@ TEST(ScatteredFit, PlanarSamplesGiveAFieldConstantAcrossThePlane) {
   g.dims = {9, 9, 4};
   g.spacing = {0.2, 0.2, 0.2 / 3};
   g.origin = {-0.8, -0.8, -0.1};
-  const schlieren::LatticeFit fit = schlieren::fitOnLattice(s, g);
-  ASSERT_EQ(fit.unreached, 0u);
-  double worst = 0;
-  for (int k = 0; k < 4; ++k)
-    for (int j = 2; j < 7; ++j)
-      for (int i = 2; i < 7; ++i) {
-        const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
-        worst = std::max(worst, std::fabs(fit.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
-      }
-  EXPECT_LT(worst, 1e-12);
+  // Supports sized for a volume, then widened across the plane as the data's
+  // thickness (one cell) asks.
+  for (const double thickness : {ScatteredSamples::kUnbounded, 0.2}) {
+    s.thickness = {2.0, 2.0, thickness};
+    const schlieren::LatticeFit fit = schlieren::fitOnLattice(s, g);
+    ASSERT_EQ(fit.unreached, 0u);
+    double worst = 0;
+    for (int k = 0; k < 4; ++k)
+      for (int j = 2; j < 7; ++j)
+        for (int i = 2; i < 7; ++i) {
+          const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+          worst = std::max(worst, std::fabs(fit.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
+        }
+    EXPECT_LT(worst, 1e-12) << "thickness " << thickness;
+  }
 }
 
 // A Gaussian from jittered samples: the nodes' error falls at least as h^2.5
@@ -237,30 +242,61 @@ TEST(ScatteredFit, APieceFromTheSamplesReachingItIsTheWholeFit) {
   EXPECT_THROW(schlieren::fitLatticePiece(near, g, outside, reference), schlieren::InvalidInput);
 }
 
-// Point data of a 2D mesh extruded one cell thick: the two planes of points
-// hold too few samples in each reach (sized for a volume) for the quadratic
-// terms, and the fit says at how many nodes it fell to the linear ones (all);
-// from jittered samples filling a volume only nodes on its faces do.
-TEST(ScatteredFit, CountsTheNodesWhereTooFewSamplesHoldTheQuadratics) {
+namespace {
+
+// Point data of a 2D mesh extruded one cell thick (two planes of points,
+// each standing for half its cells' volume), of a field quadratic in the plane.
+ScatteredSamples twoPlanes(int n, double depth, const std::function<double(double, double)>& f) {
   ScatteredSamples s;
-  const int n = 24;
-  const double h = 2.0 / n, depth = 0.2;
+  const double h = 2.0 / n;
   for (double z : {0.0, depth})
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i) {
         const double x = -1 + i * h, y = -1 + j * h;
+        const double edges = (i == 0 || i == n ? 0.5 : 1.0) * (j == 0 || j == n ? 0.5 : 1.0);
         s.position.insert(s.position.end(), {x, y, z});
         s.extent.insert(s.extent.end(), {h, h, depth});
-        s.volume.push_back(h * h * depth / 2);
-        s.value.push_back(1.0 + 1e-4 * (x * x - y));
+        s.volume.push_back(edges * h * h * depth / 2);
+        s.value.push_back(f(x, y));
       }
+  return s;
+}
+
+} // namespace
+
+// The two planes of points: with the data's thickness known, each support
+// widens across the plane to hold the quadratic terms, and the in-plane
+// quadratic is reproduced at every node 2 in from the edges, on the planes
+// and between them (where a fit that dropped the constant for z^2, which the
+// two planes cannot tell apart from it, would miss it). With supports sized
+// for a volume the fit holds only the linear terms, everywhere, and says so;
+// from jittered samples filling a volume only nodes on its faces do.
+TEST(ScatteredFit, CountsTheNodesWhereTooFewSamplesHoldTheQuadratics) {
+  const double depth = 0.2;
+  const auto f = [](double x, double y) {
+    return 1.0 + 1e-4 * (x * x - y + 0.5 * x * y - 0.3 * y * y);
+  };
+  ScatteredSamples s = twoPlanes(24, depth, f);
   UniformGrid g;
   g.dims = {11, 11, 5};
   g.spacing = {0.2, 0.2, depth / 4};
   g.origin = {-1.0, -1.0, 0.0};
+  const schlieren::LatticeFit volumeSized = schlieren::fitOnLattice(s, g);
+  ASSERT_EQ(volumeSized.unreached, 0u);
+  EXPECT_EQ(volumeSized.reduced, volumeSized.values.size());
+
+  s.thickness = {2.0, 2.0, depth};
   const schlieren::LatticeFit slab = schlieren::fitOnLattice(s, g);
   ASSERT_EQ(slab.unreached, 0u);
-  EXPECT_EQ(slab.reduced, slab.values.size());
+  EXPECT_LE(slab.reduced, std::size_t(5 * (11 * 11 - 7 * 7))); // the edges' nodes at most
+  double worst = 0;
+  for (int k = 0; k < 5; ++k)
+    for (int j = 2; j < 9; ++j)
+      for (int i = 2; i < 9; ++i) {
+        const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+        worst = std::max(worst, std::fabs(slab.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
+      }
+  EXPECT_LT(worst, 1e-12);
 
   const UniformGrid cube = lattice(13);
   const schlieren::LatticeFit volume =

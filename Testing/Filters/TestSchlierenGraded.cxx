@@ -20,7 +20,9 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -140,11 +142,12 @@ TEST(FilterGraded, LevelsThatWouldNotFitAreRefused) {
   unsetenv("SCHLIEREN_MEMORY_BUDGET");
 }
 
-// A 2D case extruded one cell thick: its points lie on two planes, too few
-// in each reach for the quadratics, and the filter says so, naming the cell
-// data as the way out; the same mesh's cell data fits the quadratics.
-TEST(FilterWarns, PointsOfAMeshOneCellThickSayTheFitIsLinear) {
-  const int n = 20;
+namespace {
+
+// A 2D case extruded: n x n hexahedra over the unit square, `layers` of them
+// across a depth of 0.1, rho (a Gaussian in x, y) at the points and at the
+// cell centres.
+vtkSmartPointer<vtkUnstructuredGrid> Slab(int n, int layers) {
   auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> atPoints, atCells;
@@ -153,34 +156,80 @@ TEST(FilterWarns, PointsOfAMeshOneCellThickSayTheFitIsLinear) {
   const auto rho = [](double x, double y) {
     return 1.2 + 0.3 * std::exp(-((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5)) / 0.02);
   };
-  for (int k = 0; k <= 1; ++k)
+  for (int k = 0; k <= layers; ++k)
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i) {
-        points->InsertNextPoint(double(i) / n, double(j) / n, 0.1 * k);
+        points->InsertNextPoint(double(i) / n, double(j) / n, 0.1 * k / layers);
         atPoints->InsertNextValue(rho(double(i) / n, double(j) / n));
       }
   ug->SetPoints(points);
   auto id = [n](int i, int j, int k) { return vtkIdType(i + (n + 1) * (j + (n + 1) * k)); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const std::array<vtkIdType, 8> c = schlierentest::hexCorners(id, i, j, 0);
-      ug->InsertNextCell(VTK_HEXAHEDRON, 8, c.data());
-      atCells->InsertNextValue(rho((i + 0.5) / n, (j + 0.5) / n));
-    }
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::array<vtkIdType, 8> c = schlierentest::hexCorners(id, i, j, k);
+        ug->InsertNextCell(VTK_HEXAHEDRON, 8, c.data());
+        atCells->InsertNextValue(rho((i + 0.5) / n, (j + 0.5) / n));
+      }
   ug->GetPointData()->AddArray(atPoints);
   ug->GetCellData()->AddArray(atCells);
-  for (const int association :
-       {vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataObject::FIELD_ASSOCIATION_CELLS}) {
-    auto f = FilterOf(ug);
-    f->SetInputArrayToProcess(0, 0, 0, association, "rho");
-    vtkNew<MessageObserver> warnings;
-    f->AddObserver(vtkCommand::WarningEvent, warnings);
-    f->Update();
-    const bool atTwoPlanes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    EXPECT_EQ(warnings->Saw("holds only linear or constant terms"), atTwoPlanes)
-        << (atTwoPlanes ? "point data on two planes: a warning" : "cell data: none");
-    if (atTwoPlanes) {
-      EXPECT_TRUE(warnings->Saw("CELLS")) << "the warning names the cell data";
-    }
-  }
+  return ug;
+}
+
+// The slab's film from rho at `association`; `linear`: whether the filter
+// warned of a linear fit.
+std::vector<float> SlabFilm(vtkUnstructuredGrid* ug, int association, bool& linear) {
+  auto f = FilterOf(ug);
+  f->SetInputArrayToProcess(0, 0, 0, association, "rho");
+  vtkNew<MessageObserver> warnings;
+  f->AddObserver(vtkCommand::WarningEvent, warnings);
+  f->Update();
+  linear = warnings->Saw("holds only linear or constant terms");
+  vtkFloatArray* film = Irradiance(f->GetOutput());
+  if (!film) return {};
+  return {film->GetPointer(0), film->GetPointer(0) + film->GetNumberOfValues()};
+}
+
+double LargestDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size() || a.empty()) return INFINITY;
+  double largest = 0;
+  for (std::size_t p = 0; p < a.size(); ++p)
+    largest = std::max(largest, double(std::fabs(a[p] - b[p])));
+  return largest;
+}
+
+} // namespace
+
+// A 2D case extruded one cell thick: its points lie on two planes, and the
+// supports widen across them (the data's thickness known) to hold the
+// quadratics, as the cell centres' do: no warning of a linear fit for
+// either, and the two films of the same field agree.
+TEST(FilterWarns, PointsOfAMeshOneCellThickHoldTheQuadratics) {
+  const auto ug = Slab(20, 1);
+  bool linearPoints = true, linearCells = true;
+  const std::vector<float> points =
+      SlabFilm(ug, vtkDataObject::FIELD_ASSOCIATION_POINTS, linearPoints);
+  const std::vector<float> cells =
+      SlabFilm(ug, vtkDataObject::FIELD_ASSOCIATION_CELLS, linearCells);
+  EXPECT_FALSE(linearPoints);
+  EXPECT_FALSE(linearCells);
+  const double largest = LargestDifference(points, cells);
+  std::cout << "points against cells: largest difference " << largest << "\n";
+  EXPECT_LT(largest, 1e-3); // 3.1e-4; 3.5e-3 with supports sized for a volume
+}
+
+// The same flow two cells thick: its cell centres lie on two planes, where
+// the constant and z^2 are one term to the fit; the fit keeps the constant
+// (so the value between the planes is right), and the film is the one-cell
+// slab's.
+TEST(FilterGrids, ASlabTwoCellsThickGivesTheOneCellFilm) {
+  bool linear = true;
+  const std::vector<float> one =
+      SlabFilm(Slab(20, 1), vtkDataObject::FIELD_ASSOCIATION_CELLS, linear);
+  const std::vector<float> two =
+      SlabFilm(Slab(20, 2), vtkDataObject::FIELD_ASSOCIATION_CELLS, linear);
+  EXPECT_FALSE(linear);
+  const double largest = LargestDifference(one, two);
+  std::cout << "two cells thick against one: largest difference " << largest << "\n";
+  EXPECT_LT(largest, 5e-3); // 4.0e-4; 0.020 where the fit dropped the constant for z^2
 }

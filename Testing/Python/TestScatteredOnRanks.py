@@ -243,28 +243,61 @@ for name in CASES:
             problems.append("%s: a rank other than 0 has a film" % name)
     print(line)
 
+# The tetrahedra's point data are the Wavelet's own samples: against the
+# film of the Wavelet as an image (those samples on their grid) the fit errs
+# by 0.0174 RMS (with each point's cells shared by solid angle; 0.0271 with
+# equal shares, whose reaches held too few samples for the quadratics).
+if mode == "write":
+    grid = SchlierenImage(Input=Calculator(Input=Wavelet(WholeExtent=[0, 16] * 3),
+                                           ResultArrayName="rho", Function=RHO))
+    grid.Density = ["POINTS", "rho"]
+    grid.ImageResolution = [40, 32]
+    grid.UpdatePipeline()
+    exact = numpy_support.vtk_to_numpy(
+        servermanager.Fetch(grid).GetPointData().GetArray("Irradiance")).astype(np.float64)
+    Delete(grid)
+    rms = np.sqrt(np.mean((films["tetra_points"] - exact) ** 2))
+    print("tetra_points against the Wavelet's image film: RMS %.4f" % rms)
+    if not rms < 0.02:
+        problems.append("tetra_points: RMS %.4f against the image film (at most 0.02)" % rms)
+
 # The decomposed case's point data (the reader's cell-to-point average) lies
-# on the mesh's two planes: rank 0 warns that the fit held fewer than the
-# quadratic terms, with the same count on one rank and on N.
-img = SchlierenImage(Input=openfoam())
-img.Density = ["POINTS", "rho"]
-img.ImageResolution = [40, 32]
-linear = [w[w.index("holds only"):w.index(" %)")] for w in
-          messages_of(img, "WarningEvent", time=0.5) if "holds only linear or constant terms" in w]
-Delete(img)
+# on the mesh's two planes: the supports widen across them (the data's
+# thickness agreed by the ranks) and hold the quadratics, so no rank warns of
+# a linear fit. A Wavelet 4 cells across, as tetrahedra, is too small for the
+# quadratics at most nodes: rank 0 warns, with the same count on one rank and
+# on N.
+def linear_fit_warnings(source, time=None):
+    img = SchlierenImage(Input=source)
+    img.Density = ["POINTS", "rho"]
+    img.ImageResolution = [40, 32]
+    said = [w[w.index("holds only"):w.index(" %)")] for w in
+            messages_of(img, "WarningEvent", time=time)
+            if "holds only linear or constant terms" in w]
+    Delete(img)
+    return said
+
+
+two_planes = linear_fit_warnings(openfoam(), time=0.5)
+small = RedistributeDataSet(Input=Tetrahedralize(Input=Calculator(
+    Input=Wavelet(WholeExtent=[0, 4] * 3), ResultArrayName="rho", Function=RHO)))
+linear = linear_fit_warnings(small)
 if rank == 0:
+    print("point data of the one-cell-thick case: %s" % (two_planes or "no warning"))
+    if two_planes:
+        problems.append("the one-cell-thick case's point data: %s" % two_planes)
     said = os.path.join(work, "linear_fit_warning.txt")
-    print("point data of the one-cell-thick case: %s" % (linear or "no warning"))
+    print("point data of a Wavelet 4 cells across: %s" % (linear or "no warning"))
     if mode == "write":
         if not linear:
-            problems.append("the one-cell-thick case's point data: no warning of the linear fit")
+            problems.append("a Wavelet 4 cells across: no warning of the linear fit")
         with open(said, "w") as f:
             f.write(linear[0] if linear else "")
     else:
         with open(said) as f:
             one = f.read()
         if linear != [one]:
-            problems.append("the one-cell-thick case's point data: %s, on 1 rank: %s"
+            problems.append("a Wavelet 4 cells across: %s, on 1 rank: %s"
                             % (linear or "no warning of the linear fit", one))
 
 if mode == "write":

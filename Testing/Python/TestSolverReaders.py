@@ -192,6 +192,11 @@ slab = PVTrivialProducer()
 slab.GetClientSideObject().SetOutput(samples.extrude(servermanager.Fetch(planar), samples.LZ))
 slab_film = film(slab)
 check_edge(slab_film, 0.6, "SU2 2D extruded to a slab 0.1 m deep")
+# The step lies along x: the film is the same in every row. (Where the fit
+# of the two planes of points dropped the constant for z^2, the rows
+# differed by up to 0.3.)
+rows = (su2[10:-10].max(axis=0) - su2[10:-10].min(axis=0)).max()
+check(rows < 1e-3, "SU2: the film's rows agree (largest spread %.2g)" % rows)
 check(slab_film is not None and np.abs(slab_film - su2).max() < 1e-3,
       "SU2 2D: the slab's film is the 3D output's (largest difference %.2g)"
       % (np.abs(slab_film - su2).max() if slab_film is not None else np.inf))

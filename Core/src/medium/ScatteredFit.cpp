@@ -120,10 +120,16 @@ const MonomialTables& monomialTables() {
   return tables;
 }
 
+// The polynomial degree of basis term t (basis()'s order).
+constexpr int termDegree(int t) {
+  return t == 0 ? 0 : t < 4 ? 1 : t < kQuadraticTerms ? 2 : 3;
+}
+
 // Solves A a = b for the terms the samples determine (pivoted Cholesky on the
 // unit-diagonal scaling of A, which is symmetric positive semi-definite);
 // the others get 0. Only the first `dim` terms are held; `terms` (<= dim) of
 // them are tried. A and b are overwritten.
+
 void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms], int terms,
                      int dim) {
   // A term whose values over the samples are round-off against the constant
@@ -141,20 +147,37 @@ void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms
   int perm[kTerms];
   for (int i = 0; i < dim; ++i)
     perm[i] = i;
-  int rank = 0;
-  for (int k = 0; k < terms; ++k) {
-    int best = k;
-    for (int j = k + 1; j < terms; ++j)
-      if (A[j][j] > A[best][best]) best = j;
-    if (!(A[best][best] > kPivotFloor)) break;
-    if (best != k) {
-      std::swap(perm[k], perm[best]);
-      std::swap(b[k], b[best]);
-      for (int j = 0; j < dim; ++j)
-        std::swap(A[k][j], A[best][j]);
-      for (int j = 0; j < dim; ++j)
-        std::swap(A[j][k], A[j][best]);
+  // Symmetric swap of terms i and j (rows, columns, right side, order).
+  const auto swapTerms = [&](int i, int j) {
+    if (i == j) return;
+    std::swap(perm[i], perm[j]);
+    std::swap(b[i], b[j]);
+    for (int c = 0; c < dim; ++c)
+      std::swap(A[i][c], A[j][c]);
+    for (int r = 0; r < dim; ++r)
+      std::swap(A[r][i], A[r][j]);
+  };
+  // Pivots degree by degree, the largest first within each: where the
+  // samples leave terms dependent (on two planes z^2 is a combination of 1
+  // and z), the higher-degree one is dropped. Dropping the constant instead
+  // would fit the same values at the samples but not between the planes,
+  // where the nodes lie.
+  int rank = 0, active = terms;
+  while (rank < active) {
+    int low = 3;
+    for (int j = rank; j < active; ++j)
+      low = std::min(low, termDegree(perm[j]));
+    int best = -1;
+    for (int j = rank; j < active; ++j)
+      if (termDegree(perm[j]) == low && (best < 0 || A[j][j] > A[best][best])) best = j;
+    if (!(A[best][best] > kPivotFloor)) {
+      // None of this degree is determined: all of them out, to the end.
+      for (int j = active - 1; j >= rank; --j)
+        if (termDegree(perm[j]) == low) swapTerms(j, --active);
+      continue;
     }
+    const int k = rank;
+    swapTerms(k, best);
     const double l = std::sqrt(A[k][k]);
     A[k][k] = l;
     for (int i = k + 1; i < dim; ++i)
@@ -417,11 +440,135 @@ double fitAt(BinCandidates& bin, int degree, const Vec3& x, const Vec3& scale, d
   return v + reference;
 }
 
+// A polynomial's coefficients, lowest power first.
+using Polynomial = std::vector<double>;
+
+Polynomial times(const Polynomial& a, const Polynomial& b) {
+  Polynomial c(a.size() + b.size() - 1, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      c[i + j] += a[i] * b[j];
+  return c;
+}
+
+// The antiderivative that is 0 at 0.
+Polynomial integral(const Polynomial& a) {
+  Polynomial c(a.size() + 1, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    c[i + 1] = a[i] / double(i + 1);
+  return c;
+}
+
+double valueAt(const Polynomial& a, double x) {
+  double v = 0;
+  for (std::size_t i = a.size(); i-- > 0;)
+    v = v * x + a[i];
+  return v;
+}
+
+// The Wendland weights' effective count, (sum w)^2 / sum w^2, over samples
+// filling the part |u_z| <= t of the unit ball (a support that data of
+// thickness 2t half-axes clips, about its middle), as a share of the whole
+// ball's; and the whole ball's per unit density. From the exact integrals of
+// the weight's polynomial: over the clipped ball, int h(|u|) du =
+// 4 pi (P(1) t - Q(t)), P the antiderivative of s h(s), Q that of P.
+class ClippedCount {
+public:
+  ClippedCount() {
+    Polynomial w = {1.0};
+    for (int k = 0; k < 6; ++k)
+      w = times(w, {1.0, -1.0});
+    w = times(w, {1.0, 6.0, 35.0 / 3.0});
+    for (int m = 0; m < 2; ++m) {
+      p_[m] = integral(times(m == 0 ? w : times(w, w), {0.0, 1.0}));
+      q_[m] = integral(p_[m]);
+    }
+    whole_ = effective(1.0);
+    // The share tabulated (linear between entries, continuous): a reach is
+    // sized per sample, and the polynomials cost too much there.
+    for (std::size_t i = 1; i <= kTable; ++i)
+      table_[i] = effective(double(i) / kTable) / whole_;
+  }
+  // Per unit density in the unit ball (E3: 0.553).
+  double ball() const { return whole_; }
+  double share(double t) const {
+    if (!(t < 1.0)) return 1.0;
+    const double x = t * kTable;
+    const std::size_t i = std::size_t(x);
+    return table_[i] + (x - double(i)) * (table_[i + 1] - table_[i]);
+  }
+
+private:
+  static constexpr std::size_t kTable = 1024;
+  double clipped(int m, double t) const {
+    constexpr double kFourPi = 4.0 * 3.14159265358979323846;
+    return kFourPi * (valueAt(p_[m], 1.0) * t - valueAt(q_[m], t));
+  }
+  double effective(double t) const {
+    const double s1 = clipped(0, t);
+    return s1 * s1 / clipped(1, t);
+  }
+  Polynomial p_[2], q_[2];
+  double whole_ = 0;
+  std::array<double, kTable + 1> table_{};
+};
+
+// The reach factor (in the sample's sides `e`) for data of `thickness` per
+// axis that clips the support f e of a volume's sample: the factor whose
+// effective count within the data is the volume's at f, times the share of
+// the quadratic terms the samples can fix (none along an axis the data holds
+// under 1.5 layers of samples across: the cell centres of a mesh one cell
+// thick). `boxPerVolume`: the sides' box over the sample's volume. Two
+// clipped axes take the product of their shares (an approximation; exact
+// for one). Between 1 and `most`.
+double thinDataReach(const double thickness[3], const double e[3], double boxPerVolume, double f,
+                     double most) {
+  static const ClippedCount counts;
+  int flat = 0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double layers = thickness[a] / e[a] * boxPerVolume;
+    flat += layers < 1.5;
+  }
+  const int dims = 3 - flat;
+  const double terms = (dims + 1) * (dims + 2) / 2;
+  const double target = counts.ball() * f * f * f * boxPerVolume * terms / kQuadraticTerms;
+  const auto effective = [&](double x) {
+    double c = counts.ball() * x * x * x * boxPerVolume;
+    for (std::size_t a = 0; a < 3; ++a)
+      c *= counts.share(thickness[a] / (2.0 * x * e[a]));
+    return c;
+  };
+  // The count rises with the reach: false position on [1, most], each end's
+  // value halved when the other end moved twice running (Illinois), to a
+  // relative 1e-12 (about 8 steps).
+  double lo = 1.0, hi = most, below = effective(lo) - target, above = effective(hi) - target;
+  if (!(above > 0)) return hi;
+  if (!(below < 0)) return lo;
+  int last = 0;
+  for (int it = 0; it < 100 && hi - lo > 1e-12 * hi; ++it) {
+    const double x = (lo * above - hi * below) / (above - below);
+    const double g = effective(x) - target;
+    if (std::fabs(g) <= 1e-14 * target) return x;
+    if (g < 0) {
+      lo = x, below = g;
+      if (last < 0) above *= 0.5;
+      last = -1;
+    } else {
+      hi = x, above = g;
+      if (last > 0) below *= 0.5;
+      last = 1;
+    }
+  }
+  return hi;
+}
+
 } // namespace
 
 void ScatteredSamples::validate() const {
   const std::size_t n = value.size();
   if (n == 0) throw InvalidInput("no samples to reconstruct the field from");
+  for (double t : thickness)
+    if (!(t > 0)) throw InvalidInput("scattered samples: the data's thickness is not positive");
   if (position.size() != 3 * n || extent.size() != 3 * n || volume.size() != n)
     throw InvalidInput("scattered samples: positions, extents, volumes and values differ in count");
   for (std::size_t i = 0; i < n; ++i) {
@@ -456,11 +603,17 @@ void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
   // The ellipsoid k e holds kFitNeighbours samples of this one's volume.
   constexpr double kBall = 4.0 / 3.0 * 3.14159265358979323846;
   const double held = s.degree == 3 ? kCubicFitNeighbours : kFitNeighbours;
-  const double k = std::cbrt(held * s.volume[i] / (kBall * e[0] * e[1] * e[2]));
+  const double box = e[0] * e[1] * e[2];
+  const double k = std::cbrt(held * s.volume[i] / (kBall * box));
   // The reach stays within a few of the cell's own sides (wider for the
   // cubic fit, which needs twice the samples), so a sliver's reach does not
   // run across the mesh.
-  const double f = std::min(s.degree == 3 ? 6.0 : 3.0, std::max(1.0, k));
+  const double cap = s.degree == 3 ? 6.0 : 3.0;
+  double f = std::min(cap, std::max(1.0, k));
+  bool clipped = false;
+  for (std::size_t a = 0; a < 3; ++a)
+    clipped = clipped || s.thickness[a] < 2.0 * f * e[a];
+  if (clipped) f = thinDataReach(s.thickness.data(), e, box / s.volume[i], f, 2.0 * cap);
   for (int a = 0; a < 3; ++a)
     reach[a] = f * e[a];
 }
@@ -548,9 +701,8 @@ std::string reducedFitWarning(double reduced, double reached) {
     << static_cast<long long>(reduced) << " of its " << static_cast<long long>(reached)
     << " lattice nodes (" << int(100.0 * reduced / reached + 0.5)
     << " %): too few samples reach each node to fit the quadratics, so the film's second "
-       "derivatives of n are coarse. A mesh one cell thick whose density is point data (a 2D "
-       "case extruded) does this: use cell data there (Density ['CELLS', ...], or Point Data "
-       "to Cell Data where the mesh has none)";
+       "derivatives of n are coarse. A mesh only a few cells across does this (most of the "
+       "nodes lie near its faces, where fewer samples reach): a finer mesh holds them";
   return s.str();
 }
 

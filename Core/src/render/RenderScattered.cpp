@@ -128,6 +128,7 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
   if (!warning.empty()) options.warning(warning);
   samples.validate();
   samples.degree = scene.medium.reconstruction.degree;
+  samples.setThickness(grid.bounds);
   const double spacing = scene.medium.reconstruction.spacing > 0
                              ? scene.medium.reconstruction.spacing * scene.lengthScale
                              : typicalSampleSpacing(samples);

@@ -18,13 +18,17 @@
 // samples do not determine every term (all on one plane: a 2D mesh extruded
 // one cell thick; a corner of the data) the terms they leave undetermined are
 // dropped by a pivoted Cholesky factorisation, so the fit stays constant along
-// the missing direction.
+// the missing direction. It pivots degree by degree, so that of dependent
+// terms (on two planes, the points of a mesh one cell thick: 1, z and z^2)
+// the highest-degree one goes. Where the data is thinner than a support
+// (sampleReach), the supports widen across it.
 #include "schlieren/medium/Grid.h"
 #include "schlieren/support/Parallel.h"
 #include "schlieren/support/Progress.h"
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -51,7 +55,18 @@ struct ScatteredSamples {
   // at about 3 times the quadratic fit's cost), which lowers a film's error
   // from scattered samples by 2 to 4 times (ReconstructionDegree).
   int degree = 2;
+  // The whole data's extent along each axis, metres (the same on every rank;
+  // infinite where unknown). Where a sample's support would run past the
+  // data on both sides (a mesh a few cells thick; a 2D case extruded one
+  // cell thick), the support widens to hold as many samples, in effect, as
+  // it holds inside a volume (sampleReach).
+  std::array<double, 3> thickness{kUnbounded, kUnbounded, kUnbounded};
+  static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   std::size_t size() const { return value.size(); }
+  // The data's extents from its bounds (metres).
+  void setThickness(const Box& bounds) {
+    thickness = {bounds.hi.x - bounds.lo.x, bounds.hi.y - bounds.lo.y, bounds.hi.z - bounds.lo.z};
+  }
   // Throws InvalidInput (naming the sample) for mismatched sizes, non-finite
   // positions or values, non-positive sides or volumes, or no sample at all.
   void validate() const;
@@ -62,7 +77,13 @@ struct ScatteredSamples {
 // cube's side, the in-plane size of a one-cell-thick slab).
 double typicalSampleSpacing(const ScatteredSamples& samples);
 
-// The support's half-axes of sample i, metres (3 values).
+// The support's half-axes of sample i, metres (3 values): the ellipsoid of
+// its cell's sides that holds kFitNeighbours samples of its volume (within a
+// few sides); where the data is thinner than that along an axis, the one
+// whose Wendland weights count as many samples in effect within the data as
+// that ellipsoid does in a volume (times the share of the quadratic terms
+// left where the data is one sample layer thick along an axis, which fix no
+// term there).
 void sampleReach(const ScatteredSamples& samples, std::size_t i, double reach[3]);
 
 struct LatticeFit {
