@@ -327,6 +327,7 @@ void SortSamples(schlieren::ScatteredSamples& s) {
   schlieren::ScatteredSamples sorted;
   sorted.degree = s.degree;
   sorted.thickness = s.thickness;
+  sorted.flat = s.flat;
   sorted.position.resize(s.position.size());
   sorted.extent.resize(s.extent.size());
   sorted.volume.resize(s.size());

@@ -172,6 +172,7 @@ RouteSamples(ControllerExchange& exchange, const schlieren::ScatteredSamples& mi
   schlieren::ScatteredSamples s;
   s.degree = mine.degree;
   s.thickness = mine.thickness;
+  s.flat = mine.flat;
   const std::size_t n = got.size() / kSampleWords;
   s.position.reserve(3 * n);
   s.extent.reserve(3 * n);
@@ -220,7 +221,13 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   schlieren::ScatteredSamples mine = source.Spread(exchange, scene, samplesWarning);
   mine.degree = asked.degree;
   schlieren::SampleGrid grid = source.SpreadGrid();
-  mine.setThickness(grid.bounds);
+  // The flat axes from every rank's samples (extremes exact under max).
+  double lo[3], hi[3];
+  schlieren::positionExtremes(mine, lo, hi);
+  const std::vector<double> extremes =
+      exchange.allMax({-lo[0], -lo[1], -lo[2], hi[0], hi[1], hi[2]});
+  const double least[3] = {-extremes[0], -extremes[1], -extremes[2]};
+  mine.setShape(grid.bounds, least, &extremes[3]);
   double count = 0;
   for (double c : exchange.allGather({double(mine.size())}))
     count += c;

@@ -69,6 +69,14 @@ double worstError(const schlieren::LatticeFit& fit, const UniformGrid& g,
   return worst;
 }
 
+// The samples' thickness and flat axes from the data's bounds lo .. hi, as
+// the filter sets them.
+void withShape(ScatteredSamples& s, const Vec3& lo, const Vec3& hi) {
+  double least[3], most[3];
+  schlieren::positionExtremes(s, least, most);
+  s.setShape(schlieren::Box{lo, hi}, least, most);
+}
+
 } // namespace
 
 // Second-order consistency: a quadratic field is reproduced to round-off at
@@ -105,9 +113,12 @@ TEST(ScatteredFit, PlanarSamplesGiveAFieldConstantAcrossThePlane) {
   g.spacing = {0.2, 0.2, 0.2 / 3};
   g.origin = {-0.8, -0.8, -0.1};
   // Supports sized for a volume, then widened across the plane as the data's
-  // thickness (one cell) asks.
+  // thickness (one cell) and its flat axis (z) ask.
   for (const double thickness : {ScatteredSamples::kUnbounded, 0.2}) {
-    s.thickness = {2.0, 2.0, thickness};
+    withShape(s, {-1.0, -1.0, -0.5 * thickness}, {1.0, 1.0, 0.5 * thickness});
+    if (std::isfinite(thickness)) {
+      EXPECT_TRUE(s.flat[2]) << "the centres lie on one plane";
+    }
     const schlieren::LatticeFit fit = schlieren::fitOnLattice(s, g);
     ASSERT_EQ(fit.unreached, 0u);
     double worst = 0;
@@ -285,7 +296,8 @@ TEST(ScatteredFit, CountsTheNodesWhereTooFewSamplesHoldTheQuadratics) {
   ASSERT_EQ(volumeSized.unreached, 0u);
   EXPECT_EQ(volumeSized.reduced, volumeSized.values.size());
 
-  s.thickness = {2.0, 2.0, depth};
+  withShape(s, {-1.0, -1.0, 0.0}, {1.0, 1.0, depth});
+  EXPECT_FALSE(s.flat[2]) << "two planes of points spread across the slab";
   const schlieren::LatticeFit slab = schlieren::fitOnLattice(s, g);
   ASSERT_EQ(slab.unreached, 0u);
   EXPECT_LE(slab.reduced, std::size_t(5 * (11 * 11 - 7 * 7))); // the edges' nodes at most

@@ -128,10 +128,12 @@ constexpr int termDegree(int t) {
 // Solves A a = b for the terms the samples determine (pivoted Cholesky on the
 // unit-diagonal scaling of A, which is symmetric positive semi-definite);
 // the others get 0. Only the first `dim` terms are held; `terms` (<= dim) of
-// them are tried. A and b are overwritten.
-
-void solveDetermined(double A[kTerms][kTerms], double b[kTerms], double a[kTerms], int terms,
-                     int dim) {
+// them are tried. A and b are overwritten. Always inlined into fitAt, whose
+// A and b are local arrays: out of line, through pointers the compiler must
+// take to alias, the degree 3 fit of a graded channel (scattered_ranks.py
+// graded) took 2.5 times as long (16.0 s against 6.3 s).
+[[gnu::always_inline]] inline void solveDetermined(double A[kTerms][kTerms], double b[kTerms],
+                                                   double a[kTerms], int terms, int dim) {
   // A term whose values over the samples are round-off against the constant
   // term's (a direction the samples do not spread along) is left out before
   // the scaling could make it look like one.
@@ -489,7 +491,7 @@ public:
     for (std::size_t i = 1; i <= kTable; ++i)
       table_[i] = effective(double(i) / kTable) / whole_;
   }
-  // Per unit density in the unit ball (E3: 0.553).
+  // Per unit density in the unit ball (0.5524).
   double ball() const { return whole_; }
   double share(double t) const {
     if (!(t < 1.0)) return 1.0;
@@ -516,20 +518,15 @@ private:
 // The reach factor (in the sample's sides `e`) for data of `thickness` per
 // axis that clips the support f e of a volume's sample: the factor whose
 // effective count within the data is the volume's at f, times the share of
-// the quadratic terms the samples can fix (none along an axis the data holds
-// under 1.5 layers of samples across: the cell centres of a mesh one cell
-// thick). `boxPerVolume`: the sides' box over the sample's volume. Two
-// clipped axes take the product of their shares (an approximation; exact
-// for one). Between 1 and `most`.
-double thinDataReach(const double thickness[3], const double e[3], double boxPerVolume, double f,
+// the quadratic terms the samples can fix (none along a flat axis).
+// `boxPerVolume`: the sides' box over the sample's volume. Two clipped axes
+// take the product of their shares (an approximation; exact for one).
+// Between 1 and `most`.
+double thinDataReach(const ScatteredSamples& s, const double e[3], double boxPerVolume, double f,
                      double most) {
   static const ClippedCount counts;
-  int flat = 0;
-  for (std::size_t a = 0; a < 3; ++a) {
-    const double layers = thickness[a] / e[a] * boxPerVolume;
-    flat += layers < 1.5;
-  }
-  const int dims = 3 - flat;
+  const double* thickness = s.thickness.data();
+  const int dims = 3 - int(std::count(s.flat.begin(), s.flat.end(), true));
   const double terms = (dims + 1) * (dims + 2) / 2;
   const double target = counts.ball() * f * f * f * boxPerVolume * terms / kQuadraticTerms;
   const auto effective = [&](double x) {
@@ -587,6 +584,24 @@ void ScatteredSamples::validate() const {
   }
 }
 
+void ScatteredSamples::setShape(const Box& bounds, const double lo[3], const double hi[3]) {
+  thickness = {bounds.hi.x - bounds.lo.x, bounds.hi.y - bounds.lo.y, bounds.hi.z - bounds.lo.z};
+  for (std::size_t a = 0; a < 3; ++a)
+    flat[a] = hi[a] - lo[a] < 0.1 * thickness[a];
+}
+
+void positionExtremes(const ScatteredSamples& s, double lo[3], double hi[3]) {
+  for (std::size_t a = 0; a < 3; ++a) {
+    lo[a] = ScatteredSamples::kUnbounded;
+    hi[a] = -ScatteredSamples::kUnbounded;
+  }
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], s.position[3 * i + a]);
+      hi[a] = std::max(hi[a], s.position[3 * i + a]);
+    }
+}
+
 double typicalSampleSpacing(const ScatteredSamples& s) {
   std::vector<double> length(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -613,7 +628,7 @@ void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
   bool clipped = false;
   for (std::size_t a = 0; a < 3; ++a)
     clipped = clipped || s.thickness[a] < 2.0 * f * e[a];
-  if (clipped) f = thinDataReach(s.thickness.data(), e, box / s.volume[i], f, 2.0 * cap);
+  if (clipped) f = thinDataReach(s, e, box / s.volume[i], f, 2.0 * cap);
   for (int a = 0; a < 3; ++a)
     reach[a] = f * e[a];
 }

@@ -128,7 +128,9 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
   if (!warning.empty()) options.warning(warning);
   samples.validate();
   samples.degree = scene.medium.reconstruction.degree;
-  samples.setThickness(grid.bounds);
+  double lo[3], hi[3];
+  positionExtremes(samples, lo, hi);
+  samples.setShape(grid.bounds, lo, hi);
   const double spacing = scene.medium.reconstruction.spacing > 0
                              ? scene.medium.reconstruction.spacing * scene.lengthScale
                              : typicalSampleSpacing(samples);

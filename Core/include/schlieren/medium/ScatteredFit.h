@@ -55,18 +55,21 @@ struct ScatteredSamples {
   // at about 3 times the quadratic fit's cost), which lowers a film's error
   // from scattered samples by 2 to 4 times (ReconstructionDegree).
   int degree = 2;
-  // The whole data's extent along each axis, metres (the same on every rank;
-  // infinite where unknown). Where a sample's support would run past the
-  // data on both sides (a mesh a few cells thick; a 2D case extruded one
-  // cell thick), the support widens to hold as many samples, in effect, as
-  // it holds inside a volume (sampleReach).
+  // The whole data's extent along each axis, metres (its bounding box; the
+  // same on every rank; infinite where unknown). Where a sample's support
+  // would run past the data on both sides (a mesh a few cells thick; a 2D
+  // case extruded one cell thick), the support is sized to hold as many
+  // samples, in effect, as it holds inside a volume (sampleReach).
   std::array<double, 3> thickness{kUnbounded, kUnbounded, kUnbounded};
+  // Axes across which every sample lies on one plane (the cell centres of a
+  // mesh one cell thick): their positions spread over less than a tenth of
+  // the data's thickness there. No term of the fit is fixed along them.
+  std::array<bool, 3> flat{false, false, false};
   static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   std::size_t size() const { return value.size(); }
-  // The data's extents from its bounds (metres).
-  void setThickness(const Box& bounds) {
-    thickness = {bounds.hi.x - bounds.lo.x, bounds.hi.y - bounds.lo.y, bounds.hi.z - bounds.lo.z};
-  }
+  // The thickness from the data's bounds (metres) and the flat axes from
+  // the extremes of every rank's samples' positions (positionExtremes).
+  void setShape(const Box& bounds, const double lo[3], const double hi[3]);
   // Throws InvalidInput (naming the sample) for mismatched sizes, non-finite
   // positions or values, non-positive sides or volumes, or no sample at all.
   void validate() const;
@@ -77,13 +80,16 @@ struct ScatteredSamples {
 // cube's side, the in-plane size of a one-cell-thick slab).
 double typicalSampleSpacing(const ScatteredSamples& samples);
 
+// The least and greatest position along each axis of the samples, metres
+// (infinities where there are none).
+void positionExtremes(const ScatteredSamples& samples, double lo[3], double hi[3]);
+
 // The support's half-axes of sample i, metres (3 values): the ellipsoid of
 // its cell's sides that holds kFitNeighbours samples of its volume (within a
 // few sides); where the data is thinner than that along an axis, the one
 // whose Wendland weights count as many samples in effect within the data as
 // that ellipsoid does in a volume (times the share of the quadratic terms
-// left where the data is one sample layer thick along an axis, which fix no
-// term there).
+// left where the samples are flat along an axis, which fix no term there).
 void sampleReach(const ScatteredSamples& samples, std::size_t i, double reach[3]);
 
 struct LatticeFit {
