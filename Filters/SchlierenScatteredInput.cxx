@@ -324,10 +324,7 @@ void SortSamples(schlieren::ScatteredSamples& s) {
   };
   std::sort(order.begin(), order.end(),
             [&key](std::size_t a, std::size_t b) { return key(a) < key(b); });
-  schlieren::ScatteredSamples sorted;
-  sorted.degree = s.degree;
-  sorted.thickness = s.thickness;
-  sorted.flat = s.flat;
+  schlieren::ScatteredSamples sorted = s.sameSettings();
   sorted.position.resize(s.position.size());
   sorted.extent.resize(s.extent.size());
   sorted.volume.resize(s.size());

@@ -169,10 +169,7 @@ RouteSamples(ControllerExchange& exchange, const schlieren::ScatteredSamples& mi
     parts[std::size_t(r)] = {};
     if (r == exchange.rank()) got = std::move(in);
   }
-  schlieren::ScatteredSamples s;
-  s.degree = mine.degree;
-  s.thickness = mine.thickness;
-  s.flat = mine.flat;
+  schlieren::ScatteredSamples s = mine.sameSettings();
   const std::size_t n = got.size() / kSampleWords;
   s.position.reserve(3 * n);
   s.extent.reserve(3 * n);

@@ -69,6 +69,20 @@ double worstError(const schlieren::LatticeFit& fit, const UniformGrid& g,
   return worst;
 }
 
+// The largest |fit - f(x, y)| over the nodes at least `margin` nodes in from
+// the lattice's x and y edges, on every z layer: a field of the plane.
+double worstInPlaneError(const schlieren::LatticeFit& fit, const UniformGrid& g,
+                         const std::function<double(double, double)>& f, int margin) {
+  double worst = 0;
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = margin; j < g.dims[1] - margin; ++j)
+      for (int i = margin; i < g.dims[0] - margin; ++i) {
+        const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
+        worst = std::max(worst, std::fabs(fit.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
+      }
+  return worst;
+}
+
 // The samples' thickness and flat axes from the data's bounds lo .. hi, as
 // the filter sets them.
 void withShape(ScatteredSamples& s, const Vec3& lo, const Vec3& hi) {
@@ -121,14 +135,7 @@ TEST(ScatteredFit, PlanarSamplesGiveAFieldConstantAcrossThePlane) {
     }
     const schlieren::LatticeFit fit = schlieren::fitOnLattice(s, g);
     ASSERT_EQ(fit.unreached, 0u);
-    double worst = 0;
-    for (int k = 0; k < 4; ++k)
-      for (int j = 2; j < 7; ++j)
-        for (int i = 2; i < 7; ++i) {
-          const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
-          worst = std::max(worst, std::fabs(fit.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
-        }
-    EXPECT_LT(worst, 1e-12) << "thickness " << thickness;
+    EXPECT_LT(worstInPlaneError(fit, g, f, 2), 1e-12) << "thickness " << thickness;
   }
 }
 
@@ -301,14 +308,7 @@ TEST(ScatteredFit, CountsTheNodesWhereTooFewSamplesHoldTheQuadratics) {
   const schlieren::LatticeFit slab = schlieren::fitOnLattice(s, g);
   ASSERT_EQ(slab.unreached, 0u);
   EXPECT_LE(slab.reduced, std::size_t(5 * (11 * 11 - 7 * 7))); // the edges' nodes at most
-  double worst = 0;
-  for (int k = 0; k < 5; ++k)
-    for (int j = 2; j < 9; ++j)
-      for (int i = 2; i < 9; ++i) {
-        const Vec3 x = g.worldFromIndex({double(i), double(j), double(k)});
-        worst = std::max(worst, std::fabs(slab.values[g.linearIndex(i, j, k)] - f(x.x, x.y)));
-      }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worstInPlaneError(slab, g, f, 2), 1e-12);
 
   const UniformGrid cube = lattice(13);
   const schlieren::LatticeFit volume =

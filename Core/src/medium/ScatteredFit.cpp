@@ -1,6 +1,7 @@
 #include "schlieren/medium/ScatteredFit.h"
 
 #include "schlieren/medium/Lattice.h"
+#include "schlieren/support/Constants.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/Summation.h"
 
@@ -118,6 +119,11 @@ const MonomialTables& monomialTables() {
     return t;
   }();
   return tables;
+}
+
+// The quadratic terms of a basis in `axes` directions (10 in a volume, 6 in a plane).
+constexpr int quadraticTermsIn(int axes) {
+  return (axes + 1) * (axes + 2) / 2;
 }
 
 // The polynomial degree of basis term t (basis()'s order).
@@ -410,7 +416,7 @@ double fitAt(BinCandidates& bin, int degree, const Vec3& x, const Vec3& scale, d
   int spread = 0;
   for (int a = 1; a <= 3; ++a)
     if (A[a][a] > kSpreadFloor * A[0][0]) ++spread;
-  const double quadraticTerms = (spread + 1) * (spread + 2) / 2, linearTerms = spread + 1;
+  const double quadraticTerms = quadraticTermsIn(spread), linearTerms = spread + 1;
   const int terms = effective >= quadraticTerms ? kQuadraticTerms
                     : effective >= linearTerms  ? 4
                                                 : 1;
@@ -503,8 +509,7 @@ public:
 private:
   static constexpr std::size_t kTable = 1024;
   double clipped(int m, double t) const {
-    constexpr double kFourPi = 4.0 * 3.14159265358979323846;
-    return kFourPi * (valueAt(p_[m], 1.0) * t - valueAt(q_[m], t));
+    return 4.0 * kPi * (valueAt(p_[m], 1.0) * t - valueAt(q_[m], t));
   }
   double effective(double t) const {
     const double s1 = clipped(0, t);
@@ -527,8 +532,8 @@ double thinDataReach(const ScatteredSamples& s, const double e[3], double boxPer
   static const ClippedCount counts;
   const double* thickness = s.thickness.data();
   const int dims = 3 - int(std::count(s.flat.begin(), s.flat.end(), true));
-  const double terms = (dims + 1) * (dims + 2) / 2;
-  const double target = counts.ball() * f * f * f * boxPerVolume * terms / kQuadraticTerms;
+  const double target =
+      counts.ball() * f * f * f * boxPerVolume * quadraticTermsIn(dims) / kQuadraticTerms;
   const auto effective = [&](double x) {
     double c = counts.ball() * x * x * x * boxPerVolume;
     for (std::size_t a = 0; a < 3; ++a)
@@ -616,7 +621,7 @@ double typicalSampleSpacing(const ScatteredSamples& s) {
 void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
   const double* e = &s.extent[3 * i];
   // The ellipsoid k e holds kFitNeighbours samples of this one's volume.
-  constexpr double kBall = 4.0 / 3.0 * 3.14159265358979323846;
+  constexpr double kBall = 4.0 / 3.0 * kPi;
   const double held = s.degree == 3 ? kCubicFitNeighbours : kFitNeighbours;
   const double box = e[0] * e[1] * e[2];
   const double k = std::cbrt(held * s.volume[i] / (kBall * box));

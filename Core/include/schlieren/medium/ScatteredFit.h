@@ -67,6 +67,15 @@ struct ScatteredSamples {
   std::array<bool, 3> flat{false, false, false};
   static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   std::size_t size() const { return value.size(); }
+  // No samples, this one's fit settings (degree, thickness, flat axes): for
+  // the same samples rebuilt in another order or on another rank.
+  ScatteredSamples sameSettings() const {
+    ScatteredSamples s;
+    s.degree = degree;
+    s.thickness = thickness;
+    s.flat = flat;
+    return s;
+  }
   // The thickness from the data's bounds (metres) and the flat axes from
   // the extremes of every rank's samples' positions (positionExtremes).
   void setShape(const Box& bounds, const double lo[3], const double hi[3]);
