@@ -3,7 +3,7 @@
 vtk_module_add_module(Schlieren::Filters
   FORCE_STATIC # part of the plugin library: one file to load
   CLASSES vtkSchlierenImageFilter
-  SOURCES SchlierenAMRCheck.cxx SchlierenArrayNames.cxx SchlierenBackgroundImage.cxx SchlierenDistributed.cxx
+  SOURCES SchlierenAMRCheck.cxx SchlierenArrayNames.cxx SchlierenBackgroundImage.cxx SchlierenCellShape.cxx SchlierenDistributed.cxx
     SchlierenFilmSize.cxx
     SchlierenIndexSlabs.cxx SchlierenInputGrid.cxx SchlierenLevelInput.cxx SchlierenLevelsOnRanks.cxx SchlierenOutputs.cxx SchlierenPngCheck.cxx
     SchlierenRefractiveIndex.cxx SchlierenRender.cxx SchlierenRenderPieces.cxx
@@ -12,7 +12,7 @@ vtk_module_add_module(Schlieren::Filters
     SchlierenStretchedPieces.cxx
     SchlierenCurvilinearPieces.cxx
     SchlierenWholeGrid.cxx
-  PRIVATE_HEADERS SchlierenAMRCheck.h SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenDistributed.h
+  PRIVATE_HEADERS SchlierenAMRCheck.h SchlierenArrayNames.h SchlierenBackgroundImage.h SchlierenCellShape.h SchlierenDistributed.h
     SchlierenFilmSize.h
     SchlierenIndexSlabs.h SchlierenInputGrid.h SchlierenLevelInput.h SchlierenLevelsOnRanks.h SchlierenOutputs.h SchlierenPngCheck.h
     SchlierenRefractiveIndex.h SchlierenRender.h SchlierenRenderPieces.h

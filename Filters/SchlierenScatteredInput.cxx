@@ -1,6 +1,7 @@
 #include "SchlierenScatteredInput.h"
 
 #include "SchlierenAMRCheck.h"
+#include "SchlierenCellShape.h"
 
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
@@ -30,6 +31,8 @@
 #include <map>
 #include <sstream>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 namespace schlierenvtk {
 
@@ -116,56 +119,6 @@ std::vector<char> UsableCells(vtkDataSet* ds) {
   return use;
 }
 
-// What one cell contributes: its centroid, bounding-box sides and volume,
-// in dataset units; tangled: it turns inside out in part (below).
-struct CellShape {
-  double centroid[3], sides[3], volume;
-  bool tangled;
-};
-
-// A cell's volume from its tetrahedra (VTK's own decomposition, polyhedra
-// included). For the linear types with a fixed node order, VTK's tetrahedra
-// of a sound cell all have one orientation (all negative for a cell whose
-// nodes run the other way, which is harmless); both orientations mean the
-// cell folds through itself, and its volume and centroid mean nothing.
-void CellVolume(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets, CellShape& s) {
-  cell->Triangulate(0, ids, tets);
-  double positive = 0, negative = 0;
-  for (vtkIdType t = 0; t + 3 < tets->GetNumberOfPoints(); t += 4) {
-    double p[4][3];
-    for (int k = 0; k < 4; ++k)
-      tets->GetPoint(t + k, p[k]);
-    const double v = vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]);
-    (v > 0 ? positive : negative) += std::fabs(v);
-  }
-  s.volume = positive + negative;
-  const int type = cell->GetCellType();
-  const bool fixedOrder =
-      type == VTK_TETRA || type == VTK_HEXAHEDRON || type == VTK_WEDGE || type == VTK_PYRAMID;
-  // Round-off on a collapsed edge stays far below a millionth of the volume.
-  s.tangled = fixedOrder && std::min(positive, negative) > 1e-6 * s.volume;
-}
-
-CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
-  CellShape s{};
-  vtkPoints* pts = cell->GetPoints();
-  const vtkIdType n = pts->GetNumberOfPoints();
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (vtkIdType k = 0; k < n; ++k) {
-    double p[3];
-    pts->GetPoint(k, p);
-    for (int a = 0; a < 3; ++a) {
-      s.centroid[a] += p[a] / static_cast<double>(n);
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-  }
-  for (int a = 0; a < 3; ++a)
-    s.sides[a] = hi[a] - lo[a];
-  CellVolume(cell, ids, tets, s);
-  return s;
-}
-
 [[noreturn]] void Tangled(const std::string& leaf, vtkIdType cell, const CellShape& s) {
   std::ostringstream m;
   m << (leaf.empty() ? std::string() : leaf + ": ") << "cell " << cell
@@ -195,53 +148,34 @@ CellShape SoundShape(vtkDataSet* ds, vtkIdType c, const std::string& leaf, vtkGe
   return shape;
 }
 
-// The solid angle that the tetrahedron's faces opposite its vertex o subtend
-// there (Van Oosterom and Strackee's formula).
-double SolidAngle(const double o[3], const double p[3], const double q[3], const double r[3]) {
-  double a[3], b[3], c[3];
-  for (int i = 0; i < 3; ++i) {
-    a[i] = p[i] - o[i];
-    b[i] = q[i] - o[i];
-    c[i] = r[i] - o[i];
-  }
-  const auto dot = [](const double* u, const double* v) {
-    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-  };
-  const double triple = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                        a[2] * (b[0] * c[1] - b[1] * c[0]);
-  const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), lc = std::sqrt(dot(c, c));
-  const double below = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-  return 2.0 * std::atan2(std::fabs(triple), below);
-}
-
-// The volume each corner of a cell stands for: the cell's volume shared in
-// proportion to the solid angle the cell fills at the corner (from its
-// tetrahedra, `ids` and `tets` as CellVolume leaves them). A point's samples
-// then count the space around it, not how many cells meet there: equal
-// shares give the even and odd points of a grid cut into 5 tetrahedra a
-// cube 5 to 1 apart in volume, and so reaches that hold too few samples.
-void CornerShares(vtkIdList* corners, vtkIdList* ids, vtkPoints* tets, double volume,
-                  std::vector<double>& shares) {
-  const vtkIdType k = corners->GetNumberOfIds();
-  shares.assign(static_cast<std::size_t>(k), 0.0);
-  double total = 0;
-  for (vtkIdType t = 0; t + 3 < ids->GetNumberOfIds(); t += 4) {
-    double p[4][3];
-    for (int v = 0; v < 4; ++v)
-      tets->GetPoint(t + v, p[v]);
-    for (int v = 0; v < 4; ++v) {
-      const vtkIdType id = ids->GetId(t + v);
-      vtkIdType q = 0;
-      while (q < k && corners->GetId(q) != id)
-        ++q;
-      if (q == k) continue; // a point the decomposition added
-      const double omega = SolidAngle(p[v], p[(v + 1) % 4], p[(v + 2) % 4], p[(v + 3) % 4]);
-      shares[static_cast<std::size_t>(q)] += omega;
-      total += omega;
+// The shape of the polyhedron whose pieces are `first` and `rest` (cells of
+// ds, SplitPolyhedra): the pieces' volumes and moments summed, their boxes
+// joined.
+CellShape JoinedShape(vtkDataSet* ds, vtkIdType first, const std::vector<vtkIdType>& rest,
+                      const std::string& leaf, vtkGenericCell* cell, vtkIdList* ids,
+                      vtkPoints* tets) {
+  CellShape joined{};
+  double moment[3] = {0, 0, 0}, lo[3] = {INFINITY, INFINITY, INFINITY},
+         hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  const auto add = [&](vtkIdType c) {
+    const CellShape s = SoundShape(ds, c, leaf, cell, ids, tets);
+    joined.volume += s.volume;
+    double b[6];
+    ds->GetCellBounds(c, b);
+    for (int a = 0; a < 3; ++a) {
+      moment[a] += s.volume * s.centroid[a];
+      lo[a] = std::min(lo[a], b[2 * a]);
+      hi[a] = std::max(hi[a], b[2 * a + 1]);
     }
+  };
+  add(first);
+  for (vtkIdType c : rest)
+    add(c);
+  for (int a = 0; a < 3; ++a) {
+    joined.centroid[a] = moment[a] / joined.volume;
+    joined.sides[a] = hi[a] - lo[a];
   }
-  for (double& s : shares)
-    s = total > 0 ? volume * s / total : volume / static_cast<double>(k);
+  return joined;
 }
 
 // Nodes that two leaves hold and whose six neighbours they hold too (so not
@@ -390,7 +324,11 @@ int ScatteredInput::FindLeaves() {
     leaf.Arrays.validMask = nullptr; // blanking is by cells here
     leaf.Use = UsableCells(ds);
     if (leaf.Cells) {
-      leaf.Samples = static_cast<std::size_t>(std::count(leaf.Use.begin(), leaf.Use.end(), 1));
+      leaf.Whole = SplitPolyhedra(ds, leaf.Use, leaf.Arrays);
+      for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c) {
+        const std::size_t i = static_cast<std::size_t>(c);
+        if (leaf.Use[i] && leaf.Whole[i] == c) ++leaf.Samples;
+      }
     } else {
       std::vector<char> used(static_cast<std::size_t>(ds->GetNumberOfPoints()), 0);
       auto ids = vtkSmartPointer<vtkIdList>::New();
@@ -511,9 +449,18 @@ void ScatteredInput::Records(std::vector<double>& records, std::vector<double>& 
     }
     const vtkIdType cells = ds->GetNumberOfCells();
     if (leaf.Cells) {
+      std::map<vtkIdType, std::vector<vtkIdType>> pieces; // a polyhedron's other pieces
       for (vtkIdType c = 0; c < cells; ++c) {
-        if (!leaf.Use[static_cast<std::size_t>(c)]) continue;
-        const CellShape shape = SoundShape(ds, c, leaf.Name, cell, ids, tets);
+        const vtkIdType w = leaf.Whole[static_cast<std::size_t>(c)];
+        if (w != c) pieces[w].push_back(c);
+      }
+      for (vtkIdType c = 0; c < cells; ++c) {
+        if (!leaf.Use[static_cast<std::size_t>(c)] || leaf.Whole[static_cast<std::size_t>(c)] != c)
+          continue;
+        const auto split = pieces.find(c);
+        const CellShape shape = split == pieces.end()
+                                    ? SoundShape(ds, c, leaf.Name, cell, ids, tets)
+                                    : JoinedShape(ds, c, split->second, leaf.Name, cell, ids, tets);
         records.insert(records.end(), shape.centroid, shape.centroid + 3);
         records.insert(records.end(), shape.sides, shape.sides + 3);
         records.push_back(shape.volume);

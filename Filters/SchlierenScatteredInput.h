@@ -94,10 +94,13 @@ public:
 
   struct Leaf {
     vtkSmartPointer<vtkDataSet> Data;
-    std::string Name;        // for messages: the block's name or its index
-    IndexArrays Arrays;      // selected on this leaf
-    bool Cells = true;       // the arrays are cell data
-    std::vector<char> Use;   // per cell: volumetric and not blanked
+    std::string Name;      // for messages: the block's name or its index
+    IndexArrays Arrays;    // selected on this leaf
+    bool Cells = true;     // the arrays are cell data
+    std::vector<char> Use; // per cell: volumetric and not blanked
+    // Per cell of cell data: the first cell of the polyhedron it is a piece
+    // of (SplitPolyhedra), or itself.
+    std::vector<vtkIdType> Whole;
     std::size_t Samples = 0; // cells used (cell data) or their points (point data)
     double Id = 0;           // the leaf's flat index in the composite: the same on every rank
   };

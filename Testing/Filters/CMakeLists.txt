@@ -47,6 +47,9 @@ schlieren_filter_test(TestSchlierenModes VTK::IOImage VTK::zlib)
 schlieren_filter_test(TestSchlierenAMR)
 # Meshes graded toward a wall: nested levels, the one lattice, their refusals.
 schlieren_filter_test(TestSchlierenGraded)
+# Cell data at their cells' centroids: pyramids, concave polyhedra, polyhedra in pieces.
+schlieren_filter_test(TestSchlierenCellShapes)
+target_include_directories(TestSchlierenCellShapes PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 
 # Rewrites the baseline from the current build, after a deliberate change:
 #   cmake --build build --target schlieren_regenerate_baselines

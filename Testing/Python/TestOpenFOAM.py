@@ -12,7 +12,8 @@ schlieren shows the bow shock ahead of the step and a background of
 1 - Cutoff upstream of it; normalised p and T read with air's gas constant
 are warned of, the step's outline notwithstanding; the reader's boundary patches (surfaces) change
 nothing, to the bit; the polyhedral mesh of the same flow (polyDualMesh)
-renders with the same shadow; a reader output with only patches is refused
+renders with the same shadow, and the reader's default decomposition of its
+polyhedra gives the same film to the bit; a reader output with only patches is refused
 with a named error and empty outputs. Prints what it measured; times are
 printed, never asserted. Exits non-zero on failure.
 """
@@ -66,6 +67,8 @@ def film(source, t, **settings):
         out["budget"] = [budget.GetValue(k) for k in range(budget.GetNumberOfValues())]
         out["origin"], out["spacing"] = d.GetOrigin(), d.GetSpacing()
         out["extents agree"] = tuple(announced) == tuple(d.GetExtent())
+        nodes = d.GetFieldData().GetArray("ReconstructionSamples")  # the lattice's nodes
+        out["nodes"] = nodes.GetValue(0) if nodes else None
     Delete(f)
     return out
 
@@ -175,6 +178,22 @@ print("forwardStepPoly shadowgraph: %.2f s" % poly_shadow["elapsed"])
 check(abs(share - 2.4 * 0.2 / 3.0) < 0.01,
       "on polyhedra the step blocks %.4f of the light (its outline: %.4f)"
       % (share, 2.4 * 0.2 / 3.0))
+
+# The reader's default cuts each polyhedron into pyramids and tetrahedra
+# around its centre, all carrying its value: they are one sample again, at
+# the polyhedron's centroid, so the film is the whole polyhedra's to the bit.
+pieces, _ = reader("forwardStepPoly")
+pieces_shadow = film(pieces, tp, Mode="Shadowgraph", ScreenDistance=0.5, ImageResolution=[600, 200])
+print("forwardStepPoly, polyhedra decomposed: %.2f s, %d cells for %d polyhedra"
+      % (pieces_shadow["elapsed"], servermanager.Fetch(pieces).GetBlock(0).GetNumberOfCells(),
+         servermanager.Fetch(poly).GetBlock(0).GetNumberOfCells()))
+# The automatic lattice follows the samples' count: the pieces do not refine it.
+check(pieces_shadow["nodes"] == poly_shadow["nodes"],
+      "decomposed polyhedra fit on the whole polyhedra's lattice (%s nodes, whole %s)"
+      % (pieces_shadow["nodes"], poly_shadow["nodes"]))
+check("irradiance" in pieces_shadow
+      and np.array_equal(pieces_shadow["irradiance"], poly_shadow["irradiance"]),
+      "decomposed polyhedra give the whole polyhedra's film, to the bit")
 
 # wedge15Ma5: Mach 5 onto a 15 degree ramp from x = 0 to the outlet at 0.3048.
 wedge, tw = reader("wedge15Ma5")

@@ -1,0 +1,52 @@
+#ifndef SchlierenCellShape_h
+#define SchlierenCellShape_h
+// The geometry a cell's samples stand for: its centroid, box and volume (cell
+// data), its corners' shares of its volume (point data), and the polyhedra a
+// reader cut into pieces.
+#include "SchlierenRefractiveIndex.h"
+
+#include "vtkType.h"
+
+#include <vector>
+
+class vtkDataSet;
+class vtkGenericCell;
+class vtkIdList;
+class vtkPoints;
+
+namespace schlierenvtk {
+
+// What one cell contributes: its centroid, bounding-box sides and volume,
+// in dataset units; tangled: it folds through itself in part (VTK's
+// tetrahedra of it take both orientations).
+struct CellShape {
+  double centroid[3], sides[3], volume;
+  bool tangled;
+};
+
+// The shape of `cell` (as vtkDataSet::GetCell gives it). `ids` and `tets`
+// receive VTK's tetrahedra of it, which CornerShares reads.
+CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets);
+
+// The volume each corner of a cell stands for: the cell's volume shared in
+// proportion to the solid angle the cell fills at the corner (from its
+// tetrahedra, `ids` and `tets` as ShapeOf leaves them). A point's samples
+// then count the space around it, not how many cells meet there: equal
+// shares give the even and odd points of a grid cut into 5 tetrahedra a
+// cube 5 to 1 apart in volume, and so reaches that hold too few samples.
+void CornerShares(vtkIdList* corners, vtkIdList* ids, vtkPoints* tets, double volume,
+                  std::vector<double>& shares);
+
+// Polyhedra cut into pieces (as ParaView's OpenFOAM reader does by default,
+// Decompose polyhedra): tetrahedra and pyramids around a point that only
+// they use, as their last (apex), all carrying one value in `arrays`. Each
+// piece as a sample of its own would hold the polyhedron's value away from
+// where it stands, and the fit would draw the pieces (lines along the walls
+// where a dual or snapped mesh has its polyhedra). Per cell: the first cell
+// of its polyhedron, or itself. Cells not in `use` are never joined.
+std::vector<vtkIdType> SplitPolyhedra(vtkDataSet* ds, const std::vector<char>& use,
+                                      const IndexArrays& arrays);
+
+} // namespace schlierenvtk
+
+#endif
