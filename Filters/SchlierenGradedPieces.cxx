@@ -91,11 +91,10 @@ GradedPieces FitGradedPieces(ControllerExchange& exchange, schlieren::ScatteredS
     what << "reconstructing this rank's piece of the " << kind << " on " << shape.levels.size()
          << " levels of " << long(schlieren::gradedCells(boxes))
          << " cells (ReconstructionLevels; 1: one lattice)";
-    schlieren::checkMemory(
-        double(near.size()) * 8.0 * 8.0 +
-            schlieren::estimatedGradedBytes(boxes, double(near.size()), near.degree) +
-            schlieren::estimatedLevelBuildBytes(boxes),
-        what.str());
+    schlieren::checkMemory(double(near.size()) * 8.0 * 8.0 +
+                               schlieren::estimatedGradedBytes(boxes, near) +
+                               schlieren::estimatedLevelBuildBytes(boxes),
+                           what.str());
     fit = schlieren::fillGradedPiece(near, shape, regions[me], out.Owned[me], reference);
   } catch (const std::exception& e) {
     problem = e.what();
@@ -106,6 +105,8 @@ GradedPieces FitGradedPieces(ControllerExchange& exchange, schlieren::ScatteredS
     out.Reason = "cells of the levels that no sample reaches: the levels are fitted on rank 0";
     return out;
   }
+  const std::vector<double> counts = exchange.allSum({fit.owned.reached, fit.owned.reduced});
+  out.ReducedText = schlieren::reducedFitWarning(counts[1], counts[0]); // exact: counts
   out.Shape = std::move(shape);
   out.Piece = std::move(fit.levels);
   out.Fitted = true;

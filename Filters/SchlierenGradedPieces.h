@@ -24,6 +24,7 @@ struct GradedPieces {
   std::vector<schlieren::PieceExtent> Owned; // every rank's owned level-0 cells
   schlieren::LevelHierarchy Piece;           // this rank's piece, fitted
   std::vector<double> Held;                  // per rank: samples held, cells fitted
+  std::string ReducedText;                   // the fit's reducedFitWarning, as one rank says it
 };
 
 // Collective: the levels (level 0 at `spacing`, metres, at most `maxLevels`)

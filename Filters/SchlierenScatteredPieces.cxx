@@ -281,6 +281,7 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
       out.Reason = out.Levels.Reason;
       return out;
     }
+    reducedText = out.Levels.ReducedText;
     tell();
     out.Fitted = true;
     out.Grid = grid;
@@ -319,14 +320,12 @@ ScatteredPieces FitScatteredPieces(ControllerExchange& exchange, ScatteredInput&
   schlieren::LatticeFit fit;
   try {
     if (owned) {
-      const double nodes = piece.samples();
       std::ostringstream what;
       what << "reconstructing this rank's piece of the " << grid.kind << " (" << piece.Dims[0]
            << " x " << piece.Dims[1] << " x " << piece.Dims[2] << " nodes, ReconstructionSpacing)";
-      schlieren::checkMemory(
-          double(near.size()) * 8.0 * 8.0 +
-              schlieren::estimatedFitBytes(double(near.size()), nodes, near.degree),
-          what.str());
+      schlieren::checkMemory(double(near.size()) * 8.0 * 8.0 +
+                                 schlieren::estimatedFitBytes(near, lattice, BoxOf(piece)),
+                             what.str());
       fit = schlieren::fitLatticePiece(near, lattice, BoxOf(piece), reference);
     }
   } catch (const std::exception& e) {

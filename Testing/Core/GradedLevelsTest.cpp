@@ -193,8 +193,7 @@ TEST(GradedLevels, CapAndBadCounts) {
   }
   // The estimate counts every level's cells before any is allocated.
   const LevelHierarchy plan = schlieren::planGradedLevels(s, kUnitBox, h0, 8);
-  EXPECT_GT(schlieren::estimatedGradedBytes(plan, double(s.size())),
-            8.0 * schlieren::gradedCells(plan));
+  EXPECT_GT(schlieren::estimatedGradedBytes(plan, s), 8.0 * schlieren::gradedCells(plan));
 }
 
 // Ranks holding parts of the samples lay the whole's levels from the union of

@@ -318,3 +318,39 @@ TEST(ScatteredFit, CountsTheNodesWhereTooFewSamplesHoldTheQuadratics) {
   // The quadratic itself is reproduced where the basis held it.
   EXPECT_LT(worstError(volume, cube, quadratic, 3), 1e-12);
 }
+
+// The memory estimate counts the bins each support covers, as the fit lays
+// them: supports widened across thin data cover more of them than supports
+// sized for a volume, and the estimate rises with them.
+TEST(ScatteredFit, TheMemoryEstimateCountsTheSupportsWidenedAcrossThinData) {
+  const double depth = 0.2;
+  ScatteredSamples s = twoPlanes(24, depth, [](double x, double) { return 1.0 + 1e-4 * x; });
+  UniformGrid g;
+  g.dims = {41, 41, 9};
+  g.spacing = {0.05, 0.05, depth / 8};
+  g.origin = {-1.0, -1.0, 0.0};
+  const schlieren::NodeBox all{{0, 0, 0}, {41, 41, 9}};
+  // The bins each support covers, counted from the nodes it covers.
+  const auto references = [&] {
+    double count = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      long lo[3], hi[3];
+      if (!schlieren::sampleCoversNodes(s, i, g, lo, hi)) continue;
+      double bins = 1;
+      for (int a = 0; a < 3; ++a)
+        bins *= double(hi[a] / 4 - lo[a] / 4 + 1);
+      count += bins;
+    }
+    return count;
+  };
+  const double fixed = 41.0 * 41.0 * 9.0 * 9.0 + 48.0 * double(s.size()) + 8.0 * (11 * 11 * 3 + 1);
+  const double volumeSized = references();
+  EXPECT_DOUBLE_EQ(schlieren::estimatedFitBytes(s, g, all), fixed + 8.0 * volumeSized);
+  withShape(s, {-1.0, -1.0, 0.0}, {1.0, 1.0, depth});
+  const double widened = references();
+  EXPECT_DOUBLE_EQ(schlieren::estimatedFitBytes(s, g, all), fixed + 8.0 * widened);
+  std::cout << "bins a support covers: " << volumeSized / double(s.size())
+            << " sized for a volume, " << widened / double(s.size())
+            << " widened across the slab\n";
+  EXPECT_GT(widened, 1.5 * volumeSized); // 34 and 21 bins a sample
+}

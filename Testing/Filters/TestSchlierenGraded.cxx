@@ -124,6 +124,22 @@ TEST(FilterGraded, SolidBodiesKeepTheOneLattice) {
   EXPECT_GE(LevelsTaken(f), 3);
 }
 
+// A graded mesh only a few cells across: on its levels, as on one lattice,
+// most cells lie near its faces and hold fewer than the quadratics, and the
+// filter says so (3 cells across: 28,949 of 56,277 level cells, 51 %; 2
+// cells across are thin data, whose supports widen to hold the quadratics);
+// a mesh ten cells across does not.
+TEST(FilterWarns, GradedLevelsWhereTooFewSamplesHoldTheQuadratics) {
+  for (const int across : {3, 10}) {
+    auto f = FilterOf(GradedHexes(across, 24, 100));
+    vtkNew<MessageObserver> warnings;
+    f->AddObserver(vtkCommand::WarningEvent, warnings);
+    EXPECT_GE(LevelsTaken(f), 2) << across << " cells across";
+    EXPECT_EQ(warnings->Saw("holds only linear or constant terms"), across == 3)
+        << across << " cells across";
+  }
+}
+
 TEST(FilterGraded, LevelCountOutOfRangeIsRefusedByName) {
   for (int bad : {-1, 9}) {
     auto f = FilterOf(GradedHexes(6, 12, 100));
@@ -178,9 +194,11 @@ vtkSmartPointer<vtkUnstructuredGrid> Slab(int n, int layers) {
 
 // The slab's film from rho at `association`; `linear`: whether the filter
 // warned of a linear fit.
-std::vector<float> SlabFilm(vtkUnstructuredGrid* ug, int association, bool& linear) {
+std::vector<float> SlabFilm(vtkUnstructuredGrid* ug, int association, bool& linear,
+                            int degree = 2) {
   auto f = FilterOf(ug);
   f->SetInputArrayToProcess(0, 0, 0, association, "rho");
+  f->SetReconstructionDegree(degree);
   vtkNew<MessageObserver> warnings;
   f->AddObserver(vtkCommand::WarningEvent, warnings);
   f->Update();
@@ -232,4 +250,16 @@ TEST(FilterGrids, ASlabTwoCellsThickGivesTheOneCellFilm) {
   const double largest = LargestDifference(one, two);
   std::cout << "two cells thick against one: largest difference " << largest << "\n";
   EXPECT_LT(largest, 5e-3); // 4.0e-4; 0.020 where the fit dropped the constant for z^2
+}
+
+// The cell centres of a slab one cell thick lie on one plane: the cubic
+// terms need samples spread along all three axes, so ReconstructionDegree 3
+// is the quadratic fit there, reach and all (the same film to the bit).
+TEST(FilterGrids, TheCubicFitOfASlabOneCellThickIsTheQuadraticOne) {
+  bool linear = true;
+  const std::vector<float> quadratic =
+      SlabFilm(Slab(20, 1), vtkDataObject::FIELD_ASSOCIATION_CELLS, linear, 2);
+  const std::vector<float> cubic =
+      SlabFilm(Slab(20, 1), vtkDataObject::FIELD_ASSOCIATION_CELLS, linear, 3);
+  EXPECT_EQ(LargestDifference(quadratic, cubic), 0.0);
 }

@@ -267,9 +267,9 @@ if mode == "write":
 # a linear fit. A Wavelet 4 cells across, as tetrahedra, is too small for the
 # quadratics at most nodes: rank 0 warns, with the same count on one rank and
 # on N.
-def linear_fit_warnings(source, time=None):
+def linear_fit_warnings(source, time=None, association="POINTS"):
     img = SchlierenImage(Input=source)
-    img.Density = ["POINTS", "rho"]
+    img.Density = [association, "rho"]
     img.ImageResolution = [40, 32]
     said = [w[w.index("holds only"):w.index(" %)")] for w in
             messages_of(img, "WarningEvent", time=time)
@@ -282,7 +282,11 @@ two_planes = linear_fit_warnings(openfoam(), time=0.5)
 small = RedistributeDataSet(Input=Tetrahedralize(Input=Calculator(
     Input=Wavelet(WholeExtent=[0, 4] * 3), ResultArrayName="rho", Function=RHO)))
 linear = linear_fit_warnings(small)
+# The graded channel (4 cells along z) on its nested levels: the same count,
+# or none, on N ranks as on one, each rank counting the level cells it owns.
+graded_said = linear_fit_warnings(graded(), association="CELLS")
 if rank == 0:
+    print("the graded channel's levels: %s" % (graded_said or "no warning"))
     print("point data of the one-cell-thick case: %s" % (two_planes or "no warning"))
     if two_planes:
         problems.append("the one-cell-thick case's point data: %s" % two_planes)
@@ -292,13 +296,16 @@ if rank == 0:
         if not linear:
             problems.append("a Wavelet 4 cells across: no warning of the linear fit")
         with open(said, "w") as f:
-            f.write(linear[0] if linear else "")
+            f.write((linear[0] if linear else "") + "\n" + (graded_said[0] if graded_said else ""))
     else:
         with open(said) as f:
-            one = f.read()
+            one, graded_one = f.read().split("\n")
         if linear != [one]:
             problems.append("a Wavelet 4 cells across: %s, on 1 rank: %s"
                             % (linear or "no warning of the linear fit", one))
+        if graded_said != ([graded_one] if graded_one else []):
+            problems.append("the graded channel's levels: %s, on 1 rank: %s"
+                            % (graded_said or "no warning", graded_one or "no warning"))
 
 if mode == "write":
     np.savez(os.path.join(work, "scattered_reference.npz"), **films)

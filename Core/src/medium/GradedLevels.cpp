@@ -256,14 +256,25 @@ double gradedCells(const LevelHierarchy& plan, double* largestBox) {
   return cells;
 }
 
-double estimatedGradedBytes(const LevelHierarchy& plan, double samples, int degree) {
-  double largest = 0;
-  const double cells = gradedCells(plan, &largest);
-  return cells * 8.0 + estimatedFitBytes(samples, largest, degree);
+double estimatedGradedBytes(const LevelHierarchy& plan, const ScatteredSamples& s) {
+  // One box's fit in flight: the largest's (its lattice and its bins).
+  double largest = 0, fit = 0;
+  for (std::size_t l = 0; l < plan.levels.size(); ++l)
+    for (const LevelBox& b : plan.levels[l]) {
+      const double c = double(b.cells[0]) * double(b.cells[1]) * double(b.cells[2]);
+      if (c <= largest) continue;
+      largest = c;
+      const UniformGrid g = gradedBoxLattice(plan, int(l), b);
+      NodeBox all;
+      for (std::size_t a = 0; a < 3; ++a)
+        all.dims[a] = int(g.dims[a]);
+      fit = estimatedFitBytes(s, g, all);
+    }
+  return gradedCells(plan) * 8.0 + fit;
 }
 
 bool fillGradedLevels(const ScatteredSamples& s, LevelHierarchy& plan, const ExecutionSettings& ex,
-                      ProgressObserver* progress) {
+                      ProgressObserver* progress, GradedFitCounts* counts) {
   const double total = gradedCells(plan);
   double done = 0;
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
@@ -273,6 +284,10 @@ bool fillGradedLevels(const ScatteredSamples& s, LevelHierarchy& plan, const Exe
       ProgressPart part(progress, done / total, (done + cells) / total);
       LatticeFit fit = fitOnLattice(s, g, ex, progress ? &part : nullptr);
       if (fit.values.empty()) return false;
+      if (counts) {
+        counts->reached += double(fit.values.size() - fit.unreached);
+        counts->reduced += double(fit.reduced);
+      }
       if (fit.unreached == fit.values.size()) {
         // No sample reaches the box (it lies in a gap): the samples' mean.
         double mean = 0;

@@ -240,33 +240,47 @@ bool coveredNodes(const ScatteredSamples& s, std::size_t i, const double reach[3
   return true;
 }
 
+// The bins over `box` (binLattice, counted from its first node) that sample
+// i's support box covers, each handed to act.
+template <class Act>
+void forCoveredBins(const ScatteredSamples& s, std::size_t i, const double reach[3],
+                    const UniformGrid& g, const NodeBox& box, const Lattice& binLattice,
+                    Act&& act) {
+  long lo[3], hi[3];
+  if (!coveredNodes(s, i, reach, g, box, lo, hi)) return;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] -= box.lo[std::size_t(a)];
+    hi[a] -= box.lo[std::size_t(a)];
+  }
+  for (long k = lo[2] / long(kBin); k <= hi[2] / long(kBin); ++k)
+    for (long j = lo[1] / long(kBin); j <= hi[1] / long(kBin); ++j)
+      for (long b = lo[0] / long(kBin); b <= hi[0] / long(kBin); ++b)
+        act(binLattice.index(std::size_t(b), std::size_t(j), std::size_t(k)));
+}
+
+Lattice binLatticeOf(const NodeBox& box) {
+  Lattice bins;
+  for (std::size_t a = 0; a < 3; ++a)
+    bins.dims[a] = (std::size_t(box.dims[a]) + kBin - 1) / kBin;
+  return bins;
+}
+
 // Bins over `box`, counted from its first node.
 Bins binSamples(const ScatteredSamples& s, const std::vector<double>& reach, const UniformGrid& g,
                 const NodeBox& box) {
   Bins bins;
-  for (int a = 0; a < 3; ++a)
-    bins.lattice.dims[std::size_t(a)] = (std::size_t(box.dims[std::size_t(a)]) + kBin - 1) / kBin;
+  bins.lattice = binLatticeOf(box);
   std::vector<std::size_t> count(bins.lattice.count() + 1, 0);
-  auto forBins = [&](std::size_t i, auto&& act) {
-    long lo[3], hi[3];
-    if (!coveredNodes(s, i, &reach[3 * i], g, box, lo, hi)) return;
-    for (int a = 0; a < 3; ++a) {
-      lo[a] -= box.lo[std::size_t(a)];
-      hi[a] -= box.lo[std::size_t(a)];
-    }
-    for (long k = lo[2] / long(kBin); k <= hi[2] / long(kBin); ++k)
-      for (long j = lo[1] / long(kBin); j <= hi[1] / long(kBin); ++j)
-        for (long b = lo[0] / long(kBin); b <= hi[0] / long(kBin); ++b)
-          act(bins.lattice.index(std::size_t(b), std::size_t(j), std::size_t(k)));
-  };
   for (std::size_t i = 0; i < s.size(); ++i)
-    forBins(i, [&](std::size_t bin) { ++count[bin + 1]; });
+    forCoveredBins(s, i, &reach[3 * i], g, box, bins.lattice,
+                   [&](std::size_t bin) { ++count[bin + 1]; });
   for (std::size_t b = 1; b < count.size(); ++b)
     count[b] += count[b - 1];
   bins.start = count;
   bins.sample.resize(count.back());
   for (std::size_t i = 0; i < s.size(); ++i)
-    forBins(i, [&](std::size_t bin) { bins.sample[count[bin]++] = i; });
+    forCoveredBins(s, i, &reach[3 * i], g, box, bins.lattice,
+                   [&](std::size_t bin) { bins.sample[count[bin]++] = i; });
   return bins;
 }
 
@@ -622,13 +636,13 @@ void sampleReach(const ScatteredSamples& s, std::size_t i, double reach[3]) {
   const double* e = &s.extent[3 * i];
   // The ellipsoid k e holds kFitNeighbours samples of this one's volume.
   constexpr double kBall = 4.0 / 3.0 * kPi;
-  const double held = s.degree == 3 ? kCubicFitNeighbours : kFitNeighbours;
+  const double held = s.fitDegree() == 3 ? kCubicFitNeighbours : kFitNeighbours;
   const double box = e[0] * e[1] * e[2];
   const double k = std::cbrt(held * s.volume[i] / (kBall * box));
   // The reach stays within a few of the cell's own sides (wider for the
   // cubic fit, which needs twice the samples), so a sliver's reach does not
   // run across the mesh.
-  const double cap = s.degree == 3 ? 6.0 : 3.0;
+  const double cap = s.fitDegree() == 3 ? 6.0 : 3.0;
   double f = std::min(cap, std::max(1.0, k));
   bool clipped = false;
   for (std::size_t a = 0; a < 3; ++a)
@@ -698,7 +712,8 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
             // In the whole lattice's index frame: the same node on every rank.
             const Vec3 x = g.worldFromIndex({double(i + o[0]), double(j + o[1]), double(k + o[2])});
             bool reducedHere = false;
-            const double v = fitAt(candidates, s.degree, x, scale, reference, near, reducedHere);
+            const double v =
+                fitAt(candidates, s.fitDegree(), x, scale, reference, near, reducedHere);
             if (std::isnan(v)) continue;
             fewer += reducedHere;
             const std::size_t q = nodes.index(i, j, k);
@@ -726,12 +741,21 @@ std::string reducedFitWarning(double reduced, double reached) {
   return s.str();
 }
 
-double estimatedFitBytes(double samples, double nodes, int degree) {
-  // Values and flags per node; the inverse reach and about 8 bin references
-  // per sample (twice that over the cubic fit's wider reach); the bins.
-  const double references = degree == 3 ? 16.0 : 8.0;
-  return nodes * (8.0 + 1.0) + samples * (24.0 + 8.0 * references) +
-         nodes / double(kBin * kBin * kBin) * 8.0;
+double estimatedFitBytes(const ScatteredSamples& s, const UniformGrid& g, const NodeBox& box) {
+  // The bins' references to the samples, counted as binSamples makes them
+  // (a support widened across thin data covers more bins than one sized for
+  // a volume).
+  const Lattice bins = binLatticeOf(box);
+  double references = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double reach[3];
+    sampleReach(s, i, reach);
+    forCoveredBins(s, i, reach, g, box, bins, [&](std::size_t) { references += 1; });
+  }
+  // Values and flags per node; each sample's reach and its inverse; the bins.
+  const double nodes = double(box.dims[0]) * double(box.dims[1]) * double(box.dims[2]);
+  return nodes * (8.0 + 1.0) + double(s.size()) * 48.0 + references * 8.0 +
+         double(bins.count() + 1) * 8.0;
 }
 
 } // namespace schlieren

@@ -1,5 +1,7 @@
 #include "schlieren/rays/GradedPieces.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace schlieren {
@@ -17,6 +19,29 @@ bool sampleMeetsRegion(const ScatteredSamples& s, std::size_t i, const LevelHier
   return true;
 }
 
+namespace {
+
+// The fit's counts over the cells of box c (a level's, `per` of its cells to
+// a level-0 cell) that the piece owns.
+void countOwned(const LatticeFit& fit, const LevelBox& c, const LevelHierarchy& piece, long per,
+                GradedFitCounts& counts) {
+  long lo[3], hi[3];
+  for (std::size_t a = 0; a < 3; ++a) {
+    lo[a] = std::max(long(c.lo[a]), piece.ownedLo[a] * per) - c.lo[a];
+    hi[a] = std::min(long(c.lo[a]) + c.cells[a], piece.ownedHi[a] * per) - c.lo[a];
+    if (hi[a] <= lo[a]) return;
+  }
+  for (long k = lo[2]; k < hi[2]; ++k)
+    for (long j = lo[1]; j < hi[1]; ++j)
+      for (long i = lo[0]; i < hi[0]; ++i) {
+        const std::uint8_t r = fit.reached[std::size_t(i + c.cells[0] * (j + c.cells[1] * k))];
+        counts.reached += r != 0;
+        counts.reduced += r == 2;
+      }
+}
+
+} // namespace
+
 GradedPiece fillGradedPiece(const ScatteredSamples& samples, const LevelHierarchy& plan,
                             const PieceExtent& region, const PieceExtent& owned, double reference,
                             const ExecutionSettings& ex, ProgressObserver* progress) {
@@ -25,7 +50,8 @@ GradedPiece fillGradedPiece(const ScatteredSamples& samples, const LevelHierarch
   out.levels = cutLevelBoxes(plan, region, owned, &from);
   const double total = out.levels.samples();
   double done = 0;
-  for (std::size_t l = 0; l < out.levels.levels.size(); ++l)
+  long per = 1;
+  for (std::size_t l = 0; l < out.levels.levels.size(); ++l, per *= plan.ratio)
     for (std::size_t k = 0; k < out.levels.levels[l].size(); ++k) {
       LevelBox& c = out.levels.levels[l][k];
       const LevelBox& whole = plan.levels[l][from[l][k]];
@@ -44,6 +70,7 @@ GradedPiece fillGradedPiece(const ScatteredSamples& samples, const LevelHierarch
         return out;
       }
       out.unreached += fit.unreached;
+      countOwned(fit, c, out.levels, per, out.owned);
       c.n = std::move(fit.values);
       done += cells;
     }

@@ -45,19 +45,21 @@ RenderOutputs renderGraded(const Scene& scene, const SampleGrid& grid, Scattered
   std::ostringstream what;
   what << "reconstructing the " << grid.kind << " on " << levels.levels.size() << " levels of "
        << long(gradedCells(levels)) << " cells (ReconstructionLevels; 1: one lattice)";
-  checkMemory(double(samples.size()) * 8.0 * 8.0 +
-                  estimatedGradedBytes(levels, double(samples.size()), samples.degree) +
+  checkMemory(double(samples.size()) * 8.0 * 8.0 + estimatedGradedBytes(levels, samples) +
                   estimatedLevelBuildBytes(levels),
               what.str());
   const ExecutionSettings ex;
   detail::ProgressSpan fitting(progress, 0.0, 0.08);
   fitting.stage("fitting the samples on levels");
-  if (!fillGradedLevels(samples, levels, ex, fitting.get())) {
+  GradedFitCounts counts;
+  if (!fillGradedLevels(samples, levels, ex, fitting.get(), &counts)) {
     RenderOutputs cancelled;
     cancelled.cancelled = true;
     return cancelled;
   }
   samples = {};
+  const std::string reduced = reducedFitWarning(counts.reduced, counts.reached);
+  if (!reduced.empty()) options.warning(reduced);
   detail::ProgressSpan rendering(progress, 0.08, 1.0);
   RenderOutputs out = renderLevels(scene, levels, options, rendering.get(), grid.centre);
   out.reconstructionLevels = int(levels.levels.size());
@@ -161,8 +163,10 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
                     "not on levels (ReconstructionLevels), as the bodies' mask is a lattice's.");
   }
   const double nodes = grid.samples();
-  checkMemory(double(samples.size()) * 8.0 * 8.0 +
-                  estimatedFitBytes(double(samples.size()), nodes, samples.degree),
+  NodeBox whole;
+  for (std::size_t a = 0; a < 3; ++a)
+    whole.dims[a] = int(grid.grid.dims[a]);
+  checkMemory(double(samples.size()) * 8.0 * 8.0 + estimatedFitBytes(samples, grid.grid, whole),
               "reconstructing the " + grid.kind + " on a lattice of " + latticeText(grid.grid) +
                   " nodes (ReconstructionSpacing)");
   const ResolvedScene plan = planScene(scene, grid, input);

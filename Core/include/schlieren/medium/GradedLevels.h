@@ -77,14 +77,24 @@ UniformGrid gradedBoxLattice(const LevelHierarchy& plan, int level, const LevelB
 // Cells over every level's boxes, and the most in one box.
 double gradedCells(const LevelHierarchy& plan, double* largestBox = nullptr);
 
-// Bytes the fill holds at its peak besides the samples: every level's values,
-// and one box's fit in flight (`degree`: the fit's, ScatteredSamples::degree).
-double estimatedGradedBytes(const LevelHierarchy& plan, double samples, int degree = 2);
+// Bytes the fill of `plan` from `samples` holds at its peak besides the
+// samples: every level's values, and one box's fit in flight (the largest
+// box's, estimatedFitBytes).
+double estimatedGradedBytes(const LevelHierarchy& plan, const ScatteredSamples& samples);
+
+// How many cells of the levels' boxes the fit reached, and how many of those
+// held fewer terms than the quadratics (LatticeFit::reduced), for
+// reducedFitWarning.
+struct GradedFitCounts {
+  double reached = 0, reduced = 0;
+};
 
 // Fills every box of `plan` with the fit at its cell centres (cells no sample
 // reaches: continued smoothly from those it does, as the one lattice is).
-// Deterministic whatever the threads. Returns false if cancelled.
+// Deterministic whatever the threads. Returns false if cancelled. `counts`,
+// if given, receives the fit's counts over every level's cells.
 bool fillGradedLevels(const ScatteredSamples& samples, LevelHierarchy& plan,
-                      const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr);
+                      const ExecutionSettings& ex = {}, ProgressObserver* progress = nullptr,
+                      GradedFitCounts* counts = nullptr);
 
 } // namespace schlieren

@@ -50,10 +50,11 @@ struct ScatteredSamples {
   std::vector<double> extent;   // 3 per sample: its cell's bounding-box sides, metres
   std::vector<double> volume;   // per sample: the volume it stands for, m^3
   std::vector<double> value;    // per sample
-  // The fit's polynomial degree: 2, the quadratics (the default); 3, the
-  // cubics too, where enough samples reach (kCubicFitNeighbours in reach,
-  // at about 3 times the quadratic fit's cost), which lowers a film's error
-  // from scattered samples by 2 to 4 times (ReconstructionDegree).
+  // The fit's polynomial degree asked for: 2, the quadratics (the default);
+  // 3, the cubics too, where enough samples reach (kCubicFitNeighbours in
+  // reach, at about 3 times the quadratic fit's cost), which lowers a film's
+  // error from scattered samples by 2 to 3 times (ReconstructionDegree).
+  // fitDegree() is the one the fit takes.
   int degree = 2;
   // The whole data's extent along each axis, metres (its bounding box; the
   // same on every rank; infinite where unknown). Where a sample's support
@@ -67,6 +68,9 @@ struct ScatteredSamples {
   std::array<bool, 3> flat{false, false, false};
   static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   std::size_t size() const { return value.size(); }
+  // The degree the fit takes: the cubics need samples spread along all
+  // three axes, so on flat data degree 3 is the quadratic fit, reach and all.
+  int fitDegree() const { return degree == 3 && !(flat[0] || flat[1] || flat[2]) ? 3 : 2; }
   // No samples, this one's fit settings (degree, thickness, flat axes): for
   // the same samples rebuilt in another order or on another rank.
   ScatteredSamples sameSettings() const {
@@ -145,9 +149,9 @@ bool sampleCoversNodes(const ScatteredSamples& samples, std::size_t i, const Uni
 // its reached nodes (LatticeFit::reduced), empty otherwise.
 std::string reducedFitWarning(double reduced, double reached);
 
-// Bytes the fit holds at its peak besides the samples: the lattice's values
-// and flags, and the bins' references to the samples.
-// `degree`: the fit's (ScatteredSamples::degree).
-double estimatedFitBytes(double samples, double nodes, int degree = 2);
+// Bytes fitLatticePiece(s, g, box, ...) holds at its peak besides the
+// samples: the lattice's values and flags, the samples' reaches, and the
+// bins' references to the samples, counted (one pass over the samples).
+double estimatedFitBytes(const ScatteredSamples& s, const UniformGrid& g, const NodeBox& box);
 
 } // namespace schlieren

@@ -18,6 +18,7 @@ bool sampleMeetsRegion(const ScatteredSamples& samples, std::size_t i, const Lev
 struct GradedPiece {
   LevelHierarchy levels;     // cutLevels' piece of the filled plan
   std::size_t unreached = 0; // its cells no sample reaches (left NaN)
+  GradedFitCounts owned;     // the fit's counts over its owned cells (each cell on one rank)
   bool cancelled = false;
 };
 
