@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <utility>
 
 namespace schlierenvtk {
@@ -37,8 +38,12 @@ void CellVolume(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets, CellShape
       tets->GetPoint(t + k, p[k]);
     const double v = vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]);
     (v > 0 ? positive : negative) += std::fabs(v);
-    for (int a = 0; a < 3; ++a)
-      moment[a] += std::fabs(v) * 0.25 * (p[0][a] + p[1][a] + p[2][a] + p[3][a]);
+    s.signedVolume += v;
+    for (int a = 0; a < 3; ++a) {
+      const double c = 0.25 * (p[0][a] + p[1][a] + p[2][a] + p[3][a]);
+      moment[a] += std::fabs(v) * c;
+      s.signedMoment[a] += v * c;
+    }
   }
   s.volume = positive + negative;
   if (s.volume > 0) {
@@ -105,6 +110,8 @@ void PolyhedronVolume(vtkCell* cell, const double origin[3], CellShape& s) {
   for (int a = 0; a < 3; ++a)
     s.centroid[a] = moment[a] / volume;
   s.volume = std::fabs(volume);
+  s.signedVolume = volume;
+  std::copy(moment, moment + 3, s.signedMoment);
 }
 
 // The solid angle that the tetrahedron's faces opposite its vertex o subtend
@@ -127,12 +134,37 @@ double SolidAngle(const double o[3], const double p[3], const double q[3], const
 }
 
 // Whether cells a and b carry the same tuples in every array the index reads.
-bool SameValues(const IndexArrays& arrays, vtkIdType a, vtkIdType b) {
+// The arrays the index reads.
+std::vector<vtkDataArray*> ReadArrays(const IndexArrays& arrays) {
   std::vector<vtkDataArray*> read = arrays.fractions;
   for (vtkDataArray* x : {arrays.density, arrays.pressure, arrays.temperature})
     if (x) read.push_back(x);
+  return read;
+}
+
+bool SameValues(const std::vector<vtkDataArray*>& read, vtkIdType a, vtkIdType b) {
   for (vtkDataArray* x : read)
     if (x->GetTuple1(a) != x->GetTuple1(b)) return false;
+  return true;
+}
+
+// Whether pieces (tetrahedra and pyramids of ds, their apex last) close
+// around their apex: each edge of their bases in exactly two of them.
+bool ClosedAroundApex(vtkDataSet* ds, const std::vector<vtkIdType>& pieces, vtkIdList* ids) {
+  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+  for (vtkIdType c : pieces) {
+    ds->GetCellPoints(c, ids);
+    const vtkIdType base = ids->GetNumberOfIds() - 1;
+    for (vtkIdType i = 0; i < base; ++i) {
+      const vtkIdType a = ids->GetId(i), b = ids->GetId((i + 1) % base);
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); i += 2)
+    if (i + 1 >= edges.size() || edges[i] != edges[i + 1] ||
+        (i + 2 < edges.size() && edges[i + 2] == edges[i]))
+      return false;
   return true;
 }
 
@@ -185,6 +217,31 @@ void CornerShares(vtkIdList* corners, vtkIdList* ids, vtkPoints* tets, double vo
     s = total > 0 ? volume * s / total : volume / static_cast<double>(k);
 }
 
+CellShape JoinShapes(std::vector<CellShape> pieces,
+                     const std::vector<std::array<double, 6>>& bounds) {
+  std::sort(pieces.begin(), pieces.end(), [](const CellShape& a, const CellShape& b) {
+    return std::lexicographical_compare(a.centroid, a.centroid + 3, b.centroid, b.centroid + 3);
+  });
+  CellShape joined{};
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const CellShape& s : pieces) {
+    joined.signedVolume += s.signedVolume;
+    for (int a = 0; a < 3; ++a)
+      joined.signedMoment[a] += s.signedMoment[a];
+  }
+  for (const auto& b : bounds)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], b[std::size_t(2 * a)]);
+      hi[a] = std::max(hi[a], b[std::size_t(2 * a + 1)]);
+    }
+  joined.volume = std::fabs(joined.signedVolume);
+  for (int a = 0; a < 3; ++a) {
+    joined.centroid[a] = joined.signedMoment[a] / joined.signedVolume;
+    joined.sides[a] = hi[a] - lo[a];
+  }
+  return joined;
+}
+
 std::vector<vtkIdType> SplitPolyhedra(vtkDataSet* ds, const std::vector<char>& use,
                                       const IndexArrays& arrays) {
   const vtkIdType cells = ds->GetNumberOfCells();
@@ -192,10 +249,12 @@ std::vector<vtkIdType> SplitPolyhedra(vtkDataSet* ds, const std::vector<char>& u
   for (vtkIdType c = 0; c < cells; ++c)
     whole[static_cast<std::size_t>(c)] = c;
   if (!ds->IsA("vtkUnstructuredGrid")) return whole;
-  // Per point: the first cell with it as apex, how many cells use it, how
-  // many of them as apex.
+  // Arrays the index check will refuse (read later, with a message) join nothing.
+  const std::vector<vtkDataArray*> read = ReadArrays(arrays);
+  for (vtkDataArray* x : read)
+    if (x->GetNumberOfComponents() != 1 || x->GetNumberOfTuples() < cells) return whole;
+  // Per point: how many cells use it, how many of them as apex.
   const std::size_t points = static_cast<std::size_t>(ds->GetNumberOfPoints());
-  std::vector<vtkIdType> first(points, -1);
   std::vector<int> users(points, 0), apexOf(points, 0);
   auto ids = vtkSmartPointer<vtkIdList>::New();
   for (vtkIdType c = 0; c < cells; ++c) {
@@ -207,15 +266,22 @@ std::vector<vtkIdType> SplitPolyhedra(vtkDataSet* ds, const std::vector<char>& u
     if ((type != VTK_TETRA && type != VTK_PYRAMID) || !use[static_cast<std::size_t>(c)]) continue;
     const std::size_t apex = static_cast<std::size_t>(ids->GetId(k - 1));
     ++apexOf[apex];
-    if (first[apex] < 0) first[apex] = c;
   }
+  std::map<std::size_t, std::vector<vtkIdType>> around; // an apex's pieces
   for (vtkIdType c = 0; c < cells; ++c) {
     const int type = ds->GetCellType(c);
     if ((type != VTK_TETRA && type != VTK_PYRAMID) || !use[static_cast<std::size_t>(c)]) continue;
     ds->GetCellPoints(c, ids);
     const std::size_t apex = static_cast<std::size_t>(ids->GetId(ids->GetNumberOfIds() - 1));
-    if (apexOf[apex] < 2 || users[apex] != apexOf[apex]) continue;
-    if (SameValues(arrays, c, first[apex])) whole[static_cast<std::size_t>(c)] = first[apex];
+    if (apexOf[apex] >= 2 && users[apex] == apexOf[apex]) around[apex].push_back(c);
+  }
+  for (const auto& [apex, pieces] : around) {
+    bool one = ClosedAroundApex(ds, pieces, ids);
+    for (std::size_t k = 1; one && k < pieces.size(); ++k)
+      one = SameValues(read, pieces[k], pieces[0]);
+    if (!one) continue;
+    for (vtkIdType c : pieces)
+      whole[static_cast<std::size_t>(c)] = pieces[0];
   }
   return whole;
 }

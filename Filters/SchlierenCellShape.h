@@ -7,6 +7,7 @@
 
 #include "vtkType.h"
 
+#include <array>
 #include <vector>
 
 class vtkDataSet;
@@ -22,6 +23,10 @@ namespace schlierenvtk {
 struct CellShape {
   double centroid[3], sides[3], volume;
   bool tangled;
+  // The volume and its first moment with VTK's orientation kept (negative
+  // where the cell's nodes run the other way): a piece of a polyhedron that
+  // is not star-shaped about its pieces' apex turns over, and subtracts.
+  double signedVolume, signedMoment[3];
 };
 
 // The shape of `cell` (as vtkDataSet::GetCell gives it). `ids` and `tets`
@@ -37,9 +42,17 @@ CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets);
 void CornerShares(vtkIdList* corners, vtkIdList* ids, vtkPoints* tets, double volume,
                   std::vector<double>& shares);
 
+// The shape of a polyhedron from its pieces' shapes and bounds (xmin, xmax,
+// ymin, ...): their signed volumes and moments summed in an order of their
+// own (by centroid), so that the same pieces in any order give the same bits.
+CellShape JoinShapes(std::vector<CellShape> pieces,
+                     const std::vector<std::array<double, 6>>& bounds);
+
 // Polyhedra cut into pieces (as ParaView's OpenFOAM reader does by default,
 // Decompose polyhedra): tetrahedra and pyramids around a point that only
-// they use, as their last (apex), all carrying one value in `arrays`. Each
+// they use, as their last (apex), whose faces through the apex close around
+// it (each edge of their bases in two of them), all carrying one value in
+// `arrays` (arrays of one component and a value per cell). Each
 // piece as a sample of its own would hold the polyhedron's value away from
 // where it stands, and the fit would draw the pieces (lines along the walls
 // where a dual or snapped mesh has its polyhedra). Per cell: the first cell

@@ -106,7 +106,7 @@ GradedPieces FitGradedPieces(ControllerExchange& exchange, schlieren::ScatteredS
     return out;
   }
   const std::vector<double> counts = exchange.allSum({fit.owned.reached, fit.owned.reduced});
-  out.ReducedText = schlieren::reducedFitWarning(counts[1], counts[0]); // exact: counts
+  out.ReducedText = schlieren::reducedFitWarning(counts[1], counts[0], "level cells"); // exact
   out.Shape = std::move(shape);
   out.Piece = std::move(fit.levels);
   out.Fitted = true;

@@ -149,33 +149,21 @@ CellShape SoundShape(vtkDataSet* ds, vtkIdType c, const std::string& leaf, vtkGe
 }
 
 // The shape of the polyhedron whose pieces are `first` and `rest` (cells of
-// ds, SplitPolyhedra): the pieces' volumes and moments summed, their boxes
-// joined.
+// ds, SplitPolyhedra), each piece checked as a cell of its own.
 CellShape JoinedShape(vtkDataSet* ds, vtkIdType first, const std::vector<vtkIdType>& rest,
                       const std::string& leaf, vtkGenericCell* cell, vtkIdList* ids,
                       vtkPoints* tets) {
-  CellShape joined{};
-  double moment[3] = {0, 0, 0}, lo[3] = {INFINITY, INFINITY, INFINITY},
-         hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  std::vector<CellShape> shapes;
+  std::vector<std::array<double, 6>> bounds;
   const auto add = [&](vtkIdType c) {
-    const CellShape s = SoundShape(ds, c, leaf, cell, ids, tets);
-    joined.volume += s.volume;
-    double b[6];
-    ds->GetCellBounds(c, b);
-    for (int a = 0; a < 3; ++a) {
-      moment[a] += s.volume * s.centroid[a];
-      lo[a] = std::min(lo[a], b[2 * a]);
-      hi[a] = std::max(hi[a], b[2 * a + 1]);
-    }
+    shapes.push_back(SoundShape(ds, c, leaf, cell, ids, tets));
+    bounds.emplace_back();
+    ds->GetCellBounds(c, bounds.back().data());
   };
   add(first);
   for (vtkIdType c : rest)
     add(c);
-  for (int a = 0; a < 3; ++a) {
-    joined.centroid[a] = moment[a] / joined.volume;
-    joined.sides[a] = hi[a] - lo[a];
-  }
-  return joined;
+  return JoinShapes(std::move(shapes), bounds);
 }
 
 // Nodes that two leaves hold and whose six neighbours they hold too (so not

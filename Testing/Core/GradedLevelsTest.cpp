@@ -270,3 +270,38 @@ TEST(GradedLevels, PiecesFitTheWholesCellsBitForBit) {
   }
   EXPECT_GT(compared, 1000u);
 }
+
+// The fits reduced below the quadratics, counted over each piece's owned
+// cells, add up over the pieces to the whole's count (every level cell on
+// one piece): the graded route's warning is the same on any rank count.
+TEST(GradedLevels, OwnedCountsOfReducedFitsAddUpToTheWholes) {
+  const ScatteredSamples s = gradedMesh(10, 24, 100, wallLayer).samples;
+  LevelHierarchy plan = schlieren::planGradedLevels(s, kUnitBox, schlieren::typicalSampleSpacing(s),
+                                                    schlieren::kMaxGradedLevels);
+  const LevelHierarchy shape = plan; // no values
+  schlieren::GradedFitCounts whole;
+  ASSERT_TRUE(schlieren::fillGradedLevels(s, plan, {}, nullptr, &whole));
+  EXPECT_GT(whole.reduced, 0.0);
+  const double reference = schlieren::fitReference(s);
+  for (const int ranks : {2, 3}) {
+    schlieren::GradedFitCounts sum;
+    for (const schlieren::PieceExtent& owned : schlieren::levelPieces(shape, ranks)) {
+      ASSERT_FALSE(owned.empty());
+      const schlieren::PieceExtent region = schlieren::levelRegion(shape, owned);
+      ScatteredSamples near;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!schlieren::sampleMeetsRegion(s, i, shape, region)) continue;
+        near.position.insert(near.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
+        near.extent.insert(near.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
+        near.volume.push_back(s.volume[i]);
+        near.value.push_back(s.value[i]);
+      }
+      const schlieren::GradedPiece piece =
+          schlieren::fillGradedPiece(near, shape, region, owned, reference);
+      sum.reached += piece.owned.reached;
+      sum.reduced += piece.owned.reduced;
+    }
+    EXPECT_EQ(sum.reached, whole.reached) << ranks << " pieces";
+    EXPECT_EQ(sum.reduced, whole.reduced) << ranks << " pieces";
+  }
+}

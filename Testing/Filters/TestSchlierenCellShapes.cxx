@@ -120,6 +120,27 @@ vtkSmartPointer<vtkUnstructuredGrid> Pyramids(bool pieces) {
   return m.Done();
 }
 
+// The outer faces of the cubes (i, j) on layer k, one polyhedron: each
+// cube's faces but those two of its cubes share, seen from outside.
+std::vector<std::array<vtkIdType, 4>>
+OuterFaces(const Mesh& m, const std::vector<std::array<int, 2>>& cubes, int k) {
+  std::map<std::array<vtkIdType, 4>, int> seen; // a face by its sorted corners
+  std::vector<std::array<vtkIdType, 4>> all, outer;
+  for (const auto& cube : cubes)
+    for (const auto& face : CubeFaces(m, cube[0], cube[1], k)) {
+      auto key = face;
+      std::sort(key.begin(), key.end());
+      ++seen[key];
+      all.push_back(face);
+    }
+  for (const auto& face : all) {
+    auto key = face;
+    std::sort(key.begin(), key.end());
+    if (seen[key] == 1) outer.push_back(face);
+  }
+  return outer;
+}
+
 // Each 2 x 2 block of cubes (in x and y) as an L of three cubes, one concave
 // polyhedron (its 14 outer faces), and the fourth cube a hexahedron.
 vtkSmartPointer<vtkUnstructuredGrid> ConcavePolyhedra() {
@@ -127,36 +148,23 @@ vtkSmartPointer<vtkUnstructuredGrid> ConcavePolyhedra() {
   for (int k = 0; k < kCells; ++k)
     for (int j = 0; j < kCells; j += 2)
       for (int i = 0; i < kCells; i += 2) {
-        const int ell[3][2] = {{i, j}, {i + 1, j}, {i, j + 1}};
-        std::map<std::array<vtkIdType, 4>, int> seen; // a face by its sorted corners
-        std::vector<std::array<vtkIdType, 4>> faces;
-        double centroid[3] = {0, 0, 0};
-        for (const auto& cube : ell) {
-          for (const auto& face : CubeFaces(m, cube[0], cube[1], k)) {
-            auto key = face;
-            std::sort(key.begin(), key.end());
-            ++seen[key];
-            faces.push_back(face);
-          }
-          const std::array<double, 3> c = CubeCentre(cube[0], cube[1], k);
-          for (int a = 0; a < 3; ++a)
-            centroid[a] += c[std::size_t(a)] / 3.0;
-        }
+        const auto faces = OuterFaces(m, {{{i, j}}, {{i + 1, j}}, {{i, j + 1}}}, k);
         std::vector<vtkIdType> stream, corners;
-        vtkIdType count = 0;
         for (const auto& face : faces) {
-          auto key = face;
-          std::sort(key.begin(), key.end());
-          if (seen[key] > 1) continue; // between two of the L's cubes
           stream.push_back(4);
           stream.insert(stream.end(), face.begin(), face.end());
           corners.insert(corners.end(), face.begin(), face.end());
-          ++count;
         }
         std::sort(corners.begin(), corners.end());
         corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-        m.grid->InsertNextCell(VTK_POLYHEDRON, vtkIdType(corners.size()), corners.data(), count,
-                               stream.data());
+        m.grid->InsertNextCell(VTK_POLYHEDRON, vtkIdType(corners.size()), corners.data(),
+                               vtkIdType(faces.size()), stream.data());
+        double centroid[3];
+        for (int a = 0; a < 3; ++a) {
+          const std::array<double, 3> c0 = CubeCentre(i, j, k), c1 = CubeCentre(i + 1, j, k),
+                                      c2 = CubeCentre(i, j + 1, k);
+          centroid[a] = (c0[std::size_t(a)] + c1[std::size_t(a)] + c2[std::size_t(a)]) / 3.0;
+        }
         m.rho->InsertNextValue(Rho(centroid));
         const std::array<vtkIdType, 8> c =
             hexCorners([&](int a, int b, int d) { return m.Id(a, b, d); }, i + 1, j + 1, k);
@@ -315,4 +323,79 @@ TEST(FilterCellShapes, ACellFarFromTheOriginKeepsItsShape) {
   EXPECT_NEAR(s.volume, h * h * h / 6, 1e-9 * h * h * h);
   for (int a = 0; a < 3; ++a)
     EXPECT_NEAR(s.centroid[a], o + 0.25 * h, 1e-9) << "axis " << a;
+}
+
+namespace {
+
+// An L of five cubes (three along x, two more along y) on layer 0, cut into
+// pyramids on its outer faces around its corners' mean, which lies outside
+// it (at 7/6, 7/6 cubes): the pyramids on the faces that look away from
+// that point turn over. `drop`: leave that many pyramids out.
+vtkSmartPointer<vtkUnstructuredGrid> LCutIntoPyramids(std::size_t drop = 0) {
+  Mesh m;
+  const auto faces = OuterFaces(m, {{{0, 0}}, {{1, 0}}, {{2, 0}}, {{0, 1}}, {{0, 2}}}, 0);
+  std::vector<vtkIdType> corners;
+  for (const auto& f : faces)
+    corners.insert(corners.end(), f.begin(), f.end());
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  double mean[3] = {0, 0, 0};
+  for (vtkIdType id : corners) {
+    double p[3];
+    m.points->GetPoint(id, p);
+    for (int a = 0; a < 3; ++a)
+      mean[a] += p[a] / double(corners.size());
+  }
+  const vtkIdType apex = m.points->InsertNextPoint(mean);
+  for (std::size_t f = drop; f < faces.size(); ++f)
+    m.Add(VTK_PYRAMID, {faces[f][0], faces[f][1], faces[f][2], faces[f][3], apex}, mean);
+  for (vtkIdType c = 0; c < m.grid->GetNumberOfCells(); ++c)
+    m.rho->SetValue(c, 1.5); // one value: the polyhedron's
+  return m.Done();
+}
+
+} // namespace
+
+// The pieces' signed volumes add up to the L's (5 cubes; their absolute
+// volumes to more), its centroid the cubes' mean, in any order to the bit.
+TEST(FilterCellShapes, PiecesThatTurnOverSubtract) {
+  const auto ug = LCutIntoPyramids();
+  std::vector<schlierenvtk::CellShape> shapes;
+  std::vector<std::array<double, 6>> bounds;
+  double absolute = 0;
+  for (vtkIdType c = 0; c < ug->GetNumberOfCells(); ++c) {
+    shapes.push_back(Shape(ug, c));
+    absolute += shapes.back().volume;
+    bounds.emplace_back();
+    ug->GetCellBounds(c, bounds.back().data());
+  }
+  const double h = 1.0 / kCells;
+  const schlierenvtk::CellShape joined = schlierenvtk::JoinShapes(shapes, bounds);
+  ExpectShape(joined, 5 * h * h * h, {1.1 * h, 1.1 * h, 0.5 * h}, "L of 5 cubes, joined");
+  EXPECT_GT(absolute, 5.2 * h * h * h) << "some pieces turn over";
+  std::reverse(shapes.begin(), shapes.end());
+  const schlierenvtk::CellShape reversed = schlierenvtk::JoinShapes(shapes, bounds);
+  EXPECT_EQ(reversed.volume, joined.volume);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_EQ(reversed.centroid[a], joined.centroid[a]) << "axis " << a;
+}
+
+// Pieces that do not close around their apex (one left out, as a rank
+// holding part of a polyhedron would see it) stay apart; so do pieces whose
+// arrays the index check will refuse (three components), read no further.
+TEST(FilterCellShapes, OnlyPiecesClosedAroundTheirApexAreJoined) {
+  std::vector<vtkIdType> whole;
+  auto ug = LCutIntoPyramids();
+  EXPECT_EQ(Wholes(ug, whole), 1u);
+  ug = LCutIntoPyramids(1);
+  EXPECT_EQ(Wholes(ug, whole), std::size_t(ug->GetNumberOfCells()));
+  ug = LCutIntoPyramids();
+  vtkNew<vtkDoubleArray> vector;
+  vector->SetName("rho");
+  vector->SetNumberOfComponents(3);
+  vector->SetNumberOfTuples(ug->GetNumberOfCells());
+  vector->Fill(1.0);
+  ug->GetCellData()->RemoveArray("rho");
+  ug->GetCellData()->AddArray(vector);
+  EXPECT_EQ(Wholes(ug, whole), std::size_t(ug->GetNumberOfCells()));
 }

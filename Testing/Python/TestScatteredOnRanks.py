@@ -282,8 +282,9 @@ two_planes = linear_fit_warnings(openfoam(), time=0.5)
 small = RedistributeDataSet(Input=Tetrahedralize(Input=Calculator(
     Input=Wavelet(WholeExtent=[0, 4] * 3), ResultArrayName="rho", Function=RHO)))
 linear = linear_fit_warnings(small)
-# The graded channel (4 cells along z) on its nested levels: the same count,
-# or none, on N ranks as on one, each rank counting the level cells it owns.
+# The graded channel (4 cells along z) on its nested levels: no warning on
+# one rank, and none on N, where each rank counts the level cells it owns
+# (that those counts add up to the whole's: GradedLevels.OwnedCounts...).
 graded_said = linear_fit_warnings(graded(), association="CELLS")
 if rank == 0:
     print("the graded channel's levels: %s" % (graded_said or "no warning"))

@@ -257,20 +257,25 @@ double gradedCells(const LevelHierarchy& plan, double* largestBox) {
 }
 
 double estimatedGradedBytes(const LevelHierarchy& plan, const ScatteredSamples& s) {
-  // One box's fit in flight: the largest's (its lattice and its bins).
-  double largest = 0, fit = 0;
+  // One box's fit in flight: the one of most cells (its lattice and its
+  // bins; a finer box of fewer cells may hold more bins' references).
+  double largest = 0;
+  const LevelBox* most = nullptr;
+  int level = 0;
   for (std::size_t l = 0; l < plan.levels.size(); ++l)
     for (const LevelBox& b : plan.levels[l]) {
       const double c = double(b.cells[0]) * double(b.cells[1]) * double(b.cells[2]);
       if (c <= largest) continue;
       largest = c;
-      const UniformGrid g = gradedBoxLattice(plan, int(l), b);
-      NodeBox all;
-      for (std::size_t a = 0; a < 3; ++a)
-        all.dims[a] = int(g.dims[a]);
-      fit = estimatedFitBytes(s, g, all);
+      most = &b;
+      level = int(l);
     }
-  return gradedCells(plan) * 8.0 + fit;
+  if (!most) return 0.0;
+  const UniformGrid g = gradedBoxLattice(plan, level, *most);
+  NodeBox all;
+  for (std::size_t a = 0; a < 3; ++a)
+    all.dims[a] = int(g.dims[a]);
+  return gradedCells(plan) * 8.0 + estimatedFitBytes(s, g, all);
 }
 
 bool fillGradedLevels(const ScatteredSamples& s, LevelHierarchy& plan, const ExecutionSettings& ex,

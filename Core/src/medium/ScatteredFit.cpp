@@ -729,12 +729,12 @@ LatticeFit fitLatticePiece(const ScatteredSamples& s, const UniformGrid& g, cons
   return fit;
 }
 
-std::string reducedFitWarning(double reduced, double reached) {
+std::string reducedFitWarning(double reduced, double reached, const char* what) {
   if (!(reached > 0) || !(2 * reduced > reached)) return {};
   std::ostringstream s;
   s << "the reconstruction holds only linear or constant terms at "
-    << static_cast<long long>(reduced) << " of its " << static_cast<long long>(reached)
-    << " lattice nodes (" << int(100.0 * reduced / reached + 0.5)
+    << static_cast<long long>(reduced) << " of its " << static_cast<long long>(reached) << " "
+    << what << " (" << int(100.0 * reduced / reached + 0.5)
     << " %): too few samples reach each node to fit the quadratics, so the film's second "
        "derivatives of n are coarse. A mesh only a few cells across does this (most of the "
        "nodes lie near its faces, where fewer samples reach): a finer mesh holds them";

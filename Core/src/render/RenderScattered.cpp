@@ -58,7 +58,7 @@ RenderOutputs renderGraded(const Scene& scene, const SampleGrid& grid, Scattered
     return cancelled;
   }
   samples = {};
-  const std::string reduced = reducedFitWarning(counts.reduced, counts.reached);
+  const std::string reduced = reducedFitWarning(counts.reduced, counts.reached, "level cells");
   if (!reduced.empty()) options.warning(reduced);
   detail::ProgressSpan rendering(progress, 0.08, 1.0);
   RenderOutputs out = renderLevels(scene, levels, options, rendering.get(), grid.centre);

@@ -146,8 +146,9 @@ bool sampleCoversNodes(const ScatteredSamples& samples, std::size_t i, const Uni
                        long lo[3], long hi[3]);
 
 // The warning for a fit that held fewer than the quadratic terms at most of
-// its reached nodes (LatticeFit::reduced), empty otherwise.
-std::string reducedFitWarning(double reduced, double reached);
+// its reached nodes (LatticeFit::reduced), empty otherwise; `what`: the
+// nodes' name in it.
+std::string reducedFitWarning(double reduced, double reached, const char* what = "lattice nodes");
 
 // Bytes fitLatticePiece(s, g, box, ...) holds at its peak besides the
 // samples: the lattice's values and flags, the samples' reaches, and the
