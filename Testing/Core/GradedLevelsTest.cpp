@@ -72,6 +72,20 @@ template <class Medium> double wallError(const Medium& m) {
   return worst;
 }
 
+// The samples of s whose support meets `region` of plan, in s's order.
+ScatteredSamples samplesMeeting(const ScatteredSamples& s, const LevelHierarchy& plan,
+                                const schlieren::PieceExtent& region) {
+  ScatteredSamples near;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!schlieren::sampleMeetsRegion(s, i, plan, region)) continue;
+    near.position.insert(near.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
+    near.extent.insert(near.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
+    near.volume.push_back(s.volume[i]);
+    near.value.push_back(s.value[i]);
+  }
+  return near;
+}
+
 LevelHierarchy filledLevels(const ScatteredSamples& s, int threads = 0) {
   LevelHierarchy h = schlieren::planGradedLevels(s, kUnitBox, schlieren::typicalSampleSpacing(s),
                                                  schlieren::kMaxGradedLevels);
@@ -243,14 +257,7 @@ TEST(GradedLevels, PiecesFitTheWholesCellsBitForBit) {
        {schlieren::PieceExtent{{0, 0, 0}, {3, c1, whole.cells0[2]}},
         schlieren::PieceExtent{{2, 0, 1}, {c0, 2, whole.cells0[2]}},
         schlieren::PieceExtent{{1, 3, 0}, {c0 - 1, c1, 4}}}) {
-    ScatteredSamples near;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (!schlieren::sampleMeetsRegion(s, i, laid, region)) continue;
-      near.position.insert(near.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
-      near.extent.insert(near.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
-      near.volume.push_back(s.volume[i]);
-      near.value.push_back(s.value[i]);
-    }
+    const ScatteredSamples near = samplesMeeting(s, laid, region);
     EXPECT_LT(near.size(), s.size());
     const schlieren::GradedPiece piece =
         schlieren::fillGradedPiece(near, laid, region, {}, reference);
@@ -288,14 +295,7 @@ TEST(GradedLevels, OwnedCountsOfReducedFitsAddUpToTheWholes) {
     for (const schlieren::PieceExtent& owned : schlieren::levelPieces(shape, ranks)) {
       ASSERT_FALSE(owned.empty());
       const schlieren::PieceExtent region = schlieren::levelRegion(shape, owned);
-      ScatteredSamples near;
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        if (!schlieren::sampleMeetsRegion(s, i, shape, region)) continue;
-        near.position.insert(near.position.end(), &s.position[3 * i], &s.position[3 * i] + 3);
-        near.extent.insert(near.extent.end(), &s.extent[3 * i], &s.extent[3 * i] + 3);
-        near.volume.push_back(s.volume[i]);
-        near.value.push_back(s.value[i]);
-      }
+      const ScatteredSamples near = samplesMeeting(s, shape, region);
       const schlieren::GradedPiece piece =
           schlieren::fillGradedPiece(near, shape, region, owned, reference);
       sum.reached += piece.owned.reached;

@@ -58,6 +58,19 @@ struct Mesh {
     grid->InsertNextCell(type, vtkIdType(ids.size()), ids.data());
     rho->InsertNextValue(Rho(at));
   }
+  // A polyhedron of these faces (quadrilaterals), no value.
+  void AddPolyhedron(const std::vector<std::array<vtkIdType, 4>>& faces) {
+    std::vector<vtkIdType> stream, corners;
+    for (const auto& face : faces) {
+      stream.push_back(4);
+      stream.insert(stream.end(), face.begin(), face.end());
+      corners.insert(corners.end(), face.begin(), face.end());
+    }
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    grid->InsertNextCell(VTK_POLYHEDRON, vtkIdType(corners.size()), corners.data(),
+                         vtkIdType(faces.size()), stream.data());
+  }
   vtkUnstructuredGrid* Done() {
     grid->GetCellData()->AddArray(rho);
     return grid;
@@ -148,17 +161,7 @@ vtkSmartPointer<vtkUnstructuredGrid> ConcavePolyhedra() {
   for (int k = 0; k < kCells; ++k)
     for (int j = 0; j < kCells; j += 2)
       for (int i = 0; i < kCells; i += 2) {
-        const auto faces = OuterFaces(m, {{{i, j}}, {{i + 1, j}}, {{i, j + 1}}}, k);
-        std::vector<vtkIdType> stream, corners;
-        for (const auto& face : faces) {
-          stream.push_back(4);
-          stream.insert(stream.end(), face.begin(), face.end());
-          corners.insert(corners.end(), face.begin(), face.end());
-        }
-        std::sort(corners.begin(), corners.end());
-        corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-        m.grid->InsertNextCell(VTK_POLYHEDRON, vtkIdType(corners.size()), corners.data(),
-                               vtkIdType(faces.size()), stream.data());
+        m.AddPolyhedron(OuterFaces(m, {{{i, j}}, {{i + 1, j}}, {{i, j + 1}}}, k));
         double centroid[3];
         for (int a = 0; a < 3; ++a) {
           const std::array<double, 3> c0 = CubeCentre(i, j, k), c1 = CubeCentre(i + 1, j, k),
@@ -259,16 +262,7 @@ TEST(FilterCellShapes, APolyhedronWithAFaceTurnedFallsBackToTetrahedra) {
   Mesh m;
   auto faces = CubeFaces(m, 0, 0, 0);
   std::swap(faces[0][1], faces[0][3]);
-  std::vector<vtkIdType> stream, corners;
-  for (const auto& face : faces) {
-    stream.push_back(4);
-    stream.insert(stream.end(), face.begin(), face.end());
-    corners.insert(corners.end(), face.begin(), face.end());
-  }
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  m.grid->InsertNextCell(VTK_POLYHEDRON, vtkIdType(corners.size()), corners.data(), 6,
-                         stream.data());
+  m.AddPolyhedron(faces);
   const double h = 1.0 / kCells;
   ExpectShape(Shape(m.grid, 0), h * h * h, {0.5 * h, 0.5 * h, 0.5 * h}, "cube, a face turned");
 }
