@@ -253,9 +253,9 @@ std::vector<vtkIdType> SplitPolyhedra(vtkDataSet* ds, const std::vector<char>& u
   const std::vector<vtkDataArray*> read = ReadArrays(arrays);
   for (vtkDataArray* x : read)
     if (x->GetNumberOfComponents() != 1 || x->GetNumberOfTuples() < cells) return whole;
-  // Per point: how many cells use it, how many of them as apex.
-  const std::size_t points = static_cast<std::size_t>(ds->GetNumberOfPoints());
-  std::vector<int> users(points, 0), apexOf(points, 0);
+  // Per point: how many cells use it; per apex: the pieces around it.
+  std::vector<int> users(static_cast<std::size_t>(ds->GetNumberOfPoints()), 0);
+  std::map<std::size_t, std::vector<vtkIdType>> around;
   auto ids = vtkSmartPointer<vtkIdList>::New();
   for (vtkIdType c = 0; c < cells; ++c) {
     ds->GetCellPoints(c, ids);
@@ -263,19 +263,12 @@ std::vector<vtkIdType> SplitPolyhedra(vtkDataSet* ds, const std::vector<char>& u
     for (vtkIdType i = 0; i < k; ++i)
       ++users[static_cast<std::size_t>(ids->GetId(i))];
     const int type = ds->GetCellType(c);
-    if ((type != VTK_TETRA && type != VTK_PYRAMID) || !use[static_cast<std::size_t>(c)]) continue;
-    const std::size_t apex = static_cast<std::size_t>(ids->GetId(k - 1));
-    ++apexOf[apex];
-  }
-  std::map<std::size_t, std::vector<vtkIdType>> around; // an apex's pieces
-  for (vtkIdType c = 0; c < cells; ++c) {
-    const int type = ds->GetCellType(c);
-    if ((type != VTK_TETRA && type != VTK_PYRAMID) || !use[static_cast<std::size_t>(c)]) continue;
-    ds->GetCellPoints(c, ids);
-    const std::size_t apex = static_cast<std::size_t>(ids->GetId(ids->GetNumberOfIds() - 1));
-    if (apexOf[apex] >= 2 && users[apex] == apexOf[apex]) around[apex].push_back(c);
+    if ((type == VTK_TETRA || type == VTK_PYRAMID) && use[static_cast<std::size_t>(c)])
+      around[static_cast<std::size_t>(ids->GetId(k - 1))].push_back(c);
   }
   for (const auto& [apex, pieces] : around) {
+    // Only these pieces use the apex.
+    if (pieces.size() < 2 || std::size_t(users[apex]) != pieces.size()) continue;
     bool one = ClosedAroundApex(ds, pieces, ids);
     for (std::size_t k = 1; one && k < pieces.size(); ++k)
       one = SameValues(read, pieces[k], pieces[0]);

@@ -244,15 +244,11 @@ UniformGrid gradedBoxLattice(const LevelHierarchy& plan, int level, const LevelB
   return g;
 }
 
-double gradedCells(const LevelHierarchy& plan, double* largestBox) {
-  double cells = 0, largest = 0;
+double gradedCells(const LevelHierarchy& plan) {
+  double cells = 0;
   for (const auto& level : plan.levels)
-    for (const LevelBox& b : level) {
-      const double c = double(b.cells[0]) * double(b.cells[1]) * double(b.cells[2]);
-      cells += c;
-      largest = std::max(largest, c);
-    }
-  if (largestBox) *largestBox = largest;
+    for (const LevelBox& b : level)
+      cells += double(b.cells[0]) * double(b.cells[1]) * double(b.cells[2]);
   return cells;
 }
 
@@ -272,10 +268,7 @@ double estimatedGradedBytes(const LevelHierarchy& plan, const ScatteredSamples& 
     }
   if (!most) return 0.0;
   const UniformGrid g = gradedBoxLattice(plan, level, *most);
-  NodeBox all;
-  for (std::size_t a = 0; a < 3; ++a)
-    all.dims[a] = int(g.dims[a]);
-  return gradedCells(plan) * 8.0 + estimatedFitBytes(s, g, all);
+  return gradedCells(plan) * 8.0 + estimatedFitBytes(s, g, NodeBox{{0, 0, 0}, g.dims});
 }
 
 bool fillGradedLevels(const ScatteredSamples& s, LevelHierarchy& plan, const ExecutionSettings& ex,

@@ -163,10 +163,8 @@ RenderOutputs renderScattered(const Scene& scene, SampleGrid& grid, SceneInput& 
                     "not on levels (ReconstructionLevels), as the bodies' mask is a lattice's.");
   }
   const double nodes = grid.samples();
-  NodeBox whole;
-  for (std::size_t a = 0; a < 3; ++a)
-    whole.dims[a] = int(grid.grid.dims[a]);
-  checkMemory(double(samples.size()) * 8.0 * 8.0 + estimatedFitBytes(samples, grid.grid, whole),
+  checkMemory(double(samples.size()) * 8.0 * 8.0 +
+                  estimatedFitBytes(samples, grid.grid, NodeBox{{0, 0, 0}, grid.grid.dims}),
               "reconstructing the " + grid.kind + " on a lattice of " + latticeText(grid.grid) +
                   " nodes (ReconstructionSpacing)");
   const ResolvedScene plan = planScene(scene, grid, input);

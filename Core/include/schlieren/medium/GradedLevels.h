@@ -74,8 +74,8 @@ LevelHierarchy layGradedLevels(LevelHierarchy shape, const GradedBricks& bricks)
 // its fit fills.
 UniformGrid gradedBoxLattice(const LevelHierarchy& plan, int level, const LevelBox& box);
 
-// Cells over every level's boxes, and the most in one box.
-double gradedCells(const LevelHierarchy& plan, double* largestBox = nullptr);
+// Cells over every level's boxes.
+double gradedCells(const LevelHierarchy& plan);
 
 // Bytes the fill of `plan` from `samples` holds at its peak besides the
 // samples: every level's values, and one box's fit in flight (the largest
