@@ -114,9 +114,10 @@ void PolyhedronVolume(vtkCell* cell, const double origin[3], CellShape& s) {
   std::copy(moment, moment + 3, s.signedMoment);
 }
 
-// The solid angle that the tetrahedron's faces opposite its vertex o subtend
-// there (Van Oosterom and Strackee's formula).
-double SolidAngle(const double o[3], const double p[3], const double q[3], const double r[3]) {
+// The solid angle that the triangle p q r subtends at o, signed by the
+// triangle's orientation seen from o (Van Oosterom and Strackee's formula).
+double SignedSolidAngle(const double o[3], const double p[3], const double q[3],
+                        const double r[3]) {
   double a[3], b[3], c[3];
   for (int i = 0; i < 3; ++i) {
     a[i] = p[i] - o[i];
@@ -130,7 +131,38 @@ double SolidAngle(const double o[3], const double p[3], const double q[3], const
                         a[2] * (b[0] * c[1] - b[1] * c[0]);
   const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), lc = std::sqrt(dot(c, c));
   const double below = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-  return 2.0 * std::atan2(std::fabs(triple), below);
+  return 2.0 * std::atan2(triple, below);
+}
+
+// The solid angle that the tetrahedron's faces opposite its vertex o subtend
+// there.
+double SolidAngle(const double o[3], const double p[3], const double q[3], const double r[3]) {
+  return std::fabs(SignedSolidAngle(o, p, q, r));
+}
+
+// How many times a polyhedron's faces wind around x (the solid angle they
+// subtend, over 4 pi; each face a fan about its corners' mean, as
+// PolyhedronVolume takes it): 1 or -1 inside, 0 outside, concave or not.
+double Winding(vtkCell* cell, const double x[3]) {
+  double omega = 0;
+  for (int f = 0; f < cell->GetNumberOfFaces(); ++f) {
+    vtkPoints* pts = cell->GetFace(f)->GetPoints();
+    const vtkIdType k = pts->GetNumberOfPoints();
+    double mid[3] = {0, 0, 0};
+    for (vtkIdType i = 0; i < k; ++i) {
+      double p[3];
+      pts->GetPoint(i, p);
+      for (int a = 0; a < 3; ++a)
+        mid[a] += p[a] / static_cast<double>(k);
+    }
+    for (vtkIdType i = 0; i < k; ++i) {
+      double p[3], q[3];
+      pts->GetPoint(i, p);
+      pts->GetPoint((i + 1) % k, q);
+      omega += SignedSolidAngle(x, mid, p, q);
+    }
+  }
+  return omega / (4.0 * std::acos(-1.0));
 }
 
 // Whether cells a and b carry the same tuples in every array the index reads.
@@ -169,6 +201,36 @@ bool ClosedAroundApex(vtkDataSet* ds, const std::vector<vtkIdType>& pieces, vtkI
 }
 
 } // namespace
+
+unsigned PointsInside(vtkGenericCell* cell, const double (*x)[3], int count, unsigned skip,
+                      double tolerance, std::vector<double>& weights) {
+  double b[6];
+  cell->GetBounds(b);
+  const int type = cell->GetCellType();
+  const bool winding = type == VTK_POLYHEDRON && ClosedAndOriented(cell);
+  weights.resize(static_cast<std::size_t>(std::max<vtkIdType>(8, cell->GetNumberOfPoints())));
+  unsigned inside = 0;
+  for (int k = 0; k < count; ++k) {
+    if (skip >> k & 1u) continue;
+    bool in = true;
+    for (int a = 0; a < 3 && in; ++a)
+      in = x[k][a] >= b[2 * a] - tolerance && x[k][a] <= b[2 * a + 1] + tolerance;
+    // A voxel is its bounds.
+    if (in && type != VTK_VOXEL) {
+      if (winding) {
+        in = std::fabs(Winding(cell, x[k])) > 0.5;
+      } else {
+        double closest[3], pcoords[3], dist2 = 0;
+        int sub = 0;
+        double y[3] = {x[k][0], x[k][1], x[k][2]}; // EvaluatePosition takes no const
+        in = cell->EvaluatePosition(y, closest, sub, pcoords, dist2, weights.data()) == 1 &&
+             dist2 <= tolerance * tolerance;
+      }
+    }
+    if (in) inside |= 1u << k;
+  }
+  return inside;
+}
 
 CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets) {
   CellShape s{};

@@ -33,6 +33,15 @@ struct CellShape {
 // receive VTK's tetrahedra of it, which CornerShares reads.
 CellShape ShapeOf(vtkGenericCell* cell, vtkIdList* ids, vtkPoints* tets);
 
+// Which of the `count` points x (dataset units) lie inside `cell`, within
+// `tolerance` of it, a bit each (points whose bit `skip` sets are not
+// tested): VTK's own test, past a test of the cell's bounds (a voxel's
+// whole test), except for a polyhedron whose faces close one oriented
+// surface, which holds a point where its faces wind around it (VTK's own
+// test takes in the convex hull of a concave one). `weights`: scratch.
+unsigned PointsInside(vtkGenericCell* cell, const double (*x)[3], int count, unsigned skip,
+                      double tolerance, std::vector<double>& weights);
+
 // The volume each corner of a cell stands for: the cell's volume shared in
 // proportion to the solid angle the cell fills at the corner (from its
 // tetrahedra, `ids` and `tets` as ShapeOf leaves them). A point's samples

@@ -294,13 +294,13 @@ std::vector<double> ControllerExchange::gatherV(int root, const std::vector<doub
   return all;
 }
 
-std::vector<std::uint8_t> ControllerExchange::maxOnRoot(int root,
-                                                        const std::vector<std::uint8_t>& mine) {
+std::vector<std::uint8_t> ControllerExchange::orOnRoot(int root,
+                                                       const std::vector<std::uint8_t>& mine) {
   static const unsigned char none = 0;
   std::vector<std::uint8_t> out(this->rank() == root ? mine.size() : 0);
   unsigned char sink = 0;
   this->C->Reduce(mine.empty() ? &none : mine.data(), out.empty() ? &sink : out.data(),
-                  static_cast<vtkIdType>(mine.size()), vtkCommunicator::MAX_OP, root);
+                  static_cast<vtkIdType>(mine.size()), vtkCommunicator::BITWISE_OR_OP, root);
   return out;
 }
 

@@ -91,8 +91,8 @@ public:
                                const std::vector<std::size_t>& lengths, std::size_t length);
   // Root's `values` (`length` of them) on every rank.
   std::vector<double> broadcast(int root, std::vector<double> values, std::size_t length);
-  // The element-wise maximum over the ranks, on `root` (empty elsewhere).
-  std::vector<std::uint8_t> maxOnRoot(int root, const std::vector<std::uint8_t>& mine);
+  // The element-wise bitwise or over the ranks, on `root` (empty elsewhere).
+  std::vector<std::uint8_t> orOnRoot(int root, const std::vector<std::uint8_t>& mine);
 
 private:
   vtkMultiProcessController* C;

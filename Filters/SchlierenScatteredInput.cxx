@@ -166,6 +166,46 @@ CellShape JoinedShape(vtkDataSet* ds, vtkIdType first, const std::vector<vtkIdTy
   return JoinShapes(std::move(shapes), bounds);
 }
 
+// A node's coverage is read off kProbes points about it, at the corners of a
+// box kProbeOffset lattice cells across (its sides in the ratio
+// kProbeShape, so that no probe lies on a plane of two axes or on the
+// diagonal planes through the node): the share of them in cells is the share
+// of the node's neighbourhood that cells fill, exact for walls, edges and
+// corners along the axes, and for a wall of any slope through the node.
+constexpr int kProbes = 8;
+constexpr double kProbeOffset = 0.05;
+constexpr double kProbeShape[3] = {1.0, 0.77, 0.59};
+double ProbeSign(int k, int a) {
+  return (k >> a) & 1 ? 1.0 : -1.0;
+}
+
+// Per node, its share of cells (schlieren::kCoverageFull the whole) from
+// its probes in cells (`probes`, a bit each), of those within the lattice's
+// bounds; at least 1 where any probe is in a cell.
+std::vector<std::uint8_t> CoverageShares(const schlieren::Lattice& index,
+                                         const std::vector<std::uint8_t>& probes) {
+  std::vector<std::uint8_t> shares(probes.size(), 0);
+  for (std::size_t q = 0; q < probes.size(); ++q) {
+    if (!probes[q]) continue;
+    // Probes past the lattice's first or last node lie outside the data.
+    const auto ijk = index.ijk(q);
+    unsigned within = 0;
+    for (int k = 0; k < kProbes; ++k) {
+      bool in = true;
+      for (int a = 0; a < 3; ++a) {
+        const std::size_t i = ijk[static_cast<std::size_t>(a)];
+        in = in && !(i == 0 && ProbeSign(k, a) < 0) &&
+             !(i + 1 == index.dims[static_cast<std::size_t>(a)] && ProbeSign(k, a) > 0);
+      }
+      if (in) within |= 1u << k;
+    }
+    const int held = __builtin_popcount(probes[q] & within), of = __builtin_popcount(within);
+    shares[q] = static_cast<std::uint8_t>(
+        held == 0 ? 1 : (schlieren::kCoverageFull * held + of / 2) / std::max(1, of));
+  }
+  return shares;
+}
+
 // Nodes that two leaves hold and whose six neighbours they hold too (so not
 // just a face the leaves share): leaves that overlap without blanking.
 std::string OverlapWarning(const schlieren::Lattice& index,
@@ -584,37 +624,73 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
   const double ls = this->LengthScale;
   const double* centre = this->Grid.centre;
   const double step = std::min({lattice.spacing.x, lattice.spacing.y, lattice.spacing.z}) / ls;
-  const double tolerance = 1e-6 * step, slack = 1e-4 * step;
+  const double tolerance = 1e-6 * step;
+  const double offset[3] = {kProbeOffset * lattice.spacing.x / ls,
+                            kProbeOffset * lattice.spacing.y / ls,
+                            kProbeOffset * lattice.spacing.z / ls};
   const schlieren::Lattice index(lattice.dims);
   auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
   locator->SetDataSet(leaf.Data);
   locator->BuildLocator();
   const int maxPoints = std::max(8, leaf.Data->GetMaxCellSize());
-  double box[6];
-  leaf.Data->GetBounds(box);
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
+  vtkSMPThreadLocalObject<vtkIdList> candidates;
   vtkSMPTools::For(0, static_cast<vtkIdType>(nodes), [&](vtkIdType begin, vtkIdType end) {
     vtkGenericCell* cell = cells.Local();
-    std::vector<double> weights(static_cast<std::size_t>(maxPoints));
+    vtkIdList* near = candidates.Local();
+    std::vector<double> weights;
     for (vtkIdType q = begin; q < end; ++q) {
       const auto ijk = index.ijk(static_cast<std::size_t>(q));
       const schlieren::Vec3 p =
           lattice.worldFromIndex({double(ijk[0]), double(ijk[1]), double(ijk[2])});
-      // Nodes on a leaf's faces lie off them by round-off (float points,
-      // the lattice's own spacing): moved onto them, or the locator, which
-      // looks only inside the leaf's bounds, would miss them.
-      double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
-      for (int a = 0; a < 3; ++a) {
-        if (x[a] < box[2 * a] && x[a] > box[2 * a] - slack) x[a] = box[2 * a];
-        if (x[a] > box[2 * a + 1] && x[a] < box[2 * a + 1] + slack) x[a] = box[2 * a + 1];
+      const double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
+      // Each probe lies off every plane of a cell through the node (the
+      // cell's faces where a lattice fits the mesh) by far more than VTK's
+      // own slack, so that it is inside one cell or none, whichever cells a
+      // rank holds.
+      double y[kProbes][3];
+      for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < kProbes; ++k)
+          y[k][a] = x[a] + ProbeSign(k, a) * kProbeShape[a] * offset[a];
+      // Most nodes lie well inside the cell the locator finds them in.
+      unsigned mask = 0;
+      double node[3] = {x[0], x[1], x[2]}, pcoords[3];
+      int sub = 0;
+      weights.resize(static_cast<std::size_t>(maxPoints));
+      const vtkIdType first =
+          locator->FindCell(node, tolerance * tolerance, cell, sub, pcoords, weights.data());
+      if (first >= 0 && leaf.Use[static_cast<std::size_t>(first)])
+        mask = PointsInside(cell, y, kProbes, 0, tolerance, weights);
+      // The other probes one by one: the locator's cell, checked (VTK's own
+      // test takes in a concave polyhedron's convex hull), else every cell
+      // whose bounds reach the probe.
+      for (int k = 0; k < kProbes && mask != 0xFFu; ++k) {
+        if (mask >> k & 1u) continue;
+        const unsigned bit = 1u << k, others = 0xFFu & ~bit;
+        double probe[3] = {y[k][0], y[k][1], y[k][2]};
+        const vtkIdType c =
+            locator->FindCell(probe, tolerance * tolerance, cell, sub, pcoords, weights.data());
+        if (c < 0) continue;
+        if (leaf.Use[static_cast<std::size_t>(c)] &&
+            PointsInside(cell, y, kProbes, others, tolerance, weights)) {
+          mask |= PointsInside(cell, y, kProbes, mask, tolerance, weights);
+          continue;
+        }
+        if (cell->GetCellType() != VTK_POLYHEDRON) continue;
+        double box[6];
+        for (int a = 0; a < 3; ++a) {
+          box[2 * a] = y[k][a] - tolerance;
+          box[2 * a + 1] = y[k][a] + tolerance;
+        }
+        locator->FindCellsWithinBounds(box, near);
+        for (vtkIdType n = 0; n < near->GetNumberOfIds() && !(mask & bit); ++n) {
+          const vtkIdType d = near->GetId(n);
+          if (d == c || !leaf.Use[static_cast<std::size_t>(d)]) continue;
+          leaf.Data->GetCell(d, cell);
+          mask |= PointsInside(cell, y, kProbes, mask, tolerance, weights);
+        }
       }
-      int sub;
-      double pcoords[3];
-      const vtkIdType c =
-          locator->FindCell(x, tolerance * tolerance, cell, sub, pcoords, weights.data());
-      if (c >= 0 && leaf.Use[static_cast<std::size_t>(c)]) {
-        covered[static_cast<std::size_t>(q)] = 1;
-      }
+      covered[static_cast<std::size_t>(q)] = static_cast<std::uint8_t>(mask);
     }
   });
   return covered;
@@ -639,13 +715,13 @@ std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& 
   for (const Leaf& leaf : this->Leaves) {
     const std::vector<std::uint8_t> mine = this->Coverage(leaf, lattice);
     for (std::size_t q = 0; q < nodes; ++q) {
-      if (!mine[q]) continue;
-      if (covered[q]) twice[q] = 1;
-      covered[q] = 1;
+      if (covered[q] & mine[q]) twice[q] = 1;
+      covered[q] = static_cast<std::uint8_t>(covered[q] | mine[q]);
     }
   }
-  warning = OverlapWarning(schlieren::Lattice(lattice.dims), twice);
-  return covered;
+  const schlieren::Lattice index(lattice.dims);
+  warning = OverlapWarning(index, twice);
+  return CoverageShares(index, covered);
 }
 
 void ScatteredInput::AgreeOnBounds(ControllerExchange& exchange, const schlieren::Scene& scene,
@@ -762,15 +838,16 @@ std::vector<std::uint8_t> ScatteredInput::CoverageOnRoot(ControllerExchange& exc
     for (const Leaf& leaf : this->Leaves)
       if (leaf.Id == id) part = this->Coverage(leaf, lattice);
     this->SentBytes += double(nodes);
-    const std::vector<std::uint8_t> whole = exchange.maxOnRoot(0, part);
+    const std::vector<std::uint8_t> whole = exchange.orOnRoot(0, part);
     for (std::size_t q = 0; q < whole.size(); ++q) {
-      if (!whole[q]) continue;
-      if (covered[q]) twice[q] = 1;
-      covered[q] = 1;
+      if (covered[q] & whole[q]) twice[q] = 1;
+      covered[q] = static_cast<std::uint8_t>(covered[q] | whole[q]);
     }
   }
-  warning = root ? OverlapWarning(schlieren::Lattice(lattice.dims), twice) : std::string();
-  return covered;
+  if (!root) return covered;
+  const schlieren::Lattice index(lattice.dims);
+  warning = OverlapWarning(index, twice);
+  return CoverageShares(index, covered);
 }
 
 schlieren::ScatteredSamples ScatteredInput::Spread(ControllerExchange& exchange,

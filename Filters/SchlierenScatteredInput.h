@@ -118,7 +118,8 @@ private:
   schlieren::ScatteredSamples Canonical(const std::vector<double>& cells,
                                         const std::vector<double>& points,
                                         double* perLeafSamples) const;
-  // Per node of `lattice`: 1 where a used cell of `leaf` holds it.
+  // Per node of `lattice`: a bit for each of its probes that a used cell of
+  // `leaf` holds (SchlierenScatteredInput.cxx).
   std::vector<std::uint8_t> Coverage(const Leaf& leaf, const schlieren::UniformGrid& lattice) const;
 
   // Rank 0's share after Gather.

@@ -18,7 +18,7 @@ using schlieren::SolidBodies;
 // uncovered (the same in every z layer: a 2D mesh extruded).
 std::vector<std::uint8_t> coverage(const std::array<int, 3>& d, bool (*gap)(int, int)) {
   const std::size_t count = std::size_t(d[0]) * std::size_t(d[1]) * std::size_t(d[2]);
-  std::vector<std::uint8_t> c(count, 1);
+  std::vector<std::uint8_t> c(count, schlieren::kCoverageFull);
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i)
@@ -101,7 +101,7 @@ TEST(SolidBodies, PieceMaskPlacedInWholeMatchesTheWhole) {
   for (std::size_t q = 0; q < solid.size(); ++q) {
     const auto ijk = nodes.ijk(q);
     const double dx = double(ijk[0]) - 22.3, dy = double(ijk[1]) - 14.6, dz = double(ijk[2]) - 9.1;
-    solid[q] = dx * dx + dy * dy + dz * dz < 49 ? 1 : 0;
+    solid[q] = dx * dx + dy * dy + dz * dz < 49 ? schlieren::kCoverageFull : 0;
   }
   const std::array<int, 3> offset{8, 4, 0}, dims{33, 25, 21};
   std::vector<std::uint8_t> part;
@@ -139,4 +139,38 @@ TEST(SolidBodies, PieceMaskPlacedInWholeMatchesTheWhole) {
   // A piece that does not start on a brick is refused.
   schlieren::SolidMask odd(grid, part);
   EXPECT_THROW(odd.placeInWhole(whole, {6, 4, 0}), schlieren::InvalidInput);
+}
+
+// A step whose walls lie on nodes (i = 10, j = 4): those nodes are partly
+// covered, and half solid, so the outline runs along the walls and keeps the
+// corner square; the step's inner nodes are solid, the flow's are not.
+TEST(SolidBodies, WallNodesAreHalfSolidSoTheOutlineRunsThroughThem) {
+  std::vector<std::uint8_t> c = coverage(kDims, [](int i, int j) { return i > 10 && j < 4; });
+  const schlieren::Lattice nodes(kDims);
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    const auto ijk = nodes.ijk(q);
+    if ((ijk[0] == 10 && ijk[1] <= 4) || (ijk[1] == 4 && ijk[0] >= 10))
+      c[q] = schlieren::kCoverageFull / 2;
+  }
+  const auto gaps = schlieren::classifyGaps(kDims, c, SolidBodies::Automatic, 2);
+  ASSERT_EQ(gaps.bodies, 1);
+  EXPECT_EQ(gaps.solid[nodes.index(10, 2, 3)], schlieren::kCoverageFull / 2);
+  EXPECT_EQ(gaps.solid[nodes.index(20, 4, 3)], schlieren::kCoverageFull / 2);
+  EXPECT_EQ(gaps.solid[nodes.index(20, 2, 3)], schlieren::kCoverageFull);
+  EXPECT_EQ(gaps.solid[nodes.index(5, 2, 3)], 0);
+  EXPECT_EQ(gaps.solid[nodes.index(10, 5, 3)], 0);
+  schlieren::UniformGrid g;
+  g.dims = kDims;
+  g.spacing = {1, 1, 1};
+  g.origin = {0, 0, 0};
+  const schlieren::SolidMask mask(g, gaps.solid);
+  const double e = 0.01;
+  for (double z : {0.5, 2.3, 4.9}) {
+    EXPECT_FALSE(mask.blocks({10 - e, 2, z}));    // before the front wall
+    EXPECT_TRUE(mask.blocks({10 + e, 2, z}));     // behind it
+    EXPECT_FALSE(mask.blocks({20, 4 + e, z}));    // above the top wall
+    EXPECT_TRUE(mask.blocks({20, 4 - e, z}));     // below it
+    EXPECT_TRUE(mask.blocks({10 + e, 4 - e, z})); // the corner kept square
+    EXPECT_FALSE(mask.blocks({10 - e, 4 + e, z}));
+  }
 }

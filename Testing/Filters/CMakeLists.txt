@@ -50,6 +50,8 @@ schlieren_filter_test(TestSchlierenGraded)
 # Cell data at their cells' centroids: pyramids, concave polyhedra, polyhedra in pieces.
 schlieren_filter_test(TestSchlierenCellShapes)
 target_include_directories(TestSchlierenCellShapes PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+# The lattice against the mesh: float points, a body's walls on nodes.
+schlieren_filter_test(TestSchlierenCoverage)
 
 # Rewrites the baseline from the current build, after a deliberate change:
 #   cmake --build build --target schlieren_regenerate_baselines

@@ -157,6 +157,15 @@ check(np.abs(row - 0.5).max() > 0.3,
       "the bow shock shows ahead of the step (largest |I - 0.5| on y = 0.3: %.3f)"
       % np.abs(row - 0.5).max())
 
+# The lattice fits the mesh (1/60 m, the step's walls on its nodes), whose
+# wall nodes are half solid: the shadow is the step's 480 x 40 pixels.
+def dark(out):
+    return int((out["irradiance"] < 0.5).sum())
+
+
+check(dark(shadow) == 480 * 40,
+      "the step's shadow is its outline's 19200 pixels (%d)" % dark(shadow))
+
 # The reader with its boundary patches: surfaces bend no light.
 with_patches, _ = reader("forwardStep")
 with_patches.MeshRegions = ["internalMesh", "patch/obstacle", "patch/inlet", "patch/outlet"]
@@ -179,6 +188,9 @@ check(abs(share - 2.4 * 0.2 / 3.0) < 0.01,
       "on polyhedra the step blocks %.4f of the light (its outline: %.4f)"
       % (share, 2.4 * 0.2 / 3.0))
 
+check(dark(poly_shadow) == 480 * 40,
+      "on polyhedra the step's shadow is its outline's 19200 pixels (%d)" % dark(poly_shadow))
+
 # The reader's default cuts each polyhedron into pyramids and tetrahedra
 # around its centre, all carrying its value: they are one sample again, at
 # the polyhedron's centroid, so the film is the whole polyhedra's to the bit.
@@ -193,7 +205,7 @@ check(pieces_shadow["nodes"] == poly_shadow["nodes"],
       % (pieces_shadow["nodes"], poly_shadow["nodes"]))
 check("irradiance" in pieces_shadow
       and np.array_equal(pieces_shadow["irradiance"], poly_shadow["irradiance"]),
-      "decomposed polyhedra give the whole polyhedra's film, to the bit")
+      "decomposed polyhedra give the whole polyhedra's film, to the bit (largest difference %.3g, %d pixels)" % (np.abs(pieces_shadow["irradiance"] - poly_shadow["irradiance"]).max(), int((pieces_shadow["irradiance"] != poly_shadow["irradiance"]).sum())))
 
 # wedge15Ma5: Mach 5 onto a 15 degree ramp from x = 0 to the outlet at 0.3048.
 wedge, tw = reader("wedge15Ma5")

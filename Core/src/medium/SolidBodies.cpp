@@ -115,6 +115,32 @@ std::vector<Gap> findGaps(const Lattice& nodes, const std::vector<std::uint8_t>&
   return gaps;
 }
 
+// The nodes on a body's walls (partly covered, a body's node among their 26
+// neighbours) are half solid: the outline then runs through them, along a
+// wall and around a corner alike (a convex corner's node, a quarter solid,
+// would round the corner off by 0.39 of a lattice cell's area).
+void wallOccupancy(const Lattice& nodes, const std::vector<std::uint8_t>& covered,
+                   std::vector<std::uint8_t>& solid) {
+  const std::vector<std::uint8_t> body = solid;
+  for (std::size_t q = 0; q < covered.size(); ++q) {
+    if (covered[q] == 0 || covered[q] >= kCoverageFull) continue;
+    const auto ijk = nodes.ijk(q);
+    bool beside = false;
+    for (int dk = -1; dk <= 1 && !beside; ++dk)
+      for (int dj = -1; dj <= 1 && !beside; ++dj)
+        for (int di = -1; di <= 1 && !beside; ++di) {
+          const long at[3] = {long(ijk[0]) + di, long(ijk[1]) + dj, long(ijk[2]) + dk};
+          bool inside = true;
+          for (int a = 0; a < 3; ++a)
+            inside = inside && at[a] >= 0 && at[a] < long(nodes.dims[std::size_t(a)]);
+          beside =
+              inside &&
+              body[nodes.index(std::size_t(at[0]), std::size_t(at[1]), std::size_t(at[2]))] != 0;
+        }
+    if (beside) solid[q] = std::uint8_t(kCoverageFull / 2);
+  }
+}
+
 } // namespace
 
 SolidClassification classifyGaps(const std::array<int, 3>& dims,
@@ -134,12 +160,13 @@ SolidClassification classifyGaps(const std::array<int, 3>& dims,
       ++c.bodies;
       c.solidNodes += gap.nodes.size();
       for (std::size_t q : gap.nodes)
-        c.solid[q] = 1;
+        c.solid[q] = kCoverageFull;
     } else {
       ++c.gasGaps;
       c.gasGapNodes += gap.nodes.size();
     }
   }
+  if (c.bodies > 0) wallOccupancy(nodes, covered, c.solid);
   return c;
 }
 
@@ -202,9 +229,9 @@ bool SolidMask::blocks(const Vec3& p) const {
       at[a] = base[a] + std::size_t(bit);
       w *= bit ? t[a] : 1.0 - t[a];
     }
-    if (solid_[nodes_.index(at[0], at[1], at[2])]) occupancy += w;
+    occupancy += w * double(solid_[nodes_.index(at[0], at[1], at[2])]);
   }
-  return occupancy > 0.5;
+  return occupancy > 0.5 * kCoverageFull;
 }
 
 double SolidMask::clearDistance(const Vec3& p, const Vec3& dir) const {

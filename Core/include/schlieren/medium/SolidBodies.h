@@ -2,9 +2,11 @@
 // Solid bodies in the flow: the regions of a reconstruction lattice that no
 // cell of the data fills, classified as the user asked (SolidBodies), and the
 // occupancy that stops light inside them. A ray is stopped where the
-// trilinear interpolant of the nodes' 0/1 occupancy exceeds 1/2: the body's
+// trilinear interpolant of the nodes' occupancy exceeds 1/2: the body's
 // outline to a fraction of a lattice cell, without the staircase of the
-// nodes themselves.
+// nodes themselves. A node on a body's wall (a lattice that fits the mesh
+// puts whole planes of nodes there: cells fill part of its neighbourhood) is
+// half solid, so that the outline runs through it, where the wall is.
 #include "schlieren/medium/Grid.h"
 #include "schlieren/medium/Lattice.h"
 #include "schlieren/medium/ReconstructionSettings.h"
@@ -16,15 +18,23 @@
 
 namespace schlieren {
 
+// The unit of a node's coverage and occupancy: the whole of its
+// neighbourhood (a wall's node: kCoverageFull / 2).
+inline constexpr int kCoverageFull = 240;
+
 struct SolidClassification {
-  std::vector<std::uint8_t> solid; // per node, 1 inside a body
-  int bodies = 0;                  // connected gaps made solid
-  int gasGaps = 0;                 // connected gaps left as gas
+  // Per node, its occupancy in units of 1 / kCoverageFull: kCoverageFull
+  // inside a body, half that on its walls, else 0.
+  std::vector<std::uint8_t> solid;
+  int bodies = 0;  // connected gaps made solid
+  int gasGaps = 0; // connected gaps left as gas
   std::size_t solidNodes = 0, gasGapNodes = 0;
 };
 
-// covered: per lattice node (x fastest), non-zero where a cell of the data
-// holds it. viewAxis: the world axis (0, 1, 2) the light travels along.
+// covered: per lattice node (x fastest), the share of its neighbourhood
+// within the data's bounds that cells of the data fill, in units of
+// 1 / kCoverageFull (0: a gap's node; kCoverageFull: inside the data).
+// viewAxis: the world axis (0, 1, 2) the light travels along.
 SolidClassification classifyGaps(const std::array<int, 3>& dims,
                                  const std::vector<std::uint8_t>& covered, SolidBodies rule,
                                  int viewAxis);
@@ -33,6 +43,7 @@ SolidClassification classifyGaps(const std::array<int, 3>& dims,
 class SolidMask {
 public:
   SolidMask() = default;
+  // solid: per node, its occupancy (SolidClassification::solid).
   SolidMask(const UniformGrid& grid, std::vector<std::uint8_t> solid);
   bool empty() const { return solid_.empty(); }
   // A mask over a piece of `whole` (same spacing) whose first node is the
