@@ -76,16 +76,9 @@ bool ClosedAndOriented(vtkCell* cell) {
          edges == reversed;
 }
 
-// A polyhedron's volume and centroid from its faces (the divergence theorem:
-// signed tetrahedra from a point to each face's fan about its corners'
-// mean), exact for concave cells too, where VTK's tetrahedra fill the convex
-// hull. The faces must close one oriented surface; otherwise the tetrahedra's
-// figures stand. `origin`: any point serves; the corners' mean keeps
-// round-off small.
-void PolyhedronVolume(vtkCell* cell, const double origin[3], CellShape& s) {
-  if (!ClosedAndOriented(cell)) return;
-  double o[3] = {origin[0], origin[1], origin[2]}; // ComputeVolume takes no const
-  double volume = 0, moment[3] = {0, 0, 0};
+// Every triangle of a polyhedron's faces, each face a fan about its
+// corners' mean: visit(mid, p, q) in the faces' own orientation.
+template <class Visit> void ForFaceFans(vtkCell* cell, const Visit& visit) {
   for (int f = 0; f < cell->GetNumberOfFaces(); ++f) {
     vtkPoints* pts = cell->GetFace(f)->GetPoints();
     const vtkIdType k = pts->GetNumberOfPoints();
@@ -100,12 +93,27 @@ void PolyhedronVolume(vtkCell* cell, const double origin[3], CellShape& s) {
       double p[3], q[3];
       pts->GetPoint(i, p);
       pts->GetPoint((i + 1) % k, q);
-      const double v = vtkTetra::ComputeVolume(o, mid, p, q);
-      volume += v;
-      for (int a = 0; a < 3; ++a)
-        moment[a] += v * 0.25 * (o[a] + mid[a] + p[a] + q[a]);
+      visit(mid, p, q);
     }
   }
+}
+
+// A polyhedron's volume and centroid from its faces (the divergence theorem:
+// signed tetrahedra from a point to each face's fan about its corners'
+// mean), exact for concave cells too, where VTK's tetrahedra fill the convex
+// hull. The faces must close one oriented surface; otherwise the tetrahedra's
+// figures stand. `origin`: any point serves; the corners' mean keeps
+// round-off small.
+void PolyhedronVolume(vtkCell* cell, const double origin[3], CellShape& s) {
+  if (!ClosedAndOriented(cell)) return;
+  double o[3] = {origin[0], origin[1], origin[2]}; // ComputeVolume takes no const
+  double volume = 0, moment[3] = {0, 0, 0};
+  ForFaceFans(cell, [&](double* mid, double* p, double* q) {
+    const double v = vtkTetra::ComputeVolume(o, mid, p, q);
+    volume += v;
+    for (int a = 0; a < 3; ++a)
+      moment[a] += v * 0.25 * (o[a] + mid[a] + p[a] + q[a]);
+  });
   if (!(std::fabs(volume) > 0)) return;
   for (int a = 0; a < 3; ++a)
     s.centroid[a] = moment[a] / volume;
@@ -145,23 +153,8 @@ double SolidAngle(const double o[3], const double p[3], const double q[3], const
 // PolyhedronVolume takes it): 1 or -1 inside, 0 outside, concave or not.
 double Winding(vtkCell* cell, const double x[3]) {
   double omega = 0;
-  for (int f = 0; f < cell->GetNumberOfFaces(); ++f) {
-    vtkPoints* pts = cell->GetFace(f)->GetPoints();
-    const vtkIdType k = pts->GetNumberOfPoints();
-    double mid[3] = {0, 0, 0};
-    for (vtkIdType i = 0; i < k; ++i) {
-      double p[3];
-      pts->GetPoint(i, p);
-      for (int a = 0; a < 3; ++a)
-        mid[a] += p[a] / static_cast<double>(k);
-    }
-    for (vtkIdType i = 0; i < k; ++i) {
-      double p[3], q[3];
-      pts->GetPoint(i, p);
-      pts->GetPoint((i + 1) % k, q);
-      omega += SignedSolidAngle(x, mid, p, q);
-    }
-  }
+  ForFaceFans(cell,
+              [&](double* mid, double* p, double* q) { omega += SignedSolidAngle(x, mid, p, q); });
   return omega / (4.0 * std::acos(-1.0));
 }
 
