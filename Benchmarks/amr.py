@@ -149,7 +149,11 @@ def samples_of(amr):
 
 
 def lattice_nodes(spacing):
-    cells = max(3, int(np.ceil(SIDE / spacing * (1 - 1e-9))))
+    # The filter's count (latticeCells, Grid.h): a ratio within 1e-5 of a
+    # whole count is that count, else rounded up.
+    ratio = SIDE / spacing
+    whole = round(ratio)
+    cells = max(3, int(whole if abs(ratio - whole) <= 1e-5 * whole else np.ceil(ratio)))
     return (cells + 1) ** 3
 
 

@@ -200,8 +200,10 @@ unsigned PointsInside(vtkGenericCell* cell, const double (*x)[3], int count, uns
   double b[6];
   cell->GetBounds(b);
   const int type = cell->GetCellType();
-  const bool winding = type == VTK_POLYHEDRON && ClosedAndOriented(cell);
-  weights.resize(static_cast<std::size_t>(std::max<vtkIdType>(8, cell->GetNumberOfPoints())));
+  int winding = -1; // whether the faces' winding decides: found out once, if asked
+  const std::size_t points =
+      static_cast<std::size_t>(std::max<vtkIdType>(8, cell->GetNumberOfPoints()));
+  if (weights.size() < points) weights.resize(points);
   unsigned inside = 0;
   for (int k = 0; k < count; ++k) {
     if (skip >> k & 1u) continue;
@@ -210,6 +212,7 @@ unsigned PointsInside(vtkGenericCell* cell, const double (*x)[3], int count, uns
       in = x[k][a] >= b[2 * a] - tolerance && x[k][a] <= b[2 * a + 1] + tolerance;
     // A voxel is its bounds.
     if (in && type != VTK_VOXEL) {
+      if (winding < 0) winding = type == VTK_POLYHEDRON && ClosedAndOriented(cell) ? 1 : 0;
       if (winding) {
         in = std::fabs(Winding(cell, x[k])) > 0.5;
       } else {

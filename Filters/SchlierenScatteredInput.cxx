@@ -22,6 +22,7 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTetra.h"
+#include "vtkUnstructuredGrid.h"
 
 #include "schlieren/support/Error.h"
 
@@ -633,6 +634,9 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
   locator->SetDataSet(leaf.Data);
   locator->BuildLocator();
   const int maxPoints = std::max(8, leaf.Data->GetMaxCellSize());
+  bool polyhedra = false;
+  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(leaf.Data))
+    polyhedra = ug->GetFaces() != nullptr;
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
   vtkSMPThreadLocalObject<vtkIdList> candidates;
   vtkSMPTools::For(0, static_cast<vtkIdType>(nodes), [&](vtkIdType begin, vtkIdType end) {
@@ -656,27 +660,31 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
       unsigned mask = 0;
       double node[3] = {x[0], x[1], x[2]}, pcoords[3];
       int sub = 0;
-      weights.resize(static_cast<std::size_t>(maxPoints));
+      if (weights.size() < std::size_t(maxPoints)) weights.resize(std::size_t(maxPoints));
       const vtkIdType first =
           locator->FindCell(node, tolerance * tolerance, cell, sub, pcoords, weights.data());
       if (first >= 0 && leaf.Use[static_cast<std::size_t>(first)])
         mask = PointsInside(cell, y, kProbes, 0, tolerance, weights);
-      // The other probes one by one: the locator's cell, checked (VTK's own
-      // test takes in a concave polyhedron's convex hull), else every cell
-      // whose bounds reach the probe.
+      // The other probes one by one: the locator's cell, checked, else every
+      // cell whose bounds reach the probe. The locator takes the first cell
+      // VTK's own test accepts, which may be a neighbour within VTK's slack
+      // across a face, a blanked cell, or a concave polyhedron whose convex
+      // hull holds the probe; and VTK's test of a polyhedron casts random
+      // rays, so a leaf of polyhedra is searched where the locator finds
+      // nothing too.
       for (int k = 0; k < kProbes && mask != 0xFFu; ++k) {
         if (mask >> k & 1u) continue;
         const unsigned bit = 1u << k, others = 0xFFu & ~bit;
         double probe[3] = {y[k][0], y[k][1], y[k][2]};
+        if (weights.size() < std::size_t(maxPoints)) weights.resize(std::size_t(maxPoints));
         const vtkIdType c =
             locator->FindCell(probe, tolerance * tolerance, cell, sub, pcoords, weights.data());
-        if (c < 0) continue;
-        if (leaf.Use[static_cast<std::size_t>(c)] &&
+        if (c >= 0 && leaf.Use[static_cast<std::size_t>(c)] &&
             PointsInside(cell, y, kProbes, others, tolerance, weights)) {
           mask |= PointsInside(cell, y, kProbes, mask, tolerance, weights);
           continue;
         }
-        if (cell->GetCellType() != VTK_POLYHEDRON) continue;
+        if (c < 0 && !polyhedra) continue;
         double box[6];
         for (int a = 0; a < 3; ++a) {
           box[2 * a] = y[k][a] - tolerance;
@@ -686,6 +694,12 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
         for (vtkIdType n = 0; n < near->GetNumberOfIds() && !(mask & bit); ++n) {
           const vtkIdType d = near->GetId(n);
           if (d == c || !leaf.Use[static_cast<std::size_t>(d)]) continue;
+          double b[6];
+          leaf.Data->GetCellBounds(d, b);
+          bool reaches = true;
+          for (int a = 0; a < 3 && reaches; ++a)
+            reaches = b[2 * a] <= box[2 * a + 1] && b[2 * a + 1] >= box[2 * a];
+          if (!reaches) continue;
           leaf.Data->GetCell(d, cell);
           mask |= PointsInside(cell, y, kProbes, mask, tolerance, weights);
         }

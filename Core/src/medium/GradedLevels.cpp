@@ -160,7 +160,7 @@ LevelHierarchy gradedShape(const Box& bounds, double spacing0) {
     if (!(extent > 0))
       throw InvalidInput(
           "the data's cells have no extent along one axis (a surface, not a volume)");
-    h.cells0[std::size_t(a)] = int(std::max(4.0, std::ceil(extent / spacing0 * (1 - 1e-9))));
+    h.cells0[std::size_t(a)] = int(std::max(4.0, latticeCells(extent, spacing0)));
     step[a] = extent / h.cells0[std::size_t(a)];
   }
   h.spacing0 = {step[0], step[1], step[2]};

@@ -16,8 +16,8 @@ namespace {
 // hull counts as convex: a rectangle or a triangle does, the sliver between a
 // circle and its box (about 0.5) does not.
 constexpr double kConvexShare = 0.85;
-// Gaps of fewer nodes are below what the lattice resolves (a node that no
-// cell claimed at a shared face): gas, whatever the rule.
+// Gaps of fewer nodes are below what the lattice resolves (a sliver where
+// cells do not quite meet): gas, whatever the rule.
 constexpr std::size_t kMinBodyNodes = 8;
 constexpr std::size_t kBrick = 4; // lattice cells per brick edge
 
@@ -231,7 +231,9 @@ bool SolidMask::blocks(const Vec3& p) const {
     }
     occupancy += w * double(solid_[nodes_.index(at[0], at[1], at[2])]);
   }
-  return occupancy > 0.5 * kCoverageFull;
+  // Past 1/2 by more than round-off: a cell whose corners are all wall
+  // nodes (a slot one cell wide between two walls) stays clear.
+  return occupancy > 0.5 * kCoverageFull * (1 + 1e-9);
 }
 
 double SolidMask::clearDistance(const Vec3& p, const Vec3& dir) const {

@@ -98,12 +98,7 @@ UniformGrid reconstructionLattice(const Box& bounds, double spacing) {
     if (!(extent > 0))
       throw InvalidInput(
           "the data's cells have no extent along one axis (a surface, not a volume)");
-    // Within 1e-5 of a whole count is that count: points stored as floats
-    // round a mesh's extent and its cells by about 1e-7, which would
-    // otherwise tip a lattice that fits the mesh to one cell more.
-    const double ratio = extent / spacing, whole = std::round(ratio);
-    const double cells =
-        std::max(3.0, std::fabs(ratio - whole) <= 1e-5 * whole ? whole : std::ceil(ratio));
+    const double cells = std::max(3.0, latticeCells(extent, spacing));
     nodes *= cells + 1;
     if (!(nodes <= kMaxLatticeNodes)) {
       std::ostringstream s;

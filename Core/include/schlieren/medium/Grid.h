@@ -4,6 +4,7 @@
 #include "schlieren/support/Vec3.h"
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 namespace schlieren {
@@ -12,6 +13,16 @@ namespace schlieren {
 // samples sit at cell centres (VTK cell data). The convention decides the
 // spline's mirror boundary (whole- or half-sample) and the grid's bounds.
 enum class Centering { Point, Cell };
+
+// Cells of a lattice `spacing` apart across `extent` (same units): the ratio
+// rounded up, except that a ratio within 1e-5 of a whole count is that
+// count. Points stored as floats (as most readers store them) round a mesh's
+// extent and its cells by about 1e-7, which would otherwise tip a lattice
+// that fits the mesh to one cell more.
+inline double latticeCells(double extent, double spacing) {
+  const double ratio = extent / spacing, whole = std::round(ratio);
+  return std::fabs(ratio - whole) <= 1e-5 * whole ? whole : std::ceil(ratio);
+}
 
 struct UniformGrid {
   Vec3 origin;                      // world position of grid point (0,0,0), metres

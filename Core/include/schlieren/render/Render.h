@@ -69,8 +69,9 @@ public:
   virtual double valuesPerSample() const = 0;
   // Scattered inputs only (SampleGrid::scattered): n at the samples, where
   // they lie and the cells they stand for, in metres from the centre; and
-  // per node of `lattice` (point-centred, x fastest) 1 where a cell of the
-  // data holds it (where none does, a solid body may be: SolidBodies.h);
+  // per node of `lattice` (point-centred, x fastest) the share of its
+  // neighbourhood that cells of the data fill, 0 .. kCoverageFull (where
+  // none does, a solid body may be: SolidBodies.h);
   // `warning` for the user (leaves that overlap unblanked), or empty.
   virtual ScatteredSamples scattered(std::string& warning);
   virtual std::vector<std::uint8_t> covered(const UniformGrid& lattice, std::string& warning);
