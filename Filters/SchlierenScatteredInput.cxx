@@ -207,6 +207,16 @@ std::vector<std::uint8_t> CoverageShares(const schlieren::Lattice& index,
   return shares;
 }
 
+// One leaf's probes in cells (`leaf`, a bit each per node) added to every
+// leaf's so far (`covered`); `twice`: nodes with a probe in two leaves.
+void AddLeafProbes(const std::vector<std::uint8_t>& leaf, std::vector<std::uint8_t>& covered,
+                   std::vector<std::uint8_t>& twice) {
+  for (std::size_t q = 0; q < leaf.size(); ++q) {
+    if (covered[q] & leaf[q]) twice[q] = 1;
+    covered[q] = static_cast<std::uint8_t>(covered[q] | leaf[q]);
+  }
+}
+
 // Nodes that two leaves hold and whose six neighbours they hold too (so not
 // just a face the leaves share): leaves that overlap without blanking.
 std::string OverlapWarning(const schlieren::Lattice& index,
@@ -642,12 +652,12 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
   vtkSMPTools::For(0, static_cast<vtkIdType>(nodes), [&](vtkIdType begin, vtkIdType end) {
     vtkGenericCell* cell = cells.Local();
     vtkIdList* near = candidates.Local();
-    std::vector<double> weights;
+    std::vector<double> weights(static_cast<std::size_t>(maxPoints)); // grows, never shrinks
     for (vtkIdType q = begin; q < end; ++q) {
       const auto ijk = index.ijk(static_cast<std::size_t>(q));
       const schlieren::Vec3 p =
           lattice.worldFromIndex({double(ijk[0]), double(ijk[1]), double(ijk[2])});
-      const double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
+      double x[3] = {p.x / ls + centre[0], p.y / ls + centre[1], p.z / ls + centre[2]};
       // Each probe lies off every plane of a cell through the node (the
       // cell's faces where a lattice fits the mesh) by far more than VTK's
       // own slack, so that it is inside one cell or none, whichever cells a
@@ -658,11 +668,10 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
           y[k][a] = x[a] + ProbeSign(k, a) * kProbeShape[a] * offset[a];
       // Most nodes lie well inside the cell the locator finds them in.
       unsigned mask = 0;
-      double node[3] = {x[0], x[1], x[2]}, pcoords[3];
+      double pcoords[3];
       int sub = 0;
-      if (weights.size() < std::size_t(maxPoints)) weights.resize(std::size_t(maxPoints));
       const vtkIdType first =
-          locator->FindCell(node, tolerance * tolerance, cell, sub, pcoords, weights.data());
+          locator->FindCell(x, tolerance * tolerance, cell, sub, pcoords, weights.data());
       if (first >= 0 && leaf.Use[static_cast<std::size_t>(first)])
         mask = PointsInside(cell, y, kProbes, 0, tolerance, weights);
       // The other probes one by one: the locator's cell, checked, else every
@@ -674,17 +683,12 @@ std::vector<std::uint8_t> ScatteredInput::Coverage(const Leaf& leaf,
       // nothing too.
       for (int k = 0; k < kProbes && mask != 0xFFu; ++k) {
         if (mask >> k & 1u) continue;
-        const unsigned bit = 1u << k, others = 0xFFu & ~bit;
-        double probe[3] = {y[k][0], y[k][1], y[k][2]};
-        if (weights.size() < std::size_t(maxPoints)) weights.resize(std::size_t(maxPoints));
+        const unsigned bit = 1u << k;
         const vtkIdType c =
-            locator->FindCell(probe, tolerance * tolerance, cell, sub, pcoords, weights.data());
-        if (c >= 0 && leaf.Use[static_cast<std::size_t>(c)] &&
-            PointsInside(cell, y, kProbes, others, tolerance, weights)) {
+            locator->FindCell(y[k], tolerance * tolerance, cell, sub, pcoords, weights.data());
+        if (c >= 0 && leaf.Use[static_cast<std::size_t>(c)])
           mask |= PointsInside(cell, y, kProbes, mask, tolerance, weights);
-          continue;
-        }
-        if (c < 0 && !polyhedra) continue;
+        if ((mask & bit) || (c < 0 && !polyhedra)) continue;
         double box[6];
         for (int a = 0; a < 3; ++a) {
           box[2 * a] = y[k][a] - tolerance;
@@ -728,10 +732,7 @@ std::vector<std::uint8_t> ScatteredInput::covered(const schlieren::UniformGrid& 
   std::vector<std::uint8_t> covered(nodes, 0), twice(nodes, 0);
   for (const Leaf& leaf : this->Leaves) {
     const std::vector<std::uint8_t> mine = this->Coverage(leaf, lattice);
-    for (std::size_t q = 0; q < nodes; ++q) {
-      if (covered[q] & mine[q]) twice[q] = 1;
-      covered[q] = static_cast<std::uint8_t>(covered[q] | mine[q]);
-    }
+    AddLeafProbes(mine, covered, twice);
   }
   const schlieren::Lattice index(lattice.dims);
   warning = OverlapWarning(index, twice);
@@ -853,10 +854,7 @@ std::vector<std::uint8_t> ScatteredInput::CoverageOnRoot(ControllerExchange& exc
       if (leaf.Id == id) part = this->Coverage(leaf, lattice);
     this->SentBytes += double(nodes);
     const std::vector<std::uint8_t> whole = exchange.orOnRoot(0, part);
-    for (std::size_t q = 0; q < whole.size(); ++q) {
-      if (covered[q] & whole[q]) twice[q] = 1;
-      covered[q] = static_cast<std::uint8_t>(covered[q] | whole[q]);
-    }
+    AddLeafProbes(whole, covered, twice);
   }
   if (!root) return covered;
   const schlieren::Lattice index(lattice.dims);

@@ -121,7 +121,6 @@ std::vector<Gap> findGaps(const Lattice& nodes, const std::vector<std::uint8_t>&
 // would round the corner off by 0.39 of a lattice cell's area).
 void wallOccupancy(const Lattice& nodes, const std::vector<std::uint8_t>& covered,
                    std::vector<std::uint8_t>& solid) {
-  const std::vector<std::uint8_t> body = solid;
   for (std::size_t q = 0; q < covered.size(); ++q) {
     if (covered[q] == 0 || covered[q] >= kCoverageFull) continue;
     const auto ijk = nodes.ijk(q);
@@ -133,9 +132,10 @@ void wallOccupancy(const Lattice& nodes, const std::vector<std::uint8_t>& covere
           bool inside = true;
           for (int a = 0; a < 3; ++a)
             inside = inside && at[a] >= 0 && at[a] < long(nodes.dims[std::size_t(a)]);
-          beside =
-              inside &&
-              body[nodes.index(std::size_t(at[0]), std::size_t(at[1]), std::size_t(at[2]))] != 0;
+          // A body's own node (a wall node set here is half solid).
+          beside = inside &&
+                   solid[nodes.index(std::size_t(at[0]), std::size_t(at[1]), std::size_t(at[2]))] ==
+                       kCoverageFull;
         }
     if (beside) solid[q] = std::uint8_t(kCoverageFull / 2);
   }
