@@ -235,11 +235,23 @@ void CellSizes(ControllerExchange& exchange, const CurvilinearSetup& setup, doub
   typical = best;
 }
 
+// A left-handed middle cell: one rank traces the grid with i reversed
+// (FinishCurvilinear), so each rank's piece of the lattice, its extent and
+// its samples' positions are mirrored along i; n follows (Whole.reversed).
+void MirrorAlongI(CurvilinearSetup& setup) {
+  const std::array<bool, 3> along{true, false, false};
+  setup.Whole.reversed = along;
+  setup.Lattice = Mirrored(setup.Lattice, along);
+  MirrorExtent(setup.Lattice.Whole, along, setup.Extent);
+  setup.Samples = SamplesOf(setup.Lattice, setup.Extent, false);
+  ReverseAxis(setup.Samples.Dims, 0, 3, setup.Points);
+}
+
 // Collective, after ReadPoints: the whole grid as one rank describes it
-// (FromStructured), this rank's samples in metres from its centre, the plan
-// and n. Returns why the grid is not traced on the ranks (else empty).
-std::string SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlieren::Scene& scene,
-                  const IndexArrays& arrays, CurvilinearSetup& setup) {
+// (FromStructured), this rank's samples in metres from its centre (its
+// piece mirrored where the middle cell is left-handed), the plan and n.
+void SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlieren::Scene& scene,
+           const IndexArrays& arrays, CurvilinearSetup& setup) {
   const double ls = scene.lengthScale;
   std::vector<double> bounds(6);
   for (int a = 0; a < 3; ++a) {
@@ -259,9 +271,10 @@ std::string SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlie
   for (std::size_t i = 0; i < setup.Points.size(); ++i) {
     setup.Points[i] = (setup.Points[i] - g.centre[i % 3]) * ls;
   }
+  // The input's order, where the masked samples are filled (as one rank fills them).
+  const PieceSamples inputOrder = setup.Samples;
   if (MiddleOrientation(exchange, setup) < 0) {
-    return "curvilinear grids whose middle cell is left-handed (traced with i reversed) are not "
-           "distributed yet";
+    MirrorAlongI(setup);
   }
   CellSizes(exchange, setup, g.cellSize, setup.Smallest);
   std::string problem;
@@ -281,10 +294,11 @@ std::string SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlie
     setup.Resolved = schlieren::planScene(scene, setup.WholeGrid, input, samples);
     setup.BuildBytes = schlieren::estimatedMediumBytes(scene, setup.WholeGrid, input, samples);
     std::string warning;
-    // Masked samples are filled over the whole grid (FillMaskedPiece; the
-    // traced order is the input's: left-handed grids stay on rank 0).
+    // n comes in the piece's order and is reversed as the whole's (Grid.reversed);
+    // masked samples are filled over the whole grid in the input's order
+    // first (FillMaskedPiece).
     setup.N = arrays.validMask
-                  ? ReadMaskedPiece(arrays, scene.medium, setup.Samples, setup.Mask, warning)
+                  ? ReadMaskedPiece(arrays, scene.medium, inputOrder, setup.Mask, warning)
                   : input.all(warning);
     if (!warning.empty()) {
       vtkWarningWithObjectMacro(self, << warning);
@@ -296,10 +310,9 @@ std::string SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlie
     problem = e.what();
   }
   Agree(exchange, problem);
-  if (FillMaskedPiece(exchange, {false, false, false}, setup.Mask, setup.N)) {
+  if (FillMaskedPiece(exchange, g.reversed, setup.Mask, setup.N)) {
     setup.Boundary.AddPiece(setup.N.data(), setup.Samples);
   }
-  return {};
 }
 
 // This rank's owned points' bounding box, metres (what bounds its quiet runs).
@@ -322,6 +335,18 @@ schlieren::Box OwnedBox(const CurvilinearSetup& setup) {
     }
   }
   return b;
+}
+
+// Collective: every rank's owned box (OwnedBox), in rank order.
+std::vector<schlieren::Box> OwnedBoxes(ControllerExchange& exchange, const schlieren::Box& mine) {
+  const std::vector<double> all =
+      exchange.allGather({mine.lo.x, mine.lo.y, mine.lo.z, mine.hi.x, mine.hi.y, mine.hi.z});
+  std::vector<schlieren::Box> boxes;
+  for (std::size_t r = 0; 6 * r + 5 < all.size(); ++r) {
+    const double* b = &all[6 * r];
+    boxes.push_back({{b[0], b[1], b[2]}, {b[3], b[4], b[5]}});
+  }
+  return boxes;
 }
 
 } // namespace
@@ -367,10 +392,10 @@ schlieren::DeflectionColumns WholeCurvilinearColumns(schlieren::PieceExchange& e
   return c;
 }
 
-std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
-                                    vtkStructuredGrid* piece, const IndexArrays& arrays,
-                                    const Pieces& pieces, bool cells, std::string problem,
-                                    vtkImageData* film, vtkImageData* map) {
+void RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
+                             vtkStructuredGrid* piece, const IndexArrays& arrays,
+                             const Pieces& pieces, bool cells, std::string problem,
+                             vtkImageData* film, vtkImageData* map) {
   ControllerExchange exchange(pieces.Controller);
   Agree(exchange, problem);
   // Every rank traces the map's rays if any rank's map is wanted.
@@ -383,10 +408,7 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
     problem = e.what();
   }
   Agree(exchange, problem);
-  const std::string why = SetUp(self, exchange, scene, arrays, setup);
-  if (!why.empty()) {
-    return why;
-  }
+  SetUp(self, exchange, scene, arrays, setup);
   const double ambient = WholeBoundaryMean(exchange, setup.Boundary);
   const schlieren::Box box = SamplesBox(exchange, setup.Points);
   const schlieren::Box owned = OwnedBox(setup);
@@ -413,15 +435,14 @@ std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& 
   const std::array<int, 3> wholeCells{setup.Samples.GlobalDims[0] - 1,
                                       setup.Samples.GlobalDims[1] - 1,
                                       setup.Samples.GlobalDims[2] - 1};
-  const schlieren::CurvilinearOwner owner(*medium, lattice.Owned, wholeCells, lattice.Rank,
-                                          0.5 * setup.Smallest);
+  const schlieren::CurvilinearOwner owner(*medium, lattice.Owned, OwnedBoxes(exchange, owned),
+                                          wholeCells, lattice.Rank, 0.5 * setup.Smallest);
   distributed.setOwner(&owner);
   ProgressAdapter progress(self, false);
   const schlieren::RenderOutputs out = schlieren::renderThrough(
       distributed, scene, setup.Resolved, OptionsFor(self, sourceMap), &progress, setup.Whole.kind);
   WritePieceRender(exchange, distributed.stats(), lattice, setup.Samples, setup.BuildBytes, scene,
                    out, setup.Whole, film, map);
-  return {};
 }
 
 std::unique_ptr<schlieren::CurvilinearMedium>

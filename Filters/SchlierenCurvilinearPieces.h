@@ -35,14 +35,13 @@ std::string CurvilinearRefusal(const Pieces& pieces, bool cells);
 // Collective: the render through the pieces; rank 0's outputs hold the film
 // (the others' stay empty), with PieceTrace and PieceMemory. piece: this
 // rank's piece of the input (RequestedExtent); cells: its index is cell
-// data (sampled at the cells' centres); `problem`: its error so far.
-// Returns why the grid is rendered on rank 0 alone instead (found on the
-// pieces: a left-handed middle cell), else empty. Throws the agreed error
-// on every rank.
-std::string RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
-                                    vtkStructuredGrid* piece, const IndexArrays& arrays,
-                                    const Pieces& pieces, bool cells, std::string problem,
-                                    vtkImageData* film, vtkImageData* map);
+// data (sampled at the cells' centres); `problem`: its error so far. A
+// left-handed middle cell is traced with i reversed, each piece mirrored, as
+// one rank traces it. Throws the agreed error on every rank.
+void RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
+                             vtkStructuredGrid* piece, const IndexArrays& arrays,
+                             const Pieces& pieces, bool cells, std::string problem,
+                             vtkImageData* film, vtkImageData* map);
 
 // Collective: the whole curvilinear medium's column bounds across `axis`:
 // each rank's over its owned cells (the whole's -1 and N - 1 at its faces),

@@ -722,14 +722,13 @@ void vtkSchlierenImageFilter::RenderCurvilinear(const schlieren::Scene& scene,
   const bool cells =
       exchange.allMax(
           {arrays.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? 1.0 : 0.0})[0] > 0;
-  std::string why = schlierenvtk::CurvilinearRefusal(pieces, cells);
-  if (why.empty()) {
-    why = schlierenvtk::RenderCurvilinearPieces(this, this->Internal->Scene, piece, arrays, pieces,
-                                                cells, problem, film, map);
-  }
+  const std::string why = schlierenvtk::CurvilinearRefusal(pieces, cells);
   if (!why.empty()) {
     this->RenderWholeOnRankZero(scene, pieces, why, film, map);
+    return;
   }
+  schlierenvtk::RenderCurvilinearPieces(this, this->Internal->Scene, piece, arrays, pieces, cells,
+                                        problem, film, map);
 }
 
 //------------------------------------------------------------------------------

@@ -2,7 +2,9 @@
 // locates a point names the same owner, the one whose owned cells hold it
 // in the whole grid, cut faces included; and a fresh ray is started by
 // exactly one rank, the owner of the first march point in the grid, also
-// where it meets the box outside the grid's curved faces.
+// where it meets the box outside the grid's curved faces; a point outside
+// the grid past its holder's owned box goes to a rank whose owned box holds
+// it, which keeps it (no ray goes back and forth).
 #include "schlieren/rays/CurvilinearOwner.h"
 
 #include <gtest/gtest.h>
@@ -54,6 +56,26 @@ struct Pieces {
   double march = 0;
 };
 
+// Each rank's owned points' bounding box.
+std::vector<Box> ownedBoxes(const Pieces& p) {
+  std::vector<Box> boxes;
+  for (const PieceExtent& e : p.owned) {
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int k = e.lo[2]; k <= e.hi[2]; ++k)
+      for (int j = e.lo[1]; j <= e.hi[1]; ++j)
+        for (int i = e.lo[0]; i <= e.hi[0]; ++i) {
+          const std::size_t q =
+              (std::size_t(k) * p.g.dims[1] + std::size_t(j)) * p.g.dims[0] + std::size_t(i);
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], p.g.points[3 * q + std::size_t(a)]);
+            hi[a] = std::max(hi[a], p.g.points[3 * q + std::size_t(a)]);
+          }
+        }
+    boxes.push_back({{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}});
+  }
+  return boxes;
+}
+
 Pieces cutInto(int ranks) {
   Pieces p;
   p.g = warpedGrid();
@@ -84,9 +106,10 @@ Pieces cutInto(int ranks) {
     p.media.push_back(std::make_unique<CurvilinearMedium>(dims, pts.data(), pts.size(), n.data(),
                                                           n.size(), 1.0003, ExecutionSettings{},
                                                           1e-10, frame));
-    p.owners.push_back(
-        std::make_unique<CurvilinearOwner>(*p.media.back(), p.owned, p.cells, r, p.march));
   }
+  for (int r = 0; r < ranks; ++r)
+    p.owners.push_back(std::make_unique<CurvilinearOwner>(*p.media[std::size_t(r)], p.owned,
+                                                          ownedBoxes(p), p.cells, r, p.march));
   return p;
 }
 
@@ -194,5 +217,46 @@ TEST(CurvilinearOwner, ExactlyOneRankStartsEachRayWhereItFirstMeetsTheGrid) {
     }
     EXPECT_GT(outside, 200);
     EXPECT_GT(missed, 50);
+  }
+}
+
+TEST(CurvilinearOwner, APointOutsideTheGridGoesWhereItsRankCanTellAndStaysThere) {
+  for (int ranks : {2, 3, 4}) {
+    const Pieces p = cutInto(ranks);
+    const std::vector<Box> boxes = ownedBoxes(p);
+    const Box box = p.whole->bounds();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    int outside = 0, passed = 0;
+    for (int t = 0; t < 20000; ++t) {
+      const Vec3 q{box.lo.x + u(rng) * (box.hi.x - box.lo.x),
+                   box.lo.y + u(rng) * (box.hi.y - box.lo.y),
+                   box.lo.z + u(rng) * (box.hi.z - box.lo.z)};
+      Vec3 xi;
+      if (p.whole->locate(q, xi)) continue;
+      ++outside;
+      for (int r = 0; r < ranks; ++r) {
+        const int o = p.owners[std::size_t(r)]->owner(q);
+        if (boxes[std::size_t(r)].contains(q)) {
+          // Within its own owned box the holder keeps it.
+          ASSERT_EQ(o, PieceOwnership::kHolderKeeps) << ranks << " ranks, rank " << r;
+          continue;
+        }
+        if (o == PieceOwnership::kHolderKeeps) {
+          // In no rank's owned box.
+          for (const Box& b : boxes)
+            ASSERT_FALSE(b.contains(q)) << ranks << " ranks, rank " << r;
+          continue;
+        }
+        // The first rank whose owned box holds it, which keeps it.
+        ++passed;
+        ASSERT_TRUE(boxes[std::size_t(o)].contains(q));
+        for (int s = 0; s < o; ++s)
+          ASSERT_FALSE(boxes[std::size_t(s)].contains(q));
+        ASSERT_EQ(p.owners[std::size_t(o)]->owner(q), PieceOwnership::kHolderKeeps);
+      }
+    }
+    EXPECT_GT(outside, 500) << ranks << " ranks";
+    EXPECT_GT(passed, 100) << ranks << " ranks";
   }
 }

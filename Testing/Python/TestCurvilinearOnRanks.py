@@ -11,8 +11,9 @@ The grid is long along k (cut along k), with light across and along the
 cuts. Every case must go through the pieces (PieceTrace rows for every
 rank, no "Rendering on rank 0 alone" warning), hand rays over where light
 crosses the cuts, and have no rank read the whole grid. A grid long along
-i whose i runs down x (its middle cell left-handed) still renders on rank
-0 alone, with the warning saying why, and gives the 1-rank film.
+i whose i runs down x (its middle cell left-handed, so one rank traces it
+with i reversed) is cut along i: each rank's piece is mirrored, and its
+films, of point and of cell data, are the 1-rank films too.
 Fails by raising: under pvbatch a sys.exit() on rank 0 would leave the other
 ranks waiting and get them killed.
 """
@@ -37,11 +38,11 @@ print("ranks: %d, mode: %s" % (ranks, mode))
 LoadPlugin(plugin, remote=True, ns=globals())
 
 H = 1e-3  # 1 mm cells
-# name: (points per axis, the lens's centre, i down x); long_k has more
-# points along k than a piece of 60 cells and its 49 ghost layers.
+# name: (points per axis, the lens's centre, i down x); each has more points
+# along its long axis than a piece of 60 cells and its 49 ghost layers.
 GRIDS = {
     "long_k": ((25, 21, 121), (12 * H, 10 * H, 60 * H), False),
-    "left": ((41, 21, 25), (20 * H, 10 * H, 12 * H), True),
+    "left": ((121, 21, 25), (60 * H, 10 * H, 12 * H), True),
 }
 
 
@@ -88,11 +89,15 @@ CASES = {
     "cells_z": ("long_k", dict(ViewAxis="+Z", ScreenDistance=0.3, **CELLS), True),
     "cells_x_custom": ("long_k", dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Custom",
                                       StepSize=0.5, LongestStep=8.0, **CELLS), False),
+    # Along i both ways: rays outside the curved k faces run along them past
+    # their holder's piece and meet the grid again.
     "left_cells": ("left", dict(ViewAxis="-X", ScreenDistance=0.3, Accuracy="Draft", **CELLS),
-                   None),
+                   True),
+    "left_cells_back": ("left", dict(ViewAxis="+X", ScreenDistance=0.3, Accuracy="Draft",
+                                     **CELLS), True),
+    "left_points": ("left", dict(ViewAxis="+Z", ScreenDistance=0.3, Density=["POINTS", "rho"]),
+                    False),
 }
-# Rendered on rank 0 alone (crossing None), the warning naming why.
-LEFT_HANDED = "whose middle cell is left-handed (traced with i reversed) are not distributed yet"
 
 
 def render(grid, settings):
@@ -119,12 +124,6 @@ for name, (grid, settings, crossing) in CASES.items():
         ref = np.load(os.path.join(work, "curvilinear_reference.npz"))[name]
         line += against_one_rank(film, ref, ranks, problems, name)
         said = " ".join(warnings)
-        if crossing is None:
-            if "rank 0 alone" not in said or LEFT_HANDED not in said:
-                problems.append("%s: not rendered on rank 0 alone for want of %r (%r)" % (
-                    name, LEFT_HANDED, said[:300]))
-            print(line + "; on rank 0 alone")
-            continue
         if "rank 0 alone" in said:
             problems.append("%s: rendered on rank 0 alone (%r)" % (name, said[:300]))
         if rows.shape[0] != ranks or held.shape[0] != ranks:
@@ -136,10 +135,10 @@ for name, (grid, settings, crossing) in CASES.items():
                 "/".join(str(int(v)) for v in held[:, 0]))
             if crossing and rows[:, 1].sum() == 0:
                 problems.append("%s: no ray was handed over" % name)
-            # The samples: the cells' centres (one fewer per axis than the
-            # points). Rank 0's piece, at a face, holds at most 60 cells and
-            # 49 layers of its 120 (a middle piece on 3 ranks may hold all).
-            dims = np.array(GRIDS[grid][0]) - 1
+            # The samples: the points, or the cells' centres (one fewer per
+            # axis). Rank 0's piece, at a face, holds at most 60 cells and 49
+            # layers of its 120 (a middle piece on 3 ranks may hold all).
+            dims = np.array(GRIDS[grid][0]) - (1 if settings["Density"][0] == "CELLS" else 0)
             if (held[:, 0] <= 0).any() or held[0, 0] >= float(np.prod(dims)):
                 problems.append("%s: rank 0 read the whole grid or a rank none of it (samples "
                                 "per rank %s)" % (name, "/".join(str(int(v)) for v in held[:, 0])))

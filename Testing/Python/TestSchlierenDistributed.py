@@ -27,8 +27,10 @@ Curvilinear grids (.pvts, 33 x 29 x 161 points): one warped inside and on
 its k faces, so that the pieces are not boxes and light enters through a
 curved face from outside the grid, on every preset along and across the
 pieces' cuts (each rank reads only its logical piece and 49 ghost layers);
-and one with a collapsed layer past rank 0's ghosts, which stops every
-rank with the failing rank's message.
+the same with a masked ball, and with i running down x as well (its
+middle cell left-handed: each rank's piece mirrored along i, the mask
+filled in the input's order); and one with a collapsed layer past rank 0's
+ghosts, which stops every rank with the failing rank's message.
 What is not distributed yet renders on rank 0 alone with a warning saying
 why, and gives the 1-rank film: stretched grids too small to give every rank
 a piece; structured grids too small (those of cell data are traced
@@ -74,6 +76,7 @@ RECT_DOWN = os.path.join(work, "rect_down.pvtr")
 STRETCHED = os.path.join(work, "stretched.pvtr")
 CURVED = os.path.join(work, "curved.pvts")
 CURVED_MASKED = os.path.join(work, "curved_masked.pvts")
+CURVED_LEFT_MASKED = os.path.join(work, "curved_left_masked.pvts")
 FOLDED = os.path.join(work, "folded.pvts")
 CURVED_DIMS = (33, 29, 161)
 STRETCHED_DOWN = os.path.join(work, "stretched_down.pvtr")
@@ -168,12 +171,15 @@ def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS, x=None, masked=Fa
     write_pieces(vtkXMLPRectilinearGridWriter(), grid, path)
 
 
-def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=False):
+def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=False,
+                 left=False):
     """A warped structured grid of CURVED_DIMS points as 4 pieces: its k
     layers (the pieces' cuts) bent along x and y, its k faces too, its
     points moved along x inside. `fold`: layer 140 collapsed onto 139 (in
     no ghost layer of rank 0's piece). `masked`: a ball across the 2- and
-    4-rank cuts outside the data."""
+    4-rank cuts outside the data. `left`: i runs down x (the middle cell
+    left-handed: traced with i reversed, the mask filled in the input's
+    order first)."""
     nx, ny, nz = dims
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
@@ -182,6 +188,8 @@ def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=Fa
     wx = xx + 1.0 * H * np.sin(np.pi * xx / lx) * np.sin(np.pi * zz / lz)
     if fold:
         wz[140] = wz[139]
+    if left:
+        wx, yy, wz = (np.ascontiguousarray(v[:, :, ::-1]) for v in (wx, yy, wz))
     points = vtkPoints()
     points.SetData(numpy_support.numpy_to_vtk(
         np.stack([wx.ravel(), yy.ravel(), wz.ravel()], axis=1).copy(), deep=True))
@@ -287,6 +295,8 @@ CURVED_CASES = {
                                       ScreenDistance=0.3)),
     # Masked samples filled over the whole grid as on one rank.
     "curved_masked": (CURVED_MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
+    "curved_left_masked": (CURVED_LEFT_MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3,
+                                                    Accuracy="Draft")),
 }
 CASES.update(CURVED_CASES)
 # Rendered on rank 0 alone, the warning naming why.
@@ -299,7 +309,7 @@ FALLBACKS = {
 CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
 # Whose volumes have masked samples.
 MASKED_CASES = ["masked_z", "masked_x", "blanked", "rect_down_z", "rect_down_x",
-                "stretched_down", "curved_masked"]
+                "stretched_down", "curved_masked", "curved_left_masked"]
 # Whose pieces hold n whole (a curvilinear medium's build, a masked fill).
 WHOLE_N = list(STRETCHED_CASES) + list(CURVED_CASES) + MASKED_CASES
 TINY = (4, 5, 6, 8, 12)
@@ -348,6 +358,7 @@ if mode == "write":
     write_rectilinear(STRETCHED, H * (k + 0.004 * k ** 2), STRETCHED_DIMS)
     write_curved(CURVED)
     write_curved(CURVED_MASKED, masked=True)
+    write_curved(CURVED_LEFT_MASKED, masked=True, left=True)
     write_curved(FOLDED, fold=True)
     write_curved(CURVED_SMALL, dims=(12, 10, 14), lens=SMALL_LENS)
     write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS,

@@ -7,8 +7,10 @@
 namespace schlieren {
 
 CurvilinearOwner::CurvilinearOwner(const CurvilinearMedium& piece, std::vector<PieceExtent> owned,
-                                   const std::array<int, 3>& wholeCells, int rank, double march)
-    : piece_(piece), owned_(std::move(owned)), cells_(wholeCells), rank_(rank), march_(march) {}
+                                   std::vector<Box> boxes, const std::array<int, 3>& wholeCells,
+                                   int rank, double march)
+    : piece_(piece), owned_(std::move(owned)), boxes_(std::move(boxes)), cells_(wholeCells),
+      rank_(rank), march_(march) {}
 
 int CurvilinearOwner::ownerOfCell(const std::array<long, 3>& c) const {
   for (std::size_t r = 0; r < owned_.size(); ++r) {
@@ -35,7 +37,12 @@ int CurvilinearOwner::cellOwner(const Vec3& p) const {
 
 int CurvilinearOwner::owner(const Vec3& p) const {
   if (p.hasNaN()) return -1;
-  return cellOwner(p);
+  const int o = cellOwner(p);
+  if (o != kHolderKeeps || boxes_[std::size_t(rank_)].contains(p)) return o;
+  // Past the holder's owned box, where its piece may not reach the cells.
+  for (std::size_t r = 0; r < boxes_.size(); ++r)
+    if (boxes_[r].contains(p)) return int(r);
+  return kHolderKeeps;
 }
 
 std::vector<double> CurvilinearOwner::firstContacts(const RayBatch& rays, const Box& global,

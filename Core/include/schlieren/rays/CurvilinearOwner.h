@@ -2,10 +2,14 @@
 // Ownership of a curvilinear grid's pieces by logical cells (a distributed
 // render of a structured grid, whose pieces are not boxes): a point belongs
 // to the rank whose owned cells hold it, as this rank's piece (its owned
-// cells and ghosts) locates it; a point in no cell (in the bounding box,
-// outside a curved grid) to the rank holding the ray. A fresh ray is started
-// by the rank owning the first point of a march along it, from where it
-// meets the box, that lies in the grid: the one whose cells it meets first.
+// cells and ghosts) locates it. A point in none of the piece's cells (in the
+// bounding box, outside a curved grid) stays with the rank holding the ray
+// while it lies in that rank's owned box; past it, it goes to the first rank
+// whose owned box holds it, which can tell whether it lies in the grid there
+// (a ray outside a curved face may run along it past the holder's ghosts and
+// meet the grid again). A fresh ray is started by the rank owning the first
+// point of a march along it, from where it meets the box, that lies in the
+// grid: the one whose cells it meets first.
 #include "schlieren/medium/CurvilinearMedium.h"
 #include "schlieren/rays/PieceTrace.h"
 
@@ -18,11 +22,13 @@ namespace schlieren {
 class CurvilinearOwner final : public PieceOwner {
 public:
   // piece: this rank's medium (CurvilinearFrame). owned[r]: rank r's cells of
-  // the whole grid, which has wholeCells per axis. march: the step of the
-  // march along a fresh ray, metres (at most half the smallest cell: no
-  // cell is stepped over; the same on every rank).
+  // the whole grid, which has wholeCells per axis; boxes[r]: the bounding box
+  // of rank r's owned points. march: the step of the march along a fresh
+  // ray, metres (at most half the smallest cell: no cell is stepped over;
+  // the same on every rank).
   CurvilinearOwner(const CurvilinearMedium& piece, std::vector<PieceExtent> owned,
-                   const std::array<int, 3>& wholeCells, int rank, double march);
+                   std::vector<Box> boxes, const std::array<int, 3>& wholeCells, int rank,
+                   double march);
 
   int owner(const Vec3& p) const override;
   std::vector<std::size_t> starting(const RayBatch& rays, const Box& global,
@@ -42,6 +48,7 @@ private:
 
   const CurvilinearMedium& piece_;
   std::vector<PieceExtent> owned_;
+  std::vector<Box> boxes_;
   std::array<int, 3> cells_;
   int rank_;
   double march_;

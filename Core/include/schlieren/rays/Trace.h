@@ -399,13 +399,14 @@ private:
 
   // A quiet run in a piece ends a little past the owned box (the ghosts'
   // flags are trusted that far), unless it goes straight out of the global box
-  // within that reach.
+  // within that reach. A ray outside the piece's bounds (held outside a
+  // curved grid) runs the reach.
   double pieceQuiet(const LaneState& l, const Vec3& dir, double q) const {
     double t0, tOwned, tPiece, tGlobal;
     if (!intersectBox(region_->owned, l.y.r, dir, t0, tOwned)) tOwned = 0;
     const double reach = std::max(0.0, tOwned) + region_->quietReach;
     if (!std::isinf(q)) return std::min(q, reach);
-    if (!intersectBox(medium_.bounds(), l.y.r, dir, t0, tPiece) ||
+    if (!intersectBox(medium_.bounds(), l.y.r, dir, t0, tPiece) || tPiece < 0.0 ||
         !intersectBox(box_, l.y.r, dir, t0, tGlobal))
       return reach;
     const double out = tGlobal * (1 - 1e-12);
