@@ -1,12 +1,15 @@
 """Reconstruction of unstructured input, measured: a Gaussian bump of density
 sampled (a) on a uniform image, (b) on a jittered tetrahedral mesh with the
 same number of points, (c) on the same mesh's hexahedra graded 20:1 toward a
-wall; each rendered as a shadowgraph at 0.5 m, against the same field on a
-4x finer image (the reference). (b) and (c) go through the filter's own
-reconstruction (moving least squares, then the spline) and, for comparison,
-through Resample To Image (linear) at the same lattice. Prints RMS errors in
-units of the undisturbed irradiance, and the largest within 2 cells of a
-tetrahedral block boundary against the RMS elsewhere. (e) a 2-level
+wall, (p) on a polyhedral mesh (hexahedra split in 8 over the middle, the
+cells beside them polyhedra, as snappyHexMesh refines); each rendered as a
+shadowgraph at 0.5 m, against the same field on a 4x finer image (the
+reference). (b), (c) and (p) go through the filter's own reconstruction
+(moving least squares, then the spline) and, for comparison, through
+Resample To Image (linear) at the same lattice. Prints RMS errors in units
+of the undisturbed irradiance, and the largest within 2 cells of a
+tetrahedral block boundary (or of the polyhedral mesh's refinement
+boundary) against the RMS elsewhere. (e) a 2-level
 vtkOverlappingAMR (ratio 2, the fine level over the middle half or quarter,
 cell data) against the same reference, with the largest error within 3 fine
 cells of the level boundary against the RMS elsewhere, on the automatic
@@ -30,6 +33,7 @@ from vtkmodules.vtkFiltersCore import vtkAppendFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import amr_hierarchy  # noqa: E402
+import refined_mesh  # noqa: E402
 
 LoadPlugin(sys.argv[1], ns=globals())
 N = 33          # points per axis of the coarse samples
@@ -174,6 +178,43 @@ for name, mesh in (("(b) jittered tetrahedra", tets(0.25)), ("(c) hexahedra grad
     print("%-34s %12.3e %8.2f" % (name + ", reconstructed", rms(smooth), t_s))
     print("%-34s %12.3e %8.2f" % (name + ", degree 3", rms(cubic), t_c))
     print("%-34s %12.3e %8.2f" % (name + ", Resample To Image", rms(linear), t_l))
+# (p) polyhedra: 24^3 hexahedra, the middle 12^3 split in 8. Against the
+# uniform image of as many samples (the cube root of its point count,
+# rounded), and the largest error within 2 coarse cells of the split region's
+# outline (seen along z) against the RMS elsewhere.
+poly, polyhedra = refined_mesh.split_hex(24, 6, 18, SIDE)
+set_rho(poly)
+same = int(round(poly.GetNumberOfPoints() ** (1.0 / 3.0)))
+as_image, t_i = render(producer(image(same)))
+print("(p) polyhedral mesh: %d points, %d cells, %d polyhedra; the uniform image of %d^3: "
+      "RMS %.3e" % (poly.GetNumberOfPoints(), poly.GetNumberOfCells(), polyhedra, same,
+                    rms(as_image)))
+src = producer(poly)
+w = (np.arange(RES[0]) + 0.5) / RES[0] * SIDE
+inside = (w > 0.25 * SIDE - 2 * SIDE / 24) & (w < 0.75 * SIDE + 2 * SIDE / 24)
+edge = (np.abs(w - 0.25 * SIDE) < 2 * SIDE / 24) | (np.abs(w - 0.75 * SIDE) < 2 * SIDE / 24)
+outline = (edge[None, :] & inside[:, None]) | (edge[:, None] & inside[None, :])
+
+
+def at_outline(film):
+    """The RMS error within the band, outside it, and the band's largest
+    error over the RMS outside."""
+    err = np.abs(film - reference)
+    rest = np.sqrt(np.mean(err[~outline] ** 2))
+    return np.sqrt(np.mean(err[outline] ** 2)), rest, err[outline].max() / rest
+
+
+print("    the image itself at the outline: RMS %.2e there, %.2e elsewhere, largest %.2f x"
+      % at_outline(as_image))
+resampled = ResampleToImage(Input=src)
+resampled.SamplingDimensions = [same, same, same]
+for label, film, t in (("reconstructed",) + render(src),
+                       ("degree 3",) + render(src, ReconstructionDegree=3),
+                       ("Resample To Image",) + render(resampled)):
+    print("%-34s %12.3e %8.2f  (%.2f x the image's; at the outline: RMS %.2e there, %.2e "
+          "elsewhere, largest %.2f x)" % (("(p) polyhedra, " + label, rms(film), t,
+                                           rms(film) / rms(as_image)) + at_outline(film)))
+
 # (c)'s samples as they are, a stretched rectilinear grid (the structured
 # route, no reconstruction): what the graded samples themselves allow.
 structured, t_r = render(producer(graded(structured=True)))

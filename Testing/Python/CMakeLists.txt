@@ -99,6 +99,12 @@ add_test(NAME Python.Composite
   COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
           "${script_dir}/TestComposite.py" "${plugin}" "${PROJECT_SOURCE_DIR}/Data/demo_volume.vti")
 
+# A polyhedral mesh refined as snappyHexMesh refines: the cubic fit errs as
+# its samples' image does and draws no line at the refinement.
+add_test(NAME Python.PolyhedralRefinement
+  COMMAND "${SCHLIEREN_PVPYTHON}" --force-offscreen-rendering
+          "${script_dir}/TestPolyhedralRefinement.py" "${plugin}")
+
 # vtkOverlappingAMR through the levels route (and the composite route with
 # ReconstructionSpacing set): ParaView's AMR pulse source
 # and 2-level hierarchies (the finest data wins; a level with no grid).
