@@ -215,6 +215,16 @@ for label, film, t in (("reconstructed",) + render(src),
           "elsewhere, largest %.2f x)" % (("(p) polyhedra, " + label, rms(film), t,
                                            rms(film) / rms(as_image)) + at_outline(film)))
 
+# (c) on lattices coarser and finer than the automatic one (the median
+# sample's spacing, about SIDE / 48 here).
+graded_src = producer(graded())
+for degree in (2, 3):
+    for cells in (24, 32, 48, 64):
+        film, t = render(graded_src, ReconstructionDegree=degree,
+                         ReconstructionSpacing=SIDE / cells)
+        print("(c) degree %d, lattice spacing SIDE / %d: RMS %.3e (%.2f x the image's), %.2f s"
+              % (degree, cells, rms(film), rms(film) / rms(uniform), t))
+
 # (c)'s samples as they are, a stretched rectilinear grid (the structured
 # route, no reconstruction): what the graded samples themselves allow.
 structured, t_r = render(producer(graded(structured=True)))
