@@ -273,12 +273,16 @@ void SetUp(vtkAlgorithm* self, ControllerExchange& exchange, const schlieren::Sc
   }
   // The input's order, where the masked samples are filled (as one rank fills them).
   const PieceSamples inputOrder = setup.Samples;
-  if (MiddleOrientation(exchange, setup) < 0) {
+  const double orientation = MiddleOrientation(exchange, setup);
+  if (orientation < 0 && std::isfinite(orientation)) {
     MirrorAlongI(setup);
   }
   CellSizes(exchange, setup, g.cellSize, setup.Smallest);
   std::string problem;
   try {
+    if (std::isinf(orientation)) { // the same on every rank (a maximum)
+      throw InvalidInput(g.kind + ": no rank's piece holds the grid's middle cell");
+    }
     if (!(g.cellSize > 0)) {
       throw InvalidInput(g.kind + ": all points coincide (the grid has no extent)");
     }

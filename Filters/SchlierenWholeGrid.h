@@ -28,8 +28,8 @@ void ExtentOf(vtkDataSet* piece, int extent[6]);
 std::array<bool, 3> DecreasingAxes(vtkDataSet* whole);
 
 // Along the axes marked reversed (decreasing rectilinear coordinates, which
-// are traced increasing): each rank's cells, and a point extent, in the
-// traced order.
+// are traced increasing, or the i of a grid whose middle cell is
+// left-handed): each rank's cells, and a point extent, in the traced order.
 Pieces Mirrored(const Pieces& pieces, const std::array<bool, 3>& reversed);
 void MirrorExtent(const int whole[6], const std::array<bool, 3>& reversed, int extent[6]);
 

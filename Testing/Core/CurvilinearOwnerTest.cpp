@@ -3,8 +3,8 @@
 // in the whole grid, cut faces included; and a fresh ray is started by
 // exactly one rank, the owner of the first march point in the grid, also
 // where it meets the box outside the grid's curved faces; a point outside
-// the grid past its holder's owned box goes to a rank whose owned box holds
-// it, which keeps it (no ray goes back and forth).
+// the grid past its holder's piece goes to a rank whose owned box holds it,
+// which keeps it (no ray goes back and forth).
 #include "schlieren/rays/CurvilinearOwner.h"
 
 #include <gtest/gtest.h>
@@ -237,8 +237,8 @@ TEST(CurvilinearOwner, APointOutsideTheGridGoesWhereItsRankCanTellAndStaysThere)
       ++outside;
       for (int r = 0; r < ranks; ++r) {
         const int o = p.owners[std::size_t(r)]->owner(q);
-        if (boxes[std::size_t(r)].contains(q)) {
-          // Within its own owned box the holder keeps it.
+        if (p.media[std::size_t(r)]->bounds().contains(q)) {
+          // Within its piece's bounds the holder keeps it.
           ASSERT_EQ(o, PieceOwnership::kHolderKeeps) << ranks << " ranks, rank " << r;
           continue;
         }

@@ -129,7 +129,8 @@ add_test(NAME Python.SolverReaders
           "${script_dir}/TestSolverReaders.py" "${plugin}" "${CMAKE_CURRENT_BINARY_DIR}/SolverReaders")
 
 set_tests_properties(Python.SchlierenImage Python.ParallelReference Python.Parallel2Ranks
-  Python.DiskOutRef Python.OpenFOAM Python.Composite Python.AMR Python.SolverReaders
+  Python.DiskOutRef Python.OpenFOAM Python.Composite Python.PolyhedralRefinement Python.AMR
+  Python.SolverReaders
   PROPERTIES TIMEOUT 300 LABELS Python)
 set_tests_properties(Python.ParallelReference PROPERTIES FIXTURES_SETUP schlieren_parallel)
 set_tests_properties(Python.Parallel2Ranks PROPERTIES FIXTURES_REQUIRED schlieren_parallel)

@@ -69,7 +69,7 @@ def film(source, **kw):
 mesh, polyhedra = refined_mesh.split_hex(24, 6, 18, SIDE)
 kinds = [mesh.GetCellType(c) for c in range(mesh.GetNumberOfCells())]
 problems = []
-if polyhedra < 1000 or kinds.count(VTK_POLYHEDRON) != polyhedra:
+if polyhedra != 1008 or kinds.count(VTK_POLYHEDRON) != polyhedra:
     problems.append("the mesh has %d polyhedra (%d by type), not the 1008 beside the split "
                     "region" % (polyhedra, kinds.count(VTK_POLYHEDRON)))
 points = numpy_support.vtk_to_numpy(mesh.GetPoints().GetData())

@@ -29,7 +29,7 @@ curved face from outside the grid, on every preset along and across the
 pieces' cuts (each rank reads only its logical piece and 49 ghost layers);
 the same with a masked ball, and with i running down x as well (its
 middle cell left-handed: each rank's piece mirrored along i, the mask
-filled in the input's order); and one with a collapsed layer past rank 0's
+filled in the input's order), also long along i and cut there; and one with a collapsed layer past rank 0's
 ghosts, which stops every rank with the failing rank's message.
 What is not distributed yet renders on rank 0 alone with a warning saying
 why, and gives the 1-rank film: stretched grids too small to give every rank
@@ -77,6 +77,8 @@ STRETCHED = os.path.join(work, "stretched.pvtr")
 CURVED = os.path.join(work, "curved.pvts")
 CURVED_MASKED = os.path.join(work, "curved_masked.pvts")
 CURVED_LEFT_MASKED = os.path.join(work, "curved_left_masked.pvts")
+# Long along i (cut there, so that each piece is mirrored), i down x, masked.
+CURVED_LEFT_LONG_I = os.path.join(work, "curved_left_long_i.pvts")
 FOLDED = os.path.join(work, "folded.pvts")
 CURVED_DIMS = (33, 29, 161)
 STRETCHED_DOWN = os.path.join(work, "stretched_down.pvtr")
@@ -172,14 +174,14 @@ def write_rectilinear(path, z, dims=RECT_DIMS, lens=RECT_LENS, x=None, masked=Fa
 
 
 def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=False,
-                 left=False):
+                 left=False, ball=(12 * H, 14 * H, 80 * H)):
     """A warped structured grid of CURVED_DIMS points as 4 pieces: its k
     layers (the pieces' cuts) bent along x and y, its k faces too, its
     points moved along x inside. `fold`: layer 140 collapsed onto 139 (in
     no ghost layer of rank 0's piece). `masked`: a ball across the 2- and
-    4-rank cuts outside the data. `left`: i runs down x (the middle cell
-    left-handed: traced with i reversed, the mask filled in the input's
-    order first)."""
+    4-rank cuts outside the data (centred at `ball`). `left`: i runs down x
+    (the middle cell left-handed: traced with i reversed, the mask filled in
+    the input's order first)."""
     nx, ny, nz = dims
     x, y, z = (H * np.arange(d) for d in dims)
     zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
@@ -205,7 +207,7 @@ def write_curved(path, fold=False, dims=CURVED_DIMS, lens=CURVED_LENS, masked=Fa
     carray.SetName("rho_c")
     grid.GetCellData().AddArray(carray)
     if masked:
-        add_valid_mask(grid, (wx - 12 * H)**2 + (yy - 14 * H)**2 + (wz - 80 * H)**2 < (5 * H)**2)
+        add_valid_mask(grid, (wx - ball[0])**2 + (yy - ball[1])**2 + (wz - ball[2])**2 < (5 * H)**2)
     write_pieces(vtkXMLPStructuredGridWriter(), grid, path)
 
 
@@ -297,6 +299,8 @@ CURVED_CASES = {
     "curved_masked": (CURVED_MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3, Accuracy="Draft")),
     "curved_left_masked": (CURVED_LEFT_MASKED, dict(ViewAxis="+Z", ScreenDistance=0.3,
                                                     Accuracy="Draft")),
+    "curved_left_long_i": (CURVED_LEFT_LONG_I, dict(ViewAxis="+X", ScreenDistance=0.3,
+                                                    Accuracy="Draft")),
 }
 CASES.update(CURVED_CASES)
 # Rendered on rank 0 alone, the warning naming why.
@@ -309,7 +313,7 @@ FALLBACKS = {
 CASES.update({name: case[:2] for name, case in FALLBACKS.items()})
 # Whose volumes have masked samples.
 MASKED_CASES = ["masked_z", "masked_x", "blanked", "rect_down_z", "rect_down_x",
-                "stretched_down", "curved_masked", "curved_left_masked"]
+                "stretched_down", "curved_masked", "curved_left_masked", "curved_left_long_i"]
 # Whose pieces hold n whole (a curvilinear medium's build, a masked fill).
 WHOLE_N = list(STRETCHED_CASES) + list(CURVED_CASES) + MASKED_CASES
 TINY = (4, 5, 6, 8, 12)
@@ -359,6 +363,8 @@ if mode == "write":
     write_curved(CURVED)
     write_curved(CURVED_MASKED, masked=True)
     write_curved(CURVED_LEFT_MASKED, masked=True, left=True)
+    write_curved(CURVED_LEFT_LONG_I, dims=LONG_X_DIMS, lens=(80 * H, 14 * H, 16 * H), masked=True,
+                 left=True, ball=(80 * H, 14 * H, 12 * H))
     write_curved(FOLDED, fold=True)
     write_curved(CURVED_SMALL, dims=(12, 10, 14), lens=SMALL_LENS)
     write_rectilinear(STRETCHED_DOWN, H * (k + 0.004 * k ** 2)[::-1].copy(), STRETCHED_DIMS,
@@ -460,7 +466,8 @@ for name, (volume, settings) in CASES.items():
             # Each rank read only its piece and ghosts: 97 points along z
             # are more than any piece's 48 cells and 24 ghost layers (161
             # more than 80 cells and 48 for the stretched grids).
-            dims = (LONG_X_DIMS if name.startswith("stretched_long_x") else
+            dims = (LONG_X_DIMS if name.startswith("stretched_long_x") or
+                    name == "curved_left_long_i" else
                     STRETCHED_DIMS if name in STRETCHED_CASES else
                     CURVED_DIMS if name in CURVED_CASES else RECT_DIMS)
             if "CELLS" in settings.get("Density", []):

@@ -38,8 +38,9 @@ int CurvilinearOwner::cellOwner(const Vec3& p) const {
 int CurvilinearOwner::owner(const Vec3& p) const {
   if (p.hasNaN()) return -1;
   const int o = cellOwner(p);
-  if (o != kHolderKeeps || boxes_[std::size_t(rank_)].contains(p)) return o;
-  // Past the holder's owned box, where its piece may not reach the cells.
+  if (o != kHolderKeeps || piece_.bounds().contains(p)) return o;
+  // Past the holder's piece, which sees no cell there. The rank it goes to
+  // holds p in its piece (its owned box), so never sends it straight back.
   for (std::size_t r = 0; r < boxes_.size(); ++r)
     if (boxes_[r].contains(p)) return int(r);
   return kHolderKeeps;

@@ -4,12 +4,12 @@
 // to the rank whose owned cells hold it, as this rank's piece (its owned
 // cells and ghosts) locates it. A point in none of the piece's cells (in the
 // bounding box, outside a curved grid) stays with the rank holding the ray
-// while it lies in that rank's owned box; past it, it goes to the first rank
-// whose owned box holds it, which can tell whether it lies in the grid there
-// (a ray outside a curved face may run along it past the holder's ghosts and
-// meet the grid again). A fresh ray is started by the rank owning the first
-// point of a march along it, from where it meets the box, that lies in the
-// grid: the one whose cells it meets first.
+// while it lies in that rank's piece's bounds; past them, it goes to the
+// first rank whose owned box holds it, which can tell whether it lies in the
+// grid there (a ray outside a curved face may run along it past the holder's
+// ghosts and meet the grid again). A fresh ray is started by the rank owning
+// the first point of a march along it, from where it meets the box, that
+// lies in the grid: the one whose cells it meets first.
 #include "schlieren/medium/CurvilinearMedium.h"
 #include "schlieren/rays/PieceTrace.h"
 
