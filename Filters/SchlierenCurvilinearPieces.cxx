@@ -342,7 +342,8 @@ schlieren::Box OwnedBox(const CurvilinearSetup& setup) {
 }
 
 // Collective: every rank's owned box (OwnedBox), in rank order.
-std::vector<schlieren::Box> OwnedBoxes(ControllerExchange& exchange, const schlieren::Box& mine) {
+std::vector<schlieren::Box> GatherOwnedBoxes(ControllerExchange& exchange,
+                                             const schlieren::Box& mine) {
   const std::vector<double> all =
       exchange.allGather({mine.lo.x, mine.lo.y, mine.lo.z, mine.hi.x, mine.hi.y, mine.hi.z});
   std::vector<schlieren::Box> boxes;
@@ -439,7 +440,7 @@ void RenderCurvilinearPieces(vtkAlgorithm* self, const schlieren::Scene& scene,
   const std::array<int, 3> wholeCells{setup.Samples.GlobalDims[0] - 1,
                                       setup.Samples.GlobalDims[1] - 1,
                                       setup.Samples.GlobalDims[2] - 1};
-  const schlieren::CurvilinearOwner owner(*medium, lattice.Owned, OwnedBoxes(exchange, owned),
+  const schlieren::CurvilinearOwner owner(*medium, lattice.Owned, GatherOwnedBoxes(exchange, owned),
                                           wholeCells, lattice.Rank, 0.5 * setup.Smallest);
   distributed.setOwner(&owner);
   ProgressAdapter progress(self, false);

@@ -18,10 +18,12 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "Benchmarks"))
 import refined_mesh  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from density_image import density_image  # noqa: E402
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON, vtkImageData
+from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON
 
 LoadPlugin(sys.argv[1], ns=globals())
 SIDE = 0.1
@@ -33,22 +35,17 @@ def density(p):
     return 1.2 + 0.6 * np.exp(-r2 / (2 * (0.12 * SIDE) ** 2))
 
 
-def with_rho(ds, points):
-    rho = numpy_support.numpy_to_vtk(density(points), deep=True)
-    rho.SetName("rho")
-    ds.GetPointData().AddArray(rho)
+def producer(ds):
     p = PVTrivialProducer()
     p.GetClientSideObject().SetOutput(ds)
     return p
 
 
 def image(n):
-    img = vtkImageData()
-    img.SetDimensions(n, n, n)
     h = SIDE / (n - 1)
-    img.SetSpacing(h, h, h)
     z, y, x = np.meshgrid(*(np.arange(n) * h,) * 3, indexing="ij")
-    return with_rho(img, np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1))
+    rho = density(np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)).reshape(n, n, n)
+    return producer(density_image(rho, h))
 
 
 def film(source, **kw):
@@ -73,7 +70,10 @@ if polyhedra != 1008 or kinds.count(VTK_POLYHEDRON) != polyhedra:
     problems.append("the mesh has %d polyhedra (%d by type), not the 1008 beside the split "
                     "region" % (polyhedra, kinds.count(VTK_POLYHEDRON)))
 points = numpy_support.vtk_to_numpy(mesh.GetPoints().GetData())
-source = with_rho(mesh, points)
+rho = numpy_support.numpy_to_vtk(density(points), deep=True)
+rho.SetName("rho")
+mesh.GetPointData().AddArray(rho)
+source = producer(mesh)
 same = int(round(len(points) ** (1.0 / 3.0)))
 reference = film(image(129))
 w = (np.arange(RES[0]) + 0.5) / RES[0] * SIDE
