@@ -4,7 +4,9 @@
 // exactly one rank, the owner of the first march point in the grid, also
 // where it meets the box outside the grid's curved faces; a point outside
 // the grid past its holder's piece goes to a rank whose owned box holds it,
-// which keeps it (no ray goes back and forth).
+// which keeps it (no ray goes back and forth); and a rank that keeps a
+// point without a search (where only its own cells reach) decides as the
+// search would.
 #include "schlieren/rays/CurvilinearOwner.h"
 
 #include <gtest/gtest.h>
@@ -258,5 +260,57 @@ TEST(CurvilinearOwner, APointOutsideTheGridGoesWhereItsRankCanTellAndStaysThere)
     }
     EXPECT_GT(outside, 500) << ranks << " ranks";
     EXPECT_GT(passed, 100) << ranks << " ranks";
+  }
+}
+
+TEST(CurvilinearOwner, KeepingAPointWithoutASearchDecidesAsTheSearch) {
+  for (int ranks : {2, 3, 4}) {
+    const Pieces p = cutInto(ranks);
+    const Box box = p.whole->bounds();
+    // Each piece's flags, as its owner holds them: where they say 0, keeps()
+    // answers without a search.
+    std::vector<std::vector<std::uint8_t>> foreign;
+    for (int r = 0; r < ranks; ++r) {
+      const PieceExtent& e = p.owned[std::size_t(r)];
+      foreign.push_back(p.media[std::size_t(r)]->binsReachedOutside({e.lo[0], e.lo[1], e.lo[2]},
+                                                                    {e.hi[0], e.hi[1], e.hi[2]}));
+      EXPECT_EQ(p.owners[std::size_t(r)]->binsKeptWithoutSearch(),
+                std::size_t(std::count(foreign.back().begin(), foreign.back().end(), 0)));
+    }
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<int> quick(std::size_t(ranks), 0), inBounds(std::size_t(ranks), 0);
+    for (int t = 0; t < 6000; ++t) {
+      // Points over the box (inside and outside the grid) and, half of
+      // them, within a cell of a cut's image, where ghost cells meet owned ones.
+      Vec3 q{box.lo.x + u(rng) * (box.hi.x - box.lo.x), box.lo.y + u(rng) * (box.hi.y - box.lo.y),
+             box.lo.z + u(rng) * (box.hi.z - box.lo.z)};
+      if (t % 2 == 0) {
+        const PieceExtent& e = p.owned[std::size_t(t / 2) % p.owned.size()];
+        const double cut = (t / 2) % 4 < 2 ? e.lo[0] : e.hi[0];
+        q = p.whole->worldFromLogical(
+            {std::clamp(cut + 2.0 * (u(rng) - 0.5), 0.0, double(p.cells[0])), u(rng) * p.cells[1],
+             u(rng) * p.cells[2]});
+      }
+      for (int r = 0; r < ranks; ++r) {
+        const CurvilinearOwner& o = *p.owners[std::size_t(r)];
+        const CurvilinearMedium& m = *p.media[std::size_t(r)];
+        const int searched = o.owner(q);
+        ASSERT_EQ(o.keeps(q, r), searched == r || searched == PieceOwnership::kHolderKeeps)
+            << ranks << " ranks, rank " << r << ", point " << t;
+        if (m.bounds().contains(q)) {
+          ++inBounds[std::size_t(r)];
+          quick[std::size_t(r)] += !foreign[std::size_t(r)][m.binOf(q)];
+        }
+      }
+    }
+    // The shortcut covers a share of what lies in a piece's bounds (9 % for
+    // the middle ones of 4, whose ghosts span the rest of this small grid,
+    // with half the points at the cuts), never all of it.
+    for (int r = 0; r < ranks; ++r) {
+      EXPECT_GT(20 * quick[std::size_t(r)], inBounds[std::size_t(r)])
+          << ranks << " ranks, rank " << r;
+      EXPECT_LT(quick[std::size_t(r)], inBounds[std::size_t(r)]) << ranks << " ranks, rank " << r;
+    }
   }
 }

@@ -458,19 +458,12 @@ std::array<long, 3> CurvilinearMedium::layQuietBricks() {
   return bricks;
 }
 
-void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings& ex) {
-  // Per cell (i..i+1), over its 4^3 coefficient support: whether an n
-  // coefficient is loud, and the box of the coordinate coefficients. B-spline
-  // weights are non-negative and sum to 1, so the cell's image X(xi) lies in
-  // that box, however curved the grid. Both by separable sliding windows
-  // over the padded lattice (boxes in float, rounded outwards).
+void CurvilinearMedium::supportBoxes(std::vector<float> (&lo)[3], std::vector<float> (&hi)[3],
+                                     const ExecutionSettings& ex) const {
+  // B-spline weights are non-negative and sum to 1, so a cell's image X(xi)
+  // lies in the box of its coordinate coefficients, however curved the grid:
+  // separable sliding windows over the padded lattice.
   const std::size_t total = padded_.count();
-  std::vector<std::uint8_t> loud(total);
-  for (std::size_t q = 0; q < total; ++q)
-    loud[q] = std::fabs(coeff_[q * kChannels + 3]) > tolerance;
-  slideWindows(
-      padded_, loud, [](std::uint8_t x, std::uint8_t y) { return std::uint8_t(x | y); }, ex);
-  std::vector<float> lo[3], hi[3];
   for (int c = 0; c < 3; ++c) {
     lo[c].resize(total);
     hi[c].resize(total);
@@ -485,6 +478,62 @@ void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings&
     slideWindows(
         padded_, hi[c], [](float x, float y) { return std::max(x, y); }, ex);
   }
+}
+
+std::vector<std::uint8_t> CurvilinearMedium::binsReachedOutside(const std::array<long, 3>& cellLo,
+                                                                const std::array<long, 3>& cellHi,
+                                                                const ExecutionSettings& ex) const {
+  std::vector<float> lo[3], hi[3];
+  supportBoxes(lo, hi, ex);
+  std::vector<std::uint8_t> reached(bins_.count(), 0);
+  // Every window evaluate() reads: local cells -1 .. dims - 1 (those past
+  // the piece read its edge windows), cell (i, j, k)'s taps from padded
+  // i + 1, j + 1, k + 1. Cells are as the owner reads them: past the whole's
+  // faces, the face cell.
+  const long n[3] = {long(grid_.dims[0]), long(grid_.dims[1]), long(grid_.dims[2])};
+  for (long k = -1; k < n[2]; ++k)
+    for (long j = -1; j < n[1]; ++j)
+      for (long i = -1; i < n[0]; ++i) {
+        const long ijk[3] = {i, j, k};
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) {
+          // Past the whole's faces, a point lies in the face cell (as
+          // CurvilinearOwner reads xi).
+          const long c = std::clamp(off_[std::size_t(a)] + ijk[a], 0L, long(whole_[a]) - 2);
+          inside = inside && c >= cellLo[std::size_t(a)] && c < cellHi[std::size_t(a)];
+        }
+        if (inside) continue;
+        const std::size_t q =
+            padded_.index(std::size_t(i + 1), std::size_t(j + 1), std::size_t(k + 1));
+        long b0[3], b1[3];
+        for (int a = 0; a < 3; ++a) {
+          const auto bin = [&](double v) {
+            const long whole = std::clamp(long(std::floor((v - frame_.lo[a]) * binInv_[a])), 0L,
+                                          wholeBins_[a] - 1);
+            return std::clamp(whole - binLo_[a], 0L, long(bins_.dims[std::size_t(a)]) - 1);
+          };
+          b0[a] = bin(double(lo[a][q]) - tolerance_);
+          b1[a] = bin(double(hi[a][q]) + tolerance_);
+        }
+        for (long bz = b0[2]; bz <= b1[2]; ++bz)
+          for (long by = b0[1]; by <= b1[1]; ++by)
+            for (long bx = b0[0]; bx <= b1[0]; ++bx)
+              reached[bins_.index(std::size_t(bx), std::size_t(by), std::size_t(bz))] = 1;
+      }
+  return reached;
+}
+
+void CurvilinearMedium::buildQuietMap(double tolerance, const ExecutionSettings& ex) {
+  // Per cell (i..i+1), over its 4^3 coefficient support: whether an n
+  // coefficient is loud, and the box that holds its image (supportBoxes).
+  const std::size_t total = padded_.count();
+  std::vector<std::uint8_t> loud(total);
+  for (std::size_t q = 0; q < total; ++q)
+    loud[q] = std::fabs(coeff_[q * kChannels + 3]) > tolerance;
+  slideWindows(
+      padded_, loud, [](std::uint8_t x, std::uint8_t y) { return std::uint8_t(x | y); }, ex);
+  std::vector<float> lo[3], hi[3];
+  supportBoxes(lo, hi, ex);
   const Vec3 ext = frame_.hi - frame_.lo;
   const std::array<long, 3> bricks = layQuietBricks();
   quiet_.assign(qBricks_.count(), 1);

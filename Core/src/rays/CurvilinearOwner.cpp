@@ -10,7 +10,27 @@ CurvilinearOwner::CurvilinearOwner(const CurvilinearMedium& piece, std::vector<P
                                    std::vector<Box> boxes, const std::array<int, 3>& wholeCells,
                                    int rank, double march)
     : piece_(piece), owned_(std::move(owned)), boxes_(std::move(boxes)), cells_(wholeCells),
-      rank_(rank), march_(march) {}
+      rank_(rank), march_(march) {
+  // The flags' transient boxes (24 bytes a point) come after the build's
+  // peak, which held more (CurvilinearMedium::estimatedBuildBytes).
+  const PieceExtent& e = owned_[std::size_t(rank_)];
+  if (!e.empty())
+    foreignBins_ =
+        piece_.binsReachedOutside({e.lo[0], e.lo[1], e.lo[2]}, {e.hi[0], e.hi[1], e.hi[2]});
+}
+
+bool CurvilinearOwner::keeps(const Vec3& p, int rank) const {
+  // Each step of every ray asks this: a Newton search here cost as much as
+  // the trace's own lookups on 2 ranks.
+  if (rank == rank_ && !foreignBins_.empty() && piece_.bounds().contains(p) &&
+      !foreignBins_[piece_.binOf(p)])
+    return true;
+  return PieceOwnership::keeps(p, rank);
+}
+
+std::size_t CurvilinearOwner::binsKeptWithoutSearch() const {
+  return std::size_t(std::count(foreignBins_.begin(), foreignBins_.end(), 0));
+}
 
 int CurvilinearOwner::ownerOfCell(const std::array<long, 3>& c) const {
   for (std::size_t r = 0; r < owned_.size(); ++r) {

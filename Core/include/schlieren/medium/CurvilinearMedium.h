@@ -110,6 +110,20 @@ public:
   double quietDistance(const Vec3& worldPoint, const Vec3& dir) const;
   double quietFraction() const; // share of bricks marked quiet
 
+  // Per locator bin of this grid, 1 where the image of a cell outside
+  // [cellLo, cellHi) (whole indices) may reach: the box of its coordinate
+  // coefficients, widened by Newton's tolerance. A point in the bounds whose
+  // bin holds 0 is located in those cells or in none, so a piece owning them
+  // keeps it without a search (CurvilinearOwner::holds).
+  std::vector<std::uint8_t> binsReachedOutside(const std::array<long, 3>& cellLo,
+                                               const std::array<long, 3>& cellHi,
+                                               const ExecutionSettings& ex = {}) const;
+  // The locator bin of a point in the bounds (an index into those flags).
+  std::size_t binOf(const Vec3& worldPoint) const {
+    long b[3];
+    return binOf(worldPoint, b);
+  }
+
   // What locate() did for one point, for diagnostics and tests.
   struct LocateInfo {
     int iterations = 0; // Newton steps over all seeds tried
@@ -134,6 +148,11 @@ private:
   void fillEmptyBins(std::vector<std::size_t>& seed, const double* points) const;
   Vec3 binCentre(std::size_t bin) const;
   void buildQuietMap(double tolerance, const ExecutionSettings& ex);
+  // Per padded index q, the box (floats rounded outwards) of the coordinate
+  // coefficients in the 4^3 window from q: the image of the cell whose taps
+  // start there lies in it.
+  void supportBoxes(std::vector<float> (&lo)[3], std::vector<float> (&hi)[3],
+                    const ExecutionSettings& ex) const;
   // The quiet map's world bricks of about 8^3 points each over frame_ (sets
   // qBricks_ and qEdge_); the count per axis.
   std::array<long, 3> layQuietBricks();

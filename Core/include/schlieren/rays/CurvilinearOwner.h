@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace schlieren {
@@ -31,6 +32,11 @@ public:
                    double march);
 
   int owner(const Vec3& p) const override;
+  // As owner(), without a search where only this rank's owned cells can
+  // reach p's locator bin (p then lies in them or in none).
+  bool keeps(const Vec3& p, int rank) const override;
+  // How many of this piece's locator bins that shortcut covers.
+  std::size_t binsKeptWithoutSearch() const;
   std::vector<std::size_t> starting(const RayBatch& rays, const Box& global,
                                     PieceExchange& exchange) const override;
 
@@ -52,6 +58,7 @@ private:
   std::array<int, 3> cells_;
   int rank_;
   double march_;
+  std::vector<std::uint8_t> foreignBins_; // piece_.binsReachedOutside(this rank's cells)
 };
 
 } // namespace schlieren

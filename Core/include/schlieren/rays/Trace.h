@@ -56,6 +56,12 @@ public:
   static constexpr int kHolderKeeps = -2;
   virtual ~PieceOwnership() = default;
   virtual int owner(const Vec3& p) const = 0;
+  // Whether rank `rank`, holding a ray at p, goes on with it: owner(p) is
+  // `rank` or kHolderKeeps (an ownership may answer that without owner()).
+  virtual bool keeps(const Vec3& p, int rank) const {
+    const int o = owner(p);
+    return o == rank || o == kHolderKeeps;
+  }
 };
 
 // Where a piece's tracer may step: rays land on and leave the global box; a
@@ -68,10 +74,7 @@ struct PieceRegion {
   const PieceOwnership* cells = nullptr;
   int rank = 0; // this piece's, where `cells` decide
   bool owns(const Vec3& p) const {
-    if (cells) {
-      const int o = cells->owner(p);
-      return o == rank || o == PieceOwnership::kHolderKeeps;
-    }
+    if (cells) return cells->keeps(p, rank);
     for (int a = 0; a < 3; ++a) {
       const bool top = owned.hi[a] == global.hi[a];
       if (!(p[a] >= owned.lo[a] && (p[a] < owned.hi[a] || (top && p[a] <= owned.hi[a]))))
