@@ -282,15 +282,14 @@ TEST(CurvilinearOwner, KeepingAPointWithoutASearchDecidesAsTheSearch) {
     std::vector<int> quick(std::size_t(ranks), 0), inBounds(std::size_t(ranks), 0);
     for (int t = 0; t < 6000; ++t) {
       // Points over the box (inside and outside the grid) and, half of
-      // them, within a cell of a cut's image, where ghost cells meet owned ones.
+      // them, within a cell of a cut's image (splitPieces cuts this grid
+      // along i), where ghost cells meet owned ones.
       Vec3 q{box.lo.x + u(rng) * (box.hi.x - box.lo.x), box.lo.y + u(rng) * (box.hi.y - box.lo.y),
              box.lo.z + u(rng) * (box.hi.z - box.lo.z)};
       if (t % 2 == 0) {
-        const PieceExtent& e = p.owned[std::size_t(t / 2) % p.owned.size()];
-        const double cut = (t / 2) % 4 < 2 ? e.lo[0] : e.hi[0];
+        const double cut = double(p.owned[1 + std::size_t(t / 2) % (p.owned.size() - 1)].lo[0]);
         q = p.whole->worldFromLogical(
-            {std::clamp(cut + 2.0 * (u(rng) - 0.5), 0.0, double(p.cells[0])), u(rng) * p.cells[1],
-             u(rng) * p.cells[2]});
+            {cut + 2.0 * (u(rng) - 0.5), u(rng) * p.cells[1], u(rng) * p.cells[2]});
       }
       for (int r = 0; r < ranks; ++r) {
         const CurvilinearOwner& o = *p.owners[std::size_t(r)];
@@ -303,6 +302,34 @@ TEST(CurvilinearOwner, KeepingAPointWithoutASearchDecidesAsTheSearch) {
           quick[std::size_t(r)] += !foreign[std::size_t(r)][m.binOf(q)];
         }
       }
+    }
+    // Every cell no rank's shortcut may claim: on each piece, points of each
+    // cell outside its owned ones (past a cut too, where lookups read the
+    // edge's taps) lie in bins flagged as reached. Bins of about 2 cells
+    // cannot tell a box that misses a sliver of a cell (a window one tap off).
+    for (int r = 0; r < ranks; ++r) {
+      const PieceExtent& e = p.owned[std::size_t(r)];
+      const CurvilinearMedium& m = *p.media[std::size_t(r)];
+      const PieceExtent g = withGhosts(e, p.cells, CurvilinearFrame::kGhosts);
+      int checked = 0;
+      for (int k = std::max(g.lo[2] - 1, 0); k < std::min(g.hi[2] + 1, p.cells[2]); ++k)
+        for (int j = std::max(g.lo[1] - 1, 0); j < std::min(g.hi[1] + 1, p.cells[1]); ++j)
+          for (int i = std::max(g.lo[0] - 1, 0); i < std::min(g.hi[0] + 1, p.cells[0]); ++i) {
+            if (i >= e.lo[0] && i < e.hi[0] && j >= e.lo[1] && j < e.hi[1] && k >= e.lo[2] &&
+                k < e.hi[2])
+              continue;
+            for (int c = 0; c < 9; ++c) {
+              const Vec3 f = c == 8 ? Vec3{0.5, 0.5, 0.5}
+                                    : Vec3{c & 1 ? 0.999 : 0.001, c & 2 ? 0.999 : 0.001,
+                                           c & 4 ? 0.999 : 0.001};
+              const Vec3 x = m.worldFromLogical({i + f.x, j + f.y, k + f.z});
+              if (!m.bounds().contains(x)) continue;
+              ASSERT_EQ(foreign[std::size_t(r)][m.binOf(x)], 1)
+                  << ranks << " ranks, rank " << r << ", cell " << i << " " << j << " " << k;
+              ++checked;
+            }
+          }
+      EXPECT_GT(checked, 1000) << ranks << " ranks, rank " << r;
     }
     // The shortcut covers a share of what lies in a piece's bounds (9 % for
     // the middle ones of 4, whose ghosts span the rest of this small grid,

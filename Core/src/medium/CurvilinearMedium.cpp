@@ -512,8 +512,8 @@ std::vector<std::uint8_t> CurvilinearMedium::binsReachedOutside(const std::array
                                           wholeBins_[a] - 1);
             return std::clamp(whole - binLo_[a], 0L, long(bins_.dims[std::size_t(a)]) - 1);
           };
-          b0[a] = bin(double(lo[a][q]) - tolerance_);
-          b1[a] = bin(double(hi[a][q]) + tolerance_);
+          b0[a] = bin(double(lo[a][q]) - 2.0 * tolerance_);
+          b1[a] = bin(double(hi[a][q]) + 2.0 * tolerance_);
         }
         for (long bz = b0[2]; bz <= b1[2]; ++bz)
           for (long by = b0[1]; by <= b1[1]; ++by)

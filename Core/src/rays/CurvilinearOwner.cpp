@@ -11,7 +11,7 @@ CurvilinearOwner::CurvilinearOwner(const CurvilinearMedium& piece, std::vector<P
                                    int rank, double march)
     : piece_(piece), owned_(std::move(owned)), boxes_(std::move(boxes)), cells_(wholeCells),
       rank_(rank), march_(march) {
-  // The flags' transient boxes (24 bytes a point) come after the build's
+  // The flags' transient boxes (28 bytes a point) come after the build's
   // peak, which held more (CurvilinearMedium::estimatedBuildBytes).
   const PieceExtent& e = owned_[std::size_t(rank_)];
   if (!e.empty())

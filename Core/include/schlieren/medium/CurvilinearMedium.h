@@ -111,10 +111,12 @@ public:
   double quietFraction() const; // share of bricks marked quiet
 
   // Per locator bin of this grid, 1 where the image of a cell outside
-  // [cellLo, cellHi) (whole indices) may reach: the box of its coordinate
-  // coefficients, widened by Newton's tolerance. A point in the bounds whose
-  // bin holds 0 is located in those cells or in none, so a piece owning them
-  // keeps it without a search (CurvilinearOwner::holds).
+  // [cellLo, cellHi) (whole indices; past the whole's faces, a lookup's cell
+  // is the face cell) may reach: the box of its coordinate coefficients,
+  // widened by twice Newton's tolerance (its residual and the sums'
+  // round-off). A point in the bounds whose bin holds 0 is located in those
+  // cells or in none, so a piece owning them keeps it without a search
+  // (CurvilinearOwner::keeps); the boxes err only towards searching.
   std::vector<std::uint8_t> binsReachedOutside(const std::array<long, 3>& cellLo,
                                                const std::array<long, 3>& cellHi,
                                                const ExecutionSettings& ex = {}) const;
