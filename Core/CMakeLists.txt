@@ -32,6 +32,7 @@ add_library(schlieren_core
   src/rays/GradedPieces.cpp
   src/rays/LevelPieces.cpp
   src/rays/PieceTrace.cpp
+  src/rays/RankRecords.cpp
   src/render/Render.cpp
   src/render/RenderBodies.cpp
   src/render/RenderCurvilinear.cpp

@@ -3,6 +3,7 @@
 // vertices' trace, the beams' powers and deposits, the finished image and the
 // source-plane map. RenderSkeleton.h puts them in order; the modes choose.
 #include "schlieren/imager/SourceMap.h"
+#include "schlieren/rays/RankRecords.h"
 #include "schlieren/support/Error.h"
 #include "schlieren/support/FixedFilm.h"
 #include "schlieren/support/Memory.h"
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <new>
 #include <sstream>
 #include <string>
@@ -168,6 +170,13 @@ template <class M> void maxOverRanks(const M&, std::vector<double>&) {}
 template <class M> std::size_t chunkSharers(const M&) {
   return 1;
 }
+// The exchange over which processes share their vertex rays' results, each
+// ray traced by the process owning its vertex (RenderPlan::ownsVertex) and
+// sent to those whose halo holds it (a distributed medium's, PieceTrace.h);
+// none where one process traces them all.
+template <class M> PieceExchange* vertexSharing(const M&) {
+  return nullptr;
+}
 
 // Everything a render holds fixed across its passes.
 struct RenderPlan {
@@ -279,6 +288,9 @@ struct VertexResult {
   std::vector<Fate> fate;
   bool withMap = false;    // set before the trace: fill `map`
   std::vector<double> map; // 3 per vertex: deflection u, v and OPD at the exit (see mapValues)
+  // A mode's own value per vertex where it keeps one (the interferometer's
+  // path difference), shared over ranks as the rest is.
+  std::vector<double> phase;
 };
 
 // Deflection angles towards +u, +v and the optical path difference at the exit
@@ -306,10 +318,12 @@ struct Budget {
 // Traces the beam mesh's vertices from `first` on, all launched along `dir`,
 // into `rays` (one per vertex from `first`, as they leave the medium);
 // returns false if cancelled.
+// ownedOnly: only the vertices this process owns are traced; the others'
+// rays are left StepLimit, for their owners' results (shareVertexResults).
 template <class M>
 bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan& plan,
                 const Vec3& dir, ProgressObserver* progress, BatchStats& stats, RayBatch& rays,
-                std::size_t first = 0, std::size_t last = SIZE_MAX) {
+                std::size_t first = 0, std::size_t last = SIZE_MAX, bool ownedOnly = false) {
   const BeamMesh& mesh = plan.mesh;
   // The rays of a large mesh take a while to set up: polled every kCheck.
   if (progress && !progress->report(0.0)) {
@@ -318,16 +332,34 @@ bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan&
   }
   const std::size_t n = std::min(last, mesh.vertexCount());
   constexpr std::size_t kCheck = std::size_t(1) << 16;
-  rays.resize(n - first);
-  for (std::size_t i = first; i < n; ++i) {
-    if (progress && (i - first) % kCheck == 0 && i > first && !progress->report(0.0)) {
+  std::vector<std::size_t> launched;
+  launched.reserve(n - first);
+  for (std::size_t i = first; i < n; ++i)
+    if (!ownedOnly || plan.ownsVertex(i)) launched.push_back(i);
+  rays.resize(launched.size());
+  for (std::size_t k = 0; k < launched.size(); ++k) {
+    if (progress && k % kCheck == 0 && k > 0 && !progress->report(0.0)) {
       stats.cancelled = true;
       return false;
     }
-    rays.set(i - first,
-             Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
+    const std::size_t i = launched[k];
+    rays.set(k, Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
   }
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
+  if (launched.size() < n - first) {
+    // One ray per vertex from `first` again, the others' left StepLimit.
+    RayBatch all;
+    all.resize(n - first);
+    std::fill(all.status.begin(), all.status.end(), RayStatus::StepLimit);
+    std::fill(all.steps.begin(), all.steps.end(), 0u);
+    for (std::size_t k = 0; k < launched.size(); ++k) {
+      const std::size_t j = launched[k] - first;
+      all.set(j, rays.get(k));
+      all.status[j] = rays.status[k];
+      all.steps[j] = rays.steps[k];
+    }
+    rays = std::move(all);
+  }
   // The vertices this process owns (the others' are counted by their owners).
   std::size_t* const counts[] = {&stats.exited, &stats.stepLimit, &stats.nonFinite, &stats.reversed,
                                  &stats.blocked};
@@ -341,6 +373,25 @@ bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan&
     return false;
   }
   return true;
+}
+
+// What vertex i carries past the medium, from its exit ray (`out` sized to hold it).
+template <class Classify>
+void classifyExit(const RenderPlan& plan, Ray r, RayStatus status, std::size_t i, VertexResult& out,
+                  const Classify& classify) {
+  if (status == RayStatus::Blocked) out.fate[i] = Fate::Blocked;
+  if (status != RayStatus::Exited) return;
+  const Point2 centre = filmCentre(plan);
+  if (out.withMap) mapValues(plan.frame, plan.ambient, ambientPath(plan), r, &out.map[3 * i]);
+  Fate fate = classify(r, i, out);
+  if (fate == Fate::Ok && !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
+    fate = Fate::Failed;
+  out.film[i] = {out.film[i].u - centre.u, out.film[i].v - centre.v};
+  // So far off (an absurd screen distance or deflection) that the products
+  // of clipping would overflow: no pixel could account for the beam.
+  if (!(std::fabs(out.film[i].u) < kFarOnFilm && std::fabs(out.film[i].v) < kFarOnFilm))
+    fate = Fate::Failed;
+  out.fate[i] = fate;
 }
 
 // What the vertices from `first` on carry past the medium, from their exit
@@ -362,8 +413,6 @@ bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserve
     out.map.resize(3 * first);
     out.map.resize(3 * n, std::nan(""));
   }
-  const Point2 centre = filmCentre(plan);
-  const double reference = ambientPath(plan);
   // Carrying the rays on takes a while too on a large mesh: polled as the
   // trace finished (report(1)).
   for (std::size_t i = first; i < n; ++i) {
@@ -371,21 +420,88 @@ bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserve
       stats.cancelled = true;
       return false;
     }
-    if (rays.status[i - first] == RayStatus::Blocked) out.fate[i] = Fate::Blocked;
-    if (rays.status[i - first] != RayStatus::Exited) continue;
-    Ray r = rays.get(i - first);
-    if (out.withMap) mapValues(plan.frame, plan.ambient, reference, r, &out.map[3 * i]);
-    Fate fate = classify(r, i, out);
-    if (fate == Fate::Ok &&
-        !toPlane(plan.frame, r, plan.frame.focusPlane, plan.ambient, out.film[i]))
-      fate = Fate::Failed;
-    out.film[i] = {out.film[i].u - centre.u, out.film[i].v - centre.v};
-    // So far off (an absurd screen distance or deflection) that the products
-    // of clipping would overflow: no pixel could account for the beam.
-    if (!(std::fabs(out.film[i].u) < kFarOnFilm && std::fabs(out.film[i].v) < kFarOnFilm))
-      fate = Fate::Failed;
-    out.fate[i] = fate;
+    classifyExit(plan, rays.get(i - first), rays.status[i - first], i, out, classify);
   }
+  return true;
+}
+
+// Collective, after each process traced the vertices from `first` on that it
+// owns: each sends their results to the processes whose meshes reach their
+// v (its halo's rows are its neighbours' own), and takes its own halo's the
+// same way, matched by the vertex's (u, v) bits; a ray traces the same from
+// the same launch, so they are what it would trace. The few a process holds
+// that no owner has (its window's edge, where its mesh is not the whole's)
+// it traces itself. Returns false if cancelled.
+template <class M, class Classify>
+bool shareVertexResults(PieceExchange& ex, const M& medium, const ShadowgraphConfig& cfg,
+                        const RenderPlan& plan, const Vec3& dir, ProgressObserver* progress,
+                        VertexResult& out, const Classify& classify, std::size_t first) {
+  const BeamMesh& mesh = plan.mesh;
+  const std::size_t n = mesh.vertexCount();
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (std::size_t i = 0; i < n; ++i)
+    lo = std::min(lo, mesh.v[i]), hi = std::max(hi, mesh.v[i]);
+  const std::vector<double> reach = gatherFromRanks(ex, {lo, hi});
+  const std::size_t ranks = reach.size() / 2, me = std::size_t(rankIn(ex));
+  constexpr std::size_t kWidth = 11; // u, v, film, cutoff, fate, map, phase
+  if (!out.phase.empty()) out.phase.resize(n, 0.0);
+  std::vector<std::vector<double>> parts(ranks);
+  for (std::size_t i = first; i < n; ++i) {
+    if (!plan.ownsVertex(i)) continue;
+    for (std::size_t q = 0; q < ranks; ++q) {
+      if (q == me || !(mesh.v[i] >= reach[2 * q] && mesh.v[i] <= reach[2 * q + 1])) continue;
+      std::vector<double>& p = parts[q];
+      const double nan = std::nan("");
+      p.insert(p.end(),
+               {mesh.u[i], mesh.v[i], out.film[i].u, out.film[i].v, out.cutoff[i].u,
+                out.cutoff[i].v, double(out.fate[i]), out.withMap ? out.map[3 * i] : nan,
+                out.withMap ? out.map[3 * i + 1] : nan, out.withMap ? out.map[3 * i + 2] : nan,
+                out.phase.empty() ? 0.0 : out.phase[i]});
+    }
+  }
+  const std::vector<double> got = sendToRanks(ex, parts);
+  // This process's vertices from `first` on that others own, by their bits.
+  auto bits = [](double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  std::vector<std::tuple<std::uint64_t, std::uint64_t, std::size_t>> wanted;
+  for (std::size_t i = first; i < n; ++i)
+    if (!plan.ownsVertex(i)) wanted.emplace_back(bits(mesh.u[i]), bits(mesh.v[i]), i);
+  std::sort(wanted.begin(), wanted.end());
+  std::vector<char> filled(wanted.size(), 0);
+  for (std::size_t k = 0; k + kWidth <= got.size(); k += kWidth) {
+    const double* r = got.data() + k;
+    const auto at = std::lower_bound(wanted.begin(), wanted.end(),
+                                     std::make_tuple(bits(r[0]), bits(r[1]), std::size_t(0)));
+    if (at == wanted.end() || std::get<0>(*at) != bits(r[0]) || std::get<1>(*at) != bits(r[1]))
+      continue; // a vertex of the owner's that this mesh does not have
+    const std::size_t i = std::get<2>(*at);
+    filled[std::size_t(at - wanted.begin())] = 1;
+    out.film[i] = {r[2], r[3]};
+    out.cutoff[i] = {r[4], r[5]};
+    out.fate[i] = Fate(int(r[6]));
+    if (out.withMap)
+      for (int c = 0; c < 3; ++c)
+        out.map[3 * i + std::size_t(c)] = r[7 + c];
+    if (r[10] != 0.0 || !out.phase.empty()) {
+      out.phase.resize(n, 0.0);
+      out.phase[i] = r[10];
+    }
+  }
+  std::vector<std::size_t> rest;
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    if (!filled[k]) rest.push_back(std::get<2>(wanted[k]));
+  RayBatch rays;
+  rays.resize(rest.size());
+  for (std::size_t k = 0; k < rest.size(); ++k)
+    rays.set(k, Ray{plan.frame.point(mesh.u[rest[k]], mesh.v[rest[k]], plan.frame.startPlane), dir,
+                    0.0});
+  const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
+  if (st.cancelled) return false;
+  for (std::size_t k = 0; k < rest.size(); ++k)
+    classifyExit(plan, rays.get(k), rays.status[k], rest[k], out, classify);
   return true;
 }
 
@@ -413,18 +529,20 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
   // over a distributed medium's ranks), at least one.
   std::vector<double> chunks{double((count + chunk - 1) / chunk)};
   maxOverRanks(medium, chunks);
+  PieceExchange* const sharing = vertexSharing(medium);
   for (std::size_t c = 0; c < std::max<std::size_t>(1, std::size_t(chunks[0])); ++c) {
     const std::size_t b = std::min(n, first + c * chunk), e = std::min(n, b + chunk);
     ProgressSpan part(progress, count ? double(b - first) / double(count) : 0.0,
                       count ? double(e - first) / double(count) : 1.0);
-    if (!traceExits(medium, cfg, plan, dir, part.get(), stats, rays, b, e) ||
+    if (!traceExits(medium, cfg, plan, dir, part.get(), stats, rays, b, e, sharing != nullptr) ||
         !classifyExits(plan, rays, part.get(), stats, out, classify, b)) {
       for (std::size_t i = e; i < n; ++i) // the later chunks are left untraced, as a batch's rest
         stats.stepLimit += plan.ownsVertex(i) ? 1 : 0;
       return false;
     }
   }
-  return true;
+  return !sharing ||
+         shareVertexResults(*sharing, medium, cfg, plan, dir, progress, out, classify, first);
 }
 
 // 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where

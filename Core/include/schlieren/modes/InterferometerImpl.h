@@ -83,7 +83,6 @@ struct Interferometry : detail::OnePass {
   static constexpr bool kMapFromVertices = true;
   const InterferometerSetup& setup;
   explicit Interferometry(const InterferometerSetup& s) : setup(s) {}
-  std::vector<double> opd; // per vertex, m
   FixedFilm fringes;       // per pixel: the fringe terms' power
   std::size_t aliased = 0; // beams whose fringes the pixels alias
   double mostWaves = 0;    // the largest path change across a pixel, waves
@@ -92,11 +91,13 @@ struct Interferometry : detail::OnePass {
     setup.validate();
     return config;
   }
+  // The vertex's optical path difference at the focus plane (m) in out.phase.
   detail::Fate classify(const detail::RenderPlan& plan, Ray& r, std::size_t i,
-                        detail::VertexResult&) {
+                        detail::VertexResult& out) {
     const detail::ViewFrame& f = plan.frame;
     // Undisturbed ambient light's optical path from the entry face to the focus plane.
     const double reference = plan.ambient * f.sign * (f.focusPlane - f.startPlane);
+    std::vector<double>& opd = out.phase;
     if (opd.size() < plan.mesh.vertexCount()) opd.resize(plan.mesh.vertexCount(), 0.0);
     Point2 p;
     double opl;
@@ -107,6 +108,8 @@ struct Interferometry : detail::OnePass {
   template <class P> bool deposit(P& pass) {
     std::vector<double> power;
     fringes = pass.plan.film();
+    std::vector<double>& opd = pass.vertices.phase;
+    opd.resize(pass.plan.mesh.vertexCount(), 0.0);
     if (!pass.deposit([](std::size_t) { return 1.0; }, &power) ||
         !detail::depositFringes(pass.config, pass.plan, pass.vertices, power, opd, setup, fringes,
                                 nullptr))

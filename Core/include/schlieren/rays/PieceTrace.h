@@ -10,14 +10,16 @@
 //
 // To the imager DistributedMedium looks like a medium with the whole
 // volume's box, ambient index and deflection bound; the overloads below
-// (traceBatch, beamStrips, beamHalo, sumOverRanks, maxOverRanks,
-// assembleFilm) are what the render calls for it. Each rank holds its own
-// strips of the beam mesh and a halo of them (beamStrips, beamHalo): its
-// batch's rays go to the ranks that own their entry points and come back
-// traced, so no rank holds every vertex's exit state. Its halo's beams it
-// traces and refines as their owners do, with the refinement's budget and
-// cut agreed over the ranks (sumOverRanks), so its own beams are the whole
-// mesh's; it deposits only those, in fixed point, and the ranks' films are
+// (traceBatch, beamStrips, beamHalo, vertexSharing, sumOverRanks,
+// maxOverRanks, assembleFilm) are what the render calls for it. Each rank
+// holds its own strips of the beam mesh and a halo of them (beamStrips,
+// beamHalo): the rays of the vertices it owns go to the ranks that own their
+// entry points and come back traced, so no rank holds every vertex's exit
+// state; its halo's vertices' results come from their owners (the imager's
+// shareVertexResults), so each ray is traced once. Its halo's beams it
+// refines as their owners do, with the refinement's budget and cut agreed
+// over the ranks (sumOverRanks), so its own beams are the whole mesh's; it
+// deposits only those, in fixed point, and the ranks' films are
 // summed exactly (assembleFilm): the image does not depend on the rank
 // count. Every rank holds the summed film.
 #include "schlieren/medium/DeflectionColumns.h"
@@ -196,6 +198,9 @@ template <class M> void sumOverRanks(const DistributedMedium<M>& m, std::vector<
 }
 template <class M> void maxOverRanks(const DistributedMedium<M>& m, std::vector<double>& v) {
   v = m.exchange().allMax(v);
+}
+template <class M> PieceExchange* vertexSharing(const DistributedMedium<M>& m) {
+  return m.exchange().size() > 1 ? &m.exchange() : nullptr;
 }
 template <class M> std::size_t chunkSharers(const DistributedMedium<M>& m) {
   return std::size_t(m.exchange().size());
