@@ -1,6 +1,7 @@
 // Local beams: ranks (here threads, ThreadExchange.h)
-// each hold their own strips of the beam mesh and a halo, trace them through
-// the distributed medium, refine them with the cut agreed over the ranks,
+// each hold their own strips of the beam mesh and a halo, trace the vertices
+// they own through the distributed medium (the halo's results come from
+// their owners), refine them with the cut agreed over the ranks,
 // deposit only their own beams in fixed point and sum the films. The image,
 // its map, budget and counts must equal one process's to the bit.
 #include "schlieren/medium/SplineMedium.h"
@@ -117,9 +118,14 @@ TEST(LocalBeams, EveryPresetGivesOneProcesssFilmOnTwoToFourRanks) {
           expectSameImage(one, run.image, "shadowgraph");
         // Each rank held its own strips and a halo: less than the whole mesh
         // on 3 and 4 ranks, whose middle ranks' halos do not reach its ends.
-        std::size_t most = 0;
-        for (const RankRender& run : runs)
+        std::size_t most = 0, launched = 0;
+        for (const RankRender& run : runs) {
           most = std::max(most, run.stats.heldVertices);
+          launched += run.stats.launchedRays;
+        }
+        // Each vertex ray traced once, by its vertex's owner (the halo's
+        // results come from their owners): the ranks launch one process's rays.
+        EXPECT_EQ(launched, one.tracedRays) << ranks << " ranks, cut " << cut;
         if (ranks >= 3 && a == Accuracy::Standard) {
           EXPECT_LT(most, one.vertices);
         }
