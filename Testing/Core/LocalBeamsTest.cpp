@@ -124,7 +124,8 @@ TEST(LocalBeams, EveryPresetGivesOneProcesssFilmOnTwoToFourRanks) {
           launched += run.stats.launchedRays;
         }
         // Each vertex ray traced once, by its vertex's owner (the halo's
-        // results come from their owners): the ranks launch one process's rays.
+        // results come from their owners, none left for its holder to
+        // trace): the ranks launch one process's rays.
         EXPECT_EQ(launched, one.tracedRays) << ranks << " ranks, cut " << cut;
         if (ranks >= 3 && a == Accuracy::Standard) {
           EXPECT_LT(most, one.vertices);

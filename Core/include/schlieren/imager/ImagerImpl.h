@@ -434,8 +434,8 @@ bool classifyExits(const RenderPlan& plan, const RayBatch& rays, ProgressObserve
 // it traces itself. Returns false if cancelled.
 template <class M, class Classify>
 bool shareVertexResults(PieceExchange& ex, const M& medium, const ShadowgraphConfig& cfg,
-                        const RenderPlan& plan, const Vec3& dir, ProgressObserver* progress,
-                        VertexResult& out, const Classify& classify, std::size_t first) {
+                        const RenderPlan& plan, const Vec3& dir, VertexResult& out,
+                        const Classify& classify, std::size_t first) {
   const BeamMesh& mesh = plan.mesh;
   const std::size_t n = mesh.vertexCount();
   double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -498,7 +498,8 @@ bool shareVertexResults(PieceExchange& ex, const M& medium, const ShadowgraphCon
   for (std::size_t k = 0; k < rest.size(); ++k)
     rays.set(k, Ray{plan.frame.point(mesh.u[rest[k]], mesh.v[rest[k]], plan.frame.startPlane), dir,
                     0.0});
-  const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
+  // No progress of its own: the pass's trace is done, and this is usually none.
+  const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, nullptr);
   if (st.cancelled) return false;
   for (std::size_t k = 0; k < rest.size(); ++k)
     classifyExit(plan, rays.get(k), rays.status[k], rest[k], out, classify);
@@ -541,8 +542,7 @@ bool traceVertices(const M& medium, const ShadowgraphConfig& cfg, const RenderPl
       return false;
     }
   }
-  return !sharing ||
-         shareVertexResults(*sharing, medium, cfg, plan, dir, progress, out, classify, first);
+  return !sharing || shareVertexResults(*sharing, medium, cfg, plan, dir, out, classify, first);
 }
 
 // 1 if the centroid of a, b, c lies on a pixel of the film, else 0: where

@@ -16,7 +16,9 @@
 // beamHalo): the rays of the vertices it owns go to the ranks that own their
 // entry points and come back traced, so no rank holds every vertex's exit
 // state; its halo's vertices' results come from their owners (the imager's
-// shareVertexResults), so each ray is traced once. Its halo's beams it
+// shareVertexResults), so each ray is traced once (the perturbed sampled
+// source's few full traces still trace the halo: its prediction needs their
+// exit states). Its halo's beams it
 // refines as their owners do, with the refinement's budget and cut agreed
 // over the ranks (sumOverRanks), so its own beams are the whole mesh's; it
 // deposits only those, in fixed point, and the ranks' films are
