@@ -507,13 +507,8 @@ std::vector<std::uint8_t> CurvilinearMedium::binsReachedOutside(const std::array
             padded_.index(std::size_t(i + 1), std::size_t(j + 1), std::size_t(k + 1));
         long b0[3], b1[3];
         for (int a = 0; a < 3; ++a) {
-          const auto bin = [&](double v) {
-            const long whole = std::clamp(long(std::floor((v - frame_.lo[a]) * binInv_[a])), 0L,
-                                          wholeBins_[a] - 1);
-            return std::clamp(whole - binLo_[a], 0L, long(bins_.dims[std::size_t(a)]) - 1);
-          };
-          b0[a] = bin(double(lo[a][q]) - 2.0 * tolerance_);
-          b1[a] = bin(double(hi[a][q]) + 2.0 * tolerance_);
+          b0[a] = binAlong(a, double(lo[a][q]) - 2.0 * tolerance_);
+          b1[a] = binAlong(a, double(hi[a][q]) + 2.0 * tolerance_);
         }
         for (long bz = b0[2]; bz <= b1[2]; ++bz)
           for (long by = b0[1]; by <= b1[1]; ++by)
@@ -589,12 +584,16 @@ double CurvilinearMedium::quietDistance(const Vec3& p, const Vec3& dir) const {
   return quietRun(q, d, qBricks_, quiet_.data());
 }
 
+long CurvilinearMedium::binAlong(int a, double x) const {
+  return std::clamp(
+      std::clamp(long(std::floor((x - frame_.lo[a]) * binInv_[a])), 0L, wholeBins_[a] - 1) -
+          binLo_[a],
+      0L, long(bins_.dims[std::size_t(a)]) - 1);
+}
+
 std::size_t CurvilinearMedium::binOf(const Vec3& p, long b[3]) const {
   for (int a = 0; a < 3; ++a)
-    b[a] = std::clamp(
-        std::clamp(long(std::floor((p[a] - frame_.lo[a]) * binInv_[a])), 0L, wholeBins_[a] - 1) -
-            binLo_[a],
-        0L, long(bins_.dims[std::size_t(a)]) - 1);
+    b[a] = binAlong(a, p[a]);
   return bins_.index(std::size_t(b[0]), std::size_t(b[1]), std::size_t(b[2]));
 }
 

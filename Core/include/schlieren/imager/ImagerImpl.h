@@ -315,6 +315,11 @@ struct Budget {
   ExactSum source, sensed, outside, blocked, lost, failed;
 };
 
+// Vertex i's ray, launched along `dir` from the start plane.
+inline Ray vertexLaunch(const RenderPlan& plan, std::size_t i, const Vec3& dir) {
+  return Ray{plan.frame.point(plan.mesh.u[i], plan.mesh.v[i], plan.frame.startPlane), dir, 0.0};
+}
+
 // Traces the beam mesh's vertices from `first` on, all launched along `dir`,
 // into `rays` (one per vertex from `first`, as they leave the medium);
 // returns false if cancelled.
@@ -342,8 +347,7 @@ bool traceExits(const M& medium, const ShadowgraphConfig& cfg, const RenderPlan&
       stats.cancelled = true;
       return false;
     }
-    const std::size_t i = launched[k];
-    rays.set(k, Ray{plan.frame.point(mesh.u[i], mesh.v[i], plan.frame.startPlane), dir, 0.0});
+    rays.set(k, vertexLaunch(plan, launched[k], dir));
   }
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, progress);
   if (launched.size() < n - first) {
@@ -485,10 +489,8 @@ bool shareVertexResults(PieceExchange& ex, const M& medium, const ShadowgraphCon
     if (out.withMap)
       for (int c = 0; c < 3; ++c)
         out.map[3 * i + std::size_t(c)] = r[7 + c];
-    if (r[10] != 0.0 || !out.phase.empty()) {
-      out.phase.resize(n, 0.0);
-      out.phase[i] = r[10];
-    }
+    if (out.phase.empty() && r[10] != 0.0) out.phase.resize(n, 0.0);
+    if (!out.phase.empty()) out.phase[i] = r[10];
   }
   std::vector<std::size_t> rest;
   for (std::size_t k = 0; k < wanted.size(); ++k)
@@ -496,8 +498,7 @@ bool shareVertexResults(PieceExchange& ex, const M& medium, const ShadowgraphCon
   RayBatch rays;
   rays.resize(rest.size());
   for (std::size_t k = 0; k < rest.size(); ++k)
-    rays.set(k, Ray{plan.frame.point(mesh.u[rest[k]], mesh.v[rest[k]], plan.frame.startPlane), dir,
-                    0.0});
+    rays.set(k, vertexLaunch(plan, rest[k], dir));
   // No progress of its own: the pass's trace is done, and this is usually none.
   const BatchStats st = traceBatch(medium, plan.trace, rays, cfg.execution, nullptr);
   if (st.cancelled) return false;

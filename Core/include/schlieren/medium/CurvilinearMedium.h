@@ -169,6 +169,7 @@ private:
   // The first guess for p: bin `home`'s seed moved by the bin's affine predictor.
   Vec3 predictedSeed(std::size_t home, const Vec3& p) const;
   std::size_t binOf(const Vec3& p, long b[3]) const;
+  long binAlong(int axis, double x) const; // this grid's bin along one axis, clamped to it
 
   std::array<int, 3> dims_;
   std::array<int, 3> whole_;  // the whole grid's points per axis (dims_ when whole)

@@ -18,12 +18,11 @@
 // state; its halo's vertices' results come from their owners (the imager's
 // shareVertexResults), so each ray is traced once (the perturbed sampled
 // source's few full traces still trace the halo: its prediction needs their
-// exit states). Its halo's beams it
-// refines as their owners do, with the refinement's budget and cut agreed
-// over the ranks (sumOverRanks), so its own beams are the whole mesh's; it
-// deposits only those, in fixed point, and the ranks' films are
-// summed exactly (assembleFilm): the image does not depend on the rank
-// count. Every rank holds the summed film.
+// exit states). Its halo's beams it refines as their owners do, with the
+// refinement's budget and cut agreed over the ranks (sumOverRanks), so its
+// own beams are the whole mesh's; it deposits only those, in fixed point,
+// and the ranks' films are summed exactly (assembleFilm): the image does not
+// depend on the rank count. Every rank holds the summed film.
 #include "schlieren/medium/DeflectionColumns.h"
 #include "schlieren/rays/Trace.h"
 #include "schlieren/rays/TraceBatch.h"
